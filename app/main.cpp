@@ -1,0 +1,38 @@
+// voussoir: the command-line entry point. Subcommands are in app/cli/.
+// Exit codes: 0 success, 1 usage error, 2 bad input, 3 numerical failure,
+// 4 internal error.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "app/cli/commands.h"
+#include "core/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Voussoir: design masonry that stands in pure compression. Thrust networks, their force "
+      "diagrams and power-diagram parameterisation (Liu et al. 2013; Panozzo et al. 2013)."};
+  app.name("voussoir");
+  app.set_version_flag("-V,--version", std::string("voussoir ") + VOUSSOIR_VERSION);
+  app.require_subcommand(1);
+  app.footer("Run 'voussoir COMMAND --help' for a command's options. File formats: docs/scene-format.md.");
+  voussoir::cli::add_equilibrium_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 1;
+  } catch (const voussoir::InputError& error) {
+    std::cerr << "voussoir: error: " << error.what() << "\n";
+    return 2;
+  } catch (const voussoir::NumericalFailure& error) {
+    std::cerr << "voussoir: numerical failure: " << error.what() << "\n";
+    return 3;
+  } catch (const std::exception& error) {
+    std::cerr << "voussoir: internal error: " << error.what() << "\n";
+    return 4;
+  }
+  return 0;
+}

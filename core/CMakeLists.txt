@@ -1,0 +1,39 @@
+# The engine: libraries with no OpenGL and no windows.
+#   voussoir_core        scene format, connectivity, vertical equilibrium, loads (Eigen, CHOLMOD)
+#   voussoir_power       power diagrams and regular triangulations (Liu et al. 2013 Sec. 3; CGAL, Ceres)
+#   voussoir_processing  smoothing, remeshing, editing (Liu et al. 2013 Sec. 4-5)
+#   voussoir_bestfit     best-fit self-supporting surfaces (Panozzo et al. 2013 Sec. 3, 5; Ceres)
+# CGAL and Ceres stay inside few translation units of the module libraries.
+
+add_library(voussoir_core STATIC
+  network.cpp
+  scene.cpp
+  scene_io.cpp
+  scene_equilibrium.cpp
+  vertex_loads.cpp
+  vertical_equilibrium.cpp
+)
+target_include_directories(voussoir_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(voussoir_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod)
+target_compile_options(voussoir_core PRIVATE -Wall -Wextra)
+target_compile_definitions(voussoir_core PUBLIC VOUSSOIR_VERSION="${PROJECT_VERSION}")
+
+# voussoir_module(NAME DIR LIBS...): a static library of every .cpp in DIR.
+function(voussoir_module name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE voussoir_core ${ARGN})
+    return()
+  endif()
+  add_library(${name} STATIC ${sources})
+  target_link_libraries(${name} PUBLIC voussoir_core ${ARGN})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
+
+voussoir_module(voussoir_power power CGAL::CGAL Ceres::ceres)
+voussoir_module(voussoir_processing processing voussoir_power Ceres::ceres)
+voussoir_module(voussoir_bestfit bestfit Ceres::ceres voussoir::openmesh voussoir::muparser voussoir::stb)
+
+add_library(voussoir_engine INTERFACE)
+target_link_libraries(voussoir_engine INTERFACE voussoir_core voussoir_power voussoir_processing voussoir_bestfit)

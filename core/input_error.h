@@ -1,0 +1,45 @@
+#pragma once
+// Errors in user input, carrying what a user needs to fix it: the file, the
+// element at fault, and the fix. Every core function that validates input
+// throws these; the CLI prints them and exits with a non-zero code.
+
+#include <stdexcept>
+#include <string>
+
+namespace voussoir {
+
+class InputError : public std::runtime_error {
+ public:
+  // source:  the file (or other origin) of the input, e.g. "vault.json"
+  // element: the element at fault, e.g. "edges[12]" or "line 4, column 7"
+  // problem: what is wrong; fix: what the user should do about it
+  InputError(std::string source, std::string element, std::string problem, std::string fix)
+      : std::runtime_error(compose(source, element, problem, fix)),
+        source_(std::move(source)),
+        element_(std::move(element)) {}
+
+  const std::string& source() const { return source_; }
+  const std::string& element() const { return element_; }
+
+ private:
+  static std::string compose(const std::string& source, const std::string& element,
+                             const std::string& problem, const std::string& fix) {
+    std::string message = source;
+    if (!element.empty()) message += ": " + element;
+    message += ": " + problem;
+    if (!fix.empty()) message += " (fix: " + fix + ")";
+    return message;
+  }
+
+  std::string source_;
+  std::string element_;
+};
+
+// A numerical method that did not reach its goal (no convergence, a singular
+// system, an infeasible constraint set). Reported, never hidden.
+class NumericalFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace voussoir

@@ -1,0 +1,69 @@
+#pragma once
+// Weighted circumcentres and the diagonal Hodge star of a weighted plan
+// triangulation (Liu et al. 2013, Sec. 3.2-3.3, Eq. 4 and 5; Mullen et al.
+// 2011). The Hodge star of an edge is its signed force density: the power
+// (dual) edge length over the primal edge length, positive when the edge is
+// locally regular.
+//
+// Conventions: power distance |x - p_i|^2 - w_i (a weight is a squared
+// radius). For edge (i, j), its "left" triangle is the one that lists i
+// then j in counter-clockwise order; the dual edge is oriented from the
+// right triangle's weighted circumcentre to the left one's.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace voussoir {
+
+// Edge connectivity of a triangle mesh (connectivity only, no geometry).
+struct TriangleEdgeTopology {
+  Eigen::MatrixX2i edges;           // #E by 2 (i < j)
+  Eigen::MatrixX2i edge_triangles;  // #E by 2: triangle with i->j CCW (left), with j->i (right); -1 if none
+  Eigen::MatrixX2i edge_opposite;   // #E by 2: vertex opposite the edge in the left / right triangle; -1 if none
+  Eigen::MatrixX3i triangle_edges;  // #F by 3: edge opposite corner c of triangle f
+  bool is_boundary(Eigen::Index e) const { return edge_triangles(e, 0) < 0 || edge_triangles(e, 1) < 0; }
+};
+
+// F  #F by 3 CCW triangles on num_vertices vertices.
+// Throws std::invalid_argument if an edge has two triangles on one side
+// (non-manifold or inconsistently oriented).
+TriangleEdgeTopology triangle_edge_topology(const Eigen::MatrixX3i& F, int num_vertices);
+
+// The point c with |c - p_a|^2 - w_a equal for the three corners: the
+// intersection of the power bisectors.
+Eigen::Vector2d weighted_circumcenter(const Eigen::Vector2d& p_a, const Eigen::Vector2d& p_b,
+                                      const Eigen::Vector2d& p_c, double w_a, double w_b, double w_c);
+
+// V  #V by 2 plan positions; F  #F by 3; w  #V weights. Returns #F by 2.
+Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                        const Eigen::VectorXd& w);
+
+// Eq. 5: the Hodge star from cotangents and weight differences. On a
+// boundary edge only the term of its one triangle is present (the signed
+// distance from that triangle's weighted circumcentre to the edge, over the
+// edge length). Returns #E values aligned with topology.edges.
+Eigen::VectorXd hodge_star_cotan(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::VectorXd& w,
+                                 const TriangleEdgeTopology& topology);
+
+// Eq. 4: the same quantity measured geometrically, sgn((c_left - c_right) .
+// e_perp) |c_left - c_right| / |e|, with e_perp = (p_j - p_i) rotated by +90
+// degrees. On a boundary edge, c_right is the power bisector's foot on the
+// edge (so the value is the signed distance of c_left from the edge line
+// over the edge length, as in Eq. 5).
+Eigen::VectorXd hodge_star_geometric(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                     const Eigen::VectorXd& w, const TriangleEdgeTopology& topology);
+
+// Eq. 5 is affine in the weights: star = cotan_part + J w. Returns J
+// (#E by #V, at most 4 non-zeros a row); cotan_part is hodge_star_cotan
+// with w = 0, i.e. the cotan Laplacian weights (star^0 of Eq. 7).
+Eigen::SparseMatrix<double> hodge_star_weight_jacobian(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                                       const TriangleEdgeTopology& topology);
+
+// Eq. 7: power-cell area of every vertex, 4 A_i = sum_j star_ij (|e_ij|^2 - w_j + w_i),
+// valid for interior vertices (closed cells). Returns #V (boundary vertices: the
+// area of their cell's part inside the triangles, i.e. the same sum).
+Eigen::VectorXd power_cell_areas_from_hodge_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
+                                                 const TriangleEdgeTopology& topology,
+                                                 const Eigen::VectorXd& hodge_star);
+
+}  // namespace voussoir

@@ -1,0 +1,42 @@
+#pragma once
+// Scene format v1 (docs/scene-format.md): the form diagram of a thrust
+// network with its supports, loads, force densities and power weights.
+// Connectivity (faces, edges) is kept apart from geometry (vertices).
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace voussoir {
+
+struct Scene {
+  // #V by 3 positions: x, y in plan; z is the fixed height at a supported
+  // vertex and the solved height elsewhere.
+  Eigen::MatrixX3d vertices;
+  // Polygons, counter-clockwise in plan, 0-based vertex indices.
+  std::vector<std::vector<int>> faces;
+  // #E by 2 thrust-network edges. When the file has none they are derived
+  // from `faces` and `edges_from_file` is false (and they are not written).
+  Eigen::MatrixX2i edges;
+  bool edges_from_file = false;
+  // Indices of supported vertices.
+  std::vector<int> supports;
+  // #V vertical loads, positive downward; empty when absent.
+  Eigen::VectorXd loads;
+  // #E force densities aligned with `edges` (q >= 0: compression); empty when absent.
+  Eigen::VectorXd force_densities;
+  // #V power weights (Liu et al. 2013 Sec. 3.2); empty when absent.
+  Eigen::VectorXd weights;
+  // Written by commands: what was solved, quality figures, seconds.
+  nlohmann::json report = nlohmann::json::object();
+  // Every other top-level field of the file, kept so it survives a round trip.
+  nlohmann::json extra = nlohmann::json::object();
+
+  int num_vertices() const { return static_cast<int>(vertices.rows()); }
+  int num_edges() const { return static_cast<int>(edges.rows()); }
+  // #V flags, true at supported vertices.
+  std::vector<bool> supported_mask() const;
+};
+
+}  // namespace voussoir

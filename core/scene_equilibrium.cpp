@@ -1,0 +1,66 @@
+#include "core/scene_equilibrium.h"
+
+#include <chrono>
+
+#include "core/input_error.h"
+#include "core/vertical_equilibrium.h"
+
+namespace voussoir {
+
+VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
+                                                  const SceneEquilibriumOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (scene.num_vertices() == 0 || scene.num_edges() == 0)
+    throw InputError(source, scene.num_vertices() == 0 ? "vertices" : "edges",
+                     "the network is empty (" + std::to_string(scene.num_vertices()) + " vertices, " +
+                         std::to_string(scene.num_edges()) + " edges)",
+                     "give vertices and either faces or edges");
+  if (scene.supports.empty())
+    throw InputError(source, "supports", "no vertex is supported, so the network cannot stand",
+                     "list the supported vertices in \"supports\"");
+
+  if (options.load_density) {
+    if (scene.faces.empty())
+      throw InputError(source, "faces", "a load density needs faces to measure dual areas",
+                       "give faces, or give per-vertex \"loads\" instead of a load density");
+    scene.loads = area_loads(scene.vertices, scene.faces, *options.load_density, options.area_kind,
+                             options.area_measure);
+  }
+  if (scene.loads.size() == 0)
+    throw InputError(source, "loads", "is missing", "add \"loads\": [F_0, ...] or pass --load-density RHO");
+  if (options.uniform_force_density) {
+    if (!(*options.uniform_force_density > 0))
+      throw InputError(source, "--uniform-force-density", "must be positive", "pass a value > 0");
+    scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), *options.uniform_force_density);
+  }
+  if (scene.force_densities.size() == 0)
+    throw InputError(source, "force_densities", "is missing",
+                     "add \"force_densities\": [q_0, ...] or pass --uniform-force-density Q");
+
+  const std::vector<bool> supported = scene.supported_mask();
+  const int floating = first_unsupported_floating_vertex(scene.num_vertices(), scene.edges,
+                                                         scene.force_densities, supported);
+  if (floating >= 0)
+    throw InputError(source, "vertices[" + std::to_string(floating) + "]",
+                     "is unsupported and its connected part of the network (through edges with force "
+                     "density > 0) has no support, so the system is singular",
+                     "support a vertex of that part, connect it to a supported part, or remove it");
+
+  const Eigen::VectorXd heights = scene.vertices.col(2);
+  VerticalEquilibriumResult result =
+      solve_vertical_equilibrium(scene.edges, supported, scene.force_densities, scene.loads, heights);
+  if (!result.success) throw NumericalFailure(source + ": vertical equilibrium failed: " + result.message);
+  scene.vertices.col(2) = result.heights;
+
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  scene.report["solved"] = "vertical equilibrium";
+  scene.report["convention"] = "sum_j q_ij (z_i - z_j) = F_i at unsupported i";
+  scene.report["max_residual"] = result.max_residual;
+  scene.report["max_relative_residual"] = result.max_relative_residual;
+  scene.report["unsupported_vertices"] = result.num_unsupported;
+  scene.report["edges"] = scene.num_edges();
+  scene.report["seconds"] = seconds;
+  return result;
+}
+
+}  // namespace voussoir

@@ -1,0 +1,32 @@
+#pragma once
+// Vertical equilibrium of a whole scene: the `voussoir equilibrium` job.
+// Validates what the solve needs, solves (core/vertical_equilibrium.h),
+// writes every z and a report into the scene.
+
+#include <optional>
+#include <string>
+
+#include "core/scene.h"
+#include "core/vertex_loads.h"
+#include "core/vertical_equilibrium.h"
+
+namespace voussoir {
+
+struct SceneEquilibriumOptions {
+  // When set, loads are density x dual area (replacing any loads in the file).
+  std::optional<double> load_density;
+  DualArea area_kind = DualArea::Voronoi;
+  AreaMeasure area_measure = AreaMeasure::Plan;
+  // When set, every edge gets this force density (replacing the file's).
+  std::optional<double> uniform_force_density;
+};
+
+// Throws InputError (naming `source` and the element) when the scene cannot
+// be solved as given: an empty network, missing loads or force densities, a
+// part of the network with no support. Throws NumericalFailure when the
+// factorisation fails. On success scene.vertices(:, 2), scene.loads and
+// scene.report (max_residual, max_relative_residual, seconds, ...) are set.
+VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
+                                                  const SceneEquilibriumOptions& options = {});
+
+}  // namespace voussoir

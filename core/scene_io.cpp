@@ -1,0 +1,249 @@
+#include "core/scene_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "core/input_error.h"
+#include "core/network.h"
+
+namespace voussoir {
+namespace {
+
+using nlohmann::json;
+
+std::string line_column_of(const std::string& text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t k = 0; k < byte && k < text.size(); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+struct Reader {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& element, const std::string& problem,
+                         const std::string& fix) const {
+    throw InputError(source, element, problem, fix);
+  }
+
+  const json& array_field(const json& root, const char* name) const {
+    const json& value = root.at(name);
+    if (!value.is_array()) fail(name, "must be an array", "write it as [ ... ]");
+    return value;
+  }
+
+  double number(const json& value, const std::string& element) const {
+    if (!value.is_number()) fail(element, "is not a number", "write a finite decimal number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) fail(element, "is not finite (NaN or Inf)", "write a finite number");
+    return x;
+  }
+
+  int index(const json& value, const std::string& element, int count, const char* what) const {
+    if (!value.is_number_integer())
+      fail(element, "is not an integer index", "write a 0-based integer index");
+    const long long i = value.get<long long>();
+    if (i < 0 || i >= count)
+      fail(element,
+           "index " + std::to_string(i) + " is out of range (there are " + std::to_string(count) +
+               " " + what + ")",
+           "use an index from 0 to " + std::to_string(count - 1));
+    return static_cast<int>(i);
+  }
+
+  Eigen::VectorXd per_item(const json& root, const char* name, Eigen::Index count,
+                           const char* what) const {
+    const json& array = array_field(root, name);
+    if (static_cast<Eigen::Index>(array.size()) != count)
+      fail(name,
+           "has " + std::to_string(array.size()) + " entries but there are " +
+               std::to_string(count) + " " + what,
+           std::string("give exactly one value per ") + (what[0] == 'e' ? "edge" : "vertex"));
+    Eigen::VectorXd values(count);
+    for (Eigen::Index k = 0; k < count; ++k)
+      values(k) = number(array[k], std::string(name) + "[" + std::to_string(k) + "]");
+    return values;
+  }
+};
+
+const std::set<std::string>& known_fields() {
+  static const std::set<std::string> fields = {"vertices", "faces", "edges", "supports",
+                                               "loads", "force_densities", "weights", "report"};
+  return fields;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& error) {
+    std::string what = error.what();
+    const size_t colon = what.rfind(": ");
+    throw InputError(source, line_column_of(text, error.byte > 0 ? error.byte - 1 : 0),
+                     "malformed JSON (" + (colon == std::string::npos ? what : what.substr(colon + 2)) + ")",
+                     "correct the JSON syntax there");
+  }
+  const Reader in{source};
+  if (!root.is_object()) in.fail("top level", "must be a JSON object", "wrap the scene in { ... }");
+  if (!root.contains("vertices"))
+    in.fail("vertices", "is missing", "add \"vertices\": [[x, y, z], ...]");
+
+  Scene scene;
+  const json& vertices = in.array_field(root, "vertices");
+  const int num_vertices = static_cast<int>(vertices.size());
+  scene.vertices.resize(num_vertices, 3);
+  for (int i = 0; i < num_vertices; ++i) {
+    const std::string element = "vertices[" + std::to_string(i) + "]";
+    const json& v = vertices[i];
+    if (!v.is_array() || v.size() < 2 || v.size() > 3)
+      in.fail(element, "must be [x, y] or [x, y, z]", "write the vertex as [x, y, z]");
+    for (int c = 0; c < 3; ++c)
+      scene.vertices(i, c) =
+          c < static_cast<int>(v.size()) ? in.number(v[c], element + "[" + std::to_string(c) + "]") : 0.0;
+  }
+
+  if (root.contains("faces")) {
+    const json& faces = in.array_field(root, "faces");
+    for (size_t f = 0; f < faces.size(); ++f) {
+      const std::string element = "faces[" + std::to_string(f) + "]";
+      if (!faces[f].is_array() || faces[f].size() < 3)
+        in.fail(element, "must list at least 3 vertex indices", "write the polygon as [i, j, k, ...]");
+      std::vector<int> face;
+      for (size_t k = 0; k < faces[f].size(); ++k)
+        face.push_back(in.index(faces[f][k], element + "[" + std::to_string(k) + "]", num_vertices, "vertices"));
+      if (std::set<int>(face.begin(), face.end()).size() != face.size())
+        in.fail(element, "repeats a vertex", "list each corner of the polygon once");
+      scene.faces.push_back(std::move(face));
+    }
+  }
+
+  if (root.contains("edges")) {
+    const json& edges = in.array_field(root, "edges");
+    scene.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+    scene.edges_from_file = true;
+    std::set<std::pair<int, int>> seen;
+    for (size_t e = 0; e < edges.size(); ++e) {
+      const std::string element = "edges[" + std::to_string(e) + "]";
+      if (!edges[e].is_array() || edges[e].size() != 2)
+        in.fail(element, "must be a pair [i, j]", "write the edge as [i, j]");
+      const int a = in.index(edges[e][0], element + "[0]", num_vertices, "vertices");
+      const int b = in.index(edges[e][1], element + "[1]", num_vertices, "vertices");
+      if (a == b) in.fail(element, "joins vertex " + std::to_string(a) + " to itself", "remove the edge");
+      if (!seen.insert({std::min(a, b), std::max(a, b)}).second)
+        in.fail(element,
+                "duplicates the edge between vertices " + std::to_string(a) + " and " + std::to_string(b),
+                "list each edge once");
+      scene.edges(static_cast<Eigen::Index>(e), 0) = a;
+      scene.edges(static_cast<Eigen::Index>(e), 1) = b;
+    }
+  } else {
+    scene.edges = edges_from_faces(scene.faces);
+  }
+
+  if (root.contains("supports")) {
+    const json& supports = in.array_field(root, "supports");
+    std::set<int> unique;
+    for (size_t k = 0; k < supports.size(); ++k)
+      unique.insert(in.index(supports[k], "supports[" + std::to_string(k) + "]", num_vertices, "vertices"));
+    scene.supports.assign(unique.begin(), unique.end());
+  }
+  if (root.contains("loads")) scene.loads = in.per_item(root, "loads", num_vertices, "vertices");
+  if (root.contains("weights")) scene.weights = in.per_item(root, "weights", num_vertices, "vertices");
+  if (root.contains("force_densities")) {
+    scene.force_densities = in.per_item(root, "force_densities", scene.num_edges(), "edges");
+    for (Eigen::Index e = 0; e < scene.force_densities.size(); ++e)
+      if (scene.force_densities(e) < 0)
+        in.fail("force_densities[" + std::to_string(e) + "]",
+                "is negative (" + std::to_string(scene.force_densities(e)) +
+                    "): the edge would be in tension",
+                "give every edge a force density >= 0 (compression)");
+  }
+  if (root.contains("report")) {
+    if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
+    scene.report = root["report"];
+  }
+  for (auto it = root.begin(); it != root.end(); ++it)
+    if (!known_fields().count(it.key())) scene.extra[it.key()] = it.value();
+  return scene;
+}
+
+Scene read_scene(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, "", "cannot be opened for reading", "check the path and its permissions");
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  return parse_scene(buffer.str(), path);
+}
+
+std::string scene_to_json_text(const Scene& scene) {
+  json root = scene.extra;
+  json vertices = json::array();
+  for (int i = 0; i < scene.num_vertices(); ++i)
+    vertices.push_back({scene.vertices(i, 0), scene.vertices(i, 1), scene.vertices(i, 2)});
+  root["vertices"] = std::move(vertices);
+  if (!scene.faces.empty()) root["faces"] = scene.faces;
+  if (scene.edges_from_file) {
+    json edges = json::array();
+    for (int e = 0; e < scene.num_edges(); ++e) edges.push_back({scene.edges(e, 0), scene.edges(e, 1)});
+    root["edges"] = std::move(edges);
+  }
+  root["supports"] = scene.supports;
+  auto vector_field = [&](const char* name, const Eigen::VectorXd& values) {
+    if (values.size() > 0) root[name] = std::vector<double>(values.data(), values.data() + values.size());
+  };
+  vector_field("loads", scene.loads);
+  vector_field("force_densities", scene.force_densities);
+  vector_field("weights", scene.weights);
+  if (!scene.report.empty()) root["report"] = scene.report;
+  return root.dump(1) + "\n";
+}
+
+void check_scene_finite(const Scene& scene, const std::string& source) {
+  auto check = [&](const char* name, const double* data, Eigen::Index count) {
+    for (Eigen::Index k = 0; k < count; ++k)
+      if (!std::isfinite(data[k]))
+        throw InputError(source, std::string(name) + " (entry " + std::to_string(k) + ")",
+                         "would be written as NaN or Inf", "this is a bug or an unreported numerical failure; please report it");
+  };
+  check("vertices", scene.vertices.data(), scene.vertices.size());
+  check("loads", scene.loads.data(), scene.loads.size());
+  check("force_densities", scene.force_densities.data(), scene.force_densities.size());
+  check("weights", scene.weights.data(), scene.weights.size());
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    if (!file) throw InputError(path, "", "cannot be written", "check that the folder exists and is writable");
+    file << text;
+    file.flush();
+    if (!file) {
+      std::remove(temporary.c_str());
+      throw InputError(path, "", "could not be written completely", "check free disk space");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw InputError(path, "", "could not be moved into place", "check the folder's permissions");
+  }
+}
+
+void write_scene(const Scene& scene, const std::string& path) {
+  check_scene_finite(scene, path);
+  write_file_atomically(path, scene_to_json_text(scene));
+}
+
+}  // namespace voussoir

@@ -1,0 +1,35 @@
+#pragma once
+// Reading and writing scene files (JSON, scene format v1).
+//
+// Reading validates structure: indices in range, finite numbers, per-vertex
+// and per-edge arrays of the right length, no duplicate edges, no negative
+// force density. Each problem throws InputError naming the file and the
+// element. Writing is atomic: a temporary file beside the target is renamed
+// over it, so a failed write never leaves a partial output file.
+
+#include <string>
+
+#include "core/scene.h"
+
+namespace voussoir {
+
+// Parses scene JSON text. `source` names the origin in error messages.
+Scene parse_scene(const std::string& text, const std::string& source);
+
+// Reads and parses the file at `path`.
+Scene read_scene(const std::string& path);
+
+// Serialises a scene; unknown fields kept in `scene.extra` are written back.
+std::string scene_to_json_text(const Scene& scene);
+
+// Writes `text` to `path` through a temporary file and a rename.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+// Checks every number of the scene is finite, throwing InputError naming the
+// field otherwise; run before writing so no NaN ever reaches an output file.
+void check_scene_finite(const Scene& scene, const std::string& source);
+
+// scene_to_json_text + check_scene_finite + write_file_atomically.
+void write_scene(const Scene& scene, const std::string& path);
+
+}  // namespace voussoir

@@ -1,0 +1,83 @@
+#pragma once
+// Vertical equilibrium of a thrust network with given force densities.
+//
+// Panozzo et al. 2013, Eq. 4, 7 and 14; Liu et al. 2013, Eq. 2. Voussoir's
+// sign convention (docs/scene-format.md): at every unsupported vertex i
+//     sum_{j ~ i} q_ij (z_i - z_j) = F_i,
+// with loads F_i positive downward, so a network under gravity rises above
+// its supports. Supported heights are fixed. The reduced system
+//     L_UU z_U = F_U - L_UB z_B
+// is symmetric positive definite exactly when every unsupported vertex is
+// joined to a support through edges of positive force density; it is
+// factorised with CHOLMOD, and the symbolic analysis is kept so that an
+// editing loop that changes only force densities or loads pays for the
+// numeric factorisation alone.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace voussoir {
+
+struct VerticalEquilibriumResult {
+  bool success = false;
+  std::string message;          // why it failed, when it failed
+  Eigen::VectorXd heights;      // #V solved z (supports keep their input z)
+  Eigen::VectorXd residuals;    // #V sum_j q_ij (z_i - z_j) - F_i; 0 at supports
+  double max_residual = 0;      // max_i |residual_i| over unsupported i
+  // max_i |residual_i| / max(|F_i|, 1e-6 max_k |F_k|): residual over load;
+  // vertices carrying no load are measured against a millionth of the
+  // largest load, so round-off at unloaded vertices is not divided by zero.
+  double max_relative_residual = 0;
+  int num_unsupported = 0;
+};
+
+// Residuals of the equilibrium equation for given heights, computed edge by
+// edge (independently of any assembled matrix).
+//   edges: #E by 2; force_densities: #E; loads, heights: #V
+//   returns #V residuals, zero at supported vertices
+Eigen::VectorXd vertical_equilibrium_residuals(const Eigen::MatrixX2i& edges,
+                                               const Eigen::VectorXd& force_densities,
+                                               const Eigen::VectorXd& loads,
+                                               const Eigen::VectorXd& heights,
+                                               const std::vector<bool>& supported);
+
+// The first unsupported vertex whose connected part of the network (through
+// edges with force density > 0) holds no support, or -1 when there is none.
+int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& edges,
+                                      const Eigen::VectorXd& force_densities,
+                                      const std::vector<bool>& supported);
+
+class VerticalEquilibriumSolver {
+ public:
+  VerticalEquilibriumSolver();
+  ~VerticalEquilibriumSolver();
+  VerticalEquilibriumSolver(VerticalEquilibriumSolver&&) noexcept;
+  VerticalEquilibriumSolver& operator=(VerticalEquilibriumSolver&&) noexcept;
+
+  // Builds the sparsity pattern of L_UU and its symbolic factorisation.
+  // Call again whenever the edges or the set of supports change.
+  //   edges: #E by 2 vertex indices; supported: #V flags
+  void analyze(int num_vertices, const Eigen::MatrixX2i& edges, const std::vector<bool>& supported);
+
+  // Numeric factorisation with these force densities, then the solve.
+  //   force_densities: #E (>= 0); loads: #V; heights: #V, read at supports
+  VerticalEquilibriumResult solve(const Eigen::VectorXd& force_densities, const Eigen::VectorXd& loads,
+                                  const Eigen::VectorXd& heights);
+
+  bool analyzed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One-shot convenience: analyze + solve.
+VerticalEquilibriumResult solve_vertical_equilibrium(const Eigen::MatrixX2i& edges,
+                                                     const std::vector<bool>& supported,
+                                                     const Eigen::VectorXd& force_densities,
+                                                     const Eigen::VectorXd& loads,
+                                                     const Eigen::VectorXd& heights);
+
+}  // namespace voussoir

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs Voussoir's main job on the bundled default example
+# (examples/square_vault.json, or the scene given as $1):
+#  - with a display: opens the viewer;
+#  - without one: solves the same pipeline headless and writes the solved
+#    scene, a side-by-side PNG and a glTF into out/, printing their paths.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/install-deps.sh
+BUILD_DIR=${VOUSSOIR_BUILD_DIR:-build}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$BUILD_DIR" -j"$(nproc)" --target voussoir
+VOUSSOIR="$BUILD_DIR/bin/voussoir"
+SCENE=${1:-examples/square_vault.json}
+NAME=$(basename "$SCENE" .json)
+
+has_command() { "$VOUSSOIR" "$1" --help >/dev/null 2>&1; }
+
+if [ -n "${DISPLAY:-}" ] && has_command view; then
+  echo "Opening the viewer on $SCENE (close the window to quit)"
+  exec "$VOUSSOIR" view "$SCENE"
+fi
+
+mkdir -p out
+"$VOUSSOIR" equilibrium "$SCENE" -o "out/$NAME.solved.json"
+if has_command render; then
+  "$VOUSSOIR" render "out/$NAME.solved.json" -o "out/$NAME.png"
+  echo "image: out/$NAME.png"
+fi
+if has_command export; then
+  "$VOUSSOIR" export "out/$NAME.solved.json" -o "out/$NAME.glb"
+  echo "glTF:  out/$NAME.glb"
+fi
+echo "scene: out/$NAME.solved.json"

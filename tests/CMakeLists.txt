@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every tests/test_*.cpp is one GoogleTest program, named after its file,
+# linked against the whole engine, its cases registered with ctest.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE voussoir_engine GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VOUSSOIR_BINARY="$<TARGET_FILE:voussoir>")
+  add_dependencies(${name} voussoir)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Tests that are scripts (Xvfb, glTF validator, image comparison) add
+# themselves in these fragments.
+file(GLOB test_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(fragment ${test_fragments})
+  include(${fragment})
+endforeach()
+
+if(VOUSSOIR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+# Benchmarks: built with the project, never run by ctest. See docs/performance.md.
+# Every bench_*.cpp here is one program linked against the whole engine.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE voussoir_engine)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()

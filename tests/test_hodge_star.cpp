@@ -1,0 +1,161 @@
+// Identities of the Hodge star (Liu et al. 2013 Eq. 4, 5, 7) on jittered
+// grid triangulations with random weights, at several scales.
+
+#include "core/power/hodge_star.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace voussoir {
+namespace {
+
+struct PlanMesh {
+  Eigen::MatrixX2d V;
+  Eigen::MatrixX3i F;
+};
+
+// n x n grid of squares on [0, scale]^2, corners jittered, each square split
+// along a random diagonal; all triangles CCW.
+PlanMesh jittered_grid(int n, double scale, double jitter, std::mt19937& random) {
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  std::bernoulli_distribution flip(0.5);
+  PlanMesh mesh;
+  mesh.V.resize((n + 1) * (n + 1), 2);
+  const double h = scale / n;
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) {
+      const bool interior = x > 0 && y > 0 && x < n && y < n;
+      mesh.V.row(y * (n + 1) + x) << h * (x + (interior ? offset(random) : 0)), h * (y + (interior ? offset(random) : 0));
+    }
+  mesh.F.resize(2 * n * n, 3);
+  int f = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
+      if (flip(random)) {
+        mesh.F.row(f++) << a, b, c;
+        mesh.F.row(f++) << a, c, d;
+      } else {
+        mesh.F.row(f++) << a, b, d;
+        mesh.F.row(f++) << b, c, d;
+      }
+    }
+  return mesh;
+}
+
+TEST(HodgeStar, TopologyCountsAndSides) {
+  std::mt19937 random(1);
+  const PlanMesh mesh = jittered_grid(6, 1.0, 0.2, random);
+  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
+  // Euler: V - E + F = 1 for a disk.
+  EXPECT_EQ(mesh.V.rows() - topology.edges.rows() + mesh.F.rows(), 1);
+  int boundary = 0;
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    boundary += topology.is_boundary(e);
+    // The left triangle lists i then j counter-clockwise.
+    const int left = topology.edge_triangles(e, 0);
+    if (left < 0) continue;
+    bool found = false;
+    for (int c = 0; c < 3; ++c)
+      found |= mesh.F(left, c) == topology.edges(e, 0) && mesh.F(left, (c + 1) % 3) == topology.edges(e, 1);
+    EXPECT_TRUE(found);
+  }
+  EXPECT_EQ(boundary, 4 * 6);
+}
+
+TEST(HodgeStar, WeightedCircumcenterHasEqualPower) {
+  std::mt19937 random(2);
+  std::uniform_real_distribution<double> coordinate(-1, 1), weight(-0.3, 0.3);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Eigen::Vector2d a(coordinate(random), coordinate(random)), b(coordinate(random), coordinate(random)),
+        c(coordinate(random), coordinate(random));
+    if (std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) < 1e-2) continue;
+    const double wa = weight(random), wb = weight(random), wc = weight(random);
+    const Eigen::Vector2d center = weighted_circumcenter(a, b, c, wa, wb, wc);
+    const double power_a = (center - a).squaredNorm() - wa;
+    EXPECT_NEAR((center - b).squaredNorm() - wb, power_a, 1e-9 * (1 + std::abs(power_a)));
+    EXPECT_NEAR((center - c).squaredNorm() - wc, power_a, 1e-9 * (1 + std::abs(power_a)));
+  }
+}
+
+// Eq. 4 (geometric) equals Eq. 5 (cotangent form) on every edge.
+TEST(HodgeStar, GeometricEqualsCotanForm) {
+  std::mt19937 random(3);
+  for (double scale : {1e-3, 1.0, 1e3}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const PlanMesh mesh = jittered_grid(8, scale, 0.25, random);
+      const double h2 = std::pow(scale / 8, 2);
+      std::uniform_real_distribution<double> weight(-0.2 * h2, 0.2 * h2);
+      Eigen::VectorXd w(mesh.V.rows());
+      for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);
+      const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
+      const Eigen::VectorXd cotan = hodge_star_cotan(mesh.V, mesh.F, w, topology);
+      const Eigen::VectorXd geometric = hodge_star_geometric(mesh.V, mesh.F, w, topology);
+      for (Eigen::Index e = 0; e < cotan.size(); ++e)
+        ASSERT_LE(std::abs(cotan(e) - geometric(e)), 1e-12 * std::max(1.0, std::abs(cotan(e))))
+            << "scale " << scale << " edge " << e << ": " << cotan(e) << " vs " << geometric(e);
+    }
+  }
+}
+
+// Eq. 5 is affine in w: star(w) = star(0) + J w exactly.
+TEST(HodgeStar, WeightJacobianIsExact) {
+  std::mt19937 random(4);
+  const PlanMesh mesh = jittered_grid(7, 2.0, 0.3, random);
+  std::uniform_real_distribution<double> weight(-0.05, 0.05);
+  Eigen::VectorXd w(mesh.V.rows());
+  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);
+  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
+  const Eigen::VectorXd star0 = hodge_star_cotan(mesh.V, mesh.F, Eigen::VectorXd::Zero(w.size()), topology);
+  const Eigen::SparseMatrix<double> jacobian = hodge_star_weight_jacobian(mesh.V, mesh.F, topology);
+  const Eigen::VectorXd affine = star0 + jacobian * w;
+  const Eigen::VectorXd direct = hodge_star_cotan(mesh.V, mesh.F, w, topology);
+  EXPECT_LE((affine - direct).cwiseAbs().maxCoeff(), 1e-13);
+  // Adding a constant to every weight changes nothing (shift invariance).
+  const Eigen::VectorXd shifted = hodge_star_cotan(mesh.V, mesh.F, (w.array() + 0.7).matrix(), topology);
+  EXPECT_LE((shifted - direct).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// Eq. 7 equals the shoelace area of the power cell of every interior vertex.
+TEST(HodgeStar, PowerCellAreaMatchesCellPolygon) {
+  std::mt19937 random(5);
+  const PlanMesh mesh = jittered_grid(9, 1.0, 0.2, random);
+  std::uniform_real_distribution<double> weight(-0.002, 0.002);
+  Eigen::VectorXd w(mesh.V.rows());
+  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);
+  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
+  const Eigen::VectorXd star = hodge_star_cotan(mesh.V, mesh.F, w, topology);
+  const Eigen::VectorXd areas = power_cell_areas_from_hodge_star(mesh.V, w, topology, star);
+  const Eigen::MatrixX2d centers = weighted_circumcenters(mesh.V, mesh.F, w);
+  // Shoelace over the dual edges: each interior edge contributes the signed
+  // triangle (p_i, c_right, c_left) to vertex i and the reverse to j.
+  Eigen::VectorXd shoelace = Eigen::VectorXd::Zero(mesh.V.rows());
+  std::vector<bool> boundary_vertex(static_cast<size_t>(mesh.V.rows()), false);
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    const int i = topology.edges(e, 0), j = topology.edges(e, 1);
+    if (topology.is_boundary(e)) {
+      boundary_vertex[i] = boundary_vertex[j] = true;
+      continue;
+    }
+    const Eigen::Vector2d left = centers.row(topology.edge_triangles(e, 0)).transpose();
+    const Eigen::Vector2d right = centers.row(topology.edge_triangles(e, 1)).transpose();
+    auto signed_area = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+      return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    };
+    shoelace(i) += signed_area(mesh.V.row(i).transpose(), right, left);
+    shoelace(j) += signed_area(mesh.V.row(j).transpose(), left, right);
+  }
+  int checked = 0;
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+    if (boundary_vertex[v]) continue;
+    EXPECT_NEAR(areas(v), shoelace(v), 1e-13) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 8 * 8);
+  // The cells of interior vertices with zero weights tile the interior: total = sum of Voronoi areas.
+}
+
+}  // namespace
+}  // namespace voussoir

@@ -1,0 +1,118 @@
+// Scene format v1: round trips, preserved unknown fields, and a clear error
+// for each kind of bad input.
+
+#include "core/scene_io.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+
+#include "core/input_error.h"
+
+namespace voussoir {
+namespace {
+
+const char* kSquare = R"({
+  "vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,0],[0.5,0.5,0]],
+  "faces": [[0,1,4],[1,2,4],[2,3,4],[3,0,4]],
+  "supports": [0,1,2,3],
+  "loads": [0,0,0,0,1],
+  "force_densities": [1,1,1,1,1,1,1,1],
+  "weights": [0,0,0,0,0.01],
+  "author": {"name": "test", "tags": [1, 2]},
+  "report": {"note": "kept"}
+})";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "bad.json");
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), "bad.json");
+    return error.what();
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return "";
+}
+
+TEST(SceneIO, ParsesFieldsAndDerivesEdgesFromFaces) {
+  const Scene scene = parse_scene(kSquare, "square.json");
+  EXPECT_EQ(scene.num_vertices(), 5);
+  EXPECT_EQ(scene.faces.size(), 4u);
+  EXPECT_EQ(scene.num_edges(), 8);
+  EXPECT_FALSE(scene.edges_from_file);
+  EXPECT_EQ(scene.supports, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_DOUBLE_EQ(scene.weights(4), 0.01);
+  EXPECT_EQ(scene.extra["author"]["name"], "test");
+  EXPECT_EQ(scene.report["note"], "kept");
+}
+
+TEST(SceneIO, RoundTripIsExact) {
+  Scene scene = parse_scene(kSquare, "square.json");
+  scene.vertices(4, 2) = 0.123456789012345678;
+  scene.edges_from_file = true;
+  const std::string text = scene_to_json_text(scene);
+  const Scene again = parse_scene(text, "again.json");
+  EXPECT_EQ(again.vertices, scene.vertices);
+  EXPECT_EQ(again.faces, scene.faces);
+  EXPECT_EQ(again.edges, scene.edges);
+  EXPECT_EQ(again.supports, scene.supports);
+  EXPECT_EQ(again.loads, scene.loads);
+  EXPECT_EQ(again.force_densities, scene.force_densities);
+  EXPECT_EQ(again.weights, scene.weights);
+  EXPECT_EQ(again.extra, scene.extra);
+  EXPECT_EQ(again.report, scene.report);
+  EXPECT_EQ(scene_to_json_text(again), text);
+}
+
+TEST(SceneIO, MalformedJsonNamesLineAndColumn) {
+  const std::string message = error_of("{\n  \"vertices\": [[0,0,0],\n  [1,0,0]]],\n}");
+  EXPECT_NE(message.find("bad.json: line 3, column"), std::string::npos) << message;
+  EXPECT_NE(message.find("malformed JSON"), std::string::npos) << message;
+}
+
+TEST(SceneIO, EachBadInputHasAClearMessage) {
+  const std::string v = R"("vertices": [[0,0,0],[1,0,0],[0,1,0]])";
+  EXPECT_NE(error_of("{" + v + R"(, "edges": [[0,1],[1,7]]})").find("edges[1][1]: index 7 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "faces": [[0,1,5]]})").find("faces[0][2]"), std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "supports": [3]})").find("supports[0]"), std::string::npos);
+  EXPECT_NE(error_of(R"({"vertices": [[0,0,0],[1,1e999,0]]})").find("vertices[1][1]: is not finite"),
+            std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "edges": [[0,1],[1,2]], "force_densities": [1,-2]})")
+                .find("force_densities[1]: is negative"),
+            std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "edges": [[0,1],[1,0]]})").find("edges[1]: duplicates the edge"),
+            std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "loads": [1,2]})").find("loads: has 2 entries but there are 3 vertices"),
+            std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "edges": [[0,1]], "force_densities": [1,1]})")
+                .find("force_densities: has 2 entries but there are 1 edges"),
+            std::string::npos);
+  EXPECT_NE(error_of("{" + v + R"(, "weights": [1,2,"x"]})").find("weights[2]: is not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"faces": []})").find("vertices: is missing"), std::string::npos);
+  EXPECT_NE(error_of("[1,2]").find("must be a JSON object"), std::string::npos);
+}
+
+TEST(SceneIO, NonFiniteValuesAreNeverWritten) {
+  Scene scene = parse_scene(kSquare, "square.json");
+  scene.vertices(2, 2) = std::numeric_limits<double>::quiet_NaN();
+  const std::string path = ::testing::TempDir() + "/voussoir_nan.json";
+  std::remove(path.c_str());
+  EXPECT_THROW(write_scene(scene, path), InputError);
+  EXPECT_FALSE(std::ifstream(path).good());
+}
+
+TEST(SceneIO, AtomicWriteReplacesWholeFile) {
+  const std::string path = ::testing::TempDir() + "/voussoir_atomic.json";
+  write_file_atomically(path, std::string(10000, 'a'));
+  write_file_atomically(path, "short");
+  std::ifstream file(path);
+  std::string content((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "short");
+  EXPECT_THROW(write_file_atomically("/nonexistent-folder/x.json", "x"), InputError);
+}
+
+}  // namespace
+}  // namespace voussoir
