@@ -94,6 +94,15 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     throw InputError(source, line_column_of(text, error.byte > 0 ? error.byte - 1 : 0),
                      "malformed JSON (" + (colon == std::string::npos ? what : what.substr(colon + 2)) + ")",
                      "correct the JSON syntax there");
+  } catch (const json::out_of_range& error) {
+    // nlohmann reports a number too large for a double (e.g. 1e999, which
+    // would be Inf) with the offending token in quotes: locate it.
+    const std::string what = error.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string token = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = token.empty() ? std::string::npos : text.find(token);
+    throw InputError(source, at == std::string::npos ? "a number" : line_column_of(text, at),
+                     "number " + token + " is not finite (it overflows to Inf)", "write a finite number");
   }
   const Reader in{source};
   if (!root.is_object()) in.fail("top level", "must be a JSON object", "wrap the scene in { ... }");

@@ -14,12 +14,12 @@
 namespace voussoir {
 namespace {
 
-struct Run {
+struct CommandRun {
   int exit_code;
   std::string output;
 };
 
-Run run(const std::string& arguments) {
+CommandRun run(const std::string& arguments) {
   const std::string command = std::string(VOUSSOIR_BINARY) + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
@@ -43,7 +43,7 @@ TEST(CliEquilibrium, SolvesTheDefaultExample) {
   const std::string input = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/square_vault.json";
   const std::string output = temp_path("square_solved.json");
   std::remove(output.c_str());
-  const Run result = run("equilibrium " + input + " -o " + output);
+  const CommandRun result = run("equilibrium " + input + " -o " + output);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("wrote " + output), std::string::npos);
   const Scene solved = read_scene(output);
@@ -60,13 +60,13 @@ TEST(CliEquilibrium, SolvesTheDefaultExample) {
 }
 
 TEST(CliEquilibrium, HelpAndVersion) {
-  const Run help = run("--help");
+  const CommandRun help = run("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("equilibrium"), std::string::npos);
-  const Run command_help = run("equilibrium --help");
+  const CommandRun command_help = run("equilibrium --help");
   EXPECT_EQ(command_help.exit_code, 0);
   EXPECT_NE(command_help.output.find("--output"), std::string::npos);
-  const Run version = run("--version");
+  const CommandRun version = run("--version");
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.output.find("voussoir " VOUSSOIR_VERSION), std::string::npos);
   EXPECT_NE(run("").exit_code, 0);
@@ -74,9 +74,9 @@ TEST(CliEquilibrium, HelpAndVersion) {
 }
 
 struct BadInput {
-  const char* name;
-  const char* text;
-  const char* expected;  // must appear in the message
+  std::string name;
+  std::string text;
+  std::string expected;  // must appear in the message
 };
 
 TEST(CliEquilibrium, BadInputsFailCleanly) {
@@ -86,10 +86,10 @@ TEST(CliEquilibrium, BadInputsFailCleanly) {
       {"index", R"({"vertices": [[0,0,0],[1,0,0]], "edges": [[0,2]], "supports": [0], "loads": [0,1], "force_densities": [1]})",
        "edges[0][1]: index 2 is out of range"},
       {"inf", R"({"vertices": [[0,0,0],[1,0,-1e999]], "edges": [[0,1]], "supports": [0], "loads": [0,1], "force_densities": [1]})",
-       "vertices[1][2]: is not finite"},
+       "number -1e999 is not finite"},
       {"negative", R"({"vertices": [[0,0,0],[1,0,0]], "edges": [[0,1]], "supports": [0], "loads": [0,1], "force_densities": [-1]})",
        "force_densities[0]: is negative"},
-      {"floating", ("{" + tri + R"(, "edges": [[0,1],[2,3]], "loads": [0,1,1,1], "force_densities": [1,1]})").c_str(),
+      {"floating", "{" + tri + R"(, "edges": [[0,1],[2,3]], "loads": [0,1,1,1], "force_densities": [1,1]})",
        "vertices[2]: is unsupported and its connected part"},
       {"empty", R"({"vertices": [], "supports": []})", "the network is empty"},
       {"duplicate", R"({"vertices": [[0,0,0],[1,0,0]], "edges": [[0,1],[1,0]], "supports": [0], "loads": [0,1], "force_densities": [1,1]})",
@@ -101,14 +101,11 @@ TEST(CliEquilibrium, BadInputsFailCleanly) {
       {"no_support", R"({"vertices": [[0,0,0],[1,0,0]], "edges": [[0,1]], "loads": [0,1], "force_densities": [1]})",
        "supports: no vertex is supported"},
   };
-  // The floating case's text was built from a temporary: rebuild it stably.
-  const std::string floating_text = "{" + tri + R"(, "edges": [[0,1],[2,3]], "loads": [0,1,1,1], "force_densities": [1,1]})";
   for (const BadInput& bad : cases) {
-    const std::string input =
-        write_temp(std::string(bad.name) + ".json", std::string(bad.name) == "floating" ? floating_text : bad.text);
-    const std::string output = temp_path(std::string(bad.name) + "_out.json");
+    const std::string input = write_temp(bad.name + ".json", bad.text);
+    const std::string output = temp_path(bad.name + "_out.json");
     std::remove(output.c_str());
-    const Run result = run("equilibrium " + input + " -o " + output);
+    const CommandRun result = run("equilibrium " + input + " -o " + output);
     EXPECT_EQ(result.exit_code, 2) << bad.name << ": " << result.output;
     EXPECT_NE(result.output.find(input), std::string::npos) << bad.name << ": " << result.output;
     EXPECT_NE(result.output.find(bad.expected), std::string::npos) << bad.name << ": " << result.output;
@@ -119,7 +116,7 @@ TEST(CliEquilibrium, BadInputsFailCleanly) {
 
 TEST(CliEquilibrium, UnwritableOutputLeavesNothing) {
   const std::string input = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/square_vault.json";
-  const Run result = run("equilibrium " + input + " -o /nonexistent-folder/out.json");
+  const CommandRun result = run("equilibrium " + input + " -o /nonexistent-folder/out.json");
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("/nonexistent-folder/out.json"), std::string::npos);
 }
