@@ -77,7 +77,7 @@ TEST(SceneIO, EachBadInputHasAClearMessage) {
             std::string::npos);
   EXPECT_NE(error_of("{" + v + R"(, "faces": [[0,1,5]]})").find("faces[0][2]"), std::string::npos);
   EXPECT_NE(error_of("{" + v + R"(, "supports": [3]})").find("supports[0]"), std::string::npos);
-  EXPECT_NE(error_of(R"({"vertices": [[0,0,0],[1,1e999,0]]})").find("line 1, column 27: number 1e999 is not finite"),
+  EXPECT_NE(error_of(R"({"vertices": [[0,0,0],[1,1e999,0]]})").find("line 1, column 26: number 1e999 is not finite"),
             std::string::npos);
   EXPECT_NE(error_of("{" + v + R"(, "edges": [[0,1],[1,2]], "force_densities": [1,-2]})")
                 .find("force_densities[1]: is negative"),
