@@ -76,33 +76,57 @@ void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i
       s.vertex_of_row.push_back(v);
     }
   const int n = static_cast<int>(s.vertex_of_row.size());
-
-  std::vector<Eigen::Triplet<double, int>> pattern;
-  pattern.reserve(static_cast<size_t>(n + edges.rows()));
-  for (int r = 0; r < n; ++r) pattern.emplace_back(r, r, 1.0);
-  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
-    const int ra = s.row_of_vertex[edges(e, 0)], rb = s.row_of_vertex[edges(e, 1)];
-    if (ra >= 0 && rb >= 0) pattern.emplace_back(std::max(ra, rb), std::min(ra, rb), 1.0);
-  }
-  s.matrix.resize(n, n);
-  s.matrix.setFromTriplets(pattern.begin(), pattern.end());
-  s.matrix.makeCompressed();
-
-  auto slot = [&](int row, int col) -> int {
-    const int* begin = s.matrix.innerIndexPtr() + s.matrix.outerIndexPtr()[col];
-    const int* end = s.matrix.innerIndexPtr() + s.matrix.outerIndexPtr()[col + 1];
-    return static_cast<int>(std::lower_bound(begin, end, row) - s.matrix.innerIndexPtr());
-  };
   const size_t num_edges = static_cast<size_t>(edges.rows());
+
+  // Build the lower triangle of L_UU directly in compressed column form:
+  // column c holds the diagonal and every edge to a larger row. Each edge
+  // remembers its value slots, so refilling values is one pass over edges.
+  std::vector<int> column_start(static_cast<size_t>(n) + 1, 0);
+  for (int c = 0; c < n; ++c) column_start[c + 1] = 1;
+  for (size_t e = 0; e < num_edges; ++e) {
+    const int ra = s.row_of_vertex[edges(e, 0)], rb = s.row_of_vertex[edges(e, 1)];
+    if (ra >= 0 && rb >= 0) ++column_start[std::min(ra, rb) + 1];
+  }
+  for (int c = 0; c < n; ++c) column_start[c + 1] += column_start[c];
+  std::vector<int> row_index(static_cast<size_t>(column_start[n]));
+  std::vector<int> edge_of_entry(row_index.size(), -1);
+  std::vector<int> fill(column_start.begin(), column_start.end() - 1);
+  for (int c = 0; c < n; ++c) row_index[fill[c]++] = c;  // diagonal first: the smallest row of its column
+  for (size_t e = 0; e < num_edges; ++e) {
+    const int ra = s.row_of_vertex[edges(e, 0)], rb = s.row_of_vertex[edges(e, 1)];
+    if (ra < 0 || rb < 0) continue;
+    const int entry = fill[std::min(ra, rb)]++;
+    row_index[entry] = std::max(ra, rb);
+    edge_of_entry[entry] = static_cast<int>(e);
+  }
   s.diagonal_slot_a.assign(num_edges, -1);
   s.diagonal_slot_b.assign(num_edges, -1);
   s.off_diagonal_slot.assign(num_edges, -1);
+  // Sort each column by row (CHOLMOD wants sorted columns); an edge listed
+  // twice would give a repeated row, which shares one slot.
+  std::vector<std::pair<int, int>> column;
+  std::vector<int> compact_start(static_cast<size_t>(n) + 1, 0);
+  std::vector<int> compact_rows;
+  compact_rows.reserve(row_index.size());
+  for (int c = 0; c < n; ++c) {
+    column.clear();
+    for (int k = column_start[c]; k < column_start[c + 1]; ++k) column.emplace_back(row_index[k], edge_of_entry[k]);
+    std::sort(column.begin() + 1, column.end());
+    for (const auto& [row, edge] : column) {
+      if (compact_rows.size() == static_cast<size_t>(compact_start[c]) || compact_rows.back() != row)
+        compact_rows.push_back(row);
+      if (edge >= 0) s.off_diagonal_slot[edge] = static_cast<int>(compact_rows.size()) - 1;
+    }
+    compact_start[c + 1] = static_cast<int>(compact_rows.size());
+  }
   for (size_t e = 0; e < num_edges; ++e) {
     const int ra = s.row_of_vertex[edges(e, 0)], rb = s.row_of_vertex[edges(e, 1)];
-    if (ra >= 0) s.diagonal_slot_a[e] = slot(ra, ra);
-    if (rb >= 0) s.diagonal_slot_b[e] = slot(rb, rb);
-    if (ra >= 0 && rb >= 0) s.off_diagonal_slot[e] = slot(std::max(ra, rb), std::min(ra, rb));
+    if (ra >= 0) s.diagonal_slot_a[e] = compact_start[ra];
+    if (rb >= 0) s.diagonal_slot_b[e] = compact_start[rb];
   }
+  const std::vector<double> zeros(compact_rows.size(), 0.0);
+  s.matrix = Eigen::Map<const Impl::SparseMatrix>(n, n, static_cast<Eigen::Index>(compact_rows.size()),
+                                                compact_start.data(), compact_rows.data(), zeros.data());
   if (n > 0) s.factorisation.analyzePattern(s.matrix);
   s.analyzed = true;
   s.connectivity_checked_for_positive_densities = false;
