@@ -15,7 +15,8 @@ VOUSSOIR="$BUILD_DIR/bin/voussoir"
 SCENE=${1:-examples/square_vault.json}
 NAME=$(basename "$SCENE" .json)
 
-has_command() { "$VOUSSOIR" "$1" --help >/dev/null 2>&1; }
+# A command exists when the top-level help lists it among the subcommands.
+has_command() { "$VOUSSOIR" --help | grep -qE "^ +$1( |$)"; }
 
 if [ -n "${DISPLAY:-}" ] && has_command view; then
   echo "Opening the viewer on $SCENE (close the window to quit)"
