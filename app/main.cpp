@@ -18,6 +18,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Run 'voussoir COMMAND --help' for a command's options. File formats: docs/scene-format.md.");
   voussoir::cli::add_equilibrium_command(app);
+  voussoir::cli::add_smooth_command(app);
+  voussoir::cli::add_remesh_command(app);
+  voussoir::cli::add_edit_command(app);
+  voussoir::cli::add_bestfit_command(app);
+  voussoir::cli::add_render_command(app);
+  voussoir::cli::add_export_command(app);
+  voussoir::cli::add_view_command(app);
+  voussoir::cli::add_from_weights_command(app);
+  voussoir::cli::add_fit_weights_command(app);
 
   try {
     app.parse(argc, argv);

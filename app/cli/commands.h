@@ -8,5 +8,14 @@
 namespace voussoir::cli {
 
 void add_equilibrium_command(CLI::App& app);
+void add_smooth_command(CLI::App& app);
+void add_remesh_command(CLI::App& app);
+void add_edit_command(CLI::App& app);
+void add_bestfit_command(CLI::App& app);
+void add_from_weights_command(CLI::App& app);
+void add_fit_weights_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_export_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace voussoir::cli

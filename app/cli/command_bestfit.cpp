@@ -1,0 +1,61 @@
+// voussoir bestfit IN.json -o OUT.json: best-fit self-supporting surface to a
+// target height field (Panozzo et al. 2013 Sec. 5; docs/bestfit.md).
+
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "core/bestfit/scene_bestfit.h"
+#include "core/scene_io.h"
+
+namespace voussoir::cli {
+
+void add_bestfit_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output, method, measure;
+    int max_iterations = 0;
+    double spacing = 0, max_hausdorff = 0;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "bestfit",
+      "Fit a self-supporting surface to the target height field named in the scene's \"bestfit\" block: "
+      "least-squares reciprocal diagrams, scale fit, descent over force densities with reciprocity kept. "
+      "Writes the surface, force densities, \"force_diagram\", \"target_heights\" and report.hausdorff_normalized, "
+      "report.max_relative_residual, report.reciprocal_max_angle_deg, report.iterations, report.seconds.");
+  command->add_option("input", args->input, "Scene file with a \"bestfit\" block (docs/bestfit.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
+  auto* method = command->add_option("--method", args->method, "Descent: lbfgs (default), gauss-newton, or gradient-descent (the paper's)")
+                     ->check(CLI::IsMember({"gauss-newton", "lbfgs", "gradient-descent"}));
+  auto* measure = command->add_option("--measure", args->measure, "Load areas on the surface (default) or in plan")
+                      ->check(CLI::IsMember({"surface", "plan"}));
+  auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps")
+                         ->check(CLI::PositiveNumber);
+  auto* spacing = command->add_option("--spacing", args->spacing, "Form-diagram edge length for a generated domain")
+                      ->check(CLI::PositiveNumber);
+
+  auto* limit = command->add_option("--max-hausdorff", args->max_hausdorff,
+                                    "Fail (exit 3) when hausdorff_normalized exceeds this: the target cannot stand")
+                    ->check(CLI::PositiveNumber);
+
+  command->callback([args, method, measure, iterations, spacing, limit] {
+    Scene scene = read_scene(args->input);
+    SceneBestFitOverrides overrides;
+    if (method->count()) overrides.method = args->method;
+    if (measure->count()) overrides.measure = args->measure;
+    if (iterations->count()) overrides.max_iterations = args->max_iterations;
+    if (spacing->count()) overrides.spacing = args->spacing;
+    if (limit->count()) overrides.max_hausdorff_normalized = args->max_hausdorff;
+    const BestFitResult result = solve_scene_bestfit(scene, args->input, overrides);
+    write_scene(scene, args->output);
+    std::cout << "bestfit: " << scene.num_vertices() << " vertices, " << scene.report["unsupported_edges"].get<int>()
+              << " unsupported edges, d_H " << result.hausdorff_normalized << ", residual "
+              << result.max_relative_residual << ", angle " << result.reciprocal_max_angle_deg << " deg, "
+              << result.iterations << " iterations, " << result.seconds << " s\n"
+              << "wrote " << args->output << "\n";
+  });
+}
+
+}  // namespace voussoir::cli

@@ -1,0 +1,119 @@
+// voussoir edit IN.json -o OUT.json: weight editing of a power-diagram scene
+// (Liu et al. 2013 Sec. 5): falloff edit, topology-preserving Eq. 15, moved
+// segment points (Fig. 10), sharp features (Fig. 11).
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/commands.h"
+#include "core/input_error.h"
+#include "core/processing/weight_editing.h"
+#include "core/scene_io.h"
+
+namespace voussoir::cli {
+namespace {
+
+// "x0,y0;x1,y1;..." -> rows.
+Eigen::MatrixX2d parse_points(const std::string& text, const std::string& option) {
+  std::vector<Eigen::Vector2d> points;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ';')) {
+    double x, y;
+    char comma;
+    std::stringstream point(item);
+    if (!(point >> x >> comma >> y) || comma != ',')
+      throw InputError(option, text, "points are 'x,y' separated by ';'", "e.g. --feature \"0.2,0.5;0.8,0.5\"");
+    points.emplace_back(x, y);
+  }
+  Eigen::MatrixX2d matrix(static_cast<Eigen::Index>(points.size()), 2);
+  for (size_t k = 0; k < points.size(); ++k) matrix.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
+  return matrix;
+}
+
+}  // namespace
+
+void add_edit_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output, feature;
+    std::vector<std::string> segment_points;
+    int vertex = -1;
+    double change = 0, sigma = 0, width = 0, margin = 1e-3;
+    bool keep_topology = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "edit",
+      "Edit the power weights of a scene: --vertex I --change DW --sigma S (falloff exp(-|p-p_I|^2/S)), with "
+      "--keep-topology for Eq. 15 (Hodge star > 0 on every interior edge, Ceres); --feature \"x,y;x,y;...\" "
+      "--change DW for a sharp feature (Fig. 11); --segment-point K:A,B to move segment K's point (Fig. 10). An "
+      "edit that would hide vertices or cannot keep the topology is refused (exit 3) and nothing is written.");
+  command->add_option("input", args->input, "Scene with weights, triangle faces, supports, loads")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
+  command->add_option("--vertex", args->vertex, "Vertex whose weight changes (falloff edit)");
+  command->add_option("--change", args->change, "Weight change at the vertex / along the feature");
+  command->add_option("--sigma", args->sigma, "Falloff sigma (squared plan distance); 0: only the vertex");
+  command->add_flag("--keep-topology", args->keep_topology, "Solve Eq. 15 so that no edge flips");
+  command->add_option("--feature", args->feature, "Sharp-feature polyline 'x,y;x,y;...' (plan)");
+  command->add_option("--width", args->width, "Feature width; 0: half the mean edge length")->capture_default_str();
+  command->add_option("--segment-point", args->segment_points, "K:A,B moves segment K's point (a_k, b_k) (repeat)");
+  command->add_option("--margin", args->margin, "Eq. 15 margin: star >= margin x mean interior star")->capture_default_str();
+  command->callback([args] {
+    Scene scene = read_scene(args->input);
+    WeightEditOptions options;
+    options.source = args->input;
+    options.relative_star_margin = args->margin;
+    WeightEditResult result;
+    std::string kind;
+    if (!args->segment_points.empty()) {
+      kind = "segment points (Fig. 10)";
+      const size_t count = scene.extra.contains("segments") ? scene.extra["segments"].size() : 0;
+      Eigen::MatrixX2d points = Eigen::MatrixX2d::Constant(static_cast<Eigen::Index>(count), 2,
+                                                           std::numeric_limits<double>::quiet_NaN());
+      for (const std::string& text : args->segment_points) {
+        const size_t colon = text.find(':');
+        if (colon == std::string::npos) throw InputError("--segment-point", text, "expected K:A,B", "");
+        const int k = std::stoi(text.substr(0, colon));
+        if (k < 0 || k >= static_cast<int>(count))
+          throw InputError("--segment-point", text, "no segment " + std::to_string(k), "see the scene's \"segments\"");
+        points.row(k) = parse_points(text.substr(colon + 1), "--segment-point").row(0);
+      }
+      result = edit_segments_keep_topology(scene, points, options);
+    } else if (!args->feature.empty()) {
+      kind = "sharp feature (Fig. 11)";
+      result = create_sharp_feature(scene, parse_points(args->feature, "--feature"), args->change, args->width, options);
+    } else {
+      if (args->vertex < 0) throw InputError("voussoir edit", "", "say what to edit", "give --vertex, --feature or --segment-point");
+      if (scene.weights.size() != scene.num_vertices())
+        throw InputError(args->input, "weights", "editing needs one power weight per vertex", "");
+      if (args->vertex >= scene.num_vertices()) throw InputError("--vertex", std::to_string(args->vertex), "no such vertex", "");
+      Eigen::VectorXd change = Eigen::VectorXd::Zero(scene.num_vertices());
+      if (args->sigma > 0) change = falloff_weight_change(scene.vertices, args->vertex, args->change, args->sigma);
+      else change(args->vertex) = args->change;
+      kind = args->keep_topology ? "weights, topology kept (Eq. 15)" : "weights";
+      result = args->keep_topology ? edit_weights_keep_topology(scene, scene.weights + change, {}, options)
+                                   : edit_weights(scene, scene.weights + change, options);
+    }
+    if (!result.success) throw NumericalFailure("edit " + kind + ": " + result.message);
+    scene.report["command"] = "edit";
+    scene.report["edit"] = kind;
+    scene.report["edge_flips_from_previous"] = result.edge_flips;
+    scene.report["topology_kept"] = result.topology_kept;
+    scene.report["min_interior_hodge_star"] = result.min_interior_star;
+    scene.report["eq15_objective"] = result.objective;
+    scene.report["penalty_rounds"] = result.penalty_rounds;
+    scene.report["max_segment_plane_misfit"] = result.max_segment_plane_misfit;
+    scene.report["edit_seconds"] = result.seconds;
+    write_scene(scene, args->output);
+    std::cout << "edit " << kind << ": " << result.edge_flips << " flips, topology "
+              << (result.topology_kept ? "kept" : "changed") << ", min interior star " << result.min_interior_star
+              << ", " << result.seconds << " s\nwrote " << args->output << "\n";
+  });
+}
+
+}  // namespace voussoir::cli

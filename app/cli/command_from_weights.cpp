@@ -1,0 +1,69 @@
+// voussoir from-weights IN.json -o OUT.json: the self-supporting mesh of
+// weighted points (Liu et al. 2013 Sec. 3.4, "Computing the 3D mesh").
+
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "core/input_error.h"
+#include "core/power/mesh_from_weights.h"
+#include "core/scene_io.h"
+
+namespace voussoir::cli {
+
+void add_from_weights_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output;
+    double load_density = 0;
+    bool flip = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "from-weights",
+      "Build the regular triangulation of the weighted points (power weights, |x-p|^2 - w), its power diagram, "
+      "force densities (Hodge stars) and the heights of the self-supporting mesh. Writes faces, edges, "
+      "force_densities, every z, force_diagram, segments and report.hidden_vertices, report.non_regular_edges, "
+      "report.max_relative_residual, report.edge_flips, report.seconds. See docs/power-diagrams.md.");
+  command->add_option("input", args->input, "Scene with vertices, weights, supports, loads (optional boundary, segments)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
+  command->add_option("--load-density", args->load_density,
+                      "Loads are RHO x power-cell area instead of the file's \"loads\"");
+  command->add_flag("--flip", args->flip,
+                    "Use constrained Delaunay + edge flips (Sec. 3.2) even on convex domains without holes");
+
+  command->callback([args] {
+    Scene scene = read_scene(args->input);
+    MeshFromWeightsOptions options;
+    options.source = args->input;
+    options.load_density_over_power_cell_area = args->load_density;
+    options.always_flip = args->flip;
+    if (scene.extra.contains("initial_triangles")) {
+      const auto& triangles = scene.extra["initial_triangles"];
+      if (!triangles.is_array())
+        throw InputError(args->input, "initial_triangles", "must be an array of [i, j, k]", "");
+      options.initial_triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+      for (size_t f = 0; f < triangles.size(); ++f) {
+        const auto& triangle = triangles[f];
+        if (!triangle.is_array() || triangle.size() != 3 || !triangle[0].is_number_integer() ||
+            !triangle[1].is_number_integer() || !triangle[2].is_number_integer())
+          throw InputError(args->input, "initial_triangles[" + std::to_string(f) + "]",
+                           "must be three vertex indices", "list each triangle as [i, j, k], counter-clockwise");
+        for (int c = 0; c < 3; ++c) options.initial_triangles(static_cast<Eigen::Index>(f), c) = triangle[c].get<int>();
+      }
+    }
+    const MeshFromWeightsResult result = mesh_from_weights(scene, options);
+    if (!result.success) throw NumericalFailure(args->input + ": " + result.message);
+    store_mesh_from_weights(result, scene);
+    write_scene(scene, args->output);
+    std::cout << "from-weights: " << result.triangles.rows() << " triangles (" << result.triangulation_method << ", "
+              << result.edge_flips << " flips), " << result.hidden_vertices.size() << " hidden vertices, "
+              << result.non_regular_edges.size() << " non-regular edges, " << result.segments.size()
+              << " boundary segments, max relative residual " << result.max_relative_residual << ", "
+              << result.seconds << " s\n"
+              << "wrote " << args->output << "\n";
+  });
+}
+
+}  // namespace voussoir::cli

@@ -1,0 +1,54 @@
+// voussoir render SCENE.json -o OUT.png [--views LIST] [--size WxH]: the
+// viewer's views side by side, drawn offscreen through OSMesa (no display).
+
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/viewer/edit_session.h"
+#include "app/viewer/offscreen_render.h"
+#include "app/viewer/png_file.h"
+#include "app/viewer/view_layout.h"
+#include "core/input_error.h"
+#include "core/scene_io.h"
+
+namespace voussoir::cli {
+
+void add_render_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output, views = "surface,form,force", size = "1440x540";
+    bool no_labels = false, color_surface = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "render",
+      "Render a scene's views side by side into a PNG without a display (OSMesa): the 3D surface, the form "
+      "diagram with the power diagram and power circles, the reciprocal force diagram. Same picture as the viewer.");
+  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output PNG file (written atomically)")->required();
+  command->add_option("--views", args->views, "Comma-separated views: surface, form, force, blocks, all")
+      ->capture_default_str();
+  command->add_option("--size", args->size, "Picture size WIDTHxHEIGHT in pixels")->capture_default_str();
+  command->add_flag("--no-labels", args->no_labels, "Leave out titles and legends");
+  command->add_flag("--color-surface", args->color_surface, "Colour the surface by mean force density");
+
+  command->callback([args] {
+    viewer::OffscreenRenderOptions options;
+    try {
+      options.views = viewer::parse_view_list(args->views);
+      viewer::parse_size(args->size, options.width, options.height);
+    } catch (const std::invalid_argument& error) {
+      throw InputError("command line", "--views/--size", error.what(), "see voussoir render --help");
+    }
+    options.decorations = !args->no_labels;
+    options.display.surface_colored_by_force_density = args->color_surface;
+    Scene scene = read_scene(args->input);
+    viewer::complete_scene_from_weights(scene);  // weights-only input: show its mesh
+    const viewer::OffscreenImage image = viewer::render_scene_offscreen(scene, options);
+    viewer::write_png(args->output, image.width, image.height, image.rgba);
+    std::cout << "render: " << options.views.size() << " views, " << image.width << "x" << image.height << "\n"
+              << "wrote " << args->output << "\n";
+  });
+}
+
+}  // namespace voussoir::cli

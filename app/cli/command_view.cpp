@@ -1,0 +1,48 @@
+// voussoir view [SCENE]: the interactive viewer (needs a display; see
+// docs/viewer.md for keys). Without a display it says so and exits with 5.
+
+#include <cstdlib>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/viewer/view_layout.h"
+#include "app/viewer/viewer_window.h"
+#include "core/input_error.h"
+
+namespace voussoir::cli {
+
+void add_view_command(CLI::App& app) {
+  auto options = std::make_shared<viewer::ViewerOptions>();
+  auto size = std::make_shared<std::string>("1600x900");
+  CLI::App* command = app.add_subcommand(
+      "view",
+      "Open the viewer: the 3D surface, the form diagram with the power diagram and circles, and the force "
+      "diagram side by side; drag power circles to edit weights (Liu et al. Sec. 5). Keys: docs/viewer.md.");
+  command->add_option("scene", options->scene_path, "Scene file (docs/scene-format.md)")->check(CLI::ExistingFile);
+  command->add_option("--size", *size, "Window size WIDTHxHEIGHT")->capture_default_str();
+  command->add_option("--log-edits", options->log_edits_path, "Append every edit as a JSON line to this file");
+  command->add_option("--recovery", options->recovery_path,
+                      "Autosave file (default ~/.cache/voussoir/recovery.json), written every 20 s after changes");
+  command->add_option("--screenshot-dir", options->screenshot_dir, "Folder for F12 screenshots")->capture_default_str();
+  command->add_option("--exit-after-frames", options->exit_after_frames, "Quit after N frames (scripts)");
+  command->add_option("--screenshot-on-exit", options->screenshot_on_exit, "Write a PNG of the window when quitting");
+  command->add_option("--benchmark-frames", options->benchmark_frames,
+                      "Drag the central power circle for N frames, print frame and solve times, quit");
+  command->add_flag("--fixed-triangulation", options->fixed_triangulation,
+                    "Start with the fixed-triangulation live solver instead of mesh_from_weights");
+  command->add_flag("--keep-topology", options->keep_topology,
+                    "Start with weight drags solving the topology-preserving QP edit (Liu Eq. 15)");
+  command->add_option("--headless-fallback", options->headless_fallback_dir,
+                      "Without a display, write DIR/views.png and DIR/scene.glb instead of failing");
+  command->callback([options, size] {
+    try {
+      viewer::parse_size(*size, options->width, options->height);
+    } catch (const std::invalid_argument& error) {
+      throw InputError("command line", "--size", error.what(), "e.g. --size 1600x900");
+    }
+    const int code = viewer::run_viewer(*options);
+    if (code != 0) std::exit(code);
+  });
+}
+
+}  // namespace voussoir::cli

@@ -1,0 +1,358 @@
+#include "app/viewer/edit_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "app/viewer/power_geometry.h"
+#include "core/input_error.h"
+#include "core/network.h"
+#include "core/scene_io.h"
+#include "core/vertical_equilibrium.h"
+#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
+#include "core/power/mesh_from_weights.h"
+#endif
+#if VOUSSOIR_HAVE_WEIGHT_EDITING
+#include "core/processing/weight_editing.h"
+#endif
+
+namespace voussoir::viewer {
+
+struct EditSession::Solvers {
+  VerticalEquilibriumSolver solver;
+  Eigen::MatrixX2i edges;
+  std::vector<bool> supported;
+#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS && VOUSSOIR_HAVE_MFW_WORKSPACE
+  MeshFromWeightsWorkspace workspace;
+#endif
+  void analyze_if_needed(int n, const Eigen::MatrixX2i& e, const std::vector<bool>& s) {
+    if (solver.analyzed() && e.rows() == edges.rows() && e == edges && s == supported) return;
+    edges = e;
+    supported = s;
+    solver.analyze(n, edges, supported);
+  }
+};
+
+namespace {
+constexpr size_t kMaxUndo = 200;
+
+bool all_triangles(const Scene& scene) {
+  if (scene.faces.empty()) return false;
+  for (const auto& f : scene.faces)
+    if (f.size() != 3) return false;
+  return true;
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+bool complete_scene_from_weights(Scene& scene) {
+  if (!scene.faces.empty() || scene.weights.size() != scene.num_vertices() || scene.num_vertices() < 3) return false;
+#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
+  const MeshFromWeightsResult result = mesh_from_weights(scene);
+  if (!result.success) throw NumericalFailure("mesh_from_weights: " + result.message);
+  store_mesh_from_weights(result, scene);
+  return true;
+#else
+  return false;
+#endif
+}
+
+EditSession::EditSession() : solvers_(std::make_unique<Solvers>()) {}
+EditSession::~EditSession() = default;
+
+bool EditSession::mesh_from_weights_available() { return VOUSSOIR_HAVE_MESH_FROM_WEIGHTS != 0; }
+bool EditSession::keep_topology_available() { return VOUSSOIR_HAVE_WEIGHT_EDITING != 0; }
+
+void EditSession::load(Scene scene, std::string path) {
+  scene_ = std::move(scene);
+  path_ = std::move(path);
+  undo_.clear();
+  redo_.clear();
+  if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
+  status_ = {};
+  status_.solver = "as loaded";
+  geometry_ = build_scene_geometry(scene_);
+  ++version_;
+  dirty_ = false;
+}
+
+void EditSession::changed() {
+  geometry_ = build_scene_geometry(scene_);
+  ++version_;
+  dirty_ = true;
+  autosave_pending_ = true;
+}
+
+void EditSession::checkpoint(const std::string& label) {
+  undo_.push_back(scene_);
+  undo_.back().report["viewer_undo_label"] = label;
+  if (undo_.size() > kMaxUndo) undo_.pop_front();
+  redo_.clear();
+}
+
+bool EditSession::undo() {
+  if (undo_.empty()) return false;
+  redo_.push_back(std::move(scene_));
+  scene_ = std::move(undo_.back());
+  undo_.pop_back();
+  scene_.report.erase("viewer_undo_label");
+  changed();
+  log_event({{"event", "undo"}});
+  return true;
+}
+
+bool EditSession::redo() {
+  if (redo_.empty()) return false;
+  undo_.push_back(std::move(scene_));
+  scene_ = std::move(redo_.back());
+  redo_.pop_back();
+  changed();
+  log_event({{"event", "redo"}});
+  return true;
+}
+
+void EditSession::begin_weight_drag(int vertex) {
+  if (vertex < 0 || vertex >= scene_.num_vertices() || scene_.weights.size() != scene_.num_vertices()) return;
+  checkpoint("weight edit");
+  drag_vertex_ = vertex;
+  drag_base_weights_ = scene_.weights;
+  drag_base_heights_ = scene_.vertices.col(2);
+  drag_start_weight_ = scene_.weights[vertex];
+  drag_base_scene_ = scene_;
+}
+
+void EditSession::drag_weight(double new_weight, double sigma) {
+  if (drag_vertex_ < 0) return;
+  const double delta = new_weight - drag_base_weights_[drag_vertex_];
+  const Eigen::Vector2d centre = scene_.vertices.row(drag_vertex_).head<2>();
+  Eigen::VectorXd desired = drag_base_weights_;
+  for (int i = 0; i < scene_.num_vertices(); ++i) {
+    const double d2 = (scene_.vertices.row(i).head<2>().transpose() - centre).squaredNorm();
+    desired[i] += std::exp(-d2 / std::max(sigma, 1e-300)) * delta;
+  }
+#if VOUSSOIR_HAVE_WEIGHT_EDITING
+  if (keep_topology) {
+    // Eq. 15 from the scene at the start of the drag, so the QP never drifts.
+    const auto start = std::chrono::steady_clock::now();
+    Scene edited = drag_base_scene_;
+    try {
+      const WeightEditResult result = edit_weights_keep_topology(edited, desired);
+      status_.solver = "keep topology: QP edit (Liu Eq. 15)";
+      status_.milliseconds = elapsed_ms(start);
+      status_.success = result.success;
+      status_.message = result.success ? "" : "edit refused: " + result.message;
+      if (result.success) {
+        scene_ = std::move(edited);
+        changed();
+      }
+    } catch (const std::exception& error) {
+      status_.success = false;
+      status_.message = error.what();
+    }
+    return;
+  }
+#endif
+  scene_.weights = desired;
+  resolve();
+}
+
+void EditSession::end_weight_drag() {
+  if (drag_vertex_ < 0) return;
+  const double max_dz = (scene_.vertices.col(2) - drag_base_heights_).cwiseAbs().maxCoeff();
+  log_event({{"event", "weight_drag"},
+             {"vertex", drag_vertex_},
+             {"weight_before", drag_start_weight_},
+             {"weight_after", scene_.weights[drag_vertex_]},
+             {"max_height_change", max_dz},
+             {"solver", status_.solver},
+             {"solve_ms", status_.milliseconds}});
+  drag_vertex_ = -1;
+}
+
+void EditSession::begin_vertex_move(int vertex) {
+  if (vertex < 0 || vertex >= scene_.num_vertices()) return;
+  checkpoint("move vertex");
+  drag_vertex_ = vertex;
+  drag_base_heights_ = scene_.vertices.col(2);
+}
+
+void EditSession::move_vertex(double x, double y) {
+  if (drag_vertex_ < 0) return;
+  scene_.vertices(drag_vertex_, 0) = x;
+  scene_.vertices(drag_vertex_, 1) = y;
+  resolve();
+}
+
+void EditSession::end_vertex_move() {
+  if (drag_vertex_ < 0) return;
+  log_event({{"event", "move_vertex"},
+             {"vertex", drag_vertex_},
+             {"x", scene_.vertices(drag_vertex_, 0)},
+             {"y", scene_.vertices(drag_vertex_, 1)}});
+  drag_vertex_ = -1;
+}
+
+void EditSession::toggle_support(int vertex) {
+  if (vertex < 0 || vertex >= scene_.num_vertices()) return;
+  checkpoint("toggle support");
+  auto it = std::find(scene_.supports.begin(), scene_.supports.end(), vertex);
+  const bool now_supported = it == scene_.supports.end();
+  if (now_supported) scene_.supports.push_back(vertex);
+  else scene_.supports.erase(it);
+  std::sort(scene_.supports.begin(), scene_.supports.end());
+  resolve();
+  log_event({{"event", "toggle_support"}, {"vertex", vertex}, {"supported", now_supported}});
+}
+
+void EditSession::replace_scene(Scene scene, const std::string& label) {
+  checkpoint(label);
+  scene_ = std::move(scene);
+  if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
+  status_ = {};
+  status_.solver = label + " (pipeline step)";
+  changed();
+  log_event({{"event", "replace_scene"}, {"label", label}});
+}
+
+bool EditSession::solve_mesh_from_weights() {
+#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
+  const auto start = std::chrono::steady_clock::now();
+  MeshFromWeightsOptions options;
+  if (all_triangles(scene_)) {
+    options.initial_triangles.resize(scene_.faces.size(), 3);
+    for (size_t f = 0; f < scene_.faces.size(); ++f)
+      options.initial_triangles.row(f) << scene_.faces[f][0], scene_.faces[f][1], scene_.faces[f][2];
+  }
+#if VOUSSOIR_HAVE_MFW_WORKSPACE
+  options.workspace = &solvers_->workspace;
+#endif
+  try {
+    const MeshFromWeightsResult result = mesh_from_weights(scene_, options);
+    status_.milliseconds = elapsed_ms(start);
+    status_.solver = "mesh_from_weights (regular triangulation, topology may change)";
+    if (!result.success) {
+      status_.success = false;
+      status_.message = result.message;
+      return true;
+    }
+    store_mesh_from_weights(result, scene_);
+    status_.success = true;
+    status_.message.clear();
+    status_.non_regular_edges = static_cast<int>(result.non_regular_edges.size());
+    status_.hidden_vertices = static_cast<int>(result.hidden_vertices.size());
+  } catch (const std::exception& error) {
+    status_.milliseconds = elapsed_ms(start);
+    status_.success = false;
+    status_.message = error.what();
+  }
+  return true;
+#else
+  return false;
+#endif
+}
+
+void EditSession::solve_fixed_triangulation() {
+  const auto start = std::chrono::steady_clock::now();
+  status_.solver = "fixed triangulation: local Hodge stars + vertical equilibrium (fallback, no edge flips)";
+  const int n = scene_.num_vertices();
+  const Eigen::MatrixX2d plan = scene_.vertices.leftCols(2);
+  const Eigen::MatrixX2i edges = scene_.edges.rows() ? scene_.edges : edges_from_faces(scene_.faces);
+  const Eigen::MatrixX2d centres = weighted_circumcenters(plan, scene_.faces, scene_.weights);
+  const Eigen::VectorXd stars = hodge_stars(plan, edges, edge_adjacent_faces(scene_.faces, edges), centres);
+  double largest = 0;
+  for (int e = 0; e < stars.size(); ++e)
+    if (std::isfinite(stars[e])) largest = std::max(largest, stars[e]);
+  Eigen::VectorXd q(edges.rows());
+  int negative = 0;
+  for (int e = 0; e < stars.size(); ++e) {
+    if (!std::isfinite(stars[e])) {
+      // Boundary edge: no dual edge; keep the scene's force density.
+      q[e] = scene_.force_densities.size() == edges.rows() ? scene_.force_densities[e] : 0.0;
+    } else if (stars[e] < 0) {
+      ++negative;
+      q[e] = 0;  // not regular here: the core solver would flip this edge
+    } else {
+      q[e] = stars[e];
+    }
+  }
+  scene_.edges = edges;
+  scene_.force_densities = q;
+  if (scene_.loads.size() != n) scene_.loads = Eigen::VectorXd::Zero(n);
+  const std::vector<bool> supported = scene_.supported_mask();
+  solvers_->analyze_if_needed(n, edges, supported);
+  const VerticalEquilibriumResult result = solvers_->solver.solve(q, scene_.loads, scene_.vertices.col(2));
+  status_.milliseconds = elapsed_ms(start);
+  status_.non_regular_edges = negative;
+  status_.hidden_vertices = 0;
+  status_.success = result.success;
+  status_.message = result.success ? (negative ? std::to_string(negative) + " edges not regular (q set to 0)" : "")
+                                   : result.message;
+  if (result.success) scene_.vertices.col(2) = result.heights;
+}
+
+void EditSession::solve_equilibrium_only() {
+  const auto start = std::chrono::steady_clock::now();
+  status_.solver = "vertical equilibrium with the current force densities (no weights)";
+  const int n = scene_.num_vertices();
+  if (scene_.edges.rows() == 0) scene_.edges = edges_from_faces(scene_.faces);
+  if (scene_.force_densities.size() != scene_.edges.rows() || scene_.loads.size() != n) {
+    status_.success = false;
+    status_.message = "the scene needs force_densities and loads to solve";
+    return;
+  }
+  solvers_->analyze_if_needed(n, scene_.edges, scene_.supported_mask());
+  const VerticalEquilibriumResult result =
+      solvers_->solver.solve(scene_.force_densities, scene_.loads, scene_.vertices.col(2));
+  status_.milliseconds = elapsed_ms(start);
+  status_.success = result.success;
+  status_.message = result.message;
+  if (result.success) scene_.vertices.col(2) = result.heights;
+}
+
+void EditSession::resolve() {
+  const bool has_weights = scene_.weights.size() == scene_.num_vertices() && scene_.num_vertices() > 0;
+  try {
+    if (!has_weights) solve_equilibrium_only();
+    else if (live_solver == LiveSolver::FixedTriangulation || !solve_mesh_from_weights()) {
+      if (all_triangles(scene_)) solve_fixed_triangulation();
+      else solve_equilibrium_only();
+    }
+  } catch (const std::exception& error) {
+    status_.success = false;
+    status_.message = error.what();
+  }
+  changed();
+}
+
+void EditSession::save(const std::string& path) {
+  write_scene(scene_, path);
+  path_ = path;
+  dirty_ = false;
+  log_event({{"event", "save"}, {"path", path}});
+}
+
+bool EditSession::autosave(const std::string& recovery_path, std::chrono::seconds period) {
+  if (!autosave_pending_ || recovery_path.empty()) return false;
+  if (std::chrono::steady_clock::now() - last_autosave_ < period) return false;
+  try {
+    write_scene(scene_, recovery_path);
+  } catch (const std::exception&) {
+    return false;  // a failed autosave must never stop editing
+  }
+  last_autosave_ = std::chrono::steady_clock::now();
+  autosave_pending_ = false;
+  return true;
+}
+
+void EditSession::set_log(const std::string& path) { log_path_ = path; }
+
+void EditSession::log_event(const nlohmann::json& event) {
+  if (log_path_.empty()) return;
+  std::ofstream log(log_path_, std::ios::app);
+  log << event.dump() << "\n";
+}
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,125 @@
+#pragma once
+// The scene being edited in the viewer (GL-free): edits (Liu et al. 2013
+// Sec. 5 weight change with exponential falloff, moving a vertex, toggling a
+// support), the live re-solve after each edit, undo/redo, saving and the
+// recovery autosave, and a log of edits for tests.
+//
+// Weight edit at vertex i* with falloff sigma (Sec. 5):
+//   dw(p) = exp(-|p - p_i*|^2 / sigma) dw(p_i*),
+// then the surface from the new weights: mesh_from_weights
+// (core/power/mesh_from_weights.h; the triangulation may change) or, with
+// the fixed-triangulation solver, the Hodge stars of the current triangles
+// (Eq. 4) and vertical equilibrium (Eq. 2).
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "app/viewer/scene_geometry.h"
+#include "core/scene.h"
+
+namespace voussoir::viewer {
+
+enum class LiveSolver {
+  MeshFromWeights,     // core mesh_from_weights: regular triangulation, topology may change
+  FixedTriangulation,  // local: Hodge stars on the current triangles (labelled fallback)
+};
+
+struct SolveStatus {
+  bool success = true;
+  std::string message;
+  std::string solver;       // which solver produced the current surface
+  double milliseconds = 0;
+  int non_regular_edges = 0;
+  int hidden_vertices = 0;
+};
+
+// A scene with weights but no faces (the input of `voussoir from-weights`)
+// gets its mesh from mesh_from_weights so it can be shown; returns true when
+// it did. Throws what mesh_from_weights throws; false when unavailable.
+bool complete_scene_from_weights(Scene& scene);
+
+class EditSession {
+ public:
+  EditSession();
+  ~EditSession();
+
+  void load(Scene scene, std::string path);
+  const Scene& scene() const { return scene_; }
+  const SceneGeometry& geometry() const { return geometry_; }
+  const std::string& path() const { return path_; }
+  void set_path(std::string path) { path_ = std::move(path); }
+  // Increases whenever the scene changes (the viewer rebuilds its views).
+  long version() const { return version_; }
+  bool dirty() const { return dirty_; }
+  const SolveStatus& status() const { return status_; }
+  static bool mesh_from_weights_available();
+  static bool keep_topology_available();  // core/processing/weight_editing.h (Eq. 15 QP)
+  LiveSolver live_solver = LiveSolver::MeshFromWeights;
+  // Weight drags solve the topology-preserving QP edit (Liu Eq. 15) instead:
+  // an edit that cannot keep the triangulation is refused and says why.
+  bool keep_topology = false;
+
+  // Undo / redo of whole-scene snapshots (at most 200 kept).
+  void checkpoint(const std::string& label);
+  bool undo();
+  bool redo();
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+
+  // Weight dragging: begin (snapshot + base weights), update with the new
+  // weight at the dragged vertex, end (logs the edit).
+  void begin_weight_drag(int vertex);
+  void drag_weight(double new_weight, double sigma);
+  void end_weight_drag();
+  int dragged_vertex() const { return drag_vertex_; }
+
+  void begin_vertex_move(int vertex);
+  void move_vertex(double x, double y);
+  void end_vertex_move();
+
+  void toggle_support(int vertex);
+
+  // Replaces the scene after a pipeline step run elsewhere (undoable).
+  void replace_scene(Scene scene, const std::string& label);
+
+  // Re-solves the surface from the current weights (or the equilibrium with
+  // the current force densities when the scene has no weights).
+  void resolve();
+
+  // Saves to `path` (atomic); throws InputError on failure.
+  void save(const std::string& path);
+  // Writes the recovery file when the scene changed since the last autosave
+  // and `period` passed; returns true when it wrote.
+  bool autosave(const std::string& recovery_path, std::chrono::seconds period);
+
+  // JSON-lines log of edits (tests read it); empty path: no log.
+  void set_log(const std::string& path);
+  void log_event(const nlohmann::json& event);
+
+ private:
+  void changed();
+  void solve_fixed_triangulation();
+  void solve_equilibrium_only();
+  bool solve_mesh_from_weights();
+
+  Scene scene_;
+  SceneGeometry geometry_;
+  std::string path_;
+  long version_ = 0;
+  bool dirty_ = false, autosave_pending_ = false;
+  std::chrono::steady_clock::time_point last_autosave_ = std::chrono::steady_clock::now();
+  SolveStatus status_;
+  std::deque<Scene> undo_, redo_;
+  int drag_vertex_ = -1;
+  Eigen::VectorXd drag_base_weights_;
+  Eigen::VectorXd drag_base_heights_;
+  Scene drag_base_scene_;
+  double drag_start_weight_ = 0;
+  std::string log_path_;
+  struct Solvers;
+  std::unique_ptr<Solvers> solvers_;
+};
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,325 @@
+#include "app/viewer/gl_renderer.h"
+
+#include <glad/gl.h>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <cstdlib>
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "app/viewer/shader_library.h"
+
+namespace voussoir::viewer {
+
+void ViewCamera::fit(const ViewContents& contents, int width, int height) {
+  is_3d = contents.kind == ViewKind::Surface3D;
+  if (is_3d)
+    orbit.fit(glm::dvec3(contents.lo), glm::dvec3(contents.hi), double(width) / std::max(height, 1));
+  else
+    plane.fit(glm::dvec2(contents.lo), glm::dvec2(contents.hi), width, height);
+}
+
+glm::mat4 ViewCamera::view_projection(int width, int height) const {
+  if (is_3d) return orbit.projection(double(width) / std::max(height, 1)) * orbit.view();
+  return plane.view_projection(width, height);
+}
+
+glm::mat4 ViewCamera::view() const { return is_3d ? orbit.view() : glm::mat4(1.0f); }
+
+glm::vec3 view_background(ViewKind kind) {
+  switch (kind) {
+    case ViewKind::Surface3D: return {0.93f, 0.94f, 0.95f};
+    case ViewKind::Force: return {0.975f, 0.97f, 0.96f};
+    case ViewKind::Blocks: return {0.90f, 0.90f, 0.90f};
+    default: return {0.985f, 0.985f, 0.98f};
+  }
+}
+
+namespace {
+
+GLuint compile(GLenum type, const std::string& name) {
+  const std::string source = shader_source(name);
+  const GLuint shader = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error("shader " + name + ": " + log);
+  }
+  return shader;
+}
+
+GLuint link_program(const std::string& stem, bool geometry) {
+  const GLuint program = glCreateProgram();
+  std::vector<GLuint> shaders{compile(GL_VERTEX_SHADER, stem + ".vert.glsl"),
+                              compile(GL_FRAGMENT_SHADER, stem + ".frag.glsl")};
+  if (geometry) shaders.push_back(compile(GL_GEOMETRY_SHADER, stem + ".geom.glsl"));
+  for (GLuint s : shaders) glAttachShader(program, s);
+  glLinkProgram(program);
+  for (GLuint s : shaders) glDeleteShader(s);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    throw std::runtime_error("program " + stem + ": " + log);
+  }
+  return program;
+}
+
+struct GpuBatch {
+  enum Kind { Mesh, Lines, Circles } kind = Mesh;
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei count = 0;
+  bool shaded = true, depth_write = true;
+  float pixel_radius = 0, ring_width = 0, hide_below_edge_pixels = 0;
+  void release() {
+    if (ebo) glDeleteBuffers(1, &ebo);
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (vao) glDeleteVertexArrays(1, &vao);
+    vao = vbo = ebo = 0;
+  }
+};
+
+void attribute(GLuint index, int size, int stride_floats, int offset_floats) {
+  glEnableVertexAttribArray(index);
+  glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride_floats * sizeof(float),
+                        reinterpret_cast<void*>(offset_floats * sizeof(float)));
+}
+
+GpuBatch upload_mesh(const SurfaceMesh& mesh) {
+  GpuBatch batch;
+  batch.kind = GpuBatch::Mesh;
+  batch.shaded = mesh.shaded;
+  batch.depth_write = mesh.depth_write;
+  std::vector<float> data;
+  data.reserve(mesh.positions.size() * 10);
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3 n = i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 0, 1);
+    const glm::vec4 c = i < mesh.vertex_colors.size() ? mesh.vertex_colors[i] : glm::vec4(0.8f);
+    data.insert(data.end(), {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z, n.x, n.y, n.z, c.r, c.g, c.b, c.a});
+  }
+  glGenVertexArrays(1, &batch.vao);
+  glBindVertexArray(batch.vao);
+  glGenBuffers(1, &batch.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, batch.vbo);
+  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  attribute(0, 3, 10, 0);
+  attribute(1, 3, 10, 3);
+  attribute(2, 4, 10, 6);
+  glGenBuffers(1, &batch.ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, batch.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.size() * sizeof(glm::uvec3), mesh.triangles.data(), GL_STATIC_DRAW);
+  batch.count = GLsizei(mesh.triangles.size() * 3);
+  glBindVertexArray(0);
+  return batch;
+}
+
+// Quads as indexed triangles: corners 0,1,2,3 of quad k are 4k..4k+3.
+GLuint quad_indices(size_t quads, GLsizei& count) {
+  std::vector<unsigned> indices;
+  indices.reserve(quads * 6);
+  for (unsigned k = 0; k < quads; ++k)
+    indices.insert(indices.end(), {4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 1, 4 * k + 3, 4 * k + 2});
+  GLuint ebo = 0;
+  glGenBuffers(1, &ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(unsigned), indices.data(), GL_STATIC_DRAW);
+  count = GLsizei(indices.size());
+  return ebo;
+}
+
+GpuBatch upload_lines(const CurveNetwork& network) {
+  GpuBatch batch;
+  batch.kind = GpuBatch::Lines;
+  std::vector<float> data;
+  data.reserve(network.edges.size() * 4 * 14);
+  for (size_t e = 0; e < network.edges.size(); ++e) {
+    const glm::vec4 c = network.edge_colors[e];
+    const float w = network.edge_widths[e];
+    const glm::vec3 a = network.nodes[network.edges[e][0]], b = network.nodes[network.edges[e][1]];
+    for (int end = 0; end < 2; ++end)
+      for (int side = -1; side <= 1; side += 2) {
+        const glm::vec3 p = end == 0 ? a : b, q = end == 0 ? b : a;
+        data.insert(data.end(), {p.x, p.y, p.z, q.x, q.y, q.z, c.r, c.g, c.b, c.a, w, float(side), float(end)});
+      }
+  }
+  glGenVertexArrays(1, &batch.vao);
+  glBindVertexArray(batch.vao);
+  glGenBuffers(1, &batch.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, batch.vbo);
+  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  attribute(0, 3, 13, 0);
+  attribute(1, 3, 13, 3);
+  attribute(2, 4, 13, 6);
+  attribute(3, 1, 13, 10);
+  attribute(4, 2, 13, 11);
+  batch.ebo = quad_indices(network.edges.size(), batch.count);
+  glBindVertexArray(0);
+  return batch;
+}
+
+GpuBatch upload_circles(const CircleSet& set) {
+  GpuBatch batch;
+  batch.kind = GpuBatch::Circles;
+  batch.pixel_radius = set.pixel_radius;
+  batch.ring_width = set.ring_width;
+  batch.hide_below_edge_pixels = set.hide_below_edge_pixels;
+  std::vector<float> data;
+  data.reserve(set.centers.size() * 4 * 10);
+  const float corners[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
+  for (size_t i = 0; i < set.centers.size(); ++i) {
+    const glm::vec4 c = set.colors[i];
+    for (const auto& corner : corners)
+      data.insert(data.end(), {set.centers[i].x, set.centers[i].y, set.centers[i].z, set.world_radii[i], c.r, c.g, c.b,
+                               c.a, corner[0], corner[1]});
+  }
+  glGenVertexArrays(1, &batch.vao);
+  glBindVertexArray(batch.vao);
+  glGenBuffers(1, &batch.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, batch.vbo);
+  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  attribute(0, 3, 10, 0);
+  attribute(1, 1, 10, 3);
+  attribute(2, 4, 10, 4);
+  attribute(3, 2, 10, 8);
+  batch.ebo = quad_indices(set.centers.size(), batch.count);
+  glBindVertexArray(0);
+  return batch;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  GLuint mesh_program = 0, line_program = 0, circle_program = 0;
+  struct Slot {
+    ViewKind kind = ViewKind::Form;
+    std::vector<GpuBatch> main, overlay;
+  };
+  std::map<int, Slot> slots;
+
+  ~Impl() {
+    for (auto& [id, slot] : slots) {
+      for (auto& b : slot.main) b.release();
+      for (auto& b : slot.overlay) b.release();
+    }
+    if (mesh_program) glDeleteProgram(mesh_program);
+    if (line_program) glDeleteProgram(line_program);
+    if (circle_program) glDeleteProgram(circle_program);
+  }
+
+  void draw_batches(const std::vector<GpuBatch>& batches, const glm::mat4& view_projection, const glm::mat4& view,
+                    const Viewport& viewport, double pixels_per_unit, bool is_3d, float width_scale,
+                    float edge_pixels) {
+    const glm::vec2 size(viewport.width, viewport.height);
+    // Meshes: opaque ones first, then those that write no depth (ghosts, overlays).
+    for (int pass = 0; pass < 2; ++pass)
+      for (const GpuBatch& b : batches) {
+        if (b.kind != GpuBatch::Mesh || b.depth_write != (pass == 0) || b.count == 0) continue;
+        glUseProgram(mesh_program);
+        glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+        glUniformMatrix4fv(glGetUniformLocation(mesh_program, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
+        glUniform1i(glGetUniformLocation(mesh_program, "u_shaded"), b.shaded ? 1 : 0);
+        glDepthMask(b.depth_write ? GL_TRUE : GL_FALSE);
+        glBindVertexArray(b.vao);
+        glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+      }
+    glDepthMask(GL_TRUE);
+    static const char* skip = std::getenv("VOUSSOIR_DEBUG_SKIP");  // profiling: "lines", "circles", "meshes"
+    const std::string skipped = skip ? skip : "";
+    for (const GpuBatch& b : batches) {
+      if (b.kind != GpuBatch::Lines || b.count == 0 || skipped.find("lines") != std::string::npos) continue;
+      glUseProgram(line_program);
+      glUniformMatrix4fv(glGetUniformLocation(line_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+      glUniform2fv(glGetUniformLocation(line_program, "u_viewport_size"), 1, glm::value_ptr(size));
+      glUniform1f(glGetUniformLocation(line_program, "u_depth_bias"), is_3d ? 2e-4f : 0.f);
+      glUniform1f(glGetUniformLocation(line_program, "u_width_scale"), width_scale);
+      glBindVertexArray(b.vao);
+      glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+    }
+    for (const GpuBatch& b : batches) {
+      if (b.kind != GpuBatch::Circles || b.count == 0 || skipped.find("circles") != std::string::npos) continue;
+      if (edge_pixels < b.hide_below_edge_pixels) continue;
+      glUseProgram(circle_program);
+      glUniformMatrix4fv(glGetUniformLocation(circle_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+      glUniform2fv(glGetUniformLocation(circle_program, "u_viewport_size"), 1, glm::value_ptr(size));
+      glUniform1f(glGetUniformLocation(circle_program, "u_pixels_per_unit"), float(pixels_per_unit));
+      glUniform1f(glGetUniformLocation(circle_program, "u_pixel_radius"), b.pixel_radius * std::max(width_scale, 0.5f));
+      glUniform1f(glGetUniformLocation(circle_program, "u_ring_width"), b.ring_width * std::max(width_scale, 0.67f));
+      glUniform1f(glGetUniformLocation(circle_program, "u_depth_bias"), is_3d ? 4e-4f : 0.f);
+      glBindVertexArray(b.vao);
+      glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+  }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+
+bool Renderer::initialize(std::string* error) {
+  try {
+    impl_->mesh_program = link_program("mesh", false);
+    impl_->line_program = link_program("line", false);
+    impl_->circle_program = link_program("circle", false);
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+void Renderer::upload(int slot_id, const ViewContents& contents, bool overlay) {
+  Impl::Slot& slot = impl_->slots[slot_id];
+  std::vector<GpuBatch>& batches = overlay ? slot.overlay : slot.main;
+  for (auto& b : batches) b.release();
+  batches.clear();
+  if (!overlay) slot.kind = contents.kind;
+  for (const auto& mesh : contents.meshes) batches.push_back(upload_mesh(mesh));
+  for (const auto& network : contents.networks) batches.push_back(upload_lines(network));
+  for (const auto& set : contents.circles) batches.push_back(upload_circles(set));
+}
+
+void Renderer::draw(int slot_id, const Viewport& viewport, const ViewCamera& camera, int framebuffer_height,
+                    float width_scale, float edge_pixels) {
+  Impl::Slot& slot = impl_->slots[slot_id];
+  const int gl_y = framebuffer_height - viewport.y - viewport.height;
+  glViewport(viewport.x, gl_y, viewport.width, viewport.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(viewport.x, gl_y, viewport.width, viewport.height);
+  const glm::vec3 background = view_background(slot.kind);
+  glClearColor(background.r, background.g, background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable(GL_CULL_FACE);
+  if (camera.is_3d) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
+  const glm::mat4 view_projection = camera.view_projection(viewport.width, viewport.height);
+  const double ppu = camera.is_3d ? 0.0 : camera.plane.pixels_per_unit;
+  impl_->draw_batches(slot.main, view_projection, camera.view(), viewport, ppu, camera.is_3d, width_scale, edge_pixels);
+  glDisable(GL_DEPTH_TEST);  // hover overlays always on top
+  impl_->draw_batches(slot.overlay, view_projection, camera.view(), viewport, ppu, camera.is_3d, 1.0f, 1e9f);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+std::vector<unsigned char> read_pixels_top_down(int x, int y_bottom, int width, int height) {
+  std::vector<unsigned char> pixels(size_t(width) * height * 4), flipped(pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y_bottom, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  const size_t row = size_t(width) * 4;
+  for (int r = 0; r < height; ++r)
+    std::copy(pixels.begin() + r * row, pixels.begin() + (r + 1) * row, flipped.begin() + (height - 1 - r) * row);
+  return flipped;
+}
+
+}  // namespace voussoir::viewer

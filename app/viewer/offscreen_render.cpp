@@ -1,0 +1,71 @@
+#include "app/viewer/offscreen_render.h"
+
+#include <glad/gl.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "app/viewer/frame_target.h"
+#include "app/viewer/osmesa_context.h"
+#include "app/viewer/view_layout.h"
+#include "app/viewer/view_set.h"
+
+namespace voussoir::viewer {
+
+OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderOptions& options) {
+  OsmesaContext context;
+  if (!context.create()) throw std::runtime_error(context.error_message());
+
+  OffscreenImage image;
+  image.width = options.width;
+  image.height = options.height;
+  {
+    FrameTarget target;
+    target.resize(options.width, options.height);
+    ViewSet views;
+    std::string error;
+    if (!views.initialize(&error)) throw std::runtime_error(error);
+    DisplayOptions display = options.display;
+    display.pixel_scale = std::clamp(float(options.height) / 540.0f, 0.5f, 2.0f);
+    views.set_geometry(build_scene_geometry(scene), display);
+
+    std::vector<ViewPane> panes;
+    image.viewports = layout_row({0, 0, options.width, options.height},
+                                 std::vector<double>(options.views.size(), 1.0), 2);
+    for (size_t k = 0; k < options.views.size(); ++k) {
+      ViewPane pane;
+      pane.kind = options.views[k];
+      pane.viewport = image.viewports[k];
+      panes.push_back(pane);
+    }
+
+    IMGUI_CHECKVERSION();
+    ImGuiContext* imgui = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(float(options.width), float(options.height));
+    io.DeltaTime = 1.0f / 60.0f;
+    load_ui_font(std::max(11.0f, 15.0f * display.pixel_scale));
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+
+    target.bind_for_drawing();
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    views.draw(panes, options.height, options.decorations ? ImGui::GetForegroundDrawList() : nullptr);
+    ImGui::Render();
+    glViewport(0, 0, options.width, options.height);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();
+    target.resolve();
+    image.rgba = target.read();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext(imgui);
+  }
+  return image;
+}
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,31 @@
+#pragma once
+// `voussoir render`: the viewer's views of a scene side by side, drawn by the
+// same renderer as the window into an OSMesa context (no display needed).
+
+#include <string>
+#include <vector>
+
+#include "app/viewer/camera.h"
+#include "app/viewer/structures.h"
+#include "app/viewer/view_builder.h"
+#include "core/scene.h"
+
+namespace voussoir::viewer {
+
+struct OffscreenRenderOptions {
+  std::vector<ViewKind> views{ViewKind::Surface3D, ViewKind::Form, ViewKind::Force};
+  int width = 1440, height = 540;   // whole picture, in pixels
+  DisplayOptions display;
+  bool decorations = true;          // titles and legend (ImGui text)
+};
+
+struct OffscreenImage {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;  // rows top to bottom
+  std::vector<Viewport> viewports;  // where each view was drawn
+};
+
+// Throws std::runtime_error when no OSMesa context can be made.
+OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderOptions& options);
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,80 @@
+#include "app/viewer/power_geometry.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace voussoir::viewer {
+
+Eigen::MatrixX2i edge_adjacent_faces(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges) {
+  std::unordered_map<long long, int> edge_of;  // key: a * 2^32 + b with a < b
+  auto key = [](int a, int b) { return (static_cast<long long>(std::min(a, b)) << 32) | std::max(a, b); };
+  for (int e = 0; e < edges.rows(); ++e) edge_of[key(edges(e, 0), edges(e, 1))] = e;
+  Eigen::MatrixX2i adjacent = Eigen::MatrixX2i::Constant(edges.rows(), 2, -1);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+    const auto& face = faces[f];
+    for (size_t k = 0; k < face.size(); ++k) {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      const auto it = edge_of.find(key(a, b));
+      if (it == edge_of.end()) continue;
+      const bool same_direction = edges(it->second, 0) == a;
+      adjacent(it->second, same_direction ? 0 : 1) = f;
+    }
+  }
+  return adjacent;
+}
+
+Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces,
+                                        const Eigen::VectorXd& weights) {
+  Eigen::MatrixX2d centres(faces.size(), 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() < 3) {
+      centres.row(f) << nan, nan;
+      continue;
+    }
+    const int i = faces[f][0], j = faces[f][1], k = faces[f][2];
+    // 2 (p_j - p_i) . c = |p_j|^2 - |p_i|^2 - (w_j - w_i), likewise for k.
+    const Eigen::Vector2d pi = plan.row(i), pj = plan.row(j), pk = plan.row(k);
+    Eigen::Matrix2d system;
+    system.row(0) = 2 * (pj - pi);
+    system.row(1) = 2 * (pk - pi);
+    const Eigen::Vector2d rhs(pj.squaredNorm() - pi.squaredNorm() - (weights[j] - weights[i]),
+                              pk.squaredNorm() - pi.squaredNorm() - (weights[k] - weights[i]));
+    const double det = system.determinant();
+    const double scale = (pj - pi).squaredNorm() * (pk - pi).squaredNorm();
+    if (!(std::abs(det) > 1e-14 * scale)) {
+      centres.row(f) << nan, nan;
+      continue;
+    }
+    centres.row(f) = system.inverse() * rhs;
+  }
+  return centres;
+}
+
+Eigen::VectorXd hodge_stars(const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i& edges,
+                            const Eigen::MatrixX2i& edge_faces, const Eigen::MatrixX2d& circumcenters) {
+  Eigen::VectorXd stars(edges.rows());
+  for (int e = 0; e < edges.rows(); ++e) {
+    const int left = edge_faces(e, 0), right = edge_faces(e, 1);
+    if (left < 0 || right < 0) {
+      stars[e] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    const Eigen::Vector2d d = plan.row(edges(e, 1)) - plan.row(edges(e, 0));
+    const Eigen::Vector2d perp(-d.y(), d.x());
+    const Eigen::Vector2d dual = circumcenters.row(left) - circumcenters.row(right);
+    stars[e] = dual.dot(perp) / d.squaredNorm();
+  }
+  return stars;
+}
+
+Eigen::MatrixX2d rotate_plus_90(const Eigen::MatrixX2d& points) {
+  Eigen::MatrixX2d rotated(points.rows(), 2);
+  rotated.col(0) = -points.col(1);
+  rotated.col(1) = points.col(0);
+  return rotated;
+}
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,40 @@
+#pragma once
+// The power diagram of a weighted plan triangulation and its Hodge stars, as
+// the viewer needs them to draw the form and force diagrams and to edit
+// weights live (Liu et al. 2013, Sec. 3.1-3.4, Eq. 3-5). GL-free.
+//
+// This is a local stand-in for core/power (weighted_circumcenters in
+// core/power/hodge_star.h, mesh_from_weights): it keeps the given
+// triangulation (no edge flips, no hidden vertices), so it is exact while the
+// triangulation stays regular and reports the edges where it does not.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace voussoir::viewer {
+
+// For every edge a->b (row of `edges`), the face that has a->b in its CCW
+// boundary (left of the edge) and the face that has b->a (right); -1 for none.
+//   faces: polygons, CCW in plan; edges: #E by 2
+//   returns #E by 2 (left face, right face)
+Eigen::MatrixX2i edge_adjacent_faces(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges);
+
+// Weighted circumcentre of each face: the point c with |c - p_i|^2 - w_i equal
+// for the face's first three corners (the power-diagram vertex dual to it).
+//   plan: #V by 2; weights: #V
+//   returns #F by 2 (NaN for a degenerate face)
+Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces,
+                                        const Eigen::VectorXd& weights);
+
+// Signed Hodge star of every edge (Eq. 4): (c_left - c_right) . e_perp / |e|^2
+// with e = p_b - p_a and e_perp = e rotated by +90 degrees; positive on a
+// regular triangulation (= the edge's force density), negative where the
+// triangulation is not regular. NaN on edges with fewer than two faces.
+Eigen::VectorXd hodge_stars(const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i& edges,
+                            const Eigen::MatrixX2i& edge_faces, const Eigen::MatrixX2d& circumcenters);
+
+// (x, y) -> (-y, x): the power diagram rotated by +90 degrees is the
+// reciprocal (force) diagram.
+Eigen::MatrixX2d rotate_plus_90(const Eigen::MatrixX2d& points);
+
+}  // namespace voussoir::viewer

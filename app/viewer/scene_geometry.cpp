@@ -1,0 +1,122 @@
+#include "app/viewer/scene_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/viewer/power_geometry.h"
+#include "core/network.h"
+#include "core/vertical_equilibrium.h"
+
+namespace voussoir::viewer {
+namespace {
+
+void read_force_diagram(const nlohmann::json& field, int num_edges, SceneGeometry& geometry) {
+  if (!field.is_object() || !field.contains("vertices") || !field.contains("edges")) return;
+  const auto& vertices = field["vertices"];
+  const auto& edges = field["edges"];
+  if (!vertices.is_array() || !edges.is_array() || static_cast<int>(edges.size()) != num_edges) return;
+  geometry.force_vertices.resize(vertices.size(), 2);
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    if (!vertices[i].is_array() || vertices[i].size() < 2) return;
+    geometry.force_vertices(i, 0) = vertices[i][0].get<double>();
+    geometry.force_vertices(i, 1) = vertices[i][1].get<double>();
+  }
+  geometry.force_edges.resize(num_edges, 2);
+  const int n = static_cast<int>(vertices.size());
+  for (int e = 0; e < num_edges; ++e) {
+    int a = edges[e][0].get<int>(), b = edges[e][1].get<int>();
+    if (a < 0 || b < 0 || a >= n || b >= n) a = b = -1;
+    geometry.force_edges(e, 0) = a;
+    geometry.force_edges(e, 1) = b;
+  }
+  geometry.force_diagram_source = "scene";
+}
+
+}  // namespace
+
+SceneGeometry build_scene_geometry(const Scene& scene) {
+  SceneGeometry geometry;
+  geometry.vertices = scene.vertices;
+  geometry.faces = scene.faces;
+  geometry.edges = scene.edges.rows() ? scene.edges : edges_from_faces(scene.faces);
+  const int num_vertices = scene.num_vertices(), num_edges = static_cast<int>(geometry.edges.rows());
+  geometry.supported = scene.supported_mask();
+  if (static_cast<int>(geometry.supported.size()) != num_vertices) geometry.supported.assign(num_vertices, false);
+  geometry.has_force_densities = scene.force_densities.size() == num_edges && num_edges > 0;
+  geometry.force_densities = geometry.has_force_densities ? scene.force_densities : Eigen::VectorXd::Zero(num_edges);
+  if (scene.weights.size() == num_vertices) geometry.weights = scene.weights;
+
+  int num_triangles = 0;
+  for (const auto& face : scene.faces) num_triangles += std::max<int>(0, static_cast<int>(face.size()) - 2);
+  geometry.triangles.resize(num_triangles, 3);
+  geometry.triangle_face.reserve(num_triangles);
+  int t = 0;
+  bool all_triangles = true;
+  for (int f = 0; f < static_cast<int>(scene.faces.size()); ++f) {
+    const auto& face = scene.faces[f];
+    all_triangles = all_triangles && face.size() == 3;
+    for (size_t k = 1; k + 1 < face.size(); ++k, ++t) {
+      geometry.triangles.row(t) << face[0], face[k], face[k + 1];
+      geometry.triangle_face.push_back(f);
+    }
+  }
+  geometry.edge_faces = edge_adjacent_faces(scene.faces, geometry.edges);
+
+  if (scene.extra.contains("target_heights")) {
+    const auto& heights = scene.extra["target_heights"];
+    if (heights.is_array() && static_cast<int>(heights.size()) == num_vertices) {
+      geometry.target_heights.resize(num_vertices);
+      for (int i = 0; i < num_vertices; ++i) geometry.target_heights[i] = heights[i].get<double>();
+    }
+  }
+
+  const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
+  if (geometry.has_weights() && all_triangles && !scene.faces.empty()) {
+    geometry.power_vertices = weighted_circumcenters(plan, scene.faces, geometry.weights);
+    const Eigen::VectorXd stars = hodge_stars(plan, geometry.edges, geometry.edge_faces, geometry.power_vertices);
+    for (int e = 0; e < num_edges; ++e) geometry.negative_hodge_stars += stars[e] < 0 ? 1 : 0;
+  }
+  if (scene.extra.contains("force_diagram")) read_force_diagram(scene.extra["force_diagram"], num_edges, geometry);
+  if (!geometry.has_force_diagram() && geometry.power_vertices.rows() > 0) {
+    geometry.force_vertices = rotate_plus_90(geometry.power_vertices);
+    geometry.force_edges = geometry.edge_faces;
+    for (int e = 0; e < num_edges; ++e)
+      if (geometry.force_edges(e, 0) < 0 || geometry.force_edges(e, 1) < 0) geometry.force_edges.row(e) << -1, -1;
+    geometry.force_diagram_source = "power diagram (computed)";
+  }
+
+  if (geometry.has_force_densities && scene.loads.size() == num_vertices) {
+    const Eigen::VectorXd residuals = vertical_equilibrium_residuals(geometry.edges, geometry.force_densities,
+                                                                     scene.loads, scene.vertices.col(2),
+                                                                     geometry.supported);
+    const double max_load = scene.loads.cwiseAbs().maxCoeff();
+    double worst = 0;
+    for (int i = 0; i < num_vertices; ++i) {
+      if (geometry.supported[i]) continue;
+      worst = std::max(worst, std::abs(residuals[i]) / std::max(std::abs(scene.loads[i]), 1e-6 * max_load + 1e-300));
+    }
+    geometry.max_relative_residual = worst;
+    geometry.has_residual = true;
+  }
+  if (num_vertices > 0) {
+    geometry.lo = scene.vertices.colwise().minCoeff();
+    geometry.hi = scene.vertices.colwise().maxCoeff();
+  }
+  return geometry;
+}
+
+Histogram force_density_histogram(const SceneGeometry& geometry, int bins) {
+  Histogram histogram;
+  histogram.counts.assign(std::max(1, bins), 0.f);
+  if (!geometry.has_force_densities || geometry.num_edges() == 0) return histogram;
+  histogram.min = geometry.force_densities.minCoeff();
+  histogram.max = geometry.force_densities.maxCoeff();
+  const double width = histogram.max > histogram.min ? histogram.max - histogram.min : 1.0;
+  for (int e = 0; e < geometry.num_edges(); ++e) {
+    const int bin = std::clamp(static_cast<int>((geometry.force_densities[e] - histogram.min) / width * bins), 0, bins - 1);
+    histogram.counts[bin] += 1;
+  }
+  return histogram;
+}
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,58 @@
+#pragma once
+// Everything the viewer draws and picks, derived from a scene (GL-free):
+// the 3D surface, the form diagram with its power diagram and power circles,
+// and the reciprocal (force) diagram, with the correspondences used for
+// linked hovering (edge e <-> dual edge e, face f <-> dual vertex f).
+//
+// The force diagram comes from the scene's "force_diagram" field
+// (docs/scene-format.md) when present; otherwise, when the scene has weights
+// and triangular faces, it is the power diagram of the weighted circumcentres
+// (Liu et al. 2013 Sec. 3.1) rotated by +90 degrees.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+
+namespace voussoir::viewer {
+
+struct SceneGeometry {
+  Eigen::MatrixX3d vertices;                  // #V by 3
+  std::vector<std::vector<int>> faces;        // polygons
+  Eigen::MatrixX3i triangles;                 // #T by 3 fan triangulation of faces
+  std::vector<int> triangle_face;             // #T face index of each triangle
+  Eigen::MatrixX2i edges;                     // #E by 2
+  Eigen::MatrixX2i edge_faces;                // #E by 2 (left, right) faces, -1 none
+  Eigen::VectorXd force_densities;            // #E (zeros when the scene has none)
+  bool has_force_densities = false;
+  std::vector<bool> supported;                // #V
+  Eigen::VectorXd weights;                    // #V or empty
+  Eigen::VectorXd target_heights;             // #V or empty ("target_heights")
+  Eigen::MatrixX2d power_vertices;            // #F weighted circumcentres (empty without weights)
+  Eigen::MatrixX2d force_vertices;            // force diagram vertices
+  Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
+  std::string force_diagram_source;           // "scene", "power diagram (computed)" or "" (none)
+  // Quality figures.
+  double max_relative_residual = 0;           // of vertical equilibrium, when loads and q exist
+  bool has_residual = false;
+  int negative_hodge_stars = 0;               // edges where the triangulation is not regular (weights)
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Ones();  // bounding box of vertices
+
+  int num_vertices() const { return static_cast<int>(vertices.rows()); }
+  int num_edges() const { return static_cast<int>(edges.rows()); }
+  int num_faces() const { return static_cast<int>(faces.size()); }
+  bool has_weights() const { return weights.size() == vertices.rows() && weights.size() > 0; }
+  bool has_force_diagram() const { return !force_diagram_source.empty(); }
+};
+
+SceneGeometry build_scene_geometry(const Scene& scene);
+
+// Histogram of the force densities: `bins` counts over [min, max].
+struct Histogram {
+  std::vector<float> counts;
+  double min = 0, max = 1;
+};
+Histogram force_density_histogram(const SceneGeometry& geometry, int bins);
+
+}  // namespace voussoir::viewer

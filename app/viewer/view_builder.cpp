@@ -1,0 +1,320 @@
+#include "app/viewer/view_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace voussoir::viewer {
+namespace {
+
+const glm::vec4 kStone{0.86f, 0.82f, 0.74f, 1.0f};
+const glm::vec4 kSupport{0.84f, 0.19f, 0.15f, 1.0f};
+const glm::vec4 kGhost{0.35f, 0.55f, 0.95f, 0.28f};
+const glm::vec4 kPowerEdge{0.45f, 0.45f, 0.48f, 1.0f};
+const glm::vec4 kCircle{0.93f, 0.55f, 0.12f, 0.9f};
+const glm::vec4 kVertex{0.15f, 0.15f, 0.17f, 1.0f};
+const glm::vec4 kHighlight{1.0f, 0.12f, 0.55f, 1.0f};
+
+glm::vec3 to_vec3(const Eigen::MatrixX3d& v, int i) { return {float(v(i, 0)), float(v(i, 1)), float(v(i, 2))}; }
+glm::vec3 plan_point(const Eigen::MatrixX3d& v, int i) { return {float(v(i, 0)), float(v(i, 1)), 0.f}; }
+
+std::vector<glm::vec3> points_2d(const Eigen::MatrixX2d& points) {
+  std::vector<glm::vec3> out(points.rows());
+  for (int i = 0; i < points.rows(); ++i) out[i] = {float(points(i, 0)), float(points(i, 1)), 0.f};
+  return out;
+}
+
+std::vector<glm::uvec3> triangles_of(const SceneGeometry& geometry) {
+  std::vector<glm::uvec3> triangles(geometry.triangles.rows());
+  for (int t = 0; t < geometry.triangles.rows(); ++t)
+    triangles[t] = {unsigned(geometry.triangles(t, 0)), unsigned(geometry.triangles(t, 1)),
+                    unsigned(geometry.triangles(t, 2))};
+  return triangles;
+}
+
+std::vector<glm::ivec2> edges_of(const Eigen::MatrixX2i& edges, std::vector<int>* kept = nullptr) {
+  std::vector<glm::ivec2> out;
+  for (int e = 0; e < edges.rows(); ++e) {
+    if (edges(e, 0) < 0 || edges(e, 1) < 0) continue;
+    out.push_back({edges(e, 0), edges(e, 1)});
+    if (kept) kept->push_back(e);
+  }
+  return out;
+}
+
+void bounds_of(const std::vector<glm::vec3>& points, ViewContents& view, bool extend) {
+  for (const glm::vec3& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (!extend) { view.lo = view.hi = p; extend = true; continue; }
+    view.lo = glm::min(view.lo, p);
+    view.hi = glm::max(view.hi, p);
+  }
+}
+
+float mean_edge_length(const CurveNetwork& network) {
+  double sum = 0;
+  int count = 0;
+  for (const auto& e : network.edges) {
+    const float length = glm::length(network.nodes[e.x] - network.nodes[e.y]);
+    if (std::isfinite(length)) { sum += length; ++count; }
+  }
+  return count ? float(sum / count) : 0.f;
+}
+
+void color_edges_by_force_density(const SceneGeometry& geometry, const std::vector<int>& edge_ids, float max_width,
+                                  float scale, CurveNetwork& network) {
+  const ScalarRange range = range_of(geometry.force_densities);
+  std::vector<glm::vec4> colors(edge_ids.size());
+  std::vector<float> widths(edge_ids.size());
+  for (size_t k = 0; k < edge_ids.size(); ++k) {
+    const double q = geometry.force_densities[edge_ids[k]];
+    colors[k] = geometry.has_force_densities ? force_density_color(q, range) : glm::vec4(0.25f, 0.25f, 0.28f, 1);
+    widths[k] = scale * (geometry.has_force_densities ? 1.0f + (max_width - 1.0f) * float(range.normalise(q)) : 1.5f);
+  }
+  network.add_edge_color_quantity(std::move(colors)).add_edge_width_quantity(std::move(widths));
+}
+
+std::vector<glm::vec3> supports_of(const SceneGeometry& geometry, bool plan) {
+  std::vector<glm::vec3> out;
+  for (int i = 0; i < geometry.num_vertices(); ++i)
+    if (geometry.supported[i]) out.push_back(plan ? plan_point(geometry.vertices, i) : to_vec3(geometry.vertices, i));
+  return out;
+}
+
+double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 d = b - a;
+  const double length2 = glm::dot(d, d);
+  const double t = length2 > 0 ? std::clamp(glm::dot(p - a, d) / length2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * d));
+}
+
+}  // namespace
+
+glm::vec4 force_density_color(double value, const ScalarRange& range) {
+  const Rgb rgb = viridis(range.normalise(value));
+  return {rgb[0], rgb[1], rgb[2], 1.0f};
+}
+
+Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry) {
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(geometry.num_vertices()), count = sum;
+  for (int e = 0; e < geometry.num_edges(); ++e)
+    for (int k = 0; k < 2; ++k) {
+      sum[geometry.edges(e, k)] += geometry.force_densities[e];
+      count[geometry.edges(e, k)] += 1;
+    }
+  return sum.cwiseQuotient(count.cwiseMax(1.0));
+}
+
+std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options) {
+  std::vector<ViewContents> views(kNumViews);
+  const int n = geometry.num_vertices();
+  const float px = options.pixel_scale;
+  std::vector<glm::vec3> positions(n), plan(n);
+  for (int i = 0; i < n; ++i) {
+    positions[i] = to_vec3(geometry.vertices, i);
+    plan[i] = plan_point(geometry.vertices, i);
+  }
+  std::vector<int> edge_ids;
+  const std::vector<glm::ivec2> edges = edges_of(geometry.edges, &edge_ids);
+
+  // 3D surface.
+  ViewContents& surface = views[kSurfaceView];
+  surface.kind = ViewKind::Surface3D;
+  surface.title = "3D surface";
+  bounds_of(positions, surface, false);
+  if (geometry.triangles.rows() > 0) {
+    SurfaceMesh& mesh = surface.register_surface_mesh("surface", positions, triangles_of(geometry));
+    if (options.surface_colored_by_force_density && geometry.has_force_densities) {
+      const Eigen::VectorXd mean = vertex_mean_force_density(geometry);
+      const ScalarRange range = range_of(geometry.force_densities);
+      std::vector<glm::vec4> colors(n);
+      for (int i = 0; i < n; ++i) colors[i] = force_density_color(mean[i], range);
+      mesh.add_vertex_color_quantity(std::move(colors));
+    } else {
+      mesh.set_uniform_color(kStone);
+    }
+  }
+  if (options.show_target_ghost && geometry.target_heights.size() == n && geometry.triangles.rows() > 0) {
+    std::vector<glm::vec3> target(n);
+    for (int i = 0; i < n; ++i) target[i] = {plan[i].x, plan[i].y, float(geometry.target_heights[i])};
+    bounds_of(target, surface, true);
+    SurfaceMesh& ghost = surface.register_surface_mesh("target surface", std::move(target), triangles_of(geometry));
+    ghost.set_uniform_color(kGhost);
+    ghost.depth_write = false;
+  }
+  if (!edges.empty()) {
+    CurveNetwork& network = surface.register_curve_network("thrust network", positions, edges);
+    color_edges_by_force_density(geometry, edge_ids, options.max_edge_width, options.pixel_scale, network);
+  }
+  surface.register_circle_set("supports", supports_of(geometry, false), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+  if (n == 0) surface.empty_message = "no vertices";
+
+  // Form diagram with the power diagram and power circles.
+  ViewContents& form = views[kFormView];
+  form.kind = ViewKind::Form;
+  form.title = geometry.has_weights() ? "Form + power diagram" : "Form diagram";
+  bounds_of(plan, form, false);
+  if (geometry.has_weights() && geometry.power_vertices.rows() > 0 && options.show_power_diagram) {
+    std::vector<glm::ivec2> power_edges = edges_of(geometry.edge_faces);
+    form.register_curve_network("power diagram", points_2d(geometry.power_vertices), std::move(power_edges))
+        .set_uniform(kPowerEdge, 1.0f * px);
+  }
+  if (!edges.empty()) {
+    CurveNetwork& network = form.register_curve_network("form diagram", plan, edges);
+    color_edges_by_force_density(geometry, edge_ids, options.max_edge_width, options.pixel_scale, network);
+  }
+  if (geometry.has_weights() && options.show_power_circles) {
+    std::vector<float> radii(n);
+    for (int i = 0; i < n; ++i) radii[i] = float(std::sqrt(std::max(0.0, geometry.weights[i])));
+    CircleSet& circles = form.register_circle_set("power circles", plan, 0.0f, 1.5f * px);
+    circles.add_radius_quantity(std::move(radii)).set_uniform_color(kCircle);
+    circles.hide_below_edge_pixels = 5;
+  }
+  if (options.show_vertices) {
+    CircleSet& dots = form.register_circle_set("vertices", plan, 2.0f * px, 0.0f);
+    dots.set_uniform_color(kVertex);
+    dots.hide_below_edge_pixels = 8;
+  }
+  form.register_circle_set("supports", supports_of(geometry, true), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+  if (n == 0) form.empty_message = "no vertices";
+
+  for (auto& view : views)
+    for (const auto& network : view.networks)
+      if (network.name == "thrust network" || network.name == "form diagram" || network.name == "force diagram")
+        view.typical_edge_length = mean_edge_length(network);
+  // Reciprocal (force) diagram.
+  ViewContents& force = views[kForceView];
+  force.kind = ViewKind::Force;
+  force.title = "Force diagram";
+  if (geometry.has_force_diagram()) {
+    force.title += geometry.force_diagram_source == "scene" ? "" : " (power diagram rotated 90 deg)";
+    std::vector<int> dual_ids;
+    const std::vector<glm::ivec2> dual_edges = edges_of(geometry.force_edges, &dual_ids);
+    const std::vector<glm::vec3> nodes = points_2d(geometry.force_vertices);
+    bounds_of(nodes, force, false);
+    CurveNetwork& network = force.register_curve_network("force diagram", nodes, dual_edges);
+    color_edges_by_force_density(geometry, dual_ids, options.max_edge_width, options.pixel_scale, network);
+    force.typical_edge_length = mean_edge_length(network);
+    if (options.show_vertices && nodes.size() <= 20000)
+    {
+      CircleSet& dots = force.register_circle_set("dual vertices", nodes, 1.5f * px, 0.0f);
+      dots.set_uniform_color(kVertex);
+      dots.hide_below_edge_pixels = 8;
+    }
+  } else {
+    force.empty_message = "no force diagram\n(the scene has no weights\nand no \"force_diagram\")";
+  }
+  return views;
+}
+
+std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover) {
+  std::vector<ViewContents> overlays(kNumViews);
+  overlays[kSurfaceView].kind = ViewKind::Surface3D;
+  if (hover.kind == Hover::None || hover.index < 0) return overlays;
+  const int n = geometry.num_vertices();
+  std::vector<glm::vec3> positions(n), plan(n);
+  for (int i = 0; i < n; ++i) {
+    positions[i] = to_vec3(geometry.vertices, i);
+    plan[i] = plan_point(geometry.vertices, i);
+  }
+  const std::vector<glm::vec3> force_nodes = points_2d(geometry.force_vertices);
+  auto dual_edge_of = [&](int e, std::vector<glm::ivec2>& out) {
+    if (geometry.has_force_diagram() && e < geometry.force_edges.rows() && geometry.force_edges(e, 0) >= 0)
+      out.push_back({geometry.force_edges(e, 0), geometry.force_edges(e, 1)});
+  };
+  if (hover.kind == Hover::Edge && hover.index < geometry.num_edges()) {
+    const glm::ivec2 edge{geometry.edges(hover.index, 0), geometry.edges(hover.index, 1)};
+    overlays[kSurfaceView].register_curve_network("hover", positions, {edge}).set_uniform(kHighlight, 6.0f);
+    overlays[kFormView].register_curve_network("hover", plan, {edge}).set_uniform(kHighlight, 6.0f);
+    std::vector<glm::ivec2> dual;
+    dual_edge_of(hover.index, dual);
+    if (!dual.empty()) overlays[kForceView].register_curve_network("hover", force_nodes, dual).set_uniform(kHighlight, 6.0f);
+  } else if (hover.kind == Hover::Vertex && hover.index < n) {
+    overlays[kSurfaceView].register_circle_set("hover", {positions[hover.index]}, 7.0f, 0.0f).set_uniform_color(kHighlight);
+    overlays[kFormView].register_circle_set("hover", {plan[hover.index]}, 7.0f, 0.0f).set_uniform_color(kHighlight);
+    std::vector<glm::ivec2> cell;  // the dual cell: duals of the incident edges
+    for (int e = 0; e < geometry.num_edges(); ++e)
+      if (geometry.edges(e, 0) == hover.index || geometry.edges(e, 1) == hover.index) dual_edge_of(e, cell);
+    if (!cell.empty()) overlays[kForceView].register_curve_network("hover", force_nodes, cell).set_uniform(kHighlight, 4.0f);
+  } else if (hover.kind == Hover::Face && hover.index < geometry.num_faces()) {
+    std::vector<glm::uvec3> triangles;
+    for (int t = 0; t < geometry.triangles.rows(); ++t)
+      if (geometry.triangle_face[t] == hover.index)
+        triangles.push_back({unsigned(geometry.triangles(t, 0)), unsigned(geometry.triangles(t, 1)),
+                             unsigned(geometry.triangles(t, 2))});
+    glm::vec4 fill = kHighlight;
+    fill.a = 0.55f;
+    overlays[kSurfaceView].register_surface_mesh("hover", positions, triangles).set_uniform_color(fill).shaded = false;
+    overlays[kFormView].register_surface_mesh("hover", plan, triangles).set_uniform_color(fill).shaded = false;
+    if (geometry.has_force_diagram() && hover.index < geometry.force_vertices.rows())
+      overlays[kForceView].register_circle_set("hover", {force_nodes[hover.index]}, 6.0f, 0.0f).set_uniform_color(kHighlight);
+  }
+  for (auto& overlay : overlays)
+    for (auto& mesh : overlay.meshes) mesh.depth_write = false;
+  return overlays;
+}
+
+Hover pick_form(const SceneGeometry& geometry, glm::dvec2 world, double tolerance) {
+  Hover best;
+  double best_distance = tolerance;
+  for (int i = 0; i < geometry.num_vertices(); ++i) {
+    const double d = glm::length(world - glm::dvec2(geometry.vertices(i, 0), geometry.vertices(i, 1)));
+    if (d < best_distance) { best_distance = d; best = {Hover::Vertex, i}; }
+  }
+  if (best.kind != Hover::None) return best;
+  best_distance = 0.6 * tolerance;
+  for (int e = 0; e < geometry.num_edges(); ++e) {
+    const int a = geometry.edges(e, 0), b = geometry.edges(e, 1);
+    const double d = segment_distance(world, {geometry.vertices(a, 0), geometry.vertices(a, 1)},
+                                      {geometry.vertices(b, 0), geometry.vertices(b, 1)});
+    if (d < best_distance) { best_distance = d; best = {Hover::Edge, e}; }
+  }
+  if (best.kind != Hover::None) return best;
+  for (int t = 0; t < geometry.triangles.rows(); ++t) {
+    glm::dvec2 corner[3];
+    for (int k = 0; k < 3; ++k) corner[k] = {geometry.vertices(geometry.triangles(t, k), 0), geometry.vertices(geometry.triangles(t, k), 1)};
+    auto side = [&](int k) {
+      const glm::dvec2 a = corner[k], b = corner[(k + 1) % 3];
+      return (b.x - a.x) * (world.y - a.y) - (b.y - a.y) * (world.x - a.x);
+    };
+    const double s0 = side(0), s1 = side(1), s2 = side(2);
+    if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return {Hover::Face, geometry.triangle_face[t]};
+  }
+  return best;
+}
+
+Hover pick_force(const SceneGeometry& geometry, glm::dvec2 world, double tolerance) {
+  Hover best;
+  if (!geometry.has_force_diagram()) return best;
+  double best_distance = tolerance;
+  const int num_duals = std::min<int>(geometry.force_vertices.rows(), geometry.num_faces());
+  for (int f = 0; f < num_duals; ++f) {
+    const double d = glm::length(world - glm::dvec2(geometry.force_vertices(f, 0), geometry.force_vertices(f, 1)));
+    if (d < best_distance) { best_distance = d; best = {Hover::Face, f}; }
+  }
+  if (best.kind != Hover::None) return best;
+  best_distance = 0.6 * tolerance;
+  for (int e = 0; e < geometry.force_edges.rows(); ++e) {
+    const int a = geometry.force_edges(e, 0), b = geometry.force_edges(e, 1);
+    if (a < 0 || b < 0) continue;
+    const double d = segment_distance(world, {geometry.force_vertices(a, 0), geometry.force_vertices(a, 1)},
+                                      {geometry.force_vertices(b, 0), geometry.force_vertices(b, 1)});
+    if (d < best_distance) { best_distance = d; best = {Hover::Edge, e}; }
+  }
+  return best;
+}
+
+int pick_power_circle(const SceneGeometry& geometry, glm::dvec2 world, double tolerance) {
+  if (!geometry.has_weights()) return -1;
+  int best = -1;
+  double best_distance = tolerance;
+  for (int i = 0; i < geometry.num_vertices(); ++i) {
+    const double radius = std::sqrt(std::max(0.0, geometry.weights[i]));
+    const double from_centre = glm::length(world - glm::dvec2(geometry.vertices(i, 0), geometry.vertices(i, 1)));
+    const double d = std::min(std::abs(from_centre - radius), from_centre);
+    if (d < best_distance) { best_distance = d; best = i; }
+  }
+  return best;
+}
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,60 @@
+#pragma once
+// Registers the structures of each view from a scene's geometry (GL-free):
+//   3D surface: shaded surface, edges coloured and thickened by force
+//               density, supports, the target surface as a ghost;
+//   form:       the plan network coloured by force density, the power
+//               diagram and the power circles (radius sqrt(w)), supports;
+//   force:      the reciprocal diagram, edges coloured by force density.
+// Also the hover overlays that link the views: an edge and its dual edge, a
+// face and its dual vertex, a vertex and its dual cell.
+
+#include <vector>
+
+#include "app/viewer/color_map.h"
+#include "app/viewer/scene_geometry.h"
+#include "app/viewer/structures.h"
+
+namespace voussoir::viewer {
+
+struct DisplayOptions {
+  bool surface_colored_by_force_density = false;
+  bool show_target_ghost = true;
+  bool show_power_diagram = true;
+  bool show_power_circles = true;
+  bool show_vertices = true;
+  float max_edge_width = 5.0f;  // pixels, for the largest force density
+  float pixel_scale = 1.0f;     // multiplies every width and marker radius (small pictures)
+};
+
+// Indices of the views returned by build_views.
+enum ViewIndex { kSurfaceView = 0, kFormView = 1, kForceView = 2, kNumViews = 3 };
+
+struct Hover {
+  enum Kind { None, Vertex, Edge, Face } kind = None;
+  int index = -1;
+  bool operator==(const Hover& other) const { return kind == other.kind && index == other.index; }
+  bool operator!=(const Hover& other) const { return !(*this == other); }
+};
+
+// Colour of an edge or vertex with force density `value` in `range`.
+glm::vec4 force_density_color(double value, const ScalarRange& range);
+
+// Per-vertex mean force density of the incident edges (#V).
+Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry);
+
+std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options);
+
+// Overlays drawn on top of build_views' structures (same view order).
+std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover);
+
+// Picking in a 2D view: the element nearest to `world` within `tolerance`
+// (world units). Form view: vertices, then edges, then faces. Force view:
+// dual vertices (-> faces), then dual edges (-> edges).
+Hover pick_form(const SceneGeometry& geometry, glm::dvec2 world, double tolerance);
+Hover pick_force(const SceneGeometry& geometry, glm::dvec2 world, double tolerance);
+
+// The power circle whose ring or centre is within `tolerance` of `world`
+// (nearest ring first); -1 when none.
+int pick_power_circle(const SceneGeometry& geometry, glm::dvec2 world, double tolerance);
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,24 @@
+#pragma once
+// Side-by-side view layout (GL-free): views in a row separated by draggable
+// gaps, each taking a fraction of the width. Also the `--views` list parser.
+
+#include <string>
+#include <vector>
+
+#include "app/viewer/camera.h"
+#include "app/viewer/structures.h"
+
+namespace voussoir::viewer {
+
+// Splits `area` into fractions.size() viewports in a row, `gap` pixels apart.
+// Fractions are normalised to sum to 1.
+std::vector<Viewport> layout_row(const Viewport& area, const std::vector<double>& fractions, int gap);
+
+// "surface,form,force" -> view kinds; throws std::invalid_argument naming a
+// bad entry. Accepted: surface (3d), form, force (reciprocal), blocks, all.
+std::vector<ViewKind> parse_view_list(const std::string& list);
+
+// "WxH" -> (W, H); throws std::invalid_argument.
+void parse_size(const std::string& text, int& width, int& height);
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,119 @@
+#include "app/viewer/view_set.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+#include "app/viewer/color_map.h"
+
+namespace voussoir::viewer {
+
+int view_slot(ViewKind kind) {
+  switch (kind) {
+    case ViewKind::Surface3D: return kSurfaceView;
+    case ViewKind::Form: return kFormView;
+    case ViewKind::Force: return kForceView;
+    default: return kNumViews;
+  }
+}
+
+void ViewSet::set_geometry(const SceneGeometry& geometry, const DisplayOptions& options) {
+  geometry_ = geometry;
+  views_ = build_views(geometry_, options);
+  ViewContents blocks;
+  blocks.kind = ViewKind::Blocks;
+  blocks.title = "Blocks";
+  blocks.empty_message = "reserved for the blocks issue";
+  views_.push_back(blocks);
+  for (int slot = 0; slot < static_cast<int>(views_.size()); ++slot) renderer_.upload(slot, views_[slot]);
+  const Hover hover = hover_;
+  hover_ = {};
+  set_hover(hover);
+}
+
+void ViewSet::set_hover(const Hover& hover) {
+  if (hover == hover_) return;
+  hover_ = hover;
+  const std::vector<ViewContents> overlays = build_hover_overlays(geometry_, hover_);
+  for (int slot = 0; slot < kNumViews; ++slot) renderer_.upload(slot, overlays[slot], true);
+}
+
+const ViewContents& ViewSet::contents(ViewKind kind) const { return views_.at(view_slot(kind)); }
+
+void ViewSet::fit(ViewPane& pane) const {
+  pane.camera.fit(contents(pane.kind), pane.viewport.width, pane.viewport.height);
+  pane.camera.is_3d = pane.kind == ViewKind::Surface3D;
+  pane.fitted = true;
+}
+
+void ViewSet::draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawList* draw_list) {
+  for (ViewPane& pane : panes) {
+    if (!pane.fitted) fit(pane);
+    // Edge length on screen: exact for 2D views, from the box for the 3D view.
+    const ViewContents& view = contents(pane.kind);
+    double edge_pixels = 1e9;
+    if (view.typical_edge_length > 0) {
+      if (pane.camera.is_3d)
+        edge_pixels = view.typical_edge_length / std::max(1e-30f, glm::length(view.hi - view.lo)) *
+                      std::min(pane.viewport.width, pane.viewport.height);
+      else
+        edge_pixels = view.typical_edge_length * pane.camera.plane.pixels_per_unit;
+    }
+    const float width_scale = float(std::clamp(edge_pixels / 14.0, 0.3, 1.0));
+    renderer_.draw(view_slot(pane.kind), pane.viewport, pane.camera, framebuffer_height, width_scale,
+                   float(edge_pixels));
+    if (draw_list) draw_view_decorations(draw_list, pane.viewport, contents(pane.kind), geometry_);
+  }
+}
+
+void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
+                           const SceneGeometry& geometry) {
+  const ImVec2 origin(float(viewport.x), float(viewport.y));
+  const ImVec2 corner(float(viewport.x + viewport.width), float(viewport.y + viewport.height));
+  draw_list->PushClipRect(origin, corner, true);
+  const ImU32 ink = IM_COL32(40, 42, 48, 255), faint = IM_COL32(110, 112, 120, 255);
+  draw_list->AddText(ImVec2(origin.x + 10, origin.y + 8), ink, contents.title.c_str());
+  if (contents.empty() && !contents.empty_message.empty()) {
+    const ImVec2 size = ImGui::CalcTextSize(contents.empty_message.c_str());
+    draw_list->AddText(ImVec2(0.5f * (origin.x + corner.x - size.x), 0.5f * (origin.y + corner.y - size.y)), faint,
+                       contents.empty_message.c_str());
+  }
+  // Force-density legend on the views that colour edges by it.
+  if (geometry.has_force_densities && !contents.empty() && contents.kind != ViewKind::Blocks && viewport.width > 160) {
+    const ScalarRange range = range_of(geometry.force_densities);
+    const float width = std::min(160.f, viewport.width * 0.4f), height = 9.f;
+    const ImVec2 bar(origin.x + 12, corner.y - 32);
+    const int steps = 16;
+    for (int k = 0; k < steps; ++k) {
+      const Rgb a = viridis(double(k) / steps), b = viridis(double(k + 1) / steps);
+      const ImU32 ca = IM_COL32(int(a[0] * 255), int(a[1] * 255), int(a[2] * 255), 255);
+      const ImU32 cb = IM_COL32(int(b[0] * 255), int(b[1] * 255), int(b[2] * 255), 255);
+      draw_list->AddRectFilledMultiColor(ImVec2(bar.x + width * k / steps, bar.y),
+                                         ImVec2(bar.x + width * (k + 1) / steps, bar.y + height), ca, cb, cb, ca);
+    }
+    draw_list->AddRect(bar, ImVec2(bar.x + width, bar.y + height), IM_COL32(60, 60, 60, 160));
+    char label[96];
+    std::snprintf(label, sizeof label, "q %.3g", range.min);
+    draw_list->AddText(ImVec2(bar.x, bar.y + height + 2), faint, label);
+    std::snprintf(label, sizeof label, "%.3g", range.max);
+    const ImVec2 size = ImGui::CalcTextSize(label);
+    draw_list->AddText(ImVec2(bar.x + width - size.x, bar.y + height + 2), faint, label);
+  }
+  draw_list->AddRect(origin, corner, IM_COL32(170, 172, 178, 255));
+  draw_list->PopClipRect();
+}
+
+void load_ui_font(float size_pixels) {
+  ImGuiIO& io = ImGui::GetIO();
+  const char* path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (std::ifstream(path).good()) {
+    ImFontConfig config;
+    config.OversampleH = 2;
+    if (io.Fonts->AddFontFromFileTTF(path, size_pixels, &config)) return;
+  }
+  io.Fonts->AddFontDefault();
+}
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,55 @@
+#pragma once
+// The views of one scene as the window and the offscreen path both draw
+// them: the structures of each view (view_builder.h) uploaded to the
+// renderer, a camera per view, hover overlays, and the 2D decorations
+// (titles, force-density legend) drawn with ImGui's draw lists.
+// Needs a current GL context and an ImGui context with the OpenGL3 backend.
+
+#include <vector>
+
+#include "app/viewer/gl_renderer.h"
+#include "app/viewer/scene_geometry.h"
+#include "app/viewer/view_builder.h"
+
+struct ImDrawList;
+
+namespace voussoir::viewer {
+
+struct ViewPane {
+  ViewKind kind = ViewKind::Form;
+  Viewport viewport;
+  ViewCamera camera;
+  bool fitted = false;
+};
+
+class ViewSet {
+ public:
+  bool initialize(std::string* error) { return renderer_.initialize(error); }
+  // Rebuilds every view's structures from the geometry (after any edit).
+  void set_geometry(const SceneGeometry& geometry, const DisplayOptions& options);
+  void set_hover(const Hover& hover);
+  const SceneGeometry& geometry() const { return geometry_; }
+  const ViewContents& contents(ViewKind kind) const;
+  // Fits a pane's camera to its view's contents.
+  void fit(ViewPane& pane) const;
+  // Draws the panes into the currently bound framebuffer (height in pixels),
+  // decorations into `draw_list` when given.
+  void draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawList* draw_list);
+
+ private:
+  Renderer renderer_;
+  SceneGeometry geometry_;
+  std::vector<ViewContents> views_;   // kSurfaceView, kFormView, kForceView, then blocks
+  Hover hover_;
+};
+
+int view_slot(ViewKind kind);
+
+// Title, legend and message of one view.
+void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
+                           const SceneGeometry& geometry);
+
+// Loads a readable UI font (DejaVu Sans when installed) into the current ImGui context.
+void load_ui_font(float size_pixels);
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,72 @@
+#pragma once
+// Internal state of the interactive viewer, shared by viewer_window.cpp (the
+// frame loop, mouse and keys) and viewer_panels.cpp (the ImGui panels).
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "app/viewer/background_job.h"
+#include "app/viewer/edit_session.h"
+#include "app/viewer/frame_target.h"
+#include "app/viewer/view_set.h"
+#include "app/viewer/viewer_window.h"
+
+struct GLFWwindow;
+
+namespace voussoir::viewer {
+
+enum class EditMode { Weights, MoveVertices, Supports, Inspect };
+
+struct ViewerApp {
+  ViewerOptions options;
+  GLFWwindow* window = nullptr;
+  EditSession session;
+  ViewSet views;
+  FrameTarget frame;
+  DisplayOptions display;
+  long shown_version = -1;
+
+  std::vector<ViewPane> panes;          // surface, form, force, [blocks]
+  std::vector<double> fractions{1.25, 1.0, 1.0, 0.6};
+  bool show_blocks_slot = false;
+  int panel_width = 340;
+  Viewport views_area;
+
+  EditMode mode = EditMode::Weights;
+  double sigma_fraction = 0.02;         // sigma = fraction * (bounding-box diagonal)^2
+  Hover hover;
+  int hover_pane = -1;
+  int drag_pane = -1;                   // pane being dragged in, -1 none
+  int drag_button = -1;
+  bool drag_edit = false;               // the drag edits the scene (not the camera)
+  int splitter_drag = -1;
+
+  BackgroundJob job;
+  std::string message;                  // status line
+  std::chrono::steady_clock::time_point message_time;
+  bool open_dialog = false, save_dialog = false, export_dialog = false;
+  std::string dialog_path;
+  std::string recovery_path;
+
+  // Frame timing.
+  double last_frame_ms = 0, average_frame_ms = 0;
+  long frame_count = 0;
+  bool quit = false;
+  // Key presses with their modifiers, queued by a GLFW callback: ImGui 1.86
+  // polls key state once a frame and misses a press and release that arrive
+  // between two frames (as injected events do).
+  std::vector<std::pair<int, int>> pending_keys;
+
+  void say(const std::string& text);
+  double sigma() const;
+  void load(const std::string& path);
+  void save(const std::string& path);
+  void export_gltf(const std::string& path);
+  void screenshot(int pane);            // -1: whole window
+  void fit_all();
+  void draw_panels();                   // viewer_panels.cpp
+  void run_job(const std::string& label, BackgroundJob::Work work);
+};
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,593 @@
+#include "app/viewer/viewer_window.h"
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/viewer/edit_session.h"
+#include "app/viewer/gltf_export.h"
+#include "app/viewer/offscreen_render.h"
+#include "app/viewer/png_file.h"
+#include "app/viewer/view_layout.h"
+#include "app/viewer/viewer_app.h"
+#include "core/scene_io.h"
+
+namespace voussoir::viewer {
+
+void ViewerApp::say(const std::string& text) {
+  message = text;
+  message_time = std::chrono::steady_clock::now();
+  std::cout << "view: " << text << std::endl;
+}
+
+double ViewerApp::sigma() const {
+  const SceneGeometry& g = session.geometry();
+  const double diagonal = (g.hi - g.lo).head<2>().norm();
+  return sigma_fraction * diagonal * diagonal;
+}
+
+void ViewerApp::load(const std::string& path) {
+  try {
+    Scene scene = read_scene(path);
+    const bool completed = complete_scene_from_weights(scene);
+    session.load(std::move(scene), path);
+    for (auto& pane : panes) pane.fitted = false;
+    say("opened " + path + (completed ? " (mesh from its weights)" : ""));
+  } catch (const std::exception& error) {
+    say(std::string("could not open: ") + error.what());
+  }
+}
+
+void ViewerApp::save(const std::string& path) {
+  try {
+    session.save(path);
+    say("saved " + path);
+  } catch (const std::exception& error) {
+    say(std::string("could not save: ") + error.what());
+  }
+}
+
+void ViewerApp::export_gltf(const std::string& path) {
+  try {
+    write_gltf(session.geometry(), path);
+    say("exported " + path);
+  } catch (const std::exception& error) {
+    say(std::string("could not export: ") + error.what());
+  }
+}
+
+void ViewerApp::screenshot(int pane) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  std::string name = std::string("voussoir-") + stamp + (pane >= 0 ? "-view" + std::to_string(pane) : "") + ".png";
+  const std::string path = (std::filesystem::path(options.screenshot_dir) / name).string();
+  try {
+    if (pane >= 0 && pane < static_cast<int>(panes.size())) {
+      const Viewport& v = panes[pane].viewport;
+      write_png(path, v.width, v.height, frame.read(v.x, v.y, v.width, v.height));
+    } else {
+      write_png(path, frame.width(), frame.height(), frame.read());
+    }
+    say("screenshot " + path);
+  } catch (const std::exception& error) {
+    say(std::string("could not write screenshot: ") + error.what());
+  }
+}
+
+void ViewerApp::fit_all() {
+  for (auto& pane : panes) pane.fitted = false;
+}
+
+void ViewerApp::run_job(const std::string& label, BackgroundJob::Work work) {
+  if (job.running()) {
+    say("busy: " + job.label());
+    return;
+  }
+  job.start(label, session.scene(), std::move(work));
+}
+
+namespace {
+
+GLADapiproc load_glfw(const char* name) { return reinterpret_cast<GLADapiproc>(glfwGetProcAddress(name)); }
+
+std::string default_recovery_path() {
+  const char* cache = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  std::filesystem::path dir = cache && *cache ? std::filesystem::path(cache) : std::filesystem::path(home ? home : "/tmp") / ".cache";
+  dir /= "voussoir";
+  std::error_code ignored;
+  std::filesystem::create_directories(dir, ignored);
+  return (dir / "recovery.json").string();
+}
+
+// The interior vertex nearest the centre of the plan: the handle the tests drag.
+int central_vertex(const SceneGeometry& g) {
+  const Eigen::Vector2d centre = 0.5 * (g.lo + g.hi).head<2>();
+  int best = -1;
+  double best_distance = 1e300;
+  for (int i = 0; i < g.num_vertices(); ++i) {
+    if (g.supported[i]) continue;
+    const double d = (g.vertices.row(i).head<2>().transpose() - centre).norm();
+    if (d < best_distance) { best_distance = d; best = i; }
+  }
+  return best;
+}
+
+glm::dvec2 circle_handle(const ViewerApp& app, int vertex) {
+  const ViewPane& form = app.panes[kFormView];
+  const SceneGeometry& g = app.session.geometry();
+  const double r = std::sqrt(std::max(0.0, g.weights[vertex]));
+  const glm::dvec2 world(g.vertices(vertex, 0) + r, g.vertices(vertex, 1));
+  return glm::dvec2(form.viewport.x, form.viewport.y) + form.camera.plane.world_to_screen(world, form.viewport.width, form.viewport.height);
+}
+
+void write_ready_event(ViewerApp& app, double pixel_ratio) {
+  const SceneGeometry& g = app.session.geometry();
+  nlohmann::json event = {{"event", "ready"}, {"vertices", g.num_vertices()}, {"pixel_ratio", pixel_ratio}};
+  nlohmann::json panes = nlohmann::json::array();
+  for (const auto& pane : app.panes)
+    panes.push_back({pane.viewport.x / pixel_ratio, pane.viewport.y / pixel_ratio, pane.viewport.width / pixel_ratio,
+                     pane.viewport.height / pixel_ratio});
+  event["panes"] = panes;
+  if (g.has_weights()) {
+    const int v = central_vertex(g);
+    if (v >= 0) {
+      const glm::dvec2 handle = circle_handle(app, v) / pixel_ratio;
+      event["circle_handle"] = {{"vertex", v}, {"x", handle.x}, {"y", handle.y}, {"weight", g.weights[v]},
+                                {"pixels_per_unit", app.panes[kFormView].camera.plane.pixels_per_unit / pixel_ratio}};
+    }
+  }
+  app.session.log_event(event);
+}
+
+// Mouse handling of the views: camera navigation and the edits.
+void handle_view_mouse(ViewerApp& app) {
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::dvec2 mouse(io.MousePos.x, io.MousePos.y);
+  const bool over_ui = io.WantCaptureMouse;
+  const SceneGeometry& g = app.session.geometry();
+
+  int pane_under = -1;
+  for (int k = 0; k < static_cast<int>(app.panes.size()); ++k)
+    if (app.panes[k].viewport.contains(mouse.x, mouse.y)) pane_under = k;
+
+  // Start a drag.
+  if (app.drag_pane < 0 && !over_ui && pane_under >= 0 && app.splitter_drag < 0) {
+    for (int button = 0; button < 3; ++button) {
+      if (!ImGui::IsMouseClicked(button)) continue;
+      app.drag_pane = pane_under;
+      app.drag_button = button;
+      app.drag_edit = false;
+      ViewPane& pane = app.panes[pane_under];
+      const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
+      if (button == 0 && pane.kind == ViewKind::Form) {
+        const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
+        const double tolerance = 8.0 / pane.camera.plane.pixels_per_unit;
+        if (app.mode == EditMode::Weights) {
+          const int circle = pick_power_circle(g, world, tolerance);
+          if (circle >= 0) {
+            app.session.begin_weight_drag(circle);
+            app.drag_edit = true;
+          }
+        } else if (app.mode == EditMode::MoveVertices) {
+          const Hover picked = pick_form(g, world, tolerance);
+          if (picked.kind == Hover::Vertex) {
+            app.session.begin_vertex_move(picked.index);
+            app.drag_edit = true;
+          }
+        } else if (app.mode == EditMode::Supports) {
+          const Hover picked = pick_form(g, world, tolerance);
+          if (picked.kind == Hover::Vertex) app.session.toggle_support(picked.index);
+          app.drag_edit = true;  // a click, not a pan
+        }
+      }
+      break;
+    }
+  }
+
+  // Continue a drag.
+  if (app.drag_pane >= 0) {
+    ViewPane& pane = app.panes[app.drag_pane];
+    const glm::dvec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+    const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
+    if (app.drag_edit) {
+      if (app.session.dragged_vertex() >= 0 && (delta.x != 0 || delta.y != 0)) {
+        const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
+        const int v = app.session.dragged_vertex();
+        if (app.mode == EditMode::Weights) {
+          const glm::dvec2 centre(g.vertices(v, 0), g.vertices(v, 1));
+          const double r = glm::length(world - centre);
+          app.session.drag_weight(r * r, app.sigma());
+        } else if (app.mode == EditMode::MoveVertices) {
+          app.session.move_vertex(world.x, world.y);
+        }
+      }
+    } else if (pane.kind == ViewKind::Surface3D) {
+      if (app.drag_button == 0) pane.camera.orbit.orbit(delta);
+      else pane.camera.orbit.pan(delta, pane.viewport.height);
+    } else {
+      pane.camera.plane.pan(delta);
+    }
+    if (!ImGui::IsMouseDown(app.drag_button)) {
+      if (app.drag_edit) {
+        if (app.mode == EditMode::Weights) app.session.end_weight_drag();
+        if (app.mode == EditMode::MoveVertices) app.session.end_vertex_move();
+      }
+      app.drag_pane = -1;
+      app.drag_edit = false;
+    }
+  }
+
+  // Zoom.
+  if (!over_ui && pane_under >= 0 && io.MouseWheel != 0) {
+    ViewPane& pane = app.panes[pane_under];
+    const double factor = std::pow(1.15, io.MouseWheel);
+    const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
+    if (pane.camera.is_3d) pane.camera.orbit.zoom(factor);
+    else pane.camera.plane.zoom_at(local, factor, pane.viewport.width, pane.viewport.height);
+  }
+  if (!over_ui && pane_under >= 0 && ImGui::IsMouseDoubleClicked(0)) app.panes[pane_under].fitted = false;
+
+  // Hover (linked across views).
+  Hover hover;
+  if (!over_ui && pane_under >= 0 && app.drag_pane < 0) {
+    ViewPane& pane = app.panes[pane_under];
+    const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
+    if (pane.kind == ViewKind::Form || pane.kind == ViewKind::Force) {
+      const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
+      const double tolerance = 6.0 / pane.camera.plane.pixels_per_unit;
+      hover = pane.kind == ViewKind::Form ? pick_form(g, world, tolerance) : pick_force(g, world, tolerance);
+    } else if (pane.kind == ViewKind::Surface3D && g.num_vertices() < 50000) {
+      // Nearest projected vertex, then edge midpoint, within 8 pixels.
+      double best = 8.0;
+      for (int i = 0; i < g.num_vertices(); ++i) {
+        const glm::dvec3 s = pane.camera.orbit.world_to_screen({g.vertices(i, 0), g.vertices(i, 1), g.vertices(i, 2)},
+                                                               pane.viewport.width, pane.viewport.height);
+        const double d = glm::length(glm::dvec2(s) - local);
+        if (s.z <= 1 && d < best) { best = d; hover = {Hover::Vertex, i}; }
+      }
+      if (hover.kind == Hover::None) {
+        best = 6.0;
+        for (int e = 0; e < g.num_edges(); ++e) {
+          const Eigen::Vector3d m = 0.5 * (g.vertices.row(g.edges(e, 0)) + g.vertices.row(g.edges(e, 1)));
+          const glm::dvec3 s = pane.camera.orbit.world_to_screen({m.x(), m.y(), m.z()}, pane.viewport.width, pane.viewport.height);
+          const double d = glm::length(glm::dvec2(s) - local);
+          if (s.z <= 1 && d < best) { best = d; hover = {Hover::Edge, e}; }
+        }
+      }
+    }
+  }
+  if (app.drag_pane < 0) app.hover = hover;
+  app.hover_pane = pane_under;
+}
+
+void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
+  auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
+  if (app && (action == GLFW_PRESS || (action == GLFW_REPEAT && key == GLFW_KEY_Z))) app->pending_keys.push_back({key, mods});
+}
+
+void handle_keys(ViewerApp& app) {
+  ImGuiIO& io = ImGui::GetIO();
+  std::vector<std::pair<int, int>> keys;
+  keys.swap(app.pending_keys);
+  if (io.WantTextInput) return;
+  for (const auto& [key, mods] : keys) {
+    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+    if (ctrl && key == GLFW_KEY_Z) {
+      if (shift ? app.session.redo() : app.session.undo()) app.say(shift ? "redo" : "undo");
+    } else if (ctrl && key == GLFW_KEY_Y) {
+      if (app.session.redo()) app.say("redo");
+    } else if (ctrl && key == GLFW_KEY_O) {
+      app.open_dialog = true;
+      app.dialog_path = app.session.path();
+    } else if (ctrl && key == GLFW_KEY_S) {
+      if (shift || app.session.path().empty()) {
+        app.save_dialog = true;
+        app.dialog_path = app.session.path().empty() ? "scene.json" : app.session.path();
+      } else {
+        app.save(app.session.path());
+      }
+    } else if (ctrl && key == GLFW_KEY_E) {
+      app.export_dialog = true;
+      app.dialog_path = "voussoir.glb";
+    } else if (ctrl && key == GLFW_KEY_Q) {
+      app.quit = true;
+    } else if (!ctrl && key == GLFW_KEY_F12) {
+      app.screenshot(shift ? app.hover_pane : -1);
+    } else if (!ctrl && key == GLFW_KEY_F) {
+      app.fit_all();
+    } else if (!ctrl && key == GLFW_KEY_1) {
+      app.mode = EditMode::Weights;
+    } else if (!ctrl && key == GLFW_KEY_2) {
+      app.mode = EditMode::MoveVertices;
+    } else if (!ctrl && key == GLFW_KEY_3) {
+      app.mode = EditMode::Supports;
+    } else if (!ctrl && key == GLFW_KEY_4) {
+      app.mode = EditMode::Inspect;
+    }
+  }
+}
+
+// Draggable gaps between the views.
+void handle_splitters(ViewerApp& app, int gap) {
+  ImGuiIO& io = ImGui::GetIO();
+  const int n = static_cast<int>(app.panes.size());
+  for (int k = 0; k + 1 < n; ++k) {
+    const Viewport& left = app.panes[k].viewport;
+    const float x = float(left.x + left.width);
+    const bool over = io.MousePos.x >= x - 2 && io.MousePos.x <= x + gap + 2 && io.MousePos.y >= left.y &&
+                      io.MousePos.y < left.y + left.height;
+    if (over || app.splitter_drag == k) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (over && app.drag_pane < 0 && ImGui::IsMouseClicked(0) && !io.WantCaptureMouse) app.splitter_drag = k;
+  }
+  if (app.splitter_drag >= 0) {
+    const int k = app.splitter_drag;
+    const double total_width = app.views_area.width;
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += app.fractions[i];
+    const double moved = io.MouseDelta.x / total_width * sum;
+    const double min_fraction = 0.08 * sum;
+    if (app.fractions[k] + moved > min_fraction && app.fractions[k + 1] - moved > min_fraction) {
+      app.fractions[k] += moved;
+      app.fractions[k + 1] -= moved;
+    }
+    if (!ImGui::IsMouseDown(0)) app.splitter_drag = -1;
+  }
+}
+
+}  // namespace
+
+namespace {
+int headless_fallback(const ViewerOptions& options) {
+  if (options.headless_fallback_dir.empty() || options.scene_path.empty()) return 5;
+  std::filesystem::create_directories(options.headless_fallback_dir);
+  Scene scene = read_scene(options.scene_path);
+  complete_scene_from_weights(scene);
+  const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
+  const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();
+  const OffscreenImage image = render_scene_offscreen(scene, OffscreenRenderOptions{});
+  write_png(png, image.width, image.height, image.rgba);
+  write_gltf(build_scene_geometry(scene), glb);
+  std::cout << "voussoir view: no display, so the views were rendered offscreen instead:\n"
+            << "  " << png << "\n  " << glb << "\n";
+  return 0;
+}
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland) && !options.headless_fallback_dir.empty())
+    return headless_fallback(options);
+  if (!glfwInit()) {
+    if (!options.headless_fallback_dir.empty()) return headless_fallback(options);
+    std::cerr << "voussoir view: no display (GLFW could not start). Without a display use\n"
+                 "  voussoir render SCENE.json -o views.png   and   voussoir export SCENE.json -o scene.glb\n";
+    return 5;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  // Owned here so its GL objects go before the context does.
+  auto app_holder = std::make_unique<ViewerApp>();
+  ViewerApp& app = *app_holder;
+  app.options = options;
+  const std::string title = "Voussoir" + (options.scene_path.empty() ? std::string() : " - " + options.scene_path);
+  app.window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
+  if (!app.window && !options.headless_fallback_dir.empty()) {
+    glfwTerminate();
+    return headless_fallback(options);
+  }
+  if (!app.window) {
+    std::cerr << "voussoir view: could not open an OpenGL 3.3 core window; use voussoir render instead\n";
+    glfwTerminate();
+    return 5;
+  }
+  glfwMakeContextCurrent(app.window);
+  if (!gladLoadGL(load_glfw)) {
+    std::cerr << "voussoir view: glad could not load OpenGL\n";
+    return 5;
+  }
+  glfwSwapInterval(options.benchmark_frames > 0 ? 0 : 1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  ImGui::StyleColorsLight();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0;
+  style.FrameRounding = 3;
+  style.GrabRounding = 3;
+  style.WindowBorderSize = 0;
+  load_ui_font(15.0f);
+  // Installed before ImGui's callbacks, which chain to it.
+  glfwSetWindowUserPointer(app.window, &app);
+  glfwSetKeyCallback(app.window, key_callback);
+  ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  std::string error;
+  if (!app.views.initialize(&error)) {
+    std::cerr << "voussoir view: " << error << "\n";
+    return 4;
+  }
+  app.session.set_log(options.log_edits_path);
+  if (options.fixed_triangulation) app.session.live_solver = LiveSolver::FixedTriangulation;
+  app.session.keep_topology = options.keep_topology && EditSession::keep_topology_available();
+  app.recovery_path = options.recovery_path.empty() ? default_recovery_path() : options.recovery_path;
+  app.panes.resize(4);
+  app.panes[0].kind = ViewKind::Surface3D;
+  app.panes[1].kind = ViewKind::Form;
+  app.panes[2].kind = ViewKind::Force;
+  app.panes[3].kind = ViewKind::Blocks;
+  if (!options.scene_path.empty()) app.load(options.scene_path);
+  else app.open_dialog = true;
+
+  const int gap = 4;
+  bool ready_written = false;
+  double benchmark_solve_ms = 0, benchmark_frame_ms = 0;
+  double benchmark_parts[4] = {0, 0, 0, 0};  // edit+solve, build+upload, draw views, UI+present
+  int benchmark_vertex = -1;
+  double benchmark_base_weight = 0;
+  auto frame_start = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(app.window) && !app.quit) {
+    const bool busy = app.drag_pane >= 0 || app.job.running() || options.benchmark_frames > 0 ||
+                      options.exit_after_frames > 0 || app.frame_count < 5;
+    if (busy) glfwPollEvents();
+    else glfwWaitEventsTimeout(0.25);
+    frame_start = std::chrono::steady_clock::now();  // frame time excludes waiting for events
+    int fb_width, fb_height, win_width, win_height;
+    glfwGetFramebufferSize(app.window, &fb_width, &fb_height);
+    glfwGetWindowSize(app.window, &win_width, &win_height);
+    if (fb_width <= 0 || fb_height <= 0) continue;
+    const double pixel_ratio = win_width > 0 ? double(fb_width) / win_width : 1.0;
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+
+    // Layout: the panel on the left, the views side by side on the right.
+    const int panel = int(app.panel_width * pixel_ratio);
+    app.views_area = {panel, 0, std::max(1, int(io.DisplaySize.x * pixel_ratio) - panel), fb_height};
+    const int num_panes = app.show_blocks_slot ? 4 : 3;
+    std::vector<double> fractions(app.fractions.begin(), app.fractions.begin() + num_panes);
+    const std::vector<Viewport> viewports = layout_row(app.views_area, fractions, gap);
+    // On resize a 2D view keeps its scale and centre; the 3D view its orbit.
+    for (int k = 0; k < num_panes; ++k) app.panes[k].viewport = viewports[k];
+
+    // Collect a finished background job.
+    {
+      bool success = false;
+      Scene result;
+      std::string job_message;
+      const std::string label = app.job.label();
+      if (app.job.collect(success, result, job_message)) {
+        if (success) {
+          app.session.replace_scene(std::move(result), label);
+          app.panes[0].fitted = false;  // heights changed: refit the 3D view
+          app.say(label + " done");
+        } else {
+          app.say(label + " failed: " + job_message);
+        }
+      }
+    }
+
+    app.draw_panels();
+    // The views use ImGui's mouse state in window pixels; scale to framebuffer pixels.
+    const ImVec2 mouse_pos = io.MousePos, mouse_delta = io.MouseDelta;
+    io.MousePos = ImVec2(mouse_pos.x * float(pixel_ratio), mouse_pos.y * float(pixel_ratio));
+    io.MouseDelta = ImVec2(mouse_delta.x * float(pixel_ratio), mouse_delta.y * float(pixel_ratio));
+    handle_splitters(app, gap);
+    handle_view_mouse(app);
+    io.MousePos = mouse_pos;
+    io.MouseDelta = mouse_delta;
+    handle_keys(app);
+
+    // Benchmark: drag the central circle's weight up and down automatically.
+    if (options.benchmark_frames > 0 && app.session.geometry().has_weights()) {
+      if (benchmark_vertex < 0) {
+        benchmark_vertex = central_vertex(app.session.geometry());
+        benchmark_base_weight = app.session.scene().weights[benchmark_vertex];
+        app.session.begin_weight_drag(benchmark_vertex);
+      }
+      const double phase = 2 * M_PI * app.frame_count / 60.0;
+      app.session.drag_weight(benchmark_base_weight * (1.0 + 0.5 * std::sin(phase)), app.sigma());
+      benchmark_solve_ms += app.session.status().milliseconds;
+    }
+
+    const auto t_edit = std::chrono::steady_clock::now();
+    if (app.session.version() != app.shown_version) {
+      app.views.set_geometry(app.session.geometry(), app.display);
+      app.shown_version = app.session.version();
+    }
+    app.views.set_hover(app.hover);
+    const auto t_built = std::chrono::steady_clock::now();
+
+    static const int samples = std::getenv("VOUSSOIR_MSAA") ? std::atoi(std::getenv("VOUSSOIR_MSAA")) : 4;
+    app.frame.resize(fb_width, fb_height, samples);
+    app.frame.bind_for_drawing();
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.82f, 0.83f, 0.85f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    std::vector<ViewPane> drawn(app.panes.begin(), app.panes.begin() + num_panes);
+    ImDrawList* decorations = ImGui::GetBackgroundDrawList();
+    // Decorations are in ImGui (window) coordinates.
+    app.views.draw(drawn, fb_height, nullptr);
+    for (int k = 0; k < num_panes; ++k) {
+      app.panes[k].camera = drawn[k].camera;
+      app.panes[k].fitted = drawn[k].fitted;
+      Viewport v = drawn[k].viewport;
+      v = {int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio), int(v.height / pixel_ratio)};
+      draw_view_decorations(decorations, v, app.views.contents(drawn[k].kind), app.session.geometry());
+    }
+    glFinish();
+    const auto t_drawn = std::chrono::steady_clock::now();
+    ImGui::Render();
+    glViewport(0, 0, fb_width, fb_height);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    app.frame.resolve();
+    app.frame.blit_to_default();
+    glfwSwapBuffers(app.window);
+
+    glFinish();  // count the GPU work (llvmpipe) in the frame time
+    const auto now = std::chrono::steady_clock::now();
+    if (options.benchmark_frames > 0 && benchmark_vertex >= 0) {
+      auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+      benchmark_parts[0] += ms(frame_start, t_edit);
+      benchmark_parts[1] += ms(t_edit, t_built);
+      benchmark_parts[2] += ms(t_built, t_drawn);
+      benchmark_parts[3] += ms(t_drawn, now);
+    }
+    app.last_frame_ms = std::chrono::duration<double, std::milli>(now - frame_start).count();
+    app.average_frame_ms = app.frame_count == 0 ? app.last_frame_ms : 0.9 * app.average_frame_ms + 0.1 * app.last_frame_ms;
+    ++app.frame_count;
+    if (options.benchmark_frames > 0 && benchmark_vertex >= 0 && app.frame_count > 1) benchmark_frame_ms += app.last_frame_ms;
+
+    if (!ready_written && app.frame_count >= 3) {
+      write_ready_event(app, pixel_ratio);
+      ready_written = true;
+    }
+    if (app.session.autosave(app.recovery_path, std::chrono::seconds(20))) app.say("autosaved " + app.recovery_path);
+    if (options.benchmark_frames > 0 && app.frame_count > options.benchmark_frames) {
+      const double frames = options.benchmark_frames;
+      std::cout << "benchmark: " << app.session.geometry().num_vertices() << " vertices, " << frames
+                << " edit frames, mean frame " << benchmark_frame_ms / (frames - 1) << " ms ("
+                << 1000.0 * (frames - 1) / benchmark_frame_ms << " fps), mean solve " << benchmark_solve_ms / frames
+                << " ms, solver: " << app.session.status().solver << "\n"
+                << "benchmark: per frame: edit+solve+UI " << benchmark_parts[0] / frames << " ms, build+upload "
+                << benchmark_parts[1] / frames << " ms, draw views " << benchmark_parts[2] / frames
+                << " ms, UI+present " << benchmark_parts[3] / frames << " ms" << std::endl;
+      app.session.end_weight_drag();
+      app.quit = true;
+    }
+    if (options.exit_after_frames > 0 && app.frame_count >= options.exit_after_frames) app.quit = true;
+  }
+  if (!options.screenshot_on_exit.empty()) {
+    write_png(options.screenshot_on_exit, app.frame.width(), app.frame.height(), app.frame.read());
+    std::cout << "view: wrote " << options.screenshot_on_exit << std::endl;
+  }
+  app.session.log_event({{"event", "exit"}, {"frames", app.frame_count}});
+
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  GLFWwindow* window = app.window;
+  app_holder.reset();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace voussoir::viewer

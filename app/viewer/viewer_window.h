@@ -1,0 +1,28 @@
+#pragma once
+// `voussoir view [SCENE]`: the interactive viewer (GLFW window, ImGui panels,
+// the renderer of gl_renderer.h). Returns the process exit code; 5 when no
+// window can be opened (no display: use `voussoir render`).
+
+#include <string>
+
+namespace voussoir::viewer {
+
+struct ViewerOptions {
+  std::string scene_path;          // empty: start with an empty scene and the open dialog
+  int width = 1600, height = 900;
+  std::string log_edits_path;      // JSON lines of edits and the "ready" event (tests)
+  std::string recovery_path;       // autosave file; empty: ~/.cache/voussoir/recovery.json
+  std::string screenshot_dir = ".";
+  int exit_after_frames = 0;       // > 0: quit after this many frames (tests, screenshots)
+  std::string screenshot_on_exit;  // PNG of the window written just before quitting
+  int benchmark_frames = 0;        // > 0: drag a power circle automatically, print frame times, quit
+  bool fixed_triangulation = false;  // start with the fixed-triangulation live solver
+  bool keep_topology = false;        // start with "keep topology" (QP edit) on
+  // When no window can be opened: write OUTDIR/views.png (voussoir render)
+  // and OUTDIR/scene.glb (voussoir export), print their paths, return 0.
+  std::string headless_fallback_dir;
+};
+
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace voussoir::viewer

@@ -1,0 +1,465 @@
+#include "core/bestfit/bestfit.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "core/bestfit/equilibrium_residual.h"
+#include "core/bestfit/fit_objective.h"
+#include "core/bestfit/parallel_projector.h"
+#include "core/bestfit/scale_fit.h"
+#include "core/input_error.h"
+#include "core/vertical_equilibrium.h"
+
+namespace voussoir {
+namespace {
+
+Eigen::MatrixX3d lift(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {
+  Eigen::MatrixX3d vertices(plan.rows(), 3);
+  vertices.leftCols<2>() = plan;
+  vertices.col(2) = heights;
+  return vertices;
+}
+
+// Force densities below this fraction of the largest are raised to it, so K
+// stays positive definite while an edge's force vanishes.
+constexpr double kDensityFloor = 1e-13;
+
+void floor_densities(Eigen::VectorXd& densities, const ForceDiagramTopology& topology) {
+  const double largest = densities.size() ? densities.cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index e = 0; e < densities.size(); ++e)
+    densities(e) = topology.in_form[e] ? std::max(densities(e), kDensityFloor * largest) : 0.0;
+}
+
+// L-BFGS two-loop recursion on the stored pairs (s, y), fields as #D by 2.
+Eigen::MatrixX2d lbfgs_direction(const Eigen::MatrixX2d& gradient, const std::deque<Eigen::MatrixX2d>& s_history,
+                                 const std::deque<Eigen::MatrixX2d>& y_history) {
+  auto dot = [](const Eigen::MatrixX2d& a, const Eigen::MatrixX2d& b) { return (a.array() * b.array()).sum(); };
+  Eigen::MatrixX2d q = gradient;
+  const size_t m = std::min(s_history.size(), y_history.size());
+  std::vector<double> alpha(m), rho(m);
+  for (size_t k = m; k-- > 0;) {
+    rho[k] = 1 / dot(y_history[k], s_history[k]);
+    alpha[k] = rho[k] * dot(s_history[k], q);
+    q -= alpha[k] * y_history[k];
+  }
+  if (m > 0) q *= dot(s_history[m - 1], y_history[m - 1]) / y_history[m - 1].squaredNorm();
+  for (size_t k = 0; k < m; ++k) {
+    const double beta = rho[k] * dot(y_history[k], q);
+    q += (alpha[k] - beta) * s_history[k];
+  }
+  return -q;
+}
+
+}  // namespace
+
+TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,
+                                   const std::vector<std::vector<int>>& faces, int subdivisions) {
+  const int k = std::max(1, subdivisions);
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3i> triangles;
+  for (const auto& face : faces)
+    for (size_t corner = 1; corner + 1 < face.size(); ++corner) {
+      const Eigen::Vector2d a = plan.row(face[0]).transpose(), b = plan.row(face[corner]).transpose(),
+                            c = plan.row(face[corner + 1]).transpose();
+      const int base = static_cast<int>(points.size());
+      auto index = [&](int i, int j) { return base + i * (k + 1) - i * (i - 1) / 2 + j; };
+      for (int i = 0; i <= k; ++i)
+        for (int j = 0; i + j <= k; ++j) {
+          const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / k) + (c - a) * (static_cast<double>(j) / k);
+          points.emplace_back(p.x(), p.y(), target.height(p.x(), p.y()));
+        }
+      for (int i = 0; i < k; ++i)
+        for (int j = 0; i + j < k; ++j) {
+          triangles.emplace_back(index(i, j), index(i + 1, j), index(i, j + 1));
+          if (i + j + 1 < k) triangles.emplace_back(index(i + 1, j), index(i + 1, j + 1), index(i, j + 1));
+        }
+    }
+  TriangleMesh mesh;
+  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t v = 0; v < points.size(); ++v) mesh.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
+  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (size_t t = 0; t < triangles.size(); ++t) mesh.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
+  return mesh;
+}
+
+BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  BestFitResult result;
+  const int num_vertices = static_cast<int>(input.plan.rows());
+  const Eigen::MatrixX2i& edges = input.edges;
+  if (!input.target) throw InputError("bestfit", "target", "is missing", "give a target height field");
+  if (num_vertices == 0 || input.faces.empty())
+    throw InputError("bestfit", "form diagram", "is empty", "give vertices and faces, or a domain to triangulate");
+  if (input.supports.empty())
+    throw InputError("bestfit", "supports", "no vertex is supported, so nothing can stand",
+                     "support the boundary, boundary segments or interior points");
+  std::vector<bool> supported(static_cast<size_t>(num_vertices), false);
+  for (int v : input.supports) supported[v] = true;
+
+  result.topology = force_diagram_topology(num_vertices, input.faces, edges, supported);
+  const ForceDiagramTopology& topology = result.topology;
+  {
+    Eigen::VectorXd unit(edges.rows());
+    for (Eigen::Index e = 0; e < edges.rows(); ++e) unit(e) = topology.in_form[e] ? 1.0 : 0.0;
+    const int floating = first_unsupported_floating_vertex(num_vertices, edges, unit, supported);
+    if (floating >= 0)
+      throw InputError("bestfit", "vertices[" + std::to_string(floating) + "]",
+                       "is unsupported and its part of the form diagram holds no support, so it cannot stand",
+                       "support a vertex of that part");
+  }
+  const double density = options.load_density;
+  auto compute_loads = [&](const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {
+    return area_loads(lift(plan, heights), input.faces, density, options.area_kind, options.area_measure);
+  };
+  auto fail = [&](const std::string& message) {
+    result.success = false;
+    result.message = message;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+
+  // 1. Least-squares reciprocal diagrams (Sec. 5.1).
+  Eigen::MatrixX2d plan = input.plan;
+  Eigen::MatrixX2d dual = initial_force_diagram(topology, plan, input.faces, edges);
+  const LeastSquaresReciprocal diagrams(topology, edges, supported, options.reciprocal);
+  const LeastSquaresReciprocalResult initial = diagrams.run(plan, dual);
+  result.reciprocal_iterations = initial.iterations;
+  result.reciprocal_seconds = initial.seconds;
+  if (!initial.success) return fail(initial.message);
+  Eigen::VectorXd densities = reciprocal_force_densities(topology, plan, dual, edges);
+  if (!(densities.maxCoeff() > 0)) return fail("the reciprocal diagram collapsed: every force density is zero");
+  floor_densities(densities, topology);
+
+  // 2. Scale fit (Eq. 15-17).
+  FitObjective objective(num_vertices, edges, supported);
+  Eigen::VectorXd targets = input.target->heights(plan);
+  Eigen::VectorXd loads = compute_loads(plan, targets);
+  const ScaleFitResult first_scale = scale_fit(objective, densities, loads, targets);
+  if (!first_scale.success) return fail("scale fit failed: " + first_scale.message);
+  result.scale = first_scale.scale;
+  densities /= first_scale.scale;
+  dual /= first_scale.scale;
+  Eigen::VectorXd heights = first_scale.heights;
+  result.initial_energy = first_scale.energy;
+
+  // 3. Descent with reciprocity kept (Sec. 5.2, Appendix).
+  if (options.method == DescentMethod::ReciprocalLBFGS || options.method == DescentMethod::GaussNewton) {
+    // Gamma fixed, Gamma* moved within the parallel subspace: every iterate is
+    // exactly reciprocal and w = B V* is linear in the variables. The bound
+    // w >= 0 is kept by an active set: an edge whose force reaches zero keeps
+    // it (its row joins the projector) until its partial derivative says that
+    // more force would lower f.
+    std::vector<bool> held(static_cast<size_t>(edges.rows()), false);
+    auto projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
+    targets = input.target->heights(plan);
+    std::deque<Eigen::MatrixX2d> s_history, y_history;
+    Eigen::MatrixX2d previous_gradient;
+    Eigen::VectorXd exact = reciprocal_force_densities(topology, plan, dual, edges);
+    double energy = result.initial_energy;
+    int releases = 0;
+    auto restart = [&] {
+      projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
+      s_history.clear(), y_history.clear();
+      previous_gradient.resize(0, 2);
+    };
+    // Frees held edges whose force would lower f; false when there is none.
+    auto release = [&](const Eigen::VectorXd& density_gradient) {
+      if (releases >= 20) return false;
+      bool any = false;
+      for (Eigen::Index e = 0; e < exact.size(); ++e)
+        if (held[e] && density_gradient(e) < 0) held[e] = false, any = true;
+      if (any) ++releases, restart();
+      return any;
+    };
+    bool factorised_at_state = false;  // the objective holds the factorisation of `exact`
+    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+      loads = compute_loads(plan, heights);
+      densities = exact;
+      floor_densities(densities, topology);
+      // After an accepted step the factorisation is that of the new w: only
+      // the loads changed, so a solve suffices.
+      const bool solved = factorised_at_state ? objective.resolve(loads, targets)
+                                              : objective.set_force_densities(densities, loads, targets);
+      if (!solved) return fail("the equilibrium matrix became singular during the descent");
+      factorised_at_state = true;
+      energy = objective.energy(targets);
+      if (!(energy > options.absolute_tolerance * result.initial_energy)) break;  // fitted to round-off
+      const Eigen::VectorXd density_gradient = objective.gradient(targets);
+      const Eigen::MatrixX2d gradient = projector->project(projector->densities_transpose_times(density_gradient));
+      if (previous_gradient.size() && !s_history.empty()) {
+        const Eigen::MatrixX2d y = gradient - previous_gradient;
+        const double sy = (s_history.back().array() * y.array()).sum();
+        if (sy > 1e-12 * s_history.back().norm() * y.norm()) {
+          y_history.push_back(y);
+        } else {
+          s_history.pop_back();
+        }
+        if (s_history.size() > 10) s_history.pop_front(), y_history.pop_front();
+      }
+      previous_gradient = gradient;
+      Eigen::MatrixX2d direction;
+      if (options.method == DescentMethod::GaussNewton) {
+        // Truncated CG on the Gauss-Newton system in the parallel subspace:
+        // (Pi B^T J^T J B Pi) d = -g / 2; J products reuse the factorisation.
+        auto normal_times = [&](const Eigen::MatrixX2d& v) {
+          Eigen::VectorXd jv = objective.jacobian_times(projector->densities_times(v));
+          for (int i = 0; i < num_vertices; ++i)
+            if (supported[i]) jv(i) = 0;
+          return projector->project(projector->densities_transpose_times(objective.jacobian_transpose_times(jv)));
+        };
+        const Eigen::MatrixX2d b = -0.5 * gradient;
+        direction = Eigen::MatrixX2d::Zero(b.rows(), 2);
+        Eigen::MatrixX2d r = b, p = b;
+        double rs = r.squaredNorm();
+        const double stop = 1e-4 * rs;
+        for (int k = 0; k < options.cg_iterations && rs > stop; ++k) {
+          const Eigen::MatrixX2d ap = normal_times(p);
+          const double curvature = (p.array() * ap.array()).sum();
+          if (!(curvature > 0)) break;
+          const double alpha = rs / curvature;
+          direction += alpha * p;
+          r -= alpha * ap;
+          const double rs_new = r.squaredNorm();
+          p = r + (rs_new / rs) * p;
+          rs = rs_new;
+        }
+        if (direction.squaredNorm() == 0) direction = b;
+        direction = projector->project(direction);
+      } else {
+        direction = projector->project(lbfgs_direction(gradient, s_history, y_history));
+      }
+      double slope = (direction.array() * gradient.array()).sum();
+      if (!(slope < 0)) {
+        s_history.clear(), y_history.clear();
+        direction = -gradient;
+        slope = -gradient.squaredNorm();
+      }
+      if (!(slope < 0)) {  // stationary in the current subspace
+        if (release(density_gradient)) continue;
+        break;
+      }
+      // The step keeps every force density >= 0 (compression).
+      const Eigen::VectorXd density_change = projector->densities_times(direction);
+      const double typical = exact.cwiseAbs().maxCoeff();
+      double largest_step = std::numeric_limits<double>::infinity(), relative_change = 0;
+      int blocking = -1;
+      for (Eigen::Index e = 0; e < exact.size(); ++e) {
+        if (!topology.in_form[e] || held[e]) continue;
+        if (density_change(e) < 0 && std::max(exact(e), 0.0) / -density_change(e) < largest_step) {
+          largest_step = std::max(exact(e), 0.0) / -density_change(e);
+          blocking = static_cast<int>(e);
+        }
+        relative_change =
+            std::max(relative_change, std::abs(density_change(e)) / std::max(exact(e), 1e-3 * typical));
+      }
+      double trial_step = (s_history.empty() && options.method != DescentMethod::GaussNewton)
+                              ? 0.2 / std::max(relative_change, 1e-300)
+                              : 1.0;
+      bool at_bound = false;
+      if (trial_step >= largest_step) trial_step = largest_step, at_bound = true;
+      bool accepted = false;
+      double trial_energy = energy;
+      Eigen::VectorXd trial_exact;
+      if (trial_step > 0)
+        for (int halving = 0; halving < 40 && !accepted; ++halving, trial_step /= 2) {
+          if (halving > 0) at_bound = false;
+          trial_exact = exact + trial_step * density_change;
+          Eigen::VectorXd trial_densities = trial_exact;
+          floor_densities(trial_densities, topology);
+          if (!objective.set_force_densities(trial_densities, loads, targets)) continue;
+          trial_energy = objective.energy(targets);
+          accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
+        }
+      if (!accepted) {
+        factorised_at_state = false;  // the last trial's factorisation is in the objective
+        if (at_bound && blocking >= 0 && largest_step <= 0) {  // already at zero force: hold it
+          held[blocking] = true;
+          restart();
+          continue;
+        }
+        if (release(density_gradient)) continue;
+        break;  // no decrease along the reciprocal-constrained direction: a local minimum
+      }
+      trial_step *= 2;  // undo the loop's last halving
+      dual += trial_step * direction;
+      if (result.iterations % 16 == 0) dual = projector->project(dual);  // removes accumulated round-off
+      s_history.push_back(trial_step * direction);
+      exact = reciprocal_force_densities(topology, plan, dual, edges);
+      heights = objective.heights();
+      ++result.iterations;
+      const double decrease = energy - trial_energy;
+      energy = trial_energy;
+      if (at_bound && blocking >= 0) {
+        held[blocking] = true;
+        restart();
+        continue;
+      }
+      if (decrease < options.relative_tolerance * energy && !release(density_gradient)) break;
+    }
+    // Exactly back onto the parallel subspace (each projection refines the last).
+    for (int pass = 0; pass < 3; ++pass) dual = projector->project(dual);
+    densities = reciprocal_force_densities(topology, plan, dual, edges);
+    floor_densities(densities, topology);
+  } else {
+    // The paper's steepest descent in w (Eq. 20) with an Armijo backtracking
+    // line search; after each step one least-squares diagram iteration moves
+    // Gamma and Gamma* towards |e*| = w |e| (Eq. 22). w stays the state
+    // ("a single iteration is sufficient to approximately enforce the
+    // constraints"); the last pass makes the diagrams exactly reciprocal.
+    double step = -1;
+    double energy = result.initial_energy;
+    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+      loads = compute_loads(plan, heights);
+      targets = input.target->heights(plan);
+      if (!objective.set_force_densities(densities, loads, targets))
+        return fail("the equilibrium matrix became singular during the descent");
+      energy = objective.energy(targets);
+      if (!(energy > options.absolute_tolerance * result.initial_energy)) break;
+      const Eigen::VectorXd gradient = objective.gradient(targets);
+      const double slope = -gradient.squaredNorm();
+      double trial_step =
+          step > 0 ? 2 * step
+                   : 0.1 * densities.cwiseAbs().maxCoeff() / std::max(gradient.cwiseAbs().maxCoeff(), 1e-300);
+      bool accepted = false;
+      Eigen::VectorXd trial_densities;
+      double trial_energy = energy;
+      for (int halving = 0; halving < 40 && !accepted; ++halving, trial_step /= 2) {
+        trial_densities = densities - trial_step * gradient;
+        floor_densities(trial_densities, topology);
+        if (!objective.set_force_densities(trial_densities, loads, targets)) continue;
+        trial_energy = objective.energy(targets);
+        accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
+      }
+      if (!accepted) break;
+      step = trial_step * 2;
+      densities = trial_densities;
+      heights = objective.heights();
+      diagrams.iterate(plan, dual, densities);  // Eq. 22
+      ++result.iterations;
+      const double decrease = energy - trial_energy;
+      energy = trial_energy;
+      if (decrease < options.relative_tolerance * energy) break;
+    }
+  }
+
+  // 4. Last pass: exactly reciprocal diagrams, exact scale, exact equilibrium.
+  LeastSquaresReciprocalOptions final_options = options.reciprocal;
+  final_options.tolerance_deg = options.final_tolerance_deg;
+  const LeastSquaresReciprocal final_diagrams(topology, edges, supported, final_options);
+  // The L-BFGS iterates are reciprocal already (up to the round-off of the
+  // projections, which the integration below removes): no diagram iterations.
+  LeastSquaresReciprocalResult last;
+  last.success = true;
+  if (options.method == DescentMethod::GradientDescent) {
+    // A few diagram iterations towards w (Eq. 22); what they leave is removed
+    // exactly by the plan correction and the integration below.
+    LeastSquaresReciprocalOptions few = final_options;
+    few.max_iterations = std::min(few.max_iterations, 200);
+    last = LeastSquaresReciprocal(topology, edges, supported, few).run(plan, dual, densities);
+  }
+  result.final_reciprocal_iterations = last.iterations;
+  densities = reciprocal_force_densities(topology, plan, dual, edges);
+  floor_densities(densities, topology);
+  targets = input.target->heights(plan);
+  loads = compute_loads(plan, heights);
+  const ScaleFitResult last_scale = scale_fit(objective, densities, loads, targets);
+  if (!last_scale.success) return fail("final scale fit failed: " + last_scale.message);
+  densities /= last_scale.scale;
+  dual /= last_scale.scale;
+  heights = last_scale.heights;
+  // Loads follow the surface: a fixed point of z -> loads(z) -> z. The plan
+  // correction is only needed after the paper's descent, whose diagrams are
+  // parallel only to final_tolerance_deg.
+  // After L-BFGS / Gauss-Newton the correction only removes round-off (the
+  // diagrams are reciprocal to ~1e-13) and Gamma* is kept as it is.
+  const bool correct_plan = options.exact_horizontal_equilibrium;
+  const bool integrate_dual = correct_plan && options.method == DescentMethod::GradientDescent;
+  double load_change = 0;
+  int round = 0;
+  for (; round < 300; ++round) {
+    const Eigen::VectorXd new_loads = compute_loads(plan, heights);
+    load_change = (new_loads - loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
+    loads = new_loads;
+    if (round > 0 && load_change <= 1e-14) break;
+    if (!std::isfinite(load_change) || load_change > 1e6) break;
+    if (correct_plan) {
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_vertices);
+      for (int axis = 0; axis < 2; ++axis) {
+        if (!objective.set_force_densities(densities, zero, plan.col(axis)))
+          return fail("the plan correction's system is singular");
+        plan.col(axis) = objective.heights();
+      }
+    }
+    targets = input.target->heights(plan);
+    for (int v = 0; v < num_vertices; ++v)
+      if (supported[v]) heights(v) = targets(v);
+    if (!objective.set_force_densities(densities, loads, heights)) return fail("the final solve is singular");
+    heights = objective.heights();
+  }
+  if (!(load_change <= 1e-9)) {
+    std::ostringstream message;
+    message << "the loads do not settle on the surface they produce (relative change " << load_change << " after "
+            << round << " rounds): with these supports the surface grows too steep for its own weight";
+    return fail(message.str());
+  }
+  if (integrate_dual) final_diagrams.integrate_force_diagram(plan, dual, densities);
+
+  // Figures.
+  const auto figures_start = std::chrono::steady_clock::now();
+  result.fit_seconds = std::chrono::duration<double>(figures_start - start).count();
+  result.vertices = lift(plan, heights);
+  result.force_densities = densities;
+  result.force_diagram = dual;
+  result.target_heights = input.target->heights(plan);
+  result.loads = compute_loads(plan, heights);
+  result.final_energy = 0;
+  for (int v = 0; v < num_vertices; ++v)
+    if (!supported[v]) result.final_energy += std::pow(heights(v) - result.target_heights(v), 2);
+  result.reciprocal_max_angle_deg = reciprocal_max_angle_deg(topology, plan, dual, edges);
+  const Eigen::VectorXd areas = vertex_dual_areas(result.vertices, input.faces, options.area_kind, options.area_measure);
+  result.max_relative_residual =
+      max_relative_equilibrium_residual(result.vertices, edges, densities, result.loads, areas, density, supported);
+  const TriangleMesh target_surface = input.target_surface.triangles.rows() > 0
+                                          ? input.target_surface
+                                          : sample_target_surface(*input.target, input.plan, input.faces,
+                                                                  options.target_subdivisions);
+  result.hausdorff = hausdorff_distance(triangle_mesh(result.vertices, input.faces), target_surface,
+                                        options.hausdorff_spacing);
+  result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target_surface);
+  if (!result.vertices.allFinite() || !result.force_diagram.allFinite())
+    return fail("the result is not finite");
+  for (int v = 0; v < num_vertices; ++v)
+    if (!supported[v] && std::abs(heights(v) - result.target_heights(v)) > result.worst_deviation) {
+      result.worst_deviation = std::abs(heights(v) - result.target_heights(v));
+      result.worst_vertex = v;
+    }
+  result.success = true;
+  if (options.max_hausdorff_normalized > 0 && result.hausdorff_normalized > options.max_hausdorff_normalized) {
+    std::ostringstream message;
+    message << "the target cannot stand as given: the closest self-supporting surface found is "
+            << result.hausdorff_normalized << " of the diagonal away (limit " << options.max_hausdorff_normalized
+            << "); the worst vertex is " << result.worst_vertex << " at (" << plan(result.worst_vertex, 0) << ", "
+            << plan(result.worst_vertex, 1) << "), " << result.worst_deviation << " from its target height";
+    result.success = false;
+    result.message = message.str();
+  }
+  if (result.reciprocal_max_angle_deg > options.reciprocal.tolerance_deg) {
+    std::ostringstream message;
+    message << "the last pass left Gamma and Gamma* " << result.reciprocal_max_angle_deg
+            << " degrees from reciprocal (tolerance " << options.reciprocal.tolerance_deg << ")";
+    if (!last.success) message << "; " << last.message;
+    result.success = false;
+    result.message = message.str();
+  }
+  const auto end = std::chrono::steady_clock::now();
+  result.seconds = std::chrono::duration<double>(end - start).count();
+  result.figures_seconds = std::chrono::duration<double>(end - figures_start).count();
+  return result;
+}
+
+}  // namespace voussoir

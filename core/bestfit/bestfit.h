@@ -1,0 +1,111 @@
+#pragma once
+// Best-fit self-supporting surface to a target height field (Panozzo et al.
+// 2013 Sec. 5, Eq. 11-20 and the Appendix).
+//   1. Gamma* from Gamma_+ (rotated face barycentres) and least-squares
+//      reciprocal diagrams until every pair is parallel (Sec. 5.1, Eq. 11-13);
+//      w_e = e*_e . e_e / |e_e|^2 (Lemma 1).
+//   2. Scale fit (Eq. 15-17, exact): w <- w / r, Gamma* <- Gamma* / r.
+//   3. Descent on f(w) = |z(w) - H(V(w))|^2 (Eq. 18-20) with the analytic
+//      gradient (one adjoint solve with the kept factorisation, Appendix) and a
+//      backtracking (Armijo) line search, reciprocity kept at every step:
+//      - ReciprocalLBFGS (default) and GaussNewton: Gamma held, Gamma* moved
+//        inside the subspace where every edge pair stays parallel
+//        (parallel_projector.h), so every iterate is exactly reciprocal; the
+//        direction is a truncated-CG Gauss-Newton step (J v and J^T u cost one
+//        solve each with the kept factorisation) or an L-BFGS direction on the
+//        projected gradient; steps keep every w >= 0 (active set).
+//      - GradientDescent (the paper's): w <- w - lambda grad f (Eq. 20), then
+//        one least-squares diagram iteration towards |e*| = w |e| (Eq. 22),
+//        w read back from the diagrams.
+//      Loads (rho x Voronoi area on the surface, or in plan) are held fixed
+//      within a step and refreshed between steps.
+//   4. Last pass: after the paper's descent, least-squares diagrams to
+//      final_tolerance_deg, then the plan of the unsupported vertices is put
+//      in exact horizontal equilibrium for the final w (Eq. 3, one solve with
+//      the matrix of Eq. 14) and Gamma* integrated from w_e e_e. After L-BFGS
+//      the diagrams are reciprocal already. Then the exact scale fit again and
+//      the loads made consistent with the final surface (a fixed point of
+//      z -> loads(z) -> z), so Eq. 1 holds with the loads of the result.
+// Failure (no support, a part of the form diagram with no support, diagrams
+// that do not become reciprocal, a non-positive scale, a singular system) is
+// reported in the result, never hidden.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/bestfit/force_diagram.h"
+#include "core/bestfit/hausdorff_distance.h"
+#include "core/bestfit/height_target.h"
+#include "core/bestfit/least_squares_reciprocal.h"
+#include "core/vertex_loads.h"
+
+namespace voussoir {
+
+enum class DescentMethod { GaussNewton, ReciprocalLBFGS, GradientDescent };
+
+struct BestFitOptions {
+  double load_density = 1;  // rho: material density x thickness
+  DualArea area_kind = DualArea::Voronoi;
+  AreaMeasure area_measure = AreaMeasure::Surface;
+  LeastSquaresReciprocalOptions reciprocal;  // beta 0.01, 0.01 degrees
+  DescentMethod method = DescentMethod::ReciprocalLBFGS;  // GaussNewton: fewer, dearer steps
+  int max_iterations = 300;
+  int cg_iterations = 40;  // Gauss-Newton: most CG iterations per step
+  double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
+  double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of f after the scale fit
+  double final_tolerance_deg = 1e-4;  // least-squares diagrams in the last pass
+  bool exact_horizontal_equilibrium = true;  // the last pass's plan correction
+  double hausdorff_spacing = 0;  // <= 0: 1/400 of the bounding-box diagonal
+  int target_subdivisions = 4;   // a function target is sampled on Gamma_+ split k x k
+  // > 0: a result farther than this from the target (d_H / diagonal) is a
+  // failure: the target cannot stand as given (e.g. a level open edge).
+  double max_hausdorff_normalized = 0;
+};
+
+struct BestFitInput {
+  Eigen::MatrixX2d plan;                 // #V by 2: Gamma_+
+  std::vector<std::vector<int>> faces;   // CCW in plan
+  Eigen::MatrixX2i edges;                // #E by 2
+  std::vector<int> supports;
+  const HeightTarget* target = nullptr;
+  // The target surface for d_H; when empty, the target function sampled on
+  // Gamma_+ with every triangle split into target_subdivisions^2.
+  TriangleMesh target_surface;
+};
+
+struct BestFitResult {
+  bool success = false;
+  std::string message;
+  Eigen::MatrixX3d vertices;        // #V: final plan and heights
+  Eigen::VectorXd force_densities;  // #E (0 on supported edges)
+  ForceDiagramTopology topology;
+  Eigen::MatrixX2d force_diagram;   // #D by 2 Gamma* vertices
+  Eigen::VectorXd target_heights;   // #V H at the final plan
+  Eigen::VectorXd loads;            // #V F_i
+  double scale = 1;                 // first scale fit's r
+  int reciprocal_iterations = 0;    // least-squares diagram iterations of step 1
+  int iterations = 0;               // descent steps
+  int final_reciprocal_iterations = 0;
+  double initial_energy = 0, final_energy = 0;  // f after the first scale fit / at the end
+  double reciprocal_max_angle_deg = 0;
+  double max_relative_residual = 0;
+  double hausdorff = 0, hausdorff_normalized = 0;
+  int worst_vertex = -1;            // unsupported vertex farthest from its target height
+  double worst_deviation = 0;       // |z - H| there
+  double seconds = 0;                // everything, figures included
+  double fit_seconds = 0;            // steps 1-4 (what Table 1's T_bestfit times)
+  double reciprocal_seconds = 0;     // step 1
+  double figures_seconds = 0;        // residual, angle and the sampled Hausdorff distance
+};
+
+// Throws InputError for input that cannot describe a standing structure (no
+// support, an unsupported part with no support, malformed diagrams). Returns
+// success = false with a plain message when a numerical stage fails.
+BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options = {});
+
+// The target function sampled on a plan triangulation split k x k per triangle.
+TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,
+                                   const std::vector<std::vector<int>>& faces, int subdivisions);
+
+}  // namespace voussoir

@@ -1,0 +1,225 @@
+#include "core/bestfit/form_diagram_grid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "core/input_error.h"
+
+namespace voussoir {
+namespace {
+
+bool inside_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double s = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (p - a - s * d).norm();
+}
+
+double polygon_distance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  double best = 1e300;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    best = std::min(best, segment_distance(p, polygon[j], polygon[i]));
+  return best;
+}
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Bowyer-Watson Delaunay triangulation; returns CCW triangles of `points`.
+std::vector<std::array<int, 3>> delaunay(const std::vector<Eigen::Vector2d>& input) {
+  std::vector<Eigen::Vector2d> points = input;
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Eigen::Vector2d center = 0.5 * (lo + hi);
+  const double size = std::max((hi - lo).maxCoeff(), 1e-12) * 20;
+  const int n = static_cast<int>(points.size());
+  points.push_back(center + Eigen::Vector2d(-size, -size));
+  points.push_back(center + Eigen::Vector2d(size, -size));
+  points.push_back(center + Eigen::Vector2d(0, size));
+  struct Triangle {
+    std::array<int, 3> v;
+    Eigen::Vector2d circumcenter;
+    double radius2;
+    bool alive;
+  };
+  std::vector<Triangle> triangles;
+  auto add = [&](int a, int b, int c) {
+    if (cross(points[b] - points[a], points[c] - points[a]) < 0) std::swap(b, c);
+    const Eigen::Vector2d pa = points[a], ba = points[b] - pa, ca = points[c] - pa;
+    const double d = 2 * cross(ba, ca);
+    const Eigen::Vector2d offset((ca.y() * ba.squaredNorm() - ba.y() * ca.squaredNorm()) / d,
+                                 (ba.x() * ca.squaredNorm() - ca.x() * ba.squaredNorm()) / d);
+    triangles.push_back({{a, b, c}, pa + offset, offset.squaredNorm(), true});
+  };
+  add(n, n + 1, n + 2);
+  // Insert in a spatially coherent order (rows), which keeps the cavity search
+  // cheap through a recent-first scan.
+  std::vector<int> order(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) order[i] = i;
+  for (int p : order) {
+    std::map<std::pair<int, int>, int> boundary;  // directed edge -> count
+    for (auto& t : triangles) {
+      if (!t.alive) continue;
+      if ((points[p] - t.circumcenter).squaredNorm() < t.radius2 * (1 + 1e-12)) {
+        t.alive = false;
+        for (int k = 0; k < 3; ++k) {
+          const int a = t.v[k], b = t.v[(k + 1) % 3];
+          auto reverse = boundary.find({b, a});
+          if (reverse != boundary.end())
+            boundary.erase(reverse);
+          else
+            boundary[{a, b}] = 1;
+        }
+      }
+    }
+    for (const auto& [edge, count] : boundary) add(edge.first, edge.second, p);
+    // Compact now and then so the scan stays over live triangles.
+    if (triangles.size() > 64 && p % 64 == 0)
+      triangles.erase(std::remove_if(triangles.begin(), triangles.end(), [](const Triangle& t) { return !t.alive; }),
+                      triangles.end());
+  }
+  std::vector<std::array<int, 3>> result;
+  for (const auto& t : triangles)
+    if (t.alive && t.v[0] < n && t.v[1] < n && t.v[2] < n) result.push_back(t.v);
+  return result;
+}
+
+}  // namespace
+
+bool PlanDomain::contains(const Eigen::Vector2d& point) const {
+  if (!inside_polygon(outer, point)) return false;
+  for (const auto& hole : holes)
+    if (inside_polygon(hole, point)) return false;
+  return true;
+}
+
+double PlanDomain::boundary_distance(const Eigen::Vector2d& point) const {
+  double best = polygon_distance(outer, point);
+  for (const auto& hole : holes) best = std::min(best, polygon_distance(hole, point));
+  return best;
+}
+
+std::vector<Eigen::Vector2d> circle_polygon(const Eigen::Vector2d& center, double radius, int sides) {
+  std::vector<Eigen::Vector2d> polygon;
+  for (int k = 0; k < sides; ++k) {
+    const double angle = 2 * M_PI * k / sides;
+    polygon.push_back(center + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  }
+  return polygon;
+}
+
+std::vector<std::vector<int>> boundary_loops(const Eigen::MatrixX2d& vertices,
+                                             const std::vector<std::vector<int>>& faces) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& face : faces)
+    for (size_t k = 0; k < face.size(); ++k) directed[{face[k], face[(k + 1) % face.size()]}]++;
+  std::map<int, int> next;
+  for (const auto& [edge, count] : directed)
+    if (!directed.count({edge.second, edge.first})) next[edge.first] = edge.second;
+  std::vector<std::vector<int>> loops;
+  while (!next.empty()) {
+    std::vector<int> loop;
+    int v = next.begin()->first;
+    while (next.count(v)) {
+      loop.push_back(v);
+      const int w = next[v];
+      next.erase(v);
+      v = w;
+    }
+    loops.push_back(loop);
+  }
+  auto length = [&](const std::vector<int>& loop) {
+    double total = 0;
+    for (size_t k = 0; k < loop.size(); ++k)
+      total += (vertices.row(loop[k]) - vertices.row(loop[(k + 1) % loop.size()])).norm();
+    return total;
+  };
+  std::stable_sort(loops.begin(), loops.end(),
+                   [&](const std::vector<int>& a, const std::vector<int>& b) { return length(a) > length(b); });
+  return loops;
+}
+
+FormDiagram rectangle_grid(double x0, double y0, double x1, double y1, int nx, int ny) {
+  if (nx < 1 || ny < 1 || !(x1 > x0) || !(y1 > y0))
+    throw InputError("rectangle grid", "", "needs x1 > x0, y1 > y0 and at least one cell each way",
+                     "give a non-empty rectangle and nx, ny >= 1");
+  FormDiagram diagram;
+  diagram.vertices.resize((nx + 1) * (ny + 1), 2);
+  auto index = [&](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      diagram.vertices.row(index(i, j)) << x0 + (x1 - x0) * i / nx, y0 + (y1 - y0) * j / ny;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+      if ((i + j) % 2 == 0) {
+        diagram.faces.push_back({a, b, c});
+        diagram.faces.push_back({a, c, d});
+      } else {
+        diagram.faces.push_back({a, b, d});
+        diagram.faces.push_back({b, c, d});
+      }
+    }
+  diagram.boundary_loops = boundary_loops(diagram.vertices, diagram.faces);
+  return diagram;
+}
+
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing) {
+  if (domain.outer.size() < 3 || !(spacing > 0))
+    throw InputError("bestfit.domain", "", "needs a polygon of at least 3 corners and a spacing > 0",
+                     "give \"outer\": [[x, y], ...] and \"spacing\" > 0");
+  std::vector<Eigen::Vector2d> points;
+  auto sample_loop = [&](const std::vector<Eigen::Vector2d>& loop) {
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const Eigen::Vector2d a = loop[i], b = loop[(i + 1) % loop.size()];
+      const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9)));
+      for (int k = 0; k < pieces; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
+  };
+  sample_loop(domain.outer);
+  for (const auto& hole : domain.holes) sample_loop(hole);
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& p : domain.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double row_height = spacing * std::sqrt(3.0) / 2;
+  int row = 0;
+  for (double y = lo.y() + row_height / 2; y < hi.y(); y += row_height, ++row)
+    for (double x = lo.x() + (row % 2 ? spacing / 2 : 0); x < hi.x(); x += spacing) {
+      // A tiny deterministic jitter breaks the lattice's cocircular quadruples.
+      const Eigen::Vector2d p(x + 1e-7 * spacing * std::sin(12.9898 * x + 78.233 * y),
+                              y + 1e-7 * spacing * std::cos(39.3468 * x + 11.135 * y));
+      if (domain.contains(p) && domain.boundary_distance(p) > 0.6 * spacing) points.push_back(p);
+    }
+  const auto triangles = delaunay(points);
+  FormDiagram diagram;
+  std::vector<int> new_index(points.size(), -1);
+  std::vector<std::array<int, 3>> kept;
+  for (const auto& t : triangles) {
+    const Eigen::Vector2d centroid = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
+    if (domain.contains(centroid)) kept.push_back(t);
+  }
+  int count = 0;
+  for (const auto& t : kept)
+    for (int v : t)
+      if (new_index[v] < 0) new_index[v] = count++;
+  if (kept.empty())
+    throw InputError("bestfit.domain", "", "the triangulation is empty", "use a smaller spacing or a larger domain");
+  diagram.vertices.resize(count, 2);
+  for (size_t v = 0; v < points.size(); ++v)
+    if (new_index[v] >= 0) diagram.vertices.row(new_index[v]) = points[v].transpose();
+  for (const auto& t : kept) diagram.faces.push_back({new_index[t[0]], new_index[t[1]], new_index[t[2]]});
+  diagram.boundary_loops = boundary_loops(diagram.vertices, diagram.faces);
+  return diagram;
+}
+
+}  // namespace voussoir

@@ -1,0 +1,46 @@
+#pragma once
+// Initial form diagrams Gamma_+ over a plan domain (Panozzo et al. 2013
+// Sec. 3: "a planar domain Omega"). Until the form-diagram issue exists these
+// stand in for the field-aligned remeshing of Sec. 4:
+//   - rectangle_grid: a structured grid of nx by ny squares, each split into
+//     two triangles along alternating diagonals;
+//   - triangulate_domain: a triangular lattice of the requested spacing kept
+//     0.6 spacing away from the boundary, plus boundary samples at the same
+//     spacing, Delaunay-triangulated (Bowyer-Watson), with the triangles
+//     whose centroid lies outside the domain (or in a hole) removed.
+// Both return CCW triangles and the boundary loops of the result.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace voussoir {
+
+struct PlanDomain {
+  std::vector<Eigen::Vector2d> outer;               // polygon, either orientation
+  std::vector<std::vector<Eigen::Vector2d>> holes;  // polygons inside `outer`
+  bool contains(const Eigen::Vector2d& point) const;
+  // Distance from `point` to the nearest boundary segment (outer or hole).
+  double boundary_distance(const Eigen::Vector2d& point) const;
+};
+
+struct FormDiagram {
+  Eigen::MatrixX2d vertices;               // #V by 2 plan positions
+  std::vector<std::vector<int>> faces;     // CCW triangles
+  std::vector<std::vector<int>> boundary_loops;  // vertex loops; the longest first (outer)
+};
+
+FormDiagram rectangle_grid(double x0, double y0, double x1, double y1, int nx, int ny);
+
+// spacing > 0: target edge length. Throws InputError when the domain is
+// degenerate or the result would have no triangle.
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing);
+
+// Boundary loops of a triangle mesh (edges used by exactly one face), each
+// oriented like its faces; the longest (in plan) first.
+std::vector<std::vector<int>> boundary_loops(const Eigen::MatrixX2d& vertices,
+                                             const std::vector<std::vector<int>>& faces);
+
+// Simple polygon helpers for domains.
+std::vector<Eigen::Vector2d> circle_polygon(const Eigen::Vector2d& center, double radius, int sides);
+
+}  // namespace voussoir

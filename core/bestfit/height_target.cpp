@@ -1,0 +1,226 @@
+#include "core/bestfit/height_target.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <muParser.h>
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/input_error.h"
+
+namespace voussoir {
+
+Eigen::VectorXd HeightTarget::heights(const Eigen::MatrixXd& points) const {
+  Eigen::VectorXd result(points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) result(i) = height(points(i, 0), points(i, 1));
+  return result;
+}
+
+namespace {
+
+class FormulaTarget : public HeightTarget {
+ public:
+  FormulaTarget(const std::string& formula, const std::string& source) : formula_(formula) {
+    try {
+      parser_.DefineVar("x", &x_);
+      parser_.DefineVar("y", &y_);
+      parser_.DefineConst("pi", M_PI);
+      parser_.DefineFun("atan2", static_cast<double (*)(double, double)>(std::atan2));
+      parser_.DefineFun("hypot", static_cast<double (*)(double, double)>(std::hypot));
+      parser_.SetExpr(formula);
+      x_ = 0.1234;
+      y_ = 0.4321;
+      parser_.Eval();  // parses, so that errors surface here and not mid-solve
+    } catch (const mu::Parser::exception_type& error) {
+      throw InputError(source, "bestfit.target.formula", "does not parse: " + error.GetMsg(),
+                       "write H(x, y) in muparser syntax, e.g. \"0.3*(1 - x^2 - y^2)\"");
+    }
+  }
+  double height(double x, double y) const override {
+    x_ = x;
+    y_ = y;
+    return parser_.Eval();
+  }
+  std::string description() const override { return "formula " + formula_; }
+
+ private:
+  std::string formula_;
+  mutable double x_ = 0, y_ = 0;
+  mutable mu::Parser parser_;
+};
+
+// Barycentric lookup through a uniform grid of plan buckets.
+class MeshTarget : public HeightTarget {
+ public:
+  MeshTarget(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles, const std::string& source)
+      : vertices_(vertices), triangles_(triangles), source_(source) {
+    if (triangles.rows() == 0) throw InputError(source, "", "the target mesh has no triangles", "give a mesh");
+    lower_ = vertices.leftCols<2>().colwise().minCoeff().transpose();
+    upper_ = vertices.leftCols<2>().colwise().maxCoeff().transpose();
+    const double extent = std::max((upper_ - lower_).maxCoeff(), 1e-12);
+    const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(triangles.rows()))));
+    cell_ = extent / side * 1.0000001;
+    columns_ = static_cast<int>((upper_.x() - lower_.x()) / cell_) + 1;
+    rows_ = static_cast<int>((upper_.y() - lower_.y()) / cell_) + 1;
+    buckets_.assign(static_cast<size_t>(columns_ * rows_), {});
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
+      Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d p = vertices.row(triangles(t, k)).head<2>().transpose();
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      const double area = signed_area(t);
+      if (!(std::abs(area) > 1e-14 * extent * extent))
+        throw InputError(source, "triangle " + std::to_string(t), "is degenerate in plan",
+                         "the target mesh must be a height field: no vertical or flat-in-plan triangles");
+      for (int r = cell_row(lo.y()); r <= cell_row(hi.y()); ++r)
+        for (int c = cell_column(lo.x()); c <= cell_column(hi.x()); ++c)
+          buckets_[static_cast<size_t>(r * columns_ + c)].push_back(static_cast<int>(t));
+    }
+  }
+
+  double height(double x, double y) const override {
+    const Eigen::Vector2d p(x, y);
+    // Inside some triangle: barycentric interpolation.
+    for (int t : buckets_[static_cast<size_t>(cell_row(y) * columns_ + cell_column(x))]) {
+      Eigen::Vector3d b;
+      if (barycentric(t, p, b) && b.minCoeff() >= -1e-12) return interpolate(t, b);
+    }
+    // Outside: the closest point of the footprint (brute force, rare).
+    double best_distance = std::numeric_limits<double>::infinity(), best_height = 0;
+    for (Eigen::Index t = 0; t < triangles_.rows(); ++t) {
+      Eigen::Vector3d b;
+      barycentric(static_cast<int>(t), p, b);
+      b = b.cwiseMax(0.0);
+      b /= b.sum();
+      // Project onto the triangle: try its edges for an accurate closest point.
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d a = corner(t, k), c = corner(t, (k + 1) % 3);
+        const double s = std::clamp((p - a).dot(c - a) / std::max((c - a).squaredNorm(), 1e-300), 0.0, 1.0);
+        const Eigen::Vector2d q = a + s * (c - a);
+        const double distance = (p - q).norm();
+        if (distance < best_distance) {
+          best_distance = distance;
+          best_height = (1 - s) * vertices_(triangles_(t, k), 2) + s * vertices_(triangles_(t, (k + 1) % 3), 2);
+        }
+      }
+    }
+    return best_height;
+  }
+  std::string description() const override { return "mesh " + source_; }
+
+ private:
+  Eigen::Vector2d corner(Eigen::Index t, int k) const { return vertices_.row(triangles_(t, k)).head<2>().transpose(); }
+  double signed_area(Eigen::Index t) const {
+    const Eigen::Vector2d a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+    return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+  }
+  bool barycentric(Eigen::Index t, const Eigen::Vector2d& p, Eigen::Vector3d& b) const {
+    const Eigen::Vector2d a = corner(t, 0), v1 = corner(t, 1) - a, v2 = corner(t, 2) - a, d = p - a;
+    const double det = v1.x() * v2.y() - v1.y() * v2.x();
+    if (det == 0) return false;
+    b(1) = (d.x() * v2.y() - d.y() * v2.x()) / det;
+    b(2) = (v1.x() * d.y() - v1.y() * d.x()) / det;
+    b(0) = 1 - b(1) - b(2);
+    return true;
+  }
+  double interpolate(int t, const Eigen::Vector3d& b) const {
+    return b(0) * vertices_(triangles_(t, 0), 2) + b(1) * vertices_(triangles_(t, 1), 2) +
+           b(2) * vertices_(triangles_(t, 2), 2);
+  }
+  int cell_column(double x) const { return std::clamp(static_cast<int>((x - lower_.x()) / cell_), 0, columns_ - 1); }
+  int cell_row(double y) const { return std::clamp(static_cast<int>((y - lower_.y()) / cell_), 0, rows_ - 1); }
+
+  Eigen::MatrixX3d vertices_;
+  Eigen::MatrixX3i triangles_;
+  std::string source_;
+  Eigen::Vector2d lower_, upper_;
+  double cell_ = 1;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::vector<int>> buckets_;
+};
+
+class ImageTarget : public HeightTarget {
+ public:
+  ImageTarget(const std::string& path, const Eigen::Vector4d& extent, double height_scale, double height_offset)
+      : path_(path), extent_(extent), scale_(height_scale), offset_(height_offset) {
+    int channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &width_, &height_, &channels, 1);
+    if (!data)
+      throw InputError(path, "", std::string("cannot be read as an image (") + stbi_failure_reason() + ")",
+                       "give a grayscale PNG heightmap");
+    pixels_.assign(data, data + static_cast<size_t>(width_) * height_);
+    stbi_image_free(data);
+    if (!(extent(2) > extent(0) && extent(3) > extent(1)))
+      throw InputError(path, "bestfit.target.extent", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0",
+                       "give the plan rectangle the image covers");
+  }
+  double height(double x, double y) const override {
+    // Pixel centres at (i + 0.5) / width across the extent; row 0 at y1 (top).
+    const double u = std::clamp((x - extent_(0)) / (extent_(2) - extent_(0)) * width_ - 0.5, 0.0, width_ - 1.0);
+    const double v = std::clamp((extent_(3) - y) / (extent_(3) - extent_(1)) * height_ - 0.5, 0.0, height_ - 1.0);
+    const int i0 = std::min(static_cast<int>(u), width_ - 1), j0 = std::min(static_cast<int>(v), height_ - 1);
+    const int i1 = std::min(i0 + 1, width_ - 1), j1 = std::min(j0 + 1, height_ - 1);
+    const double s = u - i0, t = v - j0;
+    auto gray = [&](int i, int j) { return pixels_[static_cast<size_t>(j) * width_ + i] / 255.0; };
+    const double value = (1 - s) * (1 - t) * gray(i0, j0) + s * (1 - t) * gray(i1, j0) + (1 - s) * t * gray(i0, j1) +
+                         s * t * gray(i1, j1);
+    return offset_ + scale_ * value;
+  }
+  std::string description() const override { return "image " + path_; }
+
+ private:
+  std::string path_;
+  Eigen::Vector4d extent_;
+  double scale_, offset_;
+  int width_ = 0, height_ = 0;
+  std::vector<unsigned char> pixels_;
+};
+
+}  // namespace
+
+std::unique_ptr<HeightTarget> make_formula_target(const std::string& formula, const std::string& source) {
+  return std::make_unique<FormulaTarget>(formula, source);
+}
+
+std::unique_ptr<HeightTarget> make_mesh_target(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles,
+                                               const std::string& source) {
+  return std::make_unique<MeshTarget>(vertices, triangles, source);
+}
+
+void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles) {
+  OpenMesh::PolyMesh_ArrayKernelT<> mesh;
+  if (!OpenMesh::IO::read_mesh(mesh, path))
+    throw InputError(path, "", "cannot be read as a mesh (OBJ, PLY or OFF)", "check the path and the format");
+  vertices.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
+  for (const auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    vertices.row(v.idx()) << p[0], p[1], p[2];
+  }
+  std::vector<Eigen::Vector3i> corners;
+  for (const auto f : mesh.faces()) {
+    std::vector<int> polygon;
+    for (const auto v : mesh.fv_range(f)) polygon.push_back(v.idx());
+    for (size_t k = 1; k + 1 < polygon.size(); ++k) corners.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
+  }
+  triangles.resize(static_cast<Eigen::Index>(corners.size()), 3);
+  for (size_t t = 0; t < corners.size(); ++t) triangles.row(static_cast<Eigen::Index>(t)) = corners[t].transpose();
+}
+
+std::unique_ptr<HeightTarget> make_mesh_file_target(const std::string& path) {
+  Eigen::MatrixX3d vertices;
+  Eigen::MatrixX3i triangles;
+  read_height_field_mesh(path, vertices, triangles);
+  return make_mesh_target(vertices, triangles, path);
+}
+
+std::unique_ptr<HeightTarget> make_image_target(const std::string& png_path, const Eigen::Vector4d& extent,
+                                                double height_scale, double height_offset) {
+  return std::make_unique<ImageTarget>(png_path, extent, height_scale, height_offset);
+}
+
+}  // namespace voussoir

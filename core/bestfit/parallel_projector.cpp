@@ -1,0 +1,112 @@
+#include "core/bestfit/parallel_projector.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <vector>
+
+namespace voussoir {
+
+struct ParallelProjector::Impl {
+  int num_dual = 0;
+  int num_edges = 0;
+  std::vector<int> form_edges, form_tail, form_head;  // per edge of Gamma
+  std::vector<Eigen::Vector2d> scaled_edge;          // e_e / |e_e|^2
+  // Constraint rows: a_k . (dV*_head - dV*_tail) = 0.
+  std::vector<int> tail, head;
+  std::vector<Eigen::Vector2d> row_vector;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factorisation;
+  bool empty = true;
+
+  Eigen::VectorXd apply(const Eigen::MatrixX2d& field) const {  // P g
+    Eigen::VectorXd result(static_cast<Eigen::Index>(tail.size()));
+    for (size_t k = 0; k < tail.size(); ++k)
+      result(static_cast<Eigen::Index>(k)) = row_vector[k].dot((field.row(head[k]) - field.row(tail[k])).transpose());
+    return result;
+  }
+  Eigen::MatrixX2d apply_transpose(const Eigen::VectorXd& values) const {  // P^T u
+    Eigen::MatrixX2d result = Eigen::MatrixX2d::Zero(num_dual, 2);
+    for (size_t k = 0; k < tail.size(); ++k) {
+      const Eigen::RowVector2d contribution = values(static_cast<Eigen::Index>(k)) * row_vector[k].transpose();
+      result.row(head[k]) += contribution;
+      result.row(tail[k]) -= contribution;
+    }
+    return result;
+  }
+};
+
+ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan,
+                                     const Eigen::MatrixX2i& edges, const std::vector<bool>& held_densities)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.num_dual = topology.num_dual_vertices();
+  s.num_edges = static_cast<int>(edges.rows());
+  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
+    if (!topology.in_form[e]) continue;
+    const Eigen::Vector2d form = (plan.row(edges(e, 1)) - plan.row(edges(e, 0))).transpose();
+    const int t = topology.dual_edges(e, 0), h = topology.dual_edges(e, 1);
+    s.form_edges.push_back(static_cast<int>(e));
+    s.form_tail.push_back(t);
+    s.form_head.push_back(h);
+    s.scaled_edge.push_back(form / form.squaredNorm());
+    s.tail.push_back(t);
+    s.head.push_back(h);
+    s.row_vector.emplace_back(Eigen::Vector2d(-form.y(), form.x()) / form.norm());  // stays parallel
+    if (!held_densities.empty() && held_densities[e]) {
+      s.tail.push_back(t);
+      s.head.push_back(h);
+      s.row_vector.push_back(form / form.norm());  // keeps its length: w_e held
+    }
+  }
+  const int m = static_cast<int>(s.tail.size());
+  if (m == 0) return;
+  // (P P^T)_{kl} = sum over shared dual vertices of +-a_k . a_l.
+  std::vector<std::vector<std::pair<int, double>>> rows_at_dual(static_cast<size_t>(s.num_dual));
+  for (int k = 0; k < m; ++k) {
+    rows_at_dual[s.head[k]].push_back({k, 1.0});
+    rows_at_dual[s.tail[k]].push_back({k, -1.0});
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (const auto& rows : rows_at_dual)
+    for (const auto& [k, sign_k] : rows)
+      for (const auto& [l, sign_l] : rows)
+        triplets.emplace_back(k, l, sign_k * sign_l * s.row_vector[k].dot(s.row_vector[l]));
+  for (int k = 0; k < m; ++k) triplets.emplace_back(k, k, 1e-12);  // rows can be dependent
+  Eigen::SparseMatrix<double> matrix(m, m);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());
+  s.factorisation.compute(matrix);
+  s.empty = false;
+}
+
+ParallelProjector::~ParallelProjector() = default;
+
+Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field) const {
+  const Impl& s = *impl_;
+  if (s.empty) return field;
+  const Eigen::VectorXd multipliers = s.factorisation.solve(s.apply(field));
+  Eigen::MatrixX2d result = field - s.apply_transpose(multipliers);
+  // Refinement steps against the regularisation.
+  for (int pass = 0; pass < 2; ++pass) result -= s.apply_transpose(s.factorisation.solve(s.apply(result)));
+  return result;
+}
+
+Eigen::MatrixX2d ParallelProjector::densities_transpose_times(const Eigen::VectorXd& density_gradient) const {
+  const Impl& s = *impl_;
+  Eigen::MatrixX2d result = Eigen::MatrixX2d::Zero(s.num_dual, 2);
+  for (size_t k = 0; k < s.form_edges.size(); ++k) {
+    const Eigen::RowVector2d contribution = density_gradient(s.form_edges[k]) * s.scaled_edge[k].transpose();
+    result.row(s.form_head[k]) += contribution;
+    result.row(s.form_tail[k]) -= contribution;
+  }
+  return result;
+}
+
+Eigen::VectorXd ParallelProjector::densities_times(const Eigen::MatrixX2d& dual_change) const {
+  const Impl& s = *impl_;
+  Eigen::VectorXd result = Eigen::VectorXd::Zero(s.num_edges);
+  for (size_t k = 0; k < s.form_edges.size(); ++k)
+    result(s.form_edges[k]) =
+        s.scaled_edge[k].dot((dual_change.row(s.form_head[k]) - dual_change.row(s.form_tail[k])).transpose());
+  return result;
+}
+
+}  // namespace voussoir

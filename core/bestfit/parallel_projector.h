@@ -1,0 +1,42 @@
+#pragma once
+// Moving Gamma* while it stays reciprocal to a fixed Gamma (Panozzo et al.
+// 2013 Sec. 5.2, Eq. 19: "Gamma*(w) is the reciprocal of Gamma(w)").
+// With Gamma fixed, every edge pair stays parallel exactly when the dual
+// positions move within the null space of the linear map
+//     P dV* = ( n_e . (dV*_head(e) - dV*_tail(e)) )_e,   n_e = unit normal of e_e,
+// and the force densities w_e = e*_e . e_e / |e_e|^2 (Lemma 1) are linear in
+// V*: w = B V*. So the reciprocity-constrained best-fit (Eq. 19) becomes an
+// unconstrained problem in the subspace null(P), and its gradient is the
+// projection of B^T grad_w f:
+//     Pi g = g - P^T (P P^T + eps I)^{-1} P g       (P P^T factorised once).
+// Edges flagged in `held_densities` also keep their force density (rows
+// e_e . (dV*_head - dV*_tail) = 0 join P): the active set of the bound w >= 0.
+// Vectors over V* are stored as #D by 2 matrices.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "core/bestfit/force_diagram.h"
+
+namespace voussoir {
+
+class ParallelProjector {
+ public:
+  ParallelProjector(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i& edges,
+                    const std::vector<bool>& held_densities = {});
+  ~ParallelProjector();
+
+  // Pi g for a #D by 2 field.
+  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field) const;
+  // B^T g_w: the gradient over V* of a function of w, from its #E gradient over w.
+  Eigen::MatrixX2d densities_transpose_times(const Eigen::VectorXd& density_gradient) const;
+  // B dV*: the change of w for a change of V* (0 off Gamma).
+  Eigen::VectorXd densities_times(const Eigen::MatrixX2d& dual_change) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace voussoir

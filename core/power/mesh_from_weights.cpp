@@ -1,0 +1,310 @@
+// Liu et al. 2013, Sec. 3.4 "Computing the 3D mesh", steps 1-5 (see the header).
+#include "core/power/mesh_from_weights.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "core/input_error.h"
+#include "core/power/boundary_conditions.h"
+#include "core/power/constrained_delaunay.h"
+#include "core/power/hodge_star.h"
+#include "core/power/locally_regular_triangulation.h"
+#include "core/power/locate_in_triangles.h"
+#include "core/power/power_diagram.h"
+#include "core/power/power_scene_fields.h"
+#include "core/power/regular_triangulation.h"
+
+namespace voussoir {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// When `topology` has the same edge set as `reference` (an editing loop whose
+// connectivity did not change), renumbers its edges into reference's order so
+// that the symbolic factorisation built for reference still applies.
+bool reorder_edges_like(TriangleEdgeTopology& topology, const Eigen::MatrixX2i& reference, int num_vertices) {
+  if (reference.rows() != topology.edges.rows()) return false;
+  if (reference == topology.edges) return true;
+  std::unordered_map<long long, int> index;
+  index.reserve(static_cast<size_t>(reference.rows()));
+  for (Eigen::Index e = 0; e < reference.rows(); ++e)
+    index.emplace(static_cast<long long>(reference(e, 0)) * num_vertices + reference(e, 1), static_cast<int>(e));
+  std::vector<int> new_index(static_cast<size_t>(topology.edges.rows()));
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    const auto it = index.find(static_cast<long long>(topology.edges(e, 0)) * num_vertices + topology.edges(e, 1));
+    if (it == index.end()) return false;
+    new_index[static_cast<size_t>(e)] = it->second;
+  }
+  TriangleEdgeTopology reordered = topology;
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    const int target = new_index[static_cast<size_t>(e)];
+    reordered.edges.row(target) = topology.edges.row(e);
+    reordered.edge_triangles.row(target) = topology.edge_triangles.row(e);
+    reordered.edge_opposite.row(target) = topology.edge_opposite.row(e);
+  }
+  for (Eigen::Index f = 0; f < topology.triangle_edges.rows(); ++f)
+    for (int c = 0; c < 3; ++c) reordered.triangle_edges(f, c) = new_index[static_cast<size_t>(topology.triangle_edges(f, c))];
+  topology = std::move(reordered);
+  return true;
+}
+
+}  // namespace
+
+MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeightsOptions& options) {
+  const auto start = Clock::now();
+  const std::string& source = options.source;
+  MeshFromWeightsResult result;
+  const int n = scene.num_vertices();
+  if (n < 3) throw InputError(source, "vertices", "at least three vertices are needed", "");
+  if (scene.weights.size() != n)
+    throw InputError(source, "weights", "expected " + std::to_string(n) + " weights (one per vertex), found " +
+                     std::to_string(scene.weights.size()), "give \"weights\" [w_i...] aligned with \"vertices\"");
+  if (options.load_density_over_power_cell_area <= 0 && scene.loads.size() != n)
+    throw InputError(source, "loads", "expected " + std::to_string(n) + " loads, found " + std::to_string(scene.loads.size()),
+                     "give \"loads\", or a load density over the power-cell area (--load-density)");
+  if (scene.supports.empty()) throw InputError(source, "supports", "no supported vertex", "support the boundary");
+
+  const Eigen::MatrixX2d V = scene.vertices.leftCols<2>();
+  Eigen::VectorXd w = scene.weights;
+  apply_segment_tuples(scene, V, w, source);
+  if (!w.allFinite()) throw InputError(source, "weights", "weights must be finite numbers", "");
+  const PlanDomain domain = read_plan_domain(scene, source);
+
+  // Steps 1-2: the (locally) regular triangulation.
+  const auto triangulation_start = Clock::now();
+  TriangleEdgeTopology topology;
+  std::vector<int> hidden_containing;
+  std::vector<int> spatial_order;
+  const bool convex_hole_free = domain.holes.empty() && (domain.outer.empty() || loop_is_convex(V, domain.outer));
+  if (options.initial_triangles.rows() == 0 && convex_hole_free && !options.always_flip) {
+    RegularTriangulationOptions regular_options;
+    regular_options.build_topology = true;
+    RegularTriangulationResult regular = regular_triangulation(V, w, regular_options);
+    if (!regular.success) {
+      result.message = "regular triangulation: " + regular.message;
+      return result;
+    }
+    result.triangles = std::move(regular.triangles);
+    result.hidden_vertices = std::move(regular.hidden_vertices);
+    hidden_containing = std::move(regular.hidden_containing_triangles);
+    topology = std::move(regular.topology);
+    spatial_order = std::move(regular.spatial_order);
+    result.triangulation_method = "cgal_regular";
+  } else {
+    Eigen::MatrixX3i initial = options.initial_triangles;
+    result.triangulation_method = "initial_flips";
+    if (initial.rows() == 0) {
+      const ConstrainedDelaunayResult delaunay = constrained_delaunay(V, domain.outer, domain.holes);
+      if (!delaunay.success) throw InputError(source, "boundary", delaunay.message, "fix the boundary polylines");
+      if (!delaunay.uncovered_vertices.empty()) {
+        const int v = delaunay.uncovered_vertices.front();
+        throw InputError(source, "vertices[" + std::to_string(v) + "]",
+                         "vertex " + std::to_string(v) + " lies outside the domain (outside \"boundary.outer\" or inside a hole)" +
+                             (delaunay.uncovered_vertices.size() > 1
+                                  ? ", and " + std::to_string(delaunay.uncovered_vertices.size() - 1) + " more"
+                                  : std::string()),
+                         "remove it or fix the boundary loops");
+      }
+      initial = delaunay.triangles;
+      result.triangulation_method = "constrained_delaunay_flips";
+    } else {
+      if (initial.minCoeff() < 0 || initial.maxCoeff() >= n)
+        throw InputError(source, "initial_triangles", "vertex index out of range", "use indices into \"vertices\"");
+      for (Eigen::Index f = 0; f < initial.rows(); ++f) {
+        const Eigen::Vector2d a = V.row(initial(f, 0)).transpose(), b = V.row(initial(f, 1)).transpose(),
+                              c = V.row(initial(f, 2)).transpose();
+        if (!(cross2(b - a, c - a) > 0))
+          throw InputError(source, "initial_triangles[" + std::to_string(f) + "]",
+                           "not counter-clockwise in plan (or degenerate)", "list its corners counter-clockwise");
+      }
+      try {
+        triangle_edge_topology(initial, n);
+      } catch (const std::invalid_argument& error) {
+        throw InputError(source, "initial_triangles", error.what(), "give a manifold, consistently oriented triangulation");
+      }
+    }
+    const LocallyRegularResult regular = locally_regular_triangulation(V, w, initial);
+    if (!regular.success) {
+      result.message = "edge flips: " + regular.message;
+      return result;
+    }
+    result.triangles = regular.triangles;
+    result.hidden_vertices = regular.hidden_vertices;
+    result.edge_flips = static_cast<int>(regular.edge_flips);
+  }
+  result.triangulation_seconds = seconds_since(triangulation_start);
+
+  // Step 3: weighted circumcentres, boundary segments, the power diagram.
+  try {
+    if (topology.edges.rows() == 0) topology = triangle_edge_topology(result.triangles, n);
+  } catch (const std::invalid_argument& error) {
+    result.message = std::string("triangulation: ") + error.what();
+    return result;
+  }
+  if (options.workspace && options.workspace->solver.analyzed())
+    reorder_edges_like(topology, options.workspace->edges, n);
+  std::vector<bool> supported = scene.supported_mask();
+  const BoundaryConditions conditions = boundary_conditions(V, w, topology, supported, source);
+  const PowerDiagram diagram = power_diagram(V, w, result.triangles, topology, &conditions);
+
+  // Step 4: force densities = Hodge stars (Eq. 5 inside; to (a_k, b_k) on segment edges).
+  result.edges = topology.edges;
+  result.force_densities = hodge_star_cotan(V, result.triangles, w, topology);
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
+    if (topology.is_boundary(e)) result.force_densities(e) = diagram.signed_dual_ratio(e);
+  const double largest = result.force_densities.size() ? result.force_densities.cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index e = 0; e < result.force_densities.size(); ++e)
+    if (result.force_densities(e) < -1e-10 * largest) result.non_regular_edges.push_back(static_cast<int>(e));
+
+  result.power_vertices = diagram.vertices;
+  result.power_edges = diagram.edges;
+  result.power_cell_areas = diagram.cell_areas;
+  result.closed_cells = diagram.closed;
+  for (const BoundarySegment& segment : conditions.segments)
+    result.segments.push_back({segment.vertices, segment.closed, segment.a, segment.b, segment.h, segment.plane_misfit});
+  result.max_segment_plane_misfit = conditions.max_plane_misfit;
+  for (int v = 0; v < n; ++v) {
+    if (conditions.kind[static_cast<size_t>(v)] == BoundaryVertexKind::Concave) result.concave_boundary_vertices.push_back(v);
+    if (conditions.kind[static_cast<size_t>(v)] == BoundaryVertexKind::Convex) result.convex_boundary_vertices.push_back(v);
+  }
+
+  // Loads: given, or density x power-cell area (closed cells).
+  if (options.load_density_over_power_cell_area > 0)
+    result.loads = options.load_density_over_power_cell_area * diagram.cell_areas;
+  else
+    result.loads = scene.loads;
+  for (int v : result.hidden_vertices) result.loads(v) = 0;  // a hidden vertex carries nothing
+
+  // Step 5: heights from vertical equilibrium. Hidden vertices have no edge:
+  // they are held like supports and get their lifted-triangle height after.
+  const auto solve_start = Clock::now();
+  std::vector<bool> held = supported;
+  for (int v : result.hidden_vertices) held[static_cast<size_t>(v)] = true;
+  Eigen::VectorXd heights = scene.vertices.col(2);
+  VerticalEquilibriumResult solved;
+  if (!options.workspace && spatial_order.size() + result.hidden_vertices.size() == static_cast<size_t>(n)) {
+    // One-shot solve of a large CGAL triangulation: number the unknowns in
+    // CGAL's spatial order (visible vertices first), which makes the
+    // fill-reducing ordering and the factorisation markedly more cache-friendly
+    // than the input's (often random) vertex order.
+    std::vector<int> renumbered(static_cast<size_t>(n));
+    std::vector<int> original = spatial_order;
+    original.insert(original.end(), result.hidden_vertices.begin(), result.hidden_vertices.end());
+    for (int k = 0; k < n; ++k) renumbered[static_cast<size_t>(original[static_cast<size_t>(k)])] = k;
+    Eigen::MatrixX2i edges(result.edges.rows(), 2);
+    for (Eigen::Index e = 0; e < edges.rows(); ++e)
+      edges.row(e) << renumbered[static_cast<size_t>(result.edges(e, 0))], renumbered[static_cast<size_t>(result.edges(e, 1))];
+    std::vector<bool> held_renumbered(static_cast<size_t>(n));
+    Eigen::VectorXd loads_renumbered(n), heights_renumbered(n);
+    for (int k = 0; k < n; ++k) {
+      const int v = original[static_cast<size_t>(k)];
+      held_renumbered[static_cast<size_t>(k)] = held[static_cast<size_t>(v)];
+      loads_renumbered(k) = result.loads(v);
+      heights_renumbered(k) = heights(v);
+    }
+    VerticalEquilibriumSolver solver;
+    solver.analyze(n, edges, held_renumbered);
+    solved = solver.solve(result.force_densities, loads_renumbered, heights_renumbered);
+    if (solved.success) {
+      const Eigen::VectorXd permuted = solved.heights;
+      for (int k = 0; k < n; ++k) solved.heights(original[static_cast<size_t>(k)]) = permuted(k);
+    }
+  } else {
+    MeshFromWeightsWorkspace local_workspace;
+    MeshFromWeightsWorkspace& workspace = options.workspace ? *options.workspace : local_workspace;
+    result.reused_symbolic_factorisation = workspace.solver.analyzed() && workspace.supported == held &&
+                                           workspace.edges.rows() == result.edges.rows() && workspace.edges == result.edges;
+    if (!result.reused_symbolic_factorisation) {
+      workspace.solver.analyze(n, result.edges, held);
+      workspace.edges = result.edges;
+      workspace.supported = held;
+    }
+    solved = workspace.solver.solve(result.force_densities, result.loads, heights);
+  }
+  result.solve_seconds = seconds_since(solve_start);
+  if (!solved.success) {
+    result.message = "vertical equilibrium: " + solved.message +
+                     (result.non_regular_edges.empty() ? std::string()
+                                                      : " (" + std::to_string(result.non_regular_edges.size()) +
+                                                            " edges have a negative Hodge star)");
+    result.seconds = seconds_since(start);
+    return result;
+  }
+  result.heights = solved.heights;
+  result.max_relative_residual = solved.max_relative_residual;
+
+  std::vector<int> unknown;  // hidden vertices CGAL did not place (duplicates), or all of them on the flip path
+  for (size_t k = 0; k < result.hidden_vertices.size(); ++k)
+    if (k >= hidden_containing.size() || hidden_containing[k] < 0) unknown.push_back(result.hidden_vertices[k]);
+  const std::vector<int> located = locate_in_triangles(V, result.triangles, unknown);
+  std::vector<int> containing(result.hidden_vertices.size(), -1);
+  for (size_t k = 0, u = 0; k < result.hidden_vertices.size(); ++k)
+    containing[k] = (k < hidden_containing.size() && hidden_containing[k] >= 0) ? hidden_containing[k] : located[u++];
+  for (size_t k = 0; k < containing.size(); ++k) {
+    const int v = result.hidden_vertices[k], f = containing[k];
+    if (supported[static_cast<size_t>(v)]) continue;  // a hidden support keeps its given height
+    if (f < 0) {
+      result.heights(v) = 0;  // outside every triangle (overlapping input): no height, kept finite
+      continue;
+    }
+    const Eigen::Vector2d p = V.row(v).transpose(), a = V.row(result.triangles(f, 0)).transpose(),
+                          b = V.row(result.triangles(f, 1)).transpose(), c = V.row(result.triangles(f, 2)).transpose();
+    const double area = cross2(b - a, c - a);
+    const double la = cross2(b - p, c - p) / area, lb = cross2(c - p, a - p) / area, lc = 1 - la - lb;
+    result.heights(v) = la * result.heights(result.triangles(f, 0)) + lb * result.heights(result.triangles(f, 1)) +
+                        lc * result.heights(result.triangles(f, 2));
+  }
+  result.weights = w;
+  result.success = true;
+  result.seconds = seconds_since(start);
+  return result;
+}
+
+void store_mesh_from_weights(const MeshFromWeightsResult& result, Scene& scene) {
+  scene.faces.clear();
+  scene.faces.reserve(static_cast<size_t>(result.triangles.rows()));
+  for (Eigen::Index f = 0; f < result.triangles.rows(); ++f)
+    scene.faces.push_back({result.triangles(f, 0), result.triangles(f, 1), result.triangles(f, 2)});
+  scene.edges = result.edges;
+  scene.edges_from_file = true;  // written, so that force_densities stay aligned
+  scene.force_densities = result.force_densities.cwiseMax(0.0);
+  if (result.heights.size() == scene.num_vertices()) scene.vertices.col(2) = result.heights;
+  if (result.loads.size() == scene.num_vertices()) scene.loads = result.loads;
+  if (result.weights.size() == scene.num_vertices()) scene.weights = result.weights;
+
+  nlohmann::json vertices = nlohmann::json::array(), edges = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < result.power_vertices.rows(); ++k)  // rotated by +90 degrees: (x, y) -> (-y, x)
+    vertices.push_back({-result.power_vertices(k, 1), result.power_vertices(k, 0)});
+  for (Eigen::Index e = 0; e < result.power_edges.rows(); ++e)
+    edges.push_back({result.power_edges(e, 0), result.power_edges(e, 1)});
+  scene.extra["force_diagram"] = {{"vertices", vertices}, {"edges", edges}};
+
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& segment : result.segments)
+    segments.push_back({{"vertices", segment.vertices}, {"a", segment.a}, {"b", segment.b}, {"h", segment.h},
+                        {"closed", segment.closed}, {"plane_misfit", segment.plane_misfit},
+                        {"fitted", true}});
+  scene.extra["segments"] = segments;
+
+  nlohmann::json& report = scene.report;
+  report["command"] = "from-weights";
+  report["hidden_vertices"] = result.hidden_vertices;
+  report["non_regular_edges"] = result.non_regular_edges;
+  report["max_relative_residual"] = result.max_relative_residual;
+  report["edge_flips"] = result.edge_flips;
+  report["seconds"] = result.seconds;
+  report["triangulation_method"] = result.triangulation_method;
+  report["triangulation_seconds"] = result.triangulation_seconds;
+  report["solve_seconds"] = result.solve_seconds;
+  report["max_segment_plane_misfit"] = result.max_segment_plane_misfit;
+  report["concave_boundary_vertices"] = result.concave_boundary_vertices;
+  report["num_triangles"] = result.triangles.rows();
+  report["num_edges"] = result.edges.rows();
+}
+
+}  // namespace voussoir

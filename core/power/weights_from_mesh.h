@@ -1,0 +1,114 @@
+#pragma once
+// Power weights that fit a given self-supporting mesh (Liu et al. 2013,
+// Sec. 3.4 "Computing power weights from a self-supporting mesh", Eq. 15):
+//
+//   min_W  sum_{unsupported i} ( sum_{j ~ i} star_ij(W) (z_i - z_j) - F_i )^2
+//   s.t.   star_ij(W) >= 0 on every interior edge,
+//
+// with star(W) = star0 + J W the Hodge star of Eq. 5 (affine in W), so this
+// is a convex QP. Horizontal equilibrium holds by construction (the power
+// cells close); the objective is the vertical disequilibrium, and the
+// inequalities keep the input triangulation regular for the fitted weights.
+//
+// Solver: an augmented-Lagrangian outer loop (multipliers of the star
+// inequalities, growing penalty). Each update minimises the piecewise-
+// quadratic augmented objective by semismooth Newton steps: the set of
+// edges whose penalty term is on is frozen, Ceres (Levenberg-Marquardt,
+// sparse normal Cholesky) solves the resulting linear least-squares
+// problem, an exact line search on the true (convex, piecewise-quadratic)
+// objective sets the step length, and the set is refrozen until a full step leaves it unchanged. The constraint is
+// enforced with a tiny margin, star >= margin_scale * margin, so that
+// round-off never leaves a negative Hodge star in the result.
+//
+// Gauge: star is unchanged by W -> W + a + b.p (a shift of the weights and
+// a translation of the power diagram), so besides the one fixed weight of
+// the paper, two more vertices (non-collinear with it) keep their initial
+// weights; this changes neither the objective nor the constraints.
+//
+// Scope: every unsupported vertex must be interior (its incident edges all
+// have two triangles); vertices in no triangle (hidden) are left out. Unsupported boundary vertices need segment tuples
+// (Sec. 3.4, boundary conditions), which this fit does not handle; they are
+// rejected with an InputError naming the vertex. Supported vertices may lie
+// anywhere, including around holes.
+//
+// Inputs
+//   vertices  #V by 3 (x, y plan; z the mesh heights)
+//   F         #F by 3 CCW triangles (the triangulation to keep)
+//   supported #V flags
+//   loads     #V vertical loads F_i (positive downward), read at unsupported vertices
+// Outputs: #V weights, the #E Hodge stars (aligned with triangle_edge_topology(F).edges)
+// and the report below.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace voussoir {
+
+struct WeightsFromMeshOptions {
+  int fixed_vertex = 0;              // its weight is fixed (shift invariance)
+  Eigen::VectorXd initial_weights;   // #V start (and values of the pinned vertices); empty: zeros
+  // Fitted stars satisfy star >= star_margin * force_density_scale, where
+  // force_density_scale = median over unsupported i of |F_i| / sum_j |z_i - z_j|.
+  double star_margin = 1e-8;
+  int max_outer_iterations = 60;     // augmented-Lagrangian updates
+  int max_newton_steps = 30;         // semismooth Newton steps (one Ceres solve each) per update
+  int max_ceres_iterations = 3;      // per Ceres solve (each is a linear least-squares problem)
+  // Proximal term (proximal_weight / 2) |u - u_previous|^2 on the scaled
+  // weights (see the .cpp): keeps each Ceres subproblem positive definite.
+  double proximal_weight = 1e-10;
+  double initial_penalty = 10;       // in the normalised units (loads / load scale, stars / star scale)
+  double penalty_growth = 10;
+  double max_penalty = 1e6;        // larger penalties only spoil the conditioning
+  // Stop when the worst violation of star >= margin is below this (in star
+  // scale units) and the objective changed by less than objective_tolerance
+  // (relative) in the last update.
+  double constraint_tolerance = 1e-10;  // 1% of the margin: stars stay >= 0.99 margin
+  double objective_tolerance = 1e-10;
+  // and the KKT stationarity |grad f - sum_e lambda_e grad g_e|, relative to
+  // the larger of the two gradients, is below this.
+  double kkt_tolerance = 1e-7;
+  bool verbose = false;              // print Ceres progress
+};
+
+struct WeightsFromMeshResult {
+  bool success = false;           // no negative star and the outer loop converged
+  std::string message;
+  Eigen::VectorXd weights;        // #V
+  Eigen::MatrixX2i edges;         // #E by 2 (triangle_edge_topology(F).edges)
+  Eigen::VectorXd hodge_stars;    // #E Eq. 5 with the fitted weights (force densities)
+  std::vector<bool> constrained;  // #E: interior edges (the ones with star >= 0 imposed)
+  std::vector<int> pinned_vertices;  // fixed_vertex and the two gauge vertices
+  // Vertices in no triangle (hidden vertices): not fitted; when inside a
+  // triangle their weight is set to keep them hidden (lifted point 1% of the
+  // mean squared edge length above that triangle's lifted plane).
+  std::vector<int> excluded_vertices;
+  double objective = 0;           // sum_i residual_i^2, in load units squared
+  double relative_objective = 0;  // objective / sum_i F_i^2
+  double max_equilibrium_residual = 0;           // max_i |residual_i|
+  double max_relative_equilibrium_residual = 0;  // max_i |residual_i| / max_i |F_i|
+  double constraint_violation = 0;  // max_e max(0, -star_e) over constrained edges
+  double min_hodge_star = 0;        // min_e star_e over constrained edges
+  double force_density_scale = 0;   // see WeightsFromMeshOptions::star_margin
+  double kkt_residual = 0;          // relative KKT stationarity at the last update
+  int num_active_edges = 0;         // constrained edges at the margin (positive multiplier)
+  int outer_iterations = 0;
+  int newton_steps = 0;             // Ceres solves, summed over updates
+  int inner_iterations = 0;         // Ceres iterations, summed
+  double final_penalty = 0;
+  double seconds = 0;
+};
+
+// Throws InputError for bad input (sizes, indices, orientation, an
+// unsupported boundary vertex, no unsupported vertex, collinear plan).
+WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& F,
+                                        const std::vector<bool>& supported, const Eigen::VectorXd& loads,
+                                        const WeightsFromMeshOptions& options = {});
+
+// The objective of the QP for given weights (sum_i residual_i^2), computed
+// directly from Eq. 5; used by the tests and the report.
+double weights_from_mesh_objective(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& F,
+                                   const std::vector<bool>& supported, const Eigen::VectorXd& loads,
+                                   const Eigen::VectorXd& weights);
+
+}  // namespace voussoir

@@ -1,0 +1,333 @@
+#include "core/power/weights_from_reciprocal.h"
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseQR>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "core/input_error.h"
+
+namespace voussoir {
+namespace {
+
+const char* kSource = "weights_from_reciprocal";
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Every interior edge incident to each vertex.
+std::vector<std::vector<int>> incident_interior_edges(const TriangleEdgeTopology& topology, int num_vertices) {
+  std::vector<std::vector<int>> incident(num_vertices);
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    if (topology.is_boundary(e)) continue;
+    incident[topology.edges(e, 0)].push_back(static_cast<int>(e));
+    incident[topology.edges(e, 1)].push_back(static_cast<int>(e));
+  }
+  return incident;
+}
+
+std::vector<bool> boundary_vertex_mask(const TriangleEdgeTopology& topology, int num_vertices) {
+  std::vector<bool> on_boundary(num_vertices, false);
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
+    if (topology.is_boundary(e)) on_boundary[topology.edges(e, 0)] = on_boundary[topology.edges(e, 1)] = true;
+  return on_boundary;
+}
+
+// Throws InputError unless F triangulates a convex disk using every vertex.
+void check_convex_disk(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const TriangleEdgeTopology& topology) {
+  const int num_vertices = static_cast<int>(V.rows());
+  std::vector<int> used(num_vertices, 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) used[F(f, c)] = 1;
+  for (int v = 0; v < num_vertices; ++v)
+    if (!used[v])
+      throw InputError(kSource, "vertices[" + std::to_string(v) + "]", "the vertex is in no triangle",
+                       "triangulate every vertex (the extended primal diagram covers the whole plan)");
+  // Boundary edges oriented with the interior on their left: next[a] = b.
+  std::vector<int> next(num_vertices, -1), previous(num_vertices, -1);
+  int num_boundary_edges = 0;
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    if (!topology.is_boundary(e)) continue;
+    ++num_boundary_edges;
+    int a = topology.edges(e, 0), b = topology.edges(e, 1);
+    if (topology.edge_triangles(e, 0) < 0) std::swap(a, b);
+    if (next[a] >= 0 || previous[b] >= 0)
+      throw InputError(kSource, "vertices[" + std::to_string(a) + "]",
+                       "the boundary touches itself at this vertex (not a disk)",
+                       "extend the primal diagram to a convex, hole-free triangulation");
+    next[a] = b;
+    previous[b] = a;
+  }
+  // One boundary loop (no holes): Euler V - E + F = 1 and a single cycle.
+  if (num_vertices - topology.edges.rows() + F.rows() != 1)
+    throw InputError(kSource, "faces", "the triangulation is not a disk (it has holes or several parts)",
+                     "triangulate the holes with added edges of force density 0");
+  int start = -1;
+  for (int v = 0; v < num_vertices && start < 0; ++v)
+    if (next[v] >= 0) start = v;
+  int loop_length = 0;
+  for (int v = start; loop_length <= num_boundary_edges; v = next[v]) {
+    ++loop_length;
+    if (next[v] == start) break;
+  }
+  if (loop_length != num_boundary_edges)
+    throw InputError(kSource, "faces", "the boundary has several loops (the triangulation has holes)",
+                     "triangulate the holes with added edges of force density 0");
+  for (int v = 0; v < num_vertices; ++v) {
+    if (next[v] < 0) continue;
+    const Eigen::Vector2d in = V.row(v) - V.row(previous[v]), out = V.row(next[v]) - V.row(v);
+    if (cross2(in, out) < -1e-12 * in.norm() * out.norm())
+      throw InputError(kSource, "vertices[" + std::to_string(v) + "]", "the boundary is concave at this vertex",
+                       "extend the primal diagram to its convex hull with added edges of force density 0");
+  }
+}
+
+}  // namespace
+
+bool closure_rule_removed_edges(const Eigen::MatrixX2d& V, const TriangleEdgeTopology& topology,
+                                std::vector<int>& removed_edges, std::vector<int>& removed_by) {
+  const int num_vertices = static_cast<int>(V.rows());
+  const std::vector<std::vector<int>> incident = incident_interior_edges(topology, num_vertices);
+  const std::vector<bool> on_boundary = boundary_vertex_mask(topology, num_vertices);
+  std::vector<int> owner(topology.edges.rows(), -1);  // the tag: which vertex removed the edge
+  std::vector<std::vector<int>> owned(num_vertices);
+
+  auto direction = [&](int e) -> Eigen::Vector2d {
+    return (V.row(topology.edges(e, 1)) - V.row(topology.edges(e, 0))).transpose();
+  };
+  // Two edges at one vertex may be removed together only if not parallel
+  // (the closure condition decomposes along two independent directions).
+  auto compatible = [&](int v, int e) {
+    for (int other : owned[v]) {
+      const Eigen::Vector2d a = direction(other), b = direction(e);
+      if (std::abs(cross2(a, b)) <= 1e-9 * a.norm() * b.norm()) return false;
+    }
+    return true;
+  };
+  std::vector<int> visited(num_vertices, -1);
+  int round = 0;
+  // Find one more edge for v: a free one, or one a neighbour gives up after
+  // finding a replacement (augmenting path).
+  std::function<bool(int)> take_one = [&](int v) -> bool {
+    for (int e : incident[v])
+      if (owner[e] < 0 && compatible(v, e)) {
+        owner[e] = v;
+        owned[v].push_back(e);
+        return true;
+      }
+    for (int e : incident[v]) {
+      const int u = owner[e];
+      if (u < 0 || u == v || visited[u] == round || !compatible(v, e)) continue;
+      visited[u] = round;
+      auto& list = owned[u];
+      list.erase(std::find(list.begin(), list.end(), e));
+      owner[e] = v;  // reserved for v while u looks elsewhere
+      if (take_one(u)) {
+        owned[v].push_back(e);
+        return true;
+      }
+      owner[e] = u;
+      list.push_back(e);
+    }
+    return false;
+  };
+  for (int v = 0; v < num_vertices; ++v) {
+    if (on_boundary[v]) continue;
+    while (owned[v].size() < 2) {
+      ++round;
+      visited[v] = round;
+      if (!take_one(v)) return false;
+    }
+  }
+  removed_edges.clear();
+  removed_by.clear();
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
+    if (owner[e] >= 0) {
+      removed_edges.push_back(static_cast<int>(e));
+      removed_by.push_back(owner[e]);
+    }
+  return true;
+}
+
+Eigen::SparseMatrix<double> selected_hodge_star_system(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                                       const TriangleEdgeTopology& topology,
+                                                       const std::vector<int>& selected_edges, int fixed_vertex,
+                                                       std::vector<int>* column_vertex) {
+  const int num_vertices = static_cast<int>(V.rows());
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> jacobian = hodge_star_weight_jacobian(V, F, topology);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (size_t row = 0; row < selected_edges.size(); ++row)
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(jacobian, selected_edges[row]); it; ++it)
+      if (it.col() != fixed_vertex)
+        entries.emplace_back(static_cast<int>(row), it.col() < fixed_vertex ? it.col() : it.col() - 1, it.value());
+  Eigen::SparseMatrix<double> system(static_cast<Eigen::Index>(selected_edges.size()), num_vertices - 1);
+  system.setFromTriplets(entries.begin(), entries.end());
+  if (column_vertex) {
+    column_vertex->clear();
+    for (int v = 0; v < num_vertices; ++v)
+      if (v != fixed_vertex) column_vertex->push_back(v);
+  }
+  return system;
+}
+
+WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                                    const Eigen::VectorXd& force_densities,
+                                                    const WeightsFromReciprocalOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  WeightsFromReciprocalResult result;
+  const int num_vertices = static_cast<int>(V.rows());
+  if (num_vertices < 3 || F.rows() < 1)
+    throw InputError(kSource, "faces", "fewer than 3 vertices or no triangle", "give a triangulated plan");
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (F(f, c) < 0 || F(f, c) >= num_vertices)
+        throw InputError(kSource, "faces[" + std::to_string(f) + "]", "vertex index out of range", "");
+  TriangleEdgeTopology topology;
+  try {
+    topology = triangle_edge_topology(F, num_vertices);
+  } catch (const std::invalid_argument& error) {
+    throw InputError(kSource, "faces", error.what(), "give consistently counter-clockwise triangles");
+  }
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector2d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    const double doubled_area = cross2(b - a, c - a);
+    if (!(doubled_area > 1e-14 * std::max((b - a).squaredNorm(), (c - a).squaredNorm())))
+      throw InputError(kSource, "faces[" + std::to_string(f) + "]", "the triangle is degenerate or clockwise",
+                       "give non-degenerate counter-clockwise triangles");
+  }
+  check_convex_disk(V, F, topology);
+  if (force_densities.size() != topology.edges.rows())
+    throw InputError(kSource, "force_densities",
+                     "has " + std::to_string(force_densities.size()) + " values for " +
+                         std::to_string(topology.edges.rows()) + " edges",
+                     "give one value per edge of triangle_edge_topology(F)");
+  if (!force_densities.allFinite())
+    throw InputError(kSource, "force_densities", "not all finite", "");
+  if (options.fixed_vertex < 0 || options.fixed_vertex >= num_vertices)
+    throw InputError(kSource, "fixed_vertex", "out of range", "");
+  if (options.fixed_triangle < 0 || options.fixed_triangle >= F.rows())
+    throw InputError(kSource, "fixed_triangle", "out of range", "");
+
+  // Step 1: the closure rule with edge tagging.
+  if (!closure_rule_removed_edges(V, topology, result.removed_edges, result.removed_by)) {
+    result.message = "the closure rule found no two free non-parallel edges for some interior vertex";
+    return result;
+  }
+  std::vector<bool> removed(topology.edges.rows(), false);
+  for (int e : result.removed_edges) removed[e] = true;
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
+    if (!topology.is_boundary(e) && !removed[e]) result.selected_edges.push_back(static_cast<int>(e));
+
+  // Step 2: star_e(w) = r_e on the selected edges, the fixed weight moved to
+  // the right-hand side, and two rows pinning one weighted circumcentre.
+  const Eigen::VectorXd star0 = hodge_star_cotan(V, F, Eigen::VectorXd::Zero(num_vertices), topology);
+  std::vector<int> column_vertex;
+  const Eigen::SparseMatrix<double> star_rows =
+      selected_hodge_star_system(V, F, topology, result.selected_edges, options.fixed_vertex, &column_vertex);
+  const Eigen::SparseMatrix<double> jacobian = hodge_star_weight_jacobian(V, F, topology);
+  const Eigen::VectorXd fixed_column = jacobian.col(options.fixed_vertex);
+  const int num_star_rows = static_cast<int>(result.selected_edges.size());
+  result.num_equations = num_star_rows + 2;
+  result.num_unknowns = num_vertices - 1;
+  auto column_of = [&](int v) { return v < options.fixed_vertex ? v : v - 1; };
+
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(star_rows.nonZeros() + 4);
+  for (int k = 0; k < star_rows.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(star_rows, k); it; ++it)
+      entries.emplace_back(it.row(), it.col(), it.value());
+  Eigen::VectorXd rhs(result.num_equations);
+  for (int row = 0; row < num_star_rows; ++row) {
+    const int e = result.selected_edges[row];
+    rhs(row) = force_densities(e) - star0(e) - fixed_column(e) * options.fixed_weight;
+  }
+  // Weighted circumcentre c of triangle (a, b, c): with u = c - p_a,
+  // w_a - w_b = 2 (p_b - p_a).u - |p_b - p_a|^2 (and the same for c).
+  const int t = options.fixed_triangle;
+  const int a = F(t, 0);
+  const Eigen::Vector2d p_a = V.row(a);
+  Eigen::Vector2d center = options.fixed_circumcenter;
+  if (!center.allFinite())
+    center = weighted_circumcenter(p_a, V.row(F(t, 1)).transpose(), V.row(F(t, 2)).transpose(), 0, 0, 0);
+  const Eigen::Vector2d u = center - p_a;
+  const double row_scale = 1.0 / (V.row(F(t, 1)) - V.row(a)).squaredNorm();  // star rows are ~1/|e|^2 per weight
+  for (int corner = 1; corner <= 2; ++corner) {
+    const int b = F(t, corner), row = num_star_rows + corner - 1;
+    const Eigen::Vector2d edge = V.row(b).transpose() - p_a;
+    double value = row_scale * (2 * edge.dot(u) - edge.squaredNorm());
+    if (a == options.fixed_vertex) value -= row_scale * options.fixed_weight;
+    else entries.emplace_back(row, column_of(a), row_scale);
+    if (b == options.fixed_vertex) value += row_scale * options.fixed_weight;
+    else entries.emplace_back(row, column_of(b), -row_scale);
+    rhs(row) = value;
+  }
+  Eigen::SparseMatrix<double> system(result.num_equations, result.num_unknowns);
+  system.setFromTriplets(entries.begin(), entries.end());
+  system.makeCompressed();
+
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
+  qr.compute(system);
+  if (qr.info() != Eigen::Success) {
+    result.message = "sparse QR failed on the " + std::to_string(result.num_equations) + " by " +
+                     std::to_string(result.num_unknowns) + " system";
+    return result;
+  }
+  result.rank = static_cast<int>(qr.rank());
+  const Eigen::VectorXd solution = qr.solve(rhs);
+  result.weights.resize(num_vertices);
+  for (int k = 0; k < result.num_unknowns; ++k) result.weights(column_vertex[k]) = solution(k);
+  result.weights(options.fixed_vertex) = options.fixed_weight;
+  result.solve_residual = (system * solution - rhs).lpNorm<Eigen::Infinity>();
+
+  // The residual on every interior edge (removed ones too) and the closure
+  // of the given diagram around every interior vertex.
+  const Eigen::VectorXd star = hodge_star_cotan(V, F, result.weights, topology);
+  double max_force_density = 0, max_dual_length = 0;
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    if (topology.is_boundary(e)) continue;
+    max_force_density = std::max(max_force_density, std::abs(force_densities(e)));
+    max_dual_length = std::max(max_dual_length, std::abs(force_densities(e)) *
+                                                    (V.row(topology.edges(e, 1)) - V.row(topology.edges(e, 0))).norm());
+  }
+  const double density_scale = max_force_density > 0 ? max_force_density : 1.0;
+  Eigen::MatrixX2d closure = Eigen::MatrixX2d::Zero(num_vertices, 2);
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+    if (topology.is_boundary(e)) continue;
+    const double residual = std::abs(star(e) - force_densities(e)) / density_scale;
+    if (residual > result.max_edge_residual || result.worst_edge < 0) {
+      result.max_edge_residual = residual;
+      result.worst_edge = static_cast<int>(e);
+    }
+    const int i = topology.edges(e, 0), j = topology.edges(e, 1);
+    const Eigen::RowVector2d vector = force_densities(e) * (V.row(j) - V.row(i));
+    closure.row(i) += vector;
+    closure.row(j) -= vector;
+  }
+  const std::vector<bool> on_boundary = boundary_vertex_mask(topology, num_vertices);
+  for (int v = 0; v < num_vertices; ++v)
+    if (!on_boundary[v])
+      result.max_closure_residual =
+          std::max(result.max_closure_residual, closure.row(v).norm() / (max_dual_length > 0 ? max_dual_length : 1.0));
+
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  if (!result.weights.allFinite() || result.rank < result.num_unknowns) {
+    result.message = "the system is rank deficient (rank " + std::to_string(result.rank) + " of " +
+                     std::to_string(result.num_unknowns) +
+                     "): degenerate triangles, or the closure rule removed dependent edges";
+    if (!result.weights.allFinite()) result.weights.setZero();
+    return result;
+  }
+  result.success = true;
+  result.consistent = result.max_edge_residual <= options.consistency_tolerance;
+  result.message = result.consistent
+                       ? "the power diagram reproduces the reciprocal diagram"
+                       : "not a reciprocal diagram of this triangulation: edge " + std::to_string(result.worst_edge) +
+                             " is off by " + std::to_string(result.max_edge_residual) +
+                             " of the largest force density (closure residual " +
+                             std::to_string(result.max_closure_residual) + ")";
+  return result;
+}
+
+}  // namespace voussoir

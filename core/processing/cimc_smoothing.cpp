@@ -1,0 +1,303 @@
+#include "core/processing/cimc_smoothing.h"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/power/locally_regular_triangulation.h"
+#include "core/processing/power_mesh.h"
+#include "core/processing/weighted_edge_flips.h"
+
+namespace voussoir {
+namespace {
+
+using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+// d(4 A_i)/d w_m for all i, m on the mesh's triangulation (Eq. 7 differentiated,
+// star affine in w with Jacobian from hodge_star_weight_jacobian).
+Eigen::SparseMatrix<double> area_jacobian(const PowerMesh& mesh) {
+  const RowSparse star_jacobian = hodge_star_weight_jacobian(mesh.V, mesh.F, mesh.topology);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<size_t>(star_jacobian.nonZeros()) * 2 + 4 * mesh.topology.edges.rows());
+  for (Eigen::Index e = 0; e < mesh.topology.edges.rows(); ++e) {
+    const int i = mesh.topology.edges(e, 0), j = mesh.topology.edges(e, 1);
+    const double length_squared = (mesh.V.row(j) - mesh.V.row(i)).squaredNorm();
+    const double lever_i = length_squared - mesh.w(j) + mesh.w(i), lever_j = length_squared - mesh.w(i) + mesh.w(j);
+    for (RowSparse::InnerIterator it(star_jacobian, e); it; ++it) {
+      entries.emplace_back(i, static_cast<int>(it.col()), it.value() * lever_i);
+      entries.emplace_back(j, static_cast<int>(it.col()), it.value() * lever_j);
+    }
+    const double star = mesh.hodge_star(e);
+    entries.emplace_back(i, i, star);
+    entries.emplace_back(i, j, -star);
+    entries.emplace_back(j, j, star);
+    entries.emplace_back(j, i, -star);
+  }
+  Eigen::SparseMatrix<double> jacobian(mesh.V.rows(), mesh.V.rows());
+  jacobian.setFromTriplets(entries.begin(), entries.end());
+  return jacobian;
+}
+
+struct Measure {
+  SmoothingIteration state;
+  double merit = 0;  // sum of squared relative residuals
+};
+
+Measure measure(const PowerMesh& mesh, const std::vector<bool>& free, const Eigen::VectorXd& loads, double H) {
+  Measure m;
+  double worst = 0;
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+    if (!free[i]) continue;
+    const double area = mesh.power_cell_areas(i);
+    const double relative =
+        area > 0 ? std::abs(2 * loads(i) - area * H) / (area * H) : std::numeric_limits<double>::infinity();
+    worst = std::max(worst, relative);
+    m.merit += std::isfinite(relative) ? relative * relative : std::numeric_limits<double>::infinity();
+  }
+  const SpreadStatistics spread = spread_statistics(mesh.power_cell_areas, free);
+  m.state.max_relative_residual = worst;
+  m.state.area_relative_std = spread.relative_std;
+  m.state.area_min_over_max = spread.maximum > 0 ? spread.minimum / spread.maximum : 0;
+  return m;
+}
+
+double median_curvature(const PowerMesh& mesh, const std::vector<bool>& free, const Eigen::VectorXd& loads) {
+  std::vector<double> values;
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
+    if (free[i] && mesh.power_cell_areas(i) > 0) values.push_back(2 * loads(i) / mesh.power_cell_areas(i));
+  if (values.empty()) return 0;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// Sec. 4.2: the regular triangulation with hidden-vertex removal, then every
+// hidden vertex reset onto its lifted triangle and inserted back. Returns the
+// number reset, -1 when a hidden vertex cannot be placed.
+int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::MatrixX3i& F) {
+  const LocallyRegularResult regular = locally_regular_triangulation(V, w, F);
+  if (!regular.success) return -1;
+  F = regular.triangles;
+  const Eigen::VectorXd phi = 0.5 * (V.rowwise().squaredNorm() - w);  // Eq. 9
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  for (int v : regular.hidden_vertices) {
+    const Eigen::Vector2d p = V.row(v).transpose();
+    int found = -1;
+    Eigen::Vector3d best(-1, -1, -1);
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      const Eigen::Vector2d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+      const double area = cross(b - a, c - a);
+      const Eigen::Vector3d barycentric(cross(b - p, c - p) / area, cross(c - p, a - p) / area, cross(a - p, b - p) / area);
+      if (barycentric.minCoeff() > best.minCoeff()) {
+        best = barycentric;
+        found = static_cast<int>(f);
+      }
+    }
+    if (found < 0 || best.minCoeff() < -1e-9) return -1;
+    // Weight putting the lifted point on the lifted triangle's plane.
+    double phi_v = 0;
+    for (int k = 0; k < 3; ++k) phi_v += best(k) * phi(F(found, k));
+    w(v) = p.squaredNorm() - 2 * phi_v;
+    const int a = F(found, 0), b = F(found, 1), c = F(found, 2);
+    int on_edge = -1;
+    for (int k = 0; k < 3; ++k)
+      if (best(k) < 1e-9) on_edge = k;
+    if (on_edge < 0) {
+      F.row(found) << a, b, v;
+      F.conservativeResize(F.rows() + 2, 3);
+      F.row(F.rows() - 2) << b, c, v;
+      F.row(F.rows() - 1) << c, a, v;
+    } else {
+      // On the edge opposite corner on_edge: split both triangles of that edge.
+      const int apex = F(found, on_edge), e0 = F(found, (on_edge + 1) % 3), e1 = F(found, (on_edge + 2) % 3);
+      F.row(found) << apex, e0, v;
+      F.conservativeResize(F.rows() + 1, 3);
+      F.row(F.rows() - 1) << apex, v, e1;
+      for (Eigen::Index g = 0; g < F.rows() - 1; ++g)
+        for (int k = 0; k < 3; ++k)
+          if (F(g, k) == e1 && F(g, (k + 1) % 3) == e0) {
+            const int other = F(g, (k + 2) % 3);
+            F.row(g) << e1, v, other;
+            F.conservativeResize(F.rows() + 1, 3);
+            F.row(F.rows() - 1) << v, e0, other;
+            g = F.rows();
+            break;
+          }
+    }
+  }
+  return static_cast<int>(regular.hidden_vertices.size());
+}
+
+enum class Rule { Full, Diagonal, Averaging };
+
+CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::VectorXd& w,
+                        const std::vector<bool>& supported, const Eigen::VectorXd& loads,
+                        const Eigen::VectorXd& heights, const CimcSmoothingOptions& options, Rule rule) {
+  const auto start = std::chrono::steady_clock::now();
+  CimcSmoothingResult result;
+  PowerMesh mesh{V, w, F, {}, {}, {}};
+  update_power_mesh(mesh);
+  const int n = static_cast<int>(V.rows());
+  const std::vector<bool> boundary = boundary_vertex_mask(mesh.topology, n);
+  std::vector<bool> free(static_cast<size_t>(n));
+  std::vector<int> free_index(static_cast<size_t>(n), -1), free_vertices;
+  for (int i = 0; i < n; ++i) {
+    free[i] = !boundary[i] && !supported[i];
+    if (free[i]) {
+      free_index[i] = static_cast<int>(free_vertices.size());
+      free_vertices.push_back(i);
+    }
+  }
+  const double H = options.mean_curvature > 0 ? options.mean_curvature : median_curvature(mesh, free, loads);
+  result.mean_curvature = H;
+  if (!(H > 0) || free_vertices.empty()) {
+    result.message = free_vertices.empty() ? "no interior unsupported vertex to smooth"
+                                           : "mean curvature H is not positive (loads or cell areas <= 0)";
+  }
+  Measure current = measure(mesh, free, loads, H);
+  result.history.push_back(current.state);
+  if (H > 0 && !free_vertices.empty()) {
+    // Neighbours for averaging.
+    std::vector<std::vector<int>> neighbours;
+    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+      if (current.state.max_relative_residual < options.tolerance && rule != Rule::Averaging) break;
+      Eigen::VectorXd step = Eigen::VectorXd::Zero(n);
+      if (rule == Rule::Averaging) {
+        Eigen::VectorXd sum = Eigen::VectorXd::Zero(n), count = Eigen::VectorXd::Zero(n);
+        for (Eigen::Index e = 0; e < mesh.topology.edges.rows(); ++e) {
+          const int i = mesh.topology.edges(e, 0), j = mesh.topology.edges(e, 1);
+          sum(i) += mesh.w(j), count(i) += 1;
+          sum(j) += mesh.w(i), count(j) += 1;
+        }
+        for (int i : free_vertices) step(i) = sum(i) / count(i) - mesh.w(i);
+      } else {
+        Eigen::VectorXd g(static_cast<Eigen::Index>(free_vertices.size()));
+        for (size_t k = 0; k < free_vertices.size(); ++k) {
+          const int i = free_vertices[k];
+          g(static_cast<Eigen::Index>(k)) = 4 * mesh.power_cell_areas(i) - 8 * loads(i) / H;
+        }
+        const Eigen::SparseMatrix<double> jacobian = area_jacobian(mesh);
+        if (rule == Rule::Diagonal) {
+          for (size_t k = 0; k < free_vertices.size(); ++k) {
+            const int i = free_vertices[k];
+            step(i) = -g(static_cast<Eigen::Index>(k)) / jacobian.coeff(i, i);
+          }
+        } else {
+          std::vector<Eigen::Triplet<double>> entries;
+          for (int col = 0; col < jacobian.outerSize(); ++col)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(jacobian, col); it; ++it)
+              if (free_index[it.row()] >= 0 && free_index[col] >= 0)
+                entries.emplace_back(free_index[it.row()], free_index[col], it.value());
+          Eigen::SparseMatrix<double> reduced(g.size(), g.size());
+          reduced.setFromTriplets(entries.begin(), entries.end());
+          Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+          lu.compute(reduced);
+          if (lu.info() != Eigen::Success) {
+            result.message = "the Newton system is singular at iteration " + std::to_string(iteration + 1);
+            break;
+          }
+          const Eigen::VectorXd delta = lu.solve(-g);
+          for (size_t k = 0; k < free_vertices.size(); ++k) step(free_vertices[k]) = delta(static_cast<Eigen::Index>(k));
+        }
+      }
+      double lambda = rule == Rule::Averaging ? 1.0 : options.damping;
+      bool accepted = false;
+      PowerMesh trial;
+      WeightedEdgeFlipsResult flips;
+      Measure trial_measure;
+      int trial_reset = 0;
+      for (int halving = 0; halving <= options.max_halvings; ++halving, lambda *= 0.5) {
+        trial.V = mesh.V;
+        trial.w = mesh.w + lambda * step;
+        trial.F = mesh.F;
+        flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
+        int reset = 0;
+        if (!flips.success && options.reset_hidden_vertices && !options.keep_topology) {
+          reset = reset_hidden_vertices(trial.V, trial.w, trial.F);
+          if (reset < 0) continue;
+          for (int i = 0; i < n; ++i)
+            if (!free[i]) trial.w(i) = mesh.w(i);  // (only free vertices can hide: boundary ones never do)
+          flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
+          flips.success = true;  // degenerate (zero-star) edges of the inserted vertices are fine
+        }
+        trial_reset = reset;
+        if (!flips.success) continue;                         // would hide a vertex
+        if (options.keep_topology && flips.flips > 0) continue;  // topology must stay
+        if (flips.flips > 0 || trial_reset > 0) {
+          update_power_mesh(trial);
+        } else {
+          trial.topology = mesh.topology;
+          update_power_mesh_weights(trial);
+        }
+        trial_measure = measure(trial, free, loads, H);
+        // A reset vertex has an empty cell (infinite relative residual): taken as in the paper.
+        if (!std::isfinite(trial_measure.merit) && trial_reset == 0) continue;
+        // The full Newton step is globalised by a decrease of the residual merit.
+        if (rule == Rule::Full && trial_reset == 0 && trial_measure.merit > current.merit &&
+            halving < options.max_halvings)
+          continue;
+        accepted = true;
+        break;
+      }
+      if (!accepted) {
+        result.message = "iteration " + std::to_string(iteration + 1) +
+                         ": no damped step keeps every vertex (and the topology, if asked); stopped";
+        break;
+      }
+      mesh = std::move(trial);
+      current = trial_measure;
+      current.state.damping = lambda;
+      current.state.flips = flips.flips;
+      current.state.hidden_reset = trial_reset;
+      result.total_flips += flips.flips;
+      result.history.push_back(current.state);
+      ++result.iterations;
+    }
+  }
+  result.final_relative_residual = current.state.max_relative_residual;
+  result.success = result.message.empty() && current.state.max_relative_residual < options.tolerance;
+  if (result.message.empty() && !result.success)
+    result.message = "residual " + std::to_string(current.state.max_relative_residual) + " above tolerance after " +
+                     std::to_string(result.iterations) + " iterations";
+  result.weights = mesh.w;
+  result.triangles = mesh.F;
+  result.edges = mesh.topology.edges;
+  result.force_densities = mesh.hodge_star;
+  result.power_cell_areas = mesh.power_cell_areas;
+  PowerMeshEquilibrium equilibrium;
+  const VerticalEquilibriumResult solved = equilibrium.solve(mesh, supported, loads, heights);
+  result.heights = solved.success ? solved.heights : heights;
+  if (!solved.success) {
+    result.success = false;
+    result.message += (result.message.empty() ? "" : "; ") + std::string("heights: ") + solved.message;
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace
+
+CimcSmoothingResult cimc_smoothing(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::VectorXd& w,
+                                   const std::vector<bool>& supported, const Eigen::VectorXd& loads,
+                                   const Eigen::VectorXd& heights, const CimcSmoothingOptions& options) {
+  return run(V, F, w, supported, loads, heights, options,
+             options.update == NewtonUpdate::Full ? Rule::Full : Rule::Diagonal);
+}
+
+CimcSmoothingResult weight_averaging_smoothing(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                               const Eigen::VectorXd& w, const std::vector<bool>& supported,
+                                               const Eigen::VectorXd& loads, const Eigen::VectorXd& heights,
+                                               const CimcSmoothingOptions& options) {
+  return run(V, F, w, supported, loads, heights, options, Rule::Averaging);
+}
+
+Eigen::MatrixXd power_cell_area_jacobian_dense(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                               const Eigen::VectorXd& w) {
+  PowerMesh mesh{V, w, F, {}, {}, {}};
+  update_power_mesh(mesh);
+  return Eigen::MatrixXd(area_jacobian(mesh));
+}
+
+}  // namespace voussoir

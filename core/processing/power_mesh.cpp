@@ -1,0 +1,61 @@
+#include "core/processing/power_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace voussoir {
+
+void update_power_mesh(PowerMesh& mesh) {
+  mesh.topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
+  update_power_mesh_weights(mesh);
+}
+
+void update_power_mesh_weights(PowerMesh& mesh) {
+  mesh.hodge_star = hodge_star_cotan(mesh.V, mesh.F, mesh.w, mesh.topology);
+  mesh.power_cell_areas = power_cell_areas_from_hodge_star(mesh.V, mesh.w, mesh.topology, mesh.hodge_star);
+}
+
+std::vector<bool> boundary_vertex_mask(const TriangleEdgeTopology& topology, int num_vertices) {
+  std::vector<bool> boundary(static_cast<size_t>(num_vertices), false);
+  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
+    if (topology.is_boundary(e)) boundary[topology.edges(e, 0)] = boundary[topology.edges(e, 1)] = true;
+  return boundary;
+}
+
+SpreadStatistics spread_statistics(const Eigen::VectorXd& values, const std::vector<bool>& include) {
+  SpreadStatistics s;
+  double sum = 0, sum_squares = 0;
+  int count = 0;
+  s.minimum = std::numeric_limits<double>::infinity();
+  s.maximum = -s.minimum;
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    if (!include[static_cast<size_t>(i)]) continue;
+    sum += values(i);
+    sum_squares += values(i) * values(i);
+    s.minimum = std::min(s.minimum, values(i));
+    s.maximum = std::max(s.maximum, values(i));
+    ++count;
+  }
+  if (count == 0) return SpreadStatistics{};
+  s.mean = sum / count;
+  const double variance = std::max(0.0, sum_squares / count - s.mean * s.mean);
+  s.relative_std = s.mean != 0 ? std::sqrt(variance) / std::abs(s.mean) : 0;
+  return s;
+}
+
+VerticalEquilibriumResult PowerMeshEquilibrium::solve(const PowerMesh& mesh, const std::vector<bool>& supported,
+                                                      const Eigen::VectorXd& loads, const Eigen::VectorXd& heights) {
+  const Eigen::MatrixX2i& edges = mesh.topology.edges;
+  const bool same = solver_.analyzed() && analyzed_supported_ == supported && analyzed_edges_.rows() == edges.rows() &&
+                    analyzed_edges_ == edges;
+  if (!same) {
+    solver_.analyze(static_cast<int>(mesh.V.rows()), edges, supported);
+    analyzed_edges_ = edges;
+    analyzed_supported_ = supported;
+    ++analyses_;
+  }
+  return solver_.solve(mesh.hodge_star, loads, heights);
+}
+
+}  // namespace voussoir

@@ -1,0 +1,154 @@
+#include "core/processing/weighted_edge_flips.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace voussoir {
+namespace {
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double orientation(const Eigen::MatrixX2d& V, int a, int b, int c) {
+  const Eigen::Vector2d u = V.row(b) - V.row(a), v = V.row(c) - V.row(a);
+  return cross2(u, v);
+}
+
+// One triangle's half of Eq. 5 for edge (i, j) with apex k (see hodge_star.cpp).
+double half_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int i, int j, int k) {
+  const Eigen::Vector2d p_i = V.row(i), p_j = V.row(j), p_k = V.row(k);
+  const double doubled_area = std::abs(cross2(p_j - p_i, p_k - p_i));
+  const double cot_k = (p_i - p_k).dot(p_j - p_k) / doubled_area;
+  const double cot_i = (p_j - p_i).dot(p_k - p_i) / doubled_area;
+  const double cot_j = (p_k - p_j).dot(p_i - p_j) / doubled_area;
+  const double length_squared = (p_j - p_i).squaredNorm();
+  return 0.5 * (cot_k + ((w(i) - w(k)) * cot_j + (w(j) - w(k)) * cot_i) / length_squared);
+}
+
+// Local regularity of edge a-b between CCW (a, b, c) and (b, a, d): the lifted
+// point of d (z = |p|^2 - w) must not lie below the plane of the lifted a, b, c,
+// i.e. the power in-circle determinant is <= 0. Same sign as the Hodge star of
+// Eq. 4/5, far cheaper; tolerance relative to the quadrilateral's size^4.
+bool non_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int a, int b, int c, int d, double tolerance) {
+  const Eigen::Vector2d p_d = V.row(d);
+  const Eigen::Vector2d u = Eigen::Vector2d(V.row(a)) - p_d, v = Eigen::Vector2d(V.row(b)) - p_d,
+                        t = Eigen::Vector2d(V.row(c)) - p_d;
+  const double lift_d = p_d.squaredNorm() - w(d);
+  const double lu = V.row(a).squaredNorm() - w(a) - lift_d, lv = V.row(b).squaredNorm() - w(b) - lift_d,
+               lt = V.row(c).squaredNorm() - w(c) - lift_d;
+  const double det = u.x() * (v.y() * lt - lv * t.y()) - u.y() * (v.x() * lt - lv * t.x()) + lu * (v.x() * t.y() - v.y() * t.x());
+  const double size = std::max({u.squaredNorm(), v.squaredNorm(), t.squaredNorm()});
+  return det > tolerance * size * size;
+}
+
+}  // namespace
+
+double edge_hodge_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int a, int b, int c, int d) {
+  double star = half_star(V, w, a, b, c);
+  if (d >= 0) star += half_star(V, w, a, b, d);
+  return star;
+}
+
+WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
+                                                Eigen::MatrixX3i& F, double tolerance, int max_flips) {
+  WeightedEdgeFlipsResult result;
+  const int num_triangles = static_cast<int>(F.rows());
+  const long long n = V.rows();
+  // neighbor(f, c): the triangle across the edge opposite corner c, -1 on the
+  // boundary; found through per-vertex lists of outgoing directed edges.
+  Eigen::MatrixX3i neighbor = Eigen::MatrixX3i::Constant(num_triangles, 3, -1);
+  {
+    std::vector<int> start(static_cast<size_t>(n) + 1, 0);
+    for (int f = 0; f < num_triangles; ++f)
+      for (int c = 0; c < 3; ++c) ++start[static_cast<size_t>(F(f, (c + 1) % 3)) + 1];
+    for (long long v = 0; v < n; ++v) start[v + 1] += start[v];
+    std::vector<int> fill(start.begin(), start.end() - 1), outgoing(static_cast<size_t>(num_triangles) * 3);
+    for (int f = 0; f < num_triangles; ++f)
+      for (int c = 0; c < 3; ++c) outgoing[static_cast<size_t>(fill[F(f, (c + 1) % 3)]++)] = f * 3 + c;
+    for (int f = 0; f < num_triangles; ++f)
+      for (int c = 0; c < 3; ++c) {
+        const int a = F(f, (c + 1) % 3), b = F(f, (c + 2) % 3);
+        // The twin b -> a starts at b.
+        for (int k = start[b]; k < start[b + 1]; ++k) {
+          const int g = outgoing[static_cast<size_t>(k)] / 3, d = outgoing[static_cast<size_t>(k)] % 3;
+          if (F(g, (d + 2) % 3) == a) {
+            neighbor(f, c) = g;
+            break;
+          }
+        }
+      }
+  }
+  if (max_flips < 0) max_flips = 50 * num_triangles + 1000;
+  auto corner_facing = [&](int g, int f) {
+    for (int c = 0; c < 3; ++c)
+      if (neighbor(g, c) == f) return c;
+    return -1;
+  };
+  std::vector<int> stack(static_cast<size_t>(num_triangles));
+  std::vector<char> queued(static_cast<size_t>(num_triangles), 1);
+  // First visit: each interior edge from its lower-numbered triangle only;
+  // a triangle pushed again after a flip checks all three.
+  std::vector<char> full_check(static_cast<size_t>(num_triangles), 0);
+  for (int f = 0; f < num_triangles; ++f) stack[f] = num_triangles - 1 - f;
+  auto push = [&](int f) {
+    if (f >= 0) full_check[f] = 1;
+    if (f >= 0 && !queued[f]) {
+      queued[f] = 1;
+      stack.push_back(f);
+    }
+  };
+  bool any_blocked = false;
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    queued[f] = 0;
+    for (int i = 0; i < 3; ++i) {
+      const int g = neighbor(f, i);
+      if (g < 0 || (!full_check[f] && g < f)) continue;
+      const int c = F(f, i), a = F(f, (i + 1) % 3), b = F(f, (i + 2) % 3);
+      const int j = corner_facing(g, f);
+      const int d = F(g, j);
+      if (!non_regular(V, w, a, b, c, d, tolerance)) continue;
+      // Flip a-b to c-d when both new triangles are strictly CCW.
+      const double scale = (V.row(a) - V.row(b)).squaredNorm();
+      if (orientation(V, c, a, d) <= 1e-14 * scale || orientation(V, d, b, c) <= 1e-14 * scale) {
+        any_blocked = true;  // re-checked at the end: a later flip may resolve it
+        continue;
+      }
+      if (result.flips >= max_flips) return result;
+      const int nf_a = neighbor(f, (i + 1) % 3), nf_b = neighbor(f, (i + 2) % 3);
+      const int ng_b = neighbor(g, (j + 1) % 3), ng_a = neighbor(g, (j + 2) % 3);
+      F.row(f) << c, a, d;
+      neighbor.row(f) << ng_b, g, nf_b;
+      F.row(g) << d, b, c;
+      neighbor.row(g) << nf_a, f, ng_a;
+      if (nf_a >= 0) neighbor(nf_a, corner_facing(nf_a, f)) = g;
+      if (ng_b >= 0) neighbor(ng_b, corner_facing(ng_b, g)) = f;
+      ++result.flips;
+      push(f);
+      push(g);
+      push(nf_a);
+      push(nf_b);
+      push(ng_a);
+      push(ng_b);
+      break;  // f changed; it is queued again
+    }
+  }
+  // Which negative edges remain (not flippable)? Every edge was examined and
+  // every edge around a flip re-examined, so only a blocked one can be left.
+  if (!any_blocked) {
+    result.success = true;
+    return result;
+  }
+  for (int f = 0; f < num_triangles; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int g = neighbor(f, i);
+      if (g < f) continue;
+      const int c = F(f, i), a = F(f, (i + 1) % 3), b = F(f, (i + 2) % 3);
+      const int d = F(g, corner_facing(g, f));
+      if (non_regular(V, w, a, b, c, d, tolerance)) result.blocked_edges.emplace_back(a, b);
+    }
+  result.success = result.blocked_edges.empty();
+  return result;
+}
+
+}  // namespace voussoir

@@ -1,0 +1,560 @@
+// Smoothing, remeshing and editing on the power-diagram parameterisation
+// (Liu et al. 2013 Sec. 4-6): the paper's Table 1 workloads and the
+// reproductions of Fig. 5, 6 and 8, each printing the paper's figure beside ours.
+//
+//   bench_processing table              Table 1 rows + one unconstrained edit at 10k vertices
+//   bench_processing fig5               CIMC smoothing vs weight averaging (Fig. 5)
+//   bench_processing fig6 [PNG_DIR]     remeshing a grid, Phi = x^2 + 5y^2 + xy (Fig. 6), histogram PNGs
+//   bench_processing fig8               face stress deviation before/after remeshing (Fig. 8)
+//   bench_processing examples DIR       writes the example scenes of examples/processing/
+
+#include <Eigen/Eigenvalues>
+#include <stb_easy_font.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/power/mesh_from_weights.h"
+#include "core/processing/cimc_smoothing.h"
+#include "core/processing/face_stress_tensor.h"
+#include "core/processing/plan_grid_triangulation.h"
+#include "core/processing/power_mesh.h"
+#include "core/processing/stress_potential.h"
+#include "core/processing/stress_potential_remeshing.h"
+#include "core/processing/weight_edit_session.h"
+#include "core/processing/weight_editing.h"
+#include "core/processing/weighted_edge_flips.h"
+#include "core/scene_io.h"
+
+using namespace voussoir;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Median wall time of `repeats` runs of f.
+double median_seconds(int repeats, const std::function<void()>& f) {
+  std::vector<double> times;
+  for (int r = 0; r < repeats; ++r) {
+    const auto start = Clock::now();
+    f();
+    times.push_back(seconds_since(start));
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+// ---------------------------------------------------------------- workloads
+
+struct SmoothingCase {
+  PlanTriangulation mesh;
+  Eigen::VectorXd w, loads, heights;
+  std::vector<bool> supported;
+};
+
+// Fig. 5: supported square boundary, all F_i = 0.03, H = 1 (cells of area 2 F / H = 0.06),
+// weights with random variation (spikes), the regular triangulation by flips.
+SmoothingCase fig5_case(int n, unsigned seed = 5) {
+  SmoothingCase c;
+  const double cell = std::sqrt(0.06), side = n * cell;
+  c.mesh = plan_grid_triangulation(n, -side / 2, -side / 2, side / 2, side / 2, 0.3, seed);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  c.supported = plan_grid_boundary(n);
+  c.w.resize(c.mesh.V.rows());
+  for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = c.supported[i] ? 0.0 : 0.25 * 0.06 * unit(random);
+  if (!flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F).success) std::fprintf(stderr, "fig5 case: hidden vertex\n");
+  c.loads = Eigen::VectorXd::Constant(c.w.size(), 0.03);
+  c.heights = Eigen::VectorXd::Zero(c.w.size());
+  return c;
+}
+
+struct RemeshCase {
+  PlanTriangulation mesh;
+  Eigen::VectorXd w, loads, heights;
+  std::vector<bool> supported;
+};
+
+// Fig. 6: a grid-like plan (17 x 17 = 289 vertices, interior jittered by 0.2 cells)
+// whose weights sample Phi = x^2 + 5 y^2 + xy (Eq. 10), regular triangulation.
+RemeshCase fig6_case() {
+  RemeshCase c;
+  const int n = 16;
+  c.mesh = plan_grid_triangulation(n, -1, -1, 1, 1, 0.2, 1, GridDiagonals::Alternating);
+  const auto phi = make_quadratic_potential(parse_quadratic_potential("fig6"));
+  c.w.resize(c.mesh.V.rows());
+  for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = phi->weight(c.mesh.V.row(i).transpose());
+  flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F);
+  c.supported = plan_grid_boundary(n);
+  c.loads = 0.01 * one_ring_areas(c.mesh.V, c.mesh.F);
+  c.heights = Eigen::VectorXd::Zero(c.w.size());
+  return c;
+}
+
+// Fig. 7: a grid-like plan with two supported square holes (287 vertices); weights from
+// Phi = (x^2 + 2 y^2)/2 plus a bump, remeshed with the butterfly-estimated Phi_0.
+RemeshCase fig7_case() {
+  RemeshCase c;
+  const int n = 16;
+  PlanTriangulation grid = plan_grid_triangulation(n, -1, -1, 1, 1, 0.2, 7, GridDiagonals::Alternating);
+  // Remove the triangles of two 2 x 2-cell squares (their centre vertices become isolated -> dropped).
+  auto in_hole = [&](const Eigen::Vector2d& p) {
+    return (std::abs(p.x() + 0.5) < 0.125 && std::abs(p.y()) < 0.125) || (std::abs(p.x() - 0.5) < 0.125 && std::abs(p.y()) < 0.125);
+  };
+  std::vector<Eigen::Vector3i> kept;
+  for (Eigen::Index f = 0; f < grid.F.rows(); ++f) {
+    const Eigen::Vector2d centroid = (grid.V.row(grid.F(f, 0)) + grid.V.row(grid.F(f, 1)) + grid.V.row(grid.F(f, 2))).transpose() / 3;
+    if (!in_hole(centroid)) kept.push_back(grid.F.row(f).transpose());
+  }
+  std::vector<int> used(static_cast<size_t>(grid.V.rows()), 0), index(static_cast<size_t>(grid.V.rows()), -1);
+  for (const auto& t : kept)
+    for (int k = 0; k < 3; ++k) used[t(k)] = 1;
+  int count = 0;
+  for (size_t i = 0; i < used.size(); ++i)
+    if (used[i]) index[i] = count++;
+  c.mesh.V.resize(count, 2);
+  for (size_t i = 0; i < used.size(); ++i)
+    if (used[i]) c.mesh.V.row(index[i]) = grid.V.row(static_cast<Eigen::Index>(i));
+  c.mesh.F.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (size_t f = 0; f < kept.size(); ++f)
+    for (int k = 0; k < 3; ++k) c.mesh.F(static_cast<Eigen::Index>(f), k) = index[kept[f](k)];
+  c.w.resize(count);
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector2d p = c.mesh.V.row(i).transpose();
+    const double phi = 0.5 * (p.x() * p.x() + 2 * p.y() * p.y()) + 0.05 * std::exp(-4 * (p - Eigen::Vector2d(0, 0.5)).squaredNorm());
+    c.w(i) = p.squaredNorm() - 2 * phi;
+  }
+  flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F);
+  const TriangleEdgeTopology topology = triangle_edge_topology(c.mesh.F, count);
+  c.supported = boundary_vertex_mask(topology, count);
+  c.loads = 0.01 * one_ring_areas(c.mesh.V, c.mesh.F);
+  c.heights = Eigen::VectorXd::Zero(count);
+  return c;
+}
+
+Scene scene_from(const PlanTriangulation& mesh, const Eigen::VectorXd& w, const std::vector<bool>& supported,
+                 const Eigen::VectorXd& loads) {
+  Scene scene;
+  scene.vertices = Eigen::MatrixX3d::Zero(mesh.V.rows(), 3);
+  scene.vertices.leftCols<2>() = mesh.V;
+  for (int i = 0; i < static_cast<int>(supported.size()); ++i)
+    if (supported[i]) scene.supports.push_back(i);
+  scene.weights = w;
+  scene.loads = loads;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) scene.faces.push_back({mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)});
+  MeshFromWeightsOptions options;
+  options.initial_triangles = mesh.F;
+  const MeshFromWeightsResult result = mesh_from_weights(scene, options);
+  if (!result.success) std::fprintf(stderr, "scene: %s\n", result.message.c_str());
+  store_mesh_from_weights(result, scene);
+  return scene;
+}
+
+// An editing scene: n x n grid on [0, 1]^2, small random weights, supported boundary.
+Scene editing_scene(int n, unsigned seed) {
+  PlanTriangulation mesh = plan_grid_triangulation(n, 0, 0, 1, 1, 0.25, seed);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const double cell = 1.0 / n;
+  Eigen::VectorXd w(mesh.V.rows());
+  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = 0.1 * cell * cell * unit(random);
+  flip_to_locally_regular(mesh.V, w, mesh.F);
+  return scene_from(mesh, w, plan_grid_boundary(n), Eigen::VectorXd::Constant(mesh.V.rows(), cell * cell));
+}
+
+// --------------------------------------------------------------------- Fig. 8
+
+// Hexagonal-ring disk (rings 0..R, ring k has 6k vertices), mapped onto the ellipse
+// 2x^2 + 4y^2 + xy = 1 where s = 0, interior jittered, Delaunay by flips (w = 0).
+PlanTriangulation ellipse_mesh(int rings, double jitter, unsigned seed) {
+  std::vector<Eigen::Vector2d> points{Eigen::Vector2d::Zero()};
+  std::vector<std::vector<int>> ring_index{{0}};
+  for (int k = 1; k <= rings; ++k) {
+    std::vector<int> ring;
+    for (int m = 0; m < 6 * k; ++m) {
+      const double angle = 2 * M_PI * m / (6 * k);
+      ring.push_back(static_cast<int>(points.size()));
+      points.emplace_back(double(k) / rings * std::cos(angle), double(k) / rings * std::sin(angle));
+    }
+    ring_index.push_back(ring);
+  }
+  std::vector<Eigen::Vector3i> triangles;
+  auto angle_of = [&](int v) { double a = std::atan2(points[v].y(), points[v].x()); return a < 0 ? a + 2 * M_PI : a; };
+  for (int k = 1; k <= rings; ++k) {
+    const std::vector<int>& inner = ring_index[k - 1];
+    const std::vector<int>& outer = ring_index[k];
+    if (k == 1) {
+      for (size_t m = 0; m < outer.size(); ++m) triangles.emplace_back(0, outer[m], outer[(m + 1) % outer.size()]);
+      continue;
+    }
+    size_t i = 0, j = 0;
+    const size_t ni = inner.size(), nj = outer.size();
+    while (i < ni || j < nj) {
+      const double next_inner = i < ni ? (i + 1 == ni ? 2 * M_PI : angle_of(inner[i + 1])) : 1e9;
+      const double next_outer = j < nj ? (j + 1 == nj ? 2 * M_PI : angle_of(outer[j + 1])) : 1e9;
+      if (j < nj && (next_outer <= next_inner || i >= ni)) {
+        triangles.emplace_back(inner[i % ni], outer[j], outer[(j + 1) % nj]);
+        ++j;
+      } else {
+        triangles.emplace_back(inner[i], outer[j % nj], inner[(i + 1) % ni]);
+        ++i;
+      }
+    }
+  }
+  // Ellipse x^T A x = 1, A = [[2, 1/2], [1/2, 4]]: x = A^{-1/2} u.
+  Eigen::Matrix2d A;
+  A << 2, 0.5, 0.5, 4;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(A);
+  const Eigen::Matrix2d inverse_root = eigen.operatorInverseSqrt();
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  PlanTriangulation mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(points.size()), 2);
+  const double h = 1.0 / rings;
+  for (size_t v = 0; v < points.size(); ++v) {
+    Eigen::Vector2d u = points[v];
+    if (u.norm() < 1 - 1e-9) u += jitter * h * Eigen::Vector2d(unit(random), unit(random));
+    mesh.V.row(static_cast<Eigen::Index>(v)) = (inverse_root * u).transpose();
+  }
+  mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    Eigen::Vector3i t = triangles[f];
+    const Eigen::Vector2d a = mesh.V.row(t(0)), b = mesh.V.row(t(1)), c = mesh.V.row(t(2));
+    if ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() < 0) std::swap(t(1), t(2));
+    mesh.F.row(static_cast<Eigen::Index>(f)) = t.transpose();
+  }
+  flip_to_locally_regular(mesh.V, Eigen::VectorXd::Zero(mesh.V.rows()), mesh.F);
+  return mesh;
+}
+
+// ------------------------------------------------------------- histogram PNGs
+
+struct Canvas {
+  int width, height;
+  std::vector<unsigned char> pixels;
+  Canvas(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h * 3, 255) {}
+  void fill(int x0, int y0, int x1, int y1, unsigned char r, unsigned char g, unsigned char b) {
+    for (int y = std::max(0, y0); y < std::min(height, y1); ++y)
+      for (int x = std::max(0, x0); x < std::min(width, x1); ++x) {
+        unsigned char* p = &pixels[(static_cast<size_t>(y) * width + x) * 3];
+        p[0] = r, p[1] = g, p[2] = b;
+      }
+  }
+  // stb_easy_font quads, scaled.
+  void text(int x, int y, const std::string& message, int scale = 2) {
+    static char buffer[99999];
+    const int quads = stb_easy_font_print(0, 0, const_cast<char*>(message.c_str()), nullptr, buffer, sizeof(buffer));
+    const float* vertices = reinterpret_cast<const float*>(buffer);
+    for (int q = 0; q < quads; ++q) {
+      const float* v = vertices + q * 16;  // 4 vertices of x, y, z, color
+      fill(x + static_cast<int>(v[0] * scale), y + static_cast<int>(v[1] * scale), x + static_cast<int>(v[8] * scale),
+           y + static_cast<int>(v[9] * scale), 20, 20, 20);
+    }
+  }
+};
+
+// One panel per data set: a bar chart of force densities over [0, top] in `bins` bins.
+bool write_histograms(const std::string& path, const std::vector<std::string>& titles,
+                      const std::vector<std::vector<double>>& data, double top, int bins = 30) {
+  const int panel_width = 420, panel_height = 300, margin = 40;
+  Canvas canvas(static_cast<int>(titles.size()) * panel_width, panel_height);
+  int highest = 1;
+  std::vector<std::vector<int>> counts;
+  for (const auto& values : data) {
+    std::vector<int> count(static_cast<size_t>(bins), 0);
+    for (double v : values) count[static_cast<size_t>(std::clamp(static_cast<int>(v / top * bins), 0, bins - 1))]++;
+    highest = std::max(highest, *std::max_element(count.begin(), count.end()));
+    counts.push_back(count);
+  }
+  for (size_t p = 0; p < data.size(); ++p) {
+    const int x0 = static_cast<int>(p) * panel_width + margin, y_base = panel_height - margin;
+    const int plot_width = panel_width - 2 * margin, plot_height = panel_height - 2 * margin - 20;
+    canvas.fill(x0, y_base, x0 + plot_width, y_base + 2, 0, 0, 0);
+    canvas.fill(x0, y_base - plot_height, x0 + 2, y_base, 0, 0, 0);
+    for (int b = 0; b < bins; ++b) {
+      const int bar = counts[p][static_cast<size_t>(b)] * plot_height / highest;
+      canvas.fill(x0 + 2 + b * plot_width / bins, y_base - bar, x0 + (b + 1) * plot_width / bins, y_base, 40, 90, 200);
+    }
+    canvas.text(x0, 8, titles[p]);
+    canvas.text(x0, y_base + 8, "0");
+    char label[64];
+    std::snprintf(label, sizeof(label), "%.2f", top);
+    canvas.text(x0 + plot_width - 30, y_base + 8, label);
+    std::snprintf(label, sizeof(label), "max count %d", highest);
+    canvas.text(x0 + plot_width - 140, 30, label, 1);
+  }
+  return stbi_write_png(path.c_str(), canvas.width, canvas.height, 3, canvas.pixels.data(), canvas.width * 3) != 0;
+}
+
+std::vector<double> interior_values(const Eigen::MatrixX3i& F, int n, const Eigen::VectorXd& values) {
+  const TriangleEdgeTopology topology = triangle_edge_topology(F, n);
+  std::vector<double> out;
+  for (Eigen::Index e = 0; e < values.size(); ++e)
+    if (!topology.is_boundary(e)) out.push_back(values(e));
+  return out;
+}
+
+// ---------------------------------------------------------------------- modes
+
+int fig5() {
+  const SmoothingCase c = fig5_case(12);
+  std::printf("Fig. 5: supported boundary, H = 1, F_i = 0.03, %ld vertices (paper: 172), random initial weights\n",
+              static_cast<long>(c.mesh.V.rows()));
+  CimcSmoothingOptions options;
+  options.mean_curvature = 1;
+  options.max_iterations = 35;
+  const CimcSmoothingResult newton = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+  CimcSmoothingOptions eq8 = options;
+  eq8.update = NewtonUpdate::Eq8Diagonal;
+  const CimcSmoothingResult diagonal = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, eq8);
+  CimcSmoothingOptions averaging_options = options;
+  averaging_options.max_iterations = 500;
+  const CimcSmoothingResult averaging =
+      weight_averaging_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, averaging_options);
+  std::printf("\nmax |2F_i - A_i H| / (A_i H) per iteration (power-cell area std/mean in brackets)\n");
+  std::printf("%5s  %-26s %-26s %-26s\n", "iter", "CIMC, full Newton", "CIMC, Eq. 8 per vertex", "weight averaging (5f)");
+  auto cell = [](const CimcSmoothingResult& r, size_t k) {
+    char text[64];
+    if (k < r.history.size())
+      std::snprintf(text, sizeof(text), "%.3e [%.4f]", r.history[k].max_relative_residual, r.history[k].area_relative_std);
+    else
+      std::snprintf(text, sizeof(text), "(converged)");
+    return std::string(text);
+  };
+  for (size_t k : {0, 1, 2, 3, 4, 5, 6, 8, 10, 15, 20, 25, 30, 35}) {
+    std::printf("%5zu  %-26s %-26s %-26s\n", k, cell(newton, k).c_str(), cell(diagonal, k).c_str(), cell(averaging, k).c_str());
+  }
+  std::printf("%5d  %-26s %-26s %-26s\n", 500, "", "", cell(averaging, 500).c_str());
+  std::printf("\n%-34s %-44s %s\n", "", "paper (Fig. 5, Sec. 4.2)", "ours");
+  std::printf("%-34s %-44s %d iterations to %.2e, %.4f s\n", "CIMC smoothing", "smooth after 35 iterations, 0.05 s",
+              newton.iterations, newton.final_relative_residual, newton.seconds);
+  std::printf("%-34s %-44s residual %.2e after 35 iterations\n", "Eq. 8 applied per vertex", "(the paper's update rule)",
+              diagonal.final_relative_residual);
+  std::printf("%-34s %-44s residual %.2e after 500 iterations\n", "weight averaging", "does not converge after 500",
+              averaging.final_relative_residual);
+  const bool ok = newton.success && newton.iterations <= 35 && averaging.final_relative_residual > 1e-2;
+  std::printf("\nresult: CIMC residual below 1e-6 within 35 iterations: %s; averaging stays above 1e-2: %s\n",
+              newton.success && newton.iterations <= 35 ? "yes" : "NO", averaging.final_relative_residual > 1e-2 ? "yes" : "NO");
+  return ok ? 0 : 1;
+}
+
+int fig6(const std::string& png_dir) {
+  const RemeshCase c = fig6_case();
+  std::printf("Fig. 6: grid-like plan, %ld vertices (paper: 289), Phi = x^2 + 5y^2 + xy\n", static_cast<long>(c.mesh.V.rows()));
+  StressPotentialRemeshingOptions analytic;
+  analytic.analytic_potential = parse_quadratic_potential("fig6");
+  const StressPotentialRemeshingResult b = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, analytic);
+  const StressPotentialRemeshingResult e = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, {});
+  auto reduction = [](const StressPotentialRemeshingResult& r) {
+    return 100 * (r.mean_interior_force_density_before - r.mean_interior_force_density_after) / r.mean_interior_force_density_before;
+  };
+  std::printf("\n%-28s %-22s %s\n", "", "paper", "ours");
+  std::printf("%-28s %-22s %.1f%% (mean %.3f -> %.3f, max %.2f -> %.2f), %d iterations, %.3f s\n",
+              "(b) analytic Phi", "-24% mean, 90 it", -reduction(b), b.mean_interior_force_density_before,
+              b.mean_interior_force_density_after, b.max_interior_force_density_before, b.max_interior_force_density_after,
+              b.iterations, b.seconds);
+  std::printf("%-28s %-22s %.1f%% (mean %.3f -> %.3f, max %.2f -> %.2f), %d iterations, %.3f s\n",
+              "(c) estimated Phi_0", "-25% mean, 100 it", -reduction(e), e.mean_interior_force_density_before,
+              e.mean_interior_force_density_after, e.max_interior_force_density_before, e.max_interior_force_density_after,
+              e.iterations, e.seconds);
+  std::printf("discretisation error Eq. 11: (b) %.5f -> %.5f, (c) %.5f -> %.5f; converged: (b) %s (c) %s\n",
+              b.discretization_error_before, b.discretization_error_after, e.discretization_error_before,
+              e.discretization_error_after, b.success ? "yes" : b.message.c_str(), e.success ? "yes" : e.message.c_str());
+  std::printf("total load: %.6f before, %.6f (b), %.6f (c)\n", c.loads.sum(), b.loads.sum(), e.loads.sum());
+  if (!png_dir.empty()) {
+    const int n = static_cast<int>(c.mesh.V.rows());
+    const std::vector<double> before = interior_values(c.mesh.F, n, b.initial_force_densities);
+    Eigen::MatrixX3i F0 = c.mesh.F;
+    const std::vector<double> after_b = interior_values(b.triangles, n, b.force_densities);
+    const std::vector<double> after_e = interior_values(e.triangles, n, e.force_densities);
+    const double top = 1.05 * std::max({*std::max_element(before.begin(), before.end()),
+                                         *std::max_element(after_b.begin(), after_b.end()),
+                                         *std::max_element(after_e.begin(), after_e.end())});
+    const std::string path = png_dir + "/fig6_force_density_histograms.png";
+    char tb[64], tc[64], ta[64];
+    std::snprintf(ta, sizeof(ta), "(a) grid, mean %.2f", b.mean_interior_force_density_before);
+    std::snprintf(tb, sizeof(tb), "(b) analytic, mean %.2f", b.mean_interior_force_density_after);
+    std::snprintf(tc, sizeof(tc), "(c) estimated, mean %.2f", e.mean_interior_force_density_after);
+    if (write_histograms(path, {ta, tb, tc}, {before, after_b, after_e}, top)) std::printf("wrote %s\n", path.c_str());
+    else std::printf("could not write %s\n", path.c_str());
+  }
+  return b.success && e.success ? 0 : 1;
+}
+
+int fig8() {
+  const PlanTriangulation mesh = ellipse_mesh(10, 0.3, 8);
+  const int n = static_cast<int>(mesh.V.rows());
+  std::printf("Fig. 8: s = (-2x^2 - 4y^2 - xy + 1)/4, Phi = (x^2 + y^2)/2, unstructured ellipse mesh of %d vertices\n", n);
+  const Eigen::VectorXd w = Eigen::VectorXd::Zero(n);  // Eq. 10 with Phi = |p|^2 / 2
+  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, n);
+  const std::vector<bool> supported = boundary_vertex_mask(topology, n);
+  PowerMesh initial{mesh.V, w, mesh.F, {}, {}, {}};
+  update_power_mesh(initial);
+  // Loads: -Laplacian(s) = 3 per unit area, over the one-ring (the remeshing load distribution keeps it).
+  const Eigen::VectorXd loads = 3.0 / 3 * one_ring_areas(mesh.V, mesh.F);
+  Eigen::VectorXd heights(n);
+  for (int i = 0; i < n; ++i) {
+    const double x = mesh.V(i, 0), y = mesh.V(i, 1);
+    heights(i) = (-2 * x * x - 4 * y * y - x * y + 1) / 4;
+  }
+  const Eigen::Matrix2d sigma = airy_stress_from_hessian(Eigen::Matrix2d::Identity());
+  const auto stress_before = face_stress_tensors(initial.V, initial.F, initial.topology.edges, initial.hodge_star);
+  const StressDeviation before = face_stress_deviation(initial.V, initial.F, stress_before, sigma);
+  StressPotentialRemeshingOptions options;  // Phi_0 estimated from the initial mesh (butterfly), as in the paper
+  const StressPotentialRemeshingResult result = stress_potential_remeshing(mesh.V, mesh.F, w, supported, loads, heights, options);
+  const auto stress_after = face_stress_tensors(result.positions, result.triangles, result.edges, result.force_densities);
+  const StressDeviation after = face_stress_deviation(result.positions, result.triangles, stress_after, sigma);
+  // Height error against s (the loads follow s's Laplacian).
+  double height_error_before = 0, height_error_after = 0;
+  {
+    PowerMeshEquilibrium equilibrium;
+    const VerticalEquilibriumResult solved = equilibrium.solve(initial, supported, loads, heights);
+    for (int i = 0; i < n; ++i) {
+      height_error_before = std::max(height_error_before, std::abs(solved.heights(i) - heights(i)));
+      const double x = result.positions(i, 0), y = result.positions(i, 1);
+      height_error_after = std::max(height_error_after, std::abs(result.heights(i) - (-2 * x * x - 4 * y * y - x * y + 1) / 4));
+    }
+  }
+  std::printf("\n%-36s %-12s %-12s %s\n", "|sigma_f - sigma|_F (sigma = I)", "initial", "remeshed", "paper");
+  std::printf("%-36s %-12.4f %-12.4f %s\n", "maximum", before.maximum, after.maximum, "shown in Fig. 8 (image only; lower after)");
+  std::printf("%-36s %-12.4f %-12.4f %s\n", "area-weighted mean", before.area_weighted_mean, after.area_weighted_mean,
+              "shown in Fig. 8 (image only; lower after)");
+  std::printf("%-36s %-12.4f %-12.4f\n", "max |z - s(x, y)|", height_error_before, height_error_after);
+  std::printf("remeshing: %d iterations, %s, %.3f s\n", result.iterations, result.success ? "converged" : result.message.c_str(),
+              result.seconds);
+  return after.area_weighted_mean < before.area_weighted_mean ? 0 : 1;
+}
+
+int table() {
+  std::printf("Liu et al. 2013 Table 1 workloads (median of repeated runs; paper: 2.83 GHz Core Quad, OOQP)\n\n");
+  std::printf("%-34s %9s %11s %12s %12s %9s\n", "workload", "vertices", "iterations", "paper s", "ours s", "speed-up");
+  auto row = [](const char* name, long vertices, const std::string& iterations, double paper, double ours) {
+    std::printf("%-34s %9ld %11s %12.3f %12.5f %8.0fx\n", name, vertices, iterations.c_str(), paper, ours, paper / ours);
+  };
+  {
+    const SmoothingCase c = fig5_case(12);
+    CimcSmoothingOptions options;
+    options.mean_curvature = 1;
+    CimcSmoothingResult r;
+    const double t = median_seconds(9, [&] { r = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options); });
+    row("Fig. 5 CIMC smoothing", c.mesh.V.rows(), std::to_string(r.iterations), 0.05, t);
+  }
+  {
+    const RemeshCase c = fig6_case();
+    StressPotentialRemeshingOptions analytic;
+    analytic.analytic_potential = parse_quadratic_potential("fig6");
+    StressPotentialRemeshingResult r;
+    double t = median_seconds(5, [&] { r = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, analytic); });
+    row("Fig. 6b remeshing (analytic)", c.mesh.V.rows(), std::to_string(r.iterations), 0.3, t);
+    t = median_seconds(5, [&] { r = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, {}); });
+    row("Fig. 6c remeshing (estimated)", c.mesh.V.rows(), std::to_string(r.iterations), 0.1, t);
+  }
+  {
+    const RemeshCase c = fig7_case();
+    StressPotentialRemeshingResult r;
+    const double t = median_seconds(5, [&] { r = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, {}); });
+    row("Fig. 7 remeshing (two holes)", c.mesh.V.rows(), std::to_string(r.iterations), 0.9, t);
+  }
+  {
+    const Scene base = editing_scene(27, 3);
+    const Eigen::VectorXd desired = base.weights + falloff_weight_change(base.vertices, 27 * 28 / 2 + 13, 0.3 / (27.0 * 27), 0.01);
+    WeightEditResult r;
+    const double t = median_seconds(5, [&] { Scene scene = base; r = edit_weights_keep_topology(scene, desired); });
+    row("Sec. 5 QP edit (Eq. 15, Ceres)", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, t);
+  }
+  {
+    const SmoothingCase c = fig5_case(27, 9);
+    CimcSmoothingOptions options;
+    options.mean_curvature = 1;
+    options.max_iterations = 5;
+    CimcSmoothingResult r;
+    const double t = median_seconds(5, [&] { r = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options); });
+    row("Fig. 1 smoothing, 5 iterations", c.mesh.V.rows(), std::to_string(r.iterations), 0.3, t);
+  }
+  {
+    Scene scene = editing_scene(99, 4);
+    MeshFromWeightsWorkspace workspace;
+    WeightEditOptions options;
+    options.workspace = &workspace;
+    const Eigen::VectorXd base = scene.weights;
+    const Eigen::VectorXd change = falloff_weight_change(scene.vertices, 99 * 50, 0.1 / (99.0 * 99), 0.002);
+    int step = 0, failures = 0;
+    edit_weights(scene, base, options);  // warm the workspace
+    const double t = median_seconds(21, [&] {
+      const WeightEditResult r = edit_weights(scene, base + ((step++ % 2) ? 1.0 : -1.0) * change, options);
+      failures += !r.success;
+    });
+    std::printf("%-34s %9d %11s %12s %12.5f %9s%s\n", "edit 10k via mesh_from_weights", scene.num_vertices(), "-",
+                "0.016", t, t < 0.016 ? "met" : "NOT met", failures ? " (some edits failed)" : "");
+    WeightEditSession session(scene);
+    failures = 0;
+    int flips = 0;
+    const double t_session = median_seconds(21, [&] {
+      const WeightEditResult r = session.set_weights(base + ((step++ % 2) ? 1.0 : -1.0) * change);
+      failures += !r.success;
+      flips += r.edge_flips;
+    });
+    std::printf("%-34s %9d %11s %12s %12.5f %9s (%d flips over 21 edits, %d factorisations, last CG %d it, "
+                "residual %.1e)%s\n",
+                "edit 10k, WeightEditSession (goal)", scene.num_vertices(), "-", "0.016", t_session,
+                t_session < 0.016 ? "met" : "NOT met", flips, session.factorisations(), session.last_cg_iterations(),
+                session.relative_residual(), failures ? " (some edits failed)" : "");
+    // A drag: the centre weight grows step by step (edges flip along the way).
+    WeightEditSession drag(scene);
+    const Eigen::VectorXd bump = falloff_weight_change(scene.vertices, 99 * 50, 0.5 / (99.0 * 99), 0.002);
+    failures = 0;
+    flips = 0;
+    int k = 0;
+    std::vector<double> times;
+    for (k = 1; k <= 20; ++k) {
+      const auto start = Clock::now();
+      const WeightEditResult r = drag.set_weights(base + (k / 20.0) * bump);
+      times.push_back(seconds_since(start));
+      failures += !r.success;
+      flips += r.edge_flips;
+    }
+    std::sort(times.begin(), times.end());
+    std::printf("%-34s %9d %11s %12s %12.5f %9s (median; max %.5f s; %d flips over 20 edits, %d factorisations, "
+                "residual %.1e)%s\n",
+                "drag at 10k with flips (goal)", scene.num_vertices(), "-", "0.016", times[10],
+                times[10] < 0.016 ? "met" : "NOT met", times.back(), flips, drag.factorisations(), drag.relative_residual(),
+                failures ? " (some edits failed)" : "");
+  }
+  return 0;
+}
+
+int examples(const std::string& dir) {
+  {
+    const SmoothingCase c = fig5_case(12);
+    write_scene(scene_from(c.mesh, c.w, c.supported, c.loads), dir + "/fig5_spiky.json");
+  }
+  {
+    const RemeshCase c = fig6_case();
+    write_scene(scene_from(c.mesh, c.w, c.supported, c.loads), dir + "/fig6_grid.json");
+  }
+  write_scene(editing_scene(12, 2), dir + "/edit_grid.json");
+  std::printf("wrote %s/fig5_spiky.json, fig6_grid.json, edit_grid.json\n", dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "table";
+  if (mode == "fig5") return fig5();
+  if (mode == "fig6") return fig6(argc > 2 ? argv[2] : "");
+  if (mode == "fig8") return fig8();
+  if (mode == "table") return table();
+  if (mode == "examples" && argc > 2) return examples(argv[2]);
+  std::fprintf(stderr, "usage: bench_processing [table | fig5 | fig6 [PNG_DIR] | fig8 | examples DIR]\n");
+  return 2;
+}

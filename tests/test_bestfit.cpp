@@ -1,0 +1,144 @@
+// Best-fit (Panozzo et al. 2013 Sec. 5): recovery of self-supporting targets,
+// plainly reported failure of targets that cannot stand.
+
+#include "core/bestfit/bestfit.h"
+
+#include <gtest/gtest.h>
+
+#include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/support_selection.h"
+#include "core/input_error.h"
+#include "core/network.h"
+#include "core/vertex_loads.h"
+#include "core/vertical_equilibrium.h"
+
+namespace voussoir {
+namespace {
+
+struct Problem {
+  BestFitInput input;
+  FormDiagram diagram;
+  std::unique_ptr<HeightTarget> target;
+};
+
+// A self-supporting target made with the equilibrium solver on a grid:
+// uniform force density q, plan Voronoi loads, boundary supported at z = 0.
+Problem self_supporting_grid(int cells, double q) {
+  Problem problem;
+  problem.diagram = rectangle_grid(-1, -1, 1, 1, cells, cells);
+  const FormDiagram& d = problem.diagram;
+  SupportSelection selection;
+  selection.whole_boundary = true;
+  problem.input.plan = d.vertices;
+  problem.input.faces = d.faces;
+  problem.input.edges = edges_from_faces(d.faces);
+  problem.input.supports = select_supports(d.vertices, d.boundary_loops, selection);
+  const int n = static_cast<int>(d.vertices.rows());
+  std::vector<bool> supported(n, false);
+  for (int v : problem.input.supports) supported[v] = true;
+  Eigen::MatrixX3d flat = Eigen::MatrixX3d::Zero(n, 3);
+  flat.leftCols<2>() = d.vertices;
+  const Eigen::VectorXd loads = area_loads(flat, d.faces, 1.0, DualArea::Voronoi, AreaMeasure::Plan);
+  const auto solved = solve_vertical_equilibrium(problem.input.edges, supported,
+                                                 Eigen::VectorXd::Constant(problem.input.edges.rows(), q), loads,
+                                                 Eigen::VectorXd::Zero(n));
+  EXPECT_TRUE(solved.success);
+  Eigen::MatrixX3d target_vertices = flat;
+  target_vertices.col(2) = solved.heights;
+  Eigen::MatrixX3i triangles(static_cast<Eigen::Index>(d.faces.size()), 3);
+  for (size_t f = 0; f < d.faces.size(); ++f) triangles.row(f) << d.faces[f][0], d.faces[f][1], d.faces[f][2];
+  problem.target = make_mesh_target(target_vertices, triangles, "equilibrium target");
+  problem.input.target = problem.target.get();
+  problem.input.target_surface.vertices = target_vertices;
+  problem.input.target_surface.triangles = triangles;
+  return problem;
+}
+
+TEST(BestFit, RecoversSelfSupportingTargetOnFixedPlan) {
+  Problem problem = self_supporting_grid(10, 2.0);
+  BestFitOptions options;
+  options.area_measure = AreaMeasure::Plan;
+  options.reciprocal.beta = 0;  // Gamma stays: the target's plan
+  const BestFitResult result = best_fit(problem.input, options);
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_LE(result.hausdorff_normalized, 1e-4);
+  EXPECT_LE(result.max_relative_residual, 1e-8);
+  EXPECT_LE(result.reciprocal_max_angle_deg, 0.01);
+  EXPECT_LE(result.reciprocal_max_angle_deg, 1e-4);
+}
+
+TEST(BestFit, RecoversSelfSupportingTargetWithPaperBeta) {
+  Problem problem = self_supporting_grid(10, 2.0);
+  BestFitOptions options;
+  options.area_measure = AreaMeasure::Plan;
+  const BestFitResult result = best_fit(problem.input, options);
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_LE(result.hausdorff_normalized, 1e-4);
+}
+
+TEST(BestFit, PaperGradientDescentAlsoDescends) {
+  Problem problem = self_supporting_grid(8, 2.0);
+  BestFitOptions options;
+  options.area_measure = AreaMeasure::Plan;
+  options.method = DescentMethod::GradientDescent;
+  options.max_iterations = 200;
+  const BestFitResult result = best_fit(problem.input, options);
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_LT(result.final_energy, result.initial_energy);
+}
+
+TEST(BestFit, NoSupportIsAnInputError) {
+  Problem problem = self_supporting_grid(4, 1.0);
+  problem.input.supports.clear();
+  EXPECT_THROW(best_fit(problem.input), InputError);
+}
+
+TEST(BestFit, LevelStraightOpenEdgeBetweenSupportsIsReportedAsFailure) {
+  // Square supported on three sides; the fourth side is a straight open edge
+  // between two supported corners, and the target keeps it level at the
+  // corners' height: nothing in compression can span it without rising.
+  Problem problem = self_supporting_grid(8, 1.0);
+  const FormDiagram& d = problem.diagram;
+  std::vector<int> supports;
+  for (int v : problem.input.supports)
+    if (d.vertices(v, 1) < 1 - 1e-9 || std::abs(std::abs(d.vertices(v, 0)) - 1) < 1e-9) supports.push_back(v);
+  problem.input.supports = supports;
+  auto dome = make_formula_target("0.5*(1-x^2)*(1-y^2)", "test");
+  problem.input.target = dome.get();
+  problem.input.target_surface = {};
+  BestFitOptions options;
+  const BestFitResult unlimited = best_fit(problem.input, options);
+  // Reported, not hidden: the fit is far from the target, worst on the open edge.
+  EXPECT_GT(unlimited.hausdorff_normalized, 0.02);
+  ASSERT_GE(unlimited.worst_vertex, 0);
+  EXPECT_GE(d.vertices(unlimited.worst_vertex, 1), 0.25);  // the half by the open edge
+  options.max_hausdorff_normalized = 0.01;
+  const BestFitResult limited = best_fit(problem.input, options);
+  EXPECT_FALSE(limited.success);
+  EXPECT_NE(limited.message.find("cannot stand"), std::string::npos) << limited.message;
+}
+
+TEST(BestFit, GaussNewtonRecoversSelfSupportingTarget) {
+  Problem problem = self_supporting_grid(8, 0.7);
+  BestFitOptions options;
+  options.area_measure = AreaMeasure::Plan;
+  options.method = DescentMethod::GaussNewton;
+  const BestFitResult result = best_fit(problem.input, options);
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_LE(result.hausdorff_normalized, 1e-4);
+}
+
+TEST(BestFit, SurfaceLoadsFollowTheResult) {
+  // With Voronoi areas on the surface, Eq. 1 holds with the loads of the
+  // final surface (the load fixed point), not those of the target.
+  Problem problem = self_supporting_grid(8, 1.5);
+  const BestFitResult result = best_fit(problem.input);
+  ASSERT_TRUE(result.success) << result.message;
+  const Eigen::VectorXd areas = vertex_dual_areas(result.vertices, problem.input.faces, DualArea::Voronoi, AreaMeasure::Surface);
+  EXPECT_LT((result.loads - areas).cwiseAbs().maxCoeff(), 1e-12 * areas.maxCoeff());
+  EXPECT_LT(result.max_relative_residual, 1e-8);
+  EXPECT_LT(result.hausdorff_normalized, 0.01);
+}
+
+}  // namespace
+}  // namespace voussoir

@@ -1,0 +1,63 @@
+// The parallel subspace of Gamma* for a fixed Gamma (parallel_projector.h):
+// projected moves keep every pair parallel, the projector is idempotent, and
+// B / B^T are adjoint.
+
+#include "core/bestfit/parallel_projector.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/least_squares_reciprocal.h"
+#include "core/network.h"
+
+namespace voussoir {
+namespace {
+
+TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 36);
+  domain.holes.push_back(circle_polygon({0.2, 0.1}, 0.3, 12));
+  const FormDiagram d = triangulate_domain(domain, 0.18);
+  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+  const int n = static_cast<int>(d.vertices.rows());
+  std::vector<bool> supported(n, false);
+  for (int v : d.boundary_loops[0]) supported[v] = true;  // the hole is an open edge loop
+  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  Eigen::MatrixX2d plan = d.vertices;
+  Eigen::MatrixX2d dual = initial_force_diagram(topology, plan, d.faces, edges);
+  LeastSquaresReciprocalOptions options;
+  options.tolerance_deg = 1e-7;
+  options.max_iterations = 200000;
+  ASSERT_TRUE(LeastSquaresReciprocal(topology, edges, supported, options).run(plan, dual).success);
+
+  std::mt19937 random(2);
+  std::normal_distribution<double> normal;
+  std::vector<bool> held(edges.rows(), false);
+  for (Eigen::Index e = 0; e < edges.rows(); e += 7) held[e] = topology.in_form[e];
+  const ParallelProjector projector(topology, plan, edges, held);
+  Eigen::MatrixX2d move(dual.rows(), 2);
+  for (Eigen::Index i = 0; i < move.size(); ++i) move.data()[i] = normal(random);
+  const Eigen::MatrixX2d projected = projector.project(move);
+  EXPECT_LT((projector.project(projected) - projected).norm(), 1e-8 * projected.norm());
+  const double scale = 1e-2 / projected.cwiseAbs().maxCoeff();
+  const Eigen::MatrixX2d moved = dual + scale * projected;
+  EXPECT_LT(reciprocal_max_angle_deg(topology, plan, moved, edges), 1e-6);
+  // Held edges keep their force density.
+  const Eigen::VectorXd before = reciprocal_force_densities(topology, plan, dual, edges);
+  const Eigen::VectorXd after = reciprocal_force_densities(topology, plan, moved, edges);
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (held[e]) EXPECT_NEAR(after(e), before(e), 1e-9 * before.cwiseAbs().maxCoeff());
+  // B dV* is the change of w, and B^T is its adjoint.
+  EXPECT_LT((projector.densities_times(scale * projected) - (after - before)).cwiseAbs().maxCoeff(),
+            1e-9 * before.cwiseAbs().maxCoeff());
+  Eigen::VectorXd g = Eigen::VectorXd::Random(edges.rows());
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (!topology.in_form[e]) g(e) = 0;
+  EXPECT_NEAR(g.dot(projector.densities_times(move)),
+              (projector.densities_transpose_times(g).array() * move.array()).sum(), 1e-9 * move.norm() * g.norm());
+}
+
+}  // namespace
+}  // namespace voussoir

@@ -1,0 +1,80 @@
+// Scene-level smoothing and remeshing (core/processing/processing_scene.h) and
+// the `voussoir smooth | remesh | edit` commands on the example scenes: the
+// outputs are in vertical equilibrium, keep boundary weights / positions and
+// the total load, and a refused edit exits with code 3 writing nothing.
+
+#include "core/processing/processing_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "core/scene_io.h"
+#include "core/vertical_equilibrium.h"
+
+namespace voussoir {
+namespace {
+
+const std::string examples = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/processing/";
+
+double equilibrium_residual(const Scene& scene) {
+  const Eigen::VectorXd residual = vertical_equilibrium_residuals(scene.edges, scene.force_densities, scene.loads,
+                                                                  scene.vertices.col(2), scene.supported_mask());
+  return residual.cwiseAbs().maxCoeff() / scene.loads.cwiseAbs().maxCoeff();
+}
+
+TEST(ProcessingScene, SmoothSceneReachesCimc) {
+  Scene scene = read_scene(examples + "fig5_spiky.json");
+  const Scene input = scene;
+  CimcSmoothingOptions options;
+  options.mean_curvature = 1;
+  const CimcSmoothingResult result = smooth_scene(scene, options);
+  EXPECT_TRUE(result.success) << result.message;
+  EXPECT_TRUE(scene.report["converged"].get<bool>());
+  EXPECT_LT(scene.report["final_relative_residual"].get<double>(), 1e-6);
+  EXPECT_LT(equilibrium_residual(scene), 1e-9);
+  for (int s : scene.supports) { EXPECT_EQ(scene.weights(s), input.weights(s)); }
+  EXPECT_TRUE(scene.extra.contains("force_diagram"));
+}
+
+TEST(ProcessingScene, RemeshScenePreservesLoadAndBoundary) {
+  Scene scene = read_scene(examples + "fig6_grid.json");
+  const Scene input = scene;
+  StressPotentialRemeshingOptions options;
+  options.analytic_potential = parse_quadratic_potential("fig6");
+  const StressPotentialRemeshingResult result = remesh_scene(scene, options);
+  EXPECT_TRUE(result.success) << result.message;
+  EXPECT_NEAR(scene.loads.sum(), input.loads.sum(), 1e-9 * input.loads.sum());  // constant pressure input
+  for (int s : scene.supports) { EXPECT_EQ(scene.vertices.row(s).head<2>(), input.vertices.row(s).head<2>()); }
+  EXPECT_LT(equilibrium_residual(scene), 1e-9);
+  EXPECT_LT(scene.report["mean_interior_force_density_after"].get<double>(),
+            scene.report["mean_interior_force_density_before"].get<double>());
+}
+
+int run(const std::string& arguments) {
+  const int status = std::system((std::string(VOUSSOIR_BINARY) + " " + arguments + " > /dev/null 2>&1").c_str());
+  return WEXITSTATUS(status);
+}
+
+TEST(ProcessingCommands, SmoothRemeshEditAndRefusal) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voussoir_processing_test";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "out.json").string();
+  std::filesystem::remove(out);
+  EXPECT_EQ(run("smooth " + examples + "fig5_spiky.json -o " + out + " --mean-curvature 1 -q"), 0);
+  EXPECT_LT(read_scene(out).report["final_relative_residual"].get<double>(), 1e-6);
+  EXPECT_EQ(run("remesh " + examples + "fig6_grid.json -o " + out), 0);
+  EXPECT_EQ(run("edit " + examples + "edit_grid.json -o " + out + " --vertex 84 --change 0.02 --sigma 0.02 --keep-topology"), 0);
+  EXPECT_TRUE(read_scene(out).report["topology_kept"].get<bool>());
+  std::filesystem::remove(out);
+  EXPECT_EQ(run("edit " + examples + "edit_grid.json -o " + out + " --vertex 84 --change -5"), 3);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(run("remesh " + examples + "fig6_grid.json -o " + out + " --potential 1,2"), 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace voussoir

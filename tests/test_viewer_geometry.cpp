@@ -1,0 +1,281 @@
+// GL-free pieces of the viewer: colour map, cameras, the power geometry the
+// diagrams are drawn from (Liu et al. 2013 Eq. 3-5), view layout, glTF.
+
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "app/viewer/camera.h"
+#include "app/viewer/color_map.h"
+#include "app/viewer/gltf_export.h"
+#include "app/viewer/power_geometry.h"
+#include "app/viewer/scene_geometry.h"
+#include "app/viewer/view_builder.h"
+#include "app/viewer/view_layout.h"
+#include "core/network.h"
+#include "core/scene_io.h"
+
+using namespace voussoir;
+using namespace voussoir::viewer;
+
+namespace {
+
+Scene test_scene() { return read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json"); }
+
+// A jittered grid triangulation with random weights (not necessarily regular).
+Scene random_scene(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2), weight(0.0, 0.05);
+  Scene scene;
+  scene.vertices.resize(n * n, 3);
+  scene.weights.resize(n * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      scene.vertices.row(j * n + i) << scale * (i + jitter(rng)), scale * (j + jitter(rng)), 0;
+      scene.weights[j * n + i] = scale * scale * weight(rng);
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      scene.faces.push_back({a, b, d});
+      scene.faces.push_back({b, c, d});
+    }
+  scene.edges = edges_from_faces(scene.faces);
+  return scene;
+}
+
+}  // namespace
+
+TEST(ColorMap, ViridisEndpointsAndClamping) {
+  const Rgb low = viridis(0), high = viridis(1);
+  EXPECT_NEAR(low[0], 0.267, 1e-3);
+  EXPECT_NEAR(high[1], 0.906, 1e-3);
+  EXPECT_EQ(viridis(-5), low);
+  EXPECT_EQ(viridis(7), high);
+  EXPECT_EQ(viridis(std::nan("")), low);
+  // Perceived brightness rises along the map.
+  double previous = -1;
+  for (int k = 0; k <= 64; ++k) {
+    const Rgb c = viridis(k / 64.0);
+    const double luma = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    EXPECT_GT(luma, previous);
+    previous = luma;
+  }
+  const ScalarRange range{2, 4};
+  EXPECT_DOUBLE_EQ(range.normalise(3), 0.5);
+  EXPECT_DOUBLE_EQ(range.normalise(10), 1.0);
+  EXPECT_DOUBLE_EQ((ScalarRange{1, 1}).normalise(1), 0.5);
+}
+
+TEST(Camera2D, ScreenWorldRoundTripAndZoomFixedPoint) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (double scale : {1e-6, 1.0, 1e6}) {
+    Camera2D camera;
+    camera.fit({-scale, -2 * scale}, {3 * scale, scale}, 640, 360);
+    for (int k = 0; k < 100; ++k) {
+      const glm::dvec2 world(u(rng) * scale * 1e-3, u(rng) * scale * 1e-3);
+      const glm::dvec2 back = camera.screen_to_world(camera.world_to_screen(world, 640, 360), 640, 360);
+      EXPECT_NEAR(glm::length(back - world), 0, 1e-9 * scale);
+      // The projection matrix agrees with world_to_screen.
+      const glm::dvec4 clip = glm::dmat4(camera.view_projection(640, 360)) * glm::dvec4(world, 0, 1);
+      const glm::dvec2 pixel = camera.world_to_screen(world, 640, 360);
+      EXPECT_NEAR((clip.x + 1) * 320, pixel.x, 1e-3 * std::max(1.0, std::abs(pixel.x)));
+      EXPECT_NEAR((1 - clip.y) * 180, pixel.y, 1e-3 * std::max(1.0, std::abs(pixel.y)));
+    }
+    const glm::dvec2 pixel(100, 50);
+    const glm::dvec2 before = camera.screen_to_world(pixel, 640, 360);
+    camera.zoom_at(pixel, 1.7, 640, 360);
+    EXPECT_NEAR(glm::length(camera.screen_to_world(pixel, 640, 360) - before), 0, 1e-9 * scale);
+  }
+}
+
+TEST(CameraOrbit, FitShowsTheWholeBox) {
+  for (double scale : {1e-3, 1.0, 1e4}) {
+    CameraOrbit camera;
+    const glm::dvec3 lo(-scale, -2 * scale, 0), hi(scale, 2 * scale, scale);
+    camera.fit(lo, hi, 160.0 / 270.0);
+    const glm::dvec3 centre = camera.world_to_screen(0.5 * (lo + hi), 160, 270);
+    EXPECT_NEAR(centre.x, 80, 1e-6);
+    EXPECT_NEAR(centre.y, 135, 1e-6);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+      const glm::dvec3 s = camera.world_to_screen(p, 160, 270);
+      EXPECT_GE(s.x, 0);
+      EXPECT_LE(s.x, 160);
+      EXPECT_GE(s.y, 0);
+      EXPECT_LE(s.y, 270);
+      EXPECT_LT(std::abs(s.z), 1);
+    }
+    camera.orbit({500, 10000});  // pitch stays below the pole
+    EXPECT_LT(camera.pitch, 1.5708);
+  }
+}
+
+TEST(PowerGeometry, WeightedCircumcentreHasEqualPowerDistances) {
+  std::mt19937 rng(2);
+  for (double scale : {1e-4, 1.0, 1e5}) {
+    const Scene scene = random_scene(rng, 6, scale);
+    const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
+    const Eigen::MatrixX2d centres = weighted_circumcenters(plan, scene.faces, scene.weights);
+    for (size_t f = 0; f < scene.faces.size(); ++f) {
+      double power[3];
+      for (int k = 0; k < 3; ++k) {
+        const int v = scene.faces[f][k];
+        power[k] = (centres.row(f) - plan.row(v)).squaredNorm() - scene.weights[v];
+      }
+      EXPECT_NEAR(power[0], power[1], 1e-9 * scale * scale);
+      EXPECT_NEAR(power[0], power[2], 1e-9 * scale * scale);
+    }
+  }
+}
+
+TEST(PowerGeometry, HodgeStarIsCotanFormulaForZeroWeightsAndInvariant) {
+  std::mt19937 rng(3);
+  for (double scale : {1e-3, 1.0, 1e3}) {
+    Scene scene = random_scene(rng, 7, scale);
+    const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
+    const Eigen::MatrixX2i adjacent = edge_adjacent_faces(scene.faces, scene.edges);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(scene.num_vertices());
+    const Eigen::VectorXd stars = hodge_stars(plan, scene.edges, adjacent, weighted_circumcenters(plan, scene.faces, zero));
+    // Eq. 5 with w = 0: (cot alpha + cot beta) / 2 of the opposite angles.
+    auto cot_opposite = [&](int face, int a, int b) {
+      int c = -1;
+      for (int v : scene.faces[face])
+        if (v != a && v != b) c = v;
+      const Eigen::Vector2d u = plan.row(a) - plan.row(c), w = plan.row(b) - plan.row(c);
+      return u.dot(w) / std::abs(u.x() * w.y() - u.y() * w.x());
+    };
+    for (int e = 0; e < scene.num_edges(); ++e) {
+      if (adjacent(e, 0) < 0 || adjacent(e, 1) < 0) {
+        EXPECT_TRUE(std::isnan(stars[e]));
+        continue;
+      }
+      const int a = scene.edges(e, 0), b = scene.edges(e, 1);
+      const double cotan = 0.5 * (cot_opposite(adjacent(e, 0), a, b) + cot_opposite(adjacent(e, 1), a, b));
+      EXPECT_NEAR(stars[e], cotan, 1e-9 * std::max(1.0, std::abs(cotan)));
+    }
+    // Adding a constant and a linear function to the weights changes no Hodge star.
+    const Eigen::VectorXd shifted = scene.weights.array() + 0.3 * scale * scale + 0.2 * scale * plan.col(0).array() -
+                                    0.1 * scale * plan.col(1).array();
+    const Eigen::VectorXd s0 = hodge_stars(plan, scene.edges, adjacent, weighted_circumcenters(plan, scene.faces, scene.weights));
+    const Eigen::VectorXd s1 = hodge_stars(plan, scene.edges, adjacent, weighted_circumcenters(plan, scene.faces, shifted));
+    for (int e = 0; e < scene.num_edges(); ++e)
+      if (!std::isnan(s0[e])) EXPECT_NEAR(s0[e], s1[e], 1e-8 * std::max(1.0, std::abs(s0[e])));
+  }
+}
+
+TEST(SceneGeometry, ComputedForceDiagramIsReciprocal) {
+  // The power diagram rotated by 90 degrees: dual edge e is parallel to edge
+  // e, and |e*| = q_e |e| (Liu et al. Eq. 3-4).
+  const SceneGeometry g = build_scene_geometry(test_scene());
+  ASSERT_EQ(g.force_diagram_source, "power diagram (computed)");
+  EXPECT_EQ(g.negative_hodge_stars, 0);
+  const Eigen::MatrixX2d plan = g.vertices.leftCols(2);
+  const Eigen::VectorXd stars = hodge_stars(plan, g.edges, g.edge_faces, g.power_vertices);
+  int checked = 0;
+  for (int e = 0; e < g.num_edges(); ++e) {
+    if (g.force_edges(e, 0) < 0) continue;
+    const Eigen::Vector2d primal = plan.row(g.edges(e, 1)) - plan.row(g.edges(e, 0));
+    const Eigen::Vector2d dual = g.force_vertices.row(g.force_edges(e, 0)) - g.force_vertices.row(g.force_edges(e, 1));
+    EXPECT_NEAR(primal.x() * dual.y() - primal.y() * dual.x(), 0, 1e-12);
+    EXPECT_NEAR(dual.norm(), std::abs(stars[e]) * primal.norm(), 1e-12);
+    EXPECT_NEAR(stars[e], g.force_densities[e], 1e-9);  // the scene's q are these Hodge stars
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_TRUE(g.has_residual);
+  EXPECT_LT(g.max_relative_residual, 1e-9);
+}
+
+TEST(ViewBuilder, ViewsHoldTheirStructuresAndHoverLinksDuals) {
+  const SceneGeometry g = build_scene_geometry(test_scene());
+  const std::vector<ViewContents> views = build_views(g, DisplayOptions{});
+  ASSERT_EQ(views.size(), 3u);
+  EXPECT_EQ(views[kSurfaceView].meshes.at(0).triangles.size(), size_t(g.triangles.rows()));
+  EXPECT_EQ(views[kSurfaceView].networks.at(0).edges.size(), size_t(g.num_edges()));
+  bool has_circles = false;
+  for (const auto& set : views[kFormView].circles)
+    if (set.name == "power circles") {
+      has_circles = true;
+      for (int i = 0; i < g.num_vertices(); ++i) EXPECT_FLOAT_EQ(set.world_radii[i], float(std::sqrt(g.weights[i])));
+    }
+  EXPECT_TRUE(has_circles);
+  // Hovering edge e highlights edge e in the primal views and its dual in the force view.
+  const int e = 100;
+  const auto overlays = build_hover_overlays(g, {Hover::Edge, e});
+  ASSERT_EQ(overlays[kForceView].networks.size(), 1u);
+  EXPECT_EQ(overlays[kForceView].networks[0].edges[0], glm::ivec2(g.force_edges(e, 0), g.force_edges(e, 1)));
+  EXPECT_EQ(overlays[kFormView].networks[0].edges[0], glm::ivec2(g.edges(e, 0), g.edges(e, 1)));
+  // Picking the dual edge's midpoint in the force view finds edge e again.
+  const Eigen::Vector2d mid = 0.5 * (g.force_vertices.row(g.force_edges(e, 0)) + g.force_vertices.row(g.force_edges(e, 1)));
+  const Hover picked = pick_force(g, {mid.x(), mid.y()}, 1e-3);
+  EXPECT_EQ(picked.kind, Hover::Edge);
+  EXPECT_EQ(picked.index, e);
+  // A face and its dual vertex.
+  const Eigen::Vector2d dual_vertex = g.force_vertices.row(7);
+  const Hover face = pick_force(g, {dual_vertex.x(), dual_vertex.y()}, 1e-3);
+  EXPECT_EQ(face.kind, Hover::Face);
+  EXPECT_EQ(face.index, 7);
+}
+
+TEST(ViewLayout, RowTilesTheAreaAndListsParse) {
+  for (int width : {100, 999, 1920}) {
+    const auto viewports = layout_row({10, 5, width, 300}, {1.25, 1, 1}, 4);
+    ASSERT_EQ(viewports.size(), 3u);
+    EXPECT_EQ(viewports.front().x, 10);
+    EXPECT_EQ(viewports.back().x + viewports.back().width, 10 + width);
+    for (size_t k = 0; k + 1 < viewports.size(); ++k) EXPECT_EQ(viewports[k].x + viewports[k].width + 4, viewports[k + 1].x);
+  }
+  EXPECT_EQ(parse_view_list("surface, force").size(), 2u);
+  EXPECT_EQ(parse_view_list("all").size(), 3u);
+  EXPECT_THROW(parse_view_list("surfce"), std::invalid_argument);
+  int w = 0, h = 0;
+  parse_size("480x270", w, h);
+  EXPECT_EQ(w, 480);
+  EXPECT_EQ(h, 270);
+  EXPECT_THROW(parse_size("480", w, h), std::invalid_argument);
+  EXPECT_THROW(parse_size("4x4", w, h), std::invalid_argument);
+}
+
+TEST(GltfExport, ModelIsConsistentAndRoundTrips) {
+  const SceneGeometry g = build_scene_geometry(test_scene());
+  tinygltf::Model model = build_gltf_model(g);
+  ASSERT_EQ(model.scenes.size(), 1u);
+  EXPECT_EQ(model.scenes[0].nodes.size(), 3u);  // one node per view
+  size_t buffer_bytes = model.buffers.at(0).data.size();
+  int lines = 0, triangles = 0;
+  for (const auto& mesh : model.meshes)
+    for (const auto& primitive : mesh.primitives) {
+      const auto& position = model.accessors.at(primitive.attributes.at("POSITION"));
+      EXPECT_EQ(position.minValues.size(), 3u);
+      EXPECT_EQ(model.accessors.at(primitive.attributes.at("COLOR_0")).count, position.count);
+      for (const auto& [name, index] : primitive.attributes) {
+        const auto& view = model.bufferViews.at(model.accessors.at(index).bufferView);
+        EXPECT_LE(view.byteOffset + view.byteLength, buffer_bytes);
+        EXPECT_EQ(view.byteOffset % 4, 0u);
+      }
+      if (primitive.mode == TINYGLTF_MODE_LINE) ++lines;
+      if (primitive.mode == TINYGLTF_MODE_TRIANGLES) {
+        ++triangles;
+        EXPECT_EQ(model.accessors.at(primitive.indices).count, size_t(3 * g.triangles.rows()));
+      }
+      if (mesh.name == "thrust network") EXPECT_EQ(position.count, size_t(2 * g.num_edges()));
+    }
+  EXPECT_EQ(triangles, 1);
+  EXPECT_GE(lines, 4);  // thrust network, form, power diagram, power circles, force diagram
+  for (bool binary : {true, false}) {
+    const std::string bytes = gltf_bytes(model, binary);
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model loaded;
+    std::string error, warning;
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded, &error, &warning,
+                                                         reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size())
+                           : loader.LoadASCIIFromString(&loaded, &error, &warning, bytes.data(), bytes.size(), "");
+    ASSERT_TRUE(ok) << error;
+    EXPECT_EQ(loaded.meshes.size(), model.meshes.size());
+    EXPECT_EQ(loaded.nodes.size(), model.nodes.size());
+    EXPECT_EQ(loaded.buffers.at(0).data, model.buffers.at(0).data);
+  }
+}

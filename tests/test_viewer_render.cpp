@@ -1,0 +1,132 @@
+// Offscreen renders (`voussoir render`, OSMesa) of the test scene and the
+// examples: compared with tests/data/reference/*.png within a tolerance
+// (per-pixel channel difference > 40 counts as different; at most 1.5% of
+// the pixels may differ), and each view checked to be non-empty and to show
+// its structures' colours. VOUSSOIR_UPDATE_REFERENCES=1 rewrites the
+// references instead of comparing.
+
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[3 * (size_t(y) * width + x)]; }
+};
+
+Image load(const std::string& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+  if (!data) return image;
+  image.rgb.assign(data, data + size_t(image.width) * image.height * 3);
+  stbi_image_free(data);
+  return image;
+}
+
+std::string render(const std::string& scene, const std::string& name, const std::string& extra = "") {
+  const std::string out = (std::filesystem::temp_directory_path() / ("voussoir_render_" + name + ".png")).string();
+  const std::string command = std::string("'") + VOUSSOIR_BINARY + "' render '" + scene + "' -o '" + out +
+                              "' --size 480x270 " + extra + " > /dev/null";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return out;
+}
+
+// Fraction of the pixels in [x0, x1) whose colour is within `tolerance` of `rgb`.
+double fraction_near(const Image& image, int x0, int x1, int r, int g, int b, int tolerance) {
+  long hits = 0, total = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = x0; x < x1; ++x, ++total) {
+      const unsigned char* p = image.at(x, y);
+      if (std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[2] - b) <= tolerance) ++hits;
+    }
+  return total ? double(hits) / total : 0;
+}
+
+// Fraction of pixels that are neither the view background nor its border.
+double fraction_not_background(const Image& image, int x0, int x1) {
+  const unsigned char* background = image.at((x0 + x1) / 2, image.height / 2 - 120);  // near the top, under the title
+  long hits = 0, total = 0;
+  for (int y = 25; y < image.height - 40; ++y)
+    for (int x = x0 + 2; x < x1 - 2; ++x, ++total) {
+      const unsigned char* p = image.at(x, y);
+      if (std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) > 30) ++hits;
+    }
+  return total ? double(hits) / total : 0;
+}
+
+void compare_with_reference(const std::string& rendered, const std::string& reference_name) {
+  const std::string reference = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/reference/" + reference_name;
+  if (std::getenv("VOUSSOIR_UPDATE_REFERENCES")) {
+    std::filesystem::copy_file(rendered, reference, std::filesystem::copy_options::overwrite_existing);
+    GTEST_SKIP() << "updated " << reference;
+  }
+  const Image a = load(rendered), b = load(reference);
+  ASSERT_GT(a.width, 0) << rendered;
+  ASSERT_GT(b.width, 0) << "missing reference " << reference << " (VOUSSOIR_UPDATE_REFERENCES=1 writes it)";
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  long different = 0;
+  for (size_t i = 0; i < a.rgb.size(); i += 3) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])));
+    if (worst > 40) ++different;
+  }
+  const double fraction = double(different) / (a.width * a.height);
+  EXPECT_LT(fraction, 0.015) << rendered << " differs from " << reference << " in " << different << " pixels";
+}
+
+}  // namespace
+
+TEST(ViewerRender, PowerGridVaultMatchesReferenceAndShowsEveryStructure) {
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json";
+  const std::string out = render(scene, "power_grid_vault");
+  const Image image = load(out);
+  ASSERT_EQ(image.width, 480);
+  ASSERT_EQ(image.height, 270);
+  const int third = 480 / 3;
+  for (int v = 0; v < 3; ++v) EXPECT_GT(fraction_not_background(image, v * third, (v + 1) * third), 0.05) << "view " << v;
+  // Supports (red) in the surface and form views; power circles (orange) in the form view;
+  // force-density colours (viridis yellow for the largest q) in every view.
+  EXPECT_GT(fraction_near(image, 0, third, 214, 48, 38, 40), 0.001);
+  EXPECT_GT(fraction_near(image, third, 2 * third, 214, 48, 38, 40), 0.001);
+  EXPECT_GT(fraction_near(image, third, 2 * third, 237, 140, 31, 45), 0.002);
+  for (int v = 0; v < 3; ++v) EXPECT_GT(fraction_near(image, v * third, (v + 1) * third, 253, 231, 37, 45), 0.002) << v;
+  compare_with_reference(out, "power_grid_vault_480x270.png");
+}
+
+TEST(ViewerRender, SingleViewsAndExamples) {
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json";
+  const Image force = load(render(scene, "force_only", "--views force --no-labels"));
+  ASSERT_EQ(force.width, 480);
+  EXPECT_GT(fraction_not_background(force, 0, 480), 0.05);
+  compare_with_reference(render(scene, "surface_only", "--views surface --no-labels"), "power_grid_vault_surface_480x270.png");
+  for (const char* example : {"square_vault", "circular_vault", "power/convex_vault"}) {
+    const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/" + example + ".json";
+    if (!std::filesystem::exists(path)) continue;
+    std::string name = example;
+    std::replace(name.begin(), name.end(), '/', '_');
+    const std::string out = render(path, name);
+    const Image image = load(out);
+    ASSERT_EQ(image.width, 480) << example;
+    EXPECT_GT(fraction_not_background(image, 0, 160), 0.03) << example;  // the surface
+    EXPECT_GT(fraction_not_background(image, 160, 320), 0.03) << example;  // the form diagram
+    EXPECT_GT(fraction_near(image, 0, 160, 214, 48, 38, 40), 0.0003) << example;  // supports
+    if (name == "power_convex_vault") {
+      // Weights only: the mesh comes from mesh_from_weights, circles and the force diagram show.
+      EXPECT_GT(fraction_near(image, 160, 320, 237, 140, 31, 45), 0.001) << example;
+      EXPECT_GT(fraction_not_background(image, 320, 480), 0.03) << example;
+    }
+    // The lead's square vault is stable: compare it with its reference too.
+    if (name == "square_vault") compare_with_reference(out, "square_vault_480x270.png");
+  }
+}

@@ -1,0 +1,85 @@
+// Interactive weight editing session: every edit ends in vertical equilibrium
+// (the reused factor only preconditions CG), agrees with the mesh_from_weights
+// path (edit_weights) on heights and force densities, survives edge flips,
+// and a hiding edit keeps the previous state.
+
+#include "core/processing/weight_edit_session.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/power/mesh_from_weights.h"
+#include "core/processing/plan_grid_triangulation.h"
+#include "core/input_error.h"
+#include "core/processing/weighted_edge_flips.h"
+
+namespace voussoir {
+namespace {
+
+Scene grid_scene(int n, unsigned seed) {
+  PlanTriangulation plan = plan_grid_triangulation(n, 0, 0, 1, 1, 0.25, seed);
+  Scene scene;
+  scene.vertices = Eigen::MatrixX3d::Zero(plan.V.rows(), 3);
+  scene.vertices.leftCols<2>() = plan.V;
+  const std::vector<bool> boundary = plan_grid_boundary(n);
+  for (int i = 0; i < static_cast<int>(boundary.size()); ++i)
+    if (boundary[i]) scene.supports.push_back(i);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  scene.weights.resize(plan.V.rows());
+  for (Eigen::Index i = 0; i < scene.weights.size(); ++i) scene.weights(i) = 0.1 * unit(random) / (n * n);
+  EXPECT_TRUE(flip_to_locally_regular(plan.V, scene.weights, plan.F).success);
+  for (Eigen::Index f = 0; f < plan.F.rows(); ++f) scene.faces.push_back({plan.F(f, 0), plan.F(f, 1), plan.F(f, 2)});
+  scene.loads = Eigen::VectorXd::Constant(plan.V.rows(), 1.0 / (n * n));
+  return scene;
+}
+
+TEST(WeightEditSession, EditsStayInEquilibriumAndMatchMeshFromWeights) {
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    const Scene scene = grid_scene(16, seed);
+    WeightEditSession session(scene);
+    const Eigen::VectorXd base = scene.weights;
+    int flips = 0;
+    for (int k = 1; k <= 15; ++k) {
+      const Eigen::VectorXd weights = base + falloff_weight_change(scene.vertices, 17 * 8 + 8, 1.5 * k / (15.0 * 256), 0.01);
+      const WeightEditResult result = session.set_weights(weights);
+      ASSERT_TRUE(result.success) << result.message;
+      flips += result.edge_flips;
+      EXPECT_LT(session.relative_residual(), 1e-9);
+    }
+    EXPECT_GT(flips, 0) << "the drag should flip some edges";
+    // The same weights through mesh_from_weights from the session's triangulation.
+    Scene reference = scene;
+    reference.weights = session.weights();
+    MeshFromWeightsOptions options;
+    options.initial_triangles = session.triangles();
+    const MeshFromWeightsResult mesh = mesh_from_weights(reference, options);
+    ASSERT_TRUE(mesh.success);
+    EXPECT_EQ(mesh.edge_flips, 0);
+    EXPECT_LT((mesh.heights - session.heights()).cwiseAbs().maxCoeff(), 1e-9 * (1 + session.heights().cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(WeightEditSession, HidingEditKeepsPreviousState) {
+  const Scene scene = grid_scene(10, 4);
+  WeightEditSession session(scene);
+  const Eigen::VectorXd heights = session.heights();
+  const Eigen::MatrixX3i triangles = session.triangles();
+  Eigen::VectorXd weights = scene.weights;
+  weights(5 * 11 + 5) -= 1.0;
+  const WeightEditResult result = session.set_weights(weights);
+  EXPECT_FALSE(result.success);
+  EXPECT_EQ(session.triangles(), triangles);
+  EXPECT_EQ(session.heights(), heights);
+  EXPECT_EQ(session.weights(), scene.weights);
+}
+
+TEST(WeightEditSession, RejectsUnsupportedBoundary) {
+  Scene scene = grid_scene(6, 1);
+  scene.supports.erase(scene.supports.begin());
+  EXPECT_THROW(WeightEditSession session(scene), InputError);
+}
+
+}  // namespace
+}  // namespace voussoir

@@ -1,0 +1,47 @@
+# Viewer tests (docs/viewer.md):
+#   test_viewer_geometry  GL-free pieces (colour map, cameras, power geometry, glTF building) - GoogleTest
+#   test_viewer_render    offscreen renders vs tests/data/reference/*.png, per-view content checks - GoogleTest
+#   viewer_gltf_validate  `voussoir export` .glb and .gltf through the Khronos validator (npm gltf-validator)
+#   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
+set(viewer_gl_free_sources
+  ${PROJECT_SOURCE_DIR}/app/viewer/color_map.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/camera.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/power_geometry.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/scene_geometry.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/structures.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/view_builder.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/view_layout.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/gltf_export.cpp)
+if(TARGET test_viewer_geometry)
+  target_sources(test_viewer_geometry PRIVATE ${viewer_gl_free_sources})
+  target_link_libraries(test_viewer_geometry PRIVATE glm::glm TinyGLTF::TinyGLTF voussoir::stb)
+endif()
+if(TARGET test_viewer_render)
+  target_link_libraries(test_viewer_render PRIVATE voussoir::stb)
+endif()
+
+set(viewer_test_scene ${PROJECT_SOURCE_DIR}/tests/data/power_grid_vault.json)
+add_test(NAME viewer_gltf_validate
+  COMMAND bash -c "set -e
+    '${PROJECT_SOURCE_DIR}/scripts/install-test-tools.sh' >/dev/null
+    prefix=\"\${VOUSSOIR_NODE_PREFIX:-\$HOME/.cache/voussoir-node}\"
+    out='${CMAKE_BINARY_DIR}/viewer_gltf'; mkdir -p \"\$out\"
+    for scene in '${viewer_test_scene}' '${PROJECT_SOURCE_DIR}/examples/square_vault.json'; do
+      [ -f \"\$scene\" ] || continue
+      name=\$(basename \"\$scene\" .json)
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.glb\"
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.gltf\"
+      node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.glb\"
+      node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.gltf\"
+    done")
+set_tests_properties(viewer_gltf_validate PROPERTIES TIMEOUT 300)
+
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+if(XVFB_RUN AND XDOTOOL)
+  add_test(NAME viewer_window_drag
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_window_test.sh $<TARGET_FILE:voussoir> ${viewer_test_scene}
+                 ${CMAKE_BINARY_DIR}/viewer_window_test)
+  set_tests_properties(viewer_window_drag PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+endif()
