@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
 """Writes the foundation examples in examples/ (scene format v1).
 
-square_vault.json   a 17 x 17 triangulated grid on [-1, 1]^2, supported on its
-                    boundary, unit force densities, loads = density x
-                    barycentric plan area (the README's default example)
+square_vault.json   the README's default example: a 17 x 17 grid of points on
+                    [-1, 1]^2 with power weights w = (0.4 h)^2 (1 - x y / 2) (Liu et al. 2013:
+                    the weights parameterise the thrust network), supported on
+                    its boundary, loads = the grid's plan cell areas. Passed
+                    through `voussoir from-weights`, it gains its regular
+                    triangulation, force densities (Hodge stars) and heights,
+                    so `equilibrium`, `view` and the weight editing all apply.
 circular_vault.json a hexagonal-ring triangulation of the unit disk,
-                    supported on its rim, unit force densities, same loads
-Run from the repository root: python3 scripts/make-examples.py
+                    supported on its rim, unit force densities, loads =
+                    barycentric plan area (a TNA-style network, no weights)
+Run from the repository root: python3 scripts/make-examples.py [VOUSSOIR]
+where VOUSSOIR is the built executable (default build/bin/voussoir).
 """
 import json
 import math
@@ -33,23 +39,23 @@ def edges_of(faces):
     return edges
 
 
-def square_vault(n=16, density=1.0):
-    vertices, faces, supports = [], [], []
+def square_vault_weights(n=16):
+    """Grid points, power weights, boundary supports, cell-area loads."""
+    vertices, weights, supports, loads = [], [], [], []
+    h = 2.0 / n
     for y in range(n + 1):
         for x in range(n + 1):
-            vertices.append([-1 + 2 * x / n, -1 + 2 * y / n, 0.0])
-            if x in (0, n) or y in (0, n):
+            px, py = -1 + x * h, -1 + y * h
+            vertices.append([px, py, 0.0])
+            # Power circles of radius about 0.4 h; the xy term breaks the
+            # co-circularity of the grid's squares, so the regular
+            # triangulation is unique.
+            weights.append((0.4 * h) ** 2 * (1 - 0.5 * px * py))
+            on_x, on_y = x in (0, n), y in (0, n)
+            if on_x or on_y:
                 supports.append(y * (n + 1) + x)
-    for y in range(n):
-        for x in range(n):
-            a = y * (n + 1) + x
-            b, c, d = a + 1, a + n + 2, a + n + 1
-            # Diagonals alternate with the quadrant so the pattern is symmetric.
-            if (x < n // 2) == (y < n // 2):
-                faces += [[a, b, c], [a, c, d]]
-            else:
-                faces += [[a, b, d], [b, c, d]]
-    return vertices, faces, supports, density
+            loads.append(h * h * (0.5 if on_x else 1.0) * (0.5 if on_y else 1.0))
+    return vertices, weights, supports, loads
 
 
 def circular_vault(rings=8, density=1.0):
@@ -95,9 +101,19 @@ def write(path, vertices, faces, supports, density, description):
 
 
 if __name__ == "__main__":
-    write("examples/square_vault.json", *square_vault(),
-          "Square vault: 17 x 17 triangulated grid on [-1,1]^2, boundary supported, q = 1, "
-          "loads = 1 x barycentric plan area. Solve: voussoir equilibrium examples/square_vault.json -o out.json")
+    import subprocess
+    import sys
+    voussoir = sys.argv[1] if len(sys.argv) > 1 else "build/bin/voussoir"
+    vertices, weights, supports, loads = square_vault_weights()
+    with open("examples/square_vault.json", "w") as f:
+        json.dump({
+            "description": "Square vault, the default example: 17 x 17 grid on [-1,1]^2 with power weights "
+                           "w = (0.4 h)^2 (1 - x y / 2) with h = 1/8, boundary supported, loads = plan cell areas. Made by "
+                           "scripts/make-examples.py through voussoir from-weights.",
+            "vertices": vertices, "weights": weights, "supports": supports, "loads": loads}, f, indent=1)
+        f.write("\n")
+    subprocess.run([voussoir, "from-weights", "examples/square_vault.json", "-o", "examples/square_vault.json"],
+                   check=True)
     write("examples/circular_vault.json", *circular_vault(),
           "Circular vault: hexagonal-ring triangulation of the unit disk, rim supported, q = 1, "
           "loads = 1 x barycentric plan area.")

@@ -7,7 +7,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-${VOUSSOIR_BUILD_DIR:-$ROOT/build}}
 flock /tmp/voussoir-build.lock bash -c "cmake -S '$ROOT' -B '$BUILD' -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null && cmake --build '$BUILD' -j2 --target bench_processing voussoir >/dev/null"
-PNG_DIR=${PNG_DIR:-$ROOT/docs/images}
+PNG_DIR=${PNG_DIR:-$BUILD/processing-figures}
 mkdir -p "$PNG_DIR"
 "$BUILD/bin/bench_processing" fig6 "$PNG_DIR"
 echo

@@ -24,7 +24,14 @@ if [ -n "${DISPLAY:-}" ] && has_command view; then
 fi
 
 mkdir -p out
-"$VOUSSOIR" equilibrium "$SCENE" -o "out/$NAME.solved.json"
+echo "No display: running the pipeline headless on $SCENE"
+# A scene with power weights is parameterised by them (Liu et al. 2013): its
+# mesh comes from the weights; any other network is solved for its heights.
+if grep -q '"weights"' "$SCENE"; then
+  "$VOUSSOIR" from-weights "$SCENE" -o "out/$NAME.solved.json"
+else
+  "$VOUSSOIR" equilibrium "$SCENE" -o "out/$NAME.solved.json"
+fi
 if has_command render; then
   "$VOUSSOIR" render "out/$NAME.solved.json" -o "out/$NAME.png"
   echo "image: out/$NAME.png"

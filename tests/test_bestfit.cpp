@@ -93,29 +93,70 @@ TEST(BestFit, NoSupportIsAnInputError) {
   EXPECT_THROW(best_fit(problem.input), InputError);
 }
 
-TEST(BestFit, LevelStraightOpenEdgeBetweenSupportsIsReportedAsFailure) {
-  // Square supported on three sides; the fourth side is a straight open edge
-  // between two supported corners, and the target keeps it level at the
-  // corners' height: nothing in compression can span it without rising.
+// Square grid supported on three sides; the fourth (y = 1) is an open edge
+// between two supported corners, straight in plan.
+Problem three_sided_square(const std::string& formula) {
   Problem problem = self_supporting_grid(8, 1.0);
   const FormDiagram& d = problem.diagram;
   std::vector<int> supports;
   for (int v : problem.input.supports)
     if (d.vertices(v, 1) < 1 - 1e-9 || std::abs(std::abs(d.vertices(v, 0)) - 1) < 1e-9) supports.push_back(v);
   problem.input.supports = supports;
-  auto dome = make_formula_target("0.5*(1-x^2)*(1-y^2)", "test");
-  problem.input.target = dome.get();
+  problem.target = make_formula_target(formula, "test");
+  problem.input.target = problem.target.get();
   problem.input.target_surface = {};
+  return problem;
+}
+
+TEST(BestFit, LevelStraightOpenEdgeBetweenSupportsFailsByDefault) {
+  // The target keeps the open edge level at the corners' height: nothing in
+  // compression can span it without rising, so the default is a failure.
+  Problem problem = three_sided_square("0.5*(1-x^2)*(1-y^2)");
+  const FormDiagram& d = problem.diagram;
+  const BestFitResult strict = best_fit(problem.input);
+  EXPECT_FALSE(strict.success);
+  EXPECT_NE(strict.message.find("target cannot stand"), std::string::npos) << strict.message;
+  EXPECT_NE(strict.message.find("straight under load"), std::string::npos) << strict.message;
+  EXPECT_EQ(strict.straight_open_edge_vertices, 7);  // the 7 unsupported vertices of the edge
+  EXPECT_GT(strict.straight_open_edge_deviation, 0);
+  // Accepted only on request, and then labelled approximate, with the figures.
   BestFitOptions options;
-  const BestFitResult unlimited = best_fit(problem.input, options);
-  // Reported, not hidden: the fit is far from the target, worst on the open edge.
-  EXPECT_GT(unlimited.hausdorff_normalized, 0.02);
-  ASSERT_GE(unlimited.worst_vertex, 0);
-  EXPECT_GE(d.vertices(unlimited.worst_vertex, 1), 0.25);  // the half by the open edge
+  options.allow_approximate = true;
+  const BestFitResult approximate = best_fit(problem.input, options);
+  ASSERT_TRUE(approximate.success) << approximate.message;
+  EXPECT_EQ(approximate.status.rfind("approximate: target cannot stand", 0), 0u) << approximate.status;
+  EXPECT_GT(approximate.hausdorff_normalized, 0.02);
+  ASSERT_GE(approximate.worst_vertex, 0);
+  EXPECT_GE(d.vertices(approximate.worst_vertex, 1), 0.25);  // the half by the open edge
+  EXPECT_LE(approximate.max_relative_residual, 1e-8);
+  // The older explicit limit still fails on its own.
   options.max_hausdorff_normalized = 0.01;
   const BestFitResult limited = best_fit(problem.input, options);
   EXPECT_FALSE(limited.success);
   EXPECT_NE(limited.message.find("cannot stand"), std::string::npos) << limited.message;
+}
+
+TEST(BestFit, StraightInclinedOpenEdgeAlsoFails) {
+  // Straight in 3D but not level (a linear ramp along the edge): still no
+  // finite thrust carries it.
+  Problem problem = three_sided_square("0.5*(1-x^2)*(1-y^2) + 0.2*(x+1)*y");
+  // The corners at y = 1 are supported at their target heights, so the edge is the chord.
+  const BestFitResult strict = best_fit(problem.input);
+  EXPECT_FALSE(strict.success);
+  EXPECT_NE(strict.message.find("straight under load"), std::string::npos) << strict.message;
+}
+
+TEST(BestFit, ArchedOpenEdgeStandsByDefault) {
+  // Same supports; the target rises along the open edge like an arch (a
+  // parabola, the funicular of a uniform load): it can stand, so the default
+  // succeeds with a plain status and a close fit.
+  Problem problem = three_sided_square("0.5*(1-x^2)*(1-y^2) + 0.25*(1-x^2)*y");
+  const BestFitResult result = best_fit(problem.input);
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_EQ(result.status, "self-supporting fit");
+  EXPECT_EQ(result.straight_open_edge_vertices, 0);
+  EXPECT_LE(result.max_relative_residual, 1e-8);
+  EXPECT_LE(result.reciprocal_max_angle_deg, 0.01);
 }
 
 TEST(BestFit, GaussNewtonRecoversSelfSupportingTarget) {

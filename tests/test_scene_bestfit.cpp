@@ -86,7 +86,22 @@ TEST(SceneBestFit, CommandExitCodesAndNoPartialOutput) {
   std::filesystem::remove(hanging_out);
   EXPECT_EQ(run(hanging + " -o " + hanging_out), 3);
   EXPECT_FALSE(std::filesystem::exists(hanging_out));
-  for (const auto& path : {input, output, unsupported, hanging}) std::filesystem::remove(path);
+  // A straight, level open edge between two supports (y = 1 of a square held
+  // on its other three sides): exit 3 and no output by default; with
+  // --allow-approximate the closest surface is written, labelled approximate.
+  const std::string straight = temporary("straight.json"), straight_out = temporary("straight_out.json");
+  write_text(straight, R"json({"vertices": [], "bestfit": {"target": {"formula": "0.5*(1-x^2)*(1-y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "cells": [6, 6]}, "max_iterations": 60,
+      "supports": {"segments": [[[-1, 1], [-1, -1], [1, -1], [1, 1]]]}}})json");
+  std::filesystem::remove(straight_out);
+  EXPECT_EQ(run(straight + " -o " + straight_out), 3);
+  EXPECT_FALSE(std::filesystem::exists(straight_out));
+  EXPECT_EQ(run(straight + " -o " + straight_out + " --allow-approximate"), 0);
+  ASSERT_TRUE(std::filesystem::exists(straight_out));
+  const Scene approximate = read_scene(straight_out);
+  EXPECT_EQ(approximate.report["status"].get<std::string>().rfind("approximate: target cannot stand", 0), 0u);
+  EXPECT_EQ(approximate.report["straight_open_edge_vertices"].get<int>(), 5);
+  for (const auto& path : {input, output, unsupported, hanging, straight, straight_out}) std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 # xdotool, saves (Ctrl+S), undoes (Ctrl+Z), quits (Ctrl+Q), and asserts that
 #   - the logged weight edit changed the weight and the surface heights,
 #   - the saved scene has the new weight and different heights,
-#   - a screenshot after the drag differs from one before it.
+#   - a screenshot after the drag differs from one before it,
+#   - with --keep-topology (QP edit), the saved triangulation is the original one.
 # usage: viewer_window_test.sh VOUSSOIR SCENE.json WORKDIR [EXTRA VIEWER ARGUMENTS...]
 set -euo pipefail
 VOUSSOIR="$1"; SCENE="$2"; WORK="$3"; shift 3
@@ -79,6 +80,9 @@ assert abs(b["weights"][v] - a["weights"][v]) > 1e-9, "saved weight unchanged"
 dz = max(abs(p[2] - q[2]) for p, q in zip(a["vertices"], b["vertices"]))
 assert dz > 1e-6, "saved surface unchanged"
 assert float(different.split()[0]) > 100, "screenshots do not differ"
+if drag["solver"].startswith("keep topology"):
+    # The QP edit (Liu Eq. 15) keeps the triangulation.
+    assert sorted(map(sorted, a["faces"])) == sorted(map(sorted, b["faces"])), "topology changed"
 print(f"viewer_window_test: OK: weight {drag['weight_before']:.4g} -> {drag['weight_after']:.4g}, "
       f"max |dz| {drag['max_height_change']:.3g} ({drag['solver']}, {drag['solve_ms']:.2f} ms), "
       f"saved max |dz| {dz:.3g}, {different.split()[0]} pixels differ")

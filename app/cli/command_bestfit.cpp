@@ -15,6 +15,7 @@ void add_bestfit_command(CLI::App& app) {
     std::string input, output, method, measure;
     int max_iterations = 0;
     double spacing = 0, max_hausdorff = 0;
+    bool allow_approximate = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -40,6 +41,10 @@ void add_bestfit_command(CLI::App& app) {
                                     "Fail (exit 3) when hausdorff_normalized exceeds this: the target cannot stand")
                     ->check(CLI::PositiveNumber);
 
+  command->add_flag("--allow-approximate", args->allow_approximate,
+                    "Accept a target that cannot stand (an open edge straight under load): write the closest "
+                    "surface with report.status \"approximate: ...\" instead of failing with exit 3");
+
   command->callback([args, method, measure, iterations, spacing, limit] {
     Scene scene = read_scene(args->input);
     SceneBestFitOverrides overrides;
@@ -48,8 +53,10 @@ void add_bestfit_command(CLI::App& app) {
     if (iterations->count()) overrides.max_iterations = args->max_iterations;
     if (spacing->count()) overrides.spacing = args->spacing;
     if (limit->count()) overrides.max_hausdorff_normalized = args->max_hausdorff;
+    if (args->allow_approximate) overrides.allow_approximate = true;
     const BestFitResult result = solve_scene_bestfit(scene, args->input, overrides);
     write_scene(scene, args->output);
+    if (result.status.rfind("approximate", 0) == 0) std::cerr << "bestfit: warning: " << result.status << "\n";
     std::cout << "bestfit: " << scene.num_vertices() << " vertices, " << scene.report["unsupported_edges"].get<int>()
               << " unsupported edges, d_H " << result.hausdorff_normalized << ", residual "
               << result.max_relative_residual << ", angle " << result.reciprocal_max_angle_deg << " deg, "

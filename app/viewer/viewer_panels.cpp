@@ -63,7 +63,11 @@ void ViewerApp::draw_panels() {
   // Scene.
   ImGui::TextWrapped("%s%s", session.path().empty() ? "(no scene)" : session.path().c_str(), session.dirty() ? "  *" : "");
   if (!message.empty() && std::chrono::steady_clock::now() - message_time < std::chrono::seconds(10))
-    ImGui::TextColored(ImVec4(0.1f, 0.35f, 0.6f, 1), "%s", message.c_str());
+  {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.1f, 0.35f, 0.6f, 1));
+    ImGui::TextWrapped("%s", message.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::Text("%d vertices  %d edges  %d faces  %zu supports", g.num_vertices(), g.num_edges(), g.num_faces(),
               scene.supports.size());
   const float third = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3;

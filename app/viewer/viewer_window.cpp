@@ -20,6 +20,7 @@
 #include "app/viewer/png_file.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/viewer_app.h"
+#include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
 namespace voussoir::viewer {
@@ -36,13 +37,33 @@ double ViewerApp::sigma() const {
   return sigma_fraction * diagonal * diagonal;
 }
 
+namespace {
+// An unsolved network (every free z is 0, as in examples/square_vault.json)
+// is shown solved: heights from vertical equilibrium with its own force
+// densities and loads. Returns true when it solved.
+bool solve_if_flat(Scene& scene, const std::string& source) {
+  if (scene.force_densities.size() == 0 || scene.loads.size() != scene.num_vertices()) return false;
+  const std::vector<bool> supported = scene.supported_mask();
+  for (int i = 0; i < scene.num_vertices(); ++i)
+    if (!supported[i] && scene.vertices(i, 2) != 0.0) return false;
+  try {
+    solve_scene_equilibrium(scene, source);
+    return true;
+  } catch (const std::exception&) {
+    return false;  // shown as it is; the Quality panel and the Solve button remain
+  }
+}
+}  // namespace
+
 void ViewerApp::load(const std::string& path) {
   try {
     Scene scene = read_scene(path);
     const bool completed = complete_scene_from_weights(scene);
+    const bool solved_on_load = !completed && solve_if_flat(scene, path);
     session.load(std::move(scene), path);
+    if (solved_on_load) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
-    say("opened " + path + (completed ? " (mesh from its weights)" : ""));
+    say("opened " + path + (completed ? " (mesh from its weights)" : solved_on_load ? " (heights solved on load)" : ""));
   } catch (const std::exception& error) {
     say(std::string("could not open: ") + error.what());
   }
@@ -353,7 +374,7 @@ int headless_fallback(const ViewerOptions& options) {
   if (options.headless_fallback_dir.empty() || options.scene_path.empty()) return 5;
   std::filesystem::create_directories(options.headless_fallback_dir);
   Scene scene = read_scene(options.scene_path);
-  complete_scene_from_weights(scene);
+  if (!complete_scene_from_weights(scene)) solve_if_flat(scene, options.scene_path);
   const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
   const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();
   const OffscreenImage image = render_scene_offscreen(scene, OffscreenRenderOptions{});

@@ -12,6 +12,7 @@
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/parallel_projector.h"
 #include "core/bestfit/scale_fit.h"
+#include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
 #include "core/vertical_equilibrium.h"
 
@@ -372,9 +373,10 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   densities /= last_scale.scale;
   dual /= last_scale.scale;
   heights = last_scale.heights;
-  // Loads follow the surface: a fixed point of z -> loads(z) -> z. The plan
-  // correction is only needed after the paper's descent, whose diagrams are
-  // parallel only to final_tolerance_deg.
+  // Loads follow the surface: a fixed point of z -> loads(z) -> z, with the
+  // plan put in exact horizontal equilibrium for w (Eq. 3) each round. After
+  // the paper's descent, whose diagrams are only nearly parallel, Gamma* is
+  // then integrated from w e.
   // After L-BFGS / Gauss-Newton the correction only removes round-off (the
   // diagrams are reciprocal to ~1e-13) and Gamma* is kept as it is.
   const bool correct_plan = options.exact_horizontal_equilibrium;
@@ -439,6 +441,36 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       result.worst_vertex = v;
     }
   result.success = true;
+  result.status = "self-supporting fit";
+  // A target whose open edge is straight under load cannot stand (no finite
+  // force density holds it): never a silent closest surface.
+  const std::vector<StraightOpenEdge> straight =
+      straight_loaded_open_edges(topology, input.plan, input.target->heights(input.plan), edges, supported);
+  if (!straight.empty()) {
+    std::ostringstream message;
+    message << "target cannot stand: ";
+    double worst = 0;
+    for (size_t k = 0; k < straight.size(); ++k) {
+      double deviation = 0;
+      for (int v : straight[k].vertices)
+        deviation = std::max(deviation, std::abs(heights(v) - result.target_heights(v)));
+      worst = std::max(worst, deviation);
+      result.straight_open_edge_vertices += static_cast<int>(straight[k].vertices.size());
+      if (k) message << "; ";
+      message << "open edge chain v" << straight[k].first << "..v" << straight[k].last << " ("
+              << straight[k].vertices.size() << " vertices) is straight under load"
+              << (straight[k].largest_sag > 1e-9 * bounding_box_diagonal(target_surface) ? " (it sags)" : "")
+              << ", the best-fit surface deviates by " << deviation << " there";
+    }
+    result.straight_open_edge_deviation = worst;
+    message << " (an open edge must rise like an arch between its supports: a straight one needs infinite thrust)";
+    if (options.allow_approximate) {
+      result.status = "approximate: " + message.str();
+    } else {
+      result.success = false;
+      result.message = message.str() + "; allow_approximate (--allow-approximate) accepts the closest surface";
+    }
+  }
   if (options.max_hausdorff_normalized > 0 && result.hausdorff_normalized > options.max_hausdorff_normalized) {
     std::ostringstream message;
     message << "the target cannot stand as given: the closest self-supporting surface found is "

@@ -15,20 +15,23 @@
 //        solve each with the kept factorisation) or an L-BFGS direction on the
 //        projected gradient; steps keep every w >= 0 (active set).
 //      - GradientDescent (the paper's): w <- w - lambda grad f (Eq. 20), then
-//        one least-squares diagram iteration towards |e*| = w |e| (Eq. 22),
-//        w read back from the diagrams.
+//        one least-squares diagram iteration towards |e*| = w |e| (Eq. 22);
+//        w stays the state, the diagrams follow approximately.
 //      Loads (rho x Voronoi area on the surface, or in plan) are held fixed
 //      within a step and refreshed between steps.
-//   4. Last pass: after the paper's descent, least-squares diagrams to
-//      final_tolerance_deg, then the plan of the unsupported vertices is put
-//      in exact horizontal equilibrium for the final w (Eq. 3, one solve with
-//      the matrix of Eq. 14) and Gamma* integrated from w_e e_e. After L-BFGS
-//      the diagrams are reciprocal already. Then the exact scale fit again and
-//      the loads made consistent with the final surface (a fixed point of
-//      z -> loads(z) -> z), so Eq. 1 holds with the loads of the result.
-// Failure (no support, a part of the form diagram with no support, diagrams
-// that do not become reciprocal, a non-positive scale, a singular system) is
-// reported in the result, never hidden.
+//   4. Last pass: after the paper's descent, least-squares diagrams towards w
+//      (at most 200 iterations). Then, for every method, the exact scale fit
+//      again and a fixed point of z -> loads(z) -> z in which the plan of the
+//      unsupported vertices is put in exact horizontal equilibrium for w (Eq. 3,
+//      one solve with the matrix of Eq. 14; after L-BFGS / Gauss-Newton this
+//      only removes round-off), so Eq. 1 holds to round-off with the loads of
+//      the result. After the paper's descent Gamma* is then integrated from
+//      w_e e_e, reciprocal to round-off wherever Eq. 3 closes.
+// Bad input (no support, a part of the form diagram with no support) throws
+// InputError; numerical failure (diagrams that do not become reciprocal, a
+// non-positive scale, loads that do not settle, a singular system, a fit
+// farther than max_hausdorff_normalized, a target whose open edge is straight
+// under load unless allow_approximate) is reported in the result.
 
 #include <Eigen/Core>
 #include <string>
@@ -61,6 +64,11 @@ struct BestFitOptions {
   // > 0: a result farther than this from the target (d_H / diagonal) is a
   // failure: the target cannot stand as given (e.g. a level open edge).
   double max_hausdorff_normalized = 0;
+  // A target with an open-edge chain that is straight under load (straight in
+  // plan and in 3D, or sagging; straight_open_edges.h) cannot stand for any
+  // finite force density: by default that is a failure (the closest surface is
+  // reported in the message); true accepts it with status "approximate".
+  bool allow_approximate = false;
 };
 
 struct BestFitInput {
@@ -77,6 +85,11 @@ struct BestFitInput {
 struct BestFitResult {
   bool success = false;
   std::string message;
+  // "self-supporting fit" when the target can stand as far as the checks see;
+  // "approximate: target cannot stand: ..." when allow_approximate accepted it.
+  std::string status;
+  int straight_open_edge_vertices = 0;  // vertices of open-edge chains straight under load
+  double straight_open_edge_deviation = 0;  // largest |z - H| of the result there
   Eigen::MatrixX3d vertices;        // #V: final plan and heights
   Eigen::VectorXd force_densities;  // #E (0 on supported edges)
   ForceDiagramTopology topology;

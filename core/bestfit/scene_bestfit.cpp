@@ -195,6 +195,7 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   options.final_tolerance_deg = number_or("final_tolerance_deg", options.final_tolerance_deg);
   options.max_iterations = static_cast<int>(number_or("max_iterations", options.max_iterations));
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
+  if (block.contains("allow_approximate")) options.allow_approximate = block["allow_approximate"].get<bool>();
   if (block.contains("hold_supports")) options.reciprocal.hold_supports = block["hold_supports"].get<bool>();
   std::string method = block.value("method", std::string("lbfgs"));
   std::string measure = block.value("measure", std::string("surface"));
@@ -203,6 +204,7 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   if (overrides.measure) measure = *overrides.measure;
   if (overrides.max_iterations) options.max_iterations = *overrides.max_iterations;
   if (overrides.max_hausdorff_normalized) options.max_hausdorff_normalized = *overrides.max_hausdorff_normalized;
+  if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
   if (method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent")
     in.fail("bestfit.method", "must be \"gauss-newton\", \"lbfgs\" or \"gradient-descent\"", "pick one");
   if (measure != "surface" && measure != "plan") in.fail("bestfit.measure", "must be \"surface\" or \"plan\"", "pick one");
@@ -251,6 +253,9 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   for (bool in_form : result.topology.in_form) unsupported_edges += in_form;
   report["edges"] = scene.num_edges();
   report["unsupported_edges"] = unsupported_edges;
+  report["status"] = result.status;
+  report["straight_open_edge_vertices"] = result.straight_open_edge_vertices;
+  report["straight_open_edge_deviation"] = result.straight_open_edge_deviation;
   report["hausdorff_normalized"] = result.hausdorff_normalized;
   report["hausdorff"] = result.hausdorff;
   report["max_relative_residual"] = result.max_relative_residual;

@@ -21,6 +21,7 @@ struct SceneBestFitOverrides {
   std::optional<double> spacing;      // form-diagram spacing for a domain
   std::optional<std::string> measure; // "surface" or "plan"
   std::optional<double> max_hausdorff_normalized;  // fail when the fit is farther
+  std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
 };
 
 // Throws InputError naming `source` for a malformed block; NumericalFailure

@@ -52,7 +52,7 @@ struct WeightsFromMeshOptions {
   // force_density_scale = median over unsupported i of |F_i| / sum_j |z_i - z_j|.
   double star_margin = 1e-8;
   int max_outer_iterations = 60;     // augmented-Lagrangian updates
-  int max_newton_steps = 30;         // semismooth Newton steps (one Ceres solve each) per update
+  int max_newton_steps = 100;        // semismooth Newton steps (one Ceres solve each) per update
   int max_ceres_iterations = 3;      // per Ceres solve (each is a linear least-squares problem)
   // Proximal term (proximal_weight / 2) |u - u_previous|^2 on the scaled
   // weights (see the .cpp): keeps each Ceres subproblem positive definite.

@@ -159,8 +159,6 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
   Measure current = measure(mesh, free, loads, H);
   result.history.push_back(current.state);
   if (H > 0 && !free_vertices.empty()) {
-    // Neighbours for averaging.
-    std::vector<std::vector<int>> neighbours;
     for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
       if (current.state.max_relative_residual < options.tolerance && rule != Rule::Averaging) break;
       Eigen::VectorXd step = Eigen::VectorXd::Zero(n);

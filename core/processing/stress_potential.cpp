@@ -222,7 +222,9 @@ class MovingLeastSquares final : public StressPotentialField {
 
 // A C1 bicubic Hermite interpolant on a regular grid of nodes carrying f,
 // f_x, f_y and f_xy (sampled once from a smooth field), so evaluations are
-// cheap and the gradient is the exact derivative of the value.
+// cheap and the gradient is the exact derivative of the value. Each cell's
+// patch is stored as its 4 x 4 monomial coefficients in the local (s, t), so an
+// evaluation is one cell lookup and a few small dot products (no basis rebuild).
 class HermiteGrid final : public StressPotentialField {
  public:
   // sample(p) returns f, f_x, f_y, f_xy at p.
@@ -235,50 +237,77 @@ class HermiteGrid final : public StressPotentialField {
     ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / spacing)));
     hx_ = extent.x() / nx_;
     hy_ = extent.y() / ny_;
-    node_.resize(static_cast<size_t>(nx_ + 1) * (ny_ + 1));
+    std::vector<std::array<double, 4>> node(static_cast<size_t>(nx_ + 1) * (ny_ + 1));
     for (int j = 0; j <= ny_; ++j)
-      for (int i = 0; i <= nx_; ++i) {
-        node_[static_cast<size_t>(j) * (nx_ + 1) + i] = sample(lo_ + Eigen::Vector2d(i * hx_, j * hy_));
+      for (int i = 0; i <= nx_; ++i) node[static_cast<size_t>(j) * (nx_ + 1) + i] = sample(lo_ + Eigen::Vector2d(i * hx_, j * hy_));
+    // Monomial coefficients of the Hermite basis (value at 0, value at 1, slope at 0, slope at 1):
+    // column A = basis A, row k = coefficient of s^k.
+    Eigen::Matrix4d M;
+    M << 1, 0, 0, 0,
+         0, 0, 1, 0,
+        -3, 3, -2, -1,
+         2, -2, 1, 1;
+    cells_.resize(static_cast<size_t>(nx_) * ny_);
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        Eigen::Matrix4d G;  // G(A, B): coefficient of basis_A(s) basis_B(t)
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b) {
+            const std::array<double, 4>& n = node[static_cast<size_t>(j + b) * (nx_ + 1) + i + a];
+            G(a, b) = n[0];
+            G(2 + a, b) = hx_ * n[1];
+            G(a, 2 + b) = hy_ * n[2];
+            G(2 + a, 2 + b) = hx_ * hy_ * n[3];
+          }
+        cells_[static_cast<size_t>(j) * nx_ + i] = M * G * M.transpose();
       }
   }
-  double value(const Eigen::Vector2d& p) const override { return evaluate(p, 0, 0); }
-  Eigen::Vector2d gradient(const Eigen::Vector2d& p) const override { return {evaluate(p, 1, 0), evaluate(p, 0, 1)}; }
+  double value(const Eigen::Vector2d& p) const override {
+    double s, t;
+    const Eigen::Matrix4d& C = locate(p, s, t);
+    const Eigen::Vector4d S(1, s, s * s, s * s * s), T(1, t, t * t, t * t * t);
+    return S.dot(C * T);
+  }
+  Eigen::Vector2d gradient(const Eigen::Vector2d& p) const override {
+    double s, t;
+    const Eigen::Matrix4d& C = locate(p, s, t);
+    const Eigen::Vector4d S(1, s, s * s, s * s * s), T(1, t, t * t, t * t * t);
+    const Eigen::Vector4d dS(0, 1, 2 * s, 3 * s * s), dT(0, 1, 2 * t, 3 * t * t);
+    return {dS.dot(C * T) / hx_, S.dot(C * dT) / hy_};
+  }
   Eigen::Matrix2d hessian(const Eigen::Vector2d& p) const override {
-    const double cross = evaluate(p, 1, 1);
+    Eigen::Vector2d g;
     Eigen::Matrix2d h;
-    h << evaluate(p, 2, 0), cross, cross, evaluate(p, 0, 2);
+    gradient_and_hessian(p, g, h);
     return h;
+  }
+  void gradient_and_hessian(const Eigen::Vector2d& p, Eigen::Vector2d& gradient_out,
+                            Eigen::Matrix2d& hessian_out) const override {
+    double s, t;
+    const Eigen::Matrix4d& C = locate(p, s, t);
+    const Eigen::Vector4d S(1, s, s * s, s * s * s), T(1, t, t * t, t * t * t);
+    const Eigen::Vector4d dS(0, 1, 2 * s, 3 * s * s), dT(0, 1, 2 * t, 3 * t * t);
+    const Eigen::Vector4d ddS(0, 0, 2, 6 * s), ddT(0, 0, 2, 6 * t);
+    const Eigen::Vector4d CT = C * T, CdT = C * dT;
+    gradient_out << dS.dot(CT) / hx_, S.dot(CdT) / hy_;
+    const double xy = dS.dot(CdT) / (hx_ * hy_);
+    hessian_out << ddS.dot(CT) / (hx_ * hx_), xy, xy, S.dot(C * ddT) / (hy_ * hy_);
   }
 
  private:
-  // Cubic Hermite basis (value at 0, value at 1, slope at 0, slope at 1) and derivatives.
-  static Eigen::Vector4d basis(double t, int derivative) {
-    if (derivative == 0)
-      return {1 - 3 * t * t + 2 * t * t * t, 3 * t * t - 2 * t * t * t, t - 2 * t * t + t * t * t, -t * t + t * t * t};
-    if (derivative == 1) return {-6 * t + 6 * t * t, 6 * t - 6 * t * t, 1 - 4 * t + 3 * t * t, -2 * t + 3 * t * t};
-    return {-6 + 12 * t, 6 - 12 * t, -4 + 6 * t, -2 + 6 * t};
-  }
-  double evaluate(const Eigen::Vector2d& p, int dx, int dy) const {
+  const Eigen::Matrix4d& locate(const Eigen::Vector2d& p, double& s, double& t) const {
     const double u = (p.x() - lo_.x()) / hx_, v = (p.y() - lo_.y()) / hy_;
     const int i = std::clamp(static_cast<int>(std::floor(u)), 0, nx_ - 1);
     const int j = std::clamp(static_cast<int>(std::floor(v)), 0, ny_ - 1);
-    const double s = u - i, t = v - j;
-    const Eigen::Vector4d bx = basis(s, dx) / std::pow(hx_, dx), by = basis(t, dy) / std::pow(hy_, dy);
-    double sum = 0;
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b) {
-        const std::array<double, 4>& n = node_[static_cast<size_t>(j + b) * (nx_ + 1) + i + a];
-        // f, h f_x (slope in s), h f_y, hx hy f_xy.
-        sum += bx(a) * by(b) * n[0] + bx(2 + a) * by(b) * hx_ * n[1] + bx(a) * by(2 + b) * hy_ * n[2] +
-               bx(2 + a) * by(2 + b) * hx_ * hy_ * n[3];
-      }
-    return sum;
+    s = u - i;
+    t = v - j;
+    return cells_[static_cast<size_t>(j) * nx_ + i];
   }
 
   Eigen::Vector2d lo_;
   int nx_ = 1, ny_ = 1;
   double hx_ = 1, hy_ = 1;
-  std::vector<std::array<double, 4>> node_;
+  std::vector<Eigen::Matrix4d> cells_;
 };
 
 // Counter-clockwise ordered neighbours of every vertex; for a boundary vertex

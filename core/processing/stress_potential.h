@@ -29,6 +29,12 @@ class StressPotentialField {
   virtual double value(const Eigen::Vector2d& p) const = 0;
   virtual Eigen::Vector2d gradient(const Eigen::Vector2d& p) const = 0;
   virtual Eigen::Matrix2d hessian(const Eigen::Vector2d& p) const = 0;
+  // Gradient and Hessian together (one pass for grid-sampled fields).
+  virtual void gradient_and_hessian(const Eigen::Vector2d& p, Eigen::Vector2d& gradient_out,
+                                    Eigen::Matrix2d& hessian_out) const {
+    gradient_out = gradient(p);
+    hessian_out = hessian(p);
+  }
   // Eq. 10 and its gradient: w_0 = |p|^2 - 2 Phi_0, grad w_0 = 2 p - 2 grad Phi_0.
   double weight(const Eigen::Vector2d& p) const { return p.squaredNorm() - 2 * value(p); }
   Eigen::Vector2d weight_gradient(const Eigen::Vector2d& p) const { return 2 * p - 2 * gradient(p); }

@@ -158,11 +158,13 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
       if (fixed[i] || area_sum(i) <= 0) continue;
       const Eigen::Vector2d p = mesh.V.row(i).transpose();
       const Eigen::Vector2d mean_center = weighted_sum.row(i).transpose() / area_sum(i);
-      const Eigen::Vector2d mismatch = mean_center - phi0->gradient(p);
+      Eigen::Vector2d gradient;
+      Eigen::Matrix2d hessian;
+      phi0->gradient_and_hessian(p, gradient, hessian);
+      const Eigen::Vector2d mismatch = mean_center - gradient;
       if (options.metric_preconditioning) {
         // Newton-like step in the local metric Hess Phi_0 (eigenvalues clamped
         // from below); Eq. 14 is this step for Phi_0 = |p|^2 / 2.
-        const Eigen::Matrix2d hessian = phi0->hessian(p);
         const double half_trace = 0.5 * (hessian(0, 0) + hessian(1, 1));
         const double radius = std::hypot(0.5 * (hessian(0, 0) - hessian(1, 1)), hessian(0, 1));
         Eigen::Matrix2d inverse;

@@ -6,6 +6,7 @@
 //   bench_processing fig5               CIMC smoothing vs weight averaging (Fig. 5)
 //   bench_processing fig6 [PNG_DIR]     remeshing a grid, Phi = x^2 + 5y^2 + xy (Fig. 6), histogram PNGs
 //   bench_processing fig8               face stress deviation before/after remeshing (Fig. 8)
+//   bench_processing profile            Fig. 6c time split (Phi_0 construction vs iterations)
 //   bench_processing examples DIR       writes the example scenes of examples/processing/
 
 #include <Eigen/Eigenvalues>
@@ -532,6 +533,39 @@ int table() {
   return 0;
 }
 
+// A square plan whose bottom side is a circular arc bulging inwards, its inner
+// bottom vertices unsupported; all weights 0 so the arc's centre is the segment
+// point (a, b) (Fig. 4, 10).
+Scene segment_arc_scene(int n) {
+  PlanTriangulation plan = plan_grid_triangulation(n, 0, 0, 1, 1, 0.0, 1, GridDiagonals::Alternating);
+  const double bulge = 0.35 / n, radius = (0.25 + bulge * bulge) / (2 * bulge);
+  const Eigen::Vector2d center(0.5, bulge - radius);
+  Scene scene;
+  scene.vertices = Eigen::MatrixX3d::Zero(plan.V.rows(), 3);
+  std::vector<int> segment;
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) {
+      const int v = y * (n + 1) + x;
+      const double px = double(x) / n;
+      const double arc = center.y() + std::sqrt(radius * radius - (px - 0.5) * (px - 0.5));
+      scene.vertices.row(v) << px, double(y) / n + arc * std::max(0.0, 1.0 - double(y) / 3), 0;
+      const bool boundary = x == 0 || y == 0 || x == n || y == n;
+      if (y == 0) segment.push_back(v);
+      if (boundary && !(y == 0 && x > 0 && x < n)) scene.supports.push_back(v);
+    }
+  scene.weights = Eigen::VectorXd::Zero(plan.V.rows());
+  const Eigen::Vector2d first = scene.vertices.row(segment.front()).head<2>().transpose();
+  scene.extra["segments"] = nlohmann::json::array(
+      {{{"vertices", segment}, {"a", center.x()}, {"b", center.y()}, {"h", 0.5 * first.squaredNorm() - center.dot(first)}}});
+  scene.loads = Eigen::VectorXd::Constant(plan.V.rows(), 1.0 / (n * n));
+  MeshFromWeightsOptions options;
+  options.initial_triangles = plan.F;
+  const MeshFromWeightsResult mesh = mesh_from_weights(scene, options);
+  if (!mesh.success) std::fprintf(stderr, "segment scene: %s\n", mesh.message.c_str());
+  store_mesh_from_weights(mesh, scene);
+  return scene;
+}
+
 int examples(const std::string& dir) {
   {
     const SmoothingCase c = fig5_case(12);
@@ -542,11 +576,31 @@ int examples(const std::string& dir) {
     write_scene(scene_from(c.mesh, c.w, c.supported, c.loads), dir + "/fig6_grid.json");
   }
   write_scene(editing_scene(12, 2), dir + "/edit_grid.json");
-  std::printf("wrote %s/fig5_spiky.json, fig6_grid.json, edit_grid.json\n", dir.c_str());
+  write_scene(segment_arc_scene(10), dir + "/segment_arc.json");
+  std::printf("wrote %s/fig5_spiky.json, fig6_grid.json, edit_grid.json, segment_arc.json\n", dir.c_str());
   return 0;
 }
 
 }  // namespace
+
+// Where the Fig. 6c time goes: the estimated Phi_0's construction (butterfly twice + the
+// least-squares grid) against the remeshing iterations.
+int profile() {
+  const RemeshCase c = fig6_case();
+  const Eigen::VectorXd phi = stress_potential_from_weights(c.mesh.V, c.w);
+  const double t_build = median_seconds(9, [&] { make_subdivided_potential(c.mesh.V, c.mesh.F, phi, 2); });
+  const double t_butterfly = median_seconds(9, [&] {
+    Eigen::MatrixX2d V = c.mesh.V;
+    Eigen::MatrixX3i F = c.mesh.F;
+    Eigen::VectorXd values = phi;
+    for (int level = 0; level < 2; ++level) butterfly_subdivide(V, F, values, true);
+  });
+  StressPotentialRemeshingResult r;
+  const double t_total = median_seconds(9, [&] { r = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, {}); });
+  std::printf("Fig. 6c: total %.5f s (%d iterations), Phi_0 construction %.5f s (of which butterfly x2 %.5f s)\n",
+              t_total, r.iterations, t_build, t_butterfly);
+  return 0;
+}
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "table";
@@ -554,6 +608,7 @@ int main(int argc, char** argv) {
   if (mode == "fig6") return fig6(argc > 2 ? argv[2] : "");
   if (mode == "fig8") return fig8();
   if (mode == "table") return table();
+  if (mode == "profile") return profile();
   if (mode == "examples" && argc > 2) return examples(argv[2]);
   std::fprintf(stderr, "usage: bench_processing [table | fig5 | fig6 [PNG_DIR] | fig8 | examples DIR]\n");
   return 2;
