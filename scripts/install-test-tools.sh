@@ -7,7 +7,7 @@
 # Does nothing when the validator is already installed.
 set -euo pipefail
 
-PREFIX="${VOUSSOIR_NODE_PREFIX:-$HOME/.cache/voussoir-node}"
+PREFIX="${VOUSSOIR_NODE_PREFIX:-${HOME:-/tmp}/.cache/voussoir-node}"
 command -v npm >/dev/null || { echo "install-test-tools: npm missing: run scripts/install-deps.sh" >&2; exit 1; }
 mkdir -p "$PREFIX"
 if [ ! -f "$PREFIX/node_modules/gltf-validator/package.json" ]; then

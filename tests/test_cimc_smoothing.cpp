@@ -165,5 +165,50 @@ TEST(CimcSmoothing, HiddenVertexResetKeepsEveryVertex) {
   EXPECT_GT(resets, 0) << "the case should exercise the reset";
 }
 
+// Sec. 4.2 over many random rough cases: undamped Newton steps hide vertices, the
+// reset (onto the lifted triangle, lowered by reset_lift) reinserts them, and CIMC
+// still converges with every vertex present and a locally regular triangulation.
+TEST(CimcSmoothing, HiddenVertexResetConvergesOnManyRandomCases) {
+  int resetting_cases = 0, cases = 0;
+  for (unsigned seed = 0; seed < 80; ++seed) {
+    const double cell = 0.06;
+    const int n = 10;
+    const double side = n * std::sqrt(cell);
+    Case c;
+    c.mesh = plan_grid_triangulation(n, -side / 2, -side / 2, side / 2, side / 2, 0.25, seed);
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    c.supported = plan_grid_boundary(n);
+    c.w.resize(c.mesh.V.rows());
+    for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = c.supported[i] ? 0.0 : 0.4 * cell * unit(random);
+    if (!flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F).success) continue;  // the input hides a vertex
+    ++cases;
+    c.loads = Eigen::VectorXd::Constant(c.w.size(), 0.5 * cell);
+    c.heights = Eigen::VectorXd::Zero(c.w.size());
+    CimcSmoothingOptions options;
+    options.mean_curvature = 1;
+    options.max_halvings = 0;
+    options.reset_hidden_vertices = true;
+    const CimcSmoothingResult result = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+    int resets = 0;
+    for (const SmoothingIteration& it : result.history) resets += it.hidden_reset;
+    resetting_cases += resets > 0;
+    EXPECT_TRUE(result.success) << "seed " << seed << ": " << result.message;
+    EXPECT_LT(result.final_relative_residual, 1e-6) << "seed " << seed;
+    std::vector<bool> present(static_cast<size_t>(c.w.size()), false);
+    for (Eigen::Index f = 0; f < result.triangles.rows(); ++f)
+      for (int k = 0; k < 3; ++k) present[result.triangles(f, k)] = true;
+    for (Eigen::Index i = 0; i < c.w.size(); ++i) EXPECT_TRUE(present[i]) << "vertex " << i << " seed " << seed;
+    const TriangleEdgeTopology topology = triangle_edge_topology(result.triangles, static_cast<int>(c.w.size()));
+    const double scale = result.force_densities.cwiseAbs().maxCoeff();
+    for (Eigen::Index e = 0; e < result.force_densities.size(); ++e)
+      if (!topology.is_boundary(e)) { EXPECT_GE(result.force_densities(e), -1e-6 * scale) << "seed " << seed; }
+    for (Eigen::Index i = 0; i < c.w.size(); ++i)
+      if (c.supported[i]) { EXPECT_EQ(result.weights(i), c.w(i)); }
+  }
+  EXPECT_GT(cases, 70);
+  EXPECT_GE(resetting_cases, 5) << "the cases should exercise the reset";
+}
+
 }  // namespace
 }  // namespace voussoir

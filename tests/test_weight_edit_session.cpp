@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/plan_grid_triangulation.h"
 #include "core/input_error.h"
+#include "core/processing/weight_editing.h"
 #include "core/processing/weighted_edge_flips.h"
 
 namespace voussoir {
@@ -73,6 +75,59 @@ TEST(WeightEditSession, HidingEditKeepsPreviousState) {
   EXPECT_EQ(session.triangles(), triangles);
   EXPECT_EQ(session.heights(), heights);
   EXPECT_EQ(session.weights(), scene.weights);
+}
+
+// edit_weights routed through a session (WeightEditOptions::session) gives the
+// mesh_from_weights path's weights, force densities and heights, and a refused
+// edit leaves the scene unchanged.
+TEST(WeightEditSession, EditWeightsThroughSessionMatchesMeshFromWeightsPath) {
+  for (unsigned seed = 0; seed < 4; ++seed) {
+    Scene fast = grid_scene(14, 10 + seed);
+    Scene reference = fast;
+    WeightEditSession session(fast);
+    WeightEditOptions options;
+    options.session = &session;
+    int applied = 0;
+    for (int k = 1; k <= 6; ++k) {
+      const Eigen::VectorXd weights =
+          fast.weights + falloff_weight_change(fast.vertices, 15 * 7 + 7, (seed % 2 ? 1.0 : -0.5) * k / (10.0 * 196), 0.02);
+      const WeightEditResult a = edit_weights(fast, weights, options);
+      const WeightEditResult b = edit_weights(reference, weights);
+      ASSERT_EQ(a.success, b.success) << a.message << " / " << b.message;
+      if (!a.success) continue;
+      ++applied;
+      EXPECT_FALSE(fast.extra.contains("force_diagram"));
+      EXPECT_EQ(fast.weights, reference.weights);
+      ASSERT_EQ(fast.edges.rows(), reference.edges.rows());
+      const double scale = 1 + reference.vertices.col(2).cwiseAbs().maxCoeff();
+      EXPECT_LT((fast.vertices.col(2) - reference.vertices.col(2)).cwiseAbs().maxCoeff(), 1e-8 * scale);
+      // Same edges (as sets) carry the same force densities, except between two
+      // supported vertices: there mesh_from_weights writes 0 and the session keeps
+      // the star; neither enters the equilibrium.
+      std::vector<bool> supported(static_cast<size_t>(fast.num_vertices()), false);
+      for (int v : fast.supports) supported[static_cast<size_t>(v)] = true;
+      std::map<std::pair<int, int>, double> stars;
+      for (Eigen::Index e = 0; e < reference.edges.rows(); ++e)
+        stars[std::minmax(reference.edges(e, 0), reference.edges(e, 1))] = reference.force_densities(e);
+      const double star_scale = 1 + reference.force_densities.cwiseAbs().maxCoeff();
+      for (Eigen::Index e = 0; e < fast.edges.rows(); ++e) {
+        const auto it = stars.find(std::minmax(fast.edges(e, 0), fast.edges(e, 1)));
+        ASSERT_NE(it, stars.end()) << "edge " << fast.edges(e, 0) << "-" << fast.edges(e, 1) << " only in the session's";
+        if (supported[static_cast<size_t>(fast.edges(e, 0))] && supported[static_cast<size_t>(fast.edges(e, 1))]) continue;
+        EXPECT_NEAR(fast.force_densities(e), it->second, 1e-9 * star_scale);
+      }
+    }
+    EXPECT_GE(applied, 3);
+    // A hiding edit: refused, nothing changed.
+    const Scene before = fast;
+    Eigen::VectorXd hiding = fast.weights;
+    hiding(7 * 15 + 7) -= 1.0;
+    const WeightEditResult refused = edit_weights(fast, hiding, options);
+    EXPECT_FALSE(refused.success);
+    EXPECT_EQ(fast.weights, before.weights);
+    EXPECT_EQ(fast.vertices, before.vertices);
+    EXPECT_EQ(fast.faces, before.faces);
+  }
 }
 
 TEST(WeightEditSession, RejectsUnsupportedBoundary) {

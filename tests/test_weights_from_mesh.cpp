@@ -456,6 +456,110 @@ TEST(WeightsFromMesh, RoundTripThroughMeshFromWeights) {
   }
 }
 
+// Unsupported concave boundary segment (Liu Sec. 3.4): the fit carries the
+// segment tuples (a_k, b_k, h_k) as variables with the lifted points of the
+// segment on its plane as equality constraints. From zero, from perturbed and
+// from the true weights: the fitted tuples put every segment vertex on its
+// plane, the open edges' stars (dual edge to (a_k, b_k)) equal
+// mesh_from_weights' force densities, and mesh_from_weights of the fitted
+// weights, with the fitted tuples imposed, gives the same triangles and z.
+TEST(WeightsFromMesh, RoundTripWithUnsupportedConcaveSegment) {
+  const Scene weighted =
+      read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/vault_unsupported_concave_segment.json");
+  const MeshFromWeightsResult mesh = mesh_from_weights(weighted);
+  ASSERT_TRUE(mesh.success) << mesh.message;
+  ASSERT_EQ(mesh.segments.size(), 1u);
+  Eigen::MatrixX3d vertices = weighted.vertices;
+  vertices.col(2) = mesh.heights;
+  const double diagonal = bounding_box_diagonal(vertices);
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const double perturbation : {-1.0, 0.0, 1e-6, 1e-4}) {  // -1: from zero weights
+    SCOPED_TRACE("perturbation " + std::to_string(perturbation));
+    WeightsFromMeshOptions options;
+    options.fixed_vertex = mesh.triangles(0, 0);
+    if (perturbation >= 0) {
+      options.initial_weights = mesh.weights;
+      for (Eigen::Index v = 0; v < options.initial_weights.size(); ++v) options.initial_weights(v) += perturbation * unit(random);
+    }
+    const WeightsFromMeshResult fit =
+        weights_from_mesh(vertices, mesh.triangles, weighted.supported_mask(), mesh.loads, options);
+    ASSERT_TRUE(fit.success) << fit.message;
+    EXPECT_GE(fit.min_hodge_star, 0.0);
+    ASSERT_EQ(fit.segments.size(), 1u);
+    EXPECT_EQ(fit.segments[0].vertices, mesh.segments[0].vertices);
+    EXPECT_LE(fit.max_segment_plane_misfit, 1e-12);
+    // Every open segment edge is constrained, and its star is the dual length to (a, b) over |e|.
+    const TriangleEdgeTopology topology = triangle_edge_topology(mesh.triangles, static_cast<int>(vertices.rows()));
+    int open_edges = 0;
+    for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
+      if (!topology.is_boundary(e)) continue;
+      const int i = topology.edges(e, 0), j = topology.edges(e, 1);
+      const auto& segment = fit.segments[0].vertices;
+      const auto at_i = std::find(segment.begin(), segment.end(), i), at_j = std::find(segment.begin(), segment.end(), j);
+      if (at_i == segment.end() || at_j == segment.end() || std::abs(at_i - at_j) != 1) continue;
+      ++open_edges;
+      EXPECT_TRUE(fit.constrained[e]);
+      EXPECT_GT(fit.hodge_stars(e), 0.0);
+    }
+    EXPECT_EQ(open_edges, static_cast<int>(fit.segments[0].vertices.size()) - 1);
+
+    Scene refit = weighted;
+    refit.weights = fit.weights;
+    nlohmann::json segments = nlohmann::json::array();  // imposed (not "fitted"): must agree with the weights
+    for (const auto& segment : fit.segments)
+      segments.push_back({{"vertices", segment.vertices}, {"a", segment.a}, {"b", segment.b}, {"h", segment.h}});
+    refit.extra["segments"] = segments;
+    const MeshFromWeightsResult again = mesh_from_weights(refit);
+    ASSERT_TRUE(again.success) << again.message;
+    EXPECT_TRUE(again.non_regular_edges.empty());
+    ASSERT_EQ(again.triangles.rows(), mesh.triangles.rows());
+    EXPECT_EQ(again.triangles, mesh.triangles);
+    EXPECT_LT((again.heights - mesh.heights).lpNorm<Eigen::Infinity>(), 1e-8 * diagonal);
+    // Open-edge stars equal mesh_from_weights' force densities edge by edge.
+    std::map<std::pair<int, int>, double> fitted_star;
+    for (Eigen::Index e = 0; e < fit.edges.rows(); ++e) fitted_star[{fit.edges(e, 0), fit.edges(e, 1)}] = fit.hodge_stars(e);
+    double star_difference = 0, largest = again.force_densities.cwiseAbs().maxCoeff();
+    for (Eigen::Index e = 0; e < again.edges.rows(); ++e) {
+      const auto it = fitted_star.find({again.edges(e, 0), again.edges(e, 1)});
+      ASSERT_NE(it, fitted_star.end());
+      if (topology.is_boundary(e) && again.power_edges(e, 0) < 0) continue;  // between supports: no dual
+      star_difference = std::max(star_difference, std::abs(it->second - again.force_densities(e)));
+    }
+    EXPECT_LT(star_difference, 1e-8 * largest);
+    std::cout << "  concave segment, start " << (perturbation < 0 ? std::string("zero") : std::to_string(perturbation))
+              << ": height difference / diagonal " << (again.heights - mesh.heights).lpNorm<Eigen::Infinity>() / diagonal
+              << ", plane misfit " << fit.max_segment_plane_misfit << ", star difference / max " << star_difference / largest
+              << ", relative objective " << fit.relative_objective << ", " << fit.outer_iterations << " updates, "
+              << fit.newton_steps << " Ceres solves, " << fit.seconds << " s\n";
+  }
+}
+
+// The CLI on the concave-segment example: from-weights -> fit-weights (from
+// the file's weights, and --from-zero) -> from-weights gives the same faces and z.
+TEST(WeightsFromMesh, CommandLineRoundTripWithConcaveSegment) {
+  const std::string binary = VOUSSOIR_BINARY;
+  const std::string input = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/vault_unsupported_concave_segment.json";
+  const std::string mesh_path = testing::TempDir() + "segment_mesh.json";
+  ASSERT_EQ(std::system((binary + " from-weights " + input + " -o " + mesh_path + " > /dev/null").c_str()), 0);
+  const Scene mesh = read_scene(mesh_path);
+  const double diagonal = bounding_box_diagonal(mesh.vertices);
+  for (const std::string flags : {"", " --from-zero"}) {
+    SCOPED_TRACE("fit-weights" + flags);
+    const std::string fitted = testing::TempDir() + "segment_fitted.json", rebuilt = testing::TempDir() + "segment_rebuilt.json";
+    std::remove(fitted.c_str());
+    ASSERT_EQ(std::system((binary + " fit-weights " + mesh_path + flags + " -o " + fitted + " > /dev/null").c_str()), 0);
+    const Scene fitted_scene = read_scene(fitted);
+    EXPECT_EQ(fitted_scene.report["num_segments"].get<int>(), 1);
+    EXPECT_LE(fitted_scene.report["max_segment_plane_misfit"].get<double>(), 1e-12);
+    for (int e = 0; e < fitted_scene.num_edges(); ++e) EXPECT_GE(fitted_scene.force_densities(e), 0.0);
+    ASSERT_EQ(std::system((binary + " from-weights " + fitted + " -o " + rebuilt + " > /dev/null").c_str()), 0);
+    const Scene rebuilt_scene = read_scene(rebuilt);
+    EXPECT_EQ(rebuilt_scene.faces, mesh.faces);
+    EXPECT_LT((rebuilt_scene.vertices.col(2) - mesh.vertices.col(2)).lpNorm<Eigen::Infinity>(), 1e-8 * diagonal);
+  }
+}
+
 // The CLI on the example: fit-weights writes weights whose from-weights mesh
 // is the input mesh.
 TEST(WeightsFromMesh, CommandLineRoundTrip) {

@@ -25,7 +25,7 @@ set(viewer_test_scene ${PROJECT_SOURCE_DIR}/tests/data/power_grid_vault.json)
 add_test(NAME viewer_gltf_validate
   COMMAND bash -c "set -e
     '${PROJECT_SOURCE_DIR}/scripts/install-test-tools.sh' >/dev/null
-    prefix=\"\${VOUSSOIR_NODE_PREFIX:-\$HOME/.cache/voussoir-node}\"
+    prefix=\"\${VOUSSOIR_NODE_PREFIX:-\${HOME:-/tmp}/.cache/voussoir-node}\"
     out='${CMAKE_BINARY_DIR}/viewer_gltf'; mkdir -p \"\$out\"
     for scene in '${viewer_test_scene}' '${PROJECT_SOURCE_DIR}/examples/square_vault.json'; do
       [ -f \"\$scene\" ] || continue

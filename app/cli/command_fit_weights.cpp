@@ -92,6 +92,14 @@ void add_fit_weights_command(CLI::App& app) {
 
     scene.weights = result.weights;
     scene.force_densities = force_densities;
+    // Fitted segment tuples, derived from the weights like from-weights writes them.
+    if (!result.segments.empty() || scene.extra.contains("segments")) {
+      nlohmann::json segments = nlohmann::json::array();
+      for (const auto& segment : result.segments)
+        segments.push_back({{"vertices", segment.vertices}, {"a", segment.a}, {"b", segment.b}, {"h", segment.h},
+                            {"closed", segment.closed}, {"plane_misfit", segment.plane_misfit}, {"fitted", true}});
+      scene.extra["segments"] = segments;
+    }
     nlohmann::json report = {{"command", "fit-weights"},
                              {"message", result.message},
                              {"objective", result.objective},
@@ -106,7 +114,9 @@ void add_fit_weights_command(CLI::App& app) {
                              {"outer_iterations", result.outer_iterations},
                              {"newton_steps", result.newton_steps},
                              {"ceres_iterations", result.inner_iterations},
-                             {"seconds", result.seconds}};
+                             {"seconds", result.seconds},
+                             {"num_segments", result.segments.size()},
+                             {"max_segment_plane_misfit", result.max_segment_plane_misfit}};
     if (height_difference >= 0) {
       report["reproduced_max_height_difference"] = height_difference;
       report["reproduced_max_height_difference_over_diagonal"] = diagonal > 0 ? height_difference / diagonal : 0.0;

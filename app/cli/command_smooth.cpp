@@ -40,8 +40,13 @@ void add_smooth_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--averaging", args->averaging, "Plain weight averaging (Fig. 5f) instead, for comparison");
   command->add_flag("--reset-hidden", args->options.reset_hidden_vertices,
-                    "Experimental: take steps that hide vertices and reset them onto their lifted triangles (Sec. 4.2) "
-                    "instead of halving the step");
+                    "The paper's handling (Sec. 4.2): take steps that hide vertices and reset them onto their lifted "
+                    "triangles (lowered by --reset-lift so their cells open) instead of halving the step");
+  command->add_option("--reset-lift", args->options.reset_lift,
+                      "With --reset-hidden: weight added to a reset vertex, x the mean squared edge length of its "
+                      "triangle (0 = exactly on the plane, which cascades)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "Do not print the iteration table");
   command->callback([args] {
     Scene scene = read_scene(args->input);

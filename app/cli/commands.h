@@ -14,6 +14,7 @@ void add_edit_command(CLI::App& app);
 void add_bestfit_command(CLI::App& app);
 void add_from_weights_command(CLI::App& app);
 void add_fit_weights_command(CLI::App& app);
+void add_weights_from_reciprocal_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_view_command(CLI::App& app);

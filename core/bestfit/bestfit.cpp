@@ -163,8 +163,12 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     Eigen::VectorXd exact = reciprocal_force_densities(topology, plan, dual, edges);
     double energy = result.initial_energy;
     int releases = 0;
+    // A new active set changes the subspace: rebuild the projector and drop
+    // the L-BFGS pairs (keeping them, projected, was tried: more active-set
+    // changes and a worse fit on the stairs and Jeronimos).
     auto restart = [&] {
       projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
+      ++result.active_set_changes;
       s_history.clear(), y_history.clear();
       previous_gradient.resize(0, 2);
     };
@@ -178,7 +182,32 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       return any;
     };
     bool factorised_at_state = false;  // the objective holds the factorisation of `exact`
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    // Gauss-Newton polish: after the L-BFGS steps (budget spent, or stalled) a
+    // few truncated-CG Gauss-Newton steps from where they stopped.
+    bool use_gauss_newton = options.method == DescentMethod::GaussNewton;
+    const int polish_steps = options.method == DescentMethod::ReciprocalLBFGS ? options.gauss_newton_polish : 0;
+    int phase_end = options.max_iterations, cycles = 0;
+    bool polishing = false;
+    // Switches L-BFGS -> Gauss-Newton polish -> L-BFGS ... (at most
+    // polish_cycles polishes); false when the descent should stop.
+    auto start_polish = [&](int iteration) {
+      if (polish_steps <= 0 || cycles >= options.polish_cycles) return false;
+      if (!polishing) {
+        use_gauss_newton = polishing = true;
+        phase_end = iteration + polish_steps;
+      } else {
+        use_gauss_newton = polishing = false;
+        phase_end = iteration + options.lbfgs_steps_between_polishes;
+        ++cycles;
+        if (cycles >= options.polish_cycles) return false;
+      }
+      releases = 0;
+      s_history.clear(), y_history.clear();
+      previous_gradient.resize(0, 2);
+      return true;
+    };
+    for (int iteration = 0;; ++iteration) {
+      if (iteration >= phase_end && !start_polish(iteration)) break;
       loads = compute_loads(plan, heights);
       densities = exact;
       floor_densities(densities, topology);
@@ -204,7 +233,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       }
       previous_gradient = gradient;
       Eigen::MatrixX2d direction;
-      if (options.method == DescentMethod::GaussNewton) {
+      if (use_gauss_newton) {
         // Truncated CG on the Gauss-Newton system in the parallel subspace:
         // (Pi B^T J^T J B Pi) d = -g / 2; J products reuse the factorisation.
         auto normal_times = [&](const Eigen::MatrixX2d& v) {
@@ -241,7 +270,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
         slope = -gradient.squaredNorm();
       }
       if (!(slope < 0)) {  // stationary in the current subspace
-        if (release(density_gradient)) continue;
+        if (release(density_gradient) || start_polish(iteration)) continue;
         break;
       }
       // The step keeps every force density >= 0 (compression).
@@ -258,7 +287,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
         relative_change =
             std::max(relative_change, std::abs(density_change(e)) / std::max(exact(e), 1e-3 * typical));
       }
-      double trial_step = (s_history.empty() && options.method != DescentMethod::GaussNewton)
+      double trial_step = (s_history.empty() && !use_gauss_newton)
                               ? 0.2 / std::max(relative_change, 1e-300)
                               : 1.0;
       bool at_bound = false;
@@ -283,7 +312,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
           restart();
           continue;
         }
-        if (release(density_gradient)) continue;
+        if (release(density_gradient) || start_polish(iteration)) continue;
         break;  // no decrease along the reciprocal-constrained direction: a local minimum
       }
       trial_step *= 2;  // undo the loop's last halving
@@ -295,12 +324,19 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       ++result.iterations;
       const double decrease = energy - trial_energy;
       energy = trial_energy;
+      // The polish goes on only while its steps pay (adaptive budget).
+      if (polishing && decrease < options.polish_relative_decrease * energy) {
+        if (start_polish(iteration)) continue;  // back to L-BFGS
+        break;
+      }
       if (at_bound && blocking >= 0) {
         held[blocking] = true;
         restart();
         continue;
       }
-      if (decrease < options.relative_tolerance * energy && !release(density_gradient)) break;
+      if (decrease < options.relative_tolerance * energy && !release(density_gradient) && !start_polish(iteration))
+        break;
+
     }
     // Exactly back onto the parallel subspace (each projection refines the last).
     for (int pass = 0; pass < 3; ++pass) dual = projector->project(dual);

@@ -13,7 +13,9 @@
 //        (parallel_projector.h), so every iterate is exactly reciprocal; the
 //        direction is a truncated-CG Gauss-Newton step (J v and J^T u cost one
 //        solve each with the kept factorisation) or an L-BFGS direction on the
-//        projected gradient; steps keep every w >= 0 (active set).
+//        projected gradient; steps keep every w >= 0 (active set). The
+//        default L-BFGS ends with a short Gauss-Newton polish (at most
+//        gauss_newton_polish passes, stopped when a step gains < 0.1% of f).
 //      - GradientDescent (the paper's): w <- w - lambda grad f (Eq. 20), then
 //        one least-squares diagram iteration towards |e*| = w |e| (Eq. 22);
 //        w stays the state, the diagrams follow approximately.
@@ -55,6 +57,16 @@ struct BestFitOptions {
   DescentMethod method = DescentMethod::ReciprocalLBFGS;  // GaussNewton: fewer, dearer steps
   int max_iterations = 300;
   int cg_iterations = 40;  // Gauss-Newton: most CG iterations per step
+  // ReciprocalLBFGS: after the L-BFGS steps (budget spent or stalled), at most
+  // this many truncated-CG Gauss-Newton passes from where they stopped (0:
+  // none); the polish stops early at a step that lowers f by less than
+  // polish_relative_decrease (adaptive: it runs only while it pays).
+  int gauss_newton_polish = 60;
+  double polish_relative_decrease = 1e-3;
+  // Alternations L-BFGS -> polish (1: one polish, then stop). More cycles fit
+  // the stairs closer but cost ~2x (docs/performance.md).
+  int polish_cycles = 1;
+  int lbfgs_steps_between_polishes = 100;
   double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of f after the scale fit
   double final_tolerance_deg = 1e-4;  // least-squares diagrams in the last pass
@@ -99,6 +111,7 @@ struct BestFitResult {
   double scale = 1;                 // first scale fit's r
   int reciprocal_iterations = 0;    // least-squares diagram iterations of step 1
   int iterations = 0;               // descent steps
+  int active_set_changes = 0;       // edges held at zero force or released (projector rebuilt)
   int final_reciprocal_iterations = 0;
   double initial_energy = 0, final_energy = 0;  // f after the first scale fit / at the end
   double reciprocal_max_angle_deg = 0;

@@ -194,6 +194,9 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   options.reciprocal.tolerance_deg = number_or("tolerance_deg", options.reciprocal.tolerance_deg);
   options.final_tolerance_deg = number_or("final_tolerance_deg", options.final_tolerance_deg);
   options.max_iterations = static_cast<int>(number_or("max_iterations", options.max_iterations));
+  options.gauss_newton_polish = static_cast<int>(number_or("gauss_newton_polish", options.gauss_newton_polish));
+  options.polish_cycles = static_cast<int>(number_or("polish_cycles", options.polish_cycles));
+  if (options.gauss_newton_polish < 0) in.fail("bestfit.gauss_newton_polish", "must be >= 0", "give a step count");
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
   if (block.contains("allow_approximate")) options.allow_approximate = block["allow_approximate"].get<bool>();
   if (block.contains("hold_supports")) options.reciprocal.hold_supports = block["hold_supports"].get<bool>();
@@ -263,6 +266,7 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report["worst_deviation"] = result.worst_deviation;
   report["reciprocal_max_angle_deg"] = result.reciprocal_max_angle_deg;
   report["iterations"] = result.iterations;
+  report["active_set_changes"] = result.active_set_changes;
   report["reciprocal_iterations"] = result.reciprocal_iterations;
   report["final_reciprocal_iterations"] = result.final_reciprocal_iterations;
   report["scale"] = result.scale;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/power/boundary_conditions.h"
 #include "core/power/hodge_star.h"
 
 namespace voussoir {
@@ -202,12 +203,8 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
         continue;
       }
       if (supported[v]) continue;
-      if (on_boundary[v])
-        throw InputError(kSource, "vertices[" + std::to_string(v) + "]",
-                         "an unsupported boundary vertex: fit-weights needs every boundary vertex supported "
-                         "(unsupported boundary segments need segment tuples, not fitted here)",
-                         "support the boundary vertex, or fit a mesh whose boundary rests on supports");
-      unsupported.push_back(v);
+      unsupported.push_back(v);  // interior, or on an unsupported (concave) boundary segment
+
     }
   }
   if (!in_triangle[options.fixed_vertex])
@@ -240,6 +237,17 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   result.constrained.assign(num_edges, false);
   for (int e = 0; e < num_edges; ++e) result.constrained[e] = !topology.is_boundary(e);
 
+  // Boundary segments (Sec. 3.4): unsupported boundary vertices must be
+  // concave (InputError naming a convex one); each segment k adds the
+  // variables (a_k, b_k, h_k) at parameter indices num_vertices + 3k + {0,1,2}.
+  // Its open boundary edges are constrained like interior ones, their dual
+  // edge ends at (a_k, b_k).
+  const BoundaryConditions conditions = boundary_conditions(plan, initial, topology, supported, kSource);
+  const int num_segments = static_cast<int>(conditions.segments.size());
+  const int num_parameters = num_vertices + 3 * num_segments;
+  for (int e = 0; e < num_edges; ++e)
+    if (conditions.edge_segment[e] >= 0) result.constrained[e] = true;
+
   // star = star0 + J w (Eq. 5); equilibrium rows a_i . w + c_i.
   const Eigen::VectorXd star0 = hodge_star_cotan(plan, F, Eigen::VectorXd::Zero(num_vertices), topology);
   const Eigen::SparseMatrix<double, Eigen::RowMajor> jacobian = hodge_star_weight_jacobian(plan, F, topology);
@@ -257,6 +265,25 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
     }
     return row;
   };
+  // star_e as an affine function of the parameters, times factor, added to
+  // (constant, terms): Eq. 5 on interior edges; on an open segment edge the
+  // Eq. 5 boundary term (weighted circumcentre to the bisector's foot) plus
+  // the foot to (a_k, b_k) along e_perp: star = (c_left - c_right).e_perp / |e|^2.
+  auto add_edge_star = [&](int e, double factor, double& constant, std::map<int, double>& terms) {
+    constant += factor * star0(e);
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(jacobian, e); it; ++it)
+      terms[static_cast<int>(it.col())] += factor * it.value();
+    const int segment = conditions.edge_segment[e];
+    if (segment < 0) return;
+    const Eigen::Vector2d p_i = plan.row(topology.edges(e, 0)).transpose(), p_j = plan.row(topology.edges(e, 1)).transpose();
+    const Eigen::Vector2d edge = p_j - p_i, perpendicular(-edge.y(), edge.x());
+    const double sign = topology.edge_triangles(e, 0) >= 0 ? 1.0 : -1.0;  // triangle on the left: (a, b) is c_right
+    const double scale = factor * sign / edge.squaredNorm();
+    const Eigen::Vector2d start_point(conditions.segments[segment].a, conditions.segments[segment].b);
+    constant += scale * (p_i - start_point).dot(perpendicular);  // the variables are offsets from (a0, b0)
+    terms[num_vertices + 3 * segment] -= scale * perpendicular.x();
+    terms[num_vertices + 3 * segment + 1] -= scale * perpendicular.y();
+  };
   std::vector<AffineRow> equilibrium_rows;
   double load_scale = 0;
   std::vector<double> balancing_densities;
@@ -267,9 +294,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
       const int j = topology.edges(e, 0) == i ? topology.edges(e, 1) : topology.edges(e, 0);
       const double dz = z(i) - z(j);
       height_differences += std::abs(dz);
-      constant += dz * star0(e);
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(jacobian, e); it; ++it)
-        terms[static_cast<int>(it.col())] += dz * it.value();
+      add_edge_star(e, dz, constant, terms);
     }
     equilibrium_rows.push_back(to_row(constant, terms));
     load_scale = std::max(load_scale, std::abs(loads(i)));
@@ -288,13 +313,19 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   result.force_density_scale = star_scale;
   const double margin = options.star_margin * star_scale;
 
+  // Rows 0..#E-1: star_e >= margin (constrained edges); then one equality
+  // row per vertex of every segment: its lifted point on the segment plane,
+  // ((|p|^2 - w) / 2 - a x - b y - h) / weight_unit = 0 (weight_unit below).
   std::vector<AffineRow> constraint_rows(num_edges);
+  std::vector<char> is_constraint(num_edges, 0), is_equality(num_edges, 0);
   for (int e = 0; e < num_edges; ++e) {
     if (!result.constrained[e]) continue;
     std::map<int, double> terms;
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(jacobian, e); it; ++it)
-      terms[static_cast<int>(it.col())] += it.value() / star_scale;
-    constraint_rows[e] = to_row((star0(e) - margin) / star_scale, terms);
+    double constant = -margin;
+    add_edge_star(e, 1.0, constant, terms);
+    for (auto& term : terms) term.second /= star_scale;
+    constraint_rows[e] = to_row(constant / star_scale, terms);
+    is_constraint[e] = 1;
   }
 
   // Ceres optimises scaled weights u = w / weight_unit, weight_unit = mean
@@ -306,15 +337,42 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
     mean_squared_length += (plan.row(topology.edges(e, 1)) - plan.row(topology.edges(e, 0))).squaredNorm();
   mean_squared_length /= num_edges;
   const double weight_unit = mean_squared_length * star_scale;
+  // (a_k, b_k) is a power-diagram point: in units of mean edge length x star scale; h_k like a weight.
+  const double point_unit = std::sqrt(mean_squared_length) * star_scale;
+  auto unit_of = [&](int parameter) {
+    return parameter < num_vertices || (parameter - num_vertices) % 3 == 2 ? weight_unit : point_unit;
+  };
+  // The segment variables are offsets from the initial tuples (a0, b0, h0),
+  // and each plane row's value at the start is summed in long double: the
+  // lifted points are O(|p|^2) while weights are often far smaller, and a
+  // plain double sum would leave a round-off floor of eps |p|^2 / weight_unit.
+  for (int k = 0; k < num_segments; ++k)
+    for (int v : conditions.segments[k].vertices) {
+      const Eigen::Vector2d p = plan.row(v).transpose();
+      const BoundarySegment& segment = conditions.segments[k];
+      const long double start_value =
+          0.5L * ((long double)p.x() * p.x() + (long double)p.y() * p.y() - (long double)initial(v)) -
+          (long double)segment.a * p.x() - (long double)segment.b * p.y() - (long double)segment.h;
+      AffineRow row;
+      // g = start_value / weight_unit - (w - w0) / (2 weight_unit) - (x da + y db + dh) / weight_unit
+      row.constant = static_cast<double>(start_value / weight_unit + 0.5L * (long double)initial(v) / weight_unit);
+      row.vertices = {v, num_vertices + 3 * k, num_vertices + 3 * k + 1, num_vertices + 3 * k + 2};
+      row.coefficients = {-0.5 / weight_unit, -p.x() / weight_unit, -p.y() / weight_unit, -1.0 / weight_unit};
+      constraint_rows.push_back(row);
+      is_constraint.push_back(1);
+      is_equality.push_back(1);
+    }
+  const int num_constraints = static_cast<int>(constraint_rows.size());
   for (std::vector<AffineRow>* rows : {&equilibrium_rows, &constraint_rows})
     for (AffineRow& row : *rows)
-      for (double& coefficient : row.coefficients) coefficient *= weight_unit;
+      for (size_t k = 0; k < row.coefficients.size(); ++k) row.coefficients[k] *= unit_of(row.vertices[k]);
 
   // The Ceres problem, built once; multipliers and penalty are read through pointers.
-  std::vector<double> weights(num_vertices);
+  std::vector<double> weights(num_parameters);  // scaled weights, then scaled (a_k, b_k, h_k)
   for (int v = 0; v < num_vertices; ++v) weights[v] = initial(v) / weight_unit;
-  std::vector<double> multipliers(num_edges, 0.0);
-  std::vector<char> frozen_active(num_edges, 0);
+  // (segment offsets start at 0)
+  std::vector<double> multipliers(num_constraints, 0.0);
+  std::vector<char> frozen_active(is_equality);  // equality rows are always on
   double penalty = options.initial_penalty;
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
@@ -326,16 +384,19 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   for (const AffineRow& row : equilibrium_rows)
     problem.AddResidualBlock(new LinearResidual(row.constant, row.coefficients, 1.0 / load_scale), nullptr,
                              blocks_of(row));
-  for (int e = 0; e < num_edges; ++e)
-    if (result.constrained[e])
+  for (int e = 0; e < num_constraints; ++e)
+    if (is_constraint[e])
       problem.AddResidualBlock(
           new HingeResidual(constraint_rows[e].constant, constraint_rows[e].coefficients, &multipliers[e], &penalty,
                             &frozen_active[e]),
           nullptr, blocks_of(constraint_rows[e]));
   std::vector<double> anchors = weights;
-  for (int v = 0; v < num_vertices; ++v)
+  // With segments, the default proximal weight held the last updates back
+  // (objective stuck near 1e-20 on the concave-segment example): a smaller one.
+  const double proximal_weight = num_segments > 0 ? options.proximal_weight_with_segments : options.proximal_weight;
+  for (int v = 0; v < num_parameters; ++v)
     if (problem.HasParameterBlock(&weights[v]))
-      problem.AddResidualBlock(new ProximalResidual(options.proximal_weight, &anchors[v]), nullptr, &weights[v]);
+      problem.AddResidualBlock(new ProximalResidual(proximal_weight, &anchors[v]), nullptr, &weights[v]);
   for (int v : result.pinned_vertices)
     if (problem.HasParameterBlock(&weights[v])) problem.SetParameterBlockConstant(&weights[v]);
 
@@ -368,20 +429,20 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   // the true active set.
   auto augmented_lagrangian = [&] {
     double sum = 0.5 * normalised_objective();
-    for (int v = 0; v < num_vertices; ++v)
+    for (int v = 0; v < num_parameters; ++v)
       if (problem.HasParameterBlock(&weights[v]) && !problem.IsParameterBlockConstant(&weights[v]))
-        sum += 0.5 * options.proximal_weight * (weights[v] - anchors[v]) * (weights[v] - anchors[v]);
-    for (int e = 0; e < num_edges; ++e)
-      if (result.constrained[e]) {
+        sum += 0.5 * proximal_weight * (weights[v] - anchors[v]) * (weights[v] - anchors[v]);
+    for (int e = 0; e < num_constraints; ++e)
+      if (is_constraint[e]) {
         const double shortfall = multipliers[e] / penalty - evaluate_row(constraint_rows[e]);
-        if (shortfall > 0) sum += 0.5 * penalty * shortfall * shortfall;
+        if (shortfall > 0 || is_equality[e]) sum += 0.5 * penalty * shortfall * shortfall;
       }
     return sum;
   };
   auto freeze_active_set = [&] {
     bool changed = false;
-    for (int e = 0; e < num_edges; ++e) {
-      if (!result.constrained[e]) continue;
+    for (int e = 0; e < num_constraints; ++e) {
+      if (!is_constraint[e] || is_equality[e]) continue;
       const double shortfall = multipliers[e] / penalty - evaluate_row(constraint_rows[e]);
       const char active = shortfall > 0;
       // An edge at the kink to round-off (degenerate: star exactly at the
@@ -411,18 +472,18 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
       hinge.push_back(is_hinge);
     };
     for (const AffineRow& row : equilibrium_rows) add_row(row, 1.0 / load_scale, 1.0, false);
-    for (int e = 0; e < num_edges; ++e)
-      if (result.constrained[e]) {
+    for (int e = 0; e < num_constraints; ++e)
+      if (is_constraint[e]) {
         AffineRow shortfall = constraint_rows[e];  // lambda / rho - g
         shortfall.constant = multipliers[e] / penalty - shortfall.constant;
         for (double& coefficient : shortfall.coefficients) coefficient = -coefficient;
-        add_row(shortfall, 1.0, penalty, true);
+        add_row(shortfall, 1.0, penalty, !is_equality[e]);
       }
-    for (int v = 0; v < num_vertices; ++v)
+    for (int v = 0; v < num_parameters; ++v)
       if (direction[v] != 0) {
         values.push_back(weights[v] - anchors[v]);
         slopes.push_back(direction[v]);
-        factors.push_back(options.proximal_weight);
+        factors.push_back(proximal_weight);
         hinge.push_back(false);
       }
     auto derivative = [&](double t) {
@@ -452,6 +513,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   bool inner_converged = false;
   auto minimise_augmented_lagrangian = [&](std::string& failure) {
     inner_converged = true;
+    int kink_restarts = 0;
     freeze_active_set();
     for (int step = 0; step < options.max_newton_steps; ++step) {
       ++result.newton_steps;
@@ -465,13 +527,22 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
         return false;
       }
       const double predicted_decrease = start_value - summary.final_cost;
-      std::vector<double> direction(num_vertices);
-      for (int v = 0; v < num_vertices; ++v) direction[v] = weights[v] - start[v];
+      std::vector<double> direction(num_parameters);
+      for (int v = 0; v < num_parameters; ++v) direction[v] = weights[v] - start[v];
       weights = start;
       double step_length = exact_line_search(direction);
-      for (int v = 0; v < num_vertices; ++v) weights[v] = start[v] + step_length * direction[v];
-      if (!(augmented_lagrangian() <= start_value) || step_length <= 0) {  // no descent left (round-off)
+      for (int v = 0; v < num_parameters; ++v) weights[v] = start[v] + step_length * direction[v];
+      if (!(augmented_lagrangian() <= start_value) || step_length <= 0) {
+        // No descent measurable. A short step that ran into an edge frozen
+        // inactive at the kink (star at the margin, zero multiplier) is kept
+        // when it switches that edge on: the next Newton step sees it.
+        if (step_length > 0) {
+          const std::vector<char> before = frozen_active;
+          freeze_active_set();
+          if (frozen_active != before && ++kink_restarts <= options.max_newton_steps) continue;
+        }
         weights = start;
+        freeze_active_set();
         return true;
       }
       const bool changed = freeze_active_set();
@@ -501,28 +572,33 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
       break;
     }
     double violation = 0;
-    for (int e = 0; e < num_edges; ++e) {
-      if (!result.constrained[e]) continue;
+    for (int e = 0; e < num_constraints; ++e) {
+      if (!is_constraint[e]) continue;
       const double g = evaluate_row(constraint_rows[e]);
-      violation = std::max(violation, -g);
-      multipliers[e] = std::max(0.0, multipliers[e] - penalty * g);
+      if (is_equality[e]) {
+        violation = std::max(violation, std::abs(g));
+        multipliers[e] -= penalty * g;
+      } else {
+        violation = std::max(violation, -g);
+        multipliers[e] = std::max(0.0, multipliers[e] - penalty * g);
+      }
     }
     anchors = weights;
     const double objective = normalised_objective();
     // KKT stationarity of the normalised problem, grad f = sum_e lambda_e grad g_e
     // over the free weights: measures how exactly Ceres solved the update.
-    std::vector<double> objective_gradient(num_vertices, 0.0), constraint_gradient(num_vertices, 0.0);
+    std::vector<double> objective_gradient(num_parameters, 0.0), constraint_gradient(num_parameters, 0.0);
     for (const AffineRow& row : equilibrium_rows) {
       const double r = evaluate_row(row) / load_scale;
       for (size_t k = 0; k < row.vertices.size(); ++k)
         objective_gradient[row.vertices[k]] += r * row.coefficients[k] / load_scale;
     }
-    for (int e = 0; e < num_edges; ++e)
-      if (result.constrained[e] && multipliers[e] > 0)
+    for (int e = 0; e < num_constraints; ++e)
+      if (is_constraint[e] && multipliers[e] != 0)
         for (size_t k = 0; k < constraint_rows[e].vertices.size(); ++k)
           constraint_gradient[constraint_rows[e].vertices[k]] += multipliers[e] * constraint_rows[e].coefficients[k];
     double stationarity = 0, gradient_size = gradient_floor;
-    for (int v = 0; v < num_vertices; ++v) {
+    for (int v = 0; v < num_parameters; ++v) {
       if (v == v0 || v == v1 || v == v2) continue;
       stationarity = std::max(stationarity, std::abs(objective_gradient[v] - constraint_gradient[v]));
       gradient_size = std::max({gradient_size, std::abs(objective_gradient[v]), std::abs(constraint_gradient[v])});
@@ -575,6 +651,31 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
     }
   }
   result.hodge_stars = hodge_star_cotan(plan, F, result.weights, topology);
+  // Segment tuples, and the stars of open segment edges measured to (a_k, b_k).
+  for (int k = 0; k < num_segments; ++k) {
+    const BoundarySegment& segment = conditions.segments[k];
+    WeightsFromMeshResult::Segment fitted;
+    fitted.vertices = segment.vertices;
+    fitted.closed = segment.closed;
+    fitted.a = segment.a + point_unit * weights[num_vertices + 3 * k];
+    fitted.b = segment.b + point_unit * weights[num_vertices + 3 * k + 1];
+    fitted.h = segment.h + weight_unit * weights[num_vertices + 3 * k + 2];
+    for (int v : segment.vertices)
+      fitted.plane_misfit = std::max(fitted.plane_misfit,
+                                     std::abs(0.5 * (plan.row(v).squaredNorm() - result.weights(v)) -
+                                              fitted.a * plan(v, 0) - fitted.b * plan(v, 1) - fitted.h));
+    result.max_segment_plane_misfit = std::max(result.max_segment_plane_misfit, fitted.plane_misfit);
+    result.segments.push_back(fitted);
+  }
+  for (int e = 0; e < num_edges; ++e) {
+    const int k = conditions.edge_segment[e];
+    if (k < 0) continue;
+    const Eigen::Vector2d p_i = plan.row(topology.edges(e, 0)).transpose(), p_j = plan.row(topology.edges(e, 1)).transpose();
+    const Eigen::Vector2d edge = p_j - p_i, perpendicular(-edge.y(), edge.x());
+    const Eigen::Vector2d point(result.segments[k].a, result.segments[k].b);
+    const double sign = topology.edge_triangles(e, 0) >= 0 ? 1.0 : -1.0;
+    result.hodge_stars(e) += sign * (p_i - point).dot(perpendicular) / edge.squaredNorm();
+  }
   result.min_hodge_star = std::numeric_limits<double>::infinity();
   for (int e = 0; e < num_edges; ++e) {
     if (!result.constrained[e]) continue;

@@ -57,6 +57,10 @@ struct WeightsFromMeshOptions {
   // Proximal term (proximal_weight / 2) |u - u_previous|^2 on the scaled
   // weights (see the .cpp): keeps each Ceres subproblem positive definite.
   double proximal_weight = 1e-10;
+  // Used instead when the mesh has unsupported boundary segments (measured:
+  // 1e-10 and 1e-12 stall or need 31 updates on the concave-segment example,
+  // 1e-14 converges in 2-11 updates from zero or perturbed weights).
+  double proximal_weight_with_segments = 1e-14;
   double initial_penalty = 10;       // in the normalised units (loads / load scale, stars / star scale)
   double penalty_growth = 10;
   double max_penalty = 1e6;        // larger penalties only spoil the conditioning
@@ -97,6 +101,17 @@ struct WeightsFromMeshResult {
   int inner_iterations = 0;         // Ceres iterations, summed
   double final_penalty = 0;
   double seconds = 0;
+  // Boundary segments (Sec. 3.4) with their fitted tuples: every lifted
+  // point (p, (|p|^2 - w) / 2) of a segment's vertices (supported ends
+  // included, so segments meeting at a support share its lifted point) on
+  // z = a x + b y + h; (a, b) is where the open edges' duals end.
+  struct Segment {
+    std::vector<int> vertices;
+    bool closed = false;
+    double a = 0, b = 0, h = 0, plane_misfit = 0;  // misfit: max |lifted z - plane| over its vertices
+  };
+  std::vector<Segment> segments;
+  double max_segment_plane_misfit = 0;
 };
 
 // Throws InputError for bad input (sizes, indices, orientation, an

@@ -224,11 +224,17 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
   // the right-hand side, and two rows pinning one weighted circumcentre.
   const Eigen::VectorXd star0 = hodge_star_cotan(V, F, Eigen::VectorXd::Zero(num_vertices), topology);
   std::vector<int> column_vertex;
-  const Eigen::SparseMatrix<double> star_rows =
-      selected_hodge_star_system(V, F, topology, result.selected_edges, options.fixed_vertex, &column_vertex);
   const Eigen::SparseMatrix<double> jacobian = hodge_star_weight_jacobian(V, F, topology);
   const Eigen::VectorXd fixed_column = jacobian.col(options.fixed_vertex);
-  const int num_star_rows = static_cast<int>(result.selected_edges.size());
+  Eigen::VectorXd solution;
+  Eigen::SparseMatrix<double> system;
+  Eigen::VectorXd rhs;
+  // Builds and solves (least squares when overdetermined) the rows of
+  // row_edges plus the two circumcentre rows; false if QR fails.
+  auto solve_rows = [&](const std::vector<int>& row_edges) -> bool {
+  const Eigen::SparseMatrix<double> star_rows =
+      selected_hodge_star_system(V, F, topology, row_edges, options.fixed_vertex, &column_vertex);
+  const int num_star_rows = static_cast<int>(row_edges.size());
   result.num_equations = num_star_rows + 2;
   result.num_unknowns = num_vertices - 1;
   auto column_of = [&](int v) { return v < options.fixed_vertex ? v : v - 1; };
@@ -238,9 +244,9 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
   for (int k = 0; k < star_rows.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(star_rows, k); it; ++it)
       entries.emplace_back(it.row(), it.col(), it.value());
-  Eigen::VectorXd rhs(result.num_equations);
+  rhs.resize(result.num_equations);
   for (int row = 0; row < num_star_rows; ++row) {
-    const int e = result.selected_edges[row];
+    const int e = row_edges[row];
     rhs(row) = force_densities(e) - star0(e) - fixed_column(e) * options.fixed_weight;
   }
   // Weighted circumcentre c of triangle (a, b, c): with u = c - p_a,
@@ -263,7 +269,7 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
     else entries.emplace_back(row, column_of(b), -row_scale);
     rhs(row) = value;
   }
-  Eigen::SparseMatrix<double> system(result.num_equations, result.num_unknowns);
+  system.resize(result.num_equations, result.num_unknowns);
   system.setFromTriplets(entries.begin(), entries.end());
   system.makeCompressed();
 
@@ -272,10 +278,24 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
   if (qr.info() != Eigen::Success) {
     result.message = "sparse QR failed on the " + std::to_string(result.num_equations) + " by " +
                      std::to_string(result.num_unknowns) + " system";
-    return result;
+    return false;
   }
   result.rank = static_cast<int>(qr.rank());
-  const Eigen::VectorXd solution = qr.solve(rhs);
+  solution = qr.solve(rhs);
+  return true;
+  };
+  if (!solve_rows(result.selected_edges)) return result;
+  result.selected_rank = result.rank;
+  // The closure rule's pick is not always independent (e.g. kernel dimension 3
+  // on some perturbed grids): then every interior edge's equation is kept and
+  // the consistent overdetermined system is solved in the least-squares sense.
+  if (result.rank < result.num_unknowns) {
+    std::vector<int> all_interior_edges;
+    for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
+      if (!topology.is_boundary(e)) all_interior_edges.push_back(static_cast<int>(e));
+    result.used_all_interior_edges = true;
+    if (!solve_rows(all_interior_edges)) return result;
+  }
   result.weights.resize(num_vertices);
   for (int k = 0; k < result.num_unknowns; ++k) result.weights(column_vertex[k]) = solution(k);
   result.weights(options.fixed_vertex) = options.fixed_weight;
@@ -327,6 +347,11 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
                              " is off by " + std::to_string(result.max_edge_residual) +
                              " of the largest force density (closure residual " +
                              std::to_string(result.max_closure_residual) + ")";
+  if (result.used_all_interior_edges)
+    result.message += " (the closure rule's " + std::to_string(result.selected_edges.size()) +
+                      " equations with the 2 circumcentre rows had rank " + std::to_string(result.selected_rank) +
+                      " of " + std::to_string(result.num_unknowns) +
+                      ": solved all interior-edge equations by least squares instead)";
   return result;
 }
 

@@ -61,6 +61,12 @@ struct WeightsFromReciprocalResult {
   int num_equations = 0;                  // rows of the square system (selected + 2 circumcentre rows)
   int num_unknowns = 0;                   // N_v - 1
   int rank = 0;                           // numerical rank found by the QR
+  // When the closure rule's selection is dependent (rank < N_v - 1), every
+  // interior edge's equation is kept and solved in the least-squares sense
+  // (exact for a reciprocal input); selected_rank is the rank of the
+  // closure-rule square system (with the 2 circumcentre rows) then.
+  bool used_all_interior_edges = false;
+  int selected_rank = -1;
   double solve_residual = 0;              // max |row residual| of the square system
   double max_edge_residual = 0;           // max_e |star_e(w) - r_e| / max |r_e|, interior edges
   int worst_edge = -1;                    // where that maximum is

@@ -76,7 +76,7 @@ double median_curvature(const PowerMesh& mesh, const std::vector<bool>& free, co
 // Sec. 4.2: the regular triangulation with hidden-vertex removal, then every
 // hidden vertex reset onto its lifted triangle and inserted back. Returns the
 // number reset, -1 when a hidden vertex cannot be placed.
-int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::MatrixX3i& F) {
+int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::MatrixX3i& F, double lift) {
   const LocallyRegularResult regular = locally_regular_triangulation(V, w, F);
   if (!regular.success) return -1;
   F = regular.triangles;
@@ -101,6 +101,13 @@ int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::
     for (int k = 0; k < 3; ++k) phi_v += best(k) * phi(F(found, k));
     w(v) = p.squaredNorm() - 2 * phi_v;
     const int a = F(found, 0), b = F(found, 1), c = F(found, 2);
+    {
+      // Lowered just below the plane (weight raised) so the reinserted cell is open
+      // and dA_v/dw_v > 0 (see CimcSmoothingOptions::reset_lift).
+      const double scale = ((V.row(a) - V.row(b)).squaredNorm() + (V.row(b) - V.row(c)).squaredNorm() +
+                            (V.row(c) - V.row(a)).squaredNorm()) / 3;
+      w(v) += lift * scale;
+    }
     int on_edge = -1;
     for (int k = 0; k < 3; ++k)
       if (best(k) < 1e-9) on_edge = k;
@@ -213,7 +220,7 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
         flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
         int reset = 0;
         if (!flips.success && options.reset_hidden_vertices && !options.keep_topology) {
-          reset = reset_hidden_vertices(trial.V, trial.w, trial.F);
+          reset = reset_hidden_vertices(trial.V, trial.w, trial.F, options.reset_lift);
           if (reset < 0) continue;
           for (int i = 0; i < n; ++i)
             if (!free[i]) trial.w(i) = mesh.w(i);  // (only free vertices can hide: boundary ones never do)

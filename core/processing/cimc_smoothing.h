@@ -40,7 +40,16 @@ struct CimcSmoothingOptions {
   // built, and every hidden vertex is reset onto its lifted triangle (its weight
   // set so that its lifted point lies on that triangle's plane) and inserted
   // back by splitting the triangle (or the two triangles of the edge it lies on).
+  // Exactly on the plane its power cell is a single point, where the cell area
+  // grows only quadratically with its weight (dA_i/dw_i = 0), so the next Newton /
+  // Eq. 8 step is huge and hides the neighbours (what we measure, bench_processing
+  // reset-hidden: every one of the 37 resetting cases out of 296 random 10 x 10
+  // cases cascaded and stopped). So the reset weight is raised by reset_lift x
+  // (mean squared edge length of that triangle), which opens the cell: with 0.1
+  // all 296 converge, but at 20 x 20 cells 4 of 87 still stop (the halving
+  // default, reset_hidden_vertices = false, converges on all of them).
   bool reset_hidden_vertices = false;
+  double reset_lift = 0.1;  // 0: exactly the paper's reset (cascades, see above)
 };
 
 struct SmoothingIteration {

@@ -184,24 +184,38 @@ class MovingLeastSquares final : public StressPotentialField {
   Eigen::Matrix<double, 6, 1> fit(const Eigen::Vector2d& p) const {
     for (double grow = 1; ; grow *= 1.5) {
       const double r = radius_ * grow;
-      Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
-      Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+      // Upper triangle of the weighted normal equations, accumulated by hand
+      // (the fits dominate the construction of the estimated Phi_0).
+      double upper[21] = {0}, right[6] = {0};
       int count = 0;
       const int reach = static_cast<int>(std::ceil(grow));
       const int cx = cell_x(p.x()), cy = cell_y(p.y());
+      const double inverse_r = 1 / r;
       for (int y = std::max(0, cy - reach); y <= std::min(cells_y_ - 1, cy + reach); ++y)
         for (int x = std::max(0, cx - reach); x <= std::min(cells_x_ - 1, cx + reach); ++x)
           for (int i : buckets_[static_cast<size_t>(y) * cells_x_ + x]) {
-            const Eigen::Vector2d d = (samples_.row(i).transpose() - p) / r;
-            const double q = 1 - d.squaredNorm();
+            const double dx = (samples_(i, 0) - p.x()) * inverse_r, dy = (samples_(i, 1) - p.y()) * inverse_r;
+            const double q = 1 - dx * dx - dy * dy;
             if (q <= 0) continue;
-            const double weight = q * q * q * q;
-            Eigen::Matrix<double, 6, 1> basis;
-            basis << 1, d.x(), d.y(), d.x() * d.x(), d.x() * d.y(), d.y() * d.y();
-            normal += weight * basis * basis.transpose();
-            rhs += weight * values_(i) * basis;
+            const double q2 = q * q, weight = q2 * q2;
+            const double basis[6] = {1, dx, dy, dx * dx, dx * dy, dy * dy};
+            int k = 0;
+            for (int row = 0; row < 6; ++row) {
+              const double scaled = weight * basis[row];
+              right[row] += scaled * values_(i);
+              for (int column = row; column < 6; ++column) upper[k++] += scaled * basis[column];
+            }
             ++count;
           }
+      Eigen::Matrix<double, 6, 6> normal;
+      Eigen::Matrix<double, 6, 1> rhs;
+      {
+        int k = 0;
+        for (int row = 0; row < 6; ++row) {
+          rhs(row) = right[row];
+          for (int column = row; column < 6; ++column) normal(row, column) = normal(column, row) = upper[k++];
+        }
+      }
       if (count >= 12 || grow > 50) {
         Eigen::Matrix<double, 6, 1> c = normal.ldlt().solve(rhs);
         // Back from scaled coordinates d = (q - p) / r.
@@ -318,31 +332,45 @@ struct Rings {
 };
 
 Rings vertex_rings(const Eigen::MatrixX3i& F, int n) {
-  std::vector<std::unordered_map<int, int>> next(static_cast<size_t>(n));  // v: u -> w for CCW triangle (v, u, w)
+  // For every vertex v the pairs (u, w) of its CCW triangles (v, u, w), in flat
+  // per-vertex lists (the subdivision calls this on thousands of vertices).
+  std::vector<int> start(static_cast<size_t>(n) + 1, 0);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int c = 0; c < 3; ++c) next[F(f, c)][F(f, (c + 1) % 3)] = F(f, (c + 2) % 3);
+    for (int c = 0; c < 3; ++c) ++start[static_cast<size_t>(F(f, c)) + 1];
+  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<int, int>> next(static_cast<size_t>(start[n]));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) next[static_cast<size_t>(fill[F(f, c)]++)] = {F(f, (c + 1) % 3), F(f, (c + 2) % 3)};
   Rings rings;
   rings.ring.resize(static_cast<size_t>(n));
   rings.boundary.assign(static_cast<size_t>(n), false);
   for (int v = 0; v < n; ++v) {
-    if (next[v].empty()) continue;
+    const auto begin = next.begin() + start[v], end = next.begin() + start[v + 1];
+    if (begin == end) continue;
+    auto successor = [&](int u) {
+      for (auto it = begin; it != end; ++it)
+        if (it->first == u) return it->second;
+      return -1;
+    };
     // A boundary vertex has a u that is never a successor.
-    std::unordered_map<int, int> is_target;
-    for (auto& [u, w] : next[v]) is_target[w] = 1;
-    int start = next[v].begin()->first;
-    for (auto& [u, w] : next[v])
-      if (!is_target.count(u)) {
-        start = u;
+    int first = begin->first;
+    for (auto it = begin; it != end; ++it) {
+      bool is_target = false;
+      for (auto other = begin; other != end; ++other)
+        if (other->second == it->first) is_target = true;
+      if (!is_target) {
+        first = it->first;
         rings.boundary[v] = true;
         break;
       }
-    int u = start;
-    for (size_t guard = 0; guard <= next[v].size(); ++guard) {
+    }
+    int u = first;
+    const size_t count = static_cast<size_t>(end - begin);
+    for (size_t guard = 0; guard <= count; ++guard) {
       rings.ring[v].push_back(u);
-      auto it = next[v].find(u);
-      if (it == next[v].end()) break;
-      u = it->second;
-      if (u == start) break;
+      u = successor(u);
+      if (u < 0 || u == first) break;
     }
   }
   return rings;
@@ -403,12 +431,13 @@ QuadraticPotential parse_quadratic_potential(const std::string& text) {
 void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::VectorXd& values, bool move_positions) {
   const int n = static_cast<int>(V.rows());
   const Rings rings = vertex_rings(F, n);
-  std::map<std::pair<int, int>, int> midpoint;
+  std::unordered_map<long long, int> midpoint;
+  midpoint.reserve(static_cast<size_t>(2 * F.rows()));
   std::vector<Eigen::Vector2d> new_positions;
   std::vector<double> new_values;
   auto regular = [&](int v) { return !rings.boundary[v] && rings.ring[v].size() == 6; };
   auto edge_vertex = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
+    const long long key = static_cast<long long>(std::min(a, b)) * n + std::max(a, b);
     auto it = midpoint.find(key);
     if (it != midpoint.end()) return it->second;
     Stencil stencil;

@@ -109,9 +109,11 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
                                  : make_subdivided_potential(V, F, stress_potential_from_weights(V, w),
                                                              options.subdivision_levels);
   PowerMesh mesh{V, Eigen::VectorXd(n), F, {}, {}, {}};
+  Eigen::MatrixX3i neighbors, trial_neighbors;  // adjacency of mesh.F, kept across the flips of every iteration
+  Eigen::VectorXd face_areas;                    // signed areas of mesh.F this iteration
   for (int i = 0; i < n; ++i) mesh.w(i) = phi0->weight(V.row(i).transpose());
   {
-    const WeightedEdgeFlipsResult flips = flip_to_locally_regular(mesh.V, mesh.w, mesh.F);
+    const WeightedEdgeFlipsResult flips = flip_to_locally_regular(mesh.V, mesh.w, mesh.F, neighbors);
     result.total_flips += flips.flips;
     if (!flips.success) {
       result.message = "the sampled weights w_0(p_i) hide a vertex of the input (Phi_0 is not locally convex there)";
@@ -146,8 +148,10 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
     const Eigen::MatrixX2d centers = weighted_circumcenters(mesh.V, mesh.F, mesh.w);
     Eigen::MatrixX2d weighted_sum = Eigen::MatrixX2d::Zero(n, 2);
     Eigen::VectorXd area_sum = Eigen::VectorXd::Zero(n);
+    face_areas.resize(mesh.F.rows());
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
       const double area = signed_area(mesh.V, mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2));
+      face_areas(f) = area;  // reused by the fold check below
       for (int c = 0; c < 3; ++c) {
         weighted_sum.row(mesh.F(f, c)) += area * centers.row(f);
         area_sum(mesh.F(f, c)) += area;
@@ -193,7 +197,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
         trial.V = mesh.V + displacement;
         bool folded = false;
         for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-          const double area0 = signed_area(mesh.V, mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2));
+          const double area0 = face_areas(f);
           if (signed_area(trial.V, mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)) > 1e-3 * area0) continue;
           folded = true;
           for (int c = 0; c < 3; ++c) displacement.row(mesh.F(f, c)) *= 0.5;
@@ -204,7 +208,8 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
       trial.w.resize(n);
       for (int i = 0; i < n; ++i) trial.w(i) = phi0->weight(trial.V.row(i).transpose());
       trial.F = mesh.F;
-      flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
+      trial_neighbors = neighbors;
+      flips = flip_to_locally_regular(trial.V, trial.w, trial.F, trial_neighbors);
       if (flips.success) accepted = true;
       else displacement *= 0.5;
     }
@@ -217,6 +222,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
     for (int i = 0; i < n; ++i)
       movement = std::max(movement, displacement.row(i).norm() + std::abs(trial.w(i) - mesh.w(i)));
     mesh = std::move(trial);
+    neighbors.swap(trial_neighbors);
     previous_displacement = displacement;
     result.total_flips += flips.flips;
     ++result.iterations;

@@ -12,6 +12,7 @@
 #include "core/input_error.h"
 #include "core/power/hodge_star.h"
 #include "core/power/mesh_from_weights.h"
+#include "core/processing/weight_edit_session.h"
 #include "core/processing/weight_editing_qp.h"
 
 namespace voussoir {
@@ -242,6 +243,18 @@ WeightEditResult edit_weights(Scene& scene, const Eigen::VectorXd& weights, cons
   check_scene(scene, options.source);
   if (weights.size() != scene.num_vertices() || !weights.allFinite())
     throw InputError(options.source, "weights", "the edit needs one finite weight per vertex", "");
+  if (options.session) {
+    if (options.session->weights().size() != scene.num_vertices())
+      throw InputError(options.source, "edit session", "the session was made from a different scene",
+                       "make a WeightEditSession from this scene");
+    WeightEditResult result = options.session->set_weights(weights);
+    if (result.success) {
+      options.session->store(scene);
+      scene.extra.erase("force_diagram");
+    }
+    result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  }
   WeightEditResult result = apply_weights(scene, scene, weights, false, options);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;

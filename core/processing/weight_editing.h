@@ -23,6 +23,7 @@
 namespace voussoir {
 
 struct MeshFromWeightsWorkspace;
+class WeightEditSession;
 
 // Sec. 5: dw(p) = exp(-|p - p*|^2 / sigma) dw(p*) at every vertex. V #V by 2 (or 3). Returns #V.
 Eigen::VectorXd falloff_weight_change(const Eigen::MatrixXd& V, int center_vertex, double center_change, double sigma);
@@ -30,6 +31,16 @@ Eigen::VectorXd falloff_weight_change(const Eigen::MatrixXd& V, int center_verte
 struct WeightEditOptions {
   // Unconstrained edits only: state kept between calls (symbolic factorisation reuse).
   MeshFromWeightsWorkspace* workspace = nullptr;
+  // Unconstrained edits only: when set, edit_weights goes through this session
+  // (core/processing/weight_edit_session.h: flips, stars, preconditioned CG; < 16 ms
+  // at 10k vertices) instead of mesh_from_weights. The session must have been made
+  // from this scene and every later edit of it must go through it (the scene's
+  // triangulation is the session's). It stores weights, faces, edges,
+  // force_densities and heights and removes the then stale "force_diagram" (the
+  // viewer recomputes it from the weights; mesh_from_weights writes it again).
+  // Sessions need a fully supported boundary: for scenes with unsupported boundary
+  // segments leave this null.
+  WeightEditSession* session = nullptr;
   // Eq. 15: each interior edge must keep star >= margin x (mean interior star of the current mesh).
   double relative_star_margin = 1e-3;
   int max_penalty_rounds = 8;

@@ -79,6 +79,10 @@ AffineQpResult solve_affine_qp(int num_variables, const std::vector<AffineExpres
 
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  // A few hundred scalar unknowns: Eigen's simplicial Cholesky beats CHOLMOD's
+  // supernodal set-up per iteration (measured by bench_processing profile).
+  if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE))
+    solver_options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   solver_options.max_num_iterations = 100;
   solver_options.function_tolerance = 1e-12;
   solver_options.gradient_tolerance = 1e-14;
@@ -89,6 +93,7 @@ AffineQpResult solve_affine_qp(int num_variables, const std::vector<AffineExpres
   for (result.rounds = 1; result.rounds <= options.max_rounds; ++result.rounds, penalty *= 100) {
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options, &problem, &summary);
+    result.solver_iterations += static_cast<int>(summary.iterations.size());
     for (int i = 0; i < num_variables; ++i) result.x(i) = values[static_cast<size_t>(i)];
     bool feasible = true;
     result.min_constraint_slack = std::numeric_limits<double>::infinity();

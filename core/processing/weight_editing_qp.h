@@ -40,6 +40,7 @@ struct AffineQpResult {
   double objective = 0;
   double min_constraint_slack = 0;  // min_c (constraint_c - bound_c) / |bound_c|
   int rounds = 0;
+  int solver_iterations = 0;  // Ceres iterations over all rounds
 };
 
 // constraint_scales: per constraint, converts its units to the objective's

@@ -50,13 +50,21 @@ double edge_hodge_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int 
 
 WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
                                                 Eigen::MatrixX3i& F, double tolerance, int max_flips) {
+  Eigen::MatrixX3i neighbor;
+  return flip_to_locally_regular(V, w, F, neighbor, tolerance, max_flips);
+}
+
+WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
+                                                Eigen::MatrixX3i& F, Eigen::MatrixX3i& neighbor, double tolerance,
+                                                int max_flips) {
   WeightedEdgeFlipsResult result;
   const int num_triangles = static_cast<int>(F.rows());
   const long long n = V.rows();
   // neighbor(f, c): the triangle across the edge opposite corner c, -1 on the
-  // boundary; found through per-vertex lists of outgoing directed edges.
-  Eigen::MatrixX3i neighbor = Eigen::MatrixX3i::Constant(num_triangles, 3, -1);
-  {
+  // boundary; found through per-vertex lists of outgoing directed edges (unless
+  // the caller passes the adjacency of F from an earlier call).
+  if (neighbor.rows() != num_triangles) {
+    neighbor = Eigen::MatrixX3i::Constant(num_triangles, 3, -1);
     std::vector<int> start(static_cast<size_t>(n) + 1, 0);
     for (int f = 0; f < num_triangles; ++f)
       for (int c = 0; c < 3; ++c) ++start[static_cast<size_t>(F(f, (c + 1) % 3)) + 1];

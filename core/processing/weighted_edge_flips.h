@@ -29,6 +29,15 @@ WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const
                                                 Eigen::MatrixX3i& F, double tolerance = 1e-12,
                                                 int max_flips = -1);
 
+// The same, with the triangle adjacency kept between calls: neighbor(f, c) = the
+// triangle across the edge opposite corner c of F (-1 on the boundary). When
+// neighbor does not have #F rows it is built; it is updated with every flip, so
+// it stays the adjacency of F for the next call (loops that flip repeatedly skip
+// rebuilding it).
+WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
+                                                Eigen::MatrixX3i& F, Eigen::MatrixX3i& neighbor,
+                                                double tolerance = 1e-12, int max_flips = -1);
+
 // Star of the edge a->b shared by CCW triangles (a, b, c) and (b, a, d)
 // (d < 0: boundary edge, only the (a, b, c) term).
 double edge_hodge_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int a, int b, int c, int d);

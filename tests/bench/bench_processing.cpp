@@ -6,6 +6,8 @@
 //   bench_processing fig5               CIMC smoothing vs weight averaging (Fig. 5)
 //   bench_processing fig6 [PNG_DIR]     remeshing a grid, Phi = x^2 + 5y^2 + xy (Fig. 6), histogram PNGs
 //   bench_processing fig8               face stress deviation before/after remeshing (Fig. 8)
+//   bench_processing reset-hidden [N [CELLS [AMPLITUDE [LIFT]]]]  Sec. 4.2 hidden-vertex reset vs the default on N random
+//                                       cases (CELLS x CELLS grid, weights up to AMPLITUDE cell areas; 300 10 0.4)
 //   bench_processing profile            Fig. 6c time split (Phi_0 construction vs iterations)
 //   bench_processing examples DIR       writes the example scenes of examples/processing/
 
@@ -17,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -496,6 +499,20 @@ int table() {
     });
     std::printf("%-34s %9d %11s %12s %12.5f %9s%s\n", "edit 10k via mesh_from_weights", scene.num_vertices(), "-",
                 "0.016", t, t < 0.016 ? "met" : "NOT met", failures ? " (some edits failed)" : "");
+    {
+      // The documented edit API routed through a session (WeightEditOptions::session).
+      Scene routed = scene;
+      WeightEditSession routed_session(routed);
+      WeightEditOptions routed_options;
+      routed_options.session = &routed_session;
+      int routed_failures = 0;
+      const double t_routed = median_seconds(21, [&] {
+        const WeightEditResult r = edit_weights(routed, base + ((step++ % 2) ? 1.0 : -1.0) * change, routed_options);
+        routed_failures += !r.success;
+      });
+      std::printf("%-34s %9d %11s %12s %12.5f %9s%s\n", "edit 10k, edit_weights + session", routed.num_vertices(), "-",
+                  "0.016", t_routed, t_routed < 0.016 ? "met" : "NOT met", routed_failures ? " (some edits failed)" : "");
+    }
     WeightEditSession session(scene);
     failures = 0;
     int flips = 0;
@@ -599,6 +616,74 @@ int profile() {
   const double t_total = median_seconds(9, [&] { r = stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, {}); });
   std::printf("Fig. 6c: total %.5f s (%d iterations), Phi_0 construction %.5f s (of which butterfly x2 %.5f s)\n",
               t_total, r.iterations, t_build, t_butterfly);
+  // The Sec. 5 QP edit against the same weights applied without the QP (mesh_from_weights + scene fields).
+  const Scene base = editing_scene(27, 3);
+  const Eigen::VectorXd desired = base.weights + falloff_weight_change(base.vertices, 27 * 28 / 2 + 13, 0.3 / (27.0 * 27), 0.01);
+  WeightEditResult edit;
+  const double t_qp = median_seconds(9, [&] { Scene scene = base; edit = edit_weights_keep_topology(scene, desired); });
+  const Eigen::VectorXd solved = edit.weights;
+  const double t_apply = median_seconds(9, [&] { Scene scene = base; edit_weights(scene, solved); });
+  std::printf("Sec. 5 QP edit: total %.5f s, applying the solved weights alone %.5f s\n", t_qp, t_apply);
+  return 0;
+}
+
+// Sec. 4.2's hidden-vertex reset over many random rough cases (n x n cells,
+// supported boundary, weights up to `amplitude` cell areas): how often CIMC converges with
+// the paper's reset (undamped, and with the default step halving) against the
+// default, which halves steps so no vertex hides.
+int reset_hidden(int cases, int n, double amplitude, double lift) {
+  struct Tally {
+    int converged = 0, stopped = 0, resets = 0, cases_with_reset = 0, iterations = 0, cases = 0;
+  };
+  auto run = [&](bool reset, int max_halvings, double lift, Tally& tally, unsigned seed) {
+    const double cell = 0.06;
+    const double side = n * std::sqrt(cell);
+    SmoothingCase c;
+    c.mesh = plan_grid_triangulation(n, -side / 2, -side / 2, side / 2, side / 2, 0.25, seed);
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    c.supported = plan_grid_boundary(n);
+    c.w.resize(c.mesh.V.rows());
+    for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = c.supported[i] ? 0.0 : amplitude * cell * unit(random);
+    if (!flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F).success) return;  // the input itself hides a vertex
+    ++tally.cases;
+    c.loads = Eigen::VectorXd::Constant(c.w.size(), 0.5 * cell);
+    c.heights = Eigen::VectorXd::Zero(c.w.size());
+    CimcSmoothingOptions options;
+    options.mean_curvature = 1;
+    options.reset_hidden_vertices = reset;
+    options.reset_lift = lift;
+    if (max_halvings >= 0) options.max_halvings = max_halvings;
+    const CimcSmoothingResult r = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+    int resets = 0;
+    for (const SmoothingIteration& it : r.history) resets += it.hidden_reset;
+    tally.resets += resets;
+    tally.cases_with_reset += resets > 0;
+    tally.iterations += r.iterations;
+    if (r.success) {
+      ++tally.converged;
+    } else {
+      ++tally.stopped;
+      if (tally.stopped <= 3 && reset)
+        std::printf("  seed %u (max_halvings %d): %d resets, %d iterations: %s\n", seed, max_halvings, resets,
+                    r.iterations, r.message.c_str());
+    }
+  };
+  Tally exact_reset, undamped_reset, halving_reset, halving_default;
+  for (int seed = 0; seed < cases; ++seed) {
+    run(true, 0, 0.0, exact_reset, static_cast<unsigned>(seed));
+    run(true, 0, lift, undamped_reset, static_cast<unsigned>(seed));
+    run(true, -1, lift, halving_reset, static_cast<unsigned>(seed));
+    run(false, -1, 0.0, halving_default, static_cast<unsigned>(seed));
+  }
+  auto print = [&](const char* name, const Tally& t) {
+    std::printf("%-44s converged %3d / %d, stopped %3d, cases with a reset %3d, resets %4d, mean iterations %.1f\n", name,
+                t.converged, t.cases, t.stopped, t.cases_with_reset, t.resets, double(t.iterations) / std::max(1, t.cases));
+  };
+  print("exact reset (lift 0), undamped", exact_reset);
+  print("reset (lift LIFT), undamped", undamped_reset);
+  print("reset (lift LIFT) + step halving", halving_reset);
+  print("default: halve until no vertex hides", halving_default);
   return 0;
 }
 
@@ -609,6 +694,9 @@ int main(int argc, char** argv) {
   if (mode == "fig8") return fig8();
   if (mode == "table") return table();
   if (mode == "profile") return profile();
+  if (mode == "reset-hidden")
+    return reset_hidden(argc > 2 ? std::atoi(argv[2]) : 300, argc > 3 ? std::atoi(argv[3]) : 10, argc > 4 ? std::atof(argv[4]) : 0.4,
+                        argc > 5 ? std::atof(argv[5]) : CimcSmoothingOptions{}.reset_lift);
   if (mode == "examples" && argc > 2) return examples(argv[2]);
   std::fprintf(stderr, "usage: bench_processing [table | fig5 | fig6 [PNG_DIR] | fig8 | examples DIR]\n");
   return 2;

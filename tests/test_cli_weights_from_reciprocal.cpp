@@ -1,0 +1,142 @@
+// `voussoir weights-from-reciprocal` end to end (Liu et al. 2013 Sec. 3.4):
+// from-weights -> strip the weights -> weights-from-reciprocal -> from-weights
+// reproduces the faces and every z (within 1e-8 of the bounding-box
+// diagonal), from the force diagram and from the force densities; the
+// example file; and bad input (holes, concave boundary, a force diagram that
+// is not parallel) exits with code 2 naming the element, without output.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "core/scene_io.h"
+
+namespace voussoir {
+namespace {
+
+struct CommandRun {
+  int exit_code;
+  std::string output;
+};
+
+CommandRun run(const std::string& arguments) {
+  const std::string command = std::string(VOUSSOIR_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_wfr_" + name; }
+std::string example(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/" + name; }
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+double diagonal(const Scene& scene) {
+  return (scene.vertices.colwise().maxCoeff() - scene.vertices.colwise().minCoeff()).norm();
+}
+
+// from-weights on `input`, then the same without weights (the reciprocal input).
+std::string make_reciprocal_input(const std::string& input, const std::string& name, Scene& mesh) {
+  const std::string mesh_path = temp_path(name + "_mesh.json");
+  const CommandRun made = run("from-weights " + input + " -o " + mesh_path);
+  EXPECT_EQ(made.exit_code, 0) << made.output;
+  mesh = read_scene(mesh_path);
+  Scene stripped = mesh;
+  stripped.weights.resize(0);
+  stripped.report = nlohmann::json::object();
+  const std::string path = temp_path(name + "_reciprocal.json");
+  write_scene(stripped, path);
+  return path;
+}
+
+void expect_round_trip(const Scene& mesh, const std::string& reciprocal_input, const std::string& options,
+                       const std::string& name) {
+  const std::string weights_path = temp_path(name + "_weights.json");
+  const std::string again_path = temp_path(name + "_again.json");
+  std::remove(weights_path.c_str());
+  const CommandRun solved = run("weights-from-reciprocal " + reciprocal_input + " " + options + " -o " + weights_path);
+  ASSERT_EQ(solved.exit_code, 0) << solved.output;
+  const Scene weighted = read_scene(weights_path);
+  ASSERT_EQ(weighted.weights.size(), mesh.num_vertices());
+  EXPECT_TRUE(weighted.report["consistent"].get<bool>());
+  EXPECT_EQ(weighted.report["rank"].get<int>(), weighted.report["num_unknowns"].get<int>());
+  EXPECT_LE(weighted.report["max_edge_residual"].get<double>(), 1e-10);
+  EXPECT_LE(weighted.report["closure_residual"].get<double>(), 1e-10);
+  EXPECT_LE(weighted.report["solve_residual"].get<double>(), 1e-10);
+  EXPECT_GE(weighted.report["seconds"].get<double>(), 0.0);
+  EXPECT_FALSE(weighted.report["kernel_dimension"].is_null());
+  const CommandRun again = run("from-weights " + weights_path + " -o " + again_path);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const Scene reproduced = read_scene(again_path);
+  EXPECT_EQ(reproduced.faces, mesh.faces);
+  ASSERT_EQ(reproduced.num_vertices(), mesh.num_vertices());
+  EXPECT_LE((reproduced.vertices.col(2) - mesh.vertices.col(2)).lpNorm<Eigen::Infinity>(), 1e-8 * diagonal(mesh));
+}
+
+TEST(CliWeightsFromReciprocal, RoundTripFromForceDiagramAndForceDensities) {
+  Scene mesh;
+  const std::string input = make_reciprocal_input(example("convex_vault.json"), "convex", mesh);
+  ASSERT_TRUE(mesh.extra.contains("force_diagram"));
+  expect_round_trip(mesh, input, "", "convex_diagram");
+  expect_round_trip(mesh, input, "--reciprocal force_densities", "convex_densities");
+  // Another gauge (fixed vertex, weight, triangle and circumcentre) gives the same mesh.
+  expect_round_trip(mesh, input, "--fixed-vertex 7 --fixed-weight 0.3 --fixed-triangle 11 --circumcenter 0.4 0.6",
+                    "convex_gauge");
+}
+
+TEST(CliWeightsFromReciprocal, ExampleFileReproducesConvexVault) {
+  const Scene example_scene = read_scene(example("reciprocal_input.json"));
+  EXPECT_EQ(example_scene.weights.size(), 0);
+  Scene mesh;
+  make_reciprocal_input(example("convex_vault.json"), "example", mesh);
+  expect_round_trip(mesh, example("reciprocal_input.json"), "", "example");
+}
+
+TEST(CliWeightsFromReciprocal, RejectsHolesConcaveBoundaryAndNonParallelDiagrams) {
+  Scene mesh;
+  const std::string output = temp_path("rejected.json");
+  for (const char* name : {"vault_supported_hole.json", "vault_unsupported_concave_segment.json"}) {
+    const std::string input = make_reciprocal_input(example(name), name, mesh);
+    std::remove(output.c_str());
+    const CommandRun rejected = run("weights-from-reciprocal " + input + " -o " + output);
+    EXPECT_EQ(rejected.exit_code, 2) << name << ": " << rejected.output;
+    EXPECT_NE(rejected.output.find(input), std::string::npos) << rejected.output;
+    EXPECT_TRUE(rejected.output.find("hole") != std::string::npos ||
+                rejected.output.find("concave") != std::string::npos ||
+                rejected.output.find("disk") != std::string::npos)
+        << rejected.output;
+    EXPECT_FALSE(exists(output));
+  }
+  // Turn one dual edge away from parallel: moving a face's dual vertex
+  // breaks the parallelism of its three dual edges.
+  const std::string input = make_reciprocal_input(example("convex_vault.json"), "skewed", mesh);
+  Scene skewed = read_scene(input);
+  const int face = 100;
+  skewed.extra["force_diagram"]["vertices"][face][0] = skewed.extra["force_diagram"]["vertices"][face][0].get<double>() + 1e-3;
+  const std::string skewed_path = temp_path("skewed_input.json");
+  write_scene(skewed, skewed_path);
+  std::remove(output.c_str());
+  const CommandRun rejected = run("weights-from-reciprocal " + skewed_path + " -o " + output);
+  EXPECT_EQ(rejected.exit_code, 2) << rejected.output;
+  EXPECT_NE(rejected.output.find("force_diagram.edges["), std::string::npos) << rejected.output;
+  EXPECT_NE(rejected.output.find("degrees"), std::string::npos) << rejected.output;
+  EXPECT_FALSE(exists(output));
+  // Inconsistent force densities: solved, but reported as not reciprocal.
+  Scene perturbed = read_scene(input);
+  perturbed.extra.erase("force_diagram");
+  for (Eigen::Index e = 0; e < perturbed.force_densities.size(); e += 7) perturbed.force_densities(e) *= 1.1;
+  const std::string perturbed_path = temp_path("perturbed_input.json");
+  write_scene(perturbed, perturbed_path);
+  const CommandRun inconsistent = run("weights-from-reciprocal " + perturbed_path + " -o " + output);
+  ASSERT_EQ(inconsistent.exit_code, 0) << inconsistent.output;
+  const Scene reported = read_scene(output);
+  EXPECT_FALSE(reported.report["consistent"].get<bool>());
+  EXPECT_GT(reported.report["max_edge_residual"].get<double>(), 1e-4);
+}
+
+}  // namespace
+}  // namespace voussoir
