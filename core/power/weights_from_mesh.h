@@ -25,11 +25,15 @@
 // the paper, two more vertices (non-collinear with it) keep their initial
 // weights; this changes neither the objective nor the constraints.
 //
-// Scope: every unsupported vertex must be interior (its incident edges all
-// have two triangles); vertices in no triangle (hidden) are left out. Unsupported boundary vertices need segment tuples
-// (Sec. 3.4, boundary conditions), which this fit does not handle; they are
-// rejected with an InputError naming the vertex. Supported vertices may lie
-// anywhere, including around holes.
+// Boundary segments (Sec. 3.4, Sec. 5; core/power/boundary_conditions.h):
+// unsupported boundary vertices must be concave (an unsupported convex one is
+// an InputError naming it). Each segment k adds variables (a_k, b_k, h_k) and
+// the equality constraints (|p|^2 - w_v) / 2 = a_k x_v + b_k y_v + h_k at its
+// vertices (supported ends included: segments meeting at a support share its
+// lifted point), imposed in the same augmented Lagrangian; its open boundary
+// edges get star >= 0 and enter equilibrium with the dual edge ending at
+// (a_k, b_k), as in mesh_from_weights. Vertices in no triangle (hidden) are
+// left out. Supported vertices may lie anywhere, including around holes.
 //
 // Inputs
 //   vertices  #V by 3 (x, y plan; z the mesh heights)
