@@ -7,29 +7,16 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
 
 #include "core/scene_io.h"
+#include "tests/support/run_voussoir.h"
 
 namespace voussoir {
 namespace {
 
-struct CommandRun {
-  int exit_code;
-  std::string output;
-};
-
-CommandRun run(const std::string& arguments) {
-  const std::string command = std::string(VOUSSOIR_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using test_support::CommandRun;
+CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
 
 std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_wfr_" + name; }
 std::string example(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/" + name; }

@@ -14,6 +14,7 @@
 
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
+#include "tests/support/run_voussoir.h"
 
 namespace voussoir {
 namespace {
@@ -54,10 +55,7 @@ TEST(ProcessingScene, RemeshScenePreservesLoadAndBoundary) {
             scene.report["mean_interior_force_density_before"].get<double>());
 }
 
-int run(const std::string& arguments) {
-  const int status = std::system((std::string(VOUSSOIR_BINARY) + " " + arguments + " > /dev/null 2>&1").c_str());
-  return WEXITSTATUS(status);
-}
+int run(const std::string& arguments) { return test_support::run_voussoir(arguments).exit_code; }
 
 TEST(ProcessingCommands, SmoothRemeshEditAndRefusal) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voussoir_processing_test";

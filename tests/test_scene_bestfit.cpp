@@ -11,6 +11,7 @@
 
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/run_voussoir.h"
 
 namespace voussoir {
 namespace {
@@ -57,10 +58,7 @@ TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path.c_str()) << text; }
 
-int run(const std::string& arguments) {
-  const int status = std::system((std::string(VOUSSOIR_BINARY) + " bestfit " + arguments + " >/dev/null 2>&1").c_str());
-  return WEXITSTATUS(status);
-}
+int run(const std::string& arguments) { return test_support::run_voussoir("bestfit " + arguments).exit_code; }
 
 TEST(SceneBestFit, CommandExitCodesAndNoPartialOutput) {
   const std::string input = temporary("dome.json"), output = temporary("dome_out.json");
