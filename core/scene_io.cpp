@@ -219,17 +219,45 @@ std::string scene_to_json_text(const Scene& scene) {
   return root.dump(1) + "\n";
 }
 
+namespace {
+// The JSON path of the first non-finite number in `value`, or "" if none.
+std::string first_non_finite(const json& value, const std::string& path) {
+  if (value.is_number_float()) return std::isfinite(value.get<double>()) ? "" : path;
+  if (value.is_array()) {
+    for (size_t k = 0; k < value.size(); ++k) {
+      const std::string found = first_non_finite(value[k], path + "[" + std::to_string(k) + "]");
+      if (!found.empty()) return found;
+    }
+  } else if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string found = first_non_finite(it.value(), path.empty() ? it.key() : path + "." + it.key());
+      if (!found.empty()) return found;
+    }
+  }
+  return "";
+}
+}  // namespace
+
 void check_scene_finite(const Scene& scene, const std::string& source) {
+  // A non-finite number here was computed, not read (reading rejects them):
+  // a numerical failure that must be reported, never written as null.
+  auto fail = [&](const std::string& element) {
+    throw NumericalFailure(source + ": " + element +
+                           " would be written as NaN or Inf; nothing was written (an unreported numerical "
+                           "failure: please report it with the input)");
+  };
   auto check = [&](const char* name, const double* data, Eigen::Index count) {
     for (Eigen::Index k = 0; k < count; ++k)
-      if (!std::isfinite(data[k]))
-        throw InputError(source, std::string(name) + " (entry " + std::to_string(k) + ")",
-                         "would be written as NaN or Inf", "this is a bug or an unreported numerical failure; please report it");
+      if (!std::isfinite(data[k])) fail(std::string(name) + " (entry " + std::to_string(k) + ")");
   };
   check("vertices", scene.vertices.data(), scene.vertices.size());
   check("loads", scene.loads.data(), scene.loads.size());
   check("force_densities", scene.force_densities.data(), scene.force_densities.size());
   check("weights", scene.weights.data(), scene.weights.size());
+  for (const json* part : {&scene.extra, &scene.report}) {
+    const std::string found = first_non_finite(*part, part == &scene.report ? "report" : "");
+    if (!found.empty()) fail(found);
+  }
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

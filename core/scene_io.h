@@ -25,8 +25,9 @@ std::string scene_to_json_text(const Scene& scene);
 // Writes `text` to `path` through a temporary file and a rename.
 void write_file_atomically(const std::string& path, const std::string& text);
 
-// Checks every number of the scene is finite, throwing InputError naming the
-// field otherwise; run before writing so no NaN ever reaches an output file.
+// Checks every number of the scene (extra fields and report included) is
+// finite, throwing NumericalFailure naming the field otherwise; run before
+// writing so no NaN ever reaches an output file.
 void check_scene_finite(const Scene& scene, const std::string& source);
 
 // scene_to_json_text + check_scene_finite + write_file_atomically.

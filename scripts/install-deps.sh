@@ -14,7 +14,8 @@ PACKAGES=(
   libimgui-dev libstb-dev libtinygltf-dev nlohmann-json3-dev
   libmuparser-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xdotool x11-utils imagemagick
+  xvfb xauth xdotool x11-utils imagemagick
+  fonts-dejavu-core
 )
 # npm runs the Khronos glTF validator in the tests. Some machines ship Node.js
 # with its own npm (a nodejs package that conflicts with Debian's npm): keep it.

@@ -2,7 +2,7 @@
 # Installs the test tools that are not Debian packages: the Khronos glTF
 # validator (npm package gltf-validator) into a build-independent prefix,
 # and writes the small node driver the tests call:
-#     $PREFIX/validate-gltf.mjs FILE.glb|FILE.gltf   (exit 0: valid, 1: errors)
+#     $PREFIX/validate-gltf.cjs FILE.glb|FILE.gltf   (exit 0: valid, 1: errors)
 # PREFIX defaults to $VOUSSOIR_NODE_PREFIX or ~/.cache/voussoir-node.
 # Does nothing when the validator is already installed.
 set -euo pipefail

@@ -100,7 +100,15 @@ TEST(SceneIO, NonFiniteValuesAreNeverWritten) {
   scene.vertices(2, 2) = std::numeric_limits<double>::quiet_NaN();
   const std::string path = ::testing::TempDir() + "/voussoir_nan.json";
   std::remove(path.c_str());
-  EXPECT_THROW(write_scene(scene, path), InputError);
+  EXPECT_THROW(write_scene(scene, path), NumericalFailure);
+  EXPECT_FALSE(std::ifstream(path).good());
+  // Extra fields and the report are checked too (JSON would write NaN as null).
+  Scene extra = parse_scene(kSquare, "square.json");
+  extra.extra["force_diagram"]["vertices"] = {{0.0, std::numeric_limits<double>::infinity()}};
+  EXPECT_THROW(write_scene(extra, path), NumericalFailure);
+  Scene report = parse_scene(kSquare, "square.json");
+  report.report["seconds"] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(write_scene(report, path), NumericalFailure);
   EXPECT_FALSE(std::ifstream(path).good());
 }
 

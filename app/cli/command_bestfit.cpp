@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/bestfit/scene_bestfit.h"
 #include "core/scene_io.h"
 
@@ -34,11 +35,11 @@ void add_bestfit_command(CLI::App& app) {
                       ->check(CLI::IsMember({"surface", "plan"}));
   auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps")
                          ->check(CLI::PositiveNumber);
-  auto* spacing = command->add_option("--spacing", args->spacing, "Form-diagram edge length for a generated domain")
+  auto* spacing = command->add_option("--spacing", args->spacing, "Form-diagram edge length for a generated domain")->check(FinitePositive)
                       ->check(CLI::PositiveNumber);
 
   auto* limit = command->add_option("--max-hausdorff", args->max_hausdorff,
-                                    "Fail (exit 3) when hausdorff_normalized exceeds this: the target cannot stand")
+                                    "Fail (exit 3) when hausdorff_normalized exceeds this: the target cannot stand")->check(FinitePositive)
                     ->check(CLI::PositiveNumber);
 
   command->add_flag("--allow-approximate", args->allow_approximate,

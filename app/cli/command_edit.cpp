@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/input_error.h"
 #include "core/processing/weight_editing.h"
 #include "core/scene_io.h"
@@ -56,13 +57,13 @@ void add_edit_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--vertex", args->vertex, "Vertex whose weight changes (falloff edit)");
-  command->add_option("--change", args->change, "Weight change at the vertex / along the feature");
-  command->add_option("--sigma", args->sigma, "Falloff sigma (squared plan distance); 0: only the vertex");
+  command->add_option("--change", args->change, "Weight change at the vertex / along the feature")->check(FiniteNumber);
+  command->add_option("--sigma", args->sigma, "Falloff sigma (squared plan distance); 0: only the vertex")->check(FiniteNonNegative);
   command->add_flag("--keep-topology", args->keep_topology, "Solve Eq. 15 so that no edge flips");
   command->add_option("--feature", args->feature, "Sharp-feature polyline 'x,y;x,y;...' (plan)");
-  command->add_option("--width", args->width, "Feature width; 0: half the mean edge length")->capture_default_str();
+  command->add_option("--width", args->width, "Feature width; 0: half the mean edge length")->check(FiniteNonNegative)->capture_default_str();
   command->add_option("--segment-point", args->segment_points, "K:A,B moves segment K's point (a_k, b_k) (repeat)");
-  command->add_option("--margin", args->margin, "Eq. 15 margin: star >= margin x mean interior star")->capture_default_str();
+  command->add_option("--margin", args->margin, "Eq. 15 margin: star >= margin x mean interior star")->check(FiniteNonNegative)->capture_default_str();
   command->callback([args] {
     Scene scene = read_scene(args->input);
     WeightEditOptions options;

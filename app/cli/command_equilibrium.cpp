@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
@@ -24,7 +25,7 @@ void add_equilibrium_command(CLI::App& app) {
   command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* density = command->add_option("--load-density", args->load_density,
-                                      "Compute loads as RHO x vertex dual area instead of reading \"loads\"");
+                                      "Compute loads as RHO x vertex dual area instead of reading \"loads\"")->check(FinitePositive);
   command->add_option("--area", args->area, "Dual area for --load-density")
       ->check(CLI::IsMember({"voronoi", "barycentric"}))
       ->capture_default_str();
@@ -32,7 +33,7 @@ void add_equilibrium_command(CLI::App& app) {
       ->check(CLI::IsMember({"plan", "surface"}))
       ->capture_default_str();
   auto* uniform = command->add_option("--uniform-force-density", args->uniform_force_density,
-                                      "Give every edge this force density instead of reading \"force_densities\"");
+                                      "Give every edge this force density instead of reading \"force_densities\"")->check(FinitePositive);
 
   command->callback([args, density, uniform] {
     Scene scene = read_scene(args->input);

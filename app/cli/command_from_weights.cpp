@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/input_error.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/scene_io.h"
@@ -29,7 +30,7 @@ void add_from_weights_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--load-density", args->load_density,
-                      "Loads are RHO x power-cell area instead of the file's \"loads\"");
+                      "Loads are RHO x power-cell area instead of the file's \"loads\"")->check(FinitePositive);
   command->add_flag("--flip", args->flip,
                     "Use constrained Delaunay + edge flips (Sec. 3.2) even on convex domains without holes");
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_io.h"
 
@@ -28,12 +29,12 @@ void add_smooth_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
-  command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->capture_default_str();
-  command->add_option("--tolerance", args->options.tolerance, "Stop below this relative CIMC residual")->capture_default_str();
+  command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(CLI::NonNegativeNumber)->capture_default_str();
+  command->add_option("--tolerance", args->options.tolerance, "Stop below this relative CIMC residual")->check(FinitePositive)->capture_default_str();
   command->add_option("--mean-curvature", args->options.mean_curvature,
-                      "H; 0: the median of 2 F_i / A_i over the free vertices")
+                      "H; 0: the median of 2 F_i / A_i over the free vertices")->check(FiniteNonNegative)
       ->capture_default_str();
-  command->add_option("--damping", args->options.damping, "Initial damping lambda of every step")->capture_default_str();
+  command->add_option("--damping", args->options.damping, "Initial damping lambda of every step")->check(FinitePositive)->capture_default_str();
   command->add_flag("--keep-topology", args->options.keep_topology, "Halve lambda until no edge flips");
   command->add_option("--update", args->update, "full: Newton with the full Jacobian; eq8: the per-vertex Eq. 8")
       ->check(CLI::IsMember({"full", "eq8"}))
@@ -44,7 +45,7 @@ void add_smooth_command(CLI::App& app) {
                     "triangles (lowered by --reset-lift so their cells open) instead of halving the step");
   command->add_option("--reset-lift", args->options.reset_lift,
                       "With --reset-hidden: weight added to a reset vertex, x the mean squared edge length of its "
-                      "triangle (0 = exactly on the plane, which cascades)")
+                      "triangle (0 = exactly on the plane, which cascades)")->check(FiniteNonNegative)
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "Do not print the iteration table");

@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/input_error.h"
 #include "core/power/hodge_star.h"
 #include "core/power/weights_from_reciprocal.h"
@@ -114,7 +115,7 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "force_diagram", "force_densities"}))
       ->capture_default_str();
   command->add_option("--fixed-vertex", args->fixed_vertex, "Vertex whose weight is fixed")->capture_default_str();
-  command->add_option("--fixed-weight", args->fixed_weight, "Its weight")->capture_default_str();
+  command->add_option("--fixed-weight", args->fixed_weight, "Its weight")->check(FiniteNumber)->capture_default_str();
   command->add_option("--fixed-triangle", args->fixed_triangle, "Face whose weighted circumcentre is pinned")
       ->capture_default_str();
   command->add_option("--circumcenter", args->circumcenter,
@@ -122,10 +123,10 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
                       "force diagram puts it (rotated back by -90 degrees), or the ordinary circumcentre")
       ->expected(2);
   command->add_option("--angle-tolerance", args->angle_tolerance_degrees,
-                      "Largest accepted angle (degrees) between a force-diagram edge and its primal edge")
+                      "Largest accepted angle (degrees) between a force-diagram edge and its primal edge")->check(FinitePositive)
       ->capture_default_str();
   command->add_option("--consistency-tolerance", args->consistency_tolerance,
-                      "max |star_e - r_e| / max |r| below which the input counts as reciprocal")
+                      "max |star_e - r_e| / max |r| below which the input counts as reciprocal")->check(FinitePositive)
       ->capture_default_str();
   command->add_option("--kernel-check-max-vertices", args->kernel_check_max_vertices,
                       "Compute the kernel dimension of the selected system by a dense SVD up to this many vertices")

@@ -64,7 +64,11 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   if (scene.weights.size() != n)
     throw InputError(source, "weights", "expected " + std::to_string(n) + " weights (one per vertex), found " +
                      std::to_string(scene.weights.size()), "give \"weights\" [w_i...] aligned with \"vertices\"");
-  if (options.load_density_over_power_cell_area <= 0 && scene.loads.size() != n)
+  const double load_density = options.load_density_over_power_cell_area;
+  if (!std::isfinite(load_density) || load_density < 0)
+    throw InputError(source, "load density", "must be a finite number >= 0 (0: use the file's loads)",
+                     "pass a positive --load-density, or none");
+  if (load_density == 0 && scene.loads.size() != n)
     throw InputError(source, "loads", "expected " + std::to_string(n) + " loads, found " + std::to_string(scene.loads.size()),
                      "give \"loads\", or a load density over the power-cell area (--load-density)");
   if (scene.supports.empty()) throw InputError(source, "supports", "no supported vertex", "support the boundary");

@@ -1,0 +1,37 @@
+#pragma once
+// CLI11 validators for numeric options: CLI11's own PositiveNumber lets NaN
+// through (NaN <= 0 is false), so every floating-point option of voussoir is
+// checked to be finite here. A failed check is a usage error (exit code 1)
+// naming the option.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
+
+namespace voussoir::cli {
+
+inline CLI::Validator finite_number_check(const char* name, bool (*accept)(double), const char* requirement) {
+  return CLI::Validator(
+      [accept, requirement](std::string& input) -> std::string {
+        double value = 0;
+        try {
+          size_t used = 0;
+          value = std::stod(input, &used);
+          if (used != input.size()) return "not a number: " + input;
+        } catch (const std::exception&) {
+          return "not a number: " + input;
+        }
+        if (!std::isfinite(value) || !accept(value)) return std::string("must be ") + requirement + ", got " + input;
+        return std::string();
+      },
+      requirement, name);
+}
+
+inline const CLI::Validator FiniteNumber =
+    finite_number_check("FINITE", [](double) { return true; }, "a finite number");
+inline const CLI::Validator FinitePositive =
+    finite_number_check("POSITIVE", [](double v) { return v > 0; }, "a finite number > 0");
+inline const CLI::Validator FiniteNonNegative =
+    finite_number_check("NON-NEGATIVE", [](double v) { return v >= 0; }, "a finite number >= 0");
+
+}  // namespace voussoir::cli
