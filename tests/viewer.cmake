@@ -28,7 +28,7 @@ add_test(NAME viewer_gltf_validate
     prefix=\"\${VOUSSOIR_NODE_PREFIX:-\${HOME:-/tmp}/.cache/voussoir-node}\"
     out='${CMAKE_BINARY_DIR}/viewer_gltf'; mkdir -p \"\$out\"
     for scene in '${viewer_test_scene}' '${PROJECT_SOURCE_DIR}/examples/square_vault.json'; do
-      [ -f \"\$scene\" ] || continue
+      [ -f \"\$scene\" ] || { echo \"missing test scene \$scene\"; exit 1; }
       name=\$(basename \"\$scene\" .json)
       '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.glb\"
       '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.gltf\"

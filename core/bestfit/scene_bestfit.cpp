@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "core/bestfit/form_diagram_grid.h"
+
+#include <cmath>
 #include "core/bestfit/support_selection.h"
 #include "core/input_error.h"
 #include "core/network.h"
@@ -105,6 +107,21 @@ FormDiagram read_domain(const json& block, const Reader& in, std::optional<doubl
   else if (domain.contains("spacing"))
     spacing = in.number(domain["spacing"], "bestfit.domain.spacing");
   if (!(spacing > 0)) in.fail("bestfit.domain.spacing", "must be given and > 0", "give the form-diagram edge length");
+  // The generated form diagram's Delaunay step is quadratic in its size:
+  // refuse a spacing that would take hours rather than start it.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  for (const Eigen::Vector2d& corner : plan_domain.outer) {
+    lo = lo.cwiseMin(corner);
+    hi = hi.cwiseMax(corner);
+  }
+  const double estimated_vertices = (hi - lo).prod() / (spacing * spacing * std::sqrt(3.0) / 2);
+  constexpr double kMaxGeneratedVertices = 20000;
+  if (estimated_vertices > kMaxGeneratedVertices)
+    in.fail("bestfit.domain.spacing",
+            "would generate about " + std::to_string(static_cast<long long>(estimated_vertices)) +
+                " form-diagram vertices (at most " + std::to_string(static_cast<int>(kMaxGeneratedVertices)) +
+                " are supported)",
+            "use a larger spacing, or give the form diagram in the file");
   return triangulate_domain(plan_domain, spacing);
 }
 
