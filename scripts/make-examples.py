@@ -4,7 +4,7 @@
 square_vault.json   the README's default example: a 17 x 17 grid of points on
                     [-1, 1]^2 with power weights w = (0.4 h)^2 (1 - x y / 2) (Liu et al. 2013:
                     the weights parameterise the thrust network), supported on
-                    its boundary, loads = the grid's plan cell areas. Passed
+                    its boundary, loads = 3 x its plan cell areas. Passed
                     through `voussoir from-weights`, it gains its regular
                     triangulation, force densities (Hodge stars) and heights,
                     so `equilibrium`, `view` and the weight editing all apply.
@@ -39,8 +39,8 @@ def edges_of(faces):
     return edges
 
 
-def square_vault_weights(n=16):
-    """Grid points, power weights, boundary supports, cell-area loads."""
+def square_vault_weights(n=16, density=3.0):
+    """Grid points, power weights, boundary supports, loads = density x plan cell area."""
     vertices, weights, supports, loads = [], [], [], []
     h = 2.0 / n
     for y in range(n + 1):
@@ -54,7 +54,7 @@ def square_vault_weights(n=16):
             on_x, on_y = x in (0, n), y in (0, n)
             if on_x or on_y:
                 supports.append(y * (n + 1) + x)
-            loads.append(h * h * (0.5 if on_x else 1.0) * (0.5 if on_y else 1.0))
+            loads.append(density * h * h * (0.5 if on_x else 1.0) * (0.5 if on_y else 1.0))
     return vertices, weights, supports, loads
 
 
@@ -108,7 +108,7 @@ if __name__ == "__main__":
     with open("examples/square_vault.json", "w") as f:
         json.dump({
             "description": "Square vault, the default example: 17 x 17 grid on [-1,1]^2 with power weights "
-                           "w = (0.4 h)^2 (1 - x y / 2) with h = 1/8, boundary supported, loads = plan cell areas. Made by "
+                           "w = (0.4 h)^2 (1 - x y / 2) with h = 1/8, boundary supported, loads = 3 x plan cell area. Made by "
                            "scripts/make-examples.py through voussoir from-weights.",
             "vertices": vertices, "weights": weights, "supports": supports, "loads": loads}, f, indent=1)
         f.write("\n")
