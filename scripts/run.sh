@@ -16,7 +16,10 @@ SCENE=${1:-examples/square_vault.json}
 NAME=$(basename "$SCENE" .json)
 
 # A command exists when the top-level help lists it among the subcommands.
-has_command() { "$VOUSSOIR" --help | grep -qE "^ +$1( |$)"; }
+# (Read the help into a variable: with pipefail, grep -q closing the pipe early
+# would make the listing fail with SIGPIPE.)
+HELP=$("$VOUSSOIR" --help)
+has_command() { grep -qE "^ +$1( |$)" <<<"$HELP"; }
 
 if [ -n "${DISPLAY:-}" ] && has_command view; then
   echo "Opening the viewer on $SCENE (close the window to quit)"
