@@ -16,57 +16,14 @@
 #include <random>
 
 #include "core/input_error.h"
+#include "tests/support/plan_lattice.h"
 
 namespace voussoir {
 namespace {
 
-struct PlanMesh {
-  Eigen::MatrixX2d V;
-  Eigen::MatrixX3i F;
-  std::vector<bool> on_boundary;
-};
-
-enum class Domain { Triangle, Hexagon };
-
-// Triangular lattice (spacing `scale`) filling a big triangle or a hexagon of
-// n rings; interior vertices jittered by up to `jitter` spacings; all CCW.
-PlanMesh lattice(Domain domain, int n, double scale, double jitter, std::mt19937& random) {
-  std::uniform_real_distribution<double> offset(-jitter, jitter);
-  auto inside = [&](int i, int j) {
-    if (domain == Domain::Triangle) return i >= 0 && j >= 0 && i + j <= n;
-    return std::abs(i) <= n && std::abs(j) <= n && std::abs(i + j) <= n;
-  };
-  auto boundary = [&](int i, int j) {
-    if (domain == Domain::Triangle) return i == 0 || j == 0 || i + j == n;
-    return std::abs(i) == n || std::abs(j) == n || std::abs(i + j) == n;
-  };
-  std::map<std::pair<int, int>, int> index;
-  std::vector<Eigen::Vector2d> points;
-  PlanMesh mesh;
-  for (int j = -n; j <= n; ++j)
-    for (int i = -n; i <= n; ++i) {
-      if (!inside(i, j)) continue;
-      const bool on_boundary = boundary(i, j);
-      Eigen::Vector2d p(i + 0.5 * j, std::sqrt(3.0) / 2 * j);
-      if (!on_boundary) p += Eigen::Vector2d(offset(random), offset(random));
-      index[{i, j}] = static_cast<int>(points.size());
-      points.push_back(scale * p);
-      mesh.on_boundary.push_back(on_boundary);
-    }
-  std::vector<Eigen::Vector3i> triangles;
-  for (int j = -n - 1; j <= n; ++j)
-    for (int i = -n - 1; i <= n; ++i) {
-      if (inside(i, j) && inside(i + 1, j) && inside(i, j + 1))
-        triangles.emplace_back(index[{i, j}], index[{i + 1, j}], index[{i, j + 1}]);
-      if (inside(i + 1, j) && inside(i + 1, j + 1) && inside(i, j + 1))
-        triangles.emplace_back(index[{i + 1, j}], index[{i + 1, j + 1}], index[{i, j + 1}]);
-    }
-  mesh.V.resize(static_cast<Eigen::Index>(points.size()), 2);
-  for (size_t k = 0; k < points.size(); ++k) mesh.V.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
-  mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (size_t k = 0; k < triangles.size(); ++k) mesh.F.row(static_cast<Eigen::Index>(k)) = triangles[k].transpose();
-  return mesh;
-}
+using test_support::Domain;
+using test_support::lattice;
+using test_support::PlanMesh;
 
 // n x n unit squares, each split along a random diagonal: with equal weights
 // every diagonal has Hodge star exactly 0 (four cocircular points), and
