@@ -167,11 +167,15 @@ std::vector<SegmentTuple> scene_segments(const Scene& scene) {
   return segments;
 }
 
-// Solves Eq. 15 for a parameterisation, applies the result.
-WeightEditResult solve_and_apply(Scene& scene, const Scene& trial_template, const WeightParameterisation& parameters,
-                                 const Eigen::VectorXd& desired, const WeightEditOptions& options) {
-  const auto start = Clock::now();
-  const Eigen::MatrixX3i F = scene_triangles(scene, options.source);
+struct EditQpSolution {
+  AffineQpResult qp;
+  Eigen::VectorXd weights;  // #V, the parameterisation evaluated at the solution
+};
+
+// Eq. 15 for a parameterisation: min sum_i (w_i - desired_i)^2 plus its extra
+// terms, subject to the Hodge-star constraints on star_scene's triangulation.
+EditQpSolution solve_edit_qp(const Scene& star_scene, const Eigen::MatrixX3i& F, const WeightParameterisation& parameters,
+                             const Eigen::VectorXd& desired, const WeightEditOptions& options) {
   std::vector<AffineExpression> objective = parameters.extra_objective;
   for (size_t i = 0; i < parameters.weight.size(); ++i) {
     if (parameters.weight[i].terms.empty()) continue;  // a constant weight adds a constant
@@ -181,14 +185,27 @@ WeightEditResult solve_and_apply(Scene& scene, const Scene& trial_template, cons
   }
   std::vector<AffineExpression> constraints;
   std::vector<double> bounds, scales;
-  star_constraints(trial_template, F, parameters, options.relative_star_margin, constraints, bounds, scales);
+  star_constraints(star_scene, F, parameters, options.relative_star_margin, constraints, bounds, scales);
   AffineQpOptions qp_options;
   qp_options.max_rounds = options.max_penalty_rounds;
   qp_options.initial_penalty = options.initial_penalty;
-  const AffineQpResult qp =
+  EditQpSolution solution;
+  solution.qp =
       solve_affine_qp(parameters.num_variables, objective, constraints, bounds, scales, parameters.start, qp_options);
-  Eigen::VectorXd weights(static_cast<Eigen::Index>(parameters.weight.size()));
-  for (size_t i = 0; i < parameters.weight.size(); ++i) weights(static_cast<Eigen::Index>(i)) = parameters.weight[i].evaluate(qp.x);
+  solution.weights.resize(static_cast<Eigen::Index>(parameters.weight.size()));
+  for (size_t i = 0; i < parameters.weight.size(); ++i)
+    solution.weights(static_cast<Eigen::Index>(i)) = parameters.weight[i].evaluate(solution.qp.x);
+  return solution;
+}
+
+// Solves Eq. 15 for a parameterisation, applies the result.
+WeightEditResult solve_and_apply(Scene& scene, const Scene& trial_template, const WeightParameterisation& parameters,
+                                 const Eigen::VectorXd& desired, const WeightEditOptions& options) {
+  const auto start = Clock::now();
+  const Eigen::MatrixX3i F = scene_triangles(scene, options.source);
+  const EditQpSolution solution = solve_edit_qp(trial_template, F, parameters, desired, options);
+  const AffineQpResult& qp = solution.qp;
+  const Eigen::VectorXd& weights = solution.weights;
   WeightEditResult result;
   if (!qp.success) {
     result.weights = weights;
@@ -368,23 +385,11 @@ WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2
   WeightEditResult result;
   {
     const Eigen::MatrixX3i F = scene_triangles(scene, options.source);
-    std::vector<AffineExpression> objective = parameters.extra_objective;
-    for (int i = 0; i < n; ++i) {
-      AffineExpression residual = parameters.weight[static_cast<size_t>(i)];
-      residual.constant -= scene.weights(i);
-      objective.push_back(residual);
-    }
-    std::vector<AffineExpression> constraints;
-    std::vector<double> bounds, scales;
-    star_constraints(scene, F, parameters, options.relative_star_margin, constraints, bounds, scales);
-    AffineQpOptions qp_options;
-    qp_options.max_rounds = options.max_penalty_rounds;
-    qp_options.initial_penalty = options.initial_penalty;
     const auto start_time = Clock::now();
-    const AffineQpResult qp =
-        solve_affine_qp(parameters.num_variables, objective, constraints, bounds, scales, parameters.start, qp_options);
-    Eigen::VectorXd weights(n);
-    for (int i = 0; i < n; ++i) weights(i) = parameters.weight[static_cast<size_t>(i)].evaluate(qp.x);
+    // Every weight here is a variable or set by its segment tuple, so none is skipped as constant.
+    const EditQpSolution solution = solve_edit_qp(scene, F, parameters, scene.weights, options);
+    const AffineQpResult& qp = solution.qp;
+    const Eigen::VectorXd& weights = solution.weights;
     if (!qp.success) {
       result.weights = weights;
       result.message = "Eq. 15 cannot keep the topology with the moved segment points: " + qp.message + "; scene unchanged";
