@@ -14,6 +14,7 @@
 #include "app/viewer/scene_geometry.h"
 #include "app/viewer/view_builder.h"
 #include "app/viewer/view_layout.h"
+#include "app/viewer/view_picking.h"
 #include "core/network.h"
 #include "core/scene_io.h"
 

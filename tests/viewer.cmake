@@ -12,10 +12,15 @@ set(viewer_gl_free_sources
   ${PROJECT_SOURCE_DIR}/app/viewer/structures.cpp
   ${PROJECT_SOURCE_DIR}/app/viewer/view_builder.cpp
   ${PROJECT_SOURCE_DIR}/app/viewer/view_layout.cpp
+  ${PROJECT_SOURCE_DIR}/app/viewer/view_picking.cpp
   ${PROJECT_SOURCE_DIR}/app/viewer/gltf_export.cpp)
 if(TARGET test_viewer_geometry)
   target_sources(test_viewer_geometry PRIVATE ${viewer_gl_free_sources})
   target_link_libraries(test_viewer_geometry PRIVATE glm::glm TinyGLTF::TinyGLTF voussoir::stb)
+endif()
+if(TARGET test_view_picking)
+  target_sources(test_view_picking PRIVATE ${viewer_gl_free_sources})
+  target_link_libraries(test_view_picking PRIVATE glm::glm TinyGLTF::TinyGLTF voussoir::stb)
 endif()
 if(TARGET test_viewer_render)
   target_link_libraries(test_viewer_render PRIVATE voussoir::stb)

@@ -1,8 +1,9 @@
 #pragma once
 // One long operation (a pipeline step) on a worker thread so the window
-// stays responsive: the UI polls it each frame, shows elapsed time and the
-// progress the job reports, and can cancel it. Cancelling drops the result
-// (the engine's solvers are not interruptible; the thread finishes alone).
+// stays responsive: the UI polls it each frame and shows the progress and
+// stage the job reports. Cancel asks the job to stop: the solvers check
+// (core/progress.h) between iterations and return, the result is dropped,
+// and the scene stays as it was.
 
 #include <atomic>
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "core/progress.h"
 #include "core/scene.h"
 
 namespace voussoir::viewer {
@@ -22,22 +24,40 @@ class BackgroundJob {
     std::atomic<bool> done{false}, cancelled{false};
     std::atomic<float> progress{-1.f};  // < 0: unknown
     std::mutex mutex;
+    std::string stage;
     bool success = false;
     std::string message;
     Scene result;
+    // The callback a solver reports to: records progress and stage, and
+    // returns false once Cancel was pressed.
+    ProgressCallback callback() {
+      return [this](double fraction, const std::string& what) {
+        progress = float(fraction);
+        std::lock_guard<std::mutex> lock(mutex);
+        stage = what;
+        return !cancelled.load();
+      };
+    }
   };
   using Work = std::function<Scene(const Scene& input, State& state)>;
 
   ~BackgroundJob() {
+    if (state_) state_->cancelled = true;
     if (thread_.joinable()) thread_.join();
   }
   bool running() const { return state_ && !state_->done; }
   bool active() const { return state_ != nullptr; }
+  bool cancelling() const { return state_ && state_->cancelled && !state_->done; }
   const std::string& label() const { return label_; }
   double seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
   float progress() const { return state_ ? state_->progress.load() : -1.f; }
+  std::string stage() const {
+    if (!state_) return {};
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->stage;
+  }
 
   void start(const std::string& label, Scene input, Work work) {
     if (running()) return;
@@ -60,31 +80,28 @@ class BackgroundJob {
     });
   }
 
+  // Asks the job to stop; collect() then reports it as cancelled.
   void cancel() {
-    if (!state_) return;
-    state_->cancelled = true;
-    thread_.detach();  // its State is shared, so it may finish after we forget it
-    state_.reset();
-    message_ = label_ + " cancelled";
+    if (state_) state_->cancelled = true;
   }
 
-  // When the job finished: moves its result out and returns true.
+  // When the job finished: moves its result out and returns true. A
+  // cancelled job reports success = false and "<label> cancelled".
   bool collect(bool& success, Scene& result, std::string& message) {
     if (!state_ || !state_->done) return false;
     if (thread_.joinable()) thread_.join();
     std::lock_guard<std::mutex> lock(state_->mutex);
-    success = state_->success;
-    result = std::move(state_->result);
-    message = state_->message;
+    success = state_->success && !state_->cancelled;
+    if (success) result = std::move(state_->result);
+    message = state_->cancelled ? "cancelled" : state_->message;
     state_.reset();
     return true;
   }
-  const std::string& last_message() const { return message_; }
 
  private:
   std::shared_ptr<State> state_;
   std::thread thread_;
-  std::string label_, message_;
+  std::string label_;
   std::chrono::steady_clock::time_point start_;
 };
 

@@ -13,6 +13,7 @@
 #include "core/power/mesh_from_weights.h"
 #endif
 #if VOUSSOIR_HAVE_WEIGHT_EDITING
+#include "core/processing/weight_edit_session.h"
 #include "core/processing/weight_editing.h"
 #endif
 
@@ -24,6 +25,14 @@ struct EditSession::Solvers {
   std::vector<bool> supported;
 #if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS && VOUSSOIR_HAVE_MFW_WORKSPACE
   MeshFromWeightsWorkspace workspace;
+#endif
+#if VOUSSOIR_HAVE_WEIGHT_EDITING
+  // Live drags of a scene with a supported boundary: flips from the previous
+  // triangulation, stars and a warm-started equilibrium (Liu Sec. 5-6), kept
+  // between drags while the scene is unchanged otherwise.
+  std::unique_ptr<WeightEditSession> live;
+  long live_version = -1;  // EditSession version the live session matches
+  std::string live_unavailable;  // why the scene cannot use it (shown once)
 #endif
   void analyze_if_needed(int n, const Eigen::MatrixX2i& e, const std::vector<bool>& s) {
     if (solver.analyzed() && e.rows() == edges.rows() && e == edges && s == supported) return;
@@ -122,6 +131,19 @@ void EditSession::begin_weight_drag(int vertex) {
   drag_base_heights_ = scene_.vertices.col(2);
   drag_start_weight_ = scene_.weights[vertex];
   drag_base_scene_ = scene_;
+#if VOUSSOIR_HAVE_WEIGHT_EDITING
+  if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && all_triangles(scene_) &&
+      (!solvers_->live || solvers_->live_version != version_)) {
+    solvers_->live.reset();
+    try {
+      solvers_->live = std::make_unique<WeightEditSession>(scene_, path_.empty() ? "scene" : path_);
+      solvers_->live_version = version_;
+      solvers_->live_unavailable.clear();
+    } catch (const std::exception& error) {
+      solvers_->live_unavailable = error.what();  // e.g. unsupported boundary segments: mesh_from_weights instead
+    }
+  }
+#endif
 }
 
 void EditSession::drag_weight(double new_weight, double sigma) {
@@ -154,6 +176,26 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     }
     return;
   }
+  if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && solvers_->live &&
+      solvers_->live_version == version_) {
+    const auto start = std::chrono::steady_clock::now();
+    const WeightEditResult result = solvers_->live->set_weights(desired);
+    status_.solver = "live weight edit session (edge flips + Hodge stars + warm-started equilibrium)";
+    status_.milliseconds = elapsed_ms(start);
+    status_.success = result.success;
+    status_.hidden_vertices = static_cast<int>(result.hidden_vertices.size());
+    status_.non_regular_edges = 0;
+    status_.message = result.success ? "" : "edit refused: " + result.message;
+    if (result.success) {
+      solvers_->live->store(scene_);
+      // The stored force diagram and report belong to the previous weights;
+      // end_weight_drag rewrites them (the views use the rotated power diagram meanwhile).
+      scene_.extra.erase("force_diagram");
+      changed();
+      solvers_->live_version = version_;
+    }
+    return;
+  }
 #endif
   scene_.weights = desired;
   resolve();
@@ -161,6 +203,19 @@ void EditSession::drag_weight(double new_weight, double sigma) {
 
 void EditSession::end_weight_drag() {
   if (drag_vertex_ < 0) return;
+#if VOUSSOIR_HAVE_WEIGHT_EDITING
+  if (solvers_->live && solvers_->live_version == version_ && !scene_.extra.contains("force_diagram") &&
+      drag_base_scene_.extra.contains("force_diagram")) {
+    // One full solve so the scene's derived fields (force diagram, segments,
+    // report) match the final weights, as `voussoir from-weights` writes them.
+    const double live_ms = status_.milliseconds;
+    const std::string live_solver_name = status_.solver;
+    resolve();
+    solvers_->live_version = version_;  // same triangulation and heights: the session stays valid
+    status_.solver = live_solver_name;
+    status_.milliseconds = live_ms;
+  }
+#endif
   const double max_dz = (scene_.vertices.col(2) - drag_base_heights_).cwiseAbs().maxCoeff();
   log_event({{"event", "weight_drag"},
              {"vertex", drag_vertex_},

@@ -3,6 +3,7 @@
 #include <glad/gl.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "app/viewer/gl_renderer.h"
 
@@ -12,12 +13,40 @@ FrameTarget::~FrameTarget() { release(); }
 
 void FrameTarget::release() {
   if (multisampled_fbo_) glDeleteFramebuffers(1, &multisampled_fbo_);
-  if (resolved_fbo_) glDeleteFramebuffers(1, &resolved_fbo_);
+  if (resolved_fbo_ && resolved_fbo_ != multisampled_fbo_) glDeleteFramebuffers(1, &resolved_fbo_);
   GLuint buffers[3] = {color_rb_, depth_rb_, resolved_rb_};
   for (GLuint b : buffers)
     if (b) glDeleteRenderbuffers(1, &b);
   multisampled_fbo_ = resolved_fbo_ = color_rb_ = depth_rb_ = resolved_rb_ = 0;
 }
+
+namespace {
+
+// A renderbuffer of `format` (multisampled when samples > 0) attached to the
+// bound framebuffer.
+unsigned attach_renderbuffer(GLenum attachment, GLenum format, int samples, int width, int height) {
+  GLuint renderbuffer = 0;
+  glGenRenderbuffers(1, &renderbuffer);
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
+  if (samples > 0) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  else glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, renderbuffer);
+  return renderbuffer;
+}
+
+unsigned bound_framebuffer() {
+  GLuint framebuffer = 0;
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  return framebuffer;
+}
+
+void check_complete(const char* what) {
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error(std::string(what) + " framebuffer incomplete");
+}
+
+}  // namespace
 
 void FrameTarget::resize(int width, int height, int samples) {
   width = std::max(width, 1);
@@ -27,26 +56,22 @@ void FrameTarget::resize(int width, int height, int samples) {
   width_ = width;
   height_ = height;
   samples_ = samples;
-  glGenFramebuffers(1, &multisampled_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, multisampled_fbo_);
-  glGenRenderbuffers(1, &color_rb_);
-  glBindRenderbuffer(GL_RENDERBUFFER, color_rb_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
-  glGenRenderbuffers(1, &depth_rb_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("multisampled framebuffer incomplete");
-  glGenFramebuffers(1, &resolved_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_);
-  glGenRenderbuffers(1, &resolved_rb_);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolved_rb_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_rb_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("resolve framebuffer incomplete");
+  if (samples <= 0) {
+    // No multisampling: one framebuffer is drawn into and read, and resolve()
+    // copies nothing (a full-frame copy less per frame on a software rasteriser).
+    multisampled_fbo_ = resolved_fbo_ = bound_framebuffer();
+    resolved_rb_ = attach_renderbuffer(GL_COLOR_ATTACHMENT0, GL_RGBA8, 0, width, height);
+    depth_rb_ = attach_renderbuffer(GL_DEPTH_ATTACHMENT, GL_DEPTH_COMPONENT24, 0, width, height);
+    check_complete("single-sample");
+  } else {
+    multisampled_fbo_ = bound_framebuffer();
+    color_rb_ = attach_renderbuffer(GL_COLOR_ATTACHMENT0, GL_RGBA8, samples, width, height);
+    depth_rb_ = attach_renderbuffer(GL_DEPTH_ATTACHMENT, GL_DEPTH_COMPONENT24, samples, width, height);
+    check_complete("multisampled");
+    resolved_fbo_ = bound_framebuffer();
+    resolved_rb_ = attach_renderbuffer(GL_COLOR_ATTACHMENT0, GL_RGBA8, 0, width, height);
+    check_complete("resolve");
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -56,6 +81,11 @@ void FrameTarget::bind_for_drawing() {
 }
 
 void FrameTarget::resolve() {
+  if (resolved_fbo_ == multisampled_fbo_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    return;
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -10,7 +10,8 @@ namespace voussoir::viewer {
 class FrameTarget {
  public:
   ~FrameTarget();
-  // (Re)creates the buffers when the size changes; samples 4 by default.
+  // (Re)creates the buffers when the size changes; samples 4 by default, 0:
+  // no multisampling (a single framebuffer, resolve() copies nothing).
   void resize(int width, int height, int samples = 4);
   void bind_for_drawing();
   // Resolves the multisampled picture; afterwards the resolved framebuffer is

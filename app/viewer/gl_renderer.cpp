@@ -6,11 +6,16 @@
 #include <cstdlib>
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "app/viewer/shader_library.h"
 
 namespace voussoir::viewer {
+namespace {
+// Below this on-screen edge length a curve network is drawn with thin lines.
+constexpr float kThinLinesBelowEdgePixels = 6.0f;
+}  // namespace
 
 void ViewCamera::fit(const ViewContents& contents, int width, int height) {
   is_3d = contents.kind == ViewKind::Surface3D;
@@ -78,11 +83,19 @@ struct GpuBatch {
   GLsizei count = 0;
   bool shaded = true, depth_write = true;
   float pixel_radius = 0, ring_width = 0, hide_below_edge_pixels = 0;
+  // Lines: the network is kept and turned into screen-space quads or thin
+  // GL_LINES on first use, so a dense view never builds quads it will not draw.
+  std::shared_ptr<const CurveNetwork> network;
+  float max_width = 0;
+  GLuint thin_vao = 0, thin_vbo = 0;
+  GLsizei thin_count = 0;
   void release() {
     if (ebo) glDeleteBuffers(1, &ebo);
     if (vbo) glDeleteBuffers(1, &vbo);
     if (vao) glDeleteVertexArrays(1, &vao);
-    vao = vbo = ebo = 0;
+    if (thin_vbo) glDeleteBuffers(1, &thin_vbo);
+    if (thin_vao) glDeleteVertexArrays(1, &thin_vao);
+    vao = vbo = ebo = thin_vao = thin_vbo = 0;
   }
 };
 
@@ -92,23 +105,35 @@ void attribute(GLuint index, int size, int stride_floats, int offset_floats) {
                         reinterpret_cast<void*>(offset_floats * sizeof(float)));
 }
 
+// Appends values to a float array through a cursor (no per-vertex vector growth).
+struct FloatWriter {
+  float* cursor;
+  FloatWriter& operator<<(float value) { *cursor++ = value; return *this; }
+  FloatWriter& operator<<(const glm::vec3& v) { *this << v.x << v.y << v.z; return *this; }
+  FloatWriter& operator<<(const glm::vec4& v) { *this << v.r << v.g << v.b << v.a; return *this; }
+};
+
+GLuint array_buffer(const std::vector<float>& data) {
+  GLuint vbo = 0;
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  return vbo;
+}
+
 GpuBatch upload_mesh(const SurfaceMesh& mesh) {
   GpuBatch batch;
   batch.kind = GpuBatch::Mesh;
   batch.shaded = mesh.shaded;
   batch.depth_write = mesh.depth_write;
-  std::vector<float> data;
-  data.reserve(mesh.positions.size() * 10);
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    const glm::vec3 n = i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 0, 1);
-    const glm::vec4 c = i < mesh.vertex_colors.size() ? mesh.vertex_colors[i] : glm::vec4(0.8f);
-    data.insert(data.end(), {mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z, n.x, n.y, n.z, c.r, c.g, c.b, c.a});
-  }
+  std::vector<float> data(mesh.positions.size() * 10);
+  FloatWriter out{data.data()};
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    out << mesh.positions[i] << (i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 0, 1))
+        << (i < mesh.vertex_colors.size() ? mesh.vertex_colors[i] : glm::vec4(0.8f));
   glGenVertexArrays(1, &batch.vao);
   glBindVertexArray(batch.vao);
-  glGenBuffers(1, &batch.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, batch.vbo);
-  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  batch.vbo = array_buffer(data);
   attribute(0, 3, 10, 0);
   attribute(1, 3, 10, 3);
   attribute(2, 4, 10, 6);
@@ -120,75 +145,103 @@ GpuBatch upload_mesh(const SurfaceMesh& mesh) {
   return batch;
 }
 
-// Quads as indexed triangles: corners 0,1,2,3 of quad k are 4k..4k+3.
-GLuint quad_indices(size_t quads, GLsizei& count) {
-  std::vector<unsigned> indices;
-  indices.reserve(quads * 6);
-  for (unsigned k = 0; k < quads; ++k)
-    indices.insert(indices.end(), {4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 1, 4 * k + 3, 4 * k + 2});
-  GLuint ebo = 0;
-  glGenBuffers(1, &ebo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(unsigned), indices.data(), GL_STATIC_DRAW);
-  count = GLsizei(indices.size());
-  return ebo;
-}
+// Quads as indexed triangles (corners 4k..4k+3 of quad k), one buffer shared
+// by every batch and grown on demand: the pattern never changes.
+class QuadIndices {
+ public:
+  void bind(size_t quads) {
+    if (!ebo_) glGenBuffers(1, &ebo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+    if (quads <= capacity_) return;
+    capacity_ = std::max(quads, 2 * capacity_);
+    std::vector<unsigned> indices(capacity_ * 6);
+    for (unsigned k = 0; k < capacity_; ++k) {
+      unsigned* q = &indices[6 * size_t(k)];
+      q[0] = 4 * k, q[1] = 4 * k + 1, q[2] = 4 * k + 2, q[3] = 4 * k + 1, q[4] = 4 * k + 3, q[5] = 4 * k + 2;
+    }
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(unsigned), indices.data(), GL_STATIC_DRAW);
+  }
+  void release() {
+    if (ebo_) glDeleteBuffers(1, &ebo_);
+    ebo_ = 0;
+    capacity_ = 0;
+  }
 
-GpuBatch upload_lines(const CurveNetwork& network) {
+ private:
+  GLuint ebo_ = 0;
+  size_t capacity_ = 0;
+};
+
+GpuBatch prepare_lines(const CurveNetwork& network) {
   GpuBatch batch;
   batch.kind = GpuBatch::Lines;
-  std::vector<float> data;
-  data.reserve(network.edges.size() * 4 * 14);
+  batch.network = std::make_shared<const CurveNetwork>(network);
+  for (float w : network.edge_widths) batch.max_width = std::max(batch.max_width, w);
+  batch.hide_below_edge_pixels = network.hide_below_edge_pixels;
+  return batch;
+}
+
+void upload_thick_lines(GpuBatch& batch, QuadIndices& quads) {
+  const CurveNetwork& network = *batch.network;
+  std::vector<float> data(network.edges.size() * 4 * 13);
+  FloatWriter out{data.data()};
   for (size_t e = 0; e < network.edges.size(); ++e) {
     const glm::vec4 c = network.edge_colors[e];
     const float w = network.edge_widths[e];
     const glm::vec3 a = network.nodes[network.edges[e][0]], b = network.nodes[network.edges[e][1]];
     for (int end = 0; end < 2; ++end)
-      for (int side = -1; side <= 1; side += 2) {
-        const glm::vec3 p = end == 0 ? a : b, q = end == 0 ? b : a;
-        data.insert(data.end(), {p.x, p.y, p.z, q.x, q.y, q.z, c.r, c.g, c.b, c.a, w, float(side), float(end)});
-      }
+      for (int side = -1; side <= 1; side += 2)
+        out << (end == 0 ? a : b) << (end == 0 ? b : a) << c << w << float(side) << float(end);
   }
   glGenVertexArrays(1, &batch.vao);
   glBindVertexArray(batch.vao);
-  glGenBuffers(1, &batch.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, batch.vbo);
-  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  batch.vbo = array_buffer(data);
   attribute(0, 3, 13, 0);
   attribute(1, 3, 13, 3);
   attribute(2, 4, 13, 6);
   attribute(3, 1, 13, 10);
   attribute(4, 2, 13, 11);
-  batch.ebo = quad_indices(network.edges.size(), batch.count);
+  quads.bind(network.edges.size());
+  batch.count = GLsizei(network.edges.size() * 6);
   glBindVertexArray(0);
-  return batch;
 }
 
-GpuBatch upload_circles(const CircleSet& set) {
+void upload_thin_lines(GpuBatch& batch) {
+  const CurveNetwork& network = *batch.network;
+  std::vector<float> data(network.edges.size() * 2 * 7);
+  FloatWriter out{data.data()};
+  for (size_t e = 0; e < network.edges.size(); ++e)
+    for (int end = 0; end < 2; ++end) out << network.nodes[network.edges[e][end]] << network.edge_colors[e];
+  glGenVertexArrays(1, &batch.thin_vao);
+  glBindVertexArray(batch.thin_vao);
+  batch.thin_vbo = array_buffer(data);
+  attribute(0, 3, 7, 0);
+  attribute(1, 4, 7, 3);
+  batch.thin_count = GLsizei(network.edges.size() * 2);
+  glBindVertexArray(0);
+}
+
+GpuBatch upload_circles(const CircleSet& set, QuadIndices& quads) {
   GpuBatch batch;
   batch.kind = GpuBatch::Circles;
   batch.pixel_radius = set.pixel_radius;
   batch.ring_width = set.ring_width;
   batch.hide_below_edge_pixels = set.hide_below_edge_pixels;
-  std::vector<float> data;
-  data.reserve(set.centers.size() * 4 * 10);
+  std::vector<float> data(set.centers.size() * 4 * 10);
+  FloatWriter out{data.data()};
   const float corners[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
-  for (size_t i = 0; i < set.centers.size(); ++i) {
-    const glm::vec4 c = set.colors[i];
+  for (size_t i = 0; i < set.centers.size(); ++i)
     for (const auto& corner : corners)
-      data.insert(data.end(), {set.centers[i].x, set.centers[i].y, set.centers[i].z, set.world_radii[i], c.r, c.g, c.b,
-                               c.a, corner[0], corner[1]});
-  }
+      out << set.centers[i] << set.world_radii[i] << set.colors[i] << corner[0] << corner[1];
   glGenVertexArrays(1, &batch.vao);
   glBindVertexArray(batch.vao);
-  glGenBuffers(1, &batch.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, batch.vbo);
-  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  batch.vbo = array_buffer(data);
   attribute(0, 3, 10, 0);
   attribute(1, 1, 10, 3);
   attribute(2, 4, 10, 4);
   attribute(3, 2, 10, 8);
-  batch.ebo = quad_indices(set.centers.size(), batch.count);
+  quads.bind(set.centers.size());
+  batch.count = GLsizei(set.centers.size() * 6);
   glBindVertexArray(0);
   return batch;
 }
@@ -196,7 +249,8 @@ GpuBatch upload_circles(const CircleSet& set) {
 }  // namespace
 
 struct Renderer::Impl {
-  GLuint mesh_program = 0, line_program = 0, circle_program = 0;
+  GLuint mesh_program = 0, line_program = 0, thin_line_program = 0, circle_program = 0;
+  QuadIndices quads;
   struct Slot {
     ViewKind kind = ViewKind::Form;
     std::vector<GpuBatch> main, overlay;
@@ -210,10 +264,12 @@ struct Renderer::Impl {
     }
     if (mesh_program) glDeleteProgram(mesh_program);
     if (line_program) glDeleteProgram(line_program);
+    if (thin_line_program) glDeleteProgram(thin_line_program);
+    quads.release();
     if (circle_program) glDeleteProgram(circle_program);
   }
 
-  void draw_batches(const std::vector<GpuBatch>& batches, const glm::mat4& view_projection, const glm::mat4& view,
+  void draw_batches(std::vector<GpuBatch>& batches, const glm::mat4& view_projection, const glm::mat4& view,
                     const Viewport& viewport, double pixels_per_unit, bool is_3d, float width_scale,
                     float edge_pixels) {
     const glm::vec2 size(viewport.width, viewport.height);
@@ -232,8 +288,22 @@ struct Renderer::Impl {
     glDepthMask(GL_TRUE);
     static const char* skip = std::getenv("VOUSSOIR_DEBUG_SKIP");  // profiling: "lines", "circles", "meshes"
     const std::string skipped = skip ? skip : "";
-    for (const GpuBatch& b : batches) {
-      if (b.kind != GpuBatch::Lines || b.count == 0 || skipped.find("lines") != std::string::npos) continue;
+    for (GpuBatch& b : batches) {
+      if (b.kind != GpuBatch::Lines || skipped.find("lines") != std::string::npos) continue;
+      if (b.network->edges.empty() || edge_pixels < b.hide_below_edge_pixels) continue;
+      // Level of detail: where edges are a few pixels long, or every line is
+      // about a pixel wide anyway, one-pixel lines say the same for a quarter of the vertices.
+      const bool thin = edge_pixels < kThinLinesBelowEdgePixels || b.max_width * width_scale <= 1.25f;
+      if (thin) {
+        if (!b.thin_vao) upload_thin_lines(b);
+        glUseProgram(thin_line_program);
+        glUniformMatrix4fv(glGetUniformLocation(thin_line_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+        glUniform1f(glGetUniformLocation(thin_line_program, "u_depth_bias"), is_3d ? 2e-4f : 0.f);
+        glBindVertexArray(b.thin_vao);
+        glDrawArrays(GL_LINES, 0, b.thin_count);
+        continue;
+      }
+      if (!b.vao) upload_thick_lines(b, quads);
       glUseProgram(line_program);
       glUniformMatrix4fv(glGetUniformLocation(line_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
       glUniform2fv(glGetUniformLocation(line_program, "u_viewport_size"), 1, glm::value_ptr(size));
@@ -266,6 +336,7 @@ bool Renderer::initialize(std::string* error) {
   try {
     impl_->mesh_program = link_program("mesh", false);
     impl_->line_program = link_program("line", false);
+    impl_->thin_line_program = link_program("thin_line", false);
     impl_->circle_program = link_program("circle", false);
   } catch (const std::exception& e) {
     if (error) *error = e.what();
@@ -281,8 +352,8 @@ void Renderer::upload(int slot_id, const ViewContents& contents, bool overlay) {
   batches.clear();
   if (!overlay) slot.kind = contents.kind;
   for (const auto& mesh : contents.meshes) batches.push_back(upload_mesh(mesh));
-  for (const auto& network : contents.networks) batches.push_back(upload_lines(network));
-  for (const auto& set : contents.circles) batches.push_back(upload_circles(set));
+  for (const auto& network : contents.networks) batches.push_back(prepare_lines(network));
+  for (const auto& set : contents.circles) batches.push_back(upload_circles(set, impl_->quads));
 }
 
 void Renderer::draw(int slot_id, const Viewport& viewport, const ViewCamera& camera, int framebuffer_height,

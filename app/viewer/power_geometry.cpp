@@ -3,23 +3,40 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <algorithm>
+#include <vector>
 
 namespace voussoir::viewer {
 
 Eigen::MatrixX2i edge_adjacent_faces(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges) {
-  std::unordered_map<long long, int> edge_of;  // key: a * 2^32 + b with a < b
-  auto key = [](int a, int b) { return (static_cast<long long>(std::min(a, b)) << 32) | std::max(a, b); };
-  for (int e = 0; e < edges.rows(); ++e) edge_of[key(edges(e, 0), edges(e, 1))] = e;
+  // Edges listed under their smaller vertex (compressed rows): a lookup scans
+  // a handful of entries, with no hashing (this runs on every live edit).
+  int num_vertices = 0;
+  for (int e = 0; e < edges.rows(); ++e) num_vertices = std::max({num_vertices, edges(e, 0) + 1, edges(e, 1) + 1});
+  for (const auto& face : faces)
+    for (int v : face) num_vertices = std::max(num_vertices, v + 1);
+  std::vector<int> offsets(static_cast<size_t>(num_vertices) + 1, 0);
+  for (int e = 0; e < edges.rows(); ++e)
+    if (edges(e, 0) >= 0 && edges(e, 1) >= 0) ++offsets[std::min(edges(e, 0), edges(e, 1)) + 1];
+  for (int v = 0; v < num_vertices; ++v) offsets[v + 1] += offsets[v];
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1), listed(static_cast<size_t>(offsets.back()));
+  for (int e = 0; e < edges.rows(); ++e)
+    if (edges(e, 0) >= 0 && edges(e, 1) >= 0) listed[fill[std::min(edges(e, 0), edges(e, 1))]++] = e;
+  auto find_edge = [&](int a, int b) {
+    const int low = std::min(a, b), high = std::max(a, b);
+    if (low < 0) return -1;
+    for (int k = offsets[low]; k < offsets[low + 1]; ++k)
+      if (std::max(edges(listed[k], 0), edges(listed[k], 1)) == high) return listed[k];
+    return -1;
+  };
   Eigen::MatrixX2i adjacent = Eigen::MatrixX2i::Constant(edges.rows(), 2, -1);
   for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
     const auto& face = faces[f];
     for (size_t k = 0; k < face.size(); ++k) {
       const int a = face[k], b = face[(k + 1) % face.size()];
-      const auto it = edge_of.find(key(a, b));
-      if (it == edge_of.end()) continue;
-      const bool same_direction = edges(it->second, 0) == a;
-      adjacent(it->second, same_direction ? 0 : 1) = f;
+      const int e = find_edge(a, b);
+      if (e < 0) continue;
+      adjacent(e, edges(e, 0) == a ? 0 : 1) = f;
     }
   }
   return adjacent;

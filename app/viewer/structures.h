@@ -31,6 +31,8 @@ struct CurveNetwork {
   std::vector<glm::ivec2> edges;
   std::vector<glm::vec4> edge_colors;    // quantity: per-edge colour
   std::vector<float> edge_widths;        // quantity: per-edge width in pixels
+  // Level of detail: not drawn while the view's edges are shorter than this on screen.
+  float hide_below_edge_pixels = 0;
 
   CurveNetwork& add_edge_color_quantity(std::vector<glm::vec4> colors);
   CurveNetwork& add_edge_width_quantity(std::vector<float> widths);

@@ -80,14 +80,6 @@ std::vector<glm::vec3> supports_of(const SceneGeometry& geometry, bool plan) {
     if (geometry.supported[i]) out.push_back(plan ? plan_point(geometry.vertices, i) : to_vec3(geometry.vertices, i));
   return out;
 }
-
-double segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-  const glm::dvec2 d = b - a;
-  const double length2 = glm::dot(d, d);
-  const double t = length2 > 0 ? std::clamp(glm::dot(p - a, d) / length2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * d));
-}
-
 }  // namespace
 
 glm::vec4 force_density_color(double value, const ScalarRange& range) {
@@ -156,8 +148,12 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   bounds_of(plan, form, false);
   if (geometry.has_weights() && geometry.power_vertices.rows() > 0 && options.show_power_diagram) {
     std::vector<glm::ivec2> power_edges = edges_of(geometry.edge_faces);
-    form.register_curve_network("power diagram", points_2d(geometry.power_vertices), std::move(power_edges))
-        .set_uniform(kPowerEdge, 1.0f * px);
+    CurveNetwork& power = form.register_curve_network("power diagram", points_2d(geometry.power_vertices),
+                                                      std::move(power_edges));
+    power.set_uniform(kPowerEdge, 1.0f * px);
+    // Where form edges are a few pixels long the cells overlap the form diagram
+    // into grey; zooming in shows them again.
+    power.hide_below_edge_pixels = 6;
   }
   if (!edges.empty()) {
     CurveNetwork& network = form.register_curve_network("form diagram", plan, edges);
@@ -252,69 +248,6 @@ std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, co
   for (auto& overlay : overlays)
     for (auto& mesh : overlay.meshes) mesh.depth_write = false;
   return overlays;
-}
-
-Hover pick_form(const SceneGeometry& geometry, glm::dvec2 world, double tolerance) {
-  Hover best;
-  double best_distance = tolerance;
-  for (int i = 0; i < geometry.num_vertices(); ++i) {
-    const double d = glm::length(world - glm::dvec2(geometry.vertices(i, 0), geometry.vertices(i, 1)));
-    if (d < best_distance) { best_distance = d; best = {Hover::Vertex, i}; }
-  }
-  if (best.kind != Hover::None) return best;
-  best_distance = 0.6 * tolerance;
-  for (int e = 0; e < geometry.num_edges(); ++e) {
-    const int a = geometry.edges(e, 0), b = geometry.edges(e, 1);
-    const double d = segment_distance(world, {geometry.vertices(a, 0), geometry.vertices(a, 1)},
-                                      {geometry.vertices(b, 0), geometry.vertices(b, 1)});
-    if (d < best_distance) { best_distance = d; best = {Hover::Edge, e}; }
-  }
-  if (best.kind != Hover::None) return best;
-  for (int t = 0; t < geometry.triangles.rows(); ++t) {
-    glm::dvec2 corner[3];
-    for (int k = 0; k < 3; ++k) corner[k] = {geometry.vertices(geometry.triangles(t, k), 0), geometry.vertices(geometry.triangles(t, k), 1)};
-    auto side = [&](int k) {
-      const glm::dvec2 a = corner[k], b = corner[(k + 1) % 3];
-      return (b.x - a.x) * (world.y - a.y) - (b.y - a.y) * (world.x - a.x);
-    };
-    const double s0 = side(0), s1 = side(1), s2 = side(2);
-    if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return {Hover::Face, geometry.triangle_face[t]};
-  }
-  return best;
-}
-
-Hover pick_force(const SceneGeometry& geometry, glm::dvec2 world, double tolerance) {
-  Hover best;
-  if (!geometry.has_force_diagram()) return best;
-  double best_distance = tolerance;
-  const int num_duals = std::min<int>(geometry.force_vertices.rows(), geometry.num_faces());
-  for (int f = 0; f < num_duals; ++f) {
-    const double d = glm::length(world - glm::dvec2(geometry.force_vertices(f, 0), geometry.force_vertices(f, 1)));
-    if (d < best_distance) { best_distance = d; best = {Hover::Face, f}; }
-  }
-  if (best.kind != Hover::None) return best;
-  best_distance = 0.6 * tolerance;
-  for (int e = 0; e < geometry.force_edges.rows(); ++e) {
-    const int a = geometry.force_edges(e, 0), b = geometry.force_edges(e, 1);
-    if (a < 0 || b < 0) continue;
-    const double d = segment_distance(world, {geometry.force_vertices(a, 0), geometry.force_vertices(a, 1)},
-                                      {geometry.force_vertices(b, 0), geometry.force_vertices(b, 1)});
-    if (d < best_distance) { best_distance = d; best = {Hover::Edge, e}; }
-  }
-  return best;
-}
-
-int pick_power_circle(const SceneGeometry& geometry, glm::dvec2 world, double tolerance) {
-  if (!geometry.has_weights()) return -1;
-  int best = -1;
-  double best_distance = tolerance;
-  for (int i = 0; i < geometry.num_vertices(); ++i) {
-    const double radius = std::sqrt(std::max(0.0, geometry.weights[i]));
-    const double from_centre = glm::length(world - glm::dvec2(geometry.vertices(i, 0), geometry.vertices(i, 1)));
-    const double d = std::min(std::abs(from_centre - radius), from_centre);
-    if (d < best_distance) { best_distance = d; best = i; }
-  }
-  return best;
 }
 
 }  // namespace voussoir::viewer

@@ -47,14 +47,4 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
 // Overlays drawn on top of build_views' structures (same view order).
 std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover);
 
-// Picking in a 2D view: the element nearest to `world` within `tolerance`
-// (world units). Form view: vertices, then edges, then faces. Force view:
-// dual vertices (-> faces), then dual edges (-> edges).
-Hover pick_form(const SceneGeometry& geometry, glm::dvec2 world, double tolerance);
-Hover pick_force(const SceneGeometry& geometry, glm::dvec2 world, double tolerance);
-
-// The power circle whose ring or centre is within `tolerance` of `world`
-// (nearest ring first); -1 when none.
-int pick_power_circle(const SceneGeometry& geometry, glm::dvec2 world, double tolerance);
-
 }  // namespace voussoir::viewer

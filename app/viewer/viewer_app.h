@@ -37,6 +37,8 @@ struct ViewerApp {
   double sigma_fraction = 0.02;         // sigma = fraction * (bounding-box diagonal)^2
   Hover hover;
   int hover_pane = -1;
+  glm::dvec2 hover_mouse{-1e9};         // where and on which scene version hover was last picked
+  long hover_version = -1;
   int drag_pane = -1;                   // pane being dragged in, -1 none
   int drag_button = -1;
   bool drag_edit = false;               // the drag edits the scene (not the camera)

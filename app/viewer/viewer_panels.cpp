@@ -5,8 +5,10 @@
 #include <imgui_stdlib.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "app/viewer/viewer_app.h"
+#include "core/bestfit/scene_bestfit.h"
 #include "core/scene_equilibrium.h"
 #if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
 #include "core/power/mesh_from_weights.h"
@@ -140,7 +142,44 @@ void ViewerApp::draw_panels() {
 #endif
       ImGui::TreePop();
     }
-    unavailable("Best-fit (Panozzo et al.)", "best-fit is not wired into the viewer in this build: use the CLI");
+    if (ImGui::TreeNodeEx("Best-fit to a target (Panozzo Sec. 5)", ImGuiTreeNodeFlags_DefaultOpen)) {
+      static int method = 0, max_iterations = 0, measure = 0;
+      static float spacing = 0.0f;
+      const bool has_target = scene.extra.contains("bestfit");
+      if (!has_target)
+        ImGui::TextWrapped("Open a best-fit input (a scene with a \"bestfit\" block: target, supports, loads; "
+                           "examples/bestfit/*.json, docs/bestfit.md) to fit it.");
+      ImGui::BeginDisabled(!has_target);
+      const char* methods[] = {"L-BFGS + Gauss-Newton polish (default)", "Gauss-Newton", "gradient descent (paper)"};
+      ImGui::SetNextItemWidth(-1);
+      ImGui::Combo("##method", &method, methods, 3);
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputInt("iterations (0: file)", &max_iterations);
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputFloat("spacing (0: file)", &spacing, 0, 0, "%.3g");
+      ImGui::RadioButton("surface loads", &measure, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("plan loads", &measure, 1);
+      if (ImGui::Button("Run best-fit", ImVec2(-1, 0))) {
+        SceneBestFitOverrides overrides;
+        const char* method_names[] = {"lbfgs", "gauss-newton", "gradient-descent"};
+        overrides.method = method_names[method];
+        if (max_iterations > 0) overrides.max_iterations = max_iterations;
+        if (spacing > 0) overrides.spacing = spacing;
+        overrides.measure = measure == 0 ? "surface" : "plan";
+        const std::string source = session.path().empty() ? "viewer" : session.path();
+        run_job("best-fit", [overrides, source](const Scene& input, BackgroundJob::State& state) {
+          Scene out = input;
+          SceneBestFitOverrides with_progress = overrides;
+          with_progress.progress = state.callback();
+          const BestFitResult result = solve_scene_bestfit(out, source, with_progress);
+          if (!result.success) throw std::runtime_error(result.message);
+          return out;
+        });
+      }
+      ImGui::EndDisabled();
+      ImGui::TreePop();
+    }
 #if VOUSSOIR_HAVE_PROCESSING_SCENE
     if (ImGui::TreeNodeEx("Smoothing and remeshing (Liu Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
       static int smoothing_iterations = 35;
@@ -149,18 +188,21 @@ void ViewerApp::draw_panels() {
       ImGui::BeginDisabled(!g.has_weights() || g.num_faces() == 0);
       if (ImGui::Button("CIMC smoothing (Sec. 4.2)", ImVec2(-1, 0))) {
         const int iterations = std::max(1, smoothing_iterations);
-        run_job("smoothing", [iterations](const Scene& input, BackgroundJob::State&) {
+        run_job("smoothing", [iterations](const Scene& input, BackgroundJob::State& state) {
           Scene out = input;
           CimcSmoothingOptions smoothing;
           smoothing.max_iterations = iterations;
+          smoothing.progress = state.callback();
           smooth_scene(out, smoothing, false, "viewer");
           return out;
         });
       }
       if (ImGui::Button("Stress-potential remeshing (Sec. 4.3)", ImVec2(-1, 0))) {
-        run_job("remeshing", [](const Scene& input, BackgroundJob::State&) {
+        run_job("remeshing", [](const Scene& input, BackgroundJob::State& state) {
           Scene out = input;
-          remesh_scene(out, StressPotentialRemeshingOptions{}, "viewer");
+          StressPotentialRemeshingOptions remeshing;
+          remeshing.progress = state.callback();
+          remesh_scene(out, remeshing, "viewer");
           return out;
         });
       }
@@ -177,11 +219,18 @@ void ViewerApp::draw_panels() {
   // Background job.
   if (job.running()) {
     char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%s  %.1f s", job.label().c_str(), job.seconds());
+    const std::string stage = job.stage();
+    std::snprintf(overlay, sizeof overlay, "%s%s%s  %.1f s", job.label().c_str(), stage.empty() ? "" : ": ",
+                  stage.c_str(), job.seconds());
     const float p = job.progress();
     ImGui::ProgressBar(p >= 0 ? p : float(std::fmod(job.seconds() * 0.5, 1.0)), ImVec2(-80, 0), overlay);
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(-1, 0))) { job.cancel(); say(job.last_message()); }
+    ImGui::BeginDisabled(job.cancelling());
+    if (ImGui::Button(job.cancelling() ? "..." : "Cancel", ImVec2(-1, 0))) {
+      job.cancel();
+      say(job.label() + ": cancelling at the next iteration");
+    }
+    ImGui::EndDisabled();
   }
 
   // Editing.

@@ -19,6 +19,7 @@
 #include "app/viewer/offscreen_render.h"
 #include "app/viewer/png_file.h"
 #include "app/viewer/view_layout.h"
+#include "app/viewer/view_picking.h"
 #include "app/viewer/viewer_app.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
@@ -121,6 +122,13 @@ void ViewerApp::run_job(const std::string& label, BackgroundJob::Work work) {
 namespace {
 
 GLADapiproc load_glfw(const char* name) { return reinterpret_cast<GLADapiproc>(glfwGetProcAddress(name)); }
+
+bool software_renderer() {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string name = renderer ? renderer : "";
+  return name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos ||
+         name.find("SWR") != std::string::npos;
+}
 
 std::string default_recovery_path() {
   const char* cache = std::getenv("XDG_CACHE_HOME");
@@ -260,7 +268,13 @@ void handle_view_mouse(ViewerApp& app) {
   }
   if (!over_ui && pane_under >= 0 && ImGui::IsMouseDoubleClicked(0)) app.panes[pane_under].fitted = false;
 
-  // Hover (linked across views).
+  // Hover (linked across views), picked again only when the mouse, the view
+  // or the scene changed (a 3D pick projects every vertex).
+  const bool same_as_last = mouse == app.hover_mouse && pane_under == app.hover_pane &&
+                            app.session.version() == app.hover_version && io.MouseWheel == 0;
+  app.hover_mouse = mouse;
+  app.hover_version = app.session.version();
+  if (same_as_last && app.drag_pane < 0) return;
   Hover hover;
   if (!over_ui && pane_under >= 0 && app.drag_pane < 0) {
     ViewPane& pane = app.panes[pane_under];
@@ -269,24 +283,9 @@ void handle_view_mouse(ViewerApp& app) {
       const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
       const double tolerance = 6.0 / pane.camera.plane.pixels_per_unit;
       hover = pane.kind == ViewKind::Form ? pick_form(g, world, tolerance) : pick_force(g, world, tolerance);
-    } else if (pane.kind == ViewKind::Surface3D && g.num_vertices() < 50000) {
-      // Nearest projected vertex, then edge midpoint, within 8 pixels.
-      double best = 8.0;
-      for (int i = 0; i < g.num_vertices(); ++i) {
-        const glm::dvec3 s = pane.camera.orbit.world_to_screen({g.vertices(i, 0), g.vertices(i, 1), g.vertices(i, 2)},
-                                                               pane.viewport.width, pane.viewport.height);
-        const double d = glm::length(glm::dvec2(s) - local);
-        if (s.z <= 1 && d < best) { best = d; hover = {Hover::Vertex, i}; }
-      }
-      if (hover.kind == Hover::None) {
-        best = 6.0;
-        for (int e = 0; e < g.num_edges(); ++e) {
-          const Eigen::Vector3d m = 0.5 * (g.vertices.row(g.edges(e, 0)) + g.vertices.row(g.edges(e, 1)));
-          const glm::dvec3 s = pane.camera.orbit.world_to_screen({m.x(), m.y(), m.z()}, pane.viewport.width, pane.viewport.height);
-          const double d = glm::length(glm::dvec2(s) - local);
-          if (s.z <= 1 && d < best) { best = d; hover = {Hover::Edge, e}; }
-        }
-      }
+    } else if (pane.kind == ViewKind::Surface3D) {
+      const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
+      hover = pick_surface(g, view_projection, pane.viewport.width, pane.viewport.height, local);
     }
   }
   if (app.drag_pane < 0) app.hover = hover;
@@ -499,6 +498,8 @@ int run_viewer(const ViewerOptions& options) {
           app.session.replace_scene(std::move(result), label);
           app.panes[0].fitted = false;  // heights changed: refit the 3D view
           app.say(label + " done");
+        } else if (job_message == "cancelled") {
+          app.say(label + " cancelled; the scene is unchanged");
         } else {
           app.say(label + " failed: " + job_message);
         }
@@ -536,7 +537,12 @@ int run_viewer(const ViewerOptions& options) {
     app.views.set_hover(app.hover);
     const auto t_built = std::chrono::steady_clock::now();
 
-    static const int samples = std::getenv("VOUSSOIR_MSAA") ? std::atoi(std::getenv("VOUSSOIR_MSAA")) : 4;
+    // 4x MSAA on a GPU; none on a software rasteriser (llvmpipe), where it
+    // quadruples the fill work of every frame for the surface edges only (lines
+    // and circles anti-alias themselves). VOUSSOIR_MSAA overrides.
+    static const int samples = std::getenv("VOUSSOIR_MSAA") ? std::atoi(std::getenv("VOUSSOIR_MSAA"))
+                               : software_renderer()                      ? 0
+                                                                          : 4;
     app.frame.resize(fb_width, fb_height, samples);
     app.frame.bind_for_drawing();
     glDisable(GL_SCISSOR_TEST);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/bestfit/bestfit.h"
+#include "core/progress.h"
 #include "core/scene.h"
 
 namespace voussoir {
@@ -22,6 +23,7 @@ struct SceneBestFitOverrides {
   std::optional<std::string> measure; // "surface" or "plan"
   std::optional<double> max_hausdorff_normalized;  // fail when the fit is farther
   std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
+  ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
 };
 
 // Throws InputError naming `source` for a malformed block; NumericalFailure

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
+
 namespace voussoir {
 
 enum class NewtonUpdate { Full, Eq8Diagonal };
@@ -50,6 +52,7 @@ struct CimcSmoothingOptions {
   // default, reset_hidden_vertices = false, converges on all of them).
   bool reset_hidden_vertices = false;
   double reset_lift = 0.1;  // 0: exactly the paper's reset (cascades, see above)
+  ProgressCallback progress;  // after every iteration; returning false cancels (core/progress.h)
 };
 
 struct SmoothingIteration {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/processing/stress_potential.h"
+#include "core/progress.h"
 
 namespace voussoir {
 
@@ -36,6 +37,7 @@ struct StressPotentialRemeshingOptions {
   // (identical to Eq. 14 for Phi_0 = |p|^2 / 2, same fixed points); otherwise the
   // step is Eq. 14 scaled by 1 / (largest Hessian eigenvalue) so stiff potentials do not overshoot.
   bool metric_preconditioning = true;
+  ProgressCallback progress;  // after every iteration; returning false cancels (core/progress.h)
 };
 
 struct StressPotentialRemeshingResult {
