@@ -4,6 +4,7 @@
 #   viewer_gltf_validate  `voussoir export` .glb and .gltf through the Khronos validator (npm gltf-validator)
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
+#   viewer_window_bestfit_step  best-fit on the worker thread from the panel's step, then the same cancelled
 set(viewer_gl_free_sources
   ${PROJECT_SOURCE_DIR}/app/viewer/color_map.cpp
   ${PROJECT_SOURCE_DIR}/app/viewer/camera.cpp
@@ -55,4 +56,9 @@ if(XVFB_RUN AND XDOTOOL)
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_window_test.sh $<TARGET_FILE:voussoir> ${viewer_test_scene}
                  ${CMAKE_BINARY_DIR}/viewer_window_test_keep_topology --keep-topology)
   set_tests_properties(viewer_window_drag_keep_topology PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
+  add_test(NAME viewer_window_bestfit_step
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_step_test.sh $<TARGET_FILE:voussoir>
+                 ${PROJECT_SOURCE_DIR}/examples/bestfit/bumps.json ${CMAKE_BINARY_DIR}/viewer_step_test)
+  set_tests_properties(viewer_window_bestfit_step PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/viewer_window.h"
 #include "core/input_error.h"
@@ -32,6 +33,14 @@ void add_view_command(CLI::App& app) {
                     "Start with the fixed-triangulation live solver instead of mesh_from_weights");
   command->add_flag("--keep-topology", options->keep_topology,
                     "Start with weight drags solving the topology-preserving QP edit (Liu Eq. 15)");
+  command->add_option("--run-step", options->run_step,
+                      "Start a pipeline step after loading: equilibrium, from-weights, bestfit, smooth, remesh")
+      ->check(CLI::IsMember({"equilibrium", "from-weights", "bestfit", "smooth", "remesh"}));
+  command->add_option("--cancel-step-after", options->cancel_step_after_seconds,
+                      "Press Cancel on the started step after this many seconds (scripts, tests)")
+      ->check(FiniteNonNegative);
+  command->add_flag("--exit-when-idle", options->exit_when_idle,
+                    "Quit once the step started with --run-step has finished or was cancelled");
   command->add_option("--headless-fallback", options->headless_fallback_dir,
                       "Without a display, write DIR/views.png and DIR/scene.glb instead of failing");
   command->callback([options, size] {

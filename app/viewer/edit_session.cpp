@@ -9,13 +9,9 @@
 #include "core/network.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
-#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
 #include "core/power/mesh_from_weights.h"
-#endif
-#if VOUSSOIR_HAVE_WEIGHT_EDITING
 #include "core/processing/weight_edit_session.h"
 #include "core/processing/weight_editing.h"
-#endif
 
 namespace voussoir::viewer {
 
@@ -23,17 +19,13 @@ struct EditSession::Solvers {
   VerticalEquilibriumSolver solver;
   Eigen::MatrixX2i edges;
   std::vector<bool> supported;
-#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS && VOUSSOIR_HAVE_MFW_WORKSPACE
   MeshFromWeightsWorkspace workspace;
-#endif
-#if VOUSSOIR_HAVE_WEIGHT_EDITING
   // Live drags of a scene with a supported boundary: flips from the previous
   // triangulation, stars and a warm-started equilibrium (Liu Sec. 5-6), kept
   // between drags while the scene is unchanged otherwise.
   std::unique_ptr<WeightEditSession> live;
   long live_version = -1;  // EditSession version the live session matches
   std::string live_unavailable;  // why the scene cannot use it (shown once)
-#endif
   void analyze_if_needed(int n, const Eigen::MatrixX2i& e, const std::vector<bool>& s) {
     if (solver.analyzed() && e.rows() == edges.rows() && e == edges && s == supported) return;
     edges = e;
@@ -59,21 +51,15 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 
 bool complete_scene_from_weights(Scene& scene) {
   if (!scene.faces.empty() || scene.weights.size() != scene.num_vertices() || scene.num_vertices() < 3) return false;
-#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
   const MeshFromWeightsResult result = mesh_from_weights(scene);
   if (!result.success) throw NumericalFailure("mesh_from_weights: " + result.message);
   store_mesh_from_weights(result, scene);
   return true;
-#else
-  return false;
-#endif
 }
 
 EditSession::EditSession() : solvers_(std::make_unique<Solvers>()) {}
 EditSession::~EditSession() = default;
 
-bool EditSession::mesh_from_weights_available() { return VOUSSOIR_HAVE_MESH_FROM_WEIGHTS != 0; }
-bool EditSession::keep_topology_available() { return VOUSSOIR_HAVE_WEIGHT_EDITING != 0; }
 
 void EditSession::load(Scene scene, std::string path) {
   scene_ = std::move(scene);
@@ -131,7 +117,6 @@ void EditSession::begin_weight_drag(int vertex) {
   drag_base_heights_ = scene_.vertices.col(2);
   drag_start_weight_ = scene_.weights[vertex];
   drag_base_scene_ = scene_;
-#if VOUSSOIR_HAVE_WEIGHT_EDITING
   if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && all_triangles(scene_) &&
       (!solvers_->live || solvers_->live_version != version_)) {
     solvers_->live.reset();
@@ -143,7 +128,6 @@ void EditSession::begin_weight_drag(int vertex) {
       solvers_->live_unavailable = error.what();  // e.g. unsupported boundary segments: mesh_from_weights instead
     }
   }
-#endif
 }
 
 void EditSession::drag_weight(double new_weight, double sigma) {
@@ -155,7 +139,6 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     const double d2 = (scene_.vertices.row(i).head<2>().transpose() - centre).squaredNorm();
     desired[i] += std::exp(-d2 / std::max(sigma, 1e-300)) * delta;
   }
-#if VOUSSOIR_HAVE_WEIGHT_EDITING
   if (keep_topology) {
     // Eq. 15 from the scene at the start of the drag, so the QP never drifts.
     const auto start = std::chrono::steady_clock::now();
@@ -196,14 +179,12 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     }
     return;
   }
-#endif
   scene_.weights = desired;
   resolve();
 }
 
 void EditSession::end_weight_drag() {
   if (drag_vertex_ < 0) return;
-#if VOUSSOIR_HAVE_WEIGHT_EDITING
   if (solvers_->live && solvers_->live_version == version_ && !scene_.extra.contains("force_diagram") &&
       drag_base_scene_.extra.contains("force_diagram")) {
     // One full solve so the scene's derived fields (force diagram, segments,
@@ -215,7 +196,6 @@ void EditSession::end_weight_drag() {
     status_.solver = live_solver_name;
     status_.milliseconds = live_ms;
   }
-#endif
   const double max_dz = (scene_.vertices.col(2) - drag_base_heights_).cwiseAbs().maxCoeff();
   log_event({{"event", "weight_drag"},
              {"vertex", drag_vertex_},
@@ -273,7 +253,6 @@ void EditSession::replace_scene(Scene scene, const std::string& label) {
 }
 
 bool EditSession::solve_mesh_from_weights() {
-#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
   const auto start = std::chrono::steady_clock::now();
   MeshFromWeightsOptions options;
   if (all_triangles(scene_)) {
@@ -281,9 +260,7 @@ bool EditSession::solve_mesh_from_weights() {
     for (size_t f = 0; f < scene_.faces.size(); ++f)
       options.initial_triangles.row(f) << scene_.faces[f][0], scene_.faces[f][1], scene_.faces[f][2];
   }
-#if VOUSSOIR_HAVE_MFW_WORKSPACE
   options.workspace = &solvers_->workspace;
-#endif
   try {
     const MeshFromWeightsResult result = mesh_from_weights(scene_, options);
     status_.milliseconds = elapsed_ms(start);
@@ -304,9 +281,6 @@ bool EditSession::solve_mesh_from_weights() {
     status_.message = error.what();
   }
   return true;
-#else
-  return false;
-#endif
 }
 
 void EditSession::solve_fixed_triangulation() {

@@ -54,8 +54,6 @@ class EditSession {
   long version() const { return version_; }
   bool dirty() const { return dirty_; }
   const SolveStatus& status() const { return status_; }
-  static bool mesh_from_weights_available();
-  static bool keep_topology_available();  // core/processing/weight_editing.h (Eq. 15 QP)
   LiveSolver live_solver = LiveSolver::MeshFromWeights;
   // Weight drags solve the topology-preserving QP edit (Liu Eq. 15) instead:
   // an edit that cannot keep the triangulation is refused and says why.

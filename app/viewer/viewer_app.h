@@ -9,6 +9,7 @@
 #include "app/viewer/background_job.h"
 #include "app/viewer/edit_session.h"
 #include "app/viewer/frame_target.h"
+#include "app/viewer/pipeline_steps.h"
 #include "app/viewer/view_set.h"
 #include "app/viewer/viewer_window.h"
 
@@ -45,6 +46,7 @@ struct ViewerApp {
   int splitter_drag = -1;
 
   BackgroundJob job;
+  PipelineParameters parameters;        // the pipeline panel's fields
   std::string message;                  // status line
   std::chrono::steady_clock::time_point message_time;
   bool open_dialog = false, save_dialog = false, export_dialog = false;
@@ -69,6 +71,7 @@ struct ViewerApp {
   void fit_all();
   void draw_panels();                   // viewer_panels.cpp
   void run_job(const std::string& label, BackgroundJob::Work work);
+  void run_step(PipelineStep step);     // a pipeline step with `parameters` on the worker thread
 };
 
 }  // namespace voussoir::viewer

@@ -5,27 +5,11 @@
 #include <imgui_stdlib.h>
 
 #include <cstdio>
-#include <stdexcept>
 
 #include "app/viewer/viewer_app.h"
-#include "core/bestfit/scene_bestfit.h"
-#include "core/scene_equilibrium.h"
-#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
-#include "core/power/mesh_from_weights.h"
-#endif
-#if VOUSSOIR_HAVE_PROCESSING_SCENE
-#include "core/processing/processing_scene.h"
-#endif
 
 namespace voussoir::viewer {
 namespace {
-
-void unavailable(const char* label, const char* why) {
-  ImGui::BeginDisabled();
-  ImGui::Button(label, ImVec2(-1, 0));
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", why);
-}
 
 bool path_dialog(const char* id, const char* action, bool& open, std::string& path) {
   if (open) {
@@ -94,16 +78,17 @@ void ViewerApp::draw_panels() {
   if (ImGui::Button("Redo", ImVec2(-1, 0))) session.redo();
   ImGui::EndDisabled();
 
-  // Pipeline.
+  // Pipeline (app/viewer/pipeline_steps.h runs the steps).
   if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) {
+    PipelineParameters& p = parameters;
     ImGui::BeginDisabled(job.running());
-    static float uniform_q = 1.0f, load_density = 1.0f;
-    static bool use_uniform_q = false, use_load_density = false;
     if (ImGui::TreeNodeEx("Supports", ImGuiTreeNodeFlags_DefaultOpen)) {
       if (ImGui::RadioButton("Click vertices to toggle supports (3)", mode == EditMode::Supports)) mode = EditMode::Supports;
       ImGui::TreePop();
     }
     if (ImGui::TreeNodeEx("Equilibrium", ImGuiTreeNodeFlags_DefaultOpen)) {
+      static float uniform_q = 1.0f, load_density = 1.0f;
+      static bool use_uniform_q = false, use_load_density = false;
       ImGui::Checkbox("uniform q", &use_uniform_q);
       ImGui::SameLine();
       ImGui::SetNextItemWidth(90);
@@ -112,107 +97,55 @@ void ViewerApp::draw_panels() {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(90);
       ImGui::InputFloat("##rho", &load_density, 0, 0, "%.3g");
-      if (ImGui::Button("Solve equilibrium", ImVec2(-1, 0))) {
-        SceneEquilibriumOptions eq;
-        if (use_uniform_q) eq.uniform_force_density = uniform_q;
-        if (use_load_density) eq.load_density = load_density;
-        run_job("equilibrium", [eq](const Scene& input, BackgroundJob::State&) {
-          Scene out = input;
-          solve_scene_equilibrium(out, "viewer", eq);
-          return out;
-        });
-      }
+      p.uniform_force_density = use_uniform_q ? std::optional<double>(uniform_q) : std::nullopt;
+      p.load_density = use_load_density ? std::optional<double>(load_density) : std::nullopt;
+      if (ImGui::Button("Solve equilibrium", ImVec2(-1, 0))) run_step(PipelineStep::Equilibrium);
       ImGui::TreePop();
     }
     if (ImGui::TreeNodeEx("From weights", ImGuiTreeNodeFlags_DefaultOpen)) {
-#if VOUSSOIR_HAVE_MESH_FROM_WEIGHTS
       ImGui::BeginDisabled(!g.has_weights());
-      if (ImGui::Button("Mesh from weights (regular triangulation)", ImVec2(-1, 0))) {
-        run_job("from-weights", [](const Scene& input, BackgroundJob::State&) {
-          Scene out = input;
-          const MeshFromWeightsResult result = mesh_from_weights(out);
-          if (!result.success) throw std::runtime_error(result.message);
-          store_mesh_from_weights(result, out);
-          return out;
-        });
-      }
+      if (ImGui::Button("Mesh from weights (regular triangulation)", ImVec2(-1, 0))) run_step(PipelineStep::FromWeights);
       ImGui::EndDisabled();
-#else
-      unavailable("Mesh from weights", "core/power/mesh_from_weights is not in this build");
-#endif
       ImGui::TreePop();
     }
     if (ImGui::TreeNodeEx("Best-fit to a target (Panozzo Sec. 5)", ImGuiTreeNodeFlags_DefaultOpen)) {
-      static int method = 0, max_iterations = 0, measure = 0;
-      static float spacing = 0.0f;
       const bool has_target = scene.extra.contains("bestfit");
       if (!has_target)
         ImGui::TextWrapped("Open a best-fit input (a scene with a \"bestfit\" block: target, supports, loads; "
                            "examples/bestfit/*.json, docs/bestfit.md) to fit it.");
       ImGui::BeginDisabled(!has_target);
       const char* methods[] = {"L-BFGS + Gauss-Newton polish (default)", "Gauss-Newton", "gradient descent (paper)"};
+      const char* method_names[] = {"lbfgs", "gauss-newton", "gradient-descent"};
+      int method = p.bestfit_method == "gauss-newton" ? 1 : p.bestfit_method == "gradient-descent" ? 2 : 0;
       ImGui::SetNextItemWidth(-1);
-      ImGui::Combo("##method", &method, methods, 3);
+      if (ImGui::Combo("##method", &method, methods, 3)) p.bestfit_method = method_names[method];
       ImGui::SetNextItemWidth(120);
-      ImGui::InputInt("iterations (0: file)", &max_iterations);
+      ImGui::InputInt("iterations (0: file)", &p.bestfit_max_iterations);
+      float spacing = float(p.bestfit_spacing);
       ImGui::SetNextItemWidth(120);
-      ImGui::InputFloat("spacing (0: file)", &spacing, 0, 0, "%.3g");
-      ImGui::RadioButton("surface loads", &measure, 0);
+      if (ImGui::InputFloat("spacing (0: file)", &spacing, 0, 0, "%.3g")) p.bestfit_spacing = std::max(0.0f, spacing);
+      int measure = p.bestfit_measure == "plan" ? 1 : 0;
+      if (ImGui::RadioButton("surface loads", &measure, 0)) p.bestfit_measure = "surface";
       ImGui::SameLine();
-      ImGui::RadioButton("plan loads", &measure, 1);
-      if (ImGui::Button("Run best-fit", ImVec2(-1, 0))) {
-        SceneBestFitOverrides overrides;
-        const char* method_names[] = {"lbfgs", "gauss-newton", "gradient-descent"};
-        overrides.method = method_names[method];
-        if (max_iterations > 0) overrides.max_iterations = max_iterations;
-        if (spacing > 0) overrides.spacing = spacing;
-        overrides.measure = measure == 0 ? "surface" : "plan";
-        const std::string source = session.path().empty() ? "viewer" : session.path();
-        run_job("best-fit", [overrides, source](const Scene& input, BackgroundJob::State& state) {
-          Scene out = input;
-          SceneBestFitOverrides with_progress = overrides;
-          with_progress.progress = state.callback();
-          const BestFitResult result = solve_scene_bestfit(out, source, with_progress);
-          if (!result.success) throw std::runtime_error(result.message);
-          return out;
-        });
-      }
+      if (ImGui::RadioButton("plan loads", &measure, 1)) p.bestfit_measure = "plan";
+      if (ImGui::Button("Run best-fit", ImVec2(-1, 0))) run_step(PipelineStep::BestFit);
       ImGui::EndDisabled();
       ImGui::TreePop();
     }
-#if VOUSSOIR_HAVE_PROCESSING_SCENE
     if (ImGui::TreeNodeEx("Smoothing and remeshing (Liu Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
-      static int smoothing_iterations = 35;
-      ImGui::SetNextItemWidth(120);
-      ImGui::InputInt("iterations", &smoothing_iterations);
       ImGui::BeginDisabled(!g.has_weights() || g.num_faces() == 0);
-      if (ImGui::Button("CIMC smoothing (Sec. 4.2)", ImVec2(-1, 0))) {
-        const int iterations = std::max(1, smoothing_iterations);
-        run_job("smoothing", [iterations](const Scene& input, BackgroundJob::State& state) {
-          Scene out = input;
-          CimcSmoothingOptions smoothing;
-          smoothing.max_iterations = iterations;
-          smoothing.progress = state.callback();
-          smooth_scene(out, smoothing, false, "viewer");
-          return out;
-        });
-      }
-      if (ImGui::Button("Stress-potential remeshing (Sec. 4.3)", ImVec2(-1, 0))) {
-        run_job("remeshing", [](const Scene& input, BackgroundJob::State& state) {
-          Scene out = input;
-          StressPotentialRemeshingOptions remeshing;
-          remeshing.progress = state.callback();
-          remesh_scene(out, remeshing, "viewer");
-          return out;
-        });
-      }
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputInt("iterations", &p.smoothing_iterations);
+      if (ImGui::Button("CIMC smoothing (Sec. 4.2)", ImVec2(-1, 0))) run_step(PipelineStep::Smoothing);
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputInt("remeshing iterations", &p.remeshing_iterations);
+      ImGui::SetNextItemWidth(120);
+      ImGui::SliderInt("butterfly levels", &p.subdivision_levels, 1, 3);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Phi_0: the stress potential subdivided this many times (Sec. 4.3)");
+      if (ImGui::Button("Stress-potential remeshing (Sec. 4.3)", ImVec2(-1, 0))) run_step(PipelineStep::Remeshing);
       ImGui::EndDisabled();
       ImGui::TreePop();
     }
-#else
-    unavailable("CIMC smoothing (Liu Sec. 4.2)", "core/processing smoothing is not in this build");
-    unavailable("Remeshing (Liu Sec. 4.3)", "core/processing remeshing is not in this build");
-#endif
     ImGui::EndDisabled();
   }
 
@@ -250,18 +183,12 @@ void ViewerApp::draw_panels() {
       ImGui::SetTooltip("dw(p) = exp(-|p - p*|^2 / sigma) dw(p*); sigma = %.3g diag^2", sigma_fraction);
     int solver = session.live_solver == LiveSolver::MeshFromWeights ? 0 : 1;
     ImGui::SetNextItemWidth(-1);
-    const char* solvers[] = {EditSession::mesh_from_weights_available() ? "mesh_from_weights (may flip edges)"
-                                                                         : "mesh_from_weights (not in this build)",
-                             "fixed triangulation (fallback)"};
+    const char* solvers[] = {"regular triangulation (may flip edges)", "fixed triangulation (fallback)"};
     if (ImGui::Combo("##solver", &solver, solvers, 2))
       session.live_solver = solver == 0 ? LiveSolver::MeshFromWeights : LiveSolver::FixedTriangulation;
-    ImGui::BeginDisabled(!EditSession::keep_topology_available());
     ImGui::Checkbox("Keep topology (QP edit, Eq. 15)", &session.keep_topology);
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip(EditSession::keep_topology_available()
-                            ? "weight drags solve min sum (w - w_desired)^2 with every Hodge star > 0: no edge flips"
-                            : "needs core/processing/weight_editing.h, not in this build");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("weight drags solve min sum (w - w_desired)^2 with every Hodge star > 0: no edge flips");
   }
 
   // Display.
@@ -300,6 +227,24 @@ void ViewerApp::draw_panels() {
       ImGui::Text("max %.3g", histogram.max);
     }
     if (g.has_force_diagram()) ImGui::TextWrapped("force diagram: %s", g.force_diagram_source.c_str());
+    // Figures the last pipeline step wrote into the scene's report (best-fit:
+    // Panozzo Table 1's Err. and d_H; smoothing and remeshing: their residuals).
+    const char* figures[][2] = {{"hausdorff_normalized", "d_H / diagonal"},
+                                {"max_relative_residual", "report residual"},
+                                {"reciprocal_max_angle_deg", "reciprocal angle (deg)"},
+                                {"final_relative_residual", "CIMC residual"},
+                                {"mean_interior_force_density_before", "mean q before"},
+                                {"mean_interior_force_density_after", "mean q after"},
+                                {"iterations", "iterations"},
+                                {"seconds", "seconds"}};
+    const char* step_key = scene.report.contains("command") ? "command" : "solved";
+    if (scene.report.is_object() && scene.report.contains(step_key) && scene.report[step_key].is_string()) {
+      ImGui::Separator();
+      ImGui::Text("last step: %s", scene.report[step_key].get<std::string>().c_str());
+      for (const auto& [key, label] : figures)
+        if (scene.report.contains(key) && scene.report[key].is_number())
+          ImGui::Text("%-24s %.4g", label, scene.report[key].get<double>());
+    }
   }
 
   // Hover read-out.

@@ -119,6 +119,11 @@ void ViewerApp::run_job(const std::string& label, BackgroundJob::Work work) {
   job.start(label, session.scene(), std::move(work));
 }
 
+void ViewerApp::run_step(PipelineStep step) {
+  run_job(pipeline_step_label(step),
+          pipeline_step_work(step, parameters, session.path().empty() ? "viewer" : session.path()));
+}
+
 namespace {
 
 GLADapiproc load_glfw(const char* name) { return reinterpret_cast<GLADapiproc>(glfwGetProcAddress(name)); }
@@ -445,7 +450,7 @@ int run_viewer(const ViewerOptions& options) {
   }
   app.session.set_log(options.log_edits_path);
   if (options.fixed_triangulation) app.session.live_solver = LiveSolver::FixedTriangulation;
-  app.session.keep_topology = options.keep_topology && EditSession::keep_topology_available();
+  app.session.keep_topology = options.keep_topology;
   app.recovery_path = options.recovery_path.empty() ? default_recovery_path() : options.recovery_path;
   app.panes.resize(4);
   app.panes[0].kind = ViewKind::Surface3D;
@@ -456,7 +461,7 @@ int run_viewer(const ViewerOptions& options) {
   else app.open_dialog = true;
 
   const int gap = 4;
-  bool ready_written = false;
+  bool ready_written = false, step_started = false;
   double benchmark_solve_ms = 0, benchmark_frame_ms = 0;
   double benchmark_parts[4] = {0, 0, 0, 0};  // edit+solve, build+upload, draw views, UI+present
   int benchmark_vertex = -1;
@@ -487,6 +492,18 @@ int run_viewer(const ViewerOptions& options) {
     // On resize a 2D view keeps its scale and centre; the 3D view its orbit.
     for (int k = 0; k < num_panes; ++k) app.panes[k].viewport = viewports[k];
 
+    // The step asked for on the command line, and its scripted cancel.
+    if (!options.run_step.empty() && !step_started && app.frame_count >= 3) {
+      step_started = true;
+      const std::optional<PipelineStep> step = pipeline_step_named(options.run_step);
+      if (step) app.run_step(*step);
+    }
+    if (app.job.running() && options.cancel_step_after_seconds > 0 &&
+        app.job.seconds() > options.cancel_step_after_seconds && !app.job.cancelling())
+      app.job.cancel();
+    const double step_seconds = app.job.active() ? app.job.seconds() : 0.0;
+    if (options.exit_when_idle && step_started && !app.job.active()) app.quit = true;
+
     // Collect a finished background job.
     {
       bool success = false;
@@ -494,9 +511,11 @@ int run_viewer(const ViewerOptions& options) {
       std::string job_message;
       const std::string label = app.job.label();
       if (app.job.collect(success, result, job_message)) {
+        app.session.log_event({{"event", "step_finished"}, {"label", label}, {"success", success},
+                               {"message", job_message}, {"seconds", step_seconds}});
         if (success) {
           app.session.replace_scene(std::move(result), label);
-          app.panes[0].fitted = false;  // heights changed: refit the 3D view
+          for (ViewPane& pane : app.panes) pane.fitted = false;  // a step may move, add or remove everything
           app.say(label + " done");
         } else if (job_message == "cancelled") {
           app.say(label + " cancelled; the scene is unchanged");

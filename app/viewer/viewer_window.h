@@ -18,6 +18,9 @@ struct ViewerOptions {
   int benchmark_frames = 0;        // > 0: drag a power circle automatically, print frame times, quit
   bool fixed_triangulation = false;  // start with the fixed-triangulation live solver
   bool keep_topology = false;        // start with "keep topology" (QP edit) on
+  std::string run_step;              // a pipeline step started after loading (pipeline_steps.h names)
+  double cancel_step_after_seconds = 0;  // > 0: press Cancel on that step after this long (tests)
+  bool exit_when_idle = false;       // quit once the started step has finished (scripts)
   // When no window can be opened: write OUTDIR/views.png (voussoir render)
   // and OUTDIR/scene.glb (voussoir export), print their paths, return 0.
   std::string headless_fallback_dir;

@@ -1,0 +1,91 @@
+#include "app/viewer/pipeline_steps.h"
+
+#include <stdexcept>
+
+#include "core/bestfit/scene_bestfit.h"
+#include "core/power/mesh_from_weights.h"
+#include "core/processing/processing_scene.h"
+#include "core/scene_equilibrium.h"
+
+namespace voussoir::viewer {
+
+std::optional<PipelineStep> pipeline_step_named(const std::string& name) {
+  if (name == "equilibrium") return PipelineStep::Equilibrium;
+  if (name == "from-weights") return PipelineStep::FromWeights;
+  if (name == "bestfit") return PipelineStep::BestFit;
+  if (name == "smooth") return PipelineStep::Smoothing;
+  if (name == "remesh") return PipelineStep::Remeshing;
+  return std::nullopt;
+}
+
+std::string pipeline_step_label(PipelineStep step) {
+  switch (step) {
+    case PipelineStep::Equilibrium: return "equilibrium";
+    case PipelineStep::FromWeights: return "from-weights";
+    case PipelineStep::BestFit: return "best-fit";
+    case PipelineStep::Smoothing: return "smoothing";
+    case PipelineStep::Remeshing: return "remeshing";
+  }
+  return "step";
+}
+
+BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParameters& parameters,
+                                       const std::string& source) {
+  switch (step) {
+    case PipelineStep::Equilibrium:
+      return [parameters, source](const Scene& input, BackgroundJob::State&) {
+        SceneEquilibriumOptions options;
+        options.uniform_force_density = parameters.uniform_force_density;
+        options.load_density = parameters.load_density;
+        Scene out = input;
+        solve_scene_equilibrium(out, source, options);
+        return out;
+      };
+    case PipelineStep::FromWeights:
+      return [](const Scene& input, BackgroundJob::State&) {
+        Scene out = input;
+        const MeshFromWeightsResult result = mesh_from_weights(out);
+        if (!result.success) throw std::runtime_error(result.message);
+        store_mesh_from_weights(result, out);
+        return out;
+      };
+    case PipelineStep::BestFit:
+      return [parameters, source](const Scene& input, BackgroundJob::State& state) {
+        SceneBestFitOverrides overrides;
+        overrides.method = parameters.bestfit_method;
+        if (parameters.bestfit_max_iterations > 0) overrides.max_iterations = parameters.bestfit_max_iterations;
+        if (parameters.bestfit_spacing > 0) overrides.spacing = parameters.bestfit_spacing;
+        overrides.measure = parameters.bestfit_measure;
+        overrides.progress = state.callback();
+        Scene out = input;
+        const BestFitResult result = solve_scene_bestfit(out, source, overrides);
+        if (!result.success) throw std::runtime_error(result.message);
+        return out;
+      };
+    case PipelineStep::Smoothing:
+      return [parameters, source](const Scene& input, BackgroundJob::State& state) {
+        CimcSmoothingOptions options;
+        options.max_iterations = std::max(1, parameters.smoothing_iterations);
+        options.progress = state.callback();
+        Scene out = input;
+        const CimcSmoothingResult result = smooth_scene(out, options, false, source);
+        if (state.cancelled) throw std::runtime_error(cancelled_message());
+        (void)result;  // not converging is reported in the scene's report, as the CLI does
+        return out;
+      };
+    case PipelineStep::Remeshing:
+      return [parameters, source](const Scene& input, BackgroundJob::State& state) {
+        StressPotentialRemeshingOptions options;
+        options.max_iterations = std::max(1, parameters.remeshing_iterations);
+        options.subdivision_levels = parameters.subdivision_levels;
+        options.progress = state.callback();
+        Scene out = input;
+        remesh_scene(out, options, source);
+        if (state.cancelled) throw std::runtime_error(cancelled_message());
+        return out;
+      };
+  }
+  throw std::logic_error("unknown pipeline step");
+}
+
+}  // namespace voussoir::viewer

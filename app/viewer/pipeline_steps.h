@@ -1,0 +1,40 @@
+#pragma once
+// The pipeline steps the viewer runs on its worker thread (GL-free): each
+// takes the scene being edited and returns the new one, reporting progress
+// and honouring Cancel through the job's callback (core/progress.h). The
+// panel (viewer_panels.cpp) edits the parameters; `voussoir view --run-step`
+// starts one on load.
+
+#include <optional>
+#include <string>
+
+#include "app/viewer/background_job.h"
+
+namespace voussoir::viewer {
+
+enum class PipelineStep { Equilibrium, FromWeights, BestFit, Smoothing, Remeshing };
+
+struct PipelineParameters {
+  // Equilibrium (core/scene_equilibrium.h): unset keeps the scene's own.
+  std::optional<double> uniform_force_density, load_density;
+  // Best-fit (Panozzo Sec. 5; core/bestfit/scene_bestfit.h): 0 / empty keep the file's.
+  std::string bestfit_method = "lbfgs";  // "lbfgs", "gauss-newton", "gradient-descent"
+  int bestfit_max_iterations = 0;
+  double bestfit_spacing = 0;
+  std::string bestfit_measure = "surface";  // load area on the "surface" or in "plan"
+  // CIMC smoothing (Liu Sec. 4.2) and remeshing (Sec. 4.3).
+  int smoothing_iterations = 35;
+  int remeshing_iterations = 300;
+  int subdivision_levels = 2;
+};
+
+// "equilibrium", "from-weights", "bestfit", "smooth", "remesh".
+std::optional<PipelineStep> pipeline_step_named(const std::string& name);
+std::string pipeline_step_label(PipelineStep step);
+
+// The work of one step; `source` names the scene in error messages. The
+// work throws with the solver's message when the step fails.
+BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParameters& parameters,
+                                       const std::string& source);
+
+}  // namespace voussoir::viewer
