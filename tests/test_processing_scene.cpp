@@ -74,5 +74,21 @@ TEST(ProcessingCommands, SmoothRemeshEditAndRefusal) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ProcessingCommands, BadVertexNamesTheFileTheVertexAndTheRange) {
+  const std::string out = (std::filesystem::temp_directory_path() / "voussoir_bad_vertex.json").string();
+  std::filesystem::remove(out);
+  const test_support::CommandRun too_large =
+      test_support::run_voussoir("edit " + examples + "edit_grid.json -o " + out + " --vertex 99999 --change 0.1");
+  EXPECT_EQ(too_large.exit_code, 2) << too_large.output;
+  EXPECT_NE(too_large.output.find("edit_grid.json"), std::string::npos) << too_large.output;
+  EXPECT_NE(too_large.output.find("--vertex 99999"), std::string::npos) << too_large.output;
+  EXPECT_NE(too_large.output.find("fix: give a vertex index from 0 to"), std::string::npos) << too_large.output;
+  const test_support::CommandRun negative =
+      test_support::run_voussoir("edit " + examples + "edit_grid.json -o " + out + " --vertex -4 --change 0.1");
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("start at 0"), std::string::npos) << negative.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -89,10 +89,17 @@ void add_edit_command(CLI::App& app) {
       kind = "sharp feature (Fig. 11)";
       result = create_sharp_feature(scene, parse_points(args->feature, "--feature"), args->change, args->width, options);
     } else {
-      if (args->vertex < 0) throw InputError("voussoir edit", "", "say what to edit", "give --vertex, --feature or --segment-point");
+      if (args->vertex < 0 && args->vertex != -1)
+        throw InputError("command line", "--vertex " + std::to_string(args->vertex), "vertex indices start at 0",
+                         "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
+      if (args->vertex < 0) throw InputError("command line", "voussoir edit", "say what to edit", "give --vertex, --feature or --segment-point");
       if (scene.weights.size() != scene.num_vertices())
-        throw InputError(args->input, "weights", "editing needs one power weight per vertex", "");
-      if (args->vertex >= scene.num_vertices()) throw InputError("--vertex", std::to_string(args->vertex), "no such vertex", "");
+        throw InputError(args->input, "weights", "editing needs one power weight per vertex",
+                         "run `voussoir weights-from-reciprocal` or `voussoir fit-weights` first");
+      if (args->vertex >= scene.num_vertices())
+        throw InputError(args->input, "--vertex " + std::to_string(args->vertex),
+                         "the scene has " + std::to_string(scene.num_vertices()) + " vertices",
+                         "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
       Eigen::VectorXd change = Eigen::VectorXd::Zero(scene.num_vertices());
       if (args->sigma > 0) change = falloff_weight_change(scene.vertices, args->vertex, args->change, args->sigma);
       else change(args->vertex) = args->change;
