@@ -57,5 +57,84 @@ TEST(FormDiagramGrid, TriangulatedDomainWithHoles) {
   }
 }
 
+// Point refinement: every point becomes a vertex, the result still covers the
+// domain with CCW triangles (Euler count of a disk), and with rings the edges
+// at a point are near finest_ratio x spacing, longer away from it.
+TEST(FormDiagramGrid, PointRefinementPutsVerticesAtPointsAndGrades) {
+  PlanDomain domain;
+  domain.outer = {{-1.6, -1}, {1.6, -1}, {1.6, 1}, {-1.6, 1}};
+  const double spacing = 0.14;
+  for (double ratio : {1.0, 0.5, 0.3})
+    for (double radius : {2.0, 3.0}) {
+      DomainRefinement refinement;
+      refinement.points = {{-0.8, 0}, {0.8, 0.013}, {0.37, -0.61}};
+      refinement.finest_ratio = ratio;
+      refinement.radius = radius;
+      const FormDiagram d = triangulate_domain(domain, spacing, refinement);
+      double area = 0;
+      for (const auto& f : d.faces) {
+        EXPECT_GT(signed_area(d, f), 0);
+        area += signed_area(d, f);
+      }
+      EXPECT_NEAR(area, 3.2 * 2, 1e-9);
+      const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+      EXPECT_EQ(d.vertices.rows() - edges.rows() + static_cast<Eigen::Index>(d.faces.size()), 1);
+      ASSERT_EQ(d.boundary_loops.size(), 1u);
+      for (const Eigen::Vector2d& point : refinement.points) {
+        Eigen::Index nearest = 0;
+        const double distance = (d.vertices.rowwise() - point.transpose()).rowwise().norm().minCoeff(&nearest);
+        EXPECT_LT(distance, 1e-12) << "ratio " << ratio;
+        double at_point = 0;
+        int count = 0;
+        for (Eigen::Index e = 0; e < edges.rows(); ++e)
+          if (edges(e, 0) == nearest || edges(e, 1) == nearest) {
+            at_point += (d.vertices.row(edges(e, 0)) - d.vertices.row(edges(e, 1))).norm();
+            ++count;
+          }
+        ASSERT_GE(count, 3);
+        at_point /= count;
+        EXPECT_GT(at_point, 0.6 * std::min(ratio, 1.0) * spacing);
+        EXPECT_LT(at_point, 1.6 * std::min(ratio, 1.0) * spacing) << "ratio " << ratio << " radius " << radius;
+      }
+      for (Eigen::Index e = 0; e < edges.rows(); ++e)
+        EXPECT_LT((d.vertices.row(edges(e, 0)) - d.vertices.row(edges(e, 1))).norm(), 2.0 * spacing);
+    }
+}
+
+// Smoothing moves lattice vertices only: the boundary samples stay where they
+// were, the triangles still cover the domain CCW, and the count is unchanged.
+TEST(FormDiagramGrid, SmoothingKeepsBoundaryAndCoverage) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1.3, 40);
+  domain.holes.push_back({{0.2, -0.2}, {0.6, -0.2}, {0.6, 0.3}, {0.2, 0.3}});
+  for (int passes : {0, 1, 3}) {
+    DomainRefinement refinement;
+    refinement.smoothing_passes = passes;
+    refinement.points = {{-0.5, 0.1}};
+    const FormDiagram d = triangulate_domain(domain, 0.17, refinement);
+    double area = 0;
+    for (const auto& f : d.faces) {
+      EXPECT_GT(signed_area(d, f), 0);
+      area += signed_area(d, f);
+    }
+    EXPECT_NEAR(area, 40 * 1.69 * std::sin(2 * M_PI / 40) / 2 - 0.4 * 0.5, 1e-9);
+    ASSERT_EQ(d.boundary_loops.size(), 2u);
+    const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+    EXPECT_EQ(d.vertices.rows() - edges.rows() + static_cast<Eigen::Index>(d.faces.size()), 0);
+    // Boundary vertices lie on the domain's boundary; the rest inside it.
+    std::vector<bool> on_boundary(d.vertices.rows(), false);
+    for (const auto& loop : d.boundary_loops)
+      for (int v : loop) on_boundary[v] = true;
+    for (Eigen::Index v = 0; v < d.vertices.rows(); ++v) {
+      const Eigen::Vector2d p = d.vertices.row(v).transpose();
+      if (on_boundary[v])
+        EXPECT_LT(domain.boundary_distance(p), 1e-12);
+      else
+        EXPECT_TRUE(domain.contains(p) && domain.boundary_distance(p) > 0.25 * 0.17) << "passes " << passes;
+    }
+    EXPECT_LT((d.vertices.rowwise() - Eigen::RowVector2d(-0.5, 0.1)).rowwise().norm().minCoeff(), 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace voussoir

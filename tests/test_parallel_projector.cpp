@@ -59,5 +59,51 @@ TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
               (projector.densities_transpose_times(g).array() * move.array()).sum(), 1e-9 * move.norm() * g.norm());
 }
 
+// hold(e) (a rank-one downdate) spans the same subspace as a projector
+// factorised with e held, on several random active sets; holding an edge twice
+// changes nothing.
+TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 30);
+  const FormDiagram d = triangulate_domain(domain, 0.2);
+  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+  const int n = static_cast<int>(d.vertices.rows());
+  std::vector<bool> supported(n, false);
+  for (size_t k = 0; k < d.boundary_loops[0].size(); k += 2) supported[d.boundary_loops[0][k]] = true;
+  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  std::vector<int> form_edges;
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (topology.in_form[e]) form_edges.push_back(static_cast<int>(e));
+  std::mt19937 random(7);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<bool> initially(edges.rows(), false), finally(edges.rows(), false);
+    std::vector<int> later;
+    for (int e : form_edges) {
+      const int pick = static_cast<int>(random() % 12);
+      if (pick == 0) initially[e] = finally[e] = true;
+      if (pick == 1) later.push_back(e), finally[e] = true;
+    }
+    ParallelProjector updated(topology, d.vertices, edges, initially);
+    // A hold may be implied by the rows already there (then it adds nothing).
+    int added = 0;
+    for (int e : later) added += updated.hold(e);
+    EXPECT_EQ(updated.num_updates(), added);
+    EXPECT_GT(added, 0);
+    ASSERT_FALSE(later.empty());
+    EXPECT_FALSE(updated.hold(later.front()));  // already held: the subspace keeps it
+    const ParallelProjector rebuilt(topology, d.vertices, edges, finally);
+    Eigen::MatrixX2d field(topology.num_dual_vertices(), 2);
+    for (Eigen::Index i = 0; i < field.size(); ++i) field.data()[i] = normal(random);
+    const Eigen::MatrixX2d a = updated.project(field), b = rebuilt.project(field);
+    EXPECT_LT((a - b).norm(), 1e-8 * field.norm()) << "trial " << trial;
+    EXPECT_LT((updated.project(a) - a).norm(), 1e-8 * a.norm());
+    // Every held edge keeps its force density under a projected move.
+    const Eigen::VectorXd change = updated.densities_times(a);
+    for (Eigen::Index e = 0; e < edges.rows(); ++e)
+      if (finally[e]) EXPECT_NEAR(change(e), 0, 1e-8 * change.cwiseAbs().maxCoeff());
+  }
+}
+
 }  // namespace
 }  // namespace voussoir

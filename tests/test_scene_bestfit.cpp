@@ -9,6 +9,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
@@ -54,6 +61,30 @@ TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
   Scene bad = parse_scene(R"json({"vertices": [], "bestfit": {"target": {"formula": "x +"},
       "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"}}})json", "bad.json");
   EXPECT_THROW(solve_scene_bestfit(bad, "bad.json"), InputError);
+  // Bad form-diagram options are input errors too.
+  for (const char* domain_options : {R"("smoothing": -1)", R"("smoothing": 1.5)", R"("point_refinement": 0)",
+                                     R"("point_refinement_radius": -2)"}) {
+    Scene options = parse_scene(std::string(R"json({"vertices": [], "bestfit": {"target": {"formula": "0.3"},
+        "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.3, )json") + domain_options +
+                                    R"json(}, "supports": {"boundary": "all"}}})json",
+                                "options.json");
+    EXPECT_THROW(solve_scene_bestfit(options, "options.json"), InputError) << domain_options;
+  }
+}
+
+// A point support becomes a vertex of the generated form diagram exactly at
+// the point, and that vertex is supported.
+TEST(SceneBestFit, PointSupportIsAVertexAtThePoint) {
+  Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {"target": {"formula": "0.5*(1-x^2)*(1-y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "max_iterations": 40,
+      "supports": {"boundary": "all", "points": [[0.137, -0.211]], "tolerance": 1e-9}}})json", "pillar.json");
+  const BestFitResult result = solve_scene_bestfit(scene, "pillar.json");
+  ASSERT_TRUE(result.success) << result.message;
+  int at_point = -1;
+  for (Eigen::Index v = 0; v < scene.num_vertices(); ++v)
+    if (std::hypot(scene.vertices(v, 0) - 0.137, scene.vertices(v, 1) + 0.211) < 1e-12) at_point = static_cast<int>(v);
+  ASSERT_GE(at_point, 0);
+  EXPECT_TRUE(std::count(scene.supports.begin(), scene.supports.end(), at_point));
 }
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path.c_str()) << text; }
@@ -100,6 +131,115 @@ TEST(SceneBestFit, CommandExitCodesAndNoPartialOutput) {
   EXPECT_EQ(approximate.report["status"].get<std::string>().rfind("approximate: target cannot stand", 0), 0u);
   EXPECT_EQ(approximate.report["straight_open_edge_vertices"].get<int>(), 5);
   for (const auto& path : {input, output, unsupported, hanging, straight, straight_out}) std::filesystem::remove(path);
+}
+
+// A vault without mirror symmetry (so a flipped axis shows), below 0.5.
+double dome(double x, double y) { return 0.5 * (1 - x * x) * (1 - y * y) * (0.7 + 0.2 * y + 0.1 * x); }
+
+// A PLY height field (ascii, written here: a 16 x 16 grid over [-1, 1]^2, cells
+// split along (i, j)-(i+1, j+1)) is read through OpenMesh and fitted: the
+// target heights are the mesh's own piecewise-linear interpolation at every
+// final vertex (computed here independently), and the fit is self-supporting.
+TEST(SceneBestFit, PlyHeightFieldTargetLoadsAndFits) {
+  const int n = 16;
+  const double h = 2.0 / n;
+  const std::string ply = temporary("dome.ply");
+  {
+    std::ostringstream text;
+    text << "ply\nformat ascii 1.0\nelement vertex " << (n + 1) * (n + 1)
+         << "\nproperty float64 x\nproperty float64 y\nproperty float64 z\nelement face " << 2 * n * n
+         << "\nproperty list uchar int vertex_indices\nend_header\n";
+    text.precision(17);
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) text << -1 + i * h << " " << -1 + j * h << " " << dome(-1 + i * h, -1 + j * h) << "\n";
+    auto index = [&](int i, int j) { return j * (n + 1) + i; };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        text << "3 " << index(i, j) << " " << index(i + 1, j) << " " << index(i + 1, j + 1) << "\n";
+        text << "3 " << index(i, j) << " " << index(i + 1, j + 1) << " " << index(i, j + 1) << "\n";
+      }
+    write_text(ply, text.str());
+  }
+  auto interpolated = [&](double x, double y) {
+    const int i = std::clamp(static_cast<int>(std::floor((x + 1) / h)), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(std::floor((y + 1) / h)), 0, n - 1);
+    const double u = (x + 1) / h - i, v = (y + 1) / h - j;
+    const double x0 = -1 + i * h, y0 = -1 + j * h;
+    const double f00 = dome(x0, y0), f10 = dome(x0 + h, y0), f11 = dome(x0 + h, y0 + h), f01 = dome(x0, y0 + h);
+    return u >= v ? f00 + u * (f10 - f00) + v * (f11 - f10) : f00 + u * (f11 - f01) + v * (f01 - f00);
+  };
+  const std::string json = std::string(R"json({"vertices": [], "bestfit": {"target": {"mesh": ")json") + ply +
+                           R"json("}, "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.23},
+      "supports": {"boundary": "all"}, "max_iterations": 80}})json";
+  Scene scene = parse_scene(json, temporary("ply_scene.json"));
+  const BestFitResult result = solve_scene_bestfit(scene, temporary("ply_scene.json"));
+  std::filesystem::remove(ply);
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_EQ(scene.report["target"].get<std::string>().rfind("mesh ", 0), 0u);
+  const auto& targets = scene.extra["target_heights"];
+  ASSERT_EQ(targets.size(), static_cast<size_t>(scene.num_vertices()));
+  // OpenMesh's PLY reader stores points in single precision (float64
+  // properties included): agreement to float round-off, not 1e-12.
+  for (Eigen::Index v = 0; v < scene.num_vertices(); ++v)
+    EXPECT_NEAR(targets[v].get<double>(), interpolated(scene.vertices(v, 0), scene.vertices(v, 1)), 1e-6) << v;
+  EXPECT_LT(result.max_relative_residual, 1e-9);
+  EXPECT_LT(result.reciprocal_max_angle_deg, 0.01);
+  // The scale fit alone brings the surface within a few percent of a dome; the
+  // descent only lowers f.
+  EXPECT_LE(result.final_energy, result.initial_energy * (1 + 1e-9));
+  EXPECT_LT(result.hausdorff_normalized, 0.05);
+}
+
+// A grayscale PNG heightmap (written here with stb) through the command line:
+// exit 0, the documented pixel convention (pixel (0, 0) at the top-left of
+// `extent`, bilinear between pixel centres, constant beyond them,
+// H = offset + scale gray / 255) at every final vertex, and exit 2 with no
+// output for a missing image.
+TEST(SceneBestFit, PngHeightmapTargetThroughTheCommand) {
+  const int width = 24, height = 20;
+  const double x0 = -1, y0 = -1, x1 = 1, y1 = 1, scale = 0.6, offset = 0.1;
+  std::vector<unsigned char> gray(static_cast<size_t>(width * height));
+  for (int r = 0; r < height; ++r)
+    for (int c = 0; c < width; ++c) {
+      const double x = x0 + (c + 0.5) * (x1 - x0) / width, y = y1 - (r + 0.5) * (y1 - y0) / height;
+      gray[static_cast<size_t>(r * width + c)] = static_cast<unsigned char>(std::lround(255 * 2 * dome(x, y)));
+    }
+  const std::string png = temporary("dome.png"), input = temporary("png_scene.json"), output = temporary("png_out.json");
+  ASSERT_TRUE(stbi_write_png(png.c_str(), width, height, 1, gray.data(), width));
+  auto expected = [&](double x, double y) {
+    const double column = std::clamp((x - x0) / (x1 - x0) * width - 0.5, 0.0, width - 1.0);
+    const double row = std::clamp((y1 - y) / (y1 - y0) * height - 0.5, 0.0, height - 1.0);
+    const int c = std::min(static_cast<int>(column), width - 2), r = std::min(static_cast<int>(row), height - 2);
+    const double s = column - c, t = row - r;
+    auto at = [&](int rr, int cc) { return gray[static_cast<size_t>(rr * width + cc)] / 255.0; };
+    const double value = (1 - t) * ((1 - s) * at(r, c) + s * at(r, c + 1)) + t * ((1 - s) * at(r + 1, c) + s * at(r + 1, c + 1));
+    return offset + scale * value;
+  };
+  std::ostringstream json;
+  json << R"json({"vertices": [], "bestfit": {"target": {"image": ")json" << png
+       << R"json(", "extent": [-1, -1, 1, 1], "height_scale": 0.6, "height_offset": 0.1},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.25}, "supports": {"boundary": "all"},
+      "max_iterations": 60}})json";
+  write_text(input, json.str());
+  std::filesystem::remove(output);
+  const auto run_result = test_support::run_voussoir("bestfit " + input + " -o " + output);
+  ASSERT_EQ(run_result.exit_code, 0) << run_result.output;
+  const Scene written = read_scene(output);
+  EXPECT_EQ(written.report["target"].get<std::string>().rfind("image ", 0), 0u);
+  const auto& targets = written.extra.at("target_heights");
+  ASSERT_EQ(targets.size(), static_cast<size_t>(written.num_vertices()));
+  for (Eigen::Index v = 0; v < written.num_vertices(); ++v)
+    EXPECT_NEAR(targets[v].get<double>(), expected(written.vertices(v, 0), written.vertices(v, 1)), 1e-9) << v;
+  EXPECT_LT(written.report["max_relative_residual"].get<double>(), 1e-9);
+  EXPECT_LT(written.report["reciprocal_max_angle_deg"].get<double>(), 0.01);
+  EXPECT_LT(written.report["hausdorff_normalized"].get<double>(), 0.05);
+
+  // A missing image is bad input: exit 2 and nothing written.
+  std::filesystem::remove(png);
+  std::filesystem::remove(output);
+  EXPECT_EQ(run(input + " -o " + output), 2);
+  EXPECT_FALSE(std::filesystem::exists(output));
+  std::filesystem::remove(input);
 }
 
 }  // namespace

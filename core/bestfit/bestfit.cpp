@@ -1,5 +1,6 @@
 #include "core/bestfit/bestfit.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -163,23 +164,66 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     Eigen::VectorXd exact = reciprocal_force_densities(topology, plan, dual, edges);
     double energy = result.initial_energy;
     int releases = 0;
-    // A new active set changes the subspace: rebuild the projector and drop
-    // the L-BFGS pairs (keeping them, projected, was tried: more active-set
-    // changes and a worse fit on the stairs and Jeronimos).
+    // A released edge changes the subspace: rebuild the projector and drop
+    // the L-BFGS pairs.
+    bool step_pending = false;  // s_history.back() still waits for its y
     auto restart = [&] {
       projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
       ++result.active_set_changes;
       s_history.clear(), y_history.clear();
       previous_gradient.resize(0, 2);
+      step_pending = false;
     };
-    // Frees held edges whose force would lower f; false when there is none.
+    // Holds edge e at zero force: a rank-one downdate of the projector (no
+    // refactorisation), a rebuild after max_projector_updates of them. The
+    // L-BFGS pairs are dropped either way (keeping them, projected into the
+    // smaller subspace, was tried: a worse fit for the same time on the stairs).
+    auto hold_edge = [&](int e) {
+      held[e] = true;
+      if (projector->num_updates() >= options.max_projector_updates) {
+        restart();
+        return;
+      }
+      projector->hold(e);
+      ++result.active_set_changes;
+      s_history.clear(), y_history.clear();
+      previous_gradient.resize(0, 2);
+      step_pending = false;
+    };
+    // Frees the held edge whose force would lower f most; false when there
+    // is none. The test is the sign of the edge's Lagrange multiplier in the
+    // parallel subspace (Pi_0 g = sum_e lambda_e Pi_0 c_e by least squares,
+    // c_e the gradient of w_e over V*, Pi_0 the projector without held edges),
+    // not of its own partial derivative: inside the subspace w_e moves with
+    // other edges, and freeing every edge with a negative partial derivative
+    // freed many that the next direction drove straight back to zero (one
+    // wasted iteration each; Stairs (t) spent ~1000 of them).
+    std::unique_ptr<ParallelProjector> parallel_only;
     auto release = [&](const Eigen::VectorXd& density_gradient) {
       if (releases >= 20) return false;
-      bool any = false;
+      std::vector<int> held_edges;
       for (Eigen::Index e = 0; e < exact.size(); ++e)
-        if (held[e] && density_gradient(e) < 0) held[e] = false, any = true;
-      if (any) ++releases, restart();
-      return any;
+        if (held[e]) held_edges.push_back(static_cast<int>(e));
+      if (held_edges.empty()) return false;
+      if (!parallel_only) parallel_only = std::make_unique<ParallelProjector>(topology, plan, edges);
+      const Eigen::Index size = 2 * dual.rows();
+      Eigen::MatrixXd columns(size, static_cast<Eigen::Index>(held_edges.size()));
+      for (size_t k = 0; k < held_edges.size(); ++k) {
+        Eigen::VectorXd unit = Eigen::VectorXd::Zero(exact.size());
+        unit(held_edges[k]) = 1;
+        const Eigen::MatrixX2d column = parallel_only->project(parallel_only->densities_transpose_times(unit), 1);
+        columns.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
+      }
+      const Eigen::MatrixX2d projected =
+          parallel_only->project(parallel_only->densities_transpose_times(density_gradient), 1);
+      const Eigen::VectorXd multipliers =
+          columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
+      Eigen::Index most = 0;
+      if (!(multipliers.minCoeff(&most) < -1e-8 * multipliers.cwiseAbs().maxCoeff())) return false;
+      held[held_edges[static_cast<size_t>(most)]] = false;
+      ++releases;
+      restart();
+      return true;
     };
     bool factorised_at_state = false;  // the objective holds the factorisation of `exact`
     // Gauss-Newton polish: after the L-BFGS steps (budget spent, or stalled) a
@@ -204,6 +248,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       releases = 0;
       s_history.clear(), y_history.clear();
       previous_gradient.resize(0, 2);
+      step_pending = false;
       return true;
     };
     for (int iteration = 0;; ++iteration) {
@@ -221,7 +266,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       if (!(energy > options.absolute_tolerance * result.initial_energy)) break;  // fitted to round-off
       const Eigen::VectorXd density_gradient = objective.gradient(targets);
       const Eigen::MatrixX2d gradient = projector->project(projector->densities_transpose_times(density_gradient));
-      if (previous_gradient.size() && !s_history.empty()) {
+      if (step_pending && previous_gradient.size()) {
         const Eigen::MatrixX2d y = gradient - previous_gradient;
         const double sy = (s_history.back().array() * y.array()).sum();
         if (sy > 1e-12 * s_history.back().norm() * y.norm()) {
@@ -230,7 +275,10 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
           s_history.pop_back();
         }
         if (s_history.size() > 10) s_history.pop_front(), y_history.pop_front();
+      } else if (step_pending) {
+        s_history.pop_back();
       }
+      step_pending = false;
       previous_gradient = gradient;
       Eigen::MatrixX2d direction;
       if (use_gauss_newton) {
@@ -308,8 +356,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       if (!accepted) {
         factorised_at_state = false;  // the last trial's factorisation is in the objective
         if (at_bound && blocking >= 0 && largest_step <= 0) {  // already at zero force: hold it
-          held[blocking] = true;
-          restart();
+          hold_edge(blocking);
           continue;
         }
         if (release(density_gradient) || start_polish(iteration)) continue;
@@ -319,6 +366,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       dual += trial_step * direction;
       if (result.iterations % 16 == 0) dual = projector->project(dual);  // removes accumulated round-off
       s_history.push_back(trial_step * direction);
+      step_pending = true;
       exact = reciprocal_force_densities(topology, plan, dual, edges);
       heights = objective.heights();
       ++result.iterations;
@@ -330,8 +378,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
         break;
       }
       if (at_bound && blocking >= 0) {
-        held[blocking] = true;
-        restart();
+        hold_edge(blocking);
         continue;
       }
       if (decrease < options.relative_tolerance * energy && !release(density_gradient) && !start_polish(iteration))
@@ -441,7 +488,12 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   }
   if (!(load_change <= 1e-9)) {
     std::ostringstream message;
-    message << "the loads do not settle on the surface they produce (relative change " << load_change << " after "
+    message << "the loads do not settle on the surface they produce (relative change ";
+    if (std::isfinite(load_change))
+      message << load_change;
+    else
+      message << "not finite: the heights diverged";
+    message << " after "
             << round << " rounds): with these supports the surface grows too steep for its own weight";
     return fail(message.str());
   }

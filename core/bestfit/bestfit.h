@@ -13,7 +13,10 @@
 //        (parallel_projector.h), so every iterate is exactly reciprocal; the
 //        direction is a truncated-CG Gauss-Newton step (J v and J^T u cost one
 //        solve each with the kept factorisation) or an L-BFGS direction on the
-//        projected gradient; steps keep every w >= 0 (active set). The
+//        projected gradient; steps keep every w >= 0 (active set: an edge
+//        reaching zero force is held by a rank-one downdate of the projector,
+//        released when its Lagrange multiplier in the subspace is negative,
+//        one edge at a time). The
 //        default L-BFGS ends with a short Gauss-Newton polish (at most
 //        gauss_newton_polish passes, stopped when a step gains < 0.1% of f).
 //      - GradientDescent (the paper's): w <- w - lambda grad f (Eq. 20), then
@@ -67,6 +70,10 @@ struct BestFitOptions {
   // the stairs closer but cost ~2x (docs/performance.md).
   int polish_cycles = 1;
   int lbfgs_steps_between_polishes = 100;
+  // Active set of w >= 0: an edge reaching zero force is held by a rank-one
+  // downdate of the parallel projector; after this many downdates it is
+  // refactorised (0: refactorise at every change).
+  int max_projector_updates = 32;
   double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of f after the scale fit
   double final_tolerance_deg = 1e-4;  // least-squares diagrams in the last pass

@@ -175,7 +175,7 @@ FormDiagram rectangle_grid(double x0, double y0, double x1, double y1, int nx, i
   return diagram;
 }
 
-FormDiagram triangulate_domain(const PlanDomain& domain, double spacing) {
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement) {
   if (domain.outer.size() < 3 || !(spacing > 0))
     throw InputError("bestfit.domain", "", "needs a polygon of at least 3 corners and a spacing > 0",
                      "give \"outer\": [[x, y], ...] and \"spacing\" > 0");
@@ -189,25 +189,87 @@ FormDiagram triangulate_domain(const PlanDomain& domain, double spacing) {
   };
   sample_loop(domain.outer);
   for (const auto& hole : domain.holes) sample_loop(hole);
+  // A tiny deterministic jitter breaks the cocircular quadruples of the
+  // lattice and of the rings.
+  auto jitter = [&](double x, double y) {
+    return Eigen::Vector2d(x + 1e-7 * spacing * std::sin(12.9898 * x + 78.233 * y),
+                           y + 1e-7 * spacing * std::cos(39.3468 * x + 11.135 * y));
+  };
+  // Graded rings around the refinement points; the lattice keeps clear of
+  // each point's last ring by clearance[k].
+  std::vector<Eigen::Vector2d> centres;
+  std::vector<double> clearance;
+  const size_t first_refined = points.size();
+  {
+    const bool graded = refinement.finest_ratio > 0 && refinement.finest_ratio < 1 && refinement.radius > 0;
+    const double finest = graded ? refinement.finest_ratio * spacing : spacing;
+    const double outer = graded ? refinement.radius * spacing : 0;
+    auto free_of_refined = [&](const Eigen::Vector2d& p, double distance) {
+      for (size_t k = first_refined; k < points.size(); ++k)
+        if ((points[k] - p).norm() < distance) return false;
+      return true;
+    };
+    for (const Eigen::Vector2d& centre : refinement.points) {
+      if (!domain.contains(centre) || !free_of_refined(centre, 0.5 * finest)) continue;
+      points.push_back(centre);
+      double radius = finest, last = 0;
+      for (int ring = 0; graded && radius < outer + 1e-9 * spacing; ++ring) {
+        const double local = finest + (spacing - finest) * radius / outer;
+        const int count = std::max(6, static_cast<int>(std::lround(2 * M_PI * radius / local)));
+        for (int j = 0; j < count; ++j) {
+          const double angle = 2 * M_PI * (j + 0.5 * (ring % 2)) / count;
+          const Eigen::Vector2d p = jitter(centre.x() + radius * std::cos(angle), centre.y() + radius * std::sin(angle));
+          if (domain.contains(p) && domain.boundary_distance(p) > 0.6 * local && free_of_refined(p, 0.5 * local))
+            points.push_back(p);
+        }
+        last = radius;
+        radius += finest + (spacing - finest) * (radius + 0.5 * local) / outer;
+      }
+      centres.push_back(centre);
+      clearance.push_back(last + 0.7 * spacing);
+    }
+  }
+  const size_t first_lattice = points.size();
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   for (const auto& p : domain.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const double row_height = spacing * std::sqrt(3.0) / 2;
   int row = 0;
   for (double y = lo.y() + row_height / 2; y < hi.y(); y += row_height, ++row)
     for (double x = lo.x() + (row % 2 ? spacing / 2 : 0); x < hi.x(); x += spacing) {
-      // A tiny deterministic jitter breaks the lattice's cocircular quadruples.
-      const Eigen::Vector2d p(x + 1e-7 * spacing * std::sin(12.9898 * x + 78.233 * y),
-                              y + 1e-7 * spacing * std::cos(39.3468 * x + 11.135 * y));
-      if (domain.contains(p) && domain.boundary_distance(p) > 0.6 * spacing) points.push_back(p);
+      const Eigen::Vector2d p = jitter(x, y);
+      bool refined = false;
+      for (size_t k = 0; k < centres.size() && !refined; ++k) refined = (p - centres[k]).norm() < clearance[k];
+      if (!refined && domain.contains(p) && domain.boundary_distance(p) > 0.6 * spacing) points.push_back(p);
     }
-  const auto triangles = delaunay(points);
+  auto triangulate_points = [&] {
+    std::vector<std::array<int, 3>> inside;
+    for (const auto& t : delaunay(points)) {
+      const Eigen::Vector2d centroid = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
+      if (domain.contains(centroid)) inside.push_back(t);
+    }
+    return inside;
+  };
+  std::vector<std::array<int, 3>> kept = triangulate_points();
+  // Laplacian smoothing of the lattice vertices (boundary samples, refinement
+  // points and their rings stay), then Delaunay again: evens out the slivers
+  // where the lattice meets the boundary samples.
+  for (int pass = 0; pass < refinement.smoothing_passes; ++pass) {
+    std::vector<Eigen::Vector2d> sum(points.size(), Eigen::Vector2d::Zero());
+    std::vector<int> neighbours(points.size(), 0);
+    for (const auto& t : kept)
+      for (int k = 0; k < 3; ++k) {
+        sum[t[k]] += points[t[(k + 1) % 3]] + points[t[(k + 2) % 3]];
+        neighbours[t[k]] += 2;  // each neighbour is seen from its two triangles
+      }
+    for (size_t v = first_lattice; v < points.size(); ++v) {
+      if (neighbours[v] == 0) continue;
+      const Eigen::Vector2d moved = sum[v] / neighbours[v];
+      if (domain.contains(moved) && domain.boundary_distance(moved) > 0.3 * spacing) points[v] = moved;
+    }
+    kept = triangulate_points();
+  }
   FormDiagram diagram;
   std::vector<int> new_index(points.size(), -1);
-  std::vector<std::array<int, 3>> kept;
-  for (const auto& t : triangles) {
-    const Eigen::Vector2d centroid = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
-    if (domain.contains(centroid)) kept.push_back(t);
-  }
   int count = 0;
   for (const auto& t : kept)
     for (int v : t)

@@ -7,7 +7,10 @@
 //   - triangulate_domain: a triangular lattice of the requested spacing kept
 //     0.6 spacing away from the boundary, plus boundary samples at the same
 //     spacing, Delaunay-triangulated (Bowyer-Watson), with the triangles
-//     whose centroid lies outside the domain (or in a hole) removed.
+//     whose centroid lies outside the domain (or in a hole) removed; with a
+//     DomainRefinement, vertices at given points (point supports) and graded
+//     rings around them; one Laplacian smoothing pass of the lattice vertices
+//     (then Delaunay again) by default.
 // Both return CCW triangles and the boundary loops of the result.
 
 #include <Eigen/Core>
@@ -31,9 +34,27 @@ struct FormDiagram {
 
 FormDiagram rectangle_grid(double x0, double y0, double x1, double y1, int nx, int ny);
 
+// Form-diagram vertices at given points (point supports: pillars), with the
+// lattice locally refined around them. Each point becomes a vertex (the
+// lattice points within 0.7 spacing of it are dropped), so a pillar stands
+// where it was asked for instead of at the nearest lattice vertex, up to
+// half a spacing away. With finest_ratio < 1 the lattice around it is
+// replaced by concentric rings whose spacing grows linearly from
+// finest_ratio x spacing at the point to spacing at radius x spacing, so the
+// form diagram follows the radial force flow into the pillar.
+struct DomainRefinement {
+  std::vector<Eigen::Vector2d> points;
+  double finest_ratio = 1;    // edge length next to a point / spacing; >= 1: the point alone, no rings
+  double radius = 2;          // in spacings: where the grading reaches spacing
+  // Laplacian smoothing passes over the lattice vertices (each followed by a
+  // new Delaunay triangulation; boundary samples, points and rings stay);
+  // 0: the lattice as it is.
+  int smoothing_passes = 1;
+};
+
 // spacing > 0: target edge length. Throws InputError when the domain is
 // degenerate or the result would have no triangle.
-FormDiagram triangulate_domain(const PlanDomain& domain, double spacing);
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement = {});
 
 // Boundary loops of a triangle mesh (edges used by exactly one face), each
 // oriented like its faces; the longest (in plan) first.

@@ -16,6 +16,8 @@ struct ParallelProjector::Impl {
   std::vector<Eigen::Vector2d> row_vector;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factorisation;
   bool empty = true;
+  std::vector<int> dual_of_form_edge;          // #E: index into form_* (-1 off Gamma)
+  std::vector<Eigen::MatrixX2d> downdates;     // orthonormal u of hold()
 
   Eigen::VectorXd apply(const Eigen::MatrixX2d& field) const {  // P g
     Eigen::VectorXd result(static_cast<Eigen::Index>(tail.size()));
@@ -40,10 +42,12 @@ ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const
   Impl& s = *impl_;
   s.num_dual = topology.num_dual_vertices();
   s.num_edges = static_cast<int>(edges.rows());
+  s.dual_of_form_edge.assign(static_cast<size_t>(edges.rows()), -1);
   for (Eigen::Index e = 0; e < edges.rows(); ++e) {
     if (!topology.in_form[e]) continue;
     const Eigen::Vector2d form = (plan.row(edges(e, 1)) - plan.row(edges(e, 0))).transpose();
     const int t = topology.dual_edges(e, 0), h = topology.dual_edges(e, 1);
+    s.dual_of_form_edge[e] = static_cast<int>(s.form_edges.size());
     s.form_edges.push_back(static_cast<int>(e));
     s.form_tail.push_back(t);
     s.form_head.push_back(h);
@@ -79,15 +83,37 @@ ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const
 
 ParallelProjector::~ParallelProjector() = default;
 
-Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field) const {
+Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int refinement_passes) const {
   const Impl& s = *impl_;
-  if (s.empty) return field;
-  const Eigen::VectorXd multipliers = s.factorisation.solve(s.apply(field));
-  Eigen::MatrixX2d result = field - s.apply_transpose(multipliers);
-  // Refinement steps against the regularisation.
-  for (int pass = 0; pass < 2; ++pass) result -= s.apply_transpose(s.factorisation.solve(s.apply(result)));
+  Eigen::MatrixX2d result = field;
+  if (!s.empty) {
+    result -= s.apply_transpose(s.factorisation.solve(s.apply(field)));
+    // Refinement steps against the regularisation.
+    for (int pass = 0; pass < refinement_passes; ++pass)
+      result -= s.apply_transpose(s.factorisation.solve(s.apply(result)));
+  }
+  // Rank-one downdates of hold(), in order (modified Gram-Schmidt).
+  for (const Eigen::MatrixX2d& u : s.downdates) result -= (u.array() * result.array()).sum() * u;
   return result;
 }
+
+bool ParallelProjector::hold(int edge) {
+  Impl& s = *impl_;
+  if (edge < 0 || edge >= static_cast<int>(s.dual_of_form_edge.size()) || s.dual_of_form_edge[edge] < 0) return false;
+  const int k = s.dual_of_form_edge[edge];
+  const Eigen::Vector2d along = s.scaled_edge[k] / s.scaled_edge[k].norm();  // e_e / |e_e|
+  Eigen::MatrixX2d row = Eigen::MatrixX2d::Zero(s.num_dual, 2);
+  row.row(s.form_head[k]) += along.transpose();
+  row.row(s.form_tail[k]) -= along.transpose();
+  Eigen::MatrixX2d u = project(row);
+  u = project(u);  // once more: u must lie in the subspace to round-off
+  const double length = u.norm();
+  if (!(length > 1e-9 * row.norm())) return false;  // already implied by the other rows
+  s.downdates.push_back(u / length);
+  return true;
+}
+
+int ParallelProjector::num_updates() const { return static_cast<int>(impl_->downdates.size()); }
 
 Eigen::MatrixX2d ParallelProjector::densities_transpose_times(const Eigen::VectorXd& density_gradient) const {
   const Impl& s = *impl_;

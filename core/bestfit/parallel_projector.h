@@ -11,6 +11,10 @@
 //     Pi g = g - P^T (P P^T + eps I)^{-1} P g       (P P^T factorised once).
 // Edges flagged in `held_densities` also keep their force density (rows
 // e_e . (dV*_head - dV*_tail) = 0 join P): the active set of the bound w >= 0.
+// hold(e) adds one such row later without refactorising: with Pi the current
+// projector and p the new row (as a field), null(P) and null(p) intersect in
+// the range of Pi - u u^T, u = Pi p / |Pi p| (rank-one downdate; the u are
+// kept orthonormal and applied after the factorised projection).
 // Vectors over V* are stored as #D by 2 matrices.
 
 #include <Eigen/Core>
@@ -27,8 +31,14 @@ class ParallelProjector {
                     const std::vector<bool>& held_densities = {});
   ~ParallelProjector();
 
-  // Pi g for a #D by 2 field.
-  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field) const;
+  // Pi g for a #D by 2 field. refinement_passes: extra passes against the
+  // regularisation of P P^T (2 reach round-off; 0 suffices for directions).
+  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field, int refinement_passes = 2) const;
+  // Edge e (in Gamma) also keeps its force density from now on: a rank-one
+  // downdate of the projector. Returns false when the subspace already kept it.
+  bool hold(int edge);
+  // Rank-one downdates applied since the factorisation.
+  int num_updates() const;
   // B^T g_w: the gradient over V* of a function of w, from its #E gradient over w.
   Eigen::MatrixX2d densities_transpose_times(const Eigen::VectorXd& density_gradient) const;
   // B dV*: the change of w for a change of V* (0 off Gamma).

@@ -122,7 +122,28 @@ FormDiagram read_domain(const json& block, const Reader& in, std::optional<doubl
                 " form-diagram vertices (at most " + std::to_string(static_cast<int>(kMaxGeneratedVertices)) +
                 " are supported)",
             "use a larger spacing, or give the form diagram in the file");
-  return triangulate_domain(plan_domain, spacing);
+  // A vertex at every point support (pillar), graded rings around it when
+  // point_refinement < 1, and the smoothing passes (form_diagram_grid.h).
+  DomainRefinement refinement;
+  if (domain.contains("point_refinement"))
+    refinement.finest_ratio = in.number(domain["point_refinement"], "bestfit.domain.point_refinement");
+  if (!(refinement.finest_ratio > 0))
+    in.fail("bestfit.domain.point_refinement", "must be > 0", "give the edge length at a pillar over the spacing (1: none)");
+  if (domain.contains("point_refinement_radius"))
+    refinement.radius = in.number(domain["point_refinement_radius"], "bestfit.domain.point_refinement_radius");
+  if (!(refinement.radius > 0))
+    in.fail("bestfit.domain.point_refinement_radius", "must be > 0", "give the graded radius in spacings");
+  if (domain.contains("smoothing")) {
+    const double passes = in.number(domain["smoothing"], "bestfit.domain.smoothing");
+    if (!(passes >= 0 && passes <= 100 && passes == std::floor(passes)))
+      in.fail("bestfit.domain.smoothing", "must be a whole number of passes from 0 to 100", "give e.g. 1 (0: none)");
+    refinement.smoothing_passes = static_cast<int>(passes);
+  }
+  if (block.contains("supports") && block["supports"].is_object() && block["supports"].contains("points"))
+    for (size_t k = 0; k < block["supports"]["points"].size(); ++k)
+      refinement.points.push_back(
+          in.point(block["supports"]["points"][k], "bestfit.supports.points[" + std::to_string(k) + "]"));
+  return triangulate_domain(plan_domain, spacing, refinement);
 }
 
 SupportSelection read_supports(const json& block, const Reader& in) {
