@@ -22,5 +22,6 @@ inline bool report_progress(const ProgressCallback& progress, double fraction, c
 
 // What a cancelled solver says (tests and the viewer recognise it).
 inline const char* cancelled_message() { return "cancelled by the user"; }
+inline bool is_cancelled_message(const std::string& message) { return message.rfind(cancelled_message(), 0) == 0; }
 
 }  // namespace voussoir

@@ -1,6 +1,7 @@
 // CIMC smoothing (Liu et al. 2013 Sec. 4.2, Eq. 6-8): the area Jacobian that
 // gives Eq. 8's derivative matches finite differences of Eq. 7; the residual
-// falls below tolerance on random meshes and scales; keep_topology keeps the
+// falls below tolerance on random meshes and scales (full Newton; Eq. 8 as a
+// sequential sweep, in fewer iterations than simultaneously); keep_topology keeps the
 // triangulation; boundary weights never move; weight averaging keeps a large
 // CIMC residual.
 
@@ -120,6 +121,39 @@ TEST(CimcSmoothing, Eq8DiagonalReducesResidual) {
   EXPECT_LT(result.final_relative_residual, 0.1 * result.history.front().max_relative_residual);
 }
 
+// Eq. 8 applied vertex by vertex (Gauss-Seidel, each update sees the neighbours' new
+// weights): on random cases at three scales the residual falls and reaches the tolerance,
+// boundary and supported weights never move, and it needs fewer iterations than Eq. 8
+// applied to all vertices at once (its linearisation's spectral radius is about the
+// square of the simultaneous one's). It is still a point iteration: on Fig. 5's setting
+// it needs ~150 sweeps, not 35 (bench_processing fig5, docs/processing.md).
+TEST(CimcSmoothing, Eq8SequentialReachesToleranceFasterThanSimultaneous) {
+  for (unsigned seed = 0; seed < 4; ++seed) {
+    for (double cell_area : {1e-4, 0.06, 100.0}) {
+      const Case c = make_case(8, cell_area, seed);
+      CimcSmoothingOptions options;
+      options.mean_curvature = 1;
+      options.max_iterations = 600;
+      options.update = NewtonUpdate::Eq8Sequential;
+      const CimcSmoothingResult sequential = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+      options.update = NewtonUpdate::Eq8Diagonal;
+      const CimcSmoothingResult simultaneous = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+      SCOPED_TRACE("seed " + std::to_string(seed) + " cell area " + std::to_string(cell_area));
+      ASSERT_TRUE(sequential.success) << sequential.message;
+      EXPECT_LT(sequential.final_relative_residual, options.tolerance);
+      EXPECT_LT(sequential.history[1].max_relative_residual, sequential.history[0].max_relative_residual);
+      // Linear convergence at the end: every one of the last 10 sweeps lowers the residual.
+      for (size_t k = sequential.history.size() - 10; k < sequential.history.size(); ++k)
+        EXPECT_LT(sequential.history[k].max_relative_residual, sequential.history[k - 1].max_relative_residual);
+      const std::vector<bool> boundary = boundary_vertex_mask(
+          triangle_edge_topology(c.mesh.F, static_cast<int>(c.w.size())), static_cast<int>(c.w.size()));
+      for (Eigen::Index i = 0; i < c.w.size(); ++i)
+        if (boundary[i] || c.supported[i]) { EXPECT_EQ(sequential.weights(i), c.w(i)); }
+      if (simultaneous.success) { EXPECT_LT(sequential.iterations, simultaneous.iterations); }
+    }
+  }
+}
+
 TEST(CimcSmoothing, KeepTopologyKeepsTriangles) {
   const Case c = make_case(10, 0.06, 7);
   CimcSmoothingOptions options;
@@ -208,6 +242,31 @@ TEST(CimcSmoothing, HiddenVertexResetConvergesOnManyRandomCases) {
   }
   EXPECT_GT(cases, 70);
   EXPECT_GE(resetting_cases, 5) << "the cases should exercise the reset";
+}
+
+
+TEST(CimcSmoothing, ProgressIsReportedAndCancelStopsAfterThatIteration) {
+  const Case c = make_case(12, 0.06, 3);
+  CimcSmoothingOptions options;
+  options.mean_curvature = 1;
+  options.update = NewtonUpdate::Eq8Diagonal;  // many iterations, so a stop is visible
+  options.max_iterations = 200;
+  std::vector<double> fractions;
+  options.progress = [&fractions](double fraction, const std::string& stage) {
+    EXPECT_EQ(stage, "CIMC iterations");
+    fractions.push_back(fraction);
+    return fractions.size() < 3;  // Cancel pressed during the third iteration
+  };
+  const CimcSmoothingResult result = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+  EXPECT_FALSE(result.success);
+  EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
+  EXPECT_EQ(result.iterations, 3);
+  ASSERT_EQ(fractions.size(), 3u);
+  for (size_t k = 0; k < fractions.size(); ++k) EXPECT_DOUBLE_EQ(fractions[k], (k + 1) / 200.0);
+  // What it returns is the state after those iterations: in equilibrium, boundary weights unmoved.
+  EXPECT_GT(result.history.front().max_relative_residual, result.final_relative_residual);
+  for (Eigen::Index i = 0; i < c.w.size(); ++i)
+    if (c.supported[i]) { EXPECT_EQ(result.weights(i), c.w(i)); }
 }
 
 }  // namespace

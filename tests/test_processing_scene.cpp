@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/input_error.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
 #include "tests/support/run_voussoir.h"
@@ -39,6 +40,25 @@ TEST(ProcessingScene, SmoothSceneReachesCimc) {
   EXPECT_LT(equilibrium_residual(scene), 1e-9);
   for (int s : scene.supports) { EXPECT_EQ(scene.weights(s), input.weights(s)); }
   EXPECT_TRUE(scene.extra.contains("force_diagram"));
+}
+
+TEST(ProcessingScene, CancelledStepsThrowAndLeaveTheSceneUnchanged) {
+  for (const std::string name : {"fig5_spiky.json", "fig6_grid.json"}) {
+    Scene scene = read_scene(examples + name);
+    const std::string before = scene_to_json_text(scene);
+    const ProgressCallback cancel_at_once = [](double, const std::string&) { return false; };
+    if (name == "fig5_spiky.json") {
+      CimcSmoothingOptions options;
+      options.mean_curvature = 1;
+      options.progress = cancel_at_once;
+      EXPECT_THROW(smooth_scene(scene, options, false, name), NumericalFailure);
+    } else {
+      StressPotentialRemeshingOptions options;
+      options.progress = cancel_at_once;
+      EXPECT_THROW(remesh_scene(scene, options, name), NumericalFailure);
+    }
+    EXPECT_EQ(scene_to_json_text(scene), before) << name;
+  }
 }
 
 TEST(ProcessingScene, RemeshScenePreservesLoadAndBoundary) {

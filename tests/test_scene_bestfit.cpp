@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -53,6 +54,47 @@ TEST(SceneBestFit, WritesSurfaceDiagramsAndReport) {
   // Round trip through the file format.
   const Scene again = parse_scene(scene_to_json_text(scene), "out.json");
   EXPECT_EQ(again.num_vertices(), scene.num_vertices());
+}
+
+TEST(SceneBestFit, ProgressCoversTheStagesAndCancelLeavesTheSceneUnchanged) {
+  Scene scene = parse_scene(kDome, "dome.json");
+  std::vector<std::pair<double, std::string>> reports;
+  SceneBestFitOverrides overrides;
+  overrides.progress = [&reports](double fraction, const std::string& stage) {
+    reports.push_back({fraction, stage});
+    return true;
+  };
+  ASSERT_TRUE(solve_scene_bestfit(scene, "dome.json", overrides).success);
+  ASSERT_FALSE(reports.empty());
+  std::set<std::string> stages;
+  for (size_t k = 0; k < reports.size(); ++k) {
+    stages.insert(reports[k].second);
+    EXPECT_GE(reports[k].first, 0.0);
+    EXPECT_LE(reports[k].first, 1.0);
+    if (k > 0) { EXPECT_GE(reports[k].first, reports[k - 1].first) << "progress went back at report " << k; }
+  }
+  EXPECT_TRUE(stages.count("least-squares reciprocal diagrams"));
+  EXPECT_TRUE(stages.count("descent"));
+  EXPECT_TRUE(stages.count("last pass"));
+
+  // Cancel at the fifth descent step: a failure that says so, after few
+  // iterations, and the scene keeps its input.
+  Scene cancelled = parse_scene(kDome, "dome.json");
+  const Scene before = cancelled;
+  int descent_steps = 0;
+  overrides.progress = [&descent_steps](double, const std::string& stage) {
+    return stage != "descent" || ++descent_steps < 5;
+  };
+  try {
+    solve_scene_bestfit(cancelled, "dome.json", overrides);
+    ADD_FAILURE() << "a cancelled best-fit must not succeed";
+  } catch (const NumericalFailure& error) {
+    EXPECT_NE(std::string(error.what()).find(cancelled_message()), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(descent_steps, 5);
+  EXPECT_EQ(cancelled.num_vertices(), before.num_vertices());
+  EXPECT_EQ(cancelled.report.dump(), before.report.dump());
+  EXPECT_FALSE(cancelled.extra.contains("force_diagram"));
 }
 
 TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {

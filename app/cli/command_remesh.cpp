@@ -35,6 +35,11 @@ void add_remesh_command(CLI::App& app) {
   command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--threshold", args->options.movement_threshold, "Stop when the movement is below this x L")->check(FinitePositive)
       ->capture_default_str();
+  command->add_option("--anderson-memory", args->options.anderson_memory,
+                      "Anderson acceleration of the fixed-point iteration over this many steps (same fixed points "
+                      "and stopping rule); 0 = the plain iteration")
+      ->check(CLI::Range(0, 50))
+      ->capture_default_str();
   command->add_flag("--euclidean-step", args->euclidean_step,
                     "Use Eq. 14 as written (scaled by 1/largest Hessian eigenvalue) instead of the metric step");
   command->callback([args] {

@@ -68,9 +68,7 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         options.max_iterations = std::max(1, parameters.smoothing_iterations);
         options.progress = state.callback();
         Scene out = input;
-        const CimcSmoothingResult result = smooth_scene(out, options, false, source);
-        if (state.cancelled) throw std::runtime_error(cancelled_message());
-        (void)result;  // not converging is reported in the scene's report, as the CLI does
+        smooth_scene(out, options, false, source);  // not converging is in the scene's report, as the CLI writes it
         return out;
       };
     case PipelineStep::Remeshing:
@@ -81,7 +79,6 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         options.progress = state.callback();
         Scene out = input;
         remesh_scene(out, options, source);
-        if (state.cancelled) throw std::runtime_error(cancelled_message());
         return out;
       };
   }

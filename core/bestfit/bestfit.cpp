@@ -128,7 +128,13 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   // 1. Least-squares reciprocal diagrams (Sec. 5.1).
   Eigen::MatrixX2d plan = input.plan;
   Eigen::MatrixX2d dual = initial_force_diagram(topology, plan, input.faces, edges);
-  const LeastSquaresReciprocal diagrams(topology, edges, supported, options.reciprocal);
+  // Progress: the diagrams take the first tenth, the descent the next eight, the last pass the rest.
+  LeastSquaresReciprocalOptions first_options = options.reciprocal;
+  if (options.progress)
+    first_options.progress = [&](double fraction, const std::string& stage) {
+      return options.progress(0.1 * fraction, stage);
+    };
+  const LeastSquaresReciprocal diagrams(topology, edges, supported, first_options);
   const LeastSquaresReciprocalResult initial = diagrams.run(plan, dual);
   result.reciprocal_iterations = initial.iterations;
   result.reciprocal_seconds = initial.seconds;
@@ -251,8 +257,11 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       step_pending = false;
       return true;
     };
+    const double expected_steps = std::max(1, options.max_iterations + options.gauss_newton_polish);
     for (int iteration = 0;; ++iteration) {
       if (iteration >= phase_end && !start_polish(iteration)) break;
+      if (!report_progress(options.progress, 0.1 + 0.8 * std::min(1.0, iteration / expected_steps), "descent"))
+        return fail(cancelled_message());
       loads = compute_loads(plan, heights);
       densities = exact;
       floor_densities(densities, topology);
@@ -398,6 +407,8 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     double step = -1;
     double energy = result.initial_energy;
     for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+      if (!report_progress(options.progress, 0.1 + 0.8 * iteration / double(options.max_iterations), "descent"))
+        return fail(cancelled_message());
       loads = compute_loads(plan, heights);
       targets = input.target->heights(plan);
       if (!objective.set_force_densities(densities, loads, targets))
@@ -467,6 +478,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   double load_change = 0;
   int round = 0;
   for (; round < 300; ++round) {
+    if (!report_progress(options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return fail(cancelled_message());
     const Eigen::VectorXd new_loads = compute_loads(plan, heights);
     load_change = (new_loads - loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
     loads = new_loads;

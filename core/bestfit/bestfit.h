@@ -88,6 +88,10 @@ struct BestFitOptions {
   // finite force density: by default that is a failure (the closest surface is
   // reported in the message); true accepts it with status "approximate".
   bool allow_approximate = false;
+  // Between iterations of every stage ("least-squares reciprocal diagrams",
+  // "descent", "last pass"); returning false stops with success = false and
+  // message cancelled_message() (core/progress.h).
+  ProgressCallback progress;
 };
 
 struct BestFitInput {

@@ -156,8 +156,15 @@ LeastSquaresReciprocalResult LeastSquaresReciprocal::run(Eigen::MatrixX2d& plan,
     iterate(plan, dual, target_densities);
     ++result.iterations;
     // The angle costs as much as an iteration: measure it every few.
-    if (result.iterations % 4 == 0 || result.iterations == options_.max_iterations)
+    if (result.iterations % 4 == 0 || result.iterations == options_.max_iterations) {
       result.max_angle_deg = reciprocal_max_angle_deg(*impl_->topology, plan, dual, impl_->edges);
+      if (!report_progress(options_.progress, double(result.iterations) / options_.max_iterations,
+                           "least-squares reciprocal diagrams")) {
+        result.message = cancelled_message();
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return result;
+      }
+    }
   }
   result.success = result.max_angle_deg <= options_.tolerance_deg && plan.allFinite() && dual.allFinite();
   if (!result.success) {

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "core/bestfit/force_diagram.h"
+#include "core/progress.h"
 
 namespace voussoir {
 
@@ -27,6 +28,7 @@ struct LeastSquaresReciprocalOptions {
   double tolerance_deg = 0.01;  // stop when every pair is parallel within this
   int max_iterations = 20000;
   bool hold_supports = true;
+  ProgressCallback progress;  // every few iterations, fraction of max_iterations; false cancels
 };
 
 struct LeastSquaresReciprocalResult {

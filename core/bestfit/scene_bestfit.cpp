@@ -246,6 +246,7 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   if (overrides.max_iterations) options.max_iterations = *overrides.max_iterations;
   if (overrides.max_hausdorff_normalized) options.max_hausdorff_normalized = *overrides.max_hausdorff_normalized;
   if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
+  options.progress = overrides.progress;
   if (method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent")
     in.fail("bestfit.method", "must be \"gauss-newton\", \"lbfgs\" or \"gradient-descent\"", "pick one");
   if (measure != "surface" && measure != "plan") in.fail("bestfit.measure", "must be \"surface\" or \"plan\"", "pick one");

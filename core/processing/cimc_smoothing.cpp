@@ -137,7 +137,62 @@ int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::
   return static_cast<int>(regular.hidden_vertices.size());
 }
 
-enum class Rule { Full, Diagonal, Averaging };
+enum class Rule { Full, Diagonal, Sequential, Averaging };
+
+// Eq. 7 at one vertex from its own triangles (the power cell of i depends only on w_i
+// and its 1-ring): 4 A_i = sum_j star_ij (|e_ij|^2 - w_j + w_i) and its derivative
+// d(4 A_i)/d w_i = sum_j [star_ij + d star_ij/d w_i (|e_ij|^2 - w_j + w_i)], summed per
+// triangle (i, j, k) over its two edges at i (each interior edge gets both halves of Eq. 5).
+struct LocalArea {
+  double four_area = 0, derivative = 0;
+};
+
+LocalArea local_power_cell_area(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, const Eigen::MatrixX3i& F,
+                                const std::vector<int>& faces, int i) {
+  LocalArea local;
+  for (const int f : faces) {
+    int corner = 0;
+    while (F(f, corner) != i) ++corner;
+    const int j = F(f, (corner + 1) % 3), k = F(f, (corner + 2) % 3);
+    const Eigen::Vector2d p_i = V.row(i), p_j = V.row(j), p_k = V.row(k);
+    const Eigen::Vector2d u = p_j - p_i, v = p_k - p_i;
+    const double doubled_area = std::abs(u.x() * v.y() - u.y() * v.x());
+    const double cot_i = u.dot(v) / doubled_area;
+    const double cot_j = (p_i - p_j).dot(p_k - p_j) / doubled_area;
+    const double cot_k = (p_i - p_k).dot(p_j - p_k) / doubled_area;
+    // Edge i-j (apex k) and edge i-k (apex j): half stars of Eq. 5 and their w_i-derivatives.
+    const double length_ij = u.squaredNorm(), length_ik = v.squaredNorm();
+    const double star_ij = 0.5 * (cot_k + ((w(i) - w(k)) * cot_j + (w(j) - w(k)) * cot_i) / length_ij);
+    const double star_ik = 0.5 * (cot_j + ((w(i) - w(j)) * cot_k + (w(k) - w(j)) * cot_i) / length_ik);
+    const double lever_ij = length_ij - w(j) + w(i), lever_ik = length_ik - w(k) + w(i);
+    local.four_area += star_ij * lever_ij + star_ik * lever_ik;
+    local.derivative += star_ij + 0.5 * cot_j / length_ij * lever_ij + star_ik + 0.5 * cot_k / length_ik * lever_ik;
+  }
+  return local;
+}
+
+// One Gauss-Seidel sweep of Eq. 8 on the fixed triangulation F: the free vertices in
+// order, each updated with the already-updated weights of its neighbours,
+// w_i <- w_i - lambda (4 A_i - 8 F_i / H) / (d(4 A_i)/d w_i). Returns the new weights.
+Eigen::VectorXd eq8_sequential_sweep(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                     const std::vector<std::vector<int>>& vertex_faces, const Eigen::VectorXd& w,
+                                     const std::vector<int>& free_vertices, const Eigen::VectorXd& loads, double H,
+                                     double lambda) {
+  Eigen::VectorXd updated = w;
+  for (const int i : free_vertices) {
+    const LocalArea local = local_power_cell_area(V, updated, F, vertex_faces[i], i);
+    if (!(local.derivative != 0)) continue;
+    updated(i) -= lambda * (local.four_area - 8 * loads(i) / H) / local.derivative;
+  }
+  return updated;
+}
+
+std::vector<std::vector<int>> faces_of_vertices(const Eigen::MatrixX3i& F, int n) {
+  std::vector<std::vector<int>> faces(static_cast<size_t>(n));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) faces[F(f, c)].push_back(static_cast<int>(f));
+  return faces;
+}
 
 CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::VectorXd& w,
                         const std::vector<bool>& supported, const Eigen::VectorXd& loads,
@@ -165,6 +220,7 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
   }
   Measure current = measure(mesh, free, loads, H);
   result.history.push_back(current.state);
+  std::vector<std::vector<int>> vertex_faces;  // Rule::Sequential: triangles at each vertex of mesh.F
   if (H > 0 && !free_vertices.empty()) {
     for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
       if (current.state.max_relative_residual < options.tolerance && rule != Rule::Averaging) break;
@@ -177,6 +233,8 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
           sum(j) += mesh.w(i), count(j) += 1;
         }
         for (int i : free_vertices) step(i) = sum(i) / count(i) - mesh.w(i);
+      } else if (rule == Rule::Sequential) {
+        vertex_faces = faces_of_vertices(mesh.F, n);  // the sweep itself runs in the damping loop (lambda per vertex)
       } else {
         Eigen::VectorXd g(static_cast<Eigen::Index>(free_vertices.size()));
         for (size_t k = 0; k < free_vertices.size(); ++k) {
@@ -215,7 +273,9 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
       int trial_reset = 0;
       for (int halving = 0; halving <= options.max_halvings; ++halving, lambda *= 0.5) {
         trial.V = mesh.V;
-        trial.w = mesh.w + lambda * step;
+        trial.w = rule == Rule::Sequential
+                      ? eq8_sequential_sweep(mesh.V, mesh.F, vertex_faces, mesh.w, free_vertices, loads, H, lambda)
+                      : Eigen::VectorXd(mesh.w + lambda * step);
         trial.F = mesh.F;
         flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
         int reset = 0;
@@ -259,6 +319,10 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
       result.total_flips += flips.flips;
       result.history.push_back(current.state);
       ++result.iterations;
+      if (!report_progress(options.progress, double(result.iterations) / options.max_iterations, "CIMC iterations")) {
+        result.message = cancelled_message();
+        break;
+      }
     }
   }
   result.final_relative_residual = current.state.max_relative_residual;
@@ -287,8 +351,10 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
 CimcSmoothingResult cimc_smoothing(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::VectorXd& w,
                                    const std::vector<bool>& supported, const Eigen::VectorXd& loads,
                                    const Eigen::VectorXd& heights, const CimcSmoothingOptions& options) {
-  return run(V, F, w, supported, loads, heights, options,
-             options.update == NewtonUpdate::Full ? Rule::Full : Rule::Diagonal);
+  const Rule rule = options.update == NewtonUpdate::Full          ? Rule::Full
+                    : options.update == NewtonUpdate::Eq8Sequential ? Rule::Sequential
+                                                                    : Rule::Diagonal;
+  return run(V, F, w, supported, loads, heights, options, rule);
 }
 
 CimcSmoothingResult weight_averaging_smoothing(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,

@@ -8,6 +8,11 @@
 // vertices are updated by a damped Newton step on g_i(w) = 4 A_i(w) - 8 F_i / H:
 //   - NewtonUpdate::Eq8Diagonal: the paper's Eq. 8 literally, every vertex
 //     updated with its own derivative d(4 A_i)/d w_i (Jacobi-like);
+//   - NewtonUpdate::Eq8Sequential: Eq. 8 applied vertex by vertex (a
+//     Gauss-Seidel sweep: each update uses the neighbours' already-updated
+//     weights; A_i and its derivative from the vertex's own triangles), the
+//     triangulation made regular after each sweep. About twice as fast as
+//     Eq8Diagonal, still linear: ~150 sweeps to 1e-6 on Fig. 5's setting;
 //   - NewtonUpdate::Full: the same Newton iteration with the full sparse
 //     Jacobian d(4 A_i)/d w_m on the current triangulation (Eq. 8 is its
 //     diagonal), which converges quadratically.
@@ -26,7 +31,7 @@
 
 namespace voussoir {
 
-enum class NewtonUpdate { Full, Eq8Diagonal };
+enum class NewtonUpdate { Full, Eq8Diagonal, Eq8Sequential };
 
 struct CimcSmoothingOptions {
   double mean_curvature = 0;           // H; <= 0: median of 2 F_i / A_i over the free vertices

@@ -19,7 +19,8 @@ namespace voussoir {
 
 // Throws InputError for a scene without weights or loads; NumericalFailure when
 // the smoothing stops without a usable step or the final mesh cannot be built.
-// A run that ends above tolerance still writes its result (report.converged = false).
+// A run that ends above tolerance still writes its result (report.converged = false);
+// a cancelled one (options.progress returned false) throws and writes nothing.
 CimcSmoothingResult smooth_scene(Scene& scene, const CimcSmoothingOptions& options, bool weight_averaging = false,
                                  const std::string& source = "scene");
 

@@ -153,15 +153,30 @@ class PiecewiseLinear final : public StressPotentialField {
 // (1 - d^2 / r^2)^4), so value, gradient and Hessian are consistent and smooth.
 class MovingLeastSquares final : public StressPotentialField {
  public:
+  // Samples sorted into square buckets of half the radius, row by row, stored as
+  // contiguous (x, y, value) triples: a query scans one contiguous run per bucket row,
+  // cut to the rows and columns that meet its disc.
   MovingLeastSquares(const Eigen::MatrixX2d& samples, const Eigen::VectorXd& values, double radius)
-      : samples_(samples), values_(values), radius_(radius) {
+      : radius_(radius), cell_size_(0.5 * radius) {
     lo_ = samples.colwise().minCoeff().transpose();
     const Eigen::Vector2d hi = samples.colwise().maxCoeff().transpose();
-    cells_x_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo_.x()) / radius)));
-    cells_y_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo_.y()) / radius)));
-    buckets_.assign(static_cast<size_t>(cells_x_) * cells_y_, {});
-    for (Eigen::Index i = 0; i < samples.rows(); ++i)
-      buckets_[static_cast<size_t>(cell_y(samples(i, 1))) * cells_x_ + cell_x(samples(i, 0))].push_back(static_cast<int>(i));
+    cells_x_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo_.x()) / cell_size_)));
+    cells_y_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo_.y()) / cell_size_)));
+    start_.assign(static_cast<size_t>(cells_x_) * cells_y_ + 1, 0);
+    std::vector<int> bucket(static_cast<size_t>(samples.rows()));
+    for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+      bucket[i] = cell_y(samples(i, 1)) * cells_x_ + cell_x(samples(i, 0));
+      ++start_[static_cast<size_t>(bucket[i]) + 1];
+    }
+    for (size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    points_.resize(3 * static_cast<size_t>(samples.rows()));
+    for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+      const size_t slot = 3 * static_cast<size_t>(fill[bucket[i]]++);
+      points_[slot] = samples(i, 0);
+      points_[slot + 1] = samples(i, 1);
+      points_[slot + 2] = values(i);
+    }
   }
   // f, f_x, f_y, f_xy from one fit.
   std::array<double, 4> sample(const Eigen::Vector2d& p) const {
@@ -178,44 +193,55 @@ class MovingLeastSquares final : public StressPotentialField {
   }
 
  private:
-  int cell_x(double x) const { return std::clamp(static_cast<int>((x - lo_.x()) / radius_), 0, cells_x_ - 1); }
-  int cell_y(double y) const { return std::clamp(static_cast<int>((y - lo_.y()) / radius_), 0, cells_y_ - 1); }
+  int cell_x(double x) const { return std::clamp(static_cast<int>((x - lo_.x()) / cell_size_), 0, cells_x_ - 1); }
+  int cell_y(double y) const { return std::clamp(static_cast<int>((y - lo_.y()) / cell_size_), 0, cells_y_ - 1); }
   // Coefficients of c0 + c1 dx + c2 dy + c3 dx^2 + c4 dx dy + c5 dy^2 around p.
   Eigen::Matrix<double, 6, 1> fit(const Eigen::Vector2d& p) const {
     for (double grow = 1; ; grow *= 1.5) {
       const double r = radius_ * grow;
-      // Upper triangle of the weighted normal equations, accumulated by hand
-      // (the fits dominate the construction of the estimated Phi_0).
-      double upper[21] = {0}, right[6] = {0};
+      // The weighted normal equations of the basis (1, dx, dy, dx^2, dx dy, dy^2) from
+      // the 15 moments sum w dx^a dy^b (a + b <= 4) and the 6 right-hand moments
+      // sum w v dx^a dy^b (a + b <= 2), accumulated by hand (the fits dominate the
+      // construction of the estimated Phi_0).
+      double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0;
+      double m40 = 0, m31 = 0, m22 = 0, m13 = 0, m04 = 0;
+      double r00 = 0, r10 = 0, r01 = 0, r20 = 0, r11 = 0, r02 = 0;
       int count = 0;
-      const int reach = static_cast<int>(std::ceil(grow));
-      const int cx = cell_x(p.x()), cy = cell_y(p.y());
       const double inverse_r = 1 / r;
-      for (int y = std::max(0, cy - reach); y <= std::min(cells_y_ - 1, cy + reach); ++y)
-        for (int x = std::max(0, cx - reach); x <= std::min(cells_x_ - 1, cx + reach); ++x)
-          for (int i : buckets_[static_cast<size_t>(y) * cells_x_ + x]) {
-            const double dx = (samples_(i, 0) - p.x()) * inverse_r, dy = (samples_(i, 1) - p.y()) * inverse_r;
-            const double q = 1 - dx * dx - dy * dy;
-            if (q <= 0) continue;
-            const double q2 = q * q, weight = q2 * q2;
-            const double basis[6] = {1, dx, dy, dx * dx, dx * dy, dy * dy};
-            int k = 0;
-            for (int row = 0; row < 6; ++row) {
-              const double scaled = weight * basis[row];
-              right[row] += scaled * values_(i);
-              for (int column = row; column < 6; ++column) upper[k++] += scaled * basis[column];
-            }
-            ++count;
-          }
-      Eigen::Matrix<double, 6, 6> normal;
-      Eigen::Matrix<double, 6, 1> rhs;
-      {
-        int k = 0;
-        for (int row = 0; row < 6; ++row) {
-          rhs(row) = right[row];
-          for (int column = row; column < 6; ++column) normal(row, column) = normal(column, row) = upper[k++];
+      const int y0 = cell_y(p.y() - r), y1 = cell_y(p.y() + r);
+      for (int y = y0; y <= y1; ++y) {
+        // The part of this bucket row that meets the disc of radius r around p.
+        const double row_lo = lo_.y() + y * cell_size_, row_hi = row_lo + cell_size_;
+        const double gap = std::max({0.0, row_lo - p.y(), p.y() - row_hi});  // samples lie in [row_lo, row_hi]
+        if (gap >= r) continue;
+        const double half_width = std::sqrt(r * r - gap * gap);
+        const int x0 = cell_x(p.x() - half_width), x1 = cell_x(p.x() + half_width);
+        const size_t begin = start_[static_cast<size_t>(y) * cells_x_ + x0], end = start_[static_cast<size_t>(y) * cells_x_ + x1 + 1];
+        for (size_t slot = 3 * begin; slot < 3 * end; slot += 3) {
+          const double dx = (points_[slot] - p.x()) * inverse_r, dy = (points_[slot + 1] - p.y()) * inverse_r;
+          const double xx = dx * dx, xy = dx * dy, yy = dy * dy;
+          const double q = 1 - xx - yy;
+          if (q <= 0) continue;
+          const double q2 = q * q, weight = q2 * q2;
+          const double wx = weight * dx, wy = weight * dy, wxx = weight * xx, wxy = weight * xy, wyy = weight * yy;
+          m00 += weight, m10 += wx, m01 += wy, m20 += wxx, m11 += wxy, m02 += wyy;
+          m30 += wxx * dx, m21 += wxx * dy, m12 += wyy * dx, m03 += wyy * dy;
+          m40 += wxx * xx, m31 += wxx * xy, m22 += wxx * yy, m13 += wxy * yy, m04 += wyy * yy;
+          const double value = points_[slot + 2];
+          r00 += weight * value, r10 += wx * value, r01 += wy * value;
+          r20 += wxx * value, r11 += wxy * value, r02 += wyy * value;
+          ++count;
         }
       }
+      Eigen::Matrix<double, 6, 6> normal;
+      normal << m00, m10, m01, m20, m11, m02,
+                m10, m20, m11, m30, m21, m12,
+                m01, m11, m02, m21, m12, m03,
+                m20, m30, m21, m40, m31, m22,
+                m11, m21, m12, m31, m22, m13,
+                m02, m12, m03, m22, m13, m04;
+      Eigen::Matrix<double, 6, 1> rhs;
+      rhs << r00, r10, r01, r20, r11, r02;
       if (count >= 12 || grow > 50) {
         Eigen::Matrix<double, 6, 1> c = normal.ldlt().solve(rhs);
         // Back from scaled coordinates d = (q - p) / r.
@@ -226,12 +252,11 @@ class MovingLeastSquares final : public StressPotentialField {
     }
   }
 
-  Eigen::MatrixX2d samples_;
-  Eigen::VectorXd values_;
-  double radius_;
+  double radius_, cell_size_;
   Eigen::Vector2d lo_;
   int cells_x_ = 1, cells_y_ = 1;
-  std::vector<std::vector<int>> buckets_;
+  std::vector<int> start_;       // bucket b's samples are [start_[b], start_[b + 1])
+  std::vector<double> points_;   // x, y, value per sample in bucket order
 };
 
 // A C1 bicubic Hermite interpolant on a regular grid of nodes carrying f,
@@ -367,6 +392,7 @@ Rings vertex_rings(const Eigen::MatrixX3i& F, int n) {
     }
     int u = first;
     const size_t count = static_cast<size_t>(end - begin);
+    rings.ring[v].reserve(count + 1);
     for (size_t guard = 0; guard <= count; ++guard) {
       rings.ring[v].push_back(u);
       u = successor(u);
@@ -378,9 +404,26 @@ Rings vertex_rings(const Eigen::MatrixX3i& F, int n) {
 
 using Stencil = std::vector<std::pair<int, double>>;
 
+// Zorin's weights for valence k >= 5, s_j = (1/4 + cos(2 pi j / k) + cos(4 pi j / k) / 2) / k,
+// computed once per valence (the subdivision asks for them at thousands of edges).
+class ValenceWeights {
+ public:
+  const std::vector<double>& operator()(int k) {
+    if (static_cast<int>(table_.size()) <= k) table_.resize(static_cast<size_t>(k) + 1);
+    std::vector<double>& weights = table_[static_cast<size_t>(k)];
+    if (weights.empty())
+      for (int j = 0; j < k; ++j) weights.push_back((0.25 + std::cos(2 * M_PI * j / k) + 0.5 * std::cos(4 * M_PI * j / k)) / k);
+    return weights;
+  }
+
+ private:
+  std::vector<std::vector<double>> table_;
+};
+
 // Zorin's one-sided stencil around interior vertex `center` (valence k) for
 // the edge towards ring[offset], without the 3/4 weight of the centre.
-void irregular_stencil(const std::vector<int>& ring, int offset, double scale, Stencil& stencil) {
+void irregular_stencil(const std::vector<int>& ring, int offset, double scale, ValenceWeights& valence_weights,
+                       Stencil& stencil) {
   const int k = static_cast<int>(ring.size());
   auto at = [&](int j) { return ring[static_cast<size_t>(((offset + j) % k + k) % k)]; };
   if (k == 3) {
@@ -394,8 +437,8 @@ void irregular_stencil(const std::vector<int>& ring, int offset, double scale, S
     stencil.push_back({at(2), -scale / 8});
     return;
   }
-  for (int j = 0; j < k; ++j)
-    stencil.push_back({at(j), scale * (0.25 + std::cos(2 * M_PI * j / k) + 0.5 * std::cos(4 * M_PI * j / k)) / k});
+  const std::vector<double>& weights = valence_weights(k);
+  for (int j = 0; j < k; ++j) stencil.push_back({at(j), scale * weights[static_cast<size_t>(j)]});
 }
 
 int position_in(const std::vector<int>& ring, int v) {
@@ -435,12 +478,16 @@ void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::Vector
   midpoint.reserve(static_cast<size_t>(2 * F.rows()));
   std::vector<Eigen::Vector2d> new_positions;
   std::vector<double> new_values;
+  new_positions.reserve(static_cast<size_t>(2 * F.rows()));
+  new_values.reserve(static_cast<size_t>(2 * F.rows()));
+  ValenceWeights valence_weights;
+  Stencil stencil;  // reused by every edge (no allocation per edge)
   auto regular = [&](int v) { return !rings.boundary[v] && rings.ring[v].size() == 6; };
   auto edge_vertex = [&](int a, int b) {
     const long long key = static_cast<long long>(std::min(a, b)) * n + std::max(a, b);
     auto it = midpoint.find(key);
     if (it != midpoint.end()) return it->second;
-    Stencil stencil;
+    stencil.clear();
     const bool boundary_a = rings.boundary[a], boundary_b = rings.boundary[b];
     const int in_a = position_in(rings.ring[a], b), in_b = position_in(rings.ring[b], a);
     const bool boundary_edge = boundary_a && boundary_b &&
@@ -465,21 +512,21 @@ void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::Vector
       // Irregular ends: Zorin's valence-k stencils, averaged when both are irregular.
       if (regular(a)) {
         stencil.push_back({b, 0.75});
-        irregular_stencil(rings.ring[b], in_b, 1.0, stencil);
+        irregular_stencil(rings.ring[b], in_b, 1.0, valence_weights, stencil);
       } else if (regular(b)) {
         stencil.push_back({a, 0.75});
-        irregular_stencil(rings.ring[a], in_a, 1.0, stencil);
+        irregular_stencil(rings.ring[a], in_a, 1.0, valence_weights, stencil);
       } else {
         stencil.push_back({a, 0.375});
         stencil.push_back({b, 0.375});
-        irregular_stencil(rings.ring[a], in_a, 0.5, stencil);
-        irregular_stencil(rings.ring[b], in_b, 0.5, stencil);
+        irregular_stencil(rings.ring[a], in_a, 0.5, valence_weights, stencil);
+        irregular_stencil(rings.ring[b], in_b, 0.5, valence_weights, stencil);
       }
     } else if (!boundary_a || !boundary_b) {
       // One end on the boundary: the interior end's stencil.
       const int inner = boundary_a ? b : a, outer = boundary_a ? a : b;
       stencil.push_back({inner, 0.75});
-      irregular_stencil(rings.ring[inner], position_in(rings.ring[inner], outer), 1.0, stencil);
+      irregular_stencil(rings.ring[inner], position_in(rings.ring[inner], outer), 1.0, valence_weights, stencil);
     } else {
       // Interior edge between two boundary vertices: the 8-point part without wings.
       const std::vector<int>& ra = rings.ring[a];

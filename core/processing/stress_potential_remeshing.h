@@ -10,7 +10,8 @@
 //   (b) w_i' = w_0(p_i') (Eq. 10) at every vertex;
 //   (c) regular triangulation update (edge flips from the previous one);
 //   (d) stop when max_i |p_i' - p_i| + |w_i' - w_i| < 1e-4 L, L the diagonal of
-//       the plan bounding box;
+//       the plan bounding box (for the step taken and for the plain step from the
+//       same positions, so an accelerated iteration stops where the plain one would);
 //   (e) loads from the piecewise-linear pressure of the initial mesh M^0,
 //       F(p) interpolating F_i^0 / A(p_i^0) (A: one-ring area), F_i = A(p_i) F(p_i),
 //       then heights from vertical equilibrium (Eq. 2).
@@ -37,6 +38,11 @@ struct StressPotentialRemeshingOptions {
   // (identical to Eq. 14 for Phi_0 = |p|^2 / 2, same fixed points); otherwise the
   // step is Eq. 14 scaled by 1 / (largest Hessian eigenvalue) so stiff potentials do not overshoot.
   bool metric_preconditioning = true;
+  // Anderson acceleration of the fixed-point iteration (a)-(c) over the last
+  // anderson_memory steps (Walker & Ni 2011), restarted whenever the triangulation
+  // flips, a step is shortened, or the plain step grows; same fixed points. 0: the
+  // plain iteration with per-vertex relaxation (about 2x more iterations).
+  int anderson_memory = 5;
   ProgressCallback progress;  // after every iteration; returning false cancels (core/progress.h)
 };
 
@@ -55,7 +61,10 @@ struct StressPotentialRemeshingResult {
   double mean_interior_force_density_before = 0, mean_interior_force_density_after = 0;
   double max_interior_force_density_before = 0, max_interior_force_density_after = 0;
   double discretization_error_before = 0, discretization_error_after = 0;  // Eq. 11, 3-point quadrature
-  double final_movement = 0;          // of the last iteration, over L
+  double final_movement = 0;          // of the last iteration, over L (step (d), see movement_history)
+  // Per iteration: max(movement of the step taken, movement the plain step (a)-(b) would
+  // make from the same positions) over L; (d) stops when it is below movement_threshold.
+  std::vector<double> movement_history;
   int iterations = 0;
   int total_flips = 0;
   double seconds = 0;

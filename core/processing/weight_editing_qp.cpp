@@ -64,6 +64,8 @@ AffineQpResult solve_affine_qp(int num_variables, const std::vector<AffineExpres
   for (int i = 0; i < num_variables; ++i) values[static_cast<size_t>(i)] = x0(i);
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  // The blocks are built here from checked expressions: skip Ceres' per-block checks.
+  problem_options.disable_all_safety_checks = true;
   ceres::Problem problem(problem_options);
   auto add = [&](const AffineExpression& expression, double target, double scale, bool hinge) {
     if (expression.terms.empty()) return;
@@ -88,6 +90,9 @@ AffineQpResult solve_affine_qp(int num_variables, const std::vector<AffineExpres
   solver_options.gradient_tolerance = 1e-14;
   solver_options.parameter_tolerance = 1e-10;
   solver_options.initial_trust_region_radius = 1e8;  // a quadratic problem: start close to Gauss-Newton
+  // Every variable is a weight of the same units and the objective's own rows
+  // are the identity: column scaling buys nothing and costs two passes per iteration.
+  solver_options.jacobi_scaling = false;
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   for (result.rounds = 1; result.rounds <= options.max_rounds; ++result.rounds, penalty *= 100) {

@@ -28,15 +28,17 @@ double half_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int i, int
 // point of d (z = |p|^2 - w) must not lie below the plane of the lifted a, b, c,
 // i.e. the power in-circle determinant is <= 0. Same sign as the Hodge star of
 // Eq. 4/5, far cheaper; tolerance relative to the quadrilateral's size^4.
-bool non_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int a, int b, int c, int d, double tolerance) {
-  const Eigen::Vector2d p_d = V.row(d);
-  const Eigen::Vector2d u = Eigen::Vector2d(V.row(a)) - p_d, v = Eigen::Vector2d(V.row(b)) - p_d,
-                        t = Eigen::Vector2d(V.row(c)) - p_d;
-  const double lift_d = p_d.squaredNorm() - w(d);
-  const double lu = V.row(a).squaredNorm() - w(a) - lift_d, lv = V.row(b).squaredNorm() - w(b) - lift_d,
-               lt = V.row(c).squaredNorm() - w(c) - lift_d;
-  const double det = u.x() * (v.y() * lt - lv * t.y()) - u.y() * (v.x() * lt - lv * t.x()) + lu * (v.x() * t.y() - v.y() * t.x());
-  const double size = std::max({u.squaredNorm(), v.squaredNorm(), t.squaredNorm()});
+// lifted: (x, y, |p|^2 - w) per vertex, contiguous (built once per call).
+bool non_regular(const std::vector<double>& lifted, int a, int b, int c, int d, double tolerance) {
+  const double* p_a = &lifted[3 * static_cast<size_t>(a)];
+  const double* p_b = &lifted[3 * static_cast<size_t>(b)];
+  const double* p_c = &lifted[3 * static_cast<size_t>(c)];
+  const double* p_d = &lifted[3 * static_cast<size_t>(d)];
+  const double ux = p_a[0] - p_d[0], uy = p_a[1] - p_d[1], lu = p_a[2] - p_d[2];
+  const double vx = p_b[0] - p_d[0], vy = p_b[1] - p_d[1], lv = p_b[2] - p_d[2];
+  const double tx = p_c[0] - p_d[0], ty = p_c[1] - p_d[1], lt = p_c[2] - p_d[2];
+  const double det = ux * (vy * lt - lv * ty) - uy * (vx * lt - lv * tx) + lu * (vx * ty - vy * tx);
+  const double size = std::max({ux * ux + uy * uy, vx * vx + vy * vy, tx * tx + ty * ty});
   return det > tolerance * size * size;
 }
 
@@ -86,6 +88,12 @@ WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const
       }
   }
   if (max_flips < 0) max_flips = 50 * num_triangles + 1000;
+  std::vector<double> lifted(3 * static_cast<size_t>(n));
+  for (long long v = 0; v < n; ++v) {
+    lifted[3 * v] = V(v, 0);
+    lifted[3 * v + 1] = V(v, 1);
+    lifted[3 * v + 2] = V.row(v).squaredNorm() - w(v);
+  }
   auto corner_facing = [&](int g, int f) {
     for (int c = 0; c < 3; ++c)
       if (neighbor(g, c) == f) return c;
@@ -115,7 +123,7 @@ WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const
       const int c = F(f, i), a = F(f, (i + 1) % 3), b = F(f, (i + 2) % 3);
       const int j = corner_facing(g, f);
       const int d = F(g, j);
-      if (!non_regular(V, w, a, b, c, d, tolerance)) continue;
+      if (!non_regular(lifted, a, b, c, d, tolerance)) continue;
       // Flip a-b to c-d when both new triangles are strictly CCW.
       const double scale = (V.row(a) - V.row(b)).squaredNorm();
       if (orientation(V, c, a, d) <= 1e-14 * scale || orientation(V, d, b, c) <= 1e-14 * scale) {
@@ -153,7 +161,7 @@ WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const
       if (g < f) continue;
       const int c = F(f, i), a = F(f, (i + 1) % 3), b = F(f, (i + 2) % 3);
       const int d = F(g, corner_facing(g, f));
-      if (non_regular(V, w, a, b, c, d, tolerance)) result.blocked_edges.emplace_back(a, b);
+      if (non_regular(lifted, a, b, c, d, tolerance)) result.blocked_edges.emplace_back(a, b);
     }
   result.success = result.blocked_edges.empty();
   return result;

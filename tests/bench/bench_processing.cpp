@@ -9,9 +9,12 @@
 //   bench_processing reset-hidden [N [CELLS [AMPLITUDE [LIFT]]]]  Sec. 4.2 hidden-vertex reset vs the default on N random
 //                                       cases (CELLS x CELLS grid, weights up to AMPLITUDE cell areas; 300 10 0.4)
 //   bench_processing profile            Fig. 6c time split (Phi_0 construction vs iterations)
+//   bench_processing remesh-sweep [N [M]]  remeshing over N random grid-like plans (analytic and estimated Phi_0;
+//                                       40), Anderson memory M (default 5; 0 = plain iteration)
 //   bench_processing examples DIR       writes the example scenes of examples/processing/
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <stb_easy_font.h>
 #include <stb_image_write.h>
 
@@ -90,10 +93,11 @@ struct RemeshCase {
 
 // Fig. 6: a grid-like plan (17 x 17 = 289 vertices, interior jittered by 0.2 cells)
 // whose weights sample Phi = x^2 + 5 y^2 + xy (Eq. 10), regular triangulation.
-RemeshCase fig6_case() {
+// An n x n grid over [-1, 1]^2 (jittered), weights from Fig. 6's Phi, loads
+// 0.01 x one-ring area, supported boundary.
+RemeshCase fig6_grid_case(int n, double jitter, unsigned seed, GridDiagonals diagonals) {
   RemeshCase c;
-  const int n = 16;
-  c.mesh = plan_grid_triangulation(n, -1, -1, 1, 1, 0.2, 1, GridDiagonals::Alternating);
+  c.mesh = plan_grid_triangulation(n, -1, -1, 1, 1, jitter, seed, diagonals);
   const auto phi = make_quadratic_potential(parse_quadratic_potential("fig6"));
   c.w.resize(c.mesh.V.rows());
   for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = phi->weight(c.mesh.V.row(i).transpose());
@@ -103,6 +107,8 @@ RemeshCase fig6_case() {
   c.heights = Eigen::VectorXd::Zero(c.w.size());
   return c;
 }
+
+RemeshCase fig6_case() { return fig6_grid_case(16, 0.2, 1, GridDiagonals::Alternating); }
 
 // Fig. 7: a grid-like plan with two supported square holes (287 vertices); weights from
 // Phi = (x^2 + 2 y^2)/2 plus a bump, remeshed with the butterfly-estimated Phi_0.
@@ -320,12 +326,57 @@ int fig5() {
   CimcSmoothingOptions eq8 = options;
   eq8.update = NewtonUpdate::Eq8Diagonal;
   const CimcSmoothingResult diagonal = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, eq8);
+  CimcSmoothingOptions sequential_options = options;
+  sequential_options.update = NewtonUpdate::Eq8Sequential;
+  const CimcSmoothingResult sequential =
+      cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, sequential_options);
+  // How many iterations the two Eq. 8 variants need to reach the tolerance, when let run.
+  auto iterations_to_tolerance = [&](NewtonUpdate update) {
+    CimcSmoothingOptions long_run = options;
+    long_run.update = update;
+    long_run.max_iterations = 3000;
+    const CimcSmoothingResult r = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, long_run);
+    return r.success ? r.iterations : -1;
+  };
+  const int diagonal_to_tolerance = iterations_to_tolerance(NewtonUpdate::Eq8Diagonal);
+  const int sequential_to_tolerance = iterations_to_tolerance(NewtonUpdate::Eq8Sequential);
+  // Why the point iterations are slow: their iteration matrices linearised at the CIMC
+  // solution (J = d(4A)/dw over the free vertices, a weighted Laplacian; D its diagonal,
+  // L / U its strict lower / upper parts in the sweep order): Jacobi I - D^-1 J,
+  // Gauss-Seidel -(D + L)^-1 U. Spectral radius rho: about -1 / log10(rho) sweeps per decade.
+  double jacobi_radius = 0, gauss_seidel_radius = 0;
+  {
+    const Eigen::MatrixXd full = power_cell_area_jacobian_dense(c.mesh.V, newton.triangles, newton.weights);
+    std::vector<int> free_vertices;
+    const std::vector<bool> boundary = boundary_vertex_mask(triangle_edge_topology(newton.triangles, static_cast<int>(c.w.size())),
+                                                            static_cast<int>(c.w.size()));
+    for (int i = 0; i < static_cast<int>(c.w.size()); ++i)
+      if (!boundary[i] && !c.supported[i]) free_vertices.push_back(i);
+    const int m = static_cast<int>(free_vertices.size());
+    Eigen::MatrixXd J(m, m);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) J(a, b) = full(free_vertices[a], free_vertices[b]);
+    const Eigen::MatrixXd D = J.diagonal().asDiagonal();
+    const Eigen::MatrixXd jacobi = Eigen::MatrixXd::Identity(m, m) - D.inverse() * J;
+    const Eigen::MatrixXd lower = J.triangularView<Eigen::Lower>(), upper = J.triangularView<Eigen::StrictlyUpper>();
+    const Eigen::MatrixXd gauss_seidel = -lower.inverse() * upper;
+    jacobi_radius = Eigen::EigenSolver<Eigen::MatrixXd>(jacobi, false).eigenvalues().cwiseAbs().maxCoeff();
+    gauss_seidel_radius = Eigen::EigenSolver<Eigen::MatrixXd>(gauss_seidel, false).eigenvalues().cwiseAbs().maxCoeff();
+  }
+  // Over-relaxed sweep (SOR, lambda > 1 per vertex) with Young's optimum for the linearisation,
+  // omega = 2 / (1 + sqrt(1 - rho_Jacobi^2)): outside the paper (lambda starts at 1), shown for scale.
+  const double omega = 2 / (1 + std::sqrt(std::max(0.0, 1 - jacobi_radius * jacobi_radius)));
+  CimcSmoothingOptions sor_options = options;
+  sor_options.update = NewtonUpdate::Eq8Sequential;
+  sor_options.damping = omega;
+  const CimcSmoothingResult sor = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, sor_options);
   CimcSmoothingOptions averaging_options = options;
   averaging_options.max_iterations = 500;
   const CimcSmoothingResult averaging =
       weight_averaging_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, averaging_options);
   std::printf("\nmax |2F_i - A_i H| / (A_i H) per iteration (power-cell area std/mean in brackets)\n");
-  std::printf("%5s  %-26s %-26s %-26s\n", "iter", "CIMC, full Newton", "CIMC, Eq. 8 per vertex", "weight averaging (5f)");
+  std::printf("%5s  %-26s %-26s %-26s %-26s\n", "iter", "CIMC, full Newton", "Eq. 8, all at once", "Eq. 8, sequential sweep",
+              "weight averaging (5f)");
   auto cell = [](const CimcSmoothingResult& r, size_t k) {
     char text[64];
     if (k < r.history.size())
@@ -335,14 +386,26 @@ int fig5() {
     return std::string(text);
   };
   for (size_t k : {0, 1, 2, 3, 4, 5, 6, 8, 10, 15, 20, 25, 30, 35}) {
-    std::printf("%5zu  %-26s %-26s %-26s\n", k, cell(newton, k).c_str(), cell(diagonal, k).c_str(), cell(averaging, k).c_str());
+    std::printf("%5zu  %-26s %-26s %-26s %-26s\n", k, cell(newton, k).c_str(), cell(diagonal, k).c_str(),
+                cell(sequential, k).c_str(), cell(averaging, k).c_str());
   }
-  std::printf("%5d  %-26s %-26s %-26s\n", 500, "", "", cell(averaging, 500).c_str());
+  std::printf("%5d  %-26s %-26s %-26s %-26s\n", 500, "", "", "", cell(averaging, 500).c_str());
   std::printf("\n%-34s %-44s %s\n", "", "paper (Fig. 5, Sec. 4.2)", "ours");
   std::printf("%-34s %-44s %d iterations to %.2e, %.4f s\n", "CIMC smoothing", "smooth after 35 iterations, 0.05 s",
               newton.iterations, newton.final_relative_residual, newton.seconds);
-  std::printf("%-34s %-44s residual %.2e after 35 iterations\n", "Eq. 8 applied per vertex", "(the paper's update rule)",
+  std::printf("%-34s %-44s residual %.2e after 35 iterations\n", "Eq. 8, all vertices at once", "(the paper's update rule)",
               diagonal.final_relative_residual);
+  std::printf("%-34s %-44s residual %.2e after %d sweeps%s\n", "Eq. 8, sequential (Gauss-Seidel)",
+              "\"applying this formula to each vertex\"", sequential.final_relative_residual, sequential.iterations,
+              sequential.success ? " (below 1e-6)" : "");
+  std::printf("%-34s %-44s all at once: %d, sequential: %d (-1: not within 3000)\n", "Eq. 8 iterations to 1e-6", "(35)",
+              diagonal_to_tolerance, sequential_to_tolerance);
+  std::printf("%-34s %-44s all at once %.4f (%.0f per decade), sequential %.4f (%.0f per decade)\n",
+              "Eq. 8 linearised at the solution", "spectral radius of the iteration", jacobi_radius,
+              -1 / std::log10(jacobi_radius), gauss_seidel_radius, -1 / std::log10(gauss_seidel_radius));
+  std::printf("%-34s %-44s residual %.2e after %d sweeps%s\n", "Eq. 8 sequential, over-relaxed", "(not in the paper: lambda = 1)",
+              sor.final_relative_residual, sor.iterations, sor.success ? " (below 1e-6)" : "");
+  std::printf("%-34s %-44s lambda = %.3f (Young's optimum from the Jacobi radius)\n", "", "", omega);
   std::printf("%-34s %-44s residual %.2e after 500 iterations\n", "weight averaging", "does not converge after 500",
               averaging.final_relative_residual);
   const bool ok = newton.success && newton.iterations <= 35 && averaging.final_relative_residual > 1e-2;
@@ -472,8 +535,13 @@ int table() {
     const Scene base = editing_scene(27, 3);
     const Eigen::VectorXd desired = base.weights + falloff_weight_change(base.vertices, 27 * 28 / 2 + 13, 0.3 / (27.0 * 27), 0.01);
     WeightEditResult r;
-    const double t = median_seconds(5, [&] { Scene scene = base; r = edit_weights_keep_topology(scene, desired); });
-    row("Sec. 5 QP edit (Eq. 15, Ceres)", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, t);
+    const double t = median_seconds(9, [&] { Scene scene = base; r = edit_weights_keep_topology(scene, desired); });
+    // The paper times the QP (OOQP); ours also rebuilds the scene from the solved
+    // weights (mesh_from_weights + its JSON fields), timed alone to subtract it.
+    const Eigen::VectorXd solved = r.weights;
+    const double t_apply = median_seconds(9, [&] { Scene scene = base; edit_weights(scene, solved); });
+    row("Sec. 5 QP edit, Eq. 15 solve", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, std::max(t - t_apply, 1e-9));
+    row("Sec. 5 QP edit + scene rebuild", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, t);
   }
   {
     const SmoothingCase c = fig5_case(27, 9);
@@ -687,6 +755,41 @@ int reset_hidden(int cases, int n, double amplitude, double lift) {
   return 0;
 }
 
+// Remeshing robustness over N random grid-like plans (sizes 8-20 cells, jitter up to 0.3
+// cells, random or alternating diagonals), each with the analytic Fig. 6 potential and the
+// butterfly-estimated Phi_0: how many converge, iteration ranges, mean force-density change.
+int remesh_sweep(int cases, int anderson_memory) {
+  std::mt19937 random(11);
+  int converged[2] = {0, 0}, min_it[2] = {1 << 30, 1 << 30}, max_it[2] = {0, 0};
+  long total_it[2] = {0, 0};
+  double reduction[2] = {0, 0}, seconds[2] = {0, 0};
+  for (int k = 0; k < cases; ++k) {
+    const int n = 8 + static_cast<int>(random() % 13);
+    const double jitter = 0.3 * std::uniform_real_distribution<double>(0.2, 1)(random);
+    const RemeshCase c =
+        fig6_grid_case(n, jitter, 100 + k, k % 2 ? GridDiagonals::Random : GridDiagonals::Alternating);
+    for (int estimated = 0; estimated < 2; ++estimated) {
+      StressPotentialRemeshingOptions options;
+      options.anderson_memory = anderson_memory;
+      if (!estimated) options.analytic_potential = parse_quadratic_potential("fig6");
+      const StressPotentialRemeshingResult r =
+          stress_potential_remeshing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+      if (r.success) ++converged[estimated];
+      else std::printf("case %d (%d cells, jitter %.2f, %s Phi_0): %s\n", k, n, jitter, estimated ? "estimated" : "analytic", r.message.c_str());
+      min_it[estimated] = std::min(min_it[estimated], r.iterations);
+      max_it[estimated] = std::max(max_it[estimated], r.iterations);
+      total_it[estimated] += r.iterations;
+      reduction[estimated] += r.mean_interior_force_density_after / r.mean_interior_force_density_before - 1;
+      seconds[estimated] += r.seconds;
+    }
+  }
+  for (int estimated = 0; estimated < 2; ++estimated)
+    std::printf("%-10s converged %d/%d, iterations %d-%d (mean %.1f), mean force density %+.1f%% on average, %.4f s per case\n",
+                estimated ? "estimated" : "analytic", converged[estimated], cases, min_it[estimated], max_it[estimated],
+                static_cast<double>(total_it[estimated]) / cases, 100 * reduction[estimated] / cases, seconds[estimated] / cases);
+  return converged[0] == cases && converged[1] == cases ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "table";
   if (mode == "fig5") return fig5();
@@ -694,10 +797,11 @@ int main(int argc, char** argv) {
   if (mode == "fig8") return fig8();
   if (mode == "table") return table();
   if (mode == "profile") return profile();
+  if (mode == "remesh-sweep") return remesh_sweep(argc > 2 ? std::atoi(argv[2]) : 40, argc > 3 ? std::atoi(argv[3]) : StressPotentialRemeshingOptions{}.anderson_memory);
   if (mode == "reset-hidden")
     return reset_hidden(argc > 2 ? std::atoi(argv[2]) : 300, argc > 3 ? std::atoi(argv[3]) : 10, argc > 4 ? std::atof(argv[4]) : 0.4,
                         argc > 5 ? std::atof(argv[5]) : CimcSmoothingOptions{}.reset_lift);
   if (mode == "examples" && argc > 2) return examples(argv[2]);
-  std::fprintf(stderr, "usage: bench_processing [table | fig5 | fig6 [PNG_DIR] | fig8 | examples DIR]\n");
+  std::fprintf(stderr, "usage: bench_processing [table | fig5 | fig6 [PNG_DIR] | fig8 | profile | remesh-sweep [N [M]] | reset-hidden ... | examples DIR]\n");
   return 2;
 }
