@@ -16,10 +16,17 @@ class InputError : public std::runtime_error {
   InputError(std::string source, std::string element, std::string problem, std::string fix)
       : std::runtime_error(compose(source, element, problem, fix)),
         source_(std::move(source)),
-        element_(std::move(element)) {}
+        element_(std::move(element)),
+        problem_(std::move(problem)),
+        fix_(std::move(fix)) {}
 
   const std::string& source() const { return source_; }
   const std::string& element() const { return element_; }
+  const std::string& problem() const { return problem_; }
+  const std::string& fix() const { return fix_; }
+  // The same error said of another source (a core function's error, told
+  // about the user's file by the command that read it).
+  InputError in(std::string other_source) const { return InputError(std::move(other_source), element_, problem_, fix_); }
 
  private:
   static std::string compose(const std::string& source, const std::string& element,
@@ -33,6 +40,8 @@ class InputError : public std::runtime_error {
 
   std::string source_;
   std::string element_;
+  std::string problem_;
+  std::string fix_;
 };
 
 // A numerical method that did not reach its goal (no convergence, a singular

@@ -94,6 +94,29 @@ TEST(ProcessingCommands, SmoothRemeshEditAndRefusal) {
   std::filesystem::remove_all(dir);
 }
 
+// A clockwise face in the file is reported as the file's faces[k] (not as an
+// internal field name), once, with the fix, by every command that reads faces.
+TEST(ProcessingCommands, BadFaceNamesTheFileAndTheFaceOnce) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voussoir_bad_face_test";
+  std::filesystem::create_directories(dir);
+  Scene scene = read_scene(examples + "fig5_spiky.json");
+  std::swap(scene.faces[3][1], scene.faces[3][2]);
+  const std::string bad = (dir / "clockwise.json").string(), out = (dir / "out.json").string();
+  write_scene(scene, bad);
+  for (const std::string command : {"smooth", "remesh", "fit-weights", "edit"}) {
+    std::filesystem::remove(out);
+    const std::string extra = command == "edit" ? " --vertex 10 --change 0.001" : "";
+    const test_support::CommandRun run = test_support::run_voussoir(command + " " + bad + " -o " + out + extra);
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.output;
+    EXPECT_NE(run.output.find("clockwise.json: faces[3]"), std::string::npos) << command << ": " << run.output;
+    EXPECT_EQ(run.output.find("initial_triangles"), std::string::npos) << command << ": " << run.output;
+    EXPECT_EQ(run.output.find("weights_from_mesh"), std::string::npos) << command << ": " << run.output;
+    EXPECT_NE(run.output.find("(fix: "), std::string::npos) << command << ": " << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ProcessingCommands, BadVertexNamesTheFileTheVertexAndTheRange) {
   const std::string out = (std::filesystem::temp_directory_path() / "voussoir_bad_vertex.json").string();
   std::filesystem::remove(out);

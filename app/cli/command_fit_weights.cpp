@@ -62,7 +62,7 @@ void add_fit_weights_command(CLI::App& app) {
     try {
       result = weights_from_mesh(scene.vertices, triangles, scene.supported_mask(), scene.loads, options);
     } catch (const InputError& error) {
-      throw InputError(args->input, error.element(), error.what(), "");
+      throw error.in(args->input);
     }
     if (!result.success)
       throw NumericalFailure(args->input + ": " + result.message + " (objective " + std::to_string(result.objective) +

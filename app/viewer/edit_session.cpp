@@ -256,6 +256,7 @@ bool EditSession::solve_mesh_from_weights() {
   const auto start = std::chrono::steady_clock::now();
   MeshFromWeightsOptions options;
   if (all_triangles(scene_)) {
+    options.initial_triangles_field = "faces";
     options.initial_triangles.resize(scene_.faces.size(), 3);
     for (size_t f = 0; f < scene_.faces.size(); ++f)
       options.initial_triangles.row(f) << scene_.faces[f][0], scene_.faces[f][1], scene_.faces[f][2];

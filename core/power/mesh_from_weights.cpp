@@ -118,18 +118,20 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
       result.triangulation_method = "constrained_delaunay_flips";
     } else {
       if (initial.minCoeff() < 0 || initial.maxCoeff() >= n)
-        throw InputError(source, "initial_triangles", "vertex index out of range", "use indices into \"vertices\"");
+        throw InputError(source, options.initial_triangles_field, "vertex index out of range",
+                         "use indices into \"vertices\"");
       for (Eigen::Index f = 0; f < initial.rows(); ++f) {
         const Eigen::Vector2d a = V.row(initial(f, 0)).transpose(), b = V.row(initial(f, 1)).transpose(),
                               c = V.row(initial(f, 2)).transpose();
         if (!(cross2(b - a, c - a) > 0))
-          throw InputError(source, "initial_triangles[" + std::to_string(f) + "]",
+          throw InputError(source, options.initial_triangles_field + "[" + std::to_string(f) + "]",
                            "not counter-clockwise in plan (or degenerate)", "list its corners counter-clockwise");
       }
       try {
         triangle_edge_topology(initial, n);
       } catch (const std::invalid_argument& error) {
-        throw InputError(source, "initial_triangles", error.what(), "give a manifold, consistently oriented triangulation");
+        throw InputError(source, options.initial_triangles_field, error.what(),
+                         "give a manifold, consistently oriented triangulation");
       }
     }
     const LocallyRegularResult regular = locally_regular_triangulation(V, w, initial);

@@ -33,6 +33,9 @@ struct MeshFromWeightsOptions {
   // Keep the previous triangulation as the flip algorithm's start (editing):
   // leave empty to start from a constrained Delaunay triangulation.
   Eigen::MatrixX3i initial_triangles;
+  // What initial_triangles are called in messages: "faces" when they are the
+  // scene's own faces (smooth, remesh, edit), so an error points at the file's field.
+  std::string initial_triangles_field = "initial_triangles";
   // Added: names the input in InputError messages (the CLI passes the file path).
   std::string source = "scene";
   // Added: an editing loop passes the same workspace on every call; the

@@ -24,6 +24,7 @@ MeshFromWeightsResult current_mesh(const Scene& scene, const std::string& source
   bool triangles = !scene.faces.empty();
   for (const auto& face : scene.faces) triangles = triangles && face.size() == 3;
   if (triangles) {
+    options.initial_triangles_field = "faces";
     options.initial_triangles.resize(static_cast<Eigen::Index>(scene.faces.size()), 3);
     for (size_t f = 0; f < scene.faces.size(); ++f)
       for (int c = 0; c < 3; ++c) options.initial_triangles(static_cast<Eigen::Index>(f), c) = scene.faces[f][static_cast<size_t>(c)];

@@ -65,6 +65,7 @@ WeightEditResult apply_weights(Scene& scene, const Scene& trial_template, const 
   trial.weights = weights;
   MeshFromWeightsOptions mesh_options;
   mesh_options.initial_triangles = scene_triangles(scene, options.source);
+  mesh_options.initial_triangles_field = "faces";
   mesh_options.workspace = options.workspace;
   mesh_options.source = options.source;
   const MeshFromWeightsResult mesh = mesh_from_weights(trial, mesh_options);
