@@ -16,6 +16,7 @@
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
+#include "tests/support/run_voussoir.h"
 
 namespace voussoir {
 namespace {
@@ -291,6 +292,24 @@ TEST(MeshFromWeights, CommandLineOnEveryExample) {
   const std::string output = ::testing::TempDir() + "from_weights_bad_out.json";
   std::remove(output.c_str());
   EXPECT_EQ(WEXITSTATUS(run(binary + " from-weights " + bad + " -o " + output)), 2);
+  EXPECT_FALSE(std::ifstream(output).good());
+}
+
+// An index beyond int range in "initial_triangles" is out of range, not a
+// wrapped-around small index that happens to be valid.
+TEST(MeshFromWeights, CommandLineRejectsHugeInitialTriangleIndices) {
+  Scene scene = read_scene(examples + "convex_vault.json");
+  const long long wraps_to_zero = 4294967296LL;  // 2^32: as a 32-bit int it would be vertex 0
+  scene.extra["initial_triangles"] = nlohmann::json::array({nlohmann::json::array({wraps_to_zero, 1, 2})});
+  const std::string bad = ::testing::TempDir() + "from_weights_huge_index.json";
+  const std::string output = ::testing::TempDir() + "from_weights_huge_index_out.json";
+  write_scene(scene, bad);
+  std::remove(output.c_str());
+  const test_support::CommandRun result =
+      test_support::run_voussoir("from-weights " + bad + " -o " + output);
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("initial_triangles[0][0]"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("4294967296"), std::string::npos) << result.output;
   EXPECT_FALSE(std::ifstream(output).good());
 }
 

@@ -51,7 +51,15 @@ void add_from_weights_command(CLI::App& app) {
             !triangle[1].is_number_integer() || !triangle[2].is_number_integer())
           throw InputError(args->input, "initial_triangles[" + std::to_string(f) + "]",
                            "must be three vertex indices", "list each triangle as [i, j, k], counter-clockwise");
-        for (int c = 0; c < 3; ++c) options.initial_triangles(static_cast<Eigen::Index>(f), c) = triangle[c].get<int>();
+        for (int c = 0; c < 3; ++c) {
+          // Read wide, so an index beyond int range is reported instead of wrapping around.
+          const long long index = triangle[c].get<long long>();
+          if (index < 0 || index >= scene.num_vertices())
+            throw InputError(args->input, "initial_triangles[" + std::to_string(f) + "][" + std::to_string(c) + "]",
+                             "vertex index " + std::to_string(index) + " is out of range",
+                             "use indices from 0 to " + std::to_string(scene.num_vertices() - 1));
+          options.initial_triangles(static_cast<Eigen::Index>(f), c) = static_cast<int>(index);
+        }
       }
     }
     const MeshFromWeightsResult result = mesh_from_weights(scene, options);
