@@ -122,6 +122,23 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       scene.vertices(i, c) =
           c < static_cast<int>(v.size()) ? in.number(v[c], element + "[" + std::to_string(c) + "]") : 0.0;
   }
+  // Geometry works with squared lengths and in-circle tests of fourth powers of
+  // lengths: outside these scales they overflow or underflow silently.
+  constexpr double kLargestCoordinate = 1e60, kSmallestExtent = 1e-60;
+  for (int i = 0; i < num_vertices; ++i)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(scene.vertices(i, c)) > kLargestCoordinate)
+        in.fail("vertices[" + std::to_string(i) + "][" + std::to_string(c) + "]",
+                "magnitude above 1e60: squared lengths and power weights would overflow",
+                "express the scene in a unit that keeps coordinates within +-1e60 (e.g. metres)");
+  if (num_vertices > 1) {
+    // The longer side of the plan's box (a norm would underflow at the very scales checked).
+    const double extent = (scene.vertices.leftCols(2).colwise().maxCoeff() -
+                           scene.vertices.leftCols(2).colwise().minCoeff()).maxCoeff();
+    if (extent > 0 && extent < kSmallestExtent)
+      in.fail("vertices", "the plan spans only " + std::to_string(extent) + ": squared lengths would underflow",
+              "express the scene in a unit in which it spans more than 1e-60 (e.g. metres)");
+  }
 
   if (root.contains("faces")) {
     const json& faces = in.array_field(root, "faces");
@@ -169,7 +186,13 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     scene.supports.assign(unique.begin(), unique.end());
   }
   if (root.contains("loads")) scene.loads = in.per_item(root, "loads", num_vertices, "vertices");
-  if (root.contains("weights")) scene.weights = in.per_item(root, "weights", num_vertices, "vertices");
+  if (root.contains("weights")) {
+    scene.weights = in.per_item(root, "weights", num_vertices, "vertices");
+    for (Eigen::Index i = 0; i < scene.weights.size(); ++i)
+      if (std::abs(scene.weights(i)) > 1e120)
+        in.fail("weights[" + std::to_string(i) + "]", "magnitude above 1e120: power distances would overflow",
+                "weights are squared lengths: keep them within the square of the scene's size");
+  }
   if (root.contains("force_densities")) {
     scene.force_densities = in.per_item(root, "force_densities", scene.num_edges(), "edges");
     for (Eigen::Index e = 0; e < scene.force_densities.size(); ++e)

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <fstream>
 #include <limits>
 
@@ -93,6 +95,25 @@ TEST(SceneIO, EachBadInputHasAClearMessage) {
             std::string::npos);
   EXPECT_NE(error_of(R"({"faces": []})").find("vertices: is missing"), std::string::npos);
   EXPECT_NE(error_of("[1,2]").find("must be a JSON object"), std::string::npos);
+}
+
+// Scales where squared lengths (and the fourth powers of in-circle tests)
+// overflow or underflow are refused with the unit to change, not computed
+// into a misleading connectivity error; everyday extremes pass.
+TEST(SceneIO, CoordinatesAndWeightsOutsideRepresentableScalesAreRefused) {
+  EXPECT_NE(error_of(R"({"vertices": [[0,0,0],[1e200,0,0],[0,1,0]]})").find("vertices[1][0]: magnitude above 1e60"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"vertices": [[0,0,0],[1e-200,0,0],[0,1e-200,0]]})").find("vertices: the plan spans only"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"vertices": [[0,0,0],[1,0,0],[0,1,0]], "weights": [0, 1e200, 0]})")
+                .find("weights[1]: magnitude above 1e120"),
+            std::string::npos);
+  for (const double scale : {1e-40, 1e-3, 1.0, 1e5, 1e40}) {
+    std::ostringstream text;
+    text << R"({"vertices": [[0,0,0],[)" << scale << R"(,0,0],[0,)" << scale << R"(,0]], "weights": [0,)"
+         << scale * scale << ",0]}";
+    EXPECT_EQ(parse_scene(text.str(), "scaled.json").num_vertices(), 3) << scale;
+  }
 }
 
 TEST(SceneIO, NonFiniteValuesAreNeverWritten) {
