@@ -1,6 +1,7 @@
 #pragma once
 // Progress and cancellation of long computations (best-fit, smoothing,
-// remeshing), shared by the viewer's worker thread and the CLI.
+// remeshing): the viewer's worker thread reports it in a progress bar, and
+// its Cancel button answers false.
 //
 // A solver calls the callback between iterations with the fraction done
 // (0..1; < 0 when unknown) and the stage it is in. The callback returns

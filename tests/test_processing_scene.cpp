@@ -126,10 +126,14 @@ TEST(ProcessingCommands, BadVertexNamesTheFileTheVertexAndTheRange) {
   EXPECT_NE(too_large.output.find("edit_grid.json"), std::string::npos) << too_large.output;
   EXPECT_NE(too_large.output.find("--vertex 99999"), std::string::npos) << too_large.output;
   EXPECT_NE(too_large.output.find("fix: give a vertex index from 0 to"), std::string::npos) << too_large.output;
-  const test_support::CommandRun negative =
-      test_support::run_voussoir("edit " + examples + "edit_grid.json -o " + out + " --vertex -4 --change 0.1");
-  EXPECT_EQ(negative.exit_code, 2) << negative.output;
-  EXPECT_NE(negative.output.find("start at 0"), std::string::npos) << negative.output;
+  for (const char* negative_index : {"-1", "-4"}) {
+    const test_support::CommandRun negative = test_support::run_voussoir(
+        "edit " + examples + "edit_grid.json -o " + out + " --vertex " + negative_index + " --change 0.1");
+    EXPECT_EQ(negative.exit_code, 2) << negative.output;
+    EXPECT_NE(negative.output.find("edit_grid.json: --vertex " + std::string(negative_index)), std::string::npos)
+        << negative.output;
+    EXPECT_NE(negative.output.find("fix: give a vertex index from 0 to"), std::string::npos) << negative.output;
+  }
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 

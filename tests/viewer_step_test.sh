@@ -5,7 +5,8 @@
 #   - the step finished with success and replaced the scene (logged events),
 #   - the saved recovery file / screenshot exist and the result has a surface;
 # then runs it again and presses Cancel after 10 ms (--cancel-step-after), and
-# asserts the step ended "cancelled" without replacing the scene.
+# asserts the solver stopped ("cancelled: ... cancelled by the user") and the
+# scene was not replaced; finally a step that fails exits 3 under --exit-when-idle.
 # usage: viewer_step_test.sh VOUSSOIR BESTFIT_INPUT.json WORKDIR
 set -euo pipefail
 VOUSSOIR="$1"; INPUT="$2"; WORK="$3"
@@ -40,8 +41,21 @@ timeout 300 "$VOUSSOIR" view "$INPUT" --size 1280x720 --log-edits "$WORK/cancel.
   --run-step bestfit --cancel-step-after 0.01 --exit-when-idle >"$WORK/cancel.out" 2>&1 ||
   fail "viewer exited with $? ($(tail -3 "$WORK/cancel.out"))"
 [ "$(event_field "$WORK/cancel.jsonl" step_finished success)" = "false" ] || fail "the cancelled step reported success"
-[ "$(event_field "$WORK/cancel.jsonl" step_finished message)" = '"cancelled"' ] ||
-  fail "expected message cancelled, got $(event_field "$WORK/cancel.jsonl" step_finished message)"
+# The solver itself stopped (its own message), not only the result dropped.
+MESSAGE=$(event_field "$WORK/cancel.jsonl" step_finished message)
+case "$MESSAGE" in
+  '"cancelled: '*'cancelled by the user'*) ;;
+  *) fail "expected the solver's cancelled message, got $MESSAGE" ;;
+esac
 [ "$(event_field "$WORK/cancel.jsonl" replace_scene label)" = "null" ] || fail "a cancelled step replaced the scene"
 grep -q "cancelled; the scene is unchanged" "$WORK/cancel.out" || fail "no cancel message"
+
+# 3. A step that fails (smoothing needs weights; the best-fit input has none) exits 3.
+set +e
+timeout 300 "$VOUSSOIR" view "$INPUT" --size 1280x720 --log-edits "$WORK/fail.jsonl" --recovery "$WORK/recovery3.json" \
+  --run-step smooth --exit-when-idle >"$WORK/fail.out" 2>&1
+CODE=$?
+set -e
+[ "$CODE" = 3 ] || fail "a failed step should exit 3, got $CODE ($(tail -2 "$WORK/fail.out"))"
+[ "$(event_field "$WORK/fail.jsonl" step_finished success)" = "false" ] || fail "the failed step reported success"
 echo "viewer_step_test: OK"

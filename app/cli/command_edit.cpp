@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/cli/commands.h"
@@ -41,7 +42,7 @@ void add_edit_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, feature;
     std::vector<std::string> segment_points;
-    int vertex = -1;
+    std::optional<int> vertex;  // unset: not a single-vertex edit
     double change = 0, sigma = 0, width = 0, margin = 1e-3;
     bool keep_topology = false;
   };
@@ -89,20 +90,19 @@ void add_edit_command(CLI::App& app) {
       kind = "sharp feature (Fig. 11)";
       result = create_sharp_feature(scene, parse_points(args->feature, "--feature"), args->change, args->width, options);
     } else {
-      if (args->vertex < 0 && args->vertex != -1)
-        throw InputError("command line", "--vertex " + std::to_string(args->vertex), "vertex indices start at 0",
-                         "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
-      if (args->vertex < 0) throw InputError("command line", "voussoir edit", "say what to edit", "give --vertex, --feature or --segment-point");
+      if (!args->vertex)
+        throw InputError("command line", "voussoir edit", "say what to edit", "give --vertex, --feature or --segment-point");
+      const int vertex = *args->vertex;
       if (scene.weights.size() != scene.num_vertices())
         throw InputError(args->input, "weights", "editing needs one power weight per vertex",
                          "run `voussoir weights-from-reciprocal` or `voussoir fit-weights` first");
-      if (args->vertex >= scene.num_vertices())
-        throw InputError(args->input, "--vertex " + std::to_string(args->vertex),
+      if (vertex < 0 || vertex >= scene.num_vertices())
+        throw InputError(args->input, "--vertex " + std::to_string(vertex),
                          "the scene has " + std::to_string(scene.num_vertices()) + " vertices",
                          "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
       Eigen::VectorXd change = Eigen::VectorXd::Zero(scene.num_vertices());
-      if (args->sigma > 0) change = falloff_weight_change(scene.vertices, args->vertex, args->change, args->sigma);
-      else change(args->vertex) = args->change;
+      if (args->sigma > 0) change = falloff_weight_change(scene.vertices, vertex, args->change, args->sigma);
+      else change(vertex) = args->change;
       kind = args->keep_topology ? "weights, topology kept (Eq. 15)" : "weights";
       result = args->keep_topology ? edit_weights_keep_topology(scene, scene.weights + change, {}, options)
                                    : edit_weights(scene, scene.weights + change, options);

@@ -40,7 +40,7 @@ void add_view_command(CLI::App& app) {
                       "Press Cancel on the started step after this many seconds (scripts, tests)")
       ->check(FiniteNonNegative);
   command->add_flag("--exit-when-idle", options->exit_when_idle,
-                    "Quit once the step started with --run-step has finished or was cancelled");
+                    "Quit once the step started with --run-step has finished or was cancelled (exit 3 when it failed)");
   command->add_option("--headless-fallback", options->headless_fallback_dir,
                       "Without a display, write DIR/views.png and DIR/scene.glb instead of failing");
   command->callback([options, size] {

@@ -86,14 +86,17 @@ class BackgroundJob {
   }
 
   // When the job finished: moves its result out and returns true. A
-  // cancelled job reports success = false and "<label> cancelled".
+  // cancelled job reports success = false and "cancelled", followed by what
+  // the solver said when it stopped (": ... cancelled by the user ..."), if it threw.
   bool collect(bool& success, Scene& result, std::string& message) {
     if (!state_ || !state_->done) return false;
     if (thread_.joinable()) thread_.join();
     std::lock_guard<std::mutex> lock(state_->mutex);
     success = state_->success && !state_->cancelled;
     if (success) result = std::move(state_->result);
-    message = state_->cancelled ? "cancelled" : state_->message;
+    message = !state_->cancelled    ? state_->message
+              : state_->message.empty() ? std::string("cancelled")
+                                        : "cancelled: " + state_->message;
     state_.reset();
     return true;
   }

@@ -117,6 +117,7 @@ void EditSession::begin_weight_drag(int vertex) {
   drag_base_heights_ = scene_.vertices.col(2);
   drag_start_weight_ = scene_.weights[vertex];
   drag_base_scene_ = scene_;
+  live_drag_changed_ = false;
   if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && all_triangles(scene_) &&
       (!solvers_->live || solvers_->live_version != version_)) {
     solvers_->live.reset();
@@ -170,6 +171,7 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     status_.non_regular_edges = 0;
     status_.message = result.success ? "" : "edit refused: " + result.message;
     if (result.success) {
+      live_drag_changed_ = true;
       solvers_->live->store(scene_);
       // The stored force diagram and report belong to the previous weights;
       // end_weight_drag rewrites them (the views use the rotated power diagram meanwhile).
@@ -185,8 +187,7 @@ void EditSession::drag_weight(double new_weight, double sigma) {
 
 void EditSession::end_weight_drag() {
   if (drag_vertex_ < 0) return;
-  if (solvers_->live && solvers_->live_version == version_ && !scene_.extra.contains("force_diagram") &&
-      drag_base_scene_.extra.contains("force_diagram")) {
+  if (live_drag_changed_ && solvers_->live && solvers_->live_version == version_) {
     // One full solve so the scene's derived fields (force diagram, segments,
     // report) match the final weights, as `voussoir from-weights` writes them.
     const double live_ms = status_.milliseconds;

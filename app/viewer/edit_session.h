@@ -115,6 +115,7 @@ class EditSession {
   Eigen::VectorXd drag_base_heights_;
   Scene drag_base_scene_;
   double drag_start_weight_ = 0;
+  bool live_drag_changed_ = false;  // the live session changed the scene during this drag
   std::string log_path_;
   struct Solvers;
   std::unique_ptr<Solvers> solvers_;

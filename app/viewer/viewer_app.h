@@ -38,8 +38,13 @@ struct ViewerApp {
   double sigma_fraction = 0.02;         // sigma = fraction * (bounding-box diagonal)^2
   Hover hover;
   int hover_pane = -1;
-  glm::dvec2 hover_mouse{-1e9};         // where and on which scene version hover was last picked
+  // What hover was last picked for: mouse, scene version, camera and viewport of
+  // the pane under the mouse, whether the mouse was over the panel.
+  glm::dvec2 hover_mouse{-1e9};
   long hover_version = -1;
+  glm::mat4 hover_camera{0.0f};
+  Viewport hover_viewport;
+  bool hover_over_ui = false;
   int drag_pane = -1;                   // pane being dragged in, -1 none
   int drag_button = -1;
   bool drag_edit = false;               // the drag edits the scene (not the camera)

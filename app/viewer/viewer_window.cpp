@@ -275,10 +275,23 @@ void handle_view_mouse(ViewerApp& app) {
 
   // Hover (linked across views), picked again only when the mouse, the view
   // or the scene changed (a 3D pick projects every vertex).
+  glm::mat4 camera_now(0.0f);
+  Viewport viewport_now;
+  if (pane_under >= 0) {
+    const ViewPane& pane = app.panes[pane_under];
+    camera_now = pane.camera.view_projection(pane.viewport.width, pane.viewport.height);
+    viewport_now = pane.viewport;
+  }
   const bool same_as_last = mouse == app.hover_mouse && pane_under == app.hover_pane &&
-                            app.session.version() == app.hover_version && io.MouseWheel == 0;
+                            app.session.version() == app.hover_version && over_ui == app.hover_over_ui &&
+                            camera_now == app.hover_camera && viewport_now.x == app.hover_viewport.x &&
+                            viewport_now.y == app.hover_viewport.y && viewport_now.width == app.hover_viewport.width &&
+                            viewport_now.height == app.hover_viewport.height;
   app.hover_mouse = mouse;
   app.hover_version = app.session.version();
+  app.hover_over_ui = over_ui;
+  app.hover_camera = camera_now;
+  app.hover_viewport = viewport_now;
   if (same_as_last && app.drag_pane < 0) return;
   Hover hover;
   if (!over_ui && pane_under >= 0 && app.drag_pane < 0) {
@@ -461,7 +474,7 @@ int run_viewer(const ViewerOptions& options) {
   else app.open_dialog = true;
 
   const int gap = 4;
-  bool ready_written = false, step_started = false;
+  bool ready_written = false, step_started = false, step_failed = false;
   double benchmark_solve_ms = 0, benchmark_frame_ms = 0;
   double benchmark_parts[4] = {0, 0, 0, 0};  // edit+solve, build+upload, draw views, UI+present
   int benchmark_vertex = -1;
@@ -502,7 +515,9 @@ int run_viewer(const ViewerOptions& options) {
         app.job.seconds() > options.cancel_step_after_seconds && !app.job.cancelling())
       app.job.cancel();
     const double step_seconds = app.job.active() ? app.job.seconds() : 0.0;
-    if (options.exit_when_idle && step_started && !app.job.active()) app.quit = true;
+    if (options.exit_when_idle && (step_started || options.run_step.empty()) && !app.job.active() &&
+        app.frame_count >= 3)
+      app.quit = true;
 
     // Collect a finished background job.
     {
@@ -517,10 +532,11 @@ int run_viewer(const ViewerOptions& options) {
           app.session.replace_scene(std::move(result), label);
           for (ViewPane& pane : app.panes) pane.fitted = false;  // a step may move, add or remove everything
           app.say(label + " done");
-        } else if (job_message == "cancelled") {
+        } else if (job_message.rfind("cancelled", 0) == 0) {
           app.say(label + " cancelled; the scene is unchanged");
         } else {
           app.say(label + " failed: " + job_message);
+          step_failed = true;
         }
       }
     }
@@ -633,7 +649,8 @@ int run_viewer(const ViewerOptions& options) {
   app_holder.reset();
   glfwDestroyWindow(window);
   glfwTerminate();
-  return 0;
+  // Scripts (--run-step ... --exit-when-idle) learn of a failed step as the CLI reports one.
+  return options.exit_when_idle && step_failed ? 3 : 0;
 }
 
 }  // namespace voussoir::viewer

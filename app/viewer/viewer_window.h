@@ -20,7 +20,7 @@ struct ViewerOptions {
   bool keep_topology = false;        // start with "keep topology" (QP edit) on
   std::string run_step;              // a pipeline step started after loading (pipeline_steps.h names)
   double cancel_step_after_seconds = 0;  // > 0: press Cancel on that step after this long (tests)
-  bool exit_when_idle = false;       // quit once the started step has finished (scripts)
+  bool exit_when_idle = false;       // quit once no step runs (after --run-step's); exit 3 if it failed
   // When no window can be opened: write OUTDIR/views.png (voussoir render)
   // and OUTDIR/scene.glb (voussoir export), print their paths, return 0.
   std::string headless_fallback_dir;
