@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/bestfit/form_diagram_grid.h"
 #include "core/bestfit/support_selection.h"
 #include "core/input_error.h"
@@ -167,6 +169,61 @@ TEST(BestFit, GaussNewtonRecoversSelfSupportingTarget) {
   const BestFitResult result = best_fit(problem.input, options);
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_LE(result.hausdorff_normalized, 1e-4);
+}
+
+TEST(BestFit, CeresLineSearchRecoversSelfSupportingTarget) {
+  for (const double q : {0.7, 2.0}) {
+    Problem problem = self_supporting_grid(8, q);
+    BestFitOptions options;
+    options.area_measure = AreaMeasure::Plan;
+    options.method = DescentMethod::CeresLineSearch;
+    int descent_reports = 0;
+    options.progress = [&](double fraction, const std::string& stage) {
+      EXPECT_GE(fraction, 0.0);
+      EXPECT_LE(fraction, 1.0);
+      if (stage == "descent") ++descent_reports;
+      return true;
+    };
+    const BestFitResult result = best_fit(problem.input, options);
+    ASSERT_TRUE(result.success) << result.message;
+    EXPECT_LE(result.hausdorff_normalized, 1e-4) << "q = " << q;
+    EXPECT_LE(result.max_relative_residual, 1e-8);
+    EXPECT_LE(result.reciprocal_max_angle_deg, 1e-6);
+    // Every edge pair parallel: e*_e = w_e e_e with w_e >= 0 (compression).
+    const ForceDiagramTopology& topology = result.topology;
+    const double longest = result.force_diagram.cwiseAbs().maxCoeff();
+    for (Eigen::Index e = 0; e < problem.input.edges.rows(); ++e) {
+      EXPECT_GE(result.force_densities(e), 0.0) << "edge " << e;
+      if (!topology.in_form[e]) continue;
+      const Eigen::RowVector2d form = result.vertices.row(problem.input.edges(e, 1)).leftCols<2>() -
+                                      result.vertices.row(problem.input.edges(e, 0)).leftCols<2>();
+      const Eigen::RowVector2d force = result.force_diagram.row(topology.dual_edges(e, 1)) -
+                                       result.force_diagram.row(topology.dual_edges(e, 0));
+      EXPECT_LE(std::abs(form.x() * force.y() - form.y() * force.x()), 1e-9 * form.norm() * longest) << "edge " << e;
+      EXPECT_GE(force.dot(form), -1e-12 * form.norm() * longest) << "edge " << e;
+    }
+    // The Ceres path reports its iterations (one progress call each at least).
+    EXPECT_GT(result.iterations, 0);
+    EXPECT_GE(result.descent_evaluations, result.iterations);
+    EXPECT_GE(descent_reports, result.iterations);
+    EXPECT_LT(result.final_energy, result.initial_energy);
+  }
+}
+
+TEST(BestFit, CeresLineSearchHonoursCancellation) {
+  Problem problem = self_supporting_grid(8, 2.0);
+  BestFitOptions options;
+  options.area_measure = AreaMeasure::Plan;
+  options.method = DescentMethod::CeresLineSearch;
+  int descent_reports = 0;
+  options.progress = [&](double, const std::string& stage) {
+    if (stage != "descent") return true;
+    return ++descent_reports < 3;  // stop at the third iteration of the descent
+  };
+  const BestFitResult result = best_fit(problem.input, options);
+  EXPECT_FALSE(result.success);
+  EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
+  EXPECT_EQ(descent_reports, 3);
 }
 
 TEST(BestFit, SurfaceLoadsFollowTheResult) {

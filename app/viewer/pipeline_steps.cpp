@@ -42,9 +42,11 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         return out;
       };
     case PipelineStep::FromWeights:
-      return [](const Scene& input, BackgroundJob::State&) {
+      return [source](const Scene& input, BackgroundJob::State&) {
         Scene out = input;
-        const MeshFromWeightsResult result = mesh_from_weights(out);
+        MeshFromWeightsOptions options;
+        options.source = source;
+        const MeshFromWeightsResult result = mesh_from_weights(out, options);
         if (!result.success) throw std::runtime_error(result.message);
         store_mesh_from_weights(result, out);
         return out;
@@ -52,10 +54,10 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
     case PipelineStep::BestFit:
       return [parameters, source](const Scene& input, BackgroundJob::State& state) {
         SceneBestFitOverrides overrides;
-        overrides.method = parameters.bestfit_method;
+        if (!parameters.bestfit_method.empty()) overrides.method = parameters.bestfit_method;
         if (parameters.bestfit_max_iterations > 0) overrides.max_iterations = parameters.bestfit_max_iterations;
         if (parameters.bestfit_spacing > 0) overrides.spacing = parameters.bestfit_spacing;
-        overrides.measure = parameters.bestfit_measure;
+        if (!parameters.bestfit_measure.empty()) overrides.measure = parameters.bestfit_measure;
         overrides.progress = state.callback();
         Scene out = input;
         const BestFitResult result = solve_scene_bestfit(out, source, overrides);

@@ -18,10 +18,10 @@ struct PipelineParameters {
   // Equilibrium (core/scene_equilibrium.h): unset keeps the scene's own.
   std::optional<double> uniform_force_density, load_density;
   // Best-fit (Panozzo Sec. 5; core/bestfit/scene_bestfit.h): 0 / empty keep the file's.
-  std::string bestfit_method = "lbfgs";  // "lbfgs", "gauss-newton", "gradient-descent"
+  std::string bestfit_method;  // "", "lbfgs", "gauss-newton", "gradient-descent", "ceres"
   int bestfit_max_iterations = 0;
   double bestfit_spacing = 0;
-  std::string bestfit_measure = "surface";  // load area on the "surface" or in "plan"
+  std::string bestfit_measure;  // "", or the load area on the "surface" or in "plan"
   // CIMC smoothing (Liu Sec. 4.2) and remeshing (Sec. 4.3).
   int smoothing_iterations = 35;
   int remeshing_iterations = 300;

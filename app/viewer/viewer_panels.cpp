@@ -114,20 +114,28 @@ void ViewerApp::draw_panels() {
         ImGui::TextWrapped("Open a best-fit input (a scene with a \"bestfit\" block: target, supports, loads; "
                            "examples/bestfit/*.json, docs/bestfit.md) to fit it.");
       ImGui::BeginDisabled(!has_target);
-      const char* methods[] = {"L-BFGS + Gauss-Newton polish (default)", "Gauss-Newton", "gradient descent (paper)"};
-      const char* method_names[] = {"lbfgs", "gauss-newton", "gradient-descent"};
-      int method = p.bestfit_method == "gauss-newton" ? 1 : p.bestfit_method == "gradient-descent" ? 2 : 0;
+      // First entry: whatever the file's "bestfit" block says (L-BFGS when it says nothing).
+      const char* methods[] = {"method as in the file", "L-BFGS + Gauss-Newton polish", "Gauss-Newton",
+                               "gradient descent (paper)", "Ceres line search"};
+      const char* method_names[] = {"", "lbfgs", "gauss-newton", "gradient-descent", "ceres"};
+      int method = 0;
+      for (int k = 1; k < 5; ++k)
+        if (p.bestfit_method == method_names[k]) method = k;
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::Combo("##method", &method, methods, 3)) p.bestfit_method = method_names[method];
+      if (ImGui::Combo("##method", &method, methods, 5)) p.bestfit_method = method_names[method];
       ImGui::SetNextItemWidth(120);
       ImGui::InputInt("iterations (0: file)", &p.bestfit_max_iterations);
       float spacing = float(p.bestfit_spacing);
       ImGui::SetNextItemWidth(120);
       if (ImGui::InputFloat("spacing (0: file)", &spacing, 0, 0, "%.3g")) p.bestfit_spacing = std::max(0.0f, spacing);
-      int measure = p.bestfit_measure == "plan" ? 1 : 0;
-      if (ImGui::RadioButton("surface loads", &measure, 0)) p.bestfit_measure = "surface";
+      int measure = p.bestfit_measure == "surface" ? 1 : p.bestfit_measure == "plan" ? 2 : 0;
+      ImGui::TextUnformatted("loads:");
       ImGui::SameLine();
-      if (ImGui::RadioButton("plan loads", &measure, 1)) p.bestfit_measure = "plan";
+      if (ImGui::RadioButton("file", &measure, 0)) p.bestfit_measure.clear();
+      ImGui::SameLine();
+      if (ImGui::RadioButton("surface", &measure, 1)) p.bestfit_measure = "surface";
+      ImGui::SameLine();
+      if (ImGui::RadioButton("plan", &measure, 2)) p.bestfit_measure = "plan";
       if (ImGui::Button("Run best-fit", ImVec2(-1, 0))) run_step(PipelineStep::BestFit);
       ImGui::EndDisabled();
       ImGui::TreePop();

@@ -156,7 +156,32 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   result.initial_energy = first_scale.energy;
 
   // 3. Descent with reciprocity kept (Sec. 5.2, Appendix).
-  if (options.method == DescentMethod::ReciprocalLBFGS || options.method == DescentMethod::GaussNewton) {
+  if (options.method == DescentMethod::CeresLineSearch) {
+    targets = input.target->heights(plan);
+    CeresDescentOptions ceres_options = options.ceres;
+    ceres_options.max_iterations = options.max_iterations;
+    ceres_options.progress = [&](double fraction, const std::string& stage) {
+      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
+    };
+    const CeresDescentResult descent = ceres_descent(
+        topology, plan, edges, targets, [&](const Eigen::VectorXd& z) { return compute_loads(plan, z); }, objective,
+        dual, heights, ceres_options);
+    result.iterations = descent.iterations;
+    result.descent_evaluations = descent.evaluations;
+    result.raised_edges = descent.raised_edges;
+    result.tension_edges = descent.tension_edges;
+    result.descent_termination = descent.termination;
+    if (descent.cancelled) return fail(cancelled_message());
+    if (!descent.success) return fail(descent.message);
+    densities = reciprocal_force_densities(topology, plan, dual, edges);
+    floor_densities(densities, topology);
+  }
+  // After the Ceres descent: the active-set Gauss-Newton polish below (at
+  // most gauss_newton_polish passes), which also brings edges the penalty
+  // left in tension to w >= 0.
+  const bool ceres_polish = options.method == DescentMethod::CeresLineSearch;
+  if (options.method == DescentMethod::ReciprocalLBFGS || options.method == DescentMethod::GaussNewton ||
+      ceres_polish) {
     // Gamma fixed, Gamma* moved within the parallel subspace: every iterate is
     // exactly reciprocal and w = B V* is linear in the variables. The bound
     // w >= 0 is kept by an active set: an edge whose force reaches zero keeps
@@ -234,10 +259,18 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     bool factorised_at_state = false;  // the objective holds the factorisation of `exact`
     // Gauss-Newton polish: after the L-BFGS steps (budget spent, or stalled) a
     // few truncated-CG Gauss-Newton steps from where they stopped.
-    bool use_gauss_newton = options.method == DescentMethod::GaussNewton;
-    const int polish_steps = options.method == DescentMethod::ReciprocalLBFGS ? options.gauss_newton_polish : 0;
-    int phase_end = options.max_iterations, cycles = 0;
-    bool polishing = false;
+    // After Ceres with edges still in tension: a short L-BFGS phase of the
+    // active-set descent first (it lets those edges rise to w >= 0), then the
+    // polish; else the polish alone.
+    const bool ceres_lbfgs = ceres_polish && result.tension_edges > 0;
+    bool use_gauss_newton = options.method == DescentMethod::GaussNewton || (ceres_polish && !ceres_lbfgs);
+    const int polish_steps =
+        options.method == DescentMethod::ReciprocalLBFGS || ceres_polish ? options.gauss_newton_polish : 0;
+    int phase_end = ceres_lbfgs    ? options.lbfgs_steps_between_polishes
+                    : ceres_polish ? polish_steps
+                                   : options.max_iterations,
+        cycles = 0;
+    bool polishing = ceres_polish && !ceres_lbfgs;
     // Switches L-BFGS -> Gauss-Newton polish -> L-BFGS ... (at most
     // polish_cycles polishes); false when the descent should stop.
     auto start_polish = [&](int iteration) {

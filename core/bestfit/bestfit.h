@@ -19,6 +19,12 @@
 //        one edge at a time). The
 //        default L-BFGS ends with a short Gauss-Newton polish (at most
 //        gauss_newton_polish passes, stopped when a step gains < 0.1% of f).
+//      - CeresLineSearch: the same subspace and gradient, minimised by Ceres'
+//        line-search minimizer (ceres_descent.h; L-BFGS with a Wolfe line
+//        search); w >= 0 by a quadratic penalty raised over outer rounds,
+//        between which the loads are refreshed; then the active-set descent
+//        below: lbfgs_steps_between_polishes L-BFGS steps if Ceres left edges
+//        in tension, and the Gauss-Newton polish (gauss_newton_polish).
 //      - GradientDescent (the paper's): w <- w - lambda grad f (Eq. 20), then
 //        one least-squares diagram iteration towards |e*| = w |e| (Eq. 22);
 //        w stays the state, the diagrams follow approximately.
@@ -42,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bestfit/ceres_descent.h"
 #include "core/bestfit/force_diagram.h"
 #include "core/bestfit/hausdorff_distance.h"
 #include "core/bestfit/height_target.h"
@@ -50,7 +57,12 @@
 
 namespace voussoir {
 
-enum class DescentMethod { GaussNewton, ReciprocalLBFGS, GradientDescent };
+// CeresLineSearch: Ceres' line-search minimizer (L-BFGS, Wolfe) on the same
+// parallel subspace, w >= 0 by a quadratic penalty raised over outer rounds,
+// loads refreshed between rounds (ceres_descent.h), then the active-set
+// Gauss-Newton polish (after a short active-set L-BFGS phase when Ceres left
+// edges in tension).
+enum class DescentMethod { GaussNewton, ReciprocalLBFGS, GradientDescent, CeresLineSearch };
 
 struct BestFitOptions {
   double load_density = 1;  // rho: material density x thickness
@@ -92,6 +104,9 @@ struct BestFitOptions {
   // "descent", "last pass"); returning false stops with success = false and
   // message cancelled_message() (core/progress.h).
   ProgressCallback progress;
+  // CeresLineSearch: rounds, barrier, direction and line search
+  // (max_iterations and progress are taken from the fields above).
+  CeresDescentOptions ceres;
 };
 
 struct BestFitInput {
@@ -122,6 +137,10 @@ struct BestFitResult {
   double scale = 1;                 // first scale fit's r
   int reciprocal_iterations = 0;    // least-squares diagram iterations of step 1
   int iterations = 0;               // descent steps
+  int descent_evaluations = 0;      // CeresLineSearch: objective evaluations (one factorisation each)
+  int raised_edges = 0;             // CeresLineSearch: starting edges raised into compression
+  int tension_edges = 0;            // CeresLineSearch: edges Ceres left in tension (the polish removes it)
+  std::string descent_termination;  // CeresLineSearch: Ceres' message of the last round
   int active_set_changes = 0;       // edges held at zero force or released (projector rebuilt)
   int final_reciprocal_iterations = 0;
   double initial_energy = 0, final_energy = 0;  // f after the first scale fit / at the end

@@ -236,6 +236,21 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   options.polish_cycles = static_cast<int>(number_or("polish_cycles", options.polish_cycles));
   if (options.gauss_newton_polish < 0) in.fail("bestfit.gauss_newton_polish", "must be >= 0", "give a step count");
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
+  options.ceres.rounds = static_cast<int>(number_or("ceres_rounds", options.ceres.rounds));
+  options.ceres.initial_barrier = number_or("ceres_initial_barrier", options.ceres.initial_barrier);
+  options.ceres.barrier_reduction = number_or("ceres_barrier_reduction", options.ceres.barrier_reduction);
+  options.ceres.start_fraction = number_or("ceres_start_fraction", options.ceres.start_fraction);
+  options.ceres.lbfgs_rank = static_cast<int>(number_or("ceres_lbfgs_rank", options.ceres.lbfgs_rank));
+  options.ceres.initial_penalty = number_or("ceres_initial_penalty", options.ceres.initial_penalty);
+  options.ceres.penalty_growth = number_or("ceres_penalty_growth", options.ceres.penalty_growth);
+  if (options.ceres.rounds < 1 || !(options.ceres.initial_barrier >= 0) || !(options.ceres.barrier_reduction >= 0) ||
+      !(options.ceres.barrier_reduction <= 1) || !(options.ceres.start_fraction > 0) ||
+      !(options.ceres.start_fraction < 1) || options.ceres.lbfgs_rank < 1 || !(options.ceres.initial_penalty > 0) ||
+      !(options.ceres.penalty_growth >= 1))
+    in.fail("bestfit.ceres_*",
+            "rounds and lbfgs_rank must be >= 1, the penalty > 0, its growth >= 1, the barrier >= 0, its reduction in "
+            "[0, 1], the start fraction in (0, 1)",
+            "give values in range");
   if (block.contains("allow_approximate")) options.allow_approximate = block["allow_approximate"].get<bool>();
   if (block.contains("hold_supports")) options.reciprocal.hold_supports = block["hold_supports"].get<bool>();
   std::string method = block.value("method", std::string("lbfgs"));
@@ -247,12 +262,13 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   if (overrides.max_hausdorff_normalized) options.max_hausdorff_normalized = *overrides.max_hausdorff_normalized;
   if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
   options.progress = overrides.progress;
-  if (method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent")
-    in.fail("bestfit.method", "must be \"gauss-newton\", \"lbfgs\" or \"gradient-descent\"", "pick one");
+  if (method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent" && method != "ceres")
+    in.fail("bestfit.method", "must be \"gauss-newton\", \"lbfgs\", \"ceres\" or \"gradient-descent\"", "pick one");
   if (measure != "surface" && measure != "plan") in.fail("bestfit.measure", "must be \"surface\" or \"plan\"", "pick one");
   if (area != "voronoi" && area != "barycentric") in.fail("bestfit.area", "must be \"voronoi\" or \"barycentric\"", "pick one");
   options.method = method == "gauss-newton" ? DescentMethod::GaussNewton
                    : method == "lbfgs"      ? DescentMethod::ReciprocalLBFGS
+                   : method == "ceres"      ? DescentMethod::CeresLineSearch
                                             : DescentMethod::GradientDescent;
   options.area_measure = measure == "plan" ? AreaMeasure::Plan : AreaMeasure::Surface;
   options.area_kind = area == "voronoi" ? DualArea::Voronoi : DualArea::Barycentric;
@@ -306,6 +322,12 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report["reciprocal_max_angle_deg"] = result.reciprocal_max_angle_deg;
   report["iterations"] = result.iterations;
   report["active_set_changes"] = result.active_set_changes;
+  if (options.method == DescentMethod::CeresLineSearch) {
+    report["descent_evaluations"] = result.descent_evaluations;
+    report["raised_edges"] = result.raised_edges;
+    report["tension_edges"] = result.tension_edges;
+    report["descent_termination"] = result.descent_termination;
+  }
   report["reciprocal_iterations"] = result.reciprocal_iterations;
   report["final_reciprocal_iterations"] = result.final_reciprocal_iterations;
   report["scale"] = result.scale;
