@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/terminal_progress.h"
 #include "core/bestfit/scene_bestfit.h"
 #include "core/scene_io.h"
 
@@ -55,7 +56,12 @@ void add_bestfit_command(CLI::App& app) {
     if (spacing->count()) overrides.spacing = args->spacing;
     if (limit->count()) overrides.max_hausdorff_normalized = args->max_hausdorff;
     if (args->allow_approximate) overrides.allow_approximate = true;
-    const BestFitResult result = solve_scene_bestfit(scene, args->input, overrides);
+    BestFitResult result;
+    {
+      TerminalProgress progress("bestfit");
+      overrides.progress = progress.callback();
+      result = solve_scene_bestfit(scene, args->input, overrides);
+    }
     write_scene(scene, args->output);
     if (result.status.rfind("approximate", 0) == 0) std::cerr << "bestfit: warning: " << result.status << "\n";
     std::cout << "bestfit: " << scene.num_vertices() << " vertices, " << scene.report["unsupported_edges"].get<int>()

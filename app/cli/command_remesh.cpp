@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/terminal_progress.h"
 #include "core/input_error.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_io.h"
@@ -52,7 +53,13 @@ void add_remesh_command(CLI::App& app) {
       }
     }
     args->options.metric_preconditioning = !args->euclidean_step;
-    const StressPotentialRemeshingResult result = remesh_scene(scene, args->options, args->input);
+    StressPotentialRemeshingResult result;
+    {
+      TerminalProgress progress("remesh");
+      args->options.progress = progress.callback();
+      result = remesh_scene(scene, args->options, args->input);
+      args->options.progress = nullptr;
+    }
     write_scene(scene, args->output);
     const double before = result.mean_interior_force_density_before, after = result.mean_interior_force_density_after;
     std::cout << "remesh: " << result.iterations << " iterations" << (result.success ? " (converged)" : " (" + result.message + ")")

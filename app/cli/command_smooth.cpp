@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/terminal_progress.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_io.h"
 
@@ -52,7 +53,13 @@ void add_smooth_command(CLI::App& app) {
   command->callback([args] {
     Scene scene = read_scene(args->input);
     args->options.update = args->update == "eq8" ? NewtonUpdate::Eq8Diagonal : NewtonUpdate::Full;
-    const CimcSmoothingResult result = smooth_scene(scene, args->options, args->averaging, args->input);
+    CimcSmoothingResult result;
+    {
+      TerminalProgress progress("smooth");
+      args->options.progress = progress.callback();
+      result = smooth_scene(scene, args->options, args->averaging, args->input);
+      args->options.progress = nullptr;
+    }
     write_scene(scene, args->output);
     if (!args->quiet) {
       std::printf("%9s %24s %18s %10s %6s\n", "iteration", "max |2F-AH|/(AH)", "area std/mean", "lambda", "flips");

@@ -1,6 +1,7 @@
 #pragma once
 // Internal state of the interactive viewer, shared by viewer_window.cpp (the
-// frame loop, mouse and keys) and viewer_panels.cpp (the ImGui panels).
+// window and frame loop), viewer_input.cpp (mouse and keys) and
+// viewer_panels.cpp (the ImGui panels).
 
 #include <chrono>
 #include <string>
