@@ -13,7 +13,15 @@ rm -rf "$WORK"; mkdir -p "$WORK"
 cp "$SCENE" "$WORK/scene.json"
 cp "$SCENE" "$WORK/original.json"
 LOG="$WORK/edits.jsonl"
-fail() { echo "viewer_window_test: FAIL: $*" >&2; [ -n "${PID:-}" ] && kill "$PID" 2>/dev/null; exit 1; }
+fail() {
+  echo "viewer_window_test: FAIL: $*" >&2
+  # What the viewer said and logged, so a failure in CI can be diagnosed from its output.
+  echo "--- viewer output:" >&2; tail -20 "$WORK/viewer.out" >&2 2>/dev/null || true
+  echo "--- edit log:" >&2; tail -20 "$LOG" >&2 2>/dev/null || true
+  [ -n "${PID:-}" ] && kill "$PID" 2>/dev/null
+  exit 1
+}
+logged() { grep -q "$1" "$LOG" 2>/dev/null; }
 wait_for() {  # wait_for SECONDS PATTERN: until LOG has a line matching PATTERN
   local deadline=$((SECONDS + $1))
   until grep -q "$2" "$LOG" 2>/dev/null; do
@@ -39,16 +47,26 @@ for line in open('$LOG'):
     e = json.loads(line)
     if e.get('event') == 'ready': h = e['circle_handle']; print(round(h['x']), round(h['y']), h['weight'])
 ")"
-echo "dragging the power circle at ($HX, $HY), weight $W0"
-xdotool mousemove --window "$WID" "$HX" "$HY"
-sleep 0.5
-xdotool mousedown 1
-for step in 1 2 3 4 5 6 7 8 9 10 11 12; do
-  xdotool mousemove --window "$WID" $((HX + 3 * step)) "$HY"
-  sleep 0.15
-done
-sleep 0.5
-xdotool mouseup 1
+drag_circle() {
+  echo "dragging the power circle at ($HX, $HY), weight $W0"
+  xdotool mousemove --window "$WID" "$HX" "$HY"
+  sleep 0.5
+  xdotool mousedown 1
+  for step in 1 2 3 4 5 6 7 8 9 10 11 12; do
+    xdotool mousemove --window "$WID" $((HX + 3 * step)) "$HY"
+    sleep 0.15
+  done
+  sleep 0.5
+  xdotool mouseup 1
+}
+drag_circle
+# Injected input under Xvfb can be lost (a press the window never sees): one
+# more gesture before failing; a viewer that ignores drags fails both.
+for _ in $(seq 20); do logged '"event":"weight_drag"' && break; sleep 0.5; done
+if ! logged '"event":"weight_drag"'; then
+  echo "viewer_window_test: no weight_drag event after the first gesture; repeating it" >&2
+  drag_circle
+fi
 wait_for 60 '"event":"weight_drag"'
 # Move away so the hover highlight does not hide the change, let it redraw.
 xdotool mousemove --window "$WID" 5 700
