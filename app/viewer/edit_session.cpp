@@ -25,7 +25,8 @@ struct EditSession::Solvers {
   // between drags while the scene is unchanged otherwise.
   std::unique_ptr<WeightEditSession> live;
   long live_version = -1;  // EditSession version the live session matches
-  std::string live_unavailable;  // why the scene cannot use it (shown once)
+  std::string live_unavailable;  // why the scene cannot use it (the Quality panel shows it)
+  long unavailable_version = -1;  // the scene version that could not: not retried until it changes
   void analyze_if_needed(int n, const Eigen::MatrixX2i& e, const std::vector<bool>& s) {
     if (solver.analyzed() && e.rows() == edges.rows() && e == edges && s == supported) return;
     edges = e;
@@ -119,7 +120,7 @@ void EditSession::begin_weight_drag(int vertex) {
   drag_base_scene_ = scene_;
   live_drag_changed_ = false;
   if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && all_triangles(scene_) &&
-      (!solvers_->live || solvers_->live_version != version_)) {
+      (!solvers_->live || solvers_->live_version != version_) && solvers_->unavailable_version != version_) {
     solvers_->live.reset();
     try {
       solvers_->live = std::make_unique<WeightEditSession>(scene_, path_.empty() ? "scene" : path_);
@@ -127,6 +128,7 @@ void EditSession::begin_weight_drag(int vertex) {
       solvers_->live_unavailable.clear();
     } catch (const std::exception& error) {
       solvers_->live_unavailable = error.what();  // e.g. unsupported boundary segments: mesh_from_weights instead
+      solvers_->unavailable_version = version_;
     }
   }
 }
@@ -357,6 +359,8 @@ void EditSession::resolve() {
   }
   changed();
 }
+
+const std::string& EditSession::live_session_unavailable() const { return solvers_->live_unavailable; }
 
 void EditSession::save(const std::string& path) {
   write_scene(scene_, path);

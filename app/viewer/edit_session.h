@@ -54,6 +54,9 @@ class EditSession {
   long version() const { return version_; }
   bool dirty() const { return dirty_; }
   const SolveStatus& status() const { return status_; }
+  // Why weight drags cannot use the live WeightEditSession (they then go
+  // through mesh_from_weights); empty when they can or it was not tried.
+  const std::string& live_session_unavailable() const;
   LiveSolver live_solver = LiveSolver::MeshFromWeights;
   // Weight drags solve the topology-preserving QP edit (Liu Eq. 15) instead:
   // an edit that cannot keep the triangulation is refused and says why.

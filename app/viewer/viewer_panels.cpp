@@ -218,6 +218,8 @@ void ViewerApp::draw_panels() {
   if (ImGui::CollapsingHeader("Quality", ImGuiTreeNodeFlags_DefaultOpen)) {
     const SolveStatus& status = session.status();
     ImGui::TextWrapped("solver: %s", status.solver.c_str());
+    if (!session.live_session_unavailable().empty() && status.solver.rfind("mesh_from_weights", 0) == 0)
+      ImGui::TextWrapped("(no live session: %s)", session.live_session_unavailable().c_str());
     if (!status.success) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", status.message.c_str());
     else if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
     if (g.has_residual) ImGui::Text("max relative residual  %.2e", g.max_relative_residual);
