@@ -8,46 +8,17 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/plan_lattice.h"
+
 namespace voussoir {
 namespace {
 
-struct PlanMesh {
-  Eigen::MatrixX2d V;
-  Eigen::MatrixX3i F;
-};
-
-// n x n grid of squares on [0, scale]^2, corners jittered, each square split
-// along a random diagonal; all triangles CCW.
-PlanMesh jittered_grid(int n, double scale, double jitter, std::mt19937& random) {
-  std::uniform_real_distribution<double> offset(-jitter, jitter);
-  std::bernoulli_distribution flip(0.5);
-  PlanMesh mesh;
-  mesh.V.resize((n + 1) * (n + 1), 2);
-  const double h = scale / n;
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) {
-      const bool interior = x > 0 && y > 0 && x < n && y < n;
-      mesh.V.row(y * (n + 1) + x) << h * (x + (interior ? offset(random) : 0)), h * (y + (interior ? offset(random) : 0));
-    }
-  mesh.F.resize(2 * n * n, 3);
-  int f = 0;
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
-      if (flip(random)) {
-        mesh.F.row(f++) << a, b, c;
-        mesh.F.row(f++) << a, c, d;
-      } else {
-        mesh.F.row(f++) << a, b, d;
-        mesh.F.row(f++) << b, c, d;
-      }
-    }
-  return mesh;
-}
+using test_support::PlanMesh;
+using test_support::square_grid;  // n x n squares, interior corners jittered, random diagonals
 
 TEST(HodgeStar, TopologyCountsAndSides) {
   std::mt19937 random(1);
-  const PlanMesh mesh = jittered_grid(6, 1.0, 0.2, random);
+  const PlanMesh mesh = square_grid(6, 1.0, 0.2, random);
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
   // Euler: V - E + F = 1 for a disk.
   EXPECT_EQ(mesh.V.rows() - topology.edges.rows() + mesh.F.rows(), 1);
@@ -85,7 +56,7 @@ TEST(HodgeStar, GeometricEqualsCotanForm) {
   std::mt19937 random(3);
   for (double scale : {1e-3, 1.0, 1e3}) {
     for (int trial = 0; trial < 20; ++trial) {
-      const PlanMesh mesh = jittered_grid(8, scale, 0.25, random);
+      const PlanMesh mesh = square_grid(8, scale, 0.25, random);
       const double h2 = std::pow(scale / 8, 2);
       std::uniform_real_distribution<double> weight(-0.2 * h2, 0.2 * h2);
       Eigen::VectorXd w(mesh.V.rows());
@@ -103,7 +74,7 @@ TEST(HodgeStar, GeometricEqualsCotanForm) {
 // Eq. 5 is affine in w: star(w) = star(0) + J w exactly.
 TEST(HodgeStar, WeightJacobianIsExact) {
   std::mt19937 random(4);
-  const PlanMesh mesh = jittered_grid(7, 2.0, 0.3, random);
+  const PlanMesh mesh = square_grid(7, 2.0, 0.3, random);
   std::uniform_real_distribution<double> weight(-0.05, 0.05);
   Eigen::VectorXd w(mesh.V.rows());
   for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);
@@ -121,7 +92,7 @@ TEST(HodgeStar, WeightJacobianIsExact) {
 // Eq. 7 equals the shoelace area of the power cell of every interior vertex.
 TEST(HodgeStar, PowerCellAreaMatchesCellPolygon) {
   std::mt19937 random(5);
-  const PlanMesh mesh = jittered_grid(9, 1.0, 0.2, random);
+  const PlanMesh mesh = square_grid(9, 1.0, 0.2, random);
   std::uniform_real_distribution<double> weight(-0.002, 0.002);
   Eigen::VectorXd w(mesh.V.rows());
   for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);

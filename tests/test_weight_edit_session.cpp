@@ -15,26 +15,18 @@
 #include "core/input_error.h"
 #include "core/processing/weight_editing.h"
 #include "core/processing/weighted_edge_flips.h"
+#include "tests/support/editing_scenes.h"
 
 namespace voussoir {
 namespace {
 
 Scene grid_scene(int n, unsigned seed) {
-  PlanTriangulation plan = plan_grid_triangulation(n, 0, 0, 1, 1, 0.25, seed);
-  Scene scene;
-  scene.vertices = Eigen::MatrixX3d::Zero(plan.V.rows(), 3);
-  scene.vertices.leftCols<2>() = plan.V;
-  const std::vector<bool> boundary = plan_grid_boundary(n);
-  for (int i = 0; i < static_cast<int>(boundary.size()); ++i)
-    if (boundary[i]) scene.supports.push_back(i);
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  scene.weights.resize(plan.V.rows());
-  for (Eigen::Index i = 0; i < scene.weights.size(); ++i) scene.weights(i) = 0.1 * unit(random) / (n * n);
+  test_support::EditingScene grid = test_support::random_weight_grid(n, 1.0, seed);
+  Scene& scene = grid.scene;
+  PlanTriangulation& plan = grid.plan;
   EXPECT_TRUE(flip_to_locally_regular(plan.V, scene.weights, plan.F).success);
   for (Eigen::Index f = 0; f < plan.F.rows(); ++f) scene.faces.push_back({plan.F(f, 0), plan.F(f, 1), plan.F(f, 2)});
-  scene.loads = Eigen::VectorXd::Constant(plan.V.rows(), 1.0 / (n * n));
-  return scene;
+  return std::move(scene);
 }
 
 TEST(WeightEditSession, EditsStayInEquilibriumAndMatchMeshFromWeights) {

@@ -16,24 +16,13 @@
 #include "core/processing/plan_grid_triangulation.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
+#include "tests/support/editing_scenes.h"
 
 namespace voussoir {
 namespace {
 
 Scene grid_scene(int n, double scale, unsigned seed, double amplitude = 0.1) {
-  const PlanTriangulation plan = plan_grid_triangulation(n, 0, 0, scale, scale, 0.25, seed);
-  Scene scene;
-  scene.vertices = Eigen::MatrixX3d::Zero(plan.V.rows(), 3);
-  scene.vertices.leftCols<2>() = plan.V;
-  const std::vector<bool> boundary = plan_grid_boundary(n);
-  for (int i = 0; i < static_cast<int>(boundary.size()); ++i)
-    if (boundary[i]) scene.supports.push_back(i);
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  const double cell = scale / n;
-  scene.weights.resize(plan.V.rows());
-  for (Eigen::Index i = 0; i < scene.weights.size(); ++i) scene.weights(i) = amplitude * cell * cell * unit(random);
-  scene.loads = Eigen::VectorXd::Constant(plan.V.rows(), cell * cell);
+  Scene scene = test_support::random_weight_grid(n, scale, seed, amplitude).scene;
   const MeshFromWeightsResult mesh = mesh_from_weights(scene);
   EXPECT_TRUE(mesh.success) << mesh.message;
   EXPECT_TRUE(mesh.hidden_vertices.empty());
@@ -141,33 +130,12 @@ TEST(WeightEditing, SharpFeatureHoldsFeatureWeights) {
   EXPECT_GT(min_interior_star(scene), 0);
 }
 
-// A square plan whose bottom side is a circular arc bulging inwards (concave),
-// its inner bottom vertices unsupported. With all weights 0 (Voronoi) the arc's
-// centre is the segment's common power-diagram vertex (a, b).
+// The concave arc segment (tests/support/editing_scenes.h) through mesh_from_weights.
 Scene segment_scene(int n) {
-  PlanTriangulation plan = plan_grid_triangulation(n, 0, 0, 1, 1, 0.0, 1, GridDiagonals::Alternating);
-  const double bulge = 0.35 / n, radius = (0.25 + bulge * bulge) / (2 * bulge);
-  const Eigen::Vector2d center(0.5, bulge - radius);
-  Scene scene;
-  scene.vertices = Eigen::MatrixX3d::Zero(plan.V.rows(), 3);
-  std::vector<int> segment;
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) {
-      const int v = y * (n + 1) + x;
-      const double px = double(x) / n;
-      const double arc = center.y() + std::sqrt(radius * radius - (px - 0.5) * (px - 0.5));
-      const double lift = arc * std::max(0.0, 1.0 - double(y) / 3);  // fades out over three rows
-      scene.vertices.row(v) << px, double(y) / n + lift, 0;
-      const bool boundary = x == 0 || y == 0 || x == n || y == n;
-      if (y == 0) segment.push_back(v);
-      if (boundary && !(y == 0 && x > 0 && x < n)) scene.supports.push_back(v);
-    }
-  scene.weights = Eigen::VectorXd::Zero(plan.V.rows());
-  const Eigen::Vector2d first = scene.vertices.row(segment.front()).head<2>().transpose();
-  const double h = 0.5 * first.squaredNorm() - center.dot(first);
-  scene.extra["segments"] = nlohmann::json::array({{{"vertices", segment}, {"a", center.x()}, {"b", center.y()}, {"h", h}}});
+  test_support::EditingScene arc = test_support::segment_arc_scene(n);
+  Scene& scene = arc.scene;
+  const PlanTriangulation& plan = arc.plan;
   for (Eigen::Index f = 0; f < plan.F.rows(); ++f) scene.faces.push_back({plan.F(f, 0), plan.F(f, 1), plan.F(f, 2)});
-  scene.loads = Eigen::VectorXd::Constant(plan.V.rows(), 1.0 / (n * n));
   MeshFromWeightsOptions options;
   options.initial_triangles = plan.F;
   const MeshFromWeightsResult mesh = mesh_from_weights(scene, options);
@@ -175,7 +143,7 @@ Scene segment_scene(int n) {
   EXPECT_TRUE(mesh.hidden_vertices.empty());
   EXPECT_LT(mesh.max_segment_plane_misfit, 1e-9);
   store_mesh_from_weights(mesh, scene);
-  return scene;
+  return std::move(scene);
 }
 
 TEST(WeightEditing, MovedSegmentPointKeepsTopologyAndPlanes) {

@@ -22,6 +22,7 @@
 
 #include "core/input_error.h"
 #include "tests/support/plan_lattice.h"
+#include "tests/support/regular_weights.h"
 #include "core/power/hodge_star.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/scene_io.h"
@@ -33,6 +34,7 @@ namespace {
 using test_support::Domain;
 using test_support::lattice;
 using test_support::PlanMesh;
+using test_support::regular_weights;
 
 // Three corners of a big triangle and jittered lattice points inside it,
 // Delaunay-triangulated (point insertion, then Lawson flips): a convex mesh
@@ -87,21 +89,6 @@ PlanMesh triangle_with_interior_points(int n, double scale, double jitter, std::
   mesh.on_boundary[0] = mesh.on_boundary[1] = mesh.on_boundary[2] = true;
   mesh.corners = {0, 1, 2};
   return mesh;
-}
-
-Eigen::VectorXd regular_weights(const PlanMesh& mesh, const TriangleEdgeTopology& topology, double scale,
-                                double amplitude, std::mt19937& random, double min_star = 0.01) {
-  std::uniform_real_distribution<double> weight(-amplitude, amplitude);
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    Eigen::VectorXd w(mesh.V.rows());
-    for (Eigen::Index v = 0; v < w.size(); ++v) w(v) = weight(random) * scale * scale;
-    const Eigen::VectorXd star = hodge_star_cotan(mesh.V, mesh.F, w, topology);
-    bool regular = true;
-    for (Eigen::Index e = 0; e < star.size(); ++e) regular &= topology.is_boundary(e) || star(e) > min_star;
-    if (regular) return w;
-  }
-  ADD_FAILURE() << "no regular weights found";
-  return Eigen::VectorXd::Zero(mesh.V.rows());
 }
 
 // The self-supporting mesh of weighted points on a fixed regular

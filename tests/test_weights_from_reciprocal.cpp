@@ -17,58 +17,16 @@
 
 #include "core/input_error.h"
 #include "tests/support/plan_lattice.h"
+#include "tests/support/regular_weights.h"
 
 namespace voussoir {
 namespace {
 
 using test_support::Domain;
 using test_support::lattice;
+using test_support::regular_weights;
+using test_support::square_grid;
 using test_support::PlanMesh;
-
-// n x n unit squares, each split along a random diagonal: with equal weights
-// every diagonal has Hodge star exactly 0 (four cocircular points), and
-// every vertex has parallel edge pairs.
-PlanMesh square_grid(int n, std::mt19937& random) {
-  std::bernoulli_distribution flip(0.5);
-  PlanMesh mesh;
-  mesh.V.resize((n + 1) * (n + 1), 2);
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) {
-      mesh.V.row(y * (n + 1) + x) << x, y;
-      mesh.on_boundary.push_back(x == 0 || y == 0 || x == n || y == n);
-    }
-  mesh.F.resize(2 * n * n, 3);
-  int f = 0;
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
-      if (flip(random)) {
-        mesh.F.row(f++) << a, b, c;
-        mesh.F.row(f++) << a, c, d;
-      } else {
-        mesh.F.row(f++) << a, b, d;
-        mesh.F.row(f++) << b, c, d;
-      }
-    }
-  return mesh;
-}
-
-// Random weights (of size `amplitude` x spacing^2) for which every interior
-// edge is strictly locally regular: a true compression-only reciprocal diagram.
-Eigen::VectorXd regular_weights(const PlanMesh& mesh, const TriangleEdgeTopology& topology, double scale,
-                                double amplitude, std::mt19937& random) {
-  std::uniform_real_distribution<double> weight(-amplitude, amplitude);
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    Eigen::VectorXd w(mesh.V.rows());
-    for (Eigen::Index v = 0; v < w.size(); ++v) w(v) = weight(random) * scale * scale;
-    const Eigen::VectorXd star = hodge_star_cotan(mesh.V, mesh.F, w, topology);
-    bool regular = true;
-    for (Eigen::Index e = 0; e < star.size(); ++e) regular &= topology.is_boundary(e) || star(e) > 0.05;
-    if (regular) return w;
-  }
-  ADD_FAILURE() << "no regular weights found";
-  return Eigen::VectorXd::Zero(mesh.V.rows());
-}
 
 int count_interior_vertices(const PlanMesh& mesh) {
   int count = 0;
@@ -78,7 +36,7 @@ int count_interior_vertices(const PlanMesh& mesh) {
 
 TEST(WeightsFromReciprocal, ClosureRuleRemovesTwoNonParallelEdgesPerInteriorVertex) {
   std::mt19937 random(11);
-  for (const PlanMesh& mesh : {lattice(Domain::Hexagon, 4, 1.0, 0.2, random), square_grid(6, random),
+  for (const PlanMesh& mesh : {lattice(Domain::Hexagon, 4, 1.0, 0.2, random), square_grid(6, 6.0, 0.0, random),
                                lattice(Domain::Triangle, 7, 1.0, 0.2, random)}) {
     const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
     std::vector<int> removed, removed_by;
@@ -112,8 +70,8 @@ TEST(WeightsFromReciprocal, KernelOfSelectedSystemIsTwoDimensional) {
                                   lattice(Domain::Hexagon, 2, 1.0, 0.2, random),
                                   lattice(Domain::Hexagon, 4, 1.0, 0.25, random),
                                   lattice(Domain::Hexagon, 4, 1.0, 0.0, random),
-                                  square_grid(5, random),
-                                  square_grid(8, random)};
+                                  square_grid(5, 5.0, 0.0, random),
+                                  square_grid(8, 8.0, 0.0, random)};
   for (size_t m = 0; m < meshes.size(); ++m) {
     const PlanMesh& mesh = meshes[m];
     const int num_vertices = static_cast<int>(mesh.V.rows());
@@ -199,7 +157,7 @@ TEST(WeightsFromReciprocal, RecoversRandomWeightsAndReproducesTheDiagram) {
     for (int trial = 0; trial < 4; ++trial) {
       const PlanMesh mesh = lattice(trial % 2 ? Domain::Hexagon : Domain::Triangle, 3 + trial, scale, 0.2, random);
       const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
-      const Eigen::VectorXd truth = regular_weights(mesh, topology, scale, 0.08, random);
+      const Eigen::VectorXd truth = regular_weights(mesh, topology, scale, 0.08, random, 0.05);
       SCOPED_TRACE("scale " + std::to_string(scale) + " trial " + std::to_string(trial));
       expect_reproduces(mesh, truth, scale, true);
       expect_reproduces(mesh, truth, scale, false);
@@ -211,7 +169,7 @@ TEST(WeightsFromReciprocal, RecoversRandomWeightsAndReproducesTheDiagram) {
 // concave parts) and parallel edge pairs at every vertex.
 TEST(WeightsFromReciprocal, ZeroForceDensityEdgesAndParallelEdges) {
   std::mt19937 random(14);
-  const PlanMesh mesh = square_grid(7, random);
+  const PlanMesh mesh = square_grid(7, 7.0, 0.0, random);
   const int num_vertices = static_cast<int>(mesh.V.rows());
   Eigen::VectorXd truth(num_vertices);
   for (int v = 0; v < num_vertices; ++v) truth(v) = 0.3 * mesh.V(v, 0) - 0.7 * mesh.V(v, 1) + 2;  // kernel only
@@ -228,7 +186,7 @@ TEST(WeightsFromReciprocal, PerturbedDiagramReportsItsInconsistency) {
   std::normal_distribution<double> noise(0, 1);
   const PlanMesh mesh = lattice(Domain::Hexagon, 4, 1.0, 0.2, random);
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
-  const Eigen::VectorXd truth = regular_weights(mesh, topology, 1.0, 0.08, random);
+  const Eigen::VectorXd truth = regular_weights(mesh, topology, 1.0, 0.08, random, 0.05);
   Eigen::VectorXd r = hodge_star_cotan(mesh.V, mesh.F, truth, topology);
   for (Eigen::Index e = 0; e < r.size(); ++e) r(e) *= 1 + 1e-3 * noise(random);
   const WeightsFromReciprocalResult result = weights_from_reciprocal(mesh.V, mesh.F, r);

@@ -40,6 +40,7 @@
 #include "core/processing/weight_editing.h"
 #include "core/processing/weighted_edge_flips.h"
 #include "core/scene_io.h"
+#include "tests/support/editing_scenes.h"
 
 using namespace voussoir;
 using Clock = std::chrono::steady_clock;
@@ -618,37 +619,17 @@ int table() {
   return 0;
 }
 
-// A square plan whose bottom side is a circular arc bulging inwards, its inner
-// bottom vertices unsupported; all weights 0 so the arc's centre is the segment
-// point (a, b) (Fig. 4, 10).
-Scene segment_arc_scene(int n) {
-  PlanTriangulation plan = plan_grid_triangulation(n, 0, 0, 1, 1, 0.0, 1, GridDiagonals::Alternating);
-  const double bulge = 0.35 / n, radius = (0.25 + bulge * bulge) / (2 * bulge);
-  const Eigen::Vector2d center(0.5, bulge - radius);
-  Scene scene;
-  scene.vertices = Eigen::MatrixX3d::Zero(plan.V.rows(), 3);
-  std::vector<int> segment;
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) {
-      const int v = y * (n + 1) + x;
-      const double px = double(x) / n;
-      const double arc = center.y() + std::sqrt(radius * radius - (px - 0.5) * (px - 0.5));
-      scene.vertices.row(v) << px, double(y) / n + arc * std::max(0.0, 1.0 - double(y) / 3), 0;
-      const bool boundary = x == 0 || y == 0 || x == n || y == n;
-      if (y == 0) segment.push_back(v);
-      if (boundary && !(y == 0 && x > 0 && x < n)) scene.supports.push_back(v);
-    }
-  scene.weights = Eigen::VectorXd::Zero(plan.V.rows());
-  const Eigen::Vector2d first = scene.vertices.row(segment.front()).head<2>().transpose();
-  scene.extra["segments"] = nlohmann::json::array(
-      {{{"vertices", segment}, {"a", center.x()}, {"b", center.y()}, {"h", 0.5 * first.squaredNorm() - center.dot(first)}}});
-  scene.loads = Eigen::VectorXd::Constant(plan.V.rows(), 1.0 / (n * n));
+// The concave arc segment (tests/support/editing_scenes.h) through mesh_from_weights.
+Scene solved_segment_arc_scene(int n) {
+  test_support::EditingScene arc = test_support::segment_arc_scene(n);
+  Scene& scene = arc.scene;
+  const PlanTriangulation& plan = arc.plan;
   MeshFromWeightsOptions options;
   options.initial_triangles = plan.F;
   const MeshFromWeightsResult mesh = mesh_from_weights(scene, options);
   if (!mesh.success) std::fprintf(stderr, "segment scene: %s\n", mesh.message.c_str());
   store_mesh_from_weights(mesh, scene);
-  return scene;
+  return std::move(scene);
 }
 
 int examples(const std::string& dir) {
@@ -661,7 +642,7 @@ int examples(const std::string& dir) {
     write_scene(scene_from(c.mesh, c.w, c.supported, c.loads), dir + "/fig6_grid.json");
   }
   write_scene(editing_scene(12, 2), dir + "/edit_grid.json");
-  write_scene(segment_arc_scene(10), dir + "/segment_arc.json");
+  write_scene(solved_segment_arc_scene(10), dir + "/segment_arc.json");
   std::printf("wrote %s/fig5_spiky.json, fig6_grid.json, edit_grid.json, segment_arc.json\n", dir.c_str());
   return 0;
 }

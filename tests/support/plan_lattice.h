@@ -1,7 +1,8 @@
 #pragma once
 // Test meshes: jittered triangular lattices filling a big triangle or a
-// hexagon, all triangles counter-clockwise, deterministic for a given random
-// engine. Shared by the power-diagram tests.
+// hexagon, and square grids split along random diagonals; all triangles
+// counter-clockwise, deterministic for a given random engine. Shared by the
+// power-diagram tests.
 
 #include <Eigen/Core>
 #include <cmath>
@@ -59,6 +60,40 @@ inline PlanMesh lattice(Domain domain, int n, double scale, double jitter, std::
   for (size_t k = 0; k < points.size(); ++k) mesh.V.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
   mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
   for (size_t k = 0; k < triangles.size(); ++k) mesh.F.row(static_cast<Eigen::Index>(k)) = triangles[k].transpose();
+  return mesh;
+}
+
+// n x n squares on [0, scale]^2, each split along a random diagonal; interior
+// vertices jittered by up to `jitter` cells (no random numbers are drawn for
+// offsets when jitter is 0, so an unjittered grid of integer spacing is exact:
+// with equal weights every diagonal then has Hodge star exactly 0).
+inline PlanMesh square_grid(int n, double scale, double jitter, std::mt19937& random) {
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  std::bernoulli_distribution flip(0.5);
+  PlanMesh mesh;
+  mesh.V.resize((n + 1) * (n + 1), 2);
+  const double h = scale / n;
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) {
+      const bool interior = x > 0 && y > 0 && x < n && y < n;
+      const double dx = interior && jitter > 0 ? offset(random) : 0.0;
+      const double dy = interior && jitter > 0 ? offset(random) : 0.0;
+      mesh.V.row(y * (n + 1) + x) << h * (x + dx), h * (y + dy);
+      mesh.on_boundary.push_back(!interior);
+    }
+  mesh.F.resize(2 * n * n, 3);
+  int f = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int a = y * (n + 1) + x, b = a + 1, c = a + n + 2, d = a + n + 1;
+      if (flip(random)) {
+        mesh.F.row(f++) << a, b, c;
+        mesh.F.row(f++) << a, c, d;
+      } else {
+        mesh.F.row(f++) << a, b, d;
+        mesh.F.row(f++) << b, c, d;
+      }
+    }
   return mesh;
 }
 
