@@ -15,8 +15,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <stb_easy_font.h>
-#include <stb_image_write.h>
 
 #include <algorithm>
 #include <chrono>
@@ -40,9 +38,11 @@
 #include "core/processing/weight_editing.h"
 #include "core/processing/weighted_edge_flips.h"
 #include "core/scene_io.h"
-#include "tests/support/editing_scenes.h"
+#include "tests/bench/histogram_png.h"
+#include "tests/bench/processing_workloads.h"
 
 using namespace voussoir;
+using namespace voussoir::bench;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -59,259 +59,6 @@ double median_seconds(int repeats, const std::function<void()>& f) {
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
-}
-
-// ---------------------------------------------------------------- workloads
-
-struct SmoothingCase {
-  PlanTriangulation mesh;
-  Eigen::VectorXd w, loads, heights;
-  std::vector<bool> supported;
-};
-
-// Fig. 5: supported square boundary, all F_i = 0.03, H = 1 (cells of area 2 F / H = 0.06),
-// weights with random variation (spikes), the regular triangulation by flips.
-SmoothingCase fig5_case(int n, unsigned seed = 5) {
-  SmoothingCase c;
-  const double cell = std::sqrt(0.06), side = n * cell;
-  c.mesh = plan_grid_triangulation(n, -side / 2, -side / 2, side / 2, side / 2, 0.3, seed);
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  c.supported = plan_grid_boundary(n);
-  c.w.resize(c.mesh.V.rows());
-  for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = c.supported[i] ? 0.0 : 0.25 * 0.06 * unit(random);
-  if (!flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F).success) std::fprintf(stderr, "fig5 case: hidden vertex\n");
-  c.loads = Eigen::VectorXd::Constant(c.w.size(), 0.03);
-  c.heights = Eigen::VectorXd::Zero(c.w.size());
-  return c;
-}
-
-struct RemeshCase {
-  PlanTriangulation mesh;
-  Eigen::VectorXd w, loads, heights;
-  std::vector<bool> supported;
-};
-
-// Fig. 6: a grid-like plan (17 x 17 = 289 vertices, interior jittered by 0.2 cells)
-// whose weights sample Phi = x^2 + 5 y^2 + xy (Eq. 10), regular triangulation.
-// An n x n grid over [-1, 1]^2 (jittered), weights from Fig. 6's Phi, loads
-// 0.01 x one-ring area, supported boundary.
-RemeshCase fig6_grid_case(int n, double jitter, unsigned seed, GridDiagonals diagonals) {
-  RemeshCase c;
-  c.mesh = plan_grid_triangulation(n, -1, -1, 1, 1, jitter, seed, diagonals);
-  const auto phi = make_quadratic_potential(parse_quadratic_potential("fig6"));
-  c.w.resize(c.mesh.V.rows());
-  for (Eigen::Index i = 0; i < c.w.size(); ++i) c.w(i) = phi->weight(c.mesh.V.row(i).transpose());
-  flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F);
-  c.supported = plan_grid_boundary(n);
-  c.loads = 0.01 * one_ring_areas(c.mesh.V, c.mesh.F);
-  c.heights = Eigen::VectorXd::Zero(c.w.size());
-  return c;
-}
-
-RemeshCase fig6_case() { return fig6_grid_case(16, 0.2, 1, GridDiagonals::Alternating); }
-
-// Fig. 7: a grid-like plan with two supported square holes (287 vertices); weights from
-// Phi = (x^2 + 2 y^2)/2 plus a bump, remeshed with the butterfly-estimated Phi_0.
-RemeshCase fig7_case() {
-  RemeshCase c;
-  const int n = 16;
-  PlanTriangulation grid = plan_grid_triangulation(n, -1, -1, 1, 1, 0.2, 7, GridDiagonals::Alternating);
-  // Remove the triangles of two 2 x 2-cell squares (their centre vertices become isolated -> dropped).
-  auto in_hole = [&](const Eigen::Vector2d& p) {
-    return (std::abs(p.x() + 0.5) < 0.125 && std::abs(p.y()) < 0.125) || (std::abs(p.x() - 0.5) < 0.125 && std::abs(p.y()) < 0.125);
-  };
-  std::vector<Eigen::Vector3i> kept;
-  for (Eigen::Index f = 0; f < grid.F.rows(); ++f) {
-    const Eigen::Vector2d centroid = (grid.V.row(grid.F(f, 0)) + grid.V.row(grid.F(f, 1)) + grid.V.row(grid.F(f, 2))).transpose() / 3;
-    if (!in_hole(centroid)) kept.push_back(grid.F.row(f).transpose());
-  }
-  std::vector<int> used(static_cast<size_t>(grid.V.rows()), 0), index(static_cast<size_t>(grid.V.rows()), -1);
-  for (const auto& t : kept)
-    for (int k = 0; k < 3; ++k) used[t(k)] = 1;
-  int count = 0;
-  for (size_t i = 0; i < used.size(); ++i)
-    if (used[i]) index[i] = count++;
-  c.mesh.V.resize(count, 2);
-  for (size_t i = 0; i < used.size(); ++i)
-    if (used[i]) c.mesh.V.row(index[i]) = grid.V.row(static_cast<Eigen::Index>(i));
-  c.mesh.F.resize(static_cast<Eigen::Index>(kept.size()), 3);
-  for (size_t f = 0; f < kept.size(); ++f)
-    for (int k = 0; k < 3; ++k) c.mesh.F(static_cast<Eigen::Index>(f), k) = index[kept[f](k)];
-  c.w.resize(count);
-  for (int i = 0; i < count; ++i) {
-    const Eigen::Vector2d p = c.mesh.V.row(i).transpose();
-    const double phi = 0.5 * (p.x() * p.x() + 2 * p.y() * p.y()) + 0.05 * std::exp(-4 * (p - Eigen::Vector2d(0, 0.5)).squaredNorm());
-    c.w(i) = p.squaredNorm() - 2 * phi;
-  }
-  flip_to_locally_regular(c.mesh.V, c.w, c.mesh.F);
-  const TriangleEdgeTopology topology = triangle_edge_topology(c.mesh.F, count);
-  c.supported = boundary_vertex_mask(topology, count);
-  c.loads = 0.01 * one_ring_areas(c.mesh.V, c.mesh.F);
-  c.heights = Eigen::VectorXd::Zero(count);
-  return c;
-}
-
-Scene scene_from(const PlanTriangulation& mesh, const Eigen::VectorXd& w, const std::vector<bool>& supported,
-                 const Eigen::VectorXd& loads) {
-  Scene scene;
-  scene.vertices = Eigen::MatrixX3d::Zero(mesh.V.rows(), 3);
-  scene.vertices.leftCols<2>() = mesh.V;
-  for (int i = 0; i < static_cast<int>(supported.size()); ++i)
-    if (supported[i]) scene.supports.push_back(i);
-  scene.weights = w;
-  scene.loads = loads;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) scene.faces.push_back({mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)});
-  MeshFromWeightsOptions options;
-  options.initial_triangles = mesh.F;
-  const MeshFromWeightsResult result = mesh_from_weights(scene, options);
-  if (!result.success) std::fprintf(stderr, "scene: %s\n", result.message.c_str());
-  store_mesh_from_weights(result, scene);
-  return scene;
-}
-
-// An editing scene: n x n grid on [0, 1]^2, small random weights, supported boundary.
-Scene editing_scene(int n, unsigned seed) {
-  PlanTriangulation mesh = plan_grid_triangulation(n, 0, 0, 1, 1, 0.25, seed);
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  const double cell = 1.0 / n;
-  Eigen::VectorXd w(mesh.V.rows());
-  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = 0.1 * cell * cell * unit(random);
-  flip_to_locally_regular(mesh.V, w, mesh.F);
-  return scene_from(mesh, w, plan_grid_boundary(n), Eigen::VectorXd::Constant(mesh.V.rows(), cell * cell));
-}
-
-// --------------------------------------------------------------------- Fig. 8
-
-// Hexagonal-ring disk (rings 0..R, ring k has 6k vertices), mapped onto the ellipse
-// 2x^2 + 4y^2 + xy = 1 where s = 0, interior jittered, Delaunay by flips (w = 0).
-PlanTriangulation ellipse_mesh(int rings, double jitter, unsigned seed) {
-  std::vector<Eigen::Vector2d> points{Eigen::Vector2d::Zero()};
-  std::vector<std::vector<int>> ring_index{{0}};
-  for (int k = 1; k <= rings; ++k) {
-    std::vector<int> ring;
-    for (int m = 0; m < 6 * k; ++m) {
-      const double angle = 2 * M_PI * m / (6 * k);
-      ring.push_back(static_cast<int>(points.size()));
-      points.emplace_back(double(k) / rings * std::cos(angle), double(k) / rings * std::sin(angle));
-    }
-    ring_index.push_back(ring);
-  }
-  std::vector<Eigen::Vector3i> triangles;
-  auto angle_of = [&](int v) { double a = std::atan2(points[v].y(), points[v].x()); return a < 0 ? a + 2 * M_PI : a; };
-  for (int k = 1; k <= rings; ++k) {
-    const std::vector<int>& inner = ring_index[k - 1];
-    const std::vector<int>& outer = ring_index[k];
-    if (k == 1) {
-      for (size_t m = 0; m < outer.size(); ++m) triangles.emplace_back(0, outer[m], outer[(m + 1) % outer.size()]);
-      continue;
-    }
-    size_t i = 0, j = 0;
-    const size_t ni = inner.size(), nj = outer.size();
-    while (i < ni || j < nj) {
-      const double next_inner = i < ni ? (i + 1 == ni ? 2 * M_PI : angle_of(inner[i + 1])) : 1e9;
-      const double next_outer = j < nj ? (j + 1 == nj ? 2 * M_PI : angle_of(outer[j + 1])) : 1e9;
-      if (j < nj && (next_outer <= next_inner || i >= ni)) {
-        triangles.emplace_back(inner[i % ni], outer[j], outer[(j + 1) % nj]);
-        ++j;
-      } else {
-        triangles.emplace_back(inner[i], outer[j % nj], inner[(i + 1) % ni]);
-        ++i;
-      }
-    }
-  }
-  // Ellipse x^T A x = 1, A = [[2, 1/2], [1/2, 4]]: x = A^{-1/2} u.
-  Eigen::Matrix2d A;
-  A << 2, 0.5, 0.5, 4;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(A);
-  const Eigen::Matrix2d inverse_root = eigen.operatorInverseSqrt();
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  PlanTriangulation mesh;
-  mesh.V.resize(static_cast<Eigen::Index>(points.size()), 2);
-  const double h = 1.0 / rings;
-  for (size_t v = 0; v < points.size(); ++v) {
-    Eigen::Vector2d u = points[v];
-    if (u.norm() < 1 - 1e-9) u += jitter * h * Eigen::Vector2d(unit(random), unit(random));
-    mesh.V.row(static_cast<Eigen::Index>(v)) = (inverse_root * u).transpose();
-  }
-  mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (size_t f = 0; f < triangles.size(); ++f) {
-    Eigen::Vector3i t = triangles[f];
-    const Eigen::Vector2d a = mesh.V.row(t(0)), b = mesh.V.row(t(1)), c = mesh.V.row(t(2));
-    if ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x() < 0) std::swap(t(1), t(2));
-    mesh.F.row(static_cast<Eigen::Index>(f)) = t.transpose();
-  }
-  flip_to_locally_regular(mesh.V, Eigen::VectorXd::Zero(mesh.V.rows()), mesh.F);
-  return mesh;
-}
-
-// ------------------------------------------------------------- histogram PNGs
-
-struct Canvas {
-  int width, height;
-  std::vector<unsigned char> pixels;
-  Canvas(int w, int h) : width(w), height(h), pixels(static_cast<size_t>(w) * h * 3, 255) {}
-  void fill(int x0, int y0, int x1, int y1, unsigned char r, unsigned char g, unsigned char b) {
-    for (int y = std::max(0, y0); y < std::min(height, y1); ++y)
-      for (int x = std::max(0, x0); x < std::min(width, x1); ++x) {
-        unsigned char* p = &pixels[(static_cast<size_t>(y) * width + x) * 3];
-        p[0] = r, p[1] = g, p[2] = b;
-      }
-  }
-  // stb_easy_font quads, scaled.
-  void text(int x, int y, const std::string& message, int scale = 2) {
-    static char buffer[99999];
-    const int quads = stb_easy_font_print(0, 0, const_cast<char*>(message.c_str()), nullptr, buffer, sizeof(buffer));
-    const float* vertices = reinterpret_cast<const float*>(buffer);
-    for (int q = 0; q < quads; ++q) {
-      const float* v = vertices + q * 16;  // 4 vertices of x, y, z, color
-      fill(x + static_cast<int>(v[0] * scale), y + static_cast<int>(v[1] * scale), x + static_cast<int>(v[8] * scale),
-           y + static_cast<int>(v[9] * scale), 20, 20, 20);
-    }
-  }
-};
-
-// One panel per data set: a bar chart of force densities over [0, top] in `bins` bins.
-bool write_histograms(const std::string& path, const std::vector<std::string>& titles,
-                      const std::vector<std::vector<double>>& data, double top, int bins = 30) {
-  const int panel_width = 420, panel_height = 300, margin = 40;
-  Canvas canvas(static_cast<int>(titles.size()) * panel_width, panel_height);
-  int highest = 1;
-  std::vector<std::vector<int>> counts;
-  for (const auto& values : data) {
-    std::vector<int> count(static_cast<size_t>(bins), 0);
-    for (double v : values) count[static_cast<size_t>(std::clamp(static_cast<int>(v / top * bins), 0, bins - 1))]++;
-    highest = std::max(highest, *std::max_element(count.begin(), count.end()));
-    counts.push_back(count);
-  }
-  for (size_t p = 0; p < data.size(); ++p) {
-    const int x0 = static_cast<int>(p) * panel_width + margin, y_base = panel_height - margin;
-    const int plot_width = panel_width - 2 * margin, plot_height = panel_height - 2 * margin - 20;
-    canvas.fill(x0, y_base, x0 + plot_width, y_base + 2, 0, 0, 0);
-    canvas.fill(x0, y_base - plot_height, x0 + 2, y_base, 0, 0, 0);
-    for (int b = 0; b < bins; ++b) {
-      const int bar = counts[p][static_cast<size_t>(b)] * plot_height / highest;
-      canvas.fill(x0 + 2 + b * plot_width / bins, y_base - bar, x0 + (b + 1) * plot_width / bins, y_base, 40, 90, 200);
-    }
-    canvas.text(x0, 8, titles[p]);
-    canvas.text(x0, y_base + 8, "0");
-    char label[64];
-    std::snprintf(label, sizeof(label), "%.2f", top);
-    canvas.text(x0 + plot_width - 30, y_base + 8, label);
-    std::snprintf(label, sizeof(label), "max count %d", highest);
-    canvas.text(x0 + plot_width - 140, 30, label, 1);
-  }
-  return stbi_write_png(path.c_str(), canvas.width, canvas.height, 3, canvas.pixels.data(), canvas.width * 3) != 0;
-}
-
-std::vector<double> interior_values(const Eigen::MatrixX3i& F, int n, const Eigen::VectorXd& values) {
-  const TriangleEdgeTopology topology = triangle_edge_topology(F, n);
-  std::vector<double> out;
-  for (Eigen::Index e = 0; e < values.size(); ++e)
-    if (!topology.is_boundary(e)) out.push_back(values(e));
-  return out;
 }
 
 // ---------------------------------------------------------------------- modes
@@ -619,18 +366,6 @@ int table() {
   return 0;
 }
 
-// The concave arc segment (tests/support/editing_scenes.h) through mesh_from_weights.
-Scene solved_segment_arc_scene(int n) {
-  test_support::EditingScene arc = test_support::segment_arc_scene(n);
-  Scene& scene = arc.scene;
-  const PlanTriangulation& plan = arc.plan;
-  MeshFromWeightsOptions options;
-  options.initial_triangles = plan.F;
-  const MeshFromWeightsResult mesh = mesh_from_weights(scene, options);
-  if (!mesh.success) std::fprintf(stderr, "segment scene: %s\n", mesh.message.c_str());
-  store_mesh_from_weights(mesh, scene);
-  return std::move(scene);
-}
 
 int examples(const std::string& dir) {
   {
