@@ -6,7 +6,7 @@
 // A solver calls the callback between iterations with the fraction done
 // (0..1; < 0 when unknown) and the stage it is in. The callback returns
 // false to ask for a stop: the solver then returns at the next iteration
-// boundary with success = false and a message that says it was cancelled,
+// boundary with success = false, cancelled = true and cancelled_message(),
 // leaving its input untouched (scene-level jobs write nothing).
 
 #include <functional>

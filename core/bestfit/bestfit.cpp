@@ -124,6 +124,10 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   };
+  auto cancel = [&] {
+    result.cancelled = true;
+    return fail(cancelled_message());
+  };
 
   // 1. Least-squares reciprocal diagrams (Sec. 5.1).
   Eigen::MatrixX2d plan = input.plan;
@@ -138,6 +142,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   const LeastSquaresReciprocalResult initial = diagrams.run(plan, dual);
   result.reciprocal_iterations = initial.iterations;
   result.reciprocal_seconds = initial.seconds;
+  if (initial.cancelled) return cancel();
   if (!initial.success) return fail(initial.message);
   Eigen::VectorXd densities = reciprocal_force_densities(topology, plan, dual, edges);
   if (!(densities.maxCoeff() > 0)) return fail("the reciprocal diagram collapsed: every force density is zero");
@@ -171,7 +176,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     result.raised_edges = descent.raised_edges;
     result.tension_edges = descent.tension_edges;
     result.descent_termination = descent.termination;
-    if (descent.cancelled) return fail(cancelled_message());
+    if (descent.cancelled) return cancel();
     if (!descent.success) return fail(descent.message);
     densities = reciprocal_force_densities(topology, plan, dual, edges);
     floor_densities(densities, topology);
@@ -294,7 +299,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     for (int iteration = 0;; ++iteration) {
       if (iteration >= phase_end && !start_polish(iteration)) break;
       if (!report_progress(options.progress, 0.1 + 0.8 * std::min(1.0, iteration / expected_steps), "descent"))
-        return fail(cancelled_message());
+        return cancel();
       loads = compute_loads(plan, heights);
       densities = exact;
       floor_densities(densities, topology);
@@ -441,7 +446,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     double energy = result.initial_energy;
     for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
       if (!report_progress(options.progress, 0.1 + 0.8 * iteration / double(options.max_iterations), "descent"))
-        return fail(cancelled_message());
+        return cancel();
       loads = compute_loads(plan, heights);
       targets = input.target->heights(plan);
       if (!objective.set_force_densities(densities, loads, targets))
@@ -511,7 +516,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   double load_change = 0;
   int round = 0;
   for (; round < 300; ++round) {
-    if (!report_progress(options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return fail(cancelled_message());
+    if (!report_progress(options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return cancel();
     const Eigen::VectorXd new_loads = compute_loads(plan, heights);
     load_change = (new_loads - loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
     loads = new_loads;

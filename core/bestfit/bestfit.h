@@ -101,8 +101,8 @@ struct BestFitOptions {
   // reported in the message); true accepts it with status "approximate".
   bool allow_approximate = false;
   // Between iterations of every stage ("least-squares reciprocal diagrams",
-  // "descent", "last pass"); returning false stops with success = false and
-  // message cancelled_message() (core/progress.h).
+  // "descent", "last pass"); returning false stops with success = false,
+  // cancelled = true and message cancelled_message() (core/progress.h).
   ProgressCallback progress;
   // CeresLineSearch: rounds, barrier, direction and line search
   // (max_iterations and progress are taken from the fields above).
@@ -122,6 +122,7 @@ struct BestFitInput {
 
 struct BestFitResult {
   bool success = false;
+  bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
   std::string message;
   // "self-supporting fit" when the target can stand as far as the checks see;
   // "approximate: target cannot stand: ..." when allow_approximate accepted it.

@@ -160,6 +160,7 @@ LeastSquaresReciprocalResult LeastSquaresReciprocal::run(Eigen::MatrixX2d& plan,
       result.max_angle_deg = reciprocal_max_angle_deg(*impl_->topology, plan, dual, impl_->edges);
       if (!report_progress(options_.progress, double(result.iterations) / options_.max_iterations,
                            "least-squares reciprocal diagrams")) {
+        result.cancelled = true;
         result.message = cancelled_message();
         result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return result;

@@ -33,6 +33,7 @@ struct LeastSquaresReciprocalOptions {
 
 struct LeastSquaresReciprocalResult {
   bool success = false;    // converged within max_iterations
+  bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
   std::string message;     // says how far it got when it did not converge
   int iterations = 0;
   double max_angle_deg = 0;  // after the last iteration

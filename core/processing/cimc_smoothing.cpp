@@ -320,6 +320,7 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
       result.history.push_back(current.state);
       ++result.iterations;
       if (!report_progress(options.progress, double(result.iterations) / options.max_iterations, "CIMC iterations")) {
+        result.cancelled = true;
         result.message = cancelled_message();
         break;
       }

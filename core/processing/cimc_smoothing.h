@@ -71,6 +71,7 @@ struct SmoothingIteration {
 
 struct CimcSmoothingResult {
   bool success = false;                // residual below tolerance
+  bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
   std::string message;
   Eigen::VectorXd weights;             // #V
   Eigen::MatrixX3i triangles;          // #F by 3 regular triangulation

@@ -63,7 +63,7 @@ CimcSmoothingResult smooth_scene(Scene& scene, const CimcSmoothingOptions& optio
                                                     scene.vertices.col(2), options)
                        : cimc_smoothing(V, mesh.triangles, scene.weights, scene.supported_mask(), scene.loads,
                                         scene.vertices.col(2), options);
-  if (is_cancelled_message(result.message)) throw NumericalFailure(source + ": smoothing " + cancelled_message());
+  if (result.cancelled) throw NumericalFailure(source + ": smoothing " + cancelled_message());
   if (result.iterations == 0 && !result.success && result.history.size() <= 1 && !result.message.empty() &&
       result.message.find("above tolerance") == std::string::npos)
     throw NumericalFailure("smoothing: " + result.message);
@@ -97,7 +97,7 @@ StressPotentialRemeshingResult remesh_scene(Scene& scene, const StressPotentialR
   const Eigen::MatrixX2d V = scene.vertices.leftCols<2>();
   const StressPotentialRemeshingResult result = stress_potential_remeshing(
       V, mesh.triangles, scene.weights, scene.supported_mask(), scene.loads, scene.vertices.col(2), options);
-  if (is_cancelled_message(result.message)) throw NumericalFailure(source + ": remeshing " + cancelled_message());
+  if (result.cancelled) throw NumericalFailure(source + ": remeshing " + cancelled_message());
   if (result.positions.rows() != V.rows()) throw NumericalFailure("remeshing: " + result.message);
   Scene updated = scene;
   updated.vertices.leftCols<2>() = result.positions;

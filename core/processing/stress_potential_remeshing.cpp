@@ -322,6 +322,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
     converged = movement < threshold && plain_movement < threshold;
     if (!converged &&
         !report_progress(options.progress, double(result.iterations) / options.max_iterations, "remeshing iterations")) {
+      result.cancelled = true;
       result.message = cancelled_message();
       break;
     }

@@ -48,6 +48,7 @@ struct StressPotentialRemeshingOptions {
 
 struct StressPotentialRemeshingResult {
   bool success = false;               // converged (step (d)) and heights solved
+  bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
   std::string message;
   Eigen::MatrixX2d positions;         // #V by 2 new plan positions
   Eigen::VectorXd weights;            // #V
