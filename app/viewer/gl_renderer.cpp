@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <cstdlib>
 #include <algorithm>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -99,11 +100,6 @@ struct GpuBatch {
   }
 };
 
-void attribute(GLuint index, int size, int stride_floats, int offset_floats) {
-  glEnableVertexAttribArray(index);
-  glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride_floats * sizeof(float),
-                        reinterpret_cast<void*>(offset_floats * sizeof(float)));
-}
 
 // Appends values to a float array through a cursor (no per-vertex vector growth).
 struct FloatWriter {
@@ -113,12 +109,27 @@ struct FloatWriter {
   FloatWriter& operator<<(const glm::vec4& v) { *this << v.r << v.g << v.b << v.a; return *this; }
 };
 
-GLuint array_buffer(const std::vector<float>& data) {
-  GLuint vbo = 0;
+// A vertex array over interleaved floats: attribute k (location k) has
+// sizes[k] floats, in order; the array stays bound for the caller to add an
+// index buffer. Returns the vertex array; `vbo` receives the buffer.
+GLuint interleaved_vertex_array(const std::vector<float>& data, std::initializer_list<int> sizes, GLuint& vbo) {
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
   glGenBuffers(1, &vbo);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
-  return vbo;
+  int stride = 0;
+  for (int size : sizes) stride += size;
+  GLuint location = 0;
+  int offset = 0;
+  for (int size : sizes) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location++, size, GL_FLOAT, GL_FALSE, stride * sizeof(float),
+                          reinterpret_cast<void*>(offset * sizeof(float)));
+    offset += size;
+  }
+  return vao;
 }
 
 GpuBatch upload_mesh(const SurfaceMesh& mesh) {
@@ -131,12 +142,7 @@ GpuBatch upload_mesh(const SurfaceMesh& mesh) {
   for (size_t i = 0; i < mesh.positions.size(); ++i)
     out << mesh.positions[i] << (i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 0, 1))
         << (i < mesh.vertex_colors.size() ? mesh.vertex_colors[i] : glm::vec4(0.8f));
-  glGenVertexArrays(1, &batch.vao);
-  glBindVertexArray(batch.vao);
-  batch.vbo = array_buffer(data);
-  attribute(0, 3, 10, 0);
-  attribute(1, 3, 10, 3);
-  attribute(2, 4, 10, 6);
+  batch.vao = interleaved_vertex_array(data, {3, 3, 4}, batch.vbo);  // position, normal, colour
   glGenBuffers(1, &batch.ebo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, batch.ebo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.size() * sizeof(glm::uvec3), mesh.triangles.data(), GL_STATIC_DRAW);
@@ -193,14 +199,8 @@ void upload_thick_lines(GpuBatch& batch, QuadIndices& quads) {
       for (int side = -1; side <= 1; side += 2)
         out << (end == 0 ? a : b) << (end == 0 ? b : a) << c << w << float(side) << float(end);
   }
-  glGenVertexArrays(1, &batch.vao);
-  glBindVertexArray(batch.vao);
-  batch.vbo = array_buffer(data);
-  attribute(0, 3, 13, 0);
-  attribute(1, 3, 13, 3);
-  attribute(2, 4, 13, 6);
-  attribute(3, 1, 13, 10);
-  attribute(4, 2, 13, 11);
+  // position, other end, colour, width, (side, end): shaders/line.vert.glsl
+  batch.vao = interleaved_vertex_array(data, {3, 3, 4, 1, 2}, batch.vbo);
   quads.bind(network.edges.size());
   batch.count = GLsizei(network.edges.size() * 6);
   glBindVertexArray(0);
@@ -212,11 +212,7 @@ void upload_thin_lines(GpuBatch& batch) {
   FloatWriter out{data.data()};
   for (size_t e = 0; e < network.edges.size(); ++e)
     for (int end = 0; end < 2; ++end) out << network.nodes[network.edges[e][end]] << network.edge_colors[e];
-  glGenVertexArrays(1, &batch.thin_vao);
-  glBindVertexArray(batch.thin_vao);
-  batch.thin_vbo = array_buffer(data);
-  attribute(0, 3, 7, 0);
-  attribute(1, 4, 7, 3);
+  batch.thin_vao = interleaved_vertex_array(data, {3, 4}, batch.thin_vbo);  // position, colour
   batch.thin_count = GLsizei(network.edges.size() * 2);
   glBindVertexArray(0);
 }
@@ -233,13 +229,8 @@ GpuBatch upload_circles(const CircleSet& set, QuadIndices& quads) {
   for (size_t i = 0; i < set.centers.size(); ++i)
     for (const auto& corner : corners)
       out << set.centers[i] << set.world_radii[i] << set.colors[i] << corner[0] << corner[1];
-  glGenVertexArrays(1, &batch.vao);
-  glBindVertexArray(batch.vao);
-  batch.vbo = array_buffer(data);
-  attribute(0, 3, 10, 0);
-  attribute(1, 1, 10, 3);
-  attribute(2, 4, 10, 4);
-  attribute(3, 2, 10, 8);
+  // centre, world radius, colour, corner: shaders/circle.vert.glsl
+  batch.vao = interleaved_vertex_array(data, {3, 1, 4, 2}, batch.vbo);
   quads.bind(set.centers.size());
   batch.count = GLsizei(set.centers.size() * 6);
   glBindVertexArray(0);
