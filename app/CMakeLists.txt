@@ -1,13 +1,30 @@
 # The voussoir executable: every command in cli/, the viewer and the
 # renderer in viewer/ (OpenGL 3.3 through glad, GLFW window or OSMesa).
+#
+# voussoir_viewer_model: the viewer's GL-free half (what is drawn and picked,
+# the edit session, glTF building), compiled once and shared by the
+# executable, the viewer tests and the viewer benchmark.
+set(viewer_model_names
+  camera color_map edit_session gltf_export pipeline_steps png_file power_geometry
+  scene_geometry structures view_builder view_layout view_picking)
+set(viewer_model_sources "")
+foreach(name ${viewer_model_names})
+  list(APPEND viewer_model_sources ${CMAKE_CURRENT_SOURCE_DIR}/viewer/${name}.cpp)
+endforeach()
+add_library(voussoir_viewer_model STATIC ${viewer_model_sources})
+target_link_libraries(voussoir_viewer_model PUBLIC voussoir_engine glm::glm TinyGLTF::TinyGLTF voussoir::stb)
+target_include_directories(voussoir_viewer_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(voussoir_viewer_model PRIVATE -Wall -Wextra)
+
 file(GLOB app_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+list(REMOVE_ITEM app_sources ${viewer_model_sources})
 add_executable(voussoir ${app_sources})
-target_link_libraries(voussoir PRIVATE voussoir_engine CLI11::CLI11 Threads::Threads)
+target_link_libraries(voussoir PRIVATE voussoir_viewer_model voussoir_engine CLI11::CLI11 Threads::Threads)
 target_include_directories(voussoir PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(voussoir PRIVATE -Wall -Wextra)
 target_compile_definitions(voussoir PRIVATE VOUSSOIR_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-# Graphics libraries are linked by the viewer fragment once it exists.
-include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake OPTIONAL)
+# Graphics libraries are linked by the viewer fragment.
+include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)

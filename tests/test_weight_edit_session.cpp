@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -53,6 +54,31 @@ TEST(WeightEditSession, EditsStayInEquilibriumAndMatchMeshFromWeights) {
     EXPECT_EQ(mesh.edge_flips, 0);
     EXPECT_LT((mesh.heights - session.heights()).cwiseAbs().maxCoeff(), 1e-9 * (1 + session.heights().cwiseAbs().maxCoeff()));
   }
+}
+
+TEST(WeightEditSession, DragBackAndForthReusesTheWidenedPattern) {
+  // The pattern only widens, so after the first sweep a drag that flips the
+  // same edges back and forth builds it no more; every edit stays in
+  // equilibrium with the explicit zeros of flipped-away edges in the matrix.
+  const Scene scene = grid_scene(16, 4);
+  WeightEditSession session(scene);
+  const Eigen::VectorXd base = scene.weights;
+  int flips = 0, builds_after_first_sweep = -1;
+  for (int sweep = 0; sweep < 3; ++sweep) {
+    for (int k = 0; k <= 20; ++k) {
+      const double phase = 2 * M_PI * k / 20.0;
+      const Eigen::VectorXd weights =
+          base + falloff_weight_change(scene.vertices, 17 * 8 + 8, 2.0 * std::sin(phase) / 256, 0.01);
+      const WeightEditResult result = session.set_weights(weights);
+      ASSERT_TRUE(result.success) << result.message;
+      flips += result.edge_flips;
+      EXPECT_LT(session.relative_residual(), 1e-9);
+    }
+    if (sweep == 0) builds_after_first_sweep = session.pattern_builds();
+  }
+  EXPECT_GT(flips, 0) << "the drag should flip some edges";
+  EXPECT_EQ(session.pattern_builds(), builds_after_first_sweep);
+  EXPECT_LE(session.pattern_builds(), 1 + flips);
 }
 
 TEST(WeightEditSession, HidingEditKeepsPreviousState) {

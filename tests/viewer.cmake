@@ -1,28 +1,17 @@
 # Viewer tests (docs/viewer.md):
 #   test_viewer_geometry  GL-free pieces (colour map, cameras, power geometry, glTF building) - GoogleTest
+#   test_edit_session     the viewer's edit session: live drags, incremental geometry, undo - GoogleTest
 #   test_viewer_render    offscreen renders vs tests/data/reference/*.png, per-view content checks - GoogleTest
 #   viewer_gltf_validate  `voussoir export` .glb and .gltf through the Khronos validator (npm gltf-validator)
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
 #   viewer_window_bestfit_step  best-fit on the worker thread from the panel's step, then the same cancelled
-set(viewer_gl_free_sources
-  ${PROJECT_SOURCE_DIR}/app/viewer/color_map.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/camera.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/power_geometry.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/scene_geometry.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/structures.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/view_builder.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/view_layout.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/view_picking.cpp
-  ${PROJECT_SOURCE_DIR}/app/viewer/gltf_export.cpp)
-if(TARGET test_viewer_geometry)
-  target_sources(test_viewer_geometry PRIVATE ${viewer_gl_free_sources})
-  target_link_libraries(test_viewer_geometry PRIVATE glm::glm TinyGLTF::TinyGLTF voussoir::stb)
-endif()
-if(TARGET test_view_picking)
-  target_sources(test_view_picking PRIVATE ${viewer_gl_free_sources})
-  target_link_libraries(test_view_picking PRIVATE glm::glm TinyGLTF::TinyGLTF voussoir::stb)
-endif()
+# The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
+foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session)
+  if(TARGET ${viewer_test})
+    target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)
+  endif()
+endforeach()
 if(TARGET test_viewer_render)
   target_link_libraries(test_viewer_render PRIVATE voussoir::stb)
 endif()

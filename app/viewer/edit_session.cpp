@@ -70,13 +70,13 @@ void EditSession::load(Scene scene, std::string path) {
   if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
   status_ = {};
   status_.solver = "as loaded";
-  geometry_ = build_scene_geometry(scene_);
+  update_scene_geometry(scene_, geometry_);
   ++version_;
   dirty_ = false;
 }
 
 void EditSession::changed() {
-  geometry_ = build_scene_geometry(scene_);
+  update_scene_geometry(scene_, geometry_);
   ++version_;
   dirty_ = true;
   autosave_pending_ = true;

@@ -84,9 +84,12 @@ struct GpuBatch {
   GLsizei count = 0;
   bool shaded = true, depth_write = true;
   float pixel_radius = 0, ring_width = 0, hide_below_edge_pixels = 0;
-  // Lines: the network is kept and turned into screen-space quads or thin
-  // GL_LINES on first use, so a dense view never builds quads it will not draw.
-  std::shared_ptr<const CurveNetwork> network;
+  // Lines and circles point into the slot's contents (kept alive by the slot)
+  // and are turned into vertex data on first use, so a dense view never
+  // fills buffers it will not draw. Lines become screen-space quads or thin GL_LINES.
+  const CurveNetwork* network = nullptr;
+  const CircleSet* circles = nullptr;
+  bool filled = false, thin_filled = false;  // vertex data matches the structure
   float max_width = 0;
   GLuint thin_vao = 0, thin_vbo = 0;
   GLsizei thin_count = 0;
@@ -97,6 +100,12 @@ struct GpuBatch {
     if (thin_vbo) glDeleteBuffers(1, &thin_vbo);
     if (thin_vao) glDeleteVertexArrays(1, &thin_vao);
     vao = vbo = ebo = thin_vao = thin_vbo = 0;
+  }
+  // Takes over the GL objects of a batch of the same kind (same vertex layout):
+  // an edit that changes positions refills buffers instead of recreating them.
+  void adopt_objects(GpuBatch& old) {
+    std::swap(vao, old.vao), std::swap(vbo, old.vbo), std::swap(ebo, old.ebo);
+    std::swap(thin_vao, old.thin_vao), std::swap(thin_vbo, old.thin_vbo);
   }
 };
 
@@ -109,16 +118,22 @@ struct FloatWriter {
   FloatWriter& operator<<(const glm::vec4& v) { *this << v.r << v.g << v.b << v.a; return *this; }
 };
 
-// A vertex array over interleaved floats: attribute k (location k) has
-// sizes[k] floats, in order; the array stays bound for the caller to add an
-// index buffer. Returns the vertex array; `vbo` receives the buffer.
-GLuint interleaved_vertex_array(const std::vector<float>& data, std::initializer_list<int> sizes, GLuint& vbo) {
-  GLuint vao = 0;
+// Fills a vertex array over interleaved floats: attribute k (location k)
+// has sizes[k] floats, in order. Creates the array and its buffer when `vao`
+// is 0, otherwise refills the buffer (the layout is the same). The array
+// stays bound for the caller to add an index buffer.
+void fill_vertex_array(const std::vector<float>& data, std::initializer_list<int> sizes, GLuint& vao, GLuint& vbo) {
+  if (vao) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_DYNAMIC_DRAW);
+    return;
+  }
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
   glGenBuffers(1, &vbo);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, data.size() * sizeof(float), data.data(), GL_DYNAMIC_DRAW);
   int stride = 0;
   for (int size : sizes) stride += size;
   GLuint location = 0;
@@ -129,11 +144,9 @@ GLuint interleaved_vertex_array(const std::vector<float>& data, std::initializer
                           reinterpret_cast<void*>(offset * sizeof(float)));
     offset += size;
   }
-  return vao;
 }
 
-GpuBatch upload_mesh(const SurfaceMesh& mesh) {
-  GpuBatch batch;
+void upload_mesh(const SurfaceMesh& mesh, GpuBatch& batch) {
   batch.kind = GpuBatch::Mesh;
   batch.shaded = mesh.shaded;
   batch.depth_write = mesh.depth_write;
@@ -142,13 +155,12 @@ GpuBatch upload_mesh(const SurfaceMesh& mesh) {
   for (size_t i = 0; i < mesh.positions.size(); ++i)
     out << mesh.positions[i] << (i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 0, 1))
         << (i < mesh.vertex_colors.size() ? mesh.vertex_colors[i] : glm::vec4(0.8f));
-  batch.vao = interleaved_vertex_array(data, {3, 3, 4}, batch.vbo);  // position, normal, colour
-  glGenBuffers(1, &batch.ebo);
+  fill_vertex_array(data, {3, 3, 4}, batch.vao, batch.vbo);  // position, normal, colour
+  if (!batch.ebo) glGenBuffers(1, &batch.ebo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, batch.ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.size() * sizeof(glm::uvec3), mesh.triangles.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.size() * sizeof(glm::uvec3), mesh.triangles.data(), GL_DYNAMIC_DRAW);
   batch.count = GLsizei(mesh.triangles.size() * 3);
   glBindVertexArray(0);
-  return batch;
 }
 
 // Quads as indexed triangles (corners 4k..4k+3 of quad k), one buffer shared
@@ -178,13 +190,12 @@ class QuadIndices {
   size_t capacity_ = 0;
 };
 
-GpuBatch prepare_lines(const CurveNetwork& network) {
-  GpuBatch batch;
+void prepare_lines(const CurveNetwork& network, GpuBatch& batch) {
   batch.kind = GpuBatch::Lines;
-  batch.network = std::make_shared<const CurveNetwork>(network);
+  batch.network = &network;
+  batch.max_width = 0;
   for (float w : network.edge_widths) batch.max_width = std::max(batch.max_width, w);
   batch.hide_below_edge_pixels = network.hide_below_edge_pixels;
-  return batch;
 }
 
 void upload_thick_lines(GpuBatch& batch, QuadIndices& quads) {
@@ -200,9 +211,10 @@ void upload_thick_lines(GpuBatch& batch, QuadIndices& quads) {
         out << (end == 0 ? a : b) << (end == 0 ? b : a) << c << w << float(side) << float(end);
   }
   // position, other end, colour, width, (side, end): shaders/line.vert.glsl
-  batch.vao = interleaved_vertex_array(data, {3, 3, 4, 1, 2}, batch.vbo);
+  fill_vertex_array(data, {3, 3, 4, 1, 2}, batch.vao, batch.vbo);
   quads.bind(network.edges.size());
   batch.count = GLsizei(network.edges.size() * 6);
+  batch.filled = true;
   glBindVertexArray(0);
 }
 
@@ -212,17 +224,23 @@ void upload_thin_lines(GpuBatch& batch) {
   FloatWriter out{data.data()};
   for (size_t e = 0; e < network.edges.size(); ++e)
     for (int end = 0; end < 2; ++end) out << network.nodes[network.edges[e][end]] << network.edge_colors[e];
-  batch.thin_vao = interleaved_vertex_array(data, {3, 4}, batch.thin_vbo);  // position, colour
+  fill_vertex_array(data, {3, 4}, batch.thin_vao, batch.thin_vbo);  // position, colour
   batch.thin_count = GLsizei(network.edges.size() * 2);
+  batch.thin_filled = true;
   glBindVertexArray(0);
 }
 
-GpuBatch upload_circles(const CircleSet& set, QuadIndices& quads) {
-  GpuBatch batch;
+void prepare_circles(const CircleSet& set, GpuBatch& batch) {
   batch.kind = GpuBatch::Circles;
+  batch.circles = &set;
   batch.pixel_radius = set.pixel_radius;
   batch.ring_width = set.ring_width;
   batch.hide_below_edge_pixels = set.hide_below_edge_pixels;
+  batch.count = GLsizei(set.centers.size() * 6);
+}
+
+void upload_circles(GpuBatch& batch, QuadIndices& quads) {
+  const CircleSet& set = *batch.circles;
   std::vector<float> data(set.centers.size() * 4 * 10);
   FloatWriter out{data.data()};
   const float corners[4][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
@@ -230,11 +248,10 @@ GpuBatch upload_circles(const CircleSet& set, QuadIndices& quads) {
     for (const auto& corner : corners)
       out << set.centers[i] << set.world_radii[i] << set.colors[i] << corner[0] << corner[1];
   // centre, world radius, colour, corner: shaders/circle.vert.glsl
-  batch.vao = interleaved_vertex_array(data, {3, 1, 4, 2}, batch.vbo);
+  fill_vertex_array(data, {3, 1, 4, 2}, batch.vao, batch.vbo);
   quads.bind(set.centers.size());
-  batch.count = GLsizei(set.centers.size() * 6);
+  batch.filled = true;
   glBindVertexArray(0);
-  return batch;
 }
 
 }  // namespace
@@ -245,6 +262,7 @@ struct Renderer::Impl {
   struct Slot {
     ViewKind kind = ViewKind::Form;
     std::vector<GpuBatch> main, overlay;
+    std::shared_ptr<const ViewContents> main_contents, overlay_contents;  // what the batches point into
   };
   std::map<int, Slot> slots;
 
@@ -286,7 +304,7 @@ struct Renderer::Impl {
       // about a pixel wide anyway, one-pixel lines say the same for a quarter of the vertices.
       const bool thin = edge_pixels < kThinLinesBelowEdgePixels || b.max_width * width_scale <= 1.25f;
       if (thin) {
-        if (!b.thin_vao) upload_thin_lines(b);
+        if (!b.thin_filled) upload_thin_lines(b);
         glUseProgram(thin_line_program);
         glUniformMatrix4fv(glGetUniformLocation(thin_line_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
         glUniform1f(glGetUniformLocation(thin_line_program, "u_depth_bias"), is_3d ? 2e-4f : 0.f);
@@ -294,7 +312,7 @@ struct Renderer::Impl {
         glDrawArrays(GL_LINES, 0, b.thin_count);
         continue;
       }
-      if (!b.vao) upload_thick_lines(b, quads);
+      if (!b.filled) upload_thick_lines(b, quads);
       glUseProgram(line_program);
       glUniformMatrix4fv(glGetUniformLocation(line_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
       glUniform2fv(glGetUniformLocation(line_program, "u_viewport_size"), 1, glm::value_ptr(size));
@@ -303,9 +321,10 @@ struct Renderer::Impl {
       glBindVertexArray(b.vao);
       glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
     }
-    for (const GpuBatch& b : batches) {
+    for (GpuBatch& b : batches) {
       if (b.kind != GpuBatch::Circles || b.count == 0 || skipped.find("circles") != std::string::npos) continue;
       if (edge_pixels < b.hide_below_edge_pixels) continue;
+      if (!b.filled) upload_circles(b, quads);
       glUseProgram(circle_program);
       glUniformMatrix4fv(glGetUniformLocation(circle_program, "u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
       glUniform2fv(glGetUniformLocation(circle_program, "u_viewport_size"), 1, glm::value_ptr(size));
@@ -336,15 +355,25 @@ bool Renderer::initialize(std::string* error) {
   return true;
 }
 
-void Renderer::upload(int slot_id, const ViewContents& contents, bool overlay) {
+void Renderer::upload(int slot_id, std::shared_ptr<const ViewContents> contents, bool overlay) {
   Impl::Slot& slot = impl_->slots[slot_id];
   std::vector<GpuBatch>& batches = overlay ? slot.overlay : slot.main;
-  for (auto& b : batches) b.release();
+  std::vector<GpuBatch> previous = std::move(batches);
   batches.clear();
-  if (!overlay) slot.kind = contents.kind;
-  for (const auto& mesh : contents.meshes) batches.push_back(upload_mesh(mesh));
-  for (const auto& network : contents.networks) batches.push_back(prepare_lines(network));
-  for (const auto& set : contents.circles) batches.push_back(upload_circles(set, impl_->quads));
+  if (!overlay) slot.kind = contents->kind;
+  // Batch k reuses the GL objects of the previous batch k when both are of the same kind.
+  auto next = [&](GpuBatch::Kind kind) -> GpuBatch& {
+    GpuBatch& batch = batches.emplace_back();
+    batch.kind = kind;
+    const size_t k = batches.size() - 1;
+    if (k < previous.size() && previous[k].kind == kind) batch.adopt_objects(previous[k]);
+    return batch;
+  };
+  for (const auto& mesh : contents->meshes) upload_mesh(mesh, next(GpuBatch::Mesh));
+  for (const auto& network : contents->networks) prepare_lines(network, next(GpuBatch::Lines));
+  for (const auto& set : contents->circles) prepare_circles(set, next(GpuBatch::Circles));
+  for (auto& b : previous) b.release();
+  (overlay ? slot.overlay_contents : slot.main_contents) = std::move(contents);
 }
 
 void Renderer::draw(int slot_id, const Viewport& viewport, const ViewCamera& camera, int framebuffer_height,

@@ -32,8 +32,10 @@ class Renderer {
   ~Renderer();
   // Compiles the shaders; returns false and sets `error` on failure.
   bool initialize(std::string* error);
-  // Replaces the GPU buffers of view slot `slot` (main structures or overlay).
-  void upload(int slot, const ViewContents& contents, bool overlay = false);
+  // Replaces what view slot `slot` draws (main structures or overlay). The
+  // renderer keeps `contents` and fills GPU buffers from it when first drawn
+  // (lines and circles) or now (meshes), reusing the slot's GL objects.
+  void upload(int slot, std::shared_ptr<const ViewContents> contents, bool overlay = false);
   // Draws slot `slot` (structures, then overlay) into `viewport` (window
   // pixels, origin top-left) of a framebuffer `framebuffer_height` tall.
   // `width_scale` thins lines and markers where edges are only a few pixels

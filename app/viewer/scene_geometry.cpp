@@ -1,6 +1,7 @@
 #include "app/viewer/scene_geometry.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "app/viewer/power_geometry.h"
@@ -36,31 +37,59 @@ void read_force_diagram(const nlohmann::json& field, int num_edges, SceneGeometr
 
 SceneGeometry build_scene_geometry(const Scene& scene) {
   SceneGeometry geometry;
+  update_scene_geometry(scene, geometry);
+  return geometry;
+}
+
+void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
+  // Connectivity (faces, edges, fans, edge-face incidence) is kept when the
+  // scene's is unchanged: a live weight drag without flips moves vertices only.
+  const Eigen::MatrixX2i derived_edges = scene.edges.rows() ? Eigen::MatrixX2i() : edges_from_faces(scene.faces);
+  const Eigen::MatrixX2i& edges = scene.edges.rows() ? scene.edges : derived_edges;
+  const bool same_connectivity = geometry.connectivity_id != 0 && geometry.faces == scene.faces &&
+                                 geometry.edges.rows() == edges.rows() && geometry.edges == edges;
+  if (!same_connectivity) {
+    static std::atomic<long> next_connectivity_id{1};
+    geometry.connectivity_id = next_connectivity_id++;
+    geometry.faces = scene.faces;
+    geometry.edges = edges;
+    int num_triangles = 0;
+    for (const auto& face : scene.faces) num_triangles += std::max<int>(0, static_cast<int>(face.size()) - 2);
+    geometry.triangles.resize(num_triangles, 3);
+    geometry.triangle_face.clear();
+    geometry.triangle_face.reserve(num_triangles);
+    int t = 0;
+    geometry.all_triangles = true;
+    for (int f = 0; f < static_cast<int>(scene.faces.size()); ++f) {
+      const auto& face = scene.faces[f];
+      geometry.all_triangles = geometry.all_triangles && face.size() == 3;
+      for (size_t k = 1; k + 1 < face.size(); ++k, ++t) {
+        geometry.triangles.row(t) << face[0], face[k], face[k + 1];
+        geometry.triangle_face.push_back(f);
+      }
+    }
+    geometry.edge_faces = edge_adjacent_faces(scene.faces, geometry.edges);
+  }
+  const bool all_triangles = geometry.all_triangles;
   geometry.vertices = scene.vertices;
-  geometry.faces = scene.faces;
-  geometry.edges = scene.edges.rows() ? scene.edges : edges_from_faces(scene.faces);
   const int num_vertices = scene.num_vertices(), num_edges = static_cast<int>(geometry.edges.rows());
   geometry.supported = scene.supported_mask();
   if (static_cast<int>(geometry.supported.size()) != num_vertices) geometry.supported.assign(num_vertices, false);
   geometry.has_force_densities = scene.force_densities.size() == num_edges && num_edges > 0;
-  geometry.force_densities = geometry.has_force_densities ? scene.force_densities : Eigen::VectorXd::Zero(num_edges);
+  if (geometry.has_force_densities) geometry.force_densities = scene.force_densities;
+  else geometry.force_densities.setZero(num_edges);
   if (scene.weights.size() == num_vertices) geometry.weights = scene.weights;
-
-  int num_triangles = 0;
-  for (const auto& face : scene.faces) num_triangles += std::max<int>(0, static_cast<int>(face.size()) - 2);
-  geometry.triangles.resize(num_triangles, 3);
-  geometry.triangle_face.reserve(num_triangles);
-  int t = 0;
-  bool all_triangles = true;
-  for (int f = 0; f < static_cast<int>(scene.faces.size()); ++f) {
-    const auto& face = scene.faces[f];
-    all_triangles = all_triangles && face.size() == 3;
-    for (size_t k = 1; k + 1 < face.size(); ++k, ++t) {
-      geometry.triangles.row(t) << face[0], face[k], face[k + 1];
-      geometry.triangle_face.push_back(f);
-    }
-  }
-  geometry.edge_faces = edge_adjacent_faces(scene.faces, geometry.edges);
+  else geometry.weights.resize(0);
+  geometry.target_heights.resize(0);
+  geometry.power_vertices.resize(0, 2);
+  geometry.force_vertices.resize(0, 2);
+  geometry.force_edges.resize(0, 2);
+  geometry.force_diagram_source.clear();
+  geometry.negative_hodge_stars = 0;
+  geometry.max_relative_residual = 0;
+  geometry.has_residual = false;
+  geometry.lo = Eigen::Vector3d::Zero();
+  geometry.hi = Eigen::Vector3d::Ones();
 
   if (scene.extra.contains("target_heights")) {
     const auto& heights = scene.extra["target_heights"];
@@ -102,7 +131,6 @@ SceneGeometry build_scene_geometry(const Scene& scene) {
     geometry.lo = scene.vertices.colwise().minCoeff();
     geometry.hi = scene.vertices.colwise().maxCoeff();
   }
-  return geometry;
 }
 
 Histogram force_density_histogram(const SceneGeometry& geometry, int bins) {

@@ -38,6 +38,11 @@ struct SceneGeometry {
   bool has_residual = false;
   int negative_hodge_stars = 0;               // edges where the triangulation is not regular (weights)
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Ones();  // bounding box of vertices
+  // Identifies faces, edges, triangles and edge_faces: a new value whenever
+  // they were rebuilt, the same while only positions and quantities change
+  // (views and GPU buffers then keep their index data). 0: never built.
+  long connectivity_id = 0;
+  bool all_triangles = true;                  // every face is a triangle
 
   int num_vertices() const { return static_cast<int>(vertices.rows()); }
   int num_edges() const { return static_cast<int>(edges.rows()); }
@@ -47,6 +52,10 @@ struct SceneGeometry {
 };
 
 SceneGeometry build_scene_geometry(const Scene& scene);
+
+// The same in place: connectivity is rebuilt only when the scene's faces or
+// edges differ from those of `geometry`; every other field is recomputed.
+void update_scene_geometry(const Scene& scene, SceneGeometry& geometry);
 
 // Histogram of the force densities: `bins` counts over [min, max].
 struct Histogram {

@@ -61,15 +61,32 @@ float mean_edge_length(const CurveNetwork& network) {
   return count ? float(sum / count) : 0.f;
 }
 
-void color_edges_by_force_density(const SceneGeometry& geometry, const std::vector<int>& edge_ids, float max_width,
-                                  float scale, CurveNetwork& network) {
+// Colour and width of every edge by its force density, computed once per
+// build and shared by the networks that show the edges or their duals.
+struct EdgeStyle {
+  std::vector<glm::vec4> colors;  // #E
+  std::vector<float> widths;      // #E
+};
+
+EdgeStyle edge_style_by_force_density(const SceneGeometry& geometry, float max_width, float scale) {
   const ScalarRange range = range_of(geometry.force_densities);
+  EdgeStyle style;
+  style.colors.resize(geometry.num_edges());
+  style.widths.resize(geometry.num_edges());
+  for (int e = 0; e < geometry.num_edges(); ++e) {
+    const double q = geometry.force_densities[e];
+    style.colors[e] = geometry.has_force_densities ? force_density_color(q, range) : glm::vec4(0.25f, 0.25f, 0.28f, 1);
+    style.widths[e] = scale * (geometry.has_force_densities ? 1.0f + (max_width - 1.0f) * float(range.normalise(q)) : 1.5f);
+  }
+  return style;
+}
+
+void color_edges(const EdgeStyle& style, const std::vector<int>& edge_ids, CurveNetwork& network) {
   std::vector<glm::vec4> colors(edge_ids.size());
   std::vector<float> widths(edge_ids.size());
   for (size_t k = 0; k < edge_ids.size(); ++k) {
-    const double q = geometry.force_densities[edge_ids[k]];
-    colors[k] = geometry.has_force_densities ? force_density_color(q, range) : glm::vec4(0.25f, 0.25f, 0.28f, 1);
-    widths[k] = scale * (geometry.has_force_densities ? 1.0f + (max_width - 1.0f) * float(range.normalise(q)) : 1.5f);
+    colors[k] = style.colors[edge_ids[k]];
+    widths[k] = style.widths[edge_ids[k]];
   }
   network.add_edge_color_quantity(std::move(colors)).add_edge_width_quantity(std::move(widths));
 }
@@ -108,6 +125,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   }
   std::vector<int> edge_ids;
   const std::vector<glm::ivec2> edges = edges_of(geometry.edges, &edge_ids);
+  const EdgeStyle edge_style = edge_style_by_force_density(geometry, options.max_edge_width, options.pixel_scale);
 
   // 3D surface.
   ViewContents& surface = views[kSurfaceView];
@@ -136,7 +154,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   }
   if (!edges.empty()) {
     CurveNetwork& network = surface.register_curve_network("thrust network", positions, edges);
-    color_edges_by_force_density(geometry, edge_ids, options.max_edge_width, options.pixel_scale, network);
+    color_edges(edge_style, edge_ids, network);
   }
   surface.register_circle_set("supports", supports_of(geometry, false), 5.0f * px, 0.0f).set_uniform_color(kSupport);
   if (n == 0) surface.empty_message = "no vertices";
@@ -157,7 +175,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   }
   if (!edges.empty()) {
     CurveNetwork& network = form.register_curve_network("form diagram", plan, edges);
-    color_edges_by_force_density(geometry, edge_ids, options.max_edge_width, options.pixel_scale, network);
+    color_edges(edge_style, edge_ids, network);
   }
   if (geometry.has_weights() && options.show_power_circles) {
     std::vector<float> radii(n);
@@ -189,7 +207,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     const std::vector<glm::vec3> nodes = points_2d(geometry.force_vertices);
     bounds_of(nodes, force, false);
     CurveNetwork& network = force.register_curve_network("force diagram", nodes, dual_edges);
-    color_edges_by_force_density(geometry, dual_ids, options.max_edge_width, options.pixel_scale, network);
+    color_edges(edge_style, dual_ids, network);
     force.typical_edge_length = mean_edge_length(network);
     if (options.show_vertices && nodes.size() <= 20000)
     {

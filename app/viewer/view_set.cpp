@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -20,27 +21,34 @@ int view_slot(ViewKind kind) {
 }
 
 void ViewSet::set_geometry(const SceneGeometry& geometry, const DisplayOptions& options) {
-  geometry_ = geometry;
-  views_ = build_views(geometry_, options);
-  ViewContents blocks;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  geometry_ = geometry;  // assigned in place: same-sized buffers are reused
+  std::vector<ViewContents> built = build_views(geometry_, options);
+  ViewContents& blocks = built.emplace_back();
   blocks.kind = ViewKind::Blocks;
   blocks.title = "Blocks";
   blocks.empty_message = "reserved for the blocks issue";
-  views_.push_back(blocks);
+  views_.resize(built.size());
+  for (size_t k = 0; k < built.size(); ++k) views_[k] = std::make_shared<const ViewContents>(std::move(built[k]));
+  const auto built_at = Clock::now();
   for (int slot = 0; slot < static_cast<int>(views_.size()); ++slot) renderer_.upload(slot, views_[slot]);
   const Hover hover = hover_;
   hover_ = {};
   set_hover(hover);
+  timings_.build_ms = std::chrono::duration<double, std::milli>(built_at - start).count();
+  timings_.upload_ms = std::chrono::duration<double, std::milli>(Clock::now() - built_at).count();
 }
 
 void ViewSet::set_hover(const Hover& hover) {
   if (hover == hover_) return;
   hover_ = hover;
-  const std::vector<ViewContents> overlays = build_hover_overlays(geometry_, hover_);
-  for (int slot = 0; slot < kNumViews; ++slot) renderer_.upload(slot, overlays[slot], true);
+  std::vector<ViewContents> overlays = build_hover_overlays(geometry_, hover_);
+  for (int slot = 0; slot < kNumViews; ++slot)
+    renderer_.upload(slot, std::make_shared<const ViewContents>(std::move(overlays[slot])), true);
 }
 
-const ViewContents& ViewSet::contents(ViewKind kind) const { return views_.at(view_slot(kind)); }
+const ViewContents& ViewSet::contents(ViewKind kind) const { return *views_.at(view_slot(kind)); }
 
 void ViewSet::fit(ViewPane& pane) const {
   pane.camera.fit(contents(pane.kind), pane.viewport.width, pane.viewport.height);

@@ -5,6 +5,7 @@
 // (titles, force-density legend) drawn with ImGui's draw lists.
 // Needs a current GL context and an ImGui context with the OpenGL3 backend.
 
+#include <memory>
 #include <vector>
 
 #include "app/viewer/gl_renderer.h"
@@ -27,6 +28,12 @@ class ViewSet {
   bool initialize(std::string* error) { return renderer_.initialize(error); }
   // Rebuilds every view's structures from the geometry (after any edit).
   void set_geometry(const SceneGeometry& geometry, const DisplayOptions& options);
+  // What the last set_geometry cost: building the views' structures, and
+  // handing them to the renderer (meshes uploaded; lines and circles when drawn).
+  struct Timings {
+    double build_ms = 0, upload_ms = 0;
+  };
+  const Timings& last_update() const { return timings_; }
   void set_hover(const Hover& hover);
   const SceneGeometry& geometry() const { return geometry_; }
   const ViewContents& contents(ViewKind kind) const;
@@ -39,7 +46,8 @@ class ViewSet {
  private:
   Renderer renderer_;
   SceneGeometry geometry_;
-  std::vector<ViewContents> views_;   // kSurfaceView, kFormView, kForceView, then blocks
+  std::vector<std::shared_ptr<const ViewContents>> views_;  // kSurfaceView, kFormView, kForceView, then blocks
+  Timings timings_;
   Hover hover_;
 };
 

@@ -118,9 +118,12 @@ void handle_view_mouse(ViewerApp& app) {
   app.hover_over_ui = over_ui;
   app.hover_camera = camera_now;
   app.hover_viewport = viewport_now;
-  if (same_as_last && app.drag_pane < 0) return;
+  // While a weight or vertex is dragged (by the mouse or the benchmark) the
+  // hover stays on what is dragged: no pick per edit.
+  const bool dragging = app.drag_pane >= 0 || app.session.dragged_vertex() >= 0;
+  if (same_as_last && !dragging) return;
   Hover hover;
-  if (!over_ui && pane_under >= 0 && app.drag_pane < 0) {
+  if (!over_ui && pane_under >= 0 && !dragging) {
     ViewPane& pane = app.panes[pane_under];
     const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
     if (pane.kind == ViewKind::Form || pane.kind == ViewKind::Force) {
@@ -132,7 +135,7 @@ void handle_view_mouse(ViewerApp& app) {
       hover = pick_surface(g, view_projection, pane.viewport.width, pane.viewport.height, local);
     }
   }
-  if (app.drag_pane < 0) app.hover = hover;
+  if (!dragging) app.hover = hover;
   app.hover_pane = pane_under;
 }
 

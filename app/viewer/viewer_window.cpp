@@ -274,7 +274,7 @@ int run_viewer(const ViewerOptions& options) {
   const int gap = 4;
   bool ready_written = false, step_started = false, step_failed = false;
   double benchmark_solve_ms = 0, benchmark_frame_ms = 0;
-  double benchmark_parts[4] = {0, 0, 0, 0};  // edit+solve, build+upload, draw views, UI+present
+  double benchmark_parts[5] = {0, 0, 0, 0, 0};  // edit+solve+UI, build views, upload, draw views, UI+present
   int benchmark_vertex = -1;
   double benchmark_base_weight = 0;
   auto frame_start = std::chrono::steady_clock::now();
@@ -405,10 +405,13 @@ int run_viewer(const ViewerOptions& options) {
     const auto now = std::chrono::steady_clock::now();
     if (options.benchmark_frames > 0 && benchmark_vertex >= 0) {
       auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+      const double views_ms = ms(t_edit, t_built);
+      const double build_ms = std::min(views_ms, app.views.last_update().build_ms);
       benchmark_parts[0] += ms(frame_start, t_edit);
-      benchmark_parts[1] += ms(t_edit, t_built);
-      benchmark_parts[2] += ms(t_built, t_drawn);
-      benchmark_parts[3] += ms(t_drawn, now);
+      benchmark_parts[1] += build_ms;
+      benchmark_parts[2] += views_ms - build_ms;
+      benchmark_parts[3] += ms(t_built, t_drawn);
+      benchmark_parts[4] += ms(t_drawn, now);
     }
     app.last_frame_ms = std::chrono::duration<double, std::milli>(now - frame_start).count();
     app.average_frame_ms = app.frame_count == 0 ? app.last_frame_ms : 0.9 * app.average_frame_ms + 0.1 * app.last_frame_ms;
@@ -426,9 +429,10 @@ int run_viewer(const ViewerOptions& options) {
                 << " edit frames, mean frame " << benchmark_frame_ms / (frames - 1) << " ms ("
                 << 1000.0 * (frames - 1) / benchmark_frame_ms << " fps), mean solve " << benchmark_solve_ms / frames
                 << " ms, solver: " << app.session.status().solver << "\n"
-                << "benchmark: per frame: edit+solve+UI " << benchmark_parts[0] / frames << " ms, build+upload "
-                << benchmark_parts[1] / frames << " ms, draw views " << benchmark_parts[2] / frames
-                << " ms, UI+present " << benchmark_parts[3] / frames << " ms" << std::endl;
+                << "benchmark: per frame: edit+solve+UI " << benchmark_parts[0] / frames << " ms, build views "
+                << benchmark_parts[1] / frames << " ms, upload " << benchmark_parts[2] / frames
+                << " ms, draw views (with buffer fills) " << benchmark_parts[3] / frames << " ms, UI+present "
+                << benchmark_parts[4] / frames << " ms" << std::endl;
       app.session.end_weight_drag();
       app.quit = true;
     }

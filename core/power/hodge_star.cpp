@@ -1,8 +1,10 @@
 #include "core/power/hodge_star.h"
 
 #include <cmath>
+#include <algorithm>
 #include <stdexcept>
-#include <unordered_map>
+#include <string>
+#include <vector>
 
 namespace voussoir {
 namespace {
@@ -29,42 +31,55 @@ double half_star(const Eigen::Vector2d& p_i, const Eigen::Vector2d& p_j, const E
 }  // namespace
 
 TriangleEdgeTopology triangle_edge_topology(const Eigen::MatrixX3i& F, int num_vertices) {
+  // Edges are found in per-vertex buckets of their higher endpoint (no
+  // hashing, three allocations): live weight edits rebuild this after flips.
+  // Numbered in order of first appearance over the triangles' corners.
   TriangleEdgeTopology topology;
-  std::unordered_map<long long, int> edge_index;
-  edge_index.reserve(static_cast<size_t>(F.rows()) * 2);
-  std::vector<Eigen::Vector2i> edges, edge_triangles, edge_opposite;
+  const Eigen::Index corners = F.rows() * 3;
+  std::vector<int> bucket_start(static_cast<size_t>(num_vertices) + 1, 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int a = F(f, (c + 1) % 3), b = F(f, (c + 2) % 3);
+      if (a < 0 || b < 0 || a >= num_vertices || b >= num_vertices)
+        throw std::invalid_argument("triangle " + std::to_string(f) + " has a vertex index outside 0.." +
+                                    std::to_string(num_vertices - 1));
+      ++bucket_start[static_cast<size_t>(std::min(a, b)) + 1];
+    }
+  for (int v = 0; v < num_vertices; ++v) bucket_start[v + 1] += bucket_start[v];
+  std::vector<int> bucket_end(bucket_start.begin(), bucket_start.end() - 1);
+  std::vector<int> bucket_other(static_cast<size_t>(corners)), bucket_edge(static_cast<size_t>(corners));
+  // At most 3F edges; trimmed below.
+  topology.edges.resize(corners, 2);
+  topology.edge_triangles.setConstant(corners, 2, -1);
+  topology.edge_opposite.setConstant(corners, 2, -1);
   topology.triangle_edges.resize(F.rows(), 3);
+  Eigen::Index count = 0;
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     for (int c = 0; c < 3; ++c) {
       const int a = F(f, (c + 1) % 3), b = F(f, (c + 2) % 3), apex = F(f, c);
       const int lo = std::min(a, b), hi = std::max(a, b);
-      const long long key = static_cast<long long>(lo) * num_vertices + hi;
-      auto [it, inserted] = edge_index.emplace(key, static_cast<int>(edges.size()));
-      if (inserted) {
-        edges.emplace_back(lo, hi);
-        edge_triangles.emplace_back(-1, -1);
-        edge_opposite.emplace_back(-1, -1);
+      int e = -1;
+      for (int k = bucket_start[lo]; k < bucket_end[lo]; ++k)
+        if (bucket_other[k] == hi) { e = bucket_edge[k]; break; }
+      if (e < 0) {
+        e = static_cast<int>(count++);
+        topology.edges.row(e) << lo, hi;
+        bucket_other[bucket_end[lo]] = hi;
+        bucket_edge[bucket_end[lo]++] = e;
       }
-      const int e = it->second;
       const int side = (a == lo) ? 0 : 1;  // a->b is CCW in f: f is left of lo->hi iff a == lo
-      if (edge_triangles[e][side] >= 0)
+      if (topology.edge_triangles(e, side) >= 0)
         throw std::invalid_argument("edge (" + std::to_string(lo) + ", " + std::to_string(hi) +
                                     ") has two triangles on one side: the mesh is non-manifold or not "
                                     "consistently counter-clockwise");
-      edge_triangles[e][side] = static_cast<int>(f);
-      edge_opposite[e][side] = apex;
+      topology.edge_triangles(e, side) = static_cast<int>(f);
+      topology.edge_opposite(e, side) = apex;
       topology.triangle_edges(f, c) = e;
     }
   }
-  const Eigen::Index count = static_cast<Eigen::Index>(edges.size());
-  topology.edges.resize(count, 2);
-  topology.edge_triangles.resize(count, 2);
-  topology.edge_opposite.resize(count, 2);
-  for (Eigen::Index e = 0; e < count; ++e) {
-    topology.edges.row(e) = edges[e].transpose();
-    topology.edge_triangles.row(e) = edge_triangles[e].transpose();
-    topology.edge_opposite.row(e) = edge_opposite[e].transpose();
-  }
+  topology.edges.conservativeResize(count, 2);
+  topology.edge_triangles.conservativeResize(count, 2);
+  topology.edge_opposite.conservativeResize(count, 2);
   return topology;
 }
 

@@ -17,14 +17,15 @@ struct WeightEditSession::Solver {
   using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
   std::vector<int> row_of_vertex, vertex_of_row;
   Eigen::MatrixX2i edges;           // edges the pattern was built for
-  std::vector<int> slot_a, slot_b, slot_ab;  // value slots per edge in `matrix` (full symmetric storage)
+  std::vector<int> slot_a, slot_b, slot_ab, slot_ba;  // value slots per edge in `matrix` (full symmetric storage)
   SparseMatrix matrix;
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factor;
   bool factored = false;
-  int factorisations = 0, last_iterations = 0, max_preconditioned_iterations = 25;
+  int factorisations = 0, pattern_builds = 0, last_iterations = 0, max_preconditioned_iterations = 25;
 
+  // Numbers the unknowns (unsupported vertices) and builds the pattern of
+  // L_UU for `new_edges`.
   void build_pattern(int n, const Eigen::MatrixX2i& new_edges, const std::vector<bool>& supported) {
-    edges = new_edges;
     row_of_vertex.assign(static_cast<size_t>(n), -1);
     vertex_of_row.clear();
     for (int v = 0; v < n; ++v)
@@ -32,32 +33,57 @@ struct WeightEditSession::Solver {
         row_of_vertex[v] = static_cast<int>(vertex_of_row.size());
         vertex_of_row.push_back(v);
       }
+    matrix.resize(0, 0);
+    set_edges(new_edges);
+  }
+
+  // Points the edges' value slots into the pattern. The pattern is only ever
+  // widened: an edge flipped away keeps its entry (assembled as zero), so a
+  // drag that flips edges back and forth stops rebuilding it after its first
+  // flips. The unknowns are unchanged by flips, so an earlier factor stays a
+  // valid preconditioner for the new matrix.
+  void set_edges(const Eigen::MatrixX2i& new_edges) {
+    edges = new_edges;
     const int m = static_cast<int>(vertex_of_row.size());
+    auto slot = [&](int row, int col) {
+      const int* rows = matrix.innerIndexPtr();
+      const int begin = matrix.outerIndexPtr()[col], end = matrix.outerIndexPtr()[col + 1];
+      const int* at = std::lower_bound(rows + begin, rows + end, row);
+      return at != rows + end && *at == row ? static_cast<int>(at - rows) : -1;
+    };
+    const auto place = [&]() {
+      slot_a.assign(static_cast<size_t>(edges.rows()), -1);
+      slot_b = slot_a;
+      slot_ab = slot_a;
+      slot_ba = slot_a;
+      for (Eigen::Index e = 0; e < edges.rows(); ++e) {
+        const int ra = row_of_vertex[edges(e, 0)], rb = row_of_vertex[edges(e, 1)];
+        if (ra >= 0) slot_a[e] = slot(ra, ra);
+        if (rb >= 0) slot_b[e] = slot(rb, rb);
+        if (ra >= 0 && rb >= 0) {
+          slot_ab[e] = slot(ra, rb);
+          slot_ba[e] = slot(rb, ra);
+          if (slot_ab[e] < 0 || slot_ba[e] < 0) return false;
+        }
+      }
+      return true;
+    };
+    if (matrix.rows() == m && place()) return;
     std::vector<Eigen::Triplet<double, int>> pattern;
+    pattern.reserve(static_cast<size_t>(matrix.nonZeros() + m + 2 * edges.rows()));
+    if (matrix.rows() == m)
+      for (int col = 0; col < m; ++col)
+        for (SparseMatrix::InnerIterator it(matrix, col); it; ++it) pattern.emplace_back(it.row(), col, 1.0);
     for (int r = 0; r < m; ++r) pattern.emplace_back(r, r, 1.0);
     for (Eigen::Index e = 0; e < edges.rows(); ++e) {
       const int ra = row_of_vertex[edges(e, 0)], rb = row_of_vertex[edges(e, 1)];
       if (ra >= 0 && rb >= 0) pattern.emplace_back(ra, rb, 1.0), pattern.emplace_back(rb, ra, 1.0);
     }
     matrix.resize(m, m);
-    matrix.setFromTriplets(pattern.begin(), pattern.end());
+    matrix.setFromTriplets(pattern.begin(), pattern.end(), [](double a, double) { return a; });
     matrix.makeCompressed();
-    auto slot = [&](int row, int col) {
-      const int* rows = matrix.innerIndexPtr();
-      const int begin = matrix.outerIndexPtr()[col], end = matrix.outerIndexPtr()[col + 1];
-      return static_cast<int>(std::lower_bound(rows + begin, rows + end, row) - rows);
-    };
-    slot_a.assign(static_cast<size_t>(edges.rows()), -1);
-    slot_b = slot_a;
-    slot_ab = slot_a;
-    for (Eigen::Index e = 0; e < edges.rows(); ++e) {
-      const int ra = row_of_vertex[edges(e, 0)], rb = row_of_vertex[edges(e, 1)];
-      if (ra >= 0) slot_a[e] = slot(ra, ra);
-      if (rb >= 0) slot_b[e] = slot(rb, rb);
-      if (ra >= 0 && rb >= 0) slot_ab[e] = slot(ra, rb);  // and (rb, ra) by symmetry below
-    }
-    // The unknowns (unsupported vertices) are unchanged by flips, so an earlier
-    // factor stays a valid preconditioner for the new pattern.
+    ++pattern_builds;
+    place();
   }
 
   // Assembles L_UU (both triangles) and the right-hand side.
@@ -67,17 +93,13 @@ struct WeightEditSession::Solver {
     std::fill(values, values + matrix.nonZeros(), 0.0);
     Eigen::VectorXd rhs(m);
     for (int r = 0; r < m; ++r) rhs(r) = loads(vertex_of_row[r]);
-    const int* outer = matrix.outerIndexPtr();
-    const int* inner = matrix.innerIndexPtr();
     for (Eigen::Index e = 0; e < edges.rows(); ++e) {
       const int a = edges(e, 0), b = edges(e, 1);
       if (slot_a[e] >= 0) values[slot_a[e]] += q(e);
       if (slot_b[e] >= 0) values[slot_b[e]] += q(e);
       if (slot_ab[e] >= 0) {
         values[slot_ab[e]] -= q(e);
-        const int ra = row_of_vertex[a], rb = row_of_vertex[b];
-        const int* at = std::lower_bound(inner + outer[ra], inner + outer[ra + 1], rb);
-        values[at - inner] -= q(e);
+        values[slot_ba[e]] -= q(e);
       } else if (row_of_vertex[a] >= 0) {
         rhs(row_of_vertex[a]) += q(e) * heights(b);
       } else if (row_of_vertex[b] >= 0) {
@@ -127,6 +149,7 @@ WeightEditSession::WeightEditSession(WeightEditSession&&) noexcept = default;
 WeightEditSession& WeightEditSession::operator=(WeightEditSession&&) noexcept = default;
 WeightEditSession::~WeightEditSession() = default;
 int WeightEditSession::factorisations() const { return solver_->factorisations; }
+int WeightEditSession::pattern_builds() const { return solver_->pattern_builds; }
 int WeightEditSession::last_cg_iterations() const { return solver_->last_iterations; }
 double WeightEditSession::relative_residual() const {
   const Eigen::VectorXd residual =
@@ -175,7 +198,10 @@ WeightEditResult WeightEditSession::set_weights(const Eigen::VectorXd& weights) 
   trial.V = mesh_.V;
   trial.w = weights;
   trial.F = mesh_.F;
-  const WeightedEdgeFlipsResult flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
+  // The triangle adjacency is kept between edits (the flips update it).
+  Eigen::MatrixX3i trial_neighbor = triangle_neighbors_;
+  const WeightedEdgeFlipsResult flips =
+      flip_to_locally_regular(trial.V, trial.w, trial.F, trial_neighbor);
   result.edge_flips = flips.flips;
   if (!flips.success) {
     // A non-regular edge that cannot be flipped: its reflex corner would be hidden.
@@ -190,17 +216,18 @@ WeightEditResult WeightEditSession::set_weights(const Eigen::VectorXd& weights) 
     update_power_mesh_weights(trial);
   } else {
     update_power_mesh(trial);
-    solver_->build_pattern(static_cast<int>(trial.V.rows()), trial.topology.edges, supported_);
+    solver_->set_edges(trial.topology.edges);
   }
   const Eigen::VectorXd rhs = solver_->assemble(trial.hodge_star, loads_, heights_);
   Eigen::VectorXd z(rhs.size());
   for (Eigen::Index r = 0; r < z.size(); ++r) z(r) = heights_(solver_->vertex_of_row[r]);
   if (!solver_->solve(rhs, z)) {
     result.message = "vertical equilibrium: the matrix is not positive definite; kept the previous state";
-    if (!result.topology_kept) solver_->build_pattern(static_cast<int>(mesh_.V.rows()), mesh_.topology.edges, supported_);
+    if (!result.topology_kept) solver_->set_edges(mesh_.topology.edges);
     return result;
   }
   mesh_ = std::move(trial);
+  triangle_neighbors_ = std::move(trial_neighbor);
   for (Eigen::Index r = 0; r < z.size(); ++r) heights_(solver_->vertex_of_row[r]) = z(r);
   double smallest = std::numeric_limits<double>::infinity();
   for (Eigen::Index e = 0; e < mesh_.hodge_star.size(); ++e)
@@ -222,8 +249,11 @@ WeightEditResult WeightEditSession::change_weight_with_falloff(int vertex, doubl
 
 void WeightEditSession::store(Scene& scene) const {
   scene.weights = mesh_.w;
-  scene.faces.clear();
-  for (Eigen::Index f = 0; f < mesh_.F.rows(); ++f) scene.faces.push_back({mesh_.F(f, 0), mesh_.F(f, 1), mesh_.F(f, 2)});
+  // Assigned in place: a live drag stores every frame, and the face lists
+  // keep their buffers (no allocation per face).
+  scene.faces.resize(static_cast<size_t>(mesh_.F.rows()));
+  for (Eigen::Index f = 0; f < mesh_.F.rows(); ++f)
+    scene.faces[static_cast<size_t>(f)].assign({mesh_.F(f, 0), mesh_.F(f, 1), mesh_.F(f, 2)});
   scene.edges = mesh_.topology.edges;
   scene.edges_from_file = true;
   scene.force_densities = mesh_.hodge_star;

@@ -50,6 +50,9 @@ class WeightEditSession {
   const Eigen::VectorXd& force_densities() const { return mesh_.hodge_star; }
   const Eigen::VectorXd& heights() const { return heights_; }
   int factorisations() const;
+  // Times the equilibrium matrix's sparsity pattern was built: once, then
+  // only when a flip brings an edge the pattern has never held.
+  int pattern_builds() const;
   int last_cg_iterations() const;
   double relative_residual() const;  // max |sum_j q_ij (z_i - z_j) - F_i| / max |F| now (one O(E) pass)
 
@@ -60,6 +63,7 @@ class WeightEditSession {
  private:
   struct Solver;
   PowerMesh mesh_;
+  Eigen::MatrixX3i triangle_neighbors_;  // #F by 3 adjacency of mesh_.F (weighted_edge_flips.h)
   std::vector<bool> supported_;
   Eigen::VectorXd loads_, heights_;
   std::unique_ptr<Solver> solver_;

@@ -7,3 +7,7 @@ foreach(source ${bench_sources})
   target_link_libraries(${name} PRIVATE voussoir_engine)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
+# The viewer's edit-frame benchmark also needs the viewer's GL-free half.
+if(TARGET bench_viewer_edit)
+  target_link_libraries(bench_viewer_edit PRIVATE voussoir_viewer_model)
+endif()

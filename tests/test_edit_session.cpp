@@ -1,0 +1,152 @@
+// The viewer's edit session (app/viewer/edit_session.h): live weight drags
+// keep the scene in equilibrium, the geometry updated in place equals the
+// geometry built from scratch, connectivity is kept exactly when nothing
+// flipped, the end of a drag leaves what `voussoir from-weights` would write,
+// and undo/redo restore the scene exactly.
+
+#include "app/viewer/edit_session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/viewer/scene_geometry.h"
+#include "core/power/mesh_from_weights.h"
+#include "core/vertical_equilibrium.h"
+#include "tests/support/editing_scenes.h"
+
+namespace voussoir::viewer {
+namespace {
+
+Scene regular_grid_scene(int cells, unsigned seed) {
+  test_support::EditingScene editing = test_support::random_weight_grid(cells, 1.0, seed);
+  MeshFromWeightsOptions options;
+  options.initial_triangles = editing.plan.F;
+  const MeshFromWeightsResult result = mesh_from_weights(editing.scene, options);
+  EXPECT_TRUE(result.success) << result.message;
+  store_mesh_from_weights(result, editing.scene);
+  return editing.scene;
+}
+
+int central_vertex(int cells) { return (cells / 2) * (cells + 1) + cells / 2; }
+
+// Every field of the in-place geometry equals the one built from scratch.
+void expect_same_geometry(const SceneGeometry& updated, const SceneGeometry& fresh) {
+  EXPECT_EQ(updated.vertices, fresh.vertices);
+  EXPECT_EQ(updated.faces, fresh.faces);
+  EXPECT_EQ(updated.triangles, fresh.triangles);
+  EXPECT_EQ(updated.triangle_face, fresh.triangle_face);
+  EXPECT_EQ(updated.edges, fresh.edges);
+  EXPECT_EQ(updated.edge_faces, fresh.edge_faces);
+  EXPECT_EQ(updated.force_densities, fresh.force_densities);
+  EXPECT_EQ(updated.has_force_densities, fresh.has_force_densities);
+  EXPECT_EQ(updated.supported, fresh.supported);
+  EXPECT_EQ(updated.weights, fresh.weights);
+  EXPECT_EQ(updated.target_heights, fresh.target_heights);
+  EXPECT_EQ(updated.power_vertices, fresh.power_vertices);
+  EXPECT_EQ(updated.force_vertices, fresh.force_vertices);
+  EXPECT_EQ(updated.force_edges, fresh.force_edges);
+  EXPECT_EQ(updated.force_diagram_source, fresh.force_diagram_source);
+  EXPECT_EQ(updated.max_relative_residual, fresh.max_relative_residual);
+  EXPECT_EQ(updated.has_residual, fresh.has_residual);
+  EXPECT_EQ(updated.negative_hodge_stars, fresh.negative_hodge_stars);
+  EXPECT_EQ(updated.all_triangles, fresh.all_triangles);
+  EXPECT_EQ(updated.lo, fresh.lo);
+  EXPECT_EQ(updated.hi, fresh.hi);
+}
+
+TEST(EditSession, LiveDragKeepsEquilibriumAndTheInPlaceGeometryIsExact) {
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    const int cells = 16;
+    EditSession session;
+    session.load(regular_grid_scene(cells, seed), "grid");
+    const Scene before = session.scene();
+    const int vertex = central_vertex(cells);
+    const double base = before.weights[vertex];
+    const double cell_area = 1.0 / (cells * cells);
+    session.begin_weight_drag(vertex);
+    int connectivity_changes = 0, kept = 0;
+    for (int frame = 1; frame <= 24; ++frame) {
+      const long connectivity = session.geometry().connectivity_id;
+      const std::vector<std::vector<int>> faces = session.geometry().faces;
+      session.drag_weight(base + 1.5 * cell_area * std::sin(2 * M_PI * frame / 24.0), 0.02);
+      ASSERT_TRUE(session.status().success) << session.status().message;
+      EXPECT_NE(session.status().solver.find("live weight edit session"), std::string::npos) << session.status().solver;
+      const Scene& scene = session.scene();
+      // Vertical equilibrium (Eq. 2) with the Hodge stars as force densities.
+      const Eigen::VectorXd residual = vertical_equilibrium_residuals(
+          scene.edges, scene.force_densities, scene.loads, scene.vertices.col(2), scene.supported_mask());
+      EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9 * scene.loads.cwiseAbs().maxCoeff());
+      expect_same_geometry(session.geometry(), build_scene_geometry(scene));
+      // Connectivity is rebuilt exactly when the faces changed.
+      if (session.geometry().faces == faces) {
+        EXPECT_EQ(session.geometry().connectivity_id, connectivity);
+        ++kept;
+      } else {
+        EXPECT_NE(session.geometry().connectivity_id, connectivity);
+        ++connectivity_changes;
+      }
+    }
+    EXPECT_GT(kept, 0);
+    EXPECT_GT(connectivity_changes, 0) << "the drag should flip edges (seed " << seed << ")";
+    session.end_weight_drag();
+    expect_same_geometry(session.geometry(), build_scene_geometry(session.scene()));
+
+    // The end of the drag writes what mesh_from_weights writes for these weights.
+    Scene reference = before;
+    reference.weights = session.scene().weights;
+    MeshFromWeightsOptions options;
+    options.initial_triangles = Eigen::MatrixX3i(session.scene().faces.size(), 3);
+    for (size_t f = 0; f < session.scene().faces.size(); ++f)
+      for (int c = 0; c < 3; ++c) options.initial_triangles(f, c) = session.scene().faces[f][c];
+    const MeshFromWeightsResult result = mesh_from_weights(reference, options);
+    ASSERT_TRUE(result.success) << result.message;
+    store_mesh_from_weights(result, reference);
+    EXPECT_EQ(session.scene().faces, reference.faces);
+    EXPECT_LT((session.scene().vertices - reference.vertices).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_TRUE(session.scene().extra.contains("force_diagram"));
+
+    // Undo restores the scene before the drag exactly; redo the dragged one.
+    const Scene dragged = session.scene();
+    ASSERT_TRUE(session.undo());
+    EXPECT_EQ(session.scene().weights, before.weights);
+    EXPECT_EQ(session.scene().faces, before.faces);
+    EXPECT_EQ(session.scene().vertices, before.vertices);
+    expect_same_geometry(session.geometry(), build_scene_geometry(before));
+    ASSERT_TRUE(session.redo());
+    EXPECT_EQ(session.scene().weights, dragged.weights);
+    EXPECT_EQ(session.scene().faces, dragged.faces);
+    EXPECT_EQ(session.scene().vertices, dragged.vertices);
+  }
+}
+
+TEST(SceneGeometry, InPlaceUpdateFollowsAnyChangeOfConnectivity) {
+  // From a triangulated scene to its quad-dominant relative and to no faces:
+  // every update equals a fresh build, so nothing stale survives.
+  Scene triangles = regular_grid_scene(6, 1);
+  Scene fewer = triangles;
+  fewer.faces.resize(fewer.faces.size() / 2);
+  fewer.edges.resize(0, 2);
+  fewer.force_densities.resize(0);
+  fewer.weights.resize(0);
+  fewer.extra.erase("force_diagram");
+  Scene empty = triangles;
+  empty.faces.clear();
+  empty.edges.resize(0, 2);
+  empty.force_densities.resize(0);
+  empty.extra.erase("force_diagram");
+  SceneGeometry geometry;
+  const Scene* previous = nullptr;
+  for (const Scene* scene : {&triangles, &fewer, &empty, &triangles, &triangles}) {
+    const long before = geometry.connectivity_id;
+    update_scene_geometry(*scene, geometry);
+    expect_same_geometry(geometry, build_scene_geometry(*scene));
+    // The same connectivity keeps its id; another one gets a new id.
+    if (scene == previous) EXPECT_EQ(geometry.connectivity_id, before);
+    else EXPECT_NE(geometry.connectivity_id, before);
+    previous = scene;
+  }
+}
+
+}  // namespace
+}  // namespace voussoir::viewer
