@@ -133,6 +133,18 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
   }
 }
 
+int central_unsupported_vertex(const SceneGeometry& geometry) {
+  const Eigen::Vector2d centre = 0.5 * (geometry.lo + geometry.hi).head<2>();
+  int best = -1;
+  double best_distance = 1e300;
+  for (int i = 0; i < geometry.num_vertices(); ++i) {
+    if (geometry.supported[i]) continue;
+    const double d = (geometry.vertices.row(i).head<2>().transpose() - centre).norm();
+    if (d < best_distance) best_distance = d, best = i;
+  }
+  return best;
+}
+
 Histogram force_density_histogram(const SceneGeometry& geometry, int bins) {
   Histogram histogram;
   histogram.counts.assign(std::max(1, bins), 0.f);

@@ -57,6 +57,10 @@ SceneGeometry build_scene_geometry(const Scene& scene);
 // edges differ from those of `geometry`; every other field is recomputed.
 void update_scene_geometry(const Scene& scene, SceneGeometry& geometry);
 
+// The unsupported vertex nearest the centre of the plan's bounding box, -1
+// when every vertex is supported (the benchmark's and the window test's circle).
+int central_unsupported_vertex(const SceneGeometry& geometry);
+
 // Histogram of the force densities: `bins` counts over [min, max].
 struct Histogram {
   std::vector<float> counts;

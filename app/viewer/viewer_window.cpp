@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/viewer/edit_benchmark.h"
 #include "app/viewer/edit_session.h"
 #include "app/viewer/gltf_export.h"
 #include "app/viewer/offscreen_render.h"
@@ -146,18 +147,6 @@ std::string default_recovery_path() {
 }
 
 // The interior vertex nearest the centre of the plan: the handle the tests drag.
-int central_vertex(const SceneGeometry& g) {
-  const Eigen::Vector2d centre = 0.5 * (g.lo + g.hi).head<2>();
-  int best = -1;
-  double best_distance = 1e300;
-  for (int i = 0; i < g.num_vertices(); ++i) {
-    if (g.supported[i]) continue;
-    const double d = (g.vertices.row(i).head<2>().transpose() - centre).norm();
-    if (d < best_distance) { best_distance = d; best = i; }
-  }
-  return best;
-}
-
 glm::dvec2 circle_handle(const ViewerApp& app, int vertex) {
   const ViewPane& form = app.panes[kFormView];
   const SceneGeometry& g = app.session.geometry();
@@ -175,7 +164,7 @@ void write_ready_event(ViewerApp& app, double pixel_ratio) {
                      pane.viewport.height / pixel_ratio});
   event["panes"] = panes;
   if (g.has_weights()) {
-    const int v = central_vertex(g);
+    const int v = central_unsupported_vertex(g);
     if (v >= 0) {
       const glm::dvec2 handle = circle_handle(app, v) / pixel_ratio;
       event["circle_handle"] = {{"vertex", v}, {"x", handle.x}, {"y", handle.y}, {"weight", g.weights[v]},
@@ -273,10 +262,7 @@ int run_viewer(const ViewerOptions& options) {
 
   const int gap = 4;
   bool ready_written = false, step_started = false, step_failed = false;
-  double benchmark_solve_ms = 0, benchmark_frame_ms = 0;
-  double benchmark_parts[5] = {0, 0, 0, 0, 0};  // edit+solve+UI, build views, upload, draw views, UI+present
-  int benchmark_vertex = -1;
-  double benchmark_base_weight = 0;
+  EditBenchmark benchmark(options.benchmark_frames);
   auto frame_start = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(app.window) && !app.quit) {
     const bool busy = app.drag_pane >= 0 || app.job.running() || options.benchmark_frames > 0 ||
@@ -351,24 +337,15 @@ int run_viewer(const ViewerOptions& options) {
     handle_keys(app);
 
     // Benchmark: drag the central circle's weight up and down automatically.
-    if (options.benchmark_frames > 0 && app.session.geometry().has_weights()) {
-      if (benchmark_vertex < 0) {
-        benchmark_vertex = central_vertex(app.session.geometry());
-        benchmark_base_weight = app.session.scene().weights[benchmark_vertex];
-        app.session.begin_weight_drag(benchmark_vertex);
-      }
-      const double phase = 2 * M_PI * app.frame_count / 60.0;
-      app.session.drag_weight(benchmark_base_weight * (1.0 + 0.5 * std::sin(phase)), app.sigma());
-      benchmark_solve_ms += app.session.status().milliseconds;
-    }
+    benchmark.edit(app.session, app.sigma());
 
-    const auto t_edit = std::chrono::steady_clock::now();
+    benchmark.mark_edited();
     if (app.session.version() != app.shown_version) {
       app.views.set_geometry(app.session.geometry(), app.display);
       app.shown_version = app.session.version();
     }
     app.views.set_hover(app.hover);
-    const auto t_built = std::chrono::steady_clock::now();
+    benchmark.mark_built(app.views.last_update().build_ms);
 
     // 4x MSAA on a GPU; none on a software rasteriser (llvmpipe), where it
     // quadruples the fill work of every frame for the surface edges only (lines
@@ -392,8 +369,10 @@ int run_viewer(const ViewerOptions& options) {
       v = {int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio), int(v.height / pixel_ratio)};
       draw_view_decorations(decorations, v, app.views.contents(drawn[k].kind), app.session.geometry());
     }
-    glFinish();
-    const auto t_drawn = std::chrono::steady_clock::now();
+    // GL work is finished at the marks only when the benchmark times the
+    // parts; otherwise the rasteriser overlaps the next frame's CPU work.
+    if (benchmark.timing_parts()) glFinish();
+    benchmark.mark_drawn();
     ImGui::Render();
     glViewport(0, 0, fb_width, fb_height);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -401,41 +380,18 @@ int run_viewer(const ViewerOptions& options) {
     app.frame.blit_to_default();
     glfwSwapBuffers(app.window);
 
-    glFinish();  // count the GPU work (llvmpipe) in the frame time
+    if (benchmark.timing_parts()) glFinish();
     const auto now = std::chrono::steady_clock::now();
-    if (options.benchmark_frames > 0 && benchmark_vertex >= 0) {
-      auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-      const double views_ms = ms(t_edit, t_built);
-      const double build_ms = std::min(views_ms, app.views.last_update().build_ms);
-      benchmark_parts[0] += ms(frame_start, t_edit);
-      benchmark_parts[1] += build_ms;
-      benchmark_parts[2] += views_ms - build_ms;
-      benchmark_parts[3] += ms(t_built, t_drawn);
-      benchmark_parts[4] += ms(t_drawn, now);
-    }
     app.last_frame_ms = std::chrono::duration<double, std::milli>(now - frame_start).count();
     app.average_frame_ms = app.frame_count == 0 ? app.last_frame_ms : 0.9 * app.average_frame_ms + 0.1 * app.last_frame_ms;
     ++app.frame_count;
-    if (options.benchmark_frames > 0 && benchmark_vertex >= 0 && app.frame_count > 1) benchmark_frame_ms += app.last_frame_ms;
 
     if (!ready_written && app.frame_count >= 3) {
       write_ready_event(app, pixel_ratio);
       ready_written = true;
     }
     if (app.session.autosave(app.recovery_path, std::chrono::seconds(20))) app.say("autosaved " + app.recovery_path);
-    if (options.benchmark_frames > 0 && app.frame_count > options.benchmark_frames) {
-      const double frames = options.benchmark_frames;
-      std::cout << "benchmark: " << app.session.geometry().num_vertices() << " vertices, " << frames
-                << " edit frames, mean frame " << benchmark_frame_ms / (frames - 1) << " ms ("
-                << 1000.0 * (frames - 1) / benchmark_frame_ms << " fps), mean solve " << benchmark_solve_ms / frames
-                << " ms, solver: " << app.session.status().solver << "\n"
-                << "benchmark: per frame: edit+solve+UI " << benchmark_parts[0] / frames << " ms, build views "
-                << benchmark_parts[1] / frames << " ms, upload " << benchmark_parts[2] / frames
-                << " ms, draw views (with buffer fills) " << benchmark_parts[3] / frames << " ms, UI+present "
-                << benchmark_parts[4] / frames << " ms" << std::endl;
-      app.session.end_weight_drag();
-      app.quit = true;
-    }
+    if (benchmark.end_frame(frame_start, app.session, std::cout)) app.quit = true;
     if (options.exit_after_frames > 0 && app.frame_count >= options.exit_after_frames) app.quit = true;
   }
   if (!options.screenshot_on_exit.empty()) {
