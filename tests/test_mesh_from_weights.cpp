@@ -313,5 +313,40 @@ TEST(MeshFromWeights, CommandLineRejectsHugeInitialTriangleIndices) {
   EXPECT_FALSE(std::ifstream(output).good());
 }
 
+// A weight far too large hides most vertices: the output is still written
+// (hidden vertices are holes, Sec. 3.2), and a warning names the count, the
+// first hidden vertices and the vertex with the largest weight.
+TEST(MeshFromWeights, CommandLineWarnsAboutHiddenVertices) {
+  Scene scene = read_scene(examples + "convex_vault.json");
+  scene.faces.clear();
+  scene.edges.resize(0, 2);
+  scene.force_densities.resize(0);
+  scene.extra.erase("force_diagram");
+  scene.extra.erase("initial_triangles");
+  int interior = -1;
+  const std::vector<bool> supported = scene.supported_mask();
+  for (int i = 0; i < scene.num_vertices() && interior < 0; ++i)
+    if (!supported[i]) interior = i;
+  ASSERT_GE(interior, 0);
+  scene.weights[interior] = 1e6;
+  const std::string input = ::testing::TempDir() + "from_weights_huge_weight.json";
+  const std::string output = ::testing::TempDir() + "from_weights_huge_weight_out.json";
+  write_scene(scene, input);
+  const test_support::CommandRun result = test_support::run_voussoir("from-weights " + input + " -o " + output);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Scene written = read_scene(output);
+  const size_t hidden = written.report["hidden_vertices"].size();
+  EXPECT_GT(hidden, 0u);
+  EXPECT_NE(result.output.find("warning: " + input + ": " + std::to_string(hidden) + " of " +
+                               std::to_string(scene.num_vertices()) + " vertices are hidden"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("at vertex " + std::to_string(interior)), std::string::npos) << result.output;
+  // An ordinary run says nothing of the kind.
+  const test_support::CommandRun plain =
+      test_support::run_voussoir("from-weights " + examples + "convex_vault.json -o " + output);
+  EXPECT_EQ(plain.output.find("hidden (empty power cells"), std::string::npos) << plain.output;
+}
+
 }  // namespace
 }  // namespace voussoir

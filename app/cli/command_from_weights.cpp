@@ -1,6 +1,7 @@
 // voussoir from-weights IN.json -o OUT.json: the self-supporting mesh of
 // weighted points (Liu et al. 2013 Sec. 3.4, "Computing the 3D mesh").
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +12,24 @@
 #include "core/scene_io.h"
 
 namespace voussoir::cli {
+namespace {
+
+// Hidden vertices are legitimate (holes, Liu Sec. 3.2) but often mean a
+// weight far too large for the plan: say how many, which, and the largest.
+void warn_hidden_vertices(const std::string& input, const Scene& scene, const std::vector<int>& hidden) {
+  Eigen::Index largest = 0;
+  scene.weights.maxCoeff(&largest);
+  const Eigen::Vector2d extent =
+      scene.vertices.leftCols<2>().colwise().maxCoeff() - scene.vertices.leftCols<2>().colwise().minCoeff();
+  std::cerr << "warning: " << input << ": " << hidden.size() << " of " << scene.num_vertices()
+            << " vertices are hidden (empty power cells; they carry no force):";
+  for (size_t k = 0; k < std::min<size_t>(hidden.size(), 8); ++k) std::cerr << " " << hidden[k];
+  std::cerr << (hidden.size() > 8 ? " ... The largest" : ". The largest") << " weight is " << scene.weights[largest] << " at vertex " << largest
+            << "; weights are areas in plan units squared (the plan's diagonal squared is " << extent.squaredNorm()
+            << "): lower it if the holes are not intended.\n";
+}
+
+}  // namespace
 
 void add_from_weights_command(CLI::App& app) {
   struct Arguments {
@@ -71,7 +90,8 @@ void add_from_weights_command(CLI::App& app) {
               << result.non_regular_edges.size() << " non-regular edges, " << result.segments.size()
               << " boundary segments, max relative residual " << result.max_relative_residual << ", "
               << result.seconds << " s\n"
-              << "wrote " << args->output << "\n";
+              << "wrote " << args->output << std::endl;
+    if (!result.hidden_vertices.empty()) warn_hidden_vertices(args->input, scene, result.hidden_vertices);
   });
 }
 
