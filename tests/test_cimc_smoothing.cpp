@@ -259,11 +259,13 @@ TEST(CimcSmoothing, ProgressIsReportedAndCancelStopsAfterThatIteration) {
   };
   const CimcSmoothingResult result = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
   EXPECT_FALSE(result.success);
+  EXPECT_TRUE(result.cancelled);
   EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
   EXPECT_EQ(result.iterations, 3);
+  EXPECT_EQ(result.heights.size(), 0) << "a cancelled run returns without solving the heights";
   ASSERT_EQ(fractions.size(), 3u);
   for (size_t k = 0; k < fractions.size(); ++k) EXPECT_DOUBLE_EQ(fractions[k], (k + 1) / 200.0);
-  // What it returns is the state after those iterations: in equilibrium, boundary weights unmoved.
+  // What it returns is the state after those iterations: residual lowered, boundary weights unmoved.
   EXPECT_GT(result.history.front().max_relative_residual, result.final_relative_residual);
   for (Eigen::Index i = 0; i < c.w.size(); ++i)
     if (c.supported[i]) { EXPECT_EQ(result.weights(i), c.w(i)); }

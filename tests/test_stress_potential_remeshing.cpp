@@ -186,9 +186,16 @@ TEST(StressPotentialRemeshing, CancelStopsAtTheNextIteration) {
   const StressPotentialRemeshingResult result =
       stress_potential_remeshing(g.plan.V, g.plan.F, g.w, g.supported, g.loads, g.heights, options);
   EXPECT_FALSE(result.success);
+  EXPECT_TRUE(result.cancelled);
   EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
   EXPECT_EQ(result.iterations, 2);
   EXPECT_EQ(calls, 2);
+  // The state reached, returned without the final statistics, loads and heights.
+  EXPECT_EQ(result.positions.rows(), g.plan.V.rows());
+  EXPECT_EQ(result.weights.size(), g.w.size());
+  EXPECT_GT(result.triangles.rows(), 0);
+  EXPECT_EQ(result.heights.size(), 0);
+  EXPECT_EQ(result.discretization_error_after, 0.0);
   // Uncancelled, the same run needs more than two iterations.
   options.progress = nullptr;
   EXPECT_GT(stress_potential_remeshing(g.plan.V, g.plan.F, g.w, g.supported, g.loads, g.heights, options).iterations, 2);

@@ -1,17 +1,13 @@
 #include "core/bestfit/bestfit.h"
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
-#include <limits>
-#include <memory>
 #include <sstream>
 
+#include "core/bestfit/active_set_descent.h"
 #include "core/bestfit/equilibrium_residual.h"
 #include "core/bestfit/fit_objective.h"
-#include "core/bestfit/parallel_projector.h"
 #include "core/bestfit/scale_fit.h"
 #include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
@@ -25,36 +21,6 @@ Eigen::MatrixX3d lift(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heigh
   vertices.leftCols<2>() = plan;
   vertices.col(2) = heights;
   return vertices;
-}
-
-// Force densities below this fraction of the largest are raised to it, so K
-// stays positive definite while an edge's force vanishes.
-constexpr double kDensityFloor = 1e-13;
-
-void floor_densities(Eigen::VectorXd& densities, const ForceDiagramTopology& topology) {
-  const double largest = densities.size() ? densities.cwiseAbs().maxCoeff() : 0.0;
-  for (Eigen::Index e = 0; e < densities.size(); ++e)
-    densities(e) = topology.in_form[e] ? std::max(densities(e), kDensityFloor * largest) : 0.0;
-}
-
-// L-BFGS two-loop recursion on the stored pairs (s, y), fields as #D by 2.
-Eigen::MatrixX2d lbfgs_direction(const Eigen::MatrixX2d& gradient, const std::deque<Eigen::MatrixX2d>& s_history,
-                                 const std::deque<Eigen::MatrixX2d>& y_history) {
-  auto dot = [](const Eigen::MatrixX2d& a, const Eigen::MatrixX2d& b) { return (a.array() * b.array()).sum(); };
-  Eigen::MatrixX2d q = gradient;
-  const size_t m = std::min(s_history.size(), y_history.size());
-  std::vector<double> alpha(m), rho(m);
-  for (size_t k = m; k-- > 0;) {
-    rho[k] = 1 / dot(y_history[k], s_history[k]);
-    alpha[k] = rho[k] * dot(s_history[k], q);
-    q -= alpha[k] * y_history[k];
-  }
-  if (m > 0) q *= dot(s_history[m - 1], y_history[m - 1]) / y_history[m - 1].squaredNorm();
-  for (size_t k = 0; k < m; ++k) {
-    const double beta = rho[k] * dot(y_history[k], q);
-    q += (alpha[k] - beta) * s_history[k];
-  }
-  return -q;
 }
 
 }  // namespace
@@ -146,7 +112,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   if (!initial.success) return fail(initial.message);
   Eigen::VectorXd densities = reciprocal_force_densities(topology, plan, dual, edges);
   if (!(densities.maxCoeff() > 0)) return fail("the reciprocal diagram collapsed: every force density is zero");
-  floor_densities(densities, topology);
+  floor_force_densities(densities, topology);
 
   // 2. Scale fit (Eq. 15-17).
   FitObjective objective(num_vertices, edges, supported);
@@ -179,263 +145,42 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     if (descent.cancelled) return cancel();
     if (!descent.success) return fail(descent.message);
     densities = reciprocal_force_densities(topology, plan, dual, edges);
-    floor_densities(densities, topology);
+    floor_force_densities(densities, topology);
   }
-  // After the Ceres descent: the active-set Gauss-Newton polish below (at
-  // most gauss_newton_polish passes), which also brings edges the penalty
-  // left in tension to w >= 0.
+  // After the Ceres descent: the active-set descent (active_set_descent.h)
+  // polishes with Gauss-Newton (at most gauss_newton_polish passes), after a
+  // short L-BFGS phase when the penalty left edges in tension (it lets those
+  // edges rise to w >= 0).
   const bool ceres_polish = options.method == DescentMethod::CeresLineSearch;
   if (options.method == DescentMethod::ReciprocalLBFGS || options.method == DescentMethod::GaussNewton ||
       ceres_polish) {
-    // Gamma fixed, Gamma* moved within the parallel subspace: every iterate is
-    // exactly reciprocal and w = B V* is linear in the variables. The bound
-    // w >= 0 is kept by an active set: an edge whose force reaches zero keeps
-    // it (its row joins the projector) until its partial derivative says that
-    // more force would lower f.
-    std::vector<bool> held(static_cast<size_t>(edges.rows()), false);
-    auto projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
-    targets = input.target->heights(plan);
-    std::deque<Eigen::MatrixX2d> s_history, y_history;
-    Eigen::MatrixX2d previous_gradient;
-    Eigen::VectorXd exact = reciprocal_force_densities(topology, plan, dual, edges);
-    double energy = result.initial_energy;
-    int releases = 0;
-    // A released edge changes the subspace: rebuild the projector and drop
-    // the L-BFGS pairs.
-    bool step_pending = false;  // s_history.back() still waits for its y
-    auto restart = [&] {
-      projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
-      ++result.active_set_changes;
-      s_history.clear(), y_history.clear();
-      previous_gradient.resize(0, 2);
-      step_pending = false;
-    };
-    // Holds edge e at zero force: a rank-one downdate of the projector (no
-    // refactorisation), a rebuild after max_projector_updates of them. The
-    // L-BFGS pairs are dropped either way (keeping them, projected into the
-    // smaller subspace, was tried: a worse fit for the same time on the stairs).
-    auto hold_edge = [&](int e) {
-      held[e] = true;
-      if (projector->num_updates() >= options.max_projector_updates) {
-        restart();
-        return;
-      }
-      projector->hold(e);
-      ++result.active_set_changes;
-      s_history.clear(), y_history.clear();
-      previous_gradient.resize(0, 2);
-      step_pending = false;
-    };
-    // Frees the held edge whose force would lower f most; false when there
-    // is none. The test is the sign of the edge's Lagrange multiplier in the
-    // parallel subspace (Pi_0 g = sum_e lambda_e Pi_0 c_e by least squares,
-    // c_e the gradient of w_e over V*, Pi_0 the projector without held edges),
-    // not of its own partial derivative: inside the subspace w_e moves with
-    // other edges, and freeing every edge with a negative partial derivative
-    // freed many that the next direction drove straight back to zero (one
-    // wasted iteration each; Stairs (t) spent ~1000 of them).
-    std::unique_ptr<ParallelProjector> parallel_only;
-    auto release = [&](const Eigen::VectorXd& density_gradient) {
-      if (releases >= 20) return false;
-      std::vector<int> held_edges;
-      for (Eigen::Index e = 0; e < exact.size(); ++e)
-        if (held[e]) held_edges.push_back(static_cast<int>(e));
-      if (held_edges.empty()) return false;
-      if (!parallel_only) parallel_only = std::make_unique<ParallelProjector>(topology, plan, edges);
-      const Eigen::Index size = 2 * dual.rows();
-      Eigen::MatrixXd columns(size, static_cast<Eigen::Index>(held_edges.size()));
-      for (size_t k = 0; k < held_edges.size(); ++k) {
-        Eigen::VectorXd unit = Eigen::VectorXd::Zero(exact.size());
-        unit(held_edges[k]) = 1;
-        const Eigen::MatrixX2d column = parallel_only->project(parallel_only->densities_transpose_times(unit), 1);
-        columns.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
-      }
-      const Eigen::MatrixX2d projected =
-          parallel_only->project(parallel_only->densities_transpose_times(density_gradient), 1);
-      const Eigen::VectorXd multipliers =
-          columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
-      Eigen::Index most = 0;
-      if (!(multipliers.minCoeff(&most) < -1e-8 * multipliers.cwiseAbs().maxCoeff())) return false;
-      held[held_edges[static_cast<size_t>(most)]] = false;
-      ++releases;
-      restart();
-      return true;
-    };
-    bool factorised_at_state = false;  // the objective holds the factorisation of `exact`
-    // Gauss-Newton polish: after the L-BFGS steps (budget spent, or stalled) a
-    // few truncated-CG Gauss-Newton steps from where they stopped.
-    // After Ceres with edges still in tension: a short L-BFGS phase of the
-    // active-set descent first (it lets those edges rise to w >= 0), then the
-    // polish; else the polish alone.
     const bool ceres_lbfgs = ceres_polish && result.tension_edges > 0;
-    bool use_gauss_newton = options.method == DescentMethod::GaussNewton || (ceres_polish && !ceres_lbfgs);
-    const int polish_steps =
-        options.method == DescentMethod::ReciprocalLBFGS || ceres_polish ? options.gauss_newton_polish : 0;
-    int phase_end = ceres_lbfgs    ? options.lbfgs_steps_between_polishes
-                    : ceres_polish ? polish_steps
-                                   : options.max_iterations,
-        cycles = 0;
-    bool polishing = ceres_polish && !ceres_lbfgs;
-    // Switches L-BFGS -> Gauss-Newton polish -> L-BFGS ... (at most
-    // polish_cycles polishes); false when the descent should stop.
-    auto start_polish = [&](int iteration) {
-      if (polish_steps <= 0 || cycles >= options.polish_cycles) return false;
-      if (!polishing) {
-        use_gauss_newton = polishing = true;
-        phase_end = iteration + polish_steps;
-      } else {
-        use_gauss_newton = polishing = false;
-        phase_end = iteration + options.lbfgs_steps_between_polishes;
-        ++cycles;
-        if (cycles >= options.polish_cycles) return false;
-      }
-      releases = 0;
-      s_history.clear(), y_history.clear();
-      previous_gradient.resize(0, 2);
-      step_pending = false;
-      return true;
+    ActiveSetDescentOptions descent_options;
+    descent_options.gauss_newton = options.method == DescentMethod::GaussNewton;
+    descent_options.start_with_polish = ceres_polish && !ceres_lbfgs;
+    descent_options.first_phase_steps = ceres_lbfgs ? options.lbfgs_steps_between_polishes : options.max_iterations;
+    descent_options.cg_iterations = options.cg_iterations;
+    descent_options.gauss_newton_polish = options.gauss_newton_polish;
+    descent_options.polish_relative_decrease = options.polish_relative_decrease;
+    descent_options.polish_cycles = options.polish_cycles;
+    descent_options.lbfgs_steps_between_polishes = options.lbfgs_steps_between_polishes;
+    descent_options.max_projector_updates = options.max_projector_updates;
+    descent_options.relative_tolerance = options.relative_tolerance;
+    descent_options.absolute_tolerance = options.absolute_tolerance;
+    descent_options.step_offset = result.iterations;
+    descent_options.progress_steps = std::max(1, options.max_iterations + options.gauss_newton_polish);
+    descent_options.progress = [&](double fraction, const std::string& stage) {
+      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
     };
-    const double expected_steps = std::max(1, options.max_iterations + options.gauss_newton_polish);
-    for (int iteration = 0;; ++iteration) {
-      if (iteration >= phase_end && !start_polish(iteration)) break;
-      if (!report_progress(options.progress, 0.1 + 0.8 * std::min(1.0, iteration / expected_steps), "descent"))
-        return cancel();
-      loads = compute_loads(plan, heights);
-      densities = exact;
-      floor_densities(densities, topology);
-      // After an accepted step the factorisation is that of the new w: only
-      // the loads changed, so a solve suffices.
-      const bool solved = factorised_at_state ? objective.resolve(loads, targets)
-                                              : objective.set_force_densities(densities, loads, targets);
-      if (!solved) return fail("the equilibrium matrix became singular during the descent");
-      factorised_at_state = true;
-      energy = objective.energy(targets);
-      if (!(energy > options.absolute_tolerance * result.initial_energy)) break;  // fitted to round-off
-      const Eigen::VectorXd density_gradient = objective.gradient(targets);
-      const Eigen::MatrixX2d gradient = projector->project(projector->densities_transpose_times(density_gradient));
-      if (step_pending && previous_gradient.size()) {
-        const Eigen::MatrixX2d y = gradient - previous_gradient;
-        const double sy = (s_history.back().array() * y.array()).sum();
-        if (sy > 1e-12 * s_history.back().norm() * y.norm()) {
-          y_history.push_back(y);
-        } else {
-          s_history.pop_back();
-        }
-        if (s_history.size() > 10) s_history.pop_front(), y_history.pop_front();
-      } else if (step_pending) {
-        s_history.pop_back();
-      }
-      step_pending = false;
-      previous_gradient = gradient;
-      Eigen::MatrixX2d direction;
-      if (use_gauss_newton) {
-        // Truncated CG on the Gauss-Newton system in the parallel subspace:
-        // (Pi B^T J^T J B Pi) d = -g / 2; J products reuse the factorisation.
-        auto normal_times = [&](const Eigen::MatrixX2d& v) {
-          Eigen::VectorXd jv = objective.jacobian_times(projector->densities_times(v));
-          for (int i = 0; i < num_vertices; ++i)
-            if (supported[i]) jv(i) = 0;
-          return projector->project(projector->densities_transpose_times(objective.jacobian_transpose_times(jv)));
-        };
-        const Eigen::MatrixX2d b = -0.5 * gradient;
-        direction = Eigen::MatrixX2d::Zero(b.rows(), 2);
-        Eigen::MatrixX2d r = b, p = b;
-        double rs = r.squaredNorm();
-        const double stop = 1e-4 * rs;
-        for (int k = 0; k < options.cg_iterations && rs > stop; ++k) {
-          const Eigen::MatrixX2d ap = normal_times(p);
-          const double curvature = (p.array() * ap.array()).sum();
-          if (!(curvature > 0)) break;
-          const double alpha = rs / curvature;
-          direction += alpha * p;
-          r -= alpha * ap;
-          const double rs_new = r.squaredNorm();
-          p = r + (rs_new / rs) * p;
-          rs = rs_new;
-        }
-        if (direction.squaredNorm() == 0) direction = b;
-        direction = projector->project(direction);
-      } else {
-        direction = projector->project(lbfgs_direction(gradient, s_history, y_history));
-      }
-      double slope = (direction.array() * gradient.array()).sum();
-      if (!(slope < 0)) {
-        s_history.clear(), y_history.clear();
-        direction = -gradient;
-        slope = -gradient.squaredNorm();
-      }
-      if (!(slope < 0)) {  // stationary in the current subspace
-        if (release(density_gradient) || start_polish(iteration)) continue;
-        break;
-      }
-      // The step keeps every force density >= 0 (compression).
-      const Eigen::VectorXd density_change = projector->densities_times(direction);
-      const double typical = exact.cwiseAbs().maxCoeff();
-      double largest_step = std::numeric_limits<double>::infinity(), relative_change = 0;
-      int blocking = -1;
-      for (Eigen::Index e = 0; e < exact.size(); ++e) {
-        if (!topology.in_form[e] || held[e]) continue;
-        if (density_change(e) < 0 && std::max(exact(e), 0.0) / -density_change(e) < largest_step) {
-          largest_step = std::max(exact(e), 0.0) / -density_change(e);
-          blocking = static_cast<int>(e);
-        }
-        relative_change =
-            std::max(relative_change, std::abs(density_change(e)) / std::max(exact(e), 1e-3 * typical));
-      }
-      double trial_step = (s_history.empty() && !use_gauss_newton)
-                              ? 0.2 / std::max(relative_change, 1e-300)
-                              : 1.0;
-      bool at_bound = false;
-      if (trial_step >= largest_step) trial_step = largest_step, at_bound = true;
-      bool accepted = false;
-      double trial_energy = energy;
-      Eigen::VectorXd trial_exact;
-      if (trial_step > 0)
-        for (int halving = 0; halving < 40 && !accepted; ++halving, trial_step /= 2) {
-          if (halving > 0) at_bound = false;
-          trial_exact = exact + trial_step * density_change;
-          Eigen::VectorXd trial_densities = trial_exact;
-          floor_densities(trial_densities, topology);
-          if (!objective.set_force_densities(trial_densities, loads, targets)) continue;
-          trial_energy = objective.energy(targets);
-          accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
-        }
-      if (!accepted) {
-        factorised_at_state = false;  // the last trial's factorisation is in the objective
-        if (at_bound && blocking >= 0 && largest_step <= 0) {  // already at zero force: hold it
-          hold_edge(blocking);
-          continue;
-        }
-        if (release(density_gradient) || start_polish(iteration)) continue;
-        break;  // no decrease along the reciprocal-constrained direction: a local minimum
-      }
-      trial_step *= 2;  // undo the loop's last halving
-      dual += trial_step * direction;
-      if (result.iterations % 16 == 0) dual = projector->project(dual);  // removes accumulated round-off
-      s_history.push_back(trial_step * direction);
-      step_pending = true;
-      exact = reciprocal_force_densities(topology, plan, dual, edges);
-      heights = objective.heights();
-      ++result.iterations;
-      const double decrease = energy - trial_energy;
-      energy = trial_energy;
-      // The polish goes on only while its steps pay (adaptive budget).
-      if (polishing && decrease < options.polish_relative_decrease * energy) {
-        if (start_polish(iteration)) continue;  // back to L-BFGS
-        break;
-      }
-      if (at_bound && blocking >= 0) {
-        hold_edge(blocking);
-        continue;
-      }
-      if (decrease < options.relative_tolerance * energy && !release(density_gradient) && !start_polish(iteration))
-        break;
-
-    }
-    // Exactly back onto the parallel subspace (each projection refines the last).
-    for (int pass = 0; pass < 3; ++pass) dual = projector->project(dual);
-    densities = reciprocal_force_densities(topology, plan, dual, edges);
-    floor_densities(densities, topology);
+    targets = input.target->heights(plan);
+    const ActiveSetDescentResult descent = active_set_descent(
+        topology, plan, edges, targets, [&](const Eigen::VectorXd& z) { return compute_loads(plan, z); }, objective,
+        result.initial_energy, dual, heights, descent_options);
+    result.iterations += descent.iterations;
+    result.active_set_changes = descent.active_set_changes;
+    if (descent.cancelled) return cancel();
+    if (!descent.success) return fail(descent.message);
+    densities = descent.force_densities;
   } else {
     // The paper's steepest descent in w (Eq. 20) with an Armijo backtracking
     // line search; after each step one least-squares diagram iteration moves
@@ -463,7 +208,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       double trial_energy = energy;
       for (int halving = 0; halving < 40 && !accepted; ++halving, trial_step /= 2) {
         trial_densities = densities - trial_step * gradient;
-        floor_densities(trial_densities, topology);
+        floor_force_densities(trial_densities, topology);
         if (!objective.set_force_densities(trial_densities, loads, targets)) continue;
         trial_energy = objective.energy(targets);
         accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
@@ -497,7 +242,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   }
   result.final_reciprocal_iterations = last.iterations;
   densities = reciprocal_force_densities(topology, plan, dual, edges);
-  floor_densities(densities, topology);
+  floor_force_densities(densities, topology);
   targets = input.target->heights(plan);
   loads = compute_loads(plan, heights);
   const ScaleFitResult last_scale = scale_fit(objective, densities, loads, targets);

@@ -3,21 +3,21 @@
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
 #include <ceres/iteration_callback.h>
+#include <glog/logging.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 #include <vector>
 
+#include "core/bestfit/active_set_descent.h"
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/parallel_projector.h"
 
 namespace voussoir {
 namespace {
-
-// As in bestfit.cpp: force densities below this fraction of the largest are
-// raised to it, so K stays positive definite while an edge's force vanishes.
-constexpr double kDensityFloor = 1e-13;
 
 // F(x) of the header; x = V* / scale, flattened column-major (Eigen's layout).
 class ReciprocalFitFunction final : public ceres::FirstOrderFunction {
@@ -50,7 +50,7 @@ class ReciprocalFitFunction final : public ceres::FirstOrderFunction {
     // Outside compression (some w_e <= 0) the evaluation fails: the line
     // search backs off, so every accepted iterate has w > 0.
     // Fixed edges (the same w in every reciprocal diagram, ~0) are floored as
-    // in bestfit.cpp, so K stays positive definite.
+    // by floor_force_densities (active_set_descent.h), so K stays positive definite.
     Eigen::VectorXd densities = projector_.densities_times(dual);  // exactly reciprocal: w = B Pi V*
     // Penalty rounds (barrier_ == 0): f at w itself, tension included, plus
     // (mu/2) sum (min(0, w_e) / w_max)^2, smooth (C^1) for the line search.
@@ -207,12 +207,30 @@ std::vector<bool> forced_zero_edges(const ForceDiagramTopology& topology, const 
   return forced;
 }
 
+// Ceres logs through glog, which nothing in this program initialises, so
+// glog writes straight to stderr. logging_type = SILENT silences the
+// minimizer's own reports, but the line search's polynomial interpolation
+// warns unconditionally (polynomial.cc: "Trying to extract roots from a
+// constant polynomial" when f is linear along the search line). Such
+// warnings say nothing that the result (termination, message) does not:
+// below ERROR, glog drops them from now on, unless the program set up glog
+// itself or the user asked for its messages (GLOG_minloglevel, GLOG_v).
+// ERROR and FATAL still print.
+void drop_ceres_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (google::IsGoogleLoggingInitialized() || std::getenv("GLOG_minloglevel") || std::getenv("GLOG_v")) return;
+    FLAGS_minloglevel = std::max<int>(FLAGS_minloglevel, google::GLOG_ERROR);
+  });
+}
+
 }  // namespace
 
 CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan,
                                  const Eigen::MatrixX2i& edges, const Eigen::VectorXd& targets,
                                  const LoadsOfHeights& loads_of, FitObjective& objective, Eigen::MatrixX2d& dual,
                                  Eigen::VectorXd& heights, const CeresDescentOptions& options) {
+  drop_ceres_warnings();
   CeresDescentResult result;
   const int num_dual = static_cast<int>(dual.rows());
   // Edges forced to zero force are put there and held (rows of the projector).
@@ -360,7 +378,7 @@ CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eig
   dual = scale * Eigen::Map<const Eigen::MatrixX2d>(parameters.data(), num_dual, 2);
   for (int pass = 0; pass < 3; ++pass) dual = projector.project(dual);
   // Never strictly compressive (penalty rounds only): the edges still in
-  // tension are left to the caller's active-set polish (bestfit.cpp).
+  // tension are left to the caller's active-set polish (active_set_descent.h).
   if (!interior) {
     const Eigen::VectorXd densities = projector.densities_times(dual);
     const double largest = densities.cwiseAbs().maxCoeff();
@@ -368,9 +386,7 @@ CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eig
       result.tension_edges += topology.in_form[e] && !fixed[e] && densities(e) < -1e-14 * largest;
   }
   Eigen::VectorXd densities = projector.densities_times(dual);
-  const double largest = densities.cwiseAbs().maxCoeff();
-  for (Eigen::Index e = 0; e < densities.size(); ++e)
-    densities(e) = topology.in_form[e] ? std::max(densities(e), kDensityFloor * largest) : 0.0;
+  floor_force_densities(densities, topology);
   if (!objective.set_force_densities(densities, loads, targets)) {
     result.message = "the equilibrium matrix is singular at the end of the Ceres descent";
     return result;

@@ -20,7 +20,7 @@
 // surface) are refreshed between rounds: a fixed point, as the other descents
 // lag them by one step. Edges still in tension at the end are counted in
 // tension_edges and left to the caller: best_fit then runs the active-set
-// descent of bestfit.cpp for a short L-BFGS phase and its Gauss-Newton polish.
+// descent (active_set_descent.h) for a short L-BFGS phase and its Gauss-Newton polish.
 // Optional (initial_barrier > 0): once every edge that can change is raised to
 // start_fraction x w_max (the smallest move of V* inside the parallel
 // subspace), the rounds use the log barrier -tau sum_e log(w_e / w_max)
@@ -35,6 +35,10 @@
 // tried: on Stairs (t) it left a surface whose loads did not settle.)
 // Ceres (ceres::GradientProblemSolver, LBFGS / BFGS / nonlinear CG / steepest
 // descent directions, Wolfe or Armijo line search) stays in ceres_descent.cpp.
+// Silent: Ceres runs with logging_type SILENT, and its glog warnings (the line
+// search's, which SILENT does not cover) are dropped for the process unless the
+// program initialised glog or GLOG_minloglevel / GLOG_v is set; failures are
+// reported in the result (termination, message).
 
 #include <Eigen/Core>
 #include <functional>

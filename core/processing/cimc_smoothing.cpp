@@ -336,6 +336,12 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
   result.edges = mesh.topology.edges;
   result.force_densities = mesh.hodge_star;
   result.power_cell_areas = mesh.power_cell_areas;
+  // Cancelled: the state reached is returned as it is, without the heights
+  // solve (the scene-level job discards a cancelled run and writes nothing).
+  if (result.cancelled) {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
   PowerMeshEquilibrium equilibrium;
   const VerticalEquilibriumResult solved = equilibrium.solve(mesh, supported, loads, heights);
   result.heights = solved.success ? solved.heights : heights;

@@ -78,7 +78,7 @@ struct CimcSmoothingResult {
   Eigen::MatrixX2i edges;              // #E by 2
   Eigen::VectorXd force_densities;     // #E Hodge stars
   Eigen::VectorXd power_cell_areas;    // #V
-  Eigen::VectorXd heights;             // #V from vertical equilibrium
+  Eigen::VectorXd heights;             // #V from vertical equilibrium (empty when cancelled: not solved)
   double mean_curvature = 0;           // H used
   std::vector<SmoothingIteration> history;  // entry 0: input state; then one per iteration
   int iterations = 0;

@@ -327,6 +327,16 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
       break;
     }
   }
+  // Cancelled: only the plan, weights and triangulation reached are returned,
+  // without the final statistics, loads and heights (the scene-level job
+  // discards a cancelled run and writes nothing).
+  if (result.cancelled) {
+    result.positions = mesh.V;
+    result.weights = mesh.w;
+    result.triangles = mesh.F;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
   update_power_mesh(mesh);
   const ForceDensityStatistics after = interior_statistics(mesh);
   result.mean_interior_force_density_after = after.mean;

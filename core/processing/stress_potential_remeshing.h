@@ -50,6 +50,9 @@ struct StressPotentialRemeshingResult {
   bool success = false;               // converged (step (d)) and heights solved
   bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
   std::string message;
+  // Cancelled: positions, weights and triangles of the last iterate, the
+  // input's figures (initial_*, *_before) and the counters; edges,
+  // force_densities, loads, heights and the *_after figures are left empty / 0.
   Eigen::MatrixX2d positions;         // #V by 2 new plan positions
   Eigen::VectorXd weights;            // #V
   Eigen::MatrixX3i triangles;         // #F by 3
