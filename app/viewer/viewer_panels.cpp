@@ -224,8 +224,12 @@ void ViewerApp::draw_panels() {
     else if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
     if (g.has_residual) ImGui::Text("max relative residual  %.2e", g.max_relative_residual);
     if (g.has_weights()) ImGui::Text("non-regular edges  %d   hidden  %d", g.negative_hodge_stars, status.hidden_vertices);
-    ImGui::Text("solve %.2f ms   draw %.1f ms (%.0f fps)", status.milliseconds, average_frame_ms,
+    ImGui::Text("solve %.2f ms   views %.2f ms   frame %.1f ms (%.0f fps)", status.milliseconds,
+                views.last_update().build_ms + views.last_update().upload_ms, average_frame_ms,
                 average_frame_ms > 0 ? 1000.0 / average_frame_ms : 0.0);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("solve: the last edit's solver; views: rebuilding what the views draw after it;\n"
+                        "frame: the mean time of a frame (CPU and GPU overlap)");
     if (g.has_force_densities) {
       const Histogram histogram = force_density_histogram(g, 24);
       char overlay[64];
