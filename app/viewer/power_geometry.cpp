@@ -1,10 +1,11 @@
 #include "app/viewer/power_geometry.h"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <algorithm>
 #include <vector>
+
+#include "core/power/hodge_star.h"
 
 namespace voussoir::viewer {
 
@@ -52,20 +53,13 @@ Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& plan, const std:
       continue;
     }
     const int i = faces[f][0], j = faces[f][1], k = faces[f][2];
-    // 2 (p_j - p_i) . c = |p_j|^2 - |p_i|^2 - (w_j - w_i), likewise for k.
     const Eigen::Vector2d pi = plan.row(i), pj = plan.row(j), pk = plan.row(k);
-    Eigen::Matrix2d system;
-    system.row(0) = 2 * (pj - pi);
-    system.row(1) = 2 * (pk - pi);
-    const Eigen::Vector2d rhs(pj.squaredNorm() - pi.squaredNorm() - (weights[j] - weights[i]),
-                              pk.squaredNorm() - pi.squaredNorm() - (weights[k] - weights[i]));
-    const double det = system.determinant();
-    const double scale = (pj - pi).squaredNorm() * (pk - pi).squaredNorm();
-    if (!(std::abs(det) > 1e-14 * scale)) {
-      centres.row(f) << nan, nan;
+    const Eigen::Vector2d b = pj - pi, c = pk - pi;
+    if (!(std::abs(b.x() * c.y() - b.y() * c.x()) > 1e-7 * b.norm() * c.norm())) {
+      centres.row(f) << nan, nan;  // degenerate face: no power-diagram vertex
       continue;
     }
-    centres.row(f) = system.inverse() * rhs;
+    centres.row(f) = weighted_circumcenter(pi, pj, pk, weights[i], weights[j], weights[k]).transpose();
   }
   return centres;
 }

@@ -3,10 +3,11 @@
 // the viewer needs them to draw the form and force diagrams and to edit
 // weights live (Liu et al. 2013, Sec. 3.1-3.4, Eq. 3-5). GL-free.
 //
-// This is a local stand-in for core/power (weighted_circumcenters in
-// core/power/hodge_star.h, mesh_from_weights): it keeps the given
-// triangulation (no edge flips, no hidden vertices), so it is exact while the
-// triangulation stays regular and reports the edges where it does not.
+// It works on the scene's own faces (polygons) and edge order, which the
+// triangle-only core/power/hodge_star.h does not, and uses that header's
+// weighted_circumcenter per face. It keeps the given triangulation (no edge
+// flips, no hidden vertices), so it is exact while the triangulation stays
+// regular and reports the edges where it does not.
 
 #include <Eigen/Core>
 #include <vector>
