@@ -116,7 +116,7 @@ TEST(CameraOrbit, FitShowsTheWholeBox) {
 
 TEST(PowerGeometry, WeightedCircumcentreHasEqualPowerDistances) {
   std::mt19937 rng(2);
-  for (double scale : {1e-4, 1.0, 1e5}) {
+  for (double scale : {1e-9, 1e-4, 1.0, 1e5, 1e9}) {
     const Scene scene = random_scene(rng, 6, scale);
     const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
     const Eigen::MatrixX2d centres = weighted_circumcenters(plan, scene.faces, scene.weights);
