@@ -114,6 +114,29 @@ TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
   }
 }
 
+// A spacing asking for more than kMaxGeneratedVertices is refused before any
+// work, naming the file, bestfit.domain.spacing and a spacing that would do;
+// one above the old 20000 cap goes through.
+TEST(SceneBestFit, TooFineSpacingIsAnInputErrorNamingTheSpacing) {
+  const Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {"target": {"formula": "0.3"},
+      "domain": {"rectangle": [0, 0, 100, 50], "spacing": 0.01}, "supports": {"boundary": "all"}}})json",
+                                  "huge.json");
+  try {
+    generate_form_diagram(scene, "huge.json");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), "huge.json");
+    EXPECT_EQ(error.element(), "bestfit.domain.spacing");
+    EXPECT_NE(error.problem().find("form-diagram vertices"), std::string::npos) << error.what();
+    EXPECT_NE(error.fix().find("spacing of at least"), std::string::npos) << error.what();
+    // The suggested spacing is accepted (the estimate is the bounding box's lattice).
+    const double suggested = std::stod(error.fix().substr(error.fix().find("at least") + 9));
+    EXPECT_NEAR(100 * 50 / (suggested * suggested * std::sqrt(3.0) / 2), kMaxGeneratedVertices, 0.01 * kMaxGeneratedVertices);
+  }
+  const FormDiagram fine = generate_form_diagram(scene, "huge.json", std::sqrt(100.0 * 50 / (25000 * std::sqrt(3.0) / 2)));
+  EXPECT_GT(fine.vertices.rows(), 20000);
+}
+
 // A point support becomes a vertex of the generated form diagram exactly at
 // the point, and that vertex is supported.
 TEST(SceneBestFit, PointSupportIsAVertexAtThePoint) {

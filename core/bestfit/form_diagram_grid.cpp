@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/bestfit/bowyer_watson.h"
 #include "core/input_error.h"
 
 namespace voussoir {
@@ -32,67 +33,6 @@ double polygon_distance(const std::vector<Eigen::Vector2d>& polygon, const Eigen
   for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
     best = std::min(best, segment_distance(p, polygon[j], polygon[i]));
   return best;
-}
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Bowyer-Watson Delaunay triangulation; returns CCW triangles of `points`.
-std::vector<std::array<int, 3>> delaunay(const std::vector<Eigen::Vector2d>& input) {
-  std::vector<Eigen::Vector2d> points = input;
-  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const Eigen::Vector2d center = 0.5 * (lo + hi);
-  const double size = std::max((hi - lo).maxCoeff(), 1e-12) * 20;
-  const int n = static_cast<int>(points.size());
-  points.push_back(center + Eigen::Vector2d(-size, -size));
-  points.push_back(center + Eigen::Vector2d(size, -size));
-  points.push_back(center + Eigen::Vector2d(0, size));
-  struct Triangle {
-    std::array<int, 3> v;
-    Eigen::Vector2d circumcenter;
-    double radius2;
-    bool alive;
-  };
-  std::vector<Triangle> triangles;
-  auto add = [&](int a, int b, int c) {
-    if (cross(points[b] - points[a], points[c] - points[a]) < 0) std::swap(b, c);
-    const Eigen::Vector2d pa = points[a], ba = points[b] - pa, ca = points[c] - pa;
-    const double d = 2 * cross(ba, ca);
-    const Eigen::Vector2d offset((ca.y() * ba.squaredNorm() - ba.y() * ca.squaredNorm()) / d,
-                                 (ba.x() * ca.squaredNorm() - ca.x() * ba.squaredNorm()) / d);
-    triangles.push_back({{a, b, c}, pa + offset, offset.squaredNorm(), true});
-  };
-  add(n, n + 1, n + 2);
-  // Insert in a spatially coherent order (rows), which keeps the cavity search
-  // cheap through a recent-first scan.
-  std::vector<int> order(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) order[i] = i;
-  for (int p : order) {
-    std::map<std::pair<int, int>, int> boundary;  // directed edge -> count
-    for (auto& t : triangles) {
-      if (!t.alive) continue;
-      if ((points[p] - t.circumcenter).squaredNorm() < t.radius2 * (1 + 1e-12)) {
-        t.alive = false;
-        for (int k = 0; k < 3; ++k) {
-          const int a = t.v[k], b = t.v[(k + 1) % 3];
-          auto reverse = boundary.find({b, a});
-          if (reverse != boundary.end())
-            boundary.erase(reverse);
-          else
-            boundary[{a, b}] = 1;
-        }
-      }
-    }
-    for (const auto& [edge, count] : boundary) add(edge.first, edge.second, p);
-    // Compact now and then so the scan stays over live triangles.
-    if (triangles.size() > 64 && p % 64 == 0)
-      triangles.erase(std::remove_if(triangles.begin(), triangles.end(), [](const Triangle& t) { return !t.alive; }),
-                      triangles.end());
-  }
-  std::vector<std::array<int, 3>> result;
-  for (const auto& t : triangles)
-    if (t.alive && t.v[0] < n && t.v[1] < n && t.v[2] < n) result.push_back(t.v);
-  return result;
 }
 
 }  // namespace
@@ -175,7 +115,8 @@ FormDiagram rectangle_grid(double x0, double y0, double x1, double y1, int nx, i
   return diagram;
 }
 
-FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement) {
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement,
+                               const BowyerWatsonOptions& delaunay, BowyerWatsonResult* delaunay_counters) {
   if (domain.outer.size() < 3 || !(spacing > 0))
     throw InputError("bestfit.domain", "", "needs a polygon of at least 3 corners and a spacing > 0",
                      "give \"outer\": [[x, y], ...] and \"spacing\" > 0");
@@ -243,7 +184,16 @@ FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const D
     }
   auto triangulate_points = [&] {
     std::vector<std::array<int, 3>> inside;
-    for (const auto& t : delaunay(points)) {
+    BowyerWatsonResult triangulation = bowyer_watson_delaunay(points, delaunay);
+    if (delaunay_counters) {
+      delaunay_counters->insertions += triangulation.insertions;
+      delaunay_counters->full_scan_insertions += triangulation.full_scan_insertions;
+      delaunay_counters->cavity_mismatches += triangulation.cavity_mismatches;
+      delaunay_counters->incircle_tests += triangulation.incircle_tests;
+      delaunay_counters->seconds += triangulation.seconds;
+      if (!triangulation.success) delaunay_counters->success = false, delaunay_counters->message = triangulation.message;
+    }
+    for (const auto& t : triangulation.triangles) {
       const Eigen::Vector2d centroid = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
       if (domain.contains(centroid)) inside.push_back(t);
     }

@@ -6,7 +6,8 @@
 //     two triangles along alternating diagonals;
 //   - triangulate_domain: a triangular lattice of the requested spacing kept
 //     0.6 spacing away from the boundary, plus boundary samples at the same
-//     spacing, Delaunay-triangulated (Bowyer-Watson), with the triangles
+//     spacing, Delaunay-triangulated (Bowyer-Watson, core/bestfit/bowyer_watson.h;
+//     O(n log n)-ish, the same triangles as the original O(n^2) search), with the triangles
 //     whose centroid lies outside the domain (or in a hole) removed; with a
 //     DomainRefinement, vertices at given points (point supports) and graded
 //     rings around them; one Laplacian smoothing pass of the lattice vertices
@@ -15,6 +16,8 @@
 
 #include <Eigen/Core>
 #include <vector>
+
+#include "core/bestfit/bowyer_watson.h"
 
 namespace voussoir {
 
@@ -53,8 +56,11 @@ struct DomainRefinement {
 };
 
 // spacing > 0: target edge length. Throws InputError when the domain is
-// degenerate or the result would have no triangle.
-FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement = {});
+// degenerate or the result would have no triangle. `delaunay`: options of the
+// Delaunay steps (tests run the full scan or check against it); when given,
+// `delaunay_counters` receives their counters summed (triangles left empty).
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement = {},
+                               const BowyerWatsonOptions& delaunay = {}, BowyerWatsonResult* delaunay_counters = nullptr);
 
 // Boundary loops of a triangle mesh (edges used by exactly one face), each
 // oriented like its faces; the longest (in plan) first.

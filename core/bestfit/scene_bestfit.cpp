@@ -1,6 +1,7 @@
 #include "core/bestfit/scene_bestfit.h"
 
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 
 #include "core/bestfit/form_diagram_grid.h"
@@ -69,7 +70,8 @@ std::unique_ptr<HeightTarget> read_target(const json& block, const Reader& in, c
   in.fail("bestfit.target", "names no kind of target", "give \"formula\", \"mesh\" or \"image\"");
 }
 
-FormDiagram read_domain(const json& block, const Reader& in, std::optional<double> spacing_override) {
+FormDiagram read_domain(const json& block, const Reader& in, std::optional<double> spacing_override,
+                        const BowyerWatsonOptions& delaunay = {}, BowyerWatsonResult* delaunay_counters = nullptr) {
   if (!block.contains("domain") || !block["domain"].is_object())
     in.fail("bestfit.domain", "is missing (and the scene has no form diagram)",
             "give \"vertices\" and \"faces\", or \"domain\": {\"rectangle\": [x0, y0, x1, y1], ...}");
@@ -107,21 +109,25 @@ FormDiagram read_domain(const json& block, const Reader& in, std::optional<doubl
   else if (domain.contains("spacing"))
     spacing = in.number(domain["spacing"], "bestfit.domain.spacing");
   if (!(spacing > 0)) in.fail("bestfit.domain.spacing", "must be given and > 0", "give the form-diagram edge length");
-  // The generated form diagram's Delaunay step is quadratic in its size:
-  // refuse a spacing that would take hours rather than start it.
+  // Refuse a spacing whose form diagram would not fit in memory (or take
+  // hours in the best fit) rather than start it. The Delaunay step itself is
+  // O(n log n)-ish (core/bestfit/bowyer_watson.h; docs/bestfit.md has times).
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
   for (const Eigen::Vector2d& corner : plan_domain.outer) {
     lo = lo.cwiseMin(corner);
     hi = hi.cwiseMax(corner);
   }
   const double estimated_vertices = (hi - lo).prod() / (spacing * spacing * std::sqrt(3.0) / 2);
-  constexpr double kMaxGeneratedVertices = 20000;
-  if (estimated_vertices > kMaxGeneratedVertices)
-    in.fail("bestfit.domain.spacing",
-            "would generate about " + std::to_string(static_cast<long long>(estimated_vertices)) +
-                " form-diagram vertices (at most " + std::to_string(static_cast<int>(kMaxGeneratedVertices)) +
-                " are supported)",
-            "use a larger spacing, or give the form diagram in the file");
+  if (estimated_vertices > kMaxGeneratedVertices) {
+    // 4 digits, rounded up, so that the suggestion itself is accepted.
+    const double smallest_spacing = 1.001 * spacing * std::sqrt(estimated_vertices / kMaxGeneratedVertices);
+    std::ostringstream problem, fix;
+    problem << "= " << spacing << " would generate about " << static_cast<long long>(estimated_vertices)
+            << " form-diagram vertices (at most " << static_cast<long long>(kMaxGeneratedVertices) << " are supported)";
+    fix << std::setprecision(4) << "use a spacing of at least " << smallest_spacing
+        << " (or give the form diagram in the file: \"vertices\" and \"faces\")";
+    in.fail("bestfit.domain.spacing", problem.str(), fix.str());
+  }
   // A vertex at every point support (pillar), graded rings around it when
   // point_refinement < 1, and the smoothing passes (form_diagram_grid.h).
   DomainRefinement refinement;
@@ -143,7 +149,7 @@ FormDiagram read_domain(const json& block, const Reader& in, std::optional<doubl
     for (size_t k = 0; k < block["supports"]["points"].size(); ++k)
       refinement.points.push_back(
           in.point(block["supports"]["points"][k], "bestfit.supports.points[" + std::to_string(k) + "]"));
-  return triangulate_domain(plan_domain, spacing, refinement);
+  return triangulate_domain(plan_domain, spacing, refinement, delaunay, delaunay_counters);
 }
 
 SupportSelection read_supports(const json& block, const Reader& in) {
@@ -188,6 +194,14 @@ json matrix_rows(const Eigen::MatrixXd& matrix) {
 }
 
 }  // namespace
+
+FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing,
+                                  const BowyerWatsonOptions& delaunay, BowyerWatsonResult* delaunay_counters) {
+  const Reader in{source};
+  if (!scene.extra.contains("bestfit") || !scene.extra["bestfit"].is_object())
+    in.fail("bestfit", "is missing", "add a \"bestfit\": {\"target\": ..., \"supports\": ...} block (docs/bestfit.md)");
+  return read_domain(scene.extra["bestfit"], in, spacing, delaunay, delaunay_counters);
+}
 
 BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const SceneBestFitOverrides& overrides) {
   const Reader in{source};

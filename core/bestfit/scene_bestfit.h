@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/bestfit/bestfit.h"
+#include "core/bestfit/form_diagram_grid.h"
 #include "core/progress.h"
 #include "core/scene.h"
 
@@ -25,6 +26,20 @@ struct SceneBestFitOverrides {
   std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
   ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
 };
+
+// Largest generated form diagram (estimated from the domain's bounding box
+// and the spacing); a smaller spacing is refused with an InputError naming
+// bestfit.domain.spacing and the smallest spacing that would do. The
+// triangulation takes about 20 s and 1 GB there (docs/bestfit.md); the fit
+// itself has not been measured at that size.
+inline constexpr double kMaxGeneratedVertices = 1000000;
+
+// The form diagram Gamma_+ solve_scene_bestfit generates from the scene's
+// "bestfit.domain" block (same InputErrors; `spacing` overrides the block's),
+// with the Delaunay options and counters of triangulate_domain (tests,
+// benchmarks).
+FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing = {},
+                                  const BowyerWatsonOptions& delaunay = {}, BowyerWatsonResult* delaunay_counters = nullptr);
 
 // Throws InputError naming `source` for a malformed block; NumericalFailure
 // when a numerical stage fails (the message carries the figures reached).
