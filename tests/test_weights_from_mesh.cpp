@@ -527,6 +527,55 @@ TEST(WeightsFromMesh, CommandLineRoundTrip) {
   EXPECT_FALSE(std::ifstream(never).good());
 }
 
+// The weighted-grid vault of tests/data/make_power_grid_vault.py (n x n grid
+// on [-1, 1]^2, supported on its boundary, w = h^2 (0.16 - 0.12 x y), loads
+// 2 h^2, every cell split along its (x1, y0)-(x0, y1) diagonal) at 2,025
+// vertices (n = 45), fitted from zero weights. Zero weights put the diagonals at
+// star = 0 (right triangles), so the fit starts infeasible and ends with
+// edges at the margin. Every update is a proximal-point step; with the old
+// proximal weight 1e-10 the objective only halved per update (36 updates at
+// 1,024 vertices, no convergence in 60 at 10,000). Counters, not time.
+TEST(WeightsFromMesh, FromZeroOnLargeGridConvergesInFewUpdates) {
+  const int n = 45;
+  const double h = 2.0 / (n - 1);
+  PlanMesh mesh;
+  mesh.V.resize(n * n, 2);
+  mesh.on_boundary.assign(n * n, false);
+  Eigen::VectorXd truth(n * n), loads(n * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int v = j * n + i;
+      const double x = -1 + i * h, y = -1 + j * h;
+      mesh.V.row(v) << x, y;
+      truth(v) = h * h * (0.16 - 0.12 * x * y);
+      mesh.on_boundary[v] = i == 0 || j == 0 || i == n - 1 || j == n - 1;
+      loads(v) = mesh.on_boundary[v] ? 0.0 : 2.0 * h * h;
+    }
+  mesh.F.resize(2 * (n - 1) * (n - 1), 3);
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n, f = 2 * (j * (n - 1) + i);
+      mesh.F.row(f) << a, b, d;
+      mesh.F.row(f + 1) << b, c, d;
+    }
+  Eigen::MatrixX3d vertices(n * n, 3);
+  vertices.leftCols<2>() = mesh.V;
+  vertices.col(2) = heights_from_weights(mesh, truth, mesh.on_boundary, loads, Eigen::VectorXd::Zero(n * n));
+  WeightsFromMeshOptions options;
+  options.verbose = getenv("VERBOSE") != nullptr;
+  const WeightsFromMeshResult fit = weights_from_mesh(vertices, mesh.F, mesh.on_boundary, loads, options);
+  ASSERT_TRUE(fit.success) << fit.message;
+  EXPECT_GE(fit.min_hodge_star, 0.99 * options.star_margin * fit.force_density_scale);
+  EXPECT_LT(fit.relative_objective, 1e-20);
+  EXPECT_LE(fit.outer_iterations, 8);
+  const Eigen::VectorXd heights = heights_from_weights(mesh, fit.weights, mesh.on_boundary, loads, Eigen::VectorXd::Zero(n * n));
+  const double diagonal = bounding_box_diagonal(vertices);
+  EXPECT_LT((heights - vertices.col(2)).lpNorm<Eigen::Infinity>(), 1e-8 * diagonal);
+  std::cout << "  grid " << n * n << " vertices from zero: " << fit.outer_iterations << " updates, " << fit.newton_steps
+            << " Newton steps, penalty " << fit.final_penalty
+            << ", relative objective " << fit.relative_objective << ", " << fit.seconds << " s\n";
+}
+
 TEST(WeightsFromMesh, RejectsUnsupportedBoundaryAndBadInput) {
   std::mt19937 random(24);
   const PlanMesh mesh = lattice(Domain::Hexagon, 2, 1.0, 0.1, random);

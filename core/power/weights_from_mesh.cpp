@@ -5,6 +5,9 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -52,7 +55,7 @@ class LinearResidual final : public ceres::CostFunction {
 // sqrt(rho) (lambda / rho - g) while the edge is in the frozen active set,
 // 0 otherwise. With the true active set {lambda / rho - g > 0} its square
 // over two is max(0, lambda - rho g)^2 / (2 rho), the ALM term up to a
-// constant. Freezing the set during one Ceres solve makes every residual
+// constant. Freezing the set during one Newton step makes every residual
 // linear, so each solve is one exact Gauss-Newton (semismooth Newton) step
 // of the piecewise-quadratic augmented objective; the caller re-freezes the
 // set and line-searches. lambda, rho and the flag live outside, so the
@@ -179,19 +182,15 @@ class AugmentedLagrangianFit {
     for (int v : pinned_)
       if (problem_.HasParameterBlock(&weights_[v])) problem_.SetParameterBlockConstant(&weights_[v]);
 
-    solver_options_.minimizer_type = ceres::TRUST_REGION;
-    solver_options_.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    solver_options_.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    solver_options_.max_num_iterations = options.max_ceres_iterations;
-    // Ceres discards a step whose relative cost decrease is below
-    // function_tolerance; the last ALM updates change the cost by ~1e-18
-    // relative, so that test is effectively off (the step test ends solves).
-    solver_options_.function_tolerance = 1e-30;
-    solver_options_.gradient_tolerance = 1e-30;
-    solver_options_.parameter_tolerance = 1e-14;
-    solver_options_.num_threads = 2;
-    solver_options_.initial_trust_region_radius = 1e12;  // each subproblem is linear: take the Gauss-Newton step
-    solver_options_.logging_type = ceres::SILENT;
+    // Ceres evaluates the residuals and the Jacobian over the free weights;
+    // the column of every parameter block in that Jacobian:
+    free_column_.assign(fit.num_parameters, -1);
+    for (int v = 0; v < fit.num_parameters; ++v)
+      if (problem_.HasParameterBlock(&weights_[v]) && !problem_.IsParameterBlockConstant(&weights_[v])) {
+        free_column_[v] = static_cast<int>(evaluate_options_.parameter_blocks.size());
+        evaluate_options_.parameter_blocks.push_back(&weights_[v]);
+      }
+    evaluate_options_.num_threads = 2;
   }
 
   // Multiplier and penalty updates until feasible and stationary (or the
@@ -231,8 +230,58 @@ class AugmentedLagrangianFit {
   std::vector<double> anchors_;
   bool inner_converged_ = false;
   ceres::Problem problem_;
-  ceres::Solver::Options solver_options_;
+  ceres::Problem::EvaluateOptions evaluate_options_;
+  std::vector<int> free_column_;  // #parameters: column in the Jacobian, -1 when pinned
+  // The Gauss-Newton matrix J^T J has the same pattern at every step (a
+  // hinge switched off has zero, not absent, Jacobian entries): its
+  // symbolic analysis (fill-reducing ordering, elimination tree) is done
+  // once and kept; every Newton step is one numeric factorisation.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky_;
+  std::vector<Eigen::SparseMatrix<double>::StorageIndex> analysed_pattern_;
+  bool gauss_newton_step(std::vector<double>& direction, double& predicted_cost, std::string& failure);
 };
+
+// The Gauss-Newton step of the augmented Lagrangian with the frozen active
+// set (then every residual is affine, so this is its exact minimiser):
+// J^T J d = -J^T r from Ceres' residuals r and Jacobian J at the current
+// weights. predicted_cost: |r + J d|^2 / 2. False (with a message) when the
+// evaluation or the factorisation fails.
+bool AugmentedLagrangianFit::gauss_newton_step(std::vector<double>& direction, double& predicted_cost,
+                                               std::string& failure) {
+  double cost = 0;
+  std::vector<double> residuals;
+  ceres::CRSMatrix crs;
+  if (!problem_.Evaluate(evaluate_options_, &cost, &residuals, nullptr, &crs)) {
+    failure = "Ceres could not evaluate the residuals";
+    return false;
+  }
+  using Sparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  const Eigen::Map<const Sparse> jacobian(crs.num_rows, crs.num_cols, static_cast<Eigen::Index>(crs.values.size()),
+                                          crs.rows.data(), crs.cols.data(), crs.values.data());
+  const Eigen::Map<const Eigen::VectorXd> r(residuals.data(), static_cast<Eigen::Index>(residuals.size()));
+  const Eigen::SparseMatrix<double> normal = Eigen::SparseMatrix<double>(jacobian.transpose()) * jacobian;
+  const std::vector<Eigen::SparseMatrix<double>::StorageIndex> pattern(
+      normal.innerIndexPtr(), normal.innerIndexPtr() + normal.nonZeros());
+  if (pattern != analysed_pattern_) {
+    cholesky_.analyzePattern(normal);
+    analysed_pattern_ = pattern;
+  }
+  cholesky_.factorize(normal);
+  if (cholesky_.info() != Eigen::Success) {
+    failure = "the Gauss-Newton matrix is not positive definite";
+    return false;
+  }
+  const Eigen::VectorXd step = cholesky_.solve(-(jacobian.transpose() * r));
+  if (!step.allFinite()) {
+    failure = "the Gauss-Newton step is not finite";
+    return false;
+  }
+  predicted_cost = 0.5 * (r + jacobian * step).squaredNorm();
+  direction.assign(fit_.num_parameters, 0.0);
+  for (int v = 0; v < fit_.num_parameters; ++v)
+    if (free_column_[v] >= 0) direction[v] = step(free_column_[v]);
+  return true;
+}
 
 // The augmented Lagrangian (as Ceres counts cost, half the squares) with
 // the true active set.
@@ -320,10 +369,11 @@ double AugmentedLagrangianFit::exact_line_search(const std::vector<double>& dire
 }
 
 // Minimises the augmented Lagrangian for the current multipliers and
-// penalty: semismooth Newton steps (one Ceres solve each, active set
-// frozen) with an exact line search on the true function. Finishes
+// penalty: semismooth Newton steps (one Ceres evaluation and one numeric
+// Cholesky each, active set frozen) with an exact line search on the true
+// function. Finishes
 // when a full step leaves the active set unchanged: then the gradient of
-// the true function vanishes there. Returns false if Ceres fails.
+// the true function vanishes there. Returns false if a step fails.
 bool AugmentedLagrangianFit::minimise_augmented_lagrangian(std::string& failure, WeightsFromMeshResult& result) {
   const int num_parameters = fit_.num_parameters;
   inner_converged_ = true;
@@ -331,19 +381,13 @@ bool AugmentedLagrangianFit::minimise_augmented_lagrangian(std::string& failure,
   freeze_active_set();
   for (int step = 0; step < options_.max_newton_steps; ++step) {
     ++result.newton_steps;
+    ++result.inner_iterations;
     const std::vector<double> start = weights_;
     const double start_value = augmented_lagrangian();
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver_options_, &problem_, &summary);
-    result.inner_iterations += static_cast<int>(summary.iterations.size());
-    if (!summary.IsSolutionUsable()) {
-      failure = summary.message;
-      return false;
-    }
-    const double predicted_decrease = start_value - summary.final_cost;
-    std::vector<double> direction(num_parameters);
-    for (int v = 0; v < num_parameters; ++v) direction[v] = weights_[v] - start[v];
-    weights_ = start;
+    std::vector<double> direction;
+    double predicted_cost = 0;
+    if (!gauss_newton_step(direction, predicted_cost, failure)) return false;
+    const double predicted_decrease = start_value - predicted_cost;
     double step_length = exact_line_search(direction);
     for (int v = 0; v < num_parameters; ++v) weights_[v] = start[v] + step_length * direction[v];
     if (!(augmented_lagrangian() <= start_value) || step_length <= 0) {
@@ -369,7 +413,7 @@ bool AugmentedLagrangianFit::minimise_augmented_lagrangian(std::string& failure,
 
 // KKT stationarity of the normalised problem, grad f = sum_e lambda_e grad g_e
 // over the free weights, relative to the larger gradient (at least
-// gradient_floor): measures how exactly Ceres solved the update.
+// gradient_floor): measures how exactly the update was solved.
 double AugmentedLagrangianFit::kkt_residual(double gradient_floor) const {
   const int num_parameters = fit_.num_parameters;
   std::vector<double> objective_gradient(num_parameters, 0.0), constraint_gradient(num_parameters, 0.0);
@@ -407,18 +451,23 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
     result.outer_iterations = outer + 1;
     std::string failure;
     if (!minimise_augmented_lagrangian(failure, result)) {
-      result.message = "Ceres failed in update " + std::to_string(outer + 1) + ": " + failure;
+      result.message = "a Newton step failed in update " + std::to_string(outer + 1) + ": " + failure;
       return false;
     }
-    double violation = 0;
+    // violation: max(0, -g) (|g| for equalities); complementarity (printed
+    // with --verbose): the ALM measure max |min(g, lambda / rho)|, which is
+    // also |lambda_new - lambda_old| / rho.
+    double violation = 0, complementarity = 0;
     for (size_t e = 0; e < fit_.constraint_rows.size(); ++e) {
       if (!fit_.is_constraint[e]) continue;
       const double g = evaluate_row(fit_.constraint_rows[e]);
       if (fit_.is_equality[e]) {
         violation = std::max(violation, std::abs(g));
+        complementarity = std::max(complementarity, std::abs(g));
         multipliers_[e] -= penalty_ * g;
       } else {
         violation = std::max(violation, -g);
+        complementarity = std::max(complementarity, std::abs(std::min(g, multipliers_[e] / penalty_)));
         multipliers_[e] = std::max(0.0, multipliers_[e] - penalty_ * g);
       }
     }
@@ -426,8 +475,9 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
     const double objective = normalised_objective();
     result.kkt_residual = kkt_residual(gradient_floor);
     if (options_.verbose)
-      std::fprintf(stderr, "weights_from_mesh: update %d penalty %.3g violation %.3g objective %.12g kkt %.3g, %d Ceres solves, %d Ceres iterations so far\n",
-                   outer + 1, penalty_, violation, objective, result.kkt_residual, result.newton_steps, result.inner_iterations);
+      std::fprintf(stderr, "weights_from_mesh: update %d penalty %.3g violation %.3g complementarity %.3g objective %.12g kkt %.3g, %d Newton steps (Ceres evaluations), %d so far\n",
+                   outer + 1, penalty_, violation, complementarity, objective, result.kkt_residual, result.newton_steps,
+                   result.inner_iterations);
     const bool stalled = std::abs(objective - previous_objective) <=
                          options_.objective_tolerance * objective + objective_floor;
     // Feasible and either a KKT point, or with the objective at round-off
@@ -437,7 +487,11 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
         (reproduced || (inner_converged_ && stalled && result.kkt_residual <= options_.kkt_tolerance)))
       return true;
     // Grow the penalty only after an exact minimisation that did not cut
-    // the violation enough (an unfinished one is simply continued).
+    // the violation enough (an unfinished one is simply continued). Growing
+    // it also when the complementarity measure stalls (the standard rule) was
+    // measured to hurt: on the 1,024-vertex grid from zero the penalty then
+    // climbs to 1e3 and the loop stalls for 60 updates (at 10 it takes 36;
+    // the slow part was the proximal term, see the options).
     if (inner_converged_ && violation > options_.constraint_tolerance && violation > 0.25 * previous_violation)
       penalty_ = std::min(penalty_ * options_.penalty_growth, options_.max_penalty);
     previous_violation = violation;
@@ -614,8 +668,6 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
 
   std::vector<double> start(fit.num_parameters, 0.0);  // segment offsets start at 0
   for (int v = 0; v < num_vertices; ++v) start[v] = initial(v) / fit.weight_unit;
-  // With segments, the default proximal weight held the last updates back
-  // (objective stuck near 1e-20 on the concave-segment example): a smaller one.
   const double proximal_weight = num_segments > 0 ? options.proximal_weight_with_segments : options.proximal_weight;
   AugmentedLagrangianFit solver(fit, std::move(start), result.pinned_vertices, proximal_weight, options);
   const bool converged = solver.run(static_cast<int>(fit_vertices.unsupported.size()), result);

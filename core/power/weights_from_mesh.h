@@ -13,10 +13,14 @@
 // Solver: an augmented-Lagrangian outer loop (multipliers of the star
 // inequalities, growing penalty). Each update minimises the piecewise-
 // quadratic augmented objective by semismooth Newton steps: the set of
-// edges whose penalty term is on is frozen, Ceres (Levenberg-Marquardt,
-// sparse normal Cholesky) solves the resulting linear least-squares
-// problem, an exact line search on the true (convex, piecewise-quadratic)
-// objective sets the step length, and the set is refrozen until a full step leaves it unchanged. The constraint is
+// edges whose penalty term is on is frozen, Ceres evaluates the residuals
+// and the Jacobian of the resulting linear least-squares problem
+// (Problem::Evaluate, the problem built once), a sparse Cholesky whose
+// symbolic analysis is kept across all steps and updates solves the
+// Gauss-Newton system, an exact line search on the true (convex, piecewise-
+// quadratic) objective sets the step length, and the set is refrozen until
+// a full step leaves it unchanged. The penalty grows x10 while the
+// violation does not fall by 4x. The constraint is
 // enforced with a tiny margin, star >= margin_scale * margin, so that
 // round-off never leaves a negative Hodge star in the result.
 //
@@ -56,11 +60,15 @@ struct WeightsFromMeshOptions {
   // force_density_scale = median over unsupported i of |F_i| / sum_j |z_i - z_j|.
   double star_margin = 1e-8;
   int max_outer_iterations = 60;     // augmented-Lagrangian updates
-  int max_newton_steps = 100;        // semismooth Newton steps (one Ceres solve each) per update
-  int max_ceres_iterations = 3;      // per Ceres solve (each is a linear least-squares problem)
+  int max_newton_steps = 100;        // semismooth Newton steps (one Ceres evaluation each) per update
   // Proximal term (proximal_weight / 2) |u - u_previous|^2 on the scaled
-  // weights (see the .cpp): keeps each Ceres subproblem positive definite.
-  double proximal_weight = 1e-10;
+  // weights (see the .cpp): keeps each Gauss-Newton system positive definite
+  // (the fit is underdetermined). It also slows the outer loop: every
+  // update is a proximal-point step, which cuts an error component of
+  // Hessian eigenvalue mu only by proximal / (proximal + mu). Measured on the
+  // 1,024-vertex grid vault from zero: 1e-10 halves the objective per update
+  // (36 updates), 1e-14 converges in 3.
+  double proximal_weight = 1e-14;
   // Used instead when the mesh has unsupported boundary segments (measured:
   // 1e-10 and 1e-12 stall or need 31 updates on the concave-segment example,
   // 1e-14 converges in 2-11 updates from zero or perturbed weights).
@@ -101,8 +109,8 @@ struct WeightsFromMeshResult {
   double kkt_residual = 0;          // relative KKT stationarity at the last update
   int num_active_edges = 0;         // constrained edges at the margin (positive multiplier)
   int outer_iterations = 0;
-  int newton_steps = 0;             // Ceres solves, summed over updates
-  int inner_iterations = 0;         // Ceres iterations, summed
+  int newton_steps = 0;             // semismooth Newton steps (Ceres evaluations + numeric Cholesky), summed
+  int inner_iterations = 0;         // Ceres Problem::Evaluate calls, summed (= newton_steps)
   double final_penalty = 0;
   double seconds = 0;
   // Boundary segments (Sec. 3.4) with their fitted tuples: every lifted
