@@ -48,7 +48,7 @@ Eigen::MatrixX2d gauss_newton_direction(const FitObjective& objective, const Par
     Eigen::VectorXd jv = objective.jacobian_times(projector.densities_times(v));
     for (Eigen::Index i = 0; i < jv.size(); ++i)
       if (supported[static_cast<size_t>(i)]) jv(i) = 0;
-    return projector.project(projector.densities_transpose_times(objective.jacobian_transpose_times(jv)));
+    return projector.project(projector.densities_transpose_times(objective.jacobian_transpose_times(jv)), 2, false);
   };
   const Eigen::MatrixX2d b = -0.5 * gradient;
   Eigen::MatrixX2d direction = Eigen::MatrixX2d::Zero(b.rows(), 2);
@@ -150,7 +150,11 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
       restart();
       return;
     }
-    projector->hold(e);
+    // A refused downdate (the row implied, or nearly, by the others): refactorise.
+    if (!projector->hold(e)) {
+      restart();
+      return;
+    }
     ++result.active_set_changes;
     forget_pairs();
   };
@@ -175,11 +179,11 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
     for (size_t k = 0; k < held_edges.size(); ++k) {
       Eigen::VectorXd unit = Eigen::VectorXd::Zero(exact.size());
       unit(held_edges[k]) = 1;
-      const Eigen::MatrixX2d column = parallel_only->project(parallel_only->densities_transpose_times(unit), 1);
+      const Eigen::MatrixX2d column = parallel_only->project(parallel_only->densities_transpose_times(unit), 1, false);
       columns.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
     }
     const Eigen::MatrixX2d projected =
-        parallel_only->project(parallel_only->densities_transpose_times(density_gradient), 1);
+        parallel_only->project(parallel_only->densities_transpose_times(density_gradient), 1, false);
     const Eigen::VectorXd multipliers =
         columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
     Eigen::Index most = 0;

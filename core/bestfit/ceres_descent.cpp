@@ -46,7 +46,7 @@ class ReciprocalFitFunction final : public ceres::FirstOrderFunction {
   bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
     ++evaluations_;
     const Eigen::Map<const Eigen::MatrixX2d> scaled(parameters, num_dual_, 2);
-    const Eigen::MatrixX2d dual = projector_.project(scale_ * scaled, 1);
+    const Eigen::MatrixX2d dual = projector_.project(scale_ * scaled, 1, false);
     // Outside compression (some w_e <= 0) the evaluation fails: the line
     // search backs off, so every accepted iterate has w > 0.
     // Fixed edges (the same w in every reciprocal diagram, ~0) are floored as
@@ -78,7 +78,7 @@ class ReciprocalFitFunction final : public ceres::FirstOrderFunction {
         else if (densities(e) < 0)
           density_gradient(e) += penalty_ * densities(e) / (largest_density_ * largest_density_);
       const Eigen::MatrixX2d field =
-          scale_ * projector_.project(projector_.densities_transpose_times(density_gradient), 1);
+          scale_ * projector_.project(projector_.densities_transpose_times(density_gradient), 1, false);
       Eigen::Map<Eigen::MatrixX2d>(gradient, num_dual_, 2) = field;
       if (!field.allFinite()) return false;
     }

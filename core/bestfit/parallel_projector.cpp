@@ -1,6 +1,7 @@
 #include "core/bestfit/parallel_projector.h"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <Eigen/SparseCore>
 #include <vector>
 
@@ -83,14 +84,60 @@ ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const
 
 ParallelProjector::~ParallelProjector() = default;
 
-Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int refinement_passes) const {
+Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int refinement_passes, bool adaptive) const {
   const Impl& s = *impl_;
   Eigen::MatrixX2d result = field;
-  if (!s.empty) {
+  if (!s.empty && !adaptive) {
+    // A fixed number of refinement passes against the regularisation.
     result -= s.apply_transpose(s.factorisation.solve(s.apply(field)));
-    // Refinement steps against the regularisation.
     for (int pass = 0; pass < refinement_passes; ++pass)
       result -= s.apply_transpose(s.factorisation.solve(s.apply(result)));
+  } else if (!s.empty) {
+    // T = P^T (P P^T + eps I)^-1 P is the regularised complement of Pi; its
+    // eigenvalues are sigma^2 / (sigma^2 + eps) on range(P^T), 0 on null(P).
+    // Plain refinement passes (Richardson on T) remove only that fraction per
+    // pass, which is slow where sigma^2 is near eps: held rows make P P^T
+    // nearly singular there (a vertex whose edges are all held but two nearly
+    // collinear ones), and with two passes projected moves shifted held edges
+    // (Bumps at spacing 0.05: |w| of held edges 1e-5 -> 0.45 in 50 steps, then
+    // the loads diverged). Conjugate gradients on T d = T g resolve those few
+    // small eigenvalues in a few more solves; g - d is the projection. CG runs
+    // over fields, not over the multipliers of P P^T, so rows that are exactly
+    // dependent (a null space of P P^T) never enter.
+    auto complement = [&](const Eigen::MatrixX2d& v) -> Eigen::MatrixX2d {
+      return s.apply_transpose(s.factorisation.solve(s.apply(v)));
+    };
+    // Refinement passes first (at least refinement_passes, at most
+    // kRichardsonPasses): they converge at once unless P P^T is nearly singular.
+    result -= complement(field);
+    const double field_norm = field.norm();
+    bool converged = false;
+    for (int pass = 0; pass < std::max(refinement_passes, kRichardsonPasses) && !converged; ++pass) {
+      const Eigen::MatrixX2d correction = complement(result);
+      result -= correction;
+      converged = pass + 1 >= refinement_passes && !(correction.norm() > kProjectionTolerance * field_norm);
+    }
+    if (!converged && refinement_passes > 0) {
+      // CG on T d = T q for what the passes left (q = result), q - d.
+      Eigen::MatrixX2d residual = complement(result);
+      Eigen::MatrixX2d removed = Eigen::MatrixX2d::Zero(field.rows(), 2), direction = residual;
+      const double stop = kProjectionTolerance * field_norm;
+      double rr = residual.squaredNorm();
+      for (int k = 0; k < kMaxProjectionIterations && rr > stop * stop; ++k) {
+        const Eigen::MatrixX2d product = complement(direction);
+        const double curvature = (direction.array() * product.array()).sum();
+        // A direction almost in null(T) is left alone: its constraint is too
+        // weak to resolve (sigma^2 << eps), and a step along it would be huge.
+        if (!(curvature > kSmallestCurvature * direction.squaredNorm())) break;
+        const double alpha = rr / curvature;
+        removed += alpha * direction;
+        residual -= alpha * product;
+        const double rr_new = residual.squaredNorm();
+        direction = residual + (rr_new / rr) * direction;
+        rr = rr_new;
+      }
+      result -= removed;
+    }
   }
   // Rank-one downdates of hold(), in order (modified Gram-Schmidt).
   for (const Eigen::MatrixX2d& u : s.downdates) result -= (u.array() * result.array()).sum() * u;
@@ -108,7 +155,13 @@ bool ParallelProjector::hold(int edge) {
   Eigen::MatrixX2d u = project(row);
   u = project(u);  // once more: u must lie in the subspace to round-off
   const double length = u.norm();
-  if (!(length > 1e-9 * row.norm())) return false;  // already implied by the other rows
+  // A short u is the difference of two nearly equal vectors: the row is
+  // implied by the others, or nearly so, and u / |u| would be mostly the
+  // projection's own error (regularisation and round-off, ~1e-6 relative once
+  // held rows make P P^T nearly singular). Downdating with it corrupts the
+  // projector: held edges drift and Gamma* leaves the subspace (Bumps at
+  // spacing 0.05 blew up that way). Refused; the caller refactorises.
+  if (!(length > kMinimumDowndate * row.norm())) return false;
   s.downdates.push_back(u / length);
   return true;
 }

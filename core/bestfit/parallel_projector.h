@@ -31,11 +31,27 @@ class ParallelProjector {
                     const std::vector<bool>& held_densities = {});
   ~ParallelProjector();
 
-  // Pi g for a #D by 2 field. refinement_passes: extra passes against the
-  // regularisation of P P^T (2 reach round-off; 0 suffices for directions).
-  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field, int refinement_passes = 2) const;
+  // Pi g for a #D by 2 field: the regularised solve, then refinement passes
+  // (at least refinement_passes, at most kRichardsonPasses) until a pass
+  // changes the result by less than kProjectionTolerance |g|; if they have not
+  // converged (P P^T nearly singular, from held rows), conjugate gradients on
+  // T d = T q, T = P^T (P P^T + eps I)^-1 P, for the rest (at most
+  // kMaxProjectionIterations solves). refinement_passes <= 0: no CG. adaptive
+  // = false: exactly refinement_passes passes (cheap; accurate unless held
+  // rows make P P^T nearly singular; used for CG inner products and the
+  // release test's least squares).
+  static constexpr int kMaxProjectionIterations = 50;
+  static constexpr double kProjectionTolerance = 1e-12;
+  static constexpr double kSmallestCurvature = 1e-6;
+  static constexpr int kRichardsonPasses = 4;
+  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field, int refinement_passes = 2, bool adaptive = true) const;
   // Edge e (in Gamma) also keeps its force density from now on: a rank-one
-  // downdate of the projector. Returns false when the subspace already kept it.
+  // downdate of the projector. Returns false, changing nothing, when the row
+  // is implied by the rows already there or so nearly implied that the
+  // downdate would be ill-conditioned (|Pi p| < kMinimumDowndate |p|): the
+  // caller then refactorises with the edge held (the constructor), which is
+  // exact either way.
+  static constexpr double kMinimumDowndate = 1e-3;
   bool hold(int edge);
   // Rank-one downdates applied since the factorisation.
   int num_updates() const;
