@@ -77,7 +77,9 @@ xdotool key --window "$WID" ctrl+s
 wait_for 30 '"event":"save"'
 xdotool key --window "$WID" ctrl+z
 wait_for 30 '"event":"undo"'
-xdotool key --window "$WID" ctrl+q
+# The viewer may close its window before xdotool sends the key releases
+# (BadWindow): what matters is that it quits, checked below.
+xdotool key --window "$WID" ctrl+q 2>/dev/null || true
 for _ in $(seq 60); do kill -0 "$PID" 2>/dev/null || break; sleep 0.5; done
 if kill -0 "$PID" 2>/dev/null; then kill "$PID"; fail "viewer did not quit on Ctrl+Q"; fi
 wait "$PID" || fail "viewer exit code $?"
