@@ -20,6 +20,7 @@
 #include "core/power/boundary_conditions.h"
 #include "core/power/hodge_star.h"
 #include "core/power/weight_fit_qp.h"
+#include "core/power/weight_fit_report.h"
 
 namespace voussoir {
 namespace {
@@ -498,112 +499,6 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
     previous_objective = objective;
   }
   return false;
-}
-
-// Excluded vertices inside a triangle get a weight that keeps them hidden:
-// their lifted point (p, (|p|^2 - w) / 2) a little above the plane of the
-// triangle's lifted corners (1% of the mean squared edge length).
-void hide_excluded_vertices(const Eigen::MatrixX2d& plan, const Eigen::MatrixX3i& F, const std::vector<int>& excluded,
-                            double mean_squared_length, Eigen::VectorXd& weights) {
-  for (int v : excluded) {
-    const Eigen::Vector2d p = plan.row(v).transpose();
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-      const Eigen::Vector2d a = plan.row(F(f, 0)), b = plan.row(F(f, 1)), c = plan.row(F(f, 2));
-      const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-      const double beta = ((p - a).x() * (c - a).y() - (p - a).y() * (c - a).x()) / area;
-      const double gamma = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
-      const double alpha = 1 - beta - gamma;
-      if (alpha < -1e-12 || beta < -1e-12 || gamma < -1e-12) continue;
-      auto lifted = [&](int corner) {
-        const int k = F(f, corner);
-        return 0.5 * (plan.row(k).squaredNorm() - weights(k));
-      };
-      const double plane = alpha * lifted(0) + beta * lifted(1) + gamma * lifted(2);
-      weights(v) = p.squaredNorm() - 2 * plane - 0.01 * mean_squared_length;
-      break;
-    }
-  }
-}
-
-// The fitted segment tuples (a_k, b_k, h_k) from the scaled offsets, with
-// each segment's plane misfit; then the stars of the open segment edges
-// measured to (a_k, b_k) (hodge_star_cotan leaves them at the bisector's foot).
-void report_segments(const Eigen::MatrixX2d& plan, const TriangleEdgeTopology& topology,
-                     const BoundaryConditions& conditions, const ScaledFit& fit,
-                     const std::vector<double>& scaled_parameters, WeightsFromMeshResult& result) {
-  const int num_vertices = static_cast<int>(plan.rows());
-  for (int k = 0; k < static_cast<int>(conditions.segments.size()); ++k) {
-    const BoundarySegment& segment = conditions.segments[k];
-    WeightsFromMeshResult::Segment fitted;
-    fitted.vertices = segment.vertices;
-    fitted.closed = segment.closed;
-    fitted.a = segment.a + fit.point_unit * scaled_parameters[num_vertices + 3 * k];
-    fitted.b = segment.b + fit.point_unit * scaled_parameters[num_vertices + 3 * k + 1];
-    fitted.h = segment.h + fit.weight_unit * scaled_parameters[num_vertices + 3 * k + 2];
-    for (int v : segment.vertices)
-      fitted.plane_misfit = std::max(fitted.plane_misfit,
-                                     std::abs(0.5 * (plan.row(v).squaredNorm() - result.weights(v)) -
-                                              fitted.a * plan(v, 0) - fitted.b * plan(v, 1) - fitted.h));
-    result.max_segment_plane_misfit = std::max(result.max_segment_plane_misfit, fitted.plane_misfit);
-    result.segments.push_back(fitted);
-  }
-  for (int e = 0; e < static_cast<int>(topology.edges.rows()); ++e) {
-    const int k = conditions.edge_segment[e];
-    if (k < 0) continue;
-    const Eigen::Vector2d p_i = plan.row(topology.edges(e, 0)).transpose(), p_j = plan.row(topology.edges(e, 1)).transpose();
-    const Eigen::Vector2d edge = p_j - p_i, perpendicular(-edge.y(), edge.x());
-    const Eigen::Vector2d point(result.segments[k].a, result.segments[k].b);
-    const double sign = topology.edge_triangles(e, 0) >= 0 ? 1.0 : -1.0;
-    result.hodge_stars(e) += sign * (p_i - point).dot(perpendicular) / edge.squaredNorm();
-  }
-}
-
-// Star bounds over the constrained edges and the equilibrium residuals of
-// the fitted stars (Eq. 5 directly, not the scaled rows).
-void report_fit_quality(const TriangleEdgeTopology& topology, const Eigen::VectorXd& z, const Eigen::VectorXd& loads,
-                        const std::vector<int>& unsupported, const std::vector<double>& multipliers,
-                        double load_scale, WeightsFromMeshResult& result) {
-  const int num_edges = static_cast<int>(topology.edges.rows());
-  result.min_hodge_star = std::numeric_limits<double>::infinity();
-  for (int e = 0; e < num_edges; ++e) {
-    if (!result.constrained[e]) continue;
-    result.min_hodge_star = std::min(result.min_hodge_star, result.hodge_stars(e));
-    result.constraint_violation = std::max(result.constraint_violation, -result.hodge_stars(e));
-    result.num_active_edges += multipliers[e] > 0;
-  }
-  if (!std::isfinite(result.min_hodge_star)) result.min_hodge_star = 0;
-  Eigen::VectorXd residual = -loads;
-  for (int e = 0; e < num_edges; ++e) {
-    const int i = topology.edges(e, 0), j = topology.edges(e, 1);
-    residual(i) += result.hodge_stars(e) * (z(i) - z(j));
-    residual(j) += result.hodge_stars(e) * (z(j) - z(i));
-  }
-  double load_squares = 0;
-  for (int i : unsupported) {
-    result.objective += residual(i) * residual(i);
-    load_squares += loads(i) * loads(i);
-    result.max_equilibrium_residual = std::max(result.max_equilibrium_residual, std::abs(residual(i)));
-  }
-  result.relative_objective = load_squares > 0 ? result.objective / load_squares : result.objective;
-  result.max_relative_equilibrium_residual = result.max_equilibrium_residual / load_scale;
-}
-
-// success and message from the figures (a negative star is never a success).
-void set_status(bool converged, int max_outer_iterations, WeightsFromMeshResult& result) {
-  if (result.constraint_violation > 0) {
-    result.message = "after " + std::to_string(result.outer_iterations) + " updates, " +
-                     "the Hodge star is still negative on some edge (min " + std::to_string(result.min_hodge_star) +
-                     "): the triangulation may not be regular for any weights";
-  } else if (!converged && result.message.empty()) {
-    result.message = "the augmented-Lagrangian loop did not converge in " + std::to_string(max_outer_iterations) +
-                     " updates";
-  } else if (converged) {
-    result.success = true;
-    result.message = result.relative_objective <= 1e-20
-                         ? "the mesh is reproduced: its triangulation is regular for the fitted weights"
-                         : "best fit: the vertical equilibrium is met in the least-squares sense with " +
-                               std::to_string(result.num_active_edges) + " edges at star = 0";
-  }
 }
 
 }  // namespace
