@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/viewer/edit_session.h"
+#include "app/viewer/scene_geometry.h"
 #include "app/viewer/view_builder.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/scene_io.h"
@@ -53,14 +54,6 @@ Scene regular_grid_scene(int cells) {
   return editing.scene;
 }
 
-int central_vertex(const Scene& scene) {
-  const Eigen::RowVector2d centre = 0.5 * (scene.vertices.leftCols<2>().colwise().minCoeff() +
-                                           scene.vertices.leftCols<2>().colwise().maxCoeff());
-  Eigen::Index best = 0;
-  (scene.vertices.leftCols<2>().rowwise() - centre).rowwise().squaredNorm().minCoeff(&best);
-  return static_cast<int>(best);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,7 +66,7 @@ int main(int argc, char** argv) {
     EditSession session;
     const bool is_file = input.size() > 5 && input.substr(input.size() - 5) == ".json";
     session.load(is_file ? read_scene(input) : regular_grid_scene(std::atoi(input.c_str())), input);
-    const int vertex = central_vertex(session.scene());
+    const int vertex = central_unsupported_vertex(session.geometry());
     const double base_weight = session.scene().weights[vertex];
     const Eigen::RowVector2d extent = session.scene().vertices.leftCols<2>().colwise().maxCoeff() -
                                       session.scene().vertices.leftCols<2>().colwise().minCoeff();
