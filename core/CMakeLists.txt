@@ -3,6 +3,10 @@
 #   voussoir_power       power diagrams and regular triangulations (Liu et al. 2013 Sec. 3; CGAL, Ceres)
 #   voussoir_processing  smoothing, remeshing, editing (Liu et al. 2013 Sec. 4-5)
 #   voussoir_bestfit     best-fit self-supporting surfaces (Panozzo et al. 2013 Sec. 3, 5; Ceres)
+#   voussoir_fields      plan meshes, curvature directions, cross fields (Panozzo et al. 2013 Sec. 4; CGAL)
+#   voussoir_remeshing   field-aligned quad-dominant remeshing (Panozzo et al. 2013 Sec. 4.2)
+#   voussoir_blocks      staggered block patterns and blocks (Panozzo et al. 2013 Sec. 6)
+#   voussoir_stability   rigid-block equilibrium (CLP) and rigid-body simulation (Bullet)
 # CGAL and Ceres stay inside few translation units of the module libraries.
 
 add_library(voussoir_core STATIC
@@ -35,5 +39,11 @@ voussoir_module(voussoir_power power CGAL::CGAL Ceres::ceres)
 voussoir_module(voussoir_processing processing voussoir_power Ceres::ceres)
 voussoir_module(voussoir_bestfit bestfit Ceres::ceres voussoir::openmesh voussoir::muparser voussoir::stb)
 
+voussoir_module(voussoir_fields fields CGAL::CGAL)
+voussoir_module(voussoir_remeshing remeshing voussoir_fields CGAL::CGAL)
+voussoir_module(voussoir_blocks blocks voussoir_fields voussoir_remeshing)
+voussoir_module(voussoir_stability stability voussoir_blocks voussoir::clp voussoir::bullet)
+
 add_library(voussoir_engine INTERFACE)
-target_link_libraries(voussoir_engine INTERFACE voussoir_core voussoir_power voussoir_processing voussoir_bestfit)
+target_link_libraries(voussoir_engine INTERFACE voussoir_core voussoir_power voussoir_processing voussoir_bestfit
+                      voussoir_fields voussoir_remeshing voussoir_blocks voussoir_stability)

@@ -5,8 +5,11 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/scene_fields.h"
 
 namespace voussoir {
 
@@ -28,6 +31,10 @@ struct Scene {
   Eigen::VectorXd force_densities;
   // #V power weights (Liu et al. 2013 Sec. 3.2); empty when absent.
   Eigen::VectorXd weights;
+  // The direction field of a generated form diagram (`form-diagram`).
+  std::optional<DirectionFieldSamples> field;
+  // The block assembly cut from the surface (`blocks`).
+  std::optional<BlockAssembly> blocks;
   // Written by commands: what was solved, quality figures, seconds.
   nlohmann::json report = nlohmann::json::object();
   // Every other top-level field of the file, kept so it survives a round trip.

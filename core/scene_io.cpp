@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -77,9 +78,165 @@ struct Reader {
 };
 
 const std::set<std::string>& known_fields() {
-  static const std::set<std::string> fields = {"vertices", "faces", "edges", "supports",
-                                               "loads", "force_densities", "weights", "report"};
+  static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
+                                               "force_densities", "weights", "report", "field", "blocks"};
   return fields;
+}
+
+Eigen::Vector2d plan_point(const Reader& in, const json& value, const std::string& element) {
+  if (!value.is_array() || value.size() != 2) in.fail(element, "must be a point [x, y]", "write it as [x, y]");
+  return {in.number(value[0], element + "[0]"), in.number(value[1], element + "[1]")};
+}
+
+int integer(const Reader& in, const json& value, const std::string& element, long long lo, long long hi) {
+  if (!value.is_number_integer()) in.fail(element, "is not an integer", "write a whole number");
+  const long long k = value.get<long long>();
+  if (k < lo || k > hi)
+    in.fail(element, "is " + std::to_string(k) + ", outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
+            "write a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<int>(k);
+}
+
+const json& object_member(const Reader& in, const json& object, const std::string& path, const char* name) {
+  if (!object.contains(name)) in.fail(path + "." + name, "is missing", "add it (see docs/scene-format.md)");
+  return object[name];
+}
+
+DirectionFieldSamples parse_direction_field(const Reader& in, const json& value) {
+  if (!value.is_object())
+    in.fail("field", "must be an object {\"symmetry\", \"points\", \"angles\", \"singularities\"}",
+            "write it as docs/scene-format.md shows, or remove it");
+  DirectionFieldSamples field;
+  field.symmetry = integer(in, object_member(in, value, "field", "symmetry"), "field.symmetry", 1, 6);
+  const json& points = object_member(in, value, "field", "points");
+  const json& angles = object_member(in, value, "field", "angles");
+  if (!points.is_array() || !angles.is_array() || points.size() != angles.size())
+    in.fail("field", "points and angles must be arrays of the same length", "give one angle per point");
+  field.points.resize(static_cast<Eigen::Index>(points.size()), 2);
+  field.angles.resize(static_cast<Eigen::Index>(angles.size()));
+  for (size_t k = 0; k < points.size(); ++k) {
+    field.points.row(static_cast<Eigen::Index>(k)) =
+        plan_point(in, points[k], "field.points[" + std::to_string(k) + "]").transpose();
+    field.angles(static_cast<Eigen::Index>(k)) = in.number(angles[k], "field.angles[" + std::to_string(k) + "]");
+  }
+  if (value.contains("singularities")) {
+    const json& singularities = value["singularities"];
+    if (!singularities.is_array()) in.fail("field.singularities", "must be an array", "write it as [ ... ]");
+    for (size_t k = 0; k < singularities.size(); ++k) {
+      const std::string element = "field.singularities[" + std::to_string(k) + "]";
+      if (!singularities[k].is_object()) in.fail(element, "must be {\"point\": [x, y], \"index\": n}", "write it so");
+      DirectionFieldSamples::Singularity singularity;
+      singularity.point = plan_point(in, object_member(in, singularities[k], element, "point"), element + ".point");
+      singularity.index_numerator =
+          integer(in, object_member(in, singularities[k], element, "index"), element + ".index", -64, 64);
+      field.singularities.push_back(singularity);
+    }
+  }
+  return field;
+}
+
+std::vector<int> index_list(const Reader& in, const json& value, const std::string& element, int count,
+                            const char* what, size_t min_size) {
+  if (!value.is_array() || value.size() < min_size)
+    in.fail(element, "must be an array of at least " + std::to_string(min_size) + " indices", "write it as [i, j, ...]");
+  std::vector<int> indices;
+  for (size_t k = 0; k < value.size(); ++k)
+    indices.push_back(in.index(value[k], element + "[" + std::to_string(k) + "]", count, what));
+  return indices;
+}
+
+BlockAssembly parse_block_assembly(const Reader& in, const json& value) {
+  if (!value.is_object())
+    in.fail("blocks", "must be an object {\"points\", \"blocks\", \"interfaces\", ...}",
+            "write it with `voussoir blocks`, or remove it");
+  BlockAssembly assembly;
+  const json& points = object_member(in, value, "blocks", "points");
+  if (!points.is_array()) in.fail("blocks.points", "must be an array", "write it as [[x, y, z], ...]");
+  const int num_points = static_cast<int>(points.size());
+  assembly.points.resize(num_points, 3);
+  for (int p = 0; p < num_points; ++p) {
+    const std::string element = "blocks.points[" + std::to_string(p) + "]";
+    if (!points[p].is_array() || points[p].size() != 3) in.fail(element, "must be [x, y, z]", "write it so");
+    for (int c = 0; c < 3; ++c) assembly.points(p, c) = in.number(points[p][c], element + "[" + std::to_string(c) + "]");
+  }
+  const json& blocks = object_member(in, value, "blocks", "blocks");
+  if (!blocks.is_array()) in.fail("blocks.blocks", "must be an array", "write it as [{...}, ...]");
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const std::string element = "blocks.blocks[" + std::to_string(b) + "]";
+    if (!blocks[b].is_object()) in.fail(element, "must be an object", "write it as {\"faces\": ..., ...}");
+    BlockAssembly::Block block;
+    const json& faces = object_member(in, blocks[b], element, "faces");
+    if (!faces.is_array() || faces.size() < 4) in.fail(element + ".faces", "must list at least 4 faces", "write the closed block");
+    for (size_t f = 0; f < faces.size(); ++f)
+      block.faces.push_back(
+          index_list(in, faces[f], element + ".faces[" + std::to_string(f) + "]", num_points, "points", 3));
+    if (blocks[b].contains("cells"))
+      block.cells = index_list(in, blocks[b]["cells"], element + ".cells", std::numeric_limits<int>::max(), "cells", 0);
+    if (blocks[b].contains("support")) {
+      if (!blocks[b]["support"].is_boolean()) in.fail(element + ".support", "must be true or false", "write true or false");
+      block.support = blocks[b]["support"].get<bool>();
+    }
+    if (blocks[b].contains("volume")) block.volume = in.number(blocks[b]["volume"], element + ".volume");
+    if (blocks[b].contains("mass")) block.mass = in.number(blocks[b]["mass"], element + ".mass");
+    if (blocks[b].contains("centroid")) {
+      const json& c = blocks[b]["centroid"];
+      if (!c.is_array() || c.size() != 3) in.fail(element + ".centroid", "must be [x, y, z]", "write it so");
+      for (int k = 0; k < 3; ++k) block.centroid(k) = in.number(c[k], element + ".centroid[" + std::to_string(k) + "]");
+    }
+    assembly.blocks.push_back(std::move(block));
+  }
+  const int num_blocks = static_cast<int>(assembly.blocks.size());
+  if (value.contains("interfaces")) {
+    const json& interfaces = value["interfaces"];
+    if (!interfaces.is_array()) in.fail("blocks.interfaces", "must be an array", "write it as [{...}, ...]");
+    for (size_t k = 0; k < interfaces.size(); ++k) {
+      const std::string element = "blocks.interfaces[" + std::to_string(k) + "]";
+      if (!interfaces[k].is_object()) in.fail(element, "must be {\"a\", \"b\", \"polygon\"}", "write it so");
+      BlockAssembly::Interface interface;
+      interface.a = in.index(object_member(in, interfaces[k], element, "a"), element + ".a", num_blocks, "blocks");
+      interface.b = in.index(object_member(in, interfaces[k], element, "b"), element + ".b", num_blocks, "blocks");
+      if (interface.a >= interface.b) in.fail(element, "needs a < b", "list the lower block index as a");
+      interface.polygon = index_list(in, object_member(in, interfaces[k], element, "polygon"), element + ".polygon",
+                                     num_points, "points", 3);
+      assembly.interfaces.push_back(std::move(interface));
+    }
+  }
+  if (value.contains("thickness")) assembly.thickness = in.number(value["thickness"], "blocks.thickness");
+  if (value.contains("density")) assembly.density = in.number(value["density"], "blocks.density");
+  if (value.contains("pattern")) {
+    if (!value["pattern"].is_string()) in.fail("blocks.pattern", "must be a string", "write \"staggered\" or \"quads\"");
+    assembly.pattern = value["pattern"].get<std::string>();
+  }
+  return assembly;
+}
+
+json direction_field_to_json(const DirectionFieldSamples& field) {
+  json points = json::array(), singularities = json::array();
+  for (Eigen::Index k = 0; k < field.points.rows(); ++k) points.push_back({field.points(k, 0), field.points(k, 1)});
+  for (const auto& s : field.singularities)
+    singularities.push_back({{"point", {s.point.x(), s.point.y()}}, {"index", s.index_numerator}});
+  return {{"symmetry", field.symmetry},
+          {"points", std::move(points)},
+          {"angles", std::vector<double>(field.angles.data(), field.angles.data() + field.angles.size())},
+          {"singularities", std::move(singularities)}};
+}
+
+json block_assembly_to_json(const BlockAssembly& assembly) {
+  json points = json::array(), blocks = json::array(), interfaces = json::array();
+  for (Eigen::Index p = 0; p < assembly.points.rows(); ++p)
+    points.push_back({assembly.points(p, 0), assembly.points(p, 1), assembly.points(p, 2)});
+  for (const auto& block : assembly.blocks)
+    blocks.push_back({{"faces", block.faces},
+                      {"cells", block.cells},
+                      {"support", block.support},
+                      {"volume", block.volume},
+                      {"mass", block.mass},
+                      {"centroid", {block.centroid.x(), block.centroid.y(), block.centroid.z()}}});
+  for (const auto& interface : assembly.interfaces)
+    interfaces.push_back({{"a", interface.a}, {"b", interface.b}, {"polygon", interface.polygon}});
+  return {{"points", std::move(points)},     {"blocks", std::move(blocks)},
+          {"interfaces", std::move(interfaces)}, {"thickness", assembly.thickness},
+          {"density", assembly.density},       {"pattern", assembly.pattern}};
 }
 
 }  // namespace
@@ -202,6 +359,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
                     "): the edge would be in tension",
                 "give every edge a force density >= 0 (compression)");
   }
+  if (root.contains("field")) scene.field = parse_direction_field(in, root["field"]);
+  if (root.contains("blocks")) scene.blocks = parse_block_assembly(in, root["blocks"]);
   if (root.contains("report")) {
     if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
     scene.report = root["report"];
@@ -238,6 +397,8 @@ std::string scene_to_json_text(const Scene& scene) {
   vector_field("loads", scene.loads);
   vector_field("force_densities", scene.force_densities);
   vector_field("weights", scene.weights);
+  if (scene.field) root["field"] = direction_field_to_json(*scene.field);
+  if (scene.blocks) root["blocks"] = block_assembly_to_json(*scene.blocks);
   if (!scene.report.empty()) root["report"] = scene.report;
   return root.dump(1) + "\n";
 }
@@ -277,6 +438,17 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   check("loads", scene.loads.data(), scene.loads.size());
   check("force_densities", scene.force_densities.data(), scene.force_densities.size());
   check("weights", scene.weights.data(), scene.weights.size());
+  if (scene.field) {
+    check("field.points", scene.field->points.data(), scene.field->points.size());
+    check("field.angles", scene.field->angles.data(), scene.field->angles.size());
+  }
+  if (scene.blocks) {
+    check("blocks.points", scene.blocks->points.data(), scene.blocks->points.size());
+    for (const auto& block : scene.blocks->blocks) {
+      const double figures[] = {block.volume, block.mass, block.centroid.x(), block.centroid.y(), block.centroid.z()};
+      check("blocks.blocks (volume, mass or centroid)", figures, 5);
+    }
+  }
   for (const json* part : {&scene.extra, &scene.report}) {
     const std::string found = first_non_finite(*part, part == &scene.report ? "report" : "");
     if (!found.empty()) fail(found);

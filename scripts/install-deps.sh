@@ -13,6 +13,7 @@ PACKAGES=(
   libglfw3-dev libglm-dev libosmesa6-dev python3-glad
   libimgui-dev libstb-dev libtinygltf-dev nlohmann-json3-dev
   libmuparser-dev libcli11-dev
+  coinor-libclp-dev libbullet-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool x11-utils imagemagick
   fonts-dejavu-core

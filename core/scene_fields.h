@@ -1,0 +1,64 @@
+#pragma once
+// Typed module fields of a scene (docs/scene-format.md, "Fields added by
+// modules"). Modules fill and use these structs; only core/scene_io.* reads
+// and writes them, so each field is parsed and validated in one place.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace voussoir {
+
+// `field`: an N-RoSy direction field sampled in plan, e.g. the cross field
+// that shaped a generated form diagram (Panozzo et al. 2013 Sec. 4.2,
+// Panozzo Eq. 8-10).
+struct DirectionFieldSamples {
+  // 4: cross field (directions up to quarter turns); 2: line field.
+  int symmetry = 4;
+  // #S by 2 plan positions of the samples.
+  Eigen::MatrixX2d points;
+  // #S, one representative direction per sample, radians from +x.
+  Eigen::VectorXd angles;
+  // A singular point of index index_numerator / symmetry (+-1 for a cross
+  // field's +-1/4 singularities).
+  struct Singularity {
+    Eigen::Vector2d point = Eigen::Vector2d::Zero();
+    int index_numerator = 0;
+  };
+  std::vector<Singularity> singularities;
+};
+
+// `blocks`: the stone blocks cut from a self-supporting surface
+// (Panozzo et al. 2013 Sec. 6). Points are shared by all blocks, so two
+// neighbours meet on exactly the same interface points.
+struct BlockAssembly {
+  // #P by 3 points of every block.
+  Eigen::MatrixX3d points;
+  struct Block {
+    // Outward-oriented polygons (rows of `points`) bounding a closed
+    // 2-manifold; non-planar faces are stored as triangles.
+    std::vector<std::vector<int>> faces;
+    // Faces of the quad mesh Q that the block's cell was made of.
+    std::vector<int> cells;
+    // True when the block rests on a support (held fixed in equilibrium checks).
+    bool support = false;
+    double volume = 0, mass = 0;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  };
+  std::vector<Block> blocks;
+  // The contact between two neighbouring blocks (a < b): a polygon of shared
+  // points, ordered counter-clockwise seen from block b, i.e. its normal
+  // points from a into b.
+  struct Interface {
+    int a = -1, b = -1;
+    std::vector<int> polygon;
+  };
+  std::vector<Interface> interfaces;
+  // Shell thickness (extrusion +-thickness/2 along the surface normals) and
+  // weight per unit volume, in scene units.
+  double thickness = 0, density = 0;
+  // "staggered" (Panozzo Sec. 6, Fig. 10 right) or "quads" (Fig. 10 left).
+  std::string pattern;
+};
+
+}  // namespace voussoir
