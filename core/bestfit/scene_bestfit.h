@@ -11,28 +11,12 @@
 #include <string>
 
 #include "core/bestfit/bestfit.h"
+#include "core/bestfit/bestfit_spec.h"
 #include "core/bestfit/form_diagram_grid.h"
 #include "core/progress.h"
 #include "core/scene.h"
 
 namespace voussoir {
-
-struct SceneBestFitOverrides {
-  std::optional<std::string> method;  // "gauss-newton", "lbfgs" or "gradient-descent"
-  std::optional<int> max_iterations;
-  std::optional<double> spacing;      // form-diagram spacing for a domain
-  std::optional<std::string> measure; // "surface" or "plan"
-  std::optional<double> max_hausdorff_normalized;  // fail when the fit is farther
-  std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
-  ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
-};
-
-// Largest generated form diagram (estimated from the domain's bounding box
-// and the spacing); a smaller spacing is refused with an InputError naming
-// bestfit.domain.spacing and the smallest spacing that would do. The
-// triangulation takes about 20 s and 1 GB there (docs/bestfit.md); the fit
-// itself has not been measured at that size.
-inline constexpr double kMaxGeneratedVertices = 1000000;
 
 // The form diagram Gamma_+ solve_scene_bestfit generates from the scene's
 // "bestfit.domain" block (same InputErrors; `spacing` overrides the block's),

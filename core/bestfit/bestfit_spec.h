@@ -1,0 +1,84 @@
+#pragma once
+// The `bestfit` block of a scene (docs/bestfit.md) read into typed parts
+// before anything is built: the target H, the plan domain, the support
+// selection and the fit options. The best-fit job and the form-diagram job
+// (Panozzo et al. 2013 Sec. 4-5) both start from it; each part throws
+// InputError naming `source` and the block's element (`bestfit.domain.spacing`).
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/bestfit/bestfit.h"
+#include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/height_target.h"
+#include "core/bestfit/support_selection.h"
+#include "core/progress.h"
+#include "core/scene.h"
+
+namespace voussoir {
+
+// What the command line may set over the block.
+struct SceneBestFitOverrides {
+  std::optional<std::string> method;  // "gauss-newton", "lbfgs", "ceres" or "gradient-descent"
+  std::optional<int> max_iterations;
+  std::optional<double> spacing;      // form-diagram spacing for a domain
+  std::optional<std::string> measure; // "surface" or "plan"
+  std::optional<double> max_hausdorff_normalized;  // fail when the fit is farther
+  std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
+  ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
+};
+
+// Largest generated form diagram (estimated from the domain's bounding box
+// and the spacing); a smaller spacing is refused with an InputError naming
+// bestfit.domain.spacing and the smallest spacing that would do. The
+// triangulation takes about 20 s and 1 GB there (docs/bestfit.md); the fit
+// itself has not been measured at that size.
+inline constexpr double kMaxGeneratedVertices = 1000000;
+
+// `bestfit.target`: H(x, y), and for a mesh target the mesh itself (the
+// surface d_H is measured against).
+struct TargetSpec {
+  std::unique_ptr<HeightTarget> target;
+  TriangleMesh surface;  // empty unless the target is a mesh
+};
+
+// `bestfit.domain`: either a structured grid (rectangle + cells) or a plan
+// domain to be sampled at `spacing`.
+struct DomainSpec {
+  bool structured_grid = false;
+  Eigen::Vector4d rectangle = Eigen::Vector4d::Zero();  // x0, y0, x1, y1 of the structured grid
+  int cells_x = 0, cells_y = 0;
+  PlanDomain plan;  // outer loop and holes (the grid's rectangle too)
+  double spacing = 0;
+  DomainRefinement refinement;  // pillars (from `bestfit.supports.points`) and smoothing
+};
+
+// `bestfit.supports`: the selection, and the pillars a generated form
+// diagram puts a vertex at.
+struct SupportsSpec {
+  SupportSelection selection;
+  std::vector<Eigen::Vector2d> points;
+};
+
+// The block itself (throws InputError when the scene has none).
+const nlohmann::json& bestfit_block(const Scene& scene, const std::string& source);
+
+// Relative mesh and image paths are resolved against `source`'s folder.
+TargetSpec read_target_spec(const nlohmann::json& block, const std::string& source);
+// `supports` gives the pillars that become vertices of a generated diagram.
+DomainSpec read_domain_spec(const nlohmann::json& block, const std::string& source, const SupportsSpec& supports,
+                            std::optional<double> spacing_override = {});
+SupportsSpec read_supports_spec(const nlohmann::json& block, const std::string& source);
+// Fit options with the command line's overrides applied; `method_name` is
+// the method as written in reports.
+BestFitOptions read_fit_options(const nlohmann::json& block, const std::string& source,
+                                const SceneBestFitOverrides& overrides, std::string& method_name);
+
+// The lattice (or grid) form diagram of a domain (form_diagram_grid.h).
+FormDiagram build_lattice_form_diagram(const DomainSpec& domain, const BowyerWatsonOptions& delaunay = {},
+                                       BowyerWatsonResult* delaunay_counters = nullptr);
+
+}  // namespace voussoir
