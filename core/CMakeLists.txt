@@ -39,7 +39,7 @@ voussoir_module(voussoir_power power CGAL::CGAL Ceres::ceres)
 voussoir_module(voussoir_processing processing voussoir_power Ceres::ceres)
 voussoir_module(voussoir_bestfit bestfit Ceres::ceres voussoir::openmesh voussoir::muparser voussoir::stb)
 
-voussoir_module(voussoir_fields fields CGAL::CGAL)
+voussoir_module(voussoir_fields fields voussoir_bestfit CGAL::CGAL)
 voussoir_module(voussoir_remeshing remeshing voussoir_fields CGAL::CGAL)
 voussoir_module(voussoir_blocks blocks voussoir_fields voussoir_remeshing)
 voussoir_module(voussoir_stability stability voussoir_blocks voussoir::clp voussoir::bullet)

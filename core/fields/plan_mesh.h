@@ -18,7 +18,7 @@ struct PlanTriangleMesh {
 // What a constraint chain stands for (Panozzo Sec. 4.1 heuristics).
 enum class ConstraintKind {
   OpenEdge,       // unsupported boundary: forces flow along it (hard direction constraint)
-  SupportedEdge,  // supported boundary: removed from the form diagram (Panozzo Sec. 3)
+  SupportedEdge,  // supported boundary (or supported curve inside, boundary = false): removed from the form diagram (Panozzo Sec. 3)
   Feature,        // sharp feature of the target: a chain of edges must cover it
 };
 
@@ -28,6 +28,7 @@ struct ConstraintChain {
   std::vector<int> vertices;
   ConstraintKind kind = ConstraintKind::OpenEdge;
   bool closed = false;  // the last vertex joins the first
+  bool boundary = true;  // a stretch of the domain's boundary (false: a curve inside the domain)
 };
 
 }  // namespace voussoir

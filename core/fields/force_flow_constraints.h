@@ -1,0 +1,86 @@
+#pragma once
+// Panozzo et al. 2013 Sec. 4.1 heuristics turned into directional
+// constraints of the cross field (Panozzo Sec. 4.2, the list after Eq. 10):
+//   1. open edges: every triangle with an open boundary edge is hard-
+//      constrained to the direction of that edge;
+//   2. anticlastic parts (K < 0): soft constraint along the minimal curvature
+//      direction (core/fields/curvature_directions.h), weight omega;
+//   3. sharp features: the triangles along a feature chain are hard-
+//      constrained to the feature's direction. Feature chains are the given
+//      ones (ConstraintKind::Feature) and, with all heuristics, the edges of
+//      M whose dihedral angle on the target lifted onto M exceeds 10 degrees.
+// A triangle with two hard directions keeps their N-RoSy mean when they agree
+// up to a multiple of 2 pi / N; a corner triangle with two open edges that do
+// not agree is left free (the field has a singularity at such a corner); any
+// other disagreement (two features crossing at a non-right angle, a feature
+// meeting an open edge obliquely) is an InputError naming the triangle.
+
+#include <string>
+#include <vector>
+
+#include "core/bestfit/height_target.h"
+#include "core/fields/curvature_directions.h"
+#include "core/fields/mesh_edges.h"
+#include "core/fields/nrosy_field.h"
+#include "core/fields/plan_mesh.h"
+
+namespace voussoir {
+
+enum class FieldHeuristics {
+  None,       // no constraint: Panozzo Fig. 6 left
+  OpenEdges,  // heuristic 1 only: Fig. 6 middle
+  All,        // heuristics 1-3: Fig. 6 right
+};
+
+// "none", "open-edges" or "all"; anything else is an InputError naming
+// `element` of `source`.
+FieldHeuristics parse_field_heuristics(const std::string& text, const std::string& source,
+                                       const std::string& element = "heuristics");
+const char* to_string(FieldHeuristics heuristics);
+
+struct ForceFlowOptions {
+  FieldHeuristics heuristics = FieldHeuristics::All;
+  int symmetry = 4;                     // N of the field the constraints are for
+  double omega = 0.05;                  // soft weight of anticlastic triangles (Panozzo Sec. 4.2)
+  double feature_angle_degrees = 10;    // dihedral angle above which an edge of M is a sharp feature
+  bool detect_features = true;          // with All: look for features on the lifted target
+  // Two hard directions in one triangle agree when they differ by a multiple
+  // of 2 pi / N up to this.
+  double agreement_degrees = 5;
+  // Triangles are anticlastic when K < -anticlastic_tolerance * (largest |k|)^2,
+  // so round-off on flat or cylindrical parts is not taken for K < 0.
+  double anticlastic_tolerance = 1e-6;
+  CurvatureOptions curvature;
+  std::string source = "field constraints";  // named in InputErrors
+};
+
+struct ForceFlowConstraints {
+  FieldConstraints constraints;
+  std::vector<ConstraintChain> detected_features;  // chains found by the dihedral angle
+  CurvatureDirections curvature;                   // filled with All
+  int open_edge_triangles = 0;  // hard from heuristic 1
+  int feature_triangles = 0;    // hard from heuristic 3
+  int anticlastic_triangles = 0;  // soft from heuristic 2
+  int corners_left_free = 0;    // triangles with two disagreeing open edges
+  double seconds = 0;
+};
+
+// Inputs:
+//   mesh    M (#V by 2, #T by 3 CCW)
+//   edges   mesh_edges(M)
+//   chains  M's constraint chains (core/fields/plan_mesh_of_domain.h): open
+//           edges and features are used, supported edges ignored
+//   target  H(x, y), for curvatures and feature detection (All only)
+// Output: hard and soft constraints for solve_nrosy_field, with counts.
+// Throws InputError (naming the triangle and its position) for hard
+// constraints that contradict each other.
+ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                            const std::vector<ConstraintChain>& chains, const HeightTarget& target,
+                                            const ForceFlowOptions& options = {});
+
+// Edges of M whose dihedral angle, with M's vertices lifted to (x, y, H(x, y)),
+// exceeds angle_degrees, joined into chains (kind Feature, boundary false).
+std::vector<ConstraintChain> sharp_feature_chains(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                                  const HeightTarget& target, double angle_degrees);
+
+}  // namespace voussoir

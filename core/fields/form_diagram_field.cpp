@@ -1,0 +1,68 @@
+#include "core/fields/form_diagram_field.h"
+
+#include <chrono>
+
+namespace voussoir {
+
+FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const HeightTarget& target,
+                                            const PlanMeshConstraints& constraints,
+                                            const FormDiagramFieldOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FormDiagramField result;
+  PlanMeshResult meshed = plan_mesh_of_domain(domain, constraints, options.mesh);
+  result.mesh = std::move(meshed.mesh);
+  result.chains = std::move(meshed.chains);
+  result.boundary_loops = std::move(meshed.boundary_loops);
+  result.supported = std::move(meshed.supported);
+  const auto meshed_at = std::chrono::steady_clock::now();
+  result.edges = mesh_edges(result.mesh.triangles, result.mesh.vertices.rows());
+
+  ForceFlowOptions heuristics = options.heuristics;
+  heuristics.symmetry = options.field.symmetry;
+  if (heuristics.source == ForceFlowOptions().source) heuristics.source = constraints.source;
+  ForceFlowConstraints flow = force_flow_constraints(result.mesh, result.edges, result.chains, target, heuristics);
+  result.constraints = std::move(flow.constraints);
+  result.detected_features = std::move(flow.detected_features);
+  const auto constrained_at = std::chrono::steady_clock::now();
+
+  result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field);
+  const auto end = std::chrono::steady_clock::now();
+
+  FormDiagramField::Report& r = result.report;
+  r.vertices = static_cast<int>(result.mesh.vertices.rows());
+  r.triangles = static_cast<int>(result.mesh.triangles.rows());
+  r.chains = static_cast<int>(result.chains.size());
+  r.hard = result.field.hard;
+  r.soft = result.field.soft;
+  r.open_edge_triangles = flow.open_edge_triangles;
+  r.feature_triangles = flow.feature_triangles;
+  r.corners_left_free = flow.corners_left_free;
+  r.singularities = static_cast<int>(result.field.singularities.size());
+  for (const auto& s : result.field.singularities) r.index_sum_numerator += s.index_numerator;
+  r.energy = result.field.energy;
+  r.mesh_seconds = std::chrono::duration<double>(meshed_at - start).count();
+  r.constraint_seconds = std::chrono::duration<double>(constrained_at - meshed_at).count();
+  r.field_seconds = std::chrono::duration<double>(end - constrained_at).count();
+  r.seconds = std::chrono::duration<double>(end - start).count();
+  return result;
+}
+
+DirectionFieldSamples direction_field_samples(const PlanTriangleMesh& mesh, const DirectionField& field) {
+  DirectionFieldSamples samples;
+  samples.symmetry = field.symmetry;
+  const Eigen::Index T = mesh.triangles.rows();
+  samples.points.resize(T, 2);
+  for (Eigen::Index t = 0; t < T; ++t)
+    samples.points.row(t) = (mesh.vertices.row(mesh.triangles(t, 0)) + mesh.vertices.row(mesh.triangles(t, 1)) +
+                             mesh.vertices.row(mesh.triangles(t, 2))) / 3;
+  samples.angles = field.angles;
+  for (const auto& s : field.singularities) {
+    DirectionFieldSamples::Singularity singularity;
+    singularity.point = s.position;
+    singularity.index_numerator = s.index_numerator;
+    samples.singularities.push_back(singularity);
+  }
+  return samples;
+}
+
+}  // namespace voussoir

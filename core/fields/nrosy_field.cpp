@@ -1,0 +1,252 @@
+#include "core/fields/nrosy_field.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "core/input_error.h"
+
+namespace voussoir {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+double wrap(double angle, double period) {
+  double r = std::fmod(angle, period);
+  if (r < 0) r += period;
+  if (r >= period) r -= period;
+  return r;
+}
+
+// The integer p for which from + p period is nearest to `to`.
+int matching_jump(double from, double to, double period) { return static_cast<int>(std::lround((to - from) / period)); }
+
+void validate(const PlanTriangleMesh& mesh, const FieldConstraints& c, const NRosyOptions& options) {
+  const std::string source = "field constraints";
+  if (options.symmetry < 1)
+    throw InputError("field options", "symmetry", "is " + std::to_string(options.symmetry), "use N = 4 (cross) or 2 (line)");
+  if (!(options.alpha >= 0 && options.alpha < 1))
+    throw InputError("field options", "alpha", "is " + std::to_string(options.alpha), "use 0 <= alpha < 1 (Panozzo: 0.5)");
+  if (c.hard_angles.size() != c.hard_triangles.size())
+    throw InputError(source, "hard_angles", "has a different length than hard_triangles", "give one angle per triangle");
+  if (c.soft_angles.size() != c.soft_triangles.size() || c.soft_weights.size() != c.soft_triangles.size())
+    throw InputError(source, "soft_angles/soft_weights", "differ in length from soft_triangles",
+                     "give one angle and one weight per triangle");
+  const Eigen::Index T = mesh.triangles.rows();
+  std::vector<char> hard(T, 0);
+  for (size_t k = 0; k < c.hard_triangles.size(); ++k) {
+    const int t = c.hard_triangles[k];
+    const std::string element = "hard_triangles[" + std::to_string(k) + "]";
+    if (t < 0 || t >= T) throw InputError(source, element, "is triangle " + std::to_string(t) + ", out of range", "use 0 <= t < #T");
+    if (hard[t]++) throw InputError(source, element, "constrains triangle " + std::to_string(t) + " a second time", "constrain each triangle once");
+    if (!std::isfinite(c.hard_angles[k])) throw InputError(source, "hard_angles[" + std::to_string(k) + "]", "is not finite", "give an angle in radians");
+  }
+  for (size_t k = 0; k < c.soft_triangles.size(); ++k) {
+    const int t = c.soft_triangles[k];
+    if (t < 0 || t >= T)
+      throw InputError(source, "soft_triangles[" + std::to_string(k) + "]", "is triangle " + std::to_string(t) + ", out of range", "use 0 <= t < #T");
+    if (!std::isfinite(c.soft_angles[k])) throw InputError(source, "soft_angles[" + std::to_string(k) + "]", "is not finite", "give an angle in radians");
+    if (!(c.soft_weights[k] >= 0) || !std::isfinite(c.soft_weights[k]))
+      throw InputError(source, "soft_weights[" + std::to_string(k) + "]", "is " + std::to_string(c.soft_weights[k]), "give a weight >= 0");
+  }
+}
+
+// The Eq. 8-9 system on the free triangles, factorised once.
+struct FreeSystem {
+  std::vector<int> index;  // #T: row of a free triangle, -1 for a hard one
+  int size = 0;
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factor;
+};
+
+void build_system(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const std::vector<char>& known,
+                  double alpha, FreeSystem& system) {
+  system.index.assign(known.size(), -1);
+  for (size_t t = 0; t < known.size(); ++t)
+    if (!known[t]) system.index[t] = system.size++;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(3 * dual.rows() + c.soft_triangles.size());
+  const double w = 1 - alpha;
+  for (Eigen::Index e = 0; e < dual.rows(); ++e) {
+    const int f = system.index[dual(e, 0)], g = system.index[dual(e, 1)];
+    if (f >= 0) entries.emplace_back(f, f, w);
+    if (g >= 0) entries.emplace_back(g, g, w);
+    if (f >= 0 && g >= 0) entries.emplace_back(std::max(f, g), std::min(f, g), -w);
+  }
+  for (size_t k = 0; k < c.soft_triangles.size(); ++k) {
+    const int f = system.index[c.soft_triangles[k]];
+    if (f >= 0) entries.emplace_back(f, f, alpha * c.soft_weights[k]);
+  }
+  SparseMatrix matrix(system.size, system.size);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  system.factor.compute(matrix);
+  if (system.factor.info() != Eigen::Success)
+    throw NumericalFailure("solve_nrosy_field: the Cholesky factorisation of the " + std::to_string(system.size) +
+                           " free triangles failed (a part of M with no constrained triangle?)");
+}
+
+// Knoppel et al. 2013: u = exp(i N theta), the hard faces known.
+void solve_relaxation(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const std::vector<char>& known,
+                      double alpha, int N, const FreeSystem& system, Eigen::VectorXd& theta) {
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(system.size, 2);
+  const double w = 1 - alpha;
+  auto unit = [N](double angle) { return Eigen::RowVector2d(std::cos(N * angle), std::sin(N * angle)); };
+  for (Eigen::Index e = 0; e < dual.rows(); ++e) {
+    const int a = dual(e, 0), b = dual(e, 1);
+    if (known[a] && !known[b]) rhs.row(system.index[b]) += w * unit(theta[a]);
+    if (known[b] && !known[a]) rhs.row(system.index[a]) += w * unit(theta[b]);
+  }
+  for (size_t k = 0; k < c.soft_triangles.size(); ++k) {
+    const int f = system.index[c.soft_triangles[k]];
+    if (f >= 0) rhs.row(f) += alpha * c.soft_weights[k] * unit(c.soft_angles[k]);
+  }
+  const Eigen::MatrixX2d u = system.factor.solve(rhs);
+  for (size_t t = 0; t < known.size(); ++t)
+    if (!known[t]) theta[t] = std::atan2(u(system.index[t], 1), u(system.index[t], 0)) / N;
+}
+
+// Panozzo Eq. 8-9 with the jumps p (dual edges) and q (soft constraints) fixed: a quadratic in theta.
+void solve_fixed_jumps(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const std::vector<char>& known,
+                       double alpha, double period, const Eigen::VectorXi& p, const Eigen::VectorXi& q,
+                       const FreeSystem& system, Eigen::VectorXd& theta) {
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(system.size);
+  const double w = 1 - alpha;
+  for (Eigen::Index e = 0; e < dual.rows(); ++e) {
+    const int a = dual(e, 0), b = dual(e, 1);
+    const double jump = p[e] * period;  // term w (theta_a + jump - theta_b)^2
+    if (!known[a]) rhs[system.index[a]] += w * ((known[b] ? theta[b] : 0) - jump);
+    if (!known[b]) rhs[system.index[b]] += w * ((known[a] ? theta[a] : 0) + jump);
+  }
+  for (size_t k = 0; k < c.soft_triangles.size(); ++k) {
+    const int f = system.index[c.soft_triangles[k]];
+    if (f >= 0) rhs[f] += alpha * c.soft_weights[k] * (c.soft_angles[k] + q[k] * period);
+  }
+  const Eigen::VectorXd solved = system.factor.solve(rhs);
+  for (size_t t = 0; t < known.size(); ++t)
+    if (!known[t]) theta[t] = solved[system.index[t]];
+}
+
+void matching_jumps(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const Eigen::VectorXd& theta,
+                    double period, Eigen::VectorXi& p, Eigen::VectorXi& q) {
+  p.resize(dual.rows());
+  for (Eigen::Index e = 0; e < dual.rows(); ++e) p[e] = matching_jump(theta[dual(e, 0)], theta[dual(e, 1)], period);
+  q.resize(static_cast<Eigen::Index>(c.soft_triangles.size()));
+  for (size_t k = 0; k < c.soft_triangles.size(); ++k)
+    q[k] = matching_jump(c.soft_angles[k], theta[c.soft_triangles[k]], period);
+}
+
+Eigen::MatrixX2i dual_edges_of(const MeshEdges& edges) {
+  Eigen::Index count = 0;
+  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e) count += edges.faces(e, 0) >= 0 && edges.faces(e, 1) >= 0;
+  Eigen::MatrixX2i dual(count, 2);
+  count = 0;
+  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e)
+    if (edges.faces(e, 0) >= 0 && edges.faces(e, 1) >= 0) dual.row(count++) = edges.faces.row(e);
+  return dual;
+}
+
+}  // namespace
+
+void evaluate_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& edges, const FieldConstraints& constraints,
+                          double alpha, DirectionField& field) {
+  const int N = field.symmetry;
+  const double period = 2 * M_PI / N;
+  const Eigen::VectorXd& theta = field.angles;
+  field.dual_edges.resize(0, 2);
+  std::vector<Eigen::Index> edge_of_dual;
+  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e)
+    if (edges.faces(e, 0) >= 0 && edges.faces(e, 1) >= 0) edge_of_dual.push_back(e);
+  field.dual_edges.resize(static_cast<Eigen::Index>(edge_of_dual.size()), 2);
+  field.period_jumps.resize(static_cast<Eigen::Index>(edge_of_dual.size()));
+  Eigen::VectorXi numerator = Eigen::VectorXi::Zero(mesh.vertices.rows());
+  double smooth = 0;
+  for (size_t d = 0; d < edge_of_dual.size(); ++d) {
+    const Eigen::Index e = edge_of_dual[d];
+    const int left = edges.faces(e, 0), right = edges.faces(e, 1);
+    const int p = matching_jump(theta[left], theta[right], period);
+    const double difference = theta[left] + p * period - theta[right];
+    smooth += difference * difference;
+    field.dual_edges.row(static_cast<Eigen::Index>(d)) << left, right;
+    field.period_jumps[static_cast<Eigen::Index>(d)] = p;
+    // Counter-clockwise around vertex a the edge is crossed from right to
+    // left: matched difference theta_left - theta_right - p period (sum of
+    // the theta differences around a closed ring is 0, the jumps remain).
+    numerator[edges.vertices(e, 0)] += p;
+    numerator[edges.vertices(e, 1)] -= p;
+  }
+  double soft = 0;
+  for (size_t k = 0; k < constraints.soft_triangles.size(); ++k) {
+    const double angle = theta[constraints.soft_triangles[k]];
+    const int q = matching_jump(constraints.soft_angles[k], angle, period);
+    const double difference = angle - constraints.soft_angles[k] - q * period;
+    soft += constraints.soft_weights[k] * difference * difference;
+  }
+  field.smoothness_energy = (1 - alpha) * smooth;
+  field.soft_energy = alpha * soft;
+  field.energy = field.smoothness_energy + field.soft_energy;
+  field.singularities.clear();
+  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
+    if (!edges.boundary_vertex[v] && numerator[v] != 0) {
+      DirectionField::Singularity s;
+      s.vertex = static_cast<int>(v);
+      s.position = mesh.vertices.row(v).transpose();
+      s.index_numerator = numerator[v];
+      field.singularities.push_back(s);
+    }
+}
+
+DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const FieldConstraints& constraints,
+                                 const NRosyOptions& options) {
+  return solve_nrosy_field(mesh, mesh_edges(mesh.triangles, mesh.vertices.rows()), constraints, options);
+}
+
+DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                 const FieldConstraints& constraints, const NRosyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  validate(mesh, constraints, options);
+  const int N = options.symmetry;
+  const double period = 2 * M_PI / N, alpha = options.alpha;
+  const Eigen::Index T = mesh.triangles.rows();
+  DirectionField field;
+  field.symmetry = N;
+  field.angles = Eigen::VectorXd::Zero(T);
+  std::vector<char> known(T, 0);
+  for (size_t k = 0; k < constraints.hard_triangles.size(); ++k) {
+    known[constraints.hard_triangles[k]] = 1;
+    field.angles[constraints.hard_triangles[k]] = wrap(constraints.hard_angles[k], period);
+  }
+  double soft_weight = 0;
+  for (size_t k = 0; k < constraints.soft_triangles.size(); ++k)
+    if (!known[constraints.soft_triangles[k]]) soft_weight += constraints.soft_weights[k];
+  field.hard = static_cast<int>(constraints.hard_triangles.size());
+  field.soft = static_cast<int>(constraints.soft_triangles.size());
+  field.free = static_cast<int>(T) - field.hard;
+
+  const Eigen::MatrixX2i dual = dual_edges_of(edges);
+  if (field.hard == 0 && (soft_weight == 0 || alpha == 0)) {
+    // Nothing to align with: every constant field has zero energy (kappa = 0 in plan).
+    field.relaxation_only = true;
+  } else if (field.free > 0) {
+    FreeSystem system;
+    build_system(dual, constraints, known, alpha, system);
+    solve_relaxation(dual, constraints, known, alpha, N, system, field.angles);
+    Eigen::VectorXi p, q, next_p, next_q;
+    matching_jumps(dual, constraints, field.angles, period, p, q);
+    while (field.rounding_passes < options.max_rounding_passes) {
+      solve_fixed_jumps(dual, constraints, known, alpha, period, p, q, system, field.angles);
+      ++field.rounding_passes;
+      matching_jumps(dual, constraints, field.angles, period, next_p, next_q);
+      if (next_p == p && next_q == q) break;
+      std::swap(p, next_p);
+      std::swap(q, next_q);
+    }
+  }
+  for (Eigen::Index t = 0; t < T; ++t) field.angles[t] = wrap(field.angles[t], period);
+  evaluate_nrosy_field(mesh, edges, constraints, alpha, field);
+  field.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return field;
+}
+
+}  // namespace voussoir

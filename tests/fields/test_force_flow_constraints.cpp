@@ -1,0 +1,143 @@
+#include "core/fields/force_flow_constraints.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/fields/plan_mesh_of_domain.h"
+#include "core/input_error.h"
+#include "tests/fields/field_test_support.h"
+
+namespace voussoir {
+namespace {
+
+using testing::angle_difference;
+using testing::FunctionTarget;
+
+PlanDomain square(double half = 1) {
+  PlanDomain d;
+  d.outer = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  return d;
+}
+
+struct Meshed {
+  PlanMeshResult r;
+  MeshEdges edges;
+};
+
+Meshed mesh(const PlanDomain& domain, const PlanMeshConstraints& pc, int samples = 1500) {
+  Meshed m;
+  PlanMeshOptions options;
+  options.min_samples = samples;
+  m.r = plan_mesh_of_domain(domain, pc, options);
+  m.edges = mesh_edges(m.r.mesh.triangles, m.r.mesh.vertices.rows());
+  return m;
+}
+
+const FunctionTarget flat([](double, double) { return 0.0; });
+
+TEST(ForceFlowConstraints, OpenEdgesHardConstrainTheirTrianglesAlongTheEdge) {
+  PlanMeshConstraints pc;
+  pc.supports.boundary_polylines = {{{-1, -1}, {-1, 1}}, {{1, -1}, {1, 1}}};  // x = +-1 supported
+  const Meshed m = mesh(square(), pc);
+  ForceFlowOptions options;
+  options.heuristics = FieldHeuristics::OpenEdges;
+  const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options);
+  // Exactly the triangles with an edge on y = +-1.
+  std::set<int> expected;
+  for (Eigen::Index e = 0; e < m.edges.vertices.rows(); ++e) {
+    const int f = m.edges.faces(e, 0) >= 0 ? m.edges.faces(e, 0) : m.edges.faces(e, 1);
+    if (m.edges.faces(e, 0) >= 0 && m.edges.faces(e, 1) >= 0) continue;
+    const double y0 = m.r.mesh.vertices(m.edges.vertices(e, 0), 1), y1 = m.r.mesh.vertices(m.edges.vertices(e, 1), 1);
+    if (std::abs(std::abs(y0) - 1) < 1e-12 && std::abs(std::abs(y1) - 1) < 1e-12) expected.insert(f);
+  }
+  const std::set<int> hard(c.constraints.hard_triangles.begin(), c.constraints.hard_triangles.end());
+  EXPECT_EQ(hard, expected);
+  EXPECT_EQ(c.open_edge_triangles, static_cast<int>(expected.size()));
+  for (double angle : c.constraints.hard_angles) EXPECT_NEAR(angle_difference(0, angle, M_PI / 2), 0, 1e-12);
+  EXPECT_TRUE(c.constraints.soft_triangles.empty());
+
+  options.heuristics = FieldHeuristics::None;
+  const ForceFlowConstraints none = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options);
+  EXPECT_TRUE(none.constraints.hard_triangles.empty());
+  EXPECT_TRUE(none.constraints.soft_triangles.empty());
+}
+
+TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
+  PlanMeshConstraints pc;
+  pc.supports.whole_boundary = true;
+  const Meshed m = mesh(square(0.5), pc);
+  const FunctionTarget saddle([](double x, double y) { return 0.2 * (x * x - y * y); });
+  const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, saddle);
+  EXPECT_TRUE(c.constraints.hard_triangles.empty());  // no open edge, no feature
+  EXPECT_EQ(c.anticlastic_triangles, m.r.mesh.triangles.rows());
+  for (size_t k = 0; k < c.constraints.soft_triangles.size(); ++k) {
+    EXPECT_DOUBLE_EQ(c.constraints.soft_weights[k], 0.05);
+    EXPECT_DOUBLE_EQ(c.constraints.soft_angles[k], c.curvature.min_direction[c.constraints.soft_triangles[k]]);
+  }
+  // A dome has none.
+  const FunctionTarget dome([](double x, double y) { return 1 - x * x - y * y; });
+  EXPECT_EQ(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, dome).anticlastic_triangles, 0);
+}
+
+TEST(ForceFlowConstraints, RidgeIsDetectedAsAFeatureAndConstrainsAlongIt) {
+  PlanMeshConstraints pc;
+  pc.supports.whole_boundary = true;
+  pc.features = {{{0, -1}, {0, 1}}};  // M has edges on the ridge
+  Meshed m = mesh(square(), pc);
+  const FunctionTarget ridge([](double x, double) { return 1 - 0.5 * std::abs(x); });  // 53 degree crease
+  const std::vector<ConstraintChain> found = sharp_feature_chains(m.r.mesh, m.edges, ridge, 10);
+  ASSERT_EQ(found.size(), 1u);
+  for (int v : found[0].vertices) EXPECT_NEAR(m.r.mesh.vertices(v, 0), 0, 1e-12);
+  EXPECT_EQ(found[0].vertices.size(), m.r.chains.back().vertices.size());
+  // Without the given chain, detection alone constrains both sides of the ridge to +y.
+  std::vector<ConstraintChain> boundary_only(m.r.chains.begin(), m.r.chains.end() - 1);
+  const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, boundary_only, ridge);
+  EXPECT_EQ(c.detected_features.size(), 1u);
+  EXPECT_EQ(c.feature_triangles, 2 * (static_cast<int>(found[0].vertices.size()) - 1));
+  for (double angle : c.constraints.hard_angles) EXPECT_NEAR(angle_difference(M_PI / 2, angle, M_PI / 2), 0, 1e-12);
+  // A gentler crease (5 degrees) stays below the 10 degree threshold.
+  const FunctionTarget gentle([](double x, double) { return 1 - 0.04 * std::abs(x); });
+  EXPECT_TRUE(sharp_feature_chains(m.r.mesh, m.edges, gentle, 10).empty());
+}
+
+TEST(ForceFlowConstraints, FeaturesCrossingAtRightAnglesAgreeObliqueOnesAreAnInputError) {
+  PlanMeshConstraints pc;
+  pc.supports.whole_boundary = true;
+  pc.features = {{{-0.8, 0}, {0.8, 0}}, {{0, -0.8}, {0, 0.8}}};
+  const Meshed right = mesh(square(), pc);
+  const ForceFlowConstraints c = force_flow_constraints(right.r.mesh, right.edges, right.r.chains, flat);
+  EXPECT_GT(c.feature_triangles, 0);
+  for (double angle : c.constraints.hard_angles) EXPECT_NEAR(angle_difference(0, angle, M_PI / 2), 0, 1e-9);
+
+  pc.features = {{{-0.8, 0}, {0.8, 0}}, {{-0.4, -0.7}, {0.4, 0.7}}};  // 60 degrees
+  const Meshed oblique = mesh(square(), pc);
+  try {
+    force_flow_constraints(oblique.r.mesh, oblique.edges, oblique.r.chains, flat);
+    FAIL() << "features crossing at 60 degrees were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.element().find("triangle"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cross"), std::string::npos);
+  }
+}
+
+TEST(ForceFlowConstraints, FeatureMeetingAnOpenEdgeObliquelyIsAnInputError) {
+  PlanMeshConstraints pc;  // whole boundary open
+  pc.features = {{{-0.5, -1}, {0.5, 0}}};  // meets y = -1 at 45 degrees
+  const Meshed m = mesh(square(), pc);
+  EXPECT_THROW(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat), InputError);
+  pc.features = {{{0, -1}, {0, 0}}};  // at right angles: fine
+  const Meshed ok = mesh(square(), pc);
+  EXPECT_NO_THROW(force_flow_constraints(ok.r.mesh, ok.edges, ok.r.chains, flat));
+}
+
+TEST(ForceFlowConstraints, HeuristicsParse) {
+  EXPECT_EQ(parse_field_heuristics("none", "s"), FieldHeuristics::None);
+  EXPECT_EQ(parse_field_heuristics("open-edges", "s"), FieldHeuristics::OpenEdges);
+  EXPECT_EQ(parse_field_heuristics("all", "s"), FieldHeuristics::All);
+  EXPECT_STREQ(to_string(FieldHeuristics::OpenEdges), "open-edges");
+  EXPECT_THROW(parse_field_heuristics("some", "s"), InputError);
+}
+
+}  // namespace
+}  // namespace voussoir

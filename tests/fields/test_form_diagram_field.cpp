@@ -1,0 +1,62 @@
+#include "core/fields/form_diagram_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tests/fields/field_test_support.h"
+
+namespace voussoir {
+namespace {
+
+TEST(FormDiagramField, BarrelVaultWithOpenSidesFollowsThem) {
+  PlanDomain domain;
+  domain.outer = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  PlanMeshConstraints constraints;
+  constraints.supports.boundary_polylines = {{{-1, -1}, {-1, 1}}, {{1, -1}, {1, 1}}};
+  const auto target = make_formula_target("0.5*(1 - x^2)", "test");
+  const FormDiagramField r = compute_form_diagram_field(domain, *target, constraints);
+  std::printf("10k samples: %d vertices, %d triangles, mesh %.3f s, constraints %.3f s, field %.3f s\n",
+              r.report.vertices, r.report.triangles, r.report.mesh_seconds, r.report.constraint_seconds,
+              r.report.field_seconds);
+  EXPECT_GE(r.report.vertices, 10000);
+  EXPECT_EQ(r.report.triangles, r.field.angles.size());
+  EXPECT_GT(r.report.open_edge_triangles, 0);
+  EXPECT_EQ(r.report.soft, 0);  // K = 0 on a cylinder
+  EXPECT_EQ(r.report.singularities, 0);
+  EXPECT_LT(r.report.energy, 1e-12);
+  for (Eigen::Index t = 0; t < r.field.angles.size(); ++t)
+    ASSERT_NEAR(testing::angle_difference(0, r.field.angles[t], M_PI / 2), 0, 1e-6);
+
+  const DirectionFieldSamples samples = direction_field_samples(r.mesh, r.field);
+  EXPECT_EQ(samples.symmetry, 4);
+  ASSERT_EQ(samples.points.rows(), r.mesh.triangles.rows());
+  for (Eigen::Index t = 0; t < samples.points.rows(); t += 97) {
+    EXPECT_NEAR((samples.points.row(t).transpose() - testing::barycentre(r.mesh, t)).norm(), 0, 1e-15);
+    EXPECT_EQ(samples.angles[t], r.field.angles[t]);
+  }
+}
+
+TEST(FormDiagramField, SaddleOnAnOpenDiskHasSoftConstraintsAndIndexOne) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 96);
+  const auto target = make_formula_target("0.3*(x^2 - y^2) + 1", "test");
+  FormDiagramFieldOptions options;
+  options.mesh.min_samples = 3000;
+  const FormDiagramField r = compute_form_diagram_field(domain, *target, {}, options);
+  EXPECT_GT(r.report.soft, 0);
+  EXPECT_EQ(r.report.soft + r.report.hard, r.report.triangles);  // every free triangle is anticlastic
+  EXPECT_EQ(r.report.index_sum_numerator, 4);
+  const DirectionFieldSamples samples = direction_field_samples(r.mesh, r.field);
+  int total = 0;
+  for (const auto& s : samples.singularities) total += s.index_numerator;
+  EXPECT_EQ(total, 4);
+  // The line field of the same (blocks' pattern orientation).
+  options.field.symmetry = 2;
+  const FormDiagramField line = compute_form_diagram_field(domain, *target, {}, options);
+  EXPECT_EQ(line.report.index_sum_numerator, 2);
+  for (Eigen::Index t = 0; t < line.field.angles.size(); ++t) EXPECT_LT(line.field.angles[t], M_PI);
+}
+
+}  // namespace
+}  // namespace voussoir
