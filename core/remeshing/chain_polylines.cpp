@@ -1,0 +1,133 @@
+#include "core/remeshing/chain_polylines.h"
+
+#include "core/input_error.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+namespace voussoir {
+
+namespace {
+
+using DirectedEdge = std::pair<int, int>;
+
+struct MeshEdges {
+  std::set<DirectedEdge> boundary;  // directed with the domain on the left
+  std::set<DirectedEdge> interior;  // both directions
+};
+
+MeshEdges mesh_edges(const PlanTriangleMesh& mesh) {
+  std::map<DirectedEdge, int> count;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) ++count[{mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3)}];
+  MeshEdges out;
+  for (const auto& [e, n] : count) {
+    if (count.count({e.second, e.first})) out.interior.insert(e);
+    else out.boundary.insert(e);
+  }
+  return out;
+}
+
+int count_boundary_loops(const std::set<DirectedEdge>& boundary) {
+  std::map<int, int> next;
+  for (const auto& e : boundary) next[e.first] = e.second;
+  std::set<int> seen;
+  int loops = 0;
+  for (const auto& [start, unused] : next) {
+    if (seen.count(start)) continue;
+    ++loops;
+    for (int v = start; !seen.count(v) && next.count(v); v = next[v]) seen.insert(v);
+  }
+  return loops;
+}
+
+std::string chain_name(size_t c) { return "chains[" + std::to_string(c) + "]"; }
+
+// Side of the domain along chain c (+1 left, -1 right, 0 for features).
+int chain_side(const ConstraintChain& chain, size_t c, const MeshEdges& edges, std::set<DirectedEdge>& covered) {
+  const size_t n = chain.vertices.size(), segments = chain.closed ? n : n - 1;
+  int side = 0;
+  for (size_t k = 0; k < segments; ++k) {
+    const int a = chain.vertices[k], b = chain.vertices[(k + 1) % n];
+    const int here = edges.boundary.count({a, b}) ? 1 : edges.boundary.count({b, a}) ? -1 : 0;
+    const std::string where = chain_name(c) + ".vertices[" + std::to_string(k) + "]";
+    if (here == 0 && !edges.interior.count({a, b}))
+      throw InputError("constraint chains", where, "vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                       " are not joined by a mesh edge", "list chain vertices along mesh edges");
+    if (chain.kind == ConstraintKind::Feature) {
+      if (here != 0)
+        throw InputError("constraint chains", where, "a feature chain runs along the boundary",
+                         "mark boundary stretches as open or supported edges");
+      continue;
+    }
+    if (here == 0 || (side != 0 && here != side))
+      throw InputError("constraint chains", where, "an open or supported chain leaves the boundary",
+                       "split boundary loops into chains of consecutive boundary edges");
+    side = here;
+    covered.insert(here > 0 ? DirectedEdge{a, b} : DirectedEdge{b, a});
+  }
+  return side;
+}
+
+void add_corners(const ConstraintChain& chain, const std::vector<Eigen::Vector2d>& points,
+                 std::vector<Eigen::Vector2d>& corners) {
+  if (!chain.closed) {
+    corners.push_back(points.front());
+    corners.push_back(points.back());
+  }
+  const size_t n = chain.vertices.size();
+  for (size_t k = 0; k < n; ++k) {
+    if (!chain.closed && (k == 0 || k + 1 == n)) continue;
+    const Eigen::Vector2d a = points[(k + n - 1) % n], b = points[k], c = points[(k + 1) % n];
+    const Eigen::Vector2d u = (b - a).normalized(), v = (c - b).normalized();
+    if (u.dot(v) < std::cos(M_PI / 6)) corners.push_back(b);
+  }
+}
+
+}  // namespace
+
+ChainPolylines chain_polylines(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains) {
+  const MeshEdges edges = mesh_edges(mesh);
+  ChainPolylines out;
+  out.boundary_loops = count_boundary_loops(edges.boundary);
+  std::set<DirectedEdge> covered;
+  for (size_t c = 0; c < chains.size(); ++c) {
+    const ConstraintChain& chain = chains[c];
+    if (chain.vertices.size() < 2 || (chain.closed && chain.vertices.size() < 3))
+      throw InputError("constraint chains", chain_name(c), "has too few vertices",
+                       "give at least two vertices (three for a closed chain)");
+    for (int v : chain.vertices)
+      if (v < 0 || v >= mesh.vertices.rows())
+        throw InputError("constraint chains", chain_name(c), "refers to vertex " + std::to_string(v) +
+                         " out of range", "use vertex indices of the plan mesh");
+    ArrangedPolyline line;
+    line.chain = static_cast<int>(c);
+    line.side = chain_side(chain, c, edges, covered);
+    for (int v : chain.vertices) line.points.push_back(mesh.vertices.row(v).transpose());
+    add_corners(chain, line.points, out.corners);
+    if (chain.closed) line.points.push_back(line.points.front());
+    out.polylines.push_back(std::move(line));
+  }
+  for (const auto& e : edges.boundary) {
+    out.perimeter += (mesh.vertices.row(e.first) - mesh.vertices.row(e.second)).norm();
+    if (!covered.count(e))
+      throw InputError("constraint chains", "boundary edge (" + std::to_string(e.first) + ", " +
+                       std::to_string(e.second) + ")", "is on no open or supported chain",
+                       "split every boundary loop into open-edge and supported chains that cover it");
+  }
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector2d a = mesh.vertices.row(mesh.triangles(t, 0));
+    const Eigen::Vector2d b = mesh.vertices.row(mesh.triangles(t, 1));
+    const Eigen::Vector2d c = mesh.vertices.row(mesh.triangles(t, 2));
+    const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    if (!(area > 0))
+      throw InputError("plan mesh", "triangles[" + std::to_string(t) + "]", "is not counter-clockwise with positive area",
+                       "orient every triangle counter-clockwise and drop degenerate ones");
+    out.area += area;
+  }
+  return out;
+}
+
+}  // namespace voussoir

@@ -1,0 +1,148 @@
+#include "core/remeshing/field_aligned_quads.h"
+
+#include "core/input_error.h"
+#include "core/remeshing/chain_polylines.h"
+#include "core/remeshing/cross_field_sampler.h"
+#include "core/remeshing/evenly_spaced_streamlines.h"
+#include "core/remeshing/path_straightening.h"
+#include "core/remeshing/plan_graph_cleanup.h"
+#include "core/remeshing/planar_faces.h"
+#include "core/remeshing/polyline_arrangement.h"
+#include "core/remeshing/segment_crossings.h"
+#include "core/remeshing/vertex_merging.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace voussoir {
+
+namespace {
+
+void check_options(const FieldAlignedQuadsOptions& o) {
+  if (!(std::isfinite(o.edge_length) && o.edge_length >= 0))
+    throw InputError("remeshing options", "edge_length", "must be a finite h >= 0", "give h > 0, or 0 for target_vertices");
+  if (o.edge_length == 0 && o.target_vertices < 4)
+    throw InputError("remeshing options", "target_vertices", "must be at least 4", "ask for about 500 vertices");
+  if (!(o.merge_ratio >= 0 && o.merge_ratio < 0.5))
+    throw InputError("remeshing options", "merge_ratio", "must be in [0, 0.5)", "use about 0.3");
+  if (!(o.test_ratio > 0.1 && o.test_ratio < 1))
+    throw InputError("remeshing options", "test_ratio", "must be in (0.1, 1)", "use about 0.5");
+  if (!(o.step_ratio > 0.01 && o.step_ratio <= o.test_ratio))
+    throw InputError("remeshing options", "step_ratio", "must be in (0.01, test_ratio]", "use about 0.2");
+}
+
+// h for about N vertices of a square grid: N = A / h^2 + P / (2 h).
+double choose_edge_length(const FieldAlignedQuadsOptions& o, double area, double perimeter) {
+  if (o.edge_length > 0) return o.edge_length;
+  const double n = o.target_vertices, p = 0.5 * perimeter;
+  return (p + std::sqrt(p * p + 4 * n * area)) / (2 * n);
+}
+
+void mark_corners(PlanGraph& g, const std::vector<Eigen::Vector2d>& corners) {
+  std::map<std::pair<double, double>, int> at;
+  for (size_t v = 0; v < g.points.size(); ++v) at[{g.points[v].x(), g.points[v].y()}] = static_cast<int>(v);
+  for (const auto& c : corners) {
+    const auto it = at.find({c.x(), c.y()});
+    if (it != at.end()) g.corner[it->second] = 1;
+  }
+}
+
+// Empty when the graph is a valid Gamma_+; otherwise what is wrong.
+std::string check(const PlanGraph& g, const PlanarFaces& f, int holes) {
+  const auto crossings = crossing_edge_pairs(g.points, g.edges);
+  const long euler = static_cast<long>(g.points.size()) - static_cast<long>(g.edges.size()) +
+                     static_cast<long>(f.faces.size());
+  std::string problem;
+  if (!crossings.empty()) problem += std::to_string(crossings.size()) + " crossing edge pairs; ";
+  if (f.nonpositive_faces) problem += std::to_string(f.nonpositive_faces) + " faces of area <= 0; ";
+  if (f.nonsimple_faces) problem += std::to_string(f.nonsimple_faces) + " faces visiting a vertex twice; ";
+  if (f.components != 1) problem += std::to_string(f.components) + " connected components; ";
+  if (euler != 1 - holes) problem += "V - E + F = " + std::to_string(euler) + ", domain " + std::to_string(1 - holes) + "; ";
+  for (const auto& p : g.points)
+    if (!p.allFinite()) return problem + "a vertex is not finite";
+  return problem;
+}
+
+void fill_mesh(const PlanGraph& g, const PlanarFaces& f, const std::vector<ConstraintChain>& chains,
+               FieldAlignedQuads& out) {
+  out.vertices.resize(static_cast<Eigen::Index>(g.points.size()), 2);
+  for (size_t v = 0; v < g.points.size(); ++v) out.vertices.row(static_cast<Eigen::Index>(v)) = g.points[v].transpose();
+  out.faces = f.faces;
+  out.edges.resize(static_cast<Eigen::Index>(g.edges.size()), 2);
+  out.vertex_flags.assign(g.points.size(), {});
+  for (size_t v = 0; v < g.points.size(); ++v) out.vertex_flags[v].corner = g.corner[v];
+  for (size_t e = 0; e < g.edges.size(); ++e) {
+    out.edges.row(static_cast<Eigen::Index>(e)) << g.edges[e][0], g.edges[e][1];
+    const int c = g.edge_chain[e];
+    out.edge_chains.push_back(c);
+    EdgeKind kind = EdgeKind::Interior;
+    if (c >= 0) {
+      kind = chains[c].kind == ConstraintKind::OpenEdge        ? EdgeKind::OpenEdge
+             : chains[c].kind == ConstraintKind::SupportedEdge ? EdgeKind::SupportedEdge
+                                                              : EdgeKind::Feature;
+    }
+    out.edge_kinds.push_back(kind);
+    for (int v : g.edges[e]) {
+      VertexFlags& flags = out.vertex_flags[v];
+      flags.open_edge = flags.open_edge || kind == EdgeKind::OpenEdge;
+      flags.supported_edge = flags.supported_edge || kind == EdgeKind::SupportedEdge;
+      flags.feature = flags.feature || kind == EdgeKind::Feature;
+    }
+  }
+}
+
+}  // namespace
+
+FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
+                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_options(options);
+  const CrossFieldSampler field(mesh, angles);
+  const ChainPolylines lines = chain_polylines(mesh, chains);
+  FieldAlignedQuads out;
+  out.holes = lines.boundary_loops - 1;
+  const double h = out.edge_length = choose_edge_length(options, lines.area, lines.perimeter);
+
+  StreamlineOptions streamline_options;
+  streamline_options.spacing = h;
+  streamline_options.test_ratio = options.test_ratio;
+  streamline_options.step_ratio = options.step_ratio;
+  std::vector<std::vector<Eigen::Vector2d>> guides;
+  for (const auto& line : lines.polylines) guides.push_back(line.points);
+  Streamlines streamlines = trace_evenly_spaced_streamlines(field, guides, streamline_options);
+  out.streamlines = static_cast<int>(streamlines.lines.size());
+  out.seeds_tried = streamlines.seeds_tried;
+
+  std::vector<ArrangedPolyline> polylines = lines.polylines;
+  for (auto& points : streamlines.lines) polylines.push_back({std::move(points), -1, 0});
+  PlanGraph graph = arrange_polylines(polylines);
+  out.arrangement_vertices = static_cast<int>(graph.points.size());
+  mark_corners(graph, lines.corners);
+  out.outside_edges_removed = remove_outside_edges(graph, field);
+  out.dangling_edges_removed = prune_dangling_edges(graph);
+  int kept = 0;
+  graph = straighten_paths(graph, kept);
+  const PlanGraph unmerged = graph;
+  out.merges = merge_close_vertices(graph, options.merge_ratio * h);
+  out.dangling_edges_removed += prune_dangling_edges(graph);
+  int kept_after = 0;
+  graph = straighten_paths(graph, kept_after);
+  out.path_vertices_kept = kept_after;
+  PlanarFaces faces = trace_planar_faces(graph);
+  std::string problem = check(graph, faces, out.holes);
+  if (!problem.empty()) {
+    graph = unmerged;
+    faces = trace_planar_faces(graph);
+    problem = check(graph, faces, out.holes);
+    out.merges_undone = 1;
+    out.path_vertices_kept = kept;
+  }
+  fill_mesh(graph, faces, chains, out);
+  out.status = problem.empty() ? QuadMeshStatus::Valid : QuadMeshStatus::Invalid;
+  out.message = problem.empty() ? "valid planar quad-dominant mesh" : problem;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace voussoir

@@ -1,0 +1,82 @@
+#pragma once
+// Field-aligned quad-dominant remeshing of a plan domain: the initial form
+// diagram Gamma_+ of Panozzo et al. 2013 Sec. 4.2 (last part), made from a
+// cross field on the dense plan mesh M.
+//
+// Method (docs/form-diagrams.md): evenly spaced streamlines of both
+// families of the cross field (Jobard and Lefer 1997), the open edges,
+// supported edges and features as lines from the start, the exact planar
+// arrangement of all of them (CGAL Arrangement_2), then the clean-up of
+// Alliez et al. 2003: pieces outside the domain and dangling pieces go,
+// paths become straight edges, crossings closer than merge_ratio * h merge.
+// Edge chains lie on open edges and features because the chains are lines
+// of the arrangement (Panozzo: "we force edge chains to snap to open edges
+// and sharp features"); supported edges are kept as boundary, to be removed
+// combinatorially later (Panozzo Sec. 3).
+
+#include "core/fields/plan_mesh.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace voussoir {
+
+struct FieldAlignedQuadsOptions {
+  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices
+  int target_vertices = 500;   // the paper's resolution (Panozzo Sec. 4.2)
+  double merge_ratio = 0.3;    // crossings closer than this * h merge
+  double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
+  double step_ratio = 0.2;     // integration step / h
+};
+
+enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };
+
+struct VertexFlags {
+  bool open_edge = false;       // on an open-edge chain
+  bool supported_edge = false;  // on a supported-edge chain
+  bool feature = false;         // on a feature chain
+  bool corner = false;          // a chain end or a sharp turn of a chain
+};
+
+enum class QuadMeshStatus {
+  Valid,    // planar, every face counter-clockwise with positive area, Euler characteristic of the domain
+  Invalid,  // the final check failed; message says how (never expected; reported, not hidden)
+};
+
+struct FieldAlignedQuads {
+  Eigen::MatrixX2d vertices;               // #V by 2 plan positions
+  std::vector<std::vector<int>> faces;     // #F faces, vertex indices counter-clockwise
+  Eigen::MatrixX2i edges;                  // #E by 2 vertex pairs
+  std::vector<EdgeKind> edge_kinds;        // #E
+  std::vector<int> edge_chains;            // #E input chain an edge lies on, -1 for interior edges
+  std::vector<VertexFlags> vertex_flags;   // #V
+  double edge_length = 0;                  // h used
+  int holes = 0;                           // boundary loops of the domain minus one
+  // Counters of the stages.
+  int streamlines = 0;
+  int seeds_tried = 0;
+  int arrangement_vertices = 0;
+  int outside_edges_removed = 0;
+  int dangling_edges_removed = 0;
+  int path_vertices_kept = 0;   // intermediate vertices kept so that straight edges do not cross
+  int merges = 0;
+  int merges_undone = 0;        // 1 when the merged graph failed the check and the unmerged one was used
+  QuadMeshStatus status = QuadMeshStatus::Invalid;
+  std::string message;
+  double seconds = 0;
+};
+
+// Inputs:
+//   mesh     M: #V by 2 positions, #T by 3 CCW triangles
+//   chains   constraint chains covering every boundary edge of M (open or
+//            supported), plus feature chains inside
+//   angles   #T representative cross-field angles (radians from +x)
+//   options  resolution and tolerances
+// Output: Gamma_+ with flags, counters and status.
+// Throws InputError for inconsistent input (naming the triangle, chain or
+// edge), never returns NaN.
+FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
+                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options = {});
+
+}  // namespace voussoir

@@ -1,0 +1,19 @@
+#pragma once
+// A planar straight-line graph in plan: the working form of Gamma_+ between
+// the arrangement of lines and the final polygon mesh (Panozzo Sec. 4.2).
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace voussoir {
+
+struct PlanGraph {
+  std::vector<Eigen::Vector2d> points;      // #V plan positions
+  std::vector<std::array<int, 2>> edges;    // #E vertex pairs
+  std::vector<int> edge_chain;              // #E: the constraint chain an edge lies on, -1 off chains
+  std::vector<int> edge_side;               // #E: +1 domain left of edges[e][0] -> [1], -1 right, 0 both
+  std::vector<char> corner;                 // #V: chain end or sharp chain turn, never moved or merged
+};
+
+}  // namespace voussoir

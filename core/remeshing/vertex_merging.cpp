@@ -1,0 +1,134 @@
+#include "core/remeshing/vertex_merging.h"
+
+#include "core/remeshing/segment_crossings.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace voussoir {
+
+namespace {
+
+class Merger {
+ public:
+  explicit Merger(PlanGraph& g) : g_(g), alive_(g.edges.size(), 1), star_(g.points.size()), chains_(g.points.size()) {
+    for (size_t e = 0; e < g.edges.size(); ++e)
+      for (int v : g.edges[e]) {
+        star_[v].push_back(static_cast<int>(e));
+        if (g.edge_chain[e] >= 0) chains_[v].push_back(g.edge_chain[e]);
+      }
+    for (auto& c : chains_) {
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+  }
+
+  // Merges the ends of edge e if allowed and planar; true if merged.
+  bool try_merge(int e, double distance) {
+    if (!alive_[e]) return false;
+    const int u = g_.edges[e][0], v = g_.edges[e][1];
+    if (u == v || (g_.points[u] - g_.points[v]).norm() >= distance) return false;
+    const bool u_covers = std::includes(chains_[u].begin(), chains_[u].end(), chains_[v].begin(), chains_[v].end());
+    const bool v_covers = std::includes(chains_[v].begin(), chains_[v].end(), chains_[u].begin(), chains_[u].end());
+    int keep, gone;
+    if (u_covers && !g_.corner[v]) keep = u, gone = v;
+    else if (v_covers && !g_.corner[u]) keep = v, gone = u;
+    else return false;
+    const Eigen::Vector2d position =
+        chains_[keep].empty() && !g_.corner[keep] ? Eigen::Vector2d(0.5 * (g_.points[u] + g_.points[v]))
+                                                   : g_.points[keep];
+    // Apply, remembering how to undo.
+    const Eigen::Vector2d old_position = g_.points[keep];
+    const std::vector<int> old_star_keep = star_[keep];
+    std::vector<std::pair<int, int>> renamed;  // (edge, end slot)
+    std::vector<int> killed = {e};
+    alive_[e] = 0;
+    g_.points[keep] = position;
+    for (int f : star_[gone]) {
+      if (!alive_[f]) continue;
+      const int slot = g_.edges[f][0] == gone ? 0 : 1;
+      g_.edges[f][slot] = keep;
+      renamed.emplace_back(f, slot);
+      star_[keep].push_back(f);
+    }
+    kill_repeats(keep, killed);
+    std::vector<int> affected;
+    for (int f : star_[keep])
+      if (alive_[f]) affected.push_back(f);
+    if (!planar(affected)) {
+      for (int f : killed) alive_[f] = 1;
+      for (const auto& r : renamed) g_.edges[r.first][r.second] = gone;
+      g_.points[keep] = old_position;
+      star_[keep] = old_star_keep;
+      return false;
+    }
+    return true;
+  }
+
+  void finish() {
+    PlanGraph out;
+    out.points = g_.points;
+    out.corner = g_.corner;
+    for (size_t e = 0; e < g_.edges.size(); ++e)
+      if (alive_[e]) {
+        out.edges.push_back(g_.edges[e]);
+        out.edge_chain.push_back(g_.edge_chain[e]);
+        out.edge_side.push_back(g_.edge_side[e]);
+      }
+    g_ = std::move(out);
+  }
+
+ private:
+  // Of edges of `v` repeated after a merge, keeps one (a chain edge if any).
+  void kill_repeats(int v, std::vector<int>& killed) {
+    std::vector<std::pair<int, int>> ends;  // (other end, edge)
+    for (int f : star_[v]) {
+      if (alive_[f] && g_.edges[f][0] == g_.edges[f][1]) {  // the merged edge's twin: a loop
+        alive_[f] = 0;
+        killed.push_back(f);
+      }
+      if (alive_[f]) ends.emplace_back(g_.edges[f][0] == v ? g_.edges[f][1] : g_.edges[f][0], f);
+    }
+    std::sort(ends.begin(), ends.end(), [&](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first < b.first;
+      return g_.edge_chain[a.second] > g_.edge_chain[b.second];
+    });
+    for (size_t k = 1; k < ends.size(); ++k)
+      if (ends[k].first == ends[k - 1].first && alive_[ends[k].second]) {
+        alive_[ends[k].second] = 0;
+        killed.push_back(ends[k].second);
+      }
+  }
+
+  bool planar(const std::vector<int>& affected) const {
+    std::vector<std::array<int, 2>> edges;
+    std::vector<int> index(g_.edges.size(), -1), only;
+    for (size_t e = 0; e < g_.edges.size(); ++e)
+      if (alive_[e]) index[e] = static_cast<int>(edges.size()), edges.push_back(g_.edges[e]);
+    for (int f : affected) only.push_back(index[f]);
+    return crossing_edge_pairs(g_.points, edges, only).empty();
+  }
+
+  PlanGraph& g_;
+  std::vector<char> alive_;
+  std::vector<std::vector<int>> star_, chains_;
+};
+
+}  // namespace
+
+int merge_close_vertices(PlanGraph& graph, double distance) {
+  std::vector<int> order;
+  std::vector<double> length(graph.edges.size());
+  for (size_t e = 0; e < graph.edges.size(); ++e) {
+    length[e] = (graph.points[graph.edges[e][0]] - graph.points[graph.edges[e][1]]).norm();
+    if (length[e] < distance) order.push_back(static_cast<int>(e));
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return length[a] < length[b]; });
+  Merger merger(graph);
+  int merges = 0;
+  for (int e : order) merges += merger.try_merge(e, distance);
+  merger.finish();
+  return merges;
+}
+
+}  // namespace voussoir
