@@ -110,13 +110,20 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   streamline_options.step_ratio = options.step_ratio;
   std::vector<std::vector<Eigen::Vector2d>> guides;
   for (const auto& line : lines.polylines) guides.push_back(line.points);
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const auto tracing = std::chrono::steady_clock::now();
   Streamlines streamlines = trace_evenly_spaced_streamlines(field, guides, streamline_options);
+  out.streamline_seconds = since(tracing);
   out.streamlines = static_cast<int>(streamlines.lines.size());
   out.seeds_tried = streamlines.seeds_tried;
 
   std::vector<ArrangedPolyline> polylines = lines.polylines;
   for (auto& points : streamlines.lines) polylines.push_back({std::move(points), -1, 0});
+  const auto arranging = std::chrono::steady_clock::now();
   PlanGraph graph = arrange_polylines(polylines);
+  out.arrangement_seconds = since(arranging);
   out.arrangement_vertices = static_cast<int>(graph.points.size());
   mark_corners(graph, lines.corners);
   out.outside_edges_removed = remove_outside_edges(graph, field);
@@ -141,7 +148,7 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   fill_mesh(graph, faces, chains, out);
   out.status = problem.empty() ? QuadMeshStatus::Valid : QuadMeshStatus::Invalid;
   out.message = problem.empty() ? "valid planar quad-dominant mesh" : problem;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = since(start);
   return out;
 }
 

@@ -64,7 +64,9 @@ struct FieldAlignedQuads {
   int merges_undone = 0;        // 1 when the merged graph failed the check and the unmerged one was used
   QuadMeshStatus status = QuadMeshStatus::Invalid;
   std::string message;
-  double seconds = 0;
+  double seconds = 0;              // whole call
+  double streamline_seconds = 0;   // of which tracing
+  double arrangement_seconds = 0;  // of which the exact arrangement
 };
 
 // Inputs:

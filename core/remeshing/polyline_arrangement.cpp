@@ -39,15 +39,15 @@ PlanGraph arrange_polylines(const std::vector<ArrangedPolyline>& polylines) {
   CGAL::insert(arrangement, curves.begin(), curves.end());
 
   PlanGraph graph;
-  std::map<Arrangement::Vertex_const_handle, int> index;
+  std::map<const void*, int> index;  // by vertex address
   for (auto v = arrangement.vertices_begin(); v != arrangement.vertices_end(); ++v) {
     if (v->is_isolated()) continue;
-    index[v] = static_cast<int>(graph.points.size());
+    index[&*v] = static_cast<int>(graph.points.size());
     graph.points.emplace_back(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()));
   }
   graph.corner.assign(graph.points.size(), 0);
   for (auto e = arrangement.edges_begin(); e != arrangement.edges_end(); ++e) {
-    const int u = index.at(e->source()), v = index.at(e->target());
+    const int u = index.at(&*e->source()), v = index.at(&*e->target());
     int chain = -1, side = 0;
     for (auto d = e->curve().data().begin(); d != e->curve().data().end(); ++d) {
       const SegmentInfo& s = info[*d];

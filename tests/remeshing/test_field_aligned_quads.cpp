@@ -111,5 +111,98 @@ TEST(FieldAlignedQuads, ConstantFieldOnRectangleIsNearlyARegularGrid) {
   EXPECT_NEAR(run.quads.vertices.rows(), 500, 150);  // the paper's resolution
 }
 
+TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::SupportedEdge);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_GE(q.valence4_share, 0.9);
+  EXPECT_EQ(q.crossing_edges, 0);
+  // Supported edges need not follow the field: cells cut by the boundary are
+  // triangles and pentagons, so the quad share is lower than on open edges.
+  EXPECT_GE(q.quad_share, 0.75);
+  for (const auto& flags : run.quads.vertex_flags) EXPECT_FALSE(flags.open_edge);
+}
+
+TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
+  const PlanDomain domain = test_support::disk(1, 256, ConstraintKind::OpenEdge);
+  ASSERT_EQ(domain.chains.size(), 1u);
+  ASSERT_TRUE(domain.chains[0].closed);
+  const Eigen::VectorXd angles =
+      test_support::field_angles(domain.mesh, [](Eigen::Vector2d c) { return std::atan2(c.y(), c.x()) + M_PI / 2; });
+  const Run run = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_LE(q.chain_distance, 1e-12);
+  EXPECT_GE(q.quad_share, 0.8);  // radial lines start and stop: T-junctions, polygons at the centre
+  EXPECT_GE(q.length_share_in_range, 0.8);
+  int on_circle = 0;
+  for (const auto& flags : run.quads.vertex_flags) on_circle += flags.open_edge;
+  EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
+}
+
+TEST(FieldAlignedQuads, SquareWithHole) {
+  const PlanDomain domain = test_support::square_with_hole(ConstraintKind::OpenEdge);
+  ASSERT_EQ(domain.holes, 1);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_GE(q.quad_share, 0.9);
+  EXPECT_GE(q.length_share_in_range, 0.9);
+  EXPECT_LE(q.chain_distance, 1e-12);
+  int corners = 0;
+  for (const auto& flags : run.quads.vertex_flags) corners += flags.corner;
+  EXPECT_EQ(corners, 8);
+}
+
+TEST(FieldAlignedQuads, LShapeKeepsTheReflexCorner) {
+  const PlanDomain domain = test_support::l_shape(ConstraintKind::OpenEdge);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  expect_valid(run.quads, domain);
+  bool reflex = false;
+  for (Eigen::Index v = 0; v < run.quads.vertices.rows(); ++v)
+    reflex = reflex || (run.quads.vertices(v, 0) == 1 && run.quads.vertices(v, 1) == 1 && run.quads.vertex_flags[v].corner);
+  EXPECT_TRUE(reflex);
+  EXPECT_GE(run.quality.quad_share, 0.9);
+  EXPECT_LE(run.quality.chain_distance, 1e-12);
+}
+
+TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
+  const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; });
+  FieldAlignedQuadsOptions options;
+  options.edge_length = 0.1;
+  const Run run = remesh(domain, angles, {}, options);
+  expect_valid(run.quads, domain);
+  EXPECT_EQ(run.quads.edge_length, 0.1);
+  // 21 by 11 lines of a 0.1 grid on a 2 by 1 rectangle.
+  EXPECT_NEAR(run.quads.vertices.rows(), 21 * 11, 25);
+}
+
+TEST(FieldAlignedQuads, BadInputIsNamed) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
+  const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; });
+  EXPECT_THROW(field_aligned_quads(domain.mesh, domain.chains, angles.head(3)), InputError);
+  std::vector<ConstraintChain> partial(domain.chains.begin(), domain.chains.end() - 1);
+  try {
+    field_aligned_quads(domain.mesh, partial, angles);
+    FAIL() << "a boundary stretch on no chain was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.element()).find("boundary edge"), std::string::npos);
+  }
+  Eigen::VectorXd nan_angles = angles;
+  nan_angles[7] = std::nan("");
+  EXPECT_THROW(field_aligned_quads(domain.mesh, domain.chains, nan_angles), InputError);
+  std::vector<ConstraintChain> feature_on_boundary = domain.chains;
+  feature_on_boundary[0].kind = ConstraintKind::Feature;
+  EXPECT_THROW(field_aligned_quads(domain.mesh, feature_on_boundary, angles), InputError);
+}
+
 }  // namespace
 }  // namespace voussoir
