@@ -1,0 +1,208 @@
+// Field-aligned quad-dominant remeshing (Panozzo Sec. 4.2): planar graph,
+// CCW faces of positive area, Euler characteristic of the domain, chains
+// exactly on the input, and the alignment / regularity goals on smooth
+// fields.
+
+#include "core/input_error.h"
+#include "core/remeshing/field_aligned_quads.h"
+#include "core/remeshing/quad_mesh_quality.h"
+#include "tests/remeshing/plan_domains.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace voussoir {
+namespace {
+
+using test_support::PlanDomain;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+K::Point_2 point(const FieldAlignedQuads& q, int v) { return {q.vertices(v, 0), q.vertices(v, 1)}; }
+
+// Pairs of edges that meet anywhere but at one shared end (exact, all pairs).
+int count_bad_pairs(const FieldAlignedQuads& q) {
+  int bad = 0;
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e)
+    for (Eigen::Index f = e + 1; f < q.edges.rows(); ++f) {
+      const int a = q.edges(e, 0), b = q.edges(e, 1), c = q.edges(f, 0), d = q.edges(f, 1);
+      const K::Segment_2 s(point(q, a), point(q, b)), t(point(q, c), point(q, d));
+      if (!CGAL::do_overlap(s.bbox(), t.bbox())) continue;
+      const int shared = (a == c) + (a == d) + (b == c) + (b == d);
+      if (shared == 2) { ++bad; continue; }
+      if (shared == 0) { bad += CGAL::do_intersect(s, t); continue; }
+      const int o = (a == c || a == d) ? a : b;
+      const int p = o == a ? b : a, r = (o == c) ? d : c;
+      // Sharing o: bad only if collinear and on the same side of o.
+      if (CGAL::orientation(point(q, o), point(q, p), point(q, r)) == CGAL::COLLINEAR &&
+          (point(q, p) - point(q, o)) * (point(q, r) - point(q, o)) > 0)
+        ++bad;
+    }
+  return bad;
+}
+
+double face_area(const FieldAlignedQuads& q, const std::vector<int>& face) {
+  double twice = 0;
+  for (size_t k = 0; k < face.size(); ++k) {
+    const int a = face[k], b = face[(k + 1) % face.size()];
+    twice += q.vertices(a, 0) * q.vertices(b, 1) - q.vertices(b, 0) * q.vertices(a, 1);
+  }
+  return 0.5 * twice;
+}
+
+// The invariants every Gamma_+ must satisfy.
+void expect_valid(const FieldAlignedQuads& q, const PlanDomain& domain) {
+  ASSERT_EQ(q.status, QuadMeshStatus::Valid) << q.message;
+  EXPECT_TRUE(q.vertices.allFinite());
+  EXPECT_EQ(count_bad_pairs(q), 0);
+  for (const auto& face : q.faces) {
+    ASSERT_GE(face.size(), 3u);
+    EXPECT_GT(face_area(q, face), 0);
+  }
+  // Each directed edge in at most one face; interior edges in two faces, boundary edges in one.
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& face : q.faces)
+    for (size_t k = 0; k < face.size(); ++k) ++uses[{face[k], face[(k + 1) % face.size()]}];
+  for (const auto& [e, n] : uses) EXPECT_EQ(n, 1) << e.first << "->" << e.second;
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e) {
+    const int sides = uses.count({q.edges(e, 0), q.edges(e, 1)}) + uses.count({q.edges(e, 1), q.edges(e, 0)});
+    const bool boundary = q.edge_kinds[e] == EdgeKind::OpenEdge || q.edge_kinds[e] == EdgeKind::SupportedEdge;
+    EXPECT_EQ(sides, boundary ? 1 : 2) << "edge " << e;
+  }
+  EXPECT_EQ(q.vertices.rows() - q.edges.rows() + static_cast<long>(q.faces.size()), 1 - domain.holes);
+  EXPECT_EQ(q.holes, domain.holes);
+}
+
+struct Run {
+  FieldAlignedQuads quads;
+  QuadMeshQuality quality;
+};
+
+Run remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const std::vector<Eigen::Vector2d>& singular = {},
+           const FieldAlignedQuadsOptions& options = {}) {
+  Run run;
+  run.quads = field_aligned_quads(domain.mesh, domain.chains, angles, options);
+  run.quality = quad_mesh_quality(run.quads, domain.mesh, domain.chains, angles, singular);
+  const auto& q = run.quality;
+  std::printf("V %d F %d h %.4f | angle mean %.2f p95 %.2f | quads %.3f valence4 %.3f lengths %.3f | chain %.1e | "
+              "merges %d kept %d undone %d | %.3f s\n",
+              int(run.quads.vertices.rows()), q.faces, run.quads.edge_length, q.angle_mean_degrees,
+              q.angle_p95_degrees, q.quad_share, q.valence4_share, q.length_share_in_range, q.chain_distance,
+              run.quads.merges, run.quads.path_vertices_kept, run.quads.merges_undone, run.quads.seconds);
+  return run;
+}
+
+TEST(FieldAlignedQuads, ConstantFieldOnRectangleIsNearlyARegularGrid) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
+  ASSERT_GT(domain.mesh.vertices.rows(), 8000);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_GE(q.quad_share, 0.9);
+  EXPECT_GE(q.length_share_in_range, 0.9);
+  EXPECT_LE(q.chain_distance, 1e-12);
+  EXPECT_EQ(q.crossing_edges, 0);
+  EXPECT_GT(q.smallest_face_area, 0);
+  EXPECT_NEAR(run.quads.vertices.rows(), 500, 150);  // the paper's resolution
+}
+
+TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::SupportedEdge);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_GE(q.valence4_share, 0.9);
+  EXPECT_EQ(q.crossing_edges, 0);
+  // Supported edges need not follow the field: cells cut by the boundary are
+  // triangles and pentagons, so the quad share is lower than on open edges.
+  EXPECT_GE(q.quad_share, 0.75);
+  for (const auto& flags : run.quads.vertex_flags) EXPECT_FALSE(flags.open_edge);
+}
+
+TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
+  const PlanDomain domain = test_support::disk(1, 256, ConstraintKind::OpenEdge);
+  ASSERT_EQ(domain.chains.size(), 1u);
+  ASSERT_TRUE(domain.chains[0].closed);
+  const Eigen::VectorXd angles =
+      test_support::field_angles(domain.mesh, [](Eigen::Vector2d c) { return std::atan2(c.y(), c.x()) + M_PI / 2; });
+  const Run run = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_LE(q.chain_distance, 1e-12);
+  EXPECT_GE(q.quad_share, 0.8);  // radial lines start and stop: T-junctions, polygons at the centre
+  EXPECT_GE(q.length_share_in_range, 0.8);
+  int on_circle = 0;
+  for (const auto& flags : run.quads.vertex_flags) on_circle += flags.open_edge;
+  EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
+}
+
+TEST(FieldAlignedQuads, SquareWithHole) {
+  const PlanDomain domain = test_support::square_with_hole(ConstraintKind::OpenEdge);
+  ASSERT_EQ(domain.holes, 1);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_GE(q.quad_share, 0.9);
+  EXPECT_GE(q.length_share_in_range, 0.9);
+  EXPECT_LE(q.chain_distance, 1e-12);
+  int corners = 0;
+  for (const auto& flags : run.quads.vertex_flags) corners += flags.corner;
+  EXPECT_EQ(corners, 8);
+}
+
+TEST(FieldAlignedQuads, LShapeKeepsTheReflexCorner) {
+  const PlanDomain domain = test_support::l_shape(ConstraintKind::OpenEdge);
+  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  expect_valid(run.quads, domain);
+  bool reflex = false;
+  for (Eigen::Index v = 0; v < run.quads.vertices.rows(); ++v)
+    reflex = reflex || (run.quads.vertices(v, 0) == 1 && run.quads.vertices(v, 1) == 1 && run.quads.vertex_flags[v].corner);
+  EXPECT_TRUE(reflex);
+  EXPECT_GE(run.quality.quad_share, 0.9);
+  EXPECT_LE(run.quality.chain_distance, 1e-12);
+}
+
+TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
+  const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; });
+  FieldAlignedQuadsOptions options;
+  options.edge_length = 0.1;
+  const Run run = remesh(domain, angles, {}, options);
+  expect_valid(run.quads, domain);
+  EXPECT_EQ(run.quads.edge_length, 0.1);
+  // 21 by 11 lines of a 0.1 grid on a 2 by 1 rectangle.
+  EXPECT_NEAR(run.quads.vertices.rows(), 21 * 11, 25);
+}
+
+TEST(FieldAlignedQuads, BadInputIsNamed) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
+  const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; });
+  EXPECT_THROW(field_aligned_quads(domain.mesh, domain.chains, angles.head(3)), InputError);
+  std::vector<ConstraintChain> partial(domain.chains.begin(), domain.chains.end() - 1);
+  try {
+    field_aligned_quads(domain.mesh, partial, angles);
+    FAIL() << "a boundary stretch on no chain was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.element()).find("boundary edge"), std::string::npos);
+  }
+  Eigen::VectorXd nan_angles = angles;
+  nan_angles[7] = std::nan("");
+  EXPECT_THROW(field_aligned_quads(domain.mesh, domain.chains, nan_angles), InputError);
+  std::vector<ConstraintChain> feature_on_boundary = domain.chains;
+  feature_on_boundary[0].kind = ConstraintKind::Feature;
+  EXPECT_THROW(field_aligned_quads(domain.mesh, feature_on_boundary, angles), InputError);
+}
+
+}  // namespace
+}  // namespace voussoir
