@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   voussoir::cli::add_smooth_command(app);
   voussoir::cli::add_remesh_command(app);
   voussoir::cli::add_edit_command(app);
+  voussoir::cli::add_form_diagram_command(app);
   voussoir::cli::add_bestfit_command(app);
   voussoir::cli::add_render_command(app);
   voussoir::cli::add_export_command(app);

@@ -7,7 +7,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
 #include "app/cli/terminal_progress.h"
-#include "core/bestfit/scene_bestfit.h"
+#include "core/remeshing/scene_form_diagram.h"
 #include "core/scene_io.h"
 
 namespace voussoir::cli {
@@ -60,7 +60,7 @@ void add_bestfit_command(CLI::App& app) {
     {
       TerminalProgress progress("bestfit");
       overrides.progress = progress.callback();
-      result = solve_scene_bestfit(scene, args->input, overrides);
+      result = solve_scene_bestfit_with_form_diagram(scene, args->input, overrides);
     }
     write_scene(scene, args->output);
     if (result.status.rfind("approximate", 0) == 0) std::cerr << "bestfit: warning: " << result.status << "\n";

@@ -12,6 +12,7 @@ void add_smooth_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
 void add_bestfit_command(CLI::App& app);
+void add_form_diagram_command(CLI::App& app);
 void add_from_weights_command(CLI::App& app);
 void add_fit_weights_command(CLI::App& app);
 void add_weights_from_reciprocal_command(CLI::App& app);

@@ -175,6 +175,13 @@ DomainSpec read_domain_spec(const json& block, const std::string& source, const 
   return spec;
 }
 
+PlanDomain read_domain_shape(const json& block, const std::string& source) {
+  const Reader in{source};
+  if (!block.contains("domain") || !block["domain"].is_object())
+    in.fail("bestfit.domain", "is missing", "give \"domain\": {\"rectangle\": [x0, y0, x1, y1]} (or \"disk\", \"outer\")");
+  return read_plan_shape(block["domain"], in);
+}
+
 SupportsSpec read_supports_spec(const json& block, const std::string& source) {
   const Reader in{source};
   SupportsSpec spec;
@@ -203,8 +210,10 @@ SupportsSpec read_supports_spec(const json& block, const std::string& source) {
       selection.interior_polylines.push_back({spec.points.back()});
     }
   if (s.contains("curves"))
-    for (size_t k = 0; k < s["curves"].size(); ++k)
-      selection.interior_polylines.push_back(in.polyline(s["curves"][k], "bestfit.supports.curves[" + std::to_string(k) + "]"));
+    for (size_t k = 0; k < s["curves"].size(); ++k) {
+      spec.curves.push_back(in.polyline(s["curves"][k], "bestfit.supports.curves[" + std::to_string(k) + "]"));
+      selection.interior_polylines.push_back(spec.curves.back());
+    }
   if (s.contains("indices"))
     for (const auto& index : s["indices"]) selection.indices.push_back(index.get<int>());
   return spec;

@@ -60,7 +60,8 @@ struct DomainSpec {
 // diagram puts a vertex at.
 struct SupportsSpec {
   SupportSelection selection;
-  std::vector<Eigen::Vector2d> points;
+  std::vector<Eigen::Vector2d> points;               // `points`: pillars
+  std::vector<std::vector<Eigen::Vector2d>> curves;  // `curves`: short supported curves inside
 };
 
 // The block itself (throws InputError when the scene has none).
@@ -71,6 +72,9 @@ TargetSpec read_target_spec(const nlohmann::json& block, const std::string& sour
 // `supports` gives the pillars that become vertices of a generated diagram.
 DomainSpec read_domain_spec(const nlohmann::json& block, const std::string& source, const SupportsSpec& supports,
                             std::optional<double> spacing_override = {});
+// The domain's shape alone (rectangle, disk or outer loop, and holes), for
+// jobs that sample it their own way.
+PlanDomain read_domain_shape(const nlohmann::json& block, const std::string& source);
 SupportsSpec read_supports_spec(const nlohmann::json& block, const std::string& source);
 // Fit options with the command line's overrides applied; `method_name` is
 // the method as written in reports.
