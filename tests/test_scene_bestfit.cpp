@@ -89,7 +89,12 @@ TEST(SceneBestFit, ProgressCoversTheStagesAndCancelLeavesTheSceneUnchanged) {
     solve_scene_bestfit(cancelled, "dome.json", overrides);
     ADD_FAILURE() << "a cancelled best-fit must not succeed";
   } catch (const NumericalFailure& error) {
-    EXPECT_NE(std::string(error.what()).find(cancelled_message()), std::string::npos) << error.what();
+    const std::string message = error.what();
+    EXPECT_NE(message.find(cancelled_message()), std::string::npos) << message;
+    // Figures that were never measured are not reported (as zeros).
+    EXPECT_EQ(message.find("hausdorff_normalized"), std::string::npos) << message;
+    EXPECT_NE(message.find("stopped before the result's figures were measured"), std::string::npos) << message;
+    EXPECT_NE(message.find("descent steps"), std::string::npos) << message;
   }
   EXPECT_EQ(descent_steps, 5);
   EXPECT_EQ(cancelled.num_vertices(), before.num_vertices());

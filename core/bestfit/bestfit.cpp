@@ -316,6 +316,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   result.hausdorff = hausdorff_distance(triangle_mesh(result.vertices, input.faces), target_surface,
                                         options.hausdorff_spacing);
   result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target_surface);
+  result.figures_measured = true;
   if (!result.vertices.allFinite() || !result.force_diagram.allFinite())
     return fail("the result is not finite");
   for (int v = 0; v < num_vertices; ++v)

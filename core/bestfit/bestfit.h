@@ -148,6 +148,9 @@ struct BestFitResult {
   double reciprocal_max_angle_deg = 0;
   double max_relative_residual = 0;
   double hausdorff = 0, hausdorff_normalized = 0;
+  // True once the figures above (angle, residual, d_H) were measured on the
+  // result; a failure before that has only its counters and message.
+  bool figures_measured = false;
   int worst_vertex = -1;            // unsupported vertex farthest from its target height
   double worst_deviation = 0;       // |z - H| there
   double seconds = 0;                // everything, figures included

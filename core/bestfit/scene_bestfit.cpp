@@ -68,10 +68,16 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   std::string method;
   const BestFitOptions options = read_fit_options(block, source, overrides, method);
   const BestFitResult result = best_fit(input, options);
+  // Only figures that were measured: a failure before the last pass has its
+  // counters, and the failing stage's own figures are in its message.
   std::ostringstream figures;
-  figures << "hausdorff_normalized " << result.hausdorff_normalized << ", max_relative_residual "
-          << result.max_relative_residual << ", reciprocal_max_angle_deg " << result.reciprocal_max_angle_deg << ", "
-          << result.iterations << " iterations";
+  if (result.figures_measured)
+    figures << "hausdorff_normalized " << result.hausdorff_normalized << ", max_relative_residual "
+            << result.max_relative_residual << ", reciprocal_max_angle_deg " << result.reciprocal_max_angle_deg << ", ";
+  else
+    figures << "stopped before the result's figures were measured: ";
+  figures << result.iterations << " descent steps, " << result.reciprocal_iterations
+          << " least-squares reciprocal iterations";
   if (!result.success) throw NumericalFailure(source + ": bestfit failed: " + result.message + " (" + figures.str() + ")");
 
   scene.vertices = result.vertices;
