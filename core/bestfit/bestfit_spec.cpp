@@ -21,6 +21,26 @@ struct Reader {
     if (!value.is_number()) fail(element, "must be a number", "write a number");
     return value.get<double>();
   }
+  // A whole number in [lo, hi] (read as a double first, so 1e300 is refused, not wrapped).
+  int whole(const json& value, const std::string& element, long long lo, long long hi) const {
+    const double x = number(value, element);
+    if (x != std::floor(x) || x < static_cast<double>(lo) || x > static_cast<double>(hi))
+      fail(element, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi),
+           "give a whole number in that range");
+    return static_cast<int>(x);
+  }
+  std::string text(const json& value, const std::string& element, const std::string& choices) const {
+    if (!value.is_string()) fail(element, "must be a string", "write one of " + choices);
+    return value.get<std::string>();
+  }
+  bool boolean(const json& value, const std::string& element) const {
+    if (!value.is_boolean()) fail(element, "must be true or false", "write true or false (no quotes)");
+    return value.get<bool>();
+  }
+  const json& array(const json& value, const std::string& element, const std::string& shape) const {
+    if (!value.is_array()) fail(element, "must be an array", "write it as " + shape);
+    return value;
+  }
   Eigen::Vector2d point(const json& value, const std::string& element) const {
     if (!value.is_array() || value.size() != 2) fail(element, "must be a point [x, y]", "write [x, y]");
     return {number(value[0], element + "[0]"), number(value[1], element + "[1]")};
@@ -33,6 +53,65 @@ struct Reader {
   }
 };
 
+// Does segment ab properly cross or touch segment cd (shared end points of
+// neighbouring segments excepted by the caller)?
+bool segments_meet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d) {
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
+  };
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto on_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    return r.x() >= std::min(p.x(), q.x()) && r.x() <= std::max(p.x(), q.x()) && r.y() >= std::min(p.y(), q.y()) &&
+           r.y() <= std::max(p.y(), q.y());
+  };
+  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
+         (d4 == 0 && on_segment(a, b, d));
+}
+
+// The loops of a domain must be simple polygons, each hole inside the outer
+// loop and outside the other holes: otherwise "inside" has no meaning and
+// the triangulation would silently drop or keep the wrong triangles.
+void check_plan_domain(const PlanDomain& domain, const Reader& in) {
+  std::vector<const std::vector<Eigen::Vector2d>*> loops = {&domain.outer};
+  for (const auto& hole : domain.holes) loops.push_back(&hole);
+  auto name = [](size_t loop) {
+    return loop == 0 ? std::string("bestfit.domain.outer") : "bestfit.domain.holes[" + std::to_string(loop - 1) + "]";
+  };
+  for (size_t l = 0; l < loops.size(); ++l)
+    if (loops[l]->size() < 3) in.fail(name(l), "has fewer than 3 points", "give a polygon of at least 3 points");
+  // Segments of every loop against every other (n^2: domains have hundreds of points, not millions).
+  for (size_t l = 0; l < loops.size(); ++l)
+    for (size_t m = l; m < loops.size(); ++m) {
+      const auto& p = *loops[l];
+      const auto& q = *loops[m];
+      for (size_t i = 0; i < p.size(); ++i)
+        for (size_t j = (l == m ? i + 1 : 0); j < q.size(); ++j) {
+          const size_t ni = (i + 1) % p.size(), nj = (j + 1) % q.size();
+          if (l == m && (j == ni || nj == i)) continue;  // neighbours share a corner
+          if (segments_meet(p[i], p[ni], q[j], q[nj]))
+            in.fail(l == m ? name(l) : name(l) + " and " + name(m),
+                    "segment " + std::to_string(i) + " meets segment " + std::to_string(j) +
+                        (l == m ? " of the same loop (the polygon crosses itself)" : " (the loops cross or touch)"),
+                    "make every loop a simple polygon and keep the holes apart, inside the outer loop");
+        }
+    }
+  PlanDomain outer_only;
+  outer_only.outer = domain.outer;
+  for (size_t h = 0; h < domain.holes.size(); ++h) {
+    if (!outer_only.contains(domain.holes[h][0]))
+      in.fail(name(h + 1), "lies outside bestfit.domain.outer", "move the hole inside the domain or remove it");
+    for (size_t g = 0; g < domain.holes.size(); ++g) {
+      if (g == h) continue;
+      PlanDomain other;
+      other.outer = domain.holes[g];
+      if (other.contains(domain.holes[h][0]))
+        in.fail(name(h + 1), "lies inside " + name(g + 1), "remove the nested hole");
+    }
+  }
+}
+
 PlanDomain read_plan_shape(const json& domain, const Reader& in) {
   PlanDomain plan_domain;
   if (domain.contains("rectangle")) {
@@ -44,15 +123,26 @@ PlanDomain read_plan_shape(const json& domain, const Reader& in) {
   } else if (domain.contains("disk")) {
     const json& d = domain["disk"];
     if (!d.is_array() || d.size() != 3) in.fail("bestfit.domain.disk", "must be [cx, cy, radius]", "fix it");
-    plan_domain.outer = circle_polygon({in.number(d[0], "disk"), in.number(d[1], "disk")}, in.number(d[2], "disk"), 128);
+    const double radius = in.number(d[2], "bestfit.domain.disk[2]");
+    if (!(radius > 0)) in.fail("bestfit.domain.disk[2]", "the radius must be > 0", "give a positive radius");
+    plan_domain.outer = circle_polygon({in.number(d[0], "disk"), in.number(d[1], "disk")}, radius, 128);
   } else if (domain.contains("outer")) {
     plan_domain.outer = in.polyline(domain["outer"], "bestfit.domain.outer");
   } else {
     in.fail("bestfit.domain", "has no shape", "give \"rectangle\", \"disk\" or \"outer\"");
   }
-  if (domain.contains("holes"))
-    for (size_t k = 0; k < domain["holes"].size(); ++k)
-      plan_domain.holes.push_back(in.polyline(domain["holes"][k], "bestfit.domain.holes[" + std::to_string(k) + "]"));
+  if (domain.contains("holes")) {
+    const json& holes = in.array(domain["holes"], "bestfit.domain.holes", "[[[x, y], ...], ...]");
+    for (size_t k = 0; k < holes.size(); ++k)
+      plan_domain.holes.push_back(in.polyline(holes[k], "bestfit.domain.holes[" + std::to_string(k) + "]"));
+  }
+  // A loop written closed (its first point repeated at the end) is the same loop.
+  auto drop_closing_point = [](std::vector<Eigen::Vector2d>& loop) {
+    if (loop.size() > 3 && loop.front() == loop.back()) loop.pop_back();
+  };
+  drop_closing_point(plan_domain.outer);
+  for (auto& hole : plan_domain.holes) drop_closing_point(hole);
+  check_plan_domain(plan_domain, in);
   return plan_domain;
 }
 
@@ -157,8 +247,8 @@ DomainSpec read_domain_spec(const json& block, const std::string& source, const 
       in.fail("bestfit.domain", "needs \"rectangle\": [x0, y0, x1, y1] and \"cells\": [nx, ny]", "fix the arrays");
     spec.structured_grid = true;
     for (int k = 0; k < 4; ++k) spec.rectangle(k) = in.number(r[k], "rectangle");
-    spec.cells_x = cells[0].get<int>();
-    spec.cells_y = cells[1].get<int>();
+    spec.cells_x = in.whole(cells[0], "bestfit.domain.cells[0]", 1, 1000);
+    spec.cells_y = in.whole(cells[1], "bestfit.domain.cells[1]", 1, 1000);
     spec.plan.outer = {{spec.rectangle(0), spec.rectangle(1)}, {spec.rectangle(2), spec.rectangle(1)},
                        {spec.rectangle(2), spec.rectangle(3)}, {spec.rectangle(0), spec.rectangle(3)}};
     return spec;
@@ -190,7 +280,7 @@ SupportsSpec read_supports_spec(const json& block, const std::string& source) {
   const json& s = block["supports"];
   if (!s.is_object()) in.fail("bestfit.supports", "must be an object", "see docs/bestfit.md");
   if (s.contains("boundary")) {
-    const std::string which = s["boundary"].get<std::string>();
+    const std::string which = in.text(s["boundary"], "bestfit.supports.boundary", "\"all\", \"outer\", \"holes\", \"none\"");
     if (which == "all")
       selection.whole_boundary = true;
     else if (which == "outer")
@@ -202,20 +292,22 @@ SupportsSpec read_supports_spec(const json& block, const std::string& source) {
   }
   if (s.contains("tolerance")) selection.tolerance = in.number(s["tolerance"], "bestfit.supports.tolerance");
   if (s.contains("segments"))
-    for (size_t k = 0; k < s["segments"].size(); ++k)
+    for (size_t k = 0; k < in.array(s["segments"], "bestfit.supports.segments", "[...]").size(); ++k)
       selection.boundary_polylines.push_back(in.polyline(s["segments"][k], "bestfit.supports.segments[" + std::to_string(k) + "]"));
   if (s.contains("points"))
-    for (size_t k = 0; k < s["points"].size(); ++k) {
+    for (size_t k = 0; k < in.array(s["points"], "bestfit.supports.points", "[...]").size(); ++k) {
       spec.points.push_back(in.point(s["points"][k], "bestfit.supports.points[" + std::to_string(k) + "]"));
       selection.interior_polylines.push_back({spec.points.back()});
     }
   if (s.contains("curves"))
-    for (size_t k = 0; k < s["curves"].size(); ++k) {
+    for (size_t k = 0; k < in.array(s["curves"], "bestfit.supports.curves", "[...]").size(); ++k) {
       spec.curves.push_back(in.polyline(s["curves"][k], "bestfit.supports.curves[" + std::to_string(k) + "]"));
       selection.interior_polylines.push_back(spec.curves.back());
     }
   if (s.contains("indices"))
-    for (const auto& index : s["indices"]) selection.indices.push_back(index.get<int>());
+    for (size_t k = 0; k < in.array(s["indices"], "bestfit.supports.indices", "[i, j, ...]").size(); ++k)
+      selection.indices.push_back(
+          in.whole(s["indices"][k], "bestfit.supports.indices[" + std::to_string(k) + "]", 0, 2147483647));
   return spec;
 }
 
@@ -239,16 +331,18 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.reciprocal.beta = number_or("beta", options.reciprocal.beta);
   options.reciprocal.tolerance_deg = number_or("tolerance_deg", options.reciprocal.tolerance_deg);
   options.final_tolerance_deg = number_or("final_tolerance_deg", options.final_tolerance_deg);
-  options.max_iterations = static_cast<int>(number_or("max_iterations", options.max_iterations));
-  options.gauss_newton_polish = static_cast<int>(number_or("gauss_newton_polish", options.gauss_newton_polish));
-  options.polish_cycles = static_cast<int>(number_or("polish_cycles", options.polish_cycles));
-  if (options.gauss_newton_polish < 0) in.fail("bestfit.gauss_newton_polish", "must be >= 0", "give a step count");
+  auto whole_or = [&](const char* key, int fallback, int lo, int hi) {
+    return block.contains(key) ? in.whole(block[key], std::string("bestfit.") + key, lo, hi) : fallback;
+  };
+  options.max_iterations = whole_or("max_iterations", options.max_iterations, 0, 10000000);
+  options.gauss_newton_polish = whole_or("gauss_newton_polish", options.gauss_newton_polish, 0, 1000000);
+  options.polish_cycles = whole_or("polish_cycles", options.polish_cycles, 0, 1000);
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
-  options.ceres.rounds = static_cast<int>(number_or("ceres_rounds", options.ceres.rounds));
+  options.ceres.rounds = whole_or("ceres_rounds", options.ceres.rounds, 1, 1000);
   options.ceres.initial_barrier = number_or("ceres_initial_barrier", options.ceres.initial_barrier);
   options.ceres.barrier_reduction = number_or("ceres_barrier_reduction", options.ceres.barrier_reduction);
   options.ceres.start_fraction = number_or("ceres_start_fraction", options.ceres.start_fraction);
-  options.ceres.lbfgs_rank = static_cast<int>(number_or("ceres_lbfgs_rank", options.ceres.lbfgs_rank));
+  options.ceres.lbfgs_rank = whole_or("ceres_lbfgs_rank", options.ceres.lbfgs_rank, 1, 1000);
   options.ceres.initial_penalty = number_or("ceres_initial_penalty", options.ceres.initial_penalty);
   options.ceres.penalty_growth = number_or("ceres_penalty_growth", options.ceres.penalty_growth);
   if (options.ceres.rounds < 1 || !(options.ceres.initial_barrier >= 0) || !(options.ceres.barrier_reduction >= 0) ||
@@ -259,11 +353,16 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
             "rounds and lbfgs_rank must be >= 1, the penalty > 0, its growth >= 1, the barrier >= 0, its reduction in "
             "[0, 1], the start fraction in (0, 1)",
             "give values in range");
-  if (block.contains("allow_approximate")) options.allow_approximate = block["allow_approximate"].get<bool>();
-  if (block.contains("hold_supports")) options.reciprocal.hold_supports = block["hold_supports"].get<bool>();
-  std::string method = block.value("method", std::string("lbfgs"));
-  std::string measure = block.value("measure", std::string("surface"));
-  const std::string area = block.value("area", std::string("voronoi"));
+  if (block.contains("allow_approximate"))
+    options.allow_approximate = in.boolean(block["allow_approximate"], "bestfit.allow_approximate");
+  if (block.contains("hold_supports"))
+    options.reciprocal.hold_supports = in.boolean(block["hold_supports"], "bestfit.hold_supports");
+  auto text_or = [&](const char* key, const char* fallback, const char* choices) {
+    return block.contains(key) ? in.text(block[key], std::string("bestfit.") + key, choices) : std::string(fallback);
+  };
+  std::string method = text_or("method", "lbfgs", "\"lbfgs\", \"gauss-newton\", \"ceres\", \"gradient-descent\"");
+  std::string measure = text_or("measure", "surface", "\"surface\", \"plan\"");
+  const std::string area = text_or("area", "voronoi", "\"voronoi\", \"barycentric\"");
   if (overrides.method) method = *overrides.method;
   if (overrides.measure) measure = *overrides.measure;
   if (overrides.max_iterations) options.max_iterations = *overrides.max_iterations;
