@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/bestfit/scene_bestfit.h"
+#include "core/remeshing/scene_form_diagram.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_equilibrium.h"
@@ -12,6 +13,7 @@ namespace voussoir::viewer {
 std::optional<PipelineStep> pipeline_step_named(const std::string& name) {
   if (name == "equilibrium") return PipelineStep::Equilibrium;
   if (name == "from-weights") return PipelineStep::FromWeights;
+  if (name == "form-diagram") return PipelineStep::FormDiagram;
   if (name == "bestfit") return PipelineStep::BestFit;
   if (name == "smooth") return PipelineStep::Smoothing;
   if (name == "remesh") return PipelineStep::Remeshing;
@@ -22,6 +24,7 @@ std::string pipeline_step_label(PipelineStep step) {
   switch (step) {
     case PipelineStep::Equilibrium: return "equilibrium";
     case PipelineStep::FromWeights: return "from-weights";
+    case PipelineStep::FormDiagram: return "form diagram";
     case PipelineStep::BestFit: return "best-fit";
     case PipelineStep::Smoothing: return "smoothing";
     case PipelineStep::Remeshing: return "remeshing";
@@ -51,6 +54,16 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         store_mesh_from_weights(result, out);
         return out;
       };
+    case PipelineStep::FormDiagram:
+      return [parameters, source](const Scene& input, BackgroundJob::State&) {
+        SceneFormDiagramOverrides overrides;
+        overrides.pattern = parse_form_diagram_pattern(parameters.form_pattern, "pattern");
+        overrides.heuristics = parse_field_heuristics(parameters.form_heuristics, "heuristics");
+        overrides.target_vertices = std::max(4, parameters.form_target_vertices);
+        Scene out = input;
+        solve_scene_form_diagram(out, source, overrides);
+        return out;
+      };
     case PipelineStep::BestFit:
       return [parameters, source](const Scene& input, BackgroundJob::State& state) {
         SceneBestFitOverrides overrides;
@@ -60,7 +73,7 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         if (!parameters.bestfit_measure.empty()) overrides.measure = parameters.bestfit_measure;
         overrides.progress = state.callback();
         Scene out = input;
-        const BestFitResult result = solve_scene_bestfit(out, source, overrides);
+        const BestFitResult result = solve_scene_bestfit_with_form_diagram(out, source, overrides);
         if (!result.success) throw std::runtime_error(result.message);
         return out;
       };

@@ -12,11 +12,15 @@
 
 namespace voussoir::viewer {
 
-enum class PipelineStep { Equilibrium, FromWeights, BestFit, Smoothing, Remeshing };
+enum class PipelineStep { Equilibrium, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing };
 
 struct PipelineParameters {
   // Equilibrium (core/scene_equilibrium.h): unset keeps the scene's own.
   std::optional<double> uniform_force_density, load_density;
+  // Form diagram (Panozzo Sec. 4; core/remeshing/scene_form_diagram.h).
+  std::string form_pattern = "force-flow";  // or "lattice"
+  std::string form_heuristics = "all";      // "none", "open-edges" or "all"
+  int form_target_vertices = 500;
   // Best-fit (Panozzo Sec. 5; core/bestfit/scene_bestfit.h): 0 / empty keep the file's.
   std::string bestfit_method;  // "", "lbfgs", "gauss-newton", "gradient-descent", "ceres"
   int bestfit_max_iterations = 0;
@@ -28,7 +32,7 @@ struct PipelineParameters {
   int subdivision_levels = 2;
 };
 
-// "equilibrium", "from-weights", "bestfit", "smooth", "remesh".
+// "equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh".
 std::optional<PipelineStep> pipeline_step_named(const std::string& name);
 std::string pipeline_step_label(PipelineStep step);
 

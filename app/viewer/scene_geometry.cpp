@@ -81,6 +81,22 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
   if (scene.weights.size() == num_vertices) geometry.weights = scene.weights;
   else geometry.weights.resize(0);
   geometry.target_heights.resize(0);
+  geometry.field_points.resize(0, 2);
+  geometry.field_angles.resize(0);
+  geometry.singular_points.resize(0, 2);
+  geometry.singular_indices.resize(0);
+  if (scene.field) {
+    geometry.field_symmetry = scene.field->symmetry;
+    geometry.field_points = scene.field->points;
+    geometry.field_angles = scene.field->angles;
+    const auto& singularities = scene.field->singularities;
+    geometry.singular_points.resize(static_cast<Eigen::Index>(singularities.size()), 2);
+    geometry.singular_indices.resize(static_cast<Eigen::Index>(singularities.size()));
+    for (size_t k = 0; k < singularities.size(); ++k) {
+      geometry.singular_points.row(static_cast<Eigen::Index>(k)) = singularities[k].point.transpose();
+      geometry.singular_indices(static_cast<Eigen::Index>(k)) = singularities[k].index_numerator;
+    }
+  }
   geometry.power_vertices.resize(0, 2);
   geometry.force_vertices.resize(0, 2);
   geometry.force_edges.resize(0, 2);

@@ -33,6 +33,12 @@ struct SceneGeometry {
   Eigen::MatrixX2d force_vertices;            // force diagram vertices
   Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
   std::string force_diagram_source;           // "scene", "power diagram (computed)" or "" (none)
+  // The scene's direction field (`field`, Panozzo Sec. 4.2), empty when absent.
+  int field_symmetry = 4;
+  Eigen::MatrixX2d field_points;              // #S plan positions
+  Eigen::VectorXd field_angles;               // #S representative directions (radians)
+  Eigen::MatrixX2d singular_points;           // plan positions of the field's singularities
+  Eigen::VectorXi singular_indices;           // index numerators (index = numerator / symmetry)
   // Quality figures.
   double max_relative_residual = 0;           // of vertical equilibrium, when loads and q exist
   bool has_residual = false;

@@ -12,6 +12,9 @@ const glm::vec4 kSupport{0.84f, 0.19f, 0.15f, 1.0f};
 const glm::vec4 kGhost{0.35f, 0.55f, 0.95f, 0.28f};
 const glm::vec4 kPowerEdge{0.45f, 0.45f, 0.48f, 1.0f};
 const glm::vec4 kCircle{0.93f, 0.55f, 0.12f, 0.9f};
+const glm::vec4 kField{0.30f, 0.62f, 0.80f, 0.75f};
+const glm::vec4 kPositiveSingularity{0.85f, 0.15f, 0.15f, 1.0f};
+const glm::vec4 kNegativeSingularity{0.15f, 0.35f, 0.85f, 1.0f};
 const glm::vec4 kVertex{0.15f, 0.15f, 0.17f, 1.0f};
 const glm::vec4 kHighlight{1.0f, 0.12f, 0.55f, 1.0f};
 
@@ -89,6 +92,46 @@ void color_edges(const EdgeStyle& style, const std::vector<int>& edge_ids, Curve
     widths[k] = style.widths[edge_ids[k]];
   }
   network.add_edge_color_quantity(std::move(colors)).add_edge_width_quantity(std::move(widths));
+}
+
+// The direction field as small crosses (or dashes for a line field), at
+// most one per cell of a grid of about 40 cells across, so that thousands of
+// samples of the dense plan mesh read as a field and not as a grey blur.
+void register_direction_field(const SceneGeometry& geometry, float pixel_scale, ViewContents& form) {
+  const Eigen::Index count = geometry.field_points.rows();
+  if (count == 0 || geometry.field_angles.size() != count) return;
+  const Eigen::Vector2d lo = geometry.field_points.colwise().minCoeff().transpose();
+  const Eigen::Vector2d hi = geometry.field_points.colwise().maxCoeff().transpose();
+  const double cell = std::max((hi - lo).maxCoeff(), 1e-300) / 28.0;
+  const int columns = static_cast<int>((hi.x() - lo.x()) / cell) + 1;
+  std::vector<char> taken(static_cast<size_t>(columns) * (static_cast<int>((hi.y() - lo.y()) / cell) + 1), 0);
+  const int arms = std::max(1, geometry.field_symmetry / 2);
+  std::vector<glm::vec3> nodes;
+  std::vector<glm::ivec2> segments;
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const Eigen::Vector2d p = geometry.field_points.row(k).transpose();
+    const size_t slot = static_cast<size_t>((p.y() - lo.y()) / cell) * columns + static_cast<size_t>((p.x() - lo.x()) / cell);
+    if (slot >= taken.size() || taken[slot]) continue;
+    taken[slot] = 1;
+    for (int arm = 0; arm < arms; ++arm) {
+      const double angle = geometry.field_angles(k) + arm * 2 * 3.14159265358979323846 / geometry.field_symmetry;
+      const Eigen::Vector2d half = 0.35 * cell * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      const int first = static_cast<int>(nodes.size());
+      nodes.push_back({float(p.x() - half.x()), float(p.y() - half.y()), 0.f});
+      nodes.push_back({float(p.x() + half.x()), float(p.y() + half.y()), 0.f});
+      segments.push_back({first, first + 1});
+    }
+  }
+  form.register_curve_network("direction field", std::move(nodes), std::move(segments))
+      .set_uniform(kField, 1.0f * pixel_scale);
+  std::vector<glm::vec3> positive, negative;
+  for (Eigen::Index k = 0; k < geometry.singular_points.rows(); ++k)
+    (geometry.singular_indices(k) > 0 ? positive : negative)
+        .push_back({float(geometry.singular_points(k, 0)), float(geometry.singular_points(k, 1)), 0.f});
+  form.register_circle_set("singularities (+)", std::move(positive), 4.5f * pixel_scale, 0.0f)
+      .set_uniform_color(kPositiveSingularity);
+  form.register_circle_set("singularities (-)", std::move(negative), 4.5f * pixel_scale, 0.0f)
+      .set_uniform_color(kNegativeSingularity);
 }
 
 std::vector<glm::vec3> supports_of(const SceneGeometry& geometry, bool plan) {
@@ -173,6 +216,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     // into grey; zooming in shows them again.
     power.hide_below_edge_pixels = 6;
   }
+  if (options.show_field) register_direction_field(geometry, px, form);
   if (!edges.empty()) {
     CurveNetwork& network = form.register_curve_network("form diagram", plan, edges);
     color_edges(edge_style, edge_ids, network);

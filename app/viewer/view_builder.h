@@ -22,6 +22,7 @@ struct DisplayOptions {
   bool show_power_diagram = true;
   bool show_power_circles = true;
   bool show_vertices = true;
+  bool show_field = true;       // the direction field's crosses and singularities in the form view
   float max_edge_width = 5.0f;  // pixels, for the largest force density
   float pixel_scale = 1.0f;     // multiplies every width and marker radius (small pictures)
 };

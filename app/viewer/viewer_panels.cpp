@@ -108,6 +108,29 @@ void ViewerApp::draw_panels() {
       ImGui::EndDisabled();
       ImGui::TreePop();
     }
+    if (ImGui::TreeNodeEx("Form diagram (Panozzo Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const bool has_target = scene.extra.contains("bestfit");
+      ImGui::BeginDisabled(!has_target);
+      int pattern = p.form_pattern == "lattice" ? 1 : 0;
+      if (ImGui::RadioButton("follows the force flow", &pattern, 0)) p.form_pattern = "force-flow";
+      ImGui::SameLine();
+      if (ImGui::RadioButton("lattice", &pattern, 1)) p.form_pattern = "lattice";
+      const char* heuristics[] = {"no constraints", "along open edges", "open edges, saddles, creases"};
+      const char* heuristic_names[] = {"none", "open-edges", "all"};
+      int heuristic = 2;
+      for (int k = 0; k < 3; ++k)
+        if (p.form_heuristics == heuristic_names[k]) heuristic = k;
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::Combo("##heuristics", &heuristic, heuristics, 3)) p.form_heuristics = heuristic_names[heuristic];
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("What the cross field must follow (Panozzo Sec. 4.1): edges along open boundaries,\n"
+                          "the direction of least curvature where the target is saddle-shaped, sharp creases");
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputInt("about this many vertices", &p.form_target_vertices);
+      if (ImGui::Button("Make form diagram", ImVec2(-1, 0))) run_step(PipelineStep::FormDiagram);
+      ImGui::EndDisabled();
+      ImGui::TreePop();
+    }
     if (ImGui::TreeNodeEx("Best-fit to a target (Panozzo Sec. 5)", ImGuiTreeNodeFlags_DefaultOpen)) {
       const bool has_target = scene.extra.contains("bestfit");
       if (!has_target)
@@ -208,6 +231,10 @@ void ViewerApp::draw_panels() {
     ImGui::SameLine();
     changed |= ImGui::Checkbox("Power circles", &display.show_power_circles);
     changed |= ImGui::Checkbox("Vertices", &display.show_vertices);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("Direction field", &display.show_field);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The cross field the form diagram follows (crosses), with its singular points (red: +1/4, blue: -1/4)");
     changed |= ImGui::SliderFloat("edge width", &display.max_edge_width, 1.0f, 12.0f, "%.1f px");
     ImGui::Checkbox("Blocks view slot", &show_blocks_slot);
     if (changed) shown_version = -1;
@@ -258,6 +285,21 @@ void ViewerApp::draw_panels() {
       for (const auto& [key, label] : figures)
         if (scene.report.contains(key) && scene.report[key].is_number())
           ImGui::Text("%-24s %.4g", label, scene.report[key].get<double>());
+    }
+    // The form diagram's own figures (Panozzo Sec. 4.2; docs/form-diagrams.md).
+    if (scene.report.is_object() && scene.report.contains("form_diagram") && scene.report["form_diagram"].is_object()) {
+      const nlohmann::json& form = scene.report["form_diagram"];
+      const char* form_figures[][2] = {{"vertices", "form diagram vertices"},
+                                       {"quad_share", "share of quads"},
+                                       {"angle_mean_deg", "edge-field angle mean"},
+                                       {"angle_p95_deg", "edge-field angle p95"},
+                                       {"singularities", "singularities"},
+                                       {"field_energy", "field energy (Eq. 8-9)"},
+                                       {"seconds", "seconds (T_Gamma+)"}};
+      ImGui::Separator();
+      ImGui::Text("form diagram: %s", form.value("pattern", std::string("?")).c_str());
+      for (const auto& [key, label] : form_figures)
+        if (form.contains(key) && form[key].is_number()) ImGui::Text("%-24s %.4g", label, form[key].get<double>());
     }
   }
 
