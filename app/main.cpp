@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   voussoir::cli::add_from_weights_command(app);
   voussoir::cli::add_fit_weights_command(app);
   voussoir::cli::add_weights_from_reciprocal_command(app);
+  voussoir::cli::add_blocks_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,64 @@
+// voussoir blocks IN.json -o OUT.json: stone blocks cut from the solved
+// surface, in a staggered pattern (Panozzo et al. 2013 Sec. 6, Eq. 21).
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
+#include "core/blocks/scene_blocks.h"
+#include "core/scene_io.h"
+
+namespace voussoir::cli {
+
+void add_blocks_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output;
+    SceneBlocksOptions options;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "blocks",
+      "Cut the solved surface into stone blocks (Panozzo et al. 2013 Sec. 6): the quad form diagram lifted onto "
+      "the surface, its edges across the orientation field removed in a staggered pattern (Eq. 21, 2-colouring), "
+      "each cell extruded by +-thickness/2 along the vertex normals. Writes the scene with `blocks` (shared "
+      "points, blocks, interfaces, volumes, masses, support flags) and report.blocks.");
+  command->add_option("input", args->input, "Solved scene (from bestfit, from-weights or equilibrium)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
+  command->add_option("--thickness", args->options.thickness, "Shell thickness T (scene units)")
+      ->check(FinitePositive)
+      ->capture_default_str();
+  command->add_option("--block-size", args->options.block_size,
+                      "Block size H: split every quad of the form diagram into k x k, k = round(mean edge / H) "
+                      "(0: the form diagram's own quads)")
+      ->check(FiniteNonNegative)
+      ->capture_default_str();
+  command->add_option("--pattern", args->options.pattern, "staggered (Fig. 10 right) or quads (Fig. 10 left)")
+      ->check(CLI::IsMember({"staggered", "quads"}))
+      ->capture_default_str();
+  command->add_option("--density", args->options.density, "Weight per unit volume RHO (mass = RHO x volume)")
+      ->check(FiniteNonNegative)
+      ->capture_default_str();
+  command->callback([args] {
+    Scene scene = read_scene(args->input);
+    const SceneBlocksResult result = blocks_scene(scene, args->options, args->input);
+    write_scene(scene, args->output);
+    const BlockValidation& v = result.validation;
+    std::printf("blocks: %s pattern, %d quads of Q -> %d blocks, volume %.6g (shell %.6g, ratio %.5f), "
+                "block volumes %.4g..%.4g, mass %.6g\n",
+                args->options.pattern.c_str(), result.quad_faces, v.num_blocks, v.total_volume, v.shell_volume,
+                v.volume_ratio, v.min_volume, v.max_volume, v.total_mass);
+    std::printf("blocks: max interface non-planarity %.3g, sliding chains %d", v.max_interface_nonplanarity,
+                result.sliding_chains);
+    if (args->options.pattern == "staggered")
+      std::printf(", colouring conflicts %d, removed edges %d", result.staggered.conflicts,
+                  result.staggered.removed_edges);
+    std::printf(", T_tess %.3f s\n", result.seconds_tessellation);
+    std::cout << "wrote " << args->output << "\n";
+  });
+}
+
+}  // namespace voussoir::cli

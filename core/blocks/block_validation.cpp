@@ -1,0 +1,157 @@
+#include "core/blocks/block_validation.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/blocks/extrude_blocks.h"
+
+namespace voussoir {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+Kernel::Point_3 point(const Eigen::MatrixX3d& points, int i) {
+  return {points(i, 0), points(i, 1), points(i, 2)};
+}
+
+bool closed_oriented_manifold(const std::vector<std::vector<int>>& faces) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& face : faces)
+    for (size_t k = 0; k < face.size(); ++k) ++directed[{face[k], face[(k + 1) % face.size()]}];
+  for (const auto& [edge, count] : directed) {
+    if (count != 1) return false;
+    const auto reverse = directed.find({edge.second, edge.first});
+    if (reverse == directed.end() || reverse->second != 1) return false;
+  }
+  return !directed.empty();
+}
+
+bool self_intersecting(const Eigen::MatrixX3d& points, const std::vector<std::vector<int>>& faces) {
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& face : faces)
+    for (size_t k = 1; k + 1 < face.size(); ++k) triangles.push_back({face[0], face[k], face[k + 1]});
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    const auto& s = triangles[i];
+    const Kernel::Triangle_3 ts(point(points, s[0]), point(points, s[1]), point(points, s[2]));
+    if (ts.is_degenerate()) return true;
+    for (size_t j = i + 1; j < triangles.size(); ++j) {
+      const auto& t = triangles[j];
+      std::vector<int> shared;
+      for (int a : s)
+        if (std::find(t.begin(), t.end(), a) != t.end()) shared.push_back(a);
+      const Kernel::Triangle_3 tt(point(points, t[0]), point(points, t[1]), point(points, t[2]));
+      if (shared.empty()) {
+        if (CGAL::do_intersect(ts, tt)) return true;
+      } else if (shared.size() == 1) {
+        auto opposite = [&](const std::array<int, 3>& tri) {
+          std::vector<int> rest;
+          for (int a : tri)
+            if (a != shared[0]) rest.push_back(a);
+          return Kernel::Segment_3(point(points, rest[0]), point(points, rest[1]));
+        };
+        if (CGAL::do_intersect(opposite(s), tt) || CGAL::do_intersect(opposite(t), ts)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// A face as a canonical tuple: rotated to start at its smallest index.
+std::vector<int> canonical(std::vector<int> face) {
+  std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+  return face;
+}
+
+// The faces of a block on an interface: both intrados and extrados points,
+// all of them on the interface.
+std::set<std::vector<int>> faces_on(const BlockAssembly::Block& block, const std::set<int>& interface_points,
+                                    int num_vertices, bool reverse) {
+  std::set<std::vector<int>> out;
+  for (auto face : block.faces) {
+    bool inner = false, outer = false, on = true;
+    for (int p : face) {
+      inner = inner || p < num_vertices;
+      outer = outer || p >= num_vertices;
+      on = on && interface_points.count(p);
+    }
+    if (!(inner && outer && on)) continue;
+    if (reverse) std::reverse(face.begin(), face.end());
+    out.insert(canonical(face));
+  }
+  return out;
+}
+
+void note(BlockValidation& v, const std::string& problem) {
+  if (v.first_problem.empty()) v.first_problem = problem;
+}
+
+}  // namespace
+
+double shell_volume(const QuadSurfaceMesh& mesh, double thickness) {
+  double area = 0;
+  for (const auto& face : mesh.faces)
+    for (size_t k = 1; k + 1 < face.size(); ++k)
+      area += 0.5 * (mesh.points.row(face[k]) - mesh.points.row(face[0]))
+                        .cross(mesh.points.row(face[k + 1]) - mesh.points.row(face[0]))
+                        .norm();
+  return thickness * area;
+}
+
+BlockValidation validate_blocks(const BlockAssembly& assembly, double shell, double volume_tolerance) {
+  BlockValidation v;
+  v.num_blocks = static_cast<int>(assembly.blocks.size());
+  v.shell_volume = shell;
+  v.min_volume = v.num_blocks ? INFINITY : 0;
+  v.max_volume = v.num_blocks ? -INFINITY : 0;
+  for (int b = 0; b < v.num_blocks; ++b) {
+    const auto& block = assembly.blocks[b];
+    double volume = 0;
+    Eigen::Vector3d centroid;
+    polyhedron_volume_centroid(assembly.points, block.faces, volume, centroid);
+    v.min_volume = std::min(v.min_volume, volume);
+    v.max_volume = std::max(v.max_volume, volume);
+    v.total_volume += volume;
+    v.total_mass += assembly.density * volume;
+    if (!closed_oriented_manifold(block.faces)) {
+      ++v.non_manifold_blocks;
+      note(v, "block " + std::to_string(b) + " is not a closed, consistently oriented 2-manifold");
+    }
+    if (!(volume > 0)) {
+      ++v.non_positive_volume_blocks;
+      note(v, "block " + std::to_string(b) + " has volume " + std::to_string(volume) + " <= 0");
+    }
+    if (self_intersecting(assembly.points, block.faces)) {
+      ++v.self_intersecting_blocks;
+      note(v, "block " + std::to_string(b) + " intersects itself");
+    }
+  }
+  const int num_vertices = static_cast<int>(assembly.points.rows() / 2);
+  for (size_t k = 0; k < assembly.interfaces.size(); ++k) {
+    const auto& interface = assembly.interfaces[k];
+    v.max_interface_nonplanarity =
+        std::max(v.max_interface_nonplanarity, polygon_nonplanarity(assembly.points, interface.polygon));
+    const std::set<int> on(interface.polygon.begin(), interface.polygon.end());
+    const auto from_a = faces_on(assembly.blocks[interface.a], on, num_vertices, false);
+    const auto from_b = faces_on(assembly.blocks[interface.b], on, num_vertices, true);
+    if (from_a.empty() || from_a != from_b) {
+      ++v.unmatched_interfaces;
+      note(v, "interface " + std::to_string(k) + " between blocks " + std::to_string(interface.a) + " and " +
+                  std::to_string(interface.b) + " is not bounded by the same faces on both");
+    }
+  }
+  v.volume_ratio = shell > 0 ? v.total_volume / shell : 0;
+  const bool volume_ok = std::abs(v.volume_ratio - 1) <= volume_tolerance;
+  if (!volume_ok)
+    note(v, "the blocks' volumes add up to " + std::to_string(v.volume_ratio) + " x the shell volume");
+  v.valid = v.non_manifold_blocks == 0 && v.non_positive_volume_blocks == 0 && v.self_intersecting_blocks == 0 &&
+            v.unmatched_interfaces == 0 && volume_ok;
+  return v;
+}
+
+}  // namespace voussoir

@@ -1,0 +1,165 @@
+#include "core/blocks/extrude_blocks.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/input_error.h"
+
+namespace voussoir {
+namespace {
+
+double polygon_diameter(const Eigen::MatrixX3d& points, const std::vector<int>& polygon) {
+  double diameter = 0;
+  for (size_t i = 0; i < polygon.size(); ++i)
+    for (size_t j = i + 1; j < polygon.size(); ++j)
+      diameter = std::max(diameter, (points.row(polygon[i]) - points.row(polygon[j])).norm());
+  return diameter;
+}
+
+bool is_planar(const Eigen::MatrixX3d& points, const std::vector<int>& polygon, double tolerance) {
+  return polygon.size() == 3 ||
+         polygon_nonplanarity(points, polygon) <= tolerance * polygon_diameter(points, polygon);
+}
+
+// A face of Q lifted by `offset` rows, as one polygon or triangles.
+void add_cap(const Eigen::MatrixX3d& points, const std::vector<int>& face, int offset, bool reverse,
+             double tolerance, std::vector<std::vector<int>>& out) {
+  std::vector<int> lifted;
+  for (int v : face) lifted.push_back(v + offset);
+  std::vector<std::vector<int>> pieces;
+  if (is_planar(points, lifted, tolerance)) {
+    pieces.push_back(lifted);
+  } else if (lifted.size() == 4) {
+    const bool diagonal02 = (points.row(lifted[0]) - points.row(lifted[2])).norm() <=
+                            (points.row(lifted[1]) - points.row(lifted[3])).norm();
+    if (diagonal02)
+      pieces = {{lifted[0], lifted[1], lifted[2]}, {lifted[0], lifted[2], lifted[3]}};
+    else
+      pieces = {{lifted[1], lifted[2], lifted[3]}, {lifted[1], lifted[3], lifted[0]}};
+  } else {
+    for (size_t k = 1; k + 1 < lifted.size(); ++k) pieces.push_back({lifted[0], lifted[k], lifted[k + 1]});
+  }
+  for (auto& piece : pieces) {
+    if (reverse) std::reverse(piece.begin(), piece.end());
+    out.push_back(std::move(piece));
+  }
+}
+
+// The side face over Q edge u -> v, split on the diagonal min_in -> max_out.
+void add_side(const Eigen::MatrixX3d& points, int u, int v, int num_vertices, double tolerance,
+              std::vector<std::vector<int>>& out) {
+  const int u_in = u, v_in = v, u_out = u + num_vertices, v_out = v + num_vertices;
+  const std::vector<int> quad = {u_in, v_in, v_out, u_out};
+  if (is_planar(points, quad, tolerance)) {
+    out.push_back(quad);
+  } else if (u < v) {  // diagonal u_in - v_out
+    out.push_back({u_in, v_in, v_out});
+    out.push_back({u_in, v_out, u_out});
+  } else {  // diagonal v_in - u_out
+    out.push_back({u_in, v_in, u_out});
+    out.push_back({v_in, v_out, u_out});
+  }
+}
+
+}  // namespace
+
+double polygon_nonplanarity(const Eigen::MatrixX3d& points, const std::vector<int>& polygon) {
+  if (polygon.size() < 4) return 0;
+  Eigen::MatrixX3d centred(static_cast<Eigen::Index>(polygon.size()), 3);
+  for (size_t k = 0; k < polygon.size(); ++k) centred.row(static_cast<Eigen::Index>(k)) = points.row(polygon[k]);
+  const Eigen::RowVector3d mean = centred.colwise().mean();
+  centred.rowwise() -= mean;
+  Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeThinV);
+  const Eigen::Vector3d normal = svd.matrixV().col(2);
+  return (centred * normal).cwiseAbs().maxCoeff();
+}
+
+void polyhedron_volume_centroid(const Eigen::MatrixX3d& points, const std::vector<std::vector<int>>& faces,
+                                double& volume, Eigen::Vector3d& centroid) {
+  volume = 0;
+  centroid.setZero();
+  if (faces.empty()) return;
+  const Eigen::Vector3d origin = points.row(faces[0][0]).transpose();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const auto& face : faces) {
+    const Eigen::Vector3d a = points.row(face[0]).transpose() - origin;
+    for (size_t k = 1; k + 1 < face.size(); ++k) {
+      const Eigen::Vector3d b = points.row(face[k]).transpose() - origin;
+      const Eigen::Vector3d c = points.row(face[k + 1]).transpose() - origin;
+      const double tetrahedron = a.dot(b.cross(c)) / 6;
+      volume += tetrahedron;
+      moment += tetrahedron * (a + b + c) / 4;
+    }
+  }
+  centroid = origin + (volume != 0 ? Eigen::Vector3d(moment / volume) : Eigen::Vector3d::Zero());
+}
+
+BlockAssembly extrude_blocks(const QuadSurfaceMesh& mesh, const QuadMeshConnectivity& connectivity,
+                             const BlockPattern& pattern, const ExtrudeBlocksOptions& options) {
+  if (!(options.thickness > 0) || !std::isfinite(options.thickness))
+    throw InputError("blocks", "thickness", "must be a finite number > 0, got " + std::to_string(options.thickness),
+                     "give a positive shell thickness");
+  if (!(options.density >= 0) || !std::isfinite(options.density))
+    throw InputError("blocks", "density", "must be a finite number >= 0", "give the weight per unit volume");
+  const int nv = mesh.num_vertices();
+  BlockAssembly assembly;
+  assembly.thickness = options.thickness;
+  assembly.density = options.density;
+  assembly.pattern = options.pattern_name;
+  assembly.points.resize(2 * nv, 3);
+  assembly.points.topRows(nv) = mesh.points - 0.5 * options.thickness * mesh.normals;
+  assembly.points.bottomRows(nv) = mesh.points + 0.5 * options.thickness * mesh.normals;
+
+  const int num_cells = static_cast<int>(pattern.cells.size());
+  for (int cell = 0; cell < num_cells; ++cell) {
+    BlockAssembly::Block block;
+    block.cells = pattern.cells[cell];
+    for (int f : block.cells) {
+      add_cap(assembly.points, mesh.faces[f], nv, false, options.planar_tolerance, block.faces);
+      add_cap(assembly.points, mesh.faces[f], 0, true, options.planar_tolerance, block.faces);
+      for (int v : mesh.faces[f]) block.support = block.support || mesh.supported[v];
+    }
+    std::vector<int> loop, loop_edges;
+    cell_boundary_loop(mesh, connectivity, pattern, cell, loop, loop_edges);
+    const size_t n = loop.size();
+    for (size_t k = 0; k < n; ++k)
+      add_side(assembly.points, loop[k], loop[(k + 1) % n], nv, options.planar_tolerance, block.faces);
+
+    // Neighbour across every boundary edge of the loop (-1: boundary of Q).
+    std::vector<int> neighbour(n, -1);
+    for (size_t k = 0; k < n; ++k) {
+      const int e = loop_edges[k];
+      const int f = connectivity.edge_faces[e][0], g = connectivity.edge_faces[e][1];
+      if (f >= 0 && g >= 0) neighbour[k] = pattern.face_cell[pattern.face_cell[f] == cell ? g : f];
+    }
+    // Maximal runs of equal neighbour b > cell, starting after a change so
+    // a run is not split where the cyclic loop wraps.
+    size_t start = 0;
+    while (start < n && neighbour[start] == neighbour[(start + n - 1) % n]) ++start;
+    if (start == n) start = 0;  // one neighbour all around (or none)
+    for (size_t step = 0; step < n;) {
+      const size_t k = (start + step) % n;
+      const int b = neighbour[k];
+      size_t length = 1;
+      while (length < n && neighbour[(k + length) % n] == b) ++length;
+      if (b > cell) {
+        BlockAssembly::Interface interface;
+        interface.a = cell;
+        interface.b = b;
+        for (size_t j = 0; j <= length; ++j) interface.polygon.push_back(loop[(k + j) % n]);
+        for (size_t j = length + 1; j-- > 0;) interface.polygon.push_back(loop[(k + j) % n] + nv);
+        assembly.interfaces.push_back(std::move(interface));
+      }
+      step += length;
+    }
+    polyhedron_volume_centroid(assembly.points, block.faces, block.volume, block.centroid);
+    block.mass = options.density * block.volume;
+    assembly.blocks.push_back(std::move(block));
+  }
+  return assembly;
+}
+
+}  // namespace voussoir
