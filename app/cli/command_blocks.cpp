@@ -28,8 +28,9 @@ void add_blocks_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
-  command->add_option("--thickness", args->options.thickness, "Shell thickness T (scene units)")
-      ->check(FinitePositive)
+  // A thickness <= 0 is bad input (exit 2, said by the job), not a usage error.
+  command->add_option("--thickness", args->options.thickness, "Shell thickness T (scene units, > 0)")
+      ->check(FiniteNumber)
       ->capture_default_str();
   command->add_option("--block-size", args->options.block_size,
                       "Block size H: split every quad of the form diagram into k x k, k = round(mean edge / H) "
