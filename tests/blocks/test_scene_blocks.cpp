@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -190,6 +191,35 @@ TEST(SceneBlocks, TooThickSaysTheLargestThicknessThatWorks) {
   Scene again = barrel_scene(12, 8);
   options.thickness = largest * 1.01 + 2e-3 * 3.0;
   EXPECT_THROW(blocks_scene(again, options, "barrel"), InputError);
+}
+
+// Five quads around a centre (a valence-5 singularity of Q), each split into
+// 4 x 4 by --block-size, on a dome; supported on the rim where y < 0.
+TEST(SceneBlocks, SingularQuadMeshGivesValidBlocksAndCountsItsConflicts) {
+  Scene scene;
+  const int k = 5;
+  scene.vertices.resize(1 + 2 * k, 3);
+  scene.vertices.row(0) << 0, 0, 1;
+  for (int s = 0; s < 2 * k; ++s) {
+    const double angle = M_PI * s / k, radius = s % 2 ? 2.0 : 1.6;
+    const double x = radius * std::cos(angle), y = radius * std::sin(angle);
+    scene.vertices.row(1 + s) << x, y, 1 - 0.2 * (x * x + y * y);
+    if (y < 0) scene.supports.push_back(1 + s);
+  }
+  for (int q = 0; q < k; ++q) scene.faces.push_back({0, 1 + 2 * q, 2 + 2 * q, 1 + (2 * q + 2) % (2 * k)});
+  SceneBlocksOptions options;
+  options.thickness = 0.05;
+  options.block_size = 0.3;
+  const SceneBlocksResult result = blocks_scene(scene, options, "fan");
+  EXPECT_EQ(result.quad_faces, k * 16);
+  expect_valid(result, scene);
+  EXPECT_GT(result.staggered.removed_edges, 0);
+  for (const auto& [a, b] : result.staggered.graph_edges)
+    EXPECT_FALSE(result.staggered.pattern.removed[a] && result.staggered.pattern.removed[b]);
+  std::printf("valence-5 fan: %d quads -> %d blocks, conflicts %d, kept for conflict %d, kept for shape %d, "
+              "sliding chains %d\n",
+              result.quad_faces, result.validation.num_blocks, result.staggered.conflicts,
+              result.staggered.kept_for_conflict, result.staggered.kept_for_shape, result.sliding_chains);
 }
 
 }  // namespace
