@@ -33,6 +33,8 @@ struct Scene {
   Eigen::VectorXd weights;
   // The direction field of a generated form diagram (`form-diagram`).
   std::optional<DirectionFieldSamples> field;
+  // A quad mesh in plan to cut the blocks from (`quad_mesh`).
+  std::optional<PlanQuadMesh> quad_mesh;
   // The block assembly cut from the surface (`blocks`).
   std::optional<BlockAssembly> blocks;
   // Written by commands: what was solved, quality figures, seconds.

@@ -28,6 +28,18 @@ struct DirectionFieldSamples {
   std::vector<Singularity> singularities;
 };
 
+// `quad_mesh`: a quad(-dominant) mesh Q in plan for `voussoir blocks` to
+// cut blocks from instead of the form diagram (Panozzo et al. 2013 Sec. 6,
+// "Initial quad mesh"); lifted onto the scene's surface.
+struct PlanQuadMesh {
+  // #Q by 2 plan positions, inside the form diagram.
+  Eigen::MatrixX2d points;
+  // Polygons (mostly quads), counter-clockwise in plan.
+  std::vector<std::vector<int>> faces;
+  // Supported vertices of Q.
+  std::vector<int> supports;
+};
+
 // `blocks`: the stone blocks cut from a self-supporting surface
 // (Panozzo et al. 2013 Sec. 6). Points are shared by all blocks, so two
 // neighbours meet on exactly the same interface points.

@@ -79,7 +79,8 @@ struct Reader {
 
 const std::set<std::string>& known_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
-                                               "force_densities", "weights", "report", "field", "blocks"};
+                                               "force_densities", "weights", "report", "field", "blocks",
+                                               "quad_mesh"};
   return fields;
 }
 
@@ -208,6 +209,40 @@ BlockAssembly parse_block_assembly(const Reader& in, const json& value) {
     assembly.pattern = value["pattern"].get<std::string>();
   }
   return assembly;
+}
+
+PlanQuadMesh parse_plan_quad_mesh(const Reader& in, const json& value) {
+  if (!value.is_object())
+    in.fail("quad_mesh", "must be an object {\"vertices\", \"faces\", \"supports\"}",
+            "write it as docs/scene-format.md shows, or remove it");
+  PlanQuadMesh mesh;
+  const json& vertices = object_member(in, value, "quad_mesh", "vertices");
+  if (!vertices.is_array() || vertices.empty())
+    in.fail("quad_mesh.vertices", "must be a non-empty array", "write it as [[x, y], ...]");
+  mesh.points.resize(static_cast<Eigen::Index>(vertices.size()), 2);
+  for (size_t k = 0; k < vertices.size(); ++k)
+    mesh.points.row(static_cast<Eigen::Index>(k)) =
+        plan_point(in, vertices[k], "quad_mesh.vertices[" + std::to_string(k) + "]").transpose();
+  const int count = static_cast<int>(vertices.size());
+  const json& faces = object_member(in, value, "quad_mesh", "faces");
+  if (!faces.is_array() || faces.empty())
+    in.fail("quad_mesh.faces", "must be a non-empty array", "write it as [[i, j, k, l], ...]");
+  for (size_t f = 0; f < faces.size(); ++f)
+    mesh.faces.push_back(
+        index_list(in, faces[f], "quad_mesh.faces[" + std::to_string(f) + "]", count, "quad_mesh.vertices", 3));
+  if (value.contains("supports")) {
+    const std::vector<int> supports = index_list(in, value["supports"], "quad_mesh.supports", count,
+                                                 "quad_mesh.vertices", 0);
+    const std::set<int> unique(supports.begin(), supports.end());
+    mesh.supports.assign(unique.begin(), unique.end());
+  }
+  return mesh;
+}
+
+json plan_quad_mesh_to_json(const PlanQuadMesh& mesh) {
+  json vertices = json::array();
+  for (Eigen::Index k = 0; k < mesh.points.rows(); ++k) vertices.push_back({mesh.points(k, 0), mesh.points(k, 1)});
+  return {{"vertices", std::move(vertices)}, {"faces", mesh.faces}, {"supports", mesh.supports}};
 }
 
 json direction_field_to_json(const DirectionFieldSamples& field) {
@@ -361,6 +396,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
   if (root.contains("field")) scene.field = parse_direction_field(in, root["field"]);
   if (root.contains("blocks")) scene.blocks = parse_block_assembly(in, root["blocks"]);
+  if (root.contains("quad_mesh")) scene.quad_mesh = parse_plan_quad_mesh(in, root["quad_mesh"]);
   if (root.contains("report")) {
     if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
     scene.report = root["report"];
@@ -399,6 +435,7 @@ std::string scene_to_json_text(const Scene& scene) {
   vector_field("weights", scene.weights);
   if (scene.field) root["field"] = direction_field_to_json(*scene.field);
   if (scene.blocks) root["blocks"] = block_assembly_to_json(*scene.blocks);
+  if (scene.quad_mesh) root["quad_mesh"] = plan_quad_mesh_to_json(*scene.quad_mesh);
   if (!scene.report.empty()) root["report"] = scene.report;
   return root.dump(1) + "\n";
 }
@@ -442,6 +479,7 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
     check("field.points", scene.field->points.data(), scene.field->points.size());
     check("field.angles", scene.field->angles.data(), scene.field->angles.size());
   }
+  if (scene.quad_mesh) check("quad_mesh.vertices", scene.quad_mesh->points.data(), scene.quad_mesh->points.size());
   if (scene.blocks) {
     check("blocks.points", scene.blocks->points.data(), scene.blocks->points.size());
     for (const auto& block : scene.blocks->blocks) {

@@ -146,11 +146,12 @@ BlockValidation validate_blocks(const BlockAssembly& assembly, double shell, dou
     }
   }
   v.volume_ratio = shell > 0 ? v.total_volume / shell : 0;
-  const bool volume_ok = std::abs(v.volume_ratio - 1) <= volume_tolerance;
-  if (!volume_ok)
+  v.volume_matches_shell = std::abs(v.volume_ratio - 1) <= volume_tolerance;
+  if (!v.volume_matches_shell)
     note(v, "the blocks' volumes add up to " + std::to_string(v.volume_ratio) + " x the shell volume");
-  v.valid = v.non_manifold_blocks == 0 && v.non_positive_volume_blocks == 0 && v.self_intersecting_blocks == 0 &&
-            v.unmatched_interfaces == 0 && volume_ok;
+  v.geometry_valid = v.non_manifold_blocks == 0 && v.non_positive_volume_blocks == 0 &&
+                     v.self_intersecting_blocks == 0 && v.unmatched_interfaces == 0;
+  v.valid = v.geometry_valid && v.volume_matches_shell;
   return v;
 }
 

@@ -12,7 +12,14 @@
 namespace voussoir {
 
 struct BlockValidation {
-  bool valid = false;  // all the checks below pass (volume within volume_tolerance)
+  bool valid = false;           // geometry_valid and volume_matches_shell
+  // Every block closed, oriented, positive, free of self-intersection, and
+  // every interface matched: what a thicker shell breaks.
+  bool geometry_valid = false;
+  // |volume_ratio - 1| <= volume_tolerance: what a quad mesh too coarse for
+  // the surface's curvature breaks (extrusion along vertex normals loses
+  // about 1 - cos(half the turning angle per edge), at any thickness).
+  bool volume_matches_shell = false;
   int num_blocks = 0;
   // Blocks with an edge not in exactly two faces walking it in opposite
   // directions (open, non-manifold or inconsistently oriented).

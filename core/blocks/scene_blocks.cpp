@@ -38,20 +38,19 @@ void check_solved(const Scene& scene, const std::string& source) {
     throw InputError(source, "vertices", "every height z is equal: the scene has no solved surface", fix);
 }
 
-// Splits every quad of the form diagram into k x k, sharing edge points.
-PlanPolygonMesh subdivide_quads(const Scene& scene, int k) {
-  const int nv = scene.num_vertices();
-  const QuadMeshConnectivity c = quad_mesh_connectivity(scene.faces, nv);
-  const std::vector<bool> supported = scene.supported_mask();
+// Splits every quad of a plan mesh into k x k, sharing edge points.
+PlanPolygonMesh subdivide_quads(const PlanPolygonMesh& coarse, int k) {
+  const int nv = static_cast<int>(coarse.points.rows());
+  const QuadMeshConnectivity c = quad_mesh_connectivity(coarse.faces, nv);
   std::vector<Eigen::Vector2d> points;
-  std::vector<bool> flags;
-  for (int v = 0; v < nv; ++v) points.push_back(scene.vertices.row(v).head<2>().transpose()), flags.push_back(supported[v]);
+  std::vector<bool> flags = coarse.supported;
+  for (int v = 0; v < nv; ++v) points.push_back(coarse.points.row(v).transpose());
   // k - 1 points inside every edge, from its min to its max end.
   std::vector<int> edge_start(c.num_edges());
   for (int e = 0; e < c.num_edges(); ++e) {
     edge_start[e] = static_cast<int>(points.size());
     const int u = c.edges(e, 0), v = c.edges(e, 1);
-    const bool on_support = c.is_boundary_edge(e) && supported[u] && supported[v];
+    const bool on_support = c.is_boundary_edge(e) && coarse.supported[u] && coarse.supported[v];
     for (int t = 1; t < k; ++t) {
       points.push_back(points[u] + (points[v] - points[u]) * t / k);
       flags.push_back(on_support);
@@ -64,8 +63,8 @@ PlanPolygonMesh subdivide_quads(const Scene& scene, int k) {
     return edge_start[e] + (from == c.edges(e, 0) ? t - 1 : k - 1 - t);
   };
   PlanPolygonMesh mesh;
-  for (size_t f = 0; f < scene.faces.size(); ++f) {
-    const auto& q = scene.faces[f];
+  for (size_t f = 0; f < coarse.faces.size(); ++f) {
+    const auto& q = coarse.faces[f];
     const auto& e = c.face_edges[f];  // e[0]: q0-q1, e[1]: q1-q2, e[2]: q2-q3, e[3]: q3-q0
     std::vector<std::vector<int>> grid(k + 1, std::vector<int>(k + 1));
     for (int a = 0; a <= k; ++a) {
@@ -89,6 +88,31 @@ PlanPolygonMesh subdivide_quads(const Scene& scene, int k) {
   for (size_t p = 0; p < points.size(); ++p) mesh.points.row(static_cast<Eigen::Index>(p)) = points[p].transpose();
   mesh.supported = flags;
   return mesh;
+}
+
+// A quad-dominant plan mesh, split to the block size when one is given.
+PlanPolygonMesh at_block_size(PlanPolygonMesh mesh, double block_size, const std::string& what) {
+  int quads = 0;
+  for (const auto& face : mesh.faces) quads += face.size() == 4;
+  const int faces = static_cast<int>(mesh.faces.size());
+  if (2 * quads < faces)
+    throw InputError("scene", what,
+                     "is not quad-dominant (" + std::to_string(quads) + " of " + std::to_string(faces) +
+                         " faces are quads)",
+                     "give a quad mesh (`quad_mesh` in the scene, or the field-aligned remesher as the job's source)");
+  const QuadMeshConnectivity c = quad_mesh_connectivity(mesh.faces, static_cast<int>(mesh.points.rows()));
+  int k = 1;
+  if (block_size > 0) {
+    double length = 0;
+    for (int e = 0; e < c.num_edges(); ++e) length += (mesh.points.row(c.edges(e, 0)) - mesh.points.row(c.edges(e, 1))).norm();
+    k = std::max(1, static_cast<int>(std::lround(length / c.num_edges() / block_size)));
+  }
+  if (k == 1) return mesh;
+  if (quads != faces)
+    throw InputError("scene", what,
+                     "--block-size splits quads only, and " + std::to_string(faces - quads) + " faces are not quads",
+                     "leave --block-size out to cut blocks at the mesh's own size");
+  return subdivide_quads(mesh, k);
 }
 
 // F per edge of Q: the plan direction at the edge barycentre, lifted onto
@@ -128,13 +152,13 @@ Built build_blocks(const QuadSurfaceMesh& mesh, const QuadMeshConnectivity& c, c
   return built;
 }
 
-// The largest thickness in (0, failed) whose blocks pass validation.
+// The largest thickness in (0, failed) whose blocks are geometrically valid.
 double largest_valid_thickness(const QuadSurfaceMesh& mesh, const QuadMeshConnectivity& c,
                                const BlockPattern& pattern, const SceneBlocksOptions& options, double failed) {
   double good = 0, bad = failed;
   for (int step = 0; step < 40 && bad - good > 1e-3 * failed; ++step) {
     const double mid = 0.5 * (good + bad);
-    (build_blocks(mesh, c, pattern, options, mid).validation.valid ? good : bad) = mid;
+    (build_blocks(mesh, c, pattern, options, mid).validation.geometry_valid ? good : bad) = mid;
   }
   return good;
 }
@@ -148,34 +172,22 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 }  // namespace
 
 PlanPolygonMesh form_diagram_quads(const Scene& scene, double block_size) {
-  int quads = 0;
-  for (const auto& face : scene.faces) quads += face.size() == 4;
-  const int faces = static_cast<int>(scene.faces.size());
-  if (2 * quads < faces)
-    throw InputError("scene", "faces",
-                     "the form diagram is not quad-dominant (" + std::to_string(quads) + " of " +
-                         std::to_string(faces) + " faces are quads)",
-                     "give the job a quad mesh source (the field-aligned remesher) instead of the form diagram");
-  const QuadMeshConnectivity c = quad_mesh_connectivity(scene.faces, scene.num_vertices());
-  int k = 1;
-  if (block_size > 0) {
-    double length = 0;
-    for (int e = 0; e < c.num_edges(); ++e)
-      length += (scene.vertices.row(c.edges(e, 0)) - scene.vertices.row(c.edges(e, 1))).head<2>().norm();
-    k = std::max(1, static_cast<int>(std::lround(length / c.num_edges() / block_size)));
-  }
-  if (k > 1) {
-    if (quads != faces)
-      throw InputError("scene", "faces", "--block-size splits quads only, and " + std::to_string(faces - quads) +
-                                             " faces of the form diagram are not quads",
-                       "leave --block-size out to cut blocks at the form diagram's own size");
-    return subdivide_quads(scene, k);
-  }
   PlanPolygonMesh mesh;
   mesh.points = scene.vertices.leftCols<2>();
   mesh.faces = scene.faces;
   mesh.supported = scene.supported_mask();
-  return mesh;
+  return at_block_size(std::move(mesh), block_size, "faces (the form diagram)");
+}
+
+PlanPolygonMesh scene_quad_mesh(const Scene& scene, double block_size) {
+  if (!scene.quad_mesh)
+    throw InputError("scene", "quad_mesh", "is missing", "add it, or cut the blocks from the form diagram");
+  PlanPolygonMesh mesh;
+  mesh.points = scene.quad_mesh->points;
+  mesh.faces = scene.quad_mesh->faces;
+  mesh.supported.assign(static_cast<size_t>(mesh.points.rows()), false);
+  for (int v : scene.quad_mesh->supports) mesh.supported[v] = true;
+  return at_block_size(std::move(mesh), block_size, "quad_mesh");
 }
 
 PlanDirectionField nearest_open_edge_field(const Scene& scene) {
@@ -247,6 +259,7 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
   QuadMeshConnectivity c;
   try {
     plan = options.quad_source ? options.quad_source(scene, options.block_size)
+           : scene.quad_mesh   ? scene_quad_mesh(scene, options.block_size)
                                : form_diagram_quads(scene, options.block_size);
     c = quad_mesh_connectivity(plan.faces, static_cast<int>(plan.points.rows()));
   } catch (const InputError& error) {
@@ -269,7 +282,7 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
   Built built = build_blocks(mesh, c, pattern, options, options.thickness);
   result.seconds_tessellation = std::chrono::duration<double>(std::chrono::steady_clock::now() - tess_start).count();
   result.validation = built.validation;
-  if (!built.validation.valid) {
+  if (!built.validation.geometry_valid) {
     const double largest = largest_valid_thickness(mesh, c, pattern, options, options.thickness);
     throw InputError(source, "--thickness",
                      "blocks of thickness " + number(options.thickness) + " fail validation: " +
@@ -278,6 +291,12 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
                                        " (the largest that passes, found by bisection)"
                                  : "no thickness passes; check the quad mesh");
   }
+  if (!built.validation.volume_matches_shell)
+    throw InputError(source, "quad mesh",
+                     "the blocks' volumes add up to " + number(built.validation.volume_ratio) +
+                         " x the shell volume (thickness x area), more than 1 % off",
+                     "use a finer quad mesh (a smaller --block-size): extruding along vertex normals loses "
+                     "volume where the mesh turns sharply");
   result.sliding_chains = static_cast<int>(sliding_chains(mesh, c, pattern).chains.size());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

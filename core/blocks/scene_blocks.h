@@ -35,10 +35,15 @@ using QuadMeshSource = std::function<PlanPolygonMesh(const Scene& scene, double 
 using PlanDirectionField = std::function<Eigen::Vector2d(const Eigen::Vector2d& plan_point)>;
 
 // The default source: the scene's own form diagram, when quad-dominant (at
-// least half of its faces quads). With block_size > 0 and an all-quad form
-// diagram, every quad is split into k x k quads, k = max(1, round(mean plan
-// edge length / block_size)). Throws InputError otherwise.
+// least half of its faces quads). With block_size > 0 and an all-quad mesh,
+// every quad is split into k x k quads, k = max(1, round(mean plan edge
+// length / block_size)), sharing the points on the edges. Throws InputError
+// otherwise.
 PlanPolygonMesh form_diagram_quads(const Scene& scene, double block_size);
+
+// The source when the scene gives `quad_mesh`: that mesh, split to the block
+// size like form_diagram_quads.
+PlanPolygonMesh scene_quad_mesh(const Scene& scene, double block_size);
 
 // The interim default field: at every plan point, the direction of the
 // nearest open edge of the form diagram (a boundary edge whose ends are not
@@ -51,7 +56,7 @@ struct SceneBlocksOptions {
   double block_size = 0;   // passed to the source (0: its natural size)
   std::string pattern = "staggered";  // or "quads"
   double density = 1;      // weight per unit volume
-  QuadMeshSource quad_source;          // empty: form_diagram_quads
+  QuadMeshSource quad_source;  // empty: scene_quad_mesh when the scene has one, else form_diagram_quads
   PlanDirectionField field;            // empty: nearest_open_edge_field
 };
 

@@ -193,6 +193,70 @@ TEST(SceneBlocks, TooThickSaysTheLargestThicknessThatWorks) {
   EXPECT_THROW(blocks_scene(again, options, "barrel"), InputError);
 }
 
+// The default example is a triangulated square vault (from-weights): not
+// quad-dominant, so the blocks need the scene's `quad_mesh`, here a plan grid
+// over its square supported on the boundary.
+TEST(SceneBlocks, QuadMeshFromTheSceneIsLiftedOntoTheSurface) {
+  const std::string path = VOUSSOIR_SOURCE_DIR "/examples/square_vault.json";
+  Scene scene = read_scene(path);
+  SceneBlocksOptions options;
+  options.thickness = 0.05;
+  EXPECT_THROW(blocks_scene(scene, options, path), InputError);
+  const int n = 20;
+  PlanQuadMesh grid;
+  grid.points.resize((n + 1) * (n + 1), 2);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      grid.points.row(i + (n + 1) * j) << -1 + 2.0 * i / n, -1 + 2.0 * j / n;
+      if (i == 0 || j == 0 || i == n || j == n) grid.supports.push_back(i + (n + 1) * j);
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      grid.faces.push_back({i + (n + 1) * j, i + 1 + (n + 1) * j, i + 1 + (n + 1) * (j + 1), i + (n + 1) * (j + 1)});
+  scene.quad_mesh = grid;
+  // Through the file, as a user would give it.
+  Scene with_grid = parse_scene(scene_to_json_text(scene), path);
+  ASSERT_TRUE(with_grid.quad_mesh.has_value());
+  EXPECT_EQ(with_grid.quad_mesh->faces, grid.faces);
+  const SceneBlocksResult result = blocks_scene(with_grid, options, path);
+  EXPECT_EQ(result.quad_faces, n * n);
+  expect_valid(result, with_grid);
+  EXPECT_EQ(result.sliding_chains, 0);  // supported all round: nothing to slide off
+  std::printf("square_vault.json with a %d x %d quad_mesh: %d blocks, volume ratio %.5f\n", n, n,
+              result.validation.num_blocks, result.validation.volume_ratio);
+  // Too coarse a grid for the vault's curvature misses the shell volume by
+  // more than 1 %, at any thickness: refused with the fix.
+  Scene coarse = with_grid;
+  coarse.blocks.reset();
+  options.block_size = 0;
+  try {
+    PlanQuadMesh four;
+    four.points.resize(9, 2);
+    for (int j = 0; j <= 2; ++j)
+      for (int i = 0; i <= 2; ++i) four.points.row(i + 3 * j) << -1 + i, -1 + j;
+    four.faces = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
+    four.supports = {0, 1, 2, 3, 5, 6, 7, 8};
+    coarse.quad_mesh = four;
+    blocks_scene(coarse, options, path);
+    ADD_FAILURE() << "a 2 x 2 quad mesh was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.fix().find("finer quad mesh"), std::string::npos) << error.what();
+  }
+  // The grid's centre vertex lies on the surface: its intrados and extrados
+  // points straddle the lifted height.
+  const int centre = n / 2 + (n + 1) * (n / 2);
+  const Eigen::MatrixX3d lifted = lift_onto_surface(with_grid, grid.points.row(centre), path);
+  const Eigen::Vector3d mid = 0.5 * (with_grid.blocks->points.row(centre) +
+                                     with_grid.blocks->points.row((n + 1) * (n + 1) + centre)).transpose();
+  EXPECT_NEAR((mid - lifted.row(0).transpose()).norm(), 0.0, 1e-12);
+  EXPECT_GT(lifted(0, 2), 0.5);
+  // A Q point outside the plan domain is refused.
+  with_grid.quad_mesh->points(1, 1) = -1.5;
+  with_grid.blocks.reset();
+  EXPECT_THROW(blocks_scene(with_grid, options, path), InputError);
+  EXPECT_FALSE(with_grid.blocks.has_value());
+}
+
 // Five quads around a centre (a valence-5 singularity of Q), each split into
 // 4 x 4 by --block-size, on a dome; supported on the rim where y < 0.
 TEST(SceneBlocks, SingularQuadMeshGivesValidBlocksAndCountsItsConflicts) {
