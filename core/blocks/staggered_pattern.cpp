@@ -70,8 +70,13 @@ Eigen::VectorXd alignment_scores(const QuadSurfaceMesh& mesh, const QuadMeshConn
     if (!std::isfinite(length) || std::abs(length - 1) > 1e-6)
       throw InputError("orientation field", "F[" + std::to_string(e) + "]", "is not a unit vector",
                        "normalise the field directions");
-    const Eigen::Vector3d direction =
-        (mesh.points.row(connectivity.edges(e, 1)) - mesh.points.row(connectivity.edges(e, 0))).normalized();
+    const Eigen::Vector3d vector =
+        (mesh.points.row(connectivity.edges(e, 1)) - mesh.points.row(connectivity.edges(e, 0))).transpose();
+    if (!(vector.norm() > 0))
+      throw InputError("quad mesh", "edge (" + std::to_string(connectivity.edges(e, 0)) + ", " +
+                                        std::to_string(connectivity.edges(e, 1)) + ")",
+                       "has zero length", "merge its two vertices");
+    const Eigen::Vector3d direction = vector.normalized();
     scores[e] = std::min(1.0, std::abs(direction.dot(edge_field.row(e).transpose())));
   }
   return scores;

@@ -23,6 +23,25 @@ BlockAssembly staggered_blocks(const test::QuadGrid& grid, double thickness, Blo
   return extrude_blocks(grid.mesh, grid.connectivity, staggered.pattern, options);
 }
 
+TEST(ExtrudeBlocks, VolumeCentroidAndNonPlanarityClassicalValues) {
+  // The unit cube [0, 1]^3 with outward quads, and one face given as two
+  // triangles: volume 1, centroid at its centre.
+  Eigen::MatrixX3d cube(8, 3);
+  for (int k = 0; k < 8; ++k) cube.row(k) << (k & 1), ((k >> 1) & 1), ((k >> 2) & 1);
+  const std::vector<std::vector<int>> faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                               {2, 6, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7, 5}};
+  double volume = 0;
+  Eigen::Vector3d centroid;
+  polyhedron_volume_centroid(cube, faces, volume, centroid);
+  EXPECT_NEAR(volume, 1.0, 1e-15);
+  EXPECT_NEAR((centroid - Eigen::Vector3d::Constant(0.5)).norm(), 0.0, 1e-15);
+  // A skew quad with corners alternately +-d off z = 0: d from its plane.
+  Eigen::MatrixX3d skew(4, 3);
+  skew << 0, 0, 0.1, 1, 0, -0.1, 1, 1, 0.1, 0, 1, -0.1;
+  EXPECT_NEAR(polygon_nonplanarity(skew, {0, 1, 2, 3}), 0.1, 1e-15);
+  EXPECT_EQ(polygon_nonplanarity(cube, {0, 2, 3, 1}), 0.0);
+}
+
 TEST(ExtrudeBlocks, FlatSlabBlocksAreExactPrisms) {
   const test::QuadGrid grid = test::make_quad_grid(6, 4, 0.5, [](double, double) { return 0.0; }, false);
   BlockPattern pattern;
