@@ -169,6 +169,38 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
   return (p - a - t * d).norm();
 }
 
+// The figures of a run for report.blocks (docs/scene-format.md).
+nlohmann::json blocks_report(const SceneBlocksResult& result, const BlockAssembly& assembly,
+                             const SceneBlocksOptions& options) {
+  const BlockValidation& v = result.validation;
+  int supports = 0;
+  for (const auto& block : assembly.blocks) supports += block.support;
+  nlohmann::json report = {{"pattern", options.pattern},
+                           {"quad_faces", result.quad_faces},
+                           {"blocks", v.num_blocks},
+                           {"support_blocks", supports},
+                           {"interfaces", assembly.interfaces.size()},
+                           {"thickness", options.thickness},
+                           {"density", options.density},
+                           {"min_volume", v.min_volume},
+                           {"max_volume", v.max_volume},
+                           {"total_volume", v.total_volume},
+                           {"shell_volume", v.shell_volume},
+                           {"volume_ratio", v.volume_ratio},
+                           {"total_mass", v.total_mass},
+                           {"max_interface_nonplanarity", v.max_interface_nonplanarity},
+                           {"sliding_chains", result.sliding_chains},
+                           {"seconds_tessellation", result.seconds_tessellation},
+                           {"seconds", result.seconds}};
+  if (options.pattern == "staggered") {
+    report["removed_edges"] = result.staggered.removed_edges;
+    report["graph_conflicts"] = result.staggered.conflicts;
+    report["kept_for_conflict"] = result.staggered.kept_for_conflict;
+    report["kept_for_shape"] = result.staggered.kept_for_shape;
+  }
+  return report;
+}
+
 }  // namespace
 
 PlanPolygonMesh form_diagram_quads(const Scene& scene, double block_size) {
@@ -300,34 +332,8 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
   result.sliding_chains = static_cast<int>(sliding_chains(mesh, c, pattern).chains.size());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const BlockValidation& v = result.validation;
-  int supports = 0;
-  for (const auto& block : built.assembly.blocks) supports += block.support;
-  nlohmann::json report = {{"pattern", options.pattern},
-                           {"quad_faces", result.quad_faces},
-                           {"blocks", v.num_blocks},
-                           {"support_blocks", supports},
-                           {"interfaces", built.assembly.interfaces.size()},
-                           {"thickness", options.thickness},
-                           {"density", options.density},
-                           {"min_volume", v.min_volume},
-                           {"max_volume", v.max_volume},
-                           {"total_volume", v.total_volume},
-                           {"shell_volume", v.shell_volume},
-                           {"volume_ratio", v.volume_ratio},
-                           {"total_mass", v.total_mass},
-                           {"max_interface_nonplanarity", v.max_interface_nonplanarity},
-                           {"sliding_chains", result.sliding_chains},
-                           {"seconds_tessellation", result.seconds_tessellation},
-                           {"seconds", result.seconds}};
-  if (options.pattern == "staggered") {
-    report["removed_edges"] = result.staggered.removed_edges;
-    report["graph_conflicts"] = result.staggered.conflicts;
-    report["kept_for_conflict"] = result.staggered.kept_for_conflict;
-    report["kept_for_shape"] = result.staggered.kept_for_shape;
-  }
+  scene.report["blocks"] = blocks_report(result, built.assembly, options);
   scene.blocks = std::move(built.assembly);
-  scene.report["blocks"] = std::move(report);
   return result;
 }
 
