@@ -22,7 +22,7 @@ TEST(CliBlocks, WritesBothPatternsOfTheBarrelVault) {
   for (const std::string pattern : {"staggered", "quads"}) {
     const std::string output = temp_path(pattern + ".json");
     std::remove(output.c_str());
-    const auto run = test_support::run_voussoir("blocks " + kExample + " -o " + output + " --thickness 0.2 --pattern " +
+    const auto run = test_support::run_voussoir("blocks " + kExample + " -o " + output + " --quads form-diagram --thickness 0.2 --pattern " +
                                                 pattern + " --density 2.4");
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const Scene scene = read_scene(output);

@@ -14,14 +14,15 @@ namespace voussoir::cli {
 
 void add_blocks_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output;
+    std::string input, output, quads = "remesh";
     SceneBlocksOptions options;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
       "blocks",
-      "Cut the solved surface into stone blocks (Panozzo et al. 2013 Sec. 6): the quad form diagram lifted onto "
-      "the surface, its edges across the orientation field removed in a staggered pattern (Eq. 21, 2-colouring), "
+      "Cut the solved surface into stone blocks (Panozzo et al. 2013 Sec. 6): a quad mesh of the surface that follows "
+      "its force flow, at the block size, its edges across the orientation field removed in a staggered pattern "
+      "(Eq. 21, 2-colouring), "
       "each cell extruded by +-thickness/2 along the vertex normals. Writes the scene with `blocks` (shared "
       "points, blocks, interfaces, volumes, masses, support flags) and report.blocks.");
   command->add_option("input", args->input, "Solved scene (from bestfit, from-weights or equilibrium)")
@@ -32,9 +33,14 @@ void add_blocks_command(CLI::App& app) {
   command->add_option("--thickness", args->options.thickness, "Shell thickness T (scene units, > 0)")
       ->check(FiniteNumber)
       ->capture_default_str();
+  command->add_option("--quads", args->quads,
+                      "Q: remesh (the surface remeshed along its cross field, the default) or form-diagram (its own "
+                      "quads); a `quad_mesh` in the file is used as it is")
+      ->check(CLI::IsMember({"remesh", "form-diagram"}))
+      ->capture_default_str();
   command->add_option("--block-size", args->options.block_size,
-                      "Block size H: split every quad of the form diagram into k x k, k = round(mean edge / H) "
-                      "(0: the form diagram's own quads)")
+                      "Block size H in plan: the edge length of Q when remeshing (0: about 500 vertices), or split "
+                      "every quad of the form diagram into k x k, k = round(mean edge / H) (0: its own quads)")
       ->check(FiniteNonNegative)
       ->capture_default_str();
   command->add_option("--pattern", args->options.pattern, "staggered (Fig. 10 right) or quads (Fig. 10 left)")
@@ -45,6 +51,7 @@ void add_blocks_command(CLI::App& app) {
       ->capture_default_str();
   command->callback([args] {
     Scene scene = read_scene(args->input);
+    args->options.quads = args->quads == "form-diagram" ? BlockQuadSource::FormDiagram : BlockQuadSource::Remesh;
     const SceneBlocksResult result = blocks_scene(scene, args->options, args->input);
     write_scene(scene, args->output);
     const BlockValidation& v = result.validation;
@@ -57,7 +64,8 @@ void add_blocks_command(CLI::App& app) {
     if (args->options.pattern == "staggered")
       std::printf(", colouring conflicts %d, removed edges %d", result.staggered.conflicts,
                   result.staggered.removed_edges);
-    std::printf(", T_tess %.3f s\n", result.seconds_tessellation);
+    std::printf(", T_tess %.3f s (fields %.3f, Q %.3f, pattern and blocks %.3f)\n", result.seconds_tessellation,
+                result.seconds_fields, result.seconds_quads, result.seconds_pattern);
     std::cout << "wrote " << args->output << "\n";
   });
 }

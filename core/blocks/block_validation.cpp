@@ -1,5 +1,7 @@
 #include "core/blocks/block_validation.h"
 
+#include "core/blocks/polygon_triangulation.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
@@ -35,7 +37,7 @@ bool closed_oriented_manifold(const std::vector<std::vector<int>>& faces) {
 bool self_intersecting(const Eigen::MatrixX3d& points, const std::vector<std::vector<int>>& faces) {
   std::vector<std::array<int, 3>> triangles;
   for (const auto& face : faces)
-    for (size_t k = 1; k + 1 < face.size(); ++k) triangles.push_back({face[0], face[k], face[k + 1]});
+    for (const auto& triangle : triangulate_polygon(points, face)) triangles.push_back(triangle);
   for (size_t i = 0; i < triangles.size(); ++i) {
     const auto& s = triangles[i];
     const Kernel::Triangle_3 ts(point(points, s[0]), point(points, s[1]), point(points, s[2]));

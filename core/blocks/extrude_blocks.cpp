@@ -1,5 +1,7 @@
 #include "core/blocks/extrude_blocks.h"
 
+#include "core/blocks/polygon_triangulation.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -40,7 +42,7 @@ void add_cap(const Eigen::MatrixX3d& points, const std::vector<int>& face, int o
     else
       pieces = {{lifted[1], lifted[2], lifted[3]}, {lifted[1], lifted[3], lifted[0]}};
   } else {
-    for (size_t k = 1; k + 1 < lifted.size(); ++k) pieces.push_back({lifted[0], lifted[k], lifted[k + 1]});
+    for (const auto& triangle : triangulate_polygon(points, lifted)) pieces.push_back({triangle[0], triangle[1], triangle[2]});
   }
   for (auto& piece : pieces) {
     if (reverse) std::reverse(piece.begin(), piece.end());

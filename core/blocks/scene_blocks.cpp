@@ -1,5 +1,9 @@
 #include "core/blocks/scene_blocks.h"
 
+#include <optional>
+
+#include "core/blocks/block_fields.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -191,6 +195,9 @@ nlohmann::json blocks_report(const SceneBlocksResult& result, const BlockAssembl
                            {"max_interface_nonplanarity", v.max_interface_nonplanarity},
                            {"sliding_chains", result.sliding_chains},
                            {"seconds_tessellation", result.seconds_tessellation},
+                           {"seconds_fields", result.seconds_fields},
+                           {"seconds_quads", result.seconds_quads},
+                           {"seconds_pattern", result.seconds_pattern},
                            {"seconds", result.seconds}};
   if (options.pattern == "staggered") {
     report["removed_edges"] = result.staggered.removed_edges;
@@ -220,27 +227,6 @@ PlanPolygonMesh scene_quad_mesh(const Scene& scene, double block_size) {
   mesh.supported.assign(static_cast<size_t>(mesh.points.rows()), false);
   for (int v : scene.quad_mesh->supports) mesh.supported[v] = true;
   return at_block_size(std::move(mesh), block_size, "quad_mesh");
-}
-
-PlanDirectionField nearest_open_edge_field(const Scene& scene) {
-  const QuadMeshConnectivity c = quad_mesh_connectivity(scene.faces, scene.num_vertices());
-  const std::vector<bool> supported = scene.supported_mask();
-  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> open;
-  for (int e = 0; e < c.num_edges(); ++e) {
-    const int u = c.edges(e, 0), v = c.edges(e, 1);
-    if (c.is_boundary_edge(e) && !(supported[u] && supported[v]))
-      open.emplace_back(scene.vertices.row(u).head<2>().transpose(), scene.vertices.row(v).head<2>().transpose());
-  }
-  return [open](const Eigen::Vector2d& p) -> Eigen::Vector2d {
-    if (open.empty()) return Eigen::Vector2d::UnitX();
-    size_t best = 0;
-    double best_distance = INFINITY;
-    for (size_t k = 0; k < open.size(); ++k) {
-      const double distance = point_segment_distance(p, open[k].first, open[k].second);
-      if (distance < best_distance) best = k, best_distance = distance;
-    }
-    return (open[best].second - open[best].first).normalized();
-  };
 }
 
 Eigen::MatrixX3d lift_onto_surface(const Scene& scene, const Eigen::MatrixX2d& plan, const std::string& source) {
@@ -287,32 +273,53 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
   if (options.pattern != "staggered" && options.pattern != "quads")
     throw InputError(source, "--pattern", "unknown pattern '" + options.pattern + "'", "use staggered or quads");
 
+  SceneBlocksResult result;
+  // The fields on S (M, the cross field for Q, the line field F), computed
+  // once and only when needed.
+  std::optional<BlockFields> fields;
+  auto surface_fields = [&]() -> const BlockFields& {
+    if (!fields) {
+      fields = block_fields(scene, source);
+      result.seconds_fields = fields->seconds;
+    }
+    return *fields;
+  };
   PlanPolygonMesh plan;
   QuadMeshConnectivity c;
+  const auto quads_start = std::chrono::steady_clock::now();
   try {
-    plan = options.quad_source ? options.quad_source(scene, options.block_size)
-           : scene.quad_mesh   ? scene_quad_mesh(scene, options.block_size)
-                               : form_diagram_quads(scene, options.block_size);
+    if (options.quad_source)
+      plan = options.quad_source(scene, options.block_size);
+    else if (scene.quad_mesh)
+      plan = scene_quad_mesh(scene, options.block_size);
+    else if (options.quads == BlockQuadSource::FormDiagram)
+      plan = form_diagram_quads(scene, options.block_size);
+    else
+      plan = field_aligned_block_quads(surface_fields(), options.block_size, source);
     c = quad_mesh_connectivity(plan.faces, static_cast<int>(plan.points.rows()));
   } catch (const InputError& error) {
     throw error.in(source);
   }
+  result.seconds_quads =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - quads_start).count() - result.seconds_fields;
   const QuadSurfaceMesh mesh =
       make_quad_surface_mesh(lift_onto_surface(scene, plan.points, source), plan.faces, plan.supported, c);
 
-  SceneBlocksResult result;
   result.quad_faces = mesh.num_faces();
+  const PlanDirectionField field = options.pattern != "staggered" ? PlanDirectionField{}
+                                   : options.field                ? options.field
+                                                                  : block_orientation_field(surface_fields());
   const auto tess_start = std::chrono::steady_clock::now();
   BlockPattern pattern;
   if (options.pattern == "staggered") {
-    const PlanDirectionField field = options.field ? options.field : nearest_open_edge_field(scene);
     result.staggered = staggered_pattern(mesh, c, edge_field_on_surface(mesh, c, field));
     pattern = result.staggered.pattern;
   } else {
     pattern = quad_pattern(mesh, c);
   }
   Built built = build_blocks(mesh, c, pattern, options, options.thickness);
-  result.seconds_tessellation = std::chrono::duration<double>(std::chrono::steady_clock::now() - tess_start).count();
+  result.seconds_pattern = std::chrono::duration<double>(std::chrono::steady_clock::now() - tess_start).count();
+  result.seconds_tessellation = result.seconds_fields + result.seconds_quads + result.seconds_pattern;
   result.validation = built.validation;
   if (!built.validation.geometry_valid) {
     const double largest = largest_valid_thickness(mesh, c, pattern, options, options.thickness);

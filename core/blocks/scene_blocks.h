@@ -45,19 +45,19 @@ PlanPolygonMesh form_diagram_quads(const Scene& scene, double block_size);
 // size like form_diagram_quads.
 PlanPolygonMesh scene_quad_mesh(const Scene& scene, double block_size);
 
-// The interim default field: at every plan point, the direction of the
-// nearest open edge of the form diagram (a boundary edge whose ends are not
-// both supported), so F is parallel to the open edges there (Panozzo Sec. 6).
-// Without open edges nothing can slide off, and F is +x.
-PlanDirectionField nearest_open_edge_field(const Scene& scene);
+// Where Q comes from when the caller gives no quad_source and the file no
+// `quad_mesh`: S remeshed along its cross field at the block size (Panozzo
+// Sec. 6, core/blocks/block_fields.h), or the form diagram's own quads.
+enum class BlockQuadSource { Remesh, FormDiagram };
 
 struct SceneBlocksOptions {
   double thickness = 0.1;  // shell thickness, scene units
   double block_size = 0;   // passed to the source (0: its natural size)
   std::string pattern = "staggered";  // or "quads"
   double density = 1;      // weight per unit volume
-  QuadMeshSource quad_source;  // empty: scene_quad_mesh when the scene has one, else form_diagram_quads
-  PlanDirectionField field;            // empty: nearest_open_edge_field
+  BlockQuadSource quads = BlockQuadSource::Remesh;
+  QuadMeshSource quad_source;          // overrides `quads` and the file's quad_mesh
+  PlanDirectionField field;            // empty: the 2-RoSy field of block_fields.h
 };
 
 struct SceneBlocksResult {
@@ -65,7 +65,10 @@ struct SceneBlocksResult {
   StaggeredPatternResult staggered;  // counters (pattern "staggered" only)
   int quad_faces = 0;                // faces of Q
   int sliding_chains = 0;
-  double seconds_tessellation = 0;   // pattern + extrusion (T_tess)
+  double seconds_fields = 0;         // M and the fields on S (block_fields.h), when used
+  double seconds_quads = 0;          // Q itself (the remeshing, or splitting the given quads)
+  double seconds_pattern = 0;        // pattern + extrusion
+  double seconds_tessellation = 0;   // all of Panozzo Sec. 6: fields + Q + pattern + extrusion (Table 1's T_tess)
   double seconds = 0;                // the whole job
 };
 

@@ -65,6 +65,7 @@ void expect_valid(const SceneBlocksResult& result, const Scene& scene) {
 TEST(SceneBlocks, ExampleBarrelVaultStaggeredHasNoSlidingChainsAndQuadsDo) {
   Scene staggered_scene = example(), quads_scene = example();
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 0.2;
   options.density = 2.4;
   const SceneBlocksResult staggered = blocks_scene(staggered_scene, options, kExample);
@@ -97,6 +98,7 @@ TEST(SceneBlocks, ExampleIsTheSolvedBarrelVault) {
 TEST(SceneBlocks, BlocksRoundTripThroughTheSceneFile) {
   Scene scene = barrel_scene(12, 8);
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 0.15;
   blocks_scene(scene, options, "barrel");
   const Scene back = parse_scene(scene_to_json_text(scene), "round trip");
@@ -118,6 +120,7 @@ TEST(SceneBlocks, BlocksRoundTripThroughTheSceneFile) {
 TEST(SceneBlocks, BlockSizeSplitsTheFormDiagramQuads) {
   Scene coarse = barrel_scene(12, 8), fine = coarse;
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 0.15;
   const SceneBlocksResult one = blocks_scene(coarse, options, "barrel");
   options.block_size = 0.125;  // half the spacing: every quad in 2 x 2
@@ -133,6 +136,7 @@ TEST(SceneBlocks, BlockSizeSplitsTheFormDiagramQuads) {
 TEST(SceneBlocks, CallerSuppliedSourceAndField) {
   Scene scene = barrel_scene(12, 8);
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 0.15;
   int calls = 0;
   options.quad_source = [&](const Scene& s, double) {
@@ -151,6 +155,7 @@ TEST(SceneBlocks, BadInputNamesTheFix) {
   Scene flat = barrel_scene(8, 8);
   flat.vertices.col(2).setZero();
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   try {
     blocks_scene(flat, options, "flat.json");
     FAIL() << "a flat scene was accepted";
@@ -170,6 +175,7 @@ TEST(SceneBlocks, BadInputNamesTheFix) {
 TEST(SceneBlocks, TooThickSaysTheLargestThicknessThatWorks) {
   Scene scene = barrel_scene(12, 8);  // rise 0.4 over width 2: crown radius 1.25
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 3.0;
   double largest = 0;
   try {
@@ -200,6 +206,7 @@ TEST(SceneBlocks, QuadMeshFromTheSceneIsLiftedOntoTheSurface) {
   const std::string path = VOUSSOIR_SOURCE_DIR "/examples/square_vault.json";
   Scene scene = read_scene(path);
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 0.05;
   EXPECT_THROW(blocks_scene(scene, options, path), InputError);
   const int n = 20;
@@ -272,6 +279,7 @@ TEST(SceneBlocks, SingularQuadMeshGivesValidBlocksAndCountsItsConflicts) {
   }
   for (int q = 0; q < k; ++q) scene.faces.push_back({0, 1 + 2 * q, 2 + 2 * q, 1 + (2 * q + 2) % (2 * k)});
   SceneBlocksOptions options;
+  options.quads = BlockQuadSource::FormDiagram;
   options.thickness = 0.05;
   options.block_size = 0.3;
   const SceneBlocksResult result = blocks_scene(scene, options, "fan");

@@ -1,0 +1,137 @@
+#include "core/blocks/block_fields.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/hausdorff_distance.h"
+#include "core/bestfit/height_target.h"
+#include "core/input_error.h"
+#include "core/remeshing/field_aligned_quads.h"
+
+namespace voussoir {
+namespace {
+
+std::vector<Eigen::Vector2d> loop_points(const Eigen::MatrixXd& plan, const std::vector<int>& loop) {
+  std::vector<Eigen::Vector2d> points;
+  for (int v : loop) points.emplace_back(plan(v, 0), plan(v, 1));
+  return points;
+}
+
+// Maximal runs of boundary edges with both ends supported, as polylines
+// (a wholly supported loop closes on itself).
+std::vector<std::vector<Eigen::Vector2d>> supported_stretches(const Eigen::MatrixXd& plan,
+                                                              const std::vector<std::vector<int>>& loops,
+                                                              const std::vector<bool>& supported) {
+  std::vector<std::vector<Eigen::Vector2d>> stretches;
+  for (const auto& loop : loops) {
+    const size_t n = loop.size();
+    auto edge_supported = [&](size_t k) { return supported[loop[k]] && supported[loop[(k + 1) % n]]; };
+    size_t start = 0;  // an edge that is not supported, so runs do not wrap
+    while (start < n && edge_supported(start)) ++start;
+    if (start == n) {
+      std::vector<Eigen::Vector2d> closed = loop_points(plan, loop);
+      closed.push_back(closed.front());
+      stretches.push_back(closed);
+      continue;
+    }
+    std::vector<Eigen::Vector2d> run;
+    for (size_t step = 1; step <= n; ++step) {
+      const size_t k = (start + step) % n;
+      if (edge_supported(k)) {
+        if (run.empty()) run.emplace_back(plan(loop[k], 0), plan(loop[k], 1));
+        run.emplace_back(plan(loop[(k + 1) % n], 0), plan(loop[(k + 1) % n], 1));
+      } else if (!run.empty()) {
+        stretches.push_back(run);
+        run.clear();
+      }
+    }
+    if (!run.empty()) stretches.push_back(run);
+  }
+  return stretches;
+}
+
+}  // namespace
+
+BlockFields block_fields(const Scene& scene, const std::string& source, int samples) {
+  const auto start = std::chrono::steady_clock::now();
+  if (scene.faces.empty())
+    throw InputError(source, "faces", "are missing: there is no surface to cut into blocks",
+                     "run `voussoir bestfit` or `voussoir from-weights` first");
+  const Eigen::MatrixXd plan = scene.vertices.leftCols<2>();
+  const std::vector<std::vector<int>> loops = boundary_loops(plan, scene.faces);
+  PlanDomain domain;
+  domain.outer = loop_points(plan, loops.front());
+  for (size_t k = 1; k < loops.size(); ++k) domain.holes.push_back(loop_points(plan, loops[k]));
+
+  const std::vector<bool> supported = scene.supported_mask();
+  std::vector<bool> on_boundary(supported.size(), false);
+  for (const auto& loop : loops)
+    for (int v : loop) on_boundary[v] = true;
+  BlockFields fields;
+  for (int v = 0; v < scene.num_vertices(); ++v)
+    if (supported[v] && !on_boundary[v]) fields.pillars.emplace_back(plan(v, 0), plan(v, 1));
+
+  PlanMeshConstraints constraints;
+  constraints.supports.boundary_polylines = supported_stretches(plan, loops, supported);
+  const double diagonal = (plan.colwise().maxCoeff() - plan.colwise().minCoeff()).norm();
+  constraints.supports.tolerance = 1e-9 * diagonal;
+  constraints.source = source;
+  const TriangleMesh surface = triangle_mesh(scene.vertices, scene.faces);
+  const std::unique_ptr<HeightTarget> height = make_mesh_target(surface.vertices, surface.triangles, source);
+
+  FormDiagramFieldOptions options;
+  options.mesh.min_samples = samples;
+  options.heuristics.heuristics = FieldHeuristics::All;
+  options.heuristics.detect_features = false;
+  options.heuristics.source = source;
+  auto cross = std::make_shared<FormDiagramField>(compute_form_diagram_field(domain, *height, constraints, options));
+
+  ForceFlowOptions line_constraints;
+  line_constraints.heuristics = FieldHeuristics::OpenEdges;
+  line_constraints.symmetry = 2;
+  line_constraints.source = source;
+  NRosyOptions line_options;
+  line_options.symmetry = 2;
+  const ForceFlowConstraints open_edges =
+      force_flow_constraints(cross->mesh, cross->edges, cross->chains, *height, line_constraints);
+  fields.line = std::make_shared<DirectionField>(
+      solve_nrosy_field(cross->mesh, cross->edges, open_edges.constraints, line_options));
+  fields.locator = std::make_shared<CrossFieldSampler>(cross->mesh, fields.line->angles);
+  fields.cross = std::move(cross);
+  fields.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return fields;
+}
+
+PlanPolygonMesh field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source) {
+  FieldAlignedQuadsOptions options;
+  options.edge_length = block_size;
+  const FieldAlignedQuads quads =
+      field_aligned_quads(fields.cross->mesh, fields.cross->chains, fields.cross->field.angles, options);
+  if (quads.status != QuadMeshStatus::Valid)
+    throw NumericalFailure(source + ": blocks: the quad mesh Q failed its own check: " + quads.message + " (" +
+                           std::to_string(quads.vertices.rows()) + " vertices; nothing was written)");
+  PlanPolygonMesh mesh;
+  mesh.points = quads.vertices;
+  mesh.faces = quads.faces;
+  mesh.supported.resize(static_cast<size_t>(quads.vertices.rows()));
+  for (Eigen::Index v = 0; v < quads.vertices.rows(); ++v) mesh.supported[v] = quads.vertex_flags[v].supported_edge;
+  for (const Eigen::Vector2d& pillar : fields.pillars) {
+    Eigen::Index nearest = 0;
+    (quads.vertices.rowwise() - pillar.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+    mesh.supported[nearest] = true;
+  }
+  return mesh;
+}
+
+PlanDirectionField block_orientation_field(const BlockFields& fields) {
+  // The locator refers to the mesh held by `cross`: keep both alive.
+  return [cross = fields.cross, locator = fields.locator, line = fields.line](const Eigen::Vector2d& p) -> Eigen::Vector2d {
+    const int t = locator->locate(p);
+    if (t < 0) return Eigen::Vector2d::UnitX();
+    const double angle = line->angles(t);
+    return {std::cos(angle), std::sin(angle)};
+  };
+}
+
+}  // namespace voussoir

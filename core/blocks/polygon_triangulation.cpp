@@ -1,0 +1,72 @@
+#include "core/blocks/polygon_triangulation.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace voussoir {
+namespace {
+
+// Twice the signed area of triangle abc in the plane with coordinates (u, v).
+double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+}
+
+bool inside_triangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const Eigen::Vector2d& c) {
+  return signed_area(a, b, p) >= 0 && signed_area(b, c, p) >= 0 && signed_area(c, a, p) >= 0;
+}
+
+}  // namespace
+
+std::vector<std::array<int, 3>> triangulate_polygon(const Eigen::MatrixX3d& points, const std::vector<int>& polygon) {
+  const size_t n = polygon.size();
+  std::vector<std::array<int, 3>> triangles;
+  if (n < 3) return triangles;
+  if (n == 3) return {{polygon[0], polygon[1], polygon[2]}};
+  // Newell's normal: the polygon is counter-clockwise around it.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d a = points.row(polygon[k]).transpose(), b = points.row(polygon[(k + 1) % n]).transpose();
+    normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                              (a.x() - b.x()) * (a.y() + b.y()));
+  }
+  std::vector<Eigen::Vector2d> plane(n);
+  double scale = 0;
+  if (normal.norm() > 0) {
+    normal.normalize();
+    const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+    for (size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3d p = points.row(polygon[k]).transpose();
+      plane[k] = {p.dot(u), p.dot(v)};
+      scale = std::max(scale, (plane[k] - plane[0]).squaredNorm());
+    }
+  }
+  const double degenerate = 1e-12 * scale;
+  std::vector<size_t> left(n);
+  for (size_t k = 0; k < n; ++k) left[k] = k;
+  while (left.size() > 3 && scale > 0) {
+    bool clipped = false;
+    for (size_t i = 0; i < left.size() && !clipped; ++i) {
+      const size_t a = left[(i + left.size() - 1) % left.size()], b = left[i], c = left[(i + 1) % left.size()];
+      if (signed_area(plane[a], plane[b], plane[c]) <= degenerate) continue;  // reflex or 180 degrees
+      bool empty = true;
+      for (size_t k : left)
+        if (k != a && k != b && k != c && inside_triangle(plane[k], plane[a], plane[b], plane[c])) empty = false;
+      if (!empty) continue;
+      triangles.push_back({polygon[a], polygon[b], polygon[c]});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) break;
+  }
+  if (left.size() == 3) {
+    triangles.push_back({polygon[left[0]], polygon[left[1]], polygon[left[2]]});
+    return triangles;
+  }
+  // No ear (degenerate polygon): a fan, which validation then reports.
+  triangles.clear();
+  for (size_t k = 1; k + 1 < n; ++k) triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+  return triangles;
+}
+
+}  // namespace voussoir
