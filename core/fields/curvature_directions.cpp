@@ -6,6 +6,8 @@
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <Eigen/Dense>
+
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -33,19 +35,63 @@ std::vector<Eigen::Vector2d> disk_offsets() {
   return offsets;
 }
 
+// Least-squares operator of the plan jet on the unit-disk samples: rows 1..5
+// give J_u, J_v, J_uu / 2, J_uv, J_vv / 2 at the centre (monomials 1, u, v,
+// u^2, uv, v^2, then higher degrees).
+Eigen::MatrixXd plan_jet_operator(const std::vector<Eigen::Vector2d>& offsets, int degree) {
+  const int terms = (degree + 1) * (degree + 2) / 2;
+  Eigen::MatrixXd basis(offsets.size(), terms);
+  for (size_t k = 0; k < offsets.size(); ++k) {
+    int column = 0;
+    for (int d = 0; d <= degree; ++d)
+      for (int j = 0; j <= d; ++j)  // u^(d - j) v^j
+        basis(k, column++) = std::pow(offsets[k].x(), d - j) * std::pow(offsets[k].y(), j);
+  }
+  return basis.completeOrthogonalDecomposition().pseudoInverse().topRows(6);
+}
+
+struct Curvature {
+  double k_min, k_max, min_angle;
+};
+
+// Principal curvatures of the graph z = J(x, y) at a point from its first
+// and second derivatives (normal up): eigenvalues of II against I, whose
+// eigenvectors are plan directions.
+Curvature graph_curvature(double fx, double fy, double fxx, double fxy, double fyy) {
+  Eigen::Matrix2d first, second;
+  first << 1 + fx * fx, fx * fy, fx * fy, 1 + fy * fy;
+  second << fxx, fxy, fxy, fyy;
+  second /= std::sqrt(1 + fx * fx + fy * fy);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> solver(second, first);
+  const Eigen::Vector2d d = solver.eigenvectors().col(0);
+  return {solver.eigenvalues()[0], solver.eigenvalues()[1], std::atan2(d.y(), d.x())};
+}
+
+Curvature cgal_curvature(Fitting& fitting, const std::vector<Kernel::Point_3>& samples, int jet_degree,
+                         int monge_degree) {
+  Fitting::Monge_form monge = fitting(samples.begin(), samples.end(), jet_degree, monge_degree);
+  monge.comply_wrt_given_normal(Kernel::Vector_3(0, 0, 1));
+  const Kernel::Vector_3 d = monge.minimal_principal_direction();
+  return {monge.principal_curvatures(1), monge.principal_curvatures(0), std::atan2(d.y(), d.x())};
+}
+
 }  // namespace
 
 CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const HeightTarget& target,
                                          const CurvatureOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Eigen::Vector2d> offsets = disk_offsets();
-  const int needed = (options.jet_degree + 1) * (options.jet_degree + 2) / 2;
-  if (options.jet_degree < 2 || needed > static_cast<int>(offsets.size()))
+  if (options.jet_degree < 2 || options.jet_degree > 4)
     throw InputError("curvature options", "jet_degree", "is " + std::to_string(options.jet_degree),
                      "use a degree from 2 to 4");
   if (options.monge_degree < 2 || options.monge_degree > options.jet_degree)
     throw InputError("curvature options", "monge_degree", "is " + std::to_string(options.monge_degree),
                      "use a degree from 2 to jet_degree");
+  if (!(options.radius_factor > 0))
+    throw InputError("curvature options", "radius_factor", "is " + std::to_string(options.radius_factor),
+                     "use a positive factor (1.5)");
+  const bool plan_jet = options.method == CurvatureMethod::PlanJet;
+  const Eigen::MatrixXd jet = plan_jet ? plan_jet_operator(offsets, options.jet_degree) : Eigen::MatrixXd();
 
   const Eigen::Index T = mesh.triangles.rows();
   CurvatureDirections result;
@@ -54,31 +100,36 @@ CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const Hei
   result.k_min.resize(T);
   result.min_direction.resize(T);
   Fitting fitting;
-  std::vector<Kernel::Point_3> samples(offsets.size());
+  std::vector<Kernel::Point_3> samples(plan_jet ? 0 : offsets.size());
+  Eigen::VectorXd heights(offsets.size());
   for (Eigen::Index t = 0; t < T; ++t) {
     const Eigen::Vector2d a = mesh.vertices.row(mesh.triangles(t, 0));
     const Eigen::Vector2d b = mesh.vertices.row(mesh.triangles(t, 1));
     const Eigen::Vector2d c = mesh.vertices.row(mesh.triangles(t, 2));
     const Eigen::Vector2d centre = (a + b + c) / 3;
-    const double radius = options.radius_factor * std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const double r = options.radius_factor * std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     for (size_t k = 0; k < offsets.size(); ++k) {
-      const Eigen::Vector2d p = centre + radius * offsets[k];
-      samples[k] = Kernel::Point_3(p.x(), p.y(), target.height(p.x(), p.y()));
+      const Eigen::Vector2d p = centre + r * offsets[k];
+      heights[k] = target.height(p.x(), p.y());
+      if (!plan_jet) samples[k] = Kernel::Point_3(p.x(), p.y(), heights[k]);
     }
-    Fitting::Monge_form monge = fitting(samples.begin(), samples.end(), options.jet_degree, options.monge_degree);
-    monge.comply_wrt_given_normal(Kernel::Vector_3(0, 0, 1));
-    const double k_max = monge.principal_curvatures(0), k_min = monge.principal_curvatures(1);
-    if (!std::isfinite(k_max) || !std::isfinite(k_min))
+    Curvature curvature;
+    if (plan_jet) {
+      const Eigen::Matrix<double, 6, 1> j = jet * heights;  // in units of the sample radius r
+      curvature = graph_curvature(j[1] / r, j[2] / r, 2 * j[3] / (r * r), j[4] / (r * r), 2 * j[5] / (r * r));
+    } else {
+      curvature = cgal_curvature(fitting, samples, options.jet_degree, options.monge_degree);
+    }
+    if (!std::isfinite(curvature.k_max) || !std::isfinite(curvature.k_min) || !std::isfinite(curvature.min_angle))
       throw NumericalFailure("curvature_directions: the jet fit at triangle " + std::to_string(t) + " (" +
                              std::to_string(centre.x()) + ", " + std::to_string(centre.y()) +
                              ") gave non-finite curvatures; is the target defined there?");
-    const Kernel::Vector_3 d = monge.minimal_principal_direction();
-    double angle = std::atan2(d.y(), d.x());
+    double angle = curvature.min_angle;
     if (angle < 0) angle += M_PI;
     if (angle >= M_PI) angle -= M_PI;
-    result.k_max[t] = k_max;
-    result.k_min[t] = k_min;
-    result.gaussian[t] = k_max * k_min;
+    result.k_max[t] = curvature.k_max;
+    result.k_min[t] = curvature.k_min;
+    result.gaussian[t] = curvature.k_max * curvature.k_min;
     result.min_direction[t] = angle;
     if (result.gaussian[t] < 0) ++result.anticlastic;
   }

@@ -1,5 +1,7 @@
 #include "core/fields/force_flow_constraints.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -49,7 +49,7 @@ struct ForceFlowOptions {
   double agreement_degrees = 5;
   // Triangles are anticlastic when K < -anticlastic_tolerance * (largest |k|)^2,
   // so round-off on flat or cylindrical parts is not taken for K < 0.
-  double anticlastic_tolerance = 1e-6;
+  double anticlastic_tolerance = 1e-4;
   CurvatureOptions curvature;
   std::string source = "field constraints";  // named in InputErrors
 };

@@ -1,6 +1,7 @@
 #include "core/fields/nrosy_field.h"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <chrono>
@@ -58,7 +59,7 @@ void validate(const PlanTriangleMesh& mesh, const FieldConstraints& c, const NRo
 struct FreeSystem {
   std::vector<int> index;  // #T: row of a free triangle, -1 for a hard one
   int size = 0;
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factor;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> factor;
 };
 
 void build_system(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const std::vector<char>& known,
@@ -230,7 +231,9 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& 
     field.relaxation_only = true;
   } else if (field.free > 0) {
     FreeSystem system;
+    const auto factor_start = std::chrono::steady_clock::now();
     build_system(dual, constraints, known, alpha, system);
+    field.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factor_start).count();
     solve_relaxation(dual, constraints, known, alpha, N, system, field.angles);
     Eigen::VectorXi p, q, next_p, next_q;
     matching_jumps(dual, constraints, field.angles, period, p, q);

@@ -66,6 +66,7 @@ struct DirectionField {
   int hard = 0, soft = 0, free = 0;  // triangle counts
   int rounding_passes = 0;           // Eq. 8 solves after the relaxation
   bool relaxation_only = false;      // nothing constrained: the constant field theta = 0
+  double factor_seconds = 0;         // building and factorising the free block
   double seconds = 0;
 };
 

@@ -221,8 +221,10 @@ PlanMeshResult plan_mesh_of_domain(const PlanDomain& domain, const PlanMeshConst
   check_polylines(domain, constraints.supported_curves, "supported_curves", source);
 
   PlanMeshResult result;
-  // An equilateral mesh of edge s has sqrt(3)/2 s^2 of area per vertex.
-  double size = std::sqrt(2 * area / (std::sqrt(3.0) * options.min_samples));
+  // An equilateral mesh of edge s has sqrt(3)/2 s^2 of area per vertex; the
+  // mesher's edges come out about 0.7 of its bound, hence the factor, which
+  // lands about 10% above min_samples on plain domains.
+  double size = 1.35 * std::sqrt(2 * area / (std::sqrt(3.0) * options.min_samples));
   std::unique_ptr<Meshed> meshed;
   int vertex_count = 0;
   for (result.passes = 1;; ++result.passes) {
@@ -235,7 +237,10 @@ PlanMeshResult plan_mesh_of_domain(const PlanDomain& domain, const PlanMeshConst
       if (f->is_in_domain())
         for (int i = 0; i < 3; ++i)
           if (f->vertex(i)->info() < 0) f->vertex(i)->info() = vertex_count++;
-    if (vertex_count >= options.min_samples || result.passes >= 8) break;
+    if (vertex_count >= options.min_samples) break;
+    if (result.passes == 8)
+      throw NumericalFailure("plan_mesh_of_domain: " + std::to_string(vertex_count) + " vertices after 8 passes (size bound " +
+                             std::to_string(size) + "), fewer than the " + std::to_string(options.min_samples) + " asked for");
     size *= 0.97 * std::sqrt(static_cast<double>(std::max(vertex_count, 1)) / options.min_samples);
   }
   result.size_bound = size;

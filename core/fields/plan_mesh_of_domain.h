@@ -69,7 +69,8 @@ struct PlanMeshResult {
 // Outputs: M with CCW, positive-area triangles and its chains.
 // Throws InputError when the domain has no interior (fewer than three points,
 // zero area, or holes that cover it), when a polyline has fewer than two
-// points or leaves the domain, or min_samples < 3.
+// points or leaves the domain, or min_samples < 3; NumericalFailure when
+// eight passes of tightening the size bound stay below min_samples.
 PlanMeshResult plan_mesh_of_domain(const PlanDomain& domain, const PlanMeshConstraints& constraints = {},
                                    const PlanMeshOptions& options = {});
 

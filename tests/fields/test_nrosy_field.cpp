@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <random>
 
 #include "core/fields/force_flow_constraints.h"
@@ -14,15 +15,15 @@ namespace {
 
 using testing::angle_difference;
 
-struct Setup {
+struct FieldSetup {
   PlanMeshResult meshed;
   MeshEdges edges;
   FieldConstraints constraints;
 };
 
 // M of `domain` with its open edges hard-constrained (heuristic 1).
-Setup open_edge_setup(const PlanDomain& domain, const PlanMeshConstraints& pc, int samples, int N = 4) {
-  Setup s;
+FieldSetup open_edge_setup(const PlanDomain& domain, const PlanMeshConstraints& pc, int samples, int N = 4) {
+  FieldSetup s;
   PlanMeshOptions options;
   options.min_samples = samples;
   s.meshed = plan_mesh_of_domain(domain, pc, options);
@@ -48,7 +49,7 @@ PlanDomain disk() {
 }
 
 // Panozzo Eq. 8 + 9 recomputed here from the angles alone.
-double recomputed_energy(const Setup& s, const DirectionField& f, double alpha) {
+double recomputed_energy(const FieldSetup& s, const DirectionField& f, double alpha) {
   const double period = 2 * M_PI / f.symmetry;
   double smooth = 0, soft = 0;
   for (Eigen::Index e = 0; e < s.edges.faces.rows(); ++e) {
@@ -67,7 +68,7 @@ double recomputed_energy(const Setup& s, const DirectionField& f, double alpha) 
 TEST(NRosyField, RectangleWithTwoParallelOpenEdgesIsConstant) {
   PlanMeshConstraints pc;
   pc.supports.boundary_polylines = {{{0, 0}, {0, 1}}, {{2, 0}, {2, 1}}};
-  const Setup s = open_edge_setup(rectangle(), pc, 3000);
+  const FieldSetup s = open_edge_setup(rectangle(), pc, 3000);
   ASSERT_GT(s.constraints.hard_triangles.size(), 50u);
   const DirectionField f = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints);
   double spread = 0;
@@ -79,7 +80,7 @@ TEST(NRosyField, RectangleWithTwoParallelOpenEdgesIsConstant) {
 }
 
 TEST(NRosyField, HardConstraintsHoldExactly) {
-  const Setup s = open_edge_setup(disk(), {}, 2000);
+  const FieldSetup s = open_edge_setup(disk(), {}, 2000);
   const DirectionField f = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints);
   ASSERT_FALSE(s.constraints.hard_triangles.empty());
   for (size_t k = 0; k < s.constraints.hard_triangles.size(); ++k)
@@ -93,7 +94,7 @@ TEST(NRosyField, HardConstraintsHoldExactly) {
 
 TEST(NRosyField, OpenDiskHasTotalIndexOne) {
   for (int N : {4, 2}) {
-    const Setup s = open_edge_setup(disk(), {}, 2000, N);
+    const FieldSetup s = open_edge_setup(disk(), {}, 2000, N);
     NRosyOptions options;
     options.symmetry = N;
     const DirectionField f = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints, options);
@@ -113,7 +114,7 @@ TEST(NRosyField, OpenDiskHasTotalIndexOne) {
 TEST(NRosyField, AnnulusWithOpenBoundariesHasTotalIndexZero) {
   PlanDomain annulus = disk();
   annulus.holes = {circle_polygon({0.1, 0}, 0.4, 32)};
-  const Setup s = open_edge_setup(annulus, {}, 2000);
+  const FieldSetup s = open_edge_setup(annulus, {}, 2000);
   const DirectionField f = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints);
   int total = 0;
   for (const auto& singularity : f.singularities) total += singularity.index_numerator;
@@ -121,7 +122,7 @@ TEST(NRosyField, AnnulusWithOpenBoundariesHasTotalIndexZero) {
 }
 
 TEST(NRosyField, EnergyIsEquationEightOfTheAnglesAndAMinimum) {
-  Setup s = open_edge_setup(disk(), {}, 1500);
+  FieldSetup s = open_edge_setup(disk(), {}, 1500);
   // Soft constraints too: a spiral of directions on a ring of triangles.
   for (Eigen::Index t = 0; t < s.meshed.mesh.triangles.rows(); t += 7) {
     const Eigen::Vector2d c = testing::barycentre(s.meshed.mesh, t);
@@ -153,7 +154,7 @@ TEST(NRosyField, EnergyIsEquationEightOfTheAnglesAndAMinimum) {
 }
 
 TEST(NRosyField, RotatingTheDomainRotatesTheField) {
-  Setup s = open_edge_setup(disk(), {}, 1500);
+  FieldSetup s = open_edge_setup(disk(), {}, 1500);
   for (Eigen::Index t = 0; t < s.meshed.mesh.triangles.rows(); t += 11) {
     s.constraints.soft_triangles.push_back(static_cast<int>(t));
     s.constraints.soft_angles.push_back(0.1 * t);
@@ -161,7 +162,7 @@ TEST(NRosyField, RotatingTheDomainRotatesTheField) {
   }
   const DirectionField f = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints);
   const double phi = 0.7;
-  Setup r = s;
+  FieldSetup r = s;
   const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(phi).toRotationMatrix();
   r.meshed.mesh.vertices = (rotation * s.meshed.mesh.vertices.transpose()).transpose();
   for (double& a : r.constraints.hard_angles) a += phi;
@@ -178,7 +179,7 @@ TEST(NRosyField, RotatingTheDomainRotatesTheField) {
 }
 
 TEST(NRosyField, WithoutConstraintsTheFieldIsConstant) {
-  const Setup s = open_edge_setup(rectangle(), {}, 300);
+  const FieldSetup s = open_edge_setup(rectangle(), {}, 300);
   const DirectionField f = solve_nrosy_field(s.meshed.mesh, s.edges, FieldConstraints{});
   EXPECT_TRUE(f.relaxation_only);
   EXPECT_EQ(f.angles.cwiseAbs().maxCoeff(), 0);
@@ -187,7 +188,7 @@ TEST(NRosyField, WithoutConstraintsTheFieldIsConstant) {
 }
 
 TEST(NRosyField, SoftOnlyFollowsAUniformTarget) {
-  const Setup s = open_edge_setup(rectangle(), {}, 300);
+  const FieldSetup s = open_edge_setup(rectangle(), {}, 300);
   FieldConstraints soft;
   for (Eigen::Index t = 0; t < s.meshed.mesh.triangles.rows(); ++t) {
     soft.soft_triangles.push_back(static_cast<int>(t));
@@ -199,7 +200,7 @@ TEST(NRosyField, SoftOnlyFollowsAUniformTarget) {
 }
 
 TEST(NRosyField, BadInputIsAnInputError) {
-  const Setup s = open_edge_setup(rectangle(), {}, 300);
+  const FieldSetup s = open_edge_setup(rectangle(), {}, 300);
   NRosyOptions one;
   one.alpha = 1;
   EXPECT_THROW(solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints, one), InputError);
