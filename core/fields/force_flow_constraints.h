@@ -5,10 +5,13 @@
 //      constrained to the direction of that edge;
 //   2. anticlastic parts (K < 0): soft constraint along the minimal curvature
 //      direction (core/fields/curvature_directions.h), weight omega;
-//   3. sharp features: the triangles along a feature chain are hard-
-//      constrained to the feature's direction. Feature chains are the given
-//      ones (ConstraintKind::Feature) and, with all heuristics, the edges of
-//      M whose dihedral angle on the target lifted onto M exceeds 10 degrees.
+//   3. sharp features: the triangles on either side of a feature chain are
+//      hard-constrained to the feature's direction (along a detected chain
+//      its tangent over five edges, which smooths the zig-zag of a crease M's
+//      edges only approximate). Feature chains are the given ones
+//      (ConstraintKind::Feature) and the edges of M whose dihedral angle on
+//      the target lifted onto M exceeds 10 degrees.
+// Heuristics None: nothing; OpenEdges: 1 only; All: 1, 2 and 3.
 // A triangle with two hard directions keeps their N-RoSy mean when they agree
 // up to a multiple of 2 pi / N; a corner triangle with two open edges that do
 // not agree is left free (the field has a singularity at such a corner); any

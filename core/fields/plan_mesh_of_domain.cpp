@@ -93,13 +93,42 @@ std::vector<Point> hole_seeds(const Triangulation& triangulation, const PlanDoma
   return seeds;
 }
 
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double s = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (p - a - s * d).norm();
+}
+
+// Interior points on a triangular lattice of the given spacing, kept 0.6
+// spacing away from the boundary and from the polylines, so that its
+// (equilateral) triangles already meet the criteria and the mesher only
+// works near the constraints.
+std::vector<Point> lattice_points(const PlanDomain& domain, const PlanMeshConstraints& constraints, double spacing) {
+  Eigen::Vector2d lo = domain.outer[0], hi = domain.outer[0];
+  for (const auto& p : domain.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double row = spacing * std::sqrt(3.0) / 2, margin = 0.6 * spacing;
+  std::vector<Point> points;
+  for (int j = 0; lo.y() + j * row <= hi.y(); ++j)
+    for (int i = 0; lo.x() + (i + 0.5 * (j % 2)) * spacing <= hi.x(); ++i) {
+      const Eigen::Vector2d p(lo.x() + (i + 0.5 * (j % 2)) * spacing, lo.y() + j * row);
+      if (!domain.contains(p) || domain.boundary_distance(p) < margin) continue;
+      bool clear = true;
+      for (const auto* polylines : {&constraints.features, &constraints.supported_curves})
+        for (const auto& polyline : *polylines)
+          for (size_t k = 0; clear && k + 1 < polyline.size(); ++k)
+            clear = segment_distance(p, polyline[k], polyline[k + 1]) >= margin;
+      if (clear) points.emplace_back(p.x(), p.y());
+    }
+  return points;
+}
+
 struct Meshed {
   Triangulation triangulation;
   std::vector<Triangulation::Constraint_id> features, curves;
 };
 
 void mesh_once(const PlanDomain& domain, const PlanMeshConstraints& constraints, double size, double shape_bound,
-               Meshed& meshed) {
+               double lattice_spacing, Meshed& meshed) {
   auto to_points = [](const std::vector<Eigen::Vector2d>& polyline) {
     std::vector<Point> points;
     for (const auto& p : polyline) points.emplace_back(p.x(), p.y());
@@ -123,6 +152,10 @@ void mesh_once(const PlanDomain& domain, const PlanMeshConstraints& constraints,
     meshed.curves.push_back(t.insert_constraint(points.begin(), points.end()));
   }
   const std::vector<Point> seeds = hole_seeds(t, domain);
+  if (lattice_spacing > 0) {
+    const std::vector<Point> lattice = lattice_points(domain, constraints, lattice_spacing);
+    t.insert(lattice.begin(), lattice.end());
+  }
   CGAL::refine_Delaunay_mesh_2(t, seeds.begin(), seeds.end(), Criteria(shape_bound, size), false);
 }
 
@@ -221,15 +254,17 @@ PlanMeshResult plan_mesh_of_domain(const PlanDomain& domain, const PlanMeshConst
   check_polylines(domain, constraints.supported_curves, "supported_curves", source);
 
   PlanMeshResult result;
-  // An equilateral mesh of edge s has sqrt(3)/2 s^2 of area per vertex; the
-  // mesher's edges come out about 0.7 of its bound, hence the factor, which
-  // lands about 10% above min_samples on plain domains.
-  double size = 1.35 * std::sqrt(2 * area / (std::sqrt(3.0) * options.min_samples));
+  // An equilateral mesh of edge s has sqrt(3)/2 s^2 of area per vertex. From
+  // the boundary alone the mesher's edges come out about 0.7 of its bound,
+  // hence the factor, which lands about 10% above min_samples.
+  const double equilateral = std::sqrt(2 * area / (std::sqrt(3.0) * options.min_samples));
+  double spacing = options.lattice_seeds ? 0.97 * equilateral : 0;
+  double size = options.lattice_seeds ? 1.25 * spacing : 1.35 * equilateral;
   std::unique_ptr<Meshed> meshed;
   int vertex_count = 0;
   for (result.passes = 1;; ++result.passes) {
     meshed = std::make_unique<Meshed>();
-    mesh_once(domain, constraints, size, options.shape_bound, *meshed);
+    mesh_once(domain, constraints, size, options.shape_bound, spacing, *meshed);
     vertex_count = 0;
     for (auto v = meshed->triangulation.finite_vertices_begin(); v != meshed->triangulation.finite_vertices_end(); ++v)
       v->info() = -1;
@@ -241,7 +276,9 @@ PlanMeshResult plan_mesh_of_domain(const PlanDomain& domain, const PlanMeshConst
     if (result.passes == 8)
       throw NumericalFailure("plan_mesh_of_domain: " + std::to_string(vertex_count) + " vertices after 8 passes (size bound " +
                              std::to_string(size) + "), fewer than the " + std::to_string(options.min_samples) + " asked for");
-    size *= 0.97 * std::sqrt(static_cast<double>(std::max(vertex_count, 1)) / options.min_samples);
+    const double shrink = 0.97 * std::sqrt(static_cast<double>(std::max(vertex_count, 1)) / options.min_samples);
+    size *= shrink;
+    spacing *= shrink;
   }
   result.size_bound = size;
   const Triangulation& t = meshed->triangulation;

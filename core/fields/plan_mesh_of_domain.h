@@ -42,6 +42,10 @@ struct PlanMeshOptions {
   // Delaunay_mesh_size_criteria_2's shape bound, sin^2 of the smallest
   // angle: 0.125 keeps angles above about 20.7 degrees.
   double shape_bound = 0.125;
+  // Seed the interior with a triangular lattice at the spacing that gives
+  // min_samples, so the mesher only repairs triangles near the constraints;
+  // false: the mesher refines from the boundary alone.
+  bool lattice_seeds = true;
   // A boundary vertex turning by more than this starts a new chain.
   double corner_angle_degrees = 30;
 };

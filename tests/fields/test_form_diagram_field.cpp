@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "core/scene_io.h"
 #include "tests/fields/field_test_support.h"
 
 namespace voussoir {
@@ -56,6 +57,30 @@ TEST(FormDiagramField, SaddleOnAnOpenDiskHasSoftConstraintsAndIndexOne) {
   const FormDiagramField line = compute_form_diagram_field(domain, *target, {}, options);
   EXPECT_EQ(line.report.index_sum_numerator, 2);
   for (Eigen::Index t = 0; t < line.field.angles.size(); ++t) EXPECT_LT(line.field.angles[t], M_PI);
+}
+
+TEST(FormDiagramField, SamplesSurviveTheSceneFileRoundTrip) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 48);
+  const auto target = make_formula_target("1 - x^2 - y^2", "test");
+  FormDiagramFieldOptions options;
+  options.mesh.min_samples = 400;
+  const FormDiagramField r = compute_form_diagram_field(domain, *target, {}, options);
+  Scene scene;
+  scene.vertices = Eigen::MatrixX3d::Zero(r.mesh.vertices.rows(), 3);
+  scene.vertices.leftCols<2>() = r.mesh.vertices;
+  for (Eigen::Index t = 0; t < r.mesh.triangles.rows(); ++t)
+    scene.faces.push_back({r.mesh.triangles(t, 0), r.mesh.triangles(t, 1), r.mesh.triangles(t, 2)});
+  scene.field = direction_field_samples(r.mesh, r.field);
+  const Scene back = parse_scene(scene_to_json_text(scene), "round trip");
+  ASSERT_TRUE(back.field.has_value());
+  EXPECT_EQ(back.field->symmetry, 4);
+  EXPECT_EQ(back.field->angles, scene.field->angles);
+  EXPECT_EQ(back.field->points, scene.field->points);
+  ASSERT_EQ(back.field->singularities.size(), r.field.singularities.size());
+  int total = 0;
+  for (const auto& s : back.field->singularities) total += s.index_numerator;
+  EXPECT_EQ(total, 4);
 }
 
 }  // namespace
