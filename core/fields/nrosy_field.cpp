@@ -70,10 +70,9 @@ struct FreeSystem {
     return large ? Rhs(large_factor.solve(rhs)) : Rhs(small_factor.solve(rhs));
   }
 };
-constexpr int kLargeSystem = 60000;
 
 void build_system(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const std::vector<char>& known,
-                  double alpha, FreeSystem& system) {
+                  double alpha, int supernodal_above, FreeSystem& system) {
   system.index.assign(known.size(), -1);
   for (size_t t = 0; t < known.size(); ++t)
     if (!known[t]) system.index[t] = system.size++;
@@ -92,7 +91,7 @@ void build_system(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const
   }
   SparseMatrix matrix(system.size, system.size);
   matrix.setFromTriplets(entries.begin(), entries.end());
-  system.large = system.size > kLargeSystem;
+  system.large = system.size > supernodal_above;
   if (system.large) {
     cholmod_common& common = system.large_factor.cholmod();
     common.nmethods = 1;
@@ -248,7 +247,7 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& 
   } else if (field.free > 0) {
     FreeSystem system;
     const auto factor_start = std::chrono::steady_clock::now();
-    build_system(dual, constraints, known, alpha, system);
+    build_system(dual, constraints, known, alpha, options.supernodal_above, system);
     field.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factor_start).count();
     solve_relaxation(dual, constraints, known, alpha, N, system, field.angles);
     Eigen::VectorXi p, q, next_p, next_q;

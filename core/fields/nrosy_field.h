@@ -45,6 +45,9 @@ struct NRosyOptions {
   int symmetry = 4;             // N
   double alpha = 0.5;           // Panozzo Eq. 8-9: smoothness (1 - alpha) vs soft constraints alpha; [0, 1)
   int max_rounding_passes = 10; // round jumps, solve Eq. 8, until no jump changes
+  // Free triangles above which CHOLMOD's supernodal Cholesky replaces
+  // Eigen's simplicial LDLT.
+  int supernodal_above = 60000;
 };
 
 struct DirectionField {

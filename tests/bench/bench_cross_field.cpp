@@ -5,7 +5,7 @@
 // each stage timed.
 //
 //   bench_cross_field                  the table (one child process per row)
-//   bench_cross_field N open-edges|all one row
+//   bench_cross_field N open-edges|all [S] one row (S: NRosyOptions::supernodal_above)
 // Row: heuristics, asked N, vertices, triangles, mesh s, edges s, constraints s (of which curvature s),
 // field s (of which factorisation s), total s, hard, soft, singularities, rounding passes.
 
@@ -27,7 +27,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-int row(int asked, const std::string& heuristics) {
+int row(int asked, const std::string& heuristics, int supernodal_above) {
   using namespace voussoir;
   PlanDomain domain;
   domain.outer = {{-2.75, -2}, {2.75, -2}, {2.75, 2}, {-2.75, 2}};
@@ -51,7 +51,9 @@ int row(int asked, const std::string& heuristics) {
   const ForceFlowConstraints c = force_flow_constraints(meshed.mesh, edges, meshed.chains, *target, flow);
   const double constraints_s = since(t);
   t = Clock::now();
-  const DirectionField field = solve_nrosy_field(meshed.mesh, edges, c.constraints);
+  NRosyOptions field_options;
+  field_options.supernodal_above = supernodal_above;
+  const DirectionField field = solve_nrosy_field(meshed.mesh, edges, c.constraints, field_options);
   const double field_s = since(t);
   const double total_s = since(start);
   std::printf("| %s | %d | %lld | %lld | %.3f | %.3f | %.3f (%.3f) | %.3f (%.3f) | %.3f | %d | %d | %zu | %d |\n",
@@ -65,7 +67,7 @@ int row(int asked, const std::string& heuristics) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 3) return row(std::atoi(argv[1]), argv[2]);
+  if (argc >= 3) return row(std::atoi(argv[1]), argv[2], argc >= 4 ? std::atoi(argv[3]) : voussoir::NRosyOptions().supernodal_above);
   std::printf("| heuristics | asked N | vertices | triangles | mesh (s) | edges (s) | constraints (curvature) (s) | field (factor) (s) | total (s) | hard | soft | singularities | rounding passes |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
                                               {100000, "all"}, {1000000, "open-edges"}, {1000000, "all"}};
   for (const auto& [asked, heuristics] : rows) {
     const pid_t child = fork();
-    if (child == 0) _exit(row(asked, heuristics));
+    if (child == 0) _exit(row(asked, heuristics, voussoir::NRosyOptions().supernodal_above));
     int status = 0;
     waitpid(child, &status, 0);
   }
