@@ -13,8 +13,12 @@
 // globally optimal relaxation of Knoppel et al. 2013: u_t = exp(i N theta_t),
 // minimise (1 - alpha) sum |u_i - u_j|^2 + alpha sum omega_i |u_i - u_bar_i|^2
 // (which is N^2 E for small angle differences) with the hard faces as known
-// values: one sparse Cholesky factorisation of the free faces' block, solved
-// for the real and imaginary parts, then normalised. The period jumps are
+// values: one sparse Cholesky factorisation of the free faces' block (Eigen
+// SimplicialLDLT, CHOLMOD supernodal on large meshes; kappa = 0 makes it
+// real), solved for the real and imaginary parts, then normalised. With
+// nothing hard-constrained and no soft weight, every constant field is a
+// minimiser (the smallest eigenvector of the dual Laplacian is constant) and
+// theta = 0 is returned. The period jumps are
 // then rounded (p_ij = round(N (theta_j - theta_i) / 2 pi)) and, with them
 // fixed, Eq. 8 is a quadratic whose minimiser is solved with the same
 // factorisation; rounding and solving repeat until no jump changes, so the
