@@ -76,14 +76,14 @@ void expect_valid(const FieldAlignedQuads& q, const PlanDomain& domain) {
   EXPECT_EQ(q.holes, domain.holes);
 }
 
-struct Run {
+struct Remeshed {
   FieldAlignedQuads quads;
   QuadMeshQuality quality;
 };
 
-Run remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const std::vector<Eigen::Vector2d>& singular = {},
+Remeshed remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const std::vector<Eigen::Vector2d>& singular = {},
            const FieldAlignedQuadsOptions& options = {}) {
-  Run run;
+  Remeshed run;
   run.quads = field_aligned_quads(domain.mesh, domain.chains, angles, options);
   run.quality = quad_mesh_quality(run.quads, domain.mesh, domain.chains, angles, singular);
   const auto& q = run.quality;
@@ -98,7 +98,7 @@ Run remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const std::v
 TEST(FieldAlignedQuads, ConstantFieldOnRectangleIsNearlyARegularGrid) {
   const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
   ASSERT_GT(domain.mesh.vertices.rows(), 8000);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
@@ -113,7 +113,7 @@ TEST(FieldAlignedQuads, ConstantFieldOnRectangleIsNearlyARegularGrid) {
 
 TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
   const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::SupportedEdge);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; }));
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
@@ -132,7 +132,7 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
   ASSERT_TRUE(domain.chains[0].closed);
   const Eigen::VectorXd angles =
       test_support::field_angles(domain.mesh, [](Eigen::Vector2d c) { return std::atan2(c.y(), c.x()) + M_PI / 2; });
-  const Run run = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
+  const Remeshed run = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
@@ -148,7 +148,7 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
 TEST(FieldAlignedQuads, SquareWithHole) {
   const PlanDomain domain = test_support::square_with_hole(ConstraintKind::OpenEdge);
   ASSERT_EQ(domain.holes, 1);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
@@ -163,7 +163,7 @@ TEST(FieldAlignedQuads, SquareWithHole) {
 
 TEST(FieldAlignedQuads, LShapeKeepsTheReflexCorner) {
   const PlanDomain domain = test_support::l_shape(ConstraintKind::OpenEdge);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
   expect_valid(run.quads, domain);
   bool reflex = false;
   for (Eigen::Index v = 0; v < run.quads.vertices.rows(); ++v)
@@ -178,7 +178,7 @@ TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
   const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; });
   FieldAlignedQuadsOptions options;
   options.edge_length = 0.1;
-  const Run run = remesh(domain, angles, {}, options);
+  const Remeshed run = remesh(domain, angles, {}, options);
   expect_valid(run.quads, domain);
   EXPECT_EQ(run.quads.edge_length, 0.1);
   // 21 by 11 lines of a 0.1 grid on a 2 by 1 rectangle.
