@@ -2,6 +2,7 @@
 
 #include "core/input_error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -13,24 +14,32 @@ namespace {
 
 using DirectedEdge = std::pair<int, int>;
 
+// Sorted lists of directed mesh edges: the boundary ones (domain on the
+// left) and the interior ones (both directions).
 struct MeshEdges {
-  std::set<DirectedEdge> boundary;  // directed with the domain on the left
-  std::set<DirectedEdge> interior;  // both directions
+  std::vector<DirectedEdge> boundary, interior;
+  bool is_boundary(int a, int b) const { return std::binary_search(boundary.begin(), boundary.end(), DirectedEdge{a, b}); }
+  bool is_interior(int a, int b) const { return std::binary_search(interior.begin(), interior.end(), DirectedEdge{a, b}); }
+  size_t boundary_index(int a, int b) const {
+    return std::lower_bound(boundary.begin(), boundary.end(), DirectedEdge{a, b}) - boundary.begin();
+  }
 };
 
 MeshEdges mesh_edges(const PlanTriangleMesh& mesh) {
-  std::map<DirectedEdge, int> count;
+  std::vector<DirectedEdge> all;
+  all.reserve(3 * static_cast<size_t>(mesh.triangles.rows()));
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k) ++count[{mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3)}];
+    for (int k = 0; k < 3; ++k) all.emplace_back(mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3));
+  std::sort(all.begin(), all.end());
   MeshEdges out;
-  for (const auto& [e, n] : count) {
-    if (count.count({e.second, e.first})) out.interior.insert(e);
-    else out.boundary.insert(e);
+  for (const auto& e : all) {
+    if (std::binary_search(all.begin(), all.end(), DirectedEdge{e.second, e.first})) out.interior.push_back(e);
+    else out.boundary.push_back(e);
   }
   return out;
 }
 
-int count_boundary_loops(const std::set<DirectedEdge>& boundary) {
+int count_boundary_loops(const std::vector<DirectedEdge>& boundary) {
   std::map<int, int> next;
   for (const auto& e : boundary) next[e.first] = e.second;
   std::set<int> seen;
@@ -46,14 +55,14 @@ int count_boundary_loops(const std::set<DirectedEdge>& boundary) {
 std::string chain_name(size_t c) { return "chains[" + std::to_string(c) + "]"; }
 
 // Side of the domain along chain c (+1 left, -1 right, 0 for features).
-int chain_side(const ConstraintChain& chain, size_t c, const MeshEdges& edges, std::set<DirectedEdge>& covered) {
+int chain_side(const ConstraintChain& chain, size_t c, const MeshEdges& edges, std::vector<char>& covered) {
   const size_t n = chain.vertices.size(), segments = chain.closed ? n : n - 1;
   int side = 0;
   for (size_t k = 0; k < segments; ++k) {
     const int a = chain.vertices[k], b = chain.vertices[(k + 1) % n];
-    const int here = edges.boundary.count({a, b}) ? 1 : edges.boundary.count({b, a}) ? -1 : 0;
+    const int here = edges.is_boundary(a, b) ? 1 : edges.is_boundary(b, a) ? -1 : 0;
     const std::string where = chain_name(c) + ".vertices[" + std::to_string(k) + "]";
-    if (here == 0 && !edges.interior.count({a, b}))
+    if (here == 0 && !edges.is_interior(a, b))
       throw InputError("constraint chains", where, "vertices " + std::to_string(a) + " and " + std::to_string(b) +
                        " are not joined by a mesh edge", "list chain vertices along mesh edges");
     if (chain.kind == ConstraintKind::Feature) {
@@ -66,7 +75,7 @@ int chain_side(const ConstraintChain& chain, size_t c, const MeshEdges& edges, s
       throw InputError("constraint chains", where, "an open or supported chain leaves the boundary",
                        "split boundary loops into chains of consecutive boundary edges");
     side = here;
-    covered.insert(here > 0 ? DirectedEdge{a, b} : DirectedEdge{b, a});
+    covered[here > 0 ? edges.boundary_index(a, b) : edges.boundary_index(b, a)] = 1;
   }
   return side;
 }
@@ -92,7 +101,7 @@ ChainPolylines chain_polylines(const PlanTriangleMesh& mesh, const std::vector<C
   const MeshEdges edges = mesh_edges(mesh);
   ChainPolylines out;
   out.boundary_loops = count_boundary_loops(edges.boundary);
-  std::set<DirectedEdge> covered;
+  std::vector<char> covered(edges.boundary.size(), 0);
   for (size_t c = 0; c < chains.size(); ++c) {
     const ConstraintChain& chain = chains[c];
     if (chain.vertices.size() < 2 || (chain.closed && chain.vertices.size() < 3))
@@ -110,9 +119,10 @@ ChainPolylines chain_polylines(const PlanTriangleMesh& mesh, const std::vector<C
     if (chain.closed) line.points.push_back(line.points.front());
     out.polylines.push_back(std::move(line));
   }
-  for (const auto& e : edges.boundary) {
+  for (size_t b = 0; b < edges.boundary.size(); ++b) {
+    const DirectedEdge& e = edges.boundary[b];
     out.perimeter += (mesh.vertices.row(e.first) - mesh.vertices.row(e.second)).norm();
-    if (!covered.count(e))
+    if (!covered[b])
       throw InputError("constraint chains", "boundary edge (" + std::to_string(e.first) + ", " +
                        std::to_string(e.second) + ")", "is on no open or supported chain",
                        "split every boundary loop into open-edge and supported chains that cover it");

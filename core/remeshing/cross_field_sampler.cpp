@@ -61,26 +61,33 @@ CrossFieldSampler::CrossFieldSampler(const PlanTriangleMesh& mesh, const Eigen::
   columns_ = std::clamp(static_cast<int>(extent.x() / cell) + 1, 1, 4096);
   rows_ = std::clamp(static_cast<int>(extent.y() / cell) + 1, 1, 4096);
   cell_size_ = Eigen::Vector2d(extent.x() / columns_, extent.y() / rows_).cwiseMax(1e-300);
-  std::vector<std::pair<int, int>> entries;  // (cell, triangle)
-  for (Eigen::Index t = 0; t < nt; ++t) {
-    Eigen::Vector2d lo = mesh.vertices.row(mesh.triangles(t, 0)), hi = lo;
-    for (int k = 1; k < 3; ++k) {
-      lo = lo.cwiseMin(mesh.vertices.row(mesh.triangles(t, k)).transpose());
-      hi = hi.cwiseMax(mesh.vertices.row(mesh.triangles(t, k)).transpose());
-    }
-    const int i0 = std::clamp(static_cast<int>((lo.x() - lower_.x()) / cell_size_.x()), 0, columns_ - 1);
-    const int i1 = std::clamp(static_cast<int>((hi.x() - lower_.x()) / cell_size_.x()), 0, columns_ - 1);
-    const int j0 = std::clamp(static_cast<int>((lo.y() - lower_.y()) / cell_size_.y()), 0, rows_ - 1);
-    const int j1 = std::clamp(static_cast<int>((hi.y() - lower_.y()) / cell_size_.y()), 0, rows_ - 1);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) entries.emplace_back(j * columns_ + i, static_cast<int>(t));
-  }
-  std::sort(entries.begin(), entries.end());
+  // Counting sort of (cell, triangle) pairs into CSR, in two passes.
   cell_start_.assign(static_cast<size_t>(columns_) * rows_ + 1, 0);
-  for (const auto& e : entries) ++cell_start_[e.first + 1];
-  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_triangles_.reserve(entries.size());
-  for (const auto& e : entries) cell_triangles_.push_back(e.second);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int> fill;
+    if (pass == 1) {
+      for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+      cell_triangles_.resize(cell_start_.back());
+      fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+    }
+    for (Eigen::Index t = 0; t < nt; ++t) {
+      Eigen::Vector2d lo = mesh.vertices.row(mesh.triangles(t, 0)), hi = lo;
+      for (int k = 1; k < 3; ++k) {
+        lo = lo.cwiseMin(mesh.vertices.row(mesh.triangles(t, k)).transpose());
+        hi = hi.cwiseMax(mesh.vertices.row(mesh.triangles(t, k)).transpose());
+      }
+      const int i0 = std::clamp(static_cast<int>((lo.x() - lower_.x()) / cell_size_.x()), 0, columns_ - 1);
+      const int i1 = std::clamp(static_cast<int>((hi.x() - lower_.x()) / cell_size_.x()), 0, columns_ - 1);
+      const int j0 = std::clamp(static_cast<int>((lo.y() - lower_.y()) / cell_size_.y()), 0, rows_ - 1);
+      const int j1 = std::clamp(static_cast<int>((hi.y() - lower_.y()) / cell_size_.y()), 0, rows_ - 1);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const int cell = j * columns_ + i;
+          if (pass == 0) ++cell_start_[cell + 1];
+          else cell_triangles_[fill[cell]++] = static_cast<int>(t);
+        }
+    }
+  }
 }
 
 int CrossFieldSampler::locate(const Eigen::Vector2d& p) const {

@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <map>
 
 namespace voussoir {
@@ -92,6 +95,22 @@ Remeshed remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const s
               int(run.quads.vertices.rows()), q.faces, run.quads.edge_length, q.angle_mean_degrees,
               q.angle_p95_degrees, q.quad_share, q.valence4_share, q.length_share_in_range, q.chain_distance,
               run.quads.merges, run.quads.path_vertices_kept, run.quads.merges_undone, run.quads.seconds);
+  std::printf("  tracing %.3f s, arrangement %.3f s, streamlines %d, arrangement vertices %d\n",
+              run.quads.streamline_seconds, run.quads.arrangement_seconds, run.quads.streamlines,
+              run.quads.arrangement_vertices);
+  if (const char* dir = std::getenv("VOUSSOIR_REMESHING_DUMP")) {  // faces for looking at, one file per run
+    static int count = 0;
+    std::FILE* f = std::fopen((std::string(dir) + "/mesh" + std::to_string(count++) + ".txt").c_str(), "w");
+    for (Eigen::Index v = 0; v < run.quads.vertices.rows(); ++v)
+      std::fprintf(f, "v %.17g %.17g %d\n", run.quads.vertices(v, 0), run.quads.vertices(v, 1),
+                   int(run.quads.vertex_flags[v].corner));
+    for (const auto& face : run.quads.faces) {
+      std::fprintf(f, "f");
+      for (int v : face) std::fprintf(f, " %d", v);
+      std::fprintf(f, "\n");
+    }
+    std::fclose(f);
+  }
   return run;
 }
 
