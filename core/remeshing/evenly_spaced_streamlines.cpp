@@ -35,10 +35,11 @@ class SampleGrid {
   }
 
   // The nearest sample within `radius` (at most one cell) of p that is
-  // parallel to `tangent` and not on `line` within `exclusion` of `arc`.
+  // parallel to `tangent`, not on `line` within `exclusion` of `arc`, and
+  // not on line `ignore`.
   int nearest_parallel(const Eigen::Vector2d& p, const Eigen::Vector2d& tangent, int line, double arc,
                        double radius, double exclusion, const std::vector<char>& alive,
-                       const std::vector<char>& guide, double guide_cos) const {
+                       const std::vector<char>& guide, double guide_cos, int ignore = -1) const {
     const int ci = column_of(p.x()), cj = row_of(p.y());
     int best = -1;
     double best_distance = radius;
@@ -46,7 +47,7 @@ class SampleGrid {
       for (int i = std::max(0, ci - 1); i <= std::min(columns_ - 1, ci + 1); ++i)
         for (int k : cells_[static_cast<size_t>(j) * columns_ + i]) {
           const Sample& s = samples_[k];
-          if (!alive[s.line]) continue;
+          if (!alive[s.line] || s.line == ignore) continue;
           const double distance = (s.p - p).norm();
           if (distance >= best_distance) continue;
           if (std::abs(s.tangent.dot(tangent)) < (guide[s.line] ? guide_cos : std::sqrt(0.5))) continue;
@@ -103,7 +104,7 @@ class Tracer {
         grid_(field.mesh().vertices.colwise().minCoeff().transpose(),
               field.mesh().vertices.colwise().maxCoeff().transpose(), options.spacing) {}
 
-  void add_guide(const std::vector<Eigen::Vector2d>& points) {
+  int add_guide(const std::vector<Eigen::Vector2d>& points) {
     const int line = new_line(true);
     for (size_t k = 0; k + 1 < points.size(); ++k) {
       const Eigen::Vector2d d = points[k + 1] - points[k];
@@ -113,6 +114,24 @@ class Tracer {
       for (int s = 0; s <= pieces; ++s)
         grid_.insert({points[k] + d * (double(s) / pieces), d / length, line, 0, -1});
     }
+    queue_seeds(points);
+    return line;
+  }
+
+  // Continues guide `line` from its end `p` (direction d, pointing away).
+  void extend(int guide_line, const Eigen::Vector2d& p, const Eigen::Vector2d& d) {
+    const int t = field_.locate(p);
+    if (t < 0) return;
+    const int line = new_line(false);
+    std::vector<Eigen::Vector2d> out;
+    if (trace_half(p, t, field_.direction(p, t, d), line, 1, out, guide_line) == 0) {
+      alive_[line] = 0;
+      return;
+    }
+    grid_.insert({p, d, line, 0, -1});
+    std::vector<Eigen::Vector2d>& points = lines_[line];
+    points.push_back(p);
+    points.insert(points.end(), out.begin(), out.end());
     queue_seeds(points);
   }
 
@@ -197,7 +216,7 @@ class Tracer {
 
   bool trace_line(const Eigen::Vector2d& seed, int t, const Eigen::Vector2d& d);
   double trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line, double sign,
-                    std::vector<Eigen::Vector2d>& out);
+                    std::vector<Eigen::Vector2d>& out, int ignore = -1);
 
   const CrossFieldSampler& field_;
   StreamlineOptions options_;
@@ -232,7 +251,7 @@ bool Tracer::trace_line(const Eigen::Vector2d& seed, int t, const Eigen::Vector2
 // parallel line, or turns sharply; appends the points to `out` and
 // returns the length traced.
 double Tracer::trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line, double sign,
-                          std::vector<Eigen::Vector2d>& out) {
+                          std::vector<Eigen::Vector2d>& out, int ignore) {
   const double exclusion = std::max(3 * d_test_, 2 * step_);
   const int max_steps = static_cast<int>(20 * field_.diagonal() / step_) + 10;
   double arc = 0;
@@ -249,7 +268,7 @@ double Tracer::trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line,
       return arc + step_;
     }
     const int hit = grid_.nearest_parallel(q, k2, line, sign * (arc + step_), d_test_, exclusion, alive_, guide_,
-                                           options_.guide_parallel_cos);
+                                           options_.guide_parallel_cos, ignore);
     if (hit >= 0) {
       const Sample& s = grid_[hit];
       if (guide_[s.line]) return arc;  // runs along a guide: stop short of it
@@ -275,10 +294,17 @@ double Tracer::trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line,
 }  // namespace
 
 Streamlines trace_evenly_spaced_streamlines(const CrossFieldSampler& field,
-                                            const std::vector<std::vector<Eigen::Vector2d>>& guides,
+                                            const std::vector<GuideLine>& guides,
                                             const StreamlineOptions& options) {
   Tracer tracer(field, options);
-  for (const auto& guide : guides) tracer.add_guide(guide);
+  std::vector<int> ids;
+  for (const auto& guide : guides) ids.push_back(tracer.add_guide(guide.points));
+  for (size_t g = 0; g < guides.size(); ++g) {
+    const auto& p = guides[g].points;
+    if (!guides[g].extend_ends || p.size() < 2) continue;
+    tracer.extend(ids[g], p.front(), (p[0] - p[1]).normalized());
+    tracer.extend(ids[g], p.back(), (p[p.size() - 1] - p[p.size() - 2]).normalized());
+  }
   if (guides.empty()) tracer.seed_anywhere();
   Streamlines out;
   tracer.run(out);

@@ -10,7 +10,8 @@
 // point outside), comes within test_ratio * spacing of a parallel line
 // (it then joins that line head-on or runs straight a little further so that
 // it meets the line it converges to), or turns sharply (near a singularity).
-// "Parallel" means the tangents differ by less than 45 degrees: the two
+// A feature ending inside the domain is continued from each end along the
+// field. "Parallel" means the tangents differ by less than 45 degrees: the two
 // families of a cross field are told apart locally, without a global split,
 // so fields with singularities need no cut graph.
 
@@ -24,11 +25,18 @@ namespace voussoir {
 struct StreamlineOptions {
   double spacing = 1;             // d_sep: distance between neighbouring parallel lines (h)
   double test_ratio = 0.5;        // d_test / d_sep: a line stops this close to a parallel one
-  double seed_ratio = 0.9;        // a seed needs this * d_sep free of parallel lines
+  double seed_ratio = 0.8;        // a seed needs this * d_sep free of parallel lines
   double step_ratio = 0.2;        // integration step / d_sep (second-order Runge-Kutta)
   double min_length_ratio = 1.0;  // shorter lines (in d_sep) are dropped
   double guide_parallel_cos = 0.97;  // a guide stops a line only when nearly parallel (14 degrees)
   double simplify_ratio = 0.01;   // polylines are simplified within this * d_sep
+};
+
+// A line already in the diagram. A feature that ends inside the domain is
+// continued by streamlines from its ends, so that it has no free end.
+struct GuideLine {
+  std::vector<Eigen::Vector2d> points;
+  bool extend_ends = false;
 };
 
 struct Streamlines {
@@ -40,11 +48,11 @@ struct Streamlines {
 
 // Inputs:
 //   field    the cross field and point location on the plan mesh
-//   guides   polylines already in the diagram (chains), each a list of points
+//   guides   polylines already in the diagram (chains)
 //   options  spacing and tolerances
 // Output: the streamlines (guides not included).
 Streamlines trace_evenly_spaced_streamlines(const CrossFieldSampler& field,
-                                            const std::vector<std::vector<Eigen::Vector2d>>& guides,
+                                            const std::vector<GuideLine>& guides,
                                             const StreamlineOptions& options);
 
 }  // namespace voussoir

@@ -28,6 +28,8 @@ void check_options(const FieldAlignedQuadsOptions& o) {
     throw InputError("remeshing options", "merge_ratio", "must be in [0, 0.5)", "use about 0.3");
   if (!(o.test_ratio > 0.1 && o.test_ratio < 1))
     throw InputError("remeshing options", "test_ratio", "must be in (0.1, 1)", "use about 0.5");
+  if (!(o.seed_ratio > o.test_ratio && o.seed_ratio <= 1))
+    throw InputError("remeshing options", "seed_ratio", "must be in (test_ratio, 1]", "use about 0.8");
   if (!(o.step_ratio > 0.01 && o.step_ratio <= o.test_ratio))
     throw InputError("remeshing options", "step_ratio", "must be in (0.01, test_ratio]", "use about 0.2");
 }
@@ -108,8 +110,10 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   streamline_options.spacing = h;
   streamline_options.test_ratio = options.test_ratio;
   streamline_options.step_ratio = options.step_ratio;
-  std::vector<std::vector<Eigen::Vector2d>> guides;
-  for (const auto& line : lines.polylines) guides.push_back(line.points);
+  streamline_options.seed_ratio = options.seed_ratio;
+  std::vector<GuideLine> guides;
+  for (size_t c = 0; c < chains.size(); ++c)
+    guides.push_back({lines.polylines[c].points, chains[c].kind == ConstraintKind::Feature && !chains[c].closed});
   auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };

@@ -27,6 +27,7 @@ struct FieldAlignedQuadsOptions {
   int target_vertices = 500;   // the paper's resolution (Panozzo Sec. 4.2)
   double merge_ratio = 0.3;    // crossings closer than this * h merge
   double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
+  double seed_ratio = 0.8;     // a new streamline starts where this * h is free of parallel ones
   double step_ratio = 0.2;     // integration step / h
 };
 

@@ -86,7 +86,8 @@ inline std::vector<ConstraintChain> boundary_chains(const PlanTriangleMesh& mesh
 // `vertices` vertices; `hole_seeds` one point inside each hole. The loop
 // vertices flagged in `corner` split the boundary into chains.
 inline PlanDomain mesh_domain(const std::vector<Loop>& loops, const std::vector<Eigen::Vector2d>& hole_seeds,
-                              bool split_at_loop_vertices, ConstraintKind kind, int vertices = 10000) {
+                              bool split_at_loop_vertices, ConstraintKind kind, int vertices = 10000,
+                              const std::vector<Loop>& features = {}) {
   double area = detail::loop_area(loops[0]);
   for (size_t l = 1; l < loops.size(); ++l) area -= std::abs(detail::loop_area(loops[l]));
   const double s = std::sqrt(4 * area / (std::sqrt(3.0) * 2 * vertices));
@@ -98,6 +99,18 @@ inline PlanDomain mesh_domain(const std::vector<Loop>& loops, const std::vector<
       const int pieces = std::max(1, static_cast<int>(std::round((b - a).norm() / s)));
       auto previous = cdt.insert(detail::K::Point_2(a.x(), a.y()));
       if (split_at_loop_vertices) corner_handles.push_back(previous);
+      for (int p = 1; p <= pieces; ++p) {
+        const Eigen::Vector2d q = p == pieces ? b : Eigen::Vector2d(a + (b - a) * (double(p) / pieces));
+        auto current = cdt.insert(detail::K::Point_2(q.x(), q.y()));
+        cdt.insert_constraint(previous, current);
+        previous = current;
+      }
+    }
+  for (const Loop& feature : features)
+    for (size_t k = 0; k + 1 < feature.size(); ++k) {
+      const Eigen::Vector2d a = feature[k], b = feature[k + 1];
+      const int pieces = std::max(1, static_cast<int>(std::round((b - a).norm() / s)));
+      auto previous = cdt.insert(detail::K::Point_2(a.x(), a.y()));
       for (int p = 1; p <= pieces; ++p) {
         const Eigen::Vector2d q = p == pieces ? b : Eigen::Vector2d(a + (b - a) * (double(p) / pieces));
         auto current = cdt.insert(detail::K::Point_2(q.x(), q.y()));
@@ -134,6 +147,24 @@ inline PlanDomain mesh_domain(const std::vector<Loop>& loops, const std::vector<
     if (index.count(v)) corners.insert(index[v]);
   domain.chains = detail::boundary_chains(domain.mesh, corners, kind);
   domain.holes = static_cast<int>(loops.size()) - 1;
+  // Each feature polyline: the mesh vertices on it, in order (constrained, so joined by mesh edges).
+  for (const Loop& feature : features) {
+    ConstraintChain chain{{}, ConstraintKind::Feature, false};
+    for (size_t k = 0; k + 1 < feature.size(); ++k) {
+      const Eigen::Vector2d a = feature[k], d = feature[k + 1] - a;
+      std::vector<std::pair<double, int>> on;
+      for (size_t v = 0; v < points.size(); ++v) {
+        const Eigen::Vector2d r = points[v] - a;
+        const double t = r.dot(d) / d.squaredNorm();
+        if (std::abs(d.x() * r.y() - d.y() * r.x()) <= 1e-12 * d.squaredNorm() && t >= 0 && t <= 1)
+          on.emplace_back(t, static_cast<int>(v));
+      }
+      std::sort(on.begin(), on.end());
+      for (const auto& [t, v] : on)
+        if (chain.vertices.empty() || chain.vertices.back() != v) chain.vertices.push_back(v);
+    }
+    domain.chains.push_back(chain);
+  }
   return domain;
 }
 

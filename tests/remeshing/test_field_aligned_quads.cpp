@@ -141,7 +141,8 @@ TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
   EXPECT_EQ(q.crossing_edges, 0);
   // Supported edges need not follow the field: cells cut by the boundary are
   // triangles and pentagons, so the quad share is lower than on open edges.
-  EXPECT_GE(q.quad_share, 0.75);
+  EXPECT_GE(q.quad_share, 0.85);
+  EXPECT_GE(q.length_share_in_range, 0.9);
   for (const auto& flags : run.quads.vertex_flags) EXPECT_FALSE(flags.open_edge);
 }
 
@@ -157,8 +158,10 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
   EXPECT_LE(q.angle_mean_degrees, 5);
   EXPECT_LE(q.angle_p95_degrees, 12);
   EXPECT_LE(q.chain_distance, 1e-12);
-  EXPECT_GE(q.quad_share, 0.8);  // radial lines start and stop: T-junctions, polygons at the centre
-  EXPECT_GE(q.length_share_in_range, 0.8);
+  // Radial lines start and stop (T-junctions) and polygons gather at the
+  // singular centre: measured 0.907 quads and 0.902 lengths in range.
+  EXPECT_GE(q.quad_share, 0.88);
+  EXPECT_GE(q.length_share_in_range, 0.88);
   int on_circle = 0;
   for (const auto& flags : run.quads.vertex_flags) on_circle += flags.open_edge;
   EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
@@ -190,6 +193,29 @@ TEST(FieldAlignedQuads, LShapeKeepsTheReflexCorner) {
   EXPECT_TRUE(reflex);
   EXPECT_GE(run.quality.quad_share, 0.9);
   EXPECT_LE(run.quality.chain_distance, 1e-12);
+}
+
+TEST(FieldAlignedQuads, FeatureInsideTheDomainIsCoveredByAnEdgeChain) {
+  const Eigen::Vector2d a(0.4, 0.3), b(1.6, 0.7);
+  const PlanDomain domain = test_support::mesh_domain({{{0, 0}, {2, 0}, {2, 1}, {0, 1}}}, {}, true,
+                                                      ConstraintKind::SupportedEdge, 10000, {{a, b}});
+  ASSERT_EQ(domain.chains.back().kind, ConstraintKind::Feature);
+  ASSERT_GT(domain.chains.back().vertices.size(), 10u);
+  const double theta = std::atan2(b.y() - a.y(), b.x() - a.x());
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [&](Eigen::Vector2d) { return theta; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quads;
+  // The feature edges of Gamma_+ cover the feature: their lengths add up to its length, and their ends lie on it.
+  double covered = 0;
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e)
+    if (q.edge_kinds[e] == EdgeKind::Feature) covered += (q.vertices.row(q.edges(e, 0)) - q.vertices.row(q.edges(e, 1))).norm();
+  EXPECT_NEAR(covered, (b - a).norm(), 1e-12);
+  EXPECT_LE(run.quality.chain_distance, 1e-12);
+  EXPECT_LE(run.quality.angle_mean_degrees, 5);
+  EXPECT_LE(run.quality.angle_p95_degrees, 12);
+  int feature_vertices = 0;
+  for (const auto& flags : q.vertex_flags) feature_vertices += flags.feature;
+  EXPECT_GE(feature_vertices, 10);
 }
 
 TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
