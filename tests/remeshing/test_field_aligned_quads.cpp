@@ -16,7 +16,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <functional>
 #include <map>
+#include <random>
 
 namespace voussoir {
 namespace {
@@ -228,6 +230,39 @@ TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
   EXPECT_EQ(run.quads.edge_length, 0.1);
   // 21 by 11 lines of a 0.1 grid on a 2 by 1 rectangle.
   EXPECT_NEAR(run.quads.vertices.rows(), 21 * 11, 25);
+}
+
+// Fields that are not aligned with the boundary, with singularities of
+// index +-1/4 inside, and with per-triangle noise: the result must still be
+// a valid Gamma_+ on every domain.
+TEST(FieldAlignedQuads, ValidOnRoughFieldsAndEveryDomain) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-0.25, 0.25);
+  const std::vector<std::pair<const char*, std::function<double(Eigen::Vector2d)>>> fields = {
+      {"waves", [](Eigen::Vector2d c) { return 0.6 * std::sin(2 * c.x()) * std::cos(3 * c.y()); }},
+      {"four singularities",
+       [](Eigen::Vector2d c) {
+         const double s[4][3] = {{0.5, 0.5, 1}, {1.5, 0.5, -1}, {0.6, 1.6, -1}, {1.4, 0.8, 1}};
+         double theta = 0.3;
+         for (const auto& p : s) theta += 0.25 * p[2] * std::atan2(c.y() - p[1], c.x() - p[0]);
+         return theta;
+       }},
+      {"noisy constant", [&](Eigen::Vector2d) { return 0.2 + noise(random); }},
+  };
+  const std::vector<std::pair<const char*, PlanDomain>> domains = {
+      {"rectangle", test_support::rectangle(2, 1, ConstraintKind::SupportedEdge)},
+      {"L-shape", test_support::l_shape(ConstraintKind::SupportedEdge)},
+      {"square with hole", test_support::square_with_hole(ConstraintKind::SupportedEdge)},
+      {"disk", test_support::disk(1, 256, ConstraintKind::SupportedEdge)},
+  };
+  for (const auto& [domain_name, domain] : domains)
+    for (const auto& [field_name, field] : fields) {
+      SCOPED_TRACE(std::string(domain_name) + ", " + field_name);
+      const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, field));
+      expect_valid(run.quads, domain);
+      EXPECT_EQ(run.quality.crossing_edges, 0);
+      EXPECT_GT(run.quality.smallest_face_area, 0);
+    }
 }
 
 TEST(FieldAlignedQuads, BadInputIsNamed) {
