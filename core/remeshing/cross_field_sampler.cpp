@@ -31,6 +31,9 @@ CrossFieldSampler::CrossFieldSampler(const PlanTriangleMesh& mesh, const Eigen::
   if (angles.size() != nt)
     throw InputError("cross field", "angles", "has " + std::to_string(angles.size()) + " angles for " +
                      std::to_string(nt) + " triangles", "give one representative angle per triangle");
+  for (Eigen::Index v = 0; v < nv; ++v)
+    if (!mesh.vertices.row(v).allFinite())
+      throw InputError("plan mesh", "vertices[" + std::to_string(v) + "]", "is not finite", "give finite plan positions");
   for (Eigen::Index t = 0; t < nt; ++t) {
     if (!std::isfinite(angles[t]))
       throw InputError("cross field", "angles[" + std::to_string(t) + "]", "is not finite",

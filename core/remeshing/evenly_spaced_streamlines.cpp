@@ -121,7 +121,7 @@ class Tracer {
   // Continues guide `line` from its end `p` (direction d, pointing away).
   void extend(int guide_line, const Eigen::Vector2d& p, const Eigen::Vector2d& d) {
     const int t = field_.locate(p);
-    if (t < 0) return;
+    if (t < 0 || field_.locate(p + 0.5 * step_ * d) < 0) return;  // the continuation leaves the domain
     const int line = new_line(false);
     std::vector<Eigen::Vector2d> out;
     if (trace_half(p, t, field_.direction(p, t, d), line, 1, out, guide_line) == 0) {

@@ -10,8 +10,8 @@
 // point outside), comes within test_ratio * spacing of a parallel line
 // (it then joins that line head-on or runs straight a little further so that
 // it meets the line it converges to), or turns sharply (near a singularity).
-// A feature ending inside the domain is continued from each end along the
-// field. "Parallel" means the tangents differ by less than 45 degrees: the two
+// Guides with extend_ends are continued from their ends along the field.
+// "Parallel" means the tangents differ by less than 45 degrees: the two
 // families of a cross field are told apart locally, without a global split,
 // so fields with singularities need no cut graph.
 
@@ -32,8 +32,10 @@ struct StreamlineOptions {
   double simplify_ratio = 0.01;   // polylines are simplified within this * d_sep
 };
 
-// A line already in the diagram. A feature that ends inside the domain is
-// continued by streamlines from its ends, so that it has no free end.
+// A line already in the diagram. With extend_ends, a streamline continues
+// it from each end where the continuation enters the domain: a feature that
+// ends inside the domain then has no free end, and a reflex boundary corner
+// sends its two lines into the domain.
 struct GuideLine {
   std::vector<Eigen::Vector2d> points;
   bool extend_ends = false;

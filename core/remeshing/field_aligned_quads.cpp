@@ -113,7 +113,7 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   streamline_options.seed_ratio = options.seed_ratio;
   std::vector<GuideLine> guides;
   for (size_t c = 0; c < chains.size(); ++c)
-    guides.push_back({lines.polylines[c].points, chains[c].kind == ConstraintKind::Feature && !chains[c].closed});
+    guides.push_back({lines.polylines[c].points, !chains[c].closed});
   auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
@@ -142,16 +142,22 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   out.path_vertices_kept = kept_after;
   PlanarFaces faces = trace_planar_faces(graph);
   std::string problem = check(graph, faces, out.holes);
+  out.status = QuadMeshStatus::Valid;
   if (!problem.empty()) {
     graph = unmerged;
     faces = trace_planar_faces(graph);
-    problem = check(graph, faces, out.holes);
-    out.merges_undone = 1;
+    const std::string unmerged_problem = check(graph, faces, out.holes);
+    if (!unmerged_problem.empty())
+      throw NumericalFailure("field-aligned remeshing: no valid form diagram at h = " + std::to_string(h) + " (" +
+                             std::to_string(out.streamlines) + " streamlines); merged graph: " + problem +
+                             "unmerged graph: " + unmerged_problem);
+    out.status = QuadMeshStatus::MergesUndone;
+    out.message = "merging close crossings broke the check (" + problem + "), the graph before merging is returned";
+    out.merges = 0;
     out.path_vertices_kept = kept;
   }
   fill_mesh(graph, faces, chains, out);
-  out.status = problem.empty() ? QuadMeshStatus::Valid : QuadMeshStatus::Invalid;
-  out.message = problem.empty() ? "valid planar quad-dominant mesh" : problem;
+  if (out.message.empty()) out.message = "valid planar quad-dominant mesh";
   out.seconds = since(start);
   return out;
 }

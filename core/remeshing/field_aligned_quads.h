@@ -40,9 +40,13 @@ struct VertexFlags {
   bool corner = false;          // a chain end or a sharp turn of a chain
 };
 
+// A returned Gamma_+ always passed the final check: planar (exact), every
+// face simple, counter-clockwise, of positive area, one component, and
+// V - E + F = 1 - holes. When the check fails even without merging,
+// field_aligned_quads throws NumericalFailure saying what failed.
 enum class QuadMeshStatus {
-  Valid,    // planar, every face counter-clockwise with positive area, Euler characteristic of the domain
-  Invalid,  // the final check failed; message says how (never expected; reported, not hidden)
+  Valid,         // checked, with the close crossings merged
+  MergesUndone,  // checked; merging had broken the check, so the graph before merging is returned
 };
 
 struct FieldAlignedQuads {
@@ -62,8 +66,7 @@ struct FieldAlignedQuads {
   int dangling_edges_removed = 0;
   int path_vertices_kept = 0;   // intermediate vertices kept so that straight edges do not cross
   int merges = 0;
-  int merges_undone = 0;        // 1 when the merged graph failed the check and the unmerged one was used
-  QuadMeshStatus status = QuadMeshStatus::Invalid;
+  QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call
   double streamline_seconds = 0;   // of which tracing
@@ -78,7 +81,7 @@ struct FieldAlignedQuads {
 //   options  resolution and tolerances
 // Output: Gamma_+ with flags, counters and status.
 // Throws InputError for inconsistent input (naming the triangle, chain or
-// edge), never returns NaN.
+// edge), NumericalFailure if no valid graph was reached; never returns NaN.
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
                                       const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options = {});
 

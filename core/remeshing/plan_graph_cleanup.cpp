@@ -3,7 +3,6 @@
 #include "core/remeshing/segment_crossings.h"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 
 namespace voussoir {

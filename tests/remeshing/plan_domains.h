@@ -120,7 +120,7 @@ inline PlanDomain mesh_domain(const std::vector<Loop>& loops, const std::vector<
     }
   std::vector<detail::K::Point_2> seeds;
   for (const auto& p : hole_seeds) seeds.emplace_back(p.x(), p.y());
-  CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), detail::Criteria(0.125, 1.25 * s));
+  CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), detail::Criteria(0.125, 1.45 * s));
   std::map<detail::CDT::Vertex_handle, int> index;
   std::vector<Eigen::Vector3i> triangles;
   std::vector<Eigen::Vector2d> points;

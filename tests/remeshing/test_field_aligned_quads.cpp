@@ -60,7 +60,7 @@ double face_area(const FieldAlignedQuads& q, const std::vector<int>& face) {
 
 // The invariants every Gamma_+ must satisfy.
 void expect_valid(const FieldAlignedQuads& q, const PlanDomain& domain) {
-  ASSERT_EQ(q.status, QuadMeshStatus::Valid) << q.message;
+  EXPECT_EQ(q.status, QuadMeshStatus::Valid) << q.message;
   EXPECT_TRUE(q.vertices.allFinite());
   EXPECT_EQ(count_bad_pairs(q), 0);
   for (const auto& face : q.faces) {
@@ -93,10 +93,10 @@ Remeshed remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const s
   run.quality = quad_mesh_quality(run.quads, domain.mesh, domain.chains, angles, singular);
   const auto& q = run.quality;
   std::printf("V %d F %d h %.4f | angle mean %.2f p95 %.2f | quads %.3f valence4 %.3f lengths %.3f | chain %.1e | "
-              "merges %d kept %d undone %d | %.3f s\n",
+              "merges %d kept %d | %s | %.3f s\n",
               int(run.quads.vertices.rows()), q.faces, run.quads.edge_length, q.angle_mean_degrees,
               q.angle_p95_degrees, q.quad_share, q.valence4_share, q.length_share_in_range, q.chain_distance,
-              run.quads.merges, run.quads.path_vertices_kept, run.quads.merges_undone, run.quads.seconds);
+              run.quads.merges, run.quads.path_vertices_kept, run.quads.message.c_str(), run.quads.seconds);
   std::printf("  tracing %.3f s, arrangement %.3f s, streamlines %d, arrangement vertices %d\n",
               run.quads.streamline_seconds, run.quads.arrangement_seconds, run.quads.streamlines,
               run.quads.arrangement_vertices);
@@ -161,9 +161,9 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
   EXPECT_LE(q.angle_p95_degrees, 12);
   EXPECT_LE(q.chain_distance, 1e-12);
   // Radial lines start and stop (T-junctions) and polygons gather at the
-  // singular centre: measured 0.907 quads and 0.902 lengths in range.
-  EXPECT_GE(q.quad_share, 0.88);
-  EXPECT_GE(q.length_share_in_range, 0.88);
+  // singular centre, yet the goals hold (measured 0.908 quads, 0.914 lengths in range).
+  EXPECT_GE(q.quad_share, 0.9);
+  EXPECT_GE(q.length_share_in_range, 0.9);
   int on_circle = 0;
   for (const auto& flags : run.quads.vertex_flags) on_circle += flags.open_edge;
   EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
@@ -177,7 +177,7 @@ TEST(FieldAlignedQuads, SquareWithHole) {
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
   EXPECT_LE(q.angle_p95_degrees, 12);
-  EXPECT_GE(q.quad_share, 0.9);
+  EXPECT_GE(q.quad_share, 0.98);  // the reflex corners of the hole send their lines into the domain
   EXPECT_GE(q.length_share_in_range, 0.9);
   EXPECT_LE(q.chain_distance, 1e-12);
   int corners = 0;
