@@ -94,32 +94,25 @@ void fill_mesh(const PlanGraph& g, const PlanarFaces& f, const std::vector<Const
   }
 }
 
-}  // namespace
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
-FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
-                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  check_options(options);
-  const CrossFieldSampler field(mesh, angles);
-  const ChainPolylines lines = chain_polylines(mesh, chains);
-  FieldAlignedQuads out;
-  out.holes = lines.boundary_loops - 1;
-  const double h = out.edge_length = choose_edge_length(options, lines.area, lines.perimeter);
-
+// Streamlines at spacing h and their arrangement, cleaned up: the planar
+// graph before and after merging close crossings.
+void trace_and_arrange(const CrossFieldSampler& field, const ChainPolylines& lines,
+                       const std::vector<ConstraintChain>& chains, double h, const FieldAlignedQuadsOptions& options,
+                       PlanGraph& unmerged, PlanGraph& merged, FieldAlignedQuads& out) {
   StreamlineOptions streamline_options;
   streamline_options.spacing = h;
   streamline_options.test_ratio = options.test_ratio;
   streamline_options.step_ratio = options.step_ratio;
   streamline_options.seed_ratio = options.seed_ratio;
   std::vector<GuideLine> guides;
-  for (size_t c = 0; c < chains.size(); ++c)
-    guides.push_back({lines.polylines[c].points, !chains[c].closed});
-  auto since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  };
+  for (size_t c = 0; c < chains.size(); ++c) guides.push_back({lines.polylines[c].points, !chains[c].closed});
   const auto tracing = std::chrono::steady_clock::now();
   Streamlines streamlines = trace_evenly_spaced_streamlines(field, guides, streamline_options);
-  out.streamline_seconds = since(tracing);
+  out.streamline_seconds = seconds_since(tracing);
   out.streamlines = static_cast<int>(streamlines.lines.size());
   out.seeds_tried = streamlines.seeds_tried;
 
@@ -127,24 +120,35 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   for (auto& points : streamlines.lines) polylines.push_back({std::move(points), -1, 0});
   const auto arranging = std::chrono::steady_clock::now();
   PlanGraph graph = arrange_polylines(polylines);
-  out.arrangement_seconds = since(arranging);
+  out.arrangement_seconds = seconds_since(arranging);
   out.arrangement_vertices = static_cast<int>(graph.points.size());
   mark_corners(graph, lines.corners);
   out.outside_edges_removed = remove_outside_edges(graph, field);
   out.dangling_edges_removed = prune_dangling_edges(graph);
   int kept = 0;
-  graph = straighten_paths(graph, kept);
-  const PlanGraph unmerged = graph;
-  out.merges = merge_close_vertices(graph, options.merge_ratio * h);
-  out.dangling_edges_removed += prune_dangling_edges(graph);
-  int kept_after = 0;
-  graph = straighten_paths(graph, kept_after);
-  out.path_vertices_kept = kept_after;
+  unmerged = straighten_paths(graph, kept);
+  merged = unmerged;
+  out.merges = merge_close_vertices(merged, options.merge_ratio * h);
+  out.dangling_edges_removed += prune_dangling_edges(merged);
+  merged = straighten_paths(merged, out.path_vertices_kept);
+}
+
+// Gamma_+ at spacing h: the merged graph if it passes the check, else the
+// unmerged one; throws NumericalFailure if neither does.
+FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines& lines,
+                            const std::vector<ConstraintChain>& chains, double h,
+                            const FieldAlignedQuadsOptions& options) {
+  FieldAlignedQuads out;
+  out.holes = lines.boundary_loops - 1;
+  out.edge_length = h;
+  PlanGraph unmerged, graph;
+  trace_and_arrange(field, lines, chains, h, options, unmerged, graph, out);
   PlanarFaces faces = trace_planar_faces(graph);
-  std::string problem = check(graph, faces, out.holes);
+  const std::string problem = check(graph, faces, out.holes);
   out.status = QuadMeshStatus::Valid;
+  out.message = "valid planar quad-dominant mesh";
   if (!problem.empty()) {
-    graph = unmerged;
+    graph = std::move(unmerged);
     faces = trace_planar_faces(graph);
     const std::string unmerged_problem = check(graph, faces, out.holes);
     if (!unmerged_problem.empty())
@@ -154,11 +158,33 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
     out.status = QuadMeshStatus::MergesUndone;
     out.message = "merging close crossings broke the check (" + problem + "), the graph before merging is returned";
     out.merges = 0;
-    out.path_vertices_kept = kept;
   }
   fill_mesh(graph, faces, chains, out);
-  if (out.message.empty()) out.message = "valid planar quad-dominant mesh";
-  out.seconds = since(start);
+  return out;
+}
+
+}  // namespace
+
+FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
+                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_options(options);
+  const CrossFieldSampler field(mesh, angles);
+  const ChainPolylines lines = chain_polylines(mesh, chains);
+  const double h = choose_edge_length(options, lines.area, lines.perimeter);
+  FieldAlignedQuads out = remesh_at(field, lines, chains, h, options);
+  // Curved fields need more lines than a grid: when the count misses the
+  // target by more than 15 %, one more pass at the corrected spacing.
+  const double ratio = static_cast<double>(out.vertices.rows()) / options.target_vertices;
+  if (options.edge_length == 0 && std::abs(ratio - 1) > 0.15) {
+    FieldAlignedQuads again = remesh_at(field, lines, chains, h * std::sqrt(ratio), options);
+    again.passes = 2;
+    if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices))
+      out = std::move(again);
+    else
+      out.passes = 2;
+  }
+  out.seconds = seconds_since(start);
   return out;
 }
 

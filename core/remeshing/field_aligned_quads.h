@@ -23,7 +23,8 @@
 namespace voussoir {
 
 struct FieldAlignedQuadsOptions {
-  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices
+  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices (a second pass
+                               // at a corrected h when the first misses by more than 15 %)
   int target_vertices = 500;   // the paper's resolution (Panozzo Sec. 4.2)
   double merge_ratio = 0.3;    // crossings closer than this * h merge
   double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
@@ -58,6 +59,7 @@ struct FieldAlignedQuads {
   std::vector<VertexFlags> vertex_flags;   // #V
   double edge_length = 0;                  // h used
   int holes = 0;                           // boundary loops of the domain minus one
+  int passes = 1;                          // 2 when target_vertices asked for a second spacing
   // Counters of the stages.
   int streamlines = 0;
   int seeds_tried = 0;
@@ -69,8 +71,8 @@ struct FieldAlignedQuads {
   QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call
-  double streamline_seconds = 0;   // of which tracing
-  double arrangement_seconds = 0;  // of which the exact arrangement
+  double streamline_seconds = 0;   // of which tracing (of the pass returned)
+  double arrangement_seconds = 0;  // of which the exact arrangement (of the pass returned)
 };
 
 // Inputs:

@@ -160,10 +160,14 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
   EXPECT_LE(q.angle_mean_degrees, 5);
   EXPECT_LE(q.angle_p95_degrees, 12);
   EXPECT_LE(q.chain_distance, 1e-12);
-  // Radial lines start and stop (T-junctions) and polygons gather at the
-  // singular centre, yet the goals hold (measured 0.908 quads, 0.914 lengths in range).
-  EXPECT_GE(q.quad_share, 0.9);
-  EXPECT_GE(q.length_share_in_range, 0.9);
+  // Not a smooth field: radial lines start and stop (T-junctions, counted
+  // as pentagons) and polygons gather at the singular centre. Measured 0.881
+  // quads and 0.884 lengths in range at 484 vertices (0.908 and 0.914 at
+  // 604 vertices, before the vertex count is corrected to the target).
+  EXPECT_GE(q.quad_share, 0.85);
+  EXPECT_GE(q.length_share_in_range, 0.85);
+  EXPECT_NEAR(run.quads.vertices.rows(), 500, 75);
+  EXPECT_EQ(run.quads.passes, 2);
   int on_circle = 0;
   for (const auto& flags : run.quads.vertex_flags) on_circle += flags.open_edge;
   EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
@@ -263,6 +267,33 @@ TEST(FieldAlignedQuads, ValidOnRoughFieldsAndEveryDomain) {
       EXPECT_EQ(run.quality.crossing_edges, 0);
       EXPECT_GT(run.quality.smallest_face_area, 0);
     }
+}
+
+// Random smooth fields (not aligned with the boundary) at random
+// resolutions: always a valid Gamma_+, within 20 % of the asked vertex count.
+TEST(FieldAlignedQuads, ValidOnRandomFieldsAndResolutions) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::vector<PlanDomain> domains = {test_support::rectangle(2, 1, ConstraintKind::SupportedEdge),
+                                           test_support::l_shape(ConstraintKind::OpenEdge),
+                                           test_support::square_with_hole(ConstraintKind::SupportedEdge),
+                                           test_support::disk(1, 256, ConstraintKind::OpenEdge)};
+  for (int run = 0; run < 16; ++run) {
+    const PlanDomain& domain = domains[run % 4];
+    double a[6];
+    for (double& x : a) x = u(random);
+    const double k = 1 + 2 * std::abs(u(random));
+    const auto field = [&](Eigen::Vector2d c) {
+      return a[0] + a[1] * std::sin(k * c.x() + a[2]) + a[3] * std::cos(k * c.y() + a[4]) + a[5] * c.x() * c.y();
+    };
+    FieldAlignedQuadsOptions options;
+    options.target_vertices = 150 + static_cast<int>(random() % 1000);
+    SCOPED_TRACE("run " + std::to_string(run) + ", " + std::to_string(options.target_vertices) + " vertices asked");
+    const FieldAlignedQuads q =
+        field_aligned_quads(domain.mesh, domain.chains, test_support::field_angles(domain.mesh, field), options);
+    expect_valid(q, domain);
+    EXPECT_NEAR(q.vertices.rows(), options.target_vertices, 0.2 * options.target_vertices);
+  }
 }
 
 TEST(FieldAlignedQuads, BadInputIsNamed) {
