@@ -15,15 +15,6 @@ struct Path {
   int chain = -1, side = 0;  // side relative to the path's direction
 };
 
-std::vector<std::vector<int>> incident_edges(const PlanGraph& g) {
-  std::vector<std::vector<int>> star(g.points.size());
-  for (size_t e = 0; e < g.edges.size(); ++e) {
-    star[g.edges[e][0]].push_back(static_cast<int>(e));
-    star[g.edges[e][1]].push_back(static_cast<int>(e));
-  }
-  return star;
-}
-
 // Paths between key vertices (degree other than 2, corners, change of chain).
 std::vector<Path> split_into_paths(const PlanGraph& g) {
   const auto star = incident_edges(g);

@@ -16,4 +16,14 @@ struct PlanGraph {
   std::vector<char> corner;                 // #V: chain end or sharp chain turn, never moved or merged
 };
 
+// The edges at each vertex: #V lists of edge indices.
+inline std::vector<std::vector<int>> incident_edges(const PlanGraph& g) {
+  std::vector<std::vector<int>> star(g.points.size());
+  for (size_t e = 0; e < g.edges.size(); ++e) {
+    star[g.edges[e][0]].push_back(static_cast<int>(e));
+    star[g.edges[e][1]].push_back(static_cast<int>(e));
+  }
+  return star;
+}
+
 }  // namespace voussoir

@@ -30,15 +30,6 @@ void compact(PlanGraph& g, const std::vector<char>& keep) {
   g = std::move(out);
 }
 
-std::vector<std::vector<int>> incident_edges(const PlanGraph& g) {
-  std::vector<std::vector<int>> star(g.points.size());
-  for (size_t e = 0; e < g.edges.size(); ++e) {
-    star[g.edges[e][0]].push_back(static_cast<int>(e));
-    star[g.edges[e][1]].push_back(static_cast<int>(e));
-  }
-  return star;
-}
-
 void drop_components_without_chains(const PlanGraph& g, std::vector<char>& keep) {
   std::vector<int> parent(g.points.size());
   std::iota(parent.begin(), parent.end(), 0);

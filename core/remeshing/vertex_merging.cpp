@@ -3,7 +3,6 @@
 #include "core/remeshing/segment_crossings.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace voussoir {
 
