@@ -193,7 +193,7 @@ TEST(SceneGeometry, ComputedForceDiagramIsReciprocal) {
 TEST(ViewBuilder, ViewsHoldTheirStructuresAndHoverLinksDuals) {
   const SceneGeometry g = build_scene_geometry(test_scene());
   const std::vector<ViewContents> views = build_views(g, DisplayOptions{});
-  ASSERT_EQ(views.size(), 3u);
+  ASSERT_EQ(views.size(), size_t(kNumViews));
   EXPECT_EQ(views[kSurfaceView].meshes.at(0).triangles.size(), size_t(g.triangles.rows()));
   EXPECT_EQ(views[kSurfaceView].networks.at(0).edges.size(), size_t(g.num_edges()));
   bool has_circles = false;
@@ -230,7 +230,7 @@ TEST(ViewLayout, RowTilesTheAreaAndListsParse) {
     for (size_t k = 0; k + 1 < viewports.size(); ++k) EXPECT_EQ(viewports[k].x + viewports[k].width + 4, viewports[k + 1].x);
   }
   EXPECT_EQ(parse_view_list("surface, force").size(), 2u);
-  EXPECT_EQ(parse_view_list("all").size(), 3u);
+  EXPECT_EQ(parse_view_list("all").size(), 4u);
   EXPECT_THROW(parse_view_list("surfce"), std::invalid_argument);
   int w = 0, h = 0;
   parse_size("480x270", w, h);

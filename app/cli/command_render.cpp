@@ -23,16 +23,20 @@ void add_render_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "render",
       "Render a scene's views side by side into a PNG without a display (OSMesa): the 3D surface, the form "
-      "diagram with the power diagram and power circles, the reciprocal force diagram. Same picture as the viewer.");
+      "diagram with the power diagram and power circles, the reciprocal force diagram, and the blocks when the "
+      "scene has them. Same picture as the viewer.");
   command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output PNG file (written atomically)")->required();
-  command->add_option("--views", args->views, "Comma-separated views: surface, form, force, blocks, all")
-      ->capture_default_str();
-  command->add_option("--size", args->size, "Picture size WIDTHxHEIGHT in pixels")->capture_default_str();
+  CLI::Option* views = command->add_option(
+      "--views", args->views,
+      "Comma-separated views: surface, form, force, blocks, all (default: surface,form,force, and blocks "
+      "when the scene has blocks)");
+  CLI::Option* size = command->add_option("--size", args->size, "Picture size WIDTHxHEIGHT in pixels")
+                          ->capture_default_str();
   command->add_flag("--no-labels", args->no_labels, "Leave out titles and legends");
   command->add_flag("--color-surface", args->color_surface, "Colour the surface by mean force density");
 
-  command->callback([args] {
+  command->callback([args, views, size] {
     viewer::OffscreenRenderOptions options;
     try {
       options.views = viewer::parse_view_list(args->views);
@@ -44,6 +48,10 @@ void add_render_command(CLI::App& app) {
     options.display.surface_colored_by_force_density = args->color_surface;
     Scene scene = read_scene(args->input);
     viewer::complete_scene_from_weights(scene);  // weights-only input: show its mesh
+    if (views->count() == 0 && scene.blocks && !scene.blocks->blocks.empty()) {
+      options.views.push_back(viewer::ViewKind::Blocks);
+      if (size->count() == 0) options.width = options.width * 4 / 3;  // the blocks pane as wide as the others
+    }
     const viewer::OffscreenImage image = viewer::render_scene_offscreen(scene, options);
     viewer::write_png(args->output, image.width, image.height, image.rgba);
     std::cout << "render: " << options.views.size() << " views, " << image.width << "x" << image.height << "\n"

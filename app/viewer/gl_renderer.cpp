@@ -19,7 +19,7 @@ constexpr float kThinLinesBelowEdgePixels = 6.0f;
 }  // namespace
 
 void ViewCamera::fit(const ViewContents& contents, int width, int height) {
-  is_3d = contents.kind == ViewKind::Surface3D;
+  is_3d = is_3d_view(contents.kind);
   if (is_3d)
     orbit.fit(glm::dvec3(contents.lo), glm::dvec3(contents.hi), double(width) / std::max(height, 1));
   else

@@ -3,10 +3,12 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <map>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
 
+#include "app/viewer/block_geometry.h"
 #include "app/viewer/view_builder.h"
 #include "core/scene_io.h"
 
@@ -173,6 +175,54 @@ class ModelBuilder {
     return add_mesh_node(set.name, primitive);
   }
 
+  // One material per palette colour, shared by the blocks that use it.
+  int block_material(int palette_index) {
+    auto it = block_materials_.find(palette_index);
+    if (it != block_materials_.end()) return it->second;
+    const Eigen::Vector3f c = block_palette()[palette_index % block_palette().size()];
+    tinygltf::Material material;
+    material.name = "stone_" + std::to_string(palette_index);
+    material.pbrMetallicRoughness.baseColorFactor = {c.x(), c.y(), c.z(), 1.0};
+    material.pbrMetallicRoughness.metallicFactor = 0.0;
+    material.pbrMetallicRoughness.roughnessFactor = 0.9;
+    model_.materials.push_back(material);
+    return block_materials_[palette_index] = static_cast<int>(model_.materials.size()) - 1;
+  }
+
+  // Block b as node block_NNNN: its distinct corners and outward triangles
+  // (no normals: viewers shade the flat faces flat), its record as extras.
+  int block(const BlockGeometry& blocks, int b) {
+    const BlockGeometry::Block& block = blocks.blocks[b];
+    std::map<int, unsigned> local;
+    std::vector<glm::vec3> positions;
+    for (int p : block.corners) {
+      local[p] = unsigned(positions.size());
+      positions.push_back(to_gltf({float(blocks.points(p, 0)), float(blocks.points(p, 1)), float(blocks.points(p, 2))}));
+    }
+    std::vector<unsigned> indices;
+    for (int t = 0; t < block.triangles.rows(); ++t)
+      for (int k = 0; k < 3; ++k) indices.push_back(local[block.triangles(t, k)]);
+    if (positions.empty() || indices.empty()) return -1;
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    primitive.attributes["POSITION"] = add_vec3(positions, true);
+    primitive.indices = add_indices(indices);
+    primitive.material = block_material(blocks.palette_index[b]);
+    const int node = add_mesh_node(block_name(b), primitive);
+    tinygltf::Value::Array centroid, neighbours;
+    for (int k = 0; k < 3; ++k) centroid.emplace_back(block.centroid[k]);
+    for (int other : block.neighbours) neighbours.emplace_back(block_name(other));
+    tinygltf::Value::Object extras;
+    extras["block"] = tinygltf::Value(b + 1);
+    extras["centroid"] = tinygltf::Value(centroid);
+    extras["volume"] = tinygltf::Value(block.volume);
+    extras["mass"] = tinygltf::Value(block.mass);
+    extras["support"] = tinygltf::Value(block.support);
+    extras["neighbours"] = tinygltf::Value(neighbours);
+    model_.nodes[node].extras = tinygltf::Value(extras);
+    return node;
+  }
+
   int group(const std::string& name, const std::vector<int>& children, glm::vec3 translation, double scale) {
     tinygltf::Node node;
     node.name = name;
@@ -187,7 +237,7 @@ class ModelBuilder {
 
  private:
   tinygltf::Model& model_;
-  std::map<int, int> materials_;
+  std::map<int, int> materials_, block_materials_;
 };
 
 }  // namespace
@@ -207,7 +257,7 @@ tinygltf::Model build_gltf_model(const SceneGeometry& geometry) {
   float offset = 0;
   for (int v = 0; v < kNumViews; ++v) {
     const ViewContents& view = views[v];
-    if (view.empty()) continue;
+    if (view.empty() || v == kBlocksView) continue;
     std::vector<int> children;
     for (const auto& mesh : view.meshes) children.push_back(builder.surface(mesh));
     for (const auto& network : view.networks) children.push_back(builder.network(network));
@@ -221,6 +271,14 @@ tinygltf::Model build_gltf_model(const SceneGeometry& geometry) {
     const glm::vec3 translation(offset - float(scale) * view.lo.x, -float(scale) * 0.5f * (view.lo.y + view.hi.y), 0.f);
     scene.nodes.push_back(builder.group(view.title, children, translation, scale));
     offset += float(scale) * (view.hi.x - view.lo.x) + 0.2f * plan_size;
+  }
+  // The blocks beside the views, in the scene's own units (extras: scene coordinates, z up).
+  const BlockGeometry& blocks = geometry.blocks;
+  if (!blocks.empty()) {
+    std::vector<int> children;
+    for (int b = 0; b < blocks.num_blocks(); ++b) children.push_back(builder.block(blocks, b));
+    const glm::vec3 translation(offset - float(blocks.lo.x()), -0.5f * float(blocks.lo.y() + blocks.hi.y()), 0.f);
+    scene.nodes.push_back(builder.group("Blocks", children, translation, 1.0));
   }
   model.scenes.push_back(scene);
   model.defaultScene = 0;

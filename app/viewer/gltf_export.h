@@ -8,8 +8,14 @@
 //                        (LINES), placed beside the surface;
 //   node "Force diagram": the reciprocal diagram (LINES), scaled to the
 //                        surface's plan size and placed beside the form.
-// Every view becomes one node with one child node per structure, so blocks
-// will be added as separate nodes. Scene z-up is mapped to glTF y-up.
+//   node "Blocks":       when the scene has blocks (Panozzo Sec. 6), one child
+//                        node per block, block_0001, block_0002, ... with its
+//                        own mesh (its distinct corners, outward TRIANGLES,
+//                        the block's palette colour) and extras {block,
+//                        centroid (scene coordinates, z up), volume, mass,
+//                        support, neighbours (names)}, beside the force diagram.
+// Every view becomes one node with one child node per structure. Scene z-up
+// is mapped to glTF y-up.
 
 #include <string>
 

@@ -33,6 +33,24 @@ void read_force_diagram(const nlohmann::json& field, int num_edges, SceneGeometr
   geometry.force_diagram_source = "scene";
 }
 
+// True when `geometry` was built from an assembly equal to `assembly` (edits
+// of the form diagram leave the blocks as they are: no rebuild per drag).
+bool built_from(const BlockGeometry& geometry, const BlockAssembly& assembly) {
+  if (geometry.num_blocks() != static_cast<int>(assembly.blocks.size()) || geometry.points.rows() != assembly.points.rows() ||
+      geometry.points != assembly.points)
+    return false;
+  for (int b = 0; b < geometry.num_blocks(); ++b) {
+    const auto& built = geometry.blocks[b];
+    const auto& source = assembly.blocks[b];
+    if (built.faces != source.faces || built.support != source.support || built.mass != source.mass ||
+        built.volume != source.volume || built.centroid != source.centroid)
+      return false;
+  }
+  size_t pairs = 0;
+  for (const auto& block : geometry.blocks) pairs += block.neighbours.size();
+  return pairs == 2 * assembly.interfaces.size();
+}
+
 }  // namespace
 
 SceneGeometry build_scene_geometry(const Scene& scene) {
@@ -131,6 +149,8 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
     geometry.lo = scene.vertices.colwise().minCoeff();
     geometry.hi = scene.vertices.colwise().maxCoeff();
   }
+  if (!scene.blocks) geometry.blocks = BlockGeometry();
+  else if (!built_from(geometry.blocks, *scene.blocks)) geometry.blocks = build_block_geometry(*scene.blocks);
 }
 
 int central_unsupported_vertex(const SceneGeometry& geometry) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/block_geometry.h"
 #include "core/scene.h"
 
 namespace voussoir::viewer {
@@ -43,12 +44,14 @@ struct SceneGeometry {
   // (views and GPU buffers then keep their index data). 0: never built.
   long connectivity_id = 0;
   bool all_triangles = true;                  // every face is a triangle
+  BlockGeometry blocks;                       // the scene's block assembly (empty without `blocks`)
 
   int num_vertices() const { return static_cast<int>(vertices.rows()); }
   int num_edges() const { return static_cast<int>(edges.rows()); }
   int num_faces() const { return static_cast<int>(faces.size()); }
   bool has_weights() const { return weights.size() == vertices.rows() && weights.size() > 0; }
   bool has_force_diagram() const { return !force_diagram_source.empty(); }
+  bool has_blocks() const { return !blocks.empty(); }
 };
 
 SceneGeometry build_scene_geometry(const Scene& scene);

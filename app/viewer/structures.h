@@ -57,6 +57,8 @@ struct CircleSet {
 };
 
 enum class ViewKind { Surface3D, Form, Force, Blocks };
+// Views with an orbit camera (the others are plan diagrams).
+inline bool is_3d_view(ViewKind kind) { return kind == ViewKind::Surface3D || kind == ViewKind::Blocks; }
 
 struct ViewContents {
   ViewKind kind = ViewKind::Form;
@@ -67,6 +69,9 @@ struct ViewContents {
   glm::vec3 lo{0}, hi{1};                // bounds of what the view shows
   std::string empty_message;             // shown when there is nothing to draw
   float typical_edge_length = 0;         // mean length of the main network's edges (world units)
+  // Legend of a quantity the view colours by (viridis over [min, max]); empty label: none.
+  std::string legend_label;
+  double legend_min = 0, legend_max = 1;
 
   SurfaceMesh& register_surface_mesh(std::string name, std::vector<glm::vec3> positions,
                                      std::vector<glm::uvec3> triangles);

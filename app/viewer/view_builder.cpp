@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "app/viewer/block_view.h"
+
 namespace voussoir::viewer {
 namespace {
 
@@ -218,13 +220,23 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   } else {
     force.empty_message = "no force diagram\n(the scene has no weights\nand no \"force_diagram\")";
   }
+  build_blocks_view(geometry, options, views[kBlocksView]);
   return views;
 }
 
-std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover) {
+std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover,
+                                               const DisplayOptions& options) {
   std::vector<ViewContents> overlays(kNumViews);
   overlays[kSurfaceView].kind = ViewKind::Surface3D;
+  overlays[kForceView].kind = ViewKind::Force;
+  overlays[kBlocksView].kind = ViewKind::Blocks;
   if (hover.kind == Hover::None || hover.index < 0) return overlays;
+  if (hover.kind == Hover::Block) {
+    add_block_hover(geometry, hover.index, options, overlays);
+    for (auto& overlay : overlays)
+      for (auto& mesh : overlay.meshes) mesh.depth_write = false;
+    return overlays;
+  }
   const int n = geometry.num_vertices();
   std::vector<glm::vec3> positions(n), plan(n);
   for (int i = 0; i < n; ++i) {

@@ -4,10 +4,15 @@
 //               density, supports, the target surface as a ghost;
 //   form:       the plan network coloured by force density, the power
 //               diagram and the power circles (radius sqrt(w)), supports;
-//   force:      the reciprocal diagram, edges coloured by force density.
+//   force:      the reciprocal diagram, edges coloured by force density;
+//   blocks:     the block assembly (Panozzo Sec. 6) as shaded solids, one
+//               categorical colour per block (or a per-block quantity),
+//               edges drawn, support blocks outlined, optionally exploded.
 // Also the hover overlays that link the views: an edge and its dual edge, a
-// face and its dual vertex, a vertex and its dual cell.
+// face and its dual vertex, a vertex and its dual cell, a block and its plan
+// footprint over the form diagram.
 
+#include <string>
 #include <vector>
 
 #include "app/viewer/color_map.h"
@@ -15,6 +20,11 @@
 #include "app/viewer/structures.h"
 
 namespace voussoir::viewer {
+
+// How the blocks view colours its blocks. Quantity reads the BlockGeometry
+// quantity named DisplayOptions::block_quantity ("mass", "volume", and the
+// stability result's "force" once scenes carry it).
+enum class BlockColoring { PerBlock, Quantity };
 
 struct DisplayOptions {
   bool surface_colored_by_force_density = false;
@@ -24,13 +34,17 @@ struct DisplayOptions {
   bool show_vertices = true;
   float max_edge_width = 5.0f;  // pixels, for the largest force density
   float pixel_scale = 1.0f;     // multiplies every width and marker radius (small pictures)
+  BlockColoring block_coloring = BlockColoring::PerBlock;
+  std::string block_quantity = "mass";
+  float block_explode = 0.0f;   // blocks moved by this factor times (block - assembly centroid)
+  bool show_block_edges = true;
 };
 
 // Indices of the views returned by build_views.
-enum ViewIndex { kSurfaceView = 0, kFormView = 1, kForceView = 2, kNumViews = 3 };
+enum ViewIndex { kSurfaceView = 0, kFormView = 1, kForceView = 2, kBlocksView = 3, kNumViews = 4 };
 
 struct Hover {
-  enum Kind { None, Vertex, Edge, Face } kind = None;
+  enum Kind { None, Vertex, Edge, Face, Block } kind = None;
   int index = -1;
   bool operator==(const Hover& other) const { return kind == other.kind && index == other.index; }
   bool operator!=(const Hover& other) const { return !(*this == other); }
@@ -44,7 +58,13 @@ Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry);
 
 std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options);
 
-// Overlays drawn on top of build_views' structures (same view order).
-std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover);
+// Colour of block b in the blocks view: its categorical colour, or the
+// viridis colour of its quantity (grey when the quantity does not exist).
+glm::vec4 block_color(const SceneGeometry& geometry, const DisplayOptions& options, int block);
+
+// Overlays drawn on top of build_views' structures (same view order). The
+// options place a hovered block where the (exploded) blocks view draws it.
+std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover,
+                                               const DisplayOptions& options = DisplayOptions());
 
 }  // namespace voussoir::viewer

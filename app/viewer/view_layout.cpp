@@ -37,7 +37,7 @@ std::vector<ViewKind> parse_view_list(const std::string& list) {
     else if (item == "form" || item == "power") kinds.push_back(ViewKind::Form);
     else if (item == "force" || item == "reciprocal") kinds.push_back(ViewKind::Force);
     else if (item == "blocks") kinds.push_back(ViewKind::Blocks);
-    else if (item == "all") kinds.insert(kinds.end(), {ViewKind::Surface3D, ViewKind::Form, ViewKind::Force});
+    else if (item == "all") kinds.insert(kinds.end(), {ViewKind::Surface3D, ViewKind::Form, ViewKind::Force, ViewKind::Blocks});
     else if (!item.empty())
       throw std::invalid_argument("unknown view '" + item + "' (use surface, form, force, blocks or all)");
   }

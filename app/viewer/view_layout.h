@@ -15,7 +15,7 @@ namespace voussoir::viewer {
 std::vector<Viewport> layout_row(const Viewport& area, const std::vector<double>& fractions, int gap);
 
 // "surface,form,force" -> view kinds; throws std::invalid_argument naming a
-// bad entry. Accepted: surface (3d), form, force (reciprocal), blocks, all.
+// bad entry. Accepted: surface (3d), form, force (reciprocal), blocks, all (the four).
 std::vector<ViewKind> parse_view_list(const std::string& list);
 
 // "WxH" -> (W, H); throws std::invalid_argument.

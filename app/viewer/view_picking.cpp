@@ -175,4 +175,45 @@ Hover pick_surface(const SceneGeometry& geometry, const glm::dmat4& view_project
   return {};
 }
 
+int pick_block(const BlockGeometry& blocks, const Eigen::MatrixX3d& offsets, const glm::dmat4& view_projection,
+               int width, int height, glm::dvec2 pixel) {
+  // The ray from the near to the far plane through the pixel, in world space.
+  const glm::dmat4 inverse = glm::inverse(view_projection);
+  const glm::dvec2 ndc(2.0 * pixel.x / std::max(width, 1) - 1.0, 1.0 - 2.0 * pixel.y / std::max(height, 1));
+  const glm::dvec4 near4 = inverse * glm::dvec4(ndc, -1.0, 1.0), far4 = inverse * glm::dvec4(ndc, 1.0, 1.0);
+  if (std::abs(near4.w) < 1e-300 || std::abs(far4.w) < 1e-300) return -1;
+  const glm::dvec3 origin = glm::dvec3(near4) / near4.w, direction = glm::dvec3(far4) / far4.w - origin;
+  const bool displaced = offsets.rows() == blocks.num_blocks();
+  double nearest = std::numeric_limits<double>::infinity();
+  int picked = -1;
+  for (int b = 0; b < blocks.num_blocks(); ++b) {
+    const glm::dvec3 shift = displaced ? glm::dvec3(offsets(b, 0), offsets(b, 1), offsets(b, 2)) : glm::dvec3(0);
+    const auto& triangles = blocks.blocks[b].triangles;
+    for (int t = 0; t < triangles.rows(); ++t) {
+      glm::dvec3 corner[3];
+      for (int k = 0; k < 3; ++k) {
+        const int p = triangles(t, k);
+        corner[k] = glm::dvec3(blocks.points(p, 0), blocks.points(p, 1), blocks.points(p, 2)) + shift;
+      }
+      // Moller-Trumbore: origin + s direction = a + u (b - a) + v (c - a).
+      const glm::dvec3 e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];
+      const glm::dvec3 h = glm::cross(direction, e2);
+      const double det = glm::dot(e1, h);
+      if (std::abs(det) < 1e-300) continue;
+      const glm::dvec3 to_origin = origin - corner[0];
+      const double u = glm::dot(to_origin, h) / det;
+      if (u < 0 || u > 1) continue;
+      const glm::dvec3 q = glm::cross(to_origin, e1);
+      const double v = glm::dot(direction, q) / det;
+      if (v < 0 || u + v > 1) continue;
+      const double s = glm::dot(e2, q) / det;
+      if (s >= 0 && s <= 1 && s < nearest) {
+        nearest = s;
+        picked = b;
+      }
+    }
+  }
+  return picked;
+}
+
 }  // namespace voussoir::viewer

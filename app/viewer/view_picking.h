@@ -30,4 +30,11 @@ int pick_power_circle(const SceneGeometry& geometry, glm::dvec2 world, double to
 Hover pick_surface(const SceneGeometry& geometry, const glm::dmat4& view_projection, int width, int height,
                    glm::dvec2 pixel, double vertex_pixels = 8.0, double edge_pixels = 5.0);
 
+// Blocks view (Panozzo Sec. 6 assemblies), in screen space as pick_surface:
+// the block whose surface the ray through `pixel` meets first, each block
+// displaced by its row of `offsets` (#B by 3, exploded_offsets; empty: none).
+// -1 when the ray meets no block.
+int pick_block(const BlockGeometry& blocks, const Eigen::MatrixX3d& offsets, const glm::dmat4& view_projection,
+               int width, int height, glm::dvec2 pixel);
+
 }  // namespace voussoir::viewer

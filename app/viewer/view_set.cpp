@@ -16,7 +16,8 @@ int view_slot(ViewKind kind) {
     case ViewKind::Surface3D: return kSurfaceView;
     case ViewKind::Form: return kFormView;
     case ViewKind::Force: return kForceView;
-    default: return kNumViews;
+    case ViewKind::Blocks: return kBlocksView;
+    default: return kFormView;
   }
 }
 
@@ -24,11 +25,8 @@ void ViewSet::set_geometry(const SceneGeometry& geometry, const DisplayOptions& 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   geometry_ = geometry;  // assigned in place: same-sized buffers are reused
+  options_ = options;
   std::vector<ViewContents> built = build_views(geometry_, options);
-  ViewContents& blocks = built.emplace_back();
-  blocks.kind = ViewKind::Blocks;
-  blocks.title = "Blocks";
-  blocks.empty_message = "reserved for the blocks issue";
   views_.resize(built.size());
   for (size_t k = 0; k < built.size(); ++k) views_[k] = std::make_shared<const ViewContents>(std::move(built[k]));
   const auto built_at = Clock::now();
@@ -43,7 +41,7 @@ void ViewSet::set_geometry(const SceneGeometry& geometry, const DisplayOptions& 
 void ViewSet::set_hover(const Hover& hover) {
   if (hover == hover_) return;
   hover_ = hover;
-  std::vector<ViewContents> overlays = build_hover_overlays(geometry_, hover_);
+  std::vector<ViewContents> overlays = build_hover_overlays(geometry_, hover_, options_);
   for (int slot = 0; slot < kNumViews; ++slot)
     renderer_.upload(slot, std::make_shared<const ViewContents>(std::move(overlays[slot])), true);
 }
@@ -52,7 +50,7 @@ const ViewContents& ViewSet::contents(ViewKind kind) const { return *views_.at(v
 
 void ViewSet::fit(ViewPane& pane) const {
   pane.camera.fit(contents(pane.kind), pane.viewport.width, pane.viewport.height);
-  pane.camera.is_3d = pane.kind == ViewKind::Surface3D;
+  pane.camera.is_3d = is_3d_view(pane.kind);
   pane.fitted = true;
 }
 
@@ -76,6 +74,33 @@ void ViewSet::draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawL
   }
 }
 
+namespace {
+
+// A viridis bar at the bottom left of a view, "label min" under its left end and max under its right.
+void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, int viewport_width,
+                         const std::string& label, double min, double max) {
+  const ImU32 faint = IM_COL32(110, 112, 120, 255);
+  const float width = std::min(160.f, viewport_width * 0.4f), height = 9.f;
+  const ImVec2 bar(origin.x + 12, corner.y - 32);
+  const int steps = 16;
+  for (int k = 0; k < steps; ++k) {
+    const Rgb a = viridis(double(k) / steps), b = viridis(double(k + 1) / steps);
+    const ImU32 ca = IM_COL32(int(a[0] * 255), int(a[1] * 255), int(a[2] * 255), 255);
+    const ImU32 cb = IM_COL32(int(b[0] * 255), int(b[1] * 255), int(b[2] * 255), 255);
+    draw_list->AddRectFilledMultiColor(ImVec2(bar.x + width * k / steps, bar.y),
+                                       ImVec2(bar.x + width * (k + 1) / steps, bar.y + height), ca, cb, cb, ca);
+  }
+  draw_list->AddRect(bar, ImVec2(bar.x + width, bar.y + height), IM_COL32(60, 60, 60, 160));
+  char text[96];
+  std::snprintf(text, sizeof text, "%s %.3g", label.c_str(), min);
+  draw_list->AddText(ImVec2(bar.x, bar.y + height + 2), faint, text);
+  std::snprintf(text, sizeof text, "%.3g", max);
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  draw_list->AddText(ImVec2(bar.x + width - size.x, bar.y + height + 2), faint, text);
+}
+
+}  // namespace
+
 void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
                            const SceneGeometry& geometry) {
   const ImVec2 origin(float(viewport.x), float(viewport.y));
@@ -88,26 +113,15 @@ void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, cons
     draw_list->AddText(ImVec2(0.5f * (origin.x + corner.x - size.x), 0.5f * (origin.y + corner.y - size.y)), faint,
                        contents.empty_message.c_str());
   }
-  // Force-density legend on the views that colour edges by it.
-  if (geometry.has_force_densities && !contents.empty() && contents.kind != ViewKind::Blocks && viewport.width > 160) {
-    const ScalarRange range = range_of(geometry.force_densities);
-    const float width = std::min(160.f, viewport.width * 0.4f), height = 9.f;
-    const ImVec2 bar(origin.x + 12, corner.y - 32);
-    const int steps = 16;
-    for (int k = 0; k < steps; ++k) {
-      const Rgb a = viridis(double(k) / steps), b = viridis(double(k + 1) / steps);
-      const ImU32 ca = IM_COL32(int(a[0] * 255), int(a[1] * 255), int(a[2] * 255), 255);
-      const ImU32 cb = IM_COL32(int(b[0] * 255), int(b[1] * 255), int(b[2] * 255), 255);
-      draw_list->AddRectFilledMultiColor(ImVec2(bar.x + width * k / steps, bar.y),
-                                         ImVec2(bar.x + width * (k + 1) / steps, bar.y + height), ca, cb, cb, ca);
+  // Legend of what the view is coloured by: force density, or the view's own quantity.
+  if (viewport.width > 160 && !contents.empty()) {
+    if (!contents.legend_label.empty())
+      draw_viridis_legend(draw_list, origin, corner, viewport.width, contents.legend_label, contents.legend_min,
+                          contents.legend_max);
+    else if (geometry.has_force_densities && contents.kind != ViewKind::Blocks) {
+      const ScalarRange range = range_of(geometry.force_densities);
+      draw_viridis_legend(draw_list, origin, corner, viewport.width, "q", range.min, range.max);
     }
-    draw_list->AddRect(bar, ImVec2(bar.x + width, bar.y + height), IM_COL32(60, 60, 60, 160));
-    char label[96];
-    std::snprintf(label, sizeof label, "q %.3g", range.min);
-    draw_list->AddText(ImVec2(bar.x, bar.y + height + 2), faint, label);
-    std::snprintf(label, sizeof label, "%.3g", range.max);
-    const ImVec2 size = ImGui::CalcTextSize(label);
-    draw_list->AddText(ImVec2(bar.x + width - size.x, bar.y + height + 2), faint, label);
   }
   draw_list->AddRect(origin, corner, IM_COL32(170, 172, 178, 255));
   draw_list->PopClipRect();

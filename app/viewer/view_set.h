@@ -46,9 +46,10 @@ class ViewSet {
  private:
   Renderer renderer_;
   SceneGeometry geometry_;
-  std::vector<std::shared_ptr<const ViewContents>> views_;  // kSurfaceView, kFormView, kForceView, then blocks
+  std::vector<std::shared_ptr<const ViewContents>> views_;  // indexed by ViewIndex
   Timings timings_;
   Hover hover_;
+  DisplayOptions options_;
 };
 
 int view_slot(ViewKind kind);

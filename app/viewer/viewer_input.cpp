@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/viewer/view_picking.h"
@@ -19,7 +20,8 @@ void handle_view_mouse(ViewerApp& app) {
   const SceneGeometry& g = app.session.geometry();
 
   int pane_under = -1;
-  for (int k = 0; k < static_cast<int>(app.panes.size()); ++k)
+  const int shown = app.show_blocks_slot ? static_cast<int>(app.panes.size()) : std::min<int>(3, app.panes.size());
+  for (int k = 0; k < shown; ++k)
     if (app.panes[k].viewport.contains(mouse.x, mouse.y)) pane_under = k;
 
   // Start a drag.
@@ -73,7 +75,7 @@ void handle_view_mouse(ViewerApp& app) {
           app.session.move_vertex(world.x, world.y);
         }
       }
-    } else if (pane.kind == ViewKind::Surface3D) {
+    } else if (is_3d_view(pane.kind)) {
       if (app.drag_button == 0) pane.camera.orbit.orbit(delta);
       else pane.camera.orbit.pan(delta, pane.viewport.height);
     } else {
@@ -133,6 +135,11 @@ void handle_view_mouse(ViewerApp& app) {
     } else if (pane.kind == ViewKind::Surface3D) {
       const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
       hover = pick_surface(g, view_projection, pane.viewport.width, pane.viewport.height, local);
+    } else if (pane.kind == ViewKind::Blocks && g.has_blocks()) {
+      const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
+      const int block = pick_block(g.blocks, exploded_offsets(g.blocks, app.display.block_explode), view_projection,
+                                   pane.viewport.width, pane.viewport.height, local);
+      if (block >= 0) hover = {Hover::Block, block};
     }
   }
   if (!dragging) app.hover = hover;

@@ -209,7 +209,22 @@ void ViewerApp::draw_panels() {
     changed |= ImGui::Checkbox("Power circles", &display.show_power_circles);
     changed |= ImGui::Checkbox("Vertices", &display.show_vertices);
     changed |= ImGui::SliderFloat("edge width", &display.max_edge_width, 1.0f, 12.0f, "%.1f px");
-    ImGui::Checkbox("Blocks view slot", &show_blocks_slot);
+    ImGui::Checkbox("Blocks view", &show_blocks_slot);
+    if (show_blocks_slot && g.has_blocks()) {
+      int coloring = display.block_coloring == BlockColoring::PerBlock ? 0
+                     : display.block_quantity == "mass"                ? 1
+                                                                       : 2;
+      const char* colorings[] = {"one colour per block", "by mass", "by volume"};
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::Combo("##block colouring", &coloring, colorings, 3)) {
+        display.block_coloring = coloring == 0 ? BlockColoring::PerBlock : BlockColoring::Quantity;
+        display.block_quantity = coloring == 2 ? "volume" : "mass";
+        changed = true;
+      }
+      changed |= ImGui::SliderFloat("explode", &display.block_explode, 0.0f, 1.5f, "%.2f");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("blocks move away from the assembly's centroid by this factor");
+      changed |= ImGui::Checkbox("Block edges", &display.show_block_edges);
+    }
     if (changed) shown_version = -1;
     if (ImGui::Button("Fit views (F)", ImVec2(-1, 0))) fit_all();
   }
@@ -272,6 +287,13 @@ void ViewerApp::draw_panels() {
                   g.force_densities[hover.index]);
     } else if (hover.kind == Hover::Face) {
       ImGui::Text("face %d  <->  dual vertex %d", hover.index, hover.index);
+    } else if (hover.kind == Hover::Block && hover.index < g.blocks.num_blocks()) {
+      const auto& block = g.blocks.blocks[hover.index];
+      ImGui::Text("%s%s  volume %.4g  mass %.4g", block_name(hover.index).c_str(), block.support ? " (support)" : "",
+                  block.volume, block.mass);
+      std::string neighbours;
+      for (int other : block.neighbours) neighbours += (neighbours.empty() ? "" : ", ") + std::to_string(other + 1);
+      ImGui::TextWrapped("neighbours: %s", neighbours.empty() ? "none" : neighbours.c_str());
     }
   }
 

@@ -62,7 +62,9 @@ void ViewerApp::load(const std::string& path) {
     Scene scene = read_scene(path);
     const bool completed = complete_scene_from_weights(scene);
     const bool solved_on_load = !completed && solve_if_flat(scene, path);
+    const bool has_blocks = scene.blocks.has_value() && !scene.blocks->blocks.empty();
     session.load(std::move(scene), path);
+    if (has_blocks) show_blocks_slot = true;  // an assembly opens with its blocks view shown
     if (solved_on_load) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
     say("opened " + path + (completed ? " (mesh from its weights)" : solved_on_load ? " (heights solved on load)" : ""));
