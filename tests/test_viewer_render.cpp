@@ -9,11 +9,17 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <set>
 #include <vector>
+
+#include "app/viewer/block_geometry.h"
+#include "app/viewer/view_layout.h"
+#include "core/scene_io.h"
 
 namespace {
 
@@ -50,6 +56,23 @@ double fraction_near(const Image& image, int x0, int x1, int r, int g, int b, in
       if (std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[2] - b) <= tolerance) ++hits;
     }
   return total ? double(hits) / total : 0;
+}
+
+// Pixels of columns [x0, x1) whose chromaticity (r, g, b) / (r + g + b) is
+// within `tolerance` of `rgb`'s: a shaded face keeps its colour's hue and
+// saturation while its brightness varies. Dark pixels (edges) do not count.
+long pixels_of_hue(const Image& image, int x0, int x1, const Eigen::Vector3f& rgb, double tolerance) {
+  const double sum = rgb.sum();
+  long hits = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = image.at(x, y);
+      const double s = double(p[0]) + p[1] + p[2];
+      if (s < 90) continue;
+      const double dr = p[0] / s - rgb[0] / sum, dg = p[1] / s - rgb[1] / sum;
+      if (std::sqrt(dr * dr + dg * dg) < tolerance) ++hits;
+    }
+  return hits;
 }
 
 // Fraction of pixels that are neither the view background nor its border.
@@ -129,4 +152,37 @@ TEST(ViewerRender, SingleViewsAndExamples) {
     // The lead's square vault is stable: compare it with its reference too.
     if (name == "square_vault") compare_with_reference(out, "square_vault_480x270.png");
   }
+}
+
+TEST(ViewerRender, BlocksViewShowsEveryBlockColourBesideTheOtherViews) {
+  using namespace voussoir;
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/blocks_barrel.json";
+  // Without --views a scene with blocks gets the blocks pane after surface, form and force.
+  const Image image = load(render(scene, "blocks_default", "--no-labels"));
+  ASSERT_EQ(image.width, 480);
+  const auto panes = viewer::layout_row({0, 0, 480, 270}, {1, 1, 1, 1}, 2);
+  const int x0 = panes[3].x, x1 = panes[3].x + panes[3].width;
+  long drawn = 0, total = 0;
+  const unsigned char* background = image.at(x0 + 3, 3);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = x0 + 2; x < x1 - 2; ++x, ++total) {
+      const unsigned char* p = image.at(x, y);
+      drawn += std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) > 30;
+    }
+  EXPECT_GT(double(drawn) / total, 0.08) << "blocks pane";
+  EXPECT_GT(fraction_not_background(image, 0, panes[0].width), 0.03) << "surface pane";
+
+  // Alone and larger: every colour the blocks were given shows (the palette's grey is too near the
+  // background's chromaticity to tell apart), and the support blocks' red edges.
+  const Image blocks = load(render(scene, "blocks_only", "--views blocks --no-labels --size 480x360"));
+  ASSERT_EQ(blocks.width, 480);
+  const viewer::BlockGeometry g = viewer::build_block_geometry(*read_scene(scene).blocks);
+  std::set<int> used(g.palette_index.begin(), g.palette_index.end());
+  EXPECT_GE(used.size(), 4u);
+  for (int color : used) {
+    const Eigen::Vector3f rgb = viewer::block_palette()[color];
+    if ((rgb / rgb.sum() - Eigen::Vector3f::Constant(1.0f / 3)).norm() < 0.03f) continue;
+    EXPECT_GT(pixels_of_hue(blocks, 0, 480, rgb, 0.012), 40) << "palette colour " << color;
+  }
+  EXPECT_GT(fraction_near(blocks, 0, 480, 214, 48, 38, 40), 0.001);
 }

@@ -1,0 +1,42 @@
+# Block export through the CLI (docs/viewer.md, "Blocks"):
+#   blocks_gltf_validate  `voussoir export` of the block test scenes as .glb and .gltf through the Khronos
+#                         validator (npm gltf-validator): one node per block must stay validator-clean
+#   blocks_files_export   `voussoir export --format stl|obj`: the assembly, one file per block and the CSV,
+#                         and an export with nothing to write (no blocks) fails with exit 2 and writes nothing
+set(blocks_test_scenes ${PROJECT_SOURCE_DIR}/tests/data/blocks_barrel.json
+                       ${PROJECT_SOURCE_DIR}/tests/data/blocks_square_vault.json)
+add_test(NAME blocks_gltf_validate
+  COMMAND bash -c "set -e
+    '${PROJECT_SOURCE_DIR}/scripts/install-test-tools.sh' >/dev/null
+    prefix=\"\${VOUSSOIR_NODE_PREFIX:-\${HOME:-/tmp}/.cache/voussoir-node}\"
+    out='${CMAKE_BINARY_DIR}/blocks_gltf'; mkdir -p \"\$out\"
+    for scene in ${blocks_test_scenes}; do
+      name=\$(basename \"\$scene\" .json)
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.glb\"
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.gltf\"
+      node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.glb\"
+      node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.gltf\"
+    done")
+set_tests_properties(blocks_gltf_validate PROPERTIES TIMEOUT 300)
+
+add_test(NAME blocks_files_export
+  COMMAND bash -c "set -e
+    out='${CMAKE_BINARY_DIR}/blocks_files'; rm -rf \"\$out\"; mkdir -p \"\$out\"
+    scene='${PROJECT_SOURCE_DIR}/tests/data/blocks_barrel.json'
+    blocks=\$(python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))[\"blocks\"][\"blocks\"]))' \"\$scene\")
+    for format in stl obj; do
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" --format \$format -o \"\$out/barrel.\$format\"
+      test -s \"\$out/barrel.\$format\"
+      test \"\$(ls \"\$out\"/barrel_block_*.\$format | wc -l)\" -eq \"\$blocks\"
+      test \"\$(wc -l < \"\$out/barrel_blocks.csv\")\" -eq \$((blocks + 1))
+    done
+    test -s \"\$out/barrel_block_0001.stl\"
+    # No blocks: exit 2, nothing written.
+    set +e
+    '$<TARGET_FILE:voussoir>' export '${PROJECT_SOURCE_DIR}/examples/square_vault.json' -o \"\$out/none.stl\" 2>/dev/null
+    code=\$?
+    set -e
+    test \$code -eq 2
+    test ! -e \"\$out/none.stl\" && test ! -e \"\$out/none_blocks.csv\"
+    ! ls \"\$out\" | grep -q tmp-")
+set_tests_properties(blocks_files_export PROPERTIES TIMEOUT 120)
