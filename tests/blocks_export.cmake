@@ -3,15 +3,13 @@
 #                         validator (npm gltf-validator): one node per block must stay validator-clean
 #   blocks_files_export   `voussoir export --format stl|obj`: the assembly, one file per block and the CSV,
 #                         and an export with nothing to write (no blocks) fails with exit 2 and writes nothing
-set(blocks_test_scenes ${PROJECT_SOURCE_DIR}/tests/data/blocks_barrel.json
-                       ${PROJECT_SOURCE_DIR}/tests/data/blocks_square_vault.json)
 add_test(NAME blocks_gltf_validate
   COMMAND bash -c "set -e
     '${PROJECT_SOURCE_DIR}/scripts/install-test-tools.sh' >/dev/null
     prefix=\"\${VOUSSOIR_NODE_PREFIX:-\${HOME:-/tmp}/.cache/voussoir-node}\"
     out='${CMAKE_BINARY_DIR}/blocks_gltf'; mkdir -p \"\$out\"
-    for scene in ${blocks_test_scenes}; do
-      name=\$(basename \"\$scene\" .json)
+    for name in blocks_barrel blocks_square_vault; do
+      scene='${PROJECT_SOURCE_DIR}/tests/data/'\$name.json
       '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.glb\"
       '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.gltf\"
       node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.glb\"

@@ -39,10 +39,11 @@ Image load(const std::string& path) {
   return image;
 }
 
-std::string render(const std::string& scene, const std::string& name, const std::string& extra = "") {
+std::string render(const std::string& scene, const std::string& name, const std::string& extra = "",
+                   const std::string& size = "480x270") {
   const std::string out = (std::filesystem::temp_directory_path() / ("voussoir_render_" + name + ".png")).string();
   const std::string command = std::string("'") + VOUSSOIR_BINARY + "' render '" + scene + "' -o '" + out +
-                              "' --size 480x270 " + extra + " > /dev/null";
+                              "' --size " + size + " " + extra + " > /dev/null";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   return out;
 }
@@ -174,7 +175,7 @@ TEST(ViewerRender, BlocksViewShowsEveryBlockColourBesideTheOtherViews) {
 
   // Alone and larger: every colour the blocks were given shows (the palette's grey is too near the
   // background's chromaticity to tell apart), and the support blocks' red edges.
-  const Image blocks = load(render(scene, "blocks_only", "--views blocks --no-labels --size 480x360"));
+  const Image blocks = load(render(scene, "blocks_only", "--views blocks --no-labels", "480x360"));
   ASSERT_EQ(blocks.width, 480);
   const viewer::BlockGeometry g = viewer::build_block_geometry(*read_scene(scene).blocks);
   std::set<int> used(g.palette_index.begin(), g.palette_index.end());

@@ -1,5 +1,6 @@
 #include "app/viewer/block_export.h"
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>

@@ -1,5 +1,6 @@
 #include "app/viewer/block_geometry.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <map>

@@ -1,5 +1,6 @@
 #include "app/viewer/block_view.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
