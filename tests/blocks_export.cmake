@@ -3,6 +3,7 @@
 #                         validator (npm gltf-validator): one node per block must stay validator-clean
 #   blocks_files_export   `voussoir export --format stl|obj`: the assembly, one file per block and the CSV,
 #                         and an export with nothing to write (no blocks) fails with exit 2 and writes nothing
+#   viewer_blocks_hover   `voussoir view` under Xvfb: the blocks pane shows, hovering a block highlights it and its footprint
 add_test(NAME blocks_gltf_validate
   COMMAND bash -c "set -e
     '${PROJECT_SOURCE_DIR}/scripts/install-test-tools.sh' >/dev/null
@@ -38,3 +39,16 @@ add_test(NAME blocks_files_export
     test ! -e \"\$out/none.stl\" && test ! -e \"\$out/none_blocks.csv\"
     ! ls \"\$out\" | grep -q tmp-")
 set_tests_properties(blocks_files_export PROPERTIES TIMEOUT 120)
+
+# viewer_blocks_hover (xvfb-run + xdotool + ImageMagick): the blocks pane of `voussoir view`, and hovering a
+# block there draws its highlight and its plan footprint in the form view (tests/viewer_blocks_window_test.sh).
+find_program(XVFB_RUN xvfb-run)
+find_program(XDOTOOL xdotool)
+find_program(IMAGEMAGICK_CONVERT convert)
+if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_CONVERT)
+  add_test(NAME viewer_blocks_hover
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_blocks_window_test.sh $<TARGET_FILE:voussoir>
+                 ${PROJECT_SOURCE_DIR}/tests/data/blocks_barrel.json ${CMAKE_BINARY_DIR}/viewer_blocks_window_test)
+  set_tests_properties(viewer_blocks_hover PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

@@ -7,6 +7,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -64,7 +65,10 @@ void ViewerApp::load(const std::string& path) {
     const bool solved_on_load = !completed && solve_if_flat(scene, path);
     const bool has_blocks = scene.blocks.has_value() && !scene.blocks->blocks.empty();
     session.load(std::move(scene), path);
-    if (has_blocks) show_blocks_slot = true;  // an assembly opens with its blocks view shown
+    if (has_blocks) {  // an assembly opens with its blocks view shown, as wide as the diagrams
+      show_blocks_slot = true;
+      fractions[3] = std::max(fractions[3], fractions[2]);
+    }
     if (solved_on_load) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
     say("opened " + path + (completed ? " (mesh from its weights)" : solved_on_load ? " (heights solved on load)" : ""));
