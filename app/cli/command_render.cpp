@@ -48,9 +48,10 @@ void add_render_command(CLI::App& app) {
     options.display.surface_colored_by_force_density = args->color_surface;
     Scene scene = read_scene(args->input);
     viewer::complete_scene_from_weights(scene);  // weights-only input: show its mesh
-    if (views->count() == 0 && scene.blocks && !scene.blocks->blocks.empty()) {
-      options.views.push_back(viewer::ViewKind::Blocks);
-      if (size->count() == 0) options.width = options.width * 4 / 3;  // the blocks pane as wide as the others
+    if (views->count() == 0) {
+      options.views = viewer::default_view_kinds(scene);
+      // Without --size every pane keeps the width it has in the three-view picture.
+      if (size->count() == 0) options.width = options.width * int(options.views.size()) / 3;
     }
     const viewer::OffscreenImage image = viewer::render_scene_offscreen(scene, options);
     viewer::write_png(args->output, image.width, image.height, image.rgba);

@@ -109,7 +109,7 @@ void build_blocks_view(const SceneGeometry& geometry, const DisplayOptions& opti
     double sum = 0;
     for (const auto& e : network.edges) sum += glm::length(network.nodes[e.x] - network.nodes[e.y]);
     view.typical_edge_length = network.edges.empty() ? 0.f : float(sum / network.edges.size());
-    network.hide_below_edge_pixels = 3;
+    network.hide_below_edge_pixels = 9;  // dense assemblies: the faces say enough until zoomed in
   }
   if (!support_edges.empty())
     view.register_curve_network("support blocks", std::move(support_nodes), std::move(support_edges))

@@ -14,6 +14,12 @@
 
 namespace voussoir::viewer {
 
+std::vector<ViewKind> default_view_kinds(const Scene& scene) {
+  std::vector<ViewKind> kinds{ViewKind::Surface3D, ViewKind::Form, ViewKind::Force};
+  if (scene.blocks && !scene.blocks->blocks.empty()) kinds.push_back(ViewKind::Blocks);
+  return kinds;
+}
+
 OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderOptions& options) {
   OsmesaContext context;
   if (!context.create()) throw std::runtime_error(context.error_message());

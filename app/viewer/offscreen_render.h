@@ -25,6 +25,10 @@ struct OffscreenImage {
   std::vector<Viewport> viewports;  // where each view was drawn
 };
 
+// The views shown when none are asked for: surface, form and force, then
+// blocks when the scene has blocks (Panozzo Sec. 6).
+std::vector<ViewKind> default_view_kinds(const Scene& scene);
+
 // Throws std::runtime_error when no OSMesa context can be made.
 OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderOptions& options);
 

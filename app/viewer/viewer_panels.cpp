@@ -5,6 +5,8 @@
 #include <imgui_stdlib.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/viewer/viewer_app.h"
 
@@ -211,15 +213,25 @@ void ViewerApp::draw_panels() {
     changed |= ImGui::SliderFloat("edge width", &display.max_edge_width, 1.0f, 12.0f, "%.1f px");
     ImGui::Checkbox("Blocks view", &show_blocks_slot);
     if (show_blocks_slot && g.has_blocks()) {
-      int coloring = display.block_coloring == BlockColoring::PerBlock ? 0
-                     : display.block_quantity == "mass"                ? 1
-                                                                       : 2;
-      const char* colorings[] = {"one colour per block", "by mass", "by volume"};
+      // One colour per block, or by any per-block quantity the scene has (mass, volume, ...).
+      const std::vector<BlockQuantity>& quantities = g.blocks.quantities;
+      std::string current = "one colour per block";
+      if (display.block_coloring == BlockColoring::Quantity) current = "by " + display.block_quantity;
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::Combo("##block colouring", &coloring, colorings, 3)) {
-        display.block_coloring = coloring == 0 ? BlockColoring::PerBlock : BlockColoring::Quantity;
-        display.block_quantity = coloring == 2 ? "volume" : "mass";
-        changed = true;
+      if (ImGui::BeginCombo("##block colouring", current.c_str())) {
+        if (ImGui::Selectable("one colour per block", display.block_coloring == BlockColoring::PerBlock)) {
+          display.block_coloring = BlockColoring::PerBlock;
+          changed = true;
+        }
+        for (const BlockQuantity& quantity : quantities) {
+          const bool selected = display.block_coloring == BlockColoring::Quantity && display.block_quantity == quantity.name;
+          if (ImGui::Selectable(("by " + quantity.name).c_str(), selected)) {
+            display.block_coloring = BlockColoring::Quantity;
+            display.block_quantity = quantity.name;
+            changed = true;
+          }
+        }
+        ImGui::EndCombo();
       }
       changed |= ImGui::SliderFloat("explode", &display.block_explode, 0.0f, 1.5f, "%.2f");
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("blocks move away from the assembly's centroid by this factor");

@@ -187,7 +187,10 @@ int headless_fallback(const ViewerOptions& options) {
   if (!complete_scene_from_weights(scene)) solve_if_flat(scene, options.scene_path);
   const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
   const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();
-  const OffscreenImage image = render_scene_offscreen(scene, OffscreenRenderOptions{});
+  OffscreenRenderOptions render_options;
+  render_options.views = default_view_kinds(scene);
+  render_options.width = render_options.width * int(render_options.views.size()) / 3;
+  const OffscreenImage image = render_scene_offscreen(scene, render_options);
   write_png(png, image.width, image.height, image.rgba);
   write_gltf(build_scene_geometry(scene), glb);
   std::cout << "voussoir view: no display, so the views were rendered offscreen instead:\n"
