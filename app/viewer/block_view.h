@@ -19,6 +19,11 @@ namespace voussoir::viewer {
 // Fills `view` (kind Blocks) from geometry.blocks.
 void build_blocks_view(const SceneGeometry& geometry, const DisplayOptions& options, ViewContents& view);
 
+// Colour of block `block` in the blocks view: its categorical colour
+// (block_palette), or the viridis colour of its quantity over the range of
+// that quantity (grey when the scene has no quantity of that name).
+glm::vec4 block_color(const SceneGeometry& geometry, const DisplayOptions& options, int block);
+
 // Hover of block `block`: highlights it in the blocks view (exploded as
 // drawn) and in the 3D surface view, and draws its plan footprint (the plan
 // projection of its upward faces, with their outline) in the form view.

@@ -58,10 +58,6 @@ Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry);
 
 std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options);
 
-// Colour of block b in the blocks view: its categorical colour, or the
-// viridis colour of its quantity (grey when the quantity does not exist).
-glm::vec4 block_color(const SceneGeometry& geometry, const DisplayOptions& options, int block);
-
 // Overlays drawn on top of build_views' structures (same view order). The
 // options place a hovered block where the (exploded) blocks view draws it.
 std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover,
