@@ -5,6 +5,8 @@
 #include <imgui_stdlib.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/viewer/viewer_app.h"
 
@@ -236,7 +238,32 @@ void ViewerApp::draw_panels() {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("The cross field the form diagram follows (crosses), with its singular points (red: +1/4, blue: -1/4)");
     changed |= ImGui::SliderFloat("edge width", &display.max_edge_width, 1.0f, 12.0f, "%.1f px");
-    ImGui::Checkbox("Blocks view slot", &show_blocks_slot);
+    ImGui::Checkbox("Blocks view", &show_blocks_slot);
+    if (show_blocks_slot && g.has_blocks()) {
+      // One colour per block, or by any per-block quantity the scene has (mass, volume, ...).
+      const std::vector<BlockQuantity>& quantities = g.blocks.quantities;
+      std::string current = "one colour per block";
+      if (display.block_coloring == BlockColoring::Quantity) current = "by " + display.block_quantity;
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::BeginCombo("##block colouring", current.c_str())) {
+        if (ImGui::Selectable("one colour per block", display.block_coloring == BlockColoring::PerBlock)) {
+          display.block_coloring = BlockColoring::PerBlock;
+          changed = true;
+        }
+        for (const BlockQuantity& quantity : quantities) {
+          const bool selected = display.block_coloring == BlockColoring::Quantity && display.block_quantity == quantity.name;
+          if (ImGui::Selectable(("by " + quantity.name).c_str(), selected)) {
+            display.block_coloring = BlockColoring::Quantity;
+            display.block_quantity = quantity.name;
+            changed = true;
+          }
+        }
+        ImGui::EndCombo();
+      }
+      changed |= ImGui::SliderFloat("explode", &display.block_explode, 0.0f, 1.5f, "%.2f");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("blocks move away from the assembly's centroid by this factor");
+      changed |= ImGui::Checkbox("Block edges", &display.show_block_edges);
+    }
     if (changed) shown_version = -1;
     if (ImGui::Button("Fit views (F)", ImVec2(-1, 0))) fit_all();
   }
@@ -314,6 +341,13 @@ void ViewerApp::draw_panels() {
                   g.force_densities[hover.index]);
     } else if (hover.kind == Hover::Face) {
       ImGui::Text("face %d  <->  dual vertex %d", hover.index, hover.index);
+    } else if (hover.kind == Hover::Block && hover.index < g.blocks.num_blocks()) {
+      const auto& block = g.blocks.blocks[hover.index];
+      ImGui::Text("%s%s  volume %.4g  mass %.4g", block_name(hover.index).c_str(), block.support ? " (support)" : "",
+                  block.volume, block.mass);
+      std::string neighbours;
+      for (int other : block.neighbours) neighbours += (neighbours.empty() ? "" : ", ") + std::to_string(other + 1);
+      ImGui::TextWrapped("neighbours: %s", neighbours.empty() ? "none" : neighbours.c_str());
     }
   }
 

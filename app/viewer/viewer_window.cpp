@@ -7,6 +7,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -62,7 +63,12 @@ void ViewerApp::load(const std::string& path) {
     Scene scene = read_scene(path);
     const bool completed = complete_scene_from_weights(scene);
     const bool solved_on_load = !completed && solve_if_flat(scene, path);
+    const bool has_blocks = scene.blocks.has_value() && !scene.blocks->blocks.empty();
     session.load(std::move(scene), path);
+    if (has_blocks) {  // an assembly opens with its blocks view shown, as wide as the diagrams
+      show_blocks_slot = true;
+      fractions[3] = std::max(fractions[3], fractions[2]);
+    }
     if (solved_on_load) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
     say("opened " + path + (completed ? " (mesh from its weights)" : solved_on_load ? " (heights solved on load)" : ""));
@@ -181,7 +187,10 @@ int headless_fallback(const ViewerOptions& options) {
   if (!complete_scene_from_weights(scene)) solve_if_flat(scene, options.scene_path);
   const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
   const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();
-  const OffscreenImage image = render_scene_offscreen(scene, OffscreenRenderOptions{});
+  OffscreenRenderOptions render_options;
+  render_options.views = default_view_kinds(scene);
+  render_options.width = render_options.width * int(render_options.views.size()) / 3;
+  const OffscreenImage image = render_scene_offscreen(scene, render_options);
   write_png(png, image.width, image.height, image.rgba);
   write_gltf(build_scene_geometry(scene), glb);
   std::cout << "voussoir view: no display, so the views were rendered offscreen instead:\n"

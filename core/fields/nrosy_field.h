@@ -13,8 +13,12 @@
 // globally optimal relaxation of Knoppel et al. 2013: u_t = exp(i N theta_t),
 // minimise (1 - alpha) sum |u_i - u_j|^2 + alpha sum omega_i |u_i - u_bar_i|^2
 // (which is N^2 E for small angle differences) with the hard faces as known
-// values: one sparse Cholesky factorisation of the free faces' block, solved
-// for the real and imaginary parts, then normalised. The period jumps are
+// values: one sparse Cholesky factorisation of the free faces' block (Eigen
+// SimplicialLDLT, CHOLMOD supernodal on large meshes; kappa = 0 makes it
+// real), solved for the real and imaginary parts, then normalised. With
+// nothing hard-constrained and no soft weight, every constant field is a
+// minimiser (the smallest eigenvector of the dual Laplacian is constant) and
+// theta = 0 is returned. The period jumps are
 // then rounded (p_ij = round(N (theta_j - theta_i) / 2 pi)) and, with them
 // fixed, Eq. 8 is a quadratic whose minimiser is solved with the same
 // factorisation; rounding and solving repeat until no jump changes, so the
@@ -45,6 +49,9 @@ struct NRosyOptions {
   int symmetry = 4;             // N
   double alpha = 0.5;           // Panozzo Eq. 8-9: smoothness (1 - alpha) vs soft constraints alpha; [0, 1)
   int max_rounding_passes = 10; // round jumps, solve Eq. 8, until no jump changes
+  // Free triangles above which CHOLMOD's supernodal Cholesky replaces
+  // Eigen's simplicial LDLT.
+  int supernodal_above = 60000;
 };
 
 struct DirectionField {
@@ -66,6 +73,7 @@ struct DirectionField {
   int hard = 0, soft = 0, free = 0;  // triangle counts
   int rounding_passes = 0;           // Eq. 8 solves after the relaxation
   bool relaxation_only = false;      // nothing constrained: the constant field theta = 0
+  double factor_seconds = 0;         // building and factorising the free block
   double seconds = 0;
 };
 

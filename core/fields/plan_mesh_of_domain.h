@@ -42,6 +42,10 @@ struct PlanMeshOptions {
   // Delaunay_mesh_size_criteria_2's shape bound, sin^2 of the smallest
   // angle: 0.125 keeps angles above about 20.7 degrees.
   double shape_bound = 0.125;
+  // Seed the interior with a triangular lattice at the spacing that gives
+  // min_samples, so the mesher only repairs triangles near the constraints;
+  // false: the mesher refines from the boundary alone.
+  bool lattice_seeds = true;
   // A boundary vertex turning by more than this starts a new chain.
   double corner_angle_degrees = 30;
 };
@@ -69,7 +73,8 @@ struct PlanMeshResult {
 // Outputs: M with CCW, positive-area triangles and its chains.
 // Throws InputError when the domain has no interior (fewer than three points,
 // zero area, or holes that cover it), when a polyline has fewer than two
-// points or leaves the domain, or min_samples < 3.
+// points or leaves the domain, or min_samples < 3; NumericalFailure when
+// eight passes of tightening the size bound stay below min_samples.
 PlanMeshResult plan_mesh_of_domain(const PlanDomain& domain, const PlanMeshConstraints& constraints = {},
                                    const PlanMeshOptions& options = {});
 

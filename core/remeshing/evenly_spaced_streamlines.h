@@ -10,6 +10,7 @@
 // point outside), comes within test_ratio * spacing of a parallel line
 // (it then joins that line head-on or runs straight a little further so that
 // it meets the line it converges to), or turns sharply (near a singularity).
+// Guides with extend_ends are continued from their ends along the field.
 // "Parallel" means the tangents differ by less than 45 degrees: the two
 // families of a cross field are told apart locally, without a global split,
 // so fields with singularities need no cut graph.
@@ -24,11 +25,20 @@ namespace voussoir {
 struct StreamlineOptions {
   double spacing = 1;             // d_sep: distance between neighbouring parallel lines (h)
   double test_ratio = 0.5;        // d_test / d_sep: a line stops this close to a parallel one
-  double seed_ratio = 0.9;        // a seed needs this * d_sep free of parallel lines
+  double seed_ratio = 0.8;        // a seed needs this * d_sep free of parallel lines
   double step_ratio = 0.2;        // integration step / d_sep (second-order Runge-Kutta)
   double min_length_ratio = 1.0;  // shorter lines (in d_sep) are dropped
   double guide_parallel_cos = 0.97;  // a guide stops a line only when nearly parallel (14 degrees)
   double simplify_ratio = 0.01;   // polylines are simplified within this * d_sep
+};
+
+// A line already in the diagram. With extend_ends, a streamline continues
+// it from each end where the continuation enters the domain: a feature that
+// ends inside the domain then has no free end, and a reflex boundary corner
+// sends its two lines into the domain.
+struct GuideLine {
+  std::vector<Eigen::Vector2d> points;
+  bool extend_ends = false;
 };
 
 struct Streamlines {
@@ -40,11 +50,11 @@ struct Streamlines {
 
 // Inputs:
 //   field    the cross field and point location on the plan mesh
-//   guides   polylines already in the diagram (chains), each a list of points
+//   guides   polylines already in the diagram (chains)
 //   options  spacing and tolerances
 // Output: the streamlines (guides not included).
 Streamlines trace_evenly_spaced_streamlines(const CrossFieldSampler& field,
-                                            const std::vector<std::vector<Eigen::Vector2d>>& guides,
+                                            const std::vector<GuideLine>& guides,
                                             const StreamlineOptions& options);
 
 }  // namespace voussoir

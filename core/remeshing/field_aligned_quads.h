@@ -23,10 +23,12 @@
 namespace voussoir {
 
 struct FieldAlignedQuadsOptions {
-  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices
+  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices (a second pass
+                               // at a corrected h when the first misses by more than 15 %)
   int target_vertices = 500;   // the paper's resolution (Panozzo Sec. 4.2)
   double merge_ratio = 0.3;    // crossings closer than this * h merge
   double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
+  double seed_ratio = 0.8;     // a new streamline starts where this * h is free of parallel ones
   double step_ratio = 0.2;     // integration step / h
 };
 
@@ -39,9 +41,13 @@ struct VertexFlags {
   bool corner = false;          // a chain end or a sharp turn of a chain
 };
 
+// A returned Gamma_+ always passed the final check: planar (exact), every
+// face simple, counter-clockwise, of positive area, one component, and
+// V - E + F = 1 - holes. When the check fails even without merging,
+// field_aligned_quads throws NumericalFailure saying what failed.
 enum class QuadMeshStatus {
-  Valid,    // planar, every face counter-clockwise with positive area, Euler characteristic of the domain
-  Invalid,  // the final check failed; message says how (never expected; reported, not hidden)
+  Valid,         // checked, with the close crossings merged
+  MergesUndone,  // checked; merging had broken the check, so the graph before merging is returned
 };
 
 struct FieldAlignedQuads {
@@ -53,6 +59,7 @@ struct FieldAlignedQuads {
   std::vector<VertexFlags> vertex_flags;   // #V
   double edge_length = 0;                  // h used
   int holes = 0;                           // boundary loops of the domain minus one
+  int passes = 1;                          // 2 when target_vertices asked for a second spacing
   // Counters of the stages.
   int streamlines = 0;
   int seeds_tried = 0;
@@ -61,12 +68,11 @@ struct FieldAlignedQuads {
   int dangling_edges_removed = 0;
   int path_vertices_kept = 0;   // intermediate vertices kept so that straight edges do not cross
   int merges = 0;
-  int merges_undone = 0;        // 1 when the merged graph failed the check and the unmerged one was used
-  QuadMeshStatus status = QuadMeshStatus::Invalid;
+  QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call
-  double streamline_seconds = 0;   // of which tracing
-  double arrangement_seconds = 0;  // of which the exact arrangement
+  double streamline_seconds = 0;   // of which tracing (of the pass returned)
+  double arrangement_seconds = 0;  // of which the exact arrangement (of the pass returned)
 };
 
 // Inputs:
@@ -77,7 +83,7 @@ struct FieldAlignedQuads {
 //   options  resolution and tolerances
 // Output: Gamma_+ with flags, counters and status.
 // Throws InputError for inconsistent input (naming the triangle, chain or
-// edge), never returns NaN.
+// edge), NumericalFailure if no valid graph was reached; never returns NaN.
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
                                       const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options = {});
 

@@ -3,7 +3,6 @@
 #include "core/remeshing/segment_crossings.h"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 
 namespace voussoir {
@@ -29,15 +28,6 @@ void compact(PlanGraph& g, const std::vector<char>& keep) {
     out.edge_side.push_back(g.edge_side[e]);
   }
   g = std::move(out);
-}
-
-std::vector<std::vector<int>> incident_edges(const PlanGraph& g) {
-  std::vector<std::vector<int>> star(g.points.size());
-  for (size_t e = 0; e < g.edges.size(); ++e) {
-    star[g.edges[e][0]].push_back(static_cast<int>(e));
-    star[g.edges[e][1]].push_back(static_cast<int>(e));
-  }
-  return star;
 }
 
 void drop_components_without_chains(const PlanGraph& g, std::vector<char>& keep) {

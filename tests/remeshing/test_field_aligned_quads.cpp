@@ -13,7 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <functional>
 #include <map>
+#include <random>
 
 namespace voussoir {
 namespace {
@@ -55,7 +60,7 @@ double face_area(const FieldAlignedQuads& q, const std::vector<int>& face) {
 
 // The invariants every Gamma_+ must satisfy.
 void expect_valid(const FieldAlignedQuads& q, const PlanDomain& domain) {
-  ASSERT_EQ(q.status, QuadMeshStatus::Valid) << q.message;
+  EXPECT_EQ(q.status, QuadMeshStatus::Valid) << q.message;
   EXPECT_TRUE(q.vertices.allFinite());
   EXPECT_EQ(count_bad_pairs(q), 0);
   for (const auto& face : q.faces) {
@@ -76,29 +81,45 @@ void expect_valid(const FieldAlignedQuads& q, const PlanDomain& domain) {
   EXPECT_EQ(q.holes, domain.holes);
 }
 
-struct Run {
+struct Remeshed {
   FieldAlignedQuads quads;
   QuadMeshQuality quality;
 };
 
-Run remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const std::vector<Eigen::Vector2d>& singular = {},
+Remeshed remesh(const PlanDomain& domain, const Eigen::VectorXd& angles, const std::vector<Eigen::Vector2d>& singular = {},
            const FieldAlignedQuadsOptions& options = {}) {
-  Run run;
+  Remeshed run;
   run.quads = field_aligned_quads(domain.mesh, domain.chains, angles, options);
   run.quality = quad_mesh_quality(run.quads, domain.mesh, domain.chains, angles, singular);
   const auto& q = run.quality;
   std::printf("V %d F %d h %.4f | angle mean %.2f p95 %.2f | quads %.3f valence4 %.3f lengths %.3f | chain %.1e | "
-              "merges %d kept %d undone %d | %.3f s\n",
+              "merges %d kept %d | %s | %.3f s\n",
               int(run.quads.vertices.rows()), q.faces, run.quads.edge_length, q.angle_mean_degrees,
               q.angle_p95_degrees, q.quad_share, q.valence4_share, q.length_share_in_range, q.chain_distance,
-              run.quads.merges, run.quads.path_vertices_kept, run.quads.merges_undone, run.quads.seconds);
+              run.quads.merges, run.quads.path_vertices_kept, run.quads.message.c_str(), run.quads.seconds);
+  std::printf("  tracing %.3f s, arrangement %.3f s, streamlines %d, arrangement vertices %d\n",
+              run.quads.streamline_seconds, run.quads.arrangement_seconds, run.quads.streamlines,
+              run.quads.arrangement_vertices);
+  if (const char* dir = std::getenv("VOUSSOIR_REMESHING_DUMP")) {  // faces for looking at, one file per run
+    static int count = 0;
+    std::FILE* f = std::fopen((std::string(dir) + "/mesh" + std::to_string(count++) + ".txt").c_str(), "w");
+    for (Eigen::Index v = 0; v < run.quads.vertices.rows(); ++v)
+      std::fprintf(f, "v %.17g %.17g %d\n", run.quads.vertices(v, 0), run.quads.vertices(v, 1),
+                   int(run.quads.vertex_flags[v].corner));
+    for (const auto& face : run.quads.faces) {
+      std::fprintf(f, "f");
+      for (int v : face) std::fprintf(f, " %d", v);
+      std::fprintf(f, "\n");
+    }
+    std::fclose(f);
+  }
   return run;
 }
 
 TEST(FieldAlignedQuads, ConstantFieldOnRectangleIsNearlyARegularGrid) {
   const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
   ASSERT_GT(domain.mesh.vertices.rows(), 8000);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
@@ -113,7 +134,7 @@ TEST(FieldAlignedQuads, ConstantFieldOnRectangleIsNearlyARegularGrid) {
 
 TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
   const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::SupportedEdge);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; }));
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
@@ -122,7 +143,8 @@ TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
   EXPECT_EQ(q.crossing_edges, 0);
   // Supported edges need not follow the field: cells cut by the boundary are
   // triangles and pentagons, so the quad share is lower than on open edges.
-  EXPECT_GE(q.quad_share, 0.75);
+  EXPECT_GE(q.quad_share, 0.85);
+  EXPECT_GE(q.length_share_in_range, 0.9);
   for (const auto& flags : run.quads.vertex_flags) EXPECT_FALSE(flags.open_edge);
 }
 
@@ -132,14 +154,20 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
   ASSERT_TRUE(domain.chains[0].closed);
   const Eigen::VectorXd angles =
       test_support::field_angles(domain.mesh, [](Eigen::Vector2d c) { return std::atan2(c.y(), c.x()) + M_PI / 2; });
-  const Run run = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
+  const Remeshed run = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
   EXPECT_LE(q.angle_p95_degrees, 12);
   EXPECT_LE(q.chain_distance, 1e-12);
-  EXPECT_GE(q.quad_share, 0.8);  // radial lines start and stop: T-junctions, polygons at the centre
-  EXPECT_GE(q.length_share_in_range, 0.8);
+  // Not a smooth field: radial lines start and stop (T-junctions, counted
+  // as pentagons) and polygons gather at the singular centre. Measured 0.881
+  // quads and 0.884 lengths in range at 484 vertices (0.908 and 0.914 at
+  // 604 vertices, before the vertex count is corrected to the target).
+  EXPECT_GE(q.quad_share, 0.85);
+  EXPECT_GE(q.length_share_in_range, 0.85);
+  EXPECT_NEAR(run.quads.vertices.rows(), 500, 75);
+  EXPECT_EQ(run.quads.passes, 2);
   int on_circle = 0;
   for (const auto& flags : run.quads.vertex_flags) on_circle += flags.open_edge;
   EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
@@ -148,12 +176,12 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
 TEST(FieldAlignedQuads, SquareWithHole) {
   const PlanDomain domain = test_support::square_with_hole(ConstraintKind::OpenEdge);
   ASSERT_EQ(domain.holes, 1);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
   expect_valid(run.quads, domain);
   const auto& q = run.quality;
   EXPECT_LE(q.angle_mean_degrees, 5);
   EXPECT_LE(q.angle_p95_degrees, 12);
-  EXPECT_GE(q.quad_share, 0.9);
+  EXPECT_GE(q.quad_share, 0.98);  // the reflex corners of the hole send their lines into the domain
   EXPECT_GE(q.length_share_in_range, 0.9);
   EXPECT_LE(q.chain_distance, 1e-12);
   int corners = 0;
@@ -163,7 +191,7 @@ TEST(FieldAlignedQuads, SquareWithHole) {
 
 TEST(FieldAlignedQuads, LShapeKeepsTheReflexCorner) {
   const PlanDomain domain = test_support::l_shape(ConstraintKind::OpenEdge);
-  const Run run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; }));
   expect_valid(run.quads, domain);
   bool reflex = false;
   for (Eigen::Index v = 0; v < run.quads.vertices.rows(); ++v)
@@ -173,16 +201,99 @@ TEST(FieldAlignedQuads, LShapeKeepsTheReflexCorner) {
   EXPECT_LE(run.quality.chain_distance, 1e-12);
 }
 
+TEST(FieldAlignedQuads, FeatureInsideTheDomainIsCoveredByAnEdgeChain) {
+  const Eigen::Vector2d a(0.4, 0.3), b(1.6, 0.7);
+  const PlanDomain domain = test_support::mesh_domain({{{0, 0}, {2, 0}, {2, 1}, {0, 1}}}, {}, true,
+                                                      ConstraintKind::SupportedEdge, 10000, {{a, b}});
+  ASSERT_EQ(domain.chains.back().kind, ConstraintKind::Feature);
+  ASSERT_GT(domain.chains.back().vertices.size(), 10u);
+  const double theta = std::atan2(b.y() - a.y(), b.x() - a.x());
+  const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, [&](Eigen::Vector2d) { return theta; }));
+  expect_valid(run.quads, domain);
+  const auto& q = run.quads;
+  // The feature edges of Gamma_+ cover the feature: their lengths add up to its length, and their ends lie on it.
+  double covered = 0;
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e)
+    if (q.edge_kinds[e] == EdgeKind::Feature) covered += (q.vertices.row(q.edges(e, 0)) - q.vertices.row(q.edges(e, 1))).norm();
+  EXPECT_NEAR(covered, (b - a).norm(), 1e-12);
+  EXPECT_LE(run.quality.chain_distance, 1e-12);
+  EXPECT_LE(run.quality.angle_mean_degrees, 5);
+  EXPECT_LE(run.quality.angle_p95_degrees, 12);
+  int feature_vertices = 0;
+  for (const auto& flags : q.vertex_flags) feature_vertices += flags.feature;
+  EXPECT_GE(feature_vertices, 10);
+}
+
 TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
   const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::OpenEdge);
   const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return 0.0; });
   FieldAlignedQuadsOptions options;
   options.edge_length = 0.1;
-  const Run run = remesh(domain, angles, {}, options);
+  const Remeshed run = remesh(domain, angles, {}, options);
   expect_valid(run.quads, domain);
   EXPECT_EQ(run.quads.edge_length, 0.1);
   // 21 by 11 lines of a 0.1 grid on a 2 by 1 rectangle.
   EXPECT_NEAR(run.quads.vertices.rows(), 21 * 11, 25);
+}
+
+// Fields that are not aligned with the boundary, with singularities of
+// index +-1/4 inside, and with per-triangle noise: the result must still be
+// a valid Gamma_+ on every domain.
+TEST(FieldAlignedQuads, ValidOnRoughFieldsAndEveryDomain) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-0.25, 0.25);
+  const std::vector<std::pair<const char*, std::function<double(Eigen::Vector2d)>>> fields = {
+      {"waves", [](Eigen::Vector2d c) { return 0.6 * std::sin(2 * c.x()) * std::cos(3 * c.y()); }},
+      {"four singularities",
+       [](Eigen::Vector2d c) {
+         const double s[4][3] = {{0.5, 0.5, 1}, {1.5, 0.5, -1}, {0.6, 1.6, -1}, {1.4, 0.8, 1}};
+         double theta = 0.3;
+         for (const auto& p : s) theta += 0.25 * p[2] * std::atan2(c.y() - p[1], c.x() - p[0]);
+         return theta;
+       }},
+      {"noisy constant", [&](Eigen::Vector2d) { return 0.2 + noise(random); }},
+  };
+  const std::vector<std::pair<const char*, PlanDomain>> domains = {
+      {"rectangle", test_support::rectangle(2, 1, ConstraintKind::SupportedEdge)},
+      {"L-shape", test_support::l_shape(ConstraintKind::SupportedEdge)},
+      {"square with hole", test_support::square_with_hole(ConstraintKind::SupportedEdge)},
+      {"disk", test_support::disk(1, 256, ConstraintKind::SupportedEdge)},
+  };
+  for (const auto& [domain_name, domain] : domains)
+    for (const auto& [field_name, field] : fields) {
+      SCOPED_TRACE(std::string(domain_name) + ", " + field_name);
+      const Remeshed run = remesh(domain, test_support::field_angles(domain.mesh, field));
+      expect_valid(run.quads, domain);
+      EXPECT_EQ(run.quality.crossing_edges, 0);
+      EXPECT_GT(run.quality.smallest_face_area, 0);
+    }
+}
+
+// Random smooth fields (not aligned with the boundary) at random
+// resolutions: always a valid Gamma_+, within 20 % of the asked vertex count.
+TEST(FieldAlignedQuads, ValidOnRandomFieldsAndResolutions) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::vector<PlanDomain> domains = {test_support::rectangle(2, 1, ConstraintKind::SupportedEdge),
+                                           test_support::l_shape(ConstraintKind::OpenEdge),
+                                           test_support::square_with_hole(ConstraintKind::SupportedEdge),
+                                           test_support::disk(1, 256, ConstraintKind::OpenEdge)};
+  for (int run = 0; run < 16; ++run) {
+    const PlanDomain& domain = domains[run % 4];
+    double a[6];
+    for (double& x : a) x = u(random);
+    const double k = 1 + 2 * std::abs(u(random));
+    const auto field = [&](Eigen::Vector2d c) {
+      return a[0] + a[1] * std::sin(k * c.x() + a[2]) + a[3] * std::cos(k * c.y() + a[4]) + a[5] * c.x() * c.y();
+    };
+    FieldAlignedQuadsOptions options;
+    options.target_vertices = 150 + static_cast<int>(random() % 1000);
+    SCOPED_TRACE("run " + std::to_string(run) + ", " + std::to_string(options.target_vertices) + " vertices asked");
+    const FieldAlignedQuads q =
+        field_aligned_quads(domain.mesh, domain.chains, test_support::field_angles(domain.mesh, field), options);
+    expect_valid(q, domain);
+    EXPECT_NEAR(q.vertices.rows(), options.target_vertices, 0.2 * options.target_vertices);
+  }
 }
 
 TEST(FieldAlignedQuads, BadInputIsNamed) {
