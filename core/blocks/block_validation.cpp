@@ -70,23 +70,37 @@ std::vector<int> canonical(std::vector<int> face) {
   return face;
 }
 
-// The faces of a block on an interface: both intrados and extrados points,
-// all of them on the interface.
-std::set<std::vector<int>> faces_on(const BlockAssembly::Block& block, const std::set<int>& interface_points,
+// The faces of a block on an interface: side faces (intrados and extrados
+// points) over one of the interface's edges of Q. `run_edges` holds those
+// edges as sorted vertex pairs of Q; a side face of the same block over
+// another edge between interface points (a small cell wrapped on two sides
+// by one neighbour) is not part of this interface.
+std::set<std::vector<int>> faces_on(const BlockAssembly::Block& block, const std::set<std::pair<int, int>>& run_edges,
                                     int num_vertices, bool reverse) {
   std::set<std::vector<int>> out;
   for (auto face : block.faces) {
-    bool inner = false, outer = false, on = true;
+    bool inner = false, outer = false;
+    std::set<int> corners;
     for (int p : face) {
       inner = inner || p < num_vertices;
       outer = outer || p >= num_vertices;
-      on = on && interface_points.count(p);
+      corners.insert(p % num_vertices);
     }
-    if (!(inner && outer && on)) continue;
+    if (!(inner && outer) || corners.size() != 2 || !run_edges.count({*corners.begin(), *corners.rbegin()})) continue;
     if (reverse) std::reverse(face.begin(), face.end());
     out.insert(canonical(face));
   }
   return out;
+}
+
+// The edges of Q along an interface polygon [in_0 .. in_m, out_m .. out_0].
+std::set<std::pair<int, int>> interface_run_edges(const std::vector<int>& polygon, int num_vertices) {
+  std::set<std::pair<int, int>> edges;
+  for (size_t k = 0; k + 1 < polygon.size() / 2; ++k) {
+    const int u = polygon[k] % num_vertices, v = polygon[k + 1] % num_vertices;
+    edges.insert({std::min(u, v), std::max(u, v)});
+  }
+  return edges;
 }
 
 void note(BlockValidation& v, const std::string& problem) {
@@ -138,9 +152,9 @@ BlockValidation validate_blocks(const BlockAssembly& assembly, double shell, dou
     const auto& interface = assembly.interfaces[k];
     v.max_interface_nonplanarity =
         std::max(v.max_interface_nonplanarity, polygon_nonplanarity(assembly.points, interface.polygon));
-    const std::set<int> on(interface.polygon.begin(), interface.polygon.end());
-    const auto from_a = faces_on(assembly.blocks[interface.a], on, num_vertices, false);
-    const auto from_b = faces_on(assembly.blocks[interface.b], on, num_vertices, true);
+    const std::set<std::pair<int, int>> run = interface_run_edges(interface.polygon, num_vertices);
+    const auto from_a = faces_on(assembly.blocks[interface.a], run, num_vertices, false);
+    const auto from_b = faces_on(assembly.blocks[interface.b], run, num_vertices, true);
     if (from_a.empty() || from_a != from_b) {
       ++v.unmatched_interfaces;
       note(v, "interface " + std::to_string(k) + " between blocks " + std::to_string(interface.a) + " and " +

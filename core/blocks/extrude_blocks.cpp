@@ -55,7 +55,10 @@ void add_side(const Eigen::MatrixX3d& points, int u, int v, int num_vertices, do
               std::vector<std::vector<int>>& out) {
   const int u_in = u, v_in = v, u_out = u + num_vertices, v_out = v + num_vertices;
   const std::vector<int> quad = {u_in, v_in, v_out, u_out};
-  if (is_planar(points, quad, tolerance)) {
+  // Decided on the edge's canonical order, so that the two blocks beside it
+  // (which walk it in opposite directions) get the same faces to the last bit.
+  const int lo = std::min(u, v), hi = std::max(u, v);
+  if (is_planar(points, {lo, hi, hi + num_vertices, lo + num_vertices}, tolerance)) {
     out.push_back(quad);
   } else if (u < v) {  // diagonal u_in - v_out
     out.push_back({u_in, v_in, v_out});

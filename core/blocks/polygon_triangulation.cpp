@@ -44,20 +44,28 @@ std::vector<std::array<int, 3>> triangulate_polygon(const Eigen::MatrixX3d& poin
   const double degenerate = 1e-12 * scale;
   std::vector<size_t> left(n);
   for (size_t k = 0; k < n; ++k) left[k] = k;
+  // Clip the best-shaped ear each time (largest area over squared
+  // perimeter), so that near-collinear corners end up inside fat triangles
+  // instead of in slivers.
   while (left.size() > 3 && scale > 0) {
-    bool clipped = false;
-    for (size_t i = 0; i < left.size() && !clipped; ++i) {
+    double best_shape = 0;
+    size_t best = left.size();
+    for (size_t i = 0; i < left.size(); ++i) {
       const size_t a = left[(i + left.size() - 1) % left.size()], b = left[i], c = left[(i + 1) % left.size()];
-      if (signed_area(plane[a], plane[b], plane[c]) <= degenerate) continue;  // reflex or 180 degrees
+      const double area = signed_area(plane[a], plane[b], plane[c]);
+      if (area <= degenerate) continue;  // reflex or 180 degrees
       bool empty = true;
       for (size_t k : left)
         if (k != a && k != b && k != c && inside_triangle(plane[k], plane[a], plane[b], plane[c])) empty = false;
       if (!empty) continue;
-      triangles.push_back({polygon[a], polygon[b], polygon[c]});
-      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
-      clipped = true;
+      const double perimeter = (plane[b] - plane[a]).norm() + (plane[c] - plane[b]).norm() + (plane[a] - plane[c]).norm();
+      const double shape = area / (perimeter * perimeter);
+      if (shape > best_shape) best_shape = shape, best = i;
     }
-    if (!clipped) break;
+    if (best == left.size()) break;
+    const size_t a = left[(best + left.size() - 1) % left.size()], b = left[best], c = left[(best + 1) % left.size()];
+    triangles.push_back({polygon[a], polygon[b], polygon[c]});
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(best));
   }
   if (left.size() == 3) {
     triangles.push_back({polygon[left[0]], polygon[left[1]], polygon[left[2]]});

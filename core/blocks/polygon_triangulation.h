@@ -3,7 +3,8 @@
 // face of a block): ear clipping in the polygon's best-fit plane (normal by
 // Newell's method). Corners of 180 degrees, which a quad-dominant mesh has
 // wherever an edge of a neighbour ends on a side (a T-junction), never make
-// a zero-area triangle, as a fan from a fixed corner would.
+// a zero-area triangle, as a fan from a fixed corner would; each step
+// clips the best-shaped ear.
 
 #include <Eigen/Core>
 #include <array>

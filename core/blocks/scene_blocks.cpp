@@ -167,11 +167,6 @@ double largest_valid_thickness(const QuadSurfaceMesh& mesh, const QuadMeshConnec
   return good;
 }
 
-double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-  return (p - a - t * d).norm();
-}
 
 // The figures of a run for report.blocks (docs/scene-format.md).
 nlohmann::json blocks_report(const SceneBlocksResult& result, const BlockAssembly& assembly,
