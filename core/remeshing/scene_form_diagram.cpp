@@ -89,11 +89,11 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.heuristics.source = source;
   result.field = compute_form_diagram_field(domain, target, constraints, options);
 
-  // Supported curves inside the domain (the last chains of M) must be
-  // chains of Gamma_+ as features are: the remesher keeps them as lines.
+  // Supported curves inside the domain must be chains of Gamma_+ as
+  // features are: the remesher keeps them as lines.
   std::vector<ConstraintChain> chains = result.field.chains;
-  for (size_t k = chains.size() - std::min(chains.size(), supports.curves.size()); k < chains.size(); ++k)
-    chains[k].kind = ConstraintKind::Feature;
+  for (ConstraintChain& chain : chains)
+    if (chain.kind == ConstraintKind::SupportedEdge && !chain.boundary) chain.kind = ConstraintKind::Feature;
   chains.insert(chains.end(), result.field.detected_features.begin(), result.field.detected_features.end());
   FieldAlignedQuadsOptions remesh;
   remesh.edge_length = result.spec.edge_length;

@@ -1,0 +1,101 @@
+// The `voussoir form-diagram` job (core/remeshing/scene_form_diagram.h) on
+// the best-fit examples: Gamma_+ is a valid planar graph whose edges follow
+// the cross field, whose chains lie on the open edges, with supports
+// selected and the field written, and it reads back as a scene.
+
+#include "core/remeshing/scene_form_diagram.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/input_error.h"
+#include "core/scene_io.h"
+
+namespace voussoir {
+namespace {
+
+std::string example(const std::string& name) {
+  return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/" + name + ".json";
+}
+
+class FormDiagramOnExample : public testing::TestWithParam<const char*> {};
+
+TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
+  const std::string path = example(GetParam());
+  Scene scene = read_scene(path);
+  const SceneFormDiagramResult result =
+      solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}});
+  const QuadMeshQuality& q = result.quality;
+  EXPECT_EQ(q.crossing_edges, 0);
+  EXPECT_GT(q.smallest_face_area, 0);
+  EXPECT_LE(q.chain_distance, 1e-12);
+  // Panozzo Sec. 4.2 goals for the edges' alignment with the field (away from singularities).
+  EXPECT_LE(q.angle_mean_degrees, 5.0);
+  EXPECT_LE(q.angle_p95_degrees, 12.0);
+  EXPECT_GT(q.quad_share, 0.6);
+  // About the paper's 500 vertices.
+  EXPECT_GT(result.vertices, 350);
+  EXPECT_LT(result.vertices, 700);
+  EXPECT_FALSE(scene.supports.empty());
+  ASSERT_TRUE(scene.field.has_value());
+  EXPECT_EQ(scene.field->symmetry, 4);
+  EXPECT_EQ(scene.field->points.rows(), result.field.mesh.triangles.rows());
+  EXPECT_EQ(static_cast<int>(scene.field->singularities.size()), result.field.report.singularities);
+  // Every vertex of Gamma_+ lies in the plan, its z on the target; faces CCW.
+  const Eigen::VectorXd heights = read_target_spec(bestfit_block(scene, path), path).target->heights(scene.vertices.leftCols<2>());
+  EXPECT_LE((scene.vertices.col(2) - heights).cwiseAbs().maxCoeff(), 1e-12);
+  for (const auto& face : scene.faces) {
+    double twice = 0;
+    for (size_t k = 0; k < face.size(); ++k) {
+      const auto a = scene.vertices.row(face[k]), b = scene.vertices.row(face[(k + 1) % face.size()]);
+      twice += a.x() * b.y() - a.y() * b.x();
+    }
+    EXPECT_GT(twice, 0);
+  }
+  // Round trip through the scene format keeps the diagram and the field.
+  const Scene again = parse_scene(scene_to_json_text(scene), "again.json");
+  EXPECT_EQ(again.faces, scene.faces);
+  ASSERT_TRUE(again.field.has_value());
+  EXPECT_EQ(again.field->angles, scene.field->angles);
+  EXPECT_EQ(again.report["form_diagram"]["pattern"], "force-flow");
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
+                         testing::Values("saddle_open_edges", "stairs_straight", "stairs_smooth", "teaser", "tristar",
+                                         "spiral", "bumps"),
+                         [](const testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+
+TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
+  Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {
+    "target": {"formula": "0.5*(1 - y^2)"},
+    "domain": {"rectangle": [-1, -1, 1, 1]},
+    "supports": {"segments": [[[-1, -1], [1, -1]], [[-1, 1], [1, 1]]]}}})json", "rectangle.json");
+  const SceneFormDiagramResult result =
+      solve_scene_form_diagram(scene, "rectangle.json", {FormDiagramPattern::ForceFlow, FieldHeuristics::OpenEdges, {}, {}, {}});
+  EXPECT_EQ(result.field.report.singularities, 0);
+  EXPECT_GT(result.quality.quad_share, 0.95);
+  EXPECT_LE(result.quality.angle_p95_degrees, 1.0);
+  EXPECT_GT(result.quality.valence4_share, 0.95);
+}
+
+TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
+  Scene scene = read_scene(example("saddle_open_edges"));
+  scene.extra["bestfit"]["domain"]["pattern"] = "spiderweb";
+  try {
+    solve_scene_form_diagram(scene, "saddle.json");
+    ADD_FAILURE() << "an unknown pattern was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bestfit.domain.pattern"), std::string::npos) << error.what();
+  }
+  Scene huge = read_scene(example("saddle_open_edges"));
+  try {
+    solve_scene_form_diagram(huge, "saddle.json", {FormDiagramPattern::ForceFlow, {}, 1e-5, {}, {}});
+    ADD_FAILURE() << "an edge length making more than 1M vertices was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("use an edge length of at least"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace voussoir
