@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/bestfit/scene_bestfit.h"
+#include "core/blocks/scene_blocks.h"
 #include "core/remeshing/scene_form_diagram.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/processing_scene.h"
@@ -17,6 +18,7 @@ std::optional<PipelineStep> pipeline_step_named(const std::string& name) {
   if (name == "bestfit") return PipelineStep::BestFit;
   if (name == "smooth") return PipelineStep::Smoothing;
   if (name == "remesh") return PipelineStep::Remeshing;
+  if (name == "blocks") return PipelineStep::Blocks;
   return std::nullopt;
 }
 
@@ -28,6 +30,7 @@ std::string pipeline_step_label(PipelineStep step) {
     case PipelineStep::BestFit: return "best-fit";
     case PipelineStep::Smoothing: return "smoothing";
     case PipelineStep::Remeshing: return "remeshing";
+    case PipelineStep::Blocks: return "blocks";
   }
   return "step";
 }
@@ -94,6 +97,17 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         options.progress = state.callback();
         Scene out = input;
         remesh_scene(out, options, source);
+        return out;
+      };
+    case PipelineStep::Blocks:
+      return [parameters, source](const Scene& input, BackgroundJob::State&) {
+        SceneBlocksOptions options;
+        options.thickness = parameters.block_thickness;
+        options.block_size = parameters.block_size;
+        options.pattern = parameters.block_pattern;
+        options.density = parameters.block_density;
+        Scene out = input;
+        blocks_scene(out, options, source);
         return out;
       };
   }

@@ -12,7 +12,7 @@
 
 namespace voussoir::viewer {
 
-enum class PipelineStep { Equilibrium, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing };
+enum class PipelineStep { Equilibrium, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks };
 
 struct PipelineParameters {
   // Equilibrium (core/scene_equilibrium.h): unset keeps the scene's own.
@@ -26,13 +26,18 @@ struct PipelineParameters {
   int bestfit_max_iterations = 0;
   double bestfit_spacing = 0;
   std::string bestfit_measure;  // "", or the load area on the "surface" or in "plan"
+  // Blocks (Panozzo Sec. 6; core/blocks/scene_blocks.h).
+  double block_thickness = 0.05;
+  double block_size = 0;                    // 0: about 500 vertices in Q
+  std::string block_pattern = "staggered";  // or "quads"
+  double block_density = 1;
   // CIMC smoothing (Liu Sec. 4.2) and remeshing (Sec. 4.3).
   int smoothing_iterations = 35;
   int remeshing_iterations = 300;
   int subdivision_levels = 2;
 };
 
-// "equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh".
+// "equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks".
 std::optional<PipelineStep> pipeline_step_named(const std::string& name);
 std::string pipeline_step_label(PipelineStep step);
 

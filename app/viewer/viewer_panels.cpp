@@ -165,6 +165,28 @@ void ViewerApp::draw_panels() {
       ImGui::EndDisabled();
       ImGui::TreePop();
     }
+    if (ImGui::TreeNodeEx("Blocks (Panozzo Sec. 6)", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const bool solved = g.num_faces() > 0 && !scene.supports.empty() &&
+                          g.vertices.col(2).maxCoeff() > g.vertices.col(2).minCoeff();
+      if (!solved) ImGui::TextWrapped("Find a self-supporting surface first (best-fit, equilibrium or weights).");
+      ImGui::BeginDisabled(!solved);
+      float thickness = float(p.block_thickness), size = float(p.block_size), density = float(p.block_density);
+      ImGui::SetNextItemWidth(120);
+      if (ImGui::InputFloat("thickness", &thickness, 0, 0, "%.3g")) p.block_thickness = std::max(1e-6f, thickness);
+      ImGui::SetNextItemWidth(120);
+      if (ImGui::InputFloat("block size (0: ~250 blocks)", &size, 0, 0, "%.3g")) p.block_size = std::max(0.0f, size);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Edge length of the quad mesh the blocks are cut from, in plan");
+      ImGui::SetNextItemWidth(120);
+      if (ImGui::InputFloat("density", &density, 0, 0, "%.3g")) p.block_density = std::max(0.0f, density);
+      int staggered = p.block_pattern == "quads" ? 1 : 0;
+      if (ImGui::RadioButton("staggered", &staggered, 0)) p.block_pattern = "staggered";
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Bricks offset row by row, so no strip of blocks can slide off an open edge");
+      ImGui::SameLine();
+      if (ImGui::RadioButton("plain quads", &staggered, 1)) p.block_pattern = "quads";
+      if (ImGui::Button("Cut into blocks", ImVec2(-1, 0))) run_step(PipelineStep::Blocks);
+      ImGui::EndDisabled();
+      ImGui::TreePop();
+    }
     if (ImGui::TreeNodeEx("Smoothing and remeshing (Liu Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::BeginDisabled(!g.has_weights() || g.num_faces() == 0);
       ImGui::SetNextItemWidth(120);
@@ -327,6 +349,20 @@ void ViewerApp::draw_panels() {
       ImGui::Text("form diagram: %s", form.value("pattern", std::string("?")).c_str());
       for (const auto& [key, label] : form_figures)
         if (form.contains(key) && form[key].is_number()) ImGui::Text("%-24s %.4g", label, form[key].get<double>());
+    }
+    // The blocks' figures (Panozzo Sec. 6, Table 1's #B and T_tess).
+    if (scene.report.is_object() && scene.report.contains("blocks") && scene.report["blocks"].is_object()) {
+      const nlohmann::json& blocks = scene.report["blocks"];
+      const char* block_figures[][2] = {{"blocks", "blocks (#B)"},
+                                        {"support_blocks", "on supports"},
+                                        {"sliding_chains", "strips that could slide"},
+                                        {"volume_ratio", "volume / shell volume"},
+                                        {"max_interface_nonplanarity", "interface non-planarity"},
+                                        {"seconds_tessellation", "seconds (T_tess)"}};
+      ImGui::Separator();
+      ImGui::Text("blocks: %s pattern", blocks.value("pattern", std::string("?")).c_str());
+      for (const auto& [key, label] : block_figures)
+        if (blocks.contains(key) && blocks[key].is_number()) ImGui::Text("%-24s %.4g", label, blocks[key].get<double>());
     }
   }
 

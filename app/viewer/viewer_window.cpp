@@ -322,7 +322,13 @@ int run_viewer(const ViewerOptions& options) {
         app.session.log_event({{"event", "step_finished"}, {"label", label}, {"success", success},
                                {"message", job_message}, {"seconds", step_seconds}});
         if (success) {
+          // A step that cut blocks shows them, as opening an assembly does.
+          const bool new_blocks = result.blocks.has_value() && !result.blocks->blocks.empty();
           app.session.replace_scene(std::move(result), label);
+          if (new_blocks && !app.show_blocks_slot) {
+            app.show_blocks_slot = true;
+            app.fractions[3] = std::max(app.fractions[3], app.fractions[2]);
+          }
           for (ViewPane& pane : app.panes) pane.fitted = false;  // a step may move, add or remove everything
           app.say(label + " done");
         } else if (job_message.rfind("cancelled", 0) == 0) {
