@@ -1,0 +1,40 @@
+#pragma once
+// The CLP programme behind rigid_block_equilibrium.h and
+// rigid_block_margins.h: the equilibrium rows of a RigidBlockSystem, the
+// friction pyramid rows for a given mu, and optional extra columns (equation
+// slacks, a load factor). Internal to core/stability.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "core/stability/rigid_block_equilibrium.h"
+
+namespace voussoir {
+
+struct RigidBlockLp {
+  // Minimise sum f_n (default), or the total slack, or -lambda.
+  enum class Objective { NormalForces, Slack, LoadFactor } objective = Objective::NormalForces;
+  double friction = 0.7;
+  // Objective::LoadFactor: 6 #free coefficients of lambda (scaled load) and
+  // its upper bound.
+  Eigen::VectorXd load_column;
+  double load_cap = 1e6;
+};
+
+struct RigidBlockLpSolution {
+  // 0 optimal, 1 primal infeasible, other: CLP stopped without a verdict.
+  int status = 0;
+  int iterations = 0;
+  double objective = 0;
+  // 3 #C contact unknowns (scaled), then 2 x 6 #free slacks (Slack), or
+  // lambda (LoadFactor).
+  Eigen::VectorXd x;
+  int rows = 0, columns = 0;
+};
+
+RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp);
+
+// |A x - b| of the equilibrium rows for the contact unknowns x (scaled).
+Eigen::VectorXd rigid_block_residual(const RigidBlockSystem& system, const Eigen::VectorXd& x);
+
+}  // namespace voussoir

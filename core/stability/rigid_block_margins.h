@@ -1,0 +1,60 @@
+#pragma once
+// Margins of the rigid-block equilibrium (rigid_block_equilibrium.h):
+// (a) how many times a given point load it carries before no admissible
+//     contact forces exist: one LP maximising the load factor lambda;
+// (b) the least friction coefficient with which it stands: bisection on mu,
+//     one LP per step (standing is monotone in mu: the pyramid only grows).
+
+#include <Eigen/Core>
+#include <string>
+
+#include "core/stability/rigid_block_equilibrium.h"
+
+namespace voussoir {
+
+// A force on one free block, at its centroid or at a given point.
+struct PointLoad {
+  int block = -1;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  bool at_centroid = true;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+struct LoadMarginResult {
+  // "bounded": lambda is the largest factor; "unbounded": any multiple is
+  // carried (reported as the cap, e.g. pushing a block down on its support);
+  // "does not stand": infeasible even unloaded (lambda = 0).
+  std::string status;
+  double factor = 0;
+  int iterations = 0;
+};
+
+// Inputs:
+//   system   precompute_rigid_blocks
+//   load     the load direction and size (lambda multiplies it)
+//   options  friction, gravity
+//   cap      lambda's cap as a multiple of the mean block weight over |force|
+// Throws InputError when the block is out of range or a support, or the
+// force is zero.
+LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& load,
+                             const RigidBlockOptions& options = {}, double cap = 1e6);
+
+struct FrictionMarginOptions {
+  // Bisection on [0, largest] until the bracket is shorter than tolerance.
+  double largest = 10;
+  double tolerance = 1e-4;
+};
+
+struct FrictionMarginResult {
+  // False when it does not stand even with mu = largest.
+  bool stands = false;
+  // The least mu known to stand (within tolerance above the true one), and
+  // the largest known not to (0 when it stands without friction).
+  double friction = 0, failing_friction = 0;
+  int lp_solves = 0;
+};
+
+FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const RigidBlockOptions& options = {},
+                                       const FrictionMarginOptions& margin = {});
+
+}  // namespace voussoir
