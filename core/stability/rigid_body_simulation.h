@@ -1,0 +1,73 @@
+#pragma once
+// Does it stand, by simulation: the blocks as rigid bodies in Bullet (double
+// precision), support blocks static, gravity along -z, Coulomb friction mu,
+// small fixed steps until every block has been still for a while or a time
+// limit. A cross-check of the rigid-block LP (rigid_block_equilibrium.h) with
+// dynamics, and the motion for `voussoir simulate`.
+//
+// Each block is the convex hull of its corners (btConvexHullShape, contact
+// manifolds by polyhedral clipping), its centre of mass at block.centroid and
+// mass block.mass; the result says per block how far it is from convex.
+// A static floor under the lowest block catches what falls.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "core/scene_fields.h"
+
+namespace voussoir {
+
+struct RigidBodySimulationOptions {
+  double friction = 0.7;
+  double gravity = 9.81;
+  // Fixed step (s) and constraint-solver iterations per step.
+  double time_step = 1.0 / 1000;
+  int solver_iterations = 200;
+  // Stop after this many simulated seconds, or once every free block has
+  // moved slower than settle_speed x thickness per second (angular speed
+  // times block size included) for settle_seconds.
+  double max_seconds = 3;
+  double settle_speed = 0.01;
+  double settle_seconds = 0.5;
+  // A block "moved" when it travelled more than this fraction of the
+  // thickness (assembly.thickness, or the thinnest free block's extent).
+  double moved_fraction = 0.01;
+  // The verdict: it falls when a block travelled more than this fraction of
+  // the thickness. Coarser than moved_fraction because Bullet's contacts
+  // settle: arches of 10-40 voussoirs that the LP shows standing sag by
+  // 3-15 % of their thickness at the crown and then hold.
+  double fall_fraction = 0.25;
+  // Poses recorded per simulated second (plus the first and last).
+  double frames_per_second = 30;
+  // Collision margin as a fraction of the thickness.
+  double margin_fraction = 0.002;
+};
+
+struct RigidBodySimulationResult {
+  // Frame times (s) and per frame #B by 3 centroid displacements and #B
+  // rotations (about the block's rest centroid).
+  std::vector<double> times;
+  std::vector<Eigen::MatrixX3d> displacements;
+  std::vector<std::vector<Eigen::Quaterniond>> rotations;
+  // Per block: largest displacement (scene units), largest rotation
+  // (radians), and (hull volume - block volume) / block volume.
+  std::vector<double> max_displacement, max_rotation, hull_excess;
+  double thickness = 0;
+  int moved_blocks = 0;
+  bool stands = false;   // no block moved more than fall_fraction x thickness
+  bool settled = false;  // stopped because everything was still
+  int steps = 0;
+  double simulated_seconds = 0, wall_seconds = 0;
+};
+
+// Inputs:
+//   assembly  checked with check_block_assembly (InputError naming the element)
+//   options   friction (> 0), steps, limits
+//   source    file name for error messages
+RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
+                                                const RigidBodySimulationOptions& options = {},
+                                                const std::string& source = "blocks");
+
+}  // namespace voussoir

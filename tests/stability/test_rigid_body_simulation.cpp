@@ -1,0 +1,99 @@
+// The Bullet simulation (core/stability/rigid_body_simulation.h) against the
+// rigid-block LP and exact statics: what the LP says stands stays put, what
+// it says falls moves, on assemblies on both sides of their limits. Arches
+// sag in Bullet by a few % of their thickness before holding: the verdict is
+// "falls" past fall_fraction (a quarter) of the thickness.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/input_error.h"
+#include "core/stability/block_assembly_generators.h"
+#include "core/stability/rigid_block_equilibrium.h"
+#include "core/stability/rigid_body_simulation.h"
+
+namespace voussoir {
+namespace {
+
+RigidBodySimulationResult simulate(const BlockAssembly& assembly, double mu, double seconds = 2) {
+  RigidBodySimulationOptions options;
+  options.friction = mu;
+  options.max_seconds = seconds;
+  return simulate_rigid_blocks(assembly, options);
+}
+
+TEST(RigidBodySimulation, BoxOnSupportStaysPutAndIsConvex) {
+  const BlockAssembly assembly = box_on_support();
+  const RigidBodySimulationResult result = simulate(assembly, 0.7);
+  EXPECT_TRUE(result.stands);
+  EXPECT_TRUE(result.settled);
+  EXPECT_EQ(result.moved_blocks, 0);
+  EXPECT_LT(result.max_displacement[1], 0.01 * result.thickness);
+  for (double excess : result.hull_excess) EXPECT_NEAR(excess, 0, 1e-12);
+  // Frames: first at rest, support never moves.
+  ASSERT_GE(result.times.size(), 2u);
+  EXPECT_EQ(result.displacements.front().norm(), 0);
+  EXPECT_EQ(result.max_displacement[0], 0);
+}
+
+TEST(RigidBodySimulation, StackOnSlopeSlidesPastTanSlope) {
+  const double mu = 0.5;
+  const RigidBodySimulationResult holds = simulate(stack_on_slope(std::atan(0.9 * mu), 2), mu);
+  EXPECT_TRUE(holds.stands) << "moved " << holds.max_displacement[1];
+  EXPECT_EQ(holds.moved_blocks, 0);
+  const RigidBodySimulationResult slides = simulate(stack_on_slope(std::atan(1.1 * mu), 2), mu);
+  EXPECT_FALSE(slides.stands);
+  EXPECT_EQ(slides.moved_blocks, 2);
+  // Sliding, not tipping: the blocks travel far but barely turn.
+  EXPECT_GT(slides.max_displacement[1], 0.1);
+  EXPECT_LT(slides.max_rotation[1], 0.05);
+}
+
+TEST(RigidBodySimulation, AgreesWithTheLpOnBothSidesOfTheLimits) {
+  struct Case {
+    std::string name;
+    BlockAssembly assembly;
+    double mu;
+  };
+  const double mu = 0.5;
+  std::vector<Case> cases = {
+      {"box", box_on_support(), 0.7},
+      {"slope 0.9 mu", stack_on_slope(std::atan(0.9 * mu), 2), mu},
+      {"slope 1.1 mu", stack_on_slope(std::atan(1.1 * mu), 2), mu},
+      {"one block, slope 0.9 x 0.7", stack_on_slope(std::atan(0.9 * 0.7), 1), 0.7},
+      {"one block, slope 1.1 x 0.7", stack_on_slope(std::atan(1.1 * 0.7), 1), 0.7},
+      {"overhang 3 x 0.85 L/3", overhanging_stack(3, 0.85 / 3), 0.7},
+      {"overhang 3 x 1.15 L/3", overhanging_stack(3, 1.15 / 3), 0.7},
+      {"overhang 4 x 0.85 L/4", overhanging_stack(4, 0.85 / 4), 0.7},
+      {"overhang 4 x 1.15 L/4", overhanging_stack(4, 1.15 / 4), 0.7},
+      {"arch 40, t/R 0.13", semicircular_arch(40, 0.13), 0.8},
+      {"arch 40, t/R 0.09", semicircular_arch(40, 0.09), 0.8},
+  };
+  int agree = 0;
+  for (const Case& c : cases) {
+    RigidBlockOptions lp;
+    lp.friction = c.mu;
+    lp.find_failing_blocks = false;
+    const bool lp_stands = rigid_block_equilibrium(c.assembly, lp).stands;
+    const RigidBodySimulationResult sim = simulate(c.assembly, c.mu);
+    double largest = 0;
+    for (double d : sim.max_displacement) largest = std::max(largest, d);
+    std::printf("%-28s LP %-6s simulation %-6s (largest displacement %.2e of thickness %.3g, %d moved, %.2f s)\n",
+                c.name.c_str(), lp_stands ? "stands" : "falls", sim.stands ? "stands" : "falls", largest,
+                sim.thickness, sim.moved_blocks, sim.simulated_seconds);
+    EXPECT_EQ(lp_stands, sim.stands) << c.name;
+    agree += lp_stands == sim.stands;
+  }
+  EXPECT_EQ(agree, static_cast<int>(cases.size()));
+}
+
+TEST(RigidBodySimulation, RejectsBadInput) {
+  EXPECT_THROW(simulate(box_on_support(), 0), InputError);
+  EXPECT_THROW(simulate(BlockAssembly{}, 0.7), InputError);
+}
+
+}  // namespace
+}  // namespace voussoir
