@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   voussoir::cli::add_from_weights_command(app);
   voussoir::cli::add_fit_weights_command(app);
   voussoir::cli::add_weights_from_reciprocal_command(app);
+  voussoir::cli::add_stand_command(app);
+  voussoir::cli::add_simulate_command(app);
 
   try {
     app.parse(argc, argv);

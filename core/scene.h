@@ -35,6 +35,8 @@ struct Scene {
   std::optional<DirectionFieldSamples> field;
   // The block assembly cut from the surface (`blocks`).
   std::optional<BlockAssembly> blocks;
+  // The rigid-block equilibrium verdict on `blocks` (`stand`).
+  std::optional<StandAnalysis> stand;
   // Written by commands: what was solved, quality figures, seconds.
   nlohmann::json report = nlohmann::json::object();
   // Every other top-level field of the file, kept so it survives a round trip.

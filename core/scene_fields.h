@@ -61,4 +61,32 @@ struct BlockAssembly {
   std::string pattern;
 };
 
+// `stand`: the verdict of the rigid-block equilibrium LP on `blocks`
+// (core/stability/rigid_block_equilibrium.h, `voussoir stand`).
+struct StandAnalysis {
+  bool stands = false;
+  double friction = 0;
+  // Per interface of `blocks.interfaces` (same order) when it stands: the
+  // resultant force on b (from a) and its centre of pressure, and #corners by
+  // 3 corner forces (normal, tangential t1, t2 in the interface frame).
+  struct InterfaceForce {
+    int a = -1, b = -1;
+    Eigen::Vector3d resultant = Eigen::Vector3d::Zero(), point = Eigen::Vector3d::Zero();
+    Eigen::MatrixX3d corner_forces;
+  };
+  std::vector<InterfaceForce> interfaces;
+  // When it does not stand: the blocks whose equations the relaxed LP could
+  // not satisfy.
+  std::vector<int> failing_blocks;
+  // The least friction coefficient with which it stands (< 0: none up to the
+  // bisection's largest mu).
+  double smallest_friction = -1;
+  // The load factor of the point load, when one was given (load_block >= 0):
+  // "bounded", "unbounded" (factor is then the cap) or "does not stand".
+  int load_block = -1;
+  Eigen::Vector3d load = Eigen::Vector3d::Zero();
+  double load_factor = 0;
+  std::string load_status;
+};
+
 }  // namespace voussoir

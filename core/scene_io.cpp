@@ -79,7 +79,7 @@ struct Reader {
 
 const std::set<std::string>& known_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
-                                               "force_densities", "weights", "report", "field", "blocks"};
+                                               "force_densities", "weights", "report", "field", "blocks", "stand"};
   return fields;
 }
 
@@ -210,6 +210,58 @@ BlockAssembly parse_block_assembly(const Reader& in, const json& value) {
   return assembly;
 }
 
+Eigen::Vector3d point3(const Reader& in, const json& value, const std::string& element) {
+  if (!value.is_array() || value.size() != 3) in.fail(element, "must be [x, y, z]", "write it so");
+  return {in.number(value[0], element + "[0]"), in.number(value[1], element + "[1]"),
+          in.number(value[2], element + "[2]")};
+}
+
+StandAnalysis parse_stand_analysis(const Reader& in, const json& value) {
+  if (!value.is_object()) in.fail("stand", "must be an object", "write it with `voussoir stand`, or remove it");
+  StandAnalysis stand;
+  const json& stands = object_member(in, value, "stand", "stands");
+  if (!stands.is_boolean()) in.fail("stand.stands", "must be true or false", "write true or false");
+  stand.stands = stands.get<bool>();
+  stand.friction = in.number(object_member(in, value, "stand", "friction"), "stand.friction");
+  if (value.contains("interfaces")) {
+    const json& interfaces = value["interfaces"];
+    if (!interfaces.is_array()) in.fail("stand.interfaces", "must be an array", "write it as [{...}, ...]");
+    for (size_t k = 0; k < interfaces.size(); ++k) {
+      const std::string element = "stand.interfaces[" + std::to_string(k) + "]";
+      if (!interfaces[k].is_object()) in.fail(element, "must be an object", "write it so");
+      StandAnalysis::InterfaceForce force;
+      force.a = integer(in, object_member(in, interfaces[k], element, "a"), element + ".a", 0, std::numeric_limits<int>::max());
+      force.b = integer(in, object_member(in, interfaces[k], element, "b"), element + ".b", 0, std::numeric_limits<int>::max());
+      force.resultant = point3(in, object_member(in, interfaces[k], element, "resultant"), element + ".resultant");
+      force.point = point3(in, object_member(in, interfaces[k], element, "point"), element + ".point");
+      const json& corners = object_member(in, interfaces[k], element, "corner_forces");
+      if (!corners.is_array()) in.fail(element + ".corner_forces", "must be an array", "write [[fn, ft1, ft2], ...]");
+      force.corner_forces.resize(static_cast<Eigen::Index>(corners.size()), 3);
+      for (size_t c = 0; c < corners.size(); ++c)
+        force.corner_forces.row(static_cast<Eigen::Index>(c)) =
+            point3(in, corners[c], element + ".corner_forces[" + std::to_string(c) + "]").transpose();
+      stand.interfaces.push_back(std::move(force));
+    }
+  }
+  if (value.contains("failing_blocks"))
+    stand.failing_blocks = index_list(in, value["failing_blocks"], "stand.failing_blocks",
+                                      std::numeric_limits<int>::max(), "blocks", 0);
+  if (value.contains("smallest_friction"))
+    stand.smallest_friction = in.number(value["smallest_friction"], "stand.smallest_friction");
+  if (value.contains("load")) {
+    const json& load = value["load"];
+    if (!load.is_object()) in.fail("stand.load", "must be an object", "write it with `voussoir stand --load-block`");
+    stand.load_block = integer(in, object_member(in, load, "stand.load", "block"), "stand.load.block", 0,
+                               std::numeric_limits<int>::max());
+    stand.load = point3(in, object_member(in, load, "stand.load", "force"), "stand.load.force");
+    stand.load_factor = in.number(object_member(in, load, "stand.load", "factor"), "stand.load.factor");
+    const json& status = object_member(in, load, "stand.load", "status");
+    if (!status.is_string()) in.fail("stand.load.status", "must be a string", "write \"bounded\", \"unbounded\" or \"does not stand\"");
+    stand.load_status = status.get<std::string>();
+  }
+  return stand;
+}
+
 json direction_field_to_json(const DirectionFieldSamples& field) {
   json points = json::array(), singularities = json::array();
   for (Eigen::Index k = 0; k < field.points.rows(); ++k) points.push_back({field.points(k, 0), field.points(k, 1)});
@@ -237,6 +289,27 @@ json block_assembly_to_json(const BlockAssembly& assembly) {
   return {{"points", std::move(points)},     {"blocks", std::move(blocks)},
           {"interfaces", std::move(interfaces)}, {"thickness", assembly.thickness},
           {"density", assembly.density},       {"pattern", assembly.pattern}};
+}
+
+json stand_analysis_to_json(const StandAnalysis& stand) {
+  auto vec = [](const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); };
+  json interfaces = json::array();
+  for (const auto& force : stand.interfaces) {
+    json corners = json::array();
+    for (Eigen::Index c = 0; c < force.corner_forces.rows(); ++c)
+      corners.push_back({force.corner_forces(c, 0), force.corner_forces(c, 1), force.corner_forces(c, 2)});
+    interfaces.push_back({{"a", force.a}, {"b", force.b}, {"resultant", vec(force.resultant)},
+                          {"point", vec(force.point)}, {"corner_forces", std::move(corners)}});
+  }
+  json out = {{"stands", stand.stands},
+              {"friction", stand.friction},
+              {"interfaces", std::move(interfaces)},
+              {"failing_blocks", stand.failing_blocks},
+              {"smallest_friction", stand.smallest_friction}};
+  if (stand.load_block >= 0)
+    out["load"] = {{"block", stand.load_block}, {"force", vec(stand.load)}, {"factor", stand.load_factor},
+                   {"status", stand.load_status}};
+  return out;
 }
 
 }  // namespace
@@ -361,6 +434,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
   if (root.contains("field")) scene.field = parse_direction_field(in, root["field"]);
   if (root.contains("blocks")) scene.blocks = parse_block_assembly(in, root["blocks"]);
+  if (root.contains("stand")) scene.stand = parse_stand_analysis(in, root["stand"]);
   if (root.contains("report")) {
     if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
     scene.report = root["report"];
@@ -399,6 +473,7 @@ std::string scene_to_json_text(const Scene& scene) {
   vector_field("weights", scene.weights);
   if (scene.field) root["field"] = direction_field_to_json(*scene.field);
   if (scene.blocks) root["blocks"] = block_assembly_to_json(*scene.blocks);
+  if (scene.stand) root["stand"] = stand_analysis_to_json(*scene.stand);
   if (!scene.report.empty()) root["report"] = scene.report;
   return root.dump(1) + "\n";
 }
@@ -447,6 +522,16 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
     for (const auto& block : scene.blocks->blocks) {
       const double figures[] = {block.volume, block.mass, block.centroid.x(), block.centroid.y(), block.centroid.z()};
       check("blocks.blocks (volume, mass or centroid)", figures, 5);
+    }
+  }
+  if (scene.stand) {
+    const double figures[] = {scene.stand->friction, scene.stand->smallest_friction, scene.stand->load_factor,
+                              scene.stand->load.x(), scene.stand->load.y(), scene.stand->load.z()};
+    check("stand (friction, smallest_friction or load)", figures, 6);
+    for (const auto& force : scene.stand->interfaces) {
+      check("stand.interfaces (resultant)", force.resultant.data(), 3);
+      check("stand.interfaces (point)", force.point.data(), 3);
+      check("stand.interfaces (corner_forces)", force.corner_forces.data(), force.corner_forces.size());
     }
   }
   for (const json* part : {&scene.extra, &scene.report}) {

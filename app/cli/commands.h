@@ -18,5 +18,7 @@ void add_weights_from_reciprocal_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_view_command(CLI::App& app);
+void add_stand_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
 
 }  // namespace voussoir::cli

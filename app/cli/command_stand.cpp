@@ -1,0 +1,110 @@
+// voussoir stand IN.json -o OUT.json: does the block assembly stand? The
+// rigid-block equilibrium LP (docs/stability.md) with its friction and load
+// margins, written into the scene's `stand` field and report.
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
+#include "core/input_error.h"
+#include "core/scene_io.h"
+#include "core/stability/scene_stability.h"
+
+namespace voussoir::cli {
+namespace {
+
+Eigen::Vector3d parse_force(const std::string& text) {
+  std::stringstream stream(text);
+  std::string part;
+  std::vector<double> values;
+  while (std::getline(stream, part, ',')) {
+    try {
+      size_t used = 0;
+      values.push_back(std::stod(part, &used));
+      if (used != part.size()) values.clear();
+    } catch (const std::exception&) {
+      values.clear();
+    }
+    if (values.empty() || !std::isfinite(values.back())) break;
+  }
+  if (values.size() != 3 || !std::isfinite(values[2]))
+    throw InputError("--load", text, "is not a force FX,FY,FZ", "write three finite numbers, e.g. --load 1000,0,0");
+  return {values[0], values[1], values[2]};
+}
+
+}  // namespace
+
+void add_stand_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output, load;
+    int load_block = -1;
+    StandSceneOptions options;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "stand",
+      "Does it stand? The rigid-block equilibrium LP on the scene's blocks (no tension, friction pyramid, 6 "
+      "equations per free block; COIN-OR CLP), the least friction it needs and, with --load-block/--load, the "
+      "largest factor on a point load. Writes the `stand` field (interface forces, failing blocks, margins) and "
+      "report.stand. Not standing is a result (exit 0).");
+  command->add_option("input", args->input, "Scene with blocks (written by `voussoir blocks`)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
+  command->add_option("--friction", args->options.equilibrium.friction, "Friction coefficient mu (> 0)")
+      ->check(FiniteNumber)
+      ->capture_default_str();
+  command->add_option("--load-block", args->load_block, "Index of the free block that carries the point load");
+  command->add_option("--load", args->load, "The point load FX,FY,FZ at that block's centroid");
+  command->add_option("--friction-tolerance", args->options.friction_margin.tolerance,
+                      "Bisection tolerance of the least friction")
+      ->check(FinitePositive)
+      ->capture_default_str();
+  command->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
+  command->callback([args] {
+    if ((args->load_block >= 0) != !args->load.empty())
+      throw InputError("options", "--load-block / --load", "one is given without the other",
+                       "give both: --load-block B --load FX,FY,FZ");
+    if (!args->load.empty()) {
+      PointLoad load;
+      load.block = args->load_block;
+      load.force = parse_force(args->load);
+      args->options.load = load;
+    }
+    Scene scene = read_scene(args->input);
+    StandSceneResult result;
+    try {
+      result = stand_scene(scene, args->options, args->input);
+    } catch (const InputError& error) {
+      throw error.source() == "options" ? error : error.in(args->input);
+    }
+    write_scene(scene, args->output);
+    if (!args->quiet) {
+      const RigidBlockResult& e = result.equilibrium;
+      std::printf("stand: %s with mu = %g (%d unknowns, %d equations, %d simplex iterations, %.3f s)\n",
+                  e.stands ? "stands" : "does NOT stand", e.friction, e.variables, e.equations, e.iterations,
+                  result.seconds);
+      if (e.stands) std::printf("  max equation residual / mean block weight: %.2e\n", e.max_relative_residual);
+      if (!e.failing_blocks.empty()) {
+        std::printf("  blocks that cannot be held (%zu):", e.failing_blocks.size());
+        for (size_t k = 0; k < e.failing_blocks.size() && k < 20; ++k) std::printf(" %d", e.failing_blocks[k]);
+        std::printf(e.failing_blocks.size() > 20 ? " ...\n" : "\n");
+      }
+      if (result.friction_margin.stands)
+        std::printf("  least friction: mu = %.5g (+- %g)\n", result.friction_margin.friction,
+                    args->options.friction_margin.tolerance);
+      else
+        std::printf("  does not stand even with mu = %g\n", args->options.friction_margin.largest);
+      if (args->options.load)
+        std::printf("  load factor on block %d: %.6g (%s)\n", args->load_block, result.load_margin.factor,
+                    result.load_margin.status.c_str());
+      std::cout << "wrote " << args->output << "\n";
+    }
+  });
+}
+
+}  // namespace voussoir::cli

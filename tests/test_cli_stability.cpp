@@ -1,0 +1,119 @@
+// `voussoir stand` and `voussoir simulate` end to end on generated block
+// scenes: verdicts, the `stand` field round trip, the animated glTF (node per
+// block, Khronos validator when available), and bad input (exit 2, nothing
+// written).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "core/scene_io.h"
+#include "core/stability/block_assembly_generators.h"
+#include "tests/support/run_voussoir.h"
+
+namespace voussoir {
+namespace {
+
+using test_support::CommandRun;
+CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_stability_" + name; }
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string write_blocks(const std::string& name, const BlockAssembly& blocks) {
+  Scene scene;
+  scene.blocks = blocks;
+  const std::string path = temp_path(name);
+  write_scene(scene, path);
+  return path;
+}
+
+TEST(CliStability, StandWritesForcesThatBalanceTheBox) {
+  const BlockAssembly box = box_on_support(1.0, 1.0, 0.5, 2000);
+  const std::string input = write_blocks("box.json", box), output = temp_path("box_stand.json");
+  std::remove(output.c_str());
+  const CommandRun result = run("stand " + input + " -o " + output + " --load-block 1 --load 1000,0,0");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Scene scene = read_scene(output);
+  ASSERT_TRUE(scene.stand);
+  EXPECT_TRUE(scene.stand->stands);
+  ASSERT_EQ(scene.stand->interfaces.size(), 1u);
+  const double weight = box.blocks[1].mass * 9.81;
+  EXPECT_NEAR(scene.stand->interfaces[0].resultant.z(), weight, 1e-8 * weight);
+  // Sliding under a horizontal load at mu W (tipping would need 2 W).
+  EXPECT_NEAR(scene.stand->load_factor * 1000, 0.7 * weight, 1e-8 * weight);
+  EXPECT_EQ(scene.stand->load_status, "bounded");
+  EXPECT_EQ(scene.stand->smallest_friction >= 0, true);
+  EXPECT_LT(scene.stand->smallest_friction, 1e-3);  // a box on a level support needs no friction
+  EXPECT_TRUE(scene.report["stand"]["max_relative_residual"].get<double>() < 1e-9);
+  // The field survives a read and a write.
+  write_scene(scene, temp_path("box_again.json"));
+  const Scene again = read_scene(temp_path("box_again.json"));
+  EXPECT_EQ(again.stand->interfaces[0].corner_forces, scene.stand->interfaces[0].corner_forces);
+}
+
+TEST(CliStability, NotStandingIsAResult) {
+  const std::string input = write_blocks("slope.json", stack_on_slope(std::atan(0.8), 2));
+  const std::string output = temp_path("slope_stand.json");
+  const CommandRun result = run("stand " + input + " -o " + output + " --friction 0.7");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Scene scene = read_scene(output);
+  EXPECT_FALSE(scene.stand->stands);
+  EXPECT_FALSE(scene.stand->failing_blocks.empty());
+  EXPECT_NEAR(scene.stand->smallest_friction, 0.8, 2e-4);
+}
+
+TEST(CliStability, SimulateWritesAnAnimatedGlb) {
+  const std::string input = write_blocks("overhang.json", overhanging_stack(3, 1.2 / 3));
+  const std::string output = temp_path("overhang.glb");
+  std::remove(output.c_str());
+  const CommandRun result = run("simulate " + input + " -o " + output + " --seconds 1");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("falls"), std::string::npos);
+  std::ifstream file(output, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 12u);
+  EXPECT_EQ(bytes.substr(0, 4), "glTF");
+  EXPECT_NE(bytes.find("block_0001"), std::string::npos);
+  EXPECT_NE(bytes.find("block_0004"), std::string::npos);
+  EXPECT_NE(bytes.find("\"rotation\""), std::string::npos);
+  const std::string validator = std::string(std::getenv("HOME") ? std::getenv("HOME") : "") +
+                                "/.cache/voussoir-node/validate-gltf.cjs";
+  if (exists(validator)) EXPECT_EQ(std::system(("node " + validator + " " + output + " > /dev/null").c_str()), 0);
+}
+
+TEST(CliStability, BadInputExitsTwoAndWritesNothing) {
+  Scene empty;
+  empty.vertices.resize(0, 3);
+  const std::string no_blocks = temp_path("no_blocks.json");
+  write_scene(empty, no_blocks);
+  const std::string output = temp_path("never.json"), glb = temp_path("never.glb");
+  std::remove(output.c_str());
+  std::remove(glb.c_str());
+  CommandRun result = run("stand " + no_blocks + " -o " + output);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("voussoir blocks"), std::string::npos) << result.output;
+  result = run("simulate " + no_blocks + " -o " + glb);
+  EXPECT_EQ(result.exit_code, 2);
+  const std::string box = write_blocks("box2.json", box_on_support());
+  for (const char* mu : {"0", "-1"}) {
+    EXPECT_EQ(run("stand " + box + " -o " + output + " --friction " + mu).exit_code, 2);
+    EXPECT_EQ(run("simulate " + box + " -o " + glb + " --friction " + mu).exit_code, 2);
+  }
+  BlockAssembly floating = box_on_support();
+  floating.interfaces.clear();
+  result = run("stand " + write_blocks("floating.json", floating) + " -o " + output);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("blocks.blocks[1]"), std::string::npos) << result.output;
+  BlockAssembly sunk = box_on_support();
+  for (int p = 8; p < 16; ++p) sunk.points(p, 2) -= 0.2;
+  result = run("simulate " + write_blocks("sunk.json", sunk) + " -o " + glb);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("overlap"), std::string::npos) << result.output;
+  EXPECT_FALSE(exists(output));
+  EXPECT_FALSE(exists(glb));
+}
+
+}  // namespace
+}  // namespace voussoir
