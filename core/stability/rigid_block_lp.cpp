@@ -55,20 +55,20 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
 
   const CoinPackedMatrix matrix(true, row_index.data(), column_index.data(), value.data(),
                                 static_cast<CoinBigIndex>(value.size()));
-  // Primal simplex first; a verdict of infeasibility is confirmed by the
-  // dual simplex from scratch (either one alone has been seen to declare a
+  // Dual simplex first (the faster here); a verdict of infeasibility is
+  // confirmed by the primal simplex from scratch (the dual alone called a
   // feasible stack on a 35 degree slope infeasible).
   ClpSimplex model;
   model.setLogLevel(0);
   model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
                     row_upper.data());
-  model.primal();
+  model.dual();
   int extra_iterations = 0;
   if (model.status() == 1) {
     extra_iterations = model.numberIterations();
     model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
                       row_upper.data());
-    model.dual();
+    model.primal();
   }
 
   RigidBlockLpSolution solution;
