@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Panozzo et al. 2013 Table 1, the whole pipeline: for every best-fit example
+# (examples/bestfit/*.json of the table, plus the double torus) the lattice
+# form diagram's best-fit, the force-flow form diagram Gamma_+ (Sec. 4) and
+# its best-fit (Sec. 5), and the staggered blocks cut from the force-flow
+# surface (Sec. 6), printed beside the paper's row.
+# Usage: scripts/table1.sh [path/to/voussoir]   (default build/bin/voussoir)
+set -uo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+binary="${1:-$root/build/bin/voussoir}"
+[ -x "$binary" ] || { echo "table1: no voussoir binary at $binary (build first, or pass its path)" >&2; exit 1; }
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+# Blocks 1 % of the plan's diagonal thick (the paper printed 8 mm blocks of a 45 cm model: 1.3 %).
+thickness_of() {
+  python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['vertices']; xs=[p[0] for p in v]; ys=[p[1] for p in v]; print(0.01*((max(xs)-min(xs))**2+(max(ys)-min(ys))**2)**0.5)" "$1"
+}
+examples=(teaser stairs_straight stairs_smooth bumps tristar double_torus spiral jeronimos)
+for name in "${examples[@]}"; do
+  input="$root/examples/bestfit/$name.json"
+  "$binary" bestfit "$input" -o "$out/$name.lattice.json" >"$out/$name.lattice.log" 2>&1 || true
+  if "$binary" form-diagram "$input" -o "$out/$name.gamma.json" >"$out/$name.gamma.log" 2>&1; then
+    "$binary" bestfit "$out/$name.gamma.json" -o "$out/$name.fit.json" >"$out/$name.fit.log" 2>&1 || true
+  fi
+  # Blocks from the force-flow surface when it was fitted, else from the lattice one.
+  surface="$out/$name.fit.json"
+  [ -f "$surface" ] || surface="$out/$name.lattice.json"
+  if [ -f "$surface" ]; then
+    "$binary" blocks "$surface" -o "$out/$name.blocks.json" --thickness "$(thickness_of "$surface")" >"$out/$name.blocks.log" 2>&1 || true
+    "$binary" blocks "$surface" -o "$out/$name.quads.json" --pattern quads --thickness "$(thickness_of "$surface")" >"$out/$name.quads.log" 2>&1 || true
+  fi
+done
+python3 - "$out" "${examples[@]}" <<'PY'
+import json, os, sys
+out, names = sys.argv[1], sys.argv[2:]
+# Panozzo et al. 2013 Table 1: |E_U|, T_Gamma+, T_bestfit, T_tess, #B, Err., d_H.
+paper = {"teaser": ("Teaser", 1436, 6.8, 24.0, 10.9, 248, 1.2e-6, 0.01),
+         "stairs_straight": ("Stairs (t)", 518, 2.6, 10.1, 5.0, 131, 5.6e-6, 0.05),
+         "stairs_smooth": ("Stairs (b)", 871, 2.9, 13.4, 5.7, 148, 1.4e-8, 0.04),
+         "bumps": ("Bumps", 418, 6.3, 14.3, 7.3, 49, 1.1e-4, 0.02),
+         "tristar": ("Tristar", 444, 3.1, 17.0, 11.6, 358, 1.3e-9, 0.02),
+         "double_torus": ("Db. torus", 1151, 3.6, 25.0, 11.9, 334, 4.7e-10, 0.03),
+         "spiral": ("Spiral", 249, 3.1, 6.3, 8.7, 222, 5.8e-12, 0.01),
+         "jeronimos": ("Jeronimos", 1004, 6.8, 20.3, 69.2, 1164, 5.6e-4, 0.02)}
+def load(path):
+    try:
+        return json.load(open(path))
+    except Exception:
+        return None
+def last_line(path):
+    try:
+        lines = [l for l in open(path).read().splitlines() if l.strip()]
+        return lines[-1][:110] if lines else ""
+    except Exception:
+        return ""
+def fit_cells(scene):
+    if scene is None: return ["failed", "", "", ""]
+    r = scene["report"]
+    return [str(r["unsupported_edges"]), f"{r['fit_seconds']:.2f}", f"{r['max_relative_residual']:.1e}", f"{r['hausdorff_normalized']:.4f}"]
+print("| Example | row | E_U | T_Gamma+ (s) | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+failures = []
+for name in names:
+    label, pe, pg, pt, ptess, pb, perr, pdh = paper[name]
+    print(f"| {label} | paper | {pe} | {pg} | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | |")
+    lattice = load(f"{out}/{name}.lattice.json")
+    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | |")
+    gamma = load(f"{out}/{name}.gamma.json")
+    fit = load(f"{out}/{name}.fit.json")
+    tg = f"{gamma['report']['form_diagram']['seconds']:.2f}" if gamma else "failed"
+    cells = fit_cells(fit)
+    blocks = load(f"{out}/{name}.blocks.json")
+    b = blocks["report"]["blocks"] if blocks else None
+    quads = load(f"{out}/{name}.quads.json")
+    qchains = str(quads["report"]["blocks"]["sliding_chains"]) if quads else "failed"
+    bcells = [str(b.get("blocks", "")), f"{b.get('seconds_tessellation', 0):.3f}", str(b.get("sliding_chains", "")), qchains] if b else ["failed", "", "", qchains]
+    print(f"| | force-flow | {cells[0]} | {tg} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} |")
+    for stage, ok in (("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma), ("blocks", blocks)):
+        if not ok:
+            log = {"form-diagram": "gamma", "bestfit on Gamma_+": "fit", "blocks": "blocks"}[stage]
+            failures.append(f"{label}: {stage}: {last_line(f'{out}/{name}.{log}.log')}")
+if failures:
+    print("\nFailures:")
+    for f in failures: print("- " + f)
+PY
