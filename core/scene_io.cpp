@@ -243,6 +243,8 @@ json plan_quad_mesh_to_json(const PlanQuadMesh& mesh) {
   json vertices = json::array();
   for (Eigen::Index k = 0; k < mesh.points.rows(); ++k) vertices.push_back({mesh.points(k, 0), mesh.points(k, 1)});
   return {{"vertices", std::move(vertices)}, {"faces", mesh.faces}, {"supports", mesh.supports}};
+}
+
 Eigen::Vector3d point3(const Reader& in, const json& value, const std::string& element) {
   if (!value.is_array() || value.size() != 3) in.fail(element, "must be [x, y, z]", "write it so");
   return {in.number(value[0], element + "[0]"), in.number(value[1], element + "[1]"),

@@ -1,6 +1,7 @@
 #include "core/blocks/polygon_triangulation.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace voussoir {
@@ -11,9 +12,16 @@ double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
   return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
 }
 
+// Is p inside triangle abc or within a thousandth of its longest edge of
+// it? A corner that nearly touches an ear's edge (a slightly non-planar
+// polygon projects a 180-degree corner just off the line) blocks the ear, as
+// clipping it would leave a sliver behind.
 bool inside_triangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                      const Eigen::Vector2d& c) {
-  return signed_area(a, b, p) >= 0 && signed_area(b, c, p) >= 0 && signed_area(c, a, p) >= 0;
+  const double ab = (b - a).norm(), bc = (c - b).norm(), ca = (a - c).norm();
+  const double tolerance = 1e-3 * std::max({ab, bc, ca});
+  return signed_area(a, b, p) >= -tolerance * ab && signed_area(b, c, p) >= -tolerance * bc &&
+         signed_area(c, a, p) >= -tolerance * ca;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // Used to build test assemblies and to check input before the rigid-block LP
 // (rigid_block_equilibrium.h) and the simulation (rigid_body_simulation.h).
 
+#include "core/blocks/extrude_blocks.h"
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>
@@ -12,16 +13,7 @@
 
 namespace voussoir {
 
-// Volume and centroid of a closed polyhedron by the divergence theorem
-// (faces fan-triangulated from their first corner).
-// Inputs:
-//   points  #P by 3 list of positions
-//   faces   polygons (rows of points), outward oriented
-// Outputs:
-//   volume    signed volume (negative when the faces point inward)
-//   centroid  3 centroid (zero when the volume is zero)
-void polyhedron_volume_centroid(const Eigen::MatrixX3d& points, const std::vector<std::vector<int>>& faces,
-                                double& volume, Eigen::Vector3d& centroid);
+// polyhedron_volume_centroid: core/blocks/extrude_blocks.h (one implementation).
 
 // Newell's normal of a polygon: its direction is the polygon's normal
 // (counter-clockwise seen from its tip), its length twice the area.

@@ -55,20 +55,28 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
 
   const CoinPackedMatrix matrix(true, row_index.data(), column_index.data(), value.data(),
                                 static_cast<CoinBigIndex>(value.size()));
-  // Dual simplex first (the faster here); a verdict of infeasibility is
-  // confirmed by the primal simplex from scratch (the dual alone called a
-  // feasible stack on a 35 degree slope infeasible).
+  // Dual simplex first (the faster here); a verdict of infeasibility, or a
+  // stop on numerical trouble (status 4, seen near the friction at which a
+  // stack starts to slide), is checked by the primal simplex from scratch
+  // (the dual alone called a feasible stack on a 35 degree slope
+  // infeasible), and a second stop by CLP's own choice of method.
   ClpSimplex model;
   model.setLogLevel(0);
   model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
                     row_upper.data());
   model.dual();
   int extra_iterations = 0;
-  if (model.status() == 1) {
+  if (model.status() == 1 || model.status() == 4) {
     extra_iterations = model.numberIterations();
     model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
                       row_upper.data());
     model.primal();
+  }
+  if (model.status() == 4) {
+    extra_iterations += model.numberIterations();
+    model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
+                      row_upper.data());
+    model.initialSolve();
   }
 
   RigidBlockLpSolution solution;

@@ -43,7 +43,7 @@ TEST(PolygonTriangulation, NonConvexAndSlightlyNonPlanar) {
   ASSERT_EQ(triangles.size(), 4u);
   double area = 0;
   for (const auto& t : triangles) {
-    EXPECT_GT(normal_times_area(points, t).z(), 0);
+    EXPECT_GT(normal_times_area(points, t).z(), 0) << t[0] << " " << t[1] << " " << t[2];
     area += normal_times_area(points, t).z();
   }
   EXPECT_NEAR(area, 3.0, 1e-12);  // the plan area of the L
