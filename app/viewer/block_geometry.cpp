@@ -90,12 +90,27 @@ std::string block_name(int block) {
 
 namespace {
 
-void triangulate_block(const BlockAssembly::Block& source, BlockGeometry::Block& block) {
+// Newell's normal of a face (unit, or zero for a degenerate face).
+Eigen::Vector3d face_normal(const Eigen::MatrixX3d& points, const std::vector<int>& face) {
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < face.size(); ++k) {
+    const Eigen::Vector3d a = points.row(face[k]).transpose(), b = points.row(face[(k + 1) % face.size()]).transpose();
+    normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                              (a.x() - b.x()) * (a.y() + b.y()));
+  }
+  return normal.norm() > 0 ? Eigen::Vector3d(normal.normalized()) : normal;
+}
+
+// Triangles for drawing, and the block's outline: its face edges except
+// those between two faces within 10 degrees of each other (the diagonals
+// that split a non-planar cap or side into triangles), so the drawn edges
+// are the block's own.
+void triangulate_block(const Eigen::MatrixX3d& points, const BlockAssembly::Block& source, BlockGeometry::Block& block) {
   int num_triangles = 0;
   for (const auto& face : source.faces) num_triangles += std::max<int>(0, static_cast<int>(face.size()) - 2);
   block.triangles.resize(num_triangles, 3);
   int t = 0;
-  std::set<std::pair<int, int>> edges;
+  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
   std::set<int> corners;
   for (int f = 0; f < static_cast<int>(source.faces.size()); ++f) {
     const auto& face = source.faces[f];
@@ -105,10 +120,16 @@ void triangulate_block(const BlockAssembly::Block& source, BlockGeometry::Block&
     }
     for (size_t k = 0; k < face.size(); ++k) {
       const int a = face[k], b = face[(k + 1) % face.size()];
-      edges.insert({std::min(a, b), std::max(a, b)});
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
       corners.insert(a);
     }
   }
+  const double flat = std::cos(10.0 * 3.14159265358979323846 / 180.0);
+  std::set<std::pair<int, int>> edges;
+  for (const auto& [edge, faces] : edge_faces)
+    if (faces.size() != 2 ||
+        face_normal(points, source.faces[faces[0]]).dot(face_normal(points, source.faces[faces[1]])) < flat)
+      edges.insert(edge);
   block.edges.resize(static_cast<int>(edges.size()), 2);
   int e = 0;
   for (const auto& [a, b] : edges) block.edges.row(e++) << a, b;
@@ -135,7 +156,7 @@ BlockGeometry build_block_geometry(const BlockAssembly& assembly) {
     const BlockAssembly::Block& source = assembly.blocks[b];
     BlockGeometry::Block& block = geometry.blocks[b];
     block.faces = source.faces;
-    triangulate_block(source, block);
+    triangulate_block(assembly.points, source, block);
     block.neighbours.assign(neighbours[b].begin(), neighbours[b].end());
     block.support = source.support;
     block.volume = source.volume;

@@ -1,9 +1,13 @@
 #include "core/stability/block_assembly_checks.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <numeric>
 
+#include "core/blocks/polygon_triangulation.h"
 #include "core/input_error.h"
 #include "core/stability/block_geometry.h"
 
@@ -12,23 +16,66 @@ namespace {
 
 std::string block_name(int b) { return "blocks.blocks[" + std::to_string(b) + "]"; }
 
-// Face planes (unit normal, offset) of a block: inside where n.x < offset.
-std::vector<std::pair<Eigen::Vector3d, double>> face_planes(const BlockAssembly& assembly, int b) {
-  std::vector<std::pair<Eigen::Vector3d, double>> planes;
-  for (const auto& face : assembly.blocks[b].faces) {
-    const Eigen::Vector3d n = polygon_area_vector(assembly.points, face);
-    if (n.norm() == 0) continue;
-    const Eigen::Vector3d unit = n.normalized();
-    planes.push_back({unit, unit.dot(assembly.points.row(face[0]).transpose())});
-  }
-  return planes;
+using Triangle = std::array<Eigen::Vector3d, 3>;
+
+// A block's surface as triangles (ear clipping, core/blocks/polygon_triangulation.h).
+std::vector<Triangle> block_triangles(const BlockAssembly& assembly, int b) {
+  std::vector<Triangle> triangles;
+  for (const auto& face : assembly.blocks[b].faces)
+    for (const auto& t : triangulate_polygon(assembly.points, face))
+      triangles.push_back({assembly.points.row(t[0]).transpose(), assembly.points.row(t[1]).transpose(),
+                           assembly.points.row(t[2]).transpose()});
+  return triangles;
 }
 
-// How deep p lies inside every plane (negative when outside one).
-double depth_inside(const std::vector<std::pair<Eigen::Vector3d, double>>& planes, const Eigen::Vector3d& p) {
-  double depth = std::numeric_limits<double>::infinity();
-  for (const auto& [n, offset] : planes) depth = std::min(depth, offset - n.dot(p));
-  return depth;
+// Distance from p to triangle abc (closest point by region, Ericson 2005 Sec. 5.1.5).
+double point_triangle_distance(const Eigen::Vector3d& p, const Triangle& t) {
+  const Eigen::Vector3d &a = t[0], &b = t[1], &c = t[2];
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double denominator = 1 / (va + vb + vc);
+  return (p - (a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
+}
+
+// Does the ray p + s d (s > 0) cross triangle t (Moller-Trumbore)?
+bool ray_crosses(const Eigen::Vector3d& p, const Eigen::Vector3d& d, const Triangle& t) {
+  const Eigen::Vector3d e1 = t[1] - t[0], e2 = t[2] - t[0], h = d.cross(e2);
+  const double det = e1.dot(h);
+  if (std::abs(det) < 1e-300) return false;
+  const Eigen::Vector3d s = p - t[0];
+  const double u = s.dot(h) / det;
+  if (u < 0 || u > 1) return false;
+  const Eigen::Vector3d q = s.cross(e1);
+  const double v = d.dot(q) / det;
+  if (v < 0 || u + v > 1) return false;
+  return e2.dot(q) / det > 0;
+}
+
+// How deep p lies inside a closed block, which need not be convex (a
+// shell's blocks are curved): its distance to the surface when a ray from p
+// crosses the surface an odd number of times, else minus that distance.
+double depth_inside(const std::vector<Triangle>& triangles, const Eigen::Vector3d& p) {
+  double distance = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : triangles) distance = std::min(distance, point_triangle_distance(p, t));
+  // An irrational direction, so that the ray meets no edge or corner exactly.
+  const Eigen::Vector3d direction = Eigen::Vector3d(0.5773502691896258, 0.4082482904638630, 0.7071067811865476);
+  int crossings = 0;
+  for (const Triangle& t : triangles) crossings += ray_crosses(p, direction, t);
+  return crossings % 2 == 1 ? distance : -distance;
 }
 
 void check_overlaps(const BlockAssembly& assembly, const std::string& source, double tolerance) {
@@ -52,10 +99,14 @@ void check_overlaps(const BlockAssembly& assembly, const std::string& source, do
           ((boxes[b].col(1) - boxes[a].col(0)).array() <= tol).any())
         continue;
       for (auto [inner, outer] : {std::pair{a, b}, std::pair{b, a}}) {
-        const auto planes = face_planes(assembly, outer);
-        double deepest = depth_inside(planes, assembly.blocks[inner].centroid);
-        for (const auto& face : assembly.blocks[inner].faces)
-          for (int p : face) deepest = std::max(deepest, depth_inside(planes, assembly.points.row(p).transpose()));
+        // The inner block's corners and the centres of its surface triangles
+        // (not its centroid, which lies outside a non-convex block).
+        const std::vector<Triangle> surface = block_triangles(assembly, outer);
+        double deepest = -std::numeric_limits<double>::infinity();
+        for (const Triangle& t : block_triangles(assembly, inner)) {
+          deepest = std::max(deepest, depth_inside(surface, (t[0] + t[1] + t[2]) / 3));
+          for (const Eigen::Vector3d& corner : t) deepest = std::max(deepest, depth_inside(surface, corner));
+        }
         if (deepest > tol)
           throw InputError(source, block_name(inner) + " and " + block_name(outer),
                            "overlap: a point of block " + std::to_string(inner) + " lies " + std::to_string(deepest) +
