@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Test programs are glue around the engine's libraries, which keep the build
+# type's optimisation: -O1 compiles them in about two thirds of the time.
+set(voussoir_test_optimisation -O1)
+
 # Every tests/test_*.cpp is one GoogleTest program, named after its file,
 # linked against the whole engine, its cases registered with ctest.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -8,6 +12,7 @@ foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE voussoir_engine GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${voussoir_test_optimisation})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -24,6 +29,7 @@ foreach(module fields remeshing blocks stability)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE voussoir_${module} GTest::gtest GTest::gtest_main)
+    target_compile_options(${name} PRIVATE ${voussoir_test_optimisation})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
