@@ -24,7 +24,7 @@ list(REMOVE_ITEM app_sources ${viewer_model_sources})
 add_executable(voussoir ${app_sources})
 # The command files parse options (CLI11, header-only and heavy to compile)
 # and call one job each; the work is in the engine's libraries, so -O1 here
-# costs nothing at run time and a third of their compile time.
+# costs nothing at run time and 15-40 % less compile time (measured).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 set_source_files_properties(${cli_sources} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES COMPILE_OPTIONS -O1)
 target_link_libraries(voussoir PRIVATE voussoir_viewer_model voussoir_engine CLI11::CLI11 Threads::Threads)

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test programs are glue around the engine's libraries, which keep the build
-# type's optimisation: -O1 compiles them in about two thirds of the time.
+# type's optimisation: -O1 compiles them in about two thirds of the time
+# (measured on the slowest, e.g. test_weights_from_mesh 44 -> 30 s).
 set(voussoir_test_optimisation -O1)
 
 # Every tests/test_*.cpp is one GoogleTest program, named after its file,
