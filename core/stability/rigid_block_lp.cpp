@@ -1,6 +1,7 @@
 #include "core/stability/rigid_block_lp.h"
 
 #include <coin/ClpSimplex.hpp>
+#include <coin/ClpSolve.hpp>
 #include <coin/CoinPackedMatrix.hpp>
 #include <vector>
 
@@ -55,8 +56,10 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
 
   const CoinPackedMatrix matrix(true, row_index.data(), column_index.data(), value.data(),
                                 static_cast<CoinBigIndex>(value.size()));
-  // Dual simplex first (the faster here); a verdict of infeasibility, or a
-  // stop on numerical trouble (status 4, seen near the friction at which a
+  // CLP's barrier with presolve (and its crossover) first: contact LPs are
+  // highly degenerate, and on a 103-block vault it took 20 iterations and
+  // 0.35 s where the dual simplex took 7,871 and 4.2 s. A verdict of
+  // infeasibility, or a stop on numerical trouble (status 4, seen near the friction at which a
   // stack starts to slide), is checked by the primal simplex from scratch
   // (the dual alone called a feasible stack on a 35 degree slope
   // infeasible), and a second stop by CLP's own choice of method.
@@ -64,7 +67,10 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
   model.setLogLevel(0);
   model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
                     row_upper.data());
-  model.dual();
+  ClpSolve barrier;
+  barrier.setPresolveType(ClpSolve::presolveOn);
+  barrier.setSolveType(ClpSolve::useBarrier);
+  model.initialSolve(barrier);
   int extra_iterations = 0;
   if (model.status() == 1 || model.status() == 4) {
     extra_iterations = model.numberIterations();
