@@ -13,6 +13,7 @@ add_library(voussoir_core STATIC
   network.cpp
   scene.cpp
   scene_io.cpp
+  scene_fields_io.cpp
   scene_equilibrium.cpp
   vertex_loads.cpp
   vertical_equilibrium.cpp
