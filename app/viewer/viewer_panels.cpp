@@ -11,6 +11,17 @@
 #include "app/viewer/viewer_app.h"
 
 namespace voussoir::viewer {
+
+namespace {
+
+// One line per figure of a report part that has it: "label  value".
+template <size_t N>
+void report_figures(const nlohmann::json& part, const char* const (&figures)[N][2]) {
+  for (const auto& [key, label] : figures)
+    if (part.contains(key) && part[key].is_number()) ImGui::Text("%-24s %.4g", label, part[key].template get<double>());
+}
+
+}  // namespace
 namespace {
 
 bool path_dialog(const char* id, const char* action, bool& open, std::string& path) {
@@ -331,9 +342,7 @@ void ViewerApp::draw_panels() {
     if (scene.report.is_object() && scene.report.contains(step_key) && scene.report[step_key].is_string()) {
       ImGui::Separator();
       ImGui::Text("last step: %s", scene.report[step_key].get<std::string>().c_str());
-      for (const auto& [key, label] : figures)
-        if (scene.report.contains(key) && scene.report[key].is_number())
-          ImGui::Text("%-24s %.4g", label, scene.report[key].get<double>());
+      report_figures(scene.report, figures);
     }
     // The form diagram's own figures (Panozzo Sec. 4.2; docs/form-diagrams.md).
     if (scene.report.is_object() && scene.report.contains("form_diagram") && scene.report["form_diagram"].is_object()) {
@@ -347,8 +356,7 @@ void ViewerApp::draw_panels() {
                                        {"seconds", "seconds (T_Gamma+)"}};
       ImGui::Separator();
       ImGui::Text("form diagram: %s", form.value("pattern", std::string("?")).c_str());
-      for (const auto& [key, label] : form_figures)
-        if (form.contains(key) && form[key].is_number()) ImGui::Text("%-24s %.4g", label, form[key].get<double>());
+      report_figures(form, form_figures);
     }
     // The blocks' figures (Panozzo Sec. 6, Table 1's #B and T_tess).
     if (scene.report.is_object() && scene.report.contains("blocks") && scene.report["blocks"].is_object()) {
@@ -361,8 +369,7 @@ void ViewerApp::draw_panels() {
                                         {"seconds_tessellation", "seconds (T_tess)"}};
       ImGui::Separator();
       ImGui::Text("blocks: %s pattern", blocks.value("pattern", std::string("?")).c_str());
-      for (const auto& [key, label] : block_figures)
-        if (blocks.contains(key) && blocks[key].is_number()) ImGui::Text("%-24s %.4g", label, blocks[key].get<double>());
+      report_figures(blocks, block_figures);
     }
   }
 
