@@ -10,14 +10,38 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # ccache caches compiles that use a precompiled header only with this sloppiness.
+  set(voussoir_ccache ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime
+      ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${voussoir_ccache})
+  set(CMAKE_C_COMPILER_LAUNCHER ${voussoir_ccache})
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(VOUSSOIR_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(VOUSSOIR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(VOUSSOIR_BUILD_BENCHMARKS "Configure the benchmark programs (built on request: target `benchmarks`)" ON)
+
+# Headers that nearly every translation unit includes, parsed once per library
+# instead of once per file (measured: 4-6 s of each test's and command's compile).
+set(voussoir_precompiled_headers
+  <algorithm> <array> <chrono> <cmath> <cstdio> <cstdlib> <fstream> <functional> <iostream> <limits> <map>
+  <memory> <optional> <random> <set> <sstream> <string> <unordered_map> <utility> <vector>
+  <Eigen/Core> <Eigen/Geometry> <Eigen/SparseCore> <nlohmann/json.hpp>)
+
+# Sanitizer builds (issue 18): AddressSanitizer and UndefinedBehaviorSanitizer
+# on everything; VOUSSOIR_FUZZ (clang) adds libFuzzer's instrumentation and the
+# harnesses in tests/fuzz/. Configure a build folder of their own for them
+# (scripts/sanitize.sh, scripts/fuzz.sh).
+option(VOUSSOIR_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(VOUSSOIR_FUZZ "libFuzzer harnesses (clang), with the sanitizers" OFF)
+if(VOUSSOIR_SANITIZE OR VOUSSOIR_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VOUSSOIR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Finds and wraps the installed packages (see third_party/README.md). Included,
 # not added as a subdirectory, so that imported targets are visible everywhere.
@@ -29,4 +53,7 @@ add_subdirectory(app)
 if(VOUSSOIR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VOUSSOIR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

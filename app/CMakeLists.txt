@@ -15,6 +15,7 @@ add_library(voussoir_viewer_model STATIC ${viewer_model_sources})
 target_link_libraries(voussoir_viewer_model PUBLIC voussoir_engine glm::glm TinyGLTF::TinyGLTF voussoir::stb)
 target_include_directories(voussoir_viewer_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(voussoir_viewer_model PRIVATE -Wall -Wextra)
+target_precompile_headers(voussoir_viewer_model PRIVATE ${voussoir_precompiled_headers})
 
 file(GLOB app_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
@@ -31,5 +32,6 @@ target_link_libraries(voussoir PRIVATE voussoir_viewer_model voussoir_engine CLI
 target_include_directories(voussoir PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(voussoir PRIVATE -Wall -Wextra)
 target_compile_definitions(voussoir PRIVATE VOUSSOIR_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_precompile_headers(voussoir PRIVATE ${voussoir_precompiled_headers} <CLI/CLI.hpp>)
 # Graphics libraries are linked by the viewer fragment.
 include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)

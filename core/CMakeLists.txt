@@ -21,6 +21,7 @@ add_library(voussoir_core STATIC
 target_include_directories(voussoir_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(voussoir_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod)
 target_compile_options(voussoir_core PRIVATE -Wall -Wextra)
+target_precompile_headers(voussoir_core PRIVATE ${voussoir_precompiled_headers})
 target_compile_definitions(voussoir_core PUBLIC VOUSSOIR_VERSION="${PROJECT_VERSION}")
 
 # voussoir_module(NAME DIR LIBS...): a static library of every .cpp in DIR.
@@ -34,11 +35,12 @@ function(voussoir_module name dir)
   add_library(${name} STATIC ${sources})
   target_link_libraries(${name} PUBLIC voussoir_core ${ARGN})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_precompile_headers(${name} PRIVATE ${voussoir_precompiled_headers})
 endfunction()
 
 voussoir_module(voussoir_power power CGAL::CGAL Ceres::ceres)
 voussoir_module(voussoir_processing processing voussoir_power Ceres::ceres)
-voussoir_module(voussoir_bestfit bestfit Ceres::ceres voussoir::openmesh voussoir::muparser voussoir::stb)
+voussoir_module(voussoir_bestfit bestfit voussoir_power Ceres::ceres voussoir::openmesh voussoir::muparser voussoir::stb)
 
 voussoir_module(voussoir_fields fields voussoir_bestfit CGAL::CGAL)
 voussoir_module(voussoir_remeshing remeshing voussoir_fields CGAL::CGAL)

@@ -5,8 +5,9 @@
 #   scripts/bench-equilibrium.sh [BUILD_DIR]
 set -euo pipefail
 BUILD_DIR=${1:-build}
+source "$(dirname "$0")/require-built.sh"
+require_built "$BUILD_DIR" bench_equilibrium
 BENCH="$BUILD_DIR/bin/bench_equilibrium"
-[ -x "$BENCH" ] || { echo "build first: cmake --build $BUILD_DIR --target bench_equilibrium" >&2; exit 1; }
 echo "| vertices | voussoir equilibrium (s) | bare CHOLMOD factorisation (s) | ratio | peak RSS voussoir / bare (MB) | max relative residual |"
 echo "|---:|---:|---:|---:|---:|---:|"
 for n in 1000 10000 100000 1000000; do

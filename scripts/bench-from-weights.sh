@@ -8,14 +8,12 @@
 # per row; REPEATS runs per mode (default 5, 3 at 1M), best time kept.
 # Prints a Markdown table with the ratio from-weights / baseline.
 set -euo pipefail
-BUILD_DIR=${1:-/work/build-power}
+BUILD_DIR=${1:-build}
 shift || true
 SIZES=${*:-1000 10000 100000 1000000}
+source "$(dirname "$0")/require-built.sh"
+require_built "$BUILD_DIR" bench_from_weights
 BENCH="$BUILD_DIR/bin/bench_from_weights"
-if [[ ! -x "$BENCH" ]]; then
-  echo "build it first: cmake --build $BUILD_DIR --target bench_from_weights" >&2
-  exit 1
-fi
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT
 for n in $SIZES; do

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Reproduces Liu et al. 2013 Fig. 6 (docs/processing.md, "Reproductions"):
-# builds bench_processing and voussoir (holding the shared build lock), then
-# prints the paper's figure beside ours.
-#   usage: scripts/reproduce-fig6.sh [BUILD_DIR]   (default: $VOUSSOIR_BUILD_DIR or ./build)
+# builds bench_processing and voussoir if they are missing, then prints the
+# paper's figure beside ours.
+#   usage: scripts/reproduce-fig6.sh [BUILD_DIR [PNG_DIR]]
+#   (defaults: $VOUSSOIR_BUILD_DIR or ./build; ./out/liu-fig6)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-${VOUSSOIR_BUILD_DIR:-$ROOT/build}}
-flock /tmp/voussoir-build.lock bash -c "cmake -S '$ROOT' -B '$BUILD' -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null && cmake --build '$BUILD' -j2 --target bench_processing voussoir >/dev/null"
-PNG_DIR=${PNG_DIR:-$BUILD/processing-figures}
+source "$ROOT/scripts/require-built.sh"
+require_built "$BUILD" bench_processing voussoir
+PNG_DIR=${2:-${PNG_DIR:-$PWD/out/liu-fig6}}
 mkdir -p "$PNG_DIR"
 "$BUILD/bin/bench_processing" fig6 "$PNG_DIR"
 echo

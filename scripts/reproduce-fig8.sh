@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Reproduces Liu et al. 2013 Fig. 8 (docs/processing.md, "Reproductions"):
-# builds bench_processing and voussoir (holding the shared build lock), then
-# prints the paper's figure beside ours.
+# builds bench_processing and voussoir if they are missing, then prints the
+# paper's figure beside ours.
 #   usage: scripts/reproduce-fig8.sh [BUILD_DIR]   (default: $VOUSSOIR_BUILD_DIR or ./build)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-${VOUSSOIR_BUILD_DIR:-$ROOT/build}}
-flock /tmp/voussoir-build.lock bash -c "cmake -S '$ROOT' -B '$BUILD' -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null && cmake --build '$BUILD' -j2 --target bench_processing voussoir >/dev/null"
+source "$ROOT/scripts/require-built.sh"
+require_built "$BUILD" bench_processing voussoir
 "$BUILD/bin/bench_processing" fig8

@@ -7,7 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <new>
+#include <sstream>
 
 #include "core/input_error.h"
 
@@ -192,9 +196,71 @@ std::unique_ptr<HeightTarget> make_mesh_target(const Eigen::MatrixX3d& vertices,
   return std::make_unique<MeshTarget>(vertices, triangles, source);
 }
 
+namespace {
+
+// The element counts a PLY or OFF header announces must fit in the file (at
+// least one byte per PLY property, six per OFF vertex, four per OFF face), so
+// that a header claiming billions is refused before the reader allocates.
+void check_mesh_header_counts(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError(path, "", "is not a regular file", "give the path of an OBJ, PLY or OFF file");
+  const double file_size = static_cast<double>(std::filesystem::file_size(path, error));
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  auto refuse = [&](const std::string& element, double needed) {
+    std::ostringstream problem;
+    problem << "announces elements needing at least " << needed << " bytes, but the file has " << file_size;
+    throw InputError(path, element, problem.str(), "repair or re-export the mesh");
+  };
+  if (!std::getline(in, line)) return;
+  if (line.rfind("ply", 0) == 0) {
+    std::string element;
+    double count = 0, needed = 0;
+    int properties = 0;
+    auto close_element = [&] { needed += count * std::max(properties, 1); };
+    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
+      std::istringstream words(line);
+      std::string keyword;
+      words >> keyword;
+      if (keyword == "element") {
+        close_element();
+        words >> element >> count;
+        if (!words || count < 0) throw InputError(path, "header: element " + element, "has no valid count", "repair the PLY header");
+        properties = 0;
+      } else if (keyword == "property") {
+        ++properties;
+      } else if (keyword == "end_header") {
+        break;
+      }
+    }
+    close_element();
+    if (needed > file_size) refuse("header", needed);
+  } else if (line.find("OFF") != std::string::npos) {
+    std::string counts = line.substr(line.find("OFF") + 3);
+    while (counts.find_first_not_of(" \t\r") == std::string::npos && std::getline(in, line))
+      if (line.empty() || line[0] != '#') counts = line;
+    std::istringstream words(counts);
+    double vertex_count = 0, face_count = 0;
+    if (words >> vertex_count >> face_count) {
+      if (vertex_count < 0 || face_count < 0) throw InputError(path, "header", "has negative counts", "repair the OFF header");
+      if (6 * vertex_count + 4 * face_count > file_size) refuse("header", 6 * vertex_count + 4 * face_count);
+    }
+  }
+}
+
+}  // namespace
+
 void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles) {
+  check_mesh_header_counts(path);
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
-  if (!OpenMesh::IO::read_mesh(mesh, path))
+  bool read = false;
+  try {
+    read = OpenMesh::IO::read_mesh(mesh, path);
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "describes a mesh too large for memory", "check the file; it may be damaged");
+  }
+  if (!read)
     throw InputError(path, "", "cannot be read as a mesh (OBJ, PLY or OFF)", "check the path and the format");
   vertices.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
   for (const auto v : mesh.vertices()) {

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (tests/fuzz/; clang 14, AddressSanitizer and
+# UndefinedBehaviorSanitizer) in their own folder and runs each for a given
+# time on a corpus seeded from examples/ and tests/data/. Prints one line per
+# harness: runs, coverage, corpus size, and whether it found anything; a
+# finding is left in OUT/<harness>/ (copy it to tests/fuzz/regressions/<name>/
+# so tests/test_fuzz_regressions.cpp keeps it fixed).
+#   usage: scripts/fuzz.sh [SECONDS_PER_HARNESS [BUILD_DIR [OUT]]]
+#   defaults: 60 s, ./build-fuzz, ./out/fuzz; HARNESSES="fuzz_scene_reader ..." to choose.
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+SECONDS_PER=${1:-60}
+BUILD=${2:-$ROOT/build-fuzz}
+OUT=${3:-$PWD/out/fuzz}
+HARNESSES=${HARNESSES:-fuzz_scene_reader fuzz_target_readers}
+command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing (fix: scripts/install-deps.sh)" >&2; exit 1; }
+[ -f "$BUILD/build.ninja" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_BUILD_TESTS=OFF -DVOUSSOIR_BUILD_BENCHMARKS=OFF >/dev/null
+targets=()
+for h in $HARNESSES; do targets+=(--target "$h"); done
+cmake --build "$BUILD" -j"$(nproc)" "${targets[@]}" >/dev/null
+
+seed() {  # seed HARNESS DIR: the harness's seeds
+  local harness=$1 dir=$2
+  mkdir -p "$dir"
+  case "$harness" in
+    fuzz_scene_reader)
+      find "$ROOT/examples" "$ROOT/tests/data" -name '*.json' -size -2M -exec cp {} "$dir/" \; ;;
+    fuzz_target_readers)
+      printf '\0v 0 0 0\nv 1 0 0\nv 1 1 1\nv 0 1 0\nf 1 2 3\nf 1 3 4\n' > "$dir/obj"
+      printf '\1ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 1\n3 0 1 2\n' > "$dir/ply"
+      printf '\2OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 1\n0 1 0\n3 0 1 2\n3 0 2 3\n' > "$dir/off"
+      printf '\4sin(x) * cos(y) + 1 - x^2' > "$dir/formula"
+      { printf '\0'; cat "$ROOT/examples/bestfit/dome.obj"; } > "$dir/dome_obj"
+      if [ -f "$ROOT/examples/bestfit/heightmap.png" ]; then { printf '\3'; cat "$ROOT/examples/bestfit/heightmap.png"; } > "$dir/png"; fi ;;
+  esac
+  for f in "$ROOT/tests/fuzz/regressions/${harness#fuzz_}"/*; do [ -f "$f" ] && cp "$f" "$dir/"; done
+  return 0
+}
+
+status=0
+echo "| harness | seconds | runs | coverage (edges) | corpus | findings |"
+echo "|---|---:|---:|---:|---:|---|"
+for h in $HARNESSES; do
+  corpus="$OUT/$h/corpus"; findings="$OUT/$h/findings"
+  mkdir -p "$corpus" "$findings"
+  seed "$h" "$OUT/$h/seeds"
+  set +e
+  "$BUILD/bin/$h" -max_total_time="$SECONDS_PER" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$findings/" -print_final_stats=1 "$corpus" "$OUT/$h/seeds" > "$OUT/$h/log.txt" 2>&1
+  code=$?
+  set -e
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$OUT/$h/log.txt" | grep -o '[0-9]*$' || echo "?")
+  cov=$(grep -o 'cov: [0-9]*' "$OUT/$h/log.txt" | tail -1 | grep -o '[0-9]*' || echo "?")
+  size=$(ls "$corpus" | wc -l)
+  found=$(ls "$findings" | wc -l)
+  verdict="none"
+  if [ "$code" -ne 0 ] || [ "$found" -gt 0 ]; then verdict="$found in $findings (exit $code; see $OUT/$h/log.txt)"; status=1; fi
+  echo "| $h | $SECONDS_PER | $runs | $cov | $size | $verdict |"
+done
+exit $status
