@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+
 #include "core/network.h"
 
 namespace voussoir {
@@ -135,6 +140,85 @@ TEST(FormDiagramGrid, SmoothingKeepsBoundaryAndCoverage) {
     EXPECT_LT((d.vertices.rowwise() - Eigen::RowVector2d(-0.5, 0.1)).rowwise().norm().minCoeff(), 1e-12);
   }
 }
+
+// Degenerate boundaries must triangulate (Issue 17: a regular 20-gon written to
+// 11 decimals failed with "edges[12] is used twice in the same direction").
+// Every case: CCW triangles, each directed edge used once, one boundary loop per
+// polygon, area equal to the polygon's.
+struct DegenerateDomainCase {
+  std::string name;
+  PlanDomain domain;
+  double spacing;
+};
+
+std::vector<Eigen::Vector2d> rounded(std::vector<Eigen::Vector2d> polygon, int decimals) {
+  for (auto& p : polygon)
+    for (int c = 0; c < 2; ++c) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.*f", decimals, p(c));
+      p(c) = std::strtod(text, nullptr);
+    }
+  return polygon;
+}
+
+double polygon_area(const std::vector<Eigen::Vector2d>& polygon) {
+  double area = 0;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    area += polygon[j].x() * polygon[i].y() - polygon[i].x() * polygon[j].y();
+  return std::abs(area) / 2;
+}
+
+std::vector<DegenerateDomainCase> degenerate_domain_cases() {
+  std::vector<DegenerateDomainCase> cases;
+  for (double spacing : {0.5, 0.75, 1.0}) {
+    cases.push_back({"20gon_11_decimals_" + std::to_string(spacing),
+                     {rounded(circle_polygon({5, 5}, 5, 20), 11), {}}, spacing});
+    cases.push_back({"20gon_exact_" + std::to_string(spacing), {circle_polygon({5, 5}, 5, 20), {}}, spacing});
+  }
+  cases.push_back({"circle_256_6_decimals", {rounded(circle_polygon({0, 0}, 3, 256), 6), {}}, 0.2});
+  cases.push_back({"annulus_cocircular", {circle_polygon({0, 0}, 2, 64), {circle_polygon({0, 0}, 1, 32)}}, 0.25});
+  // Edges on lattice rows and columns: the lattice starts half a row above the
+  // bottom, so a domain of whole rows has rows of points exactly on its sides.
+  const double row = 0.5 * std::sqrt(3.0) / 2;
+  cases.push_back({"lattice_aligned_rectangle", {{{0, 0}, {4, 0}, {4, 8 * row}, {0, 8 * row}}, {}}, 0.5});
+  cases.push_back({"lattice_aligned_l_shape",
+                   {{{0, 0}, {4, 0}, {4, 4 * row}, {2, 4 * row}, {2, 8 * row}, {0, 8 * row}}, {}}, 0.5});
+  cases.push_back({"square_with_collinear_samples", {{{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}, {}}, 0.1});
+  cases.push_back({"thin_concave_comb",
+                   {{{0, 0}, {3, 0}, {3, 2}, {2.2, 2}, {2.2, 0.6}, {1.8, 0.6}, {1.8, 2}, {0, 2}}, {}}, 0.13});
+  return cases;
+}
+
+class DegenerateDomain : public testing::TestWithParam<DegenerateDomainCase> {};
+
+TEST_P(DegenerateDomain, TriangulatesValidly) {
+  const DegenerateDomainCase& c = GetParam();
+  FormDiagram d;
+  ASSERT_NO_THROW(d = triangulate_domain(c.domain, c.spacing));
+  std::map<std::pair<int, int>, int> directed;
+  double area = 0;
+  for (const auto& f : d.faces) {
+    EXPECT_GT(signed_area(d, f), 0);
+    area += signed_area(d, f);
+    for (size_t k = 0; k < 3; ++k) ++directed[{f[k], f[(k + 1) % 3]}];
+  }
+  for (const auto& [edge, count] : directed) EXPECT_EQ(count, 1) << edge.first << " -> " << edge.second;
+  double expected = polygon_area(c.domain.outer);
+  for (const auto& hole : c.domain.holes) expected -= polygon_area(hole);
+  EXPECT_NEAR(area, expected, 1e-9 * expected);
+  EXPECT_EQ(d.boundary_loops.size(), 1 + c.domain.holes.size());
+  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+  EXPECT_EQ(d.vertices.rows() - edges.rows() + static_cast<Eigen::Index>(d.faces.size()),
+            1 - static_cast<Eigen::Index>(c.domain.holes.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, DegenerateDomain, testing::ValuesIn(degenerate_domain_cases()),
+                         [](const testing::TestParamInfo<DegenerateDomainCase>& info) {
+                           std::string name = info.param.name;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace voussoir

@@ -311,12 +311,11 @@ SupportsSpec read_supports_spec(const json& block, const std::string& source) {
   return spec;
 }
 
-FormDiagram build_lattice_form_diagram(const DomainSpec& domain, const BowyerWatsonOptions& delaunay,
-                                       BowyerWatsonResult* delaunay_counters) {
+FormDiagram build_lattice_form_diagram(const DomainSpec& domain) {
   if (domain.structured_grid)
     return rectangle_grid(domain.rectangle(0), domain.rectangle(1), domain.rectangle(2), domain.rectangle(3),
                           domain.cells_x, domain.cells_y);
-  return triangulate_domain(domain.plan, domain.spacing, domain.refinement, delaunay, delaunay_counters);
+  return triangulate_domain(domain.plan, domain.spacing, domain.refinement);
 }
 
 BestFitOptions read_fit_options(const json& block, const std::string& source, const SceneBestFitOverrides& overrides,

@@ -82,7 +82,6 @@ BestFitOptions read_fit_options(const nlohmann::json& block, const std::string& 
                                 const SceneBestFitOverrides& overrides, std::string& method_name);
 
 // The lattice (or grid) form diagram of a domain (form_diagram_grid.h).
-FormDiagram build_lattice_form_diagram(const DomainSpec& domain, const BowyerWatsonOptions& delaunay = {},
-                                       BowyerWatsonResult* delaunay_counters = nullptr);
+FormDiagram build_lattice_form_diagram(const DomainSpec& domain);
 
 }  // namespace voussoir

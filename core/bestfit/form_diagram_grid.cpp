@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 
-#include "core/bestfit/bowyer_watson.h"
 #include "core/input_error.h"
+#include "core/power/constrained_delaunay.h"
 
 namespace voussoir {
 namespace {
@@ -115,8 +115,7 @@ FormDiagram rectangle_grid(double x0, double y0, double x1, double y1, int nx, i
   return diagram;
 }
 
-FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement,
-                               const BowyerWatsonOptions& delaunay, BowyerWatsonResult* delaunay_counters) {
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement) {
   if (domain.outer.size() < 3 || !(spacing > 0))
     throw InputError("bestfit.domain", "", "needs a polygon of at least 3 corners and a spacing > 0",
                      "give \"outer\": [[x, y], ...] and \"spacing\" > 0");
@@ -128,8 +127,17 @@ FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const D
       for (int k = 0; k < pieces; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
     }
   };
-  sample_loop(domain.outer);
-  for (const auto& hole : domain.holes) sample_loop(hole);
+  // The boundary samples, loop after loop, are the constraints of the triangulation.
+  std::vector<std::vector<int>> boundary_sample_loops;
+  auto constrain_loop = [&](const std::vector<Eigen::Vector2d>& loop) {
+    const size_t first = points.size();
+    sample_loop(loop);
+    boundary_sample_loops.emplace_back();
+    for (size_t k = first; k < points.size(); ++k) boundary_sample_loops.back().push_back(static_cast<int>(k));
+  };
+  constrain_loop(domain.outer);
+  for (const auto& hole : domain.holes) constrain_loop(hole);
+  const std::vector<std::vector<int>> hole_sample_loops(boundary_sample_loops.begin() + 1, boundary_sample_loops.end());
   // A tiny deterministic jitter breaks the cocircular quadruples of the
   // lattice and of the rings.
   auto jitter = [&](double x, double y) {
@@ -182,21 +190,21 @@ FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const D
       for (size_t k = 0; k < centres.size() && !refined; ++k) refined = (p - centres[k]).norm() < clearance[k];
       if (!refined && domain.contains(p) && domain.boundary_distance(p) > 0.6 * spacing) points.push_back(p);
     }
+  // Exact predicates (CGAL), so cocircular boundary samples and lattice rows
+  // triangulate whatever their rounding; the boundary samples are constraints,
+  // so every triangle lies inside the domain, also at concave corners.
   auto triangulate_points = [&] {
+    Eigen::MatrixX2d plan(static_cast<Eigen::Index>(points.size()), 2);
+    for (size_t v = 0; v < points.size(); ++v) plan.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
+    const ConstrainedDelaunayResult triangulation =
+        constrained_delaunay(plan, boundary_sample_loops.front(), hole_sample_loops);
+    if (!triangulation.success)
+      throw InputError("bestfit.domain", "", "cannot be triangulated: " + triangulation.message,
+                       "give simple outer and hole polygons that do not touch each other");
     std::vector<std::array<int, 3>> inside;
-    BowyerWatsonResult triangulation = bowyer_watson_delaunay(points, delaunay);
-    if (delaunay_counters) {
-      delaunay_counters->insertions += triangulation.insertions;
-      delaunay_counters->full_scan_insertions += triangulation.full_scan_insertions;
-      delaunay_counters->cavity_mismatches += triangulation.cavity_mismatches;
-      delaunay_counters->incircle_tests += triangulation.incircle_tests;
-      delaunay_counters->seconds += triangulation.seconds;
-      if (!triangulation.success) delaunay_counters->success = false, delaunay_counters->message = triangulation.message;
-    }
-    for (const auto& t : triangulation.triangles) {
-      const Eigen::Vector2d centroid = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
-      if (domain.contains(centroid)) inside.push_back(t);
-    }
+    inside.reserve(static_cast<size_t>(triangulation.triangles.rows()));
+    for (Eigen::Index t = 0; t < triangulation.triangles.rows(); ++t)
+      inside.push_back({triangulation.triangles(t, 0), triangulation.triangles(t, 1), triangulation.triangles(t, 2)});
     return inside;
   };
   std::vector<std::array<int, 3>> kept = triangulate_points();

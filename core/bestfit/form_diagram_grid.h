@@ -1,14 +1,14 @@
 #pragma once
-// Initial form diagrams Gamma_+ over a plan domain (Panozzo et al. 2013
-// Sec. 3: "a planar domain Omega"). Until the form-diagram issue exists these
-// stand in for the field-aligned remeshing of Sec. 4:
+// Lattice form diagrams Gamma_+ over a plan domain (Panozzo Sec. 3: "a planar
+// domain Omega"), the default of best-fit beside the force-flow diagrams of
+// Sec. 4 (core/remeshing/scene_form_diagram.h):
 //   - rectangle_grid: a structured grid of nx by ny squares, each split into
 //     two triangles along alternating diagonals;
 //   - triangulate_domain: a triangular lattice of the requested spacing kept
 //     0.6 spacing away from the boundary, plus boundary samples at the same
-//     spacing, Delaunay-triangulated (Bowyer-Watson, core/bestfit/bowyer_watson.h;
-//     O(n log n)-ish, the same triangles as the original O(n^2) search), with the triangles
-//     whose centroid lies outside the domain (or in a hole) removed; with a
+//     spacing, constrained-Delaunay-triangulated with the boundary samples as
+//     constraints (CGAL, exact predicates: core/power/constrained_delaunay.h),
+//     the triangles outside the domain or in a hole removed; with a
 //     DomainRefinement, vertices at given points (point supports) and graded
 //     rings around them; one Laplacian smoothing pass of the lattice vertices
 //     (then Delaunay again) by default.
@@ -17,7 +17,6 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/bestfit/bowyer_watson.h"
 
 namespace voussoir {
 
@@ -56,11 +55,9 @@ struct DomainRefinement {
 };
 
 // spacing > 0: target edge length. Throws InputError when the domain is
-// degenerate or the result would have no triangle. `delaunay`: options of the
-// Delaunay steps (tests run the full scan or check against it); when given,
-// `delaunay_counters` receives their counters summed (triangles left empty).
-FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement = {},
-                               const BowyerWatsonOptions& delaunay = {}, BowyerWatsonResult* delaunay_counters = nullptr);
+// degenerate (crossing or touching boundary polygons) or the result would
+// have no triangle.
+FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const DomainRefinement& refinement = {});
 
 // Boundary loops of a triangle mesh (edges used by exactly one face), each
 // oriented like its faces; the longest (in plan) first.

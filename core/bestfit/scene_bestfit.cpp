@@ -27,11 +27,10 @@ json matrix_rows(const Eigen::MatrixXd& matrix) {
 
 }  // namespace
 
-FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing,
-                                  const BowyerWatsonOptions& delaunay, BowyerWatsonResult* delaunay_counters) {
+FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing) {
   const json& block = bestfit_block(scene, source);
   const DomainSpec domain = read_domain_spec(block, source, read_supports_spec(block, source), spacing);
-  return build_lattice_form_diagram(domain, delaunay, delaunay_counters);
+  return build_lattice_form_diagram(domain);
 }
 
 BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const SceneBestFitOverrides& overrides) {

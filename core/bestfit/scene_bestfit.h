@@ -19,11 +19,8 @@
 namespace voussoir {
 
 // The form diagram Gamma_+ solve_scene_bestfit generates from the scene's
-// "bestfit.domain" block (same InputErrors; `spacing` overrides the block's),
-// with the Delaunay options and counters of triangulate_domain (tests,
-// benchmarks).
-FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing = {},
-                                  const BowyerWatsonOptions& delaunay = {}, BowyerWatsonResult* delaunay_counters = nullptr);
+// "bestfit.domain" block (same InputErrors; `spacing` overrides the block's).
+FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing = {});
 
 // Throws InputError naming `source` for a malformed block; NumericalFailure
 // when a numerical stage fails (the message carries the figures reached).
