@@ -136,12 +136,8 @@ void EditSession::begin_weight_drag(int vertex) {
 void EditSession::drag_weight(double new_weight, double sigma) {
   if (drag_vertex_ < 0) return;
   const double delta = new_weight - drag_base_weights_[drag_vertex_];
-  const Eigen::Vector2d centre = scene_.vertices.row(drag_vertex_).head<2>();
-  Eigen::VectorXd desired = drag_base_weights_;
-  for (int i = 0; i < scene_.num_vertices(); ++i) {
-    const double d2 = (scene_.vertices.row(i).head<2>().transpose() - centre).squaredNorm();
-    desired[i] += std::exp(-d2 / std::max(sigma, 1e-300)) * delta;
-  }
+  const Eigen::VectorXd desired =
+      drag_base_weights_ + falloff_weight_change(scene_.vertices, drag_vertex_, delta, std::max(sigma, 1e-300));
   if (keep_topology) {
     // Eq. 15 from the scene at the start of the drag, so the QP never drifts.
     const auto start = std::chrono::steady_clock::now();

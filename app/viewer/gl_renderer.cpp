@@ -295,10 +295,8 @@ struct Renderer::Impl {
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
     glDepthMask(GL_TRUE);
-    static const char* skip = std::getenv("VOUSSOIR_DEBUG_SKIP");  // profiling: "lines", "circles", "meshes"
-    const std::string skipped = skip ? skip : "";
     for (GpuBatch& b : batches) {
-      if (b.kind != GpuBatch::Lines || skipped.find("lines") != std::string::npos) continue;
+      if (b.kind != GpuBatch::Lines) continue;
       if (b.network->edges.empty() || edge_pixels < b.hide_below_edge_pixels) continue;
       // Level of detail: where edges are a few pixels long, or every line is
       // about a pixel wide anyway, one-pixel lines say the same for a quarter of the vertices.
@@ -322,7 +320,7 @@ struct Renderer::Impl {
       glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
     }
     for (GpuBatch& b : batches) {
-      if (b.kind != GpuBatch::Circles || b.count == 0 || skipped.find("circles") != std::string::npos) continue;
+      if (b.kind != GpuBatch::Circles || b.count == 0) continue;
       if (edge_pixels < b.hide_below_edge_pixels) continue;
       if (!b.filled) upload_circles(b, quads);
       glUseProgram(circle_program);

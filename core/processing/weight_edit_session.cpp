@@ -238,15 +238,6 @@ WeightEditResult WeightEditSession::set_weights(const Eigen::VectorXd& weights) 
   return result;
 }
 
-WeightEditResult WeightEditSession::change_weight_with_falloff(int vertex, double change, double sigma) {
-  if (vertex < 0 || vertex >= mesh_.V.rows() || !(sigma > 0)) {
-    WeightEditResult result;
-    result.message = "no such vertex, or sigma <= 0";
-    return result;
-  }
-  return set_weights(mesh_.w + falloff_weight_change(mesh_.V, vertex, change, sigma));
-}
-
 void WeightEditSession::store(Scene& scene) const {
   scene.weights = mesh_.w;
   // Assigned in place: a live drag stores every frame, and the face lists

@@ -38,8 +38,6 @@ class WeightEditSession {
   // Applies #V weights. On rejection (a vertex would be hidden, equilibrium
   // failed) the session keeps its previous state and result.success is false.
   WeightEditResult set_weights(const Eigen::VectorXd& weights);
-  // The falloff edit of Sec. 5 around a vertex.
-  WeightEditResult change_weight_with_falloff(int vertex, double change, double sigma);
 
   // Writes weights, faces, edges, force_densities and heights (z) into the scene.
   void store(Scene& scene) const;
