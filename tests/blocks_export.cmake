@@ -52,3 +52,23 @@ if(XVFB_RUN AND XDOTOOL AND IMAGEMAGICK_CONVERT)
                  ${PROJECT_SOURCE_DIR}/tests/data/blocks_barrel.json ${CMAKE_BINARY_DIR}/viewer_blocks_window_test)
   set_tests_properties(viewer_blocks_hover PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# viewer_stand_steps (xvfb-run): `voussoir view --run-step stand` and `--run-step simulate` on the barrel
+# assembly: the stand step replaces the scene with its verdict (the saved recovery file holds `stand`), the
+# simulation finishes and says whether it stands.
+if(XVFB_RUN)
+  add_test(NAME viewer_stand_steps
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" bash -c "set -e
+      out='${CMAKE_BINARY_DIR}/viewer_stand_steps'; rm -rf \"\$out\"; mkdir -p \"\$out\"
+      scene='${PROJECT_SOURCE_DIR}/tests/data/blocks_barrel.json'
+      '$<TARGET_FILE:voussoir>' view \"\$scene\" --size 1024x640 --log-edits \"\$out/stand.jsonl\" \
+        --recovery \"\$out/stand_recovery.json\" --run-step stand --exit-when-idle > \"\$out/stand.out\" 2>&1
+      grep -q '\"event\":\"step_finished\".*\"success\":true' \"\$out/stand.jsonl\"
+      grep -q '\"label\":\"does it stand?\"' \"\$out/stand.jsonl\"
+      grep -q 'does it stand? done' \"\$out/stand.out\"
+      '$<TARGET_FILE:voussoir>' view \"\$scene\" --size 1024x640 --log-edits \"\$out/simulate.jsonl\" \
+        --recovery \"\$out/simulate_recovery.json\" --run-step simulate --exit-when-idle > \"\$out/simulate.out\" 2>&1
+      grep -q '\"event\":\"step_finished\".*\"success\":true' \"\$out/simulate.jsonl\"
+      grep -Eq 'simulation done: it (stands|falls), [0-9]+ blocks moved' \"\$out/simulate.out\"")
+  set_tests_properties(viewer_stand_steps PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

@@ -305,6 +305,7 @@ TEST(BlocksView, HoverPickReturnsTheBlockUnderTheCursor) {
       camera.fit(glm::dvec3(views[kBlocksView].lo), glm::dvec3(views[kBlocksView].hi), aspect);
       const glm::dmat4 view_projection(camera.projection(aspect) * camera.view());
       const Eigen::MatrixX3d offsets = exploded_offsets(g.blocks, explode);
+      const std::vector<Eigen::Affine3d> placements = block_placements(g.blocks, explode);
       int picked_right = 0;
       for (int b = 0; b < g.blocks.num_blocks(); ++b) {
         // The centre of the block's top face (its first face), where the view draws it.
@@ -314,12 +315,12 @@ TEST(BlocksView, HoverPickReturnsTheBlockUnderTheCursor) {
         centre += offsets.row(b).transpose();
         const glm::dvec4 clip = view_projection * glm::dvec4(centre.x(), centre.y(), centre.z(), 1.0);
         const glm::dvec2 pixel((clip.x / clip.w + 1) * 0.5 * width, (1 - clip.y / clip.w) * 0.5 * height);
-        const int picked = pick_block(g.blocks, offsets, view_projection, width, height, pixel);
+        const int picked = pick_block(g.blocks, placements, view_projection, width, height, pixel);
         if (pitch > 1.4) EXPECT_EQ(picked, b);  // from above every top face is in front
         picked_right += picked == b;
       }
       EXPECT_GE(picked_right, g.blocks.num_blocks() / 2);
-      EXPECT_EQ(pick_block(g.blocks, offsets, view_projection, width, height, {2, 2}), -1);  // a corner: nothing
+      EXPECT_EQ(pick_block(g.blocks, placements, view_projection, width, height, {2, 2}), -1);  // a corner: nothing
     }
   }
 }

@@ -3,12 +3,13 @@
 #   test_edit_session     the viewer's edit session: live drags, incremental geometry, undo - GoogleTest
 #   test_viewer_render    offscreen renders vs tests/data/reference/*.png, per-view content checks - GoogleTest
 #   test_viewer_blocks    blocks: geometry, view, hover pick, glTF nodes, STL/OBJ/CSV files - GoogleTest
+#   test_viewer_stand     "does it stand?": the stand and simulate steps, interface forces, poses - GoogleTest
 #   viewer_gltf_validate  `voussoir export` .glb and .gltf through the Khronos validator (npm gltf-validator)
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
 #   viewer_window_bestfit_step  best-fit on the worker thread from the panel's step, then the same cancelled
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
-foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_render)
+foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_render)
   if(TARGET ${viewer_test})
     target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)
   endif()

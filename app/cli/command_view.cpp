@@ -34,8 +34,10 @@ void add_view_command(CLI::App& app) {
   command->add_flag("--keep-topology", options->keep_topology,
                     "Start with weight drags solving the topology-preserving QP edit (Liu Eq. 15)");
   command->add_option("--run-step", options->run_step,
-                      "Start a pipeline step after loading: equilibrium, from-weights, form-diagram, bestfit, smooth, remesh, blocks")
-      ->check(CLI::IsMember({"equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks"}));
+                      "Start a pipeline step after loading: equilibrium, from-weights, form-diagram, bestfit, smooth, remesh, "
+                      "blocks, stand, simulate")
+      ->check(CLI::IsMember({"equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks",
+                             "stand", "simulate"}));
   command->add_option("--cancel-step-after", options->cancel_step_after_seconds,
                       "Press Cancel on the started step after this many seconds (scripts, tests)")
       ->check(FiniteNonNegative);

@@ -195,4 +195,45 @@ Eigen::MatrixX3d exploded_offsets(const BlockGeometry& geometry, double factor) 
   return offsets;
 }
 
+std::vector<Eigen::Affine3d> block_placements(const BlockGeometry& geometry, double explode,
+                                              const std::vector<BlockPose>& poses) {
+  const Eigen::MatrixX3d offsets = exploded_offsets(geometry, explode);
+  const bool posed = static_cast<int>(poses.size()) == geometry.num_blocks();
+  std::vector<Eigen::Affine3d> placements(geometry.blocks.size(), Eigen::Affine3d::Identity());
+  for (int b = 0; b < geometry.num_blocks(); ++b) {
+    Eigen::Affine3d& placement = placements[b];
+    if (posed) {
+      const Eigen::Vector3d& rest = geometry.blocks[b].centroid;
+      placement = Eigen::Translation3d(rest + poses[b].displacement) * poses[b].rotation.normalized() *
+                  Eigen::Translation3d(-rest);
+    }
+    placement.pretranslate(offsets.row(b).transpose());
+  }
+  return placements;
+}
+
+void add_stand_quantities(const StandAnalysis& stand, BlockGeometry& geometry) {
+  const int num_blocks = geometry.num_blocks();
+  auto named = [&](const std::string& name) -> BlockQuantity& {
+    for (auto& quantity : geometry.quantities)
+      if (quantity.name == name) return quantity;
+    geometry.quantities.push_back({name, Eigen::VectorXd()});
+    return geometry.quantities.back();
+  };
+  if (stand.stands) {
+    BlockQuantity& force = named("interface force");
+    force.values = Eigen::VectorXd::Zero(num_blocks);
+    for (const auto& interface : stand.interfaces) {
+      const double magnitude = interface.resultant.norm();
+      for (int b : {interface.a, interface.b})
+        if (b >= 0 && b < num_blocks) force.values[b] = std::max(force.values[b], magnitude);
+    }
+  } else {
+    BlockQuantity& failing = named("cannot stand");
+    failing.values = Eigen::VectorXd::Zero(num_blocks);
+    for (int b : stand.failing_blocks)
+      if (b >= 0 && b < num_blocks) failing.values[b] = 1;
+  }
+}
+
 }  // namespace voussoir::viewer

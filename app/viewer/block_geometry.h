@@ -7,6 +7,7 @@
 // quantities the blocks view can be coloured by.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,8 @@
 
 namespace voussoir::viewer {
 
-// A per-block scalar the blocks view can colour by ("mass", "volume"; the
-// stability result adds "force" when the scene has one).
+// A per-block scalar the blocks view can colour by ("mass", "volume"; a
+// `stand` result adds "interface force" and "cannot stand", add_stand_quantities).
 struct BlockQuantity {
   std::string name;
   Eigen::VectorXd values;  // #B
@@ -53,6 +54,24 @@ BlockGeometry build_block_geometry(const BlockAssembly& assembly);
 // Exploded view: #B by 3 displacements, factor * (block centroid - assembly
 // centroid). factor 0 gives the assembly as built.
 Eigen::MatrixX3d exploded_offsets(const BlockGeometry& geometry, double factor);
+
+// A block's pose in a simulation frame (RigidBodySimulationResult): rotated
+// about its rest centroid (Block::centroid), then that centroid displaced.
+struct BlockPose {
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+};
+
+// Where each block is drawn and picked: its pose (poses: empty, or #B), then
+// the exploded view's offset. Returns #B transforms of the scene's points.
+std::vector<Eigen::Affine3d> block_placements(const BlockGeometry& geometry, double explode,
+                                              const std::vector<BlockPose>& poses = {});
+
+// Adds the stability result's per-block quantities: "interface force" (the
+// largest resultant through any of the block's interfaces) when the assembly
+// stands, "cannot stand" (1 for the blocks the relaxed LP names) when it
+// does not. Interfaces naming no block of `geometry` are skipped.
+void add_stand_quantities(const StandAnalysis& stand, BlockGeometry& geometry);
 
 // The categorical palette (RGB in [0, 1]) of the blocks view and the export.
 const std::vector<Eigen::Vector3f>& block_palette();

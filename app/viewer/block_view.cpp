@@ -22,10 +22,13 @@ const glm::vec4 kBlockEdge{0.18f, 0.18f, 0.20f, 1.0f};
 const glm::vec4 kSupportEdge{0.84f, 0.19f, 0.15f, 1.0f};
 const glm::vec4 kHighlight{1.0f, 0.12f, 0.55f, 1.0f};
 const glm::vec4 kMissing{0.6f, 0.6f, 0.6f, 1.0f};
+const glm::vec4 kForce{0.10f, 0.25f, 0.75f, 1.0f};
 
-glm::vec3 point_of(const BlockGeometry& blocks, int p, const Eigen::MatrixX3d& offsets, int b) {
-  return {float(blocks.points(p, 0) + offsets(b, 0)), float(blocks.points(p, 1) + offsets(b, 1)),
-          float(blocks.points(p, 2) + offsets(b, 2))};
+using Placements = std::vector<Eigen::Affine3d>;
+
+glm::vec3 point_of(const BlockGeometry& blocks, int p, const Placements& placements, int b) {
+  const Eigen::Vector3d placed = placements[b] * blocks.points.row(p).transpose();
+  return {float(placed.x()), float(placed.y()), float(placed.z())};
 }
 
 const BlockQuantity* find_quantity(const BlockGeometry& blocks, const std::string& name) {
@@ -35,7 +38,7 @@ const BlockQuantity* find_quantity(const BlockGeometry& blocks, const std::strin
 }
 
 // Block b's solid: every face gets its own corners (flat shading per face).
-void append_block_solid(const BlockGeometry& blocks, int b, const Eigen::MatrixX3d& offsets, glm::vec4 color,
+void append_block_solid(const BlockGeometry& blocks, int b, const Placements& offsets, glm::vec4 color,
                         std::vector<glm::vec3>& positions, std::vector<glm::uvec3>& triangles,
                         std::vector<glm::vec4>& colors) {
   for (const auto& face : blocks.blocks[b].faces) {
@@ -47,7 +50,7 @@ void append_block_solid(const BlockGeometry& blocks, int b, const Eigen::MatrixX
 }
 
 // Block b's polygon edges over its own copy of its corners.
-void append_block_edges(const BlockGeometry& blocks, int b, const Eigen::MatrixX3d& offsets,
+void append_block_edges(const BlockGeometry& blocks, int b, const Placements& offsets,
                         std::vector<glm::vec3>& nodes, std::vector<glm::ivec2>& edges) {
   const auto& block = blocks.blocks[b];
   std::map<int, int> node_of;
@@ -56,6 +59,39 @@ void append_block_edges(const BlockGeometry& blocks, int b, const Eigen::MatrixX
     nodes.push_back(point_of(blocks, p, offsets, b));
   }
   for (int e = 0; e < block.edges.rows(); ++e) edges.push_back({node_of[block.edges(e, 0)], node_of[block.edges(e, 1)]});
+}
+
+// The `stand` result's interface resultants: a segment from each centre of
+// pressure along the force on block b, the largest a block's size long.
+void add_interface_forces(const SceneGeometry& geometry, const Placements& placements, float pixel_scale,
+                          ViewContents& view) {
+  const BlockGeometry& blocks = geometry.blocks;
+  double largest = 0;
+  for (const auto& interface : geometry.stand->interfaces) largest = std::max(largest, interface.resultant.norm());
+  if (!(largest > 0)) return;
+  const Eigen::Vector3d extent = blocks.hi - blocks.lo;
+  const double block_size = std::cbrt(std::max(extent.prod(), 1e-300) / std::max(blocks.num_blocks(), 1));
+  const double scale = std::min(block_size, 0.5 * extent.maxCoeff()) / largest;
+  std::vector<glm::vec3> nodes;
+  std::vector<glm::ivec2> edges;
+  std::vector<double> magnitudes;
+  for (const auto& interface : geometry.stand->interfaces) {
+    if (interface.b < 0 || interface.b >= blocks.num_blocks()) continue;
+    const Eigen::Vector3d from = placements[interface.b] * interface.point;
+    const Eigen::Vector3d to = from + scale * interface.resultant;
+    nodes.push_back({float(from.x()), float(from.y()), float(from.z())});
+    nodes.push_back({float(to.x()), float(to.y()), float(to.z())});
+    edges.push_back({int(nodes.size()) - 2, int(nodes.size()) - 1});
+    magnitudes.push_back(interface.resultant.norm());
+  }
+  std::vector<glm::vec4> colors;
+  for (double magnitude : magnitudes) {
+    const Rgb rgb = viridis(magnitude / largest);
+    colors.push_back({rgb[0], rgb[1], rgb[2], 1.0f});
+  }
+  view.register_curve_network("interface forces", std::move(nodes), std::move(edges))
+      .set_uniform(kForce, 2.0f * pixel_scale)
+      .add_edge_color_quantity(std::move(colors));
 }
 
 }  // namespace
@@ -81,7 +117,7 @@ void build_blocks_view(const SceneGeometry& geometry, const DisplayOptions& opti
     view.empty_message = kNoBlocksMessage;
     return;
   }
-  const Eigen::MatrixX3d offsets = exploded_offsets(blocks, options.block_explode);
+  const Placements offsets = block_placements(blocks, options.block_explode, options.block_poses);
   std::vector<glm::vec3> positions, nodes, support_nodes;
   std::vector<glm::uvec3> triangles;
   std::vector<glm::vec4> colors;
@@ -114,9 +150,28 @@ void build_blocks_view(const SceneGeometry& geometry, const DisplayOptions& opti
   if (!support_edges.empty())
     view.register_curve_network("support blocks", std::move(support_nodes), std::move(support_edges))
         .set_uniform(kSupportEdge, 2.5f * px);
+  if (options.show_interface_forces && options.block_poses.empty() && geometry.stand && geometry.stand->stands)
+    add_interface_forces(geometry, offsets, px, view);
+  if (geometry.stand && geometry.stand->load_block >= 0 && geometry.stand->load_block < blocks.num_blocks()) {
+    // The point load: an arrow a block's height long down onto the block's centroid.
+    const int b = geometry.stand->load_block;
+    const Eigen::Vector3d at = offsets[b] * blocks.blocks[b].centroid;
+    const Eigen::Vector3d extent = blocks.hi - blocks.lo;
+    const double length = 0.15 * extent.maxCoeff();
+    const Eigen::Vector3d down = geometry.stand->load.norm() > 0 ? geometry.stand->load.normalized() : Eigen::Vector3d(0, 0, -1);
+    const Eigen::Vector3d tail = at - length * down;
+    std::vector<glm::vec3> arrow{{float(tail.x()), float(tail.y()), float(tail.z())},
+                                 {float(at.x()), float(at.y()), float(at.z())}};
+    view.register_curve_network("point load", std::move(arrow), {{0, 1}}).set_uniform(kSupportEdge, 4.0f * px);
+  }
   char title[96];
   std::snprintf(title, sizeof title, "Blocks (%d, %d on supports)", blocks.num_blocks(), supports);
   view.title = title;
+  if (geometry.stand && options.block_poses.empty()) {
+    const auto& failing = geometry.stand->failing_blocks;
+    const auto named = std::count_if(failing.begin(), failing.end(), [&](int b) { return b >= 0 && b < blocks.num_blocks(); });
+    view.title += geometry.stand->stands ? " - stands" : " - does not stand (" + std::to_string(named) + " blocks fail)";
+  }
   if (options.block_coloring == BlockColoring::Quantity) {
     if (const BlockQuantity* quantity = find_quantity(blocks, options.block_quantity)) {
       const ScalarRange range = range_of(quantity->values);
@@ -133,10 +188,10 @@ void add_block_hover(const SceneGeometry& geometry, int b, const DisplayOptions&
   if (b < 0 || b >= blocks.num_blocks()) return;
   glm::vec4 fill = kHighlight;
   fill.a = 0.5f;
-  const Eigen::MatrixX3d exploded = exploded_offsets(blocks, options.block_explode);
-  const Eigen::MatrixX3d built = Eigen::MatrixX3d::Zero(blocks.num_blocks(), 3);
+  const Placements exploded = block_placements(blocks, options.block_explode, options.block_poses);
+  const Placements built(blocks.blocks.size(), Eigen::Affine3d::Identity());
   for (int slot : {kBlocksView, kSurfaceView}) {
-    const Eigen::MatrixX3d& offsets = slot == kBlocksView ? exploded : built;
+    const Placements& offsets = slot == kBlocksView ? exploded : built;
     std::vector<glm::vec3> positions, nodes;
     std::vector<glm::uvec3> triangles;
     std::vector<glm::vec4> colors;

@@ -1,5 +1,6 @@
 #include "app/viewer/pipeline_steps.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/bestfit/scene_bestfit.h"
@@ -8,6 +9,7 @@
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_equilibrium.h"
+#include "core/stability/scene_stability.h"
 
 namespace voussoir::viewer {
 
@@ -19,6 +21,8 @@ std::optional<PipelineStep> pipeline_step_named(const std::string& name) {
   if (name == "smooth") return PipelineStep::Smoothing;
   if (name == "remesh") return PipelineStep::Remeshing;
   if (name == "blocks") return PipelineStep::Blocks;
+  if (name == "stand") return PipelineStep::Stand;
+  if (name == "simulate") return PipelineStep::Simulate;
   return std::nullopt;
 }
 
@@ -31,12 +35,15 @@ std::string pipeline_step_label(PipelineStep step) {
     case PipelineStep::Smoothing: return "smoothing";
     case PipelineStep::Remeshing: return "remeshing";
     case PipelineStep::Blocks: return "blocks";
+    case PipelineStep::Stand: return "does it stand?";
+    case PipelineStep::Simulate: return "simulation";
   }
   return "step";
 }
 
 BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParameters& parameters,
-                                       const std::string& source) {
+                                       const std::string& source,
+                                       std::shared_ptr<RigidBodySimulationResult> motion) {
   switch (step) {
     case PipelineStep::Equilibrium:
       return [parameters, source](const Scene& input, BackgroundJob::State&) {
@@ -110,8 +117,49 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         blocks_scene(out, options, source);
         return out;
       };
+    case PipelineStep::Stand:
+      return [parameters, source](const Scene& input, BackgroundJob::State&) {
+        StandSceneOptions options;
+        options.equilibrium.friction = parameters.stand_friction;
+        const int block = parameters.stand_load_block;
+        if (input.blocks && block >= 0 && block < static_cast<int>(input.blocks->blocks.size())) {
+          PointLoad load;
+          load.block = block;
+          load.force = Eigen::Vector3d(0, 0, -parameters.stand_load_weights * input.blocks->blocks[block].mass *
+                                                 options.equilibrium.gravity);
+          options.load = load;
+        }
+        Scene out = input;
+        stand_scene(out, options, source);
+        return out;
+      };
+    case PipelineStep::Simulate:
+      if (!motion) throw std::logic_error("the simulation step needs somewhere to put the motion");
+      return [parameters, source, motion](const Scene& input, BackgroundJob::State&) {
+        RigidBodySimulationOptions options;
+        options.friction = parameters.stand_friction;
+        options.max_seconds = parameters.simulate_seconds;
+        *motion = simulate_scene(input, options, source);
+        return input;
+      };
   }
   throw std::logic_error("unknown pipeline step");
+}
+
+std::vector<BlockPose> block_poses_at(const RigidBodySimulationResult& motion, double time) {
+  if (motion.times.empty() || motion.displacements.size() != motion.times.size() ||
+      motion.rotations.size() != motion.times.size())
+    return {};
+  const auto after = std::upper_bound(motion.times.begin(), motion.times.end(), time);
+  const size_t frame = after == motion.times.begin() ? 0 : static_cast<size_t>(after - motion.times.begin()) - 1;
+  const Eigen::MatrixX3d& displacement = motion.displacements[frame];
+  const std::vector<Eigen::Quaterniond>& rotation = motion.rotations[frame];
+  std::vector<BlockPose> poses(static_cast<size_t>(displacement.rows()));
+  for (Eigen::Index b = 0; b < displacement.rows(); ++b) {
+    poses[b].displacement = displacement.row(b).transpose();
+    if (static_cast<size_t>(b) < rotation.size()) poses[b].rotation = rotation[b];
+  }
+  return poses;
 }
 
 }  // namespace voussoir::viewer

@@ -5,14 +5,18 @@
 // panel (viewer_panels.cpp) edits the parameters; `voussoir view --run-step`
 // starts one on load.
 
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/viewer/background_job.h"
+#include "app/viewer/block_geometry.h"
+#include "core/stability/rigid_body_simulation.h"
 
 namespace voussoir::viewer {
 
-enum class PipelineStep { Equilibrium, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks };
+enum class PipelineStep { Equilibrium, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks, Stand, Simulate };
 
 struct PipelineParameters {
   // Equilibrium (core/scene_equilibrium.h): unset keeps the scene's own.
@@ -31,19 +35,33 @@ struct PipelineParameters {
   double block_size = 0;                    // 0: about 500 vertices in Q
   std::string block_pattern = "staggered";  // or "quads"
   double block_density = 1;
+  // Does it stand? (core/stability/scene_stability.h): friction coefficient,
+  // and a point load of stand_load_weights times the block's own weight,
+  // downwards at its centroid, on block stand_load_block (-1: none).
+  double stand_friction = 0.7;
+  int stand_load_block = -1;
+  double stand_load_weights = 1;
+  double simulate_seconds = 3;
   // CIMC smoothing (Liu Sec. 4.2) and remeshing (Sec. 4.3).
   int smoothing_iterations = 35;
   int remeshing_iterations = 300;
   int subdivision_levels = 2;
 };
 
-// "equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks".
+// "equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks", "stand", "simulate".
 std::optional<PipelineStep> pipeline_step_named(const std::string& name);
 std::string pipeline_step_label(PipelineStep step);
 
 // The work of one step; `source` names the scene in error messages. The
-// work throws with the solver's message when the step fails.
+// work throws with the solver's message when the step fails. Simulate leaves
+// the scene as it is and writes the motion into `motion` (required then).
 BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParameters& parameters,
-                                       const std::string& source);
+                                       const std::string& source,
+                                       std::shared_ptr<RigidBodySimulationResult> motion = nullptr);
+
+// The blocks' poses at `time` (s) of a simulation: the last recorded frame at
+// or before it (the first before the start, the last after the end). Empty
+// when the motion has no frame.
+std::vector<BlockPose> block_poses_at(const RigidBodySimulationResult& motion, double time);
 
 }  // namespace voussoir::viewer

@@ -167,6 +167,13 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
   }
   if (!scene.blocks) geometry.blocks = BlockGeometry();
   else if (!built_from(geometry.blocks, *scene.blocks)) geometry.blocks = build_block_geometry(*scene.blocks);
+  // The stability result changes without the blocks: its quantities are redone every time.
+  auto& quantities = geometry.blocks.quantities;
+  quantities.erase(std::remove_if(quantities.begin(), quantities.end(),
+                                  [](const BlockQuantity& q) { return q.name == "interface force" || q.name == "cannot stand"; }),
+                   quantities.end());
+  geometry.stand = scene.blocks ? scene.stand : std::nullopt;
+  if (geometry.stand) add_stand_quantities(*geometry.stand, geometry.blocks);
 }
 
 int central_unsupported_vertex(const SceneGeometry& geometry) {

@@ -10,6 +10,7 @@
 // (Liu et al. 2013 Sec. 3.1) rotated by +90 degrees.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,7 @@ struct SceneGeometry {
   long connectivity_id = 0;
   bool all_triangles = true;                  // every face is a triangle
   BlockGeometry blocks;                       // the scene's block assembly (empty without `blocks`)
+  std::optional<StandAnalysis> stand;         // the rigid-block verdict on it (`voussoir stand`)
 
   int num_vertices() const { return static_cast<int>(vertices.rows()); }
   int num_edges() const { return static_cast<int>(edges.rows()); }

@@ -23,7 +23,7 @@ namespace voussoir::viewer {
 
 // How the blocks view colours its blocks. Quantity reads the BlockGeometry
 // quantity named DisplayOptions::block_quantity ("mass", "volume", and the
-// stability result's "force" once scenes carry it).
+// stability result's "interface force" or "cannot stand").
 enum class BlockColoring { PerBlock, Quantity };
 
 struct DisplayOptions {
@@ -39,6 +39,8 @@ struct DisplayOptions {
   std::string block_quantity = "mass";
   float block_explode = 0.0f;   // blocks moved by this factor times (block - assembly centroid)
   bool show_block_edges = true;
+  bool show_interface_forces = true;   // the `stand` result's interface resultants in the blocks view
+  std::vector<BlockPose> block_poses;  // a simulation frame (empty: the blocks at rest)
 };
 
 // Indices of the views returned by build_views.

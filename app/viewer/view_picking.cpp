@@ -175,25 +175,25 @@ Hover pick_surface(const SceneGeometry& geometry, const glm::dmat4& view_project
   return {};
 }
 
-int pick_block(const BlockGeometry& blocks, const Eigen::MatrixX3d& offsets, const glm::dmat4& view_projection,
-               int width, int height, glm::dvec2 pixel) {
+int pick_block(const BlockGeometry& blocks, const std::vector<Eigen::Affine3d>& placements,
+               const glm::dmat4& view_projection, int width, int height, glm::dvec2 pixel) {
   // The ray from the near to the far plane through the pixel, in world space.
   const glm::dmat4 inverse = glm::inverse(view_projection);
   const glm::dvec2 ndc(2.0 * pixel.x / std::max(width, 1) - 1.0, 1.0 - 2.0 * pixel.y / std::max(height, 1));
   const glm::dvec4 near4 = inverse * glm::dvec4(ndc, -1.0, 1.0), far4 = inverse * glm::dvec4(ndc, 1.0, 1.0);
   if (std::abs(near4.w) < 1e-300 || std::abs(far4.w) < 1e-300) return -1;
   const glm::dvec3 origin = glm::dvec3(near4) / near4.w, direction = glm::dvec3(far4) / far4.w - origin;
-  const bool displaced = offsets.rows() == blocks.num_blocks();
+  const bool placed = static_cast<int>(placements.size()) == blocks.num_blocks();
   double nearest = std::numeric_limits<double>::infinity();
   int picked = -1;
   for (int b = 0; b < blocks.num_blocks(); ++b) {
-    const glm::dvec3 shift = displaced ? glm::dvec3(offsets(b, 0), offsets(b, 1), offsets(b, 2)) : glm::dvec3(0);
+    const Eigen::Affine3d placement = placed ? placements[b] : Eigen::Affine3d::Identity();
     const auto& triangles = blocks.blocks[b].triangles;
     for (int t = 0; t < triangles.rows(); ++t) {
       glm::dvec3 corner[3];
       for (int k = 0; k < 3; ++k) {
-        const int p = triangles(t, k);
-        corner[k] = glm::dvec3(blocks.points(p, 0), blocks.points(p, 1), blocks.points(p, 2)) + shift;
+        const Eigen::Vector3d p = placement * blocks.points.row(triangles(t, k)).transpose();
+        corner[k] = glm::dvec3(p.x(), p.y(), p.z());
       }
       // Moller-Trumbore: origin + s direction = a + u (b - a) + v (c - a).
       const glm::dvec3 e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];

@@ -32,9 +32,9 @@ Hover pick_surface(const SceneGeometry& geometry, const glm::dmat4& view_project
 
 // Blocks view (Panozzo Sec. 6 assemblies), in screen space as pick_surface:
 // the block whose surface the ray through `pixel` meets first, each block
-// displaced by its row of `offsets` (#B by 3, exploded_offsets; empty: none).
+// where `placements` puts it (#B, block_placements; empty: at rest).
 // -1 when the ray meets no block.
-int pick_block(const BlockGeometry& blocks, const Eigen::MatrixX3d& offsets, const glm::dmat4& view_projection,
-               int width, int height, glm::dvec2 pixel);
+int pick_block(const BlockGeometry& blocks, const std::vector<Eigen::Affine3d>& placements,
+               const glm::dmat4& view_projection, int width, int height, glm::dvec2 pixel);
 
 }  // namespace voussoir::viewer

@@ -4,6 +4,7 @@
 // viewer_panels.cpp (the ImGui panels).
 
 #include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,11 @@ struct ViewerApp {
 
   BackgroundJob job;
   PipelineParameters parameters;        // the pipeline panel's fields
+  // The last simulation (played back in the blocks view) and the one running.
+  std::shared_ptr<RigidBodySimulationResult> motion, pending_motion;
+  double motion_time = 0;
+  bool motion_playing = false;
+  bool click_loads_block = false;       // a click on a block loads it and re-runs the stand step
   std::string message;                  // status line
   std::chrono::steady_clock::time_point message_time;
   bool open_dialog = false, save_dialog = false, export_dialog = false;
@@ -78,6 +84,10 @@ struct ViewerApp {
   void draw_panels();                   // viewer_panels.cpp
   void run_job(const std::string& label, BackgroundJob::Work work);
   void run_step(PipelineStep step);     // a pipeline step with `parameters` on the worker thread
+  void draw_stand_step();               // viewer_panels.cpp
+  void show_motion_frame();             // display.block_poses from motion at motion_time
+  void advance_motion(double seconds);  // playback: the clock moves on, the last frame stops it
+  void clear_motion();                  // the blocks changed: no motion, blocks at rest
 };
 
 }  // namespace voussoir::viewer

@@ -53,6 +53,15 @@ void handle_view_mouse(ViewerApp& app) {
           if (picked.kind == Hover::Vertex) app.session.toggle_support(picked.index);
           app.drag_edit = true;  // a click, not a pan
         }
+      } else if (button == 0 && pane.kind == ViewKind::Blocks && app.click_loads_block && g.has_blocks()) {
+        const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
+        const int block = pick_block(g.blocks, block_placements(g.blocks, app.display.block_explode, app.display.block_poses),
+                                     view_projection, pane.viewport.width, pane.viewport.height, local);
+        if (block >= 0) {
+          app.parameters.stand_load_block = block;
+          app.run_step(PipelineStep::Stand);
+          app.drag_edit = true;  // a click, not an orbit
+        }
       }
       break;
     }
@@ -137,7 +146,7 @@ void handle_view_mouse(ViewerApp& app) {
       hover = pick_surface(g, view_projection, pane.viewport.width, pane.viewport.height, local);
     } else if (pane.kind == ViewKind::Blocks && g.has_blocks()) {
       const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
-      const int block = pick_block(g.blocks, exploded_offsets(g.blocks, app.display.block_explode), view_projection,
+      const int block = pick_block(g.blocks, block_placements(g.blocks, app.display.block_explode, app.display.block_poses), view_projection,
                                    pane.viewport.width, pane.viewport.height, local);
       if (block >= 0) hover = {Hover::Block, block};
     }

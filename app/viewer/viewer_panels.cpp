@@ -4,6 +4,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -198,6 +199,7 @@ void ViewerApp::draw_panels() {
       ImGui::EndDisabled();
       ImGui::TreePop();
     }
+    if (ImGui::TreeNodeEx("Does it stand?", ImGuiTreeNodeFlags_DefaultOpen)) draw_stand_step();
     if (ImGui::TreeNodeEx("Smoothing and remeshing (Liu Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::BeginDisabled(!g.has_weights() || g.num_faces() == 0);
       ImGui::SetNextItemWidth(120);
@@ -296,6 +298,7 @@ void ViewerApp::draw_panels() {
       changed |= ImGui::SliderFloat("explode", &display.block_explode, 0.0f, 1.5f, "%.2f");
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("blocks move away from the assembly's centroid by this factor");
       changed |= ImGui::Checkbox("Block edges", &display.show_block_edges);
+      if (g.stand) changed |= ImGui::Checkbox("Interface forces", &display.show_interface_forces);
     }
     if (changed) shown_version = -1;
     if (ImGui::Button("Fit views (F)", ImVec2(-1, 0))) fit_all();
@@ -399,6 +402,66 @@ void ViewerApp::draw_panels() {
   if (path_dialog("Open scene", "Open", open_dialog, dialog_path)) load(dialog_path);
   if (path_dialog("Save scene", "Save", save_dialog, dialog_path)) save(dialog_path);
   if (path_dialog("Export glTF (.glb or .gltf)", "Export", export_dialog, dialog_path)) export_gltf(dialog_path);
+}
+
+// The "Does it stand?" step (core/stability): the rigid-block LP with its
+// margins, a point load on a clicked block, and the rigid-body simulation
+// played back in the blocks view.
+void ViewerApp::draw_stand_step() {
+  const SceneGeometry& g = session.geometry();
+  PipelineParameters& p = parameters;
+  if (!g.has_blocks()) ImGui::TextWrapped("Cut the surface into blocks first.");
+  ImGui::BeginDisabled(!g.has_blocks());
+  float friction = float(p.stand_friction), load = float(p.stand_load_weights), seconds = float(p.simulate_seconds);
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::InputFloat("friction mu", &friction, 0, 0, "%.3g")) p.stand_friction = std::max(1e-3f, friction);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Coulomb friction coefficient of every joint between blocks");
+  ImGui::Checkbox("click a block to load it", &click_loads_block);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A click on a block in the blocks view puts a point load on it and checks again");
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::InputFloat("load (block weights)", &load, 0, 0, "%.3g")) p.stand_load_weights = std::max(0.0f, load);
+  if (p.stand_load_block >= 0) {
+    ImGui::Text("load on %s", block_name(p.stand_load_block).c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) p.stand_load_block = -1;
+  }
+  if (ImGui::Button("Check equilibrium (LP)", ImVec2(-1, 0))) run_step(PipelineStep::Stand);
+  if (g.stand) {
+    const StandAnalysis& stand = *g.stand;
+    if (stand.stands) ImGui::TextColored(ImVec4(0.2f, 0.7f, 0.3f, 1), "stands with mu = %.3g", stand.friction);
+    else ImGui::TextColored(ImVec4(0.9f, 0.3f, 0.2f, 1), "does not stand: %zu blocks fail", stand.failing_blocks.size());
+    if (stand.smallest_friction >= 0) ImGui::Text("stands down to mu = %.3g", stand.smallest_friction);
+    if (stand.load_block >= 0)
+      ImGui::TextWrapped("load on %s: factor %.3g (%s)", block_name(stand.load_block).c_str(), stand.load_factor,
+                         stand.load_status.c_str());
+  }
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::InputFloat("simulated seconds", &seconds, 0, 0, "%.3g")) p.simulate_seconds = std::clamp(seconds, 0.1f, 60.0f);
+  if (ImGui::Button("Simulate (Bullet)", ImVec2(-1, 0))) run_step(PipelineStep::Simulate);
+  if (motion && !motion->times.empty()) {
+    ImGui::Text("%s, %d blocks moved", motion->stands ? "stands" : "falls", motion->moved_blocks);
+    if (ImGui::Button(motion_playing ? "Pause" : "Play")) {
+      if (!motion_playing && motion_time >= motion->times.back()) motion_time = 0;
+      motion_playing = !motion_playing;
+    }
+    ImGui::SameLine();
+    float t = float(motion_time);
+    ImGui::SetNextItemWidth(-60);
+    if (ImGui::SliderFloat("##time", &t, 0.0f, float(motion->times.back()), "%.2f s")) {
+      motion_time = t;
+      motion_playing = false;
+      show_motion_frame();
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("rest")) {
+      motion_playing = false;
+      display.block_poses.clear();
+      shown_version = -1;
+    }
+  }
+  ImGui::EndDisabled();
+  ImGui::TreePop();
 }
 
 }  // namespace voussoir::viewer

@@ -65,6 +65,8 @@ void ViewerApp::load(const std::string& path) {
     const bool solved_on_load = !completed && solve_if_flat(scene, path);
     const bool has_blocks = scene.blocks.has_value() && !scene.blocks->blocks.empty();
     session.load(std::move(scene), path);
+    clear_motion();
+    parameters.stand_load_block = -1;
     if (has_blocks) {  // an assembly opens with its blocks view shown, as wide as the diagrams
       show_blocks_slot = true;
       fractions[3] = std::max(fractions[3], fractions[2]);
@@ -127,8 +129,32 @@ void ViewerApp::run_job(const std::string& label, BackgroundJob::Work work) {
 }
 
 void ViewerApp::run_step(PipelineStep step) {
-  run_job(pipeline_step_label(step),
-          pipeline_step_work(step, parameters, session.path().empty() ? "viewer" : session.path()));
+  if (job.running()) {
+    say("busy: " + job.label());
+    return;
+  }
+  if (step == PipelineStep::Simulate) pending_motion = std::make_shared<RigidBodySimulationResult>();
+  run_job(pipeline_step_label(step), pipeline_step_work(step, parameters, session.path().empty() ? "viewer" : session.path(),
+                                                        step == PipelineStep::Simulate ? pending_motion : nullptr));
+}
+
+void ViewerApp::show_motion_frame() {
+  display.block_poses = motion ? block_poses_at(*motion, motion_time) : std::vector<BlockPose>();
+  shown_version = -1;
+}
+
+void ViewerApp::clear_motion() {
+  motion.reset();
+  motion_playing = false;
+  motion_time = 0;
+  if (!display.block_poses.empty()) show_motion_frame();
+}
+
+void ViewerApp::advance_motion(double seconds) {
+  if (!motion_playing || !motion || motion->times.empty()) return;
+  motion_time = std::min(motion_time + seconds, motion->times.back());
+  if (motion_time >= motion->times.back()) motion_playing = false;
+  show_motion_frame();
 }
 
 namespace {
@@ -274,7 +300,7 @@ int run_viewer(const ViewerOptions& options) {
   EditBenchmark benchmark(options.benchmark_frames);
   auto frame_start = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(app.window) && !app.quit) {
-    const bool busy = app.drag_pane >= 0 || app.job.running() || options.benchmark_frames > 0 ||
+    const bool busy = app.drag_pane >= 0 || app.job.running() || app.motion_playing || options.benchmark_frames > 0 ||
                       options.exit_after_frames > 0 || app.frame_count < 5;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.25);
@@ -321,9 +347,16 @@ int run_viewer(const ViewerOptions& options) {
       if (app.job.collect(success, result, job_message)) {
         app.session.log_event({{"event", "step_finished"}, {"label", label}, {"success", success},
                                {"message", job_message}, {"seconds", step_seconds}});
-        if (success) {
+        if (success && label == pipeline_step_label(PipelineStep::Simulate)) {
+          app.motion = std::move(app.pending_motion);
+          app.motion_time = 0;
+          app.motion_playing = true;
+          app.say(std::string("simulation done: ") + (app.motion->stands ? "it stands" : "it falls") + ", " +
+                  std::to_string(app.motion->moved_blocks) + " blocks moved");
+        } else if (success) {
           // A step that cut blocks shows them, as opening an assembly does.
           const bool new_blocks = result.blocks.has_value() && !result.blocks->blocks.empty();
+          if (label != pipeline_step_label(PipelineStep::Stand)) app.clear_motion();  // the blocks may have changed
           app.session.replace_scene(std::move(result), label);
           if (new_blocks && !app.show_blocks_slot) {
             app.show_blocks_slot = true;
@@ -340,6 +373,7 @@ int run_viewer(const ViewerOptions& options) {
       }
     }
 
+    app.advance_motion(io.DeltaTime);
     app.draw_panels();
     // The views use ImGui's mouse state in window pixels; scale to framebuffer pixels.
     const ImVec2 mouse_pos = io.MousePos, mouse_delta = io.MouseDelta;
