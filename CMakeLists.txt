@@ -1,5 +1,11 @@
 cmake_minimum_required(VERSION 3.20)
 project(Voussoir VERSION 0.1.0 LANGUAGES C CXX)
+# Release at -O2 instead of CMake's -O3 (unless set otherwise): the CGAL-heavy
+# files compile 15-30 % faster (measured: extrude_blocks 35 -> 29 s,
+# command_bestfit 25 -> 18 s of CPU).
+if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of Release builds" FORCE)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
