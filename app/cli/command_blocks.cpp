@@ -43,6 +43,10 @@ void add_blocks_command(CLI::App& app) {
                       "every quad of the form diagram into k x k, k = round(mean edge / H) (0: its own quads)")
       ->check(FiniteNonNegative)
       ->capture_default_str();
+  command->add_option("--field-samples", args->options.field_samples,
+                      "Samples of the plan mesh the cross field and the orientation field are computed on "
+                      "(100-1000000)")
+      ->capture_default_str();
   command->add_option("--pattern", args->options.pattern, "staggered (Fig. 10 right) or quads (Fig. 10 left)")
       ->check(CLI::IsMember({"staggered", "quads"}))
       ->capture_default_str();

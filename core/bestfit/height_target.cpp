@@ -94,26 +94,7 @@ class MeshTarget : public HeightTarget {
       Eigen::Vector3d b;
       if (barycentric(t, p, b) && b.minCoeff() >= -1e-12) return interpolate(t, b);
     }
-    // Outside: the closest point of the footprint (brute force, rare).
-    double best_distance = std::numeric_limits<double>::infinity(), best_height = 0;
-    for (Eigen::Index t = 0; t < triangles_.rows(); ++t) {
-      Eigen::Vector3d b;
-      barycentric(static_cast<int>(t), p, b);
-      b = b.cwiseMax(0.0);
-      b /= b.sum();
-      // Project onto the triangle: try its edges for an accurate closest point.
-      for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector2d a = corner(t, k), c = corner(t, (k + 1) % 3);
-        const double s = std::clamp((p - a).dot(c - a) / std::max((c - a).squaredNorm(), 1e-300), 0.0, 1.0);
-        const Eigen::Vector2d q = a + s * (c - a);
-        const double distance = (p - q).norm();
-        if (distance < best_distance) {
-          best_distance = distance;
-          best_height = (1 - s) * vertices_(triangles_(t, k), 2) + s * vertices_(triangles_(t, (k + 1) % 3), 2);
-        }
-      }
-    }
-    return best_height;
+    return closest_footprint_height(p);
   }
   std::string description() const override { return "mesh " + source_; }
 
@@ -135,6 +116,41 @@ class MeshTarget : public HeightTarget {
   double interpolate(int t, const Eigen::Vector3d& b) const {
     return b(0) * vertices_(triangles_(t, 0), 2) + b(1) * vertices_(triangles_(t, 1), 2) +
            b(2) * vertices_(triangles_(t, 2), 2);
+  }
+  // Outside every triangle: the height at the closest point of the footprint's
+  // edges, the first triangle and edge in index order among equally close ones.
+  // Rings of cells around p's cell, until the next ring cannot hold a closer
+  // point; the same answer as a scan of every triangle.
+  double closest_footprint_height(const Eigen::Vector2d& p) const {
+    double best_distance = std::numeric_limits<double>::infinity(), best_height = 0;
+    Eigen::Index best_triangle = -1;
+    int best_edge = -1;
+    auto consider = [&](Eigen::Index t) {
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d a = corner(t, k), c = corner(t, (k + 1) % 3);
+        const double s = std::clamp((p - a).dot(c - a) / std::max((c - a).squaredNorm(), 1e-300), 0.0, 1.0);
+        const double distance = (p - (a + s * (c - a))).norm();
+        if (distance < best_distance ||
+            (distance == best_distance && (t < best_triangle || (t == best_triangle && k < best_edge)))) {
+          best_distance = distance;
+          best_triangle = t;
+          best_edge = k;
+          best_height = (1 - s) * vertices_(triangles_(t, k), 2) + s * vertices_(triangles_(t, (k + 1) % 3), 2);
+        }
+      }
+    };
+    const int row = cell_row(p.y()), column = cell_column(p.x());
+    for (int ring = 0; ring <= std::max(rows_, columns_); ++ring) {
+      for (int r = row - ring; r <= row + ring; ++r)
+        for (int c = column - ring; c <= column + ring; ++c) {
+          if (r < 0 || r >= rows_ || c < 0 || c >= columns_) continue;
+          if (std::max(std::abs(r - row), std::abs(c - column)) != ring) continue;
+          for (int t : buckets_[static_cast<size_t>(r * columns_ + c)]) consider(t);
+        }
+      // Every point of the next ring's cells is at least ring x cell away.
+      if (best_distance < ring * cell_) break;
+    }
+    return best_height;
   }
   int cell_column(double x) const { return std::clamp(static_cast<int>((x - lower_.x()) / cell_), 0, columns_ - 1); }
   int cell_row(double y) const { return std::clamp(static_cast<int>((y - lower_.y()) / cell_), 0, rows_ - 1); }

@@ -33,7 +33,7 @@ struct BlockFields {
 // Inputs: a solved scene (vertices with z, CCW faces, supports); at least
 // `samples` vertices in M. Throws InputError naming `source` for a scene
 // without faces, and what compute_form_diagram_field throws.
-BlockFields block_fields(const Scene& scene, const std::string& source, int samples = 5000);
+BlockFields block_fields(const Scene& scene, const std::string& source, int samples = 2500);
 
 // Q in plan at edge length block_size (0: about 500 vertices), vertices on
 // supported boundary stretches and the one nearest each pillar flagged

@@ -265,6 +265,9 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
                      "give the shell thickness in scene units");
   if (!(options.density >= 0) || !std::isfinite(options.density))
     throw InputError(source, "--density", "must be a finite number >= 0", "give the weight per unit volume");
+  if (options.field_samples < 100 || options.field_samples > 1000000)
+    throw InputError(source, "--field-samples", "must be between 100 and 1000000, got " + std::to_string(options.field_samples),
+                     "give the number of plan samples the fields of the blocks are computed on");
   if (options.pattern != "staggered" && options.pattern != "quads")
     throw InputError(source, "--pattern", "unknown pattern '" + options.pattern + "'", "use staggered or quads");
 
@@ -274,7 +277,7 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
   std::optional<BlockFields> fields;
   auto surface_fields = [&]() -> const BlockFields& {
     if (!fields) {
-      fields = block_fields(scene, source);
+      fields = block_fields(scene, source, options.field_samples);
       result.seconds_fields = fields->seconds;
     }
     return *fields;

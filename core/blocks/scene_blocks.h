@@ -58,6 +58,7 @@ struct SceneBlocksOptions {
   BlockQuadSource quads = BlockQuadSource::Remesh;
   QuadMeshSource quad_source;          // overrides `quads` and the file's quad_mesh
   PlanDirectionField field;            // empty: the 2-RoSy field of block_fields.h
+  int field_samples = 2500;            // samples of the plan mesh M the fields live on (block_fields.h)
 };
 
 struct SceneBlocksResult {
