@@ -3,6 +3,28 @@
 #include <Eigen/Geometry>
 
 namespace voussoir {
+namespace {
+
+// A polygon's share for each corner: the cell corner, midpoints of its two
+// edges and the corners' mean (two triangles), so the shares vary smoothly
+// with the corners and add up to the fan from the mean. The mixed Voronoi
+// cells of a fan switch formula at right angles, which is where the fan
+// triangles of a near-rectangular quad sit: the loads of quad diagrams jumped.
+template <typename Position>
+void add_polygon_cells(const std::vector<int>& face, const Position& position, Eigen::VectorXd& areas) {
+  const size_t n = face.size();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int v : face) centre += position(v);
+  centre /= static_cast<double>(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d p = position(face[k]);
+    const Eigen::Vector3d next = 0.5 * (p + position(face[(k + 1) % n]));
+    const Eigen::Vector3d previous = 0.5 * (p + position(face[(k + n - 1) % n]));
+    areas(face[k]) += 0.5 * ((next - p).cross(centre - p).norm() + (centre - p).cross(previous - p).norm());
+  }
+}
+
+}  // namespace
 
 Eigen::VectorXd vertex_dual_areas(const Eigen::MatrixX3d& vertices, const std::vector<std::vector<int>>& faces,
                                   DualArea kind, AreaMeasure measure) {
@@ -13,6 +35,10 @@ Eigen::VectorXd vertex_dual_areas(const Eigen::MatrixX3d& vertices, const std::v
     return p;
   };
   for (const auto& face : faces) {
+    if (face.size() > 3) {
+      add_polygon_cells(face, position, areas);
+      continue;
+    }
     for (size_t k = 1; k + 1 < face.size(); ++k) {
       const int corner[3] = {face[0], face[k], face[k + 1]};
       const Eigen::Vector3d p[3] = {position(corner[0]), position(corner[1]), position(corner[2])};

@@ -17,8 +17,10 @@ enum class DualArea {
 
 enum class AreaMeasure { Plan, Surface };
 
-// Dual-cell area of every vertex. Polygons are split into a fan of triangles
-// from their first corner.
+// Dual-cell area of every vertex. Triangles by `kind`; a polygon of four or
+// more corners gives each corner the cell bounded by the midpoints of its two
+// edges and the corners' mean, whatever the kind (for a triangle that cell is
+// the barycentric third), so quad loads vary smoothly with the geometry.
 //   vertices: #V by 3 positions; with AreaMeasure::Plan only x, y are used
 //   faces: polygons of vertex indices
 //   returns #V areas (0 at vertices in no face)

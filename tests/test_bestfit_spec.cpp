@@ -104,7 +104,8 @@ TEST(BestFitSpec, ClosedLoopsAndTypedPartsAreRead) {
   EXPECT_EQ(domain.refinement.points[0], Eigen::Vector2d(1.5, 0.5));
   std::string method;
   const BestFitOptions options = read_fit_options(dome_block(), "ok.json", {}, method);
-  EXPECT_EQ(method, "lbfgs");
+  EXPECT_EQ(method, "auto");  // resolved by best_fit from the diagram's edges per vertex
+  EXPECT_EQ(options.method, DescentMethod::Automatic);
   EXPECT_EQ(options.max_iterations, 60);
 }
 

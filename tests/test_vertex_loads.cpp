@@ -41,14 +41,27 @@ Mesh random_grid(int n, double scale, std::mt19937& random, bool quads) {
   return mesh;
 }
 
+// Triangles as they are; a polygon as the fan from its corners' mean (on the
+// surface a non-planar quad has no other area that does not depend on a
+// choice of diagonal).
 double total_area(const Mesh& mesh, AreaMeasure measure) {
   double total = 0;
-  for (const auto& face : mesh.faces)
-    for (size_t k = 1; k + 1 < face.size(); ++k) {
-      Eigen::Vector3d a = mesh.V.row(face[0]), b = mesh.V.row(face[k]), c = mesh.V.row(face[k + 1]);
-      if (measure == AreaMeasure::Plan) a.z() = b.z() = c.z() = 0;
-      total += 0.5 * (b - a).cross(c - a).norm();
+  auto point = [&](int v) {
+    Eigen::Vector3d p = mesh.V.row(v).transpose();
+    if (measure == AreaMeasure::Plan) p.z() = 0;
+    return p;
+  };
+  for (const auto& face : mesh.faces) {
+    if (face.size() == 3) {
+      total += 0.5 * (point(face[1]) - point(face[0])).cross(point(face[2]) - point(face[0])).norm();
+      continue;
     }
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int v : face) centre += point(v);
+    centre /= static_cast<double>(face.size());
+    for (size_t k = 0; k < face.size(); ++k)
+      total += 0.5 * (point(face[k]) - centre).cross(point(face[(k + 1) % face.size()]) - centre).norm();
+  }
   return total;
 }
 
@@ -75,6 +88,32 @@ TEST(VertexLoads, VoronoiAreaOfRegularGridIsCellArea) {
   for (int y = 1; y < 4; ++y)
     for (int x = 1; x < 4; ++x) EXPECT_NEAR(areas(y * 5 + x), 1.0, 1e-14);
   EXPECT_NEAR(areas(0), 0.25, 1e-14);
+}
+
+// A quad's corner shares vary continuously with its corners: moving one corner
+// of a rectangle by +-1e-9 across the right angle (where the mixed Voronoi cells
+// of its fan triangles switch formula) changes every share by O(1e-9); and on a
+// square grid every interior vertex gets its cell, 1.
+TEST(VertexLoads, QuadSharesAreContinuousAndGiveTheCell) {
+  for (DualArea kind : {DualArea::Barycentric, DualArea::Voronoi}) {
+    Eigen::MatrixX3d V(4, 3);
+    V << 0, 0, 0, 2, 0, 0, 2, 1, 0, 0, 1, 0;
+    const std::vector<std::vector<int>> quad = {{0, 1, 2, 3}};
+    Eigen::MatrixX3d below = V, above = V;
+    below(2, 0) -= 1e-9;
+    above(2, 0) += 1e-9;
+    const Eigen::VectorXd a = vertex_dual_areas(below, quad, kind, AreaMeasure::Plan);
+    const Eigen::VectorXd b = vertex_dual_areas(above, quad, kind, AreaMeasure::Plan);
+    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-8);
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(vertex_dual_areas(V, quad, kind, AreaMeasure::Plan)(c), 0.5, 1e-15);
+    std::mt19937 random(9);
+    Mesh mesh = random_grid(4, 4.0, random, true);
+    for (int y = 0; y <= 4; ++y)
+      for (int x = 0; x <= 4; ++x) mesh.V.row(y * 5 + x) << x, y, 0;
+    const Eigen::VectorXd areas = vertex_dual_areas(mesh.V, mesh.faces, kind, AreaMeasure::Plan);
+    for (int y = 1; y < 4; ++y)
+      for (int x = 1; x < 4; ++x) EXPECT_NEAR(areas(y * 5 + x), 1.0, 1e-14);
+  }
 }
 
 TEST(VertexLoads, LoadsScaleWithDensityAndPointLoadsAdd) {

@@ -30,8 +30,8 @@ void add_bestfit_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
-  auto* method = command->add_option("--method", args->method, "Descent: lbfgs (default), gauss-newton, ceres (Ceres line search), or gradient-descent (the paper's)")
-                     ->check(CLI::IsMember({"gauss-newton", "lbfgs", "ceres", "gradient-descent"}));
+  auto* method = command->add_option("--method", args->method, "Descent: auto (default: moving-plan on quad-dominant diagrams, else lbfgs), lbfgs, gauss-newton, ceres (Ceres line search), gradient-descent (the paper's), or moving-plan (the plan moves with the force densities)")
+                     ->check(CLI::IsMember({"auto", "gauss-newton", "lbfgs", "ceres", "gradient-descent", "moving-plan"}));
   auto* measure = command->add_option("--measure", args->measure, "Load areas on the surface (default) or in plan")
                       ->check(CLI::IsMember({"surface", "plan"}));
   auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps")

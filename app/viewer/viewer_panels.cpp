@@ -150,15 +150,15 @@ void ViewerApp::draw_panels() {
         ImGui::TextWrapped("Open a best-fit input (a scene with a \"bestfit\" block: target, supports, loads; "
                            "examples/bestfit/*.json, docs/bestfit.md) to fit it.");
       ImGui::BeginDisabled(!has_target);
-      // First entry: whatever the file's "bestfit" block says (L-BFGS when it says nothing).
+      // First entry: whatever the file's "bestfit" block says (auto when it says nothing).
       const char* methods[] = {"method as in the file", "L-BFGS + Gauss-Newton polish", "Gauss-Newton",
-                               "gradient descent (paper)", "Ceres line search"};
-      const char* method_names[] = {"", "lbfgs", "gauss-newton", "gradient-descent", "ceres"};
+                               "gradient descent (paper)", "Ceres line search", "plan moving (quad diagrams)"};
+      const char* method_names[] = {"", "lbfgs", "gauss-newton", "gradient-descent", "ceres", "moving-plan"};
       int method = 0;
-      for (int k = 1; k < 5; ++k)
+      for (int k = 1; k < 6; ++k)
         if (p.bestfit_method == method_names[k]) method = k;
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::Combo("##method", &method, methods, 5)) p.bestfit_method = method_names[method];
+      if (ImGui::Combo("##method", &method, methods, 6)) p.bestfit_method = method_names[method];
       ImGui::SetNextItemWidth(120);
       ImGui::InputInt("iterations (0: file)", &p.bestfit_max_iterations);
       float spacing = float(p.bestfit_spacing);

@@ -8,6 +8,7 @@
 #include "core/bestfit/active_set_descent.h"
 #include "core/bestfit/equilibrium_residual.h"
 #include "core/bestfit/fit_objective.h"
+#include "core/bestfit/moving_plan_descent.h"
 #include "core/bestfit/scale_fit.h"
 #include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
@@ -80,6 +81,14 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
                        "is unsupported and its part of the form diagram holds no support, so it cannot stand",
                        "support a vertex of that part");
   }
+  DescentMethod method = options.method;
+  if (method == DescentMethod::Automatic) {
+    const auto form_edges = std::count(topology.in_form.begin(), topology.in_form.end(), true);
+    const auto free_vertices = std::count(supported.begin(), supported.end(), false);
+    method = form_edges < kMovingPlanEdgesPerVertex * free_vertices ? DescentMethod::MovingPlan
+                                                                    : DescentMethod::ReciprocalLBFGS;
+  }
+  result.method_used = method;
   const double density = options.load_density;
   auto compute_loads = [&](const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {
     return area_loads(lift(plan, heights), input.faces, density, options.area_kind, options.area_measure);
@@ -127,7 +136,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   result.initial_energy = first_scale.energy;
 
   // 3. Descent with reciprocity kept (Sec. 5.2, Appendix).
-  if (options.method == DescentMethod::CeresLineSearch) {
+  if (method == DescentMethod::CeresLineSearch) {
     targets = input.target->heights(plan);
     CeresDescentOptions ceres_options = options.ceres;
     ceres_options.max_iterations = options.max_iterations;
@@ -151,12 +160,42 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   // polishes with Gauss-Newton (at most gauss_newton_polish passes), after a
   // short L-BFGS phase when the penalty left edges in tension (it lets those
   // edges rise to w >= 0).
-  const bool ceres_polish = options.method == DescentMethod::CeresLineSearch;
-  if (options.method == DescentMethod::ReciprocalLBFGS || options.method == DescentMethod::GaussNewton ||
+  const bool ceres_polish = method == DescentMethod::CeresLineSearch;
+  if (method == DescentMethod::MovingPlan) {
+    densities = reciprocal_force_densities(topology, plan, dual, edges);
+    {
+      std::vector<double> positive;
+      for (Eigen::Index e = 0; e < densities.size(); ++e)
+        if (topology.in_form[e] && densities(e) > 0) positive.push_back(densities(e));
+      std::nth_element(positive.begin(), positive.begin() + positive.size() / 2, positive.end());
+      const double floor = 1e-2 * positive[positive.size() / 2];
+      int raised = 0;
+      for (Eigen::Index e = 0; e < densities.size(); ++e)
+        if (topology.in_form[e] && densities(e) < floor) densities(e) = floor, ++raised;
+      result.raised_edges = raised;
+    }
+    MovingPlanDescentOptions plan_options;
+    plan_options.max_iterations = options.max_iterations;
+    plan_options.plan_weight = options.plan_weight;
+    plan_options.relative_tolerance = options.relative_tolerance;
+    plan_options.absolute_tolerance = options.absolute_tolerance;
+    plan_options.progress = [&](double fraction, const std::string& stage) {
+      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
+    };
+    const MovingPlanDescentResult descent = moving_plan_descent(
+        input.faces, edges, topology.in_form, supported, *input.target,
+        [&](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) { return compute_loads(p, z); }, objective,
+        input.plan, densities, plan, heights, plan_options);
+    result.iterations = descent.iterations;
+    result.largest_plan_move = descent.largest_plan_move;
+    if (descent.cancelled) return cancel();
+    if (!descent.success) return fail(descent.message);
+    diagrams.integrate_force_diagram(plan, dual, densities);
+  } else if (method == DescentMethod::ReciprocalLBFGS || method == DescentMethod::GaussNewton ||
       ceres_polish) {
     const bool ceres_lbfgs = ceres_polish && result.tension_edges > 0;
     ActiveSetDescentOptions descent_options;
-    descent_options.gauss_newton = options.method == DescentMethod::GaussNewton;
+    descent_options.gauss_newton = method == DescentMethod::GaussNewton;
     descent_options.start_with_polish = ceres_polish && !ceres_lbfgs;
     descent_options.first_phase_steps = ceres_lbfgs ? options.lbfgs_steps_between_polishes : options.max_iterations;
     descent_options.cg_iterations = options.cg_iterations;
@@ -233,7 +272,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   // projections, which the integration below removes): no diagram iterations.
   LeastSquaresReciprocalResult last;
   last.success = true;
-  if (options.method == DescentMethod::GradientDescent) {
+  if (method == DescentMethod::GradientDescent) {
     // A few diagram iterations towards w (Eq. 22); what they leave is removed
     // exactly by the plan correction and the integration below.
     LeastSquaresReciprocalOptions few = final_options;
@@ -257,7 +296,8 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   // After L-BFGS / Gauss-Newton the correction only removes round-off (the
   // diagrams are reciprocal to ~1e-13) and Gamma* is kept as it is.
   const bool correct_plan = options.exact_horizontal_equilibrium;
-  const bool integrate_dual = correct_plan && options.method == DescentMethod::GradientDescent;
+  const bool integrate_dual =
+      correct_plan && (method == DescentMethod::GradientDescent || method == DescentMethod::MovingPlan);
   double load_change = 0;
   int round = 0;
   for (; round < 300; ++round) {

@@ -62,14 +62,22 @@ namespace voussoir {
 // loads refreshed between rounds (ceres_descent.h), then the active-set
 // Gauss-Newton polish (after a short active-set L-BFGS phase when Ceres left
 // edges in tension).
-enum class DescentMethod { GaussNewton, ReciprocalLBFGS, GradientDescent, CeresLineSearch };
+// MovingPlan: the plan follows the force densities (moving_plan_descent.h).
+// Automatic: MovingPlan when Gamma has fewer than kMovingPlanEdgesPerVertex
+// edges per unsupported vertex (quad-dominant: E ~ 2V, so with Gamma held its
+// reciprocal diagrams have almost no freedom), else ReciprocalLBFGS.
+enum class DescentMethod { GaussNewton, ReciprocalLBFGS, GradientDescent, CeresLineSearch, MovingPlan, Automatic };
+constexpr double kMovingPlanEdgesPerVertex = 2.5;
 
 struct BestFitOptions {
   double load_density = 1;  // rho: material density x thickness
   DualArea area_kind = DualArea::Voronoi;
   AreaMeasure area_measure = AreaMeasure::Surface;
   LeastSquaresReciprocalOptions reciprocal;  // beta 0.01, 0.01 degrees
-  DescentMethod method = DescentMethod::ReciprocalLBFGS;  // GaussNewton: fewer, dearer steps
+  DescentMethod method = DescentMethod::Automatic;  // GaussNewton: fewer, dearer steps
+  // MovingPlan: mu of the plan term mu |V_U - V_+|^2 (Gamma_+ the given form
+  // diagram): a vertex's plan move costs as much as its height misfit.
+  double plan_weight = 1;
   int max_iterations = 300;
   int cg_iterations = 40;  // Gauss-Newton: most CG iterations per step
   // ReciprocalLBFGS: after the L-BFGS steps (budget spent or stalled), at most
@@ -143,6 +151,8 @@ struct BestFitResult {
   int tension_edges = 0;            // CeresLineSearch: edges Ceres left in tension (the polish removes it)
   std::string descent_termination;  // CeresLineSearch: Ceres' message of the last round
   int active_set_changes = 0;       // edges held at zero force or released (projector rebuilt)
+  DescentMethod method_used = DescentMethod::ReciprocalLBFGS;  // Automatic resolved
+  double largest_plan_move = 0;     // MovingPlan: largest plan distance from Gamma_+ after the descent
   int final_reciprocal_iterations = 0;
   double initial_energy = 0, final_energy = 0;  // f after the first scale fit / at the end
   double reciprocal_max_angle_deg = 0;

@@ -331,6 +331,8 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.reciprocal.beta = number_or("beta", options.reciprocal.beta);
   options.reciprocal.tolerance_deg = number_or("tolerance_deg", options.reciprocal.tolerance_deg);
   options.final_tolerance_deg = number_or("final_tolerance_deg", options.final_tolerance_deg);
+  options.plan_weight = number_or("plan_weight", options.plan_weight);
+  if (!(options.plan_weight >= 0)) in.fail("bestfit.plan_weight", "must be >= 0", "give mu of the plan term (1)");
   auto whole_or = [&](const char* key, int fallback, int lo, int hi) {
     return block.contains(key) ? in.whole(block[key], std::string("bestfit.") + key, lo, hi) : fallback;
   };
@@ -360,7 +362,7 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   auto text_or = [&](const char* key, const char* fallback, const char* choices) {
     return block.contains(key) ? in.text(block[key], std::string("bestfit.") + key, choices) : std::string(fallback);
   };
-  std::string method = text_or("method", "lbfgs", "\"lbfgs\", \"gauss-newton\", \"ceres\", \"gradient-descent\"");
+  std::string method = text_or("method", "auto", "\"auto\", \"lbfgs\", \"gauss-newton\", \"ceres\", \"gradient-descent\", \"moving-plan\"");
   std::string measure = text_or("measure", "surface", "\"surface\", \"plan\"");
   const std::string area = text_or("area", "voronoi", "\"voronoi\", \"barycentric\"");
   if (overrides.method) method = *overrides.method;
@@ -369,13 +371,17 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   if (overrides.max_hausdorff_normalized) options.max_hausdorff_normalized = *overrides.max_hausdorff_normalized;
   if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
   options.progress = overrides.progress;
-  if (method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent" && method != "ceres")
-    in.fail("bestfit.method", "must be \"gauss-newton\", \"lbfgs\", \"ceres\" or \"gradient-descent\"", "pick one");
+  if (method != "auto" && method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent" && method != "ceres" &&
+      method != "moving-plan")
+    in.fail("bestfit.method", "must be \"auto\", \"gauss-newton\", \"lbfgs\", \"ceres\", \"gradient-descent\" or \"moving-plan\"",
+            "pick one");
   if (measure != "surface" && measure != "plan") in.fail("bestfit.measure", "must be \"surface\" or \"plan\"", "pick one");
   if (area != "voronoi" && area != "barycentric") in.fail("bestfit.area", "must be \"voronoi\" or \"barycentric\"", "pick one");
   options.method = method == "gauss-newton" ? DescentMethod::GaussNewton
                    : method == "lbfgs"      ? DescentMethod::ReciprocalLBFGS
                    : method == "ceres"      ? DescentMethod::CeresLineSearch
+                   : method == "moving-plan" ? DescentMethod::MovingPlan
+                   : method == "auto"       ? DescentMethod::Automatic
                                             : DescentMethod::GradientDescent;
   options.area_measure = measure == "plan" ? AreaMeasure::Plan : AreaMeasure::Surface;
   options.area_kind = area == "voronoi" ? DualArea::Voronoi : DualArea::Barycentric;

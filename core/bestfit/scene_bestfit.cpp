@@ -105,7 +105,9 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report = json::object();
   report["solved"] = "bestfit";
   report["target"] = input.target->description();
-  report["method"] = method;
+  report["method"] = method == "auto" ? (result.method_used == DescentMethod::MovingPlan ? "auto: moving-plan"
+                                                                                        : "auto: lbfgs")
+                                      : method;
   report["vertices"] = scene.num_vertices();
   int unsupported_edges = 0;
   for (bool in_form : result.topology.in_form) unsupported_edges += in_form;
@@ -122,6 +124,10 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report["reciprocal_max_angle_deg"] = result.reciprocal_max_angle_deg;
   report["iterations"] = result.iterations;
   report["active_set_changes"] = result.active_set_changes;
+  if (result.method_used == DescentMethod::MovingPlan) {
+    report["largest_plan_move"] = result.largest_plan_move;
+    report["raised_edges"] = result.raised_edges;
+  }
   if (options.method == DescentMethod::CeresLineSearch) {
     report["descent_evaluations"] = result.descent_evaluations;
     report["raised_edges"] = result.raised_edges;

@@ -1,0 +1,85 @@
+#pragma once
+// Best-fit descent in which the form diagram moves with the force densities
+// (Panozzo et al. 2013 Sec. 5.2, Eq. 18-19: "the geometry of Gamma and Gamma*
+// can be parameterized by the force densities w: V = V(w), V* = V*(w)").
+// V(w) is the plan in horizontal equilibrium with w at every unsupported
+// vertex, supports held where they are (Panozzo Eq. 3 and 14 with the plan
+// coordinates in place of z and no load):
+//     K(w) x_U = -K_UB(w) x_B,  K(w) y_U = -K_UB(w) y_B,  K(w) z_U = p_U - K_UB(w) z_B,
+// so the pair (V(w), Gamma*) is exactly reciprocal for every w > 0 (Gamma*
+// integrated from w_e e_e closes around every unsupported vertex) and
+//     f(w) = |z_U(w) - H(V_U(w))|^2                                    (Eq. 18)
+// is minimised without constraints over u = log w (every iterate strictly
+// compressive: no active set). Gradient (Appendix, with the plan terms):
+//     grad_w f = -sum_{c in x,y,z} (C lambda_c) o (C c),  K lambda_z = 2 r,
+//     K lambda_x = -2 r dH/dx,  K lambda_y = -2 r dH/dy,  r = z_U - H(V_U),
+// three solves with the one factorisation of K(w); dH/dx, dH/dy by central
+// differences. Directions: L-BFGS (10 pairs) on grad_u f = w o grad_w f;
+// Armijo backtracking; a trial that folds a face of the plan (signed area
+// <= 0) is rejected like one that raises f. Loads and targets are held within
+// a step and refreshed between steps, as in the other descents.
+// Why: with Gamma held, the reciprocal diagrams of a quad-dominant Gamma form a
+// subspace of dimension ~ 2F - E ~ 0 (E ~ 2V, F ~ V), too small to fit
+// anything; letting the plan move gives every edge's w as a free variable.
+//
+// Inputs
+//   faces (CCW), edges #E by 2, in_form #E (edges of Gamma), supported #V
+//   target           H(x, y)
+//   loads_of         #V loads of a plan #V by 2 and heights #V
+//   objective        K(w) factorisations (fit_objective.h), the structure's supports
+// In/out
+//   densities  #E w > 0 on Gamma on entry (0 elsewhere); the result on exit
+//   plan       #V by 2: supports read, the rest overwritten by V(w)
+//   heights    #V: supports read, the rest z(w) on exit
+// Output: MovingPlanDescentResult.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/bestfit/height_target.h"
+#include "core/progress.h"
+
+namespace voussoir {
+
+class FitObjective;
+
+using LoadsOfSurface = std::function<Eigen::VectorXd(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights)>;
+
+struct MovingPlanDescentOptions {
+  int max_iterations = 300;
+  double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
+  double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of the first f
+  double first_step = 0.25;           // first trial step: largest |d log w| of a steepest-descent step
+  double max_log_step = 2;            // no trial changes a w by more than a factor e^max_log_step
+  double difference_step = 1e-6;
+  // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan).
+  double plan_weight = 1;      // dH/dx by central differences with this step x the plan's diagonal
+  // Called before every step with the fraction of max_iterations done (stage
+  // "descent, plan moving"); returning false stops with cancelled = true.
+  ProgressCallback progress;
+};
+
+struct MovingPlanDescentResult {
+  bool success = false;
+  bool cancelled = false;
+  std::string message;
+  int iterations = 0;       // accepted steps
+  int folded_trials = 0;    // trial steps rejected because they folded a face
+  double initial_energy = 0, energy = 0;  // f at the start and at the last accepted state
+  double largest_plan_move = 0;  // largest |V(w) - V_start| over the vertices
+  double seconds = 0;
+};
+
+MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges,
+                                            const std::vector<bool>& in_form, const std::vector<bool>& supported,
+                                            const HeightTarget& target, const LoadsOfSurface& loads_of,
+                                            FitObjective& objective, const Eigen::MatrixX2d& anchor,
+                                            Eigen::VectorXd& densities, Eigen::MatrixX2d& plan,
+                                            Eigen::VectorXd& heights, const MovingPlanDescentOptions& options = {});
+
+// Smallest signed plan area over the faces (CCW faces: > 0 when none is folded).
+double smallest_face_area(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces);
+
+}  // namespace voussoir
