@@ -76,8 +76,11 @@ struct BestFitOptions {
   LeastSquaresReciprocalOptions reciprocal;  // beta 0.01, 0.01 degrees
   DescentMethod method = DescentMethod::Automatic;  // GaussNewton: fewer, dearer steps
   // MovingPlan: mu of the plan term mu |V_U - V_+|^2 (Gamma_+ the given form
-  // diagram): a vertex's plan move costs as much as its height misfit.
-  double plan_weight = 1;
+  // diagram). Without it the plan collapses towards the supports; mu = 3
+  // measured best over the seven force-flow examples (mu = 1: saddle d_H
+  // 0.058, Stairs (t) 0.085; mu = 3: 0.030, 0.065; mu = 10: 0.020, 0.081,
+  // Bumps 0.0061 -> 0.0073), since open-edge vertices pulled inwards uncover the target.
+  double plan_weight = 3;
   int max_iterations = 300;
   int cg_iterations = 40;  // Gauss-Newton: most CG iterations per step
   // ReciprocalLBFGS: after the L-BFGS steps (budget spent or stalled), at most

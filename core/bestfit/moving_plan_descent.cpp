@@ -37,7 +37,8 @@ class PlanProblem {
   Eigen::VectorXd densities(const Eigen::VectorXd& log_densities) const {
     Eigen::VectorXd w = Eigen::VectorXd::Zero(log_densities.size());
     for (Eigen::Index e = 0; e < w.size(); ++e)
-      if (in_form_[static_cast<size_t>(e)]) w(e) = std::exp(log_densities(e));
+      if (in_form_[static_cast<size_t>(e)])
+        w(e) = std::exp(log_densities(e));
     return w;
   }
 
@@ -103,7 +104,8 @@ class PlanProblem {
     Eigen::MatrixX2d plan_source(n, 2);
     for (int axis = 0; axis < 2; ++axis)
       plan_source.col(axis) =
-          -2 * residual.cwiseProduct(slope.col(axis)) + 2 * plan_weight_ * (state.plan.col(axis) - anchor_.col(axis));
+          -2 * residual.cwiseProduct(slope.col(axis)) +
+          2 * plan_weight_ * (state.plan.col(axis) - anchor_.col(axis));
     for (Eigen::Index v = 0; v < n; ++v)
       if (supported_[static_cast<size_t>(v)] && !moves_[static_cast<size_t>(v)]) plan_source.row(v).setZero();
     Eigen::VectorXd adjoint_x, adjoint_y;
@@ -168,6 +170,7 @@ class PlanProblem {
       }
     for (const auto& [edge, count] : uses)
       if (count == 1) on_boundary[edge.first] = on_boundary[edge.second] = true;
+
     std::vector<int> parent(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v) parent[v] = v;
     auto root = [&](int x) {
@@ -278,6 +281,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
   const double difference_step = options.difference_step * std::max(plan_diagonal(plan), 1e-300);
 
   Eigen::VectorXd log_densities = Eigen::VectorXd::Zero(densities.size());
+
   for (Eigen::Index e = 0; e < densities.size(); ++e)
     if (in_form[static_cast<size_t>(e)]) {
       if (!(densities(e) > 0)) return finish(false, "the moving-plan descent needs every force density of Gamma > 0");
@@ -302,6 +306,12 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       return finish(false, "the equilibrium matrix became singular during the moving-plan descent");
     const double energy = state.energy;
     if (!(energy > options.absolute_tolerance * result.initial_energy)) break;
+    // What one more round of the loads makes of this state: the trials are
+    // judged against it, so a fixed point of the loads that has not settled
+    // yet does not block every step.
+    PlanState reloaded = state;
+    if (!problem.reload(loads_of, reloaded))
+      return finish(false, "the equilibrium matrix became singular during the moving-plan descent");
     const Eigen::VectorXd gradient = problem.gradient(state, difference_step);
     if (pending) {
       const Eigen::VectorXd y = gradient - previous_gradient;
@@ -338,7 +348,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       }
       // Armijo with the loads held (what the gradient describes), and no rise
       // under the step's own loads (the gradient does not see the loads move).
-      accepted = held_loads_energy <= energy + 1e-4 * step * slope && trial.energy < energy;
+      accepted = held_loads_energy <= energy + 1e-4 * step * slope && trial.energy < reloaded.energy;
     }
     if (!accepted) break;  // no decrease along the direction: a local minimum
     step *= 2;  // undo the loop's last halving
@@ -346,7 +356,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     pending = true;
     state = trial;
     ++result.iterations;
-    const double decrease = energy - trial.energy;
+    const double decrease = reloaded.energy - trial.energy;
     result.energy = trial.energy;
     if (decrease < options.relative_tolerance * trial.energy) break;
   }

@@ -8,16 +8,24 @@
 //     K(w) x_U = -K_UB(w) x_B,  K(w) y_U = -K_UB(w) y_B,  K(w) z_U = p_U - K_UB(w) z_B,
 // so the pair (V(w), Gamma*) is exactly reciprocal for every w > 0 (Gamma*
 // integrated from w_e e_e closes around every unsupported vertex) and
-//     f(w) = |z_U(w) - H(V_U(w))|^2                                    (Eq. 18)
+//     f(w) = |z_U(w) - H(V_U(w))|^2 + mu |V_U(w) - A_U|^2          (Eq. 18 + plan term)
 // is minimised without constraints over u = log w (every iterate strictly
-// compressive: no active set). Gradient (Appendix, with the plan terms):
+// compressive: no active set). The plan term keeps V near the given diagram A
+// (Panozzo keeps it near by beta = 0.01 and the kept lengths of Eq. 12;
+// without it f is lowered by collapsing the plan towards the supports).
+// A pillar, supported curve or supported hole inside the domain (supported
+// vertices joined by supported edges, none on the boundary) translates
+// rigidly in plan: Gamma*'s cycle around it closes only when its net
+// horizontal reaction vanishes. Gradient (Appendix, with the plan terms):
 //     grad_w f = -sum_{c in x,y,z} (C lambda_c) o (C c),  K lambda_z = 2 r,
-//     K lambda_x = -2 r dH/dx,  K lambda_y = -2 r dH/dy,  r = z_U - H(V_U),
+//     K lambda_x = -2 r dH/dx + 2 mu (x - A_x), likewise y,  r = z_U - H(V_U),
 // three solves with the one factorisation of K(w); dH/dx, dH/dy by central
 // differences. Directions: L-BFGS (10 pairs) on grad_u f = w o grad_w f;
-// Armijo backtracking; a trial that folds a face of the plan (signed area
-// <= 0) is rejected like one that raises f. Loads and targets are held within
-// a step and refreshed between steps, as in the other descents.
+// Armijo backtracking with the loads held, and a trial must also not raise f
+// once its own surface's loads are applied (one round of the loads' fixed
+// point, compared with the same round at the current state): without it
+// steeper, heavier surfaces were accepted until the loads ran away. A trial
+// that folds a face of the plan (signed area <= 0) is rejected.
 // Why: with Gamma held, the reciprocal diagrams of a quad-dominant Gamma form a
 // subspace of dimension ~ 2F - E ~ 0 (E ~ 2V, F ~ V), too small to fit
 // anything; letting the plan move gives every edge's w as a free variable.
@@ -27,6 +35,7 @@
 //   target           H(x, y)
 //   loads_of         #V loads of a plan #V by 2 and heights #V
 //   objective        K(w) factorisations (fit_objective.h), the structure's supports
+//   anchor           #V by 2 plan A of the plan term (Gamma_+)
 // In/out
 //   densities  #E w > 0 on Gamma on entry (0 elsewhere); the result on exit
 //   plan       #V by 2: supports read, the rest overwritten by V(w)
@@ -54,8 +63,9 @@ struct MovingPlanDescentOptions {
   double first_step = 0.25;           // first trial step: largest |d log w| of a steepest-descent step
   double max_log_step = 2;            // no trial changes a w by more than a factor e^max_log_step
   double difference_step = 1e-6;
-  // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan).
-  double plan_weight = 1;      // dH/dx by central differences with this step x the plan's diagonal
+  // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan; a
+  // group of enclosed supports counts with its members).
+  double plan_weight = 3;      // dH/dx by central differences with this step x the plan's diagonal
   // Called before every step with the fraction of max_iterations done (stage
   // "descent, plan moving"); returning false stops with cancelled = true.
   ProgressCallback progress;
