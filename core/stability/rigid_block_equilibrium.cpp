@@ -58,7 +58,9 @@ std::vector<InterfaceForces> interface_forces(const RigidBlockSystem& system, co
   return forces;
 }
 
-void find_failing_blocks(const RigidBlockSystem& system, const RigidBlockOptions& options, RigidBlockResult& result) {
+// The relaxed LP: per block its summed slack, the blocks above tolerance.
+RigidBlockLpSolution relaxed_lp(const RigidBlockSystem& system, const RigidBlockOptions& options,
+                                RigidBlockResult& result) {
   RigidBlockLp lp;
   lp.objective = RigidBlockLp::Objective::Slack;
   lp.friction = options.friction;
@@ -77,6 +79,7 @@ void find_failing_blocks(const RigidBlockSystem& system, const RigidBlockOptions
     result.block_slack[b] = slack;
     if (slack > options.slack_tolerance) result.failing_blocks.push_back(b);
   }
+  return relaxed;
 }
 
 }  // namespace
@@ -148,13 +151,31 @@ RigidBlockResult solve_rigid_block_equilibrium(const RigidBlockSystem& system, c
   check_friction(options.friction);
   RigidBlockLp lp;
   lp.friction = options.friction;
-  const RigidBlockLpSolution solution = solve_rigid_block_lp(system, lp);
+  lp.confirm_infeasible = false;
+  RigidBlockLpSolution solution = solve_rigid_block_lp(system, lp);
   RigidBlockResult result;
   result.friction = options.friction;
   result.variables = 3 * static_cast<int>(system.contact_points.rows());
   result.equations = static_cast<int>(system.rhs.size());
-  result.friction_rows = 4 * static_cast<int>(system.contact_points.rows());
+  result.pyramid_edges = 4 * static_cast<int>(system.contact_points.rows());
   result.iterations = solution.iterations;
+  if (solution.status == 1 || solution.status == 4) {
+    // The relaxed LP (always feasible) settles the verdict and names the
+    // failing blocks; only a relaxed optimum within tolerance, where the
+    // barrier was wrong, needs the primal simplex from scratch.
+    relaxed_lp(system, options, result);
+    if (result.total_slack <= options.slack_tolerance) {
+      lp.confirm_infeasible = true;
+      solution = solve_rigid_block_lp(system, lp);
+      result.iterations += solution.iterations;
+      result.total_slack = 0;
+      result.block_slack.clear();
+      result.failing_blocks.clear();
+    } else {
+      solution.status = 1;
+    }
+    if (!options.find_failing_blocks) result.failing_blocks.clear();
+  }
   if (solution.status == 0) {
     result.stands = true;
     result.status = "stands";
@@ -164,7 +185,6 @@ RigidBlockResult solve_rigid_block_equilibrium(const RigidBlockSystem& system, c
     result.interfaces = interface_forces(system, solution.x);
   } else if (solution.status == 1) {
     result.status = "does not stand";
-    if (options.find_failing_blocks) find_failing_blocks(system, options, result);
   } else {
     throw NumericalFailure("rigid-block LP: CLP stopped with status " + std::to_string(solution.status) + " after " +
                            std::to_string(solution.iterations) + " iterations, objective " +

@@ -90,7 +90,7 @@ struct RigidBlockResult {
   // "stands", "does not stand" (primal infeasible).
   std::string status;
   double friction = 0;
-  int variables = 0, equations = 0, friction_rows = 0, iterations = 0;
+  int variables = 0, equations = 0, pyramid_edges = 0, iterations = 0;
   // Sum of normal forces (force units) when it stands.
   double total_normal_force = 0;
   // Largest |equation residual| of the solution over the force scale.

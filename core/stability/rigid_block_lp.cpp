@@ -3,95 +3,126 @@
 #include <coin/ClpSimplex.hpp>
 #include <coin/ClpSolve.hpp>
 #include <coin/CoinPackedMatrix.hpp>
+#include <Eigen/SparseCore>
 #include <vector>
 
 namespace voussoir {
+namespace {
+
+// The pyramid's edge k in the interface frame: (1, s1 mu, s2 mu).
+constexpr double kEdgeSigns[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+
+// The equilibrium matrix in the pyramid-edge unknowns: column 4 c + k is the
+// equilibrium column of contact c's edge k, E (n + s1 mu t1 + s2 mu t2).
+Eigen::SparseMatrix<double> edge_matrix(const RigidBlockSystem& system, double mu, int columns) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(4 * system.values.size());
+  for (size_t e = 0; e < system.values.size(); ++e) {
+    const int c = system.columns[e] / 3, j = system.columns[e] % 3;
+    for (int k = 0; k < 4; ++k) {
+      const double weight = j == 0 ? 1.0 : mu * kEdgeSigns[k][j - 1];
+      if (weight != 0) triplets.emplace_back(system.rows[e], 4 * c + k, system.values[e] * weight);
+    }
+  }
+  Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(system.rhs.size()), columns);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());
+  return matrix;
+}
+
+}  // namespace
 
 RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp) {
   const int contacts = static_cast<int>(system.contact_points.rows());
   const int equations = static_cast<int>(system.rhs.size());
-  const int contact_columns = 3 * contacts;
+  const int edge_columns = 4 * contacts;
   const bool slack = lp.objective == RigidBlockLp::Objective::Slack;
   const bool load = lp.objective == RigidBlockLp::Objective::LoadFactor;
-  const int columns = contact_columns + (slack ? 2 * equations : 0) + (load ? 1 : 0);
-  const int rows = equations + 4 * contacts;
+  const int extra = (slack ? 2 * equations : 0) + (load ? 1 : 0);
+  const int columns = edge_columns + extra;
   const double inf = COIN_DBL_MAX;
 
-  std::vector<int> row_index(system.rows), column_index(system.columns);
-  std::vector<double> value(system.values);
-  auto add = [&](int r, int c, double v) {
-    row_index.push_back(r);
-    column_index.push_back(c);
-    value.push_back(v);
-  };
-  // Friction pyramid: +-f_t1 - mu f_n <= 0, +-f_t2 - mu f_n <= 0.
-  for (int c = 0; c < contacts; ++c)
-    for (int k = 0; k < 4; ++k) {
-      const int r = equations + 4 * c + k;
-      add(r, 3 * c, -lp.friction);
-      add(r, 3 * c + 1 + k / 2, k % 2 == 0 ? 1.0 : -1.0);
-    }
-  if (slack)
+  Eigen::SparseMatrix<double> matrix = edge_matrix(system, lp.friction, columns);
+  if (slack || load) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int k = 0; k < matrix.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, k); it; ++it)
+        triplets.emplace_back(it.row(), it.col(), it.value());
     for (int r = 0; r < equations; ++r) {
-      add(r, contact_columns + 2 * r, 1.0);
-      add(r, contact_columns + 2 * r + 1, -1.0);
+      if (slack) {
+        triplets.emplace_back(r, edge_columns + 2 * r, 1.0);
+        triplets.emplace_back(r, edge_columns + 2 * r + 1, -1.0);
+      }
+      if (load && lp.load_column(r) != 0) triplets.emplace_back(r, edge_columns, lp.load_column(r));
     }
-  if (load)
-    for (int r = 0; r < equations; ++r)
-      if (lp.load_column(r) != 0) add(r, contact_columns, lp.load_column(r));
+    matrix.setFromTriplets(triplets.begin(), triplets.end());
+  }
+  matrix.makeCompressed();
 
   std::vector<double> column_lower(columns, 0.0), column_upper(columns, inf), cost(columns, 0.0);
-  for (int c = 0; c < contacts; ++c) {
-    column_lower[3 * c + 1] = column_lower[3 * c + 2] = -inf;
-    if (lp.objective == RigidBlockLp::Objective::NormalForces) cost[3 * c] = 1.0;
-  }
+  if (lp.objective == RigidBlockLp::Objective::NormalForces)
+    for (int k = 0; k < edge_columns; ++k) cost[k] = 1.0;
   if (slack)
-    for (int k = contact_columns; k < columns; ++k) cost[k] = 1.0;
+    for (int k = edge_columns; k < columns; ++k) cost[k] = 1.0;
   if (load) {
-    column_upper[contact_columns] = lp.load_cap;
-    cost[contact_columns] = -1.0;
+    column_upper[edge_columns] = lp.load_cap;
+    cost[edge_columns] = -1.0;
   }
-  std::vector<double> row_lower(rows, -inf), row_upper(rows, 0.0);
-  for (int r = 0; r < equations; ++r) row_lower[r] = row_upper[r] = system.rhs(r);
+  std::vector<double> row_bound(system.rhs.data(), system.rhs.data() + equations);
 
-  const CoinPackedMatrix matrix(true, row_index.data(), column_index.data(), value.data(),
-                                static_cast<CoinBigIndex>(value.size()));
-  // CLP's barrier with presolve (and its crossover) first: contact LPs are
-  // highly degenerate, and on a 103-block vault it took 20 iterations and
-  // 0.35 s where the dual simplex took 7,871 and 4.2 s. A verdict of
-  // infeasibility, or a stop on numerical trouble (status 4, seen near the friction at which a
-  // stack starts to slide), is checked by the primal simplex from scratch
-  // (the dual alone called a feasible stack on a 35 degree slope
-  // infeasible), and a second stop by CLP's own choice of method.
+  std::vector<int> lengths(columns);
+  for (int k = 0; k < columns; ++k) lengths[k] = matrix.outerIndexPtr()[k + 1] - matrix.outerIndexPtr()[k];
+  const CoinPackedMatrix packed(true, equations, columns, static_cast<CoinBigIndex>(matrix.nonZeros()),
+                                matrix.valuePtr(), matrix.innerIndexPtr(), matrix.outerIndexPtr(), lengths.data());
   ClpSimplex model;
   model.setLogLevel(0);
-  model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
-                    row_upper.data());
-  ClpSolve barrier;
-  barrier.setPresolveType(ClpSolve::presolveOn);
-  barrier.setSolveType(ClpSolve::useBarrier);
-  model.initialSolve(barrier);
+  auto load_model = [&] {
+    model.loadProblem(packed, column_lower.data(), column_upper.data(), cost.data(), row_bound.data(),
+                      row_bound.data());
+  };
+  load_model();
+  const int total = columns + equations;
   int extra_iterations = 0;
-  if (model.status() == 1 || model.status() == 4) {
+  if (lp.basis && static_cast<int>(lp.basis->size()) == total) {
+    // A neighbouring LP's optimal basis (same columns, other mu): the
+    // primal simplex repairs and re-optimises it in few iterations.
+    model.copyinStatus(lp.basis->data());
+    model.primal();
+  } else {
+    ClpSolve barrier;
+    barrier.setPresolveType(ClpSolve::presolveOn);
+    barrier.setSolveType(ClpSolve::useBarrier);
+    model.initialSolve(barrier);
+  }
+  if (lp.confirm_infeasible && (model.status() == 1 || model.status() == 4)) {
     extra_iterations = model.numberIterations();
-    model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
-                      row_upper.data());
+    load_model();
     model.primal();
   }
   if (model.status() == 4) {
     extra_iterations += model.numberIterations();
-    model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(),
-                      row_upper.data());
+    load_model();
     model.initialSolve();
   }
+  if (lp.basis && model.status() == 0) lp.basis->assign(model.statusArray(), model.statusArray() + total);
 
   RigidBlockLpSolution solution;
   solution.status = model.status();
   solution.iterations = model.numberIterations() + extra_iterations;
   solution.objective = model.objectiveValue();
-  solution.rows = rows;
-  solution.columns = columns;
-  solution.x = Eigen::Map<const Eigen::VectorXd>(model.primalColumnSolution(), columns);
+  solution.rows = equations;
+  solution.columns = 3 * contacts + extra;
+  // Back to forces in the interface frame: f = sum_k alpha_k (1, s1 mu, s2 mu).
+  const double* alpha = model.primalColumnSolution();
+  solution.x.resize(solution.columns);
+  for (int c = 0; c < contacts; ++c) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k) {
+      const double a = alpha[4 * c + k];
+      f += a * Eigen::Vector3d(1, lp.friction * kEdgeSigns[k][0], lp.friction * kEdgeSigns[k][1]);
+    }
+    solution.x.segment<3>(3 * c) = f;
+  }
+  for (int k = 0; k < extra; ++k) solution.x(3 * contacts + k) = alpha[edge_columns + k];
   return solution;
 }
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "core/stability/rigid_block_equilibrium.h"
 
@@ -19,6 +20,13 @@ struct RigidBlockLp {
   // its upper bound.
   Eigen::VectorXd load_column;
   double load_cap = 1e6;
+  // Check a verdict of infeasibility (or a numerical stop) by the primal
+  // simplex from scratch; without it such a stop is returned as is.
+  bool confirm_infeasible = true;
+  // Warm start: when it holds the basis status of an LP with the same
+  // columns, the primal simplex starts from it; an optimal solve leaves its
+  // basis here (an empty vector: barrier from scratch, then keep the basis).
+  std::vector<unsigned char>* basis = nullptr;
 };
 
 struct RigidBlockLpSolution {

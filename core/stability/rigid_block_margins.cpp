@@ -1,6 +1,9 @@
 #include "core/stability/rigid_block_margins.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "core/input_error.h"
 #include "core/stability/rigid_block_lp.h"
@@ -8,15 +11,36 @@
 namespace voussoir {
 namespace {
 
-bool stands_with(const RigidBlockSystem& system, double mu) {
+// One bisection probe: the relaxed LP (always feasible, so no slow proof of
+// infeasibility) at mu; it stands when the total slack is within tolerance.
+// When it stands, its forces fit any pyramid wider than their largest
+// |f_t| / f_n, so every mu from that ratio up stands too.
+struct FrictionProbe {
+  bool stands = false;
+  double ratio = 0;
+};
+
+FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double slack_tolerance,
+                             std::vector<unsigned char>* basis) {
   RigidBlockLp lp;
+  lp.basis = basis;
+  lp.objective = RigidBlockLp::Objective::Slack;
   lp.friction = mu;
   const RigidBlockLpSolution solution = solve_rigid_block_lp(system, lp);
-  if (solution.status > 1)
-    throw NumericalFailure("rigid-block LP at mu = " + std::to_string(mu) + ": CLP stopped with status " +
+  if (solution.status != 0)
+    throw NumericalFailure("relaxed rigid-block LP at mu = " + std::to_string(mu) + ": CLP stopped with status " +
                            std::to_string(solution.status) + " after " + std::to_string(solution.iterations) +
-                           " iterations");
-  return solution.status == 0;
+                           " iterations (it is always feasible)");
+  FrictionProbe probe;
+  probe.stands = solution.objective <= slack_tolerance;
+  if (!probe.stands) return probe;
+  for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) {
+    const Eigen::Vector3d f = solution.x.segment<3>(3 * c);
+    const double tangential = f.tail<2>().cwiseAbs().maxCoeff();
+    if (tangential > 0) probe.ratio = std::max(probe.ratio, f(0) > 0 ? tangential / f(0) : mu);
+  }
+  probe.ratio = std::min(probe.ratio, mu);
+  return probe;
 }
 
 }  // namespace
@@ -62,24 +86,37 @@ LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& lo
   return result;
 }
 
-FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const RigidBlockOptions&,
+FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const RigidBlockOptions& options,
                                        const FrictionMarginOptions& margin) {
   if (!(margin.largest > 0) || !(margin.tolerance > 0))
     throw InputError("options", "friction margin", "needs largest > 0 and tolerance > 0", "give positive values");
   FrictionMarginResult result;
-  result.lp_solves = 1;
-  if (!stands_with(system, margin.largest)) {
+  // Standing is monotone in mu: every mu >= stands_from stands, every
+  // mu <= fails_to does not; only the probes in between need an LP.
+  double stands_from = std::numeric_limits<double>::infinity(), fails_to = -1;
+  if (margin.known_friction > 0) (margin.known_stands ? stands_from : fails_to) = margin.known_friction;
+  std::vector<unsigned char> basis;
+  auto stands_with = [&](double mu) {
+    if (mu >= stands_from) return true;
+    if (mu <= fails_to) return false;
+    ++result.lp_solves;
+    // Probes warm-start from the previous one's basis (mu = 0, where the
+    // pyramid collapses, solves alone).
+    const FrictionProbe probe = probe_friction(system, mu, options.slack_tolerance, mu > 0 ? &basis : nullptr);
+    if (probe.stands) stands_from = std::min(stands_from, probe.ratio);
+    else fails_to = std::max(fails_to, mu);
+    return probe.stands;
+  };
+  if (!stands_with(margin.largest)) {
     result.failing_friction = margin.largest;
     return result;
   }
   result.stands = true;
   double lo = 0, hi = margin.largest;
-  ++result.lp_solves;
-  if (stands_with(system, 0.0)) hi = 0;
+  if (stands_with(0.0)) hi = 0;
   while (hi - lo > margin.tolerance) {
     const double mid = (lo + hi) / 2;
-    ++result.lp_solves;
-    (stands_with(system, mid) ? hi : lo) = mid;
+    (stands_with(mid) ? hi : lo) = mid;
   }
   result.friction = hi;
   result.failing_friction = lo;

@@ -2,8 +2,13 @@
 // Margins of the rigid-block equilibrium (rigid_block_equilibrium.h):
 // (a) how many times a given point load it carries before no admissible
 //     contact forces exist: one LP maximising the load factor lambda;
-// (b) the least friction coefficient with which it stands: bisection on mu,
-//     one LP per step (standing is monotone in mu: the pyramid only grows).
+// (b) the least friction coefficient with which it stands: bisection on mu
+//     (standing is monotone in mu: the pyramid only grows), each step the
+//     relaxed LP (always feasible; it stands when the total slack is within
+//     options.slack_tolerance). Steps whose verdict is already implied (mu at
+//     or above the largest |f_t| / f_n of forces found standing, or below a
+//     mu found failing, or the known verdict at options.friction) take no LP,
+//     so the result is the bisection's, with fewer LPs.
 
 #include <Eigen/Core>
 #include <string>
@@ -43,6 +48,10 @@ struct FrictionMarginOptions {
   // Bisection on [0, largest] until the bracket is shorter than tolerance.
   double largest = 10;
   double tolerance = 1e-4;
+  // A verdict already known (e.g. the equilibrium LP at options.friction):
+  // it stands (or not) with mu = known_friction; 0 when none is known.
+  double known_friction = 0;
+  bool known_stands = false;
 };
 
 struct FrictionMarginResult {

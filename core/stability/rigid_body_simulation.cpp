@@ -66,6 +66,7 @@ struct World {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btDefaultMotionState>> states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
+  bool sleeping = false;
   ~World() {
     for (auto& body : bodies) world.removeRigidBody(body.get());
   }
@@ -78,7 +79,7 @@ struct World {
     info.m_friction = std::sqrt(friction);
     info.m_restitution = 0;
     bodies.push_back(std::make_unique<btRigidBody>(info));
-    bodies.back()->setActivationState(DISABLE_DEACTIVATION);
+    if (!sleeping) bodies.back()->setActivationState(DISABLE_DEACTIVATION);
     world.addRigidBody(bodies.back().get());
     shapes.push_back(std::move(shape));
     return bodies.back().get();
@@ -118,15 +119,21 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   result.thickness = assembly_thickness(assembly);
   const int count = static_cast<int>(assembly.blocks.size());
   auto world = std::make_unique<World>();
+  world->sleeping = options.sleeping;
+  if (!options.polyhedral_contacts)
+    world->configuration.setConvexConvexMultipointIterations(options.multipoint_iterations,
+                                                             options.multipoint_iterations);
   world->world.setGravity(btVector3(0, 0, -options.gravity));
   world->world.getSolverInfo().m_numIterations = options.solver_iterations;
   world->world.getSolverInfo().m_splitImpulse = true;
   // Two cached friction directions per contact: with one, stacks and
   // arches creep at joints that the LP shows hold.
   world->world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
-  world->world.getDispatchInfo().m_enableSatConvex = true;
+  world->world.getDispatchInfo().m_enableSatConvex = options.polyhedral_contacts;
 
   const double margin = options.margin_fraction * result.thickness;
+  // Bullet's sleeping time is a global; islands sleep after settle_seconds.
+  if (options.sleeping) gDeactivationTime = options.settle_seconds;
   std::vector<btRigidBody*> bodies;
   double lowest = std::numeric_limits<double>::infinity();
   for (int b = 0; b < count; ++b) {
@@ -160,7 +167,12 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
     const auto box = block_bounds(assembly, b);
     sizes[b] = (box.col(1) - box.col(0)).norm();
   }
+  if (options.sleeping) {
+    const double speed = options.settle_speed * result.thickness;
+    for (int b = 0; b < count; ++b) bodies[b]->setSleepingThresholds(speed, speed / std::max(sizes[b], 1e-12));
+  }
   record_frame(bodies, assembly, 0.0, result);
+  result.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double frame_interval = 1.0 / options.frames_per_second;
   double time = 0, still_since = 0, next_frame = frame_interval;
   const double speed_limit = options.settle_speed * result.thickness;

@@ -43,6 +43,15 @@ struct RigidBodySimulationOptions {
   double frames_per_second = 30;
   // Collision margin as a fraction of the thickness.
   double margin_fraction = 0.002;
+  // Contacts between blocks: true, Bullet's separating-axis test with
+  // polyhedral clipping (a full face manifold every step); false, GJK with
+  // multipoint_iterations perturbed queries (cheaper per pair, the manifold
+  // builds up over steps).
+  bool polyhedral_contacts = true;
+  int multipoint_iterations = 3;
+  // Let Bullet put islands to sleep once all their blocks have been slower
+  // than the settle speed for settle_seconds (steps then skip them).
+  bool sleeping = false;
 };
 
 struct RigidBodySimulationResult {
@@ -59,7 +68,8 @@ struct RigidBodySimulationResult {
   bool stands = false;   // no block moved more than fall_fraction x thickness
   bool settled = false;  // stopped because everything was still
   int steps = 0;
-  double simulated_seconds = 0, wall_seconds = 0;
+  // wall_seconds includes setup_seconds (checks, hulls, the world).
+  double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0;
 };
 
 // Inputs:

@@ -38,8 +38,18 @@ StandSceneResult stand_scene(Scene& scene, const StandSceneOptions& options, con
   const RigidBlockSystem system = precompute_rigid_blocks(blocks, options.equilibrium.gravity, source);
   StandSceneResult result;
   result.equilibrium = solve_rigid_block_equilibrium(system, options.equilibrium);
-  result.friction_margin = smallest_friction(system, options.equilibrium, options.friction_margin);
-  if (options.load) result.load_margin = load_margin(system, *options.load, options.equilibrium);
+  // The equilibrium LP's verdict at options.equilibrium.friction is one the
+  // bisection need not repeat.
+  FrictionMarginOptions margin = options.friction_margin;
+  margin.known_friction = options.equilibrium.friction;
+  margin.known_stands = result.equilibrium.stands;
+  result.friction_margin = smallest_friction(system, options.equilibrium, margin);
+  if (options.load) {
+    // Not standing unloaded, no factor carries the load (the LP would only
+    // prove infeasibility again, slowly).
+    if (result.equilibrium.stands) result.load_margin = load_margin(system, *options.load, options.equilibrium);
+    else result.load_margin.status = "does not stand";
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   scene.stand = stand_analysis(result, options);
   const RigidBlockResult& e = result.equilibrium;
@@ -50,7 +60,7 @@ StandSceneResult stand_scene(Scene& scene, const StandSceneOptions& options, con
                            {"interfaces", static_cast<int>(system.frames.size())},
                            {"unknowns", e.variables},
                            {"equations", e.equations},
-                           {"friction_rows", e.friction_rows},
+                           {"pyramid_edges", e.pyramid_edges},
                            {"simplex_iterations", e.iterations},
                            {"max_relative_residual", e.max_relative_residual},
                            {"total_normal_force", e.total_normal_force},
