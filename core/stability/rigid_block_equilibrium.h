@@ -10,13 +10,18 @@
 // Equations: for every free (non-support) block, 3 forces and 3 moments about
 // its centroid of the contact forces (+F on b, -F on a) and its weight
 // (mass x gravity along -z at the centroid) sum to zero.
+// The LP's unknowns are the pyramid's 4 edges (1, +-mu, +-mu) with weights
+// >= 0 at every corner (the pyramid is their cone), so it has only the
+// equilibrium rows; the forces are reported in (f_n, f_t1, f_t2).
 // Objective: minimise the sum of normal forces (the least total compression
 // that carries the weights; any feasible point proves the assembly stands).
 // Forces are scaled by the mean free-block weight and moments by the mean
 // block size, so CLP's tolerances are relative. docs/stability.md.
 //
 // When the LP is infeasible, a relaxed LP with a slack (+/-) on every
-// equation, minimising the total slack, names the blocks that cannot be held.
+// equation, minimising the total slack, names the blocks that cannot be held
+// (and, being always feasible, confirms the verdict without a slow proof of
+// infeasibility).
 //
 // precompute_rigid_blocks builds the frames and the equilibrium matrix once;
 // solve_rigid_block_equilibrium and the margins (rigid_block_margins.h) solve

@@ -1,6 +1,7 @@
 #include "core/stability/rigid_block_margins.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -18,6 +19,7 @@ namespace {
 struct FrictionProbe {
   bool stands = false;
   double ratio = 0;
+  int iterations = 0;
 };
 
 FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double slack_tolerance,
@@ -32,6 +34,7 @@ FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double s
                            std::to_string(solution.status) + " after " + std::to_string(solution.iterations) +
                            " iterations (it is always feasible)");
   FrictionProbe probe;
+  probe.iterations = solution.iterations;
   probe.stands = solution.objective <= slack_tolerance;
   if (!probe.stands) return probe;
   for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) {
@@ -95,14 +98,33 @@ FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const Rig
   // mu <= fails_to does not; only the probes in between need an LP.
   double stands_from = std::numeric_limits<double>::infinity(), fails_to = -1;
   if (margin.known_friction > 0) (margin.known_stands ? stands_from : fails_to) = margin.known_friction;
-  std::vector<unsigned char> basis;
+  // The bases of the nearest probes that stood and that failed: a probe
+  // within warm_start_fraction of one starts from its basis (the primal
+  // simplex then takes few iterations; from farther it can take more time
+  // than the barrier from scratch).
+  struct Known {
+    double friction = -1;
+    std::vector<unsigned char> basis;
+  } standing, failing;
+  bool last_stood = false;
   auto stands_with = [&](double mu) {
     if (mu >= stands_from) return true;
     if (mu <= fails_to) return false;
     ++result.lp_solves;
-    // Probes warm-start from the previous one's basis (mu = 0, where the
-    // pyramid collapses, solves alone).
+    const auto start = std::chrono::steady_clock::now();
+    // Ties (bisection's usual case) go to the last probe.
+    const double to_standing = std::abs(standing.friction - mu), to_failing = std::abs(failing.friction - mu);
+    Known* nearest = to_standing < to_failing || (to_standing == to_failing && last_stood) ? &standing : &failing;
+    std::vector<unsigned char> basis;
+    if (mu > 0 && !nearest->basis.empty() && std::abs(nearest->friction - mu) <= margin.warm_start_fraction * mu)
+      basis = nearest->basis;
+    const bool warm = !basis.empty();
+    // mu = 0, where the pyramid collapses, shares no basis.
     const FrictionProbe probe = probe_friction(system, mu, options.slack_tolerance, mu > 0 ? &basis : nullptr);
+    result.probes.push_back({mu, probe.stands, warm, probe.iterations,
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    if (mu > 0) (probe.stands ? standing : failing) = Known{mu, std::move(basis)};
+    last_stood = probe.stands;
     if (probe.stands) stands_from = std::min(stands_from, probe.ratio);
     else fails_to = std::max(fails_to, mu);
     return probe.stands;

@@ -8,10 +8,12 @@
 //     options.slack_tolerance). Steps whose verdict is already implied (mu at
 //     or above the largest |f_t| / f_n of forces found standing, or below a
 //     mu found failing, or the known verdict at options.friction) take no LP,
-//     so the result is the bisection's, with fewer LPs.
+//     so the result is the bisection's, with fewer LPs; probes close to an
+//     earlier one warm-start the primal simplex from its basis.
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "core/stability/rigid_block_equilibrium.h"
 
@@ -48,6 +50,11 @@ struct FrictionMarginOptions {
   // Bisection on [0, largest] until the bracket is shorter than tolerance.
   double largest = 10;
   double tolerance = 1e-4;
+  // A probe within this fraction of mu of an earlier one warm-starts from
+  // its basis. Measured on a 305-block vault: a step of 1-3 % takes tens of
+  // primal iterations, one of 100 % (0.625 -> 0.3125) 7,800 iterations and
+  // 14 s, ten times the barrier from scratch.
+  double warm_start_fraction = 0.35;
   // A verdict already known (e.g. the equilibrium LP at options.friction):
   // it stands (or not) with mu = known_friction; 0 when none is known.
   double known_friction = 0;
@@ -61,6 +68,15 @@ struct FrictionMarginResult {
   // the largest known not to (0 when it stands without friction).
   double friction = 0, failing_friction = 0;
   int lp_solves = 0;
+  // Per LP solved: mu, verdict, simplex or barrier iterations, seconds, and
+  // whether it started from the previous probe's basis.
+  struct Probe {
+    double friction = 0;
+    bool stands = false, warm = false;
+    int iterations = 0;
+    double seconds = 0;
+  };
+  std::vector<Probe> probes;
 };
 
 FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const RigidBlockOptions& options = {},

@@ -42,6 +42,10 @@ void stand_row(const std::string& name, const BlockAssembly& blocks) {
               lp.stands ? "stands" : "does not stand", lp_seconds, margin_seconds, friction.lp_solves,
               lp_seconds + margin_seconds,
               friction.stands ? std::to_string(friction.friction).substr(0, 7).c_str() : "> 10");
+  if (std::getenv("BENCH_STAND_PROBES"))
+    for (const auto& p : friction.probes)
+      std::printf("    probe mu %.6f %-6s %s %6d iterations %7.3f s\n", p.friction, p.stands ? "stands" : "fails",
+                  p.warm ? "warm" : "cold", p.iterations, p.seconds);
 }
 
 }  // namespace
