@@ -64,6 +64,13 @@ class PlanProblem {
     return measure(state);
   }
 
+  // Heights for new loads with the factorisation of the last evaluation (the state's w).
+  bool reheight(const Eigen::VectorXd& loads, PlanState& state) {
+    if (!objective_.resolve(loads, support_heights_)) return false;
+    state.heights = objective_.heights();
+    return state.heights.allFinite() && measure(state);
+  }
+
   // Heights again with the loads of the state's own surface (one round of the
   // loads' fixed point, no factorisation): a step is judged by the surface it
   // makes under its own weight, so the loads cannot run away (a steeper
@@ -301,8 +308,11 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       return finish(false, cancelled_message());
     }
     // Loads of the current surface, then f and its gradient with them.
+    // The objective holds the factorisation of the state's w (the last
+    // evaluation was the accepted trial) and the plan does not depend on the
+    // loads: a solve for z suffices.
     loads = loads_of(state.plan, state.heights);
-    if (!problem.evaluate(state.log_densities, loads, state))
+    if (!problem.reheight(loads, state))
       return finish(false, "the equilibrium matrix became singular during the moving-plan descent");
     const double energy = state.energy;
     if (!(energy > options.absolute_tolerance * result.initial_energy)) break;
