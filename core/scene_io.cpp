@@ -1,7 +1,9 @@
 #include "core/scene_io.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -173,11 +175,26 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 }
 
 Scene read_scene(const std::string& path) {
+  // Regular files and pipes only, at most kMaxSceneBytes: a device such as
+  // /dev/zero would be read until memory runs out.
+  constexpr std::uintmax_t kMaxSceneBytes = std::uintmax_t(4) << 30;
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!error && status.type() != std::filesystem::file_type::regular && status.type() != std::filesystem::file_type::fifo)
+    throw InputError(path, "", "is not a regular file", "give the path of a scene file (.json)");
+  if (!error && status.type() == std::filesystem::file_type::regular &&
+      std::filesystem::file_size(path, error) > kMaxSceneBytes)
+    throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "", "cannot be opened for reading", "check the path and its permissions");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return parse_scene(buffer.str(), path);
+  std::string text;
+  char chunk[1 << 16];
+  while (file.read(chunk, sizeof chunk) || file.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(file.gcount()));
+    if (text.size() > kMaxSceneBytes)
+      throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");
+  }
+  return parse_scene(text, path);
 }
 
 std::string scene_to_json_text(const Scene& scene) {

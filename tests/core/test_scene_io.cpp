@@ -67,6 +67,19 @@ TEST(SceneIO, RoundTripIsExact) {
   EXPECT_EQ(scene_to_json_text(again), text);
 }
 
+// Issue 18: /dev/zero as the input was read until memory ran out.
+TEST(SceneIO, DevicesAndFoldersAreNotReadAsScenes) {
+  for (const std::string path : {"/dev/zero", "/dev/null", "/tmp"}) {
+    try {
+      read_scene(path);
+      ADD_FAILURE() << path << " was read";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos) << error.what();
+    }
+  }
+}
+
 TEST(SceneIO, MalformedJsonNamesLineAndColumn) {
   const std::string message = error_of("{\n  \"vertices\": [[0,0,0],\n  [1,0,0]]],\n}");
   EXPECT_NE(message.find("bad.json: line 3, column"), std::string::npos) << message;
