@@ -5,7 +5,7 @@
 # the edit session, glTF building), compiled once and shared by the
 # executable, the viewer tests and the viewer benchmark.
 set(viewer_model_names
-  block_export block_geometry block_view camera color_map edit_session gltf_export pipeline_steps png_file power_geometry
+  block_export block_geometry block_view camera color_map edit_session gltf_export pipeline_steps image_file power_geometry
   scene_geometry structures view_builder view_layout view_picking)
 set(viewer_model_sources "")
 foreach(name ${viewer_model_names})

@@ -1,4 +1,4 @@
-// voussoir render SCENE.json -o OUT.png [--views LIST] [--size WxH]: the
+// voussoir render SCENE.json -o OUT.png|OUT.jpg [--views LIST] [--size WxH]: the
 // viewer's views side by side, drawn offscreen through OSMesa (no display).
 
 #include <iostream>
@@ -7,7 +7,7 @@
 #include "app/cli/commands.h"
 #include "app/viewer/edit_session.h"
 #include "app/viewer/offscreen_render.h"
-#include "app/viewer/png_file.h"
+#include "app/viewer/image_file.h"
 #include "app/viewer/view_layout.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
@@ -26,7 +26,7 @@ void add_render_command(CLI::App& app) {
       "diagram with the power diagram and power circles, the reciprocal force diagram, and the blocks when the "
       "scene has them. Same picture as the viewer.");
   command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
-  command->add_option("-o,--output", args->output, "Output PNG file (written atomically)")->required();
+  command->add_option("-o,--output", args->output, "Output picture, .png or .jpg (written atomically)")->required();
   CLI::Option* views = command->add_option(
       "--views", args->views,
       "Comma-separated views: surface, form, force, blocks, all (default: surface,form,force, and blocks "
@@ -37,6 +37,7 @@ void add_render_command(CLI::App& app) {
   command->add_flag("--color-surface", args->color_surface, "Colour the surface by mean force density");
 
   command->callback([args, views, size] {
+    viewer::image_format_of(args->output);  // an unknown extension is refused before rendering
     viewer::OffscreenRenderOptions options;
     try {
       options.views = viewer::parse_view_list(args->views);
@@ -54,7 +55,7 @@ void add_render_command(CLI::App& app) {
       if (size->count() == 0) options.width = options.width * int(options.views.size()) / 3;
     }
     const viewer::OffscreenImage image = viewer::render_scene_offscreen(scene, options);
-    viewer::write_png(args->output, image.width, image.height, image.rgba);
+    viewer::write_image(args->output, image.width, image.height, image.rgba);
     std::cout << "render: " << options.views.size() << " views, " << image.width << "x" << image.height << "\n"
               << "wrote " << args->output << "\n";
   });

@@ -19,7 +19,7 @@
 #include "app/viewer/edit_session.h"
 #include "app/viewer/gltf_export.h"
 #include "app/viewer/offscreen_render.h"
-#include "app/viewer/png_file.h"
+#include "app/viewer/image_file.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_input.h"
@@ -106,9 +106,9 @@ void ViewerApp::screenshot(int pane) {
   try {
     if (pane >= 0 && pane < static_cast<int>(panes.size())) {
       const Viewport& v = panes[pane].viewport;
-      write_png(path, v.width, v.height, frame.read(v.x, v.y, v.width, v.height));
+      write_image(path, v.width, v.height, frame.read(v.x, v.y, v.width, v.height));
     } else {
-      write_png(path, frame.width(), frame.height(), frame.read());
+      write_image(path, frame.width(), frame.height(), frame.read());
     }
     say("screenshot " + path);
   } catch (const std::exception& error) {
@@ -217,7 +217,7 @@ int headless_fallback(const ViewerOptions& options) {
   render_options.views = default_view_kinds(scene);
   render_options.width = render_options.width * int(render_options.views.size()) / 3;
   const OffscreenImage image = render_scene_offscreen(scene, render_options);
-  write_png(png, image.width, image.height, image.rgba);
+  write_image(png, image.width, image.height, image.rgba);
   write_gltf(build_scene_geometry(scene), glb);
   std::cout << "voussoir view: no display, so the views were rendered offscreen instead:\n"
             << "  " << png << "\n  " << glb << "\n";
@@ -444,7 +444,7 @@ int run_viewer(const ViewerOptions& options) {
     if (options.exit_after_frames > 0 && app.frame_count >= options.exit_after_frames) app.quit = true;
   }
   if (!options.screenshot_on_exit.empty()) {
-    write_png(options.screenshot_on_exit, app.frame.width(), app.frame.height(), app.frame.read());
+    write_image(options.screenshot_on_exit, app.frame.width(), app.frame.height(), app.frame.read());
     std::cout << "view: wrote " << options.screenshot_on_exit << std::endl;
   }
   app.session.log_event({{"event", "exit"}, {"frames", app.frame_count}});
