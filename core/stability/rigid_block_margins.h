@@ -50,11 +50,14 @@ struct FrictionMarginOptions {
   // Bisection on [0, largest] until the bracket is shorter than tolerance.
   double largest = 10;
   double tolerance = 1e-4;
-  // A probe within this fraction of mu of an earlier one warm-starts from
-  // its basis. Measured on a 305-block vault: a step of 1-3 % takes tens of
-  // primal iterations, one of 100 % (0.625 -> 0.3125) 7,800 iterations and
-  // 14 s, ten times the barrier from scratch.
-  double warm_start_fraction = 0.35;
+  // A probe within this fraction of mu of an earlier one warm-starts the
+  // primal simplex from its basis; 0: every probe by the barrier from
+  // scratch. Off by default: measured on Tristar and Stairs (t), ~260 blocks,
+  // a warm start from the barrier's basis took 11,000-17,000 iterations and
+  // 12-16 s even across a 0.5 % step (the barrier: 0.4-1.8 s); along a chain
+  // of warm starts, steps of 1-3 % took tens of iterations (Teaser 4.0 s
+  // with 0.35, against about 7 s cold), but a chain has to start somewhere.
+  double warm_start_fraction = 0;
   // A verdict already known (e.g. the equilibrium LP at options.friction):
   // it stands (or not) with mu = known_friction; 0 when none is known.
   double known_friction = 0;

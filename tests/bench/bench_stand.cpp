@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
 
   std::printf("%-22s %7s %9s %-15s %8s %10s %6s %9s %10s\n", "stand (mu = 0.7)", "blocks", "unknowns", "verdict",
               "LP s", "margins s", "LPs", "total s", "least mu");
-  stand_row("barrel vault", vault);
+  if (!std::getenv("BENCH_STAND_NO_LP")) stand_row("barrel vault", vault);
   for (int k = 3; k < argc; ++k) {
     const Scene scene = read_scene(argv[k]);
     if (!scene.blocks) {
@@ -89,7 +89,9 @@ int main(int argc, char** argv) {
       {"1/120 s, 10 it., GJK, sleeping", 1.0 / 120, 10, false, true, false},
       {"1/120 s, 10 it., GJK, until settled", 1.0 / 120, 10, false, true, true},
   };
+  const char* only = std::getenv("BENCH_STAND_SETTING");
   for (const Setting& s : settings) {
+    if (only && std::string(only) != s.name) continue;
     RigidBodySimulationOptions options;
     options.time_step = s.step;
     options.solver_iterations = s.iterations;
