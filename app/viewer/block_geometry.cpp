@@ -8,6 +8,8 @@
 #include <set>
 #include <utility>
 
+#include "core/stability/block_geometry.h"
+
 namespace voussoir::viewer {
 
 const std::vector<Eigen::Vector3f>& block_palette() {
@@ -90,14 +92,9 @@ std::string block_name(int block) {
 
 namespace {
 
-// Newell's normal of a face (unit, or zero for a degenerate face).
+// Unit normal of a face (zero for a degenerate face).
 Eigen::Vector3d face_normal(const Eigen::MatrixX3d& points, const std::vector<int>& face) {
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  for (size_t k = 0; k < face.size(); ++k) {
-    const Eigen::Vector3d a = points.row(face[k]).transpose(), b = points.row(face[(k + 1) % face.size()]).transpose();
-    normal += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
-                              (a.x() - b.x()) * (a.y() + b.y()));
-  }
+  const Eigen::Vector3d normal = polygon_area_vector(points, face);
   return normal.norm() > 0 ? Eigen::Vector3d(normal.normalized()) : normal;
 }
 

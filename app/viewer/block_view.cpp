@@ -7,6 +7,7 @@
 #include <map>
 
 #include "app/viewer/color_map.h"
+#include "core/stability/block_geometry.h"
 
 namespace voussoir::viewer {
 
@@ -74,7 +75,7 @@ void add_interface_forces(const SceneGeometry& geometry, const Placements& place
   const double scale = std::min(block_size, 0.5 * extent.maxCoeff()) / largest;
   std::vector<glm::vec3> nodes;
   std::vector<glm::ivec2> edges;
-  std::vector<double> magnitudes;
+  std::vector<glm::vec4> colors;
   for (const auto& interface : geometry.stand->interfaces) {
     if (interface.b < 0 || interface.b >= blocks.num_blocks()) continue;
     const Eigen::Vector3d from = placements[interface.b] * interface.point;
@@ -82,11 +83,7 @@ void add_interface_forces(const SceneGeometry& geometry, const Placements& place
     nodes.push_back({float(from.x()), float(from.y()), float(from.z())});
     nodes.push_back({float(to.x()), float(to.y()), float(to.z())});
     edges.push_back({int(nodes.size()) - 2, int(nodes.size()) - 1});
-    magnitudes.push_back(interface.resultant.norm());
-  }
-  std::vector<glm::vec4> colors;
-  for (double magnitude : magnitudes) {
-    const Rgb rgb = viridis(magnitude / largest);
+    const Rgb rgb = viridis(interface.resultant.norm() / largest);
     colors.push_back({rgb[0], rgb[1], rgb[2], 1.0f});
   }
   view.register_curve_network("interface forces", std::move(nodes), std::move(edges))
@@ -153,7 +150,7 @@ void build_blocks_view(const SceneGeometry& geometry, const DisplayOptions& opti
   if (options.show_interface_forces && options.block_poses.empty() && geometry.stand && geometry.stand->stands)
     add_interface_forces(geometry, offsets, px, view);
   if (geometry.stand && geometry.stand->load_block >= 0 && geometry.stand->load_block < blocks.num_blocks()) {
-    // The point load: an arrow a block's height long down onto the block's centroid.
+    // The point load: an arrow 15 % of the assembly's extent long, pointing onto the block's centroid.
     const int b = geometry.stand->load_block;
     const Eigen::Vector3d at = offsets[b] * blocks.blocks[b].centroid;
     const Eigen::Vector3d extent = blocks.hi - blocks.lo;
@@ -209,11 +206,7 @@ void add_block_hover(const SceneGeometry& geometry, int b, const DisplayOptions&
   std::vector<glm::uvec3> cover;
   std::map<std::pair<int, int>, int> upward_sides;  // undirected edge -> upward faces using it
   for (const auto& face : block.faces) {
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // Newell's normal of the polygon
-    for (size_t k = 0; k < face.size(); ++k) {
-      const Eigen::Vector3d a = blocks.points.row(face[k]), c = blocks.points.row(face[(k + 1) % face.size()]);
-      normal += a.cross(c);
-    }
+    const Eigen::Vector3d normal = polygon_area_vector(blocks.points, face);
     if (!(normal.z() > 1e-12 * normal.norm())) continue;
     for (size_t k = 1; k + 1 < face.size(); ++k) cover.push_back({unsigned(face[0]), unsigned(face[k]), unsigned(face[k + 1])});
     for (size_t k = 0; k < face.size(); ++k) {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct ViewerApp {
   int splitter_drag = -1;
 
   BackgroundJob job;
+  std::optional<PipelineStep> job_step;  // the step the job runs (or ran last)
   PipelineParameters parameters;        // the pipeline panel's fields
   // The last simulation (played back in the blocks view) and the one running.
   std::shared_ptr<RigidBodySimulationResult> motion, pending_motion;
@@ -82,7 +84,6 @@ struct ViewerApp {
   void screenshot(int pane);            // -1: whole window
   void fit_all();
   void draw_panels();                   // viewer_panels.cpp
-  void run_job(const std::string& label, BackgroundJob::Work work);
   void run_step(PipelineStep step);     // a pipeline step with `parameters` on the worker thread
   void draw_stand_step();               // viewer_panels.cpp
   void show_motion_frame();             // display.block_poses from motion at motion_time

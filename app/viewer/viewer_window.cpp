@@ -120,22 +120,16 @@ void ViewerApp::fit_all() {
   for (auto& pane : panes) pane.fitted = false;
 }
 
-void ViewerApp::run_job(const std::string& label, BackgroundJob::Work work) {
-  if (job.running()) {
-    say("busy: " + job.label());
-    return;
-  }
-  job.start(label, session.scene(), std::move(work));
-}
-
 void ViewerApp::run_step(PipelineStep step) {
-  if (job.running()) {
+  if (job.running()) {  // before pending_motion: the running simulation writes into it
     say("busy: " + job.label());
     return;
   }
   if (step == PipelineStep::Simulate) pending_motion = std::make_shared<RigidBodySimulationResult>();
-  run_job(pipeline_step_label(step), pipeline_step_work(step, parameters, session.path().empty() ? "viewer" : session.path(),
-                                                        step == PipelineStep::Simulate ? pending_motion : nullptr));
+  job_step = step;
+  job.start(pipeline_step_label(step), session.scene(),
+            pipeline_step_work(step, parameters, session.path().empty() ? "viewer" : session.path(),
+                               step == PipelineStep::Simulate ? pending_motion : nullptr));
 }
 
 void ViewerApp::show_motion_frame() {
@@ -347,7 +341,7 @@ int run_viewer(const ViewerOptions& options) {
       if (app.job.collect(success, result, job_message)) {
         app.session.log_event({{"event", "step_finished"}, {"label", label}, {"success", success},
                                {"message", job_message}, {"seconds", step_seconds}});
-        if (success && label == pipeline_step_label(PipelineStep::Simulate)) {
+        if (success && app.job_step == PipelineStep::Simulate) {
           app.motion = std::move(app.pending_motion);
           app.motion_time = 0;
           app.motion_playing = true;
@@ -356,7 +350,7 @@ int run_viewer(const ViewerOptions& options) {
         } else if (success) {
           // A step that cut blocks shows them, as opening an assembly does.
           const bool new_blocks = result.blocks.has_value() && !result.blocks->blocks.empty();
-          if (label != pipeline_step_label(PipelineStep::Stand)) app.clear_motion();  // the blocks may have changed
+          if (app.job_step != PipelineStep::Stand) app.clear_motion();  // the blocks may have changed
           app.session.replace_scene(std::move(result), label);
           if (new_blocks && !app.show_blocks_slot) {
             app.show_blocks_slot = true;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/bestfit/fit_objective.h"
+#include "core/bestfit/lbfgs_direction.h"
 #include "core/bestfit/parallel_projector.h"
 
 namespace voussoir {
@@ -18,25 +19,6 @@ namespace {
 using FieldHistory = std::deque<Eigen::MatrixX2d>;
 
 double field_dot(const Eigen::MatrixX2d& a, const Eigen::MatrixX2d& b) { return (a.array() * b.array()).sum(); }
-
-// L-BFGS two-loop recursion on the stored pairs (s, y), fields as #D by 2.
-Eigen::MatrixX2d lbfgs_direction(const Eigen::MatrixX2d& gradient, const FieldHistory& s_history,
-                                 const FieldHistory& y_history) {
-  Eigen::MatrixX2d q = gradient;
-  const size_t m = std::min(s_history.size(), y_history.size());
-  std::vector<double> alpha(m), rho(m);
-  for (size_t k = m; k-- > 0;) {
-    rho[k] = 1 / field_dot(y_history[k], s_history[k]);
-    alpha[k] = rho[k] * field_dot(s_history[k], q);
-    q -= alpha[k] * y_history[k];
-  }
-  if (m > 0) q *= field_dot(s_history[m - 1], y_history[m - 1]) / y_history[m - 1].squaredNorm();
-  for (size_t k = 0; k < m; ++k) {
-    const double beta = rho[k] * field_dot(y_history[k], q);
-    q += (alpha[k] - beta) * s_history[k];
-  }
-  return -q;
-}
 
 // Truncated CG on the Gauss-Newton system in the parallel subspace:
 // (Pi B^T J^T J B Pi) d = -g / 2; the J products reuse the objective's

@@ -24,6 +24,22 @@ Eigen::MatrixX3d lift(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heigh
   return vertices;
 }
 
+// The moving-plan descent's start: w >= fraction x the median positive w on
+// every edge of Gamma (it works on log w). Returns how many were raised, -1
+// when no edge of Gamma is in compression.
+int raise_to_median_fraction(Eigen::VectorXd& densities, const std::vector<bool>& in_form, double fraction) {
+  std::vector<double> positive;
+  for (Eigen::Index e = 0; e < densities.size(); ++e)
+    if (in_form[e] && densities(e) > 0) positive.push_back(densities(e));
+  if (positive.empty()) return -1;
+  std::nth_element(positive.begin(), positive.begin() + positive.size() / 2, positive.end());
+  const double floor = fraction * positive[positive.size() / 2];
+  int raised = 0;
+  for (Eigen::Index e = 0; e < densities.size(); ++e)
+    if (in_form[e] && densities(e) < floor) densities(e) = floor, ++raised;
+  return raised;
+}
+
 }  // namespace
 
 TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,
@@ -163,17 +179,12 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   const bool ceres_polish = method == DescentMethod::CeresLineSearch;
   if (method == DescentMethod::MovingPlan) {
     densities = reciprocal_force_densities(topology, plan, dual, edges);
-    {
-      std::vector<double> positive;
-      for (Eigen::Index e = 0; e < densities.size(); ++e)
-        if (topology.in_form[e] && densities(e) > 0) positive.push_back(densities(e));
-      std::nth_element(positive.begin(), positive.begin() + positive.size() / 2, positive.end());
-      const double floor = 1e-2 * positive[positive.size() / 2];
-      int raised = 0;
-      for (Eigen::Index e = 0; e < densities.size(); ++e)
-        if (topology.in_form[e] && densities(e) < floor) densities(e) = floor, ++raised;
-      result.raised_edges = raised;
-    }
+    const int raised = raise_to_median_fraction(densities, topology.in_form, 1e-2);
+    if (raised < 0)
+      return fail("no edge of the form diagram is in compression after the first reciprocal diagram, so the "
+                  "moving-plan descent has no start (fix: try --method lbfgs, or a form diagram that follows the "
+                  "force flow)");
+    result.raised_edges = raised;
     MovingPlanDescentOptions plan_options;
     plan_options.max_iterations = options.max_iterations;
     plan_options.plan_weight = options.plan_weight;

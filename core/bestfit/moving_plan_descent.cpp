@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/bestfit/fit_objective.h"
+#include "core/bestfit/lbfgs_direction.h"
 
 namespace voussoir {
 namespace {
@@ -234,21 +235,6 @@ class PlanProblem {
   }
 };
 
-// L-BFGS two-loop recursion.
-Eigen::VectorXd lbfgs_step(const Eigen::VectorXd& gradient, const std::deque<Eigen::VectorXd>& s,
-                           const std::deque<Eigen::VectorXd>& y) {
-  Eigen::VectorXd q = gradient;
-  std::vector<double> alpha(s.size()), rho(s.size());
-  for (size_t k = s.size(); k-- > 0;) {
-    rho[k] = 1 / y[k].dot(s[k]);
-    alpha[k] = rho[k] * s[k].dot(q);
-    q -= alpha[k] * y[k];
-  }
-  if (!s.empty()) q *= s.back().dot(y.back()) / y.back().squaredNorm();
-  for (size_t k = 0; k < s.size(); ++k) q += (alpha[k] - rho[k] * y[k].dot(q)) * s[k];
-  return -q;
-}
-
 double plan_diagonal(const Eigen::MatrixX2d& plan) {
   return (plan.colwise().maxCoeff() - plan.colwise().minCoeff()).norm();
 }
@@ -334,7 +320,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     }
     pending = false;
     previous_gradient = gradient;
-    Eigen::VectorXd direction = lbfgs_step(gradient, s_history, y_history);
+    Eigen::VectorXd direction = lbfgs_direction(gradient, s_history, y_history);
     double slope = direction.dot(gradient);
     if (!(slope < 0)) {
       s_history.clear(), y_history.clear();

@@ -62,10 +62,10 @@ struct MovingPlanDescentOptions {
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of the first f
   double first_step = 0.25;           // first trial step: largest |d log w| of a steepest-descent step
   double max_log_step = 2;            // no trial changes a w by more than a factor e^max_log_step
-  double difference_step = 1e-6;
+  double difference_step = 1e-6;      // dH/dx by central differences with this step x the plan's diagonal
   // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan; a
   // group of enclosed supports counts with its members).
-  double plan_weight = 3;      // dH/dx by central differences with this step x the plan's diagonal
+  double plan_weight = 3;
   // Called before every step with the fraction of max_iterations done (stage
   // "descent, plan moving"); returning false stops with cancelled = true.
   ProgressCallback progress;
