@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bestfit/bestfit_start.h"
 #include "core/bestfit/form_diagram_grid.h"
-#include "core/bestfit/support_selection.h"
 #include "core/input_error.h"
 #include "core/network.h"
 
@@ -39,30 +39,11 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   TargetSpec target = read_target_spec(block, source);
   input.target = target.target.get();
   input.target_surface = std::move(target.surface);
-  const SupportsSpec supports = read_supports_spec(block, source);
-
-  std::vector<std::vector<int>> loops;
-  if (scene.num_vertices() > 0) {
-    if (scene.faces.empty())
-      throw InputError(source, "faces", "are missing", "give the form diagram's faces (CCW in plan)");
-    input.plan = scene.vertices.leftCols<2>();
-    input.faces = scene.faces;
-    input.edges = scene.edges;
-    loops = boundary_loops(input.plan, input.faces);
-  } else {
-    FormDiagram diagram = build_lattice_form_diagram(read_domain_spec(block, source, supports, overrides.spacing));
-    input.plan = diagram.vertices;
-    input.faces = diagram.faces;
-    input.edges = edges_from_faces(diagram.faces);
-    loops = diagram.boundary_loops;
-  }
-  input.supports = scene.supports;
-  if (block.contains("supports")) {
-    std::vector<int> selected = select_supports(input.plan, loops, supports.selection);
-    input.supports.insert(input.supports.end(), selected.begin(), selected.end());
-    std::sort(input.supports.begin(), input.supports.end());
-    input.supports.erase(std::unique(input.supports.begin(), input.supports.end()), input.supports.end());
-  }
+  BestFitStart start = bestfit_start(scene, block, source, overrides.spacing);
+  input.plan = std::move(start.plan);
+  input.faces = std::move(start.faces);
+  input.edges = std::move(start.edges);
+  input.supports = std::move(start.supports);
 
   std::string method;
   const BestFitOptions options = read_fit_options(block, source, overrides, method);
