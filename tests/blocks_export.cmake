@@ -1,8 +1,9 @@
 # Block export through the CLI (docs/viewer.md, "Blocks"):
 #   blocks_gltf_validate  `voussoir export` of the block test scenes as .glb and .gltf through the Khronos
 #                         validator (npm gltf-validator): one node per block must stay validator-clean
-#   blocks_files_export   `voussoir export --format stl|obj`: the assembly, one file per block and the CSV,
-#                         and an export with nothing to write (no blocks) fails with exit 2 and writes nothing
+#   blocks_files_export   `voussoir export --format stl|obj`: the assembly, one file per block and the CSV;
+#                         --content surface writes the surface alone; blocks asked of a scene without them
+#                         fail with exit 2 and write nothing
 #   viewer_blocks_hover   `voussoir view` under Xvfb: the blocks pane shows, hovering a block highlights it and its footprint
 add_test(NAME blocks_gltf_validate
   COMMAND bash -c "set -e
@@ -30,9 +31,13 @@ add_test(NAME blocks_files_export
       test \"\$(wc -l < \"\$out/barrel_blocks.csv\")\" -eq \$((blocks + 1))
     done
     test -s \"\$out/barrel_block_0001.stl\"
-    # No blocks: exit 2, nothing written.
+    # The surface instead of the blocks: one file.
+    '$<TARGET_FILE:voussoir>' export \"\$scene\" --content surface -o \"\$out/surface.stl\"
+    test -s \"\$out/surface.stl\" && test ! -e \"\$out/surface_blocks.csv\"
+    # Blocks asked of a scene without blocks: exit 2, nothing written.
     set +e
-    '$<TARGET_FILE:voussoir>' export '${PROJECT_SOURCE_DIR}/examples/square_vault.json' -o \"\$out/none.stl\" 2>/dev/null
+    '$<TARGET_FILE:voussoir>' export '${PROJECT_SOURCE_DIR}/examples/square_vault.json' --content blocks \\
+      -o \"\$out/none.stl\" 2>/dev/null
     code=\$?
     set -e
     test \$code -eq 2

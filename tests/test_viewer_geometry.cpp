@@ -1,21 +1,30 @@
 // GL-free pieces of the viewer: colour map, cameras, the power geometry the
-// diagrams are drawn from (Liu et al. 2013 Eq. 3-5), view layout, glTF.
+// diagrams are drawn from (Liu et al. 2013 Eq. 3-5), view layout, glTF (in
+// the scene's coordinates, with forces and loads; tubes), what view, render
+// and export do to a scene on load, and an unsolved best-fit input's target.
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
 #include <Eigen/Dense>
+#include <cstring>
+#include <map>
 #include <random>
+#include <set>
 
 #include "app/viewer/camera.h"
 #include "app/viewer/color_map.h"
 #include "app/viewer/gltf_export.h"
 #include "app/viewer/power_geometry.h"
 #include "app/viewer/scene_geometry.h"
+#include "app/viewer/scene_on_load.h"
+#include "app/viewer/tube_mesh.h"
 #include "app/viewer/view_builder.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/view_picking.h"
+#include "core/input_error.h"
 #include "core/network.h"
+#include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
 using namespace voussoir;
@@ -45,6 +54,33 @@ Scene random_scene(std::mt19937& rng, int n, double scale) {
   scene.edges = edges_from_faces(scene.faces);
   return scene;
 }
+
+// The values of a float accessor (tightly packed, as the exporter writes them).
+std::vector<float> floats(const tinygltf::Model& model, int accessor_index) {
+  const tinygltf::Accessor& accessor = model.accessors.at(accessor_index);
+  const tinygltf::BufferView& view = model.bufferViews.at(accessor.bufferView);
+  const int components = tinygltf::GetNumComponentsInType(accessor.type);
+  std::vector<float> values(accessor.count * components);
+  std::memcpy(values.data(), model.buffers.at(view.buffer).data.data() + view.byteOffset + accessor.byteOffset,
+              values.size() * sizeof(float));
+  return values;
+}
+
+const tinygltf::Node& node_named(const tinygltf::Model& model, const std::string& name) {
+  for (const auto& node : model.nodes)
+    if (node.name == name) return node;
+  throw std::runtime_error("no node " + name);
+}
+
+bool has_no_transform(const tinygltf::Node& node) {
+  return node.translation.empty() && node.rotation.empty() && node.scale.empty() && node.matrix.empty();
+}
+
+const tinygltf::Primitive& primitive_of(const tinygltf::Model& model, const std::string& name) {
+  return model.meshes.at(node_named(model, name).mesh).primitives.at(0);
+}
+
+Scene example(const std::string& name) { return read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/examples/" + name); }
 
 }  // namespace
 
@@ -279,4 +315,238 @@ TEST(GltfExport, ModelIsConsistentAndRoundTrips) {
     EXPECT_EQ(loaded.nodes.size(), model.nodes.size());
     EXPECT_EQ(loaded.buffers.at(0).data, model.buffers.at(0).data);
   }
+}
+
+// The surface node has no transform and its positions are the scene's
+// vertices (glTF y up: (x, z, -y)) to the float; the diagrams' own nodes have
+// no transform either, their placement nodes only a translation; node names
+// are unique; every network vertex carries its edge's q and forces, every
+// surface vertex its load.
+TEST(GltfExport, KeepsTheScenesCoordinatesAndCarriesForcesAndLoads) {
+  const Scene scene = test_scene();
+  const SceneGeometry g = build_scene_geometry(scene);
+  const tinygltf::Model model = build_gltf_model(g);
+  std::set<std::string> names;
+  for (const auto& node : model.nodes) EXPECT_TRUE(names.insert(node.name).second) << "repeated: " << node.name;
+  EXPECT_TRUE(has_no_transform(node_named(model, "3D surface")));
+  for (const char* name : {"Form diagram", "Force diagram", "surface", "thrust network", "form diagram", "force diagram"})
+    EXPECT_TRUE(has_no_transform(node_named(model, name))) << name;
+  for (const char* name : {"Form diagram placement", "Force diagram placement"}) {
+    const tinygltf::Node& placement = node_named(model, name);
+    EXPECT_EQ(placement.translation.size(), 3u) << name;
+    EXPECT_TRUE(placement.rotation.empty() && placement.scale.empty() && placement.matrix.empty()) << name;
+    EXPECT_TRUE(placement.extras.Has("translation_scene_xyz")) << name;
+  }
+
+  const std::vector<float> surface = floats(model, primitive_of(model, "surface").attributes.at("POSITION"));
+  ASSERT_EQ(surface.size(), size_t(3 * scene.num_vertices()));
+  for (int i = 0; i < scene.num_vertices(); ++i) {
+    EXPECT_EQ(surface[3 * i + 0], float(scene.vertices(i, 0))) << i;
+    EXPECT_EQ(surface[3 * i + 1], float(scene.vertices(i, 2))) << i;
+    EXPECT_EQ(surface[3 * i + 2], float(-scene.vertices(i, 1))) << i;
+  }
+  const std::vector<float> loads = floats(model, primitive_of(model, "surface").attributes.at("_LOAD"));
+  for (int i = 0; i < scene.num_vertices(); ++i) EXPECT_EQ(loads[i], float(scene.loads[i])) << i;
+
+  // Thrust network: each edge's two vertices are the scene's ends, with its q, q |e|_plan and q |e|.
+  const tinygltf::Primitive& thrust = primitive_of(model, "thrust network");
+  const std::vector<float> positions = floats(model, thrust.attributes.at("POSITION"));
+  const std::vector<float> edge = floats(model, thrust.attributes.at("_EDGE"));
+  const std::vector<float> q = floats(model, thrust.attributes.at("_FORCE_DENSITY"));
+  const std::vector<float> horizontal = floats(model, thrust.attributes.at("_HORIZONTAL_FORCE"));
+  const std::vector<float> axial = floats(model, thrust.attributes.at("_AXIAL_FORCE"));
+  ASSERT_EQ(edge.size(), size_t(2 * scene.num_edges()));
+  for (size_t k = 0; k < edge.size(); ++k) {
+    const int e = int(edge[k]);
+    ASSERT_EQ(float(e), edge[k]);
+    const int v = scene.edges(e, k % 2);
+    EXPECT_EQ(positions[3 * k], float(scene.vertices(v, 0)));
+    EXPECT_EQ(positions[3 * k + 2], float(-scene.vertices(v, 1)));
+    const Eigen::Vector3d d = scene.vertices.row(scene.edges(e, 1)) - scene.vertices.row(scene.edges(e, 0));
+    EXPECT_EQ(q[k], float(scene.force_densities[e]));
+    EXPECT_EQ(horizontal[k], float(scene.force_densities[e] * d.head<2>().norm()));
+    EXPECT_EQ(axial[k], float(scene.force_densities[e] * d.norm()));
+  }
+  // Force diagram in its own coordinates: dual edge e joins force_vertices rows, unscaled.
+  const tinygltf::Primitive& force = primitive_of(model, "force diagram");
+  const std::vector<float> dual = floats(model, force.attributes.at("POSITION"));
+  const std::vector<float> dual_edge = floats(model, force.attributes.at("_EDGE"));
+  ASSERT_GT(dual_edge.size(), 100u);
+  for (size_t k = 0; k < dual_edge.size(); ++k) {
+    const int d = g.force_edges(int(dual_edge[k]), k % 2);
+    EXPECT_EQ(dual[3 * k], float(g.force_vertices(d, 0)));
+    EXPECT_EQ(dual[3 * k + 2], float(-g.force_vertices(d, 1)));
+  }
+}
+
+// The file's surface colour is the viewer's: stone unless asked for force density.
+TEST(GltfExport, SurfaceColourFollowsTheViewersOption) {
+  const SceneGeometry g = build_scene_geometry(test_scene());
+  DisplayOptions viewer_default;
+  const glm::vec4 stone = build_views(g, viewer_default)[kSurfaceView].meshes.at(0).vertex_colors.at(0);
+  for (bool colored : {false, true}) {
+    GltfOptions options;
+    options.surface_colored_by_force_density = colored;
+    const tinygltf::Model model = build_gltf_model(g, options);
+    const std::vector<float> colors = floats(model, primitive_of(model, "surface").attributes.at("COLOR_0"));
+    std::set<std::vector<float>> distinct;
+    for (size_t k = 0; k < colors.size(); k += 4) distinct.insert({colors[k], colors[k + 1], colors[k + 2]});
+    if (colored) EXPECT_GT(distinct.size(), 1u);
+    else EXPECT_EQ(distinct, (std::set<std::vector<float>>{{stone.r, stone.g, stone.b}}));
+  }
+}
+
+// Tubes: every vertex at its radius from its segment's axis, at one of the
+// ends, with a unit normal across the axis pointing out; markers at their
+// radius from the centre; rings in their plane at radius +- width.
+TEST(TubeMesh, TubesMarkersAndRingsHaveTheirRadii) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> coordinate(-2, 2), radius(0.01f, 0.2f);
+  std::vector<glm::vec3> points;
+  std::vector<float> radii;
+  for (int k = 0; k < 50; ++k) {
+    points.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
+    points.push_back(k == 7 ? glm::vec3(0, 0, 1) : glm::vec3(coordinate(rng), coordinate(rng), coordinate(rng)));
+    if (k == 7) points[2 * k] = glm::vec3(0, 0, -1);  // along z: the other frame
+    radii.push_back(radius(rng));
+  }
+  const TubeMesh tube = tube_mesh(points, radii, 6);
+  ASSERT_EQ(tube.positions.size(), 50u * 12);
+  ASSERT_EQ(tube.indices.size(), 50u * 36);
+  for (size_t i = 0; i < tube.positions.size(); ++i) {
+    const int k = tube.source[i];
+    const glm::vec3 a = points[2 * k], axis = glm::normalize(points[2 * k + 1] - a), p = tube.positions[i] - a;
+    const float along = glm::dot(p, axis);
+    EXPECT_NEAR(glm::length(p - along * axis), radii[k], 1e-5f);
+    EXPECT_TRUE(std::abs(along) < 1e-4f || std::abs(along - glm::length(points[2 * k + 1] - a)) < 1e-4f);
+    EXPECT_NEAR(glm::length(tube.normals[i]), 1.0f, 1e-5f);
+    EXPECT_NEAR(glm::dot(tube.normals[i], axis), 0.0f, 1e-5f);
+  }
+  for (size_t t = 0; t < tube.indices.size(); t += 3) {
+    const glm::vec3 p0 = tube.positions[tube.indices[t]], p1 = tube.positions[tube.indices[t + 1]],
+                    p2 = tube.positions[tube.indices[t + 2]];
+    const glm::vec3 outward = tube.normals[tube.indices[t]] + tube.normals[tube.indices[t + 1]] + tube.normals[tube.indices[t + 2]];
+    EXPECT_GT(glm::dot(glm::cross(p1 - p0, p2 - p0), outward), 0.0f) << t;
+  }
+  const std::vector<glm::vec3> centres(points.begin(), points.begin() + 10);
+  const std::vector<float> sizes(radii.begin(), radii.begin() + 10);
+  const TubeMesh markers = marker_mesh(centres, sizes);
+  ASSERT_EQ(markers.indices.size(), 10u * 24);
+  for (size_t i = 0; i < markers.positions.size(); ++i)
+    EXPECT_NEAR(glm::length(markers.positions[i] - centres[markers.source[i]]), sizes[markers.source[i]], 1e-5f);
+  for (size_t t = 0; t < markers.indices.size(); t += 3) {
+    const glm::vec3 p0 = markers.positions[markers.indices[t]], p1 = markers.positions[markers.indices[t + 1]],
+                    p2 = markers.positions[markers.indices[t + 2]];
+    EXPECT_GT(glm::dot(glm::cross(p1 - p0, p2 - p0), p0 - centres[markers.source[markers.indices[t]]]), 0.0f) << t;
+  }
+  const TubeMesh rings = ring_mesh(centres, sizes, 0.005f, 16);
+  ASSERT_EQ(rings.positions.size(), 10u * 32);
+  for (size_t i = 0; i < rings.positions.size(); ++i) {
+    const glm::vec3 d = rings.positions[i] - centres[rings.source[i]];
+    EXPECT_NEAR(d.z, 0.0f, 1e-6f);
+    EXPECT_NEAR(std::abs(glm::length(d) - sizes[rings.source[i]]), 0.005f, 1e-5f);
+  }
+}
+
+// --tubes: every network and marker set is TRIANGLES with normals, and every
+// tube vertex still carries its edge's force density.
+TEST(GltfExport, TubesAreTrianglesWithTheirEdgesQuantities) {
+  const Scene scene = test_scene();
+  const SceneGeometry g = build_scene_geometry(scene);
+  GltfOptions options;
+  options.tubes = true;
+  const tinygltf::Model model = build_gltf_model(g, options);
+  for (const auto& mesh : model.meshes) {
+    const tinygltf::Primitive& primitive = mesh.primitives.at(0);
+    EXPECT_EQ(primitive.mode, TINYGLTF_MODE_TRIANGLES) << mesh.name;
+    EXPECT_TRUE(primitive.attributes.count("NORMAL")) << mesh.name;
+  }
+  const tinygltf::Primitive& thrust = primitive_of(model, "thrust network");
+  const std::vector<float> edge = floats(model, thrust.attributes.at("_EDGE"));
+  const std::vector<float> q = floats(model, thrust.attributes.at("_FORCE_DENSITY"));
+  ASSERT_EQ(edge.size(), size_t(12 * scene.num_edges()));
+  for (size_t k = 0; k < edge.size(); ++k) EXPECT_EQ(q[k], float(scene.force_densities[int(edge[k])]));
+}
+
+// view, render and export solve a flat network with its force densities the
+// same way (one function): the heights are those of `voussoir equilibrium`.
+TEST(SceneOnLoad, FlatNetworkIsSolvedWeightsOnlyIsMeshedOthersStayAsTheyAre) {
+  Scene circular = example("circular_vault.json");
+  Scene expected = circular;
+  solve_scene_equilibrium(expected, "circular_vault.json");
+  ASSERT_EQ(prepare_scene_for_display(circular, "circular_vault.json"), SceneOnLoad::HeightsSolved);
+  EXPECT_TRUE(circular.vertices == expected.vertices);
+  EXPECT_GT(circular.vertices.col(2).maxCoeff(), 0.05);
+  EXPECT_EQ(scene_on_load_note(SceneOnLoad::HeightsSolved), " (heights solved on load)");
+
+  Scene weights_only = example("power/convex_vault.json");
+  ASSERT_TRUE(weights_only.faces.empty());
+  EXPECT_EQ(prepare_scene_for_display(weights_only, "convex_vault.json"), SceneOnLoad::MeshFromWeights);
+  EXPECT_FALSE(weights_only.faces.empty());
+
+  Scene solved = example("square_vault.json");
+  const Eigen::MatrixX3d before = solved.vertices;
+  EXPECT_EQ(prepare_scene_for_display(solved, "square_vault.json"), SceneOnLoad::AsIs);
+  EXPECT_TRUE(solved.vertices == before);
+  Scene target = example("bestfit/bumps.json");
+  EXPECT_EQ(prepare_scene_for_display(target, "bumps.json"), SceneOnLoad::AsIs);
+  EXPECT_EQ(target.num_vertices(), 0);
+}
+
+// An unsolved best-fit input shows its target over the diagram best-fit
+// starts from, the domain's boundary and the supports; the force view says
+// what to run; the glTF holds the target in the scene's coordinates.
+TEST(BestFitPreview, TargetDomainAndSupportsWithAdvice) {
+  const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/bumps.json";
+  const Scene scene = read_scene(path);
+  const SceneGeometry g = build_scene_geometry(scene, path);
+  ASSERT_TRUE(g.bestfit_preview) << g.bestfit_preview_error;
+  const BestFitPreview& preview = *g.bestfit_preview;
+  const std::vector<ViewContents> views = build_views(g, DisplayOptions{});
+  const SurfaceMesh& target = views[kSurfaceView].meshes.at(0);
+  EXPECT_EQ(target.name, "target surface");
+  ASSERT_EQ(target.positions.size(), size_t(preview.start.plan.rows()));
+  for (size_t i = 0; i < target.positions.size(); ++i) EXPECT_EQ(target.positions[i].z, float(preview.target_heights[i]));
+  EXPECT_GT(preview.target_heights.maxCoeff(), 0.5);  // Bumps: 0.6 at the centre
+  size_t boundary = 0;
+  for (const auto& loop : preview.start.boundary_loops) boundary += loop.size();
+  bool domain = false, supports = false;
+  for (const auto& network : views[kFormView].networks)
+    domain = domain || (network.name == "domain boundary" && network.edges.size() == boundary);
+  for (const auto& set : views[kFormView].circles)
+    supports = supports || (set.name == "form supports" && set.centers.size() == preview.start.supports.size());
+  EXPECT_TRUE(domain && supports);
+  EXPECT_NE(views[kSurfaceView].note.find("voussoir bestfit bumps.json -o bumps_fit.json"), std::string::npos);
+  const auto empty = empty_views(g, {ViewKind::Surface3D, ViewKind::Form, ViewKind::Force});
+  ASSERT_EQ(empty.size(), 1u);
+  EXPECT_EQ(empty[0].kind, ViewKind::Force);
+  EXPECT_NE(empty[0].advice.find("Run best-fit in the Pipeline panel"), std::string::npos) << empty[0].advice;
+  EXPECT_NE(empty[0].advice.find("voussoir bestfit"), std::string::npos) << empty[0].advice;
+  EXPECT_THROW(require_something_to_draw(g, {ViewKind::Force}, "--views force"), InputError);
+  EXPECT_NO_THROW(require_something_to_draw(g, {ViewKind::Surface3D, ViewKind::Force}, "vertices"));
+
+  const tinygltf::Model model = build_gltf_model(g);
+  EXPECT_TRUE(has_no_transform(node_named(model, "3D surface")));
+  const std::vector<float> positions = floats(model, primitive_of(model, "target surface").attributes.at("POSITION"));
+  for (Eigen::Index i = 0; i < preview.start.plan.rows(); ++i) {
+    EXPECT_EQ(positions[3 * i], float(preview.start.plan(i, 0)));
+    EXPECT_EQ(positions[3 * i + 1], float(preview.target_heights[i]));
+    EXPECT_EQ(positions[3 * i + 2], float(-preview.start.plan(i, 1)));
+  }
+
+  // No vertices and no "bestfit" block: nothing to draw, and the advice says what to open.
+  const SceneGeometry nothing = build_scene_geometry(parse_scene(R"({"vertices": []})", "empty.json"), "empty.json");
+  try {
+    require_something_to_draw(nothing, {ViewKind::Surface3D, ViewKind::Form, ViewKind::Force}, "vertices");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), "empty.json");
+    EXPECT_NE(error.fix().find("has no vertices"), std::string::npos) << error.what();
+  }
+  // A malformed block is named in the views' message.
+  const SceneGeometry bad = build_scene_geometry(
+      parse_scene(R"json({"vertices": [], "bestfit": {"target": {"formula": "x +"},
+          "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.3}}})json", "bad.json"), "bad.json");
+  EXPECT_FALSE(bad.bestfit_preview);
+  EXPECT_NE(empty_views(bad, {ViewKind::Surface3D}).at(0).advice.find("bestfit.target.formula"), std::string::npos);
 }

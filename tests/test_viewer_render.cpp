@@ -13,8 +13,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
 #include <set>
+#include <string>
+#include <sys/wait.h>
 #include <vector>
 
 #include "app/viewer/block_geometry.h"
@@ -39,12 +40,23 @@ Image load(const std::string& path) {
   return image;
 }
 
+std::string render_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("voussoir_render_" + name + ".png")).string();
+}
+
+// The exit code of `voussoir render` (-1 when it did not exit normally).
+int render_exit_code(const std::string& scene, const std::string& out, const std::string& extra,
+                     const std::string& size) {
+  const std::string command = std::string("'") + VOUSSOIR_BINARY + "' render '" + scene + "' -o '" + out +
+                              "' --size " + size + " " + extra + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 std::string render(const std::string& scene, const std::string& name, const std::string& extra = "",
                    const std::string& size = "480x270") {
-  const std::string out = (std::filesystem::temp_directory_path() / ("voussoir_render_" + name + ".png")).string();
-  const std::string command = std::string("'") + VOUSSOIR_BINARY + "' render '" + scene + "' -o '" + out +
-                              "' --size " + size + " " + extra + " > /dev/null";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  const std::string out = render_path(name);
+  EXPECT_EQ(render_exit_code(scene, out, extra, size), 0) << scene << " " << extra;
   return out;
 }
 
@@ -186,4 +198,101 @@ TEST(ViewerRender, BlocksViewShowsEveryBlockColourBesideTheOtherViews) {
     EXPECT_GT(pixels_of_hue(blocks, 0, 480, rgb, 0.012), 40) << "palette colour " << color;
   }
   EXPECT_GT(fraction_near(blocks, 0, 480, 214, 48, 38, 40), 0.001);
+}
+
+// Pixels of a pane (2 px inside its border) that differ from `background` by more than 30.
+long drawn_pixels(const Image& image, const voussoir::viewer::Viewport& pane, const unsigned char* background) {
+  long drawn = 0;
+  for (int y = pane.y + 2; y < pane.y + pane.height - 2; ++y)
+    for (int x = pane.x + 2; x < pane.x + pane.width - 2; ++x) {
+      const unsigned char* p = image.at(x, y);
+      drawn += std::abs(p[0] - background[0]) + std::abs(p[1] - background[1]) + std::abs(p[2] - background[2]) > 30;
+    }
+  return drawn;
+}
+
+// An unsolved best-fit input renders its target (3D pane) and its domain and
+// supports (form pane), exit 0; a scene with nothing to draw, or views that
+// have nothing, exit 2 and write nothing.
+TEST(ViewerRender, UnsolvedBestFitInputShowsItsTargetAndEmptyRendersAreRefused) {
+  using namespace voussoir;
+  const std::string bumps = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/bumps.json";
+  const Image image = load(render(bumps, "bumps_unsolved"));
+  ASSERT_EQ(image.width, 480);
+  const auto panes = viewer::layout_row({0, 0, 480, 270}, {1, 1, 1}, 2);
+  const viewer::Viewport& surface = panes[0];
+  const unsigned char* background = image.at(surface.x + surface.width - 4, surface.height - 4);
+  EXPECT_GT(double(drawn_pixels(image, surface, background)) / (surface.width * surface.height), 0.15);
+  // The target's blue and the supports' red in the 3D pane; the supports in the plan pane.
+  EXPECT_GT(pixels_of_hue(image, surface.x, surface.x + surface.width, Eigen::Vector3f(0.55f, 0.68f, 0.92f), 0.03), 2000);
+  EXPECT_GT(fraction_near(image, 0, panes[0].width, 214, 48, 38, 40), 0.001);
+  EXPECT_GT(fraction_near(image, panes[1].x, panes[1].x + panes[1].width, 214, 48, 38, 40), 0.001);
+
+  const std::string empty_scene = (std::filesystem::temp_directory_path() / "voussoir_render_empty.json").string();
+  std::ofstream(empty_scene) << R"({"vertices": []})";
+  const std::pair<std::string, std::string> refused[] = {{empty_scene, ""}, {bumps, "--views force"}};
+  for (const auto& [scene, extra] : refused) {
+    const std::string out = render_path("refused");
+    std::filesystem::remove(out);
+    EXPECT_EQ(render_exit_code(scene, out, extra, "480x270"), 2) << scene << " " << extra;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
+// At extreme sizes titles wrap and legends shrink and move so that nothing
+// of them is cut off: the decorations (the difference with --no-labels) are
+// there, in the title band and in the bottom quarter of every pane, and never
+// in the band 2-4 px inside a pane's border. Markers shrink with the panes.
+TEST(ViewerRender, ExtremeSizesKeepTitlesAndLegendsInsideEveryPane) {
+  using namespace voussoir;
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json";
+  const std::pair<int, int> sizes[] = {{3840, 1080}, {400, 1600}, {200, 100}};
+  for (const auto& [width, height] : sizes) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    SCOPED_TRACE(size);
+    const Image labelled = load(render(scene, "extreme_" + size, "", size));
+    const Image bare = load(render(scene, "extreme_bare_" + size, "--no-labels", size));
+    ASSERT_EQ(labelled.width, width);
+    ASSERT_EQ(bare.height, height);
+    for (const viewer::Viewport& pane : viewer::layout_row({0, 0, width, height}, {1, 1, 1}, 2)) {
+      long in_band = 0, at_top = 0, at_bottom = 0;
+      for (int y = pane.y; y < pane.y + pane.height; ++y)
+        for (int x = pane.x; x < pane.x + pane.width; ++x) {
+          const unsigned char *a = labelled.at(x, y), *b = bare.at(x, y);
+          if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 60) continue;
+          const int inset = std::min({x - pane.x, pane.x + pane.width - 1 - x, y - pane.y, pane.y + pane.height - 1 - y});
+          in_band += inset >= 2 && inset <= 4;
+          at_top += y < pane.y + pane.height / 4 && inset > 4;
+          at_bottom += y >= pane.y + 3 * pane.height / 4 && inset > 4;
+        }
+      EXPECT_EQ(in_band, 0) << "pane at x " << pane.x;
+      EXPECT_GT(at_top, 20) << "title of pane at x " << pane.x;
+      EXPECT_GT(at_bottom, 20) << "legend of pane at x " << pane.x;
+    }
+    // Supports (red) cover a small part of the form pane, however narrow it is.
+    const auto panes = viewer::layout_row({0, 0, width, height}, {1, 1, 1}, 2);
+    const unsigned char* background = bare.at(panes[1].x + 3, panes[1].y + 3);
+    const double red = fraction_near(bare, panes[1].x, panes[1].x + panes[1].width, 214, 48, 38, 40);
+    const double drawn = double(drawn_pixels(bare, panes[1], background)) / (panes[1].width * height);
+    EXPECT_LT(red, 0.25 * drawn);
+  }
+}
+
+// The flat circular vault is solved on load by `view` and by `render` alike:
+// the viewer's headless picture and render's are the same pixels.
+TEST(ViewerRender, ViewAndRenderShowTheSamePictureOfAFlatNetwork) {
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/circular_vault.json";
+  const std::string folder = (std::filesystem::temp_directory_path() / "voussoir_render_view_fallback").string();
+  std::filesystem::remove_all(folder);
+  const std::string command = std::string("env -u DISPLAY -u WAYLAND_DISPLAY '") + VOUSSOIR_BINARY + "' view '" + scene +
+                              "' --headless-fallback '" + folder + "' > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const Image viewed = load(folder + "/views.png");
+  const std::string out = render_path("circular_default");
+  ASSERT_EQ(render_exit_code(scene, out, "", "1440x540"), 0);
+  const Image rendered = load(out);
+  ASSERT_EQ(viewed.width, 1440);
+  ASSERT_EQ(rendered.width, viewed.width);
+  ASSERT_EQ(rendered.height, viewed.height);
+  EXPECT_TRUE(rendered.rgb == viewed.rgb);
 }

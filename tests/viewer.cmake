@@ -3,13 +3,14 @@
 #   test_edit_session     the viewer's edit session: live drags, incremental geometry, undo - GoogleTest
 #   test_viewer_render    offscreen renders vs tests/data/reference/*.png, per-view content checks - GoogleTest
 #   test_viewer_blocks    blocks: geometry, view, hover pick, glTF nodes, STL/OBJ/CSV files - GoogleTest
+#   test_surface_export   the surface as OBJ/STL and the edges as CSV: contents read back, refusals - GoogleTest
 #   test_viewer_stand     "does it stand?": the stand and simulate steps, interface forces, poses - GoogleTest
-#   viewer_gltf_validate  `voussoir export` .glb and .gltf through the Khronos validator (npm gltf-validator)
+#   viewer_gltf_validate  `voussoir export` of every example (.glb; also .gltf and --tubes) through the Khronos validator
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
 #   viewer_window_bestfit_step  best-fit on the worker thread from the panel's step, then the same cancelled
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
-foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_render test_image_file)
+foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_render test_image_file test_surface_export)
   if(TARGET ${viewer_test})
     target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)
   endif()
@@ -19,18 +20,28 @@ if(TARGET test_viewer_render)
 endif()
 
 set(viewer_test_scene ${PROJECT_SOURCE_DIR}/tests/data/power_grid_vault.json)
+# viewer_gltf_validate: every example (solved, weights only, flat, unsolved best-fit input) and the test scene
+# export to .glb that the Khronos validator passes with no error and no warning; the test scene also as .gltf
+# and, like two examples, with --tubes.
 add_test(NAME viewer_gltf_validate
   COMMAND bash -c "set -e
     '${PROJECT_SOURCE_DIR}/scripts/install-test-tools.sh' >/dev/null
     prefix=\"\${VOUSSOIR_NODE_PREFIX:-\${HOME:-/tmp}/.cache/voussoir-node}\"
-    out='${CMAKE_BINARY_DIR}/viewer_gltf'; mkdir -p \"\$out\"
-    for scene in '${viewer_test_scene}' '${PROJECT_SOURCE_DIR}/examples/square_vault.json'; do
-      [ -f \"\$scene\" ] || { echo \"missing test scene \$scene\"; exit 1; }
+    out='${CMAKE_BINARY_DIR}/viewer_gltf'; rm -rf \"\$out\"; mkdir -p \"\$out\"
+    validate() { node \"\$prefix/validate-gltf.cjs\" \"\$1\" | tee \"\$1.txt\"; grep -q ' 0 errors, 0 warnings' \"\$1.txt\"; }
+    test \$(find '${PROJECT_SOURCE_DIR}/examples' -name '*.json' | wc -l) -gt 20
+    for scene in '${viewer_test_scene}' \$(find '${PROJECT_SOURCE_DIR}/examples' -name '*.json' | sort); do
       name=\$(basename \"\$scene\" .json)
-      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.glb\"
-      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.gltf\"
-      node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.glb\"
-      node \"\$prefix/validate-gltf.cjs\" \"\$out/\$name.gltf\"
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" -o \"\$out/\$name.glb\" >/dev/null
+      validate \"\$out/\$name.glb\"
+    done
+    '$<TARGET_FILE:voussoir>' export '${viewer_test_scene}' -o \"\$out/power_grid_vault.gltf\" >/dev/null
+    validate \"\$out/power_grid_vault.gltf\"
+    for scene in '${viewer_test_scene}' '${PROJECT_SOURCE_DIR}/examples/square_vault.json' \\
+                 '${PROJECT_SOURCE_DIR}/examples/bestfit/bumps.json'; do
+      name=\$(basename \"\$scene\" .json)_tubes
+      '$<TARGET_FILE:voussoir>' export \"\$scene\" --tubes -o \"\$out/\$name.glb\" >/dev/null
+      validate \"\$out/\$name.glb\"
     done")
 set_tests_properties(viewer_gltf_validate PROPERTIES TIMEOUT 300)
 

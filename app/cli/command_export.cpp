@@ -1,59 +1,87 @@
-// voussoir export SCENE.json -o OUT.glb|OUT.gltf: the surface with its
-// force-density colours, the form and force networks and the blocks (one node
-// each) as glTF 2.0; --format stl|obj: every block as its own file, the
-// assembly, and a CSV table of the blocks for fabrication (Panozzo Sec. 6).
+// voussoir export SCENE.json -o OUT.glb|.gltf|.obj|.stl|.csv: the views as
+// glTF 2.0 in the scene's coordinates (the surface with its thrust network,
+// the form and force diagrams placed beside it, the blocks); the surface and
+// its networks as OBJ or STL and the edges' force densities and forces as
+// CSV; or, for a scene with blocks, every block as its own STL or OBJ file,
+// the assembly and a CSV table of the blocks for fabrication (Panozzo Sec. 6).
 
 #include <iostream>
 #include <memory>
 
 #include "app/cli/commands.h"
 #include "app/viewer/block_export.h"
-#include "app/viewer/edit_session.h"
 #include "app/viewer/gltf_export.h"
 #include "app/viewer/scene_geometry.h"
+#include "app/viewer/scene_on_load.h"
+#include "app/viewer/surface_export.h"
+#include "app/viewer/view_builder.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
 
 namespace voussoir::cli {
+namespace {
+
+const char* const kFormats[] = {"glb", "gltf", "obj", "stl", "csv"};
+
+// --format, or the output's extension; refused (exit 2) when neither names a format.
+std::string export_format(const std::string& output, const std::string& format) {
+  const auto ends_with = [&](const std::string& suffix) {
+    return output.size() >= suffix.size() && output.compare(output.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::string chosen = format;
+  if (chosen.empty())
+    for (const char* extension : kFormats)
+      if (ends_with(std::string(".") + extension)) chosen = extension;
+  if (chosen.empty())
+    throw InputError("command line", "-o " + output, "the output must end in .glb, .gltf, .obj, .stl or .csv",
+                     "name it OUT.glb, or give --format");
+  if (!ends_with("." + chosen))
+    throw InputError("command line", "-o " + output, "--format " + chosen + " writes a ." + chosen + " file",
+                     "name the output OUT." + chosen);
+  return chosen;
+}
+
+}  // namespace
 
 void add_export_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output, format;
+    std::string input, output, format, content;
+    bool tubes = false, color_surface = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
       "export",
-      "Export a scene as glTF 2.0 (.glb binary or .gltf with an embedded buffer): the 3D surface coloured by "
-      "force density, the thrust network, the form diagram with the power diagram and circles, the force "
-      "diagram as LINES, one node per view, and one node per block (block_0001, ...) with its centroid, mass "
-      "and neighbours as extras. --format stl|obj writes every block as its own file, the assembly, and a CSV "
-      "of the blocks (docs/viewer.md).");
+      "Export a scene in its own coordinates: glTF 2.0 (.glb binary or .gltf with an embedded buffer) with the 3D "
+      "surface, the thrust network, the form and force diagrams placed beside it and one node per block; the "
+      "surface as OBJ (with the networks as polylines) or STL; the edges' force densities and forces as CSV; or, "
+      "for a scene with blocks, every block as STL or OBJ with a CSV of the blocks (docs/viewer.md).");
   command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output,
-                      "Output .glb, .gltf, .stl or .obj file (written atomically; STL/OBJ add "
+                      "Output .glb, .gltf, .obj, .stl or .csv file (written atomically; blocks as STL/OBJ add "
                       "OUT_block_0001.EXT ... and OUT_blocks.csv beside it)")
       ->required();
-  command->add_option("--format", args->format, "glb, gltf, stl or obj (default: from the output's extension)")
-      ->check(CLI::IsMember({"glb", "gltf", "stl", "obj"}));
+  command->add_option("--format", args->format, "glb, gltf, obj, stl or csv (default: from the output's extension)")
+      ->check(CLI::IsMember({"glb", "gltf", "obj", "stl", "csv"}));
+  command->add_option("--content", args->content,
+                      "What OBJ and STL hold: surface, or blocks (default: blocks when the scene has them)")
+      ->check(CLI::IsMember({"surface", "blocks"}));
+  command->add_flag("--tubes", args->tubes,
+                    "glTF: networks as tube meshes and supports as small solids, so they show in Blender and three.js");
+  command->add_flag("--color-surface", args->color_surface, "glTF: colour the surface by mean force density");
   command->callback([args] {
     const std::string& out = args->output;
-    const auto ends_with = [&](const std::string& suffix) {
-      return out.size() >= suffix.size() && out.compare(out.size() - suffix.size(), suffix.size(), suffix) == 0;
-    };
-    std::string format = args->format;
-    if (format.empty())
-      for (const char* extension : {"glb", "gltf", "stl", "obj"})
-        if (ends_with(std::string(".") + extension)) format = extension;
-    if (format.empty())
-      throw InputError("command line", "-o " + out, "the output must end in .glb, .gltf, .stl or .obj",
-                       "name it OUT.glb, or give --format");
-    if (!ends_with("." + format))
-      throw InputError("command line", "-o " + out, "--format " + format + " writes a ." + format + " file",
-                       "name the output OUT." + format);
+    const std::string format = export_format(out, args->format);
+    const bool gltf = format == "glb" || format == "gltf";
+    if (!gltf && (args->tubes || args->color_surface))
+      throw InputError("command line", args->tubes ? "--tubes" : "--color-surface", "applies to glTF only",
+                       "export to OUT.glb or OUT.gltf, or leave the option out");
+    if (!args->content.empty() && format != "obj" && format != "stl")
+      throw InputError("command line", "--content", "applies to OBJ and STL only", "leave it out");
     Scene scene = read_scene(args->input);
-    viewer::complete_scene_from_weights(scene);  // weights-only input: show its mesh
-    const viewer::SceneGeometry geometry = viewer::build_scene_geometry(scene);
-    if (format == "stl" || format == "obj") {
+    viewer::prepare_scene_for_display(scene, args->input);
+    const viewer::SceneGeometry geometry = viewer::build_scene_geometry(scene, args->input);
+    const bool blocks = args->content == "blocks" || (args->content.empty() && geometry.has_blocks());
+    if ((format == "stl" || format == "obj") && blocks) {
       const auto written = viewer::write_block_files(
           geometry.blocks, format == "stl" ? viewer::BlockFileFormat::Stl : viewer::BlockFileFormat::Obj, out,
           args->input);
@@ -62,10 +90,28 @@ void add_export_command(CLI::App& app) {
                 << "wrote " << written.front() << ", " << written.back() << " and one file per block\n";
       return;
     }
-    viewer::write_gltf(geometry, out);
+    if (!gltf) {
+      viewer::write_surface_file(geometry,
+                                 format == "obj"   ? viewer::SurfaceFileFormat::Obj
+                                 : format == "stl" ? viewer::SurfaceFileFormat::Stl
+                                                   : viewer::SurfaceFileFormat::Csv,
+                                 out);
+      std::cout << "export: " << geometry.num_vertices() << " vertices, " << geometry.num_faces() << " faces, "
+                << geometry.num_edges() << " edges as " << format << "\n"
+                << "wrote " << out << "\n";
+      return;
+    }
+    viewer::require_something_to_draw(
+        geometry, {viewer::ViewKind::Surface3D, viewer::ViewKind::Form, viewer::ViewKind::Force, viewer::ViewKind::Blocks},
+        "vertices");
+    viewer::GltfOptions options;
+    options.tubes = args->tubes;
+    options.surface_colored_by_force_density = args->color_surface;
+    viewer::write_gltf(geometry, out, options);
     std::cout << "export: " << geometry.num_vertices() << " vertices, " << geometry.num_edges() << " edges, "
               << (geometry.has_force_diagram() ? "force diagram included" : "no force diagram") << ", "
-              << geometry.blocks.num_blocks() << " blocks\n"
+              << geometry.blocks.num_blocks() << " blocks" << (geometry.bestfit_preview ? ", the target only (not fitted yet)" : "")
+              << (args->tubes ? ", networks as tubes" : "") << "\n"
               << "wrote " << out << "\n";
   });
 }

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "app/cli/commands.h"
-#include "app/viewer/edit_session.h"
-#include "app/viewer/offscreen_render.h"
 #include "app/viewer/image_file.h"
+#include "app/viewer/offscreen_render.h"
+#include "app/viewer/scene_on_load.h"
 #include "app/viewer/view_layout.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
@@ -22,9 +22,10 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
       "render",
-      "Render a scene's views side by side into a PNG without a display (OSMesa): the 3D surface, the form "
-      "diagram with the power diagram and power circles, the reciprocal force diagram, and the blocks when the "
-      "scene has them. Same picture as the viewer.");
+      "Render a scene's views side by side into a PNG or JPEG without a display (OSMesa): the 3D surface, the "
+      "form diagram with the power diagram and power circles, the reciprocal force diagram, and the blocks when "
+      "the scene has them; an unsolved best-fit input shows its target, domain and supports. Same picture as the "
+      "viewer. Exit 2 when nothing can be drawn.");
   command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output picture, .png or .jpg (written atomically)")->required();
   CLI::Option* views = command->add_option(
@@ -48,15 +49,20 @@ void add_render_command(CLI::App& app) {
     options.decorations = !args->no_labels;
     options.display.surface_colored_by_force_density = args->color_surface;
     Scene scene = read_scene(args->input);
-    viewer::complete_scene_from_weights(scene);  // weights-only input: show its mesh
+    const viewer::SceneOnLoad on_load = viewer::prepare_scene_for_display(scene, args->input);
     if (views->count() == 0) {
       options.views = viewer::default_view_kinds(scene);
       // Without --size every pane keeps the width it has in the three-view picture.
       if (size->count() == 0) options.width = options.width * int(options.views.size()) / 3;
     }
-    const viewer::OffscreenImage image = viewer::render_scene_offscreen(scene, options);
+    const viewer::SceneGeometry geometry = viewer::build_scene_geometry(scene, args->input);
+    for (const viewer::EmptyView& empty :
+         viewer::require_something_to_draw(geometry, options.views, views->count() ? "--views " + args->views : "vertices"))
+      std::cerr << "render: " << empty.title << ": " << empty.advice << "\n";
+    const viewer::OffscreenImage image = viewer::render_scene_offscreen(geometry, options);
     viewer::write_image(args->output, image.width, image.height, image.rgba);
-    std::cout << "render: " << options.views.size() << " views, " << image.width << "x" << image.height << "\n"
+    std::cout << "render: " << options.views.size() << " views, " << image.width << "x" << image.height
+              << viewer::scene_on_load_note(on_load) << "\n"
               << "wrote " << args->output << "\n";
   });
 }

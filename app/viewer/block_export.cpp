@@ -1,47 +1,13 @@
 #include "app/viewer/block_export.h"
 
-#include <Eigen/Geometry>
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <map>
 
+#include "app/viewer/mesh_files.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
 
 namespace voussoir::viewer {
 namespace {
-
-void append_bytes(std::string& out, const void* data, size_t bytes) {
-  out.append(static_cast<const char*>(data), bytes);
-}
-
-void append_float(std::string& out, double value) {
-  const float f = static_cast<float>(value);
-  append_bytes(out, &f, sizeof f);  // little-endian hosts only, as every supported target
-}
-
-void append_stl_triangles(const BlockGeometry& blocks, int b, std::string& out, uint32_t& count) {
-  const auto& triangles = blocks.blocks[b].triangles;
-  for (int t = 0; t < triangles.rows(); ++t) {
-    const Eigen::Vector3d p0 = blocks.points.row(triangles(t, 0)), p1 = blocks.points.row(triangles(t, 1)),
-                          p2 = blocks.points.row(triangles(t, 2));
-    Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0);
-    const double length = normal.norm();
-    normal = length > 0 ? Eigen::Vector3d(normal / length) : Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3d& v : {normal, p0, p1, p2})
-      for (int k = 0; k < 3; ++k) append_float(out, v[k]);
-    const uint16_t attribute = 0;
-    append_bytes(out, &attribute, sizeof attribute);
-    ++count;
-  }
-}
-
-std::string format_number(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
 
 // Block b's OBJ object; `first` is the 1-based index of its first vertex in the file.
 void append_obj_block(const BlockGeometry& blocks, int b, std::string& out, int& first) {
@@ -50,8 +16,8 @@ void append_obj_block(const BlockGeometry& blocks, int b, std::string& out, int&
   std::map<int, int> local;
   for (int p : block.corners) {
     local[p] = first + static_cast<int>(local.size());
-    out += "v " + format_number(blocks.points(p, 0)) + " " + format_number(blocks.points(p, 1)) + " " +
-           format_number(blocks.points(p, 2)) + "\n";
+    out += "v " + exact_number(blocks.points(p, 0)) + " " + exact_number(blocks.points(p, 1)) + " " +
+           exact_number(blocks.points(p, 2)) + "\n";
   }
   for (const auto& face : block.faces) {
     out += "f";
@@ -64,15 +30,17 @@ void append_obj_block(const BlockGeometry& blocks, int b, std::string& out, int&
 }  // namespace
 
 std::string block_stl(const BlockGeometry& blocks, int b) {
-  std::string header = "Voussoir " + (b >= 0 ? block_name(b) : std::string("block assembly")) + " (binary STL)";
-  header.resize(80, ' ');
-  std::string out = header;
-  uint32_t count = 0;
-  const size_t count_at = out.size();
-  append_bytes(out, &count, sizeof count);
-  for (int k = b >= 0 ? b : 0; k < (b >= 0 ? b + 1 : blocks.num_blocks()); ++k) append_stl_triangles(blocks, k, out, count);
-  std::memcpy(&out[count_at], &count, sizeof count);
-  return out;
+  const int first = b >= 0 ? b : 0, last = b >= 0 ? b + 1 : blocks.num_blocks();
+  Eigen::Index count = 0;
+  for (int k = first; k < last; ++k) count += blocks.blocks[k].triangles.rows();
+  Eigen::MatrixX3i triangles(count, 3);
+  count = 0;
+  for (int k = first; k < last; ++k) {
+    triangles.middleRows(count, blocks.blocks[k].triangles.rows()) = blocks.blocks[k].triangles;
+    count += blocks.blocks[k].triangles.rows();
+  }
+  return binary_stl("Voussoir " + (b >= 0 ? block_name(b) : std::string("block assembly")) + " (binary STL)",
+                    blocks.points, triangles);
 }
 
 std::string block_obj(const BlockGeometry& blocks, int b) {
@@ -87,9 +55,9 @@ std::string block_table_csv(const BlockGeometry& blocks) {
   std::string out = "block,volume,mass,support,centroid_x,centroid_y,centroid_z,neighbours\n";
   for (int b = 0; b < blocks.num_blocks(); ++b) {
     const auto& block = blocks.blocks[b];
-    out += block_name(b) + "," + format_number(block.volume) + "," + format_number(block.mass) + "," +
+    out += block_name(b) + "," + exact_number(block.volume) + "," + exact_number(block.mass) + "," +
            (block.support ? "true" : "false");
-    for (int k = 0; k < 3; ++k) out += "," + format_number(block.centroid[k]);
+    for (int k = 0; k < 3; ++k) out += "," + exact_number(block.centroid[k]);
     out += ",";
     for (size_t n = 0; n < block.neighbours.size(); ++n) out += (n ? " " : "") + block_name(block.neighbours[n]);
     out += "\n";

@@ -50,14 +50,6 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
-bool complete_scene_from_weights(Scene& scene) {
-  if (!scene.faces.empty() || scene.weights.size() != scene.num_vertices() || scene.num_vertices() < 3) return false;
-  const MeshFromWeightsResult result = mesh_from_weights(scene);
-  if (!result.success) throw NumericalFailure("mesh_from_weights: " + result.message);
-  store_mesh_from_weights(result, scene);
-  return true;
-}
-
 EditSession::EditSession() : solvers_(std::make_unique<Solvers>()) {}
 EditSession::~EditSession() = default;
 
@@ -70,13 +62,13 @@ void EditSession::load(Scene scene, std::string path) {
   if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
   status_ = {};
   status_.solver = "as loaded";
-  update_scene_geometry(scene_, geometry_);
+  update_scene_geometry(scene_, geometry_, path_);
   ++version_;
   dirty_ = false;
 }
 
 void EditSession::changed() {
-  update_scene_geometry(scene_, geometry_);
+  update_scene_geometry(scene_, geometry_, path_);
   ++version_;
   dirty_ = true;
   autosave_pending_ = true;

@@ -35,11 +35,6 @@ struct SolveStatus {
   int hidden_vertices = 0;
 };
 
-// A scene with weights but no faces (the input of `voussoir from-weights`)
-// gets its mesh from mesh_from_weights so it can be shown; returns true when
-// it did. Throws what mesh_from_weights throws; false when unavailable.
-bool complete_scene_from_weights(Scene& scene);
-
 class EditSession {
  public:
   EditSession();

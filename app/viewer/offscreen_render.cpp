@@ -20,7 +20,13 @@ std::vector<ViewKind> default_view_kinds(const Scene& scene) {
   return kinds;
 }
 
-OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderOptions& options) {
+float pane_scale(const OffscreenRenderOptions& options) {
+  const int panes = std::max<int>(1, static_cast<int>(options.views.size()));
+  const float pane_width = float(options.width) / float(panes);
+  return std::min(pane_width, float(options.height)) / 480.0f;
+}
+
+OffscreenImage render_scene_offscreen(const SceneGeometry& geometry, const OffscreenRenderOptions& options) {
   OsmesaContext context;
   if (!context.create()) throw std::runtime_error(context.error_message());
 
@@ -34,8 +40,9 @@ OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderO
     std::string error;
     if (!views.initialize(&error)) throw std::runtime_error(error);
     DisplayOptions display = options.display;
-    display.pixel_scale = std::clamp(float(options.height) / 540.0f, 0.5f, 2.0f);
-    views.set_geometry(build_scene_geometry(scene), display);
+    const float scale = pane_scale(options);
+    display.pixel_scale = std::clamp(scale, 0.5f, 2.0f);
+    views.set_geometry(geometry, display);
 
     std::vector<ViewPane> panes;
     image.viewports = layout_row({0, 0, options.width, options.height},
@@ -53,7 +60,7 @@ OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderO
     io.IniFilename = nullptr;
     io.DisplaySize = ImVec2(float(options.width), float(options.height));
     io.DeltaTime = 1.0f / 60.0f;
-    load_ui_font(std::max(11.0f, 15.0f * display.pixel_scale));
+    load_ui_font(std::clamp(15.0f * scale, 9.0f, 30.0f));
     ImGui_ImplOpenGL3_Init("#version 330 core");
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();

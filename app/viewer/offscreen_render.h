@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/viewer/camera.h"
+#include "app/viewer/scene_geometry.h"
 #include "app/viewer/structures.h"
 #include "app/viewer/view_builder.h"
 #include "core/scene.h"
@@ -29,7 +30,12 @@ struct OffscreenImage {
 // blocks when the scene has blocks (Panozzo Sec. 6).
 std::vector<ViewKind> default_view_kinds(const Scene& scene);
 
+// How large one pane is against the default picture's (480 x 540 pixels):
+// the smaller of its width and height over 480. Line widths and markers
+// follow it between 0.5 and 2, text between 9 and 30 pixels.
+float pane_scale(const OffscreenRenderOptions& options);
+
 // Throws std::runtime_error when no OSMesa context can be made.
-OffscreenImage render_scene_offscreen(const Scene& scene, const OffscreenRenderOptions& options);
+OffscreenImage render_scene_offscreen(const SceneGeometry& geometry, const OffscreenRenderOptions& options);
 
 }  // namespace voussoir::viewer

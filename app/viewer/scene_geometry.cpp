@@ -51,15 +51,32 @@ bool built_from(const BlockGeometry& geometry, const BlockAssembly& assembly) {
   return pairs == 2 * assembly.interfaces.size();
 }
 
+// An unsolved best-fit input: its target over the diagram best-fit starts from.
+void update_bestfit_preview(const Scene& scene, const std::string& source, SceneGeometry& geometry) {
+  geometry.bestfit_preview.reset();
+  geometry.bestfit_preview_error.clear();
+  if (scene.num_vertices() > 0 || !scene.extra.contains("bestfit")) return;
+  try {
+    geometry.bestfit_preview = preview_scene_bestfit(scene, source.empty() ? "scene" : source);
+  } catch (const std::exception& error) {
+    geometry.bestfit_preview_error = error.what();
+    return;
+  }
+  const BestFitPreview& preview = *geometry.bestfit_preview;
+  if (preview.start.plan.rows() == 0) return;
+  geometry.lo << preview.start.plan.colwise().minCoeff().transpose(), preview.target_heights.minCoeff();
+  geometry.hi << preview.start.plan.colwise().maxCoeff().transpose(), preview.target_heights.maxCoeff();
+}
+
 }  // namespace
 
-SceneGeometry build_scene_geometry(const Scene& scene) {
+SceneGeometry build_scene_geometry(const Scene& scene, const std::string& source) {
   SceneGeometry geometry;
-  update_scene_geometry(scene, geometry);
+  update_scene_geometry(scene, geometry, source);
   return geometry;
 }
 
-void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
+void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const std::string& source) {
   // Connectivity (faces, edges, fans, edge-face incidence) is kept when the
   // scene's is unchanged: a live weight drag without flips moves vertices only.
   const Eigen::MatrixX2i derived_edges = scene.edges.rows() ? Eigen::MatrixX2i() : edges_from_faces(scene.faces);
@@ -98,6 +115,8 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
   else geometry.force_densities.setZero(num_edges);
   if (scene.weights.size() == num_vertices) geometry.weights = scene.weights;
   else geometry.weights.resize(0);
+  if (scene.loads.size() == num_vertices) geometry.loads = scene.loads;
+  else geometry.loads.resize(0);
   geometry.target_heights.resize(0);
   geometry.field_points.resize(0, 2);
   geometry.field_angles.resize(0);
@@ -165,6 +184,8 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry) {
     geometry.lo = scene.vertices.colwise().minCoeff();
     geometry.hi = scene.vertices.colwise().maxCoeff();
   }
+  geometry.source = source;
+  update_bestfit_preview(scene, source, geometry);
   if (!scene.blocks) geometry.blocks = BlockGeometry();
   else if (!built_from(geometry.blocks, *scene.blocks)) geometry.blocks = build_block_geometry(*scene.blocks);
   // The stability result changes without the blocks: its quantities are redone every time.

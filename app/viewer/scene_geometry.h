@@ -8,6 +8,10 @@
 // (docs/scene-format.md) when present; otherwise, when the scene has weights
 // and triangular faces, it is the power diagram of the weighted circumcentres
 // (Liu et al. 2013 Sec. 3.1) rotated by +90 degrees.
+//
+// A best-fit input with no vertices yet (examples/bestfit/*.json) has its
+// target instead: the target surface H over the form diagram best-fit would
+// start from, the domain's boundary and the supports (core/bestfit/bestfit_start.h).
 
 #include <Eigen/Core>
 #include <optional>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "app/viewer/block_geometry.h"
+#include "core/bestfit/bestfit_start.h"
 #include "core/scene.h"
 
 namespace voussoir::viewer {
@@ -31,6 +36,7 @@ struct SceneGeometry {
   std::vector<bool> supported;                // #V
   Eigen::VectorXd weights;                    // #V or empty
   Eigen::VectorXd target_heights;             // #V or empty ("target_heights")
+  Eigen::VectorXd loads;                      // #V or empty
   Eigen::MatrixX2d power_vertices;            // #F weighted circumcentres (empty without weights)
   Eigen::MatrixX2d force_vertices;            // force diagram vertices
   Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
@@ -52,6 +58,11 @@ struct SceneGeometry {
   long connectivity_id = 0;
   bool all_triangles = true;                  // every face is a triangle
   BlockGeometry blocks;                       // the scene's block assembly (empty without `blocks`)
+  // An unsolved best-fit input: what it would be fitted to, or why its
+  // "bestfit" block cannot be read (then bestfit_preview is empty).
+  std::optional<BestFitPreview> bestfit_preview;
+  std::string bestfit_preview_error;
+  std::string source;                         // the scene's file (advice names it); empty: unknown
   std::optional<StandAnalysis> stand;         // the rigid-block verdict on it (`voussoir stand`)
 
   int num_vertices() const { return static_cast<int>(vertices.rows()); }
@@ -62,11 +73,13 @@ struct SceneGeometry {
   bool has_blocks() const { return !blocks.empty(); }
 };
 
-SceneGeometry build_scene_geometry(const Scene& scene);
+// `source` is the scene's file: relative target files of a best-fit input
+// are read beside it, and the views' advice names it.
+SceneGeometry build_scene_geometry(const Scene& scene, const std::string& source = "");
 
 // The same in place: connectivity is rebuilt only when the scene's faces or
 // edges differ from those of `geometry`; every other field is recomputed.
-void update_scene_geometry(const Scene& scene, SceneGeometry& geometry);
+void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const std::string& source = "");
 
 // The unsupported vertex nearest the centre of the plan's bounding box, -1
 // when every vertex is supported (the benchmark's and the window test's circle).

@@ -90,4 +90,14 @@ CircleSet& ViewContents::register_circle_set(std::string name, std::vector<glm::
   return set;
 }
 
+bool ViewContents::empty() const {
+  for (const auto& mesh : meshes)
+    if (!mesh.triangles.empty()) return false;
+  for (const auto& network : networks)
+    if (!network.edges.empty()) return false;
+  for (const auto& set : circles)
+    if (!set.centers.empty()) return false;
+  return true;
+}
+
 }  // namespace voussoir::viewer

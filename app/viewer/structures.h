@@ -31,6 +31,7 @@ struct CurveNetwork {
   std::vector<glm::ivec2> edges;
   std::vector<glm::vec4> edge_colors;    // quantity: per-edge colour
   std::vector<float> edge_widths;        // quantity: per-edge width in pixels
+  std::vector<int> source_edges;         // per edge: the scene edge it draws or is dual to (empty: none)
   // Level of detail: not drawn while the view's edges are shorter than this on screen.
   float hide_below_edge_pixels = 0;
 
@@ -68,6 +69,7 @@ struct ViewContents {
   std::vector<CircleSet> circles;        // then circles and markers
   glm::vec3 lo{0}, hi{1};                // bounds of what the view shows
   std::string empty_message;             // shown when there is nothing to draw
+  std::string note;                      // shown under the title (what is missing, what to run)
   float typical_edge_length = 0;         // mean length of the main network's edges (world units)
   // Legend of a quantity the view colours by (viridis over [min, max]); empty label: none.
   std::string legend_label;
@@ -78,7 +80,8 @@ struct ViewContents {
   CurveNetwork& register_curve_network(std::string name, std::vector<glm::vec3> nodes, std::vector<glm::ivec2> edges);
   CircleSet& register_circle_set(std::string name, std::vector<glm::vec3> centers, float pixel_radius,
                                  float ring_width);
-  bool empty() const { return meshes.empty() && networks.empty() && circles.empty(); }
+  // Nothing to draw: no triangle, no edge, no circle (registered structures may be empty).
+  bool empty() const;
 };
 
 }  // namespace voussoir::viewer

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "app/viewer/block_view.h"
+#include "core/input_error.h"
 
 namespace voussoir::viewer {
 namespace {
@@ -12,6 +14,8 @@ namespace {
 const glm::vec4 kStone{0.86f, 0.82f, 0.74f, 1.0f};
 const glm::vec4 kSupport{0.84f, 0.19f, 0.15f, 1.0f};
 const glm::vec4 kGhost{0.35f, 0.55f, 0.95f, 0.28f};
+const glm::vec4 kTarget{0.55f, 0.68f, 0.92f, 1.0f};
+const glm::vec4 kDomain{0.25f, 0.25f, 0.28f, 1.0f};
 const glm::vec4 kPowerEdge{0.45f, 0.45f, 0.48f, 1.0f};
 const glm::vec4 kCircle{0.93f, 0.55f, 0.12f, 0.9f};
 const glm::vec4 kField{0.30f, 0.62f, 0.80f, 0.75f};
@@ -94,6 +98,7 @@ void color_edges(const EdgeStyle& style, const std::vector<int>& edge_ids, Curve
     widths[k] = style.widths[edge_ids[k]];
   }
   network.add_edge_color_quantity(std::move(colors)).add_edge_width_quantity(std::move(widths));
+  network.source_edges = edge_ids;
 }
 
 // The direction field as small crosses (or dashes for a line field), at
@@ -134,6 +139,67 @@ void register_direction_field(const SceneGeometry& geometry, float pixel_scale, 
       .set_uniform_color(kPositiveSingularity);
   form.register_circle_set("singularities (-)", std::move(negative), 4.5f * pixel_scale, 0.0f)
       .set_uniform_color(kNegativeSingularity);
+}
+
+// The command that fits this scene, with its file's name when known.
+std::string bestfit_command(const SceneGeometry& geometry) {
+  const std::filesystem::path source(geometry.source.empty() ? "SCENE.json" : geometry.source);
+  return "voussoir bestfit " + source.filename().string() + " -o " + source.stem().string() + "_fit.json";
+}
+
+// An unsolved best-fit input (no vertices yet): the target surface H over
+// the diagram best-fit starts from, the domain's boundary and the supports,
+// each view saying what to run.
+void register_bestfit_preview(const SceneGeometry& geometry, float px, std::vector<ViewContents>& views) {
+  const BestFitPreview& preview = *geometry.bestfit_preview;
+  const Eigen::MatrixX2d& plan = preview.start.plan;
+  const std::string advice =
+      "Not fitted yet: press Run best-fit in the Pipeline panel,\nor run " + bestfit_command(geometry);
+  std::vector<glm::vec3> target(plan.rows()), flat(plan.rows());
+  for (Eigen::Index i = 0; i < plan.rows(); ++i) {
+    target[i] = {float(plan(i, 0)), float(plan(i, 1)), float(preview.target_heights[i])};
+    flat[i] = {float(plan(i, 0)), float(plan(i, 1)), 0.f};
+  }
+  std::vector<glm::uvec3> triangles;
+  for (const auto& face : preview.start.faces)
+    for (size_t k = 1; k + 1 < face.size(); ++k)
+      triangles.push_back({unsigned(face[0]), unsigned(face[k]), unsigned(face[k + 1])});
+  std::vector<glm::vec3> supports_3d, supports_plan;
+  for (int v : preview.start.supports) {
+    supports_3d.push_back(target[v]);
+    supports_plan.push_back(flat[v]);
+  }
+  std::vector<glm::ivec2> boundary;
+  for (const auto& loop : preview.start.boundary_loops)
+    for (size_t k = 0; k < loop.size(); ++k) boundary.push_back({loop[k], loop[(k + 1) % loop.size()]});
+
+  for (int v : {kSurfaceView, kFormView}) {  // what the scene itself registered is empty
+    const ViewKind kind = views[v].kind;
+    views[v] = ViewContents();
+    views[v].kind = kind;
+  }
+  ViewContents& surface = views[kSurfaceView];
+  surface.title = "Target surface (to fit)";
+  surface.note = advice;
+  bounds_of(target, surface, false);
+  surface.register_surface_mesh("target surface", target, std::move(triangles)).set_uniform_color(kTarget);
+  surface.register_circle_set("supports", std::move(supports_3d), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+
+  ViewContents& form = views[kFormView];
+  form.title = "Plan domain and supports";
+  bounds_of(flat, form, false);
+  form.register_curve_network("domain boundary", flat, std::move(boundary)).set_uniform(kDomain, 1.5f * px);
+  form.register_circle_set("form supports", std::move(supports_plan), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+
+  views[kForceView].empty_message = "No force diagram yet: it comes with the fit.\n" + advice;
+}
+
+// What an empty 3D or form view says.
+std::string no_vertices_message(const SceneGeometry& geometry) {
+  if (!geometry.bestfit_preview_error.empty())
+    return "The scene's \"bestfit\" block cannot be read:\n" + geometry.bestfit_preview_error;
+  return "Nothing to show: the scene has no vertices.\nOpen a form diagram (docs/scene-format.md) or a\nbest-fit "
+         "input with a \"bestfit\" block (docs/bestfit.md).";
 }
 
 std::vector<glm::vec3> supports_of(const SceneGeometry& geometry, bool plan) {
@@ -202,7 +268,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     color_edges(edge_style, edge_ids, network);
   }
   surface.register_circle_set("supports", supports_of(geometry, false), 5.0f * px, 0.0f).set_uniform_color(kSupport);
-  if (n == 0) surface.empty_message = "no vertices";
+  if (n == 0) surface.empty_message = no_vertices_message(geometry);
 
   // Form diagram with the power diagram and power circles.
   ViewContents& form = views[kFormView];
@@ -235,8 +301,8 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     dots.set_uniform_color(kVertex);
     dots.hide_below_edge_pixels = 8;
   }
-  form.register_circle_set("supports", supports_of(geometry, true), 5.0f * px, 0.0f).set_uniform_color(kSupport);
-  if (n == 0) form.empty_message = "no vertices";
+  form.register_circle_set("form supports", supports_of(geometry, true), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+  if (n == 0) form.empty_message = no_vertices_message(geometry);
 
   for (auto& view : views)
     for (const auto& network : view.networks)
@@ -262,10 +328,37 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
       dots.hide_below_edge_pixels = 8;
     }
   } else {
-    force.empty_message = "no force diagram\n(the scene has no weights\nand no \"force_diagram\")";
+    force.empty_message = n == 0 ? no_vertices_message(geometry)
+                                 : "No force diagram: the scene has neither power weights\nnor a \"force_diagram\". "
+                                   "voussoir from-weights and\nvoussoir bestfit write one.";
   }
+  if (n == 0 && geometry.bestfit_preview) register_bestfit_preview(geometry, px, views);
   build_blocks_view(geometry, options, views[kBlocksView]);
   return views;
+}
+
+std::vector<EmptyView> empty_views(const SceneGeometry& geometry, const std::vector<ViewKind>& kinds) {
+  DisplayOptions options;
+  options.show_vertices = false;
+  const std::vector<ViewContents> views = build_views(geometry, options);
+  std::vector<EmptyView> empty;
+  for (ViewKind kind : kinds) {
+    const auto view = std::find_if(views.begin(), views.end(), [&](const ViewContents& v) { return v.kind == kind; });
+    if (view == views.end() || !view->empty()) continue;
+    std::string advice = view->empty_message;
+    std::replace(advice.begin(), advice.end(), '\n', ' ');
+    empty.push_back({kind, view->title, advice});
+  }
+  return empty;
+}
+
+std::vector<EmptyView> require_something_to_draw(const SceneGeometry& geometry, const std::vector<ViewKind>& kinds,
+                                                 const std::string& element) {
+  std::vector<EmptyView> empty = empty_views(geometry, kinds);
+  if (!kinds.empty() && empty.size() == kinds.size())
+    throw InputError(geometry.source.empty() ? "scene" : geometry.source, element, "nothing to draw",
+                     empty.front().advice);
+  return empty;
 }
 
 std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover,

@@ -61,6 +61,20 @@ Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry);
 
 std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options);
 
+// The views among `kinds` that have nothing to draw, each with its title and
+// what it says instead (its empty message on one line: what to run).
+struct EmptyView {
+  ViewKind kind;
+  std::string title, advice;
+};
+std::vector<EmptyView> empty_views(const SceneGeometry& geometry, const std::vector<ViewKind>& kinds);
+
+// `render` and `export`: throws InputError naming geometry.source and
+// `element` (exit 2, nothing written) when none of `kinds` has anything to
+// draw, with the first view's advice as the fix; returns the empty ones.
+std::vector<EmptyView> require_something_to_draw(const SceneGeometry& geometry, const std::vector<ViewKind>& kinds,
+                                                 const std::string& element);
+
 // Overlays drawn on top of build_views' structures (same view order). The
 // options place a hovered block where the (exploded) blocks view draws it.
 std::vector<ViewContents> build_hover_overlays(const SceneGeometry& geometry, const Hover& hover,

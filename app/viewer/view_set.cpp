@@ -76,12 +76,27 @@ void ViewSet::draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawL
 
 namespace {
 
-// A viridis bar at the bottom left of a view, "label min" under its left end and max under its right.
-void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, int viewport_width,
-                         const std::string& label, double min, double max) {
-  const ImU32 faint = IM_COL32(110, 112, 120, 255);
-  const float width = std::min(160.f, viewport_width * 0.4f), height = 9.f;
-  const ImVec2 bar(origin.x + 12, corner.y - 32);
+const ImU32 kInk = IM_COL32(40, 42, 48, 255), kFaint = IM_COL32(110, 112, 120, 255);
+
+// Text wrapped at `wrap` pixels in the current font, at `size` pixels.
+ImVec2 text_size(float size, const std::string& text, float wrap) {
+  return ImGui::GetFont()->CalcTextSizeA(size, 1e9f, wrap, text.c_str());
+}
+
+// A viridis bar at the bottom left of a view, "label min" under its left end
+// and max under its right (on a line of its own when both do not fit). Every
+// size follows the font size `f`, and all of it stays inside the view.
+void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, float f, const std::string& label,
+                         double min, double max) {
+  const float margin = 0.6f * f, text = 0.9f * f;
+  const float width = std::min(10.5f * f, corner.x - origin.x - 2 * margin), height = 0.6f * f;
+  char low[96], high[48];
+  std::snprintf(low, sizeof low, "%s %.3g", label.c_str(), min);
+  std::snprintf(high, sizeof high, "%.3g", max);
+  const ImVec2 low_size = text_size(text, low, 0), high_size = text_size(text, high, 0);
+  const bool stacked = low_size.x + high_size.x + 0.5f * f > width;
+  const float labels = stacked ? low_size.y + high_size.y : std::max(low_size.y, high_size.y);
+  const ImVec2 bar(origin.x + margin, corner.y - margin - labels - 2 - height);
   const int steps = 16;
   for (int k = 0; k < steps; ++k) {
     const Rgb a = viridis(double(k) / steps), b = viridis(double(k + 1) / steps);
@@ -91,12 +106,10 @@ void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, in
                                        ImVec2(bar.x + width * (k + 1) / steps, bar.y + height), ca, cb, cb, ca);
   }
   draw_list->AddRect(bar, ImVec2(bar.x + width, bar.y + height), IM_COL32(60, 60, 60, 160));
-  char text[96];
-  std::snprintf(text, sizeof text, "%s %.3g", label.c_str(), min);
-  draw_list->AddText(ImVec2(bar.x, bar.y + height + 2), faint, text);
-  std::snprintf(text, sizeof text, "%.3g", max);
-  const ImVec2 size = ImGui::CalcTextSize(text);
-  draw_list->AddText(ImVec2(bar.x + width - size.x, bar.y + height + 2), faint, text);
+  const float below = bar.y + height + 2;
+  draw_list->AddText(ImGui::GetFont(), text, ImVec2(bar.x, below), kFaint, low);
+  draw_list->AddText(ImGui::GetFont(), text, ImVec2(bar.x + width - high_size.x, stacked ? below + low_size.y : below),
+                     kFaint, high);
 }
 
 }  // namespace
@@ -105,22 +118,30 @@ void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, cons
                            const SceneGeometry& geometry) {
   const ImVec2 origin(float(viewport.x), float(viewport.y));
   const ImVec2 corner(float(viewport.x + viewport.width), float(viewport.y + viewport.height));
+  const float f = ImGui::GetFontSize(), margin = 0.6f * f, wrap = std::max(1.0f, corner.x - origin.x - 2 * margin);
   draw_list->PushClipRect(origin, corner, true);
-  const ImU32 ink = IM_COL32(40, 42, 48, 255), faint = IM_COL32(110, 112, 120, 255);
-  draw_list->AddText(ImVec2(origin.x + 10, origin.y + 8), ink, contents.title.c_str());
+  ImFont* font = ImGui::GetFont();
+  // Title and note wrap at the view's width instead of running past its edge.
+  draw_list->AddText(font, f, ImVec2(origin.x + margin, origin.y + margin), kInk, contents.title.c_str(), nullptr, wrap);
+  float top = origin.y + margin + text_size(f, contents.title, wrap).y;
+  if (!contents.note.empty()) {
+    draw_list->AddText(font, 0.9f * f, ImVec2(origin.x + margin, top + 0.25f * f), kFaint, contents.note.c_str(), nullptr,
+                       wrap);
+    top += 0.25f * f + text_size(0.9f * f, contents.note, wrap).y;
+  }
   if (contents.empty() && !contents.empty_message.empty()) {
-    const ImVec2 size = ImGui::CalcTextSize(contents.empty_message.c_str());
-    draw_list->AddText(ImVec2(0.5f * (origin.x + corner.x - size.x), 0.5f * (origin.y + corner.y - size.y)), faint,
-                       contents.empty_message.c_str());
+    const ImVec2 size = text_size(f, contents.empty_message, wrap);
+    const float y = std::max(top + 0.5f * f, 0.5f * (origin.y + corner.y - size.y));
+    draw_list->AddText(font, f, ImVec2(0.5f * (origin.x + corner.x - size.x), y), kFaint,
+                       contents.empty_message.c_str(), nullptr, wrap);
   }
   // Legend of what the view is coloured by: force density, or the view's own quantity.
-  if (viewport.width > 160 && !contents.empty()) {
+  if (!contents.empty()) {
     if (!contents.legend_label.empty())
-      draw_viridis_legend(draw_list, origin, corner, viewport.width, contents.legend_label, contents.legend_min,
-                          contents.legend_max);
+      draw_viridis_legend(draw_list, origin, corner, f, contents.legend_label, contents.legend_min, contents.legend_max);
     else if (geometry.has_force_densities && contents.kind != ViewKind::Blocks) {
       const ScalarRange range = range_of(geometry.force_densities);
-      draw_viridis_legend(draw_list, origin, corner, viewport.width, "q", range.min, range.max);
+      draw_viridis_legend(draw_list, origin, corner, f, "q", range.min, range.max);
     }
   }
   draw_list->AddRect(origin, corner, IM_COL32(170, 172, 178, 255));

@@ -19,11 +19,11 @@
 #include "app/viewer/edit_session.h"
 #include "app/viewer/gltf_export.h"
 #include "app/viewer/offscreen_render.h"
+#include "app/viewer/scene_on_load.h"
 #include "app/viewer/image_file.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_input.h"
-#include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
 namespace voussoir::viewer {
@@ -40,29 +40,10 @@ double ViewerApp::sigma() const {
   return sigma_fraction * diagonal * diagonal;
 }
 
-namespace {
-// An unsolved network (every free z is 0, as in examples/square_vault.json)
-// is shown solved: heights from vertical equilibrium with its own force
-// densities and loads. Returns true when it solved.
-bool solve_if_flat(Scene& scene, const std::string& source) {
-  if (scene.force_densities.size() == 0 || scene.loads.size() != scene.num_vertices()) return false;
-  const std::vector<bool> supported = scene.supported_mask();
-  for (int i = 0; i < scene.num_vertices(); ++i)
-    if (!supported[i] && scene.vertices(i, 2) != 0.0) return false;
-  try {
-    solve_scene_equilibrium(scene, source);
-    return true;
-  } catch (const std::exception&) {
-    return false;  // shown as it is; the Quality panel and the Solve button remain
-  }
-}
-}  // namespace
-
 void ViewerApp::load(const std::string& path) {
   try {
     Scene scene = read_scene(path);
-    const bool completed = complete_scene_from_weights(scene);
-    const bool solved_on_load = !completed && solve_if_flat(scene, path);
+    const SceneOnLoad on_load = prepare_scene_for_display(scene, path);
     const bool has_blocks = scene.blocks.has_value() && !scene.blocks->blocks.empty();
     session.load(std::move(scene), path);
     clear_motion();
@@ -71,9 +52,9 @@ void ViewerApp::load(const std::string& path) {
       show_blocks_slot = true;
       fractions[3] = std::max(fractions[3], fractions[2]);
     }
-    if (solved_on_load) session.log_event({{"event", "solved_on_load"}});
+    if (on_load == SceneOnLoad::HeightsSolved) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
-    say("opened " + path + (completed ? " (mesh from its weights)" : solved_on_load ? " (heights solved on load)" : ""));
+    say("opened " + path + scene_on_load_note(on_load));
   } catch (const std::exception& error) {
     say(std::string("could not open: ") + error.what());
   }
@@ -204,15 +185,16 @@ int headless_fallback(const ViewerOptions& options) {
   if (options.headless_fallback_dir.empty() || options.scene_path.empty()) return 5;
   std::filesystem::create_directories(options.headless_fallback_dir);
   Scene scene = read_scene(options.scene_path);
-  if (!complete_scene_from_weights(scene)) solve_if_flat(scene, options.scene_path);
+  prepare_scene_for_display(scene, options.scene_path);
   const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
   const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();
   OffscreenRenderOptions render_options;
   render_options.views = default_view_kinds(scene);
   render_options.width = render_options.width * int(render_options.views.size()) / 3;
-  const OffscreenImage image = render_scene_offscreen(scene, render_options);
+  const SceneGeometry geometry = build_scene_geometry(scene, options.scene_path);
+  const OffscreenImage image = render_scene_offscreen(geometry, render_options);
   write_image(png, image.width, image.height, image.rgba);
-  write_gltf(build_scene_geometry(scene), glb);
+  write_gltf(geometry, glb);
   std::cout << "voussoir view: no display, so the views were rendered offscreen instead:\n"
             << "  " << png << "\n  " << glb << "\n";
   return 0;
