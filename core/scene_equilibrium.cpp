@@ -7,9 +7,7 @@
 
 namespace voussoir {
 
-VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
-                                                  const SceneEquilibriumOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+void check_network_can_stand(const Scene& scene, const std::string& source, const Eigen::VectorXd& force_densities) {
   if (scene.num_vertices() == 0 || scene.num_edges() == 0)
     throw InputError(source, scene.num_vertices() == 0 ? "vertices" : "edges",
                      "the network is empty (" + std::to_string(scene.num_vertices()) + " vertices, " +
@@ -18,38 +16,59 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
   if (scene.supports.empty())
     throw InputError(source, "supports", "no vertex is supported, so the network cannot stand",
                      "list the supported vertices in \"supports\"");
-
-  if (options.load_density) {
-    if (scene.faces.empty())
-      throw InputError(source, "faces", "a load density needs faces to measure dual areas",
-                       "give faces, or give per-vertex \"loads\" instead of a load density");
-    scene.loads = area_loads(scene.vertices, scene.faces, *options.load_density, options.area_kind,
-                             options.area_measure);
-  }
-  if (scene.loads.size() == 0)
-    throw InputError(source, "loads", "is missing", "add \"loads\": [F_0, ...] or pass --load-density RHO");
-  if (options.uniform_force_density) {
-    if (!(*options.uniform_force_density > 0))
-      throw InputError(source, "--uniform-force-density", "must be positive", "pass a value > 0");
-    scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), *options.uniform_force_density);
-  }
-  if (scene.force_densities.size() == 0)
+  if (force_densities.size() != scene.num_edges())
     throw InputError(source, "force_densities", "is missing",
-                     "add \"force_densities\": [q_0, ...] or pass --uniform-force-density Q");
-
-  const std::vector<bool> supported = scene.supported_mask();
-  const int floating = first_unsupported_floating_vertex(scene.num_vertices(), scene.edges,
-                                                         scene.force_densities, supported);
+                     "add \"force_densities\": [q_0, ...] (voussoir horizontal computes them) or pass "
+                     "--uniform-force-density Q");
+  const int floating = first_unsupported_floating_vertex(scene.num_vertices(), scene.edges, force_densities,
+                                                         scene.supported_mask());
   if (floating >= 0)
     throw InputError(source, "vertices[" + std::to_string(floating) + "]",
                      "is unsupported and its connected part of the network (through edges with force "
                      "density > 0) has no support, so the system is singular",
                      "support a vertex of that part, connect it to a supported part, or remove it");
+}
 
-  const Eigen::VectorXd heights = scene.vertices.col(2);
-  VerticalEquilibriumResult result =
-      solve_vertical_equilibrium(scene.edges, supported, scene.force_densities, scene.loads, heights);
-  if (!result.success) throw NumericalFailure(source + ": vertical equilibrium failed: " + result.message);
+VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
+                                                  const SceneEquilibriumOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.load_density || options.self_weight) {
+    if (scene.faces.empty())
+      throw InputError(source, "faces", "a load density needs faces to measure dual areas",
+                       "give faces, or give per-vertex \"loads\" instead of a load density");
+  }
+  if (options.load_density)
+    scene.loads = area_loads(scene.vertices, scene.faces, *options.load_density, options.area_kind,
+                             options.area_measure);
+  if (options.self_weight && scene.loads.size() == 0) scene.loads = Eigen::VectorXd::Zero(scene.num_vertices());
+  if (scene.loads.size() == 0)
+    throw InputError(source, "loads", "is missing",
+                     "add \"loads\": [F_0, ...] or pass --load-density RHO or --self-weight RHO");
+  if (options.uniform_force_density) {
+    if (!(*options.uniform_force_density > 0))
+      throw InputError(source, "--uniform-force-density", "must be positive", "pass a value > 0");
+    scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), *options.uniform_force_density);
+  }
+  check_network_can_stand(scene, source, scene.force_densities);
+
+  const std::vector<bool> supported = scene.supported_mask();
+  VerticalEquilibriumSolver solver;
+  solver.analyze(scene.num_vertices(), scene.edges, supported);
+  const Eigen::VectorXd support_heights = scene.vertices.col(2);
+  auto solve = [&](const Eigen::VectorXd& loads) {
+    VerticalEquilibriumResult result = solver.solve(scene.force_densities, loads, support_heights);
+    if (!result.success) throw NumericalFailure(source + ": vertical equilibrium failed: " + result.message);
+    return result;
+  };
+  SelfWeightResult self_weight;
+  if (options.self_weight) {
+    self_weight = iterate_self_weight(scene.vertices, scene.faces, supported, scene.loads,
+                                      [&](const Eigen::VectorXd& loads) { return solve(loads).heights; },
+                                      *options.self_weight);
+    if (!self_weight.converged) throw NumericalFailure(source + ": " + self_weight.message);
+    scene.loads = self_weight.loads;
+  }
+  const VerticalEquilibriumResult result = solve(scene.loads);
   scene.vertices.col(2) = result.heights;
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -59,6 +78,8 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
   scene.report["max_relative_residual"] = result.max_relative_residual;
   scene.report["unsupported_vertices"] = result.num_unsupported;
   scene.report["edges"] = scene.num_edges();
+  if (options.self_weight) scene.report["self_weight"] = self_weight_report(*options.self_weight, self_weight);
+  else scene.report.erase("self_weight");
   scene.report["seconds"] = seconds;
   return result;
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/scene.h"
+#include "core/self_weight_equilibrium.h"
 #include "core/vertex_loads.h"
 #include "core/vertical_equilibrium.h"
 
@@ -19,13 +20,24 @@ struct SceneEquilibriumOptions {
   AreaMeasure area_measure = AreaMeasure::Plan;
   // When set, every edge gets this force density (replacing the file's).
   std::optional<double> uniform_force_density;
+  // When set, loads are the file's `loads` (zero when absent) plus
+  // self_weight->density x the dual area on the solved surface, iterated
+  // until they agree (core/self_weight_equilibrium.h); load_density must be unset.
+  std::optional<SelfWeightOptions> self_weight;
 };
+
+// The checks every vertical solve needs, throwing InputError naming `source`:
+// a non-empty network, a support, #E force densities, and a support in every
+// part of the network joined by edges of positive force density.
+void check_network_can_stand(const Scene& scene, const std::string& source, const Eigen::VectorXd& force_densities);
 
 // Throws InputError (naming `source` and the element) when the scene cannot
 // be solved as given: an empty network, missing loads or force densities, a
 // part of the network with no support. Throws NumericalFailure when the
-// factorisation fails. On success scene.vertices(:, 2), scene.loads and
-// scene.report (max_residual, max_relative_residual, seconds, ...) are set.
+// factorisation fails, or the self-weight iteration does not converge (the
+// message gives the residual reached). On success scene.vertices(:, 2),
+// scene.loads and scene.report (max_residual, max_relative_residual, seconds,
+// self_weight, ...) are set.
 VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
                                                   const SceneEquilibriumOptions& options = {});
 

@@ -26,6 +26,19 @@ Eigen::VectorXd vertical_equilibrium_residuals(const Eigen::MatrixX2i& edges,
   return residuals;
 }
 
+double max_relative_residual(const Eigen::VectorXd& residuals, const Eigen::VectorXd& loads,
+                             const std::vector<bool>& supported) {
+  const double load_scale = loads.size() > 0 ? loads.cwiseAbs().maxCoeff() : 0.0;
+  double largest = 0;
+  for (Eigen::Index v = 0; v < residuals.size(); ++v) {
+    if (supported[static_cast<size_t>(v)]) continue;
+    double denominator = std::max(std::abs(loads(v)), 1e-6 * load_scale);
+    if (denominator == 0) denominator = 1;  // no load anywhere: absolute residual
+    largest = std::max(largest, std::abs(residuals(v)) / denominator);
+  }
+  return largest;
+}
+
 int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& edges,
                                       const Eigen::VectorXd& force_densities,
                                       const std::vector<bool>& supported) {
@@ -189,15 +202,8 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
   }
 
   result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
-  const double load_scale = loads.size() > 0 ? loads.cwiseAbs().maxCoeff() : 0.0;
-  for (int r = 0; r < n; ++r) {
-    const int v = s.vertex_of_row[r];
-    const double magnitude = std::abs(result.residuals(v));
-    double denominator = std::max(std::abs(loads(v)), 1e-6 * load_scale);
-    if (denominator == 0) denominator = 1;  // no load anywhere: absolute residual
-    result.max_residual = std::max(result.max_residual, magnitude);
-    result.max_relative_residual = std::max(result.max_relative_residual, magnitude / denominator);
-  }
+  result.max_residual = n > 0 ? result.residuals.cwiseAbs().maxCoeff() : 0.0;  // 0 at supports
+  result.max_relative_residual = max_relative_residual(result.residuals, loads, s.supported);
   result.success = true;
   return result;
 }

@@ -43,6 +43,12 @@ Eigen::VectorXd vertical_equilibrium_residuals(const Eigen::MatrixX2i& edges,
                                                const Eigen::VectorXd& heights,
                                                const std::vector<bool>& supported);
 
+// max_i |residual_i| / max(|F_i|, 1e-6 max_k |F_k|) over unsupported i (the
+// absolute residual when there is no load anywhere): VerticalEquilibriumResult's
+// max_relative_residual for given residuals.
+double max_relative_residual(const Eigen::VectorXd& residuals, const Eigen::VectorXd& loads,
+                             const std::vector<bool>& supported);
+
 // The first unsupported vertex whose connected part of the network (through
 // edges with force density > 0) holds no support, or -1 when there is none.
 int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& edges,
