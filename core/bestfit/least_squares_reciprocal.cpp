@@ -90,6 +90,7 @@ LeastSquaresReciprocal::LeastSquaresReciprocal(const ForceDiagramTopology& topol
   // Gamma: hold the supports, or one vertex per component when there are none.
   std::vector<bool> held(static_cast<size_t>(num_vertices), false);
   if (options.hold_supports) held = supported;
+  for (int v : options.held_vertices) held[static_cast<size_t>(v)] = true;
   {
     std::vector<int> parent(static_cast<size_t>(num_vertices));
     for (int v = 0; v < num_vertices; ++v) parent[v] = v;

@@ -11,12 +11,14 @@
 // l*_e = w_e |e_e| when target force densities w are given (Eq. 22). The
 // translation is removed by holding one vertex of each connected component
 // (Eq. 13); with `hold_supports` (the default) every supported vertex of Gamma
-// keeps its plan position, since supports are given in plan. Both normal
+// keeps its plan position, since supports are given in plan, and so does
+// every vertex listed in `held_vertices` (chosen by the user). Both normal
 // matrices are constant and factorised once (Eigen SimplicialLDLT).
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/bestfit/force_diagram.h"
 #include "core/progress.h"
@@ -28,6 +30,7 @@ struct LeastSquaresReciprocalOptions {
   double tolerance_deg = 0.01;  // stop when every pair is parallel within this
   int max_iterations = 20000;
   bool hold_supports = true;
+  std::vector<int> held_vertices;  // also keep their plan position (indices of Gamma's vertices)
   ProgressCallback progress;  // every few iterations, fraction of max_iterations; false cancels
 };
 

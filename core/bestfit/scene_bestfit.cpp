@@ -11,21 +11,8 @@
 #include "core/network.h"
 
 namespace voussoir {
-namespace {
 
 using json = nlohmann::json;
-
-json matrix_rows(const Eigen::MatrixXd& matrix) {
-  json rows = json::array();
-  for (Eigen::Index r = 0; r < matrix.rows(); ++r) {
-    json row = json::array();
-    for (Eigen::Index c = 0; c < matrix.cols(); ++c) row.push_back(matrix(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-}  // namespace
 
 FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing) {
   const json& block = bestfit_block(scene, source);
@@ -86,11 +73,7 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   scene.supports = input.supports;
   scene.loads = result.loads;
   scene.force_densities = result.force_densities;
-  json force_diagram;
-  force_diagram["vertices"] = matrix_rows(result.force_diagram);
-  force_diagram["edges"] = matrix_rows(result.topology.dual_edges.cast<double>());
-  for (auto& edge : force_diagram["edges"]) edge = json::array({edge[0].get<int>(), edge[1].get<int>()});
-  scene.extra["force_diagram"] = force_diagram;
+  scene.extra["force_diagram"] = force_diagram_to_json(result.topology, result.force_diagram);
   scene.extra["target_heights"] = std::vector<double>(result.target_heights.data(),
                                                       result.target_heights.data() + result.target_heights.size());
   json boundary;
