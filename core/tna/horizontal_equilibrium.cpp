@@ -1,0 +1,50 @@
+#include "core/tna/horizontal_equilibrium.h"
+
+#include <algorithm>
+
+#include "core/bestfit/least_squares_reciprocal.h"
+
+namespace voussoir {
+
+HorizontalResult horizontal_equilibrium(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces,
+                                        const Eigen::MatrixX2i& edges, const std::vector<bool>& supported,
+                                        const HorizontalOptions& options) {
+  HorizontalResult result;
+  result.topology = force_diagram_topology(static_cast<int>(plan.rows()), faces, edges, supported);
+  result.plan = plan;
+  result.force_diagram = initial_force_diagram(result.topology, plan, faces, edges);
+
+  LeastSquaresReciprocalOptions reciprocal;
+  reciprocal.beta = 1 - options.alpha / 100;
+  reciprocal.tolerance_deg = options.tolerance_deg;
+  reciprocal.max_iterations = options.max_iterations;
+  reciprocal.hold_supports = true;
+  reciprocal.held_vertices = options.fixed;
+  reciprocal.progress = options.progress;
+  const LeastSquaresReciprocal parallelise(result.topology, edges, supported, reciprocal);
+  const LeastSquaresReciprocalResult run = parallelise.run(result.plan, result.force_diagram);
+
+  result.success = run.success;
+  result.cancelled = run.cancelled;
+  result.message = run.message;
+  result.iterations = run.iterations;
+  result.max_angle_deg = run.max_angle_deg;
+  result.seconds = run.seconds;
+  result.largest_plan_move = (result.plan - plan).rowwise().norm().maxCoeff();
+  // Dual edges too short to have a direction carry no force (the angle test
+  // counts them as parallel): their q is 0, never a round-off below it.
+  result.force_densities = reciprocal_force_densities(result.topology, result.plan, result.force_diagram, edges);
+  double longest = 0;
+  Eigen::VectorXd dual_lengths = Eigen::VectorXd::Zero(edges.rows());
+  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
+    if (!result.topology.in_form[e]) continue;
+    dual_lengths(e) = (result.force_diagram.row(result.topology.dual_edges(e, 1)) -
+                       result.force_diagram.row(result.topology.dual_edges(e, 0))).norm();
+    longest = std::max(longest, dual_lengths(e));
+  }
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (dual_lengths(e) <= 1e-8 * longest) result.force_densities(e) = 0;
+  return result;
+}
+
+}  // namespace voussoir
