@@ -1,5 +1,6 @@
 #include "core/tna/scene_horizontal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -119,6 +120,12 @@ HorizontalResult solve_scene_horizontal(Scene& scene, const std::string& source,
   scene.vertices.leftCols<2>() = result.plan;
   scene.force_densities = result.force_densities;
   scene.extra["force_diagram"] = force_diagram_to_json(result.topology, result.force_diagram);
+  double smallest = INFINITY, largest = 0;
+  for (Eigen::Index e = 0; e < result.force_densities.size(); ++e)
+    if (result.topology.in_form[e]) {
+      smallest = std::min(smallest, result.force_densities(e));
+      largest = std::max(largest, result.force_densities(e));
+    }
   nlohmann::json& report = scene.report;
   report["solved"] = "horizontal equilibrium";
   const double alpha = options.horizontal.alpha;
@@ -129,8 +136,8 @@ HorizontalResult solve_scene_horizontal(Scene& scene, const std::string& source,
                           {"iterations", result.iterations},
                           {"largest_plan_move", result.largest_plan_move},
                           {"fixed_vertices", options.horizontal.fixed},
-                          {"min_force_density", result.force_densities.minCoeff()},
-                          {"max_force_density", result.force_densities.maxCoeff()},
+                          {"min_force_density", std::isfinite(smallest) ? smallest : 0.0},
+                          {"max_force_density", largest},
                           {"seconds", result.seconds}};
   if (options.relax_openings_sag) report["horizontal"]["relax_openings"] = relax_report;
   return result;
