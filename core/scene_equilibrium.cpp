@@ -32,6 +32,12 @@ void check_network_can_stand(const Scene& scene, const std::string& source, cons
 VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
                                                   const SceneEquilibriumOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  if (options.uniform_force_density) {
+    if (!(*options.uniform_force_density > 0))
+      throw InputError(source, "--uniform-force-density", "must be positive", "pass a value > 0");
+    scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), *options.uniform_force_density);
+  }
+  check_network_can_stand(scene, source, scene.force_densities);
   if (options.load_density || options.self_weight) {
     if (scene.faces.empty())
       throw InputError(source, "faces", "a load density needs faces to measure dual areas",
@@ -44,12 +50,6 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
   if (scene.loads.size() == 0)
     throw InputError(source, "loads", "is missing",
                      "add \"loads\": [F_0, ...] or pass --load-density RHO or --self-weight RHO");
-  if (options.uniform_force_density) {
-    if (!(*options.uniform_force_density > 0))
-      throw InputError(source, "--uniform-force-density", "must be positive", "pass a value > 0");
-    scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), *options.uniform_force_density);
-  }
-  check_network_can_stand(scene, source, scene.force_densities);
 
   const std::vector<bool> supported = scene.supported_mask();
   VerticalEquilibriumSolver solver;
