@@ -9,7 +9,9 @@
 // which is Panozzo Eq. 11 with beta = 1 - alpha/100: at 100 the targets are
 // the form diagram's own directions (it does not move; the force diagram
 // turns to it), at 0 the force diagram's. Supports and `fixed` vertices keep
-// their plan position. The force densities of the result are
+// their plan position. At alpha = 100 the start is the parallel force
+// diagram nearest the dual (one projection, when it has no tension). The
+// force densities of the result are
 //     q_e = e*_e . e_e / |e_e|^2  (= |e*_e| / |e_e| once parallel; Lemma 1),
 // with the force diagram at the scale of the initial dual (face barycentres
 // rotated by +90 degrees): COMPAS's q = scale |e*| / |e| with scale 1.
@@ -38,7 +40,7 @@ struct HorizontalResult {
   int iterations = 0;
   double max_angle_deg = 0;     // largest angle between corresponding edges, degrees
   double largest_plan_move = 0; // largest distance a form-diagram vertex moved
-  double seconds = 0;
+  double seconds = 0;           // the whole step: topology, start, iterations
   Eigen::MatrixX2d plan;        // #V by 2 plan positions of the form diagram
   ForceDiagramTopology topology;
   Eigen::MatrixX2d force_diagram;   // #D by 2 positions of Gamma*, edges parallel to Gamma's
