@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/self_weight_options.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
@@ -12,9 +13,9 @@ namespace voussoir::cli {
 
 void add_equilibrium_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output, area = "voronoi", measure = "plan", method = "newton";
-    double load_density = 0, uniform_force_density = 0, self_weight = 0, tolerance = 1e-9;
-    int max_iterations = 500;
+    std::string input, output, area = "voronoi", measure = "plan";
+    double load_density = 0, uniform_force_density = 0;
+    SelfWeightArguments self_weight;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command =
@@ -27,53 +28,30 @@ void add_equilibrium_command(CLI::App& app) {
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* density = command->add_option("--load-density", args->load_density,
                                       "Compute loads as RHO x vertex dual area instead of reading \"loads\"")->check(FinitePositive);
-  command->add_option("--area", args->area, "Dual area for --load-density")
+  command->add_option("--area", args->area, "Dual area of triangles for --load-density and --self-weight (polygons: midpoint cells)")
       ->check(CLI::IsMember({"voronoi", "barycentric"}))
       ->capture_default_str();
   command->add_option("--measure", args->measure, "Measure areas in plan or on the surface")
       ->check(CLI::IsMember({"plan", "surface"}))
       ->capture_default_str();
-  auto* self_weight = command->add_option("--self-weight", args->self_weight,
-                                          "Add RHO x the vertex dual area on the solved surface to \"loads\", "
-                                          "iterated until loads and surface agree")
-                          ->check(FinitePositive)
-                          ->excludes(density);
-  command->add_option("--tolerance", args->tolerance,
-                      "With --self-weight: largest load residual against the surface, relative")
-      ->check(FinitePositive)
-      ->capture_default_str();
-  command->add_option("--max-iterations", args->max_iterations, "With --self-weight: most equilibrium solves")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  command->add_option("--self-weight-method", args->method,
-                      "With --self-weight: newton (Newton-Krylov, converges) or plain (F <- G(F), can cycle)")
-      ->check(CLI::IsMember({"newton", "plain"}))
-      ->capture_default_str();
+  add_self_weight_options(command, args->self_weight)->excludes(density);
   auto* uniform = command->add_option("--uniform-force-density", args->uniform_force_density,
                                       "Give every edge this force density instead of reading \"force_densities\"")->check(FinitePositive);
 
-  command->callback([args, density, uniform, self_weight] {
+  command->callback([args, density, uniform] {
     Scene scene = read_scene(args->input);
     SceneEquilibriumOptions options;
     if (density->count()) options.load_density = args->load_density;
     if (uniform->count()) options.uniform_force_density = args->uniform_force_density;
     options.area_kind = args->area == "barycentric" ? DualArea::Barycentric : DualArea::Voronoi;
     options.area_measure = args->measure == "surface" ? AreaMeasure::Surface : AreaMeasure::Plan;
-    if (self_weight->count()) {
-      SelfWeightOptions iteration;
-      iteration.density = args->self_weight;
-      iteration.area_kind = options.area_kind;
-      iteration.tolerance = args->tolerance;
-      iteration.max_iterations = args->max_iterations;
-      iteration.method = args->method == "plain" ? SelfWeightMethod::Plain : SelfWeightMethod::Newton;
-      options.self_weight = iteration;
-    }
+    if (args->self_weight.given()) options.self_weight = args->self_weight.options(options.area_kind);
     const VerticalEquilibriumResult result = solve_scene_equilibrium(scene, args->input, options);
     write_scene(scene, args->output);
     std::cout << "equilibrium: " << result.num_unsupported << " unsupported vertices, " << scene.num_edges()
               << " edges, max relative residual " << result.max_relative_residual << ", "
               << scene.report["seconds"].get<double>() << " s\n";
-    if (self_weight->count())
+    if (args->self_weight.given())
       std::cout << "self-weight: " << scene.report["self_weight"]["iterations"].get<int>()
                 << " solves, load residual " << scene.report["self_weight"]["load_residual"].get<double>() << "\n";
     std::cout << "wrote " << args->output << "\n";

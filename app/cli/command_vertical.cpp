@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/self_weight_options.h"
 #include "core/scene_io.h"
 #include "core/tna/scene_vertical.h"
 
@@ -13,9 +14,9 @@ namespace voussoir::cli {
 
 void add_vertical_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output, area = "voronoi", method = "newton";
-    double zmax = 0, scale = 1, self_weight = 0, tolerance = 1e-9;
-    int max_iterations = 500;
+    std::string input, output, area = "voronoi";
+    double zmax = 0, scale = 1;
+    SelfWeightArguments self_weight;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -32,45 +33,25 @@ void add_vertical_command(CLI::App& app) {
   auto* scale = command->add_option("--scale", args->scale, "Multiply the force densities by R (COMPAS's scale)")
                     ->check(FinitePositive)
                     ->excludes(zmax);
-  auto* self_weight = command->add_option("--self-weight", args->self_weight,
-                                          "Add RHO x the vertex dual area on the surface to \"loads\", iterated "
-                                          "until loads and surface agree")
-                          ->check(FinitePositive);
+  add_self_weight_options(command, args->self_weight);
   command->add_option("--area", args->area, "Dual area of triangles for --self-weight (polygons: midpoint cells)")
       ->check(CLI::IsMember({"voronoi", "barycentric"}))
       ->capture_default_str();
-  command->add_option("--tolerance", args->tolerance,
-                      "With --self-weight: largest load residual against the surface, relative")
-      ->check(FinitePositive)
-      ->capture_default_str();
-  command->add_option("--max-iterations", args->max_iterations, "With --self-weight: most equilibrium solves")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  command->add_option("--self-weight-method", args->method,
-                      "With --self-weight: newton (Newton-Krylov, converges) or plain (F <- G(F), can cycle)")
-      ->check(CLI::IsMember({"newton", "plain"}))
-      ->capture_default_str();
 
-  command->callback([args, zmax, scale, self_weight] {
+  command->callback([args, zmax, scale] {
     if (!zmax->count() && !scale->count()) throw CLI::RequiredError("--zmax or --scale");
     Scene scene = read_scene(args->input);
     SceneVerticalOptions options;
     if (zmax->count()) options.zmax = args->zmax;
     options.scale = args->scale;
-    if (self_weight->count()) {
-      SelfWeightOptions iteration;
-      iteration.density = args->self_weight;
-      iteration.area_kind = args->area == "barycentric" ? DualArea::Barycentric : DualArea::Voronoi;
-      iteration.tolerance = args->tolerance;
-      iteration.max_iterations = args->max_iterations;
-      iteration.method = args->method == "plain" ? SelfWeightMethod::Plain : SelfWeightMethod::Newton;
-      options.self_weight = iteration;
-    }
+    if (args->self_weight.given())
+      options.self_weight =
+          args->self_weight.options(args->area == "barycentric" ? DualArea::Barycentric : DualArea::Voronoi);
     const SceneVerticalResult result = solve_scene_vertical(scene, args->input, options);
     write_scene(scene, args->output);
     std::cout << "vertical: scale " << result.scale << ", highest vertex " << result.highest_vertex << " at z "
               << result.highest_height << ", max relative residual " << result.equilibrium.max_relative_residual;
-    if (self_weight->count())
+    if (args->self_weight.given())
       std::cout << ", self-weight " << result.self_weight.iterations << " solves, load residual "
                 << result.self_weight.load_residual;
     std::cout << ", " << result.seconds << " s\n"
