@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/self_weight_options.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
@@ -14,6 +15,7 @@ void add_equilibrium_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, area = "voronoi", measure = "plan";
     double load_density = 0, uniform_force_density = 0;
+    SelfWeightArguments self_weight;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command =
@@ -26,12 +28,13 @@ void add_equilibrium_command(CLI::App& app) {
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* density = command->add_option("--load-density", args->load_density,
                                       "Compute loads as RHO x vertex dual area instead of reading \"loads\"")->check(FinitePositive);
-  command->add_option("--area", args->area, "Dual area for --load-density")
+  command->add_option("--area", args->area, "Dual area of triangles for --load-density and --self-weight (polygons: midpoint cells)")
       ->check(CLI::IsMember({"voronoi", "barycentric"}))
       ->capture_default_str();
   command->add_option("--measure", args->measure, "Measure areas in plan or on the surface")
       ->check(CLI::IsMember({"plan", "surface"}))
       ->capture_default_str();
+  add_self_weight_options(command, args->self_weight)->excludes(density);
   auto* uniform = command->add_option("--uniform-force-density", args->uniform_force_density,
                                       "Give every edge this force density instead of reading \"force_densities\"")->check(FinitePositive);
 
@@ -42,12 +45,16 @@ void add_equilibrium_command(CLI::App& app) {
     if (uniform->count()) options.uniform_force_density = args->uniform_force_density;
     options.area_kind = args->area == "barycentric" ? DualArea::Barycentric : DualArea::Voronoi;
     options.area_measure = args->measure == "surface" ? AreaMeasure::Surface : AreaMeasure::Plan;
+    if (args->self_weight.given()) options.self_weight = args->self_weight.options(options.area_kind);
     const VerticalEquilibriumResult result = solve_scene_equilibrium(scene, args->input, options);
     write_scene(scene, args->output);
     std::cout << "equilibrium: " << result.num_unsupported << " unsupported vertices, " << scene.num_edges()
               << " edges, max relative residual " << result.max_relative_residual << ", "
-              << scene.report["seconds"].get<double>() << " s\n"
-              << "wrote " << args->output << "\n";
+              << scene.report["seconds"].get<double>() << " s\n";
+    if (args->self_weight.given())
+      std::cout << "self-weight: " << scene.report["self_weight"]["iterations"].get<int>()
+                << " solves, load residual " << scene.report["self_weight"]["load_residual"].get<double>() << "\n";
+    std::cout << "wrote " << args->output << "\n";
   });
 }
 
