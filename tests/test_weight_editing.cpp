@@ -1,6 +1,7 @@
 // Weight editing (Liu et al. 2013 Sec. 5): the falloff law; unconstrained
 // edits end in vertical equilibrium on a regular triangulation; an edit that
-// would hide a vertex leaves the scene unchanged; Eq. 15 keeps the topology
+// would hide a vertex leaves the scene unchanged (vertices hidden before it
+// do not refuse it); Eq. 15 keeps the topology
 // with every interior Hodge star above its margin, returns the desired weights
 // when they are feasible, and holds fixed (sharp-feature) weights; moving a
 // segment point (Fig. 10) keeps the topology and the segment planes.
@@ -87,6 +88,27 @@ TEST(WeightEditing, HidingEditLeavesSceneUnchanged) {
   EXPECT_FALSE(result.success);
   EXPECT_FALSE(result.hidden_vertices.empty());
   EXPECT_EQ(scene_to_json_text(scene), before);
+}
+
+// Vertices hidden before the edit (examples/power/vault_hidden_vertices.json
+// has six) are not a reason to refuse it: they stay hidden.
+TEST(WeightEditing, VerticesHiddenBeforeTheEditDoNotRefuseIt) {
+  Scene scene = read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/vault_hidden_vertices.json");
+  const MeshFromWeightsResult mesh = mesh_from_weights(scene);
+  ASSERT_TRUE(mesh.success) << mesh.message;
+  ASSERT_EQ(mesh.hidden_vertices.size(), 6u);
+  store_mesh_from_weights(mesh, scene);
+  const Eigen::VectorXd heights = scene.vertices.col(2);
+  for (bool keep_topology : {false, true}) {
+    Scene edited = scene;
+    const Eigen::VectorXd desired = scene.weights + falloff_weight_change(scene.vertices, 84, 2e-4, 0.02);
+    const WeightEditResult result =
+        keep_topology ? edit_weights_keep_topology(edited, desired) : edit_weights(edited, desired);
+    ASSERT_TRUE(result.success) << result.message;
+    EXPECT_TRUE(result.hidden_vertices.empty());
+    EXPECT_GT((edited.vertices.col(2) - heights).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT(equilibrium_residual(edited), 1e-9);
+  }
 }
 
 TEST(WeightEditing, Eq15KeepsTopologyAndMargin) {

@@ -9,6 +9,7 @@
 #include "core/network.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
+#include "core/power/hidden_vertex_heights.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/weight_edit_session.h"
 #include "core/processing/weight_editing.h"
@@ -114,13 +115,20 @@ void EditSession::begin_weight_drag(int vertex) {
   if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && all_triangles(scene_) &&
       (!solvers_->live || solvers_->live_version != version_) && solvers_->unavailable_version != version_) {
     solvers_->live.reset();
-    try {
-      solvers_->live = std::make_unique<WeightEditSession>(scene_, path_.empty() ? "scene" : path_);
-      solvers_->live_version = version_;
-      solvers_->live_unavailable.clear();
-    } catch (const std::exception& error) {
-      solvers_->live_unavailable = error.what();  // e.g. unsupported boundary segments: mesh_from_weights instead
+    if (!geometry_.hidden_vertices.empty()) {
+      // Flips cannot bring a hidden vertex back; the regular triangulation can.
+      solvers_->live_unavailable = std::to_string(geometry_.hidden_vertices.size()) +
+                                   " hidden vertices: every edit re-triangulates, so they can come back";
       solvers_->unavailable_version = version_;
+    } else {
+      try {
+        solvers_->live = std::make_unique<WeightEditSession>(scene_, path_.empty() ? "scene" : path_);
+        solvers_->live_version = version_;
+        solvers_->live_unavailable.clear();
+      } catch (const std::exception& error) {
+        solvers_->live_unavailable = error.what();  // e.g. unsupported boundary segments: mesh_from_weights instead
+        solvers_->unavailable_version = version_;
+      }
     }
   }
 }
@@ -157,9 +165,16 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     status_.solver = "live weight edit session (edge flips + Hodge stars + warm-started equilibrium)";
     status_.milliseconds = elapsed_ms(start);
     status_.success = result.success;
-    status_.hidden_vertices = static_cast<int>(result.hidden_vertices.size());
     status_.non_regular_edges = 0;
     status_.message = result.success ? "" : "edit refused: " + result.message;
+    if (!result.success && !result.hidden_vertices.empty()) {
+      // The edit hides a vertex, which flips alone cannot do: from here on the
+      // drag re-triangulates (mesh_from_weights) and the vertex is shown hidden.
+      solvers_->live.reset();
+      solvers_->live_unavailable = "an edit hid a vertex: every edit re-triangulates";
+      set_weights_and_resolve(desired);
+      return;
+    }
     if (result.success) {
       live_drag_changed_ = true;
       solvers_->live->store(scene_);
@@ -171,8 +186,18 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     }
     return;
   }
-  scene_.weights = desired;
+  set_weights_and_resolve(desired);
+}
+
+void EditSession::set_weights_and_resolve(const Eigen::VectorXd& weights) {
+  const Eigen::VectorXd previous = scene_.weights;
+  scene_.weights = weights;
   resolve();
+  if (status_.success) return;
+  // Weights and heights stay consistent: a failed solve keeps the previous weights.
+  scene_.weights = previous;
+  status_.message = "edit refused: " + status_.message + "; kept the previous state";
+  changed();
 }
 
 void EditSession::end_weight_drag() {
@@ -246,7 +271,9 @@ void EditSession::replace_scene(Scene scene, const std::string& label) {
 bool EditSession::solve_mesh_from_weights() {
   const auto start = std::chrono::steady_clock::now();
   MeshFromWeightsOptions options;
-  if (all_triangles(scene_)) {
+  // Flips from the current triangles never bring a hidden vertex back: with
+  // hidden vertices the triangulation is made from scratch.
+  if (all_triangles(scene_) && geometry_.hidden_vertices.empty()) {
     options.initial_triangles_field = "faces";
     options.initial_triangles.resize(scene_.faces.size(), 3);
     for (size_t f = 0; f < scene_.faces.size(); ++f)
@@ -266,7 +293,6 @@ bool EditSession::solve_mesh_from_weights() {
     status_.success = true;
     status_.message.clear();
     status_.non_regular_edges = static_cast<int>(result.non_regular_edges.size());
-    status_.hidden_vertices = static_cast<int>(result.hidden_vertices.size());
   } catch (const std::exception& error) {
     status_.milliseconds = elapsed_ms(start);
     status_.success = false;
@@ -302,16 +328,21 @@ void EditSession::solve_fixed_triangulation() {
   scene_.edges = edges;
   scene_.force_densities = q;
   if (scene_.loads.size() != n) scene_.loads = Eigen::VectorXd::Zero(n);
+  // Hidden vertices have no edge: held like supports, then put on the surface.
   const std::vector<bool> supported = scene_.supported_mask();
-  solvers_->analyze_if_needed(n, edges, supported);
+  std::vector<bool> held = supported;
+  for (int v : geometry_.hidden_vertices) held[static_cast<size_t>(v)] = true;
+  solvers_->analyze_if_needed(n, edges, held);
   const VerticalEquilibriumResult result = solvers_->solver.solve(q, scene_.loads, scene_.vertices.col(2));
   status_.milliseconds = elapsed_ms(start);
   status_.non_regular_edges = negative;
-  status_.hidden_vertices = 0;
   status_.success = result.success;
   status_.message = result.success ? (negative ? std::to_string(negative) + " edges not regular (q set to 0)" : "")
                                    : result.message;
-  if (result.success) scene_.vertices.col(2) = result.heights;
+  if (!result.success) return;
+  Eigen::VectorXd heights = result.heights;
+  set_hidden_vertex_heights(plan, geometry_.triangles, geometry_.hidden_vertices, {}, supported, heights);
+  scene_.vertices.col(2) = heights;
 }
 
 void EditSession::solve_equilibrium_only() {

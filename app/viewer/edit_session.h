@@ -32,7 +32,6 @@ struct SolveStatus {
   std::string solver;       // which solver produced the current surface
   double milliseconds = 0;
   int non_regular_edges = 0;
-  int hidden_vertices = 0;
 };
 
 class EditSession {
@@ -96,6 +95,8 @@ class EditSession {
 
  private:
   void changed();
+  // Sets the weights and re-solves; a failed solve keeps the previous weights.
+  void set_weights_and_resolve(const Eigen::VectorXd& weights);
   void solve_fixed_triangulation();
   void solve_equilibrium_only();
   bool solve_mesh_from_weights();

@@ -144,6 +144,16 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
   geometry.lo = Eigen::Vector3d::Zero();
   geometry.hi = Eigen::Vector3d::Ones();
 
+  geometry.hidden_vertices.clear();
+  if (geometry.has_weights() && !scene.faces.empty()) {
+    std::vector<bool> in_face(static_cast<size_t>(num_vertices), false);
+    for (const auto& face : scene.faces)
+      for (int v : face)
+        if (v >= 0 && v < num_vertices) in_face[static_cast<size_t>(v)] = true;
+    for (int v = 0; v < num_vertices; ++v)
+      if (!in_face[static_cast<size_t>(v)]) geometry.hidden_vertices.push_back(v);
+  }
+
   if (scene.extra.contains("target_heights")) {
     const auto& heights = scene.extra["target_heights"];
     if (heights.is_array() && static_cast<int>(heights.size()) == num_vertices) {

@@ -51,6 +51,9 @@ struct SceneGeometry {
   double max_relative_residual = 0;           // of vertical equilibrium, when loads and q exist
   bool has_residual = false;
   int negative_hodge_stars = 0;               // edges where the triangulation is not regular (weights)
+  // Weighted vertices in no face: hidden by the regular triangulation (empty
+  // power cells, Liu et al. 2013 Sec. 3.2); they carry no force. Ascending.
+  std::vector<int> hidden_vertices;
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Ones();  // bounding box of vertices
   // Identifies faces, edges, triangles and edge_faces: a new value whenever
   // they were rebuilt, the same while only positions and quantities change

@@ -23,6 +23,7 @@ const glm::vec4 kPositiveSingularity{0.85f, 0.15f, 0.15f, 1.0f};
 const glm::vec4 kNegativeSingularity{0.15f, 0.35f, 0.85f, 1.0f};
 const glm::vec4 kVertex{0.15f, 0.15f, 0.17f, 1.0f};
 const glm::vec4 kHighlight{1.0f, 0.12f, 0.55f, 1.0f};
+const glm::vec4 kHidden{0.45f, 0.10f, 0.80f, 1.0f};
 
 glm::vec3 to_vec3(const Eigen::MatrixX3d& v, int i) { return {float(v(i, 0)), float(v(i, 1)), float(v(i, 2))}; }
 glm::vec3 plan_point(const Eigen::MatrixX3d& v, int i) { return {float(v(i, 0)), float(v(i, 1)), 0.f}; }
@@ -202,6 +203,16 @@ std::string no_vertices_message(const SceneGeometry& geometry) {
          "input with a \"bestfit\" block (docs/bestfit.md).";
 }
 
+// Rings around the hidden vertices (empty power cells), in plan or on the surface.
+void register_hidden_vertices(const SceneGeometry& geometry, bool plan, float pixel_scale, const std::string& name,
+                              ViewContents& view) {
+  if (geometry.hidden_vertices.empty()) return;
+  std::vector<glm::vec3> centers;
+  for (int v : geometry.hidden_vertices) centers.push_back(plan ? plan_point(geometry.vertices, v) : to_vec3(geometry.vertices, v));
+  view.register_circle_set(name, std::move(centers), 7.0f * pixel_scale, 2.0f * pixel_scale)
+      .set_uniform_color(kHidden);
+}
+
 std::vector<glm::vec3> supports_of(const SceneGeometry& geometry, bool plan) {
   std::vector<glm::vec3> out;
   for (int i = 0; i < geometry.num_vertices(); ++i)
@@ -268,6 +279,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     color_edges(edge_style, edge_ids, network);
   }
   surface.register_circle_set("supports", supports_of(geometry, false), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+  register_hidden_vertices(geometry, false, px, "hidden vertices", surface);
   if (n == 0) surface.empty_message = no_vertices_message(geometry);
 
   // Form diagram with the power diagram and power circles.
@@ -302,6 +314,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     dots.hide_below_edge_pixels = 8;
   }
   form.register_circle_set("form supports", supports_of(geometry, true), 5.0f * px, 0.0f).set_uniform_color(kSupport);
+  register_hidden_vertices(geometry, true, px, "form hidden vertices", form);
   if (n == 0) form.empty_message = no_vertices_message(geometry);
 
   for (auto& view : views)

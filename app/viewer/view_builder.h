@@ -3,7 +3,8 @@
 //   3D surface: shaded surface, edges coloured and thickened by force
 //               density, supports, the target surface as a ghost;
 //   form:       the plan network coloured by force density, the power
-//               diagram and the power circles (radius sqrt(w)), supports;
+//               diagram and the power circles (radius sqrt(w)), supports,
+//               rings around hidden vertices (also on the 3D surface);
 //   force:      the reciprocal diagram, edges coloured by force density;
 //   blocks:     the block assembly (Panozzo Sec. 6) as shaded solids, one
 //               categorical colour per block (or a per-block quantity),

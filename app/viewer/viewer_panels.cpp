@@ -313,7 +313,7 @@ void ViewerApp::draw_panels() {
     if (!status.success) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", status.message.c_str());
     else if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
     if (g.has_residual) ImGui::Text("max relative residual  %.2e", g.max_relative_residual);
-    if (g.has_weights()) ImGui::Text("non-regular edges  %d   hidden  %d", g.negative_hodge_stars, status.hidden_vertices);
+    if (g.has_weights()) ImGui::Text("non-regular edges  %d   hidden  %zu", g.negative_hodge_stars, g.hidden_vertices.size());
     ImGui::Text("solve %.2f ms   views %.2f ms   frame %.1f ms (%.0f fps)", status.milliseconds,
                 views.last_update().build_ms + views.last_update().upload_ms, average_frame_ms,
                 average_frame_ms > 0 ? 1000.0 / average_frame_ms : 0.0);

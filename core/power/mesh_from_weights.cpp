@@ -10,9 +10,9 @@
 #include "core/input_error.h"
 #include "core/power/boundary_conditions.h"
 #include "core/power/constrained_delaunay.h"
+#include "core/power/hidden_vertex_heights.h"
 #include "core/power/hodge_star.h"
 #include "core/power/locally_regular_triangulation.h"
-#include "core/power/locate_in_triangles.h"
 #include "core/power/power_diagram.h"
 #include "core/power/power_scene_fields.h"
 #include "core/power/regular_triangulation.h"
@@ -244,27 +244,8 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   result.heights = solved.heights;
   result.max_relative_residual = solved.max_relative_residual;
 
-  std::vector<int> unknown;  // hidden vertices CGAL did not place (duplicates), or all of them on the flip path
-  for (size_t k = 0; k < result.hidden_vertices.size(); ++k)
-    if (k >= hidden_containing.size() || hidden_containing[k] < 0) unknown.push_back(result.hidden_vertices[k]);
-  const std::vector<int> located = locate_in_triangles(V, result.triangles, unknown);
-  std::vector<int> containing(result.hidden_vertices.size(), -1);
-  for (size_t k = 0, u = 0; k < result.hidden_vertices.size(); ++k)
-    containing[k] = (k < hidden_containing.size() && hidden_containing[k] >= 0) ? hidden_containing[k] : located[u++];
-  for (size_t k = 0; k < containing.size(); ++k) {
-    const int v = result.hidden_vertices[k], f = containing[k];
-    if (supported[static_cast<size_t>(v)]) continue;  // a hidden support keeps its given height
-    if (f < 0) {
-      result.heights(v) = 0;  // outside every triangle (overlapping input): no height, kept finite
-      continue;
-    }
-    const Eigen::Vector2d p = V.row(v).transpose(), a = V.row(result.triangles(f, 0)).transpose(),
-                          b = V.row(result.triangles(f, 1)).transpose(), c = V.row(result.triangles(f, 2)).transpose();
-    const double area = cross2(b - a, c - a);
-    const double la = cross2(b - p, c - p) / area, lb = cross2(c - p, a - p) / area, lc = 1 - la - lb;
-    result.heights(v) = la * result.heights(result.triangles(f, 0)) + lb * result.heights(result.triangles(f, 1)) +
-                        lc * result.heights(result.triangles(f, 2));
-  }
+  // Hidden vertices CGAL did not place (duplicates), or all of them on the flip path, are located.
+  set_hidden_vertex_heights(V, result.triangles, result.hidden_vertices, hidden_containing, supported, result.heights);
   result.weights = w;
   result.success = true;
   result.seconds = seconds_since(start);

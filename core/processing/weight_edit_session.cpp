@@ -170,6 +170,14 @@ WeightEditSession::WeightEditSession(const Scene& scene, const std::string& sour
                        "run 'voussoir from-weights' first");
     for (int c = 0; c < 3; ++c) mesh_.F(static_cast<Eigen::Index>(f), c) = scene.faces[f][static_cast<size_t>(c)];
   }
+  std::vector<bool> in_triangle(static_cast<size_t>(n), false);
+  for (Eigen::Index f = 0; f < mesh_.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) in_triangle[static_cast<size_t>(mesh_.F(f, c))] = true;
+  for (int i = 0; i < n; ++i)
+    if (!in_triangle[static_cast<size_t>(i)])
+      throw InputError(source, "vertices[" + std::to_string(i) + "]",
+                       "vertex " + std::to_string(i) + " is in no triangle (hidden by the regular triangulation)",
+                       "edit through mesh_from_weights (edit_weights), which can bring hidden vertices back");
   update_power_mesh(mesh_);
   supported_ = scene.supported_mask();
   const std::vector<bool> boundary = boundary_vertex_mask(mesh_.topology, n);

@@ -31,7 +31,8 @@ namespace voussoir {
 
 class WeightEditSession {
  public:
-  // scene: faces = its regular triangulation (triangles), weights, loads, supports
+  // scene: faces = its regular triangulation (triangles) holding every vertex
+  // (no hidden vertex: flips cannot bring one back), weights, loads, supports
   // covering the boundary. Throws InputError otherwise.
   explicit WeightEditSession(const Scene& scene, const std::string& source = "scene");
 

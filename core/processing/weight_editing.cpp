@@ -71,14 +71,19 @@ WeightEditResult apply_weights(Scene& scene, const Scene& trial_template, const 
   const MeshFromWeightsResult mesh = mesh_from_weights(trial, mesh_options);
   result.weights = weights;
   result.edge_flips = mesh.edge_flips;
-  result.hidden_vertices = mesh.hidden_vertices;
   if (!mesh.success) {
     result.message = "the edit cannot be applied: " + mesh.message + "; scene unchanged";
     return result;
   }
-  if (!mesh.hidden_vertices.empty()) {
-    result.message = "the edit would hide " + std::to_string(mesh.hidden_vertices.size()) + " vertices (first: " +
-                     std::to_string(mesh.hidden_vertices.front()) + "); scene unchanged";
+  // Vertices hidden before the edit (in no face) stay hidden and are no reason to refuse it.
+  std::vector<bool> in_face(static_cast<size_t>(scene.num_vertices()), false);
+  for (Eigen::Index f = 0; f < mesh_options.initial_triangles.rows(); ++f)
+    for (int c = 0; c < 3; ++c) in_face[static_cast<size_t>(mesh_options.initial_triangles(f, c))] = true;
+  for (int v : mesh.hidden_vertices)
+    if (in_face[static_cast<size_t>(v)]) result.hidden_vertices.push_back(v);
+  if (!result.hidden_vertices.empty()) {
+    result.message = "the edit would hide " + std::to_string(result.hidden_vertices.size()) + " vertices (first: " +
+                     std::to_string(result.hidden_vertices.front()) + "); scene unchanged";
     return result;
   }
   result.topology_kept = canonical_triangles(mesh.triangles) == canonical_triangles(mesh_options.initial_triangles);

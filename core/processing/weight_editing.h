@@ -52,7 +52,7 @@ struct WeightEditResult {
   bool success = false;                // the scene was changed
   std::string message;                 // why not, when not
   Eigen::VectorXd weights;             // #V weights applied (or that would have been)
-  std::vector<int> hidden_vertices;    // vertices the edit would hide (rejected)
+  std::vector<int> hidden_vertices;    // vertices the edit would newly hide (rejected); hidden ones stay hidden
   int edge_flips = 0;                  // flips from the previous triangulation
   bool topology_kept = false;          // the triangles are those before the edit
   double min_interior_star = 0;        // after the edit
