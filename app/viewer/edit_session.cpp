@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "app/viewer/power_geometry.h"
@@ -66,6 +67,7 @@ void EditSession::load(Scene scene, std::string path) {
   update_scene_geometry(scene_, geometry_, path_);
   ++version_;
   dirty_ = false;
+  autosave_pending_ = false;
 }
 
 void EditSession::changed() {
@@ -258,12 +260,12 @@ void EditSession::toggle_support(int vertex) {
   log_event({{"event", "toggle_support"}, {"vertex", vertex}, {"supported", now_supported}});
 }
 
-void EditSession::replace_scene(Scene scene, const std::string& label) {
+void EditSession::replace_scene(Scene scene, const std::string& label, const std::string& made_by) {
   checkpoint(label);
   scene_ = std::move(scene);
   if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
   status_ = {};
-  status_.solver = label + " (pipeline step)";
+  status_.solver = made_by.empty() ? label + " (pipeline step)" : made_by;
   changed();
   log_event({{"event", "replace_scene"}, {"label", label}});
 }
@@ -385,13 +387,16 @@ void EditSession::save(const std::string& path) {
   write_scene(scene_, path);
   path_ = path;
   dirty_ = false;
+  autosave_pending_ = false;
   log_event({{"event", "save"}, {"path", path}});
 }
 
-bool EditSession::autosave(const std::string& recovery_path, std::chrono::seconds period) {
-  if (!autosave_pending_ || recovery_path.empty()) return false;
+bool EditSession::autosave(const std::string& recovery_path, std::chrono::milliseconds period) {
+  if (!autosave_pending_ || recovery_path.empty() || drag_vertex_ >= 0) return false;
   if (std::chrono::steady_clock::now() - last_autosave_ < period) return false;
   try {
+    const std::filesystem::path folder = std::filesystem::path(recovery_path).parent_path();
+    if (!folder.empty()) std::filesystem::create_directories(folder);
     write_scene(scene_, recovery_path);
   } catch (const std::exception&) {
     return false;  // a failed autosave must never stop editing

@@ -76,8 +76,10 @@ class EditSession {
 
   void toggle_support(int vertex);
 
-  // Replaces the scene after a pipeline step run elsewhere (undoable).
-  void replace_scene(Scene scene, const std::string& label);
+  // Replaces the scene (undoable): after a pipeline step run elsewhere, or by
+  // recovered changes or a dropped target. made_by: what the Quality panel
+  // says made the surface (empty: "<label> (pipeline step)").
+  void replace_scene(Scene scene, const std::string& label, const std::string& made_by = {});
 
   // Re-solves the surface from the current weights (or the equilibrium with
   // the current force densities when the scene has no weights).
@@ -86,8 +88,8 @@ class EditSession {
   // Saves to `path` (atomic); throws InputError on failure.
   void save(const std::string& path);
   // Writes the recovery file when the scene changed since the last autosave
-  // and `period` passed; returns true when it wrote.
-  bool autosave(const std::string& recovery_path, std::chrono::seconds period);
+  // or save, `period` passed and no drag is under way; returns true when it wrote.
+  bool autosave(const std::string& recovery_path, std::chrono::milliseconds period);
 
   // JSON-lines log of edits (tests read it); empty path: no log.
   void set_log(const std::string& path);

@@ -1,5 +1,6 @@
 #include "core/bestfit/bestfit_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -192,6 +193,26 @@ const json& bestfit_block(const Scene& scene, const std::string& source) {
     Reader{source}.fail("bestfit", "is missing",
                         "add a \"bestfit\": {\"target\": ..., \"supports\": ...} block (docs/bestfit.md)");
   return scene.extra["bestfit"];
+}
+
+json bestfit_block_with_mesh_target(const Scene& scene, const std::string& mesh_path) {
+  const std::string path = std::filesystem::absolute(mesh_path).lexically_normal().string();
+  Eigen::MatrixX3d vertices;
+  Eigen::MatrixX3i triangles;
+  read_height_field_mesh(path, vertices, triangles);
+  if (scene.extra.contains("bestfit") && scene.extra["bestfit"].is_object()) {
+    json block = scene.extra["bestfit"];
+    block["target"] = {{"mesh", path}};
+    return block;
+  }
+  const Eigen::Vector3d lo = vertices.rows() ? Eigen::Vector3d(vertices.colwise().minCoeff()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d hi = vertices.rows() ? Eigen::Vector3d(vertices.colwise().maxCoeff()) : Eigen::Vector3d::Zero();
+  const double side = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  if (!(std::min(hi.x() - lo.x(), hi.y() - lo.y()) > 0))
+    throw InputError(path, "", "covers no area in plan (x, y)", "give a height-field mesh over a plan domain, z up");
+  return {{"target", {{"mesh", path}}},
+          {"domain", {{"rectangle", {lo.x(), lo.y(), hi.x(), hi.y()}}, {"spacing", side / 15}}},
+          {"supports", {{"boundary", "all"}}}};
 }
 
 TargetSpec read_target_spec(const json& block, const std::string& source) {

@@ -67,6 +67,13 @@ struct SupportsSpec {
 // The block itself (throws InputError when the scene has none).
 const nlohmann::json& bestfit_block(const Scene& scene, const std::string& source);
 
+// The `bestfit` block of `scene` with the height-field mesh at `mesh_path`
+// (made absolute) as its target; for a scene without a block, a new one: the
+// mesh's plan bounding box as a rectangle domain sampled at 1/15 of its longer
+// side, every boundary vertex supported. Reads the mesh (InputError naming it
+// when it cannot be read or is flat in plan).
+nlohmann::json bestfit_block_with_mesh_target(const Scene& scene, const std::string& mesh_path);
+
 // Relative mesh and image paths are resolved against `source`'s folder.
 TargetSpec read_target_spec(const nlohmann::json& block, const std::string& source);
 // `supports` gives the pillars that become vertices of a generated diagram.
