@@ -22,9 +22,22 @@ void add_view_command(CLI::App& app) {
   command->add_option("scene", options->scene_path, "Scene file (docs/scene-format.md)")->check(CLI::ExistingFile);
   command->add_option("--size", *size, "Window size WIDTHxHEIGHT")->capture_default_str();
   command->add_option("--log-edits", options->log_edits_path, "Append every edit as a JSON line to this file");
-  command->add_option("--recovery", options->recovery_path,
-                      "Autosave file (default ~/.cache/voussoir/recovery.json), written every 20 s after changes");
-  command->add_option("--screenshot-dir", options->screenshot_dir, "Folder for F12 screenshots")->capture_default_str();
+  command->add_option("--recovery-dir", options->recovery_dir,
+                      "Folder of the per-scene recovery files of unsaved changes (default "
+                      "$XDG_STATE_HOME/voussoir/recovery, else ~/.local/state/voussoir/recovery)");
+  command->add_option("--recovery", options->recovery_file,
+                      "One recovery file for this run, whatever scene is open, instead of the per-scene ones (scripts)");
+  command->add_option("--autosave-seconds", options->autosave_seconds,
+                      "Autosave unsaved changes this long after a change at the earliest")
+      ->capture_default_str()
+      ->check(FiniteNonNegative);
+  command->add_option("--recent-files", options->recent_files,
+                      "The recent-files list (default $XDG_STATE_HOME/voussoir/recent-files, else "
+                      "~/.local/state/voussoir/recent-files)");
+  command->add_option("--screenshot-dir", options->screenshot_dir, "Folder for F12 screenshots (default: the scene's)");
+  command->add_option("--drop", options->drop_paths,
+                      "Handle these files as if dropped onto the window after loading: a scene opens, a target mesh "
+                      "becomes the best-fit target (scripts, tests)");
   command->add_option("--exit-after-frames", options->exit_after_frames, "Quit after N frames (scripts)");
   command->add_option("--screenshot-on-exit", options->screenshot_on_exit, "Write a PNG of the window when quitting");
   command->add_option("--benchmark-frames", options->benchmark_frames,

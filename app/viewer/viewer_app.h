@@ -14,6 +14,7 @@
 #include "app/viewer/frame_target.h"
 #include "app/viewer/pipeline_steps.h"
 #include "app/viewer/view_set.h"
+#include "app/viewer/viewer_files.h"
 #include "app/viewer/viewer_window.h"
 
 struct GLFWwindow;
@@ -21,6 +22,15 @@ struct GLFWwindow;
 namespace voussoir::viewer {
 
 enum class EditMode { Weights, MoveVertices, Supports, Inspect };
+
+// An action that would drop unsaved changes waits for the user's answer.
+struct PendingAction {
+  enum Kind { None, Quit, Open, NewTargetInput } kind = None;
+  std::string path;  // Open: the scene; NewTargetInput: the dropped target mesh
+};
+
+// The modal question on screen (one at a time).
+enum class Question { None, UnsavedChanges, RestoreRecovery };
 
 struct ViewerApp {
   ViewerOptions options;
@@ -65,7 +75,24 @@ struct ViewerApp {
   std::chrono::steady_clock::time_point message_time;
   bool open_dialog = false, save_dialog = false, export_dialog = false;
   std::string dialog_path;
-  std::string recovery_path;
+  // Unsaved changes and recovery (docs/viewer.md).
+  RecoveryStore recovery;
+  RecoveryOffer recovery_offer;         // asked about once no other question is open
+  RecentFiles recent;
+  PendingAction pending;                // waits for the unsaved-changes question
+  PendingAction after_save;             // done once the save dialog saved
+  Question question = Question::None;
+  int question_frames = 0;              // frames the question's popup has been open (its buttons are logged at 3)
+  char question_key = 0;                // a key answered it: 's', 'd', 'c' (cancel), 'r'
+  char dialog_key = 0;                  // Enter ('\n') or Escape (27) in a path dialog, from the key queue
+  bool autosave_enabled = true;         // off for scripted runs (benchmark, exit after frames or when idle)
+  std::vector<std::string> dropped;     // paths dropped onto the window, handled next frame
+  bool show_help = false;               // keyboard and mouse help (F1 or ?)
+  // Where the panel's status line and scrolling body start (window pixels),
+  // the body's scroll, and the hover read-out last logged (tests read them).
+  float status_top = 0, body_top = 0, body_scroll = 0;
+  Hover logged_readout;
+  int readout_frames = 0;
 
   // Frame timing.
   double last_frame_ms = 0, average_frame_ms = 0;
@@ -78,14 +105,35 @@ struct ViewerApp {
 
   void say(const std::string& text);
   double sigma() const;
-  void load(const std::string& path);
-  void save(const std::string& path);
+  void load(const std::string& path);   // opens a scene now (see request), offers its recovery file
+  bool save(const std::string& path);   // removes the recovery file; false when it could not
   void export_gltf(const std::string& path);
+  // Does `action` at once when nothing unsaved would be lost, else asks first
+  // (save / discard / cancel).
+  void request(const PendingAction& action);
+  void perform(const PendingAction& action);
+  void answer_unsaved(char answer);     // 's' save, 'd' discard, 'c' cancel
+  void answer_restore(char answer);     // 'r' restore, 'd' discard
+  void handle_dropped_files();
+  std::string screenshot_folder() const;
   void screenshot(int pane);            // -1: whole window
   void fit_all();
-  void draw_panels();                   // viewer_panels.cpp
+  // viewer_panels.cpp: the side panel
+  void draw_panels();
+  void draw_scene_header();
+  void draw_edit_panel();
+  void draw_pipeline_panel();
+  void draw_bestfit_step();
+  void draw_blocks_step();
+  void draw_display_panel();
+  void draw_quality_panel();
+  // viewer_dialogs.cpp
+  void draw_questions();                // the modal questions
+  void draw_path_dialogs();             // open / save / export
+  void draw_hover_tooltip();            // the read-out beside the cursor
+  void draw_help();                     // keys and mouse
   void run_step(PipelineStep step);     // a pipeline step with `parameters` on the worker thread
-  void draw_stand_step();               // viewer_panels.cpp
+  void draw_stand_step();
   void show_motion_frame();             // display.block_poses from motion at motion_time
   void advance_motion(double seconds);  // playback: the clock moves on, the last frame stops it
   void clear_motion();                  // the blocks changed: no motion, blocks at rest

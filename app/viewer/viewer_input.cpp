@@ -160,19 +160,48 @@ void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
   if (app && (action == GLFW_PRESS || (action == GLFW_REPEAT && key == GLFW_KEY_Z))) app->pending_keys.push_back({key, mods});
 }
 
+namespace {
+// A key that answers the open question: S save, D discard, C or Escape cancel, R restore.
+char question_answer(Question question, int key) {
+  if (question == Question::UnsavedChanges) {
+    if (key == GLFW_KEY_S) return 's';
+    if (key == GLFW_KEY_D) return 'd';
+    if (key == GLFW_KEY_C || key == GLFW_KEY_ESCAPE) return 'c';
+  } else if (question == Question::RestoreRecovery) {
+    if (key == GLFW_KEY_R) return 'r';
+    if (key == GLFW_KEY_D) return 'd';
+  }
+  return 0;
+}
+}  // namespace
+
 void handle_keys(ViewerApp& app) {
   ImGuiIO& io = ImGui::GetIO();
   std::vector<std::pair<int, int>> keys;
   keys.swap(app.pending_keys);
-  if (io.WantTextInput) return;
+  if (app.question != Question::None) {  // a question takes its answer and nothing else
+    for (const auto& [key, mods] : keys)
+      if (const char answer = question_answer(app.question, key)) app.question_key = answer;
+    return;
+  }
+  if (io.WantTextInput) {  // a path dialog's field: Enter accepts, Escape cancels, even between two frames
+    for (const auto& [key, mods] : keys) {
+      if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) app.dialog_key = '\n';
+      if (key == GLFW_KEY_ESCAPE) app.dialog_key = 27;
+    }
+    return;
+  }
   for (const auto& [key, mods] : keys) {
     const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
-    if (ctrl && key == GLFW_KEY_Z) {
+    if (key == GLFW_KEY_F1 || (shift && !ctrl && key == GLFW_KEY_SLASH)) {
+      app.show_help = !app.show_help;
+      app.session.log_event({{"event", "help"}, {"shown", app.show_help}});
+    } else if (ctrl && key == GLFW_KEY_Z) {
       if (shift ? app.session.redo() : app.session.undo()) app.say(shift ? "redo" : "undo");
     } else if (ctrl && key == GLFW_KEY_Y) {
       if (app.session.redo()) app.say("redo");
     } else if (ctrl && key == GLFW_KEY_O) {
-      app.open_dialog = true;
+      app.open_dialog = true;  // the unsaved-changes question comes once a scene is chosen
       app.dialog_path = app.session.path();
     } else if (ctrl && key == GLFW_KEY_S) {
       if (shift || app.session.path().empty()) {
@@ -183,9 +212,9 @@ void handle_keys(ViewerApp& app) {
       }
     } else if (ctrl && key == GLFW_KEY_E) {
       app.export_dialog = true;
-      app.dialog_path = "voussoir.glb";
+      app.dialog_path = path_beside_scene(app.session.path(), ".glb", "voussoir.glb");
     } else if (ctrl && key == GLFW_KEY_Q) {
-      app.quit = true;
+      app.request({PendingAction::Quit, ""});
     } else if (!ctrl && key == GLFW_KEY_F12) {
       app.screenshot(shift ? app.hover_pane : -1);
     } else if (!ctrl && key == GLFW_KEY_F) {

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/viewer/dropped_files.h"
 #include "app/viewer/edit_benchmark.h"
 #include "app/viewer/edit_session.h"
 #include "app/viewer/gltf_export.h"
@@ -52,21 +53,139 @@ void ViewerApp::load(const std::string& path) {
       show_blocks_slot = true;
       fractions[3] = std::max(fractions[3], fractions[2]);
     }
+    session.log_event({{"event", "open"}, {"path", path}});
     if (on_load == SceneOnLoad::HeightsSolved) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
+    recent.add(path);
+    recovery_offer = recovery.find(path);
+    if (window) glfwSetWindowTitle(window, ("Voussoir - " + path).c_str());
     say("opened " + path + scene_on_load_note(on_load));
   } catch (const std::exception& error) {
     say(std::string("could not open: ") + error.what());
   }
 }
 
-void ViewerApp::save(const std::string& path) {
+bool ViewerApp::save(const std::string& path) {
+  const std::string before = session.path();
   try {
     session.save(path);
-    say("saved " + path);
   } catch (const std::exception& error) {
     say(std::string("could not save: ") + error.what());
+    return false;
   }
+  recovery.remove(before);
+  recovery.remove(path);
+  recent.add(path);
+  if (window) glfwSetWindowTitle(window, ("Voussoir - " + path).c_str());
+  say("saved " + path);
+  if (after_save.kind != PendingAction::None) {
+    const PendingAction action = after_save;
+    after_save = {};
+    perform(action);
+  }
+  return true;
+}
+
+void ViewerApp::request(const PendingAction& action) {
+  if (action.kind == PendingAction::None) return;
+  if (!session.dirty()) {
+    perform(action);
+    return;
+  }
+  pending = action;
+  question = Question::UnsavedChanges;
+}
+
+void ViewerApp::perform(const PendingAction& action) {
+  switch (action.kind) {
+    case PendingAction::Quit: quit = true; break;
+    case PendingAction::Open: load(action.path); break;
+    case PendingAction::NewTargetInput:
+      try {
+        Scene input = scene_with_dropped_target(Scene(), action.path);
+        session.load(std::move(input), "");
+        clear_motion();
+        for (auto& pane : panes) pane.fitted = false;
+        if (window) glfwSetWindowTitle(window, "Voussoir - (unsaved best-fit input)");
+        say("a new best-fit input for the target " + action.path + ": Run best-fit, then Save as");
+      } catch (const std::exception& error) {
+        say(std::string("could not use the target: ") + error.what());
+      }
+      break;
+    case PendingAction::None: break;
+  }
+}
+
+void ViewerApp::answer_unsaved(char answer) {
+  const PendingAction action = pending;
+  session.log_event({{"event", "answer"}, {"question", "unsaved"},
+                     {"answer", answer == 's' ? "save" : answer == 'd' ? "discard" : "cancel"}});
+  question = Question::None;
+  pending = {};
+  if (answer == 'd') {
+    recovery.remove(session.path());
+    perform(action);
+  } else if (answer == 's') {
+    if (session.path().empty()) {  // the save dialog first; the action once it saved
+      after_save = action;
+      save_dialog = true;
+      dialog_path = path_beside_scene(session.path(), ".json", "scene.json");
+    } else if (save(session.path())) {
+      perform(action);
+    }
+  }
+}
+
+void ViewerApp::answer_restore(char answer) {
+  const RecoveryOffer offer = recovery_offer;
+  recovery_offer = {};
+  question = Question::None;
+  session.log_event({{"event", "answer"}, {"question", "restore"}, {"answer", answer == 'r' ? "restore" : "discard"}});
+  if (answer != 'r') {
+    recovery.remove(session.path());
+    say("discarded the unsaved changes kept from " + offer.written_at);
+    return;
+  }
+  try {
+    Scene recovered = read_scene(offer.path);
+    session.replace_scene(std::move(recovered), "restore unsaved changes",
+                          "unsaved changes restored (kept " + offer.written_at + ")");
+    clear_motion();
+    for (auto& pane : panes) pane.fitted = false;
+    say("restored the unsaved changes kept " + offer.written_at + " (Ctrl+Z: the file as saved)");
+  } catch (const std::exception& error) {
+    say(std::string("could not restore: ") + error.what());
+  }
+}
+
+void ViewerApp::handle_dropped_files() {
+  if (dropped.empty() || question != Question::None) return;
+  const DroppedFiles files = sort_dropped_files(dropped);
+  dropped.clear();
+  session.log_event({{"event", "drop"}, {"scene", files.scene}, {"target", files.target}, {"ignored", files.ignored}});
+  if (!files.ignored.empty())
+    say("not a scene (.json) or a target mesh (.obj, .ply, .off): " + files.ignored.front());
+  if (!files.scene.empty()) {
+    request({PendingAction::Open, files.scene});
+    if (!files.target.empty()) say("dropped a scene and a target: opened the scene; drop the target again onto it");
+    return;
+  }
+  if (files.target.empty()) return;
+  if (!session.scene().extra.contains("bestfit")) {
+    request({PendingAction::NewTargetInput, files.target});  // replaces the scene: ask first
+    return;
+  }
+  try {  // a best-fit input keeps its path, supports and domain; undoable
+    session.replace_scene(scene_with_dropped_target(session.scene(), files.target), "best-fit target",
+                          "best-fit target " + files.target + " (Run best-fit)");
+    say("best-fit target is now " + files.target + ": Run best-fit");
+  } catch (const std::exception& error) {
+    say(std::string("could not use the target: ") + error.what());
+  }
+}
+
+std::string ViewerApp::screenshot_folder() const {
+  return options.screenshot_dir.empty() ? scene_folder(session.path()) : options.screenshot_dir;
 }
 
 void ViewerApp::export_gltf(const std::string& path) {
@@ -83,7 +202,7 @@ void ViewerApp::screenshot(int pane) {
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
   std::string name = std::string("voussoir-") + stamp + (pane >= 0 ? "-view" + std::to_string(pane) : "") + ".png";
-  const std::string path = (std::filesystem::path(options.screenshot_dir) / name).string();
+  const std::string path = (std::filesystem::path(screenshot_folder()) / name).string();
   try {
     if (pane >= 0 && pane < static_cast<int>(panes.size())) {
       const Viewport& v = panes[pane].viewport;
@@ -143,14 +262,19 @@ bool software_renderer() {
          name.find("SWR") != std::string::npos;
 }
 
-std::string default_recovery_path() {
-  const char* cache = std::getenv("XDG_CACHE_HOME");
-  const char* home = std::getenv("HOME");
-  std::filesystem::path dir = cache && *cache ? std::filesystem::path(cache) : std::filesystem::path(home ? home : "/tmp") / ".cache";
-  dir /= "voussoir";
-  std::error_code ignored;
-  std::filesystem::create_directories(dir, ignored);
-  return (dir / "recovery.json").string();
+// Closing the window with unsaved changes asks first: the close is held back.
+void close_callback(GLFWwindow* window) {
+  auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
+  if (!app || !app->session.dirty()) return;
+  glfwSetWindowShouldClose(window, GLFW_FALSE);
+  app->session.log_event({{"event", "close_requested"}});
+  app->request({PendingAction::Quit, ""});
+}
+
+void drop_callback(GLFWwindow* window, int count, const char** paths) {
+  auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
+  if (!app) return;
+  for (int k = 0; k < count; ++k) app->dropped.push_back(paths[k]);
 }
 
 // The interior vertex nearest the centre of the plan: the handle the tests drag.
@@ -170,6 +294,7 @@ void write_ready_event(ViewerApp& app, double pixel_ratio) {
     panes.push_back({pane.viewport.x / pixel_ratio, pane.viewport.y / pixel_ratio, pane.viewport.width / pixel_ratio,
                      pane.viewport.height / pixel_ratio});
   event["panes"] = panes;
+  event["panel"] = {{"width", app.panel_width}, {"status_top", app.status_top}, {"body_top", app.body_top}};
   if (g.has_weights()) {
     const int v = central_unsupported_vertex(g);
     if (v >= 0) {
@@ -251,6 +376,8 @@ int run_viewer(const ViewerOptions& options) {
   // Installed before ImGui's callbacks, which chain to it.
   glfwSetWindowUserPointer(app.window, &app);
   glfwSetKeyCallback(app.window, key_callback);
+  glfwSetWindowCloseCallback(app.window, close_callback);
+  glfwSetDropCallback(app.window, drop_callback);
   ImGui_ImplGlfw_InitForOpenGL(app.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -262,7 +389,12 @@ int run_viewer(const ViewerOptions& options) {
   app.session.set_log(options.log_edits_path);
   if (options.fixed_triangulation) app.session.live_solver = LiveSolver::FixedTriangulation;
   app.session.keep_topology = options.keep_topology;
-  app.recovery_path = options.recovery_path.empty() ? default_recovery_path() : options.recovery_path;
+  app.recovery = RecoveryStore(options.recovery_dir, options.recovery_file);
+  // Scripted runs (benchmarks, --exit-after-frames, --exit-when-idle) leave no
+  // recovery files and no recent-files entries behind.
+  const bool scripted = options.benchmark_frames > 0 || options.exit_after_frames > 0 || options.exit_when_idle;
+  app.autosave_enabled = !scripted;
+  app.recent = RecentFiles(options.recent_files, 10, !scripted);
   app.panes.resize(4);
   app.panes[0].kind = ViewKind::Surface3D;
   app.panes[1].kind = ViewKind::Form;
@@ -306,6 +438,10 @@ int run_viewer(const ViewerOptions& options) {
       const std::optional<PipelineStep> step = pipeline_step_named(options.run_step);
       if (step) app.run_step(*step);
     }
+    if (!options.drop_paths.empty() && app.frame_count == 3)
+      app.dropped.insert(app.dropped.end(), options.drop_paths.begin(), options.drop_paths.end());
+    app.handle_dropped_files();
+    if (app.question == Question::None && app.recovery_offer.found) app.question = Question::RestoreRecovery;
     if (app.job.running() && options.cancel_step_after_seconds > 0 &&
         app.job.seconds() > options.cancel_step_after_seconds && !app.job.cancelling())
       app.job.cancel();
@@ -415,7 +551,12 @@ int run_viewer(const ViewerOptions& options) {
       write_ready_event(app, pixel_ratio);
       ready_written = true;
     }
-    if (app.session.autosave(app.recovery_path, std::chrono::seconds(20))) app.say("autosaved " + app.recovery_path);
+    if (app.autosave_enabled && !app.session.path().empty()) {
+      const std::string recovery_path = app.recovery.path_for(app.session.path());
+      const auto period = std::chrono::milliseconds(std::lround(1000 * options.autosave_seconds));
+      if (app.session.autosave(recovery_path, period))
+        app.session.log_event({{"event", "autosave"}, {"path", recovery_path}});
+    }
     if (benchmark.end_frame(frame_start, app.session, std::cout)) app.quit = true;
     if (options.exit_after_frames > 0 && app.frame_count >= options.exit_after_frames) app.quit = true;
   }

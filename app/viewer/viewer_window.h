@@ -4,6 +4,7 @@
 // window can be opened (no display: use `voussoir render`).
 
 #include <string>
+#include <vector>
 
 namespace voussoir::viewer {
 
@@ -11,8 +12,16 @@ struct ViewerOptions {
   std::string scene_path;          // empty: start with an empty scene and the open dialog
   int width = 1600, height = 900;
   std::string log_edits_path;      // JSON lines of edits and the "ready" event (tests)
-  std::string recovery_path;       // autosave file; empty: ~/.cache/voussoir/recovery.json
-  std::string screenshot_dir = ".";
+  // Unsaved changes are autosaved, `autosave_seconds` after a change at the
+  // earliest, into one recovery file per scene in `recovery_dir` (empty: the
+  // state folder's recovery/, viewer_files.h); the next start on that scene
+  // offers to restore them.
+  std::string recovery_dir;
+  std::string recovery_file;       // one recovery file for this run instead (scripts)
+  double autosave_seconds = 5;
+  std::string recent_files;        // the recent-files list; empty: the state folder's recent-files
+  std::string screenshot_dir;      // empty: the scene's folder
+  std::vector<std::string> drop_paths;  // handled as if dropped onto the window after loading (tests)
   int exit_after_frames = 0;       // > 0: quit after this many frames (tests, screenshots)
   std::string screenshot_on_exit;  // PNG of the window written just before quitting
   int benchmark_frames = 0;        // > 0: drag a power circle automatically, print frame times, quit
