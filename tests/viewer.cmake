@@ -9,6 +9,11 @@
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
 #   viewer_window_bestfit_step  best-fit on the worker thread from the panel's step, then the same cancelled
+#   viewer_window_drag_hidden_vertices  the drag test on examples/power/vault_hidden_vertices.json (6 hidden)
+#   viewer_window_recovery  kill -9 after an edit, start again, Restore, save: the scene is the recovered one
+#   viewer_window_unsaved   Ctrl+Q, Ctrl+O and closing the window ask before dropping unsaved changes
+#   viewer_window_panel     at 1600x900: a status message moves nothing, the hover read-out is beside the
+#                           cursor, the panel scrolls, F1 help, a dropped target mesh
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
 foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_render test_image_file test_surface_export
                     test_viewer_files)
@@ -64,4 +69,22 @@ if(XVFB_RUN AND XDOTOOL)
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_step_test.sh $<TARGET_FILE:voussoir>
                  ${PROJECT_SOURCE_DIR}/examples/bestfit/bumps.json ${CMAKE_BINARY_DIR}/viewer_step_test)
   set_tests_properties(viewer_window_bestfit_step PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  add_test(NAME viewer_window_drag_hidden_vertices
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_window_test.sh $<TARGET_FILE:voussoir>
+                 ${PROJECT_SOURCE_DIR}/examples/power/vault_hidden_vertices.json ${CMAKE_BINARY_DIR}/viewer_window_hidden)
+  add_test(NAME viewer_window_recovery
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_recovery_test.sh $<TARGET_FILE:voussoir> ${viewer_test_scene}
+                 ${CMAKE_BINARY_DIR}/viewer_recovery_test)
+  add_test(NAME viewer_window_unsaved
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_unsaved_test.sh $<TARGET_FILE:voussoir> ${viewer_test_scene}
+                 ${CMAKE_BINARY_DIR}/viewer_unsaved_test)
+  add_test(NAME viewer_window_panel
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_panel_test.sh $<TARGET_FILE:voussoir> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/viewer_panel_test)
+  set_tests_properties(viewer_window_drag_hidden_vertices viewer_window_recovery viewer_window_unsaved
+                       viewer_window_panel PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

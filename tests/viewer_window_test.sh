@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Real-window test of `voussoir view` (run under xvfb-run by tests/viewer.cmake):
 # starts the viewer on a weighted scene, drags the central power circle with
-# xdotool, saves (Ctrl+S), undoes (Ctrl+Z), quits (Ctrl+Q), and asserts that
+# xdotool, saves (Ctrl+S), undoes (Ctrl+Z), quits (Ctrl+Q, then D: discard the undo), and asserts that
 #   - the logged weight edit changed the weight and the surface heights,
 #   - the saved scene has the new weight and different heights,
 #   - a screenshot after the drag differs from one before it,
@@ -10,34 +10,14 @@
 set -euo pipefail
 VOUSSOIR="$1"; SCENE="$2"; WORK="$3"; shift 3
 rm -rf "$WORK"; mkdir -p "$WORK"
+NAME=viewer_window_test
+source "$(dirname "$0")/support/viewer_window.sh"
+export XDG_STATE_HOME="$WORK/state"  # recovery files and the recent-files list stay in the test's folder
 cp "$SCENE" "$WORK/scene.json"
 cp "$SCENE" "$WORK/original.json"
-LOG="$WORK/edits.jsonl"
-fail() {
-  echo "viewer_window_test: FAIL: $*" >&2
-  # What the viewer said and logged, so a failure in CI can be diagnosed from its output.
-  echo "--- viewer output:" >&2; tail -20 "$WORK/viewer.out" >&2 2>/dev/null || true
-  echo "--- edit log:" >&2; tail -20 "$LOG" >&2 2>/dev/null || true
-  [ -n "${PID:-}" ] && kill "$PID" 2>/dev/null
-  exit 1
-}
 logged() { grep -q "$1" "$LOG" 2>/dev/null; }
-wait_for() {  # wait_for SECONDS PATTERN: until LOG has a line matching PATTERN
-  local deadline=$((SECONDS + $1))
-  until grep -q "$2" "$LOG" 2>/dev/null; do
-    [ $SECONDS -lt $deadline ] || fail "timed out waiting for $2 in $LOG"
-    kill -0 "$PID" 2>/dev/null || fail "viewer exited early"
-    sleep 0.5
-  done
-}
 
-"$VOUSSOIR" view "$WORK/scene.json" --size 1280x720 --log-edits "$LOG" --recovery "$WORK/recovery.json" \
-  --screenshot-dir "$WORK" "$@" >"$WORK/viewer.out" 2>&1 &
-PID=$!
-wait_for 90 '"event":"ready"'
-WID=$(xdotool search --sync --onlyvisible --name '^Voussoir' | head -1)
-[ -n "$WID" ] || fail "no viewer window"
-xdotool windowfocus --sync "$WID" 2>/dev/null || true
+start_viewer "$WORK/edits.jsonl" "$WORK/viewer.out" "$WORK/scene.json" --screenshot-dir "$WORK" "$@"
 sleep 1
 import -window root "$WORK/before.png"
 
@@ -77,13 +57,13 @@ xdotool key --window "$WID" ctrl+s
 wait_for 30 '"event":"save"'
 xdotool key --window "$WID" ctrl+z
 wait_for 30 '"event":"undo"'
-# The viewer may close its window before xdotool sends the key releases
-# (BadWindow): what matters is that it quits, checked below.
-xdotool key --window "$WID" ctrl+q 2>/dev/null || true
-for _ in $(seq 60); do kill -0 "$PID" 2>/dev/null || break; sleep 0.5; done
-if kill -0 "$PID" 2>/dev/null; then kill "$PID"; fail "viewer did not quit on Ctrl+Q"; fi
-wait "$PID" || fail "viewer exit code $?"
-PID=
+# The undo left unsaved changes: Ctrl+Q asks, D discards them and quits. The
+# viewer may close its window before xdotool sends the key releases
+# (BadWindow): what matters is that it quits.
+xdotool key --window "$WID" ctrl+q
+wait_for 30 '"title":"Unsaved changes"'
+xdotool key --window "$WID" d 2>/dev/null || true
+wait_exit 30
 
 DIFFERENT=$(compare -metric AE "$WORK/before.png" "$WORK/after.png" null: 2>&1 || true)
 echo "pixels that differ between the screenshots: $DIFFERENT"
