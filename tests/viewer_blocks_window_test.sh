@@ -8,6 +8,7 @@
 set -euo pipefail
 VOUSSOIR="$1"; SCENE="$2"; WORK="$3"
 rm -rf "$WORK"; mkdir -p "$WORK"
+export XDG_STATE_HOME="$WORK/state"  # the viewer's recent-files list stays in the test's folder
 LOG="$WORK/edits.jsonl"
 fail() {
   echo "viewer_blocks_window_test: FAIL: $*" >&2

@@ -101,7 +101,8 @@ bool path_dialog(const char* id, const char* action, bool& open, std::string& pa
     }
     ImGui::EndChild();
   }
-  ImGui::TextUnformatted(elide_left("In " + (folder.empty() ? std::string(".") : folder) + ":", 500, text_width).c_str());
+  const std::string shown_folder = fs::absolute(folder.empty() ? fs::path(".") : fs::path(folder), error).lexically_normal().string();
+  ImGui::TextUnformatted(elide_left("Folder: " + shown_folder, 500, text_width).c_str());
   ImGui::BeginChild("folder", ImVec2(500, 180), true);
   const fs::path here = folder.empty() ? fs::path(".") : fs::path(folder);
   if (ImGui::Selectable("../")) path = (fs::absolute(here, error).parent_path() / file_name).string();
