@@ -36,8 +36,9 @@ void add_view_command(CLI::App& app) {
                       "~/.local/state/voussoir/recent-files)");
   command->add_option("--screenshot-dir", options->screenshot_dir, "Folder for F12 screenshots (default: the scene's)");
   command->add_option("--drop", options->drop_paths,
-                      "Handle these files as if dropped onto the window after loading: a scene opens, a target mesh "
-                      "becomes the best-fit target (scripts, tests)");
+                      "Handle this file as if dropped onto the window after loading (repeat for more): a scene opens, "
+                      "a target mesh becomes the best-fit target (scripts, tests)")
+      ->allow_extra_args(false);  // one file per --drop: the scene after it stays the scene
   command->add_option("--exit-after-frames", options->exit_after_frames, "Quit after N frames (scripts)");
   command->add_option("--screenshot-on-exit", options->screenshot_on_exit, "Write a PNG of the window when quitting");
   command->add_option("--benchmark-frames", options->benchmark_frames,
