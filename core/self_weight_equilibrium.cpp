@@ -1,6 +1,7 @@
 #include "core/self_weight_equilibrium.h"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -71,14 +72,28 @@ SelfWeightResult iterate_self_weight(const Eigen::MatrixX3d& vertices, const std
     return e;
   };
   Evaluation current = evaluate(surface_loads(vertices.col(2)));
-  result.residuals.push_back(current.relative);
-  auto done = [&] { return current.relative <= options.tolerance || result.iterations >= options.max_iterations; };
+  const double first = current.relative;
+  // Records an accepted iterate and asks the callback whether to go on.
+  auto accept = [&] {
+    result.residuals.push_back(current.relative);
+    if (!options.progress) return;
+    const double decades = std::log10(first / options.tolerance);
+    const double fraction = decades > 0 ? std::log10(first / current.relative) / decades : 1.0;
+    std::ostringstream stage;
+    stage << "self-weight: load residual " << current.relative << " after " << result.iterations << " solves";
+    result.cancelled =
+        !report_progress(options.progress, std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : -1.0, stage.str());
+  };
+  accept();
+  auto done = [&] {
+    return result.cancelled || current.relative <= options.tolerance || result.iterations >= options.max_iterations;
+  };
 
   // Plain steps: the method itself, or two to leave the flat start (where
   // right-angled plan triangles sit on the kink of the mixed Voronoi cells).
   for (int step = 0; !done() && (options.method == SelfWeightMethod::Plain || step < 2); ++step) {
     current = evaluate(current.image);
-    result.residuals.push_back(current.relative);
+    accept();
   }
   while (!done() && std::isfinite(current.relative)) {
     const Evaluation base = current;
@@ -99,16 +114,21 @@ SelfWeightResult iterate_self_weight(const Eigen::MatrixX3d& vertices, const std
     }
     if (!accepted) current = evaluate(base.image);
     ++result.newton_steps;
-    result.residuals.push_back(current.relative);
+    accept();
   }
 
   result.load_residual = current.relative;
-  result.converged = current.relative <= options.tolerance;
+  result.converged = !result.cancelled && current.relative <= options.tolerance;
   // Supports' loads move nothing: give them the surface's.
   result.loads = current.loads.cwiseProduct(free_mask) +
                  current.image.cwiseProduct(Eigen::VectorXd::Ones(free_mask.size()) - free_mask);
   result.heights = current.heights;
-  if (!result.converged) {
+  if (result.cancelled) {
+    std::ostringstream message;
+    message << cancelled_message() << " after " << result.iterations << " equilibrium solves (load residual "
+            << result.load_residual << ")";
+    result.message = message.str();
+  } else if (!result.converged) {
     std::ostringstream message;
     message << "the self-weight iteration did not converge: after " << result.iterations
             << " equilibrium solves the loads differ from the surface's by " << result.load_residual

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/vertex_loads.h"
 
 namespace voussoir {
@@ -39,10 +40,14 @@ struct SelfWeightOptions {
   int max_iterations = 500;  // equilibrium solves (every evaluation of G, Newton's products included)
   SelfWeightMethod method = SelfWeightMethod::Newton;
   int krylov_dimension = 40;  // most GMRES products per Newton step
+  // Called after every accepted iterate with the share of the way, in orders
+  // of magnitude, from the first residual to the tolerance; false cancels.
+  ProgressCallback progress;
 };
 
 struct SelfWeightResult {
   bool converged = false;
+  bool cancelled = false;     // the progress callback asked to stop (message: cancelled_message() ...)
   std::string message;        // how far it got when it did not converge
   int iterations = 0;         // equilibrium solves
   int newton_steps = 0;

@@ -23,10 +23,11 @@ struct Loop {
       return solver.solve(scene.force_densities, loads, scene.vertices.col(2)).heights;
     };
   }
-  SelfWeightResult run(SelfWeightMethod method, int max_iterations) {
+  SelfWeightResult run(SelfWeightMethod method, int max_iterations, ProgressCallback progress = nullptr) {
     SelfWeightOptions options;
     options.method = method;
     options.max_iterations = max_iterations;
+    options.progress = std::move(progress);
     return iterate_self_weight(scene.vertices, scene.faces, supported, scene.loads, heights(), options);
   }
 };
@@ -61,6 +62,32 @@ TEST(SelfWeight, NewtonKrylovConverges) {
   const Eigen::VectorXd residuals = vertical_equilibrium_residuals(loop.scene.edges, loop.scene.force_densities,
                                                                    result.loads, result.heights, loop.supported);
   EXPECT_LE(residuals.cwiseAbs().maxCoeff(), 1e-9 * result.loads.maxCoeff());
+}
+
+// The callback sees every accepted iterate, its fraction rising to 1 at the
+// tolerance; answering false stops at once with the cancelled message.
+TEST(SelfWeight, ProgressReportsEveryIterateAndCancels) {
+  Loop loop;
+  std::vector<double> fractions;
+  const SelfWeightResult full = loop.run(SelfWeightMethod::Newton, 500, [&](double fraction, const std::string& stage) {
+    EXPECT_EQ(stage.rfind("self-weight: load residual", 0), 0u) << stage;
+    fractions.push_back(fraction);
+    return true;
+  });
+  ASSERT_TRUE(full.converged) << full.message;
+  ASSERT_EQ(fractions.size(), full.residuals.size());
+  EXPECT_EQ(fractions.front(), 0.0);
+  EXPECT_EQ(fractions.back(), 1.0);
+
+  int calls = 0;
+  const SelfWeightResult stopped = loop.run(SelfWeightMethod::Newton, 500, [&](double, const std::string&) {
+    return ++calls < 3;
+  });
+  EXPECT_EQ(calls, 3);
+  EXPECT_TRUE(stopped.cancelled);
+  EXPECT_FALSE(stopped.converged);
+  EXPECT_EQ(stopped.residuals.size(), 3u);
+  EXPECT_TRUE(is_cancelled_message(stopped.message)) << stopped.message;
 }
 
 TEST(SelfWeight, SceneEquilibriumAddsTheFileLoads) {
