@@ -5,6 +5,7 @@
 #   test_viewer_blocks    blocks: geometry, view, hover pick, glTF nodes, STL/OBJ/CSV files - GoogleTest
 #   test_surface_export   the surface as OBJ/STL and the edges as CSV: contents read back, refusals - GoogleTest
 #   test_viewer_stand     "does it stand?": the stand and simulate steps, interface forces, poses - GoogleTest
+#   test_viewer_tna       the TNA steps: horizontal parallel within the tolerance, vertical to zmax, self-weight - GoogleTest
 #   viewer_gltf_validate  `voussoir export` of every example (.glb; also .gltf and --tubes) through the Khronos validator
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
@@ -15,7 +16,7 @@
 #   viewer_window_panel     at 1600x900: a status message moves nothing, the hover read-out is beside the
 #                           cursor, the panel scrolls, F1 help, a dropped target mesh
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
-foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_render test_image_file test_surface_export
+foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_tna test_viewer_render test_image_file test_surface_export
                     test_viewer_files)
   if(TARGET ${viewer_test})
     target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)

@@ -47,11 +47,17 @@ void add_view_command(CLI::App& app) {
                     "Start with the fixed-triangulation live solver instead of mesh_from_weights");
   command->add_flag("--keep-topology", options->keep_topology,
                     "Start with weight drags solving the topology-preserving QP edit (Liu Eq. 15)");
-  command->add_option("--run-step", options->run_step,
-                      "Start a pipeline step after loading: equilibrium, from-weights, form-diagram, bestfit, smooth, remesh, "
-                      "blocks, stand, simulate")
-      ->check(CLI::IsMember({"equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks",
-                             "stand", "simulate"}));
+  command->add_option("--run-step", options->run_steps,
+                      "Start a pipeline step after loading (repeat for more, run in turn): " +
+                          CLI::detail::join(viewer::pipeline_step_names(), ", "))
+      ->check(CLI::IsMember(viewer::pipeline_step_names()))
+      ->allow_extra_args(false);
+  auto step_parameters = std::make_shared<std::vector<std::string>>();
+  command->add_option("--step-parameter", *step_parameters,
+                      "Set a pipeline panel field, NAME=VALUE (repeat for more): horizontal.alpha, "
+                      "horizontal.tolerance-deg, horizontal.max-iterations, horizontal.relax-openings, vertical.zmax, "
+                      "vertical.scale, vertical.self-weight, equilibrium.self-weight")
+      ->allow_extra_args(false);
   command->add_option("--cancel-step-after", options->cancel_step_after_seconds,
                       "Press Cancel on the started step after this many seconds (scripts, tests)")
       ->check(FiniteNonNegative);
@@ -59,11 +65,18 @@ void add_view_command(CLI::App& app) {
                     "Quit once the step started with --run-step has finished or was cancelled (exit 3 when it failed)");
   command->add_option("--headless-fallback", options->headless_fallback_dir,
                       "Without a display, write DIR/views.png and DIR/scene.glb instead of failing");
-  command->callback([options, size] {
+  command->callback([options, size, step_parameters] {
     try {
       viewer::parse_size(*size, options->width, options->height);
     } catch (const std::invalid_argument& error) {
       throw InputError("command line", "--size", error.what(), "e.g. --size 1600x900");
+    }
+    for (const std::string& assignment : *step_parameters) {
+      try {
+        viewer::set_pipeline_parameter(options->parameters, assignment);
+      } catch (const std::invalid_argument& error) {
+        throw InputError("command line", "--step-parameter", error.what(), "e.g. --step-parameter vertical.zmax=2");
+      }
     }
     const int code = viewer::run_viewer(*options);
     if (code != 0) std::exit(code);

@@ -1,34 +1,113 @@
 #include "app/viewer/pipeline_steps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "core/bestfit/scene_bestfit.h"
+#include "core/input_error.h"
 #include "core/blocks/scene_blocks.h"
 #include "core/remeshing/scene_form_diagram.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_equilibrium.h"
 #include "core/stability/scene_stability.h"
+#include "core/tna/scene_horizontal.h"
+#include "core/tna/scene_vertical.h"
 
 namespace voussoir::viewer {
 
+namespace {
+
+const std::pair<const char*, PipelineStep> kStepNames[] = {
+    {"equilibrium", PipelineStep::Equilibrium}, {"horizontal", PipelineStep::Horizontal},
+    {"vertical", PipelineStep::Vertical},       {"from-weights", PipelineStep::FromWeights},
+    {"form-diagram", PipelineStep::FormDiagram}, {"bestfit", PipelineStep::BestFit},
+    {"smooth", PipelineStep::Smoothing},         {"remesh", PipelineStep::Remeshing},
+    {"blocks", PipelineStep::Blocks},            {"stand", PipelineStep::Stand},
+    {"simulate", PipelineStep::Simulate}};
+
+double finite_value(const std::string& name, const std::string& text) {
+  size_t used = 0;
+  double value = NAN;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw std::invalid_argument(name + " must be a finite number, not \"" + text + "\"");
+  return value;
+}
+
+// The CLI's --self-weight defaults; RHO checked as the CLI checks it.
+SelfWeightOptions self_weight_options(double density, const std::string& source, const char* step,
+                                      ProgressCallback progress) {
+  if (!(density > 0))
+    throw InputError(source, std::string(step) + " self-weight", "RHO must be positive",
+                     "give the weight per unit of surface area (thickness times density), e.g. 1");
+  SelfWeightOptions options;
+  options.progress = std::move(progress);
+  options.density = density;
+  return options;
+}
+
+}  // namespace
+
 std::optional<PipelineStep> pipeline_step_named(const std::string& name) {
-  if (name == "equilibrium") return PipelineStep::Equilibrium;
-  if (name == "from-weights") return PipelineStep::FromWeights;
-  if (name == "form-diagram") return PipelineStep::FormDiagram;
-  if (name == "bestfit") return PipelineStep::BestFit;
-  if (name == "smooth") return PipelineStep::Smoothing;
-  if (name == "remesh") return PipelineStep::Remeshing;
-  if (name == "blocks") return PipelineStep::Blocks;
-  if (name == "stand") return PipelineStep::Stand;
-  if (name == "simulate") return PipelineStep::Simulate;
+  for (const auto& [step_name, step] : kStepNames)
+    if (name == step_name) return step;
   return std::nullopt;
+}
+
+std::vector<std::string> pipeline_step_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kStepNames) names.push_back(entry.first);
+  return names;
+}
+
+void set_pipeline_parameter(PipelineParameters& p, const std::string& assignment) {
+  const size_t equals = assignment.find('=');
+  const std::string name = assignment.substr(0, equals);
+  if (equals == std::string::npos)
+    throw std::invalid_argument("\"" + assignment + "\" is not NAME=VALUE, e.g. vertical.zmax=2");
+  const std::string text = assignment.substr(equals + 1);
+  if (name == "horizontal.alpha") {
+    p.horizontal_alpha = finite_value(name, text);
+  } else if (name == "horizontal.tolerance-deg") {
+    p.horizontal_tolerance_deg = finite_value(name, text);
+  } else if (name == "horizontal.max-iterations") {
+    const double value = finite_value(name, text);
+    if (value < 1 || value > 1e9 || value != std::floor(value))
+      throw std::invalid_argument(name + " must be a whole number from 1, not " + text);
+    p.horizontal_max_iterations = static_cast<int>(value);
+  } else if (name == "horizontal.relax-openings") {
+    p.relax_openings_sag = finite_value(name, text);
+    p.relax_openings = true;
+  } else if (name == "vertical.zmax") {
+    p.vertical_zmax = finite_value(name, text);
+    p.vertical_to_zmax = true;
+  } else if (name == "vertical.scale") {
+    p.vertical_scale = finite_value(name, text);
+    p.vertical_to_zmax = false;
+  } else if (name == "vertical.self-weight") {
+    p.vertical_self_weight = finite_value(name, text);
+  } else if (name == "equilibrium.self-weight") {
+    p.equilibrium_self_weight = finite_value(name, text);
+  } else {
+    throw std::invalid_argument("unknown step parameter \"" + name +
+                                "\"; the parameters are horizontal.alpha, horizontal.tolerance-deg, "
+                                "horizontal.max-iterations, horizontal.relax-openings, vertical.zmax, "
+                                "vertical.scale, vertical.self-weight, equilibrium.self-weight");
+  }
 }
 
 std::string pipeline_step_label(PipelineStep step) {
   switch (step) {
     case PipelineStep::Equilibrium: return "equilibrium";
+    case PipelineStep::Horizontal: return "horizontal equilibrium";
+    case PipelineStep::Vertical: return "vertical equilibrium";
     case PipelineStep::FromWeights: return "from-weights";
     case PipelineStep::FormDiagram: return "form diagram";
     case PipelineStep::BestFit: return "best-fit";
@@ -46,12 +125,41 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
                                        std::shared_ptr<RigidBodySimulationResult> motion) {
   switch (step) {
     case PipelineStep::Equilibrium:
-      return [parameters, source](const Scene& input, BackgroundJob::State&) {
+      return [parameters, source](const Scene& input, BackgroundJob::State& state) {
         SceneEquilibriumOptions options;
         options.uniform_force_density = parameters.uniform_force_density;
         options.load_density = parameters.load_density;
+        if (parameters.equilibrium_self_weight) {
+          options.self_weight =
+              self_weight_options(*parameters.equilibrium_self_weight, source, "equilibrium", state.callback());
+        }
         Scene out = input;
         solve_scene_equilibrium(out, source, options);
+        return out;
+      };
+    case PipelineStep::Horizontal:
+      return [parameters, source](const Scene& input, BackgroundJob::State& state) {
+        SceneHorizontalOptions options;
+        options.horizontal.alpha = parameters.horizontal_alpha;
+        options.horizontal.tolerance_deg = parameters.horizontal_tolerance_deg;
+        options.horizontal.max_iterations = std::max(1, parameters.horizontal_max_iterations);
+        options.horizontal.progress = state.callback();
+        if (parameters.relax_openings) options.relax_openings_sag = parameters.relax_openings_sag;
+        Scene out = input;
+        solve_scene_horizontal(out, source, options);
+        return out;
+      };
+    case PipelineStep::Vertical:
+      return [parameters, source](const Scene& input, BackgroundJob::State& state) {
+        SceneVerticalOptions options;
+        if (parameters.vertical_to_zmax) options.zmax = parameters.vertical_zmax;
+        else options.scale = parameters.vertical_scale;
+        if (parameters.vertical_self_weight) {
+          options.self_weight =
+              self_weight_options(*parameters.vertical_self_weight, source, "vertical", state.callback());
+        }
+        Scene out = input;
+        solve_scene_vertical(out, source, options);
         return out;
       };
     case PipelineStep::FromWeights:

@@ -16,11 +16,25 @@
 
 namespace voussoir::viewer {
 
-enum class PipelineStep { Equilibrium, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks, Stand, Simulate };
+enum class PipelineStep {
+  Equilibrium, Horizontal, Vertical, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks, Stand, Simulate
+};
 
 struct PipelineParameters {
   // Equilibrium (core/scene_equilibrium.h): unset keeps the scene's own.
   std::optional<double> uniform_force_density, load_density;
+  std::optional<double> equilibrium_self_weight;  // RHO: loads that follow the surface (core/self_weight_equilibrium.h)
+  // Horizontal equilibrium (RhinoVAULT / COMPAS TNA; core/tna/scene_horizontal.h), as `voussoir horizontal`.
+  double horizontal_alpha = 100;  // 0-100, COMPAS's alpha
+  double horizontal_tolerance_deg = 0.01;
+  int horizontal_max_iterations = 20000;
+  bool relax_openings = false;    // first let unsupported openings sag inward by this fraction of their chord
+  double relax_openings_sag = 0.1;
+  // Vertical equilibrium to a height (core/tna/scene_vertical.h), as `voussoir vertical`.
+  bool vertical_to_zmax = true;   // the scale that puts the highest unsupported vertex at zmax; else times scale
+  double vertical_zmax = 1;
+  double vertical_scale = 1;
+  std::optional<double> vertical_self_weight;  // RHO
   // Form diagram (Panozzo Sec. 4; core/remeshing/scene_form_diagram.h).
   std::string form_pattern = "force-flow";  // or "lattice"
   std::string form_heuristics = "all";      // "none", "open-edges" or "all"
@@ -48,9 +62,20 @@ struct PipelineParameters {
   int subdivision_levels = 2;
 };
 
-// "equilibrium", "from-weights", "form-diagram", "bestfit", "smooth", "remesh", "blocks", "stand", "simulate".
+// "equilibrium", "horizontal", "vertical", "from-weights", "form-diagram", "bestfit", "smooth", "remesh",
+// "blocks", "stand", "simulate" (pipeline_step_names() lists them).
 std::optional<PipelineStep> pipeline_step_named(const std::string& name);
+std::vector<std::string> pipeline_step_names();
 std::string pipeline_step_label(PipelineStep step);
+
+// Sets one parameter from NAME=VALUE (`voussoir view --step-parameter`):
+// horizontal.alpha, horizontal.tolerance-deg, horizontal.max-iterations,
+// horizontal.relax-openings (the sag; turns relaxing on), vertical.zmax,
+// vertical.scale (each picks its mode), vertical.self-weight and
+// equilibrium.self-weight (RHO). Throws std::invalid_argument naming the
+// parameter when the name is unknown or the value is not a finite number;
+// the range checks are the steps' own (InputError when they run).
+void set_pipeline_parameter(PipelineParameters& parameters, const std::string& assignment);
 
 // The work of one step; `source` names the scene in error messages. The
 // work throws with the solver's message when the step fails. Simulate leaves

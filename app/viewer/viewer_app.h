@@ -123,6 +123,7 @@ struct ViewerApp {
   void draw_scene_header();
   void draw_edit_panel();
   void draw_pipeline_panel();
+  void draw_tna_steps();
   void draw_bestfit_step();
   void draw_blocks_step();
   void draw_display_panel();

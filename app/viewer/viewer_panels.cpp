@@ -37,11 +37,11 @@ void report_figures(const nlohmann::json& part, const char* const (&figures)[N][
 // A part of the report (its "pattern" in the heading), when the scene has it.
 template <size_t N>
 void report_part(const nlohmann::json& report, const char* key, const std::string& heading,
-                 const char* const (&figures)[N][2]) {
+                 const char* const (&figures)[N][2], bool with_pattern = true) {
   if (!report.is_object() || !report.contains(key) || !report[key].is_object()) return;
   const nlohmann::json& part = report[key];
   ImGui::Separator();
-  wrapped_text(heading + part.value("pattern", std::string("?")));
+  wrapped_text(with_pattern ? heading + part.value("pattern", std::string("?")) : heading);
   report_figures(part, figures);
 }
 
@@ -240,17 +240,27 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     ImGui::InputFloat("##q", &uniform_q, 0, 0, "%.3g");
-    ImGui::Checkbox("load per area", &use_load_density);
+    static float self_weight = 1.0f;
+    static bool use_self_weight = false;
+    if (ImGui::Checkbox("load per area", &use_load_density) && use_load_density) use_self_weight = false;
     item_tooltip("Loads from this weight per unit of area (rho) instead of the scene's loads");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     ImGui::InputFloat("##rho", &load_density, 0, 0, "%.3g");
+    if (ImGui::Checkbox("self-weight", &use_self_weight) && use_self_weight) use_load_density = false;
+    item_tooltip("The scene's loads plus rho times each vertex's share of the solved surface, iterated until loads "
+                 "and surface agree (Newton-Krylov; docs/tna.md)");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputFloat("##self-weight rho", &self_weight, 0, 0, "%.3g");
     p.uniform_force_density = use_uniform_q ? std::optional<double>(uniform_q) : std::nullopt;
     p.load_density = use_load_density ? std::optional<double>(load_density) : std::nullopt;
+    p.equilibrium_self_weight = use_self_weight ? std::optional<double>(self_weight) : std::nullopt;
     if (ImGui::Button("Solve equilibrium", ImVec2(-1, 0))) run_step(PipelineStep::Equilibrium);
     item_tooltip("Heights that balance the loads with these force densities (Panozzo Eq. 4, 7)");
     ImGui::TreePop();
   }
+  draw_tna_steps();
   if (ImGui::TreeNodeEx("From weights", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(!g.has_weights());
     if (ImGui::Button("Surface from the weights", ImVec2(-1, 0))) run_step(PipelineStep::FromWeights);
@@ -308,6 +318,77 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::TreePop();
   }
   ImGui::EndDisabled();
+}
+
+// The TNA steps as RhinoVAULT and COMPAS TNA take them (docs/tna.md): the
+// force diagram of the form diagram, then the heights to a chosen zmax, with
+// fixed loads or self-weight. The same scene jobs as `voussoir horizontal` and
+// `voussoir vertical`.
+void ViewerApp::draw_tna_steps() {
+  const SceneGeometry& g = session.geometry();
+  const Scene& scene = session.scene();
+  PipelineParameters& p = parameters;
+  if (ImGui::TreeNodeEx("Horizontal equilibrium (TNA)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool ready = g.num_faces() > 0 && !scene.supports.empty();
+    if (!ready) wrapped_text("Needs a form diagram with faces and supports (e.g. a COMPAS FormDiagram).");
+    ImGui::BeginDisabled(!ready);
+    float alpha = float(p.horizontal_alpha), tolerance = float(p.horizontal_tolerance_deg);
+    const std::string alpha_label = fitted_label("alpha");
+    if (ImGui::SliderFloat(alpha_label.c_str(), &alpha, 0.0f, 100.0f, "%.0f")) p.horizontal_alpha = alpha;
+    item_tooltip("As COMPAS's horizontal_nodal: 100 takes the form diagram's edge directions as targets, so it "
+                 "barely moves; 0 takes the force diagram's (Panozzo Eq. 11 with beta = 1 - alpha/100)");
+    const std::string tolerance_label = fitted_label("tolerance (deg)");
+    if (ImGui::InputFloat(tolerance_label.c_str(), &tolerance, 0, 0, "%.3g"))
+      p.horizontal_tolerance_deg = std::max(1e-9f, tolerance);
+    item_tooltip("Stop when every edge is parallel to its force-diagram edge within this angle");
+    const std::string iterations_label = fitted_label("max iterations");
+    if (ImGui::InputInt(iterations_label.c_str(), &p.horizontal_max_iterations))
+      p.horizontal_max_iterations = std::max(1, p.horizontal_max_iterations);
+    float sag = float(p.relax_openings_sag);
+    ImGui::Checkbox("relax openings, sag", &p.relax_openings);
+    item_tooltip("First let every unsupported boundary opening sag inward by this fraction of its chord, as "
+                 "COMPAS's relax_boundary_openings");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputFloat("##sag", &sag, 0, 0, "%.3g")) p.relax_openings_sag = std::max(1e-6f, sag);
+    if (ImGui::Button("Horizontal equilibrium", ImVec2(-1, 0))) run_step(PipelineStep::Horizontal);
+    item_tooltip("The force diagram by least-squares parallelisation (Panozzo Sec. 5.1, Eq. 11-13); supports keep "
+                 "their plan position; writes the force densities |e*|/|e|");
+    ImGui::EndDisabled();
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNodeEx("Vertical to a height (TNA)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool ready = g.has_force_densities && !scene.supports.empty();
+    if (!ready) wrapped_text("Needs force densities: run horizontal equilibrium first.");
+    ImGui::BeginDisabled(!ready);
+    int mode = p.vertical_to_zmax ? 0 : 1;
+    if (ImGui::RadioButton("to zmax", &mode, 0)) p.vertical_to_zmax = true;
+    item_tooltip("The scale of the force densities that puts the highest unsupported vertex at zmax (found exactly)");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("scale q by", &mode, 1)) p.vertical_to_zmax = false;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    float value = float(p.vertical_to_zmax ? p.vertical_zmax : p.vertical_scale);
+    if (ImGui::InputFloat("##zmax or scale", &value, 0, 0, "%.4g")) {
+      if (p.vertical_to_zmax) p.vertical_zmax = value;
+      else p.vertical_scale = std::max(1e-9f, value);
+    }
+    static float rho = 1.0f;
+    bool self_weight = p.vertical_self_weight.has_value();
+    if (self_weight) rho = float(*p.vertical_self_weight);
+    ImGui::Checkbox("self-weight", &self_weight);
+    item_tooltip("Loads are the scene's plus rho (thickness times density) times each vertex's share of the solved "
+                 "surface, iterated with the scale until they agree; off: the scene's loads");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputFloat("##vertical rho", &rho, 0, 0, "%.3g");
+    p.vertical_self_weight = self_weight ? std::optional<double>(rho) : std::nullopt;
+    if (ImGui::Button("Vertical equilibrium", ImVec2(-1, 0))) run_step(PipelineStep::Vertical);
+    item_tooltip("Heights for the force densities times the scale (Panozzo Eq. 4, 7); writes the scaled force "
+                 "densities and the loads");
+    ImGui::EndDisabled();
+    ImGui::TreePop();
+  }
 }
 
 void ViewerApp::draw_bestfit_step() {
@@ -504,6 +585,20 @@ void ViewerApp::draw_quality_panel() {
                                       {"max_interface_nonplanarity", "joints out of plane"},
                                       {"seconds_tessellation", "seconds (T_tess)"}};
     report_part(scene.report, "blocks", "blocks pattern: ", block_figures);
+  }
+  // The TNA steps' own figures (docs/tna.md).
+  {
+    const char* horizontal_figures[][2] = {{"max_angle_deg", "largest angle (deg)"},
+                                           {"iterations", "iterations"},
+                                           {"min_force_density", "q min"},
+                                           {"max_force_density", "q max"}};
+    report_part(scene.report, "horizontal", "horizontal equilibrium", horizontal_figures, false);
+    const char* vertical_figures[][2] = {{"scale", "scale of q"}, {"highest_height", "highest vertex z"}};
+    report_part(scene.report, "vertical", "vertical equilibrium", vertical_figures, false);
+    const char* self_weight_figures[][2] = {{"density", "rho"},
+                                            {"iterations", "equilibrium solves"},
+                                            {"load_residual", "load residual"}};
+    report_part(scene.report, "self_weight", "self-weight", self_weight_figures, false);
   }
 }
 

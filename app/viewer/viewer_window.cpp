@@ -344,6 +344,7 @@ int run_viewer(const ViewerOptions& options) {
   auto app_holder = std::make_unique<ViewerApp>();
   ViewerApp& app = *app_holder;
   app.options = options;
+  app.parameters = options.parameters;
   const std::string title = "Voussoir" + (options.scene_path.empty() ? std::string() : " - " + options.scene_path);
   app.window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
   if (!app.window && !options.headless_fallback_dir.empty()) {
@@ -404,7 +405,8 @@ int run_viewer(const ViewerOptions& options) {
   else app.open_dialog = true;
 
   const int gap = 4;
-  bool ready_written = false, step_started = false, step_failed = false;
+  bool ready_written = false, step_failed = false, steps_stopped = false;
+  size_t steps_started = 0;
   EditBenchmark benchmark(options.benchmark_frames);
   auto frame_start = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(app.window) && !app.quit) {
@@ -432,10 +434,10 @@ int run_viewer(const ViewerOptions& options) {
     // On resize a 2D view keeps its scale and centre; the 3D view its orbit.
     for (int k = 0; k < num_panes; ++k) app.panes[k].viewport = viewports[k];
 
-    // The step asked for on the command line, and its scripted cancel.
-    if (!options.run_step.empty() && !step_started && app.frame_count >= 3) {
-      step_started = true;
-      const std::optional<PipelineStep> step = pipeline_step_named(options.run_step);
+    // The steps asked for on the command line, in turn (the next once the last
+    // was collected), and their scripted cancel.
+    if (steps_started < options.run_steps.size() && !steps_stopped && !app.job.active() && app.frame_count >= 3) {
+      const std::optional<PipelineStep> step = pipeline_step_named(options.run_steps[steps_started++]);
       if (step) app.run_step(*step);
     }
     if (!options.drop_paths.empty() && app.frame_count == 3)
@@ -446,7 +448,7 @@ int run_viewer(const ViewerOptions& options) {
         app.job.seconds() > options.cancel_step_after_seconds && !app.job.cancelling())
       app.job.cancel();
     const double step_seconds = app.job.active() ? app.job.seconds() : 0.0;
-    if (options.exit_when_idle && (step_started || options.run_step.empty()) && !app.job.active() &&
+    if (options.exit_when_idle && (steps_started == options.run_steps.size() || steps_stopped) && !app.job.active() &&
         app.frame_count >= 3)
       app.quit = true;
 
@@ -478,9 +480,10 @@ int run_viewer(const ViewerOptions& options) {
           app.say(label + " done");
         } else if (job_message.rfind("cancelled", 0) == 0) {
           app.say(label + " cancelled; the scene is unchanged");
+          steps_stopped = true;
         } else {
           app.say(label + " failed: " + job_message);
-          step_failed = true;
+          step_failed = steps_stopped = true;
         }
       }
     }

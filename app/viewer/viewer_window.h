@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/pipeline_steps.h"
+
 namespace voussoir::viewer {
 
 struct ViewerOptions {
@@ -27,9 +29,12 @@ struct ViewerOptions {
   int benchmark_frames = 0;        // > 0: drag a power circle automatically, print frame times, quit
   bool fixed_triangulation = false;  // start with the fixed-triangulation live solver
   bool keep_topology = false;        // start with "keep topology" (QP edit) on
-  std::string run_step;              // a pipeline step started after loading (pipeline_steps.h names)
-  double cancel_step_after_seconds = 0;  // > 0: press Cancel on that step after this long (tests)
-  bool exit_when_idle = false;       // quit once no step runs (after --run-step's); exit 3 if it failed
+  // Pipeline steps started after loading, one after another (pipeline_steps.h
+  // names); one that fails or is cancelled stops the rest.
+  std::vector<std::string> run_steps;
+  PipelineParameters parameters;     // the pipeline panel's fields at the start (--step-parameter)
+  double cancel_step_after_seconds = 0;  // > 0: press Cancel on each step after this long (tests)
+  bool exit_when_idle = false;       // quit once no step runs (after --run-step's); exit 3 if one failed
   // When no window can be opened: write OUTDIR/views.png (voussoir render)
   // and OUTDIR/scene.glb (voussoir export), print their paths, return 0.
   std::string headless_fallback_dir;
