@@ -128,5 +128,40 @@ TEST(ForceDiagram, UnsupportedEdgeInNoFaceIsAnInputError) {
   EXPECT_THROW(force_diagram_topology(9, grid.faces, edges, supported), InputError);
 }
 
+// COMPAS leaves the sides between two supports out of its edges
+// (_is_edge false): the topology is the one with them listed, less those edges.
+TEST(ForceDiagram, SidesBetweenSupportsMayBeLeftOutOfTheEdges) {
+  int cases_with_such_sides = 0;
+  for (const Case& c : random_cases()) {
+    const int n = static_cast<int>(c.diagram.vertices.rows());
+    const auto full = force_diagram_topology(n, c.diagram.faces, c.edges, c.supported);
+    std::vector<int> kept;
+    for (Eigen::Index e = 0; e < c.edges.rows(); ++e)
+      if (!(c.supported[c.edges(e, 0)] && c.supported[c.edges(e, 1)])) kept.push_back(static_cast<int>(e));
+    if (kept.size() == static_cast<size_t>(c.edges.rows())) continue;
+    ++cases_with_such_sides;
+    Eigen::MatrixX2i edges(kept.size(), 2);
+    for (size_t k = 0; k < kept.size(); ++k) edges.row(k) = c.edges.row(kept[k]);
+    const auto fewer = force_diagram_topology(n, c.diagram.faces, edges, c.supported);
+    EXPECT_EQ(fewer.num_faces, full.num_faces);
+    EXPECT_EQ(fewer.num_chains, full.num_chains);
+    for (size_t k = 0; k < kept.size(); ++k) {
+      EXPECT_TRUE(fewer.in_form[k]);
+      EXPECT_EQ(fewer.dual_edges.row(k), full.dual_edges.row(kept[k])) << kept[k];
+    }
+  }
+  EXPECT_GE(cases_with_such_sides, 6);
+  // A missing side with a free end is still refused.
+  const FormDiagram grid = rectangle_grid(0, 0, 1, 1, 2, 2);
+  const Eigen::MatrixX2i all = edges_from_faces(grid.faces);
+  std::vector<bool> supported(grid.vertices.rows(), true);
+  supported[4] = false;  // the centre
+  Eigen::MatrixX2i edges(all.rows() - 1, 2);
+  for (Eigen::Index e = 0, k = 0, dropped = 0; e < all.rows(); ++e)
+    if (!dropped && (all(e, 0) == 4 || all(e, 1) == 4)) dropped = 1;
+    else edges.row(k++) = all.row(e);
+  EXPECT_THROW(force_diagram_topology(9, grid.faces, edges, supported), InputError);
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -36,9 +36,10 @@ struct ForceDiagramTopology {
   std::vector<int> component_anchor;
 };
 
-// faces: CCW polygons; edges: #E by 2 (every edge of every face must be listed);
+// faces: CCW polygons; edges: #E by 2 (every edge of every face must be listed,
+// except sides between two supports, which are not in Gamma either way);
 // supported: #V flags. Throws InputError when an edge is in no face or in more
-// than two, or a face edge is missing from `edges`.
+// than two, or a face edge with a free end is missing from `edges`.
 ForceDiagramTopology force_diagram_topology(int num_vertices, const std::vector<std::vector<int>>& faces,
                                             const Eigen::MatrixX2i& edges, const std::vector<bool>& supported);
 
