@@ -163,6 +163,11 @@ void ViewerApp::draw_path_dialogs() {
   const std::vector<std::string> recent_scenes = recent.existing();
   const char key = dialog_key;
   dialog_key = 0;
+  // What each dialog proposes, as it opens (tests read it).
+  for (const auto& [opening, title] : {std::pair<bool, const char*>{open_dialog, "Open scene"},
+                                       {save_dialog, "Save scene"},
+                                       {export_dialog, "Export glTF"}})
+    if (opening) session.log_event({{"event", "dialog"}, {"title", title}, {"path", dialog_path}});
   if (path_dialog("Open scene", "Open", open_dialog, dialog_path, {".json"}, recent_scenes, key))
     request({PendingAction::Open, dialog_path});
   if (path_dialog("Save scene", "Save", save_dialog, dialog_path, {".json"}, {}, key)) save(dialog_path);

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Real-window test of the TNA steps in `voussoir view` (run under xvfb-run by
+# tests/viewer.cmake): opens INPUT, runs horizontal then vertical to zmax with
+# self-weight (--run-step twice, --step-parameter), saves with Ctrl+Shift+S into
+# the save dialog, quits, and checks the saved scene independently of the
+# viewer: the highest unsupported vertex at zmax, the vertical equilibrium
+# residual sum_j q_ij (z_i - z_j) - F_i at round-off, the loads the self-weight
+# of the surface (report), and INPUT itself untouched.
+# usage: viewer_tna_test.sh VOUSSOIR INPUT.json WORKDIR
+set -euo pipefail
+VOUSSOIR="$1"; INPUT="$2"; WORK="$3"; NAME=viewer_tna_test
+source "$(dirname "$0")/support/viewer_window.sh"
+rm -rf "$WORK"; mkdir -p "$WORK"
+export XDG_STATE_HOME="$WORK/state"
+cp "$INPUT" "$WORK/form.json"
+ZMAX=2.5
+start_viewer "$WORK/steps.jsonl" "$WORK/viewer.out" "$WORK/form.json" --recovery-dir "$WORK/recovery" \
+  --run-step horizontal --run-step vertical --step-parameter vertical.zmax=$ZMAX \
+  --step-parameter vertical.self-weight=1
+wait_for 60 '"event":"step_finished"' 2
+[ "$(count '"event":"step_finished".*"success":true')" -eq 2 ] || fail "a step failed"
+[ "$(count '"event":"replace_scene","label":"horizontal equilibrium"')" -eq 1 ] || fail "horizontal did not replace the scene"
+[ "$(count '"event":"replace_scene","label":"vertical equilibrium"')" -eq 1 ] || fail "vertical did not replace the scene"
+
+xdotool key --window "$WID" ctrl+shift+s
+wait_for 20 '"event":"dialog","path"' 1
+sleep 0.5
+# ImGui reads its text field's keys once a frame: ctrl+a held over a few frames.
+xdotool keydown ctrl+a; sleep 0.2; xdotool keyup ctrl+a
+xdotool type --window "$WID" "$WORK/solved.json"
+xdotool key --window "$WID" Return
+wait_for 20 '"event":"save"'
+xdotool key --window "$WID" ctrl+q
+wait_exit 20
+cmp -s "$INPUT" "$WORK/form.json" || fail "the opened file was written"
+
+python3 - "$WORK/solved.json" "$ZMAX" <<'PY' || fail "the saved scene is not in equilibrium at zmax"
+import json, sys
+scene = json.load(open(sys.argv[1]))
+zmax = float(sys.argv[2])
+v, e, q, F = scene["vertices"], scene["edges"], scene["force_densities"], scene["loads"]
+supported = set(scene["supports"])
+residual = [0.0] * len(v)
+for (i, j), qe in zip(e, q):
+    residual[i] += qe * (v[i][2] - v[j][2])
+    residual[j] += qe * (v[j][2] - v[i][2])
+free = [i for i in range(len(v)) if i not in supported]
+worst = max(abs(residual[i] - F[i]) for i in free) / max(abs(F[i]) for i in free)
+top = max(v[i][2] for i in free)
+sw = scene["report"]["self_weight"]
+print(f"viewer_tna_test: {len(v)} vertices, highest z {top!r}, relative residual {worst:.3g}, "
+      f"self-weight {sw['iterations']} solves, load residual {sw['load_residual']:.3g}")
+assert abs(top - zmax) <= 1e-9 * zmax, top
+assert worst <= 1e-9, worst
+assert sw["load_residual"] <= 1e-9 and sw["density"] == 1
+assert scene["report"]["horizontal"]["max_angle_deg"] <= 0.01
+PY
+echo "$NAME: OK"
