@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,21 @@ void report_part(const nlohmann::json& report, const char* key, const std::strin
   ImGui::Separator();
   wrapped_text(with_pattern ? heading + part.value("pattern", std::string("?")) : heading);
   report_figures(part, figures);
+}
+
+// The self-weight switch of a step and its RHO (kept while the switch is
+// off); true when it was just turned on.
+bool self_weight_switch(const std::string& step, std::optional<double>& density, float& rho) {
+  bool on = density.has_value();
+  if (on) rho = float(*density);
+  const bool clicked = ImGui::Checkbox(("self-weight##" + step).c_str(), &on);
+  item_tooltip("Loads are the scene's plus rho (thickness times density) times each vertex's share of the solved "
+               "surface, iterated until loads and surface agree (Newton-Krylov; docs/tna.md); off: the scene's loads");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputFloat(("##rho of " + step).c_str(), &rho, 0, 0, "%.3g");
+  density = on ? std::optional<double>(rho) : std::nullopt;
+  return clicked && on;
 }
 
 const ImVec4 kError(0.75f, 0.1f, 0.1f, 1);
@@ -241,21 +257,14 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::SetNextItemWidth(-1);
     ImGui::InputFloat("##q", &uniform_q, 0, 0, "%.3g");
     static float self_weight = 1.0f;
-    static bool use_self_weight = false;
-    if (ImGui::Checkbox("load per area", &use_load_density) && use_load_density) use_self_weight = false;
+    if (ImGui::Checkbox("load per area", &use_load_density) && use_load_density) p.equilibrium_self_weight.reset();
     item_tooltip("Loads from this weight per unit of area (rho) instead of the scene's loads");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
     ImGui::InputFloat("##rho", &load_density, 0, 0, "%.3g");
-    if (ImGui::Checkbox("self-weight", &use_self_weight) && use_self_weight) use_load_density = false;
-    item_tooltip("The scene's loads plus rho times each vertex's share of the solved surface, iterated until loads "
-                 "and surface agree (Newton-Krylov; docs/tna.md)");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(-1);
-    ImGui::InputFloat("##self-weight rho", &self_weight, 0, 0, "%.3g");
+    if (self_weight_switch("equilibrium", p.equilibrium_self_weight, self_weight)) use_load_density = false;
     p.uniform_force_density = use_uniform_q ? std::optional<double>(uniform_q) : std::nullopt;
     p.load_density = use_load_density ? std::optional<double>(load_density) : std::nullopt;
-    p.equilibrium_self_weight = use_self_weight ? std::optional<double>(self_weight) : std::nullopt;
     if (ImGui::Button("Solve equilibrium", ImVec2(-1, 0))) run_step(PipelineStep::Equilibrium);
     item_tooltip("Heights that balance the loads with these force densities (Panozzo Eq. 4, 7)");
     ImGui::TreePop();
@@ -374,15 +383,7 @@ void ViewerApp::draw_tna_steps() {
       else p.vertical_scale = std::max(1e-9f, value);
     }
     static float rho = 1.0f;
-    bool self_weight = p.vertical_self_weight.has_value();
-    if (self_weight) rho = float(*p.vertical_self_weight);
-    ImGui::Checkbox("self-weight", &self_weight);
-    item_tooltip("Loads are the scene's plus rho (thickness times density) times each vertex's share of the solved "
-                 "surface, iterated with the scale until they agree; off: the scene's loads");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(-1);
-    ImGui::InputFloat("##vertical rho", &rho, 0, 0, "%.3g");
-    p.vertical_self_weight = self_weight ? std::optional<double>(rho) : std::nullopt;
+    self_weight_switch("vertical", p.vertical_self_weight, rho);
     if (ImGui::Button("Vertical equilibrium", ImVec2(-1, 0))) run_step(PipelineStep::Vertical);
     item_tooltip("Heights for the force densities times the scale (Panozzo Eq. 4, 7); writes the scaled force "
                  "densities and the loads");
