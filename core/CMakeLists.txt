@@ -15,6 +15,7 @@ add_library(voussoir_core STATIC
   scene.cpp
   scene_io.cpp
   scene_fields_io.cpp
+  scene_network_fields_io.cpp
   scene_equilibrium.cpp
   self_weight_equilibrium.cpp
   vertex_loads.cpp

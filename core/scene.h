@@ -39,6 +39,17 @@ struct Scene {
   std::optional<BlockAssembly> blocks;
   // The rigid-block equilibrium verdict on `blocks` (`stand`).
   std::optional<StandAnalysis> stand;
+  // The reciprocal (force) diagram (`force_diagram`).
+  std::optional<ForceDiagram> force_diagram;
+  // The plan domain of a power-diagram scene as vertex loops (`boundary`).
+  std::optional<DomainLoops> boundary;
+  // Boundary segment tuples (`segments`); present and empty is kept as such.
+  std::optional<std::vector<BoundarySegment>> segments;
+  // #T by 3 triangles `from-weights` flips from instead of a constrained
+  // Delaunay triangulation (`initial_triangles`).
+  std::optional<Eigen::MatrixX3i> initial_triangles;
+  // #V target heights of a best fit (`target_heights`); empty when absent.
+  Eigen::VectorXd target_heights;
   // Written by commands: what was solved, quality figures, seconds.
   nlohmann::json report = nlohmann::json::object();
   // Every other top-level field of the file, kept so it survives a round trip.

@@ -73,6 +73,43 @@ struct BlockAssembly {
   std::string pattern;
 };
 
+// `force_diagram`: the reciprocal diagram Gamma* of the form diagram
+// (Panozzo et al. 2013 Sec. 3, Fig. 2; for a power-diagram scene the power
+// diagram rotated by +90 degrees, Liu et al. 2013 Sec. 3.1).
+struct ForceDiagram {
+  // #D by 2 positions: the duals of the faces in face order, then open-edge
+  // chain or boundary-segment points.
+  Eigen::MatrixX2d vertices;
+  // #E by 2 dual edges aligned with the scene's edges (row e is the dual of
+  // edge e), rows of `vertices`; [-1, -1] where an edge has no dual.
+  Eigen::MatrixX2i edges;
+};
+
+// `boundary`: the plan domain of a power-diagram scene as loops of vertex
+// indices (Liu et al. 2013 Sec. 3.4: the boundary polylines of the
+// constrained Delaunay start).
+struct DomainLoops {
+  std::vector<int> outer;               // the outer loop; empty: the convex hull
+  std::vector<std::vector<int>> holes;  // one loop per hole
+};
+
+// One entry of `segments`: a boundary segment S_k of a power-diagram thrust
+// network and its tuple (a_k, b_k, h_k) (Liu et al. 2013 Sec. 3.4, Fig. 4):
+// every lifted point (p, (|p|^2 - w) / 2) of its vertices lies on the plane
+// z = a x + b y + h, and (a, b) is the power-diagram vertex where the duals
+// of its boundary edges end. Given in an input, a tuple sets the weights of
+// its vertices; written by a command (`fitted`), it is derived from them.
+struct BoundarySegment {
+  // Along the boundary loop; the supported ends first and last (when the
+  // loop has two supports or more).
+  std::vector<int> vertices;
+  bool closed = false;         // the whole loop: the last vertex joins the first
+  bool has_plane = true;       // a, b, h given (an input may list only the vertices)
+  double a = 0, b = 0, h = 0;
+  double plane_misfit = 0;     // fitted: max |lifted z - plane| over the vertices
+  bool fitted = false;         // derived from the weights: not imposed on them again
+};
+
 // `stand`: the verdict of the rigid-block equilibrium LP on `blocks`
 // (core/stability/rigid_block_equilibrium.h, `voussoir stand`).
 struct StandAnalysis {

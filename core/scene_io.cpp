@@ -37,7 +37,8 @@ std::string line_column_of(const std::string& text, size_t byte) {
 const std::set<std::string>& known_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
                                                "force_densities", "weights", "report", "field", "blocks",
-                                               "quad_mesh", "stand"};
+                                               "quad_mesh", "stand", "force_diagram", "boundary", "segments",
+                                               "initial_triangles", "target_heights"};
   return fields;
 }
 
@@ -165,6 +166,12 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (root.contains("blocks")) scene.blocks = parse_block_assembly(in, root["blocks"]);
   if (root.contains("quad_mesh")) scene.quad_mesh = parse_plan_quad_mesh(in, root["quad_mesh"]);
   if (root.contains("stand")) scene.stand = parse_stand_analysis(in, root["stand"]);
+  if (root.contains("force_diagram")) scene.force_diagram = parse_force_diagram(in, root["force_diagram"], scene.num_edges());
+  if (root.contains("boundary")) scene.boundary = parse_domain_loops(in, root["boundary"], num_vertices);
+  if (root.contains("segments")) scene.segments = parse_boundary_segments(in, root["segments"], num_vertices);
+  if (root.contains("initial_triangles"))
+    scene.initial_triangles = parse_initial_triangles(in, root["initial_triangles"], num_vertices);
+  if (root.contains("target_heights")) scene.target_heights = in.per_item(root, "target_heights", num_vertices, "vertices");
   if (root.contains("report")) {
     if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
     scene.report = root["report"];
@@ -216,10 +223,15 @@ std::string scene_to_json_text(const Scene& scene) {
   vector_field("loads", scene.loads);
   vector_field("force_densities", scene.force_densities);
   vector_field("weights", scene.weights);
+  vector_field("target_heights", scene.target_heights);
   if (scene.field) root["field"] = direction_field_to_json(*scene.field);
   if (scene.blocks) root["blocks"] = block_assembly_to_json(*scene.blocks);
   if (scene.quad_mesh) root["quad_mesh"] = plan_quad_mesh_to_json(*scene.quad_mesh);
   if (scene.stand) root["stand"] = stand_analysis_to_json(*scene.stand);
+  if (scene.force_diagram) root["force_diagram"] = force_diagram_to_json(*scene.force_diagram);
+  if (scene.boundary) root["boundary"] = domain_loops_to_json(*scene.boundary);
+  if (scene.segments) root["segments"] = boundary_segments_to_json(*scene.segments);
+  if (scene.initial_triangles) root["initial_triangles"] = initial_triangles_to_json(*scene.initial_triangles);
   if (!scene.report.empty()) root["report"] = scene.report;
   return root.dump(1) + "\n";
 }
@@ -259,6 +271,14 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   check("loads", scene.loads.data(), scene.loads.size());
   check("force_densities", scene.force_densities.data(), scene.force_densities.size());
   check("weights", scene.weights.data(), scene.weights.size());
+  check("target_heights", scene.target_heights.data(), scene.target_heights.size());
+  if (scene.force_diagram)
+    check("force_diagram.vertices", scene.force_diagram->vertices.data(), scene.force_diagram->vertices.size());
+  if (scene.segments)
+    for (const BoundarySegment& segment : *scene.segments) {
+      const double figures[] = {segment.a, segment.b, segment.h, segment.plane_misfit};
+      check("segments (a, b, h or plane_misfit)", figures, 4);
+    }
   if (scene.field) {
     check("field.points", scene.field->points.data(), scene.field->points.size());
     check("field.angles", scene.field->angles.data(), scene.field->angles.size());

@@ -39,7 +39,7 @@ TEST(CliTna, HorizontalThenVerticalToAHeightWithSelfWeight) {
   ASSERT_EQ(h.exit_code, 0) << h.output;
   const Scene relaxed = read_scene(horizontal);
   EXPECT_LE(relaxed.report["horizontal"]["max_angle_deg"].get<double>(), 0.001);
-  EXPECT_TRUE(relaxed.extra.contains("force_diagram"));
+  EXPECT_TRUE(relaxed.force_diagram.has_value());
   for (int v : relaxed.supports) EXPECT_EQ(relaxed.vertices.row(v), grid.vertices.row(v));
 
   const CommandRun v = run("vertical " + horizontal + " -o " + vertical + " --zmax 2.5 --self-weight 1");

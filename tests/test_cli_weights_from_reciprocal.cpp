@@ -67,7 +67,7 @@ void expect_round_trip(const Scene& mesh, const std::string& reciprocal_input, c
 TEST(CliWeightsFromReciprocal, RoundTripFromForceDiagramAndForceDensities) {
   Scene mesh;
   const std::string input = make_reciprocal_input(example("convex_vault.json"), "convex", mesh);
-  ASSERT_TRUE(mesh.extra.contains("force_diagram"));
+  ASSERT_TRUE(mesh.force_diagram.has_value());
   expect_round_trip(mesh, input, "", "convex_diagram");
   expect_round_trip(mesh, input, "--reciprocal force_densities", "convex_densities");
   // Another gauge (fixed vertex, weight, triangle and circumcentre) gives the same mesh.
@@ -103,7 +103,7 @@ TEST(CliWeightsFromReciprocal, RejectsHolesConcaveBoundaryAndNonParallelDiagrams
   const std::string input = make_reciprocal_input(example("convex_vault.json"), "skewed", mesh);
   Scene skewed = read_scene(input);
   const int face = 100;
-  skewed.extra["force_diagram"]["vertices"][face][0] = skewed.extra["force_diagram"]["vertices"][face][0].get<double>() + 1e-3;
+  skewed.force_diagram->vertices(face, 0) += 1e-3;
   const std::string skewed_path = temp_path("skewed_input.json");
   write_scene(skewed, skewed_path);
   std::remove(output.c_str());
@@ -114,7 +114,7 @@ TEST(CliWeightsFromReciprocal, RejectsHolesConcaveBoundaryAndNonParallelDiagrams
   EXPECT_FALSE(exists(output));
   // Inconsistent force densities: solved, but reported as not reciprocal.
   Scene perturbed = read_scene(input);
-  perturbed.extra.erase("force_diagram");
+  perturbed.force_diagram.reset();
   for (Eigen::Index e = 0; e < perturbed.force_densities.size(); e += 7) perturbed.force_densities(e) *= 1.1;
   const std::string perturbed_path = temp_path("perturbed_input.json");
   write_scene(perturbed, perturbed_path);

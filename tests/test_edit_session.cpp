@@ -104,7 +104,7 @@ TEST(EditSession, LiveDragKeepsEquilibriumAndTheInPlaceGeometryIsExact) {
     store_mesh_from_weights(result, reference);
     EXPECT_EQ(session.scene().faces, reference.faces);
     EXPECT_LT((session.scene().vertices - reference.vertices).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_TRUE(session.scene().extra.contains("force_diagram"));
+    EXPECT_TRUE(session.scene().force_diagram.has_value());
 
     // Undo restores the scene before the drag exactly; redo the dragged one.
     const Scene dragged = session.scene();
@@ -129,12 +129,12 @@ TEST(SceneGeometry, InPlaceUpdateFollowsAnyChangeOfConnectivity) {
   fewer.edges.resize(0, 2);
   fewer.force_densities.resize(0);
   fewer.weights.resize(0);
-  fewer.extra.erase("force_diagram");
+  fewer.force_diagram.reset();
   Scene empty = triangles;
   empty.faces.clear();
   empty.edges.resize(0, 2);
   empty.force_densities.resize(0);
-  empty.extra.erase("force_diagram");
+  empty.force_diagram.reset();
   SceneGeometry geometry;
   const Scene* previous = nullptr;
   for (const Scene* scene : {&triangles, &fewer, &empty, &triangles, &triangles}) {

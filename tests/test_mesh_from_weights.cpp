@@ -166,8 +166,9 @@ TEST(MeshFromWeights, ExamplesSatisfyEquilibriumAndBoundaryConditions) {
   const MeshFromWeightsResult result = mesh_from_weights(concave);
   ASSERT_EQ(result.segments.size(), 1u);
   EXPECT_EQ(result.segments[0].vertices.size(), 13u);  // 11 unsupported arc vertices + 2 supported corners
-  EXPECT_NEAR(result.segments[0].a, concave.extra["segments"][0]["a"].get<double>(), 1e-9);
-  EXPECT_NEAR(result.segments[0].b, concave.extra["segments"][0]["b"].get<double>(), 1e-9);
+  ASSERT_TRUE(concave.segments && concave.segments->size() == 1u);
+  EXPECT_NEAR(result.segments[0].a, concave.segments->front().a, 1e-9);
+  EXPECT_NEAR(result.segments[0].b, concave.segments->front().b, 1e-9);
   // The unsupported arc vertices hang above the ground, with closed cells.
   for (size_t k = 1; k + 1 < result.segments[0].vertices.size(); ++k) {
     const int v = result.segments[0].vertices[k];
@@ -207,7 +208,7 @@ TEST(MeshFromWeights, UnsupportedHoleIsOneClosedSegment) {
   scene.weights = Eigen::VectorXd::Zero(scene.num_vertices());
   scene.supports = outer;
   scene.loads = Eigen::VectorXd::Constant(scene.num_vertices(), 1e-3);
-  scene.extra["boundary"] = {{"outer", outer}, {"holes", {hole}}};
+  scene.boundary = DomainLoops{outer, {hole}};
   const MeshFromWeightsResult result = mesh_from_weights(scene);
   ASSERT_TRUE(result.success) << result.message;
   ASSERT_EQ(result.segments.size(), 1u);
@@ -236,9 +237,9 @@ TEST(MeshFromWeights, InputErrors) {
     EXPECT_EQ(error.element(), "vertices[0]");
   }
   Scene inconsistent = read_scene(examples + "vault_unsupported_concave_segment.json");
-  nlohmann::json second = inconsistent.extra["segments"][0];
-  second["h"] = second["h"].get<double>() + 0.1;
-  inconsistent.extra["segments"].push_back(second);
+  BoundarySegment second = inconsistent.segments->front();
+  second.h += 0.1;
+  inconsistent.segments->push_back(second);
   EXPECT_THROW(mesh_from_weights(inconsistent), InputError);
   // A vertex inside the hole is outside the domain.
   Scene in_hole = read_scene(examples + "vault_supported_hole.json");
@@ -271,9 +272,9 @@ TEST(MeshFromWeights, CommandLineOnEveryExample) {
     for (const char* field : {"hidden_vertices", "non_regular_edges", "max_relative_residual", "edge_flips", "seconds"})
       EXPECT_TRUE(scene.report.contains(field)) << field;
     EXPECT_LT(scene.report["max_relative_residual"].get<double>(), 1e-9);
-    ASSERT_TRUE(scene.extra.contains("force_diagram"));
-    EXPECT_EQ(scene.extra["force_diagram"]["edges"].size(), static_cast<size_t>(scene.edges.rows()));
-    EXPECT_GE(scene.extra["force_diagram"]["vertices"].size(), scene.faces.size());
+    ASSERT_TRUE(scene.force_diagram);
+    EXPECT_EQ(scene.force_diagram->edges.rows(), scene.edges.rows());
+    EXPECT_GE(scene.force_diagram->vertices.rows(), static_cast<Eigen::Index>(scene.faces.size()));
   }
   // Re-running on an output reproduces it (fitted tuples are not re-imposed; the weights are the ones used).
   {
@@ -300,10 +301,11 @@ TEST(MeshFromWeights, CommandLineOnEveryExample) {
 TEST(MeshFromWeights, CommandLineRejectsHugeInitialTriangleIndices) {
   Scene scene = read_scene(examples + "convex_vault.json");
   const long long wraps_to_zero = 4294967296LL;  // 2^32: as a 32-bit int it would be vertex 0
-  scene.extra["initial_triangles"] = nlohmann::json::array({nlohmann::json::array({wraps_to_zero, 1, 2})});
+  nlohmann::json root = nlohmann::json::parse(scene_to_json_text(scene));
+  root["initial_triangles"] = nlohmann::json::array({nlohmann::json::array({wraps_to_zero, 1, 2})});
   const std::string bad = ::testing::TempDir() + "from_weights_huge_index.json";
   const std::string output = ::testing::TempDir() + "from_weights_huge_index_out.json";
-  write_scene(scene, bad);
+  write_file_atomically(bad, root.dump());
   std::remove(output.c_str());
   const test_support::CommandRun result =
       test_support::run_voussoir("from-weights " + bad + " -o " + output);
@@ -321,8 +323,8 @@ TEST(MeshFromWeights, CommandLineWarnsAboutHiddenVertices) {
   scene.faces.clear();
   scene.edges.resize(0, 2);
   scene.force_densities.resize(0);
-  scene.extra.erase("force_diagram");
-  scene.extra.erase("initial_triangles");
+  scene.force_diagram.reset();
+  scene.initial_triangles.reset();
   int interior = -1;
   const std::vector<bool> supported = scene.supported_mask();
   for (int i = 0; i < scene.num_vertices() && interior < 0; ++i)

@@ -39,7 +39,7 @@ TEST(ProcessingScene, SmoothSceneReachesCimc) {
   EXPECT_LT(scene.report["final_relative_residual"].get<double>(), 1e-6);
   EXPECT_LT(equilibrium_residual(scene), 1e-9);
   for (int s : scene.supports) { EXPECT_EQ(scene.weights(s), input.weights(s)); }
-  EXPECT_TRUE(scene.extra.contains("force_diagram"));
+  EXPECT_TRUE(scene.force_diagram.has_value());
 }
 
 TEST(ProcessingScene, CancelledStepsThrowAndLeaveTheSceneUnchanged) {

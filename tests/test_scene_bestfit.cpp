@@ -38,13 +38,14 @@ TEST(SceneBestFit, WritesSurfaceDiagramsAndReport) {
   const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
   ASSERT_TRUE(result.success);
   EXPECT_EQ(scene.force_densities.size(), scene.num_edges());
-  EXPECT_EQ(scene.extra["target_heights"].size(), static_cast<size_t>(scene.num_vertices()));
-  const auto& diagram = scene.extra["force_diagram"];
-  EXPECT_EQ(diagram["edges"].size(), static_cast<size_t>(scene.num_edges()));
+  EXPECT_EQ(scene.target_heights.size(), scene.num_vertices());
+  ASSERT_TRUE(scene.force_diagram);
+  const ForceDiagram& diagram = *scene.force_diagram;
+  EXPECT_EQ(diagram.edges.rows(), scene.num_edges());
   for (Eigen::Index e = 0; e < scene.num_edges(); ++e) {
     const bool supported_edge = std::count(scene.supports.begin(), scene.supports.end(), scene.edges(e, 0)) &&
                                 std::count(scene.supports.begin(), scene.supports.end(), scene.edges(e, 1));
-    EXPECT_EQ(diagram["edges"][e][0].get<int>() < 0, supported_edge);
+    EXPECT_EQ(diagram.edges(e, 0) < 0, supported_edge);
     EXPECT_GE(scene.force_densities(e), 0);
   }
   for (const char* key : {"hausdorff_normalized", "max_relative_residual", "reciprocal_max_angle_deg", "iterations", "seconds"})
@@ -99,7 +100,7 @@ TEST(SceneBestFit, ProgressCoversTheStagesAndCancelLeavesTheSceneUnchanged) {
   EXPECT_EQ(descent_steps, 5);
   EXPECT_EQ(cancelled.num_vertices(), before.num_vertices());
   EXPECT_EQ(cancelled.report.dump(), before.report.dump());
-  EXPECT_FALSE(cancelled.extra.contains("force_diagram"));
+  EXPECT_FALSE(cancelled.force_diagram);
 }
 
 TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
@@ -246,12 +247,12 @@ TEST(SceneBestFit, PlyHeightFieldTargetLoadsAndFits) {
   std::filesystem::remove(ply);
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_EQ(scene.report["target"].get<std::string>().rfind("mesh ", 0), 0u);
-  const auto& targets = scene.extra["target_heights"];
-  ASSERT_EQ(targets.size(), static_cast<size_t>(scene.num_vertices()));
+  const Eigen::VectorXd& targets = scene.target_heights;
+  ASSERT_EQ(targets.size(), scene.num_vertices());
   // OpenMesh's PLY reader stores points in single precision (float64
   // properties included): agreement to float round-off, not 1e-12.
   for (Eigen::Index v = 0; v < scene.num_vertices(); ++v)
-    EXPECT_NEAR(targets[v].get<double>(), interpolated(scene.vertices(v, 0), scene.vertices(v, 1)), 1e-6) << v;
+    EXPECT_NEAR(targets(v), interpolated(scene.vertices(v, 0), scene.vertices(v, 1)), 1e-6) << v;
   EXPECT_LT(result.max_relative_residual, 1e-9);
   EXPECT_LT(result.reciprocal_max_angle_deg, 0.01);
   // The scale fit alone brings the surface within a few percent of a dome; the
@@ -296,10 +297,10 @@ TEST(SceneBestFit, PngHeightmapTargetThroughTheCommand) {
   ASSERT_EQ(run_result.exit_code, 0) << run_result.output;
   const Scene written = read_scene(output);
   EXPECT_EQ(written.report["target"].get<std::string>().rfind("image ", 0), 0u);
-  const auto& targets = written.extra.at("target_heights");
-  ASSERT_EQ(targets.size(), static_cast<size_t>(written.num_vertices()));
+  const Eigen::VectorXd& targets = written.target_heights;
+  ASSERT_EQ(targets.size(), written.num_vertices());
   for (Eigen::Index v = 0; v < written.num_vertices(); ++v)
-    EXPECT_NEAR(targets[v].get<double>(), expected(written.vertices(v, 0), written.vertices(v, 1)), 1e-9) << v;
+    EXPECT_NEAR(targets(v), expected(written.vertices(v, 0), written.vertices(v, 1)), 1e-9) << v;
   EXPECT_LT(written.report["max_relative_residual"].get<double>(), 1e-9);
   EXPECT_LT(written.report["reciprocal_max_angle_deg"].get<double>(), 0.01);
   EXPECT_LT(written.report["hausdorff_normalized"].get<double>(), 0.05);

@@ -114,7 +114,7 @@ TEST(WeightEditSession, EditWeightsThroughSessionMatchesMeshFromWeightsPath) {
       ASSERT_EQ(a.success, b.success) << a.message << " / " << b.message;
       if (!a.success) continue;
       ++applied;
-      EXPECT_FALSE(fast.extra.contains("force_diagram"));
+      EXPECT_FALSE(fast.force_diagram.has_value());
       EXPECT_EQ(fast.weights, reference.weights);
       ASSERT_EQ(fast.edges.rows(), reference.edges.rows());
       const double scale = 1 + reference.vertices.col(2).cwiseAbs().maxCoeff();

@@ -148,19 +148,19 @@ Scene segment_scene(int n) {
 
 TEST(WeightEditing, MovedSegmentPointKeepsTopologyAndPlanes) {
   Scene scene = segment_scene(10);
-  ASSERT_TRUE(scene.extra.contains("segments"));
-  ASSERT_EQ(scene.extra["segments"].size(), 1u);
-  const double h_before = scene.extra["segments"][0]["h"].get<double>();
+  ASSERT_TRUE(scene.segments);
+  ASSERT_EQ(scene.segments->size(), 1u);
+  const double h_before = scene.segments->front().h;
   const Eigen::MatrixX3i before = triangles_of(scene);
   Eigen::MatrixX2d points(1, 2);
-  points << scene.extra["segments"][0]["a"].get<double>(), scene.extra["segments"][0]["b"].get<double>() + 0.2;
+  points << scene.segments->front().a, scene.segments->front().b + 0.2;
   const WeightEditResult result = edit_segments_keep_topology(scene, points);
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_TRUE(result.topology_kept);
   EXPECT_EQ(triangles_of(scene), before);
   EXPECT_LT(result.max_segment_plane_misfit, 1e-9);
-  EXPECT_NEAR(scene.extra["segments"][0]["b"].get<double>(), points(0, 1), 1e-12);
-  EXPECT_NE(scene.extra["segments"][0]["h"].get<double>(), h_before);
+  EXPECT_NEAR(scene.segments->front().b, points(0, 1), 1e-12);
+  EXPECT_NE(scene.segments->front().h, h_before);
   EXPECT_GT(min_interior_star(scene), 0);
   EXPECT_LT(equilibrium_residual(scene), 1e-9);
 }

@@ -448,10 +448,8 @@ TEST(WeightsFromMesh, RoundTripWithUnsupportedConcaveSegment) {
 
     Scene refit = weighted;
     refit.weights = fit.weights;
-    nlohmann::json segments = nlohmann::json::array();  // imposed (not "fitted"): must agree with the weights
-    for (const auto& segment : fit.segments)
-      segments.push_back({{"vertices", segment.vertices}, {"a", segment.a}, {"b", segment.b}, {"h", segment.h}});
-    refit.extra["segments"] = segments;
+    refit.segments = fit.segments;  // imposed (not fitted): must agree with the weights
+    for (BoundarySegment& segment : *refit.segments) segment.fitted = false;
     const MeshFromWeightsResult again = mesh_from_weights(refit);
     ASSERT_TRUE(again.success) << again.message;
     EXPECT_TRUE(again.non_regular_edges.empty());

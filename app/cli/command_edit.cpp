@@ -74,7 +74,7 @@ void add_edit_command(CLI::App& app) {
     std::string kind;
     if (!args->segment_points.empty()) {
       kind = "segment points (Fig. 10)";
-      const size_t count = scene.extra.contains("segments") ? scene.extra["segments"].size() : 0;
+      const size_t count = scene.segments ? scene.segments->size() : 0;
       Eigen::MatrixX2d points = Eigen::MatrixX2d::Constant(static_cast<Eigen::Index>(count), 2,
                                                            std::numeric_limits<double>::quiet_NaN());
       for (const std::string& text : args->segment_points) {

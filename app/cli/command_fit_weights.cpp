@@ -93,13 +93,7 @@ void add_fit_weights_command(CLI::App& app) {
     scene.weights = result.weights;
     scene.force_densities = force_densities;
     // Fitted segment tuples, derived from the weights like from-weights writes them.
-    if (!result.segments.empty() || scene.extra.contains("segments")) {
-      nlohmann::json segments = nlohmann::json::array();
-      for (const auto& segment : result.segments)
-        segments.push_back({{"vertices", segment.vertices}, {"a", segment.a}, {"b", segment.b}, {"h", segment.h},
-                            {"closed", segment.closed}, {"plane_misfit", segment.plane_misfit}, {"fitted", true}});
-      scene.extra["segments"] = segments;
-    }
+    if (!result.segments.empty() || scene.segments) scene.segments = result.segments;
     nlohmann::json report = {{"command", "fit-weights"},
                              {"message", result.message},
                              {"objective", result.objective},

@@ -59,28 +59,7 @@ void add_from_weights_command(CLI::App& app) {
     options.source = args->input;
     options.load_density_over_power_cell_area = args->load_density;
     options.always_flip = args->flip;
-    if (scene.extra.contains("initial_triangles")) {
-      const auto& triangles = scene.extra["initial_triangles"];
-      if (!triangles.is_array())
-        throw InputError(args->input, "initial_triangles", "must be an array of [i, j, k]", "");
-      options.initial_triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-      for (size_t f = 0; f < triangles.size(); ++f) {
-        const auto& triangle = triangles[f];
-        if (!triangle.is_array() || triangle.size() != 3 || !triangle[0].is_number_integer() ||
-            !triangle[1].is_number_integer() || !triangle[2].is_number_integer())
-          throw InputError(args->input, "initial_triangles[" + std::to_string(f) + "]",
-                           "must be three vertex indices", "list each triangle as [i, j, k], counter-clockwise");
-        for (int c = 0; c < 3; ++c) {
-          // Read wide, so an index beyond int range is reported instead of wrapping around.
-          const long long index = triangle[c].get<long long>();
-          if (index < 0 || index >= scene.num_vertices())
-            throw InputError(args->input, "initial_triangles[" + std::to_string(f) + "][" + std::to_string(c) + "]",
-                             "vertex index " + std::to_string(index) + " is out of range",
-                             "use indices from 0 to " + std::to_string(scene.num_vertices() - 1));
-          options.initial_triangles(static_cast<Eigen::Index>(f), c) = static_cast<int>(index);
-        }
-      }
-    }
+    if (scene.initial_triangles) options.initial_triangles = *scene.initial_triangles;
     const MeshFromWeightsResult result = mesh_from_weights(scene, options);
     if (!result.success) throw NumericalFailure(args->input + ": " + result.message);
     store_mesh_from_weights(result, scene);

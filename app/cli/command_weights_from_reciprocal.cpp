@@ -29,44 +29,19 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// r_e from a force diagram, aligned with scene.edges; worst angle in degrees.
+// r_e from the scene's force diagram (read and checked by core/scene_io.h:
+// one dual edge per scene edge, indices in range); worst angle in degrees.
 Eigen::VectorXd force_densities_from_force_diagram(const Scene& scene, const std::string& source,
                                                    double& worst_angle_degrees, int& worst_angle_edge,
                                                    Eigen::MatrixX2d& force_vertices, Eigen::MatrixX2i& force_edges) {
-  const nlohmann::json& diagram = scene.extra["force_diagram"];
-  if (!diagram.is_object() || !diagram.contains("vertices") || !diagram.contains("edges") ||
-      !diagram["vertices"].is_array() || !diagram["edges"].is_array())
-    throw InputError(source, "force_diagram", "needs arrays \"vertices\" [[x,y],...] and \"edges\" [[a,b],...]",
-                     "see docs/power-diagrams.md");
-  const nlohmann::json& vertices = diagram["vertices"];
-  const nlohmann::json& edges = diagram["edges"];
-  force_vertices.resize(static_cast<Eigen::Index>(vertices.size()), 2);
-  for (size_t k = 0; k < vertices.size(); ++k) {
-    const nlohmann::json& point = vertices[k];
-    if (!point.is_array() || point.size() < 2 || !point[0].is_number() || !point[1].is_number())
-      throw InputError(source, "force_diagram.vertices[" + std::to_string(k) + "]", "not a point [x, y]", "");
-    force_vertices.row(static_cast<Eigen::Index>(k)) << point[0].get<double>(), point[1].get<double>();
-  }
-  if (!force_vertices.allFinite()) throw InputError(source, "force_diagram.vertices", "not all finite", "");
-  if (static_cast<int>(edges.size()) != scene.num_edges())
-    throw InputError(source, "force_diagram.edges",
-                     "has " + std::to_string(edges.size()) + " rows for " + std::to_string(scene.num_edges()) +
-                         " scene edges",
-                     "give one dual edge per scene edge ([-1,-1] for boundary edges)");
-  force_edges.resize(scene.num_edges(), 2);
+  force_vertices = scene.force_diagram->vertices;
+  force_edges = scene.force_diagram->edges;
   Eigen::VectorXd force_densities = Eigen::VectorXd::Zero(scene.num_edges());
   worst_angle_degrees = 0;
   worst_angle_edge = -1;
   for (int e = 0; e < scene.num_edges(); ++e) {
-    const nlohmann::json& row = edges[static_cast<size_t>(e)];
-    const std::string element = "force_diagram.edges[" + std::to_string(e) + "]";
-    if (!row.is_array() || row.size() != 2 || !row[0].is_number_integer() || !row[1].is_number_integer())
-      throw InputError(source, element, "not a pair of vertex indices [a, b]", "");
-    const int a = row[0].get<int>(), b = row[1].get<int>();
-    force_edges.row(e) << a, b;
-    if (a < 0 && b < 0) continue;  // no dual (boundary edge): r_e is not used
-    if (a < 0 || b < 0 || a >= force_vertices.rows() || b >= force_vertices.rows())
-      throw InputError(source, element, "vertex index out of range", "use indices into force_diagram.vertices");
+    const int a = force_edges(e, 0), b = force_edges(e, 1);
+    if (a < 0) continue;  // no dual (boundary edge): r_e is not used
     const Eigen::Vector2d dual = (force_vertices.row(b) - force_vertices.row(a)).transpose();
     const Eigen::Vector2d primal = (scene.vertices.row(scene.edges(e, 1)) - scene.vertices.row(scene.edges(e, 0)))
                                        .head<2>()
@@ -150,7 +125,7 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
       throw InputError(source, "faces", "vertex index out of range", "");
     const std::string field =
         args->source != "auto" ? args->source
-                               : (scene.extra.contains("force_diagram") ? "force_diagram" : "force_densities");
+                               : (scene.force_diagram ? "force_diagram" : "force_densities");
 
     // r_e on the scene's edges.
     Eigen::VectorXd scene_force_densities;
@@ -159,7 +134,7 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
     Eigen::MatrixX2d force_vertices;
     Eigen::MatrixX2i force_edges;
     if (field == "force_diagram") {
-      if (!scene.extra.contains("force_diagram"))
+      if (!scene.force_diagram)
         throw InputError(source, "force_diagram", "missing", "give \"force_diagram\" or use --reciprocal force_densities");
       scene_force_densities =
           force_densities_from_force_diagram(scene, source, worst_angle, worst_angle_edge, force_vertices, force_edges);

@@ -165,7 +165,7 @@ void EditSession::drag_weight(double new_weight, double sigma) {
       solvers_->live->store(scene_);
       // The stored force diagram and report belong to the previous weights;
       // end_weight_drag rewrites them (the views use the rotated power diagram meanwhile).
-      scene_.extra.erase("force_diagram");
+      scene_.force_diagram.reset();
       changed();
       solvers_->live_version = version_;
     }

@@ -11,28 +11,6 @@
 namespace voussoir::viewer {
 namespace {
 
-void read_force_diagram(const nlohmann::json& field, int num_edges, SceneGeometry& geometry) {
-  if (!field.is_object() || !field.contains("vertices") || !field.contains("edges")) return;
-  const auto& vertices = field["vertices"];
-  const auto& edges = field["edges"];
-  if (!vertices.is_array() || !edges.is_array() || static_cast<int>(edges.size()) != num_edges) return;
-  geometry.force_vertices.resize(vertices.size(), 2);
-  for (size_t i = 0; i < vertices.size(); ++i) {
-    if (!vertices[i].is_array() || vertices[i].size() < 2) return;
-    geometry.force_vertices(i, 0) = vertices[i][0].get<double>();
-    geometry.force_vertices(i, 1) = vertices[i][1].get<double>();
-  }
-  geometry.force_edges.resize(num_edges, 2);
-  const int n = static_cast<int>(vertices.size());
-  for (int e = 0; e < num_edges; ++e) {
-    int a = edges[e][0].get<int>(), b = edges[e][1].get<int>();
-    if (a < 0 || b < 0 || a >= n || b >= n) a = b = -1;
-    geometry.force_edges(e, 0) = a;
-    geometry.force_edges(e, 1) = b;
-  }
-  geometry.force_diagram_source = "scene";
-}
-
 // True when `geometry` was built from an assembly equal to `assembly` (edits
 // of the form diagram leave the blocks as they are: no rebuild per drag).
 bool built_from(const BlockGeometry& geometry, const BlockAssembly& assembly) {
@@ -144,13 +122,7 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
   geometry.lo = Eigen::Vector3d::Zero();
   geometry.hi = Eigen::Vector3d::Ones();
 
-  if (scene.extra.contains("target_heights")) {
-    const auto& heights = scene.extra["target_heights"];
-    if (heights.is_array() && static_cast<int>(heights.size()) == num_vertices) {
-      geometry.target_heights.resize(num_vertices);
-      for (int i = 0; i < num_vertices; ++i) geometry.target_heights[i] = heights[i].get<double>();
-    }
-  }
+  if (scene.target_heights.size() == num_vertices) geometry.target_heights = scene.target_heights;
 
   const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
   if (geometry.has_weights() && all_triangles && !scene.faces.empty()) {
@@ -158,7 +130,11 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
     const Eigen::VectorXd stars = hodge_stars(plan, geometry.edges, geometry.edge_faces, geometry.power_vertices);
     for (int e = 0; e < num_edges; ++e) geometry.negative_hodge_stars += stars[e] < 0 ? 1 : 0;
   }
-  if (scene.extra.contains("force_diagram")) read_force_diagram(scene.extra["force_diagram"], num_edges, geometry);
+  if (scene.force_diagram && scene.force_diagram->edges.rows() == num_edges) {
+    geometry.force_vertices = scene.force_diagram->vertices;
+    geometry.force_edges = scene.force_diagram->edges;
+    geometry.force_diagram_source = "scene";
+  }
   if (!geometry.has_force_diagram() && geometry.power_vertices.rows() > 0) {
     geometry.force_vertices = rotate_plus_90(geometry.power_vertices);
     geometry.force_edges = geometry.edge_faces;

@@ -155,12 +155,8 @@ Eigen::VectorXd reciprocal_force_densities(const ForceDiagramTopology& topology,
   return densities;
 }
 
-nlohmann::json force_diagram_to_json(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& dual) {
-  nlohmann::json vertices = nlohmann::json::array(), edges = nlohmann::json::array();
-  for (Eigen::Index d = 0; d < dual.rows(); ++d) vertices.push_back({dual(d, 0), dual(d, 1)});
-  for (Eigen::Index e = 0; e < topology.dual_edges.rows(); ++e)
-    edges.push_back({topology.dual_edges(e, 0), topology.dual_edges(e, 1)});
-  return {{"vertices", vertices}, {"edges", edges}};
+ForceDiagram force_diagram_field(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& dual) {
+  return {dual, topology.dual_edges};
 }
 
 }  // namespace voussoir

@@ -15,8 +15,9 @@
 // edges leaving i and -1 for edges entering it, sum to zero (Eq. 3).
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <vector>
+
+#include "core/scene_fields.h"
 
 namespace voussoir {
 
@@ -60,9 +61,8 @@ double reciprocal_max_angle_deg(const ForceDiagramTopology& topology, const Eige
 Eigen::VectorXd reciprocal_force_densities(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan,
                                            const Eigen::MatrixX2d& dual, const Eigen::MatrixX2i& edges);
 
-// The scene's "force_diagram" field (docs/scene-format.md): {"vertices":
-// #D rows [x, y], "edges": #E rows [a, b] aligned with the scene's edges,
-// [-1, -1] off Gamma}.
-nlohmann::json force_diagram_to_json(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& dual);
+// The scene's `force_diagram` field (core/scene_fields.h) of a force diagram:
+// its #D by 2 positions `dual` and the dual edges of `topology`.
+ForceDiagram force_diagram_field(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& dual);
 
 }  // namespace voussoir

@@ -54,15 +54,15 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   scene.supports = input.supports;
   scene.loads = result.loads;
   scene.force_densities = result.force_densities;
-  scene.extra["force_diagram"] = force_diagram_to_json(result.topology, result.force_diagram);
-  scene.extra["target_heights"] = std::vector<double>(result.target_heights.data(),
-                                                      result.target_heights.data() + result.target_heights.size());
-  json boundary;
+  scene.force_diagram = force_diagram_field(result.topology, result.force_diagram);
+  scene.target_heights = result.target_heights;
   const auto final_loops = boundary_loops(result.vertices.leftCols<2>(), input.faces);
-  boundary["outer"] = final_loops.empty() ? json::array() : json(final_loops[0]);
-  boundary["holes"] = json::array();
-  for (size_t k = 1; k < final_loops.size(); ++k) boundary["holes"].push_back(final_loops[k]);
-  scene.extra["boundary"] = boundary;
+  DomainLoops boundary;
+  if (!final_loops.empty()) boundary.outer = final_loops[0];
+  boundary.holes.assign(final_loops.begin() + std::min<size_t>(1, final_loops.size()), final_loops.end());
+  scene.boundary = std::move(boundary);
+  scene.segments.reset();  // of an earlier network: its vertices are gone
+  scene.initial_triangles.reset();
 
   json& report = scene.report;
   report = json::object();

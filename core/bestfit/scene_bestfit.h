@@ -2,8 +2,8 @@
 // The `voussoir bestfit` job: reads the "bestfit" block of a scene (target,
 // domain or given form diagram, supports, loads, options; docs/bestfit.md),
 // runs best_fit (core/bestfit/bestfit.h) and writes the result into the scene:
-// vertices (x, y, z), faces, edges, supports, loads, force_densities, the
-// extra fields "force_diagram", "target_heights", "boundary", and `report`
+// vertices (x, y, z), faces, edges, supports, loads, force_densities,
+// `force_diagram`, `target_heights`, `boundary`, and `report`
 // (hausdorff_normalized, max_relative_residual, reciprocal_max_angle_deg,
 // iterations, seconds, ...).
 

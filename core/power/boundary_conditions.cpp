@@ -120,7 +120,7 @@ BoundaryConditions boundary_conditions(const Eigen::MatrixX2d& V, const Eigen::V
     if (supported_positions.size() < 2) {
       BoundarySegment segment;
       segment.closed = true;
-      segment.loop = static_cast<int>(l);
+      segment.fitted = true;
       const size_t first = supported_positions.empty() ? 0 : supported_positions[0];
       for (size_t k = 0; k < count; ++k) segment.vertices.push_back(loop[(first + k) % count]);
       conditions.segments.push_back(std::move(segment));
@@ -131,7 +131,7 @@ BoundaryConditions boundary_conditions(const Eigen::MatrixX2d& V, const Eigen::V
         const size_t length = (end + count - begin) % count;  // edges from begin to end
         if (length < 2) continue;                            // adjacent supports: no unsupported vertex between
         BoundarySegment segment;
-        segment.loop = static_cast<int>(l);
+        segment.fitted = true;
         for (size_t k = 0; k <= length; ++k) segment.vertices.push_back(loop[(begin + k) % count]);
         conditions.segments.push_back(std::move(segment));
       }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/power/hodge_star.h"
+#include "core/scene_fields.h"
 
 namespace voussoir {
 
@@ -36,18 +37,10 @@ struct BoundaryLoop {
   bool outer = false;          // positive signed area
 };
 
-struct BoundarySegment {
-  std::vector<int> vertices;   // along the loop; supported ends first and last (when the loop has >= 2 supports)
-  bool closed = false;         // the whole loop (fewer than two supports): last vertex joins the first
-  int loop = -1;               // index into BoundaryConditions::loops
-  double a = 0, b = 0, h = 0;  // plane z = a x + b y + h of the lifted points; (a, b) power-diagram vertex
-  double plane_misfit = 0;     // max |lifted z - plane| over the segment's vertices
-};
-
 struct BoundaryConditions {
   std::vector<BoundaryLoop> loops;
   std::vector<BoundaryVertexKind> kind;   // #V
-  std::vector<BoundarySegment> segments;
+  std::vector<BoundarySegment> segments;  // fitted (core/scene_fields.h); closed: the loop has < 2 supports
   std::vector<int> edge_segment;          // #E: segment of a boundary edge whose dual ends at (a_k, b_k); -1 otherwise
   double max_plane_misfit = 0;
 };

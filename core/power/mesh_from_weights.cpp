@@ -75,9 +75,9 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
 
   const Eigen::MatrixX2d V = scene.vertices.leftCols<2>();
   Eigen::VectorXd w = scene.weights;
-  apply_segment_tuples(scene, V, w, source);
+  if (scene.segments) apply_segment_tuples(*scene.segments, V, w, source);
   if (!w.allFinite()) throw InputError(source, "weights", "weights must be finite numbers", "");
-  const PlanDomain domain = read_plan_domain(scene, source);
+  const DomainLoops domain = scene.boundary.value_or(DomainLoops{});
 
   // Steps 1-2: the (locally) regular triangulation.
   const auto triangulation_start = Clock::now();
@@ -171,8 +171,7 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   result.power_edges = diagram.edges;
   result.power_cell_areas = diagram.cell_areas;
   result.closed_cells = diagram.closed;
-  for (const BoundarySegment& segment : conditions.segments)
-    result.segments.push_back({segment.vertices, segment.closed, segment.a, segment.b, segment.h, segment.plane_misfit});
+  result.segments = conditions.segments;
   result.max_segment_plane_misfit = conditions.max_plane_misfit;
   for (int v = 0; v < n; ++v) {
     if (conditions.kind[static_cast<size_t>(v)] == BoundaryVertexKind::Concave) result.concave_boundary_vertices.push_back(v);
@@ -283,19 +282,12 @@ void store_mesh_from_weights(const MeshFromWeightsResult& result, Scene& scene) 
   if (result.loads.size() == scene.num_vertices()) scene.loads = result.loads;
   if (result.weights.size() == scene.num_vertices()) scene.weights = result.weights;
 
-  nlohmann::json vertices = nlohmann::json::array(), edges = nlohmann::json::array();
-  for (Eigen::Index k = 0; k < result.power_vertices.rows(); ++k)  // rotated by +90 degrees: (x, y) -> (-y, x)
-    vertices.push_back({-result.power_vertices(k, 1), result.power_vertices(k, 0)});
-  for (Eigen::Index e = 0; e < result.power_edges.rows(); ++e)
-    edges.push_back({result.power_edges(e, 0), result.power_edges(e, 1)});
-  scene.extra["force_diagram"] = {{"vertices", vertices}, {"edges", edges}};
-
-  nlohmann::json segments = nlohmann::json::array();
-  for (const auto& segment : result.segments)
-    segments.push_back({{"vertices", segment.vertices}, {"a", segment.a}, {"b", segment.b}, {"h", segment.h},
-                        {"closed", segment.closed}, {"plane_misfit", segment.plane_misfit},
-                        {"fitted", true}});
-  scene.extra["segments"] = segments;
+  ForceDiagram diagram;  // the power diagram rotated by +90 degrees: (x, y) -> (-y, x)
+  diagram.vertices.resize(result.power_vertices.rows(), 2);
+  diagram.vertices << -result.power_vertices.col(1), result.power_vertices.col(0);
+  diagram.edges = result.power_edges;
+  scene.force_diagram = std::move(diagram);
+  scene.segments = result.segments;
 
   nlohmann::json& report = scene.report;
   report["command"] = "from-weights";

@@ -72,12 +72,7 @@ struct MeshFromWeightsResult {
   Eigen::VectorXd loads;                  // #V loads used (given, or density x power-cell area)
   Eigen::VectorXd weights;                // #V weights used (segment tuples in the scene set some)
   std::vector<bool> closed_cells;         // #V power cell closed (interior or unsupported segment vertex)
-  struct Segment {                        // boundary segment tuples (Sec. 3.4), "segments" in the scene
-    std::vector<int> vertices;
-    bool closed = false;
-    double a = 0, b = 0, h = 0, plane_misfit = 0;
-  };
-  std::vector<Segment> segments;
+  std::vector<BoundarySegment> segments;  // fitted boundary segment tuples (Sec. 3.4), the scene's `segments`
   std::vector<int> concave_boundary_vertices;
   std::vector<int> convex_boundary_vertices;
   double max_segment_plane_misfit = 0;    // 0 when the weights satisfy the segment boundary conditions
@@ -88,11 +83,11 @@ struct MeshFromWeightsResult {
 
 // scene: vertices (plan x, y; z read at supports), weights (#V), supports,
 // loads (#V, unless options.load_density_over_power_cell_area > 0), optional
-// "boundary" and "segments" fields in scene.extra (docs/power-diagrams.md).
+// `boundary` and `segments` (docs/power-diagrams.md).
 MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeightsOptions& options = {});
 
 // Writes a result into a scene: faces, edges, force_densities, heights,
-// "force_diagram" (power diagram rotated by +90 degrees) and report fields.
+// `force_diagram` (power diagram rotated by +90 degrees), `segments` and report fields.
 void store_mesh_from_weights(const MeshFromWeightsResult& result, Scene& scene);
 
 }  // namespace voussoir

@@ -41,9 +41,8 @@ void report_segments(const Eigen::MatrixX2d& plan, const TriangleEdgeTopology& t
   const int num_vertices = static_cast<int>(plan.rows());
   for (int k = 0; k < static_cast<int>(conditions.segments.size()); ++k) {
     const BoundarySegment& segment = conditions.segments[k];
-    WeightsFromMeshResult::Segment fitted;
-    fitted.vertices = segment.vertices;
-    fitted.closed = segment.closed;
+    BoundarySegment fitted = segment;
+    fitted.plane_misfit = 0;
     fitted.a = segment.a + fit.point_unit * scaled_parameters[num_vertices + 3 * k];
     fitted.b = segment.b + fit.point_unit * scaled_parameters[num_vertices + 3 * k + 1];
     fitted.h = segment.h + fit.weight_unit * scaled_parameters[num_vertices + 3 * k + 2];

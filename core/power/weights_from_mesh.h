@@ -51,6 +51,8 @@
 #include <string>
 #include <vector>
 
+#include "core/scene_fields.h"
+
 namespace voussoir {
 
 struct WeightsFromMeshOptions {
@@ -117,12 +119,7 @@ struct WeightsFromMeshResult {
   // point (p, (|p|^2 - w) / 2) of a segment's vertices (supported ends
   // included, so segments meeting at a support share its lifted point) on
   // z = a x + b y + h; (a, b) is where the open edges' duals end.
-  struct Segment {
-    std::vector<int> vertices;
-    bool closed = false;
-    double a = 0, b = 0, h = 0, plane_misfit = 0;  // misfit: max |lifted z - plane| over its vertices
-  };
-  std::vector<Segment> segments;
+  std::vector<BoundarySegment> segments;  // fitted (core/scene_fields.h)
   double max_segment_plane_misfit = 0;
 };
 

@@ -103,7 +103,7 @@ StressPotentialRemeshingResult remesh_scene(Scene& scene, const StressPotentialR
   updated.vertices.leftCols<2>() = result.positions;
   updated.weights = result.weights;
   updated.loads = result.loads;
-  updated.extra.erase("segments");  // plan positions moved: tuples are refitted
+  updated.segments.reset();  // plan positions moved: tuples are refitted
   updated.report = {{"command", "remesh"},
                     {"potential", options.analytic_potential ? "analytic" : "butterfly"},
                     {"iterations", result.iterations},

@@ -148,23 +148,12 @@ void star_constraints(const Scene& scene, const Eigen::MatrixX3i& F, const Weigh
   }
 }
 
-struct SegmentTuple {
-  std::vector<int> vertices;
-  double a = 0, b = 0, h = 0;
-};
-
-std::vector<SegmentTuple> scene_segments(const Scene& scene) {
-  std::vector<SegmentTuple> segments;
-  if (!scene.extra.contains("segments") || !scene.extra["segments"].is_array()) return segments;
-  for (const auto& segment : scene.extra["segments"]) {
-    if (!segment.contains("a") || !segment.contains("b") || !segment.contains("h")) continue;
-    SegmentTuple tuple;
-    tuple.vertices = segment["vertices"].get<std::vector<int>>();
-    tuple.a = segment["a"].get<double>();
-    tuple.b = segment["b"].get<double>();
-    tuple.h = segment["h"].get<double>();
-    segments.push_back(tuple);
-  }
+// The scene's segment tuples with a plane (a, b, h), fitted or given.
+std::vector<BoundarySegment> scene_segments(const Scene& scene) {
+  std::vector<BoundarySegment> segments;
+  if (scene.segments)
+    for (const BoundarySegment& segment : *scene.segments)
+      if (segment.has_plane) segments.push_back(segment);
   return segments;
 }
 
@@ -228,7 +217,7 @@ WeightParameterisation free_weights(const Scene& scene, const Eigen::VectorXd& d
   WeightParameterisation parameters;
   parameters.weight.resize(static_cast<size_t>(n));
   std::vector<bool> on_segment(static_cast<size_t>(n), false);
-  for (const SegmentTuple& segment : scene_segments(scene))
+  for (const BoundarySegment& segment : scene_segments(scene))
     for (int v : segment.vertices) on_segment[static_cast<size_t>(v)] = true;
   std::vector<double> start;
   for (int i = 0; i < n; ++i) {
@@ -268,7 +257,7 @@ WeightEditResult edit_weights(Scene& scene, const Eigen::VectorXd& weights, cons
     WeightEditResult result = options.session->set_weights(weights);
     if (result.success) {
       options.session->store(scene);
-      scene.extra.erase("force_diagram");
+      scene.force_diagram.reset();
     }
     result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
@@ -299,7 +288,7 @@ WeightEditResult edit_weights_keep_topology(Scene& scene, const Eigen::VectorXd&
 WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2d& new_points,
                                              const WeightEditOptions& options) {
   check_scene(scene, options.source);
-  std::vector<SegmentTuple> segments = scene_segments(scene);
+  std::vector<BoundarySegment> segments = scene_segments(scene);
   if (segments.empty())
     throw InputError(options.source, "segments", "the scene has no segment tuples with a, b, h",
                      "run 'voussoir from-weights' on a scene with unsupported boundary vertices");
@@ -364,7 +353,7 @@ WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2
     const int k = segment_of[static_cast<size_t>(i)];
     if (k >= 0) {
       // w = |p|^2 - 2 (a x + b y + variable + offset)
-      const SegmentTuple& s = segments[static_cast<size_t>(k)];
+      const BoundarySegment& s = segments[static_cast<size_t>(k)];
       w.constant = V.row(i).squaredNorm() - 2 * (s.a * V(i, 0) + s.b * V(i, 1) + offset[static_cast<size_t>(k)]);
       w.terms.emplace_back(group[static_cast<size_t>(k)], -2.0);
     } else {
@@ -397,11 +386,16 @@ WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2
       result.penalty_rounds = qp.rounds;
       return result;
     }
-    nlohmann::json stored = nlohmann::json::array();
-    for (size_t k = 0; k < segments.size(); ++k)
-      stored.push_back({{"vertices", segments[k].vertices}, {"a", segments[k].a}, {"b", segments[k].b},
-                        {"h", qp.x(group[k]) + offset[k]}});
-    trial.extra["segments"] = stored;
+    std::vector<BoundarySegment> imposed;  // the moved tuples, imposed on the weights
+    for (size_t k = 0; k < segments.size(); ++k) {
+      BoundarySegment segment;
+      segment.vertices = segments[k].vertices;
+      segment.a = segments[k].a;
+      segment.b = segments[k].b;
+      segment.h = qp.x(group[k]) + offset[k];
+      imposed.push_back(std::move(segment));
+    }
+    trial.segments = std::move(imposed);
     result = apply_weights(scene, trial, weights, true, options);
     result.objective = qp.objective;
     result.penalty_rounds = qp.rounds;

@@ -192,6 +192,12 @@ SceneFormDiagramResult solve_scene_form_diagram(Scene& scene, const std::string&
   scene.loads.resize(0);
   scene.force_densities.resize(0);
   scene.weights.resize(0);
+  // Fields of an earlier network would index vertices and edges that are gone.
+  scene.force_diagram.reset();
+  scene.boundary.reset();
+  scene.segments.reset();
+  scene.initial_triangles.reset();
+  scene.target_heights.resize(0);
   result.vertices = scene.num_vertices();
   result.faces = static_cast<int>(faces.size());
   result.seconds = seconds_since(start);

@@ -119,7 +119,7 @@ HorizontalResult solve_scene_horizontal(Scene& scene, const std::string& source,
 
   scene.vertices.leftCols<2>() = result.plan;
   scene.force_densities = result.force_densities;
-  scene.extra["force_diagram"] = force_diagram_to_json(result.topology, result.force_diagram);
+  scene.force_diagram = force_diagram_field(result.topology, result.force_diagram);
   double smallest = INFINITY, largest = 0;
   for (Eigen::Index e = 0; e < result.force_densities.size(); ++e)
     if (result.topology.in_form[e]) {

@@ -3,7 +3,7 @@
 // equilibrium; core/tna/horizontal_equilibrium.h): checks the form diagram,
 // optionally relaxes its unsupported openings (core/tna/relax_openings.h),
 // finds the force diagram and writes into the scene the plan (x, y; z kept),
-// `force_densities`, the "force_diagram" field and report.horizontal.
+// `force_densities`, `force_diagram` and report.horizontal.
 
 #include <optional>
 #include <string>

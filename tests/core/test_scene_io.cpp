@@ -138,7 +138,7 @@ TEST(SceneIO, NonFiniteValuesAreNeverWritten) {
   EXPECT_FALSE(std::ifstream(path).good());
   // Extra fields and the report are checked too (JSON would write NaN as null).
   Scene extra = parse_scene(kSquare, "square.json");
-  extra.extra["force_diagram"]["vertices"] = {{0.0, std::numeric_limits<double>::infinity()}};
+  extra.extra["description"] = {{0.0, std::numeric_limits<double>::infinity()}};
   EXPECT_THROW(write_scene(extra, path), NumericalFailure);
   Scene report = parse_scene(kSquare, "square.json");
   report.report["seconds"] = std::numeric_limits<double>::quiet_NaN();

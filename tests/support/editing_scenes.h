@@ -65,7 +65,12 @@ inline EditingScene segment_arc_scene(int n) {
   scene.weights = Eigen::VectorXd::Zero(result.plan.V.rows());
   const Eigen::Vector2d first = scene.vertices.row(segment.front()).head<2>().transpose();
   const double h = 0.5 * first.squaredNorm() - center.dot(first);
-  scene.extra["segments"] = nlohmann::json::array({{{"vertices", segment}, {"a", center.x()}, {"b", center.y()}, {"h", h}}});
+  BoundarySegment tuple;
+  tuple.vertices = segment;
+  tuple.a = center.x();
+  tuple.b = center.y();
+  tuple.h = h;
+  scene.segments = std::vector<BoundarySegment>{tuple};
   scene.loads = Eigen::VectorXd::Constant(result.plan.V.rows(), 1.0 / (n * n));
   return result;
 }
