@@ -102,5 +102,41 @@ TEST(CliTna, BadInputsAndFailuresWriteNothing) {
   EXPECT_EQ(run("vertical " + grid + " -o " + temp_path("neither.json")).exit_code, 1);  // --zmax or --scale
 }
 
+// A second run starts from the first's force diagram (it is one of this form
+// diagram) and keeps it: no iteration, the same force densities and plan.
+// `--start dual` and a force diagram of another topology start from the dual.
+TEST(CliTna, HorizontalContinuesFromTheScenesForceDiagram) {
+  const std::string form = write_grid("restart_form", ortho_grid_scene(8, 10, false, GridSupports::Corners));
+  const std::string first = temp_path("restart_first.json"), second = temp_path("restart_second.json");
+  const CommandRun a = run("horizontal " + form + " -o " + first + " --relax-openings 0.1");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const Scene one = read_scene(first);
+  EXPECT_EQ(one.report["horizontal"]["start"], "dual");
+  const CommandRun b = run("horizontal " + first + " -o " + second);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const Scene two = read_scene(second);
+  EXPECT_EQ(two.report["horizontal"]["start"], "force_diagram");
+  EXPECT_EQ(two.report["horizontal"]["iterations"], 0);
+  EXPECT_EQ(two.vertices, one.vertices);
+  EXPECT_LE((two.force_densities - one.force_densities).cwiseAbs().maxCoeff(),
+            1e-9 * one.force_densities.cwiseAbs().maxCoeff());
+
+  const std::string dual = temp_path("restart_dual.json"), fresh = temp_path("restart_fresh.json");
+  Scene without = one;
+  without.force_diagram.reset();
+  const std::string stripped = write_grid("restart_stripped", without);
+  ASSERT_EQ(run("horizontal " + first + " -o " + dual + " --start dual").exit_code, 0);
+  ASSERT_EQ(run("horizontal " + stripped + " -o " + fresh).exit_code, 0);
+  const Scene from_dual = read_scene(dual), from_fresh = read_scene(fresh);
+  EXPECT_EQ(from_dual.report["horizontal"]["start"], "dual");
+  EXPECT_EQ(from_dual.vertices, from_fresh.vertices);
+  EXPECT_EQ(from_dual.force_densities, from_fresh.force_densities);
+
+  // from-weights' power diagram has a dual for edges between two supports: not Gamma*'s.
+  const std::string power = temp_path("restart_power.json");
+  ASSERT_EQ(run("horizontal " + std::string(VOUSSOIR_SOURCE_DIR) + "/examples/square_vault.json -o " + power).exit_code, 0);
+  EXPECT_EQ(read_scene(power).report["horizontal"]["start"], "dual");
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -17,6 +17,7 @@ void add_horizontal_command(CLI::App& app) {
     std::string input, output;
     SceneHorizontalOptions options;
     double sag = 0;
+    std::string start = "scene";
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -48,9 +49,16 @@ void add_horizontal_command(CLI::App& app) {
                                   "chord (e.g. 0.1)")
                   ->check(FinitePositive);
 
+  command->add_option("--start", args->start,
+                      "The force diagram to start from: scene (the scene's force_diagram when it is one of this "
+                      "form diagram, e.g. an earlier run's; else the dual) or dual (rotated face barycentres)")
+      ->check(CLI::IsMember({"scene", "dual"}))
+      ->capture_default_str();
+
   command->callback([args, sag] {
     Scene scene = read_scene(args->input);
     SceneHorizontalOptions options = args->options;
+    options.start_from_scene = args->start == "scene";
     if (sag->count()) options.relax_openings_sag = args->sag;
     HorizontalResult result;
     {

@@ -5,6 +5,7 @@
 
 #include "core/bestfit/least_squares_reciprocal.h"
 #include "core/bestfit/parallel_projector.h"
+#include "core/input_error.h"
 
 namespace voussoir {
 
@@ -15,7 +16,16 @@ HorizontalResult horizontal_equilibrium(const Eigen::MatrixX2d& plan, const std:
   HorizontalResult result;
   result.topology = force_diagram_topology(static_cast<int>(plan.rows()), faces, edges, supported);
   result.plan = plan;
-  result.force_diagram = initial_force_diagram(result.topology, plan, faces, edges);
+  if (options.start.rows() == 0) {
+    result.force_diagram = initial_force_diagram(result.topology, plan, faces, edges);
+  } else if (options.start.rows() == result.topology.num_dual_vertices() && options.start.allFinite()) {
+    result.force_diagram = options.start;
+  } else {
+    throw InputError("form diagram", "force diagram start",
+                     "has " + std::to_string(options.start.rows()) + " vertices where the form diagram's has " +
+                         std::to_string(result.topology.num_dual_vertices()),
+                     "start from the initial dual (leave the start empty)");
+  }
   // With alpha = 100 the form diagram stays, so the parallel force diagram
   // nearest the start is one projection (core/bestfit/parallel_projector.h).
   // It is taken when it turns no edge over (no tension); the iteration then

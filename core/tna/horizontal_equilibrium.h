@@ -9,12 +9,14 @@
 // which is Panozzo Eq. 11 with beta = 1 - alpha/100: at 100 the targets are
 // the form diagram's own directions (it does not move; the force diagram
 // turns to it), at 0 the force diagram's. Supports and `fixed` vertices keep
-// their plan position. At alpha = 100 the start is the parallel force
-// diagram nearest the dual (one projection, when it has no tension). The
+// their plan position. The start is options.start or the initial dual; at
+// alpha = 100 it is first replaced by the parallel force diagram nearest it
+// (one projection, when it has no tension). The
 // force densities of the result are
 //     q_e = e*_e . e_e / |e_e|^2  (= |e*_e| / |e_e| once parallel; Lemma 1),
-// with the force diagram at the scale of the initial dual (face barycentres
-// rotated by +90 degrees): COMPAS's q = scale |e*| / |e| with scale 1.
+// with the force diagram at the scale of its start (for the initial dual,
+// face barycentres rotated by +90 degrees: COMPAS's q = scale |e*| / |e| with
+// scale 1).
 
 #include <Eigen/Core>
 #include <string>
@@ -30,6 +32,10 @@ struct HorizontalOptions {
   double tolerance_deg = 0.01;  // stop when every pair is parallel within this
   int max_iterations = 20000;
   std::vector<int> fixed;       // vertices that keep their plan position, besides the supports
+  // #D by 2 force diagram to start from (e.g. the scene's, of an earlier
+  // run); empty: the initial dual (Sec. 5.1). Used when it has the
+  // topology's #D rows, otherwise InputError.
+  Eigen::MatrixX2d start;
   ProgressCallback progress;    // false cancels
 };
 

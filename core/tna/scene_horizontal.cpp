@@ -94,6 +94,22 @@ Eigen::MatrixX2d relaxed_plan(const Scene& scene, const std::string& source, con
   return result.plan;
 }
 
+// The scene's force diagram when it is one of this form diagram (same dual
+// vertex count and dual edges), else empty.
+Eigen::MatrixX2d scene_force_diagram_start(const Scene& scene, const std::string& source) {
+  if (!scene.force_diagram) return {};
+  ForceDiagramTopology topology;
+  try {
+    topology = force_diagram_topology(scene.num_vertices(), scene.faces, scene.edges, scene.supported_mask());
+  } catch (const InputError& error) {
+    throw error.in(source);
+  }
+  const ForceDiagram& diagram = *scene.force_diagram;
+  const bool fits = diagram.vertices.rows() == topology.num_dual_vertices() &&
+                    diagram.edges.rows() == topology.dual_edges.rows() && diagram.edges == topology.dual_edges;
+  return fits ? diagram.vertices : Eigen::MatrixX2d();
+}
+
 }  // namespace
 
 HorizontalResult solve_scene_horizontal(Scene& scene, const std::string& source, const SceneHorizontalOptions& options) {
@@ -104,9 +120,11 @@ HorizontalResult solve_scene_horizontal(Scene& scene, const std::string& source,
   const Eigen::MatrixX2d plan = options.relax_openings_sag ? relaxed_plan(scene, source, options, relax_report)
                                                             : Eigen::MatrixX2d(scene.vertices.leftCols<2>());
 
+  HorizontalOptions horizontal = options.horizontal;
+  if (options.start_from_scene) horizontal.start = scene_force_diagram_start(scene, source);
   HorizontalResult result;
   try {
-    result = horizontal_equilibrium(plan, scene.faces, scene.edges, supported, options.horizontal);
+    result = horizontal_equilibrium(plan, scene.faces, scene.edges, supported, horizontal);
   } catch (const InputError& error) {
     throw error.in(source);
   }
@@ -136,6 +154,7 @@ HorizontalResult solve_scene_horizontal(Scene& scene, const std::string& source,
                           {"iterations", result.iterations},
                           {"largest_plan_move", result.largest_plan_move},
                           {"fixed_vertices", options.horizontal.fixed},
+                          {"start", horizontal.start.rows() ? "force_diagram" : "dual"},
                           {"min_force_density", std::isfinite(smallest) ? smallest : 0.0},
                           {"max_force_density", largest},
                           {"seconds", result.seconds}};

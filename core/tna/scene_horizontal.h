@@ -3,7 +3,10 @@
 // equilibrium; core/tna/horizontal_equilibrium.h): checks the form diagram,
 // optionally relaxes its unsupported openings (core/tna/relax_openings.h),
 // finds the force diagram and writes into the scene the plan (x, y; z kept),
-// `force_densities`, `force_diagram` and report.horizontal.
+// `force_densities`, `force_diagram` and report.horizontal. It starts from
+// the scene's own `force_diagram` when that one is a force diagram of this
+// form diagram (the duals of its faces and open-edge chains, with the same
+// dual edges: an earlier run's), so running it again continues from there.
 
 #include <optional>
 #include <string>
@@ -18,6 +21,9 @@ struct SceneHorizontalOptions {
   // When set: first relax the form diagram so every unsupported opening sags
   // inward by this fraction of its chord (core/tna/relax_openings.h).
   std::optional<double> relax_openings_sag;
+  // Start from the scene's `force_diagram` when it fits (false: always from
+  // the initial dual, Panozzo Sec. 5.1).
+  bool start_from_scene = true;
 };
 
 // Throws InputError naming `source` and the element for: no faces or no

@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "core/input_error.h"
 #include "core/tna/horizontal_equilibrium.h"
 #include "tests/support/tna_grids.h"
 
@@ -16,13 +17,21 @@ namespace {
 using test_support::GridSupports;
 using test_support::ortho_grid_scene;
 
-TEST(HorizontalEquilibrium, ConvergesWithSupportsAndFixedVerticesInPlace) {
-  Scene scene = ortho_grid_scene(8, 8, false, GridSupports::Boundary);
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+// An n x n quad grid over [0, n]^2 supported on its boundary, the free
+// vertices moved by up to +-amplitude in x and y.
+Scene jittered_grid(int n, unsigned seed, double amplitude) {
+  Scene scene = ortho_grid_scene(n, n, false, GridSupports::Boundary);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> jitter(-amplitude, amplitude);
   const std::vector<bool> supported = scene.supported_mask();
   for (int v = 0; v < scene.num_vertices(); ++v)
     if (!supported[v]) scene.vertices.row(v).head<2>() += Eigen::RowVector2d(jitter(random), jitter(random));
+  return scene;
+}
+
+TEST(HorizontalEquilibrium, ConvergesWithSupportsAndFixedVerticesInPlace) {
+  const Scene scene = jittered_grid(8, 7, 0.25);
+  const std::vector<bool> supported = scene.supported_mask();
   const Eigen::MatrixX2d plan = scene.vertices.leftCols<2>();
   HorizontalOptions options;
   options.alpha = 50;
@@ -69,6 +78,28 @@ TEST(HorizontalEquilibrium, ReportsTheAngleWhenItDoesNotConverge) {
   EXPECT_FALSE(result.success);
   EXPECT_GT(result.max_angle_deg, 0.01);
   EXPECT_NE(result.message.find("did not converge"), std::string::npos);
+}
+
+// A start that is already a parallel force diagram of the plan is kept
+// (0 iterations, the same positions and force densities) at any alpha; a
+// start of another size is refused.
+TEST(HorizontalEquilibrium, StartsFromAGivenForceDiagram) {
+  const Scene grid = jittered_grid(6, 3, 0.2);
+  HorizontalOptions options{/*alpha=*/50, /*tolerance_deg=*/1e-6};
+  const std::vector<bool> supported = grid.supported_mask();
+  const HorizontalResult first =
+      horizontal_equilibrium(grid.vertices.leftCols<2>(), grid.faces, grid.edges, supported, options);
+  ASSERT_TRUE(first.success) << first.message;
+  ASSERT_GT(first.iterations, 0);
+  options.start = first.force_diagram;
+  const HorizontalResult again = horizontal_equilibrium(first.plan, grid.faces, grid.edges, supported, options);
+  ASSERT_TRUE(again.success) << again.message;
+  EXPECT_EQ(again.iterations, 0);
+  EXPECT_EQ(again.plan, first.plan);
+  EXPECT_EQ(again.force_diagram, first.force_diagram);
+  EXPECT_EQ(again.force_densities, first.force_densities);
+  options.start = first.force_diagram.topRows(3);
+  EXPECT_THROW(horizontal_equilibrium(first.plan, grid.faces, grid.edges, supported, options), InputError);
 }
 
 }  // namespace
