@@ -168,11 +168,11 @@ TEST(DroppedFiles, SortedByKind) {
 TEST(DroppedFiles, AMeshBecomesTheBestFitTarget) {
   const std::string mesh = example("bestfit/dome.obj");
   Scene input = read_scene(example("bestfit/bumps.json"));
-  input.extra["target_heights"] = nlohmann::json::array();
+  input.target_heights = Eigen::VectorXd::Ones(input.num_vertices());
   const Scene retargeted = scene_with_dropped_target(input, mesh);
   EXPECT_EQ(retargeted.extra["bestfit"]["target"], (nlohmann::json{{"mesh", fs::absolute(mesh).lexically_normal().string()}}));
   EXPECT_EQ(retargeted.extra["bestfit"]["domain"], input.extra["bestfit"]["domain"]);
-  EXPECT_FALSE(retargeted.extra.contains("target_heights"));
+  EXPECT_EQ(retargeted.target_heights.size(), 0);
 
   const Scene fresh = scene_with_dropped_target(read_scene(example("square_vault.json")), mesh);
   EXPECT_EQ(fresh.num_vertices(), 0);

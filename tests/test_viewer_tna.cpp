@@ -43,18 +43,17 @@ Scene jittered_grid() {
 // The largest angle (degrees) between a form-diagram edge and its dual in the
 // scene's "force_diagram" field; -1 when an edge of Gamma has no dual there.
 double largest_pair_angle_deg(const Scene& scene) {
-  const nlohmann::json& field = scene.extra.at("force_diagram");
-  const nlohmann::json& dual_vertices = field.at("vertices");
-  const nlohmann::json& dual_edges = field.at("edges");
-  if (dual_edges.size() != static_cast<size_t>(scene.num_edges())) return -1;
+  if (!scene.force_diagram) return -1;
+  const Eigen::MatrixX2d& dual_vertices = scene.force_diagram->vertices;
+  const Eigen::MatrixX2i& dual_edges = scene.force_diagram->edges;
+  if (dual_edges.rows() != scene.num_edges()) return -1;
   double worst = 0;
   for (int e = 0; e < scene.num_edges(); ++e) {
-    const int a = dual_edges[e][0].get<int>(), b = dual_edges[e][1].get<int>();
+    const int a = dual_edges(e, 0), b = dual_edges(e, 1);
     if (a < 0) continue;  // a supported edge: not in Gamma
     const Eigen::Vector2d form =
         (scene.vertices.row(scene.edges(e, 1)) - scene.vertices.row(scene.edges(e, 0))).head<2>().transpose();
-    const Eigen::Vector2d force(dual_vertices[b][0].get<double>() - dual_vertices[a][0].get<double>(),
-                                dual_vertices[b][1].get<double>() - dual_vertices[a][1].get<double>());
+    const Eigen::Vector2d force = (dual_vertices.row(b) - dual_vertices.row(a)).transpose();
     const double cosine = form.dot(force) / (form.norm() * force.norm());
     worst = std::max(worst, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / M_PI);
   }
@@ -108,7 +107,9 @@ TEST(ViewerTna, HorizontalStepLeavesEveryPairParallelWithinTheTolerance) {
   solve_scene_horizontal(cli, "grid.json", options);
   EXPECT_EQ(cli.vertices, out.vertices);
   EXPECT_EQ(cli.force_densities, out.force_densities);
-  EXPECT_EQ(cli.extra.at("force_diagram"), out.extra.at("force_diagram"));
+  ASSERT_TRUE(cli.force_diagram && out.force_diagram);
+  EXPECT_EQ(cli.force_diagram->vertices, out.force_diagram->vertices);
+  EXPECT_EQ(cli.force_diagram->edges, out.force_diagram->edges);
 }
 
 TEST(ViewerTna, HorizontalStepReportsProgressAndStopsOnCancel) {

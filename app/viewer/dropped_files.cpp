@@ -28,7 +28,7 @@ Scene scene_with_dropped_target(const Scene& scene, const std::string& mesh_path
   nlohmann::json block = bestfit_block_with_mesh_target(scene, mesh_path);
   Scene result = bestfit_input ? scene : Scene();
   result.extra["bestfit"] = std::move(block);
-  result.extra.erase("target_heights");
+  result.target_heights.resize(0);
   return result;
 }
 
