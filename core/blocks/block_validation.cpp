@@ -111,11 +111,7 @@ void note(BlockValidation& v, const std::string& problem) {
 
 double shell_volume(const QuadSurfaceMesh& mesh, double thickness) {
   double area = 0;
-  for (const auto& face : mesh.faces)
-    for (size_t k = 1; k + 1 < face.size(); ++k)
-      area += 0.5 * (mesh.points.row(face[k]) - mesh.points.row(face[0]))
-                        .cross(mesh.points.row(face[k + 1]) - mesh.points.row(face[0]))
-                        .norm();
+  for (const auto& face : mesh.faces) area += triangulated_area(mesh.points, face);
   return thickness * area;
 }
 

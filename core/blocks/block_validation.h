@@ -17,8 +17,8 @@ struct BlockValidation {
   // every interface matched: what a thicker shell breaks.
   bool geometry_valid = false;
   // |volume_ratio - 1| <= volume_tolerance: what a quad mesh too coarse for
-  // the surface's curvature breaks (extrusion along vertex normals loses
-  // about 1 - cos(half the turning angle per edge), at any thickness).
+  // the surface's curvature breaks (faces turning so sharply around a vertex
+  // that its offset scale is capped, extrude_blocks.h).
   bool volume_matches_shell = false;
   int num_blocks = 0;
   // Blocks with an edge not in exactly two faces walking it in opposite
@@ -40,7 +40,8 @@ struct BlockValidation {
   std::string first_problem;     // the first failed check, for messages
 };
 
-// thickness x the area of Q (each face's fan triangulation).
+// thickness x the area of Q (each face triangulated as the blocks' caps
+// are, triangulated_area of core/blocks/polygon_triangulation.h).
 double shell_volume(const QuadSurfaceMesh& mesh, double thickness);
 
 //   shell_volume: the volume the blocks should add up to

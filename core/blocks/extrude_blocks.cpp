@@ -26,23 +26,21 @@ bool is_planar(const Eigen::MatrixX3d& points, const std::vector<int>& polygon, 
          polygon_nonplanarity(points, polygon) <= tolerance * polygon_diameter(points, polygon);
 }
 
-// A face of Q lifted by `offset` rows, as one polygon or triangles.
-void add_cap(const Eigen::MatrixX3d& points, const std::vector<int>& face, int offset, bool reverse,
-             double tolerance, std::vector<std::vector<int>>& out) {
+// A face of Q lifted by `offset` rows, as one polygon or, when not planar
+// there, as the triangles of the face on S (`triangles`, rows of Q): the
+// same on the extrados and the intrados, so that the block's volume is odd
+// in the thickness (two triangulations of a skew face would enclose a
+// volume of their own between them at any thickness).
+void add_cap(const Eigen::MatrixX3d& points, const std::vector<int>& face,
+             const std::vector<std::array<int, 3>>& triangles, int offset, bool reverse, double tolerance,
+             std::vector<std::vector<int>>& out) {
   std::vector<int> lifted;
   for (int v : face) lifted.push_back(v + offset);
   std::vector<std::vector<int>> pieces;
   if (is_planar(points, lifted, tolerance)) {
     pieces.push_back(lifted);
-  } else if (lifted.size() == 4) {
-    const bool diagonal02 = (points.row(lifted[0]) - points.row(lifted[2])).norm() <=
-                            (points.row(lifted[1]) - points.row(lifted[3])).norm();
-    if (diagonal02)
-      pieces = {{lifted[0], lifted[1], lifted[2]}, {lifted[0], lifted[2], lifted[3]}};
-    else
-      pieces = {{lifted[1], lifted[2], lifted[3]}, {lifted[1], lifted[3], lifted[0]}};
   } else {
-    for (const auto& triangle : triangulate_polygon(points, lifted)) pieces.push_back({triangle[0], triangle[1], triangle[2]});
+    for (const auto& t : triangles) pieces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   }
   for (auto& piece : pieces) {
     if (reverse) std::reverse(piece.begin(), piece.end());
@@ -70,6 +68,26 @@ void add_side(const Eigen::MatrixX3d& points, int u, int v, int num_vertices, do
 }
 
 }  // namespace
+
+Eigen::VectorXd extrusion_offset_scales(const QuadSurfaceMesh& mesh, double max_scale) {
+  const int nv = mesh.num_vertices();
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(nv), projected = Eigen::VectorXd::Zero(nv);
+  for (const auto& face : mesh.faces)
+    for (const auto& t : triangulate_polygon(mesh.points, face)) {
+      const Eigen::Vector3d a = mesh.points.row(t[0]).transpose(), b = mesh.points.row(t[1]).transpose(),
+                            c = mesh.points.row(t[2]).transpose();
+      const Eigen::Vector3d area = 0.5 * (b - a).cross(c - a);
+      for (int v : t) {
+        weight[v] += area.norm() / 3;
+        projected[v] += mesh.normals.row(v).dot(area) / 3;
+      }
+    }
+  Eigen::VectorXd scales = Eigen::VectorXd::Ones(nv);
+  for (int v = 0; v < nv; ++v)
+    if (projected[v] > 0) scales[v] = std::clamp(weight[v] / projected[v], 1.0, max_scale);
+    else if (weight[v] > 0) scales[v] = max_scale;
+  return scales;
+}
 
 double polygon_nonplanarity(const Eigen::MatrixX3d& points, const std::vector<int>& polygon) {
   if (polygon.size() < 4) return 0;
@@ -114,17 +132,22 @@ BlockAssembly extrude_blocks(const QuadSurfaceMesh& mesh, const QuadMeshConnecti
   assembly.thickness = options.thickness;
   assembly.density = options.density;
   assembly.pattern = options.pattern_name;
+  if (!(options.max_offset_scale >= 1))
+    throw InputError("blocks", "max_offset_scale", "must be >= 1", "give the largest offset scale, e.g. 2");
+  const Eigen::MatrixX3d offsets = (0.5 * options.thickness * extrusion_offset_scales(mesh, options.max_offset_scale))
+                                       .asDiagonal() * mesh.normals;
   assembly.points.resize(2 * nv, 3);
-  assembly.points.topRows(nv) = mesh.points - 0.5 * options.thickness * mesh.normals;
-  assembly.points.bottomRows(nv) = mesh.points + 0.5 * options.thickness * mesh.normals;
+  assembly.points.topRows(nv) = mesh.points - offsets;
+  assembly.points.bottomRows(nv) = mesh.points + offsets;
 
   const int num_cells = static_cast<int>(pattern.cells.size());
   for (int cell = 0; cell < num_cells; ++cell) {
     BlockAssembly::Block block;
     block.cells = pattern.cells[cell];
     for (int f : block.cells) {
-      add_cap(assembly.points, mesh.faces[f], nv, false, options.planar_tolerance, block.faces);
-      add_cap(assembly.points, mesh.faces[f], 0, true, options.planar_tolerance, block.faces);
+      const auto triangles = triangulate_polygon(mesh.points, mesh.faces[f]);
+      add_cap(assembly.points, mesh.faces[f], triangles, nv, false, options.planar_tolerance, block.faces);
+      add_cap(assembly.points, mesh.faces[f], triangles, 0, true, options.planar_tolerance, block.faces);
       for (int v : mesh.faces[f]) block.support = block.support || mesh.supported[v];
     }
     std::vector<int> loop, loop_edges;

@@ -6,11 +6,15 @@
 // non-planar faces are arbitrarily triangulated").
 //
 // Points are shared: row v of BlockAssembly::points is the intrados point
-// p_v - thickness/2 n_v of vertex v of Q, row #V + v its extrados point
-// p_v + thickness/2 n_v. Faces of a block:
+// p_v - thickness/2 s_v n_v of vertex v of Q, row #V + v its extrados point
+// p_v + thickness/2 s_v n_v, s_v >= 1 the offset scale of
+// extrusion_offset_scales (the shell keeps its thickness across the faces
+// where S turns). Faces of a block:
 //   - extrados: the faces of Q in the cell, lifted; intrados: the same,
-//     reversed. A non-planar face is split (a quad along its shorter
-//     diagonal, other polygons as a fan from their first corner);
+//     reversed. A non-planar face is split into the triangles of the face
+//     of Q on S by triangulate_polygon (core/blocks/polygon_triangulation.h:
+//     the best worst triangle, no fin at a corner of nearly 180 degrees),
+//     the same on both sides;
 //   - one side face per boundary edge u -> v of the cell, [u_in, v_in, v_out,
 //     u_out]; when non-planar it is split along the diagonal from the
 //     intrados point of min(u, v) to the extrados point of max(u, v), so the
@@ -31,6 +35,9 @@ struct ExtrudeBlocksOptions {
   // A face whose points lie within planar_tolerance x its diameter of their
   // best-fit plane is kept as one polygon; others are triangulated.
   double planar_tolerance = 1e-12;
+  // Cap on the offset scale s_v (2: faces turning by up to 120 degrees
+  // around a vertex keep the full thickness).
+  double max_offset_scale = 2;
   std::string pattern_name = "staggered";
 };
 
@@ -40,6 +47,23 @@ struct ExtrudeBlocksOptions {
 // cell is not one disc.
 BlockAssembly extrude_blocks(const QuadSurfaceMesh& mesh, const QuadMeshConnectivity& connectivity,
                              const BlockPattern& pattern, const ExtrudeBlocksOptions& options);
+
+// Offset scales along the unit vertex normals n_v, so that the shell is
+// `thickness` thick across the faces of Q and not only along n_v. Extruding
+// by +-thickness/2 along n_v leaves a planar face f only thickness
+// (n_v . N_f) thick (N_f its unit normal): where S turns sharply between the
+// faces around v (a Q coarse on the steps of Stairs (t)) blocks lost up to
+// 37 % of their volume. With the faces of Q split by triangulate_polygon (as
+// the caps are), to first order in the thickness vertex v's share of the
+// blocks' volume is thickness s_v n_v . sum_t a_t / 3 over its triangles t
+// (a_t their vector areas), and its share of the shell's thickness
+// sum_t A_t / 3 (A_t = |a_t|); so
+//   s_v = sum_t A_t / (n_v . sum_t a_t)  (>= 1),
+// which at a crease between two planes of equal area puts
+// p_v +- thickness/2 s_v n_v exactly thickness/2 from both planes (the mitre
+// of offset polygons). Capped at max_scale.
+// Inputs: mesh (points, faces, unit normals); Output: #V scales.
+Eigen::VectorXd extrusion_offset_scales(const QuadSurfaceMesh& mesh, double max_scale);
 
 // Volume and centroid of a closed, outward-oriented polyhedron (divergence
 // theorem over the fan triangulation of each face, about its first point).

@@ -332,8 +332,8 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
     throw InputError(source, "quad mesh",
                      "the blocks' volumes add up to " + number(built.validation.volume_ratio) +
                          " x the shell volume (thickness x area), more than 1 % off",
-                     "use a finer quad mesh (a smaller --block-size): extruding along vertex normals loses "
-                     "volume where the mesh turns sharply");
+                     "use a finer quad mesh (a smaller --block-size): where Q turns by more than about 120 "
+                     "degrees around a vertex its offsets, capped at 2 x thickness/2, no longer keep the thickness");
   result.sliding_chains = static_cast<int>(sliding_chains(mesh, c, pattern).chains.size());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -64,6 +64,55 @@ TEST(ExtrudeBlocks, FlatSlabBlocksAreExactPrisms) {
   }
 }
 
+// A roof: two planes sloping at `slope` radians down from a ridge along
+// x = n h / 2, cut into n x m square quads in plan (n even).
+test::QuadGrid roof_grid(int n, int m, double h, double slope) {
+  const double ridge = n * h / 2;
+  return test::make_quad_grid(n, m, h, [=](double x, double) { return -std::abs(x - ridge) * std::tan(slope); },
+                              false);
+}
+
+TEST(ExtrudeBlocks, OffsetsAreTheMitreAtACrease) {
+  // Faces turning by 2 x 60 degrees over the ridge: along the unit vertex
+  // normal (vertical there) the shell would be cos 60 = half as thick on
+  // the faces beside it. Scaled by s = 1 / cos 60, every offset point lies
+  // exactly T/2 from the planes of all its faces.
+  const double slope = M_PI / 3, thickness = 0.2;
+  const test::QuadGrid grid = roof_grid(4, 3, 0.5, slope);
+  const Eigen::VectorXd scales = extrusion_offset_scales(grid.mesh, 2.5);
+  ExtrudeBlocksOptions options;
+  options.thickness = thickness;
+  options.max_offset_scale = 2.5;
+  const BlockAssembly assembly = extrude_blocks(grid.mesh, grid.connectivity,
+                                                quad_pattern(grid.mesh, grid.connectivity), options);
+  const int nv = grid.mesh.num_vertices();
+  for (int j = 0; j <= grid.m; ++j) {
+    EXPECT_NEAR(scales[grid.vertex(2, j)], 2.0, 1e-12);  // the ridge
+    EXPECT_NEAR(scales[grid.vertex(0, j)], 1.0, 1e-12);
+  }
+  for (const auto& face : grid.mesh.faces) {
+    const Eigen::Vector3d p0 = grid.mesh.points.row(face[0]).transpose();
+    const Eigen::Vector3d normal = (grid.mesh.points.row(face[1]).transpose() - p0)
+                                       .cross(grid.mesh.points.row(face[3]).transpose() - p0)
+                                       .normalized();
+    for (int v : face) {
+      EXPECT_NEAR((assembly.points.row(v + nv).transpose() - p0).dot(normal), thickness / 2, 1e-14);
+      EXPECT_NEAR((assembly.points.row(v).transpose() - p0).dot(normal), -thickness / 2, 1e-14);
+    }
+  }
+  // So every block is thickness x its face's area, where the unit normals
+  // left the ridge faces (1 + cos 60) / 2 = 3/4 of it.
+  const double face_area = 0.25 / std::cos(slope);
+  for (const auto& block : assembly.blocks) EXPECT_NEAR(block.volume, thickness * face_area, 1e-13);
+  options.max_offset_scale = 1;
+  const BlockAssembly unit = extrude_blocks(grid.mesh, grid.connectivity,
+                                            quad_pattern(grid.mesh, grid.connectivity), options);
+  for (const auto& block : unit.blocks) {
+    const int i = static_cast<int>(std::lround(block.centroid.x() / 0.5 - 0.5));  // the quad's column
+    EXPECT_NEAR(block.volume, thickness * face_area * (i == 1 || i == 2 ? 0.75 : 1.0), 1e-13) << "column " << i;
+  }
+}
+
 TEST(ExtrudeBlocks, InterfacesCoverEveryKeptInteriorEdgeOnceAndPointFromAToB) {
   const test::QuadGrid grid = test::make_barrel_grid(8, 6, 0.5, 1.2);
   BlockPattern pattern;

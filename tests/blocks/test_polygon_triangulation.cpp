@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <set>
 
 namespace voussoir {
 namespace {
@@ -47,6 +49,30 @@ TEST(PolygonTriangulation, NonConvexAndSlightlyNonPlanar) {
     area += normal_times_area(points, t).z();
   }
   EXPECT_NEAR(area, 3.0, 1e-12);  // the plan area of the L
+}
+
+TEST(PolygonTriangulation, TheBestWorstTriangleOfASkewPentagon) {
+  // A square's top side bent up at its middle corner 3, which sits a little
+  // outside the chord 2-4 in plan and 0.2 above it: the corner is nearly 180
+  // degrees in the pentagon's plane. The triangle 2-3-4 would be a sliver
+  // there (a fin standing up in 3D); the best worst triangle fans from 3.
+  Eigen::MatrixX3d points(5, 3);
+  points << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0.5, 1.01, 0.2, 0, 1, 0;
+  const auto triangles = triangulate_polygon(points, {0, 1, 2, 3, 4});
+  ASSERT_EQ(triangles.size(), 3u);
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (const auto& t : triangles) {
+    EXPECT_NE(std::set<int>(t.begin(), t.end()), std::set<int>({2, 3, 4}));
+    const Eigen::Vector3d n = normal_times_area(points, t);
+    EXPECT_GT(n.normalized().z(), 0.9) << t[0] << " " << t[1] << " " << t[2];
+    total += n;
+  }
+  // Any triangulation of the same boundary has its vector area.
+  EXPECT_NEAR(total.z(), 1.005, 1e-12);
+  // The shape measure: 1 / (6 sqrt 3) for an equilateral triangle, negative reversed.
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0.5, std::sqrt(0.75), 0), z(0, 0, 1);
+  EXPECT_NEAR(triangle_shape_in_plane(a, b, c, z), 1 / (6 * std::sqrt(3.0)), 1e-15);
+  EXPECT_NEAR(triangle_shape_in_plane(a, c, b, z), -1 / (6 * std::sqrt(3.0)), 1e-15);
 }
 
 }  // namespace

@@ -231,21 +231,27 @@ TEST(SceneBlocks, QuadMeshFromTheSceneIsLiftedOntoTheSurface) {
   EXPECT_EQ(result.sliding_chains, 0);  // supported all round: nothing to slide off
   std::printf("square_vault.json with a %d x %d quad_mesh: %d blocks, volume ratio %.5f\n", n, n,
               result.validation.num_blocks, result.validation.volume_ratio);
-  // Too coarse a grid for the vault's curvature misses the shell volume by
-  // more than 1 %, at any thickness: refused with the fix.
+  // A 2 x 2 grid folds sharply at the crown: its offsets, scaled to keep the
+  // thickness across the faces, still add up to the shell. With the heights
+  // doubled its faces turn by more than 120 degrees around the crown, where
+  // the scale is capped, and the blocks miss the shell volume by more than
+  // 1 %: refused with the fix.
   Scene coarse = with_grid;
   coarse.blocks.reset();
   options.block_size = 0;
+  PlanQuadMesh four;
+  four.points.resize(9, 2);
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) four.points.row(i + 3 * j) << -1 + i, -1 + j;
+  four.faces = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
+  four.supports = {0, 1, 2, 3, 5, 6, 7, 8};
+  coarse.quad_mesh = four;
+  Scene steep = coarse;
+  EXPECT_NEAR(blocks_scene(coarse, options, path).validation.volume_ratio, 1.0, 0.01);
+  steep.vertices.col(2) *= 2;
   try {
-    PlanQuadMesh four;
-    four.points.resize(9, 2);
-    for (int j = 0; j <= 2; ++j)
-      for (int i = 0; i <= 2; ++i) four.points.row(i + 3 * j) << -1 + i, -1 + j;
-    four.faces = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
-    four.supports = {0, 1, 2, 3, 5, 6, 7, 8};
-    coarse.quad_mesh = four;
-    blocks_scene(coarse, options, path);
-    ADD_FAILURE() << "a 2 x 2 quad mesh was accepted";
+    blocks_scene(steep, options, path);
+    ADD_FAILURE() << "a 2 x 2 quad mesh of a steep vault was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(error.fix().find("finer quad mesh"), std::string::npos) << error.what();
   }
