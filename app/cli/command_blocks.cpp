@@ -23,7 +23,7 @@ void add_blocks_command(CLI::App& app) {
       "Cut the solved surface into stone blocks (Panozzo et al. 2013 Sec. 6): a quad mesh of the surface that follows "
       "its force flow, at the block size, its edges across the orientation field removed in a staggered pattern "
       "(Eq. 21, 2-colouring), "
-      "each cell extruded by +-thickness/2 along the vertex normals. Writes the scene with `blocks` (shared "
+      "each cell extruded by +-thickness/2 across the faces (along the vertex normals, scaled). Writes the scene with `blocks` (shared "
       "points, blocks, interfaces, volumes, masses, support flags) and report.blocks.");
   command->add_option("input", args->input, "Solved scene (from bestfit, from-weights or equilibrium)")
       ->required()
