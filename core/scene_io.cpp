@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -37,20 +38,25 @@ std::string line_column_of(const std::string& text, size_t byte) {
 const std::set<std::string>& known_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
                                                "force_densities", "weights", "report", "field", "blocks",
-                                               "quad_mesh", "stand"};
+                                               "quad_mesh", "stand", "compas"};
   return fields;
 }
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& source) {
-  json root;
+nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
   try {
-    root = json::parse(text);
+    return json::parse(text);
   } catch (const json::parse_error& error) {
     std::string what = error.what();
     const size_t colon = what.rfind(": ");
-    throw InputError(source, line_column_of(text, error.byte > 0 ? error.byte - 1 : 0),
+    const size_t at = error.byte > 0 ? error.byte - 1 : 0;
+    // Python's json module writes NaN and Infinity, which JSON does not allow.
+    for (const char* token : {"NaN", "Infinity", "-Infinity"})
+      if (text.compare(at, std::strlen(token), token) == 0 || (at > 0 && text.compare(at - 1, std::strlen(token), token) == 0))
+        throw InputError(source, line_column_of(text, at), std::string("the number is ") + token + ", which JSON does not allow",
+                         "write a finite number there (Python's json.dump writes NaN for a failed computation)");
+    throw InputError(source, line_column_of(text, at),
                      "malformed JSON (" + (colon == std::string::npos ? what : what.substr(colon + 2)) + ")",
                      "correct the JSON syntax there");
   } catch (const json::out_of_range& error) {
@@ -63,6 +69,10 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     throw InputError(source, at == std::string::npos ? "a number" : line_column_of(text, at),
                      "number " + token + " is not finite (it overflows to Inf)", "write a finite number");
   }
+}
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  const json root = parse_json_text(text, source);
   const Reader in{source};
   if (!root.is_object()) in.fail("top level", "must be a JSON object", "wrap the scene in { ... }");
   if (!root.contains("vertices"))
@@ -165,6 +175,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (root.contains("blocks")) scene.blocks = parse_block_assembly(in, root["blocks"]);
   if (root.contains("quad_mesh")) scene.quad_mesh = parse_plan_quad_mesh(in, root["quad_mesh"]);
   if (root.contains("stand")) scene.stand = parse_stand_analysis(in, root["stand"]);
+  if (root.contains("compas")) scene.compas = parse_compas_record(in, root["compas"]);
   if (root.contains("report")) {
     if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
     scene.report = root["report"];
@@ -174,7 +185,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   return scene;
 }
 
-Scene read_scene(const std::string& path) {
+std::string read_input_file(const std::string& path) {
   // Regular files and pipes only, at most kMaxSceneBytes: a device such as
   // /dev/zero would be read until memory runs out.
   constexpr std::uintmax_t kMaxSceneBytes = std::uintmax_t(4) << 30;
@@ -194,8 +205,10 @@ Scene read_scene(const std::string& path) {
     if (text.size() > kMaxSceneBytes)
       throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");
   }
-  return parse_scene(text, path);
+  return text;
 }
+
+Scene read_scene(const std::string& path) { return parse_scene(read_input_file(path), path); }
 
 std::string scene_to_json_text(const Scene& scene) {
   json root = scene.extra;
@@ -220,6 +233,7 @@ std::string scene_to_json_text(const Scene& scene) {
   if (scene.blocks) root["blocks"] = block_assembly_to_json(*scene.blocks);
   if (scene.quad_mesh) root["quad_mesh"] = plan_quad_mesh_to_json(*scene.quad_mesh);
   if (scene.stand) root["stand"] = stand_analysis_to_json(*scene.stand);
+  if (scene.compas) root["compas"] = compas_record_to_json(*scene.compas);
   if (!scene.report.empty()) root["report"] = scene.report;
   return root.dump(1) + "\n";
 }

@@ -7,11 +7,20 @@
 // element. Writing is atomic: a temporary file beside the target is renamed
 // over it, so a failed write never leaves a partial output file.
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/scene.h"
 
 namespace voussoir {
+
+// Parses JSON text, throwing InputError that names `source` and the line and
+// column of a syntax error (or of a NaN, Infinity or overflowing number).
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+
+// The bytes of a regular file or pipe of at most 4 GiB, or InputError naming
+// `path` (a device, a folder, a file that cannot be opened, a larger file).
+std::string read_input_file(const std::string& path);
 
 // Parses scene JSON text. `source` names the origin in error messages.
 Scene parse_scene(const std::string& text, const std::string& source);
