@@ -39,6 +39,8 @@ struct Scene {
   std::optional<BlockAssembly> blocks;
   // The rigid-block equilibrium verdict on `blocks` (`stand`).
   std::optional<StandAnalysis> stand;
+  // What a COMPAS FormDiagram file held beyond the fields above (`compas`).
+  std::optional<CompasDiagramRecord> compas;
   // Written by commands: what was solved, quality figures, seconds.
   nlohmann::json report = nlohmann::json::object();
   // Every other top-level field of the file, kept so it survives a round trip.

@@ -4,6 +4,7 @@
 // and writes them, so each field is parsed and validated in one place.
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,42 @@ struct StandAnalysis {
   Eigen::Vector3d load = Eigen::Vector3d::Zero();
   double load_factor = 0;
   std::string load_status;
+};
+
+// `compas`: what a COMPAS 2 FormDiagram file holds beyond the scene's own
+// fields (core/compas/compas_form_import.h), kept so `export-compas` writes
+// the diagram back with its keys, its faces that carry no load and the
+// attributes Voussoir does not use. Keys are COMPAS's integer identifiers.
+struct CompasDiagramRecord {
+  // The file's type ("compas_tna.diagrams/FormDiagram" or
+  // "compas.datastructures/Mesh"), name and guid (may be empty).
+  std::string dtype, name, guid;
+  // #V ascending vertex keys: scene vertex i is COMPAS vertex vertex_keys[i].
+  std::vector<long long> vertex_keys;
+  // #F face keys of the scene's faces, in order.
+  std::vector<long long> face_keys;
+  // A face of the COMPAS mesh that is not a scene face: one with
+  // `_is_loaded` false (a boundary or opening face), or one that walks a
+  // vertex twice (the face COMPAS builds around a tree of lines, e.g. an arch).
+  struct OtherFace {
+    long long key = 0;
+    std::vector<long long> vertices;  // vertex keys, in COMPAS's order
+    bool loaded = false;              // its `_is_loaded`
+  };
+  std::vector<OtherFace> other_faces;
+  // Kept verbatim (JSON objects): the mesh attributes, the default
+  // attributes, and per vertex key, edge key "(u, v)" and face key the
+  // attributes beyond those the scene holds (x, y, z, is_support, pz; q,
+  // _is_edge; _is_loaded).
+  nlohmann::json attributes = nlohmann::json::object();
+  nlohmann::json default_vertex_attributes = nlohmann::json::object();
+  nlohmann::json default_edge_attributes = nlohmann::json::object();
+  nlohmann::json default_face_attributes = nlohmann::json::object();
+  nlohmann::json vertex_attributes = nlohmann::json::object();
+  nlohmann::json edge_attributes = nlohmann::json::object();
+  nlohmann::json face_attributes = nlohmann::json::object();
+  // COMPAS's key counters (the highest key given so far).
+  long long max_vertex = -1, max_face = -1;
 };
 
 }  // namespace voussoir

@@ -235,4 +235,105 @@ json stand_analysis_to_json(const StandAnalysis& stand) {
   return out;
 }
 
+namespace {
+
+long long compas_key(const Reader& in, const json& value, const std::string& element) {
+  if (!value.is_number_integer() || value.get<long long>() < 0)
+    in.fail(element, "is not a COMPAS key (an integer >= 0)", "write it again with `voussoir import-compas`, or remove \"compas\"");
+  return value.get<long long>();
+}
+
+std::vector<long long> compas_keys(const Reader& in, const json& value, const std::string& element) {
+  if (!value.is_array()) in.fail(element, "must be an array of keys", "write it as [k, ...]");
+  std::vector<long long> keys;
+  keys.reserve(value.size());
+  for (size_t k = 0; k < value.size(); ++k)
+    keys.push_back(compas_key(in, value[k], element + "[" + std::to_string(k) + "]"));
+  return keys;
+}
+
+const json& compas_object(const Reader& in, const json& record, const char* name) {
+  static const json empty = json::object();
+  if (!record.contains(name)) return empty;
+  if (!record[name].is_object()) in.fail(std::string("compas.") + name, "must be an object", "write it as { ... }");
+  return record[name];
+}
+
+}  // namespace
+
+CompasDiagramRecord parse_compas_record(const Reader& in, const json& value) {
+  if (!value.is_object())
+    in.fail("compas", "must be an object (the COMPAS keys and attributes of an imported diagram)",
+            "write it with `voussoir import-compas`, or remove it");
+  CompasDiagramRecord record;
+  auto text = [&](const char* name) {
+    if (!value.contains(name)) return std::string();
+    if (!value[name].is_string()) in.fail(std::string("compas.") + name, "must be a string", "write it as \"...\"");
+    return value[name].get<std::string>();
+  };
+  record.dtype = text("dtype");
+  record.name = text("name");
+  record.guid = text("guid");
+  record.vertex_keys = compas_keys(in, object_member(in, value, "compas", "vertex_keys"), "compas.vertex_keys");
+  for (size_t k = 1; k < record.vertex_keys.size(); ++k)
+    if (record.vertex_keys[k] <= record.vertex_keys[k - 1])
+      in.fail("compas.vertex_keys[" + std::to_string(k) + "]", "is not above the key before it",
+              "list the vertex keys in ascending order, each once");
+  record.face_keys = compas_keys(in, object_member(in, value, "compas", "face_keys"), "compas.face_keys");
+  if (value.contains("other_faces")) {
+    const json& faces = value["other_faces"];
+    if (!faces.is_array()) in.fail("compas.other_faces", "must be an array", "write it as [{...}, ...]");
+    for (size_t f = 0; f < faces.size(); ++f) {
+      const std::string element = "compas.other_faces[" + std::to_string(f) + "]";
+      if (!faces[f].is_object()) in.fail(element, "must be {\"key\", \"vertices\", \"loaded\"}", "write it so");
+      CompasDiagramRecord::OtherFace face;
+      face.key = compas_key(in, object_member(in, faces[f], element, "key"), element + ".key");
+      face.vertices = compas_keys(in, object_member(in, faces[f], element, "vertices"), element + ".vertices");
+      if (face.vertices.size() < 3) in.fail(element + ".vertices", "has fewer than 3 vertices", "give at least 3 keys");
+      const json& loaded = object_member(in, faces[f], element, "loaded");
+      if (!loaded.is_boolean()) in.fail(element + ".loaded", "must be true or false", "write it so");
+      face.loaded = loaded.get<bool>();
+      record.other_faces.push_back(std::move(face));
+    }
+  }
+  record.attributes = compas_object(in, value, "attributes");
+  record.default_vertex_attributes = compas_object(in, value, "default_vertex_attributes");
+  record.default_edge_attributes = compas_object(in, value, "default_edge_attributes");
+  record.default_face_attributes = compas_object(in, value, "default_face_attributes");
+  record.vertex_attributes = compas_object(in, value, "vertex_attributes");
+  record.edge_attributes = compas_object(in, value, "edge_attributes");
+  record.face_attributes = compas_object(in, value, "face_attributes");
+  auto counter = [&](const char* name) {
+    if (!value.contains(name)) return -1LL;
+    if (!value[name].is_number_integer() || value[name].get<long long>() < -1)
+      in.fail(std::string("compas.") + name, "is not an integer >= -1", "write it as COMPAS does, or remove it");
+    return value[name].get<long long>();
+  };
+  record.max_vertex = counter("max_vertex");
+  record.max_face = counter("max_face");
+  return record;
+}
+
+json compas_record_to_json(const CompasDiagramRecord& record) {
+  json other_faces = json::array();
+  for (const auto& face : record.other_faces)
+    other_faces.push_back({{"key", face.key}, {"vertices", face.vertices}, {"loaded", face.loaded}});
+  json out = {{"dtype", record.dtype},
+              {"name", record.name},
+              {"vertex_keys", record.vertex_keys},
+              {"face_keys", record.face_keys},
+              {"other_faces", std::move(other_faces)},
+              {"attributes", record.attributes},
+              {"default_vertex_attributes", record.default_vertex_attributes},
+              {"default_edge_attributes", record.default_edge_attributes},
+              {"default_face_attributes", record.default_face_attributes},
+              {"vertex_attributes", record.vertex_attributes},
+              {"edge_attributes", record.edge_attributes},
+              {"face_attributes", record.face_attributes},
+              {"max_vertex", record.max_vertex},
+              {"max_face", record.max_face}};
+  if (!record.guid.empty()) out["guid"] = record.guid;
+  return out;
+}
+
 }  // namespace voussoir::scene_reading
