@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   voussoir::cli::add_blocks_command(app);
   voussoir::cli::add_stand_command(app);
   voussoir::cli::add_simulate_command(app);
+  voussoir::cli::add_import_compas_command(app);
+  voussoir::cli::add_export_compas_command(app);
 
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #   voussoir_remeshing   field-aligned quad-dominant remeshing (Panozzo et al. 2013 Sec. 4.2)
 #   voussoir_blocks      staggered block patterns and blocks (Panozzo et al. 2013 Sec. 6)
 #   voussoir_stability   rigid-block equilibrium (CLP) and rigid-body simulation (Bullet)
+#   voussoir_compas      COMPAS form-diagram files and compas_tna's form-diagram patterns
 # CGAL and Ceres stay inside few translation units of the module libraries.
 
 add_library(voussoir_core STATIC
@@ -46,7 +47,8 @@ voussoir_module(voussoir_fields fields voussoir_bestfit CGAL::CGAL)
 voussoir_module(voussoir_remeshing remeshing voussoir_fields CGAL::CGAL)
 voussoir_module(voussoir_blocks blocks voussoir_fields voussoir_remeshing)
 voussoir_module(voussoir_stability stability voussoir_blocks voussoir::clp voussoir::bullet)
+voussoir_module(voussoir_compas compas)
 
 add_library(voussoir_engine INTERFACE)
 target_link_libraries(voussoir_engine INTERFACE voussoir_core voussoir_power voussoir_processing voussoir_bestfit
-                      voussoir_fields voussoir_remeshing voussoir_blocks voussoir_stability)
+                      voussoir_fields voussoir_remeshing voussoir_blocks voussoir_stability voussoir_compas)

@@ -22,5 +22,7 @@ void add_view_command(CLI::App& app);
 void add_blocks_command(CLI::App& app);
 void add_stand_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_import_compas_command(CLI::App& app);
+void add_export_compas_command(CLI::App& app);
 
 }  // namespace voussoir::cli

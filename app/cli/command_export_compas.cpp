@@ -1,0 +1,38 @@
+// voussoir export-compas SCENE.json -o FORM.json: a scene as a COMPAS form diagram.
+
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "core/compas/compas_form_export.h"
+#include "core/scene_io.h"
+
+namespace voussoir::cli {
+
+void add_export_compas_command(CLI::App& app) {
+  struct Arguments {
+    std::string input, output;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand("export-compas", "Write a scene as a COMPAS 2 FormDiagram JSON file");
+  command->footer(
+      "Writes the JSON compas.json_dump writes for a compas_tna FormDiagram (compas.json_load reads it): vertices "
+      "as x, y, z, supports as is_support, loads as pz, faces, every face side as an edge with _is_edge and q. "
+      "A scene imported with import-compas gets its keys, unloaded faces and attributes back. See docs/compas.md.");
+  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  command->add_option("-o,--output", args->output, "Output COMPAS JSON file (written atomically)")->required();
+  command->callback([args] {
+    const Scene scene = read_scene(args->input);
+    CompasExportSummary summary;
+    write_compas_form_diagram(scene, args->output, &summary);
+    std::cout << "export-compas: " << summary.vertices << " vertices, " << summary.edges << " edges, "
+              << summary.non_edges << " sides with _is_edge false, " << summary.faces << " loaded faces, "
+              << summary.other_faces << " other faces (" << summary.tree_faces << " around edges on no face); "
+              << (summary.kept_record ? "COMPAS keys and attributes from the scene's \"compas\" field"
+                                      : "keys are the scene's indices")
+              << "\n"
+              << "wrote " << args->output << "\n";
+  });
+}
+
+}  // namespace voussoir::cli

@@ -1,0 +1,311 @@
+#include "core/compas/compas_form_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/compas/compas_defaults.h"
+#include "core/compas/compas_keys.h"
+#include "core/input_error.h"
+#include "core/network.h"
+#include "core/scene_io.h"
+#include "core/scene_reader.h"
+
+namespace voussoir {
+namespace {
+
+using nlohmann::json;
+using scene_reading::Reader;
+using namespace compas_files;
+
+struct VertexEntry {
+  long long key = 0;
+  const json* attributes = nullptr;
+};
+
+struct FaceEntry {
+  long long key = 0;
+  std::vector<long long> vertices;  // vertex keys, as COMPAS keeps them
+  const json* attributes = nullptr;  // its facedata, or null
+  bool loaded = true;
+  bool walks_a_vertex_twice = false;
+};
+
+void check_document(const Reader& in, const json& root) {
+  if (!root.is_object()) in.fail("top level", "is not a JSON object", "give a file written by compas.json_dump");
+  if (!root.contains("dtype")) {
+    if (root.contains("vertices"))
+      in.fail("top level", "is a Voussoir scene, not a COMPAS file", "use the scene directly, or export-compas it");
+    in.fail("dtype", "is missing: this is not a COMPAS data file", "give a file written by compas.json_dump(form, path)");
+  }
+  if (!root["dtype"].is_string()) in.fail("dtype", "is not a string", "give a file written by compas.json_dump");
+  const std::string dtype = root["dtype"].get<std::string>();
+  if (root.contains("value") && !root.contains("data"))
+    in.fail("value", "holds the data the COMPAS 1.x way (\"value\", not \"data\"): a COMPAS 1 file",
+            "load it with COMPAS 1 and save it as a mesh, or rebuild it with COMPAS 2 (compas.json_dump)");
+  if (dtype != kFormDiagramType && dtype != kMeshType)
+    in.fail("dtype", "is \"" + dtype + "\": import-compas reads a " + kFormDiagramType + " (or a " + kMeshType + ")",
+            "give the form diagram's file (a force diagram is made from it, not read)");
+  if (!root.contains("data") || !root["data"].is_object())
+    in.fail("data", "is missing or not an object", "give a file written by compas.json_dump with COMPAS 2");
+}
+
+const json& data_object(const Reader& in, const json& data, const char* name, bool required) {
+  static const json empty = json::object();
+  if (!data.contains(name) || data[name].is_null()) {
+    if (required) in.fail(std::string("data.") + name, "is missing", "give a file written by compas.json_dump with COMPAS 2");
+    return empty;
+  }
+  if (!data[name].is_object()) in.fail(std::string("data.") + name, "is not an object", "write it as COMPAS does: { ... }");
+  return data[name];
+}
+
+std::vector<VertexEntry> read_vertices(const Reader& in, const json& data) {
+  std::vector<VertexEntry> vertices;
+  const json& table = data_object(in, data, "vertex", true);
+  vertices.reserve(table.size());
+  for (auto it = table.begin(); it != table.end(); ++it) {
+    const std::string element = "data.vertex." + it.key();
+    VertexEntry vertex;
+    vertex.key = parse_compas_key(in, it.key(), element);
+    if (!it.value().is_object()) in.fail(element, "is not an object of attributes", "write it as {\"x\": ..., ...}");
+    vertex.attributes = &it.value();
+    vertices.push_back(vertex);
+  }
+  std::sort(vertices.begin(), vertices.end(), [](const VertexEntry& a, const VertexEntry& b) { return a.key < b.key; });
+  for (size_t k = 1; k < vertices.size(); ++k)
+    if (vertices[k].key == vertices[k - 1].key)
+      in.fail("data.vertex." + std::to_string(vertices[k].key), "is listed twice (keys with leading zeros?)",
+              "give each vertex one key");
+  return vertices;
+}
+
+// Cleans a face as COMPAS's Mesh.add_face does: a closing repeat of the first
+// vertex and consecutive repeats are dropped; under 3 vertices the face is skipped.
+std::vector<long long> cleaned_face(std::vector<long long> keys) {
+  if (keys.size() > 1 && keys.back() == keys.front()) keys.pop_back();
+  std::vector<long long> cleaned;
+  for (size_t k = 0; k < keys.size(); ++k)
+    if (keys[k] != keys[(k + 1) % keys.size()]) cleaned.push_back(keys[k]);
+  return cleaned;
+}
+
+std::vector<FaceEntry> read_faces(const Reader& in, const json& data,
+                                  const std::unordered_map<long long, int>& index_of_key) {
+  const json& table = data_object(in, data, "face", true);
+  const json& facedata = data_object(in, data, "facedata", false);
+  std::vector<FaceEntry> faces;
+  for (auto it = table.begin(); it != table.end(); ++it) {
+    const std::string element = "data.face." + it.key();
+    FaceEntry face;
+    face.key = parse_compas_key(in, it.key(), element);
+    if (!it.value().is_array()) in.fail(element, "is not an array of vertex keys", "write it as [u, v, w, ...]");
+    std::vector<long long> keys;
+    for (size_t k = 0; k < it.value().size(); ++k) {
+      const std::string corner = element + "[" + std::to_string(k) + "]";
+      const json& value = it.value()[k];
+      if (!value.is_number_integer()) in.fail(corner, "is not an integer vertex key", "write the vertex's key");
+      keys.push_back(value.get<long long>());
+      if (!index_of_key.count(keys.back()))
+        in.fail(corner, "names vertex " + std::to_string(keys.back()) + ", which is not in data.vertex",
+                "add the vertex or correct the face");
+    }
+    face.vertices = cleaned_face(std::move(keys));
+    if (face.vertices.size() < 3) continue;  // COMPAS skips it too
+    face.walks_a_vertex_twice =
+        std::unordered_set<long long>(face.vertices.begin(), face.vertices.end()).size() != face.vertices.size();
+    if (facedata.contains(it.key())) {
+      const json& attributes = facedata[it.key()];
+      if (!attributes.is_object()) in.fail("data.facedata." + it.key(), "is not an object", "write it as { ... }");
+      face.attributes = &attributes;
+      if (attributes.contains("_is_loaded"))
+        face.loaded = compas_flag(in, attributes["_is_loaded"], "data.facedata." + it.key() + "._is_loaded");
+    }
+    faces.push_back(std::move(face));
+  }
+  std::sort(faces.begin(), faces.end(), [](const FaceEntry& a, const FaceEntry& b) { return a.key < b.key; });
+  return faces;
+}
+
+// Attributes other than `mapped`, or nothing.
+json unmapped(const json* attributes, std::initializer_list<const char*> mapped) {
+  json rest = json::object();
+  if (!attributes) return rest;
+  for (auto it = attributes->begin(); it != attributes->end(); ++it)
+    if (std::none_of(mapped.begin(), mapped.end(), [&](const char* name) { return it.key() == name; }))
+      rest[it.key()] = it.value();
+  return rest;
+}
+
+double attribute_number(const Reader& in, const json* attributes, const char* name, double fallback,
+                        const std::string& element) {
+  if (!attributes || !attributes->contains(name)) return fallback;
+  return in.number((*attributes)[name], element + "." + name);
+}
+
+void read_vertex_attributes(const Reader& in, const std::vector<VertexEntry>& vertices, Scene& scene,
+                            CompasDiagramRecord& record) {
+  const int count = static_cast<int>(vertices.size());
+  scene.vertices.resize(count, 3);
+  scene.loads.resize(count);
+  for (int i = 0; i < count; ++i) {
+    const std::string element = "data.vertex." + std::to_string(vertices[i].key);
+    const json* attributes = vertices[i].attributes;
+    const char* axes[3] = {"x", "y", "z"};
+    for (int c = 0; c < 3; ++c) {
+      scene.vertices(i, c) = attribute_number(in, attributes, axes[c], 0.0, element);
+      if (std::abs(scene.vertices(i, c)) > 1e60)
+        in.fail(element + "." + axes[c], "has a magnitude above 1e60: squared lengths would overflow",
+                "express the diagram in a unit that keeps coordinates within +-1e60 (e.g. metres)");
+    }
+    scene.loads(i) = attribute_number(in, attributes, "pz", kDefaultLoad, element);
+    if (attributes->contains("is_support") && compas_flag(in, (*attributes)["is_support"], element + ".is_support"))
+      scene.supports.push_back(i);
+    json rest = unmapped(attributes, {"x", "y", "z", "is_support", "pz"});
+    if (!rest.empty()) record.vertex_attributes[std::to_string(vertices[i].key)] = std::move(rest);
+    record.vertex_keys.push_back(vertices[i].key);
+  }
+}
+
+double signed_plan_area(const Eigen::MatrixX3d& vertices, const std::vector<int>& face) {
+  double twice = 0;
+  for (size_t k = 0; k < face.size(); ++k) {
+    const int a = face[k], b = face[(k + 1) % face.size()];
+    twice += vertices(a, 0) * vertices(b, 1) - vertices(b, 0) * vertices(a, 1);
+  }
+  return twice / 2;
+}
+
+// Scene faces (loaded, each vertex once) and the rest into the record;
+// reversed all together when the loaded ones run clockwise in plan.
+void split_faces(std::vector<FaceEntry>& faces, const std::unordered_map<long long, int>& index_of_key, Scene& scene,
+                 CompasDiagramRecord& record, CompasImportSummary& summary) {
+  double total_area = 0;
+  for (const FaceEntry& face : faces) {
+    if (!face.loaded || face.walks_a_vertex_twice) continue;
+    std::vector<int> indices;
+    for (long long key : face.vertices) indices.push_back(index_of_key.at(key));
+    total_area += signed_plan_area(scene.vertices, indices);
+  }
+  summary.reversed = total_area < 0;
+  for (FaceEntry& face : faces) {
+    if (summary.reversed) std::reverse(face.vertices.begin(), face.vertices.end());
+    json rest = unmapped(face.attributes, {"_is_loaded"});
+    if (!rest.empty()) record.face_attributes[std::to_string(face.key)] = std::move(rest);
+    if (!face.loaded || face.walks_a_vertex_twice) {
+      record.other_faces.push_back({face.key, face.vertices, face.loaded});
+      continue;
+    }
+    std::vector<int> indices;
+    for (long long key : face.vertices) indices.push_back(index_of_key.at(key));
+    scene.faces.push_back(std::move(indices));
+    record.face_keys.push_back(face.key);
+  }
+}
+
+// Edges: the sides of every face (loaded or not) with _is_edge true, each
+// once as (min, max) in order of first appearance, q from the edge data.
+void read_edges(const Reader& in, const json& data, const std::vector<FaceEntry>& faces,
+                const std::unordered_map<long long, int>& index_of_key, Scene& scene, CompasDiagramRecord& record,
+                CompasImportSummary& summary) {
+  const json& edgedata = data_object(in, data, "edgedata", false);
+  std::unordered_map<EdgeKey, const json*, EdgeKeyHash> attributes_of;
+  for (auto it = edgedata.begin(); it != edgedata.end(); ++it) {
+    if (!it.value().is_object()) in.fail("data.edgedata." + it.key(), "is not an object", "write it as { ... }");
+    attributes_of[parse_edge_key(in, it.key(), "data.edgedata." + it.key())] = &it.value();
+  }
+  std::unordered_set<EdgeKey, EdgeKeyHash> seen;
+  std::vector<std::pair<int, int>> edges;
+  std::vector<double> force_densities;
+  for (const FaceEntry& face : faces)
+    for (size_t k = 0; k < face.vertices.size(); ++k) {
+      const EdgeKey key = make_edge_key(face.vertices[k], face.vertices[(k + 1) % face.vertices.size()]);
+      if (!seen.insert(key).second) continue;
+      const std::string element = "data.edgedata." + edge_key_text(key);
+      const auto found = attributes_of.find(key);
+      const json* attributes = found == attributes_of.end() ? nullptr : found->second;
+      const bool is_edge = !attributes || !attributes->contains("_is_edge") ||
+                           compas_flag(in, (*attributes)["_is_edge"], element + "._is_edge");
+      json rest = unmapped(attributes, is_edge ? std::initializer_list<const char*>{"q", "_is_edge"}
+                                               : std::initializer_list<const char*>{"_is_edge"});
+      if (!rest.empty()) record.edge_attributes[edge_key_text(key)] = std::move(rest);
+      if (!is_edge) {
+        ++summary.non_edges;
+        continue;
+      }
+      const double q = attribute_number(in, attributes, "q", kDefaultForceDensity, element);
+      if (q < 0)
+        in.fail(element + ".q", "is " + std::to_string(q) + ": a tension edge, and Voussoir's networks are in compression",
+                "give q >= 0, or set its _is_edge to false");
+      edges.emplace_back(index_of_key.at(key.first), index_of_key.at(key.second));
+      force_densities.push_back(q);
+    }
+  // Edge data of pairs that are no face side: kept as they were.
+  for (const auto& [key, attributes] : attributes_of)
+    if (!seen.count(key)) record.edge_attributes[edge_key_text(key)] = *attributes;
+  scene.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    scene.edges(static_cast<Eigen::Index>(e), 0) = edges[e].first;
+    scene.edges(static_cast<Eigen::Index>(e), 1) = edges[e].second;
+  }
+  scene.force_densities = Eigen::Map<const Eigen::VectorXd>(force_densities.data(), force_densities.size());
+  const Eigen::MatrixX2i from_faces = edges_from_faces(scene.faces);
+  scene.edges_from_file = !(from_faces.rows() == scene.edges.rows() && from_faces == scene.edges);
+}
+
+std::string optional_text(const Reader& in, const json& root, const char* name) {
+  if (!root.contains(name) || root[name].is_null()) return "";
+  if (!root[name].is_string()) in.fail(name, "is not a string", "write it as \"...\"");
+  return root[name].get<std::string>();
+}
+
+long long optional_counter(const Reader& in, const json& data, const char* name) {
+  if (!data.contains(name) || data[name].is_null()) return -1;
+  if (!data[name].is_number_integer()) in.fail(std::string("data.") + name, "is not an integer", "write it as COMPAS does");
+  return data[name].get<long long>();
+}
+
+}  // namespace
+
+Scene scene_from_compas_json(const json& root, const std::string& source, CompasImportSummary* summary_out) {
+  const Reader in{source};
+  check_document(in, root);
+  const json& data = root["data"];
+  CompasImportSummary summary;
+  Scene scene;
+  CompasDiagramRecord record;
+  record.dtype = root["dtype"].get<std::string>();
+  record.name = optional_text(in, root, "name");
+  record.guid = optional_text(in, root, "guid");
+  record.attributes = data_object(in, data, "attributes", false);
+  record.default_vertex_attributes = data_object(in, data, "default_vertex_attributes", false);
+  record.default_edge_attributes = data_object(in, data, "default_edge_attributes", false);
+  record.default_face_attributes = data_object(in, data, "default_face_attributes", false);
+  record.max_vertex = optional_counter(in, data, "max_vertex");
+  record.max_face = optional_counter(in, data, "max_face");
+
+  const std::vector<VertexEntry> vertices = read_vertices(in, data);
+  std::unordered_map<long long, int> index_of_key;
+  index_of_key.reserve(vertices.size());
+  for (size_t i = 0; i < vertices.size(); ++i) index_of_key[vertices[i].key] = static_cast<int>(i);
+  read_vertex_attributes(in, vertices, scene, record);
+  std::vector<FaceEntry> faces = read_faces(in, data, index_of_key);
+  split_faces(faces, index_of_key, scene, record, summary);
+  read_edges(in, data, faces, index_of_key, scene, record, summary);
+
+  summary.vertices = scene.num_vertices();
+  summary.faces = static_cast<int>(scene.faces.size());
+  summary.other_faces = static_cast<int>(record.other_faces.size());
+  summary.edges = scene.num_edges();
+  summary.supports = static_cast<int>(scene.supports.size());
+  scene.compas = std::move(record);
+  if (summary_out) *summary_out = summary;
+  return scene;
+}
+
+Scene read_compas_form_diagram(const std::string& path, CompasImportSummary* summary) {
+  return scene_from_compas_json(parse_json_text(read_input_file(path), path), path, summary);
+}
+
+}  // namespace voussoir

@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""Writes the COMPAS files of tests/data/compas/ with compas_tna itself.
+
+Run it in a Python environment with compas 2.16 and compas_tna 0.9.0:
+
+    python -m venv ~/.cache/voussoir-venv
+    ~/.cache/voussoir-venv/bin/pip install compas_tna==0.9.0
+    ~/.cache/voussoir-venv/bin/python scripts/make-compas-test-data.py [OUT_DIR]
+
+Every file is what compas.json_dump writes. The *_solved files hold COMPAS's
+own heights: vertical_from_q with density 0 (fixed loads pz, no self-weight),
+which solves the same linear system as `voussoir equilibrium`. The pattern_*
+files are compas_tna's FormDiagram.create_* layouts, untouched.
+"""
+
+import math
+import os
+import sys
+
+import compas
+import compas_tna
+from compas_tna.diagrams import ForceDiagram
+from compas_tna.diagrams import FormDiagram
+from compas_tna.equilibrium import vertical_from_q
+
+OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "tests", "data", "compas")
+
+
+def dump(data, name):
+    path = os.path.join(OUT, name)
+    compas.json_dump(data, path)
+    print("wrote", path, os.path.getsize(path), "bytes")
+
+
+def grid_solved():
+    """A 6 x 4 grid with its boundary supported, through update_boundaries:
+    the four corners are deleted (keys with gaps), their quads split into
+    triangles, supported boundary edges marked _is_edge false. Loads and
+    force densities vary from vertex to vertex and edge to edge."""
+    form = FormDiagram.from_meshgrid(dx=6.0, nx=6, dy=4.0, ny=4)
+    form.vertices_attribute("is_support", True, keys=list(form.vertices_on_boundary()))
+    form.update_boundaries()
+    for vertex in form.vertices():
+        x, y = form.vertex_attributes(vertex, "xy")
+        form.vertex_attribute(vertex, "pz", 1.0 + 0.1 * x + 0.05 * y * y)
+    for index, edge in enumerate(form.edges_where(_is_edge=True)):
+        form.edge_attribute(edge, "q", 1.0 + 0.25 * (index % 5))
+    form.vertex_attribute(next(iter(form.vertices_where(is_support=True))), "z", 0.5)  # one raised support
+    vertical_from_q(form, density=0.0)
+    dump(form, "grid_solved.json")
+
+
+def dome_oculus_solved():
+    """A circular radial dome with an oculus: the rim supported, the oculus an
+    opening that update_boundaries closes with a face of _is_loaded false."""
+    form = FormDiagram.create_circular_radial(n_hoops=4, n_parallels=12, r_oculus=1.0)
+    form.update_boundaries()
+    for vertex in form.vertices():
+        x, y = form.vertex_attributes(vertex, "xy")
+        form.vertex_attribute(vertex, "pz", 0.5 + 0.02 * ((x - 5) ** 2 + (y - 5) ** 2))
+    for u, v in form.edges_where(_is_edge=True):
+        (xu, yu), (xv, yv) = form.vertex_attributes(u, "xy"), form.vertex_attributes(v, "xy")
+        radial = abs(math.atan2(yu - 5, xu - 5) - math.atan2(yv - 5, xv - 5)) < 1e-9
+        form.edge_attribute((u, v), "q", 1.0 if radial else 2.5)
+    vertical_from_q(form, density=0.0)
+    dump(form, "dome_oculus_solved.json")
+
+
+def arch_solved():
+    """compas_tna's arch: a chain of lines stored as one face that walks it both ways."""
+    form = FormDiagram.create_arch(H=1.0, L=2.0, n=7)
+    form.vertices_attribute("pz", 1.0)
+    vertical_from_q(form, density=0.0)
+    dump(form, "arch_solved.json")
+
+
+def patterns():
+    dump(FormDiagram.create_ortho(x_span=(0.0, 6.0), y_span=(1.0, 5.0), nx=3, ny=2), "pattern_ortho.json")
+    dump(FormDiagram.create_ortho(nx=2, ny=3, supports="all"), "pattern_ortho_all.json")
+    dump(FormDiagram.create_cross(n=4), "pattern_cross.json")
+    dump(FormDiagram.create_fan(x_span=(0.0, 8.0), y_span=(0.0, 6.0), n_fans=4, n_hoops=6), "pattern_fan.json")
+    dump(FormDiagram.create_circular_radial(n_hoops=3, n_parallels=6), "pattern_circular.json")
+    dump(
+        FormDiagram.create_circular_radial_spaced(center=(1.0, 2.0), radius=4.0, n_hoops=3, n_parallels=8, r_oculus=1.5),
+        "pattern_circular_sphere_oculus.json",
+    )
+    dump(FormDiagram.create_arch_equally_spaced(L=3.0, x0=1.0, n=5), "pattern_arch_equal.json")
+
+
+def force_diagram():
+    """A force diagram, which import-compas refuses (another dtype)."""
+    form = FormDiagram.create_ortho(nx=2, ny=2, supports="all")
+    dump(ForceDiagram.from_formdiagram(form), "force_diagram.json")
+
+
+if __name__ == "__main__":
+    os.makedirs(OUT, exist_ok=True)
+    print("compas", compas.__version__, "compas_tna", compas_tna.__version__)
+    grid_solved()
+    dome_oculus_solved()
+    arch_solved()
+    patterns()
+    force_diagram()

@@ -1,0 +1,105 @@
+// `voussoir import-compas`, `export-compas` and `pattern` end to end: a file
+// written by compas_tna, solved by `equilibrium` to COMPAS's own heights and
+// written back; bad files and options exit 2 (or 1 for usage) with nothing written.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/compas/compas_form_import.h"
+#include "core/scene_io.h"
+#include "tests/support/run_voussoir.h"
+
+namespace voussoir {
+namespace {
+
+using nlohmann::json;
+using test_support::CommandRun;
+CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_cli_compas_" + name; }
+std::string data_path(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/" + name; }
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+json read_json(const std::string& path) { return parse_json_text(read_input_file(path), path); }
+
+TEST(CliCompas, ImportSolveExportGivesCompasHeights) {
+  const std::string scene = temp_path("dome.json"), solved = temp_path("dome_solved.json"),
+                    form = temp_path("dome_form.json");
+  for (const auto& path : {scene, solved, form}) std::remove(path.c_str());
+  const CommandRun imported = run("import-compas " + data_path("dome_oculus_solved.json") + " -o " + scene);
+  ASSERT_EQ(imported.exit_code, 0) << imported.output;
+  EXPECT_NE(imported.output.find("1 other faces kept"), std::string::npos) << imported.output;
+  const CommandRun equilibrium = run("equilibrium " + scene + " -o " + solved);
+  ASSERT_EQ(equilibrium.exit_code, 0) << equilibrium.output;
+  const CommandRun exported = run("export-compas " + solved + " -o " + form);
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+
+  // COMPAS's z (vertical_from_q, density 0) is in the original file, by key.
+  const json original = read_json(data_path("dome_oculus_solved.json"));
+  const json written = read_json(form);
+  EXPECT_EQ(written["dtype"], "compas_tna.diagrams/FormDiagram");
+  for (auto it = original["data"]["vertex"].begin(); it != original["data"]["vertex"].end(); ++it)
+    EXPECT_NEAR(written["data"]["vertex"][it.key()]["z"].get<double>(), it.value()["z"].get<double>(), 1e-9)
+        << "vertex " << it.key();
+  EXPECT_EQ(written["data"]["face"], original["data"]["face"]);
+}
+
+TEST(CliCompas, BadFilesExitTwoAndWriteNothing) {
+  const std::string output = temp_path("never.json");
+  std::remove(output.c_str());
+  const CommandRun force = run("import-compas " + data_path("force_diagram.json") + " -o " + output);
+  EXPECT_EQ(force.exit_code, 2) << force.output;
+  EXPECT_NE(force.output.find("force_diagram.json: dtype: is \"compas_tna.diagrams/ForceDiagram\""), std::string::npos);
+  EXPECT_FALSE(exists(output));
+
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/square_vault.json";
+  const CommandRun not_compas = run("import-compas " + scene + " -o " + output);
+  EXPECT_EQ(not_compas.exit_code, 2);
+  EXPECT_NE(not_compas.output.find("is a Voussoir scene"), std::string::npos);
+  EXPECT_FALSE(exists(output));
+
+  const std::string loop = temp_path("loop.json");
+  std::ofstream(loop) << R"({"vertices": [[0,0],[1,0],[0,1]], "edges": [[0,1],[1,2],[2,0]], "supports": [0]})";
+  const CommandRun no_face = run("export-compas " + loop + " -o " + output);
+  EXPECT_EQ(no_face.exit_code, 2);
+  EXPECT_NE(no_face.output.find("edges[2]: lies on no face"), std::string::npos) << no_face.output;
+  EXPECT_FALSE(exists(output));
+}
+
+TEST(CliCompas, PatternWritesScenesThatSolve) {
+  const std::string fan = temp_path("fan.json"), solved = temp_path("fan_solved.json");
+  std::remove(fan.c_str());
+  const CommandRun made = run("pattern fan --fans 6 --hoops 4 --x-span 0,12 --y-span 0,8 -o " + fan);
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const Scene scene = read_scene(fan);
+  EXPECT_EQ(scene.num_vertices(), 4 + 4 * 7 * 1 + 13);
+  EXPECT_EQ(scene.report["pattern"]["kind"], "fan");
+  EXPECT_DOUBLE_EQ(scene.vertices.col(0).maxCoeff(), 12.0);
+  const CommandRun solve = run("equilibrium " + fan + " --load-density 1 -o " + solved);
+  ASSERT_EQ(solve.exit_code, 0) << solve.output;
+  EXPECT_GT(read_scene(solved).vertices.col(2).maxCoeff(), 0.1);
+  const CommandRun arch = run("pattern arch --n 11 --rise 0.5 --span 4 -o " + temp_path("arch.json"));
+  EXPECT_EQ(arch.exit_code, 0) << arch.output;
+  EXPECT_EQ(read_scene(temp_path("arch.json")).num_edges(), 10);
+}
+
+TEST(CliCompas, PatternOptionsAreChecked) {
+  const std::string output = temp_path("bad_pattern.json");
+  std::remove(output.c_str());
+  const CommandRun odd = run("pattern cross --n 7 -o " + output);
+  EXPECT_EQ(odd.exit_code, 2);
+  EXPECT_NE(odd.output.find("pattern cross: --n: is 7, which is odd"), std::string::npos) << odd.output;
+  const CommandRun wrong_kind = run("pattern ortho --parallels 8 -o " + output);
+  EXPECT_EQ(wrong_kind.exit_code, 1);
+  EXPECT_NE(wrong_kind.output.find("does not apply to the ortho pattern"), std::string::npos) << wrong_kind.output;
+  const CommandRun spacing = run("pattern arch --spacing sphere -o " + output);
+  EXPECT_EQ(spacing.exit_code, 1);
+  const CommandRun kind = run("pattern spiral -o " + output);
+  EXPECT_EQ(kind.exit_code, 1);
+  const CommandRun nan = run("pattern circular --radius nan -o " + output);
+  EXPECT_EQ(nan.exit_code, 1);
+  EXPECT_FALSE(exists(output));
+}
+
+}  // namespace
+}  // namespace voussoir
