@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   voussoir::cli::add_simulate_command(app);
   voussoir::cli::add_import_compas_command(app);
   voussoir::cli::add_export_compas_command(app);
+  voussoir::cli::add_pattern_command(app);
 
   try {
     app.parse(argc, argv);

@@ -24,5 +24,6 @@ void add_stand_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_import_compas_command(CLI::App& app);
 void add_export_compas_command(CLI::App& app);
+void add_pattern_command(CLI::App& app);
 
 }  // namespace voussoir::cli

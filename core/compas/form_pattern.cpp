@@ -1,0 +1,47 @@
+#include "core/compas/form_pattern.h"
+
+#include "core/compas/compas_defaults.h"
+#include "core/network.h"
+
+namespace voussoir {
+
+std::string pattern_kind_name(PatternKind kind) {
+  switch (kind) {
+    case PatternKind::Ortho: return "ortho";
+    case PatternKind::Cross: return "cross";
+    case PatternKind::Fan: return "fan";
+    case PatternKind::Circular: return "circular";
+    case PatternKind::Arch: return "arch";
+  }
+  return "";
+}
+
+PatternMesh form_pattern_mesh(const FormPatternOptions& options) {
+  switch (options.kind) {
+    case PatternKind::Ortho: return ortho_pattern(options.ortho);
+    case PatternKind::Cross: return cross_pattern(options.cross);
+    case PatternKind::Fan: return fan_pattern(options.fan);
+    case PatternKind::Circular: return circular_pattern(options.circular);
+    case PatternKind::Arch: return arch_pattern(options.arch);
+  }
+  return {};
+}
+
+Scene form_pattern_scene(const FormPatternOptions& options) {
+  PatternMesh mesh = form_pattern_mesh(options);
+  Scene scene;
+  scene.vertices = std::move(mesh.vertices);
+  scene.faces = std::move(mesh.faces);
+  scene.edges_from_file = mesh.edges.rows() > 0;
+  scene.edges = scene.edges_from_file ? mesh.edges : edges_from_faces(scene.faces);
+  scene.supports = std::move(mesh.supports);
+  scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), compas_files::kDefaultForceDensity);
+  scene.report["pattern"] = {{"kind", pattern_kind_name(options.kind)},
+                             {"vertices", scene.num_vertices()},
+                             {"edges", scene.num_edges()},
+                             {"faces", scene.faces.size()},
+                             {"supports", scene.supports.size()}};
+  return scene;
+}
+
+}  // namespace voussoir
