@@ -129,6 +129,9 @@ std::vector<std::vector<int>> tree_walks(const Scene& scene, const std::vector<i
 // Every directed side once: COMPAS's half-edge mesh holds one face per side.
 void check_orientation(const std::vector<OutFace>& faces, const std::string& source) {
   std::unordered_map<EdgeKey, size_t, EdgeKeyHash> face_of_side;
+  size_t count = 0;
+  for (const OutFace& face : faces) count += face.vertices.size();
+  face_of_side.reserve(count);
   for (size_t f = 0; f < faces.size(); ++f) {
     const auto& v = faces[f].vertices;
     for (size_t k = 0; k < v.size(); ++k) {
@@ -208,6 +211,7 @@ void append_edge_table(std::string& out, const Scene& scene, const std::vector<O
   bool first = true;
   std::unordered_set<std::string> written;
   std::unordered_set<EdgeKey, EdgeKeyHash> seen;
+  seen.reserve(edge_of.size() * 2 + 16);
   for (const OutFace& face : faces)
     for (size_t k = 0; k < face.vertices.size(); ++k) {
       const EdgeKey side = make_edge_key(face.vertices[k], face.vertices[(k + 1) % face.vertices.size()]);
@@ -222,7 +226,7 @@ void append_edge_table(std::string& out, const Scene& scene, const std::vector<O
       if (is_edge && scene.force_densities.size() == scene.num_edges())
         attributes["q"] = scene.force_densities(edge->second);
       ++(is_edge ? summary.edges : summary.non_edges);
-      written.insert(key);
+      if (!record.edge_attributes.empty()) written.insert(key);
       append_entry(out, first, key, attributes);
     }
   // Edge data the file had for pairs that are no side: back as they were.
@@ -243,10 +247,12 @@ std::string compas_text_from_scene(const Scene& scene, const std::string& source
 
   // Scene edges on no face get tree faces.
   std::unordered_set<EdgeKey, EdgeKeyHash> sides;
+  sides.reserve(2 * static_cast<size_t>(scene.num_edges()) + 16);
   for (const OutFace& face : faces)
     for (size_t k = 0; k < face.vertices.size(); ++k)
       sides.insert(make_edge_key(face.vertices[k], face.vertices[(k + 1) % face.vertices.size()]));
   std::unordered_map<EdgeKey, int, EdgeKeyHash> edge_of;
+  edge_of.reserve(static_cast<size_t>(scene.num_edges()));
   std::vector<int> faceless;
   for (int e = 0; e < scene.num_edges(); ++e) {
     const EdgeKey key = make_edge_key(scene.edges(e, 0), scene.edges(e, 1));

@@ -15,9 +15,14 @@ namespace voussoir::compas_files {
 
 using EdgeKey = std::pair<long long, long long>;  // (min key, max key)
 
+// splitmix64 of the pair: std::hash of an integer is the identity, which
+// clusters the keys of a mesh's neighbouring vertices in few buckets.
 struct EdgeKeyHash {
   size_t operator()(const EdgeKey& key) const {
-    return std::hash<long long>()(key.first * 1000003LL ^ key.second);
+    uint64_t x = static_cast<uint64_t>(key.first) * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(key.second);
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<size_t>(x ^ (x >> 31));
   }
 };
 
