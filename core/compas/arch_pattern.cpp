@@ -7,7 +7,7 @@
 
 namespace voussoir {
 
-PatternMesh arch_pattern(const ArchPatternOptions& options) {
+Scene arch_pattern(const ArchPatternOptions& options) {
   const std::string source = "pattern arch";
   const double H = options.rise, L = options.span;
   if (options.n < 2) throw InputError(source, "--n", "must be at least 2", "give 2 or more vertices");
@@ -19,7 +19,7 @@ PatternMesh arch_pattern(const ArchPatternOptions& options) {
     throw InputError(source, "--rise", "is above half the span: no circular arc has that rise",
                      "give a rise of at most span / 2, or --spacing equal");
   const int n = options.n;
-  PatternMesh mesh;
+  Scene mesh;
   mesh.vertices = Eigen::MatrixX3d::Zero(n, 3);
   // The circle through both springings and the crown: radius H/2 + L^2/(8H),
   // the arc spanning 2 atan2(L/2, radius - H) symmetrically about the vertical.
@@ -29,6 +29,7 @@ PatternMesh arch_pattern(const ArchPatternOptions& options) {
   for (int i = 0; i < n; ++i)
     mesh.vertices(i, 0) = circle ? L / 2 - radius * std::cos(first + i * step) + options.x0
                                  : options.x0 + i * L / (n - 1);
+  mesh.edges_from_file = true;
   mesh.edges.resize(n - 1, 2);
   for (int i = 0; i + 1 < n; ++i) mesh.edges.row(i) << i, i + 1;
   mesh.supports = {0, n - 1};

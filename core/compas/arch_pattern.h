@@ -6,7 +6,8 @@
 // the circular arc of rise H over the span L (L >= 2H); with Equal spacing
 // they are equally spaced in plan. No faces: the edges are the chain.
 
-#include "core/compas/pattern_mesh.h"
+#include "core/compas/pattern_plan.h"
+#include "core/scene.h"
 
 namespace voussoir {
 
@@ -18,6 +19,6 @@ struct ArchPatternOptions {
 
 // Throws InputError (source "pattern arch", the option, the fix) for n < 2,
 // a span or rise <= 0, or a rise above half the span (compas_tna's limits).
-PatternMesh arch_pattern(const ArchPatternOptions& options);
+Scene arch_pattern(const ArchPatternOptions& options);
 
 }  // namespace voussoir

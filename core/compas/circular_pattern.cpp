@@ -4,10 +4,11 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/network.h"
 
 namespace voussoir {
 
-PatternMesh circular_pattern(const CircularPatternOptions& options) {
+Scene circular_pattern(const CircularPatternOptions& options) {
   const std::string source = "pattern circular";
   if (!(options.radius > 0)) throw InputError(source, "--radius", "must be positive", "give a radius > 0");
   if (!(options.oculus_radius >= 0 && options.oculus_radius < options.radius))
@@ -27,7 +28,7 @@ PatternMesh circular_pattern(const CircularPatternOptions& options) {
   const bool centre = r_o == 0;
   const int first_ring = centre ? 1 : 0;
   const int count = (centre ? 1 : 0) + (hoops + 1 - first_ring) * parallels;
-  PatternMesh mesh;
+  Scene mesh;
   mesh.vertices.resize(count, 3);
   if (centre) mesh.vertices.row(0) << options.center.x(), options.center.y(), 0.0;
   auto index = [&](int ring, int c) {
@@ -48,6 +49,7 @@ PatternMesh circular_pattern(const CircularPatternOptions& options) {
         mesh.faces.push_back({index(ring, c), index(ring + 1, c), index(ring + 1, c + 1), index(ring, c + 1)});
     }
   for (int c = 0; c < parallels; ++c) mesh.supports.push_back(index(hoops, c));
+  mesh.edges = edges_from_faces(mesh.faces);
   return mesh;
 }
 

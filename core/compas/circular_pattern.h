@@ -12,7 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "core/compas/pattern_mesh.h"
+#include "core/compas/pattern_plan.h"
+#include "core/scene.h"
 
 namespace voussoir {
 
@@ -29,6 +30,6 @@ struct CircularPatternOptions {
 
 // Throws InputError (source "pattern circular", the option, the fix) for a
 // radius <= 0, an oculus outside [0, radius), fewer than 1 hoop or 3 parallels.
-PatternMesh circular_pattern(const CircularPatternOptions& options);
+Scene circular_pattern(const CircularPatternOptions& options);
 
 }  // namespace voussoir

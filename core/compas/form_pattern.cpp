@@ -1,7 +1,6 @@
 #include "core/compas/form_pattern.h"
 
 #include "core/compas/compas_defaults.h"
-#include "core/network.h"
 
 namespace voussoir {
 
@@ -16,7 +15,9 @@ std::string pattern_kind_name(PatternKind kind) {
   return "";
 }
 
-PatternMesh form_pattern_mesh(const FormPatternOptions& options) {
+namespace {
+
+Scene pattern_of_kind(const FormPatternOptions& options) {
   switch (options.kind) {
     case PatternKind::Ortho: return ortho_pattern(options.ortho);
     case PatternKind::Cross: return cross_pattern(options.cross);
@@ -27,14 +28,10 @@ PatternMesh form_pattern_mesh(const FormPatternOptions& options) {
   return {};
 }
 
+}  // namespace
+
 Scene form_pattern_scene(const FormPatternOptions& options) {
-  PatternMesh mesh = form_pattern_mesh(options);
-  Scene scene;
-  scene.vertices = std::move(mesh.vertices);
-  scene.faces = std::move(mesh.faces);
-  scene.edges_from_file = mesh.edges.rows() > 0;
-  scene.edges = scene.edges_from_file ? mesh.edges : edges_from_faces(scene.faces);
-  scene.supports = std::move(mesh.supports);
+  Scene scene = pattern_of_kind(options);
   scene.force_densities = Eigen::VectorXd::Constant(scene.num_edges(), compas_files::kDefaultForceDensity);
   scene.report["pattern"] = {{"kind", pattern_kind_name(options.kind)},
                              {"vertices", scene.num_vertices()},

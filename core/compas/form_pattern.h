@@ -30,10 +30,8 @@ struct FormPatternOptions {
   ArchPatternOptions arch;
 };
 
-// The pattern's mesh (throws the pattern function's InputError).
-PatternMesh form_pattern_mesh(const FormPatternOptions& options);
-
-// The scene, with report.pattern = {kind, vertices, edges, faces, supports}.
+// The pattern function's scene (which throws its InputError) with force
+// density 1 on every edge and report.pattern = {kind, vertices, edges, faces, supports}.
 Scene form_pattern_scene(const FormPatternOptions& options);
 
 }  // namespace voussoir

@@ -1,6 +1,6 @@
 #pragma once
 // Vertices of a rectangular pattern named by integer lattice coordinates
-// (X, Y) in [0, D] x [0, D] of the plan rectangle, so that points shared by
+// (X, Y) in [0, DX] x [0, DY] of the plan rectangle, so that points shared by
 // mirrored parts of a pattern are one vertex exactly. Internal to core/compas/.
 
 #include <algorithm>
@@ -8,7 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/compas/pattern_mesh.h"
+#include "core/compas/pattern_plan.h"
+#include "core/network.h"
+#include "core/scene.h"
 
 namespace voussoir::compas_patterns {
 
@@ -27,11 +29,11 @@ class LatticeMesh {
 
   // Vertices in row order (Y, then X), faces in the order added; supports at
   // the corners or on the whole boundary of the rectangle.
-  PatternMesh mesh(PatternSupports supports) const {
+  Scene scene(PatternSupports supports) const {
     std::map<std::pair<long long, long long>, int> index;  // keyed (Y, X): row order
     for (const auto& face : faces_)
       for (const Point& p : face) index.emplace(std::make_pair(p.second, p.first), 0);
-    PatternMesh mesh;
+    Scene mesh;
     mesh.vertices.resize(static_cast<Eigen::Index>(index.size()), 3);
     int next = 0;
     const double width = rectangle_.x1 - rectangle_.x0, height = rectangle_.y1 - rectangle_.y0;
@@ -48,6 +50,7 @@ class LatticeMesh {
       for (const Point& p : face) ids.push_back(index.at({p.second, p.first}));
       mesh.faces.push_back(std::move(ids));
     }
+    mesh.edges = edges_from_faces(mesh.faces);
     return mesh;
   }
 

@@ -48,7 +48,7 @@ std::vector<Point> mirrored(std::vector<Point> corners, long long d, bool in_x, 
 
 }  // namespace
 
-PatternMesh ortho_pattern(const OrthoPatternOptions& options) {
+Scene ortho_pattern(const OrthoPatternOptions& options) {
   const std::string source = "pattern ortho";
   check_rectangle(options.rectangle, source);
   check_count(options.nx, 1, source, "--nx");
@@ -57,10 +57,10 @@ PatternMesh ortho_pattern(const OrthoPatternOptions& options) {
   LatticeMesh lattice(options.rectangle, options.nx, options.ny);
   for (long long j = 0; j < options.ny; ++j)
     for (long long i = 0; i < options.nx; ++i) lattice.add_face({{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}});
-  return lattice.mesh(options.supports);
+  return lattice.scene(options.supports);
 }
 
-PatternMesh cross_pattern(const CrossPatternOptions& options) {
+Scene cross_pattern(const CrossPatternOptions& options) {
   const std::string source = "pattern cross";
   check_rectangle(options.rectangle, source);
   check_count(options.n, 2, source, "--n", true);
@@ -80,10 +80,10 @@ PatternMesh cross_pattern(const CrossPatternOptions& options) {
         lattice.add_face({a, b, c, d});
       }
     }
-  return lattice.mesh(options.supports);
+  return lattice.scene(options.supports);
 }
 
-PatternMesh fan_pattern(const FanPatternOptions& options) {
+Scene fan_pattern(const FanPatternOptions& options) {
   const std::string source = "pattern fan";
   check_rectangle(options.rectangle, source);
   check_count(options.n_fans, 2, source, "--fans", true);
@@ -107,7 +107,7 @@ PatternMesh fan_pattern(const FanPatternOptions& options) {
   LatticeMesh lattice(options.rectangle, d, d);
   for (int mirror = 0; mirror < 4; ++mirror)
     for (const auto& face : quarter) lattice.add_face(mirrored(face, d, mirror & 1, mirror & 2));
-  return lattice.mesh(options.supports);
+  return lattice.scene(options.supports);
 }
 
 }  // namespace voussoir

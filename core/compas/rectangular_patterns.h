@@ -7,7 +7,8 @@
 // Each throws InputError (source "pattern KIND", the option, the fix) for
 // parameters compas_tna refuses or that make a degenerate pattern.
 
-#include "core/compas/pattern_mesh.h"
+#include "core/compas/pattern_plan.h"
+#include "core/scene.h"
 
 namespace voussoir {
 
@@ -17,7 +18,7 @@ struct OrthoPatternOptions {
   int nx = 10, ny = 10;
   PatternSupports supports = PatternSupports::Corners;
 };
-PatternMesh ortho_pattern(const OrthoPatternOptions& options);
+Scene ortho_pattern(const OrthoPatternOptions& options);
 
 // An n by n grid whose cells along both diagonals of the rectangle are split
 // by those diagonals (an X of diagonals through the centre): (n + 1)^2
@@ -28,7 +29,7 @@ struct CrossPatternOptions {
   int n = 10;
   PatternSupports supports = PatternSupports::Corners;
 };
-PatternMesh cross_pattern(const CrossPatternOptions& options);
+Scene cross_pattern(const CrossPatternOptions& options);
 
 // Fans of straight lines from each corner to the two mid-lines of the
 // rectangle (n_fans / 2 + 1 lines per mid-line and corner), cut by n_hoops / 2
@@ -39,6 +40,6 @@ struct FanPatternOptions {
   int n_fans = 10, n_hoops = 10;
   PatternSupports supports = PatternSupports::Corners;
 };
-PatternMesh fan_pattern(const FanPatternOptions& options);
+Scene fan_pattern(const FanPatternOptions& options);
 
 }  // namespace voussoir
