@@ -12,7 +12,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 SECONDS_PER=${1:-60}
 BUILD=${2:-$ROOT/build-fuzz}
 OUT=${3:-$PWD/out/fuzz}
-HARNESSES=${HARNESSES:-fuzz_scene_reader fuzz_target_readers}
+HARNESSES=${HARNESSES:-fuzz_scene_reader fuzz_target_readers fuzz_compas_reader}
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing (fix: scripts/install-deps.sh)" >&2; exit 1; }
 [ -f "$BUILD/build.ninja" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_BUILD_TESTS=OFF -DVOUSSOIR_BUILD_BENCHMARKS=OFF >/dev/null
@@ -26,6 +26,8 @@ seed() {  # seed HARNESS DIR: the harness's seeds
   case "$harness" in
     fuzz_scene_reader)
       find "$ROOT/examples" "$ROOT/tests/data" -name '*.json' -size -2M -exec cp {} "$dir/" \; ;;
+    fuzz_compas_reader)
+      cp "$ROOT"/tests/data/compas/*.json "$dir/" ;;
     fuzz_target_readers)
       printf '\0v 0 0 0\nv 1 0 0\nv 1 1 1\nv 0 1 0\nf 1 2 3\nf 1 3 4\n' > "$dir/obj"
       printf '\1ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 1\n3 0 1 2\n' > "$dir/ply"

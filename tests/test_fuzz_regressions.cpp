@@ -10,6 +10,7 @@
 #define VOUSSOIR_FUZZ_NO_ENTRY
 #include "tests/fuzz/fuzz_scene_reader.cpp"
 #include "tests/fuzz/fuzz_target_readers.cpp"
+#include "tests/fuzz/fuzz_compas_reader.cpp"
 
 #include <gtest/gtest.h>
 
@@ -92,6 +93,18 @@ TEST(FuzzRegressions, TargetReadersOnSeedsAndFindings) {
   for (const auto& path : files_in(kRoot / "tests" / "fuzz" / "regressions" / "target_readers", {}, false))
     inputs.push_back(bytes_of(path));
   for (const auto& data : inputs) EXPECT_EQ(fuzz_target_readers(data.data(), data.size()), 0);
+}
+
+TEST(FuzzRegressions, CompasReaderOnSeedsAndFindings) {
+  std::vector<fs::path> inputs = files_in(kRoot / "tests" / "data" / "compas", {".json"}, false);
+  ASSERT_GT(inputs.size(), 8u);
+  for (const auto& path : files_in(kRoot / "tests" / "fuzz" / "regressions" / "compas_reader", {}, false))
+    inputs.push_back(path);
+  for (const auto& path : inputs) {
+    SCOPED_TRACE(path.string());
+    const std::vector<uint8_t> data = bytes_of(path);
+    EXPECT_EQ(fuzz_compas_reader(data.data(), data.size()), 0);
+  }
 }
 
 }  // namespace

@@ -28,6 +28,17 @@ inline const nlohmann::ordered_json& tna_default_face_attributes() {
   return defaults;
 }
 
+// compas_tna's defaults over a file's own (as COMPAS has them after loading):
+// the file's other default attributes are kept. Json: nlohmann::json or
+// nlohmann::ordered_json.
+template <class Json>
+Json with_tna_defaults(const nlohmann::ordered_json& tna, const nlohmann::json& file) {
+  Json defaults = Json(tna);
+  for (auto it = file.begin(); it != file.end(); ++it)
+    if (!defaults.contains(it.key())) defaults[it.key()] = Json(it.value());
+  return defaults;
+}
+
 // The mapped attributes' defaults, as the reader needs them.
 constexpr double kDefaultForceDensity = 1.0;
 constexpr double kDefaultLoad = 0.0;

@@ -146,13 +146,6 @@ void check_orientation(const std::vector<OutFace>& faces, const std::string& sou
   }
 }
 
-ordered_json merged_defaults(const ordered_json& tna, const json& carried) {
-  ordered_json defaults = tna;
-  for (auto it = carried.begin(); it != carried.end(); ++it)
-    if (!defaults.contains(it.key())) defaults[it.key()] = ordered_json(it.value());
-  return defaults;
-}
-
 const json* carried(const json& table, const std::string& key) {
   const auto it = table.find(key);
   return it == table.end() ? nullptr : &*it;
@@ -271,11 +264,11 @@ std::string compas_text_from_scene(const Scene& scene, const std::string& source
   std::string out = "{\"dtype\": \"" + std::string(kFormDiagramType) + "\", \"data\": {";
   out += "\"attributes\": " + ordered_json(record.attributes).dump();
   out += ", \"default_vertex_attributes\": " +
-         merged_defaults(tna_default_vertex_attributes(), record.default_vertex_attributes).dump();
+         with_tna_defaults<ordered_json>(tna_default_vertex_attributes(), record.default_vertex_attributes).dump();
   out += ", \"default_edge_attributes\": " +
-         merged_defaults(tna_default_edge_attributes(), record.default_edge_attributes).dump();
+         with_tna_defaults<ordered_json>(tna_default_edge_attributes(), record.default_edge_attributes).dump();
   out += ", \"default_face_attributes\": " +
-         merged_defaults(tna_default_face_attributes(), record.default_face_attributes).dump();
+         with_tna_defaults<ordered_json>(tna_default_face_attributes(), record.default_face_attributes).dump();
   append_vertex_table(out, scene, keys, record);
   append_face_tables(out, faces, keys, record);
   append_edge_table(out, scene, faces, keys, record, edge_of, summary);
@@ -283,7 +276,7 @@ std::string compas_text_from_scene(const Scene& scene, const std::string& source
   for (long long key : keys.of_vertex) max_vertex = std::max(max_vertex, key);
   out += ", \"max_vertex\": " + std::to_string(max_vertex) + ", \"max_face\": " + std::to_string(max_face) + "}";
   out += ", \"inheritance\": [\"compas_tna.diagrams/Diagram\", \"compas.datastructures/Mesh\"]";
-  out += ", \"name\": " + ordered_json(record.name.empty() ? "FormDiagram" : record.name).dump();
+  out += ", \"name\": " + ordered_json(record.name.empty() ? std::string("FormDiagram") : record.name).dump();
   if (!record.guid.empty()) out += ", \"guid\": " + ordered_json(record.guid).dump();
   out += "}\n";
 

@@ -166,6 +166,13 @@ void read_vertex_attributes(const Reader& in, const std::vector<VertexEntry>& ve
     if (!rest.empty()) record.vertex_attributes[std::to_string(vertices[i].key)] = std::move(rest);
     record.vertex_keys.push_back(vertices[i].key);
   }
+  if (count > 1) {  // as the scene reader: squared lengths would underflow
+    const double extent = (scene.vertices.leftCols(2).colwise().maxCoeff() -
+                           scene.vertices.leftCols(2).colwise().minCoeff()).maxCoeff();
+    if (extent > 0 && extent < 1e-60)
+      in.fail("data.vertex", "the plan spans only " + std::to_string(extent) + ": squared lengths would underflow",
+              "express the diagram in a unit in which it spans more than 1e-60 (e.g. metres)");
+  }
 }
 
 double signed_plan_area(const Eigen::MatrixX3d& vertices, const std::vector<int>& face) {
@@ -277,11 +284,16 @@ Scene scene_from_compas_json(const json& root, const std::string& source, Compas
   CompasDiagramRecord record;
   record.dtype = root["dtype"].get<std::string>();
   record.name = optional_text(in, root, "name");
+  if (record.name.empty()) record.name = "FormDiagram";  // a FormDiagram's own name, as COMPAS loads it
   record.guid = optional_text(in, root, "guid");
   record.attributes = data_object(in, data, "attributes", false);
-  record.default_vertex_attributes = data_object(in, data, "default_vertex_attributes", false);
-  record.default_edge_attributes = data_object(in, data, "default_edge_attributes", false);
-  record.default_face_attributes = data_object(in, data, "default_face_attributes", false);
+  // The defaults COMPAS holds after loading: its own over the file's.
+  record.default_vertex_attributes =
+      with_tna_defaults<json>(tna_default_vertex_attributes(), data_object(in, data, "default_vertex_attributes", false));
+  record.default_edge_attributes =
+      with_tna_defaults<json>(tna_default_edge_attributes(), data_object(in, data, "default_edge_attributes", false));
+  record.default_face_attributes =
+      with_tna_defaults<json>(tna_default_face_attributes(), data_object(in, data, "default_face_attributes", false));
   record.max_vertex = optional_counter(in, data, "max_vertex");
   record.max_face = optional_counter(in, data, "max_face");
 
@@ -293,6 +305,9 @@ Scene scene_from_compas_json(const json& root, const std::string& source, Compas
   std::vector<FaceEntry> faces = read_faces(in, data, index_of_key);
   split_faces(faces, index_of_key, scene, record, summary);
   read_edges(in, data, faces, index_of_key, scene, record, summary);
+  // The counters stay above every key (a file may say less; export writes the larger).
+  if (!vertices.empty()) record.max_vertex = std::max(record.max_vertex, vertices.back().key);
+  if (!faces.empty()) record.max_face = std::max(record.max_face, faces.back().key);
 
   summary.vertices = scene.num_vertices();
   summary.faces = static_cast<int>(scene.faces.size());
