@@ -18,6 +18,7 @@ PACKAGES=(
   clang libfuzzer-14-dev
   xvfb xauth xdotool x11-utils imagemagick
   fonts-dejavu-core
+  python3-venv
 )
 # npm runs the Khronos glTF validator in the tests. Some machines ship Node.js
 # with its own npm (a nodejs package that conflicts with Debian's npm): keep it.
