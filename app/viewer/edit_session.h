@@ -32,13 +32,7 @@ struct SolveStatus {
   std::string solver;       // which solver produced the current surface
   double milliseconds = 0;
   int non_regular_edges = 0;
-  int hidden_vertices = 0;
 };
-
-// A scene with weights but no faces (the input of `voussoir from-weights`)
-// gets its mesh from mesh_from_weights so it can be shown; returns true when
-// it did. Throws what mesh_from_weights throws; false when unavailable.
-bool complete_scene_from_weights(Scene& scene);
 
 class EditSession {
  public:
@@ -82,8 +76,10 @@ class EditSession {
 
   void toggle_support(int vertex);
 
-  // Replaces the scene after a pipeline step run elsewhere (undoable).
-  void replace_scene(Scene scene, const std::string& label);
+  // Replaces the scene (undoable): after a pipeline step run elsewhere, or by
+  // recovered changes or a dropped target. made_by: what the Quality panel
+  // says made the surface (empty: "<label> (pipeline step)").
+  void replace_scene(Scene scene, const std::string& label, const std::string& made_by = {});
 
   // Re-solves the surface from the current weights (or the equilibrium with
   // the current force densities when the scene has no weights).
@@ -92,8 +88,8 @@ class EditSession {
   // Saves to `path` (atomic); throws InputError on failure.
   void save(const std::string& path);
   // Writes the recovery file when the scene changed since the last autosave
-  // and `period` passed; returns true when it wrote.
-  bool autosave(const std::string& recovery_path, std::chrono::seconds period);
+  // or save, `period` passed and no drag is under way; returns true when it wrote.
+  bool autosave(const std::string& recovery_path, std::chrono::milliseconds period);
 
   // JSON-lines log of edits (tests read it); empty path: no log.
   void set_log(const std::string& path);
@@ -101,6 +97,8 @@ class EditSession {
 
  private:
   void changed();
+  // Sets the weights and re-solves; a failed solve keeps the previous weights.
+  void set_weights_and_resolve(const Eigen::VectorXd& weights);
   void solve_fixed_triangulation();
   void solve_equilibrium_only();
   bool solve_mesh_from_weights();

@@ -3,7 +3,8 @@
 //   3D surface: shaded surface, edges coloured and thickened by force
 //               density, supports, the target surface as a ghost;
 //   form:       the plan network coloured by force density, the power
-//               diagram and the power circles (radius sqrt(w)), supports;
+//               diagram and the power circles (radius sqrt(w)), supports,
+//               rings around hidden vertices (also on the 3D surface);
 //   force:      the reciprocal diagram, edges coloured by force density;
 //   blocks:     the block assembly (Panozzo Sec. 6) as shaded solids, one
 //               categorical colour per block (or a per-block quantity),
@@ -60,6 +61,20 @@ glm::vec4 force_density_color(double value, const ScalarRange& range);
 Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry);
 
 std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options);
+
+// The views among `kinds` that have nothing to draw, each with its title and
+// what it says instead (its empty message on one line: what to run).
+struct EmptyView {
+  ViewKind kind;
+  std::string title, advice;
+};
+std::vector<EmptyView> empty_views(const SceneGeometry& geometry, const std::vector<ViewKind>& kinds);
+
+// `render` and `export`: throws InputError naming geometry.source and
+// `element` (exit 2, nothing written) when none of `kinds` has anything to
+// draw, with the first view's advice as the fix; returns the empty ones.
+std::vector<EmptyView> require_something_to_draw(const SceneGeometry& geometry, const std::vector<ViewKind>& kinds,
+                                                 const std::string& element);
 
 // Overlays drawn on top of build_views' structures (same view order). The
 // options place a hovered block where the (exploded) blocks view draws it.

@@ -5,27 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bestfit/bestfit_start.h"
 #include "core/bestfit/form_diagram_grid.h"
-#include "core/bestfit/support_selection.h"
 #include "core/input_error.h"
 #include "core/network.h"
 
 namespace voussoir {
-namespace {
 
 using json = nlohmann::json;
-
-json matrix_rows(const Eigen::MatrixXd& matrix) {
-  json rows = json::array();
-  for (Eigen::Index r = 0; r < matrix.rows(); ++r) {
-    json row = json::array();
-    for (Eigen::Index c = 0; c < matrix.cols(); ++c) row.push_back(matrix(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-}  // namespace
 
 FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing) {
   const json& block = bestfit_block(scene, source);
@@ -39,30 +26,11 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   TargetSpec target = read_target_spec(block, source);
   input.target = target.target.get();
   input.target_surface = std::move(target.surface);
-  const SupportsSpec supports = read_supports_spec(block, source);
-
-  std::vector<std::vector<int>> loops;
-  if (scene.num_vertices() > 0) {
-    if (scene.faces.empty())
-      throw InputError(source, "faces", "are missing", "give the form diagram's faces (CCW in plan)");
-    input.plan = scene.vertices.leftCols<2>();
-    input.faces = scene.faces;
-    input.edges = scene.edges;
-    loops = boundary_loops(input.plan, input.faces);
-  } else {
-    FormDiagram diagram = build_lattice_form_diagram(read_domain_spec(block, source, supports, overrides.spacing));
-    input.plan = diagram.vertices;
-    input.faces = diagram.faces;
-    input.edges = edges_from_faces(diagram.faces);
-    loops = diagram.boundary_loops;
-  }
-  input.supports = scene.supports;
-  if (block.contains("supports")) {
-    std::vector<int> selected = select_supports(input.plan, loops, supports.selection);
-    input.supports.insert(input.supports.end(), selected.begin(), selected.end());
-    std::sort(input.supports.begin(), input.supports.end());
-    input.supports.erase(std::unique(input.supports.begin(), input.supports.end()), input.supports.end());
-  }
+  BestFitStart start = bestfit_start(scene, block, source, overrides.spacing);
+  input.plan = std::move(start.plan);
+  input.faces = std::move(start.faces);
+  input.edges = std::move(start.edges);
+  input.supports = std::move(start.supports);
 
   std::string method;
   const BestFitOptions options = read_fit_options(block, source, overrides, method);
@@ -86,11 +54,7 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   scene.supports = input.supports;
   scene.loads = result.loads;
   scene.force_densities = result.force_densities;
-  json force_diagram;
-  force_diagram["vertices"] = matrix_rows(result.force_diagram);
-  force_diagram["edges"] = matrix_rows(result.topology.dual_edges.cast<double>());
-  for (auto& edge : force_diagram["edges"]) edge = json::array({edge[0].get<int>(), edge[1].get<int>()});
-  scene.extra["force_diagram"] = force_diagram;
+  scene.extra["force_diagram"] = force_diagram_to_json(result.topology, result.force_diagram);
   scene.extra["target_heights"] = std::vector<double>(result.target_heights.data(),
                                                       result.target_heights.data() + result.target_heights.size());
   json boundary;
