@@ -15,8 +15,9 @@ and the dome (create_circular_radial_spaced, rim supported, same loads):
   horizontal: compas_tna's horizontal_nodal (100 iterations, alpha 100) on the
   same grids (their cut corners make the first force diagram not parallel),
   against `voussoir horizontal --tolerance-deg 0.01`, when this build has that
-  command. (A grid with its free vertices moved off the lines by 0.1 of a cell
-  has no parallel reciprocal at alpha 100: compas_tna stops at 2.5 degrees.)
+  command; Voussoir's own time is report.horizontal.seconds. (A grid with its
+  free vertices moved off the lines by 0.1 of a cell has no parallel
+  reciprocal at alpha 100: compas_tna stops at 2.5 degrees.)
 """
 
 import argparse
@@ -129,10 +130,10 @@ def horizontal_row(name, form, args):
     run([args.voussoir, "import-compas", base + ".json", "-o", base + "_scene.json"])
     process_v = run([args.voussoir, "horizontal", base + "_scene.json", "-o", base + "_voussoir.json", "--tolerance-deg", "0.01"])
     with open(base + "_voussoir.json") as file:
-        report = json.load(file)["report"]
-    own_v = report.get("seconds", float("nan"))
-    angle_v = report.get("max_angle_deg", report.get("horizontal", {}).get("max_angle_deg", float("nan")))
-    print(line + " %.3f | %.1f | %.3f | %.2e |" % (own_v, own_c / own_v, process_v, angle_v), flush=True)
+        report = json.load(file)["report"]["horizontal"]
+    own_v = report["seconds"]
+    print(line + " %.4f | %.0f | %.3f | %.1e (%d iterations) |"
+          % (own_v, own_c / own_v, process_v, report["max_angle_deg"], report["iterations"]), flush=True)
 
 
 def main():

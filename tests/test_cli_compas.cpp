@@ -44,6 +44,25 @@ TEST(CliCompas, ImportSolveExportGivesCompasHeights) {
   EXPECT_EQ(written["data"]["face"], original["data"]["face"]);
 }
 
+TEST(CliCompas, CompasWorkflowHorizontalVerticalExport) {
+  // A compas_tna file (supported boundary edges _is_edge false) through
+  // horizontal, vertical to a height with self-weight, and back to COMPAS.
+  const std::string scene = temp_path("grid.json"), horizontal = temp_path("grid_h.json"),
+                    vertical = temp_path("grid_v.json"), form = temp_path("grid_form.json");
+  ASSERT_EQ(run("import-compas " + data_path("grid_solved.json") + " -o " + scene).exit_code, 0);
+  const CommandRun h = run("horizontal " + scene + " -o " + horizontal);
+  ASSERT_EQ(h.exit_code, 0) << h.output;
+  EXPECT_LE(read_scene(horizontal).report["horizontal"]["max_angle_deg"].get<double>(), 0.01);
+  const CommandRun v = run("vertical " + horizontal + " -o " + vertical + " --zmax 3 --self-weight 1");
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  const CommandRun e = run("export-compas " + vertical + " -o " + form);
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  const json written = read_json(form);
+  double zmax = 0;
+  for (const auto& [key, attributes] : written["data"]["vertex"].items()) zmax = std::max(zmax, attributes["z"].get<double>());
+  EXPECT_NEAR(zmax, 3.0, 1e-9);
+}
+
 TEST(CliCompas, BadFilesExitTwoAndWriteNothing) {
   const std::string output = temp_path("never.json");
   std::remove(output.c_str());

@@ -128,5 +128,31 @@ TEST(ForceDiagram, UnsupportedEdgeInNoFaceIsAnInputError) {
   EXPECT_THROW(force_diagram_topology(9, grid.faces, edges, supported), InputError);
 }
 
+TEST(ForceDiagram, SidesBetweenSupportsMayBeLeftOutOfTheEdges) {
+  // As COMPAS's update_boundaries leaves them (_is_edge false): the same
+  // Gamma and dual as with those sides listed, which are outside Gamma anyway.
+  const FormDiagram grid = rectangle_grid(0, 0, 1, 1, 4, 3);
+  const Eigen::MatrixX2i all = edges_from_faces(grid.faces);
+  const int n = static_cast<int>(grid.vertices.rows());
+  std::vector<bool> supported(n, false);
+  for (int v : grid.boundary_loops[0]) supported[v] = true;
+  std::vector<int> kept;
+  for (Eigen::Index e = 0; e < all.rows(); ++e)
+    if (!(supported[all(e, 0)] && supported[all(e, 1)])) kept.push_back(static_cast<int>(e));
+  ASSERT_LT(kept.size(), static_cast<size_t>(all.rows()));
+  Eigen::MatrixX2i edges(static_cast<Eigen::Index>(kept.size()), 2);
+  for (size_t k = 0; k < kept.size(); ++k) edges.row(static_cast<Eigen::Index>(k)) = all.row(kept[k]);
+  const auto with_all = force_diagram_topology(n, grid.faces, all, supported);
+  const auto without = force_diagram_topology(n, grid.faces, edges, supported);
+  EXPECT_EQ(without.num_dual_vertices(), with_all.num_dual_vertices());
+  for (size_t k = 0; k < kept.size(); ++k) {
+    EXPECT_TRUE(without.in_form[k]);
+    EXPECT_EQ(without.dual_edges.row(static_cast<Eigen::Index>(k)), with_all.dual_edges.row(kept[k]));
+  }
+  // A free side left out is still an error.
+  supported[grid.boundary_loops[0][1]] = false;
+  EXPECT_THROW(force_diagram_topology(n, grid.faces, edges, supported), InputError);
+}
+
 }  // namespace
 }  // namespace voussoir

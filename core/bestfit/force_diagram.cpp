@@ -31,6 +31,9 @@ ForceDiagramTopology force_diagram_topology(int num_vertices, const std::vector<
     for (size_t k = 0; k < face.size(); ++k) {
       const int a = face[k], b = face[(k + 1) % face.size()];
       const auto found = edge_index.find({std::min(a, b), std::max(a, b)});
+      // A side between two supports is outside Gamma: it may be left out of
+      // the edges (as COMPAS's update_boundaries marks it _is_edge false).
+      if (found == edge_index.end() && supported[a] && supported[b]) continue;
       if (found == edge_index.end())
         throw InputError("form diagram", "faces[" + std::to_string(f) + "]",
                          "uses the edge " + std::to_string(a) + "-" + std::to_string(b) + " that is not in \"edges\"",

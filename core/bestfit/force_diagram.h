@@ -36,7 +36,8 @@ struct ForceDiagramTopology {
   std::vector<int> component_anchor;
 };
 
-// faces: CCW polygons; edges: #E by 2 (every edge of every face must be listed);
+// faces: CCW polygons; edges: #E by 2 (every edge of every face must be listed,
+// except sides between two supported vertices, which are not in Gamma);
 // supported: #V flags. Throws InputError when an edge is in no face or in more
 // than two, or a face edge is missing from `edges`.
 ForceDiagramTopology force_diagram_topology(int num_vertices, const std::vector<std::vector<int>>& faces,
