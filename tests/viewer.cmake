@@ -5,6 +5,7 @@
 #   test_viewer_blocks    blocks: geometry, view, hover pick, glTF nodes, STL/OBJ/CSV files - GoogleTest
 #   test_surface_export   the surface as OBJ/STL and the edges as CSV: contents read back, refusals - GoogleTest
 #   test_viewer_stand     "does it stand?": the stand and simulate steps, interface forces, poses - GoogleTest
+#   test_viewer_tna       the TNA steps: horizontal parallel within the tolerance, vertical to zmax, self-weight - GoogleTest
 #   viewer_gltf_validate  `voussoir export` of every example (.glb; also .gltf and --tubes) through the Khronos validator
 #   viewer_window_drag    `voussoir view` under Xvfb: drag a power circle with xdotool, save, undo, quit
 #   viewer_window_drag_keep_topology   the same with the QP edit (Liu Eq. 15): triangulation unchanged
@@ -12,10 +13,12 @@
 #   viewer_window_drag_hidden_vertices  the drag test on examples/power/vault_hidden_vertices.json (6 hidden)
 #   viewer_window_recovery  kill -9 after an edit, start again, Restore, save: the scene is the recovered one
 #   viewer_window_unsaved   Ctrl+Q, Ctrl+O and closing the window ask before dropping unsaved changes
+#   viewer_window_tna_steps horizontal then vertical to zmax with self-weight (--run-step twice), Save as, the
+#                           saved scene checked: highest vertex at zmax, equilibrium residual, input untouched
 #   viewer_window_panel     at 1600x900: a status message moves nothing, the hover read-out is beside the
 #                           cursor, the panel scrolls, F1 help, a dropped target mesh
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
-foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_render test_image_file test_surface_export
+foreach(viewer_test test_viewer_geometry test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_tna test_viewer_render test_image_file test_surface_export
                     test_viewer_files)
   if(TARGET ${viewer_test})
     target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)
@@ -85,6 +88,10 @@ if(XVFB_RUN AND XDOTOOL)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_panel_test.sh $<TARGET_FILE:voussoir> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/viewer_panel_test)
+  add_test(NAME viewer_window_tna_steps
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_tna_test.sh $<TARGET_FILE:voussoir>
+                 ${PROJECT_SOURCE_DIR}/examples/square_vault.json ${CMAKE_BINARY_DIR}/viewer_tna_test)
   set_tests_properties(viewer_window_drag_hidden_vertices viewer_window_recovery viewer_window_unsaved
-                       viewer_window_panel PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+                       viewer_window_panel viewer_window_tna_steps PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
