@@ -50,6 +50,8 @@ struct Scene {
   std::optional<Eigen::MatrixX3i> initial_triangles;
   // #V target heights of a best fit (`target_heights`); empty when absent.
   Eigen::VectorXd target_heights;
+  // What a COMPAS FormDiagram file held beyond the fields above (`compas`).
+  std::optional<CompasDiagramRecord> compas;
   // Written by commands: what was solved, quality figures, seconds.
   nlohmann::json report = nlohmann::json::object();
   // Every other top-level field of the file, kept so it survives a round trip.

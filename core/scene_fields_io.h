@@ -1,8 +1,8 @@
 #pragma once
 // Reading and writing the typed module fields of a scene (core/scene_fields.h:
 // `field`, `blocks`, `quad_mesh`, `stand`, `force_diagram`, `boundary`,
-// `segments`, `initial_triangles`; docs/scene-format.md). Internal to core:
-// core/scene_io.cpp calls these, and nothing else reads the fields.
+// `segments`, `initial_triangles`, `compas`; docs/scene-format.md). Internal to
+// core: core/scene_io.cpp calls these, and nothing else reads the fields.
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +20,7 @@ ForceDiagram parse_force_diagram(const Reader& in, const json& value, int num_ed
 DomainLoops parse_domain_loops(const Reader& in, const json& value, int num_vertices);
 std::vector<BoundarySegment> parse_boundary_segments(const Reader& in, const json& value, int num_vertices);
 Eigen::MatrixX3i parse_initial_triangles(const Reader& in, const json& value, int num_vertices);
+CompasDiagramRecord parse_compas_record(const Reader& in, const json& value);
 
 json direction_field_to_json(const DirectionFieldSamples& field);
 json block_assembly_to_json(const BlockAssembly& assembly);
@@ -29,5 +30,6 @@ json force_diagram_to_json(const ForceDiagram& diagram);
 json domain_loops_to_json(const DomainLoops& loops);
 json boundary_segments_to_json(const std::vector<BoundarySegment>& segments);
 json initial_triangles_to_json(const Eigen::MatrixX3i& triangles);
+json compas_record_to_json(const CompasDiagramRecord& record);
 
 }  // namespace voussoir::scene_reading
