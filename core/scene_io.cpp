@@ -73,7 +73,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 }
 
 Scene parse_scene(const std::string& text, const std::string& source) {
-  const json root = parse_json_text(text, source);
+  return scene_from_json(parse_json_text(text, source), source);
+}
+
+Scene scene_from_json(const json& root, const std::string& source) {
   const Reader in{source};
   if (!root.is_object()) in.fail("top level", "must be a JSON object", "wrap the scene in { ... }");
   if (!root.contains("vertices"))

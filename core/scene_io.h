@@ -25,6 +25,9 @@ std::string read_input_file(const std::string& path);
 // Parses scene JSON text. `source` names the origin in error messages.
 Scene parse_scene(const std::string& text, const std::string& source);
 
+// The scene of a parsed document (what parse_scene does after parsing).
+Scene scene_from_json(const nlohmann::json& root, const std::string& source);
+
 // Reads and parses the file at `path`.
 Scene read_scene(const std::string& path);
 

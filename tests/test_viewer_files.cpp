@@ -20,6 +20,7 @@
 #include "app/viewer/panel_layout.h"
 #include "app/viewer/viewer_files.h"
 #include "core/bestfit/bestfit_spec.h"
+#include "core/compas/scene_file.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
 
@@ -153,6 +154,40 @@ TEST(ViewerFiles, OutputsGoBesideTheScene) {
   EXPECT_EQ(scene_folder("/work/out/vault.json"), "/work/out");
   EXPECT_EQ(scene_folder("vault.json"), ".");
   EXPECT_EQ(scene_folder(""), ".");
+}
+
+TEST(ViewerFiles, CompasFilesGetTheirOwnProposals) {
+  EXPECT_EQ(scene_path_for_compas("/work/out/form.json"), "/work/out/form.voussoir.json");
+  EXPECT_EQ(compas_export_path("/work/out/form.json"), "/work/out/form.compas.json");
+  EXPECT_EQ(compas_export_path("/work/out/form.voussoir.json"), "/work/out/form.compas.json");
+  EXPECT_EQ(compas_export_path(""), "form.compas.json");
+}
+
+// A scene opened from a COMPAS file is never saved over it: the save throws
+// and the file keeps its bytes; the same scene saves beside it.
+TEST(ViewerFiles, SaveRefusesToReplaceACompasFile) {
+  const fs::path folder = scratch("compas_save");
+  const fs::path form = folder / "form.json";
+  fs::copy_file(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/grid_solved.json", form);
+  const std::string before = read_input_file(form.string());
+  EditSession session;
+  session.load(open_scene_file(form.string()).scene, form.string());
+  session.toggle_support(5);
+  try {
+    session.save(form.string());
+    FAIL() << "saved over a COMPAS file";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), form.string());
+    EXPECT_NE(error.fix().find("form.voussoir.json"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(read_input_file(form.string()), before);
+  EXPECT_TRUE(session.dirty());
+  EXPECT_EQ(session.path(), form.string());
+  const std::string beside = scene_path_for_compas(form.string());
+  session.save(beside);
+  EXPECT_FALSE(session.dirty());
+  EXPECT_EQ(scene_to_json_text(read_scene(beside)), scene_to_json_text(session.scene()));
+  session.save(beside);  // a scene file is saved over as usual
 }
 
 TEST(DroppedFiles, SortedByKind) {

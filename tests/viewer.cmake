@@ -15,6 +15,8 @@
 #   viewer_window_unsaved   Ctrl+Q, Ctrl+O and closing the window ask before dropping unsaved changes
 #   viewer_window_tna_steps horizontal then vertical to zmax with self-weight (--run-step twice), Save as, the
 #                           saved scene checked: highest vertex at zmax, equilibrium residual, input untouched
+#   viewer_window_compas    a COMPAS FormDiagram opened, horizontal and vertical, Ctrl+S proposes FORM.voussoir.json
+#                           and refuses FORM.json, Export COMPAS; the input untouched, the export imports again
 #   viewer_window_panel     at 1600x900: a status message moves nothing, the hover read-out is beside the
 #                           cursor, the panel scrolls, F1 help, a dropped target mesh
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
@@ -92,6 +94,11 @@ if(XVFB_RUN AND XDOTOOL)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_tna_test.sh $<TARGET_FILE:voussoir>
                  ${PROJECT_SOURCE_DIR}/examples/square_vault.json ${CMAKE_BINARY_DIR}/viewer_tna_test)
+  add_test(NAME viewer_window_compas
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_compas_test.sh $<TARGET_FILE:voussoir>
+                 ${PROJECT_SOURCE_DIR}/tests/data/compas/grid_solved.json ${CMAKE_BINARY_DIR}/viewer_compas_test)
   set_tests_properties(viewer_window_drag_hidden_vertices viewer_window_recovery viewer_window_unsaved
-                       viewer_window_panel viewer_window_tna_steps PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+                       viewer_window_panel viewer_window_tna_steps viewer_window_compas
+                       PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "app/viewer/power_geometry.h"
+#include "core/compas/scene_file.h"
 #include "core/input_error.h"
 #include "core/network.h"
 #include "core/scene_io.h"
@@ -384,6 +385,10 @@ void EditSession::resolve() {
 const std::string& EditSession::live_session_unavailable() const { return solvers_->live_unavailable; }
 
 void EditSession::save(const std::string& path) {
+  if (is_compas_file(path))
+    throw InputError(path, "", "is a COMPAS file; saving the scene there would replace it",
+                     "save as " + std::filesystem::path(path).stem().string() +
+                         ".voussoir.json, or write COMPAS with Export COMPAS...");
   write_scene(scene_, path);
   path_ = path;
   dirty_ = false;

@@ -85,7 +85,8 @@ class EditSession {
   // the current force densities when the scene has no weights).
   void resolve();
 
-  // Saves to `path` (atomic); throws InputError on failure.
+  // Saves to `path` (atomic); throws InputError on failure, and without
+  // writing when `path` is a COMPAS file (a scene never replaces one).
   void save(const std::string& path);
   // Writes the recovery file when the scene changed since the last autosave
   // or save, `period` passed and no drag is under way; returns true when it wrote.

@@ -73,8 +73,11 @@ struct ViewerApp {
   bool click_loads_block = false;       // a click on a block loads it and re-runs the stand step
   std::string message;                  // status line
   std::chrono::steady_clock::time_point message_time;
-  bool open_dialog = false, save_dialog = false, export_dialog = false;
+  bool open_dialog = false, save_dialog = false, export_dialog = false, export_compas_dialog = false;
   std::string dialog_path;
+  // The COMPAS file the scene was opened from, while it is the scene's path
+  // (empty for a scene file): Save asks for a new path instead of writing it.
+  std::string compas_source;
   // Unsaved changes and recovery (docs/viewer.md).
   RecoveryStore recovery;
   RecoveryOffer recovery_offer;         // asked about once no other question is open
@@ -108,6 +111,11 @@ struct ViewerApp {
   void load(const std::string& path);   // opens a scene now (see request), offers its recovery file
   bool save(const std::string& path);   // removes the recovery file; false when it could not
   void export_gltf(const std::string& path);
+  void export_compas(const std::string& path);  // the scene as a COMPAS FormDiagram (compas_form_export.h)
+  // Save (Ctrl+S): in place, or the save dialog when the scene has no file of
+  // its own yet (new, or opened from a COMPAS file: STEM.voussoir.json proposed).
+  void save_or_ask();
+  void ask_save_as();                   // Save as (Ctrl+Shift+S)
   // Does `action` at once when nothing unsaved would be lost, else asks first
   // (save / discard / cancel).
   void request(const PendingAction& action);

@@ -166,7 +166,8 @@ void ViewerApp::draw_path_dialogs() {
   // What each dialog proposes, as it opens (tests read it).
   for (const auto& [opening, title] : {std::pair<bool, const char*>{open_dialog, "Open scene"},
                                        {save_dialog, "Save scene"},
-                                       {export_dialog, "Export glTF"}})
+                                       {export_dialog, "Export glTF"},
+                                       {export_compas_dialog, "Export COMPAS"}})
     if (opening) session.log_event({{"event", "dialog"}, {"title", title}, {"path", dialog_path}});
   if (path_dialog("Open scene", "Open", open_dialog, dialog_path, {".json"}, recent_scenes, key))
     request({PendingAction::Open, dialog_path});
@@ -175,6 +176,8 @@ void ViewerApp::draw_path_dialogs() {
   if (!save_dialog && !ImGui::IsPopupOpen("Save scene")) after_save = {};
   if (path_dialog("Export glTF (.glb or .gltf)", "Export", export_dialog, dialog_path, {".glb", ".gltf"}, {}, key))
     export_gltf(dialog_path);
+  if (path_dialog("Export COMPAS FormDiagram (.json)", "Export", export_compas_dialog, dialog_path, {".json"}, {}, key))
+    export_compas(dialog_path);
 }
 
 void ViewerApp::draw_help() {
@@ -197,9 +200,10 @@ void ViewerApp::draw_help() {
       {"hover anything", "its values beside the cursor; its dual highlighted in the other views"},
       {"Ctrl+Z / Ctrl+Shift+Z or Ctrl+Y", "undo / redo"},
       {"Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"},
-      {"drop a .json onto the window", "open it"},
+      {"drop a .json onto the window", "open it (a scene, or a COMPAS FormDiagram)"},
       {"drop an .obj / .ply / .off", "use it as the best-fit target"},
       {"Ctrl+E", "export glTF (.glb or .gltf)"},
+      {"Ctrl+Shift+E", "export a COMPAS FormDiagram (.json)"},
       {"F12 / Shift+F12", "screenshot of the window / of the view under the mouse"},
       {"Ctrl+Q, or close the window", "quit (asks when changes are unsaved)"},
       {"F1 or ?", "this help"},

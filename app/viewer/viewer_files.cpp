@@ -125,6 +125,18 @@ std::string path_beside_scene(const std::string& scene_path, const std::string& 
   return (scene.parent_path() / (scene.stem().string() + suffix)).string();
 }
 
+std::string scene_path_for_compas(const std::string& compas_path) {
+  return path_beside_scene(compas_path, ".voussoir.json", "scene.voussoir.json");
+}
+
+std::string compas_export_path(const std::string& scene_path) {
+  if (scene_path.empty()) return "form.compas.json";
+  const fs::path scene(scene_path);
+  fs::path stem = scene.stem();
+  if (stem.extension() == ".voussoir") stem = stem.stem();
+  return (scene.parent_path() / (stem.string() + ".compas.json")).string();
+}
+
 std::string scene_folder(const std::string& scene_path) {
   const fs::path folder = fs::path(scene_path).parent_path();
   return scene_path.empty() || folder.empty() ? std::string(".") : folder.string();

@@ -73,6 +73,15 @@ class RecentFiles {
 // scene, `fallback` in the working folder.
 std::string path_beside_scene(const std::string& scene_path, const std::string& suffix, const std::string& fallback);
 
+// Where a scene opened from the COMPAS file FOLDER/STEM.json is saved:
+// FOLDER/STEM.voussoir.json.
+std::string scene_path_for_compas(const std::string& compas_path);
+
+// Where Export COMPAS writes by default: FOLDER/STEM.compas.json beside the
+// scene FOLDER/STEM.json or FOLDER/STEM.voussoir.json; without a scene,
+// form.compas.json in the working folder.
+std::string compas_export_path(const std::string& scene_path);
+
 // The folder of the scene ("." without one): where screenshots go unless told.
 std::string scene_folder(const std::string& scene_path);
 

@@ -204,12 +204,11 @@ void handle_keys(ViewerApp& app) {
       app.open_dialog = true;  // the unsaved-changes question comes once a scene is chosen
       app.dialog_path = app.session.path();
     } else if (ctrl && key == GLFW_KEY_S) {
-      if (shift || app.session.path().empty()) {
-        app.save_dialog = true;
-        app.dialog_path = app.session.path().empty() ? "scene.json" : app.session.path();
-      } else {
-        app.save(app.session.path());
-      }
+      if (shift) app.ask_save_as();
+      else app.save_or_ask();
+    } else if (ctrl && shift && key == GLFW_KEY_E) {
+      app.export_compas_dialog = true;
+      app.dialog_path = compas_export_path(app.session.path());
     } else if (ctrl && key == GLFW_KEY_E) {
       app.export_dialog = true;
       app.dialog_path = path_beside_scene(app.session.path(), ".glb", "voussoir.glb");

@@ -102,9 +102,11 @@ void ViewerApp::draw_scene_header() {
   const float width = ImGui::GetContentRegionAvail().x;
   // The path on one line, shortened from the left; the whole of it in the tooltip.
   const std::string name = session.path().empty() ? std::string("(no scene)") : session.path();
-  const std::string mark = session.dirty() ? "  * unsaved" : "";
+  const std::string mark = std::string(compas_source.empty() ? "" : "  (COMPAS)") + (session.dirty() ? "  * unsaved" : "");
   ImGui::TextUnformatted((elide_left(name, width - text_width(mark), text_width) + mark).c_str());
-  item_tooltip(name.c_str());
+  item_tooltip(compas_source.empty() ? name.c_str()
+                                     : (name + "\nopened from a COMPAS FormDiagram: Save writes a Voussoir scene "
+                                               "beside it, Export COMPAS... a FormDiagram").c_str());
   ImGui::Text("%d vertices   %d edges", g.num_vertices(), g.num_edges());
   ImGui::Text("%d faces   %zu supports", g.num_faces(), session.scene().supports.size());
 
@@ -125,20 +127,11 @@ void ViewerApp::draw_scene_header() {
     ImGui::EndPopup();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Save", ImVec2(quarter, 0))) {
-    if (session.path().empty()) {
-      save_dialog = true;
-      dialog_path = "scene.json";
-    } else {
-      save(session.path());
-    }
-  }
-  item_tooltip("Save the scene (Ctrl+S)");
+  if (ImGui::Button("Save", ImVec2(quarter, 0))) save_or_ask();
+  item_tooltip(compas_source.empty() ? "Save the scene (Ctrl+S)"
+                                     : "Save the scene (Ctrl+S): as a Voussoir scene beside the COMPAS file");
   ImGui::SameLine();
-  if (ImGui::Button("Save as...", ImVec2(quarter, 0))) {
-    save_dialog = true;
-    dialog_path = session.path();
-  }
+  if (ImGui::Button("Save as...", ImVec2(quarter, 0))) ask_save_as();
   const float fifth = (width - 4 * spacing) / 5;
   if (ImGui::Button("Screenshot", ImVec2(fifth * 1.4f, 0))) screenshot(-1);
   item_tooltip("A PNG of the window, beside the scene (F12); Shift+F12: the view under the mouse");
@@ -390,6 +383,12 @@ void ViewerApp::draw_tna_steps() {
     ImGui::EndDisabled();
     ImGui::TreePop();
   }
+  if (ImGui::Button("Export COMPAS...", ImVec2(-1, 0))) {
+    export_compas_dialog = true;
+    dialog_path = compas_export_path(session.path());
+  }
+  item_tooltip("Write the scene as a COMPAS FormDiagram JSON for compas_tna or RhinoVAULT (Ctrl+Shift+E; "
+               "docs/compas.md): q, pz, is_support, and the keys and attributes of a file it came from");
 }
 
 void ViewerApp::draw_bestfit_step() {

@@ -25,6 +25,8 @@
 #include "app/viewer/view_layout.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_input.h"
+#include "core/compas/compas_form_export.h"
+#include "core/compas/scene_file.h"
 #include "core/scene_io.h"
 
 namespace voussoir::viewer {
@@ -43,23 +45,27 @@ double ViewerApp::sigma() const {
 
 void ViewerApp::load(const std::string& path) {
   try {
-    Scene scene = read_scene(path);
+    OpenedSceneFile opened = open_scene_file(path);
+    Scene& scene = opened.scene;
     const SceneOnLoad on_load = prepare_scene_for_display(scene, path);
     const bool has_blocks = scene.blocks.has_value() && !scene.blocks->blocks.empty();
     session.load(std::move(scene), path);
+    compas_source = opened.from_compas ? path : std::string();
     clear_motion();
     parameters.stand_load_block = -1;
     if (has_blocks) {  // an assembly opens with its blocks view shown, as wide as the diagrams
       show_blocks_slot = true;
       fractions[3] = std::max(fractions[3], fractions[2]);
     }
-    session.log_event({{"event", "open"}, {"path", path}});
+    session.log_event({{"event", "open"}, {"path", path}, {"compas", opened.from_compas}});
     if (on_load == SceneOnLoad::HeightsSolved) session.log_event({{"event", "solved_on_load"}});
     for (auto& pane : panes) pane.fitted = false;
     recent.add(path);
     recovery_offer = recovery.find(path);
-    if (window) glfwSetWindowTitle(window, ("Voussoir - " + path).c_str());
-    say("opened " + path + scene_on_load_note(on_load));
+    const std::string from = opened.from_compas ? " (COMPAS FormDiagram)" : "";
+    if (window) glfwSetWindowTitle(window, ("Voussoir - " + path + from).c_str());
+    say("opened " + path + from + scene_on_load_note(on_load) +
+        (opened.from_compas ? "; Save writes a Voussoir scene beside it, Export COMPAS... a FormDiagram" : ""));
   } catch (const std::exception& error) {
     say(std::string("could not open: ") + error.what());
   }
@@ -73,6 +79,7 @@ bool ViewerApp::save(const std::string& path) {
     say(std::string("could not save: ") + error.what());
     return false;
   }
+  compas_source.clear();
   recovery.remove(before);
   recovery.remove(path);
   recent.add(path);
@@ -84,6 +91,32 @@ bool ViewerApp::save(const std::string& path) {
     perform(action);
   }
   return true;
+}
+
+void ViewerApp::save_or_ask() {
+  if (session.path().empty() || !compas_source.empty()) {
+    save_dialog = true;
+    dialog_path = compas_source.empty() ? "scene.json" : scene_path_for_compas(compas_source);
+  } else {
+    save(session.path());
+  }
+}
+
+void ViewerApp::ask_save_as() {
+  save_dialog = true;
+  dialog_path = compas_source.empty() ? session.path() : scene_path_for_compas(compas_source);
+}
+
+void ViewerApp::export_compas(const std::string& path) {
+  try {
+    CompasExportSummary summary;
+    write_compas_form_diagram(session.scene(), path, &summary);
+    session.log_event({{"event", "export_compas"}, {"path", path}, {"vertices", summary.vertices},
+                       {"kept_record", summary.kept_record}});
+    say("exported the COMPAS FormDiagram " + path);
+  } catch (const std::exception& error) {
+    say(std::string("could not export COMPAS: ") + error.what());
+  }
 }
 
 void ViewerApp::request(const PendingAction& action) {
@@ -126,10 +159,9 @@ void ViewerApp::answer_unsaved(char answer) {
     recovery.remove(session.path());
     perform(action);
   } else if (answer == 's') {
-    if (session.path().empty()) {  // the save dialog first; the action once it saved
+    if (session.path().empty() || !compas_source.empty()) {  // the save dialog first; the action once it saved
       after_save = action;
-      save_dialog = true;
-      dialog_path = path_beside_scene(session.path(), ".json", "scene.json");
+      save_or_ask();
     } else if (save(session.path())) {
       perform(action);
     }
@@ -309,7 +341,7 @@ void write_ready_event(ViewerApp& app, double pixel_ratio) {
 int headless_fallback(const ViewerOptions& options) {
   if (options.headless_fallback_dir.empty() || options.scene_path.empty()) return 5;
   std::filesystem::create_directories(options.headless_fallback_dir);
-  Scene scene = read_scene(options.scene_path);
+  Scene scene = open_scene_file(options.scene_path).scene;
   prepare_scene_for_display(scene, options.scene_path);
   const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
   const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Real-window test of a COMPAS FormDiagram in `voussoir view` (run under
+# xvfb-run by tests/viewer.cmake): opens a copy of INPUT (a compas_tna file),
+# runs horizontal then vertical to zmax (--run-step twice), then
+#   - Ctrl+S opens the save dialog proposing FORM.voussoir.json (not FORM.json);
+#   - typing FORM.json there is refused (a COMPAS file is never overwritten);
+#   - accepting the proposal saves the Voussoir scene;
+#   - Ctrl+Shift+E exports a COMPAS FormDiagram to the proposed FORM.compas.json.
+# Checks, independently of the viewer: the COMPAS input byte-unchanged, the
+# saved scene's highest unsupported vertex at zmax and its vertical residual
+# sum_j q_ij (z_i - z_j) - F_i at round-off, and `voussoir import-compas` of
+# the export (exit 0) giving the saved scene's heights back.
+# usage: viewer_compas_test.sh VOUSSOIR INPUT.json WORKDIR
+set -euo pipefail
+VOUSSOIR="$1"; INPUT="$2"; WORK="$3"; NAME=viewer_compas_test
+source "$(dirname "$0")/support/viewer_window.sh"
+rm -rf "$WORK"; mkdir -p "$WORK"
+export XDG_STATE_HOME="$WORK/state"
+cp "$INPUT" "$WORK/form.json"
+ZMAX=2
+start_viewer "$WORK/steps.jsonl" "$WORK/viewer.out" "$WORK/form.json" --recovery-dir "$WORK/recovery" \
+  --run-step horizontal --run-step vertical --step-parameter vertical.zmax=$ZMAX
+[ "$(count '"compas":true,"event":"open"')" -eq 1 ] || fail "the file was not opened as a COMPAS file"
+wait_for 60 '"event":"step_finished"' 2
+[ "$(count '"event":"step_finished".*"success":true')" -eq 2 ] || fail "a step failed"
+
+# type_path PATH: replaces the open path dialog's text (ImGui reads keys once a frame: ctrl+a held a while).
+type_path() {
+  sleep 0.5
+  xdotool keydown ctrl+a; sleep 0.2; xdotool keyup ctrl+a
+  xdotool type --window "$WID" "$1"
+}
+
+xdotool key --window "$WID" ctrl+s
+wait_for 20 '"event":"dialog","path"' 1
+[ "$(last_event dialog "e['path']")" = "$WORK/form.voussoir.json" ] || fail "Ctrl+S did not propose form.voussoir.json"
+type_path "$WORK/form.json"
+xdotool key --window "$WID" Return
+for _ in $(seq 50); do grep -q 'could not save: .*is a COMPAS file' "$WORK/viewer.out" && break; sleep 0.2; done
+grep -q 'could not save: .*is a COMPAS file' "$WORK/viewer.out" || fail "saving over the COMPAS file was not refused"
+[ "$(count '"event":"save"')" -eq 0 ] || fail "a save over the COMPAS file was logged"
+
+sleep 0.3
+xdotool key --window "$WID" ctrl+s
+wait_for 20 '"event":"dialog","path"' 2
+[ "$(last_event dialog "e['path']")" = "$WORK/form.voussoir.json" ] || fail "the second Ctrl+S proposed another path"
+sleep 0.5
+xdotool key --window "$WID" Return
+wait_for 20 '"event":"save"'
+
+sleep 0.3
+xdotool key --window "$WID" ctrl+shift+e
+wait_for 20 '"event":"dialog","path"' 3
+[ "$(last_event dialog "e['title']")" = "Export COMPAS" ] || fail "Ctrl+Shift+E did not open Export COMPAS"
+[ "$(last_event dialog "e['path']")" = "$WORK/form.compas.json" ] || fail "Export COMPAS did not propose form.compas.json"
+sleep 0.5
+xdotool key --window "$WID" Return
+wait_for 20 '"event":"export_compas"'
+xdotool key --window "$WID" ctrl+q
+wait_exit 20
+cmp -s "$INPUT" "$WORK/form.json" || fail "the COMPAS input file was written"
+
+"$VOUSSOIR" import-compas "$WORK/form.compas.json" -o "$WORK/reimported.json" >"$WORK/import.out" ||
+  fail "import-compas of the export failed (exit $?)"
+
+python3 - "$WORK/form.voussoir.json" "$WORK/reimported.json" "$ZMAX" <<'PY' || fail "the saved scene is not in equilibrium at zmax"
+import json, sys
+scene = json.load(open(sys.argv[1]))
+back = json.load(open(sys.argv[2]))
+zmax = float(sys.argv[3])
+v, e, q, F = scene["vertices"], scene["edges"], scene["force_densities"], scene["loads"]
+supported = set(scene["supports"])
+residual = [0.0] * len(v)
+for (i, j), qe in zip(e, q):
+    residual[i] += qe * (v[i][2] - v[j][2])
+    residual[j] += qe * (v[j][2] - v[i][2])
+free = [i for i in range(len(v)) if i not in supported]
+worst = max(abs(residual[i] - F[i]) for i in free) / max(abs(F[i]) for i in free)
+top = max(v[i][2] for i in free)
+moved = max(max(abs(a - b) for a, b in zip(p, r)) for p, r in zip(v, back["vertices"]))
+print(f"viewer_compas_test: {len(v)} vertices, highest z {top!r}, relative residual {worst:.3g}, "
+      f"export re-imported: {len(back['vertices'])} vertices, largest coordinate change {moved:.3g}")
+assert "compas" in scene, "the saved scene lost the COMPAS record"
+assert abs(top - zmax) <= 1e-9 * zmax, top
+assert worst <= 1e-9, worst
+assert len(back["vertices"]) == len(v) and back["supports"] == scene["supports"]
+assert moved <= 1e-12 * max(1.0, zmax), moved
+assert back["force_densities"] == q
+PY
+echo "$NAME: OK"
