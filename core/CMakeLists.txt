@@ -51,7 +51,7 @@ voussoir_module(voussoir_remeshing remeshing voussoir_fields CGAL::CGAL)
 voussoir_module(voussoir_blocks blocks voussoir_fields voussoir_remeshing)
 voussoir_module(voussoir_stability stability voussoir_blocks voussoir::clp voussoir::bullet)
 voussoir_module(voussoir_tna tna voussoir_bestfit)
-voussoir_module(voussoir_compas compas)
+voussoir_module(voussoir_compas compas voussoir_bestfit)
 
 add_library(voussoir_engine INTERFACE)
 target_link_libraries(voussoir_engine INTERFACE voussoir_core voussoir_power voussoir_processing voussoir_bestfit

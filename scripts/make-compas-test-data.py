@@ -21,6 +21,7 @@ import compas
 import compas_tna
 from compas_tna.diagrams import ForceDiagram
 from compas_tna.diagrams import FormDiagram
+from compas_tna.equilibrium import horizontal_nodal
 from compas_tna.equilibrium import vertical_from_q
 
 OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "tests", "data", "compas")
@@ -88,9 +89,38 @@ def patterns():
 
 
 def force_diagram():
-    """A force diagram, which import-compas refuses (another dtype)."""
+    """A force diagram, which import-compas refuses as a form (another dtype)
+    and reads with --force beside its form."""
     form = FormDiagram.create_ortho(nx=2, ny=2, supports="all")
+    dump(form, "force_diagram_form.json")
     dump(ForceDiagram.from_formdiagram(form), "force_diagram.json")
+
+
+def horizontal_pair():
+    """A dome with an oculus (closed by update_boundaries' unloaded face) and
+    its force diagram after compas_tna's horizontal_nodal: the pair as
+    compas_tna leaves it, for import-compas --force."""
+    form = FormDiagram.create_circular_radial(n_hoops=4, n_parallels=12, r_oculus=1.0)
+    form.update_boundaries()
+    force = ForceDiagram.from_formdiagram(form)
+    horizontal_nodal(form, force, alpha=100, kmax=100)
+    print("horizontal_nodal: max angle", max(form.edges_attribute("_a", keys=list(form.edges_where(_is_edge=True)))))
+    dump(form, "horizontal_form.json")
+    dump(force, "horizontal_force.json")
+
+
+def voussoir_export():
+    """Loads the pair `voussoir export-compas --force` wrote
+    (voussoir_ortho_form.json, voussoir_ortho_force.json; see README.md) in
+    compas_tna, pairs its edges with ForceDiagram.ordered_edges, runs
+    horizontal_nodal on it and writes the force diagram compas_tna leaves."""
+    form = compas.json_load(os.path.join(OUT, "voussoir_ortho_form.json"))
+    force = compas.json_load(os.path.join(OUT, "voussoir_ortho_force.json"))
+    edges = list(form.edges_where(_is_edge=True))
+    assert len(force.ordered_edges(form)) == len(edges)
+    horizontal_nodal(form, force, alpha=100, kmax=100)
+    print("voussoir export through horizontal_nodal: max angle", max(form.edges_attribute("_a", keys=edges)))
+    dump(force, "voussoir_ortho_force_compas.json")
 
 
 if __name__ == "__main__":
@@ -101,3 +131,6 @@ if __name__ == "__main__":
     arch_solved()
     patterns()
     force_diagram()
+    horizontal_pair()
+    if os.path.exists(os.path.join(OUT, "voussoir_ortho_form.json")):
+        voussoir_export()

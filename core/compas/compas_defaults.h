@@ -46,5 +46,6 @@ constexpr double kDefaultLoad = 0.0;
 // The type names Voussoir writes and accepts.
 constexpr const char* kFormDiagramType = "compas_tna.diagrams/FormDiagram";
 constexpr const char* kMeshType = "compas.datastructures/Mesh";
+constexpr const char* kForceDiagramType = "compas_tna.diagrams/ForceDiagram";
 
 }  // namespace voussoir::compas_files

@@ -25,8 +25,9 @@ struct OutFace {
   std::string element;        // how the scene names it, for messages
 };
 
-// The record applies when it still names every vertex and face once.
-bool record_fits(const Scene& scene) {
+}  // namespace
+
+bool compas_record_fits(const Scene& scene) {
   if (!scene.compas) return false;
   const CompasDiagramRecord& record = *scene.compas;
   if (static_cast<int>(record.vertex_keys.size()) != scene.num_vertices() ||
@@ -42,6 +43,8 @@ bool record_fits(const Scene& scene) {
   }
   return true;
 }
+
+namespace {
 
 struct Keys {
   std::vector<long long> of_vertex;  // #V
@@ -232,7 +235,7 @@ void append_edge_table(std::string& out, const Scene& scene, const std::vector<O
 
 std::string compas_text_from_scene(const Scene& scene, const std::string& source, CompasExportSummary* summary_out) {
   CompasExportSummary summary;
-  summary.kept_record = record_fits(scene);
+  summary.kept_record = compas_record_fits(scene);
   const CompasDiagramRecord empty_record;
   const CompasDiagramRecord& record = summary.kept_record ? *scene.compas : empty_record;
   const Keys keys = vertex_keys(scene, summary.kept_record);

@@ -32,6 +32,10 @@ struct CompasExportSummary {
   bool kept_record = false;
 };
 
+// scene.compas applies: it names every vertex and face once (as import-compas
+// wrote it), so its keys, unloaded faces and attributes are written back.
+bool compas_record_fits(const Scene& scene);
+
 // Throws InputError naming `source` and the element when the scene is no
 // COMPAS mesh: scene edges on no face that close a loop, or two faces that
 // walk the same side in the same direction (faces not consistently oriented).

@@ -46,7 +46,7 @@ void check_document(const Reader& in, const json& root) {
             "load it with COMPAS 1 and save it as a mesh, or rebuild it with COMPAS 2 (compas.json_dump)");
   if (dtype != kFormDiagramType && dtype != kMeshType)
     in.fail("dtype", "is \"" + dtype + "\": import-compas reads a " + kFormDiagramType + " (or a " + kMeshType + ")",
-            "give the form diagram's file (a force diagram is made from it, not read)");
+            "give the form diagram's file (a force diagram goes with it: import-compas FORM.json --force FORCE.json)");
   if (!root.contains("data") || !root["data"].is_object())
     in.fail("data", "is missing or not an object", "give a file written by compas.json_dump with COMPAS 2");
 }
