@@ -120,5 +120,44 @@ TEST(CliCompas, PatternOptionsAreChecked) {
   EXPECT_FALSE(exists(output));
 }
 
+TEST(CliCompas, ForceDiagramThroughCompasAndBack) {
+  // A Voussoir pattern (open sides between the corners) through horizontal,
+  // out as a COMPAS form and force pair and back: the same force_diagram.
+  const std::string pattern = temp_path("force_pattern.json"), horizontal = temp_path("force_h.json"),
+                    form = temp_path("force_form.json"), force = temp_path("force_force.json"),
+                    back = temp_path("force_back.json");
+  ASSERT_EQ(run("pattern fan --fans 4 --hoops 4 -o " + pattern).exit_code, 0);
+  ASSERT_EQ(run("horizontal " + pattern + " -o " + horizontal).exit_code, 0);
+  const CommandRun exported = run("export-compas " + horizontal + " -o " + form + " --force " + force);
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  EXPECT_NE(exported.output.find("4 unloaded faces added"), std::string::npos) << exported.output;
+  EXPECT_EQ(read_json(force)["dtype"], "compas_tna.diagrams/ForceDiagram");
+  const CommandRun imported = run("import-compas " + form + " --force " + force + " -o " + back);
+  ASSERT_EQ(imported.exit_code, 0) << imported.output;
+  EXPECT_EQ(read_json(back)["force_diagram"], read_json(horizontal)["force_diagram"]);
+}
+
+TEST(CliCompas, ForceExportWithoutForceDiagramWritesNothing) {
+  const std::string scene = temp_path("noforce.json"), form = temp_path("noforce_form.json"),
+                    force = temp_path("noforce_force.json");
+  for (const auto& path : {form, force}) std::remove(path.c_str());
+  ASSERT_EQ(run("import-compas " + data_path("grid_solved.json") + " -o " + scene).exit_code, 0);
+  const CommandRun exported = run("export-compas " + scene + " -o " + form + " --force " + force);
+  EXPECT_EQ(exported.exit_code, 2) << exported.output;
+  EXPECT_NE(exported.output.find("voussoir horizontal"), std::string::npos) << exported.output;
+  EXPECT_FALSE(exists(form));
+  EXPECT_FALSE(exists(force));
+}
+
+TEST(CliCompas, ForceImportOfAnotherFormWritesNothing) {
+  const std::string scene = temp_path("wrongforce.json");
+  std::remove(scene.c_str());
+  const CommandRun imported =
+      run("import-compas " + data_path("grid_solved.json") + " --force " + data_path("force_diagram.json") + " -o " + scene);
+  EXPECT_EQ(imported.exit_code, 2) << imported.output;
+  EXPECT_NE(imported.output.find("data.vertex."), std::string::npos) << imported.output;
+  EXPECT_FALSE(exists(scene));
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -1,0 +1,114 @@
+// Reading force diagrams compas_tna wrote: ForceDiagram.from_formdiagram's
+// dual of a grid, a dome with an oculus after horizontal_nodal (the oculus'
+// unloaded face is the dual vertex of Voussoir's open-edge chain), and
+// Voussoir's own export after compas_tna's horizontal_nodal. Every pair comes
+// in parallel as COMPAS left it; a force diagram of another form is refused
+// with the element named.
+
+#include "core/compas/compas_force_import.h"
+
+#include <gtest/gtest.h>
+
+#include "core/bestfit/force_diagram.h"
+#include "core/compas/compas_form_import.h"
+#include "core/input_error.h"
+#include "core/scene_io.h"
+
+namespace voussoir {
+namespace {
+
+using nlohmann::json;
+
+std::string data_path(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/" + name; }
+
+struct Pair {
+  Scene scene;
+  CompasForceImportSummary summary;
+};
+
+Pair read_pair(const std::string& form, const std::string& force) {
+  Pair pair;
+  pair.scene = read_compas_form_diagram(data_path(form));
+  pair.scene.force_diagram = read_compas_force_diagram(pair.scene, data_path(force), &pair.summary);
+  return pair;
+}
+
+double max_angle(const Scene& scene) {
+  const ForceDiagramTopology topology =
+      force_diagram_topology(scene.num_vertices(), scene.faces, scene.edges, scene.supported_mask());
+  return reciprocal_max_angle_deg(topology, scene.vertices.leftCols<2>(), scene.force_diagram->vertices, scene.edges);
+}
+
+TEST(CompasForceImport, FromFormDiagramDualOfAGrid) {
+  const Pair pair = read_pair("force_diagram_form.json", "force_diagram.json");
+  EXPECT_EQ(pair.summary.vertices, 4);
+  EXPECT_EQ(pair.summary.edges, 4);
+  // Face centroids of a square grid: the duals are exactly parallel (0 degrees).
+  EXPECT_EQ(max_angle(pair.scene), 0.0);
+  EXPECT_EQ(pair.summary.max_angle_deg, 0.0);
+  // The face keyed 0 is the cell [0, 5]^2: its centroid (2.5, 2.5), turned by +90 degrees.
+  EXPECT_EQ(pair.scene.force_diagram->vertices(0, 0), -2.5);
+  EXPECT_EQ(pair.scene.force_diagram->vertices(0, 1), 2.5);
+}
+
+TEST(CompasForceImport, DomeWithOculusAfterHorizontalNodal) {
+  const Pair pair = read_pair("horizontal_form.json", "horizontal_force.json");
+  EXPECT_EQ(pair.summary.vertices, 49);  // 48 faces and the oculus' unloaded face
+  EXPECT_EQ(pair.summary.edges, 96);
+  EXPECT_LT(max_angle(pair.scene), 1e-10);  // measured 8.3e-14 degrees
+  // The parallel pair gives positive force densities (compression).
+  const ForceDiagramTopology topology = force_diagram_topology(pair.scene.num_vertices(), pair.scene.faces,
+                                                               pair.scene.edges, pair.scene.supported_mask());
+  const Eigen::VectorXd w = reciprocal_force_densities(topology, pair.scene.vertices.leftCols<2>(),
+                                                       pair.scene.force_diagram->vertices, pair.scene.edges);
+  for (int e = 0; e < pair.scene.num_edges(); ++e)
+    if (topology.in_form[e]) EXPECT_GT(w(e), 0) << "edge " << e;
+}
+
+TEST(CompasForceImport, VoussoirExportThroughHorizontalNodal) {
+  const Pair pair = read_pair("voussoir_ortho_form.json", "voussoir_ortho_force_compas.json");
+  EXPECT_EQ(pair.summary.edges, 31);
+  EXPECT_LT(max_angle(pair.scene), 1e-10);
+}
+
+TEST(CompasForceImport, RefusesTheForceDiagramOfAnotherForm) {
+  const Scene scene = read_compas_form_diagram(data_path("grid_solved.json"));
+  try {
+    read_compas_force_diagram(scene, data_path("force_diagram.json"));
+    FAIL() << "a force diagram of another form accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("data.vertex."), std::string::npos) << error.what();
+  }
+  try {
+    read_compas_force_diagram(scene, data_path("grid_solved.json"));
+    FAIL() << "a form diagram accepted as a force diagram";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("dtype"), std::string::npos) << error.what();
+  }
+  // An extra force edge (a side the form has no edge for) is named by its face.
+  const Scene grid = read_compas_form_diagram(data_path("force_diagram_form.json"));
+  json force = parse_json_text(read_input_file(data_path("force_diagram.json")), "force.json");
+  force["data"]["face"]["4"] = json::array({1, 0, 2});
+  try {
+    force_diagram_from_compas_json(grid, force, "force.json");
+    FAIL() << "a face missing a side accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("side"), std::string::npos) << error.what();
+  }
+}
+
+TEST(CompasForceImport, RefusesAnOpenBoundaryWithNoFaceOutside) {
+  // compas_tna's ortho grid, corners supported, without update_boundaries:
+  // the open sides have no face outside, so no dual vertex.
+  const Scene scene = read_compas_form_diagram(data_path("pattern_ortho.json"));
+  json force = parse_json_text(read_input_file(data_path("force_diagram.json")), "force.json");
+  try {
+    force_diagram_from_compas_json(scene, force, "force.json");
+    FAIL() << "an open boundary accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("update_boundaries"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace voussoir
