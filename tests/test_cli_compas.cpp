@@ -153,7 +153,8 @@ TEST(CliCompas, ForceImportOfAnotherFormWritesNothing) {
   const std::string scene = temp_path("wrongforce.json");
   std::remove(scene.c_str());
   const CommandRun imported =
-      run("import-compas " + data_path("grid_solved.json") + " --force " + data_path("force_diagram.json") + " -o " + scene);
+      run("import-compas " + data_path("grid_solved.json") + " --force " + data_path("force_diagram.json") + " -o " +
+          scene);
   EXPECT_EQ(imported.exit_code, 2) << imported.output;
   EXPECT_NE(imported.output.find("data.vertex."), std::string::npos) << imported.output;
   EXPECT_FALSE(exists(scene));

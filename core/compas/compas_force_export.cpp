@@ -96,7 +96,8 @@ std::vector<std::vector<int>> dual_faces(const Scene& scene, const ForceDiagramT
     }
     if (face.size() != next[i].size())
       throw InputError(source, "vertices[" + std::to_string(i) + "]",
-                       "has faces in more than one fan around it (a pinched vertex)", "split the vertex, or support it");
+                       "has faces in more than one fan around it (a pinched vertex)",
+                       "split the vertex, or support it");
     faces.push_back(std::move(face));
     face_vertex->push_back(i);
   }
@@ -120,7 +121,8 @@ std::string force_text(const Scene& scene, const ForceDiagramTopology& topology,
     const int a = topology.dual_edges(e, 0), b = topology.dual_edges(e, 1);
     used[a] = used[b] = true;
     const Eigen::RowVector2d dual = diagram.vertices.row(b) - diagram.vertices.row(a);
-    const Eigen::RowVector2d form = scene.vertices.row(scene.edges(e, 1)).head<2>() - scene.vertices.row(scene.edges(e, 0)).head<2>();
+    const Eigen::RowVector2d form =
+        scene.vertices.row(scene.edges(e, 1)).head<2>() - scene.vertices.row(scene.edges(e, 0)).head<2>();
     const double angle = angle_deg(form, dual);
     edge_entries[make_edge_key(keys[a], keys[b])] = ordered_json{{"_l", dual.norm()}, {"_a", angle}};
   }

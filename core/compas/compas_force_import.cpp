@@ -21,7 +21,8 @@ using namespace compas_files;
 
 const json& force_data(const Reader& in, const json& root) {
   if (!root.is_object() || !root.contains("dtype") || !root["dtype"].is_string())
-    in.fail("dtype", "is missing: this is not a COMPAS data file", "give a file written by compas.json_dump(force, path)");
+    in.fail("dtype", "is missing: this is not a COMPAS data file",
+            "give a file written by compas.json_dump(force, path)");
   const std::string dtype = root["dtype"].get<std::string>();
   if (dtype != kForceDiagramType)
     in.fail("dtype", "is \"" + dtype + "\": --force reads a " + kForceDiagramType,

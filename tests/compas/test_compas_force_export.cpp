@@ -110,7 +110,7 @@ TEST(CompasForceExport, ForceEdgesJoinTheFacesBesideTheirFormEdge) {
     EXPECT_EQ(dx, dual(1));
     ++checked;
   }
-  EXPECT_EQ(checked, 31 - 0);  // a 4 x 3 grid has 31 edges, none between two corners
+  EXPECT_EQ(checked, 31);  // a 4 x 3 grid has 31 edges, none between two corners
 }
 
 TEST(CompasForceExport, RefusesAMissingOrStaleForceDiagram) {
