@@ -249,7 +249,7 @@ TEST(BlocksView, SolidsEdgesSupportsAndTheEmptyMessage) {
     if (g.blocks.blocks[b].mass > g.blocks.blocks[heaviest].mass) heaviest = b;
   const Rgb top = viridis(1.0);
   EXPECT_EQ(block_color(g, options, heaviest), glm::vec4(top[0], top[1], top[2], 1.0f));
-  EXPECT_DOUBLE_EQ(views[kBlocksView].legend_max, g.blocks.blocks[heaviest].mass);
+  EXPECT_DOUBLE_EQ(views[kBlocksView].legend.hi, g.blocks.blocks[heaviest].mass);
 
   // Exploded: every block's corners move by its offset.
   options = DisplayOptions();

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/color_options.h"
 #include "app/cli/commands.h"
 #include "app/viewer/block_export.h"
 #include "app/viewer/gltf_export.h"
@@ -47,6 +48,7 @@ void add_export_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, format, content;
     bool tubes = false, color_surface = false;
+    ColorArguments colors;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -67,14 +69,17 @@ void add_export_command(CLI::App& app) {
       ->check(CLI::IsMember({"surface", "blocks"}));
   command->add_flag("--tubes", args->tubes,
                     "glTF: networks as tube meshes and supports as small solids, so they show in Blender and three.js");
-  command->add_flag("--color-surface", args->color_surface, "glTF: colour the surface by mean force density");
+  command->add_flag("--color-surface", args->color_surface,
+                    "glTF: colour the surface by the mean of the --color-by quantity over each vertex's edges");
+  add_color_options(command, args->colors, " (glTF only)");
   command->callback([args] {
     const std::string& out = args->output;
     const std::string format = export_format(out, args->format);
     const bool gltf = format == "glb" || format == "gltf";
-    if (!gltf && (args->tubes || args->color_surface))
-      throw InputError("command line", args->tubes ? "--tubes" : "--color-surface", "applies to glTF only",
-                       "export to OUT.glb or OUT.gltf, or leave the option out");
+    if (!gltf && (args->tubes || args->color_surface || args->colors.given()))
+      throw InputError("command line", args->tubes ? "--tubes" : args->color_surface ? "--color-surface" : "--color-*",
+                       "applies to glTF only", "export to OUT.glb or OUT.gltf, or leave the option out");
+    const viewer::ColorOptions colors = args->colors.options();
     if (!args->content.empty() && format != "obj" && format != "stl")
       throw InputError("command line", "--content", "applies to OBJ and STL only", "leave it out");
     Scene scene = read_scene(args->input);
@@ -107,6 +112,7 @@ void add_export_command(CLI::App& app) {
     viewer::GltfOptions options;
     options.tubes = args->tubes;
     options.surface_colored_by_force_density = args->color_surface;
+    options.colors = colors;
     viewer::write_gltf(geometry, out, options);
     std::cout << "export: " << geometry.num_vertices() << " vertices, " << geometry.num_edges() << " edges, "
               << (geometry.has_force_diagram() ? "force diagram included" : "no force diagram") << ", "

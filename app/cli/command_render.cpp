@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/cli/color_options.h"
 #include "app/cli/commands.h"
 #include "app/viewer/image_file.h"
 #include "app/viewer/offscreen_render.h"
@@ -18,6 +19,7 @@ void add_render_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, views = "surface,form,force", size = "1440x540";
     bool no_labels = false, color_surface = false;
+    ColorArguments colors;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -35,7 +37,9 @@ void add_render_command(CLI::App& app) {
   CLI::Option* size = command->add_option("--size", args->size, "Picture size WIDTHxHEIGHT in pixels")
                           ->capture_default_str();
   command->add_flag("--no-labels", args->no_labels, "Leave out titles and legends");
-  command->add_flag("--color-surface", args->color_surface, "Colour the surface by mean force density");
+  command->add_flag("--color-surface", args->color_surface,
+                    "Colour the surface by the mean of the --color-by quantity over each vertex's edges");
+  add_color_options(command, args->colors);
 
   command->callback([args, views, size] {
     viewer::image_format_of(args->output);  // an unknown extension is refused before rendering
@@ -48,6 +52,7 @@ void add_render_command(CLI::App& app) {
     }
     options.decorations = !args->no_labels;
     options.display.surface_colored_by_force_density = args->color_surface;
+    options.display.colors = args->colors.options();
     Scene scene = read_scene(args->input);
     const viewer::SceneOnLoad on_load = viewer::prepare_scene_for_display(scene, args->input);
     if (views->count() == 0) {

@@ -171,10 +171,8 @@ void build_blocks_view(const SceneGeometry& geometry, const DisplayOptions& opti
   }
   if (options.block_coloring == BlockColoring::Quantity) {
     if (const BlockQuantity* quantity = find_quantity(blocks, options.block_quantity)) {
-      const ScalarRange range = range_of(quantity->values);
       view.legend_label = quantity->name;
-      view.legend_min = range.min;
-      view.legend_max = range.max;
+      view.legend = make_color_mapping(quantity->values, ColorScale::Linear);
     }
   }
 }

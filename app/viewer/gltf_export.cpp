@@ -380,6 +380,7 @@ tinygltf::Value scene_extras() {
 tinygltf::Model build_gltf_model(const SceneGeometry& geometry, const GltfOptions& options) {
   DisplayOptions display;
   display.surface_colored_by_force_density = options.surface_colored_by_force_density;
+  display.colors = options.colors;
   display.show_vertices = false;
   const std::vector<ViewContents> views = build_views(geometry, display);
   tinygltf::Model model;

@@ -24,6 +24,7 @@
 
 #include <string>
 
+#include "app/viewer/color_map.h"
 #include "app/viewer/scene_geometry.h"
 
 namespace tinygltf {
@@ -40,6 +41,7 @@ struct GltfOptions {
   // The surface coloured by the mean force density of its vertices' edges
   // (the viewer's Display option); otherwise stone, as the viewer's default.
   bool surface_colored_by_force_density = false;
+  ColorOptions colors;  // the networks' colours, as the viewer's Display panel sets them
 };
 
 // The glTF model of a scene's views.

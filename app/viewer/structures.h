@@ -6,6 +6,8 @@
 // look at the scene. GL-free.
 
 #include <glm/glm.hpp>
+
+#include "app/viewer/color_map.h"
 #include <string>
 #include <vector>
 
@@ -71,9 +73,9 @@ struct ViewContents {
   std::string empty_message;             // shown when there is nothing to draw
   std::string note;                      // shown under the title (what is missing, what to run)
   float typical_edge_length = 0;         // mean length of the main network's edges (world units)
-  // Legend of a quantity the view colours by (viridis over [min, max]); empty label: none.
+  // Legend of the quantity the view colours by (viridis under `legend`); empty label: none.
   std::string legend_label;
-  double legend_min = 0, legend_max = 1;
+  ColorMapping legend;
 
   SurfaceMesh& register_surface_mesh(std::string name, std::vector<glm::vec3> positions,
                                      std::vector<glm::uvec3> triangles);

@@ -83,39 +83,59 @@ ImVec2 text_size(float size, const std::string& text, float wrap) {
   return ImGui::GetFont()->CalcTextSizeA(size, 1e9f, wrap, text.c_str());
 }
 
-// A viridis bar at the bottom left of a view, "label min" under its left end
-// and max under its right (on a line of its own when both do not fit). Every
+ImU32 to_imgui(const Rgb& c) { return IM_COL32(int(c[0] * 255), int(c[1] * 255), int(c[2] * 255), 255); }
+
+// The legend at the bottom left of a view: its label (wrapped) over a
+// viridis bar with the low and high values under its ends and, on a log or
+// quantile scale, the middle value under its centre; when every value is the
+// same, one swatch and that value (no gradient that means nothing). Every
 // size follows the font size `f`, and all of it stays inside the view.
 void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, float f, const std::string& label,
-                         double min, double max) {
+                         const ColorMapping& mapping) {
+  ImFont* font = ImGui::GetFont();
   const float margin = 0.6f * f, text = 0.9f * f;
   const float width = std::min(10.5f * f, corner.x - origin.x - 2 * margin), height = 0.6f * f;
-  char low[96], high[48];
-  std::snprintf(low, sizeof low, "%s %.3g", label.c_str(), min);
-  std::snprintf(high, sizeof high, "%.3g", max);
+  std::string title = label;
+  if (!mapping.note.empty()) title += " (" + mapping.note + ")";
+  const ImVec2 title_size = text_size(text, title, width);
+  char low[48], middle[48], high[48];
+  std::snprintf(low, sizeof low, "%.3g", mapping.value_at(0));
+  std::snprintf(middle, sizeof middle, "%.3g", mapping.value_at(0.5));
+  std::snprintf(high, sizeof high, "%.3g", mapping.value_at(1));
+  if (mapping.single_value) {
+    std::snprintf(low, sizeof low, "all %.3g", mapping.lo);
+    const ImVec2 value_size = text_size(text, low, 0);
+    const ImVec2 swatch(origin.x + margin, corner.y - margin - std::max(value_size.y, height));
+    draw_list->AddText(font, text, ImVec2(swatch.x, swatch.y - title_size.y - 2), kFaint, title.c_str(), nullptr, width);
+    draw_list->AddRectFilled(swatch, ImVec2(swatch.x + height * 1.6f, swatch.y + height), to_imgui(viridis(0.5)));
+    draw_list->AddText(font, text, ImVec2(swatch.x + height * 1.6f + 0.4f * f, swatch.y), kFaint, low);
+    return;
+  }
   const ImVec2 low_size = text_size(text, low, 0), high_size = text_size(text, high, 0);
-  const bool stacked = low_size.x + high_size.x + 0.5f * f > width;
+  const bool show_middle = mapping.scale != ColorScale::Linear;
+  const float middle_width = show_middle ? text_size(text, middle, 0).x + 0.5f * f : 0;
+  const bool stacked = low_size.x + high_size.x + middle_width + 0.5f * f > width;
   const float labels = stacked ? low_size.y + high_size.y : std::max(low_size.y, high_size.y);
   const ImVec2 bar(origin.x + margin, corner.y - margin - labels - 2 - height);
+  draw_list->AddText(font, text, ImVec2(bar.x, bar.y - title_size.y - 2), kFaint, title.c_str(), nullptr, width);
   const int steps = 16;
   for (int k = 0; k < steps; ++k) {
-    const Rgb a = viridis(double(k) / steps), b = viridis(double(k + 1) / steps);
-    const ImU32 ca = IM_COL32(int(a[0] * 255), int(a[1] * 255), int(a[2] * 255), 255);
-    const ImU32 cb = IM_COL32(int(b[0] * 255), int(b[1] * 255), int(b[2] * 255), 255);
+    const ImU32 ca = to_imgui(viridis(double(k) / steps)), cb = to_imgui(viridis(double(k + 1) / steps));
     draw_list->AddRectFilledMultiColor(ImVec2(bar.x + width * k / steps, bar.y),
                                        ImVec2(bar.x + width * (k + 1) / steps, bar.y + height), ca, cb, cb, ca);
   }
   draw_list->AddRect(bar, ImVec2(bar.x + width, bar.y + height), IM_COL32(60, 60, 60, 160));
   const float below = bar.y + height + 2;
-  draw_list->AddText(ImGui::GetFont(), text, ImVec2(bar.x, below), kFaint, low);
-  draw_list->AddText(ImGui::GetFont(), text, ImVec2(bar.x + width - high_size.x, stacked ? below + low_size.y : below),
-                     kFaint, high);
+  draw_list->AddText(font, text, ImVec2(bar.x, below), kFaint, low);
+  draw_list->AddText(font, text, ImVec2(bar.x + width - high_size.x, stacked ? below + low_size.y : below), kFaint, high);
+  if (show_middle && !stacked)
+    draw_list->AddText(font, text, ImVec2(bar.x + 0.5f * (width - middle_width + 0.5f * f), below), kFaint, middle);
 }
 
 }  // namespace
 
 void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
-                           const SceneGeometry& geometry) {
+                           const SceneGeometry& /*geometry*/) {
   const ImVec2 origin(float(viewport.x), float(viewport.y));
   const ImVec2 corner(float(viewport.x + viewport.width), float(viewport.y + viewport.height));
   const float f = ImGui::GetFontSize(), margin = 0.6f * f, wrap = std::max(1.0f, corner.x - origin.x - 2 * margin);
@@ -135,15 +155,9 @@ void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, cons
     draw_list->AddText(font, f, ImVec2(0.5f * (origin.x + corner.x - size.x), y), kFaint,
                        contents.empty_message.c_str(), nullptr, wrap);
   }
-  // Legend of what the view is coloured by: force density, or the view's own quantity.
-  if (!contents.empty()) {
-    if (!contents.legend_label.empty())
-      draw_viridis_legend(draw_list, origin, corner, f, contents.legend_label, contents.legend_min, contents.legend_max);
-    else if (geometry.has_force_densities && contents.kind != ViewKind::Blocks) {
-      const ScalarRange range = range_of(geometry.force_densities);
-      draw_viridis_legend(draw_list, origin, corner, f, "q", range.min, range.max);
-    }
-  }
+  // Legend of what the view is coloured by (view_builder.h sets it).
+  if (!contents.empty() && !contents.legend_label.empty())
+    draw_viridis_legend(draw_list, origin, corner, f, contents.legend_label, contents.legend);
   draw_list->AddRect(origin, corner, IM_COL32(170, 172, 178, 255));
   draw_list->PopClipRect();
 }
