@@ -21,6 +21,7 @@
 #include "app/viewer/block_geometry.h"
 #include "app/viewer/view_layout.h"
 #include "core/scene_io.h"
+#include "core/tna/scene_horizontal.h"
 
 namespace {
 
@@ -295,4 +296,35 @@ TEST(ViewerRender, ViewAndRenderShowTheSamePictureOfAFlatNetwork) {
   ASSERT_EQ(rendered.width, viewed.width);
   ASSERT_EQ(rendered.height, viewed.height);
   EXPECT_TRUE(rendered.rgb == viewed.rgb);
+}
+
+// Force densities without a force diagram: the reciprocal diagram integrated
+// from q is drawn when the plan is in horizontal equilibrium (the circular
+// vault after `horizontal`, its diagram dropped); the colour options change
+// the picture and a bad range is refused with nothing written.
+TEST(ViewerRender, ReciprocalOfForceDensitiesAndColourOptions) {
+  const std::string source = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/circular_vault.json";
+  voussoir::Scene vault = voussoir::read_scene(source);
+  voussoir::solve_scene_horizontal(vault, source);
+  vault.force_diagram.reset();
+  const std::string balanced = (std::filesystem::temp_directory_path() / "voussoir_render_balanced_vault.json").string();
+  voussoir::write_scene(vault, balanced);
+  const Image image = load(render(balanced, "balanced_vault", "--no-labels"));
+  ASSERT_EQ(image.width, 480);
+  EXPECT_GT(fraction_not_background(image, 320, 480), 0.03) << "the force pane";
+  const Image unbalanced = load(render(source, "unbalanced_vault", "--no-labels"));
+  EXPECT_LT(fraction_not_background(unbalanced, 320, 480), 0.005) << "no diagram: only the message (no labels)";
+
+  const Image linear = load(render(balanced, "vault_linear", "--no-labels --color-by horizontal-force"));
+  const Image quantile =
+      load(render(balanced, "vault_quantile", "--no-labels --color-by horizontal-force --color-scale quantile"));
+  ASSERT_EQ(linear.rgb.size(), quantile.rgb.size());
+  long differ = 0;
+  for (size_t k = 0; k < linear.rgb.size(); ++k) differ += std::abs(linear.rgb[k] - quantile.rgb[k]) > 40;
+  EXPECT_GT(differ, 500) << "quantile colours differ from linear";
+  const std::string refused = render_path("refused_range");
+  std::filesystem::remove(refused);
+  EXPECT_EQ(render_exit_code(balanced, refused, "--color-scale log --color-range 0,1", "480x270"), 2);
+  EXPECT_EQ(render_exit_code(balanced, refused, "--color-range 2,1", "480x270"), 2);
+  EXPECT_FALSE(std::filesystem::exists(refused));
 }

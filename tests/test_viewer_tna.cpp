@@ -79,10 +79,11 @@ double max_relative_residual(const Scene& scene) {
 
 TEST(ViewerTna, StepNamesRoundTrip) {
   const std::vector<std::string> names = pipeline_step_names();
-  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.size(), 12u);
   for (const std::string& name : names) ASSERT_TRUE(pipeline_step_named(name)) << name;
   EXPECT_EQ(pipeline_step_named("horizontal"), PipelineStep::Horizontal);
   EXPECT_EQ(pipeline_step_named("vertical"), PipelineStep::Vertical);
+  EXPECT_EQ(pipeline_step_named("fit-weights"), PipelineStep::FitWeights);
   EXPECT_FALSE(pipeline_step_named("vertical_from_zmax"));
 }
 

@@ -10,6 +10,7 @@
 #include "core/blocks/scene_blocks.h"
 #include "core/remeshing/scene_form_diagram.h"
 #include "core/power/mesh_from_weights.h"
+#include "core/power/scene_fit_weights.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_equilibrium.h"
 #include "core/stability/scene_stability.h"
@@ -23,6 +24,7 @@ namespace {
 const std::pair<const char*, PipelineStep> kStepNames[] = {
     {"equilibrium", PipelineStep::Equilibrium}, {"horizontal", PipelineStep::Horizontal},
     {"vertical", PipelineStep::Vertical},       {"from-weights", PipelineStep::FromWeights},
+    {"fit-weights", PipelineStep::FitWeights},
     {"form-diagram", PipelineStep::FormDiagram}, {"bestfit", PipelineStep::BestFit},
     {"smooth", PipelineStep::Smoothing},         {"remesh", PipelineStep::Remeshing},
     {"blocks", PipelineStep::Blocks},            {"stand", PipelineStep::Stand},
@@ -109,6 +111,7 @@ std::string pipeline_step_label(PipelineStep step) {
     case PipelineStep::Horizontal: return "horizontal equilibrium";
     case PipelineStep::Vertical: return "vertical equilibrium";
     case PipelineStep::FromWeights: return "from-weights";
+    case PipelineStep::FitWeights: return "fit-weights";
     case PipelineStep::FormDiagram: return "form diagram";
     case PipelineStep::BestFit: return "best-fit";
     case PipelineStep::Smoothing: return "smoothing";
@@ -170,6 +173,12 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         const MeshFromWeightsResult result = mesh_from_weights(out, options);
         if (!result.success) throw std::runtime_error(result.message);
         store_mesh_from_weights(result, out);
+        return out;
+      };
+    case PipelineStep::FitWeights:
+      return [source](const Scene& input, BackgroundJob::State&) {
+        Scene out = input;
+        fit_scene_weights(out, source);
         return out;
       };
     case PipelineStep::FormDiagram:

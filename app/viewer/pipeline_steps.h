@@ -17,7 +17,8 @@
 namespace voussoir::viewer {
 
 enum class PipelineStep {
-  Equilibrium, Horizontal, Vertical, FromWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks, Stand, Simulate
+  Equilibrium, Horizontal, Vertical, FromWeights, FitWeights, FormDiagram, BestFit, Smoothing, Remeshing, Blocks, Stand,
+  Simulate
 };
 
 struct PipelineParameters {
@@ -62,8 +63,10 @@ struct PipelineParameters {
   int subdivision_levels = 2;
 };
 
-// "equilibrium", "horizontal", "vertical", "from-weights", "form-diagram", "bestfit", "smooth", "remesh",
-// "blocks", "stand", "simulate" (pipeline_step_names() lists them).
+// "equilibrium", "horizontal", "vertical", "from-weights", "fit-weights", "form-diagram", "bestfit",
+// "smooth", "remesh", "blocks", "stand", "simulate" (pipeline_step_names() lists them). fit-weights is
+// core/power/scene_fit_weights.h: weights for a mesh in equilibrium (a best-fit result), so that the
+// weights' power circles can be dragged.
 std::optional<PipelineStep> pipeline_step_named(const std::string& name);
 std::vector<std::string> pipeline_step_names();
 std::string pipeline_step_label(PipelineStep step);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "app/viewer/power_geometry.h"
+#include "core/bestfit/reciprocal_from_force_densities.h"
 #include "core/network.h"
 #include "core/vertical_equilibrium.h"
 
@@ -116,6 +117,7 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
   geometry.force_vertices.resize(0, 2);
   geometry.force_edges.resize(0, 2);
   geometry.force_diagram_source.clear();
+  geometry.force_diagram_absent.clear();
   geometry.negative_hodge_stars = 0;
   geometry.max_relative_residual = 0;
   geometry.has_residual = false;
@@ -151,6 +153,18 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
     for (int e = 0; e < num_edges; ++e)
       if (geometry.force_edges(e, 0) < 0 || geometry.force_edges(e, 1) < 0) geometry.force_edges.row(e) << -1, -1;
     geometry.force_diagram_source = "power diagram (computed)";
+  }
+  // Force densities alone (no weights, no diagram): their reciprocal diagram when the plan is in equilibrium.
+  if (!geometry.has_force_diagram() && geometry.has_force_densities && !geometry.has_weights() && !scene.faces.empty()) {
+    const ReciprocalFromForceDensitiesResult reciprocal = reciprocal_from_force_densities(
+        plan, scene.faces, geometry.edges, geometry.supported, geometry.force_densities);
+    if (reciprocal.reciprocal) {
+      geometry.force_vertices = reciprocal.diagram.vertices;
+      geometry.force_edges = reciprocal.diagram.edges;
+      geometry.force_diagram_source = "reciprocal (computed)";
+    } else {
+      geometry.force_diagram_absent = reciprocal.reason;
+    }
   }
 
   if (geometry.has_force_densities && scene.loads.size() == num_vertices) {

@@ -40,7 +40,8 @@ struct SceneGeometry {
   Eigen::MatrixX2d power_vertices;            // #F weighted circumcentres (empty without weights)
   Eigen::MatrixX2d force_vertices;            // force diagram vertices
   Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
-  std::string force_diagram_source;           // "scene", "power diagram (computed)" or "" (none)
+  std::string force_diagram_source;           // "scene", "power diagram (computed)", "reciprocal (computed)" or "" (none)
+  std::string force_diagram_absent;           // why a scene with force densities shows no force diagram
   // The scene's direction field (`field`, Panozzo Sec. 4.2), empty when absent.
   int field_symmetry = 4;
   Eigen::MatrixX2d field_points;              // #S plan positions

@@ -78,17 +78,28 @@ struct EdgeStyle {
   std::vector<float> widths;      // #E
 };
 
-EdgeStyle edge_style_by_force_density(const SceneGeometry& geometry, float max_width, float scale) {
-  const ScalarRange range = range_of(geometry.force_densities);
+glm::vec4 to_vec4(const std::array<float, 4>& c) { return {c[0], c[1], c[2], c[3]}; }
+
+// Widths follow the colour scale, so the widest edges are the top colour.
+EdgeStyle style_edges(const SceneGeometry& geometry, const Eigen::VectorXd& values, const ColorMapping& mapping,
+                     float max_width, float scale) {
   EdgeStyle style;
   style.colors.resize(geometry.num_edges());
   style.widths.resize(geometry.num_edges());
   for (int e = 0; e < geometry.num_edges(); ++e) {
-    const double q = geometry.force_densities[e];
-    style.colors[e] = geometry.has_force_densities ? force_density_color(q, range) : glm::vec4(0.25f, 0.25f, 0.28f, 1);
-    style.widths[e] = scale * (geometry.has_force_densities ? 1.0f + (max_width - 1.0f) * float(range.normalise(q)) : 1.5f);
+    const double t = mapping.normalise(values[e]);
+    style.colors[e] = geometry.has_force_densities ? to_vec4(mapped_color(mapping, values[e])) : kDomain;
+    style.widths[e] = scale * (geometry.has_force_densities ? 1.0f + (max_width - 1.0f) * float(t) : 1.5f);
   }
   return style;
+}
+
+// Every force-density view (surface, form, force) carries the same legend.
+void set_edge_legend(const SceneGeometry& geometry, const ColorOptions& options, const ColorMapping& mapping,
+                     ViewContents& view) {
+  if (!geometry.has_force_densities || view.empty()) return;
+  view.legend_label = color_quantity_legend(options.quantity, mapping.scale);
+  view.legend = mapping;
 }
 
 void color_edges(const EdgeStyle& style, const std::vector<int>& edge_ids, CurveNetwork& network) {
@@ -221,19 +232,37 @@ std::vector<glm::vec3> supports_of(const SceneGeometry& geometry, bool plan) {
 }
 }  // namespace
 
-glm::vec4 force_density_color(double value, const ScalarRange& range) {
-  const Rgb rgb = viridis(range.normalise(value));
-  return {rgb[0], rgb[1], rgb[2], 1.0f};
+Eigen::VectorXd edge_color_values(const SceneGeometry& geometry, ColorQuantity quantity) {
+  Eigen::VectorXd values = geometry.force_densities;
+  if (quantity == ColorQuantity::ForceDensity) return values;
+  const int columns = quantity == ColorQuantity::HorizontalForce ? 2 : 3;
+  for (int e = 0; e < geometry.num_edges(); ++e) {
+    const int i = geometry.edges(e, 0), j = geometry.edges(e, 1);
+    if (i < 0 || j < 0) continue;
+    values[e] *= (geometry.vertices.row(j).head(columns) - geometry.vertices.row(i).head(columns)).norm();
+  }
+  return values;
 }
 
-Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry) {
+Eigen::VectorXd vertex_mean_of_edges(const SceneGeometry& geometry, const Eigen::VectorXd& values) {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(geometry.num_vertices()), count = sum;
   for (int e = 0; e < geometry.num_edges(); ++e)
     for (int k = 0; k < 2; ++k) {
-      sum[geometry.edges(e, k)] += geometry.force_densities[e];
+      sum[geometry.edges(e, k)] += values[e];
       count[geometry.edges(e, k)] += 1;
     }
   return sum.cwiseQuotient(count.cwiseMax(1.0));
+}
+
+ColorMapping edge_color_mapping(const SceneGeometry& geometry, const ColorOptions& options) {
+  const Eigen::VectorXd values = edge_color_values(geometry, options.quantity);
+  try {
+    return make_color_mapping(values, options.scale, options.range);
+  } catch (const std::invalid_argument& error) {
+    ColorMapping mapping = make_color_mapping(values, options.scale);
+    mapping.note = std::string(error.what()) + ": the data's range is shown";
+    return mapping;
+  }
 }
 
 std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options) {
@@ -247,7 +276,9 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   }
   std::vector<int> edge_ids;
   const std::vector<glm::ivec2> edges = edges_of(geometry.edges, &edge_ids);
-  const EdgeStyle edge_style = edge_style_by_force_density(geometry, options.max_edge_width, options.pixel_scale);
+  const Eigen::VectorXd color_values = edge_color_values(geometry, options.colors.quantity);
+  const ColorMapping mapping = edge_color_mapping(geometry, options.colors);
+  const EdgeStyle edge_style = style_edges(geometry, color_values, mapping, options.max_edge_width, options.pixel_scale);
 
   // 3D surface.
   ViewContents& surface = views[kSurfaceView];
@@ -257,10 +288,9 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   if (geometry.triangles.rows() > 0) {
     SurfaceMesh& mesh = surface.register_surface_mesh("surface", positions, triangles_of(geometry));
     if (options.surface_colored_by_force_density && geometry.has_force_densities) {
-      const Eigen::VectorXd mean = vertex_mean_force_density(geometry);
-      const ScalarRange range = range_of(geometry.force_densities);
+      const Eigen::VectorXd mean = vertex_mean_of_edges(geometry, color_values);
       std::vector<glm::vec4> colors(n);
-      for (int i = 0; i < n; ++i) colors[i] = force_density_color(mean[i], range);
+      for (int i = 0; i < n; ++i) colors[i] = to_vec4(mapped_color(mapping, mean[i]));
       mesh.add_vertex_color_quantity(std::move(colors));
     } else {
       mesh.set_uniform_color(kStone);
@@ -326,7 +356,8 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   force.kind = ViewKind::Force;
   force.title = "Force diagram";
   if (geometry.has_force_diagram()) {
-    force.title += geometry.force_diagram_source == "scene" ? "" : " (power diagram rotated 90 deg)";
+    if (geometry.force_diagram_source == "power diagram (computed)") force.title += " (power diagram rotated 90 deg)";
+    else if (geometry.force_diagram_source == "reciprocal (computed)") force.title += " (reciprocal of q)";
     std::vector<int> dual_ids;
     const std::vector<glm::ivec2> dual_edges = edges_of(geometry.force_edges, &dual_ids);
     const std::vector<glm::vec3> nodes = points_2d(geometry.force_vertices);
@@ -342,10 +373,14 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     }
   } else {
     force.empty_message = n == 0 ? no_vertices_message(geometry)
-                                 : "No force diagram: the scene has neither power weights\nnor a \"force_diagram\". "
-                                   "voussoir from-weights and\nvoussoir bestfit write one.";
+                          : !geometry.force_diagram_absent.empty()
+                              ? "No force diagram: " + geometry.force_diagram_absent +
+                                    ".\nvoussoir horizontal finds a plan that has one."
+                              : "No force diagram: the scene has neither power weights\nnor a \"force_diagram\". "
+                                "voussoir from-weights and\nvoussoir bestfit write one.";
   }
   if (n == 0 && geometry.bestfit_preview) register_bestfit_preview(geometry, px, views);
+  for (int v : {kSurfaceView, kFormView, kForceView}) set_edge_legend(geometry, options.colors, mapping, views[v]);
   build_blocks_view(geometry, options, views[kBlocksView]);
   return views;
 }

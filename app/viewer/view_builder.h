@@ -28,13 +28,14 @@ namespace voussoir::viewer {
 enum class BlockColoring { PerBlock, Quantity };
 
 struct DisplayOptions {
-  bool surface_colored_by_force_density = false;
+  bool surface_colored_by_force_density = false;  // by the mean of `colors.quantity` over a vertex's edges
+  ColorOptions colors;          // what the networks (and the coloured surface) show, on which scale
   bool show_target_ghost = true;
   bool show_power_diagram = true;
   bool show_power_circles = true;
   bool show_vertices = true;
   bool show_field = true;       // the direction field's crosses and singularities in the form view
-  float max_edge_width = 5.0f;  // pixels, for the largest force density
+  float max_edge_width = 5.0f;  // pixels, for the top of the colour scale
   float pixel_scale = 1.0f;     // multiplies every width and marker radius (small pictures)
   BlockColoring block_coloring = BlockColoring::PerBlock;
   std::string block_quantity = "mass";
@@ -54,11 +55,15 @@ struct Hover {
   bool operator!=(const Hover& other) const { return !(*this == other); }
 };
 
-// Colour of an edge or vertex with force density `value` in `range`.
-glm::vec4 force_density_color(double value, const ScalarRange& range);
+// Per-edge value of `quantity` (#E): q, q x plan length or q x length.
+Eigen::VectorXd edge_color_values(const SceneGeometry& geometry, ColorQuantity quantity);
 
-// Per-vertex mean force density of the incident edges (#V).
-Eigen::VectorXd vertex_mean_force_density(const SceneGeometry& geometry);
+// Per-vertex mean of per-edge `values` (#E) over the incident edges (#V).
+Eigen::VectorXd vertex_mean_of_edges(const SceneGeometry& geometry, const Eigen::VectorXd& values);
+
+// The mapping the views colour edges with under `options` (the data's range
+// when the user's range is invalid for the scale; the note says so).
+ColorMapping edge_color_mapping(const SceneGeometry& geometry, const ColorOptions& options);
 
 std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options);
 

@@ -127,6 +127,7 @@ struct ViewerApp {
   void draw_bestfit_step();
   void draw_blocks_step();
   void draw_display_panel();
+  bool draw_color_controls();  // in the Display section; true when something changed
   void draw_quality_panel();
   // viewer_dialogs.cpp
   void draw_questions();                // the modal questions

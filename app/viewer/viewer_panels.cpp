@@ -276,6 +276,13 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::EndDisabled();
     item_tooltip("Triangulate the weighted points, then force densities and heights (Liu Sec. 3.2-3.4: the "
                  "regular triangulation and its Hodge stars)");
+    const bool triangles = !scene.faces.empty() && std::all_of(scene.faces.begin(), scene.faces.end(),
+                                                               [](const std::vector<int>& f) { return f.size() == 3; });
+    ImGui::BeginDisabled(!triangles || scene.loads.size() != scene.num_vertices());
+    if (ImGui::Button("Fit weights to this surface", ImVec2(-1, 0))) run_step(PipelineStep::FitWeights);
+    ImGui::EndDisabled();
+    item_tooltip("Weights whose power diagram reproduces this surface (a best-fit result, for instance), so its "
+                 "power circles can be dragged (Liu Sec. 3.4, Eq. 15); needs a triangle mesh with loads");
     ImGui::TreePop();
   }
   if (ImGui::TreeNodeEx("Form diagram (Panozzo Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -456,12 +463,63 @@ void ViewerApp::draw_blocks_step() {
   ImGui::EndDisabled();
 }
 
+// What the networks are coloured by, the scale and the range (color_map.h).
+bool ViewerApp::draw_color_controls() {
+  ColorOptions& colors = display.colors;
+  bool changed = false;
+  static const std::pair<ColorQuantity, const char*> kQuantities[] = {
+      {ColorQuantity::ForceDensity, "force density q"},
+      {ColorQuantity::HorizontalForce, "horizontal force q x plan length"},
+      {ColorQuantity::AxialForce, "axial force q x length"}};
+  const std::string colour_by = fitted_label("colour by", 160);
+  const char* current = kQuantities[0].second;
+  for (const auto& [quantity, name] : kQuantities)
+    if (quantity == colors.quantity) current = name;
+  if (ImGui::BeginCombo(colour_by.c_str(), current)) {
+    for (const auto& [quantity, name] : kQuantities)
+      if (ImGui::Selectable(name, quantity == colors.quantity)) colors.quantity = quantity, changed = true;
+    ImGui::EndCombo();
+  }
+  item_tooltip("Force density: force per unit of length. Horizontal force: the force's horizontal part, the "
+               "length of the edge in the force diagram. Axial force: the thrust along the edge");
+  int scale = static_cast<int>(colors.scale);
+  changed |= ImGui::RadioButton("linear", &scale, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("log", &scale, 1);
+  item_tooltip("Equal ratios get equal steps of colour: one large value no longer darkens the rest");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("quantile", &scale, 2);
+  item_tooltip("Each colour band holds about as many edges");
+  colors.scale = static_cast<ColorScale>(scale);
+  bool own_range = colors.range.has_value();
+  if (ImGui::Checkbox("Own colour range", &own_range)) {
+    changed = true;
+    if (own_range) {
+      const ColorMapping data = edge_color_mapping(session.geometry(), {colors.quantity, colors.scale, std::nullopt});
+      colors.range = std::array<double, 2>{data.lo, data.single_value ? data.lo + 1 : data.hi};
+    } else {
+      colors.range.reset();
+    }
+  }
+  item_tooltip("Values below the low end take its colour, above the high end its colour");
+  if (colors.range) {
+    float range[2] = {float((*colors.range)[0]), float((*colors.range)[1])};
+    const std::string label = fitted_label("low, high", 160);
+    if (ImGui::InputFloat2(label.c_str(), range, "%.4g")) {
+      colors.range = std::array<double, 2>{range[0], range[1]};
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 void ViewerApp::draw_display_panel() {
   if (!ImGui::CollapsingHeader("Display")) return;
   const SceneGeometry& g = session.geometry();
   bool changed = false;
-  changed |= ImGui::Checkbox("Surface coloured by force density", &display.surface_colored_by_force_density);
-  item_tooltip("Each vertex in the colour of the mean force density q of its edges");
+  changed |= draw_color_controls();
+  changed |= ImGui::Checkbox("Surface coloured too", &display.surface_colored_by_force_density);
+  item_tooltip("Each vertex in the colour of the mean of its edges' values (the quantity chosen above)");
   changed |= ImGui::Checkbox("Target ghost", &display.show_target_ghost);
   item_tooltip("The best-fit target surface, translucent blue");
   changed |= ImGui::Checkbox("Power diagram", &display.show_power_diagram);
