@@ -324,23 +324,36 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   }
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-  {
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> temporaries;
+  const auto remove_temporaries = [&temporaries] {
+    for (const std::string& temporary : temporaries) std::remove(temporary.c_str());
+  };
+  for (const auto& [path, text] : files) {
+    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) throw InputError(path, "", "cannot be written", "check that the folder exists and is writable");
+    if (!file) {
+      remove_temporaries();
+      throw InputError(path, "", "cannot be written", "check that the folder exists and is writable");
+    }
+    temporaries.push_back(temporary);
     file << text;
     file.flush();
     if (!file) {
-      std::remove(temporary.c_str());
+      remove_temporaries();
       throw InputError(path, "", "could not be written completely", "check free disk space");
     }
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw InputError(path, "", "could not be moved into place", "check the folder's permissions");
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (std::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0) {
+      temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(i));
+      remove_temporaries();
+      throw InputError(files[i].first, "", "could not be moved into place", "check the folder's permissions");
+    }
   }
 }
+
+void write_file_atomically(const std::string& path, const std::string& text) { write_files_atomically({{path, text}}); }
 
 void write_scene(const Scene& scene, const std::string& path) {
   check_scene_finite(scene, path);

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+#include <utility>
 
 #include "core/scene.h"
 
@@ -36,6 +38,12 @@ std::string scene_to_json_text(const Scene& scene);
 
 // Writes `text` to `path` through a temporary file and a rename.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+// Writes several files as one: every text goes to a temporary file beside its
+// path first, and only when all are written are they renamed into place, so
+// a failure (a missing folder, a full disk) leaves none of them.
+//   files: (path, text) pairs
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Checks every number of the scene (extra fields and report included) is
 // finite, throwing NumericalFailure naming the field otherwise; run before

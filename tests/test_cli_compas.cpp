@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "core/compas/compas_form_import.h"
@@ -147,6 +148,23 @@ TEST(CliCompas, ForceExportWithoutForceDiagramWritesNothing) {
   EXPECT_NE(exported.output.find("voussoir horizontal"), std::string::npos) << exported.output;
   EXPECT_FALSE(exists(form));
   EXPECT_FALSE(exists(force));
+}
+
+// The form and force files are written as one: when the force file cannot be
+// written (its folder is missing) the form file is not left behind either.
+TEST(CliCompas, ForceExportThatCannotWriteOneFileWritesNeither) {
+  const std::string pattern = temp_path("pair_pattern.json"), horizontal = temp_path("pair_h.json"),
+                    form = temp_path("pair_form.json"), force = temp_path("no_such_folder/pair_force.json");
+  std::remove(form.c_str());
+  ASSERT_EQ(run("pattern fan --fans 4 --hoops 4 -o " + pattern).exit_code, 0);
+  ASSERT_EQ(run("horizontal " + pattern + " -o " + horizontal).exit_code, 0);
+  const CommandRun exported = run("export-compas " + horizontal + " -o " + form + " --force " + force);
+  EXPECT_EQ(exported.exit_code, 2) << exported.output;
+  EXPECT_NE(exported.output.find("pair_force.json"), std::string::npos) << exported.output;
+  EXPECT_FALSE(exists(form));
+  for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
+    EXPECT_NE(entry.path().filename().string().rfind("voussoir_cli_compas_pair_form.json.tmp", 0), 0u)
+        << "a temporary file was left: " << entry.path();
 }
 
 TEST(CliCompas, ForceImportOfAnotherFormWritesNothing) {

@@ -202,8 +202,7 @@ void write_compas_form_and_force(const Scene& scene, const std::string& source, 
                                  CompasForceExportSummary* force_summary) {
   check_scene_finite(scene, source);
   const CompasFormAndForceTexts texts = compas_texts_with_force(scene, source, form_summary, force_summary);
-  write_file_atomically(form_path, texts.form);
-  write_file_atomically(force_path, texts.force);
+  write_files_atomically({{form_path, texts.form}, {force_path, texts.force}});
 }
 
 }  // namespace voussoir
