@@ -24,13 +24,6 @@ start_viewer "$WORK/steps.jsonl" "$WORK/viewer.out" "$WORK/form.json" --recovery
 wait_for 60 '"event":"step_finished"' 2
 [ "$(count '"event":"step_finished".*"success":true')" -eq 2 ] || fail "a step failed"
 
-# type_path PATH: replaces the open path dialog's text (ImGui reads keys once a frame: ctrl+a held a while).
-type_path() {
-  sleep 0.5
-  xdotool keydown ctrl+a; sleep 0.2; xdotool keyup ctrl+a
-  xdotool type --window "$WID" "$1"
-}
-
 xdotool key --window "$WID" ctrl+s
 wait_for 20 '"event":"dialog","path"' 1
 [ "$(last_event dialog "e['path']")" = "$WORK/form.voussoir.json" ] || fail "Ctrl+S did not propose form.voussoir.json"
@@ -63,26 +56,17 @@ cmp -s "$INPUT" "$WORK/form.json" || fail "the COMPAS input file was written"
 "$VOUSSOIR" import-compas "$WORK/form.compas.json" -o "$WORK/reimported.json" >"$WORK/import.out" ||
   fail "import-compas of the export failed (exit $?)"
 
-python3 - "$WORK/form.voussoir.json" "$WORK/reimported.json" "$ZMAX" <<'PY' || fail "the saved scene is not in equilibrium at zmax"
+python3 "$(dirname "$0")/support/check_scene_at_zmax.py" "$WORK/form.voussoir.json" "$ZMAX" viewer_compas_test ||
+  fail "the saved scene is not in equilibrium at zmax"
+python3 - "$WORK/form.voussoir.json" "$WORK/reimported.json" "$ZMAX" <<'PY' || fail "the saved scene or its COMPAS export changed"
 import json, sys
 scene = json.load(open(sys.argv[1]))
 back = json.load(open(sys.argv[2]))
 zmax = float(sys.argv[3])
-v, e, q, F = scene["vertices"], scene["edges"], scene["force_densities"], scene["loads"]
-supported = set(scene["supports"])
-residual = [0.0] * len(v)
-for (i, j), qe in zip(e, q):
-    residual[i] += qe * (v[i][2] - v[j][2])
-    residual[j] += qe * (v[j][2] - v[i][2])
-free = [i for i in range(len(v)) if i not in supported]
-worst = max(abs(residual[i] - F[i]) for i in free) / max(abs(F[i]) for i in free)
-top = max(v[i][2] for i in free)
+v, q = scene["vertices"], scene["force_densities"]
 moved = max(max(abs(a - b) for a, b in zip(p, r)) for p, r in zip(v, back["vertices"]))
-print(f"viewer_compas_test: {len(v)} vertices, highest z {top!r}, relative residual {worst:.3g}, "
-      f"export re-imported: {len(back['vertices'])} vertices, largest coordinate change {moved:.3g}")
+print(f"viewer_compas_test: export re-imported: {len(back['vertices'])} vertices, largest coordinate change {moved:.3g}")
 assert "compas" in scene, "the saved scene lost the COMPAS record"
-assert abs(top - zmax) <= 1e-9 * zmax, top
-assert worst <= 1e-9, worst
 assert len(back["vertices"]) == len(v) and back["supports"] == scene["supports"]
 assert moved <= 1e-12 * max(1.0, zmax), moved
 assert back["force_densities"] == q

@@ -24,34 +24,20 @@ wait_for 60 '"event":"step_finished"' 2
 
 xdotool key --window "$WID" ctrl+shift+s
 wait_for 20 '"event":"dialog","path"' 1
-sleep 0.5
-# ImGui reads its text field's keys once a frame: ctrl+a held over a few frames.
-xdotool keydown ctrl+a; sleep 0.2; xdotool keyup ctrl+a
-xdotool type --window "$WID" "$WORK/solved.json"
+type_path "$WORK/solved.json"
 xdotool key --window "$WID" Return
 wait_for 20 '"event":"save"'
 xdotool key --window "$WID" ctrl+q
 wait_exit 20
 cmp -s "$INPUT" "$WORK/form.json" || fail "the opened file was written"
 
-python3 - "$WORK/solved.json" "$ZMAX" <<'PY' || fail "the saved scene is not in equilibrium at zmax"
+python3 "$(dirname "$0")/support/check_scene_at_zmax.py" "$WORK/solved.json" "$ZMAX" viewer_tna_test ||
+  fail "the saved scene is not in equilibrium at zmax"
+python3 - "$WORK/solved.json" <<'PY' || fail "the saved scene's self-weight or horizontal report is off"
 import json, sys
 scene = json.load(open(sys.argv[1]))
-zmax = float(sys.argv[2])
-v, e, q, F = scene["vertices"], scene["edges"], scene["force_densities"], scene["loads"]
-supported = set(scene["supports"])
-residual = [0.0] * len(v)
-for (i, j), qe in zip(e, q):
-    residual[i] += qe * (v[i][2] - v[j][2])
-    residual[j] += qe * (v[j][2] - v[i][2])
-free = [i for i in range(len(v)) if i not in supported]
-worst = max(abs(residual[i] - F[i]) for i in free) / max(abs(F[i]) for i in free)
-top = max(v[i][2] for i in free)
 sw = scene["report"]["self_weight"]
-print(f"viewer_tna_test: {len(v)} vertices, highest z {top!r}, relative residual {worst:.3g}, "
-      f"self-weight {sw['iterations']} solves, load residual {sw['load_residual']:.3g}")
-assert abs(top - zmax) <= 1e-9 * zmax, top
-assert worst <= 1e-9, worst
+print(f"viewer_tna_test: self-weight {sw['iterations']} solves, load residual {sw['load_residual']:.3g}")
 assert sw["load_residual"] <= 1e-9 and sw["density"] == 1
 assert scene["report"]["horizontal"]["max_angle_deg"] <= 0.01
 PY

@@ -32,10 +32,7 @@ sleep 0.5
 kill -0 "$PID" 2>/dev/null || fail "Cancel did not keep the viewer running"
 
 xdotool key --window "$WID" ctrl+o
-sleep 0.5
-# ImGui reads its text field's keys once a frame: ctrl+a held over a few frames.
-xdotool keydown ctrl+a; sleep 0.2; xdotool keyup ctrl+a
-xdotool type --window "$WID" "$WORK/other.json"
+type_path "$WORK/other.json"
 xdotool key --window "$WID" Return
 wait_for 20 '"title":"Unsaved changes"' 2
 click_answer cancel

@@ -55,6 +55,18 @@ print(eval(expression) if e is not None else "")
 PY
 }
 
+# type_path PATH: replaces the open path dialog's text. ImGui reads keys once a
+# frame, and a software-rendered frame under load can take longer than 0.2 s:
+# ctrl+a is pressed twice, each held 0.4 s (below X's 660 ms auto-repeat
+# delay, and `a` released before ctrl so no `a` is typed).
+type_path() {
+  sleep 0.5
+  for _ in 1 2; do
+    xdotool keydown ctrl; xdotool keydown a; sleep 0.4; xdotool keyup a; xdotool keyup ctrl; sleep 0.1
+  done
+  xdotool type --window "$WID" "$1"
+}
+
 # click X Y: a left click at window coordinates (press and release a frame apart).
 click() {
   xdotool mousemove --window "$WID" "$1" "$2"
