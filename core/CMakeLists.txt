@@ -12,15 +12,18 @@
 # CGAL and Ceres stay inside few translation units of the module libraries.
 
 add_library(voussoir_core STATIC
+  edge_rows.cpp
   network.cpp
   scene.cpp
   scene_io.cpp
   scene_fields_io.cpp
   scene_network_fields_io.cpp
+  scene_triangles.cpp
   scene_equilibrium.cpp
   self_weight_equilibrium.cpp
   vertex_loads.cpp
   vertical_equilibrium.cpp
+  vertical_equilibrium_cache.cpp
 )
 target_include_directories(voussoir_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(voussoir_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod)

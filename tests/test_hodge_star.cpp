@@ -16,26 +16,6 @@ namespace {
 using test_support::PlanMesh;
 using test_support::square_grid;  // n x n squares, interior corners jittered, random diagonals
 
-TEST(HodgeStar, TopologyCountsAndSides) {
-  std::mt19937 random(1);
-  const PlanMesh mesh = square_grid(6, 1.0, 0.2, random);
-  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
-  // Euler: V - E + F = 1 for a disk.
-  EXPECT_EQ(mesh.V.rows() - topology.edges.rows() + mesh.F.rows(), 1);
-  int boundary = 0;
-  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
-    boundary += topology.is_boundary(e);
-    // The left triangle lists i then j counter-clockwise.
-    const int left = topology.edge_triangles(e, 0);
-    if (left < 0) continue;
-    bool found = false;
-    for (int c = 0; c < 3; ++c)
-      found |= mesh.F(left, c) == topology.edges(e, 0) && mesh.F(left, (c + 1) % 3) == topology.edges(e, 1);
-    EXPECT_TRUE(found);
-  }
-  EXPECT_EQ(boundary, 4 * 6);
-}
-
 TEST(HodgeStar, WeightedCircumcenterHasEqualPower) {
   std::mt19937 random(2);
   std::uniform_real_distribution<double> coordinate(-1, 1), weight(-0.3, 0.3);

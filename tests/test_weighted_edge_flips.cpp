@@ -54,18 +54,5 @@ TEST(WeightedEdgeFlips, ReachLocalRegularityOnRandomMeshes) {
   }
 }
 
-TEST(WeightedEdgeFlips, StarMatchesHodgeStarModule) {
-  PlanTriangulation mesh = plan_grid_triangulation(5, -1, -1, 1, 1, 0.25, 3);
-  Eigen::VectorXd w = Eigen::VectorXd::Random(mesh.V.rows()) * 0.01;
-  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
-  const Eigen::VectorXd star = hodge_star_cotan(mesh.V, mesh.F, w, topology);
-  for (Eigen::Index e = 0; e < star.size(); ++e) {
-    const int a = topology.edges(e, 0), b = topology.edges(e, 1);
-    const int c = topology.edge_opposite(e, 0), d = topology.edge_opposite(e, 1);
-    if (c < 0) continue;  // boundary edge on the right only: the helper needs the left apex
-    EXPECT_NEAR(edge_hodge_star(mesh.V, w, a, b, c, d), star(e), 1e-12 * (1 + std::abs(star(e))));
-  }
-}
-
 }  // namespace
 }  // namespace voussoir

@@ -10,7 +10,8 @@
 #include "core/input_error.h"
 #include "core/network.h"
 #include "core/scene_io.h"
-#include "core/vertical_equilibrium.h"
+#include "core/scene_triangles.h"
+#include "core/vertical_equilibrium_cache.h"
 #include "core/power/hidden_vertex_heights.h"
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/weight_edit_session.h"
@@ -19,9 +20,7 @@
 namespace voussoir::viewer {
 
 struct EditSession::Solvers {
-  VerticalEquilibriumSolver solver;
-  Eigen::MatrixX2i edges;
-  std::vector<bool> supported;
+  CachedVerticalEquilibriumSolver solver;
   MeshFromWeightsWorkspace workspace;
   // Live drags of a scene with a supported boundary: flips from the previous
   // triangulation, stars and a warm-started equilibrium (Liu Sec. 5-6), kept
@@ -30,23 +29,10 @@ struct EditSession::Solvers {
   long live_version = -1;  // EditSession version the live session matches
   std::string live_unavailable;  // why the scene cannot use it (the Quality panel shows it)
   long unavailable_version = -1;  // the scene version that could not: not retried until it changes
-  void analyze_if_needed(int n, const Eigen::MatrixX2i& e, const std::vector<bool>& s) {
-    if (solver.analyzed() && e.rows() == edges.rows() && e == edges && s == supported) return;
-    edges = e;
-    supported = s;
-    solver.analyze(n, edges, supported);
-  }
 };
 
 namespace {
 constexpr size_t kMaxUndo = 200;
-
-bool all_triangles(const Scene& scene) {
-  if (scene.faces.empty()) return false;
-  for (const auto& f : scene.faces)
-    if (f.size() != 3) return false;
-  return true;
-}
 
 double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -115,7 +101,7 @@ void EditSession::begin_weight_drag(int vertex) {
   drag_start_weight_ = scene_.weights[vertex];
   drag_base_scene_ = scene_;
   live_drag_changed_ = false;
-  if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && all_triangles(scene_) &&
+  if (!keep_topology && live_solver == LiveSolver::MeshFromWeights && scene_faces_are_triangles(scene_) &&
       (!solvers_->live || solvers_->live_version != version_) && solvers_->unavailable_version != version_) {
     solvers_->live.reset();
     if (!geometry_.hidden_vertices.empty()) {
@@ -276,11 +262,9 @@ bool EditSession::solve_mesh_from_weights() {
   MeshFromWeightsOptions options;
   // Flips from the current triangles never bring a hidden vertex back: with
   // hidden vertices the triangulation is made from scratch.
-  if (all_triangles(scene_) && geometry_.hidden_vertices.empty()) {
+  if (scene_faces_are_triangles(scene_) && geometry_.hidden_vertices.empty()) {
     options.initial_triangles_field = "faces";
-    options.initial_triangles.resize(scene_.faces.size(), 3);
-    for (size_t f = 0; f < scene_.faces.size(); ++f)
-      options.initial_triangles.row(f) << scene_.faces[f][0], scene_.faces[f][1], scene_.faces[f][2];
+    options.initial_triangles = scene_triangles(scene_, path_, "", "");
   }
   options.workspace = &solvers_->workspace;
   try {
@@ -335,7 +319,7 @@ void EditSession::solve_fixed_triangulation() {
   const std::vector<bool> supported = scene_.supported_mask();
   std::vector<bool> held = supported;
   for (int v : geometry_.hidden_vertices) held[static_cast<size_t>(v)] = true;
-  solvers_->analyze_if_needed(n, edges, held);
+  solvers_->solver.analyze_if_changed(n, edges, held);
   const VerticalEquilibriumResult result = solvers_->solver.solve(q, scene_.loads, scene_.vertices.col(2));
   status_.milliseconds = elapsed_ms(start);
   status_.non_regular_edges = negative;
@@ -358,7 +342,7 @@ void EditSession::solve_equilibrium_only() {
     status_.message = "the scene needs force_densities and loads to solve";
     return;
   }
-  solvers_->analyze_if_needed(n, scene_.edges, scene_.supported_mask());
+  solvers_->solver.analyze_if_changed(n, scene_.edges, scene_.supported_mask());
   const VerticalEquilibriumResult result =
       solvers_->solver.solve(scene_.force_densities, scene_.loads, scene_.vertices.col(2));
   status_.milliseconds = elapsed_ms(start);
@@ -372,7 +356,7 @@ void EditSession::resolve() {
   try {
     if (!has_weights) solve_equilibrium_only();
     else if (live_solver == LiveSolver::FixedTriangulation || !solve_mesh_from_weights()) {
-      if (all_triangles(scene_)) solve_fixed_triangulation();
+      if (scene_faces_are_triangles(scene_)) solve_fixed_triangulation();
       else solve_equilibrium_only();
     }
   } catch (const std::exception& error) {

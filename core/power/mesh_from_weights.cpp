@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_map>
 
+#include "core/edge_rows.h"
 #include "core/input_error.h"
 #include "core/power/boundary_conditions.h"
 #include "core/power/constrained_delaunay.h"
@@ -30,16 +30,8 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x()
 bool reorder_edges_like(TriangleEdgeTopology& topology, const Eigen::MatrixX2i& reference, int num_vertices) {
   if (reference.rows() != topology.edges.rows()) return false;
   if (reference == topology.edges) return true;
-  std::unordered_map<long long, int> index;
-  index.reserve(static_cast<size_t>(reference.rows()));
-  for (Eigen::Index e = 0; e < reference.rows(); ++e)
-    index.emplace(static_cast<long long>(reference(e, 0)) * num_vertices + reference(e, 1), static_cast<int>(e));
-  std::vector<int> new_index(static_cast<size_t>(topology.edges.rows()));
-  for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
-    const auto it = index.find(static_cast<long long>(topology.edges(e, 0)) * num_vertices + topology.edges(e, 1));
-    if (it == index.end()) return false;
-    new_index[static_cast<size_t>(e)] = it->second;
-  }
+  const std::vector<int> new_index = edge_rows_in(topology.edges, reference, num_vertices);
+  if (std::find(new_index.begin(), new_index.end(), -1) != new_index.end()) return false;
   TriangleEdgeTopology reordered = topology;
   for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
     const int target = new_index[static_cast<size_t>(e)];
@@ -153,7 +145,7 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
     return result;
   }
   if (options.workspace && options.workspace->solver.analyzed())
-    reorder_edges_like(topology, options.workspace->edges, n);
+    reorder_edges_like(topology, options.workspace->solver.edges(), n);
   std::vector<bool> supported = scene.supported_mask();
   const BoundaryConditions conditions = boundary_conditions(V, w, topology, supported, source);
   const PowerDiagram diagram = power_diagram(V, w, result.triangles, topology, &conditions);
@@ -222,13 +214,7 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   } else {
     MeshFromWeightsWorkspace local_workspace;
     MeshFromWeightsWorkspace& workspace = options.workspace ? *options.workspace : local_workspace;
-    result.reused_symbolic_factorisation = workspace.solver.analyzed() && workspace.supported == held &&
-                                           workspace.edges.rows() == result.edges.rows() && workspace.edges == result.edges;
-    if (!result.reused_symbolic_factorisation) {
-      workspace.solver.analyze(n, result.edges, held);
-      workspace.edges = result.edges;
-      workspace.supported = held;
-    }
+    result.reused_symbolic_factorisation = workspace.solver.analyze_if_changed(n, result.edges, held);
     solved = workspace.solver.solve(result.force_densities, result.loads, heights);
   }
   result.solve_seconds = seconds_since(solve_start);

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "core/scene.h"
-#include "core/vertical_equilibrium.h"
+#include "core/vertical_equilibrium_cache.h"
 
 namespace voussoir {
 
@@ -48,9 +48,7 @@ struct MeshFromWeightsOptions {
 
 // Added: state kept between calls of an editing loop.
 struct MeshFromWeightsWorkspace {
-  VerticalEquilibriumSolver solver;
-  Eigen::MatrixX2i edges;
-  std::vector<bool> supported;
+  CachedVerticalEquilibriumSolver solver;
 };
 
 struct MeshFromWeightsResult {

@@ -1,40 +1,25 @@
 #include "core/power/scene_fit_weights.h"
 
 #include <algorithm>
-#include <unordered_map>
 
+#include "core/edge_rows.h"
 #include "core/input_error.h"
+#include "core/scene_triangles.h"
 #include "core/vertical_equilibrium.h"
 
 namespace voussoir {
 namespace {
 
-Eigen::MatrixX3i triangles_of(const Scene& scene, const std::string& source) {
-  Eigen::MatrixX3i triangles(static_cast<Eigen::Index>(scene.faces.size()), 3);
-  for (size_t f = 0; f < scene.faces.size(); ++f) {
-    if (scene.faces[f].size() != 3)
-      throw InputError(source, "faces[" + std::to_string(f) + "]",
-                       "has " + std::to_string(scene.faces[f].size()) + " vertices; fit-weights needs triangles",
-                       "triangulate the mesh");
-    for (int c = 0; c < 3; ++c) triangles(static_cast<Eigen::Index>(f), c) = scene.faces[f][c];
-  }
-  return triangles;
-}
-
 // The fitted Hodge stars on the scene's edges (each must be a triangle edge).
 Eigen::VectorXd scene_force_densities(const Scene& scene, const WeightsFromMeshResult& fit, const std::string& source) {
-  const long long n = scene.num_vertices();
-  std::unordered_map<long long, int> fitted_edge;
-  for (Eigen::Index e = 0; e < fit.edges.rows(); ++e)
-    fitted_edge[static_cast<long long>(fit.edges(e, 0)) * n + fit.edges(e, 1)] = static_cast<int>(e);
+  const std::vector<int> fitted_edge = edge_rows_in(scene.edges, fit.edges, scene.num_vertices());
   Eigen::VectorXd force_densities(scene.num_edges());
   for (int e = 0; e < scene.num_edges(); ++e) {
-    const int i = std::min(scene.edges(e, 0), scene.edges(e, 1)), j = std::max(scene.edges(e, 0), scene.edges(e, 1));
-    const auto it = fitted_edge.find(static_cast<long long>(i) * n + j);
-    if (it == fitted_edge.end())
+    const int row = fitted_edge[static_cast<size_t>(e)];
+    if (row < 0)
       throw InputError(source, "edges[" + std::to_string(e) + "]", "is not an edge of the triangles",
                        "leave out \"edges\" or list only triangle edges");
-    force_densities(e) = fit.constrained[it->second] ? fit.hodge_stars(it->second) : 0.0;
+    force_densities(e) = fit.constrained[row] ? fit.hodge_stars(row) : 0.0;
   }
   return force_densities;
 }
@@ -70,7 +55,7 @@ nlohmann::json report_of(const SceneFitWeightsResult& result) {
 
 SceneFitWeightsResult fit_scene_weights(Scene& scene, const std::string& source, const SceneFitWeightsOptions& options) {
   const int num_vertices = scene.num_vertices();
-  const Eigen::MatrixX3i triangles = triangles_of(scene, source);
+  const Eigen::MatrixX3i triangles = scene_triangles(scene, source, "fit-weights needs triangles", "triangulate the mesh");
   if (scene.loads.size() != num_vertices)
     throw InputError(source, "loads", "missing", "give one vertical load per vertex");
   if (options.fixed_vertex < 0 || options.fixed_vertex >= num_vertices)

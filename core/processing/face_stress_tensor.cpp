@@ -2,27 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+
+#include "core/edge_rows.h"
 
 namespace voussoir {
 
 std::vector<Eigen::Matrix2d> face_stress_tensors(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
                                                  const Eigen::MatrixX2i& edges, const Eigen::VectorXd& force_densities) {
-  const long long n = V.rows();
-  std::unordered_map<long long, int> edge_index;
-  edge_index.reserve(static_cast<size_t>(edges.rows()) * 2);
-  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
-    const int a = std::min(edges(e, 0), edges(e, 1)), b = std::max(edges(e, 0), edges(e, 1));
-    edge_index[a * n + b] = static_cast<int>(e);
-  }
+  Eigen::MatrixX2i sides(F.rows() * 3, 2);  // side c of face f: F(f, c) -> F(f, c + 1)
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) sides.row(3 * f + c) << F(f, c), F(f, (c + 1) % 3);
+  const std::vector<int> side_edge = edge_rows_in(sides, edges, static_cast<int>(V.rows()));
   std::vector<int> faces_at_edge(static_cast<size_t>(edges.rows()), 0);
   Eigen::MatrixX3i face_edges(F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int c = 0; c < 3; ++c) {
-      const int a = std::min(F(f, c), F(f, (c + 1) % 3)), b = std::max(F(f, c), F(f, (c + 1) % 3));
-      auto it = edge_index.find(a * n + b);
-      face_edges(f, c) = it == edge_index.end() ? -1 : it->second;
-      if (it != edge_index.end()) ++faces_at_edge[static_cast<size_t>(it->second)];
+      face_edges(f, c) = side_edge[static_cast<size_t>(3 * f + c)];
+      if (face_edges(f, c) >= 0) ++faces_at_edge[static_cast<size_t>(face_edges(f, c))];
     }
   std::vector<Eigen::Matrix2d> stress(static_cast<size_t>(F.rows()), Eigen::Matrix2d::Zero());
   for (Eigen::Index f = 0; f < F.rows(); ++f) {

@@ -46,15 +46,7 @@ SpreadStatistics spread_statistics(const Eigen::VectorXd& values, const std::vec
 
 VerticalEquilibriumResult PowerMeshEquilibrium::solve(const PowerMesh& mesh, const std::vector<bool>& supported,
                                                       const Eigen::VectorXd& loads, const Eigen::VectorXd& heights) {
-  const Eigen::MatrixX2i& edges = mesh.topology.edges;
-  const bool same = solver_.analyzed() && analyzed_supported_ == supported && analyzed_edges_.rows() == edges.rows() &&
-                    analyzed_edges_ == edges;
-  if (!same) {
-    solver_.analyze(static_cast<int>(mesh.V.rows()), edges, supported);
-    analyzed_edges_ = edges;
-    analyzed_supported_ = supported;
-    ++analyses_;
-  }
+  solver_.analyze_if_changed(static_cast<int>(mesh.V.rows()), mesh.topology.edges, supported);
   return solver_.solve(mesh.hodge_star, loads, heights);
 }
 

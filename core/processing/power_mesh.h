@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/power/hodge_star.h"
-#include "core/vertical_equilibrium.h"
+#include "core/vertical_equilibrium_cache.h"
 
 namespace voussoir {
 
@@ -43,13 +43,10 @@ class PowerMeshEquilibrium {
   // supported: #V flags; loads: #V; heights: #V (read at supports).
   VerticalEquilibriumResult solve(const PowerMesh& mesh, const std::vector<bool>& supported,
                                   const Eigen::VectorXd& loads, const Eigen::VectorXd& heights);
-  int analyses() const { return analyses_; }
+  int analyses() const { return solver_.analyses(); }
 
  private:
-  VerticalEquilibriumSolver solver_;
-  Eigen::MatrixX2i analyzed_edges_;
-  std::vector<bool> analyzed_supported_;
-  int analyses_ = 0;
+  CachedVerticalEquilibriumSolver solver_;
 };
 
 }  // namespace voussoir

@@ -4,6 +4,7 @@
 
 #include "core/input_error.h"
 #include "core/power/mesh_from_weights.h"
+#include "core/scene_triangles.h"
 
 namespace voussoir {
 namespace {
@@ -21,13 +22,9 @@ void check(const Scene& scene, const std::string& source) {
 MeshFromWeightsResult current_mesh(const Scene& scene, const std::string& source) {
   MeshFromWeightsOptions options;
   options.source = source;
-  bool triangles = !scene.faces.empty();
-  for (const auto& face : scene.faces) triangles = triangles && face.size() == 3;
-  if (triangles) {
+  if (scene_faces_are_triangles(scene)) {
     options.initial_triangles_field = "faces";
-    options.initial_triangles.resize(static_cast<Eigen::Index>(scene.faces.size()), 3);
-    for (size_t f = 0; f < scene.faces.size(); ++f)
-      for (int c = 0; c < 3; ++c) options.initial_triangles(static_cast<Eigen::Index>(f), c) = scene.faces[f][static_cast<size_t>(c)];
+    options.initial_triangles = scene_triangles(scene, source, "", "");
   }
   MeshFromWeightsResult mesh = mesh_from_weights(scene, options);
   if (!mesh.success) throw NumericalFailure("regular triangulation of the input weights: " + mesh.message);

@@ -9,6 +9,7 @@
 
 #include "core/input_error.h"
 #include "core/processing/weighted_edge_flips.h"
+#include "core/scene_triangles.h"
 
 namespace voussoir {
 
@@ -163,13 +164,8 @@ WeightEditSession::WeightEditSession(const Scene& scene, const std::string& sour
   if (scene.loads.size() != n) throw InputError(source, "loads", "editing needs one load per vertex", "");
   mesh_.V = scene.vertices.leftCols<2>();
   mesh_.w = scene.weights;
-  mesh_.F.resize(static_cast<Eigen::Index>(scene.faces.size()), 3);
-  for (size_t f = 0; f < scene.faces.size(); ++f) {
-    if (scene.faces[f].size() != 3)
-      throw InputError(source, "faces[" + std::to_string(f) + "]", "editing needs the regular triangulation (triangles)",
-                       "run 'voussoir from-weights' first");
-    for (int c = 0; c < 3; ++c) mesh_.F(static_cast<Eigen::Index>(f), c) = scene.faces[f][static_cast<size_t>(c)];
-  }
+  mesh_.F = scene_triangles(scene, source, "editing needs the regular triangulation (triangles)",
+                            "run 'voussoir from-weights' first");
   std::vector<bool> in_triangle(static_cast<size_t>(n), false);
   for (Eigen::Index f = 0; f < mesh_.F.rows(); ++f)
     for (int c = 0; c < 3; ++c) in_triangle[static_cast<size_t>(mesh_.F(f, c))] = true;

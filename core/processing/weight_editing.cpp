@@ -14,21 +14,16 @@
 #include "core/power/mesh_from_weights.h"
 #include "core/processing/weight_edit_session.h"
 #include "core/processing/weight_editing_qp.h"
+#include "core/scene_triangles.h"
 
 namespace voussoir {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Eigen::MatrixX3i scene_triangles(const Scene& scene, const std::string& source) {
-  Eigen::MatrixX3i F(static_cast<Eigen::Index>(scene.faces.size()), 3);
-  for (size_t f = 0; f < scene.faces.size(); ++f) {
-    if (scene.faces[f].size() != 3)
-      throw InputError(source, "faces[" + std::to_string(f) + "]", "editing needs the regular triangulation (triangles)",
-                       "run 'voussoir from-weights' first");
-    for (int c = 0; c < 3; ++c) F(static_cast<Eigen::Index>(f), c) = scene.faces[f][static_cast<size_t>(c)];
-  }
-  return F;
+Eigen::MatrixX3i editing_triangles(const Scene& scene, const std::string& source) {
+  return scene_triangles(scene, source, "editing needs the regular triangulation (triangles)",
+                         "run 'voussoir from-weights' first");
 }
 
 void check_scene(const Scene& scene, const std::string& source) {
@@ -64,7 +59,7 @@ WeightEditResult apply_weights(Scene& scene, const Scene& trial_template, const 
   Scene trial = trial_template;
   trial.weights = weights;
   MeshFromWeightsOptions mesh_options;
-  mesh_options.initial_triangles = scene_triangles(scene, options.source);
+  mesh_options.initial_triangles = editing_triangles(scene, options.source);
   mesh_options.initial_triangles_field = "faces";
   mesh_options.workspace = options.workspace;
   mesh_options.source = options.source;
@@ -197,7 +192,7 @@ EditQpSolution solve_edit_qp(const Scene& star_scene, const Eigen::MatrixX3i& F,
 WeightEditResult solve_and_apply(Scene& scene, const Scene& trial_template, const WeightParameterisation& parameters,
                                  const Eigen::VectorXd& desired, const WeightEditOptions& options) {
   const auto start = Clock::now();
-  const Eigen::MatrixX3i F = scene_triangles(scene, options.source);
+  const Eigen::MatrixX3i F = editing_triangles(scene, options.source);
   const EditQpSolution solution = solve_edit_qp(trial_template, F, parameters, desired, options);
   const AffineQpResult& qp = solution.qp;
   const Eigen::VectorXd& weights = solution.weights;
@@ -379,7 +374,7 @@ WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2
   // Solve with the segments as they will be (h from the solution), then store them.
   WeightEditResult result;
   {
-    const Eigen::MatrixX3i F = scene_triangles(scene, options.source);
+    const Eigen::MatrixX3i F = editing_triangles(scene, options.source);
     const auto start_time = Clock::now();
     // Every weight here is a variable or set by its segment tuple, so none is skipped as constant.
     const EditQpSolution solution = solve_edit_qp(scene, F, parameters, scene.weights, options);
@@ -431,7 +426,7 @@ WeightEditResult create_sharp_feature(Scene& scene, const Eigen::MatrixX2d& poly
   check_scene(scene, options.source);
   if (polyline.rows() < 1) throw InputError(options.source, "polyline", "needs at least one point", "");
   if (width <= 0) {
-    const Eigen::MatrixX3i F = scene_triangles(scene, options.source);
+    const Eigen::MatrixX3i F = editing_triangles(scene, options.source);
     double total = 0;
     for (Eigen::Index f = 0; f < F.rows(); ++f) total += (scene.vertices.row(F(f, 0)) - scene.vertices.row(F(f, 1))).head<2>().norm();
     width = 0.5 * total / std::max<Eigen::Index>(1, F.rows());

@@ -13,17 +13,6 @@ double orientation(const Eigen::MatrixX2d& V, int a, int b, int c) {
   return cross2(u, v);
 }
 
-// One triangle's half of Eq. 5 for edge (i, j) with apex k (see hodge_star.cpp).
-double half_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int i, int j, int k) {
-  const Eigen::Vector2d p_i = V.row(i), p_j = V.row(j), p_k = V.row(k);
-  const double doubled_area = std::abs(cross2(p_j - p_i, p_k - p_i));
-  const double cot_k = (p_i - p_k).dot(p_j - p_k) / doubled_area;
-  const double cot_i = (p_j - p_i).dot(p_k - p_i) / doubled_area;
-  const double cot_j = (p_k - p_j).dot(p_i - p_j) / doubled_area;
-  const double length_squared = (p_j - p_i).squaredNorm();
-  return 0.5 * (cot_k + ((w(i) - w(k)) * cot_j + (w(j) - w(k)) * cot_i) / length_squared);
-}
-
 // Local regularity of edge a-b between CCW (a, b, c) and (b, a, d): the lifted
 // point of d (z = |p|^2 - w) must not lie below the plane of the lifted a, b, c,
 // i.e. the power in-circle determinant is <= 0. Same sign as the Hodge star of
@@ -43,12 +32,6 @@ bool non_regular(const std::vector<double>& lifted, int a, int b, int c, int d, 
 }
 
 }  // namespace
-
-double edge_hodge_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int a, int b, int c, int d) {
-  double star = half_star(V, w, a, b, c);
-  if (d >= 0) star += half_star(V, w, a, b, d);
-  return star;
-}
 
 WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
                                                 Eigen::MatrixX3i& F, double tolerance, int max_flips) {

@@ -38,8 +38,4 @@ WeightedEdgeFlipsResult flip_to_locally_regular(const Eigen::MatrixX2d& V, const
                                                 Eigen::MatrixX3i& F, Eigen::MatrixX3i& neighbor,
                                                 double tolerance = 1e-12, int max_flips = -1);
 
-// Star of the edge a->b shared by CCW triangles (a, b, c) and (b, a, d)
-// (d < 0: boundary edge, only the (a, b, c) term).
-double edge_hodge_star(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, int a, int b, int c, int d);
-
 }  // namespace voussoir
