@@ -1,35 +1,15 @@
 // voussoir from-weights IN.json -o OUT.json: the self-supporting mesh of
 // weighted points (Liu et al. 2013 Sec. 3.4, "Computing the 3D mesh").
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
-#include "core/input_error.h"
-#include "core/power/mesh_from_weights.h"
+#include "core/power/scene_from_weights.h"
 #include "core/scene_io.h"
 
 namespace voussoir::cli {
-namespace {
-
-// Hidden vertices are legitimate (holes, Liu Sec. 3.2) but often mean a
-// weight far too large for the plan: say how many, which, and the largest.
-void warn_hidden_vertices(const std::string& input, const Scene& scene, const std::vector<int>& hidden) {
-  Eigen::Index largest = 0;
-  scene.weights.maxCoeff(&largest);
-  const Eigen::Vector2d extent =
-      scene.vertices.leftCols<2>().colwise().maxCoeff() - scene.vertices.leftCols<2>().colwise().minCoeff();
-  std::cerr << "warning: " << input << ": " << hidden.size() << " of " << scene.num_vertices()
-            << " vertices are hidden (empty power cells; they carry no force):";
-  for (size_t k = 0; k < std::min<size_t>(hidden.size(), 8); ++k) std::cerr << " " << hidden[k];
-  std::cerr << (hidden.size() > 8 ? " ... The largest" : ". The largest") << " weight is " << scene.weights[largest] << " at vertex " << largest
-            << "; weights are areas in plan units squared (the plan's diagonal squared is " << extent.squaredNorm()
-            << "): lower it if the holes are not intended.\n";
-}
-
-}  // namespace
 
 void add_from_weights_command(CLI::App& app) {
   struct Arguments {
@@ -55,14 +35,11 @@ void add_from_weights_command(CLI::App& app) {
 
   command->callback([args] {
     Scene scene = read_scene(args->input);
-    MeshFromWeightsOptions options;
-    options.source = args->input;
-    options.load_density_over_power_cell_area = args->load_density;
+    SceneFromWeightsOptions options;
+    options.load_density = args->load_density;
     options.always_flip = args->flip;
-    if (scene.initial_triangles) options.initial_triangles = *scene.initial_triangles;
-    const MeshFromWeightsResult result = mesh_from_weights(scene, options);
-    if (!result.success) throw NumericalFailure(args->input + ": " + result.message);
-    store_mesh_from_weights(result, scene);
+    const SceneFromWeightsResult solved = solve_scene_from_weights(scene, args->input, options);
+    const MeshFromWeightsResult& result = solved.mesh;
     write_scene(scene, args->output);
     std::cout << "from-weights: " << result.triangles.rows() << " triangles (" << result.triangulation_method << ", "
               << result.edge_flips << " flips), " << result.hidden_vertices.size() << " hidden vertices, "
@@ -70,7 +47,7 @@ void add_from_weights_command(CLI::App& app) {
               << " boundary segments, max relative residual " << result.max_relative_residual << ", "
               << result.seconds << " s\n"
               << "wrote " << args->output << std::endl;
-    if (!result.hidden_vertices.empty()) warn_hidden_vertices(args->input, scene, result.hidden_vertices);
+    if (!solved.hidden_vertices_warning.empty()) std::cerr << solved.hidden_vertices_warning << "\n";
   });
 }
 

@@ -9,7 +9,7 @@
 #include "core/input_error.h"
 #include "core/blocks/scene_blocks.h"
 #include "core/remeshing/scene_form_diagram.h"
-#include "core/power/mesh_from_weights.h"
+#include "core/power/scene_from_weights.h"
 #include "core/power/scene_fit_weights.h"
 #include "core/processing/processing_scene.h"
 #include "core/scene_equilibrium.h"
@@ -168,11 +168,7 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
     case PipelineStep::FromWeights:
       return [source](const Scene& input, BackgroundJob::State&) {
         Scene out = input;
-        MeshFromWeightsOptions options;
-        options.source = source;
-        const MeshFromWeightsResult result = mesh_from_weights(out, options);
-        if (!result.success) throw std::runtime_error(result.message);
-        store_mesh_from_weights(result, out);
+        solve_scene_from_weights(out, source);
         return out;
       };
     case PipelineStep::FitWeights:

@@ -1,7 +1,7 @@
 #include "app/viewer/scene_on_load.h"
 
 #include "core/input_error.h"
-#include "core/power/mesh_from_weights.h"
+#include "core/power/scene_from_weights.h"
 #include "core/scene_equilibrium.h"
 
 namespace voussoir::viewer {
@@ -10,11 +10,7 @@ namespace {
 // Weights but no faces: the mesh of the regular triangulation.
 bool complete_from_weights(Scene& scene, const std::string& source) {
   if (!scene.faces.empty() || scene.weights.size() != scene.num_vertices() || scene.num_vertices() < 3) return false;
-  MeshFromWeightsOptions options;
-  options.source = source;
-  const MeshFromWeightsResult result = mesh_from_weights(scene, options);
-  if (!result.success) throw NumericalFailure("mesh_from_weights: " + result.message);
-  store_mesh_from_weights(result, scene);
+  solve_scene_from_weights(scene, source);
   return true;
 }
 
