@@ -22,18 +22,19 @@ FormDiagram generate_form_diagram(const Scene& scene, const std::string& source,
 
 BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const SceneBestFitOverrides& overrides) {
   const json block = bestfit_block(scene, source);
+  // Every part of the block is read before the form diagram is built.
   BestFitInput input;
   TargetSpec target = read_target_spec(block, source);
   input.target = target.target.get();
   input.target_surface = std::move(target.surface);
+  std::string method;
+  const BestFitOptions options = read_fit_options(block, source, overrides, method);
+
   BestFitStart start = bestfit_start(scene, block, source, overrides.spacing);
   input.plan = std::move(start.plan);
   input.faces = std::move(start.faces);
   input.edges = std::move(start.edges);
   input.supports = std::move(start.supports);
-
-  std::string method;
-  const BestFitOptions options = read_fit_options(block, source, overrides, method);
   const BestFitResult result = best_fit(input, options);
   // Only figures that were measured: a failure before the last pass has its
   // counters, and the failing stage's own figures are in its message.
