@@ -187,6 +187,10 @@ TEST(RegularTriangulation, TopologyFromCgalEqualsTriangleEdgeTopology) {
     const TriangleEdgeTopology& fast = cgal.topology;
     const TriangleEdgeTopology reference = triangle_edge_topology(cgal.triangles, static_cast<int>(points.V.rows()));
     ASSERT_EQ(fast.edges.rows(), reference.edges.rows());
+    // The same numbering, not only the same edges: the output must not depend
+    // on CGAL's memory layout.
+    EXPECT_EQ(fast.edges, reference.edges);
+    EXPECT_EQ(fast.triangle_edges, reference.triangle_edges);
     std::map<std::pair<int, int>, Eigen::Index> row_of;
     for (Eigen::Index e = 0; e < reference.edges.rows(); ++e) row_of[{reference.edges(e, 0), reference.edges(e, 1)}] = e;
     std::vector<int> fast_to_reference(static_cast<size_t>(fast.edges.rows()));

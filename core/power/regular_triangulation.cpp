@@ -81,32 +81,36 @@ RegularTriangulationResult regular_triangulation(const Eigen::MatrixX2d& V, cons
       topology.edge_triangles.resize(static_cast<Eigen::Index>(count), 2);
       topology.edge_opposite.resize(static_cast<Eigen::Index>(count), 2);
       topology.triangle_edges.resize(f, 3);
-      auto edge = triangulation.finite_edges_begin();
-      for (; edge != triangulation.finite_edges_end() && e < static_cast<Eigen::Index>(count); ++edge, ++e) {
-        RegularTriangulation::Face_handle face = edge->first;
-        int corner = edge->second;
-        if (triangulation.is_infinite(face)) {  // look from the finite side
-          RegularTriangulation::Face_handle other = face->neighbor(corner);
-          corner = other->index(face);
-          face = other;
+      // Numbered in order of first appearance over the faces' corners, as
+      // triangle_edge_topology does: CGAL's own edge iterator orders by face
+      // address, which would make the output depend on the memory layout.
+      for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face) {
+        const int left = face->info();
+        for (int corner = 0; corner < 3; ++corner) {
+          const RegularTriangulation::Face_handle neighbor = face->neighbor(corner);
+          const bool neighbor_finite = !triangulation.is_infinite(neighbor);
+          if (neighbor_finite && neighbor->info() < left) continue;  // numbered from the neighbour
+          if (e >= static_cast<Eigen::Index>(count)) {  // more edges than a disk has: failed below
+            ++e;
+            continue;
+          }
+          // `face` is left of a -> b, with a = vertex(ccw(corner)), b = vertex(cw(corner)).
+          const int a = face->vertex(RegularTriangulation::ccw(corner))->info();
+          const int b = face->vertex(RegularTriangulation::cw(corner))->info();
+          const int neighbor_corner = neighbor_finite ? neighbor->index(face) : -1;
+          const int right = neighbor_finite ? neighbor->info() : -1;
+          const int left_apex = face->vertex(corner)->info();
+          const int right_apex = neighbor_finite ? neighbor->vertex(neighbor_corner)->info() : -1;
+          const bool forward = a < b;
+          topology.edges.row(e) << std::min(a, b), std::max(a, b);
+          topology.edge_triangles.row(e) << (forward ? left : right), (forward ? right : left);
+          topology.edge_opposite.row(e) << (forward ? left_apex : right_apex), (forward ? right_apex : left_apex);
+          topology.triangle_edges(left, corner) = static_cast<int>(e);
+          if (neighbor_finite) topology.triangle_edges(right, neighbor_corner) = static_cast<int>(e);
+          ++e;
         }
-        // `face` is left of a -> b, with a = vertex(ccw(corner)), b = vertex(cw(corner)).
-        const int a = face->vertex(RegularTriangulation::ccw(corner))->info();
-        const int b = face->vertex(RegularTriangulation::cw(corner))->info();
-        const RegularTriangulation::Face_handle neighbor = face->neighbor(corner);
-        const bool neighbor_finite = !triangulation.is_infinite(neighbor);
-        const int neighbor_corner = neighbor_finite ? neighbor->index(face) : -1;
-        const int left = face->info(), right = neighbor_finite ? neighbor->info() : -1;
-        const int left_apex = face->vertex(corner)->info();
-        const int right_apex = neighbor_finite ? neighbor->vertex(neighbor_corner)->info() : -1;
-        const bool forward = a < b;
-        topology.edges.row(e) << std::min(a, b), std::max(a, b);
-        topology.edge_triangles.row(e) << (forward ? left : right), (forward ? right : left);
-        topology.edge_opposite.row(e) << (forward ? left_apex : right_apex), (forward ? right_apex : left_apex);
-        topology.triangle_edges(left, corner) = static_cast<int>(e);
-        if (neighbor_finite) topology.triangle_edges(right, neighbor_corner) = static_cast<int>(e);
       }
-      if (e != static_cast<Eigen::Index>(count) || edge != triangulation.finite_edges_end()) {
+      if (e != static_cast<Eigen::Index>(count)) {
         result.message = "edge count check failed: the triangulation is not a disk (V - E + F != 1)";
         return result;
       }

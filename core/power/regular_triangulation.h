@@ -30,8 +30,8 @@ struct RegularTriangulationResult {
   // which contains it; -1 for duplicates (not stored by CGAL).
   std::vector<int> hidden_containing_triangles;
   // When options.build_topology: the edge topology read off CGAL's faces and
-  // neighbours (same content as triangle_edge_topology(triangles), edges in
-  // CGAL's order), so no hashing is needed for large inputs.
+  // neighbours, equal to triangle_edge_topology(triangles) (the same edge
+  // numbering: first appearance over the faces' corners) without its search.
   TriangleEdgeTopology topology;
   // The visible input indices in CGAL's vertex order (spatially sorted
   // insertion order): a renumbering with good locality for sparse solvers.
