@@ -73,10 +73,8 @@ Eigen::VectorXd hodge_stars(const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i
       stars[e] = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
-    const Eigen::Vector2d d = plan.row(edges(e, 1)) - plan.row(edges(e, 0));
-    const Eigen::Vector2d perp(-d.y(), d.x());
-    const Eigen::Vector2d dual = circumcenters.row(left) - circumcenters.row(right);
-    stars[e] = dual.dot(perp) / d.squaredNorm();
+    stars[e] = signed_dual_ratio(plan.row(edges(e, 0)).transpose(), plan.row(edges(e, 1)).transpose(),
+                                 circumcenters.row(left).transpose(), circumcenters.row(right).transpose());
   }
   return stars;
 }

@@ -27,8 +27,8 @@ Eigen::MatrixX2i edge_adjacent_faces(const std::vector<std::vector<int>>& faces,
 Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces,
                                         const Eigen::VectorXd& weights);
 
-// Signed Hodge star of every edge (Eq. 4): (c_left - c_right) . e_perp / |e|^2
-// with e = p_b - p_a and e_perp = e rotated by +90 degrees; positive on a
+// Signed Hodge star of every edge (Eq. 4, core/power/hodge_star.h's
+// signed_dual_ratio on the scene's own edges and faces); positive on a
 // regular triangulation (= the edge's force density), negative where the
 // triangulation is not regular. NaN on edges with fewer than two faces.
 Eigen::VectorXd hodge_stars(const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i& edges,

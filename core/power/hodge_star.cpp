@@ -40,6 +40,14 @@ Eigen::Vector2d weighted_circumcenter(const Eigen::Vector2d& p_a, const Eigen::V
   return p_a + u;
 }
 
+double signed_dual_ratio(const Eigen::Vector2d& p_i, const Eigen::Vector2d& p_j, const Eigen::Vector2d& c_left,
+                         const Eigen::Vector2d& c_right) {
+  const Eigen::Vector2d edge = p_j - p_i, dual = c_left - c_right;
+  const Eigen::Vector2d perpendicular(-edge.y(), edge.x());
+  const double sign = dual.dot(perpendicular) >= 0 ? 1.0 : -1.0;
+  return sign * dual.norm() / edge.norm();
+}
+
 Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
                                         const Eigen::VectorXd& w) {
   Eigen::MatrixX2d centers(F.rows(), 2);
@@ -78,10 +86,7 @@ Eigen::VectorXd hodge_star_geometric(const Eigen::MatrixX2d& V, const Eigen::Mat
     const int left = topology.edge_triangles(e, 0), right = topology.edge_triangles(e, 1);
     const Eigen::Vector2d c_left = left >= 0 ? Eigen::Vector2d(centers.row(left).transpose()) : foot;
     const Eigen::Vector2d c_right = right >= 0 ? Eigen::Vector2d(centers.row(right).transpose()) : foot;
-    const Eigen::Vector2d dual = c_left - c_right;
-    const Eigen::Vector2d perpendicular(-edge.y(), edge.x());
-    const double sign = dual.dot(perpendicular) >= 0 ? 1.0 : -1.0;
-    star(e) = sign * dual.norm() / length;
+    star(e) = signed_dual_ratio(p_i, p_j, c_left, c_right);
   }
   return star;
 }

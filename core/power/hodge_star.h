@@ -22,6 +22,13 @@ namespace voussoir {
 Eigen::Vector2d weighted_circumcenter(const Eigen::Vector2d& p_a, const Eigen::Vector2d& p_b,
                                       const Eigen::Vector2d& p_c, double w_a, double w_b, double w_c);
 
+// Eq. 4 for one edge p_i -> p_j whose left and right faces have the weighted
+// circumcentres c_left, c_right: sgn((c_left - c_right) . e_perp)
+// |c_left - c_right| / |e|, e_perp = (p_j - p_i) rotated by +90 degrees.
+// The one definition the power diagram, hodge_star_geometric and the viewer use.
+double signed_dual_ratio(const Eigen::Vector2d& p_i, const Eigen::Vector2d& p_j, const Eigen::Vector2d& c_left,
+                         const Eigen::Vector2d& c_right);
+
 // V  #V by 2 plan positions; F  #F by 3; w  #V weights. Returns #F by 2.
 Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
                                         const Eigen::VectorXd& w);

@@ -41,9 +41,7 @@ PowerDiagram power_diagram(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, 
     const Eigen::Vector2d p_i = V.row(i).transpose(), p_j = V.row(j).transpose();
     const Eigen::Vector2d c_left = diagram.vertices.row(left).transpose();
     const Eigen::Vector2d c_right = diagram.vertices.row(right).transpose();
-    const Eigen::Vector2d edge = p_j - p_i, dual = c_left - c_right;
-    const Eigen::Vector2d perpendicular(-edge.y(), edge.x());
-    diagram.signed_dual_ratio(e) = (dual.dot(perpendicular) >= 0 ? 1.0 : -1.0) * dual.norm() / edge.norm();
+    diagram.signed_dual_ratio(e) = signed_dual_ratio(p_i, p_j, c_left, c_right);
     // Cell of i is swept counter-clockwise from c_right to c_left, cell of j the other way.
     diagram.cell_areas(i) += 0.5 * cross2(c_right - p_i, c_left - p_i);
     diagram.cell_areas(j) += 0.5 * cross2(c_left - p_j, c_right - p_j);
