@@ -200,7 +200,7 @@ SceneWeightsFromReciprocalResult solve_scene_weights_from_reciprocal(Scene& scen
   try {
     job.solve = weights_from_reciprocal(spec.plan, spec.triangles, spec.force_densities, spec.solve);
   } catch (const InputError& error) {
-    throw InputError(source, error.element(), error.what(), "");
+    throw error.in(source);
   }
   if (scene.num_vertices() <= options.kernel_check_max_vertices)
     job.kernel_dimension = selected_system_kernel_dimension(spec, job.solve);
