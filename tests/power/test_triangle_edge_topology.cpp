@@ -16,12 +16,9 @@
 namespace voussoir {
 namespace {
 
-using test_support::PlanMesh;
-using test_support::square_grid;  // n x n squares, interior corners jittered, random diagonals
-
 TEST(TriangleEdgeTopology, CountsAndSides) {
   std::mt19937 random(1);
-  const PlanMesh mesh = square_grid(6, 1.0, 0.2, random);
+  const test_support::PlanMesh mesh = test_support::square_grid(6, 1.0, 0.2, random);
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
   // Euler: V - E + F = 1 for a disk.
   EXPECT_EQ(mesh.V.rows() - topology.edges.rows() + mesh.F.rows(), 1);
@@ -41,7 +38,7 @@ TEST(TriangleEdgeTopology, CountsAndSides) {
 
 TEST(TriangleEdgeTopology, NumberedInOrderOfFirstAppearance) {
   std::mt19937 random(2);
-  const PlanMesh mesh = square_grid(4, 1.0, 0.2, random);
+  const test_support::PlanMesh mesh = test_support::square_grid(4, 1.0, 0.2, random);
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
   int next = 0;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
