@@ -13,26 +13,21 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "core/power/triangle_edge_topology.h"
+
 namespace voussoir {
-
-// Edge connectivity of a triangle mesh (connectivity only, no geometry).
-struct TriangleEdgeTopology {
-  Eigen::MatrixX2i edges;           // #E by 2 (i < j)
-  Eigen::MatrixX2i edge_triangles;  // #E by 2: triangle with i->j CCW (left), with j->i (right); -1 if none
-  Eigen::MatrixX2i edge_opposite;   // #E by 2: vertex opposite the edge in the left / right triangle; -1 if none
-  Eigen::MatrixX3i triangle_edges;  // #F by 3: edge opposite corner c of triangle f
-  bool is_boundary(Eigen::Index e) const { return edge_triangles(e, 0) < 0 || edge_triangles(e, 1) < 0; }
-};
-
-// F  #F by 3 CCW triangles on num_vertices vertices.
-// Throws std::invalid_argument if an edge has two triangles on one side
-// (non-manifold or inconsistently oriented).
-TriangleEdgeTopology triangle_edge_topology(const Eigen::MatrixX3i& F, int num_vertices);
 
 // The point c with |c - p_a|^2 - w_a equal for the three corners: the
 // intersection of the power bisectors.
 Eigen::Vector2d weighted_circumcenter(const Eigen::Vector2d& p_a, const Eigen::Vector2d& p_b,
                                       const Eigen::Vector2d& p_c, double w_a, double w_b, double w_c);
+
+// Eq. 4 for one edge p_i -> p_j whose left and right faces have the weighted
+// circumcentres c_left, c_right: sgn((c_left - c_right) . e_perp)
+// |c_left - c_right| / |e|, e_perp = (p_j - p_i) rotated by +90 degrees.
+// The one definition the power diagram, hodge_star_geometric and the viewer use.
+double signed_dual_ratio(const Eigen::Vector2d& p_i, const Eigen::Vector2d& p_j, const Eigen::Vector2d& c_left,
+                         const Eigen::Vector2d& c_right);
 
 // V  #V by 2 plan positions; F  #F by 3; w  #V weights. Returns #F by 2.
 Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
