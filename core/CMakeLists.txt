@@ -19,6 +19,7 @@ add_library(voussoir_core STATIC
   scene_network_fields_io.cpp
   scene_equilibrium.cpp
   self_weight_equilibrium.cpp
+  support_reactions.cpp
   vertex_loads.cpp
   vertical_equilibrium.cpp
 )
