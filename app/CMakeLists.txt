@@ -6,8 +6,8 @@
 # executable, the viewer tests and the viewer benchmark.
 set(viewer_model_names
   block_export block_geometry block_view camera color_map dropped_files edit_session gltf_export mesh_files pipeline_steps
-  image_file panel_layout power_geometry scene_geometry scene_on_load structures surface_export tube_mesh view_builder
-  view_layout view_picking viewer_files)
+  image_file panel_layout power_geometry scene_geometry scene_on_load structures surface_export surface_guides tube_mesh view_builder
+  view_guides view_layout view_picking viewer_files)
 set(viewer_model_sources "")
 foreach(name ${viewer_model_names})
   list(APPEND viewer_model_sources ${CMAKE_CURRENT_SOURCE_DIR}/viewer/${name}.cpp)

@@ -19,6 +19,10 @@
 #include <vector>
 
 #include "app/viewer/block_geometry.h"
+#include "app/viewer/camera.h"
+#include "app/viewer/scene_geometry.h"
+#include "app/viewer/view_builder.h"
+#include "app/viewer/view_guides.h"
 #include "app/viewer/view_layout.h"
 #include "core/scene_io.h"
 #include "core/tna/scene_horizontal.h"
@@ -327,4 +331,122 @@ TEST(ViewerRender, ReciprocalOfForceDensitiesAndColourOptions) {
   EXPECT_EQ(render_exit_code(balanced, refused, "--color-scale log --color-range 0,1", "480x270"), 2);
   EXPECT_EQ(render_exit_code(balanced, refused, "--color-range 2,1", "480x270"), 2);
   EXPECT_FALSE(std::filesystem::exists(refused));
+}
+
+namespace {
+
+// Pixels of `image` in the box [x0, x1) x [y0, y1) within `tolerance` of `rgb` in every channel.
+long count_near(const Image& image, int x0, int x1, int y0, int y1, int r, int g, int b, int tolerance) {
+  long hits = 0;
+  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+      const unsigned char* p = image.at(x, y);
+      hits += std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance && std::abs(p[2] - b) <= tolerance;
+    }
+  return hits;
+}
+
+// The 3D view as `render --views surface --size WxH` frames it: its viewport and camera.
+struct SurfaceFrame {
+  voussoir::viewer::Viewport viewport;
+  voussoir::viewer::CameraOrbit camera;
+  voussoir::viewer::ViewContents view;
+  glm::dvec3 screen(const Eigen::Vector3d& p) const {
+    return camera.world_to_screen({p.x(), p.y(), p.z()}, viewport.width, viewport.height);
+  }
+};
+
+SurfaceFrame surface_frame(const voussoir::viewer::SceneGeometry& geometry, int width, int height) {
+  using namespace voussoir::viewer;
+  SurfaceFrame frame;
+  frame.viewport = layout_row({0, 0, width, height}, {1}, 2)[0];
+  frame.view = build_views(geometry, DisplayOptions())[kSurfaceView];
+  frame.camera.fit(glm::dvec3(frame.view.lo), glm::dvec3(frame.view.hi), double(frame.viewport.width) / frame.viewport.height);
+  return frame;
+}
+
+}  // namespace
+
+// The 3D view's guides at 320x240: the axes' red, green and blue in the
+// bottom right corner; the grid's colour where its lines nearest the camera
+// project (and not without it); load arrows (orange) just above the loaded
+// vertices, reaction arrows (green) at the supports.
+TEST(ViewerRender, AxesGridScaleBarAndForceArrowsIn3DView) {
+  using namespace voussoir;
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json";
+  const int w = 320, h = 240;
+  const std::string size = "320x240";
+  const Image guides = load(render(scene, "guides_on", "--views surface --no-labels", size));
+  const Image bare = load(render(scene, "guides_off", "--views surface --no-labels --no-axes --no-grid --no-scale-bar", size));
+  ASSERT_EQ(guides.width, w);
+  ASSERT_EQ(bare.width, w);
+
+  // Axes triad: x red, y green, z blue, bottom right.
+  const int corner = 60;
+  const int colours[3][3] = {{214, 39, 40}, {44, 160, 44}, {31, 90, 220}};
+  for (const auto& c : colours) {
+    EXPECT_GT(count_near(guides, w - corner, w, h - corner, h, c[0], c[1], c[2], 30), 8) << c[0] << "," << c[1];
+    EXPECT_LE(count_near(bare, w - corner, w, h - corner, h, c[0], c[1], c[2], 30), 2) << c[0] << "," << c[1];
+  }
+
+  // Grid: sample its outer lines nearest the camera (x and y at the grid's high end, in front of the model).
+  const viewer::SceneGeometry geometry = viewer::build_scene_geometry(read_scene(scene), scene);
+  const SurfaceFrame frame = surface_frame(geometry, w, h);
+  const viewer::GroundGrid grid = viewer::ground_grid(
+      Eigen::Vector3d(frame.view.lo.x, frame.view.lo.y, frame.view.lo.z),
+      Eigen::Vector3d(frame.view.hi.x, frame.view.hi.y, frame.view.hi.z),
+      viewer::ground_height(geometry.vertices, geometry.supported));
+  auto grid_pixel_near = [&](const Image& image, const glm::dvec3& at) {
+    const int x = frame.viewport.x + int(std::lround(at.x)), y = frame.viewport.y + int(std::lround(at.y));
+    return count_near(image, x - 1, x + 2, y - 1, y + 2, 199, 201, 207, 6) > 0;
+  };
+  int visible = 0, on = 0, off = 0;
+  for (int k = 1; k < 20; ++k) {
+    const double s = k / 20.0;
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(grid.hi.x(), grid.lo.y() + s * (grid.hi.y() - grid.lo.y()), grid.z),
+          Eigen::Vector3d(grid.lo.x() + s * (grid.hi.x() - grid.lo.x()), grid.hi.y(), grid.z)}) {
+      const glm::dvec3 at = frame.screen(p);
+      if (at.z < -1 || at.z > 1 || at.x < 4 || at.y < 4 || at.x > frame.viewport.width - 4 ||
+          at.y > frame.viewport.height - 4 || (at.x > w - corner && at.y > h - corner))
+        continue;
+      ++visible;
+      on += grid_pixel_near(guides, at);
+      off += grid_pixel_near(bare, at);
+    }
+  }
+  ASSERT_GT(visible, 10);
+  EXPECT_GT(on, 0.7 * visible) << on << " of " << visible;
+  EXPECT_LT(off, 0.1 * visible) << off << " of " << visible;
+  EXPECT_GT(count_near(guides, 0, w, 0, h, 199, 201, 207, 6), 300);
+
+  // Load arrows: orange pixels, just above the central vertex.
+  const Image loads = load(render(scene, "guides_loads", "--views surface --no-labels --no-grid --loads", size));
+  // (Without arrows a few pixels are orange too: the supports' red blended over the yellow edges.)
+  EXPECT_GT(count_near(loads, 0, w, 0, h, 230, 128, 20, 45) - count_near(bare, 0, w, 0, h, 230, 128, 20, 45), 300);
+  const int centre = viewer::central_unsupported_vertex(geometry);
+  ASSERT_GE(centre, 0);
+  ASSERT_GT(geometry.loads[centre], 0);
+  const glm::dvec3 at = frame.screen(geometry.vertices.row(centre).transpose());
+  const int cx = frame.viewport.x + int(at.x), cy = frame.viewport.y + int(at.y);
+  EXPECT_GT(count_near(loads, cx - 3, cx + 4, cy - 14, cy - 1, 230, 128, 20, 45), 4) << "just above the vertex";
+  EXPECT_LE(count_near(bare, cx - 3, cx + 4, cy - 14, cy - 1, 230, 128, 20, 45), 1);
+
+  // Reaction arrows: green pixels that were not there, some at every support's projection.
+  const Image reactions = load(render(scene, "guides_reactions", "--views surface --no-labels --no-grid --reactions", size));
+  EXPECT_GT(count_near(reactions, 0, w, 0, h, 25, 140, 97, 35) - count_near(bare, 0, w, 0, h, 25, 140, 97, 35), 200);
+}
+
+// A scene with a thickness (blocks): the translucent intrados and extrados
+// change the 3D pane; --no-thickness leaves it as without a thickness.
+TEST(ViewerRender, ShellThicknessIsDrawnAndSwitchable) {
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/blocks_barrel.json";
+  const Image shell = load(render(scene, "thickness_on", "--views surface --no-labels", "320x240"));
+  const Image plain = load(render(scene, "thickness_off", "--views surface --no-labels --no-thickness", "320x240"));
+  ASSERT_EQ(shell.rgb.size(), plain.rgb.size());
+  long differ = 0;
+  for (size_t k = 0; k < shell.rgb.size(); k += 3)
+    differ += std::abs(shell.rgb[k] - plain.rgb[k]) + std::abs(shell.rgb[k + 1] - plain.rgb[k + 1]) +
+                  std::abs(shell.rgb[k + 2] - plain.rgb[k + 2]) > 20;
+  EXPECT_GT(differ, 0.03 * 320 * 240) << differ;
 }

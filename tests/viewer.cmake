@@ -21,7 +21,7 @@
 #                           cursor, the panel scrolls, F1 help, a dropped target mesh
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
 foreach(viewer_test test_viewer_geometry test_color_map test_pipeline_steps test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_tna test_viewer_render test_image_file test_surface_export
-                    test_viewer_files)
+                    test_viewer_files test_viewer_guides)
   if(TARGET ${viewer_test})
     target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)
   endif()

@@ -6,6 +6,7 @@
 
 #include "app/cli/color_options.h"
 #include "app/cli/commands.h"
+#include "app/cli/guide_options.h"
 #include "app/viewer/image_file.h"
 #include "app/viewer/offscreen_render.h"
 #include "app/viewer/scene_on_load.h"
@@ -20,6 +21,7 @@ void add_render_command(CLI::App& app) {
     std::string input, output, views = "surface,form,force", size = "1440x540";
     bool no_labels = false, color_surface = false;
     ColorArguments colors;
+    viewer::GuideOptions guides;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -40,6 +42,7 @@ void add_render_command(CLI::App& app) {
   command->add_flag("--color-surface", args->color_surface,
                     "Colour the surface by the mean of the --color-by quantity over each vertex's edges");
   add_color_options(command, args->colors);
+  add_guide_options(command, args->guides);
 
   command->callback([args, views, size] {
     viewer::image_format_of(args->output);  // an unknown extension is refused before rendering
@@ -53,6 +56,7 @@ void add_render_command(CLI::App& app) {
     options.decorations = !args->no_labels;
     options.display.surface_colored_by_force_density = args->color_surface;
     options.display.colors = args->colors.options();
+    options.display.guides = args->guides;
     Scene scene = read_scene(args->input);
     const viewer::SceneOnLoad on_load = viewer::prepare_scene_for_display(scene, args->input);
     if (views->count() == 0) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/guide_options.h"
 #include "app/cli/option_checks.h"
 #include "app/viewer/view_layout.h"
 #include "app/viewer/viewer_window.h"
@@ -66,6 +67,7 @@ void add_view_command(CLI::App& app) {
                     "Quit once the step started with --run-step has finished or was cancelled (exit 3 when it failed)");
   command->add_option("--headless-fallback", options->headless_fallback_dir,
                       "Without a display, write DIR/views.png and DIR/scene.glb instead of failing");
+  add_guide_options(command, options->guides);
   command->callback([options, size, step_parameters] {
     try {
       viewer::parse_size(*size, options->width, options->height);

@@ -382,6 +382,7 @@ tinygltf::Model build_gltf_model(const SceneGeometry& geometry, const GltfOption
   display.surface_colored_by_force_density = options.surface_colored_by_force_density;
   display.colors = options.colors;
   display.show_vertices = false;
+  display.guides = GuideOptions{false, false, false, false, false, false};  // the model only, no guides
   const std::vector<ViewContents> views = build_views(geometry, display);
   tinygltf::Model model;
   ModelBuilder builder(model);

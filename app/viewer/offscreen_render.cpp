@@ -68,7 +68,7 @@ OffscreenImage render_scene_offscreen(const SceneGeometry& geometry, const Offsc
     target.bind_for_drawing();
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    views.draw(panes, options.height, options.decorations ? ImGui::GetForegroundDrawList() : nullptr);
+    views.draw(panes, options.height, ImGui::GetForegroundDrawList(), options.decorations);
     ImGui::Render();
     glViewport(0, 0, options.width, options.height);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

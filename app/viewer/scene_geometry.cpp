@@ -6,7 +6,10 @@
 
 #include "app/viewer/power_geometry.h"
 #include "core/bestfit/reciprocal_from_force_densities.h"
+#include "core/blocks/shell_offsets.h"
+#include "core/compas/scene_thickness.h"
 #include "core/network.h"
+#include "core/support_reactions.h"
 #include "core/vertical_equilibrium.h"
 
 namespace voussoir::viewer {
@@ -45,6 +48,32 @@ void update_bestfit_preview(const Scene& scene, const std::string& source, Scene
   if (preview.start.plan.rows() == 0) return;
   geometry.lo << preview.start.plan.colwise().minCoeff().transpose(), preview.target_heights.minCoeff();
   geometry.hi << preview.start.plan.colwise().maxCoeff().transpose(), preview.target_heights.maxCoeff();
+}
+
+// Reactions at the supports and the shell's offsets: what the 3D view's
+// force arrows and intrados / extrados draw.
+void update_reactions_and_thickness(const Scene& scene, SceneGeometry& geometry) {
+  geometry.reactions.resize(0, 3);
+  geometry.total_vertical_reaction = geometry.total_load = 0;
+  if (geometry.has_force_densities) {
+    const SupportReactionsResult reactions = support_reactions(scene.vertices, geometry.edges, geometry.force_densities,
+                                                               geometry.loads, geometry.supported);
+    geometry.reactions = reactions.reactions;
+    geometry.total_vertical_reaction = reactions.total_reaction.z();
+    geometry.total_load = reactions.total_load;
+  }
+  const SceneThickness thickness = scene_thickness(scene);
+  geometry.thickness = thickness.per_vertex;
+  geometry.thickness_source = thickness.source;
+  geometry.thickness_failure.clear();
+  geometry.intrados.resize(0, 3);
+  geometry.extrados.resize(0, 3);
+  if (!thickness.known() || scene.faces.empty()) return;
+  ShellOffsets offsets = shell_offset_surfaces(scene.vertices, scene.faces, thickness.per_vertex);
+  geometry.thickness_failure = offsets.failure;
+  if (!offsets.ok()) return;
+  geometry.intrados = std::move(offsets.intrados);
+  geometry.extrados = std::move(offsets.extrados);
 }
 
 }  // namespace
@@ -185,6 +214,7 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
     geometry.hi = scene.vertices.colwise().maxCoeff();
   }
   geometry.source = source;
+  update_reactions_and_thickness(scene, geometry);
   update_bestfit_preview(scene, source, geometry);
   if (!scene.blocks) geometry.blocks = BlockGeometry();
   else if (!built_from(geometry.blocks, *scene.blocks)) geometry.blocks = build_block_geometry(*scene.blocks);

@@ -55,6 +55,17 @@ struct SceneGeometry {
   // Weighted vertices in no face: hidden by the regular triangulation (empty
   // power cells, Liu et al. 2013 Sec. 3.2); they carry no force. Ascending.
   std::vector<int> hidden_vertices;
+  // Support reactions R_i (core/support_reactions.h): #V by 3, zero rows away
+  // from supports; empty without force densities. Their vertical sum and the
+  // total load (equal when the network is in equilibrium).
+  Eigen::MatrixX3d reactions;
+  double total_vertical_reaction = 0, total_load = 0;
+  // The shell's thickness (core/compas/scene_thickness.h: blocks.thickness or
+  // COMPAS t), #V or empty, and its intrados and extrados (#V by 3 each,
+  // core/blocks/shell_offsets.h; empty with the reason when they cannot be made).
+  Eigen::VectorXd thickness;
+  std::string thickness_source, thickness_failure;
+  Eigen::MatrixX3d intrados, extrados;
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Ones();  // bounding box of vertices
   // Identifies faces, edges, triangles and edge_faces: a new value whenever
   // they were rebuilt, the same while only positions and quantities change

@@ -63,6 +63,12 @@ enum class ViewKind { Surface3D, Form, Force, Blocks };
 // Views with an orbit camera (the others are plan diagrams).
 inline bool is_3d_view(ViewKind kind) { return kind == ViewKind::Surface3D || kind == ViewKind::Blocks; }
 
+// Text at a point of the world (the scale bar's length), drawn to the right of its projection.
+struct ViewLabel {
+  glm::vec3 position{0};
+  std::string text;
+};
+
 struct ViewContents {
   ViewKind kind = ViewKind::Form;
   std::string title;
@@ -76,6 +82,12 @@ struct ViewContents {
   // Legend of the quantity the view colours by (viridis under `legend`); empty label: none.
   std::string legend_label;
   ColorMapping legend;
+  // Orientation and scale (3D views): the axes triad in the bottom right
+  // corner, labels at world points, and lines of text over the triad (the
+  // arrows' scales).
+  bool show_axes = false;
+  std::vector<ViewLabel> labels;
+  std::vector<std::string> scale_notes;
 
   SurfaceMesh& register_surface_mesh(std::string name, std::vector<glm::vec3> positions,
                                      std::vector<glm::uvec3> triangles);

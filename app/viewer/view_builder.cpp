@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "app/viewer/block_view.h"
+#include "app/viewer/surface_guides.h"
 #include "core/input_error.h"
 
 namespace voussoir::viewer {
@@ -381,6 +382,7 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   }
   if (n == 0 && geometry.bestfit_preview) register_bestfit_preview(geometry, px, views);
   for (int v : {kSurfaceView, kFormView, kForceView}) set_edge_legend(geometry, options.colors, mapping, views[v]);
+  add_surface_guides(geometry, options, views[kSurfaceView]);
   build_blocks_view(geometry, options, views[kBlocksView]);
   return views;
 }

@@ -27,6 +27,20 @@ namespace voussoir::viewer {
 // stability result's "interface force" or "cannot stand").
 enum class BlockColoring { PerBlock, Quantity };
 
+// Orientation, scale and forces in the 3D surface view (surface_guides.h).
+// On by default: the axes, the grid and the scale bar (faint, beside the
+// model; Rhino shows them too) and the shell's thickness where the scene has
+// one. Off: the force arrows (Polyscope's vector quantities start hidden),
+// which cover a dense network.
+struct GuideOptions {
+  bool axes = true;         // x red, y green, z blue triad at the bottom right
+  bool ground_grid = true;  // at the lowest support, spacing 1, 2 or 5 x 10^k
+  bool scale_bar = true;    // on the ground, with its length in scene units
+  bool loads = false;       // arrows pushing down onto loaded vertices
+  bool reactions = false;   // arrows pushing into the supports
+  bool thickness = true;    // intrados and extrados, when the scene has a thickness
+};
+
 struct DisplayOptions {
   bool surface_colored_by_force_density = false;  // by the mean of `colors.quantity` over a vertex's edges
   ColorOptions colors;          // what the networks (and the coloured surface) show, on which scale
@@ -43,6 +57,7 @@ struct DisplayOptions {
   bool show_block_edges = true;
   bool show_interface_forces = true;   // the `stand` result's interface resultants in the blocks view
   std::vector<BlockPose> block_poses;  // a simulation frame (empty: the blocks at rest)
+  GuideOptions guides;
 };
 
 // Indices of the views returned by build_views.

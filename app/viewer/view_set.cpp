@@ -54,7 +54,7 @@ void ViewSet::fit(ViewPane& pane) const {
   pane.fitted = true;
 }
 
-void ViewSet::draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawList* draw_list) {
+void ViewSet::draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawList* draw_list, bool labels) {
   for (ViewPane& pane : panes) {
     if (!pane.fitted) fit(pane);
     // Edge length on screen: exact for 2D views, from the box for the 3D view.
@@ -70,7 +70,9 @@ void ViewSet::draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawL
     const float width_scale = float(std::clamp(edge_pixels / 14.0, 0.3, 1.0));
     renderer_.draw(view_slot(pane.kind), pane.viewport, pane.camera, framebuffer_height, width_scale,
                    float(edge_pixels));
-    if (draw_list) draw_view_decorations(draw_list, pane.viewport, contents(pane.kind), geometry_);
+    if (!draw_list) continue;
+    draw_view_guides(draw_list, pane.viewport, contents(pane.kind), pane.camera);
+    if (labels) draw_view_decorations(draw_list, pane.viewport, contents(pane.kind), geometry_);
   }
 }
 
@@ -132,7 +134,81 @@ void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, fl
     draw_list->AddText(font, text, ImVec2(bar.x + 0.5f * (width - middle_width + 0.5f * f), below), kFaint, middle);
 }
 
+// Lines of text at the bottom right, right-aligned, ending `bottom` pixels up.
+void draw_scale_notes(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, float f, float bottom,
+                      const std::vector<std::string>& notes) {
+  const float text = 0.85f * f, wrap = std::max(1.0f, 0.7f * (corner.x - origin.x));
+  float y = corner.y - bottom;
+  for (auto note = notes.rbegin(); note != notes.rend(); ++note) {
+    const ImVec2 size = text_size(text, *note, wrap);
+    y -= size.y;
+    const ImVec2 at(corner.x - 0.6f * f - size.x, y);
+    // On a light backing: the notes often sit over the model.
+    draw_list->AddRectFilled(ImVec2(at.x - 2, at.y), ImVec2(at.x + size.x + 2, at.y + size.y), IM_COL32(255, 255, 255, 170));
+    draw_list->AddText(ImGui::GetFont(), text, at, kInk, note->c_str(), nullptr, wrap);
+  }
+}
+
+// The triad's arm length: 1.7 text heights, within a tenth of the pane.
+float triad_radius(float f, ImVec2 origin, ImVec2 corner) {
+  return std::min(1.7f * f, 0.1f * std::min(corner.x - origin.x, corner.y - origin.y));
+}
+
+void draw_axes_triad(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, float f, const glm::mat4& view) {
+  const float radius = triad_radius(f, origin, corner), letter = 0.8f * f;
+  // Room for an arm and its letter in every direction, inside the margin.
+  const float inset = 0.6f * f + 1.25f * radius + 0.6f * letter;
+  const ImVec2 centre(corner.x - inset, corner.y - inset);
+  struct Axis {
+    glm::vec3 direction;
+    ImU32 color;
+    const char* name;
+  };
+  const Axis axes[3] = {{{1, 0, 0}, IM_COL32(214, 39, 40, 255), "x"},
+                        {{0, 1, 0}, IM_COL32(44, 160, 44, 255), "y"},
+                        {{0, 0, 1}, IM_COL32(31, 90, 220, 255), "z"}};
+  // Farthest first, so the arm towards the viewer is on top.
+  int order[3] = {0, 1, 2};
+  glm::vec3 eye_space[3];
+  for (int k = 0; k < 3; ++k) eye_space[k] = glm::mat3(view) * axes[k].direction;
+  std::sort(order, order + 3, [&](int a, int b) { return eye_space[a].z < eye_space[b].z; });
+  for (int k : order) {
+    const ImVec2 arm(eye_space[k].x * radius, -eye_space[k].y * radius);
+    const ImVec2 end(centre.x + arm.x, centre.y + arm.y);
+    draw_list->AddLine(centre, end, axes[k].color, std::max(1.5f, 0.14f * f));
+    const ImVec2 size = text_size(letter, axes[k].name, 0);
+    const ImVec2 at(centre.x + 1.25f * arm.x - 0.5f * size.x, centre.y + 1.25f * arm.y - 0.5f * size.y);
+    draw_list->AddText(ImGui::GetFont(), letter, at, axes[k].color, axes[k].name);
+  }
+}
+
 }  // namespace
+
+void draw_view_guides(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
+                      const ViewCamera& camera) {
+  if (contents.empty()) return;
+  const ImVec2 origin(float(viewport.x), float(viewport.y));
+  const ImVec2 corner(float(viewport.x + viewport.width), float(viewport.y + viewport.height));
+  const float f = ImGui::GetFontSize();
+  draw_list->PushClipRect(origin, corner, true);
+  if (contents.show_axes && camera.is_3d) draw_axes_triad(draw_list, origin, corner, f, camera.view());
+  for (const ViewLabel& label : contents.labels) {
+    glm::dvec3 at;
+    if (camera.is_3d) {
+      at = camera.orbit.world_to_screen(glm::dvec3(label.position), viewport.width, viewport.height);
+      if (at.z < -1 || at.z > 1) continue;
+    } else {
+      const glm::dvec2 p = camera.plane.world_to_screen(glm::dvec2(label.position), viewport.width, viewport.height);
+      at = {p.x, p.y, 0};
+    }
+    const ImVec2 size = text_size(0.85f * f, label.text, 0);
+    const ImVec2 corner_at(origin.x + float(at.x) + 0.4f * f, origin.y + float(at.y) - 0.5f * size.y);
+    draw_list->AddRectFilled(ImVec2(corner_at.x - 2, corner_at.y), ImVec2(corner_at.x + size.x + 2, corner_at.y + size.y),
+                             IM_COL32(255, 255, 255, 170), 2.0f);
+    draw_list->AddText(ImGui::GetFont(), 0.85f * f, corner_at, kInk, label.text.c_str());
+  }
+  draw_list->PopClipRect();
+}
 
 void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
                            const SceneGeometry& /*geometry*/) {
@@ -158,6 +234,11 @@ void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, cons
   // Legend of what the view is coloured by (view_builder.h sets it).
   if (!contents.empty() && !contents.legend_label.empty())
     draw_viridis_legend(draw_list, origin, corner, f, contents.legend_label, contents.legend);
+  // The arrows' scales, over the axes triad.
+  if (!contents.empty() && !contents.scale_notes.empty()) {
+    const float triad = contents.show_axes ? 2.5f * triad_radius(f, origin, corner) + 0.96f * f : 0;
+    draw_scale_notes(draw_list, origin, corner, f, margin + triad, contents.scale_notes);
+  }
   draw_list->AddRect(origin, corner, IM_COL32(170, 172, 178, 255));
   draw_list->PopClipRect();
 }

@@ -40,8 +40,9 @@ class ViewSet {
   // Fits a pane's camera to its view's contents.
   void fit(ViewPane& pane) const;
   // Draws the panes into the currently bound framebuffer (height in pixels),
-  // decorations into `draw_list` when given.
-  void draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawList* draw_list);
+  // and into `draw_list` when given the guides (axes triad, scale bar label)
+  // and, with `labels`, the decorations (titles, legends).
+  void draw(std::vector<ViewPane>& panes, int framebuffer_height, ImDrawList* draw_list, bool labels = true);
 
  private:
   Renderer renderer_;
@@ -57,6 +58,13 @@ int view_slot(ViewKind kind);
 // Title, legend and message of one view.
 void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
                            const SceneGeometry& geometry);
+
+// The axes triad (x red, y green, z blue, turning with the camera) in the
+// bottom right corner of a 3D view that shows it, and the view's labels at
+// their world points (the scale bar's length). Not titles or legends: drawn
+// with --no-labels too.
+void draw_view_guides(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
+                      const ViewCamera& camera);
 
 // Loads a readable UI font (DejaVu Sans when installed) into the current ImGui context.
 void load_ui_font(float size_pixels);

@@ -136,6 +136,7 @@ struct ViewerApp {
   void draw_blocks_step();
   void draw_display_panel();
   bool draw_color_controls();  // in the Display section; true when something changed
+  bool draw_guide_controls();  // axes, grid, scale bar, arrows, thickness; true when something changed
   void draw_quality_panel();
   // viewer_dialogs.cpp
   void draw_questions();                // the modal questions

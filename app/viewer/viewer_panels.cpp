@@ -271,6 +271,32 @@ bool ViewerApp::draw_color_controls() {
   return changed;
 }
 
+// The 3D view's orientation, scale, force arrows and thickness (surface_guides.h).
+bool ViewerApp::draw_guide_controls() {
+  const SceneGeometry& g = session.geometry();
+  GuideOptions& guides = display.guides;
+  bool changed = ImGui::Checkbox("Axes", &guides.axes);
+  item_tooltip("The x (red), y (green) and z (blue) directions, bottom right of the 3D view");
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("Grid", &guides.ground_grid);
+  item_tooltip("A ground grid at the lowest support; its spacing (1, 2 or 5 x 10^k) is shown by the scale bar");
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("Scale bar", &guides.scale_bar);
+  item_tooltip("A bar on the ground with its length in scene units and the grid's spacing");
+  changed |= ImGui::Checkbox("Loads", &guides.loads);
+  item_tooltip("Arrows pushing down onto the loaded vertices, as long as the load (the scale is written in the view)");
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("Reactions", &guides.reactions);
+  item_tooltip("Arrows pushing into the supports: the force each support gives, vertical and horizontal, from the "
+               "force densities, heights and loads");
+  if (!g.thickness_source.empty()) {
+    changed |= ImGui::Checkbox("Thickness (intrados, extrados)", &guides.thickness);
+    item_tooltip(("The shell's faces at half its thickness below and above the surface, along the normals (from " +
+                  g.thickness_source + ")").c_str());
+  }
+  return changed;
+}
+
 void ViewerApp::draw_display_panel() {
   if (!ImGui::CollapsingHeader("Display")) return;
   const SceneGeometry& g = session.geometry();
@@ -289,6 +315,7 @@ void ViewerApp::draw_display_panel() {
   changed |= ImGui::Checkbox("Direction field", &display.show_field);
   item_tooltip("The directions the form diagram follows (crosses), with their singular points (red: +1/4, "
                "blue: -1/4)");
+  changed |= draw_guide_controls();
   const std::string width = fitted_label("edge width", 160);
   changed |= ImGui::SliderFloat(width.c_str(), &display.max_edge_width, 1.0f, 12.0f, "%.1f px");
   item_tooltip("Width of the edge with the largest force density");
@@ -335,6 +362,11 @@ void ViewerApp::draw_quality_panel() {
   else if (!status.message.empty()) wrapped_text(status.message);
   if (g.has_residual) ImGui::Text("equilibrium error  %.2e", g.max_relative_residual);
   item_tooltip("The largest out-of-balance vertical force at a vertex, over its load (Liu Eq. 2)");
+  if (g.reactions.rows() > 0 && g.total_load != 0) {
+    ImGui::Text("reactions  %.4g of load %.4g", g.total_vertical_reaction, g.total_load);
+    item_tooltip("The supports' vertical reactions added up, against all the loads: equal when every free vertex "
+                 "is in equilibrium (Display > Reactions draws them)");
+  }
   if (g.has_weights()) {
     ImGui::Text("non-regular edges  %d", g.negative_hodge_stars);
     item_tooltip("Edges the weights would flip: their Hodge star (force density) is negative");

@@ -98,6 +98,7 @@ int headless_fallback(const ViewerOptions& options) {
   OffscreenRenderOptions render_options;
   render_options.views = default_view_kinds(scene);
   render_options.width = render_options.width * int(render_options.views.size()) / 3;
+  render_options.display.guides = options.guides;
   const SceneGeometry geometry = build_scene_geometry(scene, options.scene_path);
   const OffscreenImage image = render_scene_offscreen(geometry, render_options);
   write_image(png, image.width, image.height, image.rgba);
@@ -127,6 +128,7 @@ int run_viewer(const ViewerOptions& options) {
   ViewerApp& app = *app_holder;
   app.options = options;
   app.parameters = options.parameters;
+  app.display.guides = options.guides;
   const std::string title = "Voussoir" + (options.scene_path.empty() ? std::string() : " - " + options.scene_path);
   app.window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
   if (!app.window && !options.headless_fallback_dir.empty()) {
@@ -313,6 +315,7 @@ int run_viewer(const ViewerOptions& options) {
       app.panes[k].fitted = drawn[k].fitted;
       Viewport v = drawn[k].viewport;
       v = {int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio), int(v.height / pixel_ratio)};
+      draw_view_guides(decorations, v, app.views.contents(drawn[k].kind), drawn[k].camera);
       draw_view_decorations(decorations, v, app.views.contents(drawn[k].kind), app.session.geometry());
     }
     // GL work is finished at the marks only when the benchmark times the

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/viewer/pipeline_steps.h"
+#include "app/viewer/view_builder.h"
 
 namespace voussoir::viewer {
 
@@ -38,6 +39,7 @@ struct ViewerOptions {
   // When no window can be opened: write OUTDIR/views.png (voussoir render)
   // and OUTDIR/scene.glb (voussoir export), print their paths, return 0.
   std::string headless_fallback_dir;
+  GuideOptions guides;               // axes, grid, scale bar, force arrows, thickness at the start
 };
 
 int run_viewer(const ViewerOptions& options);
