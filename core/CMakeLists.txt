@@ -21,6 +21,7 @@ add_library(voussoir_core STATIC
   scene_triangles.cpp
   scene_equilibrium.cpp
   self_weight_equilibrium.cpp
+  support_reactions.cpp
   vertex_loads.cpp
   vertical_equilibrium.cpp
   vertical_equilibrium_cache.cpp
