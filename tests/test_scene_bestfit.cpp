@@ -94,7 +94,7 @@ TEST(SceneBestFit, ProgressCoversTheStagesAndCancelLeavesTheSceneUnchanged) {
     EXPECT_NE(message.find(cancelled_message()), std::string::npos) << message;
     // Figures that were never measured are not reported (as zeros).
     EXPECT_EQ(message.find("hausdorff_normalized"), std::string::npos) << message;
-    EXPECT_NE(message.find("stopped before the result's figures were measured"), std::string::npos) << message;
+    EXPECT_NE(message.find("no figure measured yet"), std::string::npos) << message;
     EXPECT_NE(message.find("descent steps"), std::string::npos) << message;
   }
   EXPECT_EQ(descent_steps, 5);
@@ -311,6 +311,62 @@ TEST(SceneBestFit, PngHeightmapTargetThroughTheCommand) {
   EXPECT_EQ(run(input + " -o " + output), 2);
   EXPECT_FALSE(std::filesystem::exists(output));
   std::filesystem::remove(input);
+}
+
+}  // namespace
+}  // namespace voussoir
+
+namespace voussoir {
+namespace {
+
+// The message of a failed fit (NumericalFailure) when `block` is fitted.
+std::string failure_message(const std::string& block) {
+  Scene scene = parse_scene(R"json({"vertices": [], "bestfit": )json" + block + "}", "failing.json");
+  try {
+    solve_scene_bestfit(scene, "failing.json");
+  } catch (const NumericalFailure& failure) {
+    return failure.what();
+  }
+  return "";
+}
+
+// The number after `name ` in `text` (NaN when absent).
+double figure(const std::string& text, const std::string& name) {
+  const size_t at = text.find(name + " ");
+  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + name.size() + 1));
+}
+
+// A failure reports the figures it reached and never a zero it did not
+// measure: least-squares diagrams that cannot reach 1e-15 degrees stop with
+// an angle, and that angle is the one in the figures; there is no surface
+// yet, so no d_H and no residual.
+TEST(SceneBestFit, FailureReportsTheFiguresItReachedNotZeros) {
+  const std::string message = failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"},
+      "tolerance_deg": 1e-15})json");
+  ASSERT_NE(message.find("did not converge"), std::string::npos) << message;
+  const size_t stated = message.find("corresponding edges is ");
+  ASSERT_NE(stated, std::string::npos) << message;
+  const double angle = std::stod(message.substr(stated + 23));
+  EXPECT_GT(angle, 0);
+  EXPECT_EQ(figure(message, "reciprocal_max_angle_deg"), angle) << message;
+  EXPECT_EQ(message.find("hausdorff_normalized"), std::string::npos) << message;
+  EXPECT_EQ(message.find("max_relative_residual"), std::string::npos) << message;
+  EXPECT_NE(message.find("20000 least-squares reciprocal iterations"), std::string::npos) << message;
+  for (const char* name : {"hausdorff_normalized", "max_relative_residual", "reciprocal_max_angle_deg"})
+    EXPECT_EQ(message.find(std::string(name) + " 0,"), std::string::npos) << message;
+
+  // A fit farther than max_hausdorff_normalized: the d_H it states is the d_H in the figures.
+  const std::string far = failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"},
+      "max_iterations": 5, "max_hausdorff_normalized": 1e-9})json");
+  const size_t away = far.find("found is ");
+  ASSERT_NE(away, std::string::npos) << far;
+  const double distance = std::stod(far.substr(away + 9));
+  EXPECT_GT(distance, 1e-9);
+  EXPECT_EQ(figure(far, "hausdorff_normalized"), distance) << far;
+  EXPECT_GT(figure(far, "max_relative_residual"), -1) << far;
+  EXPECT_NE(far.find(" descent steps (step_limit)"), std::string::npos) << far;
 }
 
 }  // namespace

@@ -64,10 +64,13 @@ void add_bestfit_command(CLI::App& app) {
     }
     write_scene(scene, args->output);
     if (result.status.rfind("approximate", 0) == 0) std::cerr << "bestfit: warning: " << result.status << "\n";
+    const std::string step_limit = step_limit_summary(result);
+    if (!step_limit.empty()) std::cerr << "bestfit: warning: " << step_limit << "\n";
     std::cout << "bestfit: " << scene.num_vertices() << " vertices, " << scene.report["unsupported_edges"].get<int>()
               << " unsupported edges, d_H " << result.hausdorff_normalized << ", residual "
               << result.max_relative_residual << ", angle " << result.reciprocal_max_angle_deg << " deg, "
-              << result.iterations << " iterations, " << result.seconds << " s\n"
+              << result.iterations << " iterations (" << stop_reason_name(result.stop_reason) << "), " << result.seconds
+              << " s\n"
               << "wrote " << args->output << "\n";
   });
 }

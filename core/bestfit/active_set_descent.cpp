@@ -94,6 +94,7 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
   ActiveSetDescentResult result;
   auto finish = [&](bool success, const std::string& message) {
     result.success = success;
+    if (!success) result.stop_reason = result.cancelled ? StopReason::Cancelled : StopReason::Failed;
     result.message = message;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
@@ -110,10 +111,16 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
   double energy = initial_energy;
   int releases = 0;
   bool step_pending = false;  // s_history.back() still waits for its y
+  // The stop tests of a phase (descent_stop.h), over steps at one active
+  // set (every change of it starts the window again); `recent` spans the
+  // phases, for the report.
+  GainWindow gain_window(options.stop.window, options.stop.relative_gain), recent = gain_window;
+  HausdorffStop hausdorff_stop(options.stop);
   auto forget_pairs = [&] {
     s_history.clear(), y_history.clear();
     previous_gradient.resize(0, 2);
     step_pending = false;
+    gain_window.clear();
   };
   // A released edge changes the subspace: rebuild the projector and drop
   // the L-BFGS pairs.
@@ -180,6 +187,7 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
   const int polish_steps = options.gauss_newton ? 0 : options.gauss_newton_polish;
   int phase_end = options.start_with_polish ? polish_steps : options.first_phase_steps, cycles = 0;
   bool polishing = options.start_with_polish;
+  bool step_limit = false;  // a phase ran out of its budget
   // Switches L-BFGS -> Gauss-Newton polish -> L-BFGS ... (at most
   // polish_cycles polishes); false when the descent should stop.
   auto start_polish = [&](int iteration) {
@@ -199,8 +207,17 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
   };
   const double expected_steps = std::max(
       1, options.progress_steps > 0 ? options.progress_steps : options.first_phase_steps + options.gauss_newton_polish);
+  // Set by the test that ends the last phase; a schedule that ends with no
+  // step taken in it (a polish of 0 steps after the Ceres descent) keeps the
+  // earlier stage's reason (the caller's).
+  StopReason reason = StopReason::ConvergedGain;
   for (int iteration = 0;; ++iteration) {
-    if (iteration >= phase_end && !start_polish(iteration)) break;
+    if (iteration >= phase_end) {
+      // The first phase and a polish have budgets (a polish of 0 steps is
+      // none); the L-BFGS phases between polishes a schedule.
+      if (polishing ? polish_steps > 0 : cycles == 0) step_limit = true;
+      if (!start_polish(iteration)) break;
+    }
     if (!report_progress(options.progress, std::min(1.0, iteration / expected_steps), "descent")) {
       result.cancelled = true;
       return finish(false, cancelled_message());
@@ -215,7 +232,10 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
     if (!solved) return finish(false, "the equilibrium matrix became singular during the descent");
     factorised_at_state = true;
     energy = objective.energy(targets);
-    if (!(energy > options.absolute_tolerance * initial_energy)) break;  // fitted to round-off
+    if (!(energy > options.absolute_tolerance * initial_energy)) {  // fitted to round-off
+      reason = StopReason::Fitted;
+      break;
+    }
     const Eigen::VectorXd density_gradient = objective.gradient(targets);
     const Eigen::MatrixX2d gradient = projector->project(projector->densities_transpose_times(density_gradient));
     if (step_pending && previous_gradient.size()) {
@@ -243,6 +263,7 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
     }
     if (!(slope < 0)) {  // stationary in the current subspace
       if (release(density_gradient) || start_polish(iteration)) continue;
+      reason = StopReason::Stationary;
       break;
     }
     // The step keeps every force density >= 0 (compression).
@@ -272,6 +293,7 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
         continue;
       }
       if (release(density_gradient) || start_polish(iteration)) continue;
+      reason = StopReason::Stationary;
       break;  // no decrease along the reciprocal-constrained direction: a local minimum
     }
     trial_step *= 2;  // undo the loop's last halving
@@ -285,18 +307,29 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
     ++result.iterations;
     const double decrease = energy - trial_energy;
     energy = trial_energy;
+    recent.record(energy);
+    const bool window_stalled = !polishing && gain_window.record(energy);
+    const bool hausdorff_stalled = !polishing && hausdorff_stop.record(result.iterations, plan, heights);
     // The polish goes on only while its steps pay (adaptive budget).
     if (polishing && decrease < options.polish_relative_decrease * energy) {
       if (start_polish(iteration)) continue;  // back to L-BFGS
+      reason = StopReason::ConvergedGain;
       break;
     }
     if (at_bound && bound.blocking >= 0) {
       hold_edge(bound.blocking);
       continue;
     }
-    if (decrease < options.relative_tolerance * energy && !release(density_gradient) && !start_polish(iteration))
+    // An L-BFGS phase (or Gauss-Newton throughout) ends when its steps no longer pay.
+    const bool gain_stalled = decrease < options.relative_tolerance * energy || window_stalled;
+    if ((gain_stalled || hausdorff_stalled) && !release(density_gradient) && !start_polish(iteration)) {
+      reason = hausdorff_stalled ? StopReason::ConvergedHausdorff : StopReason::ConvergedGain;
       break;
+    }
   }
+  result.stop_reason = step_limit ? StopReason::StepLimit : reason;
+  result.window_gain = recent.gain();
+  result.last_hausdorff = hausdorff_stop.last();
   // Exactly back onto the parallel subspace (each projection refines the last).
   for (int pass = 0; pass < 3; ++pass) dual = projector->project(dual);
   result.force_densities = reciprocal_force_densities(topology, plan, dual, edges);

@@ -22,7 +22,11 @@
 // ... for polish_cycles polishes; or Gauss-Newton throughout (gauss_newton), or
 // starting in the polish (start_with_polish: after the Ceres descent).
 // Loads are held fixed within a step and refreshed from the surface between
-// steps.
+// steps. An L-BFGS (or Gauss-Newton throughout) phase also ends when f has
+// gained less than stop.relative_gain over stop.window steps, or d_H has
+// stopped falling (descent_stop.h); stop_reason says what ended the descent:
+// step_limit when a phase ran out of its budget (first_phase_steps, or
+// gauss_newton_polish for a polish), else the test that ended the last phase.
 //
 // Inputs
 //   topology, plan (#V by 2 Gamma, held), edges (#E by 2)
@@ -39,6 +43,7 @@
 #include <string>
 
 #include "core/bestfit/ceres_descent.h"
+#include "core/bestfit/descent_stop.h"
 #include "core/bestfit/force_diagram.h"
 #include "core/progress.h"
 
@@ -64,6 +69,7 @@ struct ActiveSetDescentOptions {
   int step_offset = 0;
   // Steps the progress fraction counts to (<= 0: first_phase_steps + gauss_newton_polish).
   int progress_steps = 0;
+  DescentStopOptions stop;  // convergence of an L-BFGS phase; its distance gets (plan, heights)
   // Called before every step with the fraction done (stage "descent");
   // returning false stops with cancelled = true.
   ProgressCallback progress;
@@ -76,6 +82,9 @@ struct ActiveSetDescentResult {
   int iterations = 0;          // accepted steps
   int active_set_changes = 0;  // edges held at zero force or released (projector downdated or rebuilt)
   int held_edges = 0;          // edges held at zero force at the end
+  StopReason stop_reason = StopReason::Failed;
+  double window_gain = -1;     // relative gain of f over the last stop.window steps (-1: fewer steps)
+  double last_hausdorff = -1;  // d_H at the last measurement during the descent (-1: none)
   double energy = 0;           // f at the last accepted state, with the loads of its step
   double seconds = 0;
   Eigen::VectorXd force_densities;  // #E of the final Gamma* (floored, 0 off Gamma)

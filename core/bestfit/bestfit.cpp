@@ -40,7 +40,61 @@ int raise_to_median_fraction(Eigen::VectorXd& densities, const std::vector<bool>
   return raised;
 }
 
+// The target surface d_H is measured against.
+TriangleMesh target_surface_of(const BestFitInput& input, const BestFitOptions& options) {
+  return input.target_surface.triangles.rows() > 0
+             ? input.target_surface
+             : sample_target_surface(*input.target, input.plan, input.faces, options.target_subdivisions);
+}
+
+// The figures of the state a failure reached: the angle once Gamma* exists,
+// d_H and the worst vertex once there are finite heights.
+void measure_reached_figures(const BestFitInput& input, const BestFitOptions& options,
+                             const std::vector<bool>& supported, const Eigen::MatrixX2d& plan,
+                             const Eigen::MatrixX2d& dual, const Eigen::VectorXd& heights, BestFitResult& result) {
+  if (dual.rows() == result.topology.num_dual_vertices() && dual.allFinite() && plan.allFinite()) {
+    result.reciprocal_max_angle_deg = reciprocal_max_angle_deg(result.topology, plan, dual, input.edges);
+    result.angle_measured = true;
+  }
+  if (heights.size() != plan.rows() || !heights.allFinite() || !plan.allFinite()) return;
+  const TriangleMesh target = target_surface_of(input, options);
+  const Eigen::MatrixX3d vertices = lift(plan, heights);
+  result.hausdorff = hausdorff_distance(triangle_mesh(vertices, input.faces), target, options.hausdorff_spacing);
+  result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target);
+  const Eigen::VectorXd targets = input.target->heights(plan);
+  for (Eigen::Index v = 0; v < heights.size(); ++v)
+    if (!supported[v] && std::abs(heights(v) - targets(v)) > result.worst_deviation) {
+      result.worst_deviation = std::abs(heights(v) - targets(v));
+      result.worst_vertex = static_cast<int>(v);
+    }
+  result.surface_measured = true;
+}
+
 }  // namespace
+
+std::string reached_figures(const BestFitResult& result) {
+  std::ostringstream figures;
+  if (result.angle_measured) figures << "reciprocal_max_angle_deg " << result.reciprocal_max_angle_deg << ", ";
+  if (result.surface_measured) {
+    figures << "hausdorff_normalized " << result.hausdorff_normalized << ", ";
+    if (result.residual_measured) figures << "max_relative_residual " << result.max_relative_residual << ", ";
+  }
+  if (!result.angle_measured && !result.surface_measured) figures << "no figure measured yet: ";
+  else if (!result.surface_measured) figures << "no surface yet, so no d_H: ";
+  figures << result.iterations << " descent steps (" << stop_reason_name(result.stop_reason) << "), "
+          << result.reciprocal_iterations << " least-squares reciprocal iterations";
+  return figures.str();
+}
+
+std::string step_limit_summary(const BestFitResult& result) {
+  if (result.stop_reason != StopReason::StepLimit) return "";
+  std::ostringstream line;
+  line << "stopped at the step limit after " << result.iterations << " descent steps, not converged";
+  if (result.window_gain >= 0)
+    line << " (f fell " << 100 * result.window_gain << " % over the last " << result.window_steps << " steps)";
+  line << "; --max-iterations raises the limit";
+  return line.str();
+}
 
 TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,
                                    const std::vector<std::vector<int>>& faces, int subdivisions) {
@@ -109,20 +163,26 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   auto compute_loads = [&](const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {
     return area_loads(lift(plan, heights), input.faces, density, options.area_kind, options.area_measure);
   };
-  auto fail = [&](const std::string& message) {
+  // The state, as far as it was reached (a failure reports its figures).
+  Eigen::MatrixX2d plan = input.plan, dual;
+  Eigen::VectorXd heights;
+  auto finish_failed = [&](const std::string& message, bool measure) {
     result.success = false;
     result.message = message;
+    if (result.stop_reason != StopReason::Cancelled) result.stop_reason = StopReason::Failed;
+    if (measure) measure_reached_figures(input, options, supported, plan, dual, heights, result);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   };
-  auto cancel = [&] {
+  auto fail = [&](const std::string& message) { return finish_failed(message, true); };
+  auto cancel = [&] {  // quick: no figures
     result.cancelled = true;
-    return fail(cancelled_message());
+    result.stop_reason = StopReason::Cancelled;
+    return finish_failed(cancelled_message(), false);
   };
 
   // 1. Least-squares reciprocal diagrams (Sec. 5.1).
-  Eigen::MatrixX2d plan = input.plan;
-  Eigen::MatrixX2d dual = initial_force_diagram(topology, plan, input.faces, edges);
+  dual = initial_force_diagram(topology, plan, input.faces, edges);
   // Progress: the diagrams take the first tenth, the descent the next eight, the last pass the rest.
   LeastSquaresReciprocalOptions first_options = options.reciprocal;
   if (options.progress)
@@ -148,10 +208,23 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   result.scale = first_scale.scale;
   densities /= first_scale.scale;
   dual /= first_scale.scale;
-  Eigen::VectorXd heights = first_scale.heights;
+  heights = first_scale.heights;
   result.initial_energy = first_scale.energy;
 
-  // 3. Descent with reciprocity kept (Sec. 5.2, Appendix).
+  // 3. Descent with reciprocity kept (Sec. 5.2, Appendix), until it converges
+  // (descent_stop.h) or runs out of steps.
+  DescentStopOptions stop = options.stop;
+  result.window_steps = stop.window;
+  TriangleMesh stop_target;
+  if (stop.hausdorff_every > 0) {
+    stop_target = target_surface_of(input, options);
+    const double diagonal = bounding_box_diagonal(stop_target);
+    stop.distance = [&, diagonal](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) {
+      return hausdorff_distance(triangle_mesh(lift(p, z), input.faces), stop_target, options.hausdorff_spacing) /
+             diagonal;
+    };
+  }
+  bool ceres_step_limit = false;
   if (method == DescentMethod::CeresLineSearch) {
     targets = input.target->heights(plan);
     CeresDescentOptions ceres_options = options.ceres;
@@ -167,6 +240,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     result.raised_edges = descent.raised_edges;
     result.tension_edges = descent.tension_edges;
     result.descent_termination = descent.termination;
+    ceres_step_limit = descent.step_limit;
     if (descent.cancelled) return cancel();
     if (!descent.success) return fail(descent.message);
     densities = reciprocal_force_densities(topology, plan, dual, edges);
@@ -190,6 +264,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     plan_options.plan_weight = options.plan_weight;
     plan_options.relative_tolerance = options.relative_tolerance;
     plan_options.absolute_tolerance = options.absolute_tolerance;
+    plan_options.stop = stop;
     plan_options.progress = [&](double fraction, const std::string& stage) {
       return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
     };
@@ -199,6 +274,8 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
         input.plan, densities, plan, heights, plan_options);
     result.iterations = descent.iterations;
     result.largest_plan_move = descent.largest_plan_move;
+    result.stop_reason = descent.stop_reason;
+    result.window_gain = descent.window_gain;
     if (descent.cancelled) return cancel();
     if (!descent.success) return fail(descent.message);
     diagrams.integrate_force_diagram(plan, dual, densities);
@@ -217,6 +294,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     descent_options.max_projector_updates = options.max_projector_updates;
     descent_options.relative_tolerance = options.relative_tolerance;
     descent_options.absolute_tolerance = options.absolute_tolerance;
+    descent_options.stop = stop;
     descent_options.step_offset = result.iterations;
     descent_options.progress_steps = std::max(1, options.max_iterations + options.gauss_newton_polish);
     descent_options.progress = [&](double fraction, const std::string& stage) {
@@ -228,6 +306,11 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
         result.initial_energy, dual, heights, descent_options);
     result.iterations += descent.iterations;
     result.active_set_changes = descent.active_set_changes;
+    result.stop_reason = descent.stop_reason;
+    // After Ceres: its rounds' budget, and Ceres' own tests when no polish step followed.
+    if (ceres_polish && (ceres_step_limit || descent.iterations == 0))
+      result.stop_reason = ceres_step_limit ? StopReason::StepLimit : StopReason::ConvergedGain;
+    result.window_gain = descent.window_gain;
     if (descent.cancelled) return cancel();
     if (!descent.success) return fail(descent.message);
     densities = descent.force_densities;
@@ -239,6 +322,9 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     // constraints"); the last pass makes the diagrams exactly reciprocal.
     double step = -1;
     double energy = result.initial_energy;
+    GainWindow gain_window(stop.window, stop.relative_gain);
+    HausdorffStop hausdorff_stop(stop);
+    result.stop_reason = StopReason::StepLimit;
     for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
       if (!report_progress(options.progress, 0.1 + 0.8 * iteration / double(options.max_iterations), "descent"))
         return cancel();
@@ -247,7 +333,10 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       if (!objective.set_force_densities(densities, loads, targets))
         return fail("the equilibrium matrix became singular during the descent");
       energy = objective.energy(targets);
-      if (!(energy > options.absolute_tolerance * result.initial_energy)) break;
+      if (!(energy > options.absolute_tolerance * result.initial_energy)) {
+        result.stop_reason = StopReason::Fitted;
+        break;
+      }
       const Eigen::VectorXd gradient = objective.gradient(targets);
       const double slope = -gradient.squaredNorm();
       double trial_step =
@@ -263,7 +352,10 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
         trial_energy = objective.energy(targets);
         accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
       }
-      if (!accepted) break;
+      if (!accepted) {
+        result.stop_reason = StopReason::Stationary;
+        break;
+      }
       step = trial_step * 2;
       densities = trial_densities;
       heights = objective.heights();
@@ -271,8 +363,17 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       ++result.iterations;
       const double decrease = energy - trial_energy;
       energy = trial_energy;
-      if (decrease < options.relative_tolerance * energy) break;
+      const bool window_stalled = gain_window.record(energy);
+      if (hausdorff_stop.record(result.iterations, plan, heights)) {
+        result.stop_reason = StopReason::ConvergedHausdorff;
+        break;
+      }
+      if (decrease < options.relative_tolerance * energy || window_stalled) {
+        result.stop_reason = StopReason::ConvergedGain;
+        break;
+      }
     }
+    result.window_gain = gain_window.gain();
   }
 
   // 4. Last pass: exactly reciprocal diagrams, exact scale, exact equilibrium.
@@ -360,22 +461,20 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   const Eigen::VectorXd areas = vertex_dual_areas(result.vertices, input.faces, options.area_kind, options.area_measure);
   result.max_relative_residual =
       max_relative_equilibrium_residual(result.vertices, edges, densities, result.loads, areas, density, supported);
-  const TriangleMesh target_surface = input.target_surface.triangles.rows() > 0
-                                          ? input.target_surface
-                                          : sample_target_surface(*input.target, input.plan, input.faces,
-                                                                  options.target_subdivisions);
+  const TriangleMesh target_surface = target_surface_of(input, options);
   result.hausdorff = hausdorff_distance(triangle_mesh(result.vertices, input.faces), target_surface,
                                         options.hausdorff_spacing);
   result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target_surface);
-  result.figures_measured = true;
+  result.angle_measured = result.surface_measured = result.residual_measured = true;
   if (!result.vertices.allFinite() || !result.force_diagram.allFinite())
-    return fail("the result is not finite");
+    return finish_failed("the result is not finite", false);
   for (int v = 0; v < num_vertices; ++v)
     if (!supported[v] && std::abs(heights(v) - result.target_heights(v)) > result.worst_deviation) {
       result.worst_deviation = std::abs(heights(v) - result.target_heights(v));
       result.worst_vertex = v;
     }
   result.success = true;
+  result.converged = is_converged(result.stop_reason);
   result.status = "self-supporting fit";
   // A target whose open edge is straight under load cannot stand (no finite
   // force density holds it): never a silent closest surface.

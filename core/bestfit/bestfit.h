@@ -49,6 +49,7 @@
 #include <vector>
 
 #include "core/bestfit/ceres_descent.h"
+#include "core/bestfit/descent_stop.h"
 #include "core/bestfit/force_diagram.h"
 #include "core/bestfit/hausdorff_distance.h"
 #include "core/bestfit/height_target.h"
@@ -118,6 +119,11 @@ struct BestFitOptions {
   // CeresLineSearch: rounds, barrier, direction and line search
   // (max_iterations and progress are taken from the fields above).
   CeresDescentOptions ceres;
+  // When the descent has converged (descent_stop.h): f gained less than 0.3 %
+  // over 50 steps at one active set; d_H measured every stop.hausdorff_every
+  // steps (0: off).
+  // best_fit sets stop.distance.
+  DescentStopOptions stop;
 };
 
 struct BestFitInput {
@@ -161,9 +167,18 @@ struct BestFitResult {
   double reciprocal_max_angle_deg = 0;
   double max_relative_residual = 0;
   double hausdorff = 0, hausdorff_normalized = 0;
-  // True once the figures above (angle, residual, d_H) were measured on the
-  // result; a failure before that has only its counters and message.
-  bool figures_measured = false;
+  // Which figures above were measured: on the result, or on the state a
+  // failure reached (the angle once Gamma* exists, d_H and the worst vertex
+  // once there are heights; the residual on the result only). A figure not
+  // measured is never reported.
+  bool angle_measured = false, surface_measured = false, residual_measured = false;
+  // Why the descent stopped (descent_stop.h): converged_gain, stationary,
+  // step_limit, ...; failed or cancelled when a stage failed or was cancelled
+  // before its end. converged: is_converged(stop_reason).
+  StopReason stop_reason = StopReason::Failed;
+  bool converged = false;
+  double window_gain = -1;  // relative gain of f over the last window_steps steps (-1: fewer steps)
+  int window_steps = 0;     // options.stop.window
   int worst_vertex = -1;            // unsupported vertex farthest from its target height
   double worst_deviation = 0;       // |z - H| there
   double seconds = 0;                // everything, figures included
@@ -176,6 +191,15 @@ struct BestFitResult {
 // support, an unsupported part with no support, malformed diagrams). Returns
 // success = false with a plain message when a numerical stage fails.
 BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options = {});
+
+// The figures a result (or a failure) measured, for messages: the angle,
+// d_H and the residual only where measured, then the descent steps, why the
+// descent stopped and the least-squares iterations.
+std::string reached_figures(const BestFitResult& result);
+
+// "" unless the descent stopped at its step limit; then a line saying so,
+// with the gain of f over the last window_steps steps.
+std::string step_limit_summary(const BestFitResult& result);
 
 // The target function sampled on a plan triangulation split k x k per triangle.
 TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,

@@ -360,6 +360,12 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.gauss_newton_polish = whole_or("gauss_newton_polish", options.gauss_newton_polish, 0, 1000000);
   options.polish_cycles = whole_or("polish_cycles", options.polish_cycles, 0, 1000);
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
+  options.stop.window = whole_or("stop_window", options.stop.window, 0, 10000000);
+  options.stop.relative_gain = number_or("stop_gain", options.stop.relative_gain);
+  options.stop.hausdorff_every = whole_or("stop_hausdorff_every", options.stop.hausdorff_every, 0, 10000000);
+  options.stop.hausdorff_gain = number_or("stop_hausdorff_gain", options.stop.hausdorff_gain);
+  if (!(options.stop.relative_gain >= 0) || !(options.stop.hausdorff_gain >= 0))
+    in.fail("bestfit.stop_gain", "and stop_hausdorff_gain must be >= 0", "give a fraction, e.g. 1e-3");
   options.ceres.rounds = whole_or("ceres_rounds", options.ceres.rounds, 1, 1000);
   options.ceres.initial_barrier = number_or("ceres_initial_barrier", options.ceres.initial_barrier);
   options.ceres.barrier_reduction = number_or("ceres_barrier_reduction", options.ceres.barrier_reduction);

@@ -353,6 +353,7 @@ CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eig
     ++result.rounds;
     result.iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
     result.termination = summary.message;
+    result.step_limit = summary.termination_type == ceres::NO_CONVERGENCE;
     if (cancelled) {
       result.cancelled = true;
       result.message = cancelled_message();

@@ -84,6 +84,7 @@ struct CeresDescentResult {
   int tension_edges = 0;   // never strictly compressive: edges left in tension (for the active-set polish)
   double energy = 0;    // f at the end, with the loads of the last round
   std::string termination;  // Ceres' message of the last round
+  bool step_limit = false;  // the last round ended at its iteration budget (Ceres NO_CONVERGENCE)
 };
 
 // Loads #V for heights #V (plan fixed).

@@ -264,6 +264,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
   MovingPlanDescentResult result;
   auto finish = [&](bool success, const std::string& message) {
     result.success = success;
+    if (!success) result.stop_reason = result.cancelled ? StopReason::Cancelled : StopReason::Failed;
     result.message = message;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
@@ -288,6 +289,15 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
   std::deque<Eigen::VectorXd> s_history, y_history;
   Eigen::VectorXd previous_gradient;
   bool pending = false;  // s_history.back() waits for its y
+  // A failure inside the loop leaves the last accepted state in plan and heights (its figures are reported).
+  auto fail_at_state = [&](const std::string& message) {
+    plan = state.plan;
+    heights = state.heights;
+    return finish(false, message);
+  };
+  GainWindow gain_window(options.stop.window, options.stop.relative_gain);
+  HausdorffStop hausdorff_stop(options.stop);
+  result.stop_reason = StopReason::StepLimit;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     if (!report_progress(options.progress, double(iteration) / options.max_iterations, "descent, plan moving")) {
       result.cancelled = true;
@@ -299,15 +309,18 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     // loads: a solve for z suffices.
     loads = loads_of(state.plan, state.heights);
     if (!problem.reheight(loads, state))
-      return finish(false, "the equilibrium matrix became singular during the moving-plan descent");
+      return fail_at_state("the equilibrium matrix became singular during the moving-plan descent");
     const double energy = state.energy;
-    if (!(energy > options.absolute_tolerance * result.initial_energy)) break;
+    if (!(energy > options.absolute_tolerance * result.initial_energy)) {
+      result.stop_reason = StopReason::Fitted;
+      break;
+    }
     // What one more round of the loads makes of this state: the trials are
     // judged against it, so a fixed point of the loads that has not settled
     // yet does not block every step.
     PlanState reloaded = state;
     if (!problem.reload(loads_of, reloaded))
-      return finish(false, "the equilibrium matrix became singular during the moving-plan descent");
+      return fail_at_state("the equilibrium matrix became singular during the moving-plan descent");
     const Eigen::VectorXd gradient = problem.gradient(state, difference_step);
     if (pending) {
       const Eigen::VectorXd y = gradient - previous_gradient;
@@ -328,7 +341,10 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       direction = -gradient;
       slope = -gradient.squaredNorm();
     }
-    if (!(slope < 0)) break;  // stationary
+    if (!(slope < 0)) {
+      result.stop_reason = StopReason::Stationary;
+      break;
+    }
     const double largest = direction.cwiseAbs().maxCoeff();
     double step = s_history.empty() ? options.first_step / largest : 1.0;
     step = std::min(step, options.max_log_step / largest);
@@ -346,7 +362,10 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       // under the step's own loads (the gradient does not see the loads move).
       accepted = held_loads_energy <= energy + 1e-4 * step * slope && trial.energy < reloaded.energy;
     }
-    if (!accepted) break;  // no decrease along the direction: a local minimum
+    if (!accepted) {  // no decrease along the direction: a local minimum
+      result.stop_reason = StopReason::Stationary;
+      break;
+    }
     step *= 2;  // undo the loop's last halving
     s_history.push_back(step * direction);
     pending = true;
@@ -354,8 +373,17 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     ++result.iterations;
     const double decrease = reloaded.energy - trial.energy;
     result.energy = trial.energy;
-    if (decrease < options.relative_tolerance * trial.energy) break;
+    const bool window_stalled = gain_window.record(trial.energy);
+    if (hausdorff_stop.record(result.iterations, state.plan, state.heights)) {
+      result.stop_reason = StopReason::ConvergedHausdorff;
+      break;
+    }
+    if (decrease < options.relative_tolerance * trial.energy || window_stalled) {
+      result.stop_reason = StopReason::ConvergedGain;
+      break;
+    }
   }
+  result.window_gain = gain_window.gain();
   densities = problem.densities(state.log_densities);
   plan = state.plan;
   heights = state.heights;

@@ -25,7 +25,8 @@
 // once its own surface's loads are applied (one round of the loads' fixed
 // point, compared with the same round at the current state): without it
 // steeper, heavier surfaces were accepted until the loads ran away. A trial
-// that folds a face of the plan (signed area <= 0) is rejected.
+// that folds a face of the plan (signed area <= 0) is rejected. It stops when
+// f has stopped falling (descent_stop.h) or after max_iterations steps.
 // Why: with Gamma held, the reciprocal diagrams of a quad-dominant Gamma form a
 // subspace of dimension ~ 2F - E ~ 0 (E ~ 2V, F ~ V), too small to fit
 // anything; letting the plan move gives every edge's w as a free variable.
@@ -47,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bestfit/descent_stop.h"
 #include "core/bestfit/height_target.h"
 #include "core/progress.h"
 
@@ -66,6 +68,7 @@ struct MovingPlanDescentOptions {
   // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan; a
   // group of enclosed supports counts with its members).
   double plan_weight = 3;
+  DescentStopOptions stop;  // converged: f (or d_H) stopped falling (descent_stop.h)
   // Called before every step with the fraction of max_iterations done (stage
   // "descent, plan moving"); returning false stops with cancelled = true.
   ProgressCallback progress;
@@ -79,6 +82,8 @@ struct MovingPlanDescentResult {
   int folded_trials = 0;    // trial steps rejected because they folded a face
   double initial_energy = 0, energy = 0;  // f at the start and at the last accepted state
   double largest_plan_move = 0;  // largest |V(w) - V_start| over the vertices
+  StopReason stop_reason = StopReason::Failed;
+  double window_gain = -1;       // relative gain of f over the last stop.window steps (-1: fewer steps)
   double seconds = 0;
 };
 

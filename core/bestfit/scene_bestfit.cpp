@@ -1,7 +1,5 @@
 #include "core/bestfit/scene_bestfit.h"
 
-#include <sstream>
-
 #include <algorithm>
 #include <cmath>
 
@@ -35,17 +33,8 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   std::string method;
   const BestFitOptions options = read_fit_options(block, source, overrides, method);
   const BestFitResult result = best_fit(input, options);
-  // Only figures that were measured: a failure before the last pass has its
-  // counters, and the failing stage's own figures are in its message.
-  std::ostringstream figures;
-  if (result.figures_measured)
-    figures << "hausdorff_normalized " << result.hausdorff_normalized << ", max_relative_residual "
-            << result.max_relative_residual << ", reciprocal_max_angle_deg " << result.reciprocal_max_angle_deg << ", ";
-  else
-    figures << "stopped before the result's figures were measured: ";
-  figures << result.iterations << " descent steps, " << result.reciprocal_iterations
-          << " least-squares reciprocal iterations";
-  if (!result.success) throw NumericalFailure(source + ": bestfit failed: " + result.message + " (" + figures.str() + ")");
+  if (!result.success)
+    throw NumericalFailure(source + ": bestfit failed: " + result.message + " (" + reached_figures(result) + ")");
 
   scene.vertices = result.vertices;
   scene.faces = input.faces;
@@ -86,6 +75,10 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report["worst_deviation"] = result.worst_deviation;
   report["reciprocal_max_angle_deg"] = result.reciprocal_max_angle_deg;
   report["iterations"] = result.iterations;
+  report["converged"] = result.converged;
+  report["stop_reason"] = stop_reason_name(result.stop_reason);
+  report["window_gain"] = result.window_gain;
+  report["window_steps"] = result.window_steps;
   report["active_set_changes"] = result.active_set_changes;
   if (result.method_used == DescentMethod::MovingPlan) {
     report["largest_plan_move"] = result.largest_plan_move;

@@ -1,0 +1,45 @@
+#include "core/bestfit/descent_stop.h"
+
+namespace voussoir {
+
+const char* stop_reason_name(StopReason reason) {
+  switch (reason) {
+    case StopReason::ConvergedGain: return "converged_gain";
+    case StopReason::ConvergedHausdorff: return "converged_hausdorff";
+    case StopReason::Stationary: return "stationary";
+    case StopReason::Fitted: return "fitted";
+    case StopReason::StepLimit: return "step_limit";
+    case StopReason::Cancelled: return "cancelled";
+    case StopReason::Failed: return "failed";
+  }
+  return "failed";
+}
+
+bool is_converged(StopReason reason) {
+  return reason == StopReason::ConvergedGain || reason == StopReason::ConvergedHausdorff ||
+         reason == StopReason::Stationary || reason == StopReason::Fitted;
+}
+
+bool GainWindow::record(double value) {
+  if (window_ <= 0) return false;
+  values_.push_back(value);
+  if (static_cast<int>(values_.size()) > window_ + 1) values_.pop_front();
+  if (static_cast<int>(values_.size()) <= window_) return false;
+  return values_.front() - values_.back() < relative_gain_ * values_.front();
+}
+
+double GainWindow::gain() const {
+  if (window_ <= 0 || static_cast<int>(values_.size()) <= window_ || !(values_.front() > 0)) return -1;
+  return (values_.front() - values_.back()) / values_.front();
+}
+
+bool HausdorffStop::record(int step, const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {
+  if (options_.hausdorff_every <= 0 || !options_.distance || step % options_.hausdorff_every != 0) return false;
+  const double distance = options_.distance(plan, heights);
+  const double previous = last_;
+  last_ = distance;
+  ++measurements_;
+  return previous >= 0 && previous - distance < options_.hausdorff_gain * previous;
+}
+
+}  // namespace voussoir

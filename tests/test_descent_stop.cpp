@@ -1,0 +1,140 @@
+// When best-fit's descent stops (core/bestfit/descent_stop.h): the gain
+// window's arithmetic, every stop reason reached on a small dome, and the
+// report and stderr line that say so.
+
+#include "core/bestfit/descent_stop.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/bestfit/scene_bestfit.h"
+#include "core/input_error.h"
+#include "core/scene_io.h"
+#include "tests/support/run_voussoir.h"
+
+namespace voussoir {
+namespace {
+
+TEST(GainWindow, ConvergedOnlyWhenTheWindowGainedLessThanTheTolerance) {
+  GainWindow window(2, 0.1);
+  EXPECT_FALSE(window.record(100));
+  EXPECT_FALSE(window.record(95));
+  EXPECT_EQ(window.gain(), -1);           // fewer than window + 1 values
+  EXPECT_FALSE(window.record(80));        // 100 -> 80: 20 % over 2 steps
+  EXPECT_DOUBLE_EQ(window.gain(), 0.2);
+  EXPECT_TRUE(window.record(90));         // 95 -> 90: 5.26 % < 10 %
+  EXPECT_TRUE(window.record(85));         // 80 -> 85 rose: no gain at all
+  window.clear();
+  EXPECT_FALSE(window.record(1));
+  EXPECT_EQ(window.gain(), -1);
+  GainWindow off(0, 0.5);
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(off.record(1));
+}
+
+TEST(StopReason, NamesAndConvergence) {
+  EXPECT_STREQ(stop_reason_name(StopReason::ConvergedGain), "converged_gain");
+  EXPECT_STREQ(stop_reason_name(StopReason::StepLimit), "step_limit");
+  EXPECT_STREQ(stop_reason_name(StopReason::Cancelled), "cancelled");
+  for (StopReason reason : {StopReason::ConvergedGain, StopReason::ConvergedHausdorff, StopReason::Stationary,
+                            StopReason::Fitted})
+    EXPECT_TRUE(is_converged(reason)) << stop_reason_name(reason);
+  for (StopReason reason : {StopReason::StepLimit, StopReason::Cancelled, StopReason::Failed})
+    EXPECT_FALSE(is_converged(reason)) << stop_reason_name(reason);
+}
+
+// A dome on a generated lattice; `options` are more fields of the block.
+Scene dome(const std::string& options) {
+  return parse_scene(R"json({"vertices": [], "bestfit": {
+      "target": {"formula": "0.5*(1 - x^2)*(1 - y^2)*(0.8 + 0.2*x)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.25},
+      "supports": {"boundary": "all"})json" + options + "}}",
+                     "dome.json");
+}
+
+TEST(DescentStop, StepLimitIsReportedAsNotConverged) {
+  Scene scene = dome(R"(, "max_iterations": 3, "gauss_newton_polish": 0)");
+  const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_EQ(result.iterations, 3);
+  EXPECT_EQ(result.stop_reason, StopReason::StepLimit);
+  EXPECT_FALSE(scene.report["converged"].get<bool>());
+  EXPECT_EQ(scene.report["stop_reason"].get<std::string>(), "step_limit");
+  EXPECT_NE(step_limit_summary(result).find("step limit after 3 descent steps"), std::string::npos);
+}
+
+TEST(DescentStop, GainWindowEndsTheDescentBeforeItsBudget) {
+  // Window 5, tolerance 90 %: the first 5 steps at one active set that do not
+  // divide f by 10 end the L-BFGS phase; no polish follows.
+  Scene scene = dome(R"(, "max_iterations": 1000, "gauss_newton_polish": 0, "stop_window": 5, "stop_gain": 0.9)");
+  const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_EQ(result.stop_reason, StopReason::ConvergedGain);
+  EXPECT_TRUE(scene.report["converged"].get<bool>());
+  EXPECT_EQ(scene.report["stop_reason"].get<std::string>(), "converged_gain");
+  EXPECT_GE(result.iterations, 5);
+  EXPECT_LT(result.iterations, 1000);
+  EXPECT_GE(result.window_gain, 0.0);
+  EXPECT_LT(result.window_gain, 0.9);
+  EXPECT_EQ(step_limit_summary(result), "");
+}
+
+TEST(DescentStop, HausdorffMeasuredEveryFewStepsEndsTheDescent) {
+  // d_H every 4 steps; it stops when d_H fell by less than 99 % since the last
+  // measurement, so at a multiple of 4 (the second measurement at the latest).
+  Scene scene = dome(R"(, "max_iterations": 1000, "gauss_newton_polish": 0, "stop_window": 0,
+      "stop_hausdorff_every": 4, "stop_hausdorff_gain": 0.99)");
+  const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
+  ASSERT_TRUE(result.success) << result.message;
+  EXPECT_EQ(result.stop_reason, StopReason::ConvergedHausdorff);
+  EXPECT_EQ(scene.report["stop_reason"].get<std::string>(), "converged_hausdorff");
+  EXPECT_EQ(result.iterations % 4, 0);
+  EXPECT_LE(result.iterations, 8);
+}
+
+TEST(DescentStop, EveryMethodReportsWhyItStopped) {
+  for (const char* method : {"lbfgs", "gauss-newton", "moving-plan", "gradient-descent", "ceres"}) {
+    Scene scene = dome(std::string(R"(, "max_iterations": 40, "gauss_newton_polish": 0, "method": ")") + method + "\"");
+    const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
+    ASSERT_TRUE(result.success) << method << ": " << result.message;
+    const std::string reason = scene.report["stop_reason"].get<std::string>();
+    EXPECT_EQ(scene.report["converged"].get<bool>(), is_converged(result.stop_reason)) << method;
+    EXPECT_EQ(reason, stop_reason_name(result.stop_reason)) << method;
+    EXPECT_NE(reason, "failed") << method;
+    if (reason == "step_limit") EXPECT_GE(result.iterations, 40) << method;
+    if (reason != "step_limit") EXPECT_GT(result.iterations, 0) << method;
+  }
+}
+
+TEST(DescentStop, CancelledIsItsOwnReason) {
+  Scene scene = dome("");
+  SceneBestFitOverrides overrides;
+  overrides.progress = [](double, const std::string& stage) { return stage != "descent"; };
+  try {
+    solve_scene_bestfit(scene, "dome.json", overrides);
+    ADD_FAILURE() << "a cancelled fit succeeded";
+  } catch (const NumericalFailure& failure) {
+    EXPECT_NE(std::string(failure.what()).find("descent steps (cancelled)"), std::string::npos) << failure.what();
+  }
+}
+
+TEST(DescentStop, CommandSaysOnStderrWhenTheStepLimitWasHit) {
+  const auto folder = std::filesystem::temp_directory_path();
+  const std::string input = (folder / "voussoir_test_descent_stop.json").string();
+  const std::string output = (folder / "voussoir_test_descent_stop_out.json").string();
+  std::ofstream(input) << R"json({"vertices": [], "bestfit": {"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.25}, "supports": {"boundary": "all"}}})json";
+  const auto limited = test_support::run_voussoir("bestfit " + input + " -o " + output + " --max-iterations 2");
+  ASSERT_EQ(limited.exit_code, 0) << limited.output;
+  EXPECT_NE(limited.output.find("bestfit: warning: stopped at the step limit after"), std::string::npos)
+      << limited.output;
+  const Scene written = read_scene(output);
+  EXPECT_FALSE(written.report["converged"].get<bool>());
+  EXPECT_EQ(written.report["stop_reason"].get<std::string>(), "step_limit");
+  std::filesystem::remove(input);
+  std::filesystem::remove(output);
+}
+
+}  // namespace
+}  // namespace voussoir
