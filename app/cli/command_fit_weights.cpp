@@ -51,7 +51,7 @@ void add_fit_weights_command(CLI::App& app) {
     if (height_difference >= 0)
       std::cout << "; the weights' mesh differs from the input by " << height_difference / diagonal
                 << " of the diagonal";
-    std::cout << "\nwrote " << args->output << "\n";
+    std::cout << "\nfit-weights: " << result.message << "\nwrote " << args->output << "\n";
   });
 }
 

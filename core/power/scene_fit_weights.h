@@ -19,14 +19,25 @@ struct SceneFitWeightsOptions {
   bool verbose = false;      // print the augmented-Lagrangian updates
 };
 
+// An interior supported vertex where the input's force densities do not
+// balance horizontally (ratio: |sum_j q_ij (p_j - p_i)| / sum_j |q_ij| |p_j - p_i|).
+struct InteriorSupportReaction {
+  double ratio = 0;
+  int vertex = -1;  // -1: no interior support, or no force densities in the input
+};
+
 struct SceneFitWeightsResult {
   WeightsFromMeshResult fit;
   // The heights the weights reproduce on this triangulation (the vertical
   // equilibrium of the fitted force densities) against the input's:
-  // max |z_weights - z_input|, and over the bounding box diagonal; -1 when
-  // that solve fails.
+  // max |z_weights - z_input| (over the bounding box diagonal and the height
+  // range in the report); -1 when that solve fails.
   double reproduced_max_height_difference = -1;
-  double diagonal = 0;
+  double diagonal = 0, height_range = 0;
+  // The largest horizontal reaction the input leans on at an interior
+  // support: weights cannot give one (Liu et al. 2013 Sec. 3.3), so a fit
+  // that does not reproduce the mesh names it in fit.message.
+  InteriorSupportReaction interior_support_reaction;
 };
 
 // Inputs:  scene   #V vertices (x, y, z), triangle faces, supports, #V loads;

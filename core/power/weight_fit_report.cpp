@@ -2,10 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
 namespace voussoir {
+namespace {
+
+// A figure for a message: 3 significant digits (std::to_string prints 1e-9 as 0.000000).
+std::string figure(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+}  // namespace
 
 // Excluded vertices inside a triangle get a weight that keeps them hidden:
 // their lifted point (p, (|p|^2 - w) / 2) a little above the plane of the
@@ -95,20 +106,28 @@ void report_fit_quality(const TriangleEdgeTopology& topology, const Eigen::Vecto
 }
 
 // success and message from the figures (a negative star is never a success).
-void set_status(bool converged, int max_outer_iterations, WeightsFromMeshResult& result) {
+void set_status(bool converged, const WeightsFromMeshOptions& options, WeightsFromMeshResult& result) {
   if (result.constraint_violation > 0) {
     result.message = "after " + std::to_string(result.outer_iterations) + " updates, " +
-                     "the Hodge star is still negative on some edge (min " + std::to_string(result.min_hodge_star) +
+                     "the Hodge star is still negative on some edge (min " + figure(result.min_hodge_star) +
                      "): the triangulation may not be regular for any weights";
   } else if (!converged && result.message.empty()) {
-    result.message = "the augmented-Lagrangian loop did not converge in " + std::to_string(max_outer_iterations) +
-                     " updates";
+    result.message = "the augmented-Lagrangian loop did not converge in " +
+                     std::to_string(options.max_outer_iterations) + " updates (max relative residual " +
+                     figure(result.max_relative_equilibrium_residual) + ", min Hodge star " +
+                     figure(result.min_hodge_star) + ")";
   } else if (converged) {
     result.success = true;
-    result.message = result.relative_objective <= 1e-20
-                         ? "the mesh is reproduced: its triangulation is regular for the fitted weights"
-                         : "best fit: the vertical equilibrium is met in the least-squares sense with " +
-                               std::to_string(result.num_active_edges) + " edges at star = 0";
+    result.reproduced = result.max_relative_equilibrium_residual <= options.reproduction_tolerance;
+    result.message =
+        result.reproduced
+            ? "the mesh is reproduced (max relative residual " + figure(result.max_relative_equilibrium_residual) +
+                  "): its triangulation is regular for the fitted weights"
+            : "the mesh is not reproduced: no weights keep this triangulation and balance these loads (Liu et al. "
+              "2013 Sec. 3.3); nearest regular fit, max relative residual " +
+                  figure(result.max_relative_equilibrium_residual) + " (relative objective " +
+                  figure(result.relative_objective) + "), " + std::to_string(result.num_active_edges) +
+                  " edges held at star = 0";
   }
 }
 

@@ -36,7 +36,8 @@ void report_fit_quality(const TriangleEdgeTopology& topology, const Eigen::Vecto
                         const std::vector<int>& unsupported, const std::vector<double>& multipliers,
                         double load_scale, WeightsFromMeshResult& result);
 
-// success and message from the figures (a negative star is never a success).
-void set_status(bool converged, int max_outer_iterations, WeightsFromMeshResult& result);
+// success, reproduced and message from the figures (a negative star is never
+// a success; reproduced: the residuals within options.reproduction_tolerance).
+void set_status(bool converged, const WeightsFromMeshOptions& options, WeightsFromMeshResult& result);
 
 }  // namespace voussoir

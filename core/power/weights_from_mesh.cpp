@@ -209,6 +209,13 @@ class AugmentedLagrangianFit {
     for (size_t k = 0; k < row.vertices.size(); ++k) value += row.coefficients[k] * weights_[row.vertices[k]];
     return value;
   }
+  // max_i |residual_i| / largest load over the fitted vertices.
+  double max_relative_residual() const {
+    double largest = 0;
+    for (const AffineRow& row : fit_.equilibrium_rows)
+      largest = std::max(largest, std::abs(evaluate_row(row)) / fit_.load_scale);
+    return largest;
+  }
   double normalised_objective() const {
     double sum = 0;
     for (const AffineRow& row : fit_.equilibrium_rows) sum += std::pow(evaluate_row(row) / fit_.load_scale, 2);
@@ -474,18 +481,27 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
     }
     anchors_ = weights_;
     const double objective = normalised_objective();
+    const double residual = max_relative_residual();
     result.kkt_residual = kkt_residual(gradient_floor);
     if (options_.verbose)
-      std::fprintf(stderr, "weights_from_mesh: update %d penalty %.3g violation %.3g complementarity %.3g objective %.12g kkt %.3g, %d Newton steps (Ceres evaluations), %d so far\n",
-                   outer + 1, penalty_, violation, complementarity, objective, result.kkt_residual, result.newton_steps,
+      std::fprintf(stderr, "weights_from_mesh: update %d penalty %.3g violation %.3g complementarity %.3g objective %.12g max relative residual %.3g kkt %.3g, %d Newton steps (Ceres evaluations), %d so far\n",
+                   outer + 1, penalty_, violation, complementarity, objective, residual, result.kkt_residual, result.newton_steps,
                    result.inner_iterations);
     const bool stalled = std::abs(objective - previous_objective) <=
                          options_.objective_tolerance * objective + objective_floor;
-    // Feasible and either a KKT point, or with the objective at round-off
-    // (zero is its global minimum: the mesh is reproduced).
-    const bool reproduced = objective <= zero_objective;
-    if (violation <= options_.constraint_tolerance &&
-        (reproduced || (inner_converged_ && stalled && result.kkt_residual <= options_.kkt_tolerance)))
+    // Reproduced: the objective at round-off, or every residual within
+    // reproduction_tolerance of the largest load and the objective no longer
+    // halving per update; with every star >= half the margin, so > 0. A
+    // best-fit result has many edges at star = 0 (its q >= 0 bounds are
+    // active), which the margin lifts: that leaves residuals of the margin's
+    // order at a degenerate KKT point, whose stationarity ratio is round-off
+    // and where feasibility to 1e-10 stalls, so neither test below passes.
+    // Otherwise (a mesh no weights balance): feasible and a KKT point.
+    const bool reproduced =
+        (objective <= zero_objective || (residual <= options_.reproduction_tolerance && objective > 0.5 * previous_objective)) &&
+        violation <= 0.5 * options_.star_margin;
+    if (reproduced || (violation <= options_.constraint_tolerance && inner_converged_ && stalled &&
+                       result.kkt_residual <= options_.kkt_tolerance))
       return true;
     // Grow the penalty only after an exact minimisation that did not cut
     // the violation enough (an unfinished one is simply continued). Growing
@@ -584,7 +600,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
     result.message = "the fit produced non-finite weights";
     return result;
   }
-  set_status(converged, options.max_outer_iterations, result);
+  set_status(converged, options, result);
   return result;
 }
 

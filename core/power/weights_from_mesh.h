@@ -86,11 +86,21 @@ struct WeightsFromMeshOptions {
   // and the KKT stationarity |grad f - sum_e lambda_e grad g_e|, relative to
   // the larger of the two gradients, is below this.
   double kkt_tolerance = 1e-7;
+  // The mesh counts as reproduced (and the loop stops) when every
+  // equilibrium residual is within this of the largest load and every star
+  // is >= star_margin / 2 (> 0). The margin alone leaves residuals of its
+  // order where the mesh has stars of 0 (measured on the best-fit examples:
+  // 3.6e-10 to 1.5e-8), so this must be well above star_margin.
+  double reproduction_tolerance = 1e-6;
   bool verbose = false;              // print Ceres progress
 };
 
 struct WeightsFromMeshResult {
   bool success = false;           // no negative star and the outer loop converged
+  // Every equilibrium residual within reproduction_tolerance of the largest
+  // load: the mesh is reproduced. When false on success, no weights keep the
+  // triangulation and balance the loads; the weights are the nearest fit.
+  bool reproduced = false;
   std::string message;
   Eigen::VectorXd weights;        // #V
   Eigen::MatrixX2i edges;         // #E by 2 (triangle_edge_topology(F).edges)
