@@ -311,6 +311,49 @@ TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraints) {
   EXPECT_GE(problems_with_active_constraints, 6);
 }
 
+// A mesh whose stars are exactly 0 on many edges, as a best-fit result's
+// (its q >= 0 bounds active): an unjittered square grid with equal weights,
+// every diagonal co-circular. The margin lifts those stars, so the residuals
+// cannot reach round-off; the fit must still stop, reproduced, with every
+// star > 0 and the heights within 1e-7 of their range.
+TEST(WeightsFromMesh, ReproducesAMeshWithZeroStars) {
+  std::mt19937 random(23);
+  const int n = 12;
+  const PlanMesh mesh = test_support::square_grid(n, n, 0.0, random);
+  const int num_vertices = static_cast<int>(mesh.V.rows());
+  const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, num_vertices);
+  const Eigen::VectorXd truth = Eigen::VectorXd::Zero(num_vertices);
+  const Eigen::VectorXd true_stars = hodge_star_cotan(mesh.V, mesh.F, truth, topology);
+  int zero_stars = 0;
+  for (Eigen::Index e = 0; e < true_stars.size(); ++e) zero_stars += !topology.is_boundary(e) && true_stars(e) == 0;
+  ASSERT_EQ(zero_stars, n * n)
+      << "every diagonal of the " << n << " x " << n << " squares";
+  const SupportedMesh problem = mesh_from_true_weights(mesh, truth, 1.0, n, random);
+  const double range = problem.vertices.col(2).maxCoeff() - problem.vertices.col(2).minCoeff();
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const bool from_zero : {true, false}) {
+    WeightsFromMeshOptions options;
+    if (!from_zero) {
+      options.initial_weights.resize(num_vertices);
+      for (int v = 0; v < num_vertices; ++v) options.initial_weights(v) = 0.05 * unit(random);
+    }
+    const WeightsFromMeshResult fit =
+        weights_from_mesh(problem.vertices, mesh.F, problem.supported, problem.loads, options);
+    SCOPED_TRACE(std::string(from_zero ? "from zero: " : "from perturbed weights: ") + fit.message);
+    ASSERT_TRUE(fit.success);
+    EXPECT_TRUE(fit.reproduced);
+    EXPECT_GT(fit.min_hodge_star, 0.0);
+    EXPECT_LE(fit.max_relative_equilibrium_residual, options.reproduction_tolerance);
+    const Eigen::VectorXd heights =
+        heights_from_weights(mesh, fit.weights, problem.supported, problem.loads, problem.vertices.col(2));
+    EXPECT_LE((heights - problem.vertices.col(2)).lpNorm<Eigen::Infinity>(), 1e-7 * range);
+    std::cout << "  zero stars (" << zero_stars << " diagonals), " << (from_zero ? "from zero" : "perturbed")
+              << ": " << fit.outer_iterations << " updates, max relative residual "
+              << fit.max_relative_equilibrium_residual << ", height difference / range "
+              << (heights - problem.vertices.col(2)).lpNorm<Eigen::Infinity>() / range << "\n";
+  }
+}
+
 TEST(WeightsFromMesh, StartsFromInfeasibleWeightsAndKeepsTriangulation) {
   std::mt19937 random(23);
   std::normal_distribution<double> noise(0, 1);
