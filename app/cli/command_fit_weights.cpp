@@ -1,6 +1,7 @@
 // voussoir fit-weights IN.json -o OUT.json: power weights that fit a
 // self-supporting mesh (Liu et al. 2013 Sec. 3.4, the QP of Eq. 15).
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -50,7 +51,8 @@ void add_fit_weights_command(CLI::App& app) {
               << result.outer_iterations << " updates, " << result.seconds << " s";
     if (height_difference >= 0)
       std::cout << "; the weights' mesh differs from the input by " << height_difference / diagonal
-                << " of the diagonal";
+                << " of the diagonal, " << height_difference / std::max(fitted.height_range, 1e-300)
+                << " of the height range";
     std::cout << "\nfit-weights: " << result.message << "\nwrote " << args->output << "\n";
   });
 }
