@@ -29,6 +29,19 @@ Eigen::SparseMatrix<double> edge_matrix(const RigidBlockSystem& system, double m
   return matrix;
 }
 
+// Every row activity within tolerance of its bounds, every column within its
+// bounds (scaled units).
+bool within_bounds(ClpSimplex& model, double tolerance) {
+  const double* rows = model.primalRowSolution();
+  const double* columns = model.primalColumnSolution();
+  for (int r = 0; r < model.numberRows(); ++r)
+    if (!(rows[r] >= model.rowLower()[r] - tolerance && rows[r] <= model.rowUpper()[r] + tolerance)) return false;
+  for (int c = 0; c < model.numberColumns(); ++c)
+    if (!(columns[c] >= model.columnLower()[c] - tolerance && columns[c] <= model.columnUpper()[c] + tolerance))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp) {
@@ -88,10 +101,27 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
     model.copyinStatus(lp.basis->data());
     model.primal();
   } else {
-    ClpSolve barrier;
-    barrier.setPresolveType(ClpSolve::presolveOn);
-    barrier.setSolveType(ClpSolve::useBarrier);
-    model.initialSolve(barrier);
+    using M = RigidBlockLp::Method;
+    ClpSolve solve;
+    const bool presolve = lp.method != M::BarrierNoPresolve && lp.method != M::DualNoPresolve;
+    solve.setPresolveType(presolve ? ClpSolve::presolveOn : ClpSolve::presolveOff);
+    solve.setSolveType(lp.method == M::BarrierCrossover ? ClpSolve::useBarrier
+                       : lp.method == M::Dual || lp.method == M::DualNoPresolve ? ClpSolve::useDual
+                       : lp.method == M::Primal                                 ? ClpSolve::usePrimalorSprint
+                                                                                : ClpSolve::useBarrierNoCross);
+    model.initialSolve(solve);
+    const bool crossover = lp.method != M::Barrier && lp.method != M::BarrierNoPresolve;
+    if (!crossover && !(model.status() == 0 && within_bounds(model, 1e-7))) {
+      // Without crossover CLP can call an infeasible LP optimal (its point
+      // off the rows) or stop at its iteration limit: the barrier with
+      // crossover decides (rigid_block_equilibrium.h).
+      extra_iterations += model.numberIterations();
+      load_model();
+      ClpSolve barrier;
+      barrier.setPresolveType(ClpSolve::presolveOn);
+      barrier.setSolveType(ClpSolve::useBarrier);
+      model.initialSolve(barrier);
+    }
   }
   if (lp.confirm_infeasible && (model.status() == 1 || model.status() == 4)) {
     extra_iterations = model.numberIterations();

@@ -13,8 +13,9 @@
 namespace voussoir {
 
 struct RigidBlockLp {
-  // Minimise sum f_n (default), or the total slack, or -lambda.
-  enum class Objective { NormalForces, Slack, LoadFactor } objective = Objective::NormalForces;
+  // Minimise sum f_n (default), or the total slack, or -lambda; Feasibility:
+  // no objective (any admissible forces).
+  enum class Objective { NormalForces, Slack, LoadFactor, Feasibility } objective = Objective::NormalForces;
   double friction = 0.7;
   // Objective::LoadFactor: 6 #free coefficients of lambda (scaled load) and
   // its upper bound.
@@ -23,6 +24,13 @@ struct RigidBlockLp {
   // Check a verdict of infeasibility (or a numerical stop) by the primal
   // simplex from scratch; without it such a stop is returned as is.
   bool confirm_infeasible = true;
+  // How CLP solves it from scratch (bench_stand BENCH_STAND_METHODS=all
+  // times each). Default: the barrier without presolve or crossover (the
+  // verdict and the forces need a feasible point, not a vertex; on the
+  // 1,214-block vault 1.3 s against 2.8 s with crossover, the dual simplex
+  // 156 s).
+  enum class Method { BarrierCrossover, Barrier, BarrierNoPresolve, Dual, Primal, DualNoPresolve } method =
+      Method::BarrierNoPresolve;
   // Warm start: when it holds the basis status of an LP with the same
   // columns, the primal simplex starts from it; an optimal solve leaves its
   // basis here (an empty vector: barrier from scratch, then keep the basis).

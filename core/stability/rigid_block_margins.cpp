@@ -66,6 +66,9 @@ LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& lo
 
   RigidBlockLp lp;
   lp.objective = RigidBlockLp::Objective::LoadFactor;
+  // The optimum is the answer: the crossover's vertex gives it exactly (the
+  // barrier alone within 2e-8).
+  lp.method = RigidBlockLp::Method::BarrierCrossover;
   lp.friction = options.friction;
   const Eigen::Vector3d point = load.at_centroid ? system.centroids[load.block] : load.point;
   const Eigen::Vector3d force = load.force / system.force_scale;
