@@ -3,6 +3,8 @@
 #include <btBulletDynamicsCommon.h>
 #include <LinearMath/btConvexHullComputer.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -45,6 +47,64 @@ double hull_excess(const BlockAssembly& assembly, int b, const std::vector<Eigen
   return volume > 0 ? (hull_volume - volume) / volume : 0.0;
 }
 
+// A block's convex pieces (corners relative to its centroid), exactly: the
+// prism under every extrados cap triangle (points v and #V + v of the blocks
+// field, core/blocks/extrude_blocks.h) cut into 3 tetrahedra along the
+// diagonals the block's side faces use (intrados point of the lower index to
+// extrados point of the higher), so neighbours' pieces meet on their shared
+// triangles and never overlap (one hull per prism would: side faces twist by
+// up to half the thickness). Empty when the block does not follow that layout
+// (e.g. generated assemblies).
+std::vector<std::vector<Eigen::Vector3d>> cap_tetrahedra(const BlockAssembly& assembly, int b) {
+  const int half = static_cast<int>(assembly.points.rows() / 2);
+  const auto& faces = assembly.blocks[b].faces;
+  auto on = [&](const std::vector<int>& face, bool extrados) {
+    return std::all_of(face.begin(), face.end(), [&](int p) { return (p >= half) == extrados; });
+  };
+  std::set<std::vector<int>> intrados;
+  for (const auto& face : faces)
+    if (on(face, false)) intrados.insert(std::vector<int>(face.rbegin(), face.rend()));
+  std::vector<std::vector<Eigen::Vector3d>> pieces;
+  auto point = [&](int p) -> Eigen::Vector3d { return assembly.points.row(p).transpose() - assembly.blocks[b].centroid; };
+  for (const auto& face : faces) {
+    if (!on(face, true)) continue;
+    std::vector<int> twin(face);
+    for (int& p : twin) p -= half;
+    // The intrados twin is the same polygon reversed: any rotation of it.
+    bool found = false;
+    for (size_t r = 0; r < twin.size() && !found; ++r) {
+      std::rotate(twin.begin(), twin.begin() + 1, twin.end());
+      found = intrados.count(twin) > 0;
+    }
+    if (!found) return {};
+    // A planar polygon cap: any fan (its twin is planar too).
+    for (size_t k = 1; k + 1 < twin.size(); ++k) {
+      std::array<int, 3> v = {twin[0], twin[k], twin[k + 1]};
+      std::sort(v.begin(), v.end());
+      const int a = v[0], c = v[2], bb = v[1];
+      for (const std::array<int, 4>& tet : {std::array<int, 4>{a, bb, c, c + half},
+                                            std::array<int, 4>{a, bb, bb + half, c + half},
+                                            std::array<int, 4>{a, a + half, bb + half, c + half}})
+        pieces.push_back({point(tet[0]), point(tet[1]), point(tet[2]), point(tet[3])});
+    }
+  }
+  return pieces;
+}
+
+// The hull of points (scaled), shrunk by the margin so that hull + margin is
+// the solid and neighbours start touching, not overlapping.
+std::unique_ptr<btConvexHullShape> shrunk_hull(std::vector<Eigen::Vector3d> points, double scale, double margin) {
+  for (Eigen::Vector3d& point : points) point *= scale;
+  btConvexHullComputer shrunk;
+  shrunk.compute(points[0].data(), sizeof(Eigen::Vector3d), static_cast<int>(points.size()), margin, 0.5);
+  auto shape = std::make_unique<btConvexHullShape>();
+  for (int k = 0; k < shrunk.vertices.size(); ++k) shape->addPoint(shrunk.vertices[k], false);
+  shape->recalcLocalAabb();
+  shape->setMargin(margin);
+  shape->initializePolyhedralFeatures();
+  return shape;
+}
+
 double assembly_thickness(const BlockAssembly& assembly) {
   if (assembly.thickness > 0) return assembly.thickness;
   double thinnest = std::numeric_limits<double>::infinity();
@@ -63,7 +123,7 @@ struct World {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes, parts;
   std::vector<std::unique_ptr<btDefaultMotionState>> states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   bool sleeping = false;
@@ -86,7 +146,8 @@ struct World {
   }
 };
 
-void record_frame(const std::vector<btRigidBody*>& bodies, const BlockAssembly& assembly, double time,
+// unit: scene units per world unit.
+void record_frame(const std::vector<btRigidBody*>& bodies, const BlockAssembly& assembly, double time, double unit,
                   RigidBodySimulationResult& result) {
   const int count = static_cast<int>(bodies.size());
   Eigen::MatrixX3d displacement(count, 3);
@@ -95,7 +156,7 @@ void record_frame(const std::vector<btRigidBody*>& bodies, const BlockAssembly& 
     const btTransform& pose = bodies[b]->getWorldTransform();
     const btVector3& o = pose.getOrigin();
     const btQuaternion q = pose.getRotation();
-    displacement.row(b) = Eigen::RowVector3d(o.x(), o.y(), o.z()) - assembly.blocks[b].centroid.transpose();
+    displacement.row(b) = unit * Eigen::RowVector3d(o.x(), o.y(), o.z()) - assembly.blocks[b].centroid.transpose();
     rotation[b] = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized();
   }
   result.times.push_back(time);
@@ -123,15 +184,18 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   if (!options.polyhedral_contacts)
     world->configuration.setConvexConvexMultipointIterations(options.multipoint_iterations,
                                                              options.multipoint_iterations);
-  world->world.setGravity(btVector3(0, 0, -options.gravity));
+  // World units per scene unit (header: Bullet's absolute tolerances).
+  const double scale = options.world_thickness > 0 ? options.world_thickness / result.thickness : 1.0;
+  world->world.setGravity(btVector3(0, 0, -options.gravity * scale));
   world->world.getSolverInfo().m_numIterations = options.solver_iterations;
   world->world.getSolverInfo().m_splitImpulse = true;
+  world->world.getSolverInfo().m_warmstartingFactor = options.warmstarting_factor;
   // Two cached friction directions per contact: with one, stacks and
   // arches creep at joints that the LP shows hold.
   world->world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
   world->world.getDispatchInfo().m_enableSatConvex = options.polyhedral_contacts;
 
-  const double margin = options.margin_fraction * result.thickness;
+  const double margin = options.margin_fraction * result.thickness * scale;
   // Bullet's sleeping time is a global; islands sleep after settle_seconds.
   if (options.sleeping) gDeactivationTime = options.settle_seconds;
   std::vector<btRigidBody*> bodies;
@@ -140,20 +204,33 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
     const auto& block = assembly.blocks[b];
     const std::vector<Eigen::Vector3d> corners = block_corners(assembly, b);
     result.hull_excess.push_back(hull_excess(assembly, b, corners));
-    // The hull shrunk by the margin, so that hull + margin is the block and
-    // neighbours start touching, not overlapping.
-    btConvexHullComputer shrunk;
-    shrunk.compute(corners[0].data(), sizeof(Eigen::Vector3d), static_cast<int>(corners.size()), margin, 0.5);
-    auto shape = std::make_unique<btConvexHullShape>();
-    for (int k = 0; k < shrunk.vertices.size(); ++k) shape->addPoint(shrunk.vertices[k], false);
-    shape->recalcLocalAabb();
-    shape->setMargin(margin);
-    shape->initializePolyhedralFeatures();
+    // A block far from convex would overlap its neighbours as one hull:
+    // the compound of its exact convex pieces instead.
+    std::vector<std::vector<Eigen::Vector3d>> pieces;
+    if (result.hull_excess.back() > options.convex_tolerance) pieces = cap_tetrahedra(assembly, b);
+    std::unique_ptr<btCollisionShape> shape;
+    if (pieces.size() > 1) {
+      auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(pieces.size()));
+      btTransform identity;
+      identity.setIdentity();
+      double volume = 0;
+      for (auto& piece : pieces) {
+        volume += std::abs((piece[1] - piece[0]).cross(piece[2] - piece[0]).dot(piece[3] - piece[0])) / 6;
+        world->parts.push_back(shrunk_hull(std::move(piece), scale, margin));
+        compound->addChildShape(identity, world->parts.back().get());
+      }
+      shape = std::move(compound);
+      ++result.compound_blocks;
+      if (block.volume > 0)
+        result.max_piece_volume_error = std::max(result.max_piece_volume_error, std::abs(volume - block.volume) / block.volume);
+    } else {
+      shape = shrunk_hull(corners, scale, margin);
+    }
     btTransform pose;
     pose.setIdentity();
-    pose.setOrigin(btVector3(block.centroid.x(), block.centroid.y(), block.centroid.z()));
+    pose.setOrigin(scale * btVector3(block.centroid.x(), block.centroid.y(), block.centroid.z()));
     bodies.push_back(world->add(std::move(shape), pose, block.support ? 0.0 : block.mass, options.friction));
-    lowest = std::min(lowest, block_bounds(assembly, b)(2, 0));
+    lowest = std::min(lowest, scale * block_bounds(assembly, b)(2, 0));
   }
   btTransform floor_pose;
   floor_pose.setIdentity();
@@ -165,17 +242,17 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   std::vector<double> sizes(count);
   for (int b = 0; b < count; ++b) {
     const auto box = block_bounds(assembly, b);
-    sizes[b] = (box.col(1) - box.col(0)).norm();
+    sizes[b] = scale * (box.col(1) - box.col(0)).norm();
   }
   if (options.sleeping) {
-    const double speed = options.settle_speed * result.thickness;
+    const double speed = options.settle_speed * result.thickness * scale;
     for (int b = 0; b < count; ++b) bodies[b]->setSleepingThresholds(speed, speed / std::max(sizes[b], 1e-12));
   }
-  record_frame(bodies, assembly, 0.0, result);
+  record_frame(bodies, assembly, 0.0, 1 / scale, result);
   result.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double frame_interval = 1.0 / options.frames_per_second;
   double time = 0, still_since = 0, next_frame = frame_interval;
-  const double speed_limit = options.settle_speed * result.thickness;
+  const double speed_limit = options.settle_speed * result.thickness * scale;
   while (time < options.max_seconds) {
     world->world.stepSimulation(options.time_step, 0);
     time += options.time_step;
@@ -185,7 +262,7 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
       if (assembly.blocks[b].support) continue;
       const btTransform& pose = bodies[b]->getWorldTransform();
       const btVector3& o = pose.getOrigin();
-      const Eigen::Vector3d moved = Eigen::Vector3d(o.x(), o.y(), o.z()) - assembly.blocks[b].centroid;
+      const Eigen::Vector3d moved = Eigen::Vector3d(o.x(), o.y(), o.z()) / scale - assembly.blocks[b].centroid;
       result.max_displacement[b] = std::max(result.max_displacement[b], moved.norm());
       result.max_rotation[b] = std::max(result.max_rotation[b], static_cast<double>(pose.getRotation().getAngleShortestPath()));
       const double speed = bodies[b]->getLinearVelocity().length() + bodies[b]->getAngularVelocity().length() * sizes[b];
@@ -196,7 +273,7 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
     }
     if (!still) still_since = time;
     if (time >= next_frame) {
-      record_frame(bodies, assembly, time, result);
+      record_frame(bodies, assembly, time, 1 / scale, result);
       next_frame += frame_interval;
     }
     if (time - still_since >= options.settle_seconds) {
@@ -204,7 +281,9 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
       break;
     }
   }
-  if (result.times.back() < time) record_frame(bodies, assembly, time, result);
+  if (result.times.back() < time) record_frame(bodies, assembly, time, 1 / scale, result);
+  for (int m = 0; m < world->dispatcher.getNumManifolds(); ++m)
+    result.contact_points += world->dispatcher.getManifoldByIndexInternal(m)->getNumContacts();
   result.simulated_seconds = time;
   double largest = 0;
   for (int b = 0; b < count; ++b) {

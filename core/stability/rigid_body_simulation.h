@@ -6,8 +6,9 @@
 // dynamics, and the motion for `voussoir simulate`.
 //
 // Each block is the convex hull of its corners (btConvexHullShape, contact
-// manifolds by polyhedral clipping), its centre of mass at block.centroid and
-// mass block.mass; the result says per block how far it is from convex.
+// manifolds by polyhedral clipping), or, when it is far from convex, the
+// compound of its exact convex pieces; its centre of mass at block.centroid and mass
+// block.mass; the result says per block how far it is from convex.
 // A static floor under the lowest block catches what falls.
 
 #include <Eigen/Core>
@@ -52,6 +53,23 @@ struct RigidBodySimulationOptions {
   // Let Bullet put islands to sleep once all their blocks have been slower
   // than the settle speed for settle_seconds (steps then skip them).
   bool sleeping = false;
+  // Bullet's tolerances are absolute (contact breaking 0.02, split-impulse
+  // threshold 0.04, tuned for bodies near a metre): the world is scaled so
+  // the thickness is this many units, gravity with it (x' = s x, g' = s g:
+  // the same motion in the same time, Coulomb friction is scale-free); 0:
+  // the scene's units as they are.
+  // Default: the thickness of the tests' arches and boxes (0.25-0.3 m).
+  double world_thickness = 0.25;
+  // Share of each contact's impulse carried into the next step (Bullet's
+  // default 0.85 forgets 15 % per step: arches and long stacks sag while the
+  // solver rebuilds it).
+  double warmstarting_factor = 0.85;
+  // A block whose hull exceeds its volume by more than this fraction is
+  // simulated as the compound of its exact convex pieces (3 tetrahedra under
+  // every cap triangle, when the points follow the blocks field's
+  // intrados/extrados layout): as one hull it would overlap its neighbours
+  // (curved bricks: 1-230 % excess on the Table 1 examples).
+  double convex_tolerance = 1e-3;
 };
 
 struct RigidBodySimulationResult {
@@ -68,6 +86,13 @@ struct RigidBodySimulationResult {
   bool stands = false;   // no block moved more than fall_fraction x thickness
   bool settled = false;  // stopped because everything was still
   int steps = 0;
+  // Contact points in the world's manifolds after the last step.
+  int contact_points = 0;
+  // Blocks simulated as compounds of their convex pieces.
+  int compound_blocks = 0;
+  // Largest |sum of the pieces' volumes - block volume| / block volume over
+  // those blocks (0 for an exact decomposition).
+  double max_piece_volume_error = 0;
   // wall_seconds includes setup_seconds (checks, hulls, the world).
   double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0;
 };

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/blocks/extrude_blocks.h"
 #include "core/input_error.h"
 #include "core/stability/block_assembly_generators.h"
 #include "core/stability/rigid_block_equilibrium.h"
@@ -88,6 +89,55 @@ TEST(RigidBodySimulation, AgreesWithTheLpOnBothSidesOfTheLimits) {
     agree += lp_stands == sim.stands;
   }
   EXPECT_EQ(agree, static_cast<int>(cases.size()));
+}
+
+// Two bent bricks (two planar quads each, folded into a valley z = 0.3 |x|),
+// 0.2 thick, the upper one resting in the lower one (a support), in the
+// blocks field's layout: row v intrados, row #V + v extrados.
+BlockAssembly stacked_bent_bricks() {
+  BlockAssembly assembly;
+  const int V = 12;
+  assembly.points.resize(2 * V, 3);
+  for (int brick = 0; brick < 2; ++brick)
+    for (int v = 0; v < 6; ++v) {
+      const double x = v % 3 - 1.0, y = v / 3, z = 0.3 * std::abs(x) + 0.2 * (brick - 1);
+      assembly.points.row(6 * brick + v) << x, y, z;
+      assembly.points.row(V + 6 * brick + v) << x, y, z + 0.2;
+    }
+  for (int brick = 0; brick < 2; ++brick) {
+    auto in = [&](int v) { return 6 * brick + v; };
+    auto out = [&](int v) { return V + 6 * brick + v; };
+    BlockAssembly::Block block;
+    block.faces = {{out(0), out(1), out(4), out(3)}, {out(1), out(2), out(5), out(4)},
+                   {in(3), in(4), in(1), in(0)},     {in(4), in(5), in(2), in(1)}};
+    for (auto [u, v] : {std::pair{0, 1}, {1, 2}, {2, 5}, {5, 4}, {4, 3}, {3, 0}})
+      block.faces.push_back({in(u), in(v), out(v), out(u)});
+    polyhedron_volume_centroid(assembly.points, block.faces, block.volume, block.centroid);
+    block.mass = 2000 * block.volume;
+    block.support = brick == 0;
+    assembly.blocks.push_back(block);
+  }
+  assembly.interfaces.push_back({0, 1, {V + 0, V + 1, V + 2, V + 5, V + 4, V + 3}});
+  assembly.thickness = 0.2;
+  return assembly;
+}
+
+TEST(RigidBodySimulation, NonConvexBlocksAreExactCompounds) {
+  const BlockAssembly bricks = stacked_bent_bricks();
+  RigidBodySimulationOptions options;
+  options.max_seconds = 1;
+  const RigidBodySimulationResult exact = simulate_rigid_blocks(bricks, options);
+  EXPECT_GT(exact.hull_excess[1], 0.1);
+  EXPECT_EQ(exact.compound_blocks, 2);
+  EXPECT_LT(exact.max_piece_volume_error, 1e-12);
+  EXPECT_TRUE(exact.stands);
+  EXPECT_EQ(exact.moved_blocks, 0);
+  // As single hulls, the lower brick's hull fills its valley: the upper
+  // brick starts inside it and is thrown off.
+  options.convex_tolerance = 1e9;
+  const RigidBodySimulationResult hulls = simulate_rigid_blocks(bricks, options);
+  EXPECT_EQ(hulls.compound_blocks, 0);
+  EXPECT_FALSE(hulls.stands);
 }
 
 TEST(RigidBodySimulation, RejectsBadInput) {
