@@ -5,6 +5,11 @@
 // friction by bisection, per assembly. Table 2: the simulation's speed
 // against real time on the vault (goal: at least 10x) per Bullet setting.
 // Usage: bench_stand [RINGS [SIM_SECONDS [SCENE.json ...]]]   (24, 1)
+// Environment: BENCH_STAND_METHODS=all (or labels): one LP per CLP method
+// instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T;..."
+// the simulation settings; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
+// BENCH_STAND_FULL (fine steps for the whole run, not 0.05 s),
+// BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES.
 
 #include <chrono>
 #include <cstdio>
@@ -15,6 +20,7 @@
 #include "core/scene_io.h"
 #include "core/stability/block_assembly_generators.h"
 #include "core/stability/rigid_block_equilibrium.h"
+#include "core/stability/rigid_block_lp.h"
 #include "core/stability/rigid_block_margins.h"
 #include "core/stability/rigid_body_simulation.h"
 
@@ -48,6 +54,39 @@ void stand_row(const std::string& name, const BlockAssembly& blocks) {
                   p.warm ? "warm" : "cold", p.iterations, p.seconds);
 }
 
+// One LP per CLP method on the same system (BENCH_STAND_METHODS=1).
+void method_rows(const std::string& name, const BlockAssembly& blocks, double mu) {
+  auto start = std::chrono::steady_clock::now();
+  const RigidBlockSystem system = precompute_rigid_blocks(blocks);
+  std::printf("%s: precompute %.3f s, %zu contacts, %zu equations\n", name.c_str(), seconds_since(start),
+              static_cast<size_t>(system.contact_points.rows()), static_cast<size_t>(system.rhs.size()));
+  using M = RigidBlockLp::Method;
+  const std::pair<M, const char*> methods[] = {
+      {M::BarrierCrossover, "barrier+crossover"}, {M::Barrier, "barrier"}, {M::BarrierNoPresolve, "barrier, no presolve"},
+      {M::Dual, "dual"}, {M::DualNoPresolve, "dual, no presolve"}, {M::Primal, "primal/sprint"}};
+  const char* only = std::getenv("BENCH_STAND_METHODS");
+  for (auto objective :
+       {RigidBlockLp::Objective::NormalForces, RigidBlockLp::Objective::Slack, RigidBlockLp::Objective::Feasibility})
+    for (auto [method, label] : methods) {
+      if (std::string(only).find(label) == std::string::npos && std::string(only) != "all") continue;
+      RigidBlockLp lp;
+      lp.friction = mu;
+      lp.objective = objective;
+      lp.method = method;
+      lp.confirm_infeasible = false;
+      start = std::chrono::steady_clock::now();
+      const RigidBlockLpSolution s = solve_rigid_block_lp(system, lp);
+      const double seconds = seconds_since(start);
+      const double residual = rigid_block_residual(system, s.x.head(3 * system.contact_points.rows())).maxCoeff();
+      std::printf("  %-8s %-22s status %d %7d it. %8.3f s objective %12.6g residual %.1e\n",
+                  objective == RigidBlockLp::Objective::Slack         ? "slack"
+                  : objective == RigidBlockLp::Objective::Feasibility ? "none"
+                                                                      : "min f_n",
+                  label, s.status, s.iterations,
+                  seconds, s.objective, residual);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,6 +98,11 @@ int main(int argc, char** argv) {
 
   std::printf("%-22s %7s %9s %-15s %8s %10s %6s %9s %10s\n", "stand (mu = 0.7)", "blocks", "unknowns", "verdict",
               "LP s", "margins s", "LPs", "total s", "least mu");
+  if (std::getenv("BENCH_STAND_METHODS")) {
+    method_rows("barrel vault", vault, 0.7);
+    for (int k = 3; k < argc; ++k) method_rows(argv[k], *read_scene(argv[k]).blocks, 0.7);
+    return 0;
+  }
   if (!std::getenv("BENCH_STAND_NO_LP")) stand_row("barrel vault", vault);
   for (int k = 3; k < argc; ++k) {
     const Scene scene = read_scene(argv[k]);
@@ -72,40 +116,71 @@ int main(int argc, char** argv) {
   }
   if (sim_seconds <= 0) return 0;
 
-  std::printf("\n%-38s %6s %9s %8s %8s %11s %-7s %6s %9s\n", "simulation of the vault", "steps", "simulated",
-              "setup s", "wall s", "x real time", "verdict", "moved", "max/t");
+  // Settings: the table below, or BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T;...".
   struct Setting {
-    const char* name;
+    std::string name;
     double step;
     int iterations;
-    bool polyhedral, sleeping, settle;
+    bool polyhedral, sleeping;
+    double warmstart = 0.85, world_thickness = RigidBodySimulationOptions{}.world_thickness;
   };
-  const Setting settings[] = {
-      {"1/1000 s, 200 it., clipping", 1.0 / 1000, 200, true, false, false},
-      {"1/240 s, 20 it., clipping", 1.0 / 240, 20, true, false, false},
-      {"1/240 s, 20 it., GJK", 1.0 / 240, 20, false, false, false},
-      {"1/120 s, 10 it., GJK", 1.0 / 120, 10, false, false, false},
-      {"1/60 s, 10 it., GJK", 1.0 / 60, 10, false, false, false},
-      {"1/120 s, 10 it., GJK, sleeping", 1.0 / 120, 10, false, true, false},
-      {"1/120 s, 10 it., GJK, until settled", 1.0 / 120, 10, false, true, true},
+  std::vector<Setting> settings = {
+      {"1/1000 s, 200 it., clipping", 1.0 / 1000, 200, true, false},
+      {"1/240 s, 20 it., clipping", 1.0 / 240, 20, true, false},
+      {"1/240 s, 20 it., GJK", 1.0 / 240, 20, false, false},
+      {"1/120 s, 10 it., GJK", 1.0 / 120, 10, false, false},
+      {"1/60 s, 10 it., GJK", 1.0 / 60, 10, false, false},
+      {"1/120 s, 10 it., GJK, sleeping", 1.0 / 120, 10, false, true},
   };
-  const char* only = std::getenv("BENCH_STAND_SETTING");
-  for (const Setting& s : settings) {
-    if (only && std::string(only) != s.name) continue;
-    RigidBodySimulationOptions options;
-    options.time_step = s.step;
-    options.solver_iterations = s.iterations;
-    options.polyhedral_contacts = s.polyhedral;
-    options.sleeping = s.sleeping;
-    options.max_seconds = s.step < 1.0 / 500 ? std::min(sim_seconds, 0.05) : sim_seconds;
-    if (!s.settle) options.settle_seconds = 1e9;  // time the full run
-    const RigidBodySimulationResult sim = simulate_rigid_blocks(vault, options);
-    double largest = 0;
-    for (double d : sim.max_displacement) largest = std::max(largest, d);
-    const double speed = sim.simulated_seconds / sim.wall_seconds;
-    std::printf("  %-36s %6d %9.3f %8.3f %8.3f %11.2f %-7s %6d %9.3f\n", s.name, sim.steps, sim.simulated_seconds,
-                sim.setup_seconds, sim.wall_seconds, speed, sim.stands ? "stands" : "falls", sim.moved_blocks,
-                largest / sim.thickness);
+  if (const char* list = std::getenv("BENCH_STAND_SIM")) {
+    settings.clear();
+    std::string text = list;
+    size_t begin = 0;
+    while (begin < text.size()) {
+      const size_t stop = std::min(text.find(';', begin), text.size());
+      const std::string item = text.substr(begin, stop - begin);
+      begin = stop + 1;
+      double hz = 0, warm = 0.85, world = RigidBodySimulationOptions{}.world_thickness;
+      int iterations = 0, sleep = 0;
+      char contacts[8] = {0};
+      if (std::sscanf(item.c_str(), "%lf,%d,%4[a-z],%d,%lf,%lf", &hz, &iterations, contacts, &sleep, &warm, &world) < 3)
+        continue;
+      settings.push_back({item, 1 / hz, iterations, std::string(contacts) == "clip", sleep != 0, warm, world});
+    }
   }
+  std::vector<std::pair<std::string, const BlockAssembly*>> assemblies;
+  std::vector<Scene> scenes;
+  scenes.reserve(argc);
+  if (!std::getenv("BENCH_STAND_NO_VAULT")) assemblies.push_back({"barrel vault", &vault});
+  for (int k = 3; k < argc; ++k) {
+    scenes.push_back(read_scene(argv[k]));
+    std::string name = argv[k];
+    name = name.substr(name.find_last_of('/') + 1);
+    if (scenes.back().blocks) assemblies.push_back({name.substr(0, name.rfind('.')), &*scenes.back().blocks});
+  }
+  std::printf("\n%-24s %-34s %6s %9s %8s %8s %8s %11s %-7s %6s %9s %8s %8s\n", "simulation", "setting", "steps",
+              "simulated", "setup s", "wall s", "ms/step", "x real time", "verdict", "moved", "max/t", "contacts", "compound");
+  const double limit = std::getenv("BENCH_STAND_FULL") ? 1e9 : 0.05;
+  for (const auto& [name, assembly] : assemblies)
+    for (const Setting& s : settings) {
+      RigidBodySimulationOptions options;
+      options.time_step = s.step;
+      options.solver_iterations = s.iterations;
+      options.polyhedral_contacts = s.polyhedral;
+      options.sleeping = s.sleeping;
+      options.warmstarting_factor = s.warmstart;
+      options.world_thickness = s.world_thickness;
+      // Fine steps are timed on a short run unless BENCH_STAND_FULL is set.
+      options.max_seconds = s.step < 1.0 / 500 ? std::min(sim_seconds, limit) : sim_seconds;
+      if (!std::getenv("BENCH_STAND_SETTLE")) options.settle_seconds = 1e9;  // time the full run
+      const RigidBodySimulationResult sim = simulate_rigid_blocks(*assembly, options);
+      double largest = 0;
+      for (double d : sim.max_displacement) largest = std::max(largest, d);
+      const double speed = sim.simulated_seconds / sim.wall_seconds;
+      std::printf("%-24s %-34s %6d %9.3f %8.3f %8.3f %8.2f %11.2f %-7s %6d %9.3f %8d %8d\n", name.c_str(), s.name.c_str(),
+                  sim.steps, sim.simulated_seconds, sim.setup_seconds, sim.wall_seconds,
+                  1e3 * (sim.wall_seconds - sim.setup_seconds) / std::max(sim.steps, 1), speed,
+                  sim.stands ? "stands" : "falls", sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks);
+    }
   return 0;
 }
