@@ -12,9 +12,11 @@
 # CGAL and Ceres stay inside few translation units of the module libraries.
 
 add_library(voussoir_core STATIC
+  json_text.cpp
   network.cpp
   scene.cpp
   scene_io.cpp
+  scene_simdjson.cpp
   scene_fields_io.cpp
   scene_network_fields_io.cpp
   scene_equilibrium.cpp
@@ -24,6 +26,7 @@ add_library(voussoir_core STATIC
 )
 target_include_directories(voussoir_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(voussoir_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod)
+target_link_libraries(voussoir_core PRIVATE simdjson::simdjson)
 target_compile_options(voussoir_core PRIVATE -Wall -Wextra)
 target_precompile_headers(voussoir_core PRIVATE ${voussoir_precompiled_headers})
 target_compile_definitions(voussoir_core PUBLIC VOUSSOIR_VERSION="${PROJECT_VERSION}")

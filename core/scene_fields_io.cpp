@@ -237,9 +237,10 @@ json stand_analysis_to_json(const StandAnalysis& stand) {
 
 namespace {
 
-long long compas_key(const Reader& in, const json& value, const std::string& element) {
+template <class Path>
+long long compas_key(const Reader& in, const json& value, const Path& element) {
   if (!value.is_number_integer() || value.get<long long>() < 0)
-    in.fail(element, "is not a COMPAS key (an integer >= 0)", "write it again with `voussoir import-compas`, or remove \"compas\"");
+    in.fail(path_text(element), "is not a COMPAS key (an integer >= 0)", "write it again with `voussoir import-compas`, or remove \"compas\"");
   return value.get<long long>();
 }
 
@@ -248,7 +249,7 @@ std::vector<long long> compas_keys(const Reader& in, const json& value, const st
   std::vector<long long> keys;
   keys.reserve(value.size());
   for (size_t k = 0; k < value.size(); ++k)
-    keys.push_back(compas_key(in, value[k], element + "[" + std::to_string(k) + "]"));
+    keys.push_back(compas_key(in, value[k], ElementPath{element.c_str(), static_cast<long long>(k)}));
   return keys;
 }
 

@@ -6,15 +6,21 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unistd.h>
 
 #include "core/input_error.h"
+#include "core/json_text.h"
 #include "core/network.h"
 #include "core/scene_fields_io.h"
+#include "core/scene_document_reader.h"
 #include "core/scene_reader.h"
+#include "core/scene_simdjson.h"
 
 namespace voussoir {
 namespace {
@@ -35,15 +41,28 @@ std::string line_column_of(const std::string& text, size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-const std::set<std::string>& known_fields() {
+// The top level of nlohmann's DOM as scene_document_reader.h's Document.
+struct NlohmannDocument {
+  const json& root;
+  bool is_object() const { return root.is_object(); }
+  bool contains(const char* name) const { return root.contains(name); }
+  const json& value(const char* name) const { return root[name]; }
+  const json& json_member(const char* name) const { return root[name]; }
+  void add_members_except(json& extra, const std::set<std::string>& known) const {
+    for (auto it = root.begin(); it != root.end(); ++it)
+      if (!known.count(it.key())) extra[it.key()] = it.value();
+  }
+};
+
+}  // namespace
+
+const std::set<std::string>& scene_reading::known_scene_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
                                                "force_densities", "weights", "report", "field", "blocks",
                                                "quad_mesh", "stand", "force_diagram", "boundary", "segments",
                                                "initial_triangles", "target_heights", "compas"};
   return fields;
 }
-
-}  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
   try {
@@ -73,126 +92,15 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 }
 
 Scene parse_scene(const std::string& text, const std::string& source) {
+  // simdjson first (the large files' time); nlohmann for what it refuses, to
+  // locate a syntax error or read what only nlohmann accepts (e.g. 1e20 as an
+  // integer literal beyond 64 bits).
+  if (std::optional<Scene> scene = scene_from_simdjson(text, source)) return std::move(*scene);
   return scene_from_json(parse_json_text(text, source), source);
 }
 
 Scene scene_from_json(const json& root, const std::string& source) {
-  const Reader in{source};
-  if (!root.is_object()) in.fail("top level", "must be a JSON object", "wrap the scene in { ... }");
-  if (!root.contains("vertices"))
-    in.fail("vertices", "is missing", "add \"vertices\": [[x, y, z], ...]");
-
-  Scene scene;
-  const json& vertices = in.array_field(root, "vertices");
-  const int num_vertices = static_cast<int>(vertices.size());
-  scene.vertices.resize(num_vertices, 3);
-  for (int i = 0; i < num_vertices; ++i) {
-    const std::string element = "vertices[" + std::to_string(i) + "]";
-    const json& v = vertices[i];
-    if (!v.is_array() || v.size() < 2 || v.size() > 3)
-      in.fail(element, "must be [x, y] or [x, y, z]", "write the vertex as [x, y, z]");
-    for (int c = 0; c < 3; ++c)
-      scene.vertices(i, c) =
-          c < static_cast<int>(v.size()) ? in.number(v[c], element + "[" + std::to_string(c) + "]") : 0.0;
-  }
-  // Geometry works with squared lengths and in-circle tests of fourth powers of
-  // lengths: outside these scales they overflow or underflow silently.
-  constexpr double kLargestCoordinate = 1e60, kSmallestExtent = 1e-60;
-  for (int i = 0; i < num_vertices; ++i)
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(scene.vertices(i, c)) > kLargestCoordinate)
-        in.fail("vertices[" + std::to_string(i) + "][" + std::to_string(c) + "]",
-                "magnitude above 1e60: squared lengths and power weights would overflow",
-                "express the scene in a unit that keeps coordinates within +-1e60 (e.g. metres)");
-  if (num_vertices > 1) {
-    // The longer side of the plan's box (a norm would underflow at the very scales checked).
-    const double extent = (scene.vertices.leftCols(2).colwise().maxCoeff() -
-                           scene.vertices.leftCols(2).colwise().minCoeff()).maxCoeff();
-    if (extent > 0 && extent < kSmallestExtent)
-      in.fail("vertices", "the plan spans only " + std::to_string(extent) + ": squared lengths would underflow",
-              "express the scene in a unit in which it spans more than 1e-60 (e.g. metres)");
-  }
-
-  if (root.contains("faces")) {
-    const json& faces = in.array_field(root, "faces");
-    for (size_t f = 0; f < faces.size(); ++f) {
-      const std::string element = "faces[" + std::to_string(f) + "]";
-      if (!faces[f].is_array() || faces[f].size() < 3)
-        in.fail(element, "must list at least 3 vertex indices", "write the polygon as [i, j, k, ...]");
-      std::vector<int> face;
-      for (size_t k = 0; k < faces[f].size(); ++k)
-        face.push_back(in.index(faces[f][k], element + "[" + std::to_string(k) + "]", num_vertices, "vertices"));
-      if (std::set<int>(face.begin(), face.end()).size() != face.size())
-        in.fail(element, "repeats a vertex", "list each corner of the polygon once");
-      scene.faces.push_back(std::move(face));
-    }
-  }
-
-  if (root.contains("edges")) {
-    const json& edges = in.array_field(root, "edges");
-    scene.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
-    scene.edges_from_file = true;
-    std::set<std::pair<int, int>> seen;
-    for (size_t e = 0; e < edges.size(); ++e) {
-      const std::string element = "edges[" + std::to_string(e) + "]";
-      if (!edges[e].is_array() || edges[e].size() != 2)
-        in.fail(element, "must be a pair [i, j]", "write the edge as [i, j]");
-      const int a = in.index(edges[e][0], element + "[0]", num_vertices, "vertices");
-      const int b = in.index(edges[e][1], element + "[1]", num_vertices, "vertices");
-      if (a == b) in.fail(element, "joins vertex " + std::to_string(a) + " to itself", "remove the edge");
-      if (!seen.insert({std::min(a, b), std::max(a, b)}).second)
-        in.fail(element,
-                "duplicates the edge between vertices " + std::to_string(a) + " and " + std::to_string(b),
-                "list each edge once");
-      scene.edges(static_cast<Eigen::Index>(e), 0) = a;
-      scene.edges(static_cast<Eigen::Index>(e), 1) = b;
-    }
-  } else {
-    scene.edges = edges_from_faces(scene.faces);
-  }
-
-  if (root.contains("supports")) {
-    const json& supports = in.array_field(root, "supports");
-    std::set<int> unique;
-    for (size_t k = 0; k < supports.size(); ++k)
-      unique.insert(in.index(supports[k], "supports[" + std::to_string(k) + "]", num_vertices, "vertices"));
-    scene.supports.assign(unique.begin(), unique.end());
-  }
-  if (root.contains("loads")) scene.loads = in.per_item(root, "loads", num_vertices, "vertices");
-  if (root.contains("weights")) {
-    scene.weights = in.per_item(root, "weights", num_vertices, "vertices");
-    for (Eigen::Index i = 0; i < scene.weights.size(); ++i)
-      if (std::abs(scene.weights(i)) > 1e120)
-        in.fail("weights[" + std::to_string(i) + "]", "magnitude above 1e120: power distances would overflow",
-                "weights are squared lengths: keep them within the square of the scene's size");
-  }
-  if (root.contains("force_densities")) {
-    scene.force_densities = in.per_item(root, "force_densities", scene.num_edges(), "edges");
-    for (Eigen::Index e = 0; e < scene.force_densities.size(); ++e)
-      if (scene.force_densities(e) < 0)
-        in.fail("force_densities[" + std::to_string(e) + "]",
-                "is negative (" + std::to_string(scene.force_densities(e)) +
-                    "): the edge would be in tension",
-                "give every edge a force density >= 0 (compression)");
-  }
-  if (root.contains("field")) scene.field = parse_direction_field(in, root["field"]);
-  if (root.contains("blocks")) scene.blocks = parse_block_assembly(in, root["blocks"]);
-  if (root.contains("quad_mesh")) scene.quad_mesh = parse_plan_quad_mesh(in, root["quad_mesh"]);
-  if (root.contains("stand")) scene.stand = parse_stand_analysis(in, root["stand"]);
-  if (root.contains("force_diagram")) scene.force_diagram = parse_force_diagram(in, root["force_diagram"], scene.num_edges());
-  if (root.contains("boundary")) scene.boundary = parse_domain_loops(in, root["boundary"], num_vertices);
-  if (root.contains("segments")) scene.segments = parse_boundary_segments(in, root["segments"], num_vertices);
-  if (root.contains("initial_triangles"))
-    scene.initial_triangles = parse_initial_triangles(in, root["initial_triangles"], num_vertices);
-  if (root.contains("target_heights")) scene.target_heights = in.per_item(root, "target_heights", num_vertices, "vertices");
-  if (root.contains("compas")) scene.compas = parse_compas_record(in, root["compas"]);
-  if (root.contains("report")) {
-    if (!root["report"].is_object()) in.fail("report", "must be an object", "write it as { ... }");
-    scene.report = root["report"];
-  }
-  for (auto it = root.begin(); it != root.end(); ++it)
-    if (!known_fields().count(it.key())) scene.extra[it.key()] = it.value();
-  return scene;
+  return scene_from_document(Reader{source}, NlohmannDocument{root});
 }
 
 std::string read_input_file(const std::string& path) {
@@ -209,6 +117,9 @@ std::string read_input_file(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "", "cannot be opened for reading", "check the path and its permissions");
   std::string text;
+  // Room for simdjson's 64 bytes of padding, so that it parses without a copy.
+  if (!error && status.type() == std::filesystem::file_type::regular)
+    text.reserve(static_cast<size_t>(std::filesystem::file_size(path, error)) + 64);
   char chunk[1 << 16];
   while (file.read(chunk, sizeof chunk) || file.gcount() > 0) {
     text.append(chunk, static_cast<size_t>(file.gcount()));
@@ -220,37 +131,113 @@ std::string read_input_file(const std::string& path) {
 
 Scene read_scene(const std::string& path) { return parse_scene(read_input_file(path), path); }
 
-std::string scene_to_json_text(const Scene& scene) {
-  json root = scene.extra;
-  json vertices = json::array();
-  for (int i = 0; i < scene.num_vertices(); ++i)
-    vertices.push_back({scene.vertices(i, 0), scene.vertices(i, 1), scene.vertices(i, 2)});
-  root["vertices"] = std::move(vertices);
-  if (!scene.faces.empty()) root["faces"] = scene.faces;
-  if (scene.edges_from_file) {
-    json edges = json::array();
-    for (int e = 0; e < scene.num_edges(); ++e) edges.push_back({scene.edges(e, 0), scene.edges(e, 1)});
-    root["edges"] = std::move(edges);
+namespace {
+
+// Appends rows of numbers, one row a line: [[a, b], [c, d]] in json_text.h's layout.
+template <class Rows>
+void append_rows(std::string& out, Eigen::Index count, const Rows& append_row) {
+  if (count == 0) {
+    out += "[]";
+    return;
   }
-  root["supports"] = scene.supports;
+  out += '[';
+  for (Eigen::Index r = 0; r < count; ++r) {
+    if (r > 0) out += ',';
+    append_json_newline(out, 2);
+    out += '[';
+    append_row(r);
+    out += ']';
+  }
+  append_json_newline(out, 1);
+  out += ']';
+}
+
+// Appends numbers on one line: [a, b, c].
+template <class Value>
+void append_scalars(std::string& out, Eigen::Index count, const Value& append_value) {
+  out += '[';
+  for (Eigen::Index k = 0; k < count; ++k) {
+    if (k > 0) out += ", ";
+    append_value(k);
+  }
+  out += ']';
+}
+
+}  // namespace
+
+std::string scene_to_json_text(const Scene& scene) {
+  // Members in ascending key order (as nlohmann's objects keep them); the
+  // large arrays are written straight from the scene, the rest through json.
+  std::map<std::string, std::function<void(std::string&)>> members;
+  auto member_json = [&members](const std::string& name, json value) {
+    members[name] = [value = std::move(value)](std::string& out) { append_json(out, value, 1); };
+  };
+  for (auto it = scene.extra.begin(); it != scene.extra.end(); ++it) member_json(it.key(), it.value());
+  members["vertices"] = [&](std::string& out) {
+    append_rows(out, scene.vertices.rows(), [&](Eigen::Index i) {
+      for (int c = 0; c < 3; ++c) {
+        if (c > 0) out += ", ";
+        append_json_number(out, scene.vertices(i, c));
+      }
+    });
+  };
+  if (!scene.faces.empty())
+    members["faces"] = [&](std::string& out) {
+      append_rows(out, static_cast<Eigen::Index>(scene.faces.size()), [&](Eigen::Index f) {
+        const std::vector<int>& face = scene.faces[static_cast<size_t>(f)];
+        for (size_t k = 0; k < face.size(); ++k) {
+          if (k > 0) out += ", ";
+          append_json_integer(out, face[k]);
+        }
+      });
+    };
+  if (scene.edges_from_file)
+    members["edges"] = [&](std::string& out) {
+      append_rows(out, scene.edges.rows(), [&](Eigen::Index e) {
+        append_json_integer(out, scene.edges(e, 0));
+        out += ", ";
+        append_json_integer(out, scene.edges(e, 1));
+      });
+    };
+  members["supports"] = [&](std::string& out) {
+    append_scalars(out, static_cast<Eigen::Index>(scene.supports.size()),
+                   [&](Eigen::Index k) { append_json_integer(out, scene.supports[static_cast<size_t>(k)]); });
+  };
   auto vector_field = [&](const char* name, const Eigen::VectorXd& values) {
-    if (values.size() > 0) root[name] = std::vector<double>(values.data(), values.data() + values.size());
+    if (values.size() > 0)
+      members[name] = [&values](std::string& out) {
+        append_scalars(out, values.size(), [&](Eigen::Index k) { append_json_number(out, values(k)); });
+      };
   };
   vector_field("loads", scene.loads);
   vector_field("force_densities", scene.force_densities);
   vector_field("weights", scene.weights);
   vector_field("target_heights", scene.target_heights);
-  if (scene.field) root["field"] = direction_field_to_json(*scene.field);
-  if (scene.blocks) root["blocks"] = block_assembly_to_json(*scene.blocks);
-  if (scene.quad_mesh) root["quad_mesh"] = plan_quad_mesh_to_json(*scene.quad_mesh);
-  if (scene.stand) root["stand"] = stand_analysis_to_json(*scene.stand);
-  if (scene.force_diagram) root["force_diagram"] = force_diagram_to_json(*scene.force_diagram);
-  if (scene.boundary) root["boundary"] = domain_loops_to_json(*scene.boundary);
-  if (scene.segments) root["segments"] = boundary_segments_to_json(*scene.segments);
-  if (scene.initial_triangles) root["initial_triangles"] = initial_triangles_to_json(*scene.initial_triangles);
-  if (scene.compas) root["compas"] = compas_record_to_json(*scene.compas);
-  if (!scene.report.empty()) root["report"] = scene.report;
-  return root.dump(1) + "\n";
+  if (scene.field) member_json("field", direction_field_to_json(*scene.field));
+  if (scene.blocks) member_json("blocks", block_assembly_to_json(*scene.blocks));
+  if (scene.quad_mesh) member_json("quad_mesh", plan_quad_mesh_to_json(*scene.quad_mesh));
+  if (scene.stand) member_json("stand", stand_analysis_to_json(*scene.stand));
+  if (scene.force_diagram) member_json("force_diagram", force_diagram_to_json(*scene.force_diagram));
+  if (scene.boundary) member_json("boundary", domain_loops_to_json(*scene.boundary));
+  if (scene.segments) member_json("segments", boundary_segments_to_json(*scene.segments));
+  if (scene.initial_triangles) member_json("initial_triangles", initial_triangles_to_json(*scene.initial_triangles));
+  if (scene.compas) member_json("compas", compas_record_to_json(*scene.compas));
+  if (!scene.report.empty()) member_json("report", scene.report);
+
+  std::string out;
+  out.reserve(static_cast<size_t>(40 * scene.vertices.rows() + 30 * scene.edges.rows()) + 4096);
+  out += '{';
+  bool first = true;
+  for (const auto& [name, append_member] : members) {
+    if (!first) out += ',';
+    first = false;
+    append_json_newline(out, 1);
+    out += json(name).dump();
+    out += ": ";
+    append_member(out);
+  }
+  out += "\n}\n";
+  return out;
 }
 
 namespace {

@@ -15,6 +15,25 @@ namespace voussoir::scene_reading {
 
 using nlohmann::json;
 
+// An element's path, built only when a message names it: `name[first][second]`
+// (an index below 0 is left out), so that reading a large array builds no
+// string per value.
+struct ElementPath {
+  const char* name;
+  long long first = -1, second = -1;
+};
+
+inline std::string path_text(const std::string& path) { return path; }
+inline std::string path_text(const char* path) { return path; }
+inline std::string path_text(const ElementPath& path) {
+  std::string text = path.name;
+  for (long long k : {path.first, path.second})
+    if (k >= 0) text += "[" + std::to_string(k) + "]";
+  return text;
+}
+
+// Value is nlohmann::json or any type with its is_number, is_number_integer
+// and get<double>, get<long long> (core/scene_simdjson.cpp's view of simdjson).
 struct Reader {
   const std::string& source;
 
@@ -29,37 +48,48 @@ struct Reader {
     return value;
   }
 
-  double number(const json& value, const std::string& element) const {
-    if (!value.is_number()) fail(element, "is not a number", "write a finite decimal number");
-    const double x = value.get<double>();
-    if (!std::isfinite(x)) fail(element, "is not finite (NaN or Inf)", "write a finite number");
+  template <class Value, class Path>
+  double number(const Value& value, const Path& element) const {
+    if (!value.is_number()) fail(path_text(element), "is not a number", "write a finite decimal number");
+    const double x = value.template get<double>();
+    if (!std::isfinite(x)) fail(path_text(element), "is not finite (NaN or Inf)", "write a finite number");
     return x;
   }
 
-  int index(const json& value, const std::string& element, int count, const char* what) const {
+  template <class Value, class Path>
+  int index(const Value& value, const Path& element, int count, const char* what) const {
     if (!value.is_number_integer())
-      fail(element, "is not an integer index", "write a 0-based integer index");
-    const long long i = value.get<long long>();
+      fail(path_text(element), "is not an integer index", "write a 0-based integer index");
+    const long long i = value.template get<long long>();
     if (i < 0 || i >= count)
-      fail(element,
+      fail(path_text(element),
            "index " + std::to_string(i) + " is out of range (there are " + std::to_string(count) +
                " " + what + ")",
            "use an index from 0 to " + std::to_string(count - 1));
     return static_cast<int>(i);
   }
 
-  Eigen::VectorXd per_item(const json& root, const char* name, Eigen::Index count,
-                           const char* what) const {
-    const json& array = array_field(root, name);
+  // One finite number per item: `array` (already known to be an array) as #count values.
+  template <class Array>
+  Eigen::VectorXd per_item_values(const Array& array, const char* name, Eigen::Index count,
+                                  const char* what) const {
     if (static_cast<Eigen::Index>(array.size()) != count)
       fail(name,
            "has " + std::to_string(array.size()) + " entries but there are " +
                std::to_string(count) + " " + what,
            std::string("give exactly one value per ") + (what[0] == 'e' ? "edge" : "vertex"));
     Eigen::VectorXd values(count);
-    for (Eigen::Index k = 0; k < count; ++k)
-      values(k) = number(array[k], std::string(name) + "[" + std::to_string(k) + "]");
+    Eigen::Index k = 0;
+    for (const auto& value : array) {
+      values(k) = number(value, ElementPath{name, k});
+      ++k;
+    }
     return values;
+  }
+
+  Eigen::VectorXd per_item(const json& root, const char* name, Eigen::Index count,
+                           const char* what) const {
+    return per_item_values(array_field(root, name), name, count, what);
   }
 };
 

@@ -15,6 +15,7 @@ PACKAGES=(
   libmuparser-dev libcli11-dev
   coinor-libclp-dev libbullet-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsimdjson-dev
   clang libfuzzer-14-dev
   xvfb xauth xdotool x11-utils imagemagick
   fonts-dejavu-core

@@ -1,0 +1,18 @@
+#pragma once
+// Reading a scene through simdjson (internal to core; parse_scene calls it).
+
+#include <optional>
+#include <string>
+
+#include "core/scene.h"
+
+namespace voussoir::scene_reading {
+
+// The scene of JSON `text`, read by scene_document_reader.h on simdjson's DOM,
+// so with the same checks and messages (InputError naming `source`) as
+// scene_from_json; nullopt when simdjson does not accept the text (a syntax
+// error, a number beyond a double or a 64-bit integer, nesting deeper than
+// 1024): parse_scene then reads it with nlohmann, which says where the error is.
+std::optional<Scene> scene_from_simdjson(const std::string& text, const std::string& source);
+
+}  // namespace voussoir::scene_reading
