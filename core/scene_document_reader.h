@@ -29,10 +29,17 @@ namespace voussoir::scene_reading {
 // The members read as the scene's typed fields; any other is kept in `extra`.
 const std::set<std::string>& known_scene_fields();
 
-// True when `face` (a handful of indices) lists a vertex twice.
-inline bool repeats_a_vertex(std::vector<int> face) {
-  std::sort(face.begin(), face.end());
-  return std::adjacent_find(face.begin(), face.end()) != face.end();
+// True when `face` lists a vertex twice.
+inline bool repeats_a_vertex(const std::vector<int>& face) {
+  if (face.size() <= 16) {  // the usual polygon: compare pairs, allocate nothing
+    for (size_t a = 0; a < face.size(); ++a)
+      for (size_t b = a + 1; b < face.size(); ++b)
+        if (face[a] == face[b]) return true;
+    return false;
+  }
+  std::vector<int> sorted = face;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 // Edges seen so far as (min, max) pairs: an open-addressing set of 64-bit

@@ -22,20 +22,22 @@ using simdjson::dom::element_type;
 simdjson::dom::array array_of(element value) { return simdjson::dom::array(value.get_array().value_unsafe()); }
 simdjson::dom::object object_of(element value) { return simdjson::dom::object(value.get_object().value_unsafe()); }
 
-// A simdjson element as scene_document_reader.h's Value.
+// A simdjson element as scene_document_reader.h's Value. Its type is asked
+// once: every question is a call into libsimdjson, and a large scene asks
+// several per number.
 class SimdValue {
  public:
-  explicit SimdValue(element value) : value_(value) {}
+  explicit SimdValue(element value) : value_(value), type_(value.type()) {}
 
-  bool is_array() const { return value_.type() == element_type::ARRAY; }
-  bool is_number() const { return value_.is_number(); }
-  bool is_number_integer() const { return value_.is_int64() || value_.is_uint64(); }
+  bool is_array() const { return type_ == element_type::ARRAY; }
+  bool is_number() const { return is_number_integer() || type_ == element_type::DOUBLE; }
+  bool is_number_integer() const { return type_ == element_type::INT64 || type_ == element_type::UINT64; }
   size_t size() const { return array_of(value_).size(); }
 
   // As nlohmann's get<T>() converts its numbers.
   template <class T>
   T get() const {
-    switch (value_.type()) {
+    switch (type_) {
       case element_type::INT64: return static_cast<T>(value_.get_int64().value_unsafe());
       case element_type::UINT64: return static_cast<T>(value_.get_uint64().value_unsafe());
       default: return static_cast<T>(value_.get_double().value_unsafe());
@@ -60,6 +62,7 @@ class SimdValue {
 
  private:
   element value_;
+  element_type type_;
 };
 
 // The nlohmann value nlohmann's parser would have made of the same text

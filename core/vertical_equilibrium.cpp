@@ -63,7 +63,12 @@ struct VerticalEquilibriumSolver::Impl {
   // Per edge: value slots in the lower triangle of L_UU (-1 where absent).
   std::vector<int> diagonal_slot_a, diagonal_slot_b, off_diagonal_slot;
   SparseMatrix matrix;               // lower triangle of L_UU
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factorisation;
+  // LLT with AMD; simplicial below 200 flops per nonzero of L, supernodal
+  // above (CHOLMOD's default switch is 40): on plan networks (2D graph
+  // Laplacians) simplicial is faster up to about 150k unknowns, supernodal
+  // beyond (5-point grids: 0.025 against 0.062 s at 26k, 0.19 against 0.21 s
+  // at 102k, 2.05 against 1.12 s at 410k; docs/compas.md).
+  Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> factorisation;
   bool analyzed = false;
   bool connectivity_checked_for_positive_densities = false;
 };
@@ -140,6 +145,13 @@ void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i
   const std::vector<double> zeros(compact_rows.size(), 0.0);
   s.matrix = Eigen::Map<const Impl::SparseMatrix>(n, n, static_cast<Eigen::Index>(compact_rows.size()),
                                                 compact_start.data(), compact_rows.data(), zeros.data());
+  cholmod_common& settings = s.factorisation.cholmod();
+  settings.supernodal = CHOLMOD_AUTO;
+  settings.supernodal_switch = 200;
+  settings.final_asis = 0;
+  settings.final_ll = 1;
+  settings.nmethods = 1;
+  settings.method[0].ordering = CHOLMOD_AMD;
   if (n > 0) s.factorisation.analyzePattern(s.matrix);
   s.analyzed = true;
   s.connectivity_checked_for_positive_densities = false;
@@ -202,6 +214,17 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
   }
 
   result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
+  if (n > 0) {
+    // One step of iterative refinement (L_UU dz = -residual): the residual
+    // falls to round-off of the equation itself, for one more solve.
+    Eigen::VectorXd correction(n);
+    for (int r = 0; r < n; ++r) correction(r) = -result.residuals(s.vertex_of_row[r]);
+    correction = s.factorisation.solve(correction);
+    if (correction.allFinite()) {
+      for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) += correction(r);
+      result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
+    }
+  }
   result.max_residual = n > 0 ? result.residuals.cwiseAbs().maxCoeff() : 0.0;  // 0 at supports
   result.max_relative_residual = max_relative_residual(result.residuals, loads, s.supported);
   result.success = true;

@@ -9,7 +9,9 @@
 //     L_UU z_U = F_U - L_UB z_B
 // is symmetric positive definite exactly when every unsupported vertex is
 // joined to a support through edges of positive force density; it is
-// factorised with CHOLMOD, and the symbolic analysis is kept so that an
+// factorised with CHOLMOD (LLT, AMD ordering, simplicial or supernodal by the
+// flops per nonzero of the factor), refined by one
+// step of iterative refinement, and the symbolic analysis is kept so that an
 // editing loop that changes only force densities or loads pays for the
 // numeric factorisation alone.
 

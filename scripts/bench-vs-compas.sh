@@ -29,10 +29,10 @@ largest="grid${sizes[-1]}"
 echo
 echo "JSON in the equilibrium process of $largest: seconds, best of ${REPEATS:-3} (bench_scene_json)"
 echo
-echo "| file | MB | read | JSON parse | scene checks and arrays | solve | serialise | write |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|"
+echo "| file | MB | read | parse and check (simdjson, parse_scene) | solve | serialise | write |"
+echo "|---|---:|---:|---:|---:|---:|---:|"
 for file in "$work/${largest}_scene.json" "$work/${largest}_voussoir.json"; do
-  read -r bytes t_read t_parse t_build t_solve t_serialise t_write < <("$build/bin/bench_scene_json" "$file" "${REPEATS:-3}")
-  printf "| %s | %.1f | %s | %s | %s | %s | %s | %s |\n" "$(basename "$file")" "$(python3 -c "print($bytes/1e6)")" \
-    "$t_read" "$t_parse" "$t_build" "$t_solve" "$t_serialise" "$t_write"
+  read -r bytes t_read t_parse t_solve t_serialise t_write < <("$build/bin/bench_scene_json" "$file" "${REPEATS:-3}")
+  printf "| %s | %.1f | %s | %s | %s | %s | %s |\n" "$(basename "$file")" "$(python3 -c "print($bytes/1e6)")" \
+    "$t_read" "$t_parse" "$t_solve" "$t_serialise" "$t_write"
 done

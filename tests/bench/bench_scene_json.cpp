@@ -1,11 +1,11 @@
 // Benchmark: where the time of a scene command's JSON goes (docs/compas.md).
 //   bench_scene_json SCENE.json [REPEATS]
 // Prints one line of seconds, each the minimum over REPEATS runs:
-//   bytes read parse_json build_scene solve serialise write
-// read: the file into memory; parse_json: nlohmann's parse of the text;
-// build_scene: parse_scene less parse_json (the scene's checks and arrays);
-// solve: solve_scene_equilibrium; serialise: scene_to_json_text; write: the
-// atomic write of that text (to SCENE.json.bench-out, removed after).
+//   bytes read parse_scene solve serialise write
+// read: the file into memory; parse_scene: the scene of the text (simdjson's
+// parse, the scene's checks and arrays); solve: solve_scene_equilibrium;
+// serialise: scene_to_json_text; write: the atomic write of that text (to
+// SCENE.json.bench-out, removed after).
 
 #include <algorithm>
 #include <chrono>
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   const std::string path = argv[1], output = path + ".bench-out";
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  double read = kNone, parse = kNone, build = kNone, solve = kNone, serialise = kNone, write = kNone;
+  double read = kNone, parse = kNone, solve = kNone, serialise = kNone, write = kNone;
   size_t bytes = 0;
   for (int r = 0; r < repeats; ++r) {
     auto start = std::chrono::steady_clock::now();
@@ -41,12 +41,8 @@ int main(int argc, char** argv) {
     read = std::min(read, seconds_since(start));
     bytes = text.size();
     start = std::chrono::steady_clock::now();
-    const nlohmann::json root = voussoir::parse_json_text(text, path);
-    const double json_seconds = seconds_since(start);
-    parse = std::min(parse, json_seconds);
-    start = std::chrono::steady_clock::now();
     voussoir::Scene scene = voussoir::parse_scene(text, path);
-    build = std::min(build, std::max(0.0, seconds_since(start) - json_seconds));
+    parse = std::min(parse, seconds_since(start));
     start = std::chrono::steady_clock::now();
     voussoir::solve_scene_equilibrium(scene, path);
     solve = std::min(solve, seconds_since(start));
@@ -58,6 +54,6 @@ int main(int argc, char** argv) {
     write = std::min(write, seconds_since(start));
   }
   std::remove(output.c_str());
-  std::printf("%zu %.4f %.4f %.4f %.4f %.4f %.4f\n", bytes, read, parse, build, solve, serialise, write);
+  std::printf("%zu %.4f %.4f %.4f %.4f %.4f\n", bytes, read, parse, solve, serialise, write);
   return 0;
 }

@@ -67,6 +67,61 @@ TEST(SceneIO, RoundTripIsExact) {
   EXPECT_EQ(scene_to_json_text(again), text);
 }
 
+// parse_scene reads through simdjson, scene_from_json through nlohmann: one
+// reader (core/scene_document_reader.h), so the same scene and the same messages.
+TEST(SceneIO, BothParsersGiveTheSameSceneAndMessages) {
+  const std::string extra = R"({"vertices": [[0,0,0],[1,0],[1,1,0.25]], "edges": [[0,1],[1,2]],
+    "supports": [2, 0, 2], "force_densities": [1, 2.5], "loads": [0, 1e-3, 0], "x": {"a": [1, -2, 3.0]},
+    "report": {"n": 18446744073709551615, "m": -9223372036854775808}, "x": {"later": true}})";
+  for (const std::string& text : {std::string(kSquare), extra}) {
+    const Scene fast = parse_scene(text, "a.json");
+    const Scene reference = scene_from_json(parse_json_text(text, "a.json"), "a.json");
+    EXPECT_EQ(scene_to_json_text(fast), scene_to_json_text(reference));
+    EXPECT_EQ(fast.extra, reference.extra);
+    EXPECT_EQ(fast.report, reference.report);
+  }
+  EXPECT_EQ(parse_scene(extra, "a.json").extra["x"], nlohmann::json({{"later", true}}));  // the last of a repeated key
+  const std::string v = R"("vertices": [[0,0,0],[1,0,0],[0,1,0]])";
+  for (const std::string& bad :
+       {"{" + v + R"(, "edges": [[0,1],[1,7]]})", "{" + v + R"(, "edges": [[0,1],[1,1]]})",
+        "{" + v + R"(, "edges": [[0,1],[0.5,1]]})", "{" + v + R"(, "faces": [[0,1,1]]})",
+        "{" + v + R"(, "faces": [[0,1]]})", "{" + v + R"(, "loads": [0,"1",0]})", "{" + v + R"(, "supports": 3})",
+        std::string(R"({"vertices": [[0,0,0],[1,0,0,0]]})"), "{" + v + R"(, "compas": {"vertex_keys": [0, -1]}})",
+        "{" + v + R"(, "report": []})"}) {
+    std::string reference;
+    try {
+      scene_from_json(parse_json_text(bad, "bad.json"), "bad.json");
+    } catch (const InputError& error) {
+      reference = error.what();
+    }
+    EXPECT_FALSE(reference.empty()) << bad;
+    EXPECT_EQ(error_of(bad), reference);
+  }
+}
+
+// A number simdjson refuses (an integer beyond 64 bits) is read by nlohmann,
+// as before simdjson: a double where a number is wanted.
+TEST(SceneIO, IntegersBeyondSixtyFourBitsAreStillRead) {
+  const Scene scene = parse_scene(R"({"vertices": [[0,0,0],[100000000000000000000,0,0],[0,1,0]]})", "big.json");
+  EXPECT_EQ(scene.vertices(1, 0), 1e20);
+}
+
+// write -> read -> write gives the same bytes, every double exactly, and the
+// large arrays one row a line (docs/scene-format.md, "Layout").
+TEST(SceneIO, WrittenTextIsStableAndCompact) {
+  Scene scene = parse_scene(kSquare, "square.json");
+  scene.vertices(4, 2) = 0.1 + 0.2;
+  scene.loads(4) = 1.0 / 3.0;
+  scene.report["seconds"] = 2.0;
+  const std::string text = scene_to_json_text(scene);
+  EXPECT_EQ(scene_to_json_text(parse_scene(text, "a.json")), text);
+  EXPECT_EQ(parse_scene(text, "a.json").vertices(4, 2), 0.1 + 0.2);
+  EXPECT_NE(text.find("\n  [0.5, 0.5, 0.30000000000000004]\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"loads\": [0.0, 0.0, 0.0, 0.0, 0.3333333333333333],\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"seconds\": 2.0\n"), std::string::npos) << text;
+  EXPECT_TRUE(parse_json_text(text, "a.json")["report"]["seconds"].is_number_float());
+}
+
 // Issue 18: /dev/zero as the input was read until memory ran out.
 TEST(SceneIO, DevicesAndFoldersAreNotReadAsScenes) {
   for (const std::string path : {"/dev/zero", "/dev/null", "/tmp"}) {
