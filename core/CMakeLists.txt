@@ -12,8 +12,8 @@
 # CGAL and Ceres stay inside few translation units of the module libraries.
 
 add_library(voussoir_core STATIC
-  json_text.cpp
   network.cpp
+  json_text.cpp
   scene.cpp
   scene_io.cpp
   scene_simdjson.cpp
