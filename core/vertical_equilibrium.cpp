@@ -66,6 +66,10 @@ struct VerticalEquilibriumSolver::Impl {
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> factorisation;
   bool analyzed = false;
   bool connectivity_checked_for_positive_densities = false;
+  // The force densities `factorisation` holds: a solve with the same ones
+  // (a self-weight iteration changes only the loads) reuses it.
+  Eigen::VectorXd factorised_densities;
+  bool factorised = false;
 };
 
 VerticalEquilibriumSolver::VerticalEquilibriumSolver() : impl_(std::make_unique<Impl>()) {}
@@ -143,6 +147,7 @@ void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i
   if (n > 0) s.factorisation.analyzePattern(s.matrix);
   s.analyzed = true;
   s.connectivity_checked_for_positive_densities = false;
+  s.factorised = false;
 }
 
 VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd& force_densities,
@@ -188,10 +193,16 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
   }
 
   if (n > 0) {
-    s.factorisation.factorize(s.matrix);
-    if (s.factorisation.info() != Eigen::Success) {
-      result.message = "the equilibrium matrix is not positive definite (CHOLMOD factorisation failed)";
-      return result;
+    if (!s.factorised || s.factorised_densities.size() != force_densities.size() ||
+        s.factorised_densities != force_densities) {
+      s.factorised = false;
+      s.factorisation.factorize(s.matrix);
+      if (s.factorisation.info() != Eigen::Success) {
+        result.message = "the equilibrium matrix is not positive definite (CHOLMOD factorisation failed)";
+        return result;
+      }
+      s.factorised_densities = force_densities;
+      s.factorised = true;
     }
     const Eigen::VectorXd z_unsupported = s.factorisation.solve(rhs);
     for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) = z_unsupported(r);

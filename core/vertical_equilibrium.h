@@ -11,7 +11,8 @@
 // joined to a support through edges of positive force density; it is
 // factorised with CHOLMOD, and the symbolic analysis is kept so that an
 // editing loop that changes only force densities or loads pays for the
-// numeric factorisation alone.
+// numeric factorisation alone; a solve with the force densities of the last
+// factorisation (a self-weight iteration: only the loads change) reuses it.
 
 #include <Eigen/Core>
 #include <memory>
@@ -67,7 +68,8 @@ class VerticalEquilibriumSolver {
   //   edges: #E by 2 vertex indices; supported: #V flags
   void analyze(int num_vertices, const Eigen::MatrixX2i& edges, const std::vector<bool>& supported);
 
-  // Numeric factorisation with these force densities, then the solve.
+  // Numeric factorisation with these force densities (kept from the last
+  // solve when they are the same), then the solve.
   //   force_densities: #E (>= 0); loads: #V; heights: #V, read at supports
   VerticalEquilibriumResult solve(const Eigen::VectorXd& force_densities, const Eigen::VectorXd& loads,
                                   const Eigen::VectorXd& heights);

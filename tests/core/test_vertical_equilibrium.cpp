@@ -253,5 +253,35 @@ TEST(VerticalEquilibrium, RefactorisationMatchesAFreshSolver) {
   }
 }
 
+// A solve with the force densities of the last factorisation reuses it (only
+// the loads and support heights change); other densities, or a new analyze(),
+// factorise again. Every answer matches a fresh solver's.
+TEST(VerticalEquilibrium, KeptFactorisationMatchesAFreshSolver) {
+  std::mt19937 random(16);
+  const Network network = random_network(400, 800, 2.0, random);
+  VerticalEquilibriumSolver solver;
+  solver.analyze(network.num_vertices, network.edges, network.supported);
+  std::uniform_real_distribution<double> factor(0.5, 2.0);
+  Network other = network;
+  for (Eigen::Index e = 0; e < other.force_densities.size(); ++e) other.force_densities(e) *= factor(random);
+  auto expect_fresh = [&](const Network& changed) {
+    const VerticalEquilibriumResult kept = solver.solve(changed.force_densities, changed.loads, changed.heights);
+    const VerticalEquilibriumResult fresh = solve(changed);
+    ASSERT_TRUE(kept.success && fresh.success);
+    EXPECT_LE((kept.heights - fresh.heights).norm(), 1e-12 * fresh.heights.norm());
+    EXPECT_LE(kept.max_relative_residual, 1e-9);
+  };
+  for (int step = 0; step < 6; ++step) {
+    Network changed = step % 3 == 2 ? other : network;
+    for (Eigen::Index v = 0; v < changed.loads.size(); ++v) changed.loads(v) *= factor(random);
+    for (Eigen::Index v = 0; v < changed.heights.size(); ++v) changed.heights(v) += factor(random);
+    expect_fresh(changed);
+  }
+  Network resupported = network;
+  for (int v = 0; v < 10; ++v) resupported.supported[v] = !resupported.supported[v];
+  solver.analyze(resupported.num_vertices, resupported.edges, resupported.supported);
+  expect_fresh(resupported);
+}
+
 }  // namespace
 }  // namespace voussoir
