@@ -18,6 +18,7 @@ add_library(voussoir_core STATIC
   scene_fields_io.cpp
   scene_network_fields_io.cpp
   scene_equilibrium.cpp
+  scene_self_weight.cpp
   self_weight_equilibrium.cpp
   vertex_loads.cpp
   vertical_equilibrium.cpp

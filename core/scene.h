@@ -27,6 +27,13 @@ struct Scene {
   std::vector<int> supports;
   // #V vertical loads, positive downward; empty when absent.
   Eigen::VectorXd loads;
+  // #V the part of `loads` that is self-weight, written by --self-weight
+  // (core/scene_self_weight.h): loads - self_weight_loads are the fixed loads
+  // a later --self-weight adds its self-weight to. Empty when absent.
+  Eigen::VectorXd self_weight_loads;
+  // #V shell thickness per vertex (>= 0; COMPAS's vertex attribute `t`): with
+  // it --self-weight RHO is a density and loads RHO t_i A_i. Empty when absent.
+  Eigen::VectorXd thickness;
   // #E force densities aligned with `edges` (q >= 0: compression); empty when absent.
   Eigen::VectorXd force_densities;
   // #V power weights (Liu et al. 2013 Sec. 3.2); empty when absent.

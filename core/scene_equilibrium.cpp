@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/input_error.h"
+#include "core/scene_self_weight.h"
 #include "core/vertical_equilibrium.h"
 
 namespace voussoir {
@@ -43,11 +44,12 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
       throw InputError(source, "faces", "a load density needs faces to measure dual areas",
                        "give faces, or give per-vertex \"loads\" instead of a load density");
   }
-  if (options.load_density)
+  if (options.load_density) {
     scene.loads = area_loads(scene.vertices, scene.faces, *options.load_density, options.area_kind,
                              options.area_measure);
-  if (options.self_weight && scene.loads.size() == 0) scene.loads = Eigen::VectorXd::Zero(scene.num_vertices());
-  if (scene.loads.size() == 0)
+    scene.self_weight_loads.resize(0);  // of the loads replaced
+  }
+  if (!options.self_weight && scene.loads.size() == 0)
     throw InputError(source, "loads", "is missing",
                      "add \"loads\": [F_0, ...] or pass --load-density RHO or --self-weight RHO");
 
@@ -61,13 +63,9 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
     return result;
   };
   SelfWeightResult self_weight;
-  if (options.self_weight) {
-    self_weight = iterate_self_weight(scene.vertices, scene.faces, supported, scene.loads,
-                                      [&](const Eigen::VectorXd& loads) { return solve(loads).heights; },
-                                      *options.self_weight);
-    if (!self_weight.converged) throw NumericalFailure(source + ": " + self_weight.message);
-    scene.loads = self_weight.loads;
-  }
+  if (options.self_weight)
+    self_weight = apply_scene_self_weight(
+        scene, source, [&](const Eigen::VectorXd& loads) { return solve(loads).heights; }, *options.self_weight);
   const VerticalEquilibriumResult result = solve(scene.loads);
   scene.vertices.col(2) = result.heights;
 
@@ -78,7 +76,8 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
   scene.report["max_relative_residual"] = result.max_relative_residual;
   scene.report["unsupported_vertices"] = result.num_unsupported;
   scene.report["edges"] = scene.num_edges();
-  if (options.self_weight) scene.report["self_weight"] = self_weight_report(*options.self_weight, self_weight);
+  if (options.self_weight)
+    scene.report["self_weight"] = self_weight_report(*options.self_weight, self_weight, scene.thickness);
   else scene.report.erase("self_weight");
   scene.report["seconds"] = seconds;
   return result;

@@ -14,15 +14,17 @@
 namespace voussoir {
 
 struct SceneEquilibriumOptions {
-  // When set, loads are density x dual area (replacing any loads in the file).
+  // When set, loads are density x dual area (replacing any loads in the file,
+  // and their self_weight_loads).
   std::optional<double> load_density;
   DualArea area_kind = DualArea::Voronoi;
   AreaMeasure area_measure = AreaMeasure::Plan;
   // When set, every edge gets this force density (replacing the file's).
   std::optional<double> uniform_force_density;
-  // When set, loads are the file's `loads` (zero when absent) plus
-  // self_weight->density x the dual area on the solved surface, iterated
-  // until they agree (core/self_weight_equilibrium.h); load_density must be unset.
+  // When set, loads are the fixed loads (`loads` - `self_weight_loads`, zero
+  // when absent) plus self_weight->density x thickness x the dual area on the
+  // solved surface, iterated until they agree (core/scene_self_weight.h);
+  // load_density must be unset.
   std::optional<SelfWeightOptions> self_weight;
 };
 
@@ -36,8 +38,9 @@ void check_network_can_stand(const Scene& scene, const std::string& source, cons
 // part of the network with no support. Throws NumericalFailure when the
 // factorisation fails, or the self-weight iteration does not converge (the
 // message gives the residual reached). On success scene.vertices(:, 2),
-// scene.loads and scene.report (max_residual, max_relative_residual, seconds,
-// self_weight, ...) are set.
+// scene.loads (and scene.self_weight_loads with self-weight) and
+// scene.report (max_residual, max_relative_residual, seconds, self_weight,
+// ...) are set.
 VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
                                                   const SceneEquilibriumOptions& options = {});
 

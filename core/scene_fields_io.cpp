@@ -261,6 +261,22 @@ const json& compas_object(const Reader& in, const json& record, const char* name
 
 }  // namespace
 
+Eigen::VectorXd parse_vertex_thickness(const Reader& in, const json& root, int num_vertices) {
+  const Eigen::VectorXd thickness = in.per_item(root, "thickness", num_vertices, "vertices");
+  for (Eigen::Index v = 0; v < thickness.size(); ++v)
+    if (thickness(v) < 0)
+      in.fail("thickness[" + std::to_string(v) + "]", "is negative (" + std::to_string(thickness(v)) + ")",
+              "give every vertex a thickness >= 0 (0: no self-weight there)");
+  return thickness;
+}
+
+Eigen::VectorXd parse_self_weight_loads(const Reader& in, const json& root, const Eigen::VectorXd& loads) {
+  if (loads.size() == 0)
+    in.fail("self_weight_loads", "is given without \"loads\" (it is the self-weight part of them)",
+            "remove \"self_weight_loads\", or give the \"loads\" it was written with");
+  return in.per_item(root, "self_weight_loads", loads.size(), "vertices");
+}
+
 CompasDiagramRecord parse_compas_record(const Reader& in, const json& value) {
   if (!value.is_object())
     in.fail("compas", "must be an object (the COMPAS keys and attributes of an imported diagram)",

@@ -1,7 +1,8 @@
 #pragma once
 // Reading and writing the typed module fields of a scene (core/scene_fields.h:
 // `field`, `blocks`, `quad_mesh`, `stand`, `force_diagram`, `boundary`,
-// `segments`, `initial_triangles`, `compas`; docs/scene-format.md). Internal to
+// `segments`, `initial_triangles`, `compas`; and the checked per-vertex
+// `thickness` and `self_weight_loads`; docs/scene-format.md). Internal to
 // core: core/scene_io.cpp calls these, and nothing else reads the fields.
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,10 @@ DomainLoops parse_domain_loops(const Reader& in, const json& value, int num_vert
 std::vector<BoundarySegment> parse_boundary_segments(const Reader& in, const json& value, int num_vertices);
 Eigen::MatrixX3i parse_initial_triangles(const Reader& in, const json& value, int num_vertices);
 CompasDiagramRecord parse_compas_record(const Reader& in, const json& value);
+// root["thickness"]: #V numbers >= 0.
+Eigen::VectorXd parse_vertex_thickness(const Reader& in, const json& root, int num_vertices);
+// root["self_weight_loads"]: one per load; `loads` must be given.
+Eigen::VectorXd parse_self_weight_loads(const Reader& in, const json& root, const Eigen::VectorXd& loads);
 
 json direction_field_to_json(const DirectionFieldSamples& field);
 json block_assembly_to_json(const BlockAssembly& assembly);

@@ -39,7 +39,8 @@ const std::set<std::string>& known_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
                                                "force_densities", "weights", "report", "field", "blocks",
                                                "quad_mesh", "stand", "force_diagram", "boundary", "segments",
-                                               "initial_triangles", "target_heights", "compas"};
+                                               "initial_triangles", "target_heights", "compas",
+                                               "thickness", "self_weight_loads"};
   return fields;
 }
 
@@ -159,6 +160,8 @@ Scene scene_from_json(const json& root, const std::string& source) {
     scene.supports.assign(unique.begin(), unique.end());
   }
   if (root.contains("loads")) scene.loads = in.per_item(root, "loads", num_vertices, "vertices");
+  if (root.contains("self_weight_loads")) scene.self_weight_loads = parse_self_weight_loads(in, root, scene.loads);
+  if (root.contains("thickness")) scene.thickness = parse_vertex_thickness(in, root, num_vertices);
   if (root.contains("weights")) {
     scene.weights = in.per_item(root, "weights", num_vertices, "vertices");
     for (Eigen::Index i = 0; i < scene.weights.size(); ++i)
@@ -237,6 +240,8 @@ std::string scene_to_json_text(const Scene& scene) {
     if (values.size() > 0) root[name] = std::vector<double>(values.data(), values.data() + values.size());
   };
   vector_field("loads", scene.loads);
+  vector_field("self_weight_loads", scene.self_weight_loads);
+  vector_field("thickness", scene.thickness);
   vector_field("force_densities", scene.force_densities);
   vector_field("weights", scene.weights);
   vector_field("target_heights", scene.target_heights);
@@ -286,6 +291,8 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   };
   check("vertices", scene.vertices.data(), scene.vertices.size());
   check("loads", scene.loads.data(), scene.loads.size());
+  check("self_weight_loads", scene.self_weight_loads.data(), scene.self_weight_loads.size());
+  check("thickness", scene.thickness.data(), scene.thickness.size());
   check("force_densities", scene.force_densities.data(), scene.force_densities.size());
   check("weights", scene.weights.data(), scene.weights.size());
   check("target_heights", scene.target_heights.data(), scene.target_heights.size());

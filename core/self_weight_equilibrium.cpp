@@ -48,12 +48,16 @@ struct Evaluation {
 
 SelfWeightResult iterate_self_weight(const Eigen::MatrixX3d& vertices, const std::vector<std::vector<int>>& faces,
                                      const std::vector<bool>& supported, const Eigen::VectorXd& fixed_loads,
-                                     const HeightsForLoads& heights_for_loads, const SelfWeightOptions& options) {
+                                     const Eigen::VectorXd& thickness, const HeightsForLoads& heights_for_loads,
+                                     const SelfWeightOptions& options) {
+  const Eigen::VectorXd weight_per_area =
+      thickness.size() > 0 ? Eigen::VectorXd(options.density * thickness)
+                           : Eigen::VectorXd::Constant(vertices.rows(), options.density);
   Eigen::MatrixX3d surface = vertices;
   auto surface_loads = [&](const Eigen::VectorXd& heights) {
     surface.col(2) = heights;
-    return Eigen::VectorXd(fixed_loads +
-                           options.density * vertex_dual_areas(surface, faces, options.area_kind, AreaMeasure::Surface));
+    return Eigen::VectorXd(fixed_loads + weight_per_area.cwiseProduct(vertex_dual_areas(
+                                             surface, faces, options.area_kind, AreaMeasure::Surface)));
   };
   Eigen::VectorXd free_mask(vertices.rows());
   for (Eigen::Index i = 0; i < free_mask.size(); ++i) free_mask(i) = supported[static_cast<size_t>(i)] ? 0.0 : 1.0;
@@ -140,8 +144,9 @@ SelfWeightResult iterate_self_weight(const Eigen::MatrixX3d& vertices, const std
   return result;
 }
 
-nlohmann::json self_weight_report(const SelfWeightOptions& options, const SelfWeightResult& result) {
-  return {{"density", options.density},
+nlohmann::json self_weight_report(const SelfWeightOptions& options, const SelfWeightResult& result,
+                                  const Eigen::VectorXd& thickness) {
+  nlohmann::json report = {{"density", options.density},
           {"area", options.area_kind == DualArea::Barycentric ? "barycentric" : "voronoi"},
           {"measure", "surface"},
           {"method", options.method == SelfWeightMethod::Plain ? "plain" : "newton-krylov"},
@@ -149,6 +154,12 @@ nlohmann::json self_weight_report(const SelfWeightOptions& options, const SelfWe
           {"iterations", result.iterations},
           {"newton_steps", result.newton_steps},
           {"load_residual", result.load_residual}};
+  report["thickness"] = thickness.size() > 0 ? "per vertex" : "none";
+  if (thickness.size() > 0) {
+    report["thickness_min"] = thickness.minCoeff();
+    report["thickness_max"] = thickness.maxCoeff();
+  }
+  return report;
 }
 
 }  // namespace voussoir

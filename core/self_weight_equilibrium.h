@@ -1,10 +1,11 @@
 #pragma once
-// Self-weight that follows the surface: loads F = F0 + rho A(z), with A the
-// vertex dual areas measured on the surface the loads hold up (Panozzo et al.
-// 2013 Sec. 3, F_i = rho A_i with rho the density times the thickness; the
-// self-weight iteration of COMPAS TNA's vertical_from_q with density > 0).
-// The loads are the unknowns of the fixed point F = G(F),
-//     G(F) = F0 + rho A(x, y, heights(F)),
+// Self-weight that follows the surface: loads F_i = F0_i + rho t_i A_i(z),
+// with A the vertex dual areas measured on the surface the loads hold up and
+// t a per-vertex thickness (Panozzo et al. 2013 Sec. 3, F_i = rho A_i with rho
+// the density times the thickness; COMPAS TNA's LoadUpdater, t_i times its
+// density, in vertical_from_q with density > 0). Without a thickness t = 1 and
+// rho is the weight per unit area. The loads are the unknowns of F = G(F),
+//     G(F) = F0 + rho t A(x, y, heights(F)),
 // heights(F) being one equilibrium solve (Panozzo Eq. 4, 7; or the solve to a
 // height, core/tna/scene_vertical.h). The plain iteration F <- G(F) can cycle:
 // G's Jacobian has eigenvalues far below -1 where mixed Voronoi cells of
@@ -33,7 +34,7 @@ enum class SelfWeightMethod {
 };
 
 struct SelfWeightOptions {
-  double density = 1;                      // rho: weight per unit surface area
+  double density = 1;                      // rho: weight per unit volume (x t), or per unit area without t
   DualArea area_kind = DualArea::Voronoi;  // triangles' cells; polygons use midpoint cells either way
   // Stop when max_i |G(F)_i - F_i| <= tolerance max_i |G(F)_i| over unsupported i.
   double tolerance = 1e-9;
@@ -65,11 +66,16 @@ using HeightsForLoads = std::function<Eigen::VectorXd(const Eigen::VectorXd& loa
 //   vertices: #V by 3, x and y the plan; z the start surface
 //   faces: polygons (the load cells); supported: #V flags (their loads are not iterated)
 //   fixed_loads: #V loads F0 added to the self-weight (zeros for none)
+//   thickness: #V t_i >= 0, or empty for t = 1 everywhere
 SelfWeightResult iterate_self_weight(const Eigen::MatrixX3d& vertices, const std::vector<std::vector<int>>& faces,
                                      const std::vector<bool>& supported, const Eigen::VectorXd& fixed_loads,
-                                     const HeightsForLoads& heights_for_loads, const SelfWeightOptions& options);
+                                     const Eigen::VectorXd& thickness, const HeightsForLoads& heights_for_loads,
+                                     const SelfWeightOptions& options);
 
-// report.self_weight: density, area, method, tolerance, iterations, newton_steps, load_residual.
-nlohmann::json self_weight_report(const SelfWeightOptions& options, const SelfWeightResult& result);
+// report.self_weight: density, thickness ("per vertex" with thickness_min and
+// thickness_max, or "none"), area, method, tolerance, iterations,
+// newton_steps, load_residual. thickness: as iterate_self_weight's.
+nlohmann::json self_weight_report(const SelfWeightOptions& options, const SelfWeightResult& result,
+                                  const Eigen::VectorXd& thickness);
 
 }  // namespace voussoir

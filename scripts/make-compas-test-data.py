@@ -51,6 +51,27 @@ def grid_solved():
     dump(form, "grid_solved.json")
 
 
+def grid_thickness_solved():
+    """The grid of grid_solved with a thickness t and fixed loads pz varying
+    from vertex to vertex, solved with self-weight: vertical_from_q with
+    density 2 (loads pz + 2 t A, A compas_tna's tributary areas on the surface)
+    run until its residual is below 1e-12 (its plain loop converges here)."""
+    form = FormDiagram.from_meshgrid(dx=6.0, nx=6, dy=4.0, ny=4)
+    form.vertices_attribute("is_support", True, keys=list(form.vertices_on_boundary()))
+    form.update_boundaries()
+    for vertex in form.vertices():
+        x, y = form.vertex_attributes(vertex, "xy")
+        form.vertex_attribute(vertex, "pz", 0.2 + 0.02 * x)
+        form.vertex_attribute(vertex, "t", 0.5 + 0.1 * x + 0.05 * y)
+    for index, edge in enumerate(form.edges_where(_is_edge=True)):
+        form.edge_attribute(edge, "q", 2.0 + 0.25 * (index % 5))
+    vertical_from_q(form, density=2.0, kmax=10000, tol=1e-12)
+    # _rz: C^T Q C z - p at the surface's loads, so the loads' residual against the surface
+    residual = max(abs(form.vertex_attribute(vertex, "_rz")) for vertex in form.vertices_where(is_support=False))
+    print("grid_thickness_solved: largest |_rz| at a free vertex", residual)
+    dump(form, "grid_thickness_solved.json")
+
+
 def dome_oculus_solved():
     """A circular radial dome with an oculus: the rim supported, the oculus an
     opening that update_boundaries closes with a face of _is_loaded false."""
@@ -127,6 +148,7 @@ if __name__ == "__main__":
     os.makedirs(OUT, exist_ok=True)
     print("compas", compas.__version__, "compas_tna", compas_tna.__version__)
     grid_solved()
+    grid_thickness_solved()
     dome_oculus_solved()
     arch_solved()
     patterns()

@@ -23,7 +23,8 @@ void add_vertical_command(CLI::App& app) {
       "vertical", "Vertical equilibrium to a height: the scale of the force densities that puts the highest "
                   "vertex at zmax (or a given scale), with fixed loads or self-weight");
   command->footer(
-      "Writes every z, loads, force_densities (scale x q) and report.vertical (scale), report.self_weight, "
+      "Writes every z, loads (with --self-weight also self_weight_loads, their self-weight part), force_densities "
+      "(scale x q) and report.vertical (scale), report.self_weight, "
       "report.max_relative_residual. See docs/tna.md.");
   command->add_option("input", args->input, "Scene with force_densities (voussoir horizontal) and supports")
       ->required()

@@ -32,8 +32,10 @@ struct SelfWeightArguments {
 // `arguments` must outlive the command (keep it in the callback's shared state).
 inline CLI::Option* add_self_weight_options(CLI::App* command, SelfWeightArguments& arguments) {
   arguments.option = command->add_option("--self-weight", arguments.density,
-                                         "Add RHO x the vertex dual area on the solved surface to \"loads\", "
-                                         "iterated until loads and surface agree")
+                                         "Add RHO x thickness x the vertex dual area on the solved surface to the "
+                                         "fixed loads (loads - self_weight_loads), iterated until loads and surface "
+                                         "agree. With \"thickness\" RHO is the density; without, the weight per "
+                                         "unit area (thickness x density)")
                          ->check(FinitePositive);
   command->add_option("--tolerance", arguments.tolerance,
                       "With --self-weight: largest load residual against the surface, relative")

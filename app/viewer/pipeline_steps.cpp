@@ -48,7 +48,8 @@ SelfWeightOptions self_weight_options(double density, const std::string& source,
                                       ProgressCallback progress) {
   if (!(density > 0))
     throw InputError(source, std::string(step) + " self-weight", "RHO must be positive",
-                     "give the weight per unit of surface area (thickness times density), e.g. 1");
+                     "give the density (with the scene's \"thickness\"; without, the weight per unit of "
+                     "surface area, thickness times density), e.g. 1");
   SelfWeightOptions options;
   options.progress = std::move(progress);
   options.density = density;

@@ -53,6 +53,8 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   scene.edges_from_file = true;
   scene.supports = input.supports;
   scene.loads = result.loads;
+  scene.self_weight_loads.resize(0);  // best-fit's loads are its own
+  if (scene.thickness.size() != scene.num_vertices()) scene.thickness.resize(0);  // of an earlier network
   scene.force_densities = result.force_densities;
   scene.force_diagram = force_diagram_field(result.topology, result.force_diagram);
   scene.target_heights = result.target_heights;

@@ -42,6 +42,7 @@ Json with_tna_defaults(const nlohmann::ordered_json& tna, const nlohmann::json& 
 // The mapped attributes' defaults, as the reader needs them.
 constexpr double kDefaultForceDensity = 1.0;
 constexpr double kDefaultLoad = 0.0;
+constexpr double kDefaultThickness = 1.0;
 
 // The type names Voussoir writes and accepts.
 constexpr const char* kFormDiagramType = "compas_tna.diagrams/FormDiagram";

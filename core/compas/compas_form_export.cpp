@@ -166,13 +166,18 @@ void append_vertex_table(std::string& out, const Scene& scene, const Keys& keys,
   out += ", \"vertex\": {";
   bool first = true;
   const std::vector<bool> supported = scene.supported_mask();
+  // pz: the fixed loads, to which compas_tna adds its self-weight.
+  const Eigen::VectorXd fixed_loads = scene.self_weight_loads.size() == scene.loads.size()
+                                          ? Eigen::VectorXd(scene.loads - scene.self_weight_loads)
+                                          : scene.loads;
   for (int i = 0; i < scene.num_vertices(); ++i) {
     const std::string key = std::to_string(keys.of_vertex[i]);
     ordered_json attributes = {{"x", scene.vertices(i, 0)}, {"y", scene.vertices(i, 1)}, {"z", scene.vertices(i, 2)}};
     if (const json* rest = carried(record.vertex_attributes, key))
       for (auto it = rest->begin(); it != rest->end(); ++it) attributes[it.key()] = ordered_json(it.value());
     attributes["is_support"] = static_cast<bool>(supported[i]);
-    if (scene.loads.size() == scene.num_vertices()) attributes["pz"] = scene.loads(i);
+    if (scene.loads.size() == scene.num_vertices()) attributes["pz"] = fixed_loads(i);
+    if (scene.thickness.size() == scene.num_vertices()) attributes["t"] = scene.thickness(i);
     append_entry(out, first, key, attributes);
   }
   out += "}";

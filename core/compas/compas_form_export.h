@@ -2,9 +2,11 @@
 // Writing a scene as a COMPAS 2 form diagram: the JSON compas.json_dump
 // writes for a compas_tna 0.9 `FormDiagram`, which compas.json_load reads
 // back. The inverse of core/compas/compas_form_import.h (docs/compas.md):
-//   vertices -> x, y, z; supports -> is_support; loads -> pz (pz > 0 is
-//   downward, as compas_tna's vertical solvers read it: Panozzo et al. 2013
-//   Eq. 4 with F = pz); faces -> faces with _is_loaded true; every face side
+//   vertices -> x, y, z; supports -> is_support; loads - self_weight_loads
+//   (the fixed loads) -> pz (pz > 0 is downward, as compas_tna's vertical
+//   solvers read it: Panozzo et al. 2013 Eq. 4 with F = pz; they add the
+//   self-weight of t themselves); thickness -> t; faces -> faces with
+//   _is_loaded true; every face side
 //   -> an edge, _is_edge true with q = its force density when it is a scene
 //   edge, false otherwise.
 // A COMPAS mesh stores edges only as face sides: scene edges on no face that

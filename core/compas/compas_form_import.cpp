@@ -149,6 +149,8 @@ void read_vertex_attributes(const Reader& in, const std::vector<VertexEntry>& ve
   const int count = static_cast<int>(vertices.size());
   scene.vertices.resize(count, 3);
   scene.loads.resize(count);
+  Eigen::VectorXd thickness(count);
+  bool any_thickness = false;
   for (int i = 0; i < count; ++i) {
     const std::string element = "data.vertex." + std::to_string(vertices[i].key);
     const json* attributes = vertices[i].attributes;
@@ -160,12 +162,18 @@ void read_vertex_attributes(const Reader& in, const std::vector<VertexEntry>& ve
                 "express the diagram in a unit that keeps coordinates within +-1e60 (e.g. metres)");
     }
     scene.loads(i) = attribute_number(in, attributes, "pz", kDefaultLoad, element);
+    any_thickness = any_thickness || attributes->contains("t");
+    thickness(i) = attribute_number(in, attributes, "t", kDefaultThickness, element);
+    if (thickness(i) < 0)
+      in.fail(element + ".t", "is negative (" + std::to_string(thickness(i)) + ")",
+              "give a thickness t >= 0 (0: no self-weight at the vertex)");
     if (attributes->contains("is_support") && compas_flag(in, (*attributes)["is_support"], element + ".is_support"))
       scene.supports.push_back(i);
-    json rest = unmapped(attributes, {"x", "y", "z", "is_support", "pz"});
+    json rest = unmapped(attributes, {"x", "y", "z", "is_support", "pz", "t"});
     if (!rest.empty()) record.vertex_attributes[std::to_string(vertices[i].key)] = std::move(rest);
     record.vertex_keys.push_back(vertices[i].key);
   }
+  if (any_thickness) scene.thickness = std::move(thickness);  // none given: t = 1 everywhere, as no thickness
   if (count > 1) {  // as the scene reader: squared lengths would underflow
     const double extent = (scene.vertices.leftCols(2).colwise().maxCoeff() -
                            scene.vertices.leftCols(2).colwise().minCoeff()).maxCoeff();

@@ -9,7 +9,10 @@
 //   vertex keys, ascending    -> vertex indices 0..#V-1 (keys may have gaps)
 //   x, y, z                   -> vertices
 //   is_support                -> supports
-//   pz                        -> loads
+//   pz                        -> loads (the fixed loads: compas_tna adds
+//                                its self-weight to them at every solve)
+//   t                         -> thickness (when a vertex gives it; the
+//                                others take COMPAS's default 1)
 //   faces, _is_loaded true    -> faces (in ascending key order)
 //   face sides, _is_edge true -> edges (each once, (min, max), in face order)
 //   q                         -> force_densities

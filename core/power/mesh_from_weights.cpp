@@ -260,7 +260,10 @@ void store_mesh_from_weights(const MeshFromWeightsResult& result, Scene& scene) 
   scene.edges_from_file = true;  // written, so that force_densities stay aligned
   scene.force_densities = result.force_densities.cwiseMax(0.0);
   if (result.heights.size() == scene.num_vertices()) scene.vertices.col(2) = result.heights;
-  if (result.loads.size() == scene.num_vertices()) scene.loads = result.loads;
+  if (result.loads.size() == scene.num_vertices()) {
+    if (scene.loads.size() != result.loads.size() || scene.loads != result.loads) scene.self_weight_loads.resize(0);
+    scene.loads = result.loads;
+  }
   if (result.weights.size() == scene.num_vertices()) scene.weights = result.weights;
 
   ForceDiagram diagram;  // the power diagram rotated by +90 degrees: (x, y) -> (-y, x)

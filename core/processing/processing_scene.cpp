@@ -103,6 +103,7 @@ StressPotentialRemeshingResult remesh_scene(Scene& scene, const StressPotentialR
   updated.vertices.leftCols<2>() = result.positions;
   updated.weights = result.weights;
   updated.loads = result.loads;
+  updated.self_weight_loads.resize(0);  // the loads moved to the new plan: their self-weight part is not known
   updated.segments.reset();  // plan positions moved: tuples are refitted
   updated.report = {{"command", "remesh"},
                     {"potential", options.analytic_potential ? "analytic" : "butterfly"},

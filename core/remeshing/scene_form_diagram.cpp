@@ -190,6 +190,8 @@ SceneFormDiagramResult solve_scene_form_diagram(Scene& scene, const std::string&
   scene.edges_from_file = false;
   scene.supports = select_supports(plan, boundary_loops(plan, faces), supports.selection);
   scene.loads.resize(0);
+  scene.self_weight_loads.resize(0);
+  scene.thickness.resize(0);
   scene.force_densities.resize(0);
   scene.weights.resize(0);
   // Fields of an earlier network would index vertices and edges that are gone.

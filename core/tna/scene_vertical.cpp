@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "core/scene_equilibrium.h"
+#include "core/scene_self_weight.h"
 #include "core/tna/height_scale.h"
 
 namespace voussoir {
@@ -37,7 +38,6 @@ SceneVerticalResult solve_scene_vertical(Scene& scene, const std::string& source
   const auto start = std::chrono::steady_clock::now();
   check_vertical_input(scene, source, options);
   const std::vector<bool> supported = scene.supported_mask();
-  const Eigen::VectorXd fixed_loads = scene.loads.size() > 0 ? scene.loads : Eigen::VectorXd::Zero(scene.num_vertices());
   const Eigen::VectorXd support_heights = scene.vertices.col(2);
   const Eigen::VectorXd& q = scene.force_densities;
 
@@ -66,13 +66,9 @@ SceneVerticalResult solve_scene_vertical(Scene& scene, const std::string& source
     return harmonic + scale.s * particular;
   };
 
-  Eigen::VectorXd loads = fixed_loads;
-  if (options.self_weight) {
-    result.self_weight = iterate_self_weight(scene.vertices, scene.faces, supported, fixed_loads, heights_for_loads,
-                                             *options.self_weight);
-    if (!result.self_weight.converged) throw NumericalFailure(source + ": " + result.self_weight.message);
-    loads = result.self_weight.loads;
-  }
+  if (options.self_weight)
+    result.self_weight = apply_scene_self_weight(scene, source, heights_for_loads, *options.self_weight);
+  const Eigen::VectorXd loads = scene.loads;
   const Eigen::VectorXd heights = heights_for_loads(loads);
   const Eigen::VectorXd scaled = q * result.scale;
 
@@ -89,7 +85,6 @@ SceneVerticalResult solve_scene_vertical(Scene& scene, const std::string& source
   result.highest_height = heights(result.highest_vertex);
 
   scene.vertices.col(2) = heights;
-  scene.loads = loads;
   scene.force_densities = scaled;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json& report = scene.report;
@@ -106,7 +101,8 @@ SceneVerticalResult solve_scene_vertical(Scene& scene, const std::string& source
     report["vertical"]["zmax"] = *options.zmax;
     report["vertical"]["scale_newton_steps"] = result.scale_newton_steps;
   }
-  if (options.self_weight) report["self_weight"] = self_weight_report(*options.self_weight, result.self_weight);
+  if (options.self_weight)
+    report["self_weight"] = self_weight_report(*options.self_weight, result.self_weight, scene.thickness);
   else report.erase("self_weight");
   report["seconds"] = result.seconds;
   return result;

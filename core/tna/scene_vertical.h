@@ -5,8 +5,9 @@
 // q = scale |e*| / |e|), either given (`scale`) or found so that the highest
 // unsupported vertex is at `zmax` (core/tna/height_scale.h, exact), with
 // fixed loads or with self-weight that follows the surface
-// (core/self_weight_equilibrium.h; the scale is found again at every step).
-// Writes every z, `loads` (fixed plus self-weight), `force_densities` = R q
+// (core/scene_self_weight.h; the scale is found again at every step).
+// Writes every z, `loads` (fixed plus self-weight; the self-weight part also
+// as `self_weight_loads`), `force_densities` = R q
 // and report.max_residual, max_relative_residual, report.vertical (scale,
 // zmax, highest vertex) and report.self_weight. The "force_diagram" field is
 // left at the scale horizontal wrote it (COMPAS keeps its scale apart too).

@@ -10,6 +10,7 @@
 #include "core/compas/compas_form_import.h"
 #include "core/compas/form_pattern.h"
 #include "core/input_error.h"
+#include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 
 namespace voussoir {
@@ -42,6 +43,35 @@ Scene varied_grid() {
   for (int e = 0; e < scene.num_edges(); ++e) scene.force_densities(e) = 1.0 / 3.0 + 0.01 * e;
   for (int i = 0; i < scene.num_vertices(); ++i) scene.vertices(i, 2) = std::sin(0.3 * i);
   return scene;
+}
+
+// t goes out and comes back exactly; after a self-weight solve pz is the fixed
+// loads (compas_tna adds its self-weight to pz), not the loads with it.
+TEST(CompasFormExport, ThicknessRoundTripsAndPzIsTheFixedLoads) {
+  Scene grid = varied_grid();
+  grid.thickness.resize(grid.num_vertices());
+  for (int i = 0; i < grid.num_vertices(); ++i) grid.thickness(i) = 0.2 + 0.1 * i + 1e-13 * i * i;
+  EXPECT_EQ(scene_text_without_record(through_compas(grid)), scene_to_json_text(grid));
+
+  const std::string path = data_path("grid_thickness_solved.json");
+  const json file = parse_json_text(read_input_file(path), path);
+  Scene scene = scene_from_compas_json(file, path);
+  const Eigen::VectorXd pz = scene.loads, thickness = scene.thickness;
+  SceneEquilibriumOptions options;
+  options.self_weight = SelfWeightOptions{};
+  options.self_weight->density = 2;
+  solve_scene_equilibrium(scene, path, options);
+  ASSERT_GT((scene.loads - pz).maxCoeff(), 0.1);
+  const json written = parse_json_text(compas_text_from_scene(scene, "scene.json"), "form.json");
+  for (int i = 0; i < scene.num_vertices(); ++i) {
+    const json& attributes = written["data"]["vertex"][std::to_string(scene.compas->vertex_keys[i])];
+    EXPECT_EQ(attributes["t"].get<double>(), thickness(i));
+    EXPECT_NEAR(attributes["pz"].get<double>(), pz(i), 1e-15);
+  }
+  const Scene back = scene_from_compas_json(written, "form.json");
+  EXPECT_EQ(back.thickness, thickness);
+  EXPECT_EQ(back.self_weight_loads.size(), 0);
+  EXPECT_EQ(back.vertices, scene.vertices);
 }
 
 TEST(CompasFormExport, SceneToCompasToSceneIsExact) {

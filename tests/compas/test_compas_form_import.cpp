@@ -1,7 +1,8 @@
 // Reading COMPAS form diagrams written by compas_tna 0.9 itself
 // (tests/data/compas/, scripts/make-compas-test-data.py): the mapping of keys,
-// supports, loads, force densities and faces, COMPAS's own heights reproduced
-// by the vertical equilibrium solve, and a clear error for each bad file.
+// supports, loads, thickness, force densities and faces, COMPAS's own heights
+// reproduced by the vertical equilibrium solve (with self-weight too), and a
+// clear error for each bad file.
 
 #include "core/compas/compas_form_import.h"
 
@@ -12,6 +13,7 @@
 #include <set>
 
 #include "core/input_error.h"
+#include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
 
@@ -49,6 +51,36 @@ TEST(CompasFormImport, HeightsEqualCompasVerticalFromQ) {
     SCOPED_TRACE(name);
     EXPECT_LE(max_height_difference_after_solve(name), 1e-9);
   }
+}
+
+// compas_tna's vertical_from_q(density=2) with a thickness t varying per vertex
+// (loads pz + 2 t A, A its tributary areas on the surface; barycentric thirds
+// on the triangles of the cut corners): `equilibrium --self-weight 2 --area
+// barycentric` on the imported file, from a flat start, gives its heights.
+TEST(CompasFormImport, ThicknessAndSelfWeightEqualCompasVerticalFromQ) {
+  const json file = data_file("grid_thickness_solved.json");
+  Scene scene = scene_from_compas_json(file, "grid_thickness_solved.json");
+  ASSERT_EQ(scene.thickness.size(), scene.num_vertices());
+  for (int i = 0; i < scene.num_vertices(); ++i) {
+    const json& attributes = file["data"]["vertex"][std::to_string(scene.compas->vertex_keys[i])];
+    EXPECT_EQ(scene.thickness(i), attributes["t"].get<double>());
+    EXPECT_EQ(scene.loads(i), attributes["pz"].get<double>());
+  }
+  const Eigen::VectorXd compas_z = scene.vertices.col(2), pz = scene.loads;
+  const std::vector<bool> supported = scene.supported_mask();
+  for (int i = 0; i < scene.num_vertices(); ++i)
+    if (!supported[i]) scene.vertices(i, 2) = 0;
+  SceneEquilibriumOptions options;
+  options.self_weight = SelfWeightOptions{};
+  options.self_weight->density = 2;
+  options.self_weight->area_kind = DualArea::Barycentric;
+  options.self_weight->tolerance = 1e-12;  // COMPAS's file is solved to a residual of 4e-13
+  solve_scene_equilibrium(scene, "grid_thickness_solved.json", options);
+  EXPECT_LE((scene.vertices.col(2) - compas_z).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_GT(scene.report["self_weight"]["iterations"].get<int>(), 2);
+  EXPECT_LE((scene.loads - scene.self_weight_loads - pz).cwiseAbs().maxCoeff(), 1e-15);
+  // A file without t has no thickness (COMPAS's t = 1: RHO alone).
+  EXPECT_EQ(scene_from_compas_json(data_file("grid_solved.json"), "grid_solved.json").thickness.size(), 0);
 }
 
 TEST(CompasFormImport, MapsKeysSupportsLoadsAndForceDensities) {
@@ -145,7 +177,9 @@ TEST(CompasFormImport, DefaultsAreCompasTnaOwnAsCompasLoadsThem) {
     const bool spoke_0 = scene.edges(e, 0) == 0 && scene.edges(e, 1) == 4;
     EXPECT_EQ(scene.force_densities(e), spoke_0 ? 3.0 : 1.0);
   }
-  EXPECT_EQ(scene.compas->vertex_attributes["7"]["t"], 0.3);
+  // t is the thickness, mapped (not carried); vertices without it take COMPAS's 1.
+  EXPECT_EQ(scene.thickness, (Eigen::VectorXd(5) << 1, 1, 1, 1, 0.3).finished());
+  EXPECT_FALSE(scene.compas->vertex_attributes.contains("7"));
   EXPECT_EQ(scene.compas->edge_attributes["(0, 7)"], json({{"lmin", 0.1}}));
   EXPECT_EQ(scene.compas->guid, "00000000-0000-0000-0000-000000000001");
 }
@@ -205,6 +239,10 @@ TEST(CompasFormImport, BadFilesNameTheElement) {
   json twice = small_form();
   twice["data"]["vertex"]["07"] = {{"x", 2.0}};
   EXPECT_NE(import_error(twice).find("is listed twice"), std::string::npos);
+
+  json thin = small_form();
+  thin["data"]["vertex"]["7"]["t"] = -0.5;
+  EXPECT_NE(import_error(thin).find("data.vertex.7.t: is negative"), std::string::npos);
 
   json huge = small_form();
   huge["data"]["vertex"]["1"]["y"] = 1e70;

@@ -28,7 +28,8 @@ struct Loop {
     options.method = method;
     options.max_iterations = max_iterations;
     options.progress = std::move(progress);
-    return iterate_self_weight(scene.vertices, scene.faces, supported, scene.loads, heights(), options);
+    return iterate_self_weight(scene.vertices, scene.faces, supported, scene.loads, Eigen::VectorXd(), heights(),
+                               options);
   }
 };
 

@@ -40,4 +40,17 @@ inline Scene ortho_grid_scene(int n, double span, bool triangulated, GridSupport
   return scene;
 }
 
+// The self-weight tests' grid: 10 x 10 quads over [0, 10]^2 held along the
+// boundary, q = 2, fixed loads 0.05 + 0.01 x and thickness 0.3 + 0.1 x + 0.02 y.
+inline Scene thick_grid_scene() {
+  Scene scene = ortho_grid_scene(10, 10, false, GridSupports::Boundary);
+  scene.force_densities.setConstant(2);
+  scene.thickness.resize(scene.num_vertices());
+  for (int v = 0; v < scene.num_vertices(); ++v) {
+    scene.loads(v) = 0.05 + 0.01 * scene.vertices(v, 0);
+    scene.thickness(v) = 0.3 + 0.1 * scene.vertices(v, 0) + 0.02 * scene.vertices(v, 1);
+  }
+  return scene;
+}
+
 }  // namespace voussoir::test_support

@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "core/scene_equilibrium.h"
+#include "core/scene_io.h"
 #include "core/tna/scene_horizontal.h"
 #include "core/tna/scene_vertical.h"
 #include "tests/support/tna_grids.h"
@@ -78,6 +79,33 @@ TEST(SceneVertical, ZmaxWithSelfWeightConverges) {
   const std::vector<bool> supported = scene.supported_mask();
   for (int v = 0; v < scene.num_vertices(); ++v)
     if (!supported[v]) EXPECT_NEAR(scene.loads(v), weight(v), 1e-8 * weight.maxCoeff()) << v;
+}
+
+// With a per-vertex thickness the loads are F0 + RHO t A on the final
+// surface, and running again on the output (q as before, since vertical writes
+// R q) gives the same heights and loads: the self-weight is added once.
+TEST(SceneVertical, ZmaxWithThicknessAddsTheSelfWeightOnce) {
+  const Scene start = test_support::thick_grid_scene();
+  SceneVerticalOptions options;
+  options.zmax = 2;
+  options.self_weight = SelfWeightOptions{};
+  options.self_weight->density = 0.8;
+  Scene first = start;
+  solve_scene_vertical(first, "grid.json", options);
+  const Eigen::VectorXd areas = vertex_dual_areas(first.vertices, first.faces, DualArea::Voronoi, AreaMeasure::Surface);
+  const Eigen::VectorXd expected = start.loads + 0.8 * first.thickness.cwiseProduct(areas);
+  const std::vector<bool> supported = first.supported_mask();
+  for (int v = 0; v < first.num_vertices(); ++v)
+    if (!supported[v]) EXPECT_NEAR(first.loads(v), expected(v), 1e-9 * expected.maxCoeff()) << v;
+  EXPECT_LE((first.loads - first.self_weight_loads - start.loads).cwiseAbs().maxCoeff(), 1e-15);
+
+  Scene second = parse_scene(scene_to_json_text(first), "out.json");
+  second.force_densities = start.force_densities;
+  solve_scene_vertical(second, "out.json", options);
+  EXPECT_LE((second.vertices - first.vertices).cwiseAbs().maxCoeff(), 1e-8 * 2);
+  EXPECT_LE((second.loads - first.loads).cwiseAbs().maxCoeff(), 1e-8 * first.loads.maxCoeff());
+  EXPECT_NEAR(second.report["vertical"]["scale"].get<double>(), first.report["vertical"]["scale"].get<double>(),
+              1e-8 * first.report["vertical"]["scale"].get<double>());
 }
 
 TEST(SceneVertical, RefusesAZmaxBelowASupport) {
