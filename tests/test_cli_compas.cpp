@@ -64,6 +64,33 @@ TEST(CliCompas, CompasWorkflowHorizontalVerticalExport) {
   EXPECT_NEAR(zmax, 3.0, 1e-9);
 }
 
+// A compas_tna file with a thickness t: vertical to a height with self-weight
+// (RHO the density), run again on its own output, gives the same file (the
+// self-weight is added once), and export-compas writes t and the fixed pz back.
+TEST(CliCompas, ThicknessSelfWeightTwiceAndBack) {
+  const std::string scene = temp_path("thick.json"), first = temp_path("thick_v1.json"),
+                    second = temp_path("thick_v2.json"), form = temp_path("thick_form.json");
+  ASSERT_EQ(run("import-compas " + data_path("grid_thickness_solved.json") + " -o " + scene).exit_code, 0);
+  for (const auto& [in, out] : {std::pair{scene, first}, std::pair{first, second}}) {
+    const CommandRun v = run("vertical " + in + " -o " + out + " --zmax 2 --self-weight 2");
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+  }
+  const Scene a = read_scene(first), b = read_scene(second);
+  EXPECT_LE((a.vertices - b.vertices).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LE((a.loads - b.loads).cwiseAbs().maxCoeff(), 1e-8 * a.loads.maxCoeff());
+  EXPECT_LE((a.force_densities - b.force_densities).cwiseAbs().maxCoeff(), 1e-8 * a.force_densities.maxCoeff());
+  EXPECT_EQ(a.report["self_weight"]["thickness"], "per vertex");
+
+  ASSERT_EQ(run("export-compas " + second + " -o " + form).exit_code, 0);
+  const json original = read_json(data_path("grid_thickness_solved.json"));
+  const json written = read_json(form);
+  for (auto it = original["data"]["vertex"].begin(); it != original["data"]["vertex"].end(); ++it) {
+    const json& back = written["data"]["vertex"][it.key()];
+    EXPECT_EQ(back["t"], it.value()["t"]) << "vertex " << it.key();
+    EXPECT_NEAR(back["pz"].get<double>(), it.value()["pz"].get<double>(), 1e-14) << "vertex " << it.key();
+  }
+}
+
 TEST(CliCompas, BadFilesExitTwoAndWriteNothing) {
   const std::string output = temp_path("never.json");
   std::remove(output.c_str());

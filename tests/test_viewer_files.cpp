@@ -190,6 +190,18 @@ TEST(ViewerFiles, SaveRefusesToReplaceACompasFile) {
   session.save(beside);  // a scene file is saved over as usual
 }
 
+// Export COMPAS asks before it replaces an existing file, not before a new one
+// (a folder is no file to replace: the export itself reports it).
+TEST(ViewerFiles, ExportAsksOnlyWhenItWouldReplaceAFile) {
+  const fs::path folder = scratch("export_replaces");
+  const fs::path form = folder / "form.compas.json";
+  EXPECT_FALSE(export_replaces_file(form.string()));
+  std::ofstream(form) << "{}";
+  EXPECT_TRUE(export_replaces_file(form.string()));
+  EXPECT_FALSE(export_replaces_file(folder.string()));
+  EXPECT_FALSE(export_replaces_file((folder / "missing" / "form.json").string()));
+}
+
 TEST(DroppedFiles, SortedByKind) {
   const DroppedFiles files = sort_dropped_files({"/a/Target.OBJ", "/a/notes.txt", "/a/one.json", "/a/two.json", "/a/b.ply"});
   EXPECT_EQ(files.scene, "/a/one.json");

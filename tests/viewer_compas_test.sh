@@ -5,7 +5,9 @@
 #   - Ctrl+S opens the save dialog proposing FORM.voussoir.json (not FORM.json);
 #   - typing FORM.json there is refused (a COMPAS file is never overwritten);
 #   - accepting the proposal saves the Voussoir scene;
-#   - Ctrl+Shift+E exports a COMPAS FormDiagram to the proposed FORM.compas.json.
+#   - Ctrl+Shift+E exports a COMPAS FormDiagram to the proposed FORM.compas.json;
+#   - exporting there again asks before replacing the file: Cancel (Escape)
+#     keeps it byte for byte, Replace (R) writes the export.
 # Checks, independently of the viewer: the COMPAS input byte-unchanged, the
 # saved scene's highest unsupported vertex at zmax and its vertical residual
 # sum_j q_ij (z_i - z_j) - F_i at round-off, and `voussoir import-compas` of
@@ -49,6 +51,29 @@ wait_for 20 '"event":"dialog","path"' 3
 sleep 0.5
 xdotool key --window "$WID" Return
 wait_for 20 '"event":"export_compas"'
+[ "$(count '"event":"question"')" -eq 0 ] || fail "the export to a new file asked"
+
+# The same export again would replace that file: asked, cancelled, asked, replaced.
+echo '{"kept": true}' >"$WORK/form.compas.json"
+for answer in Escape r; do
+  sleep 0.3
+  xdotool key --window "$WID" ctrl+shift+e
+  wait_for 20 '"event":"dialog","path"' $([ $answer = Escape ] && echo 4 || echo 5)
+  sleep 0.5
+  xdotool key --window "$WID" Return
+  wait_for 20 '"event":"question".*"title":"Replace file"' $([ $answer = Escape ] && echo 1 || echo 2)
+  sleep 0.3
+  xdotool key --window "$WID" $answer
+  wait_for 20 '"event":"answer","question":"replace"' $([ $answer = Escape ] && echo 1 || echo 2)
+  if [ $answer = Escape ]; then
+    [ "$(last_event answer "e['answer']")" = cancel ] || fail "Escape did not cancel the replace question"
+    [ "$(cat "$WORK/form.compas.json")" = '{"kept": true}' ] || fail "the cancelled export replaced the file"
+    [ "$(count '"event":"export_compas"')" -eq 1 ] || fail "the cancelled export was logged"
+  fi
+done
+wait_for 20 '"event":"export_compas"' 2
+[ "$(last_event answer "e['answer']")" = replace ] || fail "R did not replace"
+grep -q '"kept"' "$WORK/form.compas.json" && fail "the replaced file still holds the old text"
 xdotool key --window "$WID" ctrl+q
 wait_exit 20
 cmp -s "$INPUT" "$WORK/form.json" || fail "the COMPAS input file was written"

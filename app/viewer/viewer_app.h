@@ -30,7 +30,7 @@ struct PendingAction {
 };
 
 // The modal question on screen (one at a time).
-enum class Question { None, UnsavedChanges, RestoreRecovery };
+enum class Question { None, UnsavedChanges, RestoreRecovery, ReplaceFile };
 
 struct ViewerApp {
   ViewerOptions options;
@@ -84,9 +84,10 @@ struct ViewerApp {
   RecentFiles recent;
   PendingAction pending;                // waits for the unsaved-changes question
   PendingAction after_save;             // done once the save dialog saved
+  std::string replace_path;             // the existing file Export COMPAS asks to replace
   Question question = Question::None;
   int question_frames = 0;              // frames the question's popup has been open (its buttons are logged at 3)
-  char question_key = 0;                // a key answered it: 's', 'd', 'c' (cancel), 'r'
+  char question_key = 0;                // a key answered it: 's', 'd', 'c' (cancel), 'r' (restore, replace)
   char dialog_key = 0;                  // Enter ('\n') or Escape (27) in a path dialog, from the key queue
   bool autosave_enabled = true;         // off for scripted runs (benchmark, exit after frames or when idle)
   std::vector<std::string> dropped;     // paths dropped onto the window, handled next frame
@@ -112,6 +113,9 @@ struct ViewerApp {
   bool save(const std::string& path);   // removes the recovery file; false when it could not
   void export_gltf(const std::string& path);
   void export_compas(const std::string& path);  // the scene as a COMPAS FormDiagram (compas_form_export.h)
+  // Export COMPAS's dialog accepted `path`: exports, or asks first when it
+  // would replace a file (replace / cancel).
+  void export_compas_or_ask(const std::string& path);
   // Save (Ctrl+S): in place, or the save dialog when the scene has no file of
   // its own yet (new, or opened from a COMPAS file: STEM.voussoir.json proposed).
   void save_or_ask();
@@ -122,6 +126,7 @@ struct ViewerApp {
   void perform(const PendingAction& action);
   void answer_unsaved(char answer);     // 's' save, 'd' discard, 'c' cancel
   void answer_restore(char answer);     // 'r' restore, 'd' discard
+  void answer_replace(char answer);     // 'r' replace, 'c' cancel
   void handle_dropped_files();
   std::string screenshot_folder() const;
   void screenshot(int pane);            // -1: whole window

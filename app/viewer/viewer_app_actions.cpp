@@ -116,6 +116,24 @@ void ViewerApp::export_compas(const std::string& path) {
   }
 }
 
+void ViewerApp::export_compas_or_ask(const std::string& path) {
+  if (!export_replaces_file(path)) {
+    export_compas(path);
+    return;
+  }
+  replace_path = path;
+  question = Question::ReplaceFile;
+}
+
+void ViewerApp::answer_replace(char answer) {
+  const std::string path = replace_path;
+  replace_path.clear();
+  question = Question::None;
+  session.log_event({{"event", "answer"}, {"question", "replace"}, {"answer", answer == 'r' ? "replace" : "cancel"}});
+  if (answer == 'r') export_compas(path);
+  else say("nothing exported: " + path + " kept");
+}
+
 void ViewerApp::request(const PendingAction& action) {
   if (action.kind == PendingAction::None) return;
   if (!session.dirty()) {

@@ -147,6 +147,10 @@ void ViewerApp::draw_questions() {
                             {{"Save (S)", "save", 's'}, {"Discard (D)", "discard", 'd'}, {"Cancel (Esc)", "cancel", 'c'}},
                             key, question_frames);
     if (answer) answer_unsaved(answer);
+  } else if (question == Question::ReplaceFile) {
+    const char answer = ask(session, "Replace file", replace_path + " exists. Export COMPAS replaces it. Replace it?",
+                            {{"Replace (R)", "replace", 'r'}, {"Cancel (Esc)", "cancel", 'c'}}, key, question_frames);
+    if (answer) answer_replace(answer);
   } else {
     std::string text = "Unsaved changes to " + name + " were kept on " + recovery_offer.written_at +
                        ", when the viewer last closed without saving them.";
@@ -177,7 +181,7 @@ void ViewerApp::draw_path_dialogs() {
   if (path_dialog("Export glTF (.glb or .gltf)", "Export", export_dialog, dialog_path, {".glb", ".gltf"}, {}, key))
     export_gltf(dialog_path);
   if (path_dialog("Export COMPAS FormDiagram (.json)", "Export", export_compas_dialog, dialog_path, {".json"}, {}, key))
-    export_compas(dialog_path);
+    export_compas_or_ask(dialog_path);
 }
 
 void ViewerApp::draw_help() {

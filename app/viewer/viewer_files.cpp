@@ -129,6 +129,12 @@ std::string scene_path_for_compas(const std::string& compas_path) {
   return path_beside_scene(compas_path, ".voussoir.json", "scene.voussoir.json");
 }
 
+bool export_replaces_file(const std::string& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  return !error && fs::exists(status) && !fs::is_directory(status);
+}
+
 std::string compas_export_path(const std::string& scene_path) {
   if (scene_path.empty()) return "form.compas.json";
   const fs::path scene(scene_path);

@@ -82,6 +82,9 @@ std::string scene_path_for_compas(const std::string& compas_path);
 // form.compas.json in the working folder.
 std::string compas_export_path(const std::string& scene_path);
 
+// An export to `path` would replace a file that exists (asked first).
+bool export_replaces_file(const std::string& path);
+
 // The folder of the scene ("." without one): where screenshots go unless told.
 std::string scene_folder(const std::string& scene_path);
 

@@ -161,7 +161,7 @@ void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
 }
 
 namespace {
-// A key that answers the open question: S save, D discard, C or Escape cancel, R restore.
+// A key that answers the open question: S save, D discard, C or Escape cancel, R restore or replace.
 char question_answer(Question question, int key) {
   if (question == Question::UnsavedChanges) {
     if (key == GLFW_KEY_S) return 's';
@@ -170,6 +170,9 @@ char question_answer(Question question, int key) {
   } else if (question == Question::RestoreRecovery) {
     if (key == GLFW_KEY_R) return 'r';
     if (key == GLFW_KEY_D) return 'd';
+  } else if (question == Question::ReplaceFile) {
+    if (key == GLFW_KEY_R) return 'r';
+    if (key == GLFW_KEY_C || key == GLFW_KEY_ESCAPE) return 'c';
   }
   return 0;
 }
