@@ -1,20 +1,21 @@
 #!/usr/bin/env python3
 """Self-weight that follows the surface on COMPAS's square grids (docs/tna.md).
 
-Run by scripts/bench-self-weight.sh in a Python environment with compas_tna 0.9.0.
+Not a test (it needs compas_tna): run it with a Python that has compas_tna 0.9.0,
+    ~/.cache/voussoir-venv/bin/python scripts/bench-self-weight.py --voussoir build/bin/voussoir --work out/sw
+(the environment scripts/bench-vs-compas.sh makes).
 For each grid (FormDiagram.from_meshgrid(dx=10, nx=N), boundary supported,
 update_boundaries, q = 1, pz = 0) it writes the COMPAS file, imports it, and runs
   equilibrium --self-weight 1            (loads = the surface's dual areas)
   vertical --zmax 3 --self-weight 1      (the scale found again at every solve)
 printing the solves, Newton steps, load residual, report.seconds (the job) and the
-whole process, best of REPEATS.
+whole process, best of --repeats (3).
 """
 
 import argparse
 import json
 import os
 import subprocess
-import sys
 import time
 
 import compas
@@ -29,21 +30,20 @@ def grid_form(n):
 
 
 def run(command):
+    """Seconds of the whole process; a failure stops the script with its output."""
     start = time.perf_counter()
-    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    seconds = time.perf_counter() - start
-    if done.returncode != 0:
-        sys.exit("failed (%d): %s\n%s" % (done.returncode, " ".join(command), done.stdout))
-    return seconds
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
 
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--voussoir", required=True)
-    parser.add_argument("--work", required=True)
-    parser.add_argument("--sizes", type=int, nargs="+", default=[20, 40, 80, 160])
+    parser.add_argument("--work", required=True, help="a folder for the grids' files")
+    parser.add_argument("--sizes", type=int, nargs="+", default=[20, 40, 80, 160, 320])
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
+    os.makedirs(args.work, exist_ok=True)
     print("| grid | vertices | command | solves | Newton steps | load residual | job s | process s |")
     print("|---|---:|---|---:|---:|---:|---:|---:|")
     for n in args.sizes:

@@ -237,6 +237,15 @@ TEST(VerticalEquilibrium, ReportsAPartWithNoSupport) {
   EXPECT_GE(first_unsupported_floating_vertex(10, cut.edges, cut.force_densities, cut.supported), 0);
 }
 
+// The solver's answer for `network` (analysed already) equals a fresh solver's.
+void expect_matches_a_fresh_solver(VerticalEquilibriumSolver& solver, const Network& network) {
+  const VerticalEquilibriumResult reused = solver.solve(network.force_densities, network.loads, network.heights);
+  const VerticalEquilibriumResult fresh = solve(network);
+  ASSERT_TRUE(reused.success && fresh.success);
+  EXPECT_LE((reused.heights - fresh.heights).norm(), 1e-12 * fresh.heights.norm());
+  EXPECT_LE(reused.max_relative_residual, 1e-9);
+}
+
 TEST(VerticalEquilibrium, RefactorisationMatchesAFreshSolver) {
   std::mt19937 random(15);
   const Network network = random_network(400, 800, 2.0, random);
@@ -246,10 +255,7 @@ TEST(VerticalEquilibrium, RefactorisationMatchesAFreshSolver) {
   for (int step = 0; step < 5; ++step) {
     Network changed = network;
     for (Eigen::Index e = 0; e < changed.force_densities.size(); ++e) changed.force_densities(e) *= factor(random);
-    const VerticalEquilibriumResult reused = solver.solve(changed.force_densities, changed.loads, changed.heights);
-    const VerticalEquilibriumResult fresh = solve(changed);
-    ASSERT_TRUE(reused.success && fresh.success);
-    EXPECT_LE((reused.heights - fresh.heights).norm(), 1e-12 * fresh.heights.norm());
+    expect_matches_a_fresh_solver(solver, changed);
   }
 }
 
@@ -264,23 +270,16 @@ TEST(VerticalEquilibrium, KeptFactorisationMatchesAFreshSolver) {
   std::uniform_real_distribution<double> factor(0.5, 2.0);
   Network other = network;
   for (Eigen::Index e = 0; e < other.force_densities.size(); ++e) other.force_densities(e) *= factor(random);
-  auto expect_fresh = [&](const Network& changed) {
-    const VerticalEquilibriumResult kept = solver.solve(changed.force_densities, changed.loads, changed.heights);
-    const VerticalEquilibriumResult fresh = solve(changed);
-    ASSERT_TRUE(kept.success && fresh.success);
-    EXPECT_LE((kept.heights - fresh.heights).norm(), 1e-12 * fresh.heights.norm());
-    EXPECT_LE(kept.max_relative_residual, 1e-9);
-  };
   for (int step = 0; step < 6; ++step) {
     Network changed = step % 3 == 2 ? other : network;
     for (Eigen::Index v = 0; v < changed.loads.size(); ++v) changed.loads(v) *= factor(random);
     for (Eigen::Index v = 0; v < changed.heights.size(); ++v) changed.heights(v) += factor(random);
-    expect_fresh(changed);
+    expect_matches_a_fresh_solver(solver, changed);
   }
   Network resupported = network;
   for (int v = 0; v < 10; ++v) resupported.supported[v] = !resupported.supported[v];
   solver.analyze(resupported.num_vertices, resupported.edges, resupported.supported);
-  expect_fresh(resupported);
+  expect_matches_a_fresh_solver(solver, resupported);
 }
 
 }  // namespace
