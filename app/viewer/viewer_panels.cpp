@@ -413,6 +413,8 @@ void ViewerApp::draw_quality_panel() {
     const char* vertical_figures[][2] = {{"scale", "scale of q"}, {"highest_height", "highest vertex z"}};
     report_part(scene.report, "vertical", "vertical equilibrium", vertical_figures, false);
     const char* self_weight_figures[][2] = {{"density", "rho"},
+                                            {"thickness_min", "thickness min"},
+                                            {"thickness_max", "thickness max"},
                                             {"iterations", "equilibrium solves"},
                                             {"load_residual", "load residual"}};
     report_part(scene.report, "self_weight", "self-weight", self_weight_figures, false);

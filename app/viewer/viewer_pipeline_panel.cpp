@@ -25,8 +25,9 @@ bool self_weight_switch(const std::string& step, std::optional<double>& density,
   bool on = density.has_value();
   if (on) rho = float(*density);
   const bool clicked = ImGui::Checkbox(("self-weight##" + step).c_str(), &on);
-  item_tooltip("Loads are the scene's plus rho (thickness times density) times each vertex's share of the solved "
-               "surface, iterated until loads and surface agree (Newton-Krylov; docs/tna.md); off: the scene's loads");
+  item_tooltip("Loads are the scene's fixed loads plus rho times the thickness times each vertex's share of the "
+               "solved surface, iterated until loads and surface agree (Newton-Krylov; docs/tna.md). With the scene's "
+               "per-vertex thickness rho is the density; without, thickness times density. Off: the scene's loads");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   ImGui::InputFloat(("##rho of " + step).c_str(), &rho, 0, 0, "%.3g");
