@@ -237,49 +237,51 @@ TEST(VerticalEquilibrium, ReportsAPartWithNoSupport) {
   EXPECT_GE(first_unsupported_floating_vertex(10, cut.edges, cut.force_densities, cut.supported), 0);
 }
 
-// The solver's answer for `network` (analysed already) equals a fresh solver's.
-void expect_matches_a_fresh_solver(VerticalEquilibriumSolver& solver, const Network& network) {
-  const VerticalEquilibriumResult reused = solver.solve(network.force_densities, network.loads, network.heights);
-  const VerticalEquilibriumResult fresh = solve(network);
-  ASSERT_TRUE(reused.success && fresh.success);
-  EXPECT_LE((reused.heights - fresh.heights).norm(), 1e-12 * fresh.heights.norm());
-  EXPECT_LE(reused.max_relative_residual, 1e-9);
-}
-
-TEST(VerticalEquilibrium, RefactorisationMatchesAFreshSolver) {
-  std::mt19937 random(15);
-  const Network network = random_network(400, 800, 2.0, random);
+// A random network, a solver analysed for it, and random factors in [0.5, 2].
+struct AnalysedNetwork {
+  std::mt19937 random;
+  Network network;
   VerticalEquilibriumSolver solver;
-  solver.analyze(network.num_vertices, network.edges, network.supported);
-  std::uniform_real_distribution<double> factor(0.5, 2.0);
-  for (int step = 0; step < 5; ++step) {
+  std::uniform_real_distribution<double> factor{0.5, 2.0};
+  explicit AnalysedNetwork(unsigned seed) : random(seed), network(random_network(400, 800, 2.0, random)) {
+    solver.analyze(network.num_vertices, network.edges, network.supported);
+  }
+  Network with_scaled_densities() {
     Network changed = network;
     for (Eigen::Index e = 0; e < changed.force_densities.size(); ++e) changed.force_densities(e) *= factor(random);
-    expect_matches_a_fresh_solver(solver, changed);
+    return changed;
   }
+  // The solver's answer for `changed` (same graph) equals a fresh solver's.
+  void expect_matches_a_fresh_solver(const Network& changed) {
+    const VerticalEquilibriumResult reused = solver.solve(changed.force_densities, changed.loads, changed.heights);
+    const VerticalEquilibriumResult fresh = solve(changed);
+    ASSERT_TRUE(reused.success && fresh.success);
+    EXPECT_LE((reused.heights - fresh.heights).norm(), 1e-12 * fresh.heights.norm());
+    EXPECT_LE(reused.max_relative_residual, 1e-9);
+  }
+};
+
+TEST(VerticalEquilibrium, RefactorisationMatchesAFreshSolver) {
+  AnalysedNetwork analysed(15);
+  for (int step = 0; step < 5; ++step) analysed.expect_matches_a_fresh_solver(analysed.with_scaled_densities());
 }
 
 // A solve with the force densities of the last factorisation reuses it (only
 // the loads and support heights change); other densities, or a new analyze(),
 // factorise again. Every answer matches a fresh solver's.
 TEST(VerticalEquilibrium, KeptFactorisationMatchesAFreshSolver) {
-  std::mt19937 random(16);
-  const Network network = random_network(400, 800, 2.0, random);
-  VerticalEquilibriumSolver solver;
-  solver.analyze(network.num_vertices, network.edges, network.supported);
-  std::uniform_real_distribution<double> factor(0.5, 2.0);
-  Network other = network;
-  for (Eigen::Index e = 0; e < other.force_densities.size(); ++e) other.force_densities(e) *= factor(random);
+  AnalysedNetwork analysed(16);
+  const Network other = analysed.with_scaled_densities();
   for (int step = 0; step < 6; ++step) {
-    Network changed = step % 3 == 2 ? other : network;
-    for (Eigen::Index v = 0; v < changed.loads.size(); ++v) changed.loads(v) *= factor(random);
-    for (Eigen::Index v = 0; v < changed.heights.size(); ++v) changed.heights(v) += factor(random);
-    expect_matches_a_fresh_solver(solver, changed);
+    Network changed = step % 3 == 2 ? other : analysed.network;
+    for (Eigen::Index v = 0; v < changed.loads.size(); ++v) changed.loads(v) *= analysed.factor(analysed.random);
+    for (Eigen::Index v = 0; v < changed.heights.size(); ++v) changed.heights(v) += analysed.factor(analysed.random);
+    analysed.expect_matches_a_fresh_solver(changed);
   }
-  Network resupported = network;
+  Network resupported = analysed.network;
   for (int v = 0; v < 10; ++v) resupported.supported[v] = !resupported.supported[v];
-  solver.analyze(resupported.num_vertices, resupported.edges, resupported.supported);
-  expect_matches_a_fresh_solver(solver, resupported);
+  analysed.solver.analyze(resupported.num_vertices, resupported.edges, resupported.supported);
+  analysed.expect_matches_a_fresh_solver(resupported);
 }
 
 }  // namespace
