@@ -74,7 +74,7 @@ done
 wait_for 20 '"event":"export_compas"' 2
 [ "$(last_event answer "e['answer']")" = replace ] || fail "R did not replace"
 grep -q '"kept"' "$WORK/form.compas.json" && fail "the replaced file still holds the old text"
-xdotool key --window "$WID" ctrl+q
+xdotool key --window "$WID" ctrl+q 2>/dev/null || true  # the window may be gone before the key release is sent
 wait_exit 20
 cmp -s "$INPUT" "$WORK/form.json" || fail "the COMPAS input file was written"
 
