@@ -22,6 +22,7 @@ add_library(voussoir_core STATIC
   scene_network_fields_io.cpp
   scene_triangles.cpp
   scene_equilibrium.cpp
+  scene_self_weight.cpp
   self_weight_equilibrium.cpp
   support_reactions.cpp
   vertex_loads.cpp

@@ -184,6 +184,15 @@ Scene scene_from_document(const Reader& in, const Document& root) {
   else scene.edges = edges_from_faces(scene.faces);
   if (root.contains("supports")) read_scene_supports(in, root.value("supports"), scene);
   if (root.contains("loads")) scene.loads = read_per_item(in, root.value("loads"), "loads", num_vertices, "vertices");
+  if (root.contains("self_weight_loads")) {
+    check_self_weight_loads_have_loads(in, scene.loads);
+    scene.self_weight_loads =
+        read_per_item(in, root.value("self_weight_loads"), "self_weight_loads", scene.loads.size(), "vertices");
+  }
+  if (root.contains("thickness")) {
+    scene.thickness = read_per_item(in, root.value("thickness"), "thickness", num_vertices, "vertices");
+    check_vertex_thickness(in, scene.thickness);
+  }
   if (root.contains("weights")) {
     scene.weights = read_per_item(in, root.value("weights"), "weights", num_vertices, "vertices");
     for (Eigen::Index i = 0; i < scene.weights.size(); ++i)

@@ -60,7 +60,8 @@ const std::set<std::string>& scene_reading::known_scene_fields() {
   static const std::set<std::string> fields = {"vertices", "faces", "edges",   "supports", "loads",
                                                "force_densities", "weights", "report", "field", "blocks",
                                                "quad_mesh", "stand", "force_diagram", "boundary", "segments",
-                                               "initial_triangles", "target_heights", "compas"};
+                                               "initial_triangles", "target_heights", "compas",
+                                               "thickness", "self_weight_loads"};
   return fields;
 }
 
@@ -210,6 +211,8 @@ std::string scene_to_json_text(const Scene& scene) {
       };
   };
   vector_field("loads", scene.loads);
+  vector_field("self_weight_loads", scene.self_weight_loads);
+  vector_field("thickness", scene.thickness);
   vector_field("force_densities", scene.force_densities);
   vector_field("weights", scene.weights);
   vector_field("target_heights", scene.target_heights);
@@ -273,6 +276,8 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   };
   check("vertices", scene.vertices.data(), scene.vertices.size());
   check("loads", scene.loads.data(), scene.loads.size());
+  check("self_weight_loads", scene.self_weight_loads.data(), scene.self_weight_loads.size());
+  check("thickness", scene.thickness.data(), scene.thickness.size());
   check("force_densities", scene.force_densities.data(), scene.force_densities.size());
   check("weights", scene.weights.data(), scene.weights.size());
   check("target_heights", scene.target_heights.data(), scene.target_heights.size());

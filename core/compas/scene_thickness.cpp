@@ -3,37 +3,6 @@
 #include <cmath>
 
 namespace voussoir {
-namespace {
-
-bool usable(const nlohmann::json& value) {
-  return value.is_number() && std::isfinite(value.get<double>()) && value.get<double>() >= 0;
-}
-
-SceneThickness compas_thickness(const CompasDiagramRecord& record, int num_vertices) {
-  SceneThickness thickness;
-  if (static_cast<int>(record.vertex_keys.size()) != num_vertices || num_vertices == 0) return thickness;
-  const double kPlaceholder = 1.0;  // compas_tna's default t (core/compas/compas_defaults.h)
-  double fallback = kPlaceholder;
-  const auto found = record.default_vertex_attributes.find("t");
-  if (found != record.default_vertex_attributes.end() && usable(*found)) fallback = found->get<double>();
-  bool given = fallback != kPlaceholder;
-  Eigen::VectorXd per_vertex = Eigen::VectorXd::Constant(num_vertices, fallback);
-  for (int i = 0; i < num_vertices; ++i) {
-    const auto attributes = record.vertex_attributes.find(std::to_string(record.vertex_keys[static_cast<size_t>(i)]));
-    if (attributes == record.vertex_attributes.end() || !attributes->is_object()) continue;
-    const auto t = attributes->find("t");
-    if (t == attributes->end() || !usable(*t)) continue;
-    per_vertex[i] = t->get<double>();
-    given = true;
-  }
-  if (given) {
-    thickness.per_vertex = std::move(per_vertex);
-    thickness.source = "COMPAS t";
-  }
-  return thickness;
-}
-
-}  // namespace
 
 SceneThickness scene_thickness(const Scene& scene) {
   SceneThickness thickness;
@@ -42,7 +11,12 @@ SceneThickness scene_thickness(const Scene& scene) {
     thickness.source = "blocks.thickness";
     return thickness;
   }
-  if (scene.compas) return compas_thickness(*scene.compas, scene.num_vertices());
+  if (scene.thickness.size() != scene.num_vertices() || scene.num_vertices() == 0) return thickness;
+  const double kCompasPlaceholder = 1.0;  // compas_tna's default t (core/compas/compas_defaults.h)
+  const bool placeholder_only = scene.compas && (scene.thickness.array() == kCompasPlaceholder).all();
+  if (placeholder_only) return thickness;
+  thickness.per_vertex = scene.thickness;
+  thickness.source = scene.compas ? "COMPAS t" : "thickness";
   return thickness;
 }
 

@@ -3,12 +3,12 @@
 //   - a block assembly's `blocks.thickness` (Panozzo et al. 2013 Sec. 6:
 //     the blocks are extruded +-thickness/2 along the normals), the same at
 //     every vertex;
-//   - a COMPAS FormDiagram's vertex attribute `t` (compas_tna: the thickness
-//     its self-weight is t x area), when some vertex gives its own t; the
-//     others take the default t. COMPAS puts compas_tna's default t = 1 over
+//   - the scene's per-vertex `thickness` (docs/scene-format.md; import-compas
+//     fills it from COMPAS's vertex attribute `t`, the thickness compas_tna's
+//     self-weight is t x area of). COMPAS puts compas_tna's default t = 1 over
 //     a file's own default when it loads one (core/compas/compas_defaults.h),
-//     so a diagram nobody gave a thickness has t = 1 everywhere, which says
-//     nothing, and is taken as none (a default other than 1 still counts).
+//     so an imported diagram with t = 1 everywhere says nothing, and is taken
+//     as none.
 // Without either it is empty: no thickness is drawn.
 
 #include <Eigen/Core>
@@ -20,13 +20,13 @@ namespace voussoir {
 
 struct SceneThickness {
   Eigen::VectorXd per_vertex;  // #V thickness t_v, or empty when the scene has none
-  std::string source;          // "blocks.thickness" or "COMPAS t" (empty: none)
+  std::string source;          // "blocks.thickness", "thickness" or "COMPAS t" (empty: none)
   bool known() const { return per_vertex.size() > 0; }
 };
 
 // Input: a scene (read by read_scene or converted from COMPAS).
-// Output: its thickness per vertex, empty when unknown. A `t` that is not a
-// finite number >= 0 is ignored (the vertex takes the default).
+// Output: its thickness per vertex, empty when unknown (the reader has
+// checked every value is finite and >= 0).
 SceneThickness scene_thickness(const Scene& scene);
 
 }  // namespace voussoir

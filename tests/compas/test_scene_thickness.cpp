@@ -15,13 +15,6 @@ Scene three_vertices() {
   return scene;
 }
 
-CompasDiagramRecord record_with_keys() {
-  CompasDiagramRecord record;
-  record.vertex_keys = {4, 7, 9};
-  record.default_vertex_attributes = {{"t", 1.0}, {"pz", 0.0}};
-  return record;
-}
-
 TEST(SceneThickness, FromBlocks) {
   Scene scene = three_vertices();
   EXPECT_FALSE(scene_thickness(scene).known());
@@ -33,24 +26,26 @@ TEST(SceneThickness, FromBlocks) {
   EXPECT_EQ(thickness.per_vertex, Eigen::VectorXd::Constant(3, 0.25));
 }
 
-TEST(SceneThickness, FromCompasVertexAttributes) {
+TEST(SceneThickness, FromPerVertexThickness) {
   Scene scene = three_vertices();
-  scene.compas = record_with_keys();
-  EXPECT_FALSE(scene_thickness(scene).known());  // t = 1 everywhere: compas_tna's placeholder
-  scene.compas->vertex_attributes["7"] = {{"t", 0.3}, {"_rx", 0.0}};
-  scene.compas->vertex_attributes["9"] = {{"t", "thick"}};  // not a number: the default
+  scene.thickness = Eigen::Vector3d(1.0, 0.3, 1.0);
   SceneThickness thickness = scene_thickness(scene);
   ASSERT_TRUE(thickness.known());
-  EXPECT_EQ(thickness.source, "COMPAS t");
-  EXPECT_EQ(thickness.per_vertex, (Eigen::Vector3d(1.0, 0.3, 1.0)));
-  // A default of its own counts for every vertex without a t.
-  scene.compas->vertex_attributes.erase("7");
-  scene.compas->default_vertex_attributes["t"] = 0.15;
+  EXPECT_EQ(thickness.source, "thickness");
+  EXPECT_EQ(thickness.per_vertex, scene.thickness);
+  scene.compas = CompasDiagramRecord();
   thickness = scene_thickness(scene);
   ASSERT_TRUE(thickness.known());
-  EXPECT_EQ(thickness.per_vertex, Eigen::VectorXd::Constant(3, 0.15));
-  scene.compas->vertex_attributes["4"] = {{"t", -1.0}};  // negative: ignored
-  EXPECT_EQ(scene_thickness(scene).per_vertex(0), 0.15);
+  EXPECT_EQ(thickness.source, "COMPAS t");
+  // t = 1 everywhere on an imported diagram is compas_tna's placeholder: none.
+  scene.thickness = Eigen::VectorXd::Ones(3);
+  EXPECT_FALSE(scene_thickness(scene).known());
+  scene.compas.reset();
+  EXPECT_TRUE(scene_thickness(scene).known());  // a scene's own thickness of 1 is a thickness
+  // Blocks take precedence: they were extruded with their own thickness.
+  scene.blocks = BlockAssembly();
+  scene.blocks->thickness = 0.25;
+  EXPECT_EQ(scene_thickness(scene).source, "blocks.thickness");
 }
 
 }  // namespace
