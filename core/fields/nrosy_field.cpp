@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/fields/two_level_cg.h"
 #include "core/input_error.h"
 
 namespace voussoir {
@@ -58,21 +59,49 @@ void validate(const PlanTriangleMesh& mesh, const FieldConstraints& c, const NRo
 // The Eq. 8-9 system on the free triangles, factorised once: Eigen's
 // simplicial LDLT on small systems (half the time of CHOLMOD's supernodal
 // set-up at 20k triangles), CHOLMOD's supernodal LLT with AMD on large ones
-// (0.9 of the simplicial time at 200k triangles).
+// (0.9 of the simplicial time at 200k triangles), two-level preconditioned
+// CG beyond NRosyOptions::iterative_above (docs/fields.md: the factorisation
+// grows faster than linearly, CG about linearly).
 struct FreeSystem {
   std::vector<int> index;  // #T: row of a free triangle, -1 for a hard one
   int size = 0;
-  bool large = false;
+  bool large = false, iterative = false;
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> small_factor;
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> large_factor;
+  TwoLevelCg cg;
+  mutable int cg_iterations = 0;
+  // Each column of rhs solved; `warm` (same shape) is CG's start.
   template <class Rhs>
-  Rhs solve(const Rhs& rhs) const {
-    return large ? Rhs(large_factor.solve(rhs)) : Rhs(small_factor.solve(rhs));
+  Rhs solve(const Rhs& rhs, const Rhs& warm) const {
+    if (!iterative) return large ? Rhs(large_factor.solve(rhs)) : Rhs(small_factor.solve(rhs));
+    Rhs x = warm;
+    for (Eigen::Index j = 0; j < rhs.cols(); ++j) {
+      Eigen::VectorXd column = x.col(j);
+      const TwoLevelCgSolve s = cg.solve(rhs.col(j), column);
+      cg_iterations += s.iterations;
+      if (!s.converged)
+        throw NumericalFailure("solve_nrosy_field: conjugate gradients on the " + std::to_string(size) +
+                               " free triangles stopped at relative residual " + std::to_string(s.relative_residual) +
+                               " after " + std::to_string(s.iterations) + " iterations");
+      x.col(j) = column;
+    }
+    return x;
   }
 };
 
-void build_system(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const std::vector<char>& known,
-                  double alpha, int supernodal_above, FreeSystem& system) {
+// Barycentres of the free triangles (rows of the system): CG's aggregates.
+Eigen::MatrixX2d free_points(const PlanTriangleMesh& mesh, const FreeSystem& system) {
+  Eigen::MatrixX2d points(system.size, 2);
+  for (size_t t = 0; t < system.index.size(); ++t)
+    if (system.index[t] >= 0) {
+      const auto& v = mesh.triangles.row(static_cast<Eigen::Index>(t));
+      points.row(system.index[t]) = (mesh.vertices.row(v[0]) + mesh.vertices.row(v[1]) + mesh.vertices.row(v[2])) / 3;
+    }
+  return points;
+}
+
+void build_system(const PlanTriangleMesh& mesh, const Eigen::MatrixX2i& dual, const FieldConstraints& c,
+                  const std::vector<char>& known, double alpha, const NRosyOptions& options, FreeSystem& system) {
   system.index.assign(known.size(), -1);
   for (size_t t = 0; t < known.size(); ++t)
     if (!known[t]) system.index[t] = system.size++;
@@ -91,14 +120,25 @@ void build_system(const Eigen::MatrixX2i& dual, const FieldConstraints& c, const
   }
   SparseMatrix matrix(system.size, system.size);
   matrix.setFromTriplets(entries.begin(), entries.end());
-  system.large = system.size > supernodal_above;
+  system.iterative = system.size > options.iterative_above;
+  system.large = !system.iterative && system.size > options.supernodal_above;
   if (system.large) {
     cholmod_common& common = system.large_factor.cholmod();
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_AMD;  // METIS took 1.7x as long on 200k triangles
   }
-  const bool ok = system.large ? (system.large_factor.compute(matrix), system.large_factor.info() == Eigen::Success)
-                               : (system.small_factor.compute(matrix), system.small_factor.info() == Eigen::Success);
+  bool ok = false;
+  if (system.iterative) {
+    TwoLevelCgOptions cg;
+    cg.tolerance = options.iterative_tolerance;
+    ok = system.cg.compute(matrix, free_points(mesh, system), cg);
+  } else if (system.large) {
+    system.large_factor.compute(matrix);
+    ok = system.large_factor.info() == Eigen::Success;
+  } else {
+    system.small_factor.compute(matrix);
+    ok = system.small_factor.info() == Eigen::Success;
+  }
   if (!ok)
     throw NumericalFailure("solve_nrosy_field: the Cholesky factorisation of the " + std::to_string(system.size) +
                            " free triangles failed (a part of M with no constrained triangle?)");
@@ -119,7 +159,7 @@ void solve_relaxation(const Eigen::MatrixX2i& dual, const FieldConstraints& c, c
     const int f = system.index[c.soft_triangles[k]];
     if (f >= 0) rhs.row(f) += alpha * c.soft_weights[k] * unit(c.soft_angles[k]);
   }
-  const Eigen::MatrixX2d u = system.solve(rhs);
+  const Eigen::MatrixX2d u = system.solve(rhs, Eigen::MatrixX2d::Zero(system.size, 2).eval());
   for (size_t t = 0; t < known.size(); ++t)
     if (!known[t]) theta[t] = std::atan2(u(system.index[t], 1), u(system.index[t], 0)) / N;
 }
@@ -140,7 +180,10 @@ void solve_fixed_jumps(const Eigen::MatrixX2i& dual, const FieldConstraints& c, 
     const int f = system.index[c.soft_triangles[k]];
     if (f >= 0) rhs[f] += alpha * c.soft_weights[k] * (c.soft_angles[k] + q[k] * period);
   }
-  const Eigen::VectorXd solved = system.solve(rhs);
+  Eigen::VectorXd warm(system.size);
+  for (size_t t = 0; t < known.size(); ++t)
+    if (!known[t]) warm[system.index[t]] = theta[t];
+  const Eigen::VectorXd solved = system.solve(rhs, warm);
   for (size_t t = 0; t < known.size(); ++t)
     if (!known[t]) theta[t] = solved[system.index[t]];
 }
@@ -247,7 +290,7 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& 
   } else if (field.free > 0) {
     FreeSystem system;
     const auto factor_start = std::chrono::steady_clock::now();
-    build_system(dual, constraints, known, alpha, options.supernodal_above, system);
+    build_system(mesh, dual, constraints, known, alpha, options, system);
     field.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factor_start).count();
     solve_relaxation(dual, constraints, known, alpha, N, system, field.angles);
     Eigen::VectorXi p, q, next_p, next_q;
@@ -260,6 +303,8 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& 
       std::swap(p, next_p);
       std::swap(q, next_q);
     }
+    field.iterative = system.iterative;
+    field.cg_iterations = system.cg_iterations;
   }
   for (Eigen::Index t = 0; t < T; ++t) field.angles[t] = wrap(field.angles[t], period);
   evaluate_nrosy_field(mesh, edges, constraints, alpha, field);

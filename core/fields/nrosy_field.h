@@ -14,8 +14,9 @@
 // minimise (1 - alpha) sum |u_i - u_j|^2 + alpha sum omega_i |u_i - u_bar_i|^2
 // (which is N^2 E for small angle differences) with the hard faces as known
 // values: one sparse Cholesky factorisation of the free faces' block (Eigen
-// SimplicialLDLT, CHOLMOD supernodal on large meshes; kappa = 0 makes it
-// real), solved for the real and imaginary parts, then normalised. With
+// SimplicialLDLT, CHOLMOD supernodal on large meshes, two-level CG on the
+// largest; kappa = 0 makes it real), solved for the real and imaginary
+// parts, then normalised. With
 // nothing hard-constrained and no soft weight, every constant field is a
 // minimiser (the smallest eigenvector of the dual Laplacian is constant) and
 // theta = 0 is returned. The period jumps are
@@ -52,6 +53,11 @@ struct NRosyOptions {
   // Free triangles above which CHOLMOD's supernodal Cholesky replaces
   // Eigen's simplicial LDLT.
   int supernodal_above = 60000;
+  // Free triangles above which the systems are solved by two-level
+  // preconditioned conjugate gradients (core/fields/two_level_cg.h) to
+  // iterative_tolerance (relative residual) instead of factorised.
+  int iterative_above = 400000;
+  double iterative_tolerance = 1e-10;
 };
 
 struct DirectionField {
@@ -73,7 +79,9 @@ struct DirectionField {
   int hard = 0, soft = 0, free = 0;  // triangle counts
   int rounding_passes = 0;           // Eq. 8 solves after the relaxation
   bool relaxation_only = false;      // nothing constrained: the constant field theta = 0
-  double factor_seconds = 0;         // building and factorising the free block
+  bool iterative = false;            // solved by conjugate gradients (NRosyOptions::iterative_above)
+  int cg_iterations = 0;             // summed over the solves
+  double factor_seconds = 0;         // building and factorising the free block (CG: its preconditioner)
   double seconds = 0;
 };
 

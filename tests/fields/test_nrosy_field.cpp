@@ -214,5 +214,50 @@ TEST(NRosyField, BadInputIsAnInputError) {
   EXPECT_THROW(solve_nrosy_field(s.meshed.mesh, s.edges, twice), InputError);
 }
 
+// The two solvers (NRosyOptions::iterative_above) on the same meshes: the
+// same jumps and singularities, angles within 1e-7 rad, energies within 1e-9
+// relative (CG stops at relative residual 1e-10).
+TEST(NRosyField, ConjugateGradientsMatchTheFactorisation) {
+  PlanDomain holed = rectangle();
+  holed.holes.push_back(circle_polygon({0.6, 0.5}, 0.2, 32));
+  PlanMeshConstraints sides;
+  sides.supports.boundary_polylines = {{{0, 0}, {0, 1}}, {{2, 0}, {2, 1}}};
+  std::vector<FieldSetup> setups = {open_edge_setup(disk(), {}, 4000), open_edge_setup(holed, sides, 6000),
+                                    open_edge_setup(rectangle(), sides, 2000)};
+  for (Eigen::Index t = 0; t < setups[1].meshed.mesh.triangles.rows(); t += 3) {
+    const Eigen::Vector2d c = setups[1].meshed.mesh.vertices.row(setups[1].meshed.mesh.triangles(t, 0)).transpose();
+    setups[1].constraints.soft_triangles.push_back(static_cast<int>(t));
+    setups[1].constraints.soft_angles.push_back(0.8 * c.x() + 0.3 * c.y());
+    setups[1].constraints.soft_weights.push_back(0.05);
+  }
+  for (size_t k = 0; k < setups.size(); ++k) {
+    const FieldSetup& s = setups[k];
+    NRosyOptions iterative;
+    iterative.iterative_above = 0;
+    const DirectionField direct = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints);
+    const DirectionField cg = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints, iterative);
+    EXPECT_FALSE(direct.iterative);
+    ASSERT_TRUE(cg.iterative) << "setup " << k;
+    EXPECT_GT(cg.cg_iterations, 0);
+    EXPECT_EQ(cg.period_jumps, direct.period_jumps) << "setup " << k;
+    EXPECT_EQ(cg.rounding_passes, direct.rounding_passes);
+    for (Eigen::Index t = 0; t < direct.angles.size(); ++t)
+      ASSERT_NEAR(angle_difference(direct.angles[t], cg.angles[t], M_PI / 2), 0, 1e-7) << "setup " << k << " triangle " << t;
+    EXPECT_NEAR(cg.energy, direct.energy, 1e-9 * std::max(1.0, direct.energy)) << "setup " << k;
+    ASSERT_EQ(cg.singularities.size(), direct.singularities.size()) << "setup " << k;
+    for (size_t i = 0; i < direct.singularities.size(); ++i) {
+      EXPECT_EQ(cg.singularities[i].vertex, direct.singularities[i].vertex);
+      EXPECT_EQ(cg.singularities[i].index_numerator, direct.singularities[i].index_numerator);
+    }
+  }
+  // The rectangle with two parallel open edges: constant without singularities on the CG path too.
+  NRosyOptions iterative;
+  iterative.iterative_above = 0;
+  const DirectionField constant = solve_nrosy_field(setups[2].meshed.mesh, setups[2].edges, setups[2].constraints, iterative);
+  EXPECT_TRUE(constant.singularities.empty());
+  for (Eigen::Index t = 0; t < constant.angles.size(); ++t)
+    ASSERT_NEAR(angle_difference(constant.angles[0], constant.angles[t], M_PI / 2), 0, 1e-7) << "triangle " << t;
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -1,0 +1,100 @@
+#include "core/fields/two_level_cg.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+#include <random>
+#include <vector>
+
+namespace voussoir {
+namespace {
+
+// A shifted graph Laplacian of a k by k grid with random positive edge
+// weights (lower triangle) and the grid points.
+struct GridSystem {
+  Eigen::SparseMatrix<double> lower;
+  Eigen::MatrixX2d points;
+};
+
+GridSystem grid_system(int k, double shift) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> weight(0.5, 2.0);
+  const int n = k * k;
+  std::vector<Eigen::Triplet<double>> entries;
+  auto edge = [&](int a, int b) {
+    const double w = weight(random);
+    entries.emplace_back(a, a, w);
+    entries.emplace_back(b, b, w);
+    entries.emplace_back(std::max(a, b), std::min(a, b), -w);
+  };
+  GridSystem s;
+  s.points.resize(n, 2);
+  // Shuffled numbering: the solver must not rely on the caller's order.
+  std::vector<int> id(n);
+  for (int i = 0; i < n; ++i) id[i] = i;
+  std::shuffle(id.begin(), id.end(), random);
+  for (int y = 0; y < k; ++y)
+    for (int x = 0; x < k; ++x) {
+      s.points.row(id[y * k + x]) << x, y;
+      if (x + 1 < k) edge(id[y * k + x], id[y * k + x + 1]);
+      if (y + 1 < k) edge(id[y * k + x], id[(y + 1) * k + x]);
+    }
+  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, shift);
+  s.lower.resize(n, n);
+  s.lower.setFromTriplets(entries.begin(), entries.end());
+  return s;
+}
+
+TEST(TwoLevelCg, MatchesTheCholeskySolveToTheTolerance) {
+  const GridSystem s = grid_system(120, 1e-4);
+  TwoLevelCg cg;
+  ASSERT_TRUE(cg.compute(s.lower, s.points));
+  EXPECT_GT(cg.coarse_size(), 14400 / 64);
+  EXPECT_LT(cg.coarse_size(), 14400 / 16);
+  std::mt19937 random(3);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd b(s.lower.rows());
+  for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = normal(random);
+  Eigen::VectorXd x;
+  const TwoLevelCgSolve solved = cg.solve(b, x);
+  ASSERT_TRUE(solved.converged);
+  EXPECT_GT(solved.iterations, 0);
+  EXPECT_LE(solved.relative_residual, 1e-10);
+  const Eigen::SparseMatrix<double> full = s.lower.selfadjointView<Eigen::Lower>();
+  EXPECT_LE((b - full * x).norm(), 1e-10 * b.norm());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> direct(s.lower);
+  const Eigen::VectorXd exact = direct.solve(b);
+  EXPECT_LE((x - exact).norm(), 1e-5 * exact.norm());
+
+  // Warm-started at the solution: no iteration.
+  Eigen::VectorXd again = x;
+  EXPECT_EQ(cg.solve(b, again).iterations, 0);
+  EXPECT_EQ(again, x);
+}
+
+TEST(TwoLevelCg, ZeroRightHandSideGivesZero) {
+  const GridSystem s = grid_system(20, 1.0);
+  TwoLevelCg cg;
+  ASSERT_TRUE(cg.compute(s.lower, s.points));
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(400);
+  const TwoLevelCgSolve solved = cg.solve(Eigen::VectorXd::Zero(400), x);
+  EXPECT_TRUE(solved.converged);
+  EXPECT_EQ(x.cwiseAbs().maxCoeff(), 0);
+}
+
+TEST(TwoLevelCg, ReportsWhereItStopped) {
+  const GridSystem s = grid_system(60, 1e-6);
+  TwoLevelCg cg;
+  TwoLevelCgOptions options;
+  options.max_iterations = 2;
+  ASSERT_TRUE(cg.compute(s.lower, s.points, options));
+  Eigen::VectorXd x;
+  const TwoLevelCgSolve solved = cg.solve(Eigen::VectorXd::Ones(3600), x);
+  EXPECT_FALSE(solved.converged);
+  EXPECT_EQ(solved.iterations, 2);
+  EXPECT_GT(solved.relative_residual, 1e-10);
+  EXPECT_TRUE(x.allFinite());
+}
+
+}  // namespace
+}  // namespace voussoir
