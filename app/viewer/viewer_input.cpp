@@ -184,7 +184,9 @@ void handle_keys(ViewerApp& app) {
       if (const char answer = question_answer(app.question, key)) app.question_key = answer;
     return;
   }
-  if (io.WantTextInput) {  // a path dialog's field: Enter accepts, Escape cancels, even between two frames
+  // A path dialog: Enter accepts, Escape cancels, even between two frames, and
+  // also before its field has taken the keyboard (a frame or two after it opens).
+  if (io.WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
     for (const auto& [key, mods] : keys) {
       if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) app.dialog_key = '\n';
       if (key == GLFW_KEY_ESCAPE) app.dialog_key = 27;
