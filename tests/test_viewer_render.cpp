@@ -247,7 +247,8 @@ TEST(ViewerRender, UnsolvedBestFitInputShowsItsTargetAndEmptyRendersAreRefused) 
 // At extreme sizes titles wrap and legends shrink and move so that nothing
 // of them is cut off: the decorations (the difference with --no-labels) are
 // there, in the title band and in the bottom quarter of every pane, and never
-// in the band 2-4 px inside a pane's border. Markers shrink with the panes.
+// in the band 2-4 px inside a pane's border (at 200x100 no legend: it gives way).
+// Markers shrink with the panes.
 TEST(ViewerRender, ExtremeSizesKeepTitlesAndLegendsInsideEveryPane) {
   using namespace voussoir;
   const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json";
@@ -255,8 +256,11 @@ TEST(ViewerRender, ExtremeSizesKeepTitlesAndLegendsInsideEveryPane) {
   for (const auto& [width, height] : sizes) {
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     SCOPED_TRACE(size);
-    const Image labelled = load(render(scene, "extreme_" + size, "", size));
-    const Image bare = load(render(scene, "extreme_bare_" + size, "--no-labels", size));
+    // Without the guides: the ground grid reaches past the model towards the border, and the fit with labels
+    // leaves their rows free (the model moves), so only the labels may differ in the band.
+    const std::string guides = "--no-axes --no-grid --no-scale-bar ";
+    const Image labelled = load(render(scene, "extreme_" + size, guides, size));
+    const Image bare = load(render(scene, "extreme_bare_" + size, guides + "--no-labels", size));
     ASSERT_EQ(labelled.width, width);
     ASSERT_EQ(bare.height, height);
     for (const viewer::Viewport& pane : viewer::layout_row({0, 0, width, height}, {1, 1, 1}, 2)) {
@@ -272,7 +276,8 @@ TEST(ViewerRender, ExtremeSizesKeepTitlesAndLegendsInsideEveryPane) {
         }
       EXPECT_EQ(in_band, 0) << "pane at x " << pane.x;
       EXPECT_GT(at_top, 20) << "title of pane at x " << pane.x;
-      EXPECT_GT(at_bottom, 20) << "legend of pane at x " << pane.x;
+      // At 200x100 the legend would take over a quarter of the pane: it gives way (layout_decorations).
+      if (height > 100) EXPECT_GT(at_bottom, 20) << "legend of pane at x " << pane.x;
     }
     // Supports (red) cover a small part of the form pane, however narrow it is.
     const auto panes = viewer::layout_row({0, 0, width, height}, {1, 1, 1}, 2);
@@ -280,6 +285,48 @@ TEST(ViewerRender, ExtremeSizesKeepTitlesAndLegendsInsideEveryPane) {
     const double red = fraction_near(bare, panes[1].x, panes[1].x + panes[1].width, 214, 48, 38, 40);
     const double drawn = double(drawn_pixels(bare, panes[1], background)) / (panes[1].width * height);
     EXPECT_LT(red, 0.25 * drawn);
+  }
+}
+
+// At 200x100 (panes 65 x 100, text at its smallest, 9 px) the titles and the
+// model do not overlap: the title's dark ink is nowhere inside the model's
+// box. The model's pixels are those the colour scale changes (the networks,
+// linear against quantile: the titles are the same in both); the guides,
+// which are drawn over the model on purpose, are off.
+TEST(ViewerRender, TinyPanesKeepTheTitlesOffTheModel) {
+  // At this size its power diagram, circles and vertex dots are hidden (level of detail): no grey but the text.
+  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/square_vault.json";
+  const std::string guides = "--no-axes --no-grid --no-scale-bar ";
+  const Image linear = load(render(scene, "tiny_linear", guides, "200x100"));
+  const Image quantile = load(render(scene, "tiny_quantile", guides + "--color-scale quantile", "200x100"));
+  ASSERT_EQ(linear.width, 200);
+  ASSERT_EQ(quantile.height, 100);
+  for (const voussoir::viewer::Viewport& pane : voussoir::viewer::layout_row({0, 0, 200, 100}, {1, 1, 1}, 2)) {
+    SCOPED_TRACE("pane at x " + std::to_string(pane.x));
+    int x0 = pane.x + pane.width, x1 = -1, y0 = pane.height, y1 = -1;
+    long model = 0;
+    for (int y = pane.y + 1; y < pane.y + pane.height - 1; ++y)
+      for (int x = pane.x + 1; x < pane.x + pane.width - 1; ++x) {
+        const unsigned char *a = linear.at(x, y), *b = quantile.at(x, y);
+        if (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) <= 60) continue;
+        ++model;
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    ASSERT_GT(model, 20) << "no network recoloured by the scale";
+    // The ink (40, 42, 48) over a light background: neutral grey, blue at least red.
+    const auto ink = [](const unsigned char* p) {
+      return std::max({p[0], p[1], p[2]}) < 160 && std::abs(p[1] - p[0]) <= 6 && p[2] - p[0] >= -4;
+    };
+    long title = 0, inside = 0;
+    for (int y = pane.y + 1; y < pane.y + pane.height - 1; ++y)
+      for (int x = pane.x + 1; x < pane.x + pane.width - 1; ++x) {
+        if (!ink(linear.at(x, y)) || !ink(quantile.at(x, y))) continue;
+        ++title;
+        inside += x >= x0 && x <= x1 && y >= y0 && y <= y1;
+      }
+    EXPECT_GT(title, 8) << "no title";
+    EXPECT_EQ(inside, 0) << "title pixels inside the model's box [" << x0 << ", " << x1 << "] x [" << y0 << ", " << y1
+                         << "] of " << title;
   }
 }
 

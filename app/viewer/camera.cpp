@@ -78,4 +78,51 @@ glm::dvec3 CameraOrbit::world_to_screen(glm::dvec3 world, int width, int height)
   return {(ndc.x + 1) * 0.5 * width, (1 - ndc.y) * 0.5 * height, ndc.z};
 }
 
+namespace {
+
+// The shift (pixels, + down) and the shrink factor (<= 1) that put the rows
+// [y0, y1] between the reserved rows with a 2 % margin.
+struct RowFix {
+  double shift = 0, shrink = 1;
+};
+
+RowFix row_fix(double y0, double y1, int height, ReservedRows rows) {
+  const double margin = 0.02 * height, lo = rows.top + margin, hi = height - rows.bottom - margin;
+  RowFix fix;
+  if (hi <= lo) return fix;  // no room at all: the fit stays
+  if (y1 - y0 > hi - lo) fix.shrink = (hi - lo) / (y1 - y0);
+  const double centre = 0.5 * (y0 + y1), half = 0.5 * (y1 - y0) * fix.shrink;
+  if (centre - half < lo) fix.shift = lo - (centre - half);
+  else if (centre + half > hi) fix.shift = hi - (centre + half);
+  return fix;
+}
+
+}  // namespace
+
+void keep_clear_of_rows(Camera2D& camera, glm::dvec2 lo, glm::dvec2 hi, int width, int height, ReservedRows rows) {
+  if (rows.top <= 0 && rows.bottom <= 0) return;
+  const double y0 = camera.world_to_screen(hi, width, height).y, y1 = camera.world_to_screen(lo, width, height).y;
+  const RowFix fix = row_fix(y0, y1, height, rows);
+  if (fix.shrink < 1) camera.zoom_at(camera.world_to_screen(0.5 * (lo + hi), width, height), fix.shrink, width, height);
+  camera.pan({0, fix.shift});
+}
+
+void keep_clear_of_rows(CameraOrbit& camera, glm::dvec3 lo, glm::dvec3 hi, int width, int height, ReservedRows rows) {
+  if (rows.top <= 0 && rows.bottom <= 0) return;
+  // Perspective: the picture's size goes as 1 / distance, so a few rounds settle it.
+  for (int round = 0; round < 4; ++round) {
+    double y0 = 1e300, y1 = -1e300;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+      const glm::dvec3 at = camera.world_to_screen(p, width, height);
+      y0 = std::min(y0, at.y);
+      y1 = std::max(y1, at.y);
+    }
+    const RowFix fix = row_fix(y0, y1, height, rows);
+    if (fix.shrink > 0.999 && std::abs(fix.shift) < 0.5) return;
+    camera.distance /= fix.shrink;
+    camera.pan({0, fix.shift * (fix.shrink < 1 ? fix.shrink : 1.0)}, height);
+  }
+}
+
 }  // namespace voussoir::viewer

@@ -57,4 +57,17 @@ struct CameraOrbit {
   glm::dvec3 world_to_screen(glm::dvec3 world, int width, int height) const;
 };
 
+// Rows of a viewport the picture must leave free: `top` pixels under its top
+// edge (a title) and `bottom` above its bottom edge (a legend).
+struct ReservedRows {
+  double top = 0, bottom = 0;
+};
+
+// After a fit: moves the picture of the box [lo, hi] up or down so that it lies
+// between the reserved rows, and shrinks it first when it is taller than the
+// rows between them. A picture already clear of them is left as it is.
+void keep_clear_of_rows(Camera2D& camera, glm::dvec2 lo, glm::dvec2 hi, int width, int height, ReservedRows rows);
+// The same for the box's eight corners as the orbit camera projects them.
+void keep_clear_of_rows(CameraOrbit& camera, glm::dvec3 lo, glm::dvec3 hi, int width, int height, ReservedRows rows);
+
 }  // namespace voussoir::viewer

@@ -65,6 +65,8 @@ OffscreenImage render_scene_offscreen(const SceneGeometry& geometry, const Offsc
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
 
+    if (options.decorations)
+      for (ViewPane& pane : panes) pane.rows = reserved_rows(pane.viewport, views.contents(pane.kind), 1.0);
     target.bind_for_drawing();
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -49,8 +49,14 @@ void ViewSet::set_hover(const Hover& hover) {
 const ViewContents& ViewSet::contents(ViewKind kind) const { return *views_.at(view_slot(kind)); }
 
 void ViewSet::fit(ViewPane& pane) const {
-  pane.camera.fit(contents(pane.kind), pane.viewport.width, pane.viewport.height);
+  const ViewContents& view = contents(pane.kind);
+  const int width = pane.viewport.width, height = pane.viewport.height;
+  pane.camera.fit(view, width, height);
   pane.camera.is_3d = is_3d_view(pane.kind);
+  if (pane.camera.is_3d)
+    keep_clear_of_rows(pane.camera.orbit, glm::dvec3(view.lo), glm::dvec3(view.hi), width, height, pane.rows);
+  else
+    keep_clear_of_rows(pane.camera.plane, glm::dvec2(view.lo), glm::dvec2(view.hi), width, height, pane.rows);
   pane.fitted = true;
 }
 
@@ -87,6 +93,41 @@ ImVec2 text_size(float size, const std::string& text, float wrap) {
 
 ImU32 to_imgui(const Rgb& c) { return IM_COL32(int(c[0] * 255), int(c[1] * 255), int(c[2] * 255), 255); }
 
+// The legend's texts and sizes (font size `f`, `room` pixels wide inside the view).
+struct LegendLayout {
+  std::string title;
+  char low[48], middle[48], high[48];
+  float margin, text, width, height;  // margins, text size, the bar's width and height
+  ImVec2 title_size, low_size, high_size;
+  bool show_middle, stacked;
+  float middle_width;
+  float total;  // rows from the view's bottom edge to the top of the title
+};
+
+LegendLayout legend_layout(float f, float room, const std::string& label, const ColorMapping& mapping) {
+  LegendLayout l;
+  l.margin = 0.6f * f;
+  l.text = 0.9f * f;
+  l.width = std::min(10.5f * f, room - 2 * l.margin);
+  l.height = 0.6f * f;
+  l.title = label;
+  if (!mapping.note.empty()) l.title += " (" + mapping.note + ")";
+  l.title_size = text_size(l.text, l.title, l.width);
+  std::snprintf(l.low, sizeof l.low, "%.3g", mapping.value_at(0));
+  std::snprintf(l.middle, sizeof l.middle, "%.3g", mapping.value_at(0.5));
+  std::snprintf(l.high, sizeof l.high, "%.3g", mapping.value_at(1));
+  if (mapping.single_value) std::snprintf(l.low, sizeof l.low, "all %.3g", mapping.lo);
+  l.low_size = text_size(l.text, l.low, 0);
+  l.high_size = text_size(l.text, l.high, 0);
+  l.show_middle = mapping.scale != ColorScale::Linear;
+  l.middle_width = l.show_middle ? text_size(l.text, l.middle, 0).x + 0.5f * f : 0;
+  l.stacked = l.low_size.x + l.high_size.x + l.middle_width + 0.5f * f > l.width;
+  const float labels = l.stacked ? l.low_size.y + l.high_size.y : std::max(l.low_size.y, l.high_size.y);
+  l.total = mapping.single_value ? l.margin + std::max(l.low_size.y, l.height) + 2 + l.title_size.y
+                                 : l.margin + labels + 2 + l.height + 2 + l.title_size.y;
+  return l;
+}
+
 // The legend at the bottom left of a view: its label (wrapped) over a
 // viridis bar with the low and high values under its ends and, on a log or
 // quantile scale, the middle value under its centre; when every value is the
@@ -95,43 +136,42 @@ ImU32 to_imgui(const Rgb& c) { return IM_COL32(int(c[0] * 255), int(c[1] * 255),
 void draw_viridis_legend(ImDrawList* draw_list, ImVec2 origin, ImVec2 corner, float f, const std::string& label,
                          const ColorMapping& mapping) {
   ImFont* font = ImGui::GetFont();
-  const float margin = 0.6f * f, text = 0.9f * f;
-  const float width = std::min(10.5f * f, corner.x - origin.x - 2 * margin), height = 0.6f * f;
-  std::string title = label;
-  if (!mapping.note.empty()) title += " (" + mapping.note + ")";
-  const ImVec2 title_size = text_size(text, title, width);
-  char low[48], middle[48], high[48];
-  std::snprintf(low, sizeof low, "%.3g", mapping.value_at(0));
-  std::snprintf(middle, sizeof middle, "%.3g", mapping.value_at(0.5));
-  std::snprintf(high, sizeof high, "%.3g", mapping.value_at(1));
+  const LegendLayout l = legend_layout(f, corner.x - origin.x, label, mapping);
   if (mapping.single_value) {
-    std::snprintf(low, sizeof low, "all %.3g", mapping.lo);
-    const ImVec2 value_size = text_size(text, low, 0);
-    const ImVec2 swatch(origin.x + margin, corner.y - margin - std::max(value_size.y, height));
-    draw_list->AddText(font, text, ImVec2(swatch.x, swatch.y - title_size.y - 2), kFaint, title.c_str(), nullptr, width);
-    draw_list->AddRectFilled(swatch, ImVec2(swatch.x + height * 1.6f, swatch.y + height), to_imgui(viridis(0.5)));
-    draw_list->AddText(font, text, ImVec2(swatch.x + height * 1.6f + 0.4f * f, swatch.y), kFaint, low);
+    const ImVec2 swatch(origin.x + l.margin, corner.y - l.margin - std::max(l.low_size.y, l.height));
+    draw_list->AddText(font, l.text, ImVec2(swatch.x, swatch.y - l.title_size.y - 2), kFaint, l.title.c_str(), nullptr,
+                       l.width);
+    draw_list->AddRectFilled(swatch, ImVec2(swatch.x + l.height * 1.6f, swatch.y + l.height), to_imgui(viridis(0.5)));
+    draw_list->AddText(font, l.text, ImVec2(swatch.x + l.height * 1.6f + 0.4f * f, swatch.y), kFaint, l.low);
     return;
   }
-  const ImVec2 low_size = text_size(text, low, 0), high_size = text_size(text, high, 0);
-  const bool show_middle = mapping.scale != ColorScale::Linear;
-  const float middle_width = show_middle ? text_size(text, middle, 0).x + 0.5f * f : 0;
-  const bool stacked = low_size.x + high_size.x + middle_width + 0.5f * f > width;
-  const float labels = stacked ? low_size.y + high_size.y : std::max(low_size.y, high_size.y);
-  const ImVec2 bar(origin.x + margin, corner.y - margin - labels - 2 - height);
-  draw_list->AddText(font, text, ImVec2(bar.x, bar.y - title_size.y - 2), kFaint, title.c_str(), nullptr, width);
+  const float labels = l.stacked ? l.low_size.y + l.high_size.y : std::max(l.low_size.y, l.high_size.y);
+  const ImVec2 bar(origin.x + l.margin, corner.y - l.margin - labels - 2 - l.height);
+  draw_list->AddText(font, l.text, ImVec2(bar.x, bar.y - l.title_size.y - 2), kFaint, l.title.c_str(), nullptr, l.width);
   const int steps = 16;
   for (int k = 0; k < steps; ++k) {
     const ImU32 ca = to_imgui(viridis(double(k) / steps)), cb = to_imgui(viridis(double(k + 1) / steps));
-    draw_list->AddRectFilledMultiColor(ImVec2(bar.x + width * k / steps, bar.y),
-                                       ImVec2(bar.x + width * (k + 1) / steps, bar.y + height), ca, cb, cb, ca);
+    draw_list->AddRectFilledMultiColor(ImVec2(bar.x + l.width * k / steps, bar.y),
+                                       ImVec2(bar.x + l.width * (k + 1) / steps, bar.y + l.height), ca, cb, cb, ca);
   }
-  draw_list->AddRect(bar, ImVec2(bar.x + width, bar.y + height), IM_COL32(60, 60, 60, 160));
-  const float below = bar.y + height + 2;
-  draw_list->AddText(font, text, ImVec2(bar.x, below), kFaint, low);
-  draw_list->AddText(font, text, ImVec2(bar.x + width - high_size.x, stacked ? below + low_size.y : below), kFaint, high);
-  if (show_middle && !stacked)
-    draw_list->AddText(font, text, ImVec2(bar.x + 0.5f * (width - middle_width + 0.5f * f), below), kFaint, middle);
+  draw_list->AddRect(bar, ImVec2(bar.x + l.width, bar.y + l.height), IM_COL32(60, 60, 60, 160));
+  const float below = bar.y + l.height + 2;
+  draw_list->AddText(font, l.text, ImVec2(bar.x, below), kFaint, l.low);
+  draw_list->AddText(font, l.text, ImVec2(bar.x + l.width - l.high_size.x, l.stacked ? below + l.low_size.y : below),
+                     kFaint, l.high);
+  if (l.show_middle && !l.stacked)
+    draw_list->AddText(font, l.text, ImVec2(bar.x + 0.5f * (l.width - l.middle_width + 0.5f * f), below), kFaint,
+                       l.middle);
+}
+
+// A view's name in a pane too small for its title.
+const char* short_title(ViewKind kind) {
+  switch (kind) {
+    case ViewKind::Surface3D: return "3D";
+    case ViewKind::Force: return "Force";
+    case ViewKind::Blocks: return "Blocks";
+    default: return "Form";
+  }
 }
 
 // Lines of text at the bottom right, right-aligned, ending `bottom` pixels up.
@@ -210,17 +250,44 @@ void draw_view_guides(ImDrawList* draw_list, const Viewport& viewport, const Vie
   draw_list->PopClipRect();
 }
 
+DecorationLayout layout_decorations(const Viewport& viewport, const ViewContents& contents, float f) {
+  DecorationLayout layout;
+  const float margin = 0.6f * f, wrap = std::max(1.0f, float(viewport.width) - 2 * margin);
+  const float height = float(viewport.height);
+  layout.title = contents.title;
+  if (text_size(f, layout.title, wrap).y > 1.5f * f && height < 20 * f)
+    layout.title = short_title(contents.kind);
+  float top = margin + text_size(f, layout.title, wrap).y;
+  const float with_note = top + 0.25f * f + text_size(0.9f * f, contents.note, wrap).y;
+  layout.note = !contents.note.empty() && with_note <= height / 3;
+  if (layout.note) top = with_note;
+  layout.rows.top = top + 0.25f * f;
+  layout.legend = !contents.empty() && !contents.legend_label.empty();
+  if (layout.legend) {
+    const float legend = legend_layout(f, float(viewport.width), contents.legend_label, contents.legend).total;
+    layout.legend = legend <= height / 4;
+    if (layout.legend) layout.rows.bottom = legend;
+  }
+  return layout;
+}
+
+ReservedRows reserved_rows(const Viewport& window_viewport, const ViewContents& contents, double pixel_ratio) {
+  const ReservedRows rows = layout_decorations(window_viewport, contents, ImGui::GetFontSize()).rows;
+  return {rows.top * pixel_ratio, rows.bottom * pixel_ratio};
+}
+
 void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
                            const SceneGeometry& /*geometry*/) {
   const ImVec2 origin(float(viewport.x), float(viewport.y));
   const ImVec2 corner(float(viewport.x + viewport.width), float(viewport.y + viewport.height));
   const float f = ImGui::GetFontSize(), margin = 0.6f * f, wrap = std::max(1.0f, corner.x - origin.x - 2 * margin);
+  const DecorationLayout layout = layout_decorations(viewport, contents, f);
   draw_list->PushClipRect(origin, corner, true);
   ImFont* font = ImGui::GetFont();
   // Title and note wrap at the view's width instead of running past its edge.
-  draw_list->AddText(font, f, ImVec2(origin.x + margin, origin.y + margin), kInk, contents.title.c_str(), nullptr, wrap);
-  float top = origin.y + margin + text_size(f, contents.title, wrap).y;
-  if (!contents.note.empty()) {
+  draw_list->AddText(font, f, ImVec2(origin.x + margin, origin.y + margin), kInk, layout.title.c_str(), nullptr, wrap);
+  float top = origin.y + margin + text_size(f, layout.title, wrap).y;
+  if (layout.note) {
     draw_list->AddText(font, 0.9f * f, ImVec2(origin.x + margin, top + 0.25f * f), kFaint, contents.note.c_str(), nullptr,
                        wrap);
     top += 0.25f * f + text_size(0.9f * f, contents.note, wrap).y;
@@ -232,8 +299,7 @@ void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, cons
                        contents.empty_message.c_str(), nullptr, wrap);
   }
   // Legend of what the view is coloured by (view_builder.h sets it).
-  if (!contents.empty() && !contents.legend_label.empty())
-    draw_viridis_legend(draw_list, origin, corner, f, contents.legend_label, contents.legend);
+  if (layout.legend) draw_viridis_legend(draw_list, origin, corner, f, contents.legend_label, contents.legend);
   // The arrows' scales, over the axes triad.
   if (!contents.empty() && !contents.scale_notes.empty()) {
     const float triad = contents.show_axes ? 2.5f * triad_radius(f, origin, corner) + 0.96f * f : 0;

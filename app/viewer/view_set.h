@@ -21,6 +21,9 @@ struct ViewPane {
   Viewport viewport;
   ViewCamera camera;
   bool fitted = false;
+  // Rows a fit leaves free for the title and the legend (framebuffer pixels;
+  // reserved_rows below gives them).
+  ReservedRows rows;
 };
 
 class ViewSet {
@@ -55,7 +58,23 @@ class ViewSet {
 
 int view_slot(ViewKind kind);
 
-// Title, legend and message of one view.
+// What of a view's title, note and legend its pane has room for, and the rows
+// they take. A title that would wrap in a pane under 20 text lines tall gives
+// way to the view's short name ("Form"); the note goes when the rows at the top
+// would pass a third of the pane, the legend when it would pass a quarter.
+// Needs an ImGui frame (text sizes in the current font, `font_size` pixels).
+struct DecorationLayout {
+  std::string title;
+  bool note = true, legend = true;
+  ReservedRows rows;  // taken at the top (title, note) and at the bottom (legend), in the viewport's pixels
+};
+DecorationLayout layout_decorations(const Viewport& viewport, const ViewContents& contents, float font_size);
+
+// The rows a fit of this pane leaves free when its decorations are drawn, in
+// framebuffer pixels (`pixel_ratio` framebuffer pixels per window pixel).
+ReservedRows reserved_rows(const Viewport& window_viewport, const ViewContents& contents, double pixel_ratio);
+
+// Title, legend and message of one view, as layout_decorations places them.
 void draw_view_decorations(ImDrawList* draw_list, const Viewport& viewport, const ViewContents& contents,
                            const SceneGeometry& geometry);
 

@@ -308,7 +308,13 @@ int run_viewer(const ViewerOptions& options) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     std::vector<ViewPane> drawn(app.panes.begin(), app.panes.begin() + num_panes);
     ImDrawList* decorations = ImGui::GetBackgroundDrawList();
-    // Decorations are in ImGui (window) coordinates.
+    // Decorations are in ImGui (window) coordinates; a fit leaves their rows free.
+    for (ViewPane& pane : drawn) {
+      const Viewport& v = pane.viewport;
+      const Viewport window_viewport{int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio),
+                                     int(v.height / pixel_ratio)};
+      pane.rows = reserved_rows(window_viewport, app.views.contents(pane.kind), pixel_ratio);
+    }
     app.views.draw(drawn, fb_height, nullptr);
     for (int k = 0; k < num_panes; ++k) {
       app.panes[k].camera = drawn[k].camera;
