@@ -19,6 +19,8 @@
 #                           and refuses FORM.json, Export COMPAS; the input untouched, the export imports again
 #   viewer_window_panel     at 1600x900: a status message moves nothing, the hover read-out is beside the
 #                           cursor, the panel scrolls, F1 help, a dropped target mesh
+#   viewer_window_display   at 1600x900: the Display section's colour scale (linear, log, quantile) recolours
+#                           the networks, Grid and Axes off change the 3D pane only (screenshots compared)
 # The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
 foreach(viewer_test test_viewer_geometry test_color_map test_pipeline_steps test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_tna test_viewer_render test_image_file test_surface_export
                     test_viewer_files test_viewer_guides)
@@ -90,6 +92,10 @@ if(XVFB_RUN AND XDOTOOL)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_panel_test.sh $<TARGET_FILE:voussoir> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/viewer_panel_test)
+  add_test(NAME viewer_window_display
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24"
+            bash ${PROJECT_SOURCE_DIR}/tests/viewer_display_test.sh $<TARGET_FILE:voussoir> ${viewer_test_scene}
+                 ${CMAKE_BINARY_DIR}/viewer_display_test)
   add_test(NAME viewer_window_tna_steps
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_tna_test.sh $<TARGET_FILE:voussoir>
@@ -99,6 +105,6 @@ if(XVFB_RUN AND XDOTOOL)
             bash ${PROJECT_SOURCE_DIR}/tests/viewer_compas_test.sh $<TARGET_FILE:voussoir>
                  ${PROJECT_SOURCE_DIR}/tests/data/compas/grid_solved.json ${CMAKE_BINARY_DIR}/viewer_compas_test)
   set_tests_properties(viewer_window_drag_hidden_vertices viewer_window_recovery viewer_window_unsaved
-                       viewer_window_panel viewer_window_tna_steps viewer_window_compas
+                       viewer_window_panel viewer_window_display viewer_window_tna_steps viewer_window_compas
                        PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

@@ -96,6 +96,9 @@ struct ViewerApp {
   float status_top = 0, body_top = 0, body_scroll = 0;
   Hover logged_readout;
   int readout_frames = 0;
+  // The Display section's controls as drawn this frame (window rectangles by
+  // name) and as last logged: logged again whenever one moves (tests click them).
+  nlohmann::json display_controls, logged_display_controls;
 
   // Frame timing.
   double last_frame_ms = 0, average_frame_ms = 0;
@@ -134,7 +137,8 @@ struct ViewerApp {
   void draw_tna_steps();
   void draw_bestfit_step();
   void draw_blocks_step();
-  void draw_display_panel();
+  void draw_display_panel();             // the Display section, its controls logged (tests click them)
+  void draw_display_controls();
   bool draw_color_controls();  // in the Display section; true when something changed
   bool draw_guide_controls();  // axes, grid, scale bar, arrows, thickness; true when something changed
   void draw_quality_panel();

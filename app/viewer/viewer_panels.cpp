@@ -47,6 +47,16 @@ void report_part(const nlohmann::json& report, const char* key, const std::strin
   report_figures(part, figures);
 }
 
+// The last item's rectangle (window pixels) under `name` in `rects`.
+void note_rect(nlohmann::json& rects, const char* name) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  rects[name] = {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+}
+
+const char* scale_name(ColorScale scale) {
+  return scale == ColorScale::Log ? "log" : scale == ColorScale::Quantile ? "quantile" : "linear";
+}
+
 const ImVec4 kError(0.75f, 0.1f, 0.1f, 1);
 const ImVec4 kStatus(0.1f, 0.35f, 0.6f, 1);
 
@@ -242,11 +252,14 @@ bool ViewerApp::draw_color_controls() {
                "length of the edge in the force diagram. Axial force: the thrust along the edge");
   int scale = static_cast<int>(colors.scale);
   changed |= ImGui::RadioButton("linear", &scale, 0);
+  note_rect(display_controls, "linear");
   ImGui::SameLine();
   changed |= ImGui::RadioButton("log", &scale, 1);
+  note_rect(display_controls, "log");
   item_tooltip("Equal ratios get equal steps of colour: one large value no longer darkens the rest");
   ImGui::SameLine();
   changed |= ImGui::RadioButton("quantile", &scale, 2);
+  note_rect(display_controls, "quantile");
   item_tooltip("Each colour band holds about as many edges");
   colors.scale = static_cast<ColorScale>(scale);
   bool own_range = colors.range.has_value();
@@ -276,12 +289,15 @@ bool ViewerApp::draw_guide_controls() {
   const SceneGeometry& g = session.geometry();
   GuideOptions& guides = display.guides;
   bool changed = ImGui::Checkbox("Axes", &guides.axes);
+  note_rect(display_controls, "axes");
   item_tooltip("The x (red), y (green) and z (blue) directions, bottom right of the 3D view");
   ImGui::SameLine();
   changed |= ImGui::Checkbox("Grid", &guides.ground_grid);
+  note_rect(display_controls, "grid");
   item_tooltip("A ground grid at the lowest support; its spacing (1, 2 or 5 x 10^k) is shown by the scale bar");
   ImGui::SameLine();
   changed |= ImGui::Checkbox("Scale bar", &guides.scale_bar);
+  note_rect(display_controls, "scale_bar");
   item_tooltip("A bar on the ground with its length in scene units and the grid's spacing");
   changed |= ImGui::Checkbox("Loads", &guides.loads);
   item_tooltip("Arrows pushing down onto the loaded vertices, as long as the load (the scale is written in the view)");
@@ -297,8 +313,20 @@ bool ViewerApp::draw_guide_controls() {
   return changed;
 }
 
+// The Display section's controls where they are drawn, logged when they move,
+// and each change of its options, logged in the frame that draws it.
 void ViewerApp::draw_display_panel() {
-  if (!ImGui::CollapsingHeader("Display")) return;
+  display_controls = nlohmann::json::object();
+  const bool open = ImGui::CollapsingHeader("Display");
+  note_rect(display_controls, "header");
+  if (open) draw_display_controls();
+  if (display_controls != logged_display_controls) {
+    logged_display_controls = display_controls;
+    session.log_event({{"event", "controls"}, {"section", "display"}, {"open", open}, {"rects", display_controls}});
+  }
+}
+
+void ViewerApp::draw_display_controls() {
   const SceneGeometry& g = session.geometry();
   bool changed = false;
   changed |= draw_color_controls();
@@ -346,7 +374,13 @@ void ViewerApp::draw_display_panel() {
     changed |= ImGui::Checkbox("Block edges", &display.show_block_edges);
     if (g.stand) changed |= ImGui::Checkbox("Interface forces", &display.show_interface_forces);
   }
-  if (changed) shown_version = -1;
+  if (changed) {
+    shown_version = -1;
+    const GuideOptions& guides = display.guides;
+    session.log_event({{"event", "display"}, {"scale", scale_name(display.colors.scale)}, {"axes", guides.axes},
+                       {"grid", guides.ground_grid}, {"scale_bar", guides.scale_bar}, {"loads", guides.loads},
+                       {"reactions", guides.reactions}, {"thickness", guides.thickness}});
+  }
   if (ImGui::Button("Fit views (F)", ImVec2(-1, 0))) fit_all();
 }
 
