@@ -12,11 +12,8 @@
 set -euo pipefail
 VOUSSOIR="$1"; SCENE="$2"; WORK="$3"; NAME=viewer_display_test
 source "$(dirname "$0")/support/viewer_window.sh"
-rm -rf "$WORK"; mkdir -p "$WORK/shots"
-export XDG_STATE_HOME="$WORK/state"
-SIZE=1600x900
-cp "$SCENE" "$WORK/scene.json"
-start_viewer "$WORK/display.jsonl" "$WORK/viewer.out" "$WORK/scene.json" --screenshot-dir "$WORK/shots"
+fresh_work "$SCENE"
+SIZE=1600x900 start_viewer "$WORK/display.jsonl" "$WORK/viewer.out" "$WORK/scene.json" --screenshot-dir "$WORK/shots"
 
 # control_y NAME: the top of the Display control last logged under NAME (window pixels; empty if none).
 control_y() { last_event controls "round(e['rects']['$1'][1]) if '$1' in e['rects'] else ''"; }

@@ -10,10 +10,8 @@
 set -euo pipefail
 VOUSSOIR="$1"; SOURCE="$2"; WORK="$3"; NAME=viewer_panel_test
 source "$(dirname "$0")/support/viewer_window.sh"
-rm -rf "$WORK"; mkdir -p "$WORK/shots"
-export XDG_STATE_HOME="$WORK/state"
+fresh_work "$SOURCE/examples/power/vault_hidden_vertices.json"
 SIZE=1600x900
-cp "$SOURCE/examples/power/vault_hidden_vertices.json" "$WORK/scene.json"
 start_viewer "$WORK/panel.jsonl" "$WORK/viewer.out" "$WORK/scene.json" --screenshot-dir "$WORK/shots"
 read -r PANEL BODY <<<"$(last_event ready "' '.join(str(round(v)) for v in (e['panel']['width'], e['panel']['body_top']))")"
 [ "$BODY" -gt 100 ] || fail "no panel body top in the ready event"
