@@ -180,6 +180,9 @@ void handle_keys(ViewerApp& app) {
   std::vector<std::pair<int, int>> keys;
   keys.swap(app.pending_keys);
   if (app.question != Question::None) {  // a question takes its answer and nothing else
+    // Keys that came with the frame that opened it were pressed before it was
+    // there (the end of a typed path): not answers.
+    if (app.question_frames <= 1) return;
     for (const auto& [key, mods] : keys)
       if (const char answer = question_answer(app.question, key)) app.question_key = answer;
     return;
