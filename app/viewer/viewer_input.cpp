@@ -183,11 +183,16 @@ void handle_keys(ViewerApp& app) {
   std::vector<std::pair<int, int>> keys;
   keys.swap(app.pending_keys);
   if (app.question != Question::None) {  // a question takes its answer and nothing else
+    // Keys that came with the frame that opened it were pressed before it was
+    // there (the end of a typed path): not answers.
+    if (app.question_frames <= 1) return;
     for (const auto& [key, mods] : keys)
       if (const char answer = question_answer(app.question, key)) app.question_key = answer;
     return;
   }
-  if (io.WantTextInput) {  // a path dialog's field: Enter accepts, Escape cancels, even between two frames
+  // A path dialog: Enter accepts, Escape cancels, even between two frames, and
+  // also before its field has taken the keyboard (a frame or two after it opens).
+  if (io.WantTextInput || ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
     for (const auto& [key, mods] : keys) {
       if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) app.dialog_key = '\n';
       if (key == GLFW_KEY_ESCAPE) app.dialog_key = 27;
