@@ -9,9 +9,7 @@
 set -euo pipefail
 VOUSSOIR="$1"; SCENE="$2"; WORK="$3"; NAME=viewer_recovery_test
 source "$(dirname "$0")/support/viewer_window.sh"
-rm -rf "$WORK"; mkdir -p "$WORK"
-export XDG_STATE_HOME="$WORK/state"  # the recent-files list stays in the test's folder
-cp "$SCENE" "$WORK/scene.json"
+fresh_work "$SCENE"
 RECOVERY="$WORK/recovery"
 ARGS=(--recovery-dir "$RECOVERY" --autosave-seconds 0.3 --screenshot-dir "$WORK")
 

@@ -10,9 +10,7 @@
 set -euo pipefail
 VOUSSOIR="$1"; INPUT="$2"; WORK="$3"; NAME=viewer_tna_test
 source "$(dirname "$0")/support/viewer_window.sh"
-rm -rf "$WORK"; mkdir -p "$WORK"
-export XDG_STATE_HOME="$WORK/state"
-cp "$INPUT" "$WORK/form.json"
+fresh_work "$INPUT" form.json
 ZMAX=2.5
 start_viewer "$WORK/steps.jsonl" "$WORK/viewer.out" "$WORK/form.json" --recovery-dir "$WORK/recovery" \
   --run-step horizontal --run-step vertical --step-parameter vertical.zmax=$ZMAX \

@@ -10,9 +10,7 @@
 set -euo pipefail
 VOUSSOIR="$1"; SCENE="$2"; WORK="$3"; NAME=viewer_unsaved_test
 source "$(dirname "$0")/support/viewer_window.sh"
-rm -rf "$WORK"; mkdir -p "$WORK"
-export XDG_STATE_HOME="$WORK/state"
-cp "$SCENE" "$WORK/scene.json"
+fresh_work "$SCENE"
 cp "$SCENE" "$WORK/other.json"
 RECOVERY="$WORK/recovery"
 start_viewer "$WORK/edits.jsonl" "$WORK/viewer.out" "$WORK/scene.json" --recovery-dir "$RECOVERY" \

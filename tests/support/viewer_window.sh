@@ -11,12 +11,12 @@ fail() {
   exit 1
 }
 
-# fresh_work SCENE: WORK emptied (with WORK/shots for screenshots), a state folder of its own, SCENE copied
-# to WORK/scene.json.
+# fresh_work SCENE [NAME]: WORK emptied (with WORK/shots for screenshots), a state folder of its own (recovery
+# files and the recent-files list stay in the test's folder), SCENE copied to WORK/NAME (default scene.json).
 fresh_work() {
   rm -rf "$WORK"; mkdir -p "$WORK/shots"
   export XDG_STATE_HOME="$WORK/state"
-  cp "$1" "$WORK/scene.json"
+  cp "$1" "$WORK/${2:-scene.json}"
 }
 
 # start_viewer LOG OUT ARGS...: the viewer (at SIZE, default 1280x720) in the background (PID), its
