@@ -23,6 +23,7 @@ add_library(voussoir_core STATIC
   scene_triangles.cpp
   scene_equilibrium.cpp
   scene_self_weight.cpp
+  scene_thickness.cpp
   self_weight_equilibrium.cpp
   support_reactions.cpp
   vertex_loads.cpp

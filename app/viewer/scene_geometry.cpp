@@ -7,7 +7,7 @@
 #include "app/viewer/power_geometry.h"
 #include "core/bestfit/reciprocal_from_force_densities.h"
 #include "core/blocks/shell_offsets.h"
-#include "core/compas/scene_thickness.h"
+#include "core/scene_thickness.h"
 #include "core/network.h"
 #include "core/support_reactions.h"
 #include "core/vertical_equilibrium.h"

@@ -1,4 +1,4 @@
-#include "core/compas/scene_thickness.h"
+#include "core/scene_thickness.h"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // COMPAS file's per-vertex t or its own default t; compas_tna's placeholder
 // t = 1 alone, a t that is no number >= 0, or nothing gives none.
 
-#include "core/compas/scene_thickness.h"
+#include "core/scene_thickness.h"
 
 #include <gtest/gtest.h>
 
