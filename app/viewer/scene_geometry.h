@@ -61,7 +61,7 @@ struct SceneGeometry {
   Eigen::MatrixX3d reactions;
   double total_vertical_reaction = 0, total_load = 0;
   // The shell's thickness (core/scene_thickness.h: blocks.thickness or
-  // COMPAS t), #V or empty, and its intrados and extrados (#V by 3 each,
+  // the per-vertex thickness), #V or empty, and its intrados and extrados (#V by 3 each,
   // core/blocks/shell_offsets.h; empty with the reason when they cannot be made).
   Eigen::VectorXd thickness;
   std::string thickness_source, thickness_failure;

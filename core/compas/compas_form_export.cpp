@@ -10,6 +10,7 @@
 #include "core/compas/compas_keys.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "core/scene_self_weight.h"
 
 namespace voussoir {
 namespace {
@@ -162,14 +163,13 @@ void append_entry(std::string& out, bool& first, const std::string& key, const o
   out += value.dump();
 }
 
-void append_vertex_table(std::string& out, const Scene& scene, const Keys& keys, const CompasDiagramRecord& record) {
+void append_vertex_table(std::string& out, const Scene& scene, const Keys& keys, const CompasDiagramRecord& record,
+                         const std::string& source) {
   out += ", \"vertex\": {";
   bool first = true;
   const std::vector<bool> supported = scene.supported_mask();
   // pz: the fixed loads, to which compas_tna adds its self-weight.
-  const Eigen::VectorXd fixed_loads = scene.self_weight_loads.size() == scene.loads.size()
-                                          ? Eigen::VectorXd(scene.loads - scene.self_weight_loads)
-                                          : scene.loads;
+  const Eigen::VectorXd fixed_loads = scene_fixed_loads(scene, source);
   for (int i = 0; i < scene.num_vertices(); ++i) {
     const std::string key = std::to_string(keys.of_vertex[i]);
     ordered_json attributes = {{"x", scene.vertices(i, 0)}, {"y", scene.vertices(i, 1)}, {"z", scene.vertices(i, 2)}};
@@ -277,7 +277,7 @@ std::string compas_text_from_scene(const Scene& scene, const std::string& source
          with_tna_defaults<ordered_json>(tna_default_edge_attributes(), record.default_edge_attributes).dump();
   out += ", \"default_face_attributes\": " +
          with_tna_defaults<ordered_json>(tna_default_face_attributes(), record.default_face_attributes).dump();
-  append_vertex_table(out, scene, keys, record);
+  append_vertex_table(out, scene, keys, record, source);
   append_face_tables(out, faces, keys, record);
   append_edge_table(out, scene, faces, keys, record, edge_of, summary);
   long long max_vertex = record.max_vertex;
