@@ -40,7 +40,7 @@ endforeach()
 
 # Tests of the engine core and of the newer modules sit in tests/<module>/ and link only their
 # module, so building one does not build the rest of the engine.
-foreach(module core power fields remeshing blocks stability tna compas)
+foreach(module core power processing fields remeshing blocks stability tna compas)
   file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
   foreach(source ${module_tests})
     get_filename_component(name ${source} NAME_WE)

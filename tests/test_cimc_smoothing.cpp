@@ -154,6 +154,34 @@ TEST(CimcSmoothing, Eq8SequentialReachesToleranceFasterThanSimultaneous) {
   }
 }
 
+// The stop reason is the one channel callers read: converged (and heights solved),
+// the iteration limit, or nothing to smooth (every vertex supported), each with
+// success exactly when it converged.
+TEST(CimcSmoothing, StopSaysWhyTheIterationsEnded) {
+  const Case c = make_case(6, 0.06, 3);
+  CimcSmoothingOptions options;
+  options.mean_curvature = 1;
+  const CimcSmoothingResult converged = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+  EXPECT_EQ(converged.stop, SmoothingStop::Converged) << converged.message;
+  EXPECT_TRUE(converged.heights_solved);
+  EXPECT_TRUE(converged.success);
+  EXPECT_TRUE(converged.message.empty()) << converged.message;
+
+  options.max_iterations = 1;
+  const CimcSmoothingResult limited = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
+  EXPECT_EQ(limited.stop, SmoothingStop::IterationLimit);
+  EXPECT_EQ(limited.iterations, 1);
+  EXPECT_TRUE(limited.heights_solved);
+  EXPECT_FALSE(limited.success);
+
+  const std::vector<bool> all_supported(c.supported.size(), true);
+  const CimcSmoothingResult nothing = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, all_supported, c.loads, c.heights, options);
+  EXPECT_EQ(nothing.stop, SmoothingStop::NothingToSmooth);
+  EXPECT_EQ(nothing.iterations, 0);
+  EXPECT_FALSE(nothing.success);
+  EXPECT_EQ(nothing.weights, c.w);
+}
+
 TEST(CimcSmoothing, KeepTopologyKeepsTriangles) {
   const Case c = make_case(10, 0.06, 7);
   CimcSmoothingOptions options;
@@ -260,7 +288,8 @@ TEST(CimcSmoothing, ProgressIsReportedAndCancelStopsAfterThatIteration) {
   const CimcSmoothingResult result = cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, options);
   EXPECT_FALSE(result.success);
   EXPECT_TRUE(result.cancelled);
-  EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
+  EXPECT_EQ(result.stop, SmoothingStop::Cancelled);
+  EXPECT_EQ(result.message, cancelled_message());
   EXPECT_EQ(result.iterations, 3);
   EXPECT_EQ(result.heights.size(), 0) << "a cancelled run returns without solving the heights";
   ASSERT_EQ(fractions.size(), 3u);

@@ -76,6 +76,8 @@ TEST(StressPotentialRemeshing, ConvergesOnGridWithAnalyticPotential) {
   options.analytic_potential = parse_quadratic_potential("fig6");
   const StressPotentialRemeshingResult result = stress_potential_remeshing(plan.V, plan.F, w, supported, loads, heights, options);
   EXPECT_TRUE(result.success) << result.message;
+  EXPECT_EQ(result.stop, RemeshingStop::Converged);
+  EXPECT_TRUE(result.heights_solved);
   EXPECT_LT(result.discretization_error_after, result.discretization_error_before);
   EXPECT_GT(result.discretization_error_after, 0);  // Phi lies above the convex Phi_0
   EXPECT_LT(result.mean_interior_force_density_after, 0.9 * result.mean_interior_force_density_before);
@@ -172,6 +174,22 @@ TEST(StressPotentialRemeshing, StopsWhereThePlainStepIsBelowTheThreshold) {
 }
 
 
+// One iteration cannot move the grid to its fixed point: the stop says so, the
+// heights are still solved on the iterate reached, and success is false.
+TEST(StressPotentialRemeshing, IterationLimitIsItsOwnStop) {
+  Fig6Grid grid = fig6_grid();
+  StressPotentialRemeshingOptions options;
+  options.analytic_potential = parse_quadratic_potential("fig6");
+  options.max_iterations = 1;
+  const StressPotentialRemeshingResult result = stress_potential_remeshing(
+      grid.plan.V, grid.plan.F, grid.w, grid.supported, grid.loads, grid.heights, options);
+  EXPECT_EQ(result.stop, RemeshingStop::IterationLimit);
+  EXPECT_EQ(result.iterations, 1);
+  EXPECT_TRUE(result.heights_solved);
+  EXPECT_FALSE(result.success);
+  EXPECT_GT(result.final_movement, options.movement_threshold);
+}
+
 TEST(StressPotentialRemeshing, CancelStopsAtTheNextIteration) {
   const Fig6Grid g = fig6_grid();
   StressPotentialRemeshingOptions options;
@@ -187,7 +205,8 @@ TEST(StressPotentialRemeshing, CancelStopsAtTheNextIteration) {
       stress_potential_remeshing(g.plan.V, g.plan.F, g.w, g.supported, g.loads, g.heights, options);
   EXPECT_FALSE(result.success);
   EXPECT_TRUE(result.cancelled);
-  EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
+  EXPECT_EQ(result.message, cancelled_message());
+  EXPECT_EQ(result.stop, RemeshingStop::Cancelled);
   EXPECT_EQ(result.iterations, 2);
   EXPECT_EQ(calls, 2);
   // The state reached, returned without the final statistics, loads and heights.

@@ -194,6 +194,160 @@ std::vector<std::vector<int>> faces_of_vertices(const Eigen::MatrixX3i& F, int n
   return faces;
 }
 
+// Fig. 5f: the step to the mean of the neighbours' weights at every free vertex. #V.
+Eigen::VectorXd averaging_step(const PowerMesh& mesh, const FreeVertices& free) {
+  const Eigen::Index n = mesh.V.rows();
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(n), sum = Eigen::VectorXd::Zero(n), count = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index e = 0; e < mesh.topology.edges.rows(); ++e) {
+    const int i = mesh.topology.edges(e, 0), j = mesh.topology.edges(e, 1);
+    sum(i) += mesh.w(j), count(i) += 1;
+    sum(j) += mesh.w(i), count(j) += 1;
+  }
+  for (int i : free.list) step(i) = sum(i) / count(i) - mesh.w(i);
+  return step;
+}
+
+// The Newton step on g_i(w) = 4 A_i(w) - 8 F_i / H (Liu Eq. 6-7) at the free vertices:
+// Eq. 8 (the Jacobian's diagonal) or the full sparse Jacobian. False when that is singular.
+bool newton_step(const PowerMesh& mesh, const FreeVertices& free, const Eigen::VectorXd& loads, double H, Rule rule,
+                 Eigen::VectorXd& step) {
+  step = Eigen::VectorXd::Zero(mesh.V.rows());
+  const std::vector<int>& list = free.list;
+  Eigen::VectorXd g(static_cast<Eigen::Index>(list.size()));
+  for (size_t k = 0; k < list.size(); ++k)
+    g(static_cast<Eigen::Index>(k)) = 4 * mesh.power_cell_areas(list[k]) - 8 * loads(list[k]) / H;
+  const Eigen::SparseMatrix<double> jacobian = area_jacobian(mesh);
+  if (rule == Rule::Diagonal) {
+    for (size_t k = 0; k < list.size(); ++k) step(list[k]) = -g(static_cast<Eigen::Index>(k)) / jacobian.coeff(list[k], list[k]);
+    return true;
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int col = 0; col < jacobian.outerSize(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(jacobian, col); it; ++it)
+      if (free.index[it.row()] >= 0 && free.index[col] >= 0)
+        entries.emplace_back(free.index[it.row()], free.index[col], it.value());
+  Eigen::SparseMatrix<double> reduced(g.size(), g.size());
+  reduced.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(reduced);
+  if (lu.info() != Eigen::Success) return false;
+  const Eigen::VectorXd delta = lu.solve(-g);
+  for (size_t k = 0; k < list.size(); ++k) step(list[k]) = delta(static_cast<Eigen::Index>(k));
+  return true;
+}
+
+// What one iteration shares with its damped trials.
+struct SmoothingProblem {
+  const FreeVertices& free;
+  const Eigen::VectorXd& loads;
+  double H;
+  Rule rule;
+  const CimcSmoothingOptions& options;
+};
+
+// A damped trial: its mesh, measure and what its flips did.
+struct SmoothingTrial {
+  PowerMesh mesh;
+  Measure measure;
+  WeightedEdgeFlipsResult flips;
+  int reset = 0;  // hidden vertices reset onto their lifted triangle
+};
+
+// The trial weights made regular by edge flips; a vertex that would hide is reset onto its
+// lifted triangle when asked (Liu Sec. 4.2). False when the trial keeps no valid triangulation.
+bool regularise_trial(const PowerMesh& mesh, const SmoothingProblem& problem, SmoothingTrial& trial) {
+  trial.flips = flip_to_locally_regular(trial.mesh.V, trial.mesh.w, trial.mesh.F);
+  trial.reset = 0;
+  if (trial.flips.success || !problem.options.reset_hidden_vertices || problem.options.keep_topology)
+    return trial.flips.success;
+  trial.reset = reset_hidden_vertices(trial.mesh.V, trial.mesh.w, trial.mesh.F, problem.options.reset_lift);
+  if (trial.reset < 0) return false;
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
+    if (!problem.free.is_free[i]) trial.mesh.w(i) = mesh.w(i);  // (only free vertices can hide: boundary ones never do)
+  trial.flips = flip_to_locally_regular(trial.mesh.V, trial.mesh.w, trial.mesh.F);
+  trial.flips.success = true;  // degenerate (zero-star) edges of the inserted vertices are fine
+  return true;
+}
+
+// The damped step: lambda halved from options.damping (1 for averaging) until the trial keeps
+// every vertex (and the topology, if asked) and, for the full Newton step, lowers the merit.
+// Returns false when no trial was accepted; lambda is the one taken.
+bool damped_step(const PowerMesh& mesh, const Measure& current, const Eigen::VectorXd& step,
+                 const std::vector<std::vector<int>>& vertex_faces, const SmoothingProblem& problem,
+                 SmoothingTrial& trial, double& lambda) {
+  const CimcSmoothingOptions& options = problem.options;
+  lambda = problem.rule == Rule::Averaging ? 1.0 : options.damping;
+  for (int halving = 0; halving <= options.max_halvings; ++halving, lambda *= 0.5) {
+    trial.mesh.V = mesh.V;
+    trial.mesh.w = problem.rule == Rule::Sequential
+                       ? eq8_sequential_sweep(mesh.V, mesh.F, vertex_faces, mesh.w, problem.free.list, problem.loads,
+                                              problem.H, lambda)
+                       : Eigen::VectorXd(mesh.w + lambda * step);
+    trial.mesh.F = mesh.F;
+    if (!regularise_trial(mesh, problem, trial)) continue;    // would hide a vertex
+    if (options.keep_topology && trial.flips.flips > 0) continue;  // topology must stay
+    if (trial.flips.flips > 0 || trial.reset > 0) {
+      update_power_mesh(trial.mesh);
+    } else {
+      trial.mesh.topology = mesh.topology;
+      update_power_mesh_weights(trial.mesh);
+    }
+    trial.measure = measure(trial.mesh, problem.free.is_free, problem.loads, problem.H);
+    // A reset vertex has an empty cell (infinite relative residual): taken as in the paper.
+    if (!std::isfinite(trial.measure.merit) && trial.reset == 0) continue;
+    // The full Newton step is globalised by a decrease of the residual merit.
+    if (problem.rule == Rule::Full && trial.reset == 0 && trial.measure.merit > current.merit &&
+        halving < options.max_halvings)
+      continue;
+    return true;
+  }
+  return false;
+}
+
+// Newton or Eq. 8 iterations (or Fig. 5f averaging) until the residual is below tolerance.
+// Returns why they stopped; mesh and current hold the state reached.
+SmoothingStop smoothing_iterations(const SmoothingProblem& problem, PowerMesh& mesh, Measure& current,
+                                   CimcSmoothingResult& result) {
+  const CimcSmoothingOptions& options = problem.options;
+  const int n = static_cast<int>(mesh.V.rows());
+  std::vector<std::vector<int>> vertex_faces;  // Rule::Sequential: triangles at each vertex of mesh.F
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    if (current.state.max_relative_residual < options.tolerance && problem.rule != Rule::Averaging) break;
+    Eigen::VectorXd step = Eigen::VectorXd::Zero(n);
+    if (problem.rule == Rule::Averaging) {
+      step = averaging_step(mesh, problem.free);
+    } else if (problem.rule == Rule::Sequential) {
+      vertex_faces = faces_of_vertices(mesh.F, n);  // the sweep itself runs in the damping loop (lambda per vertex)
+    } else if (!newton_step(mesh, problem.free, problem.loads, problem.H, problem.rule, step)) {
+      result.message = "the Newton system is singular at iteration " + std::to_string(iteration + 1);
+      return SmoothingStop::SingularNewton;
+    }
+    SmoothingTrial trial;
+    double lambda = 0;
+    if (!damped_step(mesh, current, step, vertex_faces, problem, trial, lambda)) {
+      result.message = "iteration " + std::to_string(iteration + 1) +
+                       ": no damped step keeps every vertex (and the topology, if asked); stopped";
+      return SmoothingStop::NoAcceptableStep;
+    }
+    mesh = std::move(trial.mesh);
+    current = trial.measure;
+    current.state.damping = lambda;
+    current.state.flips = trial.flips.flips;
+    current.state.hidden_reset = trial.reset;
+    result.total_flips += trial.flips.flips;
+    result.history.push_back(current.state);
+    ++result.iterations;
+    if (!report_progress(options.progress, double(result.iterations) / options.max_iterations, "CIMC iterations")) {
+      result.message = cancelled_message();
+      return SmoothingStop::Cancelled;
+    }
+  }
+  return current.state.max_relative_residual < options.tolerance ? SmoothingStop::Converged
+                                                                 : SmoothingStop::IterationLimit;
+}
+
+// Smoothing of Liu Sec. 4.2 by one rule: the free vertices and H, the iterations, then
+// heights from vertical equilibrium (Liu Eq. 2) unless cancelled.
 CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const Eigen::VectorXd& w,
                         const std::vector<bool>& supported, const Eigen::VectorXd& loads,
                         const Eigen::VectorXd& heights, const CimcSmoothingOptions& options, Rule rule) {
@@ -201,134 +355,24 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
   CimcSmoothingResult result;
   PowerMesh mesh{V, w, F, {}, {}, {}};
   update_power_mesh(mesh);
-  const int n = static_cast<int>(V.rows());
-  const std::vector<bool> boundary = boundary_vertex_mask(mesh.topology, n);
-  std::vector<bool> free(static_cast<size_t>(n));
-  std::vector<int> free_index(static_cast<size_t>(n), -1), free_vertices;
-  for (int i = 0; i < n; ++i) {
-    free[i] = !boundary[i] && !supported[i];
-    if (free[i]) {
-      free_index[i] = static_cast<int>(free_vertices.size());
-      free_vertices.push_back(i);
-    }
-  }
-  const double H = options.mean_curvature > 0 ? options.mean_curvature : median_curvature(mesh, free, loads);
+  const FreeVertices free = free_vertices(mesh, supported);
+  const double H = options.mean_curvature > 0 ? options.mean_curvature : median_curvature(mesh, free.is_free, loads);
   result.mean_curvature = H;
-  if (!(H > 0) || free_vertices.empty()) {
-    result.message = free_vertices.empty() ? "no interior unsupported vertex to smooth"
-                                           : "mean curvature H is not positive (loads or cell areas <= 0)";
-  }
-  Measure current = measure(mesh, free, loads, H);
+  Measure current = measure(mesh, free.is_free, loads, H);
   result.history.push_back(current.state);
-  std::vector<std::vector<int>> vertex_faces;  // Rule::Sequential: triangles at each vertex of mesh.F
-  if (H > 0 && !free_vertices.empty()) {
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-      if (current.state.max_relative_residual < options.tolerance && rule != Rule::Averaging) break;
-      Eigen::VectorXd step = Eigen::VectorXd::Zero(n);
-      if (rule == Rule::Averaging) {
-        Eigen::VectorXd sum = Eigen::VectorXd::Zero(n), count = Eigen::VectorXd::Zero(n);
-        for (Eigen::Index e = 0; e < mesh.topology.edges.rows(); ++e) {
-          const int i = mesh.topology.edges(e, 0), j = mesh.topology.edges(e, 1);
-          sum(i) += mesh.w(j), count(i) += 1;
-          sum(j) += mesh.w(i), count(j) += 1;
-        }
-        for (int i : free_vertices) step(i) = sum(i) / count(i) - mesh.w(i);
-      } else if (rule == Rule::Sequential) {
-        vertex_faces = faces_of_vertices(mesh.F, n);  // the sweep itself runs in the damping loop (lambda per vertex)
-      } else {
-        Eigen::VectorXd g(static_cast<Eigen::Index>(free_vertices.size()));
-        for (size_t k = 0; k < free_vertices.size(); ++k) {
-          const int i = free_vertices[k];
-          g(static_cast<Eigen::Index>(k)) = 4 * mesh.power_cell_areas(i) - 8 * loads(i) / H;
-        }
-        const Eigen::SparseMatrix<double> jacobian = area_jacobian(mesh);
-        if (rule == Rule::Diagonal) {
-          for (size_t k = 0; k < free_vertices.size(); ++k) {
-            const int i = free_vertices[k];
-            step(i) = -g(static_cast<Eigen::Index>(k)) / jacobian.coeff(i, i);
-          }
-        } else {
-          std::vector<Eigen::Triplet<double>> entries;
-          for (int col = 0; col < jacobian.outerSize(); ++col)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(jacobian, col); it; ++it)
-              if (free_index[it.row()] >= 0 && free_index[col] >= 0)
-                entries.emplace_back(free_index[it.row()], free_index[col], it.value());
-          Eigen::SparseMatrix<double> reduced(g.size(), g.size());
-          reduced.setFromTriplets(entries.begin(), entries.end());
-          Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-          lu.compute(reduced);
-          if (lu.info() != Eigen::Success) {
-            result.message = "the Newton system is singular at iteration " + std::to_string(iteration + 1);
-            break;
-          }
-          const Eigen::VectorXd delta = lu.solve(-g);
-          for (size_t k = 0; k < free_vertices.size(); ++k) step(free_vertices[k]) = delta(static_cast<Eigen::Index>(k));
-        }
-      }
-      double lambda = rule == Rule::Averaging ? 1.0 : options.damping;
-      bool accepted = false;
-      PowerMesh trial;
-      WeightedEdgeFlipsResult flips;
-      Measure trial_measure;
-      int trial_reset = 0;
-      for (int halving = 0; halving <= options.max_halvings; ++halving, lambda *= 0.5) {
-        trial.V = mesh.V;
-        trial.w = rule == Rule::Sequential
-                      ? eq8_sequential_sweep(mesh.V, mesh.F, vertex_faces, mesh.w, free_vertices, loads, H, lambda)
-                      : Eigen::VectorXd(mesh.w + lambda * step);
-        trial.F = mesh.F;
-        flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
-        int reset = 0;
-        if (!flips.success && options.reset_hidden_vertices && !options.keep_topology) {
-          reset = reset_hidden_vertices(trial.V, trial.w, trial.F, options.reset_lift);
-          if (reset < 0) continue;
-          for (int i = 0; i < n; ++i)
-            if (!free[i]) trial.w(i) = mesh.w(i);  // (only free vertices can hide: boundary ones never do)
-          flips = flip_to_locally_regular(trial.V, trial.w, trial.F);
-          flips.success = true;  // degenerate (zero-star) edges of the inserted vertices are fine
-        }
-        trial_reset = reset;
-        if (!flips.success) continue;                         // would hide a vertex
-        if (options.keep_topology && flips.flips > 0) continue;  // topology must stay
-        if (flips.flips > 0 || trial_reset > 0) {
-          update_power_mesh(trial);
-        } else {
-          trial.topology = mesh.topology;
-          update_power_mesh_weights(trial);
-        }
-        trial_measure = measure(trial, free, loads, H);
-        // A reset vertex has an empty cell (infinite relative residual): taken as in the paper.
-        if (!std::isfinite(trial_measure.merit) && trial_reset == 0) continue;
-        // The full Newton step is globalised by a decrease of the residual merit.
-        if (rule == Rule::Full && trial_reset == 0 && trial_measure.merit > current.merit &&
-            halving < options.max_halvings)
-          continue;
-        accepted = true;
-        break;
-      }
-      if (!accepted) {
-        result.message = "iteration " + std::to_string(iteration + 1) +
-                         ": no damped step keeps every vertex (and the topology, if asked); stopped";
-        break;
-      }
-      mesh = std::move(trial);
-      current = trial_measure;
-      current.state.damping = lambda;
-      current.state.flips = flips.flips;
-      current.state.hidden_reset = trial_reset;
-      result.total_flips += flips.flips;
-      result.history.push_back(current.state);
-      ++result.iterations;
-      if (!report_progress(options.progress, double(result.iterations) / options.max_iterations, "CIMC iterations")) {
-        result.cancelled = true;
-        result.message = cancelled_message();
-        break;
-      }
-    }
+  if (free.list.empty()) {
+    result.stop = SmoothingStop::NothingToSmooth;
+    result.message = "no interior unsupported vertex to smooth";
+  } else if (!(H > 0)) {
+    result.stop = SmoothingStop::NonPositiveCurvature;
+    result.message = "mean curvature H is not positive (loads or cell areas <= 0)";
+  } else {
+    result.stop = smoothing_iterations({free, loads, H, rule, options}, mesh, current, result);
   }
+  result.cancelled = result.stop == SmoothingStop::Cancelled;
   result.final_relative_residual = current.state.max_relative_residual;
-  result.success = result.message.empty() && current.state.max_relative_residual < options.tolerance;
-  if (result.message.empty() && !result.success)
+  result.success = result.stop == SmoothingStop::Converged;
+  if (result.stop == SmoothingStop::IterationLimit)
     result.message = "residual " + std::to_string(current.state.max_relative_residual) + " above tolerance after " +
                      std::to_string(result.iterations) + " iterations";
   result.weights = mesh.w;
@@ -338,16 +382,15 @@ CimcSmoothingResult run(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, co
   result.power_cell_areas = mesh.power_cell_areas;
   // Cancelled: the state reached is returned as it is, without the heights
   // solve (the scene-level job discards a cancelled run and writes nothing).
-  if (result.cancelled) {
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  }
-  PowerMeshEquilibrium equilibrium;
-  const VerticalEquilibriumResult solved = equilibrium.solve(mesh, supported, loads, heights);
-  result.heights = solved.success ? solved.heights : heights;
-  if (!solved.success) {
-    result.success = false;
-    result.message += (result.message.empty() ? "" : "; ") + std::string("heights: ") + solved.message;
+  if (!result.cancelled) {
+    PowerMeshEquilibrium equilibrium;
+    const VerticalEquilibriumResult solved = equilibrium.solve(mesh, supported, loads, heights);
+    result.heights_solved = solved.success;
+    result.heights = solved.success ? solved.heights : heights;
+    if (!solved.success) {
+      result.success = false;
+      result.message += (result.message.empty() ? "" : "; ") + std::string("heights: ") + solved.message;
+    }
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

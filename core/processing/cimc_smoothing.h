@@ -69,10 +69,23 @@ struct SmoothingIteration {
   int hidden_reset = 0;                // hidden vertices reset onto their lifted triangle in that step
 };
 
+// Why the iterations ended; the message says the same for people.
+enum class SmoothingStop {
+  Converged,             // residual below tolerance
+  IterationLimit,        // max_iterations taken, residual still above tolerance
+  NothingToSmooth,       // no interior unsupported vertex
+  NonPositiveCurvature,  // H <= 0 (loads or cell areas <= 0)
+  SingularNewton,        // the full Newton system is singular
+  NoAcceptableStep,      // no damped step keeps every vertex (and the topology, if asked)
+  Cancelled,             // options.progress returned false (core/progress.h)
+};
+
 struct CimcSmoothingResult {
-  bool success = false;                // residual below tolerance
-  bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
-  std::string message;
+  bool success = false;                // stop == Converged and heights_solved
+  bool cancelled = false;              // stop == Cancelled
+  SmoothingStop stop = SmoothingStop::IterationLimit;
+  bool heights_solved = false;         // vertical equilibrium gave the heights (not tried when cancelled)
+  std::string message;                 // why it failed, for people (stop, then "heights: ..." when they failed)
   Eigen::VectorXd weights;             // #V
   Eigen::MatrixX3i triangles;          // #F by 3 regular triangulation
   Eigen::MatrixX2i edges;              // #E by 2

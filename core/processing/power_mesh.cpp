@@ -23,6 +23,21 @@ std::vector<bool> boundary_vertex_mask(const TriangleEdgeTopology& topology, int
   return boundary;
 }
 
+FreeVertices free_vertices(const PowerMesh& mesh, const std::vector<bool>& supported) {
+  const int n = static_cast<int>(mesh.V.rows());
+  const std::vector<bool> boundary = boundary_vertex_mask(mesh.topology, n);
+  FreeVertices free;
+  free.is_free.resize(static_cast<size_t>(n));
+  free.index.assign(static_cast<size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    free.is_free[i] = !boundary[i] && !supported[i];
+    if (!free.is_free[i]) continue;
+    free.index[i] = static_cast<int>(free.list.size());
+    free.list.push_back(i);
+  }
+  return free;
+}
+
 SpreadStatistics spread_statistics(const Eigen::VectorXd& values, const std::vector<bool>& include) {
   SpreadStatistics s;
   double sum = 0, sum_squares = 0;

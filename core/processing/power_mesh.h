@@ -30,6 +30,15 @@ void update_power_mesh_weights(PowerMesh& mesh);
 // #V flags: vertex on a boundary edge of the triangulation.
 std::vector<bool> boundary_vertex_mask(const TriangleEdgeTopology& topology, int num_vertices);
 
+// The vertices a processing loop moves (Liu Sec. 4.2-4.3): neither on the
+// boundary of mesh's triangulation nor supported (#V flags).
+struct FreeVertices {
+  std::vector<bool> is_free;  // #V
+  std::vector<int> index;     // #V: position in list, -1 when not free
+  std::vector<int> list;      // the free vertices in index order
+};
+FreeVertices free_vertices(const PowerMesh& mesh, const std::vector<bool>& supported);
+
 // Mean, minimum, maximum, and relative standard deviation (std / mean) of values at flagged entries.
 struct SpreadStatistics {
   double mean = 0, minimum = 0, maximum = 0, relative_std = 0;

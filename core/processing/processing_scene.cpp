@@ -61,8 +61,8 @@ CimcSmoothingResult smooth_scene(Scene& scene, const CimcSmoothingOptions& optio
                        : cimc_smoothing(V, mesh.triangles, scene.weights, scene.supported_mask(), scene.loads,
                                         scene.vertices.col(2), options);
   if (result.cancelled) throw NumericalFailure(source + ": smoothing " + cancelled_message());
-  if (result.iterations == 0 && !result.success && result.history.size() <= 1 && !result.message.empty() &&
-      result.message.find("above tolerance") == std::string::npos)
+  // Nothing to write when no step was taken for a reason other than the iteration limit.
+  if (result.iterations == 0 && !result.success && result.stop != SmoothingStop::IterationLimit)
     throw NumericalFailure("smoothing: " + result.message);
   Scene updated = scene;
   updated.weights = result.weights;
@@ -95,7 +95,7 @@ StressPotentialRemeshingResult remesh_scene(Scene& scene, const StressPotentialR
   const StressPotentialRemeshingResult result = stress_potential_remeshing(
       V, mesh.triangles, scene.weights, scene.supported_mask(), scene.loads, scene.vertices.col(2), options);
   if (result.cancelled) throw NumericalFailure(source + ": remeshing " + cancelled_message());
-  if (result.positions.rows() != V.rows()) throw NumericalFailure("remeshing: " + result.message);
+  if (result.stop == RemeshingStop::InputHidesVertex) throw NumericalFailure("remeshing: " + result.message);
   Scene updated = scene;
   updated.vertices.leftCols<2>() = result.positions;
   updated.weights = result.weights;

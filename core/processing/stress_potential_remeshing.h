@@ -46,11 +46,23 @@ struct StressPotentialRemeshingOptions {
   ProgressCallback progress;  // after every iteration; returning false cancels (core/progress.h)
 };
 
+// Why the iterations ended; the message says the same for people.
+enum class RemeshingStop {
+  Converged,         // step (d): the movement fell below the threshold
+  IterationLimit,    // max_iterations taken, the movement still above it
+  InputHidesVertex,  // w_0(p_i) on the input plan hides a vertex: nothing was iterated
+  StepHidesVertex,   // no shortened step keeps every vertex
+  Cancelled,         // options.progress returned false (core/progress.h)
+};
+
 struct StressPotentialRemeshingResult {
-  bool success = false;               // converged (step (d)) and heights solved
-  bool cancelled = false;              // stopped because options.progress returned false (core/progress.h)
-  std::string message;
-  // Cancelled: positions, weights and triangles of the last iterate, the
+  bool success = false;               // stop == Converged and heights_solved
+  bool cancelled = false;             // stop == Cancelled
+  RemeshingStop stop = RemeshingStop::IterationLimit;
+  bool heights_solved = false;        // vertical equilibrium gave the heights (step (e); not tried when stopped early)
+  std::string message;                // why it failed, for people (stop, then "heights: ..." when they failed)
+  // InputHidesVertex: only the message and the flips. Cancelled: positions,
+  // weights and triangles of the last iterate, the
   // input's figures (initial_*, *_before) and the counters; edges,
   // force_densities, loads, heights and the *_after figures are left empty / 0.
   Eigen::MatrixX2d positions;         // #V by 2 new plan positions
