@@ -66,7 +66,7 @@ TEST(MeshFromWeights, RandomConvexScenesCgalPathEqualsFlipPath) {
       const Scene scene = random_square_scene(60 + 40 * trial, scale, trial % 2 ? 3.0 : 0.3, random);
       const MeshFromWeightsResult cgal = mesh_from_weights(scene);
       ASSERT_TRUE(cgal.success) << cgal.message;
-      EXPECT_EQ(cgal.triangulation_method, "cgal_regular");
+      EXPECT_EQ(cgal.triangulation_method, TriangulationMethod::CgalRegular);
       MeshFromWeightsOptions options;
       options.always_flip = true;
       const MeshFromWeightsResult flipped = mesh_from_weights(scene, options);
@@ -142,7 +142,7 @@ TEST(MeshFromWeights, LoadsFromPowerCellAreasAndWorkspaceReuse) {
   scene.weights *= 1.05;
   const MeshFromWeightsResult third = mesh_from_weights(scene, options);
   ASSERT_TRUE(third.success) << third.message;
-  EXPECT_EQ(third.triangulation_method, "initial_flips");
+  EXPECT_EQ(third.triangulation_method, TriangulationMethod::InitialFlips);
   EXPECT_TRUE(third.non_regular_edges.empty());
   options.initial_triangles.resize(0, 3);
   const MeshFromWeightsResult reference = mesh_from_weights(scene, options);

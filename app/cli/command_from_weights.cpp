@@ -41,8 +41,9 @@ void add_from_weights_command(CLI::App& app) {
     const SceneFromWeightsResult solved = solve_scene_from_weights(scene, args->input, options);
     const MeshFromWeightsResult& result = solved.mesh;
     write_scene(scene, args->output);
-    std::cout << "from-weights: " << result.triangles.rows() << " triangles (" << result.triangulation_method << ", "
-              << result.edge_flips << " flips), " << result.hidden_vertices.size() << " hidden vertices, "
+    std::cout << "from-weights: " << result.triangles.rows() << " triangles ("
+              << triangulation_method_name(result.triangulation_method) << ", " << result.edge_flips << " flips), "
+              << result.hidden_vertices.size() << " hidden vertices, "
               << result.non_regular_edges.size() << " non-regular edges, " << result.segments.size()
               << " boundary segments, max relative residual " << result.max_relative_residual << ", "
               << result.seconds << " s\n"

@@ -45,12 +45,9 @@ bool reorder_edges_like(TriangleEdgeTopology& topology, const Eigen::MatrixX2i& 
   return true;
 }
 
-}  // namespace
-
-MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeightsOptions& options) {
-  const auto start = Clock::now();
+// Throws InputError unless the scene has what Sec. 3.4 needs: weights and loads per vertex, supports.
+void check_mesh_from_weights_input(const Scene& scene, const MeshFromWeightsOptions& options) {
   const std::string& source = options.source;
-  MeshFromWeightsResult result;
   const int n = scene.num_vertices();
   if (n < 3) throw InputError(source, "vertices", "at least three vertices are needed", "");
   if (scene.weights.size() != n)
@@ -64,93 +61,106 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
     throw InputError(source, "loads", "expected " + std::to_string(n) + " loads, found " + std::to_string(scene.loads.size()),
                      "give \"loads\", or a load density over the power-cell area (--load-density)");
   if (scene.supports.empty()) throw InputError(source, "supports", "no supported vertex", "support the boundary");
+}
 
-  const Eigen::MatrixX2d V = scene.vertices.leftCols<2>();
-  Eigen::VectorXd w = scene.weights;
-  if (scene.segments) apply_segment_tuples(*scene.segments, V, w, source);
-  if (!w.allFinite()) throw InputError(source, "weights", "weights must be finite numbers", "");
-  const DomainLoops domain = scene.boundary.value_or(DomainLoops{});
+// Steps 1-2 leave these besides result.triangles and result.hidden_vertices.
+struct Triangulation {
+  TriangleEdgeTopology topology;        // empty unless CGAL built it
+  std::vector<int> hidden_containing;   // CGAL path: the triangle holding each hidden vertex
+  std::vector<int> spatial_order;       // CGAL path: visible vertices in CGAL's order
+};
 
-  // Steps 1-2: the (locally) regular triangulation.
-  const auto triangulation_start = Clock::now();
-  TriangleEdgeTopology topology;
-  std::vector<int> hidden_containing;
-  std::vector<int> spatial_order;
-  const bool convex_hole_free = domain.holes.empty() && (domain.outer.empty() || loop_is_convex(V, domain.outer));
-  if (options.initial_triangles.rows() == 0 && convex_hole_free && !options.always_flip) {
-    RegularTriangulationOptions regular_options;
-    regular_options.build_topology = true;
-    RegularTriangulationResult regular = regular_triangulation(V, w, regular_options);
-    if (!regular.success) {
-      result.message = "regular triangulation: " + regular.message;
-      return result;
-    }
-    result.triangles = std::move(regular.triangles);
-    result.hidden_vertices = std::move(regular.hidden_vertices);
-    hidden_containing = std::move(regular.hidden_containing_triangles);
-    topology = std::move(regular.topology);
-    spatial_order = std::move(regular.spatial_order);
-    result.triangulation_method = "cgal_regular";
-  } else {
-    Eigen::MatrixX3i initial = options.initial_triangles;
-    result.triangulation_method = "initial_flips";
-    if (initial.rows() == 0) {
-      const ConstrainedDelaunayResult delaunay = constrained_delaunay(V, domain.outer, domain.holes);
-      if (!delaunay.success) throw InputError(source, "boundary", delaunay.message, "fix the boundary polylines");
-      if (!delaunay.uncovered_vertices.empty()) {
-        const int v = delaunay.uncovered_vertices.front();
-        throw InputError(source, "vertices[" + std::to_string(v) + "]",
-                         "vertex " + std::to_string(v) + " lies outside the domain (outside \"boundary.outer\" or inside a hole)" +
-                             (delaunay.uncovered_vertices.size() > 1
-                                  ? ", and " + std::to_string(delaunay.uncovered_vertices.size() - 1) + " more"
-                                  : std::string()),
-                         "remove it or fix the boundary loops");
-      }
-      initial = delaunay.triangles;
-      result.triangulation_method = "constrained_delaunay_flips";
-    } else {
-      if (initial.minCoeff() < 0 || initial.maxCoeff() >= n)
-        throw InputError(source, options.initial_triangles_field, "vertex index out of range",
-                         "use indices into \"vertices\"");
-      for (Eigen::Index f = 0; f < initial.rows(); ++f) {
-        const Eigen::Vector2d a = V.row(initial(f, 0)).transpose(), b = V.row(initial(f, 1)).transpose(),
-                              c = V.row(initial(f, 2)).transpose();
-        if (!(cross2(b - a, c - a) > 0))
-          throw InputError(source, options.initial_triangles_field + "[" + std::to_string(f) + "]",
-                           "not counter-clockwise in plan (or degenerate)", "list its corners counter-clockwise");
-      }
-      try {
-        triangle_edge_topology(initial, n);
-      } catch (const std::invalid_argument& error) {
-        throw InputError(source, options.initial_triangles_field, error.what(),
-                         "give a manifold, consistently oriented triangulation");
-      }
-    }
-    const LocallyRegularResult regular = locally_regular_triangulation(V, w, initial);
-    if (!regular.success) {
-      result.message = "edge flips: " + regular.message;
-      return result;
-    }
-    result.triangles = regular.triangles;
-    result.hidden_vertices = regular.hidden_vertices;
-    result.edge_flips = static_cast<int>(regular.edge_flips);
+// Steps 1-2 on a convex hole-free domain: CGAL's regular triangulation (equal to the
+// locally regular one there). False, with a message, when CGAL fails.
+bool cgal_regular_triangulation(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, Triangulation& triangulation,
+                                MeshFromWeightsResult& result) {
+  RegularTriangulationOptions regular_options;
+  regular_options.build_topology = true;
+  RegularTriangulationResult regular = regular_triangulation(V, w, regular_options);
+  if (!regular.success) {
+    result.message = "regular triangulation: " + regular.message;
+    return false;
   }
-  result.triangulation_seconds = seconds_since(triangulation_start);
+  result.triangles = std::move(regular.triangles);
+  result.hidden_vertices = std::move(regular.hidden_vertices);
+  triangulation.hidden_containing = std::move(regular.hidden_containing_triangles);
+  triangulation.topology = std::move(regular.topology);
+  triangulation.spatial_order = std::move(regular.spatial_order);
+  result.triangulation_method = TriangulationMethod::CgalRegular;
+  return true;
+}
 
-  // Step 3: weighted circumcentres, boundary segments, the power diagram.
+// Step 1 elsewhere: the constrained Delaunay triangulation of the points and boundary
+// polylines. Throws InputError when the loops are broken or leave a vertex outside.
+Eigen::MatrixX3i constrained_delaunay_start(const Eigen::MatrixX2d& V, const DomainLoops& domain,
+                                            const std::string& source) {
+  const ConstrainedDelaunayResult delaunay = constrained_delaunay(V, domain.outer, domain.holes);
+  if (!delaunay.success) throw InputError(source, "boundary", delaunay.message, "fix the boundary polylines");
+  if (!delaunay.uncovered_vertices.empty()) {
+    const int v = delaunay.uncovered_vertices.front();
+    throw InputError(source, "vertices[" + std::to_string(v) + "]",
+                     "vertex " + std::to_string(v) + " lies outside the domain (outside \"boundary.outer\" or inside a hole)" +
+                         (delaunay.uncovered_vertices.size() > 1
+                              ? ", and " + std::to_string(delaunay.uncovered_vertices.size() - 1) + " more"
+                              : std::string()),
+                     "remove it or fix the boundary loops");
+  }
+  return delaunay.triangles;
+}
+
+// Throws InputError unless the given start triangles index V, are CCW and form a manifold.
+void check_initial_triangles(const Eigen::MatrixX2d& V, const MeshFromWeightsOptions& options) {
+  const Eigen::MatrixX3i& initial = options.initial_triangles;
+  const int n = static_cast<int>(V.rows());
+  const std::string& field = options.initial_triangles_field;
+  if (initial.minCoeff() < 0 || initial.maxCoeff() >= n)
+    throw InputError(options.source, field, "vertex index out of range", "use indices into \"vertices\"");
+  for (Eigen::Index f = 0; f < initial.rows(); ++f) {
+    const Eigen::Vector2d a = V.row(initial(f, 0)).transpose(), b = V.row(initial(f, 1)).transpose(),
+                          c = V.row(initial(f, 2)).transpose();
+    if (!(cross2(b - a, c - a) > 0))
+      throw InputError(options.source, field + "[" + std::to_string(f) + "]",
+                       "not counter-clockwise in plan (or degenerate)", "list its corners counter-clockwise");
+  }
   try {
-    if (topology.edges.rows() == 0) topology = triangle_edge_topology(result.triangles, n);
+    triangle_edge_topology(initial, n);
   } catch (const std::invalid_argument& error) {
-    result.message = std::string("triangulation: ") + error.what();
-    return result;
+    throw InputError(options.source, field, error.what(), "give a manifold, consistently oriented triangulation");
   }
-  if (options.workspace && options.workspace->solver.analyzed())
-    reorder_edges_like(topology, options.workspace->solver.edges(), n);
-  std::vector<bool> supported = scene.supported_mask();
-  const BoundaryConditions conditions = boundary_conditions(V, w, topology, supported, source);
-  const PowerDiagram diagram = power_diagram(V, w, result.triangles, topology, &conditions);
+}
 
-  // Step 4: force densities = Hodge stars (Eq. 5 inside; to (a_k, b_k) on segment edges).
+// Steps 1-2 with edge flips (Sec. 3.2, hidden-vertex removal) from the given triangles
+// or a constrained Delaunay triangulation. False, with a message, when the flips fail.
+bool flipped_regular_triangulation(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, const DomainLoops& domain,
+                                   const MeshFromWeightsOptions& options, MeshFromWeightsResult& result) {
+  Eigen::MatrixX3i initial = options.initial_triangles;
+  result.triangulation_method = TriangulationMethod::InitialFlips;
+  if (initial.rows() == 0) {
+    initial = constrained_delaunay_start(V, domain, options.source);
+    result.triangulation_method = TriangulationMethod::ConstrainedDelaunayFlips;
+  } else {
+    check_initial_triangles(V, options);
+  }
+  const LocallyRegularResult regular = locally_regular_triangulation(V, w, initial);
+  if (!regular.success) {
+    result.message = "edge flips: " + regular.message;
+    return false;
+  }
+  result.triangles = regular.triangles;
+  result.hidden_vertices = regular.hidden_vertices;
+  result.edge_flips = static_cast<int>(regular.edge_flips);
+  return true;
+}
+
+// Steps 3-4: weighted circumcentres, boundary segments and the power diagram; force
+// densities as Hodge stars (Eq. 5 inside; to (a_k, b_k) on segment edges); the loads
+// (given, or density x power-cell area of closed cells; none on a hidden vertex).
+void power_diagram_stage(const Scene& scene, const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
+                         const TriangleEdgeTopology& topology, const MeshFromWeightsOptions& options,
+                         MeshFromWeightsResult& result) {
+  const int n = static_cast<int>(V.rows());
+  const BoundaryConditions conditions = boundary_conditions(V, w, topology, scene.supported_mask(), options.source);
+  const PowerDiagram diagram = power_diagram(V, w, result.triangles, topology, &conditions);
   result.edges = topology.edges;
   result.force_densities = hodge_star_cotan(V, result.triangles, w, topology);
   for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
@@ -169,54 +179,102 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
     if (conditions.kind[static_cast<size_t>(v)] == BoundaryVertexKind::Concave) result.concave_boundary_vertices.push_back(v);
     if (conditions.kind[static_cast<size_t>(v)] == BoundaryVertexKind::Convex) result.convex_boundary_vertices.push_back(v);
   }
-
-  // Loads: given, or density x power-cell area (closed cells).
   if (options.load_density_over_power_cell_area > 0)
     result.loads = options.load_density_over_power_cell_area * diagram.cell_areas;
   else
     result.loads = scene.loads;
-  for (int v : result.hidden_vertices) result.loads(v) = 0;  // a hidden vertex carries nothing
+  for (int v : result.hidden_vertices) result.loads(v) = 0;
+}
 
-  // Step 5: heights from vertical equilibrium. Hidden vertices have no edge:
-  // they are held like supports and get their lifted-triangle height after.
-  const auto solve_start = Clock::now();
-  std::vector<bool> held = supported;
-  for (int v : result.hidden_vertices) held[static_cast<size_t>(v)] = true;
-  Eigen::VectorXd heights = scene.vertices.col(2);
-  VerticalEquilibriumResult solved;
-  if (!options.workspace && spatial_order.size() + result.hidden_vertices.size() == static_cast<size_t>(n)) {
-    // One-shot solve of a large CGAL triangulation: number the unknowns in
-    // CGAL's spatial order (visible vertices first), which makes the
-    // fill-reducing ordering and the factorisation markedly more cache-friendly
-    // than the input's (often random) vertex order.
-    std::vector<int> renumbered(static_cast<size_t>(n));
-    std::vector<int> original = spatial_order;
-    original.insert(original.end(), result.hidden_vertices.begin(), result.hidden_vertices.end());
-    for (int k = 0; k < n; ++k) renumbered[static_cast<size_t>(original[static_cast<size_t>(k)])] = k;
-    Eigen::MatrixX2i edges(result.edges.rows(), 2);
-    for (Eigen::Index e = 0; e < edges.rows(); ++e)
-      edges.row(e) << renumbered[static_cast<size_t>(result.edges(e, 0))], renumbered[static_cast<size_t>(result.edges(e, 1))];
-    std::vector<bool> held_renumbered(static_cast<size_t>(n));
-    Eigen::VectorXd loads_renumbered(n), heights_renumbered(n);
-    for (int k = 0; k < n; ++k) {
-      const int v = original[static_cast<size_t>(k)];
-      held_renumbered[static_cast<size_t>(k)] = held[static_cast<size_t>(v)];
-      loads_renumbered(k) = result.loads(v);
-      heights_renumbered(k) = heights(v);
-    }
-    VerticalEquilibriumSolver solver;
-    solver.analyze(n, edges, held_renumbered);
-    solved = solver.solve(result.force_densities, loads_renumbered, heights_renumbered);
-    if (solved.success) {
-      const Eigen::VectorXd permuted = solved.heights;
-      for (int k = 0; k < n; ++k) solved.heights(original[static_cast<size_t>(k)]) = permuted(k);
-    }
-  } else {
-    MeshFromWeightsWorkspace local_workspace;
-    MeshFromWeightsWorkspace& workspace = options.workspace ? *options.workspace : local_workspace;
-    result.reused_symbolic_factorisation = workspace.solver.analyze_if_changed(n, result.edges, held);
-    solved = workspace.solver.solve(result.force_densities, result.loads, heights);
+// Step 5, one-shot solve of a large CGAL triangulation: the unknowns numbered in CGAL's
+// spatial order (visible vertices first), which makes the fill-reducing ordering and the
+// factorisation markedly more cache-friendly than the input's (often random) vertex order.
+VerticalEquilibriumResult solve_in_spatial_order(const MeshFromWeightsResult& result, const std::vector<int>& spatial_order,
+                                                 const std::vector<bool>& held, const Eigen::VectorXd& heights) {
+  const int n = static_cast<int>(held.size());
+  std::vector<int> renumbered(static_cast<size_t>(n));
+  std::vector<int> original = spatial_order;
+  original.insert(original.end(), result.hidden_vertices.begin(), result.hidden_vertices.end());
+  for (int k = 0; k < n; ++k) renumbered[static_cast<size_t>(original[static_cast<size_t>(k)])] = k;
+  Eigen::MatrixX2i edges(result.edges.rows(), 2);
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    edges.row(e) << renumbered[static_cast<size_t>(result.edges(e, 0))], renumbered[static_cast<size_t>(result.edges(e, 1))];
+  std::vector<bool> held_renumbered(static_cast<size_t>(n));
+  Eigen::VectorXd loads_renumbered(n), heights_renumbered(n);
+  for (int k = 0; k < n; ++k) {
+    const int v = original[static_cast<size_t>(k)];
+    held_renumbered[static_cast<size_t>(k)] = held[static_cast<size_t>(v)];
+    loads_renumbered(k) = result.loads(v);
+    heights_renumbered(k) = heights(v);
   }
+  VerticalEquilibriumSolver solver;
+  solver.analyze(n, edges, held_renumbered);
+  VerticalEquilibriumResult solved = solver.solve(result.force_densities, loads_renumbered, heights_renumbered);
+  if (solved.success) {
+    const Eigen::VectorXd permuted = solved.heights;
+    for (int k = 0; k < n; ++k) solved.heights(original[static_cast<size_t>(k)]) = permuted(k);
+  }
+  return solved;
+}
+
+// Step 5: heights from vertical equilibrium (Eq. 2). Hidden vertices have no edge: they
+// are held like supports (and get their lifted-triangle height after).
+VerticalEquilibriumResult solve_heights(const Scene& scene, const Triangulation& triangulation,
+                                        const MeshFromWeightsOptions& options, MeshFromWeightsResult& result) {
+  const int n = scene.num_vertices();
+  std::vector<bool> held = scene.supported_mask();
+  for (int v : result.hidden_vertices) held[static_cast<size_t>(v)] = true;
+  const Eigen::VectorXd heights = scene.vertices.col(2);
+  if (!options.workspace &&
+      triangulation.spatial_order.size() + result.hidden_vertices.size() == static_cast<size_t>(n))
+    return solve_in_spatial_order(result, triangulation.spatial_order, held, heights);
+  MeshFromWeightsWorkspace local_workspace;
+  MeshFromWeightsWorkspace& workspace = options.workspace ? *options.workspace : local_workspace;
+  result.reused_symbolic_factorisation = workspace.solver.analyze_if_changed(n, result.edges, held);
+  return workspace.solver.solve(result.force_densities, result.loads, heights);
+}
+
+}  // namespace
+
+const char* triangulation_method_name(TriangulationMethod method) {
+  static const char* const names[] = {"cgal_regular", "constrained_delaunay_flips", "initial_flips"};  // enum order
+  return names[static_cast<int>(method)];
+}
+
+MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeightsOptions& options) {
+  const auto start = Clock::now();
+  check_mesh_from_weights_input(scene, options);
+  MeshFromWeightsResult result;
+  const int n = scene.num_vertices();
+  const Eigen::MatrixX2d V = scene.vertices.leftCols<2>();
+  Eigen::VectorXd w = scene.weights;
+  if (scene.segments) apply_segment_tuples(*scene.segments, V, w, options.source);
+  if (!w.allFinite()) throw InputError(options.source, "weights", "weights must be finite numbers", "");
+  const DomainLoops domain = scene.boundary.value_or(DomainLoops{});
+
+  // Steps 1-2: the (locally) regular triangulation.
+  const auto triangulation_start = Clock::now();
+  Triangulation triangulation;
+  const bool convex_hole_free = domain.holes.empty() && (domain.outer.empty() || loop_is_convex(V, domain.outer));
+  const bool triangulated = options.initial_triangles.rows() == 0 && convex_hole_free && !options.always_flip
+                                ? cgal_regular_triangulation(V, w, triangulation, result)
+                                : flipped_regular_triangulation(V, w, domain, options, result);
+  if (!triangulated) return result;
+  result.triangulation_seconds = seconds_since(triangulation_start);
+
+  TriangleEdgeTopology& topology = triangulation.topology;
+  try {
+    if (topology.edges.rows() == 0) topology = triangle_edge_topology(result.triangles, n);
+  } catch (const std::invalid_argument& error) {
+    result.message = std::string("triangulation: ") + error.what();
+    return result;
+  }
+  if (options.workspace && options.workspace->solver.analyzed())
+    reorder_edges_like(topology, options.workspace->solver.edges(), n);
+  power_diagram_stage(scene, V, w, topology, options, result);
+
+  const auto solve_start = Clock::now();
+  const VerticalEquilibriumResult solved = solve_heights(scene, triangulation, options, result);
   result.solve_seconds = seconds_since(solve_start);
   if (!solved.success) {
     result.message = "vertical equilibrium: " + solved.message +
@@ -228,9 +286,9 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   }
   result.heights = solved.heights;
   result.max_relative_residual = solved.max_relative_residual;
-
   // Hidden vertices CGAL did not place (duplicates), or all of them on the flip path, are located.
-  set_hidden_vertex_heights(V, result.triangles, result.hidden_vertices, hidden_containing, supported, result.heights);
+  set_hidden_vertex_heights(V, result.triangles, result.hidden_vertices, triangulation.hidden_containing,
+                            scene.supported_mask(), result.heights);
   result.weights = w;
   result.success = true;
   result.seconds = seconds_since(start);
@@ -266,7 +324,7 @@ void store_mesh_from_weights(const MeshFromWeightsResult& result, Scene& scene) 
   report["max_relative_residual"] = result.max_relative_residual;
   report["edge_flips"] = result.edge_flips;
   report["seconds"] = result.seconds;
-  report["triangulation_method"] = result.triangulation_method;
+  report["triangulation_method"] = triangulation_method_name(result.triangulation_method);
   report["triangulation_seconds"] = result.triangulation_seconds;
   report["solve_seconds"] = result.solve_seconds;
   report["max_segment_plane_misfit"] = result.max_segment_plane_misfit;

@@ -27,6 +27,15 @@ namespace voussoir {
 
 struct MeshFromWeightsWorkspace;
 
+// How steps 1-2 built the triangulation.
+enum class TriangulationMethod {
+  CgalRegular,               // CGAL's regular triangulation (convex hole-free domain)
+  ConstrainedDelaunayFlips,  // constrained Delaunay triangulation, then Sec. 3.2 flips
+  InitialFlips,              // options.initial_triangles, then Sec. 3.2 flips
+};
+// "cgal_regular", "constrained_delaunay_flips", "initial_flips" (the report's triangulation_method).
+const char* triangulation_method_name(TriangulationMethod method);
+
 struct MeshFromWeightsOptions {
   // When > 0, loads are this density x power-cell area (replacing scene.loads).
   double load_density_over_power_cell_area = 0;
@@ -74,7 +83,7 @@ struct MeshFromWeightsResult {
   std::vector<int> concave_boundary_vertices;
   std::vector<int> convex_boundary_vertices;
   double max_segment_plane_misfit = 0;    // 0 when the weights satisfy the segment boundary conditions
-  std::string triangulation_method;       // "cgal_regular" or "constrained_delaunay_flips" / "initial_flips"
+  TriangulationMethod triangulation_method = TriangulationMethod::CgalRegular;
   bool reused_symbolic_factorisation = false;
   double triangulation_seconds = 0, solve_seconds = 0;
 };
