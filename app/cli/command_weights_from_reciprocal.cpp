@@ -80,7 +80,8 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
               << (job.kernel_dimension >= 0 ? std::to_string(job.kernel_dimension) : std::string("not checked"))
               << ", max edge residual " << result.max_edge_residual << ", closure residual "
               << result.max_closure_residual;
-    if (job.reciprocal_source == "force_diagram") std::cout << ", max angle " << job.max_angle_degrees << " deg";
+    if (job.reciprocal_source == ReciprocalSource::ForceDiagram)
+      std::cout << ", max angle " << job.max_angle_degrees << " deg";
     std::cout << ", " << job.seconds << " s" << (result.consistent ? "" : " (NOT a reciprocal diagram within tolerance)")
               << "\nwrote " << args->output << "\n";
   });

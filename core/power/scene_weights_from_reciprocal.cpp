@@ -22,7 +22,7 @@ struct ReciprocalSpec {
   TriangleEdgeTopology topology;     // of the triangles
   Eigen::VectorXd force_densities;   // r_e on topology.edges
   WeightsFromReciprocalOptions solve;
-  std::string field;                 // "force_diagram" or "force_densities"
+  ReciprocalSource field = ReciprocalSource::ForceDensities;  // the one read (never Auto)
   double max_angle_degrees = 0;
   int max_angle_edge = -1;
 };
@@ -69,7 +69,7 @@ Eigen::VectorXd force_densities_from_force_diagram(const Scene& scene, const std
 // r_e on the scene's edges, from the field the options select.
 Eigen::VectorXd scene_edge_force_densities(const Scene& scene, const std::string& source,
                                            const SceneWeightsFromReciprocalOptions& options, ReciprocalSpec& spec) {
-  if (spec.field == "force_densities") {
+  if (spec.field == ReciprocalSource::ForceDensities) {
     if (scene.force_densities.size() != scene.num_edges())
       throw InputError(source, "force_densities",
                        "has " + std::to_string(scene.force_densities.size()) + " values for " +
@@ -100,7 +100,7 @@ Eigen::VectorXd triangle_edge_force_densities(const Scene& scene, const std::str
     const int row = scene_edge[static_cast<size_t>(e)];
     if (row >= 0) {
       densities(e) = scene_densities(row);
-      if (spec.field == "force_diagram" && !topology.is_boundary(e) && scene.force_diagram->edges(row, 0) < 0)
+      if (spec.field == ReciprocalSource::ForceDiagram && !topology.is_boundary(e) && scene.force_diagram->edges(row, 0) < 0)
         throw InputError(source, "force_diagram.edges[" + std::to_string(row) + "]",
                          "an interior edge has no dual edge", "give its dual edge (a zero-length one for r = 0)");
     } else if (!topology.is_boundary(e)) {
@@ -117,10 +117,9 @@ ReciprocalSpec read_reciprocal_spec(const Scene& scene, const std::string& sourc
                                     const SceneWeightsFromReciprocalOptions& options) {
   ReciprocalSpec spec;
   spec.triangles = primal_triangles(scene, source);
-  spec.field = options.reciprocal == ReciprocalSource::ForceDiagram     ? "force_diagram"
-               : options.reciprocal == ReciprocalSource::ForceDensities ? "force_densities"
-               : scene.force_diagram                                    ? "force_diagram"
-                                                                        : "force_densities";
+  spec.field = options.reciprocal != ReciprocalSource::Auto ? options.reciprocal
+               : scene.force_diagram                        ? ReciprocalSource::ForceDiagram
+                                                            : ReciprocalSource::ForceDensities;
   const Eigen::VectorXd scene_densities = scene_edge_force_densities(scene, source, options, spec);
   try {
     spec.topology = triangle_edge_topology(spec.triangles, scene.num_vertices());
@@ -138,7 +137,7 @@ ReciprocalSpec read_reciprocal_spec(const Scene& scene, const std::string& sourc
     throw InputError(source, "--fixed-triangle", "out of range", "give a face index");
   if (options.circumcenter) {
     solve.fixed_circumcenter = *options.circumcenter;
-  } else if (spec.field == "force_diagram" && options.fixed_triangle < scene.force_diagram->vertices.rows()) {
+  } else if (spec.field == ReciprocalSource::ForceDiagram && options.fixed_triangle < scene.force_diagram->vertices.rows()) {
     // The first #F force-diagram vertices are the faces' duals; (X, Y) = (-y, x) undone.
     const Eigen::RowVector2d dual = scene.force_diagram->vertices.row(options.fixed_triangle);
     solve.fixed_circumcenter << dual.y(), -dual.x();
@@ -165,7 +164,7 @@ nlohmann::json report_of(const SceneWeightsFromReciprocalResult& job) {
   const WeightsFromReciprocalResult& result = job.solve;
   nlohmann::json report = {{"command", "weights-from-reciprocal"},
                            {"message", result.message},
-                           {"reciprocal_source", job.reciprocal_source},
+                           {"reciprocal_source", reciprocal_source_name(job.reciprocal_source)},
                            {"consistent", result.consistent},
                            {"num_equations", result.num_equations},
                            {"num_unknowns", result.num_unknowns},
@@ -180,7 +179,7 @@ nlohmann::json report_of(const SceneWeightsFromReciprocalResult& job) {
                            {"seconds", job.seconds}};
   report["kernel_dimension"] =
       job.kernel_dimension >= 0 ? nlohmann::json(job.kernel_dimension) : nlohmann::json(nullptr);
-  if (job.reciprocal_source == "force_diagram") {
+  if (job.reciprocal_source == ReciprocalSource::ForceDiagram) {
     report["max_angle_degrees"] = job.max_angle_degrees;
     report["max_angle_edge"] = job.max_angle_edge;
   }
@@ -188,6 +187,11 @@ nlohmann::json report_of(const SceneWeightsFromReciprocalResult& job) {
 }
 
 }  // namespace
+
+const char* reciprocal_source_name(ReciprocalSource source) {
+  static const char* const names[] = {"auto", "force_diagram", "force_densities"};  // enum order
+  return names[static_cast<int>(source)];
+}
 
 SceneWeightsFromReciprocalResult solve_scene_weights_from_reciprocal(Scene& scene, const std::string& source,
                                                                      const SceneWeightsFromReciprocalOptions& options) {

@@ -31,6 +31,8 @@ enum class ReciprocalSource {
   ForceDiagram,
   ForceDensities,
 };
+// "auto", "force_diagram", "force_densities" (the report's reciprocal_source).
+const char* reciprocal_source_name(ReciprocalSource source);
 
 struct SceneWeightsFromReciprocalOptions {
   ReciprocalSource reciprocal = ReciprocalSource::Auto;
@@ -47,7 +49,7 @@ struct SceneWeightsFromReciprocalOptions {
 
 struct SceneWeightsFromReciprocalResult {
   WeightsFromReciprocalResult solve;
-  std::string reciprocal_source;   // "force_diagram" or "force_densities"
+  ReciprocalSource reciprocal_source = ReciprocalSource::ForceDensities;  // the one read (never Auto)
   int kernel_dimension = -1;       // of the selected star rows; -1 when not checked
   double max_angle_degrees = 0;    // force_diagram only: worst angle between e* and e
   int max_angle_edge = -1;         //   and its scene edge

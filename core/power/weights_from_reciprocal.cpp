@@ -172,11 +172,13 @@ Eigen::SparseMatrix<double> selected_hodge_star_system(const Eigen::MatrixX2d& V
   return system;
 }
 
-WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
-                                                    const Eigen::VectorXd& force_densities,
-                                                    const WeightsFromReciprocalOptions& options) {
-  const auto start_time = std::chrono::steady_clock::now();
-  WeightsFromReciprocalResult result;
+namespace {
+
+// Throws InputError unless F is a CCW triangulation of a convex disk over V with one
+// force density per edge and the pinned vertex and triangle exist. Returns F's topology.
+TriangleEdgeTopology checked_reciprocal_input(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                              const Eigen::VectorXd& force_densities,
+                                              const WeightsFromReciprocalOptions& options) {
   const int num_vertices = static_cast<int>(V.rows());
   if (num_vertices < 3 || F.rows() < 1)
     throw InputError(kSource, "faces", "fewer than 3 vertices or no triangle", "give a triangulated plan");
@@ -203,106 +205,118 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
                      "has " + std::to_string(force_densities.size()) + " values for " +
                          std::to_string(topology.edges.rows()) + " edges",
                      "give one value per edge of triangle_edge_topology(F)");
-  if (!force_densities.allFinite())
-    throw InputError(kSource, "force_densities", "not all finite", "");
+  if (!force_densities.allFinite()) throw InputError(kSource, "force_densities", "not all finite", "");
   if (options.fixed_vertex < 0 || options.fixed_vertex >= num_vertices)
     throw InputError(kSource, "fixed_vertex", "out of range", "");
   if (options.fixed_triangle < 0 || options.fixed_triangle >= F.rows())
     throw InputError(kSource, "fixed_triangle", "out of range", "");
+  return topology;
+}
 
-  // Step 1: the closure rule with edge tagging.
-  if (!closure_rule_removed_edges(V, topology, result.removed_edges, result.removed_by)) {
-    result.message = "the closure rule found no two free non-parallel edges for some interior vertex";
-    return result;
-  }
+// The interior edges the closure rule did not remove, in edge order.
+std::vector<int> kept_interior_edges(const TriangleEdgeTopology& topology, const std::vector<int>& removed_edges) {
   std::vector<bool> removed(topology.edges.rows(), false);
-  for (int e : result.removed_edges) removed[e] = true;
+  for (int e : removed_edges) removed[e] = true;
+  std::vector<int> kept;
   for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
-    if (!topology.is_boundary(e) && !removed[e]) result.selected_edges.push_back(static_cast<int>(e));
+    if (!topology.is_boundary(e) && !removed[e]) kept.push_back(static_cast<int>(e));
+  return kept;
+}
 
-  // Step 2: star_e(w) = r_e on the selected edges, the fixed weight moved to
-  // the right-hand side, and two rows pinning one weighted circumcentre.
-  const Eigen::VectorXd star0 = hodge_star_cotan(V, F, Eigen::VectorXd::Zero(num_vertices), topology);
-  std::vector<int> column_vertex;
-  const Eigen::SparseMatrix<double> jacobian = hodge_star_weight_jacobian(V, F, topology);
-  const Eigen::VectorXd fixed_column = jacobian.col(options.fixed_vertex);
-  Eigen::VectorXd solution;
-  Eigen::SparseMatrix<double> system;
+// Sec. 3.4 step 2: star_e(w) = r_e on row_edges with the fixed weight moved to the
+// right-hand side, and two rows pinning one weighted circumcentre.
+struct WeightSystem {
+  Eigen::SparseMatrix<double> matrix;  // (#row_edges + 2) by (N_v - 1)
   Eigen::VectorXd rhs;
-  // Builds and solves (least squares when overdetermined) the rows of
-  // row_edges plus the two circumcentre rows; false if QR fails.
-  auto solve_rows = [&](const std::vector<int>& row_edges) -> bool {
-  const Eigen::SparseMatrix<double> star_rows =
-      selected_hodge_star_system(V, F, topology, row_edges, options.fixed_vertex, &column_vertex);
-  const int num_star_rows = static_cast<int>(row_edges.size());
-  result.num_equations = num_star_rows + 2;
-  result.num_unknowns = num_vertices - 1;
-  auto column_of = [&](int v) { return v < options.fixed_vertex ? v : v - 1; };
+  std::vector<int> column_vertex;      // the vertex of each column
+};
 
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(star_rows.nonZeros() + 4);
-  for (int k = 0; k < star_rows.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(star_rows, k); it; ++it)
-      entries.emplace_back(it.row(), it.col(), it.value());
-  rhs.resize(result.num_equations);
-  for (int row = 0; row < num_star_rows; ++row) {
-    const int e = row_edges[row];
-    rhs(row) = force_densities(e) - star0(e) - fixed_column(e) * options.fixed_weight;
+class WeightSystemBuilder {
+ public:
+  WeightSystemBuilder(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const TriangleEdgeTopology& topology,
+                      const Eigen::VectorXd& force_densities, const WeightsFromReciprocalOptions& options)
+      : V_(V), F_(F), topology_(topology), r_(force_densities), options_(options),
+        star0_(hodge_star_cotan(V, F, Eigen::VectorXd::Zero(V.rows()), topology)),
+        fixed_column_(Eigen::SparseMatrix<double>(hodge_star_weight_jacobian(V, F, topology)).col(options.fixed_vertex)) {}
+
+  WeightSystem build(const std::vector<int>& row_edges) const {
+    WeightSystem system;
+    const Eigen::SparseMatrix<double> star_rows =
+        selected_hodge_star_system(V_, F_, topology_, row_edges, options_.fixed_vertex, &system.column_vertex);
+    const int num_star_rows = static_cast<int>(row_edges.size());
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(star_rows.nonZeros() + 4);
+    for (int k = 0; k < star_rows.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(star_rows, k); it; ++it)
+        entries.emplace_back(it.row(), it.col(), it.value());
+    system.rhs.resize(num_star_rows + 2);
+    for (int row = 0; row < num_star_rows; ++row) {
+      const int e = row_edges[row];
+      system.rhs(row) = r_(e) - star0_(e) - fixed_column_(e) * options_.fixed_weight;
+    }
+    add_circumcenter_rows(num_star_rows, entries, system.rhs);
+    system.matrix.resize(num_star_rows + 2, V_.rows() - 1);
+    system.matrix.setFromTriplets(entries.begin(), entries.end());
+    system.matrix.makeCompressed();
+    return system;
   }
+
+ private:
   // Weighted circumcentre c of triangle (a, b, c): with u = c - p_a,
   // w_a - w_b = 2 (p_b - p_a).u - |p_b - p_a|^2 (and the same for c).
-  const int t = options.fixed_triangle;
-  const int a = F(t, 0);
-  const Eigen::Vector2d p_a = V.row(a);
-  Eigen::Vector2d center = options.fixed_circumcenter;
-  if (!center.allFinite())
-    center = weighted_circumcenter(p_a, V.row(F(t, 1)).transpose(), V.row(F(t, 2)).transpose(), 0, 0, 0);
-  const Eigen::Vector2d u = center - p_a;
-  const double row_scale = 1.0 / (V.row(F(t, 1)) - V.row(a)).squaredNorm();  // star rows are ~1/|e|^2 per weight
-  for (int corner = 1; corner <= 2; ++corner) {
-    const int b = F(t, corner), row = num_star_rows + corner - 1;
-    const Eigen::Vector2d edge = V.row(b).transpose() - p_a;
-    double value = row_scale * (2 * edge.dot(u) - edge.squaredNorm());
-    if (a == options.fixed_vertex) value -= row_scale * options.fixed_weight;
-    else entries.emplace_back(row, column_of(a), row_scale);
-    if (b == options.fixed_vertex) value += row_scale * options.fixed_weight;
-    else entries.emplace_back(row, column_of(b), -row_scale);
-    rhs(row) = value;
+  void add_circumcenter_rows(int first_row, std::vector<Eigen::Triplet<double>>& entries, Eigen::VectorXd& rhs) const {
+    auto column_of = [&](int v) { return v < options_.fixed_vertex ? v : v - 1; };
+    const int t = options_.fixed_triangle;
+    const int a = F_(t, 0);
+    const Eigen::Vector2d p_a = V_.row(a);
+    Eigen::Vector2d center = options_.fixed_circumcenter;
+    if (!center.allFinite())
+      center = weighted_circumcenter(p_a, V_.row(F_(t, 1)).transpose(), V_.row(F_(t, 2)).transpose(), 0, 0, 0);
+    const Eigen::Vector2d u = center - p_a;
+    const double row_scale = 1.0 / (V_.row(F_(t, 1)) - V_.row(a)).squaredNorm();  // star rows are ~1/|e|^2 per weight
+    for (int corner = 1; corner <= 2; ++corner) {
+      const int b = F_(t, corner), row = first_row + corner - 1;
+      const Eigen::Vector2d edge = V_.row(b).transpose() - p_a;
+      double value = row_scale * (2 * edge.dot(u) - edge.squaredNorm());
+      if (a == options_.fixed_vertex) value -= row_scale * options_.fixed_weight;
+      else entries.emplace_back(row, column_of(a), row_scale);
+      if (b == options_.fixed_vertex) value += row_scale * options_.fixed_weight;
+      else entries.emplace_back(row, column_of(b), -row_scale);
+      rhs(row) = value;
+    }
   }
-  system.resize(result.num_equations, result.num_unknowns);
-  system.setFromTriplets(entries.begin(), entries.end());
-  system.makeCompressed();
 
+  const Eigen::MatrixX2d& V_;
+  const Eigen::MatrixX3i& F_;
+  const TriangleEdgeTopology& topology_;
+  const Eigen::VectorXd& r_;
+  const WeightsFromReciprocalOptions& options_;
+  Eigen::VectorXd star0_, fixed_column_;
+};
+
+// Sparse QR of the system (least squares when overdetermined): sets the counts and the
+// rank. False, with a message, when the factorisation fails.
+bool solve_weight_system(const WeightSystem& system, WeightsFromReciprocalResult& result, Eigen::VectorXd& solution) {
+  result.num_equations = static_cast<int>(system.matrix.rows());
+  result.num_unknowns = static_cast<int>(system.matrix.cols());
   Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
-  qr.compute(system);
+  qr.compute(system.matrix);
   if (qr.info() != Eigen::Success) {
     result.message = "sparse QR failed on the " + std::to_string(result.num_equations) + " by " +
                      std::to_string(result.num_unknowns) + " system";
     return false;
   }
   result.rank = static_cast<int>(qr.rank());
-  solution = qr.solve(rhs);
+  solution = qr.solve(system.rhs);
   return true;
-  };
-  if (!solve_rows(result.selected_edges)) return result;
-  result.selected_rank = result.rank;
-  // The closure rule's pick is not always independent (e.g. kernel dimension 3
-  // on some perturbed grids): then every interior edge's equation is kept and
-  // the consistent overdetermined system is solved in the least-squares sense.
-  if (result.rank < result.num_unknowns) {
-    std::vector<int> all_interior_edges;
-    for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)
-      if (!topology.is_boundary(e)) all_interior_edges.push_back(static_cast<int>(e));
-    result.used_all_interior_edges = true;
-    if (!solve_rows(all_interior_edges)) return result;
-  }
-  result.weights.resize(num_vertices);
-  for (int k = 0; k < result.num_unknowns; ++k) result.weights(column_vertex[k]) = solution(k);
-  result.weights(options.fixed_vertex) = options.fixed_weight;
-  result.solve_residual = (system * solution - rhs).lpNorm<Eigen::Infinity>();
+}
 
-  // The residual on every interior edge (removed ones too) and the closure
-  // of the given diagram around every interior vertex.
+// The residual of star(w) = r on every interior edge (removed ones too) and the closure of
+// the given diagram around every interior vertex: max_edge_residual, worst_edge, max_closure_residual.
+void measure_reciprocal_residuals(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                  const TriangleEdgeTopology& topology, const Eigen::VectorXd& force_densities,
+                                  WeightsFromReciprocalResult& result) {
+  const int num_vertices = static_cast<int>(V.rows());
   const Eigen::VectorXd star = hodge_star_cotan(V, F, result.weights, topology);
   double max_force_density = 0, max_dual_length = 0;
   for (Eigen::Index e = 0; e < topology.edges.rows(); ++e) {
@@ -330,6 +344,58 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
     if (!on_boundary[v])
       result.max_closure_residual =
           std::max(result.max_closure_residual, closure.row(v).norm() / (max_dual_length > 0 ? max_dual_length : 1.0));
+}
+
+// What the result says: reproduced, or which edge is off and by how much.
+std::string consistency_message(const WeightsFromReciprocalResult& result) {
+  std::string message = result.consistent
+                            ? "the power diagram reproduces the reciprocal diagram"
+                            : "not a reciprocal diagram of this triangulation: edge " + std::to_string(result.worst_edge) +
+                                  " is off by " + std::to_string(result.max_edge_residual) +
+                                  " of the largest force density (closure residual " +
+                                  std::to_string(result.max_closure_residual) + ")";
+  if (result.used_all_interior_edges)
+    message += " (the closure rule's " + std::to_string(result.selected_edges.size()) +
+               " equations with the 2 circumcentre rows had rank " + std::to_string(result.selected_rank) + " of " +
+               std::to_string(result.num_unknowns) + ": solved all interior-edge equations by least squares instead)";
+  return message;
+}
+
+}  // namespace
+
+WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
+                                                    const Eigen::VectorXd& force_densities,
+                                                    const WeightsFromReciprocalOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  WeightsFromReciprocalResult result;
+  const int num_vertices = static_cast<int>(V.rows());
+  const TriangleEdgeTopology topology = checked_reciprocal_input(V, F, force_densities, options);
+
+  // Step 1: the closure rule with edge tagging.
+  if (!closure_rule_removed_edges(V, topology, result.removed_edges, result.removed_by)) {
+    result.message = "the closure rule found no two free non-parallel edges for some interior vertex";
+    return result;
+  }
+  result.selected_edges = kept_interior_edges(topology, result.removed_edges);
+
+  // Step 2: the square system. The closure rule's pick is not always independent (e.g.
+  // kernel dimension 3 on some perturbed grids): then every interior edge's equation is
+  // kept and the consistent overdetermined system is solved in the least-squares sense.
+  const WeightSystemBuilder builder(V, F, topology, force_densities, options);
+  WeightSystem system = builder.build(result.selected_edges);
+  Eigen::VectorXd solution;
+  if (!solve_weight_system(system, result, solution)) return result;
+  result.selected_rank = result.rank;
+  if (result.rank < result.num_unknowns) {
+    result.used_all_interior_edges = true;
+    system = builder.build(kept_interior_edges(topology, {}));
+    if (!solve_weight_system(system, result, solution)) return result;
+  }
+  result.weights.resize(num_vertices);
+  for (int k = 0; k < result.num_unknowns; ++k) result.weights(system.column_vertex[k]) = solution(k);
+  result.weights(options.fixed_vertex) = options.fixed_weight;
+  result.solve_residual = (system.matrix * solution - system.rhs).lpNorm<Eigen::Infinity>();
+  measure_reciprocal_residuals(V, F, topology, force_densities, result);
 
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   if (!result.weights.allFinite() || result.rank < result.num_unknowns) {
@@ -341,17 +407,7 @@ WeightsFromReciprocalResult weights_from_reciprocal(const Eigen::MatrixX2d& V, c
   }
   result.success = true;
   result.consistent = result.max_edge_residual <= options.consistency_tolerance;
-  result.message = result.consistent
-                       ? "the power diagram reproduces the reciprocal diagram"
-                       : "not a reciprocal diagram of this triangulation: edge " + std::to_string(result.worst_edge) +
-                             " is off by " + std::to_string(result.max_edge_residual) +
-                             " of the largest force density (closure residual " +
-                             std::to_string(result.max_closure_residual) + ")";
-  if (result.used_all_interior_edges)
-    result.message += " (the closure rule's " + std::to_string(result.selected_edges.size()) +
-                      " equations with the 2 circumcentre rows had rank " + std::to_string(result.selected_rank) +
-                      " of " + std::to_string(result.num_unknowns) +
-                      ": solved all interior-edge equations by least squares instead)";
+  result.message = consistency_message(result);
   return result;
 }
 
