@@ -25,7 +25,7 @@ bool wait_until_done(BackgroundJob& job, double seconds) {
 }
 
 struct Collected {
-  bool success = false;
+  JobOutcome outcome = JobOutcome::Failed;
   Scene result;
   std::string message;
 };
@@ -33,7 +33,7 @@ struct Collected {
 Collected collect_finished(BackgroundJob& job) {
   Collected collected;
   EXPECT_TRUE(wait_until_done(job, 10)) << "the job did not stop";
-  EXPECT_TRUE(job.collect(collected.success, collected.result, collected.message));
+  EXPECT_TRUE(job.collect(collected.outcome, collected.result, collected.message));
   return collected;
 }
 
@@ -51,7 +51,7 @@ TEST(BackgroundJob, FinishedJobHandsOverItsResult) {
     return out;
   });
   const Collected done = collect_finished(job);
-  EXPECT_TRUE(done.success) << done.message;
+  EXPECT_EQ(done.outcome, JobOutcome::Succeeded) << done.message;
   ASSERT_EQ(done.result.num_vertices(), 3);
   EXPECT_EQ(done.result.vertices(2, 2), 2.0);
   EXPECT_FALSE(job.active());
@@ -79,7 +79,7 @@ TEST(BackgroundJob, CancelStopsTheLoopAndDropsTheResult) {
   EXPECT_TRUE(job.cancelling() || !job.running());
   const Collected done = collect_finished(job);
   EXPECT_LT(iterations.load(), 100000);
-  EXPECT_FALSE(done.success);
+  EXPECT_EQ(done.outcome, JobOutcome::Cancelled);
   EXPECT_EQ(done.message, "cancelled");
   EXPECT_EQ(done.result.num_vertices(), 0) << "a cancelled job's result must not be handed over";
 }
@@ -90,6 +90,6 @@ TEST(BackgroundJob, FailureCarriesTheMessage) {
     throw std::runtime_error("no support: the target cannot stand");
   });
   const Collected done = collect_finished(job);
-  EXPECT_FALSE(done.success);
+  EXPECT_EQ(done.outcome, JobOutcome::Failed);
   EXPECT_EQ(done.message, "no support: the target cannot stand");
 }

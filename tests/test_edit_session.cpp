@@ -77,6 +77,7 @@ TEST(EditSession, LiveDragKeepsEquilibriumAndTheInPlaceGeometryIsExact) {
       session.drag_weight(base + 1.5 * cell_area * std::sin(2 * M_PI * frame / 24.0), 0.02);
       ASSERT_TRUE(session.status().success) << session.status().message;
       EXPECT_NE(session.status().solver.find("live weight edit session"), std::string::npos) << session.status().solver;
+      EXPECT_EQ(session.status().kind, SurfaceSolver::LiveSession);
       const Scene& scene = session.scene();
       // Vertical equilibrium (Eq. 2) with the Hodge stars as force densities.
       const Eigen::VectorXd residual = vertical_equilibrium_residuals(
@@ -276,6 +277,7 @@ TEST(EditSession, ADragThatHidesAVertexGoesOnAndDraggingBackShowsIt) {
   session.drag_weight(base - 0.5 / (cells * cells), 1e-8);  // a small edit: the live session
   ASSERT_TRUE(session.status().success) << session.status().message;
   EXPECT_NE(session.status().solver.find("live weight edit session"), std::string::npos) << session.status().solver;
+  EXPECT_EQ(session.status().kind, SurfaceSolver::LiveSession);
   session.drag_weight(base - 1.0, 1e-8);  // lifts the point far above its neighbours' plane
   ASSERT_TRUE(session.status().success) << session.status().message;
   EXPECT_EQ(session.geometry().hidden_vertices, std::vector<int>{vertex});

@@ -18,6 +18,9 @@
 
 namespace voussoir::viewer {
 
+// How a job ended.
+enum class JobOutcome { Succeeded, Cancelled, Failed };
+
 class BackgroundJob {
  public:
   struct State {
@@ -85,15 +88,15 @@ class BackgroundJob {
     if (state_) state_->cancelled = true;
   }
 
-  // When the job finished: moves its result out and returns true. A
-  // cancelled job reports success = false and "cancelled", followed by what
-  // the solver said when it stopped (": ... cancelled by the user ..."), if it threw.
-  bool collect(bool& success, Scene& result, std::string& message) {
+  // When the job finished: moves its result out (on success) and returns true.
+  // A cancelled job's message is "cancelled", followed by what the solver said
+  // when it stopped (": ... cancelled by the user ..."), if it threw.
+  bool collect(JobOutcome& outcome, Scene& result, std::string& message) {
     if (!state_ || !state_->done) return false;
     if (thread_.joinable()) thread_.join();
     std::lock_guard<std::mutex> lock(state_->mutex);
-    success = state_->success && !state_->cancelled;
-    if (success) result = std::move(state_->result);
+    outcome = state_->cancelled ? JobOutcome::Cancelled : state_->success ? JobOutcome::Succeeded : JobOutcome::Failed;
+    if (outcome == JobOutcome::Succeeded) result = std::move(state_->result);
     message = !state_->cancelled    ? state_->message
               : state_->message.empty() ? std::string("cancelled")
                                         : "cancelled: " + state_->message;

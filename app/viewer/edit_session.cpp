@@ -50,6 +50,7 @@ void EditSession::load(Scene scene, std::string path) {
   redo_.clear();
   if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
   status_ = {};
+  status_.kind = SurfaceSolver::AsLoaded;
   status_.solver = "as loaded";
   update_scene_geometry(scene_, geometry_, path_);
   ++version_;
@@ -133,6 +134,7 @@ void EditSession::drag_weight(double new_weight, double sigma) {
     Scene edited = drag_base_scene_;
     try {
       const WeightEditResult result = edit_weights_keep_topology(edited, desired);
+      status_.kind = SurfaceSolver::KeepTopologyQp;
       status_.solver = "keep topology: QP edit (Liu Eq. 15)";
       status_.milliseconds = elapsed_ms(start);
       status_.success = result.success;
@@ -151,6 +153,7 @@ void EditSession::drag_weight(double new_weight, double sigma) {
       solvers_->live_version == version_) {
     const auto start = std::chrono::steady_clock::now();
     const WeightEditResult result = solvers_->live->set_weights(desired);
+    status_.kind = SurfaceSolver::LiveSession;
     status_.solver = "live weight edit session (edge flips + Hodge stars + warm-started equilibrium)";
     status_.milliseconds = elapsed_ms(start);
     status_.success = result.success;
@@ -196,8 +199,10 @@ void EditSession::end_weight_drag() {
     // report) match the final weights, as `voussoir from-weights` writes them.
     const double live_ms = status_.milliseconds;
     const std::string live_solver_name = status_.solver;
+    const SurfaceSolver live_kind = status_.kind;
     resolve();
     solvers_->live_version = version_;  // same triangulation and heights: the session stays valid
+    status_.kind = live_kind;
     status_.solver = live_solver_name;
     status_.milliseconds = live_ms;
   }
@@ -252,6 +257,7 @@ void EditSession::replace_scene(Scene scene, const std::string& label, const std
   scene_ = std::move(scene);
   if (scene_.edges.rows() == 0 && !scene_.faces.empty()) scene_.edges = edges_from_faces(scene_.faces);
   status_ = {};
+  status_.kind = SurfaceSolver::SceneReplaced;
   status_.solver = made_by.empty() ? label + " (pipeline step)" : made_by;
   changed();
   log_event({{"event", "replace_scene"}, {"label", label}});
@@ -270,6 +276,7 @@ bool EditSession::solve_mesh_from_weights() {
   try {
     const MeshFromWeightsResult result = mesh_from_weights(scene_, options);
     status_.milliseconds = elapsed_ms(start);
+    status_.kind = SurfaceSolver::MeshFromWeights;
     status_.solver = "mesh_from_weights (regular triangulation, topology may change)";
     if (!result.success) {
       status_.success = false;
@@ -290,6 +297,7 @@ bool EditSession::solve_mesh_from_weights() {
 
 void EditSession::solve_fixed_triangulation() {
   const auto start = std::chrono::steady_clock::now();
+  status_.kind = SurfaceSolver::FixedTriangulation;
   status_.solver = "fixed triangulation: local Hodge stars + vertical equilibrium (fallback, no edge flips)";
   const int n = scene_.num_vertices();
   const Eigen::MatrixX2d plan = scene_.vertices.leftCols(2);
@@ -334,6 +342,7 @@ void EditSession::solve_fixed_triangulation() {
 
 void EditSession::solve_equilibrium_only() {
   const auto start = std::chrono::steady_clock::now();
+  status_.kind = SurfaceSolver::EquilibriumOnly;
   status_.solver = "vertical equilibrium with the current force densities (no weights)";
   const int n = scene_.num_vertices();
   if (scene_.edges.rows() == 0) scene_.edges = edges_from_faces(scene_.faces);

@@ -26,10 +26,22 @@ enum class LiveSolver {
   FixedTriangulation,  // local: Hodge stars on the current triangles (labelled fallback)
 };
 
+// Which solver produced the current surface.
+enum class SurfaceSolver {
+  AsLoaded,            // the scene as read
+  SceneReplaced,       // a pipeline step, a restore or a dropped target
+  KeepTopologyQp,      // Liu Eq. 15's QP edit
+  LiveSession,         // the live weight edit session
+  MeshFromWeights,     // mesh_from_weights (regular triangulation)
+  FixedTriangulation,  // local Hodge stars on the scene's triangles
+  EquilibriumOnly,     // vertical equilibrium with the scene's force densities
+};
+
 struct SolveStatus {
   bool success = true;
   std::string message;
-  std::string solver;       // which solver produced the current surface
+  SurfaceSolver kind = SurfaceSolver::AsLoaded;
+  std::string solver;       // kind, in words
   double milliseconds = 0;
   int non_regular_edges = 0;
 };

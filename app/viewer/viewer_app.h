@@ -72,6 +72,7 @@ struct ViewerApp {
   bool motion_playing = false;
   bool click_loads_block = false;       // a click on a block loads it and re-runs the stand step
   std::string message;                  // status line
+  bool message_is_error = false;        // shown in the error colour
   std::chrono::steady_clock::time_point message_time;
   bool open_dialog = false, save_dialog = false, export_dialog = false, export_compas_dialog = false;
   std::string dialog_path;
@@ -110,7 +111,8 @@ struct ViewerApp {
   // between two frames (as injected events do).
   std::vector<std::pair<int, int>> pending_keys;
 
-  void say(const std::string& text);
+  void say(const std::string& text);    // a status message
+  void say_error(const std::string& text);  // a message shown in the error colour
   double sigma() const;
   void load(const std::string& path);   // opens a scene now (see request), offers its recovery file
   bool save(const std::string& path);   // removes the recovery file; false when it could not
@@ -137,6 +139,9 @@ struct ViewerApp {
   // viewer_panels.cpp: the side panel
   void draw_panels();
   void draw_scene_header();
+  void draw_file_buttons(float width);
+  void draw_status_line(float width);
+  void draw_step_row();
   void draw_edit_panel();
   void draw_pipeline_panel();
   void draw_tna_steps();

@@ -30,8 +30,14 @@ namespace voussoir::viewer {
 
 void ViewerApp::say(const std::string& text) {
   message = text;
+  message_is_error = false;
   message_time = std::chrono::steady_clock::now();
   std::cout << "view: " << text << std::endl;
+}
+
+void ViewerApp::say_error(const std::string& text) {
+  say(text);
+  message_is_error = true;
 }
 
 double ViewerApp::sigma() const {
@@ -64,7 +70,7 @@ void ViewerApp::load(const std::string& path) {
     say("opened " + path + from + scene_on_load_note(on_load) +
         (opened.from_compas ? "; Save writes a Voussoir scene beside it, Export COMPAS... a FormDiagram" : ""));
   } catch (const std::exception& error) {
-    say(std::string("could not open: ") + error.what());
+    say_error(std::string("could not open: ") + error.what());
   }
 }
 
@@ -73,7 +79,7 @@ bool ViewerApp::save(const std::string& path) {
   try {
     session.save(path);
   } catch (const std::exception& error) {
-    say(std::string("could not save: ") + error.what());
+    say_error(std::string("could not save: ") + error.what());
     return false;
   }
   compas_source.clear();
@@ -112,7 +118,7 @@ void ViewerApp::export_compas(const std::string& path) {
                        {"kept_record", summary.kept_record}});
     say("exported the COMPAS FormDiagram " + path);
   } catch (const std::exception& error) {
-    say(std::string("could not export COMPAS: ") + error.what());
+    say_error(std::string("could not export COMPAS: ") + error.what());
   }
 }
 
@@ -157,7 +163,7 @@ void ViewerApp::perform(const PendingAction& action) {
         if (window) glfwSetWindowTitle(window, "Voussoir - (unsaved best-fit input)");
         say("a new best-fit input for the target " + action.path + ": Run best-fit, then Save as");
       } catch (const std::exception& error) {
-        say(std::string("could not use the target: ") + error.what());
+        say_error(std::string("could not use the target: ") + error.what());
       }
       break;
     case PendingAction::None: break;
@@ -201,7 +207,7 @@ void ViewerApp::answer_restore(char answer) {
     for (auto& pane : panes) pane.fitted = false;
     say("restored the unsaved changes kept " + offer.written_at + " (Ctrl+Z: the file as saved)");
   } catch (const std::exception& error) {
-    say(std::string("could not restore: ") + error.what());
+    say_error(std::string("could not restore: ") + error.what());
   }
 }
 
@@ -227,7 +233,7 @@ void ViewerApp::handle_dropped_files() {
                           "best-fit target " + files.target + " (Run best-fit)");
     say("best-fit target is now " + files.target + ": Run best-fit");
   } catch (const std::exception& error) {
-    say(std::string("could not use the target: ") + error.what());
+    say_error(std::string("could not use the target: ") + error.what());
   }
 }
 
@@ -240,7 +246,7 @@ void ViewerApp::export_gltf(const std::string& path) {
     write_gltf(session.geometry(), path);
     say("exported " + path);
   } catch (const std::exception& error) {
-    say(std::string("could not export: ") + error.what());
+    say_error(std::string("could not export: ") + error.what());
   }
 }
 
@@ -259,7 +265,7 @@ void ViewerApp::screenshot(int pane) {
     }
     say("screenshot " + path);
   } catch (const std::exception& error) {
-    say(std::string("could not write screenshot: ") + error.what());
+    say_error(std::string("could not write screenshot: ") + error.what());
   }
 }
 

@@ -60,6 +60,63 @@ const char* scale_name(ColorScale scale) {
 const ImVec4 kError(0.75f, 0.1f, 0.1f, 1);
 const ImVec4 kStatus(0.1f, 0.35f, 0.6f, 1);
 
+// Figures the last pipeline step wrote into the scene's report (best-fit:
+// Panozzo Table 1's Err. and d_H; smoothing and remeshing: their residuals),
+// then the form diagram's, the blocks' and the TNA steps' own parts.
+void draw_report_figures(const nlohmann::json& report) {
+  const char* figures[][2] = {{"hausdorff_normalized", "distance to target / diagonal (d_H)"},
+                              {"max_relative_residual", "equilibrium error (report)"},
+                              {"reciprocal_max_angle_deg", "force diagram angle error (deg)"},
+                              {"final_relative_residual", "smoothing residual (CIMC)"},
+                              {"mean_interior_force_density_before", "mean q before"},
+                              {"mean_interior_force_density_after", "mean q after"},
+                              {"iterations", "iterations"},
+                              {"seconds", "seconds"}};
+  const char* step_key = report.contains("command") ? "command" : "solved";
+  if (report.is_object() && report.contains(step_key) && report[step_key].is_string()) {
+    ImGui::Separator();
+    wrapped_text("last step: " + report[step_key].get<std::string>());
+    report_figures(report, figures);
+  }
+  // The form diagram's own figures (Panozzo Sec. 4.2; docs/form-diagrams.md).
+  {
+    const char* form_figures[][2] = {{"vertices", "form diagram vertices"},
+                                     {"quad_share", "share of quads"},
+                                     {"angle_mean_deg", "edge to field angle, mean"},
+                                     {"angle_p95_deg", "edge to field angle, p95"},
+                                     {"singularities", "singular points"},
+                                     {"field_energy", "field smoothness (Eq. 8-9)"},
+                                     {"seconds", "seconds (T_Gamma+)"}};
+    report_part(report, "form_diagram", "form diagram: ", form_figures);
+  }
+  // The blocks' figures (Panozzo Sec. 6, Table 1's #B and T_tess).
+  {
+    const char* block_figures[][2] = {{"blocks", "blocks (#B)"},
+                                      {"support_blocks", "on supports"},
+                                      {"sliding_chains", "strips that could slide"},
+                                      {"volume_ratio", "volume / shell volume"},
+                                      {"max_interface_nonplanarity", "joints out of plane"},
+                                      {"seconds_tessellation", "seconds (T_tess)"}};
+    report_part(report, "blocks", "blocks pattern: ", block_figures);
+  }
+  // The TNA steps' own figures (docs/tna.md).
+  {
+    const char* horizontal_figures[][2] = {{"max_angle_deg", "largest angle (deg)"},
+                                           {"iterations", "iterations"},
+                                           {"min_force_density", "q min"},
+                                           {"max_force_density", "q max"}};
+    report_part(report, "horizontal", "horizontal equilibrium", horizontal_figures, false);
+    const char* vertical_figures[][2] = {{"scale", "scale of q"}, {"highest_height", "highest vertex z"}};
+    report_part(report, "vertical", "vertical equilibrium", vertical_figures, false);
+    const char* self_weight_figures[][2] = {{"density", "rho"},
+                                            {"thickness_min", "thickness min"},
+                                            {"thickness_max", "thickness max"},
+                                            {"iterations", "equilibrium solves"},
+                                            {"load_residual", "load residual"}};
+    report_part(report, "self_weight", "self-weight", self_weight_figures, false);
+  }
+}
+
 }  // namespace
 
 void ViewerApp::draw_panels() {
@@ -105,7 +162,13 @@ void ViewerApp::draw_scene_header() {
                                                "beside it, Export COMPAS... a FormDiagram").c_str());
   ImGui::Text("%d vertices   %d edges", g.num_vertices(), g.num_edges());
   ImGui::Text("%d faces   %zu supports", g.num_faces(), session.scene().supports.size());
+  draw_file_buttons(width);
+  draw_status_line(width);
+  draw_step_row();
+}
 
+// Open, Recent, Save, Save as; Screenshot, Export, Undo, Redo, help.
+void ViewerApp::draw_file_buttons(float width) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   const float quarter = (width - 3 * spacing) / 4;
   if (ImGui::Button("Open...", ImVec2(quarter, 0))) {
@@ -148,9 +211,11 @@ void ViewerApp::draw_scene_header() {
   ImGui::SameLine();
   if (ImGui::Button("?", ImVec2(-1, 0))) show_help = !show_help;
   item_tooltip("Keys and mouse (F1)");
+}
 
-  // The status line: three lines kept whether or not there is a message; a
-  // longer one loses its middle here (the tooltip has all of it).
+// The status line: three lines kept whether or not there is a message; a
+// longer one loses its middle here (the tooltip has all of it).
+void ViewerApp::draw_status_line(float width) {
   status_top = ImGui::GetCursorScreenPos().y;
   const int lines = 3;
   const float line = ImGui::GetTextLineHeight();
@@ -164,12 +229,14 @@ void ViewerApp::draw_scene_header() {
                                        ImGui::CalcTextSize(shown.c_str(), nullptr, false, width).y > lines * line + 1;
          budget *= 0.9f)
       shown = elide_middle(message, budget, text_width);
-    wrapped_text(shown, message.rfind("could not", 0) == 0 ? &kError : &kStatus);
+    wrapped_text(shown, message_is_error ? &kError : &kStatus);
   }
   ImGui::EndChild();
   if (recent_message) item_tooltip(message.c_str());
+}
 
-  // The step row: progress and Cancel while a step runs, the same row greyed otherwise.
+// The step row: progress and Cancel while a step runs, the same row greyed otherwise.
+void ViewerApp::draw_step_row() {
   char overlay[128] = "no step running";
   float fraction = 0;
   if (job.running()) {
@@ -390,7 +457,7 @@ void ViewerApp::draw_quality_panel() {
   const Scene& scene = session.scene();
   const SolveStatus& status = session.status();
   wrapped_text("solver: " + status.solver);
-  if (!session.live_session_unavailable().empty() && status.solver.rfind("mesh_from_weights", 0) == 0)
+  if (!session.live_session_unavailable().empty() && status.kind == SurfaceSolver::MeshFromWeights)
     wrapped_text("(no live session: " + session.live_session_unavailable() + ")");
   if (!status.success) wrapped_text(status.message, &kError);
   else if (!status.message.empty()) wrapped_text(status.message);
@@ -432,59 +499,7 @@ void ViewerApp::draw_quality_panel() {
     ImGui::TextUnformatted(max_text);
   }
   if (g.has_force_diagram()) wrapped_text("force diagram: " + g.force_diagram_source);
-  // Figures the last pipeline step wrote into the scene's report (best-fit:
-  // Panozzo Table 1's Err. and d_H; smoothing and remeshing: their residuals).
-  const char* figures[][2] = {{"hausdorff_normalized", "distance to target / diagonal (d_H)"},
-                              {"max_relative_residual", "equilibrium error (report)"},
-                              {"reciprocal_max_angle_deg", "force diagram angle error (deg)"},
-                              {"final_relative_residual", "smoothing residual (CIMC)"},
-                              {"mean_interior_force_density_before", "mean q before"},
-                              {"mean_interior_force_density_after", "mean q after"},
-                              {"iterations", "iterations"},
-                              {"seconds", "seconds"}};
-  const char* step_key = scene.report.contains("command") ? "command" : "solved";
-  if (scene.report.is_object() && scene.report.contains(step_key) && scene.report[step_key].is_string()) {
-    ImGui::Separator();
-    wrapped_text("last step: " + scene.report[step_key].get<std::string>());
-    report_figures(scene.report, figures);
-  }
-  // The form diagram's own figures (Panozzo Sec. 4.2; docs/form-diagrams.md).
-  {
-    const char* form_figures[][2] = {{"vertices", "form diagram vertices"},
-                                     {"quad_share", "share of quads"},
-                                     {"angle_mean_deg", "edge to field angle, mean"},
-                                     {"angle_p95_deg", "edge to field angle, p95"},
-                                     {"singularities", "singular points"},
-                                     {"field_energy", "field smoothness (Eq. 8-9)"},
-                                     {"seconds", "seconds (T_Gamma+)"}};
-    report_part(scene.report, "form_diagram", "form diagram: ", form_figures);
-  }
-  // The blocks' figures (Panozzo Sec. 6, Table 1's #B and T_tess).
-  {
-    const char* block_figures[][2] = {{"blocks", "blocks (#B)"},
-                                      {"support_blocks", "on supports"},
-                                      {"sliding_chains", "strips that could slide"},
-                                      {"volume_ratio", "volume / shell volume"},
-                                      {"max_interface_nonplanarity", "joints out of plane"},
-                                      {"seconds_tessellation", "seconds (T_tess)"}};
-    report_part(scene.report, "blocks", "blocks pattern: ", block_figures);
-  }
-  // The TNA steps' own figures (docs/tna.md).
-  {
-    const char* horizontal_figures[][2] = {{"max_angle_deg", "largest angle (deg)"},
-                                           {"iterations", "iterations"},
-                                           {"min_force_density", "q min"},
-                                           {"max_force_density", "q max"}};
-    report_part(scene.report, "horizontal", "horizontal equilibrium", horizontal_figures, false);
-    const char* vertical_figures[][2] = {{"scale", "scale of q"}, {"highest_height", "highest vertex z"}};
-    report_part(scene.report, "vertical", "vertical equilibrium", vertical_figures, false);
-    const char* self_weight_figures[][2] = {{"density", "rho"},
-                                            {"thickness_min", "thickness min"},
-                                            {"thickness_max", "thickness max"},
-                                            {"iterations", "equilibrium solves"},
-                                            {"load_residual", "load residual"}};
-    report_part(scene.report, "self_weight", "self-weight", self_weight_figures, false);
-  }
+  draw_report_figures(scene.report);
 }
 
 }  // namespace voussoir::viewer

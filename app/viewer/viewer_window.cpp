@@ -12,12 +12,14 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/viewer/edit_benchmark.h"
 #include "app/viewer/edit_session.h"
@@ -107,9 +109,10 @@ int headless_fallback(const ViewerOptions& options) {
             << "  " << png << "\n  " << glb << "\n";
   return 0;
 }
-}  // namespace
 
-int run_viewer(const ViewerOptions& options) {
+// GLFW started with the hints of an OpenGL 3.3 core context; otherwise the exit code
+// (the headless fallback's when one is asked for).
+std::optional<int> start_glfw(const ViewerOptions& options) {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland) && !options.headless_fallback_dir.empty())
@@ -123,12 +126,11 @@ int run_viewer(const ViewerOptions& options) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  // Owned here so its GL objects go before the context does.
-  auto app_holder = std::make_unique<ViewerApp>();
-  ViewerApp& app = *app_holder;
-  app.options = options;
-  app.parameters = options.parameters;
-  app.display.guides = options.guides;
+  return std::nullopt;
+}
+
+// The window with its GL functions loaded; otherwise the exit code.
+std::optional<int> open_window(const ViewerOptions& options, ViewerApp& app) {
   const std::string title = "Voussoir" + (options.scene_path.empty() ? std::string() : " - " + options.scene_path);
   app.window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
   if (!app.window && !options.headless_fallback_dir.empty()) {
@@ -146,11 +148,15 @@ int run_viewer(const ViewerOptions& options) {
     return 5;
   }
   glfwSwapInterval(options.benchmark_frames > 0 ? 0 : 1);
+  return std::nullopt;
+}
 
+// ImGui's context, style and font, and the window's callbacks (installed before
+// ImGui's, which chain to them).
+void start_imgui(ViewerApp& app) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
+  ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsLight();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 0;
@@ -158,19 +164,16 @@ int run_viewer(const ViewerOptions& options) {
   style.GrabRounding = 3;
   style.WindowBorderSize = 0;
   load_ui_font(15.0f);
-  // Installed before ImGui's callbacks, which chain to it.
   glfwSetWindowUserPointer(app.window, &app);
   glfwSetKeyCallback(app.window, key_callback);
   glfwSetWindowCloseCallback(app.window, close_callback);
   glfwSetDropCallback(app.window, drop_callback);
   ImGui_ImplGlfw_InitForOpenGL(app.window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+}
 
-  std::string error;
-  if (!app.views.initialize(&error)) {
-    std::cerr << "voussoir view: " << error << "\n";
-    return 4;
-  }
+// The session's solver and logs, recovery and recent files, the four panes, and the scene.
+void configure_app(const ViewerOptions& options, ViewerApp& app) {
   app.session.set_log(options.log_edits_path);
   if (options.fixed_triangulation) app.session.live_solver = LiveSolver::FixedTriangulation;
   app.session.keep_topology = options.keep_topology;
@@ -187,179 +190,234 @@ int run_viewer(const ViewerOptions& options) {
   app.panes[3].kind = ViewKind::Blocks;
   if (!options.scene_path.empty()) app.load(options.scene_path);
   else app.open_dialog = true;
+}
 
+// The panel on the left, the views side by side on the right. Returns the number of panes shown.
+int layout_views(ViewerApp& app, double pixel_ratio, int fb_height, int gap) {
+  const int panel = int(app.panel_width * pixel_ratio);
+  app.views_area = {panel, 0, std::max(1, int(ImGui::GetIO().DisplaySize.x * pixel_ratio) - panel), fb_height};
+  const int num_panes = app.show_blocks_slot ? 4 : 3;
+  std::vector<double> fractions(app.fractions.begin(), app.fractions.begin() + num_panes);
+  const std::vector<Viewport> viewports = layout_row(app.views_area, fractions, gap);
+  // On resize a 2D view keeps its scale and centre; the 3D view its orbit.
+  for (int k = 0; k < num_panes; ++k) app.panes[k].viewport = viewports[k];
+  return num_panes;
+}
+
+// The pipeline steps asked for on the command line (--run-step), one after another.
+struct StepScript {
+  size_t started = 0;
+  bool failed = false;   // one failed: the exit code says so with --exit-when-idle
+  bool stopped = false;  // one failed or was cancelled: the rest do not start
+};
+
+// This frame's scripted actions: the next step once the last was collected, dropped
+// paths, the recovery question, the scripted cancel and the quit when idle. Returns
+// how long the running step has run.
+double script_frame(const ViewerOptions& options, ViewerApp& app, StepScript& script) {
+  if (script.started < options.run_steps.size() && !script.stopped && !app.job.active() && app.frame_count >= 3) {
+    const std::optional<PipelineStep> step = pipeline_step_named(options.run_steps[script.started++]);
+    if (step) app.run_step(*step);
+  }
+  if (!options.drop_paths.empty() && app.frame_count == 3)
+    app.dropped.insert(app.dropped.end(), options.drop_paths.begin(), options.drop_paths.end());
+  app.handle_dropped_files();
+  if (app.question == Question::None && app.recovery_offer.found) app.question = Question::RestoreRecovery;
+  if (app.job.running() && options.cancel_step_after_seconds > 0 &&
+      app.job.seconds() > options.cancel_step_after_seconds && !app.job.cancelling())
+    app.job.cancel();
+  const double step_seconds = app.job.active() ? app.job.seconds() : 0.0;
+  if (options.exit_when_idle && (script.started == options.run_steps.size() || script.stopped) && !app.job.active() &&
+      app.frame_count >= 3)
+    app.quit = true;
+  return step_seconds;
+}
+
+// A finished step's scene replaces the session's (a simulation's motion plays instead);
+// a cancelled or failed one leaves it and stops the scripted steps.
+void collect_finished_step(ViewerApp& app, double step_seconds, StepScript& script) {
+  JobOutcome outcome = JobOutcome::Failed;
+  Scene result;
+  std::string job_message;
+  const std::string label = app.job.label();
+  if (!app.job.collect(outcome, result, job_message)) return;
+  app.session.log_event({{"event", "step_finished"}, {"label", label}, {"success", outcome == JobOutcome::Succeeded},
+                         {"message", job_message}, {"seconds", step_seconds}});
+  if (outcome == JobOutcome::Succeeded && app.job_step == PipelineStep::Simulate) {
+    app.motion = std::move(app.pending_motion);
+    app.motion_time = 0;
+    app.motion_playing = true;
+    app.say(std::string("simulation done: ") + (app.motion->stands ? "it stands" : "it falls") + ", " +
+            std::to_string(app.motion->moved_blocks) + " blocks moved");
+  } else if (outcome == JobOutcome::Succeeded) {
+    // A step that cut blocks shows them, as opening an assembly does.
+    const bool new_blocks = result.blocks.has_value() && !result.blocks->blocks.empty();
+    if (app.job_step != PipelineStep::Stand) app.clear_motion();  // the blocks may have changed
+    app.session.replace_scene(std::move(result), label);
+    if (new_blocks && !app.show_blocks_slot) {
+      app.show_blocks_slot = true;
+      app.fractions[3] = std::max(app.fractions[3], app.fractions[2]);
+    }
+    for (ViewPane& pane : app.panes) pane.fitted = false;  // a step may move, add or remove everything
+    app.say(label + " done");
+  } else if (outcome == JobOutcome::Cancelled) {
+    app.say(label + " cancelled; the scene is unchanged");
+    script.stopped = true;
+  } else {
+    app.say(label + " failed: " + job_message);
+    script.failed = script.stopped = true;
+  }
+}
+
+// The panels, then the mouse and keys on the views and splitters.
+void handle_ui(ViewerApp& app, double pixel_ratio, int gap) {
+  ImGuiIO& io = ImGui::GetIO();
+  app.advance_motion(io.DeltaTime);
+  app.draw_panels();
+  // The views use ImGui's mouse state in window pixels; scale to framebuffer pixels.
+  const ImVec2 mouse_pos = io.MousePos, mouse_delta = io.MouseDelta;
+  io.MousePos = ImVec2(mouse_pos.x * float(pixel_ratio), mouse_pos.y * float(pixel_ratio));
+  io.MouseDelta = ImVec2(mouse_delta.x * float(pixel_ratio), mouse_delta.y * float(pixel_ratio));
+  handle_splitters(app, gap);
+  handle_view_mouse(app);
+  io.MousePos = mouse_pos;
+  io.MouseDelta = mouse_delta;
+  handle_keys(app);
+}
+
+// What the views draw, rebuilt when the session changed (and the benchmark's edit first).
+void update_views(ViewerApp& app, EditBenchmark& benchmark) {
+  benchmark.edit(app.session, app.sigma());  // drags the central circle's weight up and down
+  benchmark.mark_edited();
+  if (app.session.version() != app.shown_version) {
+    app.views.set_geometry(app.session.geometry(), app.display);
+    app.shown_version = app.session.version();
+  }
+  app.views.set_hover(app.hover);
+  benchmark.mark_built(app.views.last_update().build_ms);
+}
+
+// The views into the frame target, their decorations and the panels, then onto the screen.
+void render_frame(ViewerApp& app, int fb_width, int fb_height, int num_panes, double pixel_ratio,
+                  EditBenchmark& benchmark) {
+  // 4x MSAA on a GPU; none on a software rasteriser (llvmpipe), where it
+  // quadruples the fill work of every frame for the surface edges only (lines
+  // and circles anti-alias themselves). VOUSSOIR_MSAA overrides.
+  static const int samples = std::getenv("VOUSSOIR_MSAA") ? std::atoi(std::getenv("VOUSSOIR_MSAA"))
+                             : software_renderer()                      ? 0
+                                                                        : 4;
+  app.frame.resize(fb_width, fb_height, samples);
+  app.frame.bind_for_drawing();
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.82f, 0.83f, 0.85f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  std::vector<ViewPane> drawn(app.panes.begin(), app.panes.begin() + num_panes);
+  ImDrawList* decorations = ImGui::GetBackgroundDrawList();
+  auto in_window = [pixel_ratio](const Viewport& v) {
+    return Viewport{int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio),
+                    int(v.height / pixel_ratio)};
+  };
+  // Decorations are in ImGui (window) coordinates; a fit leaves their rows free.
+  for (ViewPane& pane : drawn)
+    pane.rows = reserved_rows(in_window(pane.viewport), app.views.contents(pane.kind), pixel_ratio);
+  app.views.draw(drawn, fb_height, nullptr);
+  for (int k = 0; k < num_panes; ++k) {
+    app.panes[k].camera = drawn[k].camera;
+    app.panes[k].fitted = drawn[k].fitted;
+    const Viewport v = in_window(drawn[k].viewport);
+    draw_view_guides(decorations, v, app.views.contents(drawn[k].kind), drawn[k].camera);
+    draw_view_decorations(decorations, v, app.views.contents(drawn[k].kind), app.session.geometry());
+  }
+  // GL work is finished at the marks only when the benchmark times the
+  // parts; otherwise the rasteriser overlaps the next frame's CPU work.
+  if (benchmark.timing_parts()) glFinish();
+  benchmark.mark_drawn();
+  ImGui::Render();
+  glViewport(0, 0, fb_width, fb_height);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  app.frame.resolve();
+  app.frame.blit_to_default();
+  glfwSwapBuffers(app.window);
+}
+
+// The frame's time, the "ready" event (frame 3), the autosave, and the scripted quits.
+void end_frame(const ViewerOptions& options, ViewerApp& app, std::chrono::steady_clock::time_point frame_start,
+               double pixel_ratio, EditBenchmark& benchmark, bool& ready_written) {
+  if (benchmark.timing_parts()) glFinish();
+  const auto now = std::chrono::steady_clock::now();
+  app.last_frame_ms = std::chrono::duration<double, std::milli>(now - frame_start).count();
+  app.average_frame_ms = app.frame_count == 0 ? app.last_frame_ms : 0.9 * app.average_frame_ms + 0.1 * app.last_frame_ms;
+  ++app.frame_count;
+  if (!ready_written && app.frame_count >= 3) {
+    write_ready_event(app, pixel_ratio);
+    ready_written = true;
+  }
+  if (app.autosave_enabled && !app.session.path().empty()) {
+    const std::string recovery_path = app.recovery.path_for(app.session.path());
+    const auto period = std::chrono::milliseconds(std::lround(1000 * options.autosave_seconds));
+    if (app.session.autosave(recovery_path, period))
+      app.session.log_event({{"event", "autosave"}, {"path", recovery_path}});
+  }
+  if (benchmark.end_frame(frame_start, app.session, std::cout)) app.quit = true;
+  if (options.exit_after_frames > 0 && app.frame_count >= options.exit_after_frames) app.quit = true;
+}
+
+// Frames until the window closes or a script quits: events, layout, script, the finished
+// step, the UI, the views, the drawing. Returns the scripted steps' state.
+StepScript frame_loop(const ViewerOptions& options, ViewerApp& app) {
   const int gap = 4;
-  bool ready_written = false, step_failed = false, steps_stopped = false;
-  size_t steps_started = 0;
+  bool ready_written = false;
+  StepScript script;
   EditBenchmark benchmark(options.benchmark_frames);
-  auto frame_start = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(app.window) && !app.quit) {
     const bool busy = app.drag_pane >= 0 || app.job.running() || app.motion_playing || options.benchmark_frames > 0 ||
                       options.exit_after_frames > 0 || app.frame_count < 5;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.25);
-    frame_start = std::chrono::steady_clock::now();  // frame time excludes waiting for events
+    const auto frame_start = std::chrono::steady_clock::now();  // frame time excludes waiting for events
     int fb_width, fb_height, win_width, win_height;
     glfwGetFramebufferSize(app.window, &fb_width, &fb_height);
     glfwGetWindowSize(app.window, &win_width, &win_height);
     if (fb_width <= 0 || fb_height <= 0) continue;
     const double pixel_ratio = win_width > 0 ? double(fb_width) / win_width : 1.0;
-
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-
-    // Layout: the panel on the left, the views side by side on the right.
-    const int panel = int(app.panel_width * pixel_ratio);
-    app.views_area = {panel, 0, std::max(1, int(io.DisplaySize.x * pixel_ratio) - panel), fb_height};
-    const int num_panes = app.show_blocks_slot ? 4 : 3;
-    std::vector<double> fractions(app.fractions.begin(), app.fractions.begin() + num_panes);
-    const std::vector<Viewport> viewports = layout_row(app.views_area, fractions, gap);
-    // On resize a 2D view keeps its scale and centre; the 3D view its orbit.
-    for (int k = 0; k < num_panes; ++k) app.panes[k].viewport = viewports[k];
-
-    // The steps asked for on the command line, in turn (the next once the last
-    // was collected), and their scripted cancel.
-    if (steps_started < options.run_steps.size() && !steps_stopped && !app.job.active() && app.frame_count >= 3) {
-      const std::optional<PipelineStep> step = pipeline_step_named(options.run_steps[steps_started++]);
-      if (step) app.run_step(*step);
-    }
-    if (!options.drop_paths.empty() && app.frame_count == 3)
-      app.dropped.insert(app.dropped.end(), options.drop_paths.begin(), options.drop_paths.end());
-    app.handle_dropped_files();
-    if (app.question == Question::None && app.recovery_offer.found) app.question = Question::RestoreRecovery;
-    if (app.job.running() && options.cancel_step_after_seconds > 0 &&
-        app.job.seconds() > options.cancel_step_after_seconds && !app.job.cancelling())
-      app.job.cancel();
-    const double step_seconds = app.job.active() ? app.job.seconds() : 0.0;
-    if (options.exit_when_idle && (steps_started == options.run_steps.size() || steps_stopped) && !app.job.active() &&
-        app.frame_count >= 3)
-      app.quit = true;
-
-    // Collect a finished background job.
-    {
-      bool success = false;
-      Scene result;
-      std::string job_message;
-      const std::string label = app.job.label();
-      if (app.job.collect(success, result, job_message)) {
-        app.session.log_event({{"event", "step_finished"}, {"label", label}, {"success", success},
-                               {"message", job_message}, {"seconds", step_seconds}});
-        if (success && app.job_step == PipelineStep::Simulate) {
-          app.motion = std::move(app.pending_motion);
-          app.motion_time = 0;
-          app.motion_playing = true;
-          app.say(std::string("simulation done: ") + (app.motion->stands ? "it stands" : "it falls") + ", " +
-                  std::to_string(app.motion->moved_blocks) + " blocks moved");
-        } else if (success) {
-          // A step that cut blocks shows them, as opening an assembly does.
-          const bool new_blocks = result.blocks.has_value() && !result.blocks->blocks.empty();
-          if (app.job_step != PipelineStep::Stand) app.clear_motion();  // the blocks may have changed
-          app.session.replace_scene(std::move(result), label);
-          if (new_blocks && !app.show_blocks_slot) {
-            app.show_blocks_slot = true;
-            app.fractions[3] = std::max(app.fractions[3], app.fractions[2]);
-          }
-          for (ViewPane& pane : app.panes) pane.fitted = false;  // a step may move, add or remove everything
-          app.say(label + " done");
-        } else if (job_message.rfind("cancelled", 0) == 0) {
-          app.say(label + " cancelled; the scene is unchanged");
-          steps_stopped = true;
-        } else {
-          app.say(label + " failed: " + job_message);
-          step_failed = steps_stopped = true;
-        }
-      }
-    }
-
-    app.advance_motion(io.DeltaTime);
-    app.draw_panels();
-    // The views use ImGui's mouse state in window pixels; scale to framebuffer pixels.
-    const ImVec2 mouse_pos = io.MousePos, mouse_delta = io.MouseDelta;
-    io.MousePos = ImVec2(mouse_pos.x * float(pixel_ratio), mouse_pos.y * float(pixel_ratio));
-    io.MouseDelta = ImVec2(mouse_delta.x * float(pixel_ratio), mouse_delta.y * float(pixel_ratio));
-    handle_splitters(app, gap);
-    handle_view_mouse(app);
-    io.MousePos = mouse_pos;
-    io.MouseDelta = mouse_delta;
-    handle_keys(app);
-
-    // Benchmark: drag the central circle's weight up and down automatically.
-    benchmark.edit(app.session, app.sigma());
-
-    benchmark.mark_edited();
-    if (app.session.version() != app.shown_version) {
-      app.views.set_geometry(app.session.geometry(), app.display);
-      app.shown_version = app.session.version();
-    }
-    app.views.set_hover(app.hover);
-    benchmark.mark_built(app.views.last_update().build_ms);
-
-    // 4x MSAA on a GPU; none on a software rasteriser (llvmpipe), where it
-    // quadruples the fill work of every frame for the surface edges only (lines
-    // and circles anti-alias themselves). VOUSSOIR_MSAA overrides.
-    static const int samples = std::getenv("VOUSSOIR_MSAA") ? std::atoi(std::getenv("VOUSSOIR_MSAA"))
-                               : software_renderer()                      ? 0
-                                                                          : 4;
-    app.frame.resize(fb_width, fb_height, samples);
-    app.frame.bind_for_drawing();
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.82f, 0.83f, 0.85f, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    std::vector<ViewPane> drawn(app.panes.begin(), app.panes.begin() + num_panes);
-    ImDrawList* decorations = ImGui::GetBackgroundDrawList();
-    // Decorations are in ImGui (window) coordinates; a fit leaves their rows free.
-    for (ViewPane& pane : drawn) {
-      const Viewport& v = pane.viewport;
-      const Viewport window_viewport{int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio),
-                                     int(v.height / pixel_ratio)};
-      pane.rows = reserved_rows(window_viewport, app.views.contents(pane.kind), pixel_ratio);
-    }
-    app.views.draw(drawn, fb_height, nullptr);
-    for (int k = 0; k < num_panes; ++k) {
-      app.panes[k].camera = drawn[k].camera;
-      app.panes[k].fitted = drawn[k].fitted;
-      Viewport v = drawn[k].viewport;
-      v = {int(v.x / pixel_ratio), int(v.y / pixel_ratio), int(v.width / pixel_ratio), int(v.height / pixel_ratio)};
-      draw_view_guides(decorations, v, app.views.contents(drawn[k].kind), drawn[k].camera);
-      draw_view_decorations(decorations, v, app.views.contents(drawn[k].kind), app.session.geometry());
-    }
-    // GL work is finished at the marks only when the benchmark times the
-    // parts; otherwise the rasteriser overlaps the next frame's CPU work.
-    if (benchmark.timing_parts()) glFinish();
-    benchmark.mark_drawn();
-    ImGui::Render();
-    glViewport(0, 0, fb_width, fb_height);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    app.frame.resolve();
-    app.frame.blit_to_default();
-    glfwSwapBuffers(app.window);
-
-    if (benchmark.timing_parts()) glFinish();
-    const auto now = std::chrono::steady_clock::now();
-    app.last_frame_ms = std::chrono::duration<double, std::milli>(now - frame_start).count();
-    app.average_frame_ms = app.frame_count == 0 ? app.last_frame_ms : 0.9 * app.average_frame_ms + 0.1 * app.last_frame_ms;
-    ++app.frame_count;
-
-    if (!ready_written && app.frame_count >= 3) {
-      write_ready_event(app, pixel_ratio);
-      ready_written = true;
-    }
-    if (app.autosave_enabled && !app.session.path().empty()) {
-      const std::string recovery_path = app.recovery.path_for(app.session.path());
-      const auto period = std::chrono::milliseconds(std::lround(1000 * options.autosave_seconds));
-      if (app.session.autosave(recovery_path, period))
-        app.session.log_event({{"event", "autosave"}, {"path", recovery_path}});
-    }
-    if (benchmark.end_frame(frame_start, app.session, std::cout)) app.quit = true;
-    if (options.exit_after_frames > 0 && app.frame_count >= options.exit_after_frames) app.quit = true;
+    const int num_panes = layout_views(app, pixel_ratio, fb_height, gap);
+    const double step_seconds = script_frame(options, app, script);
+    collect_finished_step(app, step_seconds, script);
+    handle_ui(app, pixel_ratio, gap);
+    update_views(app, benchmark);
+    render_frame(app, fb_width, fb_height, num_panes, pixel_ratio, benchmark);
+    end_frame(options, app, frame_start, pixel_ratio, benchmark, ready_written);
   }
+  return script;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  if (const std::optional<int> code = start_glfw(options)) return *code;
+  // Owned here so its GL objects go before the context does.
+  auto app_holder = std::make_unique<ViewerApp>();
+  ViewerApp& app = *app_holder;
+  app.options = options;
+  app.parameters = options.parameters;
+  app.display.guides = options.guides;
+  if (const std::optional<int> code = open_window(options, app)) return *code;
+  start_imgui(app);
+  std::string error;
+  if (!app.views.initialize(&error)) {
+    std::cerr << "voussoir view: " << error << "\n";
+    return 4;
+  }
+  configure_app(options, app);
+  const StepScript script = frame_loop(options, app);
   if (!options.screenshot_on_exit.empty()) {
     write_image(options.screenshot_on_exit, app.frame.width(), app.frame.height(), app.frame.read());
     std::cout << "view: wrote " << options.screenshot_on_exit << std::endl;
   }
   app.session.log_event({{"event", "exit"}, {"frames", app.frame_count}});
-
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -368,7 +426,7 @@ int run_viewer(const ViewerOptions& options) {
   glfwDestroyWindow(window);
   glfwTerminate();
   // Scripts (--run-step ... --exit-when-idle) learn of a failed step as the CLI reports one.
-  return options.exit_when_idle && step_failed ? 3 : 0;
+  return options.exit_when_idle && script.failed ? 3 : 0;
 }
 
 }  // namespace voussoir::viewer
