@@ -14,7 +14,7 @@ namespace voussoir::cli {
 
 void add_blocks_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output, quads = "remesh";
+    std::string input, output, quads = "remesh", pattern = "staggered";
     SceneBlocksOptions options;
   };
   auto args = std::make_shared<Arguments>();
@@ -47,7 +47,7 @@ void add_blocks_command(CLI::App& app) {
                       "Samples of the plan mesh the cross field and the orientation field are computed on "
                       "(100-1000000)")
       ->capture_default_str();
-  command->add_option("--pattern", args->options.pattern, "staggered (Fig. 10 right) or quads (Fig. 10 left)")
+  command->add_option("--pattern", args->pattern, "staggered (Fig. 10 right) or quads (Fig. 10 left)")
       ->check(CLI::IsMember({"staggered", "quads"}))
       ->capture_default_str();
   command->add_option("--density", args->options.density, "Weight per unit volume RHO (mass = RHO x volume)")
@@ -56,16 +56,17 @@ void add_blocks_command(CLI::App& app) {
   command->callback([args] {
     Scene scene = read_scene(args->input);
     args->options.quads = args->quads == "form-diagram" ? BlockQuadSource::FormDiagram : BlockQuadSource::Remesh;
+    args->options.pattern = parse_block_pattern(args->pattern, args->input);
     const SceneBlocksResult result = blocks_scene(scene, args->options, args->input);
     write_scene(scene, args->output);
     const BlockValidation& v = result.validation;
     std::printf("blocks: %s pattern, %d quads of Q -> %d blocks, volume %.6g (shell %.6g, ratio %.5f), "
                 "block volumes %.4g..%.4g, mass %.6g\n",
-                args->options.pattern.c_str(), result.quad_faces, v.num_blocks, v.total_volume, v.shell_volume,
+                to_string(args->options.pattern), result.quad_faces, v.num_blocks, v.total_volume, v.shell_volume,
                 v.volume_ratio, v.min_volume, v.max_volume, v.total_mass);
     std::printf("blocks: max interface non-planarity %.3g, sliding chains %d", v.max_interface_nonplanarity,
                 result.sliding_chains);
-    if (args->options.pattern == "staggered")
+    if (args->options.pattern == BlockPatternKind::Staggered)
       std::printf(", colouring conflicts %d, removed edges %d", result.staggered.conflicts,
                   result.staggered.removed_edges);
     std::printf(", T_tess %.3f s (fields %.3f, Q %.3f, pattern and blocks %.3f)\n", result.seconds_tessellation,

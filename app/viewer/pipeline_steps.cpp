@@ -181,8 +181,8 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
     case PipelineStep::FormDiagram:
       return [parameters, source](const Scene& input, BackgroundJob::State&) {
         SceneFormDiagramOverrides overrides;
-        overrides.pattern = parse_form_diagram_pattern(parameters.form_pattern, "pattern");
-        overrides.heuristics = parse_field_heuristics(parameters.form_heuristics, "heuristics");
+        overrides.pattern = parameters.form_pattern;
+        overrides.heuristics = parameters.form_heuristics;
         overrides.target_vertices = std::max(4, parameters.form_target_vertices);
         Scene out = input;
         solve_scene_form_diagram(out, source, overrides);

@@ -12,6 +12,9 @@
 
 #include "app/viewer/background_job.h"
 #include "app/viewer/block_geometry.h"
+#include "core/blocks/scene_blocks.h"
+#include "core/fields/force_flow_constraints.h"
+#include "core/remeshing/scene_form_diagram.h"
 #include "core/stability/rigid_body_simulation.h"
 
 namespace voussoir::viewer {
@@ -37,8 +40,8 @@ struct PipelineParameters {
   double vertical_scale = 1;
   std::optional<double> vertical_self_weight;  // RHO
   // Form diagram (Panozzo Sec. 4; core/remeshing/scene_form_diagram.h).
-  std::string form_pattern = "force-flow";  // or "lattice"
-  std::string form_heuristics = "all";      // "none", "open-edges" or "all"
+  FormDiagramPattern form_pattern = FormDiagramPattern::ForceFlow;
+  FieldHeuristics form_heuristics = FieldHeuristics::All;
   int form_target_vertices = 500;
   // Best-fit (Panozzo Sec. 5; core/bestfit/scene_bestfit.h): 0 / empty keep the file's.
   std::string bestfit_method;  // "", "lbfgs", "gauss-newton", "gradient-descent", "ceres"
@@ -48,7 +51,7 @@ struct PipelineParameters {
   // Blocks (Panozzo Sec. 6; core/blocks/scene_blocks.h).
   double block_thickness = 0.05;
   double block_size = 0;                    // 0: about 500 vertices in Q
-  std::string block_pattern = "staggered";  // or "quads"
+  BlockPatternKind block_pattern = BlockPatternKind::Staggered;
   double block_density = 1;
   // Does it stand? (core/stability/scene_stability.h): friction coefficient,
   // and a point load of stand_load_weights times the block's own weight,

@@ -83,17 +83,17 @@ void ViewerApp::draw_pipeline_panel() {
   if (ImGui::TreeNodeEx("Form diagram (Panozzo Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
     const bool has_target = scene.extra.contains("bestfit");
     ImGui::BeginDisabled(!has_target);
-    int pattern = p.form_pattern == "lattice" ? 1 : 0;
-    if (ImGui::RadioButton("follows the force flow", &pattern, 0)) p.form_pattern = "force-flow";
+    int pattern = p.form_pattern == FormDiagramPattern::Lattice ? 1 : 0;
+    if (ImGui::RadioButton("follows the force flow", &pattern, 0)) p.form_pattern = FormDiagramPattern::ForceFlow;
     ImGui::SameLine();
-    if (ImGui::RadioButton("lattice", &pattern, 1)) p.form_pattern = "lattice";
+    if (ImGui::RadioButton("lattice", &pattern, 1)) p.form_pattern = FormDiagramPattern::Lattice;
     const char* heuristics[] = {"no constraints", "along open edges", "open edges, saddles, creases"};
-    const char* heuristic_names[] = {"none", "open-edges", "all"};
+    const FieldHeuristics heuristic_kinds[] = {FieldHeuristics::None, FieldHeuristics::OpenEdges, FieldHeuristics::All};
     int heuristic = 2;
     for (int k = 0; k < 3; ++k)
-      if (p.form_heuristics == heuristic_names[k]) heuristic = k;
+      if (p.form_heuristics == heuristic_kinds[k]) heuristic = k;
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::Combo("##heuristics", &heuristic, heuristics, 3)) p.form_heuristics = heuristic_names[heuristic];
+    if (ImGui::Combo("##heuristics", &heuristic, heuristics, 3)) p.form_heuristics = heuristic_kinds[heuristic];
     item_tooltip("What the edges must follow: open boundaries, the direction of least curvature where the target "
                  "is saddle-shaped, sharp creases (Panozzo Sec. 4.1, the cross field)");
     const std::string vertices_label = fitted_label("about this many vertices");
@@ -255,11 +255,11 @@ void ViewerApp::draw_blocks_step() {
   const std::string density_label = fitted_label("density");
   if (ImGui::InputFloat(density_label.c_str(), &density, 0, 0, "%.3g")) p.block_density = std::max(0.0f, density);
   item_tooltip("Mass per unit of volume of the stone");
-  int staggered = p.block_pattern == "quads" ? 1 : 0;
-  if (ImGui::RadioButton("staggered", &staggered, 0)) p.block_pattern = "staggered";
+  int staggered = p.block_pattern == BlockPatternKind::Quads ? 1 : 0;
+  if (ImGui::RadioButton("staggered", &staggered, 0)) p.block_pattern = BlockPatternKind::Staggered;
   item_tooltip("Bricks offset row by row, so no strip of blocks can slide off an open edge");
   ImGui::SameLine();
-  if (ImGui::RadioButton("plain quads", &staggered, 1)) p.block_pattern = "quads";
+  if (ImGui::RadioButton("plain quads", &staggered, 1)) p.block_pattern = BlockPatternKind::Quads;
   if (ImGui::Button("Cut into blocks", ImVec2(-1, 0))) run_step(PipelineStep::Blocks);
   ImGui::EndDisabled();
 }

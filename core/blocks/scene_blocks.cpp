@@ -149,7 +149,7 @@ Built build_blocks(const QuadSurfaceMesh& mesh, const QuadMeshConnectivity& c, c
   ExtrudeBlocksOptions extrude;
   extrude.thickness = thickness;
   extrude.density = options.density;
-  extrude.pattern_name = options.pattern;
+  extrude.pattern_name = to_string(options.pattern);
   Built built;
   built.assembly = extrude_blocks(mesh, c, pattern, extrude);
   built.validation = validate_blocks(built.assembly, shell_volume(mesh, thickness));
@@ -174,7 +174,7 @@ nlohmann::json blocks_report(const SceneBlocksResult& result, const BlockAssembl
   const BlockValidation& v = result.validation;
   int supports = 0;
   for (const auto& block : assembly.blocks) supports += block.support;
-  nlohmann::json report = {{"pattern", options.pattern},
+  nlohmann::json report = {{"pattern", to_string(options.pattern)},
                            {"quad_faces", result.quad_faces},
                            {"blocks", v.num_blocks},
                            {"support_blocks", supports},
@@ -194,7 +194,7 @@ nlohmann::json blocks_report(const SceneBlocksResult& result, const BlockAssembl
                            {"seconds_quads", result.seconds_quads},
                            {"seconds_pattern", result.seconds_pattern},
                            {"seconds", result.seconds}};
-  if (options.pattern == "staggered") {
+  if (options.pattern == BlockPatternKind::Staggered) {
     report["removed_edges"] = result.staggered.removed_edges;
     report["graph_conflicts"] = result.staggered.conflicts;
     report["kept_for_conflict"] = result.staggered.kept_for_conflict;
@@ -257,6 +257,16 @@ Eigen::MatrixX3d lift_onto_surface(const Scene& scene, const Eigen::MatrixX2d& p
   return lifted;
 }
 
+BlockPatternKind parse_block_pattern(const std::string& text, const std::string& source, const std::string& element) {
+  if (text == "staggered") return BlockPatternKind::Staggered;
+  if (text == "quads") return BlockPatternKind::Quads;
+  throw InputError(source, element, "unknown pattern '" + text + "'", "use staggered or quads");
+}
+
+const char* to_string(BlockPatternKind pattern) {
+  return pattern == BlockPatternKind::Staggered ? "staggered" : "quads";
+}
+
 SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, const std::string& source) {
   const auto start = std::chrono::steady_clock::now();
   check_solved(scene, source);
@@ -268,8 +278,6 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
   if (options.field_samples < 100 || options.field_samples > 1000000)
     throw InputError(source, "--field-samples", "must be between 100 and 1000000, got " + std::to_string(options.field_samples),
                      "give the number of plan samples the fields of the blocks are computed on");
-  if (options.pattern != "staggered" && options.pattern != "quads")
-    throw InputError(source, "--pattern", "unknown pattern '" + options.pattern + "'", "use staggered or quads");
 
   SceneBlocksResult result;
   // The fields on S (M, the cross field for Q, the line field F), computed
@@ -304,12 +312,12 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
       make_quad_surface_mesh(lift_onto_surface(scene, plan.points, source), plan.faces, plan.supported, c);
 
   result.quad_faces = mesh.num_faces();
-  const PlanDirectionField field = options.pattern != "staggered" ? PlanDirectionField{}
-                                   : options.field                ? options.field
-                                                                  : block_orientation_field(surface_fields());
+  const PlanDirectionField field = options.pattern != BlockPatternKind::Staggered ? PlanDirectionField{}
+                                   : options.field ? options.field
+                                                   : block_orientation_field(surface_fields());
   const auto tess_start = std::chrono::steady_clock::now();
   BlockPattern pattern;
-  if (options.pattern == "staggered") {
+  if (options.pattern == BlockPatternKind::Staggered) {
     result.staggered = staggered_pattern(mesh, c, edge_field_on_surface(mesh, c, field));
     pattern = result.staggered.pattern;
   } else {

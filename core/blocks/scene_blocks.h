@@ -50,10 +50,18 @@ PlanPolygonMesh scene_quad_mesh(const Scene& scene, double block_size);
 // Sec. 6, core/blocks/block_fields.h), or the form diagram's own quads.
 enum class BlockQuadSource { Remesh, FormDiagram };
 
+// The block pattern on Q: staggered (Panozzo Fig. 10 right, edges across the
+// orientation field removed) or its plain quads (Fig. 10 left).
+enum class BlockPatternKind { Staggered, Quads };
+// "staggered" or "quads"; throws InputError naming source and element otherwise.
+BlockPatternKind parse_block_pattern(const std::string& text, const std::string& source,
+                                     const std::string& element = "--pattern");
+const char* to_string(BlockPatternKind pattern);
+
 struct SceneBlocksOptions {
   double thickness = 0.1;  // shell thickness, scene units
   double block_size = 0;   // passed to the source (0: its natural size)
-  std::string pattern = "staggered";  // or "quads"
+  BlockPatternKind pattern = BlockPatternKind::Staggered;
   double density = 1;      // weight per unit volume
   BlockQuadSource quads = BlockQuadSource::Remesh;
   QuadMeshSource quad_source;          // overrides `quads` and the file's quad_mesh
@@ -80,7 +88,7 @@ Eigen::MatrixX3d lift_onto_surface(const Scene& scene, const Eigen::MatrixX2d& p
 
 // Fills scene.blocks and scene.report["blocks"]. Throws InputError naming
 // `source` for a scene without a solved surface (every z equal, no faces or
-// no supports), a thickness <= 0 or a density < 0, an unknown pattern, and a
+// no supports), a thickness <= 0 or a density < 0, and a
 // thickness at which the blocks fail validation (saying the largest
 // thickness that passes, found by bisection); the scene is then unchanged.
 SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, const std::string& source);

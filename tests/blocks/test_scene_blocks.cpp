@@ -69,7 +69,7 @@ TEST(SceneBlocks, ExampleBarrelVaultStaggeredHasNoSlidingChainsAndQuadsDo) {
   options.thickness = 0.2;
   options.density = 2.4;
   const SceneBlocksResult staggered = blocks_scene(staggered_scene, options, kExample);
-  options.pattern = "quads";
+  options.pattern = BlockPatternKind::Quads;
   const SceneBlocksResult quads = blocks_scene(quads_scene, options, kExample);
   expect_valid(staggered, staggered_scene);
   expect_valid(quads, quads_scene);
@@ -166,10 +166,20 @@ TEST(SceneBlocks, BadInputNamesTheFix) {
   Scene scene = barrel_scene(8, 8);
   options.thickness = 0;
   EXPECT_THROW(blocks_scene(scene, options, "barrel"), InputError);
-  options.thickness = 0.1;
-  options.pattern = "hexagons";
-  EXPECT_THROW(blocks_scene(scene, options, "barrel"), InputError);
   EXPECT_FALSE(scene.blocks.has_value());
+  EXPECT_THROW(parse_block_pattern("hexagons", "barrel"), InputError);
+}
+
+TEST(SceneBlocks, PatternNamesRoundTrip) {
+  for (const BlockPatternKind pattern : {BlockPatternKind::Staggered, BlockPatternKind::Quads})
+    EXPECT_EQ(parse_block_pattern(to_string(pattern), "test"), pattern);
+  try {
+    parse_block_pattern("hexagons", "barrel.json");
+    FAIL() << "an unknown pattern was accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), "barrel.json");
+    EXPECT_EQ(error.element(), "--pattern");
+  }
 }
 
 TEST(SceneBlocks, TooThickSaysTheLargestThicknessThatWorks) {
