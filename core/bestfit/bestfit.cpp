@@ -499,6 +499,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     result.straight_open_edge_deviation = worst;
     message << " (an open edge must rise like an arch between its supports: a straight one needs infinite thrust)";
     if (options.allow_approximate) {
+      result.approximate = true;
       result.status = "approximate: " + message.str();
     } else {
       result.success = false;

@@ -144,6 +144,7 @@ struct BestFitResult {
   // "self-supporting fit" when the target can stand as far as the checks see;
   // "approximate: target cannot stand: ..." when allow_approximate accepted it.
   std::string status;
+  bool approximate = false;  // allow_approximate accepted a target that cannot stand (status says why)
   int straight_open_edge_vertices = 0;  // vertices of open-edge chains straight under load
   double straight_open_edge_deviation = 0;  // largest |z - H| of the result there
   Eigen::MatrixX3d vertices;        // #V: final plan and heights
