@@ -21,8 +21,7 @@ inline bool report_progress(const ProgressCallback& progress, double fraction, c
   return !progress || progress(fraction, stage);
 }
 
-// What a cancelled solver says (tests and the viewer recognise it).
+// What a cancelled solver says; the result's `cancelled` flag is what callers test.
 inline const char* cancelled_message() { return "cancelled by the user"; }
-inline bool is_cancelled_message(const std::string& message) { return message.rfind(cancelled_message(), 0) == 0; }
 
 }  // namespace voussoir

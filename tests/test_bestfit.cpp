@@ -222,7 +222,8 @@ TEST(BestFit, CeresLineSearchHonoursCancellation) {
   };
   const BestFitResult result = best_fit(problem.input, options);
   EXPECT_FALSE(result.success);
-  EXPECT_TRUE(is_cancelled_message(result.message)) << result.message;
+  EXPECT_TRUE(result.cancelled);
+  EXPECT_EQ(result.message.rfind(cancelled_message(), 0), 0u) << result.message;
   EXPECT_EQ(descent_reports, 3);
 }
 

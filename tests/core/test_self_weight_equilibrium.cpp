@@ -88,7 +88,7 @@ TEST(SelfWeight, ProgressReportsEveryIterateAndCancels) {
   EXPECT_TRUE(stopped.cancelled);
   EXPECT_FALSE(stopped.converged);
   EXPECT_EQ(stopped.residuals.size(), 3u);
-  EXPECT_TRUE(is_cancelled_message(stopped.message)) << stopped.message;
+  EXPECT_EQ(stopped.message.rfind(cancelled_message(), 0), 0u) << stopped.message;
 }
 
 TEST(SelfWeight, SceneEquilibriumAddsTheFileLoads) {
