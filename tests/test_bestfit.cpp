@@ -127,6 +127,7 @@ TEST(BestFit, LevelStraightOpenEdgeBetweenSupportsFailsByDefault) {
   const BestFitResult approximate = best_fit(problem.input, options);
   ASSERT_TRUE(approximate.success) << approximate.message;
   EXPECT_EQ(approximate.status.rfind("approximate: target cannot stand", 0), 0u) << approximate.status;
+  EXPECT_TRUE(approximate.approximate);
   EXPECT_GT(approximate.hausdorff_normalized, 0.02);
   ASSERT_GE(approximate.worst_vertex, 0);
   EXPECT_GE(d.vertices(approximate.worst_vertex, 1), 0.25);  // the half by the open edge
@@ -155,6 +156,7 @@ TEST(BestFit, ArchedOpenEdgeStandsByDefault) {
   Problem problem = three_sided_square("0.5*(1-x^2)*(1-y^2) + 0.25*(1-x^2)*y");
   const BestFitResult result = best_fit(problem.input);
   ASSERT_TRUE(result.success) << result.message;
+  EXPECT_FALSE(result.approximate);
   EXPECT_EQ(result.status, "self-supporting fit");
   EXPECT_EQ(result.straight_open_edge_vertices, 0);
   EXPECT_LE(result.max_relative_residual, 1e-8);
@@ -204,7 +206,7 @@ TEST(BestFit, CeresLineSearchRecoversSelfSupportingTarget) {
     }
     // The Ceres path reports its iterations (one progress call each at least).
     EXPECT_GT(result.iterations, 0);
-    EXPECT_GE(result.descent_evaluations, result.iterations);
+    EXPECT_GE(result.ceres.evaluations, result.iterations);
     EXPECT_GE(descent_reports, result.iterations);
     EXPECT_LT(result.final_energy, result.initial_energy);
   }

@@ -29,8 +29,7 @@ void read_all(const json& block) {
   const TargetSpec target = read_target_spec(block, source);
   const SupportsSpec supports = read_supports_spec(block, source);
   const DomainSpec domain = read_domain_spec(block, source, supports);
-  std::string method;
-  read_fit_options(block, source, {}, method);
+  read_fit_options(block, source, {});
 }
 
 struct BadBlock {
@@ -102,11 +101,36 @@ TEST(BestFitSpec, ClosedLoopsAndTypedPartsAreRead) {
   ASSERT_EQ(domain.plan.holes.size(), 1u);
   ASSERT_EQ(domain.refinement.points.size(), 1u);
   EXPECT_EQ(domain.refinement.points[0], Eigen::Vector2d(1.5, 0.5));
-  std::string method;
-  const BestFitOptions options = read_fit_options(dome_block(), "ok.json", {}, method);
-  EXPECT_EQ(method, "auto");  // resolved by best_fit from the diagram's edges per vertex
-  EXPECT_EQ(options.method, DescentMethod::Automatic);
+  const BestFitOptions options = read_fit_options(dome_block(), "ok.json", {});
+  EXPECT_EQ(options.method, DescentMethod::Automatic);  // resolved by best_fit from the diagram's edges per vertex
   EXPECT_EQ(options.max_iterations, 60);
+}
+
+// Every method's name parses back to it; other text does not parse.
+TEST(BestFitSpec, DescentMethodNamesRoundTrip) {
+  for (DescentMethod method : {DescentMethod::GaussNewton, DescentMethod::ReciprocalLBFGS,
+                               DescentMethod::GradientDescent, DescentMethod::CeresLineSearch,
+                               DescentMethod::MovingPlan, DescentMethod::Automatic})
+    EXPECT_EQ(parse_descent_method(descent_method_name(method)), method) << descent_method_name(method);
+  EXPECT_FALSE(parse_descent_method("LBFGS"));
+  EXPECT_FALSE(parse_descent_method(""));
+}
+
+// The command line's enums win over the block's text, which is then not checked.
+TEST(BestFitSpec, OverridesAreTyped) {
+  json block = dome_block();
+  block["method"] = "gradient-descent";
+  block["measure"] = "plan";
+  SceneBestFitOverrides overrides;
+  EXPECT_EQ(read_fit_options(block, "ok.json", overrides).method, DescentMethod::GradientDescent);
+  EXPECT_EQ(read_fit_options(block, "ok.json", overrides).area_measure, AreaMeasure::Plan);
+  overrides.method = DescentMethod::MovingPlan;
+  overrides.measure = AreaMeasure::Surface;
+  block["method"] = "no such method";
+  const BestFitOptions options = read_fit_options(block, "ok.json", overrides);
+  EXPECT_EQ(options.method, DescentMethod::MovingPlan);
+  EXPECT_EQ(options.area_measure, AreaMeasure::Surface);
+  EXPECT_THROW(read_fit_options(block, "ok.json", {}), InputError);
 }
 
 }  // namespace

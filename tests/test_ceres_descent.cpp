@@ -42,7 +42,7 @@ TEST(CeresDescent, BestFitLeavesCeresWarningsOffStderr) {
   if (std::getenv("GLOG_minloglevel") || std::getenv("GLOG_v")) GTEST_SKIP() << "glog messages requested";
   Scene scene = read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/spiral.json");
   SceneBestFitOverrides overrides;
-  overrides.method = "ceres";
+  overrides.method = DescentMethod::CeresLineSearch;
   testing::internal::CaptureStderr();
   const BestFitResult result = solve_scene_bestfit(scene, "spiral.json", overrides);
   // The warnings SILENT does not cover, in the same process after the descent.

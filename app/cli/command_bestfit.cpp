@@ -50,8 +50,8 @@ void add_bestfit_command(CLI::App& app) {
   command->callback([args, method, measure, iterations, spacing, limit] {
     Scene scene = read_scene(args->input);
     SceneBestFitOverrides overrides;
-    if (method->count()) overrides.method = args->method;
-    if (measure->count()) overrides.measure = args->measure;
+    if (method->count()) overrides.method = parse_descent_method(args->method);  // IsMember checked it
+    if (measure->count()) overrides.measure = args->measure == "plan" ? AreaMeasure::Plan : AreaMeasure::Surface;
     if (iterations->count()) overrides.max_iterations = args->max_iterations;
     if (spacing->count()) overrides.spacing = args->spacing;
     if (limit->count()) overrides.max_hausdorff_normalized = args->max_hausdorff;
@@ -63,7 +63,7 @@ void add_bestfit_command(CLI::App& app) {
       result = solve_scene_bestfit_with_form_diagram(scene, args->input, overrides);
     }
     write_scene(scene, args->output);
-    if (result.status.rfind("approximate", 0) == 0) std::cerr << "bestfit: warning: " << result.status << "\n";
+    if (result.approximate) std::cerr << "bestfit: warning: " << result.status << "\n";
     const std::string step_limit = step_limit_summary(result);
     if (!step_limit.empty()) std::cerr << "bestfit: warning: " << step_limit << "\n";
     std::cout << "bestfit: " << scene.num_vertices() << " vertices, " << scene.report["unsupported_edges"].get<int>()

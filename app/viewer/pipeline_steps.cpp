@@ -56,6 +56,22 @@ SelfWeightOptions self_weight_options(double density, const std::string& source,
   return options;
 }
 
+// The panel's best-fit method and load measure, parsed once here.
+DescentMethod bestfit_method_parameter(const std::string& name, const std::string& source) {
+  const std::optional<DescentMethod> method = parse_descent_method(name);
+  if (!method)
+    throw InputError(source, "bestfit method \"" + name + "\"", "is not a best-fit method",
+                     std::string("pick one of ") + descent_method_choices());
+  return *method;
+}
+
+AreaMeasure bestfit_measure_parameter(const std::string& name, const std::string& source) {
+  if (name != "surface" && name != "plan")
+    throw InputError(source, "bestfit measure \"" + name + "\"", "is not a load measure",
+                     "pick \"surface\" or \"plan\"");
+  return name == "plan" ? AreaMeasure::Plan : AreaMeasure::Surface;
+}
+
 }  // namespace
 
 std::optional<PipelineStep> pipeline_step_named(const std::string& name) {
@@ -191,10 +207,10 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
     case PipelineStep::BestFit:
       return [parameters, source](const Scene& input, BackgroundJob::State& state) {
         SceneBestFitOverrides overrides;
-        if (!parameters.bestfit_method.empty()) overrides.method = parameters.bestfit_method;
+        if (!parameters.bestfit_method.empty()) overrides.method = bestfit_method_parameter(parameters.bestfit_method, source);
         if (parameters.bestfit_max_iterations > 0) overrides.max_iterations = parameters.bestfit_max_iterations;
         if (parameters.bestfit_spacing > 0) overrides.spacing = parameters.bestfit_spacing;
-        if (!parameters.bestfit_measure.empty()) overrides.measure = parameters.bestfit_measure;
+        if (!parameters.bestfit_measure.empty()) overrides.measure = bestfit_measure_parameter(parameters.bestfit_measure, source);
         overrides.progress = state.callback();
         Scene out = input;
         const BestFitResult result = solve_scene_bestfit_with_form_diagram(out, source, overrides);

@@ -77,6 +77,350 @@ StepBound compressive_step_bound(const ForceDiagramTopology& topology, const std
   return bound;
 }
 
+// The descent's state and its stages: one step is evaluate (loads,
+// factorisation, f), direction (projected gradient, L-BFGS pair or
+// Gauss-Newton), line search (bounded by the first edge reaching zero force)
+// and accept; around it the active set (hold, release) and the schedule of
+// phases (L-BFGS, polish).
+class ActiveSetDescent {
+ public:
+  ActiveSetDescent(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i& edges,
+                   const Eigen::VectorXd& targets, const LoadsOfHeights& loads_of, FitObjective& objective,
+                   double initial_energy, Eigen::MatrixX2d& dual, Eigen::VectorXd& heights,
+                   const ActiveSetDescentOptions& options)
+      : topology_(topology), plan_(plan), edges_(edges), targets_(targets), loads_of_(loads_of),
+        objective_(objective), initial_energy_(initial_energy), dual_(dual), heights_(heights), options_(options),
+        held_(static_cast<size_t>(edges.rows()), false),
+        projector_(std::make_unique<ParallelProjector>(topology, plan, edges, held_)),
+        exact_(reciprocal_force_densities(topology, plan, dual, edges)), energy_(initial_energy),
+        gain_window_(options.stop.window, options.stop.relative_gain), recent_(gain_window_),
+        hausdorff_stop_(options.stop),
+        use_gauss_newton_(options.gauss_newton || options.start_with_polish),
+        polish_steps_(options.gauss_newton ? 0 : options.gauss_newton_polish),
+        phase_end_(options.start_with_polish ? polish_steps_ : options.first_phase_steps),
+        polishing_(options.start_with_polish) {}
+
+  ActiveSetDescentResult run();
+
+ private:
+  enum class Next { Step, Stop };
+  struct LineSearch {
+    bool accepted = false;
+    bool at_bound = false;
+    double step = 0;
+    double energy = 0;
+  };
+
+  void forget_pairs();
+  void restart();
+  void hold_edge(int e);
+  bool release(const Eigen::VectorXd& density_gradient);
+  bool start_polish(int iteration);
+  bool evaluate_state(std::string& failure);
+  void record_pair(const Eigen::MatrixX2d& gradient);
+  LineSearch line_search(const Eigen::VectorXd& density_change, double slope, const StepBound& bound);
+  Next stop_or_switch(const Eigen::VectorXd& density_gradient, int iteration, StopReason reason);
+  Next take_step(int iteration, std::string& failure);
+  ActiveSetDescentResult finish(bool success, const std::string& message);
+
+  const ForceDiagramTopology& topology_;
+  const Eigen::MatrixX2d& plan_;
+  const Eigen::MatrixX2i& edges_;
+  const Eigen::VectorXd& targets_;
+  const LoadsOfHeights& loads_of_;
+  FitObjective& objective_;
+  const double initial_energy_;
+  Eigen::MatrixX2d& dual_;
+  Eigen::VectorXd& heights_;
+  const ActiveSetDescentOptions& options_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  ActiveSetDescentResult result_;
+  // The bound w >= 0 is kept by an active set: an edge whose force reaches
+  // zero keeps it (its row joins the projector) until its Lagrange multiplier
+  // says that more force would lower f.
+  std::vector<bool> held_;
+  std::unique_ptr<ParallelProjector> projector_;
+  std::unique_ptr<ParallelProjector> parallel_only_;  // without held rows, for the release test
+  FieldHistory s_history_, y_history_;
+  Eigen::MatrixX2d previous_gradient_;
+  Eigen::VectorXd exact_, loads_;
+  double energy_;
+  int releases_ = 0;
+  bool step_pending_ = false;  // s_history_.back() still waits for its y
+  // The stop tests of a phase (descent_stop.h), over steps at one active
+  // set (every change of it starts the window again); `recent_` spans the
+  // phases, for the report.
+  GainWindow gain_window_, recent_;
+  HausdorffStop hausdorff_stop_;
+  bool factorised_at_state_ = false;  // the objective holds the factorisation of exact_
+  bool use_gauss_newton_;
+  const int polish_steps_;
+  int phase_end_, cycles_ = 0;
+  bool polishing_;
+  bool step_limit_ = false;  // a phase ran out of its budget
+  // Set by the test that ends the last phase; a schedule that ends with no
+  // step taken in it (a polish of 0 steps after the Ceres descent) keeps the
+  // earlier stage's reason (the caller's).
+  StopReason reason_ = StopReason::ConvergedGain;
+};
+
+ActiveSetDescentResult ActiveSetDescent::finish(bool success, const std::string& message) {
+  result_.success = success;
+  if (!success) result_.stop_reason = result_.cancelled ? StopReason::Cancelled : StopReason::Failed;
+  result_.message = message;
+  result_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return result_;
+}
+
+void ActiveSetDescent::forget_pairs() {
+  s_history_.clear(), y_history_.clear();
+  previous_gradient_.resize(0, 2);
+  step_pending_ = false;
+  gain_window_.clear();
+}
+
+// A released edge changes the subspace: rebuild the projector and drop the
+// L-BFGS pairs.
+void ActiveSetDescent::restart() {
+  projector_ = std::make_unique<ParallelProjector>(topology_, plan_, edges_, held_);
+  ++result_.active_set_changes;
+  forget_pairs();
+}
+
+// Holds edge e at zero force: a rank-one downdate of the projector (no
+// refactorisation), a rebuild after max_projector_updates of them or when
+// the downdate is refused (the row implied, or nearly, by the others). The
+// L-BFGS pairs are dropped either way (keeping them, projected into the
+// smaller subspace, fitted the stairs worse for the same time).
+void ActiveSetDescent::hold_edge(int e) {
+  held_[e] = true;
+  if (projector_->num_updates() >= options_.max_projector_updates || !projector_->hold(e)) {
+    restart();
+    return;
+  }
+  ++result_.active_set_changes;
+  forget_pairs();
+}
+
+// Frees the held edge whose force would lower f most; false when there is
+// none. The test is the sign of the edge's Lagrange multiplier in the
+// parallel subspace (Pi_0 g = sum_e lambda_e Pi_0 c_e by least squares, c_e
+// the gradient of w_e over V*, Pi_0 the projector without held edges), not
+// of its own partial derivative: inside the subspace w_e moves with other
+// edges, and freeing every edge with a negative partial derivative freed
+// many that the next direction drove straight back to zero.
+bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
+  if (releases_ >= options_.max_releases) return false;
+  std::vector<int> held_edges;
+  for (Eigen::Index e = 0; e < exact_.size(); ++e)
+    if (held_[e]) held_edges.push_back(static_cast<int>(e));
+  if (held_edges.empty()) return false;
+  if (!parallel_only_) parallel_only_ = std::make_unique<ParallelProjector>(topology_, plan_, edges_);
+  const Eigen::Index size = 2 * dual_.rows();
+  Eigen::MatrixXd columns(size, static_cast<Eigen::Index>(held_edges.size()));
+  for (size_t k = 0; k < held_edges.size(); ++k) {
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(exact_.size());
+    unit(held_edges[k]) = 1;
+    const Eigen::MatrixX2d column = parallel_only_->project(parallel_only_->densities_transpose_times(unit), 1, false);
+    columns.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
+  }
+  const Eigen::MatrixX2d projected =
+      parallel_only_->project(parallel_only_->densities_transpose_times(density_gradient), 1, false);
+  const Eigen::VectorXd multipliers =
+      columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
+  Eigen::Index most = 0;
+  if (!(multipliers.minCoeff(&most) < -1e-8 * multipliers.cwiseAbs().maxCoeff())) return false;
+  held_[held_edges[static_cast<size_t>(most)]] = false;
+  ++releases_;
+  restart();
+  return true;
+}
+
+// Switches L-BFGS -> Gauss-Newton polish -> L-BFGS ... (at most
+// polish_cycles polishes); false when the descent should stop.
+bool ActiveSetDescent::start_polish(int iteration) {
+  if (polish_steps_ <= 0 || cycles_ >= options_.polish_cycles) return false;
+  if (!polishing_) {
+    use_gauss_newton_ = polishing_ = true;
+    phase_end_ = iteration + polish_steps_;
+  } else {
+    use_gauss_newton_ = polishing_ = false;
+    phase_end_ = iteration + options_.lbfgs_steps_between_polishes;
+    ++cycles_;
+    if (cycles_ >= options_.polish_cycles) return false;
+  }
+  releases_ = 0;
+  forget_pairs();
+  return true;
+}
+
+// Loads from the current surface, K(w) factorised (after an accepted step
+// only the loads changed, so a solve suffices) and f. False with a failure
+// message when K is singular.
+bool ActiveSetDescent::evaluate_state(std::string& failure) {
+  loads_ = loads_of_(heights_);
+  Eigen::VectorXd densities = exact_;
+  floor_force_densities(densities, topology_);
+  const bool solved = factorised_at_state_ ? objective_.resolve(loads_, targets_)
+                                           : objective_.set_force_densities(densities, loads_, targets_);
+  if (!solved) {
+    failure = "the equilibrium matrix became singular during the descent";
+    return false;
+  }
+  factorised_at_state_ = true;
+  energy_ = objective_.energy(targets_);
+  return true;
+}
+
+// The L-BFGS pair of the last accepted step, kept when its curvature is positive.
+void ActiveSetDescent::record_pair(const Eigen::MatrixX2d& gradient) {
+  if (step_pending_ && previous_gradient_.size()) {
+    const Eigen::MatrixX2d y = gradient - previous_gradient_;
+    const double sy = field_dot(s_history_.back(), y);
+    if (sy > 1e-12 * s_history_.back().norm() * y.norm()) {
+      y_history_.push_back(y);
+    } else {
+      s_history_.pop_back();
+    }
+    if (s_history_.size() > 10) s_history_.pop_front(), y_history_.pop_front();
+  } else if (step_pending_) {
+    s_history_.pop_back();
+  }
+  step_pending_ = false;
+  previous_gradient_ = gradient;
+}
+
+// Armijo backtracking along density_change (at most 40 halvings); the first
+// trial is 1 (0.2 / the largest relative change of a w for a first L-BFGS
+// step), cut at the first free edge reaching zero force.
+ActiveSetDescent::LineSearch ActiveSetDescent::line_search(const Eigen::VectorXd& density_change, double slope,
+                                                          const StepBound& bound) {
+  LineSearch search;
+  search.energy = energy_;
+  double trial_step =
+      (s_history_.empty() && !use_gauss_newton_) ? 0.2 / std::max(bound.relative_change, 1e-300) : 1.0;
+  if (trial_step >= bound.largest_step) trial_step = bound.largest_step, search.at_bound = true;
+  if (trial_step > 0)
+    for (int halving = 0; halving < 40 && !search.accepted; ++halving, trial_step /= 2) {
+      if (halving > 0) search.at_bound = false;
+      Eigen::VectorXd trial_densities = exact_ + trial_step * density_change;
+      floor_force_densities(trial_densities, topology_);
+      if (!objective_.set_force_densities(trial_densities, loads_, targets_)) continue;
+      search.energy = objective_.energy(targets_);
+      search.accepted = search.energy <= energy_ + 1e-4 * trial_step * slope;
+    }
+  search.step = trial_step * 2;  // undo the loop's last halving
+  return search;
+}
+
+// No progress in the current phase: release a held edge or switch phase,
+// else stop for `reason`.
+ActiveSetDescent::Next ActiveSetDescent::stop_or_switch(const Eigen::VectorXd& density_gradient, int iteration,
+                                                        StopReason reason) {
+  if (release(density_gradient) || start_polish(iteration)) return Next::Step;
+  reason_ = reason;
+  return Next::Stop;
+}
+
+// One step: evaluate, direction, line search, accept, and the tests that
+// end or switch a phase.
+ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& failure) {
+  if (!evaluate_state(failure)) return Next::Stop;
+  if (!(energy_ > options_.absolute_tolerance * initial_energy_)) {  // fitted to round-off
+    reason_ = StopReason::Fitted;
+    return Next::Stop;
+  }
+  const Eigen::VectorXd density_gradient = objective_.gradient(targets_);
+  const Eigen::MatrixX2d gradient = projector_->project(projector_->densities_transpose_times(density_gradient));
+  record_pair(gradient);
+  Eigen::MatrixX2d direction =
+      use_gauss_newton_ ? gauss_newton_direction(objective_, *projector_, gradient, options_.cg_iterations)
+                        : projector_->project(lbfgs_direction(gradient, s_history_, y_history_));
+  double slope = field_dot(direction, gradient);
+  if (!(slope < 0)) {
+    s_history_.clear(), y_history_.clear();
+    direction = -gradient;
+    slope = -gradient.squaredNorm();
+  }
+  // Stationary in the current subspace.
+  if (!(slope < 0)) return stop_or_switch(density_gradient, iteration, StopReason::Stationary);
+  // The step keeps every force density >= 0 (compression).
+  const Eigen::VectorXd density_change = projector_->densities_times(direction);
+  const StepBound bound = compressive_step_bound(topology_, held_, exact_, density_change);
+  const LineSearch search = line_search(density_change, slope, bound);
+  if (!search.accepted) {
+    factorised_at_state_ = false;  // the last trial's factorisation is in the objective
+    if (search.at_bound && bound.blocking >= 0 && bound.largest_step <= 0) {  // already at zero force: hold it
+      hold_edge(bound.blocking);
+      return Next::Step;
+    }
+    // No decrease along the reciprocal-constrained direction: a local minimum.
+    return stop_or_switch(density_gradient, iteration, StopReason::Stationary);
+  }
+  dual_ += search.step * direction;
+  if ((options_.step_offset + result_.iterations) % 16 == 0)
+    dual_ = projector_->project(dual_);  // removes accumulated round-off
+  s_history_.push_back(search.step * direction);
+  step_pending_ = true;
+  exact_ = reciprocal_force_densities(topology_, plan_, dual_, edges_);
+  heights_ = objective_.heights();
+  ++result_.iterations;
+  const double decrease = energy_ - search.energy;
+  energy_ = search.energy;
+  recent_.record(energy_);
+  const bool window_stalled = !polishing_ && gain_window_.record(energy_);
+  const bool hausdorff_stalled = !polishing_ && hausdorff_stop_.record(result_.iterations, plan_, heights_);
+  // The polish goes on only while its steps pay (adaptive budget).
+  if (polishing_ && decrease < options_.polish_relative_decrease * energy_) {
+    if (start_polish(iteration)) return Next::Step;  // back to L-BFGS
+    reason_ = StopReason::ConvergedGain;
+    return Next::Stop;
+  }
+  if (search.at_bound && bound.blocking >= 0) {
+    hold_edge(bound.blocking);
+    return Next::Step;
+  }
+  // An L-BFGS phase (or Gauss-Newton throughout) ends when its steps no longer pay.
+  const bool gain_stalled = decrease < options_.relative_tolerance * energy_ || window_stalled;
+  if (gain_stalled || hausdorff_stalled)
+    return stop_or_switch(density_gradient, iteration,
+                          hausdorff_stalled ? StopReason::ConvergedHausdorff : StopReason::ConvergedGain);
+  return Next::Step;
+}
+
+ActiveSetDescentResult ActiveSetDescent::run() {
+  const double expected_steps =
+      std::max(1, options_.progress_steps > 0 ? options_.progress_steps
+                                              : options_.first_phase_steps + options_.gauss_newton_polish);
+  for (int iteration = 0;; ++iteration) {
+    if (iteration >= phase_end_) {
+      // The first phase and a polish have budgets (a polish of 0 steps is
+      // none); the L-BFGS phases between polishes a schedule.
+      if (polishing_ ? polish_steps_ > 0 : cycles_ == 0) step_limit_ = true;
+      if (!start_polish(iteration)) break;
+    }
+    if (!report_progress(options_.progress, std::min(1.0, iteration / expected_steps), "descent")) {
+      result_.cancelled = true;
+      return finish(false, cancelled_message());
+    }
+    std::string failure;
+    if (take_step(iteration, failure) == Next::Stop) {
+      if (!failure.empty()) return finish(false, failure);
+      break;
+    }
+  }
+  result_.stop_reason = step_limit_ ? StopReason::StepLimit : reason_;
+  result_.window_gain = recent_.gain();
+  result_.last_hausdorff = hausdorff_stop_.last();
+  // Exactly back onto the parallel subspace (each projection refines the last).
+  for (int pass = 0; pass < 3; ++pass) dual_ = projector_->project(dual_);
+  result_.force_densities = reciprocal_force_densities(topology_, plan_, dual_, edges_);
+  floor_force_densities(result_.force_densities, topology_);
+  result_.held_edges = static_cast<int>(std::count(held_.begin(), held_.end(), true));
+  result_.energy = energy_;
+  return finish(true, "");
+}
+
 }  // namespace
 
 void floor_force_densities(Eigen::VectorXd& densities, const ForceDiagramTopology& topology) {
@@ -85,258 +429,14 @@ void floor_force_densities(Eigen::VectorXd& densities, const ForceDiagramTopolog
     densities(e) = topology.in_form[e] ? std::max(densities(e), kDensityFloor * largest) : 0.0;
 }
 
+
 ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan,
                                           const Eigen::MatrixX2i& edges, const Eigen::VectorXd& targets,
                                           const LoadsOfHeights& loads_of, FitObjective& objective,
                                           double initial_energy, Eigen::MatrixX2d& dual, Eigen::VectorXd& heights,
                                           const ActiveSetDescentOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  ActiveSetDescentResult result;
-  auto finish = [&](bool success, const std::string& message) {
-    result.success = success;
-    if (!success) result.stop_reason = result.cancelled ? StopReason::Cancelled : StopReason::Failed;
-    result.message = message;
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  };
-  // The bound w >= 0 is kept by an active set: an edge whose force reaches
-  // zero keeps it (its row joins the projector) until its Lagrange multiplier
-  // says that more force would lower f.
-  std::vector<bool> held(static_cast<size_t>(edges.rows()), false);
-  auto projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
-  FieldHistory s_history, y_history;
-  Eigen::MatrixX2d previous_gradient;
-  Eigen::VectorXd exact = reciprocal_force_densities(topology, plan, dual, edges);
-  Eigen::VectorXd densities, loads;
-  double energy = initial_energy;
-  int releases = 0;
-  bool step_pending = false;  // s_history.back() still waits for its y
-  // The stop tests of a phase (descent_stop.h), over steps at one active
-  // set (every change of it starts the window again); `recent` spans the
-  // phases, for the report.
-  GainWindow gain_window(options.stop.window, options.stop.relative_gain), recent = gain_window;
-  HausdorffStop hausdorff_stop(options.stop);
-  auto forget_pairs = [&] {
-    s_history.clear(), y_history.clear();
-    previous_gradient.resize(0, 2);
-    step_pending = false;
-    gain_window.clear();
-  };
-  // A released edge changes the subspace: rebuild the projector and drop
-  // the L-BFGS pairs.
-  auto restart = [&] {
-    projector = std::make_unique<ParallelProjector>(topology, plan, edges, held);
-    ++result.active_set_changes;
-    forget_pairs();
-  };
-  // Holds edge e at zero force: a rank-one downdate of the projector (no
-  // refactorisation), a rebuild after max_projector_updates of them. The
-  // L-BFGS pairs are dropped either way (keeping them, projected into the
-  // smaller subspace, was tried: a worse fit for the same time on the stairs).
-  auto hold_edge = [&](int e) {
-    held[e] = true;
-    if (projector->num_updates() >= options.max_projector_updates) {
-      restart();
-      return;
-    }
-    // A refused downdate (the row implied, or nearly, by the others): refactorise.
-    if (!projector->hold(e)) {
-      restart();
-      return;
-    }
-    ++result.active_set_changes;
-    forget_pairs();
-  };
-  // Frees the held edge whose force would lower f most; false when there
-  // is none. The test is the sign of the edge's Lagrange multiplier in the
-  // parallel subspace (Pi_0 g = sum_e lambda_e Pi_0 c_e by least squares,
-  // c_e the gradient of w_e over V*, Pi_0 the projector without held edges),
-  // not of its own partial derivative: inside the subspace w_e moves with
-  // other edges, and freeing every edge with a negative partial derivative
-  // freed many that the next direction drove straight back to zero (one
-  // wasted iteration each; Stairs (t) spent ~1000 of them).
-  std::unique_ptr<ParallelProjector> parallel_only;
-  auto release = [&](const Eigen::VectorXd& density_gradient) {
-    if (releases >= options.max_releases) return false;
-    std::vector<int> held_edges;
-    for (Eigen::Index e = 0; e < exact.size(); ++e)
-      if (held[e]) held_edges.push_back(static_cast<int>(e));
-    if (held_edges.empty()) return false;
-    if (!parallel_only) parallel_only = std::make_unique<ParallelProjector>(topology, plan, edges);
-    const Eigen::Index size = 2 * dual.rows();
-    Eigen::MatrixXd columns(size, static_cast<Eigen::Index>(held_edges.size()));
-    for (size_t k = 0; k < held_edges.size(); ++k) {
-      Eigen::VectorXd unit = Eigen::VectorXd::Zero(exact.size());
-      unit(held_edges[k]) = 1;
-      const Eigen::MatrixX2d column = parallel_only->project(parallel_only->densities_transpose_times(unit), 1, false);
-      columns.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
-    }
-    const Eigen::MatrixX2d projected =
-        parallel_only->project(parallel_only->densities_transpose_times(density_gradient), 1, false);
-    const Eigen::VectorXd multipliers =
-        columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
-    Eigen::Index most = 0;
-    if (!(multipliers.minCoeff(&most) < -1e-8 * multipliers.cwiseAbs().maxCoeff())) return false;
-    held[held_edges[static_cast<size_t>(most)]] = false;
-    ++releases;
-    restart();
-    return true;
-  };
-  bool factorised_at_state = false;  // the objective holds the factorisation of `exact`
-  bool use_gauss_newton = options.gauss_newton || options.start_with_polish;
-  const int polish_steps = options.gauss_newton ? 0 : options.gauss_newton_polish;
-  int phase_end = options.start_with_polish ? polish_steps : options.first_phase_steps, cycles = 0;
-  bool polishing = options.start_with_polish;
-  bool step_limit = false;  // a phase ran out of its budget
-  // Switches L-BFGS -> Gauss-Newton polish -> L-BFGS ... (at most
-  // polish_cycles polishes); false when the descent should stop.
-  auto start_polish = [&](int iteration) {
-    if (polish_steps <= 0 || cycles >= options.polish_cycles) return false;
-    if (!polishing) {
-      use_gauss_newton = polishing = true;
-      phase_end = iteration + polish_steps;
-    } else {
-      use_gauss_newton = polishing = false;
-      phase_end = iteration + options.lbfgs_steps_between_polishes;
-      ++cycles;
-      if (cycles >= options.polish_cycles) return false;
-    }
-    releases = 0;
-    forget_pairs();
-    return true;
-  };
-  const double expected_steps = std::max(
-      1, options.progress_steps > 0 ? options.progress_steps : options.first_phase_steps + options.gauss_newton_polish);
-  // Set by the test that ends the last phase; a schedule that ends with no
-  // step taken in it (a polish of 0 steps after the Ceres descent) keeps the
-  // earlier stage's reason (the caller's).
-  StopReason reason = StopReason::ConvergedGain;
-  for (int iteration = 0;; ++iteration) {
-    if (iteration >= phase_end) {
-      // The first phase and a polish have budgets (a polish of 0 steps is
-      // none); the L-BFGS phases between polishes a schedule.
-      if (polishing ? polish_steps > 0 : cycles == 0) step_limit = true;
-      if (!start_polish(iteration)) break;
-    }
-    if (!report_progress(options.progress, std::min(1.0, iteration / expected_steps), "descent")) {
-      result.cancelled = true;
-      return finish(false, cancelled_message());
-    }
-    loads = loads_of(heights);
-    densities = exact;
-    floor_force_densities(densities, topology);
-    // After an accepted step the factorisation is that of the new w: only
-    // the loads changed, so a solve suffices.
-    const bool solved = factorised_at_state ? objective.resolve(loads, targets)
-                                            : objective.set_force_densities(densities, loads, targets);
-    if (!solved) return finish(false, "the equilibrium matrix became singular during the descent");
-    factorised_at_state = true;
-    energy = objective.energy(targets);
-    if (!(energy > options.absolute_tolerance * initial_energy)) {  // fitted to round-off
-      reason = StopReason::Fitted;
-      break;
-    }
-    const Eigen::VectorXd density_gradient = objective.gradient(targets);
-    const Eigen::MatrixX2d gradient = projector->project(projector->densities_transpose_times(density_gradient));
-    if (step_pending && previous_gradient.size()) {
-      const Eigen::MatrixX2d y = gradient - previous_gradient;
-      const double sy = field_dot(s_history.back(), y);
-      if (sy > 1e-12 * s_history.back().norm() * y.norm()) {
-        y_history.push_back(y);
-      } else {
-        s_history.pop_back();
-      }
-      if (s_history.size() > 10) s_history.pop_front(), y_history.pop_front();
-    } else if (step_pending) {
-      s_history.pop_back();
-    }
-    step_pending = false;
-    previous_gradient = gradient;
-    Eigen::MatrixX2d direction =
-        use_gauss_newton ? gauss_newton_direction(objective, *projector, gradient, options.cg_iterations)
-                         : projector->project(lbfgs_direction(gradient, s_history, y_history));
-    double slope = field_dot(direction, gradient);
-    if (!(slope < 0)) {
-      s_history.clear(), y_history.clear();
-      direction = -gradient;
-      slope = -gradient.squaredNorm();
-    }
-    if (!(slope < 0)) {  // stationary in the current subspace
-      if (release(density_gradient) || start_polish(iteration)) continue;
-      reason = StopReason::Stationary;
-      break;
-    }
-    // The step keeps every force density >= 0 (compression).
-    const Eigen::VectorXd density_change = projector->densities_times(direction);
-    const StepBound bound = compressive_step_bound(topology, held, exact, density_change);
-    double trial_step =
-        (s_history.empty() && !use_gauss_newton) ? 0.2 / std::max(bound.relative_change, 1e-300) : 1.0;
-    bool at_bound = false;
-    if (trial_step >= bound.largest_step) trial_step = bound.largest_step, at_bound = true;
-    bool accepted = false;
-    double trial_energy = energy;
-    Eigen::VectorXd trial_exact;
-    if (trial_step > 0)
-      for (int halving = 0; halving < 40 && !accepted; ++halving, trial_step /= 2) {
-        if (halving > 0) at_bound = false;
-        trial_exact = exact + trial_step * density_change;
-        Eigen::VectorXd trial_densities = trial_exact;
-        floor_force_densities(trial_densities, topology);
-        if (!objective.set_force_densities(trial_densities, loads, targets)) continue;
-        trial_energy = objective.energy(targets);
-        accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
-      }
-    if (!accepted) {
-      factorised_at_state = false;  // the last trial's factorisation is in the objective
-      if (at_bound && bound.blocking >= 0 && bound.largest_step <= 0) {  // already at zero force: hold it
-        hold_edge(bound.blocking);
-        continue;
-      }
-      if (release(density_gradient) || start_polish(iteration)) continue;
-      reason = StopReason::Stationary;
-      break;  // no decrease along the reciprocal-constrained direction: a local minimum
-    }
-    trial_step *= 2;  // undo the loop's last halving
-    dual += trial_step * direction;
-    if ((options.step_offset + result.iterations) % 16 == 0)
-      dual = projector->project(dual);  // removes accumulated round-off
-    s_history.push_back(trial_step * direction);
-    step_pending = true;
-    exact = reciprocal_force_densities(topology, plan, dual, edges);
-    heights = objective.heights();
-    ++result.iterations;
-    const double decrease = energy - trial_energy;
-    energy = trial_energy;
-    recent.record(energy);
-    const bool window_stalled = !polishing && gain_window.record(energy);
-    const bool hausdorff_stalled = !polishing && hausdorff_stop.record(result.iterations, plan, heights);
-    // The polish goes on only while its steps pay (adaptive budget).
-    if (polishing && decrease < options.polish_relative_decrease * energy) {
-      if (start_polish(iteration)) continue;  // back to L-BFGS
-      reason = StopReason::ConvergedGain;
-      break;
-    }
-    if (at_bound && bound.blocking >= 0) {
-      hold_edge(bound.blocking);
-      continue;
-    }
-    // An L-BFGS phase (or Gauss-Newton throughout) ends when its steps no longer pay.
-    const bool gain_stalled = decrease < options.relative_tolerance * energy || window_stalled;
-    if ((gain_stalled || hausdorff_stalled) && !release(density_gradient) && !start_polish(iteration)) {
-      reason = hausdorff_stalled ? StopReason::ConvergedHausdorff : StopReason::ConvergedGain;
-      break;
-    }
-  }
-  result.stop_reason = step_limit ? StopReason::StepLimit : reason;
-  result.window_gain = recent.gain();
-  result.last_hausdorff = hausdorff_stop.last();
-  // Exactly back onto the parallel subspace (each projection refines the last).
-  for (int pass = 0; pass < 3; ++pass) dual = projector->project(dual);
-  result.force_densities = reciprocal_force_densities(topology, plan, dual, edges);
-  floor_force_densities(result.force_densities, topology);
-  result.held_edges = static_cast<int>(std::count(held.begin(), held.end(), true));
-  result.energy = energy;
-  return finish(true, "");
+  return ActiveSetDescent(topology, plan, edges, targets, loads_of, objective, initial_energy, dual, heights, options)
+      .run();
 }
 
 }  // namespace voussoir

@@ -75,15 +75,9 @@ struct ActiveSetDescentOptions {
   ProgressCallback progress;
 };
 
-struct ActiveSetDescentResult {
-  bool success = false;
-  bool cancelled = false;
-  std::string message;
-  int iterations = 0;          // accepted steps
+struct ActiveSetDescentResult : DescentOutcome {
   int active_set_changes = 0;  // edges held at zero force or released (projector downdated or rebuilt)
   int held_edges = 0;          // edges held at zero force at the end
-  StopReason stop_reason = StopReason::Failed;
-  double window_gain = -1;     // relative gain of f over the last stop.window steps (-1: fewer steps)
   double last_hausdorff = -1;  // d_H at the last measurement during the descent (-1: none)
   double energy = 0;           // f at the last accepted state, with the loads of its step
   double seconds = 0;

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
+#include <utility>
 
 #include "core/bestfit/active_set_descent.h"
 #include "core/bestfit/equilibrium_residual.h"
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/moving_plan_descent.h"
+#include "core/bestfit/paper_gradient_descent.h"
 #include "core/bestfit/scale_fit.h"
 #include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
@@ -70,6 +73,438 @@ void measure_reached_figures(const BestFitInput& input, const BestFitOptions& op
   result.surface_measured = true;
 }
 
+// What every stage reads: the input, the options, the supports, Gamma*'s
+// topology, the objective's kept factorisation and the loads of a surface.
+struct FitStages {
+  const BestFitInput& input;
+  const BestFitOptions& options;
+  std::vector<bool> supported;
+  const ForceDiagramTopology& topology;
+  DescentMethod method;
+  FitObjective objective;
+  // Stage 1's diagrams (its options' progress), reused by the paper's descent and the moving plan.
+  std::unique_ptr<LeastSquaresReciprocal> diagrams;
+  DescentStopOptions stop;  // options.stop with the d_H measurement
+  TriangleMesh stop_target;
+
+  FitStages(const BestFitInput& in, const BestFitOptions& opts, std::vector<bool> flags,
+            const ForceDiagramTopology& topo, DescentMethod resolved)
+      : input(in), options(opts), supported(std::move(flags)), topology(topo), method(resolved),
+        objective(static_cast<int>(in.plan.rows()), in.edges, supported), stop(opts.stop) {}
+
+  Eigen::VectorXd loads(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) const {
+    return area_loads(lift(plan, heights), input.faces, options.load_density, options.area_kind,
+                      options.area_measure);
+  }
+  LoadsOfSurface loads_of_surface() const {
+    return [this](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) { return loads(p, z); };
+  }
+  LoadsOfHeights loads_at(const Eigen::MatrixX2d& plan) const {
+    return [this, &plan](const Eigen::VectorXd& z) { return loads(plan, z); };
+  }
+  // A descent's progress fraction mapped into the eight tenths after the diagrams.
+  ProgressCallback descent_progress() const {
+    return [this](double fraction, const std::string& stage) {
+      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
+    };
+  }
+  // The shared descent fields of BestFitOptions set into a method's options.
+  template <class DescentOptions>
+  DescentOptions with_shared_fields(DescentOptions descent) const {
+    descent.relative_tolerance = options.relative_tolerance;
+    descent.absolute_tolerance = options.absolute_tolerance;
+    descent.stop = stop;
+    descent.progress = descent_progress();
+    return descent;
+  }
+};
+
+// The state, as far as it was reached (a failure reports its figures).
+struct FitState {
+  Eigen::MatrixX2d plan, dual;        // Gamma, Gamma*
+  Eigen::VectorXd densities, heights;  // w, z
+  Eigen::VectorXd loads, targets;      // F at the last surface, H at the plan
+  LeastSquaresReciprocalResult last_diagrams;  // the last pass's diagram iterations
+};
+
+// How a stage ended: done, failed (with the message) or cancelled.
+struct StageEnd {
+  enum Kind { Done, Failed, Cancelled } kind = Done;
+  std::string message;
+  static StageEnd failed(std::string text) { return {Failed, std::move(text)}; }
+  static StageEnd cancelled() { return {Cancelled, cancelled_message()}; }
+};
+
+// Bad input that cannot stand (InputError); returns the support flags.
+std::vector<bool> checked_supports(const BestFitInput& input) {
+  if (!input.target) throw InputError("bestfit", "target", "is missing", "give a target height field");
+  if (input.plan.rows() == 0 || input.faces.empty())
+    throw InputError("bestfit", "form diagram", "is empty", "give vertices and faces, or a domain to triangulate");
+  if (input.supports.empty())
+    throw InputError("bestfit", "supports", "no vertex is supported, so nothing can stand",
+                     "support the boundary, boundary segments or interior points");
+  std::vector<bool> supported(static_cast<size_t>(input.plan.rows()), false);
+  for (int v : input.supports) supported[v] = true;
+  return supported;
+}
+
+// A part of Gamma with no support cannot stand (InputError).
+void check_every_part_supported(const BestFitInput& input, const ForceDiagramTopology& topology,
+                                const std::vector<bool>& supported) {
+  Eigen::VectorXd unit(input.edges.rows());
+  for (Eigen::Index e = 0; e < input.edges.rows(); ++e) unit(e) = topology.in_form[e] ? 1.0 : 0.0;
+  const int floating =
+      first_unsupported_floating_vertex(static_cast<int>(input.plan.rows()), input.edges, unit, supported);
+  if (floating >= 0)
+    throw InputError("bestfit", "vertices[" + std::to_string(floating) + "]",
+                     "is unsupported and its part of the form diagram holds no support, so it cannot stand",
+                     "support a vertex of that part");
+}
+
+DescentMethod resolved_method(DescentMethod method, const ForceDiagramTopology& topology,
+                              const std::vector<bool>& supported) {
+  if (method != DescentMethod::Automatic) return method;
+  const auto form_edges = std::count(topology.in_form.begin(), topology.in_form.end(), true);
+  const auto free_vertices = std::count(supported.begin(), supported.end(), false);
+  return form_edges < kMovingPlanEdgesPerVertex * free_vertices ? DescentMethod::MovingPlan
+                                                                : DescentMethod::ReciprocalLBFGS;
+}
+
+// Stage 1 (Panozzo Sec. 5.1): least-squares reciprocal diagrams from the
+// rotated barycentres, and their force densities (Panozzo Lemma 1).
+StageEnd reciprocal_diagrams_stage(FitStages& fit, FitState& state, BestFitResult& result) {
+  state.dual = initial_force_diagram(fit.topology, state.plan, fit.input.faces, fit.input.edges);
+  // Progress: the diagrams take the first tenth, the descent the next eight, the last pass the rest.
+  LeastSquaresReciprocalOptions first_options = fit.options.reciprocal;
+  if (fit.options.progress)
+    first_options.progress = [&fit](double fraction, const std::string& stage) {
+      return fit.options.progress(0.1 * fraction, stage);
+    };
+  fit.diagrams = std::make_unique<LeastSquaresReciprocal>(fit.topology, fit.input.edges, fit.supported, first_options);
+  const LeastSquaresReciprocalResult initial = fit.diagrams->run(state.plan, state.dual);
+  result.reciprocal_iterations = initial.iterations;
+  result.reciprocal_seconds = initial.seconds;
+  if (initial.cancelled) return StageEnd::cancelled();
+  if (!initial.success) return StageEnd::failed(initial.message);
+  state.densities = reciprocal_force_densities(fit.topology, state.plan, state.dual, fit.input.edges);
+  if (!(state.densities.maxCoeff() > 0))
+    return StageEnd::failed("the reciprocal diagram collapsed: every force density is zero");
+  floor_force_densities(state.densities, fit.topology);
+  return {};
+}
+
+// Stage 2 (Panozzo Eq. 15-17): the exact scale of w and Gamma* for the target.
+StageEnd first_scale_stage(FitStages& fit, FitState& state, BestFitResult& result) {
+  state.targets = fit.input.target->heights(state.plan);
+  state.loads = fit.loads(state.plan, state.targets);
+  const ScaleFitResult first_scale = scale_fit(fit.objective, state.densities, state.loads, state.targets);
+  if (!first_scale.success) return StageEnd::failed("scale fit failed: " + first_scale.message);
+  result.scale = first_scale.scale;
+  state.densities /= first_scale.scale;
+  state.dual /= first_scale.scale;
+  state.heights = first_scale.heights;
+  result.initial_energy = first_scale.energy;
+  return {};
+}
+
+// The stop tests of the descent (descent_stop.h), with d_H measured against
+// the target surface when options.stop asks for it.
+void prepare_stop_tests(FitStages& fit, BestFitResult& result) {
+  result.window_steps = fit.stop.window;
+  if (fit.stop.hausdorff_every <= 0) return;
+  fit.stop_target = target_surface_of(fit.input, fit.options);
+  const double diagonal = bounding_box_diagonal(fit.stop_target);
+  fit.stop.distance = [&fit, diagonal](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) {
+    return hausdorff_distance(triangle_mesh(lift(p, z), fit.input.faces), fit.stop_target,
+                              fit.options.hausdorff_spacing) /
+           diagonal;
+  };
+}
+
+// Stage 3, ReciprocalLBFGS / GaussNewton (active_set_descent.h); after the
+// Ceres descent its polish: a short L-BFGS phase when the penalty left edges
+// in tension (it lets them rise to w >= 0), then the Gauss-Newton polish.
+StageEnd active_set_stage(FitStages& fit, FitState& state, BestFitResult& result, bool after_ceres,
+                          bool ceres_step_limit) {
+  const BestFitOptions& options = fit.options;
+  const bool ceres_lbfgs = after_ceres && result.ceres.tension_edges > 0;
+  ActiveSetDescentOptions descent_options = fit.with_shared_fields(options.active_set);
+  descent_options.gauss_newton = fit.method == DescentMethod::GaussNewton;
+  descent_options.start_with_polish = after_ceres && !ceres_lbfgs;
+  descent_options.first_phase_steps =
+      ceres_lbfgs ? options.active_set.lbfgs_steps_between_polishes : options.max_iterations;
+  descent_options.step_offset = result.iterations;
+  descent_options.progress_steps = std::max(1, options.max_iterations + options.active_set.gauss_newton_polish);
+  state.targets = fit.input.target->heights(state.plan);
+  const ActiveSetDescentResult descent =
+      active_set_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
+                         fit.objective, result.initial_energy, state.dual, state.heights, descent_options);
+  result.iterations += descent.iterations;
+  result.active_set.changes = descent.active_set_changes;
+  result.stop_reason = descent.stop_reason;
+  // After Ceres: its rounds' budget, and Ceres' own tests when no polish step followed.
+  if (after_ceres && (ceres_step_limit || descent.iterations == 0))
+    result.stop_reason = ceres_step_limit ? StopReason::StepLimit : StopReason::ConvergedGain;
+  result.window_gain = descent.window_gain;
+  if (descent.cancelled) return StageEnd::cancelled();
+  if (!descent.success) return StageEnd::failed(descent.message);
+  state.densities = descent.force_densities;
+  return {};
+}
+
+// Stage 3, CeresLineSearch (ceres_descent.h), then the active-set polish.
+StageEnd ceres_stage(FitStages& fit, FitState& state, BestFitResult& result) {
+  state.targets = fit.input.target->heights(state.plan);
+  CeresDescentOptions ceres_options = fit.options.ceres;
+  ceres_options.max_iterations = fit.options.max_iterations;
+  ceres_options.progress = fit.descent_progress();
+  const CeresDescentResult descent =
+      ceres_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
+                    fit.objective, state.dual, state.heights, ceres_options);
+  result.iterations = descent.iterations;
+  result.ceres.evaluations = descent.evaluations;
+  result.ceres.raised_edges = descent.raised_edges;
+  result.ceres.tension_edges = descent.tension_edges;
+  result.ceres.termination = descent.termination;
+  if (descent.cancelled) return StageEnd::cancelled();
+  if (!descent.success) return StageEnd::failed(descent.message);
+  state.densities = reciprocal_force_densities(fit.topology, state.plan, state.dual, fit.input.edges);
+  floor_force_densities(state.densities, fit.topology);
+  return active_set_stage(fit, state, result, true, descent.step_limit);
+}
+
+// Stage 3, MovingPlan (moving_plan_descent.h): from w >= 1 % of the median
+// w on every edge of Gamma; Gamma* integrated from the result's w.
+StageEnd moving_plan_stage(FitStages& fit, FitState& state, BestFitResult& result) {
+  state.densities = reciprocal_force_densities(fit.topology, state.plan, state.dual, fit.input.edges);
+  const int raised = raise_to_median_fraction(state.densities, fit.topology.in_form, 1e-2);
+  if (raised < 0)
+    return StageEnd::failed(
+        "no edge of the form diagram is in compression after the first reciprocal diagram, so the moving-plan "
+        "descent has no start (fix: try --method lbfgs, or a form diagram that follows the force flow)");
+  result.moving_plan.raised_edges = raised;
+  MovingPlanDescentOptions plan_options = fit.with_shared_fields(fit.options.moving_plan);
+  plan_options.max_iterations = fit.options.max_iterations;
+  const MovingPlanDescentResult descent = moving_plan_descent(
+      fit.input.faces, fit.input.edges, fit.topology.in_form, fit.supported, *fit.input.target,
+      fit.loads_of_surface(), fit.objective, fit.input.plan, state.densities, state.plan, state.heights, plan_options);
+  result.iterations = descent.iterations;
+  result.moving_plan.largest_plan_move = descent.largest_plan_move;
+  result.stop_reason = descent.stop_reason;
+  result.window_gain = descent.window_gain;
+  if (descent.cancelled) return StageEnd::cancelled();
+  if (!descent.success) return StageEnd::failed(descent.message);
+  fit.diagrams->integrate_force_diagram(state.plan, state.dual, state.densities);
+  return {};
+}
+
+// Stage 3, GradientDescent: the paper's own (paper_gradient_descent.h).
+StageEnd gradient_descent_stage(FitStages& fit, FitState& state, BestFitResult& result) {
+  PaperGradientDescentOptions descent_options = fit.with_shared_fields(PaperGradientDescentOptions{});
+  descent_options.max_iterations = fit.options.max_iterations;
+  const PaperGradientDescentResult descent = paper_gradient_descent(
+      fit.topology, *fit.diagrams, *fit.input.target, fit.loads_of_surface(), fit.objective, result.initial_energy,
+      state.plan, state.dual, state.densities, state.heights, descent_options);
+  result.iterations = descent.iterations;
+  result.stop_reason = descent.stop_reason;
+  result.window_gain = descent.window_gain;
+  if (descent.cancelled) return StageEnd::cancelled();
+  if (!descent.success) return StageEnd::failed(descent.message);
+  return {};
+}
+
+// Stage 3 (Panozzo Sec. 5.2, Eq. 18-20): the descent of the resolved method,
+// until it converges (descent_stop.h) or runs out of steps.
+StageEnd descent_stage(FitStages& fit, FitState& state, BestFitResult& result) {
+  prepare_stop_tests(fit, result);
+  switch (fit.method) {
+    case DescentMethod::CeresLineSearch:
+      return ceres_stage(fit, state, result);
+    case DescentMethod::MovingPlan:
+      return moving_plan_stage(fit, state, result);
+    case DescentMethod::GradientDescent:
+      return gradient_descent_stage(fit, state, result);
+    default:
+      return active_set_stage(fit, state, result, false, false);
+  }
+}
+
+// Stage 4a: diagrams towards w after the paper's descent (the other methods'
+// iterates are reciprocal already, up to the round-off the integration below
+// removes), their w, and the exact scale fit again.
+StageEnd last_pass_scale(FitStages& fit, FitState& state, BestFitResult& result) {
+  state.last_diagrams = LeastSquaresReciprocalResult{};
+  state.last_diagrams.success = true;
+  if (fit.method == DescentMethod::GradientDescent) {
+    // A few diagram iterations towards w (Panozzo Eq. 22); what they leave is
+    // removed exactly by the plan correction and the integration.
+    LeastSquaresReciprocalOptions few = fit.options.reciprocal;
+    few.tolerance_deg = fit.options.final_tolerance_deg;
+    few.max_iterations = std::min(few.max_iterations, 200);
+    state.last_diagrams = LeastSquaresReciprocal(fit.topology, fit.input.edges, fit.supported, few)
+                              .run(state.plan, state.dual, state.densities);
+  }
+  result.final_reciprocal_iterations = state.last_diagrams.iterations;
+  state.densities = reciprocal_force_densities(fit.topology, state.plan, state.dual, fit.input.edges);
+  floor_force_densities(state.densities, fit.topology);
+  state.targets = fit.input.target->heights(state.plan);
+  state.loads = fit.loads(state.plan, state.heights);
+  const ScaleFitResult last_scale = scale_fit(fit.objective, state.densities, state.loads, state.targets);
+  if (!last_scale.success) return StageEnd::failed("final scale fit failed: " + last_scale.message);
+  state.densities /= last_scale.scale;
+  state.dual /= last_scale.scale;
+  state.heights = last_scale.heights;
+  return {};
+}
+
+// Stage 4b: loads follow the surface, a fixed point of z -> loads(z) -> z,
+// with the plan put in exact horizontal equilibrium for w (Panozzo Eq. 3)
+// each round. After the paper's and the moving-plan descents, whose diagrams
+// are only nearly parallel, Gamma* is then integrated from w e; after
+// L-BFGS / Gauss-Newton the correction only removes round-off (the diagrams
+// are reciprocal to ~1e-13) and Gamma* is kept as it is.
+StageEnd settle_loads_stage(FitStages& fit, FitState& state) {
+  const int num_vertices = static_cast<int>(state.plan.rows());
+  const bool correct_plan = fit.options.exact_horizontal_equilibrium;
+  double load_change = 0;
+  int round = 0;
+  for (; round < 300; ++round) {
+    if (!report_progress(fit.options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return StageEnd::cancelled();
+    const Eigen::VectorXd new_loads = fit.loads(state.plan, state.heights);
+    load_change = (new_loads - state.loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
+    state.loads = new_loads;
+    if (round > 0 && load_change <= 1e-14) break;
+    if (!std::isfinite(load_change) || load_change > 1e6) break;
+    if (correct_plan) {
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_vertices);
+      for (int axis = 0; axis < 2; ++axis) {
+        if (!fit.objective.set_force_densities(state.densities, zero, state.plan.col(axis)))
+          return StageEnd::failed("the plan correction's system is singular");
+        state.plan.col(axis) = fit.objective.heights();
+      }
+    }
+    state.targets = fit.input.target->heights(state.plan);
+    for (int v = 0; v < num_vertices; ++v)
+      if (fit.supported[v]) state.heights(v) = state.targets(v);
+    if (!fit.objective.set_force_densities(state.densities, state.loads, state.heights))
+      return StageEnd::failed("the final solve is singular");
+    state.heights = fit.objective.heights();
+  }
+  if (!(load_change <= 1e-9)) {
+    std::ostringstream message;
+    message << "the loads do not settle on the surface they produce (relative change ";
+    if (std::isfinite(load_change))
+      message << load_change;
+    else
+      message << "not finite: the heights diverged";
+    message << " after " << round << " rounds): with these supports the surface grows too steep for its own weight";
+    return StageEnd::failed(message.str());
+  }
+  const bool integrate_dual =
+      correct_plan && (fit.method == DescentMethod::GradientDescent || fit.method == DescentMethod::MovingPlan);
+  if (integrate_dual) {
+    LeastSquaresReciprocalOptions final_options = fit.options.reciprocal;
+    final_options.tolerance_deg = fit.options.final_tolerance_deg;
+    LeastSquaresReciprocal(fit.topology, fit.input.edges, fit.supported, final_options)
+        .integrate_force_diagram(state.plan, state.dual, state.densities);
+  }
+  return {};
+}
+
+// Stage 5a: the figures of the result: f, the angle, the residual of
+// Panozzo Eq. 1, d_H and the worst vertex. False when the result is not finite.
+bool measure_result_figures(const FitStages& fit, const FitState& state, BestFitResult& result) {
+  const BestFitInput& input = fit.input;
+  const int num_vertices = static_cast<int>(state.plan.rows());
+  result.vertices = lift(state.plan, state.heights);
+  result.force_densities = state.densities;
+  result.force_diagram = state.dual;
+  result.target_heights = input.target->heights(state.plan);
+  result.loads = fit.loads(state.plan, state.heights);
+  result.final_energy = 0;
+  for (int v = 0; v < num_vertices; ++v)
+    if (!fit.supported[v]) result.final_energy += std::pow(state.heights(v) - result.target_heights(v), 2);
+  result.reciprocal_max_angle_deg = reciprocal_max_angle_deg(fit.topology, state.plan, state.dual, input.edges);
+  const Eigen::VectorXd areas =
+      vertex_dual_areas(result.vertices, input.faces, fit.options.area_kind, fit.options.area_measure);
+  result.max_relative_residual = max_relative_equilibrium_residual(
+      result.vertices, input.edges, state.densities, result.loads, areas, fit.options.load_density, fit.supported);
+  const TriangleMesh target_surface = target_surface_of(input, fit.options);
+  result.hausdorff = hausdorff_distance(triangle_mesh(result.vertices, input.faces), target_surface,
+                                        fit.options.hausdorff_spacing);
+  result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target_surface);
+  result.angle_measured = result.surface_measured = result.residual_measured = true;
+  if (!result.vertices.allFinite() || !result.force_diagram.allFinite()) return false;
+  for (int v = 0; v < num_vertices; ++v)
+    if (!fit.supported[v] && std::abs(state.heights(v) - result.target_heights(v)) > result.worst_deviation) {
+      result.worst_deviation = std::abs(state.heights(v) - result.target_heights(v));
+      result.worst_vertex = v;
+    }
+  return true;
+}
+
+// Stage 5b: a target whose open edge is straight under load cannot stand (no
+// finite force density holds it): never a silent closest surface.
+void straight_open_edge_verdict(const FitStages& fit, const FitState& state, BestFitResult& result) {
+  const BestFitInput& input = fit.input;
+  const std::vector<StraightOpenEdge> straight = straight_loaded_open_edges(
+      fit.topology, input.plan, input.target->heights(input.plan), input.edges, fit.supported);
+  if (straight.empty()) return;
+  const double diagonal = bounding_box_diagonal(target_surface_of(input, fit.options));
+  std::ostringstream message;
+  message << "target cannot stand: ";
+  double worst = 0;
+  for (size_t k = 0; k < straight.size(); ++k) {
+    double deviation = 0;
+    for (int v : straight[k].vertices)
+      deviation = std::max(deviation, std::abs(state.heights(v) - result.target_heights(v)));
+    worst = std::max(worst, deviation);
+    result.straight_open_edge_vertices += static_cast<int>(straight[k].vertices.size());
+    if (k) message << "; ";
+    message << "open edge chain v" << straight[k].first << "..v" << straight[k].last << " ("
+            << straight[k].vertices.size() << " vertices) is straight under load"
+            << (straight[k].largest_sag > 1e-9 * diagonal ? " (it sags)" : "")
+            << ", the best-fit surface deviates by " << deviation << " there";
+  }
+  result.straight_open_edge_deviation = worst;
+  message << " (an open edge must rise like an arch between its supports: a straight one needs infinite thrust)";
+  if (fit.options.allow_approximate) {
+    result.status = "approximate: " + message.str();
+    result.approximate = true;
+  } else {
+    result.success = false;
+    result.message = message.str() + "; allow_approximate (--allow-approximate) accepts the closest surface";
+  }
+}
+
+// Stage 5c: a fit farther than max_hausdorff_normalized, and diagrams the
+// last pass left farther from reciprocal than the tolerance, are failures.
+void distance_and_angle_verdicts(const FitStages& fit, const FitState& state, BestFitResult& result) {
+  const BestFitOptions& options = fit.options;
+  if (options.max_hausdorff_normalized > 0 && result.hausdorff_normalized > options.max_hausdorff_normalized) {
+    std::ostringstream message;
+    message << "the target cannot stand as given: the closest self-supporting surface found is "
+            << result.hausdorff_normalized << " of the diagonal away (limit " << options.max_hausdorff_normalized
+            << "); the worst vertex is " << result.worst_vertex << " at (" << state.plan(result.worst_vertex, 0)
+            << ", " << state.plan(result.worst_vertex, 1) << "), " << result.worst_deviation
+            << " from its target height";
+    result.success = false;
+    result.message = message.str();
+  }
+  if (result.reciprocal_max_angle_deg > options.reciprocal.tolerance_deg) {
+    std::ostringstream message;
+    message << "the last pass left Gamma and Gamma* " << result.reciprocal_max_angle_deg
+            << " degrees from reciprocal (tolerance " << options.reciprocal.tolerance_deg << ")";
+    if (!state.last_diagrams.success) message << "; " << state.last_diagrams.message;
+    result.success = false;
+    result.message = message.str();
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 std::string reached_figures(const BestFitResult& result) {
@@ -129,402 +564,48 @@ TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::Matr
 BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   BestFitResult result;
-  const int num_vertices = static_cast<int>(input.plan.rows());
-  const Eigen::MatrixX2i& edges = input.edges;
-  if (!input.target) throw InputError("bestfit", "target", "is missing", "give a target height field");
-  if (num_vertices == 0 || input.faces.empty())
-    throw InputError("bestfit", "form diagram", "is empty", "give vertices and faces, or a domain to triangulate");
-  if (input.supports.empty())
-    throw InputError("bestfit", "supports", "no vertex is supported, so nothing can stand",
-                     "support the boundary, boundary segments or interior points");
-  std::vector<bool> supported(static_cast<size_t>(num_vertices), false);
-  for (int v : input.supports) supported[v] = true;
+  std::vector<bool> supported = checked_supports(input);
+  result.topology = force_diagram_topology(static_cast<int>(input.plan.rows()), input.faces, input.edges, supported);
+  check_every_part_supported(input, result.topology, supported);
+  result.method_used = resolved_method(options.method, result.topology, supported);
+  FitStages fit(input, options, std::move(supported), result.topology, result.method_used);
+  FitState state;
+  state.plan = input.plan;
 
-  result.topology = force_diagram_topology(num_vertices, input.faces, edges, supported);
-  const ForceDiagramTopology& topology = result.topology;
-  {
-    Eigen::VectorXd unit(edges.rows());
-    for (Eigen::Index e = 0; e < edges.rows(); ++e) unit(e) = topology.in_form[e] ? 1.0 : 0.0;
-    const int floating = first_unsupported_floating_vertex(num_vertices, edges, unit, supported);
-    if (floating >= 0)
-      throw InputError("bestfit", "vertices[" + std::to_string(floating) + "]",
-                       "is unsupported and its part of the form diagram holds no support, so it cannot stand",
-                       "support a vertex of that part");
-  }
-  DescentMethod method = options.method;
-  if (method == DescentMethod::Automatic) {
-    const auto form_edges = std::count(topology.in_form.begin(), topology.in_form.end(), true);
-    const auto free_vertices = std::count(supported.begin(), supported.end(), false);
-    method = form_edges < kMovingPlanEdgesPerVertex * free_vertices ? DescentMethod::MovingPlan
-                                                                    : DescentMethod::ReciprocalLBFGS;
-  }
-  result.method_used = method;
-  const double density = options.load_density;
-  auto compute_loads = [&](const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {
-    return area_loads(lift(plan, heights), input.faces, density, options.area_kind, options.area_measure);
-  };
-  // The state, as far as it was reached (a failure reports its figures).
-  Eigen::MatrixX2d plan = input.plan, dual;
-  Eigen::VectorXd heights;
-  auto finish_failed = [&](const std::string& message, bool measure) {
+  // Stages 1-4; the first that does not end Done ends the fit.
+  StageEnd end = reciprocal_diagrams_stage(fit, state, result);
+  if (end.kind == StageEnd::Done) end = first_scale_stage(fit, state, result);
+  if (end.kind == StageEnd::Done) end = descent_stage(fit, state, result);
+  if (end.kind == StageEnd::Done) end = last_pass_scale(fit, state, result);
+  if (end.kind == StageEnd::Done) end = settle_loads_stage(fit, state);
+  if (end.kind != StageEnd::Done) {
     result.success = false;
-    result.message = message;
-    if (result.stop_reason != StopReason::Cancelled) result.stop_reason = StopReason::Failed;
-    if (measure) measure_reached_figures(input, options, supported, plan, dual, heights, result);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.message = end.message;
+    result.cancelled = end.kind == StageEnd::Cancelled;
+    result.stop_reason = result.cancelled ? StopReason::Cancelled : StopReason::Failed;
+    if (!result.cancelled)  // a cancel is quick: no figures
+      measure_reached_figures(input, options, fit.supported, state.plan, state.dual, state.heights, result);
+    result.seconds = seconds_since(start);
     return result;
-  };
-  auto fail = [&](const std::string& message) { return finish_failed(message, true); };
-  auto cancel = [&] {  // quick: no figures
-    result.cancelled = true;
-    result.stop_reason = StopReason::Cancelled;
-    return finish_failed(cancelled_message(), false);
-  };
-
-  // 1. Least-squares reciprocal diagrams (Sec. 5.1).
-  dual = initial_force_diagram(topology, plan, input.faces, edges);
-  // Progress: the diagrams take the first tenth, the descent the next eight, the last pass the rest.
-  LeastSquaresReciprocalOptions first_options = options.reciprocal;
-  if (options.progress)
-    first_options.progress = [&](double fraction, const std::string& stage) {
-      return options.progress(0.1 * fraction, stage);
-    };
-  const LeastSquaresReciprocal diagrams(topology, edges, supported, first_options);
-  const LeastSquaresReciprocalResult initial = diagrams.run(plan, dual);
-  result.reciprocal_iterations = initial.iterations;
-  result.reciprocal_seconds = initial.seconds;
-  if (initial.cancelled) return cancel();
-  if (!initial.success) return fail(initial.message);
-  Eigen::VectorXd densities = reciprocal_force_densities(topology, plan, dual, edges);
-  if (!(densities.maxCoeff() > 0)) return fail("the reciprocal diagram collapsed: every force density is zero");
-  floor_force_densities(densities, topology);
-
-  // 2. Scale fit (Eq. 15-17).
-  FitObjective objective(num_vertices, edges, supported);
-  Eigen::VectorXd targets = input.target->heights(plan);
-  Eigen::VectorXd loads = compute_loads(plan, targets);
-  const ScaleFitResult first_scale = scale_fit(objective, densities, loads, targets);
-  if (!first_scale.success) return fail("scale fit failed: " + first_scale.message);
-  result.scale = first_scale.scale;
-  densities /= first_scale.scale;
-  dual /= first_scale.scale;
-  heights = first_scale.heights;
-  result.initial_energy = first_scale.energy;
-
-  // 3. Descent with reciprocity kept (Sec. 5.2, Appendix), until it converges
-  // (descent_stop.h) or runs out of steps.
-  DescentStopOptions stop = options.stop;
-  result.window_steps = stop.window;
-  TriangleMesh stop_target;
-  if (stop.hausdorff_every > 0) {
-    stop_target = target_surface_of(input, options);
-    const double diagonal = bounding_box_diagonal(stop_target);
-    stop.distance = [&, diagonal](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) {
-      return hausdorff_distance(triangle_mesh(lift(p, z), input.faces), stop_target, options.hausdorff_spacing) /
-             diagonal;
-    };
-  }
-  bool ceres_step_limit = false;
-  if (method == DescentMethod::CeresLineSearch) {
-    targets = input.target->heights(plan);
-    CeresDescentOptions ceres_options = options.ceres;
-    ceres_options.max_iterations = options.max_iterations;
-    ceres_options.progress = [&](double fraction, const std::string& stage) {
-      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
-    };
-    const CeresDescentResult descent = ceres_descent(
-        topology, plan, edges, targets, [&](const Eigen::VectorXd& z) { return compute_loads(plan, z); }, objective,
-        dual, heights, ceres_options);
-    result.iterations = descent.iterations;
-    result.descent_evaluations = descent.evaluations;
-    result.raised_edges = descent.raised_edges;
-    result.tension_edges = descent.tension_edges;
-    result.descent_termination = descent.termination;
-    ceres_step_limit = descent.step_limit;
-    if (descent.cancelled) return cancel();
-    if (!descent.success) return fail(descent.message);
-    densities = reciprocal_force_densities(topology, plan, dual, edges);
-    floor_force_densities(densities, topology);
-  }
-  // After the Ceres descent: the active-set descent (active_set_descent.h)
-  // polishes with Gauss-Newton (at most gauss_newton_polish passes), after a
-  // short L-BFGS phase when the penalty left edges in tension (it lets those
-  // edges rise to w >= 0).
-  const bool ceres_polish = method == DescentMethod::CeresLineSearch;
-  if (method == DescentMethod::MovingPlan) {
-    densities = reciprocal_force_densities(topology, plan, dual, edges);
-    const int raised = raise_to_median_fraction(densities, topology.in_form, 1e-2);
-    if (raised < 0)
-      return fail("no edge of the form diagram is in compression after the first reciprocal diagram, so the "
-                  "moving-plan descent has no start (fix: try --method lbfgs, or a form diagram that follows the "
-                  "force flow)");
-    result.raised_edges = raised;
-    MovingPlanDescentOptions plan_options;
-    plan_options.max_iterations = options.max_iterations;
-    plan_options.plan_weight = options.plan_weight;
-    plan_options.relative_tolerance = options.relative_tolerance;
-    plan_options.absolute_tolerance = options.absolute_tolerance;
-    plan_options.stop = stop;
-    plan_options.progress = [&](double fraction, const std::string& stage) {
-      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
-    };
-    const MovingPlanDescentResult descent = moving_plan_descent(
-        input.faces, edges, topology.in_form, supported, *input.target,
-        [&](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) { return compute_loads(p, z); }, objective,
-        input.plan, densities, plan, heights, plan_options);
-    result.iterations = descent.iterations;
-    result.largest_plan_move = descent.largest_plan_move;
-    result.stop_reason = descent.stop_reason;
-    result.window_gain = descent.window_gain;
-    if (descent.cancelled) return cancel();
-    if (!descent.success) return fail(descent.message);
-    diagrams.integrate_force_diagram(plan, dual, densities);
-  } else if (method == DescentMethod::ReciprocalLBFGS || method == DescentMethod::GaussNewton ||
-      ceres_polish) {
-    const bool ceres_lbfgs = ceres_polish && result.tension_edges > 0;
-    ActiveSetDescentOptions descent_options;
-    descent_options.gauss_newton = method == DescentMethod::GaussNewton;
-    descent_options.start_with_polish = ceres_polish && !ceres_lbfgs;
-    descent_options.first_phase_steps = ceres_lbfgs ? options.lbfgs_steps_between_polishes : options.max_iterations;
-    descent_options.cg_iterations = options.cg_iterations;
-    descent_options.gauss_newton_polish = options.gauss_newton_polish;
-    descent_options.polish_relative_decrease = options.polish_relative_decrease;
-    descent_options.polish_cycles = options.polish_cycles;
-    descent_options.lbfgs_steps_between_polishes = options.lbfgs_steps_between_polishes;
-    descent_options.max_projector_updates = options.max_projector_updates;
-    descent_options.relative_tolerance = options.relative_tolerance;
-    descent_options.absolute_tolerance = options.absolute_tolerance;
-    descent_options.stop = stop;
-    descent_options.step_offset = result.iterations;
-    descent_options.progress_steps = std::max(1, options.max_iterations + options.gauss_newton_polish);
-    descent_options.progress = [&](double fraction, const std::string& stage) {
-      return report_progress(options.progress, 0.1 + 0.8 * fraction, stage);
-    };
-    targets = input.target->heights(plan);
-    const ActiveSetDescentResult descent = active_set_descent(
-        topology, plan, edges, targets, [&](const Eigen::VectorXd& z) { return compute_loads(plan, z); }, objective,
-        result.initial_energy, dual, heights, descent_options);
-    result.iterations += descent.iterations;
-    result.active_set_changes = descent.active_set_changes;
-    result.stop_reason = descent.stop_reason;
-    // After Ceres: its rounds' budget, and Ceres' own tests when no polish step followed.
-    if (ceres_polish && (ceres_step_limit || descent.iterations == 0))
-      result.stop_reason = ceres_step_limit ? StopReason::StepLimit : StopReason::ConvergedGain;
-    result.window_gain = descent.window_gain;
-    if (descent.cancelled) return cancel();
-    if (!descent.success) return fail(descent.message);
-    densities = descent.force_densities;
-  } else {
-    // The paper's steepest descent in w (Eq. 20) with an Armijo backtracking
-    // line search; after each step one least-squares diagram iteration moves
-    // Gamma and Gamma* towards |e*| = w |e| (Eq. 22). w stays the state
-    // ("a single iteration is sufficient to approximately enforce the
-    // constraints"); the last pass makes the diagrams exactly reciprocal.
-    double step = -1;
-    double energy = result.initial_energy;
-    GainWindow gain_window(stop.window, stop.relative_gain);
-    HausdorffStop hausdorff_stop(stop);
-    result.stop_reason = StopReason::StepLimit;
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-      if (!report_progress(options.progress, 0.1 + 0.8 * iteration / double(options.max_iterations), "descent"))
-        return cancel();
-      loads = compute_loads(plan, heights);
-      targets = input.target->heights(plan);
-      if (!objective.set_force_densities(densities, loads, targets))
-        return fail("the equilibrium matrix became singular during the descent");
-      energy = objective.energy(targets);
-      if (!(energy > options.absolute_tolerance * result.initial_energy)) {
-        result.stop_reason = StopReason::Fitted;
-        break;
-      }
-      const Eigen::VectorXd gradient = objective.gradient(targets);
-      const double slope = -gradient.squaredNorm();
-      double trial_step =
-          step > 0 ? 2 * step
-                   : 0.1 * densities.cwiseAbs().maxCoeff() / std::max(gradient.cwiseAbs().maxCoeff(), 1e-300);
-      bool accepted = false;
-      Eigen::VectorXd trial_densities;
-      double trial_energy = energy;
-      for (int halving = 0; halving < 40 && !accepted; ++halving, trial_step /= 2) {
-        trial_densities = densities - trial_step * gradient;
-        floor_force_densities(trial_densities, topology);
-        if (!objective.set_force_densities(trial_densities, loads, targets)) continue;
-        trial_energy = objective.energy(targets);
-        accepted = trial_energy <= energy + 1e-4 * trial_step * slope;
-      }
-      if (!accepted) {
-        result.stop_reason = StopReason::Stationary;
-        break;
-      }
-      step = trial_step * 2;
-      densities = trial_densities;
-      heights = objective.heights();
-      diagrams.iterate(plan, dual, densities);  // Eq. 22
-      ++result.iterations;
-      const double decrease = energy - trial_energy;
-      energy = trial_energy;
-      const bool window_stalled = gain_window.record(energy);
-      if (hausdorff_stop.record(result.iterations, plan, heights)) {
-        result.stop_reason = StopReason::ConvergedHausdorff;
-        break;
-      }
-      if (decrease < options.relative_tolerance * energy || window_stalled) {
-        result.stop_reason = StopReason::ConvergedGain;
-        break;
-      }
-    }
-    result.window_gain = gain_window.gain();
   }
 
-  // 4. Last pass: exactly reciprocal diagrams, exact scale, exact equilibrium.
-  LeastSquaresReciprocalOptions final_options = options.reciprocal;
-  final_options.tolerance_deg = options.final_tolerance_deg;
-  const LeastSquaresReciprocal final_diagrams(topology, edges, supported, final_options);
-  // The L-BFGS iterates are reciprocal already (up to the round-off of the
-  // projections, which the integration below removes): no diagram iterations.
-  LeastSquaresReciprocalResult last;
-  last.success = true;
-  if (method == DescentMethod::GradientDescent) {
-    // A few diagram iterations towards w (Eq. 22); what they leave is removed
-    // exactly by the plan correction and the integration below.
-    LeastSquaresReciprocalOptions few = final_options;
-    few.max_iterations = std::min(few.max_iterations, 200);
-    last = LeastSquaresReciprocal(topology, edges, supported, few).run(plan, dual, densities);
-  }
-  result.final_reciprocal_iterations = last.iterations;
-  densities = reciprocal_force_densities(topology, plan, dual, edges);
-  floor_force_densities(densities, topology);
-  targets = input.target->heights(plan);
-  loads = compute_loads(plan, heights);
-  const ScaleFitResult last_scale = scale_fit(objective, densities, loads, targets);
-  if (!last_scale.success) return fail("final scale fit failed: " + last_scale.message);
-  densities /= last_scale.scale;
-  dual /= last_scale.scale;
-  heights = last_scale.heights;
-  // Loads follow the surface: a fixed point of z -> loads(z) -> z, with the
-  // plan put in exact horizontal equilibrium for w (Eq. 3) each round. After
-  // the paper's descent, whose diagrams are only nearly parallel, Gamma* is
-  // then integrated from w e.
-  // After L-BFGS / Gauss-Newton the correction only removes round-off (the
-  // diagrams are reciprocal to ~1e-13) and Gamma* is kept as it is.
-  const bool correct_plan = options.exact_horizontal_equilibrium;
-  const bool integrate_dual =
-      correct_plan && (method == DescentMethod::GradientDescent || method == DescentMethod::MovingPlan);
-  double load_change = 0;
-  int round = 0;
-  for (; round < 300; ++round) {
-    if (!report_progress(options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return cancel();
-    const Eigen::VectorXd new_loads = compute_loads(plan, heights);
-    load_change = (new_loads - loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
-    loads = new_loads;
-    if (round > 0 && load_change <= 1e-14) break;
-    if (!std::isfinite(load_change) || load_change > 1e6) break;
-    if (correct_plan) {
-      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_vertices);
-      for (int axis = 0; axis < 2; ++axis) {
-        if (!objective.set_force_densities(densities, zero, plan.col(axis)))
-          return fail("the plan correction's system is singular");
-        plan.col(axis) = objective.heights();
-      }
-    }
-    targets = input.target->heights(plan);
-    for (int v = 0; v < num_vertices; ++v)
-      if (supported[v]) heights(v) = targets(v);
-    if (!objective.set_force_densities(densities, loads, heights)) return fail("the final solve is singular");
-    heights = objective.heights();
-  }
-  if (!(load_change <= 1e-9)) {
-    std::ostringstream message;
-    message << "the loads do not settle on the surface they produce (relative change ";
-    if (std::isfinite(load_change))
-      message << load_change;
-    else
-      message << "not finite: the heights diverged";
-    message << " after "
-            << round << " rounds): with these supports the surface grows too steep for its own weight";
-    return fail(message.str());
-  }
-  if (integrate_dual) final_diagrams.integrate_force_diagram(plan, dual, densities);
-
-  // Figures.
+  // Stage 5: figures and verdicts.
   const auto figures_start = std::chrono::steady_clock::now();
   result.fit_seconds = std::chrono::duration<double>(figures_start - start).count();
-  result.vertices = lift(plan, heights);
-  result.force_densities = densities;
-  result.force_diagram = dual;
-  result.target_heights = input.target->heights(plan);
-  result.loads = compute_loads(plan, heights);
-  result.final_energy = 0;
-  for (int v = 0; v < num_vertices; ++v)
-    if (!supported[v]) result.final_energy += std::pow(heights(v) - result.target_heights(v), 2);
-  result.reciprocal_max_angle_deg = reciprocal_max_angle_deg(topology, plan, dual, edges);
-  const Eigen::VectorXd areas = vertex_dual_areas(result.vertices, input.faces, options.area_kind, options.area_measure);
-  result.max_relative_residual =
-      max_relative_equilibrium_residual(result.vertices, edges, densities, result.loads, areas, density, supported);
-  const TriangleMesh target_surface = target_surface_of(input, options);
-  result.hausdorff = hausdorff_distance(triangle_mesh(result.vertices, input.faces), target_surface,
-                                        options.hausdorff_spacing);
-  result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target_surface);
-  result.angle_measured = result.surface_measured = result.residual_measured = true;
-  if (!result.vertices.allFinite() || !result.force_diagram.allFinite())
-    return finish_failed("the result is not finite", false);
-  for (int v = 0; v < num_vertices; ++v)
-    if (!supported[v] && std::abs(heights(v) - result.target_heights(v)) > result.worst_deviation) {
-      result.worst_deviation = std::abs(heights(v) - result.target_heights(v));
-      result.worst_vertex = v;
-    }
+  if (!measure_result_figures(fit, state, result)) {
+    result.success = false;
+    result.message = "the result is not finite";
+    result.stop_reason = StopReason::Failed;
+    result.seconds = seconds_since(start);
+    return result;
+  }
   result.success = true;
   result.converged = is_converged(result.stop_reason);
   result.status = "self-supporting fit";
-  // A target whose open edge is straight under load cannot stand (no finite
-  // force density holds it): never a silent closest surface.
-  const std::vector<StraightOpenEdge> straight =
-      straight_loaded_open_edges(topology, input.plan, input.target->heights(input.plan), edges, supported);
-  if (!straight.empty()) {
-    std::ostringstream message;
-    message << "target cannot stand: ";
-    double worst = 0;
-    for (size_t k = 0; k < straight.size(); ++k) {
-      double deviation = 0;
-      for (int v : straight[k].vertices)
-        deviation = std::max(deviation, std::abs(heights(v) - result.target_heights(v)));
-      worst = std::max(worst, deviation);
-      result.straight_open_edge_vertices += static_cast<int>(straight[k].vertices.size());
-      if (k) message << "; ";
-      message << "open edge chain v" << straight[k].first << "..v" << straight[k].last << " ("
-              << straight[k].vertices.size() << " vertices) is straight under load"
-              << (straight[k].largest_sag > 1e-9 * bounding_box_diagonal(target_surface) ? " (it sags)" : "")
-              << ", the best-fit surface deviates by " << deviation << " there";
-    }
-    result.straight_open_edge_deviation = worst;
-    message << " (an open edge must rise like an arch between its supports: a straight one needs infinite thrust)";
-    if (options.allow_approximate) {
-      result.status = "approximate: " + message.str();
-    } else {
-      result.success = false;
-      result.message = message.str() + "; allow_approximate (--allow-approximate) accepts the closest surface";
-    }
-  }
-  if (options.max_hausdorff_normalized > 0 && result.hausdorff_normalized > options.max_hausdorff_normalized) {
-    std::ostringstream message;
-    message << "the target cannot stand as given: the closest self-supporting surface found is "
-            << result.hausdorff_normalized << " of the diagonal away (limit " << options.max_hausdorff_normalized
-            << "); the worst vertex is " << result.worst_vertex << " at (" << plan(result.worst_vertex, 0) << ", "
-            << plan(result.worst_vertex, 1) << "), " << result.worst_deviation << " from its target height";
-    result.success = false;
-    result.message = message.str();
-  }
-  if (result.reciprocal_max_angle_deg > options.reciprocal.tolerance_deg) {
-    std::ostringstream message;
-    message << "the last pass left Gamma and Gamma* " << result.reciprocal_max_angle_deg
-            << " degrees from reciprocal (tolerance " << options.reciprocal.tolerance_deg << ")";
-    if (!last.success) message << "; " << last.message;
-    result.success = false;
-    result.message = message.str();
-  }
-  const auto end = std::chrono::steady_clock::now();
-  result.seconds = std::chrono::duration<double>(end - start).count();
-  result.figures_seconds = std::chrono::duration<double>(end - figures_start).count();
+  straight_open_edge_verdict(fit, state, result);
+  distance_and_angle_verdicts(fit, state, result);
+  result.seconds = seconds_since(start);
+  result.figures_seconds = seconds_since(figures_start);
   return result;
 }
 

@@ -339,8 +339,7 @@ FormDiagram build_lattice_form_diagram(const DomainSpec& domain) {
   return triangulate_domain(domain.plan, domain.spacing, domain.refinement);
 }
 
-BestFitOptions read_fit_options(const json& block, const std::string& source, const SceneBestFitOverrides& overrides,
-                                std::string& method_name) {
+BestFitOptions read_fit_options(const json& block, const std::string& source, const SceneBestFitOverrides& overrides) {
   const Reader in{source};
   BestFitOptions options;
   auto number_or = [&](const char* key, double fallback) {
@@ -351,14 +350,15 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.reciprocal.beta = number_or("beta", options.reciprocal.beta);
   options.reciprocal.tolerance_deg = number_or("tolerance_deg", options.reciprocal.tolerance_deg);
   options.final_tolerance_deg = number_or("final_tolerance_deg", options.final_tolerance_deg);
-  options.plan_weight = number_or("plan_weight", options.plan_weight);
-  if (!(options.plan_weight >= 0)) in.fail("bestfit.plan_weight", "must be >= 0", "give mu of the plan term (1)");
+  options.moving_plan.plan_weight = number_or("plan_weight", options.moving_plan.plan_weight);
+  if (!(options.moving_plan.plan_weight >= 0)) in.fail("bestfit.plan_weight", "must be >= 0", "give mu of the plan term (1)");
   auto whole_or = [&](const char* key, int fallback, int lo, int hi) {
     return block.contains(key) ? in.whole(block[key], std::string("bestfit.") + key, lo, hi) : fallback;
   };
   options.max_iterations = whole_or("max_iterations", options.max_iterations, 0, 10000000);
-  options.gauss_newton_polish = whole_or("gauss_newton_polish", options.gauss_newton_polish, 0, 1000000);
-  options.polish_cycles = whole_or("polish_cycles", options.polish_cycles, 0, 1000);
+  options.active_set.gauss_newton_polish =
+      whole_or("gauss_newton_polish", options.active_set.gauss_newton_polish, 0, 1000000);
+  options.active_set.polish_cycles = whole_or("polish_cycles", options.active_set.polish_cycles, 0, 1000);
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
   options.stop.window = whole_or("stop_window", options.stop.window, 0, 10000000);
   options.stop.relative_gain = number_or("stop_gain", options.stop.relative_gain);
@@ -388,31 +388,26 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   auto text_or = [&](const char* key, const char* fallback, const char* choices) {
     return block.contains(key) ? in.text(block[key], std::string("bestfit.") + key, choices) : std::string(fallback);
   };
-  std::string method = text_or("method", "auto", "\"auto\", \"lbfgs\", \"gauss-newton\", \"ceres\", \"gradient-descent\", \"moving-plan\"");
-  std::string measure = text_or("measure", "surface", "\"surface\", \"plan\"");
+  const std::string method = text_or("method", "auto", descent_method_choices());
+  const std::string measure = text_or("measure", "surface", "\"surface\", \"plan\"");
   const std::string area = text_or("area", "voronoi", "\"voronoi\", \"barycentric\"");
-  if (overrides.method) method = *overrides.method;
-  if (overrides.measure) measure = *overrides.measure;
+  const std::optional<DescentMethod> method_read = parse_descent_method(method);
+  if (!overrides.method && !method_read)
+    in.fail("bestfit.method",
+            "must be \"auto\", \"gauss-newton\", \"lbfgs\", \"ceres\", \"gradient-descent\" or \"moving-plan\"",
+            "pick one");
+  if (!overrides.measure && measure != "surface" && measure != "plan")
+    in.fail("bestfit.measure", "must be \"surface\" or \"plan\"", "pick one");
+  if (area != "voronoi" && area != "barycentric") in.fail("bestfit.area", "must be \"voronoi\" or \"barycentric\"", "pick one");
+  options.method = overrides.method ? *overrides.method : *method_read;
+  options.area_measure = overrides.measure ? *overrides.measure
+                         : measure == "plan" ? AreaMeasure::Plan
+                                             : AreaMeasure::Surface;
+  options.area_kind = area == "voronoi" ? DualArea::Voronoi : DualArea::Barycentric;
   if (overrides.max_iterations) options.max_iterations = *overrides.max_iterations;
   if (overrides.max_hausdorff_normalized) options.max_hausdorff_normalized = *overrides.max_hausdorff_normalized;
   if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
   options.progress = overrides.progress;
-  if (method != "auto" && method != "gauss-newton" && method != "lbfgs" && method != "gradient-descent" && method != "ceres" &&
-      method != "moving-plan")
-    in.fail("bestfit.method", "must be \"auto\", \"gauss-newton\", \"lbfgs\", \"ceres\", \"gradient-descent\" or \"moving-plan\"",
-            "pick one");
-  if (measure != "surface" && measure != "plan") in.fail("bestfit.measure", "must be \"surface\" or \"plan\"", "pick one");
-  if (area != "voronoi" && area != "barycentric") in.fail("bestfit.area", "must be \"voronoi\" or \"barycentric\"", "pick one");
-  options.method = method == "gauss-newton" ? DescentMethod::GaussNewton
-                   : method == "lbfgs"      ? DescentMethod::ReciprocalLBFGS
-                   : method == "ceres"      ? DescentMethod::CeresLineSearch
-                   : method == "moving-plan" ? DescentMethod::MovingPlan
-                   : method == "auto"       ? DescentMethod::Automatic
-                                            : DescentMethod::GradientDescent;
-  options.area_measure = measure == "plan" ? AreaMeasure::Plan : AreaMeasure::Surface;
-  options.area_kind = area == "voronoi" ? DualArea::Voronoi : DualArea::Barycentric;
-
-  method_name = method;
   return options;
 }
 

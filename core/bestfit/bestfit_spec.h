@@ -22,10 +22,10 @@ namespace voussoir {
 
 // What the command line may set over the block.
 struct SceneBestFitOverrides {
-  std::optional<std::string> method;  // "gauss-newton", "lbfgs", "ceres" or "gradient-descent"
+  std::optional<DescentMethod> method;
   std::optional<int> max_iterations;
   std::optional<double> spacing;      // form-diagram spacing for a domain
-  std::optional<std::string> measure; // "surface" or "plan"
+  std::optional<AreaMeasure> measure;  // load areas on the surface or in plan
   std::optional<double> max_hausdorff_normalized;  // fail when the fit is farther
   std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
   ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
@@ -83,10 +83,9 @@ DomainSpec read_domain_spec(const nlohmann::json& block, const std::string& sour
 // jobs that sample it their own way.
 PlanDomain read_domain_shape(const nlohmann::json& block, const std::string& source);
 SupportsSpec read_supports_spec(const nlohmann::json& block, const std::string& source);
-// Fit options with the command line's overrides applied; `method_name` is
-// the method as written in reports.
+// Fit options with the command line's overrides applied.
 BestFitOptions read_fit_options(const nlohmann::json& block, const std::string& source,
-                                const SceneBestFitOverrides& overrides, std::string& method_name);
+                                const SceneBestFitOverrides& overrides);
 
 // The lattice (or grid) form diagram of a domain (form_diagram_grid.h).
 FormDiagram build_lattice_form_diagram(const DomainSpec& domain);

@@ -224,6 +224,150 @@ void drop_ceres_warnings() {
   });
 }
 
+// Edges no compressive diagram loads are put at zero force (the smallest
+// move) and returned as held; dual ends on the subspace of the projector
+// with them held.
+std::vector<bool> hold_forced_zero_edges(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan,
+                                         const Eigen::MatrixX2i& edges, Eigen::MatrixX2d& dual,
+                                         CeresDescentResult& result) {
+  std::vector<bool> fixed = forced_zero_edges(topology, plan, edges);
+  const ParallelProjector parallel(topology, plan, edges);
+  for (int pass = 0; pass < 2; ++pass) dual = parallel.project(dual);
+  std::vector<int> forced;
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (fixed[e]) forced.push_back(static_cast<int>(e));
+  result.forced_zero_edges = static_cast<int>(forced.size());
+  if (!forced.empty()) {
+    std::vector<bool> none(fixed.size(), false);
+    set_densities(parallel, forced, 0.0, parallel.densities_times(dual), dual, none);
+  }
+  return fixed;
+}
+
+// Raises the edges below start_fraction of the largest force density to it
+// (the smallest move inside the parallel subspace; a few passes, as the move
+// can push another edge down). True when every edge that can change is then
+// in compression; result.raised_edges counts the raised ones. Edges found
+// to keep their force density in every reciprocal diagram join `fixed`.
+bool raise_into_compression(const ForceDiagramTopology& topology, const ParallelProjector& projector,
+                            std::vector<bool>& fixed, const CeresDescentOptions& options,
+                            Eigen::MatrixX2d& diagram, CeresDescentResult& result) {
+  const Eigen::Index num_edges = static_cast<Eigen::Index>(fixed.size());
+  const double reference = projector.densities_times(diagram).cwiseAbs().maxCoeff();
+  std::vector<bool> chosen(fixed.size(), false);
+  for (int pass = 0; pass < 5; ++pass) {
+    const Eigen::VectorXd densities = projector.densities_times(diagram);
+    bool more = false;
+    std::vector<int> list;
+    for (Eigen::Index e = 0; e < densities.size(); ++e) {
+      if (!topology.in_form[e] || fixed[e]) continue;
+      if (densities(e) < 0.999 * options.start_fraction * reference && !chosen[e]) chosen[e] = more = true;
+      if (chosen[e]) list.push_back(static_cast<int>(e));
+    }
+    if (!more) break;
+    set_densities(projector, list, options.start_fraction * reference, densities, diagram, fixed);
+    for (int refine = 0; refine < 2; ++refine) diagram = projector.project(diagram);
+  }
+  result.raised_edges = 0;
+  for (Eigen::Index e = 0; e < num_edges; ++e) result.raised_edges += chosen[e] && !fixed[e];
+  const Eigen::VectorXd densities = projector.densities_times(diagram);
+  for (Eigen::Index e = 0; e < densities.size(); ++e)
+    if (topology.in_form[e] && !fixed[e] && !(densities(e) > 0)) return false;
+  return true;
+}
+
+// Ceres' line-search options from ours; false with the reason when Ceres
+// refuses the combination (e.g. (L)BFGS with an Armijo line search).
+bool solver_options_of(const CeresDescentOptions& options, ceres::GradientProblemSolver::Options& solver_options,
+                       std::string& invalid) {
+  solver_options.line_search_direction_type = ceres_direction(options.direction);
+  solver_options.line_search_type = options.wolfe ? ceres::WOLFE : ceres::ARMIJO;
+  solver_options.max_lbfgs_rank = std::max(1, options.lbfgs_rank);
+  solver_options.use_approximate_eigenvalue_bfgs_scaling = true;
+  solver_options.function_tolerance = options.function_tolerance;
+  solver_options.gradient_tolerance = 1e-14;
+  solver_options.parameter_tolerance = 1e-14;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  // The parameters hold the last accepted iterate even when a round ends in a
+  // line-search failure (Ceres leaves them untouched on FAILURE otherwise).
+  solver_options.update_state_every_iteration = true;
+  return solver_options.IsValid(&invalid);
+}
+
+// Where the rounds work: the problem, its parameters (V* / scale) and the
+// state between rounds.
+struct CeresRounds {
+  const ForceDiagramTopology& topology;
+  const ParallelProjector& projector;
+  std::vector<bool>& fixed;
+  const Eigen::VectorXd& targets;
+  const LoadsOfHeights& loads_of;
+  FitObjective& objective;
+  const CeresDescentOptions& options;
+  ReciprocalFitFunction* function;  // owned by the problem
+  const ceres::GradientProblem& problem;
+  ceres::GradientProblemSolver::Options& solver_options;
+  Eigen::VectorXd& parameters;
+  int num_dual;
+  double scale;
+};
+
+// The outer rounds: penalty (or barrier once strictly compressive) raised,
+// loads refreshed from each round's surface. False with result.message on
+// a cancel or a failure.
+bool run_rounds(CeresRounds& run, bool use_barrier, bool& interior, Eigen::VectorXd& loads,
+                Eigen::VectorXd& heights, CeresDescentResult& result) {
+  const CeresDescentOptions& options = run.options;
+  const int rounds = std::max(1, options.rounds);
+  double barrier = options.initial_barrier, penalty = options.initial_penalty;
+  for (int round = 0; round < rounds; ++round) {
+    const int budget = (options.max_iterations - result.iterations) / (rounds - round);
+    if (budget <= 0) break;
+    // Not yet strictly compressive: penalty rounds until the edges in tension
+    // can be raised into compression, then barrier rounds.
+    if (use_barrier && !interior && round > 0) {
+      Eigen::MatrixX2d current = run.scale * Eigen::Map<const Eigen::MatrixX2d>(run.parameters.data(), run.num_dual, 2);
+      current = run.projector.project(current);
+      interior = raise_into_compression(run.topology, run.projector, run.fixed, options, current, result);
+      if (interior) Eigen::Map<Eigen::MatrixX2d>(run.parameters.data(), run.num_dual, 2) = current / run.scale;
+    }
+    if (interior) {
+      run.function->set_round(loads, barrier, 0);
+      barrier *= options.barrier_reduction;
+    } else {
+      ++result.penalty_rounds;
+      run.function->set_round(loads, 0, penalty);
+      penalty *= options.penalty_growth;
+    }
+    run.solver_options.max_num_iterations = budget;
+    ceres::GradientProblemSolver::Summary summary;
+    ceres::Solve(run.solver_options, run.problem, run.parameters.data(), &summary);
+    ++result.rounds;
+    result.iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+    result.termination = summary.message;
+    result.step_limit = summary.termination_type == ceres::NO_CONVERGENCE;
+    if (result.cancelled) {
+      result.message = cancelled_message();
+      return false;
+    }
+    if (!run.parameters.allFinite()) {
+      result.message = "the Ceres descent produced a non-finite force diagram (" + summary.message + ")";
+      return false;
+    }
+    // The surface of this round's end gives the next round's loads.
+    double cost = 0;
+    if (!run.function->Evaluate(run.parameters.data(), &cost, nullptr)) {
+      result.message = "the equilibrium matrix became singular during the Ceres descent";
+      return false;
+    }
+    result.energy = run.objective.energy(run.targets);
+    heights = run.objective.heights();
+    loads = run.loads_of(heights);
+  }
+  return true;
+}
+
 }  // namespace
 
 CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eigen::MatrixX2d& plan,
@@ -234,52 +378,13 @@ CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eig
   CeresDescentResult result;
   const int num_dual = static_cast<int>(dual.rows());
   // Edges forced to zero force are put there and held (rows of the projector).
-  std::vector<bool> fixed = forced_zero_edges(topology, plan, edges);
-  {
-    const ParallelProjector parallel(topology, plan, edges);
-    for (int pass = 0; pass < 2; ++pass) dual = parallel.project(dual);
-    std::vector<int> forced;
-    for (Eigen::Index e = 0; e < edges.rows(); ++e)
-      if (fixed[e]) forced.push_back(static_cast<int>(e));
-    result.forced_zero_edges = static_cast<int>(forced.size());
-    if (!forced.empty()) {
-      std::vector<bool> none(fixed.size(), false);
-      set_densities(parallel, forced, 0.0, parallel.densities_times(dual), dual, none);
-    }
-  }
+  std::vector<bool> fixed = hold_forced_zero_edges(topology, plan, edges, dual, result);
   const ParallelProjector projector(topology, plan, edges, fixed);
   for (int pass = 0; pass < 3; ++pass) dual = projector.project(dual);
-  // Raises the edges below start_fraction of the largest force density to it
-  // (the smallest move inside the parallel subspace; a few passes, as the
-  // move can push another edge down). True when every edge that can change
-  // is then in compression.
-  auto raise_into_compression = [&](Eigen::MatrixX2d& diagram) {
-    const double reference = projector.densities_times(diagram).cwiseAbs().maxCoeff();
-    std::vector<bool> chosen(static_cast<size_t>(edges.rows()), false);
-    for (int pass = 0; pass < 5; ++pass) {
-      const Eigen::VectorXd densities = projector.densities_times(diagram);
-      bool more = false;
-      std::vector<int> list;
-      for (Eigen::Index e = 0; e < densities.size(); ++e) {
-        if (!topology.in_form[e] || fixed[e]) continue;
-        if (densities(e) < 0.999 * options.start_fraction * reference && !chosen[e]) chosen[e] = more = true;
-        if (chosen[e]) list.push_back(static_cast<int>(e));
-      }
-      if (!more) break;
-      set_densities(projector, list, options.start_fraction * reference, densities, diagram, fixed);
-      for (int refine = 0; refine < 2; ++refine) diagram = projector.project(diagram);
-    }
-    result.raised_edges = 0;
-    for (Eigen::Index e = 0; e < edges.rows(); ++e) result.raised_edges += chosen[e] && !fixed[e];
-    const Eigen::VectorXd densities = projector.densities_times(diagram);
-    for (Eigen::Index e = 0; e < densities.size(); ++e)
-      if (topology.in_form[e] && !fixed[e] && !(densities(e) > 0)) return false;
-    return true;
-  };
   // initial_barrier = 0: penalty rounds only.
   const bool use_barrier = options.initial_barrier > 0;
   Eigen::MatrixX2d raised = dual;
-  bool interior = use_barrier && raise_into_compression(raised);
+  bool interior = use_barrier && raise_into_compression(topology, projector, fixed, options, raised, result);
   if (interior) dual = raised;
   const Eigen::VectorXd start_densities = projector.densities_times(dual);
   const double largest_density = start_densities.cwiseAbs().maxCoeff();
@@ -299,80 +404,22 @@ CeresDescentResult ceres_descent(const ForceDiagramTopology& topology, const Eig
   const double initial_energy = std::max(objective.energy(targets), 1e-300);
 
   // GradientProblem takes ownership of the function; it keeps references only.
-  auto* function = new ReciprocalFitFunction(topology, fixed, projector, objective, targets, num_dual, scale, initial_energy,
-                                             largest_density);
+  auto* function = new ReciprocalFitFunction(topology, fixed, projector, objective, targets, num_dual, scale,
+                                             initial_energy, largest_density);
   const ceres::GradientProblem problem(function);
   ceres::GradientProblemSolver::Options solver_options;
-  solver_options.line_search_direction_type = ceres_direction(options.direction);
-  solver_options.line_search_type = options.wolfe ? ceres::WOLFE : ceres::ARMIJO;
-  solver_options.max_lbfgs_rank = std::max(1, options.lbfgs_rank);
-  solver_options.use_approximate_eigenvalue_bfgs_scaling = true;
-  solver_options.function_tolerance = options.function_tolerance;
-  solver_options.gradient_tolerance = 1e-14;
-  solver_options.parameter_tolerance = 1e-14;
-  solver_options.logging_type = ceres::SILENT;
-  solver_options.minimizer_progress_to_stdout = false;
-  // The parameters hold the last accepted iterate even when a round ends in a
-  // line-search failure (Ceres leaves them untouched on FAILURE otherwise).
-  solver_options.update_state_every_iteration = true;
   std::string invalid;
-  if (!solver_options.IsValid(&invalid)) {  // e.g. (L)BFGS with an Armijo line search
+  if (!solver_options_of(options, solver_options, invalid)) {
     result.message = "invalid Ceres options: " + invalid;
     return result;
   }
-  bool cancelled = false;
-  ProgressReporter reporter(options.progress, options.max_iterations, result.iterations, cancelled);
+  ProgressReporter reporter(options.progress, options.max_iterations, result.iterations, result.cancelled);
   solver_options.callbacks.push_back(&reporter);
-
   Eigen::VectorXd parameters(2 * num_dual);
   Eigen::Map<Eigen::MatrixX2d>(parameters.data(), num_dual, 2) = dual / scale;
-  const int rounds = std::max(1, options.rounds);
-  double barrier = options.initial_barrier, penalty = options.initial_penalty;
-  for (int round = 0; round < rounds; ++round) {
-    const int budget = (options.max_iterations - result.iterations) / (rounds - round);
-    if (budget <= 0) break;
-    // Not yet strictly compressive: penalty rounds until the edges in tension
-    // can be raised into compression, then barrier rounds.
-    if (use_barrier && !interior && round > 0) {
-      Eigen::MatrixX2d current = scale * Eigen::Map<const Eigen::MatrixX2d>(parameters.data(), num_dual, 2);
-      current = projector.project(current);
-      interior = raise_into_compression(current);
-      if (interior) Eigen::Map<Eigen::MatrixX2d>(parameters.data(), num_dual, 2) = current / scale;
-    }
-    if (interior) {
-      function->set_round(loads, barrier, 0);
-      barrier *= options.barrier_reduction;
-    } else {
-      ++result.penalty_rounds;
-      function->set_round(loads, 0, penalty);
-      penalty *= options.penalty_growth;
-    }
-    solver_options.max_num_iterations = budget;
-    ceres::GradientProblemSolver::Summary summary;
-    ceres::Solve(solver_options, problem, parameters.data(), &summary);
-    ++result.rounds;
-    result.iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-    result.termination = summary.message;
-    result.step_limit = summary.termination_type == ceres::NO_CONVERGENCE;
-    if (cancelled) {
-      result.cancelled = true;
-      result.message = cancelled_message();
-      return result;
-    }
-    if (!parameters.allFinite()) {
-      result.message = "the Ceres descent produced a non-finite force diagram (" + summary.message + ")";
-      return result;
-    }
-    // The surface of this round's end gives the next round's loads.
-    double cost = 0;
-    if (!function->Evaluate(parameters.data(), &cost, nullptr)) {
-      result.message = "the equilibrium matrix became singular during the Ceres descent";
-      return result;
-    }
-    result.energy = objective.energy(targets);
-    heights = objective.heights();
-    loads = loads_of(heights);
-  }
+  CeresRounds run{topology, projector, fixed,         targets,    loads_of, objective, options,
+                  function, problem,   solver_options, parameters, num_dual, scale};
+  if (!run_rounds(run, use_barrier, interior, loads, heights, result)) return result;
   result.evaluations = function->evaluations();
 
   // Exactly back onto the parallel subspace (every accepted iterate had w > 0).

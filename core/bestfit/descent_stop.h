@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <functional>
+#include <string>
 
 namespace voussoir {
 
@@ -23,6 +24,16 @@ enum class StopReason { ConvergedGain, ConvergedHausdorff, Stationary, Fitted, S
 // "converged_gain", "converged_hausdorff", "stationary", "fitted", "step_limit", "cancelled", "failed".
 const char* stop_reason_name(StopReason reason);
 bool is_converged(StopReason reason);
+
+// What every descent reports; each method's result adds its own figures.
+struct DescentOutcome {
+  bool success = false;
+  bool cancelled = false;  // options.progress returned false
+  std::string message;     // why it failed
+  int iterations = 0;      // accepted steps
+  StopReason stop_reason = StopReason::Failed;
+  double window_gain = -1;  // relative gain of f over the last stop.window steps (-1: fewer steps)
+};
 
 // d_H / diagonal of the surface (plan #V by 2, heights #V) to the target.
 using DistanceOfSurface = std::function<double(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights)>;

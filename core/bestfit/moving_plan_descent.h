@@ -66,7 +66,10 @@ struct MovingPlanDescentOptions {
   double max_log_step = 2;            // no trial changes a w by more than a factor e^max_log_step
   double difference_step = 1e-6;      // dH/dx by central differences with this step x the plan's diagonal
   // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan; a
-  // group of enclosed supports counts with its members).
+  // group of enclosed supports counts with its members). Without it the plan
+  // collapses towards the supports; 3 fitted the seven force-flow examples
+  // best (1 and 10 were measured too: open-edge vertices pulled inwards
+  // uncover the target).
   double plan_weight = 3;
   DescentStopOptions stop;  // converged: f (or d_H) stopped falling (descent_stop.h)
   // Called before every step with the fraction of max_iterations done (stage
@@ -74,16 +77,10 @@ struct MovingPlanDescentOptions {
   ProgressCallback progress;
 };
 
-struct MovingPlanDescentResult {
-  bool success = false;
-  bool cancelled = false;
-  std::string message;
-  int iterations = 0;       // accepted steps
+struct MovingPlanDescentResult : DescentOutcome {
   int folded_trials = 0;    // trial steps rejected because they folded a face
   double initial_energy = 0, energy = 0;  // f at the start and at the last accepted state
   double largest_plan_move = 0;  // largest |V(w) - V_start| over the vertices
-  StopReason stop_reason = StopReason::Failed;
-  double window_gain = -1;       // relative gain of f over the last stop.window steps (-1: fewer steps)
   double seconds = 0;
 };
 

@@ -12,31 +12,11 @@ namespace voussoir {
 
 using json = nlohmann::json;
 
-FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing) {
-  const json& block = bestfit_block(scene, source);
-  const DomainSpec domain = read_domain_spec(block, source, read_supports_spec(block, source), spacing);
-  return build_lattice_form_diagram(domain);
-}
+namespace {
 
-BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const SceneBestFitOverrides& overrides) {
-  const json block = bestfit_block(scene, source);
-  // Every part of the block is read before the form diagram is built.
-  BestFitInput input;
-  TargetSpec target = read_target_spec(block, source);
-  input.target = target.target.get();
-  input.target_surface = std::move(target.surface);
-  std::string method;
-  const BestFitOptions options = read_fit_options(block, source, overrides, method);
-
-  BestFitStart start = bestfit_start(scene, block, source, overrides.spacing);
-  input.plan = std::move(start.plan);
-  input.faces = std::move(start.faces);
-  input.edges = std::move(start.edges);
-  input.supports = std::move(start.supports);
-  const BestFitResult result = best_fit(input, options);
-  if (!result.success)
-    throw NumericalFailure(source + ": bestfit failed: " + result.message + " (" + reached_figures(result) + ")");
-
+// The fitted network replaces the scene's: surface, loads, force densities,
+// Gamma*, target heights and the boundary of the result's plan.
+void write_fit_into_scene(const BestFitResult& result, const BestFitInput& input, Scene& scene) {
   scene.vertices = result.vertices;
   scene.faces = input.faces;
   scene.edges = input.edges;
@@ -55,14 +35,18 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   scene.boundary = std::move(boundary);
   scene.segments.reset();  // of an earlier network: its vertices are gone
   scene.initial_triangles.reset();
+}
 
+// report: the figures every method has, and the method's own (docs/cli.md).
+void write_fit_report(const BestFitResult& result, const BestFitInput& input, const BestFitOptions& options,
+                      Scene& scene) {
   json& report = scene.report;
   report = json::object();
   report["solved"] = "bestfit";
   report["target"] = input.target->description();
-  report["method"] = method == "auto" ? (result.method_used == DescentMethod::MovingPlan ? "auto: moving-plan"
-                                                                                        : "auto: lbfgs")
-                                      : method;
+  report["method"] = options.method == DescentMethod::Automatic
+                         ? std::string("auto: ") + descent_method_name(result.method_used)
+                         : std::string(descent_method_name(options.method));
   report["vertices"] = scene.num_vertices();
   int unsupported_edges = 0;
   for (bool in_form : result.topology.in_form) unsupported_edges += in_form;
@@ -82,16 +66,16 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report["stop_reason"] = stop_reason_name(result.stop_reason);
   report["window_gain"] = result.window_gain;
   report["window_steps"] = result.window_steps;
-  report["active_set_changes"] = result.active_set_changes;
+  report["active_set_changes"] = result.active_set.changes;
   if (result.method_used == DescentMethod::MovingPlan) {
-    report["largest_plan_move"] = result.largest_plan_move;
-    report["raised_edges"] = result.raised_edges;
+    report["largest_plan_move"] = result.moving_plan.largest_plan_move;
+    report["raised_edges"] = result.moving_plan.raised_edges;
   }
-  if (options.method == DescentMethod::CeresLineSearch) {
-    report["descent_evaluations"] = result.descent_evaluations;
-    report["raised_edges"] = result.raised_edges;
-    report["tension_edges"] = result.tension_edges;
-    report["descent_termination"] = result.descent_termination;
+  if (result.method_used == DescentMethod::CeresLineSearch) {
+    report["descent_evaluations"] = result.ceres.evaluations;
+    report["raised_edges"] = result.ceres.raised_edges;
+    report["tension_edges"] = result.ceres.tension_edges;
+    report["descent_termination"] = result.ceres.termination;
   }
   report["reciprocal_iterations"] = result.reciprocal_iterations;
   report["final_reciprocal_iterations"] = result.final_reciprocal_iterations;
@@ -103,6 +87,37 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   report["reciprocal_seconds"] = result.reciprocal_seconds;
   report["figures_seconds"] = result.figures_seconds;
   report["convention"] = "sum_j q_ij (z_i - z_j) = F_i at unsupported i";
+}
+
+}  // namespace
+
+
+FormDiagram generate_form_diagram(const Scene& scene, const std::string& source, std::optional<double> spacing) {
+  const json& block = bestfit_block(scene, source);
+  const DomainSpec domain = read_domain_spec(block, source, read_supports_spec(block, source), spacing);
+  return build_lattice_form_diagram(domain);
+}
+
+BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const SceneBestFitOverrides& overrides) {
+  const json block = bestfit_block(scene, source);
+  // Every part of the block is read before the form diagram is built.
+  BestFitInput input;
+  TargetSpec target = read_target_spec(block, source);
+  input.target = target.target.get();
+  input.target_surface = std::move(target.surface);
+  const BestFitOptions options = read_fit_options(block, source, overrides);
+
+  BestFitStart start = bestfit_start(scene, block, source, overrides.spacing);
+  input.plan = std::move(start.plan);
+  input.faces = std::move(start.faces);
+  input.edges = std::move(start.edges);
+  input.supports = std::move(start.supports);
+  const BestFitResult result = best_fit(input, options);
+  if (!result.success)
+    throw NumericalFailure(source + ": bestfit failed: " + result.message + " (" + reached_figures(result) + ")");
+
+  write_fit_into_scene(result, input, scene);
+  write_fit_report(result, input, options, scene);
   return result;
 }
 

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     input.target = target.get();
     BestFitOptions options;
     options.method = DescentMethod::ReciprocalLBFGS;
-    options.gauss_newton_polish = 0;
+    options.active_set.gauss_newton_polish = 0;
     options.stop.window = 0;
     options.max_iterations = 0;
     const BestFitResult none = best_fit(input, options);
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &usage);
     const double per_step = some.iterations > 0 ? (some.fit_seconds - none.fit_seconds) / some.iterations : 0;
     std::printf("| %.3f | %lld | %d | %.2f | %.1f | %.0f |\n", spacing, static_cast<long long>(input.plan.rows()),
-                some.active_set_changes, none.fit_seconds, 1000 * per_step, usage.ru_maxrss / 1024.0);
+                some.active_set.changes, none.fit_seconds, 1000 * per_step, usage.ru_maxrss / 1024.0);
     std::fflush(stdout);
   }
   return 0;
