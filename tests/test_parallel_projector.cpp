@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <random>
 
 #include "core/bestfit/form_diagram_grid.h"
@@ -103,6 +104,50 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
     for (Eigen::Index e = 0; e < edges.rows(); ++e)
       if (finally[e]) EXPECT_NEAR(change(e), 0, 1e-8 * change.cwiseAbs().maxCoeff());
   }
+}
+
+// The held edges' Lagrange multipliers equal the least-squares fit of
+// Pi_0 g by the Pi_0 c_e (one projection per held edge and a dense QR), and
+// g - Pi g is exactly the multipliers' combination of the rows.
+TEST(ParallelProjector, HeldMultipliersAreTheLeastSquaresFit) {
+  const FormDiagram d = rectangle_grid(-1, -1, 1, 1, 7, 7);
+  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+  const int n = static_cast<int>(d.vertices.rows());
+  std::vector<bool> supported(n, false);
+  for (int v : d.boundary_loops[0]) supported[v] = true;
+  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  std::vector<bool> held(edges.rows(), false);
+  int num_held = 0;
+  for (Eigen::Index e = 0; e < edges.rows(); e += 9)
+    if (topology.in_form[e]) held[e] = true, ++num_held;
+  ASSERT_GE(num_held, 5);
+  const ParallelProjector with_held(topology, d.vertices, edges, held);
+  const ParallelProjector parallel_only(topology, d.vertices, edges);
+  std::mt19937 random(5);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd density_gradient(edges.rows());
+  for (Eigen::Index e = 0; e < edges.rows(); ++e) density_gradient(e) = topology.in_form[e] ? normal(random) : 0.0;
+  const Eigen::MatrixX2d g = with_held.densities_transpose_times(density_gradient);
+  const Eigen::VectorXd multipliers = with_held.held_multipliers(g);
+  // The dense least squares over the held edges.
+  const Eigen::Index size = 2 * topology.num_dual_vertices();
+  Eigen::MatrixXd columns(size, num_held);
+  std::vector<int> held_edges;
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (held[e]) {
+      Eigen::VectorXd unit = Eigen::VectorXd::Zero(edges.rows());
+      unit(e) = 1;
+      const Eigen::MatrixX2d column = parallel_only.project(parallel_only.densities_transpose_times(unit));
+      columns.col(static_cast<Eigen::Index>(held_edges.size())) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
+      held_edges.push_back(static_cast<int>(e));
+    }
+  const Eigen::MatrixX2d projected = parallel_only.project(g);
+  const Eigen::VectorXd fit = columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
+  for (size_t k = 0; k < held_edges.size(); ++k)
+    EXPECT_NEAR(multipliers(held_edges[k]), fit(static_cast<Eigen::Index>(k)), 1e-8 * fit.cwiseAbs().maxCoeff())
+        << "edge " << held_edges[k];
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (!held[e]) EXPECT_EQ(multipliers(e), 0.0);
 }
 
 }  // namespace

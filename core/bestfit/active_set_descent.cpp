@@ -1,6 +1,5 @@
 #include "core/bestfit/active_set_descent.h"
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -140,7 +139,6 @@ class ActiveSetDescent {
   // says that more force would lower f.
   std::vector<bool> held_;
   std::unique_ptr<ParallelProjector> projector_;
-  std::unique_ptr<ParallelProjector> parallel_only_;  // without held rows, for the release test
   FieldHistory s_history_, y_history_;
   Eigen::MatrixX2d previous_gradient_;
   Eigen::VectorXd exact_, loads_;
@@ -204,33 +202,30 @@ void ActiveSetDescent::hold_edge(int e) {
 
 // Frees the held edge whose force would lower f most; false when there is
 // none. The test is the sign of the edge's Lagrange multiplier in the
-// parallel subspace (Pi_0 g = sum_e lambda_e Pi_0 c_e by least squares, c_e
-// the gradient of w_e over V*, Pi_0 the projector without held edges), not
-// of its own partial derivative: inside the subspace w_e moves with other
+// parallel subspace (Pi_0 g = Pi g + sum_e lambda_e Pi_0 c_e, c_e the
+// gradient of w_e over V*, Pi_0 the projector without held edges), not of
+// its own partial derivative: inside the subspace w_e moves with other
 // edges, and freeing every edge with a negative partial derivative freed
-// many that the next direction drove straight back to zero.
+// many that the next direction drove straight back to zero. The multipliers
+// come from one projector with every held edge factorised in
+// (ParallelProjector::held_multipliers): a least-squares fit over the held
+// edges by a dense QR cost O(#D #held^2) and took the whole step on fine
+// meshes, where thousands of edges are held.
 bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
   if (releases_ >= options_.max_releases) return false;
-  std::vector<int> held_edges;
-  for (Eigen::Index e = 0; e < exact_.size(); ++e)
-    if (held_[e]) held_edges.push_back(static_cast<int>(e));
-  if (held_edges.empty()) return false;
-  if (!parallel_only_) parallel_only_ = std::make_unique<ParallelProjector>(topology_, plan_, edges_);
-  const Eigen::Index size = 2 * dual_.rows();
-  Eigen::MatrixXd columns(size, static_cast<Eigen::Index>(held_edges.size()));
-  for (size_t k = 0; k < held_edges.size(); ++k) {
-    Eigen::VectorXd unit = Eigen::VectorXd::Zero(exact_.size());
-    unit(held_edges[k]) = 1;
-    const Eigen::MatrixX2d column = parallel_only_->project(parallel_only_->densities_transpose_times(unit), 1, false);
-    columns.col(static_cast<Eigen::Index>(k)) = Eigen::Map<const Eigen::VectorXd>(column.data(), size);
-  }
-  const Eigen::MatrixX2d projected =
-      parallel_only_->project(parallel_only_->densities_transpose_times(density_gradient), 1, false);
+  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
+  const ParallelProjector all_held(topology_, plan_, edges_, held_);
   const Eigen::VectorXd multipliers =
-      columns.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(projected.data(), size));
-  Eigen::Index most = 0;
-  if (!(multipliers.minCoeff(&most) < -1e-8 * multipliers.cwiseAbs().maxCoeff())) return false;
-  held_[held_edges[static_cast<size_t>(most)]] = false;
+      all_held.held_multipliers(all_held.densities_transpose_times(density_gradient));
+  int most = -1;
+  double largest = 0;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e) {
+    if (!held_[e]) continue;
+    largest = std::max(largest, std::abs(multipliers(e)));
+    if (most < 0 || multipliers(e) < multipliers(most)) most = static_cast<int>(e);
+  }
+  if (!(multipliers(most) < -1e-8 * largest)) return false;
+  held_[most] = false;
   ++releases_;
   restart();
   return true;

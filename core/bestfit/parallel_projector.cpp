@@ -18,6 +18,8 @@ struct ParallelProjector::Impl {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factorisation;
   bool empty = true;
   std::vector<int> dual_of_form_edge;          // #E: index into form_* (-1 off Gamma)
+  std::vector<int> held_row_edge;              // per row: the held edge it keeps (-1: a parallel row)
+  std::vector<double> held_row_length;         // per row: |e_e| of a held row
   std::vector<Eigen::MatrixX2d> downdates;     // orthonormal u of hold()
 
   Eigen::VectorXd apply(const Eigen::MatrixX2d& field) const {  // P g
@@ -56,10 +58,14 @@ ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const
     s.tail.push_back(t);
     s.head.push_back(h);
     s.row_vector.emplace_back(Eigen::Vector2d(-form.y(), form.x()) / form.norm());  // stays parallel
+    s.held_row_edge.push_back(-1);
+    s.held_row_length.push_back(0);
     if (!held_densities.empty() && held_densities[e]) {
       s.tail.push_back(t);
       s.head.push_back(h);
       s.row_vector.push_back(form / form.norm());  // keeps its length: w_e held
+      s.held_row_edge.push_back(static_cast<int>(e));
+      s.held_row_length.push_back(form.norm());
     }
   }
   const int m = static_cast<int>(s.tail.size());
@@ -164,6 +170,22 @@ bool ParallelProjector::hold(int edge) {
   if (!(length > kMinimumDowndate * row.norm())) return false;
   s.downdates.push_back(u / length);
   return true;
+}
+
+Eigen::VectorXd ParallelProjector::held_multipliers(const Eigen::MatrixX2d& field) const {
+  const Impl& s = *impl_;
+  Eigen::VectorXd multipliers = Eigen::VectorXd::Zero(s.num_edges);
+  if (s.empty) return multipliers;
+  // field - Pi field lies in the row space: solve P^T mu = field - Pi field
+  // by the regularised normal equations, refined twice against the
+  // regularisation (as the projection's passes).
+  const Eigen::MatrixX2d rows_part = field - project(field);
+  Eigen::VectorXd mu = s.factorisation.solve(s.apply(rows_part));
+  for (int pass = 0; pass < 2; ++pass) mu += s.factorisation.solve(s.apply(rows_part - s.apply_transpose(mu)));
+  // A held row is e_e / |e_e| = |e_e| c_e on the dual edge.
+  for (size_t k = 0; k < s.held_row_edge.size(); ++k)
+    if (s.held_row_edge[k] >= 0) multipliers(s.held_row_edge[k]) = mu(static_cast<Eigen::Index>(k)) * s.held_row_length[k];
+  return multipliers;
 }
 
 int ParallelProjector::num_updates() const { return static_cast<int>(impl_->downdates.size()); }

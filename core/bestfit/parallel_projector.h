@@ -55,6 +55,16 @@ class ParallelProjector {
   bool hold(int edge);
   // Rank-one downdates applied since the factorisation.
   int num_updates() const;
+  // #E Lagrange multipliers of the edges held at construction (0 elsewhere)
+  // for a #D by 2 field g: g = Pi g + sum over rows of mu_k p_k, and lambda_e
+  // the multiplier of held edge e in units of c_e = B^T 1_e (the gradient of
+  // w_e over V*), so that Pi_0 g = Pi g + sum_e lambda_e Pi_0 c_e with Pi_0
+  // the projector without held edges. This is the least-squares fit of
+  // Pi_0 g by the Pi_0 c_e (the residual Pi g is orthogonal to them) at the
+  // cost of one projection and a few solves, instead of one projection per
+  // held edge and a dense QR. Rows held by hold() are not covered: build a
+  // projector with them held.
+  Eigen::VectorXd held_multipliers(const Eigen::MatrixX2d& field) const;
   // B^T g_w: the gradient over V* of a function of w, from its #E gradient over w.
   Eigen::MatrixX2d densities_transpose_times(const Eigen::VectorXd& density_gradient) const;
   // B dV*: the change of w for a change of V* (0 off Gamma).
