@@ -34,7 +34,7 @@ void add_bestfit_command(CLI::App& app) {
                      ->check(CLI::IsMember({"auto", "gauss-newton", "lbfgs", "ceres", "gradient-descent", "moving-plan"}));
   auto* measure = command->add_option("--measure", args->measure, "Load areas on the surface (default) or in plan")
                       ->check(CLI::IsMember({"surface", "plan"}));
-  auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps")
+  auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps (default: the block's max_iterations, else a budget that grows with the mesh)")
                          ->check(CLI::PositiveNumber);
   auto* spacing = command->add_option("--spacing", args->spacing, "Form-diagram edge length for a generated domain")->check(FinitePositive)
                       ->check(CLI::PositiveNumber);

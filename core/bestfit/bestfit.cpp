@@ -86,11 +86,15 @@ struct FitStages {
   std::unique_ptr<LeastSquaresReciprocal> diagrams;
   DescentStopOptions stop;  // options.stop with the d_H measurement
   TriangleMesh stop_target;
+  int max_steps;  // options.max_iterations, or the mesh's budget
 
   FitStages(const BestFitInput& in, const BestFitOptions& opts, std::vector<bool> flags,
             const ForceDiagramTopology& topo, DescentMethod resolved)
       : input(in), options(opts), supported(std::move(flags)), topology(topo), method(resolved),
-        objective(static_cast<int>(in.plan.rows()), in.edges, supported), stop(opts.stop) {}
+        objective(static_cast<int>(in.plan.rows()), in.edges, supported), stop(opts.stop),
+        max_steps(opts.max_iterations >= 0
+                      ? opts.max_iterations
+                      : mesh_step_budget(static_cast<int>(std::count(supported.begin(), supported.end(), false)))) {}
 
   Eigen::VectorXd loads(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) const {
     return area_loads(lift(plan, heights), input.faces, options.load_density, options.area_kind,
@@ -232,9 +236,9 @@ StageEnd active_set_stage(FitStages& fit, FitState& state, BestFitResult& result
   descent_options.gauss_newton = fit.method == DescentMethod::GaussNewton;
   descent_options.start_with_polish = after_ceres && !ceres_lbfgs;
   descent_options.first_phase_steps =
-      ceres_lbfgs ? options.active_set.lbfgs_steps_between_polishes : options.max_iterations;
+      ceres_lbfgs ? options.active_set.lbfgs_steps_between_polishes : fit.max_steps;
   descent_options.step_offset = result.iterations;
-  descent_options.progress_steps = std::max(1, options.max_iterations + options.active_set.gauss_newton_polish);
+  descent_options.progress_steps = std::max(1, fit.max_steps + options.active_set.gauss_newton_polish);
   state.targets = fit.input.target->heights(state.plan);
   const ActiveSetDescentResult descent =
       active_set_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
@@ -256,7 +260,7 @@ StageEnd active_set_stage(FitStages& fit, FitState& state, BestFitResult& result
 StageEnd ceres_stage(FitStages& fit, FitState& state, BestFitResult& result) {
   state.targets = fit.input.target->heights(state.plan);
   CeresDescentOptions ceres_options = fit.options.ceres;
-  ceres_options.max_iterations = fit.options.max_iterations;
+  ceres_options.max_iterations = fit.max_steps;
   ceres_options.progress = fit.descent_progress();
   const CeresDescentResult descent =
       ceres_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
@@ -284,7 +288,7 @@ StageEnd moving_plan_stage(FitStages& fit, FitState& state, BestFitResult& resul
         "descent has no start (fix: try --method lbfgs, or a form diagram that follows the force flow)");
   result.moving_plan.raised_edges = raised;
   MovingPlanDescentOptions plan_options = fit.with_shared_fields(fit.options.moving_plan);
-  plan_options.max_iterations = fit.options.max_iterations;
+  plan_options.max_iterations = fit.max_steps;
   const MovingPlanDescentResult descent = moving_plan_descent(
       fit.input.faces, fit.input.edges, fit.topology.in_form, fit.supported, *fit.input.target,
       fit.loads_of_surface(), fit.objective, fit.input.plan, state.densities, state.plan, state.heights, plan_options);
@@ -301,7 +305,7 @@ StageEnd moving_plan_stage(FitStages& fit, FitState& state, BestFitResult& resul
 // Stage 3, GradientDescent: the paper's own (paper_gradient_descent.h).
 StageEnd gradient_descent_stage(FitStages& fit, FitState& state, BestFitResult& result) {
   PaperGradientDescentOptions descent_options = fit.with_shared_fields(PaperGradientDescentOptions{});
-  descent_options.max_iterations = fit.options.max_iterations;
+  descent_options.max_iterations = fit.max_steps;
   const PaperGradientDescentResult descent = paper_gradient_descent(
       fit.topology, *fit.diagrams, *fit.input.target, fit.loads_of_surface(), fit.objective, result.initial_energy,
       state.plan, state.dual, state.densities, state.heights, descent_options);

@@ -62,7 +62,8 @@ struct BestFitOptions {
   LeastSquaresReciprocalOptions reciprocal;  // beta 0.01, 0.01 degrees
   DescentMethod method = DescentMethod::Automatic;  // GaussNewton: fewer, dearer steps
   // Shared by every descent: best_fit sets them in the method's options below.
-  int max_iterations = 300;
+  // max_iterations < 0: the budget follows the mesh (mesh_step_budget, descent_stop.h).
+  int max_iterations = kStepBudgetOfMesh;
   double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of f after the scale fit
   // When the descent has converged (descent_stop.h): f gained less than 0.3 %

@@ -14,6 +14,9 @@ namespace voussoir {
 enum class DescentMethod { GaussNewton, ReciprocalLBFGS, GradientDescent, CeresLineSearch, MovingPlan, Automatic };
 constexpr double kMovingPlanEdgesPerVertex = 2.5;
 
+// BestFitOptions::max_iterations meaning "the budget follows the mesh".
+constexpr int kStepBudgetOfMesh = -1;
+
 // "gauss-newton", "lbfgs", "gradient-descent", "ceres", "moving-plan", "auto".
 const char* descent_method_name(DescentMethod method);
 // The method of a name above; nothing for any other text.

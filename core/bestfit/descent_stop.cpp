@@ -1,5 +1,7 @@
 #include "core/bestfit/descent_stop.h"
 
+#include <cmath>
+
 namespace voussoir {
 
 const char* stop_reason_name(StopReason reason) {
@@ -13,6 +15,11 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::Failed: return "failed";
   }
   return "failed";
+}
+
+int mesh_step_budget(int free_vertices) {
+  if (free_vertices <= kSmallMeshVertices) return kSmallMeshSteps;
+  return static_cast<int>(std::ceil(kSmallMeshSteps * std::sqrt(double(free_vertices) / kSmallMeshVertices)));
 }
 
 bool is_converged(StopReason reason) {

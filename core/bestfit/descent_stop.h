@@ -35,6 +35,16 @@ struct DescentOutcome {
   double window_gain = -1;  // relative gain of f over the last stop.window steps (-1: fewer steps)
 };
 
+// The step budget of a descent on a mesh with this many unsupported
+// vertices when none is given: kSmallMeshSteps up to kSmallMeshVertices, then
+// growing as the square root of the vertex count (L-BFGS needs about
+// sqrt(condition number) more steps, and the condition number of K grows as
+// 1 / spacing^2, i.e. with #V): kSmallMeshSteps x sqrt(V_U / kSmallMeshVertices).
+// A descent that converges earlier ends there (converged_gain).
+constexpr int kSmallMeshSteps = 300;
+constexpr int kSmallMeshVertices = 100;
+int mesh_step_budget(int free_vertices);
+
 // d_H / diagonal of the surface (plan #V by 2, heights #V) to the target.
 using DistanceOfSurface = std::function<double(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights)>;
 

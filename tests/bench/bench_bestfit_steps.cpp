@@ -1,19 +1,27 @@
-// Benchmark: the cost of one best-fit descent step (Panozzo et al. 2013
-// Sec. 5.2; the default L-BFGS active-set descent, core/bestfit/active_set_descent.h)
-// against the size of the form diagram: the Bumps target of
+// Benchmark: best-fit against the size of the form diagram (Panozzo et al.
+// 2013 Sec. 5.2; the default L-BFGS active-set descent,
+// core/bestfit/active_set_descent.h): the Bumps target of
 // examples/bestfit/bumps.json on its domain at finer and finer spacings.
-// A row fits twice, with 0 and with STEPS descent steps (no polish, no stop
-// test), so the difference of the fit times over STEPS is the time per step
-// alone (diagrams, scale fit and last pass cancel).
 //
-//   bench_bestfit_steps [STEPS]           the table (default 50 steps)
-//   bench_bestfit_steps STEPS SPACING     one row
-// Row: spacing, vertices, active-set changes in the STEPS steps, fit seconds with 0 steps, ms per step, peak RSS MB.
+//   bench_bestfit_steps [STEPS]               step cost table (default 50 steps)
+//   bench_bestfit_steps STEPS SPACING         one row of it
+//   bench_bestfit_steps converge [SPACING...] fits to convergence (default 0.05 0.03 0.015)
+// Step cost: a row fits twice, with 0 and with STEPS descent steps (no
+// polish, no stop test), so the difference of the fit times over STEPS is
+// the time per step alone (diagrams, scale fit and last pass cancel). Row:
+// spacing, vertices, active-set changes in the STEPS steps, fit seconds with
+// 0 steps, ms per step, peak RSS MB.
+// Convergence: the default fit (its step budget follows the mesh) until its
+// stop test ends it. Row: spacing, vertices, step budget, steps, why it
+// stopped, d_H / diagonal, fit seconds (T_bestfit), seconds with the
+// figures, ms per step, peak RSS MB (of the process so far: rows run from
+// coarse to fine).
 
 #include <sys/resource.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "core/bestfit/bestfit.h"
@@ -21,43 +29,91 @@
 #include "core/bestfit/support_selection.h"
 #include "core/network.h"
 
-int main(int argc, char** argv) {
-  using namespace voussoir;
-  const int steps = argc >= 2 ? std::atoi(argv[1]) : 50;
-  const auto target = make_formula_target(
+namespace {
+
+using namespace voussoir;
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+// Bumps on [-1, 1]^2 at `spacing`, the whole boundary supported.
+struct BumpsProblem {
+  std::unique_ptr<HeightTarget> target = make_formula_target(
       "0.6*(1-x^2)*(1-y^2) + 0.12*(exp(-((x-0.45)^2+(y-0.45)^2)/0.03) + exp(-((x+0.45)^2+(y-0.45)^2)/0.03) + "
       "exp(-((x-0.45)^2+(y+0.45)^2)/0.03) + exp(-((x+0.45)^2+(y+0.45)^2)/0.03))",
       "bench");
-  PlanDomain domain;
-  domain.outer = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  std::printf("| spacing | vertices | active-set changes | fit without steps (s) | ms per step | peak RSS (MB) |\n");
-  std::printf("|---|---|---|---|---|---|\n");
-  std::vector<double> spacings = {0.15, 0.1, 0.07, 0.05, 0.035, 0.025};
-  if (argc >= 3) spacings = {std::atof(argv[2])};
-  for (const double spacing : spacings) {
+  BestFitInput input;
+
+  explicit BumpsProblem(double spacing) {
+    PlanDomain domain;
+    domain.outer = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     const FormDiagram diagram = triangulate_domain(domain, spacing);
     SupportSelection selection;
     selection.whole_boundary = true;
-    BestFitInput input;
     input.plan = diagram.vertices;
     input.faces = diagram.faces;
     input.edges = edges_from_faces(diagram.faces);
     input.supports = select_supports(diagram.vertices, diagram.boundary_loops, selection);
     input.target = target.get();
+  }
+};
+
+void step_cost_table(int steps, const std::vector<double>& spacings) {
+  std::printf("| spacing | vertices | active-set changes | fit without steps (s) | ms per step | peak RSS (MB) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const double spacing : spacings) {
+    const BumpsProblem problem(spacing);
     BestFitOptions options;
     options.method = DescentMethod::ReciprocalLBFGS;
     options.active_set.gauss_newton_polish = 0;
     options.stop.window = 0;
     options.max_iterations = 0;
-    const BestFitResult none = best_fit(input, options);
+    const BestFitResult none = best_fit(problem.input, options);
     options.max_iterations = steps;
-    const BestFitResult some = best_fit(input, options);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
+    const BestFitResult some = best_fit(problem.input, options);
     const double per_step = some.iterations > 0 ? (some.fit_seconds - none.fit_seconds) / some.iterations : 0;
-    std::printf("| %.3f | %lld | %d | %.2f | %.1f | %.0f |\n", spacing, static_cast<long long>(input.plan.rows()),
-                some.active_set.changes, none.fit_seconds, 1000 * per_step, usage.ru_maxrss / 1024.0);
+    std::printf("| %.3f | %lld | %d | %.2f | %.1f | %.0f |\n", spacing,
+                static_cast<long long>(problem.input.plan.rows()), some.active_set.changes, none.fit_seconds,
+                1000 * per_step, peak_rss_mb());
     std::fflush(stdout);
   }
+}
+
+void convergence_table(const std::vector<double>& spacings) {
+  std::printf("| spacing | vertices | step budget | steps | stop | d_H | fit (s) | with figures (s) | ms per step | "
+              "peak RSS (MB) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const double spacing : spacings) {
+    const BumpsProblem problem(spacing);
+    const int free_vertices = static_cast<int>(problem.input.plan.rows() - problem.input.supports.size());
+    const BestFitResult result = best_fit(problem.input);
+    const double per_step = result.iterations > 0 ? 1000 * (result.fit_seconds - result.reciprocal_seconds) /
+                                                        result.iterations
+                                                  : 0;
+    std::printf("| %.3f | %lld | %d | %d | %s | %.5f | %.1f | %.1f | %.1f | %.0f |\n", spacing,
+                static_cast<long long>(problem.input.plan.rows()), mesh_step_budget(free_vertices), result.iterations,
+                result.success ? stop_reason_name(result.stop_reason) : "failed", result.hausdorff_normalized,
+                result.fit_seconds, result.seconds, per_step, peak_rss_mb());
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "converge") == 0) {
+    std::vector<double> spacings = {0.05, 0.03, 0.015};
+    if (argc >= 3) spacings.clear();
+    for (int k = 2; k < argc; ++k) spacings.push_back(std::atof(argv[k]));
+    convergence_table(spacings);
+    return 0;
+  }
+  const int steps = argc >= 2 ? std::atoi(argv[1]) : 50;
+  std::vector<double> spacings = {0.15, 0.1, 0.07, 0.05, 0.035, 0.025};
+  if (argc >= 3) spacings = {std::atof(argv[2])};
+  step_cost_table(steps, spacings);
   return 0;
 }
