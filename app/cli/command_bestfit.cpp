@@ -34,7 +34,7 @@ void add_bestfit_command(CLI::App& app) {
                      ->check(CLI::IsMember({"auto", "gauss-newton", "lbfgs", "ceres", "gradient-descent", "moving-plan"}));
   auto* measure = command->add_option("--measure", args->measure, "Load areas on the surface (default) or in plan")
                       ->check(CLI::IsMember({"surface", "plan"}));
-  auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps")
+  auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps (default: the block's max_iterations, else a budget that grows with the mesh)")
                          ->check(CLI::PositiveNumber);
   auto* spacing = command->add_option("--spacing", args->spacing, "Form-diagram edge length for a generated domain")->check(FinitePositive)
                       ->check(CLI::PositiveNumber);
@@ -50,8 +50,8 @@ void add_bestfit_command(CLI::App& app) {
   command->callback([args, method, measure, iterations, spacing, limit] {
     Scene scene = read_scene(args->input);
     SceneBestFitOverrides overrides;
-    if (method->count()) overrides.method = args->method;
-    if (measure->count()) overrides.measure = args->measure;
+    if (method->count()) overrides.method = parse_descent_method(args->method);  // IsMember checked it
+    if (measure->count()) overrides.measure = args->measure == "plan" ? AreaMeasure::Plan : AreaMeasure::Surface;
     if (iterations->count()) overrides.max_iterations = args->max_iterations;
     if (spacing->count()) overrides.spacing = args->spacing;
     if (limit->count()) overrides.max_hausdorff_normalized = args->max_hausdorff;
