@@ -16,7 +16,7 @@ PACKAGES=(
   coinor-libclp-dev libbullet-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsimdjson-dev
-  clang libfuzzer-14-dev
+  clang libfuzzer-14-dev libclang-rt-14-dev
   xvfb xauth xdotool x11-utils imagemagick
   fonts-dejavu-core
   python3-venv
