@@ -1,6 +1,6 @@
 // voussoir: the command-line entry point. Subcommands are in app/cli/.
 // Exit codes: 0 success, 1 usage error, 2 bad input, 3 numerical failure,
-// 4 internal error.
+// 4 internal error, 130 interrupted (Ctrl+C), 143 terminated (SIGTERM).
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -8,8 +8,11 @@
 
 #include "app/cli/commands.h"
 #include "core/input_error.h"
+#include "core/interruptions.h"
 
 int main(int argc, char** argv) {
+  // Ctrl+C: a message and exit 130, outputs whole or absent (core/interruptions.h).
+  voussoir::install_interrupt_handlers("voussoir");
   CLI::App app{
       "Voussoir: design masonry that stands in pure compression. Thrust networks, their force "
       "diagrams and power-diagram parameterisation (Liu et al. 2013; Panozzo et al. 2013)."};

@@ -13,6 +13,7 @@
 
 add_library(voussoir_core STATIC
   edge_rows.cpp
+  interruptions.cpp
   network.cpp
   json_text.cpp
   scene.cpp

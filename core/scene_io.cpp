@@ -1,5 +1,6 @@
 #include "core/scene_io.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,9 +13,11 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <signal.h>
 #include <unistd.h>
 
 #include "core/input_error.h"
+#include "core/interruptions.h"
 #include "core/json_text.h"
 #include "core/network.h"
 #include "core/scene_fields_io.h"
@@ -127,6 +130,9 @@ std::string read_input_file(const std::string& path) {
     if (text.size() > kMaxSceneBytes)
       throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");
   }
+  if (file.bad())
+    throw InputError(path, "", std::string("could not be read to its end (") + std::strerror(errno) + ")",
+                     "check that the file is still there and the disk is readable");
   return text;
 }
 
@@ -316,24 +322,53 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   }
 }
 
+namespace {
+
+// Removes the temporary files of `path` left by writers that were killed
+// (kill -9, a power cut): "<name>.tmp-<pid>" whose process no longer exists.
+void remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const std::string prefix = target.filename().string() + ".tmp-";
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(it->path(), error);
+  }
+}
+
+}  // namespace
+
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  // An interrupt waits until every file is in place (core/interruptions.h).
+  const DeferInterrupts defer;
   std::vector<std::string> temporaries;
   const auto remove_temporaries = [&temporaries] {
     for (const std::string& temporary : temporaries) std::remove(temporary.c_str());
   };
   for (const auto& [path, text] : files) {
+    remove_stale_temporaries(path);
     const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
     if (!file) {
+      const std::string reason = std::strerror(errno);
       remove_temporaries();
-      throw InputError(path, "", "cannot be written", "check that the folder exists and is writable");
+      throw InputError(path, "", "cannot be written (" + reason + ")", "check that the folder exists and is writable");
     }
     temporaries.push_back(temporary);
+    errno = 0;
     file << text;
-    file.flush();
+    file.close();
     if (!file) {
+      const std::string reason = errno != 0 ? std::strerror(errno) : "write failed";
       remove_temporaries();
-      throw InputError(path, "", "could not be written completely", "check free disk space");
+      throw InputError(path, "", "could not be written completely (" + reason + "); nothing was written",
+                       "check free disk space");
     }
   }
   for (size_t i = 0; i < files.size(); ++i) {

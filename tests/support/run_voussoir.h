@@ -3,9 +3,13 @@
 // returns its exit code and combined stdout + stderr, for end-to-end tests
 // of the command line.
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
+#include <vector>
 
 namespace voussoir::test_support {
 
@@ -24,6 +28,38 @@ inline CommandRun run_voussoir(const std::string& arguments) {
   while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Starts voussoir with `words` (no shell), stdout and stderr going to the file
+// `log`; `before_exec` runs in the child first (limits, an identity). Returns
+// the child's pid, for kill() and wait_voussoir().
+template <class Setup>
+pid_t start_voussoir(const std::vector<std::string>& words, const std::string& log, Setup before_exec) {
+  std::vector<std::string> all{VOUSSOIR_BINARY};
+  all.insert(all.end(), words.begin(), words.end());
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    before_exec();
+    std::vector<char*> argv;
+    for (std::string& word : all) argv.push_back(word.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+inline pid_t start_voussoir(const std::vector<std::string>& words, const std::string& log) {
+  return start_voussoir(words, log, [] {});
+}
+
+// Waits for a started voussoir: its exit code, or minus the signal that ended it.
+inline int wait_voussoir(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 }  // namespace voussoir::test_support
