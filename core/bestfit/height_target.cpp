@@ -234,6 +234,7 @@ void check_mesh_header_counts(const std::string& path) {
     std::string element;
     double count = 0, needed = 0;
     int properties = 0;
+    bool ended = false;
     auto close_element = [&] { needed += count * std::max(properties, 1); };
     for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
       std::istringstream words(line);
@@ -247,9 +248,14 @@ void check_mesh_header_counts(const std::string& path) {
       } else if (keyword == "property") {
         ++properties;
       } else if (keyword == "end_header") {
+        ended = true;
         break;
       }
     }
+    // OpenMesh's PLY reader loops for ever on a header that does not end.
+    if (!ended)
+      throw InputError(path, "header", "has no end_header line in its first 1000 lines",
+                       "repair the PLY header or re-export the mesh");
     close_element();
     if (needed > file_size) refuse("header", needed);
   } else if (line.find("OFF") != std::string::npos) {
