@@ -61,6 +61,17 @@ const json& data_object(const Reader& in, const json& data, const char* name, bo
   return data[name];
 }
 
+// Sorts entries by their COMPAS key, refusing a key given twice ("9" and
+// "09" are one key).
+template <class Entry>
+void sort_by_key(const Reader& in, std::vector<Entry>& entries, const std::string& table) {
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
+  for (size_t k = 1; k < entries.size(); ++k)
+    if (entries[k].key == entries[k - 1].key)
+      in.fail("data." + table + "." + std::to_string(entries[k].key), "is listed twice (keys with leading zeros?)",
+              "give each " + table + " one key");
+}
+
 std::vector<VertexEntry> read_vertices(const Reader& in, const json& data) {
   std::vector<VertexEntry> vertices;
   const json& table = data_object(in, data, "vertex", true);
@@ -73,11 +84,7 @@ std::vector<VertexEntry> read_vertices(const Reader& in, const json& data) {
     vertex.attributes = &it.value();
     vertices.push_back(vertex);
   }
-  std::sort(vertices.begin(), vertices.end(), [](const VertexEntry& a, const VertexEntry& b) { return a.key < b.key; });
-  for (size_t k = 1; k < vertices.size(); ++k)
-    if (vertices[k].key == vertices[k - 1].key)
-      in.fail("data.vertex." + std::to_string(vertices[k].key), "is listed twice (keys with leading zeros?)",
-              "give each vertex one key");
+  sort_by_key(in, vertices, "vertex");
   return vertices;
 }
 
@@ -124,7 +131,7 @@ std::vector<FaceEntry> read_faces(const Reader& in, const json& data,
     }
     faces.push_back(std::move(face));
   }
-  std::sort(faces.begin(), faces.end(), [](const FaceEntry& a, const FaceEntry& b) { return a.key < b.key; });
+  sort_by_key(in, faces, "face");
   return faces;
 }
 
