@@ -78,8 +78,11 @@ ForceDiagram parse_force_diagram(const Reader& in, const json& value, int num_ed
       diagram.edges.row(e) << -1, -1;
       continue;
     }
-    diagram.edges.row(e) << in.index(row[0], element + "[0]", count, "force_diagram.vertices"),
-        in.index(row[1], element + "[1]", count, "force_diagram.vertices");
+    // Both checked before the row is filled: Eigen's comma initializer asserts
+    // when a throw leaves it short of coefficients.
+    const int a = in.index(row[0], element + "[0]", count, "force_diagram.vertices");
+    const int b = in.index(row[1], element + "[1]", count, "force_diagram.vertices");
+    diagram.edges.row(e) << a, b;
   }
   return diagram;
 }
