@@ -5,12 +5,16 @@
 // must parse or be refused with InputError, and parsed scenes must write and
 // read back to the same text. A harness aborts on anything else; that the
 // hostile mesh headers (huge counts) here are refused, not allocated, is
-// issue 18's size check.
+// issue 18's size check. The commands' harness runs in process under
+// libFuzzer; here its inputs run through the voussoir executable, which must
+// end with exit code 0-3 (never 4, an internal error, nor a signal).
 
 #define VOUSSOIR_FUZZ_NO_ENTRY
 #include "tests/fuzz/fuzz_scene_reader.cpp"
 #include "tests/fuzz/fuzz_target_readers.cpp"
 #include "tests/fuzz/fuzz_compas_reader.cpp"
+#include "tests/fuzz/command_input.h"
+#include "tests/support/run_voussoir.h"
 
 #include <gtest/gtest.h>
 
@@ -105,6 +109,56 @@ TEST(FuzzRegressions, CompasReaderOnSeedsAndFindings) {
     const std::vector<uint8_t> data = bytes_of(path);
     EXPECT_EQ(fuzz_compas_reader(data.data(), data.size()), 0);
   }
+}
+
+// The seeds of fuzz_commands (tests/fuzz/command_seeds.txt) as fuzz inputs.
+std::vector<std::pair<std::string, std::vector<uint8_t>>> command_seeds() {
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> seeds;
+  std::ifstream list(kRoot / "tests" / "fuzz" / "command_seeds.txt");
+  std::string line;
+  while (std::getline(list, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const size_t bar = line.find('|'), second = line.find('|', bar + 1);
+    const std::string name = line.substr(0, bar), options = line.substr(bar + 1, second - bar - 1);
+    const std::string scene = line.substr(second + 1);
+    const int index = voussoir::fuzz::command_index(name);
+    EXPECT_GE(index, 0) << line;
+    std::vector<uint8_t> data{static_cast<uint8_t>(index)};
+    data.insert(data.end(), options.begin(), options.end());
+    data.push_back(0);
+    if (!scene.empty()) {
+      const std::vector<uint8_t> bytes = bytes_of(kRoot / scene);
+      EXPECT_FALSE(bytes.empty()) << scene;
+      data.insert(data.end(), bytes.begin(), bytes.end());
+    }
+    seeds.emplace_back(line, std::move(data));
+  }
+  return seeds;
+}
+
+TEST(FuzzRegressions, CommandsOnSeedsAndFindings) {
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> inputs = command_seeds();
+  ASSERT_GT(inputs.size(), 20u);
+  for (const auto& path : files_in(kRoot / "tests" / "fuzz" / "regressions" / "commands", {}, false))
+    inputs.emplace_back(path.string(), bytes_of(path));
+  std::string folder = ::testing::TempDir() + "/voussoir_fuzz_commands_XXXXXX";
+  ASSERT_NE(::mkdtemp(folder.data()), nullptr);
+  const std::string input = folder + "/in.json", log = folder + "/log.txt";
+  int succeeded = 0;
+  for (const auto& [name, data] : inputs) {
+    const voussoir::fuzz::DecodedInput decoded =
+        voussoir::fuzz::decode_command_input(data.data(), data.size(), input, folder);
+    ASSERT_NE(decoded.command, nullptr) << name;
+    std::ofstream(input, std::ios::binary) << decoded.scene;
+    const int code = voussoir::test_support::wait_voussoir(voussoir::test_support::start_voussoir(decoded.words, log));
+    std::ifstream in(log);
+    const std::string output{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    EXPECT_TRUE(code >= 0 && code <= 3) << name << ": exit " << code << "\n" << output;
+    succeeded += code == 0;
+  }
+  // Most seeds are commands that work: the fuzzer starts from real runs.
+  EXPECT_GE(succeeded, 18) << "of " << inputs.size();
+  fs::remove_all(folder);
 }
 
 }  // namespace
