@@ -77,6 +77,15 @@ void feature_requests(const PlanTriangleMesh& mesh, const MeshEdges& edges, cons
   }
 }
 
+// The corner of triangle t that is neither a nor b.
+int opposite_corner(const PlanTriangleMesh& mesh, int t, int a, int b) {
+  for (int k = 0; k < 3; ++k) {
+    const int v = mesh.triangles(t, k);
+    if (v != a && v != b) return v;
+  }
+  return a;
+}
+
 // One hard angle per triangle from its requests (see the header).
 void resolve_requests(const PlanTriangleMesh& mesh, std::vector<HardRequest>& requests, const ForceFlowOptions& options,
                       ForceFlowConstraints& result) {
@@ -124,6 +133,56 @@ void resolve_requests(const PlanTriangleMesh& mesh, std::vector<HardRequest>& re
   }
 }
 
+// The dihedral angles (radians) of the lifted triangle pairs of `edge_list`,
+// with both triangles scaled by `scale` about the edge's midpoint.
+std::vector<double> dihedral_angles(const PlanTriangleMesh& mesh, const MeshEdges& edges, const HeightTarget& target,
+                                    const std::vector<int>& edge_list, double scale) {
+  const Eigen::Index n = static_cast<Eigen::Index>(edge_list.size());
+  Eigen::MatrixXd points(4 * n, 2);  // per edge: its two ends, then the far corners of its two triangles
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int e = edge_list[k], a = edges.vertices(e, 0), b = edges.vertices(e, 1);
+    const Eigen::RowVector2d mid = 0.5 * (mesh.vertices.row(a) + mesh.vertices.row(b));
+    const int corners[4] = {a, b, opposite_corner(mesh, edges.faces(e, 0), a, b),
+                            opposite_corner(mesh, edges.faces(e, 1), a, b)};
+    for (int c = 0; c < 4; ++c) points.row(4 * k + c) = mid + scale * (mesh.vertices.row(corners[c]) - mid);
+  }
+  const Eigen::VectorXd z = target.heights(points);
+  std::vector<double> angles(edge_list.size());
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Vector3d p[4];
+    for (int c = 0; c < 4; ++c) p[c] << points.row(4 * k + c).transpose(), z[4 * k + c];
+    Eigen::Vector3d nf = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    Eigen::Vector3d ng = (p[3] - p[0]).cross(p[1] - p[0]).normalized();
+    if (nf.z() < 0) nf = -nf;  // upward, whichever way round the edge runs in each triangle
+    if (ng.z() < 0) ng = -ng;
+    angles[k] = std::acos(std::clamp(nf.dot(ng), -1.0, 1.0));
+  }
+  return angles;
+}
+
+// Interior edges of M whose lifted triangles meet at more than
+// angle_degrees, with their angles (radians).
+void edges_above_dihedral(const PlanTriangleMesh& mesh, const MeshEdges& edges, const HeightTarget& target,
+                          double angle_degrees, std::vector<int>& above, std::vector<double>& angles) {
+  const Eigen::Index T = mesh.triangles.rows();
+  const Eigen::VectorXd z = target.heights(Eigen::MatrixXd(mesh.vertices));
+  Eigen::MatrixX3d normals(T, 3);
+  for (Eigen::Index t = 0; t < T; ++t) {
+    Eigen::Vector3d p[3];
+    for (int k = 0; k < 3; ++k) p[k] << mesh.vertices.row(mesh.triangles(t, k)).transpose(), z[mesh.triangles(t, k)];
+    normals.row(t) = (p[1] - p[0]).cross(p[2] - p[0]).normalized().transpose();
+  }
+  const double threshold = std::cos(angle_degrees * M_PI / 180);
+  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e) {
+    const int f = edges.faces(e, 0), g = edges.faces(e, 1);
+    if (f < 0 || g < 0) continue;
+    const double cosine = normals.row(f).dot(normals.row(g));
+    if (cosine >= threshold) continue;
+    above.push_back(static_cast<int>(e));
+    angles.push_back(std::acos(std::clamp(cosine, -1.0, 1.0)));
+  }
+}
+
 }  // namespace
 
 FieldHeuristics parse_field_heuristics(const std::string& text, const std::string& source, const std::string& element) {
@@ -143,22 +202,25 @@ const char* to_string(FieldHeuristics heuristics) {
 }
 
 std::vector<ConstraintChain> sharp_feature_chains(const PlanTriangleMesh& mesh, const MeshEdges& edges,
-                                                  const HeightTarget& target, double angle_degrees) {
-  const Eigen::Index V = mesh.vertices.rows(), T = mesh.triangles.rows();
-  const Eigen::VectorXd z = target.heights(Eigen::MatrixXd(mesh.vertices));
-  Eigen::MatrixX3d normals(T, 3);
-  for (Eigen::Index t = 0; t < T; ++t) {
-    Eigen::Vector3d p[3];
-    for (int k = 0; k < 3; ++k) p[k] << mesh.vertices.row(mesh.triangles(t, k)).transpose(), z[mesh.triangles(t, k)];
-    normals.row(t) = (p[1] - p[0]).cross(p[2] - p[0]).normalized().transpose();
+                                                  const HeightTarget& target, double angle_degrees,
+                                                  double scale_growth) {
+  const Eigen::Index V = mesh.vertices.rows();
+  std::vector<int> candidates, sharp;
+  std::vector<double> near;
+  edges_above_dihedral(mesh, edges, target, angle_degrees, candidates, near);
+  if (scale_growth > 0) {
+    // A crease keeps its angle when the two triangles are scaled about the
+    // edge; a smooth bend's angle grows with them (about curvature x span).
+    const std::vector<double> far = dihedral_angles(mesh, edges, target, candidates, 2);
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (far[k] < scale_growth * near[k]) sharp.push_back(candidates[k]);
+  } else {
+    sharp = candidates;
   }
-  const double threshold = std::cos(angle_degrees * M_PI / 180);
   std::vector<std::vector<int>> incident(V);  // feature edges at each vertex
-  for (Eigen::Index e = 0; e < edges.faces.rows(); ++e) {
-    const int f = edges.faces(e, 0), g = edges.faces(e, 1);
-    if (f < 0 || g < 0 || normals.row(f).dot(normals.row(g)) >= threshold) continue;
-    incident[edges.vertices(e, 0)].push_back(static_cast<int>(e));
-    incident[edges.vertices(e, 1)].push_back(static_cast<int>(e));
+  for (int e : sharp) {
+    incident[edges.vertices(e, 0)].push_back(e);
+    incident[edges.vertices(e, 1)].push_back(e);
   }
   std::vector<char> used(edges.faces.rows(), 0);
   std::vector<ConstraintChain> chains;
@@ -210,7 +272,8 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
     for (const ConstraintChain& chain : chains)
       if (chain.kind == ConstraintKind::Feature) feature_requests(mesh, edges, chain, 0, requests);
     if (options.detect_features) {
-      result.detected_features = sharp_feature_chains(mesh, edges, target, options.feature_angle_degrees);
+      result.detected_features = sharp_feature_chains(mesh, edges, target, options.feature_angle_degrees,
+                                                      options.feature_scale_growth);
       for (const ConstraintChain& chain : result.detected_features) feature_requests(mesh, edges, chain, 2, requests);
     }
   }

@@ -10,7 +10,9 @@
 //      its tangent over five edges, which smooths the zig-zag of a crease M's
 //      edges only approximate). Feature chains are the given ones
 //      (ConstraintKind::Feature) and the edges of M whose dihedral angle on
-//      the target lifted onto M exceeds 10 degrees.
+//      the target lifted onto M exceeds 10 degrees and stays a crease at twice
+//      the scale (sharp_feature_chains): a smooth but strongly curved part
+//      bends M's triangles past 10 degrees too, at a coarse enough M.
 // Heuristics None: nothing; OpenEdges: 1 only; All: 1, 2 and 3.
 // A triangle with two hard directions keeps their N-RoSy mean when they agree
 // up to a multiple of 2 pi / N; a corner triangle with two open edges that do
@@ -46,6 +48,7 @@ struct ForceFlowOptions {
   int symmetry = 4;                     // N of the field the constraints are for
   double omega = 0.05;                  // soft weight of anticlastic triangles (Panozzo Sec. 4.2)
   double feature_angle_degrees = 10;    // dihedral angle above which an edge of M is a sharp feature
+  double feature_scale_growth = 1.5;    // ... if its angle grows less than this when its triangles double (0: any)
   bool detect_features = true;          // with All: look for features on the lifted target
   // Two hard directions in one triangle agree when they differ by a multiple
   // of 2 pi / N up to this.
@@ -83,7 +86,12 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
 
 // Edges of M whose dihedral angle, with M's vertices lifted to (x, y, H(x, y)),
 // exceeds angle_degrees, joined into chains (kind Feature, boundary false).
+// With scale_growth > 0 an edge counts only if the angle of its two triangles
+// scaled 2x about the edge's midpoint is below scale_growth times its own: a
+// crease keeps its angle at every scale, a smooth bend's angle is about the
+// normal curvature times the triangles' span, so it doubles.
 std::vector<ConstraintChain> sharp_feature_chains(const PlanTriangleMesh& mesh, const MeshEdges& edges,
-                                                  const HeightTarget& target, double angle_degrees);
+                                                  const HeightTarget& target, double angle_degrees,
+                                                  double scale_growth = 1.5);
 
 }  // namespace voussoir

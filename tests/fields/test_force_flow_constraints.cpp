@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "core/fields/plan_mesh_of_domain.h"
@@ -99,6 +100,32 @@ TEST(ForceFlowConstraints, RidgeIsDetectedAsAFeatureAndConstrainsAlongIt) {
   // A gentler crease (5 degrees) stays below the 10 degree threshold.
   const FunctionTarget gentle([](double x, double) { return 1 - 0.04 * std::abs(x); });
   EXPECT_TRUE(sharp_feature_chains(m.r.mesh, m.edges, gentle, 10).empty());
+}
+
+// A smooth bump narrow enough to bend M's triangles past 10 degrees is no
+// crease: its dihedral angles double when the triangles do, a crease's stay.
+// The Jeronimos and double-torus targets were refused or broke the remesher
+// this way at 10,000 samples.
+TEST(ForceFlowConstraints, StronglyCurvedSmoothTargetIsNoFeatureACreaseStillIs) {
+  PlanMeshConstraints pc;
+  pc.supports.whole_boundary = true;
+  const Meshed m = mesh(square(), pc);
+  const FunctionTarget bump([](double x, double y) { return 0.35 * std::exp(-(x * x + y * y) / 0.1); });
+  const std::vector<ConstraintChain> bends = sharp_feature_chains(m.r.mesh, m.edges, bump, 10, 0);
+  ASSERT_FALSE(bends.empty());  // without the scale test the bump's flanks are "features"
+  EXPECT_TRUE(sharp_feature_chains(m.r.mesh, m.edges, bump, 10).empty());
+  EXPECT_TRUE(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, bump).detected_features.empty());
+  // A 53 degree crease along x = 0 beside the same bump: the crease is found, the bend is not.
+  PlanMeshConstraints on_ridge = pc;
+  on_ridge.features = {{{0, -1}, {0, 1}}};
+  const Meshed r = mesh(square(), on_ridge);
+  const FunctionTarget creased([](double x, double y) {
+    return 1 - 0.5 * std::abs(x) + 0.35 * std::exp(-((x - 0.5) * (x - 0.5) + y * y) / 0.1);
+  });
+  const std::vector<ConstraintChain> found = sharp_feature_chains(r.r.mesh, r.edges, creased, 10);
+  ASSERT_FALSE(found.empty());
+  for (const ConstraintChain& chain : found)
+    for (int v : chain.vertices) EXPECT_NEAR(r.r.mesh.vertices(v, 0), 0, 1e-12);
 }
 
 TEST(ForceFlowConstraints, FeaturesCrossingAtRightAnglesAgreeObliqueOnesAreAnInputError) {
