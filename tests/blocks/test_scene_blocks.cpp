@@ -9,6 +9,7 @@
 #include "core/input_error.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
+#include "tests/blocks/scene_block_checks.h"
 
 namespace voussoir {
 namespace {
@@ -49,18 +50,7 @@ Scene barrel_scene(int n, int m, double h = 0.25) {
   return scene;
 }
 
-void expect_valid(const SceneBlocksResult& result, const Scene& scene) {
-  const BlockValidation& v = result.validation;
-  EXPECT_TRUE(v.valid) << v.first_problem;
-  EXPECT_EQ(v.non_manifold_blocks, 0);
-  EXPECT_EQ(v.non_positive_volume_blocks, 0);
-  EXPECT_EQ(v.self_intersecting_blocks, 0);
-  EXPECT_EQ(v.unmatched_interfaces, 0);
-  EXPECT_NEAR(v.volume_ratio, 1.0, 0.01);
-  ASSERT_TRUE(scene.blocks.has_value());
-  EXPECT_EQ(static_cast<int>(scene.blocks->blocks.size()), v.num_blocks);
-  for (const auto& block : scene.blocks->blocks) EXPECT_GT(block.volume, 0);
-}
+void expect_valid(const SceneBlocksResult& result, const Scene& scene) { test::expect_valid_blocks(result, scene); }
 
 TEST(SceneBlocks, ExampleBarrelVaultStaggeredHasNoSlidingChainsAndQuadsDo) {
   Scene staggered_scene = example(), quads_scene = example();
