@@ -15,6 +15,21 @@ trap 'rm -rf "$out"' EXIT
 thickness_of() {
   python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['vertices']; xs=[p[0] for p in v]; ys=[p[1] for p in v]; print(0.01*((max(xs)-min(xs))**2+(max(ys)-min(ys))**2)**0.5)" "$1"
 }
+# The paper's block size is not stated and its figures are not in the text we
+# have: the comparable size is the one at which the paper's #B blocks tile
+# our plan, H = sqrt(A / (2 #B)) (a staggered block is two quads of Q of
+# edge H), A the fitted surface's plan area.
+paper_blocks_of() {
+  case "$1" in teaser) echo 248;; stairs_straight) echo 131;; stairs_smooth) echo 148;; bumps) echo 49;;
+    tristar) echo 358;; double_torus) echo 334;; spiral) echo 222;; jeronimos) echo 1164;; esac
+}
+block_size_of() {
+  python3 -c "
+import json,sys
+s=json.load(open(sys.argv[1])); v=s['vertices']
+a=sum(0.5*sum(v[f[k]][0]*v[f[(k+1)%len(f)]][1]-v[f[(k+1)%len(f)]][0]*v[f[k]][1] for k in range(len(f))) for f in s['faces'])
+print((a/(2*int(sys.argv[2])))**0.5)" "$1" "$2"
+}
 examples=(teaser stairs_straight stairs_smooth bumps tristar double_torus spiral jeronimos)
 for name in "${examples[@]}"; do
   input="$root/examples/bestfit/$name.json"
@@ -28,6 +43,9 @@ for name in "${examples[@]}"; do
   if [ -f "$surface" ]; then
     "$binary" blocks "$surface" -o "$out/$name.blocks.json" --thickness "$(thickness_of "$surface")" >"$out/$name.blocks.log" 2>&1 || true
     "$binary" blocks "$surface" -o "$out/$name.quads.json" --pattern quads --thickness "$(thickness_of "$surface")" >"$out/$name.quads.log" 2>&1 || true
+    size="$(block_size_of "$surface" "$(paper_blocks_of "$name")")"
+    echo "$size" >"$out/$name.paper_size.txt"
+    "$binary" blocks "$surface" -o "$out/$name.paper_blocks.json" --block-size "$size" --field-samples 10000 --thickness "$(thickness_of "$surface")" >"$out/$name.paper_blocks.log" 2>&1 || true
   fi
 done
 python3 - "$out" "${examples[@]}" <<'PY'
@@ -57,27 +75,36 @@ def fit_cells(scene):
     if scene is None: return ["failed", "", "", ""]
     r = scene["report"]
     return [str(r["unsupported_edges"]), f"{r['fit_seconds']:.2f}", f"{r['max_relative_residual']:.1e}", f"{r['hausdorff_normalized']:.4f}"]
-print("| Example | row | E_U | T_Gamma+ (s) | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| Example | row | E_U | T_Gamma+ (s) | quads | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | #B at H |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 failures = []
 for name in names:
     label, pe, pg, pt, ptess, pb, perr, pdh = paper[name]
-    print(f"| {label} | paper | {pe} | {pg} | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | |")
+    print(f"| {label} | paper | {pe} | {pg} | | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | | | {pb} |")
     lattice = load(f"{out}/{name}.lattice.json")
-    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | |")
+    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | | | |")
     gamma = load(f"{out}/{name}.gamma.json")
     fit = load(f"{out}/{name}.fit.json")
     tg = f"{gamma['report']['form_diagram']['seconds']:.2f}" if gamma else "failed"
+    qs = f"{gamma['report']['form_diagram']['quad_share']:.3f}" if gamma else ""
+    sized = load(f"{out}/{name}.paper_blocks.json")
+    try:
+        size = f"{float(open(f'{out}/{name}.paper_size.txt').read()):.3f}"
+    except Exception:
+        size = ""
+    nb = str(sized["report"]["blocks"]["blocks"]) if sized else "failed"
     cells = fit_cells(fit)
     blocks = load(f"{out}/{name}.blocks.json")
     b = blocks["report"]["blocks"] if blocks else None
     quads = load(f"{out}/{name}.quads.json")
     qchains = str(quads["report"]["blocks"]["sliding_chains"]) if quads else "failed"
     bcells = [str(b.get("blocks", "")), f"{b.get('seconds_tessellation', 0):.3f}", str(b.get("sliding_chains", "")), qchains] if b else ["failed", "", "", qchains]
-    print(f"| | force-flow | {cells[0]} | {tg} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} |")
-    for stage, ok in (("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma), ("blocks", blocks)):
+    print(f"| | force-flow | {cells[0]} | {tg} | {qs} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} | {size} | {nb} |")
+    for stage, ok in (("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma), ("blocks", blocks),
+                      ("blocks at the paper's size", sized)):
         if not ok:
-            log = {"form-diagram": "gamma", "bestfit on Gamma_+": "fit", "blocks": "blocks"}[stage]
+            log = {"form-diagram": "gamma", "bestfit on Gamma_+": "fit", "blocks": "blocks",
+                   "blocks at the paper's size": "paper_blocks"}[stage]
             failures.append(f"{label}: {stage}: {last_line(f'{out}/{name}.{log}.log')}")
 if failures:
     print("\nFailures:")
