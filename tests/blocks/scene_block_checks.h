@@ -11,16 +11,19 @@
 
 namespace voussoir::test {
 
-inline void expect_valid_blocks(const SceneBlocksResult& result, const Scene& scene) {
-  const BlockValidation& v = result.validation;
+inline void expect_closed_blocks(const BlockValidation& v) {
   EXPECT_TRUE(v.valid) << v.first_problem;
   EXPECT_EQ(v.non_manifold_blocks, 0);
   EXPECT_EQ(v.non_positive_volume_blocks, 0);
   EXPECT_EQ(v.self_intersecting_blocks, 0);
   EXPECT_EQ(v.unmatched_interfaces, 0);
   EXPECT_NEAR(v.volume_ratio, 1.0, 0.01);
+}
+
+inline void expect_valid_blocks(const SceneBlocksResult& result, const Scene& scene) {
+  expect_closed_blocks(result.validation);
   ASSERT_TRUE(scene.blocks.has_value());
-  EXPECT_EQ(static_cast<int>(scene.blocks->blocks.size()), v.num_blocks);
+  EXPECT_EQ(static_cast<int>(scene.blocks->blocks.size()), result.validation.num_blocks);
   for (const auto& block : scene.blocks->blocks) EXPECT_GT(block.volume, 0);
 }
 

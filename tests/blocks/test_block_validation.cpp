@@ -8,6 +8,7 @@
 #include "core/blocks/extrude_blocks.h"
 #include "core/blocks/staggered_pattern.h"
 #include "tests/blocks/quad_grid.h"
+#include "tests/blocks/scene_block_checks.h"
 
 namespace voussoir {
 namespace {
@@ -33,12 +34,7 @@ TEST(BlockValidation, BarrelVaultBlocksAreClosedDisjointAndAddUpToTheShell) {
     const BlockAssembly assembly = barrel_blocks(grid, 0.15, staggered);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const BlockValidation v = validate_blocks(assembly, shell_volume(grid.mesh, 0.15));
-    EXPECT_TRUE(v.valid) << v.first_problem;
-    EXPECT_EQ(v.non_manifold_blocks, 0);
-    EXPECT_EQ(v.non_positive_volume_blocks, 0);
-    EXPECT_EQ(v.self_intersecting_blocks, 0);
-    EXPECT_EQ(v.unmatched_interfaces, 0);
-    EXPECT_NEAR(v.volume_ratio, 1.0, 0.01);
+    test::expect_closed_blocks(v);
     EXPECT_GT(v.max_interface_nonplanarity, 0);  // twisted interfaces, triangulated
     std::printf("%s: #B %d, volume min %.5f max %.5f total %.5f (shell %.5f, ratio %.5f), "
                 "max interface non-planarity %.3g, T_tess %.4f s\n",
