@@ -1,7 +1,6 @@
 #include "core/remeshing/field_aligned_quads.h"
 
 #include "core/input_error.h"
-#include "core/remeshing/boundary_cells.h"
 #include "core/remeshing/chain_polylines.h"
 #include "core/remeshing/cross_field_sampler.h"
 #include "core/remeshing/evenly_spaced_streamlines.h"
@@ -134,21 +133,8 @@ void trace_and_arrange(const CrossFieldSampler& field, const ChainPolylines& lin
   merged = straighten_paths(merged, out.path_vertices_kept);
 }
 
-// The merged graph with its boundary cells cleaned up, if that passes the
-// check; else the merged graph (the counts say whether it was cleaned).
-PlanGraph cleaned_graph(const PlanGraph& merged, int holes, double max_move, FieldAlignedQuads& out) {
-  PlanGraph cleaned = merged;
-  const BoundaryCellCounts counts = clean_boundary_cells(cleaned, max_move);
-  if (!check(cleaned, trace_planar_faces(cleaned), holes).empty()) return merged;
-  out.boundary_triangles_collapsed = counts.triangles_collapsed;
-  out.boundary_triangles_joined = counts.triangles_joined;
-  out.boundary_vertices_dissolved = counts.vertices_dissolved;
-  return cleaned;
-}
-
-// Gamma_+ at spacing h: the merged graph (cleaned up at the boundary) if it
-// passes the check, else the unmerged one; throws NumericalFailure if
-// neither does.
+// Gamma_+ at spacing h: the merged graph if it passes the check, else the
+// unmerged one; throws NumericalFailure if neither does.
 FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines& lines,
                             const std::vector<ConstraintChain>& chains, double h,
                             const FieldAlignedQuadsOptions& options) {
@@ -161,10 +147,6 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
   const std::string problem = check(graph, faces, out.holes);
   out.status = QuadMeshStatus::Valid;
   out.message = "valid planar quad-dominant mesh";
-  if (problem.empty() && options.clean_boundary_cells) {
-    graph = cleaned_graph(graph, out.holes, options.boundary_move_ratio * h, out);
-    faces = trace_planar_faces(graph);
-  }
   if (!problem.empty()) {
     graph = std::move(unmerged);
     faces = trace_planar_faces(graph);

@@ -8,8 +8,7 @@
 // supported edges and features as lines from the start, the exact planar
 // arrangement of all of them (CGAL Arrangement_2), then the clean-up of
 // Alliez et al. 2003: pieces outside the domain and dangling pieces go,
-// paths become straight edges, crossings closer than merge_ratio * h merge,
-// and the triangles the boundary clips off the grid go (boundary_cells.h).
+// paths become straight edges, crossings closer than merge_ratio * h merge.
 // Edge chains lie on open edges and features because the chains are lines
 // of the arrangement (Panozzo: "we force edge chains to snap to open edges
 // and sharp features"); supported edges are kept as boundary, to be removed
@@ -31,8 +30,6 @@ struct FieldAlignedQuadsOptions {
   double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
   double seed_ratio = 0.8;     // a new streamline starts where this * h is free of parallel ones
   double step_ratio = 0.2;     // integration step / h
-  bool clean_boundary_cells = true;  // remove the triangles the boundary clips off the grid (boundary_cells.h)
-  double boundary_move_ratio = 0.7;  // ... moving a crossing onto the boundary by at most this * h
 };
 
 enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };
@@ -71,9 +68,6 @@ struct FieldAlignedQuads {
   int dangling_edges_removed = 0;
   int path_vertices_kept = 0;   // intermediate vertices kept so that straight edges do not cross
   int merges = 0;
-  int boundary_triangles_collapsed = 0;  // boundary_cells.h
-  int boundary_triangles_joined = 0;
-  int boundary_vertices_dissolved = 0;
   QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call

@@ -61,7 +61,6 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["plan_mesh_triangles"] = field.triangles;
   report["hard_constrained_triangles"] = field.hard;
   report["soft_constrained_triangles"] = field.soft;
-  report["detected_feature_chains"] = result.field.detected_features.size();
   report["field_energy"] = field.energy;
   report["singularities"] = field.singularities;
   report["singularity_index_sum"] = static_cast<double>(field.index_sum_numerator) / result.field.field.symmetry;
@@ -72,7 +71,6 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["edge_length_share_in_range"] = quality.length_share_in_range;
   report["chain_distance"] = quality.chain_distance;
   report["crossing_edges"] = quality.crossing_edges;
-  report["boundary_triangles_removed"] = result.quads.boundary_triangles_collapsed + result.quads.boundary_triangles_joined;
   report["field_seconds"] = field.seconds;
   report["remeshing_seconds"] = result.quads.seconds;
   return report;

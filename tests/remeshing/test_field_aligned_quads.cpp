@@ -236,14 +236,6 @@ TEST(FieldAlignedQuads, EdgeLengthOptionSetsTheResolution) {
   EXPECT_NEAR(run.quads.vertices.rows(), 21 * 11, 25);
 }
 
-// The four test domains with supported boundaries.
-std::vector<std::pair<const char*, PlanDomain>> supported_domains() {
-  return {{"rectangle", test_support::rectangle(2, 1, ConstraintKind::SupportedEdge)},
-          {"L-shape", test_support::l_shape(ConstraintKind::SupportedEdge)},
-          {"square with hole", test_support::square_with_hole(ConstraintKind::SupportedEdge)},
-          {"disk", test_support::disk(1, 256, ConstraintKind::SupportedEdge)}};
-}
-
 // Fields that are not aligned with the boundary, with singularities of
 // index +-1/4 inside, and with per-triangle noise: the result must still be
 // a valid Gamma_+ on every domain.
@@ -261,7 +253,12 @@ TEST(FieldAlignedQuads, ValidOnRoughFieldsAndEveryDomain) {
        }},
       {"noisy constant", [&](Eigen::Vector2d) { return 0.2 + noise(random); }},
   };
-  const std::vector<std::pair<const char*, PlanDomain>> domains = supported_domains();
+  const std::vector<std::pair<const char*, PlanDomain>> domains = {
+      {"rectangle", test_support::rectangle(2, 1, ConstraintKind::SupportedEdge)},
+      {"L-shape", test_support::l_shape(ConstraintKind::SupportedEdge)},
+      {"square with hole", test_support::square_with_hole(ConstraintKind::SupportedEdge)},
+      {"disk", test_support::disk(1, 256, ConstraintKind::SupportedEdge)},
+  };
   for (const auto& [domain_name, domain] : domains)
     for (const auto& [field_name, field] : fields) {
       SCOPED_TRACE(std::string(domain_name) + ", " + field_name);
@@ -269,33 +266,6 @@ TEST(FieldAlignedQuads, ValidOnRoughFieldsAndEveryDomain) {
       expect_valid(run.quads, domain);
       EXPECT_EQ(run.quality.crossing_edges, 0);
       EXPECT_GT(run.quality.smallest_face_area, 0);
-    }
-}
-
-// Supported boundaries the field crosses obliquely clip the grid's cells:
-// a clipped corner is a triangle, a cell with three corners inside a
-// pentagon. The boundary clean-up (boundary_cells.h) removes such triangles
-// and keeps Gamma_+ valid; the quad share rises to at least 90 % on every
-// domain and angle here (it was 0.85-0.91 without it).
-TEST(FieldAlignedQuads, ObliqueSupportedBoundariesKeepNinetyPercentQuads) {
-  const std::vector<std::pair<const char*, PlanDomain>> domains = supported_domains();
-  for (const auto& [name, domain] : domains)
-    for (double degrees : {17.0, 30.0, 38.0}) {
-      SCOPED_TRACE(std::string(name) + " at " + std::to_string(degrees) + " degrees");
-      const Eigen::VectorXd angles =
-          test_support::field_angles(domain.mesh, [&](Eigen::Vector2d) { return degrees * M_PI / 180; });
-      FieldAlignedQuadsOptions plain;
-      plain.clean_boundary_cells = false;
-      const Remeshed before = remesh(domain, angles, {}, plain);
-      const Remeshed after = remesh(domain, angles);
-      expect_valid(after.quads, domain);
-      EXPECT_EQ(after.quality.crossing_edges, 0);
-      EXPECT_GT(after.quality.smallest_face_area, 0);
-      EXPECT_LE(after.quality.chain_distance, 1e-12);
-      EXPECT_GE(after.quality.quad_share, before.quality.quad_share);
-      EXPECT_GE(after.quality.quad_share, 0.9);
-      EXPECT_LE(after.quality.angle_mean_degrees, 5);
-      EXPECT_GT(after.quads.boundary_triangles_collapsed + after.quads.boundary_triangles_joined, 0);
     }
 }
 

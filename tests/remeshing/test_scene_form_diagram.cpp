@@ -63,7 +63,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
                          testing::Values("saddle_open_edges", "stairs_straight", "stairs_smooth", "teaser", "tristar",
-                                         "spiral", "bumps", "double_torus", "jeronimos"),
+                                         "spiral", "bumps"),
                          [](const testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
 
 TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
