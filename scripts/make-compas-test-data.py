@@ -72,6 +72,19 @@ def grid_thickness_solved():
     dump(form, "grid_thickness_solved.json")
 
 
+def grid20_self_weight():
+    """COMPAS's self-weight surface of a 20 x 20 square grid (437 vertices after
+    update_boundaries), boundary supported, q = 1: vertical_from_q with
+    density 1 (self-weight on the surface) to 1e-12. Best-fit fits its surface
+    on the grid split into triangles (issue 17 item 3)."""
+    form = FormDiagram.from_meshgrid(dx=10.0, nx=20, dy=10.0, ny=20)
+    form.vertices_attribute("is_support", True, keys=list(form.vertices_on_boundary()))
+    form.update_boundaries()
+    form.edges_attribute("q", 1.0)
+    vertical_from_q(form, density=1.0, kmax=10000, tol=1e-12)
+    dump(form, "grid20_self_weight.json")
+
+
 def dome_oculus_solved():
     """A circular radial dome with an oculus: the rim supported, the oculus an
     opening that update_boundaries closes with a face of _is_loaded false."""
@@ -149,6 +162,7 @@ if __name__ == "__main__":
     print("compas", compas.__version__, "compas_tna", compas_tna.__version__)
     grid_solved()
     grid_thickness_solved()
+    grid20_self_weight()
     dome_oculus_solved()
     arch_solved()
     patterns()

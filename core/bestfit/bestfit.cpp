@@ -9,7 +9,9 @@
 #include "core/bestfit/equilibrium_residual.h"
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/moving_plan_descent.h"
+#include "core/bestfit/reciprocal_from_force_densities.h"
 #include "core/bestfit/scale_fit.h"
+#include "core/bestfit/settle_loads.h"
 #include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
 #include "core/vertical_equilibrium.h"
@@ -68,6 +70,29 @@ void measure_reached_figures(const BestFitInput& input, const BestFitOptions& op
       result.worst_vertex = static_cast<int>(v);
     }
   result.surface_measured = true;
+}
+
+// Gamma* of the given start force densities on the fixed plan; InputError
+// when the plan is not in horizontal equilibrium under them.
+Eigen::MatrixX2d start_force_diagram(const BestFitInput& input, const std::vector<bool>& supported,
+                                     const ForceDiagramTopology& topology) {
+  if (input.start_force_densities.size() != input.edges.rows())
+    throw InputError("bestfit", "force_densities",
+                     "has " + std::to_string(input.start_force_densities.size()) + " entries for " +
+                         std::to_string(input.edges.rows()) + " edges",
+                     "give one force density per edge, or start from the least-squares diagrams");
+  for (Eigen::Index e = 0; e < input.edges.rows(); ++e)
+    if (topology.in_form[e] && !(input.start_force_densities(e) >= 0))
+      throw InputError("bestfit", "force_densities[" + std::to_string(e) + "]",
+                       "is negative or not a number, so it is no compression-only start",
+                       "give force densities >= 0, or start from the least-squares diagrams");
+  const ReciprocalFromForceDensitiesResult start = reciprocal_from_force_densities(
+      input.plan, input.faces, input.edges, supported, input.start_force_densities);
+  if (!start.reciprocal || start.diagram.vertices.rows() != topology.num_dual_vertices())
+    throw InputError("bestfit", "force_densities", "cannot start the fit: " + start.reason,
+                     "start from the least-squares diagrams (drop \"start\"), or give the force densities the plan "
+                     "is in horizontal equilibrium under");
+  return start.diagram.vertices;
 }
 
 }  // namespace
@@ -190,11 +215,15 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       return options.progress(0.1 * fraction, stage);
     };
   const LeastSquaresReciprocal diagrams(topology, edges, supported, first_options);
-  const LeastSquaresReciprocalResult initial = diagrams.run(plan, dual);
-  result.reciprocal_iterations = initial.iterations;
-  result.reciprocal_seconds = initial.seconds;
-  if (initial.cancelled) return cancel();
-  if (!initial.success) return fail(initial.message);
+  if (input.start_force_densities.size() > 0) {
+    dual = start_force_diagram(input, supported, topology);
+  } else {
+    const LeastSquaresReciprocalResult initial = diagrams.run(plan, dual);
+    result.reciprocal_iterations = initial.iterations;
+    result.reciprocal_seconds = initial.seconds;
+    if (initial.cancelled) return cancel();
+    if (!initial.success) return fail(initial.message);
+  }
   Eigen::VectorXd densities = reciprocal_force_densities(topology, plan, dual, edges);
   if (!(densities.maxCoeff() > 0)) return fail("the reciprocal diagram collapsed: every force density is zero");
   floor_force_densities(densities, topology);
@@ -401,8 +430,9 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   densities /= last_scale.scale;
   dual /= last_scale.scale;
   heights = last_scale.heights;
-  // Loads follow the surface: a fixed point of z -> loads(z) -> z, with the
-  // plan put in exact horizontal equilibrium for w (Eq. 3) each round. After
+  // Loads follow the surface (settle_loads.h: the plain fixed point, then
+  // Newton-Krylov when it cycles), the plan put in exact horizontal
+  // equilibrium for w (Eq. 3). After
   // the paper's descent, whose diagrams are only nearly parallel, Gamma* is
   // then integrated from w e.
   // After L-BFGS / Gauss-Newton the correction only removes round-off (the
@@ -410,40 +440,19 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   const bool correct_plan = options.exact_horizontal_equilibrium;
   const bool integrate_dual =
       correct_plan && (method == DescentMethod::GradientDescent || method == DescentMethod::MovingPlan);
-  double load_change = 0;
-  int round = 0;
-  for (; round < 300; ++round) {
-    if (!report_progress(options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return cancel();
-    const Eigen::VectorXd new_loads = compute_loads(plan, heights);
-    load_change = (new_loads - loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
-    loads = new_loads;
-    if (round > 0 && load_change <= 1e-14) break;
-    if (!std::isfinite(load_change) || load_change > 1e6) break;
-    if (correct_plan) {
-      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_vertices);
-      for (int axis = 0; axis < 2; ++axis) {
-        if (!objective.set_force_densities(densities, zero, plan.col(axis)))
-          return fail("the plan correction's system is singular");
-        plan.col(axis) = objective.heights();
-      }
-    }
-    targets = input.target->heights(plan);
-    for (int v = 0; v < num_vertices; ++v)
-      if (supported[v]) heights(v) = targets(v);
-    if (!objective.set_force_densities(densities, loads, heights)) return fail("the final solve is singular");
-    heights = objective.heights();
-  }
-  if (!(load_change <= 1e-9)) {
-    std::ostringstream message;
-    message << "the loads do not settle on the surface they produce (relative change ";
-    if (std::isfinite(load_change))
-      message << load_change;
-    else
-      message << "not finite: the heights diverged";
-    message << " after "
-            << round << " rounds): with these supports the surface grows too steep for its own weight";
-    return fail(message.str());
-  }
+  SettleLoadsOptions settle;
+  settle.density = density;
+  settle.area_kind = options.area_kind;
+  settle.area_measure = options.area_measure;
+  settle.correct_plan = correct_plan;
+  settle.progress = [&](double fraction, const std::string& stage) {
+    return report_progress(options.progress, 0.9 + 0.1 * fraction, stage);
+  };
+  const SettleLoadsResult settled = settle_loads(
+      objective, input.faces, densities, supported, [&](const Eigen::MatrixX2d& p) { return input.target->heights(p); },
+      plan, heights, settle);
+  if (settled.cancelled) return cancel();
+  if (!settled.settled) return fail(settled.message);
   if (integrate_dual) final_diagrams.integrate_force_diagram(plan, dual, densities);
 
   // Figures.

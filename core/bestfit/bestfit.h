@@ -135,6 +135,13 @@ struct BestFitInput {
   // The target surface for d_H; when empty, the target function sampled on
   // Gamma_+ with every triangle split into target_subdivisions^2.
   TriangleMesh target_surface;
+  // #E force densities to start from (e.g. the target's own, when it was made
+  // on this form diagram), or empty: Gamma* is then integrated from them on
+  // the fixed plan (reciprocal_from_force_densities.h) instead of the
+  // least-squares diagrams of step 1, which move open-edge vertices of a plan
+  // that is already in horizontal equilibrium. Throws InputError when the
+  // plan is not in horizontal equilibrium under them.
+  Eigen::VectorXd start_force_densities;
 };
 
 struct BestFitResult {
@@ -153,7 +160,7 @@ struct BestFitResult {
   Eigen::VectorXd target_heights;   // #V H at the final plan
   Eigen::VectorXd loads;            // #V F_i
   double scale = 1;                 // first scale fit's r
-  int reciprocal_iterations = 0;    // least-squares diagram iterations of step 1
+  int reciprocal_iterations = 0;    // least-squares diagram iterations of step 1 (0 with start_force_densities)
   int iterations = 0;               // descent steps
   int descent_evaluations = 0;      // CeresLineSearch: objective evaluations (one factorisation each)
   int raised_edges = 0;             // CeresLineSearch: starting edges raised into compression

@@ -293,6 +293,15 @@ PlanDomain read_domain_shape(const json& block, const std::string& source) {
   return read_plan_shape(block["domain"], in);
 }
 
+bool read_start_from_force_densities(const json& block, const std::string& source) {
+  if (!block.contains("start")) return false;
+  const json& start = block["start"];
+  if (start == "force_densities") return true;
+  if (start == "least_squares") return false;
+  Reader{source}.fail("bestfit.start", "must be \"least_squares\" or \"force_densities\"",
+                      "write \"start\": \"force_densities\" to start from the scene's force densities");
+}
+
 SupportsSpec read_supports_spec(const json& block, const std::string& source) {
   const Reader in{source};
   SupportsSpec spec;

@@ -83,6 +83,12 @@ DomainSpec read_domain_spec(const nlohmann::json& block, const std::string& sour
 // jobs that sample it their own way.
 PlanDomain read_domain_shape(const nlohmann::json& block, const std::string& source);
 SupportsSpec read_supports_spec(const nlohmann::json& block, const std::string& source);
+
+// `bestfit.start`: "least_squares" (default: the least-squares reciprocal
+// diagrams of Sec. 5.1) or "force_densities" (the scene's own force
+// densities, e.g. those a self-supporting target was made with; true is
+// returned). Other values throw InputError.
+bool read_start_from_force_densities(const nlohmann::json& block, const std::string& source);
 // Fit options with the command line's overrides applied; `method_name` is
 // the method as written in reports.
 BestFitOptions read_fit_options(const nlohmann::json& block, const std::string& source,

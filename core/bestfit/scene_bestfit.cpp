@@ -33,7 +33,24 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   input.faces = std::move(start.faces);
   input.edges = std::move(start.edges);
   input.supports = std::move(start.supports);
-  const BestFitResult result = best_fit(input, options);
+  if (read_start_from_force_densities(block, source)) {
+    if (scene.num_vertices() == 0 || scene.force_densities.size() != input.edges.rows())
+      throw InputError(source, "force_densities",
+                       scene.num_vertices() == 0 ? "are needed by \"start\": \"force_densities\", but the form "
+                                                   "diagram is generated from the domain"
+                                                 : "are missing or not one per edge, but \"start\" asks for them",
+                       "give the form diagram with its \"edges\" and \"force_densities\", or drop \"start\"");
+    input.start_force_densities = scene.force_densities;
+  }
+  // The start's force densities are the scene's: their errors name the file.
+  const BestFitResult result = [&] {
+    try {
+      return best_fit(input, options);
+    } catch (const InputError& error) {
+      if (error.element().rfind("force_densities", 0) == 0) throw error.in(source);
+      throw;
+    }
+  }();
   if (!result.success)
     throw NumericalFailure(source + ": bestfit failed: " + result.message + " (" + reached_figures(result) + ")");
 
