@@ -1,0 +1,38 @@
+// Writes the families of reachable self-supporting targets (issue 17 item 1;
+// tests/support/reachable_targets.h) as best-fit scenes, for
+// scripts/reachable-table.sh to fit with one or two `voussoir` binaries:
+// per target NAME.obj (the target surface), NAME_own.json (a: its own plan,
+// starting from its own force densities) and NAME_gen.json (b: a generated
+// diagram over its domain).
+// Usage: bench_reachable_targets DIR [REFINE [SEEDS]]  (REFINE 1, SEEDS 1: the test's families)
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "tests/support/reachable_targets.h"
+
+using namespace voussoir::test_support;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_reachable_targets DIR [REFINE [SEEDS]]\n");
+    return 1;
+  }
+  const std::string dir = argv[1];
+  const double refine = argc > 2 ? std::atof(argv[2]) : 1.0;
+  const int seeds = argc > 3 ? std::atoi(argv[3]) : 1;
+  for (const ReachableSpec& spec : reachable_families(refine, seeds)) {
+    const ReachableTarget target = make_reachable_target(spec);
+    if (!target.valid) {
+      std::printf("%s not generated: %s\n", target.name.c_str(), target.failure.c_str());
+      continue;
+    }
+    write_reachable_obj(target, dir + "/" + target.name + ".obj");
+    std::ofstream(dir + "/" + target.name + "_own.json") << reachable_own_plan_scene(target, target.name + ".obj").dump();
+    std::ofstream(dir + "/" + target.name + "_gen.json") << reachable_generated_scene(target, target.name + ".obj").dump();
+    std::printf("%s %d vertices\n", target.name.c_str(), static_cast<int>(target.vertices.rows()));
+  }
+  return 0;
+}

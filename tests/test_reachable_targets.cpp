@@ -1,0 +1,199 @@
+// Best-fit recovers what is reachable (issue 17 items 1 and 2): families of
+// self-supporting targets made with Voussoir's own equilibrium (random force
+// densities, plan in horizontal equilibrium, self-weight; tests/support/
+// reachable_targets.h) are fitted through the scene job (a) on their own plan
+// from their own force densities: exit 0 and d_H <= 1e-3 of the diagonal for
+// every run; (b) on a generated diagram over their domain: d_H <= 5e-3.
+// Degenerate but correct domains (the issue's 20-gon at 11 decimals, regular
+// polygons, a circle, lattice-aligned sides) fit with exit 0.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/hausdorff_distance.h"
+#include "core/bestfit/height_target.h"
+#include "core/bestfit/scene_bestfit.h"
+#include "core/input_error.h"
+#include "core/scene_io.h"
+#include "tests/support/reachable_targets.h"
+
+namespace voussoir {
+namespace {
+
+using namespace test_support;
+
+// A GoogleTest parameter name: letters, digits and underscores.
+std::string test_name(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+std::string test_folder() {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  const std::string name = test_name(std::string(info->test_suite_name()) + "_" + info->name());
+  const std::filesystem::path folder =
+      std::filesystem::path(testing::TempDir()) / ("voussoir_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
+
+struct Fit {
+  int exit_code = 0;  // as `voussoir bestfit`: 0 fit, 2 bad input, 3 numerical failure
+  std::string message;
+  double hausdorff = -1;
+  Scene scene;
+};
+
+Fit fit_scene(const nlohmann::json& json, const std::string& path) {
+  std::ofstream(path) << json.dump();
+  Fit fit;
+  try {
+    fit.scene = read_scene(path);
+    solve_scene_bestfit(fit.scene, path);
+    fit.hausdorff = fit.scene.report["hausdorff_normalized"].get<double>();
+  } catch (const InputError& error) {
+    fit.exit_code = 2;
+    fit.message = error.what();
+  } catch (const std::exception& error) {
+    fit.exit_code = 3;
+    fit.message = error.what();
+  }
+  return fit;
+}
+
+std::string spec_name(const testing::TestParamInfo<ReachableSpec>& info) {
+  return test_name(make_reachable_target(info.param).name);
+}
+
+class ReachableFamily : public testing::TestWithParam<ReachableSpec> {};
+
+// On a generated diagram the goal is d_H <= 5e-3; where the diagram cannot
+// follow the target that closely (a crease across its triangles), the fit
+// must come within this factor of the target's own interpolant on it.
+constexpr double kGeneratedOverInterpolant = 1.5;
+
+// Writes the target's OBJ beside the scene `make_scene` gives and fits it.
+template <typename MakeScene>
+Fit fit_family_member(const ReachableTarget& target, const std::string& file, MakeScene make_scene) {
+  const std::string folder = test_folder();
+  write_reachable_obj(target, folder + "/target.obj");
+  return fit_scene(make_scene(target, "target.obj"), folder + "/" + file);
+}
+
+TEST_P(ReachableFamily, OwnPlanFromOwnForceDensities) {
+  const ReachableTarget target = make_reachable_target(GetParam());
+  ASSERT_TRUE(target.valid) << target.failure;
+  const Fit fit = fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
+    return reachable_own_plan_scene(t, obj);
+  });
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  EXPECT_LE(fit.hausdorff, 1e-3);
+  EXPECT_EQ(fit.scene.report["reciprocal_iterations"].get<int>(), 0);
+  EXPECT_LT(fit.scene.report["max_relative_residual"].get<double>(), 1e-8);
+  // The plan was in horizontal equilibrium already: it stays where it was.
+  const double moved =
+      (fit.scene.vertices.leftCols<2>() - target.vertices.leftCols<2>()).rowwise().norm().maxCoeff();
+  EXPECT_LT(moved, 1e-9);
+}
+
+TEST_P(ReachableFamily, GeneratedDiagram) {
+  const ReachableTarget target = make_reachable_target(GetParam());
+  ASSERT_TRUE(target.valid) << target.failure;
+  const Fit fit = fit_family_member(target, "generated.json", [](const ReachableTarget& t, const std::string& obj) {
+    return reachable_generated_scene(t, obj);
+  });
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  // What any surface on this diagram can reach: the target's own heights at
+  // its vertices (the interpolant), measured like the fit.
+  const TriangleMesh surface = triangle_mesh(target.vertices, target.faces);
+  const std::unique_ptr<HeightTarget> lookup = make_mesh_target(surface.vertices, surface.triangles, target.name);
+  Eigen::MatrixX3d interpolant = fit.scene.vertices;
+  interpolant.col(2) = lookup->heights(interpolant);
+  const double floor =
+      hausdorff_distance(triangle_mesh(interpolant, fit.scene.faces), surface, 0) / bounding_box_diagonal(surface);
+  std::printf("%s: d_H %.3g, interpolant %.3g\n", target.name.c_str(), fit.hausdorff, floor);
+  EXPECT_LE(fit.hausdorff, std::max(5e-3, kGeneratedOverInterpolant * floor));
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(reachable_families(1.0, 1)), spec_name);
+
+TEST(ReachableTargets, ForceDensitiesThePlanIsNotInEquilibriumUnderAreBadInput) {
+  ReachableSpec spec;
+  spec.kind = ReachableKind::Corners;
+  spec.parameter = 3;
+  spec.spacing = 0.2;
+  ReachableTarget target = make_reachable_target(spec);
+  ASSERT_TRUE(target.valid) << target.failure;
+  for (Eigen::Index e = 0; e < target.force_densities.size(); e += 3) target.force_densities(e) *= 2;
+  const Fit fit = fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
+    return reachable_own_plan_scene(t, obj);
+  });
+  EXPECT_EQ(fit.exit_code, 2);
+  EXPECT_NE(fit.message.find("own.json: force_densities"), std::string::npos) << fit.message;
+  EXPECT_NE(fit.message.find("not in horizontal equilibrium"), std::string::npos) << fit.message;
+}
+
+// Issue 17 item 2: correct polygons whose samples are cocircular or sit on
+// lattice rows fit (exit 0), through the whole job.
+struct GoodDomain {
+  std::string name;
+  nlohmann::json domain;
+};
+
+nlohmann::json polygon_json(const std::vector<Eigen::Vector2d>& polygon, int decimals) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : polygon) {
+    char x[64], y[64];
+    std::snprintf(x, sizeof x, "%.*f", decimals, p.x());
+    std::snprintf(y, sizeof y, "%.*f", decimals, p.y());
+    points.push_back({std::strtod(x, nullptr), std::strtod(y, nullptr)});
+  }
+  return points;
+}
+
+std::vector<GoodDomain> good_domains() {
+  std::vector<GoodDomain> cases;
+  for (const char* spacing : {"0.5", "0.75", "1.0"})
+    cases.push_back({std::string("regular_20gon_11_decimals_") + spacing,
+                     {{"outer", polygon_json(circle_polygon({5, 5}, 5, 20), 11)}, {"spacing", std::stod(spacing)}}});
+  for (int sides : {3, 6, 12, 64})
+    cases.push_back({"regular_" + std::to_string(sides) + "gon",
+                     {{"outer", polygon_json(circle_polygon({5, 5}, 5, sides), 11)}, {"spacing", 0.6}}});
+  cases.push_back({"disk", {{"disk", {5, 5, 5}}, {"spacing", 0.5}}});
+  const double row = 0.5 * std::sqrt(3.0) / 2;  // the lattice's row height at spacing 0.5
+  cases.push_back({"lattice_aligned_rectangle", {{"rectangle", {0, 0, 10, 20 * row}}, {"spacing", 0.5}}});
+  cases.push_back({"lattice_aligned_square_grid", {{"rectangle", {0, 0, 10, 10}}, {"cells", {20, 20}}}});
+  return cases;
+}
+
+class GoodDomainFits : public testing::TestWithParam<GoodDomain> {};
+
+TEST_P(GoodDomainFits, ExitsZero) {
+  const nlohmann::json scene = {
+      {"vertices", nlohmann::json::array()},
+      {"bestfit",
+       {{"target", {{"formula", "2*(1 - ((x-5)^2 + (y-5)^2)/30)"}}},
+        {"domain", GetParam().domain},
+        {"supports", {{"boundary", "all"}}},
+        {"max_iterations", 40}}}};
+  const Fit fit = fit_scene(scene, test_folder() + "/domain.json");
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  EXPECT_LT(fit.hausdorff, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoodDomainFits, testing::ValuesIn(good_domains()),
+                         [](const testing::TestParamInfo<GoodDomain>& info) { return test_name(info.param.name); });
+
+}  // namespace
+}  // namespace voussoir
