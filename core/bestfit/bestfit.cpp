@@ -440,11 +440,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   const bool correct_plan = options.exact_horizontal_equilibrium;
   const bool integrate_dual =
       correct_plan && (method == DescentMethod::GradientDescent || method == DescentMethod::MovingPlan);
-  SettleLoadsOptions settle;
-  settle.density = density;
-  settle.area_kind = options.area_kind;
-  settle.area_measure = options.area_measure;
-  settle.correct_plan = correct_plan;
+  SettleLoadsOptions settle{density, options.area_kind, options.area_measure, correct_plan};
   settle.progress = [&](double fraction, const std::string& stage) {
     return report_progress(options.progress, 0.9 + 0.1 * fraction, stage);
   };
