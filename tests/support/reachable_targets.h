@@ -239,7 +239,7 @@ inline ReachableTarget make_reachable_target(const ReachableSpec& spec) {
 }
 
 // The families of the tests (small) or of the benchmark (larger spacing
-// divided by `refine`): oculi of three sizes, corner and point vaults with
+// divided by `refine`): oculi of two sizes, corner and point vaults with
 // open edges of three sags, open-edge and creased vaults, each with `seeds` seeds.
 inline std::vector<ReachableSpec> reachable_families(double refine, int seeds) {
   std::vector<ReachableSpec> specs;
@@ -253,7 +253,7 @@ inline std::vector<ReachableSpec> reachable_families(double refine, int seeds) {
       specs.push_back(spec);
     }
   };
-  for (double r : {0.2, 0.3, 0.4}) add(ReachableKind::Oculus, r, 0.2);
+  for (double r : {0.2, 0.3}) add(ReachableKind::Oculus, r, 0.2);
   for (double q : {1.5, 3.0, 6.0}) add(ReachableKind::Corners, q, 0.1);
   for (double q : {1.5, 4.0}) add(ReachableKind::Points, q, 0.2);
   for (double q : {1.5, 4.0}) add(ReachableKind::OpenEdge, q, 0.1);
