@@ -12,7 +12,9 @@
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/moving_plan_descent.h"
 #include "core/bestfit/paper_gradient_descent.h"
+#include "core/bestfit/reciprocal_from_force_densities.h"
 #include "core/bestfit/scale_fit.h"
+#include "core/bestfit/settle_loads.h"
 #include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
 #include "core/vertical_equilibrium.h"
@@ -71,6 +73,29 @@ void measure_reached_figures(const BestFitInput& input, const BestFitOptions& op
       result.worst_vertex = static_cast<int>(v);
     }
   result.surface_measured = true;
+}
+
+// Gamma* of the given start force densities on the fixed plan; InputError
+// when the plan is not in horizontal equilibrium under them.
+Eigen::MatrixX2d start_force_diagram(const BestFitInput& input, const std::vector<bool>& supported,
+                                     const ForceDiagramTopology& topology) {
+  if (input.start_force_densities.size() != input.edges.rows())
+    throw InputError("bestfit", "force_densities",
+                     "has " + std::to_string(input.start_force_densities.size()) + " entries for " +
+                         std::to_string(input.edges.rows()) + " edges",
+                     "give one force density per edge, or start from the least-squares diagrams");
+  for (Eigen::Index e = 0; e < input.edges.rows(); ++e)
+    if (topology.in_form[e] && !(input.start_force_densities(e) >= 0))
+      throw InputError("bestfit", "force_densities[" + std::to_string(e) + "]",
+                       "is negative or not a number, so it is no compression-only start",
+                       "give force densities >= 0, or start from the least-squares diagrams");
+  const ReciprocalFromForceDensitiesResult start = reciprocal_from_force_densities(
+      input.plan, input.faces, input.edges, supported, input.start_force_densities);
+  if (!start.reciprocal || start.diagram.vertices.rows() != topology.num_dual_vertices())
+    throw InputError("bestfit", "force_densities", "cannot start the fit: " + start.reason,
+                     "start from the least-squares diagrams (drop \"start\"), or give the force densities the plan "
+                     "is in horizontal equilibrium under");
+  return start.diagram.vertices;
 }
 
 // What every stage reads: the input, the options, the supports, Gamma*'s
@@ -185,11 +210,15 @@ StageEnd reciprocal_diagrams_stage(FitStages& fit, FitState& state, BestFitResul
       return fit.options.progress(0.1 * fraction, stage);
     };
   fit.diagrams = std::make_unique<LeastSquaresReciprocal>(fit.topology, fit.input.edges, fit.supported, first_options);
-  const LeastSquaresReciprocalResult initial = fit.diagrams->run(state.plan, state.dual);
-  result.reciprocal_iterations = initial.iterations;
-  result.reciprocal_seconds = initial.seconds;
-  if (initial.cancelled) return StageEnd::cancelled();
-  if (!initial.success) return StageEnd::failed(initial.message);
+  if (fit.input.start_force_densities.size() > 0) {
+    state.dual = start_force_diagram(fit.input, fit.supported, fit.topology);
+  } else {
+    const LeastSquaresReciprocalResult initial = fit.diagrams->run(state.plan, state.dual);
+    result.reciprocal_iterations = initial.iterations;
+    result.reciprocal_seconds = initial.seconds;
+    if (initial.cancelled) return StageEnd::cancelled();
+    if (!initial.success) return StageEnd::failed(initial.message);
+  }
   state.densities = reciprocal_force_densities(fit.topology, state.plan, state.dual, fit.input.edges);
   if (!(state.densities.maxCoeff() > 0))
     return StageEnd::failed("the reciprocal diagram collapsed: every force density is zero");
@@ -361,49 +390,24 @@ StageEnd last_pass_scale(FitStages& fit, FitState& state, BestFitResult& result)
   return {};
 }
 
-// Stage 4b: loads follow the surface, a fixed point of z -> loads(z) -> z,
-// with the plan put in exact horizontal equilibrium for w (Panozzo Eq. 3)
-// each round. After the paper's and the moving-plan descents, whose diagrams
-// are only nearly parallel, Gamma* is then integrated from w e; after
-// L-BFGS / Gauss-Newton the correction only removes round-off (the diagrams
-// are reciprocal to ~1e-13) and Gamma* is kept as it is.
+// Stage 4b: loads follow the surface (settle_loads.h: the plain fixed point
+// z -> loads(z) -> z, then Newton-Krylov when it cycles), with the plan put in
+// exact horizontal equilibrium for w (Panozzo Eq. 3). After the paper's and
+// the moving-plan descents, whose diagrams are only nearly parallel, Gamma* is
+// then integrated from w e; after L-BFGS / Gauss-Newton the correction only
+// removes round-off (the diagrams are reciprocal to ~1e-13) and Gamma* is kept.
 StageEnd settle_loads_stage(FitStages& fit, FitState& state) {
-  const int num_vertices = static_cast<int>(state.plan.rows());
   const bool correct_plan = fit.options.exact_horizontal_equilibrium;
-  double load_change = 0;
-  int round = 0;
-  for (; round < 300; ++round) {
-    if (!report_progress(fit.options.progress, 0.9 + 0.1 * round / 300.0, "last pass")) return StageEnd::cancelled();
-    const Eigen::VectorXd new_loads = fit.loads(state.plan, state.heights);
-    load_change = (new_loads - state.loads).cwiseAbs().maxCoeff() / std::max(new_loads.cwiseAbs().maxCoeff(), 1e-300);
-    state.loads = new_loads;
-    if (round > 0 && load_change <= 1e-14) break;
-    if (!std::isfinite(load_change) || load_change > 1e6) break;
-    if (correct_plan) {
-      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_vertices);
-      for (int axis = 0; axis < 2; ++axis) {
-        if (!fit.objective.set_force_densities(state.densities, zero, state.plan.col(axis)))
-          return StageEnd::failed("the plan correction's system is singular");
-        state.plan.col(axis) = fit.objective.heights();
-      }
-    }
-    state.targets = fit.input.target->heights(state.plan);
-    for (int v = 0; v < num_vertices; ++v)
-      if (fit.supported[v]) state.heights(v) = state.targets(v);
-    if (!fit.objective.set_force_densities(state.densities, state.loads, state.heights))
-      return StageEnd::failed("the final solve is singular");
-    state.heights = fit.objective.heights();
-  }
-  if (!(load_change <= 1e-9)) {
-    std::ostringstream message;
-    message << "the loads do not settle on the surface they produce (relative change ";
-    if (std::isfinite(load_change))
-      message << load_change;
-    else
-      message << "not finite: the heights diverged";
-    message << " after " << round << " rounds): with these supports the surface grows too steep for its own weight";
-    return StageEnd::failed(message.str());
-  }
+  SettleLoadsOptions settle{fit.options.load_density, fit.options.area_kind, fit.options.area_measure, correct_plan};
+  settle.progress = [&fit](double fraction, const std::string& stage) {
+    return report_progress(fit.options.progress, 0.9 + 0.1 * fraction, stage);
+  };
+  const SettleLoadsResult settled = settle_loads(
+      fit.objective, fit.input.faces, state.densities, fit.supported,
+      [&fit](const Eigen::MatrixX2d& p) { return fit.input.target->heights(p); }, state.plan, state.heights, settle);
+  if (settled.cancelled) return StageEnd::cancelled();
+  if (!settled.settled) return StageEnd::failed(settled.message);
+  state.loads = settled.loads;
   const bool integrate_dual =
       correct_plan && (fit.method == DescentMethod::GradientDescent || fit.method == DescentMethod::MovingPlan);
   if (integrate_dual) {
