@@ -35,6 +35,16 @@ set(voussoir_precompiled_headers
   <memory> <optional> <random> <set> <sstream> <string> <unordered_map> <utility> <vector>
   <Eigen/Core> <Eigen/Geometry> <Eigen/SparseCore> <nlohmann/json.hpp>)
 
+# The compiler warnings of every Voussoir target (libraries, executable, tests,
+# benchmarks): link it PRIVATE, so a target's dependents do not inherit it.
+add_library(voussoir_warnings INTERFACE)
+target_compile_options(voussoir_warnings INTERFACE -Wall -Wextra)
+
+# Source lists are globbed, one target per folder (CONFIGURE_DEPENDS: a new
+# file is picked up by the next build), so that parallel branches adding files
+# never edit a shared list. The one exception is app/viewer/, whose folder holds
+# two targets: its GL-free half is named in app/CMakeLists.txt.
+
 # Sanitizer builds (issue 18): AddressSanitizer and UndefinedBehaviorSanitizer
 # on everything; VOUSSOIR_FUZZ (clang) adds libFuzzer's instrumentation and the
 # harnesses in tests/fuzz/. Configure a build folder of their own for them

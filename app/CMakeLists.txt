@@ -14,9 +14,9 @@ foreach(name ${viewer_model_names})
 endforeach()
 add_library(voussoir_viewer_model STATIC ${viewer_model_sources})
 target_link_libraries(voussoir_viewer_model PUBLIC voussoir_engine glm::glm TinyGLTF::TinyGLTF voussoir::stb)
+target_link_libraries(voussoir_viewer_model PRIVATE voussoir_warnings)
 target_include_directories(voussoir_viewer_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(voussoir_viewer_model PRIVATE -Wall -Wextra)
-target_precompile_headers(voussoir_viewer_model PRIVATE ${voussoir_precompiled_headers})
+voussoir_engine_precompiled_headers(voussoir_viewer_model)
 
 # The command files (and main) parse options (CLI11, header-only and heavy to
 # compile) and call one job each; the work is in the engine's libraries, so
@@ -24,9 +24,9 @@ target_precompile_headers(voussoir_viewer_model PRIVATE ${voussoir_precompiled_h
 # instantiate the same CLI11 and JSON templates.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(voussoir_commands OBJECT ${command_sources} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-target_link_libraries(voussoir_commands PRIVATE voussoir_viewer_model voussoir_engine CLI11::CLI11 glm::glm)
+target_link_libraries(voussoir_commands PRIVATE voussoir_viewer_model voussoir_engine CLI11::CLI11 glm::glm voussoir_warnings)
 target_include_directories(voussoir_commands PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(voussoir_commands PRIVATE -Wall -Wextra -O1)
+target_compile_options(voussoir_commands PRIVATE -O1)
 target_precompile_headers(voussoir_commands PRIVATE ${voussoir_precompiled_headers} <CLI/CLI.hpp>)
 set_target_properties(voussoir_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
@@ -34,11 +34,10 @@ set_target_properties(voussoir_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_BA
 file(GLOB viewer_window_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
 list(REMOVE_ITEM viewer_window_sources ${viewer_model_sources})
 add_executable(voussoir ${viewer_window_sources} $<TARGET_OBJECTS:voussoir_commands>)
-target_link_libraries(voussoir PRIVATE voussoir_viewer_model voussoir_engine CLI11::CLI11 Threads::Threads)
+target_link_libraries(voussoir PRIVATE voussoir_viewer_model voussoir_engine CLI11::CLI11 Threads::Threads voussoir_warnings)
 target_include_directories(voussoir PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(voussoir PRIVATE -Wall -Wextra)
 target_compile_definitions(voussoir PRIVATE VOUSSOIR_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-target_precompile_headers(voussoir PRIVATE ${voussoir_precompiled_headers})
+voussoir_engine_precompiled_headers(voussoir)
 set_target_properties(voussoir PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # Its Renderer::Impl holds types of the file's anonymous namespace (GCC warns inside a unity file).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/viewer/gl_renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
