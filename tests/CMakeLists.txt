@@ -20,7 +20,7 @@ target_precompile_headers(voussoir_test_headers PRIVATE
 # voussoir_test(NAME SOURCE LIBS...): one GoogleTest program, its cases registered with ctest.
 function(voussoir_test name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main voussoir_warnings)
   target_compile_options(${name} PRIVATE ${voussoir_test_optimisation})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -28,24 +28,37 @@ function(voussoir_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Every tests/test_*.cpp is one GoogleTest program, named after its file,
-# linked against the whole engine, its cases registered with ctest.
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(source ${test_sources})
+# Unit tests: every tests/FOLDER/test_*.cpp is one program, named after its
+# file, linked only to FOLDER's library, so building one builds that module and
+# the modules below it, never CGAL code it does not use, the viewer or the CLI.
+# A new module's tests: add FOLDER:LIBRARY here.
+set(voussoir_test_folders
+  core:voussoir_core power:voussoir_power processing:voussoir_processing bestfit:voussoir_bestfit
+  fields:voussoir_fields remeshing:voussoir_remeshing blocks:voussoir_blocks stability:voussoir_stability
+  tna:voussoir_tna compas:voussoir_compas viewer:voussoir_viewer_model)
+foreach(entry ${voussoir_test_folders})
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 folder)
+  list(GET entry 1 library)
+  file(GLOB folder_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  foreach(source ${folder_tests})
+    get_filename_component(name ${source} NAME_WE)
+    voussoir_test(${name} ${source} ${library})
+  endforeach()
+endforeach()
+# Tests that include a package's own headers (the libraries keep them private).
+target_link_libraries(test_ceres_descent PRIVATE Ceres::ceres)
+target_link_libraries(test_field_aligned_quads PRIVATE CGAL::CGAL)
+
+# Command-line tests: every tests/cli/test_*.cpp runs the voussoir executable
+# (tests/support/run_voussoir.h) and reads what it writes with the engine and
+# the viewer's model; and tests/test_*.cpp, the tests that span the engine.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${cli_tests})
   get_filename_component(name ${source} NAME_WE)
-  voussoir_test(${name} ${source} voussoir_engine)
+  voussoir_test(${name} ${source} voussoir_viewer_model)
   target_compile_definitions(${name} PRIVATE VOUSSOIR_BINARY="$<TARGET_FILE:voussoir>")
   add_dependencies(${name} voussoir)
-endforeach()
-
-# Tests of the engine core and of the newer modules sit in tests/<module>/ and link only their
-# module, so building one does not build the rest of the engine.
-foreach(module core power fields remeshing blocks stability tna compas)
-  file(GLOB module_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
-  foreach(source ${module_tests})
-    get_filename_component(name ${source} NAME_WE)
-    voussoir_test(${name} ${source} voussoir_${module})
-  endforeach()
 endforeach()
 
 # Tests that are scripts (Xvfb, glTF validator, image comparison) add

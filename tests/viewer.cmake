@@ -21,13 +21,6 @@
 #                           cursor, the panel scrolls, F1 help, a dropped target mesh
 #   viewer_window_display   at 1600x900: the Display section's colour scale (linear, log, quantile) recolours
 #                           the networks, Grid and Axes off change the 3D pane only (screenshots compared)
-# The GL-free viewer tests link the viewer's model library (app/CMakeLists.txt).
-foreach(viewer_test test_viewer_geometry test_color_map test_pipeline_steps test_view_picking test_edit_session test_viewer_blocks test_viewer_stand test_viewer_tna test_viewer_render test_image_file test_surface_export
-                    test_viewer_files test_viewer_guides)
-  if(TARGET ${viewer_test})
-    target_link_libraries(${viewer_test} PRIVATE voussoir_viewer_model)
-  endif()
-endforeach()
 if(TARGET test_viewer_render)
   target_link_libraries(test_viewer_render PRIVATE voussoir::stb)
 endif()
