@@ -12,8 +12,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_headers.cpp "")
 add_library(voussoir_test_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_headers.cpp)
 # Only the headers' own packages: a precompiled header is refused by a file
 # that lacks one of its -D flags, and the core tests lack the modules'.
-target_link_libraries(voussoir_test_headers PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest)
-target_compile_options(voussoir_test_headers PRIVATE ${voussoir_test_optimisation})
+target_link_libraries(voussoir_test_headers PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json GTest::gtest voussoir_warnings)
+target_compile_options(voussoir_test_headers PRIVATE ${voussoir_test_optimisation} -Wno-dangling-else)
 target_precompile_headers(voussoir_test_headers PRIVATE
   ${voussoir_precompiled_headers} <Eigen/Dense> <Eigen/SparseCholesky> <gtest/gtest.h>)
 
@@ -21,7 +21,8 @@ target_precompile_headers(voussoir_test_headers PRIVATE
 function(voussoir_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main voussoir_warnings)
-  target_compile_options(${name} PRIVATE ${voussoir_test_optimisation})
+  # GoogleTest's EXPECT_* macros are if/else statements: `if (c) EXPECT_...;` is not ambiguous.
+  target_compile_options(${name} PRIVATE ${voussoir_test_optimisation} -Wno-dangling-else)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_precompile_headers(${name} REUSE_FROM voussoir_test_headers)
