@@ -1,5 +1,6 @@
 // The Ceres best-fit descent (core/bestfit/ceres_descent.h) runs silently:
-// Ceres' glog warnings never reach stderr, in-process or from the command line.
+// Ceres' glog warnings never reach stderr (from the command line:
+// tests/cli/test_cli_bestfit.cpp).
 
 #include "core/bestfit/ceres_descent.h"
 
@@ -14,7 +15,6 @@
 
 #include "core/bestfit/scene_bestfit.h"
 #include "core/scene_io.h"
-#include "tests/support/run_voussoir.h"
 
 namespace voussoir {
 namespace {
@@ -56,16 +56,6 @@ TEST(CeresDescent, BestFitLeavesCeresWarningsOffStderr) {
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_FALSE(has_glog_output(captured)) << captured;
   EXPECT_GT(summary.iterations.size(), 1u);  // the line search ran (and interpolated)
-}
-
-TEST(CeresDescent, CommandLineCeresRunPrintsNoGlogLines) {
-  const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/spiral.json";
-  const std::string output = testing::TempDir() + "ceres_descent_spiral.json";
-  const test_support::CommandRun run =
-      test_support::run_voussoir("bestfit '" + scene + "' -o '" + output + "' --method ceres");
-  EXPECT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_FALSE(has_glog_output(run.output)) << run.output;
-  std::remove(output.c_str());
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // When best-fit's descent stops (core/bestfit/descent_stop.h): the gain
 // window's arithmetic, every stop reason reached on a small dome, and the
-// report and stderr line that say so.
+// report that says so (the command's stderr line: tests/cli/test_cli_bestfit.cpp).
 
 #include "core/bestfit/descent_stop.h"
 
@@ -12,7 +12,6 @@
 #include "core/bestfit/scene_bestfit.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
-#include "tests/support/run_voussoir.h"
 
 namespace voussoir {
 namespace {
@@ -117,23 +116,6 @@ TEST(DescentStop, CancelledIsItsOwnReason) {
   } catch (const NumericalFailure& failure) {
     EXPECT_NE(std::string(failure.what()).find("descent steps (cancelled)"), std::string::npos) << failure.what();
   }
-}
-
-TEST(DescentStop, CommandSaysOnStderrWhenTheStepLimitWasHit) {
-  const auto folder = std::filesystem::temp_directory_path();
-  const std::string input = (folder / "voussoir_test_descent_stop.json").string();
-  const std::string output = (folder / "voussoir_test_descent_stop_out.json").string();
-  std::ofstream(input) << R"json({"vertices": [], "bestfit": {"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
-      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.25}, "supports": {"boundary": "all"}}})json";
-  const auto limited = test_support::run_voussoir("bestfit " + input + " -o " + output + " --max-iterations 2");
-  ASSERT_EQ(limited.exit_code, 0) << limited.output;
-  EXPECT_NE(limited.output.find("bestfit: warning: stopped at the step limit after"), std::string::npos)
-      << limited.output;
-  const Scene written = read_scene(output);
-  EXPECT_FALSE(written.report["converged"].get<bool>());
-  EXPECT_EQ(written.report["stop_reason"].get<std::string>(), "step_limit");
-  std::filesystem::remove(input);
-  std::filesystem::remove(output);
 }
 
 }  // namespace

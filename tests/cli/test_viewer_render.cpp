@@ -26,6 +26,8 @@
 #include "app/viewer/view_layout.h"
 #include "core/scene_io.h"
 #include "core/tna/scene_horizontal.h"
+#include "tests/support/param_name.h"
+#include "tests/support/temp_folder.h"
 
 namespace {
 
@@ -46,7 +48,7 @@ Image load(const std::string& path) {
 }
 
 std::string render_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("voussoir_render_" + name + ".png")).string();
+  return voussoir::test_support::test_path(name + ".png");
 }
 
 // The exit code of `voussoir render` (-1 when it did not exit normally).
@@ -145,32 +147,39 @@ TEST(ViewerRender, PowerGridVaultMatchesReferenceAndShowsEveryStructure) {
   compare_with_reference(out, "power_grid_vault_480x270.png");
 }
 
-TEST(ViewerRender, SingleViewsAndExamples) {
+TEST(ViewerRender, SingleViews) {
   const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/power_grid_vault.json";
   const Image force = load(render(scene, "force_only", "--views force --no-labels"));
   ASSERT_EQ(force.width, 480);
   EXPECT_GT(fraction_not_background(force, 0, 480), 0.05);
   compare_with_reference(render(scene, "surface_only", "--views surface --no-labels"), "power_grid_vault_surface_480x270.png");
-  for (const char* example : {"square_vault", "circular_vault", "power/convex_vault"}) {
-    const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/" + example + ".json";
-    if (!std::filesystem::exists(path)) continue;
-    std::string name = example;
-    std::replace(name.begin(), name.end(), '/', '_');
-    const std::string out = render(path, name);
-    const Image image = load(out);
-    ASSERT_EQ(image.width, 480) << example;
-    EXPECT_GT(fraction_not_background(image, 0, 160), 0.03) << example;  // the surface
-    EXPECT_GT(fraction_not_background(image, 160, 320), 0.03) << example;  // the form diagram
-    EXPECT_GT(fraction_near(image, 0, 160, 214, 48, 38, 40), 0.0003) << example;  // supports
-    if (name == "power_convex_vault") {
-      // Weights only: the mesh comes from mesh_from_weights, circles and the force diagram show.
-      EXPECT_GT(fraction_near(image, 160, 320, 237, 140, 31, 45), 0.001) << example;
-      EXPECT_GT(fraction_not_background(image, 320, 480), 0.03) << example;
-    }
-    // The lead's square vault is stable: compare it with its reference too.
-    if (name == "square_vault") compare_with_reference(out, "square_vault_480x270.png");
-  }
 }
+
+class ViewerRenderOfExample : public testing::TestWithParam<const char*> {};
+
+TEST_P(ViewerRenderOfExample, ShowsTheSurfaceTheFormDiagramAndTheSupports) {
+  const char* example = GetParam();
+  const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/" + example + ".json";
+  std::string name = example;
+  std::replace(name.begin(), name.end(), '/', '_');
+  const std::string out = render(path, name);
+  const Image image = load(out);
+  ASSERT_EQ(image.width, 480) << example;
+  EXPECT_GT(fraction_not_background(image, 0, 160), 0.03) << example;  // the surface
+  EXPECT_GT(fraction_not_background(image, 160, 320), 0.03) << example;  // the form diagram
+  EXPECT_GT(fraction_near(image, 0, 160, 214, 48, 38, 40), 0.0003) << example;  // supports
+  if (name == "power_convex_vault") {
+    // Weights only: the mesh comes from mesh_from_weights, circles and the force diagram show.
+    EXPECT_GT(fraction_near(image, 160, 320, 237, 140, 31, 45), 0.001) << example;
+    EXPECT_GT(fraction_not_background(image, 320, 480), 0.03) << example;
+  }
+  // The lead's square vault is stable: compare it with its reference too.
+  if (name == "square_vault") compare_with_reference(out, "square_vault_480x270.png");
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ViewerRenderOfExample,
+                         testing::Values("square_vault", "circular_vault", "power/convex_vault"),
+                         voussoir::test_support::ParamName());
 
 TEST(ViewerRender, BlocksViewShowsEveryBlockColourBesideTheOtherViews) {
   using namespace voussoir;
@@ -233,7 +242,7 @@ TEST(ViewerRender, UnsolvedBestFitInputShowsItsTargetAndEmptyRendersAreRefused) 
   EXPECT_GT(fraction_near(image, 0, panes[0].width, 214, 48, 38, 40), 0.001);
   EXPECT_GT(fraction_near(image, panes[1].x, panes[1].x + panes[1].width, 214, 48, 38, 40), 0.001);
 
-  const std::string empty_scene = (std::filesystem::temp_directory_path() / "voussoir_render_empty.json").string();
+  const std::string empty_scene = voussoir::test_support::test_path("empty.json");
   std::ofstream(empty_scene) << R"({"vertices": []})";
   const std::pair<std::string, std::string> refused[] = {{empty_scene, ""}, {bumps, "--views force"}};
   for (const auto& [scene, extra] : refused) {
@@ -334,7 +343,7 @@ TEST(ViewerRender, TinyPanesKeepTheTitlesOffTheModel) {
 // the viewer's headless picture and render's are the same pixels.
 TEST(ViewerRender, ViewAndRenderShowTheSamePictureOfAFlatNetwork) {
   const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/circular_vault.json";
-  const std::string folder = (std::filesystem::temp_directory_path() / "voussoir_render_view_fallback").string();
+  const std::string folder = voussoir::test_support::test_path("view_fallback");
   std::filesystem::remove_all(folder);
   const std::string command = std::string("env -u DISPLAY -u WAYLAND_DISPLAY '") + VOUSSOIR_BINARY + "' view '" + scene +
                               "' --headless-fallback '" + folder + "' > /dev/null 2>&1";
@@ -358,7 +367,7 @@ TEST(ViewerRender, ReciprocalOfForceDensitiesAndColourOptions) {
   voussoir::Scene vault = voussoir::read_scene(source);
   voussoir::solve_scene_horizontal(vault, source);
   vault.force_diagram.reset();
-  const std::string balanced = (std::filesystem::temp_directory_path() / "voussoir_render_balanced_vault.json").string();
+  const std::string balanced = voussoir::test_support::test_path("balanced_vault.json");
   voussoir::write_scene(vault, balanced);
   const Image image = load(render(balanced, "balanced_vault", "--no-labels"));
   ASSERT_EQ(image.width, 480);

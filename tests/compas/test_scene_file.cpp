@@ -11,6 +11,7 @@
 
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/param_name.h"
 
 namespace voussoir {
 namespace {
@@ -49,14 +50,18 @@ TEST(SceneFile, CompasFileIsConvertedAsImportCompasConvertsIt) {
   }
 }
 
-TEST(SceneFile, SceneIsReadAsReadSceneReadsIt) {
-  for (const char* name : {"square_vault.json", "bestfit/bumps.json", "power/vault_hidden_vertices.json"}) {
-    const OpenedSceneFile opened = open_scene_file(example(name));
-    EXPECT_FALSE(opened.from_compas) << name;
-    EXPECT_EQ(opened.compas.vertices, 0);
-    EXPECT_EQ(scene_to_json_text(opened.scene), scene_to_json_text(read_scene(example(name)))) << name;
-  }
+class SceneFileOfExample : public testing::TestWithParam<const char*> {};
+
+TEST_P(SceneFileOfExample, IsReadAsReadSceneReadsIt) {
+  const OpenedSceneFile opened = open_scene_file(example(GetParam()));
+  EXPECT_FALSE(opened.from_compas);
+  EXPECT_EQ(opened.compas.vertices, 0);
+  EXPECT_EQ(scene_to_json_text(opened.scene), scene_to_json_text(read_scene(example(GetParam()))));
 }
+
+INSTANTIATE_TEST_SUITE_P(Examples, SceneFileOfExample,
+                         testing::Values("square_vault.json", "bestfit/bumps.json", "power/vault_hidden_vertices.json"),
+                         test_support::ParamName());
 
 TEST(SceneFile, CompasRefusalsAndSceneErrorsNameTheFile) {
   const std::string force = compas_file("force_diagram.json");
