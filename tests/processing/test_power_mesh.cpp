@@ -2,8 +2,10 @@
 // Sec. 4-5 reads (core/processing/power_mesh.h): on an unjittered square grid
 // with equal weights every interior power cell is the h x h square (Liu Eq. 7),
 // a weight change alone gives what a full update gives, the boundary mask and
-// spread statistics match closed forms, and the equilibrium solver satisfies
-// Liu Eq. 2 while analysing the pattern only when the edges change.
+// spread statistics match closed forms, the equilibrium solver satisfies
+// Liu Eq. 2 while analysing the pattern only when the edges change, and the
+// free vertices of a processing loop are exactly the vertices off the
+// triangulation's boundary that are not supported, numbered in index order.
 
 #include "core/processing/power_mesh.h"
 
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/processing/plan_grid_triangulation.h"
 #include "core/vertical_equilibrium.h"
 #include "tests/support/plan_lattice.h"
 
@@ -98,6 +101,27 @@ TEST(PowerMesh, EquilibriumHoldsAndThePatternIsAnalysedOncePerEdgeSet) {
   ASSERT_NE(other.topology.edges, mesh.topology.edges);
   ASSERT_TRUE(equilibrium.solve(other, supported, other.power_cell_areas, heights).success);
   EXPECT_EQ(equilibrium.analyses(), 2);
+}
+
+TEST(PowerMesh, FreeVerticesAreInteriorAndUnsupportedInIndexOrder) {
+  const int n = 5;
+  const PlanTriangulation grid = plan_grid_triangulation(n, 0, 0, 1, 1, 0.2, 4);
+  PowerMesh mesh{grid.V, Eigen::VectorXd::Zero(grid.V.rows()), grid.F, {}, {}, {}};
+  update_power_mesh(mesh);
+  const std::vector<bool> outline = plan_grid_boundary(n);
+  std::vector<bool> supported(outline.size(), false);
+  const int center = (n / 2) * (n + 1) + n / 2;
+  supported[static_cast<size_t>(center)] = true;
+  const FreeVertices free = free_vertices(mesh, supported);
+  ASSERT_EQ(free.is_free.size(), outline.size());
+  ASSERT_EQ(free.index.size(), outline.size());
+  EXPECT_EQ(free.list.size(), static_cast<size_t>((n - 1) * (n - 1) - 1));
+  for (size_t v = 0; v < outline.size(); ++v) {
+    EXPECT_EQ(free.is_free[v], !outline[v] && !supported[v]) << "vertex " << v;
+    if (free.is_free[v]) EXPECT_EQ(free.list[static_cast<size_t>(free.index[v])], static_cast<int>(v));
+    else EXPECT_EQ(free.index[v], -1);
+  }
+  for (size_t k = 1; k < free.list.size(); ++k) EXPECT_LT(free.list[k - 1], free.list[k]);
 }
 
 }  // namespace
