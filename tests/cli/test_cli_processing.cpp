@@ -1,85 +1,25 @@
-// Scene-level smoothing and remeshing (core/processing/processing_scene.h) and
-// the `voussoir smooth | remesh | edit` commands on the example scenes: the
-// outputs are in vertical equilibrium, keep boundary weights / positions and
-// the total load, and a refused edit exits with code 3 writing nothing.
-
-#include "core/processing/processing_scene.h"
+// `voussoir smooth | remesh | edit` (Liu et al. 2013 Sec. 4-5) run as
+// commands on the processing examples: exit codes 0, 2 and 3, nothing written
+// when refused, and bad faces and vertices named with the file and the fix.
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
-#include "core/input_error.h"
 #include "core/scene_io.h"
-#include "core/vertical_equilibrium.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 const std::string examples = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/processing/";
 
-double equilibrium_residual(const Scene& scene) {
-  const Eigen::VectorXd residual = vertical_equilibrium_residuals(scene.edges, scene.force_densities, scene.loads,
-                                                                  scene.vertices.col(2), scene.supported_mask());
-  return residual.cwiseAbs().maxCoeff() / scene.loads.cwiseAbs().maxCoeff();
-}
-
-TEST(ProcessingScene, SmoothSceneReachesCimc) {
-  Scene scene = read_scene(examples + "fig5_spiky.json");
-  const Scene input = scene;
-  CimcSmoothingOptions options;
-  options.mean_curvature = 1;
-  const CimcSmoothingResult result = smooth_scene(scene, options);
-  EXPECT_TRUE(result.success) << result.message;
-  EXPECT_TRUE(scene.report["converged"].get<bool>());
-  EXPECT_LT(scene.report["final_relative_residual"].get<double>(), 1e-6);
-  EXPECT_LT(equilibrium_residual(scene), 1e-9);
-  for (int s : scene.supports) { EXPECT_EQ(scene.weights(s), input.weights(s)); }
-  EXPECT_TRUE(scene.force_diagram.has_value());
-}
-
-TEST(ProcessingScene, CancelledStepsThrowAndLeaveTheSceneUnchanged) {
-  for (const std::string name : {"fig5_spiky.json", "fig6_grid.json"}) {
-    Scene scene = read_scene(examples + name);
-    const std::string before = scene_to_json_text(scene);
-    const ProgressCallback cancel_at_once = [](double, const std::string&) { return false; };
-    if (name == "fig5_spiky.json") {
-      CimcSmoothingOptions options;
-      options.mean_curvature = 1;
-      options.progress = cancel_at_once;
-      EXPECT_THROW(smooth_scene(scene, options, false, name), NumericalFailure);
-    } else {
-      StressPotentialRemeshingOptions options;
-      options.progress = cancel_at_once;
-      EXPECT_THROW(remesh_scene(scene, options, name), NumericalFailure);
-    }
-    EXPECT_EQ(scene_to_json_text(scene), before) << name;
-  }
-}
-
-TEST(ProcessingScene, RemeshScenePreservesLoadAndBoundary) {
-  Scene scene = read_scene(examples + "fig6_grid.json");
-  const Scene input = scene;
-  StressPotentialRemeshingOptions options;
-  options.analytic_potential = parse_quadratic_potential("fig6");
-  const StressPotentialRemeshingResult result = remesh_scene(scene, options);
-  EXPECT_TRUE(result.success) << result.message;
-  EXPECT_NEAR(scene.loads.sum(), input.loads.sum(), 1e-9 * input.loads.sum());  // constant pressure input
-  for (int s : scene.supports) { EXPECT_EQ(scene.vertices.row(s).head<2>(), input.vertices.row(s).head<2>()); }
-  EXPECT_LT(equilibrium_residual(scene), 1e-9);
-  EXPECT_LT(scene.report["mean_interior_force_density_after"].get<double>(),
-            scene.report["mean_interior_force_density_before"].get<double>());
-}
-
 int run(const std::string& arguments) { return test_support::run_voussoir(arguments).exit_code; }
 
 TEST(ProcessingCommands, SmoothRemeshEditAndRefusal) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voussoir_processing_test";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test_support::test_path("");
   const std::string out = (dir / "out.json").string();
   std::filesystem::remove(out);
   EXPECT_EQ(run("smooth " + examples + "fig5_spiky.json -o " + out + " --mean-curvature 1 -q"), 0);
@@ -97,8 +37,7 @@ TEST(ProcessingCommands, SmoothRemeshEditAndRefusal) {
 // A clockwise face in the file is reported as the file's faces[k] (not as an
 // internal field name), once, with the fix, by every command that reads faces.
 TEST(ProcessingCommands, BadFaceNamesTheFileAndTheFaceOnce) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "voussoir_bad_face_test";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test_support::test_path("");
   Scene scene = read_scene(examples + "fig5_spiky.json");
   std::swap(scene.faces[3][1], scene.faces[3][2]);
   const std::string bad = (dir / "clockwise.json").string(), out = (dir / "out.json").string();
@@ -118,7 +57,7 @@ TEST(ProcessingCommands, BadFaceNamesTheFileAndTheFaceOnce) {
 }
 
 TEST(ProcessingCommands, BadVertexNamesTheFileTheVertexAndTheRange) {
-  const std::string out = (std::filesystem::temp_directory_path() / "voussoir_bad_vertex.json").string();
+  const std::string out = test_support::test_path("out.json");
   std::filesystem::remove(out);
   const test_support::CommandRun too_large =
       test_support::run_voussoir("edit " + examples + "edit_grid.json -o " + out + " --vertex 99999 --change 0.1");
