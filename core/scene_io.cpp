@@ -1,5 +1,6 @@
 #include "core/scene_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -65,7 +66,36 @@ const std::set<std::string>& scene_reading::known_scene_fields() {
   return fields;
 }
 
+namespace {
+
+void check_json_nesting(const std::string& text, const std::string& source) {
+  // simdjson's default depth limit: text that simdjson refuses for depth must
+  // not reach nlohmann's recursive DOM (a stack overflow at ~50k levels).
+  constexpr int kMaxNesting = 1024;
+  int depth = 0;
+  bool in_string = false;
+  for (size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (in_string) {
+      if (c == '\\') ++k;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting)
+        throw InputError(source, line_column_of(text, k),
+                         "arrays and objects nest deeper than " + std::to_string(kMaxNesting) + " levels",
+                         "flatten the data there (no scene field nests more than a few levels)");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  check_json_nesting(text, source);
   try {
     return json::parse(text);
   } catch (const json::parse_error& error) {
@@ -316,13 +346,44 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
   }
 }
 
+namespace {
+
+// The rename would replace a FIFO, a device or a link to one with a regular
+// file: refuse any output path that exists and is not a regular file.
+void check_output_path(const std::string& path) {
+  if (path.empty()) throw InputError("command line", "-o", "the output path is empty", "give the path of the file to write");
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (error || status.type() == std::filesystem::file_type::not_found || status.type() == std::filesystem::file_type::regular)
+    return;
+  const char* kind = status.type() == std::filesystem::file_type::directory ? "a folder"
+                     : status.type() == std::filesystem::file_type::fifo    ? "a FIFO (named pipe)"
+                                                                            : "a device or socket, not a regular file";
+  throw InputError(path, "", std::string("is ") + kind + ", which writing would replace",
+                   "give the path of a file to write (remove what is there first, or choose another name)");
+}
+
+// Beside `path`, its name cut so that with the suffix it stays within the
+// file system's 255-byte name limit (an output name of 250 bytes is valid).
+std::string temporary_path(const std::string& path) {
+  const std::string suffix = ".tmp-" + std::to_string(::getpid());
+  const size_t slash = path.rfind('/');
+  const size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  constexpr size_t kMaxName = 255;
+  const size_t name_length = std::min(path.size() - name_start, kMaxName - suffix.size());
+  return path.substr(0, name_start + name_length) + suffix;
+}
+
+}  // namespace
+
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> temporaries;
   const auto remove_temporaries = [&temporaries] {
     for (const std::string& temporary : temporaries) std::remove(temporary.c_str());
   };
   for (const auto& [path, text] : files) {
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    check_output_path(path);
+    const std::string temporary = temporary_path(path);
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
     if (!file) {
       remove_temporaries();

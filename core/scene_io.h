@@ -17,7 +17,8 @@
 namespace voussoir {
 
 // Parses JSON text, throwing InputError that names `source` and the line and
-// column of a syntax error (or of a NaN, Infinity or overflowing number).
+// column of a syntax error (or of a NaN, Infinity or overflowing number, or of
+// nesting deeper than 1024 levels).
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
 // The bytes of a regular file or pipe of at most 4 GiB, or InputError naming
@@ -41,7 +42,9 @@ void write_file_atomically(const std::string& path, const std::string& text);
 
 // Writes several files as one: every text goes to a temporary file beside its
 // path first, and only when all are written are they renamed into place, so
-// a failure (a missing folder, a full disk) leaves none of them.
+// a failure (a missing folder, a full disk) leaves none of them. A path that
+// exists and is not a regular file (a FIFO, a device, a folder) is refused
+// with InputError before anything is written.
 //   files: (path, text) pairs
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
