@@ -67,6 +67,7 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
     self_weight = apply_scene_self_weight(
         scene, source, [&](const Eigen::VectorXd& loads) { return solve(loads).heights; }, *options.self_weight);
   const VerticalEquilibriumResult result = solve(scene.loads);
+  check_relative_residual(result.max_relative_residual, source, "vertical equilibrium");
   scene.vertices.col(2) = result.heights;
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -36,7 +36,8 @@ void check_network_can_stand(const Scene& scene, const std::string& source, cons
 // Throws InputError (naming `source` and the element) when the scene cannot
 // be solved as given: an empty network, missing loads or force densities, a
 // part of the network with no support. Throws NumericalFailure when the
-// factorisation fails, or the self-weight iteration does not converge (the
+// factorisation fails, the self-weight iteration does not converge, or the
+// solved heights miss equilibrium by more than kMaxRelativeResidual (the
 // message gives the residual reached). On success scene.vertices(:, 2),
 // scene.loads (and scene.self_weight_loads with self-weight) and
 // scene.report (max_residual, max_relative_residual, seconds, self_weight,

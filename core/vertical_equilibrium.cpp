@@ -4,7 +4,9 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "core/input_error.h"
 #include "core/network.h"
 
 namespace voussoir {
@@ -37,6 +39,16 @@ double max_relative_residual(const Eigen::VectorXd& residuals, const Eigen::Vect
     largest = std::max(largest, std::abs(residuals(v)) / denominator);
   }
   return largest;
+}
+
+void check_relative_residual(double max_relative_residual, const std::string& source, const std::string& what) {
+  if (max_relative_residual <= kMaxRelativeResidual) return;
+  std::ostringstream message;
+  message << source << ": " << what << ": the solved heights do not balance the loads: max relative residual "
+          << max_relative_residual << " (tolerance " << kMaxRelativeResidual
+          << "), round-off swamps the solve; nothing was written (bring the force densities, loads or vertex "
+             "spacings within a few orders of magnitude of each other)";
+  throw NumericalFailure(message.str());
 }
 
 int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& edges,

@@ -52,6 +52,16 @@ Eigen::VectorXd vertical_equilibrium_residuals(const Eigen::MatrixX2i& edges,
 double max_relative_residual(const Eigen::VectorXd& residuals, const Eigen::VectorXd& loads,
                              const std::vector<bool>& supported);
 
+// The largest max_relative_residual of a solved surface. Beyond it the heights
+// do not balance the loads (round-off swamped the solve, e.g. force densities
+// of 1e308 beside tiny ones), so the scene jobs (equilibrium, from-weights)
+// report a numerical failure instead of writing them.
+constexpr double kMaxRelativeResidual = 1e-6;
+
+// Throws NumericalFailure naming `source` and `what` (the job) with the
+// residual reached when max_relative_residual > kMaxRelativeResidual.
+void check_relative_residual(double max_relative_residual, const std::string& source, const std::string& what);
+
 // The first unsupported vertex whose connected part of the network (through
 // edges with force density > 0) holds no support, or -1 when there is none.
 int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& edges,

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/vertical_equilibrium.h"
 
 namespace voussoir {
 namespace {
@@ -36,6 +37,7 @@ SceneFromWeightsResult solve_scene_from_weights(Scene& scene, const std::string&
   SceneFromWeightsResult result;
   result.mesh = mesh_from_weights(scene, mesh_options);
   if (!result.mesh.success) throw NumericalFailure(source + ": " + result.mesh.message);
+  check_relative_residual(result.mesh.max_relative_residual, source, "from-weights");
   store_mesh_from_weights(result.mesh, scene);
   result.hidden_vertices_warning = hidden_vertices_warning(source, scene, result.mesh.hidden_vertices);
   return result;

@@ -35,8 +35,9 @@ struct SceneFromWeightsResult {
 //                  segments, report (core/power/mesh_from_weights.h,
 //                  store_mesh_from_weights)
 // Throws InputError naming `source` for missing or malformed fields, and
-// NumericalFailure with the solver's message when the mesh cannot be built;
-// the scene is unchanged then.
+// NumericalFailure with the solver's message when the mesh cannot be built
+// or its heights miss equilibrium by more than kMaxRelativeResidual
+// (core/vertical_equilibrium.h); the scene is unchanged then.
 SceneFromWeightsResult solve_scene_from_weights(Scene& scene, const std::string& source,
                                                 const SceneFromWeightsOptions& options = {});
 

@@ -77,6 +77,7 @@ SceneVerticalResult solve_scene_vertical(Scene& scene, const std::string& source
   equilibrium.residuals = vertical_equilibrium_residuals(scene.edges, scaled, loads, heights, supported);
   equilibrium.max_residual = equilibrium.residuals.cwiseAbs().maxCoeff();
   equilibrium.max_relative_residual = max_relative_residual(equilibrium.residuals, loads, supported);
+  check_relative_residual(equilibrium.max_relative_residual, source, "vertical");
   equilibrium.num_unsupported = static_cast<int>(std::count(unsupported.begin(), unsupported.end(), true));
   equilibrium.success = true;
   for (Eigen::Index v = 0; v < heights.size(); ++v)
