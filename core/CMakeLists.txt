@@ -14,6 +14,7 @@
 add_library(voussoir_core STATIC
   edge_rows.cpp
   network.cpp
+  plan_loops.cpp
   json_text.cpp
   scene.cpp
   scene_io.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/plan_loops.h"
 
 namespace voussoir {
 namespace {
@@ -54,63 +55,23 @@ struct Reader {
   }
 };
 
-// Does segment ab properly cross or touch segment cd (shared end points of
-// neighbouring segments excepted by the caller)?
-bool segments_meet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                   const Eigen::Vector2d& d) {
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
-    return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
-  };
-  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  auto on_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
-    return r.x() >= std::min(p.x(), q.x()) && r.x() <= std::max(p.x(), q.x()) && r.y() >= std::min(p.y(), q.y()) &&
-           r.y() <= std::max(p.y(), q.y());
-  };
-  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
-         (d4 == 0 && on_segment(a, b, d));
+void check_plan_domain(const PlanDomain& domain, const Reader& in) {
+  std::vector<std::vector<Eigen::Vector2d>> loops = {domain.outer};
+  std::vector<std::string> names = {"bestfit.domain.outer"};
+  for (size_t h = 0; h < domain.holes.size(); ++h) {
+    loops.push_back(domain.holes[h]);
+    names.push_back("bestfit.domain.holes[" + std::to_string(h) + "]");
+  }
+  check_plan_loops(loops, names, true, in.source);
 }
 
-// The loops of a domain must be simple polygons, each hole inside the outer
-// loop and outside the other holes: otherwise "inside" has no meaning and
-// the triangulation would silently drop or keep the wrong triangles.
-void check_plan_domain(const PlanDomain& domain, const Reader& in) {
-  std::vector<const std::vector<Eigen::Vector2d>*> loops = {&domain.outer};
-  for (const auto& hole : domain.holes) loops.push_back(&hole);
-  auto name = [](size_t loop) {
-    return loop == 0 ? std::string("bestfit.domain.outer") : "bestfit.domain.holes[" + std::to_string(loop - 1) + "]";
-  };
-  for (size_t l = 0; l < loops.size(); ++l)
-    if (loops[l]->size() < 3) in.fail(name(l), "has fewer than 3 points", "give a polygon of at least 3 points");
-  // Segments of every loop against every other (n^2: domains have hundreds of points, not millions).
-  for (size_t l = 0; l < loops.size(); ++l)
-    for (size_t m = l; m < loops.size(); ++m) {
-      const auto& p = *loops[l];
-      const auto& q = *loops[m];
-      for (size_t i = 0; i < p.size(); ++i)
-        for (size_t j = (l == m ? i + 1 : 0); j < q.size(); ++j) {
-          const size_t ni = (i + 1) % p.size(), nj = (j + 1) % q.size();
-          if (l == m && (j == ni || nj == i)) continue;  // neighbours share a corner
-          if (segments_meet(p[i], p[ni], q[j], q[nj]))
-            in.fail(l == m ? name(l) : name(l) + " and " + name(m),
-                    "segment " + std::to_string(i) + " meets segment " + std::to_string(j) +
-                        (l == m ? " of the same loop (the polygon crosses itself)" : " (the loops cross or touch)"),
-                    "make every loop a simple polygon and keep the holes apart, inside the outer loop");
-        }
-    }
-  PlanDomain outer_only;
-  outer_only.outer = domain.outer;
-  for (size_t h = 0; h < domain.holes.size(); ++h) {
-    if (!outer_only.contains(domain.holes[h][0]))
-      in.fail(name(h + 1), "lies outside bestfit.domain.outer", "move the hole inside the domain or remove it");
-    for (size_t g = 0; g < domain.holes.size(); ++g) {
-      if (g == h) continue;
-      PlanDomain other;
-      other.outer = domain.holes[g];
-      if (other.contains(domain.holes[h][0]))
-        in.fail(name(h + 1), "lies inside " + name(g + 1), "remove the nested hole");
-    }
-  }
+// [x0, y0, x1, y1] with x0 < x1 and y0 < y1.
+Eigen::Vector4d rectangle_corners(const json& r, const Reader& in) {
+  Eigen::Vector4d corners;
+  for (int k = 0; k < 4; ++k) corners(k) = in.number(r[k], "bestfit.domain.rectangle[" + std::to_string(k) + "]");
+  if (!(corners(0) < corners(2)) || !(corners(1) < corners(3)))
+    in.fail("bestfit.domain.rectangle", "needs x0 < x1 and y0 < y1", "write [x0, y0, x1, y1] with the low corner first");
+  return corners;
 }
 
 PlanDomain read_plan_shape(const json& domain, const Reader& in) {
@@ -118,15 +79,16 @@ PlanDomain read_plan_shape(const json& domain, const Reader& in) {
   if (domain.contains("rectangle")) {
     const json& r = domain["rectangle"];
     if (!r.is_array() || r.size() != 4) in.fail("bestfit.domain.rectangle", "must be [x0, y0, x1, y1]", "fix it");
-    const double x0 = in.number(r[0], "rectangle"), y0 = in.number(r[1], "rectangle");
-    const double x1 = in.number(r[2], "rectangle"), y1 = in.number(r[3], "rectangle");
+    const Eigen::Vector4d corners = rectangle_corners(r, in);
+    const double x0 = corners(0), y0 = corners(1), x1 = corners(2), y1 = corners(3);
     plan_domain.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
   } else if (domain.contains("disk")) {
     const json& d = domain["disk"];
     if (!d.is_array() || d.size() != 3) in.fail("bestfit.domain.disk", "must be [cx, cy, radius]", "fix it");
     const double radius = in.number(d[2], "bestfit.domain.disk[2]");
     if (!(radius > 0)) in.fail("bestfit.domain.disk[2]", "the radius must be > 0", "give a positive radius");
-    plan_domain.outer = circle_polygon({in.number(d[0], "disk"), in.number(d[1], "disk")}, radius, 128);
+    plan_domain.outer =
+        circle_polygon({in.number(d[0], "bestfit.domain.disk[0]"), in.number(d[1], "bestfit.domain.disk[1]")}, radius, 128);
   } else if (domain.contains("outer")) {
     plan_domain.outer = in.polyline(domain["outer"], "bestfit.domain.outer");
   } else {
@@ -267,7 +229,7 @@ DomainSpec read_domain_spec(const json& block, const std::string& source, const 
     if (!r.is_array() || r.size() != 4 || !cells.is_array() || cells.size() != 2)
       in.fail("bestfit.domain", "needs \"rectangle\": [x0, y0, x1, y1] and \"cells\": [nx, ny]", "fix the arrays");
     spec.structured_grid = true;
-    for (int k = 0; k < 4; ++k) spec.rectangle(k) = in.number(r[k], "rectangle");
+    spec.rectangle = rectangle_corners(r, in);
     spec.cells_x = in.whole(cells[0], "bestfit.domain.cells[0]", 1, 1000);
     spec.cells_y = in.whole(cells[1], "bestfit.domain.cells[1]", 1, 1000);
     spec.plan.outer = {{spec.rectangle(0), spec.rectangle(1)}, {spec.rectangle(2), spec.rectangle(1)},
@@ -351,6 +313,8 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.reciprocal.beta = number_or("beta", options.reciprocal.beta);
   options.reciprocal.tolerance_deg = number_or("tolerance_deg", options.reciprocal.tolerance_deg);
   options.final_tolerance_deg = number_or("final_tolerance_deg", options.final_tolerance_deg);
+  if (!(options.reciprocal.tolerance_deg > 0) || !(options.final_tolerance_deg > 0))
+    in.fail("bestfit.tolerance_deg", "and final_tolerance_deg must be > 0", "give an angle in degrees, e.g. 1e-6");
   options.plan_weight = number_or("plan_weight", options.plan_weight);
   if (!(options.plan_weight >= 0)) in.fail("bestfit.plan_weight", "must be >= 0", "give mu of the plan term (1)");
   auto whole_or = [&](const char* key, int fallback, int lo, int hi) {

@@ -6,21 +6,11 @@
 #include <map>
 
 #include "core/input_error.h"
+#include "core/plan_loops.h"
 #include "core/power/constrained_delaunay.h"
 
 namespace voussoir {
 namespace {
-
-bool inside_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      inside = !inside;
-  }
-  return inside;
-}
 
 double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = b - a;
@@ -38,9 +28,9 @@ double polygon_distance(const std::vector<Eigen::Vector2d>& polygon, const Eigen
 }  // namespace
 
 bool PlanDomain::contains(const Eigen::Vector2d& point) const {
-  if (!inside_polygon(outer, point)) return false;
+  if (!polygon_contains(outer, point)) return false;
   for (const auto& hole : holes)
-    if (inside_polygon(hole, point)) return false;
+    if (polygon_contains(hole, point)) return false;
   return true;
 }
 

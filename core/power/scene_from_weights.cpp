@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/plan_loops.h"
 #include "core/vertical_equilibrium.h"
 
 namespace voussoir {
@@ -25,6 +26,24 @@ std::string hidden_vertices_warning(const std::string& source, const Scene& scen
   return warning.str();
 }
 
+// The scene's `boundary` loops must bound a plan domain (core/plan_loops.h).
+void check_boundary_loops(const Scene& scene, const std::string& source) {
+  if (!scene.boundary) return;
+  std::vector<std::vector<Eigen::Vector2d>> loops;
+  std::vector<std::string> names;
+  auto add = [&](const std::vector<int>& loop, const std::string& name) {
+    std::vector<Eigen::Vector2d> points;
+    for (int v : loop) points.push_back(scene.vertices.row(v).head<2>().transpose());
+    loops.push_back(std::move(points));
+    names.push_back(name);
+  };
+  const bool has_outer = !scene.boundary->outer.empty();
+  if (has_outer) add(scene.boundary->outer, "boundary.outer");
+  for (size_t h = 0; h < scene.boundary->holes.size(); ++h)
+    add(scene.boundary->holes[h], "boundary.holes[" + std::to_string(h) + "]");
+  check_plan_loops(loops, names, has_outer, source);
+}
+
 }  // namespace
 
 SceneFromWeightsResult solve_scene_from_weights(Scene& scene, const std::string& source,
@@ -34,6 +53,7 @@ SceneFromWeightsResult solve_scene_from_weights(Scene& scene, const std::string&
   mesh_options.load_density_over_power_cell_area = options.load_density;
   mesh_options.always_flip = options.always_flip;
   if (scene.initial_triangles) mesh_options.initial_triangles = *scene.initial_triangles;
+  check_boundary_loops(scene, source);
   SceneFromWeightsResult result;
   result.mesh = mesh_from_weights(scene, mesh_options);
   if (!result.mesh.success) throw NumericalFailure(source + ": " + result.mesh.message);
