@@ -2,7 +2,9 @@
 // (Liu et al. 2013 Sec. 5): falloff edit, topology-preserving Eq. 15, moved
 // segment points (Fig. 10), sharp features (Fig. 11).
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -18,22 +20,53 @@
 namespace voussoir::cli {
 namespace {
 
-// "x0,y0;x1,y1;..." -> rows.
-Eigen::MatrixX2d parse_points(const std::string& text, const std::string& option) {
+// A finite number filling the whole of `text`, or nullopt.
+std::optional<double> finite_number(const std::string& text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// "x0,y0;x1,y1;..." -> rows, at least `min_points` of them; `given` is the
+// option's whole value and `example` the option as it should be written, for messages.
+Eigen::MatrixX2d parse_points(const std::string& text, const std::string& option, const std::string& example,
+                              size_t min_points, const std::string& given) {
   std::vector<Eigen::Vector2d> points;
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ';')) {
-    double x, y;
-    char comma;
-    std::stringstream point(item);
-    if (!(point >> x >> comma >> y) || comma != ',')
-      throw InputError(option, text, "points are 'x,y' separated by ';'", "e.g. --feature \"0.2,0.5;0.8,0.5\"");
-    points.emplace_back(x, y);
+    const size_t comma = item.find(',');
+    const std::optional<double> x = comma == std::string::npos ? std::nullopt : finite_number(item.substr(0, comma));
+    const std::optional<double> y = comma == std::string::npos ? std::nullopt : finite_number(item.substr(comma + 1));
+    if (!x || !y)
+      throw InputError(option, given, "'" + item + "' is not a point 'x,y' of two finite numbers", "e.g. " + example);
+    points.emplace_back(*x, *y);
   }
+  if (points.size() < min_points)
+    throw InputError(option, given, "needs at least " + std::to_string(min_points) + " point(s) 'x,y' separated by ';'",
+                     "e.g. " + example);
   Eigen::MatrixX2d matrix(static_cast<Eigen::Index>(points.size()), 2);
   for (size_t k = 0; k < points.size(); ++k) matrix.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
   return matrix;
+}
+
+// --segment-point K:A,B -> (K, [A, B]), K a segment of the scene's `count`.
+std::pair<int, Eigen::Vector2d> parse_segment_point(const std::string& text, size_t count) {
+  const std::string example = "--segment-point \"0:0.5,-1.3\"";
+  const size_t colon = text.find(':');
+  const std::string index = text.substr(0, colon);
+  const bool digits = !index.empty() && index.size() <= 9 && index.find_first_not_of("0123456789") == std::string::npos;
+  if (colon == std::string::npos || !digits)
+    throw InputError("--segment-point", text, "is not K:A,B with K a segment index", "e.g. " + example);
+  const int k = std::stoi(index);
+  if (k >= static_cast<int>(count))
+    throw InputError("--segment-point", text, "no segment " + index + " (the scene has " + std::to_string(count) + ")",
+                     count == 0 ? "give a scene with \"segments\"" : "give K from 0 to " + std::to_string(count - 1));
+  const Eigen::MatrixX2d point = parse_points(text.substr(colon + 1), "--segment-point", example, 1, text);
+  if (point.rows() != 1) throw InputError("--segment-point", text, "gives more than one point", "e.g. " + example);
+  return {k, point.row(0).transpose()};
 }
 
 }  // namespace
@@ -58,7 +91,9 @@ void add_edit_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--vertex", args->vertex, "Vertex whose weight changes (falloff edit)");
-  command->add_option("--change", args->change, "Weight change at the vertex / along the feature")->check(FiniteNumber);
+  command->add_option("--change", args->change, "Weight change at the vertex / along the feature")
+      ->check(finite_number_check("WEIGHT CHANGE", [](double v) { return std::abs(v) <= 1e120; },
+                                  "a finite number within +-1e120 (weights are squared lengths, as in scenes)"));
   command->add_option("--sigma", args->sigma, "Falloff sigma (squared plan distance); 0: only the vertex")->check(FiniteNonNegative);
   command->add_flag("--keep-topology", args->keep_topology, "Solve Eq. 15 so that no edge flips");
   command->add_option("--feature", args->feature, "Sharp-feature polyline 'x,y;x,y;...' (plan)");
@@ -78,17 +113,15 @@ void add_edit_command(CLI::App& app) {
       Eigen::MatrixX2d points = Eigen::MatrixX2d::Constant(static_cast<Eigen::Index>(count), 2,
                                                            std::numeric_limits<double>::quiet_NaN());
       for (const std::string& text : args->segment_points) {
-        const size_t colon = text.find(':');
-        if (colon == std::string::npos) throw InputError("--segment-point", text, "expected K:A,B", "");
-        const int k = std::stoi(text.substr(0, colon));
-        if (k < 0 || k >= static_cast<int>(count))
-          throw InputError("--segment-point", text, "no segment " + std::to_string(k), "see the scene's \"segments\"");
-        points.row(k) = parse_points(text.substr(colon + 1), "--segment-point").row(0);
+        const auto [k, point] = parse_segment_point(text, count);
+        points.row(k) = point.transpose();
       }
       result = edit_segments_keep_topology(scene, points, options);
     } else if (!args->feature.empty()) {
       kind = "sharp feature (Fig. 11)";
-      result = create_sharp_feature(scene, parse_points(args->feature, "--feature"), args->change, args->width, options);
+      const Eigen::MatrixX2d polyline =
+          parse_points(args->feature, "--feature", "--feature \"0.2,0.5;0.8,0.5\"", 2, args->feature);
+      result = create_sharp_feature(scene, polyline, args->change, args->width, options);
     } else {
       if (!args->vertex)
         throw InputError("command line", "voussoir edit", "say what to edit", "give --vertex, --feature or --segment-point");

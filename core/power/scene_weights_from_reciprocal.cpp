@@ -134,8 +134,13 @@ ReciprocalSpec read_reciprocal_spec(const Scene& scene, const std::string& sourc
   solve.fixed_weight = options.fixed_weight;
   solve.fixed_triangle = options.fixed_triangle;
   solve.consistency_tolerance = options.consistency_tolerance;
+  if (options.fixed_vertex < 0 || options.fixed_vertex >= scene.num_vertices())
+    throw InputError(source, "--fixed-vertex", "is " + std::to_string(options.fixed_vertex) + ", out of range",
+                     "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
   if (options.fixed_triangle < 0 || options.fixed_triangle >= spec.triangles.rows())
     throw InputError(source, "--fixed-triangle", "out of range", "give a face index");
+  if (options.circumcenter && !options.circumcenter->allFinite())
+    throw InputError(source, "--circumcenter", "is not two finite numbers", "give X Y in plan coordinates");
   if (options.circumcenter) {
     solve.fixed_circumcenter = *options.circumcenter;
   } else if (spec.field == "force_diagram" && options.fixed_triangle < scene.force_diagram->vertices.rows()) {
