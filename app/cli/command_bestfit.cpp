@@ -35,7 +35,7 @@ void add_bestfit_command(CLI::App& app) {
   auto* measure = command->add_option("--measure", args->measure, "Load areas on the surface (default) or in plan")
                       ->check(CLI::IsMember({"surface", "plan"}));
   auto* iterations = command->add_option("--max-iterations", args->max_iterations, "Most descent steps")
-                         ->check(CLI::PositiveNumber);
+                         ->check(WholePositive);
   auto* spacing = command->add_option("--spacing", args->spacing, "Form-diagram edge length for a generated domain")->check(FinitePositive)
                       ->check(CLI::PositiveNumber);
 

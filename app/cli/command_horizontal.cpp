@@ -39,7 +39,7 @@ void add_horizontal_command(CLI::App& app) {
       ->check(FiniteNumber)
       ->capture_default_str();
   command->add_option("--max-iterations", args->options.horizontal.max_iterations, "Most iterations (then exit 3)")
-      ->check(CLI::PositiveNumber)
+      ->check(WholePositive)
       ->capture_default_str();
   command->add_option("--fixed", args->options.horizontal.fixed,
                       "Vertices that keep their plan position besides the supports, e.g. 3,17,42")

@@ -52,15 +52,15 @@ void add_pattern_command(CLI::App& app) {
              ->check(CLI::IsMember({"corners", "all"})),
          rectangular);
   option(command->add_option("--n", args->n, "ortho: nx = ny = N; cross: N (even, default 10); arch: vertices (default 100)")
-             ->check(CLI::PositiveNumber),
+             ->check(WholePositive),
          {"ortho", "cross", "arch"});
-  option(command->add_option("--nx", args->nx, "ortho: quads along x (default 10)")->check(CLI::PositiveNumber), {"ortho"});
-  option(command->add_option("--ny", args->ny, "ortho: quads along y (default 10)")->check(CLI::PositiveNumber), {"ortho"});
-  option(command->add_option("--fans", args->fans, "fan: n_fans, even (default 10)")->check(CLI::PositiveNumber), {"fan"});
+  option(command->add_option("--nx", args->nx, "ortho: quads along x (default 10)")->check(WholePositive), {"ortho"});
+  option(command->add_option("--ny", args->ny, "ortho: quads along y (default 10)")->check(WholePositive), {"ortho"});
+  option(command->add_option("--fans", args->fans, "fan: n_fans, even (default 10)")->check(WholePositive), {"fan"});
   option(command->add_option("--hoops", args->hoops, "fan: n_hoops, even (default 10); circular: hoops (default 8)")
-             ->check(CLI::PositiveNumber),
+             ->check(WholePositive),
          {"fan", "circular"});
-  option(command->add_option("--parallels", args->parallels, "circular: meridians (default 20)")->check(CLI::PositiveNumber),
+  option(command->add_option("--parallels", args->parallels, "circular: meridians (default 20)")->check(WholePositive),
          {"circular"});
   option(command->add_option("--radius", args->radius, "circular: radius (default 5)")->check(FinitePositive), {"circular"});
   option(command->add_option("--center", args->center, "circular: X,Y of the centre (default 5,5)")

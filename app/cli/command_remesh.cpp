@@ -33,7 +33,7 @@ void add_remesh_command(CLI::App& app) {
                       "Analytic Phi_0: 'fig6' (x^2+5y^2+xy), 'fig8' ((x^2+y^2)/2) or 'a,b,c[,d,e,f]' for "
                       "a x^2 + b y^2 + c xy + d x + e y + f; default: butterfly-subdivided Phi of the weights");
   command->add_option("--subdivision-levels", args->options.subdivision_levels, "Butterfly levels")->check(CLI::Range(0, 6))->capture_default_str();
-  command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(CLI::NonNegativeNumber)->capture_default_str();
+  command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(WholeNonNegative)->capture_default_str();
   command->add_option("--threshold", args->options.movement_threshold, "Stop when the movement is below this x L")->check(FinitePositive)
       ->capture_default_str();
   command->add_option("--anderson-memory", args->options.anderson_memory,

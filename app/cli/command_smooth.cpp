@@ -30,7 +30,7 @@ void add_smooth_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
-  command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(CLI::NonNegativeNumber)->capture_default_str();
+  command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(WholeNonNegative)->capture_default_str();
   command->add_option("--tolerance", args->options.tolerance, "Stop below this relative CIMC residual")->check(FinitePositive)->capture_default_str();
   command->add_option("--mean-curvature", args->options.mean_curvature,
                       "H; 0: the median of 2 F_i / A_i over the free vertices")->check(FiniteNonNegative)

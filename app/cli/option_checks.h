@@ -1,11 +1,12 @@
 #pragma once
 // CLI11 validators for numeric options: CLI11's own PositiveNumber lets NaN
 // through (NaN <= 0 is false), so every floating-point option of voussoir is
-// checked to be finite here. A failed check is a usage error (exit code 1)
-// naming the option.
+// checked to be finite here, and every int option to be a whole number in
+// range. A failed check is a usage error (exit code 1) naming the option.
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace voussoir::cli {
@@ -33,5 +34,29 @@ inline const CLI::Validator FinitePositive =
     finite_number_check("POSITIVE", [](double v) { return v > 0; }, "a finite number > 0");
 inline const CLI::Validator FiniteNonNegative =
     finite_number_check("NON-NEGATIVE", [](double v) { return v >= 0; }, "a finite number >= 0");
+
+// Whole numbers from lo to hi for int options: CLI11's PositiveNumber names
+// its range up to DBL_MAX in the message, and a value beyond int range would
+// fail only at conversion ("Could not convert").
+inline CLI::Validator whole_number_check(const char* name, long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& input) -> std::string {
+        const std::string range = "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+        long long value = 0;
+        try {
+          size_t used = 0;
+          value = std::stoll(input, &used);
+          if (used != input.size()) return "must be " + range + ", got " + input;
+        } catch (const std::exception&) {
+          return "must be " + range + ", got " + input;
+        }
+        if (value < lo || value > hi) return "must be " + range + ", got " + input;
+        return std::string();
+      },
+      "a whole number from " + std::to_string(lo), name);
+}
+
+inline const CLI::Validator WholePositive = whole_number_check("WHOLE > 0", 1, std::numeric_limits<int>::max());
+inline const CLI::Validator WholeNonNegative = whole_number_check("WHOLE >= 0", 0, std::numeric_limits<int>::max());
 
 }  // namespace voussoir::cli
