@@ -49,13 +49,21 @@ void parse_size(const std::string& text, int& width, int& height) {
   const size_t x = text.find_first_of("xX");
   try {
     if (x == std::string::npos) throw std::invalid_argument("");
-    width = std::stoi(text.substr(0, x));
-    height = std::stoi(text.substr(x + 1));
+    size_t used_width = 0, used_height = 0;
+    width = std::stoi(text.substr(0, x), &used_width);
+    height = std::stoi(text.substr(x + 1), &used_height);
+    if (used_width != x || used_height != text.size() - x - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
     throw std::invalid_argument("size '" + text + "' is not WIDTHxHEIGHT, e.g. 1440x540");
   }
   if (width < 16 || height < 16 || width > 16384 || height > 16384)
     throw std::invalid_argument("size '" + text + "' out of range (16..16384 pixels per side)");
+  // llvmpipe refuses a 4x multisampled 16384x16384 framebuffer; 16384x8192
+  // renders (5.9 GB resident on the tiny test scene).
+  constexpr long long kMaxPixels = 16384LL * 8192;
+  if (static_cast<long long>(width) * height > kMaxPixels)
+    throw std::invalid_argument("size '" + text + "' has more than " + std::to_string(kMaxPixels) +
+                                " pixels (16384x8192), more than the software renderer can hold");
 }
 
 }  // namespace voussoir::viewer

@@ -18,7 +18,8 @@ std::vector<Viewport> layout_row(const Viewport& area, const std::vector<double>
 // bad entry. Accepted: surface (3d), form, force (reciprocal), blocks, all (the four).
 std::vector<ViewKind> parse_view_list(const std::string& list);
 
-// "WxH" -> (W, H); throws std::invalid_argument.
+// "WxH" -> (W, H), 16..16384 a side and at most 16384x8192 pixels in all;
+// throws std::invalid_argument.
 void parse_size(const std::string& text, int& width, int& height);
 
 }  // namespace voussoir::viewer

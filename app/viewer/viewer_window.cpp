@@ -29,6 +29,7 @@
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_input.h"
 #include "core/compas/scene_file.h"
+#include "core/input_error.h"
 #include "core/scene_io.h"
 
 namespace voussoir::viewer {
@@ -90,9 +91,14 @@ void write_ready_event(ViewerApp& app, double pixel_ratio) {
 
 int headless_fallback(const ViewerOptions& options) {
   if (options.headless_fallback_dir.empty() || options.scene_path.empty()) return 5;
-  std::filesystem::create_directories(options.headless_fallback_dir);
   Scene scene = open_scene_file(options.scene_path).scene;
   prepare_scene_for_display(scene, options.scene_path);
+  std::error_code error;
+  std::filesystem::create_directories(options.headless_fallback_dir, error);
+  if (error || !std::filesystem::is_directory(options.headless_fallback_dir))
+    throw InputError(options.headless_fallback_dir, "--headless-fallback",
+                     "cannot be made a folder" + (error ? " (" + error.message() + ")" : std::string(" (a file is there)")),
+                     "give a folder that exists or can be created");
   const std::string png = (std::filesystem::path(options.headless_fallback_dir) / "views.png").string();
   const std::string glb = (std::filesystem::path(options.headless_fallback_dir) / "scene.glb").string();
   OffscreenRenderOptions render_options;
