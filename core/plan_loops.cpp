@@ -57,11 +57,8 @@ void check_plan_loops(const std::vector<std::vector<Eigen::Vector2d>>& loops, co
   auto fail = [&](const std::string& element, const std::string& problem, const std::string& fix) {
     throw InputError(source, element, problem, fix);
   };
-  for (size_t l = 0; l < loops.size(); ++l) {
+  for (size_t l = 0; l < loops.size(); ++l)
     if (loops[l].size() < 3) fail(names[l], "has fewer than 3 points", "give a polygon of at least 3 points");
-    if (!has_area(loops[l]))
-      fail(names[l], "has no area (its points are collinear)", "give a polygon that encloses an area");
-  }
   // Segments of every loop against every other (n^2: domains have hundreds of points, not millions).
   for (size_t l = 0; l < loops.size(); ++l)
     for (size_t m = l; m < loops.size(); ++m) {
@@ -78,6 +75,10 @@ void check_plan_loops(const std::vector<std::vector<Eigen::Vector2d>>& loops, co
                  "make every loop a simple polygon and keep the holes apart, inside the outer loop");
         }
     }
+  // A simple polygon without area has collinear points (neighbouring segments overlap, which the test above skips).
+  for (size_t l = 0; l < loops.size(); ++l)
+    if (!has_area(loops[l]))
+      fail(names[l], "has no area (its points are collinear)", "give a polygon that encloses an area");
   const size_t first_hole = has_outer ? 1 : 0;
   for (size_t h = first_hole; h < loops.size(); ++h) {
     if (has_outer && !polygon_contains(loops[0], loops[h][0]))
