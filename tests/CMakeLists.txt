@@ -28,9 +28,9 @@ function(voussoir_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Every tests/test_*.cpp is one GoogleTest program, named after its file,
-# linked against the whole engine, its cases registered with ctest.
-file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# Every tests/test_*.cpp and tests/cli/test_*.cpp is one GoogleTest program,
+# named after its file, linked against the whole engine, its cases registered with ctest.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   voussoir_test(${name} ${source} voussoir_engine)

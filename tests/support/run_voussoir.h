@@ -4,6 +4,7 @@
 // of the command line.
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <sys/wait.h>
 
@@ -15,8 +16,11 @@ struct CommandRun {
 };
 
 // arguments: everything after the executable, shell-quoted by the caller.
+// VOUSSOIR_TEST_BINARY in the environment runs another build instead (e.g.
+// main's, to see which cases a fix turns from failing to passing).
 inline CommandRun run_voussoir(const std::string& arguments) {
-  const std::string command = std::string(VOUSSOIR_BINARY) + " " + arguments + " 2>&1";
+  const char* other = std::getenv("VOUSSOIR_TEST_BINARY");
+  const std::string command = std::string(other && *other ? other : VOUSSOIR_BINARY) + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string output;
