@@ -4,120 +4,22 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <unordered_map>
+
+#include "core/power/lawson_flips.h"
 
 namespace voussoir {
 namespace {
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Triangles with halfedges: halfedge 3t + c runs from corner c to corner c + 1
-// of triangle t; twin -1 on the boundary.
-class FlipMesh {
+// The flip engine with hidden-vertex removal (Step 2) on top.
+class HiddenVertexMesh : public LawsonFlipMesh {
  public:
-  FlipMesh(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, const Eigen::MatrixX3i& F, double tolerance)
-      : V_(V), w_(w), tolerance_(tolerance) {
-    corners_.resize(static_cast<size_t>(F.rows()));
-    for (Eigen::Index f = 0; f < F.rows(); ++f) corners_[f] = {F(f, 0), F(f, 1), F(f, 2)};
-    alive_.assign(corners_.size(), 1);
-    twin_.assign(3 * corners_.size(), -1);
-    std::unordered_map<long long, int> halfedge_of;
-    halfedge_of.reserve(3 * corners_.size());
-    const long long n = V.rows();
-    for (int h = 0; h < static_cast<int>(twin_.size()); ++h) halfedge_of.emplace(from(h) * n + to(h), h);
-    for (int h = 0; h < static_cast<int>(twin_.size()); ++h) {
-      const auto it = halfedge_of.find(static_cast<long long>(to(h)) * n + from(h));
-      if (it != halfedge_of.end()) twin_[h] = it->second;
-    }
-    in_stack_.assign(twin_.size(), 0);
-  }
-
-  int from(int h) const { return corners_[h / 3][h % 3]; }
-  int to(int h) const { return corners_[h / 3][(h % 3 + 1) % 3]; }
-  int apex(int h) const { return corners_[h / 3][(h % 3 + 2) % 3]; }
-  static int next(int h) { return 3 * (h / 3) + (h % 3 + 1) % 3; }
-  static int previous(int h) { return 3 * (h / 3) + (h % 3 + 2) % 3; }
-  Eigen::Vector2d point(int v) const { return V_.row(v).transpose(); }
-
-  double orient(int a, int b, int c) const { return cross2(point(b) - point(a), point(c) - point(a)); }
-  bool strictly_left(int a, int b, int c) const {
-    const Eigen::Vector2d u = point(b) - point(a), v = point(c) - point(a);
-    return cross2(u, v) > 1e-12 * u.norm() * v.norm();
-  }
-
-  // Power test of interior halfedge h = i->j: positive when the right apex l
-  // lies below the plane of the lifted left triangle (i, j, k), i.e. the edge
-  // is not locally regular (its Hodge star is negative).
-  bool non_regular(int h) const {
-    const int g = twin_[h];
-    if (g < 0) return false;
-    const int i = from(h), j = to(h), k = apex(h), l = apex(g);
-    const Eigen::Vector2d p_l = point(l);
-    auto row = [&](int a) {
-      const Eigen::Vector2d d = point(a) - p_l;
-      return Eigen::Vector3d(d.x(), d.y(), d.squaredNorm() - w_(a) + w_(l));
-    };
-    const Eigen::Vector3d r_i = row(i), r_j = row(j), r_k = row(k);
-    const double determinant = r_i.dot(r_j.cross(r_k));
-    return determinant > tolerance_ * r_i.norm() * r_j.norm() * r_k.norm();
-  }
-
-  // The quadrilateral i, l, j, k of interior halfedge h is strictly convex.
-  bool convex_quad(int h) const {
-    const int g = twin_[h];
-    const int i = from(h), j = to(h), k = apex(h), l = apex(g);
-    return strictly_left(k, l, j) && strictly_left(l, k, i);
-  }
-
-  void push(int h) {
-    if (h < 0 || !alive_[h / 3] || twin_[h] < 0) return;
-    if (twin_[h] < h) h = twin_[h];  // one entry per edge
-    if (in_stack_[h]) return;
-    in_stack_[h] = 1;
-    stack_.push_back(h);
-  }
-
-  void link(int a, int b) {
-    twin_[a] = b;
-    if (b >= 0) twin_[b] = a;
-  }
-
-  // (i, j, k) + (j, i, l) -> (k, i, l) + (l, j, k).
-  void flip(int h) {
-    const int g = twin_[h];
-    const int t1 = h / 3, t2 = g / 3;
-    const int i = from(h), j = to(h), k = apex(h), l = apex(g);
-    const int twin_jk = twin_[next(h)], twin_ki = twin_[previous(h)];
-    const int twin_il = twin_[next(g)], twin_lj = twin_[previous(g)];
-    corners_[t1] = {k, i, l};
-    corners_[t2] = {l, j, k};
-    link(3 * t1 + 0, twin_ki);
-    link(3 * t1 + 1, twin_il);
-    link(3 * t1 + 2, 3 * t2 + 2);
-    link(3 * t2 + 0, twin_lj);
-    link(3 * t2 + 1, twin_jk);
-    for (int halfedge : {3 * t1 + 0, 3 * t1 + 1, 3 * t2 + 0, 3 * t2 + 1}) push(halfedge);
-  }
+  HiddenVertexMesh(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, const Eigen::MatrixX3i& F, double tolerance)
+      : LawsonFlipMesh(V, w, F, LawsonLocalTest::lifted_rows(tolerance)) {}
 
   // Step 1. Returns false when the flip budget runs out.
   bool flip_all(long long max_flips, long long& flips) {
-    while (!stack_.empty()) {
-      const int h = stack_.back();
-      stack_.pop_back();
-      in_stack_[h] = 0;
-      if (!alive_[h / 3] || twin_[h] < 0) continue;
-      if (non_regular(h) && convex_quad(h)) {
-        if (flips >= max_flips) return false;
-        flip(h);
-        ++flips;
-      }
-    }
-    return true;
-  }
-
-  void push_all() {
-    for (int h = 0; h < static_cast<int>(twin_.size()); ++h) push(h);
+    return !run(LawsonOrder::edge_stack, max_flips, flips).budget_ran_out;
   }
 
   // Step 2: removes vertex v (interior) with its triangles and ear-clips the
@@ -188,7 +90,7 @@ class FlipMesh {
     for (size_t e = ears.size(); e < fan.size(); ++e)
       for (int c = 0; c < 3; ++c) twin_[3 * fan[e] + c] = -1;
     for (size_t e = 0; e < ears.size(); ++e)
-      for (int c = 0; c < 3; ++c) push(3 * fan[e] + c);
+      for (int c = 0; c < 3; ++c) push_edge(3 * fan[e] + c);
     return true;
   }
 
@@ -199,7 +101,7 @@ class FlipMesh {
     unresolved = 0;
     for (int h = 0; h < static_cast<int>(twin_.size()); ++h) {
       if (!alive_[h / 3] || twin_[h] < h || !non_regular(h)) continue;
-      if (convex_quad(h)) { push(h); continue; }
+      if (convex_quad(h)) { push_edge(h); continue; }
       const int g = twin_[h];
       const int i = from(h), j = to(h), k = apex(h), l = apex(g);
       // The reflex corner is the one of i, j nearer the line k-l.
@@ -216,40 +118,6 @@ class FlipMesh {
     }
     return count;
   }
-
-  int count_non_regular() const {
-    int count = 0;
-    for (int h = 0; h < static_cast<int>(twin_.size()); ++h)
-      if (alive_[h / 3] && twin_[h] > h && non_regular(h)) ++count;
-    return count;
-  }
-
-  std::vector<bool> used_vertices() const {
-    std::vector<bool> used(static_cast<size_t>(V_.rows()), false);
-    for (size_t t = 0; t < corners_.size(); ++t)
-      if (alive_[t])
-        for (int c : corners_[t]) used[static_cast<size_t>(c)] = true;
-    return used;
-  }
-
-  Eigen::MatrixX3i triangles() const {
-    const Eigen::Index count = std::count(alive_.begin(), alive_.end(), 1);
-    Eigen::MatrixX3i F(count, 3);
-    Eigen::Index f = 0;
-    for (size_t t = 0; t < corners_.size(); ++t)
-      if (alive_[t]) F.row(f++) << corners_[t][0], corners_[t][1], corners_[t][2];
-    return F;
-  }
-
- private:
-  const Eigen::MatrixX2d& V_;
-  const Eigen::VectorXd& w_;
-  double tolerance_;
-  std::vector<std::array<int, 3>> corners_;
-  std::vector<char> alive_;
-  std::vector<int> twin_;
-  std::vector<char> in_stack_;
-  std::vector<int> stack_;
 };
 
 }  // namespace
@@ -258,12 +126,12 @@ LocallyRegularResult locally_regular_triangulation(const Eigen::MatrixX2d& V, co
                                                    const Eigen::MatrixX3i& F, const LocallyRegularOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   LocallyRegularResult result;
-  FlipMesh mesh(V, w, F, options.relative_tolerance);
+  HiddenVertexMesh mesh(V, w, F, options.relative_tolerance);
   const long long max_flips = options.max_flips >= 0 ? options.max_flips : 50 * F.rows() + 10000;
   const std::vector<bool> initially_used = mesh.used_vertices();
   const long long initially_count = std::count(initially_used.begin(), initially_used.end(), true);
 
-  mesh.push_all();
+  mesh.push_all_edges();
   for (;;) {
     ++result.rounds;
     if (!mesh.flip_all(max_flips, result.edge_flips)) {  // Step 1
@@ -287,7 +155,7 @@ LocallyRegularResult locally_regular_triangulation(const Eigen::MatrixX2d& V, co
         result.message = "the flip budget ran out";
         return result;
       }
-      result.unresolved_non_regular_edges = mesh.count_non_regular();
+      result.unresolved_non_regular_edges = static_cast<int>(mesh.non_regular_edges().size());
       break;
     }
   }

@@ -17,10 +17,10 @@
 // Inputs:  V #V by 2; w #V weights; F #F by 3 CCW initial triangles.
 // Outputs: triangles #F' by 3 CCW; hidden_vertices (removed vertices plus
 //          vertices of no initial triangle), counters.
-// The local-regularity test is the sign of the lifted-point orientation
-// (equivalent to the sign of the Hodge star, Eq. 4), with a relative
-// tolerance so that co-circular (degenerate) quadrilaterals are not flipped
-// back and forth.
+// Step 1 is the flip engine of core/power/lawson_flips.h with
+// LawsonLocalTest::lifted_rows (the sign of the lifted-point orientation, that
+// of the Hodge star of Liu Eq. 4, with a relative tolerance so that
+// co-circular quadrilaterals are not flipped back and forth) and the edge stack.
 
 #include <Eigen/Core>
 #include <string>

@@ -1,13 +1,15 @@
 #pragma once
 // Lawson edge flips of a weighted plan triangulation towards local regularity
 // (Liu et al. 2013, Sec. 3.2, "Constructing the regular triangulation", step 1):
-// an interior edge whose Hodge star (Eq. 5) is negative (tested by the
+// an interior edge whose Hodge star (Liu Eq. 5) is negative (tested by the
 // equivalent power in-circle determinant) and whose quadrilateral
 // is strictly convex is flipped, until none remains. Boundary edges are never
 // flipped, so the plan boundary is kept. Used by the processing loops as the
 // fast path from the previous triangulation; an edge that is negative but not
 // flippable means a vertex is about to become hidden (step 2), which the caller
 // handles (smaller step, or mesh_from_weights with hidden-vertex removal).
+// The flips are those of core/power/lawson_flips.h with
+// LawsonLocalTest::quad_side(tolerance) and the triangle stack.
 
 #include <Eigen/Core>
 #include <vector>
