@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "tests/support/plan_lattice.h"
 
@@ -15,6 +16,14 @@ namespace {
 
 using test_support::PlanMesh;
 using test_support::square_grid;  // n x n squares, interior corners jittered, random diagonals
+
+// #V weights drawn uniformly from [-amplitude, amplitude].
+Eigen::VectorXd random_weights(Eigen::Index count, double amplitude, std::mt19937& random) {
+  std::uniform_real_distribution<double> weight(-amplitude, amplitude);
+  Eigen::VectorXd w(count);
+  for (Eigen::Index i = 0; i < count; ++i) w(i) = weight(random);
+  return w;
+}
 
 TEST(HodgeStar, WeightedCircumcenterHasEqualPower) {
   std::mt19937 random(2);
@@ -31,7 +40,7 @@ TEST(HodgeStar, WeightedCircumcenterHasEqualPower) {
   }
 }
 
-// Eq. 4 (geometric) equals Eq. 5 (cotangent form) on every edge.
+// Liu Eq. 4 (geometric) equals Eq. 5 (cotangent form) on every edge.
 TEST(HodgeStar, GeometricEqualsCotanForm) {
   std::mt19937 random(3);
   for (double scale : {1e-3, 1.0, 1e3}) {
@@ -51,13 +60,11 @@ TEST(HodgeStar, GeometricEqualsCotanForm) {
   }
 }
 
-// Eq. 5 is affine in w: star(w) = star(0) + J w exactly.
+// Liu Eq. 5 is affine in w: star(w) = star(0) + J w exactly.
 TEST(HodgeStar, WeightJacobianIsExact) {
   std::mt19937 random(4);
   const PlanMesh mesh = square_grid(7, 2.0, 0.3, random);
-  std::uniform_real_distribution<double> weight(-0.05, 0.05);
-  Eigen::VectorXd w(mesh.V.rows());
-  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);
+  const Eigen::VectorXd w = random_weights(mesh.V.rows(), 0.05, random);
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
   const Eigen::VectorXd star0 = hodge_star_cotan(mesh.V, mesh.F, Eigen::VectorXd::Zero(w.size()), topology);
   const Eigen::SparseMatrix<double> jacobian = hodge_star_weight_jacobian(mesh.V, mesh.F, topology);
@@ -69,13 +76,33 @@ TEST(HodgeStar, WeightJacobianIsExact) {
   EXPECT_LE((shifted - direct).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-// Eq. 7 equals the shoelace area of the power cell of every interior vertex.
+// The polygon form gives each face the centre of its first three corners: the
+// triangle form's value on triangles, bit for bit; the four co-circular
+// corners of a square share it; NaN where there is no centre.
+TEST(HodgeStar, PolygonCircumcentersMatchTriangles) {
+  std::mt19937 random(3);
+  const PlanMesh mesh = square_grid(5, 1.0, 0.2, random);
+  const Eigen::VectorXd w = random_weights(mesh.V.rows(), 0.01, random);
+  std::vector<std::vector<int>> faces;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) faces.push_back({mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)});
+  EXPECT_EQ(weighted_circumcenters(mesh.V, faces, w), weighted_circumcenters(mesh.V, mesh.F, w));
+
+  Eigen::MatrixX2d square(5, 2);
+  square << 0, 0, 1, 0, 1, 1, 0, 1, 2, 0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(5);
+  const std::vector<std::vector<int>> polygons = {{0, 1, 2, 3}, {1, 2}, {0, 1, 4}};
+  const Eigen::MatrixX2d centers = weighted_circumcenters(square, polygons, zero);
+  EXPECT_NEAR(centers(0, 0), 0.5, 1e-15);
+  EXPECT_NEAR(centers(0, 1), 0.5, 1e-15);
+  EXPECT_TRUE(std::isnan(centers(1, 0)) && std::isnan(centers(1, 1)));  // two corners
+  EXPECT_TRUE(std::isnan(centers(2, 0)) && std::isnan(centers(2, 1)));  // collinear corners
+}
+
+// Liu Eq. 7 equals the shoelace area of the power cell of every interior vertex.
 TEST(HodgeStar, PowerCellAreaMatchesCellPolygon) {
   std::mt19937 random(5);
   const PlanMesh mesh = square_grid(9, 1.0, 0.2, random);
-  std::uniform_real_distribution<double> weight(-0.002, 0.002);
-  Eigen::VectorXd w(mesh.V.rows());
-  for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = weight(random);
+  const Eigen::VectorXd w = random_weights(mesh.V.rows(), 0.002, random);
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, static_cast<int>(mesh.V.rows()));
   const Eigen::VectorXd star = hodge_star_cotan(mesh.V, mesh.F, w, topology);
   const Eigen::VectorXd areas = power_cell_areas_from_hodge_star(mesh.V, w, topology, star);

@@ -43,27 +43,6 @@ Eigen::MatrixX2i edge_adjacent_faces(const std::vector<std::vector<int>>& faces,
   return adjacent;
 }
 
-Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces,
-                                        const Eigen::VectorXd& weights) {
-  Eigen::MatrixX2d centres(faces.size(), 2);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (size_t f = 0; f < faces.size(); ++f) {
-    if (faces[f].size() < 3) {
-      centres.row(f) << nan, nan;
-      continue;
-    }
-    const int i = faces[f][0], j = faces[f][1], k = faces[f][2];
-    const Eigen::Vector2d pi = plan.row(i), pj = plan.row(j), pk = plan.row(k);
-    const Eigen::Vector2d b = pj - pi, c = pk - pi;
-    if (!(std::abs(b.x() * c.y() - b.y() * c.x()) > 1e-7 * b.norm() * c.norm())) {
-      centres.row(f) << nan, nan;  // degenerate face: no power-diagram vertex
-      continue;
-    }
-    centres.row(f) = weighted_circumcenter(pi, pj, pk, weights[i], weights[j], weights[k]).transpose();
-  }
-  return centres;
-}
-
 Eigen::VectorXd hodge_stars(const Eigen::MatrixX2d& plan, const Eigen::MatrixX2i& edges,
                             const Eigen::MatrixX2i& edge_faces, const Eigen::MatrixX2d& circumcenters) {
   Eigen::VectorXd stars(edges.rows());

@@ -5,12 +5,14 @@
 //
 // It works on the scene's own faces (polygons) and edge order, which the
 // triangle-only core/power/hodge_star.h does not, and uses that header's
-// weighted_circumcenter per face. It keeps the given triangulation (no edge
+// weighted_circumcenters of polygons. It keeps the given triangulation (no edge
 // flips, no hidden vertices), so it is exact while the triangulation stays
 // regular and reports the edges where it does not.
 
 #include <Eigen/Core>
 #include <vector>
+
+#include "core/power/hodge_star.h"
 
 namespace voussoir::viewer {
 
@@ -20,14 +22,10 @@ namespace voussoir::viewer {
 //   returns #E by 2 (left face, right face)
 Eigen::MatrixX2i edge_adjacent_faces(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges);
 
-// Weighted circumcentre of each face: the point c with |c - p_i|^2 - w_i equal
-// for the face's first three corners (the power-diagram vertex dual to it).
-//   plan: #V by 2; weights: #V
-//   returns #F by 2 (NaN for a degenerate face)
-Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces,
-                                        const Eigen::VectorXd& weights);
+// The weighted circumcentre of each face is core/power/hodge_star.h's
+// weighted_circumcenters on polygons.
 
-// Signed Hodge star of every edge (Eq. 4, core/power/hodge_star.h's
+// Signed Hodge star of every edge (Liu Eq. 4, core/power/hodge_star.h's
 // signed_dual_ratio on the scene's own edges and faces); positive on a
 // regular triangulation (= the edge's force density), negative where the
 // triangulation is not regular. NaN on edges with fewer than two faces.

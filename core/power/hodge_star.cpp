@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@ double cotangent_at(const Eigen::Vector2d& at, const Eigen::Vector2d& a, const E
   return u.dot(v) / std::abs(cross2(u, v));
 }
 
-// One triangle's contribution to the star of edge (i, j) with apex k, Eq. 5:
+// One triangle's contribution to the star of edge (i, j) with apex k, Liu Eq. 5:
 // (cot a_k + [(w_i - w_k) cot a_j + (w_j - w_k) cot a_i] / |e|^2) / 2.
 double half_star(const Eigen::Vector2d& p_i, const Eigen::Vector2d& p_j, const Eigen::Vector2d& p_k, double w_i,
                  double w_j, double w_k) {
@@ -55,6 +56,27 @@ Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& V, const Eigen::
     centers.row(f) = weighted_circumcenter(V.row(F(f, 0)).transpose(), V.row(F(f, 1)).transpose(),
                                            V.row(F(f, 2)).transpose(), w(F(f, 0)), w(F(f, 1)), w(F(f, 2)))
                          .transpose();
+  return centers;
+}
+
+Eigen::MatrixX2d weighted_circumcenters(const Eigen::MatrixX2d& V, const std::vector<std::vector<int>>& faces,
+                                        const Eigen::VectorXd& w) {
+  Eigen::MatrixX2d centers(static_cast<Eigen::Index>(faces.size()), 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() < 3) {
+      centers.row(f) << nan, nan;
+      continue;
+    }
+    const int i = faces[f][0], j = faces[f][1], k = faces[f][2];
+    const Eigen::Vector2d p_i = V.row(i), p_j = V.row(j), p_k = V.row(k);
+    const Eigen::Vector2d b = p_j - p_i, c = p_k - p_i;
+    if (!(std::abs(cross2(b, c)) > 1e-7 * b.norm() * c.norm())) {
+      centers.row(f) << nan, nan;  // no power-diagram vertex
+      continue;
+    }
+    centers.row(f) = weighted_circumcenter(p_i, p_j, p_k, w[i], w[j], w[k]).transpose();
+  }
   return centers;
 }
 
