@@ -3,7 +3,7 @@
 // the network, vertical and horizontal, from the force densities.
 //
 // Voussoir's convention (core/vertical_equilibrium.h; Panozzo et al. 2013
-// Eq. 4 and 7, Liu et al. 2013 Eq. 2): a bar ij in compression (q_ij > 0)
+// Panozzo Eq. 4 and 7, Liu et al. 2013 Eq. 2): a bar ij in compression (q_ij > 0)
 // pushes vertex i with q_ij (x_i - x_j), and the load F_i (positive
 // downward) acts as (0, 0, -F_i). Equilibrium of a supported vertex i with
 // its reaction R_i gives

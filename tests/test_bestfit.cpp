@@ -131,7 +131,7 @@ TEST(BestFit, LevelStraightOpenEdgeBetweenSupportsFailsByDefault) {
   ASSERT_GE(approximate.worst_vertex, 0);
   EXPECT_GE(d.vertices(approximate.worst_vertex, 1), 0.25);  // the half by the open edge
   EXPECT_LE(approximate.max_relative_residual, 1e-8);
-  // The older explicit limit still fails on its own.
+  // An explicit Hausdorff limit still fails on its own.
   options.max_hausdorff_normalized = 0.01;
   const BestFitResult limited = best_fit(problem.input, options);
   EXPECT_FALSE(limited.success);
@@ -227,7 +227,7 @@ TEST(BestFit, CeresLineSearchHonoursCancellation) {
 }
 
 TEST(BestFit, SurfaceLoadsFollowTheResult) {
-  // With Voronoi areas on the surface, Eq. 1 holds with the loads of the
+  // With Voronoi areas on the surface, Panozzo Eq. 1 holds with the loads of the
   // final surface (the load fixed point), not those of the target.
   Problem problem = self_supporting_grid(8, 1.5);
   const BestFitResult result = best_fit(problem.input);

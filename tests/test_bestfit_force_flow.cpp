@@ -3,7 +3,7 @@
 // best-fit runs on it. It must pick the moving-plan descent (Gamma has fewer
 // than 2.5 edges per unsupported vertex), and its result must stand: every
 // edge of Gamma in compression, vertical and horizontal equilibrium (Panozzo
-// Eq. 1 and 3) recomputed here from the written surface, force densities and
+// Panozzo Eq. 1 and 3) recomputed here from the written surface, force densities and
 // loads, and a d_H within a bound (per example, below).
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // CIMC smoothing (Liu et al. 2013 Sec. 4.2, Eq. 6-8): the area Jacobian that
-// gives Eq. 8's derivative matches finite differences of Eq. 7; the residual
-// falls below tolerance on random meshes and scales (full Newton; Eq. 8 as a
+// gives Liu Eq. 8's derivative matches finite differences of Eq. 7; the residual
+// falls below tolerance on random meshes and scales (full Newton; Liu Eq. 8 as a
 // sequential sweep, in fewer iterations than simultaneously); keep_topology keeps the
 // triangulation; boundary weights never move; weight averaging keeps a large
 // CIMC residual.
@@ -61,7 +61,7 @@ TEST(CimcSmoothing, AreaJacobianMatchesFiniteDifferences) {
         update_power_mesh_weights(plus);
         update_power_mesh_weights(minus);
         const Eigen::VectorXd derivative = 4 * (plus.power_cell_areas - minus.power_cell_areas) / (2 * step);
-        // Eq. 7 is quadratic in w: the central difference is exact up to round-off.
+        // Liu Eq. 7 is quadratic in w: the central difference is exact up to round-off.
         EXPECT_LT((derivative - jacobian.col(m)).cwiseAbs().maxCoeff(), 1e-6 * (1 + jacobian.col(m).cwiseAbs().maxCoeff()));
       }
     }
@@ -69,7 +69,7 @@ TEST(CimcSmoothing, AreaJacobianMatchesFiniteDifferences) {
 }
 
 TEST(CimcSmoothing, Eq8DenominatorIsTheDiagonal) {
-  // Eq. 8's denominator: sum_j (star1 + star0)_ij + sum_j d star1_ij / d w_i (w_i - w_j).
+  // Liu Eq. 8's denominator: sum_j (star1 + star0)_ij + sum_j d star1_ij / d w_i (w_i - w_j).
   const Case c = make_case(6, 0.06, 11);
   PowerMesh mesh{c.mesh.V, c.w, c.mesh.F, {}, {}, {}};
   update_power_mesh(mesh);
@@ -121,9 +121,9 @@ TEST(CimcSmoothing, Eq8DiagonalReducesResidual) {
   EXPECT_LT(result.final_relative_residual, 0.1 * result.history.front().max_relative_residual);
 }
 
-// Eq. 8 applied vertex by vertex (Gauss-Seidel, each update sees the neighbours' new
+// Liu Eq. 8 applied vertex by vertex (Gauss-Seidel, each update sees the neighbours' new
 // weights): on random cases at three scales the residual falls and reaches the tolerance,
-// boundary and supported weights never move, and it needs fewer iterations than Eq. 8
+// boundary and supported weights never move, and it needs fewer iterations than Liu Eq. 8
 // applied to all vertices at once (its linearisation's spectral radius is about the
 // square of the simultaneous one's). It is still a point iteration: on Fig. 5's setting
 // it needs ~150 sweeps, not 35 (bench_processing fig5, docs/processing.md).

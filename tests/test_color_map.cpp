@@ -29,8 +29,8 @@ TEST(ColorMap, LogScaleIsExactOnPowersOfTen) {
   EXPECT_NEAR(m.normalise(100), 2.0 / 3, 1e-15);
   EXPECT_NEAR(m.normalise(1000), 1.0, 1e-15);
   EXPECT_NEAR(m.value_at(0.5), std::sqrt(1000.0), 1e-12);
-  // One large value no longer squeezes the rest into the bottom colour: on the
-  // linear scale 10 sits at 0.009, on the log scale at 1/3.
+  // On the log scale one large value does not squeeze the rest into the bottom
+  // colour: on the linear scale 10 sits at 0.009, on the log scale at 1/3.
   EXPECT_LT(make_color_mapping(values({1, 10, 100, 1000}), ColorScale::Linear).normalise(10), 0.01);
 }
 

@@ -78,7 +78,7 @@ TEST(EditSession, LiveDragKeepsEquilibriumAndTheInPlaceGeometryIsExact) {
       ASSERT_TRUE(session.status().success) << session.status().message;
       EXPECT_NE(session.status().solver.find("live weight edit session"), std::string::npos) << session.status().solver;
       const Scene& scene = session.scene();
-      // Vertical equilibrium (Eq. 2) with the Hodge stars as force densities.
+      // Vertical equilibrium (Liu Eq. 2) with the Hodge stars as force densities.
       const Eigen::VectorXd residual = vertical_equilibrium_residuals(
           scene.edges, scene.force_densities, scene.loads, scene.vertices.col(2), scene.supported_mask());
       EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9 * scene.loads.cwiseAbs().maxCoeff());

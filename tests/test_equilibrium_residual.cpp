@@ -1,4 +1,4 @@
-// Table 1's relative residual of Eq. 1: zero for an equilibrium network in
+// Table 1's relative residual of Panozzo Eq. 1: zero for an equilibrium network in
 // reciprocal balance, and exactly |r_i| / (rho A_i) for a perturbed one.
 
 #include "core/bestfit/equilibrium_residual.h"

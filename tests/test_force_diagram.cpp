@@ -1,6 +1,6 @@
 // Force-diagram connectivity (Panozzo et al. 2013 Sec. 3, Fig. 2, Eq. 6):
 // counts, one dual edge per form edge, and closure of the dual polygon around
-// every unsupported vertex (Eq. 3) for any dual positions.
+// every unsupported vertex (Panozzo Eq. 3) for any dual positions.
 
 #include "core/bestfit/force_diagram.h"
 

@@ -1,6 +1,6 @@
 // Least-squares reciprocal diagrams (Panozzo et al. 2013 Sec. 5.1, Eq. 11-13):
 // on random meshes the diagrams end parallel within the tolerance, with
-// positive force densities in horizontal equilibrium (Eq. 3).
+// positive force densities in horizontal equilibrium (Panozzo Eq. 3).
 
 #include "core/bestfit/least_squares_reciprocal.h"
 
@@ -42,7 +42,7 @@ TEST(LeastSquaresReciprocal, RandomMeshesEndParallel) {
     // Supports kept their plan positions.
     for (int v = 0; v < n; ++v)
       if (supported[v]) EXPECT_EQ((plan.row(v) - diagram.vertices.row(v)).norm(), 0.0);
-    // Eq. 3 with w from the diagrams: residual small against the forces.
+    // Panozzo Eq. 3 with w from the diagrams: residual small against the forces.
     const Eigen::VectorXd w = reciprocal_force_densities(topology, plan, dual, edges);
     Eigen::MatrixX2d residual = Eigen::MatrixX2d::Zero(n, 2);
     double force_scale = 0;

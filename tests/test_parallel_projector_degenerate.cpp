@@ -1,12 +1,10 @@
 // The parallel projector with held edges that make P P^T nearly singular
 // (parallel_projector.h): an interior vertex whose edges are all held but two
-// nearly collinear ones (a kink of angle theta): a small instance of what broke
-// Bumps at spacing 0.05 (1854 vertices; held rows made P P^T nearly singular,
-// held edges drifted 1e-5 -> 0.45 under the old fixed two refinement passes and
-// the loads diverged). Which held configuration did it there is not pinned down.
+// nearly collinear ones (a kink of angle theta): a small instance of Bumps at
+// spacing 0.05 (1854 vertices), where held rows make P P^T nearly singular.
 // Projected moves must keep every held force density and Pi must stay
-// idempotent (the former fixed two refinement passes fail at every kink here,
-// 1e-5 ... 1e-7).
+// idempotent (two fixed refinement passes are not enough at these kinks: they
+// leave 1e-5 ... 1e-7).
 
 #include "core/bestfit/parallel_projector.h"
 

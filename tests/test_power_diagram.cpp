@@ -1,5 +1,5 @@
 // The power diagram (core/power/power_diagram.h): cell polygons against
-// Eq. 7, orthogonality of dual edges, signed dual ratio against Eq. 5.
+// Liu Eq. 7, orthogonality of dual edges, signed dual ratio against Eq. 5.
 
 #include <gtest/gtest.h>
 

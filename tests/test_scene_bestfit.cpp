@@ -122,7 +122,7 @@ TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
 
 // A spacing asking for more than kMaxGeneratedVertices is refused before any
 // work, naming the file, bestfit.domain.spacing and a spacing that would do;
-// one above the old 20000 cap goes through.
+// one asking for somewhat more than 20000 vertices goes through.
 TEST(SceneBestFit, TooFineSpacingIsAnInputErrorNamingTheSpacing) {
   const Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {"target": {"formula": "0.3"},
       "domain": {"rectangle": [0, 0, 100, 50], "spacing": 0.01}, "supports": {"boundary": "all"}}})json",

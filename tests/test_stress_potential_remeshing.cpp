@@ -1,9 +1,9 @@
 // Stress-potential remeshing (Liu et al. 2013 Sec. 4.3, Eq. 9-14): the load
 // transfer of step (e) preserves the piecewise-linear pressure exactly and the
 // total load (exactly for a constant pressure); the iteration converges, keeps
-// boundary vertices, stays regular, lowers the discretisation error Eq. 11 and
+// boundary vertices, stays regular, lowers the discretisation error Liu Eq. 11 and
 // ends in vertical equilibrium; with and without Anderson acceleration it stops
-// only where a plain Eq. 14 step moves less than 1e-4 L (step (d)).
+// only where a plain Liu Eq. 14 step moves less than 1e-4 L (step (d)).
 
 #include "core/processing/stress_potential_remeshing.h"
 
@@ -23,7 +23,7 @@ namespace voussoir {
 namespace {
 
 // A 12 x 12 grid-like plan with Fig. 6's Phi = x^2 + 5y^2 + xy sampled as
-// weights (Eq. 10), made regular, supported boundary, loads 0.03 x one-ring area.
+// weights (Liu Eq. 10), made regular, supported boundary, loads 0.03 x one-ring area.
 struct Fig6Grid {
   PlanTriangulation plan;
   std::unique_ptr<StressPotentialField> phi;
@@ -108,8 +108,8 @@ TEST(StressPotentialRemeshing, EstimatedPotentialReducesError) {
 }
 
 // Step (d) with and without Anderson acceleration on random grid-like plans at three
-// scales: every run converges, its last iteration (a plain Eq. 14 step) moves less than
-// 1e-4 L, one more plain step from the result would too (Eq. 14's residual there is
+// scales: every run converges, its last iteration (a plain Liu Eq. 14 step) moves less than
+// 1e-4 L, one more plain step from the result would too (Liu Eq. 14's residual there is
 // small), the weights stay w_0(p), loads are preserved and the force densities drop.
 TEST(StressPotentialRemeshing, StopsWhereThePlainStepIsBelowTheThreshold) {
   const auto phi = make_quadratic_potential(parse_quadratic_potential("fig6"));
@@ -138,7 +138,7 @@ TEST(StressPotentialRemeshing, StopsWhereThePlainStepIsBelowTheThreshold) {
           EXPECT_LT(result.movement_history.back(), options.movement_threshold);
           EXPECT_LT(result.mean_interior_force_density_after, 0.95 * result.mean_interior_force_density_before);
           EXPECT_NEAR(result.loads.sum(), loads.sum(), 1e-9 * loads.sum());  // constant pressure
-          // One more plain step of Eq. 14 (metric form, analytic Phi_0: grad = H p, Hess = H) from the result.
+          // One more plain step of Liu Eq. 14 (metric form, analytic Phi_0: grad = H p, Hess = H) from the result.
           if (!estimated) {
             Eigen::Matrix2d H;
             H << 2, 1, 1, 10;

@@ -176,7 +176,7 @@ TEST(PowerGeometry, HodgeStarIsCotanFormulaForZeroWeightsAndInvariant) {
     const Eigen::MatrixX2i adjacent = edge_adjacent_faces(scene.faces, scene.edges);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(scene.num_vertices());
     const Eigen::VectorXd stars = hodge_stars(plan, scene.edges, adjacent, weighted_circumcenters(plan, scene.faces, zero));
-    // Eq. 5 with w = 0: (cot alpha + cot beta) / 2 of the opposite angles.
+    // Liu Eq. 5 with w = 0: (cot alpha + cot beta) / 2 of the opposite angles.
     auto cot_opposite = [&](int face, int a, int b) {
       int c = -1;
       for (int v : scene.faces[face])

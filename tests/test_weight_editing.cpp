@@ -1,7 +1,7 @@
 // Weight editing (Liu et al. 2013 Sec. 5): the falloff law; unconstrained
 // edits end in vertical equilibrium on a regular triangulation; an edit that
 // would hide a vertex leaves the scene unchanged (vertices hidden before it
-// do not refuse it); Eq. 15 keeps the topology
+// do not refuse it); Liu Eq. 15 keeps the topology
 // with every interior Hodge star above its margin, returns the desired weights
 // when they are feasible, and holds fixed (sharp-feature) weights; moving a
 // segment point (Fig. 10) keeps the topology and the segment planes.

@@ -573,9 +573,9 @@ TEST(WeightsFromMesh, CommandLineRoundTrip) {
 // 2 h^2, every cell split along its (x1, y0)-(x0, y1) diagonal) at 2,025
 // vertices (n = 45), fitted from zero weights. Zero weights put the diagonals at
 // star = 0 (right triangles), so the fit starts infeasible and ends with
-// edges at the margin. Every update is a proximal-point step; with the old
-// proximal weight 1e-10 the objective only halved per update (36 updates at
-// 1,024 vertices, no convergence in 60 at 10,000). Counters, not time.
+// edges at the margin. Every update is a proximal-point step (a tiny proximal
+// weight only halves the objective per update, docs/power-diagrams.md).
+// Counters, not time.
 TEST(WeightsFromMesh, FromZeroOnLargeGridConvergesInFewUpdates) {
   const int n = 45;
   const double h = 2.0 / (n - 1);

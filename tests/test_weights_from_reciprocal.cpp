@@ -126,7 +126,7 @@ void expect_reproduces(const PlanMesh& mesh, const Eigen::VectorXd& true_weights
   EXPECT_LT(result.max_closure_residual, 1e-10);
 
   // The power diagram of the recovered weights, measured geometrically
-  // (Eq. 4): every dual edge has length r_e |e|, edge by edge.
+  // (Liu Eq. 4): every dual edge has length r_e |e|, edge by edge.
   const Eigen::VectorXd star = hodge_star_geometric(mesh.V, mesh.F, result.weights, topology);
   const Eigen::MatrixX2d centers = weighted_circumcenters(mesh.V, mesh.F, result.weights);
   double max_dual_length = 0;

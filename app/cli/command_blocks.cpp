@@ -22,7 +22,7 @@ void add_blocks_command(CLI::App& app) {
       "blocks",
       "Cut the solved surface into stone blocks (Panozzo et al. 2013 Sec. 6): a quad mesh of the surface that follows "
       "its force flow, at the block size, its edges across the orientation field removed in a staggered pattern "
-      "(Eq. 21, 2-colouring), "
+      "(Panozzo Eq. 21, 2-colouring), "
       "each cell extruded by +-thickness/2 across the faces (along the vertex normals, scaled). Writes the scene with `blocks` (shared "
       "points, blocks, interfaces, volumes, masses, support flags) and report.blocks.");
   command->add_option("input", args->input, "Solved scene (from bestfit, from-weights or equilibrium)")
@@ -47,7 +47,7 @@ void add_blocks_command(CLI::App& app) {
                       "Samples of the plan mesh the cross field and the orientation field are computed on "
                       "(100-1000000)")
       ->capture_default_str();
-  command->add_option("--pattern", args->options.pattern, "staggered (Fig. 10 right) or quads (Fig. 10 left)")
+  command->add_option("--pattern", args->options.pattern, "staggered (Panozzo Fig. 10 right) or quads (Fig. 10 left)")
       ->check(CLI::IsMember({"staggered", "quads"}))
       ->capture_default_str();
   command->add_option("--density", args->options.density, "Weight per unit volume RHO (mass = RHO x volume)")

@@ -50,7 +50,7 @@ void add_edit_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "edit",
       "Edit the power weights of a scene: --vertex I --change DW --sigma S (falloff exp(-|p-p_I|^2/S)), with "
-      "--keep-topology for Eq. 15 (Hodge star > 0 on every interior edge, Ceres); --feature \"x,y;x,y;...\" "
+      "--keep-topology for Liu Eq. 15 (Hodge star > 0 on every interior edge, Ceres); --feature \"x,y;x,y;...\" "
       "--change DW for a sharp feature (Fig. 11); --segment-point K:A,B to move segment K's point (Fig. 10). An "
       "edit that would hide vertices or cannot keep the topology is refused (exit 3) and nothing is written.");
   command->add_option("input", args->input, "Scene with weights, triangle faces, supports, loads")
@@ -60,11 +60,11 @@ void add_edit_command(CLI::App& app) {
   command->add_option("--vertex", args->vertex, "Vertex whose weight changes (falloff edit)");
   command->add_option("--change", args->change, "Weight change at the vertex / along the feature")->check(FiniteNumber);
   command->add_option("--sigma", args->sigma, "Falloff sigma (squared plan distance); 0: only the vertex")->check(FiniteNonNegative);
-  command->add_flag("--keep-topology", args->keep_topology, "Solve Eq. 15 so that no edge flips");
+  command->add_flag("--keep-topology", args->keep_topology, "Solve Liu Eq. 15 so that no edge flips");
   command->add_option("--feature", args->feature, "Sharp-feature polyline 'x,y;x,y;...' (plan)");
   command->add_option("--width", args->width, "Feature width; 0: half the mean edge length")->check(FiniteNonNegative)->capture_default_str();
   command->add_option("--segment-point", args->segment_points, "K:A,B moves segment K's point (a_k, b_k) (repeat)");
-  command->add_option("--margin", args->margin, "Eq. 15 margin: star >= margin x mean interior star")->check(FiniteNonNegative)->capture_default_str();
+  command->add_option("--margin", args->margin, "Liu Eq. 15 margin: star >= margin x mean interior star")->check(FiniteNonNegative)->capture_default_str();
   command->callback([args] {
     Scene scene = read_scene(args->input);
     WeightEditOptions options;
@@ -73,7 +73,7 @@ void add_edit_command(CLI::App& app) {
     WeightEditResult result;
     std::string kind;
     if (!args->segment_points.empty()) {
-      kind = "segment points (Fig. 10)";
+      kind = "segment points (Liu Fig. 10)";
       const size_t count = scene.segments ? scene.segments->size() : 0;
       Eigen::MatrixX2d points = Eigen::MatrixX2d::Constant(static_cast<Eigen::Index>(count), 2,
                                                            std::numeric_limits<double>::quiet_NaN());
@@ -87,7 +87,7 @@ void add_edit_command(CLI::App& app) {
       }
       result = edit_segments_keep_topology(scene, points, options);
     } else if (!args->feature.empty()) {
-      kind = "sharp feature (Fig. 11)";
+      kind = "sharp feature (Liu Fig. 11)";
       result = create_sharp_feature(scene, parse_points(args->feature, "--feature"), args->change, args->width, options);
     } else {
       if (!args->vertex)
@@ -103,7 +103,7 @@ void add_edit_command(CLI::App& app) {
       Eigen::VectorXd change = Eigen::VectorXd::Zero(scene.num_vertices());
       if (args->sigma > 0) change = falloff_weight_change(scene.vertices, vertex, args->change, args->sigma);
       else change(vertex) = args->change;
-      kind = args->keep_topology ? "weights, topology kept (Eq. 15)" : "weights";
+      kind = args->keep_topology ? "weights, topology kept (Liu Eq. 15)" : "weights";
       result = args->keep_topology ? edit_weights_keep_topology(scene, scene.weights + change, {}, options)
                                    : edit_weights(scene, scene.weights + change, options);
     }

@@ -31,7 +31,7 @@ void add_from_weights_command(CLI::App& app) {
   command->add_option("--load-density", args->load_density,
                       "Loads are RHO x power-cell area instead of the file's \"loads\"")->check(FinitePositive);
   command->add_flag("--flip", args->flip,
-                    "Use constrained Delaunay + edge flips (Sec. 3.2) even on convex domains without holes");
+                    "Use constrained Delaunay + edge flips (Liu Sec. 3.2) even on convex domains without holes");
 
   command->callback([args] {
     Scene scene = read_scene(args->input);

@@ -22,7 +22,7 @@ void add_remesh_command(CLI::App& app) {
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
       "remesh",
-      "Move the interior plan vertices so the polyhedral stress potential matches a smooth one (Eq. 14), keeping "
+      "Move the interior plan vertices so the polyhedral stress potential matches a smooth one (Liu Eq. 14), keeping "
       "the shape and the load distribution; usually lowers the force densities. Writes the remeshed scene and "
       "report (force densities and discretisation error before/after, iterations).");
   command->add_option("input", args->input, "Scene with weights, supports, loads (docs/processing.md)")
@@ -42,7 +42,7 @@ void add_remesh_command(CLI::App& app) {
       ->check(CLI::Range(0, 50))
       ->capture_default_str();
   command->add_flag("--euclidean-step", args->euclidean_step,
-                    "Use Eq. 14 as written (scaled by 1/largest Hessian eigenvalue) instead of the metric step");
+                    "Use Liu Eq. 14 as written (scaled by 1/largest Hessian eigenvalue) instead of the metric step");
   command->callback([args] {
     Scene scene = read_scene(args->input);
     if (!args->potential.empty()) {
@@ -65,7 +65,7 @@ void add_remesh_command(CLI::App& app) {
     std::cout << "remesh: " << result.iterations << " iterations" << (result.success ? " (converged)" : " (" + result.message + ")")
               << ", mean interior force density " << before << " -> " << after << " ("
               << (before > 0 ? 100 * (after - before) / before : 0) << "%), max " << result.max_interior_force_density_before
-              << " -> " << result.max_interior_force_density_after << ", error Eq. 11 " << result.discretization_error_before
+              << " -> " << result.max_interior_force_density_after << ", error Liu Eq. 11 " << result.discretization_error_before
               << " -> " << result.discretization_error_after << ", " << result.seconds << " s\n"
               << "wrote " << args->output << "\n";
   });

@@ -37,12 +37,12 @@ void add_smooth_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--damping", args->options.damping, "Initial damping lambda of every step")->check(FinitePositive)->capture_default_str();
   command->add_flag("--keep-topology", args->options.keep_topology, "Halve lambda until no edge flips");
-  command->add_option("--update", args->update, "full: Newton with the full Jacobian; eq8: the per-vertex Eq. 8")
+  command->add_option("--update", args->update, "full: Newton with the full Jacobian; eq8: the per-vertex Liu Eq. 8")
       ->check(CLI::IsMember({"full", "eq8"}))
       ->capture_default_str();
-  command->add_flag("--averaging", args->averaging, "Plain weight averaging (Fig. 5f) instead, for comparison");
+  command->add_flag("--averaging", args->averaging, "Plain weight averaging (Liu Fig. 5f) instead, for comparison");
   command->add_flag("--reset-hidden", args->options.reset_hidden_vertices,
-                    "The paper's handling (Sec. 4.2): take steps that hide vertices and reset them onto their lifted "
+                    "The paper's handling (Liu Sec. 4.2): take steps that hide vertices and reset them onto their lifted "
                     "triangles (lowered by --reset-lift so their cells open) instead of halving the step");
   command->add_option("--reset-lift", args->options.reset_lift,
                       "With --reset-hidden: weight added to a reset vertex, x the mean squared edge length of its "

@@ -128,7 +128,7 @@ void EditSession::drag_weight(double new_weight, double sigma) {
   const Eigen::VectorXd desired =
       drag_base_weights_ + falloff_weight_change(scene_.vertices, drag_vertex_, delta, std::max(sigma, 1e-300));
   if (keep_topology) {
-    // Eq. 15 from the scene at the start of the drag, so the QP never drifts.
+    // Liu Eq. 15 from the scene at the start of the drag, so the QP never drifts.
     const auto start = std::chrono::steady_clock::now();
     Scene edited = drag_base_scene_;
     try {

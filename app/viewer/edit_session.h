@@ -4,12 +4,12 @@
 // support), the live re-solve after each edit, undo/redo, saving and the
 // recovery autosave, and a log of edits for tests.
 //
-// Weight edit at vertex i* with falloff sigma (Sec. 5):
+// Weight edit at vertex i* with falloff sigma (Liu Sec. 5):
 //   dw(p) = exp(-|p - p_i*|^2 / sigma) dw(p_i*),
 // then the surface from the new weights: mesh_from_weights
 // (core/power/mesh_from_weights.h; the triangulation may change) or, with
 // the fixed-triangulation solver, the Hodge stars of the current triangles
-// (Eq. 4) and vertical equilibrium (Eq. 2).
+// (Liu Eq. 4) and vertical equilibrium (Eq. 2).
 
 #include <chrono>
 #include <deque>

@@ -223,7 +223,7 @@ void ViewerApp::draw_edit_panel() {
     session.live_solver = solver == 0 ? LiveSolver::MeshFromWeights : LiveSolver::FixedTriangulation;
   item_tooltip("How the surface follows a weight: re-triangulating where the power diagram changes (Liu Sec. 3), "
                "or keeping the triangles, where an edge that should flip gets no force");
-  ImGui::Checkbox("Keep the triangulation (Eq. 15)", &session.keep_topology);
+  ImGui::Checkbox("Keep the triangulation (Liu Eq. 15)", &session.keep_topology);
   item_tooltip("Weight drags change the weights as little as possible while no edge flips (Liu Eq. 15: "
                "min sum (w - w_desired)^2 with every Hodge star > 0); an edit that cannot is refused");
   // A refused edit says why here, where the drag is.
@@ -256,7 +256,7 @@ bool ViewerApp::draw_color_controls() {
   ImGui::SameLine();
   changed |= ImGui::RadioButton("log", &scale, 1);
   note_rect(display_controls, "log");
-  item_tooltip("Equal ratios get equal steps of colour: one large value no longer darkens the rest");
+  item_tooltip("Equal ratios get equal steps of colour: one large value does not darken the rest");
   ImGui::SameLine();
   changed |= ImGui::RadioButton("quantile", &scale, 2);
   note_rect(display_controls, "quantile");
@@ -455,7 +455,7 @@ void ViewerApp::draw_quality_panel() {
                                      {"angle_mean_deg", "edge to field angle, mean"},
                                      {"angle_p95_deg", "edge to field angle, p95"},
                                      {"singularities", "singular points"},
-                                     {"field_energy", "field smoothness (Eq. 8-9)"},
+                                     {"field_energy", "field smoothness (Panozzo Eq. 8-9)"},
                                      {"seconds", "seconds (T_Gamma+)"}};
     report_part(scene.report, "form_diagram", "form diagram: ", form_figures);
   }

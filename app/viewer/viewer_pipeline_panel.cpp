@@ -115,7 +115,7 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::BeginDisabled(!g.has_weights() || g.num_faces() == 0);
     const std::string iterations = fitted_label("smoothing iterations");
     ImGui::InputInt(iterations.c_str(), &p.smoothing_iterations);
-    if (ImGui::Button("Smooth the surface (Sec. 4.2)", ImVec2(-1, 0))) run_step(PipelineStep::Smoothing);
+    if (ImGui::Button("Smooth the surface (Liu Sec. 4.2)", ImVec2(-1, 0))) run_step(PipelineStep::Smoothing);
     item_tooltip("Evens out the curvature while it stays self-supporting (Liu Sec. 4.2, CIMC smoothing)");
     const std::string remeshing = fitted_label("remeshing iterations");
     ImGui::InputInt(remeshing.c_str(), &p.remeshing_iterations);
@@ -123,7 +123,7 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::SliderInt(levels.c_str(), &p.subdivision_levels, 1, 3);
     item_tooltip("How finely the surface is refined before remeshing (Liu Sec. 4.3: the stress potential Phi_0 "
                  "subdivided this many times by butterfly steps)");
-    if (ImGui::Button("Remesh along the stresses (Sec. 4.3)", ImVec2(-1, 0))) run_step(PipelineStep::Remeshing);
+    if (ImGui::Button("Remesh along the stresses (Liu Sec. 4.3)", ImVec2(-1, 0))) run_step(PipelineStep::Remeshing);
     item_tooltip("New edges along the principal directions of the stress potential (Liu Sec. 4.3)");
     ImGui::EndDisabled();
     ImGui::TreePop();

@@ -131,8 +131,8 @@ ActiveSetDescentResult active_set_descent(const ForceDiagramTopology& topology, 
   };
   // Holds edge e at zero force: a rank-one downdate of the projector (no
   // refactorisation), a rebuild after max_projector_updates of them. The
-  // L-BFGS pairs are dropped either way (keeping them, projected into the
-  // smaller subspace, was tried: a worse fit for the same time on the stairs).
+  // L-BFGS pairs are dropped either way (projected pairs fit worse,
+  // docs/bestfit.md "Alternatives measured").
   auto hold_edge = [&](int e) {
     held[e] = true;
     if (projector->num_updates() >= options.max_projector_updates) {

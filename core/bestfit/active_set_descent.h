@@ -1,9 +1,9 @@
 #pragma once
 // Best-fit descent over the force densities with reciprocity kept exactly and
 // w >= 0 kept by an active set (Panozzo et al. 2013 Sec. 5.2: the objective
-// f(w) = |z_U(w) - H_U|^2 of Eq. 18 minimised subject to "Gamma*(w) is the
-// reciprocal of Gamma(w)", Eq. 19; the analytic gradient of the Appendix; a
-// backtracking line search as for Eq. 20).
+// f(w) = |z_U(w) - H_U|^2 of Panozzo Eq. 18 minimised subject to "Gamma*(w) is the
+// reciprocal of Gamma(w)", Panozzo Eq. 19; the analytic gradient of the Appendix; a
+// backtracking line search as for Panozzo Eq. 20).
 // Gamma is held and Gamma* moves inside the subspace where every edge pair
 // stays parallel (parallel_projector.h), so every iterate is exactly
 // reciprocal and w = B V* is linear in the variables V*. A step direction is

@@ -181,7 +181,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     return finish_failed(cancelled_message(), false);
   };
 
-  // 1. Least-squares reciprocal diagrams (Sec. 5.1).
+  // 1. Least-squares reciprocal diagrams (Panozzo Sec. 5.1).
   dual = initial_force_diagram(topology, plan, input.faces, edges);
   // Progress: the diagrams take the first tenth, the descent the next eight, the last pass the rest.
   LeastSquaresReciprocalOptions first_options = options.reciprocal;
@@ -199,7 +199,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   if (!(densities.maxCoeff() > 0)) return fail("the reciprocal diagram collapsed: every force density is zero");
   floor_force_densities(densities, topology);
 
-  // 2. Scale fit (Eq. 15-17).
+  // 2. Scale fit (Panozzo Eq. 15-17).
   FitObjective objective(num_vertices, edges, supported);
   Eigen::VectorXd targets = input.target->heights(plan);
   Eigen::VectorXd loads = compute_loads(plan, targets);
@@ -211,7 +211,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   heights = first_scale.heights;
   result.initial_energy = first_scale.energy;
 
-  // 3. Descent with reciprocity kept (Sec. 5.2, Appendix), until it converges
+  // 3. Descent with reciprocity kept (Panozzo Sec. 5.2, Appendix), until it converges
   // (descent_stop.h) or runs out of steps.
   DescentStopOptions stop = options.stop;
   result.window_steps = stop.window;
@@ -315,9 +315,9 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
     if (!descent.success) return fail(descent.message);
     densities = descent.force_densities;
   } else {
-    // The paper's steepest descent in w (Eq. 20) with an Armijo backtracking
+    // The paper's steepest descent in w (Panozzo Eq. 20) with an Armijo backtracking
     // line search; after each step one least-squares diagram iteration moves
-    // Gamma and Gamma* towards |e*| = w |e| (Eq. 22). w stays the state
+    // Gamma and Gamma* towards |e*| = w |e| (Panozzo Eq. 22). w stays the state
     // ("a single iteration is sufficient to approximately enforce the
     // constraints"); the last pass makes the diagrams exactly reciprocal.
     double step = -1;
@@ -359,7 +359,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
       step = trial_step * 2;
       densities = trial_densities;
       heights = objective.heights();
-      diagrams.iterate(plan, dual, densities);  // Eq. 22
+      diagrams.iterate(plan, dual, densities);  // Panozzo Eq. 22
       ++result.iterations;
       const double decrease = energy - trial_energy;
       energy = trial_energy;
@@ -385,7 +385,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   LeastSquaresReciprocalResult last;
   last.success = true;
   if (method == DescentMethod::GradientDescent) {
-    // A few diagram iterations towards w (Eq. 22); what they leave is removed
+    // A few diagram iterations towards w (Panozzo Eq. 22); what they leave is removed
     // exactly by the plan correction and the integration below.
     LeastSquaresReciprocalOptions few = final_options;
     few.max_iterations = std::min(few.max_iterations, 200);
@@ -402,7 +402,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   dual /= last_scale.scale;
   heights = last_scale.heights;
   // Loads follow the surface: a fixed point of z -> loads(z) -> z, with the
-  // plan put in exact horizontal equilibrium for w (Eq. 3) each round. After
+  // plan put in exact horizontal equilibrium for w (Panozzo Eq. 3) each round. After
   // the paper's descent, whose diagrams are only nearly parallel, Gamma* is
   // then integrated from w e.
   // After L-BFGS / Gauss-Newton the correction only removes round-off (the

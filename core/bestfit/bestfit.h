@@ -1,11 +1,11 @@
 #pragma once
 // Best-fit self-supporting surface to a target height field (Panozzo et al.
-// 2013 Sec. 5, Eq. 11-20 and the Appendix).
+// 2013 Sec. 5, Panozzo Eq. 11-20 and the Appendix).
 //   1. Gamma* from Gamma_+ (rotated face barycentres) and least-squares
-//      reciprocal diagrams until every pair is parallel (Sec. 5.1, Eq. 11-13);
+//      reciprocal diagrams until every pair is parallel (Sec. 5.1, Panozzo Eq. 11-13);
 //      w_e = e*_e . e_e / |e_e|^2 (Lemma 1).
-//   2. Scale fit (Eq. 15-17, exact): w <- w / r, Gamma* <- Gamma* / r.
-//   3. Descent on f(w) = |z(w) - H(V(w))|^2 (Eq. 18-20) with the analytic
+//   2. Scale fit (Panozzo Eq. 15-17, exact): w <- w / r, Gamma* <- Gamma* / r.
+//   3. Descent on f(w) = |z(w) - H(V(w))|^2 (Panozzo Eq. 18-20) with the analytic
 //      gradient (one adjoint solve with the kept factorisation, Appendix) and a
 //      backtracking (Armijo) line search, reciprocity kept at every step:
 //      - ReciprocalLBFGS (default) and GaussNewton: Gamma held, Gamma* moved
@@ -25,19 +25,19 @@
 //        between which the loads are refreshed; then the active-set descent
 //        below: lbfgs_steps_between_polishes L-BFGS steps if Ceres left edges
 //        in tension, and the Gauss-Newton polish (gauss_newton_polish).
-//      - GradientDescent (the paper's): w <- w - lambda grad f (Eq. 20), then
-//        one least-squares diagram iteration towards |e*| = w |e| (Eq. 22);
+//      - GradientDescent (the paper's): w <- w - lambda grad f (Panozzo Eq. 20), then
+//        one least-squares diagram iteration towards |e*| = w |e| (Panozzo Eq. 22);
 //        w stays the state, the diagrams follow approximately.
 //      Loads (rho x Voronoi area on the surface, or in plan) are held fixed
 //      within a step and refreshed between steps.
 //   4. Last pass: after the paper's descent, least-squares diagrams towards w
 //      (at most 200 iterations). Then, for every method, the exact scale fit
 //      again and a fixed point of z -> loads(z) -> z in which the plan of the
-//      unsupported vertices is put in exact horizontal equilibrium for w (Eq. 3,
-//      one solve with the matrix of Eq. 14; after L-BFGS / Gauss-Newton this
-//      only removes round-off), so Eq. 1 holds to round-off with the loads of
+//      unsupported vertices is put in exact horizontal equilibrium for w (Panozzo Eq. 3,
+//      one solve with the matrix of Panozzo Eq. 14; after L-BFGS / Gauss-Newton this
+//      only removes round-off), so Panozzo Eq. 1 holds to round-off with the loads of
 //      the result. After the paper's descent Gamma* is then integrated from
-//      w_e e_e, reciprocal to round-off wherever Eq. 3 closes.
+//      w_e e_e, reciprocal to round-off wherever Panozzo Eq. 3 closes.
 // Bad input (no support, a part of the form diagram with no support) throws
 // InputError; numerical failure (diagrams that do not become reciprocal, a
 // non-positive scale, loads that do not settle, a singular system, a fit
@@ -182,7 +182,7 @@ struct BestFitResult {
   int worst_vertex = -1;            // unsupported vertex farthest from its target height
   double worst_deviation = 0;       // |z - H| there
   double seconds = 0;                // everything, figures included
-  double fit_seconds = 0;            // steps 1-4 (what Table 1's T_bestfit times)
+  double fit_seconds = 0;            // steps 1-4 (what Panozzo Table 1's T_bestfit times)
   double reciprocal_seconds = 0;     // step 1
   double figures_seconds = 0;        // residual, angle and the sampled Hausdorff distance
 };

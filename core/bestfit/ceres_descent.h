@@ -1,6 +1,6 @@
 #pragma once
 // Best-fit descent with Ceres' line-search minimizer (Panozzo et al. 2013
-// Sec. 5.2, Eq. 18-20 and the Appendix: the force densities optimised with
+// Sec. 5.2, Panozzo Eq. 18-20 and the Appendix: the force densities optimised with
 // the reciprocity constraint enforced after every step, the analytic gradient
 // and a line search).
 // Variables: the force-diagram vertices V* (#D by 2, flattened column-major and
@@ -11,7 +11,7 @@
 // (one round):
 //     F(V*) = f(w) / f0 + (mu/2) sum_e (min(0, w_e) / w_max)^2
 //     grad F = Pi B^T grad_w F,  grad_w f = -2 (C lambda) o (C z)  (Appendix)
-// f = |z_U(w) - H_U|^2 (Eq. 18, fit_objective.h) evaluated at w itself,
+// f = |z_U(w) - H_U|^2 (Panozzo Eq. 18, fit_objective.h) evaluated at w itself,
 // tension included, so F is smooth (C^1) for the line search (an evaluation
 // where K is not positive definite fails and the line search backs off);
 // f0 the energy at the start, w_max the largest force density at the start.
@@ -31,8 +31,7 @@
 // an open edge straight in plan must carry exactly zero).
 // Edges that no compressive diagram lets carry force (inner edges at a vertex
 // of an open edge that is straight in plan) are put at zero and held.
-// (Putting the penalty's tension edges at zero force by the smallest move was
-// tried: on Stairs (t) it left a surface whose loads did not settle.)
+// (Why not the smallest move to zero force: docs/bestfit.md "Alternatives measured".)
 // Ceres (ceres::GradientProblemSolver, LBFGS / BFGS / nonlinear CG / steepest
 // descent directions, Wolfe or Armijo line search) stays in ceres_descent.cpp.
 // Silent: Ceres runs with logging_type SILENT, and its glog warnings (the line

@@ -1,12 +1,12 @@
 #pragma once
 // When a best-fit descent stops, and why (Panozzo et al. 2013 Sec. 5.2: the
-// descent on f(w) of Eq. 18-20 runs until it converges; the paper names no
+// descent on f(w) of Panozzo Eq. 18-20 runs until it converges; the paper names no
 // test). A descent has converged when
 //   - over the last `window` accepted steps f fell by less than
 //     `relative_gain` of its value before them (converged_gain), or
 //   - where d_H is measured during the descent (every `hausdorff_every`
 //     steps, off by default: one measurement costs about as much as a whole
-//     Table 1 fit), d_H fell by less than `hausdorff_gain` of itself between
+//     Panozzo Table 1 fit), d_H fell by less than `hausdorff_gain` of itself between
 //     two measurements (converged_hausdorff), or
 //   - no step along the descent direction lowers f (stationary), or
 //   - f fell to round-off (fitted).

@@ -1,6 +1,6 @@
 #pragma once
 // The figure "Err." of Panozzo et al. 2013 Table 1: the largest per-vertex
-// residual of the full 3D equilibrium (Eq. 1)
+// residual of the full 3D equilibrium (Panozzo Eq. 1)
 //     r_i = sum_j w_ij (v_j - v_i) - p_i,   p_i = (0, 0, -F_i),   F_i = rho A_i,
 // over unsupported vertices, normalised by the vertex's Voronoi area A_i (and
 // by rho, so the figure is dimensionless: with rho = 1 it is exactly |r_i|/A_i).

@@ -1,18 +1,18 @@
 #pragma once
 // Connectivity of the reciprocal (force) diagram Gamma* (Panozzo et al. 2013
-// Sec. 3, Fig. 2, Eq. 6).
+// Sec. 3, Fig. 2, Panozzo Eq. 6).
 //   Gamma  = the form diagram without its supported edges (both ends supported).
 //   Gamma* = one vertex per face of Gamma (in face order), then one per chain
 //            of consecutive open edges (unsupported boundary edges; a chain
 //            ends at supported vertices, a loop with no support is one chain),
 //            and one edge per edge of Gamma.
-// Orientation (Eq. 6): edge e = (i, j) of the form diagram points from i to j.
+// Orientation (Panozzo Eq. 6): edge e = (i, j) of the form diagram points from i to j.
 // Its dual runs from the face on the left of i -> j (the face whose CCW walk
 // passes i -> j) to the face on its right; for an open edge the missing face
 // is the chain vertex. With that orientation a reciprocal pair has
 //     e*_e = w_e (x_j - x_i)          (Lemma 1, w_e >= 0),
 // and around every unsupported vertex i the duals of its edges, signed +1 for
-// edges leaving i and -1 for edges entering it, sum to zero (Eq. 3).
+// edges leaving i and -1 for edges entering it, sum to zero (Panozzo Eq. 3).
 
 #include <Eigen/Core>
 #include <vector>
@@ -32,7 +32,7 @@ struct ForceDiagramTopology {
   std::vector<int> chain_of_edge;      // #E: chain index of an open edge, else -1
   std::vector<std::vector<int>> chain_edges;  // edges of each chain
   // Dual-graph connected component of each dual vertex, and one vertex of each
-  // component (held fixed to remove the translation, Eq. 13).
+  // component (held fixed to remove the translation, Panozzo Eq. 13).
   std::vector<int> dual_component;
   std::vector<int> component_anchor;
 };
@@ -44,7 +44,7 @@ struct ForceDiagramTopology {
 ForceDiagramTopology force_diagram_topology(int num_vertices, const std::vector<std::vector<int>>& faces,
                                             const Eigen::MatrixX2i& edges, const std::vector<bool>& supported);
 
-// Initial Gamma* (Sec. 5.1): face barycentres, chain vertices at the mean of
+// Initial Gamma* (Panozzo Sec. 5.1): face barycentres, chain vertices at the mean of
 // the barycentres of their faces mirrored through the open edges' midpoints,
 // all rotated by +pi/2.
 //   plan: #V by 2; returns #D by 2

@@ -1,7 +1,7 @@
 #pragma once
 // Lattice form diagrams Gamma_+ over a plan domain (Panozzo Sec. 3: "a planar
 // domain Omega"), the default of best-fit beside the force-flow diagrams of
-// Sec. 4 (core/remeshing/scene_form_diagram.h):
+// Panozzo Sec. 4 (core/remeshing/scene_form_diagram.h):
 //   - rectangle_grid: a structured grid of nx by ny squares, each split into
 //     two triangles along alternating diagonals;
 //   - triangulate_domain: a triangular lattice of the requested spacing kept

@@ -1,16 +1,16 @@
 #pragma once
 // Least-squares reciprocal diagrams (Panozzo et al. 2013 Sec. 5.1, Eq. 11-13,
-// and the best-fit variant of the Appendix, Eq. 22).
+// and the best-fit variant of the Appendix, Panozzo Eq. 22).
 // Each iteration averages the directions of every pair of corresponding
 // edges,
 //     t_e = normalise((1 - beta) e_e/|e_e| + beta e*_e/|e*_e|)        (11)
 // then moves Gamma and Gamma* to follow them in the least-squares sense,
 //     V  = argmin sum_e |e_e  - l_e  t_e|^2                         (12)
 //     V* = argmin sum_e |e*_e - l*_e t_e|^2
-// with l_e = |e_e| and l*_e = |e*_e| of the previous iteration (Sec. 5.1), or
-// l*_e = w_e |e_e| when target force densities w are given (Eq. 22). The
+// with l_e = |e_e| and l*_e = |e*_e| of the previous iteration (Panozzo Sec. 5.1), or
+// l*_e = w_e |e_e| when target force densities w are given (Panozzo Eq. 22). The
 // translation is removed by holding one vertex of each connected component
-// (Eq. 13); with `hold_supports` (the default) every supported vertex of Gamma
+// (Panozzo Eq. 13); with `hold_supports` (the default) every supported vertex of Gamma
 // keeps its plan position, since supports are given in plan, and so does
 // every vertex listed in `held_vertices` (chosen by the user). Both normal
 // matrices are constant and factorised once (Eigen SimplicialLDLT).
@@ -50,7 +50,7 @@ class LeastSquaresReciprocal {
                          const std::vector<bool>& supported, const LeastSquaresReciprocalOptions& options = {});
   ~LeastSquaresReciprocal();
 
-  // One iteration of Eq. 11-12 (target_densities empty) or Eq. 22 (#E target w).
+  // One iteration of Panozzo Eq. 11-12 (target_densities empty) or Eq. 22 (#E target w).
   void iterate(Eigen::MatrixX2d& plan, Eigen::MatrixX2d& dual, const Eigen::VectorXd& target_densities = {}) const;
 
   // Iterates until every pair is parallel within options.tolerance_deg.

@@ -8,7 +8,7 @@
 //     K(w) x_U = -K_UB(w) x_B,  K(w) y_U = -K_UB(w) y_B,  K(w) z_U = p_U - K_UB(w) z_B,
 // so the pair (V(w), Gamma*) is exactly reciprocal for every w > 0 (Gamma*
 // integrated from w_e e_e closes around every unsupported vertex) and
-//     f(w) = |z_U(w) - H(V_U(w))|^2 + mu |V_U(w) - A_U|^2          (Eq. 18 + plan term)
+//     f(w) = |z_U(w) - H(V_U(w))|^2 + mu |V_U(w) - A_U|^2          (Panozzo Eq. 18 + plan term)
 // is minimised without constraints over u = log w (every iterate strictly
 // compressive: no active set). The plan term keeps V near the given diagram A
 // (Panozzo keeps it near by beta = 0.01 and the kept lengths of Eq. 12;
@@ -24,7 +24,7 @@
 // Armijo backtracking with the loads held, and a trial must also not raise f
 // once its own surface's loads are applied (one round of the loads' fixed
 // point, compared with the same round at the current state): without it
-// steeper, heavier surfaces were accepted until the loads ran away. A trial
+// steeper, heavier surfaces are accepted until the loads run away. A trial
 // that folds a face of the plan (signed area <= 0) is rejected. It stops when
 // f has stopped falling (descent_stop.h) or after max_iterations steps.
 // Why: with Gamma held, the reciprocal diagrams of a quad-dominant Gamma form a

@@ -1,11 +1,11 @@
 #pragma once
 // Moving Gamma* while it stays reciprocal to a fixed Gamma (Panozzo et al.
-// 2013 Sec. 5.2, Eq. 19: "Gamma*(w) is the reciprocal of Gamma(w)").
+// 2013 Sec. 5.2, Panozzo Eq. 19: "Gamma*(w) is the reciprocal of Gamma(w)").
 // With Gamma fixed, every edge pair stays parallel exactly when the dual
 // positions move within the null space of the linear map
 //     P dV* = ( n_e . (dV*_head(e) - dV*_tail(e)) )_e,   n_e = unit normal of e_e,
 // and the force densities w_e = e*_e . e_e / |e_e|^2 (Lemma 1) are linear in
-// V*: w = B V*. So the reciprocity-constrained best-fit (Eq. 19) becomes an
+// V*: w = B V*. So the reciprocity-constrained best-fit (Panozzo Eq. 19) becomes an
 // unconstrained problem in the subspace null(P), and its gradient is the
 // projection of B^T grad_w f:
 //     Pi g = g - P^T (P P^T + eps I)^{-1} P g       (P P^T factorised once).

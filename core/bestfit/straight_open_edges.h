@@ -3,7 +3,7 @@
 // 2013 Sec. 3: an open edge carries its own thrust; issue 5 item 8).
 //
 // At an unsupported vertex i inside a chain of open edges, with chain
-// neighbours a and b, Eq. 1 reads sum_j q_ij (v_i - v_j) = (0, 0, F_i), F_i > 0,
+// neighbours a and b, Panozzo Eq. 1 reads sum_j q_ij (v_i - v_j) = (0, 0, F_i), F_i > 0,
 // q >= 0. When a, i, b are collinear in plan and every other neighbour of i
 // lies strictly on one side of that line (the inside of the domain), the
 // horizontal balance across the line forces q = 0 on all of i's other edges;

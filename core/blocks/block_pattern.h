@@ -18,7 +18,7 @@ struct BlockPattern {
   std::vector<int> face_cell;
 };
 
-// The plain pattern of Fig. 10 (left): every face of Q is a cell.
+// The plain pattern of Panozzo Fig. 10 (left): every face of Q is a cell.
 BlockPattern quad_pattern(const QuadSurfaceMesh& mesh, const QuadMeshConnectivity& connectivity);
 
 // The cells from the removed edges (connected components of faces across

@@ -1,6 +1,6 @@
 #pragma once
 // Writing a scene's force diagram (`force_diagram`, Gamma*: Panozzo et al.
-// 2013 Sec. 3, Eq. 6) as a COMPAS 2 compas_tna 0.9 `ForceDiagram`, beside its
+// 2013 Sec. 3, Panozzo Eq. 6) as a COMPAS 2 compas_tna 0.9 `ForceDiagram`, beside its
 // form diagram (core/compas/compas_form_export.h), named as compas_tna's
 // ForceDiagram.from_formdiagram names it (core/compas/compas_force_keys.h):
 // one vertex per form face, keyed by the face (x, y = Voussoir's position

@@ -1,7 +1,7 @@
 #pragma once
 // Reading a COMPAS 2 compas_tna 0.9 `ForceDiagram` (as compas.json_dump writes
 // it) into the scene's `force_diagram` (Gamma*: Panozzo et al. 2013 Sec. 3,
-// Eq. 6; core/bestfit/force_diagram.h), for the scene import-compas made from
+// Panozzo Eq. 6; core/bestfit/force_diagram.h), for the scene import-compas made from
 // its form diagram. compas_tna keys each force vertex by its form face and
 // pairs the form edge (u, v) with the force edge between the faces left and
 // right of u -> v (core/compas/compas_force_keys.h): Voussoir's dual of form

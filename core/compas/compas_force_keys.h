@@ -4,7 +4,7 @@
 // force face by its free form vertex, and ForceDiagram.uv_index pairs the form
 // edge (u, v) with the force edge (halfedge[u][v], halfedge[v][u]): the face
 // left of u -> v to the face on its right. Voussoir's Gamma* (Panozzo et al.
-// 2013 Sec. 3, Eq. 6; core/bestfit/force_diagram.h) has that orientation, one
+// 2013 Sec. 3, Panozzo Eq. 6; core/bestfit/force_diagram.h) has that orientation, one
 // vertex per face and one per chain of open edges, which in compas_tna is the
 // unloaded face update_boundaries adds outside the chain. Internal to
 // core/compas/.

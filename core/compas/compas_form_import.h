@@ -4,7 +4,7 @@
 //
 // compas_tna's vertical solvers solve C_i^T Q C z = pz at the free vertices,
 // which is the scene's sum_j q_ij (z_i - z_j) = F_i (Panozzo et al. 2013
-// Eq. 4) with F = pz: pz > 0 is a downward load in both (compas_tna adds its
+// Panozzo Eq. 4) with F = pz: pz > 0 is a downward load in both (compas_tna adds its
 // self-weight to pz with a positive sign). The mapping (docs/compas.md):
 //   vertex keys, ascending    -> vertex indices 0..#V-1 (keys may have gaps)
 //   x, y, z                   -> vertices

@@ -32,7 +32,7 @@ namespace voussoir {
 enum class FieldHeuristics {
   None,       // no constraint: Panozzo Fig. 6 left
   OpenEdges,  // heuristic 1 only: Fig. 6 middle
-  All,        // heuristics 1-3: Fig. 6 right
+  All,        // heuristics 1-3: Panozzo Fig. 6 right
 };
 
 // "none", "open-edges" or "all"; anything else is an InputError naming

@@ -56,7 +56,7 @@ void validate(const PlanTriangleMesh& mesh, const FieldConstraints& c, const NRo
   }
 }
 
-// The Eq. 8-9 system on the free triangles, factorised once: Eigen's
+// The Panozzo Eq. 8-9 system on the free triangles, factorised once: Eigen's
 // simplicial LDLT on small systems (half the time of CHOLMOD's supernodal
 // set-up at 20k triangles), CHOLMOD's supernodal LLT with AMD on large ones
 // (0.9 of the simplicial time at 200k triangles), two-level preconditioned

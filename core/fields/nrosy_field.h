@@ -6,7 +6,7 @@
 //   + alpha sum_soft omega_i (theta_i - theta_bar_i)^2
 // subject to the hard constraints of Panozzo Eq. 10, theta_k = theta_bar_k.
 // N = 4: the cross field that guides the form diagram; N = 2: a line field
-// (the blocks' pattern orientation, Sec. 6).
+// (the blocks' pattern orientation, Panozzo Sec. 6).
 //
 // M lies in the plane, so all triangles share the frame of the +x axis and
 // kappa_ij = 0. Instead of MIQ's greedy rounding the field is found by the
@@ -21,9 +21,9 @@
 // minimiser (the smallest eigenvector of the dual Laplacian is constant) and
 // theta = 0 is returned. The period jumps are
 // then rounded (p_ij = round(N (theta_j - theta_i) / 2 pi)) and, with them
-// fixed, Eq. 8 is a quadratic whose minimiser is solved with the same
+// fixed, Panozzo Eq. 8 is a quadratic whose minimiser is solved with the same
 // factorisation; rounding and solving repeat until no jump changes, so the
-// angles are a minimiser of Eq. 8 for the reported jumps.
+// angles are a minimiser of Panozzo Eq. 8 for the reported jumps.
 //
 // Singularities: at an interior vertex the matched angle differences summed
 // counter-clockwise around it are (index_numerator / N) 2 pi.
@@ -49,7 +49,7 @@ struct FieldConstraints {
 struct NRosyOptions {
   int symmetry = 4;             // N
   double alpha = 0.5;           // Panozzo Eq. 8-9: smoothness (1 - alpha) vs soft constraints alpha; [0, 1)
-  int max_rounding_passes = 10; // round jumps, solve Eq. 8, until no jump changes
+  int max_rounding_passes = 10; // round jumps, solve Panozzo Eq. 8, until no jump changes
   // Free triangles above which CHOLMOD's supernodal Cholesky replaces
   // Eigen's simplicial LDLT.
   int supernodal_above = 60000;
@@ -77,7 +77,7 @@ struct DirectionField {
   };
   std::vector<Singularity> singularities;
   int hard = 0, soft = 0, free = 0;  // triangle counts
-  int rounding_passes = 0;           // Eq. 8 solves after the relaxation
+  int rounding_passes = 0;           // Panozzo Eq. 8 solves after the relaxation
   bool relaxation_only = false;      // nothing constrained: the constant field theta = 0
   bool iterative = false;            // solved by conjugate gradients (NRosyOptions::iterative_above)
   int cg_iterations = 0;             // summed over the solves

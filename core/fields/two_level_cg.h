@@ -1,7 +1,7 @@
 #pragma once
 // Conjugate gradients with a two-level preconditioner for the large sparse
 // symmetric positive definite systems of the cross field (Panozzo et al. 2013
-// Eq. 8-9 on the free triangles, core/fields/nrosy_field.h), where a sparse
+// Panozzo Eq. 8-9 on the free triangles, core/fields/nrosy_field.h), where a sparse
 // Cholesky factorisation of millions of unknowns costs tens of seconds.
 // The preconditioner is the symmetric two-grid cycle of unsmoothed
 // aggregation (Vanek, Mandel and Brezina 1996; Notay 2010): a forward

@@ -1,7 +1,7 @@
 #pragma once
 // Heights of hidden vertices (Liu et al. 2013, Sec. 3.2): a vertex the
 // regular triangulation hides has an empty power cell, no edge and no force,
-// so vertical equilibrium (Eq. 2) does not determine its height. It is put on
+// so vertical equilibrium (Liu Eq. 2) does not determine its height. It is put on
 // the thrust network's surface: the barycentric height of the plan triangle
 // that holds it.
 //

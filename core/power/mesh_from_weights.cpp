@@ -150,7 +150,7 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   const BoundaryConditions conditions = boundary_conditions(V, w, topology, supported, source);
   const PowerDiagram diagram = power_diagram(V, w, result.triangles, topology, &conditions);
 
-  // Step 4: force densities = Hodge stars (Eq. 5 inside; to (a_k, b_k) on segment edges).
+  // Step 4: force densities = Hodge stars (Liu Eq. 5 inside; to (a_k, b_k) on segment edges).
   result.edges = topology.edges;
   result.force_densities = hodge_star_cotan(V, result.triangles, w, topology);
   for (Eigen::Index e = 0; e < topology.edges.rows(); ++e)

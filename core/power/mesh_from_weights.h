@@ -2,10 +2,10 @@
 // The self-supporting 3D mesh of a set of weighted points (Liu et al. 2013,
 // Sec. 3.4 "Computing the 3D mesh", steps 1-5): constrained Delaunay
 // triangulation of the points and boundary polylines, edge flips to the
-// (locally) regular triangulation with hidden-vertex removal (Sec. 3.2),
+// (locally) regular triangulation with hidden-vertex removal (Liu Sec. 3.2),
 // weighted circumcentres (the power diagram = the reciprocal diagram rotated
-// by 90 degrees), force densities as Hodge stars (Eq. 3-5), and heights from
-// vertical equilibrium (Eq. 2).
+// by 90 degrees), force densities as Hodge stars (Liu Eq. 3-5), and heights from
+// vertical equilibrium (Liu Eq. 2).
 //
 // Implementation notes (docs/power-diagrams.md): convex hole-free inputs
 // without initial_triangles go straight to CGAL's regular triangulation
@@ -41,7 +41,7 @@ struct MeshFromWeightsOptions {
   // Added: an editing loop passes the same workspace on every call; the
   // symbolic factorisation is reused while edges and supports are unchanged.
   MeshFromWeightsWorkspace* workspace = nullptr;
-  // Added: force the edge-flip path (constrained Delaunay + Sec. 3.2 flips)
+  // Force the edge-flip path (constrained Delaunay + Liu Sec. 3.2 flips)
   // even on convex hole-free inputs, where CGAL's regular triangulation is used.
   bool always_flip = false;
 };
@@ -56,7 +56,7 @@ struct MeshFromWeightsResult {
   std::string message;                  // why it failed, when it failed
   Eigen::MatrixX3i triangles;           // #F by 3 CCW regular triangulation (hidden vertices excluded)
   Eigen::MatrixX2i edges;               // #E by 2
-  Eigen::VectorXd force_densities;      // #E Hodge stars (Eq. 5)
+  Eigen::VectorXd force_densities;      // #E Hodge stars (Liu Eq. 5)
   Eigen::VectorXd heights;              // #V z (supports keep theirs; hidden vertices get their lifted-triangle height)
   Eigen::MatrixX2d power_vertices;      // weighted circumcentres, one per triangle, then segment points (a_k, b_k)
   Eigen::MatrixX2i power_edges;         // #E by 2 dual edge endpoints in power_vertices ([-1,-1]: none / unbounded)
@@ -70,7 +70,7 @@ struct MeshFromWeightsResult {
   Eigen::VectorXd loads;                  // #V loads used (given, or density x power-cell area)
   Eigen::VectorXd weights;                // #V weights used (segment tuples in the scene set some)
   std::vector<bool> closed_cells;         // #V power cell closed (interior or unsupported segment vertex)
-  std::vector<BoundarySegment> segments;  // fitted boundary segment tuples (Sec. 3.4), the scene's `segments`
+  std::vector<BoundarySegment> segments;  // fitted boundary segment tuples (Liu Sec. 3.4), the scene's `segments`
   std::vector<int> concave_boundary_vertices;
   std::vector<int> convex_boundary_vertices;
   double max_segment_plane_misfit = 0;    // 0 when the weights satisfy the segment boundary conditions

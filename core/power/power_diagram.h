@@ -10,7 +10,7 @@
 // Inputs:  V #V by 2, w #V, F #F by 3 CCW, topology = triangle_edge_topology(F),
 //          conditions = boundary_conditions(...) (nullptr: no segments).
 // Outputs: see PowerDiagram. The signed dual ratio of an edge is its Hodge star
-//          (Eq. 4); for a segment edge, measured to (a_k, b_k).
+//          (Liu Eq. 4); for a segment edge, measured to (a_k, b_k).
 
 #include <Eigen/Core>
 #include <vector>

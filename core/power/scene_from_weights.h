@@ -16,7 +16,7 @@ namespace voussoir {
 
 struct SceneFromWeightsOptions {
   double load_density = 0;   // > 0: loads are this density x power-cell area instead of the scene's
-  bool always_flip = false;  // constrained Delaunay + edge flips (Sec. 3.2) even on convex, hole-free plans
+  bool always_flip = false;  // constrained Delaunay + edge flips (Liu Sec. 3.2) even on convex, hole-free plans
 };
 
 struct SceneFromWeightsResult {

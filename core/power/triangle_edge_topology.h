@@ -2,7 +2,7 @@
 // Edge connectivity of a CCW triangle mesh (connectivity only, no geometry):
 // the edges, the triangles left and right of each, the opposite corners, and
 // each triangle's edges. The power module's Hodge stars (Liu et al. 2013
-// Eq. 4-5), power diagrams, flips and weight fits all index edges by it.
+// Liu Eq. 4-5), power diagrams, flips and weight fits all index edges by it.
 
 #include <Eigen/Core>
 

@@ -24,7 +24,7 @@ AffineRow to_row(double constant, const std::map<int, double>& terms) {
 
 // star_e as an affine function of the parameters (weights, then (a_k, b_k,
 // h_k) offsets of every segment k at num_vertices + 3k + {0,1,2}): star =
-// star0 + J w (Eq. 5) on interior edges; on an open segment edge the Eq. 5
+// star0 + J w (Liu Eq. 5) on interior edges; on an open segment edge the Eq. 5
 // boundary term (weighted circumcentre to the bisector's foot) plus the foot
 // to (a_k, b_k) along e_perp: star = (c_left - c_right).e_perp / |e|^2.
 class EdgeStarRows {

@@ -4,10 +4,10 @@
 // ready for its augmented-Lagrangian solver (weights_from_mesh.cpp, the only
 // Ceres translation unit of the fit):
 //   equilibrium rows   sum_j star_ij(W) (z_i - z_j) - F_i at every fitted vertex i,
-//                      star = star0 + J W (Eq. 5, affine in W)
+//                      star = star0 + J W (Liu Eq. 5, affine in W)
 //   inequality rows    (star_e - margin) / star_scale >= 0 on the constrained edges
 //   equality rows      the lifted point of every boundary-segment vertex on its
-//                      segment plane z = a_k x + b_k y + h_k (Sec. 3.4)
+//                      segment plane z = a_k x + b_k y + h_k (Liu Sec. 3.4)
 // Parameters (#V + 3 #segments): u = W / weight_unit, then the offsets of
 // (a_k, b_k) / point_unit and h_k / weight_unit from the initial tuples.
 //   plan #V by 2, z #V heights, F #F by 3 CCW triangles, loads #V (positive

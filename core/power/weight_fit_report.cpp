@@ -76,7 +76,7 @@ void report_segments(const Eigen::MatrixX2d& plan, const TriangleEdgeTopology& t
 }
 
 // Star bounds over the constrained edges and the equilibrium residuals of
-// the fitted stars (Eq. 5 directly, not the scaled rows).
+// the fitted stars (Liu Eq. 5 directly, not the scaled rows).
 void report_fit_quality(const TriangleEdgeTopology& topology, const Eigen::VectorXd& z, const Eigen::VectorXd& loads,
                         const std::vector<int>& unsupported, const std::vector<double>& multipliers,
                         double load_scale, WeightsFromMeshResult& result) {

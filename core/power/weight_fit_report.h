@@ -31,7 +31,7 @@ void report_segments(const Eigen::MatrixX2d& plan, const TriangleEdgeTopology& t
 
 // Star bounds over the constrained edges, active edges (multiplier > 0) and the
 // equilibrium residuals of the fitted stars at the unsupported vertices
-// (Eq. 5 directly, not the scaled rows). z #V heights, loads #V.
+// (Liu Eq. 5 directly, not the scaled rows). z #V heights, loads #V.
 void report_fit_quality(const TriangleEdgeTopology& topology, const Eigen::VectorXd& z, const Eigen::VectorXd& loads,
                         const std::vector<int>& unsupported, const std::vector<double>& multipliers,
                         double load_scale, WeightsFromMeshResult& result);

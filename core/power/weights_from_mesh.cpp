@@ -504,11 +504,8 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
                        result.kkt_residual <= options_.kkt_tolerance))
       return true;
     // Grow the penalty only after an exact minimisation that did not cut
-    // the violation enough (an unfinished one is simply continued). Growing
-    // it also when the complementarity measure stalls (the standard rule) was
-    // measured to hurt: on the 1,024-vertex grid from zero the penalty then
-    // climbs to 1e3 and the loop stalls for 60 updates (at 10 it takes 36;
-    // the slow part was the proximal term, see the options).
+    // the violation enough (an unfinished one is simply continued), not when
+    // the complementarity measure stalls (docs/power-diagrams.md).
     if (inner_converged_ && violation > options_.constraint_tolerance && violation > 0.25 * previous_violation)
       penalty_ = std::min(penalty_ * options_.penalty_growth, options_.max_penalty);
     previous_violation = violation;
@@ -564,7 +561,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   result.constrained.assign(num_edges, false);
   for (int e = 0; e < num_edges; ++e) result.constrained[e] = !topology.is_boundary(e);
 
-  // Boundary segments (Sec. 3.4): unsupported boundary vertices must be
+  // Boundary segments (Liu Sec. 3.4): unsupported boundary vertices must be
   // concave (InputError naming a convex one); each segment k adds the
   // variables (a_k, b_k, h_k). Its open boundary edges are constrained like
   // interior ones, their dual edge ends at (a_k, b_k).
@@ -584,7 +581,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   const bool converged = solver.run(static_cast<int>(fit_vertices.unsupported.size()), result);
   result.final_penalty = solver.penalty();
 
-  // Report, from Eq. 5 directly.
+  // Report, from Liu Eq. 5 directly.
   result.weights = fit.weight_unit * Eigen::Map<const Eigen::VectorXd>(solver.weights().data(), num_vertices);
   for (int v : result.pinned_vertices) result.weights(v) = initial(v);  // exactly, not via the scaling
   result.excluded_vertices = fit_vertices.excluded;

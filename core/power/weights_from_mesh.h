@@ -1,11 +1,11 @@
 #pragma once
 // Power weights that fit a given self-supporting mesh (Liu et al. 2013,
-// Sec. 3.4 "Computing power weights from a self-supporting mesh", Eq. 15):
+// Sec. 3.4 "Computing power weights from a self-supporting mesh", Liu Eq. 15):
 //
 //   min_W  sum_{unsupported i} ( sum_{j ~ i} star_ij(W) (z_i - z_j) - F_i )^2
 //   s.t.   star_ij(W) >= 0 on every interior edge,
 //
-// with star(W) = star0 + J W the Hodge star of Eq. 5 (affine in W), so this
+// with star(W) = star0 + J W the Hodge star of Liu Eq. 5 (affine in W), so this
 // is a convex QP. Horizontal equilibrium holds by construction (the power
 // cells close); the objective is the vertical disequilibrium, and the
 // inequalities keep the input triangulation regular for the fitted weights.
@@ -29,7 +29,7 @@
 // the paper, two more vertices (non-collinear with it) keep their initial
 // weights; this changes neither the objective nor the constraints.
 //
-// Boundary segments (Sec. 3.4, Sec. 5; core/power/boundary_conditions.h):
+// Boundary segments (Liu Sec. 3.4, Sec. 5; core/power/boundary_conditions.h):
 // unsupported boundary vertices must be concave (an unsupported convex one is
 // an InputError naming it). Each segment k adds variables (a_k, b_k, h_k) and
 // the equality constraints (|p|^2 - w_v) / 2 = a_k x_v + b_k y_v + h_k at its
@@ -67,13 +67,10 @@ struct WeightsFromMeshOptions {
   // weights (see the .cpp): keeps each Gauss-Newton system positive definite
   // (the fit is underdetermined). It also slows the outer loop: every
   // update is a proximal-point step, which cuts an error component of
-  // Hessian eigenvalue mu only by proximal / (proximal + mu). Measured on the
-  // 1,024-vertex grid vault from zero: 1e-10 halves the objective per update
-  // (36 updates), 1e-14 converges in 3.
+  // Hessian eigenvalue mu only by proximal / (proximal + mu), so it is tiny
+  // (docs/power-diagrams.md, "Defaults of weights_from_mesh").
   double proximal_weight = 1e-14;
-  // Used instead when the mesh has unsupported boundary segments (measured:
-  // 1e-10 and 1e-12 stall or need 31 updates on the concave-segment example,
-  // 1e-14 converges in 2-11 updates from zero or perturbed weights).
+  // Used instead when the mesh has unsupported boundary segments.
   double proximal_weight_with_segments = 1e-14;
   double initial_penalty = 10;       // in the normalised units (loads / load scale, stars / star scale)
   double penalty_growth = 10;
@@ -89,8 +86,7 @@ struct WeightsFromMeshOptions {
   // The mesh counts as reproduced (and the loop stops) when every
   // equilibrium residual is within this of the largest load and every star
   // is >= star_margin / 2 (> 0). The margin alone leaves residuals of its
-  // order where the mesh has stars of 0 (measured on the best-fit examples:
-  // 3.6e-10 to 1.5e-8), so this must be well above star_margin.
+  // order where the mesh has stars of 0, so this must be well above star_margin.
   double reproduction_tolerance = 1e-6;
   bool verbose = false;              // print Ceres progress
 };
@@ -104,7 +100,7 @@ struct WeightsFromMeshResult {
   std::string message;
   Eigen::VectorXd weights;        // #V
   Eigen::MatrixX2i edges;         // #E by 2 (triangle_edge_topology(F).edges)
-  Eigen::VectorXd hodge_stars;    // #E Eq. 5 with the fitted weights (force densities)
+  Eigen::VectorXd hodge_stars;    // #E Liu Eq. 5 with the fitted weights (force densities)
   std::vector<bool> constrained;  // #E: interior edges (the ones with star >= 0 imposed)
   std::vector<int> pinned_vertices;  // fixed_vertex and the two gauge vertices
   // Vertices in no triangle (hidden vertices): not fitted; when inside a
@@ -125,7 +121,7 @@ struct WeightsFromMeshResult {
   int inner_iterations = 0;         // Ceres Problem::Evaluate calls, summed (= newton_steps)
   double final_penalty = 0;
   double seconds = 0;
-  // Boundary segments (Sec. 3.4) with their fitted tuples: every lifted
+  // Boundary segments (Liu Sec. 3.4) with their fitted tuples: every lifted
   // point (p, (|p|^2 - w) / 2) of a segment's vertices (supported ends
   // included, so segments meeting at a support share its lifted point) on
   // z = a x + b y + h; (a, b) is where the open edges' duals end.
@@ -140,7 +136,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
                                         const WeightsFromMeshOptions& options = {});
 
 // The objective of the QP for given weights (sum_i residual_i^2), computed
-// directly from Eq. 5; used by the tests and the report.
+// directly from Liu Eq. 5; used by the tests and the report.
 double weights_from_mesh_objective(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& F,
                                    const std::vector<bool>& supported, const Eigen::VectorXd& loads,
                                    const Eigen::VectorXd& weights);

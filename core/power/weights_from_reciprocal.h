@@ -1,11 +1,11 @@
 #pragma once
 // Power weights that reproduce a given reciprocal diagram (Liu et al. 2013,
 // Sec. 3.3 and Sec. 3.4 "Computing power weights from a reciprocal
-// diagram"; Eq. 5).
+// diagram"; Liu Eq. 5).
 //
 // On the extended primal diagram (a triangulation of a convex, hole-free
 // plan domain; edges added to fill holes and concave parts carry r_e = 0),
-// the Hodge star of Eq. 5 is affine in the weights, star(w) = star0 + J w,
+// the Hodge star of Liu Eq. 5 is affine in the weights, star(w) = star0 + J w,
 // and the weights of a reciprocal diagram solve star_e(w) = r_e on every
 // interior edge. These N_e - N_b equations are dependent: around every
 // interior vertex the power cell closes (the closure condition), so two
@@ -74,7 +74,7 @@ struct WeightsFromReciprocalResult {
   double seconds = 0;
 };
 
-// The closure rule with edge tagging (Sec. 3.4, step 1): for every interior
+// The closure rule with edge tagging (Liu Sec. 3.4, step 1): for every interior
 // vertex, two non-parallel incident interior edges that no other vertex has
 // removed. Visits vertices in index order and repairs a vertex left without
 // two free edges by an augmenting path (a neighbour gives up an edge and

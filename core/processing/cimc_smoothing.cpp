@@ -16,7 +16,7 @@ namespace {
 
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-// d(4 A_i)/d w_m for all i, m on the mesh's triangulation (Eq. 7 differentiated,
+// d(4 A_i)/d w_m for all i, m on the mesh's triangulation (Liu Eq. 7 differentiated,
 // star affine in w with Jacobian from hodge_star_weight_jacobian).
 Eigen::SparseMatrix<double> area_jacobian(const PowerMesh& mesh) {
   const RowSparse star_jacobian = hodge_star_weight_jacobian(mesh.V, mesh.F, mesh.topology);
@@ -73,14 +73,14 @@ double median_curvature(const PowerMesh& mesh, const std::vector<bool>& free, co
   return values[values.size() / 2];
 }
 
-// Sec. 4.2: the regular triangulation with hidden-vertex removal, then every
+// Liu Sec. 4.2: the regular triangulation with hidden-vertex removal, then every
 // hidden vertex reset onto its lifted triangle and inserted back. Returns the
 // number reset, -1 when a hidden vertex cannot be placed.
 int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::MatrixX3i& F, double lift) {
   const LocallyRegularResult regular = locally_regular_triangulation(V, w, F);
   if (!regular.success) return -1;
   F = regular.triangles;
-  const Eigen::VectorXd phi = 0.5 * (V.rowwise().squaredNorm() - w);  // Eq. 9
+  const Eigen::VectorXd phi = 0.5 * (V.rowwise().squaredNorm() - w);  // Liu Eq. 9
   auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
   for (int v : regular.hidden_vertices) {
     const Eigen::Vector2d p = V.row(v).transpose();
@@ -139,10 +139,10 @@ int reset_hidden_vertices(const Eigen::MatrixX2d& V, Eigen::VectorXd& w, Eigen::
 
 enum class Rule { Full, Diagonal, Sequential, Averaging };
 
-// Eq. 7 at one vertex from its own triangles (the power cell of i depends only on w_i
+// Liu Eq. 7 at one vertex from its own triangles (the power cell of i depends only on w_i
 // and its 1-ring): 4 A_i = sum_j star_ij (|e_ij|^2 - w_j + w_i) and its derivative
 // d(4 A_i)/d w_i = sum_j [star_ij + d star_ij/d w_i (|e_ij|^2 - w_j + w_i)], summed per
-// triangle (i, j, k) over its two edges at i (each interior edge gets both halves of Eq. 5).
+// triangle (i, j, k) over its two edges at i (each interior edge gets both halves of Liu Eq. 5).
 struct LocalArea {
   double four_area = 0, derivative = 0;
 };
@@ -160,7 +160,7 @@ LocalArea local_power_cell_area(const Eigen::MatrixX2d& V, const Eigen::VectorXd
     const double cot_i = u.dot(v) / doubled_area;
     const double cot_j = (p_i - p_j).dot(p_k - p_j) / doubled_area;
     const double cot_k = (p_i - p_k).dot(p_j - p_k) / doubled_area;
-    // Edge i-j (apex k) and edge i-k (apex j): half stars of Eq. 5 and their w_i-derivatives.
+    // Edge i-j (apex k) and edge i-k (apex j): half stars of Liu Eq. 5 and their w_i-derivatives.
     const double length_ij = u.squaredNorm(), length_ik = v.squaredNorm();
     const double star_ij = 0.5 * (cot_k + ((w(i) - w(k)) * cot_j + (w(j) - w(k)) * cot_i) / length_ij);
     const double star_ik = 0.5 * (cot_j + ((w(i) - w(j)) * cot_k + (w(k) - w(j)) * cot_i) / length_ik);
@@ -171,7 +171,7 @@ LocalArea local_power_cell_area(const Eigen::MatrixX2d& V, const Eigen::VectorXd
   return local;
 }
 
-// One Gauss-Seidel sweep of Eq. 8 on the fixed triangulation F: the free vertices in
+// One Gauss-Seidel sweep of Liu Eq. 8 on the fixed triangulation F: the free vertices in
 // order, each updated with the already-updated weights of its neighbours,
 // w_i <- w_i - lambda (4 A_i - 8 F_i / H) / (d(4 A_i)/d w_i). Returns the new weights.
 Eigen::VectorXd eq8_sequential_sweep(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,

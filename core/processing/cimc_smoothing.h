@@ -1,27 +1,27 @@
 #pragma once
 // Self-supporting shape smoothing towards constant isotropic mean curvature
 // (CIMC) with respect to the stress potential (Liu et al. 2013, Sec. 4.2,
-// Eq. 6-8), plus the plain weight averaging of Fig. 5f for comparison.
+// Liu Eq. 6-8), plus the plain weight averaging of Fig. 5f for comparison.
 //
-// CIMC at vertex i (Eq. 6): 2 F_i = A_i H, with A_i the power-cell area
-// (Eq. 7). Plan positions stay fixed; the weights of interior, unsupported
+// CIMC at vertex i (Liu Eq. 6): 2 F_i = A_i H, with A_i the power-cell area
+// (Liu Eq. 7). Plan positions stay fixed; the weights of interior, unsupported
 // vertices are updated by a damped Newton step on g_i(w) = 4 A_i(w) - 8 F_i / H:
-//   - NewtonUpdate::Eq8Diagonal: the paper's Eq. 8 literally, every vertex
+//   - NewtonUpdate::Eq8Diagonal: Liu Eq. 8 literally, every vertex
 //     updated with its own derivative d(4 A_i)/d w_i (Jacobi-like);
-//   - NewtonUpdate::Eq8Sequential: Eq. 8 applied vertex by vertex (a
+//   - NewtonUpdate::Eq8Sequential: Liu Eq. 8 applied vertex by vertex (a
 //     Gauss-Seidel sweep: each update uses the neighbours' already-updated
 //     weights; A_i and its derivative from the vertex's own triangles), the
 //     triangulation made regular after each sweep. About twice as fast as
-//     Eq8Diagonal, still linear: ~150 sweeps to 1e-6 on Fig. 5's setting;
+//     Eq8Diagonal, still linear: ~150 sweeps to 1e-6 on Liu Fig. 5's setting;
 //   - NewtonUpdate::Full: the same Newton iteration with the full sparse
-//     Jacobian d(4 A_i)/d w_m on the current triangulation (Eq. 8 is its
+//     Jacobian d(4 A_i)/d w_m on the current triangulation (Liu Eq. 8 is its
 //     diagonal), which converges quadratically.
 // Boundary (and supported) weights are fixed. After each step the
 // triangulation is made regular again by edge flips; a step that would hide
 // a vertex is halved (the vertex is kept) or, with reset_hidden_vertices, the
-// hidden vertex is reset onto its lifted triangle (Sec. 4.2); with
+// hidden vertex is reset onto its lifted triangle (Liu Sec. 4.2); with
 // keep_topology the damping lambda is halved until no edge flips. Heights follow from vertical
-// equilibrium with the given loads (Eq. 2).
+// equilibrium with the given loads (Liu Eq. 2).
 
 #include <Eigen/Core>
 #include <string>
@@ -49,7 +49,7 @@ struct CimcSmoothingOptions {
   // back by splitting the triangle (or the two triangles of the edge it lies on).
   // Exactly on the plane its power cell is a single point, where the cell area
   // grows only quadratically with its weight (dA_i/dw_i = 0), so the next Newton /
-  // Eq. 8 step is huge and hides the neighbours (what we measure, bench_processing
+  // Liu Eq. 8 step is huge and hides the neighbours (what we measure, bench_processing
   // reset-hidden: every one of the 37 resetting cases out of 296 random 10 x 10
   // cases cascaded and stopped). So the reset weight is raised by reset_lift x
   // (mean squared edge length of that triangle), which opens the cell: with 0.1
@@ -94,7 +94,7 @@ CimcSmoothingResult cimc_smoothing(const Eigen::MatrixX2d& V, const Eigen::Matri
                                    const std::vector<bool>& supported, const Eigen::VectorXd& loads,
                                    const Eigen::VectorXd& heights, const CimcSmoothingOptions& options = {});
 
-// Fig. 5f: w_i' = mean of the neighbours' weights at the same free vertices,
+// Liu Fig. 5f: w_i' = mean of the neighbours' weights at the same free vertices,
 // with the same flips and report (residual measured with options.mean_curvature
 // or the input's median H).
 CimcSmoothingResult weight_averaging_smoothing(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
@@ -102,8 +102,8 @@ CimcSmoothingResult weight_averaging_smoothing(const Eigen::MatrixX2d& V, const 
                                                const Eigen::VectorXd& loads, const Eigen::VectorXd& heights,
                                                const CimcSmoothingOptions& options = {});
 
-// The Jacobian d(4 A_i)/d w_m of Eq. 7 on a fixed triangulation, rows and
-// columns of all #V vertices (Eq. 8's denominator is its diagonal).
+// The Jacobian d(4 A_i)/d w_m of Liu Eq. 7 on a fixed triangulation, rows and
+// columns of all #V vertices (Liu Eq. 8's denominator is its diagonal).
 // V #V by 2, F #F by 3, w #V.
 Eigen::MatrixXd power_cell_area_jacobian_dense(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
                                                const Eigen::VectorXd& w);

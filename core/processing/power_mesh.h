@@ -1,8 +1,8 @@
 #pragma once
 // A weighted plan triangulation with the quantities every processing loop of
 // Liu et al. 2013 Sec. 4-5 reads: edge topology, Hodge stars (Eq. 5, the signed
-// force densities), power-cell areas (Eq. 7), and heights from vertical
-// equilibrium (Eq. 2) with a solver that keeps its symbolic factorisation
+// force densities), power-cell areas (Liu Eq. 7), and heights from vertical
+// equilibrium (Liu Eq. 2) with a solver that keeps its symbolic factorisation
 // while the edge set is unchanged.
 
 #include <Eigen/Core>
@@ -18,8 +18,8 @@ struct PowerMesh {
   Eigen::VectorXd w;                // #V power weights
   Eigen::MatrixX3i F;               // #F by 3 CCW triangles
   TriangleEdgeTopology topology;    // edges of F
-  Eigen::VectorXd hodge_star;       // #E (Eq. 5) aligned with topology.edges
-  Eigen::VectorXd power_cell_areas; // #V (Eq. 7; meaningful at interior vertices)
+  Eigen::VectorXd hodge_star;       // #E (Liu Eq. 5) aligned with topology.edges
+  Eigen::VectorXd power_cell_areas; // #V (Liu Eq. 7; meaningful at interior vertices)
 };
 
 // Recomputes topology, Hodge stars and power-cell areas from V, w, F.

@@ -68,7 +68,7 @@ class PiecewiseLinear final : public StressPotentialField {
       gradients_.row(f) << (du * v.y() - dv * u.y()) / det, (dv * u.x() - du * v.x()) / det;
     }
     // Continuous gradient: area-weighted vertex averages of the triangle
-    // gradients, interpolated linearly (the fixed-point update Eq. 14 chatters
+    // gradients, interpolated linearly (the fixed-point update Liu Eq. 14 chatters
     // on a discontinuous one).
     vertex_gradients_ = Eigen::MatrixX2d::Zero(V.rows(), 2);
     Eigen::VectorXd area_sum = Eigen::VectorXd::Zero(V.rows());

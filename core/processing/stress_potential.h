@@ -2,12 +2,12 @@
 // The stress potential of a power-diagram parameterisation and smooth
 // versions of it (Liu et al. 2013, Sec. 4.1 and 4.3 step 1, Eq. 9-10).
 //
-//   Eq. 9:  Phi_i = (x_i^2 + y_i^2 - w_i) / 2   (the lifted points; Phi is the
+//   Liu Eq. 9:  Phi_i = (x_i^2 + y_i^2 - w_i) / 2   (the lifted points; Phi is the
 //           piecewise-linear union of the lifted triangles)
-//   Eq. 10: w_0(x, y) = x^2 + y^2 - 2 Phi_0(x, y)
+//   Liu Eq. 10: w_0(x, y) = x^2 + y^2 - 2 Phi_0(x, y)
 //
 // A smooth Phi_0 is either analytic (a quadratic a x^2 + b y^2 + c xy + d x +
-// e y + f, which covers the paper's Fig. 6 and Fig. 8 potentials) or the
+// e y + f, which covers Liu's Fig. 6 and Fig. 8 potentials) or the
 // discrete Phi refined by modified butterfly subdivision (Zorin et al. 1996)
 // applied `levels` times (the paper uses 2) and evaluated smoothly.
 
@@ -17,9 +17,9 @@
 
 namespace voussoir {
 
-// V #V by 2, w #V -> #V values (Eq. 9).
+// V #V by 2, w #V -> #V values (Liu Eq. 9).
 Eigen::VectorXd stress_potential_from_weights(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w);
-// Inverse of Eq. 9 (= Eq. 10 at the vertices): w_i = x_i^2 + y_i^2 - 2 Phi_i.
+// Inverse of Liu Eq. 9 (= Eq. 10 at the vertices): w_i = x_i^2 + y_i^2 - 2 Phi_i.
 Eigen::VectorXd weights_from_stress_potential(const Eigen::MatrixX2d& V, const Eigen::VectorXd& phi);
 
 // A smooth potential Phi_0 with its gradient and Hessian.
@@ -35,7 +35,7 @@ class StressPotentialField {
     gradient_out = gradient(p);
     hessian_out = hessian(p);
   }
-  // Eq. 10 and its gradient: w_0 = |p|^2 - 2 Phi_0, grad w_0 = 2 p - 2 grad Phi_0.
+  // Liu Eq. 10 and its gradient: w_0 = |p|^2 - 2 Phi_0, grad w_0 = 2 p - 2 grad Phi_0.
   double weight(const Eigen::Vector2d& p) const { return p.squaredNorm() - 2 * value(p); }
   Eigen::Vector2d weight_gradient(const Eigen::Vector2d& p) const { return 2 * p - 2 * gradient(p); }
 };
@@ -63,7 +63,7 @@ void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::Vector
 // Phi_0 from the discrete potential: butterfly subdivision of (x, y, Phi) `levels` times,
 // evaluated by a moving least-squares quadratic over the refined samples within
 // twice the mean edge length (so Phi_0, grad Phi_0 and Hess Phi_0 are smooth
-// and consistent; a piecewise-linear evaluation makes Eq. 14 chatter), sampled
+// and consistent; a piecewise-linear evaluation makes Liu Eq. 14 chatter), sampled
 // once into a bicubic Hermite grid of the mean edge length for speed.
 // V #V by 2, F #F by 3, phi #V.
 std::unique_ptr<StressPotentialField> make_subdivided_potential(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,

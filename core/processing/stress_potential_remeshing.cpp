@@ -37,7 +37,7 @@ ForceDensityStatistics interior_statistics(const PowerMesh& mesh) {
 }
 
 // Largest Hessian eigenvalue of the least-squares quadratic through the samples
-// (the step normalisation of Eq. 14, see the header of stress_potential_remeshing.cpp).
+// (the step normalisation of Liu Eq. 14, see the header of stress_potential_remeshing.cpp).
 double largest_hessian_eigenvalue(const Eigen::MatrixX2d& V, const StressPotentialField& phi0) {
   Eigen::Matrix2d mean = Eigen::Matrix2d::Zero();
   for (Eigen::Index i = 0; i < V.rows(); ++i) mean += phi0.hessian(V.row(i).transpose());
@@ -105,7 +105,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
   const auto start = std::chrono::steady_clock::now();
   StressPotentialRemeshingResult result;
   const int n = static_cast<int>(V.rows());
-  // Step 1: Phi_0, analytic or estimated (Eq. 9 + butterfly subdivision).
+  // Step 1: Phi_0, analytic or estimated (Liu Eq. 9 + butterfly subdivision).
   const std::unique_ptr<StressPotentialField> phi0 =
       options.analytic_potential ? make_quadratic_potential(*options.analytic_potential)
                                  : make_subdivided_potential(V, F, stress_potential_from_weights(V, w),
@@ -138,7 +138,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
 
   const double L = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   const double threshold = options.movement_threshold * L;
-  // Eq. 14 applied to s Phi (same minimiser of Eq. 11, E scales by s): s = 1 / largest
+  // Liu Eq. 14 applied to s Phi (same minimiser of Eq. 11, E scales by s): s = 1 / largest
   // Hessian eigenvalue keeps the fixed-point step from overshooting for stiff potentials.
   const double largest = largest_hessian_eigenvalue(V, *phi0);
   const double step_scale = largest > 1 ? 1 / largest : 1.0;
@@ -164,7 +164,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
   PowerMesh trial;
   trial.w = mesh.w;
   for (int iteration = 0; iteration < options.max_iterations && !converged; ++iteration) {
-    // (a) Eq. 14: area-weighted mean of the one-ring's weighted circumcentres (the
+    // (a) Liu Eq. 14: area-weighted mean of the one-ring's weighted circumcentres (the
     // gradients of the lifted triangles) plus grad w_0 / 2 = p - grad Phi_0.
     weighted_sum.setZero();
     area_sum.setZero();
@@ -197,7 +197,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
       Eigen::Vector2d s;
       if (options.metric_preconditioning) {
         // Newton-like step in the local metric Hess Phi_0 (eigenvalues clamped
-        // from below); Eq. 14 is this step for Phi_0 = |p|^2 / 2.
+        // from below); Liu Eq. 14 is this step for Phi_0 = |p|^2 / 2.
         const double half_trace = 0.5 * (hessian(0, 0) + hessian(1, 1));
         const double half_difference = 0.5 * (hessian(0, 0) - hessian(1, 1));
         const double radius = std::sqrt(half_difference * half_difference + hessian(0, 1) * hessian(0, 1));
@@ -223,7 +223,7 @@ StressPotentialRemeshingResult stress_potential_remeshing(const Eigen::MatrixX2d
       plain_movement = std::max(plain_movement, s.norm() + weight_change);
     }
     displacement = step;
-    // (d) on the plain step: once Eq. 14 itself would move every vertex by less than the
+    // (d) on the plain step: once Liu Eq. 14 itself would move every vertex by less than the
     // threshold, take that step (not an extrapolated one) and stop after it.
     const bool last_step = plain_movement < threshold;
     if (memory > 0 && !last_step) {

@@ -4,17 +4,17 @@
 // smooth Phi_0 (a generalised optimal Delaunay triangulation), keeping the
 // shape's stress field and usually lowering the force densities.
 //
-//   (a) interior vertex update, Eq. 14:
+//   (a) interior vertex update, Liu Eq. 14:
 //         p_i' = sum_j |T_j| c_j / sum_j |T_j| + grad w_0(p_i) / 2
 //       over the triangles T_j of the one-ring, c_j their weighted circumcentres;
-//   (b) w_i' = w_0(p_i') (Eq. 10) at every vertex;
+//   (b) w_i' = w_0(p_i') (Liu Eq. 10) at every vertex;
 //   (c) regular triangulation update (edge flips from the previous one);
 //   (d) stop when max_i |p_i' - p_i| + |w_i' - w_i| < 1e-4 L, L the diagonal of
 //       the plan bounding box (for the step taken and for the plain step from the
 //       same positions, so an accelerated iteration stops where the plain one would);
 //   (e) loads from the piecewise-linear pressure of the initial mesh M^0,
 //       F(p) interpolating F_i^0 / A(p_i^0) (A: one-ring area), F_i = A(p_i) F(p_i),
-//       then heights from vertical equilibrium (Eq. 2).
+//       then heights from vertical equilibrium (Liu Eq. 2).
 // Phi_0 is analytic or the butterfly-subdivided Phi of the input weights
 // (core/processing/stress_potential.h). Boundary and supported vertices stay.
 // A step that would fold a triangle is shortened for the vertices involved.
@@ -34,9 +34,9 @@ struct StressPotentialRemeshingOptions {
   int subdivision_levels = 2;
   int max_iterations = 300;
   double movement_threshold = 1e-4;   // times the bounding-box diagonal L
-  // Step of Eq. 14 measured in the metric of Phi_0: p' = p + (Hess Phi_0)^-1 (mean c - grad Phi_0)
-  // (identical to Eq. 14 for Phi_0 = |p|^2 / 2, same fixed points); otherwise the
-  // step is Eq. 14 scaled by 1 / (largest Hessian eigenvalue) so stiff potentials do not overshoot.
+  // Step of Liu Eq. 14 measured in the metric of Phi_0: p' = p + (Hess Phi_0)^-1 (mean c - grad Phi_0)
+  // (identical to Liu Eq. 14 for Phi_0 = |p|^2 / 2, same fixed points); otherwise the
+  // step is Liu Eq. 14 scaled by 1 / (largest Hessian eigenvalue) so stiff potentials do not overshoot.
   bool metric_preconditioning = true;
   // Anderson acceleration of the fixed-point iteration (a)-(c) over the last
   // anderson_memory steps (Walker & Ni 2011), restarted whenever the triangulation
@@ -64,7 +64,7 @@ struct StressPotentialRemeshingResult {
   Eigen::MatrixX2i initial_edges;
   double mean_interior_force_density_before = 0, mean_interior_force_density_after = 0;
   double max_interior_force_density_before = 0, max_interior_force_density_after = 0;
-  double discretization_error_before = 0, discretization_error_after = 0;  // Eq. 11, 3-point quadrature
+  double discretization_error_before = 0, discretization_error_after = 0;  // Liu Eq. 11, 3-point quadrature
   double final_movement = 0;          // of the last iteration, over L (step (d), see movement_history)
   // Per iteration: max(movement of the step taken, movement the plain step (a)-(b) would
   // make from the same positions) over L; (d) stops when it is below movement_threshold.
@@ -90,7 +90,7 @@ Eigen::VectorXd transfer_loads_piecewise_linear(const Eigen::MatrixX2d& V0, cons
 // One-ring areas A(p_i): the sum of the plan areas of the triangles at each vertex. #V.
 Eigen::VectorXd one_ring_areas(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F);
 
-// Eq. 11 by the 3-point edge-midpoint rule on every triangle (exact for quadratic Phi_0):
+// Liu Eq. 11 by the 3-point edge-midpoint rule on every triangle (exact for quadratic Phi_0):
 // integral of (Phi_piecewise_linear - Phi_0) over the plan domain.
 double stress_potential_discretization_error(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F,
                                              const Eigen::VectorXd& w, const StressPotentialField& phi0);

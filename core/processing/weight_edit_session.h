@@ -5,14 +5,14 @@
 // The session keeps the regular triangulation, its topology and the
 // equilibrium solver's symbolic factorisation between edits: each edit flips
 // from the previous triangulation (core/processing/weighted_edge_flips.h),
-// recomputes the Hodge stars (Eq. 5) and solves vertical equilibrium (Eq. 2).
+// recomputes the Hodge stars (Liu Eq. 5) and solves vertical equilibrium (Eq. 2).
 // The Cholesky factor (CHOLMOD) of an earlier equilibrium matrix is reused as
 // the preconditioner of conjugate gradients started from the previous
 // heights; a small edit converges in a few iterations, also after edge flips
 // (the unknowns stay the same). The factor is rebuilt only when CG needs more
 // than 25 iterations, i.e. after the weights drifted far from the factored state.
 //
-// Scope: scenes whose boundary vertices are all supported (Fig. 5, 11 and the
+// Scope: scenes whose boundary vertices are all supported (Liu Fig. 5, 11 and the
 // editing inset); boundary segments with unsupported vertices need the
 // segment points for their boundary force densities: use edit_weights
 // (core/processing/weight_editing.h), which goes through mesh_from_weights.

@@ -108,7 +108,7 @@ struct WeightParameterisation {
   std::vector<AffineExpression> extra_objective;  // (h_k - h_hat_k) terms
 };
 
-// Hodge-star constraints of Eq. 15 on the current triangulation, as affine
+// Hodge-star constraints of Liu Eq. 15 on the current triangulation, as affine
 // expressions of the variables: star_e = star0_e + sum_m J_em w_m(x).
 void star_constraints(const Scene& scene, const Eigen::MatrixX3i& F, const WeightParameterisation& parameters,
                       double relative_margin, std::vector<AffineExpression>& constraints, std::vector<double>& bounds,
@@ -162,7 +162,7 @@ struct EditQpSolution {
   Eigen::VectorXd weights;  // #V, the parameterisation evaluated at the solution
 };
 
-// Eq. 15 for a parameterisation: min sum_i (w_i - desired_i)^2 plus its extra
+// Liu Eq. 15 for a parameterisation: min sum_i (w_i - desired_i)^2 plus its extra
 // terms, subject to the Hodge-star constraints on star_scene's triangulation.
 EditQpSolution solve_edit_qp(const Scene& star_scene, const Eigen::MatrixX3i& F, const WeightParameterisation& parameters,
                              const Eigen::VectorXd& desired, const WeightEditOptions& options) {
@@ -188,7 +188,7 @@ EditQpSolution solve_edit_qp(const Scene& star_scene, const Eigen::MatrixX3i& F,
   return solution;
 }
 
-// Solves Eq. 15 for a parameterisation, applies the result.
+// Solves Liu Eq. 15 for a parameterisation, applies the result.
 WeightEditResult solve_and_apply(Scene& scene, const Scene& trial_template, const WeightParameterisation& parameters,
                                  const Eigen::VectorXd& desired, const WeightEditOptions& options) {
   const auto start = Clock::now();
@@ -199,7 +199,7 @@ WeightEditResult solve_and_apply(Scene& scene, const Scene& trial_template, cons
   WeightEditResult result;
   if (!qp.success) {
     result.weights = weights;
-    result.message = "Eq. 15 cannot keep the topology: " + qp.message + "; scene unchanged";
+    result.message = "Liu Eq. 15 cannot keep the topology: " + qp.message + "; scene unchanged";
     result.penalty_rounds = qp.rounds;
     result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
@@ -382,7 +382,7 @@ WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2
     const Eigen::VectorXd& weights = solution.weights;
     if (!qp.success) {
       result.weights = weights;
-      result.message = "Eq. 15 cannot keep the topology with the moved segment points: " + qp.message + "; scene unchanged";
+      result.message = "Liu Eq. 15 cannot keep the topology with the moved segment points: " + qp.message + "; scene unchanged";
       result.penalty_rounds = qp.rounds;
       return result;
     }

@@ -1,9 +1,9 @@
 #pragma once
 // Self-supporting surface editing through the power weights (Liu et al. 2013,
 // Sec. 5): a weight change with exponential falloff, the topology-preserving
-// edit of Eq. 15 (a QP solved with Ceres), boundary segment tuples moved by
+// edit of Liu Eq. 15 (a QP solved with Ceres), boundary segment tuples moved by
 // the user with their offsets h_k as variables (Fig. 10), and sharp features
-// along a polyline (Fig. 11). Plain functions on a Scene, for the CLI and the
+// along a polyline (Liu Fig. 11). Plain functions on a Scene, for the CLI and the
 // viewer. Every edit either succeeds and rewrites the scene (faces, edges,
 // force_densities, heights, weights, "force_diagram", "segments", report) or
 // leaves the scene unchanged and says why (a vertex would be hidden, the
@@ -25,7 +25,7 @@ namespace voussoir {
 struct MeshFromWeightsWorkspace;
 class WeightEditSession;
 
-// Sec. 5: dw(p) = exp(-|p - p*|^2 / sigma) dw(p*) at every vertex. V #V by 2 (or 3). Returns #V.
+// Liu Sec. 5: dw(p) = exp(-|p - p*|^2 / sigma) dw(p*) at every vertex. V #V by 2 (or 3). Returns #V.
 Eigen::VectorXd falloff_weight_change(const Eigen::MatrixXd& V, int center_vertex, double center_change, double sigma);
 
 struct WeightEditOptions {
@@ -41,7 +41,7 @@ struct WeightEditOptions {
   // Sessions need a fully supported boundary: for scenes with unsupported boundary
   // segments leave this null.
   WeightEditSession* session = nullptr;
-  // Eq. 15: each interior edge must keep star >= margin x (mean interior star of the current mesh).
+  // Liu Eq. 15: each interior edge must keep star >= margin x (mean interior star of the current mesh).
   double relative_star_margin = 1e-3;
   int max_penalty_rounds = 8;
   double initial_penalty = 100;  // mu of the first penalty round (x100 per round)
@@ -56,13 +56,13 @@ struct WeightEditResult {
   int edge_flips = 0;                  // flips from the previous triangulation
   bool topology_kept = false;          // the triangles are those before the edit
   double min_interior_star = 0;        // after the edit
-  double objective = 0;                // Eq. 15 objective at the solution (QP edits)
+  double objective = 0;                // Liu Eq. 15 objective at the solution (QP edits)
   double max_segment_plane_misfit = 0;
   int penalty_rounds = 0;
   double seconds = 0;
 };
 
-// Unconstrained edit (Sec. 5 "Manipulating weights"): new weights, then the
+// Unconstrained edit (Liu Sec. 5 "Manipulating weights"): new weights, then the
 // regular triangulation from the current one, force densities, heights.
 WeightEditResult edit_weights(Scene& scene, const Eigen::VectorXd& weights, const WeightEditOptions& options = {});
 
@@ -70,7 +70,7 @@ WeightEditResult edit_weights(Scene& scene, const Eigen::VectorXd& weights, cons
 WeightEditResult edit_weight_with_falloff(Scene& scene, int vertex, double change, double sigma,
                                           const WeightEditOptions& options = {});
 
-// Eq. 15: argmin sum_i (w_i - desired_i)^2 subject to star_e(w) > 0 on every
+// Liu Eq. 15: argmin sum_i (w_i - desired_i)^2 subject to star_e(w) > 0 on every
 // interior edge of the current triangulation (with the margin) and the
 // segment planes of "segments" (weights of segment vertices follow their
 // tuples). fixed: #V flags of weights held at desired (sharp features), may be empty.
@@ -78,14 +78,14 @@ WeightEditResult edit_weights_keep_topology(Scene& scene, const Eigen::VectorXd&
                                             const std::vector<bool>& fixed = {},
                                             const WeightEditOptions& options = {});
 
-// Fig. 10: segment k's point (a_k, b_k) moves to new_points[k] (rows with NaN
+// Liu Fig. 10: segment k's point (a_k, b_k) moves to new_points[k] (rows with NaN
 // keep theirs); its offset h_k becomes a variable penalised by (h_k - h_k_hat)^2,
-// the other weights stay as close as possible to theirs (Eq. 15), topology kept.
+// the other weights stay as close as possible to theirs (Liu Eq. 15), topology kept.
 WeightEditResult edit_segments_keep_topology(Scene& scene, const Eigen::MatrixX2d& new_points,
                                              const WeightEditOptions& options = {});
 
-// Fig. 11: the same change at every vertex within `width` of the plan polyline
-// (rows: points), those weights fixed, Eq. 15 for the rest. width <= 0: half the mean edge length.
+// Liu Fig. 11: the same change at every vertex within `width` of the plan polyline
+// (rows: points), those weights fixed, Liu Eq. 15 for the rest. width <= 0: half the mean edge length.
 WeightEditResult create_sharp_feature(Scene& scene, const Eigen::MatrixX2d& polyline, double change, double width = 0,
                                       const WeightEditOptions& options = {});
 

@@ -1,6 +1,6 @@
 #pragma once
 // The quadratic program behind the topology-preserving edits (Liu et al. 2013,
-// Eq. 15), in generic affine form, solved with Ceres (the only translation
+// Liu Eq. 15), in generic affine form, solved with Ceres (the only translation
 // unit of this module that includes Ceres: weight_editing_qp.cpp):
 //     minimise   sum_r (objective_r(x))^2
 //     subject to constraint_c(x) >= bound_c

@@ -68,7 +68,7 @@ struct RigidBodySimulationOptions {
   // simulated as the compound of its exact convex pieces (3 tetrahedra under
   // every cap triangle, when the points follow the blocks field's
   // intrados/extrados layout): as one hull it would overlap its neighbours
-  // (curved bricks: 1-230 % excess on the Table 1 examples).
+  // (curved bricks: 1-230 % excess on the Panozzo Table 1 examples).
   double convex_tolerance = 1e-3;
 };
 

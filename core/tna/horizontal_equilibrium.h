@@ -33,7 +33,7 @@ struct HorizontalOptions {
   int max_iterations = 20000;
   std::vector<int> fixed;       // vertices that keep their plan position, besides the supports
   // #D by 2 force diagram to start from (e.g. the scene's, of an earlier
-  // run); empty: the initial dual (Sec. 5.1). Used when it has the
+  // run); empty: the initial dual (Panozzo Sec. 5.1). Used when it has the
   // topology's #D rows, otherwise InputError.
   Eigen::MatrixX2d start;
   ProgressCallback progress;    // false cancels

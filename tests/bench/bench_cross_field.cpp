@@ -12,7 +12,7 @@
 //                                                     I: NRosyOptions::iterative_above)
 // Row: heuristics, asked N, vertices, triangles, mesh s, edges s, constraints s (of which curvature s),
 // solver (CG iterations), field s (of which factorisation or preconditioner s), remeshing s, total s,
-// CPU s, peak RSS MB, hard, soft, singularities, rounding passes, Eq. 8 + 9 energy, Gamma_+ vertices.
+// CPU s, peak RSS MB, hard, soft, singularities, rounding passes, Panozzo Eq. 8 + 9 energy, Gamma_+ vertices.
 
 #include <sys/resource.h>
 #include <sys/wait.h>

@@ -1,7 +1,7 @@
 // Benchmark (issue 3 item 8): `from-weights` (mesh_from_weights) on N random
 // weighted points in the unit square, beside a bare baseline: CGAL
 // Regular_triangulation_2 insertion of the same weighted points plus one
-// sparse Cholesky (CHOLMOD) of the same equilibrium Laplacian (Eq. 2 with
+// sparse Cholesky (CHOLMOD) of the same equilibrium Laplacian (Liu Eq. 2 with
 // Hodge-star force densities) and its solve.
 //
 // One row per process, so that the peak resident set size is per row:
@@ -74,7 +74,7 @@ double cotangent(const Kernel::Point_2& at, const Kernel::Point_2& a, const Kern
   return (ux * vx + uy * vy) / std::abs(ux * vy - uy * vx);
 }
 
-// Bare baseline: insertion, the Laplacian with Eq. 5 weights, one CHOLMOD factorisation and solve.
+// Bare baseline: insertion, the Laplacian with Liu Eq. 5 weights, one CHOLMOD factorisation and solve.
 void run_baseline(const voussoir::Scene& scene, int& triangles, int& hidden) {
   const int total = scene.num_vertices();
   std::vector<std::pair<RegularTriangulation::Weighted_point, int>> points;

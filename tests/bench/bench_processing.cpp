@@ -78,7 +78,7 @@ int fig5() {
   sequential_options.update = NewtonUpdate::Eq8Sequential;
   const CimcSmoothingResult sequential =
       cimc_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, sequential_options);
-  // How many iterations the two Eq. 8 variants need to reach the tolerance, when let run.
+  // How many iterations the two Liu Eq. 8 variants need to reach the tolerance, when let run.
   auto iterations_to_tolerance = [&](NewtonUpdate update) {
     CimcSmoothingOptions long_run = options;
     long_run.update = update;
@@ -123,7 +123,7 @@ int fig5() {
   const CimcSmoothingResult averaging =
       weight_averaging_smoothing(c.mesh.V, c.mesh.F, c.w, c.supported, c.loads, c.heights, averaging_options);
   std::printf("\nmax |2F_i - A_i H| / (A_i H) per iteration (power-cell area std/mean in brackets)\n");
-  std::printf("%5s  %-26s %-26s %-26s %-26s\n", "iter", "CIMC, full Newton", "Eq. 8, all at once", "Eq. 8, sequential sweep",
+  std::printf("%5s  %-26s %-26s %-26s %-26s\n", "iter", "CIMC, full Newton", "Liu Eq. 8, all at once", "Eq. 8, sequential sweep",
               "weight averaging (5f)");
   auto cell = [](const CimcSmoothingResult& r, size_t k) {
     char text[64];
@@ -141,17 +141,17 @@ int fig5() {
   std::printf("\n%-34s %-44s %s\n", "", "paper (Fig. 5, Sec. 4.2)", "ours");
   std::printf("%-34s %-44s %d iterations to %.2e, %.4f s\n", "CIMC smoothing", "smooth after 35 iterations, 0.05 s",
               newton.iterations, newton.final_relative_residual, newton.seconds);
-  std::printf("%-34s %-44s residual %.2e after 35 iterations\n", "Eq. 8, all vertices at once", "(the paper's update rule)",
+  std::printf("%-34s %-44s residual %.2e after 35 iterations\n", "Liu Eq. 8, all vertices at once", "(the paper's update rule)",
               diagonal.final_relative_residual);
-  std::printf("%-34s %-44s residual %.2e after %d sweeps%s\n", "Eq. 8, sequential (Gauss-Seidel)",
+  std::printf("%-34s %-44s residual %.2e after %d sweeps%s\n", "Liu Eq. 8, sequential (Gauss-Seidel)",
               "\"applying this formula to each vertex\"", sequential.final_relative_residual, sequential.iterations,
               sequential.success ? " (below 1e-6)" : "");
-  std::printf("%-34s %-44s all at once: %d, sequential: %d (-1: not within 3000)\n", "Eq. 8 iterations to 1e-6", "(35)",
+  std::printf("%-34s %-44s all at once: %d, sequential: %d (-1: not within 3000)\n", "Liu Eq. 8 iterations to 1e-6", "(35)",
               diagonal_to_tolerance, sequential_to_tolerance);
   std::printf("%-34s %-44s all at once %.4f (%.0f per decade), sequential %.4f (%.0f per decade)\n",
-              "Eq. 8 linearised at the solution", "spectral radius of the iteration", jacobi_radius,
+              "Liu Eq. 8 linearised at the solution", "spectral radius of the iteration", jacobi_radius,
               -1 / std::log10(jacobi_radius), gauss_seidel_radius, -1 / std::log10(gauss_seidel_radius));
-  std::printf("%-34s %-44s residual %.2e after %d sweeps%s\n", "Eq. 8 sequential, over-relaxed", "(not in the paper: lambda = 1)",
+  std::printf("%-34s %-44s residual %.2e after %d sweeps%s\n", "Liu Eq. 8 sequential, over-relaxed", "(not in the paper: lambda = 1)",
               sor.final_relative_residual, sor.iterations, sor.success ? " (below 1e-6)" : "");
   std::printf("%-34s %-44s lambda = %.3f (Young's optimum from the Jacobi radius)\n", "", "", omega);
   std::printf("%-34s %-44s residual %.2e after 500 iterations\n", "weight averaging", "does not converge after 500",
@@ -181,7 +181,7 @@ int fig6(const std::string& png_dir) {
               "(c) estimated Phi_0", "-25% mean, 100 it", -reduction(e), e.mean_interior_force_density_before,
               e.mean_interior_force_density_after, e.max_interior_force_density_before, e.max_interior_force_density_after,
               e.iterations, e.seconds);
-  std::printf("discretisation error Eq. 11: (b) %.5f -> %.5f, (c) %.5f -> %.5f; converged: (b) %s (c) %s\n",
+  std::printf("discretisation error Liu Eq. 11: (b) %.5f -> %.5f, (c) %.5f -> %.5f; converged: (b) %s (c) %s\n",
               b.discretization_error_before, b.discretization_error_after, e.discretization_error_before,
               e.discretization_error_after, b.success ? "yes" : b.message.c_str(), e.success ? "yes" : e.message.c_str());
   std::printf("total load: %.6f before, %.6f (b), %.6f (c)\n", c.loads.sum(), b.loads.sum(), e.loads.sum());
@@ -209,7 +209,7 @@ int fig8() {
   const PlanTriangulation mesh = ellipse_mesh(10, 0.3, 8);
   const int n = static_cast<int>(mesh.V.rows());
   std::printf("Fig. 8: s = (-2x^2 - 4y^2 - xy + 1)/4, Phi = (x^2 + y^2)/2, unstructured ellipse mesh of %d vertices\n", n);
-  const Eigen::VectorXd w = Eigen::VectorXd::Zero(n);  // Eq. 10 with Phi = |p|^2 / 2
+  const Eigen::VectorXd w = Eigen::VectorXd::Zero(n);  // Liu Eq. 10 with Phi = |p|^2 / 2
   const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, n);
   const std::vector<bool> supported = boundary_vertex_mask(topology, n);
   PowerMesh initial{mesh.V, w, mesh.F, {}, {}, {}};
@@ -288,7 +288,7 @@ int table() {
     // weights (mesh_from_weights + its JSON fields), timed alone to subtract it.
     const Eigen::VectorXd solved = r.weights;
     const double t_apply = median_seconds(9, [&] { Scene scene = base; edit_weights(scene, solved); });
-    row("Sec. 5 QP edit, Eq. 15 solve", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, std::max(t - t_apply, 1e-9));
+    row("Sec. 5 QP edit, Liu Eq. 15 solve", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, std::max(t - t_apply, 1e-9));
     row("Sec. 5 QP edit + scene rebuild", base.num_vertices(), r.success ? "-" : "FAILED", 0.2, t);
   }
   {

@@ -50,7 +50,7 @@ struct RemeshCase {
 };
 
 // Fig. 6: a grid-like plan (17 x 17 = 289 vertices, interior jittered by 0.2 cells)
-// whose weights sample Phi = x^2 + 5 y^2 + xy (Eq. 10), regular triangulation.
+// whose weights sample Phi = x^2 + 5 y^2 + xy (Liu Eq. 10), regular triangulation.
 // An n x n grid over [-1, 1]^2 (jittered), weights from Fig. 6's Phi, loads
 // 0.01 x one-ring area, supported boundary.
 inline RemeshCase fig6_grid_case(int n, double jitter, unsigned seed, GridDiagonals diagonals) {

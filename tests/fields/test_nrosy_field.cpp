@@ -136,7 +136,7 @@ TEST(NRosyField, EnergyIsEquationEightOfTheAnglesAndAMinimum) {
   EXPECT_GT(f.soft_energy, 0);
   EXPECT_NEAR(f.energy, recomputed_energy(s, f, alpha), 1e-12 * std::max(1.0, f.energy));
   EXPECT_NEAR(f.energy, f.smoothness_energy + f.soft_energy, 1e-15);
-  // A minimiser of Eq. 8-9: moving any free angle a little raises the energy.
+  // A minimiser of Panozzo Eq. 8-9: moving any free angle a little raises the energy.
   std::vector<char> hard(f.angles.size(), 0);
   for (int t : s.constraints.hard_triangles) hard[t] = 1;
   std::mt19937 random(7);
