@@ -121,27 +121,25 @@ TEST(LawsonFlips, BothPoliciesReachLocalRegularity) {
       }
 }
 
-TEST(LawsonFlips, CoCircularQuadrilateralsAreNotFlipped) {
-  // Unjittered square grid, equal weights: every quadrilateral is co-circular.
-  const Case c = make_case(0, 0.0, 0.0);
+// Runs every policy on c within the budget: `expected` flips, and whether the
+// budget ran out; a run of no flips leaves nothing blocked and F as it was.
+void expect_flips(const Case& c, long long budget, long long expected, bool ran_out) {
   for (const Policy& policy : kPolicies) {
     LawsonFlipMesh mesh(c.mesh.V, c.w, c.mesh.F, policy.test);
     long long flips = 0;
-    EXPECT_FALSE(run_once(mesh, policy, 1000000, flips).any_blocked) << policy.name;
-    EXPECT_EQ(flips, 0) << policy.name;
+    const LawsonRun run = run_once(mesh, policy, budget, flips);
+    EXPECT_EQ(run.budget_ran_out, ran_out) << policy.name;
+    EXPECT_EQ(flips, expected) << policy.name;
+    if (expected > 0) continue;
+    EXPECT_FALSE(run.any_blocked) << policy.name;
     EXPECT_EQ(mesh.triangles(), c.mesh.F) << policy.name;
   }
 }
 
-TEST(LawsonFlips, BudgetIsObeyed) {
-  const Case c = make_case(2, 0.3, 0.3);
-  for (const Policy& policy : kPolicies) {
-    LawsonFlipMesh mesh(c.mesh.V, c.w, c.mesh.F, policy.test);
-    long long flips = 0;
-    EXPECT_TRUE(run_once(mesh, policy, 3, flips).budget_ran_out) << policy.name;
-    EXPECT_EQ(flips, 3) << policy.name;
-  }
-}
+// Unjittered square grid, equal weights: every quadrilateral is co-circular.
+TEST(LawsonFlips, CoCircularQuadrilateralsAreNotFlipped) { expect_flips(make_case(0, 0.0, 0.0), 1000000, 0, false); }
+
+TEST(LawsonFlips, BudgetIsObeyed) { expect_flips(make_case(2, 0.3, 0.3), 3, 3, true); }
 
 // Figures recorded from the two former engines on the same inputs
 // (docs/power-diagrams.md, "The flip engine"), in tests/data/lawson_flips_recorded.txt:
