@@ -1,5 +1,5 @@
-// The paper's own best-fit descent (Panozzo et al. 2013 Sec. 5.2, Panozzo
-// Eq. 20 and 22; core/bestfit/paper_gradient_descent.h): the steps lower f,
+// The paper's own best-fit descent (Panozzo et al. 2013 Sec. 5.2,
+// Panozzo Eq. 20 and 22; core/bestfit/paper_gradient_descent.h): the steps lower f,
 // w stays >= 0, progress is reported once per step, and a cancel stops
 // before the first step.
 

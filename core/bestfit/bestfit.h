@@ -18,8 +18,8 @@
 //        descent's polish.
 //      - MovingPlan (moving_plan_descent.h): the plan follows the force
 //        densities (quad-dominant diagrams).
-//      - GradientDescent (paper_gradient_descent.h): the paper's own, Panozzo
-//        Eq. 20 and 22; w is the state, the diagrams follow approximately.
+//      - GradientDescent (paper_gradient_descent.h): the paper's own,
+//        Panozzo Eq. 20 and 22; w is the state, the diagrams follow approximately.
 //      Loads (rho x Voronoi area on the surface, or in plan) are held fixed
 //      within a step and refreshed between steps.
 //   4. Last pass: after the paper's descent, least-squares diagrams towards w
@@ -156,7 +156,7 @@ struct BestFitResult {
   int worst_vertex = -1;            // unsupported vertex farthest from its target height
   double worst_deviation = 0;       // |z - H| there
   double seconds = 0;                // everything, figures included
-  double fit_seconds = 0;            // steps 1-4 (what Table 1's T_bestfit times)
+  double fit_seconds = 0;            // steps 1-4 (what Panozzo Table 1's T_bestfit times)
   double reciprocal_seconds = 0;     // step 1
   double figures_seconds = 0;        // residual, angle and the sampled Hausdorff distance
   // Figures of one method only.

@@ -1,8 +1,8 @@
 #pragma once
-// Best-fit's last pass (Panozzo et al. 2013 Sec. 3, F_i = rho A_i, and
-// Eq. 1): the loads must be those of the surface they hold up. With the force
+// Best-fit's last pass (Panozzo et al. 2013 Sec. 3, F_i = rho A_i,
+// and Panozzo Eq. 1): the loads must be those of the surface they hold up. With the force
 // densities w fixed, the plan of the unsupported vertices is put in exact
-// horizontal equilibrium (Eq. 3, the plan solve with the matrix of Eq. 14 and
+// horizontal equilibrium (Panozzo Eq. 3, the plan solve with the matrix of Eq. 14 and
 // zero loads; it depends on w alone), then the loads F = G(F) = rho A(z(F))
 // are iterated: first the plain loop F <- G(F), which settles at once on most
 // surfaces; when it does not (mixed Voronoi cells switch formula where a
@@ -26,7 +26,7 @@ struct SettleLoadsOptions {
   double density = 1;  // rho
   DualArea area_kind = DualArea::Voronoi;
   AreaMeasure area_measure = AreaMeasure::Surface;
-  bool correct_plan = true;       // the plan solve of Eq. 3 (off: the plan as given)
+  bool correct_plan = true;       // the plan solve of Panozzo Eq. 3 (off: the plan as given)
   int plain_rounds = 300;         // most rounds of the plain loop
   double plain_tolerance = 1e-14; // the plain loop stops below this relative load change
   // The plain loop hands over to Newton when after this many rounds the change

@@ -153,7 +153,7 @@ bool flipped_regular_triangulation(const Eigen::MatrixX2d& V, const Eigen::Vecto
 }
 
 // Steps 3-4: weighted circumcentres, boundary segments and the power diagram; force
-// densities as Hodge stars (Eq. 5 inside; to (a_k, b_k) on segment edges); the loads
+// densities as Hodge stars (Liu Eq. 5 inside; to (a_k, b_k) on segment edges); the loads
 // (given, or density x power-cell area of closed cells; none on a hidden vertex).
 void power_diagram_stage(const Scene& scene, const Eigen::MatrixX2d& V, const Eigen::VectorXd& w,
                          const TriangleEdgeTopology& topology, const MeshFromWeightsOptions& options,
@@ -217,7 +217,7 @@ VerticalEquilibriumResult solve_in_spatial_order(const MeshFromWeightsResult& re
   return solved;
 }
 
-// Step 5: heights from vertical equilibrium (Eq. 2). Hidden vertices have no edge: they
+// Step 5: heights from vertical equilibrium (Liu Eq. 2). Hidden vertices have no edge: they
 // are held like supports (and get their lifted-triangle height after).
 VerticalEquilibriumResult solve_heights(const Scene& scene, const Triangulation& triangulation,
                                         const MeshFromWeightsOptions& options, MeshFromWeightsResult& result) {

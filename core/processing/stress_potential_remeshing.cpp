@@ -38,7 +38,7 @@ ForceDensityStatistics interior_statistics(const PowerMesh& mesh) {
 }
 
 // Largest Hessian eigenvalue of the least-squares quadratic through the samples
-// (the step normalisation of Eq. 14, see the header of stress_potential_remeshing.cpp).
+// (the step normalisation of Liu Eq. 14, see the header of stress_potential_remeshing.cpp).
 double largest_hessian_eigenvalue(const Eigen::MatrixX2d& V, const StressPotentialField& phi0) {
   Eigen::Matrix2d mean = Eigen::Matrix2d::Zero();
   for (Eigen::Index i = 0; i < V.rows(); ++i) mean += phi0.hessian(V.row(i).transpose());
@@ -109,12 +109,12 @@ struct RemeshingState {
   FreeVertices free;
 };
 
-// Constants of the iteration: the stopping threshold of step (d) and the step scales of Eq. 14.
+// Constants of the iteration: the stopping threshold of step (d) and the step scales of Liu Eq. 14.
 struct RemeshingScales {
   double L = 0;          // diagonal of the plan bounding box
   double threshold = 0;  // movement_threshold x L
   double largest = 0;    // largest Hessian eigenvalue of Phi_0 (the metric step's clamp)
-  // Eq. 14 applied to s Phi (same minimiser of Eq. 11, E scales by s): s = 1 / largest
+  // Liu Eq. 14 applied to s Phi (same minimiser of Eq. 11, E scales by s): s = 1 / largest
   // Hessian eigenvalue keeps the fixed-point step from overshooting for stiff potentials.
   double step_scale = 1;
 };
@@ -183,7 +183,7 @@ void one_ring_circumcenter_sums(RemeshingState& state, Eigen::MatrixX2d& weighte
 
 // Liu Eq. 14 at one vertex: mismatch = mean c - grad Phi_0 (= grad w_0 / 2 + mean c - p),
 // as a Newton-like step in the local metric Hess Phi_0 (eigenvalues clamped from below at
-// 0.1 largest; Eq. 14 itself for Phi_0 = |p|^2 / 2), or scaled by step_scale.
+// 0.1 largest; Liu Eq. 14 itself for Phi_0 = |p|^2 / 2), or scaled by step_scale.
 Eigen::Vector2d eq14_vertex_step(const Eigen::Vector2d& mismatch, const Eigen::Matrix2d& hessian, bool metric,
                                  const RemeshingScales& scales) {
   if (!metric) return scales.step_scale * mismatch;
@@ -331,7 +331,7 @@ RemeshingStop iterate_to_fixed_point(const StressPotentialField& phi0, const Str
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     const double plain_movement = eq14_steps(state, phi0, options, scales, memory == 0 ? &relaxation : nullptr, step);
     displacement = step;
-    // Once Eq. 14 itself would move every vertex by less than the threshold, take that
+    // Once Liu Eq. 14 itself would move every vertex by less than the threshold, take that
     // step (not an extrapolated one) and stop after it.
     if (memory > 0 && !(plain_movement < scales.threshold))
       accelerate_step(state, step, previous_step_norm, anderson, displacement);

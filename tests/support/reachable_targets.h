@@ -1,8 +1,8 @@
 #pragma once
 // Families of self-supporting targets that best-fit must recover (issue 17
 // item 1): random force densities (seeded) on a triangulated domain, the plan
-// put in horizontal equilibrium for them (force density method, Panozzo et
-// al. 2013 Eq. 3: open edges and oculi sag inwards as they must), the heights
+// put in horizontal equilibrium for them (force density method,
+// Panozzo Eq. 3: open edges and oculi sag inwards as they must), the heights
 // in vertical equilibrium under their own weight (mixed Voronoi cells on the
 // surface, rho = 1: best-fit's default load model, core/self_weight_
 // equilibrium.h). Each target is therefore exactly reachable on its own plan
@@ -185,7 +185,7 @@ inline ReachableTarget make_reachable_target(const ReachableSpec& spec) {
     }
   }
 
-  // The plan in horizontal equilibrium for q (Eq. 3), supports held.
+  // The plan in horizontal equilibrium for q (Panozzo Eq. 3), supports held.
   FitObjective objective(n, target.edges, supported);
   Eigen::MatrixX3d vertices = Eigen::MatrixX3d::Zero(n, 3);
   vertices.leftCols<2>() = diagram.vertices;
