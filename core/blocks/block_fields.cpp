@@ -1,5 +1,6 @@
 #include "core/blocks/block_fields.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -51,6 +52,27 @@ std::vector<std::vector<Eigen::Vector2d>> supported_stretches(const Eigen::Matri
   return stretches;
 }
 
+// The fan triangles of S's faces with positive plan area. A face of a
+// force-flow diagram may have a straight corner (a T-junction, Panozzo
+// Sec. 4.3), whose fan triangle is flat in plan: it covers no point of the
+// plan, so the height field is the same without it, and the mesh target
+// refuses flat triangles.
+TriangleMesh plan_covering_triangles(TriangleMesh mesh) {
+  const Eigen::Vector2d lo = mesh.vertices.leftCols<2>().colwise().minCoeff().transpose();
+  const Eigen::Vector2d hi = mesh.vertices.leftCols<2>().colwise().maxCoeff().transpose();
+  const double extent = std::max((hi - lo).maxCoeff(), 1e-12);
+  Eigen::Index kept = 0;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector2d a = mesh.vertices.row(mesh.triangles(t, 0)).head<2>().transpose();
+    const Eigen::Vector2d b = mesh.vertices.row(mesh.triangles(t, 1)).head<2>().transpose();
+    const Eigen::Vector2d c = mesh.vertices.row(mesh.triangles(t, 2)).head<2>().transpose();
+    const double twice_area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(0.5 * twice_area) > 1e-14 * extent * extent) mesh.triangles.row(kept++) = mesh.triangles.row(t);
+  }
+  mesh.triangles.conservativeResize(kept, 3);
+  return mesh;
+}
+
 }  // namespace
 
 BlockFields block_fields(const Scene& scene, const std::string& source, int samples) {
@@ -77,7 +99,7 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
   const double diagonal = (plan.colwise().maxCoeff() - plan.colwise().minCoeff()).norm();
   constraints.supports.tolerance = 1e-9 * diagonal;
   constraints.source = source;
-  const TriangleMesh surface = triangle_mesh(scene.vertices, scene.faces);
+  const TriangleMesh surface = plan_covering_triangles(triangle_mesh(scene.vertices, scene.faces));
   const std::unique_ptr<HeightTarget> height = make_mesh_target(surface.vertices, surface.triangles, source);
 
   FormDiagramFieldOptions options;
