@@ -14,7 +14,7 @@ SECONDS_PER=${1:-60}
 BUILD=${2:-$ROOT/build-fuzz}
 OUT=${3:-$PWD/out/fuzz}
 HARNESSES=${HARNESSES:-fuzz_scene_reader fuzz_target_readers fuzz_compas_reader fuzz_commands}
-command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing (fix: scripts/install-deps.sh)" >&2; exit 1; }
+bash "$ROOT/scripts/install-deps.sh"  # clang, libFuzzer and the sanitizer runtimes
 [ -f "$BUILD/build.ninja" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_BUILD_TESTS=OFF -DVOUSSOIR_BUILD_BENCHMARKS=OFF >/dev/null
 targets=()

@@ -18,7 +18,9 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build-sanitize}
 FUZZ_SECONDS=${2:-30}
-command -v clang++ >/dev/null || { echo "sanitize: clang++ is missing (fix: scripts/install-deps.sh)" >&2; exit 1; }
+# clang, its sanitizer runtimes and libFuzzer are Debian packages of the one
+# install script; it does nothing when they are there.
+bash "$ROOT/scripts/install-deps.sh"
 start=$(date +%s)
 [ -f "$BUILD/build.ninja" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
