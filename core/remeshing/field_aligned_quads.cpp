@@ -1,6 +1,7 @@
 #include "core/remeshing/field_aligned_quads.h"
 
 #include "core/input_error.h"
+#include "core/remeshing/boundary_snapping.h"
 #include "core/remeshing/chain_polylines.h"
 #include "core/remeshing/cross_field_sampler.h"
 #include "core/remeshing/evenly_spaced_streamlines.h"
@@ -32,6 +33,8 @@ void check_options(const FieldAlignedQuadsOptions& o) {
     throw InputError("remeshing options", "seed_ratio", "must be in (test_ratio, 1]", "use about 0.8");
   if (!(o.step_ratio > 0.01 && o.step_ratio <= o.test_ratio))
     throw InputError("remeshing options", "step_ratio", "must be in (0.01, test_ratio]", "use about 0.2");
+  if (!(o.snap_ratio >= 0 && o.snap_ratio < 1))
+    throw InputError("remeshing options", "snap_ratio", "must be in [0, 1)", "use about 0.3");
 }
 
 // h for about N vertices of a square grid: N = A / h^2 + P / (2 h).
@@ -133,6 +136,24 @@ void trace_and_arrange(const CrossFieldSampler& field, const ChainPolylines& lin
   merged = straighten_paths(merged, out.path_vertices_kept);
 }
 
+// The snapped graph replaces `graph` if it passes the check too.
+void snap_onto_supported_boundaries(const std::vector<ConstraintChain>& chains, double h,
+                                    const FieldAlignedQuadsOptions& options, PlanGraph& graph, PlanarFaces& faces,
+                                    FieldAlignedQuads& out) {
+  std::vector<char> supported(chains.size(), 0);
+  for (size_t c = 0; c < chains.size(); ++c) supported[c] = chains[c].kind == ConstraintKind::SupportedEdge;
+  PlanGraph snapped = graph;
+  BoundarySnapOptions snap;
+  snap.max_distance = options.snap_ratio * h;
+  const int snaps = snap_boundary_crossings(snapped, supported, snap);
+  if (snaps == 0) return;
+  PlanarFaces snapped_faces = trace_planar_faces(snapped);
+  if (!check(snapped, snapped_faces, out.holes).empty()) return;
+  graph = std::move(snapped);
+  faces = std::move(snapped_faces);
+  out.boundary_snaps = snaps;
+}
+
 // Gamma_+ at spacing h: the merged graph if it passes the check, else the
 // unmerged one; throws NumericalFailure if neither does.
 FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines& lines,
@@ -147,6 +168,7 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
   const std::string problem = check(graph, faces, out.holes);
   out.status = QuadMeshStatus::Valid;
   out.message = "valid planar quad-dominant mesh";
+  if (problem.empty() && options.snap_boundary_crossings) snap_onto_supported_boundaries(chains, h, options, graph, faces, out);
   if (!problem.empty()) {
     graph = std::move(unmerged);
     faces = trace_planar_faces(graph);

@@ -8,7 +8,9 @@
 // supported edges and features as lines from the start, the exact planar
 // arrangement of all of them (CGAL Arrangement_2), then the clean-up of
 // Alliez et al. 2003: pieces outside the domain and dangling pieces go,
-// paths become straight edges, crossings closer than merge_ratio * h merge.
+// paths become straight edges, crossings closer than merge_ratio * h merge
+// (and, as an option, crossings that clip triangles off straight supported
+// boundaries move onto them, core/remeshing/boundary_snapping.h).
 // Edge chains lie on open edges and features because the chains are lines
 // of the arrangement (Panozzo: "we force edge chains to snap to open edges
 // and sharp features"); supported edges are kept as boundary, to be removed
@@ -30,6 +32,12 @@ struct FieldAlignedQuadsOptions {
   double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
   double seed_ratio = 0.8;     // a new streamline starts where this * h is free of parallel ones
   double step_ratio = 0.2;     // integration step / h
+  // Crossings that clip triangles off straight supported boundaries moved
+  // onto them (boundary_snapping.h). Off: measured on the examples it gains
+  // 0.5-1.5 points of quad share and turns the moved edges off the field
+  // (docs/form-diagrams.md, Limits).
+  bool snap_boundary_crossings = false;
+  double snap_ratio = 0.3;     // a crossing moves at most this * h onto the boundary
 };
 
 enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };
@@ -68,6 +76,7 @@ struct FieldAlignedQuads {
   int dangling_edges_removed = 0;
   int path_vertices_kept = 0;   // intermediate vertices kept so that straight edges do not cross
   int merges = 0;
+  int boundary_snaps = 0;       // crossings moved onto supported boundaries (snap_boundary_crossings)
   QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call

@@ -12,6 +12,7 @@
 #include <CGAL/intersections.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -146,6 +147,41 @@ TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
   EXPECT_GE(q.quad_share, 0.85);
   EXPECT_GE(q.length_share_in_range, 0.9);
   for (const auto& flags : run.quads.vertex_flags) EXPECT_FALSE(flags.open_edge);
+}
+
+// The same field with and without snapping crossings onto the supported
+// boundary (core/remeshing/boundary_snapping.h): fewer faces that are not
+// quads, the boundary exactly the rectangle, the alignment goals kept.
+TEST(FieldAlignedQuads, SnappingOntoSupportedEdgesRemovesClippedTriangles) {
+  const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::SupportedEdge);
+  const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; });
+  FieldAlignedQuadsOptions on;
+  on.snap_boundary_crossings = true;
+  const Remeshed plain = remesh(domain, angles);
+  const Remeshed snapped = remesh(domain, angles, {}, on);
+  expect_valid(snapped.quads, domain);
+  EXPECT_EQ(plain.quads.boundary_snaps, 0);
+  EXPECT_GT(snapped.quads.boundary_snaps, 0);
+  auto nonquads = [](const FieldAlignedQuads& q) {
+    int n = 0;
+    for (const auto& face : q.faces) n += face.size() != 4;
+    return n;
+  };
+  EXPECT_LT(nonquads(snapped.quads), nonquads(plain.quads));
+  EXPECT_GT(snapped.quality.quad_share, plain.quality.quad_share);
+  const auto& q = snapped.quality;
+  EXPECT_LE(q.angle_mean_degrees, 5);
+  EXPECT_LE(q.angle_p95_degrees, 12);
+  EXPECT_EQ(q.crossing_edges, 0);
+  // Plan area unchanged: the boundary is the rectangle, every boundary vertex on it.
+  double area = 0;
+  for (const auto& face : snapped.quads.faces) area += face_area(snapped.quads, face);
+  EXPECT_NEAR(area, 2.0, 1e-12);
+  for (Eigen::Index v = 0; v < snapped.quads.vertices.rows(); ++v) {
+    if (!snapped.quads.vertex_flags[v].supported_edge) continue;
+    const double x = snapped.quads.vertices(v, 0), y = snapped.quads.vertices(v, 1);
+    EXPECT_LE(std::min({std::abs(x), std::abs(x - 2), std::abs(y), std::abs(y - 1)}), 1e-12) << x << " " << y;
+  }
 }
 
 TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
