@@ -30,11 +30,42 @@ s=json.load(open(sys.argv[1])); v=s['vertices']
 a=sum(0.5*sum(v[f[k]][0]*v[f[(k+1)%len(f)]][1]-v[f[(k+1)%len(f)]][0]*v[f[k]][1] for k in range(len(f))) for f in s['faces'])
 print((a/(2*int(sys.argv[2])))**0.5)" "$1" "$2"
 }
+# The force-flow diagram at the paper's |E_U| (Table 1's first column: the
+# edges of Gamma, supported edges removed): the default h first, then secant
+# steps h <- h sqrt(|E_U| / |E_U|_paper) (|E_U| goes as 1/h^2) until |E_U| is
+# within 5 %, at most four steps. Prints the h of each step.
+paper_edges_of() {
+  case "$1" in teaser) echo 1436;; stairs_straight) echo 518;; stairs_smooth) echo 871;; bumps) echo 418;;
+    tristar) echo 444;; double_torus) echo 1151;; spiral) echo 249;; jeronimos) echo 1004;; esac
+}
+unsupported_edges_of() {
+  python3 -c "
+import json,sys
+s=json.load(open(sys.argv[1])); sup=set(s['supports']); edges=set()
+for f in s['faces']:
+    for k in range(len(f)): a,b=f[k],f[(k+1)%len(f)]; edges.add((min(a,b),max(a,b)))
+print(sum(1 for a,b in edges if not (a in sup and b in sup)))" "$1"
+}
+form_diagram_at_paper_edges() {
+  local input=$1 output=$2 log=$3 goal=$4 edges h
+  "$binary" form-diagram "$input" -o "$output" >"$log" 2>&1 || return 1
+  for step in 1 2 3 4; do
+    edges="$(unsupported_edges_of "$output")"
+    h="$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['report']['form_diagram']['edge_length'])" "$output")"
+    echo "$h $edges"
+    python3 -c "import sys; sys.exit(0 if abs($edges / $goal - 1) <= 0.05 else 1)" && return 0
+    h="$(python3 -c "print($h * ($edges / $goal) ** 0.5)")"
+    # A step that fails keeps the last diagram written (outputs are written whole or not at all).
+    "$binary" form-diagram "$input" -o "$output" --edge-length "$h" >"$log" 2>&1 || return 0
+  done
+  echo "$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['report']['form_diagram']['edge_length'])" "$output") $(unsupported_edges_of "$output")"
+}
 examples=(teaser stairs_straight stairs_smooth bumps tristar double_torus spiral jeronimos)
 for name in "${examples[@]}"; do
   input="$root/examples/bestfit/$name.json"
   "$binary" bestfit "$input" -o "$out/$name.lattice.json" >"$out/$name.lattice.log" 2>&1 || true
-  if "$binary" form-diagram "$input" -o "$out/$name.gamma.json" >"$out/$name.gamma.log" 2>&1; then
+  if form_diagram_at_paper_edges "$input" "$out/$name.gamma.json" "$out/$name.gamma.log" "$(paper_edges_of "$name")" \
+      >"$out/$name.h_steps.txt"; then
     "$binary" bestfit "$out/$name.gamma.json" -o "$out/$name.fit.json" >"$out/$name.fit.log" 2>&1 || true
   fi
   # Blocks from the force-flow surface when it was fitted, else from the lattice one.
@@ -46,6 +77,9 @@ for name in "${examples[@]}"; do
     size="$(block_size_of "$surface" "$(paper_blocks_of "$name")")"
     echo "$size" >"$out/$name.paper_size.txt"
     "$binary" blocks "$surface" -o "$out/$name.paper_blocks.json" --block-size "$size" --field-samples 10000 --thickness "$(thickness_of "$surface")" >"$out/$name.paper_blocks.log" 2>&1 || true
+    # One size for every row, read from the printed Teaser (Panozzo Sec. 7: 55 x 40 cm, 8 mm blocks; the
+    # example is that plan at 1:10): its 248 blocks give H = 0.2 = 0.0294 of the plan diagonal (2.5 x 8 mm).
+    "$binary" blocks "$surface" -o "$out/$name.print_blocks.json" --block-size "$(python3 -c "print(2.94 * $(thickness_of "$surface"))")" --field-samples 10000 --thickness "$(thickness_of "$surface")" >"$out/$name.print_blocks.log" 2>&1 || true
   fi
 done
 python3 - "$out" "${examples[@]}" <<'PY'
@@ -75,14 +109,14 @@ def fit_cells(scene):
     if scene is None: return ["failed", "", "", ""]
     r = scene["report"]
     return [str(r["unsupported_edges"]), f"{r['fit_seconds']:.2f}", f"{r['max_relative_residual']:.1e}", f"{r['hausdorff_normalized']:.4f}"]
-print("| Example | row | E_U | T_Gamma+ (s) | quads | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | #B at H |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| Example | row | E_U | h (steps) | T_Gamma+ (s) | quads | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | #B at H | #B at 0.0294 D |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 failures = []
 for name in names:
     label, pe, pg, pt, ptess, pb, perr, pdh = paper[name]
-    print(f"| {label} | paper | {pe} | {pg} | | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | | | {pb} |")
+    print(f"| {label} | paper | {pe} | | {pg} | | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | | | {pb} | {pb} |")
     lattice = load(f"{out}/{name}.lattice.json")
-    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | | | |")
+    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | | | | |")
     gamma = load(f"{out}/{name}.gamma.json")
     fit = load(f"{out}/{name}.fit.json")
     tg = f"{gamma['report']['form_diagram']['seconds']:.2f}" if gamma else "failed"
@@ -93,18 +127,25 @@ for name in names:
     except Exception:
         size = ""
     nb = str(sized["report"]["blocks"]["blocks"]) if sized else "failed"
+    printed = load(f"{out}/{name}.print_blocks.json")
+    nbp = str(printed["report"]["blocks"]["blocks"]) if printed else "failed"
     cells = fit_cells(fit)
+    try:
+        steps = [l.split() for l in open(f"{out}/{name}.h_steps.txt").read().splitlines() if l.strip()]
+        hs = f"{float(steps[-1][0]):.4f} ({len(steps)})" if steps else ""
+    except Exception:
+        hs = ""
     blocks = load(f"{out}/{name}.blocks.json")
     b = blocks["report"]["blocks"] if blocks else None
     quads = load(f"{out}/{name}.quads.json")
     qchains = str(quads["report"]["blocks"]["sliding_chains"]) if quads else "failed"
     bcells = [str(b.get("blocks", "")), f"{b.get('seconds_tessellation', 0):.3f}", str(b.get("sliding_chains", "")), qchains] if b else ["failed", "", "", qchains]
-    print(f"| | force-flow | {cells[0]} | {tg} | {qs} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} | {size} | {nb} |")
+    print(f"| | force-flow | {cells[0]} | {hs} | {tg} | {qs} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} | {size} | {nb} | {nbp} |")
     for stage, ok in (("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma), ("blocks", blocks),
-                      ("blocks at the paper's size", sized)):
+                      ("blocks at the paper's size", sized), ("blocks at 0.0294 D", printed)):
         if not ok:
             log = {"form-diagram": "gamma", "bestfit on Gamma_+": "fit", "blocks": "blocks",
-                   "blocks at the paper's size": "paper_blocks"}[stage]
+                   "blocks at the paper's size": "paper_blocks", "blocks at 0.0294 D": "print_blocks"}[stage]
             failures.append(f"{label}: {stage}: {last_line(f'{out}/{name}.{log}.log')}")
 if failures:
     print("\nFailures:")
