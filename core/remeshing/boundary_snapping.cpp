@@ -87,16 +87,7 @@ class Snapper {
 
   // The graph without the removed edges and vertices.
   void finish() {
-    PlanGraph out;
-    out.points = g_.points;
-    out.corner = g_.corner;
-    for (size_t e = 0; e < g_.edges.size(); ++e)
-      if (alive_[e]) {
-        out.edges.push_back(g_.edges[e]);
-        out.edge_chain.push_back(g_.edge_chain[e]);
-        out.edge_side.push_back(g_.edge_side[e]);
-      }
-    g_ = std::move(out);
+    g_ = with_alive_edges(g_, alive_);
     prune_dangling_edges(g_);  // drops the vertices no edge uses
   }
 
@@ -191,12 +182,7 @@ class Snapper {
   }
 
   bool planar(const std::vector<int>& affected) const {
-    std::vector<std::array<int, 2>> edges;
-    std::vector<int> index(g_.edges.size(), -1), only;
-    for (size_t e = 0; e < g_.edges.size(); ++e)
-      if (alive_[e]) index[e] = static_cast<int>(edges.size()), edges.push_back(g_.edges[e]);
-    for (int e : affected) only.push_back(index[e]);
-    return crossing_edge_pairs(g_.points, edges, only).empty();
+    return alive_edges_planar(g_.points, g_.edges, alive_, affected);
   }
 
   PlanGraph& g_;

@@ -26,4 +26,18 @@ inline std::vector<std::vector<int>> incident_edges(const PlanGraph& g) {
   return star;
 }
 
+// The graph with only the edges where alive[e] is set (every vertex kept).
+inline PlanGraph with_alive_edges(const PlanGraph& g, const std::vector<char>& alive) {
+  PlanGraph out;
+  out.points = g.points;
+  out.corner = g.corner;
+  for (size_t e = 0; e < g.edges.size(); ++e)
+    if (alive[e]) {
+      out.edges.push_back(g.edges[e]);
+      out.edge_chain.push_back(g.edge_chain[e]);
+      out.edge_side.push_back(g.edge_side[e]);
+    }
+  return out;
+}
+
 }  // namespace voussoir

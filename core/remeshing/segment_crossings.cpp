@@ -68,4 +68,14 @@ std::vector<std::array<int, 2>> crossing_edge_pairs(const std::vector<Eigen::Vec
   return pairs;
 }
 
+bool alive_edges_planar(const std::vector<Eigen::Vector2d>& points, const std::vector<std::array<int, 2>>& edges,
+                        const std::vector<char>& alive, const std::vector<int>& affected) {
+  std::vector<std::array<int, 2>> kept;
+  std::vector<int> index(edges.size(), -1), only;
+  for (size_t e = 0; e < edges.size(); ++e)
+    if (alive[e]) index[e] = static_cast<int>(kept.size()), kept.push_back(edges[e]);
+  for (int e : affected) only.push_back(index[e]);
+  return crossing_edge_pairs(points, kept, only).empty();
+}
+
 }  // namespace voussoir

@@ -19,4 +19,10 @@ std::vector<std::array<int, 2>> crossing_edge_pairs(const std::vector<Eigen::Vec
                                                     const std::vector<std::array<int, 2>>& edges,
                                                     const std::vector<int>& only = {});
 
+// Inputs: as above, plus alive (#E, edges left out where 0) and affected
+// (edge indices). Output: true if no affected alive edge crosses, touches,
+// overlaps or repeats another alive edge.
+bool alive_edges_planar(const std::vector<Eigen::Vector2d>& points, const std::vector<std::array<int, 2>>& edges,
+                        const std::vector<char>& alive, const std::vector<int>& affected);
+
 }  // namespace voussoir

@@ -65,16 +65,7 @@ class Merger {
   }
 
   void finish() {
-    PlanGraph out;
-    out.points = g_.points;
-    out.corner = g_.corner;
-    for (size_t e = 0; e < g_.edges.size(); ++e)
-      if (alive_[e]) {
-        out.edges.push_back(g_.edges[e]);
-        out.edge_chain.push_back(g_.edge_chain[e]);
-        out.edge_side.push_back(g_.edge_side[e]);
-      }
-    g_ = std::move(out);
+    g_ = with_alive_edges(g_, alive_);
   }
 
  private:
@@ -100,12 +91,7 @@ class Merger {
   }
 
   bool planar(const std::vector<int>& affected) const {
-    std::vector<std::array<int, 2>> edges;
-    std::vector<int> index(g_.edges.size(), -1), only;
-    for (size_t e = 0; e < g_.edges.size(); ++e)
-      if (alive_[e]) index[e] = static_cast<int>(edges.size()), edges.push_back(g_.edges[e]);
-    for (int f : affected) only.push_back(index[f]);
-    return crossing_edge_pairs(g_.points, edges, only).empty();
+    return alive_edges_planar(g_.points, g_.edges, alive_, affected);
   }
 
   PlanGraph& g_;
