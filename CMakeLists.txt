@@ -62,6 +62,20 @@ endif()
 # Finds and wraps the installed packages (see third_party/README.md). Included,
 # not added as a subdirectory, so that imported targets are visible everywhere.
 include(third_party/packages.cmake)
+# CGAL's Arrangement_2 iterators downcast a halfedge base pointer to the
+# derived type (CGAL/Arrangement_2/Arrangement_2_iterators.h), which UBSan's
+# vptr check reports and halts on. That is CGAL's own design, harmless in the
+# ordinary build; only the translation units that include CGAL (the targets
+# linking CGAL::CGAL) leave the vptr check out, every other check stays on and
+# the rest of the project keeps vptr too. A flag rather than a suppression file,
+# so that every run (tests, fuzzers, the CLI) holds without UBSAN_OPTIONS.
+if(VOUSSOIR_SANITIZE OR VOUSSOIR_FUZZ)
+  get_target_property(cgal_target CGAL::CGAL ALIASED_TARGET)
+  if(NOT cgal_target)
+    set(cgal_target CGAL::CGAL)
+  endif()
+  set_property(TARGET ${cgal_target} APPEND PROPERTY INTERFACE_COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app)
