@@ -144,7 +144,10 @@ std::string read_input_file(const std::string& path) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);
   if (!error && status.type() != std::filesystem::file_type::regular && status.type() != std::filesystem::file_type::fifo)
-    throw InputError(path, "", "is not a regular file", "give the path of a scene file (.json)");
+    throw InputError(path, "",
+                     status.type() == std::filesystem::file_type::directory ? "is a folder, not a file"
+                                                                           : "is not a regular file",
+                     "give the path of a scene file (.json)");
   if (!error && status.type() == std::filesystem::file_type::regular &&
       std::filesystem::file_size(path, error) > kMaxSceneBytes)
     throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");

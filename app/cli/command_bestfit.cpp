@@ -28,7 +28,7 @@ void add_bestfit_command(CLI::App& app) {
       "report.max_relative_residual, report.reciprocal_max_angle_deg, report.iterations, report.seconds.");
   command->add_option("input", args->input, "Scene file with a \"bestfit\" block (docs/bestfit.md)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* method = command->add_option("--method", args->method, "Descent: auto (default: moving-plan on quad-dominant diagrams, else lbfgs), lbfgs, gauss-newton, ceres (Ceres line search), gradient-descent (the paper's), or moving-plan (the plan moves with the force densities)")
                      ->check(CLI::IsMember({"auto", "gauss-newton", "lbfgs", "ceres", "gradient-descent", "moving-plan"}));

@@ -27,7 +27,7 @@ void add_blocks_command(CLI::App& app) {
       "points, blocks, interfaces, volumes, masses, support flags) and report.blocks.");
   command->add_option("input", args->input, "Solved scene (from bestfit, from-weights or equilibrium)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   // A thickness <= 0 is bad input (exit 2, said by the job), not a usage error.
   command->add_option("--thickness", args->options.thickness, "Shell thickness T (scene units, > 0)")

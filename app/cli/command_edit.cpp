@@ -69,6 +69,18 @@ std::pair<int, Eigen::Vector2d> parse_segment_point(const std::string& text, siz
   return {k, point.row(0).transpose()};
 }
 
+// --change within weight_change_limit of the scene (exit 2 naming the range).
+void check_change(const Scene& scene, double change, const std::string& source) {
+  const double limit = weight_change_limit(scene.vertices);
+  if (std::abs(change) <= limit) return;
+  std::ostringstream problem, fix;
+  problem << change << " is beyond +-" << limit
+          << ", 1e3 times the squared plan diagonal of this scene: weights are squared lengths, and a change that "
+             "large gives one power cell the whole plan and is not resolved in double precision";
+  fix << "give --change within +-" << limit;
+  throw InputError(source, "--change", problem.str(), fix.str());
+}
+
 }  // namespace
 
 void add_edit_command(CLI::App& app) {
@@ -88,7 +100,7 @@ void add_edit_command(CLI::App& app) {
       "edit that would hide vertices or cannot keep the topology is refused (exit 3) and nothing is written.");
   command->add_option("input", args->input, "Scene with weights, triangle faces, supports, loads")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--vertex", args->vertex, "Vertex whose weight changes (falloff edit)");
   command->add_option("--change", args->change, "Weight change at the vertex / along the feature")
@@ -119,6 +131,7 @@ void add_edit_command(CLI::App& app) {
       result = edit_segments_keep_topology(scene, points, options);
     } else if (!args->feature.empty()) {
       kind = "sharp feature (Liu Fig. 11)";
+      check_change(scene, args->change, args->input);
       const Eigen::MatrixX2d polyline =
           parse_points(args->feature, "--feature", "--feature \"0.2,0.5;0.8,0.5\"", 2, args->feature);
       result = create_sharp_feature(scene, polyline, args->change, args->width, options);
@@ -133,6 +146,7 @@ void add_edit_command(CLI::App& app) {
         throw InputError(args->input, "--vertex " + std::to_string(vertex),
                          "the scene has " + std::to_string(scene.num_vertices()) + " vertices",
                          "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
+      check_change(scene, args->change, args->input);
       Eigen::VectorXd change = Eigen::VectorXd::Zero(scene.num_vertices());
       if (args->sigma > 0) change = falloff_weight_change(scene.vertices, vertex, args->change, args->sigma);
       else change(vertex) = args->change;

@@ -24,7 +24,7 @@ void add_equilibrium_command(CLI::App& app) {
       "Solves sum_j q_ij (z_i - z_j) = F_i at every unsupported vertex, z fixed at supports (loads positive "
       "downward). Writes the scene with every z (with --self-weight also loads and self_weight_loads, their "
       "self-weight part) and report.max_residual, report.max_relative_residual, report.seconds. See docs/cli.md.");
-  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* density = command->add_option("--load-density", args->load_density,
                                       "Compute loads as RHO x vertex dual area instead of reading \"loads\"")->check(FinitePositive);

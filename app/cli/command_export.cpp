@@ -10,6 +10,7 @@
 
 #include "app/cli/color_options.h"
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "app/viewer/block_export.h"
 #include "app/viewer/gltf_export.h"
 #include "app/viewer/scene_geometry.h"
@@ -57,7 +58,7 @@ void add_export_command(CLI::App& app) {
       "surface, the thrust network, the form and force diagrams placed beside it and one node per block; the "
       "surface as OBJ (with the networks as polylines) or STL; the edges' force densities and forces as CSV; or, "
       "for a scene with blocks, every block as STL or OBJ with a CSV of the blocks (docs/viewer.md).");
-  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(InputFile);
   command->add_option("-o,--output", args->output,
                       "Output .glb, .gltf, .obj, .stl or .csv file (written atomically; blocks as STL/OBJ add "
                       "OUT_block_0001.EXT ... and OUT_blocks.csv beside it)")

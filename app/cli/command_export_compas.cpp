@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/compas/compas_force_export.h"
 #include "core/compas/compas_form_export.h"
 #include "core/scene_io.h"
@@ -21,7 +22,7 @@ void add_export_compas_command(CLI::App& app) {
       "as x, y, z, supports as is_support, loads as pz, faces, every face side as an edge with _is_edge and q. "
       "A scene imported with import-compas gets its keys, unloaded faces and attributes back. --force also writes "
       "the scene's force_diagram as a compas_tna ForceDiagram keyed by the form's faces. See docs/compas.md.");
-  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(InputFile);
   command->add_option("-o,--output", args->output, "Output COMPAS JSON file (written atomically)")->required();
   command->add_option("--force", args->force,
                       "Also write the scene's force_diagram as a COMPAS ForceDiagram JSON file (written atomically)");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/power/scene_fit_weights.h"
 #include "core/scene_io.h"
 
@@ -28,7 +29,7 @@ void add_fit_weights_command(CLI::App& app) {
       "docs/power-diagrams.md.");
   command->add_option("input", args->input, "Scene with vertices (x, y, z), triangle faces, supports, loads")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--fixed-vertex", args->fixed_vertex, "Vertex whose weight is fixed (shift invariance)")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/remeshing/scene_form_diagram.h"
 #include "core/scene_io.h"
 
@@ -26,7 +27,7 @@ void add_form_diagram_command(CLI::App& app) {
       "`voussoir bestfit OUT.json` fits on it.");
   command->add_option("input", args->input, "Scene file with a \"bestfit\" block (docs/bestfit.md)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* pattern = command->add_option("--pattern", args->pattern, "force-flow (default here) or lattice")
                       ->check(CLI::IsMember({"force-flow", "lattice"}));

@@ -26,7 +26,7 @@ void add_from_weights_command(CLI::App& app) {
       "report.max_relative_residual, report.edge_flips, report.seconds. See docs/power-diagrams.md.");
   command->add_option("input", args->input, "Scene with vertices, weights, supports, loads (optional boundary, segments)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--load-density", args->load_density,
                       "Loads are RHO x power-cell area instead of the file's \"loads\"")->check(FinitePositive);

@@ -27,7 +27,7 @@ void add_horizontal_command(CLI::App& app) {
       "iterations, seconds). Exit 3, nothing written, when it does not converge. See docs/tna.md.");
   command->add_option("input", args->input, "Scene with the form diagram: vertices, faces, supports")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--alpha", args->options.horizontal.alpha,
                       "0-100 as COMPAS's horizontal_nodal: 100 keeps the form diagram's directions (it barely "

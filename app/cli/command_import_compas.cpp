@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "core/compas/compas_force_import.h"
 #include "core/compas/compas_form_import.h"
 #include "core/scene_io.h"
@@ -21,10 +22,10 @@ void add_import_compas_command(CLI::App& app) {
       "pz as loads (positive downward), faces with _is_loaded, edges with _is_edge and q as force densities. "
       "Keys, unloaded faces and other attributes are kept in the scene's \"compas\" field for export-compas. "
       "--force reads the form's compas_tna ForceDiagram into the scene's force_diagram. See docs/compas.md.");
-  command->add_option("input", args->input, "COMPAS FormDiagram JSON file")->required()->check(CLI::ExistingFile);
+  command->add_option("input", args->input, "COMPAS FormDiagram JSON file")->required()->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--force", args->force, "COMPAS ForceDiagram JSON file of this form diagram")
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->callback([args] {
     CompasImportSummary summary;
     Scene scene = read_compas_form_diagram(args->input, &summary);

@@ -27,7 +27,7 @@ void add_remesh_command(CLI::App& app) {
       "report (force densities and discretisation error before/after, iterations).");
   command->add_option("input", args->input, "Scene with weights, supports, loads (docs/processing.md)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--potential", args->potential,
                       "Analytic Phi_0: 'fig6' (x^2+5y^2+xy), 'fig8' ((x^2+y^2)/2) or 'a,b,c[,d,e,f]' for "

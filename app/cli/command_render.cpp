@@ -6,6 +6,7 @@
 
 #include "app/cli/color_options.h"
 #include "app/cli/commands.h"
+#include "app/cli/option_checks.h"
 #include "app/cli/guide_options.h"
 #include "app/viewer/image_file.h"
 #include "app/viewer/offscreen_render.h"
@@ -30,7 +31,7 @@ void add_render_command(CLI::App& app) {
       "form diagram with the power diagram and power circles, the reciprocal force diagram, and the blocks when "
       "the scene has them; an unsolved best-fit input shows its target, domain and supports. Same picture as the "
       "viewer. Exit 2 when nothing can be drawn.");
-  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  command->add_option("input", args->input, "Scene file (docs/scene-format.md)")->required()->check(InputFile);
   command->add_option("-o,--output", args->output, "Output picture, .png or .jpg (written atomically)")->required();
   CLI::Option* views = command->add_option(
       "--views", args->views,

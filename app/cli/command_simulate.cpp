@@ -28,7 +28,7 @@ void add_simulate_command(CLI::App& app) {
       "block_0001... per block). Prints per block how far it moved and turned.");
   command->add_option("input", args->input, "Scene with blocks (written by `voussoir blocks`)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output .glb (written atomically)")->required();
   command->add_option("--friction", args->options.friction, "Friction coefficient mu (> 0)")
       ->check(FiniteNumber)

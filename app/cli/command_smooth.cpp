@@ -28,7 +28,7 @@ void add_smooth_command(CLI::App& app) {
       "power-cell area spread).");
   command->add_option("input", args->input, "Scene with weights, supports, loads (docs/processing.md)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--iterations", args->options.max_iterations, "Maximum iterations")->check(WholeNonNegative)->capture_default_str();
   command->add_option("--tolerance", args->options.tolerance, "Stop below this relative CIMC residual")->check(FinitePositive)->capture_default_str();

@@ -53,7 +53,7 @@ void add_stand_command(CLI::App& app) {
       "report.stand. Not standing is a result (exit 0).");
   command->add_option("input", args->input, "Scene with blocks (written by `voussoir blocks`)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--friction", args->options.equilibrium.friction, "Friction coefficient mu (> 0)")
       ->check(FiniteNumber)

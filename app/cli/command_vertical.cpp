@@ -28,7 +28,7 @@ void add_vertical_command(CLI::App& app) {
       "report.max_relative_residual. See docs/tna.md.");
   command->add_option("input", args->input, "Scene with force_densities (voussoir horizontal) and supports")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   auto* zmax = command->add_option("--zmax", args->zmax, "Height of the highest unsupported vertex")->check(FiniteNumber);
   auto* scale = command->add_option("--scale", args->scale, "Multiply the force densities by R (COMPAS's scale)")

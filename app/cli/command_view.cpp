@@ -21,7 +21,7 @@ void add_view_command(CLI::App& app) {
       "Open the viewer: the 3D surface, the form diagram with the power diagram and circles, and the force "
       "diagram side by side; drag power circles to edit weights (Liu et al. Sec. 5). Keys: docs/viewer.md.");
   command->add_option("scene", options->scene_path, "Scene file (docs/scene-format.md) or COMPAS FormDiagram JSON")
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("--size", *size, "Window size WIDTHxHEIGHT")->capture_default_str();
   command->add_option("--log-edits", options->log_edits_path, "Append every edit as a JSON line to this file");
   command->add_option("--recovery-dir", options->recovery_dir,

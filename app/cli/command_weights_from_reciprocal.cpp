@@ -34,7 +34,7 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
       "seconds. See docs/power-diagrams.md.");
   command->add_option("input", args->input, "Scene with vertices, triangle faces and force_densities or force_diagram")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(InputFile);
   command->add_option("-o,--output", args->output, "Output scene file (written atomically)")->required();
   command->add_option("--reciprocal", args->source,
                       "Where the reciprocal diagram is read: auto (force_diagram if present, else force_densities), "

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <string>
 
@@ -58,5 +59,17 @@ inline CLI::Validator whole_number_check(const char* name, long long lo, long lo
 
 inline const CLI::Validator WholePositive = whole_number_check("WHOLE > 0", 1, std::numeric_limits<int>::max());
 inline const CLI::Validator WholeNonNegative = whole_number_check("WHOLE >= 0", 0, std::numeric_limits<int>::max());
+
+// An input path that exists. Unlike CLI::ExistingFile it lets a folder or a
+// device through to the reader (core/scene_io.h read_input_file), which
+// refuses it as bad input (exit 2) naming the file; a missing path stays a
+// usage error (exit 1).
+inline const CLI::Validator InputFile(
+    [](std::string& path) -> std::string {
+      std::error_code error;
+      if (!std::filesystem::exists(path, error)) return "File does not exist: " + path;
+      return std::string();
+    },
+    "FILE", "INPUT FILE");
 
 }  // namespace voussoir::cli

@@ -65,12 +65,12 @@ void check_plan_domain(const PlanDomain& domain, const Reader& in) {
   check_plan_loops(loops, names, true, in.source);
 }
 
-// [x0, y0, x1, y1] with x0 < x1 and y0 < y1.
-Eigen::Vector4d rectangle_corners(const json& r, const Reader& in) {
+// [x0, y0, x1, y1] with x0 < x1 and y0 < y1, or InputError naming `element` (r: an array of 4).
+Eigen::Vector4d rectangle_corners(const json& r, const Reader& in, const std::string& element = "bestfit.domain.rectangle") {
   Eigen::Vector4d corners;
-  for (int k = 0; k < 4; ++k) corners(k) = in.number(r[k], "bestfit.domain.rectangle[" + std::to_string(k) + "]");
+  for (int k = 0; k < 4; ++k) corners(k) = in.number(r[k], element + "[" + std::to_string(k) + "]");
   if (!(corners(0) < corners(2)) || !(corners(1) < corners(3)))
-    in.fail("bestfit.domain.rectangle", "needs x0 < x1 and y0 < y1", "write [x0, y0, x1, y1] with the low corner first");
+    in.fail(element, "needs x0 < x1 and y0 < y1", "write [x0, y0, x1, y1] with the low corner first");
   return corners;
 }
 
@@ -204,8 +204,7 @@ TargetSpec read_target_spec(const json& block, const std::string& source) {
     if (!target["image"].is_string()) in.fail("bestfit.target.image", "must be a path", "name a PNG file");
     if (!target.contains("extent") || !target["extent"].is_array() || target["extent"].size() != 4)
       in.fail("bestfit.target.extent", "is missing", "give the plan rectangle [x0, y0, x1, y1] of the image");
-    Eigen::Vector4d extent;
-    for (int k = 0; k < 4; ++k) extent(k) = in.number(target["extent"][k], "bestfit.target.extent");
+    const Eigen::Vector4d extent = rectangle_corners(target["extent"], in, "bestfit.target.extent");
     const double scale = target.contains("height_scale") ? in.number(target["height_scale"], "bestfit.target.height_scale") : 1.0;
     const double offset =
         target.contains("height_offset") ? in.number(target["height_offset"], "bestfit.target.height_offset") : 0.0;

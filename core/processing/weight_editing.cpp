@@ -237,6 +237,12 @@ WeightParameterisation free_weights(const Scene& scene, const Eigen::VectorXd& d
 
 }  // namespace
 
+double weight_change_limit(const Eigen::MatrixXd& V) {
+  if (V.rows() == 0) return 0;
+  const Eigen::RowVector2d extent = V.leftCols<2>().colwise().maxCoeff() - V.leftCols<2>().colwise().minCoeff();
+  return 1e3 * extent.squaredNorm();
+}
+
 Eigen::VectorXd falloff_weight_change(const Eigen::MatrixXd& V, int center_vertex, double center_change, double sigma) {
   Eigen::VectorXd change(V.rows());
   const Eigen::Vector2d center = V.row(center_vertex).head<2>().transpose();

@@ -28,6 +28,14 @@ class WeightEditSession;
 // Liu Sec. 5: dw(p) = exp(-|p - p*|^2 / sigma) dw(p*) at every vertex. V #V by 2 (or 3). Returns #V.
 Eigen::VectorXd falloff_weight_change(const Eigen::MatrixXd& V, int center_vertex, double center_change, double sigma);
 
+// The largest |weight change| an edit takes: 1e3 D^2, D the diagonal of the plan
+// bounding box of V (#V by 2 or 3). Power weights are squared plan lengths (Liu
+// Sec. 3): beyond D^2 one vertex's power cell covers the whole plan, and from
+// about 5e4 D^2 double precision no longer resolves the power diagram (measured
+// on examples/processing/edit_grid.json: negative Hodge stars, failed
+// factorisations), so larger changes are bad input rather than unsolved edits.
+double weight_change_limit(const Eigen::MatrixXd& V);
+
 struct WeightEditOptions {
   // Unconstrained edits only: state kept between calls (symbolic factorisation reuse).
   MeshFromWeightsWorkspace* workspace = nullptr;

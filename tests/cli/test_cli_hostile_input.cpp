@@ -3,8 +3,10 @@
 //   Crash            a segmentation fault or `internal error` (exit 4)
 //   BadInputAccepted bad input that a command took and wrote a result for
 //   Unsolved         a result whose own residual check fails, written as success
+//   Unresolved       weight edits beyond what double precision resolves (exit 3 on main)
 //   OutputPath       output paths that are not regular files, long names
 //   OptionRange      option values out of range (a usage error, exit 1)
+//   InputPath        an input path that is a folder
 // A refused case must exit 2 (3 for Unsolved), name the file and the element,
 // give a fix, and write nothing. VOUSSOIR_TEST_BINARY=PATH runs them against
 // another build (e.g. main's, to see which it fails; tests/support/run_voussoir.h).
@@ -49,9 +51,15 @@ std::string segment_scene() {
   "segments": [{"vertices": [2,5,3], "a": 0.5, "b": 1.5, "h": 0}]})";
 }
 
+// The text of a file of the project (an example scene).
+std::string project_file(const std::string& path) {
+  std::ifstream in(std::string(VOUSSOIR_SOURCE_DIR) + "/" + path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 std::string nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
-enum class Setup { None, FifoAtOutput };
+enum class Setup { None, FifoAtOutput, FolderAtInput };
 
 struct HostileCase {
   std::string name;     // the case's name in the test list
@@ -81,7 +89,8 @@ class HostileInput : public testing::TestWithParam<HostileCase> {
   void run_case() {
     const HostileCase& c = GetParam();
     const std::string input = dir_ + "/in.json";
-    std::ofstream(input) << c.input;
+    if (c.setup == Setup::FolderAtInput) ASSERT_TRUE(fs::create_directory(input));
+    else std::ofstream(input) << c.input;
     const std::string output = dir_ + "/" + c.output;
     if (c.setup == Setup::FifoAtOutput) ASSERT_EQ(mkfifo(output.c_str(), 0600), 0);
     const std::set<std::string> before = names_in_folder();
@@ -180,6 +189,22 @@ std::vector<HostileCase> accepted_cases() {
       {"WeightsFromReciprocalFixedVertexOutOfRange", "weights-from-reciprocal --fixed-vertex 99", square(), "out.json",
        2, "--fixed-vertex", "give a vertex index from 0 to 4"},
       {"RenderSizeTrailingText", "render --size 64x64junk", square(), "out.png", 2, "", "is not WIDTHxHEIGHT"},
+      // Weight changes beyond 1e3 x the squared plan diagonal (2 here): taken on main.
+      {"EditChange1e100", "edit --vertex 4 --change 1e100", square(), "out.json", 2, "--change",
+       "1e+100 is beyond +-2000"},
+      {"EditChange1e10KeepTopology", "edit --vertex 4 --change 1e10 --keep-topology", square(), "out.json", 2,
+       "--change", "is beyond +-2000"},
+      {"EditFeatureChangeMinus1e10", "edit --feature '0.2,0.5;0.8,0.5' --change -1e10", square(), "out.json", 2,
+       "--change", "give --change within +-2000"},
+      // The image's plan rectangle inverted: the message names the scene, where the extent is.
+      {"BestfitImageExtentInverted", "bestfit",
+       R"({"vertices": [], "bestfit": {"target": {"image": "h.png", "extent": [1, 1, 0, 0]},
+       "supports": {"boundary": "all"}, "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.25}}})",
+       "out.json", 2, "bestfit.target.extent", "needs x0 < x1 and y0 < y1"},
+      {"BestfitImageExtentFlat", "bestfit",
+       R"({"vertices": [], "bestfit": {"target": {"image": "h.png", "extent": [0, 0, 1, 0]},
+       "supports": {"boundary": "all"}, "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.25}}})",
+       "out.json", 2, "bestfit.target.extent", "needs x0 < x1 and y0 < y1"},
   };
 }
 INSTANTIATE_TEST_SUITE_P(BadInputAccepted, HostileInput, testing::ValuesIn(accepted_cases()), case_name);
@@ -200,6 +225,19 @@ std::vector<HostileCase> unsolved_cases() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(Unsolved, HostileInput, testing::ValuesIn(unsolved_cases()), case_name);
+
+// A weight change that main took in range and ended in exit 3 with negative
+// Hodge stars (double precision no longer resolves the power diagram): now
+// refused as input, naming the scene's range (its squared plan diagonal is 2).
+std::vector<HostileCase> out_of_range_edit_cases() {
+  const std::string grid = project_file("examples/processing/edit_grid.json");
+  return {
+      {"EditGridChange1e6", "edit --vertex 84 --change 1e6", grid, "out.json", 2, "--change", "is beyond +-2000"},
+      {"EditGridChange1e6Falloff", "edit --vertex 84 --change 1e6 --sigma 0.02", grid, "out.json", 2, "--change",
+       "is beyond +-2000"},
+  };
+}
+INSTANTIATE_TEST_SUITE_P(Unresolved, HostileInput, testing::ValuesIn(out_of_range_edit_cases()), case_name);
 
 // Output paths: a FIFO is not replaced by a file; a 250-byte name (valid on
 // the file system) is written.
@@ -230,6 +268,18 @@ std::vector<HostileCase> option_range_cases() {
   };
 }
 INSTANTIATE_TEST_SUITE_P(OptionRange, HostileInput, testing::ValuesIn(option_range_cases()), case_name);
+
+// An input that is a folder: bad input naming it (exit 2), not CLI11's usage error.
+std::vector<HostileCase> input_path_cases() {
+  const std::string folder = "is a folder, not a file";
+  return {
+      {"InputFolderEquilibrium", "equilibrium", "", "out.json", 2, "", folder, Setup::FolderAtInput},
+      {"InputFolderRender", "render --size 64x64", "", "out.png", 2, "", folder, Setup::FolderAtInput},
+      {"InputFolderImportCompas", "import-compas", "", "out.json", 2, "", folder, Setup::FolderAtInput},
+      {"InputFolderEdit", "edit --vertex 4 --change 0.1", "", "out.json", 2, "", folder, Setup::FolderAtInput},
+  };
+}
+INSTANTIATE_TEST_SUITE_P(InputPath, HostileInput, testing::ValuesIn(input_path_cases()), case_name);
 
 }  // namespace
 }  // namespace voussoir
