@@ -240,6 +240,16 @@ void check_mesh_header_counts(const std::string& path) {
       std::istringstream words(line);
       std::string keyword;
       words >> keyword;
+      const std::string where = "header line " + std::to_string(lines + 2);
+      // OpenMesh's PLY reader writes through the last element of an empty list
+      // on a property before any element (a crash), and reads on through
+      // unknown keywords: refuse both here.
+      if (keyword == "property" && element.empty())
+        throw InputError(path, where, "has a property before any element", "declare \"element NAME COUNT\" first");
+      if (!keyword.empty() && keyword != "format" && keyword != "comment" && keyword != "obj_info" &&
+          keyword != "element" && keyword != "property" && keyword != "end_header")
+        throw InputError(path, where, "has the unknown keyword '" + keyword + "'",
+                         "repair the PLY header (format, comment, element, property, end_header)");
       if (keyword == "element") {
         close_element();
         words >> element >> count;
