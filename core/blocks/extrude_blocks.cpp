@@ -95,7 +95,8 @@ double polygon_nonplanarity(const Eigen::MatrixX3d& points, const std::vector<in
   for (size_t k = 0; k < polygon.size(); ++k) centred.row(static_cast<Eigen::Index>(k)) = points.row(polygon[k]);
   const Eigen::RowVector3d mean = centred.colwise().mean();
   centred.rowwise() -= mean;
-  Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeThinV);
+  // Full V: thin V is for dynamic column counts (an assertion in Eigen); V is 3 x 3 either way.
+  Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeFullV);
   const Eigen::Vector3d normal = svd.matrixV().col(2);
   return (centred * normal).cwiseAbs().maxCoeff();
 }
