@@ -59,7 +59,7 @@ for h in $HARNESSES; do
   set +e
   dict=() timeout=10
   if [ "$h" = fuzz_commands ]; then
-    timeout=120  # a best-fit run takes seconds under the sanitizers, more on a busy machine
+    timeout=300  # a best-fit seed takes 16 s of CPU under the sanitizers (0.2 s in Release), 50+ s on a busy machine
     # the options' names, so that mutations find them
     grep -oh 'add_\(option\|flag\)("[^"]*"' "$ROOT"/app/cli/command_*.cpp | sed 's/.*("//; s/"$//' | tr ',' '\n' |
       grep '^-' | sort -u | sed 's/.*/"&"/' > "$OUT/$h/options.dict"

@@ -213,7 +213,7 @@ TEST(Faults, FullDiskFailsWithAMessageAndNoFile) {
   fs::create_directory(disk);
   const std::string script =
       "mount -t tmpfs -o size=256k tmpfs " + disk + " || exit 99; head -c 253952 /dev/zero > " + disk +
-      "/filler; " + VOUSSOIR_BINARY + " equilibrium " + kBigInput + " -o " + disk + "/out.json; echo \"exit $?\"; ls -A " + disk;
+      "/filler; " + test_support::voussoir_binary() + " equilibrium " + kBigInput + " -o " + disk + "/out.json; echo \"exit $?\"; ls -A " + disk;
   const Child child = start({}, folder + "/log", [&script] {
     const char* argv[] = {"unshare", "-m", "sh", "-c", script.c_str(), nullptr};
     if (::geteuid() != 0) argv[1] = "-rm";
@@ -303,7 +303,7 @@ TEST(Faults, UnreadableInputIsReported) {
   fs::copy_file(kRoot + "/examples/square_vault.json", input);
   ::chmod(input.c_str(), 0000);
   const bool root = ::geteuid() == 0;
-  if (root && ::access(VOUSSOIR_BINARY, X_OK) != 0) GTEST_SKIP();
+  if (root && ::access(test_support::voussoir_binary().c_str(), X_OK) != 0) GTEST_SKIP();
   const Ended ended = wait_for(start({"equilibrium", input, "-o", folder + "/out.json"}, folder + "/log", [root] {
     if (root && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(98);
   }));

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/scene_io.h"
+#include "tests/support/run_voussoir.h"
 #include "tests/support/temp_folder.h"
 
 namespace voussoir {
@@ -25,7 +26,7 @@ double bounding_box_diagonal(const Eigen::MatrixX3d& vertices) {
 // The CLI on the concave-segment example: from-weights -> fit-weights (from
 // the file's weights, and --from-zero) -> from-weights gives the same faces and z.
 TEST(WeightsFromMesh, CommandLineRoundTripWithConcaveSegment) {
-  const std::string binary = VOUSSOIR_BINARY;
+  const std::string binary = test_support::voussoir_binary();
   const std::string input = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/vault_unsupported_concave_segment.json";
   const std::string mesh_path = test_support::test_path("segment_mesh.json");
   ASSERT_EQ(std::system((binary + " from-weights " + input + " -o " + mesh_path + " > /dev/null").c_str()), 0);
@@ -50,7 +51,7 @@ TEST(WeightsFromMesh, CommandLineRoundTripWithConcaveSegment) {
 // The CLI on the example: fit-weights writes weights whose from-weights mesh
 // is the input mesh.
 TEST(WeightsFromMesh, CommandLineRoundTrip) {
-  const std::string binary = VOUSSOIR_BINARY, input = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/fit_weights_input.json";
+  const std::string binary = test_support::voussoir_binary(), input = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/fit_weights_input.json";
   const std::string fitted = test_support::test_path("fit_weights_output.json"), rebuilt = test_support::test_path("fit_weights_rebuilt.json");
   ASSERT_EQ(std::system((binary + " fit-weights " + input + " -o " + fitted + " > /dev/null").c_str()), 0);
   const Scene input_scene = read_scene(input), fitted_scene = read_scene(fitted);

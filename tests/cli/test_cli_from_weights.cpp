@@ -25,7 +25,7 @@ int run(const std::string& command) { return std::system((command + " > /dev/nul
 class FromWeightsCommandOnExample : public testing::TestWithParam<const char*> {};
 
 TEST_P(FromWeightsCommandOnExample, WritesTheMeshItsReportAndForceDiagram) {
-  const std::string binary = VOUSSOIR_BINARY;
+  const std::string binary = test_support::voussoir_binary();
   const std::string name = std::string(GetParam()) + ".json";
   const std::string output = test_support::test_path("from_weights_" + name);
   ASSERT_EQ(run(binary + " from-weights " + examples + name + " -o " + output), 0) << name;
@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, FromWeightsCommandOnExample,
                          test_support::ParamName());
 
 TEST(MeshFromWeights, CommandLineRerunAndBadInput) {
-  const std::string binary = VOUSSOIR_BINARY;
+  const std::string binary = test_support::voussoir_binary();
   // Re-running on an output reproduces it (fitted tuples are not re-imposed; the weights are the ones used).
   {
     const std::string first = test_support::test_path("first.json");

@@ -19,12 +19,17 @@ struct CommandRun {
   std::string output;  // stdout and stderr, interleaved
 };
 
-// arguments: everything after the executable, shell-quoted by the caller.
-// VOUSSOIR_TEST_BINARY in the environment runs another build instead (e.g.
-// main's, to see which cases a fix turns from failing to passing).
-inline CommandRun run_voussoir(const std::string& arguments) {
+// The executable the tests run: VOUSSOIR_TEST_BINARY in the environment runs
+// another build instead (e.g. main's, to see which cases a fix turns from
+// failing to passing, or the sanitized one of scripts/sanitize.sh).
+inline std::string voussoir_binary() {
   const char* other = std::getenv("VOUSSOIR_TEST_BINARY");
-  const std::string command = std::string(other && *other ? other : VOUSSOIR_BINARY) + " " + arguments + " 2>&1";
+  return other && *other ? other : VOUSSOIR_BINARY;
+}
+
+// arguments: everything after the executable, shell-quoted by the caller.
+inline CommandRun run_voussoir(const std::string& arguments) {
+  const std::string command = voussoir_binary() + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string output;
@@ -39,7 +44,7 @@ inline CommandRun run_voussoir(const std::string& arguments) {
 // the child's pid, for kill() and wait_voussoir().
 template <class Setup>
 pid_t start_voussoir(const std::vector<std::string>& words, const std::string& log, Setup before_exec) {
-  std::vector<std::string> all{VOUSSOIR_BINARY};
+  std::vector<std::string> all{voussoir_binary()};
   all.insert(all.end(), words.begin(), words.end());
   const pid_t pid = ::fork();
   if (pid == 0) {
