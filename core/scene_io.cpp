@@ -145,7 +145,7 @@ std::string read_input_file(const std::string& path) {
   const std::filesystem::file_status status = std::filesystem::status(path, error);
   if (!error && status.type() != std::filesystem::file_type::regular && status.type() != std::filesystem::file_type::fifo)
     throw InputError(path, "",
-                     status.type() == std::filesystem::file_type::directory ? "is a folder, not a file"
+                     status.type() == std::filesystem::file_type::directory ? "is a folder, not a regular file"
                                                                            : "is not a regular file",
                      "give the path of a scene file (.json)");
   if (!error && status.type() == std::filesystem::file_type::regular &&

@@ -18,6 +18,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -271,7 +272,7 @@ INSTANTIATE_TEST_SUITE_P(OptionRange, HostileInput, testing::ValuesIn(option_ran
 
 // An input that is a folder: bad input naming it (exit 2), not CLI11's usage error.
 std::vector<HostileCase> input_path_cases() {
-  const std::string folder = "is a folder, not a file";
+  const std::string folder = "is a folder, not a regular file";
   return {
       {"InputFolderEquilibrium", "equilibrium", "", "out.json", 2, "", folder, Setup::FolderAtInput},
       {"InputFolderRender", "render --size 64x64", "", "out.png", 2, "", folder, Setup::FolderAtInput},
