@@ -9,9 +9,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <new>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/input_error.h"
 
@@ -214,6 +217,14 @@ std::unique_ptr<HeightTarget> make_mesh_target(const Eigen::MatrixX3d& vertices,
 
 namespace {
 
+// A scalar type of a PLY property.
+bool ply_scalar_type(const std::string& type) {
+  static const std::set<std::string> types = {"char",  "uchar", "short",  "ushort", "int",     "uint",   "float",
+                                              "double", "int8",  "uint8",  "int16",  "uint16",  "int32",  "uint32",
+                                              "float32", "float64"};
+  return types.count(type) > 0;
+}
+
 // The element counts a PLY or OFF header announces must fit in the file (at
 // least one byte per PLY property, six per OFF vertex, four per OFF face), so
 // that a header claiming billions is refused before the reader allocates.
@@ -256,6 +267,16 @@ void check_mesh_header_counts(const std::string& path) {
         if (!words || count < 0) throw InputError(path, "header: element " + element, "has no valid count", "repair the PLY header");
         properties = 0;
       } else if (keyword == "property") {
+        // OpenMesh's reader loops for ever on some malformed property lines
+        // (e.g. "property x_indices", no type): each must be "property TYPE
+        // NAME" or "property list COUNT_TYPE ITEM_TYPE NAME".
+        std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+        const bool list = !rest.empty() && rest[0] == "list";
+        const bool typed = list ? rest.size() == 4 && ply_scalar_type(rest[1]) && ply_scalar_type(rest[2])
+                                : rest.size() == 2 && ply_scalar_type(rest[0]);
+        if (!typed)
+          throw InputError(path, where, "is not \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"",
+                           "repair the PLY header (types: char, uchar, short, ushort, int, uint, float, double)");
         ++properties;
       } else if (keyword == "end_header") {
         ended = true;
