@@ -6,6 +6,7 @@
 #include <stb/stb_image.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -302,10 +303,33 @@ void check_mesh_header_counts(const std::string& path) {
   }
 }
 
+// OpenMesh's OBJ reader aborts (an assertion in the library) on a face corner
+// without a vertex index, e.g. "f /1 3 4": each corner must start with one.
+void check_obj_faces(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension != ".obj") return;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword, corner;
+    words >> keyword;
+    if (keyword != "f") continue;
+    while (words >> corner) {
+      const size_t digit = corner[0] == '-' ? 1 : 0;
+      if (digit >= corner.size() || !std::isdigit(static_cast<unsigned char>(corner[digit])))
+        throw InputError(path, "line " + std::to_string(number), "has a face corner '" + corner + "' without a vertex index",
+                         "write each corner as V, V/T, V//N or V/T/N");
+    }
+  }
+}
+
 }  // namespace
 
 void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles) {
   check_mesh_header_counts(path);
+  check_obj_faces(path);
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
   bool read = false;
   try {
