@@ -8,7 +8,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
 #include "app/viewer/block_animation_gltf.h"
-#include "core/input_error.h"
+#include "core/option_error.h"
 #include "core/scene_io.h"
 #include "core/stability/scene_stability.h"
 
@@ -43,8 +43,10 @@ void add_simulate_command(CLI::App& app) {
     RigidBodySimulationResult result;
     try {
       result = simulate_scene(scene, args->options, args->input);
+    } catch (const OptionError&) {
+      throw;
     } catch (const InputError& error) {
-      throw error.source() == "options" ? error : error.in(args->input);
+      throw error.in(args->input);
     }
     viewer::write_block_animation_glb(*scene.blocks, result, args->output);
     if (!args->quiet) {

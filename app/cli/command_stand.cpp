@@ -9,7 +9,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
-#include "core/input_error.h"
+#include "core/option_error.h"
 #include "core/scene_io.h"
 #include "core/stability/scene_stability.h"
 
@@ -67,7 +67,7 @@ void add_stand_command(CLI::App& app) {
   command->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
   command->callback([args] {
     if ((args->load_block >= 0) != !args->load.empty())
-      throw InputError("options", "--load-block / --load", "one is given without the other",
+      throw OptionError("--load-block / --load", "one is given without the other",
                        "give both: --load-block B --load FX,FY,FZ");
     if (!args->load.empty()) {
       PointLoad load;
@@ -79,8 +79,10 @@ void add_stand_command(CLI::App& app) {
     StandSceneResult result;
     try {
       result = stand_scene(scene, args->options, args->input);
+    } catch (const OptionError&) {
+      throw;
     } catch (const InputError& error) {
-      throw error.source() == "options" ? error : error.in(args->input);
+      throw error.in(args->input);
     }
     write_scene(scene, args->output);
     if (!args->quiet) {

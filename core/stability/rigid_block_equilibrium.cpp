@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/input_error.h"
+#include "core/option_error.h"
 #include "core/stability/block_assembly_checks.h"
 #include "core/stability/block_geometry.h"
 #include "core/stability/rigid_block_lp.h"
@@ -29,7 +29,7 @@ Eigen::Matrix3d interface_frame(const BlockAssembly& assembly, const BlockAssemb
 
 void check_friction(double mu) {
   if (!(mu > 0) || !std::isfinite(mu))
-    throw InputError("options", "friction", "is " + std::to_string(mu) + ": blocks would have no grip",
+    throw OptionError("friction", "is " + std::to_string(mu) + ": blocks would have no grip",
                      "give a friction coefficient mu > 0 (0.7 is typical of stone on stone)");
 }
 

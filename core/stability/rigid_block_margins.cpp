@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/input_error.h"
+#include "core/option_error.h"
 #include "core/stability/rigid_block_lp.h"
 
 namespace voussoir {
@@ -52,17 +52,17 @@ LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& lo
                              double cap) {
   const std::string element = "load block " + std::to_string(load.block);
   if (load.block < 0 || load.block >= system.num_blocks)
-    throw InputError("options", element, "is not a block (there are " + std::to_string(system.num_blocks) + ")",
+    throw OptionError(element, "is not a block (there are " + std::to_string(system.num_blocks) + ")",
                      "give a block index from 0 to " + std::to_string(system.num_blocks - 1));
   const int g = system.equation_group[load.block];
   if (g < 0)
-    throw InputError("options", element, "is a support: supports are held fixed, a load there has no effect",
+    throw OptionError(element, "is a support: supports are held fixed, a load there has no effect",
                      "load a free block");
   const double size = load.force.norm();
   if (!(size > 0) || !std::isfinite(size))
-    throw InputError("options", "load", "is zero or not finite", "give a force vector FX,FY,FZ with a length > 0");
+    throw OptionError("load", "is zero or not finite", "give a force vector FX,FY,FZ with a length > 0");
   if (!(options.friction > 0))
-    throw InputError("options", "friction", "must be > 0", "give a friction coefficient mu > 0");
+    throw OptionError("friction", "must be > 0", "give a friction coefficient mu > 0");
 
   RigidBlockLp lp;
   lp.objective = RigidBlockLp::Objective::LoadFactor;
@@ -95,7 +95,7 @@ LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& lo
 FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const RigidBlockOptions& options,
                                        const FrictionMarginOptions& margin) {
   if (!(margin.largest > 0) || !(margin.tolerance > 0))
-    throw InputError("options", "friction margin", "needs largest > 0 and tolerance > 0", "give positive values");
+    throw OptionError("friction margin", "needs largest > 0 and tolerance > 0", "give positive values");
   FrictionMarginResult result;
   // Standing is monotone in mu: every mu >= stands_from stands, every
   // mu <= fails_to does not; only the probes in between need an LP.

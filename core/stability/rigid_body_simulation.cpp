@@ -10,7 +10,7 @@
 #include <memory>
 #include <set>
 
-#include "core/input_error.h"
+#include "core/option_error.h"
 #include "core/stability/block_assembly_checks.h"
 #include "core/stability/block_geometry.h"
 
@@ -172,10 +172,10 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   const auto start = std::chrono::steady_clock::now();
   check_block_assembly(assembly, source);
   if (!(options.friction > 0) || !std::isfinite(options.friction))
-    throw InputError("options", "friction", "is " + std::to_string(options.friction) + ": blocks would have no grip",
+    throw OptionError("friction", "is " + std::to_string(options.friction) + ": blocks would have no grip",
                      "give a friction coefficient mu > 0");
   if (!(options.time_step > 0) || !(options.max_seconds >= 0))
-    throw InputError("options", "time step", "must be > 0 with a time limit >= 0", "give positive times");
+    throw OptionError("time step", "must be > 0 with a time limit >= 0", "give positive times");
   RigidBodySimulationResult result;
   result.thickness = assembly_thickness(assembly);
   const int count = static_cast<int>(assembly.blocks.size());

@@ -12,13 +12,14 @@
 #include "core/scene_io.h"
 #include "core/stability/block_assembly_generators.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 using test_support::CommandRun;
 CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_stability_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 std::string write_blocks(const std::string& name, const BlockAssembly& blocks) {
@@ -97,15 +98,21 @@ TEST(CliStability, BadInputExitsTwoAndWritesNothing) {
   result = run("simulate " + no_blocks + " -o " + glb);
   EXPECT_EQ(result.exit_code, 2);
   const std::string box = write_blocks("box2.json", box_on_support());
+  // An option's error is said of "options", a scene's error of its file.
   for (const char* mu : {"0", "-1"}) {
-    EXPECT_EQ(run("stand " + box + " -o " + output + " --friction " + mu).exit_code, 2);
-    EXPECT_EQ(run("simulate " + box + " -o " + glb + " --friction " + mu).exit_code, 2);
+    for (const std::string& command : {"stand " + box + " -o " + output, "simulate " + box + " -o " + glb}) {
+      result = run(command + " --friction " + mu);
+      EXPECT_EQ(result.exit_code, 2);
+      EXPECT_NE(result.output.find("options: friction"), std::string::npos) << result.output;
+      EXPECT_EQ(result.output.find(box + ":"), std::string::npos) << result.output;
+    }
   }
   BlockAssembly floating = box_on_support();
   floating.interfaces.clear();
-  result = run("stand " + write_blocks("floating.json", floating) + " -o " + output);
+  const std::string floating_path = write_blocks("floating.json", floating);
+  result = run("stand " + floating_path + " -o " + output);
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("blocks.blocks[1]"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find(floating_path + ": blocks.blocks[1]"), std::string::npos) << result.output;
   BlockAssembly sunk = box_on_support();
   for (int p = 8; p < 16; ++p) sunk.points(p, 2) -= 0.2;
   result = run("simulate " + write_blocks("sunk.json", sunk) + " -o " + glb);
