@@ -8,8 +8,9 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 #include <vector>
+
+#include "core/power/triangle_edge_topology.h"
 
 namespace voussoir {
 
@@ -474,8 +475,9 @@ QuadraticPotential parse_quadratic_potential(const std::string& text) {
 void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::VectorXd& values, bool move_positions) {
   const int n = static_cast<int>(V.rows());
   const Rings rings = vertex_rings(F, n);
-  std::unordered_map<long long, int> midpoint;
-  midpoint.reserve(static_cast<size_t>(2 * F.rows()));
+  // One midpoint per edge of the shared topology, numbered in order of first use.
+  const TriangleEdgeTopology topology = triangle_edge_topology(F, n);
+  std::vector<int> midpoint(static_cast<size_t>(topology.edges.rows()), -1);
   std::vector<Eigen::Vector2d> new_positions;
   std::vector<double> new_values;
   new_positions.reserve(static_cast<size_t>(2 * F.rows()));
@@ -483,10 +485,8 @@ void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::Vector
   ValenceWeights valence_weights;
   Stencil stencil;  // reused by every edge (no allocation per edge)
   auto regular = [&](int v) { return !rings.boundary[v] && rings.ring[v].size() == 6; };
-  auto edge_vertex = [&](int a, int b) {
-    const long long key = static_cast<long long>(std::min(a, b)) * n + std::max(a, b);
-    auto it = midpoint.find(key);
-    if (it != midpoint.end()) return it->second;
+  auto edge_vertex = [&](int a, int b, int edge) {
+    if (midpoint[static_cast<size_t>(edge)] >= 0) return midpoint[static_cast<size_t>(edge)];
     stencil.clear();
     const bool boundary_a = rings.boundary[a], boundary_b = rings.boundary[b];
     const int in_a = position_in(rings.ring[a], b), in_b = position_in(rings.ring[b], a);
@@ -548,13 +548,16 @@ void butterfly_subdivide(Eigen::MatrixX2d& V, Eigen::MatrixX3i& F, Eigen::Vector
     const int index = n + static_cast<int>(new_positions.size());
     new_positions.push_back(position);
     new_values.push_back(value);
-    midpoint.emplace(key, index);
+    midpoint[static_cast<size_t>(edge)] = index;
     return index;
   };
   Eigen::MatrixX3i refined(4 * F.rows(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const int a = F(f, 0), b = F(f, 1), c = F(f, 2);
-    const int ab = edge_vertex(a, b), bc = edge_vertex(b, c), ca = edge_vertex(c, a);
+    // triangle_edges(f, k) is the edge opposite corner k.
+    const int ab = edge_vertex(a, b, topology.triangle_edges(f, 2));
+    const int bc = edge_vertex(b, c, topology.triangle_edges(f, 0));
+    const int ca = edge_vertex(c, a, topology.triangle_edges(f, 1));
     refined.row(4 * f + 0) << a, ab, ca;
     refined.row(4 * f + 1) << ab, b, bc;
     refined.row(4 * f + 2) << ca, bc, c;
