@@ -17,6 +17,12 @@ Eigen::MatrixX3i scene_triangles(const Scene& scene, const std::string& source, 
   return triangles;
 }
 
+void set_scene_triangles(const Eigen::MatrixX3i& triangles, Scene& scene) {
+  scene.faces.resize(static_cast<size_t>(triangles.rows()));
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+    scene.faces[static_cast<size_t>(f)].assign({triangles(f, 0), triangles(f, 1), triangles(f, 2)});
+}
+
 bool scene_faces_are_triangles(const Scene& scene) {
   if (scene.faces.empty()) return false;
   for (const auto& face : scene.faces)

@@ -16,6 +16,7 @@
 #include "core/power/power_diagram.h"
 #include "core/power/power_scene_fields.h"
 #include "core/power/regular_triangulation.h"
+#include "core/scene_triangles.h"
 
 namespace voussoir {
 namespace {
@@ -296,10 +297,7 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
 }
 
 void store_mesh_from_weights(const MeshFromWeightsResult& result, Scene& scene) {
-  scene.faces.clear();
-  scene.faces.reserve(static_cast<size_t>(result.triangles.rows()));
-  for (Eigen::Index f = 0; f < result.triangles.rows(); ++f)
-    scene.faces.push_back({result.triangles(f, 0), result.triangles(f, 1), result.triangles(f, 2)});
+  set_scene_triangles(result.triangles, scene);
   scene.edges = result.edges;
   scene.edges_from_file = true;  // written, so that force_densities stay aligned
   scene.force_densities = result.force_densities.cwiseMax(0.0);

@@ -244,11 +244,7 @@ WeightEditResult WeightEditSession::set_weights(const Eigen::VectorXd& weights) 
 
 void WeightEditSession::store(Scene& scene) const {
   scene.weights = mesh_.w;
-  // Assigned in place: a live drag stores every frame, and the face lists
-  // keep their buffers (no allocation per face).
-  scene.faces.resize(static_cast<size_t>(mesh_.F.rows()));
-  for (Eigen::Index f = 0; f < mesh_.F.rows(); ++f)
-    scene.faces[static_cast<size_t>(f)].assign({mesh_.F(f, 0), mesh_.F(f, 1), mesh_.F(f, 2)});
+  set_scene_triangles(mesh_.F, scene);  // in place: a live drag stores every frame
   scene.edges = mesh_.topology.edges;
   scene.edges_from_file = true;
   scene.force_densities = mesh_.hodge_star;

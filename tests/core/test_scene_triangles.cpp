@@ -1,5 +1,5 @@
-// core/scene_triangles.h: a scene's faces as a triangle matrix, and the
-// InputError naming the first face that is not a triangle.
+// core/scene_triangles.h: a scene's faces as a triangle matrix and back, and
+// the InputError naming the first face that is not a triangle.
 
 #include "core/scene_triangles.h"
 
@@ -37,6 +37,21 @@ TEST(SceneTriangles, NamesTheFirstFaceThatIsNotATriangle) {
   }
   EXPECT_FALSE(scene_faces_are_triangles(Scene{}));
   EXPECT_EQ(scene_triangles(Scene{}, "s.json", "", "").rows(), 0);
+}
+
+TEST(SceneTriangles, SetTrianglesRoundTripsAndReplacesPolygons) {
+  Scene scene;
+  scene.vertices = Eigen::MatrixX3d::Zero(5, 3);
+  scene.faces = {{0, 1, 2, 3}, {1, 2, 3, 4}, {0, 1, 4}};
+  Eigen::MatrixX3i triangles(2, 3);
+  triangles << 0, 1, 2, 2, 3, 4;
+  set_scene_triangles(triangles, scene);
+  ASSERT_EQ(scene.faces.size(), 2u);
+  EXPECT_EQ(scene.faces[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(scene.faces[1], (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(scene_triangles(scene, "s.json", "", ""), triangles);
+  set_scene_triangles(Eigen::MatrixX3i(0, 3), scene);
+  EXPECT_TRUE(scene.faces.empty());
 }
 
 }  // namespace
