@@ -25,10 +25,10 @@
 // start_fraction x w_max (the smallest move of V* inside the parallel
 // subspace), the rounds use the log barrier -tau sum_e log(w_e / w_max)
 // instead (w > 0 at every iterate, tau lowered by barrier_reduction). Off by
-// default: on Bumps Ceres' Wolfe search stalled against the barrier after 22
-// steps (d_H 0.026), and on the Stairs no strictly compressive start exists
-// (~400 of 521 edges of the least-squares diagram below zero; inner edges at
-// an open edge straight in plan must carry exactly zero).
+// default: a diagram with an open edge straight in plan has no strictly
+// compressive start (its inner edges there must carry exactly zero), and
+// where one exists the line search can stall against the barrier (figures:
+// docs/bestfit.md, `ceres`).
 // Edges that no compressive diagram lets carry force (inner edges at a vertex
 // of an open edge that is straight in plan) are put at zero and held.
 // (Why not the smallest move to zero force: docs/bestfit.md "Alternatives measured".)
@@ -54,7 +54,9 @@ enum class CeresDirection { LBFGS, BFGS, NonlinearConjugateGradient, SteepestDes
 
 struct CeresDescentOptions {
   int max_iterations = 300;  // Ceres iterations over all rounds
-  int rounds = 8;            // outer rounds: loads refreshed, penalty raised (4 and 6 failed on Stairs)
+  // Outer rounds: loads refreshed, penalty raised; the fewest with which every
+  // example ends reciprocal (docs/bestfit.md, `ceres`).
+  int rounds = 8;
   double initial_barrier = 0;  // tau of the first barrier round (0: penalty rounds only)
   double barrier_reduction = 0.1;
   double start_fraction = 1e-3;  // starting force densities raised to at least this x the largest

@@ -67,9 +67,9 @@ struct MovingPlanDescentOptions {
   double difference_step = 1e-6;      // dH/dx by central differences with this step x the plan's diagonal
   // mu of the plan term mu |V_U - A_U|^2 added to f (A: the anchor plan; a
   // group of enclosed supports counts with its members). Without it the plan
-  // collapses towards the supports; 3 fitted the seven force-flow examples
-  // best (1 and 10 were measured too: open-edge vertices pulled inwards
-  // uncover the target).
+  // collapses towards the supports and open-edge vertices pulled inwards
+  // uncover the target; too large and the plan cannot follow the heights.
+  // The default fitted the force-flow examples best (docs/bestfit.md, `moving-plan`).
   double plan_weight = 3;
   DescentStopOptions stop;  // converged: f (or d_H) stopped falling (descent_stop.h)
   // Called before every step with the fraction of max_iterations done (stage

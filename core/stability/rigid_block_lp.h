@@ -25,10 +25,10 @@ struct RigidBlockLp {
   // simplex from scratch; without it such a stop is returned as is.
   bool confirm_infeasible = true;
   // How CLP solves it from scratch (bench_stand BENCH_STAND_METHODS=all
-  // times each). Default: the barrier without presolve or crossover (the
-  // verdict and the forces need a feasible point, not a vertex; on the
-  // 1,214-block vault 1.3 s against 2.8 s with crossover, the dual simplex
-  // 156 s).
+  // times each). Default: the barrier without presolve or crossover: the
+  // verdict and the forces need a feasible point, not a vertex, and presolve,
+  // crossover and the simplex methods only add time (figures:
+  // docs/stability.md, "Speed and agreement").
   enum class Method { BarrierCrossover, Barrier, BarrierNoPresolve, Dual, Primal, DualNoPresolve } method =
       Method::BarrierNoPresolve;
   // Warm start: when it holds the basis status of an LP with the same

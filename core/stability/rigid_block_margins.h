@@ -52,11 +52,10 @@ struct FrictionMarginOptions {
   double tolerance = 1e-4;
   // A probe within this fraction of mu of an earlier one warm-starts the
   // primal simplex from its basis; 0: every probe by the barrier from
-  // scratch. Off by default: measured on Tristar and Stairs (t), ~260 blocks,
-  // a warm start from the barrier's basis took 11,000-17,000 iterations and
-  // 12-16 s even across a 0.5 % step (the barrier: 0.4-1.8 s); along a chain
-  // of warm starts, steps of 1-3 % took tens of iterations (Teaser 4.0 s
-  // with 0.35, against about 7 s cold), but a chain has to start somewhere.
+  // scratch. Off by default: the primal simplex from the barrier's basis is
+  // slower than the barrier from scratch even across a small step, and only a
+  // chain of warm starts is fast, which still needs its first cold solve
+  // (figures: docs/stability.md, "Margins").
   double warm_start_fraction = 0;
   // A verdict already known (e.g. the equilibrium LP at options.friction):
   // it stands (or not) with mu = known_friction; 0 when none is known.
