@@ -1,8 +1,8 @@
 #pragma once
 // The QP of weights_from_mesh (Liu et al. 2013 Sec. 3.4, Eq. 15; see
 // weights_from_mesh.h) written out as affine rows over scaled parameters,
-// ready for its augmented-Lagrangian solver (weights_from_mesh.cpp, the only
-// Ceres translation unit of the fit):
+// ready for its augmented-Lagrangian solver (augmented_lagrangian_fit.h, the
+// only Ceres translation unit of the fit):
 //   equilibrium rows   sum_j star_ij(W) (z_i - z_j) - F_i at every fitted vertex i,
 //                      star = star0 + J W (Liu Eq. 5, affine in W)
 //   inequality rows    (star_e - margin) / star_scale >= 0 on the constrained edges

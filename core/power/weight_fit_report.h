@@ -3,7 +3,7 @@
 // 2013 Sec. 3.4): weights that keep excluded vertices hidden, the fitted
 // boundary-segment tuples (a_k, b_k, h_k) with their plane misfits, the star
 // bounds and equilibrium residuals of the fitted stars, and the status.
-// No solver here: weights_from_mesh.cpp runs the augmented-Lagrangian fit.
+// No solver here: augmented_lagrangian_fit.h runs the augmented-Lagrangian fit.
 
 #include <Eigen/Core>
 #include <vector>

@@ -10,19 +10,11 @@
 // cells close); the objective is the vertical disequilibrium, and the
 // inequalities keep the input triangulation regular for the fitted weights.
 //
-// Solver: an augmented-Lagrangian outer loop (multipliers of the star
-// inequalities, growing penalty). Each update minimises the piecewise-
-// quadratic augmented objective by semismooth Newton steps: the set of
-// edges whose penalty term is on is frozen, Ceres evaluates the residuals
-// and the Jacobian of the resulting linear least-squares problem
-// (Problem::Evaluate, the problem built once), a sparse Cholesky whose
-// symbolic analysis is kept across all steps and updates solves the
-// Gauss-Newton system, an exact line search on the true (convex, piecewise-
-// quadratic) objective sets the step length, and the set is refrozen until
-// a full step leaves it unchanged. The penalty grows x10 while the
-// violation does not fall by 4x. The constraint is
-// enforced with a tiny margin, star >= margin_scale * margin, so that
-// round-off never leaves a negative Hodge star in the result.
+// Solver: augmented_lagrangian_fit.h (multipliers of the star inequalities,
+// a growing penalty, semismooth Newton steps with an exact line search) on
+// the rows of weight_fit_qp.h. The constraint is enforced with a tiny margin,
+// star >= margin_scale * margin, so that round-off never leaves a negative
+// Hodge star in the result.
 //
 // Gauge: star is unchanged by W -> W + a + b.p (a shift of the weights and
 // a translation of the power diagram), so besides the one fixed weight of
@@ -64,7 +56,7 @@ struct WeightsFromMeshOptions {
   int max_outer_iterations = 60;     // augmented-Lagrangian updates
   int max_newton_steps = 100;        // semismooth Newton steps (one Ceres evaluation each) per update
   // Proximal term (proximal_weight / 2) |u - u_previous|^2 on the scaled
-  // weights (see the .cpp): keeps each Gauss-Newton system positive definite
+  // weights (augmented_lagrangian_fit.h): keeps each Gauss-Newton system positive definite
   // (the fit is underdetermined). It also slows the outer loop: every
   // update is a proximal-point step, which cuts an error component of
   // Hessian eigenvalue mu only by proximal / (proximal + mu), so it is tiny
