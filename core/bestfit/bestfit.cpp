@@ -12,9 +12,10 @@
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/moving_plan_descent.h"
 #include "core/bestfit/paper_gradient_descent.h"
-#include "core/bestfit/reciprocal_from_force_densities.h"
+#include "core/bestfit/sample_target_surface.h"
 #include "core/bestfit/scale_fit.h"
 #include "core/bestfit/settle_loads.h"
+#include "core/bestfit/start_force_diagram.h"
 #include "core/bestfit/straight_open_edges.h"
 #include "core/input_error.h"
 #include "core/vertical_equilibrium.h"
@@ -73,29 +74,6 @@ void measure_reached_figures(const BestFitInput& input, const BestFitOptions& op
       result.worst_vertex = static_cast<int>(v);
     }
   result.surface_measured = true;
-}
-
-// Gamma* of the given start force densities on the fixed plan; InputError
-// when the plan is not in horizontal equilibrium under them.
-Eigen::MatrixX2d start_force_diagram(const BestFitInput& input, const std::vector<bool>& supported,
-                                     const ForceDiagramTopology& topology) {
-  if (input.start_force_densities.size() != input.edges.rows())
-    throw InputError("bestfit", "force_densities",
-                     "has " + std::to_string(input.start_force_densities.size()) + " entries for " +
-                         std::to_string(input.edges.rows()) + " edges",
-                     "give one force density per edge, or start from the least-squares diagrams");
-  for (Eigen::Index e = 0; e < input.edges.rows(); ++e)
-    if (topology.in_form[e] && !(input.start_force_densities(e) >= 0))
-      throw InputError("bestfit", "force_densities[" + std::to_string(e) + "]",
-                       "is negative or not a number, so it is no compression-only start",
-                       "give force densities >= 0, or start from the least-squares diagrams");
-  const ReciprocalFromForceDensitiesResult start = reciprocal_from_force_densities(
-      input.plan, input.faces, input.edges, supported, input.start_force_densities);
-  if (!start.reciprocal || start.diagram.vertices.rows() != topology.num_dual_vertices())
-    throw InputError("bestfit", "force_densities", "cannot start the fit: " + start.reason,
-                     "start from the least-squares diagrams (drop \"start\"), or give the force densities the plan "
-                     "is in horizontal equilibrium under");
-  return start.diagram.vertices;
 }
 
 // What every stage reads: the input, the options, the supports, Gamma*'s
@@ -211,7 +189,8 @@ StageEnd reciprocal_diagrams_stage(FitStages& fit, FitState& state, BestFitResul
     };
   fit.diagrams = std::make_unique<LeastSquaresReciprocal>(fit.topology, fit.input.edges, fit.supported, first_options);
   if (fit.input.start_force_densities.size() > 0) {
-    state.dual = start_force_diagram(fit.input, fit.supported, fit.topology);
+    state.dual = start_force_diagram(fit.input.plan, fit.input.faces, fit.input.edges, fit.supported,
+                                     fit.input.start_force_densities, fit.topology);
   } else {
     const LeastSquaresReciprocalResult initial = fit.diagrams->run(state.plan, state.dual);
     result.reciprocal_iterations = initial.iterations;
@@ -537,36 +516,6 @@ std::string step_limit_summary(const BestFitResult& result) {
     line << " (f fell " << 100 * result.window_gain << " % over the last " << result.window_steps << " steps)";
   line << "; --max-iterations raises the limit";
   return line.str();
-}
-
-TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,
-                                   const std::vector<std::vector<int>>& faces, int subdivisions) {
-  const int k = std::max(1, subdivisions);
-  std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector3i> triangles;
-  for (const auto& face : faces)
-    for (size_t corner = 1; corner + 1 < face.size(); ++corner) {
-      const Eigen::Vector2d a = plan.row(face[0]).transpose(), b = plan.row(face[corner]).transpose(),
-                            c = plan.row(face[corner + 1]).transpose();
-      const int base = static_cast<int>(points.size());
-      auto index = [&](int i, int j) { return base + i * (k + 1) - i * (i - 1) / 2 + j; };
-      for (int i = 0; i <= k; ++i)
-        for (int j = 0; i + j <= k; ++j) {
-          const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / k) + (c - a) * (static_cast<double>(j) / k);
-          points.emplace_back(p.x(), p.y(), target.height(p.x(), p.y()));
-        }
-      for (int i = 0; i < k; ++i)
-        for (int j = 0; i + j < k; ++j) {
-          triangles.emplace_back(index(i, j), index(i + 1, j), index(i, j + 1));
-          if (i + j + 1 < k) triangles.emplace_back(index(i + 1, j), index(i + 1, j + 1), index(i, j + 1));
-        }
-    }
-  TriangleMesh mesh;
-  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (size_t v = 0; v < points.size(); ++v) mesh.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
-  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (size_t t = 0; t < triangles.size(); ++t) mesh.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
-  return mesh;
 }
 
 BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options) {

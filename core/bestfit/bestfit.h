@@ -104,14 +104,16 @@ struct BestFitInput {
   std::vector<int> supports;
   const HeightTarget* target = nullptr;
   // The target surface for d_H; when empty, the target function sampled on
-  // Gamma_+ with every triangle split into target_subdivisions^2.
+  // Gamma_+ with every triangle split into target_subdivisions^2
+  // (sample_target_surface.h).
   TriangleMesh target_surface;
   // #E force densities to start from (e.g. the target's own, when it was made
   // on this form diagram), or empty: Gamma* is then integrated from them on
   // the fixed plan (reciprocal_from_force_densities.h) instead of the
   // least-squares diagrams of step 1, which move open-edge vertices of a plan
-  // that is already in horizontal equilibrium. Throws InputError when the
-  // plan is not in horizontal equilibrium under them.
+  // that is already in horizontal equilibrium. Throws
+  // StartForceDensitiesError (start_force_diagram.h) when the plan is not in
+  // horizontal equilibrium under them.
   Eigen::VectorXd start_force_densities;
 };
 
@@ -188,9 +190,5 @@ std::string reached_figures(const BestFitResult& result);
 // "" unless the descent stopped at its step limit; then a line saying so,
 // with the gain of f over the last window_steps steps.
 std::string step_limit_summary(const BestFitResult& result);
-
-// The target function sampled on a plan triangulation split k x k per triangle.
-TriangleMesh sample_target_surface(const HeightTarget& target, const Eigen::MatrixX2d& plan,
-                                   const std::vector<std::vector<int>>& faces, int subdivisions);
 
 }  // namespace voussoir

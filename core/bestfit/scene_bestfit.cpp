@@ -5,6 +5,7 @@
 
 #include "core/bestfit/bestfit_start.h"
 #include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/start_force_diagram.h"
 #include "core/input_error.h"
 #include "core/network.h"
 
@@ -125,9 +126,8 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
   const BestFitResult result = [&] {
     try {
       return best_fit(input, options);
-    } catch (const InputError& error) {
-      if (error.element().rfind("force_densities", 0) == 0) throw error.in(source);
-      throw;
+    } catch (const StartForceDensitiesError& error) {
+      throw error.in(source);
     }
   }();
   if (!result.success)

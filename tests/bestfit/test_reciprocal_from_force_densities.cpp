@@ -10,34 +10,13 @@
 
 #include <cmath>
 
+#include "tests/support/plan_quad_grid.h"
+
 namespace voussoir {
 namespace {
 
-// An n x n grid of unit squares: CCW quads, their edges, the border supported.
-struct QuadGrid {
-  Eigen::MatrixX2d plan;
-  std::vector<std::vector<int>> faces;
-  Eigen::MatrixX2i edges;
-  std::vector<bool> supported;
-};
-
-QuadGrid quad_grid(int n) {
-  QuadGrid g;
-  g.plan.resize((n + 1) * (n + 1), 2);
-  std::vector<Eigen::Vector2i> edges;
-  for (int y = 0; y <= n; ++y)
-    for (int x = 0; x <= n; ++x) {
-      const int v = y * (n + 1) + x;
-      g.plan.row(v) << x, y;
-      g.supported.push_back(x == 0 || y == 0 || x == n || y == n);
-      if (x < n) edges.emplace_back(v, v + 1);
-      if (y < n) edges.emplace_back(v, v + n + 1);
-      if (x < n && y < n) g.faces.push_back({v, v + 1, v + n + 2, v + n + 1});
-    }
-  g.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
-  for (size_t e = 0; e < edges.size(); ++e) g.edges.row(static_cast<Eigen::Index>(e)) = edges[e].transpose();
-  return g;
-}
+using QuadGrid = test_support::PlanQuadGrid;
+const auto quad_grid = test_support::plan_quad_grid;
 
 TEST(ReciprocalFromForceDensities, EqualDensitiesOnAGridGiveParallelDualEdgesOfLengthQTimesE) {
   const QuadGrid g = quad_grid(5);
