@@ -354,20 +354,41 @@ void check_scene_finite(const Scene& scene, const std::string& source) {
 
 namespace {
 
+// A temporary file is "<name>.tmp-<pid>" beside `path`, its name cut so that
+// with the longest suffix it stays within the file system's 255-byte name
+// limit (an output name of 250 bytes is valid). The cut leaves room for every
+// pid's length, so the writer and the clean-up of a killed writer's leftovers
+// agree on the prefix whatever the pids.
+constexpr size_t kMaxName = 255;
+constexpr size_t kMaxPidDigits = 10;  // pid_t is 32 bits
+constexpr char kTemporaryMark[] = ".tmp-";
+
+// The temporary's path without its pid.
+std::string temporary_prefix(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  const size_t room = kMaxName - (sizeof(kTemporaryMark) - 1) - kMaxPidDigits;
+  return path.substr(0, name_start + std::min(path.size() - name_start, room)) + kTemporaryMark;
+}
+
+std::string temporary_path(const std::string& path) { return temporary_prefix(path) + std::to_string(::getpid()); }
+
 // Removes the temporary files of `path` left by writers that were killed
-// (kill -9, a power cut): "<name>.tmp-<pid>" whose process no longer exists.
+// (kill -9, a power cut): those whose process no longer exists.
 void remove_stale_temporaries(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const std::string prefix = target.filename().string() + ".tmp-";
+  const std::string prefix = fs::path(temporary_prefix(path)).filename().string();
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code error;
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string digits = name.substr(prefix.size());
-    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (digits.size() > kMaxPidDigits || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long value = std::stol(digits);
+    if (value <= 0 || value > std::numeric_limits<pid_t>::max()) continue;
+    const pid_t pid = static_cast<pid_t>(value);
     if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(it->path(), error);
   }
 }
@@ -385,17 +406,6 @@ void check_output_path(const std::string& path) {
                                                                             : "a device or socket, not a regular file";
   throw InputError(path, "", std::string("is ") + kind + ", which writing would replace",
                    "give the path of a file to write (remove what is there first, or choose another name)");
-}
-
-// Beside `path`, its name cut so that with the suffix it stays within the
-// file system's 255-byte name limit (an output name of 250 bytes is valid).
-std::string temporary_path(const std::string& path) {
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
-  const size_t slash = path.rfind('/');
-  const size_t name_start = slash == std::string::npos ? 0 : slash + 1;
-  constexpr size_t kMaxName = 255;
-  const size_t name_length = std::min(path.size() - name_start, kMaxName - suffix.size());
-  return path.substr(0, name_start + name_length) + suffix;
 }
 
 }  // namespace

@@ -5,12 +5,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
 #include "core/input_error.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -187,7 +193,7 @@ TEST(SceneIO, CoordinatesAndWeightsOutsideRepresentableScalesAreRefused) {
 TEST(SceneIO, NonFiniteValuesAreNeverWritten) {
   Scene scene = parse_scene(kSquare, "square.json");
   scene.vertices(2, 2) = std::numeric_limits<double>::quiet_NaN();
-  const std::string path = ::testing::TempDir() + "/voussoir_nan.json";
+  const std::string path = test_support::test_path("nan.json");
   std::remove(path.c_str());
   EXPECT_THROW(write_scene(scene, path), NumericalFailure);
   EXPECT_FALSE(std::ifstream(path).good());
@@ -202,13 +208,38 @@ TEST(SceneIO, NonFiniteValuesAreNeverWritten) {
 }
 
 TEST(SceneIO, AtomicWriteReplacesWholeFile) {
-  const std::string path = ::testing::TempDir() + "/voussoir_atomic.json";
+  const std::string path = test_support::test_path("atomic.json");
   write_file_atomically(path, std::string(10000, 'a'));
   write_file_atomically(path, "short");
   std::ifstream file(path);
   std::string content((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   EXPECT_EQ(content, "short");
   EXPECT_THROW(write_file_atomically("/nonexistent-folder/x.json", "x"), InputError);
+}
+
+// A writer killed before its rename leaves "<name>.tmp-<pid>", the name cut to
+// 255 - 15 bytes (room for ".tmp-" and a 10-digit pid) whatever the pids'
+// lengths, so the next write of a 250-byte output name finds and removes it.
+TEST(SceneIO, LeftoverOfALongOutputNameIsCleaned) {
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string name = std::string(245, 'n') + ".json";
+  const std::string path = test_support::test_path(name);
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  const std::string leftover = (folder / (name.substr(0, 240) + ".tmp-" + std::to_string(gone))).string();
+  const std::string live = (folder / (name.substr(0, 240) + ".tmp-" + std::to_string(::getppid()))).string();
+  std::ofstream(leftover) << "{\"vertices\": [[0, 0";
+  std::ofstream(live) << "{";
+  ASSERT_TRUE(std::filesystem::exists(leftover));
+  write_scene(parse_scene(kSquare, "square.json"), path);
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::vector<std::string> expected{name, name.substr(0, 240) + ".tmp-" + std::to_string(::getppid())};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(names, expected);
+  EXPECT_EQ(read_scene(path).num_vertices(), 5);
 }
 
 }  // namespace
