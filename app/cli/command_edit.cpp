@@ -14,7 +14,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
 #include "core/input_error.h"
-#include "core/processing/weight_editing.h"
+#include "core/processing/scene_edit.h"
 #include "core/scene_io.h"
 
 namespace voussoir::cli {
@@ -102,58 +102,36 @@ void add_edit_command(CLI::App& app) {
   command->add_option("--margin", args->margin, "Liu Eq. 15 margin: star >= margin x mean interior star")->check(FiniteNonNegative)->capture_default_str();
   command->callback([args] {
     Scene scene = read_scene(args->input);
-    WeightEditOptions options;
-    options.source = args->input;
-    options.relative_star_margin = args->margin;
-    WeightEditResult result;
-    std::string kind;
+    SceneEditSpec spec;
+    spec.relative_star_margin = args->margin;
+    spec.change = args->change;
     if (!args->segment_points.empty()) {
-      kind = "segment points (Liu Fig. 10)";
+      spec.kind = SceneEditKind::SegmentPoints;
       const size_t count = scene.segments ? scene.segments->size() : 0;
-      Eigen::MatrixX2d points = Eigen::MatrixX2d::Constant(static_cast<Eigen::Index>(count), 2,
-                                                           std::numeric_limits<double>::quiet_NaN());
+      spec.segment_points = Eigen::MatrixX2d::Constant(static_cast<Eigen::Index>(count), 2,
+                                                       std::numeric_limits<double>::quiet_NaN());
       for (const std::string& text : args->segment_points) {
         const auto [k, point] = parse_segment_point(text, count);
-        points.row(k) = point.transpose();
+        spec.segment_points.row(k) = point.transpose();
       }
-      result = edit_segments_keep_topology(scene, points, options);
     } else if (!args->feature.empty()) {
-      kind = "sharp feature (Liu Fig. 11)";
-      const Eigen::MatrixX2d polyline =
-          parse_points(args->feature, "--feature", "--feature \"0.2,0.5;0.8,0.5\"", 2, args->feature);
-      result = create_sharp_feature(scene, polyline, args->change, args->width, options);
+      spec.kind = SceneEditKind::SharpFeature;
+      spec.feature = parse_points(args->feature, "--feature", "--feature \"0.2,0.5;0.8,0.5\"", 2, args->feature);
+      spec.width = args->width;
     } else {
       if (!args->vertex)
         throw InputError("command line", "voussoir edit", "say what to edit", "give --vertex, --feature or --segment-point");
-      const int vertex = *args->vertex;
-      if (scene.weights.size() != scene.num_vertices())
-        throw InputError(args->input, "weights", "editing needs one power weight per vertex",
-                         "run `voussoir weights-from-reciprocal` or `voussoir fit-weights` first");
-      if (vertex < 0 || vertex >= scene.num_vertices())
-        throw InputError(args->input, "--vertex " + std::to_string(vertex),
-                         "the scene has " + std::to_string(scene.num_vertices()) + " vertices",
-                         "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
-      Eigen::VectorXd change = Eigen::VectorXd::Zero(scene.num_vertices());
-      if (args->sigma > 0) change = falloff_weight_change(scene.vertices, vertex, args->change, args->sigma);
-      else change(vertex) = args->change;
-      kind = args->keep_topology ? "weights, topology kept (Liu Eq. 15)" : "weights";
-      result = args->keep_topology ? edit_weights_keep_topology(scene, scene.weights + change, {}, options)
-                                   : edit_weights(scene, scene.weights + change, options);
+      spec.kind = SceneEditKind::Vertex;
+      spec.vertex = *args->vertex;
+      spec.sigma = args->sigma;
+      spec.keep_topology = args->keep_topology;
     }
-    if (!result.success) throw NumericalFailure("edit " + kind + ": " + result.message);
-    scene.report["command"] = "edit";
-    scene.report["edit"] = kind;
-    scene.report["edge_flips_from_previous"] = result.edge_flips;
-    scene.report["topology_kept"] = result.topology_kept;
-    scene.report["min_interior_hodge_star"] = result.min_interior_star;
-    scene.report["eq15_objective"] = result.objective;
-    scene.report["penalty_rounds"] = result.penalty_rounds;
-    scene.report["max_segment_plane_misfit"] = result.max_segment_plane_misfit;
-    scene.report["edit_seconds"] = result.seconds;
+    const SceneEditResult result = edit_scene(scene, spec, args->input);
     write_scene(scene, args->output);
-    std::cout << "edit " << kind << ": " << result.edge_flips << " flips, topology "
-              << (result.topology_kept ? "kept" : "changed") << ", min interior star " << result.min_interior_star
-              << ", " << result.seconds << " s\nwrote " << args->output << "\n";
+    const WeightEditResult& edit = result.edit;
+    std::cout << "edit " << result.kind << ": " << edit.edge_flips << " flips, topology "
+              << (edit.topology_kept ? "kept" : "changed") << ", min interior star " << edit.min_interior_star
+              << ", " << edit.seconds << " s\nwrote " << args->output << "\n";
   });
 }
 
