@@ -84,36 +84,41 @@ SceneGeometry build_scene_geometry(const Scene& scene, const std::string& source
   return geometry;
 }
 
-void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const std::string& source) {
-  // Connectivity (faces, edges, fans, edge-face incidence) is kept when the
-  // scene's is unchanged: a live weight drag without flips moves vertices only.
+namespace {
+
+// Faces, edges, fans and edge-face incidence, kept when the scene's are
+// unchanged: a live weight drag without flips moves vertices only.
+void update_connectivity(const Scene& scene, SceneGeometry& geometry) {
   const Eigen::MatrixX2i derived_edges = scene.edges.rows() ? Eigen::MatrixX2i() : edges_from_faces(scene.faces);
   const Eigen::MatrixX2i& edges = scene.edges.rows() ? scene.edges : derived_edges;
   const bool same_connectivity = geometry.connectivity_id != 0 && geometry.faces == scene.faces &&
                                  geometry.edges.rows() == edges.rows() && geometry.edges == edges;
-  if (!same_connectivity) {
-    static std::atomic<long> next_connectivity_id{1};
-    geometry.connectivity_id = next_connectivity_id++;
-    geometry.faces = scene.faces;
-    geometry.edges = edges;
-    int num_triangles = 0;
-    for (const auto& face : scene.faces) num_triangles += std::max<int>(0, static_cast<int>(face.size()) - 2);
-    geometry.triangles.resize(num_triangles, 3);
-    geometry.triangle_face.clear();
-    geometry.triangle_face.reserve(num_triangles);
-    int t = 0;
-    geometry.all_triangles = true;
-    for (int f = 0; f < static_cast<int>(scene.faces.size()); ++f) {
-      const auto& face = scene.faces[f];
-      geometry.all_triangles = geometry.all_triangles && face.size() == 3;
-      for (size_t k = 1; k + 1 < face.size(); ++k, ++t) {
-        geometry.triangles.row(t) << face[0], face[k], face[k + 1];
-        geometry.triangle_face.push_back(f);
-      }
+  if (same_connectivity) return;
+  static std::atomic<long> next_connectivity_id{1};
+  geometry.connectivity_id = next_connectivity_id++;
+  geometry.faces = scene.faces;
+  geometry.edges = edges;
+  int num_triangles = 0;
+  for (const auto& face : scene.faces) num_triangles += std::max<int>(0, static_cast<int>(face.size()) - 2);
+  geometry.triangles.resize(num_triangles, 3);
+  geometry.triangle_face.clear();
+  geometry.triangle_face.reserve(num_triangles);
+  int t = 0;
+  geometry.all_triangles = true;
+  for (int f = 0; f < static_cast<int>(scene.faces.size()); ++f) {
+    const auto& face = scene.faces[f];
+    geometry.all_triangles = geometry.all_triangles && face.size() == 3;
+    for (size_t k = 1; k + 1 < face.size(); ++k, ++t) {
+      geometry.triangles.row(t) << face[0], face[k], face[k + 1];
+      geometry.triangle_face.push_back(f);
     }
-    geometry.edge_faces = edge_adjacent_faces(scene.faces, geometry.edges);
   }
-  const bool all_triangles = geometry.all_triangles;
+  geometry.edge_faces = edge_adjacent_faces(scene.faces, geometry.edges);
+}
+
+// The per-vertex and per-edge fields and the cross field, copied from the
+// scene (empty where the scene has none of the right size).
+void copy_scene_fields(const Scene& scene, SceneGeometry& geometry) {
   geometry.vertices = scene.vertices;
   const int num_vertices = scene.num_vertices(), num_edges = static_cast<int>(geometry.edges.rows());
   geometry.supported = scene.supported_mask();
@@ -142,31 +147,27 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
       geometry.singular_indices(static_cast<Eigen::Index>(k)) = singularities[k].index_numerator;
     }
   }
-  geometry.power_vertices.resize(0, 2);
-  geometry.force_vertices.resize(0, 2);
-  geometry.force_edges.resize(0, 2);
-  geometry.force_diagram_source.clear();
-  geometry.force_diagram_absent.clear();
-  geometry.negative_hodge_stars = 0;
-  geometry.max_relative_residual = 0;
-  geometry.has_residual = false;
-  geometry.lo = Eigen::Vector3d::Zero();
-  geometry.hi = Eigen::Vector3d::Ones();
+}
 
+// Vertices in no face of a scene with weights (hidden by the regular triangulation).
+void find_hidden_vertices(const Scene& scene, SceneGeometry& geometry) {
+  const int num_vertices = scene.num_vertices();
   geometry.hidden_vertices.clear();
-  if (geometry.has_weights() && !scene.faces.empty()) {
-    std::vector<bool> in_face(static_cast<size_t>(num_vertices), false);
-    for (const auto& face : scene.faces)
-      for (int v : face)
-        if (v >= 0 && v < num_vertices) in_face[static_cast<size_t>(v)] = true;
-    for (int v = 0; v < num_vertices; ++v)
-      if (!in_face[static_cast<size_t>(v)]) geometry.hidden_vertices.push_back(v);
-  }
+  if (!geometry.has_weights() || scene.faces.empty()) return;
+  std::vector<bool> in_face(static_cast<size_t>(num_vertices), false);
+  for (const auto& face : scene.faces)
+    for (int v : face)
+      if (v >= 0 && v < num_vertices) in_face[static_cast<size_t>(v)] = true;
+  for (int v = 0; v < num_vertices; ++v)
+    if (!in_face[static_cast<size_t>(v)]) geometry.hidden_vertices.push_back(v);
+}
 
-  if (scene.target_heights.size() == num_vertices) geometry.target_heights = scene.target_heights;
-
+// The power diagram and the force diagram shown: the scene's, else the power
+// diagram's rotated, else the reciprocal of the force densities.
+void update_force_diagram(const Scene& scene, SceneGeometry& geometry) {
+  const int num_edges = static_cast<int>(geometry.edges.rows());
   const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
-  if (geometry.has_weights() && all_triangles && !scene.faces.empty()) {
+  if (geometry.has_weights() && geometry.all_triangles && !scene.faces.empty()) {
     geometry.power_vertices = weighted_circumcenters(plan, scene.faces, geometry.weights);
     const Eigen::VectorXd stars = hodge_stars(plan, geometry.edges, geometry.edge_faces, geometry.power_vertices);
     for (int e = 0; e < num_edges; ++e) geometry.negative_hodge_stars += stars[e] < 0 ? 1 : 0;
@@ -174,14 +175,14 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
   if (scene.force_diagram && scene.force_diagram->edges.rows() == num_edges) {
     geometry.force_vertices = scene.force_diagram->vertices;
     geometry.force_edges = scene.force_diagram->edges;
-    geometry.force_diagram_source = "scene";
+    geometry.force_diagram_source = ForceDiagramSource::Scene;
   }
   if (!geometry.has_force_diagram() && geometry.power_vertices.rows() > 0) {
     geometry.force_vertices = rotate_plus_90(geometry.power_vertices);
     geometry.force_edges = geometry.edge_faces;
     for (int e = 0; e < num_edges; ++e)
       if (geometry.force_edges(e, 0) < 0 || geometry.force_edges(e, 1) < 0) geometry.force_edges.row(e) << -1, -1;
-    geometry.force_diagram_source = "power diagram (computed)";
+    geometry.force_diagram_source = ForceDiagramSource::PowerDiagram;
   }
   // Force densities alone (no weights, no diagram): their reciprocal diagram when the plan is in equilibrium.
   if (!geometry.has_force_diagram() && geometry.has_force_densities && !geometry.has_weights() && !scene.faces.empty()) {
@@ -190,41 +191,79 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
     if (reciprocal.reciprocal) {
       geometry.force_vertices = reciprocal.diagram.vertices;
       geometry.force_edges = reciprocal.diagram.edges;
-      geometry.force_diagram_source = "reciprocal (computed)";
+      geometry.force_diagram_source = ForceDiagramSource::Reciprocal;
     } else {
       geometry.force_diagram_absent = reciprocal.reason;
     }
   }
+}
 
-  if (geometry.has_force_densities && scene.loads.size() == num_vertices) {
-    const Eigen::VectorXd residuals = vertical_equilibrium_residuals(geometry.edges, geometry.force_densities,
-                                                                     scene.loads, scene.vertices.col(2),
-                                                                     geometry.supported);
-    const double max_load = scene.loads.cwiseAbs().maxCoeff();
-    double worst = 0;
-    for (int i = 0; i < num_vertices; ++i) {
-      if (geometry.supported[i]) continue;
-      worst = std::max(worst, std::abs(residuals[i]) / std::max(std::abs(scene.loads[i]), 1e-6 * max_load + 1e-300));
-    }
-    geometry.max_relative_residual = worst;
-    geometry.has_residual = true;
+// The largest vertical equilibrium residual over the unsupported vertices, relative to their loads.
+void measure_residual(const Scene& scene, SceneGeometry& geometry) {
+  const int num_vertices = scene.num_vertices();
+  if (!geometry.has_force_densities || scene.loads.size() != num_vertices) return;
+  const Eigen::VectorXd residuals = vertical_equilibrium_residuals(geometry.edges, geometry.force_densities,
+                                                                   scene.loads, scene.vertices.col(2),
+                                                                   geometry.supported);
+  const double max_load = scene.loads.cwiseAbs().maxCoeff();
+  double worst = 0;
+  for (int i = 0; i < num_vertices; ++i) {
+    if (geometry.supported[i]) continue;
+    worst = std::max(worst, std::abs(residuals[i]) / std::max(std::abs(scene.loads[i]), 1e-6 * max_load + 1e-300));
   }
-  if (num_vertices > 0) {
-    geometry.lo = scene.vertices.colwise().minCoeff();
-    geometry.hi = scene.vertices.colwise().maxCoeff();
-  }
-  geometry.source = source;
-  update_reactions_and_thickness(scene, geometry);
-  update_bestfit_preview(scene, source, geometry);
+  geometry.max_relative_residual = worst;
+  geometry.has_residual = true;
+}
+
+// The blocks, rebuilt only when they changed, and the stability result's quantities, redone every time.
+void update_blocks(const Scene& scene, SceneGeometry& geometry) {
   if (!scene.blocks) geometry.blocks = BlockGeometry();
   else if (!built_from(geometry.blocks, *scene.blocks)) geometry.blocks = build_block_geometry(*scene.blocks);
-  // The stability result changes without the blocks: its quantities are redone every time.
   auto& quantities = geometry.blocks.quantities;
   quantities.erase(std::remove_if(quantities.begin(), quantities.end(),
                                   [](const BlockQuantity& q) { return q.name == "interface force" || q.name == "cannot stand"; }),
                    quantities.end());
   geometry.stand = scene.blocks ? scene.stand : std::nullopt;
   if (geometry.stand) add_stand_quantities(*geometry.stand, geometry.blocks);
+}
+
+}  // namespace
+
+std::string force_diagram_source_name(ForceDiagramSource source) {
+  switch (source) {
+    case ForceDiagramSource::None: return "";
+    case ForceDiagramSource::Scene: return "scene";
+    case ForceDiagramSource::PowerDiagram: return "power diagram (computed)";
+    case ForceDiagramSource::Reciprocal: return "reciprocal (computed)";
+  }
+  return "";
+}
+
+void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const std::string& source) {
+  update_connectivity(scene, geometry);
+  copy_scene_fields(scene, geometry);
+  geometry.power_vertices.resize(0, 2);
+  geometry.force_vertices.resize(0, 2);
+  geometry.force_edges.resize(0, 2);
+  geometry.force_diagram_source = ForceDiagramSource::None;
+  geometry.force_diagram_absent.clear();
+  geometry.negative_hodge_stars = 0;
+  geometry.max_relative_residual = 0;
+  geometry.has_residual = false;
+  geometry.lo = Eigen::Vector3d::Zero();
+  geometry.hi = Eigen::Vector3d::Ones();
+  find_hidden_vertices(scene, geometry);
+  if (scene.target_heights.size() == scene.num_vertices()) geometry.target_heights = scene.target_heights;
+  update_force_diagram(scene, geometry);
+  measure_residual(scene, geometry);
+  if (scene.num_vertices() > 0) {
+    geometry.lo = scene.vertices.colwise().minCoeff();
+    geometry.hi = scene.vertices.colwise().maxCoeff();
+  }
+  geometry.source = source;
+  update_reactions_and_thickness(scene, geometry);
+  update_bestfit_preview(scene, source, geometry);
+  update_blocks(scene, geometry);
 }
 
 int central_unsupported_vertex(const SceneGeometry& geometry) {

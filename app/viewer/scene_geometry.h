@@ -24,6 +24,17 @@
 
 namespace voussoir::viewer {
 
+// Where the force diagram shown comes from.
+enum class ForceDiagramSource {
+  None,          // no force diagram
+  Scene,         // the scene's "force_diagram"
+  PowerDiagram,  // the power diagram rotated by 90 degrees (computed)
+  Reciprocal,    // integrated from the force densities (computed)
+};
+
+// "scene", "power diagram (computed)", "reciprocal (computed)" or "" (none), for the panels.
+std::string force_diagram_source_name(ForceDiagramSource source);
+
 struct SceneGeometry {
   Eigen::MatrixX3d vertices;                  // #V by 3
   std::vector<std::vector<int>> faces;        // polygons
@@ -40,7 +51,7 @@ struct SceneGeometry {
   Eigen::MatrixX2d power_vertices;            // #F weighted circumcentres (empty without weights)
   Eigen::MatrixX2d force_vertices;            // force diagram vertices
   Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
-  std::string force_diagram_source;           // "scene", "power diagram (computed)", "reciprocal (computed)" or "" (none)
+  ForceDiagramSource force_diagram_source = ForceDiagramSource::None;
   std::string force_diagram_absent;           // why a scene with force densities shows no force diagram
   // The scene's direction field (`field`, Panozzo Sec. 4.2), empty when absent.
   int field_symmetry = 4;
@@ -84,7 +95,7 @@ struct SceneGeometry {
   int num_edges() const { return static_cast<int>(edges.rows()); }
   int num_faces() const { return static_cast<int>(faces.size()); }
   bool has_weights() const { return weights.size() == vertices.rows() && weights.size() > 0; }
-  bool has_force_diagram() const { return !force_diagram_source.empty(); }
+  bool has_force_diagram() const { return force_diagram_source != ForceDiagramSource::None; }
   bool has_blocks() const { return !blocks.empty(); }
 };
 

@@ -357,8 +357,8 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   force.kind = ViewKind::Force;
   force.title = "Force diagram";
   if (geometry.has_force_diagram()) {
-    if (geometry.force_diagram_source == "power diagram (computed)") force.title += " (power diagram rotated 90 deg)";
-    else if (geometry.force_diagram_source == "reciprocal (computed)") force.title += " (reciprocal of q)";
+    if (geometry.force_diagram_source == ForceDiagramSource::PowerDiagram) force.title += " (power diagram rotated 90 deg)";
+    else if (geometry.force_diagram_source == ForceDiagramSource::Reciprocal) force.title += " (reciprocal of q)";
     std::vector<int> dual_ids;
     const std::vector<glm::ivec2> dual_edges = edges_of(geometry.force_edges, &dual_ids);
     const std::vector<glm::vec3> nodes = points_2d(geometry.force_vertices);

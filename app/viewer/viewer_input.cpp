@@ -12,106 +12,102 @@
 
 namespace voussoir::viewer {
 
-// Mouse handling of the views: camera navigation and the edits.
-void handle_view_mouse(ViewerApp& app) {
-  ImGuiIO& io = ImGui::GetIO();
-  const glm::dvec2 mouse(io.MousePos.x, io.MousePos.y);
-  const bool over_ui = io.WantCaptureMouse;
-  const SceneGeometry& g = app.session.geometry();
+namespace {
 
+// The pane under the mouse among those shown, or -1.
+int pane_under_mouse(const ViewerApp& app, const glm::dvec2& mouse) {
   int pane_under = -1;
   const int shown = app.show_blocks_slot ? static_cast<int>(app.panes.size()) : std::min<int>(3, app.panes.size());
   for (int k = 0; k < shown; ++k)
     if (app.panes[k].viewport.contains(mouse.x, mouse.y)) pane_under = k;
+  return pane_under;
+}
 
-  // Start a drag.
-  if (app.drag_pane < 0 && !over_ui && pane_under >= 0 && app.splitter_drag < 0) {
-    for (int button = 0; button < 3; ++button) {
-      if (!ImGui::IsMouseClicked(button)) continue;
-      app.drag_pane = pane_under;
-      app.drag_button = button;
-      app.drag_edit = false;
-      ViewPane& pane = app.panes[pane_under];
-      const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
-      if (button == 0 && pane.kind == ViewKind::Form) {
-        const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
-        const double tolerance = 8.0 / pane.camera.plane.pixels_per_unit;
-        if (app.mode == EditMode::Weights) {
-          const int circle = pick_power_circle(g, world, tolerance);
-          if (circle >= 0) {
-            app.session.begin_weight_drag(circle);
-            app.drag_edit = true;
-          }
-        } else if (app.mode == EditMode::MoveVertices) {
-          const Hover picked = pick_form(g, world, tolerance);
-          if (picked.kind == Hover::Vertex) {
-            app.session.begin_vertex_move(picked.index);
-            app.drag_edit = true;
-          }
-        } else if (app.mode == EditMode::Supports) {
-          const Hover picked = pick_form(g, world, tolerance);
-          if (picked.kind == Hover::Vertex) app.session.toggle_support(picked.index);
-          app.drag_edit = true;  // a click, not a pan
-        }
-      } else if (button == 0 && pane.kind == ViewKind::Blocks && app.click_loads_block && g.has_blocks()) {
-        const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
-        const int block = pick_block(g.blocks, block_placements(g.blocks, app.display.block_explode, app.display.block_poses),
-                                     view_projection, pane.viewport.width, pane.viewport.height, local);
-        if (block >= 0) {
-          app.parameters.stand_load_block = block;
-          app.run_step(PipelineStep::Stand);
-          app.drag_edit = true;  // a click, not an orbit
-        }
-      }
-      break;
-    }
-  }
-
-  // Continue a drag.
-  if (app.drag_pane >= 0) {
-    ViewPane& pane = app.panes[app.drag_pane];
-    const glm::dvec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-    const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
-    if (app.drag_edit) {
-      if (app.session.dragged_vertex() >= 0 && (delta.x != 0 || delta.y != 0)) {
-        const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
-        const int v = app.session.dragged_vertex();
-        if (app.mode == EditMode::Weights) {
-          const glm::dvec2 centre(g.vertices(v, 0), g.vertices(v, 1));
-          const double r = glm::length(world - centre);
-          app.session.drag_weight(r * r, app.sigma());
-        } else if (app.mode == EditMode::MoveVertices) {
-          app.session.move_vertex(world.x, world.y);
-        }
-      }
-    } else if (is_3d_view(pane.kind)) {
-      if (app.drag_button == 0) pane.camera.orbit.orbit(delta);
-      else pane.camera.orbit.pan(delta, pane.viewport.height);
-    } else {
-      pane.camera.plane.pan(delta);
-    }
-    if (!ImGui::IsMouseDown(app.drag_button)) {
-      if (app.drag_edit) {
-        if (app.mode == EditMode::Weights) app.session.end_weight_drag();
-        if (app.mode == EditMode::MoveVertices) app.session.end_vertex_move();
-      }
-      app.drag_pane = -1;
-      app.drag_edit = false;
-    }
-  }
-
-  // Zoom.
-  if (!over_ui && pane_under >= 0 && io.MouseWheel != 0) {
+// A click in a pane starts a drag: an edit in the form view (by mode), a
+// block's load in the blocks view, or else the camera's.
+void start_drag(ViewerApp& app, const glm::dvec2& mouse, int pane_under) {
+  const SceneGeometry& g = app.session.geometry();
+  for (int button = 0; button < 3; ++button) {
+    if (!ImGui::IsMouseClicked(button)) continue;
+    app.drag_pane = pane_under;
+    app.drag_button = button;
+    app.drag_edit = false;
     ViewPane& pane = app.panes[pane_under];
-    const double factor = std::pow(1.15, io.MouseWheel);
     const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
-    if (pane.camera.is_3d) pane.camera.orbit.zoom(factor);
-    else pane.camera.plane.zoom_at(local, factor, pane.viewport.width, pane.viewport.height);
+    if (button == 0 && pane.kind == ViewKind::Form) {
+      const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
+      const double tolerance = 8.0 / pane.camera.plane.pixels_per_unit;
+      if (app.mode == EditMode::Weights) {
+        const int circle = pick_power_circle(g, world, tolerance);
+        if (circle >= 0) {
+          app.session.begin_weight_drag(circle);
+          app.drag_edit = true;
+        }
+      } else if (app.mode == EditMode::MoveVertices) {
+        const Hover picked = pick_form(g, world, tolerance);
+        if (picked.kind == Hover::Vertex) {
+          app.session.begin_vertex_move(picked.index);
+          app.drag_edit = true;
+        }
+      } else if (app.mode == EditMode::Supports) {
+        const Hover picked = pick_form(g, world, tolerance);
+        if (picked.kind == Hover::Vertex) app.session.toggle_support(picked.index);
+        app.drag_edit = true;  // a click, not a pan
+      }
+    } else if (button == 0 && pane.kind == ViewKind::Blocks && app.click_loads_block && g.has_blocks()) {
+      const glm::dmat4 view_projection(pane.camera.view_projection(pane.viewport.width, pane.viewport.height));
+      const int block = pick_block(g.blocks, block_placements(g.blocks, app.display.block_explode, app.display.block_poses),
+                                   view_projection, pane.viewport.width, pane.viewport.height, local);
+      if (block >= 0) {
+        app.parameters.stand_load_block = block;
+        app.run_step(PipelineStep::Stand);
+        app.drag_edit = true;  // a click, not an orbit
+      }
+    }
+    break;
   }
-  if (!over_ui && pane_under >= 0 && ImGui::IsMouseDoubleClicked(0)) app.panes[pane_under].fitted = false;
+}
 
-  // Hover (linked across views), picked again only when the mouse, the view
-  // or the scene changed (a 3D pick projects every vertex).
+// A drag goes on: the edit follows the mouse, or the camera orbits or pans;
+// it ends when its button is up.
+void continue_drag(ViewerApp& app, const glm::dvec2& mouse) {
+  ImGuiIO& io = ImGui::GetIO();
+  const SceneGeometry& g = app.session.geometry();
+  ViewPane& pane = app.panes[app.drag_pane];
+  const glm::dvec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+  const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
+  if (app.drag_edit) {
+    if (app.session.dragged_vertex() >= 0 && (delta.x != 0 || delta.y != 0)) {
+      const glm::dvec2 world = pane.camera.plane.screen_to_world(local, pane.viewport.width, pane.viewport.height);
+      const int v = app.session.dragged_vertex();
+      if (app.mode == EditMode::Weights) {
+        const glm::dvec2 centre(g.vertices(v, 0), g.vertices(v, 1));
+        const double r = glm::length(world - centre);
+        app.session.drag_weight(r * r, app.sigma());
+      } else if (app.mode == EditMode::MoveVertices) {
+        app.session.move_vertex(world.x, world.y);
+      }
+    }
+  } else if (is_3d_view(pane.kind)) {
+    if (app.drag_button == 0) pane.camera.orbit.orbit(delta);
+    else pane.camera.orbit.pan(delta, pane.viewport.height);
+  } else {
+    pane.camera.plane.pan(delta);
+  }
+  if (!ImGui::IsMouseDown(app.drag_button)) {
+    if (app.drag_edit) {
+      if (app.mode == EditMode::Weights) app.session.end_weight_drag();
+      if (app.mode == EditMode::MoveVertices) app.session.end_vertex_move();
+    }
+    app.drag_pane = -1;
+    app.drag_edit = false;
+  }
+}
+
+// The hover, linked across views, picked again only when the mouse, the view
+// or the scene changed (a 3D pick projects every vertex).
+void update_hover(ViewerApp& app, const glm::dvec2& mouse, int pane_under, bool over_ui) {
+  const SceneGeometry& g = app.session.geometry();
   glm::mat4 camera_now(0.0f);
   Viewport viewport_now;
   if (pane_under >= 0) {
@@ -153,6 +149,29 @@ void handle_view_mouse(ViewerApp& app) {
   }
   if (!dragging) app.hover = hover;
   app.hover_pane = pane_under;
+}
+
+}  // namespace
+
+// Mouse handling of the views: camera navigation and the edits.
+void handle_view_mouse(ViewerApp& app) {
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::dvec2 mouse(io.MousePos.x, io.MousePos.y);
+  const bool over_ui = io.WantCaptureMouse;
+  const int pane_under = pane_under_mouse(app, mouse);
+  if (app.drag_pane < 0 && !over_ui && pane_under >= 0 && app.splitter_drag < 0) start_drag(app, mouse, pane_under);
+  if (app.drag_pane >= 0) continue_drag(app, mouse);
+  // Zoom; a double click fits the pane again.
+  if (!over_ui && pane_under >= 0 && io.MouseWheel != 0) {
+    ViewPane& pane = app.panes[pane_under];
+    const double factor = std::pow(1.15, io.MouseWheel);
+    const glm::dvec2 local = mouse - glm::dvec2(pane.viewport.x, pane.viewport.y);
+    if (pane.camera.is_3d) pane.camera.orbit.zoom(factor);
+    else pane.camera.plane.zoom_at(local, factor, pane.viewport.width, pane.viewport.height);
+  }
+  if (!over_ui && pane_under >= 0 && ImGui::IsMouseDoubleClicked(0)) app.panes[pane_under].fitted = false;
+
+  update_hover(app, mouse, pane_under, over_ui);
 }
 
 void key_callback(GLFWwindow* window, int key, int, int action, int mods) {

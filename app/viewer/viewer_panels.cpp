@@ -498,7 +498,7 @@ void ViewerApp::draw_quality_panel() {
     ImGui::SameLine(ImGui::GetContentRegionMax().x - text_width(max_text));
     ImGui::TextUnformatted(max_text);
   }
-  if (g.has_force_diagram()) wrapped_text("force diagram: " + g.force_diagram_source);
+  if (g.has_force_diagram()) wrapped_text("force diagram: " + force_diagram_source_name(g.force_diagram_source));
   draw_report_figures(scene.report);
 }
 

@@ -80,7 +80,7 @@ TEST(PipelineSteps, ForceDensitiesShowTheirReciprocalDiagramOnlyWhenThereIsOne) 
   solve_scene_horizontal(vault, source);
   vault.force_diagram.reset();
   const SceneGeometry balanced = build_scene_geometry(vault, source);
-  ASSERT_EQ(balanced.force_diagram_source, "reciprocal (computed)") << balanced.force_diagram_absent;
+  ASSERT_EQ(balanced.force_diagram_source, ForceDiagramSource::Reciprocal) << balanced.force_diagram_absent;
   const ForceDiagramTopology topology =
       force_diagram_topology(vault.num_vertices(), vault.faces, vault.edges, vault.supported_mask());
   EXPECT_LT(reciprocal_max_angle_deg(topology, vault.vertices.leftCols<2>(), balanced.force_vertices, vault.edges), 0.01);

@@ -207,7 +207,8 @@ TEST(SceneGeometry, ComputedForceDiagramIsReciprocal) {
   // The power diagram rotated by 90 degrees: dual edge e is parallel to edge
   // e, and |e*| = q_e |e| (Liu et al. Eq. 3-4).
   const SceneGeometry g = build_scene_geometry(test_scene());
-  ASSERT_EQ(g.force_diagram_source, "power diagram (computed)");
+  ASSERT_EQ(g.force_diagram_source, ForceDiagramSource::PowerDiagram);
+  EXPECT_EQ(force_diagram_source_name(g.force_diagram_source), "power diagram (computed)");
   EXPECT_EQ(g.negative_hodge_stars, 0);
   const Eigen::MatrixX2d plan = g.vertices.leftCols(2);
   const Eigen::VectorXd stars = hodge_stars(plan, g.edges, g.edge_faces, g.power_vertices);
