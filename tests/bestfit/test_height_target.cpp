@@ -13,12 +13,13 @@
 
 #include "core/bestfit/form_diagram_grid.h"
 #include "core/input_error.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 std::string temporary(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("voussoir_test_height_target_" + name)).string();
+  return voussoir::test_support::test_path(name);
 }
 
 TEST(HeightTarget, FormulaEvaluates) {

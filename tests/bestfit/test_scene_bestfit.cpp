@@ -20,12 +20,13 @@
 
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 std::string temporary(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("voussoir_test_scene_bestfit_" + name)).string();
+  return voussoir::test_support::test_path(name);
 }
 
 const char* kDome = R"json({"vertices": [], "bestfit": {

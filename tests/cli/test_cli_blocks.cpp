@@ -9,13 +9,14 @@
 
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 const std::string kExample = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/blocks/barrel_vault.json";
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_cli_blocks_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 TEST(CliBlocks, WritesBothPatternsOfTheBarrelVault) {

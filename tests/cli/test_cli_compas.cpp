@@ -10,6 +10,7 @@
 #include "core/compas/compas_form_import.h"
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -18,7 +19,7 @@ using nlohmann::json;
 using test_support::CommandRun;
 CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_cli_compas_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 std::string data_path(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/" + name; }
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 json read_json(const std::string& path) { return parse_json_text(read_input_file(path), path); }
@@ -189,8 +190,8 @@ TEST(CliCompas, ForceExportThatCannotWriteOneFileWritesNeither) {
   EXPECT_EQ(exported.exit_code, 2) << exported.output;
   EXPECT_NE(exported.output.find("pair_force.json"), std::string::npos) << exported.output;
   EXPECT_FALSE(exists(form));
-  for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir()))
-    EXPECT_NE(entry.path().filename().string().rfind("voussoir_cli_compas_pair_form.json.tmp", 0), 0u)
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(form).parent_path()))
+    EXPECT_NE(entry.path().filename().string().rfind("pair_form.json.tmp", 0), 0u)
         << "a temporary file was left: " << entry.path();
 }
 

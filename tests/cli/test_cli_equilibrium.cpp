@@ -9,6 +9,7 @@
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
 #include "core/vertical_equilibrium.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 using test_support::CommandRun;
 CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_cli_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = temp_path(name);

@@ -9,13 +9,14 @@
 #include <fstream>
 
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 using test_support::CommandRun;
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_fields_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 
 // A supported square around one free vertex, with weights, loads and force
 // densities, so every command below accepts it as it is.

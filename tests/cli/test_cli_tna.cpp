@@ -11,6 +11,7 @@
 #include "core/vertical_equilibrium.h"
 #include "tests/support/run_voussoir.h"
 #include "tests/support/tna_grids.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -19,7 +20,7 @@ using test_support::CommandRun;
 using test_support::GridSupports;
 using test_support::ortho_grid_scene;
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_tna_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 std::string write_grid(const std::string& name, Scene scene) {

@@ -11,6 +11,7 @@
 
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 using test_support::CommandRun;
 CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_wfr_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 std::string example(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/" + name; }
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 

@@ -17,6 +17,7 @@
 
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -31,7 +32,7 @@ std::vector<std::string> bestfit_examples() {
   return names;
 }
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_weight_fit_" + name; }
+std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 
 double height_range(const Scene& scene) { return scene.vertices.col(2).maxCoeff() - scene.vertices.col(2).minCoeff(); }
 

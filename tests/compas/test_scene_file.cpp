@@ -12,6 +12,7 @@
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "tests/support/param_name.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -29,7 +30,7 @@ TEST(SceneFile, DetectsCompasByTheDtypeField) {
   EXPECT_FALSE(is_compas_file(example("square_vault.json")));
   EXPECT_FALSE(is_compas_file(compas_file("no_such_file.json")));
   EXPECT_FALSE(is_compas_file(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas"));  // a folder
-  const std::filesystem::path text = std::filesystem::temp_directory_path() / "voussoir_test_scene_file_text.json";
+  const std::filesystem::path text = voussoir::test_support::test_path("text.json");
   std::ofstream(text) << "\"dtype\": not JSON";
   EXPECT_FALSE(is_compas_file(text.string()));
   std::filesystem::remove(text);
@@ -72,7 +73,7 @@ TEST(SceneFile, CompasRefusalsAndSceneErrorsNameTheFile) {
     EXPECT_EQ(error.source(), force);
     EXPECT_EQ(error.element(), "dtype");
   }
-  const std::filesystem::path bad = std::filesystem::temp_directory_path() / "voussoir_test_scene_file_bad.json";
+  const std::filesystem::path bad = voussoir::test_support::test_path("bad.json");
   std::ofstream(bad) << R"({"vertices": [[0, 0, 0], [1, 0, 0]], "edges": [[0, 2]]})";
   try {
     open_scene_file(bad.string());

@@ -12,6 +12,7 @@
 
 #include "app/viewer/image_file.h"
 #include "core/input_error.h"
+#include "tests/support/temp_folder.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -34,7 +35,7 @@ TEST(ImageFile, FormatFollowsTheExtension) {
 }
 
 TEST(ImageFile, WritesPngAndJpegBytesAndNothingForAnUnknownExtension) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "voussoir_test_image_file";
+  const std::filesystem::path folder = voussoir::test_support::test_path("images");
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   std::vector<unsigned char> rgba(8 * 4 * 4);

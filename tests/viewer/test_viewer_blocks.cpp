@@ -34,6 +34,7 @@
 #include "app/viewer/view_picking.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/temp_folder.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -426,7 +427,7 @@ TEST(BlockExport, CsvMatchesTheScene) {
 
 TEST(BlockExport, FilesAreNamedBesideTheOutputAndAnOpenBlockWritesNothing) {
   Scene scene = block_scene("blocks_barrel.json");
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "voussoir_block_export_test";
+  const std::filesystem::path folder = voussoir::test_support::test_path("export");
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   const std::string output = (folder / "vault.obj").string();

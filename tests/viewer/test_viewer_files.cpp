@@ -23,6 +23,7 @@
 #include "core/compas/scene_file.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir::viewer {
 namespace {
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 
 // A fresh folder under the test's temporary folder.
 fs::path scratch(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("voussoir_test_viewer_files_" + name);
+  const fs::path folder = fs::path(voussoir::test_support::test_path(name));
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;
