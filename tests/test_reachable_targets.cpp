@@ -126,7 +126,27 @@ TEST_P(ReachableFamily, GeneratedDiagram) {
   EXPECT_LE(fit.hausdorff, std::max(5e-3, kGeneratedOverInterpolant * floor));
 }
 
-INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(reachable_families(1.0, 1)), spec_name);
+// One member of every family kind at reachable_families(1, 1)'s spacing
+// (tests/bench/bench_reachable_targets.cpp runs them all): the deepest
+// open-edge sag (the lowest q) and the sharper crease of each family.
+std::vector<ReachableSpec> test_families() {
+  std::vector<ReachableSpec> specs;
+  auto add = [&](ReachableKind kind, double parameter, double spacing) {
+    ReachableSpec spec;
+    spec.kind = kind;
+    spec.parameter = parameter;
+    spec.spacing = spacing;
+    specs.push_back(spec);
+  };
+  add(ReachableKind::Oculus, 0.3, 0.2);
+  add(ReachableKind::Corners, 1.5, 0.1);
+  add(ReachableKind::Points, 1.5, 0.2);
+  add(ReachableKind::OpenEdge, 1.5, 0.1);
+  add(ReachableKind::Creased, 10.0, 0.1);
+  return specs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_families()), spec_name);
 
 TEST(ReachableTargets, ForceDensitiesThePlanIsNotInEquilibriumUnderAreBadInput) {
   ReachableSpec spec;
