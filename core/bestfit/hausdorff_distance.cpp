@@ -30,72 +30,114 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
   return a + ab * (vb * denominator) + ac * (vc * denominator);
 }
 
+// Nearest triangle of a mesh by a bounding-volume hierarchy of 3D boxes
+// (median splits along the longest axis, at most kLeafSize triangles a leaf),
+// searched depth first, nearer child first, a box skipped when it is farther
+// than the best distance so far. The bound is in 3D: a plan grid bounds only
+// the plan distance, and a surface far from the other in height (the state a
+// failed fit reached) then made every query visit every triangle.
 class NearestTriangle {
  public:
   explicit NearestTriangle(const TriangleMesh& mesh) : mesh_(mesh) {
-    lower_ = mesh.vertices.leftCols<2>().colwise().minCoeff().transpose();
-    upper_ = mesh.vertices.leftCols<2>().colwise().maxCoeff().transpose();
-    const double extent = std::max((upper_ - lower_).maxCoeff(), 1e-12);
-    const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(mesh.triangles.rows()) / 2)));
-    cell_ = extent / side * 1.000001;
-    columns_ = static_cast<int>((upper_.x() - lower_.x()) / cell_) + 1;
-    rows_ = static_cast<int>((upper_.y() - lower_.y()) / cell_) + 1;
-    cells_.assign(static_cast<size_t>(columns_ * rows_), {});
-    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-      Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-      for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector2d p = mesh.vertices.row(mesh.triangles(t, k)).head<2>().transpose();
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-      }
-      for (int r = row(lo.y()); r <= row(hi.y()); ++r)
-        for (int c = column(lo.x()); c <= column(hi.x()); ++c) cells_[static_cast<size_t>(r * columns_ + c)].push_back(static_cast<int>(t));
+    const Eigen::Index count = mesh.triangles.rows();
+    order_.resize(static_cast<size_t>(count));
+    centroids_.resize(static_cast<size_t>(count));
+    for (Eigen::Index t = 0; t < count; ++t) {
+      order_[static_cast<size_t>(t)] = static_cast<int>(t);
+      centroids_[static_cast<size_t>(t)] = (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3;
     }
-    visited_.assign(static_cast<size_t>(mesh.triangles.rows()), -1);
+    if (count > 0) build(0, static_cast<int>(count));
   }
 
+  long triangle_tests() const { return triangle_tests_; }
+
   double distance(const Eigen::Vector3d& p) {
-    ++query_;
+    // The last query's nearest triangle first: samples come triangle by
+    // triangle, so it is close and its distance prunes most boxes at once.
     double best = std::numeric_limits<double>::infinity();
-    const int c0 = column(p.x()), r0 = row(p.y());
-    // Plan distance from p to the cells outside the ring: ring * cell, at least
-    // the distance to the grid's box when p lies outside it.
-    const double outside = std::max({lower_.x() - p.x(), p.x() - upper_.x(), lower_.y() - p.y(), p.y() - upper_.y(), 0.0});
-    for (int ring = 0; ring <= std::max(columns_, rows_); ++ring) {
-      const double ring_distance = (ring - 1) * cell_;  // plan gap to cells beyond this ring
-      if (ring > 0 && std::max(ring_distance, outside) > best) break;
-      for (int r = r0 - ring; r <= r0 + ring; ++r)
-        for (int c = c0 - ring; c <= c0 + ring; ++c) {
-          if (std::max(std::abs(r - r0), std::abs(c - c0)) != ring) continue;
-          if (r < 0 || c < 0 || r >= rows_ || c >= columns_) continue;
-          for (int t : cells_[static_cast<size_t>(r * columns_ + c)]) {
-            if (visited_[t] == query_) continue;
-            visited_[t] = query_;
-            const Eigen::Vector3d a = mesh_.vertices.row(mesh_.triangles(t, 0)).transpose();
-            const Eigen::Vector3d b = mesh_.vertices.row(mesh_.triangles(t, 1)).transpose();
-            const Eigen::Vector3d c3 = mesh_.vertices.row(mesh_.triangles(t, 2)).transpose();
-            best = std::min(best, (p - closest_on_triangle(p, a, b, c3)).norm());
-          }
+    if (last_ >= 0) best = std::min(best, triangle_distance(p, last_));
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[static_cast<size_t>(stack[--top])];
+      if (box_distance(node, p) >= best) continue;
+      if (node.left < 0) {
+        for (int k = node.begin; k < node.end; ++k) {
+          const int t = order_[static_cast<size_t>(k)];
+          const double d = triangle_distance(p, t);
+          if (d < best) best = d, last_ = t;
         }
+        continue;
+      }
+      const int near = node.left, far = node.right;
+      const bool swap = box_distance(nodes_[static_cast<size_t>(far)], p) < box_distance(nodes_[static_cast<size_t>(near)], p);
+      stack[top++] = swap ? near : far;  // the nearer child is popped first
+      stack[top++] = swap ? far : near;
     }
     return best;
   }
 
  private:
-  int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - lower_.x()) / cell_)), 0, columns_ - 1); }
-  int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - lower_.y()) / cell_)), 0, rows_ - 1); }
+  static constexpr int kLeafSize = 4;
+  struct Node {
+    Eigen::Vector3d lower, upper;
+    int begin = 0, end = 0;   // triangles order_[begin, end)
+    int left = -1, right = -1;  // children (-1: a leaf)
+  };
+
+  Eigen::Vector3d corner(Eigen::Index t, int k) const { return mesh_.vertices.row(mesh_.triangles(t, k)).transpose(); }
+
+  double triangle_distance(const Eigen::Vector3d& p, int t) {
+    ++triangle_tests_;
+    return (p - closest_on_triangle(p, corner(t, 0), corner(t, 1), corner(t, 2))).norm();
+  }
+
+  static double box_distance(const Node& node, const Eigen::Vector3d& p) {
+    const Eigen::Vector3d gap = (node.lower - p).cwiseMax(p - node.upper).cwiseMax(0.0);
+    return gap.norm();
+  }
+
+  // Builds the node of triangles order_[begin, end) and its subtree; returns its index.
+  int build(int begin, int end) {
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    Node node;
+    node.begin = begin, node.end = end;
+    node.lower.setConstant(std::numeric_limits<double>::infinity());
+    node.upper.setConstant(-std::numeric_limits<double>::infinity());
+    Eigen::Vector3d centre_lower = node.lower, centre_upper = node.upper;
+    for (int k = begin; k < end; ++k) {
+      const int t = order_[static_cast<size_t>(k)];
+      for (int c = 0; c < 3; ++c) node.lower = node.lower.cwiseMin(corner(t, c)), node.upper = node.upper.cwiseMax(corner(t, c));
+      centre_lower = centre_lower.cwiseMin(centroids_[static_cast<size_t>(t)]);
+      centre_upper = centre_upper.cwiseMax(centroids_[static_cast<size_t>(t)]);
+    }
+    if (end - begin > kLeafSize) {
+      int axis = 0;
+      (centre_upper - centre_lower).maxCoeff(&axis);
+      const int middle = begin + (end - begin) / 2;
+      std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+                       [&](int a, int b) { return centroids_[static_cast<size_t>(a)](axis) < centroids_[static_cast<size_t>(b)](axis); });
+      node.left = build(begin, middle);
+      node.right = build(middle, end);
+    }
+    nodes_[static_cast<size_t>(index)] = node;
+    return index;
+  }
+
   const TriangleMesh& mesh_;
-  Eigen::Vector2d lower_, upper_;
-  double cell_ = 1;
-  int columns_ = 1, rows_ = 1;
-  std::vector<std::vector<int>> cells_;
-  std::vector<long> visited_;
-  long query_ = 0;
+  std::vector<int> order_;
+  std::vector<Eigen::Vector3d> centroids_;
+  std::vector<Node> nodes_;
+  int last_ = -1;
+  long triangle_tests_ = 0;
 };
 
-double one_sided(const TriangleMesh& from, const TriangleMesh& to, double spacing) {
+double one_sided(const TriangleMesh& from, const TriangleMesh& to, double spacing, HausdorffWork* work) {
   NearestTriangle nearest(to);
   double worst = 0;
+  long samples = 0;
   for (Eigen::Index t = 0; t < from.triangles.rows(); ++t) {
     const Eigen::Vector3d a = from.vertices.row(from.triangles(t, 0)).transpose();
     const Eigen::Vector3d b = from.vertices.row(from.triangles(t, 1)).transpose();
@@ -106,8 +148,10 @@ double one_sided(const TriangleMesh& from, const TriangleMesh& to, double spacin
       for (int j = 0; i + j <= k; ++j) {
         const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / k) + (c - a) * (static_cast<double>(j) / k);
         worst = std::max(worst, nearest.distance(p));
+        ++samples;
       }
   }
+  if (work) work->samples += samples, work->triangle_tests += nearest.triangle_tests();
   return worst;
 }
 
@@ -129,10 +173,10 @@ double bounding_box_diagonal(const TriangleMesh& mesh) {
   return (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
 }
 
-double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing) {
+double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing, HausdorffWork* work) {
   if (first.triangles.rows() == 0 || second.triangles.rows() == 0) return std::numeric_limits<double>::infinity();
   if (!(spacing > 0)) spacing = std::max(bounding_box_diagonal(first), bounding_box_diagonal(second)) / 400;
-  return std::max(one_sided(first, second, spacing), one_sided(second, first, spacing));
+  return std::max(one_sided(first, second, spacing, work), one_sided(second, first, spacing, work));
 }
 
 }  // namespace voussoir

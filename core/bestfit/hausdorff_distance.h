@@ -6,8 +6,9 @@
 // k = ceil(longest edge / spacing) intervals per edge (corners, edge points
 // and interior points included), and the exact point-to-triangle distance to
 // the other mesh is taken for every sample (nearest triangle found through a
-// uniform plan grid of triangle bounding boxes, searched ring by ring until
-// the ring is farther than the best distance). The result is
+// hierarchy of 3D triangle bounding boxes, so a query costs O(log #T) also
+// for a surface far from the other, e.g. the state a failed fit reached).
+// The result is
 //     max( max_{a in samples(A)} d(a, B), max_{b in samples(B)} d(b, A) ),
 // which underestimates the true distance by at most the sample spacing.
 
@@ -24,8 +25,15 @@ struct TriangleMesh {
 // Fan-triangulates polygons.
 TriangleMesh triangle_mesh(const Eigen::MatrixX3d& vertices, const std::vector<std::vector<int>>& faces);
 
-// spacing <= 0: 1/400 of the larger bounding-box diagonal.
-double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing = 0);
+// What a measurement cost: sample points, and point-to-triangle distances taken.
+struct HausdorffWork {
+  long samples = 0;
+  long triangle_tests = 0;
+};
+
+// spacing <= 0: 1/400 of the larger bounding-box diagonal. work (optional) adds what it cost.
+double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing = 0,
+                          HausdorffWork* work = nullptr);
 
 // Bounding-box diagonal of a mesh.
 double bounding_box_diagonal(const TriangleMesh& mesh);
