@@ -95,6 +95,8 @@ class ActiveSetDescent {
         gain_window_(options.stop.window, options.stop.relative_gain), recent_(gain_window_),
         hausdorff_stop_(options.stop),
         use_gauss_newton_(options.gauss_newton || options.start_with_polish),
+        keep_pairs_on_hold_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
+                            options.keep_pairs_from_vertices),
         polish_steps_(options.gauss_newton ? 0 : options.gauss_newton_polish),
         phase_end_(options.start_with_polish ? polish_steps_ : options.first_phase_steps),
         polishing_(options.start_with_polish) {}
@@ -152,6 +154,7 @@ class ActiveSetDescent {
   HausdorffStop hausdorff_stop_;
   bool factorised_at_state_ = false;  // the objective holds the factorisation of exact_
   bool use_gauss_newton_;
+  const bool keep_pairs_on_hold_;
   const int polish_steps_;
   int phase_end_, cycles_ = 0;
   bool polishing_;
@@ -188,8 +191,10 @@ void ActiveSetDescent::restart() {
 // Holds edge e at zero force: a rank-one downdate of the projector (no
 // refactorisation), a rebuild after max_projector_updates of them or when
 // the downdate is refused (the row implied, or nearly, by the others). The
-// L-BFGS pairs are dropped either way (keeping them, projected into the
-// smaller subspace, fitted the stairs worse for the same time).
+// L-BFGS pairs are dropped (on small meshes keeping them fitted the stairs
+// and the teaser worse), or from keep_pairs_from_vertices on projected into the
+// smaller subspace: on fine meshes an edge is held every few steps, and
+// dropping the pairs each time made L-BFGS a steepest descent.
 void ActiveSetDescent::hold_edge(int e) {
   held_[e] = true;
   if (projector_->num_updates() >= options_.max_projector_updates || !projector_->hold(e)) {
@@ -197,7 +202,26 @@ void ActiveSetDescent::hold_edge(int e) {
     return;
   }
   ++result_.active_set_changes;
-  forget_pairs();
+  if (!keep_pairs_on_hold_) {
+    forget_pairs();
+    return;
+  }
+  // The pairs projected into the smaller subspace (the downdate's u
+  // removed); a pair whose curvature s.y is no longer positive is dropped.
+  const Eigen::MatrixX2d& u = projector_->last_downdate();
+  for (FieldHistory* history : {&s_history_, &y_history_})
+    for (Eigen::MatrixX2d& pair : *history) pair -= field_dot(u, pair) * u;
+  if (previous_gradient_.size()) previous_gradient_ -= field_dot(u, previous_gradient_) * u;
+  FieldHistory s_kept, y_kept;
+  for (size_t k = 0; k < s_history_.size(); ++k) {
+    const bool complete = k < y_history_.size();
+    if (complete && !(field_dot(s_history_[k], y_history_[k]) > 1e-12 * s_history_[k].norm() * y_history_[k].norm()))
+      continue;
+    s_kept.push_back(s_history_[k]);
+    if (complete) y_kept.push_back(y_history_[k]);
+  }
+  s_history_.swap(s_kept), y_history_.swap(y_kept);
+  gain_window_.clear();
 }
 
 // Frees the held edge whose force would lower f most; false when there is

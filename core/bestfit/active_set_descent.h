@@ -14,8 +14,9 @@
 // followed by an Armijo backtracking line search whose first trial stops at
 // the first edge reaching zero force. Active set of w >= 0: an edge reaching
 // zero force is held there (a rank-one downdate of the projector, rebuilt
-// after max_projector_updates downdates) and released, one edge at a time,
-// when its Lagrange multiplier in the parallel subspace is negative.
+// after max_projector_updates downdates; the L-BFGS pairs are dropped, or on
+// fine meshes projected along) and released, one edge at a time, when its
+// Lagrange multiplier in the parallel subspace is negative.
 // Schedule: L-BFGS steps (first_phase_steps), then at most gauss_newton_polish
 // Gauss-Newton passes (stopped when a step lowers f by less than
 // polish_relative_decrease of f), then L-BFGS again (lbfgs_steps_between_polishes)
@@ -62,6 +63,10 @@ struct ActiveSetDescentOptions {
   int lbfgs_steps_between_polishes = 100;  // L-BFGS steps after a polish before the next one
   int max_projector_updates = 32;  // rank-one downdates before the projector is refactorised
   int max_releases = 20;           // held edges released per phase at the most
+  // From this many unsupported vertices on, an edge held by a downdate keeps
+  // the L-BFGS pairs (projected into the smaller subspace) instead of
+  // dropping them (0: always; INT_MAX: never).
+  int keep_pairs_from_vertices = 2000;
   double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of initial_energy
   // Steps an earlier stage already took (the Ceres descent's): Gamma* is

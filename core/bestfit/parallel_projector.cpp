@@ -190,6 +190,8 @@ Eigen::VectorXd ParallelProjector::held_multipliers(const Eigen::MatrixX2d& fiel
 
 int ParallelProjector::num_updates() const { return static_cast<int>(impl_->downdates.size()); }
 
+const Eigen::MatrixX2d& ParallelProjector::last_downdate() const { return impl_->downdates.back(); }
+
 Eigen::MatrixX2d ParallelProjector::densities_transpose_times(const Eigen::VectorXd& density_gradient) const {
   const Impl& s = *impl_;
   Eigen::MatrixX2d result = Eigen::MatrixX2d::Zero(s.num_dual, 2);

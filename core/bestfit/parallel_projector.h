@@ -53,8 +53,10 @@ class ParallelProjector {
   // exact either way.
   static constexpr double kMinimumDowndate = 1e-3;
   bool hold(int edge);
-  // Rank-one downdates applied since the factorisation.
+  // Rank-one downdates applied since the factorisation, and the last one's
+  // unit field u (requires num_updates() > 0).
   int num_updates() const;
+  const Eigen::MatrixX2d& last_downdate() const;
   // #E Lagrange multipliers of the edges held at construction (0 elsewhere)
   // for a #D by 2 field g: g = Pi g + sum over rows of mu_k p_k, and lambda_e
   // the multiplier of held edge e in units of c_e = B^T 1_e (the gradient of

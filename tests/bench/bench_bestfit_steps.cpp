@@ -25,41 +25,18 @@
 #include <vector>
 
 #include "core/bestfit/bestfit.h"
-#include "core/bestfit/form_diagram_grid.h"
-#include "core/bestfit/support_selection.h"
-#include "core/network.h"
+#include "tests/support/bumps_problem.h"
 
 namespace {
 
 using namespace voussoir;
+using test_support::BumpsProblem;
 
 double peak_rss_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;
 }
-
-// Bumps on [-1, 1]^2 at `spacing`, the whole boundary supported.
-struct BumpsProblem {
-  std::unique_ptr<HeightTarget> target = make_formula_target(
-      "0.6*(1-x^2)*(1-y^2) + 0.12*(exp(-((x-0.45)^2+(y-0.45)^2)/0.03) + exp(-((x+0.45)^2+(y-0.45)^2)/0.03) + "
-      "exp(-((x-0.45)^2+(y+0.45)^2)/0.03) + exp(-((x+0.45)^2+(y+0.45)^2)/0.03))",
-      "bench");
-  BestFitInput input;
-
-  explicit BumpsProblem(double spacing) {
-    PlanDomain domain;
-    domain.outer = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    const FormDiagram diagram = triangulate_domain(domain, spacing);
-    SupportSelection selection;
-    selection.whole_boundary = true;
-    input.plan = diagram.vertices;
-    input.faces = diagram.faces;
-    input.edges = edges_from_faces(diagram.faces);
-    input.supports = select_supports(diagram.vertices, diagram.boundary_loops, selection);
-    input.target = target.get();
-  }
-};
 
 void step_cost_table(int steps, const std::vector<double>& spacings) {
   std::printf("| spacing | vertices | active-set changes | fit without steps (s) | ms per step | peak RSS (MB) |\n");

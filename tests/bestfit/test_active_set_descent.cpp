@@ -1,0 +1,37 @@
+// The active-set descent (Panozzo et al. 2013 Sec. 5.2, Eq. 18-19): with
+// the L-BFGS pairs kept across held edges (keep_pairs_from_vertices) every
+// iterate stays reciprocal and compressive, as with the pairs dropped.
+
+#include "core/bestfit/active_set_descent.h"
+
+#include <gtest/gtest.h>
+
+#include <climits>
+
+#include "core/bestfit/bestfit.h"
+#include "tests/support/bumps_problem.h"
+
+namespace voussoir {
+namespace {
+
+TEST(ActiveSetDescent, KeptPairsKeepEveryIterateReciprocalAndCompressive) {
+  // Its concave skirts drive edges to zero force, so edges are held.
+  const test_support::BumpsProblem bumps(0.1);
+  for (const int from : {0, INT_MAX}) {  // pairs kept always / never
+    BestFitOptions options;
+    options.method = DescentMethod::ReciprocalLBFGS;
+    options.max_iterations = 400;
+    options.active_set.keep_pairs_from_vertices = from;
+    const BestFitResult result = best_fit(bumps.input, options);
+    ASSERT_TRUE(result.success) << result.message;
+    EXPECT_GT(result.active_set.changes, 0) << "no edge was held: the test does not exercise the pairs";
+    EXPECT_LT(result.final_energy, 0.5 * result.initial_energy);
+    EXPECT_LT(result.reciprocal_max_angle_deg, 1e-6);
+    EXPECT_LT(result.max_relative_residual, 1e-9);
+    EXPECT_GE(result.force_densities.minCoeff(), 0.0);
+    EXPECT_TRUE(result.vertices.allFinite());
+  }
+}
+
+}  // namespace
+}  // namespace voussoir
