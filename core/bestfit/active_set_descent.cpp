@@ -115,7 +115,9 @@ class ActiveSetDescent {
   void forget_pairs();
   void restart();
   void hold_edge(int e);
+  Eigen::VectorXd held_edge_multipliers(const Eigen::VectorXd& density_gradient, double& largest) const;
   bool release(const Eigen::VectorXd& density_gradient);
+  bool release_all_negative(const Eigen::VectorXd& density_gradient);
   bool start_polish(int iteration);
   bool evaluate_state(std::string& failure);
   void record_pair(const Eigen::MatrixX2d& gradient);
@@ -146,6 +148,7 @@ class ActiveSetDescent {
   Eigen::VectorXd exact_, loads_;
   double energy_;
   int releases_ = 0;
+  int periodic_release_at_ = -1;  // the step of the last periodic release test
   bool step_pending_ = false;  // s_history_.back() still waits for its y
   // The stop tests of a phase (descent_stop.h), over steps at one active
   // set (every change of it starts the window again); `recent_` spans the
@@ -224,9 +227,9 @@ void ActiveSetDescent::hold_edge(int e) {
   gain_window_.clear();
 }
 
-// Frees the held edge whose force would lower f most; false when there is
-// none. The test is the sign of the edge's Lagrange multiplier in the
-// parallel subspace (Pi_0 g = Pi g + sum_e lambda_e Pi_0 c_e, c_e the
+// The held edges' Lagrange multipliers in the parallel subspace (#E, 0 off
+// the held edges) and the largest |multiplier|. The release test is the sign
+// of an edge's multiplier (Pi_0 g = Pi g + sum_e lambda_e Pi_0 c_e, c_e the
 // gradient of w_e over V*, Pi_0 the projector without held edges), not of
 // its own partial derivative: inside the subspace w_e moves with other
 // edges, and freeing every edge with a negative partial derivative freed
@@ -235,23 +238,45 @@ void ActiveSetDescent::hold_edge(int e) {
 // (ParallelProjector::held_multipliers): a least-squares fit over the held
 // edges by a dense QR cost O(#D #held^2) and took the whole step on fine
 // meshes, where thousands of edges are held.
-bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
-  if (releases_ >= options_.max_releases) return false;
-  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
+Eigen::VectorXd ActiveSetDescent::held_edge_multipliers(const Eigen::VectorXd& density_gradient,
+                                                       double& largest) const {
   const ParallelProjector all_held(topology_, plan_, edges_, held_);
   const Eigen::VectorXd multipliers =
       all_held.held_multipliers(all_held.densities_transpose_times(density_gradient));
-  int most = -1;
+  largest = 0;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e)
+    if (held_[e]) largest = std::max(largest, std::abs(multipliers(e)));
+  return multipliers;
+}
+
+// Frees the held edge whose force would lower f most; false when there is none.
+bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
+  if (releases_ >= options_.max_releases) return false;
+  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
   double largest = 0;
-  for (Eigen::Index e = 0; e < multipliers.size(); ++e) {
-    if (!held_[e]) continue;
-    largest = std::max(largest, std::abs(multipliers(e)));
-    if (most < 0 || multipliers(e) < multipliers(most)) most = static_cast<int>(e);
-  }
+  const Eigen::VectorXd multipliers = held_edge_multipliers(density_gradient, largest);
+  int most = -1;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e)
+    if (held_[e] && (most < 0 || multipliers(e) < multipliers(most))) most = static_cast<int>(e);
   if (!(multipliers(most) < -1e-8 * largest)) return false;
   held_[most] = false;
   ++releases_;
   restart();
+  return true;
+}
+
+// Every release_every steps: frees every held edge whose multiplier says
+// more force would lower f (not counted in max_releases); false when none.
+bool ActiveSetDescent::release_all_negative(const Eigen::VectorXd& density_gradient) {
+  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
+  double largest = 0;
+  const Eigen::VectorXd multipliers = held_edge_multipliers(density_gradient, largest);
+  int released = 0;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e)
+    if (held_[e] && multipliers(e) < -1e-8 * largest) held_[e] = false, ++released;
+  if (released == 0) return false;
+  restart();
+  result_.active_set_changes += released - 1;
   return true;
 }
 
@@ -350,6 +375,11 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
     return Next::Stop;
   }
   const Eigen::VectorXd density_gradient = objective_.gradient(targets_);
+  if (options_.release_every > 0 && result_.iterations > 0 && result_.iterations % options_.release_every == 0 &&
+      periodic_release_at_ != result_.iterations) {
+    periodic_release_at_ = result_.iterations;
+    if (release_all_negative(density_gradient)) return Next::Step;
+  }
   const Eigen::MatrixX2d gradient = projector_->project(projector_->densities_transpose_times(density_gradient));
   record_pair(gradient);
   Eigen::MatrixX2d direction =

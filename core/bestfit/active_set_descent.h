@@ -63,6 +63,9 @@ struct ActiveSetDescentOptions {
   int lbfgs_steps_between_polishes = 100;  // L-BFGS steps after a polish before the next one
   int max_projector_updates = 32;  // rank-one downdates before the projector is refactorised
   int max_releases = 20;           // held edges released per phase at the most
+  // Every this many steps, every held edge whose multiplier is negative is
+  // released at once (0: only when a phase stalls, one edge at a time).
+  int release_every = 0;
   // From this many unsupported vertices on, an edge held by a downdate keeps
   // the L-BFGS pairs (projected into the smaller subspace) instead of
   // dropping them (0: always; INT_MAX: never).

@@ -332,6 +332,7 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.active_set.gauss_newton_polish =
       whole_or("gauss_newton_polish", options.active_set.gauss_newton_polish, 0, 1000000);
   options.active_set.polish_cycles = whole_or("polish_cycles", options.active_set.polish_cycles, 0, 1000);
+  options.active_set.release_every = whole_or("release_every", options.active_set.release_every, 0, 10000000);
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
   options.stop.window = whole_or("stop_window", options.stop.window, 0, 10000000);
   options.stop.relative_gain = number_or("stop_gain", options.stop.relative_gain);
