@@ -341,8 +341,10 @@ TEST(Faults, InputThatVanishesMidReadIsReported) {
 TEST(Faults, InputRemovedDuringARunDoesNotAffectIt) {
   const std::string folder = fresh_folder();
   const std::string input = folder + "/in.json";
-  fs::copy_file(kRoot + "/examples/bestfit/teaser.json", input);
-  const Child child = start({"bestfit", input, "--max-iterations", "20", "-o", folder + "/out.json"}, folder + ".log");
+  fs::copy_file(kRoot + "/examples/bestfit/bumps.json", input);
+  // A fit of about 2 s (1,854 vertices), so that it is still computing when the input goes.
+  const Child child = start({"bestfit", input, "--spacing", "0.05", "--max-iterations", "300", "-o", folder + "/out.json"},
+                            folder + ".log");
   ASSERT_TRUE(computing_for(child, 0.3));
   fs::remove(input);
   const Ended ended = wait_for(child);
