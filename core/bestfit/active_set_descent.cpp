@@ -95,6 +95,8 @@ class ActiveSetDescent {
         gain_window_(options.stop.window, options.stop.relative_gain), recent_(gain_window_),
         hausdorff_stop_(options.stop),
         use_gauss_newton_(options.gauss_newton || options.start_with_polish),
+        keep_pairs_on_hold_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
+                            options.keep_pairs_from_vertices),
         polish_steps_(options.gauss_newton ? 0 : options.gauss_newton_polish),
         phase_end_(options.start_with_polish ? polish_steps_ : options.first_phase_steps),
         polishing_(options.start_with_polish) {}
@@ -113,7 +115,9 @@ class ActiveSetDescent {
   void forget_pairs();
   void restart();
   void hold_edge(int e);
+  Eigen::VectorXd held_edge_multipliers(const Eigen::VectorXd& density_gradient, double& largest) const;
   bool release(const Eigen::VectorXd& density_gradient);
+  bool release_all_negative(const Eigen::VectorXd& density_gradient);
   bool start_polish(int iteration);
   bool evaluate_state(std::string& failure);
   void record_pair(const Eigen::MatrixX2d& gradient);
@@ -144,6 +148,7 @@ class ActiveSetDescent {
   Eigen::VectorXd exact_, loads_;
   double energy_;
   int releases_ = 0;
+  int periodic_release_at_ = -1;  // the step of the last periodic release test
   bool step_pending_ = false;  // s_history_.back() still waits for its y
   // The stop tests of a phase (descent_stop.h), over steps at one active
   // set (every change of it starts the window again); `recent_` spans the
@@ -152,6 +157,7 @@ class ActiveSetDescent {
   HausdorffStop hausdorff_stop_;
   bool factorised_at_state_ = false;  // the objective holds the factorisation of exact_
   bool use_gauss_newton_;
+  const bool keep_pairs_on_hold_;
   const int polish_steps_;
   int phase_end_, cycles_ = 0;
   bool polishing_;
@@ -188,8 +194,10 @@ void ActiveSetDescent::restart() {
 // Holds edge e at zero force: a rank-one downdate of the projector (no
 // refactorisation), a rebuild after max_projector_updates of them or when
 // the downdate is refused (the row implied, or nearly, by the others). The
-// L-BFGS pairs are dropped either way (keeping them, projected into the
-// smaller subspace, fitted the stairs worse for the same time).
+// L-BFGS pairs are dropped (on small meshes keeping them fitted the stairs
+// and the teaser worse), or from keep_pairs_from_vertices on projected into the
+// smaller subspace: on fine meshes an edge is held every few steps, and
+// dropping the pairs each time made L-BFGS a steepest descent.
 void ActiveSetDescent::hold_edge(int e) {
   held_[e] = true;
   if (projector_->num_updates() >= options_.max_projector_updates || !projector_->hold(e)) {
@@ -197,12 +205,31 @@ void ActiveSetDescent::hold_edge(int e) {
     return;
   }
   ++result_.active_set_changes;
-  forget_pairs();
+  if (!keep_pairs_on_hold_) {
+    forget_pairs();
+    return;
+  }
+  // The pairs projected into the smaller subspace (the downdate's u
+  // removed); a pair whose curvature s.y is no longer positive is dropped.
+  const Eigen::MatrixX2d& u = projector_->last_downdate();
+  for (FieldHistory* history : {&s_history_, &y_history_})
+    for (Eigen::MatrixX2d& pair : *history) pair -= field_dot(u, pair) * u;
+  if (previous_gradient_.size()) previous_gradient_ -= field_dot(u, previous_gradient_) * u;
+  FieldHistory s_kept, y_kept;
+  for (size_t k = 0; k < s_history_.size(); ++k) {
+    const bool complete = k < y_history_.size();
+    if (complete && !(field_dot(s_history_[k], y_history_[k]) > 1e-12 * s_history_[k].norm() * y_history_[k].norm()))
+      continue;
+    s_kept.push_back(s_history_[k]);
+    if (complete) y_kept.push_back(y_history_[k]);
+  }
+  s_history_.swap(s_kept), y_history_.swap(y_kept);
+  gain_window_.clear();
 }
 
-// Frees the held edge whose force would lower f most; false when there is
-// none. The test is the sign of the edge's Lagrange multiplier in the
-// parallel subspace (Pi_0 g = Pi g + sum_e lambda_e Pi_0 c_e, c_e the
+// The held edges' Lagrange multipliers in the parallel subspace (#E, 0 off
+// the held edges) and the largest |multiplier|. The release test is the sign
+// of an edge's multiplier (Pi_0 g = Pi g + sum_e lambda_e Pi_0 c_e, c_e the
 // gradient of w_e over V*, Pi_0 the projector without held edges), not of
 // its own partial derivative: inside the subspace w_e moves with other
 // edges, and freeing every edge with a negative partial derivative freed
@@ -211,23 +238,45 @@ void ActiveSetDescent::hold_edge(int e) {
 // (ParallelProjector::held_multipliers): a least-squares fit over the held
 // edges by a dense QR cost O(#D #held^2) and took the whole step on fine
 // meshes, where thousands of edges are held.
-bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
-  if (releases_ >= options_.max_releases) return false;
-  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
+Eigen::VectorXd ActiveSetDescent::held_edge_multipliers(const Eigen::VectorXd& density_gradient,
+                                                       double& largest) const {
   const ParallelProjector all_held(topology_, plan_, edges_, held_);
   const Eigen::VectorXd multipliers =
       all_held.held_multipliers(all_held.densities_transpose_times(density_gradient));
-  int most = -1;
+  largest = 0;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e)
+    if (held_[e]) largest = std::max(largest, std::abs(multipliers(e)));
+  return multipliers;
+}
+
+// Frees the held edge whose force would lower f most; false when there is none.
+bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
+  if (releases_ >= options_.max_releases) return false;
+  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
   double largest = 0;
-  for (Eigen::Index e = 0; e < multipliers.size(); ++e) {
-    if (!held_[e]) continue;
-    largest = std::max(largest, std::abs(multipliers(e)));
-    if (most < 0 || multipliers(e) < multipliers(most)) most = static_cast<int>(e);
-  }
+  const Eigen::VectorXd multipliers = held_edge_multipliers(density_gradient, largest);
+  int most = -1;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e)
+    if (held_[e] && (most < 0 || multipliers(e) < multipliers(most))) most = static_cast<int>(e);
   if (!(multipliers(most) < -1e-8 * largest)) return false;
   held_[most] = false;
   ++releases_;
   restart();
+  return true;
+}
+
+// Every release_every steps: frees every held edge whose multiplier says
+// more force would lower f (not counted in max_releases); false when none.
+bool ActiveSetDescent::release_all_negative(const Eigen::VectorXd& density_gradient) {
+  if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
+  double largest = 0;
+  const Eigen::VectorXd multipliers = held_edge_multipliers(density_gradient, largest);
+  int released = 0;
+  for (Eigen::Index e = 0; e < multipliers.size(); ++e)
+    if (held_[e] && multipliers(e) < -1e-8 * largest) held_[e] = false, ++released;
+  if (released == 0) return false;
+  restart();
+  result_.active_set_changes += released - 1;
   return true;
 }
 
@@ -326,6 +375,11 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
     return Next::Stop;
   }
   const Eigen::VectorXd density_gradient = objective_.gradient(targets_);
+  if (options_.release_every > 0 && result_.iterations > 0 && result_.iterations % options_.release_every == 0 &&
+      periodic_release_at_ != result_.iterations) {
+    periodic_release_at_ = result_.iterations;
+    if (release_all_negative(density_gradient)) return Next::Step;
+  }
   const Eigen::MatrixX2d gradient = projector_->project(projector_->densities_transpose_times(density_gradient));
   record_pair(gradient);
   Eigen::MatrixX2d direction =
