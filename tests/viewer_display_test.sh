@@ -18,39 +18,43 @@ SIZE=1600x900 start_viewer "$WORK/display.jsonl" "$WORK/viewer.out" "$WORK/scene
 # control_y NAME: the top of the Display control last logged under NAME (window pixels; empty if none).
 control_y() { last_event controls "round(e['rects']['$1'][1]) if '$1' in e['rects'] else ''"; }
 
-# scroll_to NAME: wheel over the panel's body until that control is in view (each scroll logs the controls again).
+# scroll_to NAME: wheel over the panel's body until that control is in view. One notch at a time, each
+# waited for (the frame that scrolls logs panel_scroll after the controls it moved), so the rectangles read
+# next are the ones drawn, not those of a frame between notches.
 scroll_to() {
   local y n
-  for _ in $(seq 40); do
+  for _ in $(seq 60); do
     y=$(control_y "$1")
     [ -n "$y" ] || fail "no Display control $1 was logged"
     [ "$y" -gt 860 ] || [ "$y" -lt "$BODY" ] || return 0
-    n=$(count '"event":"controls"')
+    n=$(count '"event":"panel_scroll"')
     xdotool mousemove --window "$WID" 150 $((BODY + 100))
-    # A few notches at once while it is far (75 px each), one when it is near.
-    xdotool click --window "$WID" --repeat $(( (y > 860 ? y - 860 : BODY - y) / 75 + 1 )) --delay 30 \
-      $([ "$y" -gt 860 ] && echo 5 || echo 4)
-    wait_for 20 '"event":"controls"' $((n + 1))
+    xdotool click --window "$WID" $([ "$y" -gt 860 ] && echo 5 || echo 4)
+    wait_for 60 '"event":"panel_scroll"' $((n + 1))
   done
   fail "could not scroll the Display control $1 into view (y $(control_y "$1"))"
 }
 
-# click_control NAME: scrolls it into view and clicks the Display control NAME.
+# click_control NAME PATTERN: scrolls the Display control NAME into view, clicks it, and waits for PATTERN
+# in the log before the mouse leaves it (the viewer reads the pointer where it is when its frame starts, so
+# a pointer moved away before that frame would click elsewhere), then moves off it: no tooltip in the next
+# screenshot.
 click_control() {
   scroll_to "$1"
   local x y
   read -r x y <<<"$(last_event controls "' '.join(str(round(v)) for v in (e['rects']['$1'][0] + min(8, e['rects']['$1'][2] / 2), e['rects']['$1'][1] + e['rects']['$1'][3] / 2))")"
   click "$x" "$y"
-  xdotool mousemove --window "$WID" 5 5  # off the control: no tooltip in the next screenshot
+  wait_for 60 "$2"
+  xdotool mousemove --window "$WID" 5 5
 }
 
 # shot NAME: an F12 screenshot, moved to WORK/NAME.png once the viewer says it is written.
 shot() {
-  local before
+  local before deadline=$((SECONDS + 60))
   before=$(grep -c "screenshot $WORK/shots" "$WORK/viewer.out" || true)
   xdotool key --window "$WID" F12
-  for _ in $(seq 100); do
-    [ "$(grep -c "screenshot $WORK/shots" "$WORK/viewer.out" || true)" -gt "$before" ] && break
+  until [ "$(grep -c "screenshot $WORK/shots" "$WORK/viewer.out" || true)" -gt "$before" ]; do
+    [ $SECONDS -lt $deadline ] || fail "timed out waiting for the screenshot line for $1 in $WORK/viewer.out"
     kill -0 "$PID" 2>/dev/null || fail "viewer exited early"
     sleep 0.1
   done
@@ -71,22 +75,17 @@ differ() {
 
 BODY=$(last_event ready "round(e['panel']['body_top'])")
 xdotool mousemove --window "$WID" 5 5  # over the panel, away from the views: no hover
-wait_for 20 '"event":"controls"'
-click_control header
-wait_for 20 '"open":true'
-wait_for 20 '"rects":{.*"quantile"'
+wait_for 60 '"event":"controls"'
+click_control header '"open":true'
+wait_for 60 '"rects":{.*"quantile"'
 shot linear
-click_control log
-wait_for 20 '"event":"display".*"scale":"log"'
+click_control log '"event":"display".*"scale":"log"'
 shot log
-click_control quantile
-wait_for 20 '"event":"display".*"scale":"quantile"'
+click_control quantile '"event":"display".*"scale":"quantile"'
 shot quantile
-click_control grid
-wait_for 20 '"event":"display".*"grid":false'
+click_control grid '"event":"display".*"grid":false'
 shot no_grid
-click_control axes
-wait_for 20 '"axes":false,"event":"display"'
+click_control axes '"axes":false,"event":"display"'
 shot no_axes
 xdotool key --window "$WID" ctrl+q
 wait_exit 20

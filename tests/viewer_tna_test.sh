@@ -15,18 +15,20 @@ ZMAX=2.5
 start_viewer "$WORK/steps.jsonl" "$WORK/viewer.out" "$WORK/form.json" --recovery-dir "$WORK/recovery" \
   --run-step horizontal --run-step vertical --step-parameter vertical.zmax=$ZMAX \
   --step-parameter vertical.self-weight=1
-wait_for 60 '"event":"step_finished"' 2
+# The two steps run on the worker thread: waited for by their events, with room for a loaded machine.
+wait_for 240 '"event":"step_finished"' 2
 [ "$(count '"event":"step_finished".*"success":true')" -eq 2 ] || fail "a step failed"
 [ "$(count '"event":"replace_scene","label":"horizontal equilibrium"')" -eq 1 ] || fail "horizontal did not replace the scene"
 [ "$(count '"event":"replace_scene","label":"vertical equilibrium"')" -eq 1 ] || fail "vertical did not replace the scene"
 
 xdotool key --window "$WID" ctrl+shift+s
-wait_for 20 '"event":"dialog","path"' 1
+wait_for 60 '"event":"dialog","path"' 1
 type_path "$WORK/solved.json"
 xdotool key --window "$WID" Return
-wait_for 20 '"event":"save"'
+wait_for 60 '"event":"save"'
+[ "$(last_event save "e['path']")" = "$WORK/solved.json" ] || fail "saved to $(last_event save "e['path']"), not the typed path"
 xdotool key --window "$WID" ctrl+q
-wait_exit 20
+wait_exit 60
 cmp -s "$INPUT" "$WORK/form.json" || fail "the opened file was written"
 
 python3 "$(dirname "$0")/support/check_scene_at_zmax.py" "$WORK/solved.json" "$ZMAX" viewer_tna_test ||
