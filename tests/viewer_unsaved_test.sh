@@ -30,6 +30,7 @@ sleep 0.5
 kill -0 "$PID" 2>/dev/null || fail "Cancel did not keep the viewer running"
 
 xdotool key --window "$WID" ctrl+o
+wait_for 60 '"event":"dialog","path"' 1  # keys typed before the dialog's frame would go to no field
 type_path "$WORK/other.json"
 xdotool key --window "$WID" Return
 wait_for 20 '"title":"Unsaved changes"' 2
