@@ -18,21 +18,34 @@ SIZE=1600x900 start_viewer "$WORK/display.jsonl" "$WORK/viewer.out" "$WORK/scene
 # control_y NAME: the top of the Display control last logged under NAME (window pixels; empty if none).
 control_y() { last_event controls "round(e['rects']['$1'][1]) if '$1' in e['rects'] else ''"; }
 
-# scroll_to NAME: wheel over the panel's body until that control is in view. One notch at a time, each
-# waited for (the frame that scrolls logs panel_scroll after the controls it moved), so the rectangles read
-# next are the ones drawn, not those of a frame between notches.
+# scroll_to NAME: wheel over the panel's body until that control is in view. After each batch of notches it
+# waits until the logged scroll has taken all of them (75 px each, ImGui's 5 lines of the 15 px font, clamped
+# to the body's range), so the rectangles read next are the ones drawn after the scroll, not those of a frame
+# between notches (the frame that scrolls logs panel_scroll after the controls it moved).
 scroll_to() {
-  local y n
-  for _ in $(seq 60); do
+  local y k s
+  for _ in $(seq 40); do
     y=$(control_y "$1")
     [ -n "$y" ] || fail "no Display control $1 was logged"
     [ "$y" -gt 860 ] || [ "$y" -lt "$BODY" ] || return 0
-    n=$(count '"event":"panel_scroll"')
+    # A few notches at once while it is far, one when it is near; down (button 5) scrolls by +75 px.
+    k=$(( (y > 860 ? y - 860 : BODY - y) / 75 + 1 ))
+    s=$(last_event panel_scroll "round(e['scroll'])"); s=$(( ${s:-0} + (y > 860 ? 75 : -75) * k ))
     xdotool mousemove --window "$WID" 150 $((BODY + 100))
-    xdotool click --window "$WID" $([ "$y" -gt 860 ] && echo 5 || echo 4)
-    wait_for 60 '"event":"panel_scroll"' $((n + 1))
+    xdotool click --window "$WID" --repeat "$k" --delay 30 $([ "$y" -gt 860 ] && echo 5 || echo 4)
+    wait_scroll "$s"
   done
   fail "could not scroll the Display control $1 into view (y $(control_y "$1"))"
+}
+
+# wait_scroll S: until the last panel_scroll event is at S clamped to [0, its scroll_max].
+wait_scroll() {
+  local deadline=$((SECONDS + 60))
+  until [ "$(last_event panel_scroll "round(e['scroll']) == max(0, min($1, round(e['scroll_max'])))")" = True ]; do
+    [ $SECONDS -lt $deadline ] || fail "timed out waiting for the panel's scroll at $1 (last: $(last_event panel_scroll "e"))"
+    kill -0 "$PID" 2>/dev/null || fail "viewer exited early"
+    sleep 0.2
+  done
 }
 
 # click_control NAME PATTERN: scrolls the Display control NAME into view, clicks it, and waits for PATTERN
