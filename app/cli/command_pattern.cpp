@@ -12,14 +12,54 @@
 
 namespace voussoir::cli {
 
+namespace {
+
+struct PatternArguments {
+  std::string kind, output, supports = "corners", spacing;
+  std::vector<double> x_span, y_span, center;
+  double size = 10, radius = 5, oculus = 0, rise = 1, span = 2, x0 = 0;
+  int n = 0, nx = 10, ny = 10, fans = 10, hoops = 0, parallels = 20;
+};
+
+// The core's options of the pattern the command line asks for.
+FormPatternOptions pattern_options(const PatternArguments& args, const CLI::App& command) {
+  PlanRectangle rectangle;
+  if (command.get_option("--size")->count()) rectangle = {0, args.size, 0, args.size};
+  if (args.x_span.size() == 2) rectangle.x0 = args.x_span[0], rectangle.x1 = args.x_span[1];
+  if (args.y_span.size() == 2) rectangle.y0 = args.y_span[0], rectangle.y1 = args.y_span[1];
+  const PatternSupports supports = args.supports == "all" ? PatternSupports::All : PatternSupports::Corners;
+  const bool n_given = command.get_option("--n")->count() > 0;
+  FormPatternOptions options;
+  if (args.kind == "ortho") {
+    options.kind = PatternKind::Ortho;
+    options.ortho = {rectangle, n_given ? args.n : args.nx, n_given ? args.n : args.ny, supports};
+  } else if (args.kind == "cross") {
+    options.kind = PatternKind::Cross;
+    options.cross = {rectangle, n_given ? args.n : 10, supports};
+  } else if (args.kind == "fan") {
+    options.kind = PatternKind::Fan;
+    options.fan = {rectangle, args.fans, args.hoops > 0 ? args.hoops : 10, supports};
+  } else if (args.kind == "circular") {
+    options.kind = PatternKind::Circular;
+    CircularPatternOptions& circular = options.circular;
+    if (args.center.size() == 2) circular.center = {args.center[0], args.center[1]};
+    circular.radius = args.radius;
+    circular.n_hoops = args.hoops > 0 ? args.hoops : 8;
+    circular.n_parallels = args.parallels;
+    circular.oculus_radius = args.oculus;
+    if (args.spacing == "sphere") circular.spacing = CircularPatternOptions::Spacing::Sphere;
+  } else {
+    options.kind = PatternKind::Arch;
+    options.arch = {args.rise, args.span, args.x0, n_given ? args.n : 100,
+                    args.spacing == "equal" ? ArchPatternOptions::Spacing::Equal : ArchPatternOptions::Spacing::Circle};
+  }
+  return options;
+}
+
+}  // namespace
+
 void add_pattern_command(CLI::App& app) {
-  struct Arguments {
-    std::string kind, output, supports = "corners", spacing;
-    std::vector<double> x_span, y_span, center;
-    double size = 10, radius = 5, oculus = 0, rise = 1, span = 2, x0 = 0;
-    int n = 0, nx = 10, ny = 10, fans = 10, hoops = 0, parallels = 20;
-  };
-  auto args = std::make_shared<Arguments>();
+  auto args = std::make_shared<PatternArguments>();
   CLI::App* command = app.add_subcommand("pattern", "Make a form-diagram pattern as compas_tna makes it");
   command->footer(
       "KIND: ortho (create_ortho), cross (create_cross), fan (create_fan), circular (create_circular_radial, "
@@ -87,36 +127,7 @@ void add_pattern_command(CLI::App& app) {
                                                                      {"arch", {"circle", "equal"}}};
     if (!args->spacing.empty() && !spacing_of.at(args->kind).count(args->spacing))
       throw CLI::ValidationError("--spacing", args->spacing + " is not a spacing of the " + args->kind + " pattern");
-    PlanRectangle rectangle;
-    if (command->get_option("--size")->count()) rectangle = {0, args->size, 0, args->size};
-    if (args->x_span.size() == 2) rectangle.x0 = args->x_span[0], rectangle.x1 = args->x_span[1];
-    if (args->y_span.size() == 2) rectangle.y0 = args->y_span[0], rectangle.y1 = args->y_span[1];
-    const PatternSupports supports = args->supports == "all" ? PatternSupports::All : PatternSupports::Corners;
-    const bool n_given = command->get_option("--n")->count() > 0;
-    FormPatternOptions options;
-    if (args->kind == "ortho") {
-      options.kind = PatternKind::Ortho;
-      options.ortho = {rectangle, n_given ? args->n : args->nx, n_given ? args->n : args->ny, supports};
-    } else if (args->kind == "cross") {
-      options.kind = PatternKind::Cross;
-      options.cross = {rectangle, n_given ? args->n : 10, supports};
-    } else if (args->kind == "fan") {
-      options.kind = PatternKind::Fan;
-      options.fan = {rectangle, args->fans, args->hoops > 0 ? args->hoops : 10, supports};
-    } else if (args->kind == "circular") {
-      options.kind = PatternKind::Circular;
-      CircularPatternOptions& circular = options.circular;
-      if (args->center.size() == 2) circular.center = {args->center[0], args->center[1]};
-      circular.radius = args->radius;
-      circular.n_hoops = args->hoops > 0 ? args->hoops : 8;
-      circular.n_parallels = args->parallels;
-      circular.oculus_radius = args->oculus;
-      if (args->spacing == "sphere") circular.spacing = CircularPatternOptions::Spacing::Sphere;
-    } else {
-      options.kind = PatternKind::Arch;
-      options.arch = {args->rise, args->span, args->x0, n_given ? args->n : 100,
-                      args->spacing == "equal" ? ArchPatternOptions::Spacing::Equal : ArchPatternOptions::Spacing::Circle};
-    }
+    const FormPatternOptions options = pattern_options(*args, *command);
     const Scene scene = form_pattern_scene(options);
     write_scene(scene, args->output);
     std::cout << "pattern " << args->kind << ": " << scene.num_vertices() << " vertices, " << scene.num_edges()

@@ -266,32 +266,49 @@ ColorMapping edge_color_mapping(const SceneGeometry& geometry, const ColorOption
   }
 }
 
-std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options) {
-  std::vector<ViewContents> views(kNumViews);
-  const int n = geometry.num_vertices();
-  const float px = options.pixel_scale;
-  std::vector<glm::vec3> positions(n), plan(n);
-  for (int i = 0; i < n; ++i) {
-    positions[i] = to_vec3(geometry.vertices, i);
-    plan[i] = plan_point(geometry.vertices, i);
-  }
-  std::vector<int> edge_ids;
-  const std::vector<glm::ivec2> edges = edges_of(geometry.edges, &edge_ids);
-  const Eigen::VectorXd color_values = edge_color_values(geometry, options.colors.quantity);
-  const ColorMapping mapping = edge_color_mapping(geometry, options.colors);
-  const EdgeStyle edge_style = style_edges(geometry, color_values, mapping, options.max_edge_width, options.pixel_scale);
+namespace {
 
-  // 3D surface.
-  ViewContents& surface = views[kSurfaceView];
+// What the surface, form and force views share: the vertices in 3D and in
+// plan, the edges and their colouring.
+struct EdgeDrawing {
+  std::vector<glm::vec3> positions, plan;
+  std::vector<int> edge_ids;
+  std::vector<glm::ivec2> edges;
+  Eigen::VectorXd color_values;
+  ColorMapping mapping;
+  EdgeStyle edge_style;
+  float px = 1;
+};
+
+EdgeDrawing edge_drawing(const SceneGeometry& geometry, const DisplayOptions& options) {
+  EdgeDrawing d;
+  const int n = geometry.num_vertices();
+  d.px = options.pixel_scale;
+  d.positions.resize(n);
+  d.plan.resize(n);
+  for (int i = 0; i < n; ++i) {
+    d.positions[i] = to_vec3(geometry.vertices, i);
+    d.plan[i] = plan_point(geometry.vertices, i);
+  }
+  d.edges = edges_of(geometry.edges, &d.edge_ids);
+  d.color_values = edge_color_values(geometry, options.colors.quantity);
+  d.mapping = edge_color_mapping(geometry, options.colors);
+  d.edge_style = style_edges(geometry, d.color_values, d.mapping, options.max_edge_width, options.pixel_scale);
+  return d;
+}
+
+void build_surface_view(const SceneGeometry& geometry, const DisplayOptions& options, const EdgeDrawing& d,
+                        ViewContents& surface) {
+  const int n = geometry.num_vertices();
   surface.kind = ViewKind::Surface3D;
   surface.title = "3D surface";
-  bounds_of(positions, surface, false);
+  bounds_of(d.positions, surface, false);
   if (geometry.triangles.rows() > 0) {
-    SurfaceMesh& mesh = surface.register_surface_mesh("surface", positions, triangles_of(geometry));
+    SurfaceMesh& mesh = surface.register_surface_mesh("surface", d.positions, triangles_of(geometry));
     if (options.surface_colored_by_force_density && geometry.has_force_densities) {
-      const Eigen::VectorXd mean = vertex_mean_of_edges(geometry, color_values);
+      const Eigen::VectorXd mean = vertex_mean_of_edges(geometry, d.color_values);
       std::vector<glm::vec4> colors(n);
-      for (int i = 0; i < n; ++i) colors[i] = to_vec4(mapped_color(mapping, mean[i]));
+      for (int i = 0; i < n; ++i) colors[i] = to_vec4(mapped_color(d.mapping, mean[i]));
       mesh.add_vertex_color_quantity(std::move(colors));
     } else {
       mesh.set_uniform_color(kStone);
@@ -299,25 +316,29 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
   }
   if (options.show_target_ghost && geometry.target_heights.size() == n && geometry.triangles.rows() > 0) {
     std::vector<glm::vec3> target(n);
-    for (int i = 0; i < n; ++i) target[i] = {plan[i].x, plan[i].y, float(geometry.target_heights[i])};
+    for (int i = 0; i < n; ++i) target[i] = {d.plan[i].x, d.plan[i].y, float(geometry.target_heights[i])};
     bounds_of(target, surface, true);
     SurfaceMesh& ghost = surface.register_surface_mesh("target surface", std::move(target), triangles_of(geometry));
     ghost.set_uniform_color(kGhost);
     ghost.depth_write = false;
   }
-  if (!edges.empty()) {
-    CurveNetwork& network = surface.register_curve_network("thrust network", positions, edges);
-    color_edges(edge_style, edge_ids, network);
+  if (!d.edges.empty()) {
+    CurveNetwork& network = surface.register_curve_network("thrust network", d.positions, d.edges);
+    color_edges(d.edge_style, d.edge_ids, network);
   }
-  surface.register_circle_set("supports", supports_of(geometry, false), 5.0f * px, 0.0f).set_uniform_color(kSupport);
-  register_hidden_vertices(geometry, false, px, "hidden vertices", surface);
+  surface.register_circle_set("supports", supports_of(geometry, false), 5.0f * d.px, 0.0f).set_uniform_color(kSupport);
+  register_hidden_vertices(geometry, false, d.px, "hidden vertices", surface);
   if (n == 0) surface.empty_message = no_vertices_message(geometry);
+}
 
-  // Form diagram with the power diagram and power circles.
-  ViewContents& form = views[kFormView];
+// The form diagram with the power diagram and power circles.
+void build_form_view(const SceneGeometry& geometry, const DisplayOptions& options, const EdgeDrawing& d,
+                     ViewContents& form) {
+  const int n = geometry.num_vertices();
+  const float px = d.px;
   form.kind = ViewKind::Form;
   form.title = geometry.has_weights() ? "Form + power diagram" : "Form diagram";
-  bounds_of(plan, form, false);
+  bounds_of(d.plan, form, false);
   if (geometry.has_weights() && geometry.power_vertices.rows() > 0 && options.show_power_diagram) {
     std::vector<glm::ivec2> power_edges = edges_of(geometry.edge_faces);
     CurveNetwork& power = form.register_curve_network("power diagram", points_2d(geometry.power_vertices),
@@ -328,32 +349,31 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     power.hide_below_edge_pixels = 6;
   }
   if (options.show_field) register_direction_field(geometry, px, form);
-  if (!edges.empty()) {
-    CurveNetwork& network = form.register_curve_network("form diagram", plan, edges);
-    color_edges(edge_style, edge_ids, network);
+  if (!d.edges.empty()) {
+    CurveNetwork& network = form.register_curve_network("form diagram", d.plan, d.edges);
+    color_edges(d.edge_style, d.edge_ids, network);
   }
   if (geometry.has_weights() && options.show_power_circles) {
     std::vector<float> radii(n);
     for (int i = 0; i < n; ++i) radii[i] = float(std::sqrt(std::max(0.0, geometry.weights[i])));
-    CircleSet& circles = form.register_circle_set("power circles", plan, 0.0f, 1.5f * px);
+    CircleSet& circles = form.register_circle_set("power circles", d.plan, 0.0f, 1.5f * px);
     circles.add_radius_quantity(std::move(radii)).set_uniform_color(kCircle);
     circles.hide_below_edge_pixels = 5;
   }
   if (options.show_vertices) {
-    CircleSet& dots = form.register_circle_set("vertices", plan, 2.0f * px, 0.0f);
+    CircleSet& dots = form.register_circle_set("vertices", d.plan, 2.0f * px, 0.0f);
     dots.set_uniform_color(kVertex);
     dots.hide_below_edge_pixels = 8;
   }
   form.register_circle_set("form supports", supports_of(geometry, true), 5.0f * px, 0.0f).set_uniform_color(kSupport);
   register_hidden_vertices(geometry, true, px, "form hidden vertices", form);
   if (n == 0) form.empty_message = no_vertices_message(geometry);
+}
 
-  for (auto& view : views)
-    for (const auto& network : view.networks)
-      if (network.name == "thrust network" || network.name == "form diagram" || network.name == "force diagram")
-        view.typical_edge_length = mean_edge_length(network);
-  // Reciprocal (force) diagram.
-  ViewContents& force = views[kForceView];
+// The reciprocal (force) diagram, or why there is none.
+void build_force_view(const SceneGeometry& geometry, const DisplayOptions& options, const EdgeDrawing& d,
+                      ViewContents& force) {
+  const int n = geometry.num_vertices();
   force.kind = ViewKind::Force;
   force.title = "Force diagram";
   if (geometry.has_force_diagram()) {
@@ -364,11 +384,11 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
     const std::vector<glm::vec3> nodes = points_2d(geometry.force_vertices);
     bounds_of(nodes, force, false);
     CurveNetwork& network = force.register_curve_network("force diagram", nodes, dual_edges);
-    color_edges(edge_style, dual_ids, network);
+    color_edges(d.edge_style, dual_ids, network);
     force.typical_edge_length = mean_edge_length(network);
     if (options.show_vertices && nodes.size() <= 20000)
     {
-      CircleSet& dots = force.register_circle_set("dual vertices", nodes, 1.5f * px, 0.0f);
+      CircleSet& dots = force.register_circle_set("dual vertices", nodes, 1.5f * d.px, 0.0f);
       dots.set_uniform_color(kVertex);
       dots.hide_below_edge_pixels = 8;
     }
@@ -380,8 +400,22 @@ std::vector<ViewContents> build_views(const SceneGeometry& geometry, const Displ
                               : "No force diagram: the scene has neither power weights\nnor a \"force_diagram\". "
                                 "voussoir from-weights and\nvoussoir bestfit write one.";
   }
-  if (n == 0 && geometry.bestfit_preview) register_bestfit_preview(geometry, px, views);
-  for (int v : {kSurfaceView, kFormView, kForceView}) set_edge_legend(geometry, options.colors, mapping, views[v]);
+}
+
+}  // namespace
+
+std::vector<ViewContents> build_views(const SceneGeometry& geometry, const DisplayOptions& options) {
+  std::vector<ViewContents> views(kNumViews);
+  const EdgeDrawing drawing = edge_drawing(geometry, options);
+  build_surface_view(geometry, options, drawing, views[kSurfaceView]);
+  build_form_view(geometry, options, drawing, views[kFormView]);
+  for (auto& view : views)
+    for (const auto& network : view.networks)
+      if (network.name == "thrust network" || network.name == "form diagram" || network.name == "force diagram")
+        view.typical_edge_length = mean_edge_length(network);
+  build_force_view(geometry, options, drawing, views[kForceView]);
+  if (geometry.num_vertices() == 0 && geometry.bestfit_preview) register_bestfit_preview(geometry, drawing.px, views);
+  for (int v : {kSurfaceView, kFormView, kForceView}) set_edge_legend(geometry, options.colors, drawing.mapping, views[v]);
   add_surface_guides(geometry, options, views[kSurfaceView]);
   build_blocks_view(geometry, options, views[kBlocksView]);
   return views;
