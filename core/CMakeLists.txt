@@ -6,7 +6,7 @@
 #   voussoir_fields      plan meshes, curvature directions, cross fields (Panozzo et al. 2013 Sec. 4; CGAL)
 #   voussoir_remeshing   field-aligned quad-dominant remeshing (Panozzo et al. 2013 Sec. 4.2; CGAL)
 #   voussoir_blocks      staggered block patterns and blocks (Panozzo et al. 2013 Sec. 6; CGAL)
-#   voussoir_stability   rigid-block equilibrium (CLP) and rigid-body simulation (Bullet)
+#   voussoir_stability   rigid-block equilibrium (CLP, CHOLMOD ordering) and rigid-body simulation (Bullet)
 #   voussoir_tna         the TNA steps of RhinoVAULT / COMPAS TNA: horizontal, vertical to a height, openings
 #   voussoir_compas      COMPAS form-diagram files and compas_tna's form-diagram patterns
 # A module links the modules whose headers it includes PUBLIC, and the packages
@@ -54,7 +54,7 @@ voussoir_module(voussoir_bestfit bestfit/ voussoir_power
 voussoir_module(voussoir_fields fields/ voussoir_bestfit PRIVATE CGAL::CGAL)
 voussoir_module(voussoir_remeshing remeshing/ voussoir_fields PRIVATE CGAL::CGAL)
 voussoir_module(voussoir_blocks blocks/ voussoir_remeshing PRIVATE CGAL::CGAL)
-voussoir_module(voussoir_stability stability/ voussoir_blocks PRIVATE voussoir::clp voussoir::bullet)
+voussoir_module(voussoir_stability stability/ voussoir_blocks PRIVATE voussoir::clp voussoir::bullet voussoir::cholmod)
 voussoir_module(voussoir_tna tna/ voussoir_bestfit)
 voussoir_module(voussoir_compas compas/ voussoir_bestfit)
 

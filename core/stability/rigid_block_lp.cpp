@@ -1,5 +1,7 @@
 #include "core/stability/rigid_block_lp.h"
 
+#include "core/stability/clp_barrier.h"
+
 #include <coin/ClpSimplex.hpp>
 #include <coin/ClpSolve.hpp>
 #include <coin/CoinPackedMatrix.hpp>
@@ -9,18 +11,20 @@
 namespace voussoir {
 namespace {
 
-// The pyramid's edge k in the interface frame: (1, s1 mu, s2 mu).
-constexpr double kEdgeSigns[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+// The pyramid's edge k in the interface frame: (1, s1 mu, s2 mu); the
+// inscribed pyramid's are (1, +-mu, 0) and (1, 0, +-mu).
+constexpr double kEdgeSigns[2][4][2] = {{{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}, {{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
 
 // The equilibrium matrix in the pyramid-edge unknowns: column 4 c + k is the
 // equilibrium column of contact c's edge k, E (n + s1 mu t1 + s2 mu t2).
-Eigen::SparseMatrix<double> edge_matrix(const RigidBlockSystem& system, double mu, int columns) {
+Eigen::SparseMatrix<double> edge_matrix(const RigidBlockSystem& system, double mu, bool inscribed, int columns) {
+  const auto& signs = kEdgeSigns[inscribed ? 1 : 0];
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(4 * system.values.size());
   for (size_t e = 0; e < system.values.size(); ++e) {
     const int c = system.columns[e] / 3, j = system.columns[e] % 3;
     for (int k = 0; k < 4; ++k) {
-      const double weight = j == 0 ? 1.0 : mu * kEdgeSigns[k][j - 1];
+      const double weight = j == 0 ? 1.0 : mu * signs[k][j - 1];
       if (weight != 0) triplets.emplace_back(system.rows[e], 4 * c + k, system.values[e] * weight);
     }
   }
@@ -54,7 +58,7 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
   const int columns = edge_columns + extra;
   const double inf = COIN_DBL_MAX;
 
-  Eigen::SparseMatrix<double> matrix = edge_matrix(system, lp.friction, columns);
+  Eigen::SparseMatrix<double> matrix = edge_matrix(system, lp.friction, lp.inscribed_pyramid, columns);
   if (slack || load) {
     std::vector<Eigen::Triplet<double>> triplets;
     for (int k = 0; k < matrix.outerSize(); ++k)
@@ -93,34 +97,47 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
                       row_bound.data());
   };
   load_model();
+  auto solve_with_crossover = [&] {
+    load_model();
+    ClpSolve barrier;
+    barrier.setPresolveType(ClpSolve::presolveOn);
+    barrier.setSolveType(ClpSolve::useBarrier);
+    model.initialSolve(barrier);
+  };
   const int total = columns + equations;
   int extra_iterations = 0;
+  double factor_flops = 0;
   if (lp.basis && static_cast<int>(lp.basis->size()) == total) {
     // A neighbouring LP's optimal basis (same columns, other mu): the
     // primal simplex repairs and re-optimises it in few iterations.
     model.copyinStatus(lp.basis->data());
     model.primal();
+  } else if (lp.method == RigidBlockLp::Method::BarrierNoPresolve ||
+             lp.method == RigidBlockLp::Method::BarrierClpOrdering) {
+    ClpBarrierOptions barrier;
+    if (lp.method == RigidBlockLp::Method::BarrierClpOrdering) barrier.ordering = ClpBarrierOptions::Ordering::Clp;
+    factor_flops = solve_clp_barrier(model, barrier).factor_flops;
+    if (!(model.status() == 0 && within_bounds(model, 1e-7))) {
+      // Without crossover CLP can call an infeasible LP optimal (its point
+      // off the rows) or stop at its iteration limit: the barrier with
+      // crossover decides (rigid_block_equilibrium.h).
+      extra_iterations += model.numberIterations();
+      solve_with_crossover();
+    }
   } else {
     using M = RigidBlockLp::Method;
     ClpSolve solve;
-    const bool presolve = lp.method != M::BarrierNoPresolve && lp.method != M::DualNoPresolve;
+    const bool presolve = lp.method != M::BarrierClpSolve && lp.method != M::DualNoPresolve;
     solve.setPresolveType(presolve ? ClpSolve::presolveOn : ClpSolve::presolveOff);
     solve.setSolveType(lp.method == M::BarrierCrossover ? ClpSolve::useBarrier
                        : lp.method == M::Dual || lp.method == M::DualNoPresolve ? ClpSolve::useDual
                        : lp.method == M::Primal                                 ? ClpSolve::usePrimalorSprint
                                                                                 : ClpSolve::useBarrierNoCross);
     model.initialSolve(solve);
-    const bool crossover = lp.method != M::Barrier && lp.method != M::BarrierNoPresolve;
-    if (!crossover && !(model.status() == 0 && within_bounds(model, 1e-7))) {
-      // Without crossover CLP can call an infeasible LP optimal (its point
-      // off the rows) or stop at its iteration limit: the barrier with
-      // crossover decides (rigid_block_equilibrium.h).
+    if ((lp.method == M::Barrier || lp.method == M::BarrierClpSolve) &&
+        !(model.status() == 0 && within_bounds(model, 1e-7))) {
       extra_iterations += model.numberIterations();
-      load_model();
-      ClpSolve barrier;
-      barrier.setPresolveType(ClpSolve::presolveOn);
-      barrier.setSolveType(ClpSolve::useBarrier);
-      model.initialSolve(barrier);
+      solve_with_crossover();
     }
   }
   if (lp.confirm_infeasible && (model.status() == 1 || model.status() == 4)) {
@@ -140,19 +157,22 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
   solution.iterations = model.numberIterations() + extra_iterations;
   solution.objective = model.objectiveValue();
   solution.rows = equations;
+  solution.factor_flops = factor_flops;
   solution.columns = 3 * contacts + extra;
   // Back to forces in the interface frame: f = sum_k alpha_k (1, s1 mu, s2 mu).
   const double* alpha = model.primalColumnSolution();
+  const auto& signs = kEdgeSigns[lp.inscribed_pyramid ? 1 : 0];
   solution.x.resize(solution.columns);
   for (int c = 0; c < contacts; ++c) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     for (int k = 0; k < 4; ++k) {
       const double a = alpha[4 * c + k];
-      f += a * Eigen::Vector3d(1, lp.friction * kEdgeSigns[k][0], lp.friction * kEdgeSigns[k][1]);
+      f += a * Eigen::Vector3d(1, lp.friction * signs[k][0], lp.friction * signs[k][1]);
     }
     solution.x.segment<3>(3 * c) = f;
   }
   for (int k = 0; k < extra; ++k) solution.x(3 * contacts + k) = alpha[edge_columns + k];
+  solution.row_duals = Eigen::Map<const Eigen::VectorXd>(model.dualRowSolution(), equations);
   return solution;
 }
 

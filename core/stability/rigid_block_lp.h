@@ -17,6 +17,8 @@ struct RigidBlockLp {
   // no objective (any admissible forces).
   enum class Objective { NormalForces, Slack, LoadFactor, Feasibility } objective = Objective::NormalForces;
   double friction = 0.7;
+  // RigidBlockOptions::inscribed_pyramid.
+  bool inscribed_pyramid = false;
   // Objective::LoadFactor: 6 #free coefficients of lambda (scaled load) and
   // its upper bound.
   Eigen::VectorXd load_column;
@@ -26,11 +28,20 @@ struct RigidBlockLp {
   bool confirm_infeasible = true;
   // How CLP solves it from scratch (bench_stand BENCH_STAND_METHODS=all
   // times each). Default: the barrier without presolve or crossover (the
-  // verdict and the forces need a feasible point, not a vertex; on the
-  // 1,214-block vault 1.3 s against 2.8 s with crossover, the dual simplex
-  // 156 s).
-  enum class Method { BarrierCrossover, Barrier, BarrierNoPresolve, Dual, Primal, DualNoPresolve } method =
-      Method::BarrierNoPresolve;
+  // verdict and the forces need a feasible point, not a vertex), its normal
+  // equations ordered by CHOLMOD (clp_barrier.h); BarrierClpOrdering is the
+  // same with CLP's own ordering, BarrierClpSolve the same through
+  // ClpSolve::useBarrierNoCross.
+  enum class Method {
+    BarrierCrossover,
+    Barrier,
+    BarrierNoPresolve,
+    BarrierClpOrdering,
+    BarrierClpSolve,
+    Dual,
+    Primal,
+    DualNoPresolve
+  } method = Method::BarrierNoPresolve;
   // Warm start: when it holds the basis status of an LP with the same
   // columns, the primal simplex starts from it; an optimal solve leaves its
   // basis here (an empty vector: barrier from scratch, then keep the basis).
@@ -45,7 +56,14 @@ struct RigidBlockLpSolution {
   // 3 #C contact unknowns (scaled), then 2 x 6 #free slacks (Slack), or
   // lambda (LoadFactor).
   Eigen::VectorXd x;
+  // #rows dual values y of the equilibrium rows (CLP's sign: a column's
+  // reduced cost is its cost - a^T y); for Objective::Slack, with b^T y
+  // above zero, a proof that the unrelaxed LP is infeasible.
+  Eigen::VectorXd row_duals;
   int rows = 0, columns = 0;
+  // CHOLMOD's flops per factorisation of the barrier's normal equations (0
+  // when another method solved it).
+  double factor_flops = 0;
 };
 
 RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp);

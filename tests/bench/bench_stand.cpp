@@ -9,8 +9,10 @@
 // instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T;..."
 // the simulation settings; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
 // BENCH_STAND_FULL (fine steps for the whole run, not 0.05 s),
-// BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES.
+// BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES, BENCH_STAND_TOP=N
+// (the median and the N largest block displacements).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -62,8 +64,10 @@ void method_rows(const std::string& name, const BlockAssembly& blocks, double mu
               static_cast<size_t>(system.contact_points.rows()), static_cast<size_t>(system.rhs.size()));
   using M = RigidBlockLp::Method;
   const std::pair<M, const char*> methods[] = {
-      {M::BarrierCrossover, "barrier+crossover"}, {M::Barrier, "barrier"}, {M::BarrierNoPresolve, "barrier, no presolve"},
-      {M::Dual, "dual"}, {M::DualNoPresolve, "dual, no presolve"}, {M::Primal, "primal/sprint"}};
+      {M::BarrierCrossover, "barrier+crossover"}, {M::Barrier, "barrier"},
+      {M::BarrierClpSolve, "barrier, ClpSolve"},   {M::BarrierClpOrdering, "barrier, CLP order"},
+      {M::BarrierNoPresolve, "barrier, CHOLMOD order"}, {M::Dual, "dual"},
+      {M::DualNoPresolve, "dual, no presolve"},   {M::Primal, "primal/sprint"}};
   const char* only = std::getenv("BENCH_STAND_METHODS");
   for (auto objective :
        {RigidBlockLp::Objective::NormalForces, RigidBlockLp::Objective::Slack, RigidBlockLp::Objective::Feasibility})
@@ -78,12 +82,12 @@ void method_rows(const std::string& name, const BlockAssembly& blocks, double mu
       const RigidBlockLpSolution s = solve_rigid_block_lp(system, lp);
       const double seconds = seconds_since(start);
       const double residual = rigid_block_residual(system, s.x.head(3 * system.contact_points.rows())).maxCoeff();
-      std::printf("  %-8s %-22s status %d %7d it. %8.3f s objective %12.6g residual %.1e\n",
+      std::printf("  %-8s %-24s status %d %7d it. %8.3f s objective %12.6g residual %.1e flops %.2g\n",
                   objective == RigidBlockLp::Objective::Slack         ? "slack"
                   : objective == RigidBlockLp::Objective::Feasibility ? "none"
                                                                       : "min f_n",
                   label, s.status, s.iterations,
-                  seconds, s.objective, residual);
+                  seconds, s.objective, residual, s.factor_flops);
     }
 }
 
@@ -181,6 +185,22 @@ int main(int argc, char** argv) {
                   sim.steps, sim.simulated_seconds, sim.setup_seconds, sim.wall_seconds,
                   1e3 * (sim.wall_seconds - sim.setup_seconds) / std::max(sim.steps, 1), speed,
                   sim.stands ? "stands" : "falls", sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks);
+      if (const char* top = std::getenv("BENCH_STAND_TOP")) {
+        // Sag (the median block) or a few blocks dropping out (the largest)?
+        std::vector<int> order(sim.max_displacement.size());
+        for (size_t b = 0; b < order.size(); ++b) order[b] = static_cast<int>(b);
+        std::sort(order.begin(), order.end(),
+                  [&](int a, int b) { return sim.max_displacement[a] > sim.max_displacement[b]; });
+        std::vector<double> moved;
+        for (size_t b = 0; b < order.size(); ++b)
+          if (!assembly->blocks[b].support) moved.push_back(sim.max_displacement[b] / sim.thickness);
+        std::sort(moved.begin(), moved.end());
+        std::printf("    median free block %.3f t, 90th percentile %.3f t; largest:", moved[moved.size() / 2],
+                    moved[moved.size() * 9 / 10]);
+        for (int k = 0; k < std::min<int>(std::atoi(top), static_cast<int>(order.size())); ++k)
+          std::printf(" %d (%.3f t)", order[k], sim.max_displacement[order[k]] / sim.thickness);
+        std::printf("\n");
+      }
     }
   return 0;
 }
