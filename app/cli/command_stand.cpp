@@ -64,6 +64,9 @@ void add_stand_command(CLI::App& app) {
                       "Bisection tolerance of the least friction")
       ->check(FinitePositive)
       ->capture_default_str();
+  command->add_flag("--inscribed-pyramid", args->options.equilibrium.inscribed_pyramid,
+                   "Friction pyramid inside Coulomb's cone (|f_t1| + |f_t2| <= mu f_n): standing then proves it "
+                   "stands; the default square pyramid (|f_t1|, |f_t2| <= mu f_n) contains the cone");
   command->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
   command->callback([args] {
     if ((args->load_block >= 0) != !args->load.empty())

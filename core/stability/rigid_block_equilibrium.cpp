@@ -64,6 +64,7 @@ RigidBlockLpSolution relaxed_lp(const RigidBlockSystem& system, const RigidBlock
   RigidBlockLp lp;
   lp.objective = RigidBlockLp::Objective::Slack;
   lp.friction = options.friction;
+  lp.inscribed_pyramid = options.inscribed_pyramid;
   const RigidBlockLpSolution relaxed = solve_rigid_block_lp(system, lp);
   if (relaxed.status != 0)
     throw NumericalFailure("rigid-block relaxed LP: CLP stopped with status " + std::to_string(relaxed.status) +
@@ -151,6 +152,7 @@ RigidBlockResult solve_rigid_block_equilibrium(const RigidBlockSystem& system, c
   check_friction(options.friction);
   RigidBlockLp lp;
   lp.friction = options.friction;
+  lp.inscribed_pyramid = options.inscribed_pyramid;
   lp.confirm_infeasible = false;
   RigidBlockLpSolution solution = solve_rigid_block_lp(system, lp);
   RigidBlockResult result;

@@ -39,6 +39,12 @@ namespace voussoir {
 struct RigidBlockOptions {
   // Coulomb friction coefficient mu of every interface (> 0).
   double friction = 0.7;
+  // The friction pyramid: false, |f_t1| <= mu f_n and |f_t2| <= mu f_n
+  // (contains Coulomb's cone |f_t| <= mu f_n, exact along t1 and t2); true,
+  // |f_t1| + |f_t2| <= mu f_n (inside the cone, exact along t1 and t2 too).
+  // The cone's verdict lies between the two: standing with the inscribed
+  // pyramid proves it stands, failing with the default proves it fails.
+  bool inscribed_pyramid = false;
   // Gravity (m/s^2): weight = mass x gravity along -z.
   double gravity = 9.81;
   // A block fails when its summed equation slack in the relaxed LP exceeds

@@ -19,12 +19,43 @@ namespace {
 struct FrictionProbe {
   bool stands = false;
   double ratio = 0;
+  // When it fails: the largest mu' for which the relaxed LP's dual still
+  // proves failure (0 when it proves nothing beyond mu).
+  double certified_failing = 0;
   int iterations = 0;
 };
 
-FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double slack_tolerance,
-                             std::vector<unsigned char>* basis) {
+// The relaxed LP's dual y (|y| <= 1, a^T y <= 0 for every pyramid edge a)
+// bounds its optimum from below by b^T y at every mu' for which it stays
+// feasible (weak duality): with contact c's columns a_n, a_t1, a_t2, edge
+// (s1, s2) is a_n + mu' (s1 a_t1 + s2 a_t2), so y stays feasible while
+// y.a_n + mu' (|y.a_t1| + |y.a_t2|) <= 0 at every contact (inscribed
+// pyramid: y.a_n + mu' max(|y.a_t1|, |y.a_t2|) <= 0). Returns the
+// largest such mu' up to cap, or 0 when some y.a_n is positive (beyond the
+// barrier's round-off) or b^T y does not exceed the tolerance.
+double certified_failing_friction(const RigidBlockSystem& system, const RigidBlockLpSolution& relaxed,
+                                  double slack_tolerance, double cap, bool inscribed) {
+  const Eigen::VectorXd& y = relaxed.row_duals;
+  if (y.size() != system.rhs.size() || !(system.rhs.dot(y) > slack_tolerance)) return 0;
+  Eigen::VectorXd projected = Eigen::VectorXd::Zero(3 * system.contact_points.rows());
+  for (size_t k = 0; k < system.values.size(); ++k) projected(system.columns[k]) += system.values[k] * y(system.rows[k]);
+  // Round-off of the barrier's dual: CLP's dual tolerance is 1e-7.
+  constexpr double kRoundOff = 1e-9;
+  double mu = cap;
+  for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) {
+    const double normal = projected(3 * c), t1 = std::abs(projected(3 * c + 1)), t2 = std::abs(projected(3 * c + 2));
+    // The edges' largest tangential term: s1 t1 + s2 t2, or t1, t2 inscribed.
+    const double tangential = inscribed ? std::max(t1, t2) : t1 + t2;
+    if (normal > kRoundOff) return 0;
+    if (tangential > 0) mu = std::min(mu, (kRoundOff - normal) / tangential);
+  }
+  return mu;
+}
+
+FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double slack_tolerance, double certify_up_to,
+                             bool inscribed, std::vector<unsigned char>* basis) {
   RigidBlockLp lp;
+  lp.inscribed_pyramid = inscribed;
   lp.basis = basis;
   lp.objective = RigidBlockLp::Objective::Slack;
   lp.friction = mu;
@@ -36,10 +67,14 @@ FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double s
   FrictionProbe probe;
   probe.iterations = solution.iterations;
   probe.stands = solution.objective <= slack_tolerance;
-  if (!probe.stands) return probe;
+  if (!probe.stands) {
+    probe.certified_failing = certified_failing_friction(system, solution, slack_tolerance, certify_up_to, inscribed);
+    return probe;
+  }
   for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) {
     const Eigen::Vector3d f = solution.x.segment<3>(3 * c);
-    const double tangential = f.tail<2>().cwiseAbs().maxCoeff();
+    // The smallest pyramid of this shape that holds f.
+    const double tangential = inscribed ? f.tail<2>().cwiseAbs().sum() : f.tail<2>().cwiseAbs().maxCoeff();
     if (tangential > 0) probe.ratio = std::max(probe.ratio, f(0) > 0 ? tangential / f(0) : mu);
   }
   probe.ratio = std::min(probe.ratio, mu);
@@ -70,6 +105,7 @@ LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& lo
   // barrier alone within 2e-8).
   lp.method = RigidBlockLp::Method::BarrierCrossover;
   lp.friction = options.friction;
+  lp.inscribed_pyramid = options.inscribed_pyramid;
   const Eigen::Vector3d point = load.at_centroid ? system.centroids[load.block] : load.point;
   const Eigen::Vector3d force = load.force / system.force_scale;
   const Eigen::Vector3d moment = ((point - system.centroids[load.block]) / system.length_scale).cross(force);
@@ -123,13 +159,15 @@ FrictionMarginResult smallest_friction(const RigidBlockSystem& system, const Rig
       basis = nearest->basis;
     const bool warm = !basis.empty();
     // mu = 0, where the pyramid collapses, shares no basis.
-    const FrictionProbe probe = probe_friction(system, mu, options.slack_tolerance, mu > 0 ? &basis : nullptr);
+    const FrictionProbe probe = probe_friction(system, mu, options.slack_tolerance,
+                                               margin.certificates ? std::min(stands_from, margin.largest) : 0,
+                                               options.inscribed_pyramid, mu > 0 ? &basis : nullptr);
     result.probes.push_back({mu, probe.stands, warm, probe.iterations,
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     if (mu > 0) (probe.stands ? standing : failing) = Known{mu, std::move(basis)};
     last_stood = probe.stands;
     if (probe.stands) stands_from = std::min(stands_from, probe.ratio);
-    else fails_to = std::max(fails_to, mu);
+    else fails_to = std::max({fails_to, mu, std::min(probe.certified_failing, std::nextafter(stands_from, 0.0))});
     return probe.stands;
   };
   if (!stands_with(margin.largest)) {

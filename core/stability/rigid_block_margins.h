@@ -6,10 +6,14 @@
 //     (standing is monotone in mu: the pyramid only grows), each step the
 //     relaxed LP (always feasible; it stands when the total slack is within
 //     options.slack_tolerance). Steps whose verdict is already implied (mu at
-//     or above the largest |f_t| / f_n of forces found standing, or below a
-//     mu found failing, or the known verdict at options.friction) take no LP,
-//     so the result is the bisection's, with fewer LPs; probes close to an
-//     earlier one warm-start the primal simplex from its basis.
+//     or above the largest |f_t| / f_n of forces found standing; at or below
+//     the largest mu that a failing probe's dual still proves infeasible (a
+//     Farkas certificate whose pyramid-edge rows stay satisfied); or the
+//     known verdict at options.friction) take no LP, so the result is the
+//     bisection's, with fewer LPs; probes close to an earlier one can
+//     warm-start the primal simplex from its basis.
+//     mu enters the LP multiplied by the tangential unknowns (or the edge
+//     weights), so the least mu is not one LP.
 
 #include <Eigen/Core>
 #include <string>
@@ -58,6 +62,10 @@ struct FrictionMarginOptions {
   // of warm starts, steps of 1-3 % took tens of iterations (Teaser 4.0 s
   // with 0.35, against about 7 s cold), but a chain has to start somewhere.
   double warm_start_fraction = 0;
+  // A failing probe's dual (a certificate of infeasibility) also fails
+  // every mu up to the largest it still certifies, so those probes take no
+  // LP; false: each failing probe implies only the mu below it.
+  bool certificates = true;
   // A verdict already known (e.g. the equilibrium LP at options.friction):
   // it stands (or not) with mu = known_friction; 0 when none is known.
   double known_friction = 0;

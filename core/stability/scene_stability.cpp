@@ -61,6 +61,7 @@ StandSceneResult stand_scene(Scene& scene, const StandSceneOptions& options, con
                            {"unknowns", e.variables},
                            {"equations", e.equations},
                            {"pyramid_edges", e.pyramid_edges},
+                           {"friction_pyramid", options.equilibrium.inscribed_pyramid ? "inscribed" : "square"},
                            {"simplex_iterations", e.iterations},
                            {"max_relative_residual", e.max_relative_residual},
                            {"total_normal_force", e.total_normal_force},

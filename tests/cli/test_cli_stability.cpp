@@ -12,13 +12,14 @@
 #include "core/scene_io.h"
 #include "core/stability/block_assembly_generators.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
 
 using test_support::CommandRun;
 CommandRun run(const std::string& arguments) { return test_support::run_voussoir(arguments); }
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/voussoir_stability_" + name; }
+std::string temp_path(const std::string& name) { return test_support::test_path(name); }
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 std::string write_blocks(const std::string& name, const BlockAssembly& blocks) {
@@ -51,6 +52,25 @@ TEST(CliStability, StandWritesForcesThatBalanceTheBox) {
   write_scene(scene, temp_path("box_again.json"));
   const Scene again = read_scene(temp_path("box_again.json"));
   EXPECT_EQ(again.stand->interfaces[0].corner_forces, scene.stand->interfaces[0].corner_forces);
+}
+
+// The inscribed pyramid (|f_t1| + |f_t2| <= mu f_n) lies inside the square
+// one: a diagonal horizontal load slides the box at mu W / sqrt(2) instead
+// of sqrt(2) mu W, and the report says which pyramid.
+TEST(CliStability, InscribedPyramidIsTheStricterOne) {
+  const BlockAssembly box = box_on_support(1.0, 1.0, 0.5, 2000);
+  const std::string input = write_blocks("box.json", box);
+  const double weight = box.blocks[1].mass * 9.81;
+  for (const bool inscribed : {false, true}) {
+    const std::string output = temp_path(inscribed ? "inscribed.json" : "square.json");
+    const CommandRun result = run("stand " + input + " -o " + output + " --load-block 1 --load 1000,1000,0" +
+                                  (inscribed ? " --inscribed-pyramid" : ""));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    const Scene scene = read_scene(output);
+    const double sliding = scene.stand->load_factor * 1000 * std::sqrt(2.0);
+    EXPECT_NEAR(sliding, (inscribed ? 0.7 / std::sqrt(2.0) : 0.7 * std::sqrt(2.0)) * weight, 1e-7 * weight);
+    EXPECT_EQ(scene.report["stand"]["friction_pyramid"], inscribed ? "inscribed" : "square");
+  }
 }
 
 TEST(CliStability, NotStandingIsAResult) {

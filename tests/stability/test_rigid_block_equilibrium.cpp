@@ -75,6 +75,51 @@ TEST(RigidBlockEquilibrium, SmallestFrictionIsTanSlope) {
   }
 }
 
+// The two pyramids bracket Coulomb's cone: a horizontal load at 45 degrees
+// to the interface frame slides the box at sqrt(2) mu W (the square pyramid
+// |f_t1|, |f_t2| <= mu f_n) and at mu W / sqrt(2) (inscribed, |f_t1| + |f_t2|
+// <= mu f_n); along t1 both are exact, and the slope's least mu is tan(slope).
+TEST(RigidBlockEquilibrium, InscribedPyramidBracketsTheCone) {
+  const BlockAssembly box = box_on_support(1.0, 1.0, 0.5, 2000);
+  const RigidBlockSystem system = precompute_rigid_blocks(box);
+  const double weight = box.blocks[1].mass * 9.81, mu = 0.5;
+  PointLoad load;
+  load.block = 1;
+  load.force = weight * Eigen::Vector3d(1, 1, 0).normalized();
+  RigidBlockOptions options;
+  options.friction = mu;
+  EXPECT_NEAR(load_margin(system, load, options).factor, std::sqrt(2.0) * mu, 1e-8);
+  options.inscribed_pyramid = true;
+  EXPECT_NEAR(load_margin(system, load, options).factor, mu / std::sqrt(2.0), 1e-8);
+  load.force = {weight, 0, 0};
+  EXPECT_NEAR(load_margin(system, load, options).factor, mu, 1e-8);
+  const double slope = 25 * M_PI / 180;
+  FrictionMarginOptions margin;
+  margin.tolerance = 1e-6;
+  const FrictionMarginResult result = smallest_friction(precompute_rigid_blocks(stack_on_slope(slope, 2)), options, margin);
+  ASSERT_TRUE(result.stands);
+  EXPECT_NEAR(result.friction, std::tan(slope), 2e-6);
+}
+
+// A failing probe's dual certificate only skips LPs whose verdict it proves:
+// the bisection ends on the same dyadic mu with no more LPs.
+TEST(RigidBlockEquilibrium, FrictionCertificatesKeepTheBisectionsAnswer) {
+  for (const BlockAssembly& assembly : {stack_on_slope(25 * M_PI / 180, 2), semicircular_arch(20, 0.2),
+                                        staggered_barrel_vault(3, 10)}) {
+    const RigidBlockSystem system = precompute_rigid_blocks(assembly);
+    FrictionMarginOptions margin;
+    margin.certificates = false;
+    const FrictionMarginResult plain = smallest_friction(system, {}, margin);
+    margin.certificates = true;
+    const FrictionMarginResult certified = smallest_friction(system, {}, margin);
+    ASSERT_TRUE(plain.stands);
+    ASSERT_TRUE(certified.stands);
+    EXPECT_EQ(certified.friction, plain.friction);
+    EXPECT_EQ(certified.failing_friction, plain.failing_friction);
+    EXPECT_LE(certified.lp_solves, plain.lp_solves);
+  }
+}
+
 TEST(RigidBlockEquilibrium, OverhangingStackTipsPastLengthOverCount) {
   for (int count : {2, 3, 5})
     for (double factor : {0.98, 1.02}) {
