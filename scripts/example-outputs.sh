@@ -81,6 +81,11 @@ for scene in examples/square_vault.json examples/circular_vault.json examples/bl
   run "horizontal_$name" horizontal "$scene"
 done
 run blocks_barrel blocks examples/blocks/barrel_vault.json
+# Does it stand (rigid-block LP): the verdict and least friction, a load factor, and at a friction below
+# the least one the relaxed LP's failing blocks.
+run stand_barrel stand "$TMP/blocks_barrel.json"
+run stand_barrel_load stand "$TMP/blocks_barrel.json" --load-block 5 --load 1,0,0
+run stand_barrel_failing stand "$TMP/blocks_barrel.json" --friction 0.02 --inscribed-pyramid
 
 # Best fit (Panozzo et al. 2013), a few iterations of each example.
 if [ "${BESTFIT:-1}" != 0 ]; then
