@@ -15,22 +15,85 @@ namespace {
 // inscribed pyramid's are (1, +-mu, 0) and (1, 0, +-mu).
 constexpr double kEdgeSigns[2][4][2] = {{{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}, {{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
 
-// The equilibrium matrix in the pyramid-edge unknowns: column 4 c + k is the
-// equilibrium column of contact c's edge k, E (n + s1 mu t1 + s2 mu t2).
-Eigen::SparseMatrix<double> edge_matrix(const RigidBlockSystem& system, double mu, bool inscribed, int columns) {
-  const auto& signs = kEdgeSigns[inscribed ? 1 : 0];
+// The LP's columns: 4 pyramid-edge weights per contact, then the relaxed
+// LP's slack pair per equation row, or the load factor lambda.
+struct LpLayout {
+  int contacts = 0, equations = 0, edges = 0, extra = 0, columns = 0;
+  bool slack = false, load = false;
+};
+
+LpLayout lp_layout(const RigidBlockSystem& system, const RigidBlockLp& lp) {
+  LpLayout layout;
+  layout.contacts = static_cast<int>(system.contact_points.rows());
+  layout.equations = static_cast<int>(system.rhs.size());
+  layout.edges = 4 * layout.contacts;
+  layout.slack = lp.objective == RigidBlockLp::Objective::Slack;
+  layout.load = lp.objective == RigidBlockLp::Objective::LoadFactor;
+  layout.extra = (layout.slack ? 2 * layout.equations : 0) + (layout.load ? 1 : 0);
+  layout.columns = layout.edges + layout.extra;
+  return layout;
+}
+
+// The equilibrium rows (Livesley 1978; Whiting et al. 2009 Sec. 4) in the
+// LP's columns: column 4 c + k is contact c's pyramid edge k, E (n + s1 mu t1
+// + s2 mu t2); then +1 / -1 per slack pair, or the load's 6 #free
+// coefficients in lambda's column.
+Eigen::SparseMatrix<double> lp_matrix(const RigidBlockSystem& system, const RigidBlockLp& lp,
+                                      const LpLayout& layout) {
+  const auto& signs = kEdgeSigns[lp.inscribed_pyramid ? 1 : 0];
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(4 * system.values.size());
+  triplets.reserve(4 * system.values.size() + (layout.slack ? 2 * layout.equations : 0));
   for (size_t e = 0; e < system.values.size(); ++e) {
     const int c = system.columns[e] / 3, j = system.columns[e] % 3;
     for (int k = 0; k < 4; ++k) {
-      const double weight = j == 0 ? 1.0 : mu * signs[k][j - 1];
+      const double weight = j == 0 ? 1.0 : lp.friction * signs[k][j - 1];
       if (weight != 0) triplets.emplace_back(system.rows[e], 4 * c + k, system.values[e] * weight);
     }
   }
-  Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(system.rhs.size()), columns);
+  for (int r = 0; r < layout.equations; ++r) {
+    if (layout.slack) {
+      triplets.emplace_back(r, layout.edges + 2 * r, 1.0);
+      triplets.emplace_back(r, layout.edges + 2 * r + 1, -1.0);
+    }
+    if (layout.load && lp.load_column(r) != 0) triplets.emplace_back(r, layout.edges, lp.load_column(r));
+  }
+  Eigen::SparseMatrix<double> matrix(layout.equations, layout.columns);
   matrix.setFromTriplets(triplets.begin(), triplets.end());
+  matrix.makeCompressed();
   return matrix;
+}
+
+// The programme as CLP loads it: rows = rhs (equalities), columns >= 0 (the
+// load factor also <= load_cap), costs by objective. Kept whole so a second
+// solve can start again from scratch.
+struct ClpProgramme {
+  CoinPackedMatrix matrix;
+  std::vector<double> column_lower, column_upper, cost, row_bound;
+  void load(ClpSimplex& model) const {
+    model.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_bound.data(),
+                      row_bound.data());
+  }
+};
+
+ClpProgramme clp_programme(const RigidBlockSystem& system, const RigidBlockLp& lp, const LpLayout& layout) {
+  const Eigen::SparseMatrix<double> matrix = lp_matrix(system, lp, layout);
+  std::vector<int> lengths(layout.columns);
+  for (int k = 0; k < layout.columns; ++k) lengths[k] = matrix.outerIndexPtr()[k + 1] - matrix.outerIndexPtr()[k];
+  ClpProgramme programme{CoinPackedMatrix(true, layout.equations, layout.columns,
+                                          static_cast<CoinBigIndex>(matrix.nonZeros()), matrix.valuePtr(),
+                                          matrix.innerIndexPtr(), matrix.outerIndexPtr(), lengths.data()),
+                         std::vector<double>(layout.columns, 0.0), std::vector<double>(layout.columns, COIN_DBL_MAX),
+                         std::vector<double>(layout.columns, 0.0),
+                         std::vector<double>(system.rhs.data(), system.rhs.data() + layout.equations)};
+  if (lp.objective == RigidBlockLp::Objective::NormalForces)
+    for (int k = 0; k < layout.edges; ++k) programme.cost[k] = 1.0;
+  if (layout.slack)
+    for (int k = layout.edges; k < layout.columns; ++k) programme.cost[k] = 1.0;
+  if (layout.load) {
+    programme.column_upper[layout.edges] = lp.load_cap;
+    programme.cost[layout.edges] = -1.0;
+  }
+  return programme;
 }
 
 // Every row activity within tolerance of its bounds, every column within its
@@ -46,124 +109,86 @@ bool within_bounds(ClpSimplex& model, double tolerance) {
   return true;
 }
 
-}  // namespace
-
-RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp) {
-  const int contacts = static_cast<int>(system.contact_points.rows());
-  const int equations = static_cast<int>(system.rhs.size());
-  const int edge_columns = 4 * contacts;
-  const bool slack = lp.objective == RigidBlockLp::Objective::Slack;
-  const bool load = lp.objective == RigidBlockLp::Objective::LoadFactor;
-  const int extra = (slack ? 2 * equations : 0) + (load ? 1 : 0);
-  const int columns = edge_columns + extra;
-  const double inf = COIN_DBL_MAX;
-
-  Eigen::SparseMatrix<double> matrix = edge_matrix(system, lp.friction, lp.inscribed_pyramid, columns);
-  if (slack || load) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    for (int k = 0; k < matrix.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, k); it; ++it)
-        triplets.emplace_back(it.row(), it.col(), it.value());
-    for (int r = 0; r < equations; ++r) {
-      if (slack) {
-        triplets.emplace_back(r, edge_columns + 2 * r, 1.0);
-        triplets.emplace_back(r, edge_columns + 2 * r + 1, -1.0);
-      }
-      if (load && lp.load_column(r) != 0) triplets.emplace_back(r, edge_columns, lp.load_column(r));
-    }
-    matrix.setFromTriplets(triplets.begin(), triplets.end());
-  }
-  matrix.makeCompressed();
-
-  std::vector<double> column_lower(columns, 0.0), column_upper(columns, inf), cost(columns, 0.0);
-  if (lp.objective == RigidBlockLp::Objective::NormalForces)
-    for (int k = 0; k < edge_columns; ++k) cost[k] = 1.0;
-  if (slack)
-    for (int k = edge_columns; k < columns; ++k) cost[k] = 1.0;
-  if (load) {
-    column_upper[edge_columns] = lp.load_cap;
-    cost[edge_columns] = -1.0;
-  }
-  std::vector<double> row_bound(system.rhs.data(), system.rhs.data() + equations);
-
-  std::vector<int> lengths(columns);
-  for (int k = 0; k < columns; ++k) lengths[k] = matrix.outerIndexPtr()[k + 1] - matrix.outerIndexPtr()[k];
-  const CoinPackedMatrix packed(true, equations, columns, static_cast<CoinBigIndex>(matrix.nonZeros()),
-                                matrix.valuePtr(), matrix.innerIndexPtr(), matrix.outerIndexPtr(), lengths.data());
-  ClpSimplex model;
-  model.setLogLevel(0);
-  auto load_model = [&] {
-    model.loadProblem(packed, column_lower.data(), column_upper.data(), cost.data(), row_bound.data(),
-                      row_bound.data());
-  };
-  load_model();
-  auto solve_with_crossover = [&] {
-    load_model();
-    ClpSolve barrier;
-    barrier.setPresolveType(ClpSolve::presolveOn);
-    barrier.setSolveType(ClpSolve::useBarrier);
-    model.initialSolve(barrier);
-  };
-  const int total = columns + equations;
-  int extra_iterations = 0;
+// Iterations of solves whose result was replaced, and the barrier's CHOLMOD
+// flops per factorisation.
+struct SolveCounts {
+  int discarded_iterations = 0;
   double factor_flops = 0;
-  if (lp.basis && static_cast<int>(lp.basis->size()) == total) {
-    // A neighbouring LP's optimal basis (same columns, other mu): the
-    // primal simplex repairs and re-optimises it in few iterations.
-    model.copyinStatus(lp.basis->data());
-    model.primal();
-  } else if (lp.method == RigidBlockLp::Method::BarrierNoPresolve ||
-             lp.method == RigidBlockLp::Method::BarrierClpOrdering) {
+};
+
+// The barrier with presolve and crossover, from scratch: a vertex, and a
+// verdict CLP checks.
+void solve_with_crossover(ClpSimplex& model, const ClpProgramme& programme) {
+  programme.load(model);
+  ClpSolve barrier;
+  barrier.setPresolveType(ClpSolve::presolveOn);
+  barrier.setSolveType(ClpSolve::useBarrier);
+  model.initialSolve(barrier);
+}
+
+// Without crossover CLP can call an infeasible LP optimal (its point off the
+// rows) or stop at its iteration limit: then the barrier with crossover
+// decides (rigid_block_equilibrium.h).
+void cross_over_unless_feasible(ClpSimplex& model, const ClpProgramme& programme, SolveCounts& counts) {
+  if (model.status() == 0 && within_bounds(model, 1e-7)) return;
+  counts.discarded_iterations += model.numberIterations();
+  solve_with_crossover(model, programme);
+}
+
+// RigidBlockLp::Method from scratch on the loaded model.
+SolveCounts solve_by_method(ClpSimplex& model, const ClpProgramme& programme, RigidBlockLp::Method method) {
+  using M = RigidBlockLp::Method;
+  SolveCounts counts;
+  if (method == M::BarrierNoPresolve || method == M::BarrierClpOrdering) {
     ClpBarrierOptions barrier;
-    if (lp.method == RigidBlockLp::Method::BarrierClpOrdering) barrier.ordering = ClpBarrierOptions::Ordering::Clp;
-    factor_flops = solve_clp_barrier(model, barrier).factor_flops;
-    if (!(model.status() == 0 && within_bounds(model, 1e-7))) {
-      // Without crossover CLP can call an infeasible LP optimal (its point
-      // off the rows) or stop at its iteration limit: the barrier with
-      // crossover decides (rigid_block_equilibrium.h).
-      extra_iterations += model.numberIterations();
-      solve_with_crossover();
-    }
-  } else {
-    using M = RigidBlockLp::Method;
-    ClpSolve solve;
-    const bool presolve = lp.method != M::BarrierClpSolve && lp.method != M::DualNoPresolve;
-    solve.setPresolveType(presolve ? ClpSolve::presolveOn : ClpSolve::presolveOff);
-    solve.setSolveType(lp.method == M::BarrierCrossover ? ClpSolve::useBarrier
-                       : lp.method == M::Dual || lp.method == M::DualNoPresolve ? ClpSolve::useDual
-                       : lp.method == M::Primal                                 ? ClpSolve::usePrimalorSprint
-                                                                                : ClpSolve::useBarrierNoCross);
-    model.initialSolve(solve);
-    if ((lp.method == M::Barrier || lp.method == M::BarrierClpSolve) &&
-        !(model.status() == 0 && within_bounds(model, 1e-7))) {
-      extra_iterations += model.numberIterations();
-      solve_with_crossover();
-    }
+    if (method == M::BarrierClpOrdering) barrier.ordering = ClpBarrierOptions::Ordering::Clp;
+    counts.factor_flops = solve_clp_barrier(model, barrier).factor_flops;
+    cross_over_unless_feasible(model, programme, counts);
+    return counts;
   }
-  if (lp.confirm_infeasible && (model.status() == 1 || model.status() == 4)) {
-    extra_iterations = model.numberIterations();
-    load_model();
+  ClpSolve solve;
+  const bool presolve = method != M::BarrierClpSolve && method != M::DualNoPresolve;
+  solve.setPresolveType(presolve ? ClpSolve::presolveOn : ClpSolve::presolveOff);
+  solve.setSolveType(method == M::BarrierCrossover               ? ClpSolve::useBarrier
+                     : method == M::Dual || method == M::DualNoPresolve ? ClpSolve::useDual
+                     : method == M::Primal                              ? ClpSolve::usePrimalorSprint
+                                                                        : ClpSolve::useBarrierNoCross);
+  model.initialSolve(solve);
+  if (method == M::Barrier || method == M::BarrierClpSolve) cross_over_unless_feasible(model, programme, counts);
+  return counts;
+}
+
+// A verdict of infeasibility (1) or a numerical stop (4) is checked by the
+// primal simplex from scratch; a stop that remains, by CLP's default solve.
+void confirm_verdict(ClpSimplex& model, const ClpProgramme& programme, bool confirm_infeasible,
+                     SolveCounts& counts) {
+  if (confirm_infeasible && (model.status() == 1 || model.status() == 4)) {
+    counts.discarded_iterations = model.numberIterations();
+    programme.load(model);
     model.primal();
   }
   if (model.status() == 4) {
-    extra_iterations += model.numberIterations();
-    load_model();
+    counts.discarded_iterations += model.numberIterations();
+    programme.load(model);
     model.initialSolve();
   }
-  if (lp.basis && model.status() == 0) lp.basis->assign(model.statusArray(), model.statusArray() + total);
+}
 
+// The solved model back in the system's unknowns: per contact f = sum_k
+// alpha_k (1, s1 mu, s2 mu) in the interface frame, then the extra columns.
+RigidBlockLpSolution read_solution(const ClpSimplex& model, const RigidBlockLp& lp, const LpLayout& layout,
+                                   const SolveCounts& counts) {
   RigidBlockLpSolution solution;
   solution.status = model.status();
-  solution.iterations = model.numberIterations() + extra_iterations;
+  solution.iterations = model.numberIterations() + counts.discarded_iterations;
   solution.objective = model.objectiveValue();
-  solution.rows = equations;
-  solution.factor_flops = factor_flops;
-  solution.columns = 3 * contacts + extra;
-  // Back to forces in the interface frame: f = sum_k alpha_k (1, s1 mu, s2 mu).
+  solution.rows = layout.equations;
+  solution.factor_flops = counts.factor_flops;
+  solution.columns = 3 * layout.contacts + layout.extra;
   const double* alpha = model.primalColumnSolution();
   const auto& signs = kEdgeSigns[lp.inscribed_pyramid ? 1 : 0];
   solution.x.resize(solution.columns);
-  for (int c = 0; c < contacts; ++c) {
+  for (int c = 0; c < layout.contacts; ++c) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     for (int k = 0; k < 4; ++k) {
       const double a = alpha[4 * c + k];
@@ -171,9 +196,33 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
     }
     solution.x.segment<3>(3 * c) = f;
   }
-  for (int k = 0; k < extra; ++k) solution.x(3 * contacts + k) = alpha[edge_columns + k];
-  solution.row_duals = Eigen::Map<const Eigen::VectorXd>(model.dualRowSolution(), equations);
+  for (int k = 0; k < layout.extra; ++k) solution.x(3 * layout.contacts + k) = alpha[layout.edges + k];
+  solution.row_duals = Eigen::Map<const Eigen::VectorXd>(model.dualRowSolution(), layout.equations);
   return solution;
+}
+
+}  // namespace
+
+RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp) {
+  const LpLayout layout = lp_layout(system, lp);
+  const ClpProgramme programme = clp_programme(system, lp, layout);
+  ClpSimplex model;
+  model.setLogLevel(0);
+  programme.load(model);
+
+  const int statuses = layout.columns + layout.equations;
+  SolveCounts counts;
+  if (lp.basis && static_cast<int>(lp.basis->size()) == statuses) {
+    // A neighbouring LP's optimal basis (same columns, other mu): the primal
+    // simplex repairs and re-optimises it in few iterations.
+    model.copyinStatus(lp.basis->data());
+    model.primal();
+  } else {
+    counts = solve_by_method(model, programme, lp.method);
+  }
+  confirm_verdict(model, programme, lp.confirm_infeasible, counts);
+  if (lp.basis && model.status() == 0) lp.basis->assign(model.statusArray(), model.statusArray() + statuses);
+  return read_solution(model, lp, layout, counts);
 }
 
 Eigen::VectorXd rigid_block_residual(const RigidBlockSystem& system, const Eigen::VectorXd& x) {
