@@ -86,13 +86,15 @@ ClpBarrierResult solve_clp_barrier(ClpSimplex& model, const ClpBarrierOptions& o
   barrier.eventHandler()->setSimplex(nullptr);
   // As ClpSolve sets it for the barrier.
   if (barrier.numberRows() + barrier.numberColumns() > 10000) barrier.setMaximumBarrierIterations(1000);
-  if (options.ordering == ClpBarrierOptions::Ordering::Cholmod)
-    barrier.setCholesky(new CholmodOrderedCholesky(&result));
-  else
-    barrier.setCholesky(new ClpCholeskyBase());
+  // The barrier owns it; kept to read the factor's size.
+  ClpCholeskyBase* cholesky = options.ordering == ClpBarrierOptions::Ordering::Cholmod
+                                  ? new CholmodOrderedCholesky(&result)
+                                  : new ClpCholeskyBase();
+  barrier.setCholesky(cholesky);
   barrier.scaling(0);
   barrier.primalDual();
   result.iterations = barrier.numberIterations();
+  result.factor_entries = cholesky->size();
   barrier.returnModel(model);
   result.status = model.status();
   return result;

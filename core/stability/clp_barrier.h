@@ -25,6 +25,9 @@ struct ClpBarrierResult {
   // CHOLMOD's figures for the chosen ordering (0 with Ordering::Clp):
   // nonzeros of the factor and flops of one factorisation.
   double factor_nonzeros = 0, factor_flops = 0;
+  // Entries CLP stored for the factor with either ordering (its dense
+  // trailing block counted whole): the ordering's fill as CLP sees it.
+  double factor_entries = 0;
 };
 
 // Inputs:

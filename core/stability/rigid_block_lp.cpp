@@ -109,11 +109,11 @@ bool within_bounds(ClpSimplex& model, double tolerance) {
   return true;
 }
 
-// Iterations of solves whose result was replaced, and the barrier's CHOLMOD
-// flops per factorisation.
+// Iterations of solves whose result was replaced, and the barrier's factor
+// figures (clp_barrier.h).
 struct SolveCounts {
   int discarded_iterations = 0;
-  double factor_flops = 0;
+  double factor_flops = 0, factor_entries = 0;
 };
 
 // The barrier with presolve and crossover, from scratch: a vertex, and a
@@ -142,7 +142,9 @@ SolveCounts solve_by_method(ClpSimplex& model, const ClpProgramme& programme, Ri
   if (method == M::BarrierNoPresolve || method == M::BarrierClpOrdering) {
     ClpBarrierOptions barrier;
     if (method == M::BarrierClpOrdering) barrier.ordering = ClpBarrierOptions::Ordering::Clp;
-    counts.factor_flops = solve_clp_barrier(model, barrier).factor_flops;
+    const ClpBarrierResult figures = solve_clp_barrier(model, barrier);
+    counts.factor_flops = figures.factor_flops;
+    counts.factor_entries = figures.factor_entries;
     cross_over_unless_feasible(model, programme, counts);
     return counts;
   }
@@ -184,6 +186,7 @@ RigidBlockLpSolution read_solution(const ClpSimplex& model, const RigidBlockLp& 
   solution.objective = model.objectiveValue();
   solution.rows = layout.equations;
   solution.factor_flops = counts.factor_flops;
+  solution.factor_entries = counts.factor_entries;
   solution.columns = 3 * layout.contacts + layout.extra;
   const double* alpha = model.primalColumnSolution();
   const auto& signs = kEdgeSigns[lp.inscribed_pyramid ? 1 : 0];

@@ -29,9 +29,9 @@ struct RigidBlockLp {
   // How CLP solves it from scratch (bench_stand BENCH_STAND_METHODS=all
   // times each). Default: the barrier without presolve or crossover (the
   // verdict and the forces need a feasible point, not a vertex), its normal
-  // equations ordered by CHOLMOD (clp_barrier.h); BarrierClpOrdering is the
-  // same with CLP's own ordering, BarrierClpSolve the same through
-  // ClpSolve::useBarrierNoCross.
+  // equations in CLP's own ordering (clp_barrier.h); BarrierNoPresolve is the
+  // same ordered by CHOLMOD (the same fill on the 1,214-block vault, no gain
+  // measured), BarrierClpSolve the same through ClpSolve::useBarrierNoCross.
   enum class Method {
     BarrierCrossover,
     Barrier,
@@ -41,7 +41,7 @@ struct RigidBlockLp {
     Dual,
     Primal,
     DualNoPresolve
-  } method = Method::BarrierNoPresolve;
+  } method = Method::BarrierClpOrdering;
   // Warm start: when it holds the basis status of an LP with the same
   // columns, the primal simplex starts from it; an optimal solve leaves its
   // basis here (an empty vector: barrier from scratch, then keep the basis).
@@ -64,6 +64,8 @@ struct RigidBlockLpSolution {
   // CHOLMOD's flops per factorisation of the barrier's normal equations (0
   // when another method solved it).
   double factor_flops = 0;
+  // Entries of CLP's stored factor (clp_barrier.h; 0 likewise).
+  double factor_entries = 0;
 };
 
 RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp);

@@ -82,12 +82,12 @@ void method_rows(const std::string& name, const BlockAssembly& blocks, double mu
       const RigidBlockLpSolution s = solve_rigid_block_lp(system, lp);
       const double seconds = seconds_since(start);
       const double residual = rigid_block_residual(system, s.x.head(3 * system.contact_points.rows())).maxCoeff();
-      std::printf("  %-8s %-24s status %d %7d it. %8.3f s objective %12.6g residual %.1e flops %.2g\n",
+      std::printf("  %-8s %-24s status %d %7d it. %8.3f s objective %12.6g residual %.1e flops %.2g factor %.3g\n",
                   objective == RigidBlockLp::Objective::Slack         ? "slack"
                   : objective == RigidBlockLp::Objective::Feasibility ? "none"
                                                                       : "min f_n",
                   label, s.status, s.iterations,
-                  seconds, s.objective, residual, s.factor_flops);
+                  seconds, s.objective, residual, s.factor_flops, s.factor_entries);
     }
 }
 

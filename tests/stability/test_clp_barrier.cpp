@@ -29,6 +29,9 @@ TEST(ClpBarrier, CholmodOrderingGivesClpsOptimum) {
     ASSERT_EQ(clp.status, 0);
     EXPECT_GT(cholmod.factor_flops, 0);
     EXPECT_EQ(clp.factor_flops, 0);
+    // Both report the factor CLP stored.
+    EXPECT_GT(cholmod.factor_entries, 0);
+    EXPECT_GT(clp.factor_entries, 0);
     EXPECT_NEAR(cholmod.objective, clp.objective, 1e-6 * std::abs(clp.objective));
     const Eigen::Index unknowns = 3 * system.contact_points.rows();
     EXPECT_LT(rigid_block_residual(system, cholmod.x.head(unknowns)).maxCoeff(), 1e-7);
