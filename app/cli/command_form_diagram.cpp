@@ -15,7 +15,7 @@ namespace voussoir::cli {
 void add_form_diagram_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, pattern, heuristics;
-    double edge_length = 0;
+    double edge_length = 0, supported_edge_weight = 0;
     int target_vertices = 0, samples = 0;
   };
   auto args = std::make_shared<Arguments>();
@@ -34,6 +34,10 @@ void add_form_diagram_command(CLI::App& app) {
   auto* heuristics = command->add_option("--heuristics", args->heuristics,
                                          "Constraints of the field: none, open-edges or all (default)")
                          ->check(CLI::IsMember({"none", "open-edges", "all"}));
+  auto* supported_edge_weight =
+      command->add_option("--supported-edge-weight", args->supported_edge_weight,
+                          "With --heuristics all: soft weight of the field along supported boundary edges (1; 0: none)")
+          ->check(CLI::NonNegativeNumber);
   auto* edge_length = command->add_option("--edge-length", args->edge_length, "Edge length h of Gamma_+")
                           ->check(CLI::PositiveNumber);
   auto* target_vertices = command->add_option("--target-vertices", args->target_vertices,
@@ -41,12 +45,13 @@ void add_form_diagram_command(CLI::App& app) {
                               ->check(CLI::Range(4, 1000000));
   auto* samples = command->add_option("--samples", args->samples, "Vertices of the dense plan mesh M (10000)")
                       ->check(CLI::Range(100, 10000000));
-  command->callback([args, pattern, heuristics, edge_length, target_vertices, samples] {
+  command->callback([args, pattern, heuristics, supported_edge_weight, edge_length, target_vertices, samples] {
     Scene scene = read_scene(args->input);
     SceneFormDiagramOverrides overrides;
     overrides.pattern = pattern->count() ? parse_form_diagram_pattern(args->pattern, "--pattern")
                                          : FormDiagramPattern::ForceFlow;
     if (heuristics->count()) overrides.heuristics = parse_field_heuristics(args->heuristics, "--heuristics");
+    if (supported_edge_weight->count()) overrides.supported_edge_weight = args->supported_edge_weight;
     if (edge_length->count()) overrides.edge_length = args->edge_length;
     if (target_vertices->count()) overrides.target_vertices = args->target_vertices;
     if (samples->count()) overrides.samples = args->samples;

@@ -41,11 +41,13 @@ std::string position_of(const PlanTriangleMesh& mesh, int t) {
   return text;
 }
 
-// Heuristic 1: the triangle beside each open boundary edge.
-void open_edge_requests(const PlanTriangleMesh& mesh, const MeshEdges& edges, const std::vector<ConstraintChain>& chains,
-                        std::vector<HardRequest>& requests) {
+// Heuristics 1 and 4: the triangle beside each boundary edge of `kind`
+// (open or supported), along the edge.
+void boundary_edge_requests(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                            const std::vector<ConstraintChain>& chains, ConstraintKind kind,
+                            std::vector<HardRequest>& requests) {
   for (const ConstraintChain& chain : chains) {
-    if (chain.kind != ConstraintKind::OpenEdge || !chain.boundary) continue;
+    if (chain.kind != kind || !chain.boundary) continue;
     const size_t n = chain.vertices.size();
     for (size_t k = 0; k + 1 < n + (chain.closed ? 1 : 0); ++k) {
       const int a = chain.vertices[k], b = chain.vertices[(k + 1) % n];
@@ -263,11 +265,14 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
     throw InputError(options.source, "symmetry", "is " + std::to_string(options.symmetry), "use N = 4 or 2");
   if (!(options.omega >= 0))
     throw InputError(options.source, "omega", "is " + std::to_string(options.omega), "use a weight >= 0 (Panozzo: 0.05)");
+  if (!(options.supported_edge_weight >= 0) || !std::isfinite(options.supported_edge_weight))
+    throw InputError(options.source, "supported_edge_weight", "is " + std::to_string(options.supported_edge_weight),
+                     "use a finite weight >= 0 (0: supports do not constrain the field)");
   ForceFlowConstraints result;
   if (options.heuristics == FieldHeuristics::None) return result;
 
   std::vector<HardRequest> requests;
-  open_edge_requests(mesh, edges, chains, requests);
+  boundary_edge_requests(mesh, edges, chains, ConstraintKind::OpenEdge, requests);
   if (options.heuristics == FieldHeuristics::All) {
     for (const ConstraintChain& chain : chains)
       if (chain.kind == ConstraintKind::Feature) feature_requests(mesh, edges, chain, 0, requests);
@@ -283,11 +288,22 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
     return result;
   }
 
+  std::vector<char> hard(mesh.triangles.rows(), 0);
+  for (int t : result.constraints.hard_triangles) hard[t] = 1;
+  if (options.supported_edge_weight > 0) {
+    std::vector<HardRequest> supported;
+    boundary_edge_requests(mesh, edges, chains, ConstraintKind::SupportedEdge, supported);
+    for (const HardRequest& request : supported)
+      if (!hard[request.triangle]) {
+        result.constraints.soft_triangles.push_back(request.triangle);
+        result.constraints.soft_angles.push_back(request.angle);
+        result.constraints.soft_weights.push_back(options.supported_edge_weight);
+        ++result.supported_edge_triangles;
+      }
+  }
   result.curvature = curvature_directions(mesh, target, options.curvature);
   const CurvatureDirections& c = result.curvature;
   const double largest = c.k_max.size() ? std::max(c.k_max.cwiseAbs().maxCoeff(), c.k_min.cwiseAbs().maxCoeff()) : 0;
-  std::vector<char> hard(mesh.triangles.rows(), 0);
-  for (int t : result.constraints.hard_triangles) hard[t] = 1;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
     if (!hard[t] && c.gaussian[t] < -options.anticlastic_tolerance * largest * largest) {
       result.constraints.soft_triangles.push_back(static_cast<int>(t));

@@ -12,8 +12,12 @@
 //      (ConstraintKind::Feature) and the edges of M whose dihedral angle on
 //      the target lifted onto M exceeds 10 degrees and stays a crease at twice
 //      the scale (sharp_feature_chains): a smooth but strongly curved part
-//      bends M's triangles past 10 degrees too, at a coarse enough M.
-// Heuristics None: nothing; OpenEdges: 1 only; All: 1, 2 and 3.
+//      bends M's triangles past 10 degrees too, at a coarse enough M;
+//   4. supported boundary edges (not in Panozzo Sec. 4.1, docs/fields.md):
+//      soft constraint along the edge, weight supported_edge_weight, so that
+//      the field meets supports square (a cross along the boundary is also
+//      normal to it) and the remesher's cells are not clipped obliquely.
+// Heuristics None: nothing; OpenEdges: 1 only; All: 1, 2, 3 and 4.
 // A triangle with two hard directions keeps their N-RoSy mean when they agree
 // up to a multiple of 2 pi / N; a corner triangle with two open edges that do
 // not agree is left free (the field has a singularity at such a corner); any
@@ -47,6 +51,7 @@ struct ForceFlowOptions {
   FieldHeuristics heuristics = FieldHeuristics::All;
   int symmetry = 4;                     // N of the field the constraints are for
   double omega = 0.05;                  // soft weight of anticlastic triangles (Panozzo Sec. 4.2)
+  double supported_edge_weight = 1;     // soft weight of triangles on supported boundary edges (heuristic 4)
   double feature_angle_degrees = 10;    // dihedral angle above which an edge of M is a sharp feature
   double feature_scale_growth = 1.5;    // ... if its angle grows less than this when its triangles double (0: any)
   bool detect_features = true;          // with All: look for features on the lifted target
@@ -67,6 +72,7 @@ struct ForceFlowConstraints {
   int open_edge_triangles = 0;  // hard from heuristic 1
   int feature_triangles = 0;    // hard from heuristic 3
   int anticlastic_triangles = 0;  // soft from heuristic 2
+  int supported_edge_triangles = 0;  // soft from heuristic 4
   int corners_left_free = 0;    // triangles with two disagreeing open edges
   double seconds = 0;
 };
@@ -75,7 +81,7 @@ struct ForceFlowConstraints {
 //   mesh    M (#V by 2, #T by 3 CCW)
 //   edges   mesh_edges(M)
 //   chains  M's constraint chains (core/fields/plan_mesh_of_domain.h): open
-//           edges and features are used, supported edges ignored
+//           edges, features and supported boundary edges are used
 //   target  H(x, y), for curvatures and feature detection (All only)
 // Output: hard and soft constraints for solve_nrosy_field, with counts.
 // Throws InputError (naming the triangle and its position) for hard

@@ -37,6 +37,7 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   r.open_edge_triangles = flow.open_edge_triangles;
   r.feature_triangles = flow.feature_triangles;
   r.corners_left_free = flow.corners_left_free;
+  r.supported_edge_triangles = flow.supported_edge_triangles;
   r.singularities = static_cast<int>(result.field.singularities.size());
   for (const auto& s : result.field.singularities) r.index_sum_numerator += s.index_numerator;
   r.energy = result.field.energy;

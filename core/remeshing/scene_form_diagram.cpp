@@ -61,6 +61,7 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["plan_mesh_triangles"] = field.triangles;
   report["hard_constrained_triangles"] = field.hard;
   report["soft_constrained_triangles"] = field.soft;
+  report["supported_edge_triangles"] = field.supported_edge_triangles;
   report["field_energy"] = field.energy;
   report["singularities"] = field.singularities;
   report["singularity_index_sum"] = static_cast<double>(field.index_sum_numerator) / result.field.field.symmetry;
@@ -86,6 +87,7 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   FormDiagramFieldOptions options;
   options.mesh.min_samples = result.spec.samples;
   options.heuristics.heuristics = result.spec.heuristics;
+  options.heuristics.supported_edge_weight = result.spec.supported_edge_weight;
   options.heuristics.source = source;
   result.field = compute_form_diagram_field(domain, target, constraints, options);
 
@@ -139,14 +141,19 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
   if (domain.contains("pattern")) spec.pattern = parse_form_diagram_pattern(text("pattern"), source);
   if (domain.contains("heuristics"))
     spec.heuristics = parse_field_heuristics(text("heuristics"), source, "bestfit.domain.heuristics");
+  if (domain.contains("supported_edge_weight")) spec.supported_edge_weight = number("supported_edge_weight");
   if (domain.contains("edge_length")) spec.edge_length = number("edge_length");
   if (domain.contains("target_vertices")) spec.target_vertices = static_cast<int>(std::min(number("target_vertices"), 1e9));
   if (domain.contains("samples")) spec.samples = static_cast<int>(std::min(number("samples"), 1e9));
   if (overrides.pattern) spec.pattern = *overrides.pattern;
   if (overrides.heuristics) spec.heuristics = *overrides.heuristics;
+  if (overrides.supported_edge_weight) spec.supported_edge_weight = *overrides.supported_edge_weight;
   if (overrides.edge_length) spec.edge_length = *overrides.edge_length;
   if (overrides.target_vertices) spec.target_vertices = *overrides.target_vertices;
   if (overrides.samples) spec.samples = *overrides.samples;
+  if (!(spec.supported_edge_weight >= 0) || !std::isfinite(spec.supported_edge_weight))
+    throw InputError(source, "bestfit.domain.supported_edge_weight", "must be a finite weight >= 0",
+                     "give the soft weight of the field along supported edges (0: none; docs/fields.md)");
   if (!(spec.edge_length >= 0) || !std::isfinite(spec.edge_length))
     throw InputError(source, "bestfit.domain.edge_length", "must be a finite length > 0", "give h in scene units");
   if (spec.target_vertices < 4 || spec.target_vertices > kMaxGeneratedVertices)

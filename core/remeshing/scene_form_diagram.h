@@ -24,13 +24,14 @@ namespace voussoir {
 
 enum class FormDiagramPattern { Lattice, ForceFlow };
 
-// `bestfit.domain.pattern`, `heuristics`, `edge_length`, `target_vertices`, `samples`.
+// `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `edge_length`, `target_vertices`, `samples`.
 struct FormDiagramSpec {
   FormDiagramPattern pattern = FormDiagramPattern::Lattice;
   FieldHeuristics heuristics = FieldHeuristics::All;
   double edge_length = 0;     // h of Gamma_+; 0: chosen for target_vertices
   int target_vertices = 500;  // the paper's resolution (Panozzo Sec. 4.2)
   int samples = 10000;        // at least this many vertices in M (Panozzo Sec. 4.2)
+  double supported_edge_weight = ForceFlowOptions().supported_edge_weight;  // with `all` (core/fields/force_flow_constraints.h)
 };
 
 // What the command line may set over the block.
@@ -40,6 +41,7 @@ struct SceneFormDiagramOverrides {
   std::optional<double> edge_length;
   std::optional<int> target_vertices;
   std::optional<int> samples;
+  std::optional<double> supported_edge_weight;
 };
 
 // "lattice" or "force-flow"; anything else is an InputError naming `element`.

@@ -69,7 +69,9 @@ TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
   pc.supports.whole_boundary = true;
   const Meshed m = mesh(square(0.5), pc);
   const FunctionTarget saddle([](double x, double y) { return 0.2 * (x * x - y * y); });
-  const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, saddle);
+  ForceFlowOptions options;
+  options.supported_edge_weight = 0;  // only heuristic 2's soft triangles
+  const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, saddle, options);
   EXPECT_TRUE(c.constraints.hard_triangles.empty());  // no open edge, no feature
   EXPECT_EQ(c.anticlastic_triangles, m.r.mesh.triangles.rows());
   for (size_t k = 0; k < c.constraints.soft_triangles.size(); ++k) {
@@ -79,6 +81,43 @@ TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
   // A dome has none.
   const FunctionTarget dome([](double x, double y) { return 1 - x * x - y * y; });
   EXPECT_EQ(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, dome).anticlastic_triangles, 0);
+}
+
+// Heuristic 4 (beyond Panozzo Sec. 4.1): each triangle on a supported
+// boundary edge is soft-constrained along that edge with its own weight.
+TEST(ForceFlowConstraints, SupportedEdgesAreSoftAlongTheEdge) {
+  PlanMeshConstraints pc;
+  pc.supports.boundary_polylines = {{{-1, -1}, {-1, 1}}, {{1, -1}, {1, 1}}};  // x = +-1 supported
+  const Meshed m = mesh(square(), pc);
+  std::multiset<int> expected;  // one entry per supported boundary edge
+  for (Eigen::Index e = 0; e < m.edges.vertices.rows(); ++e) {
+    if (m.edges.faces(e, 0) >= 0 && m.edges.faces(e, 1) >= 0) continue;
+    const double x0 = m.r.mesh.vertices(m.edges.vertices(e, 0), 0), x1 = m.r.mesh.vertices(m.edges.vertices(e, 1), 0);
+    if (std::abs(std::abs(x0) - 1) < 1e-12 && std::abs(x1 - x0) < 1e-12)
+      expected.insert(m.edges.faces(e, 0) >= 0 ? m.edges.faces(e, 0) : m.edges.faces(e, 1));
+  }
+  ForceFlowOptions options;
+  options.supported_edge_weight = 2.5;
+  const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options);
+  const std::set<int> hard(c.constraints.hard_triangles.begin(), c.constraints.hard_triangles.end());
+  std::multiset<int> soft;
+  for (size_t k = 0; k < c.constraints.soft_triangles.size(); ++k) {
+    soft.insert(c.constraints.soft_triangles[k]);
+    EXPECT_EQ(c.constraints.soft_weights[k], 2.5);
+    EXPECT_NEAR(angle_difference(0, c.constraints.soft_angles[k], M_PI / 2), 0, 1e-12);
+  }
+  for (int t : hard) expected.erase(t);  // a corner triangle hard on its open edge keeps the hard constraint
+  EXPECT_EQ(soft, expected);
+  EXPECT_EQ(c.supported_edge_triangles, static_cast<int>(expected.size()));
+  EXPECT_EQ(c.anticlastic_triangles, 0);  // flat
+  options.supported_edge_weight = 0;
+  EXPECT_TRUE(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options).constraints.soft_triangles.empty());
+  options.heuristics = FieldHeuristics::OpenEdges;  // Panozzo's heuristic 1 alone
+  options.supported_edge_weight = 2.5;
+  EXPECT_TRUE(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options).constraints.soft_triangles.empty());
+  options.heuristics = FieldHeuristics::All;
+  options.supported_edge_weight = -1;
+  EXPECT_THROW(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options), InputError);
 }
 
 TEST(ForceFlowConstraints, RidgeIsDetectedAsAFeatureAndConstrainsAlongIt) {

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "core/scene_io.h"
 #include "tests/fields/field_test_support.h"
@@ -23,7 +26,10 @@ TEST(FormDiagramField, BarrelVaultWithOpenSidesFollowsThem) {
   EXPECT_GE(r.report.vertices, 10000);
   EXPECT_EQ(r.report.triangles, r.field.angles.size());
   EXPECT_GT(r.report.open_edge_triangles, 0);
-  EXPECT_EQ(r.report.soft, 0);  // K = 0 on a cylinder
+  // K = 0 on a cylinder: the soft triangles are the supported edges', along
+  // them, which the field at right angles to the open edges meets exactly.
+  EXPECT_EQ(r.report.soft, r.report.supported_edge_triangles);
+  EXPECT_GT(r.report.supported_edge_triangles, 0);
   EXPECT_EQ(r.report.singularities, 0);
   EXPECT_LT(r.report.energy, 1e-12);
   for (Eigen::Index t = 0; t < r.field.angles.size(); ++t)
@@ -36,6 +42,28 @@ TEST(FormDiagramField, BarrelVaultWithOpenSidesFollowsThem) {
     EXPECT_NEAR((samples.points.row(t).transpose() - testing::barycentre(r.mesh, t)).norm(), 0, 1e-15);
     EXPECT_EQ(samples.angles[t], r.field.angles[t]);
   }
+}
+
+// A square turned 30 degrees, supported all round, on a flat target: the
+// supported edges' soft constraints agree (a cross along one side is along
+// the other), so the field is the constant 30 degrees without singularities.
+TEST(FormDiagramField, SupportedSquareTurnedByThirtyDegreesGivesTheTurnedConstantField) {
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  PlanDomain domain;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+    domain.outer.emplace_back(c * x - s * y, s * x + c * y);
+  PlanMeshConstraints constraints;
+  constraints.supports.whole_boundary = true;
+  const auto target = make_formula_target("0", "test");
+  FormDiagramFieldOptions options;
+  options.mesh.min_samples = 2000;
+  const FormDiagramField r = compute_form_diagram_field(domain, *target, constraints, options);
+  EXPECT_EQ(r.report.hard, 0);
+  EXPECT_GT(r.report.supported_edge_triangles, 0);
+  EXPECT_EQ(r.report.singularities, 0);
+  EXPECT_LT(r.report.energy, 1e-12);
+  for (Eigen::Index t = 0; t < r.field.angles.size(); ++t)
+    ASSERT_NEAR(testing::angle_difference(M_PI / 6, r.field.angles[t], M_PI / 2), 0, 1e-6);
 }
 
 TEST(FormDiagramField, SaddleOnAnOpenDiskHasSoftConstraintsAndIndexOne) {
