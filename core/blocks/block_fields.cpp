@@ -106,6 +106,7 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
   options.mesh.min_samples = samples;
   options.heuristics.heuristics = FieldHeuristics::All;
   options.heuristics.detect_features = false;
+  options.heuristics.supported_edge_weight = 0;  // Q as before: heuristic 4 was measured on Gamma_+ only
   options.heuristics.source = source;
   auto cross = std::make_shared<FormDiagramField>(compute_form_diagram_field(domain, *height, constraints, options));
 
@@ -128,6 +129,7 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
 PlanPolygonMesh field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source) {
   FieldAlignedQuadsOptions options;
   options.edge_length = block_size;
+  options.continue_t_junctions = false;  // measured on Gamma_+ only (docs/form-diagrams.md)
   const FieldAlignedQuads quads =
       field_aligned_quads(fields.cross->mesh, fields.cross->chains, fields.cross->field.angles, options);
   if (quads.status != QuadMeshStatus::Valid)

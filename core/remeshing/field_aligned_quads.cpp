@@ -10,6 +10,7 @@
 #include "core/remeshing/planar_faces.h"
 #include "core/remeshing/polyline_arrangement.h"
 #include "core/remeshing/segment_crossings.h"
+#include "core/remeshing/t_junction_lines.h"
 #include "core/remeshing/vertex_merging.h"
 
 #include <chrono>
@@ -33,6 +34,8 @@ void check_options(const FieldAlignedQuadsOptions& o) {
     throw InputError("remeshing options", "seed_ratio", "must be in (test_ratio, 1]", "use about 0.8");
   if (!(o.step_ratio > 0.01 && o.step_ratio <= o.test_ratio))
     throw InputError("remeshing options", "step_ratio", "must be in (0.01, test_ratio]", "use about 0.2");
+  if (!(o.t_junction_length_ratio >= 0 && o.t_junction_length_ratio < 1))
+    throw InputError("remeshing options", "t_junction_length_ratio", "must be in [0, 1)", "use about 0.5");
   if (!(o.snap_ratio >= 0 && o.snap_ratio < 1))
     throw InputError("remeshing options", "snap_ratio", "must be in [0, 1)", "use about 0.3");
 }
@@ -154,6 +157,26 @@ void snap_onto_supported_boundaries(const std::vector<ConstraintChain>& chains, 
   out.boundary_snaps = snaps;
 }
 
+// The graph with lines continued from T-junctions replaces `graph` if it
+// passes the check too.
+void continue_lines_at_t_junctions(const std::vector<ConstraintChain>& chains, double h,
+                                   const FieldAlignedQuadsOptions& options, PlanGraph& graph, PlanarFaces& faces,
+                                   FieldAlignedQuads& out) {
+  std::vector<char> supported(chains.size(), 0);
+  for (size_t c = 0; c < chains.size(); ++c) supported[c] = chains[c].kind == ConstraintKind::SupportedEdge;
+  PlanGraph continued = graph;
+  TJunctionOptions t_junctions;
+  t_junctions.min_length = options.t_junction_length_ratio * h;
+  const TJunctionLines lines = continue_t_junction_lines(continued, supported, t_junctions);
+  if (lines.lines == 0) return;
+  PlanarFaces continued_faces = trace_planar_faces(continued);
+  if (!check(continued, continued_faces, out.holes).empty()) return;
+  graph = std::move(continued);
+  faces = std::move(continued_faces);
+  out.t_junction_lines = lines.lines;
+  out.t_junction_pairs = lines.paired;
+}
+
 // Gamma_+ at spacing h: the merged graph if it passes the check, else the
 // unmerged one; throws NumericalFailure if neither does.
 FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines& lines,
@@ -168,6 +191,7 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
   const std::string problem = check(graph, faces, out.holes);
   out.status = QuadMeshStatus::Valid;
   out.message = "valid planar quad-dominant mesh";
+  if (problem.empty() && options.continue_t_junctions) continue_lines_at_t_junctions(chains, h, options, graph, faces, out);
   if (problem.empty() && options.snap_boundary_crossings) snap_onto_supported_boundaries(chains, h, options, graph, faces, out);
   if (!problem.empty()) {
     graph = std::move(unmerged);

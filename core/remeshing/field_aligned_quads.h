@@ -10,7 +10,9 @@
 // Alliez et al. 2003: pieces outside the domain and dangling pieces go,
 // paths become straight edges, crossings closer than merge_ratio * h merge
 // (and, as an option, crossings that clip triangles off straight supported
-// boundaries move onto them, core/remeshing/boundary_snapping.h).
+// boundaries move onto them, core/remeshing/boundary_snapping.h); lines that
+// end at T-junctions are continued where they can end well
+// (core/remeshing/t_junction_lines.h).
 // Edge chains lie on open edges and features because the chains are lines
 // of the arrangement (Panozzo: "we force edge chains to snap to open edges
 // and sharp features"); supported edges are kept as boundary, to be removed
@@ -38,6 +40,11 @@ struct FieldAlignedQuadsOptions {
   // (docs/form-diagrams.md, Limits).
   bool snap_boundary_crossings = false;
   double snap_ratio = 0.3;     // a crossing moves at most this * h onto the boundary
+  // Lines continued from T-junctions to a T-junction facing them or to a
+  // supported boundary (t_junction_lines.h), no edge made shorter than
+  // t_junction_length_ratio * h.
+  bool continue_t_junctions = true;
+  double t_junction_length_ratio = 0.4;
 };
 
 enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };
@@ -77,6 +84,8 @@ struct FieldAlignedQuads {
   int path_vertices_kept = 0;   // intermediate vertices kept so that straight edges do not cross
   int merges = 0;
   int boundary_snaps = 0;       // crossings moved onto supported boundaries (snap_boundary_crossings)
+  int t_junction_lines = 0;     // lines continued from T-junctions (continue_t_junctions)
+  int t_junction_pairs = 0;     // of which end on another T-junction
   QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call

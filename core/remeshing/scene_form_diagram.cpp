@@ -73,6 +73,7 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["chain_distance"] = quality.chain_distance;
   report["crossing_edges"] = quality.crossing_edges;
   report["field_seconds"] = field.seconds;
+  report["t_junction_lines"] = result.quads.t_junction_lines;
   report["remeshing_seconds"] = result.quads.seconds;
   return report;
 }
