@@ -139,40 +139,39 @@ void trace_and_arrange(const CrossFieldSampler& field, const ChainPolylines& lin
   merged = straighten_paths(merged, out.path_vertices_kept);
 }
 
-// The snapped graph replaces `graph` if it passes the check too.
+std::vector<char> supported_chains(const std::vector<ConstraintChain>& chains) {
+  std::vector<char> supported(chains.size(), 0);
+  for (size_t c = 0; c < chains.size(); ++c) supported[c] = chains[c].kind == ConstraintKind::SupportedEdge;
+  return supported;
+}
+
+// `changed` replaces `graph` and its faces if it passes the check too.
+bool replace_if_valid(PlanGraph& changed, int holes, PlanGraph& graph, PlanarFaces& faces) {
+  PlanarFaces changed_faces = trace_planar_faces(changed);
+  if (!check(changed, changed_faces, holes).empty()) return false;
+  graph = std::move(changed);
+  faces = std::move(changed_faces);
+  return true;
+}
+
 void snap_onto_supported_boundaries(const std::vector<ConstraintChain>& chains, double h,
                                     const FieldAlignedQuadsOptions& options, PlanGraph& graph, PlanarFaces& faces,
                                     FieldAlignedQuads& out) {
-  std::vector<char> supported(chains.size(), 0);
-  for (size_t c = 0; c < chains.size(); ++c) supported[c] = chains[c].kind == ConstraintKind::SupportedEdge;
   PlanGraph snapped = graph;
   BoundarySnapOptions snap;
   snap.max_distance = options.snap_ratio * h;
-  const int snaps = snap_boundary_crossings(snapped, supported, snap);
-  if (snaps == 0) return;
-  PlanarFaces snapped_faces = trace_planar_faces(snapped);
-  if (!check(snapped, snapped_faces, out.holes).empty()) return;
-  graph = std::move(snapped);
-  faces = std::move(snapped_faces);
-  out.boundary_snaps = snaps;
+  const int snaps = snap_boundary_crossings(snapped, supported_chains(chains), snap);
+  if (snaps > 0 && replace_if_valid(snapped, out.holes, graph, faces)) out.boundary_snaps = snaps;
 }
 
-// The graph with lines continued from T-junctions replaces `graph` if it
-// passes the check too.
 void continue_lines_at_t_junctions(const std::vector<ConstraintChain>& chains, double h,
                                    const FieldAlignedQuadsOptions& options, PlanGraph& graph, PlanarFaces& faces,
                                    FieldAlignedQuads& out) {
-  std::vector<char> supported(chains.size(), 0);
-  for (size_t c = 0; c < chains.size(); ++c) supported[c] = chains[c].kind == ConstraintKind::SupportedEdge;
-  PlanGraph continued = graph;
   TJunctionOptions t_junctions;
   t_junctions.min_length = options.t_junction_length_ratio * h;
-  const TJunctionLines lines = continue_t_junction_lines(continued, supported, t_junctions);
-  if (lines.lines == 0) return;
-  PlanarFaces continued_faces = trace_planar_faces(continued);
-  if (!check(continued, continued_faces, out.holes).empty()) return;
-  graph = std::move(continued);
-  faces = std::move(continued_faces);
+  PlanGraph continued = graph;
+  const TJunctionLines lines = continue_t_junction_lines(continued, supported_chains(chains), t_junctions);
+  if (lines.lines == 0 || !replace_if_valid(continued, out.holes, graph, faces)) return;
   out.t_junction_lines = lines.lines;
   out.t_junction_pairs = lines.paired;
 }

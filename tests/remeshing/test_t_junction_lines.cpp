@@ -61,12 +61,17 @@ void expect_all_quads(const PlanGraph& g, size_t faces) {
   EXPECT_TRUE(crossing_edge_pairs(g.points, g.edges).empty());
 }
 
+// The lines of g, its boundary (chain 0) supported, no edge under 0.4.
+TJunctionLines continue_on_supported_boundary(PlanGraph& g) {
+  TJunctionOptions options;
+  options.min_length = 0.4;
+  return continue_t_junction_lines(g, {1}, options);
+}
+
 TEST(TJunctionLines, ALineEndingInsideIsContinuedToTheSupportedBoundary) {
   PlanGraph g = strip_with_t_junctions(3, false);
   ASSERT_EQ(trace_planar_faces(g).faces.size(), 4u);  // two quads, the pentagon beyond (1, 1), one quad
-  TJunctionOptions options;
-  options.min_length = 0.4;
-  const TJunctionLines lines = continue_t_junction_lines(g, {1}, options);
+  const TJunctionLines lines = continue_on_supported_boundary(g);
   EXPECT_EQ(lines.lines, 1);
   EXPECT_EQ(lines.paired, 0);
   EXPECT_EQ(lines.vertices_added, 2);
@@ -82,9 +87,7 @@ TEST(TJunctionLines, ALineEndingInsideIsContinuedToTheSupportedBoundary) {
 TEST(TJunctionLines, TwoTJunctionsFacingEachOtherArePaired) {
   PlanGraph g = strip_with_t_junctions(4, true);
   ASSERT_EQ(trace_planar_faces(g).faces.size(), 6u);  // quads at both ends, two pentagons between
-  TJunctionOptions options;
-  options.min_length = 0.4;
-  const TJunctionLines lines = continue_t_junction_lines(g, {1}, options);
+  const TJunctionLines lines = continue_on_supported_boundary(g);
   EXPECT_EQ(lines.lines, 1);
   EXPECT_EQ(lines.paired, 1);
   EXPECT_EQ(lines.vertices_added, 1);
