@@ -19,10 +19,19 @@ std::string example(const std::string& name) {
   return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/" + name + ".json";
 }
 
-class FormDiagramOnExample : public testing::TestWithParam<const char*> {};
+struct ExampleCase {
+  const char* name;
+  // Issue 12 item 7's quad share of at least 90 % holds on this example
+  // (default settings). Measured: saddle 99.2, Stairs (t) 94.0, Tristar
+  // 94.0, Spiral 91.7, Stairs (b) 90.6 %; short: Db. torus 88.5, Teaser
+  // 86.3, Jeronimos 81.5, Bumps 74.4 % (docs/form-diagrams.md).
+  bool quad_share_holds;
+};
+
+class FormDiagramOnExample : public testing::TestWithParam<ExampleCase> {};
 
 TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
-  const std::string path = example(GetParam());
+  const std::string path = example(GetParam().name);
   Scene scene = read_scene(path);
   const SceneFormDiagramResult result =
       solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}});
@@ -33,7 +42,8 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   // Panozzo Sec. 4.2 goals for the edges' alignment with the field (away from singularities).
   EXPECT_LE(q.angle_mean_degrees, 5.0);
   EXPECT_LE(q.angle_p95_degrees, 12.0);
-  EXPECT_GT(q.quad_share, 0.6);
+  if (GetParam().quad_share_holds) EXPECT_GE(q.quad_share, 0.9);
+  else EXPECT_GT(q.quad_share, 0.7);
   // About the paper's 500 vertices.
   EXPECT_GT(result.vertices, 350);
   EXPECT_LT(result.vertices, 700);
@@ -62,9 +72,12 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
-                         testing::Values("saddle_open_edges", "stairs_straight", "stairs_smooth", "teaser", "tristar",
-                                         "spiral", "bumps"),
-                         [](const testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+                         testing::Values(ExampleCase{"saddle_open_edges", true}, ExampleCase{"stairs_straight", true},
+                                         ExampleCase{"stairs_smooth", true}, ExampleCase{"tristar", true},
+                                         ExampleCase{"spiral", true}, ExampleCase{"teaser", false},
+                                         ExampleCase{"bumps", false}, ExampleCase{"double_torus", false},
+                                         ExampleCase{"jeronimos", false}),
+                         [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
 
 TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
   Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {
