@@ -91,21 +91,23 @@ bool cgal_regular_triangulation(const Eigen::MatrixX2d& V, const Eigen::VectorXd
   return true;
 }
 
+// Throws InputError naming the first vertex the domain leaves out, if any.
+void check_vertices_covered(const std::vector<int>& uncovered, const std::string& source) {
+  if (uncovered.empty()) return;
+  const int v = uncovered.front();
+  throw InputError(source, "vertices[" + std::to_string(v) + "]",
+                   "vertex " + std::to_string(v) + " lies outside the domain (outside \"boundary.outer\" or inside a hole)" +
+                       (uncovered.size() > 1 ? ", and " + std::to_string(uncovered.size() - 1) + " more" : std::string()),
+                   "remove it or fix the boundary loops");
+}
+
 // Step 1 elsewhere: the constrained Delaunay triangulation of the points and boundary
 // polylines. Throws InputError when the loops are broken or leave a vertex outside.
 Eigen::MatrixX3i constrained_delaunay_start(const Eigen::MatrixX2d& V, const DomainLoops& domain,
                                             const std::string& source) {
   const ConstrainedDelaunayResult delaunay = constrained_delaunay(V, domain.outer, domain.holes);
   if (!delaunay.success) throw InputError(source, "boundary", delaunay.message, "fix the boundary polylines");
-  if (!delaunay.uncovered_vertices.empty()) {
-    const int v = delaunay.uncovered_vertices.front();
-    throw InputError(source, "vertices[" + std::to_string(v) + "]",
-                     "vertex " + std::to_string(v) + " lies outside the domain (outside \"boundary.outer\" or inside a hole)" +
-                         (delaunay.uncovered_vertices.size() > 1
-                              ? ", and " + std::to_string(delaunay.uncovered_vertices.size() - 1) + " more"
-                              : std::string()),
-                     "remove it or fix the boundary loops");
-  }
+  check_vertices_covered(delaunay.uncovered_vertices, source);
   return delaunay.triangles;
 }
 
@@ -257,9 +259,11 @@ MeshFromWeightsResult mesh_from_weights(const Scene& scene, const MeshFromWeight
   const auto triangulation_start = Clock::now();
   Triangulation triangulation;
   const bool convex_hole_free = domain.holes.empty() && (domain.outer.empty() || loop_is_convex(V, domain.outer));
-  const bool triangulated = options.initial_triangles.rows() == 0 && convex_hole_free && !options.always_flip
-                                ? cgal_regular_triangulation(V, w, triangulation, result)
-                                : flipped_regular_triangulation(V, w, domain, options, result);
+  const bool cgal_path = options.initial_triangles.rows() == 0 && convex_hole_free && !options.always_flip;
+  if (cgal_path && !domain.outer.empty())
+    check_vertices_covered(vertices_outside_convex_loop(V, domain.outer), options.source);
+  const bool triangulated = cgal_path ? cgal_regular_triangulation(V, w, triangulation, result)
+                                      : flipped_regular_triangulation(V, w, domain, options, result);
   if (!triangulated) return result;
   result.triangulation_seconds = seconds_since(triangulation_start);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/input_error.h"
 #include "core/power/boundary_conditions.h"
@@ -23,6 +24,25 @@ bool loop_is_convex(const Eigen::MatrixX2d& V, const std::vector<int>& loop) {
     if (cross2(in, out) * (area > 0 ? 1 : -1) < -1e-12 * in.norm() * out.norm()) return false;
   }
   return true;
+}
+
+std::vector<int> vertices_outside_convex_loop(const Eigen::MatrixX2d& V, const std::vector<int>& loop) {
+  double area = 0;
+  const size_t n = loop.size();
+  for (size_t k = 0; k < n; ++k) area += cross2(V.row(loop[k]).transpose(), V.row(loop[(k + 1) % n]).transpose());
+  const double side = area > 0 ? 1 : -1;  // the inside is on the left of a CCW loop
+  const double extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  // Signed distance to each edge's line, inside positive; one column pass per edge.
+  Eigen::VectorXd nearest = Eigen::VectorXd::Constant(V.rows(), std::numeric_limits<double>::infinity());
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d a = V.row(loop[k]).transpose(), b = V.row(loop[(k + 1) % n]).transpose();
+    const Eigen::Vector2d inward = side * Eigen::Vector2d(a.y() - b.y(), b.x() - a.x()).normalized();
+    nearest = nearest.cwiseMin(V * inward - Eigen::VectorXd::Constant(V.rows(), inward.dot(a)));
+  }
+  std::vector<int> outside;
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    if (nearest(v) < -1e-12 * extent) outside.push_back(static_cast<int>(v));
+  return outside;
 }
 
 // Tuples written by from-weights are derived from the weights: imposing them

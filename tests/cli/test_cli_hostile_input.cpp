@@ -183,6 +183,9 @@ std::vector<HostileCase> accepted_cases() {
        "supports": [0,1,2,3], "loads": [0,0,0,0,1,0,0,0], "weights": [0,0,0,0,0,0,0,0],
        "boundary": {"outer": [0,1,2,3], "holes": [[5,6,7]]}})",
        "out.json", 2, "boundary.holes[0]", "lies outside boundary.outer"},
+      // A convex outer loop that leaves a vertex out: CGAL triangulated the whole hull and wrote this loop.
+      {"FromWeightsConvexOuterLeavesVertexOut", "from-weights", square(R"("boundary": {"outer": [0, 1, 2]})"),
+       "out.json", 2, "vertices[3]", "lies outside the domain"},
       {"EditFeatureOnePoint", "edit --feature 0.5,0.5 --change 0.01", square(), "out.json", 2, "",
        "--feature: 0.5,0.5: needs at least 2 point(s)"},
       {"WeightsFromReciprocalCircumcenterNan", "weights-from-reciprocal --circumcenter nan 0", square(), "out.json", 2,
