@@ -15,7 +15,7 @@ namespace voussoir::cli {
 void add_bestfit_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, method, measure;
-    int max_iterations = 0;
+    int max_iterations = 0, hausdorff_divisions = 0;
     double spacing = 0, max_hausdorff = 0;
     bool allow_approximate = false;
   };
@@ -43,11 +43,16 @@ void add_bestfit_command(CLI::App& app) {
                                     "Fail (exit 3) when hausdorff_normalized exceeds this: the target cannot stand")->check(FinitePositive)
                     ->check(CLI::PositiveNumber);
 
+  auto* divisions = command->add_option("--hausdorff-divisions", args->hausdorff_divisions,
+                                        "d_H samples along the bounding-box diagonal (default 400): d_H is "
+                                        "underestimated by at most the diagonal / this; fewer are faster (cost ~ its square)")
+                        ->check(whole_number_check("WHOLE in [10, 4000]", 10, 4000));
+
   command->add_flag("--allow-approximate", args->allow_approximate,
                     "Accept a target that cannot stand (an open edge straight under load): write the closest "
                     "surface with report.status \"approximate: ...\" instead of failing with exit 3");
 
-  command->callback([args, method, measure, iterations, spacing, limit] {
+  command->callback([args, method, measure, iterations, spacing, limit, divisions] {
     Scene scene = read_scene(args->input);
     SceneBestFitOverrides overrides;
     if (method->count()) overrides.method = parse_descent_method(args->method);  // IsMember checked it
@@ -55,6 +60,7 @@ void add_bestfit_command(CLI::App& app) {
     if (iterations->count()) overrides.max_iterations = args->max_iterations;
     if (spacing->count()) overrides.spacing = args->spacing;
     if (limit->count()) overrides.max_hausdorff_normalized = args->max_hausdorff;
+    if (divisions->count()) overrides.hausdorff_divisions = args->hausdorff_divisions;
     if (args->allow_approximate) overrides.allow_approximate = true;
     BestFitResult result;
     {

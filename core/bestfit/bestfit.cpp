@@ -53,6 +53,15 @@ TriangleMesh target_surface_of(const BestFitInput& input, const BestFitOptions& 
              : sample_target_surface(*input.target, input.plan, input.faces, options.target_subdivisions);
 }
 
+// d_H from `surface` to the target at the options' sample spacing.
+double hausdorff_to_target(const TriangleMesh& surface, const TriangleMesh& target, const BestFitOptions& options) {
+  const double spacing =
+      options.hausdorff_spacing > 0
+          ? options.hausdorff_spacing
+          : std::max(bounding_box_diagonal(surface), bounding_box_diagonal(target)) / options.hausdorff_divisions;
+  return hausdorff_distance(surface, target, spacing);
+}
+
 // The figures of the state a failure reached: the angle once Gamma* exists,
 // d_H and the worst vertex once there are finite heights.
 void measure_reached_figures(const BestFitInput& input, const BestFitOptions& options,
@@ -65,7 +74,7 @@ void measure_reached_figures(const BestFitInput& input, const BestFitOptions& op
   if (heights.size() != plan.rows() || !heights.allFinite() || !plan.allFinite()) return;
   const TriangleMesh target = target_surface_of(input, options);
   const Eigen::MatrixX3d vertices = lift(plan, heights);
-  result.hausdorff = hausdorff_distance(triangle_mesh(vertices, input.faces), target, options.hausdorff_spacing);
+  result.hausdorff = hausdorff_to_target(triangle_mesh(vertices, input.faces), target, options);
   result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target);
   const Eigen::VectorXd targets = input.target->heights(plan);
   for (Eigen::Index v = 0; v < heights.size(); ++v)
@@ -227,9 +236,7 @@ void prepare_stop_tests(FitStages& fit, BestFitResult& result) {
   fit.stop_target = target_surface_of(fit.input, fit.options);
   const double diagonal = bounding_box_diagonal(fit.stop_target);
   fit.stop.distance = [&fit, diagonal](const Eigen::MatrixX2d& p, const Eigen::VectorXd& z) {
-    return hausdorff_distance(triangle_mesh(lift(p, z), fit.input.faces), fit.stop_target,
-                              fit.options.hausdorff_spacing) /
-           diagonal;
+    return hausdorff_to_target(triangle_mesh(lift(p, z), fit.input.faces), fit.stop_target, fit.options) / diagonal;
   };
 }
 
@@ -417,8 +424,7 @@ bool measure_result_figures(const FitStages& fit, const FitState& state, BestFit
   result.max_relative_residual = max_relative_equilibrium_residual(
       result.vertices, input.edges, state.densities, result.loads, areas, fit.options.load_density, fit.supported);
   const TriangleMesh target_surface = target_surface_of(input, fit.options);
-  result.hausdorff = hausdorff_distance(triangle_mesh(result.vertices, input.faces), target_surface,
-                                        fit.options.hausdorff_spacing);
+  result.hausdorff = hausdorff_to_target(triangle_mesh(result.vertices, input.faces), target_surface, fit.options);
   result.hausdorff_normalized = result.hausdorff / bounding_box_diagonal(target_surface);
   result.angle_measured = result.surface_measured = result.residual_measured = true;
   if (!result.vertices.allFinite() || !result.force_diagram.allFinite()) return false;

@@ -85,7 +85,8 @@ struct BestFitOptions {
   MovingPlanDescentOptions moving_plan;
   double final_tolerance_deg = 1e-4;  // least-squares diagrams in the last pass
   bool exact_horizontal_equilibrium = true;  // the last pass's plan correction
-  double hausdorff_spacing = 0;  // <= 0: 1/400 of the bounding-box diagonal
+  double hausdorff_spacing = 0;  // <= 0: the larger bounding-box diagonal / hausdorff_divisions
+  int hausdorff_divisions = 400;  // d_H underestimates by at most diagonal / this; its cost grows as its square
   int target_subdivisions = 4;   // a function target is sampled on Gamma_+ split k x k
   // > 0: a result farther than this from the target (d_H / diagonal) is a
   // failure: the target cannot stand as given (e.g. a level open edge).

@@ -379,6 +379,7 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.area_kind = area == "voronoi" ? DualArea::Voronoi : DualArea::Barycentric;
   if (overrides.max_iterations) options.max_iterations = *overrides.max_iterations;
   if (overrides.max_hausdorff_normalized) options.max_hausdorff_normalized = *overrides.max_hausdorff_normalized;
+  if (overrides.hausdorff_divisions) options.hausdorff_divisions = *overrides.hausdorff_divisions;
   if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
   options.progress = overrides.progress;
   return options;

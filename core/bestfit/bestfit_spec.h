@@ -27,6 +27,7 @@ struct SceneBestFitOverrides {
   std::optional<double> spacing;      // form-diagram spacing for a domain
   std::optional<AreaMeasure> measure;  // load areas on the surface or in plan
   std::optional<double> max_hausdorff_normalized;  // fail when the fit is farther
+  std::optional<int> hausdorff_divisions;  // d_H sample spacing: the bounding-box diagonal / this
   std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
   ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
 };

@@ -152,6 +152,28 @@ TEST(DescentStop, CommandSaysOnStderrWhenTheStepLimitWasHit) {
   std::filesystem::remove(output);
 }
 
+// d_H's sampling: the default is 400 divisions of the diagonal; with N the
+// sampled distance lies within diagonal / N below the true one, so two
+// samplings differ by at most the coarser spacing.
+TEST(HausdorffDivisions, DefaultIs400AndCoarserStaysWithinItsSpacing) {
+  const std::string input = temporary("divisions.json");
+  write_text(input, kDome);
+  auto fit = [&](const std::string& options, const std::string& name) {
+    const std::string output = temporary(name);
+    const auto run = test_support::run_voussoir("bestfit " + input + " -o " + output + " --max-iterations 2 " + options);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return read_scene(output).report["hausdorff_normalized"].get<double>();
+  };
+  const double by_default = fit("", "default.json"), fine = fit("--hausdorff-divisions 400", "d400.json");
+  const double coarse = fit("--hausdorff-divisions 20", "d20.json");
+  EXPECT_EQ(by_default, fine);
+  EXPECT_GT(coarse, 0);
+  EXPECT_LE(std::abs(coarse - fine), 1.0 / 20 * 1.05);  // the surfaces' diagonals are within 5 % of the target's
+  const std::string refused = temporary("d5.json");
+  EXPECT_EQ(run(input + " -o " + refused + " --hausdorff-divisions 5"), 1);
+  EXPECT_FALSE(std::filesystem::exists(refused));
+}
+
 TEST(CeresDescent, CommandLineCeresRunPrintsNoGlogLines) {
   const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/spiral.json";
   const std::string output = test_support::test_path("ceres_descent_spiral.json");
