@@ -59,13 +59,14 @@ for h in $HARNESSES; do
   set +e
   dict=() timeout=10
   if [ "$h" = fuzz_commands ]; then
-    timeout=300  # a best-fit seed takes 16 s of CPU under the sanitizers (0.2 s in Release), 50+ s on a busy machine
+    timeout=30  # the harness caps each input's work (tests/fuzz/command_input.h): one past this is a finding
     # the options' names, so that mutations find them
     grep -oh 'add_\(option\|flag\)("[^"]*"' "$ROOT"/app/cli/command_*.cpp | sed 's/.*("//; s/"$//' | tr ',' '\n' |
       grep '^-' | sort -u | sed 's/.*/"&"/' > "$OUT/$h/options.dict"
     dict=(-dict="$OUT/$h/options.dict")
   fi
   nice -n "${NICE:-0}" "$BUILD/bin/$h" -max_total_time="$SECONDS_PER" -max_len=65536 -timeout="$timeout" -rss_limit_mb=2048 \
+    -report_slow_units=10 \
     "${dict[@]}" -artifact_prefix="$findings/" -print_final_stats=1 "$corpus" "$OUT/$h/seeds" > "$OUT/$h/log.txt" 2>&1
   code=$?
   set -e
@@ -73,9 +74,13 @@ for h in $HARNESSES; do
   cov=$(grep -ao 'cov: [0-9]*' "$OUT/$h/log.txt" | tail -1 | grep -o '[0-9]*' || echo "?")
   ft=$(grep -ao 'ft: [0-9]*' "$OUT/$h/log.txt" | tail -1 | grep -o '[0-9]*' || echo "?")
   size=$(ls "$corpus" | wc -l)
-  found=$(ls "$findings" | wc -l)
+  # A slow unit (over 10 s) is reported beside the verdict, not a finding: timeouts (-timeout), crashes, leaks and OOMs are.
+  found=$(ls "$findings" | grep -vc '^slow-unit-' || true)
+  slow=$(ls "$findings" | grep -c '^slow-unit-' || true)
+  slowest=$(grep -ao 'Slowest unit: [0-9]* s' "$OUT/$h/log.txt" | tail -1 | grep -o '[0-9]* s' || true)
   verdict="none"
   if [ "$code" -ne 0 ] || [ "$found" -gt 0 ]; then verdict="$found in $findings (exit $code; see $OUT/$h/log.txt)"; status=1; fi
+  [ "$slow" -eq 0 ] || verdict="$verdict; $slow slow unit(s) over 10 s (slowest $slowest), not findings"
   echo "| $h | $SECONDS_PER | $runs | $cov | $ft | $size | $verdict |"
 done
 exit $status

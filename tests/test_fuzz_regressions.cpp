@@ -136,6 +136,32 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> command_seeds() {
   return seeds;
 }
 
+// The harness's caps: fuzzed counts replaced, large scenes skipped.
+TEST(FuzzRegressions, CommandInputsAreCapped) {
+  auto decode = [](const std::string& command, const std::string& options, const std::string& scene) {
+    std::string bytes(1, static_cast<char>(voussoir::fuzz::command_index(command)));
+    bytes += options + '\0' + scene;
+    return voussoir::fuzz::decode_command_input(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), "in.json",
+                                                "out");
+  };
+  const auto bestfit = decode("bestfit", "--hausdorff-divisions 4000 --max-iterations=900 --measure plan", "{}");
+  ASSERT_NE(bestfit.command, nullptr);
+  EXPECT_EQ(bestfit.words, (std::vector<std::string>{"bestfit", "in.json", "-o", "out/out.json", "--measure", "plan",
+                                                      "--max-iterations", "2", "--spacing", "0.5",
+                                                      "--hausdorff-divisions", "20"}));
+  auto grid = [](const std::string& cells) {
+    return R"({"bestfit": {"domain": {"rectangle": [0, 0, 1, 1], "cells": [)" + cells + "]}}}";
+  };
+  EXPECT_NE(decode("bestfit", "", grid("16, 16")).command, nullptr);
+  EXPECT_EQ(decode("bestfit", "", grid("17, 16")).command, nullptr);
+  EXPECT_EQ(decode("bestfit", "", R"({"bestfit": {"domain": {"rectangle": [0, 0, 13, 1], "spacing": 0.5}}})").command,
+            nullptr);
+  std::string vertices = "[0,0,0]";
+  for (int v = 1; v < 501; ++v) vertices += ",[0,0,0]";
+  EXPECT_EQ(decode("equilibrium", "", R"({"vertices": [)" + vertices + "]}").command, nullptr);
+  EXPECT_NE(decode("equilibrium", "", std::string(100000, '[')).command, nullptr);  // not JSON: run as it is
+}
+
 TEST(FuzzRegressions, CommandsOnSeedsAndFindings) {
   std::vector<std::pair<std::string, std::vector<uint8_t>>> inputs = command_seeds();
   ASSERT_GT(inputs.size(), 20u);

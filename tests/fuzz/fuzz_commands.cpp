@@ -70,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static Folder folder;
   const std::string input = folder.path + "/in.json";
   const voussoir::fuzz::DecodedInput decoded = voussoir::fuzz::decode_command_input(data, size, input, folder.path);
-  if (!decoded.command) return 0;
+  if (!decoded.command) return -1;  // empty, or past the caps: kept out of the corpus
   std::ofstream(input, std::ios::binary) << decoded.scene;
   CLI::App app{"voussoir"};
   app.require_subcommand(1);
