@@ -17,6 +17,7 @@ target_link_libraries(voussoir_viewer_model PUBLIC voussoir_engine glm::glm Tiny
 target_link_libraries(voussoir_viewer_model PRIVATE voussoir_warnings)
 target_include_directories(voussoir_viewer_model PUBLIC ${PROJECT_SOURCE_DIR})
 voussoir_engine_precompiled_headers(voussoir_viewer_model)
+voussoir_unity_batches(voussoir_viewer_model "${viewer_model_sources}")
 
 # The command files (and main) parse options (CLI11, header-only and heavy to
 # compile) and call one job each; the work is in the engine's libraries, so

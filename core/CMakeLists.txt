@@ -33,6 +33,38 @@ function(voussoir_engine_precompiled_headers target)
   endif()
 endfunction()
 
+# VOUSSOIR_UNITY_BUILD (scripts/sanitize.sh turns it on): the engine libraries
+# and the viewer model compile in unity batches of 8 files, which instantiate
+# Eigen's and the JSON templates once per batch. Files that include CGAL stay
+# apart (their kernel and triangulation aliases differ from file to file), as
+# do voussoir_power (nine of its files define their own cross2) and the files
+# below, whose file-local names another file of their library also defines. A
+# new such pair fails only the unity build (scripts/sanitize.sh): rename the
+# helper, or add the file here.
+option(VOUSSOIR_UNITY_BUILD "Compile the engine libraries in unity batches" OFF)
+set(voussoir_unity_apart
+  remeshing/chain_polylines.cpp      # struct MeshEdges, not fields' MeshEdges
+  remeshing/scene_form_diagram.cpp   # seconds_since, as in field_aligned_quads.cpp
+  viewer/view_builder.cpp)           # kHighlight, as in block_view.cpp
+function(voussoir_unity_batches target sources)
+  if(NOT VOUSSOIR_UNITY_BUILD)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  foreach(source ${sources})
+    file(STRINGS ${source} cgal_includes REGEX "#include <CGAL/")
+    set(apart FALSE)
+    foreach(name ${voussoir_unity_apart})
+      if(source MATCHES "/${name}$")
+        set(apart TRUE)
+      endif()
+    endforeach()
+    if(cgal_includes OR apart)
+      set_source_files_properties(${source} TARGET_DIRECTORY ${target} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
+endfunction()
+
 # voussoir_module(NAME DIR PUBLIC_LIBS... [PRIVATE PRIVATE_LIBS...]): a static
 # library of every .cpp in DIR (see the root CMakeLists.txt for why globbed).
 function(voussoir_module name dir)
@@ -42,6 +74,9 @@ function(voussoir_module name dir)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${module_UNPARSED_ARGUMENTS} PRIVATE ${module_PRIVATE} voussoir_warnings)
   voussoir_engine_precompiled_headers(${name})
+  if(NOT name STREQUAL "voussoir_power")
+    voussoir_unity_batches(${name} "${sources}")
+  endif()
 endfunction()
 
 voussoir_module(voussoir_core "" Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod PRIVATE simdjson::simdjson)

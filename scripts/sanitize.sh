@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The sanitizer stage of CI (.ci/run runs it after scripts/test.sh), in one
 # clang build folder with AddressSanitizer + UndefinedBehaviorSanitizer at -O1
-# (-gline-tables-only: file and line in reports at a fraction of -g's cost).
+# (-gline-tables-only: file and line in reports at a fraction of -g's cost),
+# the engine libraries in unity batches (VOUSSOIR_UNITY_BUILD: about half the
+# CPU of compiling them file by file under the sanitizers; docs/testing.md).
 # Any sanitizer report fails the stage.
 #
 # SANITIZE_SCOPE=ci (the default, what .ci/run runs):
@@ -10,25 +12,27 @@
 #     voussoir_power: OBJ/PLY/OFF/PNG and formulas) and the COMPAS reader
 #     (voussoir_compas);
 #  2. runs the core's test programs;
-#  3. a short libFuzzer run of the scene and COMPAS readers (scripts/fuzz.sh),
-#     seeded from examples/ and tests/data/ and the regressions, and the target
-#     readers' harness once over its regression inputs.
+#  3. a short libFuzzer run of the scene, target and COMPAS readers
+#     (scripts/fuzz.sh), seeded from examples/ and tests/data/ and the
+#     regressions.
 # SANITIZE_SCOPE=all adds every other module library, the `voussoir`
 # executable and fuzz_commands, and runs the command-line test programs of the
 # ordinary build (tests/cli/ and tests/test_*.cpp, built by scripts/test.sh in
 # ORDINARY_BUILD) against the sanitized `voussoir` (VOUSSOIR_TEST_BINARY):
 # every command end to end through every module. It is left out of CI for the
-# 20-minute budget (its build alone is about 1,060 s of CPU; docs/testing.md
-# has the figures), as are the modules' own unit test programs and the viewer
-# (the same folder builds them: `cmake --build BUILD_DIR --target test_NAME`).
+# 20-minute budget: its build is about 600 s of wall time even in unity
+# batches (docs/testing.md has the figures), which with the ordinary build and
+# tests (540-680 s) passes the ~1,000 s CI is kept under. Left out too: the
+# modules' own unit test programs and the viewer (the same folder builds them:
+# `cmake --build BUILD_DIR --target test_NAME`).
 # The engine is compiled once for all (the fuzzer's coverage instrumentation
 # is harmless in the tests).
 #   usage: scripts/sanitize.sh [BUILD_DIR [FUZZ_SECONDS_EACH [ORDINARY_BUILD]]]
-#   defaults: ./build-sanitize, 20, ./build
+#   defaults: ./build-sanitize, 15, ./build
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build-sanitize}
-FUZZ_SECONDS=${2:-20}
+FUZZ_SECONDS=${2:-15}
 ORDINARY=${3:-$ROOT/build}
 SCOPE=${SANITIZE_SCOPE:-ci}
 # clang, its sanitizer runtimes and libFuzzer are Debian packages of the one
@@ -37,7 +41,7 @@ bash "$ROOT/scripts/install-deps.sh"
 start=$(date +%s)
 [ -f "$BUILD/build.ninja" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
-  -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_BUILD_TESTS=ON -DVOUSSOIR_BUILD_BENCHMARKS=OFF >/dev/null
+  -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_BUILD_TESTS=ON -DVOUSSOIR_BUILD_BENCHMARKS=OFF -DVOUSSOIR_UNITY_BUILD=ON >/dev/null
 TESTS=()
 for source in "$ROOT"/tests/core/test_*.cpp; do TESTS+=("$(basename "$source" .cpp)"); done
 HARNESSES="fuzz_scene_reader fuzz_target_readers fuzz_compas_reader"
@@ -72,15 +76,6 @@ if [ "$SCOPE" = all ]; then
   [ -z "$failed" ] || exit 1
   echo "sanitize: ${#CLI_TESTS[@]} command-line test programs passed against the sanitized voussoir in $(( $(date +%s) - cli_start )) s"
 fi
-# The target readers run once over their regression inputs (a fixed set)
-# rather than fuzzed: a 20 s fuzz run finds an open OpenMesh OBJ abort
-# (docs/testing.md), which would fail every CI run until it is fixed.
-FUZZED="$HARNESSES"
-if [ "$SCOPE" = ci ]; then
-  FUZZED=${FUZZED/fuzz_target_readers /}
-  "$BUILD/bin/fuzz_target_readers" "$ROOT"/tests/fuzz/regressions/target_readers/* > "$BUILD/target_readers_regressions.log" 2>&1 ||
-    { tail -40 "$BUILD/target_readers_regressions.log" >&2; echo "sanitize: fuzz_target_readers failed on a regression input" >&2; exit 1; }
-  echo "sanitize: fuzz_target_readers ran its regression inputs, no sanitizer report"
-fi
-HARNESSES="$FUZZED" SKIP_BUILD=1 bash "$ROOT/scripts/fuzz.sh" "$FUZZ_SECONDS" "$BUILD" "$BUILD/fuzz"
+[ "$SCOPE" = all ] || echo "sanitize: command-line test programs under the sanitizers: none in CI (the budget; SANITIZE_SCOPE=all runs all of them, docs/testing.md)"
+HARNESSES="$HARNESSES" SKIP_BUILD=1 bash "$ROOT/scripts/fuzz.sh" "$FUZZ_SECONDS" "$BUILD" "$BUILD/fuzz"
 echo "sanitize: done in $(( $(date +%s) - start )) s"
