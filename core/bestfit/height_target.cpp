@@ -291,15 +291,33 @@ void check_mesh_header_counts(const std::string& path) {
     close_element();
     if (needed > file_size) refuse("header", needed);
   } else if (line.find("OFF") != std::string::npos) {
-    std::string counts = line.substr(line.find("OFF") + 3);
-    while (counts.find_first_not_of(" \t\r") == std::string::npos && std::getline(in, line))
-      if (line.empty() || line[0] != '#') counts = line;
-    std::istringstream words(counts);
-    double vertex_count = 0, face_count = 0;
-    if (words >> vertex_count >> face_count) {
-      if (vertex_count < 0 || face_count < 0) throw InputError(path, "header", "has negative counts", "repair the OFF header");
+    // Counts on the header line itself, the first tokens after it (where
+    // OpenMesh's reader takes them as unsigned numbers, whatever the header
+    // line holds) and the first line that is not a comment: each reading must
+    // fit in the file.
+    auto check_counts = [&](std::istream& words, const char* negative) {
+      double vertex_count = 0, face_count = 0;
+      if (!(words >> vertex_count)) return;
+      if (!(words >> face_count)) face_count = 0;  // a vertex count alone is read too
+      if (vertex_count < 0 || face_count < 0) throw InputError(path, "header", negative, "repair the OFF header");
       if (6 * vertex_count + 4 * face_count > file_size) refuse("header", 6 * vertex_count + 4 * face_count);
-    }
+    };
+    const char* negative = "has negative counts";
+    std::istringstream same_line(line.substr(line.find("OFF") + 3));
+    check_counts(same_line, negative);
+    std::string rest(4096, '\0');
+    in.read(rest.data(), static_cast<std::streamsize>(rest.size()));
+    rest.resize(static_cast<size_t>(in.gcount()));
+    std::istringstream after(rest);
+    check_counts(after, "is followed by negative numbers where the reader takes the counts (the vertex, face and edge "
+                        "counts go on the line after \"OFF\")");
+    std::istringstream lines(rest);
+    while (std::getline(lines, line))
+      if (line.find_first_not_of(" \t\r") != std::string::npos && line[0] != '#') {
+        std::istringstream words(line);
+        check_counts(words, negative);
+        break;
+      }
   }
 }
 

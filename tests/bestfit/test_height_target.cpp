@@ -72,6 +72,29 @@ TEST(HeightTarget, ObjAndOffFilesThroughOpenMesh) {
   EXPECT_THROW(make_mesh_file_target(temporary("missing.obj")), InputError);
 }
 
+// OpenMesh takes an OFF file's counts from the tokens after the header line,
+// whatever that line holds: those must fit in the file too, before it reserves.
+TEST(HeightTarget, OffCountsAfterTheHeaderLineAreCheckedBeforeReading) {
+  auto message = [](const std::string& name, const std::string& text) {
+    const std::string path = temporary(name);
+    std::ofstream(path, std::ios::binary) << text;
+    std::string what;
+    try {
+      make_mesh_file_target(path);
+    } catch (const InputError& error) {
+      what = error.what();
+    }
+    std::remove(path.c_str());
+    return what;
+  };
+  // A garbled header line, then a count beyond unsigned range (found by fuzz_target_readers: a 17 GB reserve).
+  EXPECT_NE(message("garbled.off", "OFF\x8a" "4 2\n" + std::string(60, '6') + "\n0 0 0\n").find("announces elements"),
+            std::string::npos);
+  // Counts on the header line: OpenMesh reads the first coordinates (-1) as counts.
+  EXPECT_NE(message("same_line.off", "OFF 3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 0 1 2\n").find("followed by negative numbers"),
+            std::string::npos);
+}
+
 TEST(HeightTarget, GrayscalePngWithExtentAndScale) {
   // 4 x 2 image, gray = 0, 85, 170, 255 along x on both rows.
   const std::string png = temporary("ramp.png");
