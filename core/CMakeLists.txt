@@ -42,14 +42,14 @@ endfunction()
 # new such pair fails only the unity build (scripts/sanitize.sh): rename the
 # helper, or add the file here.
 option(VOUSSOIR_UNITY_BUILD "Compile the engine libraries in unity batches" OFF)
-set(voussoir_unity_apart
-  remeshing/chain_polylines.cpp      # struct MeshEdges, not fields' MeshEdges
-  remeshing/scene_form_diagram.cpp   # seconds_since, as in field_aligned_quads.cpp
-  viewer/view_builder.cpp)           # kHighlight, as in block_view.cpp
 function(voussoir_unity_batches target sources)
   if(NOT VOUSSOIR_UNITY_BUILD)
     return()
   endif()
+  set(voussoir_unity_apart
+    remeshing/chain_polylines.cpp      # struct MeshEdges, not fields' MeshEdges
+    remeshing/scene_form_diagram.cpp   # seconds_since, as in field_aligned_quads.cpp
+    viewer/view_builder.cpp)           # kHighlight, as in block_view.cpp
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   foreach(source ${sources})
     file(STRINGS ${source} cgal_includes REGEX "#include <CGAL/")
