@@ -2,6 +2,7 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
+#include <limits>
 
 namespace voussoir {
 
@@ -128,12 +129,24 @@ Eigen::VectorXd FitObjective::solve(const Eigen::VectorXd& rhs) const {
   return result;
 }
 
-Eigen::VectorXd FitObjective::gradient(const Eigen::VectorXd& targets) const {
+Eigen::VectorXd FitObjective::gradient(const Eigen::VectorXd& targets,
+                                      const Eigen::SparseMatrix<double>* loads_jacobian) const {
   const Impl& s = *impl_;
   Eigen::VectorXd misfit = s.heights - targets;
   for (int v = 0; v < s.num_vertices; ++v)
     if (s.supported[v]) misfit(v) = 0;
-  return 2 * jacobian_transpose_times(misfit);  // = -2 (C lambda) o (C z)
+  if (!loads_jacobian) return 2 * jacobian_transpose_times(misfit);  // = -2 (C lambda) o (C z)
+  Eigen::VectorXd adjoint = solve(misfit);
+  double last_change = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < kAdjointRounds; ++round) {
+    const Eigen::VectorXd next = solve(misfit + loads_jacobian->transpose() * adjoint);
+    const double change = (next - adjoint).norm();
+    if (!next.allFinite() || change > last_change) break;  // the rounds grow: keep the last
+    adjoint = next;
+    last_change = change;
+    if (change <= 1e-10 * adjoint.norm()) break;
+  }
+  return -2 * s.edge_differences(adjoint).cwiseProduct(s.edge_differences(s.heights));
 }
 
 Eigen::VectorXd FitObjective::jacobian_times(const Eigen::VectorXd& direction) const {

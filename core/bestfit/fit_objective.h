@@ -12,6 +12,7 @@
 // factorisation.
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <memory>
 #include <vector>
 
@@ -36,8 +37,14 @@ class FitObjective {
   const Eigen::VectorXd& heights() const;
   // f of the last solve against #V targets (only unsupported entries count).
   double energy(const Eigen::VectorXd& targets) const;
-  // #E gradient of f at the last solve (one adjoint solve).
-  Eigen::VectorXd gradient(const Eigen::VectorXd& targets) const;
+  // #E gradient of f at the last solve (one adjoint solve). With
+  // loads_jacobian (#V by #V dp/dz, loads_jacobian.h) the loads follow the
+  // heights: the adjoint solves (K - dp/dz)^T lambda = z - H, by the fixed
+  // point lambda <- K^-1 (z - H + (dp/dz)^T lambda) (one solve a round, at
+  // most kAdjointRounds; it converges where the loads settle).
+  static constexpr int kAdjointRounds = 30;
+  Eigen::VectorXd gradient(const Eigen::VectorXd& targets,
+                           const Eigen::SparseMatrix<double>* loads_jacobian = nullptr) const;
   // K^{-1} b for a #V right-hand side (read at unsupported rows; 0 at supports).
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
   // J v (#V, zero at supports) and J^T u (#E) with J = dz/dw at the last solve.
