@@ -10,6 +10,7 @@
 
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/lbfgs_direction.h"
+#include "core/bestfit/loads_jacobian.h"
 #include "core/bestfit/parallel_projector.h"
 
 namespace voussoir {
@@ -99,7 +100,13 @@ class ActiveSetDescent {
                             options.keep_pairs_from_vertices),
         polish_steps_(options.gauss_newton ? 0 : options.gauss_newton_polish),
         phase_end_(options.start_with_polish ? polish_steps_ : options.first_phase_steps),
-        polishing_(options.start_with_polish) {}
+        polishing_(options.start_with_polish),
+        consistent_loads_(!options.load_faces.empty() &&
+                          std::count(objective.supported().begin(), objective.supported().end(), false) >=
+                              options.consistent_loads_from_vertices) {
+    if (consistent_loads_)
+      probes_ = load_probes(static_cast<int>(targets.size()), options.load_faces, objective.supported());
+  }
 
   ActiveSetDescentResult run();
 
@@ -110,6 +117,7 @@ class ActiveSetDescent {
     bool at_bound = false;
     double step = 0;
     double energy = 0;
+    Eigen::VectorXd heights, loads;  // with consistent loads: the trial's heights and their loads
   };
 
   void forget_pairs();
@@ -122,6 +130,11 @@ class ActiveSetDescent {
   bool evaluate_state(std::string& failure);
   void record_pair(const Eigen::MatrixX2d& gradient);
   LineSearch line_search(const Eigen::VectorXd& density_change, double slope, const StepBound& bound);
+  static constexpr int kSettleRounds = 50;
+  static constexpr double kSettleTolerance = 1e-8;
+  bool settle_here(Eigen::VectorXd& loads);
+  bool own_loads_energy(LineSearch& search);
+  Eigen::VectorXd gradient_over_densities() const;
   Next stop_or_switch(const Eigen::VectorXd& density_gradient, int iteration, StopReason reason);
   Next take_step(int iteration, std::string& failure);
   ActiveSetDescentResult finish(bool success, const std::string& message);
@@ -156,11 +169,14 @@ class ActiveSetDescent {
   GainWindow gain_window_, recent_;
   HausdorffStop hausdorff_stop_;
   bool factorised_at_state_ = false;  // the objective holds the factorisation of exact_
+  bool evaluated_at_state_ = false;   // loads_ and energy_ are already those of the state
   bool use_gauss_newton_;
   const bool keep_pairs_on_hold_;
   const int polish_steps_;
   int phase_end_, cycles_ = 0;
   bool polishing_;
+  const bool consistent_loads_;
+  LoadProbes probes_;
   bool step_limit_ = false;  // a phase ran out of its budget
   // Set by the test that ends the last phase; a schedule that ends with no
   // step taken in it (a polish of 0 steps after the Ceres descent) keeps the
@@ -302,6 +318,10 @@ bool ActiveSetDescent::start_polish(int iteration) {
 // only the loads changed, so a solve suffices) and f. False with a failure
 // message when K is singular.
 bool ActiveSetDescent::evaluate_state(std::string& failure) {
+  if (evaluated_at_state_) {
+    evaluated_at_state_ = false;
+    return true;
+  }
   loads_ = loads_of_(heights_);
   Eigen::VectorXd densities = exact_;
   floor_force_densities(densities, topology_);
@@ -312,6 +332,10 @@ bool ActiveSetDescent::evaluate_state(std::string& failure) {
     return false;
   }
   factorised_at_state_ = true;
+  if (consistent_loads_) {
+    settle_here(loads_);  // unsettled (a start far from its loads): the last round's state
+    heights_ = objective_.heights();
+  }
   energy_ = objective_.energy(targets_);
   return true;
 }
@@ -351,10 +375,46 @@ ActiveSetDescent::LineSearch ActiveSetDescent::line_search(const Eigen::VectorXd
       floor_force_densities(trial_densities, topology_);
       if (!objective_.set_force_densities(trial_densities, loads_, targets_)) continue;
       search.energy = objective_.energy(targets_);
+      if (consistent_loads_ && !own_loads_energy(search)) continue;
       search.accepted = search.energy <= energy_ + 1e-4 * trial_step * slope;
     }
   search.step = trial_step * 2;  // undo the loop's last halving
   return search;
+}
+
+// The loads iterated to the surface they produce at the factorised w, from
+// the objective's last solve (one solve a round): f is then the f of the
+// surface that carries its own weight, whose gradient includes dp/dz. With
+// the loads of the current surface held instead, f fell each step while the
+// loads of the new surfaces made it grow. False when they do not settle
+// within kSettleRounds.
+bool ActiveSetDescent::settle_here(Eigen::VectorXd& loads) {
+  for (int round = 0; round < kSettleRounds; ++round) {
+    const Eigen::VectorXd previous = objective_.heights();
+    loads = loads_of_(previous);
+    if (!objective_.resolve(loads, targets_)) return false;
+    const double change = (objective_.heights() - previous).norm();
+    if (!std::isfinite(change)) return false;
+    if (change <= kSettleTolerance * objective_.heights().norm()) return true;
+  }
+  return false;
+}
+
+// A trial's f once its loads have settled; its heights and loads are kept
+// for the next state.
+bool ActiveSetDescent::own_loads_energy(LineSearch& search) {
+  if (!settle_here(search.loads)) return false;
+  search.heights = objective_.heights();
+  search.energy = objective_.energy(targets_);
+  return std::isfinite(search.energy);
+}
+
+// The gradient of f over w: with the loads following the heights (dp/dz at
+// the state's surface) or held.
+Eigen::VectorXd ActiveSetDescent::gradient_over_densities() const {
+  if (!consistent_loads_) return objective_.gradient(targets_);
+  const Eigen::SparseMatrix<double> jacobian = loads_jacobian(loads_of_, heights_, loads_of_(heights_), probes_);
+  return objective_.gradient(targets_, &jacobian);
 }
 
 // No progress in the current phase: release a held edge or switch phase,
@@ -374,7 +434,7 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
     reason_ = StopReason::Fitted;
     return Next::Stop;
   }
-  const Eigen::VectorXd density_gradient = objective_.gradient(targets_);
+  const Eigen::VectorXd density_gradient = gradient_over_densities();
   if (options_.release_every > 0 && result_.iterations > 0 && result_.iterations % options_.release_every == 0 &&
       periodic_release_at_ != result_.iterations) {
     periodic_release_at_ = result_.iterations;
@@ -412,7 +472,13 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
   s_history_.push_back(search.step * direction);
   step_pending_ = true;
   exact_ = reciprocal_force_densities(topology_, plan_, dual_, edges_);
-  heights_ = objective_.heights();
+  if (consistent_loads_) {
+    heights_ = search.heights;
+    loads_ = search.loads;
+    evaluated_at_state_ = true;
+  } else {
+    heights_ = objective_.heights();
+  }
   ++result_.iterations;
   const double decrease = energy_ - search.energy;
   energy_ = search.energy;

@@ -23,9 +23,12 @@
 // ... for polish_cycles polishes; or Gauss-Newton throughout (gauss_newton), or
 // starting in the polish (start_with_polish: after the Ceres descent).
 // Loads are held fixed within a step and refreshed from the surface between
-// steps. An L-BFGS (or Gauss-Newton throughout) phase also ends when f has
-// gained less than stop.relative_gain over stop.window steps, or d_H has
-// stopped falling (descent_stop.h); stop_reason says what ended the descent:
+// steps; from consistent_loads_from_vertices unsupported vertices on they
+// follow the heights instead: every state and trial has its loads iterated to
+// the surface they produce, and the gradient includes dp/dz (loads_jacobian.h).
+// An L-BFGS (or Gauss-Newton throughout) phase also ends when f has gained
+// less than stop.relative_gain over stop.window steps, or d_H has stopped
+// falling (descent_stop.h); stop_reason says what ended the descent:
 // step_limit when a phase ran out of its budget (first_phase_steps, or
 // gauss_newton_polish for a polish), else the test that ended the last phase.
 //
@@ -42,6 +45,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "core/bestfit/ceres_descent.h"
 #include "core/bestfit/descent_stop.h"
@@ -70,6 +74,14 @@ struct ActiveSetDescentOptions {
   // the L-BFGS pairs (projected into the smaller subspace) instead of
   // dropping them (0: always; INT_MAX: never).
   int keep_pairs_from_vertices = 2000;
+  // From this many unsupported vertices on (and with load_faces given), the
+  // loads follow the heights within a step: the gradient includes dp/dz
+  // (loads_jacobian.h) and a trial's f is taken once its loads have settled
+  // (INT_MAX: loads held within a step). Bumps at 20,600 vertices blew up
+  // with them held; at 5,180 following them gave the same d_H in twice the
+  // time, so they are held below (docs/bestfit.md, "At scale").
+  int consistent_loads_from_vertices = 15000;
+  std::vector<std::vector<int>> load_faces;  // the faces loads_of measures areas on
   double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of initial_energy
   // Steps an earlier stage already took (the Ceres descent's): Gamma* is

@@ -246,6 +246,7 @@ StageEnd active_set_stage(FitStages& fit, FitState& state, BestFitResult& result
   descent_options.first_phase_steps =
       ceres_lbfgs ? options.active_set.lbfgs_steps_between_polishes : fit.max_steps;
   descent_options.step_offset = result.iterations;
+  descent_options.load_faces = fit.input.faces;
   descent_options.progress_steps = std::max(1, fit.max_steps + options.active_set.gauss_newton_polish);
   state.targets = fit.input.target->heights(state.plan);
   const ActiveSetDescentResult descent =
