@@ -489,6 +489,21 @@ void distance_and_angle_verdicts(const FitStages& fit, const FitState& state, Be
   }
 }
 
+// A fit that the last pass could not put in equilibrium with its own loads
+// is not a self-supporting fit (Bumps at 20,600 vertices with the loads held
+// within a step: stationary, f 13.8 -> 2,286, max relative residual 6e65).
+// f above its value after the scale fit is no such test: short fits of four
+// examples (4-5 steps) end 2-5 % above it, their loads refreshed.
+constexpr double kMaxRelativeResidual = 1e-6;
+void equilibrium_verdict(BestFitResult& result) {
+  if (!result.success || result.max_relative_residual <= kMaxRelativeResidual) return;
+  std::ostringstream message;
+  message << "the result is not in equilibrium with its own loads: max relative residual "
+          << result.max_relative_residual << " (tolerance " << kMaxRelativeResidual << ")";
+  result.success = false;
+  result.message = message.str();
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -562,6 +577,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   result.status = "self-supporting fit";
   straight_open_edge_verdict(fit, state, result);
   distance_and_angle_verdicts(fit, state, result);
+  equilibrium_verdict(result);
   result.seconds = seconds_since(start);
   result.figures_seconds = seconds_since(figures_start);
   return result;
