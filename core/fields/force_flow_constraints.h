@@ -17,7 +17,8 @@
 //      soft constraint along the edge, weight supported_edge_weight, so that
 //      the field meets supports square (a cross along the boundary is also
 //      normal to it) and the remesher's cells are not clipped obliquely.
-// Heuristics None: nothing; OpenEdges: 1 only; All: 1, 2, 3 and 4.
+// Heuristics None: nothing; OpenEdges: 1 only; All: 1, 2 and 3, and 4 when
+// its weight is positive (off by default: it fits worse on five examples).
 // A triangle with two hard directions keeps their N-RoSy mean when they agree
 // up to a multiple of 2 pi / N; a corner triangle with two open edges that do
 // not agree is left free (the field has a singularity at such a corner); any
@@ -51,7 +52,7 @@ struct ForceFlowOptions {
   FieldHeuristics heuristics = FieldHeuristics::All;
   int symmetry = 4;                     // N of the field the constraints are for
   double omega = 0.05;                  // soft weight of anticlastic triangles (Panozzo Sec. 4.2)
-  double supported_edge_weight = 1;     // soft weight of triangles on supported boundary edges (heuristic 4)
+  double supported_edge_weight = 0;     // soft weight of triangles on supported boundary edges (heuristic 4; 0: off)
   double feature_angle_degrees = 10;    // dihedral angle above which an edge of M is a sharp feature
   double feature_scale_growth = 1.5;    // ... if its angle grows less than this when its triangles double (0: any)
   bool detect_features = true;          // with All: look for features on the lifted target

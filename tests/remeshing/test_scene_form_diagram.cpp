@@ -22,10 +22,13 @@ std::string example(const std::string& name) {
 struct ExampleCase {
   const char* name;
   // Issue 12 item 7's quad share of at least 90 % holds on this example
-  // (default settings). Measured: saddle 99.2, Stairs (t) 94.0, Tristar
-  // 94.0, Spiral 91.7, Stairs (b) 90.6 %; short: Db. torus 88.5, Teaser
-  // 86.3, Jeronimos 81.5, Bumps 74.4 % (docs/form-diagrams.md).
+  // with this weight of the supported-edge heuristic (docs/form-diagrams.md,
+  // Quad share). Measured, default weight 0: saddle 98.5, Stairs (t) 92.6,
+  // Tristar 90.7 %; short: Stairs (b) 89.3, Spiral 85.0, Db. torus 84.5,
+  // Teaser 80.2, Jeronimos 76.3, Bumps 70.7 %. Weight 1 adds Spiral 91.7 and
+  // Stairs (b) 90.6 %.
   bool quad_share_holds;
+  double supported_edge_weight = 0;
 };
 
 class FormDiagramOnExample : public testing::TestWithParam<ExampleCase> {};
@@ -34,7 +37,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   const std::string path = example(GetParam().name);
   Scene scene = read_scene(path);
   const SceneFormDiagramResult result =
-      solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}});
+      solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}, GetParam().supported_edge_weight});
   const QuadMeshQuality& q = result.quality;
   EXPECT_EQ(q.crossing_edges, 0);
   EXPECT_GT(q.smallest_face_area, 0);
@@ -44,6 +47,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   EXPECT_LE(q.angle_p95_degrees, 12.0);
   if (GetParam().quad_share_holds) EXPECT_GE(q.quad_share, 0.9);
   else EXPECT_GT(q.quad_share, 0.7);
+  EXPECT_EQ(result.spec.supported_edge_weight, GetParam().supported_edge_weight);
   // About the paper's 500 vertices.
   EXPECT_GT(result.vertices, 350);
   EXPECT_LT(result.vertices, 700);
@@ -73,10 +77,15 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
                          testing::Values(ExampleCase{"saddle_open_edges", true}, ExampleCase{"stairs_straight", true},
-                                         ExampleCase{"stairs_smooth", true}, ExampleCase{"tristar", true},
-                                         ExampleCase{"spiral", true}, ExampleCase{"teaser", false},
+                                         ExampleCase{"stairs_smooth", false}, ExampleCase{"tristar", true},
+                                         ExampleCase{"spiral", false}, ExampleCase{"teaser", false},
                                          ExampleCase{"bumps", false}, ExampleCase{"double_torus", false},
                                          ExampleCase{"jeronimos", false}),
+                         [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
+
+// The supported-edge heuristic at weight 1 on the two examples it lifts past 90 %.
+INSTANTIATE_TEST_SUITE_P(SupportedEdges, FormDiagramOnExample,
+                         testing::Values(ExampleCase{"stairs_smooth", true, 1.0}, ExampleCase{"spiral", true, 1.0}),
                          [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
 
 TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
