@@ -8,7 +8,7 @@
 #   voussoir_blocks      staggered block patterns and blocks (Panozzo et al. 2013 Sec. 6; CGAL)
 #   voussoir_stability   rigid-block equilibrium (CLP, CHOLMOD ordering) and rigid-body simulation (Bullet)
 #   voussoir_tna         the TNA steps of RhinoVAULT / COMPAS TNA: horizontal, vertical to a height, openings
-#   voussoir_compas      COMPAS form-diagram files and compas_tna's form-diagram patterns
+#   voussoir_compas      COMPAS form-diagram files (simdjson) and compas_tna's form-diagram patterns
 # A module links the modules whose headers it includes PUBLIC, and the packages
 # only its .cpp files include PRIVATE: no core header includes CGAL, Ceres,
 # OpenMesh, muParser, stb, CLP or Bullet, so their flags (CGAL's -frounding-math,
@@ -56,7 +56,7 @@ voussoir_module(voussoir_remeshing remeshing/ voussoir_fields PRIVATE CGAL::CGAL
 voussoir_module(voussoir_blocks blocks/ voussoir_remeshing PRIVATE CGAL::CGAL)
 voussoir_module(voussoir_stability stability/ voussoir_blocks PRIVATE voussoir::clp voussoir::bullet voussoir::cholmod)
 voussoir_module(voussoir_tna tna/ voussoir_bestfit)
-voussoir_module(voussoir_compas compas/ voussoir_bestfit)
+voussoir_module(voussoir_compas compas/ voussoir_bestfit PRIVATE simdjson::simdjson)
 
 add_library(voussoir_engine INTERFACE)
 target_link_libraries(voussoir_engine INTERFACE voussoir_core voussoir_power voussoir_processing voussoir_bestfit

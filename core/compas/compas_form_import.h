@@ -50,7 +50,12 @@ struct CompasImportSummary {
 Scene scene_from_compas_json(const nlohmann::json& root, const std::string& source,
                              CompasImportSummary* summary = nullptr);
 
-// Reads the file at `path` (read_input_file, parse_json_text) and converts it.
+// The same conversion of JSON `text`, parsed by simdjson (nlohmann when
+// simdjson refuses the text, so that a syntax error is named with its place).
+Scene parse_compas_form_diagram(const std::string& text, const std::string& source,
+                                CompasImportSummary* summary = nullptr);
+
+// Reads the file at `path` (read_input_file, parse_compas_form_diagram).
 Scene read_compas_form_diagram(const std::string& path, CompasImportSummary* summary = nullptr);
 
 }  // namespace voussoir

@@ -200,15 +200,51 @@ TEST(CompasFormImport, ClockwiseFacesAreReversed) {
   }
 }
 
+// The message of each reader: nlohmann's DOM (scene_from_compas_json) and
+// simdjson's (parse_compas_form_diagram); they must be the same.
 std::string import_error(const json& root) {
-  try {
-    scene_from_compas_json(root, "bad.json");
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.source(), "bad.json");
-    return error.what();
+  std::string messages[2];
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0) scene_from_compas_json(root, "bad.json");
+      else parse_compas_form_diagram(root.dump(), "bad.json");
+      ADD_FAILURE() << "no error from reader " << reader << " for " << root.dump().substr(0, 200);
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.source(), "bad.json");
+      messages[reader] = error.what();
+    }
   }
-  ADD_FAILURE() << "no error for " << root.dump().substr(0, 200);
-  return "";
+  EXPECT_EQ(messages[1], messages[0]);
+  return messages[0];
+}
+
+// Both readers give the same scene, byte for byte, for every file compas_tna wrote.
+TEST(CompasFormImport, SimdjsonReaderEqualsNlohmannReader) {
+  for (const char* name : {"arch_solved.json", "dome_oculus_solved.json", "grid20_self_weight.json", "grid_solved.json",
+                           "grid_thickness_solved.json", "horizontal_form.json", "pattern_circular.json",
+                           "voussoir_ortho_form.json"}) {
+    const std::string path = data_path(name);
+    const std::string text = read_input_file(path);
+    CompasImportSummary nlohmann_summary, simdjson_summary;
+    const Scene expected = scene_from_compas_json(parse_json_text(text, path), path, &nlohmann_summary);
+    const Scene scene = parse_compas_form_diagram(text, path, &simdjson_summary);
+    EXPECT_EQ(scene_to_json_text(scene), scene_to_json_text(expected)) << name;
+    EXPECT_EQ(simdjson_summary.edges, nlohmann_summary.edges) << name;
+    EXPECT_EQ(simdjson_summary.non_edges, nlohmann_summary.non_edges) << name;
+    EXPECT_EQ(simdjson_summary.other_faces, nlohmann_summary.other_faces) << name;
+  }
+}
+
+// A key given twice in one object takes its last value, as nlohmann's DOM
+// has it; the members are read in ascending key order whatever the file's.
+TEST(CompasFormImport, SimdjsonReaderTakesARepeatedKeysLastValue) {
+  json form = small_form();
+  std::string text = form.dump();
+  const std::string vertex = "\"vertex\":{";
+  text.insert(text.find(vertex) + vertex.size(), "\"7\":{\"x\":99.0},");
+  const Scene expected = scene_from_compas_json(json::parse(text), "twice.json");
+  EXPECT_EQ(scene_to_json_text(parse_compas_form_diagram(text, "twice.json")), scene_to_json_text(expected));
+  EXPECT_NE(expected.vertices(7, 0), 99.0);
 }
 
 TEST(CompasFormImport, BadFilesNameTheElement) {
@@ -251,12 +287,15 @@ TEST(CompasFormImport, BadFilesNameTheElement) {
 
 TEST(CompasFormImport, NaNWrittenByPythonIsLocated) {
   const std::string text = "{\"dtype\": \"compas_tna.diagrams/FormDiagram\",\n \"data\": {\"vertex\": {\"0\": {\"z\": NaN}}}}";
-  try {
-    parse_json_text(text, "nan.json");
-    ADD_FAILURE() << "NaN was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("nan.json: line 2, column"), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("NaN"), std::string::npos) << error.what();
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0) parse_json_text(text, "nan.json");
+      else parse_compas_form_diagram(text, "nan.json");
+      ADD_FAILURE() << "NaN was accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("nan.json: line 2, column"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("NaN"), std::string::npos) << error.what();
+    }
   }
 }
 

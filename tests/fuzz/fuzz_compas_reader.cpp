@@ -18,7 +18,7 @@ int fuzz_compas_reader(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   voussoir::Scene scene;
   try {
-    scene = voussoir::scene_from_compas_json(voussoir::parse_json_text(text, "fuzz.json"), "fuzz.json");
+    scene = voussoir::parse_compas_form_diagram(text, "fuzz.json");
   } catch (const voussoir::InputError&) {
     return 0;
   }
@@ -36,7 +36,7 @@ int fuzz_compas_reader(const uint8_t* data, size_t size) {
   }
   try {
     const voussoir::Scene again =
-        voussoir::scene_from_compas_json(voussoir::parse_json_text(exported, "fuzz export"), "fuzz export");
+        voussoir::parse_compas_form_diagram(exported, "fuzz export");
     if (voussoir::scene_to_json_text(again) != scene_text) std::abort();
   } catch (const voussoir::InputError&) {
     std::abort();  // an export that does not import
