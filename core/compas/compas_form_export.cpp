@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/compas/compas_defaults.h"
 #include "core/compas/compas_keys.h"
 #include "core/input_error.h"
+#include "core/json_text.h"
 #include "core/scene_io.h"
 #include "core/scene_self_weight.h"
 
@@ -155,13 +157,72 @@ const json* carried(const json& table, const std::string& key) {
   return it == table.end() ? nullptr : &*it;
 }
 
-void append_entry(std::string& out, bool& first, const std::string& key, const ordered_json& value) {
+// `"key": ` after a ", " unless it is the table's first entry.
+void append_entry_key(std::string& out, bool& first, const std::string& key) {
   out += first ? "\"" : ", \"";
   first = false;
   out += key;
   out += "\": ";
-  out += value.dump();
 }
+
+// One entry's attributes, written compact as nlohmann's dump() writes an
+// object: in the order they were first set, a name set again keeping its
+// place with the new value (as an ordered_json would). Reused from entry to
+// entry, so a table of 100k entries allocates nothing per entry.
+class AttributeText {
+ public:
+  void clear() {
+    names_.clear();
+    ranges_.clear();
+    buffer_.clear();
+  }
+  void set_number(std::string_view name, double value) {
+    const size_t start = buffer_.size();
+    append_json_number(buffer_, value);
+    set(name, start);
+  }
+  void set_flag(std::string_view name, bool value) {
+    const size_t start = buffer_.size();
+    buffer_ += value ? "true" : "false";
+    set(name, start);
+  }
+  // The attributes carried from the imported file (an object), if any.
+  void carry(const json* rest) {
+    if (!rest) return;
+    for (auto it = rest->begin(); it != rest->end(); ++it) {
+      const size_t start = buffer_.size();
+      buffer_ += it.value().dump();
+      set(it.key(), start);
+    }
+  }
+  void append_to(std::string& out) const {
+    out += '{';
+    for (size_t k = 0; k < names_.size(); ++k) {
+      if (k > 0) out += ',';
+      out += '"';
+      out += names_[k];
+      out += "\":";
+      out.append(buffer_, ranges_[k].first, ranges_[k].second - ranges_[k].first);
+    }
+    out += '}';
+  }
+
+ private:
+  void set(std::string_view name, size_t start) {
+    const std::pair<size_t, size_t> range{start, buffer_.size()};
+    for (size_t k = 0; k < names_.size(); ++k)
+      if (names_[k] == name) {
+        ranges_[k] = range;
+        return;
+      }
+    names_.push_back(name);
+    ranges_.push_back(range);
+  }
+
+  std::vector<std::string_view> names_;  // literals, or keys of the record (alive while writing)
+  std::vector<std::pair<size_t, size_t>> ranges_;
+  std::string buffer_;
+};
 
 void append_vertex_table(std::string& out, const Scene& scene, const Keys& keys, const CompasDiagramRecord& record,
                          const std::string& source) {
@@ -170,15 +231,19 @@ void append_vertex_table(std::string& out, const Scene& scene, const Keys& keys,
   const std::vector<bool> supported = scene.supported_mask();
   // pz: the fixed loads, to which compas_tna adds its self-weight.
   const Eigen::VectorXd fixed_loads = scene_fixed_loads(scene, source);
+  AttributeText attributes;
   for (int i = 0; i < scene.num_vertices(); ++i) {
     const std::string key = std::to_string(keys.of_vertex[i]);
-    ordered_json attributes = {{"x", scene.vertices(i, 0)}, {"y", scene.vertices(i, 1)}, {"z", scene.vertices(i, 2)}};
-    if (const json* rest = carried(record.vertex_attributes, key))
-      for (auto it = rest->begin(); it != rest->end(); ++it) attributes[it.key()] = ordered_json(it.value());
-    attributes["is_support"] = static_cast<bool>(supported[i]);
-    if (scene.loads.size() == scene.num_vertices()) attributes["pz"] = fixed_loads(i);
-    if (scene.thickness.size() == scene.num_vertices()) attributes["t"] = scene.thickness(i);
-    append_entry(out, first, key, attributes);
+    attributes.clear();
+    attributes.set_number("x", scene.vertices(i, 0));
+    attributes.set_number("y", scene.vertices(i, 1));
+    attributes.set_number("z", scene.vertices(i, 2));
+    attributes.carry(carried(record.vertex_attributes, key));
+    attributes.set_flag("is_support", supported[i]);
+    if (scene.loads.size() == scene.num_vertices()) attributes.set_number("pz", fixed_loads(i));
+    if (scene.thickness.size() == scene.num_vertices()) attributes.set_number("t", scene.thickness(i));
+    append_entry_key(out, first, key);
+    attributes.append_to(out);
   }
   out += "}";
 }
@@ -188,18 +253,24 @@ void append_face_tables(std::string& out, const std::vector<OutFace>& faces, con
   out += ", \"face\": {";
   bool first = true;
   for (const OutFace& face : faces) {
-    ordered_json corners = ordered_json::array();
-    for (int v : face.vertices) corners.push_back(keys.of_vertex[v]);
-    append_entry(out, first, std::to_string(face.key), corners);
+    append_entry_key(out, first, std::to_string(face.key));
+    out += '[';
+    for (size_t k = 0; k < face.vertices.size(); ++k) {
+      if (k > 0) out += ',';
+      append_json_integer(out, keys.of_vertex[face.vertices[k]]);
+    }
+    out += ']';
   }
   out += "}, \"facedata\": {";
   first = true;
+  AttributeText attributes;
   for (const OutFace& face : faces) {
-    ordered_json attributes = ordered_json::object();
-    if (const json* rest = carried(record.face_attributes, std::to_string(face.key)))
-      for (auto it = rest->begin(); it != rest->end(); ++it) attributes[it.key()] = ordered_json(it.value());
-    attributes["_is_loaded"] = face.loaded;
-    append_entry(out, first, std::to_string(face.key), attributes);
+    const std::string key = std::to_string(face.key);
+    attributes.clear();
+    attributes.carry(carried(record.face_attributes, key));
+    attributes.set_flag("_is_loaded", face.loaded);
+    append_entry_key(out, first, key);
+    attributes.append_to(out);
   }
   out += "}";
 }
@@ -213,26 +284,30 @@ void append_edge_table(std::string& out, const Scene& scene, const std::vector<O
   std::unordered_set<std::string> written;
   std::unordered_set<EdgeKey, EdgeKeyHash> seen;
   seen.reserve(edge_of.size() * 2 + 16);
+  AttributeText attributes;
   for (const OutFace& face : faces)
     for (size_t k = 0; k < face.vertices.size(); ++k) {
       const EdgeKey side = make_edge_key(face.vertices[k], face.vertices[(k + 1) % face.vertices.size()]);
       if (!seen.insert(side).second) continue;
       const std::string key = edge_key_text(make_edge_key(keys.of_vertex[side.first], keys.of_vertex[side.second]));
-      ordered_json attributes = ordered_json::object();
-      if (const json* rest = carried(record.edge_attributes, key))
-        for (auto it = rest->begin(); it != rest->end(); ++it) attributes[it.key()] = ordered_json(it.value());
+      attributes.clear();
+      attributes.carry(carried(record.edge_attributes, key));
       const auto edge = edge_of.find(side);
       const bool is_edge = edge != edge_of.end();
-      attributes["_is_edge"] = is_edge;
+      attributes.set_flag("_is_edge", is_edge);
       if (is_edge && scene.force_densities.size() == scene.num_edges())
-        attributes["q"] = scene.force_densities(edge->second);
+        attributes.set_number("q", scene.force_densities(edge->second));
       ++(is_edge ? summary.edges : summary.non_edges);
       if (!record.edge_attributes.empty()) written.insert(key);
-      append_entry(out, first, key, attributes);
+      append_entry_key(out, first, key);
+      attributes.append_to(out);
     }
   // Edge data the file had for pairs that are no side: back as they were.
   for (auto it = record.edge_attributes.begin(); it != record.edge_attributes.end(); ++it)
-    if (!written.count(it.key())) append_entry(out, first, it.key(), ordered_json(it.value()));
+    if (!written.count(it.key())) {
+      append_entry_key(out, first, it.key());
+      out += it.value().dump();
+    }
   out += "}";
 }
 
