@@ -385,7 +385,11 @@ StageEnd last_pass_scale(FitStages& fit, FitState& state, BestFitResult& result)
 // removes round-off (the diagrams are reciprocal to ~1e-13) and Gamma* is kept.
 StageEnd settle_loads_stage(FitStages& fit, FitState& state) {
   const bool correct_plan = fit.options.exact_horizontal_equilibrium;
-  SettleLoadsOptions settle{fit.options.load_density, fit.options.area_kind, fit.options.area_measure, correct_plan};
+  SettleLoadsOptions settle;
+  settle.density = fit.options.load_density;
+  settle.area_kind = fit.options.area_kind;
+  settle.area_measure = fit.options.area_measure;
+  settle.correct_plan = correct_plan;
   settle.progress = [&fit](double fraction, const std::string& stage) {
     return report_progress(fit.options.progress, 0.9 + 0.1 * fraction, stage);
   };

@@ -19,7 +19,11 @@ TEST(FormDiagramField, BarrelVaultWithOpenSidesFollowsThem) {
   PlanMeshConstraints constraints;
   constraints.supports.boundary_polylines = {{{-1, -1}, {-1, 1}}, {{1, -1}, {1, 1}}};
   const auto target = make_formula_target("0.5*(1 - x^2)", "test");
-  const FormDiagramField r = compute_form_diagram_field(domain, *target, constraints);
+  // By default supported edges leave the field free (Panozzo Sec. 4.1).
+  EXPECT_EQ(compute_form_diagram_field(domain, *target, constraints).report.supported_edge_triangles, 0);
+  FormDiagramFieldOptions options;
+  options.heuristics.supported_edge_weight = 1;
+  const FormDiagramField r = compute_form_diagram_field(domain, *target, constraints, options);
   std::printf("10k samples: %d vertices, %d triangles, mesh %.3f s, constraints %.3f s, field %.3f s\n",
               r.report.vertices, r.report.triangles, r.report.mesh_seconds, r.report.constraint_seconds,
               r.report.field_seconds);
@@ -57,6 +61,7 @@ TEST(FormDiagramField, SupportedSquareTurnedByThirtyDegreesGivesTheTurnedConstan
   const auto target = make_formula_target("0", "test");
   FormDiagramFieldOptions options;
   options.mesh.min_samples = 2000;
+  options.heuristics.supported_edge_weight = 1;
   const FormDiagramField r = compute_form_diagram_field(domain, *target, constraints, options);
   EXPECT_EQ(r.report.hard, 0);
   EXPECT_GT(r.report.supported_edge_triangles, 0);

@@ -94,7 +94,7 @@ TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
     "domain": {"rectangle": [-1, -1, 1, 1]},
     "supports": {"segments": [[[-1, -1], [1, -1]], [[-1, 1], [1, 1]]]}}})json", "rectangle.json");
   const SceneFormDiagramResult result =
-      solve_scene_form_diagram(scene, "rectangle.json", {FormDiagramPattern::ForceFlow, FieldHeuristics::OpenEdges, {}, {}, {}});
+      solve_scene_form_diagram(scene, "rectangle.json", {FormDiagramPattern::ForceFlow, FieldHeuristics::OpenEdges, {}, {}, {}, {}});
   EXPECT_EQ(result.field.report.singularities, 0);
   EXPECT_GT(result.quality.quad_share, 0.95);
   EXPECT_LE(result.quality.angle_p95_degrees, 1.0);
@@ -112,7 +112,7 @@ TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
   }
   Scene huge = read_scene(example("saddle_open_edges"));
   try {
-    solve_scene_form_diagram(huge, "saddle.json", {FormDiagramPattern::ForceFlow, {}, 1e-5, {}, {}});
+    solve_scene_form_diagram(huge, "saddle.json", {FormDiagramPattern::ForceFlow, {}, 1e-5, {}, {}, {}});
     ADD_FAILURE() << "an edge length making more than 1M vertices was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("use an edge length of at least"), std::string::npos) << error.what();
