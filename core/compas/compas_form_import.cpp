@@ -198,7 +198,7 @@ json unmapped(const std::optional<Json>& attributes, std::initializer_list<const
   json rest = json::object();
   if (!attributes) return rest;
   for (const auto& [key, value] : attributes->members())
-    if (std::none_of(mapped.begin(), mapped.end(), [&](const char* name) { return key == name; }))
+    if (std::none_of(mapped.begin(), mapped.end(), [&key = key](const char* name) { return key == name; }))
       rest[std::string(key)] = value.to_json();
   return rest;
 }
