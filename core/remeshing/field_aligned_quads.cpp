@@ -35,7 +35,7 @@ void check_options(const FieldAlignedQuadsOptions& o) {
   if (!(o.step_ratio > 0.01 && o.step_ratio <= o.test_ratio))
     throw InputError("remeshing options", "step_ratio", "must be in (0.01, test_ratio]", "use about 0.2");
   if (!(o.t_junction_length_ratio >= 0 && o.t_junction_length_ratio < 1))
-    throw InputError("remeshing options", "t_junction_length_ratio", "must be in [0, 1)", "use about 0.5");
+    throw InputError("remeshing options", "t_junction_length_ratio", "must be in [0, 1)", "use the default, 0.4");
   if (!(o.snap_ratio >= 0 && o.snap_ratio < 1))
     throw InputError("remeshing options", "snap_ratio", "must be in [0, 1)", "use about 0.3");
 }

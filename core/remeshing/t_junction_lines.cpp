@@ -12,7 +12,6 @@ namespace voussoir {
 
 namespace {
 
-
 // A continued line: from the T-junction `start` through the split points
 // to `end` (another T-junction, or a new point on a supported edge).
 struct Line {
