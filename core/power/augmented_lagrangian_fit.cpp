@@ -408,11 +408,9 @@ double exact_line_search(const ScaledFit& fit, const AugmentedLagrangianPoint& p
   std::vector<double> values, slopes, factors;  // derivative = sum factor * max?(value + t slope) * slope
   std::vector<char> hinge;
   auto add_row = [&](const AffineRow& row, double scale, double factor, bool is_hinge) {
-    double value = row.constant, slope = 0;
-    for (size_t k = 0; k < row.vertices.size(); ++k) {
-      value += row.coefficients[k] * point.parameters[row.vertices[k]];
-      slope += row.coefficients[k] * direction[row.vertices[k]];
-    }
+    const double value = row_value(row, point.parameters);
+    double slope = 0;
+    for (size_t k = 0; k < row.vertices.size(); ++k) slope += row.coefficients[k] * direction[row.vertices[k]];
     values.push_back(scale * value);
     slopes.push_back(scale * slope);
     factors.push_back(factor);
