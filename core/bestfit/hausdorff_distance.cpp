@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace voussoir {
@@ -56,12 +57,14 @@ class NearestTriangle {
     // triangle, so it is close and its distance prunes most boxes at once.
     double best = std::numeric_limits<double>::infinity();
     if (last_ >= 0) best = std::min(best, triangle_distance(p, last_));
-    int stack[128];
+    // Nodes to visit with their box distances, each box measured once.
+    std::pair<int, double> stack[128];
     int top = 0;
-    stack[top++] = 0;
+    stack[top++] = {0, box_distance(nodes_[0], p)};
     while (top > 0) {
-      const Node& node = nodes_[static_cast<size_t>(stack[--top])];
-      if (box_distance(node, p) >= best) continue;
+      const auto [index, lower_bound] = stack[--top];
+      if (lower_bound >= best) continue;
+      const Node& node = nodes_[static_cast<size_t>(index)];
       if (node.left < 0) {
         for (int k = node.begin; k < node.end; ++k) {
           const int t = order_[static_cast<size_t>(k)];
@@ -70,10 +73,11 @@ class NearestTriangle {
         }
         continue;
       }
-      const int near = node.left, far = node.right;
-      const bool swap = box_distance(nodes_[static_cast<size_t>(far)], p) < box_distance(nodes_[static_cast<size_t>(near)], p);
-      stack[top++] = swap ? near : far;  // the nearer child is popped first
-      stack[top++] = swap ? far : near;
+      const std::pair<int, double> left{node.left, box_distance(nodes_[static_cast<size_t>(node.left)], p)};
+      const std::pair<int, double> right{node.right, box_distance(nodes_[static_cast<size_t>(node.right)], p)};
+      const bool swap = right.second < left.second;
+      stack[top++] = swap ? left : right;  // the nearer child is popped first
+      stack[top++] = swap ? right : left;
     }
     return best;
   }
