@@ -504,12 +504,11 @@ void distance_and_angle_verdicts(const FitStages& fit, const FitState& state, Be
 // within a step: stationary, f 13.8 -> 2,286, max relative residual 6e65).
 // f above its value after the scale fit is no such test: short fits of four
 // examples (4-5 steps) end 2-5 % above it, their loads refreshed.
-constexpr double kMaxRelativeResidual = 1e-6;
-void equilibrium_verdict(BestFitResult& result) {
-  if (!result.success || result.max_relative_residual <= kMaxRelativeResidual) return;
+void equilibrium_verdict(const BestFitOptions& options, BestFitResult& result) {
+  if (!result.success || result.max_relative_residual <= options.max_relative_residual) return;
   std::ostringstream message;
   message << "the result is not in equilibrium with its own loads: max relative residual "
-          << result.max_relative_residual << " (tolerance " << kMaxRelativeResidual << ")";
+          << result.max_relative_residual << " (tolerance " << options.max_relative_residual << ")";
   result.success = false;
   result.message = message.str();
 }
@@ -587,7 +586,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   result.status = "self-supporting fit";
   straight_open_edge_verdict(fit, state, result);
   distance_and_angle_verdicts(fit, state, result);
-  equilibrium_verdict(result);
+  equilibrium_verdict(options, result);
   result.seconds = seconds_since(start);
   result.figures_seconds = seconds_since(figures_start);
   return result;

@@ -91,6 +91,9 @@ struct BestFitOptions {
   // > 0: a result farther than this from the target (d_H / diagonal) is a
   // failure: the target cannot stand as given (e.g. a level open edge).
   double max_hausdorff_normalized = 0;
+  // A result whose largest relative residual of Panozzo Eq. 1 (the vertical
+  // equilibrium with its own loads) exceeds this is a failure (exit 3).
+  double max_relative_residual = 1e-6;
   // A target with an open-edge chain that is straight under load (straight in
   // plan and in 3D, or sagging; straight_open_edges.h) cannot stand for any
   // finite force density: by default that is a failure (the closest surface is

@@ -333,6 +333,9 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.active_set.polish_cycles = whole_or("polish_cycles", options.active_set.polish_cycles, 0, 1000);
   options.active_set.release_every = whole_or("release_every", options.active_set.release_every, 0, 10000000);
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
+  options.max_relative_residual = number_or("max_relative_residual", options.max_relative_residual);
+  if (!(options.max_relative_residual > 0) || options.max_relative_residual >= 1)
+    in.fail("bestfit.max_relative_residual", "must be in (0, 1)", "give a fraction of the load, e.g. 1e-6");
   options.stop.window = whole_or("stop_window", options.stop.window, 0, 10000000);
   options.stop.relative_gain = number_or("stop_gain", options.stop.relative_gain);
   options.stop.hausdorff_every = whole_or("stop_hausdorff_every", options.stop.hausdorff_every, 0, 10000000);

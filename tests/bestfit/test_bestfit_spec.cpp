@@ -82,7 +82,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadBlock{"hold_supports_number", "/hold_supports", "1", "bestfit.hold_supports"},
         BadBlock{"max_iterations_negative", "/max_iterations", "-5", "bestfit.max_iterations"},
         BadBlock{"max_iterations_huge", "/max_iterations", "1e300", "bestfit.max_iterations"},
-        BadBlock{"ceres_rounds_zero", "/ceres_rounds", "0", "bestfit.ceres_rounds"}),
+        BadBlock{"ceres_rounds_zero", "/ceres_rounds", "0", "bestfit.ceres_rounds"},
+        BadBlock{"max_relative_residual_zero", "/max_relative_residual", "0", "bestfit.max_relative_residual"},
+        BadBlock{"max_relative_residual_one", "/max_relative_residual", "1", "bestfit.max_relative_residual"}),
     [](const testing::TestParamInfo<BadBlock>& info) { return std::string(info.param.name); });
 
 TEST(BestFitSpec, ClosedLoopsAndTypedPartsAreRead) {

@@ -272,6 +272,19 @@ TEST(SceneBestFit, FailureReportsTheFiguresItReachedNotZeros) {
   EXPECT_EQ(figure(far, "hausdorff_normalized"), distance) << far;
   EXPECT_GT(figure(far, "max_relative_residual"), -1) << far;
   EXPECT_NE(far.find(" descent steps (step_limit)"), std::string::npos) << far;
+
+  // A result whose residual exceeds max_relative_residual is a failure that
+  // states the residual it measured, the same figure as in its figures.
+  const std::string unbalanced = failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"},
+      "max_iterations": 5, "max_relative_residual": 1e-300})json");
+  const size_t stated_residual = unbalanced.find("max relative residual ");
+  ASSERT_NE(stated_residual, std::string::npos) << unbalanced;
+  const double residual = std::stod(unbalanced.substr(stated_residual + 22));
+  EXPECT_GT(residual, 1e-300);
+  EXPECT_LT(residual, 1e-6);
+  EXPECT_EQ(figure(unbalanced, "max_relative_residual"), residual) << unbalanced;
+  EXPECT_NE(unbalanced.find("(tolerance 1e-300)"), std::string::npos) << unbalanced;
 }
 
 }  // namespace
