@@ -15,7 +15,7 @@ namespace voussoir::cli {
 void add_form_diagram_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, pattern, heuristics;
-    double edge_length = 0, supported_edge_weight = 0;
+    double edge_length = 0, supported_edge_weight = 0, anticlastic_threshold = 0;
     int target_vertices = 0, samples = 0;
   };
   auto args = std::make_shared<Arguments>();
@@ -38,6 +38,11 @@ void add_form_diagram_command(CLI::App& app) {
       command->add_option("--supported-edge-weight", args->supported_edge_weight,
                           "With --heuristics all: soft weight of the field along supported boundary edges (1; 0: none)")
           ->check(CLI::NonNegativeNumber);
+  auto* anticlastic_threshold =
+      command->add_option("--anticlastic-threshold", args->anticlastic_threshold,
+                          "With --heuristics all: triangles follow the minimal curvature where K < -T (largest "
+                          "|k|)^2 (0.0001)")
+          ->check(CLI::Range(0.0, 1.0));
   auto* edge_length = command->add_option("--edge-length", args->edge_length, "Edge length h of Gamma_+")
                           ->check(CLI::PositiveNumber);
   auto* target_vertices = command->add_option("--target-vertices", args->target_vertices,
@@ -45,13 +50,15 @@ void add_form_diagram_command(CLI::App& app) {
                               ->check(CLI::Range(4, 1000000));
   auto* samples = command->add_option("--samples", args->samples, "Vertices of the dense plan mesh M (10000)")
                       ->check(CLI::Range(100, 10000000));
-  command->callback([args, pattern, heuristics, supported_edge_weight, edge_length, target_vertices, samples] {
+  command->callback([args, pattern, heuristics, supported_edge_weight, anticlastic_threshold, edge_length,
+                     target_vertices, samples] {
     Scene scene = read_scene(args->input);
     SceneFormDiagramOverrides overrides;
     overrides.pattern = pattern->count() ? parse_form_diagram_pattern(args->pattern, "--pattern")
                                          : FormDiagramPattern::ForceFlow;
     if (heuristics->count()) overrides.heuristics = parse_field_heuristics(args->heuristics, "--heuristics");
     if (supported_edge_weight->count()) overrides.supported_edge_weight = args->supported_edge_weight;
+    if (anticlastic_threshold->count()) overrides.anticlastic_threshold = args->anticlastic_threshold;
     if (edge_length->count()) overrides.edge_length = args->edge_length;
     if (target_vertices->count()) overrides.target_vertices = args->target_vertices;
     if (samples->count()) overrides.samples = args->samples;
@@ -60,7 +67,8 @@ void add_form_diagram_command(CLI::App& app) {
     std::cout << "form-diagram: " << to_string(result.spec.pattern) << ", " << result.vertices << " vertices, "
               << result.faces << " faces";
     if (result.spec.pattern == FormDiagramPattern::ForceFlow)
-      std::cout << ", " << 100 * result.quality.quad_share << " % quads, edge angle mean "
+      std::cout << ", " << 100 * result.quality.quad_share << " % quads (" << 100 * result.gamma_faces.quad_share
+                << " % of the faces with no supported edge), edge angle mean "
                 << result.quality.angle_mean_degrees << " deg (p95 " << result.quality.angle_p95_degrees << "), "
                 << result.field.report.singularities << " singularities";
     std::cout << ", " << result.seconds << " s\nwrote " << args->output << "\n";

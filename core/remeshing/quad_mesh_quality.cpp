@@ -111,4 +111,24 @@ QuadMeshQuality quad_mesh_quality(const FieldAlignedQuads& q, const PlanTriangle
   return out;
 }
 
+GammaFaceQuads gamma_face_quads(const std::vector<std::vector<int>>& faces, const std::vector<int>& supported) {
+  int largest = -1;
+  for (const auto& face : faces)
+    for (int v : face) largest = std::max(largest, v);
+  std::vector<char> is_supported(largest + 1, 0);
+  for (int v : supported)
+    if (v >= 0 && v <= largest) is_supported[v] = 1;
+  GammaFaceQuads out;
+  for (const auto& face : faces) {
+    bool opened = false;
+    for (size_t k = 0; k < face.size() && !opened; ++k)
+      opened = is_supported[face[k]] && is_supported[face[(k + 1) % face.size()]];
+    if (opened) continue;
+    ++out.faces;
+    if (face.size() == 4) ++out.quads;
+  }
+  out.quad_share = out.faces ? static_cast<double>(out.quads) / out.faces : 0;
+  return out;
+}
+
 }  // namespace voussoir

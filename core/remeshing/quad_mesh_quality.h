@@ -49,4 +49,21 @@ QuadMeshQuality quad_mesh_quality(const FieldAlignedQuads& quads, const PlanTria
                                   const std::vector<Eigen::Vector2d>& singularities,
                                   const QuadMeshQualityOptions& options = {});
 
+// The quad share over the faces of Gamma rather than the cells of Gamma_+:
+// Panozzo Sec. 4.2 removes the supported edges at the end ("they should not
+// belong to Gamma", Sec. 3), so a cell with a supported edge (both ends
+// supported, as core/bestfit/force_diagram.h) opens onto the outside or the
+// support and is no longer a face. Both figures are reported (issue 12 item 7
+// says "share of quad faces" without saying which).
+struct GammaFaceQuads {
+  int faces = 0, quads = 0;  // cells with no supported edge, and those with 4 vertices
+  double quad_share = 0;
+};
+
+// Inputs:
+//   faces      #F cells of Gamma_+ (vertex indices)
+//   supported  indices of the supported vertices
+// Output: the counts above.
+GammaFaceQuads gamma_face_quads(const std::vector<std::vector<int>>& faces, const std::vector<int>& supported);
+
 }  // namespace voussoir

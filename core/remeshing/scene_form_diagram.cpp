@@ -68,6 +68,9 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["angle_mean_deg"] = quality.angle_mean_degrees;
   report["angle_p95_deg"] = quality.angle_p95_degrees;
   report["quad_share"] = quality.quad_share;
+  report["gamma_faces"] = result.gamma_faces.faces;
+  report["gamma_quad_share"] = result.gamma_faces.quad_share;
+  report["anticlastic_threshold"] = result.spec.anticlastic_threshold;
   report["valence4_share"] = quality.valence4_share;
   report["edge_length_share_in_range"] = quality.length_share_in_range;
   report["chain_distance"] = quality.chain_distance;
@@ -89,6 +92,7 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.mesh.min_samples = result.spec.samples;
   options.heuristics.heuristics = result.spec.heuristics;
   options.heuristics.supported_edge_weight = result.spec.supported_edge_weight;
+  options.heuristics.anticlastic_tolerance = result.spec.anticlastic_threshold;
   options.heuristics.source = source;
   result.field = compute_form_diagram_field(domain, target, constraints, options);
 
@@ -143,18 +147,24 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
   if (domain.contains("heuristics"))
     spec.heuristics = parse_field_heuristics(text("heuristics"), source, "bestfit.domain.heuristics");
   if (domain.contains("supported_edge_weight")) spec.supported_edge_weight = number("supported_edge_weight");
+  if (domain.contains("anticlastic_threshold")) spec.anticlastic_threshold = number("anticlastic_threshold");
   if (domain.contains("edge_length")) spec.edge_length = number("edge_length");
   if (domain.contains("target_vertices")) spec.target_vertices = static_cast<int>(std::min(number("target_vertices"), 1e9));
   if (domain.contains("samples")) spec.samples = static_cast<int>(std::min(number("samples"), 1e9));
   if (overrides.pattern) spec.pattern = *overrides.pattern;
   if (overrides.heuristics) spec.heuristics = *overrides.heuristics;
   if (overrides.supported_edge_weight) spec.supported_edge_weight = *overrides.supported_edge_weight;
+  if (overrides.anticlastic_threshold) spec.anticlastic_threshold = *overrides.anticlastic_threshold;
   if (overrides.edge_length) spec.edge_length = *overrides.edge_length;
   if (overrides.target_vertices) spec.target_vertices = *overrides.target_vertices;
   if (overrides.samples) spec.samples = *overrides.samples;
   if (!(spec.supported_edge_weight >= 0) || !std::isfinite(spec.supported_edge_weight))
     throw InputError(source, "bestfit.domain.supported_edge_weight", "must be a finite weight >= 0",
                      "give the soft weight of the field along supported edges (0: none; docs/fields.md)");
+  if (!(spec.anticlastic_threshold >= 0 && spec.anticlastic_threshold <= 1))
+    throw InputError(source, "bestfit.domain.anticlastic_threshold", "must be from 0 to 1",
+                     "give the share of the largest squared curvature that -K must exceed for heuristic 2 (default "
+                     "0.0001; docs/fields.md)");
   if (!(spec.edge_length >= 0) || !std::isfinite(spec.edge_length))
     throw InputError(source, "bestfit.domain.edge_length", "must be a finite length > 0", "give h in scene units");
   if (spec.target_vertices < 4 || spec.target_vertices > kMaxGeneratedVertices)
@@ -197,6 +207,7 @@ SceneFormDiagramResult solve_scene_form_diagram(Scene& scene, const std::string&
   scene.edges = edges_from_faces(scene.faces);
   scene.edges_from_file = false;
   scene.supports = select_supports(plan, boundary_loops(plan, faces), supports.selection);
+  if (result.spec.pattern == FormDiagramPattern::ForceFlow) result.gamma_faces = gamma_face_quads(faces, scene.supports);
   scene.loads.resize(0);
   scene.self_weight_loads.resize(0);
   scene.thickness.resize(0);

@@ -24,7 +24,8 @@ namespace voussoir {
 
 enum class FormDiagramPattern { Lattice, ForceFlow };
 
-// `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `edge_length`, `target_vertices`, `samples`.
+// `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `anticlastic_threshold`, `edge_length`,
+// `target_vertices`, `samples`.
 struct FormDiagramSpec {
   FormDiagramPattern pattern = FormDiagramPattern::Lattice;
   FieldHeuristics heuristics = FieldHeuristics::All;
@@ -32,6 +33,8 @@ struct FormDiagramSpec {
   int target_vertices = 500;  // the paper's resolution (Panozzo Sec. 4.2)
   int samples = 10000;        // at least this many vertices in M (Panozzo Sec. 4.2)
   double supported_edge_weight = ForceFlowOptions().supported_edge_weight;  // with `all` (core/fields/force_flow_constraints.h)
+  // With `all`: heuristic 2 constrains triangles with K < -threshold (largest |k|)^2 (docs/fields.md).
+  double anticlastic_threshold = ForceFlowOptions().anticlastic_tolerance;
 };
 
 // What the command line may set over the block.
@@ -42,6 +45,7 @@ struct SceneFormDiagramOverrides {
   std::optional<int> target_vertices;
   std::optional<int> samples;
   std::optional<double> supported_edge_weight;
+  std::optional<double> anticlastic_threshold;
 };
 
 // "lattice" or "force-flow"; anything else is an InputError naming `element`.
@@ -58,6 +62,7 @@ struct SceneFormDiagramResult {
   FormDiagramField field;   // M, its chains and the cross field (force-flow only)
   FieldAlignedQuads quads;  // Gamma_+ with its counters (force-flow only)
   QuadMeshQuality quality;  // against the field (force-flow only)
+  GammaFaceQuads gamma_faces;  // the quad share without the cells on supported edges (force-flow only)
   int vertices = 0, faces = 0;
   double seconds = 0;       // T_Gamma+ of Panozzo Table 1
 };

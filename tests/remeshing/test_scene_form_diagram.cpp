@@ -21,14 +21,20 @@ std::string example(const std::string& name) {
 
 struct ExampleCase {
   const char* name;
-  // Issue 12 item 7's quad share of at least 90 % holds on this example
-  // with this weight of the supported-edge heuristic (docs/form-diagrams.md,
-  // Quad share). Measured, default weight 0: saddle 98.5, Stairs (t) 92.6,
+  // Issue 12 item 7's quad share of at least 90 % (over every cell of
+  // Gamma_+) holds on this example with these settings (docs/form-diagrams.md,
+  // Quad share). Measured at the defaults: saddle 98.5, Stairs (t) 92.6,
   // Tristar 90.7 %; short: Stairs (b) 89.3, Spiral 85.0, Db. torus 84.5,
-  // Teaser 80.2, Jeronimos 76.3, Bumps 70.7 %. Weight 1 adds Spiral 91.7 and
-  // Stairs (b) 90.6 %.
+  // Teaser 80.2, Jeronimos 76.3, Bumps 70.7 %. Supported-edge weight 1 adds
+  // Spiral 91.7 and Stairs (b) 90.6 %; with the anticlastic threshold 0.03 as
+  // well every example but the Teaser (83.8 %) holds.
   bool quad_share_holds;
   double supported_edge_weight = 0;
+  double anticlastic_threshold = 1e-4;
+  // The share over the faces of Gamma (the cells on supported edges left out,
+  // Panozzo Sec. 4.2) is at least 90 %: at the defaults on all but Bumps
+  // (82.8 %) and the Db. torus (87.9 %).
+  bool gamma_share_holds = true;
 };
 
 class FormDiagramOnExample : public testing::TestWithParam<ExampleCase> {};
@@ -37,7 +43,8 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   const std::string path = example(GetParam().name);
   Scene scene = read_scene(path);
   const SceneFormDiagramResult result =
-      solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}, GetParam().supported_edge_weight});
+      solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}, GetParam().supported_edge_weight,
+                                             GetParam().anticlastic_threshold});
   const QuadMeshQuality& q = result.quality;
   EXPECT_EQ(q.crossing_edges, 0);
   EXPECT_GT(q.smallest_face_area, 0);
@@ -47,7 +54,13 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   EXPECT_LE(q.angle_p95_degrees, 12.0);
   if (GetParam().quad_share_holds) EXPECT_GE(q.quad_share, 0.9);
   else EXPECT_GT(q.quad_share, 0.7);
+  // The faces of Gamma are the cells with no supported edge.
+  EXPECT_LT(result.gamma_faces.faces, q.faces);
+  EXPECT_LE(result.gamma_faces.quads, q.quads);
+  if (GetParam().gamma_share_holds) EXPECT_GE(result.gamma_faces.quad_share, 0.9);
+  else EXPECT_GT(result.gamma_faces.quad_share, 0.8);
   EXPECT_EQ(result.spec.supported_edge_weight, GetParam().supported_edge_weight);
+  EXPECT_EQ(result.spec.anticlastic_threshold, GetParam().anticlastic_threshold);
   // About the paper's 500 vertices.
   EXPECT_GT(result.vertices, 350);
   EXPECT_LT(result.vertices, 700);
@@ -79,7 +92,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
                          testing::Values(ExampleCase{"saddle_open_edges", true}, ExampleCase{"stairs_straight", true},
                                          ExampleCase{"stairs_smooth", false}, ExampleCase{"tristar", true},
                                          ExampleCase{"spiral", false}, ExampleCase{"teaser", false},
-                                         ExampleCase{"bumps", false}, ExampleCase{"double_torus", false},
+                                         ExampleCase{"bumps", false, 0, 1e-4, false},
+                                         ExampleCase{"double_torus", false, 0, 1e-4, false},
                                          ExampleCase{"jeronimos", false}),
                          [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
 
@@ -87,6 +101,18 @@ INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
 INSTANTIATE_TEST_SUITE_P(SupportedEdges, FormDiagramOnExample,
                          testing::Values(ExampleCase{"stairs_smooth", true, 1.0}, ExampleCase{"spiral", true, 1.0}),
                          [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
+
+// With weight 1 and heuristic 2 only where K < -0.03 (largest |k|)^2: 90 %
+// of the cells are quads on every example but the Teaser (83.8 %), and 90 %
+// of the faces of Gamma on all nine.
+INSTANTIATE_TEST_SUITE_P(
+    StrongAnticlasticOnly, FormDiagramOnExample,
+    testing::Values(ExampleCase{"saddle_open_edges", true, 1.0, 0.03}, ExampleCase{"stairs_straight", true, 1.0, 0.03},
+                    ExampleCase{"stairs_smooth", true, 1.0, 0.03}, ExampleCase{"tristar", true, 1.0, 0.03},
+                    ExampleCase{"spiral", true, 1.0, 0.03}, ExampleCase{"teaser", false, 1.0, 0.03},
+                    ExampleCase{"bumps", true, 1.0, 0.03}, ExampleCase{"double_torus", true, 1.0, 0.03},
+                    ExampleCase{"jeronimos", true, 1.0, 0.03}),
+    [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
 
 TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
   Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {
@@ -111,6 +137,14 @@ TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
     EXPECT_NE(std::string(error.what()).find("bestfit.domain.pattern"), std::string::npos) << error.what();
   }
   Scene huge = read_scene(example("saddle_open_edges"));
+  Scene threshold = read_scene(example("saddle_open_edges"));
+  threshold.extra["bestfit"]["domain"]["anticlastic_threshold"] = 1.5;
+  try {
+    solve_scene_form_diagram(threshold, "saddle.json");
+    ADD_FAILURE() << "an anticlastic threshold above 1 was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_threshold"), std::string::npos) << error.what();
+  }
   try {
     solve_scene_form_diagram(huge, "saddle.json", {FormDiagramPattern::ForceFlow, {}, 1e-5, {}, {}, {}});
     ADD_FAILURE() << "an edge length making more than 1M vertices was accepted";
