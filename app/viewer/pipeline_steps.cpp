@@ -200,6 +200,8 @@ BackgroundJob::Work pipeline_step_work(PipelineStep step, const PipelineParamete
         overrides.pattern = parameters.form_pattern;
         overrides.heuristics = parameters.form_heuristics;
         overrides.target_vertices = std::max(4, parameters.form_target_vertices);
+        overrides.supported_edge_weight = parameters.form_supported_edge_weight;
+        overrides.anticlastic_threshold = parameters.form_anticlastic_threshold;
         Scene out = input;
         solve_scene_form_diagram(out, source, overrides);
         return out;

@@ -43,6 +43,8 @@ struct PipelineParameters {
   FormDiagramPattern form_pattern = FormDiagramPattern::ForceFlow;
   FieldHeuristics form_heuristics = FieldHeuristics::All;
   int form_target_vertices = 500;
+  // With FieldHeuristics::All; empty: the file's bestfit.domain value or the default.
+  std::optional<double> form_supported_edge_weight, form_anticlastic_threshold;
   // Best-fit (Panozzo Sec. 5; core/bestfit/scene_bestfit.h): 0 / empty keep the file's.
   std::string bestfit_method;  // "", "lbfgs", "gauss-newton", "gradient-descent", "ceres"
   int bestfit_max_iterations = 0;

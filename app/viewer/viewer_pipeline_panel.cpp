@@ -14,6 +14,8 @@
 
 #include "app/viewer/panel_widgets.h"
 #include "app/viewer/viewer_app.h"
+#include "core/input_error.h"
+#include "core/remeshing/scene_form_diagram.h"
 
 namespace voussoir::viewer {
 
@@ -33,6 +35,15 @@ bool self_weight_switch(const std::string& step, std::optional<double>& density,
   ImGui::InputFloat(("##rho of " + step).c_str(), &rho, 0, 0, "%.3g");
   density = on ? std::optional<double>(rho) : std::nullopt;
   return clicked && on;
+}
+
+// A weight of the form-diagram step: the panel's value once edited, else the
+// file's bestfit.domain value (read by the core's parser), clamped to
+// [0, largest].
+void form_option(const char* label, double file_value, double largest, std::optional<double>& value) {
+  double shown = value.value_or(file_value);
+  const std::string text = fitted_label(label);
+  if (ImGui::InputDouble(text.c_str(), &shown, 0, 0, "%.4g")) value = std::clamp(shown, 0.0, largest);
 }
 
 }  // namespace
@@ -96,6 +107,19 @@ void ViewerApp::draw_pipeline_panel() {
     if (ImGui::Combo("##heuristics", &heuristic, heuristics, 3)) p.form_heuristics = heuristic_kinds[heuristic];
     item_tooltip("What the edges must follow: open boundaries, the direction of least curvature where the target "
                  "is saddle-shaped, sharp creases (Panozzo Sec. 4.1, the cross field)");
+    if (p.form_heuristics == FieldHeuristics::All) {
+      FormDiagramSpec file;
+      try {
+        if (has_target) file = read_form_diagram_spec(scene.extra.at("bestfit"), "scene");
+      } catch (const InputError&) {
+      }
+      form_option("supported-edge weight", file.supported_edge_weight, 1e6, p.form_supported_edge_weight);
+      item_tooltip("How strongly the field meets supported edges square (0: not at all, as Panozzo Sec. 4.1; 1 lifts "
+                   "the share of quads and fits worse on some targets; docs/fields.md)");
+      form_option("anticlastic threshold", file.anticlastic_threshold, 1, p.form_anticlastic_threshold);
+      item_tooltip("Saddle-shaped parts steer the field only where K < -T (largest curvature)^2 (0.0001; 0.03 with "
+                   "weight 1 gives 90 % quads on eight of the nine examples; docs/form-diagrams.md)");
+    }
     const std::string vertices_label = fitted_label("about this many vertices");
     ImGui::InputInt(vertices_label.c_str(), &p.form_target_vertices);
     if (ImGui::Button("Make form diagram", ImVec2(-1, 0))) run_step(PipelineStep::FormDiagram);

@@ -3,7 +3,8 @@
 // whose surface (from-weights, Liu et al. 2013 Sec. 3.2-3.4) has the fitted
 // heights; a scene with force densities and no force diagram shows the
 // reciprocal diagram exactly when its plan is in horizontal equilibrium
-// (Panozzo et al. 2013 Lemma 1), and says why not otherwise.
+// (Panozzo et al. 2013 Lemma 1), and says why not otherwise; the
+// form-diagram step takes the panel's field weights.
 
 #include <gtest/gtest.h>
 
@@ -60,6 +61,26 @@ TEST(PipelineSteps, FitWeightsOnABestFitResultReproducesItsHeights) {
   EXPECT_LT(height_change / height_range, 0.02) << "max |dz| " << height_change << " of " << height_range;
   std::cout << "fit-weights on the teaser's best-fit: from-weights heights within " << height_change << " of "
             << height_range << " (" << 100 * height_change / height_range << " %)\n";
+}
+
+// The form-diagram step passes the panel's field weights, and keeps the
+// file's (here the defaults) while they are not edited.
+TEST(PipelineSteps, FormDiagramTakesThePanelsFieldWeights) {
+  const std::string source = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/tristar.json";
+  const Scene scene = read_scene(source);
+  BackgroundJob::State state;
+  const Scene plain = pipeline_step_work(PipelineStep::FormDiagram, PipelineParameters(), source)(scene, state);
+  EXPECT_EQ(plain.report["form_diagram"]["supported_edge_triangles"], 0);
+  EXPECT_EQ(plain.report["form_diagram"]["anticlastic_threshold"], 1e-4);
+  PipelineParameters parameters;
+  parameters.form_supported_edge_weight = 1;
+  parameters.form_anticlastic_threshold = 0.03;
+  const Scene weighted = pipeline_step_work(PipelineStep::FormDiagram, parameters, source)(scene, state);
+  EXPECT_GT(weighted.report["form_diagram"]["supported_edge_triangles"].get<int>(), 0);
+  EXPECT_EQ(weighted.report["form_diagram"]["anticlastic_threshold"], 0.03);
+  EXPECT_LT(weighted.report["form_diagram"]["soft_constrained_triangles"].get<int>(),
+            plain.report["form_diagram"]["soft_constrained_triangles"].get<int>() +
+                weighted.report["form_diagram"]["supported_edge_triangles"].get<int>());
 }
 
 TEST(PipelineSteps, ForceDensitiesShowTheirReciprocalDiagramOnlyWhenThereIsOne) {
