@@ -37,10 +37,9 @@ endfunction()
 # and the viewer model compile in unity batches of 8 files, which instantiate
 # Eigen's and the JSON templates once per batch. Files that include CGAL stay
 # apart (their kernel and triangulation aliases differ from file to file), as
-# do voussoir_power (nine of its files define their own cross2) and the files
-# below, whose file-local names another file of their library also defines. A
-# new such pair fails only the unity build (scripts/sanitize.sh): rename the
-# helper, or add the file here.
+# do the files below, whose file-local names another file of their library
+# also defines. A new such pair fails only the unity build (scripts/sanitize.sh):
+# rename the helper, share it (e.g. core/cross2.h), or add the file here.
 option(VOUSSOIR_UNITY_BUILD "Compile the engine libraries in unity batches" OFF)
 function(voussoir_unity_batches target sources)
   if(NOT VOUSSOIR_UNITY_BUILD)
@@ -74,9 +73,7 @@ function(voussoir_module name dir)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${module_UNPARSED_ARGUMENTS} PRIVATE ${module_PRIVATE} voussoir_warnings)
   voussoir_engine_precompiled_headers(${name})
-  if(NOT name STREQUAL "voussoir_power")
-    voussoir_unity_batches(${name} "${sources}")
-  endif()
+  voussoir_unity_batches(${name} "${sources}")
 endfunction()
 
 voussoir_module(voussoir_core "" Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod PRIVATE simdjson::simdjson)

@@ -3,12 +3,11 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "core/cross2.h"
 #include "core/input_error.h"
 
 namespace voussoir {
 namespace {
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Fits (a, b) to the bisector equations 2 c . (q - p) = |q|^2 - w_q - |p|^2 + w_p
 // of consecutive vertices, then h and the misfit of the lifted points.

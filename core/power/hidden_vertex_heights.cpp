@@ -1,11 +1,9 @@
 #include "core/power/hidden_vertex_heights.h"
 
+#include "core/cross2.h"
 #include "core/power/locate_in_triangles.h"
 
 namespace voussoir {
-namespace {
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-}  // namespace
 
 void set_hidden_vertex_heights(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const std::vector<int>& hidden,
                                const std::vector<int>& containing, const std::vector<bool>& supported,

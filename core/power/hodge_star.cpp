@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/cross2.h"
+
 namespace voussoir {
 namespace {
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Cotangent of the angle at corner `at` between the rays to `a` and `b`.
 double cotangent_at(const Eigen::Vector2d& at, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {

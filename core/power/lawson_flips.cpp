@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <Eigen/Geometry>
 
+#include "core/cross2.h"
+
 namespace voussoir {
-namespace {
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-}  // namespace
 
 LawsonFlipMesh::LawsonFlipMesh(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, const Eigen::MatrixX3i& F,
                                const LawsonLocalTest& test)

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cross2.h"
+
 namespace voussoir {
-namespace {
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-}  // namespace
 
 std::vector<int> locate_in_triangles(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, const std::vector<int>& points) {
   std::vector<int> found(points.size(), -1);

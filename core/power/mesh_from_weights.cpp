@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/cross2.h"
 #include "core/edge_rows.h"
 #include "core/input_error.h"
 #include "core/power/boundary_conditions.h"
@@ -23,7 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // When `topology` has the same edge set as `reference` (an editing loop whose
 // connectivity did not change), renumbers its edges into reference's order so

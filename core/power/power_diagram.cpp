@@ -2,10 +2,9 @@
 
 #include <unordered_map>
 
+#include "core/cross2.h"
+
 namespace voussoir {
-namespace {
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-}  // namespace
 
 PowerDiagram power_diagram(const Eigen::MatrixX2d& V, const Eigen::VectorXd& w, const Eigen::MatrixX3i& F,
                            const TriangleEdgeTopology& topology, const BoundaryConditions* conditions) {

@@ -4,15 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "core/cross2.h"
 #include "core/input_error.h"
 #include "core/power/boundary_conditions.h"
 
 namespace voussoir {
-namespace {
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-}  // namespace
 
 bool loop_is_convex(const Eigen::MatrixX2d& V, const std::vector<int>& loop) {
   double area = 0;

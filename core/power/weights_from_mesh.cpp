@@ -15,38 +15,38 @@
 namespace voussoir {
 namespace {
 
-const char* kSource = "weights_from_mesh";
+const char* kMeshSource = "weights_from_mesh";
 
 // Validates the input; returns the topology.
 TriangleEdgeTopology checked_topology(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& F,
                                       const std::vector<bool>& supported, const Eigen::VectorXd& loads) {
   const int num_vertices = static_cast<int>(vertices.rows());
   if (num_vertices < 3 || F.rows() < 1)
-    throw InputError(kSource, "faces", "fewer than 3 vertices or no triangle", "give a triangulated mesh");
+    throw InputError(kMeshSource, "faces", "fewer than 3 vertices or no triangle", "give a triangulated mesh");
   if (static_cast<int>(supported.size()) != num_vertices)
-    throw InputError(kSource, "supports", "the support mask has the wrong size", "");
+    throw InputError(kMeshSource, "supports", "the support mask has the wrong size", "");
   if (loads.size() != num_vertices)
-    throw InputError(kSource, "loads",
+    throw InputError(kMeshSource, "loads",
                      "has " + std::to_string(loads.size()) + " values for " + std::to_string(num_vertices) +
                          " vertices",
                      "give one load per vertex");
   if (!vertices.allFinite() || !loads.allFinite())
-    throw InputError(kSource, "vertices/loads", "not all finite", "");
+    throw InputError(kMeshSource, "vertices/loads", "not all finite", "");
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     for (int c = 0; c < 3; ++c)
       if (F(f, c) < 0 || F(f, c) >= num_vertices)
-        throw InputError(kSource, "faces[" + std::to_string(f) + "]", "vertex index out of range", "");
+        throw InputError(kMeshSource, "faces[" + std::to_string(f) + "]", "vertex index out of range", "");
     const Eigen::Vector2d a = vertices.row(F(f, 0)).head<2>(), b = vertices.row(F(f, 1)).head<2>(),
                           c = vertices.row(F(f, 2)).head<2>();
     const Eigen::Vector2d u = b - a, v = c - a;
     if (!(u.x() * v.y() - u.y() * v.x() > 1e-14 * std::max(u.squaredNorm(), v.squaredNorm())))
-      throw InputError(kSource, "faces[" + std::to_string(f) + "]", "the triangle is degenerate or clockwise in plan",
+      throw InputError(kMeshSource, "faces[" + std::to_string(f) + "]", "the triangle is degenerate or clockwise in plan",
                        "give non-degenerate counter-clockwise triangles");
   }
   try {
     return triangle_edge_topology(F, num_vertices);
   } catch (const std::invalid_argument& error) {
-    throw InputError(kSource, "faces", error.what(), "give a manifold, consistently counter-clockwise mesh");
+    throw InputError(kMeshSource, "faces", error.what(), "give a manifold, consistently counter-clockwise mesh");
   }
 }
 
@@ -84,12 +84,12 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   Eigen::VectorXd initial = Eigen::VectorXd::Zero(num_vertices);
   if (options.initial_weights.size() != 0) {
     if (options.initial_weights.size() != num_vertices || !options.initial_weights.allFinite())
-      throw InputError(kSource, "weights", "the initial weights have the wrong size or are not finite",
+      throw InputError(kMeshSource, "weights", "the initial weights have the wrong size or are not finite",
                        "give one finite weight per vertex, or none");
     initial = options.initial_weights;
   }
   if (options.fixed_vertex < 0 || options.fixed_vertex >= num_vertices)
-    throw InputError(kSource, "fixed_vertex", "out of range", "");
+    throw InputError(kMeshSource, "fixed_vertex", "out of range", "");
   const FitVertices fit_vertices = classify_fit_vertices(F, supported, options.fixed_vertex);
 
   WeightsFromMeshResult result;
@@ -102,7 +102,7 @@ WeightsFromMeshResult weights_from_mesh(const Eigen::MatrixX3d& vertices, const 
   // concave (InputError naming a convex one); each segment k adds the
   // variables (a_k, b_k, h_k). Its open boundary edges are constrained like
   // interior ones, their dual edge ends at (a_k, b_k).
-  const BoundaryConditions conditions = boundary_conditions(plan, initial, topology, supported, kSource);
+  const BoundaryConditions conditions = boundary_conditions(plan, initial, topology, supported, kMeshSource);
   const int num_segments = static_cast<int>(conditions.segments.size());
   for (int e = 0; e < num_edges; ++e)
     if (conditions.edge_segment[e] >= 0) result.constrained[e] = true;

@@ -8,14 +8,13 @@
 #include <functional>
 #include <string>
 
+#include "core/cross2.h"
 #include "core/input_error.h"
 
 namespace voussoir {
 namespace {
 
-const char* kSource = "weights_from_reciprocal";
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+const char* kReciprocalSource = "weights_from_reciprocal";
 
 // Every interior edge incident to each vertex.
 std::vector<std::vector<int>> incident_interior_edges(const TriangleEdgeTopology& topology, int num_vertices) {
@@ -43,7 +42,7 @@ void check_convex_disk(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, con
     for (int c = 0; c < 3; ++c) used[F(f, c)] = 1;
   for (int v = 0; v < num_vertices; ++v)
     if (!used[v])
-      throw InputError(kSource, "vertices[" + std::to_string(v) + "]", "the vertex is in no triangle",
+      throw InputError(kReciprocalSource, "vertices[" + std::to_string(v) + "]", "the vertex is in no triangle",
                        "triangulate every vertex (the extended primal diagram covers the whole plan)");
   // Boundary edges oriented with the interior on their left: next[a] = b.
   std::vector<int> next(num_vertices, -1), previous(num_vertices, -1);
@@ -54,7 +53,7 @@ void check_convex_disk(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, con
     int a = topology.edges(e, 0), b = topology.edges(e, 1);
     if (topology.edge_triangles(e, 0) < 0) std::swap(a, b);
     if (next[a] >= 0 || previous[b] >= 0)
-      throw InputError(kSource, "vertices[" + std::to_string(a) + "]",
+      throw InputError(kReciprocalSource, "vertices[" + std::to_string(a) + "]",
                        "the boundary touches itself at this vertex (not a disk)",
                        "extend the primal diagram to a convex, hole-free triangulation");
     next[a] = b;
@@ -62,7 +61,7 @@ void check_convex_disk(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, con
   }
   // One boundary loop (no holes): Euler V - E + F = 1 and a single cycle.
   if (num_vertices - topology.edges.rows() + F.rows() != 1)
-    throw InputError(kSource, "faces", "the triangulation is not a disk (it has holes or several parts)",
+    throw InputError(kReciprocalSource, "faces", "the triangulation is not a disk (it has holes or several parts)",
                      "triangulate the holes with added edges of force density 0");
   int start = -1;
   for (int v = 0; v < num_vertices && start < 0; ++v)
@@ -73,13 +72,13 @@ void check_convex_disk(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F, con
     if (next[v] == start) break;
   }
   if (loop_length != num_boundary_edges)
-    throw InputError(kSource, "faces", "the boundary has several loops (the triangulation has holes)",
+    throw InputError(kReciprocalSource, "faces", "the boundary has several loops (the triangulation has holes)",
                      "triangulate the holes with added edges of force density 0");
   for (int v = 0; v < num_vertices; ++v) {
     if (next[v] < 0) continue;
     const Eigen::Vector2d in = V.row(v) - V.row(previous[v]), out = V.row(next[v]) - V.row(v);
     if (cross2(in, out) < -1e-12 * in.norm() * out.norm())
-      throw InputError(kSource, "vertices[" + std::to_string(v) + "]", "the boundary is concave at this vertex",
+      throw InputError(kReciprocalSource, "vertices[" + std::to_string(v) + "]", "the boundary is concave at this vertex",
                        "extend the primal diagram to its convex hull with added edges of force density 0");
   }
 }
@@ -181,35 +180,35 @@ TriangleEdgeTopology checked_reciprocal_input(const Eigen::MatrixX2d& V, const E
                                               const WeightsFromReciprocalOptions& options) {
   const int num_vertices = static_cast<int>(V.rows());
   if (num_vertices < 3 || F.rows() < 1)
-    throw InputError(kSource, "faces", "fewer than 3 vertices or no triangle", "give a triangulated plan");
+    throw InputError(kReciprocalSource, "faces", "fewer than 3 vertices or no triangle", "give a triangulated plan");
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int c = 0; c < 3; ++c)
       if (F(f, c) < 0 || F(f, c) >= num_vertices)
-        throw InputError(kSource, "faces[" + std::to_string(f) + "]", "vertex index out of range", "");
+        throw InputError(kReciprocalSource, "faces[" + std::to_string(f) + "]", "vertex index out of range", "");
   TriangleEdgeTopology topology;
   try {
     topology = triangle_edge_topology(F, num_vertices);
   } catch (const std::invalid_argument& error) {
-    throw InputError(kSource, "faces", error.what(), "give consistently counter-clockwise triangles");
+    throw InputError(kReciprocalSource, "faces", error.what(), "give consistently counter-clockwise triangles");
   }
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::Vector2d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
     const double doubled_area = cross2(b - a, c - a);
     if (!(doubled_area > 1e-14 * std::max((b - a).squaredNorm(), (c - a).squaredNorm())))
-      throw InputError(kSource, "faces[" + std::to_string(f) + "]", "the triangle is degenerate or clockwise",
+      throw InputError(kReciprocalSource, "faces[" + std::to_string(f) + "]", "the triangle is degenerate or clockwise",
                        "give non-degenerate counter-clockwise triangles");
   }
   check_convex_disk(V, F, topology);
   if (force_densities.size() != topology.edges.rows())
-    throw InputError(kSource, "force_densities",
+    throw InputError(kReciprocalSource, "force_densities",
                      "has " + std::to_string(force_densities.size()) + " values for " +
                          std::to_string(topology.edges.rows()) + " edges",
                      "give one value per edge of triangle_edge_topology(F)");
-  if (!force_densities.allFinite()) throw InputError(kSource, "force_densities", "not all finite", "");
+  if (!force_densities.allFinite()) throw InputError(kReciprocalSource, "force_densities", "not all finite", "");
   if (options.fixed_vertex < 0 || options.fixed_vertex >= num_vertices)
-    throw InputError(kSource, "fixed_vertex", "out of range", "");
+    throw InputError(kReciprocalSource, "fixed_vertex", "out of range", "");
   if (options.fixed_triangle < 0 || options.fixed_triangle >= F.rows())
-    throw InputError(kSource, "fixed_triangle", "out of range", "");
+    throw InputError(kReciprocalSource, "fixed_triangle", "out of range", "");
   return topology;
 }
 
