@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# What the Release build of scripts/test.sh costs: configures a fresh folder as
+# scripts/test.sh does (GCC, Release), with the extra CMake arguments given,
+# builds everything with ccache off and prints one table row
+# (scripts/time-build.sh). Run it through the build queue on an idle machine.
+# The folder is kept (its `voussoir` serves scripts/example-outputs.sh);
+# KEEP=0 removes it afterwards.
+#   usage: scripts/bench-release-build.sh FOLDER [CMAKE_ARGS...]
+#   e.g.   scripts/bench-release-build.sh /tmp/release-unity -DVOUSSOIR_UNITY_BUILD=ON
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=$1
+shift
+rm -rf "$BUILD"
+cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+bash "$ROOT/scripts/time-build.sh" "$BUILD" "Release ${*:-(no arguments)}"
+[ "${KEEP:-1}" = 1 ] || rm -rf "$BUILD"
