@@ -27,6 +27,7 @@
 #include "core/scene_io.h"
 #include "core/tna/scene_horizontal.h"
 #include "tests/support/param_name.h"
+#include "tests/support/run_voussoir.h"
 #include "tests/support/temp_folder.h"
 
 namespace {
@@ -54,7 +55,7 @@ std::string render_path(const std::string& name) {
 // The exit code of `voussoir render` (-1 when it did not exit normally).
 int render_exit_code(const std::string& scene, const std::string& out, const std::string& extra,
                      const std::string& size) {
-  const std::string command = std::string("'") + VOUSSOIR_BINARY + "' render '" + scene + "' -o '" + out +
+  const std::string command = "'" + voussoir::test_support::voussoir_binary() + "' render '" + scene + "' -o '" + out +
                               "' --size " + size + " " + extra + " > /dev/null 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -345,7 +346,7 @@ TEST(ViewerRender, ViewAndRenderShowTheSamePictureOfAFlatNetwork) {
   const std::string scene = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/circular_vault.json";
   const std::string folder = voussoir::test_support::test_path("view_fallback");
   std::filesystem::remove_all(folder);
-  const std::string command = std::string("env -u DISPLAY -u WAYLAND_DISPLAY '") + VOUSSOIR_BINARY + "' view '" + scene +
+  const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY '" + voussoir::test_support::voussoir_binary() + "' view '" + scene +
                               "' --headless-fallback '" + folder + "' > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const Image viewed = load(folder + "/views.png");
