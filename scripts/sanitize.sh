@@ -44,7 +44,7 @@ start=$(date +%s)
 TESTS=()
 for source in "$ROOT"/tests/core/test_*.cpp; do TESTS+=("$(basename "$source" .cpp)"); done
 HARNESSES="fuzz_scene_reader fuzz_target_readers fuzz_compas_reader"
-# The command-line test programs CI runs against the sanitized voussoir, the
+# The command-line test programs SANITIZE_SCOPE=ci runs against the sanitized voussoir, the
 # slowest first (two run at a time); PROGRAM:FILTER runs a GoogleTest filter's
 # cases only. What is left out, and why (seconds under the sanitizers), is
 # CI_CLI_LEFT_OUT, printed by the stage; docs/testing.md has the figures.
