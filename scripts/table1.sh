@@ -109,14 +109,14 @@ def fit_cells(scene):
     if scene is None: return ["failed", "", "", ""]
     r = scene["report"]
     return [str(r["unsupported_edges"]), f"{r['fit_seconds']:.2f}", f"{r['max_relative_residual']:.1e}", f"{r['hausdorff_normalized']:.4f}"]
-print("| Example | row | E_U | h (steps) | T_Gamma+ (s) | quads | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | #B at H | #B at 0.0294 D |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| Example | row | E_U | h (steps) | T_Gamma+ (s) | quads | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | Q faces / (A/H^2) | #B at H | #B at H / paper | #B at 0.0294 D |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 failures = []
 for name in names:
     label, pe, pg, pt, ptess, pb, perr, pdh = paper[name]
-    print(f"| {label} | paper | {pe} | | {pg} | | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | | | {pb} | {pb} |")
+    print(f"| {label} | paper | {pe} | | {pg} | | {pt} | {perr:.1e} | {pdh} | {pb} | {ptess} | | | | | {pb} | | {pb} |")
     lattice = load(f"{out}/{name}.lattice.json")
-    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | | | | |")
+    print(f"| | lattice | " + " | ".join(fit_cells(lattice)[:1]) + " | | | | " + " | ".join(fit_cells(lattice)[1:]) + " | | | | | | | | | |")
     gamma = load(f"{out}/{name}.gamma.json")
     fit = load(f"{out}/{name}.fit.json")
     tg = f"{gamma['report']['form_diagram']['seconds']:.2f}" if gamma else "failed"
@@ -127,6 +127,11 @@ for name in names:
     except Exception:
         size = ""
     nb = str(sized["report"]["blocks"]["blocks"]) if sized else "failed"
+    nb_ratio = f"{sized['report']['blocks']['blocks'] / pb:.2f}" if sized else ""
+    q_ratio = ""
+    if sized and size:
+        r = sized["report"]["blocks"]
+        q_ratio = f"{r['quad_faces'] * r['block_size'] ** 2 / r['plan_area']:.2f}"
     printed = load(f"{out}/{name}.print_blocks.json")
     nbp = str(printed["report"]["blocks"]["blocks"]) if printed else "failed"
     cells = fit_cells(fit)
@@ -140,13 +145,16 @@ for name in names:
     quads = load(f"{out}/{name}.quads.json")
     qchains = str(quads["report"]["blocks"]["sliding_chains"]) if quads else "failed"
     bcells = [str(b.get("blocks", "")), f"{b.get('seconds_tessellation', 0):.3f}", str(b.get("sliding_chains", "")), qchains] if b else ["failed", "", "", qchains]
-    print(f"| | force-flow | {cells[0]} | {hs} | {tg} | {qs} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} | {size} | {nb} | {nbp} |")
+    print(f"| | force-flow | {cells[0]} | {hs} | {tg} | {qs} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} | {size} | {q_ratio} | {nb} | {nb_ratio} | {nbp} |")
     for stage, ok in (("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma), ("blocks", blocks),
                       ("blocks at the paper's size", sized), ("blocks at 0.0294 D", printed)):
         if not ok:
             log = {"form-diagram": "gamma", "bestfit on Gamma_+": "fit", "blocks": "blocks",
                    "blocks at the paper's size": "paper_blocks", "blocks at 0.0294 D": "print_blocks"}[stage]
             failures.append(f"{label}: {stage}: {last_line(f'{out}/{name}.{log}.log')}")
+print("\nH is not independent of the paper: it is derived from the paper's own #B (H = sqrt(A / (2 #B_paper))),")
+print("so '#B at H / paper' measures the pattern and Q's size calibration, not the paper's unstated block size.")
+print("'#B at 0.0294 D' uses one relative size for every row (D the plan diagonal, read from the printed Teaser).")
 if failures:
     print("\nFailures:")
     for f in failures: print("- " + f)

@@ -8,6 +8,7 @@
 #include "core/bestfit/hausdorff_distance.h"
 #include "core/bestfit/height_target.h"
 #include "core/input_error.h"
+#include "core/power/power_diagram.h"
 #include "core/remeshing/field_aligned_quads.h"
 
 namespace voussoir {
@@ -126,16 +127,46 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
   return fields;
 }
 
-PlanPolygonMesh field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source) {
+namespace {
+
+FieldAlignedQuads remesh_blocks(const BlockFields& fields, double spacing, const std::string& source) {
   FieldAlignedQuadsOptions options;
-  options.edge_length = block_size;
+  options.edge_length = spacing;
   options.continue_t_junctions = false;  // measured on Gamma_+ only (docs/form-diagrams.md)
-  const FieldAlignedQuads quads =
+  FieldAlignedQuads quads =
       field_aligned_quads(fields.cross->mesh, fields.cross->chains, fields.cross->field.angles, options);
   if (quads.status != QuadMeshStatus::Valid)
     throw NumericalFailure(source + ": blocks: the quad mesh Q failed its own check: " + quads.message + " (" +
                            std::to_string(quads.vertices.rows()) + " vertices; nothing was written)");
-  PlanPolygonMesh mesh;
+  return quads;
+}
+
+double plan_area(const FieldAlignedQuads& quads) {
+  double area = 0;
+  for (const auto& face : quads.faces) area += polygon_area(quads.vertices, face);
+  return area;
+}
+
+}  // namespace
+
+BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source) {
+  BlockQuads out;
+  FieldAlignedQuads quads = remesh_blocks(fields, block_size, source);
+  out.passes = quads.passes;
+  if (block_size > 0) {
+    const double goal = plan_area(quads) / (block_size * block_size);
+    auto miss = [goal](double faces) { return std::abs(faces / goal - 1); };
+    double spacing = block_size, faces = static_cast<double>(quads.faces.size());
+    while (out.passes < 4 && miss(faces) > 0.05) {
+      spacing *= std::sqrt(faces / goal);
+      FieldAlignedQuads again = remesh_blocks(fields, spacing, source);
+      ++out.passes;
+      faces = static_cast<double>(again.faces.size());
+      if (miss(faces) < miss(static_cast<double>(quads.faces.size()))) quads = std::move(again);
+    }
+  }
+  out.spacing = quads.edge_length;
+  PlanPolygonMesh& mesh = out.mesh;
   mesh.points = quads.vertices;
   mesh.faces = quads.faces;
   mesh.supported.resize(static_cast<size_t>(quads.vertices.rows()));
@@ -145,7 +176,7 @@ PlanPolygonMesh field_aligned_block_quads(const BlockFields& fields, double bloc
     (quads.vertices.rowwise() - pillar.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
     mesh.supported[nearest] = true;
   }
-  return mesh;
+  return out;
 }
 
 PlanDirectionField block_orientation_field(const BlockFields& fields) {

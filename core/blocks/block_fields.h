@@ -35,10 +35,24 @@ struct BlockFields {
 // without faces, and what compute_form_diagram_field throws.
 BlockFields block_fields(const Scene& scene, const std::string& source, int samples = 2500);
 
-// Q in plan at edge length block_size (0: about 500 vertices), vertices on
-// supported boundary stretches and the one nearest each pillar flagged
-// supported. Throws NumericalFailure when the remeshing fails its own check.
-PlanPolygonMesh field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source);
+// Q in plan and how its size was reached.
+struct BlockQuads {
+  PlanPolygonMesh mesh;
+  double spacing = 0;     // the remesher's streamline spacing h of the pass kept
+  int passes = 1;         // remeshings made (block_size > 0: at most 4)
+};
+
+// Q in plan at block size H = block_size: faces near A / H^2, A the plan
+// area, as a square grid of edge H has (0: the remesher's about 500
+// vertices). The streamline spacing h is not the edge length Q gets: lines
+// stop test_ratio h from a converging neighbour, and supported boundaries
+// crossed obliquely clip cells, so Q at h = H has 1.1-1.4x those faces
+// (docs/cli.md). From h = H, secant steps h <- h sqrt(F / F*) (F goes as
+// 1 / h^2) until F is within 5 % of F* = A / H^2, at most 4 passes; the
+// pass closest to F* is kept. Vertices on supported boundary stretches and
+// the one nearest each pillar are flagged supported. Throws
+// NumericalFailure when the remeshing fails its own check.
+BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source);
 
 // F at a plan point: the line field's direction in the triangle of M there
 // (+x outside M).

@@ -15,6 +15,7 @@
 #include "core/blocks/quad_surface_mesh.h"
 #include "core/blocks/sliding_chains.h"
 #include "core/input_error.h"
+#include "core/power/power_diagram.h"
 
 namespace voussoir {
 namespace {
@@ -176,6 +177,11 @@ nlohmann::json blocks_report(const SceneBlocksResult& result, const BlockAssembl
   for (const auto& block : assembly.blocks) supports += block.support;
   nlohmann::json report = {{"pattern", to_string(options.pattern)},
                            {"quad_faces", result.quad_faces},
+                           {"block_size", options.block_size},
+                           {"plan_area", result.plan_area},
+                           {"quad_mean_edge", result.quad_mean_edge},
+                           {"quad_spacing", result.quad_spacing},
+                           {"quad_passes", result.quad_passes},
                            {"blocks", v.num_blocks},
                            {"support_blocks", supports},
                            {"interfaces", assembly.interfaces.size()},
@@ -300,8 +306,12 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
       plan = scene_quad_mesh(scene, options.block_size);
     else if (options.quads == BlockQuadSource::FormDiagram)
       plan = form_diagram_quads(scene, options.block_size);
-    else
-      plan = field_aligned_block_quads(surface_fields(), options.block_size, source);
+    else {
+      BlockQuads remeshed = field_aligned_block_quads(surface_fields(), options.block_size, source);
+      plan = std::move(remeshed.mesh);
+      result.quad_spacing = remeshed.spacing;
+      result.quad_passes = remeshed.passes;
+    }
     c = quad_mesh_connectivity(plan.faces, static_cast<int>(plan.points.rows()));
   } catch (const InputError& error) {
     throw error.in(source);
@@ -312,6 +322,9 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
       make_quad_surface_mesh(lift_onto_surface(scene, plan.points, source), plan.faces, plan.supported, c);
 
   result.quad_faces = mesh.num_faces();
+  for (const auto& face : plan.faces) result.plan_area += polygon_area(plan.points, face);
+  for (int e = 0; e < c.num_edges(); ++e)
+    result.quad_mean_edge += (plan.points.row(c.edges(e, 0)) - plan.points.row(c.edges(e, 1))).norm() / c.num_edges();
   const PlanDirectionField field = options.pattern != BlockPatternKind::Staggered ? PlanDirectionField{}
                                    : options.field ? options.field
                                                    : block_orientation_field(surface_fields());

@@ -73,6 +73,10 @@ struct SceneBlocksResult {
   BlockValidation validation;
   StaggeredPatternResult staggered;  // counters (pattern "staggered" only)
   int quad_faces = 0;                // faces of Q
+  double plan_area = 0;              // Q's plan area A
+  double quad_mean_edge = 0;         // mean plan edge length of Q
+  double quad_spacing = 0;           // remesh: the streamline spacing h Q was made at (0 otherwise)
+  int quad_passes = 0;               // remesh: remeshings made to reach the block size
   int sliding_chains = 0;
   double seconds_fields = 0;         // M and the fields on S (block_fields.h), when used
   double seconds_quads = 0;          // Q itself (the remeshing, or splitting the given quads)
