@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "core/blocks/fold_vertex_normals.h"
 #include "core/input_error.h"
 
 namespace voussoir {
@@ -78,7 +79,7 @@ QuadSurfaceMesh make_quad_surface_mesh(const Eigen::MatrixX3d& points, const std
   QuadSurfaceMesh mesh;
   mesh.points = points;
   mesh.faces = faces;
-  mesh.normals = area_weighted_vertex_normals(points, faces);
+  mesh.normals = fold_vertex_normals(points, faces, area_weighted_vertex_normals(points, faces));
   mesh.supported = supported;
   mesh.supported.resize(static_cast<size_t>(points.rows()), false);
   mesh.open_boundary.assign(static_cast<size_t>(points.rows()), false);

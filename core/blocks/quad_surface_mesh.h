@@ -16,7 +16,8 @@ struct QuadSurfaceMesh {
   // Polygons (mostly quads), counter-clockwise seen from above S (the side
   // the normals point to), 0-based rows of `points`.
   std::vector<std::vector<int>> faces;
-  // #V by 3 unit normals of S (area-weighted face normals).
+  // #V by 3 unit normals of S (area-weighted face normals; at folds the
+  // axis of the cap triangles' normals, fold_vertex_normals.h).
   Eigen::MatrixX3d normals;
   // #V flags: on a boundary edge that is not supported (an open edge).
   std::vector<bool> open_boundary;
@@ -59,7 +60,7 @@ Eigen::MatrixX3d area_weighted_vertex_normals(const Eigen::MatrixX3d& points,
                                               const std::vector<std::vector<int>>& faces);
 
 // The quad surface mesh Q from points, faces and supported vertices: normals
-// and flags (open_boundary = on a boundary edge whose two ends are not both
+// (fold_vertex_normals of the area-weighted ones) and flags (open_boundary = on a boundary edge whose two ends are not both
 // supported).
 QuadSurfaceMesh make_quad_surface_mesh(const Eigen::MatrixX3d& points, const std::vector<std::vector<int>>& faces,
                                        const std::vector<bool>& supported, const QuadMeshConnectivity& connectivity);

@@ -53,6 +53,25 @@ TEST_P(BlocksOnForceFlow, EveryExampleGivesClosedBlocks) {
   EXPECT_EQ(blocks.sliding_chains, 0);  // the staggered pattern leaves no strip that slides off
 }
 
+// Stairs (t) at the form diagram's default 500 vertices: the fit folds on the
+// steps, where area-weighted vertex normals are up to 102 degrees off a cap
+// triangle and every thickness was refused. With the fold normals
+// (core/blocks/fold_vertex_normals.h) the blocks pass at 1 % thickness.
+TEST(BlocksOnForceFlowDefault, StairsStraightFoldsGiveClosedBlocks) {
+  const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/stairs_straight.json";
+  Scene scene = read_scene(path);
+  SceneFormDiagramOverrides force_flow;
+  force_flow.pattern = FormDiagramPattern::ForceFlow;
+  solve_scene_form_diagram(scene, path, force_flow);
+  const BestFitResult fit = solve_scene_bestfit(scene, path);
+  ASSERT_TRUE(fit.success) << fit.message;
+  SceneBlocksOptions options;
+  options.thickness = 0.01 * plan_diagonal(scene);
+  const SceneBlocksResult blocks = blocks_scene(scene, options, path);
+  test::expect_valid_blocks(blocks, scene);
+  EXPECT_EQ(blocks.sliding_chains, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Table1, BlocksOnForceFlow,
                          testing::Values("teaser", "stairs_straight", "stairs_smooth", "bumps", "tristar",
                                          "double_torus", "spiral", "jeronimos"),
