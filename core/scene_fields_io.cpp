@@ -179,7 +179,7 @@ StandAnalysis parse_stand_analysis(const Reader& in, const json& value) {
     stand.load = point3(in, object_member(in, load, "stand.load", "force"), "stand.load.force");
     stand.load_factor = in.number(object_member(in, load, "stand.load", "factor"), "stand.load.factor");
     const json& status = object_member(in, load, "stand.load", "status");
-    if (!status.is_string()) in.fail("stand.load.status", "must be a string", "write \"bounded\", \"unbounded\" or \"does not stand\"");
+    if (!status.is_string()) in.fail("stand.load.status", "must be a string", "write \"bounded\", \"unbounded\", \"above cap\" or \"does not stand\"");
     stand.load_status = status.get<std::string>();
   }
   return stand;

@@ -104,9 +104,13 @@ void add_stand_command(CLI::App& app) {
                     args->options.friction_margin.tolerance);
       else
         std::printf("  does not stand even with mu = %g\n", args->options.friction_margin.largest);
-      if (args->options.load)
-        std::printf("  load factor on block %d: %.6g (%s)\n", args->load_block, result.load_margin.factor,
-                    result.load_margin.status.c_str());
+      if (args->options.load) {
+        const LoadMarginResult& load = result.load_margin;
+        std::printf("  load factor on block %d: %.6g (%s)\n", args->load_block, load.factor, load.status.c_str());
+        if (load.status == "unbounded")
+          std::printf("  the load alone, without weight, is carried: %zu free blocks and %zu supports on its path\n",
+                      load.path_blocks.size(), load.path_supports.size());
+      }
       std::cout << "wrote " << args->output << "\n";
     }
   });

@@ -132,6 +132,27 @@ BlockAssembly overhanging_stack(int count, double shift, double length, double h
   return assembly;
 }
 
+BlockAssembly flat_lintel(int count, double span, double thickness, double depth, double density) {
+  BlockAssembly assembly;
+  assembly.density = density;
+  assembly.thickness = thickness;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const double length = span / count;
+  const Eigen::Vector3d end(thickness, depth, thickness);
+  const int left = add_box(assembly, {-(span + thickness) / 2, 0, 0}, end, I, true, density);
+  const int right = add_box(assembly, {(span + thickness) / 2, 0, 0}, end, I, true, density);
+  int previous = left;
+  for (int k = 0; k < count; ++k) {
+    const int block = add_box(assembly, {-span / 2 + (k + 0.5) * length, 0, 0}, {length, depth, thickness}, I,
+                              false, density);
+    // faces[5] is the box's -x side, faces[3] its +x side (add_hexahedron).
+    add_interface(assembly, previous, block, assembly.blocks[block].faces[5]);
+    previous = block;
+  }
+  add_interface(assembly, previous, right, assembly.blocks[previous].faces[3]);
+  return assembly;
+}
+
 BlockAssembly semicircular_arch(int voussoirs, double thickness_over_radius, double radius, double depth,
                                 double density) {
   return staggered_barrel_vault(1, voussoirs, thickness_over_radius, radius, depth, density);

@@ -24,6 +24,14 @@ BlockAssembly stack_on_slope(double slope, int count = 2, double sx = 1.0, doubl
 BlockAssembly overhanging_stack(int count, double shift, double length = 1.0, double height = 0.2,
                                 double depth = 0.5, double density = 2000);
 
+// A flat lintel: `count` boxes in a row along x (together `span` long,
+// `thickness` tall, `depth` deep) between two support boxes, every joint
+// vertical. With count = 1, a block wedged between two supports. A straight
+// horizontal strut fits through every joint, so between the fixed supports
+// any compression, and with friction any point load, is carried.
+BlockAssembly flat_lintel(int count, double span = 1.0, double thickness = 0.5, double depth = 0.5,
+                          double density = 2000);
+
 // A semicircular arch (centre line radius `radius`, thickness
 // thickness_over_radius * radius, depth `depth` along y) of `voussoirs` blocks
 // between radial joints, on two support blocks at its springings. Volumes,

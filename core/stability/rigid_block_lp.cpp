@@ -228,6 +228,18 @@ RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const 
   return read_solution(model, lp, layout, counts);
 }
 
+void blocks_carrying_force(const RigidBlockSystem& system, const Eigen::VectorXd& x, double tolerance,
+                           std::vector<int>& free_blocks, std::vector<int>& supports) {
+  std::vector<bool> carries(system.num_blocks, false);
+  for (size_t i = 0; i < system.frames.size(); ++i) {
+    double normal = 0;
+    for (int c = system.first_contact[i]; c < system.first_contact[i + 1]; ++c) normal += x(3 * c);
+    if (normal > tolerance) carries[system.interface_a[i]] = carries[system.interface_b[i]] = true;
+  }
+  for (int b = 0; b < system.num_blocks; ++b)
+    if (carries[b]) (system.equation_group[b] >= 0 ? free_blocks : supports).push_back(b);
+}
+
 Eigen::VectorXd rigid_block_residual(const RigidBlockSystem& system, const Eigen::VectorXd& x) {
   Eigen::VectorXd r = -system.rhs;
   for (size_t k = 0; k < system.values.size(); ++k) r(system.rows[k]) += system.values[k] * x(system.columns[k]);

@@ -70,6 +70,11 @@ struct RigidBlockLpSolution {
 
 RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp);
 
+// The free blocks and the supports whose interfaces carry a summed normal
+// force above `tolerance` in the contact unknowns x (scaled), ascending.
+void blocks_carrying_force(const RigidBlockSystem& system, const Eigen::VectorXd& x, double tolerance,
+                           std::vector<int>& free_blocks, std::vector<int>& supports);
+
 // |A x - b| of the equilibrium rows for the contact unknowns x (scaled).
 Eigen::VectorXd rigid_block_residual(const RigidBlockSystem& system, const Eigen::VectorXd& x);
 

@@ -81,6 +81,29 @@ FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double s
   return probe;
 }
 
+// Is the load alone carried, without the weights? Then lambda's LP is
+// unbounded (A f = P, f in the pyramids, is its recession direction). The
+// least total compression, at a vertex (the crossover's), gives a sparse
+// load path: the blocks and supports its forces touch.
+bool carries_load_alone(const RigidBlockSystem& system, const Eigen::VectorXd& load_column,
+                        const RigidBlockOptions& options, LoadMarginResult& result) {
+  RigidBlockSystem weightless = system;
+  weightless.rhs = load_column;
+  RigidBlockLp lp;
+  lp.method = RigidBlockLp::Method::BarrierCrossover;
+  lp.friction = options.friction;
+  lp.inscribed_pyramid = options.inscribed_pyramid;
+  const RigidBlockLpSolution solution = solve_rigid_block_lp(weightless, lp);
+  result.iterations += solution.iterations;
+  if (solution.status == 1) return false;
+  if (solution.status != 0)
+    throw NumericalFailure("load-margin LP without weight: CLP stopped with status " +
+                           std::to_string(solution.status) + " after " + std::to_string(solution.iterations) +
+                           " iterations");
+  blocks_carrying_force(system, solution.x, 1e-9 * solution.objective, result.path_blocks, result.path_supports);
+  return true;
+}
+
 }  // namespace
 
 LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& load, const RigidBlockOptions& options,
@@ -124,7 +147,12 @@ LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& lo
     throw NumericalFailure("load-margin LP: CLP stopped with status " + std::to_string(solution.status) + " after " +
                            std::to_string(solution.iterations) + " iterations");
   result.factor = solution.x(solution.columns - 1);
-  result.status = result.factor >= (1 - 1e-9) * lp.load_cap ? "unbounded" : "bounded";
+  result.status = "bounded";
+  if (result.factor >= (1 - 1e-9) * lp.load_cap) {
+    result.status = carries_load_alone(system, lp.load_column, options, result) ? "unbounded" : "above cap";
+    const auto load_block = std::find(result.path_blocks.begin(), result.path_blocks.end(), load.block);
+    if (load_block != result.path_blocks.end()) std::rotate(result.path_blocks.begin(), load_block, load_block + 1);
+  }
   return result;
 }
 

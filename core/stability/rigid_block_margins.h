@@ -32,12 +32,20 @@ struct PointLoad {
 };
 
 struct LoadMarginResult {
-  // "bounded": lambda is the largest factor; "unbounded": any multiple is
-  // carried (reported as the cap, e.g. pushing a block down on its support);
-  // "does not stand": infeasible even unloaded (lambda = 0).
+  // "bounded": lambda is the largest factor; "unbounded": the assembly
+  // carries the load alone, without its weight, so any multiple is carried
+  // (reported as the cap, e.g. pushing a block down on its support, or a
+  // block clamped on a straight strut between supports); "above cap": lambda
+  // reached the cap but the load alone is not carried, so the factor is
+  // finite and above it; "does not stand": infeasible even unloaded
+  // (lambda = 0).
   std::string status;
   double factor = 0;
   int iterations = 0;
+  // "unbounded": the least-compression forces that carry the load without
+  // weight (the ray along which lambda grows): the free blocks and supports
+  // on that load path, the load block first; the rest carry nothing.
+  std::vector<int> path_blocks, path_supports;
 };
 
 // Inputs:
@@ -45,6 +53,9 @@ struct LoadMarginResult {
 //   load     the load direction and size (lambda multiplies it)
 //   options  friction, gravity
 //   cap      lambda's cap as a multiple of the mean block weight over |force|
+// Unbounded is decided exactly: lambda's LP is unbounded iff the load alone
+// is carried (a recession direction A f = P, f in the pyramids), so a factor
+// at the cap is confirmed by that LP and its load path is reported.
 // Throws InputError when the block is out of range or a support, or the
 // force is zero.
 LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& load,
