@@ -82,13 +82,14 @@ FrictionProbe probe_friction(const RigidBlockSystem& system, double mu, double s
 }
 
 // Is the load alone carried, without the weights? Then lambda's LP is
-// unbounded (A f = P, f in the pyramids, is its recession direction). The
+// unbounded (A f = -P, f in the pyramids, is its recession direction: the
+// load column sits beside the contact columns, A f + lambda P = weights). The
 // least total compression, at a vertex (the crossover's), gives a sparse
 // load path: the blocks and supports its forces touch.
 bool carries_load_alone(const RigidBlockSystem& system, const Eigen::VectorXd& load_column,
                         const RigidBlockOptions& options, LoadMarginResult& result) {
   RigidBlockSystem weightless = system;
-  weightless.rhs = load_column;
+  weightless.rhs = -load_column;
   RigidBlockLp lp;
   lp.method = RigidBlockLp::Method::BarrierCrossover;
   lp.friction = options.friction;

@@ -54,7 +54,8 @@ struct LoadMarginResult {
 //   options  friction, gravity
 //   cap      lambda's cap as a multiple of the mean block weight over |force|
 // Unbounded is decided exactly: lambda's LP is unbounded iff the load alone
-// is carried (a recession direction A f = P, f in the pyramids), so a factor
+// is carried (contact forces f in the pyramids that balance P by themselves,
+// its recession direction), so a factor
 // at the cap is confirmed by that LP and its load path is reported.
 // Throws InputError when the block is out of range or a support, or the
 // force is zero.

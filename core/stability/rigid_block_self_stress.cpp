@@ -9,7 +9,11 @@
 
 namespace voussoir {
 
-SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const RigidBlockOptions& options) {
+SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const RigidBlockOptions& options,
+                                         int through) {
+  if (through >= system.num_blocks || (through >= 0 && system.equation_group[through] < 0))
+    throw OptionError("self-stress block " + std::to_string(through), "is not a free block",
+                      "give a free block, or -1 for a self-stress anywhere");
   // The equilibrium rows with no weight, and one more: sum f_n = 1.
   RigidBlockSystem unloaded = system;
   const int normalisation = static_cast<int>(system.rhs.size());
@@ -17,7 +21,9 @@ SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const R
   unloaded.rhs(normalisation) = 1;
   // Interfaces between two supports carry nothing the rows see: left out.
   for (size_t i = 0; i < system.frames.size(); ++i) {
-    if (system.equation_group[system.interface_a[i]] < 0 && system.equation_group[system.interface_b[i]] < 0) continue;
+    const int a = system.interface_a[i], b = system.interface_b[i];
+    if (through >= 0 ? a != through && b != through : system.equation_group[a] < 0 && system.equation_group[b] < 0)
+      continue;
     for (int c = system.first_contact[i]; c < system.first_contact[i + 1]; ++c) {
       unloaded.rows.push_back(normalisation);
       unloaded.columns.push_back(3 * c);
@@ -38,11 +44,12 @@ SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const R
     throw NumericalFailure("self-stress LP: CLP stopped with status " + std::to_string(solution.status) + " after " +
                            std::to_string(solution.iterations) + " iterations");
   result.exists = true;
-  // Sum f_n = 1 (a mean block weight): 1e-9 of it is round-off.
+  // Sum f_n = 1 (a mean block weight): 1e-9 of it is round-off; the ratio
+  // is taken where f_n is well above CLP's tolerance (1e-7).
   blocks_carrying_force(system, solution.x, 1e-9, result.blocks, result.supports);
   for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) {
     const Eigen::Vector3d f = solution.x.segment<3>(3 * c);
-    if (f(0) > 1e-9) result.largest_friction_ratio = std::max(result.largest_friction_ratio, f.tail<2>().norm() / f(0));
+    if (f(0) > 1e-5) result.largest_friction_ratio = std::max(result.largest_friction_ratio, f.tail<2>().norm() / f(0));
   }
   return result;
 }

@@ -11,7 +11,9 @@
 // and Ahmed 2006: loosely laid blocks carry no prestress.
 //
 // One LP: A f = 0 with the normal forces summing to one mean free-block
-// weight (f >= 0 in the pyramids); feasible iff a self-stress exists.
+// weight (f >= 0 in the pyramids); feasible iff a self-stress exists. With a
+// block given, only the normal forces on that block's interfaces are summed:
+// feasible iff a self-stress clamps that block.
 
 #include <vector>
 
@@ -23,7 +25,7 @@ struct SelfStressResult {
   bool exists = false;
   // When it exists: the free blocks and supports whose interfaces carry the
   // self-stress found (a vertex of the LP, so a small one), and its largest
-  // |f_t| / f_n over the contacts that carry force.
+  // |f_t| / f_n over the contacts carrying more than 1e-5 of it.
   std::vector<int> blocks, supports;
   double largest_friction_ratio = 0;
   int iterations = 0;
@@ -32,7 +34,10 @@ struct SelfStressResult {
 // Inputs:
 //   system   precompute_rigid_blocks
 //   options  friction, pyramid
-// Throws NumericalFailure when CLP stops without a verdict.
-SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const RigidBlockOptions& options = {});
+//   through  a free block the self-stress must press on, or -1 for any
+// Throws OptionError when `through` is not a free block, NumericalFailure
+// when CLP stops without a verdict.
+SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const RigidBlockOptions& options = {},
+                                         int through = -1);
 
 }  // namespace voussoir

@@ -16,6 +16,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/input_error.h"
 #include "core/stability/block_assembly_generators.h"
 #include "core/stability/rigid_block_equilibrium.h"
 #include "core/stability/rigid_block_margins.h"
@@ -176,6 +177,8 @@ TEST(RigidBlockMargins, SelfStressOnlyWhereAStrutFits) {
   EXPECT_TRUE(lintel.exists);
   EXPECT_EQ(lintel.blocks.size(), 5u);
   EXPECT_EQ(lintel.supports, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, 4).exists);
+  EXPECT_THROW(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, 0), InputError);
   // No straight line from springing to springing stays in a semicircular
   // arch, and a box on one support has nothing to push against.
   EXPECT_FALSE(rigid_block_self_stress(precompute_rigid_blocks(semicircular_arch(20, 0.12)), options).exists);
