@@ -134,7 +134,11 @@ struct ViewerApp {
   void answer_replace(char answer);     // 'r' replace, 'c' cancel
   void handle_dropped_files();
   std::string screenshot_folder() const;
-  void screenshot(int pane);            // -1: whole window
+  void screenshot(int pane);            // -1: whole window; writes the frame drawn last
+  // F12 and the Screenshot button ask for the frame drawn after the event, so
+  // that the picture shows what the event changed and no tooltip the pointer
+  // has since left; the frame loop takes it once that frame is drawn.
+  std::optional<int> requested_screenshot;
   void fit_all();
   // viewer_panels.cpp: the side panel
   void draw_panels();

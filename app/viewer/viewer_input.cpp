@@ -242,7 +242,7 @@ void handle_keys(ViewerApp& app) {
     } else if (ctrl && key == GLFW_KEY_Q) {
       app.request({PendingAction::Quit, ""});
     } else if (!ctrl && key == GLFW_KEY_F12) {
-      app.screenshot(shift ? app.hover_pane : -1);
+      app.requested_screenshot = shift ? app.hover_pane : -1;
     } else if (!ctrl && key == GLFW_KEY_F) {
       app.fit_all();
     } else if (!ctrl && key == GLFW_KEY_1) {

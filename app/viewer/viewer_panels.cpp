@@ -192,7 +192,7 @@ void ViewerApp::draw_file_buttons(float width) {
   ImGui::SameLine();
   if (ImGui::Button("Save as...", ImVec2(quarter, 0))) ask_save_as();
   const float fifth = (width - 4 * spacing) / 5;
-  if (ImGui::Button("Screenshot", ImVec2(fifth * 1.4f, 0))) screenshot(-1);
+  if (ImGui::Button("Screenshot", ImVec2(fifth * 1.4f, 0))) requested_screenshot = -1;
   item_tooltip("A PNG of the window, beside the scene (F12); Shift+F12: the view under the mouse");
   ImGui::SameLine();
   if (ImGui::Button("Export", ImVec2(fifth, 0))) {

@@ -395,6 +395,10 @@ StepScript frame_loop(const ViewerOptions& options, ViewerApp& app) {
     handle_ui(app, pixel_ratio, gap);
     update_views(app, benchmark);
     render_frame(app, fb_width, fb_height, num_panes, pixel_ratio, benchmark);
+    if (app.requested_screenshot) {
+      app.screenshot(*app.requested_screenshot);
+      app.requested_screenshot.reset();
+    }
     end_frame(options, app, frame_start, pixel_ratio, benchmark, ready_written);
   }
   return script;
