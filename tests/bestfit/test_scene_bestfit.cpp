@@ -235,6 +235,12 @@ std::string failure_message(const std::string& block) {
   return "";
 }
 
+// The failure of the 0.3-spaced dome fitted with the block's `fields` added.
+std::string dome_failure(const std::string& fields) {
+  return failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"}, )json" + fields + "}");
+}
+
 // The number after `name ` in `text` (NaN when absent).
 double figure(const std::string& text, const std::string& name) {
   const size_t at = text.find(name + " ");
@@ -246,9 +252,7 @@ double figure(const std::string& text, const std::string& name) {
 // an angle, and that angle is the one in the figures; there is no surface
 // yet, so no d_H and no residual.
 TEST(SceneBestFit, FailureReportsTheFiguresItReachedNotZeros) {
-  const std::string message = failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
-      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"},
-      "tolerance_deg": 1e-15})json");
+  const std::string message = dome_failure(R"("tolerance_deg": 1e-15)");
   ASSERT_NE(message.find("did not converge"), std::string::npos) << message;
   const size_t stated = message.find("corresponding edges is ");
   ASSERT_NE(stated, std::string::npos) << message;
@@ -262,9 +266,7 @@ TEST(SceneBestFit, FailureReportsTheFiguresItReachedNotZeros) {
     EXPECT_EQ(message.find(std::string(name) + " 0,"), std::string::npos) << message;
 
   // A fit farther than max_hausdorff_normalized: the d_H it states is the d_H in the figures.
-  const std::string far = failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
-      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"},
-      "max_iterations": 5, "max_hausdorff_normalized": 1e-9})json");
+  const std::string far = dome_failure(R"("max_iterations": 5, "max_hausdorff_normalized": 1e-9)");
   const size_t away = far.find("found is ");
   ASSERT_NE(away, std::string::npos) << far;
   const double distance = std::stod(far.substr(away + 9));
@@ -275,9 +277,7 @@ TEST(SceneBestFit, FailureReportsTheFiguresItReachedNotZeros) {
 
   // A result whose residual exceeds max_relative_residual is a failure that
   // states the residual it measured, the same figure as in its figures.
-  const std::string unbalanced = failure_message(R"json({"target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
-      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.3}, "supports": {"boundary": "all"},
-      "max_iterations": 5, "max_relative_residual": 1e-300})json");
+  const std::string unbalanced = dome_failure(R"("max_iterations": 5, "max_relative_residual": 1e-300)");
   const size_t stated_residual = unbalanced.find("max relative residual ");
   ASSERT_NE(stated_residual, std::string::npos) << unbalanced;
   const double residual = std::stod(unbalanced.substr(stated_residual + 22));
