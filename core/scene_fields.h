@@ -132,7 +132,8 @@ struct StandAnalysis {
   // bisection's largest mu).
   double smallest_friction = -1;
   // The load factor of the point load, when one was given (load_block >= 0):
-  // "bounded", "unbounded" (factor is then the cap) or "does not stand".
+  // "bounded", "unbounded" (the load alone is carried; factor is then the
+  // cap), "above cap" (finite, beyond the cap) or "does not stand".
   int load_block = -1;
   Eigen::Vector3d load = Eigen::Vector3d::Zero();
   double load_factor = 0;

@@ -11,6 +11,11 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$1
 shift
+# Only a fresh folder or an earlier build folder is removed, never the sources.
+if [ -e "$BUILD" ] && [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  echo "bench-release-build: $BUILD exists and is not a build folder (no CMakeCache.txt); give a new folder" >&2
+  exit 2
+fi
 rm -rf "$BUILD"
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 bash "$ROOT/scripts/time-build.sh" "$BUILD" "Release ${*:-(no arguments)}"

@@ -45,7 +45,7 @@ TESTS=()
 for source in "$ROOT"/tests/core/test_*.cpp; do TESTS+=("$(basename "$source" .cpp)"); done
 HARNESSES="fuzz_scene_reader fuzz_target_readers fuzz_compas_reader"
 # The command-line test programs SANITIZE_SCOPE=ci runs against the sanitized voussoir, the
-# slowest first (two run at a time); PROGRAM:FILTER runs a GoogleTest filter's
+# slowest first (one per core); PROGRAM:FILTER runs a GoogleTest filter's
 # cases only. What is left out, and why (seconds under the sanitizers), is
 # CI_CLI_LEFT_OUT, printed by the stage; docs/testing.md has the figures.
 CI_CLI_TESTS=${CI_CLI_TESTS:-test_viewer_render test_cli_faults:-Faults.InputRemovedDuringARunDoesNotAffectIt \
@@ -117,6 +117,10 @@ for h in $FUZZED; do
 done
 status=0
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done
-for h in $FUZZED; do grep '^|' "$BUILD/fuzz-$h.txt"; done | awk '!seen[$0]++'
-[ "$status" = 0 ] || { echo "sanitize: a fuzz run found something (the table above)" >&2; exit 1; }
+for h in $FUZZED; do grep '^|' "$BUILD/fuzz-$h.txt" || true; done | awk '!seen[$0]++'
+if [ "$status" != 0 ]; then
+  for h in $FUZZED; do echo "--- $BUILD/fuzz-$h.txt (last 40 lines)" >&2; tail -40 "$BUILD/fuzz-$h.txt" >&2; done
+  echo "sanitize: a fuzz run failed or found something (its log above)" >&2
+  exit 1
+fi
 echo "sanitize: done in $(( $(date +%s) - start )) s"

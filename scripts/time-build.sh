@@ -16,7 +16,7 @@ load=$(cut -d' ' -f1-3 /proc/loadavg)
   >"$BUILD/build-log.txt" || { tail -30 "$BUILD/build-log.txt" >&2; exit 1; }
 read -r wall user system rss <"$BUILD/time.txt"
 # ninja numbers its steps [N/TOTAL] (a dry run stops at CMake's re-check of the globs)
-steps=$(grep -o '^\[[0-9]*/[0-9]*\]' "$BUILD/build-log.txt" | tail -1 | sed 's|.*/||; s|]||')
+steps=$(grep -o '^\[[0-9]*/[0-9]*\]' "$BUILD/build-log.txt" | tail -1 | sed 's|.*/||; s|]||' || true)
 echo "| build | steps | wall (s) | user CPU (s) | system CPU (s) | peak RSS (MB) | load before / after |"
 echo "|---|---:|---:|---:|---:|---:|---|"
 echo "| $LABEL | $steps | $wall | $user | $system | $((rss / 1024)) | $load / $(cut -d' ' -f1-3 /proc/loadavg) |"

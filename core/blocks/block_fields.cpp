@@ -157,9 +157,14 @@ BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_siz
     const double goal = plan_area(quads) / (block_size * block_size);
     auto miss = [goal](double faces) { return std::abs(faces / goal - 1); };
     double spacing = block_size, faces = static_cast<double>(quads.faces.size());
-    while (out.passes < 4 && miss(faces) > 0.05) {
+    while (out.passes < 4 && miss(faces) > 0.05 && faces > 0) {
       spacing *= std::sqrt(faces / goal);
-      FieldAlignedQuads again = remesh_blocks(fields, spacing, source);
+      FieldAlignedQuads again;
+      try {
+        again = remesh_blocks(fields, spacing, source);
+      } catch (const NumericalFailure&) {
+        break;  // a retry that fails its own check keeps the valid pass before it
+      }
       ++out.passes;
       faces = static_cast<double>(again.faces.size());
       if (miss(faces) < miss(static_cast<double>(quads.faces.size()))) quads = std::move(again);

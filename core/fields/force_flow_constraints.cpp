@@ -305,7 +305,7 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
   const CurvatureDirections& c = result.curvature;
   const double largest = c.k_max.size() ? std::max(c.k_max.cwiseAbs().maxCoeff(), c.k_min.cwiseAbs().maxCoeff()) : 0;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    if (!hard[t] && c.gaussian[t] < -options.anticlastic_tolerance * largest * largest) {
+    if (!hard[t] && c.gaussian[t] < -options.anticlastic_threshold * largest * largest) {
       result.constraints.soft_triangles.push_back(static_cast<int>(t));
       result.constraints.soft_angles.push_back(c.min_direction[t]);
       result.constraints.soft_weights.push_back(options.omega);

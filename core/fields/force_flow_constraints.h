@@ -59,9 +59,9 @@ struct ForceFlowOptions {
   // Two hard directions in one triangle agree when they differ by a multiple
   // of 2 pi / N up to this.
   double agreement_degrees = 5;
-  // Triangles are anticlastic when K < -anticlastic_tolerance * (largest |k|)^2,
+  // Triangles are anticlastic when K < -anticlastic_threshold * (largest |k|)^2,
   // so round-off on flat or cylindrical parts is not taken for K < 0.
-  double anticlastic_tolerance = 1e-4;
+  double anticlastic_threshold = 1e-4;
   CurvatureOptions curvature;
   std::string source = "field constraints";  // named in InputErrors
 };

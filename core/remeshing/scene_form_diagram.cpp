@@ -92,7 +92,7 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.mesh.min_samples = result.spec.samples;
   options.heuristics.heuristics = result.spec.heuristics;
   options.heuristics.supported_edge_weight = result.spec.supported_edge_weight;
-  options.heuristics.anticlastic_tolerance = result.spec.anticlastic_threshold;
+  options.heuristics.anticlastic_threshold = result.spec.anticlastic_threshold;
   options.heuristics.source = source;
   result.field = compute_form_diagram_field(domain, target, constraints, options);
 

@@ -34,7 +34,7 @@ struct FormDiagramSpec {
   int samples = 10000;        // at least this many vertices in M (Panozzo Sec. 4.2)
   double supported_edge_weight = ForceFlowOptions().supported_edge_weight;  // with `all` (core/fields/force_flow_constraints.h)
   // With `all`: heuristic 2 constrains triangles with K < -threshold (largest |k|)^2 (docs/fields.md).
-  double anticlastic_threshold = ForceFlowOptions().anticlastic_tolerance;
+  double anticlastic_threshold = ForceFlowOptions().anticlastic_threshold;
 };
 
 // What the command line may set over the block.

@@ -11,7 +11,7 @@ namespace voussoir {
 
 SelfStressResult rigid_block_self_stress(const RigidBlockSystem& system, const RigidBlockOptions& options,
                                          int through) {
-  if (through >= system.num_blocks || (through >= 0 && system.equation_group[through] < 0))
+  if (through < -1 || through >= system.num_blocks || (through >= 0 && system.equation_group[through] < 0))
     throw OptionError("self-stress block " + std::to_string(through), "is not a free block",
                       "give a free block, or -1 for a self-stress anywhere");
   // The equilibrium rows with no weight, and one more: sum f_n = 1.

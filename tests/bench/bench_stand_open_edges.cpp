@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
                   self.supports.size(), self.largest_friction_ratio);
     std::printf("\n");
     // BENCH_STAND_SELF_STRESS_MU=1: the least mu with a self-stress, by
-    // bisection to 1e-3 between the least mu that stands and options.friction.
+    // bisection to 1e-3 between 0 and options.friction.
     if (self.exists && std::getenv("BENCH_STAND_SELF_STRESS_MU")) {
       double lo = 0, hi = options.friction;
       while (hi - lo > 1e-3) {

@@ -55,8 +55,8 @@ TEST_P(BlocksOnForceFlow, EveryExampleGivesClosedBlocks) {
 
 // Stairs (t) at the form diagram's default 500 vertices: the fit folds on the
 // steps, where area-weighted vertex normals are up to 102 degrees off a cap
-// triangle and every thickness was refused. With the fold normals
-// (core/blocks/fold_vertex_normals.h) the blocks pass at 1 % thickness.
+// triangle, so caps offset along them cross at any thickness. With the fold
+// normals (core/blocks/fold_vertex_normals.h) the blocks are valid at 1 %.
 TEST(BlocksOnForceFlowDefault, StairsStraightFoldsGiveClosedBlocks) {
   const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/stairs_straight.json";
   Scene scene = read_scene(path);

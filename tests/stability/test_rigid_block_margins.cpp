@@ -179,6 +179,7 @@ TEST(RigidBlockMargins, SelfStressOnlyWhereAStrutFits) {
   EXPECT_EQ(lintel.supports, (std::vector<int>{0, 1}));
   EXPECT_TRUE(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, 4).exists);
   EXPECT_THROW(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, 0), InputError);
+  EXPECT_THROW(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, -5), InputError);
   // No straight line from springing to springing stays in a semicircular
   // arch, and a box on one support has nothing to push against.
   EXPECT_FALSE(rigid_block_self_stress(precompute_rigid_blocks(semicircular_arch(20, 0.12)), options).exists);
