@@ -141,12 +141,6 @@ FieldAlignedQuads remesh_blocks(const BlockFields& fields, double spacing, const
   return quads;
 }
 
-double plan_area(const FieldAlignedQuads& quads) {
-  double area = 0;
-  for (const auto& face : quads.faces) area += polygon_area(quads.vertices, face);
-  return area;
-}
-
 }  // namespace
 
 BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source) {
@@ -154,7 +148,7 @@ BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_siz
   FieldAlignedQuads quads = remesh_blocks(fields, block_size, source);
   out.passes = quads.passes;
   if (block_size > 0) {
-    const double goal = plan_area(quads) / (block_size * block_size);
+    const double goal = polygons_area(quads.vertices, quads.faces) / (block_size * block_size);
     auto miss = [goal](double faces) { return std::abs(faces / goal - 1); };
     double spacing = block_size, faces = static_cast<double>(quads.faces.size());
     while (out.passes < 4 && miss(faces) > 0.05 && faces > 0) {

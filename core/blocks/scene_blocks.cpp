@@ -322,7 +322,7 @@ SceneBlocksResult blocks_scene(Scene& scene, const SceneBlocksOptions& options, 
       make_quad_surface_mesh(lift_onto_surface(scene, plan.points, source), plan.faces, plan.supported, c);
 
   result.quad_faces = mesh.num_faces();
-  for (const auto& face : plan.faces) result.plan_area += polygon_area(plan.points, face);
+  result.plan_area = polygons_area(plan.points, plan.faces);
   for (int e = 0; e < c.num_edges(); ++e)
     result.quad_mean_edge += (plan.points.row(c.edges(e, 0)) - plan.points.row(c.edges(e, 1))).norm() / c.num_edges();
   const PlanDirectionField field = options.pattern != BlockPatternKind::Staggered ? PlanDirectionField{}

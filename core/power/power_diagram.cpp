@@ -92,4 +92,10 @@ double polygon_area(const Eigen::MatrixX2d& points, const std::vector<int>& poly
   return area;
 }
 
+double polygons_area(const Eigen::MatrixX2d& points, const std::vector<std::vector<int>>& polygons) {
+  double area = 0;
+  for (const std::vector<int>& polygon : polygons) area += polygon_area(points, polygon);
+  return area;
+}
+
 }  // namespace voussoir

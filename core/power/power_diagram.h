@@ -38,5 +38,7 @@ std::vector<std::vector<int>> power_cell_polygons(const PowerDiagram& diagram, c
 
 // Shoelace area of a polygon given by indices into points (#P by 2).
 double polygon_area(const Eigen::MatrixX2d& points, const std::vector<int>& polygon);
+// The summed signed area of polygons given by indices into points (#P by 2).
+double polygons_area(const Eigen::MatrixX2d& points, const std::vector<std::vector<int>>& polygons);
 
 }  // namespace voussoir

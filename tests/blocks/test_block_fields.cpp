@@ -27,7 +27,7 @@ struct QuadFigures {
 QuadFigures figures(const PlanPolygonMesh& mesh) {
   QuadFigures out;
   out.faces = static_cast<int>(mesh.faces.size());
-  for (const auto& face : mesh.faces) out.area += polygon_area(mesh.points, face);
+  out.area = polygons_area(mesh.points, mesh.faces);
   const QuadMeshConnectivity c = quad_mesh_connectivity(mesh.faces, static_cast<int>(mesh.points.rows()));
   for (int e = 0; e < c.num_edges(); ++e)
     out.mean_edge += (mesh.points.row(c.edges(e, 0)) - mesh.points.row(c.edges(e, 1))).norm() / c.num_edges();
@@ -35,10 +35,7 @@ QuadFigures figures(const PlanPolygonMesh& mesh) {
 }
 
 double scene_plan_area(const Scene& scene) {
-  double area = 0;
-  const Eigen::MatrixX2d plan = scene.vertices.leftCols<2>();
-  for (const auto& face : scene.faces) area += polygon_area(plan, face);
-  return area;
+  return polygons_area(scene.vertices.leftCols<2>(), scene.faces);
 }
 
 class BlockQuadsAtSize : public testing::TestWithParam<const char*> {};
