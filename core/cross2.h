@@ -1,6 +1,6 @@
 // The cross product of two plan vectors (its z component): twice the signed
 // area of the triangle they span, positive when b turns counter-clockwise
-// from a. One definition for the power diagram's files.
+// from a. One definition for core's files.
 #pragma once
 
 #include <Eigen/Core>

@@ -42,22 +42,19 @@ def gaussian_curvature(h, x, y, d):
     return (hxx * hyy - hxy * hxy) / (1 + hx * hx + hy * hy) ** 2
 
 
-def corner_count(points):
+def straight_corners(points):
+    """Corners of a polygon whose angle is above 165 degrees (a T-junction's straight corner)."""
     n = len(points)
-    corners, straight = 0, 0
+    straight = 0
     for k in range(n):
         ax, ay = points[k - 1]
         bx, by = points[k]
         cx, cy = points[(k + 1) % n]
         u = (ax - bx, ay - by)
         v = (cx - bx, cy - by)
-        angle = math.degrees(math.atan2(u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]))
-        angle = abs(angle)
-        if angle > 165:
+        if abs(math.degrees(math.atan2(u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]))) > 165:
             straight += 1
-        else:
-            corners += 1
-    return corners, straight
+    return straight
 
 
 def census(path):
@@ -102,7 +99,7 @@ def census(path):
         near = any(math.hypot(cx - sx, cy - sy) < h for sx, sy, _ in singular)
         if near:
             kinds["sing"] += 1
-        elif corner_count(points)[1] > 0:
+        elif straight_corners(points) > 0:
             kinds["T"] += 1
         else:
             kinds["other"] += 1

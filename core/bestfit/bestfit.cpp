@@ -55,11 +55,7 @@ TriangleMesh target_surface_of(const BestFitInput& input, const BestFitOptions& 
 
 // d_H from `surface` to the target at the options' sample spacing.
 double hausdorff_to_target(const TriangleMesh& surface, const TriangleMesh& target, const BestFitOptions& options) {
-  const double spacing =
-      options.hausdorff_spacing > 0
-          ? options.hausdorff_spacing
-          : std::max(bounding_box_diagonal(surface), bounding_box_diagonal(target)) / options.hausdorff_divisions;
-  return hausdorff_distance(surface, target, spacing);
+  return hausdorff_distance(surface, target, options.hausdorff_spacing, nullptr, options.hausdorff_divisions);
 }
 
 // The figures of the state a failure reached: the angle once Gamma* exists,

@@ -177,9 +177,10 @@ double bounding_box_diagonal(const TriangleMesh& mesh) {
   return (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
 }
 
-double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing, HausdorffWork* work) {
+double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing, HausdorffWork* work,
+                          int divisions) {
   if (first.triangles.rows() == 0 || second.triangles.rows() == 0) return std::numeric_limits<double>::infinity();
-  if (!(spacing > 0)) spacing = std::max(bounding_box_diagonal(first), bounding_box_diagonal(second)) / 400;
+  if (!(spacing > 0)) spacing = std::max(bounding_box_diagonal(first), bounding_box_diagonal(second)) / divisions;
   return std::max(one_sided(first, second, spacing, work), one_sided(second, first, spacing, work));
 }
 

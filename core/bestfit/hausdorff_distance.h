@@ -31,9 +31,10 @@ struct HausdorffWork {
   long triangle_tests = 0;
 };
 
-// spacing <= 0: 1/400 of the larger bounding-box diagonal. work (optional) adds what it cost.
+// spacing <= 0: 1/divisions of the larger bounding-box diagonal. work
+// (optional) adds what it cost.
 double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing = 0,
-                          HausdorffWork* work = nullptr);
+                          HausdorffWork* work = nullptr, int divisions = 400);
 
 // Bounding-box diagonal of a mesh.
 double bounding_box_diagonal(const TriangleMesh& mesh);

@@ -7,13 +7,13 @@
 #include "core/cross2.h"
 #include "core/input_error.h"
 #include "core/power/boundary_conditions.h"
+#include "core/power/power_diagram.h"
 
 namespace voussoir {
 
 bool loop_is_convex(const Eigen::MatrixX2d& V, const std::vector<int>& loop) {
-  double area = 0;
+  const double area = polygon_area(V, loop);
   const size_t n = loop.size();
-  for (size_t k = 0; k < n; ++k) area += cross2(V.row(loop[k]).transpose(), V.row(loop[(k + 1) % n]).transpose());
   for (size_t k = 0; k < n; ++k) {
     const Eigen::Vector2d in = (V.row(loop[k]) - V.row(loop[(k + n - 1) % n])).transpose();
     const Eigen::Vector2d out = (V.row(loop[(k + 1) % n]) - V.row(loop[k])).transpose();
@@ -23,10 +23,8 @@ bool loop_is_convex(const Eigen::MatrixX2d& V, const std::vector<int>& loop) {
 }
 
 std::vector<int> vertices_outside_convex_loop(const Eigen::MatrixX2d& V, const std::vector<int>& loop) {
-  double area = 0;
   const size_t n = loop.size();
-  for (size_t k = 0; k < n; ++k) area += cross2(V.row(loop[k]).transpose(), V.row(loop[(k + 1) % n]).transpose());
-  const double side = area > 0 ? 1 : -1;  // the inside is on the left of a CCW loop
+  const double side = polygon_area(V, loop) > 0 ? 1 : -1;  // the inside is on the left of a CCW loop
   const double extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   // Signed distance to each edge's line, inside positive; one column pass per edge.
   Eigen::VectorXd nearest = Eigen::VectorXd::Constant(V.rows(), std::numeric_limits<double>::infinity());

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/cross2.h"
 #include "core/power/triangle_edge_topology.h"
 
 namespace voussoir {
@@ -42,8 +43,6 @@ class Quadratic final : public StressPotentialField {
  private:
   QuadraticPotential q_;
 };
-
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 class PiecewiseLinear final : public StressPotentialField {
  public:

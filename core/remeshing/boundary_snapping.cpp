@@ -1,5 +1,6 @@
 #include "core/remeshing/boundary_snapping.h"
 
+#include "core/cross2.h"
 #include "core/remeshing/plan_graph_cleanup.h"
 #include "core/remeshing/planar_faces.h"
 #include "core/remeshing/segment_crossings.h"
@@ -13,7 +14,6 @@ namespace voussoir {
 
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // One snap: the triangle (p1, p2, c) CCW with p1 p2 on a supported chain,
 // its neighbours X across c p1 and Y across c p2, and what changes.
@@ -142,7 +142,7 @@ class Snapper {
       const int o = g_.edges[e][0] == p ? g_.edges[e][1] : g_.edges[e][0];
       if (o == q || g_.edge_chain[e] != chain) continue;
       const Eigen::Vector2d u = g_.points[p] - g_.points[o], w = g_.points[q] - g_.points[p];
-      if (std::abs(cross(u, w)) > options_.straight_sine * u.norm() * w.norm() || u.dot(w) <= 0) return -1;
+      if (std::abs(cross2(u, w)) > options_.straight_sine * u.norm() * w.norm() || u.dot(w) <= 0) return -1;
       return o;
     }
     return -1;

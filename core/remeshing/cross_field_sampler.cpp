@@ -1,5 +1,6 @@
 #include "core/remeshing/cross_field_sampler.h"
 
+#include "core/cross2.h"
 #include "core/input_error.h"
 
 #include <algorithm>
@@ -10,7 +11,6 @@ namespace voussoir {
 
 namespace {
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Barycentric coordinates of p in triangle (a, b, c).
 Eigen::Vector3d barycentric(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -31,7 +31,8 @@ class Continuer {
 
   // Makes one line; false when no T-junction has a line left to make.
   bool continue_one(TJunctionLines& out) {
-    faces_ = trace_planar_faces(g_).faces;
+    if (!faces_traced_) faces_ = trace_planar_faces(g_).faces;
+    faces_traced_ = false;
     index();
     for (size_t f = 0; f < faces_.size(); ++f) {
       const auto& face = faces_[f];
@@ -156,10 +157,14 @@ class Continuer {
       affected.push_back(static_cast<int>(g_.edges.size()) - 1);
     }
     const std::vector<char> alive(g_.edges.size(), 1);
-    const PlanarFaces faces = trace_planar_faces(g_);
-    if (alive_edges_planar(g_.points, g_.edges, alive, affected) && faces.nonpositive_faces == 0 &&
-        faces.nonsimple_faces == 0 && faces.components == 1)
-      return true;
+    if (alive_edges_planar(g_.points, g_.edges, alive, affected)) {
+      PlanarFaces faces = trace_planar_faces(g_);
+      if (faces.nonpositive_faces == 0 && faces.nonsimple_faces == 0 && faces.components == 1) {
+        faces_ = std::move(faces.faces);  // the next line starts from these
+        faces_traced_ = true;
+        return true;
+      }
+    }
     g_ = before;
     return false;
   }
@@ -169,6 +174,7 @@ class Continuer {
   TJunctionOptions options_;
   double straight_cos_;
   std::vector<std::vector<int>> faces_;
+  bool faces_traced_ = false;  // faces_ already traced on g_ as it is (by the last apply)
   std::map<std::pair<int, int>, int> edge_of_;
   std::map<std::pair<int, int>, int> face_of_;  // directed edge -> the face it bounds CCW
   std::vector<std::vector<int>> star_;

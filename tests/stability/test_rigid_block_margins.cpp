@@ -173,13 +173,14 @@ TEST(RigidBlockMargins, SelfStressOnlyWhereAStrutFits) {
   RigidBlockOptions options;
   options.friction = 0.7;
   // The lintel: the straight strut through every block, support to support.
-  const SelfStressResult lintel = rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options);
+  const RigidBlockSystem lintel_system = precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3));
+  const SelfStressResult lintel = rigid_block_self_stress(lintel_system, options);
   EXPECT_TRUE(lintel.exists);
   EXPECT_EQ(lintel.blocks.size(), 5u);
   EXPECT_EQ(lintel.supports, (std::vector<int>{0, 1}));
-  EXPECT_TRUE(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, 4).exists);
-  EXPECT_THROW(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, 0), InputError);
-  EXPECT_THROW(rigid_block_self_stress(precompute_rigid_blocks(flat_lintel(5, 1.0, 0.3)), options, -5), InputError);
+  EXPECT_TRUE(rigid_block_self_stress(lintel_system, options, 4).exists);
+  EXPECT_THROW(rigid_block_self_stress(lintel_system, options, 0), InputError);
+  EXPECT_THROW(rigid_block_self_stress(lintel_system, options, -5), InputError);
   // No straight line from springing to springing stays in a semicircular
   // arch, and a box on one support has nothing to push against.
   EXPECT_FALSE(rigid_block_self_stress(precompute_rigid_blocks(semicircular_arch(20, 0.12)), options).exists);
