@@ -55,7 +55,22 @@ if(VOUSSOIR_SANITIZE OR VOUSSOIR_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(VOUSSOIR_FUZZ)
+# VOUSSOIR_FUZZ_SCOPE: the code libFuzzer drives. `all` (fuzz_commands: every
+# library) instruments everything for coverage. `readers` (scripts/sanitize.sh's
+# ci and core scopes, which fuzz the scene, target and COMPAS readers only)
+# instruments the readers' libraries only (coverage is 8-18 % of a file's
+# compile time under the sanitizers), and compiles at -O0 (half the compile
+# time) the code whose run time the sanitized tests hardly see: the option
+# parsing, the window, glad, the test programs (their work is in the
+# libraries), and the processing, stability and TNA libraries (a few seconds of
+# the command-line tests). Best-fit's, the fields' and the blocks' libraries and
+# the viewer's model keep -O1: the slowest sanitized tests run there.
+set(VOUSSOIR_FUZZ_SCOPE all CACHE STRING "With VOUSSOIR_FUZZ, the code libFuzzer drives: all, readers")
+set_property(CACHE VOUSSOIR_FUZZ_SCOPE PROPERTY STRINGS all readers)
+if(NOT VOUSSOIR_FUZZ_SCOPE MATCHES "^(all|readers)$")
+  message(FATAL_ERROR "VOUSSOIR_FUZZ_SCOPE is all or readers, not '${VOUSSOIR_FUZZ_SCOPE}'")
+endif()
+if(VOUSSOIR_FUZZ AND VOUSSOIR_FUZZ_SCOPE STREQUAL "all")
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
@@ -86,4 +101,20 @@ if(VOUSSOIR_BUILD_TESTS)
 endif()
 if(VOUSSOIR_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(VOUSSOIR_FUZZ AND VOUSSOIR_FUZZ_SCOPE STREQUAL "readers")
+  foreach(target voussoir_core voussoir_power voussoir_bestfit voussoir_compas
+                 fuzz_scene_reader fuzz_target_readers fuzz_compas_reader)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  # A target's options come after the build type's flags: -O0 wins.
+  set(voussoir_unfuzzed voussoir_processing voussoir_stability voussoir_tna voussoir_commands voussoir voussoir_glad)
+  if(VOUSSOIR_BUILD_TESTS)
+    get_property(test_programs DIRECTORY tests PROPERTY BUILDSYSTEM_TARGETS)
+    list(FILTER test_programs INCLUDE REGEX "^test_")
+    list(APPEND voussoir_unfuzzed ${test_programs} voussoir_test_headers)
+  endif()
+  foreach(target ${voussoir_unfuzzed})
+    target_compile_options(${target} PRIVATE -O0)
+  endforeach()
 endif()
