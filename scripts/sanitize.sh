@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# The sanitizer stage of CI (.ci/run runs it after scripts/test.sh), in one
-# clang build folder with AddressSanitizer + UndefinedBehaviorSanitizer at -O1
-# (-gline-tables-only: file and line in reports at a fraction of -g's cost),
-# the engine libraries in unity batches (VOUSSOIR_UNITY_BUILD: about half the
-# CPU of compiling them file by file under the sanitizers; docs/testing.md).
-# Any sanitizer report fails the stage.
+# The sanitizer stage of CI (.ci/run builds it beside scripts/test.sh's tests,
+# then runs it), in one clang build folder with AddressSanitizer +
+# UndefinedBehaviorSanitizer at -O1 (-gline-tables-only: file and line in
+# reports at a fraction of -g's cost), the engine libraries in unity batches
+# (VOUSSOIR_UNITY_BUILD: about half the CPU of compiling them file by file under
+# the sanitizers; docs/testing.md). Any sanitizer report fails the stage.
 #
-# SANITIZE_SCOPE=ci (this script's default; .ci/run runs core unless told):
+# SANITIZE_SCOPE=ci (the default, here and in .ci/run):
 #  1. builds every engine library, the `voussoir` executable, the core's test
 #     programs (tests/core/) and the harnesses of the scene reader, the target
 #     readers (OBJ/PLY/OFF/PNG and formulas) and the COMPAS reader;
@@ -18,14 +18,17 @@
 #  4. a short libFuzzer run of the scene and COMPAS readers (scripts/fuzz.sh,
 #     side by side), seeded from examples/ and tests/data/ and the regressions,
 #     and the target readers' harness once over its regression inputs.
-# SANITIZE_SCOPE=core is the stage without 3 and without `voussoir` (about
-# 330 s less of build on 2 cores: docs/testing.md), for a budget that cannot
-# hold 3; .ci/run runs it by default (the 20-minute budget).
+# SANITIZE_SCOPE=core is the stage without 3 and without `voussoir`.
 # SANITIZE_SCOPE=all adds fuzz_commands and runs every command-line test
 # program. Left out of all: the modules' own unit test programs and the viewer
 # window (the same folder builds them: `cmake --build BUILD_DIR --target test_NAME`).
 # The engine is compiled once for all (the fuzzer's coverage instrumentation
-# is harmless in the tests).
+# is harmless in the tests). The ci and core scopes fuzz the readers only, so the
+# folder is configured with VOUSSOIR_FUZZ_SCOPE=readers: coverage on the readers'
+# libraries only, and the code whose run time the tests hardly see at -O0 (the
+# root CMakeLists.txt says which); SANITIZE_SCOPE=all reconfigures it `all`.
+# SANITIZE_STEPS=build stops after the build; SANITIZE_STEPS=run runs the tests
+# and the fuzzing of a folder built so.
 #   usage: scripts/sanitize.sh [BUILD_DIR [FUZZ_SECONDS_EACH [ORDINARY_BUILD]]]
 #   defaults: ./build-sanitize, 20, ./build
 set -euo pipefail
@@ -34,18 +37,28 @@ BUILD=${1:-$ROOT/build-sanitize}
 FUZZ_SECONDS=${2:-20}
 ORDINARY=${3:-$ROOT/build}
 SCOPE=${SANITIZE_SCOPE:-ci}
+STEPS=${SANITIZE_STEPS:-all}
+case "$STEPS" in build|run|all) ;; *) echo "sanitize: SANITIZE_STEPS is build, run or all, not '$STEPS'" >&2; exit 1 ;; esac
+FUZZ_SCOPE=readers
+[ "$SCOPE" != all ] || FUZZ_SCOPE=all
 # clang, its sanitizer runtimes and libFuzzer are Debian packages of the one
 # install script; it does nothing when they are there.
-bash "$ROOT/scripts/install-deps.sh"
+[ "$STEPS" = run ] || bash "$ROOT/scripts/install-deps.sh"
 start=$(date +%s)
-[ -f "$BUILD/build.ninja" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
-  -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_BUILD_TESTS=ON -DVOUSSOIR_BUILD_BENCHMARKS=OFF -DVOUSSOIR_UNITY_BUILD=ON >/dev/null
+if [ ! -f "$BUILD/build.ninja" ]; then
+  CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
+    -DVOUSSOIR_FUZZ=ON -DVOUSSOIR_FUZZ_SCOPE=$FUZZ_SCOPE -DVOUSSOIR_BUILD_TESTS=ON -DVOUSSOIR_BUILD_BENCHMARKS=OFF \
+    -DVOUSSOIR_UNITY_BUILD=ON >/dev/null
+elif ! grep -qx "VOUSSOIR_FUZZ_SCOPE:STRING=$FUZZ_SCOPE" "$BUILD/CMakeCache.txt"; then
+  cmake "$BUILD" -DVOUSSOIR_FUZZ_SCOPE=$FUZZ_SCOPE >/dev/null
+fi
 TESTS=()
 for source in "$ROOT"/tests/core/test_*.cpp; do TESTS+=("$(basename "$source" .cpp)"); done
 HARNESSES="fuzz_scene_reader fuzz_target_readers fuzz_compas_reader"
 # The command-line test programs SANITIZE_SCOPE=ci runs against the sanitized voussoir, the
-# slowest first (one per core); PROGRAM:FILTER runs a GoogleTest filter's
+# slowest first (two per core: they keep about a third of the cores busy, the
+# rest is waiting on the runs they start); PROGRAM:FILTER runs a GoogleTest filter's
 # cases only. What is left out, and why (seconds under the sanitizers), is
 # CI_CLI_LEFT_OUT, printed by the stage; docs/testing.md has the figures.
 CI_CLI_TESTS=${CI_CLI_TESTS:-test_viewer_render test_cli_faults:-Faults.InputRemovedDuringARunDoesNotAffectIt \
@@ -68,11 +81,14 @@ esac
 for entry in "${CLI_TESTS[@]}"; do
   [ -x "$ORDINARY/bin/${entry%%:*}" ] || { echo "sanitize: $ORDINARY/bin/${entry%%:*} is missing: run scripts/test.sh first" >&2; exit 1; }
 done
-targets=()
-for t in "${TESTS[@]}" $HARNESSES; do targets+=(--target "$t"); done
-[ "$SCOPE" = core ] || targets+=(--target voussoir)
-cmake --build "$BUILD" -j"$(nproc)" "${targets[@]}" >"$BUILD/build-log.txt" || { tail -40 "$BUILD/build-log.txt" >&2; exit 1; }
-echo "sanitize ($SCOPE): built ${#TESTS[@]} core test programs, $HARNESSES$([ "$SCOPE" = core ] || echo " and voussoir") in $(( $(date +%s) - start )) s"
+if [ "$STEPS" != run ]; then
+  targets=()
+  for t in "${TESTS[@]}" $HARNESSES; do targets+=(--target "$t"); done
+  [ "$SCOPE" = core ] || targets+=(--target voussoir)
+  cmake --build "$BUILD" -j"$(nproc)" "${targets[@]}" >"$BUILD/build-log.txt" || { tail -40 "$BUILD/build-log.txt" >&2; exit 1; }
+  echo "sanitize ($SCOPE): built ${#TESTS[@]} core test programs, $HARNESSES$([ "$SCOPE" = core ] || echo " and voussoir") in $(( $(date +%s) - start )) s"
+fi
+[ "$STEPS" != build ] || exit 0
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for t in "${TESTS[@]}"; do
   ( cd "$ROOT" && "$BUILD/bin/$t" --gtest_brief=1 ) > "$BUILD/$t.log" 2>&1 ||
@@ -85,7 +101,7 @@ if [ ${#CLI_TESTS[@]} -gt 0 ]; then
   cli_start=$(date +%s)
   rm -f "$BUILD/cli-seconds.txt"
   failed=$(printf '%s\n' "${CLI_TESTS[@]}" | VOUSSOIR_TEST_BINARY="$BUILD/bin/voussoir" \
-    LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan-suppressions.txt" xargs -P "$(nproc)" -I{} sh -c '
+    LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan-suppressions.txt" xargs -P "$(( 2 * $(nproc) ))" -I{} sh -c '
       program=${2%%:*}; filter=*; case $2 in *:*) filter=${2#*:};; esac; t0=$(date +%s)
       (cd "$1/tests" && "$1/bin/$program" --gtest_filter="$filter" > "$3/$program.log" 2>&1) || echo "$program"
       echo "$program $(( $(date +%s) - t0 ))" >> "$3/cli-seconds.txt"' _ "$ORDINARY" {} "$BUILD")
