@@ -57,8 +57,7 @@ TESTS=()
 for source in "$ROOT"/tests/core/test_*.cpp; do TESTS+=("$(basename "$source" .cpp)"); done
 HARNESSES="fuzz_scene_reader fuzz_target_readers fuzz_compas_reader"
 # The command-line test programs SANITIZE_SCOPE=ci runs against the sanitized voussoir, the
-# slowest first (two per core: they keep about a third of the cores busy, the
-# rest is waiting on the runs they start); PROGRAM:FILTER runs a GoogleTest filter's
+# slowest first (one per core); PROGRAM:FILTER runs a GoogleTest filter's
 # cases only. What is left out, and why (seconds under the sanitizers), is
 # CI_CLI_LEFT_OUT, printed by the stage; docs/testing.md has the figures.
 CI_CLI_TESTS=${CI_CLI_TESTS:-test_viewer_render test_cli_faults:-Faults.InputRemovedDuringARunDoesNotAffectIt \
@@ -101,7 +100,7 @@ if [ ${#CLI_TESTS[@]} -gt 0 ]; then
   cli_start=$(date +%s)
   rm -f "$BUILD/cli-seconds.txt"
   failed=$(printf '%s\n' "${CLI_TESTS[@]}" | VOUSSOIR_TEST_BINARY="$BUILD/bin/voussoir" \
-    LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan-suppressions.txt" xargs -P "$(( 2 * $(nproc) ))" -I{} sh -c '
+    LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan-suppressions.txt" xargs -P "$(nproc)" -I{} sh -c '
       program=${2%%:*}; filter=*; case $2 in *:*) filter=${2#*:};; esac; t0=$(date +%s)
       (cd "$1/tests" && "$1/bin/$program" --gtest_filter="$filter" > "$3/$program.log" 2>&1) || echo "$program"
       echo "$program $(( $(date +%s) - t0 ))" >> "$3/cli-seconds.txt"' _ "$ORDINARY" {} "$BUILD")
