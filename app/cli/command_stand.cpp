@@ -5,38 +5,15 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/point_load_option.h"
 #include "core/option_error.h"
 #include "core/scene_io.h"
 #include "core/stability/scene_stability.h"
 
 namespace voussoir::cli {
-namespace {
-
-Eigen::Vector3d parse_force(const std::string& text) {
-  std::stringstream stream(text);
-  std::string part;
-  std::vector<double> values;
-  while (std::getline(stream, part, ',')) {
-    try {
-      size_t used = 0;
-      values.push_back(std::stod(part, &used));
-      if (used != part.size()) values.clear();
-    } catch (const std::exception&) {
-      values.clear();
-    }
-    if (values.empty() || !std::isfinite(values.back())) break;
-  }
-  if (values.size() != 3 || !std::isfinite(values[2]))
-    throw InputError("--load", text, "is not a force FX,FY,FZ", "write three finite numbers, e.g. --load 1000,0,0");
-  return {values[0], values[1], values[2]};
-}
-
-}  // namespace
-
 void add_stand_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, load;
@@ -69,15 +46,7 @@ void add_stand_command(CLI::App& app) {
                    "stands; the default square pyramid (|f_t1|, |f_t2| <= mu f_n) contains the cone");
   command->add_flag("-q,--quiet", args->quiet, "Do not print the summary");
   command->callback([args] {
-    if ((args->load_block >= 0) != !args->load.empty())
-      throw OptionError("--load-block / --load", "one is given without the other",
-                       "give both: --load-block B --load FX,FY,FZ");
-    if (!args->load.empty()) {
-      PointLoad load;
-      load.block = args->load_block;
-      load.force = parse_force(args->load);
-      args->options.load = load;
-    }
+    args->options.load = point_load_option(args->load_block, args->load);
     Scene scene = read_scene(args->input);
     StandSceneResult result;
     try {

@@ -109,17 +109,11 @@ bool carries_load_alone(const RigidBlockSystem& system, const Eigen::VectorXd& l
 
 LoadMarginResult load_margin(const RigidBlockSystem& system, const PointLoad& load, const RigidBlockOptions& options,
                              double cap) {
-  const std::string element = "load block " + std::to_string(load.block);
-  if (load.block < 0 || load.block >= system.num_blocks)
-    throw OptionError(element, "is not a block (there are " + std::to_string(system.num_blocks) + ")",
-                     "give a block index from 0 to " + std::to_string(system.num_blocks - 1));
+  std::vector<bool> supports(system.num_blocks);
+  for (int b = 0; b < system.num_blocks; ++b) supports[b] = system.equation_group[b] < 0;
+  check_point_load(load, supports);
   const int g = system.equation_group[load.block];
-  if (g < 0)
-    throw OptionError(element, "is a support: supports are held fixed, a load there has no effect",
-                     "load a free block");
   const double size = load.force.norm();
-  if (!(size > 0) || !std::isfinite(size))
-    throw OptionError("load", "is zero or not finite", "give a force vector FX,FY,FZ with a length > 0");
   if (!(options.friction > 0))
     throw OptionError("friction", "must be > 0", "give a friction coefficient mu > 0");
 

@@ -19,17 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "core/stability/point_load.h"
 #include "core/stability/rigid_block_equilibrium.h"
 
 namespace voussoir {
-
-// A force on one free block, at its centroid or at a given point.
-struct PointLoad {
-  int block = -1;
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  bool at_centroid = true;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-};
 
 struct LoadMarginResult {
   // "bounded": lambda is the largest factor; "unbounded": the assembly
