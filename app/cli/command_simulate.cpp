@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/option_checks.h"
+#include "app/cli/point_load_option.h"
 #include "app/viewer/block_animation_gltf.h"
 #include "core/option_error.h"
 #include "core/scene_io.h"
@@ -16,7 +17,8 @@ namespace voussoir::cli {
 
 void add_simulate_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output;
+    std::string input, output, load;
+    int load_block = -1;
     RigidBodySimulationOptions options;
     bool quiet = false;
   };
@@ -37,8 +39,15 @@ void add_simulate_command(CLI::App& app) {
       ->check(FinitePositive)
       ->capture_default_str();
   command->add_option("--time-step", args->options.time_step, "Fixed step (s)")->check(FinitePositive)->capture_default_str();
+  command->add_option("--load-block", args->load_block, "Index of the free block that carries a point load");
+  command->add_option("--load", args->load, "The point load FX,FY,FZ (N) at that block's centroid, from the start");
+  command->add_option("--load-factor", args->options.load_factor,
+                      "Multiplies --load (as the factor `voussoir stand` reports for the same load)")
+      ->check(FiniteNonNegative)
+      ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "Do not print the per-block table");
   command->callback([args] {
+    args->options.load = point_load_option(args->load_block, args->load);
     const Scene scene = read_scene(args->input);
     RigidBodySimulationResult result;
     try {
@@ -61,6 +70,13 @@ void add_simulate_command(CLI::App& app) {
         result.stands ? "stands" : "falls", result.moved_blocks, result.max_displacement.size(), result.thickness,
         result.simulated_seconds, result.steps, result.settled ? "settled" : "time limit", result.wall_seconds,
         result.simulated_seconds / std::max(result.wall_seconds, 1e-9));
+    std::printf("  largest displacement %g (%.3g of the thickness)\n", result.largest_displacement,
+                result.largest_displacement / result.thickness);
+    if (args->options.load) {
+      const Eigen::Vector3d force = args->options.load_factor * args->options.load->force;
+      std::printf("  point load (%g, %g, %g) N on block %d (%g x --load)\n", force.x(), force.y(), force.z(),
+                  args->load_block, args->options.load_factor);
+    }
     std::cout << "wrote " << args->output << "\n";
   });
 }

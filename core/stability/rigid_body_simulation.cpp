@@ -164,6 +164,131 @@ void record_frame(const std::vector<btRigidBody*>& bodies, const BlockAssembly& 
   result.rotations.push_back(std::move(rotation));
 }
 
+// A block's collision shape: its hull, or the compound of its exact convex
+// pieces when the hull exceeds it by more than options.convex_tolerance.
+std::unique_ptr<btCollisionShape> block_shape(const BlockAssembly& assembly, int b, const RigidBodySimulationOptions& options,
+                                              double scale, double margin, World& world,
+                                              RigidBodySimulationResult& result) {
+  const std::vector<Eigen::Vector3d> corners = block_corners(assembly, b);
+  result.hull_excess.push_back(hull_excess(assembly, b, corners));
+  // A block far from convex would overlap its neighbours as one hull.
+  std::vector<std::vector<Eigen::Vector3d>> pieces;
+  if (result.hull_excess.back() > options.convex_tolerance) pieces = cap_tetrahedra(assembly, b);
+  if (pieces.size() <= 1) return shrunk_hull(corners, scale, margin);
+  auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(pieces.size()));
+  btTransform identity;
+  identity.setIdentity();
+  double volume = 0;
+  for (auto& piece : pieces) {
+    volume += std::abs((piece[1] - piece[0]).cross(piece[2] - piece[0]).dot(piece[3] - piece[0])) / 6;
+    world.parts.push_back(shrunk_hull(std::move(piece), scale, margin));
+    compound->addChildShape(identity, world.parts.back().get());
+  }
+  ++result.compound_blocks;
+  const double block_volume = assembly.blocks[b].volume;
+  if (block_volume > 0)
+    result.max_piece_volume_error = std::max(result.max_piece_volume_error, std::abs(volume - block_volume) / block_volume);
+  return compound;
+}
+
+// The world's settings from the options (header: scale, friction, solver);
+// weight_impulse: the mean free block's weight times a step, world units.
+void configure_world(World& world, const RigidBodySimulationOptions& options, double scale, double weight_impulse) {
+  world.sleeping = options.sleeping;
+  if (!options.polyhedral_contacts)
+    world.configuration.setConvexConvexMultipointIterations(options.multipoint_iterations,
+                                                            options.multipoint_iterations);
+  world.world.setGravity(btVector3(0, 0, -options.gravity * scale));
+  btContactSolverInfo& solver = world.world.getSolverInfo();
+  solver.m_numIterations = options.solver_iterations;
+  solver.m_splitImpulse = true;
+  solver.m_warmstartingFactor = options.warmstarting_factor;
+  solver.m_leastSquaresResidualThreshold = options.solver_residual_fraction * weight_impulse * weight_impulse;
+  // Two cached friction directions per contact: with one, stacks and
+  // arches creep at joints that the LP shows hold.
+  solver.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+  world.world.getDispatchInfo().m_enableSatConvex = options.polyhedral_contacts;
+  // Bullet's sleeping time is a global; islands sleep after settle_seconds.
+  if (options.sleeping) gDeactivationTime = options.settle_seconds;
+}
+
+// Every block as a body (supports static) and a static floor under the
+// lowest; returns the blocks' bodies in block order.
+std::vector<btRigidBody*> add_bodies(const BlockAssembly& assembly, const RigidBodySimulationOptions& options,
+                                     double scale, double margin, World& world, RigidBodySimulationResult& result) {
+  std::vector<btRigidBody*> bodies;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < static_cast<int>(assembly.blocks.size()); ++b) {
+    const auto& block = assembly.blocks[b];
+    btTransform pose;
+    pose.setIdentity();
+    pose.setOrigin(scale * btVector3(block.centroid.x(), block.centroid.y(), block.centroid.z()));
+    bodies.push_back(world.add(block_shape(assembly, b, options, scale, margin, world, result), pose,
+                               block.support ? 0.0 : block.mass, options.friction));
+    lowest = std::min(lowest, scale * block_bounds(assembly, b)(2, 0));
+  }
+  btTransform floor_pose;
+  floor_pose.setIdentity();
+  world.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), lowest - margin), floor_pose, 0.0,
+            options.friction);
+  return bodies;
+}
+
+// The point load for the next step (Bullet clears forces after each step):
+// F' = s F in the world scaled by s (x' = s x at the same masses and times),
+// at the load point carried with the block.
+void apply_load(const BlockAssembly& assembly, const RigidBodySimulationOptions& options, double scale,
+                btRigidBody& body) {
+  const PointLoad& load = *options.load;
+  const Eigen::Vector3d force = options.load_factor * scale * load.force;
+  const btVector3 f(force.x(), force.y(), force.z());
+  if (load.at_centroid) {
+    body.applyCentralForce(f);
+    return;
+  }
+  const Eigen::Vector3d arm = scale * (load.point - assembly.blocks[load.block].centroid);
+  body.applyForce(f, body.getWorldTransform().getBasis() * btVector3(arm.x(), arm.y(), arm.z()));
+}
+
+void check_options(const BlockAssembly& assembly, const RigidBodySimulationOptions& options) {
+  if (!(options.friction > 0) || !std::isfinite(options.friction))
+    throw OptionError("friction", "is " + std::to_string(options.friction) + ": blocks would have no grip",
+                      "give a friction coefficient mu > 0");
+  if (!(options.time_step > 0) || !(options.max_seconds >= 0))
+    throw OptionError("time step", "must be > 0 with a time limit >= 0", "give positive times");
+  if (options.load) {
+    std::vector<bool> supports(assembly.blocks.size());
+    for (size_t b = 0; b < supports.size(); ++b) supports[b] = assembly.blocks[b].support;
+    check_point_load(*options.load, supports);
+    if (!(options.load_factor >= 0) || !std::isfinite(options.load_factor))
+      throw OptionError("load factor", "is " + std::to_string(options.load_factor), "give a finite factor >= 0");
+  }
+}
+
+// After a step: the largest displacement and rotation so far per free block;
+// whether every free block is slower than speed_limit, and how many sleep.
+bool track_motion(const BlockAssembly& assembly, const std::vector<btRigidBody*>& bodies, const std::vector<double>& sizes,
+                  double scale, double speed_limit, double time, double time_step,
+                  RigidBodySimulationResult& result) {
+  bool still = true;
+  result.sleeping_blocks = 0;
+  for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
+    if (assembly.blocks[b].support) continue;
+    const btTransform& pose = bodies[b]->getWorldTransform();
+    const btVector3& o = pose.getOrigin();
+    const Eigen::Vector3d moved = Eigen::Vector3d(o.x(), o.y(), o.z()) / scale - assembly.blocks[b].centroid;
+    result.max_displacement[b] = std::max(result.max_displacement[b], moved.norm());
+    result.max_rotation[b] = std::max(result.max_rotation[b], static_cast<double>(pose.getRotation().getAngleShortestPath()));
+    const double speed = bodies[b]->getLinearVelocity().length() + bodies[b]->getAngularVelocity().length() * sizes[b];
+    if (!std::isfinite(speed))
+      throw NumericalFailure("rigid-body simulation: block " + std::to_string(b) + " reached a non-finite speed at t = " +
+                             std::to_string(time) + " s (step " + std::to_string(time_step) + " s)");
+    still = still && speed < speed_limit;
+    result.sleeping_blocks += bodies[b]->getActivationState() == ISLAND_SLEEPING;
+  }
+  return still;
+}
+
 }  // namespace
 
 RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
@@ -171,71 +296,21 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
                                                 const std::string& source) {
   const auto start = std::chrono::steady_clock::now();
   check_block_assembly(assembly, source);
-  if (!(options.friction > 0) || !std::isfinite(options.friction))
-    throw OptionError("friction", "is " + std::to_string(options.friction) + ": blocks would have no grip",
-                     "give a friction coefficient mu > 0");
-  if (!(options.time_step > 0) || !(options.max_seconds >= 0))
-    throw OptionError("time step", "must be > 0 with a time limit >= 0", "give positive times");
+  check_options(assembly, options);
   RigidBodySimulationResult result;
   result.thickness = assembly_thickness(assembly);
   const int count = static_cast<int>(assembly.blocks.size());
   auto world = std::make_unique<World>();
-  world->sleeping = options.sleeping;
-  if (!options.polyhedral_contacts)
-    world->configuration.setConvexConvexMultipointIterations(options.multipoint_iterations,
-                                                             options.multipoint_iterations);
   // World units per scene unit (header: Bullet's absolute tolerances).
   const double scale = options.world_thickness > 0 ? options.world_thickness / result.thickness : 1.0;
-  world->world.setGravity(btVector3(0, 0, -options.gravity * scale));
-  world->world.getSolverInfo().m_numIterations = options.solver_iterations;
-  world->world.getSolverInfo().m_splitImpulse = true;
-  world->world.getSolverInfo().m_warmstartingFactor = options.warmstarting_factor;
-  // Two cached friction directions per contact: with one, stacks and
-  // arches creep at joints that the LP shows hold.
-  world->world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
-  world->world.getDispatchInfo().m_enableSatConvex = options.polyhedral_contacts;
-
+  double free_mass = 0;
+  int free_blocks = 0;
+  for (const auto& block : assembly.blocks)
+    if (!block.support) free_mass += block.mass, ++free_blocks;
+  const double weight_impulse = free_blocks > 0 ? free_mass / free_blocks * options.gravity * scale * options.time_step : 0;
+  configure_world(*world, options, scale, weight_impulse);
   const double margin = options.margin_fraction * result.thickness * scale;
-  // Bullet's sleeping time is a global; islands sleep after settle_seconds.
-  if (options.sleeping) gDeactivationTime = options.settle_seconds;
-  std::vector<btRigidBody*> bodies;
-  double lowest = std::numeric_limits<double>::infinity();
-  for (int b = 0; b < count; ++b) {
-    const auto& block = assembly.blocks[b];
-    const std::vector<Eigen::Vector3d> corners = block_corners(assembly, b);
-    result.hull_excess.push_back(hull_excess(assembly, b, corners));
-    // A block far from convex would overlap its neighbours as one hull:
-    // the compound of its exact convex pieces instead.
-    std::vector<std::vector<Eigen::Vector3d>> pieces;
-    if (result.hull_excess.back() > options.convex_tolerance) pieces = cap_tetrahedra(assembly, b);
-    std::unique_ptr<btCollisionShape> shape;
-    if (pieces.size() > 1) {
-      auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(pieces.size()));
-      btTransform identity;
-      identity.setIdentity();
-      double volume = 0;
-      for (auto& piece : pieces) {
-        volume += std::abs((piece[1] - piece[0]).cross(piece[2] - piece[0]).dot(piece[3] - piece[0])) / 6;
-        world->parts.push_back(shrunk_hull(std::move(piece), scale, margin));
-        compound->addChildShape(identity, world->parts.back().get());
-      }
-      shape = std::move(compound);
-      ++result.compound_blocks;
-      if (block.volume > 0)
-        result.max_piece_volume_error = std::max(result.max_piece_volume_error, std::abs(volume - block.volume) / block.volume);
-    } else {
-      shape = shrunk_hull(corners, scale, margin);
-    }
-    btTransform pose;
-    pose.setIdentity();
-    pose.setOrigin(scale * btVector3(block.centroid.x(), block.centroid.y(), block.centroid.z()));
-    bodies.push_back(world->add(std::move(shape), pose, block.support ? 0.0 : block.mass, options.friction));
-    lowest = std::min(lowest, scale * block_bounds(assembly, b)(2, 0));
-  }
-  btTransform floor_pose;
-  floor_pose.setIdentity();
-  world->add(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), lowest - margin), floor_pose, 0.0,
-             options.friction);
+  const std::vector<btRigidBody*> bodies = add_bodies(assembly, options, scale, margin, *world, result);
 
   result.max_displacement.assign(count, 0.0);
   result.max_rotation.assign(count, 0.0);
@@ -244,33 +319,20 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
     const auto box = block_bounds(assembly, b);
     sizes[b] = scale * (box.col(1) - box.col(0)).norm();
   }
-  if (options.sleeping) {
-    const double speed = options.settle_speed * result.thickness * scale;
-    for (int b = 0; b < count; ++b) bodies[b]->setSleepingThresholds(speed, speed / std::max(sizes[b], 1e-12));
-  }
+  const double speed_limit = options.settle_speed * result.thickness * scale;
+  if (options.sleeping)
+    for (int b = 0; b < count; ++b) bodies[b]->setSleepingThresholds(speed_limit, speed_limit / std::max(sizes[b], 1e-12));
   record_frame(bodies, assembly, 0.0, 1 / scale, result);
   result.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double frame_interval = 1.0 / options.frames_per_second;
   double time = 0, still_since = 0, next_frame = frame_interval;
-  const double speed_limit = options.settle_speed * result.thickness * scale;
   while (time < options.max_seconds) {
+    if (options.load) apply_load(assembly, options, scale, *bodies[options.load->block]);
     world->world.stepSimulation(options.time_step, 0);
     time += options.time_step;
     ++result.steps;
-    bool still = true;
-    for (int b = 0; b < count; ++b) {
-      if (assembly.blocks[b].support) continue;
-      const btTransform& pose = bodies[b]->getWorldTransform();
-      const btVector3& o = pose.getOrigin();
-      const Eigen::Vector3d moved = Eigen::Vector3d(o.x(), o.y(), o.z()) / scale - assembly.blocks[b].centroid;
-      result.max_displacement[b] = std::max(result.max_displacement[b], moved.norm());
-      result.max_rotation[b] = std::max(result.max_rotation[b], static_cast<double>(pose.getRotation().getAngleShortestPath()));
-      const double speed = bodies[b]->getLinearVelocity().length() + bodies[b]->getAngularVelocity().length() * sizes[b];
-      if (!std::isfinite(speed))
-        throw NumericalFailure("rigid-body simulation: block " + std::to_string(b) + " reached a non-finite speed at t = " +
-                               std::to_string(time) + " s (step " + std::to_string(options.time_step) + " s)");
-      still = still && speed < speed_limit;
-    }
+    const bool still = track_motion(assembly, bodies, sizes, scale, speed_limit, time, options.time_step, result);
+    if (result.all_asleep_time < 0 && free_blocks > 0 && result.sleeping_blocks == free_blocks) result.all_asleep_time = time;
     if (!still) still_since = time;
     if (time >= next_frame) {
       record_frame(bodies, assembly, time, 1 / scale, result);
@@ -290,6 +352,7 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
     if (result.max_displacement[b] > options.moved_fraction * result.thickness) ++result.moved_blocks;
     largest = std::max(largest, result.max_displacement[b]);
   }
+  result.largest_displacement = largest;
   result.stands = largest <= options.fall_fraction * result.thickness;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -13,10 +13,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/scene_fields.h"
+#include "core/stability/point_load.h"
 
 namespace voussoir {
 
@@ -26,6 +28,11 @@ struct RigidBodySimulationOptions {
   // Fixed step (s) and constraint-solver iterations per step.
   double time_step = 1.0 / 1000;
   int solver_iterations = 200;
+  // Stop a step's solver iterations early once the sum of the squared
+  // impulse changes of one iteration is below this fraction of the squared
+  // impulse of the mean free block's weight over a step (Bullet's
+  // m_leastSquaresResidualThreshold); 0: always solver_iterations.
+  double solver_residual_fraction = 0;
   // Stop after this many simulated seconds, or once every free block has
   // moved slower than settle_speed x thickness per second (angular speed
   // times block size included) for settle_seconds.
@@ -70,6 +77,11 @@ struct RigidBodySimulationOptions {
   // intrados/extrados layout): as one hull it would overlap its neighbours
   // (curved bricks: 1-230 % excess on the Panozzo Table 1 examples).
   double convex_tolerance = 1e-3;
+  // A point load on a free block from the first step on, times load_factor
+  // (the factor `voussoir stand` reports multiplies the same force), to find
+  // by runs the load that makes an assembly collapse (Panozzo Fig. 13).
+  std::optional<PointLoad> load;
+  double load_factor = 1;
 };
 
 struct RigidBodySimulationResult {
@@ -82,12 +94,19 @@ struct RigidBodySimulationResult {
   // (radians), and (hull volume - block volume) / block volume.
   std::vector<double> max_displacement, max_rotation, hull_excess;
   double thickness = 0;
+  // The largest of max_displacement.
+  double largest_displacement = 0;
   int moved_blocks = 0;
   bool stands = false;   // no block moved more than fall_fraction x thickness
   bool settled = false;  // stopped because everything was still
   int steps = 0;
   // Contact points in the world's manifolds after the last step.
   int contact_points = 0;
+  // With options.sleeping: free blocks asleep after the last step (Bullet
+  // deactivated their island: settled), and the first time every free block
+  // was asleep (-1: never).
+  int sleeping_blocks = 0;
+  double all_asleep_time = -1;
   // Blocks simulated as compounds of their convex pieces.
   int compound_blocks = 0;
   // Largest |sum of the pieces' volumes - block volume| / block volume over

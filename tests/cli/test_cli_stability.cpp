@@ -103,6 +103,22 @@ TEST(CliStability, SimulateWritesAnAnimatedGlb) {
   if (exists(validator)) EXPECT_EQ(std::system(("node " + validator + " " + output + " > /dev/null").c_str()), 0);
 }
 
+// The same point load as `stand --load-block 1 --load 1000,0,0` (factor mu W
+// / 1000, sliding): below that factor the box holds, above it it slides.
+TEST(CliStability, SimulatePointLoadSlidesTheBoxPastStandsFactor) {
+  const BlockAssembly assembly = box_on_support();
+  const double factor = 0.7 * assembly.blocks[1].mass * 9.81 / 1000;
+  const std::string input = write_blocks("pushed_box.json", assembly);
+  const std::string output = temp_path("pushed_box.glb");
+  for (double share : {0.8, 1.2}) {
+    const CommandRun result = run("simulate " + input + " -o " + output + " -q --seconds 1 --load-block 1 --load 1000,0,0 " +
+                                  "--load-factor " + std::to_string(share * factor));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find(share < 1 ? "simulate: stands" : "simulate: falls"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("on block 1"), std::string::npos) << result.output;
+  }
+}
+
 TEST(CliStability, BadInputExitsTwoAndWritesNothing) {
   Scene empty;
   empty.vertices.resize(0, 3);
@@ -125,6 +141,12 @@ TEST(CliStability, BadInputExitsTwoAndWritesNothing) {
       EXPECT_NE(result.output.find("options: friction"), std::string::npos) << result.output;
       EXPECT_EQ(result.output.find(box + ":"), std::string::npos) << result.output;
     }
+  }
+  // A load on the support, or half a load.
+  for (const char* load : {" --load-block 0 --load 1,0,0", " --load 1,0,0", " --load-block 1 --load 1,0"}) {
+    result = run("simulate " + box + " -o " + glb + load);
+    EXPECT_EQ(result.exit_code, 2) << load;
+    EXPECT_NE(result.output.find("load"), std::string::npos) << result.output;
   }
   BlockAssembly floating = box_on_support();
   floating.interfaces.clear();

@@ -14,6 +14,7 @@
 #include "core/input_error.h"
 #include "core/stability/block_assembly_generators.h"
 #include "core/stability/rigid_block_equilibrium.h"
+#include "core/stability/rigid_block_margins.h"
 #include "core/stability/rigid_body_simulation.h"
 
 namespace voussoir {
@@ -140,9 +141,45 @@ TEST(RigidBodySimulation, NonConvexBlocksAreExactCompounds) {
   EXPECT_FALSE(hulls.stands);
 }
 
+// A sideways push on a box, in the LP's terms: the load margin's factor
+// (mu W / |P|, sliding) times 0.8 holds, times 1.2 slides the box off.
+TEST(RigidBodySimulation, PointLoadSlidesABoxPastTheLpFactor) {
+  const BlockAssembly assembly = box_on_support();
+  const double mu = 0.5, weight = assembly.blocks[1].mass * 9.81;
+  PointLoad load;
+  load.block = 1;
+  load.force = Eigen::Vector3d(weight, 0, 0);
+  RigidBlockOptions lp;
+  lp.friction = mu;
+  const LoadMarginResult margin = load_margin(precompute_rigid_blocks(assembly), load, lp);
+  ASSERT_EQ(margin.status, "bounded");
+  EXPECT_NEAR(margin.factor, mu, 1e-6);
+  RigidBodySimulationOptions options;
+  options.friction = mu;
+  options.max_seconds = 1;
+  options.load = load;
+  options.load_factor = 0.8 * margin.factor;
+  const RigidBodySimulationResult holds = simulate_rigid_blocks(assembly, options);
+  EXPECT_TRUE(holds.stands) << holds.largest_displacement;
+  EXPECT_EQ(holds.moved_blocks, 0);
+  options.load_factor = 1.2 * margin.factor;
+  const RigidBodySimulationResult slides = simulate_rigid_blocks(assembly, options);
+  EXPECT_FALSE(slides.stands);
+  // Sliding along the push at (1.2 - 1) mu g: x = a t^2 / 2 over 1 s.
+  EXPECT_GT(slides.largest_displacement, 0.5 * 0.2 * mu * 9.81 * 0.5);
+  EXPECT_LT(slides.max_rotation[1], 0.05);
+}
+
 TEST(RigidBodySimulation, RejectsBadInput) {
   EXPECT_THROW(simulate(box_on_support(), 0), InputError);
   EXPECT_THROW(simulate(BlockAssembly{}, 0.7), InputError);
+  RigidBodySimulationOptions options;
+  options.load = PointLoad{0, Eigen::Vector3d(1, 0, 0)};
+  EXPECT_THROW(simulate_rigid_blocks(box_on_support(), options), InputError);  // a support
+  options.load = PointLoad{2, Eigen::Vector3d(1, 0, 0)};
+  EXPECT_THROW(simulate_rigid_blocks(box_on_support(), options), InputError);  // no such block
+  options.load = PointLoad{1, Eigen::Vector3d::Zero()};
+  EXPECT_THROW(simulate_rigid_blocks(box_on_support(), options), InputError);
 }
 
 }  // namespace
