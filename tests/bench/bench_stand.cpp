@@ -6,10 +6,11 @@
 // against real time on the vault (goal: at least 10x) per Bullet setting.
 // Usage: bench_stand [RINGS [SIM_SECONDS [SCENE.json ...]]]   (24, 1)
 // Environment: BENCH_STAND_METHODS=all (or labels): one LP per CLP method
-// instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T;..."
+// instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T,MULTIPOINT,RESIDUAL;..."
 // the simulation settings; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
 // BENCH_STAND_FULL (fine steps for the whole run, not 0.05 s),
-// BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES, BENCH_STAND_TOP=N
+// BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES, BENCH_STAND_NO_MARGIN
+// (the LP alone, no least friction), BENCH_STAND_REPEAT=N (the LP rows N times), BENCH_STAND_TOP=N
 // (the median and the N largest block displacements).
 
 #include <algorithm>
@@ -38,8 +39,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 void stand_row(const std::string& name, const BlockAssembly& blocks) {
   auto start = std::chrono::steady_clock::now();
   const RigidBlockSystem system = precompute_rigid_blocks(blocks);
+  const double precompute_seconds = seconds_since(start);
   const RigidBlockResult lp = solve_rigid_block_equilibrium(system);
   const double lp_seconds = seconds_since(start);
+  if (std::getenv("BENCH_STAND_NO_MARGIN")) {
+    std::printf("%-22s %7zu %9d %-15s %8.3f (precompute %.3f s, %d iterations)\n", name.c_str(), blocks.blocks.size(),
+                lp.variables, lp.stands ? "stands" : "does not stand", lp_seconds, precompute_seconds, lp.iterations);
+    return;
+  }
   start = std::chrono::steady_clock::now();
   FrictionMarginOptions margin;
   margin.known_friction = RigidBlockOptions{}.friction;
@@ -107,7 +114,8 @@ int main(int argc, char** argv) {
     for (int k = 3; k < argc; ++k) method_rows(argv[k], *read_scene(argv[k]).blocks, 0.7);
     return 0;
   }
-  if (!std::getenv("BENCH_STAND_NO_LP")) stand_row("barrel vault", vault);
+  const int repeats = std::getenv("BENCH_STAND_REPEAT") ? std::atoi(std::getenv("BENCH_STAND_REPEAT")) : 1;
+  for (int r = 0; r < repeats && !std::getenv("BENCH_STAND_NO_LP"); ++r) stand_row("barrel vault", vault);
   for (int k = 3; k < argc; ++k) {
     const Scene scene = read_scene(argv[k]);
     if (!scene.blocks) {
@@ -120,13 +128,15 @@ int main(int argc, char** argv) {
   }
   if (sim_seconds <= 0) return 0;
 
-  // Settings: the table below, or BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T;...".
+  // Settings: the table below, or BENCH_STAND_SIM (head of the file).
   struct Setting {
     std::string name;
     double step;
     int iterations;
     bool polyhedral, sleeping;
     double warmstart = 0.85, world_thickness = RigidBodySimulationOptions{}.world_thickness;
+    int multipoint = RigidBodySimulationOptions{}.multipoint_iterations;
+    double residual = 0;
   };
   std::vector<Setting> settings = {
       {"1/1000 s, 200 it., clipping", 1.0 / 1000, 200, true, false},
@@ -144,12 +154,14 @@ int main(int argc, char** argv) {
       const size_t stop = std::min(text.find(';', begin), text.size());
       const std::string item = text.substr(begin, stop - begin);
       begin = stop + 1;
-      double hz = 0, warm = 0.85, world = RigidBodySimulationOptions{}.world_thickness;
-      int iterations = 0, sleep = 0;
+      double hz = 0, warm = 0.85, world = RigidBodySimulationOptions{}.world_thickness, residual = 0;
+      int iterations = 0, sleep = 0, multipoint = RigidBodySimulationOptions{}.multipoint_iterations;
       char contacts[8] = {0};
-      if (std::sscanf(item.c_str(), "%lf,%d,%4[a-z],%d,%lf,%lf", &hz, &iterations, contacts, &sleep, &warm, &world) < 3)
+      if (std::sscanf(item.c_str(), "%lf,%d,%4[a-z],%d,%lf,%lf,%d,%lf", &hz, &iterations, contacts, &sleep, &warm, &world,
+                      &multipoint, &residual) < 3)
         continue;
-      settings.push_back({item, 1 / hz, iterations, std::string(contacts) == "clip", sleep != 0, warm, world});
+      settings.push_back(
+          {item, 1 / hz, iterations, std::string(contacts) == "clip", sleep != 0, warm, world, multipoint, residual});
     }
   }
   std::vector<std::pair<std::string, const BlockAssembly*>> assemblies;
@@ -162,8 +174,8 @@ int main(int argc, char** argv) {
     name = name.substr(name.find_last_of('/') + 1);
     if (scenes.back().blocks) assemblies.push_back({name.substr(0, name.rfind('.')), &*scenes.back().blocks});
   }
-  std::printf("\n%-24s %-34s %6s %9s %8s %8s %8s %11s %-7s %6s %9s %8s %8s\n", "simulation", "setting", "steps",
-              "simulated", "setup s", "wall s", "ms/step", "x real time", "verdict", "moved", "max/t", "contacts", "compound");
+  std::printf("\n%-24s %-34s %6s %9s %8s %8s %8s %11s %-7s %6s %9s %8s %8s %6s %13s\n", "simulation", "setting", "steps",
+              "simulated", "setup s", "wall s", "ms/step", "x real time", "verdict", "moved", "max/t", "contacts", "compound", "asleep", "all asleep at");
   const double limit = std::getenv("BENCH_STAND_FULL") ? 1e9 : 0.05;
   for (const auto& [name, assembly] : assemblies)
     for (const Setting& s : settings) {
@@ -174,6 +186,8 @@ int main(int argc, char** argv) {
       options.sleeping = s.sleeping;
       options.warmstarting_factor = s.warmstart;
       options.world_thickness = s.world_thickness;
+      options.multipoint_iterations = s.multipoint;
+      options.solver_residual_fraction = s.residual;
       // Fine steps are timed on a short run unless BENCH_STAND_FULL is set.
       options.max_seconds = s.step < 1.0 / 500 ? std::min(sim_seconds, limit) : sim_seconds;
       if (!std::getenv("BENCH_STAND_SETTLE")) options.settle_seconds = 1e9;  // time the full run
@@ -181,10 +195,12 @@ int main(int argc, char** argv) {
       double largest = 0;
       for (double d : sim.max_displacement) largest = std::max(largest, d);
       const double speed = sim.simulated_seconds / sim.wall_seconds;
-      std::printf("%-24s %-34s %6d %9.3f %8.3f %8.3f %8.2f %11.2f %-7s %6d %9.3f %8d %8d\n", name.c_str(), s.name.c_str(),
+      std::printf("%-24s %-34s %6d %9.3f %8.3f %8.3f %8.2f %11.2f %-7s %6d %9.3f %8d %8d %6d %13.3f\n", name.c_str(),
+                  s.name.c_str(),
                   sim.steps, sim.simulated_seconds, sim.setup_seconds, sim.wall_seconds,
                   1e3 * (sim.wall_seconds - sim.setup_seconds) / std::max(sim.steps, 1), speed,
-                  sim.stands ? "stands" : "falls", sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks);
+                  sim.stands ? "stands" : "falls", sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks,
+                  sim.sleeping_blocks, sim.all_asleep_time);
       if (const char* top = std::getenv("BENCH_STAND_TOP")) {
         // Sag (the median block) or a few blocks dropping out (the largest)?
         std::vector<int> order(sim.max_displacement.size());
