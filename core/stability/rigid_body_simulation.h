@@ -9,7 +9,10 @@
 // manifolds by polyhedral clipping), or, when it is far from convex, the
 // compound of its exact convex pieces; its centre of mass at block.centroid and mass
 // block.mass; the result says per block how far it is from convex.
-// A static floor under the lowest block catches what falls.
+// A static floor under the lowest block catches what falls. An optional
+// point load (point_load.h, as the LP's load margin takes it) pushes one block
+// at every step: Bullet's friction is Coulomb's, without the LP's associative
+// self-stress, so it shows the collapse of Panozzo Fig. 13 at stone friction.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
