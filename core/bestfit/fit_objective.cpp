@@ -77,6 +77,11 @@ bool FitObjective::set_force_densities(const Eigen::VectorXd& force_densities, c
   s.factorised = false;
   if (n == 0) return true;
   if (!s.analyzed) {
+    // Simplicial LDL^T, which CHOLMOD's own choice takes on small plans. From
+    // a few thousand vertices on it chose supernodal, whose factorisation of a
+    // plan mesh took 2-3x as long (small supernodes, OpenMP threads woken for
+    // each; docs/bestfit.md, "At scale: where a descent step goes").
+    s.factorisation.setMode(Eigen::CholmodLDLt);
     s.factorisation.analyzePattern(s.matrix);
     s.analyzed = true;
   }
