@@ -9,8 +9,9 @@
 # (300 sqrt(V_U / 100)); MAX_ITERATIONS=N passes --max-iterations N.
 # Row: spacing, vertices, steps, why the descent stopped, seconds per step
 # (descent and last pass over the steps: fit_seconds - reciprocal_seconds),
-# fit seconds (T_bestfit), seconds with the figures, d_H / diagonal, exit
-# status, peak RSS (MB).
+# fit seconds (T_bestfit), seconds with the figures, CPU seconds of the
+# process (user + system: a figure that load from other work inflates less
+# than wall time), d_H / diagonal, exit status, peak RSS (MB).
 set -uo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 binary=$(realpath "${1:?usage: bench_bestfit_scale.sh BINARY [SPACING...]}")
@@ -21,8 +22,8 @@ limit=()
 [ -n "${MAX_ITERATIONS:-}" ] && limit=(--max-iterations "$MAX_ITERATIONS")
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-echo "| spacing | vertices | steps | stop | s per step | fit (s) | with figures (s) | d_H | exit | peak RSS (MB) |"
-echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|"
+echo "| spacing | vertices | steps | stop | s per step | fit (s) | with figures (s) | CPU (s) | d_H | exit | peak RSS (MB) |"
+echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"
 python3 - "$root/examples/bestfit/bumps.json" "$out/bumps.json" <<'PY'
 import json, sys
 scene = json.load(open(sys.argv[1]))
@@ -31,24 +32,28 @@ json.dump(scene, open(sys.argv[2], "w"))
 PY
 for spacing in "${spacings[@]}"; do
   rm -f "$out/fit.json"
-  /usr/bin/time -f "%M" -o "$out/rss" "$binary" bestfit "$out/bumps.json" --spacing "$spacing" \
+  /usr/bin/time -f "%M %U %S" -o "$out/rss" "$binary" bestfit "$out/bumps.json" --spacing "$spacing" \
     "${limit[@]}" -o "$out/fit.json" >"$out/stdout" 2>"$out/stderr"
   status=$?
   python3 - "$out/fit.json" "$out/rss" "$spacing" "$status" <<'PY'
 import json, sys
 path, rss_path, spacing, status = sys.argv[1:]
-rss = open(rss_path).read().split()[-1]
-peak = f"{int(rss) / 1024:.0f}" if rss.isdigit() else "-"
+fields = open(rss_path).read().split()[-3:]
+peak = f"{int(fields[0]) / 1024:.0f}" if fields and fields[0].isdigit() else "-"
+try:
+    cpu = f"{float(fields[1]) + float(fields[2]):.1f}"
+except (IndexError, ValueError):
+    cpu = "-"
 try:
     scene = json.load(open(path))
     r = scene["report"]
 except Exception:
-    print(f"| {spacing} | - | - | failed | - | - | - | - | {status} | {peak} |")
+    print(f"| {spacing} | - | - | failed | - | - | - | {cpu} | - | {status} | {peak} |")
     sys.exit(0)
 steps = r["iterations"]
 per_step = (r["fit_seconds"] - r["reciprocal_seconds"]) / steps if steps else 0
 print(f"| {spacing} | {len(scene['vertices']):,} | {steps:,} | {r['stop_reason']} | {per_step:.4f} | "
-      f"{r['fit_seconds']:.1f} | {r['seconds']:.1f} | {r['hausdorff_normalized']:.5f} | {status} | {peak} |")
+      f"{r['fit_seconds']:.1f} | {r['seconds']:.1f} | {cpu} | {r['hausdorff_normalized']:.5f} | {status} | {peak} |")
 PY
   [ "$status" = 0 ] || sed 's/^/  stderr: /' "$out/stderr" | tail -3
 done
