@@ -45,6 +45,10 @@ std::optional<Scene> scene_from_simdjson(const std::string& text, const std::str
   simdjson::dom::parser parser;
   element root;
   if (parser.parse(text).get(root) != simdjson::SUCCESS) return std::nullopt;
+  return scene_from_simdjson_document(root, source);
+}
+
+Scene scene_from_simdjson_document(const element& root, const std::string& source) {
   return scene_from_document(Reader{source}, SimdDocument(root));
 }
 

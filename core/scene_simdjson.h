@@ -6,6 +6,10 @@
 
 #include "core/scene.h"
 
+namespace simdjson::dom {
+class element;
+}
+
 namespace voussoir::scene_reading {
 
 // The scene of JSON `text`, read by scene_document_reader.h on simdjson's DOM,
@@ -14,5 +18,10 @@ namespace voussoir::scene_reading {
 // error, a number beyond a double or a 64-bit integer, nesting deeper than
 // 1024): parse_scene then reads it with nlohmann, which says where the error is.
 std::optional<Scene> scene_from_simdjson(const std::string& text, const std::string& source);
+
+// The scene of a document simdjson parsed (what scene_from_simdjson does
+// after parsing), for a caller that looked at the document first
+// (core/compas/scene_file.cpp).
+Scene scene_from_simdjson_document(const simdjson::dom::element& root, const std::string& source);
 
 }  // namespace voussoir::scene_reading

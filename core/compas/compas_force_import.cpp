@@ -9,45 +9,51 @@
 #include "core/compas/compas_form_export.h"
 #include "core/compas/compas_keys.h"
 #include "core/input_error.h"
+#include "core/nlohmann_view.h"
 #include "core/scene_io.h"
 #include "core/scene_reader.h"
+#include "core/simdjson_view.h"
 
 namespace voussoir {
 namespace {
 
 using nlohmann::json;
+using scene_reading::NlohmannValue;
 using scene_reading::Reader;
+using scene_reading::SimdValue;
 using namespace compas_files;
 
-const json& force_data(const Reader& in, const json& root) {
+template <class Json>
+Json force_data(const Reader& in, const Json& root) {
   if (!root.is_object() || !root.contains("dtype") || !root["dtype"].is_string())
     in.fail("dtype", "is missing: this is not a COMPAS data file",
             "give a file written by compas.json_dump(force, path)");
-  const std::string dtype = root["dtype"].get<std::string>();
+  const std::string dtype = root["dtype"].template get<std::string>();
   if (dtype != kForceDiagramType)
     in.fail("dtype", "is \"" + dtype + "\": --force reads a " + kForceDiagramType,
             "give the force diagram's file (ForceDiagram.from_formdiagram(form), saved with compas.json_dump)");
   if (!root.contains("data") || !root["data"].is_object())
     in.fail("data", "is missing or not an object", "give a file written by compas.json_dump with COMPAS 2");
+  const Json data = root["data"];
   for (const char* name : {"vertex", "face"})
-    if (!root["data"].contains(name) || !root["data"][name].is_object())
+    if (!data.contains(name) || !data[name].is_object())
       in.fail(std::string("data.") + name, "is missing or not an object", "give a file written by compas.json_dump");
-  return root["data"];
+  return data;
 }
 
 // Force vertex key -> Voussoir's position (turned by +90 degrees).
-std::unordered_map<long long, Eigen::RowVector2d> read_positions(const Reader& in, const json& data) {
+template <class Json>
+std::unordered_map<long long, Eigen::RowVector2d> read_positions(const Reader& in, const Json& data) {
   std::unordered_map<long long, Eigen::RowVector2d> positions;
-  const json& table = data["vertex"];
-  for (auto it = table.begin(); it != table.end(); ++it) {
-    const std::string element = "data.vertex." + it.key();
-    const long long key = parse_compas_key(in, it.key(), element);
-    if (!it.value().is_object()) in.fail(element, "is not an object of attributes", "write it as {\"x\": ..., ...}");
+  for (const auto& [name, value] : data["vertex"].members()) {
+    const std::string element = "data.vertex." + std::string(name);
+    const long long key = parse_compas_key(in, name, element);
+    if (!value.is_object()) in.fail(element, "is not an object of attributes", "write it as {\"x\": ..., ...}");
     double xy[2] = {0, 0};  // a ForceDiagram's default x and y
     for (int c = 0; c < 2; ++c) {
       const char* axis = c == 0 ? "x" : "y";
-      if (!it.value().contains(axis)) continue;
-      xy[c] = in.number(it.value()[axis], element + "." + axis);
+      if (!value.contains(axis)) continue;
+      xy[c] = in.number(value[axis], element + "." + axis);
       if (std::abs(xy[c]) > 1e60)
         in.fail(element + "." + axis, "has a magnitude above 1e60: squared lengths would overflow",
                 "express the diagram in a unit that keeps coordinates within +-1e60");
@@ -59,22 +65,21 @@ std::unordered_map<long long, Eigen::RowVector2d> read_positions(const Reader& i
 }
 
 // Every side of every force face once: (min key, max key) -> the face naming it.
+template <class Json>
 std::unordered_map<EdgeKey, std::string, EdgeKeyHash> read_force_edges(
-    const Reader& in, const json& data, const std::unordered_map<long long, Eigen::RowVector2d>& positions) {
+    const Reader& in, const Json& data, const std::unordered_map<long long, Eigen::RowVector2d>& positions) {
   std::unordered_map<EdgeKey, std::string, EdgeKeyHash> edges;
-  const json& table = data["face"];
-  for (auto it = table.begin(); it != table.end(); ++it) {
-    const std::string element = "data.face." + it.key();
-    parse_compas_key(in, it.key(), element);
-    if (!it.value().is_array()) in.fail(element, "is not an array of vertex keys", "write it as [u, v, w, ...]");
+  for (const auto& [name, value] : data["face"].members()) {
+    const std::string element = "data.face." + std::string(name);
+    parse_compas_key(in, name, element);
+    if (!value.is_array()) in.fail(element, "is not an array of vertex keys", "write it as [u, v, w, ...]");
     std::vector<long long> keys;
-    for (size_t k = 0; k < it.value().size(); ++k) {
-      const json& value = it.value()[k];
-      const std::string corner = element + "[" + std::to_string(k) + "]";
-      if (!value.is_number_integer()) in.fail(corner, "is not an integer vertex key", "write the vertex's key");
-      keys.push_back(value.get<long long>());
+    for (const Json corner : value) {
+      const std::string place = element + "[" + std::to_string(keys.size()) + "]";
+      if (!corner.is_number_integer()) in.fail(place, "is not an integer vertex key", "write the vertex's key");
+      keys.push_back(corner.template get<long long>());
       if (!positions.count(keys.back()))
-        in.fail(corner, "names vertex " + std::to_string(keys.back()) + ", which is not in data.vertex",
+        in.fail(place, "names vertex " + std::to_string(keys.back()) + ", which is not in data.vertex",
                 "add the vertex or correct the face");
     }
     for (size_t k = 0; k < keys.size(); ++k)
@@ -89,16 +94,15 @@ std::string form_edge_text(const Scene& scene, const CompasDiagramRecord& record
          edge_key_text(make_edge_key(record.vertex_keys[scene.edges(e, 0)], record.vertex_keys[scene.edges(e, 1)]));
 }
 
-}  // namespace
-
-ForceDiagram force_diagram_from_compas_json(const Scene& scene, const json& root, const std::string& source,
-                                            CompasForceImportSummary* summary_out) {
+template <class Json>
+ForceDiagram force_diagram_from_document(const Scene& scene, const Json& root, const std::string& source,
+                                         CompasForceImportSummary* summary_out) {
   const Reader in{source};
   if (!scene.compas || !compas_record_fits(scene))
     in.fail("top level", "cannot be matched to the form: the scene has no COMPAS keys",
             "import the form diagram with import-compas FORM.json --force FORCE.json");
   const CompasDiagramRecord& record = *scene.compas;
-  const json& data = force_data(in, root);
+  const Json data = force_data(in, root);
   const auto positions = read_positions(in, data);
   const auto force_edges = read_force_edges(in, data, positions);
 
@@ -148,8 +152,24 @@ ForceDiagram force_diagram_from_compas_json(const Scene& scene, const json& root
   return force_diagram_field(topology, dual);
 }
 
+}  // namespace
+
+ForceDiagram force_diagram_from_compas_json(const Scene& scene, const json& root, const std::string& source,
+                                            CompasForceImportSummary* summary) {
+  return force_diagram_from_document(scene, NlohmannValue(root), source, summary);
+}
+
+ForceDiagram parse_compas_force_diagram(const Scene& scene, const std::string& text, const std::string& source,
+                                        CompasForceImportSummary* summary) {
+  simdjson::dom::parser parser;
+  simdjson::dom::element root;
+  if (parser.parse(text).get(root) == simdjson::SUCCESS)
+    return force_diagram_from_document(scene, SimdValue(root), source, summary);
+  return force_diagram_from_compas_json(scene, parse_json_text(text, source), source, summary);
+}
+
 ForceDiagram read_compas_force_diagram(const Scene& scene, const std::string& path, CompasForceImportSummary* summary) {
-  return force_diagram_from_compas_json(scene, parse_json_text(read_input_file(path), path), path, summary);
+  return parse_compas_force_diagram(scene, read_input_file(path), path, summary);
 }
 
 }  // namespace voussoir

@@ -34,7 +34,13 @@ struct CompasForceImportSummary {
 ForceDiagram force_diagram_from_compas_json(const Scene& scene, const nlohmann::json& root, const std::string& source,
                                             CompasForceImportSummary* summary = nullptr);
 
-// Reads the file at `path` (read_input_file, parse_json_text) and converts it.
+// The same conversion of JSON `text`, parsed by simdjson (nlohmann when
+// simdjson refuses the text, so that a syntax error is named with its place),
+// as parse_compas_form_diagram reads the form.
+ForceDiagram parse_compas_force_diagram(const Scene& scene, const std::string& text, const std::string& source,
+                                        CompasForceImportSummary* summary = nullptr);
+
+// Reads the file at `path` (read_input_file, parse_compas_force_diagram).
 ForceDiagram read_compas_force_diagram(const Scene& scene, const std::string& path,
                                        CompasForceImportSummary* summary = nullptr);
 

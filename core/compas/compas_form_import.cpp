@@ -11,6 +11,7 @@
 #include "core/compas/compas_keys.h"
 #include "core/input_error.h"
 #include "core/network.h"
+#include "core/nlohmann_view.h"
 #include "core/scene_io.h"
 #include "core/scene_reader.h"
 #include "core/simdjson_view.h"
@@ -19,46 +20,10 @@ namespace voussoir {
 namespace {
 
 using nlohmann::json;
+using scene_reading::NlohmannValue;
 using scene_reading::Reader;
 using scene_reading::SimdValue;
 using namespace compas_files;
-
-// nlohmann's DOM with SimdValue's interface, so that one reader below runs on
-// either parser's document (nlohmann's for the text simdjson refuses, which
-// it then explains with a position, and for scene_from_compas_json).
-class NlohmannValue {
- public:
-  explicit NlohmannValue(const json& value) : value_(&value) {}
-  bool is_array() const { return value_->is_array(); }
-  bool is_object() const { return value_->is_object(); }
-  bool is_string() const { return value_->is_string(); }
-  bool is_boolean() const { return value_->is_boolean(); }
-  bool is_null() const { return value_->is_null(); }
-  bool is_number() const { return value_->is_number(); }
-  bool is_number_integer() const { return value_->is_number_integer(); }
-  size_t size() const { return value_->size(); }
-  template <class T>
-  T get() const {
-    return value_->get<T>();
-  }
-  std::vector<std::pair<std::string_view, NlohmannValue>> members() const {
-    std::vector<std::pair<std::string_view, NlohmannValue>> list;
-    list.reserve(value_->size());
-    for (auto it = value_->begin(); it != value_->end(); ++it) list.emplace_back(it.key(), NlohmannValue(it.value()));
-    return list;
-  }
-  bool contains(std::string_view name) const { return value_->is_object() && value_->contains(name); }
-  NlohmannValue operator[](std::string_view name) const { return NlohmannValue(value_->find(name).value()); }
-  json to_json() const { return *value_; }
-
-  using iterator = scene_reading::ValueIterator<json::const_iterator, NlohmannValue>;
-  // An array's elements.
-  iterator begin() const { return iterator(value_->begin()); }
-  iterator end() const { return iterator(value_->end()); }
-
- private:
-  const json* value_;
-};
 
 template <class Json>
 struct VertexEntry {
@@ -418,11 +383,15 @@ Scene scene_from_compas_json(const json& root, const std::string& source, Compas
   return scene_from_compas_document(NlohmannValue(root), source, summary);
 }
 
+Scene scene_from_compas_simdjson(const simdjson::dom::element& root, const std::string& source,
+                                 CompasImportSummary* summary) {
+  return scene_from_compas_document(SimdValue(root), source, summary);
+}
+
 Scene parse_compas_form_diagram(const std::string& text, const std::string& source, CompasImportSummary* summary) {
   simdjson::dom::parser parser;
   simdjson::dom::element root;
-  if (parser.parse(text).get(root) == simdjson::SUCCESS)
-    return scene_from_compas_document(SimdValue(root), source, summary);
+  if (parser.parse(text).get(root) == simdjson::SUCCESS) return scene_from_compas_simdjson(root, source, summary);
   return scene_from_compas_json(parse_json_text(text, source), source, summary);
 }
 

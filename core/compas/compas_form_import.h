@@ -28,6 +28,10 @@
 
 #include "core/scene.h"
 
+namespace simdjson::dom {
+class element;
+}
+
 namespace voussoir {
 
 struct CompasImportSummary {
@@ -49,6 +53,10 @@ struct CompasImportSummary {
 // coordinate beyond +-1e60.
 Scene scene_from_compas_json(const nlohmann::json& root, const std::string& source,
                              CompasImportSummary* summary = nullptr);
+
+// The same conversion of a document simdjson parsed.
+Scene scene_from_compas_simdjson(const simdjson::dom::element& root, const std::string& source,
+                                 CompasImportSummary* summary = nullptr);
 
 // The same conversion of JSON `text`, parsed by simdjson (nlohmann when
 // simdjson refuses the text, so that a syntax error is named with its place).

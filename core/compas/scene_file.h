@@ -2,9 +2,10 @@
 // Opening a file that is either a Voussoir scene (docs/scene-format.md) or a
 // COMPAS 2 FormDiagram (docs/compas.md), told apart by content: compas.json_dump
 // writes a top-level "dtype" ("compas_tna.diagrams/FormDiagram"), a scene has
-// none. A COMPAS file is converted by scene_from_compas_json (compas_form_import.h,
-// the conversion `import-compas` uses), so its loads are compas_tna's pz as the
-// F of Panozzo et al. 2013 Eq. 4. The viewer opens every file through this.
+// none. A COMPAS file is converted by compas_form_import.h's reader (the
+// conversion `import-compas` uses, on simdjson's document), so its loads are
+// compas_tna's pz as the F of Panozzo et al. 2013 Eq. 4. The viewer opens
+// every file through this.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,8 +29,9 @@ struct OpenedSceneFile {
   CompasImportSummary compas;   // the conversion's counts (from_compas only)
 };
 
-// Reads `path` once and parses it once: a COMPAS document through
-// scene_from_compas_json, anything else as a scene. Throws InputError naming
+// Reads `path` once and parses it once, with simdjson (nlohmann for the text
+// simdjson refuses, as parse_scene): a COMPAS document through the reader of
+// compas_form_import.h, anything else as a scene. Throws InputError naming
 // the file and the element as read_scene and read_compas_form_diagram do.
 OpenedSceneFile open_scene_file(const std::string& path);
 

@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <functional>
+
 #include "core/bestfit/force_diagram.h"
 #include "core/compas/compas_form_import.h"
 #include "core/input_error.h"
@@ -107,6 +110,96 @@ TEST(CompasForceImport, RefusesAnOpenBoundaryWithNoFaceOutside) {
     FAIL() << "an open boundary accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("update_boundaries"), std::string::npos) << error.what();
+  }
+}
+
+// Both readers, nlohmann's DOM (force_diagram_from_compas_json) and simdjson's
+// (parse_compas_force_diagram), give the same force diagram, bit for bit, for
+// every ForceDiagram file in tests/data/compas with the form it goes with.
+TEST(CompasForceImport, SimdjsonReaderEqualsNlohmannReader) {
+  const std::pair<const char*, const char*> pairs[] = {{"force_diagram_form.json", "force_diagram.json"},
+                                                       {"horizontal_form.json", "horizontal_force.json"},
+                                                       {"voussoir_ortho_form.json", "voussoir_ortho_force.json"},
+                                                       {"voussoir_ortho_form.json", "voussoir_ortho_force_compas.json"}};
+  int force_files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(data_path("")))
+    if (read_input_file(entry.path().string()).find("compas_tna.diagrams/ForceDiagram") != std::string::npos) ++force_files;
+  EXPECT_EQ(force_files, 4) << "a ForceDiagram file in tests/data/compas is not in this test";
+  for (const auto& [form, force] : pairs) {
+    const Scene scene = read_compas_form_diagram(data_path(form));
+    const std::string path = data_path(force);
+    const std::string text = read_input_file(path);
+    CompasForceImportSummary nlohmann_summary, simdjson_summary;
+    const ForceDiagram expected = force_diagram_from_compas_json(scene, parse_json_text(text, path), path, &nlohmann_summary);
+    const ForceDiagram diagram = parse_compas_force_diagram(scene, text, path, &simdjson_summary);
+    EXPECT_EQ(diagram.vertices, expected.vertices) << force;
+    EXPECT_EQ(diagram.edges, expected.edges) << force;
+    EXPECT_EQ(simdjson_summary.vertices, nlohmann_summary.vertices) << force;
+    EXPECT_EQ(simdjson_summary.edges, nlohmann_summary.edges) << force;
+    EXPECT_EQ(simdjson_summary.max_angle_deg, nlohmann_summary.max_angle_deg) << force;
+  }
+}
+
+// The message of each reader for a bad force file; they must be the same.
+std::string force_import_error(const Scene& scene, const json& root) {
+  std::string messages[2];
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0) force_diagram_from_compas_json(scene, root, "bad.json");
+      else parse_compas_force_diagram(scene, root.dump(), "bad.json");
+      ADD_FAILURE() << "no error from reader " << reader << " for " << root.dump().substr(0, 200);
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.source(), "bad.json");
+      messages[reader] = error.what();
+    }
+  }
+  EXPECT_EQ(messages[1], messages[0]);
+  return messages[0];
+}
+
+TEST(CompasForceImport, BadFilesGiveTheSameMessageFromBothReaders) {
+  const Scene grid = read_compas_form_diagram(data_path("force_diagram_form.json"));
+  const json good = parse_json_text(read_input_file(data_path("force_diagram.json")), "force.json");
+  const std::string first_vertex = good["data"]["vertex"].begin().key();
+  auto with = [&](const std::function<void(json&)>& change) {
+    json bad = good;
+    change(bad);
+    return force_import_error(grid, bad);
+  };
+  EXPECT_NE(with([](json& f) { f["dtype"] = "compas_tna.diagrams/FormDiagram"; }).find("dtype: is"), std::string::npos);
+  EXPECT_NE(with([](json& f) { f.erase("dtype"); }).find("dtype: is missing"), std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"].erase("face"); }).find("data.face: is missing"), std::string::npos);
+  EXPECT_NE(with([&](json& f) { f["data"]["vertex"][first_vertex] = 3; }).find("is not an object of attributes"),
+            std::string::npos);
+  EXPECT_NE(with([&](json& f) { f["data"]["vertex"][first_vertex]["x"] = "a"; }).find(".x: is not a number"),
+            std::string::npos);
+  EXPECT_NE(with([&](json& f) { f["data"]["vertex"][first_vertex]["y"] = 1e70; }).find("above 1e60"),
+            std::string::npos);
+  EXPECT_NE(with([&](json& f) { f["data"]["vertex"]["0" + first_vertex] = json::object(); }).find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["vertex"]["x1"] = json::object(); }).find("not an integer >= 0"),
+            std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["face"]["9"] = 1; }).find("data.face.9: is not an array"), std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["face"]["9"] = {0, 1.5, 2}; }).find("data.face.9[1]: is not an integer"),
+            std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["face"]["9"] = {0, 77, 2}; }).find("data.face.9[1]: names vertex 77"),
+            std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["face"]["9"] = {0, 3, 1}; }).find("which is the dual of no edge"),
+            std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["vertex"]["99"] = json::object(); }).find("data.vertex.99: is the dual of no face"),
+            std::string::npos);
+  EXPECT_NE(with([&](json& f) { f["data"]["vertex"].erase(first_vertex); }).find("names vertex " + first_vertex),
+            std::string::npos);
+  EXPECT_NE(with([](json& f) { f["data"]["face"]["4"] = {1, 0, 2}; }).find("has no side"), std::string::npos);
+}
+
+TEST(CompasForceImport, SyntaxErrorIsLocated) {
+  const Scene grid = read_compas_form_diagram(data_path("force_diagram_form.json"));
+  try {
+    parse_compas_force_diagram(grid, "{\"dtype\": \"compas_tna.diagrams/ForceDiagram\",\n \"data\": {,}}", "bad.json");
+    FAIL() << "malformed JSON accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bad.json: line 2, column"), std::string::npos) << error.what();
   }
 }
 

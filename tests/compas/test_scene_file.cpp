@@ -51,6 +51,47 @@ TEST(SceneFile, CompasFileIsConvertedAsImportCompasConvertsIt) {
   }
 }
 
+// What opening gave through nlohmann's DOM alone: the scene's text, or the
+// refusal's message.
+std::string opened_with_nlohmann(const std::string& path) {
+  try {
+    const nlohmann::json root = parse_json_text(read_input_file(path), path);
+    return scene_to_json_text(is_compas_document(root) ? scene_from_compas_json(root, path) : scene_from_json(root, path));
+  } catch (const InputError& error) {
+    return error.what();
+  }
+}
+
+std::string opened(const std::string& path) {
+  try {
+    return scene_to_json_text(open_scene_file(path).scene);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+}
+
+// open_scene_file parses with simdjson: the same scene, or the same message,
+// as nlohmann's DOM gives, for every file in tests/data/compas (the ForceDiagrams
+// are refused by name) and for text simdjson refuses.
+TEST(SceneFile, SimdjsonOpeningEqualsNlohmannOpening) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas")) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    EXPECT_EQ(opened(path), opened_with_nlohmann(path)) << path;
+    EXPECT_EQ(is_compas_file(path), true) << path;
+  }
+  EXPECT_GE(files, 19);
+  const std::filesystem::path bad = voussoir::test_support::test_path("syntax.json");
+  std::ofstream(bad) << "{\"dtype\": \"compas_tna.diagrams/FormDiagram\",\n \"data\": {,}}";
+  EXPECT_NE(opened(bad.string()).find("line 2, column"), std::string::npos) << opened(bad.string());
+  EXPECT_EQ(opened(bad.string()), opened_with_nlohmann(bad.string()));
+  std::ofstream(bad) << R"({"vertices": [[0, 0, 0], [1, 0, 0]], "edges": [[0, 1]], "supports": [0], "x": 1e999})";
+  EXPECT_EQ(opened(bad.string()), opened_with_nlohmann(bad.string()));
+  std::filesystem::remove(bad);
+}
+
 class SceneFileOfExample : public testing::TestWithParam<const char*> {};
 
 TEST_P(SceneFileOfExample, IsReadAsReadSceneReadsIt) {
