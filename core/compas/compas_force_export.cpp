@@ -19,6 +19,14 @@ namespace {
 using nlohmann::ordered_json;
 using namespace compas_files;
 
+// Appends a member under a key the object does not hold yet: ordered_json's
+// operator[] searches the keys one by one, quadratic over a table of 10^5
+// (export --force of a 103k-vertex grid took 2 minutes).
+void append_member(ordered_json& object, const std::string& key, ordered_json value) {
+  auto& members = object.get_ref<ordered_json::object_t&>();
+  static_cast<ordered_json::object_t::Container&>(members).emplace_back(key, std::move(value));
+}
+
 void check_force_diagram(const Scene& scene, const ForceDiagramTopology& topology, const std::string& source) {
   const ForceDiagram& diagram = *scene.force_diagram;
   if (diagram.vertices.rows() != topology.num_dual_vertices())
@@ -134,7 +142,7 @@ std::string force_text(const Scene& scene, const ForceDiagramTopology& topology,
   for (int d : order) {
     if (!used[d]) continue;
     const Eigen::RowVector2d xy = compas_force_xy(diagram.vertices.row(d));
-    vertex[std::to_string(keys[d])] = ordered_json{{"x", xy(0)}, {"y", xy(1)}, {"z", 0.0}};
+    append_member(vertex, std::to_string(keys[d]), ordered_json{{"x", xy(0)}, {"y", xy(1)}, {"z", 0.0}});
     max_vertex = std::max(max_vertex, keys[d]);
     ++summary.vertices;
   }
@@ -150,11 +158,11 @@ std::string force_text(const Scene& scene, const ForceDiagramTopology& topology,
     ordered_json corners = ordered_json::array();
     for (int d : faces[f]) corners.push_back(keys[d]);
     const long long key = vertex_keys[face_vertex[f]];
-    face[std::to_string(key)] = corners;
-    facedata[std::to_string(key)] = ordered_json::object();
+    append_member(face, std::to_string(key), std::move(corners));
+    append_member(facedata, std::to_string(key), ordered_json::object());
     max_face = std::max(max_face, key);
   }
-  for (auto& [key, attributes] : edge_entries) edgedata[edge_key_text(key)] = attributes;
+  for (auto& [key, attributes] : edge_entries) append_member(edgedata, edge_key_text(key), std::move(attributes));
   summary.faces = static_cast<int>(faces.size());
   summary.max_angle_deg =
       reciprocal_max_angle_deg(topology, scene.vertices.leftCols<2>(), diagram.vertices, scene.edges);
