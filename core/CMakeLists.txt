@@ -76,8 +76,7 @@ function(voussoir_module name dir)
   voussoir_unity_batches(${name} "${sources}")
 endfunction()
 
-voussoir_module(voussoir_core "" Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod
-                PRIVATE simdjson::simdjson Threads::Threads)
+voussoir_module(voussoir_core "" Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod PRIVATE simdjson::simdjson)
 target_compile_definitions(voussoir_core PUBLIC VOUSSOIR_VERSION="${PROJECT_VERSION}")
 
 voussoir_module(voussoir_power power/ voussoir_core PRIVATE CGAL::CGAL Ceres::ceres)

@@ -5,11 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <thread>
 
 #include "core/input_error.h"
 #include "core/network.h"
-#include "core/split_cholesky.h"
 
 namespace voussoir {
 
@@ -69,7 +67,6 @@ int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& 
 
 struct VerticalEquilibriumSolver::Impl {
   using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-  VerticalEquilibriumSolverOptions options;
   int num_vertices = 0;
   Eigen::MatrixX2i edges;
   std::vector<bool> supported;
@@ -84,36 +81,20 @@ struct VerticalEquilibriumSolver::Impl {
   // beyond (5-point grids: 0.025 against 0.062 s at 26k, 0.19 against 0.21 s
   // at 102k, 2.05 against 1.12 s at 410k; docs/compas.md).
   Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> factorisation;
-  // Large networks on two cores: in place of `factorisation` when set.
-  std::unique_ptr<SplitCholesky> split;
   bool analyzed = false;
   bool connectivity_checked_for_positive_densities = false;
   // The force densities `factorisation` holds: a solve with the same ones
   // (a self-weight iteration changes only the loads) reuses it.
   Eigen::VectorXd factorised_densities;
   bool factorised = false;
-
-  bool factorize() {
-    if (split) return split->factorize(matrix);
-    factorisation.factorize(matrix);
-    return factorisation.info() == Eigen::Success;
-  }
-  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const {
-    if (split) return split->solve(rhs);
-    return factorisation.solve(rhs);
-  }
 };
 
-VerticalEquilibriumSolver::VerticalEquilibriumSolver(const VerticalEquilibriumSolverOptions& options)
-    : impl_(std::make_unique<Impl>()) {
-  impl_->options = options;
-}
+VerticalEquilibriumSolver::VerticalEquilibriumSolver() : impl_(std::make_unique<Impl>()) {}
 VerticalEquilibriumSolver::~VerticalEquilibriumSolver() = default;
 VerticalEquilibriumSolver::VerticalEquilibriumSolver(VerticalEquilibriumSolver&&) noexcept = default;
 VerticalEquilibriumSolver& VerticalEquilibriumSolver::operator=(VerticalEquilibriumSolver&&) noexcept = default;
 
 bool VerticalEquilibriumSolver::analyzed() const { return impl_->analyzed; }
-bool VerticalEquilibriumSolver::split() const { return impl_->split != nullptr; }
 
 void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i& edges,
                                         const std::vector<bool>& supported) {
@@ -187,12 +168,7 @@ void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i
   settings.final_ll = 1;
   settings.nmethods = 1;
   settings.method[0].ordering = CHOLMOD_AMD;
-  s.split.reset();
-  if (n >= s.options.split_from_unknowns && std::thread::hardware_concurrency() >= 2) {
-    auto split = std::make_unique<SplitCholesky>();
-    if (split->analyze(s.matrix)) s.split = std::move(split);
-  }
-  if (n > 0 && !s.split) s.factorisation.analyzePattern(s.matrix);
+  if (n > 0) s.factorisation.analyzePattern(s.matrix);
   s.analyzed = true;
   s.connectivity_checked_for_positive_densities = false;
   s.factorised = false;
@@ -244,14 +220,15 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
     if (!s.factorised || s.factorised_densities.size() != force_densities.size() ||
         s.factorised_densities != force_densities) {
       s.factorised = false;
-      if (!s.factorize()) {
+      s.factorisation.factorize(s.matrix);
+      if (s.factorisation.info() != Eigen::Success) {
         result.message = "the equilibrium matrix is not positive definite (CHOLMOD factorisation failed)";
         return result;
       }
       s.factorised_densities = force_densities;
       s.factorised = true;
     }
-    const Eigen::VectorXd z_unsupported = s.solve(rhs);
+    const Eigen::VectorXd z_unsupported = s.factorisation.solve(rhs);
     for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) = z_unsupported(r);
   }
   if (!result.heights.allFinite()) {
@@ -265,7 +242,7 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
     // falls to round-off of the equation itself, for one more solve.
     Eigen::VectorXd correction(n);
     for (int r = 0; r < n; ++r) correction(r) = -result.residuals(s.vertex_of_row[r]);
-    correction = s.solve(correction);
+    correction = s.factorisation.solve(correction);
     if (correction.allFinite()) {
       for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) += correction(r);
       result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);

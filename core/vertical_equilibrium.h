@@ -10,8 +10,7 @@
 // is symmetric positive definite exactly when every unsupported vertex is
 // joined to a support through edges of positive force density; it is
 // factorised with CHOLMOD (LLT, AMD ordering, simplicial or supernodal by the
-// flops per nonzero of the factor; from 40,000 unknowns on, with two cores,
-// as two halves on two threads, core/split_cholesky.h), refined by one
+// flops per nonzero of the factor), refined by one
 // step of iterative refinement, and the symbolic analysis is kept so that an
 // editing loop that changes only force densities or loads pays for the
 // numeric factorisation alone; a solve with the force densities of the last
@@ -69,16 +68,9 @@ int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& 
                                       const Eigen::VectorXd& force_densities,
                                       const std::vector<bool>& supported);
 
-struct VerticalEquilibriumSolverOptions {
-  // From this many unknowns on, and with two hardware threads, L_UU is
-  // factorised as two halves on two threads (core/split_cholesky.h) when its
-  // graph splits evenly; below, by one CHOLMOD factorisation.
-  int split_from_unknowns = 40000;
-};
-
 class VerticalEquilibriumSolver {
  public:
-  explicit VerticalEquilibriumSolver(const VerticalEquilibriumSolverOptions& options = {});
+  VerticalEquilibriumSolver();
   ~VerticalEquilibriumSolver();
   VerticalEquilibriumSolver(VerticalEquilibriumSolver&&) noexcept;
   VerticalEquilibriumSolver& operator=(VerticalEquilibriumSolver&&) noexcept;
@@ -95,8 +87,6 @@ class VerticalEquilibriumSolver {
                                   const Eigen::VectorXd& heights);
 
   bool analyzed() const;
-  // True when the last analyze() chose the two-thread factorisation.
-  bool split() const;
 
  private:
   struct Impl;
