@@ -16,6 +16,7 @@
 #include "core/compas/compas_form_import.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/both_readers.h"
 
 namespace voussoir {
 namespace {
@@ -142,19 +143,9 @@ TEST(CompasForceImport, SimdjsonReaderEqualsNlohmannReader) {
 
 // The message of each reader for a bad force file; they must be the same.
 std::string force_import_error(const Scene& scene, const json& root) {
-  std::string messages[2];
-  for (int reader = 0; reader < 2; ++reader) {
-    try {
-      if (reader == 0) force_diagram_from_compas_json(scene, root, "bad.json");
-      else parse_compas_force_diagram(scene, root.dump(), "bad.json");
-      ADD_FAILURE() << "no error from reader " << reader << " for " << root.dump().substr(0, 200);
-    } catch (const InputError& error) {
-      EXPECT_EQ(error.source(), "bad.json");
-      messages[reader] = error.what();
-    }
-  }
-  EXPECT_EQ(messages[1], messages[0]);
-  return messages[0];
+  const std::function<void()> readers[2] = {[&] { force_diagram_from_compas_json(scene, root, "bad.json"); },
+                                            [&] { parse_compas_force_diagram(scene, root.dump(), "bad.json"); }};
+  return test_support::same_refusal(readers, "bad.json", root.dump());
 }
 
 TEST(CompasForceImport, BadFilesGiveTheSameMessageFromBothReaders) {

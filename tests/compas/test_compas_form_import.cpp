@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -16,6 +17,7 @@
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
+#include "tests/support/both_readers.h"
 
 namespace voussoir {
 namespace {
@@ -203,19 +205,9 @@ TEST(CompasFormImport, ClockwiseFacesAreReversed) {
 // The message of each reader: nlohmann's DOM (scene_from_compas_json) and
 // simdjson's (parse_compas_form_diagram); they must be the same.
 std::string import_error(const json& root) {
-  std::string messages[2];
-  for (int reader = 0; reader < 2; ++reader) {
-    try {
-      if (reader == 0) scene_from_compas_json(root, "bad.json");
-      else parse_compas_form_diagram(root.dump(), "bad.json");
-      ADD_FAILURE() << "no error from reader " << reader << " for " << root.dump().substr(0, 200);
-    } catch (const InputError& error) {
-      EXPECT_EQ(error.source(), "bad.json");
-      messages[reader] = error.what();
-    }
-  }
-  EXPECT_EQ(messages[1], messages[0]);
-  return messages[0];
+  const std::function<void()> readers[2] = {[&] { scene_from_compas_json(root, "bad.json"); },
+                                            [&] { parse_compas_form_diagram(root.dump(), "bad.json"); }};
+  return test_support::same_refusal(readers, "bad.json", root.dump());
 }
 
 // Both readers give the same scene, byte for byte, for every file compas_tna wrote.
