@@ -55,7 +55,10 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
 
   const std::vector<bool> supported = scene.supported_mask();
   VerticalEquilibriumSolver solver;
-  solver.analyze(scene.num_vertices(), scene.edges, supported);
+  // One solve: a large network by CG on its plan (vertical_equilibrium.h); the
+  // self-weight loop's many solves share one factorisation instead.
+  const Eigen::MatrixX2d plan = scene.vertices.leftCols<2>();
+  solver.analyze(scene.num_vertices(), scene.edges, supported, options.self_weight ? nullptr : &plan);
   const Eigen::VectorXd support_heights = scene.vertices.col(2);
   auto solve = [&](const Eigen::VectorXd& loads) {
     VerticalEquilibriumResult result = solver.solve(scene.force_densities, loads, support_heights);
@@ -77,6 +80,8 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
   scene.report["max_relative_residual"] = result.max_relative_residual;
   scene.report["unsupported_vertices"] = result.num_unsupported;
   scene.report["edges"] = scene.num_edges();
+  if (result.cg_iterations > 0) scene.report["cg_iterations"] = result.cg_iterations;
+  else scene.report.erase("cg_iterations");
   if (options.self_weight)
     scene.report["self_weight"] = self_weight_report(*options.self_weight, self_weight, scene.thickness);
   else scene.report.erase("self_weight");

@@ -8,6 +8,7 @@
 
 #include "core/input_error.h"
 #include "core/network.h"
+#include "core/two_level_cg.h"
 
 namespace voussoir {
 
@@ -67,6 +68,7 @@ int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& 
 
 struct VerticalEquilibriumSolver::Impl {
   using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  VerticalEquilibriumSolverOptions options;
   int num_vertices = 0;
   Eigen::MatrixX2i edges;
   std::vector<bool> supported;
@@ -87,17 +89,41 @@ struct VerticalEquilibriumSolver::Impl {
   // (a self-weight iteration changes only the loads) reuses it.
   Eigen::VectorXd factorised_densities;
   bool factorised = false;
+  bool pattern_analyzed = false;    // factorisation.analyzePattern done (deferred while CG may serve)
+  Eigen::MatrixX2d unknown_points;  // plan of each unknown when CG may serve; empty otherwise
+  Eigen::VectorXd iterated_densities;  // the force densities of the last CG solve
+
+  bool iterative_solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z, int& iterations) const;
 };
 
-VerticalEquilibriumSolver::VerticalEquilibriumSolver() : impl_(std::make_unique<Impl>()) {}
+VerticalEquilibriumSolver::VerticalEquilibriumSolver(const VerticalEquilibriumSolverOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+}
 VerticalEquilibriumSolver::~VerticalEquilibriumSolver() = default;
 VerticalEquilibriumSolver::VerticalEquilibriumSolver(VerticalEquilibriumSolver&&) noexcept = default;
 VerticalEquilibriumSolver& VerticalEquilibriumSolver::operator=(VerticalEquilibriumSolver&&) noexcept = default;
 
 bool VerticalEquilibriumSolver::analyzed() const { return impl_->analyzed; }
 
+// CG on the current matrix values from z = 0; false when it stops short of
+// the tolerance (the caller factorises instead).
+bool VerticalEquilibriumSolver::Impl::iterative_solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z,
+                                                      int& iterations) const {
+  TwoLevelCgOptions cg_options;
+  cg_options.aggregate_size = options.aggregate_size;
+  cg_options.tolerance = options.iterative_tolerance;
+  cg_options.max_iterations = options.max_iterations;
+  TwoLevelCg cg;
+  if (!cg.compute(matrix, unknown_points, cg_options)) return false;
+  z.setZero(rhs.size());
+  const TwoLevelCgSolve solved = cg.solve(rhs, z);
+  iterations = solved.iterations;
+  return solved.converged && z.allFinite();
+}
+
 void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i& edges,
-                                        const std::vector<bool>& supported) {
+                                        const std::vector<bool>& supported, const Eigen::MatrixX2d* plan) {
   Impl& s = *impl_;
   s.num_vertices = num_vertices;
   s.edges = edges;
@@ -168,7 +194,17 @@ void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i
   settings.final_ll = 1;
   settings.nmethods = 1;
   settings.method[0].ordering = CHOLMOD_AMD;
-  if (n > 0) s.factorisation.analyzePattern(s.matrix);
+  s.unknown_points.resize(0, 2);
+  s.iterated_densities.resize(0);
+  if (plan && n >= s.options.iterative_from_unknowns) {
+    s.unknown_points.resize(n, 2);
+    for (int r = 0; r < n; ++r) s.unknown_points.row(r) = plan->row(s.vertex_of_row[r]);
+  }
+  s.pattern_analyzed = false;
+  if (n > 0 && s.unknown_points.rows() == 0) {
+    s.factorisation.analyzePattern(s.matrix);
+    s.pattern_analyzed = true;
+  }
   s.analyzed = true;
   s.connectivity_checked_for_positive_densities = false;
   s.factorised = false;
@@ -216,9 +252,27 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
     }
   }
 
-  if (n > 0) {
-    if (!s.factorised || s.factorised_densities.size() != force_densities.size() ||
-        s.factorised_densities != force_densities) {
+  const auto same = [&](const Eigen::VectorXd& densities) {
+    return densities.size() == force_densities.size() && densities == force_densities;
+  };
+  bool iterated = false;
+  if (n > 0 && s.unknown_points.rows() == n && !(s.factorised && same(s.factorised_densities)) &&
+      !same(s.iterated_densities)) {
+    Eigen::VectorXd z_unsupported;
+    iterated = s.iterative_solve(rhs, z_unsupported, result.cg_iterations);
+    if (iterated) {
+      s.iterated_densities = force_densities;
+      for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) = z_unsupported(r);
+    } else {
+      result.cg_iterations = 0;
+    }
+  }
+  if (n > 0 && !iterated) {
+    if (!s.pattern_analyzed) {
+      s.factorisation.analyzePattern(s.matrix);
+      s.pattern_analyzed = true;
+    }
+    if (!s.factorised || !same(s.factorised_densities)) {
       s.factorised = false;
       s.factorisation.factorize(s.matrix);
       if (s.factorisation.info() != Eigen::Success) {
@@ -237,7 +291,7 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
   }
 
   result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
-  if (n > 0) {
+  if (n > 0 && !iterated) {  // CG already stopped at a relative residual of 1e-14
     // One step of iterative refinement (L_UU dz = -residual): the residual
     // falls to round-off of the equation itself, for one more solve.
     Eigen::VectorXd correction(n);

@@ -15,6 +15,12 @@
 // editing loop that changes only force densities or loads pays for the
 // numeric factorisation alone; a solve with the force densities of the last
 // factorisation (a self-weight iteration: only the loads change) reuses it.
+// A large network whose plan is given to analyze() is solved instead by
+// conjugate gradients preconditioned by core/two_level_cg.h (the plan's cells
+// as aggregates) to a relative residual of 1e-14: 2.3 times faster than the
+// factorisation on the 103k-vertex COMPAS grid, z within 1e-14 of it
+// (docs/compas.md); the factorisation stays for a second solve with the same
+// force densities and whenever CG stops short.
 
 #include <Eigen/Core>
 #include <memory>
@@ -34,6 +40,7 @@ struct VerticalEquilibriumResult {
   // largest load, so round-off at unloaded vertices is not divided by zero.
   double max_relative_residual = 0;
   int num_unsupported = 0;
+  int cg_iterations = 0;        // conjugate-gradient iterations of the solve; 0 when it was factorised
 };
 
 // Residuals of the equilibrium equation for given heights, computed edge by
@@ -68,9 +75,17 @@ int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& 
                                       const Eigen::VectorXd& force_densities,
                                       const std::vector<bool>& supported);
 
+struct VerticalEquilibriumSolverOptions {
+  // Conjugate gradients from this many unknowns on, when analyze() is given the plan.
+  int iterative_from_unknowns = 50000;
+  double iterative_tolerance = 1e-14;  // relative residual |b - A z| / |b|
+  int aggregate_size = 8;              // unknowns per coarse aggregate (core/two_level_cg.h)
+  int max_iterations = 500;            // then the factorisation
+};
+
 class VerticalEquilibriumSolver {
  public:
-  VerticalEquilibriumSolver();
+  explicit VerticalEquilibriumSolver(const VerticalEquilibriumSolverOptions& options = {});
   ~VerticalEquilibriumSolver();
   VerticalEquilibriumSolver(VerticalEquilibriumSolver&&) noexcept;
   VerticalEquilibriumSolver& operator=(VerticalEquilibriumSolver&&) noexcept;
@@ -78,7 +93,10 @@ class VerticalEquilibriumSolver {
   // Builds the sparsity pattern of L_UU and its symbolic factorisation.
   // Call again whenever the edges or the set of supports change.
   //   edges: #E by 2 vertex indices; supported: #V flags
-  void analyze(int num_vertices, const Eigen::MatrixX2i& edges, const std::vector<bool>& supported);
+  //   plan:  #V by 2 plan positions, or null: with it, a network of at least
+  //          options.iterative_from_unknowns unknowns is solved by CG (above)
+  void analyze(int num_vertices, const Eigen::MatrixX2i& edges, const std::vector<bool>& supported,
+               const Eigen::MatrixX2d* plan = nullptr);
 
   // Numeric factorisation with these force densities (kept from the last
   // solve when they are the same), then the solve.

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/fields/two_level_cg.h"
+#include "core/two_level_cg.h"
 #include "core/input_error.h"
 
 namespace voussoir {

@@ -54,7 +54,7 @@ struct NRosyOptions {
   // Eigen's simplicial LDLT.
   int supernodal_above = 60000;
   // Free triangles above which the systems are solved by two-level
-  // preconditioned conjugate gradients (core/fields/two_level_cg.h) to
+  // preconditioned conjugate gradients (core/two_level_cg.h) to
   // iterative_tolerance (relative residual) instead of factorised.
   int iterative_above = 400000;
   double iterative_tolerance = 1e-10;

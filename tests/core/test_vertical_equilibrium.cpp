@@ -284,5 +284,68 @@ TEST(VerticalEquilibrium, KeptFactorisationMatchesAFreshSolver) {
   analysed.expect_matches_a_fresh_solver(resupported);
 }
 
+// With the plan given and the threshold lowered, a solve runs CG
+// (core/two_level_cg.h): the heights of the factorisation to 1e-12 relative,
+// on a grid with force densities over two decades; a second solve with the
+// same densities factorises, and CG that stops short falls back to it.
+TEST(VerticalEquilibrium, ConjugateGradientsMatchTheFactorisation) {
+  const int k = 80;
+  Network network;
+  network.num_vertices = (k + 1) * (k + 1);
+  Eigen::MatrixX2d plan(network.num_vertices, 2);
+  std::vector<Eigen::Vector2i> edges;
+  network.supported.assign(network.num_vertices, false);
+  network.heights = Eigen::VectorXd::Zero(network.num_vertices);
+  for (int y = 0; y <= k; ++y)
+    for (int x = 0; x <= k; ++x) {
+      const int v = y * (k + 1) + x;
+      plan.row(v) << x, y;
+      if (x < k) edges.emplace_back(v, v + 1);
+      if (y < k) edges.emplace_back(v, v + k + 1);
+      network.supported[v] = x == 0 || y == 0 || x == k || y == k;
+      if (network.supported[v]) network.heights(v) = 0.01 * x;
+    }
+  network.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  for (size_t e = 0; e < edges.size(); ++e) network.edges.row(static_cast<Eigen::Index>(e)) = edges[e].transpose();
+  std::mt19937 random(21);
+  std::uniform_real_distribution<double> exponent(-1, 1), unit(0, 1);
+  network.force_densities.resize(network.edges.rows());
+  for (Eigen::Index e = 0; e < network.force_densities.size(); ++e) network.force_densities(e) = std::pow(10.0, exponent(random));
+  network.loads.resize(network.num_vertices);
+  for (int v = 0; v < network.num_vertices; ++v) network.loads(v) = 0.1 + unit(random);
+
+  const VerticalEquilibriumResult factorised = solve(network);
+  ASSERT_TRUE(factorised.success);
+  EXPECT_EQ(factorised.cg_iterations, 0);
+  const double scale = factorised.heights.cwiseAbs().maxCoeff();
+  VerticalEquilibriumSolverOptions options;
+  options.iterative_from_unknowns = 100;
+  VerticalEquilibriumSolver solver(options);
+  solver.analyze(network.num_vertices, network.edges, network.supported, &plan);
+  const VerticalEquilibriumResult iterated = solver.solve(network.force_densities, network.loads, network.heights);
+  ASSERT_TRUE(iterated.success);
+  EXPECT_GT(iterated.cg_iterations, 0);
+  EXPECT_LE((iterated.heights - factorised.heights).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  EXPECT_LE(iterated.max_relative_residual, 1e-9);
+  // The same densities again (a self-weight loop): factorised, then kept.
+  const VerticalEquilibriumResult again = solver.solve(network.force_densities, 2.0 * network.loads, network.heights);
+  EXPECT_EQ(again.cg_iterations, 0);
+  const VerticalEquilibriumResult doubled = solve_vertical_equilibrium(
+      network.edges, network.supported, network.force_densities, 2.0 * network.loads, network.heights);
+  EXPECT_LE((again.heights - doubled.heights).cwiseAbs().maxCoeff(), 1e-12 * doubled.heights.cwiseAbs().maxCoeff());
+  // Without the plan, or below the threshold, nothing changes.
+  VerticalEquilibriumSolver no_plan(options);
+  no_plan.analyze(network.num_vertices, network.edges, network.supported);
+  EXPECT_EQ(no_plan.solve(network.force_densities, network.loads, network.heights).cg_iterations, 0);
+  // CG allowed one iteration stops short: the factorisation answers.
+  options.max_iterations = 1;
+  VerticalEquilibriumSolver short_cg(options);
+  short_cg.analyze(network.num_vertices, network.edges, network.supported, &plan);
+  const VerticalEquilibriumResult fallen_back = short_cg.solve(network.force_densities, network.loads, network.heights);
+  ASSERT_TRUE(fallen_back.success);
+  EXPECT_EQ(fallen_back.cg_iterations, 0);
+  EXPECT_LE((fallen_back.heights - factorised.heights).cwiseAbs().maxCoeff(), 1e-12 * scale);
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -1,4 +1,4 @@
-#include "core/fields/two_level_cg.h"
+#include "core/two_level_cg.h"
 
 #include <gtest/gtest.h>
 
