@@ -320,9 +320,13 @@ TEST(VerticalEquilibrium, ConjugateGradientsMatchTheFactorisation) {
   const double scale = factorised.heights.cwiseAbs().maxCoeff();
   VerticalEquilibriumSolverOptions options;
   options.iterative_from_unknowns = 100;
+  // A solver analysed with `given_plan` and its first solve.
+  auto first_solve = [&](VerticalEquilibriumSolver& solver, const Eigen::MatrixX2d* given_plan) {
+    solver.analyze(network.num_vertices, network.edges, network.supported, given_plan);
+    return solver.solve(network.force_densities, network.loads, network.heights);
+  };
   VerticalEquilibriumSolver solver(options);
-  solver.analyze(network.num_vertices, network.edges, network.supported, &plan);
-  const VerticalEquilibriumResult iterated = solver.solve(network.force_densities, network.loads, network.heights);
+  const VerticalEquilibriumResult iterated = first_solve(solver, &plan);
   ASSERT_TRUE(iterated.success);
   EXPECT_GT(iterated.cg_iterations, 0);
   EXPECT_LE((iterated.heights - factorised.heights).cwiseAbs().maxCoeff(), 1e-12 * scale);
@@ -335,13 +339,11 @@ TEST(VerticalEquilibrium, ConjugateGradientsMatchTheFactorisation) {
   EXPECT_LE((again.heights - doubled.heights).cwiseAbs().maxCoeff(), 1e-12 * doubled.heights.cwiseAbs().maxCoeff());
   // Without the plan, or below the threshold, nothing changes.
   VerticalEquilibriumSolver no_plan(options);
-  no_plan.analyze(network.num_vertices, network.edges, network.supported);
-  EXPECT_EQ(no_plan.solve(network.force_densities, network.loads, network.heights).cg_iterations, 0);
+  EXPECT_EQ(first_solve(no_plan, nullptr).cg_iterations, 0);
   // CG allowed one iteration stops short: the factorisation answers.
   options.max_iterations = 1;
   VerticalEquilibriumSolver short_cg(options);
-  short_cg.analyze(network.num_vertices, network.edges, network.supported, &plan);
-  const VerticalEquilibriumResult fallen_back = short_cg.solve(network.force_densities, network.loads, network.heights);
+  const VerticalEquilibriumResult fallen_back = first_solve(short_cg, &plan);
   ASSERT_TRUE(fallen_back.success);
   EXPECT_EQ(fallen_back.cg_iterations, 0);
   EXPECT_LE((fallen_back.heights - factorised.heights).cwiseAbs().maxCoeff(), 1e-12 * scale);
