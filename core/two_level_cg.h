@@ -1,11 +1,11 @@
 #pragma once
 // Conjugate gradients with a two-level preconditioner for large sparse
 // symmetric positive definite systems on plan points: the cross field's
-// (Panozzo et al. 2013 Eq. 8-9 on the free triangles, core/fields/nrosy_field.h),
-// where a sparse Cholesky factorisation of millions of unknowns costs tens of
-// seconds, and a large network's vertical equilibrium (Panozzo et al. 2013
-// Eq. 4's L_UU, core/vertical_equilibrium.h), where it is faster than one
-// factorisation from about 10^5 unknowns.
+// (Panozzo et al. 2013, Panozzo Eq. 8-9 on the free triangles,
+// core/fields/nrosy_field.h), where a sparse Cholesky factorisation of
+// millions of unknowns costs tens of seconds, and a large network's vertical
+// equilibrium (the L_UU of Panozzo Eq. 4, core/vertical_equilibrium.h), where
+// it is faster than one factorisation at 10^5 unknowns (docs/compas.md).
 // The preconditioner is the symmetric two-grid cycle of unsmoothed
 // aggregation (Vanek, Mandel and Brezina 1996; Notay 2010): a forward
 // Gauss-Seidel sweep, a coarse correction P A_c^-1 P^T with P piecewise
