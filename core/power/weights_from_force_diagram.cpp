@@ -63,141 +63,200 @@ struct Fans {
   std::vector<int> pair_class;
   int num_classes = 0;
   int num_dual = 0;
+  int num_loose = 0;  // vertices at a supported edge
   int pair(int v, int d) const { return pair_index.at(static_cast<std::int64_t>(v) * num_dual + d); }
   int class_of(int v, int d) const { return pair_class[static_cast<size_t>(pair(v, d))]; }
 };
 
-Fans vertex_fans(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges,
+Fans vertex_fans(int num_vertices, const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges,
                  const Eigen::MatrixX2i& force_edges, int num_dual) {
   Fans fans;
   fans.num_dual = num_dual;
   auto add = [&](int v, int d) {
     const std::int64_t key = static_cast<std::int64_t>(v) * num_dual + d;
-    auto [it, inserted] = fans.pair_index.emplace(key, static_cast<int>(fans.pair_vertex.size()));
-    if (inserted) fans.pair_vertex.push_back(v);
-    return it->second;
+    auto inserted = fans.pair_index.emplace(key, static_cast<int>(fans.pair_vertex.size()));
+    if (inserted.second) fans.pair_vertex.push_back(v);
+    return inserted.first->second;
   };
+  // A supported edge's ends: the support takes whatever their faces' planes
+  // disagree by, so their faces are not joined there.
+  std::vector<bool> loose(static_cast<size_t>(num_vertices), false);
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+    if (force_edges(e, 0) < 0) loose[edges(e, 0)] = loose[edges(e, 1)] = true;
   for (size_t f = 0; f < faces.size(); ++f)
     for (int v : faces[f]) add(v, static_cast<int>(f));
   std::vector<Eigen::Vector2i> joins;
   for (Eigen::Index e = 0; e < edges.rows(); ++e) {
     const int a = force_edges(e, 0), b = force_edges(e, 1);
     if (a < 0) continue;
-    for (int c = 0; c < 2; ++c) joins.emplace_back(add(edges(e, c), a), add(edges(e, c), b));
+    for (int c = 0; c < 2; ++c) {
+      const int v = edges(e, c), pair_a = add(v, a), pair_b = add(v, b);
+      if (!loose[v]) joins.emplace_back(pair_a, pair_b);
+    }
   }
   Eigen::MatrixX2i join_rows(static_cast<Eigen::Index>(joins.size()), 2);
   for (size_t k = 0; k < joins.size(); ++k) join_rows.row(static_cast<Eigen::Index>(k)) = joins[k].transpose();
   fans.pair_class = connected_components(static_cast<int>(fans.pair_vertex.size()), join_rows);
   fans.num_classes =
       fans.pair_class.empty() ? 0 : *std::max_element(fans.pair_class.begin(), fans.pair_class.end()) + 1;
+  for (int v = 0; v < num_vertices; ++v) fans.num_loose += loose[v];
   return fans;
 }
 
 // Phi_j - Phi_i = c_d . (p_j - p_i) for every dual edge and both its dual vertices.
 struct PotentialEquations {
   Eigen::MatrixX2i classes;  // (class of i, class of j) per row
+  Eigen::VectorXi dual;      // d per row
   Eigen::VectorXd rhs;
+  double inconsistency = 0;  // max over dual edges of the two rows' difference: the diagram's own non-parallelism
 };
 
 PotentialEquations potential_equations(const Eigen::MatrixX2d& V, const Eigen::MatrixX2i& edges,
                                        const Eigen::MatrixX2d& force_vertices, const Eigen::MatrixX2i& force_edges,
                                        const Fans& fans) {
-  std::vector<Eigen::Vector2i> rows;
+  std::vector<Eigen::Vector3i> rows;  // class of i, class of j, d
   std::vector<double> rhs;
+  PotentialEquations equations;
   for (Eigen::Index e = 0; e < edges.rows(); ++e) {
     if (force_edges(e, 0) < 0) continue;
     const int i = edges(e, 0), j = edges(e, 1);
     for (int side = 0; side < 2; ++side) {
       const int d = force_edges(e, side);
-      rows.emplace_back(fans.class_of(i, d), fans.class_of(j, d));
+      rows.emplace_back(fans.class_of(i, d), fans.class_of(j, d), d);
       rhs.push_back(power_point(force_vertices, d).dot((V.row(j) - V.row(i)).transpose()));
     }
+    equations.inconsistency = std::max(equations.inconsistency, std::abs(rhs[rhs.size() - 1] - rhs[rhs.size() - 2]));
   }
-  PotentialEquations equations;
-  equations.classes.resize(static_cast<Eigen::Index>(rows.size()), 2);
-  equations.rhs.resize(static_cast<Eigen::Index>(rows.size()));
-  for (size_t k = 0; k < rows.size(); ++k) {
-    equations.classes.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
-    equations.rhs(static_cast<Eigen::Index>(k)) = rhs[k];
+  const Eigen::Index num_rows = static_cast<Eigen::Index>(rows.size());
+  equations.classes.resize(num_rows, 2);
+  equations.dual.resize(num_rows);
+  equations.rhs.resize(num_rows);
+  for (Eigen::Index k = 0; k < num_rows; ++k) {
+    equations.classes.row(k) << rows[k](0), rows[k](1);
+    equations.dual(k) = rows[k](2);
+    equations.rhs(k) = rhs[k];
   }
   return equations;
 }
 
-// Least-squares Phi per class (graph Laplacian normal equations, one class of
-// every connected component held at 0). NaN for classes in no equation.
-Eigen::VectorXd solve_potential(const PotentialEquations& equations, int num_classes, int& num_components,
-                                int& num_unknowns) {
+// Phi per class: least squares, and when some row misses by more than
+// seam_tolerance, minimising sum_k |residual_k| (iteratively reweighted least
+// squares on the graph Laplacian, one class of every connected component held
+// at 0): where supports inside the plan carry a moment, Phi cannot close
+// around them, and the L1 fit puts that jump on the fewest equations (a seam)
+// instead of spreading it over the diagram; the other rows are then solved
+// again without the seam's. NaN for classes in no equation.
+struct PotentialSolve {
+  Eigen::VectorXd class_phi;
+  Eigen::VectorXd residuals;  // per row
+  int num_components = 0, num_unknowns = 0, iterations = 0;
+};
+
+PotentialSolve solve_potential(const PotentialEquations& equations, int num_classes, double seam_tolerance) {
+  PotentialSolve solve;
+  const Eigen::Index num_rows = equations.rhs.size();
   std::vector<bool> used(static_cast<size_t>(num_classes), false);
-  for (Eigen::Index r = 0; r < equations.classes.rows(); ++r) used[equations.classes(r, 0)] = used[equations.classes(r, 1)] = true;
+  for (Eigen::Index r = 0; r < num_rows; ++r) used[equations.classes(r, 0)] = used[equations.classes(r, 1)] = true;
   const std::vector<int> component = connected_components(num_classes, equations.classes);
   std::vector<int> column(static_cast<size_t>(num_classes), -1);
   std::vector<bool> anchored(static_cast<size_t>(num_classes), false);  // per component id
-  num_components = 0;
-  num_unknowns = 0;
   for (int c = 0; c < num_classes; ++c) {
     if (!used[c]) continue;
     if (!anchored[component[c]]) {
       anchored[component[c]] = true;  // this class holds Phi = 0
-      ++num_components;
+      ++solve.num_components;
       continue;
     }
-    column[c] = num_unknowns++;
+    column[c] = solve.num_unknowns++;
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_unknowns);
-  for (Eigen::Index r = 0; r < equations.classes.rows(); ++r) {
-    const int ci = column[equations.classes(r, 0)], cj = column[equations.classes(r, 1)];
-    const double b = equations.rhs(r);  // Phi_j - Phi_i = b
-    if (cj >= 0) entries.emplace_back(cj, cj, 1.0), rhs(cj) += b;
-    if (ci >= 0) entries.emplace_back(ci, ci, 1.0), rhs(ci) -= b;
-    if (ci >= 0 && cj >= 0) entries.emplace_back(ci, cj, -1.0), entries.emplace_back(cj, ci, -1.0);
+  solve.class_phi = Eigen::VectorXd::Constant(num_classes, std::numeric_limits<double>::quiet_NaN());
+  for (int c = 0; c < num_classes; ++c)
+    if (used[c]) solve.class_phi(c) = 0;
+  solve.residuals = -equations.rhs;
+  if (solve.num_unknowns == 0) return solve;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool analysed = false;
+  auto weighted_solve = [&](const Eigen::VectorXd& row_weight) {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(solve.num_unknowns);
+    for (Eigen::Index r = 0; r < num_rows; ++r) {
+      const int ci = column[equations.classes(r, 0)], cj = column[equations.classes(r, 1)];
+      const double weight = row_weight(r), b = weight * equations.rhs(r);  // Phi_j - Phi_i = rhs
+      if (cj >= 0) entries.emplace_back(cj, cj, weight), rhs(cj) += b;
+      if (ci >= 0) entries.emplace_back(ci, ci, weight), rhs(ci) -= b;
+      if (ci >= 0 && cj >= 0) entries.emplace_back(ci, cj, -weight), entries.emplace_back(cj, ci, -weight);
+    }
+    Eigen::SparseMatrix<double> normal(solve.num_unknowns, solve.num_unknowns);
+    normal.setFromTriplets(entries.begin(), entries.end());
+    if (!analysed) ldlt.analyzePattern(normal), analysed = true;
+    ldlt.factorize(normal);
+    const Eigen::VectorXd solution = ldlt.solve(rhs);
+    for (int c = 0; c < num_classes; ++c)
+      if (column[c] >= 0) solve.class_phi(c) = solution(column[c]);
+    for (Eigen::Index r = 0; r < num_rows; ++r)
+      solve.residuals(r) =
+          solve.class_phi(equations.classes(r, 1)) - solve.class_phi(equations.classes(r, 0)) - equations.rhs(r);
+    return solve.residuals.cwiseAbs().sum();
+  };
+  Eigen::VectorXd row_weight = Eigen::VectorXd::Ones(num_rows);
+  double objective = weighted_solve(row_weight);
+  solve.iterations = 1;
+  if (solve.residuals.cwiseAbs().maxCoeff() <= seam_tolerance) return solve;  // consistent: least squares is exact
+  const double floor = std::max(equations.inconsistency, 1e-12 * equations.rhs.cwiseAbs().maxCoeff()) +
+                       std::numeric_limits<double>::min();
+  for (; solve.iterations < 100; ++solve.iterations) {
+    row_weight = (solve.residuals.cwiseAbs().array().max(floor)).inverse().matrix() * floor;
+    const double next = weighted_solve(row_weight);
+    if (!(next < objective * (1 - 1e-9))) break;
+    objective = next;
   }
-  Eigen::VectorXd phi = Eigen::VectorXd::Constant(num_classes, std::numeric_limits<double>::quiet_NaN());
-  for (int c = 0; c < num_classes; ++c)
-    if (used[c] && column[c] < 0) phi(c) = 0;
-  if (num_unknowns == 0) return phi;
-  Eigen::SparseMatrix<double> normal(num_unknowns, num_unknowns);
-  normal.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(normal);
-  const Eigen::VectorXd solution = ldlt.solve(rhs);
-  for (int c = 0; c < num_classes; ++c)
-    if (column[c] >= 0) phi(c) = solution(column[c]);
-  return phi;
+  // The seam's rows stand out: solve the rest exactly without them.
+  for (Eigen::Index r = 0; r < num_rows; ++r) row_weight(r) = std::abs(solve.residuals(r)) > seam_tolerance ? 1e-12 : 1.0;
+  weighted_solve(row_weight);
+  ++solve.iterations;
+  return solve;
 }
 
-// Phi per vertex: its fan with the most equations; vertices with none take
-// Phi from a neighbouring face's plane. Marks split vertices and faces.
+// Phi per vertex (Phi of its only class, or the median over the classes of a
+// vertex at a supported edge); vertices in no equation take Phi from a
+// neighbouring face's plane. Faces whose plane their corners' Phi do not
+// follow (beyond `seam_tolerance`) are marked.
 Eigen::VectorXd vertex_potential(const Eigen::MatrixX2d& V, const std::vector<std::vector<int>>& faces,
                                  const Eigen::MatrixX2d& force_vertices, const Fans& fans,
-                                 const PotentialEquations& equations, const Eigen::VectorXd& class_phi,
-                                 WeightsFromForceDiagramResult& result) {
+                                 const PotentialEquations& equations, const PotentialSolve& solve,
+                                 double seam_tolerance, WeightsFromForceDiagramResult& result) {
   const int num_vertices = static_cast<int>(V.rows());
-  std::vector<int> rows_of_class(static_cast<size_t>(fans.num_classes), 0);
-  for (Eigen::Index r = 0; r < equations.classes.rows(); ++r)
-    ++rows_of_class[equations.classes(r, 0)], ++rows_of_class[equations.classes(r, 1)];
-  std::vector<int> main_class(static_cast<size_t>(num_vertices), -1), fans_with_rows(static_cast<size_t>(num_vertices), 0);
+  std::vector<std::vector<double>> values(static_cast<size_t>(num_vertices));
   std::vector<bool> counted(static_cast<size_t>(fans.num_classes), false);
   for (size_t p = 0; p < fans.pair_vertex.size(); ++p) {
-    const int v = fans.pair_vertex[p], c = fans.pair_class[p];
-    if (rows_of_class[c] == 0) continue;
-    if (!counted[c]) counted[c] = true, ++fans_with_rows[v];
-    if (main_class[v] < 0 || rows_of_class[c] > rows_of_class[main_class[v]]) main_class[v] = c;
+    const int c = fans.pair_class[p];
+    if (std::isnan(solve.class_phi(c)) || counted[c]) continue;
+    counted[c] = true;
+    values[fans.pair_vertex[p]].push_back(solve.class_phi(c));
   }
   Eigen::VectorXd phi = Eigen::VectorXd::Constant(num_vertices, std::numeric_limits<double>::quiet_NaN());
   for (int v = 0; v < num_vertices; ++v) {
-    if (main_class[v] >= 0) phi(v) = class_phi(main_class[v]);
-    result.split_vertices += fans_with_rows[v] > 1;
+    std::vector<double>& list = values[v];
+    if (list.empty()) continue;
+    std::nth_element(list.begin(), list.begin() + list.size() / 2, list.end());
+    phi(v) = list[list.size() / 2];
   }
   result.face_split.assign(faces.size(), false);
   result.face_constrained.assign(faces.size(), false);
+  std::vector<bool> vertex_split(static_cast<size_t>(num_vertices), false);
   for (size_t f = 0; f < faces.size(); ++f)
     for (int v : faces[f]) {
-      const int c = fans.class_of(v, static_cast<int>(f));
-      if (rows_of_class[c] == 0) continue;
+      const double own = solve.class_phi(fans.class_of(v, static_cast<int>(f)));
+      if (std::isnan(own)) continue;
       result.face_constrained[f] = true;
-      if (c != main_class[v]) result.face_split[f] = true;
+      if (std::abs(own - phi(v)) > seam_tolerance) result.face_split[f] = true, vertex_split[v] = true;
     }
-  // Unconstrained corners: the plane of a face with a known corner.
+  for (Eigen::Index r = 0; r < equations.rhs.size(); ++r) {
+    const int d = equations.dual(r);
+    if (std::abs(solve.residuals(r)) > seam_tolerance && d < static_cast<int>(faces.size())) result.face_split[d] = true;
+  }
+  for (int v = 0; v < num_vertices; ++v) result.split_vertices += vertex_split[v];
+  // Corners in no equation: the plane of a face with a known corner.
   for (bool changed = true; changed;) {
     changed = false;
     for (size_t f = 0; f < faces.size(); ++f) {
@@ -278,12 +337,21 @@ WeightsFromForceDiagramResult weights_from_force_diagram(const Eigen::MatrixX2d&
   if (options.fixed_vertex < 0 || options.fixed_vertex >= V.rows())
     throw InputError(kSource, "fixed_vertex", "out of range", "give a vertex index");
   WeightsFromForceDiagramResult result;
-  const Fans fans = vertex_fans(faces, edges, force_edges, static_cast<int>(force_vertices.rows()));
+  const Fans fans =
+      vertex_fans(static_cast<int>(V.rows()), faces, edges, force_edges, static_cast<int>(force_vertices.rows()));
   const PotentialEquations equations = potential_equations(V, edges, force_vertices, force_edges, fans);
   result.num_equations = static_cast<int>(equations.rhs.size());
-  const Eigen::VectorXd class_phi =
-      solve_potential(equations, fans.num_classes, result.num_components, result.num_unknowns);
-  const Eigen::VectorXd phi = vertex_potential(V, faces, force_vertices, fans, equations, class_phi, result);
+  result.loose_vertices = fans.num_loose;
+  // A plane its corners miss by more than 100 times the diagram's own worst
+  // non-parallelism is on a seam.
+  const double scale = equations.rhs.size() ? equations.rhs.cwiseAbs().maxCoeff() : 0.0;
+  const double seam_tolerance = std::max(100 * equations.inconsistency, 1e-9 * scale);
+  const PotentialSolve solve = solve_potential(equations, fans.num_classes, seam_tolerance);
+  result.num_components = solve.num_components;
+  result.num_unknowns = solve.num_unknowns;
+  result.iterations = solve.iterations;
+  const Eigen::VectorXd phi =
+      vertex_potential(V, faces, force_vertices, fans, equations, solve, seam_tolerance, result);
   // Liu Eq. 9 inverted, then shifted so the fixed vertex has its weight.
   result.weights = V.rowwise().squaredNorm() - 2 * phi;
   result.weights.array() += options.fixed_weight - result.weights(options.fixed_vertex);

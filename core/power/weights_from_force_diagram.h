@@ -11,18 +11,22 @@
 // along the edges: for every edge (i, j) of Gamma and each of its two dual
 // vertices d (a face, or an open-edge chain vertex),
 //     Phi_j - Phi_i = c_d . (p_j - p_i),
-// solved by least squares (exact for a reciprocal diagram, Liu Eq. 9 then
-// gives w_i = |p_i|^2 - 2 Phi_i). Supported edges have no dual and no
-// equation: best-fit leaves their duals free, the supports take the rest.
+// solved for Phi (exact for a reciprocal diagram); Liu Eq. 9 then gives
+// w_i = |p_i|^2 - 2 Phi_i. Supported edges have no dual and no equation:
+// best-fit leaves their duals free, the supports take the rest. So at the ends
+// of a supported edge (the outer supported boundary, a support curve inside
+// the plan) the faces do not constrain each other: each face has its own Phi
+// there and the vertex's weight is the median of them.
 //
-// Where supported edges split a supported vertex's faces into several fans
-// (a support curve inside the plan, a supported diagonal), Phi jumps there by
-// the support's horizontal reaction, so no single weight serves every fan
-// (Liu Sec. 3.3 "Limitation"). Each fan gets its own Phi in the solve (the
-// rest of the diagram stays exact); the vertex's weight is that of its fan
-// with the most equations, and the faces of its other fans are reported as
-// split. Faces with no dual edge (every side supported) are unconstrained:
-// their corners' weights come from the neighbouring faces.
+// Where supports inside the plan carry a moment, Phi does not close around
+// them (Liu Sec. 3.3 "Limitation": no regular triangulation exists), so no
+// weights reproduce every face. Phi is then fitted in the L1 sense, which puts
+// the jump on the fewest equations, a seam, and leaves the rest of the
+// diagram exact. Faces whose plane their corners' weights miss by more than
+// 100 times the diagram's own non-parallelism are reported as split (the
+// seam, and faces at a support whose other faces set its weight), with their
+// distance apart. Faces with no dual edge (every side supported) are
+// unconstrained: corners in no equation take Phi from a neighbouring face.
 //
 // Inputs
 //   V      #V by 2 plan positions
@@ -52,12 +56,14 @@ struct WeightsFromForceDiagramOptions {
 struct WeightsFromForceDiagramResult {
   Eigen::VectorXd weights;          // #V
   Eigen::MatrixX2d power_vertices;  // #F weighted circumcentres (core/power/hodge_star.h); NaN where none
-  std::vector<bool> face_split;     // #F: a corner's weight is another fan's
+  std::vector<bool> face_split;     // #F: its corners' weights miss its plane (a seam, a support)
   std::vector<bool> face_constrained;  // #F: has a dual edge
   int num_equations = 0;
-  int num_unknowns = 0;             // one Phi per vertex fan
+  int num_unknowns = 0;             // one Phi per vertex (per face at a supported edge's ends)
+  int iterations = 0;               // of the L1 fit (1: the least-squares solve was exact)
+  int loose_vertices = 0;           // vertices at a supported edge
   int num_components = 0;           // of the dual graph (each fixed once)
-  int split_vertices = 0;           // supported vertices with several fans
+  int split_vertices = 0;           // vertices whose weight misses a face's plane
   int split_faces = 0;
   int unconstrained_faces = 0;
   int zero_force_edges = 0;

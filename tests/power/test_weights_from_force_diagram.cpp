@@ -102,45 +102,61 @@ TEST(WeightsFromForceDiagram, ReproducesAnExactQuadPowerDiagram) {
   EXPECT_LE((result.power_vertices - grid.power_points).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-TEST(WeightsFromForceDiagram, SupportCurveInsideThePlanSplitsItsMiddleVertex) {
-  QuadGrid grid = quad_grid(8, 6);
-  for (int i = 3; i <= 5; ++i) grid.supported[grid.index(i, 3)] = true;  // two supported edges in the plan
+// An 8 x 6 grid with a support curve (first..last, 3) and, when jump is not 0,
+// the stress potential plus jump (x - x_last) on the cells above the curve:
+// linear on every cell and continuous across every unsupported edge, so the
+// force diagram (those faces' duals moved by (0, jump)) stays reciprocal.
+WeightsFromForceDiagramResult with_support_curve(int first, int last, double jump, QuadGrid& grid) {
+  grid = quad_grid(8, 6);
+  for (int i = first; i <= last; ++i) grid.supported[grid.index(i, 3)] = true;
   Eigen::MatrixX2d force_vertices;
   Eigen::MatrixX2i force_edges;
   force_diagram_of(grid, force_vertices, force_edges);
+  for (int j = 3; j < grid.rows; ++j)
+    for (int i = first; i < last; ++i) force_vertices(j * grid.columns + i, 1) += jump;
   WeightsFromForceDiagramOptions options;
   options.fixed_weight = grid.weights(0);
-  const WeightsFromForceDiagramResult result =
-      weights_from_force_diagram(grid.V, grid.faces, grid.edges, force_vertices, force_edges, options);
-  EXPECT_EQ(result.split_vertices, 1);  // (4, 3): faces above and below the curve
-  EXPECT_EQ(result.split_faces, 2);     // the two on the side that did not give its weight
-  // A true power diagram has no jump: both sides agree.
+  return weights_from_force_diagram(grid.V, grid.faces, grid.edges, force_vertices, force_edges, options);
+}
+
+TEST(WeightsFromForceDiagram, SupportCurveOfATruePowerDiagramSplitsNothing) {
+  QuadGrid grid;
+  const WeightsFromForceDiagramResult result = with_support_curve(3, 5, 0, grid);
+  EXPECT_EQ(result.loose_vertices, 28 + 3);  // the supported boundary and the curve
+  // A true power diagram has no jump: the faces on both sides of the curve agree.
+  EXPECT_EQ(result.split_vertices, 0);
+  EXPECT_EQ(result.split_faces, 0);
   EXPECT_LE(max_weight_error(grid, result.weights), 1e-12);
   EXPECT_LE(result.max_vertex_distance, 1e-12);
   EXPECT_LE(result.max_split_distance, 1e-12);
 }
 
-TEST(WeightsFromForceDiagram, JumpAtASupportCurveIsReportedOnItsSplitFacesOnly) {
-  // A support curve from the left side to (5, 3), and the stress potential
-  // plus t (x - x_5) on the cells above it and left of its end: still linear
-  // on every cell and continuous across every unsupported edge, so the force
-  // diagram (those faces' duals moved by (0, t)) stays reciprocal, but Phi
-  // jumps across the curve, which no single weight per vertex follows.
-  QuadGrid grid = quad_grid(8, 6);
-  for (int i = 0; i <= 5; ++i) grid.supported[grid.index(i, 3)] = true;
-  Eigen::MatrixX2d force_vertices;
-  Eigen::MatrixX2i force_edges;
-  force_diagram_of(grid, force_vertices, force_edges);
-  const double t = 0.05;
-  for (int j = 3; j < grid.rows; ++j)
-    for (int i = 0; i <= 4; ++i) force_vertices(j * grid.columns + i, 1) += t;
-  const WeightsFromForceDiagramResult result =
-      weights_from_force_diagram(grid.V, grid.faces, grid.edges, force_vertices, force_edges);
-  EXPECT_EQ(result.split_vertices, 4);  // (1..4, 3); (5, 3) ends the curve, (0, 3) is on the boundary
-  EXPECT_EQ(result.split_faces, 5);     // the losing side's faces at those four vertices
+TEST(WeightsFromForceDiagram, JumpAlongACurveFromTheBoundaryStaysOnTheCurve) {
+  // A curve from the left side to (5, 3): Phi jumps across it by t (x - x_5),
+  // which the curve's supports take: one side's faces there are split.
+  QuadGrid grid;
+  const WeightsFromForceDiagramResult result = with_support_curve(0, 5, 0.05, grid);
+  EXPECT_EQ(result.split_vertices, 4);  // (1..4, 3); at (5, 3) the jump is 0, (0, 3) has no dual edge
+  EXPECT_EQ(result.split_faces, 5);     // the cells above (0..4, 3)
+  EXPECT_EQ(result.iterations, 1);      // consistent: least squares was exact
   EXPECT_LE(result.max_vertex_distance, 1e-12);
   EXPECT_LE(result.max_angle_degrees, 1e-9);
   EXPECT_GT(result.max_split_distance, 1e-3);
+}
+
+TEST(WeightsFromForceDiagram, CurveInsideThePlanWithAMomentGetsALocalSeam) {
+  // A curve (2..5, 3) inside the plan with the same jump: reciprocal around
+  // every unsupported vertex, but Phi does not close around the curve (it
+  // comes back t (x_2 - x_5) off), so no weights reproduce it all. The L1 fit
+  // puts that jump on a short seam; the rest stays exact.
+  QuadGrid grid;
+  const WeightsFromForceDiagramResult result = with_support_curve(2, 5, 0.05, grid);
+  EXPECT_GT(result.iterations, 1);
+  EXPECT_GT(result.split_faces, 0);
+  EXPECT_LE(result.split_faces, 8) << "the seam is short";
+  EXPECT_GT(result.max_split_distance, 1e-3);
+  EXPECT_LE(result.max_vertex_distance, 1e-9);
+  EXPECT_LE(result.max_angle_degrees, 1e-6);
 }
 
 TEST(WeightsFromForceDiagram, DiagramThatIsNoPowerDiagramShows) {
