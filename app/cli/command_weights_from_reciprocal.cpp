@@ -12,10 +12,37 @@
 #include "core/scene_io.h"
 
 namespace voussoir::cli {
+namespace {
+
+void print_hodge_star(const Scene& scene, const SceneWeightsFromReciprocalResult& job) {
+  const WeightsFromReciprocalResult& result = job.solve;
+  std::cout << "weights-from-reciprocal: " << scene.num_vertices() << " vertices, " << result.num_equations
+            << " equations, rank " << result.rank << " of " << result.num_unknowns << ", kernel dimension "
+            << (job.kernel_dimension >= 0 ? std::to_string(job.kernel_dimension) : std::string("not checked"))
+            << ", max edge residual " << result.max_edge_residual << ", closure residual "
+            << result.max_closure_residual;
+  if (job.reciprocal_source == ReciprocalSource::ForceDiagram) std::cout << ", max angle " << job.max_angle_degrees << " deg";
+  std::cout << ", " << job.seconds << " s" << (result.consistent ? "" : " (NOT a reciprocal diagram within tolerance)")
+            << "\n";
+}
+
+void print_integrated(const Scene& scene, const SceneWeightsFromReciprocalResult& job) {
+  const WeightsFromForceDiagramResult& result = job.integrated;
+  std::cout << "weights-from-reciprocal: integrated the force diagram over " << scene.num_vertices() << " vertices ("
+            << result.num_equations << " edge equations, " << result.num_components
+            << " components): power diagram vs force diagram, max vertex distance " << result.max_vertex_distance
+            << " of the diagram size, max angle " << result.max_angle_degrees << " deg (" << result.zero_force_edges
+            << " zero-force edges left out); " << result.split_faces << " faces at " << result.split_vertices
+            << " vertices off their plane by up to " << result.max_split_distance << " (supports, seams), "
+            << result.unconstrained_faces << " faces without a dual edge, " << job.seconds << " s"
+            << (job.solve.consistent ? "" : " (the power diagram is NOT the force diagram within tolerance)") << "\n";
+}
+
+}  // namespace
 
 void add_weights_from_reciprocal_command(CLI::App& app) {
   struct Arguments {
-    std::string input, output, source = "auto";
+    std::string input, output, source = "auto", method = "auto";
     int fixed_vertex = 0, fixed_triangle = 0;
     double fixed_weight = 0;
     std::vector<double> circumcenter;
@@ -31,7 +58,9 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
       "weight and one weighted circumcentre are fixed, and the square system is solved by sparse QR. The reciprocal "
       "diagram is \"force_densities\" (r_e per edge) or \"force_diagram\" (r_e = |e*| / |e|, checked parallel). "
       "Writes weights and report.rank, kernel_dimension, solve_residual, max_edge_residual, closure_residual, "
-      "seconds. See docs/power-diagrams.md.");
+      "seconds. On a best-fit scene (a \"bestfit\" block and its force_diagram: polygons, holes, supports in the "
+      "plan) it integrates the stress potential along the edges instead (--method integrate) and reports the power "
+      "diagram's disagreement with the force diagram. See docs/power-diagrams.md.");
   command->add_option("input", args->input, "Scene with vertices, triangle faces and force_densities or force_diagram")
       ->required()
       ->check(InputFile);
@@ -40,6 +69,12 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
                       "Where the reciprocal diagram is read: auto (force_diagram if present, else force_densities), "
                       "force_diagram, force_densities")
       ->check(CLI::IsMember({"auto", "force_diagram", "force_densities"}))
+      ->capture_default_str();
+  command->add_option("--method", args->method,
+                      "auto (integrate on a best-fit scene, else hodge-star), hodge-star (Liu Sec. 3.4's square "
+                      "system on a triangulated convex disk), integrate (the stress potential along the edges, from "
+                      "the force_diagram)")
+      ->check(CLI::IsMember({"auto", "hodge-star", "integrate"}))
       ->capture_default_str();
   command->add_option("--fixed-vertex", args->fixed_vertex, "Vertex whose weight is fixed")->capture_default_str();
   command->add_option("--fixed-weight", args->fixed_weight, "Its weight")->check(FiniteNumber)->capture_default_str();
@@ -65,6 +100,9 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
     options.reciprocal = args->source == "force_diagram"     ? ReciprocalSource::ForceDiagram
                          : args->source == "force_densities" ? ReciprocalSource::ForceDensities
                                                              : ReciprocalSource::Auto;
+    options.method = args->method == "hodge-star"  ? WeightsMethod::HodgeStar
+                     : args->method == "integrate" ? WeightsMethod::Integrate
+                                                   : WeightsMethod::Auto;
     options.fixed_vertex = args->fixed_vertex;
     options.fixed_weight = args->fixed_weight;
     options.fixed_triangle = args->fixed_triangle;
@@ -73,17 +111,10 @@ void add_weights_from_reciprocal_command(CLI::App& app) {
     options.consistency_tolerance = args->consistency_tolerance;
     options.kernel_check_max_vertices = args->kernel_check_max_vertices;
     const SceneWeightsFromReciprocalResult job = solve_scene_weights_from_reciprocal(scene, args->input, options);
-    const WeightsFromReciprocalResult& result = job.solve;
     write_scene(scene, args->output);
-    std::cout << "weights-from-reciprocal: " << scene.num_vertices() << " vertices, " << result.num_equations
-              << " equations, rank " << result.rank << " of " << result.num_unknowns << ", kernel dimension "
-              << (job.kernel_dimension >= 0 ? std::to_string(job.kernel_dimension) : std::string("not checked"))
-              << ", max edge residual " << result.max_edge_residual << ", closure residual "
-              << result.max_closure_residual;
-    if (job.reciprocal_source == ReciprocalSource::ForceDiagram)
-      std::cout << ", max angle " << job.max_angle_degrees << " deg";
-    std::cout << ", " << job.seconds << " s" << (result.consistent ? "" : " (NOT a reciprocal diagram within tolerance)")
-              << "\nwrote " << args->output << "\n";
+    if (job.method == WeightsMethod::Integrate) print_integrated(scene, job);
+    else print_hodge_star(scene, job);
+    std::cout << "wrote " << args->output << "\n";
   });
 }
 

@@ -168,6 +168,7 @@ int selected_system_kernel_dimension(const ReciprocalSpec& spec, const WeightsFr
 nlohmann::json report_of(const SceneWeightsFromReciprocalResult& job) {
   const WeightsFromReciprocalResult& result = job.solve;
   nlohmann::json report = {{"command", "weights-from-reciprocal"},
+                           {"method", weights_method_name(job.method)},
                            {"message", result.message},
                            {"reciprocal_source", reciprocal_source_name(job.reciprocal_source)},
                            {"consistent", result.consistent},
@@ -191,7 +192,73 @@ nlohmann::json report_of(const SceneWeightsFromReciprocalResult& job) {
   return report;
 }
 
+// The integrate method (core/power/weights_from_force_diagram.h) on the
+// scene's faces, edges and force diagram.
+SceneWeightsFromReciprocalResult integrate_scene_weights(const Scene& scene, const std::string& source,
+                                                         const SceneWeightsFromReciprocalOptions& options) {
+  if (!scene.force_diagram)
+    throw InputError(source, "force_diagram", "missing (--method integrate reads the force diagram)",
+                     "run bestfit first, or use --method hodge-star with force_densities");
+  if (options.reciprocal == ReciprocalSource::ForceDensities)
+    throw InputError(source, "--reciprocal", "force_densities cannot be integrated (no dual positions)",
+                     "use --reciprocal force_diagram or --method hodge-star");
+  if (scene.faces.empty()) throw InputError(source, "faces", "no face", "give the form diagram's faces");
+  if (options.fixed_vertex < 0 || options.fixed_vertex >= scene.num_vertices())
+    throw InputError(source, "--fixed-vertex", "is " + std::to_string(options.fixed_vertex) + ", out of range",
+                     "give a vertex index from 0 to " + std::to_string(scene.num_vertices() - 1));
+  WeightsFromForceDiagramOptions solve;
+  solve.fixed_vertex = options.fixed_vertex;
+  solve.fixed_weight = options.fixed_weight;
+  SceneWeightsFromReciprocalResult job;
+  job.method = WeightsMethod::Integrate;
+  job.reciprocal_source = ReciprocalSource::ForceDiagram;
+  try {
+    job.integrated = weights_from_force_diagram(scene.vertices.leftCols<2>(), scene.faces, scene.edges,
+                                                scene.force_diagram->vertices, scene.force_diagram->edges, solve);
+  } catch (const InputError& error) {
+    throw error.in(source);
+  }
+  job.solve.consistent = job.integrated.max_vertex_distance <= options.consistency_tolerance;
+  job.solve.success = true;
+  return job;
+}
+
+nlohmann::json integrated_report_of(const SceneWeightsFromReciprocalResult& job) {
+  const WeightsFromForceDiagramResult& result = job.integrated;
+  return {{"command", "weights-from-reciprocal"},
+          {"method", weights_method_name(job.method)},
+          {"reciprocal_source", reciprocal_source_name(job.reciprocal_source)},
+          {"consistent", job.solve.consistent},
+          {"num_equations", result.num_equations},
+          {"num_unknowns", result.num_unknowns},
+          {"components", result.num_components},
+          {"max_vertex_distance", result.max_vertex_distance},
+          {"worst_face", result.worst_face},
+          {"max_angle_degrees", result.max_angle_degrees},
+          {"max_angle_edge", result.worst_edge},
+          {"zero_force_edges", result.zero_force_edges},
+          {"iterations", result.iterations},
+          {"loose_vertices", result.loose_vertices},
+          {"split_vertices", result.split_vertices},
+          {"split_faces", result.split_faces},
+          {"max_split_distance", result.max_split_distance},
+          {"unconstrained_faces", result.unconstrained_faces},
+          {"diagram_size", result.diagram_size},
+          {"solver_seconds", result.seconds},
+          {"seconds", job.seconds}};
+}
+
 }  // namespace
+
+const char* weights_method_name(WeightsMethod method) {
+  static const char* const names[] = {"auto", "hodge-star", "integrate"};  // enum order
+  return names[static_cast<int>(method)];
+}
+
+bool has_bestfit_force_diagram(const Scene& scene) {
+  return scene.force_diagram && scene.force_diagram->edges.rows() == scene.num_edges() &&
+         scene.extra.contains("bestfit") && scene.extra["bestfit"].is_object();
+}
 
 const char* reciprocal_source_name(ReciprocalSource source) {
   static const char* const names[] = {"auto", "force_diagram", "force_densities"};  // enum order
@@ -201,6 +268,15 @@ const char* reciprocal_source_name(ReciprocalSource source) {
 SceneWeightsFromReciprocalResult solve_scene_weights_from_reciprocal(Scene& scene, const std::string& source,
                                                                      const SceneWeightsFromReciprocalOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const bool integrate = options.method == WeightsMethod::Integrate ||
+                         (options.method == WeightsMethod::Auto && has_bestfit_force_diagram(scene));
+  if (integrate) {
+    SceneWeightsFromReciprocalResult job = integrate_scene_weights(scene, source, options);
+    scene.weights = job.integrated.weights;
+    job.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    scene.report = integrated_report_of(job);
+    return job;
+  }
   const ReciprocalSpec spec = read_reciprocal_spec(scene, source, options);
   SceneWeightsFromReciprocalResult job;
   job.reciprocal_source = spec.field;

@@ -16,11 +16,19 @@
 // topology, r_e on its edges, the gauge), then solves. When the primal
 // diagram is small, the paper's conjecture is checked: the selected Hodge-star
 // rows without the circumcentre rows have a two-dimensional kernel.
+//
+// A best-fit scene's force diagram (Panozzo et al. 2013 Sec. 5.1) lives on a
+// polygonal Gamma with holes, open edges and supports inside the plan, and is
+// parallel only to the fit's tolerance: there the weights come from
+// integrating the stress potential along Gamma's edges instead
+// (core/power/weights_from_force_diagram.h), with the power diagram's
+// disagreement with the force diagram in the report.
 
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 
+#include "core/power/weights_from_force_diagram.h"
 #include "core/power/weights_from_reciprocal.h"
 #include "core/scene.h"
 
@@ -34,7 +42,20 @@ enum class ReciprocalSource {
 // "auto", "force_diagram", "force_densities" (the report's reciprocal_source).
 const char* reciprocal_source_name(ReciprocalSource source);
 
+enum class WeightsMethod {
+  Auto,       // Integrate for a best-fit scene (has_bestfit_force_diagram), else HodgeStar
+  HodgeStar,  // Liu Sec. 3.4's square system on a triangulated convex disk
+  Integrate,  // the stress potential along the edges (core/power/weights_from_force_diagram.h)
+};
+// "auto", "hodge-star", "integrate" (the report's method).
+const char* weights_method_name(WeightsMethod method);
+
+// The scene's force diagram is best-fit's: it has a "bestfit" block and a
+// force_diagram with one row per edge.
+bool has_bestfit_force_diagram(const Scene& scene);
+
 struct SceneWeightsFromReciprocalOptions {
+  WeightsMethod method = WeightsMethod::Auto;
   ReciprocalSource reciprocal = ReciprocalSource::Auto;
   int fixed_vertex = 0;    // its weight is fixed (shift invariance)
   double fixed_weight = 0;
@@ -48,7 +69,9 @@ struct SceneWeightsFromReciprocalOptions {
 };
 
 struct SceneWeightsFromReciprocalResult {
-  WeightsFromReciprocalResult solve;
+  WeightsMethod method = WeightsMethod::HodgeStar;  // the one used (never Auto)
+  WeightsFromReciprocalResult solve;                // HodgeStar
+  WeightsFromForceDiagramResult integrated;         // Integrate
   ReciprocalSource reciprocal_source = ReciprocalSource::ForceDensities;  // the one read (never Auto)
   int kernel_dimension = -1;       // of the selected star rows; -1 when not checked
   double max_angle_degrees = 0;    // force_diagram only: worst angle between e* and e
@@ -61,6 +84,9 @@ struct SceneWeightsFromReciprocalResult {
 //          source  the file named in errors
 // Outputs: scene   weights (#V) and report (rank, kernel_dimension,
 //                  solve_residual, max_edge_residual, closure_residual, ...)
+// With Integrate the scene needs faces, edges and a force_diagram; the report
+// has max_vertex_distance, max_angle_degrees, split_vertices, split_faces, ...
+// and consistent is max_vertex_distance <= consistency_tolerance.
 // Throws InputError naming `source` and the element (faces not triangles or
 // not a disk, a missing or misaligned field, a dual edge not parallel, an
 // interior edge without its dual, --fixed-triangle out of range) and

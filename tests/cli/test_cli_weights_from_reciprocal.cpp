@@ -4,11 +4,17 @@
 // diagonal), from the force diagram and from the force densities; the
 // example file; and bad input (holes, concave boundary, a force diagram that
 // is not parallel) exits with code 2 naming the element, without output.
+// On a best-fit scene (issue 13's "Done when" sequence: bestfit, blocks,
+// export, render) the weights are integrated from the fitted force diagram
+// and the power diagram drawn beside the blocks is that diagram to the fit's
+// tolerance.
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
+#include "app/viewer/scene_geometry.h"
+#include "app/viewer/view_builder.h"
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
 #include "tests/support/temp_folder.h"
@@ -21,6 +27,9 @@ CommandRun run(const std::string& arguments) { return test_support::run_voussoir
 
 std::string temp_path(const std::string& name) { return voussoir::test_support::test_path(name); }
 std::string example(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/power/" + name; }
+std::string bestfit_example(const std::string& name) {
+  return std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/" + name;
+}
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 double diagonal(const Scene& scene) {
@@ -124,6 +133,75 @@ TEST(CliWeightsFromReciprocal, RejectsHolesConcaveBoundaryAndNonParallelDiagrams
   const Scene reported = read_scene(output);
   EXPECT_FALSE(reported.report["consistent"].get<bool>());
   EXPECT_GT(reported.report["max_edge_residual"].get<double>(), 1e-4);
+}
+
+// The form view's power diagram: its number of edges and the view's title.
+const viewer::CurveNetwork* power_network(const std::vector<viewer::ViewContents>& views) {
+  for (const viewer::CurveNetwork& network : views[viewer::kFormView].networks)
+    if (network.name == "power diagram") return &network;
+  return nullptr;
+}
+
+TEST(CliWeightsFromReciprocal, BestFitTeaserDoneWhenSequenceDrawsItsPowerDiagram) {
+  const std::string fitted = temp_path("t.json"), blocks = temp_path("b.json"), glb = temp_path("b.glb"),
+                    png = temp_path("b.png"), weighted = temp_path("w.json");
+  for (const std::string& arguments :
+       {"bestfit " + bestfit_example("teaser.json") + " -o " + fitted, "blocks " + fitted + " -o " + blocks,
+        "export " + blocks + " -o " + glb, "render " + blocks + " -o " + png + " --size 480x135"}) {
+    const CommandRun step = run(arguments);
+    ASSERT_EQ(step.exit_code, 0) << arguments << ": " << step.output;
+  }
+  EXPECT_TRUE(exists(glb));
+  EXPECT_TRUE(exists(png));
+  const Scene scene = read_scene(blocks);
+  ASSERT_TRUE(scene.blocks.has_value());
+  ASSERT_TRUE(scene.force_diagram.has_value());
+  EXPECT_EQ(scene.weights.size(), 0);  // best-fit writes no weights: the viewer integrates them
+
+  // The viewer's (and render's) form pane: the power diagram from the force diagram.
+  const viewer::SceneGeometry geometry = viewer::build_scene_geometry(scene, blocks);
+  EXPECT_TRUE(geometry.power_from_force_diagram);
+  const double fit_tolerance = 1.7e-4;  // 0.01 degree, the least-squares reciprocal's tolerance, in radians
+  EXPECT_LE(geometry.power_disagreement, fit_tolerance);
+  const std::vector<viewer::ViewContents> views = viewer::build_views(geometry, viewer::DisplayOptions{});
+  const viewer::CurveNetwork* power = power_network(views);
+  ASSERT_NE(power, nullptr);
+  // Every edge of Gamma between two faces (supported edges have no dual, open edges one face).
+  int dual_edges_between_faces = 0;
+  for (int e = 0; e < scene.num_edges(); ++e)
+    dual_edges_between_faces += scene.force_diagram->edges(e, 0) >= 0 &&
+                                scene.force_diagram->edges(e, 0) < static_cast<int>(scene.faces.size()) &&
+                                scene.force_diagram->edges(e, 1) < static_cast<int>(scene.faces.size());
+  EXPECT_EQ(static_cast<int>(power->edges.size()), dual_edges_between_faces);
+  EXPECT_NE(views[viewer::kFormView].title.find("power diagram"), std::string::npos);
+
+  // weights-from-reciprocal integrates the same weights (auto: a best-fit scene).
+  const CommandRun solved = run("weights-from-reciprocal " + blocks + " -o " + weighted);
+  ASSERT_EQ(solved.exit_code, 0) << solved.output;
+  const Scene with_weights = read_scene(weighted);
+  ASSERT_EQ(with_weights.weights.size(), scene.num_vertices());
+  EXPECT_TRUE(with_weights.weights.allFinite());
+  EXPECT_TRUE(with_weights.blocks.has_value());
+  const nlohmann::json& report = with_weights.report;
+  EXPECT_EQ(report["method"], "integrate");
+  EXPECT_TRUE(report["consistent"].get<bool>()) << report.dump();
+  EXPECT_LE(report["max_vertex_distance"].get<double>(), fit_tolerance);
+  EXPECT_LE(report["max_angle_degrees"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(report["max_vertex_distance"].get<double>(), geometry.power_disagreement);
+  // The Teaser's two support curves inside the plan split their middle vertices.
+  EXPECT_GT(report["split_vertices"].get<int>(), 0);
+  EXPECT_EQ(with_weights.weights(0), 0.0);  // the gauge: --fixed-vertex 0 --fixed-weight 0
+  // Drawn from the written weights, the power diagram is the same.
+  const viewer::SceneGeometry weighted_geometry = viewer::build_scene_geometry(with_weights, weighted);
+  EXPECT_FALSE(weighted_geometry.power_from_force_diagram);
+  ASSERT_EQ(weighted_geometry.power_vertices.rows(), geometry.power_vertices.rows());
+  EXPECT_LE((weighted_geometry.power_vertices - geometry.power_vertices).cwiseAbs().maxCoeff(), 1e-9);
+
+  // The Sec. 3.4 square system refuses it, and says why.
+  std::remove(weighted.c_str());
+  const CommandRun hodge = run("weights-from-reciprocal " + blocks + " --method hodge-star -o " + weighted);
+  EXPECT_EQ(hodge.exit_code, 2) << hodge.output;
+  EXPECT_FALSE(exists(weighted));
 }
 
 }  // namespace
