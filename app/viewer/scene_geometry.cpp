@@ -7,6 +7,9 @@
 #include "app/viewer/power_geometry.h"
 #include "core/bestfit/reciprocal_from_force_densities.h"
 #include "core/blocks/shell_offsets.h"
+#include "core/input_error.h"
+#include "core/power/scene_weights_from_reciprocal.h"
+#include "core/power/weights_from_force_diagram.h"
 #include "core/scene_thickness.h"
 #include "core/network.h"
 #include "core/support_reactions.h"
@@ -167,10 +170,31 @@ void find_hidden_vertices(const Scene& scene, SceneGeometry& geometry) {
 void update_force_diagram(const Scene& scene, SceneGeometry& geometry) {
   const int num_edges = static_cast<int>(geometry.edges.rows());
   const Eigen::MatrixX2d plan = scene.vertices.leftCols(2);
-  if (geometry.has_weights() && geometry.all_triangles && !scene.faces.empty()) {
+  const bool bestfit = has_bestfit_force_diagram(scene);
+  if (geometry.has_weights() && (geometry.all_triangles || bestfit) && !scene.faces.empty()) {
     geometry.power_vertices = weighted_circumcenters(plan, scene.faces, geometry.weights);
     const Eigen::VectorXd stars = hodge_stars(plan, geometry.edges, geometry.edge_faces, geometry.power_vertices);
     for (int e = 0; e < num_edges; ++e) geometry.negative_hodge_stars += stars[e] < 0 ? 1 : 0;
+    geometry.power_edges = geometry.edge_faces;
+  } else if (bestfit && !scene.faces.empty()) {
+    try {
+      const WeightsFromForceDiagramResult power = weights_from_force_diagram(
+          plan, scene.faces, geometry.edges, scene.force_diagram->vertices, scene.force_diagram->edges);
+      geometry.power_vertices = power.power_vertices;
+      geometry.power_edges = geometry.edge_faces;
+      geometry.power_from_force_diagram = true;
+      geometry.power_disagreement = power.max_vertex_distance;
+    } catch (const InputError&) {
+      // A force diagram that does not fit the faces: no power diagram to draw.
+    }
+  }
+  // No edge where best-fit's force diagram has no dual (supported edges) or a
+  // face has no power-diagram vertex.
+  for (int e = 0; e < static_cast<int>(geometry.power_edges.rows()); ++e) {
+    const int left = geometry.power_edges(e, 0), right = geometry.power_edges(e, 1);
+    const bool drawn = left >= 0 && right >= 0 && geometry.power_vertices.row(left).allFinite() &&
+                       geometry.power_vertices.row(right).allFinite() && !(bestfit && scene.force_diagram->edges(e, 0) < 0);
+    if (!drawn) geometry.power_edges.row(e) << -1, -1;
   }
   if (scene.force_diagram && scene.force_diagram->edges.rows() == num_edges) {
     geometry.force_vertices = scene.force_diagram->vertices;
@@ -243,6 +267,9 @@ void update_scene_geometry(const Scene& scene, SceneGeometry& geometry, const st
   update_connectivity(scene, geometry);
   copy_scene_fields(scene, geometry);
   geometry.power_vertices.resize(0, 2);
+  geometry.power_edges.resize(0, 2);
+  geometry.power_from_force_diagram = false;
+  geometry.power_disagreement = 0;
   geometry.force_vertices.resize(0, 2);
   geometry.force_edges.resize(0, 2);
   geometry.force_diagram_source = ForceDiagramSource::None;

@@ -48,7 +48,13 @@ struct SceneGeometry {
   Eigen::VectorXd weights;                    // #V or empty
   Eigen::VectorXd target_heights;             // #V or empty ("target_heights")
   Eigen::VectorXd loads;                      // #V or empty
-  Eigen::MatrixX2d power_vertices;            // #F weighted circumcentres (empty without weights)
+  Eigen::MatrixX2d power_vertices;            // #F weighted circumcentres (empty without a power diagram)
+  Eigen::MatrixX2i power_edges;               // #E by 2 faces joined by a drawn power edge, -1 none
+  // A best-fit scene without weights: the power diagram of the weights
+  // integrated from its force diagram (core/power/weights_from_force_diagram.h),
+  // with its largest vertex distance from the force diagram over the diagram's size.
+  bool power_from_force_diagram = false;
+  double power_disagreement = 0;
   Eigen::MatrixX2d force_vertices;            // force diagram vertices
   Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
   ForceDiagramSource force_diagram_source = ForceDiagramSource::None;

@@ -337,10 +337,12 @@ void build_form_view(const SceneGeometry& geometry, const DisplayOptions& option
   const int n = geometry.num_vertices();
   const float px = d.px;
   form.kind = ViewKind::Form;
-  form.title = geometry.has_weights() ? "Form + power diagram" : "Form diagram";
+  const bool has_power_diagram = geometry.power_vertices.rows() > 0 && geometry.power_edges.rows() > 0;
+  form.title = geometry.has_weights() || has_power_diagram ? "Form + power diagram" : "Form diagram";
+  if (geometry.power_from_force_diagram) form.title += " (from the force diagram)";
   bounds_of(d.plan, form, false);
-  if (geometry.has_weights() && geometry.power_vertices.rows() > 0 && options.show_power_diagram) {
-    std::vector<glm::ivec2> power_edges = edges_of(geometry.edge_faces);
+  if (has_power_diagram && options.show_power_diagram) {
+    std::vector<glm::ivec2> power_edges = edges_of(geometry.power_edges);
     CurveNetwork& power = form.register_curve_network("power diagram", points_2d(geometry.power_vertices),
                                                       std::move(power_edges));
     power.set_uniform(kPowerEdge, 1.0f * px);
