@@ -1,0 +1,198 @@
+#include "core/remeshing/short_edge_collapse.h"
+
+#include "core/remeshing/plan_graph_cleanup.h"
+#include "core/remeshing/planar_faces.h"
+#include "core/remeshing/segment_crossings.h"
+
+#include <algorithm>
+
+namespace voussoir {
+
+namespace {
+
+// True if a and b follow each other in the cycle `face`.
+bool consecutive(const std::vector<int>& face, int a, int b) {
+  for (size_t k = 0; k < face.size(); ++k) {
+    const int p = face[k], q = face[(k + 1) % face.size()];
+    if ((p == a && q == b) || (p == b && q == a)) return true;
+  }
+  return false;
+}
+
+// `face` with `gone` renamed `keep` and repeated neighbours removed.
+std::vector<int> renamed_face(const std::vector<int>& face, int gone, int keep) {
+  std::vector<int> out;
+  for (int v : face) {
+    const int w = v == gone ? keep : v;
+    if (out.empty() || out.back() != w) out.push_back(w);
+  }
+  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+bool simple(std::vector<int> face) {
+  std::sort(face.begin(), face.end());
+  return std::adjacent_find(face.begin(), face.end()) == face.end();
+}
+
+class Collapser {
+ public:
+  Collapser(PlanGraph& g, const std::vector<std::vector<int>>& faces)
+      : g_(g), alive_(g.edges.size(), 1), star_(incident_edges(g)), chains_(g.points.size()), faces_(faces),
+        vertex_faces_(g.points.size()) {
+    for (size_t e = 0; e < g.edges.size(); ++e)
+      if (g.edge_chain[e] >= 0)
+        for (int v : g.edges[e]) chains_[v].push_back(g.edge_chain[e]);
+    for (auto& c : chains_) {
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+    for (size_t f = 0; f < faces_.size(); ++f)
+      for (int v : faces_[f]) vertex_faces_[v].push_back(static_cast<int>(f));
+  }
+
+  double length(int e) const { return (g_.points[g_.edges[e][0]] - g_.points[g_.edges[e][1]]).norm(); }
+
+  // The faces beside edge e; empty if one of them would become a non-quad.
+  std::vector<int> collapsible_faces(int e) const {
+    const int u = g_.edges[e][0], v = g_.edges[e][1];
+    std::vector<int> beside;
+    for (int f : vertex_faces_[u]) {
+      if (faces_[f].empty() || !consecutive(faces_[f], u, v)) continue;
+      const size_t n = faces_[f].size();
+      if (n != 3 && n < 5) return {};
+      beside.push_back(f);
+    }
+    return beside;
+  }
+
+  // Pentagons made quads plus triangles removed by collapsing e (-1: not allowed).
+  int gain(int e) const {
+    if (!alive_[e]) return -1;
+    const std::vector<int> beside = collapsible_faces(e);
+    if (beside.empty()) return -1;
+    int gain = 0;
+    for (int f : beside) gain += faces_[f].size() == 5 || faces_[f].size() == 3;
+    return gain;
+  }
+
+  bool try_collapse(int e, double min_length, ShortEdgeCollapses& counts) {
+    if (!alive_[e] || length(e) >= min_length) return false;
+    const std::vector<int> beside = collapsible_faces(e);
+    if (beside.empty()) return false;
+    const int u = g_.edges[e][0], v = g_.edges[e][1];
+    const bool u_covers = std::includes(chains_[u].begin(), chains_[u].end(), chains_[v].begin(), chains_[v].end());
+    const bool v_covers = std::includes(chains_[v].begin(), chains_[v].end(), chains_[u].begin(), chains_[u].end());
+    int keep, gone;
+    if (u_covers && !g_.corner[v]) keep = u, gone = v;
+    else if (v_covers && !g_.corner[u]) keep = v, gone = u;
+    else return false;
+    const Eigen::Vector2d old_position = g_.points[keep];
+    if (chains_[keep].empty() && !g_.corner[keep] && chains_[gone].empty())
+      g_.points[keep] = 0.5 * (g_.points[u] + g_.points[v]);
+
+    std::vector<int> killed = {e}, renamed;
+    alive_[e] = 0;
+    for (int f : star_[gone]) {
+      if (!alive_[f]) continue;
+      g_.edges[f][g_.edges[f][0] == gone ? 0 : 1] = keep;
+      renamed.push_back(f);
+    }
+    const std::vector<int> old_star_keep = star_[keep];
+    star_[keep].insert(star_[keep].end(), renamed.begin(), renamed.end());
+    kill_repeats(keep, killed);
+
+    std::vector<int> touched = vertex_faces_[keep];
+    touched.insert(touched.end(), vertex_faces_[gone].begin(), vertex_faces_[gone].end());
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    std::vector<std::vector<int>> new_faces;
+    bool valid = true;
+    for (int f : touched) {
+      new_faces.push_back(renamed_face(faces_[f], gone, keep));
+      const std::vector<int>& face = new_faces.back();
+      if (face.size() >= 3) valid = valid && simple(face) && polygon_area(g_.points, face) > 0;
+      else valid = valid && std::find(beside.begin(), beside.end(), f) != beside.end();  // the triangle that goes
+    }
+    std::vector<int> affected;
+    for (int f : star_[keep])
+      if (alive_[f]) affected.push_back(f);
+    valid = valid && alive_edges_planar(g_.points, g_.edges, alive_, affected);
+    if (!valid) {
+      for (int f : killed) alive_[f] = 1;
+      for (int f : renamed) g_.edges[f][g_.edges[f][0] == keep ? 0 : 1] = gone;
+      star_[keep] = old_star_keep;
+      g_.points[keep] = old_position;
+      return false;
+    }
+    for (int f : beside) {
+      counts.pentagons_made_quads += faces_[f].size() == 5;
+      counts.triangles_removed += faces_[f].size() == 3;
+    }
+    for (size_t k = 0; k < touched.size(); ++k) {
+      faces_[touched[k]] = new_faces[k].size() >= 3 ? new_faces[k] : std::vector<int>{};
+      if (!faces_[touched[k]].empty()) vertex_faces_[keep].push_back(touched[k]);
+    }
+    std::sort(vertex_faces_[keep].begin(), vertex_faces_[keep].end());
+    vertex_faces_[keep].erase(std::unique(vertex_faces_[keep].begin(), vertex_faces_[keep].end()),
+                              vertex_faces_[keep].end());
+    vertex_faces_[gone].clear();
+    star_[gone].clear();
+    ++counts.collapses;
+    return true;
+  }
+
+  void finish() { g_ = with_alive_edges(g_, alive_); }
+
+ private:
+  // Of the edges of v repeated after a collapse, keeps one (a chain edge if
+  // any); loops go.
+  void kill_repeats(int v, std::vector<int>& killed) {
+    std::vector<std::pair<int, int>> ends;  // (other end, edge)
+    for (int f : star_[v]) {
+      if (!alive_[f]) continue;
+      if (g_.edges[f][0] == g_.edges[f][1]) {
+        alive_[f] = 0;
+        killed.push_back(f);
+        continue;
+      }
+      ends.emplace_back(g_.edges[f][0] == v ? g_.edges[f][1] : g_.edges[f][0], f);
+    }
+    std::sort(ends.begin(), ends.end(), [&](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first < b.first;
+      return g_.edge_chain[a.second] > g_.edge_chain[b.second];
+    });
+    for (size_t k = 1; k < ends.size(); ++k)
+      if (ends[k].first == ends[k - 1].first && alive_[ends[k].second]) {
+        alive_[ends[k].second] = 0;
+        killed.push_back(ends[k].second);
+      }
+  }
+
+  PlanGraph& g_;
+  std::vector<char> alive_;
+  std::vector<std::vector<int>> star_, chains_, faces_, vertex_faces_;
+};
+
+}  // namespace
+
+ShortEdgeCollapses collapse_short_edges(PlanGraph& graph, const std::vector<std::vector<int>>& faces,
+                                        const ShortEdgeCollapseOptions& options) {
+  ShortEdgeCollapses counts;
+  Collapser collapser(graph, faces);
+  std::vector<std::pair<int, int>> order;  // (gain, edge)
+  for (size_t e = 0; e < graph.edges.size(); ++e) {
+    const int gain = collapser.gain(static_cast<int>(e));
+    if (gain >= 0 && collapser.length(static_cast<int>(e)) < options.min_length) order.emplace_back(gain, e);
+  }
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first > b.first;
+    return collapser.length(a.second) < collapser.length(b.second);
+  });
+  for (const auto& candidate : order) collapser.try_collapse(candidate.second, options.min_length, counts);
+  collapser.finish();
+  if (counts.collapses > 0) prune_dangling_edges(graph);
+  return counts;
+}
+
+}  // namespace voussoir

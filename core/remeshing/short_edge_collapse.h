@@ -1,0 +1,42 @@
+#pragma once
+// Collapse of short edges, the last clean-up of Gamma_+ (Panozzo et al. 2013
+// Sec. 4.2; Alliez et al. 2003 clean-up). Evenly spaced streamlines leave
+// edges shorter than the spacing where a line ends beside a crossing (the
+// T-junction's pentagon), where two lines cross a boundary close together
+// (a clipped triangle) and beside singularities. An edge shorter than
+// min_length is collapsed when every face beside it has five or more
+// corners (it keeps at least four) or is a triangle (which goes): such a
+// collapse never makes a non-quad and turns a pentagon into a quad.
+// Collapses that do so, then the shortest, go first. Ends as in
+// vertex_merging.h: a free vertex moves onto a chain vertex, two free ones
+// meet halfway, two chain vertices only when one lies on every chain of
+// the other, corners never move or go; so open-edge chains stay exactly on
+// their boundary. A collapse that would make edges cross, touch or overlap,
+// a face of area <= 0 or a face visiting a vertex twice is undone.
+
+#include "core/remeshing/plan_graph.h"
+
+#include <vector>
+
+namespace voussoir {
+
+struct ShortEdgeCollapseOptions {
+  double min_length = 0;  // edges shorter than this are candidates (about 0.6 h)
+};
+
+struct ShortEdgeCollapses {
+  int collapses = 0;
+  int pentagons_made_quads = 0;  // faces beside a collapsed edge that went from 5 corners to 4
+  int triangles_removed = 0;
+};
+
+// Inputs:
+//   graph    planar, with its faces
+//   faces    #F interior faces, CCW vertex lists (trace_planar_faces)
+//   options  as above
+// Output: graph with the collapses applied (unused vertices removed; its
+// faces are to be traced again), and the counts.
+ShortEdgeCollapses collapse_short_edges(PlanGraph& graph, const std::vector<std::vector<int>>& faces,
+                                        const ShortEdgeCollapseOptions& options);
+
+}  // namespace voussoir
