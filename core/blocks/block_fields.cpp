@@ -8,7 +8,6 @@
 #include "core/bestfit/hausdorff_distance.h"
 #include "core/bestfit/height_target.h"
 #include "core/input_error.h"
-#include "core/power/power_diagram.h"
 #include "core/remeshing/field_aligned_quads.h"
 
 namespace voussoir {
@@ -129,10 +128,16 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
 
 namespace {
 
-FieldAlignedQuads remesh_blocks(const BlockFields& fields, double spacing, const std::string& source) {
+FieldAlignedQuads remesh_blocks(const BlockFields& fields, double block_size, const std::string& source) {
   FieldAlignedQuadsOptions options;
-  options.edge_length = spacing;
-  options.continue_t_junctions = false;  // measured on Gamma_+ only (docs/form-diagrams.md)
+  options.edge_length = block_size;
+  options.match_face_count = block_size > 0;  // block size 0: about 500 vertices
+  // Measured on Gamma_+ only (docs/form-diagrams.md): Q keeps the spacing
+  // rules it was measured with.
+  options.continue_t_junctions = false;
+  options.collapse_short_edges = false;
+  options.test_ratio = 0.5;
+  options.seed_ratio = 0.8;
   FieldAlignedQuads quads =
       field_aligned_quads(fields.cross->mesh, fields.cross->chains, fields.cross->field.angles, options);
   if (quads.status != QuadMeshStatus::Valid)
@@ -145,26 +150,9 @@ FieldAlignedQuads remesh_blocks(const BlockFields& fields, double spacing, const
 
 BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source) {
   BlockQuads out;
-  FieldAlignedQuads quads = remesh_blocks(fields, block_size, source);
+  const FieldAlignedQuads quads = remesh_blocks(fields, block_size, source);
   out.passes = quads.passes;
-  if (block_size > 0) {
-    const double goal = polygons_area(quads.vertices, quads.faces) / (block_size * block_size);
-    auto miss = [goal](double faces) { return std::abs(faces / goal - 1); };
-    double spacing = block_size, faces = static_cast<double>(quads.faces.size());
-    while (out.passes < 4 && miss(faces) > 0.05 && faces > 0) {
-      spacing *= std::sqrt(faces / goal);
-      FieldAlignedQuads again;
-      try {
-        again = remesh_blocks(fields, spacing, source);
-      } catch (const NumericalFailure&) {
-        break;  // a retry that fails its own check keeps the valid pass before it
-      }
-      ++out.passes;
-      faces = static_cast<double>(again.faces.size());
-      if (miss(faces) < miss(static_cast<double>(quads.faces.size()))) quads = std::move(again);
-    }
-  }
-  out.spacing = quads.edge_length;
+  out.spacing = quads.spacing;
   PlanPolygonMesh& mesh = out.mesh;
   mesh.points = quads.vertices;
   mesh.faces = quads.faces;

@@ -47,10 +47,9 @@ struct BlockQuads {
 // vertices). The streamline spacing h is not the edge length Q gets: lines
 // stop test_ratio h from a converging neighbour, and supported boundaries
 // crossed obliquely clip cells, so Q at h = H has 1.12-1.49x those faces
-// (docs/cli.md). From h = H, secant steps h <- h sqrt(F / F*) (F goes as
-// 1 / h^2) until F is within 5 % of F* = A / H^2, at most 4 passes; the
-// pass closest to F* is kept (a retry that fails its own check ends the
-// search with the passes before it). Vertices on supported boundary stretches and
+// (docs/cli.md). So Q is remeshed with match_face_count
+// (core/remeshing/field_aligned_quads.h): from h = H, secant steps until F
+// is within 5 % of F* = A / H^2, at most 4 passes. Vertices on supported boundary stretches and
 // the one nearest each pillar are flagged supported. Throws
 // NumericalFailure when the remeshing fails its own check.
 BlockQuads field_aligned_block_quads(const BlockFields& fields, double block_size, const std::string& source);

@@ -1,6 +1,7 @@
 #include "core/remeshing/field_aligned_quads.h"
 
 #include "core/input_error.h"
+#include "core/power/power_diagram.h"
 #include "core/remeshing/boundary_snapping.h"
 #include "core/remeshing/chain_polylines.h"
 #include "core/remeshing/cross_field_sampler.h"
@@ -10,6 +11,7 @@
 #include "core/remeshing/planar_faces.h"
 #include "core/remeshing/polyline_arrangement.h"
 #include "core/remeshing/segment_crossings.h"
+#include "core/remeshing/short_edge_collapse.h"
 #include "core/remeshing/t_junction_lines.h"
 #include "core/remeshing/vertex_merging.h"
 
@@ -29,13 +31,19 @@ void check_options(const FieldAlignedQuadsOptions& o) {
   if (!(o.merge_ratio >= 0 && o.merge_ratio < 0.5))
     throw InputError("remeshing options", "merge_ratio", "must be in [0, 0.5)", "use about 0.3");
   if (!(o.test_ratio > 0.1 && o.test_ratio < 1))
-    throw InputError("remeshing options", "test_ratio", "must be in (0.1, 1)", "use about 0.5");
+    throw InputError("remeshing options", "test_ratio", "must be in (0.1, 1)", "use the default, 0.6");
   if (!(o.seed_ratio > o.test_ratio && o.seed_ratio <= 1))
-    throw InputError("remeshing options", "seed_ratio", "must be in (test_ratio, 1]", "use about 0.8");
+    throw InputError("remeshing options", "seed_ratio", "must be in (test_ratio, 1]", "use the default, 0.75");
   if (!(o.step_ratio > 0.01 && o.step_ratio <= o.test_ratio))
     throw InputError("remeshing options", "step_ratio", "must be in (0.01, test_ratio]", "use about 0.2");
   if (!(o.t_junction_length_ratio >= 0 && o.t_junction_length_ratio < 1))
     throw InputError("remeshing options", "t_junction_length_ratio", "must be in [0, 1)", "use the default, 0.4");
+  if (o.match_face_count && !(o.face_count_tolerance > 0 && o.face_count_tolerance < 1))
+    throw InputError("remeshing options", "face_count_tolerance", "must be in (0, 1)", "use about 0.05");
+  if (o.match_face_count && o.max_passes < 1)
+    throw InputError("remeshing options", "max_passes", "must be at least 1", "use about 4");
+  if (!(o.short_edge_ratio >= 0 && o.short_edge_ratio < 1))
+    throw InputError("remeshing options", "short_edge_ratio", "must be in [0, 1)", "use the default, 0.6");
   if (!(o.snap_ratio >= 0 && o.snap_ratio < 1))
     throw InputError("remeshing options", "snap_ratio", "must be in [0, 1)", "use about 0.3");
 }
@@ -176,14 +184,26 @@ void continue_lines_at_t_junctions(const std::vector<ConstraintChain>& chains, d
   out.t_junction_pairs = lines.paired;
 }
 
-// Gamma_+ at spacing h: the merged graph if it passes the check, else the
-// unmerged one; throws NumericalFailure if neither does.
+void collapse_short(double h, const FieldAlignedQuadsOptions& options, PlanGraph& graph, PlanarFaces& faces,
+                    FieldAlignedQuads& out) {
+  PlanGraph collapsed = graph;
+  ShortEdgeCollapseOptions collapse;
+  collapse.min_length = options.short_edge_ratio * h;
+  const ShortEdgeCollapses counts = collapse_short_edges(collapsed, faces.faces, collapse);
+  if (counts.collapses > 0 && replace_if_valid(collapsed, out.holes, graph, faces))
+    out.short_edge_collapses = counts.collapses;
+}
+
+// Gamma_+ at spacing h for edge length `target`: the merged graph if it
+// passes the check, else the unmerged one; throws NumericalFailure if
+// neither does.
 FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines& lines,
-                            const std::vector<ConstraintChain>& chains, double h,
+                            const std::vector<ConstraintChain>& chains, double h, double target,
                             const FieldAlignedQuadsOptions& options) {
   FieldAlignedQuads out;
   out.holes = lines.boundary_loops - 1;
   out.edge_length = h;
+  out.spacing = h;
   PlanGraph unmerged, graph;
   trace_and_arrange(field, lines, chains, h, options, unmerged, graph, out);
   PlanarFaces faces = trace_planar_faces(graph);
@@ -192,6 +212,7 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
   out.message = "valid planar quad-dominant mesh";
   if (problem.empty() && options.continue_t_junctions) continue_lines_at_t_junctions(chains, h, options, graph, faces, out);
   if (problem.empty() && options.snap_boundary_crossings) snap_onto_supported_boundaries(chains, h, options, graph, faces, out);
+  if (problem.empty() && options.collapse_short_edges) collapse_short(target, options, graph, faces, out);
   if (!problem.empty()) {
     graph = std::move(unmerged);
     faces = trace_planar_faces(graph);
@@ -208,6 +229,75 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
   return out;
 }
 
+// Spacing h, then (when V misses N by more than 15 %) h sqrt(V / N): the
+// closer of the two to N vertices.
+FieldAlignedQuads remesh_for_vertex_count(const CrossFieldSampler& field, const ChainPolylines& lines,
+                                          const std::vector<ConstraintChain>& chains, double h,
+                                          const FieldAlignedQuadsOptions& options) {
+  FieldAlignedQuads out = remesh_at(field, lines, chains, h, h, options);
+  // Curved fields need more lines than a grid.
+  const double ratio = static_cast<double>(out.vertices.rows()) / options.target_vertices;
+  if (options.edge_length == 0 && std::abs(ratio - 1) > 0.15) {
+    const double spacing = h * std::sqrt(ratio);
+    FieldAlignedQuads again = remesh_at(field, lines, chains, spacing, spacing, options);
+    again.passes = 2;
+    if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices))
+      out = std::move(again);
+    else
+      out.passes = 2;
+  }
+  return out;
+}
+
+// The first pass of the search: spacing h, or 3 % wider each time the
+// graph fails the check even unmerged (seen once, on a constant field
+// parallel to an interior feature: crossing edges in the straightened
+// arrangement; cause not found), within the passes allowed; rethrows the
+// last failure.
+FieldAlignedQuads first_valid_pass(const CrossFieldSampler& field, const ChainPolylines& lines,
+                                   const std::vector<ConstraintChain>& chains, double h,
+                                   const FieldAlignedQuadsOptions& options, double& spacing, int& passes) {
+  spacing = h;
+  for (passes = 1;; ++passes, spacing *= 1.03) {
+    try {
+      return remesh_at(field, lines, chains, spacing, h, options);
+    } catch (const NumericalFailure&) {
+      if (passes >= options.max_passes) throw;
+    }
+  }
+}
+
+// Secant steps on the spacing, F going as 1 / spacing^2, until F is within
+// the tolerance of A / h^2; the pass closest to it is returned with edge
+// length h. A retry that fails its check ends the search.
+FieldAlignedQuads remesh_for_face_count(const CrossFieldSampler& field, const ChainPolylines& lines,
+                                        const std::vector<ConstraintChain>& chains, double h,
+                                        const FieldAlignedQuadsOptions& options) {
+  double spacing = h;
+  int passes = 1;
+  FieldAlignedQuads best = first_valid_pass(field, lines, chains, h, options, spacing, passes);
+  const double goal = polygons_area(best.vertices, best.faces) / (h * h);
+  auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
+  size_t faces = best.faces.size();
+  while (best.status == QuadMeshStatus::Valid && passes < options.max_passes &&
+         miss(faces) > options.face_count_tolerance && faces > 0) {
+    spacing *= std::sqrt(static_cast<double>(faces) / goal);
+    FieldAlignedQuads again;
+    try {
+      again = remesh_at(field, lines, chains, spacing, h, options);
+    } catch (const NumericalFailure&) {
+      break;
+    }
+    if (again.status != QuadMeshStatus::Valid) break;
+    ++passes;
+    faces = again.faces.size();
+    if (miss(faces) < miss(best.faces.size())) best = std::move(again);
+  }
+  best.passes = passes;
+  best.edge_length = h;
+  return best;
+}
+
 }  // namespace
 
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
@@ -217,18 +307,8 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   const CrossFieldSampler field(mesh, angles);
   const ChainPolylines lines = chain_polylines(mesh, chains);
   const double h = choose_edge_length(options, lines.area, lines.perimeter);
-  FieldAlignedQuads out = remesh_at(field, lines, chains, h, options);
-  // Curved fields need more lines than a grid: when the count misses the
-  // target by more than 15 %, one more pass at the corrected spacing.
-  const double ratio = static_cast<double>(out.vertices.rows()) / options.target_vertices;
-  if (options.edge_length == 0 && std::abs(ratio - 1) > 0.15) {
-    FieldAlignedQuads again = remesh_at(field, lines, chains, h * std::sqrt(ratio), options);
-    again.passes = 2;
-    if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices))
-      out = std::move(again);
-    else
-      out.passes = 2;
-  }
+  FieldAlignedQuads out = options.match_face_count ? remesh_for_face_count(field, lines, chains, h, options)
+                                                   : remesh_for_vertex_count(field, lines, chains, h, options);
   out.seconds = seconds_since(start);
   return out;
 }

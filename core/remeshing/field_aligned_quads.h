@@ -12,7 +12,8 @@
 // (and, as an option, crossings that clip triangles off straight supported
 // boundaries move onto them, core/remeshing/boundary_snapping.h); lines that
 // end at T-junctions are continued where they can end well
-// (core/remeshing/t_junction_lines.h).
+// (core/remeshing/t_junction_lines.h); edges shorter than 0.6 h are
+// collapsed where that makes no non-quad (core/remeshing/short_edge_collapse.h).
 // Edge chains lie on open edges and features because the chains are lines
 // of the arrangement (Panozzo: "we force edge chains to snap to open edges
 // and sharp features"); supported edges are kept as boundary, to be removed
@@ -27,12 +28,25 @@
 namespace voussoir {
 
 struct FieldAlignedQuadsOptions {
-  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices (a second pass
-                               // at a corrected h when the first misses by more than 15 %)
+  double edge_length = 0;      // h; when 0, chosen for about target_vertices vertices
   int target_vertices = 500;   // the paper's resolution (Panozzo Sec. 4.2)
+  // The streamline spacing that gives h: lines stop short of converging
+  // neighbours and boundaries clip cells, so spacing h alone makes edges
+  // shorter than h. With match_face_count the spacing is corrected by
+  // sqrt(F / F*) until the face count F is within face_count_tolerance of
+  // F* = A / h^2 (A the area of the faces), at most max_passes remeshings,
+  // the closest kept. Without it, spacing h (and, when edge_length is 0, a
+  // second pass at h sqrt(V / N) when V misses N by more than 15 %).
+  bool match_face_count = true;
+  double face_count_tolerance = 0.05;
+  int max_passes = 4;
   double merge_ratio = 0.3;    // crossings closer than this * h merge
-  double test_ratio = 0.5;     // a streamline stops this * h from a parallel one
-  double seed_ratio = 0.8;     // a new streamline starts where this * h is free of parallel ones
+  // A streamline stops test_ratio * spacing from a parallel one, and a new one
+  // starts where seed_ratio * spacing is free of parallel ones: so parallel
+  // lines lie 0.6-1.5 spacings apart, the range of lengths asked of Gamma_+
+  // (issue 12 item 7; Jobard and Lefer 1997 use 0.5 and 0.8).
+  double test_ratio = 0.6;
+  double seed_ratio = 0.75;
   double step_ratio = 0.2;     // integration step / h
   // Crossings that clip triangles off straight supported boundaries moved
   // onto them (boundary_snapping.h). Off: measured on the examples it gains
@@ -45,6 +59,10 @@ struct FieldAlignedQuadsOptions {
   // t_junction_length_ratio * h.
   bool continue_t_junctions = true;
   double t_junction_length_ratio = 0.4;
+  // Edges shorter than short_edge_ratio * h collapsed where no face beside
+  // them becomes a non-quad (short_edge_collapse.h).
+  bool collapse_short_edges = true;
+  double short_edge_ratio = 0.6;
 };
 
 enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };
@@ -72,9 +90,10 @@ struct FieldAlignedQuads {
   std::vector<EdgeKind> edge_kinds;        // #E
   std::vector<int> edge_chains;            // #E input chain an edge lies on, -1 for interior edges
   std::vector<VertexFlags> vertex_flags;   // #V
-  double edge_length = 0;                  // h used
+  double edge_length = 0;                  // h: the target (match_face_count), else the spacing used
+  double spacing = 0;                      // streamline spacing of the pass returned
   int holes = 0;                           // boundary loops of the domain minus one
-  int passes = 1;                          // 2 when target_vertices asked for a second spacing
+  int passes = 1;                          // remeshings made
   // Counters of the stages.
   int streamlines = 0;
   int seeds_tried = 0;
@@ -86,6 +105,7 @@ struct FieldAlignedQuads {
   int boundary_snaps = 0;       // crossings moved onto supported boundaries (snap_boundary_crossings)
   int t_junction_lines = 0;     // lines continued from T-junctions (continue_t_junctions)
   int t_junction_pairs = 0;     // of which end on another T-junction
+  int short_edge_collapses = 0; // short edges collapsed (collapse_short_edges)
   QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call

@@ -155,9 +155,15 @@ TEST(FieldAlignedQuads, FieldAt30DegreesOnSupportedRectangle) {
 TEST(FieldAlignedQuads, SnappingOntoSupportedEdgesRemovesClippedTriangles) {
   const PlanDomain domain = test_support::rectangle(2, 1, ConstraintKind::SupportedEdge);
   const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [](Eigen::Vector2d) { return M_PI / 6; });
-  FieldAlignedQuadsOptions on;
+  // The spacing rules the snap was measured with (docs/form-diagrams.md, Limits).
+  FieldAlignedQuadsOptions off;
+  off.test_ratio = 0.5;
+  off.seed_ratio = 0.8;
+  off.match_face_count = false;
+  off.collapse_short_edges = false;
+  FieldAlignedQuadsOptions on = off;
   on.snap_boundary_crossings = true;
-  const Remeshed plain = remesh(domain, angles);
+  const Remeshed plain = remesh(domain, angles, {}, off);
   const Remeshed snapped = remesh(domain, angles, {}, on);
   expect_valid(snapped.quads, domain);
   EXPECT_EQ(plain.quads.boundary_snaps, 0);
