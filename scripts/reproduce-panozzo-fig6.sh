@@ -25,14 +25,14 @@ python3 - "$OUT" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 print("Panozzo et al. 2013 Fig. 6 (anticlastic target, two arched open edges); the paper's claim: each heuristic improves the fit")
-print("| heuristics | V | faces | quads | singularities | d_H | largest abs(z - H) | residual | status |")
+print("| heuristics | V | faces | quads (faces of Gamma) | singularities | d_H | largest abs(z - H) | residual | status |")
 print("|---|---|---|---|---|---|---|---|---|")
 for h in ("none", "open-edges", "all"):
     try:
         g = json.load(open(f"{out}/{h}.gamma.json"))["report"]["form_diagram"]
     except Exception:
         print(f"| {h} | form-diagram failed | | | | | | | |"); continue
-    cells = f"| {h} | {g['vertices']} | {g['faces']} | {100 * g['quad_share']:.0f} % | {g['singularities']} |"
+    cells = f"| {h} | {g['vertices']} | {g['faces']} | {100 * g['gamma_quad_share']:.0f} % | {g['singularities']} |"
     try:
         r = json.load(open(f"{out}/{h}.fit.json"))["report"]
         print(cells + f" {r['hausdorff_normalized']:.4f} | {r['worst_deviation']:.4f} | {r['max_relative_residual']:.1e} | fitted |")

@@ -109,7 +109,7 @@ def fit_cells(scene):
     if scene is None: return ["failed", "", "", ""]
     r = scene["report"]
     return [str(r["unsupported_edges"]), f"{r['fit_seconds']:.2f}", f"{r['max_relative_residual']:.1e}", f"{r['hausdorff_normalized']:.4f}"]
-print("| Example | row | E_U | h (steps) | T_Gamma+ (s) | quads | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | Q faces / (A/H^2) | #B at H | #B at H / paper | #B at 0.0294 D |")
+print("| Example | row | E_U | h (steps) | T_Gamma+ (s) | quads (faces of Gamma) | T_bestfit (s) | Err. | d_H | #B | T_tess (s) | sliding chains (staggered) | sliding chains (quads) | block size H | Q faces / (A/H^2) | #B at H | #B at H / paper | #B at 0.0294 D |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 failures = []
 for name in names:
@@ -120,7 +120,7 @@ for name in names:
     gamma = load(f"{out}/{name}.gamma.json")
     fit = load(f"{out}/{name}.fit.json")
     tg = f"{gamma['report']['form_diagram']['seconds']:.2f}" if gamma else "failed"
-    qs = f"{gamma['report']['form_diagram']['quad_share']:.3f}" if gamma else ""
+    qs = f"{gamma['report']['form_diagram']['gamma_quad_share']:.3f}" if gamma else ""
     sized = load(f"{out}/{name}.paper_blocks.json")
     try:
         size = f"{float(open(f'{out}/{name}.paper_size.txt').read()):.3f}"

@@ -67,8 +67,9 @@ void add_form_diagram_command(CLI::App& app) {
     std::cout << "form-diagram: " << to_string(result.spec.pattern) << ", " << result.vertices << " vertices, "
               << result.faces << " faces";
     if (result.spec.pattern == FormDiagramPattern::ForceFlow)
-      std::cout << ", " << 100 * result.quality.quad_share << " % quads (" << 100 * result.gamma_faces.quad_share
-                << " % of the faces with no supported edge), edge angle mean "
+      std::cout << ", " << 100 * result.gamma_faces.quad_share << " % quads of the faces of Gamma ("
+                << 100 * result.quality.quad_share << " % of the cells of Gamma_+, supported edges kept), "
+                << 100 * result.quality.length_share_in_range << " % of the edges 0.6-1.5 h long, edge angle mean "
                 << result.quality.angle_mean_degrees << " deg (p95 " << result.quality.angle_p95_degrees << "), "
                 << result.field.report.singularities << " singularities";
     std::cout << ", " << result.seconds << " s\nwrote " << args->output << "\n";

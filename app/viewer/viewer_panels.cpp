@@ -81,7 +81,9 @@ void draw_report_figures(const nlohmann::json& report) {
   // The form diagram's own figures (Panozzo Sec. 4.2; docs/form-diagrams.md).
   {
     const char* form_figures[][2] = {{"vertices", "form diagram vertices"},
-                                     {"quad_share", "share of quads"},
+                                     {"gamma_quad_share", "share of quads (faces of Gamma)"},
+                                     {"cell_quad_share", "share of quads (cells of Gamma_+)"},
+                                     {"edge_length_share_in_range", "edges 0.6-1.5 h long"},
                                      {"angle_mean_deg", "edge to field angle, mean"},
                                      {"angle_p95_deg", "edge to field angle, p95"},
                                      {"singularities", "singular points"},

@@ -67,9 +67,10 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["singularity_index_sum"] = static_cast<double>(field.index_sum_numerator) / result.field.field.symmetry;
   report["angle_mean_deg"] = quality.angle_mean_degrees;
   report["angle_p95_deg"] = quality.angle_p95_degrees;
-  report["quad_share"] = quality.quad_share;
-  report["gamma_faces"] = result.gamma_faces.faces;
+  // The headline share is over the faces of Gamma (Panozzo Sec. 4.2 removes the supported edges).
   report["gamma_quad_share"] = result.gamma_faces.quad_share;
+  report["gamma_faces"] = result.gamma_faces.faces;
+  report["cell_quad_share"] = quality.quad_share;
   report["anticlastic_threshold"] = result.spec.anticlastic_threshold;
   report["valence4_share"] = quality.valence4_share;
   report["edge_length_share_in_range"] = quality.length_share_in_range;
@@ -77,6 +78,9 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["crossing_edges"] = quality.crossing_edges;
   report["field_seconds"] = field.seconds;
   report["t_junction_lines"] = result.quads.t_junction_lines;
+  report["short_edge_collapses"] = result.quads.short_edge_collapses;
+  report["streamline_spacing"] = result.quads.spacing;
+  report["remeshing_passes"] = result.quads.passes;
   report["remeshing_seconds"] = result.quads.seconds;
   return report;
 }
