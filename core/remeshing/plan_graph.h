@@ -3,7 +3,9 @@
 // the arrangement of lines and the final polygon mesh (Panozzo Sec. 4.2).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace voussoir {
@@ -38,6 +40,58 @@ inline PlanGraph with_alive_edges(const PlanGraph& g, const std::vector<char>& a
       out.edge_side.push_back(g.edge_side[e]);
     }
   return out;
+}
+
+// Per vertex, the chains of its edges (sorted, each once).
+inline std::vector<std::vector<int>> vertex_chains(const PlanGraph& g) {
+  std::vector<std::vector<int>> chains(g.points.size());
+  for (size_t e = 0; e < g.edges.size(); ++e)
+    if (g.edge_chain[e] >= 0)
+      for (int v : g.edges[e]) chains[v].push_back(g.edge_chain[e]);
+  for (auto& c : chains) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+  return chains;
+}
+
+// Which end of (u, v) stays when they merge (Gamma_+ clean-up): a free
+// vertex moves onto a chain vertex, two chain vertices merge only when one
+// lies on every chain of the other, corners never go; two free vertices
+// meet halfway (`position`). False when neither may go.
+inline bool merge_ends(const PlanGraph& g, const std::vector<std::vector<int>>& chains, int u, int v, int& keep,
+                       int& gone, Eigen::Vector2d& position) {
+  const bool u_covers = std::includes(chains[u].begin(), chains[u].end(), chains[v].begin(), chains[v].end());
+  const bool v_covers = std::includes(chains[v].begin(), chains[v].end(), chains[u].begin(), chains[u].end());
+  if (u_covers && !g.corner[v]) keep = u, gone = v;
+  else if (v_covers && !g.corner[u]) keep = v, gone = u;
+  else return false;
+  position = chains[keep].empty() && !g.corner[keep] ? Eigen::Vector2d(0.5 * (g.points[u] + g.points[v])) : g.points[keep];
+  return true;
+}
+
+// After vertices were merged into v: of v's alive edges (its star) that
+// became loops or repeat another, all but one of each repeat (a chain edge
+// if any) are marked dead and appended to `killed`.
+inline void kill_repeated_edges(const PlanGraph& g, int v, const std::vector<int>& star, std::vector<char>& alive,
+                                std::vector<int>& killed) {
+  std::vector<std::pair<int, int>> ends;  // (other end, edge)
+  for (int f : star) {
+    if (alive[f] && g.edges[f][0] == g.edges[f][1]) {  // the merged edge's twin: a loop
+      alive[f] = 0;
+      killed.push_back(f);
+    }
+    if (alive[f]) ends.emplace_back(g.edges[f][0] == v ? g.edges[f][1] : g.edges[f][0], f);
+  }
+  std::sort(ends.begin(), ends.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return g.edge_chain[a.second] > g.edge_chain[b.second];
+  });
+  for (size_t k = 1; k < ends.size(); ++k)
+    if (ends[k].first == ends[k - 1].first && alive[ends[k].second]) {
+      alive[ends[k].second] = 0;
+      killed.push_back(ends[k].second);
+    }
 }
 
 }  // namespace voussoir

@@ -38,15 +38,8 @@ bool simple(std::vector<int> face) {
 class Collapser {
  public:
   Collapser(PlanGraph& g, const std::vector<std::vector<int>>& faces)
-      : g_(g), alive_(g.edges.size(), 1), star_(incident_edges(g)), chains_(g.points.size()), faces_(faces),
+      : g_(g), alive_(g.edges.size(), 1), star_(incident_edges(g)), chains_(vertex_chains(g)), faces_(faces),
         vertex_faces_(g.points.size()) {
-    for (size_t e = 0; e < g.edges.size(); ++e)
-      if (g.edge_chain[e] >= 0)
-        for (int v : g.edges[e]) chains_[v].push_back(g.edge_chain[e]);
-    for (auto& c : chains_) {
-      std::sort(c.begin(), c.end());
-      c.erase(std::unique(c.begin(), c.end()), c.end());
-    }
     for (size_t f = 0; f < faces_.size(); ++f)
       for (int v : faces_[f]) vertex_faces_[v].push_back(static_cast<int>(f));
   }
@@ -81,15 +74,11 @@ class Collapser {
     const std::vector<int> beside = collapsible_faces(e);
     if (beside.empty()) return false;
     const int u = g_.edges[e][0], v = g_.edges[e][1];
-    const bool u_covers = std::includes(chains_[u].begin(), chains_[u].end(), chains_[v].begin(), chains_[v].end());
-    const bool v_covers = std::includes(chains_[v].begin(), chains_[v].end(), chains_[u].begin(), chains_[u].end());
     int keep, gone;
-    if (u_covers && !g_.corner[v]) keep = u, gone = v;
-    else if (v_covers && !g_.corner[u]) keep = v, gone = u;
-    else return false;
+    Eigen::Vector2d position;
+    if (!merge_ends(g_, chains_, u, v, keep, gone, position)) return false;
     const Eigen::Vector2d old_position = g_.points[keep];
-    if (chains_[keep].empty() && !g_.corner[keep] && chains_[gone].empty())
-      g_.points[keep] = 0.5 * (g_.points[u] + g_.points[v]);
+    g_.points[keep] = position;
 
     std::vector<int> killed = {e}, renamed;
     alive_[e] = 0;
@@ -100,7 +89,7 @@ class Collapser {
     }
     const std::vector<int> old_star_keep = star_[keep];
     star_[keep].insert(star_[keep].end(), renamed.begin(), renamed.end());
-    kill_repeats(keep, killed);
+    kill_repeated_edges(g_, keep, star_[keep], alive_, killed);
 
     std::vector<int> touched = vertex_faces_[keep];
     touched.insert(touched.end(), vertex_faces_[gone].begin(), vertex_faces_[gone].end());
@@ -145,30 +134,6 @@ class Collapser {
   void finish() { g_ = with_alive_edges(g_, alive_); }
 
  private:
-  // Of the edges of v repeated after a collapse, keeps one (a chain edge if
-  // any); loops go.
-  void kill_repeats(int v, std::vector<int>& killed) {
-    std::vector<std::pair<int, int>> ends;  // (other end, edge)
-    for (int f : star_[v]) {
-      if (!alive_[f]) continue;
-      if (g_.edges[f][0] == g_.edges[f][1]) {
-        alive_[f] = 0;
-        killed.push_back(f);
-        continue;
-      }
-      ends.emplace_back(g_.edges[f][0] == v ? g_.edges[f][1] : g_.edges[f][0], f);
-    }
-    std::sort(ends.begin(), ends.end(), [&](const auto& a, const auto& b) {
-      if (a.first != b.first) return a.first < b.first;
-      return g_.edge_chain[a.second] > g_.edge_chain[b.second];
-    });
-    for (size_t k = 1; k < ends.size(); ++k)
-      if (ends[k].first == ends[k - 1].first && alive_[ends[k].second]) {
-        alive_[ends[k].second] = 0;
-        killed.push_back(ends[k].second);
-      }
-  }
-
   PlanGraph& g_;
   std::vector<char> alive_;
   std::vector<std::vector<int>> star_, chains_, faces_, vertex_faces_;

@@ -10,32 +10,16 @@ namespace {
 
 class Merger {
  public:
-  explicit Merger(PlanGraph& g) : g_(g), alive_(g.edges.size(), 1), star_(g.points.size()), chains_(g.points.size()) {
-    for (size_t e = 0; e < g.edges.size(); ++e)
-      for (int v : g.edges[e]) {
-        star_[v].push_back(static_cast<int>(e));
-        if (g.edge_chain[e] >= 0) chains_[v].push_back(g.edge_chain[e]);
-      }
-    for (auto& c : chains_) {
-      std::sort(c.begin(), c.end());
-      c.erase(std::unique(c.begin(), c.end()), c.end());
-    }
-  }
+  explicit Merger(PlanGraph& g) : g_(g), alive_(g.edges.size(), 1), star_(incident_edges(g)), chains_(vertex_chains(g)) {}
 
   // Merges the ends of edge e if allowed and planar; true if merged.
   bool try_merge(int e, double distance) {
     if (!alive_[e]) return false;
     const int u = g_.edges[e][0], v = g_.edges[e][1];
     if (u == v || (g_.points[u] - g_.points[v]).norm() >= distance) return false;
-    const bool u_covers = std::includes(chains_[u].begin(), chains_[u].end(), chains_[v].begin(), chains_[v].end());
-    const bool v_covers = std::includes(chains_[v].begin(), chains_[v].end(), chains_[u].begin(), chains_[u].end());
     int keep, gone;
-    if (u_covers && !g_.corner[v]) keep = u, gone = v;
-    else if (v_covers && !g_.corner[u]) keep = v, gone = u;
-    else return false;
-    const Eigen::Vector2d position =
-        chains_[keep].empty() && !g_.corner[keep] ? Eigen::Vector2d(0.5 * (g_.points[u] + g_.points[v]))
-                                                   : g_.points[keep];
+    Eigen::Vector2d position;
+    if (!merge_ends(g_, chains_, u, v, keep, gone, position)) return false;
     // Apply, remembering how to undo.
     const Eigen::Vector2d old_position = g_.points[keep];
     const std::vector<int> old_star_keep = star_[keep];
@@ -50,7 +34,7 @@ class Merger {
       renamed.emplace_back(f, slot);
       star_[keep].push_back(f);
     }
-    kill_repeats(keep, killed);
+    kill_repeated_edges(g_, keep, star_[keep], alive_, killed);
     std::vector<int> affected;
     for (int f : star_[keep])
       if (alive_[f]) affected.push_back(f);
@@ -69,27 +53,6 @@ class Merger {
   }
 
  private:
-  // Of edges of `v` repeated after a merge, keeps one (a chain edge if any).
-  void kill_repeats(int v, std::vector<int>& killed) {
-    std::vector<std::pair<int, int>> ends;  // (other end, edge)
-    for (int f : star_[v]) {
-      if (alive_[f] && g_.edges[f][0] == g_.edges[f][1]) {  // the merged edge's twin: a loop
-        alive_[f] = 0;
-        killed.push_back(f);
-      }
-      if (alive_[f]) ends.emplace_back(g_.edges[f][0] == v ? g_.edges[f][1] : g_.edges[f][0], f);
-    }
-    std::sort(ends.begin(), ends.end(), [&](const auto& a, const auto& b) {
-      if (a.first != b.first) return a.first < b.first;
-      return g_.edge_chain[a.second] > g_.edge_chain[b.second];
-    });
-    for (size_t k = 1; k < ends.size(); ++k)
-      if (ends[k].first == ends[k - 1].first && alive_[ends[k].second]) {
-        alive_[ends[k].second] = 0;
-        killed.push_back(ends[k].second);
-      }
-  }
-
   bool planar(const std::vector<int>& affected) const {
     return alive_edges_planar(g_.points, g_.edges, alive_, affected);
   }
