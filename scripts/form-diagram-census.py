@@ -17,6 +17,10 @@ Per file one row:
   singularities: all, in a +-1/4 pair (the opposite index within h: a dipole, which the curvature does not ask
   for), on anticlastic ground (K < 0 at the point, where the minimal-curvature direction is defined and smooth),
   the rest (isolated, on synclastic ground or near an umbilic).
+Then per file a row of edge lengths L / h (h = report.form_diagram.edge_length, every edge of the diagram):
+  share in [0.6 h, 1.5 h], short (< 0.6 h), long (> 1.5 h), median; the short edges by where they are, first
+  match: on a supported boundary, on an open edge, touching the boundary (an interior edge with an end on it),
+  at a T-junction (an end has a straight corner in one of its faces), within h of a singularity, other.
 The target must be a formula (all the bestfit examples are).
 """
 import json
@@ -125,16 +129,80 @@ def census(path):
                 singular=len(singular), pairs=pairs, anticlastic=anticlastic)
 
 
+def edge_census(path):
+    scene = json.load(open(path))
+    h = scene["report"]["form_diagram"]["edge_length"]
+    xy = [(v[0], v[1]) for v in scene["vertices"]]
+    faces = scene["faces"]
+    supported = set(scene.get("supports", []))
+    singular = [(s["point"][0], s["point"][1]) for s in scene["field"]["singularities"]]
+    edge_faces = {}
+    straight = set()
+    for f, face in enumerate(faces):
+        n = len(face)
+        for k in range(n):
+            a, b = face[k], face[(k + 1) % n]
+            edge_faces.setdefault((min(a, b), max(a, b)), []).append(f)
+            if straight_corners([xy[face[k - 1]], xy[a], xy[b]]) and n > 3:
+                straight.add(a)
+    on_boundary = set()
+    for (a, b), fs in edge_faces.items():
+        if len(fs) == 1:
+            on_boundary.update((a, b))
+    kinds = {"supported": 0, "open": 0, "touching": 0, "T": 0, "sing": 0, "other": 0}
+    ratios = []
+    for (a, b), fs in edge_faces.items():
+        r = math.hypot(xy[a][0] - xy[b][0], xy[a][1] - xy[b][1]) / h
+        ratios.append(r)
+        if r >= 0.6:
+            continue
+        mx, my = (xy[a][0] + xy[b][0]) / 2, (xy[a][1] + xy[b][1]) / 2
+        if len(fs) == 1:
+            kinds["supported" if a in supported and b in supported else "open"] += 1
+        elif a in on_boundary or b in on_boundary:
+            kinds["touching"] += 1
+        elif a in straight or b in straight:
+            kinds["T"] += 1
+        elif any(math.hypot(mx - sx, my - sy) < h for sx, sy in singular):
+            kinds["sing"] += 1
+        else:
+            kinds["other"] += 1
+    ratios.sort()
+    n = len(ratios)
+    return dict(edges=n, in_range=sum(0.6 <= r <= 1.5 for r in ratios) / n, short=sum(r < 0.6 for r in ratios) / n,
+                long=sum(r > 1.5 for r in ratios) / n, median=ratios[n // 2], kinds=kinds)
+
+
+def face_row(c):
+    k = c["kinds"]
+    return [c["faces"], f"{100 * c['share']:.1f} %", k["bnd tri"], k["bnd pent"], k["bnd other"], k["sing"], k["T"],
+            k["other"], f"{100 * c['without_supported']:.1f} %", f"{100 * c['interior']:.1f} %", c["singular"],
+            c["pairs"], c["anticlastic"]]
+
+
+def edge_row(c):
+    k = c["kinds"]
+    return [c["edges"], f"{c['in_range']:.3f}", f"{c['short']:.3f}", f"{c['long']:.3f}", f"{c['median']:.2f}",
+            k["supported"], k["open"], k["touching"], k["T"], k["sing"], k["other"]]
+
+
+def print_table(columns, rows):
+    print("| " + " | ".join(columns) + " |")
+    print("|---|" + "---:|" * (len(columns) - 1))
+    for name, cells in rows:
+        print(f"| {name} | " + " | ".join(str(cell) for cell in cells) + " |")
+
+
 def main():
-    print("| diagram | faces | quads | bnd tri | bnd pent | bnd other | sing | T | other | quads w/o supported-edge faces"
-          " | interior quads | singularities | in +-1/4 pairs | on K < 0 |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for path in sys.argv[1:]:
-        c = census(path)
-        k = c["kinds"]
-        print(f"| {path.split('/')[-1]} | {c['faces']} | {100 * c['share']:.1f} % | {k['bnd tri']} | {k['bnd pent']} |"
-              f" {k['bnd other']} | {k['sing']} | {k['T']} | {k['other']} | {100 * c['without_supported']:.1f} % |"
-              f" {100 * c['interior']:.1f} % | {c['singular']} | {c['pairs']} | {c['anticlastic']} |")
+    paths = sys.argv[1:]
+    names = [path.split("/")[-1] for path in paths]
+    print_table(["diagram", "faces", "quads", "bnd tri", "bnd pent", "bnd other", "sing", "T", "other",
+                 "quads w/o supported-edge faces", "interior quads", "singularities", "in +-1/4 pairs", "on K < 0"],
+                [(name, face_row(census(path))) for name, path in zip(names, paths)])
+    print()
+    print_table(["diagram", "edges", "in [0.6h, 1.5h]", "short", "long", "median L/h", "short: supported", "open edge",
+                 "touching the boundary", "T-junction", "singularity", "other"],
+                [(name, edge_row(edge_census(path))) for name, path in zip(names, paths)])
 
 
 if __name__ == "__main__":
