@@ -77,6 +77,12 @@ class Collapser {
     int keep, gone;
     Eigen::Vector2d position;
     if (!merge_ends(g_, chains_, u, v, keep, gone, position)) return false;
+    // At most one triangle goes at a vertex per pass: the ends of a removed
+    // triangle take no more collapses (the figures in docs/form-diagrams.md
+    // were measured so).
+    for (int end : {keep, gone})
+      for (int f : vertex_faces_[end])
+        if (faces_[f].empty()) return false;
     const Eigen::Vector2d old_position = g_.points[keep];
     g_.points[keep] = position;
 
