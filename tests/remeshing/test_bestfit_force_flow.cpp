@@ -24,10 +24,10 @@ namespace {
 struct ForceFlowCase {
   const char* name;
   // d_H bound. Tristar: Panozzo Table 1's 0.02 (the full-size Gamma_+ fits
-  // to 0.0151, this one to 0.012). Saddle (Fig. 6, open edges): the lattice diagram's 0.065 at full
+  // to 0.0147, this one to 0.0066). Saddle (Fig. 6, open edges): the lattice diagram's 0.065 at full
   // size, which the force-flow diagram must beat (Fig. 6's claim; full size
-  // 0.040, this one 0.049). Teaser (holes, two supported curves inside the
-  // domain): Table 1's 0.01 (full size 0.0060, this one 0.0062).
+  // 0.031, this one 0.028). Teaser (holes, two supported curves inside the
+  // domain): Table 1's 0.01 (full size 0.0058, this one 0.0072).
   // (Bumps at this size: the remesher finds no valid Gamma_+.)
   double hausdorff_bound;
 };
