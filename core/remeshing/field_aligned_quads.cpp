@@ -184,11 +184,12 @@ void continue_lines_at_t_junctions(const std::vector<ConstraintChain>& chains, d
   out.t_junction_pairs = lines.paired;
 }
 
-void collapse_short(double h, const FieldAlignedQuadsOptions& options, PlanGraph& graph, PlanarFaces& faces,
-                    FieldAlignedQuads& out) {
+void collapse_short(const CrossFieldSampler& field, double h, const FieldAlignedQuadsOptions& options,
+                    PlanGraph& graph, PlanarFaces& faces, FieldAlignedQuads& out) {
   PlanGraph collapsed = graph;
   ShortEdgeCollapseOptions collapse;
   collapse.min_length = options.short_edge_ratio * h;
+  collapse.field = &field;
   const ShortEdgeCollapses counts = collapse_short_edges(collapsed, faces.faces, collapse);
   if (counts.collapses > 0 && replace_if_valid(collapsed, out.holes, graph, faces))
     out.short_edge_collapses = counts.collapses;
@@ -212,7 +213,7 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
   out.message = "valid planar quad-dominant mesh";
   if (problem.empty() && options.continue_t_junctions) continue_lines_at_t_junctions(chains, h, options, graph, faces, out);
   if (problem.empty() && options.snap_boundary_crossings) snap_onto_supported_boundaries(chains, h, options, graph, faces, out);
-  if (problem.empty() && options.collapse_short_edges) collapse_short(target, options, graph, faces, out);
+  if (problem.empty() && options.collapse_short_edges) collapse_short(field, target, options, graph, faces, out);
   if (!problem.empty()) {
     graph = std::move(unmerged);
     faces = trace_planar_faces(graph);

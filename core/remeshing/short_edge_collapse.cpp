@@ -5,6 +5,7 @@
 #include "core/remeshing/segment_crossings.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace voussoir {
 
@@ -28,6 +29,17 @@ std::vector<int> renamed_face(const std::vector<int>& face, int gone, int keep) 
   }
   while (out.size() > 1 && out.front() == out.back()) out.pop_back();
   return out;
+}
+
+// Angle between edge e and the nearest direction of the cross at its
+// midpoint (0 where the midpoint is outside the field's mesh).
+double field_deviation(const PlanGraph& g, int e, const CrossFieldSampler& field) {
+  const Eigen::Vector2d a = g.points[g.edges[e][0]], b = g.points[g.edges[e][1]];
+  const Eigen::Vector2d mid = 0.5 * (a + b);
+  const int t = field.locate(mid);
+  if (t < 0) return 0;
+  const double phi = std::atan2(b.y() - a.y(), b.x() - a.x());
+  return std::abs(std::remainder(phi - field.angle(mid, t), M_PI / 2));
 }
 
 bool simple(std::vector<int> face) {
@@ -69,7 +81,17 @@ class Collapser {
     return gain;
   }
 
-  bool try_collapse(int e, double min_length, ShortEdgeCollapses& counts) {
+  // Field deviation of each alive edge in `edges` other than `except`.
+  std::vector<std::pair<int, double>> deviations(const std::vector<int>& edges, const CrossFieldSampler& field,
+                                                 int except = -1) const {
+    std::vector<std::pair<int, double>> out;
+    for (int f : edges)
+      if (alive_[f] && f != except) out.emplace_back(f, field_deviation(g_, f, field));
+    return out;
+  }
+
+  bool try_collapse(int e, const ShortEdgeCollapseOptions& options, ShortEdgeCollapses& counts) {
+    const double min_length = options.min_length;
     if (!alive_[e] || length(e) >= min_length) return false;
     const std::vector<int> beside = collapsible_faces(e);
     if (beside.empty()) return false;
@@ -83,6 +105,12 @@ class Collapser {
     for (int end : {keep, gone})
       for (int f : vertex_faces_[end])
         if (faces_[f].empty()) return false;
+    std::vector<std::pair<int, double>> deviation_before;
+    if (options.field) {
+      std::vector<int> both = star_[keep];
+      both.insert(both.end(), star_[gone].begin(), star_[gone].end());
+      deviation_before = deviations(both, *options.field, e);  // e itself goes
+    }
     const Eigen::Vector2d old_position = g_.points[keep];
     g_.points[keep] = position;
 
@@ -113,6 +141,15 @@ class Collapser {
     for (int f : star_[keep])
       if (alive_[f]) affected.push_back(f);
     valid = valid && alive_edges_planar(g_.points, g_.edges, alive_, affected);
+    if (valid && options.field) {
+      // Each edge that moved stays within the limit, or no further off than it was.
+      const double limit = options.max_field_angle_degrees * M_PI / 180;
+      bool along = true;
+      for (const auto& [f, before] : deviation_before)
+        if (alive_[f]) along = along && field_deviation(g_, f, *options.field) <= std::max(limit, before);
+      counts.refused_off_field += !along;
+      valid = along;
+    }
     if (!valid) {
       for (int f : killed) alive_[f] = 1;
       for (int f : renamed) g_.edges[f][g_.edges[f][0] == keep ? 0 : 1] = gone;
@@ -160,7 +197,7 @@ ShortEdgeCollapses collapse_short_edges(PlanGraph& graph, const std::vector<std:
     if (a.first != b.first) return a.first > b.first;
     return collapser.length(a.second) < collapser.length(b.second);
   });
-  for (const auto& candidate : order) collapser.try_collapse(candidate.second, options.min_length, counts);
+  for (const auto& candidate : order) collapser.try_collapse(candidate.second, options, counts);
   collapser.finish();
   if (counts.collapses > 0) prune_dangling_edges(graph);
   return counts;

@@ -12,8 +12,12 @@
 // meet halfway, two chain vertices only when one lies on every chain of
 // the other, corners never move or go; so open-edge chains stay exactly on
 // their boundary. A collapse that would make edges cross, touch or overlap,
-// a face of area <= 0 or a face visiting a vertex twice is undone.
+// a face of area <= 0 or a face visiting a vertex twice is undone, and so
+// is one that turns an edge at the kept vertex further off the cross field
+// than max_field_angle_degrees (and further than it was): the moved end
+// drags its edges, and Gamma_+'s edges must follow the field.
 
+#include "core/remeshing/cross_field_sampler.h"
 #include "core/remeshing/plan_graph.h"
 
 #include <vector>
@@ -22,12 +26,15 @@ namespace voussoir {
 
 struct ShortEdgeCollapseOptions {
   double min_length = 0;  // edges shorter than this are candidates (about 0.6 h)
+  const CrossFieldSampler* field = nullptr;  // if set, collapses keep edges along it
+  double max_field_angle_degrees = 5;        // the goal for the mean edge-to-field angle
 };
 
 struct ShortEdgeCollapses {
   int collapses = 0;
   int pentagons_made_quads = 0;  // faces beside a collapsed edge that went from 5 corners to 4
   int triangles_removed = 0;
+  int refused_off_field = 0;  // collapses undone because an edge turned off the field
 };
 
 // Inputs:
