@@ -16,8 +16,11 @@ void grid_aggregates(const Eigen::MatrixX2d& points, int size, Eigen::VectorXi& 
   const Eigen::Vector2d low = points.colwise().minCoeff().transpose();
   const Eigen::Vector2d extent = (points.colwise().maxCoeff().transpose() - low).cwiseMax(1e-300);
   // Cells of the bounding box's area times size / n: holes and an uneven
-  // outline only leave some cells emptier.
-  const double cell = std::sqrt(extent.x() * extent.y() * std::max(size, 1) / static_cast<double>(n));
+  // outline only leave some cells emptier. At least the long side times
+  // size / n, so a plan on (or near) a line has about n / size cells, not
+  // one per point or more.
+  const double per_cell = std::max(size, 1) / static_cast<double>(n);
+  const double cell = std::max(std::sqrt(extent.x() * extent.y() * per_cell), extent.maxCoeff() * per_cell);
   const long columns = std::max(1L, static_cast<long>(std::ceil(extent.x() / cell)));
   const long rows = std::max(1L, static_cast<long>(std::ceil(extent.y() / cell)));
   std::vector<long> key(static_cast<size_t>(n));

@@ -12,6 +12,12 @@
 
 namespace voussoir {
 
+namespace {
+// A CG solution is kept when every vertex's relative residual is within this
+// (the factorisation with its refinement step reaches round-off).
+constexpr double kIterativeAcceptance = 1e-10;
+}  // namespace
+
 Eigen::VectorXd vertical_equilibrium_residuals(const Eigen::MatrixX2i& edges,
                                                const Eigen::VectorXd& force_densities,
                                                const Eigen::VectorXd& loads,
@@ -261,11 +267,18 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
     Eigen::VectorXd z_unsupported;
     iterated = s.iterative_solve(rhs, z_unsupported, result.cg_iterations);
     if (iterated) {
-      s.iterated_densities = force_densities;
       for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) = z_unsupported(r);
-    } else {
-      result.cg_iterations = 0;
+      // CG's stop is on |r| / |b|, and b holds the supports' q z terms: a
+      // vertex with a small load can still be off. Judge it by the
+      // equation's own residual, far inside the verdict's tolerance, and
+      // factorise where it is not met.
+      const Eigen::VectorXd residuals =
+          vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
+      iterated = result.heights.allFinite() &&
+                 max_relative_residual(residuals, loads, s.supported) <= kIterativeAcceptance;
+      if (iterated) s.iterated_densities = force_densities;
     }
+    if (!iterated) result.cg_iterations = 0;
   }
   if (n > 0 && !iterated) {
     if (!s.pattern_analyzed) {

@@ -17,7 +17,7 @@
 // factorisation (a self-weight iteration: only the loads change) reuses it.
 // A large network whose plan is given to analyze() is solved instead by
 // conjugate gradients preconditioned by core/two_level_cg.h (the plan's cells
-// as aggregates) to a relative residual of 1e-14: 2.3 times faster than the
+// as aggregates) to a relative residual of 1e-14: 1.8 times faster than the
 // factorisation on the 103k-vertex COMPAS grid, z within 1e-14 of it
 // (docs/compas.md); the factorisation stays for a second solve with the same
 // force densities and whenever CG stops short.

@@ -186,6 +186,8 @@ void update_force_diagram(const Scene& scene, SceneGeometry& geometry) {
       geometry.power_disagreement = power.max_vertex_distance;
     } catch (const InputError&) {
       // A force diagram that does not fit the faces: no power diagram to draw.
+    } catch (const NumericalFailure&) {
+      // Weights that cannot be integrated (singular equations): none drawn.
     }
   }
   // No edge where best-fit's force diagram has no dual (supported edges) or a

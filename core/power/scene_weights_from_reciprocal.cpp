@@ -238,6 +238,7 @@ nlohmann::json integrated_report_of(const SceneWeightsFromReciprocalResult& job)
           {"max_angle_edge", result.worst_edge},
           {"zero_force_edges", result.zero_force_edges},
           {"iterations", result.iterations},
+          {"l1_converged", result.l1_converged},
           {"loose_vertices", result.loose_vertices},
           {"split_vertices", result.split_vertices},
           {"split_faces", result.split_faces},

@@ -24,12 +24,18 @@ constexpr double kPi = 3.14159265358979323846;
 void check_input(const Eigen::MatrixX2d& V, const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges,
                  const Eigen::MatrixX2d& force_vertices, const Eigen::MatrixX2i& force_edges) {
   const int num_vertices = static_cast<int>(V.rows());
-  for (size_t f = 0; f < faces.size(); ++f)
+  if (!V.allFinite()) throw InputError(kSource, "vertices", "not all finite", "give finite plan positions");
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() < 3)
+      throw InputError(kSource, "faces[" + std::to_string(f) + "]", "has fewer than 3 corners",
+                       "give every face at least 3 vertices");
     for (int v : faces[f])
       if (v < 0 || v >= num_vertices)
-        throw InputError(kSource, "faces[" + std::to_string(f) + "]", "vertex index out of range", "");
+        throw InputError(kSource, "faces[" + std::to_string(f) + "]", "vertex index out of range",
+                         "use indices below " + std::to_string(num_vertices));
+  }
   if (edges.rows() > 0 && (edges.minCoeff() < 0 || edges.maxCoeff() >= num_vertices))
-    throw InputError(kSource, "edges", "vertex index out of range", "");
+    throw InputError(kSource, "edges", "vertex index out of range", "use indices below " + std::to_string(num_vertices));
   if (force_vertices.rows() < static_cast<Eigen::Index>(faces.size()))
     throw InputError(kSource, "force_diagram.vertices",
                      "has " + std::to_string(force_vertices.rows()) + " points for " + std::to_string(faces.size()) +
@@ -47,7 +53,8 @@ void check_input(const Eigen::MatrixX2d& V, const std::vector<std::vector<int>>&
       throw InputError(kSource, "force_diagram.edges[" + std::to_string(e) + "]", "index out of range or half set",
                        "give two dual vertices, or [-1, -1] for none");
   }
-  if (!force_vertices.allFinite()) throw InputError(kSource, "force_diagram.vertices", "not all finite", "");
+  if (!force_vertices.allFinite())
+    throw InputError(kSource, "force_diagram.vertices", "not all finite", "run bestfit again for a finite force diagram");
 }
 
 // The power-diagram point of dual vertex d: the force diagram turned back by -90 degrees.
@@ -150,6 +157,7 @@ struct PotentialSolve {
   Eigen::VectorXd class_phi;
   Eigen::VectorXd residuals;  // per row
   int num_components = 0, num_unknowns = 0, iterations = 0;
+  bool converged = true;  // the L1 fit stopped on its gain, not on the step cap
 };
 
 PotentialSolve solve_potential(const PotentialEquations& equations, int num_classes, double seam_tolerance) {
@@ -191,6 +199,10 @@ PotentialSolve solve_potential(const PotentialEquations& equations, int num_clas
     if (!analysed) ldlt.analyzePattern(normal), analysed = true;
     ldlt.factorize(normal);
     const Eigen::VectorXd solution = ldlt.solve(rhs);
+    if (ldlt.info() != Eigen::Success || !solution.allFinite())
+      throw NumericalFailure("weights from the force diagram: the stress potential's normal equations are singular (" +
+                             std::to_string(solve.num_unknowns) + " unknowns, " + std::to_string(num_rows) +
+                             " edge equations)");
     for (int c = 0; c < num_classes; ++c)
       if (column[c] >= 0) solve.class_phi(c) = solution(column[c]);
     for (Eigen::Index r = 0; r < num_rows; ++r)
@@ -204,10 +216,15 @@ PotentialSolve solve_potential(const PotentialEquations& equations, int num_clas
   if (solve.residuals.cwiseAbs().maxCoeff() <= seam_tolerance) return solve;  // consistent: least squares is exact
   const double floor = std::max(equations.inconsistency, 1e-12 * equations.rhs.cwiseAbs().maxCoeff()) +
                        std::numeric_limits<double>::min();
-  for (; solve.iterations < 100; ++solve.iterations) {
+  constexpr int kMaxL1Steps = 100;
+  solve.converged = false;
+  for (; solve.iterations < kMaxL1Steps; ++solve.iterations) {
     row_weight = (solve.residuals.cwiseAbs().array().max(floor)).inverse().matrix() * floor;
     const double next = weighted_solve(row_weight);
-    if (!(next < objective * (1 - 1e-9))) break;
+    if (!(next < objective * (1 - 1e-9))) {
+      solve.converged = true;
+      break;
+    }
     objective = next;
   }
   // The seam's rows stand out: solve the rest exactly without them.
@@ -350,6 +367,7 @@ WeightsFromForceDiagramResult weights_from_force_diagram(const Eigen::MatrixX2d&
   result.num_components = solve.num_components;
   result.num_unknowns = solve.num_unknowns;
   result.iterations = solve.iterations;
+  result.l1_converged = solve.converged;
   const Eigen::VectorXd phi =
       vertex_potential(V, faces, force_vertices, fans, equations, solve, seam_tolerance, result);
   // Liu Eq. 9 inverted, then shifted so the fixed vertex has its weight.

@@ -61,6 +61,7 @@ struct WeightsFromForceDiagramResult {
   int num_equations = 0;
   int num_unknowns = 0;             // one Phi per vertex (per face at a supported edge's ends)
   int iterations = 0;               // of the L1 fit (1: the least-squares solve was exact)
+  bool l1_converged = true;         // false: the L1 fit stopped at its 100-step cap (the seam may be wider)
   int loose_vertices = 0;           // vertices at a supported edge
   int num_components = 0;           // of the dual graph (each fixed once)
   int split_vertices = 0;           // vertices whose weight misses a face's plane

@@ -268,7 +268,7 @@ FieldAlignedQuads first_valid_pass(const CrossFieldSampler& field, const ChainPo
   }
 }
 
-// Secant steps on the spacing, F going as 1 / spacing^2, until F is within
+// Fixed-point steps on the spacing, F going as 1 / spacing^2, until F is within
 // the tolerance of A / h^2; the pass closest to it is returned with edge
 // length h. A retry that fails its check ends the search.
 FieldAlignedQuads remesh_for_face_count(const CrossFieldSampler& field, const ChainPolylines& lines,
@@ -280,7 +280,7 @@ FieldAlignedQuads remesh_for_face_count(const CrossFieldSampler& field, const Ch
   const double goal = polygons_area(best.vertices, best.faces) / (h * h);
   auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
   size_t faces = best.faces.size();
-  while (best.status == QuadMeshStatus::Valid && passes < options.max_passes &&
+  while (goal > 0 && best.status == QuadMeshStatus::Valid && passes < options.max_passes &&
          miss(faces) > options.face_count_tolerance && faces > 0) {
     spacing *= std::sqrt(static_cast<double>(faces) / goal);
     FieldAlignedQuads again;

@@ -45,6 +45,24 @@ GridSystem grid_system(int k, double shift) {
   return s;
 }
 
+// Points on a line (an arch drawn in x-z) or nearly so: the aggregates are
+// cells along the long side, about n / size of them, and the solve matches.
+TEST(TwoLevelCg, PointsOnALineGiveFewAggregates) {
+  for (const double spread : {0.0, 1e-12, 1e-6}) {
+    GridSystem s = grid_system(60, 1e-3);
+    s.points.col(1) *= spread;
+    TwoLevelCg cg;
+    ASSERT_TRUE(cg.compute(s.lower, s.points)) << spread;
+    EXPECT_GE(cg.coarse_size(), 1) << spread;
+    EXPECT_LE(cg.coarse_size(), 2 * 3600 / 32) << spread;  // about n / aggregate_size
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(s.lower.rows()), x;
+    const TwoLevelCgSolve solved = cg.solve(b, x);
+    ASSERT_TRUE(solved.converged) << spread;
+    const Eigen::SparseMatrix<double> full = s.lower.selfadjointView<Eigen::Lower>();
+    EXPECT_LE((full * x - b).norm() / b.norm(), 1e-9) << spread;
+  }
+}
+
 TEST(TwoLevelCg, MatchesTheCholeskySolveToTheTolerance) {
   const GridSystem s = grid_system(120, 1e-4);
   TwoLevelCg cg;
