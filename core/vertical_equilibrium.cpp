@@ -272,10 +272,9 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
       // vertex with a small load can still be off. Judge it by the
       // equation's own residual, far inside the verdict's tolerance, and
       // factorise where it is not met.
-      const Eigen::VectorXd residuals =
-          vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
+      result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
       iterated = result.heights.allFinite() &&
-                 max_relative_residual(residuals, loads, s.supported) <= kIterativeAcceptance;
+                 max_relative_residual(result.residuals, loads, s.supported) <= kIterativeAcceptance;
       if (iterated) s.iterated_densities = force_densities;
     }
     if (!iterated) result.cg_iterations = 0;
@@ -303,8 +302,9 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
     return result;
   }
 
-  result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
-  if (n > 0 && !iterated) {  // CG already stopped at a relative residual of 1e-14
+  // A CG answer already has its residuals (it was accepted on them).
+  if (!iterated) result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
+  if (n > 0 && !iterated) {
     // One step of iterative refinement (L_UU dz = -residual): the residual
     // falls to round-off of the equation itself, for one more solve.
     Eigen::VectorXd correction(n);
