@@ -165,6 +165,38 @@ void find_hidden_vertices(const Scene& scene, SceneGeometry& geometry) {
     if (!in_face[static_cast<size_t>(v)]) geometry.hidden_vertices.push_back(v);
 }
 
+// The power diagram of weights integrated from best-fit's force diagram,
+// from the cache while its inputs are unchanged.
+const SceneGeometry::PowerFromForceDiagram& integrate_power_from_force_diagram(const Scene& scene,
+                                                                               const Eigen::MatrixX2d& plan,
+                                                                               SceneGeometry& geometry) {
+  SceneGeometry::PowerFromForceDiagram& cache = geometry.power_from_force_cache;
+  const ForceDiagram& force = *scene.force_diagram;
+  const auto same = [](const auto& a, const auto& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+  };
+  if (cache.connectivity_id == geometry.connectivity_id && same(cache.plan, plan) &&
+      same(cache.force_vertices, force.vertices) && same(cache.force_edges, force.edges))
+    return cache;
+  cache = SceneGeometry::PowerFromForceDiagram{};
+  try {
+    WeightsFromForceDiagramResult power =
+        weights_from_force_diagram(plan, scene.faces, geometry.edges, force.vertices, force.edges);
+    cache.power_vertices = std::move(power.power_vertices);
+    cache.disagreement = power.max_vertex_distance;
+    cache.integrated = true;
+  } catch (const InputError&) {
+    // A force diagram that does not fit the faces: no power diagram to draw.
+  } catch (const NumericalFailure&) {
+    // Weights that cannot be integrated (singular equations): none drawn.
+  }
+  cache.connectivity_id = geometry.connectivity_id;
+  cache.plan = plan;
+  cache.force_vertices = force.vertices;
+  cache.force_edges = force.edges;
+  return cache;
+}
+
 // The power diagram and the force diagram shown: the scene's, else the power
 // diagram's rotated, else the reciprocal of the force densities.
 void update_force_diagram(const Scene& scene, SceneGeometry& geometry) {
@@ -177,17 +209,12 @@ void update_force_diagram(const Scene& scene, SceneGeometry& geometry) {
     for (int e = 0; e < num_edges; ++e) geometry.negative_hodge_stars += stars[e] < 0 ? 1 : 0;
     geometry.power_edges = geometry.edge_faces;
   } else if (bestfit && !scene.faces.empty()) {
-    try {
-      const WeightsFromForceDiagramResult power = weights_from_force_diagram(
-          plan, scene.faces, geometry.edges, scene.force_diagram->vertices, scene.force_diagram->edges);
-      geometry.power_vertices = power.power_vertices;
+    const SceneGeometry::PowerFromForceDiagram& cache = integrate_power_from_force_diagram(scene, plan, geometry);
+    if (cache.integrated) {
+      geometry.power_vertices = cache.power_vertices;
       geometry.power_edges = geometry.edge_faces;
       geometry.power_from_force_diagram = true;
-      geometry.power_disagreement = power.max_vertex_distance;
-    } catch (const InputError&) {
-      // A force diagram that does not fit the faces: no power diagram to draw.
-    } catch (const NumericalFailure&) {
-      // Weights that cannot be integrated (singular equations): none drawn.
+      geometry.power_disagreement = cache.disagreement;
     }
   }
   // No edge where best-fit's force diagram has no dual (supported edges) or a

@@ -55,6 +55,18 @@ struct SceneGeometry {
   // with its largest vertex distance from the force diagram over the diagram's size.
   bool power_from_force_diagram = false;
   double power_disagreement = 0;
+  // That integration with the inputs it came from: update_scene_geometry
+  // reuses it while the plan, the faces and the force diagram are unchanged
+  // (its L1 fit takes about 0.5 s on the Teaser; a height or display edit
+  // changes none of them).
+  struct PowerFromForceDiagram {
+    long connectivity_id = 0;                 // 0: nothing integrated yet
+    Eigen::MatrixX2d plan, force_vertices;
+    Eigen::MatrixX2i force_edges;
+    bool integrated = false;                  // false: the integration failed on these inputs
+    Eigen::MatrixX2d power_vertices;
+    double disagreement = 0;
+  } power_from_force_cache;
   Eigen::MatrixX2d force_vertices;            // force diagram vertices
   Eigen::MatrixX2i force_edges;               // #E by 2 dual edges, [-1,-1] none
   ForceDiagramSource force_diagram_source = ForceDiagramSource::None;

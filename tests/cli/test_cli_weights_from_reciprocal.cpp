@@ -175,6 +175,23 @@ TEST(CliWeightsFromReciprocal, BestFitTeaserDoneWhenSequenceDrawsItsPowerDiagram
   EXPECT_EQ(static_cast<int>(power->edges.size()), dual_edges_between_faces);
   EXPECT_NE(views[viewer::kFormView].title.find("power diagram"), std::string::npos);
 
+  // A height edit changes nothing the integration reads: the same diagram, from the cache.
+  viewer::SceneGeometry updated = geometry;
+  Scene raised = scene;
+  raised.vertices.col(2) *= 2.0;
+  viewer::update_scene_geometry(raised, updated, blocks);
+  ASSERT_TRUE(updated.power_from_force_diagram);
+  EXPECT_EQ(updated.power_from_force_cache.connectivity_id, geometry.connectivity_id);
+  EXPECT_TRUE(updated.power_vertices == geometry.power_vertices);
+  // A force diagram twice as large (the same network at another horizontal scale) is integrated again.
+  Scene rescaled = scene;
+  rescaled.force_diagram->vertices *= 2.0;
+  viewer::update_scene_geometry(rescaled, updated, blocks);
+  ASSERT_TRUE(updated.power_from_force_diagram);
+  ASSERT_EQ(updated.power_vertices.rows(), geometry.power_vertices.rows());
+  EXPECT_FALSE(updated.power_vertices == geometry.power_vertices);
+  EXPECT_LE(updated.power_disagreement, fit_tolerance);
+
   // weights-from-reciprocal integrates the same weights (auto: a best-fit scene).
   const CommandRun solved = run("weights-from-reciprocal " + blocks + " -o " + weighted);
   ASSERT_EQ(solved.exit_code, 0) << solved.output;
