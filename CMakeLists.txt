@@ -54,6 +54,13 @@ option(VOUSSOIR_FUZZ "libFuzzer harnesses (clang), with the sanitizers" OFF)
 if(VOUSSOIR_SANITIZE OR VOUSSOIR_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # UBSan's checks stay out of the header-only libraries' templates (Eigen, CGAL,
+  # Boost, libstdc++, JSON, CLI11): up to two fifths of a file's compile time
+  # under the sanitizers. AddressSanitizer still instruments them
+  # (third_party/sanitizer-ignorelist.txt). clang only.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/third_party/sanitizer-ignorelist.txt)
+  endif()
 endif()
 # VOUSSOIR_FUZZ_SCOPE: the code libFuzzer drives. `all` (fuzz_commands: every
 # library) instruments everything for coverage. `readers` (scripts/sanitize.sh's

@@ -2,7 +2,8 @@
 # The sanitizer stage of CI (.ci/run builds it beside scripts/test.sh's tests,
 # then runs it), in one clang build folder with AddressSanitizer +
 # UndefinedBehaviorSanitizer at -O1 (-gline-tables-only: file and line in
-# reports at a fraction of -g's cost), the engine libraries in unity batches
+# reports at a fraction of -g's cost; UBSan not in the header-only libraries'
+# templates: third_party/sanitizer-ignorelist.txt), the engine libraries in unity batches
 # (VOUSSOIR_UNITY_BUILD: about half the CPU of compiling them file by file under
 # the sanitizers; docs/testing.md). Any sanitizer report fails the stage.
 #
