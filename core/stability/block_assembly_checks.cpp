@@ -18,14 +18,29 @@ std::string block_name(int b) { return "blocks.blocks[" + std::to_string(b) + "]
 
 using Triangle = std::array<Eigen::Vector3d, 3>;
 
-// A block's surface as triangles (ear clipping, core/blocks/polygon_triangulation.h).
-std::vector<Triangle> block_triangles(const BlockAssembly& assembly, int b) {
+// A block's surface as triangles (ear clipping, core/blocks/polygon_triangulation.h),
+// and the points tested against its neighbours: the triangles' corners, each
+// once, and their centres (not the centroid, which lies outside a non-convex
+// block).
+struct BlockSurface {
   std::vector<Triangle> triangles;
+  std::vector<Eigen::Vector3d> probes;
+};
+
+BlockSurface block_surface(const BlockAssembly& assembly, int b) {
+  BlockSurface surface;
+  std::vector<int> corners;
   for (const auto& face : assembly.blocks[b].faces)
-    for (const auto& t : triangulate_polygon(assembly.points, face))
-      triangles.push_back({assembly.points.row(t[0]).transpose(), assembly.points.row(t[1]).transpose(),
-                           assembly.points.row(t[2]).transpose()});
-  return triangles;
+    for (const auto& t : triangulate_polygon(assembly.points, face)) {
+      surface.triangles.push_back({assembly.points.row(t[0]).transpose(), assembly.points.row(t[1]).transpose(),
+                                   assembly.points.row(t[2]).transpose()});
+      corners.insert(corners.end(), {t[0], t[1], t[2]});
+    }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  for (int p : corners) surface.probes.push_back(assembly.points.row(p).transpose());
+  for (const Triangle& t : surface.triangles) surface.probes.push_back((t[0] + t[1] + t[2]) / 3);
+  return surface;
 }
 
 // Distance from p to triangle abc (closest point by region, Ericson 2005 Sec. 5.1.5).
@@ -67,15 +82,17 @@ bool ray_crosses(const Eigen::Vector3d& p, const Eigen::Vector3d& d, const Trian
 
 // How deep p lies inside a closed block, which need not be convex (a
 // shell's blocks are curved): its distance to the surface when a ray from p
-// crosses the surface an odd number of times, else minus that distance.
+// crosses the surface an odd number of times, else -infinity (outside: only
+// the depth of inside points is compared with the tolerance).
 double depth_inside(const std::vector<Triangle>& triangles, const Eigen::Vector3d& p) {
-  double distance = std::numeric_limits<double>::infinity();
-  for (const Triangle& t : triangles) distance = std::min(distance, point_triangle_distance(p, t));
   // An irrational direction, so that the ray meets no edge or corner exactly.
   const Eigen::Vector3d direction = Eigen::Vector3d(0.5773502691896258, 0.4082482904638630, 0.7071067811865476);
   int crossings = 0;
   for (const Triangle& t : triangles) crossings += ray_crosses(p, direction, t);
-  return crossings % 2 == 1 ? distance : -distance;
+  if (crossings % 2 == 0) return -std::numeric_limits<double>::infinity();
+  double distance = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : triangles) distance = std::min(distance, point_triangle_distance(p, t));
+  return distance;
 }
 
 void check_overlaps(const BlockAssembly& assembly, const std::string& source, double tolerance) {
@@ -90,6 +107,14 @@ void check_overlaps(const BlockAssembly& assembly, const std::string& source, do
   std::vector<int> order(count);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int i, int j) { return boxes[i](0, 0) < boxes[j](0, 0); });
+  // Each block's surface, triangulated once on first use.
+  std::vector<BlockSurface> surfaces(count);
+  std::vector<bool> triangulated(count, false);
+  auto surface_of = [&](int b) -> const BlockSurface& {
+    if (!triangulated[b]) surfaces[b] = block_surface(assembly, b);
+    triangulated[b] = true;
+    return surfaces[b];
+  };
   for (int i = 0; i < count; ++i) {
     const int a = order[i];
     for (int j = i + 1; j < count && boxes[order[j]](0, 0) < boxes[a](0, 1); ++j) {
@@ -99,14 +124,9 @@ void check_overlaps(const BlockAssembly& assembly, const std::string& source, do
           ((boxes[b].col(1) - boxes[a].col(0)).array() <= tol).any())
         continue;
       for (auto [inner, outer] : {std::pair{a, b}, std::pair{b, a}}) {
-        // The inner block's corners and the centres of its surface triangles
-        // (not its centroid, which lies outside a non-convex block).
-        const std::vector<Triangle> surface = block_triangles(assembly, outer);
+        const std::vector<Triangle>& surface = surface_of(outer).triangles;
         double deepest = -std::numeric_limits<double>::infinity();
-        for (const Triangle& t : block_triangles(assembly, inner)) {
-          deepest = std::max(deepest, depth_inside(surface, (t[0] + t[1] + t[2]) / 3));
-          for (const Eigen::Vector3d& corner : t) deepest = std::max(deepest, depth_inside(surface, corner));
-        }
+        for (const Eigen::Vector3d& p : surface_of(inner).probes) deepest = std::max(deepest, depth_inside(surface, p));
         if (deepest > tol)
           throw InputError(source, block_name(inner) + " and " + block_name(outer),
                            "overlap: a point of block " + std::to_string(inner) + " lies " + std::to_string(deepest) +

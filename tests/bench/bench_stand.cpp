@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -35,16 +36,21 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The process's CPU seconds: a figure that other work on the machine does not inflate.
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
 // What `voussoir stand` does: the LP, then the least friction knowing its verdict.
 void stand_row(const std::string& name, const BlockAssembly& blocks) {
   auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
   const RigidBlockSystem system = precompute_rigid_blocks(blocks);
-  const double precompute_seconds = seconds_since(start);
+  const double precompute_seconds = seconds_since(start), precompute_cpu = cpu_seconds() - cpu_start;
   const RigidBlockResult lp = solve_rigid_block_equilibrium(system);
-  const double lp_seconds = seconds_since(start);
+  const double lp_seconds = seconds_since(start), lp_cpu = cpu_seconds() - cpu_start;
   if (std::getenv("BENCH_STAND_NO_MARGIN")) {
-    std::printf("%-22s %7zu %9d %-15s %8.3f (precompute %.3f s, %d iterations)\n", name.c_str(), blocks.blocks.size(),
-                lp.variables, lp.stands ? "stands" : "does not stand", lp_seconds, precompute_seconds, lp.iterations);
+    std::printf("%-22s %7zu %9d %-15s %8.3f (CPU %.3f s; precompute %.3f s, CPU %.3f s; %d iterations)\n", name.c_str(),
+                blocks.blocks.size(), lp.variables, lp.stands ? "stands" : "does not stand", lp_seconds, lp_cpu,
+                precompute_seconds, precompute_cpu, lp.iterations);
     return;
   }
   start = std::chrono::steady_clock::now();
@@ -86,15 +92,16 @@ void method_rows(const std::string& name, const BlockAssembly& blocks, double mu
       lp.method = method;
       lp.confirm_infeasible = false;
       start = std::chrono::steady_clock::now();
+      const double cpu_start = cpu_seconds();
       const RigidBlockLpSolution s = solve_rigid_block_lp(system, lp);
-      const double seconds = seconds_since(start);
+      const double seconds = seconds_since(start), cpu = cpu_seconds() - cpu_start;
       const double residual = rigid_block_residual(system, s.x.head(3 * system.contact_points.rows())).maxCoeff();
-      std::printf("  %-8s %-24s status %d %7d it. %8.3f s objective %12.6g residual %.1e flops %.2g factor %.3g\n",
+      std::printf("  %-8s %-24s status %d %7d it. %8.3f s (CPU %.3f s) objective %12.6g residual %.1e flops %.2g factor %.3g\n",
                   objective == RigidBlockLp::Objective::Slack         ? "slack"
                   : objective == RigidBlockLp::Objective::Feasibility ? "none"
                                                                       : "min f_n",
                   label, s.status, s.iterations,
-                  seconds, s.objective, residual, s.factor_flops, s.factor_entries);
+                  seconds, cpu, s.objective, residual, s.factor_flops, s.factor_entries);
     }
 }
 
