@@ -218,6 +218,25 @@ TEST(RigidBlockEquilibrium, GeneratedBlocksAreClosedAndOutward) {
   }
 }
 
+TEST(RigidBlockEquilibrium, OverlapNamesTheDeepestPointsDepth) {
+  // The 1 x 1 x 0.5 box sunk 0.2 into its 2 x 2 x 0.5 support: the support's
+  // top triangles have their centres at (+-1/3, -+1/3, 0), inside the box,
+  // 1/2 - 1/3 = 1/6 from its side faces (0.2 from its bottom); every other
+  // probe of the support lies outside the box.
+  BlockAssembly overlapping = box_on_support();
+  for (int p = 8; p < 16; ++p) overlapping.points(p, 2) -= 0.2;
+  for (auto& block : overlapping.blocks)
+    polyhedron_volume_centroid(overlapping.points, block.faces, block.volume, block.centroid);
+  try {
+    check_block_assembly(overlapping, "overlap.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.element(), "blocks.blocks[0] and blocks.blocks[1]");
+    EXPECT_NE(error.problem().find("lies " + std::to_string(1.0 / 6) + " inside block 1"), std::string::npos)
+        << error.problem();
+  }
+}
+
 TEST(RigidBlockEquilibrium, BadAssembliesAreNamed) {
   EXPECT_THROW(check_block_assembly(BlockAssembly{}, "empty.json"), InputError);
   BlockAssembly floating = box_on_support();
