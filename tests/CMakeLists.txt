@@ -50,6 +50,7 @@ endforeach()
 # Tests that include a package's own headers (the libraries keep them private).
 target_link_libraries(test_ceres_descent PRIVATE Ceres::ceres)
 target_link_libraries(test_field_aligned_quads PRIVATE CGAL::CGAL)
+target_link_libraries(test_contact_cache PRIVATE voussoir::bullet)
 
 # Command-line tests: every tests/cli/test_*.cpp runs the voussoir executable
 # (tests/support/run_voussoir.h) and reads what it writes with the engine and

@@ -1,18 +1,21 @@
 #include "core/stability/rigid_body_simulation.h"
 
 #include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/ConstraintSolver/btNNCGConstraintSolver.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <set>
 
 #include "core/option_error.h"
 #include "core/stability/block_assembly_checks.h"
 #include "core/stability/block_geometry.h"
+#include "core/stability/contact_cache.h"
 
 namespace voussoir {
 namespace {
@@ -121,12 +124,20 @@ struct World {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  std::unique_ptr<ContactCache> cache;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics;
+  btDiscreteDynamicsWorld& world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes, parts;
   std::vector<std::unique_ptr<btDefaultMotionState>> states;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   bool sleeping = false;
+  // cache_tolerance: world units, 0 for no contact cache.
+  World(bool conjugate_gradient, double cache_tolerance)
+      : cache(cache_tolerance > 0 ? std::make_unique<ContactCache>(dispatcher, configuration, cache_tolerance) : nullptr),
+        solver(conjugate_gradient ? new btNNCGConstraintSolver : new btSequentialImpulseConstraintSolver),
+        dynamics(std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, &broadphase, solver.get(), &configuration)),
+        world(*dynamics) {}
   ~World() {
     for (auto& body : bodies) world.removeRigidBody(body.get());
   }
@@ -192,8 +203,10 @@ std::unique_ptr<btCollisionShape> block_shape(const BlockAssembly& assembly, int
 }
 
 // The world's settings from the options (header: scale, friction, solver);
-// weight_impulse: the mean free block's weight times a step, world units.
-void configure_world(World& world, const RigidBodySimulationOptions& options, double scale, double weight_impulse) {
+// weight_impulse: the mean free block's weight times a step, thickness:
+// world units.
+void configure_world(World& world, const RigidBodySimulationOptions& options, double scale, double weight_impulse,
+                     double thickness) {
   world.sleeping = options.sleeping;
   if (!options.polyhedral_contacts)
     world.configuration.setConvexConvexMultipointIterations(options.multipoint_iterations,
@@ -202,6 +215,13 @@ void configure_world(World& world, const RigidBodySimulationOptions& options, do
   btContactSolverInfo& solver = world.world.getSolverInfo();
   solver.m_numIterations = options.solver_iterations;
   solver.m_splitImpulse = true;
+  if (options.split_impulse_depth >= 0)
+    solver.m_splitImpulsePenetrationThreshold = -options.split_impulse_depth * thickness;
+  solver.m_erp = options.erp;
+  solver.m_sor = options.over_relaxation;
+  if (options.random_order) solver.m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  if (options.interleave_friction) solver.m_solverMode |= SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS;
+  solver.m_erp2 = options.split_erp;
   solver.m_warmstartingFactor = options.warmstarting_factor;
   solver.m_leastSquaresResidualThreshold = options.solver_residual_fraction * weight_impulse * weight_impulse;
   // Two cached friction directions per contact: with one, stacks and
@@ -227,20 +247,29 @@ std::vector<btRigidBody*> add_bodies(const BlockAssembly& assembly, const RigidB
                                block.support ? 0.0 : block.mass, options.friction));
     lowest = std::min(lowest, scale * block_bounds(assembly, b)(2, 0));
   }
+  // A slab ten times the assembly's size, not a plane: an infinite plane's
+  // bounding box overlaps every block, a pair each step for every block (and
+  // every piece of a compound).
+  const Eigen::RowVector3d low = scale * assembly.points.colwise().minCoeff(),
+                           high = scale * assembly.points.colwise().maxCoeff();
+  const Eigen::RowVector3d center = (low + high) / 2, half = 10 * (high - low).cwiseMax(margin);
   btTransform floor_pose;
   floor_pose.setIdentity();
-  world.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), lowest - margin), floor_pose, 0.0,
-            options.friction);
+  floor_pose.setOrigin(btVector3(center.x(), center.y(), lowest - margin - half.z()));
+  auto floor = std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half.z()));
+  floor->setMargin(margin);
+  floor->initializePolyhedralFeatures();
+  world.add(std::move(floor), floor_pose, 0.0, options.friction);
   return bodies;
 }
 
 // The point load for the next step (Bullet clears forces after each step):
 // F' = s F in the world scaled by s (x' = s x at the same masses and times),
 // at the load point carried with the block.
-void apply_load(const BlockAssembly& assembly, const RigidBodySimulationOptions& options, double scale,
+void apply_load(const BlockAssembly& assembly, const RigidBodySimulationOptions& options, double scale, double ramp,
                 btRigidBody& body) {
   const PointLoad& load = *options.load;
-  const Eigen::Vector3d force = options.load_factor * scale * load.force;
+  const Eigen::Vector3d force = ramp * options.load_factor * scale * load.force;
   const btVector3 f(force.x(), force.y(), force.z());
   if (load.at_centroid) {
     body.applyCentralForce(f);
@@ -254,8 +283,9 @@ void check_options(const BlockAssembly& assembly, const RigidBodySimulationOptio
   if (!(options.friction > 0) || !std::isfinite(options.friction))
     throw OptionError("friction", "is " + std::to_string(options.friction) + ": blocks would have no grip",
                       "give a friction coefficient mu > 0");
-  if (!(options.time_step > 0) || !(options.max_seconds >= 0))
-    throw OptionError("time step", "must be > 0 with a time limit >= 0", "give positive times");
+  if (!(options.time_step > 0) || !(options.max_seconds >= 0) || !(options.start_time_step >= 0) ||
+      !(options.start_seconds >= 0) || !(options.load_ramp_seconds >= 0))
+    throw OptionError("time step", "must be > 0 with a time limit, start and ramp >= 0", "give positive times");
   if (options.load) {
     std::vector<bool> supports(assembly.blocks.size());
     for (size_t b = 0; b < supports.size(); ++b) supports[b] = assembly.blocks[b].support;
@@ -289,26 +319,41 @@ bool track_motion(const BlockAssembly& assembly, const std::vector<btRigidBody*>
   return still;
 }
 
+// Warm-start impulses are per step: times ratio when the step changes.
+void rescale_impulses(btCollisionDispatcher& dispatcher, double ratio) {
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(m);
+    for (int k = 0; k < manifold.getNumContacts(); ++k) {
+      btManifoldPoint& point = manifold.getContactPoint(k);
+      point.m_appliedImpulse *= ratio;
+      point.m_appliedImpulseLateral1 *= ratio;
+      point.m_appliedImpulseLateral2 *= ratio;
+    }
+  }
+}
+
 }  // namespace
 
 RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
                                                 const RigidBodySimulationOptions& options,
                                                 const std::string& source) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   check_block_assembly(assembly, source);
   check_options(assembly, options);
   RigidBodySimulationResult result;
   result.thickness = assembly_thickness(assembly);
   const int count = static_cast<int>(assembly.blocks.size());
-  auto world = std::make_unique<World>();
   // World units per scene unit (header: Bullet's absolute tolerances).
   const double scale = options.world_thickness > 0 ? options.world_thickness / result.thickness : 1.0;
+  auto world = std::make_unique<World>(options.conjugate_gradient,
+                                       options.contact_cache_fraction * result.thickness * scale);
   double free_mass = 0;
   int free_blocks = 0;
   for (const auto& block : assembly.blocks)
     if (!block.support) free_mass += block.mass, ++free_blocks;
   const double weight_impulse = free_blocks > 0 ? free_mass / free_blocks * options.gravity * scale * options.time_step : 0;
-  configure_world(*world, options, scale, weight_impulse);
+  configure_world(*world, options, scale, weight_impulse, result.thickness * scale);
   const double margin = options.margin_fraction * result.thickness * scale;
   const std::vector<btRigidBody*> bodies = add_bodies(assembly, options, scale, margin, *world, result);
 
@@ -325,15 +370,22 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   record_frame(bodies, assembly, 0.0, 1 / scale, result);
   result.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double frame_interval = 1.0 / options.frames_per_second;
-  double time = 0, still_since = 0, next_frame = frame_interval;
+  double time = 0, still_since = 0, next_frame = frame_interval, previous_step = 0;
+  const double ramp_end = options.load_ramp_seconds;
   while (time < options.max_seconds) {
-    if (options.load) apply_load(assembly, options, scale, *bodies[options.load->block]);
-    world->world.stepSimulation(options.time_step, 0);
-    time += options.time_step;
+    const double step =
+        options.start_time_step > 0 && time < options.start_seconds ? options.start_time_step : options.time_step;
+    if (previous_step > 0 && step != previous_step) rescale_impulses(world->dispatcher, step / previous_step);
+    previous_step = step;
+    const double ramp = ramp_end > 0 ? std::min(1.0, (time + step) / ramp_end) : 1.0;
+    if (ramp_end > 0 && time < ramp_end) world->world.setGravity(btVector3(0, 0, -ramp * options.gravity * scale));
+    if (options.load) apply_load(assembly, options, scale, ramp, *bodies[options.load->block]);
+    world->world.stepSimulation(step, 0);
+    time += step;
     ++result.steps;
-    const bool still = track_motion(assembly, bodies, sizes, scale, speed_limit, time, options.time_step, result);
+    const bool still = track_motion(assembly, bodies, sizes, scale, speed_limit, time, step, result);
     if (result.all_asleep_time < 0 && free_blocks > 0 && result.sleeping_blocks == free_blocks) result.all_asleep_time = time;
-    if (!still) still_since = time;
+    if (!still || time < ramp_end) still_since = time;
     if (time >= next_frame) {
       record_frame(bodies, assembly, time, 1 / scale, result);
       next_frame += frame_interval;
@@ -344,8 +396,14 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
     }
   }
   if (result.times.back() < time) record_frame(bodies, assembly, time, 1 / scale, result);
-  for (int m = 0; m < world->dispatcher.getNumManifolds(); ++m)
+  result.manifolds = world->dispatcher.getNumManifolds();
+  for (int m = 0; m < result.manifolds; ++m)
     result.contact_points += world->dispatcher.getManifoldByIndexInternal(m)->getNumContacts();
+  result.overlapping_pairs = world->broadphase.getOverlappingPairCache()->getNumOverlappingPairs();
+  if (world->cache) {
+    result.narrow_phase_runs = world->cache->counts().runs;
+    result.narrow_phase_reuses = world->cache->counts().reuses;
+  }
   result.simulated_seconds = time;
   double largest = 0;
   for (int b = 0; b < count; ++b) {
@@ -355,6 +413,7 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   result.largest_displacement = largest;
   result.stands = largest <= options.fall_fraction * result.thickness;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return result;
 }
 

@@ -70,16 +70,47 @@ struct RigidBodySimulationOptions {
   // the scene's units as they are.
   // Default: the thickness of the tests' arches and boxes (0.25-0.3 m).
   double world_thickness = 0.25;
-  // Share of each contact's impulse carried into the next step (Bullet's
-  // default 0.85 forgets 15 % per step: arches and long stacks sag while the
-  // solver rebuilds it).
-  double warmstarting_factor = 0.85;
+  // Share of each contact's impulse carried into the next step. Bullet's
+  // default 0.85 forgets 15 % per step, which the solver rebuilds: arches and
+  // long stacks sag, and the unloaded Teaser fell within 3 s in one ordering
+  // of the contacts (docs/stability.md, issue 14 sixth pass).
+  double warmstarting_factor = 1;
   // A block whose hull exceeds its volume by more than this fraction is
   // simulated as the compound of its exact convex pieces (3 tetrahedra under
   // every cap triangle, when the points follow the blocks field's
   // intrados/extrados layout): as one hull it would overlap its neighbours
   // (curved bricks: 1-230 % excess on the Panozzo Table 1 examples).
   double convex_tolerance = 1e-3;
+  // Gravity and the point load grow linearly from 0 over this many seconds:
+  // a quasi-static start, where the solver (warm-started from the last step)
+  // follows a slowly growing load instead of catching every block's full
+  // weight in the first steps. The settle test starts once it is over. 0:
+  // full from the start.
+  double load_ramp_seconds = 0;
+  // Steps of start_time_step for the first start_seconds, then time_step
+  // (the contacts' warm-start impulses rescaled by the ratio); 0: time_step
+  // throughout.
+  double start_time_step = 0, start_seconds = 0;
+  // Contact caching (contact_cache.h): a pair's narrow phase runs again once
+  // a point of one block moved by more than this fraction of the thickness
+  // relative to the other since it last ran (half the margin: well below
+  // Bullet's contact breaking threshold, 2 % of a block's size); 0: every
+  // step.
+  double contact_cache_fraction = 1e-3;
+  // Penetrations deeper than split_impulse_depth x thickness are pushed out
+  // by split impulse (positions only), shallower ones by Baumgarte's
+  // velocity bias erp x depth / step, which stays in the velocities as
+  // motion; < 0: Bullet's 0.04 world units (16 % of world_thickness).
+  double split_impulse_depth = 0;
+  double erp = 0.2, split_erp = 0.2;
+  // Bullet's nonsmooth nonlinear conjugate gradient solver
+  // (btNNCGConstraintSolver) instead of plain sequential impulses.
+  bool conjugate_gradient = false;
+  // Gauss-Seidel's over-relaxation (Bullet's m_sor), the rows in random order
+  // (SOLVER_RANDMIZE_ORDER), friction rows after each contact's normal row
+  // (SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS).
+  double over_relaxation = 1;
+  bool random_order = false, interleave_friction = false;
   // A point load on a free block from the first step on, times load_factor
   // (the factor `voussoir stand` reports multiplies the same force), to find
   // by runs the load that makes an assembly collapse (Panozzo Fig. 13).
@@ -115,8 +146,13 @@ struct RigidBodySimulationResult {
   // Largest |sum of the pieces' volumes - block volume| / block volume over
   // those blocks (0 for an exact decomposition).
   double max_piece_volume_error = 0;
-  // wall_seconds includes setup_seconds (checks, hulls, the world).
-  double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0;
+  // After the last step: overlapping pairs in the broadphase, manifolds;
+  // narrow phases run and skipped (options.contact_cache_fraction) in all.
+  int overlapping_pairs = 0, manifolds = 0;
+  long long narrow_phase_runs = 0, narrow_phase_reuses = 0;
+  // wall_seconds and cpu_seconds (this process) include setup_seconds
+  // (checks, hulls, the world).
+  double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0, cpu_seconds = 0;
 };
 
 // Inputs:

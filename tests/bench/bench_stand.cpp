@@ -6,8 +6,12 @@
 // against real time on the vault (goal: at least 10x) per Bullet setting.
 // Usage: bench_stand [RINGS [SIM_SECONDS [SCENE.json ...]]]   (24, 1)
 // Environment: BENCH_STAND_METHODS=all (or labels): one LP per CLP method
-// instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T,MULTIPOINT,RESIDUAL;..."
-// the simulation settings; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
+// instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T,MULTIPOINT,RESIDUAL[,KEY=VALUE...];..."
+// the simulation settings (keys: cache, split, erp, split_erp, nncg, seconds,
+// ramp, start_hz, start_seconds, sor, random, interleave: RigidBodySimulationOptions'
+// contact_cache_fraction, split_impulse_depth, erp, split_erp,
+// conjugate_gradient, max_seconds, load_ramp_seconds, 1 / start_time_step,
+// start_seconds); BENCH_STAND_SERIES=N: N rows of the motion over time; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
 // BENCH_STAND_FULL (fine steps for the whole run, not 0.05 s),
 // BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES, BENCH_STAND_NO_MARGIN
 // (the LP alone, no least friction), BENCH_STAND_REPEAT=N (the LP rows N times), BENCH_STAND_TOP=N
@@ -116,7 +120,7 @@ int main(int argc, char** argv) {
   }
   const int repeats = std::getenv("BENCH_STAND_REPEAT") ? std::atoi(std::getenv("BENCH_STAND_REPEAT")) : 1;
   for (int r = 0; r < repeats && !std::getenv("BENCH_STAND_NO_LP"); ++r) stand_row("barrel vault", vault);
-  for (int k = 3; k < argc; ++k) {
+  for (int k = 3; k < argc && !std::getenv("BENCH_STAND_NO_LP"); ++k) {
     const Scene scene = read_scene(argv[k]);
     if (!scene.blocks) {
       std::printf("%-22s has no blocks\n", argv[k]);
@@ -134,9 +138,12 @@ int main(int argc, char** argv) {
     double step;
     int iterations;
     bool polyhedral, sleeping;
-    double warmstart = 0.85, world_thickness = RigidBodySimulationOptions{}.world_thickness;
+    double warmstart = RigidBodySimulationOptions{}.warmstarting_factor;
+    double world_thickness = RigidBodySimulationOptions{}.world_thickness;
     int multipoint = RigidBodySimulationOptions{}.multipoint_iterations;
     double residual = 0;
+    RigidBodySimulationOptions extra{};  // the KEY=VALUE fields
+    double seconds = -1;                 // seconds=: simulated time of this setting
   };
   std::vector<Setting> settings = {
       {"1/1000 s, 200 it., clipping", 1.0 / 1000, 200, true, false},
@@ -154,14 +161,46 @@ int main(int argc, char** argv) {
       const size_t stop = std::min(text.find(';', begin), text.size());
       const std::string item = text.substr(begin, stop - begin);
       begin = stop + 1;
-      double hz = 0, warm = 0.85, world = RigidBodySimulationOptions{}.world_thickness, residual = 0;
+      double hz = 0, warm = RigidBodySimulationOptions{}.warmstarting_factor;
+      double world = RigidBodySimulationOptions{}.world_thickness, residual = 0;
       int iterations = 0, sleep = 0, multipoint = RigidBodySimulationOptions{}.multipoint_iterations;
       char contacts[8] = {0};
-      if (std::sscanf(item.c_str(), "%lf,%d,%4[a-z],%d,%lf,%lf,%d,%lf", &hz, &iterations, contacts, &sleep, &warm, &world,
-                      &multipoint, &residual) < 3)
+      // Positional fields first, then KEY=VALUE ones.
+      std::string positional = item, keyed;
+      if (const size_t eq = item.find('='); eq != std::string::npos) {
+        const size_t cut = item.rfind(',', eq);
+        positional = item.substr(0, cut);
+        keyed = item.substr(cut + 1);
+      }
+      if (std::sscanf(positional.c_str(), "%lf,%d,%4[a-z],%d,%lf,%lf,%d,%lf", &hz, &iterations, contacts, &sleep, &warm,
+                      &world, &multipoint, &residual) < 3)
         continue;
-      settings.push_back(
-          {item, 1 / hz, iterations, std::string(contacts) == "clip", sleep != 0, warm, world, multipoint, residual});
+      Setting setting{item, 1 / hz, iterations, std::string(contacts) == "clip", sleep != 0, warm, world, multipoint,
+                      residual};
+      size_t at = 0;
+      while (at < keyed.size()) {
+        const size_t end = std::min(keyed.find(',', at), keyed.size());
+        const std::string field = keyed.substr(at, end - at);
+        at = end + 1;
+        const size_t eq = field.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string key = field.substr(0, eq);
+        const double value = std::atof(field.c_str() + eq + 1);
+        if (key == "cache") setting.extra.contact_cache_fraction = value;
+        else if (key == "split") setting.extra.split_impulse_depth = value;
+        else if (key == "erp") setting.extra.erp = value;
+        else if (key == "split_erp") setting.extra.split_erp = value;
+        else if (key == "nncg") setting.extra.conjugate_gradient = value != 0;
+        else if (key == "seconds") setting.seconds = value;
+        else if (key == "ramp") setting.extra.load_ramp_seconds = value;
+        else if (key == "sor") setting.extra.over_relaxation = value;
+        else if (key == "random") setting.extra.random_order = value != 0;
+        else if (key == "interleave") setting.extra.interleave_friction = value != 0;
+        else if (key == "start_hz") setting.extra.start_time_step = 1 / value;
+        else if (key == "start_seconds") setting.extra.start_seconds = value;
+        else std::fprintf(stderr, "bench_stand: unknown simulation key %s\n", key.c_str());
+      }
+      settings.push_back(setting);
     }
   }
   std::vector<std::pair<std::string, const BlockAssembly*>> assemblies;
@@ -174,8 +213,10 @@ int main(int argc, char** argv) {
     name = name.substr(name.find_last_of('/') + 1);
     if (scenes.back().blocks) assemblies.push_back({name.substr(0, name.rfind('.')), &*scenes.back().blocks});
   }
-  std::printf("\n%-24s %-34s %6s %9s %8s %8s %8s %11s %-7s %6s %9s %8s %8s %6s %13s\n", "simulation", "setting", "steps",
-              "simulated", "setup s", "wall s", "ms/step", "x real time", "verdict", "moved", "max/t", "contacts", "compound", "asleep", "all asleep at");
+  std::printf("\n%-24s %-34s %6s %9s %8s %8s %8s %11s %-7s %6s %9s %8s %8s %6s %13s %8s %8s %7s %7s %9s %9s\n", "simulation",
+              "setting", "steps", "simulated", "setup s", "wall s", "ms/step", "x real time", "verdict", "moved", "max/t",
+              "contacts", "compound", "asleep", "all asleep at", "cpu s", "x by cpu", "pairs", "mfolds", "np runs",
+              "np reuses");
   const double limit = std::getenv("BENCH_STAND_FULL") ? 1e9 : 0.05;
   for (const auto& [name, assembly] : assemblies)
     for (const Setting& s : settings) {
@@ -188,19 +229,46 @@ int main(int argc, char** argv) {
       options.world_thickness = s.world_thickness;
       options.multipoint_iterations = s.multipoint;
       options.solver_residual_fraction = s.residual;
+      options.contact_cache_fraction = s.extra.contact_cache_fraction;
+      options.split_impulse_depth = s.extra.split_impulse_depth;
+      options.erp = s.extra.erp;
+      options.split_erp = s.extra.split_erp;
+      options.conjugate_gradient = s.extra.conjugate_gradient;
+      options.load_ramp_seconds = s.extra.load_ramp_seconds;
+      options.over_relaxation = s.extra.over_relaxation;
+      options.random_order = s.extra.random_order;
+      options.interleave_friction = s.extra.interleave_friction;
+      options.start_time_step = s.extra.start_time_step;
+      options.start_seconds = s.extra.start_seconds;
       // Fine steps are timed on a short run unless BENCH_STAND_FULL is set.
       options.max_seconds = s.step < 1.0 / 500 ? std::min(sim_seconds, limit) : sim_seconds;
+      if (s.seconds > 0) options.max_seconds = s.seconds;
       if (!std::getenv("BENCH_STAND_SETTLE")) options.settle_seconds = 1e9;  // time the full run
       const RigidBodySimulationResult sim = simulate_rigid_blocks(*assembly, options);
       double largest = 0;
       for (double d : sim.max_displacement) largest = std::max(largest, d);
       const double speed = sim.simulated_seconds / sim.wall_seconds;
-      std::printf("%-24s %-34s %6d %9.3f %8.3f %8.3f %8.2f %11.2f %-7s %6d %9.3f %8d %8d %6d %13.3f\n", name.c_str(),
-                  s.name.c_str(),
-                  sim.steps, sim.simulated_seconds, sim.setup_seconds, sim.wall_seconds,
-                  1e3 * (sim.wall_seconds - sim.setup_seconds) / std::max(sim.steps, 1), speed,
-                  sim.stands ? "stands" : "falls", sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks,
-                  sim.sleeping_blocks, sim.all_asleep_time);
+      std::printf(
+          "%-24s %-34s %6d %9.3f %8.3f %8.3f %8.2f %11.2f %-7s %6d %9.3f %8d %8d %6d %13.3f %8.3f %8.2f %7d %7d %9lld "
+          "%9lld\n",
+          name.c_str(), s.name.c_str(), sim.steps, sim.simulated_seconds, sim.setup_seconds, sim.wall_seconds,
+          1e3 * (sim.wall_seconds - sim.setup_seconds) / std::max(sim.steps, 1), speed, sim.stands ? "stands" : "falls",
+          sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks, sim.sleeping_blocks,
+          sim.all_asleep_time, sim.cpu_seconds, sim.simulated_seconds / std::max(sim.cpu_seconds, 1e-9),
+          sim.overlapping_pairs, sim.manifolds, sim.narrow_phase_runs, sim.narrow_phase_reuses);
+      if (const char* rows = std::getenv("BENCH_STAND_SERIES")) {
+        // The motion over time: largest and median free-block displacement.
+        const size_t frames = sim.times.size(), every = std::max<size_t>(1, frames / std::max(1, std::atoi(rows)));
+        for (size_t f = 0;; f = std::min(f + every, frames - 1)) {
+          std::vector<double> moved;
+          for (size_t b = 0; b < assembly->blocks.size(); ++b)
+            if (!assembly->blocks[b].support) moved.push_back(sim.displacements[f].row(b).norm() / sim.thickness);
+          std::sort(moved.begin(), moved.end());
+          std::printf("    t %.3f s: largest %.4f t, median %.4f t, %td past a quarter\n", sim.times[f], moved.back(),
+                      moved[moved.size() / 2], moved.end() - std::upper_bound(moved.begin(), moved.end(), 0.25));
+          if (f + 1 == frames) break;
+        }
+      }
       if (const char* top = std::getenv("BENCH_STAND_TOP")) {
         // Sag (the median block) or a few blocks dropping out (the largest)?
         std::vector<int> order(sim.max_displacement.size());

@@ -170,6 +170,40 @@ TEST(RigidBodySimulation, PointLoadSlidesABoxPastTheLpFactor) {
   EXPECT_LT(slides.max_rotation[1], 0.05);
 }
 
+// The contact cache (contact_cache.h, on by default): a box at rest keeps
+// its contacts and skips nearly every narrow phase; a sliding stack runs it
+// as it moves, and slides as far as without the cache.
+TEST(RigidBodySimulation, ContactCacheSkipsRestingPairsOnly) {
+  RigidBodySimulationOptions options;
+  options.max_seconds = 0.5;
+  options.settle_seconds = 1e9;
+  const RigidBodySimulationResult resting = simulate_rigid_blocks(box_on_support(), options);
+  EXPECT_TRUE(resting.stands);
+  EXPECT_EQ(resting.contact_points, 4);
+  EXPECT_GT(resting.narrow_phase_reuses, 0.95 * resting.steps);
+  EXPECT_LT(resting.narrow_phase_runs, 0.05 * resting.steps);
+  const double mu = 0.5;
+  options.friction = mu;
+  const BlockAssembly slope = stack_on_slope(std::atan(1.1 * mu), 2);
+  const RigidBodySimulationResult cached = simulate_rigid_blocks(slope, options);
+  options.contact_cache_fraction = 0;
+  const RigidBodySimulationResult every_step = simulate_rigid_blocks(slope, options);
+  EXPECT_EQ(every_step.narrow_phase_runs + every_step.narrow_phase_reuses, 0);
+  EXPECT_GT(cached.narrow_phase_runs, 0.5 * cached.steps);
+  EXPECT_FALSE(cached.stands);
+  EXPECT_NEAR(cached.max_displacement[1], every_step.max_displacement[1], 0.02 * every_step.max_displacement[1]);
+}
+
+// A gravity ramp holds the settle test back until the full weight acts.
+TEST(RigidBodySimulation, LoadRampDelaysTheSettleTest) {
+  RigidBodySimulationOptions options;
+  options.load_ramp_seconds = 0.3;
+  const RigidBodySimulationResult result = simulate_rigid_blocks(box_on_support(), options);
+  EXPECT_TRUE(result.settled);
+  EXPECT_TRUE(result.stands);
+  EXPECT_GE(result.simulated_seconds, options.load_ramp_seconds + options.settle_seconds - 1e-9);
+}
+
 TEST(RigidBodySimulation, RejectsBadInput) {
   EXPECT_THROW(simulate(box_on_support(), 0), InputError);
   EXPECT_THROW(simulate(BlockAssembly{}, 0.7), InputError);
