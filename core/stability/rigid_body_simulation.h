@@ -34,8 +34,10 @@ struct RigidBodySimulationOptions {
   // Stop a step's solver iterations early once the sum of the squared
   // impulse changes of one iteration is below this fraction of the squared
   // impulse of the mean free block's weight over a step (Bullet's
-  // m_leastSquaresResidualThreshold); 0: always solver_iterations.
-  double solver_residual_fraction = 0;
+  // m_leastSquaresResidualThreshold); 0: always solver_iterations. With
+  // every impulse carried over (warmstarting_factor 1) a resting assembly
+  // starts each step at its last solution and stops after a few iterations.
+  double solver_residual_fraction = 1e-3;
   // Stop after this many simulated seconds, or once every free block has
   // moved slower than settle_speed x thickness per second (angular speed
   // times block size included) for settle_seconds.

@@ -18,7 +18,7 @@ set -uo pipefail
 bench=$(realpath "${1:?usage: bench_simulate_table.sh BENCH_STAND [SIM_SECONDS [SCENE.json ...]]}")
 seconds=${2:-1}
 shift 2 2>/dev/null || shift $#
-settings=${SETTINGS:-"1000,200,clip,0,0.85,cache=0,split=-1 1000,200,clip,0,1 1000,50,clip,0,1 240,100,clip,0,1,ramp=0.5 240,30,clip,0,1,ramp=0.5 60,20,clip,0,1,ramp=0.5"}
+settings=${SETTINGS:-"1000,200,clip,0,0.85,0.25,3,0,cache=0,split=-1 1000,200,clip,0,1 1000,50,clip,0,1 240,100,clip,0,1,ramp=0.5 240,30,clip,0,1,ramp=0.5 60,20,clip,0,1,ramp=0.5"}
 echo "| assembly | setting | steps | simulated s | CPU s | x real time (CPU) | verdict | blocks moved | largest / t | narrow phases run / skipped |"
 echo "|---|---|---:|---:|---:|---:|---|---:|---:|---:|"
 for setting in $settings; do

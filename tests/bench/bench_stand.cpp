@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     double warmstart = RigidBodySimulationOptions{}.warmstarting_factor;
     double world_thickness = RigidBodySimulationOptions{}.world_thickness;
     int multipoint = RigidBodySimulationOptions{}.multipoint_iterations;
-    double residual = 0;
+    double residual = RigidBodySimulationOptions{}.solver_residual_fraction;
     RigidBodySimulationOptions extra{};  // the KEY=VALUE fields
     double seconds = -1;                 // seconds=: simulated time of this setting
   };
@@ -162,7 +162,8 @@ int main(int argc, char** argv) {
       const std::string item = text.substr(begin, stop - begin);
       begin = stop + 1;
       double hz = 0, warm = RigidBodySimulationOptions{}.warmstarting_factor;
-      double world = RigidBodySimulationOptions{}.world_thickness, residual = 0;
+      double world = RigidBodySimulationOptions{}.world_thickness;
+      double residual = RigidBodySimulationOptions{}.solver_residual_fraction;
       int iterations = 0, sleep = 0, multipoint = RigidBodySimulationOptions{}.multipoint_iterations;
       char contacts[8] = {0};
       // Positional fields first, then KEY=VALUE ones.
