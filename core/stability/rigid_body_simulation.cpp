@@ -247,14 +247,17 @@ std::vector<btRigidBody*> add_bodies(const BlockAssembly& assembly, const RigidB
                                block.support ? 0.0 : block.mass, options.friction));
     lowest = std::min(lowest, scale * block_bounds(assembly, b)(2, 0));
   }
-  // A slab ten times the assembly's size, not a plane: an infinite plane's
-  // bounding box overlaps every block, a pair each step for every block (and
-  // every piece of a compound).
+  btTransform floor_pose;
+  floor_pose.setIdentity();
+  if (!options.floor_slab) {
+    world.add(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), lowest - margin), floor_pose, 0.0,
+              options.friction);
+    return bodies;
+  }
+  // A slab ten times the assembly's size (header).
   const Eigen::RowVector3d low = scale * assembly.points.colwise().minCoeff(),
                            high = scale * assembly.points.colwise().maxCoeff();
   const Eigen::RowVector3d center = (low + high) / 2, half = 10 * (high - low).cwiseMax(margin);
-  btTransform floor_pose;
-  floor_pose.setIdentity();
   floor_pose.setOrigin(btVector3(center.x(), center.y(), lowest - margin - half.z()));
   auto floor = std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half.z()));
   floor->setMargin(margin);

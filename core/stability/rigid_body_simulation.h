@@ -37,7 +37,7 @@ struct RigidBodySimulationOptions {
   // m_leastSquaresResidualThreshold); 0: always solver_iterations. With
   // every impulse carried over (warmstarting_factor 1) a resting assembly
   // starts each step at its last solution and stops after a few iterations.
-  double solver_residual_fraction = 1e-3;
+  double solver_residual_fraction = 0;
   // Stop after this many simulated seconds, or once every free block has
   // moved slower than settle_speed x thickness per second (angular speed
   // times block size included) for settle_seconds.
@@ -74,9 +74,9 @@ struct RigidBodySimulationOptions {
   double world_thickness = 0.25;
   // Share of each contact's impulse carried into the next step. Bullet's
   // default 0.85 forgets 15 % per step, which the solver rebuilds: arches and
-  // long stacks sag, and the unloaded Teaser fell within 3 s in one ordering
-  // of the contacts (docs/stability.md, issue 14 sixth pass).
-  double warmstarting_factor = 1;
+  // long stacks sag (docs/stability.md, sixth pass: 1 with the contact cache,
+  // split impulse and the floor slab kept the unloaded Teaser standing).
+  double warmstarting_factor = 0.85;
   // A block whose hull exceeds its volume by more than this fraction is
   // simulated as the compound of its exact convex pieces (3 tetrahedra under
   // every cap triangle, when the points follow the blocks field's
@@ -96,14 +96,18 @@ struct RigidBodySimulationOptions {
   // Contact caching (contact_cache.h): a pair's narrow phase runs again once
   // a point of one block moved by more than this fraction of the thickness
   // relative to the other since it last ran (half the margin: well below
-  // Bullet's contact breaking threshold, 2 % of a block's size); 0: every
-  // step.
-  double contact_cache_fraction = 1e-3;
+  // Bullet's contact breaking threshold, 2 % of a block's size; 1e-3 was
+  // measured); 0: every step.
+  double contact_cache_fraction = 0;
   // Penetrations deeper than split_impulse_depth x thickness are pushed out
   // by split impulse (positions only), shallower ones by Baumgarte's
   // velocity bias erp x depth / step, which stays in the velocities as
   // motion; < 0: Bullet's 0.04 world units (16 % of world_thickness).
-  double split_impulse_depth = 0;
+  double split_impulse_depth = -1;
+  // The floor under the lowest block: a slab ten times the assembly's size,
+  // or Bullet's infinite plane, whose bounding box pairs it with every block
+  // and every piece of a compound each step.
+  bool floor_slab = false;
   double erp = 0.2, split_erp = 0.2;
   // Bullet's nonsmooth nonlinear conjugate gradient solver
   // (btNNCGConstraintSolver) instead of plain sequential impulses.

@@ -8,7 +8,7 @@
 // Environment: BENCH_STAND_METHODS=all (or labels): one LP per CLP method
 // instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T,MULTIPOINT,RESIDUAL[,KEY=VALUE...];..."
 // the simulation settings (keys: cache, split, erp, split_erp, nncg, seconds,
-// ramp, start_hz, start_seconds, sor, random, interleave: RigidBodySimulationOptions'
+// ramp, start_hz, start_seconds, sor, random, interleave, slab: RigidBodySimulationOptions'
 // contact_cache_fraction, split_impulse_depth, erp, split_erp,
 // conjugate_gradient, max_seconds, load_ramp_seconds, 1 / start_time_step,
 // start_seconds); BENCH_STAND_SERIES=N: N rows of the motion over time; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
@@ -195,6 +195,7 @@ int main(int argc, char** argv) {
         else if (key == "seconds") setting.seconds = value;
         else if (key == "ramp") setting.extra.load_ramp_seconds = value;
         else if (key == "sor") setting.extra.over_relaxation = value;
+        else if (key == "slab") setting.extra.floor_slab = value != 0;
         else if (key == "random") setting.extra.random_order = value != 0;
         else if (key == "interleave") setting.extra.interleave_friction = value != 0;
         else if (key == "start_hz") setting.extra.start_time_step = 1 / value;
@@ -237,6 +238,7 @@ int main(int argc, char** argv) {
       options.conjugate_gradient = s.extra.conjugate_gradient;
       options.load_ramp_seconds = s.extra.load_ramp_seconds;
       options.over_relaxation = s.extra.over_relaxation;
+      options.floor_slab = s.extra.floor_slab;
       options.random_order = s.extra.random_order;
       options.interleave_friction = s.extra.interleave_friction;
       options.start_time_step = s.extra.start_time_step;

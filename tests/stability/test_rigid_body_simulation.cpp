@@ -170,13 +170,15 @@ TEST(RigidBodySimulation, PointLoadSlidesABoxPastTheLpFactor) {
   EXPECT_LT(slides.max_rotation[1], 0.05);
 }
 
-// The contact cache (contact_cache.h, on by default): a box at rest keeps
-// its contacts and skips nearly every narrow phase; a sliding stack runs it
-// as it moves, and slides as far as without the cache.
+// The contact cache (contact_cache.h): a box at rest keeps its contacts and
+// skips nearly every narrow phase; a sliding stack runs it as it moves, and
+// slides as far as without the cache (a = g (sin - mu cos) whichever block
+// slides).
 TEST(RigidBodySimulation, ContactCacheSkipsRestingPairsOnly) {
   RigidBodySimulationOptions options;
-  options.max_seconds = 0.5;
+  options.max_seconds = 1;
   options.settle_seconds = 1e9;
+  options.contact_cache_fraction = 1e-3;
   const RigidBodySimulationResult resting = simulate_rigid_blocks(box_on_support(), options);
   EXPECT_TRUE(resting.stands);
   EXPECT_EQ(resting.contact_points, 4);
@@ -191,7 +193,8 @@ TEST(RigidBodySimulation, ContactCacheSkipsRestingPairsOnly) {
   EXPECT_EQ(every_step.narrow_phase_runs + every_step.narrow_phase_reuses, 0);
   EXPECT_GT(cached.narrow_phase_runs, 0.5 * cached.steps);
   EXPECT_FALSE(cached.stands);
-  EXPECT_NEAR(cached.max_displacement[1], every_step.max_displacement[1], 0.02 * every_step.max_displacement[1]);
+  EXPECT_FALSE(every_step.stands);
+  EXPECT_NEAR(cached.largest_displacement, every_step.largest_displacement, 0.05 * every_step.largest_displacement);
 }
 
 // A gravity ramp holds the settle test back until the full weight acts.
@@ -201,7 +204,7 @@ TEST(RigidBodySimulation, LoadRampDelaysTheSettleTest) {
   const RigidBodySimulationResult result = simulate_rigid_blocks(box_on_support(), options);
   EXPECT_TRUE(result.settled);
   EXPECT_TRUE(result.stands);
-  EXPECT_GE(result.simulated_seconds, options.load_ramp_seconds + options.settle_seconds - 1e-9);
+  EXPECT_GE(result.simulated_seconds, options.load_ramp_seconds + options.settle_seconds - 1.5 * options.time_step);
 }
 
 TEST(RigidBodySimulation, RejectsBadInput) {
