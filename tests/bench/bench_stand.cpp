@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
   const double limit = std::getenv("BENCH_STAND_FULL") ? 1e9 : 0.05;
   for (const auto& [name, assembly] : assemblies)
     for (const Setting& s : settings) {
-      RigidBodySimulationOptions options;
+      RigidBodySimulationOptions options = s.extra;  // the KEY=VALUE fields, then the positional ones
       options.time_step = s.step;
       options.solver_iterations = s.iterations;
       options.polyhedral_contacts = s.polyhedral;
@@ -231,18 +231,6 @@ int main(int argc, char** argv) {
       options.world_thickness = s.world_thickness;
       options.multipoint_iterations = s.multipoint;
       options.solver_residual_fraction = s.residual;
-      options.contact_cache_fraction = s.extra.contact_cache_fraction;
-      options.split_impulse_depth = s.extra.split_impulse_depth;
-      options.erp = s.extra.erp;
-      options.split_erp = s.extra.split_erp;
-      options.conjugate_gradient = s.extra.conjugate_gradient;
-      options.load_ramp_seconds = s.extra.load_ramp_seconds;
-      options.over_relaxation = s.extra.over_relaxation;
-      options.floor_slab = s.extra.floor_slab;
-      options.random_order = s.extra.random_order;
-      options.interleave_friction = s.extra.interleave_friction;
-      options.start_time_step = s.extra.start_time_step;
-      options.start_seconds = s.extra.start_seconds;
       // Fine steps are timed on a short run unless BENCH_STAND_FULL is set.
       options.max_seconds = s.step < 1.0 / 500 ? std::min(sim_seconds, limit) : sim_seconds;
       if (s.seconds > 0) options.max_seconds = s.seconds;
