@@ -34,7 +34,9 @@ struct RigidBodySimulationOptions {
   // Stop a step's solver iterations early once the sum of the squared
   // impulse changes of one iteration is below this fraction of the squared
   // impulse of the mean free block's weight over a step (Bullet's
-  // m_leastSquaresResidualThreshold); 0: always solver_iterations.
+  // m_leastSquaresResidualThreshold); 0: always solver_iterations. With
+  // every impulse carried over (warmstarting_factor 1) a resting assembly
+  // starts each step at its last solution and stops after a few iterations.
   double solver_residual_fraction = 0;
   // Stop after this many simulated seconds, or once every free block has
   // moved slower than settle_speed x thickness per second (angular speed
@@ -70,9 +72,10 @@ struct RigidBodySimulationOptions {
   // the scene's units as they are.
   // Default: the thickness of the tests' arches and boxes (0.25-0.3 m).
   double world_thickness = 0.25;
-  // Share of each contact's impulse carried into the next step (Bullet's
-  // default 0.85 forgets 15 % per step: arches and long stacks sag while the
-  // solver rebuilds it).
+  // Share of each contact's impulse carried into the next step. Bullet's
+  // default 0.85 forgets 15 % per step, which the solver rebuilds: arches and
+  // long stacks sag (docs/stability.md, sixth pass: 1 with the contact cache,
+  // split impulse and the floor slab kept the unloaded Teaser standing).
   double warmstarting_factor = 0.85;
   // A block whose hull exceeds its volume by more than this fraction is
   // simulated as the compound of its exact convex pieces (3 tetrahedra under
@@ -80,6 +83,40 @@ struct RigidBodySimulationOptions {
   // intrados/extrados layout): as one hull it would overlap its neighbours
   // (curved bricks: 1-230 % excess on the Panozzo Table 1 examples).
   double convex_tolerance = 1e-3;
+  // Gravity and the point load grow linearly from 0 over this many seconds:
+  // a quasi-static start, where the solver (warm-started from the last step)
+  // follows a slowly growing load instead of catching every block's full
+  // weight in the first steps. The settle test starts once it is over. 0:
+  // full from the start.
+  double load_ramp_seconds = 0;
+  // Steps of start_time_step for the first start_seconds, then time_step
+  // (the contacts' warm-start impulses rescaled by the ratio); 0: time_step
+  // throughout.
+  double start_time_step = 0, start_seconds = 0;
+  // Contact caching (contact_cache.h): a pair's narrow phase runs again once
+  // a point of one block moved by more than this fraction of the thickness
+  // relative to the other since it last ran (half the margin: well below
+  // Bullet's contact breaking threshold, 2 % of a block's size; 1e-3 was
+  // measured); 0: every step.
+  double contact_cache_fraction = 0;
+  // Penetrations deeper than split_impulse_depth x thickness are pushed out
+  // by split impulse (positions only), shallower ones by Baumgarte's
+  // velocity bias erp x depth / step, which stays in the velocities as
+  // motion; < 0: Bullet's 0.04 world units (16 % of world_thickness).
+  double split_impulse_depth = -1;
+  // The floor under the lowest block: a slab ten times the assembly's size,
+  // or Bullet's infinite plane, whose bounding box pairs it with every block
+  // and every piece of a compound each step.
+  bool floor_slab = false;
+  double erp = 0.2, split_erp = 0.2;
+  // Bullet's nonsmooth nonlinear conjugate gradient solver
+  // (btNNCGConstraintSolver) instead of plain sequential impulses.
+  bool conjugate_gradient = false;
+  // Gauss-Seidel's over-relaxation (Bullet's m_sor), the rows in random order
+  // (SOLVER_RANDMIZE_ORDER), friction rows after each contact's normal row
+  // (SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS).
+  double over_relaxation = 1;
+  bool random_order = false, interleave_friction = false;
   // A point load on a free block from the first step on, times load_factor
   // (the factor `voussoir stand` reports multiplies the same force), to find
   // by runs the load that makes an assembly collapse (Panozzo Fig. 13).
@@ -115,8 +152,13 @@ struct RigidBodySimulationResult {
   // Largest |sum of the pieces' volumes - block volume| / block volume over
   // those blocks (0 for an exact decomposition).
   double max_piece_volume_error = 0;
-  // wall_seconds includes setup_seconds (checks, hulls, the world).
-  double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0;
+  // After the last step: overlapping pairs in the broadphase, manifolds;
+  // narrow phases run and skipped (options.contact_cache_fraction) in all.
+  int overlapping_pairs = 0, manifolds = 0;
+  long long narrow_phase_runs = 0, narrow_phase_reuses = 0;
+  // wall_seconds and cpu_seconds (this process) include setup_seconds
+  // (checks, hulls, the world).
+  double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0, cpu_seconds = 0;
 };
 
 // Inputs:
