@@ -4,9 +4,12 @@
 # into the executable there.
 #
 # Window path: GLFW only (no libGL on the link line, glad loads GL through
-# glfwGetProcAddress). Headless path: OSMesa, loaded through OSMesaGetProcAddress.
+# glfwGetProcAddress). Headless path: OSMesa, loaded through OSMesaGetProcAddress;
+# its library is opened with dlopen when a render starts (osmesa_context.cpp),
+# not linked, so commands that never render do not load llvmpipe at start-up.
 target_link_libraries(voussoir PRIVATE
-  voussoir::imgui voussoir::glad glfw voussoir::osmesa glm::glm TinyGLTF::TinyGLTF voussoir::stb)
+  voussoir::imgui voussoir::glad glfw voussoir::osmesa_headers glm::glm TinyGLTF::TinyGLTF voussoir::stb
+  ${CMAKE_DL_LIBS})
 
 # Shaders are embedded at build time, so an installed or moved binary works;
 # VOUSSOIR_SHADER_DIR (compile definition, or the environment variable of the
