@@ -99,7 +99,8 @@ struct VerticalEquilibriumSolver::Impl {
   Eigen::MatrixX2d unknown_points;  // plan of each unknown when CG may serve; empty otherwise
   Eigen::VectorXd iterated_densities;  // the force densities of the last CG solve
 
-  bool iterative_solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z, int& iterations) const;
+  bool iterative_solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd& force_densities,
+                       const Eigen::VectorXd& loads, VerticalEquilibriumResult& result) const;
 };
 
 VerticalEquilibriumSolver::VerticalEquilibriumSolver(const VerticalEquilibriumSolverOptions& options)
@@ -112,20 +113,47 @@ VerticalEquilibriumSolver& VerticalEquilibriumSolver::operator=(VerticalEquilibr
 
 bool VerticalEquilibriumSolver::analyzed() const { return impl_->analyzed; }
 
-// CG on the current matrix values from z = 0; false when it stops short of
-// the tolerance (the caller factorises instead).
-bool VerticalEquilibriumSolver::Impl::iterative_solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z,
-                                                      int& iterations) const {
+// CG on the current matrix values from z = 0 to a loose tolerance, then
+// steps of iterative refinement whose corrections are solved by CG to a
+// looser one still, until every vertex meets kIterativeAcceptance: a single
+// tight CG solve's recurrence drifts from the true residual, and a vertex
+// with a small load stays off (3.8e-10 on the COMPAS dome at |r| / |b| =
+// 1e-17), where one refinement step reaches the factorisation's round-off
+// (docs/compas.md). False, with `result` untouched beyond its heights and
+// residuals, when CG stops short or the heights still miss the acceptance
+// after options.max_refinements steps; the caller factorises then.
+bool VerticalEquilibriumSolver::Impl::iterative_solve(const Eigen::VectorXd& rhs,
+                                                      const Eigen::VectorXd& force_densities,
+                                                      const Eigen::VectorXd& loads,
+                                                      VerticalEquilibriumResult& result) const {
   TwoLevelCgOptions cg_options;
   cg_options.aggregate_size = options.aggregate_size;
   cg_options.tolerance = options.iterative_tolerance;
   cg_options.max_iterations = options.max_iterations;
   TwoLevelCg cg;
   if (!cg.compute(matrix, unknown_points, cg_options)) return false;
-  z.setZero(rhs.size());
-  const TwoLevelCgSolve solved = cg.solve(rhs, z);
-  iterations = solved.iterations;
-  return solved.converged && z.allFinite();
+  const int n = static_cast<int>(vertex_of_row.size());
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(n), correction(n);
+  TwoLevelCgSolve solved = cg.solve(rhs, z);
+  int iterations = solved.iterations;
+  if (!solved.converged || !z.allFinite()) return false;
+  for (int r = 0; r < n; ++r) result.heights(vertex_of_row[r]) = z(r);
+  // CG's stop is on |r| / |b|, and b holds the supports' q z terms: judge
+  // the heights by the equation's own residual at every vertex, far inside
+  // the verdict's tolerance.
+  for (int step = 0;; ++step) {
+    result.residuals = vertical_equilibrium_residuals(edges, force_densities, loads, result.heights, supported);
+    if (max_relative_residual(result.residuals, loads, supported) <= kIterativeAcceptance) break;
+    if (step == options.max_refinements) return false;
+    for (int r = 0; r < n; ++r) correction(r) = -result.residuals(vertex_of_row[r]);
+    z.setZero();
+    solved = cg.solve(correction, z, options.refinement_tolerance);
+    iterations += solved.iterations;
+    if (!solved.converged || !z.allFinite()) return false;
+    for (int r = 0; r < n; ++r) result.heights(vertex_of_row[r]) += z(r);
+  }
+  result.cg_iterations = iterations;
+  return true;
 }
 
 void VerticalEquilibriumSolver::analyze(int num_vertices, const Eigen::MatrixX2i& edges,
@@ -264,20 +292,8 @@ VerticalEquilibriumResult VerticalEquilibriumSolver::solve(const Eigen::VectorXd
   bool iterated = false;
   if (n > 0 && s.unknown_points.rows() == n && !(s.factorised && same(s.factorised_densities)) &&
       !same(s.iterated_densities)) {
-    Eigen::VectorXd z_unsupported;
-    iterated = s.iterative_solve(rhs, z_unsupported, result.cg_iterations);
-    if (iterated) {
-      for (int r = 0; r < n; ++r) result.heights(s.vertex_of_row[r]) = z_unsupported(r);
-      // CG's stop is on |r| / |b|, and b holds the supports' q z terms: a
-      // vertex with a small load can still be off. Judge it by the
-      // equation's own residual, far inside the verdict's tolerance, and
-      // factorise where it is not met.
-      result.residuals = vertical_equilibrium_residuals(s.edges, force_densities, loads, result.heights, s.supported);
-      iterated = result.heights.allFinite() &&
-                 max_relative_residual(result.residuals, loads, s.supported) <= kIterativeAcceptance;
-      if (iterated) s.iterated_densities = force_densities;
-    }
-    if (!iterated) result.cg_iterations = 0;
+    iterated = s.iterative_solve(rhs, force_densities, loads, result);
+    if (iterated) s.iterated_densities = force_densities;
   }
   if (n > 0 && !iterated) {
     if (!s.pattern_analyzed) {

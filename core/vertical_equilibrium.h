@@ -17,10 +17,11 @@
 // factorisation (a self-weight iteration: only the loads change) reuses it.
 // A large network whose plan is given to analyze() is solved instead by
 // conjugate gradients preconditioned by core/two_level_cg.h (the plan's cells
-// as aggregates) to a relative residual of 1e-14: 1.8 times faster than the
-// factorisation on the 103k-vertex COMPAS grid, z within 1e-14 of it
-// (docs/compas.md); the factorisation stays for a second solve with the same
-// force densities and whenever CG stops short.
+// as aggregates) to a relative residual of 1e-8, then refined by CG solves
+// of the correction to 1e-4 until every vertex's relative residual is within
+// 1e-10 (one step on the COMPAS grids; docs/compas.md has the figures). The
+// factorisation stays for a second solve with the same force densities and
+// whenever CG stops short or misses that.
 
 #include <Eigen/Core>
 #include <memory>
@@ -77,10 +78,12 @@ int first_unsupported_floating_vertex(int num_vertices, const Eigen::MatrixX2i& 
 
 struct VerticalEquilibriumSolverOptions {
   // Conjugate gradients from this many unknowns on, when analyze() is given the plan.
-  int iterative_from_unknowns = 50000;
-  double iterative_tolerance = 1e-14;  // relative residual |b - A z| / |b|
+  int iterative_from_unknowns = 10000;
+  double iterative_tolerance = 1e-8;   // relative residual |b - A z| / |b| of the first CG solve
+  double refinement_tolerance = 1e-4;  // the same of a refinement step's correction
+  int max_refinements = 2;             // refinement steps before the factorisation takes over
   int aggregate_size = 8;              // unknowns per coarse aggregate (core/two_level_cg.h)
-  int max_iterations = 500;            // then the factorisation
+  int max_iterations = 500;            // per CG solve; then the factorisation
 };
 
 class VerticalEquilibriumSolver {

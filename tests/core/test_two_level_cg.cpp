@@ -114,5 +114,41 @@ TEST(TwoLevelCg, ReportsWhereItStopped) {
   EXPECT_TRUE(x.allFinite());
 }
 
+// A looser tolerance for one solve (an iterative refinement's correction):
+// it stops there, sooner than at the options' tolerance.
+TEST(TwoLevelCg, ASolveTakesItsOwnTolerance) {
+  const GridSystem s = grid_system(60, 1e-4);
+  TwoLevelCg cg;
+  ASSERT_TRUE(cg.compute(s.lower, s.points));
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(3600);
+  Eigen::VectorXd loose, tight;
+  const TwoLevelCgSolve coarse = cg.solve(b, loose, 1e-4), fine = cg.solve(b, tight);
+  ASSERT_TRUE(coarse.converged && fine.converged);
+  EXPECT_LE(coarse.relative_residual, 1e-4);
+  EXPECT_GT(coarse.relative_residual, 1e-10);
+  EXPECT_LT(coarse.iterations, fine.iterations);
+  const Eigen::SparseMatrix<double> full = s.lower.selfadjointView<Eigen::Lower>();
+  EXPECT_LE((b - full * loose).norm(), 1e-4 * b.norm() * (1 + 1e-9));
+}
+
+// Half the points in a cluster a thousandth of the plan's side across: its
+// cell is split until no aggregate holds more than twice the size, so the
+// coarse system has at least n / (2 size) unknowns, and CG converges.
+TEST(TwoLevelCg, ADenseClusterIsSplitIntoAggregates) {
+  const GridSystem s = grid_system(60, 1e-4);
+  Eigen::MatrixX2d points = s.points;
+  for (Eigen::Index i = 0; i < points.rows(); i += 2) points.row(i) = 1e-3 * points.row(i) + Eigen::RowVector2d(30, 30);
+  TwoLevelCgOptions options;
+  options.aggregate_size = 8;
+  TwoLevelCg cg;
+  ASSERT_TRUE(cg.compute(s.lower, points, options));
+  EXPECT_GE(cg.coarse_size(), 3600 / 16);
+  Eigen::VectorXd x;
+  const TwoLevelCgSolve solved = cg.solve(Eigen::VectorXd::Ones(3600), x);
+  EXPECT_TRUE(solved.converged);
+  const Eigen::SparseMatrix<double> full = s.lower.selfadjointView<Eigen::Lower>();
+  EXPECT_LE((Eigen::VectorXd::Ones(3600) - full * x).norm(), 1e-10 * 60);
+}
+
 }  // namespace
 }  // namespace voussoir

@@ -349,5 +349,56 @@ TEST(VerticalEquilibrium, ConjugateGradientsMatchTheFactorisation) {
   EXPECT_LE((fallen_back.heights - factorised.heights).cwiseAbs().maxCoeff(), 1e-12 * scale);
 }
 
+// A polar network (a dome's plan: meridians meeting at the crown, hoops
+// closer near the rim) with loads of the cells' areas, more than a decade apart:
+// CG with its refinement steps is kept, every vertex within 1e-10 of its
+// load, the heights those of the factorisation.
+TEST(VerticalEquilibrium, ConjugateGradientsMeetSmallLoadsOnAPolarNetwork) {
+  const int hoops = 30, meridians = 96;
+  Network network;
+  network.num_vertices = 1 + hoops * meridians;
+  Eigen::MatrixX2d plan(network.num_vertices, 2);
+  plan.row(0) << 0, 0;
+  std::vector<Eigen::Vector2i> edges;
+  network.supported.assign(network.num_vertices, false);
+  network.heights = Eigen::VectorXd::Zero(network.num_vertices);
+  network.loads = Eigen::VectorXd::Zero(network.num_vertices);
+  const double pi = std::acos(-1.0);
+  auto radius = [&](int h) { return std::sin(0.5 * pi * h / hoops); };
+  for (int h = 1; h <= hoops; ++h)
+    for (int m = 0; m < meridians; ++m) {
+      const int v = 1 + (h - 1) * meridians + m;
+      const double angle = 2 * pi * m / meridians;
+      plan.row(v) << radius(h) * std::cos(angle), radius(h) * std::sin(angle);
+      edges.emplace_back(h == 1 ? 0 : v - meridians, v);
+      edges.emplace_back(v, 1 + (h - 1) * meridians + (m + 1) % meridians);
+      network.supported[v] = h == hoops;
+      const double outer = h < hoops ? 0.5 * (radius(h) + radius(h + 1)) : radius(h);
+      const double inner = 0.5 * (radius(h - 1) + radius(h));
+      network.loads(v) = pi * (outer * outer - inner * inner) / meridians;
+    }
+  network.loads(0) = pi * 0.25 * radius(1) * radius(1);
+  network.edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  for (size_t e = 0; e < edges.size(); ++e) network.edges.row(static_cast<Eigen::Index>(e)) = edges[e].transpose();
+  network.force_densities = Eigen::VectorXd::Ones(network.edges.rows());
+  const double smallest = network.loads.head(network.num_vertices - meridians).minCoeff();
+  ASSERT_LT(smallest, 0.1 * network.loads.maxCoeff());
+
+  const VerticalEquilibriumResult factorised = solve(network);
+  ASSERT_TRUE(factorised.success);
+  VerticalEquilibriumSolverOptions options;
+  options.iterative_from_unknowns = 100;
+  VerticalEquilibriumSolver solver(options);
+  solver.analyze(network.num_vertices, network.edges, network.supported, &plan);
+  const VerticalEquilibriumResult iterated = solver.solve(network.force_densities, network.loads, network.heights);
+  ASSERT_TRUE(iterated.success);
+  EXPECT_GT(iterated.cg_iterations, 0);
+  EXPECT_LE(iterated.max_relative_residual, 1e-10);
+  const Eigen::VectorXd independent = vertical_equilibrium_residuals(network.edges, network.force_densities,
+                                                                     network.loads, iterated.heights, network.supported);
+  EXPECT_EQ(max_relative_residual(independent, network.loads, network.supported), iterated.max_relative_residual);
+  EXPECT_LE((iterated.heights - factorised.heights).cwiseAbs().maxCoeff(), 1e-12 * factorised.heights.cwiseAbs().maxCoeff());
+}
+
 }  // namespace
 }  // namespace voussoir
