@@ -413,14 +413,20 @@ void check_output_path(const std::string& path) {
 
 }  // namespace
 
-void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+namespace {
+
+// write_files_atomically on (path, text) pairs by reference: a scene's text
+// (15 MB at 100k vertices) is written where it is, not copied first.
+void write_texts_atomically(const std::vector<std::pair<const std::string*, const std::string*>>& files) {
   // An interrupt waits until every file is in place (core/interruptions.h).
   const DeferInterrupts defer;
   std::vector<std::string> temporaries;
   const auto remove_temporaries = [&temporaries] {
     for (const std::string& temporary : temporaries) std::remove(temporary.c_str());
   };
-  for (const auto& [path, text] : files) {
+  for (const auto& [path_of, text_of] : files) {
+    const std::string& path = *path_of;
+    const std::string& text = *text_of;
     check_output_path(path);
     remove_stale_temporaries(path);
     const std::string temporary = temporary_path(path);
@@ -442,15 +448,23 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
     }
   }
   for (size_t i = 0; i < files.size(); ++i) {
-    if (std::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0) {
+    if (std::rename(temporaries[i].c_str(), files[i].first->c_str()) != 0) {
       temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(i));
       remove_temporaries();
-      throw InputError(files[i].first, "", "could not be moved into place", "check the folder's permissions");
+      throw InputError(*files[i].first, "", "could not be moved into place", "check the folder's permissions");
     }
   }
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) { write_files_atomically({{path, text}}); }
+}  // namespace
+
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::pair<const std::string*, const std::string*>> texts;
+  for (const auto& [path, text] : files) texts.emplace_back(&path, &text);
+  write_texts_atomically(texts);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) { write_texts_atomically({{&path, &text}}); }
 
 void write_scene(const Scene& scene, const std::string& path) {
   check_scene_finite(scene, path);
