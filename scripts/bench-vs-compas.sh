@@ -7,7 +7,8 @@
 #   scripts/bench-vs-compas.sh [BUILD_DIR [WORK_DIR]]
 # The Python environment is COMPAS_VENV (default ~/.cache/voussoir-venv); it is
 # made, with compas_tna 0.9.0 from the package index, when it has no compas_tna.
-# SIZES="20 40 80 160 320" (grid cells per side), REPEATS=3.
+# SIZES="20 40 80 160 320" (grid cells per side), HORIZONTAL_SIZES="20 40 80"
+# (empty: no horizontal rows), REPEATS=3.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -22,8 +23,9 @@ if ! "$venv/bin/python" -c "import compas_tna" 2>/dev/null; then
 fi
 mkdir -p "$work"
 read -r -a sizes <<< "${SIZES:-20 40 80 160 320}"
+read -r -a horizontal_sizes <<< "${HORIZONTAL_SIZES-20 40 80}"
 "$venv/bin/python" "$root/scripts/bench-vs-compas.py" --voussoir "$build/bin/voussoir" --work "$work" \
-  --sizes "${sizes[@]}" --repeats "${REPEATS:-3}"
+  --sizes "${sizes[@]}" --horizontal-sizes "${horizontal_sizes[@]}" --repeats "${REPEATS:-3}"
 
 largest="grid${sizes[-1]}"
 echo
