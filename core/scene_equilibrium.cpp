@@ -1,6 +1,7 @@
 #include "core/scene_equilibrium.h"
 
 #include <chrono>
+#include <ctime>
 
 #include "core/input_error.h"
 #include "core/scene_self_weight.h"
@@ -33,6 +34,7 @@ void check_network_can_stand(const Scene& scene, const std::string& source, cons
 VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::string& source,
                                                   const SceneEquilibriumOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   if (options.uniform_force_density) {
     if (!(*options.uniform_force_density > 0))
       throw InputError(source, "--uniform-force-density", "must be positive", "pass a value > 0");
@@ -74,6 +76,7 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
   scene.vertices.col(2) = result.heights;
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   scene.report["solved"] = "vertical equilibrium";
   scene.report["convention"] = "sum_j q_ij (z_i - z_j) = F_i at unsupported i";
   scene.report["max_residual"] = result.max_residual;
@@ -86,6 +89,7 @@ VerticalEquilibriumResult solve_scene_equilibrium(Scene& scene, const std::strin
     scene.report["self_weight"] = self_weight_report(*options.self_weight, self_weight, scene.thickness);
   else scene.report.erase("self_weight");
   scene.report["seconds"] = seconds;
+  scene.report["cpu_seconds"] = cpu_seconds;  // the process's CPU time: steady under load, where wall time is not
   return result;
 }
 

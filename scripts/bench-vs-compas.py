@@ -10,7 +10,9 @@ and the dome (create_circular_radial_spaced, rim supported, same loads):
   `voussoir equilibrium` on the scene import-compas made of the same file; "own"
   is the solver's time (COMPAS: the vertical_from_q call; Voussoir:
   report.seconds), "process" a whole process that reads the file, solves and
-  writes the result. Best of REPEATS. dz is the largest |z| difference, by key.
+  writes the result. Best of REPEATS, in wall seconds and (a second table) in
+  CPU seconds, which load from other work disturbs less. dz is the largest |z|
+  difference, by key.
 
   horizontal: compas_tna's horizontal_nodal (100 iterations, alpha 100) on the
   same grids (their cut corners make the first force diagram not parallel),
@@ -23,6 +25,7 @@ and the dome (create_circular_radial_spaced, rim supported, same loads):
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -68,44 +71,65 @@ def dome_form(hoops, parallels):
     return form
 
 
-def run(command):
-    start = time.perf_counter()
+def children_cpu():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def run_timed(command):
+    """(wall seconds, CPU seconds: user + system of the process and its threads)."""
+    start, cpu = time.perf_counter(), children_cpu()
     done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, children_cpu() - cpu
     if done.returncode != 0:
         sys.exit("failed (%d): %s\n%s" % (done.returncode, " ".join(command), done.stdout))
-    return seconds
+    return seconds, cpu
+
+
+def run(command):
+    return run_timed(command)[0]
 
 
 def best(repeats, function):
     return min(function() for _ in range(repeats))
 
 
+def best_pair(repeats, function):
+    """The smallest wall time and the smallest CPU time over the repeats."""
+    pairs = [function() for _ in range(repeats)]
+    return min(p[0] for p in pairs), min(p[1] for p in pairs)
+
+
 def compas_vertical_own(path):
     form = compas.json_load(path)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     vertical_from_q(form, density=0.0)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
 
 
 def vertical_row(name, form, args):
     base = os.path.join(args.work, name)
     compas.json_dump(form, base + ".json")
     import_seconds = run([args.voussoir, "import-compas", base + ".json", "-o", base + "_scene.json"])
-    own_c = best(args.repeats, lambda: compas_vertical_own(base + ".json"))
-    process_c = best(args.repeats, lambda: run([sys.executable, "-c", VERTICAL_PROCESS, base + ".json", base + "_compas.json"]))
-    own_v, process_v = float("inf"), float("inf")
+    own_c, own_c_cpu = best_pair(args.repeats, lambda: compas_vertical_own(base + ".json"))
+    process_c, process_c_cpu = best_pair(
+        args.repeats, lambda: run_timed([sys.executable, "-c", VERTICAL_PROCESS, base + ".json", base + "_compas.json"]))
+    own_v = process_v = own_v_cpu = process_v_cpu = float("inf")
     for _ in range(args.repeats):
-        process_v = min(process_v, run([args.voussoir, "equilibrium", base + "_scene.json", "-o", base + "_voussoir.json"]))
+        wall, cpu = run_timed([args.voussoir, "equilibrium", base + "_scene.json", "-o", base + "_voussoir.json"])
+        process_v, process_v_cpu = min(process_v, wall), min(process_v_cpu, cpu)
         with open(base + "_voussoir.json") as file:
             ours = json.load(file)
         own_v = min(own_v, ours["report"]["seconds"])
+        own_v_cpu = min(own_v_cpu, ours["report"].get("cpu_seconds", float("nan")))
     with open(base + "_compas.json") as file:
         theirs = json.load(file)["data"]["vertex"]
     keys = ours["compas"]["vertex_keys"]
     dz = max(abs(ours["vertices"][i][2] - theirs[str(key)]["z"]) for i, key in enumerate(keys))
     zmax = max(v[2] for v in ours["vertices"])
     export_seconds = run([args.voussoir, "export-compas", base + "_voussoir.json", "-o", base + "_back.json"])
+    args.cpu_rows.append("| %s | %.3f | %.4f | %.0f | %.2f | %.3f | %.1f |" % (
+        name, own_c_cpu, own_v_cpu, own_c_cpu / own_v_cpu, process_c_cpu, process_v_cpu, process_c_cpu / process_v_cpu))
     print(
         "| %s | %d | %d | %.3f | %.4f | %.0f | %.2f | %.3f | %.1f | %.1e | %.3f | %.2f / %.2f |"
         % (name, len(keys), len(ours["edges"]), own_c, own_v, own_c / own_v, process_c, process_v, process_c / process_v,
@@ -156,9 +180,19 @@ def main():
     print("| case | vertices | edges | COMPAS own (s) | Voussoir own (s) | own ratio | COMPAS process (s) "
           "| Voussoir process (s) | process ratio | max dz | max z | import / export (s) |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    args.cpu_rows = []
     for n in args.sizes:
         vertical_row("grid%d" % n, grid_form(n), args)
     vertical_row("dome%dx%d" % tuple(args.dome), dome_form(*args.dome), args)
+    print()
+    print("The same runs in CPU seconds (user + system; COMPAS own: time.process_time of the call, Voussoir own: "
+          "report.cpu_seconds; processes: getrusage of the children), each the smallest of the repeats")
+    print()
+    print("| case | COMPAS own CPU (s) | Voussoir own CPU (s) | own ratio | COMPAS process CPU (s) "
+          "| Voussoir process CPU (s) | process ratio |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for row in args.cpu_rows:
+        print(row)
     print()
     print("Horizontal: compas_tna horizontal_nodal(alpha=100, kmax=100) / voussoir horizontal --tolerance-deg 0.01"
           + ("" if args.horizontal else " (voussoir horizontal: not in this build)"))
