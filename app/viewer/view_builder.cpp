@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -331,6 +332,33 @@ void build_surface_view(const SceneGeometry& geometry, const DisplayOptions& opt
   if (n == 0) surface.empty_message = no_vertices_message(geometry);
 }
 
+// A power diagram integrated from a force diagram, scaled and moved onto the
+// plan: scaling the stress potential by s and adding a linear function to it
+// maps its power diagram by the same similarity (Liu et al. 2013 Eq. 9: a
+// power vertex is the gradient of the potential on its face), so what is drawn
+// is the power diagram of the same thrust network at another horizontal scale,
+// fitted into the plan's bounding box (the force diagram is often several
+// times larger than the plan). Returns s (1, unmoved, for a point).
+double power_diagram_onto_plan(const Eigen::MatrixX2d& power_vertices, const Eigen::MatrixX2d& plan,
+                               std::vector<glm::vec3>& positions) {
+  positions = points_2d(power_vertices);
+  Eigen::Array2d lo = Eigen::Array2d::Constant(HUGE_VAL), hi = -lo;
+  for (int i = 0; i < power_vertices.rows(); ++i)
+    if (power_vertices.row(i).allFinite()) {
+      lo = lo.min(power_vertices.row(i).transpose().array());
+      hi = hi.max(power_vertices.row(i).transpose().array());
+    }
+  if (plan.rows() == 0 || !(hi > lo).all()) return 1.0;
+  const Eigen::Array2d plan_lo = plan.colwise().minCoeff().transpose().array();
+  const Eigen::Array2d plan_hi = plan.colwise().maxCoeff().transpose().array();
+  const double scale = ((plan_hi - plan_lo) / (hi - lo)).minCoeff();
+  if (!(scale > 0) || !std::isfinite(scale)) return 1.0;
+  const Eigen::Array2d shift = 0.5 * (plan_lo + plan_hi) - scale * 0.5 * (lo + hi);
+  for (int i = 0; i < power_vertices.rows(); ++i)
+    positions[i] = {float(scale * power_vertices(i, 0) + shift[0]), float(scale * power_vertices(i, 1) + shift[1]), 0.f};
+  return scale;
+}
+
 // The form diagram with the power diagram and power circles.
 void build_form_view(const SceneGeometry& geometry, const DisplayOptions& options, const EdgeDrawing& d,
                      ViewContents& form) {
@@ -339,11 +367,19 @@ void build_form_view(const SceneGeometry& geometry, const DisplayOptions& option
   form.kind = ViewKind::Form;
   const bool has_power_diagram = geometry.power_vertices.rows() > 0 && geometry.power_edges.rows() > 0;
   form.title = geometry.has_weights() || has_power_diagram ? "Form + power diagram" : "Form diagram";
-  if (geometry.power_from_force_diagram) form.title += " (from the force diagram)";
   bounds_of(d.plan, form, false);
+  std::vector<glm::vec3> power_positions;
+  if (geometry.power_from_force_diagram) {
+    const double scale = power_diagram_onto_plan(geometry.power_vertices, geometry.vertices.leftCols(2), power_positions);
+    char shown[64];
+    std::snprintf(shown, sizeof shown, " (from the force diagram, x%.3g onto the plan)", scale);
+    form.title += shown;
+  } else {
+    power_positions = points_2d(geometry.power_vertices);
+  }
   if (has_power_diagram && options.show_power_diagram) {
     std::vector<glm::ivec2> power_edges = edges_of(geometry.power_edges);
-    CurveNetwork& power = form.register_curve_network("power diagram", points_2d(geometry.power_vertices),
+    CurveNetwork& power = form.register_curve_network("power diagram", std::move(power_positions),
                                                       std::move(power_edges));
     power.set_uniform(kPowerEdge, 1.0f * px);
     // Where form edges are a few pixels long the cells overlap the form diagram

@@ -174,6 +174,26 @@ TEST(CliWeightsFromReciprocal, BestFitTeaserDoneWhenSequenceDrawsItsPowerDiagram
                                 scene.force_diagram->edges(e, 1) < static_cast<int>(scene.faces.size());
   EXPECT_EQ(static_cast<int>(power->edges.size()), dual_edges_between_faces);
   EXPECT_NE(views[viewer::kFormView].title.find("power diagram"), std::string::npos);
+  EXPECT_NE(views[viewer::kFormView].title.find("onto the plan"), std::string::npos);
+  // Drawn over the plan: one similarity of the integrated diagram (scale and shift) in the plan's box.
+  const Eigen::RowVector2d plan_lo = scene.vertices.leftCols(2).colwise().minCoeff();
+  const Eigen::RowVector2d plan_hi = scene.vertices.leftCols(2).colwise().maxCoeff();
+  const double slack = 1e-5 * (plan_hi - plan_lo).norm();
+  ASSERT_EQ(static_cast<Eigen::Index>(power->nodes.size()), geometry.power_vertices.rows());
+  ASSERT_TRUE(geometry.power_vertices.row(0).allFinite());
+  std::vector<double> scales;  // |drawn_i - drawn_0| / |integrated_i - integrated_0|
+  for (size_t i = 0; i < power->nodes.size(); ++i) {
+    if (!geometry.power_vertices.row(i).allFinite()) continue;
+    const glm::vec3& p = power->nodes[i];
+    EXPECT_GE(p.x, plan_lo.x() - slack);
+    EXPECT_LE(p.x, plan_hi.x() + slack);
+    EXPECT_GE(p.y, plan_lo.y() - slack);
+    EXPECT_LE(p.y, plan_hi.y() + slack);
+    const double integrated = (geometry.power_vertices.row(i) - geometry.power_vertices.row(0)).norm();
+    if (integrated > 1.0) scales.push_back(double(glm::length(p - power->nodes[0])) / integrated);
+  }
+  ASSERT_FALSE(scales.empty());
+  for (double s : scales) EXPECT_NEAR(s, scales.front(), 1e-4 * scales.front());
 
   // A height edit changes nothing the integration reads: the same diagram, from the cache.
   viewer::SceneGeometry updated = geometry;
