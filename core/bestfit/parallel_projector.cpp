@@ -1,8 +1,9 @@
 #include "core/bestfit/parallel_projector.h"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
-#include <algorithm>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <vector>
 
 namespace voussoir {
@@ -15,7 +16,13 @@ struct ParallelProjector::Impl {
   // Constraint rows: a_k . (dV*_head - dV*_tail) = 0.
   std::vector<int> tail, head;
   std::vector<Eigen::Vector2d> row_vector;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factorisation;
+  // P P^T + eps I with its rows in AMD order, factorised as given: apply()
+  // writes row k at position order[k] and apply_transpose() reads it there,
+  // so a solve needs no permutation of its own (the same factorisation and
+  // arithmetic as Eigen's AMD-ordered SimplicialLDLT, without the two
+  // permuted copies per solve, 14 % of a fit's samples at 5,180 vertices).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> factorisation;
+  std::vector<int> order;
   bool empty = true;
   std::vector<int> dual_of_form_edge;          // #E: index into form_* (-1 off Gamma)
   std::vector<int> held_row_edge;              // per row: the held edge it keeps (-1: a parallel row)
@@ -25,13 +32,13 @@ struct ParallelProjector::Impl {
   Eigen::VectorXd apply(const Eigen::MatrixX2d& field) const {  // P g
     Eigen::VectorXd result(static_cast<Eigen::Index>(tail.size()));
     for (size_t k = 0; k < tail.size(); ++k)
-      result(static_cast<Eigen::Index>(k)) = row_vector[k].dot((field.row(head[k]) - field.row(tail[k])).transpose());
+      result(order[k]) = row_vector[k].dot((field.row(head[k]) - field.row(tail[k])).transpose());
     return result;
   }
   Eigen::MatrixX2d apply_transpose(const Eigen::VectorXd& values) const {  // P^T u
     Eigen::MatrixX2d result = Eigen::MatrixX2d::Zero(num_dual, 2);
     for (size_t k = 0; k < tail.size(); ++k) {
-      const Eigen::RowVector2d contribution = values(static_cast<Eigen::Index>(k)) * row_vector[k].transpose();
+      const Eigen::RowVector2d contribution = values(order[k]) * row_vector[k].transpose();
       result.row(head[k]) += contribution;
       result.row(tail[k]) -= contribution;
     }
@@ -84,13 +91,23 @@ ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const
   for (int k = 0; k < m; ++k) triplets.emplace_back(k, k, 1e-12);  // rows can be dependent
   Eigen::SparseMatrix<double> matrix(m, m);
   matrix.setFromTriplets(triplets.begin(), triplets.end());
-  s.factorisation.compute(matrix);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse_order;
+  {
+    const Eigen::SparseMatrix<double> symmetric = matrix.selfadjointView<Eigen::Lower>();  // as SimplicialLDLT orders
+    Eigen::AMDOrdering<int>()(symmetric, inverse_order);
+  }
+  const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation = inverse_order.inverse();
+  s.order.assign(permutation.indices().data(), permutation.indices().data() + m);
+  Eigen::SparseMatrix<double> ordered(m, m);
+  ordered.selfadjointView<Eigen::Upper>() = matrix.selfadjointView<Eigen::Lower>().twistedBy(permutation);
+  s.factorisation.compute(ordered);
   s.empty = false;
 }
 
 ParallelProjector::~ParallelProjector() = default;
 
-Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int refinement_passes, bool adaptive) const {
+Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int refinement_passes, bool adaptive,
+                                            double tolerance) const {
   const Impl& s = *impl_;
   Eigen::MatrixX2d result = field;
   if (!s.empty && !adaptive) {
@@ -121,13 +138,13 @@ Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int r
     for (int pass = 0; pass < std::max(refinement_passes, kRichardsonPasses) && !converged; ++pass) {
       const Eigen::MatrixX2d correction = complement(result);
       result -= correction;
-      converged = pass + 1 >= refinement_passes && !(correction.norm() > kProjectionTolerance * field_norm);
+      converged = pass + 1 >= refinement_passes && !(correction.norm() > tolerance * field_norm);
     }
     if (!converged && refinement_passes > 0) {
       // CG on T d = T q for what the passes left (q = result), q - d.
       Eigen::MatrixX2d residual = complement(result);
       Eigen::MatrixX2d removed = Eigen::MatrixX2d::Zero(field.rows(), 2), direction = residual;
-      const double stop = kProjectionTolerance * field_norm;
+      const double stop = tolerance * field_norm;
       double rr = residual.squaredNorm();
       for (int k = 0; k < kMaxProjectionIterations && rr > stop * stop; ++k) {
         const Eigen::MatrixX2d product = complement(direction);
@@ -150,7 +167,14 @@ Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int r
   return result;
 }
 
-bool ParallelProjector::hold(int edge) {
+Eigen::MatrixX2d ParallelProjector::project_if_outside(const Eigen::MatrixX2d& field, double tolerance) const {
+  const Impl& s = *impl_;
+  if (!s.empty && !(s.apply(field).cwiseAbs().maxCoeff() <= tolerance * field.norm()))
+    return project(field, 2, true, tolerance);
+  return field;
+}
+
+bool ParallelProjector::hold(int edge, bool second_projection) {
   Impl& s = *impl_;
   if (edge < 0 || edge >= static_cast<int>(s.dual_of_form_edge.size()) || s.dual_of_form_edge[edge] < 0) return false;
   const int k = s.dual_of_form_edge[edge];
@@ -158,8 +182,9 @@ bool ParallelProjector::hold(int edge) {
   Eigen::MatrixX2d row = Eigen::MatrixX2d::Zero(s.num_dual, 2);
   row.row(s.form_head[k]) += along.transpose();
   row.row(s.form_tail[k]) -= along.transpose();
-  Eigen::MatrixX2d u = project(row);
-  u = project(u);  // once more: u must lie in the subspace to round-off
+  const double tolerance = second_projection ? kProjectionTolerance : kHoldTolerance;
+  Eigen::MatrixX2d u = project(row, 2, true, tolerance);
+  u = second_projection ? project(u) : project_if_outside(u, tolerance);  // once more: u must lie in the subspace
   const double length = u.norm();
   // A short u is the difference of two nearly equal vectors: the row is
   // implied by the others, or nearly so, and u / |u| would be mostly the
@@ -184,13 +209,19 @@ Eigen::VectorXd ParallelProjector::held_multipliers(const Eigen::MatrixX2d& fiel
   for (int pass = 0; pass < 2; ++pass) mu += s.factorisation.solve(s.apply(rows_part - s.apply_transpose(mu)));
   // A held row is e_e / |e_e| = |e_e| c_e on the dual edge.
   for (size_t k = 0; k < s.held_row_edge.size(); ++k)
-    if (s.held_row_edge[k] >= 0) multipliers(s.held_row_edge[k]) = mu(static_cast<Eigen::Index>(k)) * s.held_row_length[k];
+    if (s.held_row_edge[k] >= 0) multipliers(s.held_row_edge[k]) = mu(s.order[k]) * s.held_row_length[k];
   return multipliers;
 }
 
 int ParallelProjector::num_updates() const { return static_cast<int>(impl_->downdates.size()); }
 
 const Eigen::MatrixX2d& ParallelProjector::last_downdate() const { return impl_->downdates.back(); }
+
+const Eigen::MatrixX2d& ParallelProjector::downdate(int k) const { return impl_->downdates[static_cast<size_t>(k)]; }
+
+void ParallelProjector::keep_downdates(int count) {
+  if (count < num_updates()) impl_->downdates.resize(static_cast<size_t>(std::max(count, 0)));
+}
 
 Eigen::MatrixX2d ParallelProjector::densities_transpose_times(const Eigen::VectorXd& density_gradient) const {
   const Impl& s = *impl_;

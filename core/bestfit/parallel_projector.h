@@ -44,19 +44,37 @@ class ParallelProjector {
   static constexpr double kProjectionTolerance = 1e-12;
   static constexpr double kSmallestCurvature = 1e-6;
   static constexpr int kRichardsonPasses = 4;
-  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field, int refinement_passes = 2, bool adaptive = true) const;
+  // tolerance: in units of |g|, for the adaptive passes and CG.
+  Eigen::MatrixX2d project(const Eigen::MatrixX2d& field, int refinement_passes = 2, bool adaptive = true,
+                           double tolerance = kProjectionTolerance) const;
+  // project(field) unless every row of P field is at most
+  // tolerance |field| (no solve then): for a field made of
+  // projected ones (an L-BFGS direction from projected pairs), whose rows are
+  // the constraints' own round-off.
+  Eigen::MatrixX2d project_if_outside(const Eigen::MatrixX2d& field, double tolerance = kProjectionTolerance) const;
   // Edge e (in Gamma) also keeps its force density from now on: a rank-one
   // downdate of the projector. Returns false, changing nothing, when the row
   // is implied by the rows already there or so nearly implied that the
   // downdate would be ill-conditioned (|Pi p| < kMinimumDowndate |p|): the
   // caller then refactorises with the edge held (the constructor), which is
   // exact either way.
+  // second_projection = false (the fine meshes' bent steps, which hold
+  // several edges each): the projection of p stops at kHoldTolerance |p|, and
+  // u is projected once more only when it is outside (project_if_outside).
+  // Measured at 5,180 vertices: a hold took 6-7 solves (the passes rarely
+  // converged at 1e-12 with many rows held, and CG took the rest). Its error
+  // is transient: Gamma*'s periodic re-projection puts held edges back at zero
+  // force, and a rebuild after max_projector_updates replaces u by the rows.
   static constexpr double kMinimumDowndate = 1e-3;
-  bool hold(int edge);
-  // Rank-one downdates applied since the factorisation, and the last one's
-  // unit field u (requires num_updates() > 0).
+  static constexpr double kHoldTolerance = 1e-10;
+  bool hold(int edge, bool second_projection = true);
+  // Rank-one downdates applied since the factorisation, the last one's and
+  // downdate k's unit field u (requires num_updates() > 0, 0 <= k < num_updates()).
   int num_updates() const;
   const Eigen::MatrixX2d& last_downdate() const;
+  const Eigen::MatrixX2d& downdate(int k) const;
+  // Undoes the downdates after the first `count` (a search path's tentative holds).
+  void keep_downdates(int count);
   // #E Lagrange multipliers of the edges held at construction (0 elsewhere)
   // for a #D by 2 field g: g = Pi g + sum over rows of mu_k p_k, and lambda_e
   // the multiplier of held edge e in units of c_e = B^T 1_e (the gradient of

@@ -61,8 +61,9 @@ TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
 }
 
 // hold(e) (a rank-one downdate) spans the same subspace as a projector
-// factorised with e held, on several random active sets; holding an edge twice
-// changes nothing.
+// factorised with e held, on several random active sets, with u projected
+// twice or once (second_projection false); holding an edge twice changes
+// nothing; keep_downdates(0) gives the factorised projector back.
 TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
   PlanDomain domain;
   domain.outer = circle_polygon({0, 0}, 1, 30);
@@ -77,7 +78,8 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
     if (topology.in_form[e]) form_edges.push_back(static_cast<int>(e));
   std::mt19937 random(7);
   std::normal_distribution<double> normal;
-  for (int trial = 0; trial < 4; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
+    const bool second_projection = trial % 2 == 0;
     std::vector<bool> initially(edges.rows(), false), finally(edges.rows(), false);
     std::vector<int> later;
     for (int e : form_edges) {
@@ -88,7 +90,7 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
     ParallelProjector updated(topology, d.vertices, edges, initially);
     // A hold may be implied by the rows already there (then it adds nothing).
     int added = 0;
-    for (int e : later) added += updated.hold(e);
+    for (int e : later) added += updated.hold(e, second_projection);
     EXPECT_EQ(updated.num_updates(), added);
     EXPECT_GT(added, 0);
     ASSERT_FALSE(later.empty());
@@ -103,6 +105,10 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
     const Eigen::VectorXd change = updated.densities_times(a);
     for (Eigen::Index e = 0; e < edges.rows(); ++e)
       if (finally[e]) EXPECT_NEAR(change(e), 0, 1e-8 * change.cwiseAbs().maxCoeff());
+    const ParallelProjector initial(topology, d.vertices, edges, initially);
+    updated.keep_downdates(0);
+    EXPECT_EQ(updated.num_updates(), 0);
+    EXPECT_EQ(updated.project(field), initial.project(field));
   }
 }
 
