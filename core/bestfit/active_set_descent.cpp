@@ -12,6 +12,7 @@
 #include "core/bestfit/lbfgs_direction.h"
 #include "core/bestfit/loads_jacobian.h"
 #include "core/bestfit/parallel_projector.h"
+#include "core/bestfit/projected_path.h"
 
 namespace voussoir {
 namespace {
@@ -52,31 +53,6 @@ Eigen::MatrixX2d gauss_newton_direction(const FitObjective& objective, const Par
   return projector.project(direction);
 }
 
-// How far a step along density_change may go before an edge that is free
-// (in Gamma, not held) reaches zero force, which edge that is (-1: none), and
-// the largest relative change of a force density per unit step.
-struct StepBound {
-  double largest_step = std::numeric_limits<double>::infinity();
-  int blocking = -1;
-  double relative_change = 0;
-};
-
-StepBound compressive_step_bound(const ForceDiagramTopology& topology, const std::vector<bool>& held,
-                                 const Eigen::VectorXd& exact, const Eigen::VectorXd& density_change) {
-  StepBound bound;
-  const double typical = exact.cwiseAbs().maxCoeff();
-  for (Eigen::Index e = 0; e < exact.size(); ++e) {
-    if (!topology.in_form[e] || held[e]) continue;
-    if (density_change(e) < 0 && std::max(exact(e), 0.0) / -density_change(e) < bound.largest_step) {
-      bound.largest_step = std::max(exact(e), 0.0) / -density_change(e);
-      bound.blocking = static_cast<int>(e);
-    }
-    bound.relative_change =
-        std::max(bound.relative_change, std::abs(density_change(e)) / std::max(exact(e), 1e-3 * typical));
-  }
-  return bound;
-}
-
 // The descent's state and its stages: one step is evaluate (loads,
 // factorisation, f), direction (projected gradient, L-BFGS pair or
 // Gauss-Newton), line search (bounded by the first edge reaching zero force)
@@ -98,6 +74,10 @@ class ActiveSetDescent {
         use_gauss_newton_(options.gauss_newton || options.start_with_polish),
         keep_pairs_on_hold_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
                             options.keep_pairs_from_vertices),
+        bends_per_step_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
+                                options.bend_from_vertices
+                            ? options.max_bends_per_step
+                            : 0),
         polish_steps_(options.gauss_newton ? 0 : options.gauss_newton_polish),
         phase_end_(options.start_with_polish ? polish_steps_ : options.first_phase_steps),
         polishing_(options.start_with_polish),
@@ -114,22 +94,28 @@ class ActiveSetDescent {
   enum class Next { Step, Stop };
   struct LineSearch {
     bool accepted = false;
-    bool at_bound = false;
+    bool at_bound = false;  // the accepted step ends where path.blocking reaches zero force
     double step = 0;
     double energy = 0;
     Eigen::VectorXd heights, loads;  // with consistent loads: the trial's heights and their loads
+    ProjectedPath path;              // the step's path (bends only from bend_from_vertices on)
+    int bends = 0;                   // bends of the path passed by the accepted step
   };
 
   void forget_pairs();
   void restart();
   void hold_edge(int e);
+  void project_pairs(const Eigen::MatrixX2d& u);
+  Eigen::MatrixX2d project_direction(const Eigen::MatrixX2d& direction) const;
+  void accept_bends(const LineSearch& search);
   Eigen::VectorXd held_edge_multipliers(const Eigen::VectorXd& density_gradient, double& largest) const;
   bool release(const Eigen::VectorXd& density_gradient);
   bool release_all_negative(const Eigen::VectorXd& density_gradient);
   bool start_polish(int iteration);
   bool evaluate_state(std::string& failure);
   void record_pair(const Eigen::MatrixX2d& gradient);
-  LineSearch line_search(const Eigen::VectorXd& density_change, double slope, const StepBound& bound);
+  LineSearch line_search(const Eigen::MatrixX2d& direction, const Eigen::MatrixX2d& gradient, double slope,
+                         const StepBound& bound);
   static constexpr int kSettleRounds = 50;
   static constexpr double kSettleTolerance = 1e-8;
   bool settle_here(Eigen::VectorXd& loads);
@@ -172,6 +158,7 @@ class ActiveSetDescent {
   bool evaluated_at_state_ = false;   // loads_ and energy_ are already those of the state
   bool use_gauss_newton_;
   const bool keep_pairs_on_hold_;
+  const int bends_per_step_;  // edges a step may hold on its way (projected_path.h)
   const int polish_steps_;
   int phase_end_, cycles_ = 0;
   bool polishing_;
@@ -213,21 +200,33 @@ void ActiveSetDescent::restart() {
 // L-BFGS pairs are dropped (on small meshes keeping them fitted the stairs
 // and the teaser worse), or from keep_pairs_from_vertices on projected into the
 // smaller subspace: on fine meshes an edge is held every few steps, and
-// dropping the pairs each time made L-BFGS a steepest descent.
+// dropping the pairs each time made L-BFGS a steepest descent. There a
+// rebuild after max_projector_updates downdates keeps them too: it spans the
+// same subspace as the downdates.
 void ActiveSetDescent::hold_edge(int e) {
   held_[e] = true;
+  if (keep_pairs_on_hold_) {
+    if (!projector_->hold(e, false)) {
+      restart();
+      return;
+    }
+    ++result_.active_set_changes;
+    project_pairs(projector_->last_downdate());
+    if (projector_->num_updates() >= options_.max_projector_updates)
+      projector_ = std::make_unique<ParallelProjector>(topology_, plan_, edges_, held_);
+    return;
+  }
   if (projector_->num_updates() >= options_.max_projector_updates || !projector_->hold(e)) {
     restart();
     return;
   }
   ++result_.active_set_changes;
-  if (!keep_pairs_on_hold_) {
-    forget_pairs();
-    return;
-  }
-  // The pairs projected into the smaller subspace (the downdate's u
-  // removed); a pair whose curvature s.y is no longer positive is dropped.
-  const Eigen::MatrixX2d& u = projector_->last_downdate();
+  forget_pairs();
+}
+
+// The L-BFGS pairs projected into the subspace left by downdate u (u removed);
+// a pair whose curvature s.y is no longer positive is dropped.
+void ActiveSetDescent::project_pairs(const Eigen::MatrixX2d& u) {
   for (FieldHistory* history : {&s_history_, &y_history_})
     for (Eigen::MatrixX2d& pair : *history) pair -= field_dot(u, pair) * u;
   if (previous_gradient_.size()) previous_gradient_ -= field_dot(u, previous_gradient_) * u;
@@ -241,6 +240,28 @@ void ActiveSetDescent::hold_edge(int e) {
   }
   s_history_.swap(s_kept), y_history_.swap(y_kept);
   gain_window_.clear();
+}
+
+// An L-BFGS direction is made of the projected gradient and projected pairs:
+// with bent steps (fine meshes) it is projected only when its rows say it
+// left the subspace; Gamma*'s periodic re-projection stays whole.
+Eigen::MatrixX2d ActiveSetDescent::project_direction(const Eigen::MatrixX2d& direction) const {
+  return bends_per_step_ > 0 ? projector_->project_if_outside(direction) : projector_->project(direction);
+}
+
+// The edges an accepted step held on its way (its path's bends passed; the
+// projector already holds them) join the active set; the pairs follow them
+// into the smaller subspace. A rebuild after max_projector_updates, as in hold_edge.
+void ActiveSetDescent::accept_bends(const LineSearch& search) {
+  for (int k = 0; k < search.bends; ++k) {
+    held_[static_cast<size_t>(search.path.bend_edges[static_cast<size_t>(k)])] = true;
+    ++result_.active_set_changes;
+    if (keep_pairs_on_hold_)
+      project_pairs(projector_->downdate(search.path.first_downdate + k));
+  }
+  if (search.bends > 0 && !keep_pairs_on_hold_) forget_pairs();
+  if (search.bends > 0 && projector_->num_updates() >= options_.max_projector_updates)
+    projector_ = std::make_unique<ParallelProjector>(topology_, plan_, edges_, held_);
 }
 
 // The held edges' Lagrange multipliers in the parallel subspace (#E, 0 off
@@ -358,27 +379,37 @@ void ActiveSetDescent::record_pair(const Eigen::MatrixX2d& gradient) {
   previous_gradient_ = gradient;
 }
 
-// Armijo backtracking along density_change (at most 40 halvings); the first
+// Armijo backtracking along the step's path (at most 40 halvings); the first
 // trial is 1 (0.2 / the largest relative change of a w for a first L-BFGS
-// step), cut at the first free edge reaching zero force.
-ActiveSetDescent::LineSearch ActiveSetDescent::line_search(const Eigen::VectorXd& density_change, double slope,
+// step). The path bends at free edges reaching zero force (at most
+// bends_per_step_ of them, projected_path.h) and is cut at the next one; a
+// shorter trial undoes the bends it does not reach.
+ActiveSetDescent::LineSearch ActiveSetDescent::line_search(const Eigen::MatrixX2d& direction,
+                                                          const Eigen::MatrixX2d& gradient, double slope,
                                                           const StepBound& bound) {
   LineSearch search;
   search.energy = energy_;
-  double trial_step =
+  const double first_trial =
       (s_history_.empty() && !use_gauss_newton_) ? 0.2 / std::max(bound.relative_change, 1e-300) : 1.0;
-  if (trial_step >= bound.largest_step) trial_step = bound.largest_step, search.at_bound = true;
+  search.path = projected_path(*projector_, topology_, held_, exact_, direction, gradient, slope, first_trial,
+                               bends_per_step_, options_.max_projector_updates);
+  double trial_step = search.path.end;
+  search.at_bound = search.path.blocking >= 0;
   if (trial_step > 0)
     for (int halving = 0; halving < 40 && !search.accepted; ++halving, trial_step /= 2) {
       if (halving > 0) search.at_bound = false;
-      Eigen::VectorXd trial_densities = exact_ + trial_step * density_change;
+      const double mean_slope = search.path.mean_slope(trial_step);
+      if (!(mean_slope < 0)) continue;
+      Eigen::VectorXd trial_densities = exact_ + search.path.density_change(trial_step);
       floor_force_densities(trial_densities, topology_);
       if (!objective_.set_force_densities(trial_densities, loads_, targets_)) continue;
       search.energy = objective_.energy(targets_);
       if (consistent_loads_ && !own_loads_energy(search)) continue;
-      search.accepted = search.energy <= energy_ + 1e-4 * trial_step * slope;
+      search.accepted = search.energy <= energy_ + 1e-4 * trial_step * mean_slope;
     }
   search.step = trial_step * 2;  // undo the loop's last halving
+  search.bends = search.accepted ? search.path.segments_before(search.step) - 1 : 0;
+  projector_->keep_downdates(search.path.first_downdate + search.bends);
   return search;
 }
 
@@ -444,7 +475,7 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
   record_pair(gradient);
   Eigen::MatrixX2d direction =
       use_gauss_newton_ ? gauss_newton_direction(objective_, *projector_, gradient, options_.cg_iterations)
-                        : projector_->project(lbfgs_direction(gradient, s_history_, y_history_));
+                        : project_direction(lbfgs_direction(gradient, s_history_, y_history_));
   double slope = field_dot(direction, gradient);
   if (!(slope < 0)) {
     s_history_.clear(), y_history_.clear();
@@ -454,23 +485,25 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
   // Stationary in the current subspace.
   if (!(slope < 0)) return stop_or_switch(density_gradient, iteration, StopReason::Stationary);
   // The step keeps every force density >= 0 (compression).
-  const Eigen::VectorXd density_change = projector_->densities_times(direction);
-  const StepBound bound = compressive_step_bound(topology_, held_, exact_, density_change);
-  const LineSearch search = line_search(density_change, slope, bound);
+  const StepBound bound =
+      compressive_step_bound(topology_, held_, exact_, projector_->densities_times(direction));
+  const LineSearch search = line_search(direction, gradient, slope, bound);
   if (!search.accepted) {
     factorised_at_state_ = false;  // the last trial's factorisation is in the objective
-    if (search.at_bound && bound.blocking >= 0 && bound.largest_step <= 0) {  // already at zero force: hold it
+    if (bound.blocking >= 0 && bound.largest_step <= 0) {  // already at zero force: hold it
       hold_edge(bound.blocking);
       return Next::Step;
     }
     // No decrease along the reciprocal-constrained direction: a local minimum.
     return stop_or_switch(density_gradient, iteration, StopReason::Stationary);
   }
-  dual_ += search.step * direction;
+  const Eigen::MatrixX2d move = search.path.displacement(search.step);
+  dual_ += move;
+  s_history_.push_back(move);
+  step_pending_ = true;
+  accept_bends(search);
   if ((options_.step_offset + result_.iterations) % 16 == 0)
     dual_ = projector_->project(dual_);  // removes accumulated round-off
-  s_history_.push_back(search.step * direction);
-  step_pending_ = true;
   exact_ = reciprocal_force_densities(topology_, plan_, dual_, edges_);
   if (consistent_loads_) {
     heights_ = search.heights;
@@ -491,8 +524,8 @@ ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& f
     reason_ = StopReason::ConvergedGain;
     return Next::Stop;
   }
-  if (search.at_bound && bound.blocking >= 0) {
-    hold_edge(bound.blocking);
+  if (search.at_bound) {
+    hold_edge(search.path.blocking);
     return Next::Step;
   }
   // An L-BFGS phase (or Gauss-Newton throughout) ends when its steps no longer pay.

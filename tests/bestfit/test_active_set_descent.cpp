@@ -1,7 +1,8 @@
 // The active-set descent (Panozzo et al. 2013 Sec. 5.2, Eq. 18-19): with
 // the L-BFGS pairs kept across held edges (keep_pairs_from_vertices), the
-// periodic release of held edges (release_every) or the loads following the
-// heights within a step (consistent_loads_from_vertices) every iterate stays
+// periodic release of held edges (release_every), the loads following the
+// heights within a step (consistent_loads_from_vertices) or steps that bend
+// at edges reaching zero force (bend_from_vertices) every iterate stays
 // reciprocal and compressive, as with the defaults.
 
 #include "core/bestfit/active_set_descent.h"
@@ -20,19 +21,22 @@ TEST(ActiveSetDescent, KeptPairsAndReleasesKeepEveryIterateReciprocalAndCompress
   // Its concave skirts drive edges to zero force, so edges are held.
   const test_support::BumpsProblem bumps(0.1);
   struct Variant {
-    int keep_pairs_from_vertices, release_every, consistent_loads_from_vertices;
+    int keep_pairs_from_vertices, release_every, consistent_loads_from_vertices, bend_from_vertices;
   };
-  for (const Variant variant :
-       {Variant{0, 0, INT_MAX}, Variant{INT_MAX, 0, INT_MAX}, Variant{0, 25, INT_MAX}, Variant{0, 0, 0}}) {
+  for (const Variant variant : {Variant{0, 0, INT_MAX, INT_MAX}, Variant{INT_MAX, 0, INT_MAX, INT_MAX},
+                                Variant{0, 25, INT_MAX, INT_MAX}, Variant{0, 0, 0, INT_MAX}, Variant{0, 0, INT_MAX, 0},
+                                Variant{0, 0, 0, 0}}) {
     SCOPED_TRACE(testing::Message() << "keep pairs from " << variant.keep_pairs_from_vertices << ", release every "
                                     << variant.release_every << ", consistent loads from "
-                                    << variant.consistent_loads_from_vertices);
+                                    << variant.consistent_loads_from_vertices << ", bends from "
+                                    << variant.bend_from_vertices);
     BestFitOptions options;
     options.method = DescentMethod::ReciprocalLBFGS;
     options.max_iterations = 400;
     options.active_set.keep_pairs_from_vertices = variant.keep_pairs_from_vertices;
     options.active_set.release_every = variant.release_every;
     options.active_set.consistent_loads_from_vertices = variant.consistent_loads_from_vertices;
+    options.active_set.bend_from_vertices = variant.bend_from_vertices;
     const BestFitResult result = best_fit(bumps.input, options);
     ASSERT_TRUE(result.success) << result.message;
     EXPECT_GT(result.active_set.changes, 0) << "no edge was held: the test does not exercise the pairs";
