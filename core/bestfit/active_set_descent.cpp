@@ -53,6 +53,16 @@ Eigen::MatrixX2d gauss_newton_direction(const FitObjective& objective, const Par
   return projector.project(direction);
 }
 
+// Steps bend from bend_from_vertices unsupported vertices on, while the loads
+// are held within a step: with them following the heights (Bumps at 20,600
+// vertices) the bent descent stalled, d_H 0.022 after 300 steps, f falling
+// 0.01 % over 50 of them.
+bool bent_steps(const std::vector<bool>& supported, const ActiveSetDescentOptions& options) {
+  const auto unsupported = std::count(supported.begin(), supported.end(), false);
+  return unsupported >= options.bend_from_vertices &&
+         (options.load_faces.empty() || unsupported < options.consistent_loads_from_vertices);
+}
+
 // The descent's state and its stages: one step is evaluate (loads,
 // factorisation, f), direction (projected gradient, L-BFGS pair or
 // Gauss-Newton), line search (bounded by the first edge reaching zero force)
@@ -74,10 +84,7 @@ class ActiveSetDescent {
         use_gauss_newton_(options.gauss_newton || options.start_with_polish),
         keep_pairs_on_hold_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
                             options.keep_pairs_from_vertices),
-        bends_per_step_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
-                                options.bend_from_vertices
-                            ? options.max_bends_per_step
-                            : 0),
+        bends_per_step_(bent_steps(objective.supported(), options) ? options.max_bends_per_step : 0),
         polish_steps_(options.gauss_newton ? 0 : options.gauss_newton_polish),
         phase_end_(options.start_with_polish ? polish_steps_ : options.first_phase_steps),
         polishing_(options.start_with_polish),

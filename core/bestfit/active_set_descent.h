@@ -75,11 +75,12 @@ struct ActiveSetDescentOptions {
   // the L-BFGS pairs (projected into the smaller subspace) instead of
   // dropping them (0: always; INT_MAX: never).
   int keep_pairs_from_vertices = 2000;
-  // From this many unsupported vertices on, a step does not end at the first
-  // free edge reaching zero force: it holds the edge there and goes on in the
-  // smaller subspace (projected_path.h), holding up to max_bends_per_step edges
-  // (INT_MAX: never). Bumps at 5,180 vertices held one edge per step in 4,580
-  // of its 7,419 steps to convergence.
+  // From this many unsupported vertices on (and below
+  // consistent_loads_from_vertices, where the bent descent stalled), a step
+  // does not end at the first free edge reaching zero force: it holds the
+  // edge there and goes on in the smaller subspace (projected_path.h),
+  // holding up to max_bends_per_step edges (INT_MAX: never). Bumps at 5,180
+  // vertices held one edge per step in 4,580 of its 7,419 steps to convergence.
   int bend_from_vertices = 2000;
   int max_bends_per_step = 16;
   // From this many unsupported vertices on (and with load_faces given), the

@@ -24,8 +24,8 @@ TEST(ActiveSetDescent, KeptPairsAndReleasesKeepEveryIterateReciprocalAndCompress
     int keep_pairs_from_vertices, release_every, consistent_loads_from_vertices, bend_from_vertices;
   };
   for (const Variant variant : {Variant{0, 0, INT_MAX, INT_MAX}, Variant{INT_MAX, 0, INT_MAX, INT_MAX},
-                                Variant{0, 25, INT_MAX, INT_MAX}, Variant{0, 0, 0, INT_MAX}, Variant{0, 0, INT_MAX, 0},
-                                Variant{0, 0, 0, 0}}) {
+                                Variant{0, 25, INT_MAX, INT_MAX}, Variant{0, 0, 0, INT_MAX},
+                                Variant{0, 0, INT_MAX, 0}}) {
     SCOPED_TRACE(testing::Message() << "keep pairs from " << variant.keep_pairs_from_vertices << ", release every "
                                     << variant.release_every << ", consistent loads from "
                                     << variant.consistent_loads_from_vertices << ", bends from "
