@@ -15,7 +15,7 @@ namespace voussoir::cli {
 void add_form_diagram_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, pattern, heuristics;
-    double edge_length = 0, supported_edge_weight = 0, anticlastic_threshold = 0;
+    double edge_length = 0, supported_edge_weight = 0, anticlastic_threshold = 0, anticlastic_ratio = 0;
     int target_vertices = 0, samples = 0;
   };
   auto args = std::make_shared<Arguments>();
@@ -43,6 +43,11 @@ void add_form_diagram_command(CLI::App& app) {
                           "With --heuristics all: triangles follow the minimal curvature where K < -T (largest "
                           "|k|)^2 (0.0001)")
           ->check(CLI::Range(0.0, 1.0));
+  auto* anticlastic_ratio =
+      command->add_option("--anticlastic-ratio", args->anticlastic_ratio,
+                          "With --heuristics all: heuristic 2 only where also k_max > R |k_min|, so weakly "
+                          "anticlastic parts stay free (0.3333; 0: every anticlastic triangle)")
+          ->check(CLI::Range(0.0, 1.0));
   auto* edge_length = command->add_option("--edge-length", args->edge_length, "Edge length h of Gamma_+")
                           ->check(CLI::PositiveNumber);
   auto* target_vertices = command->add_option("--target-vertices", args->target_vertices,
@@ -50,8 +55,8 @@ void add_form_diagram_command(CLI::App& app) {
                               ->check(CLI::Range(4, 1000000));
   auto* samples = command->add_option("--samples", args->samples, "Vertices of the dense plan mesh M (10000)")
                       ->check(CLI::Range(100, 10000000));
-  command->callback([args, pattern, heuristics, supported_edge_weight, anticlastic_threshold, edge_length,
-                     target_vertices, samples] {
+  command->callback([args, pattern, heuristics, supported_edge_weight, anticlastic_threshold, anticlastic_ratio,
+                     edge_length, target_vertices, samples] {
     Scene scene = read_scene(args->input);
     SceneFormDiagramOverrides overrides;
     overrides.pattern = pattern->count() ? parse_form_diagram_pattern(args->pattern, "--pattern")
@@ -59,6 +64,7 @@ void add_form_diagram_command(CLI::App& app) {
     if (heuristics->count()) overrides.heuristics = parse_field_heuristics(args->heuristics, "--heuristics");
     if (supported_edge_weight->count()) overrides.supported_edge_weight = args->supported_edge_weight;
     if (anticlastic_threshold->count()) overrides.anticlastic_threshold = args->anticlastic_threshold;
+    if (anticlastic_ratio->count()) overrides.anticlastic_ratio = args->anticlastic_ratio;
     if (edge_length->count()) overrides.edge_length = args->edge_length;
     if (target_vertices->count()) overrides.target_vertices = args->target_vertices;
     if (samples->count()) overrides.samples = args->samples;

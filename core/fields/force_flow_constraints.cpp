@@ -268,6 +268,9 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
   if (!(options.supported_edge_weight >= 0) || !std::isfinite(options.supported_edge_weight))
     throw InputError(options.source, "supported_edge_weight", "is " + std::to_string(options.supported_edge_weight),
                      "use a finite weight >= 0 (0: supports do not constrain the field)");
+  if (!(options.anticlastic_ratio >= 0 && options.anticlastic_ratio <= 1))
+    throw InputError(options.source, "anticlastic_ratio", "is " + std::to_string(options.anticlastic_ratio),
+                     "use a ratio from 0 to 1 (0: every anticlastic triangle is constrained)");
   ForceFlowConstraints result;
   if (options.heuristics == FieldHeuristics::None) return result;
 
@@ -305,7 +308,8 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
   const CurvatureDirections& c = result.curvature;
   const double largest = c.k_max.size() ? std::max(c.k_max.cwiseAbs().maxCoeff(), c.k_min.cwiseAbs().maxCoeff()) : 0;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    if (!hard[t] && c.gaussian[t] < -options.anticlastic_threshold * largest * largest) {
+    if (!hard[t] && c.gaussian[t] < -options.anticlastic_threshold * largest * largest &&
+        c.k_max[t] > options.anticlastic_ratio * -c.k_min[t]) {
       result.constraints.soft_triangles.push_back(static_cast<int>(t));
       result.constraints.soft_angles.push_back(c.min_direction[t]);
       result.constraints.soft_weights.push_back(options.omega);

@@ -72,6 +72,7 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["gamma_faces"] = result.gamma_faces.faces;
   report["cell_quad_share"] = quality.quad_share;
   report["anticlastic_threshold"] = result.spec.anticlastic_threshold;
+  report["anticlastic_ratio"] = result.spec.anticlastic_ratio;
   report["valence4_share"] = quality.valence4_share;
   report["edge_length_share_in_range"] = quality.length_share_in_range;
   report["chain_distance"] = quality.chain_distance;
@@ -97,6 +98,7 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.heuristics.heuristics = result.spec.heuristics;
   options.heuristics.supported_edge_weight = result.spec.supported_edge_weight;
   options.heuristics.anticlastic_threshold = result.spec.anticlastic_threshold;
+  options.heuristics.anticlastic_ratio = result.spec.anticlastic_ratio;
   options.heuristics.source = source;
   result.field = compute_form_diagram_field(domain, target, constraints, options);
 
@@ -152,6 +154,7 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
     spec.heuristics = parse_field_heuristics(text("heuristics"), source, "bestfit.domain.heuristics");
   if (domain.contains("supported_edge_weight")) spec.supported_edge_weight = number("supported_edge_weight");
   if (domain.contains("anticlastic_threshold")) spec.anticlastic_threshold = number("anticlastic_threshold");
+  if (domain.contains("anticlastic_ratio")) spec.anticlastic_ratio = number("anticlastic_ratio");
   if (domain.contains("edge_length")) spec.edge_length = number("edge_length");
   if (domain.contains("target_vertices")) spec.target_vertices = static_cast<int>(std::min(number("target_vertices"), 1e9));
   if (domain.contains("samples")) spec.samples = static_cast<int>(std::min(number("samples"), 1e9));
@@ -159,6 +162,7 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
   if (overrides.heuristics) spec.heuristics = *overrides.heuristics;
   if (overrides.supported_edge_weight) spec.supported_edge_weight = *overrides.supported_edge_weight;
   if (overrides.anticlastic_threshold) spec.anticlastic_threshold = *overrides.anticlastic_threshold;
+  if (overrides.anticlastic_ratio) spec.anticlastic_ratio = *overrides.anticlastic_ratio;
   if (overrides.edge_length) spec.edge_length = *overrides.edge_length;
   if (overrides.target_vertices) spec.target_vertices = *overrides.target_vertices;
   if (overrides.samples) spec.samples = *overrides.samples;
@@ -169,6 +173,10 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
     throw InputError(source, "bestfit.domain.anticlastic_threshold", "must be from 0 to 1",
                      "give the share of the largest squared curvature that -K must exceed for heuristic 2 (default "
                      "0.0001; docs/fields.md)");
+  if (!(spec.anticlastic_ratio >= 0 && spec.anticlastic_ratio <= 1))
+    throw InputError(source, "bestfit.domain.anticlastic_ratio", "must be from 0 to 1",
+                     "give the share of |k_min| that k_max must exceed for heuristic 2 (default 0.3333; 0: every "
+                     "anticlastic triangle; docs/fields.md)");
   if (!(spec.edge_length >= 0) || !std::isfinite(spec.edge_length))
     throw InputError(source, "bestfit.domain.edge_length", "must be a finite length > 0", "give h in scene units");
   if (spec.target_vertices < 4 || spec.target_vertices > kMaxGeneratedVertices)

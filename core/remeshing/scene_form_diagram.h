@@ -24,8 +24,8 @@ namespace voussoir {
 
 enum class FormDiagramPattern { Lattice, ForceFlow };
 
-// `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `anticlastic_threshold`, `edge_length`,
-// `target_vertices`, `samples`.
+// `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `anticlastic_threshold`,
+// `anticlastic_ratio`, `edge_length`, `target_vertices`, `samples`.
 struct FormDiagramSpec {
   FormDiagramPattern pattern = FormDiagramPattern::Lattice;
   FieldHeuristics heuristics = FieldHeuristics::All;
@@ -35,6 +35,8 @@ struct FormDiagramSpec {
   double supported_edge_weight = ForceFlowOptions().supported_edge_weight;  // with `all` (core/fields/force_flow_constraints.h)
   // With `all`: heuristic 2 constrains triangles with K < -threshold (largest |k|)^2 (docs/fields.md).
   double anticlastic_threshold = ForceFlowOptions().anticlastic_threshold;
+  // ... and k_max > ratio |k_min|: weakly anticlastic parts stay free (core/fields/force_flow_constraints.h).
+  double anticlastic_ratio = ForceFlowOptions().anticlastic_ratio;
 };
 
 // What the command line may set over the block.
@@ -46,6 +48,7 @@ struct SceneFormDiagramOverrides {
   std::optional<int> samples;
   std::optional<double> supported_edge_weight;
   std::optional<double> anticlastic_threshold;
+  std::optional<double> anticlastic_ratio;
 };
 
 // "lattice" or "force-flow"; anything else is an InputError naming `element`.

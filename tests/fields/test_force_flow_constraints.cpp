@@ -83,6 +83,31 @@ TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
   EXPECT_EQ(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, dome).anticlastic_triangles, 0);
 }
 
+// Heuristic 2 only where k_max > anticlastic_ratio |k_min| (Panozzo Fig. 5:
+// the constraint is there so that a direction of the pattern arches). On a
+// barrel with a slight sag across, z = 0.5 - 0.5 x^2 + 0.05 y^2 (K < 0
+// everywhere, k_max / |k_min| about 0.1), every orientation arches: no
+// triangle is constrained at the default 1/3, all of them at 0.
+TEST(ForceFlowConstraints, WeaklyAnticlasticTrianglesStayFree) {
+  PlanMeshConstraints pc;
+  pc.supports.whole_boundary = true;
+  const Meshed m = mesh(square(0.5), pc);
+  const FunctionTarget barrel([](double x, double y) { return 0.5 - 0.5 * x * x + 0.05 * y * y; });
+  ForceFlowOptions options;
+  const ForceFlowConstraints weak = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, barrel, options);
+  for (Eigen::Index t = 0; t < m.r.mesh.triangles.rows(); ++t) {
+    ASSERT_LT(weak.curvature.gaussian[t], 0);
+    ASSERT_LT(weak.curvature.k_max[t], 0.2 * -weak.curvature.k_min[t]);
+  }
+  EXPECT_EQ(weak.anticlastic_triangles, 0);
+  EXPECT_TRUE(weak.constraints.soft_triangles.empty());
+  options.anticlastic_ratio = 0;  // every anticlastic triangle, as Panozzo Sec. 4.2 lists it
+  EXPECT_EQ(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, barrel, options).anticlastic_triangles,
+            m.r.mesh.triangles.rows());
+  options.anticlastic_ratio = 1.5;
+  EXPECT_THROW(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, barrel, options), InputError);
+}
+
 // Heuristic 4 (beyond Panozzo Sec. 4.1): each triangle on a supported
 // boundary edge is soft-constrained along that edge with its own weight.
 TEST(ForceFlowConstraints, SupportedEdgesAreSoftAlongTheEdge) {
