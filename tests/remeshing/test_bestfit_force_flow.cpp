@@ -30,6 +30,10 @@ struct ForceFlowCase {
   // domain): Table 1's 0.01 (full size 0.0058, this one 0.0072).
   // (Bumps at this size: the remesher finds no valid Gamma_+.)
   double hausdorff_bound;
+  // 0: the small Gamma_+ above. Otherwise the Gamma_+ scripts/table1.sh fits:
+  // this edge length h (where its secant steps land, |E_U| within 5 % of
+  // Table 1's) at the default 10,000 samples of M.
+  double edge_length = 0;
 };
 
 class BestFitOnForceFlow : public testing::TestWithParam<ForceFlowCase> {};
@@ -37,11 +41,15 @@ class BestFitOnForceFlow : public testing::TestWithParam<ForceFlowCase> {};
 TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
   const std::string path = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/" + GetParam().name + ".json";
   Scene scene = read_scene(path);
-  SceneFormDiagramOverrides small;
-  small.pattern = FormDiagramPattern::ForceFlow;
-  small.target_vertices = 160;
-  small.samples = 3000;
-  const SceneFormDiagramResult diagram = solve_scene_form_diagram(scene, path, small);
+  SceneFormDiagramOverrides options;
+  options.pattern = FormDiagramPattern::ForceFlow;
+  if (GetParam().edge_length > 0) {
+    options.edge_length = GetParam().edge_length;
+  } else {
+    options.target_vertices = 160;
+    options.samples = 3000;
+  }
+  const SceneFormDiagramResult diagram = solve_scene_form_diagram(scene, path, options);
   ASSERT_GT(diagram.quality.quad_share, 0.5);
   const BestFitResult result = solve_scene_bestfit(scene, path);
   ASSERT_TRUE(result.success) << result.message;
@@ -83,6 +91,16 @@ TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
 INSTANTIATE_TEST_SUITE_P(Examples, BestFitOnForceFlow,
                          testing::Values(ForceFlowCase{"tristar", 0.02}, ForceFlowCase{"saddle_open_edges", 0.065},
                                          ForceFlowCase{"teaser", 0.01}),
+                         [](const testing::TestParamInfo<ForceFlowCase>& info) { return std::string(info.param.name); });
+
+// Issue 12 item 8: both Stairs on the Gamma_+ of their Table 1 row, d_H at or
+// below the paper's (Stairs (t) 0.05, Stairs (b) 0.04). Heuristic 2 leaves
+// their weakly anticlastic ends free (anticlastic_ratio); constrained there,
+// the cross turned the lines that carry the open edge's band to the side
+// supports, and the fit reached 0.0679 and 0.0606 (docs/form-diagrams.md).
+INSTANTIATE_TEST_SUITE_P(Table1, BestFitOnForceFlow,
+                         testing::Values(ForceFlowCase{"stairs_straight", 0.05, 0.1084},
+                                         ForceFlowCase{"stairs_smooth", 0.04, 0.07649}),
                          [](const testing::TestParamInfo<ForceFlowCase>& info) { return std::string(info.param.name); });
 
 }  // namespace
