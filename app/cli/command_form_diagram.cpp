@@ -46,7 +46,7 @@ void add_form_diagram_command(CLI::App& app) {
   auto* anticlastic_ratio =
       command->add_option("--anticlastic-ratio", args->anticlastic_ratio,
                           "With --heuristics all: heuristic 2 only where also k_max > R |k_min|, so weakly "
-                          "anticlastic parts stay free (0.3333; 0: every anticlastic triangle)")
+                          "anticlastic parts stay free (0: every anticlastic triangle, the default)")
           ->check(CLI::Range(0.0, 1.0));
   auto* edge_length = command->add_option("--edge-length", args->edge_length, "Edge length h of Gamma_+")
                           ->check(CLI::PositiveNumber);

@@ -107,7 +107,6 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
   options.heuristics.heuristics = FieldHeuristics::All;
   options.heuristics.detect_features = false;
   options.heuristics.supported_edge_weight = 0;  // Q as before: heuristic 4 was measured on Gamma_+ only
-  options.heuristics.anticlastic_ratio = 0;      // Q as before: the ratio was measured on Gamma_+ only
   options.heuristics.source = source;
   auto cross = std::make_shared<FormDiagramField>(compute_form_diagram_field(domain, *height, constraints, options));
 

@@ -4,15 +4,14 @@
 //   1. open edges: every triangle with an open boundary edge is hard-
 //      constrained to the direction of that edge;
 //   2. anticlastic parts (K < 0): soft constraint along the minimal curvature
-//      direction (core/fields/curvature_directions.h), weight omega, where
-//      the convex curvature is not small against the arching one,
-//      k_max > anticlastic_ratio |k_min|. Panozzo Fig. 5: the constraint is
-//      there so that some direction of the pattern arches; a cross turned by
-//      d from the principal directions has an arching family of curvature
-//      k_min cos^2 d + k_max sin^2 d, at worst (d = 45 degrees) (1 - ratio) / 2
-//      of the best, so weakly anticlastic parts (the Stairs' twisted ends:
-//      ratio <= 0.34) stand on any orientation and stay free for the flow to
-//      reach the supports (docs/fields.md);
+//      direction (core/fields/curvature_directions.h), weight omega; with
+//      anticlastic_ratio R > 0 only where k_max > R |k_min|. Panozzo Fig. 5:
+//      the constraint is there so that some direction of the pattern arches;
+//      a cross turned by d from the principal directions has an arching
+//      family of curvature k_min cos^2 d + k_max sin^2 d, at worst
+//      (d = 45 degrees) (1 - R) / 2 of the best, so weakly anticlastic parts
+//      (the Stairs' twisted ends: R <= 0.34) arch on any orientation and can
+//      be left free for the flow to reach the supports (docs/fields.md);
 //   3. sharp features: the triangles on either side of a feature chain are
 //      hard-constrained to the feature's direction (along a detected chain
 //      its tangent over five edges, which smooths the zig-zag of a crease M's
@@ -70,10 +69,12 @@ struct ForceFlowOptions {
   // Triangles are anticlastic when K < -anticlastic_threshold * (largest |k|)^2,
   // so round-off on flat or cylindrical parts is not taken for K < 0.
   double anticlastic_threshold = 1e-4;
-  // ... and k_max > anticlastic_ratio |k_min| (heuristic 2 above; 0: every
-  // anticlastic triangle). At 1/3 a cross at any orientation keeps an arching
-  // family with a third of the best curvature.
-  double anticlastic_ratio = 1.0 / 3;
+  // ... and k_max > anticlastic_ratio |k_min| (heuristic 2 above; 0, the
+  // default: every anticlastic triangle, as Panozzo Sec. 4.2 lists them). At
+  // 1/3 a cross at any orientation keeps an arching family with a third of
+  // the best curvature; it fits both Stairs below the paper's d_H but not
+  // Bumps' Table 1 row (docs/form-diagrams.md, The Stairs).
+  double anticlastic_ratio = 0;
   CurvatureOptions curvature;
   std::string source = "field constraints";  // named in InputErrors
 };

@@ -175,7 +175,7 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
                      "0.0001; docs/fields.md)");
   if (!(spec.anticlastic_ratio >= 0 && spec.anticlastic_ratio <= 1))
     throw InputError(source, "bestfit.domain.anticlastic_ratio", "must be from 0 to 1",
-                     "give the share of |k_min| that k_max must exceed for heuristic 2 (default 0.3333; 0: every "
+                     "give the share of |k_min| that k_max must exceed for heuristic 2 (default 0: every "
                      "anticlastic triangle; docs/fields.md)");
   if (!(spec.edge_length >= 0) || !std::isfinite(spec.edge_length))
     throw InputError(source, "bestfit.domain.edge_length", "must be a finite length > 0", "give h in scene units");

@@ -35,7 +35,7 @@ struct FormDiagramSpec {
   double supported_edge_weight = ForceFlowOptions().supported_edge_weight;  // with `all` (core/fields/force_flow_constraints.h)
   // With `all`: heuristic 2 constrains triangles with K < -threshold (largest |k|)^2 (docs/fields.md).
   double anticlastic_threshold = ForceFlowOptions().anticlastic_threshold;
-  // ... and k_max > ratio |k_min|: weakly anticlastic parts stay free (core/fields/force_flow_constraints.h).
+  // ... and k_max > ratio |k_min| when the ratio is > 0 (core/fields/force_flow_constraints.h).
   double anticlastic_ratio = ForceFlowOptions().anticlastic_ratio;
 };
 

@@ -87,13 +87,14 @@ TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
 // the constraint is there so that a direction of the pattern arches). On a
 // barrel with a slight sag across, z = 0.5 - 0.5 x^2 + 0.05 y^2 (K < 0
 // everywhere, k_max / |k_min| about 0.1), every orientation arches: no
-// triangle is constrained at the default 1/3, all of them at 0.
+// triangle is constrained at 1/3, all of them at the default 0.
 TEST(ForceFlowConstraints, WeaklyAnticlasticTrianglesStayFree) {
   PlanMeshConstraints pc;
   pc.supports.whole_boundary = true;
   const Meshed m = mesh(square(0.5), pc);
   const FunctionTarget barrel([](double x, double y) { return 0.5 - 0.5 * x * x + 0.05 * y * y; });
   ForceFlowOptions options;
+  options.anticlastic_ratio = 1.0 / 3;
   const ForceFlowConstraints weak = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, barrel, options);
   for (Eigen::Index t = 0; t < m.r.mesh.triangles.rows(); ++t) {
     ASSERT_LT(weak.curvature.gaussian[t], 0);
@@ -101,7 +102,7 @@ TEST(ForceFlowConstraints, WeaklyAnticlasticTrianglesStayFree) {
   }
   EXPECT_EQ(weak.anticlastic_triangles, 0);
   EXPECT_TRUE(weak.constraints.soft_triangles.empty());
-  options.anticlastic_ratio = 0;  // every anticlastic triangle, as Panozzo Sec. 4.2 lists it
+  options.anticlastic_ratio = 0;  // every anticlastic triangle, as Panozzo Sec. 4.2 lists them
   EXPECT_EQ(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, barrel, options).anticlastic_triangles,
             m.r.mesh.triangles.rows());
   options.anticlastic_ratio = 1.5;

@@ -34,6 +34,7 @@ struct ForceFlowCase {
   // this edge length h (where its secant steps end, |E_U| within 7 % of
   // Table 1's) at the default 10,000 samples of M.
   double edge_length = 0;
+  double anticlastic_ratio = 0;  // heuristic 2's (core/fields/force_flow_constraints.h)
 };
 
 class BestFitOnForceFlow : public testing::TestWithParam<ForceFlowCase> {};
@@ -43,6 +44,7 @@ TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
   Scene scene = read_scene(path);
   SceneFormDiagramOverrides options;
   options.pattern = FormDiagramPattern::ForceFlow;
+  options.anticlastic_ratio = GetParam().anticlastic_ratio;
   if (GetParam().edge_length > 0) {
     options.edge_length = GetParam().edge_length;
   } else {
@@ -93,17 +95,17 @@ INSTANTIATE_TEST_SUITE_P(Examples, BestFitOnForceFlow,
                                          ForceFlowCase{"teaser", 0.01}),
                          [](const testing::TestParamInfo<ForceFlowCase>& info) { return std::string(info.param.name); });
 
-// Issue 12 item 8: both Stairs on the Gamma_+ of their Table 1 row (the h
-// table1.sh's secant steps end on), d_H at or below the paper's (Stairs (t)
-// 0.05, Stairs (b) 0.04; measured 0.0431 and 0.0341). Heuristic 2 leaves
-// their weakly anticlastic ends free (anticlastic_ratio); constrained there,
-// the cross turned the lines that carry the open edge's band to the side
-// supports, and the fits reached 0.0679 and 0.0606. The figure is sensitive
-// to the diagram (Stairs (t) 0.038-0.061 for h within 1e-5 of this one:
-// the descent can stop early, docs/form-diagrams.md).
-INSTANTIATE_TEST_SUITE_P(Table1, BestFitOnForceFlow,
-                         testing::Values(ForceFlowCase{"stairs_straight", 0.05, 0.10510843275819674},
-                                         ForceFlowCase{"stairs_smooth", 0.04, 0.07649099357978764}),
+// Issue 12 item 8: both Stairs on a Table 1 Gamma_+ (the h table1.sh's
+// secant steps end on with this setting) with heuristic 2 left off their
+// weakly anticlastic ends (anticlastic_ratio 1/3, not the default): d_H at or
+// below the paper's (Stairs (t) 0.05, Stairs (b) 0.04; measured 0.0431 and
+// 0.0341). At the default the cross turns at the ends, away from the side
+// supports, and the fits reach 0.0679 and 0.0606. The figure is sensitive to
+// the diagram (Stairs (t) 0.038-0.061 for h within 1e-5 of this one: the
+// descent can stop early; docs/form-diagrams.md, The Stairs).
+INSTANTIATE_TEST_SUITE_P(Table1WeakAnticlasticFree, BestFitOnForceFlow,
+                         testing::Values(ForceFlowCase{"stairs_straight", 0.05, 0.10510843275819674, 1.0 / 3},
+                                         ForceFlowCase{"stairs_smooth", 0.04, 0.07649099357978764, 1.0 / 3}),
                          [](const testing::TestParamInfo<ForceFlowCase>& info) { return std::string(info.param.name); });
 
 }  // namespace

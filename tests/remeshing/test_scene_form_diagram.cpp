@@ -24,21 +24,18 @@ struct ExampleCase {
   // Issue 12 item 7's quad share of at least 90 % over every cell of Gamma_+
   // holds on this example with these settings (docs/form-diagrams.md, Edge
   // lengths and the faces of Gamma). Measured at the defaults: saddle 98.7,
-  // Stairs (t) 98.5, Stairs (b) 94.5, Tristar 92.9 %; short: Spiral 88.2,
-  // Db. torus 81.5, Teaser 79.1, Jeronimos 78.6, Bumps 70.1 %.
+  // Stairs (t) 91.3 %; short: Tristar 87.7, Stairs (b) 87.4, Db. torus 82.9,
+  // Spiral 82.8, Teaser 80.2, Jeronimos 76.2, Bumps 73.5 %.
   bool quad_share_holds;
   double supported_edge_weight = 0;
   double anticlastic_threshold = 1e-4;
   // The headline figure, the share over the faces of Gamma (the cells on
   // supported edges left out, Panozzo Sec. 4.2), is at least 90 %: at the
-  // defaults on all but Bumps (81.8 %) and the Db. torus (85.3 %).
+  // defaults on all but Bumps (83.9 %) and the Db. torus (86.6 %).
   bool gamma_share_holds = true;
   // 90 % of the edges are 0.6-1.5 h long: at the defaults on all but Bumps
-  // (81.8 %), the Db. torus (88.9 %), Jeronimos (87.2 %) and the Teaser (89.8 %).
+  // (83.6 %), the Db. torus (87.4 %) and Jeronimos (88.1 %).
   bool lengths_hold = true;
-  // Heuristic 2's ratio; the opt-in settings below were measured with every
-  // anticlastic triangle constrained (0).
-  double anticlastic_ratio = 1.0 / 3;
 };
 
 class FormDiagramOnExample : public testing::TestWithParam<ExampleCase> {};
@@ -48,7 +45,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   Scene scene = read_scene(path);
   const SceneFormDiagramResult result =
       solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}, GetParam().supported_edge_weight,
-                                             GetParam().anticlastic_threshold, GetParam().anticlastic_ratio});
+                                             GetParam().anticlastic_threshold});
   const QuadMeshQuality& q = result.quality;
   EXPECT_EQ(q.crossing_edges, 0);
   EXPECT_GT(q.smallest_face_area, 0);
@@ -67,7 +64,6 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   else EXPECT_GT(q.length_share_in_range, 0.8);
   EXPECT_EQ(result.spec.supported_edge_weight, GetParam().supported_edge_weight);
   EXPECT_EQ(result.spec.anticlastic_threshold, GetParam().anticlastic_threshold);
-  EXPECT_EQ(result.spec.anticlastic_ratio, GetParam().anticlastic_ratio);
   // About the paper's 500 vertices.
   EXPECT_GT(result.vertices, 350);
   EXPECT_LT(result.vertices, 700);
@@ -98,7 +94,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
 INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
                          testing::Values(ExampleCase{"saddle_open_edges", true}, ExampleCase{"stairs_straight", true},
                                          ExampleCase{"stairs_smooth", false}, ExampleCase{"tristar", false},
-                                         ExampleCase{"spiral", false}, ExampleCase{"teaser", false, 0, 1e-4, true, false},
+                                         ExampleCase{"spiral", false}, ExampleCase{"teaser", false},
                                          ExampleCase{"bumps", false, 0, 1e-4, false, false},
                                          ExampleCase{"double_torus", false, 0, 1e-4, false, false},
                                          ExampleCase{"jeronimos", false, 0, 1e-4, true, false}),
@@ -107,8 +103,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
 // The supported-edge heuristic at weight 1: Stairs (b) 90.4 % of the cells
 // quads; Spiral 88.3 % of the cells and 88.0 % of the faces of Gamma.
 INSTANTIATE_TEST_SUITE_P(SupportedEdges, FormDiagramOnExample,
-                         testing::Values(ExampleCase{"stairs_smooth", true, 1.0, 1e-4, true, true, 0},
-                                         ExampleCase{"spiral", false, 1.0, 1e-4, false, true, 0}),
+                         testing::Values(ExampleCase{"stairs_smooth", true, 1.0},
+                                         ExampleCase{"spiral", false, 1.0, 1e-4, false}),
                          [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
 
 // With weight 1 and heuristic 2 only where K < -0.03 (largest |k|)^2: 90 %
@@ -117,15 +113,11 @@ INSTANTIATE_TEST_SUITE_P(SupportedEdges, FormDiagramOnExample,
 // Bumps 88.0 %), and the lengths hold on all nine.
 INSTANTIATE_TEST_SUITE_P(
     StrongAnticlasticOnly, FormDiagramOnExample,
-    testing::Values(ExampleCase{"saddle_open_edges", true, 1.0, 0.03, true, true, 0},
-                    ExampleCase{"stairs_straight", true, 1.0, 0.03, true, true, 0},
-                    ExampleCase{"stairs_smooth", true, 1.0, 0.03, true, true, 0},
-                    ExampleCase{"tristar", true, 1.0, 0.03, true, true, 0},
-                    ExampleCase{"spiral", false, 1.0, 0.03, false, true, 0},
-                    ExampleCase{"teaser", false, 1.0, 0.03, true, true, 0},
-                    ExampleCase{"bumps", false, 1.0, 0.03, false, true, 0},
-                    ExampleCase{"double_torus", true, 1.0, 0.03, true, true, 0},
-                    ExampleCase{"jeronimos", true, 1.0, 0.03, true, true, 0}),
+    testing::Values(ExampleCase{"saddle_open_edges", true, 1.0, 0.03}, ExampleCase{"stairs_straight", true, 1.0, 0.03},
+                    ExampleCase{"stairs_smooth", true, 1.0, 0.03}, ExampleCase{"tristar", true, 1.0, 0.03},
+                    ExampleCase{"spiral", false, 1.0, 0.03, false}, ExampleCase{"teaser", false, 1.0, 0.03},
+                    ExampleCase{"bumps", false, 1.0, 0.03, false}, ExampleCase{"double_torus", true, 1.0, 0.03},
+                    ExampleCase{"jeronimos", true, 1.0, 0.03}),
     [](const testing::TestParamInfo<ExampleCase>& info) { return std::string(info.param.name); });
 
 TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
