@@ -190,6 +190,7 @@ void collapse_short(const CrossFieldSampler& field, double h, const FieldAligned
   ShortEdgeCollapseOptions collapse;
   collapse.min_length = options.short_edge_ratio * h;
   collapse.field = &field;
+  collapse.relax_onto_field = options.relax_collapses_onto_field;
   const ShortEdgeCollapses counts = collapse_short_edges(collapsed, faces.faces, collapse);
   if (counts.collapses > 0 && replace_if_valid(collapsed, out.holes, graph, faces))
     out.short_edge_collapses = counts.collapses;

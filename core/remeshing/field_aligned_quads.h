@@ -63,6 +63,10 @@ struct FieldAlignedQuadsOptions {
   // them becomes a non-quad (short_edge_collapse.h).
   bool collapse_short_edges = true;
   double short_edge_ratio = 0.6;
+  // Collapses refused off the field tried again with the free vertices
+  // around them placed on the field (short_edge_collapse.h; off, measured
+  // in docs/form-diagrams.md).
+  bool relax_collapses_onto_field = false;
 };
 
 enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };

@@ -4,6 +4,8 @@
 #include "core/remeshing/planar_faces.h"
 #include "core/remeshing/segment_crossings.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
@@ -90,28 +92,69 @@ class Collapser {
     return out;
   }
 
-  bool try_collapse(int e, const ShortEdgeCollapseOptions& options, ShortEdgeCollapses& counts) {
-    const double min_length = options.min_length;
-    if (!alive_[e] || length(e) >= min_length) return false;
-    const std::vector<int> beside = collapsible_faces(e);
-    if (beside.empty()) return false;
-    const int u = g_.edges[e][0], v = g_.edges[e][1];
-    int keep, gone;
-    Eigen::Vector2d position;
-    if (!merge_ends(g_, chains_, u, v, keep, gone, position)) return false;
-    // At most one triangle goes at a vertex per pass: the ends of a removed
-    // triangle take no more collapses (the figures in docs/form-diagrams.md
-    // were measured so).
+  bool free_vertex(int w) const { return chains_[w].empty() && !g_.corner[w]; }
+
+  // The point closest in the least-squares sense to the field lines through
+  // w's neighbours, each along the cross direction nearest its edge: where w
+  // would sit were its edges along the field. A small pull towards w keeps
+  // the point defined when w's edges are all of one family.
+  Eigen::Vector2d field_aligned_point(int w, const CrossFieldSampler& field) const {
+    const Eigen::Vector2d p = g_.points[w];
+    constexpr double pull = 1e-3;
+    Eigen::Matrix2d a = pull * Eigen::Matrix2d::Identity();
+    Eigen::Vector2d b = pull * p;
+    for (int f : star_[w]) {
+      if (!alive_[f]) continue;
+      const Eigen::Vector2d q = g_.points[g_.edges[f][0] == w ? g_.edges[f][1] : g_.edges[f][0]];
+      const Eigen::Vector2d mid = 0.5 * (p + q);
+      const int t = field.locate(mid);
+      if (t < 0 || (p - q).squaredNorm() == 0) continue;
+      const Eigen::Vector2d d = field.direction(mid, t, p - q);
+      const Eigen::Vector2d n(-d.y(), d.x());
+      a += n * n.transpose();
+      b += n * n.dot(q);
+    }
+    return a.ldlt().solve(b);
+  }
+
+  // A few Gauss-Seidel sweeps moving the free vertices of `ring` (gone, at
+  // ring[1], excepted) to their field-aligned points, each at most
+  // `reach` from where it was; `moved` records the first position of each.
+  void relax_onto_field(const std::vector<int>& ring, int gone, const CrossFieldSampler& field, double reach,
+                        std::vector<std::pair<int, Eigen::Vector2d>>& moved) {
+    for (int sweep = 0; sweep < 3; ++sweep)
+      for (int w : ring) {
+        if (w == gone || !free_vertex(w)) continue;
+        auto it = std::find_if(moved.begin(), moved.end(), [w](const auto& m) { return m.first == w; });
+        const Eigen::Vector2d first = it == moved.end() ? g_.points[w] : it->second;
+        const Eigen::Vector2d p = field_aligned_point(w, field);
+        if (!p.allFinite() || (p - first).norm() > reach) continue;
+        if (it == moved.end()) moved.emplace_back(w, g_.points[w]);
+        g_.points[w] = p;
+      }
+  }
+
+  // The collapse of e with keep placed at `position`, then (relax) the free
+  // vertices among keep and its neighbours moved onto their field lines;
+  // undone unless valid (and along the field, when a field is given).
+  bool try_collapse_at(int e, int keep, int gone, const Eigen::Vector2d& position, bool relax,
+                       const std::vector<int>& beside, const ShortEdgeCollapseOptions& options,
+                       ShortEdgeCollapses& counts) {
+    std::vector<int> ring = {keep, gone};  // keep, gone and their neighbours
     for (int end : {keep, gone})
-      for (int f : vertex_faces_[end])
-        if (faces_[f].empty()) return false;
+      for (int f : star_[end])
+        if (alive_[f] && f != e) ring.push_back(g_.edges[f][0] == end ? g_.edges[f][1] : g_.edges[f][0]);
+    std::sort(ring.begin() + 2, ring.end());
+    ring.erase(std::unique(ring.begin() + 2, ring.end()), ring.end());
     std::vector<std::pair<int, double>> deviation_before;
     if (options.field) {
-      std::vector<int> both = star_[keep];
-      both.insert(both.end(), star_[gone].begin(), star_[gone].end());
-      deviation_before = deviations(both, *options.field, e);  // e itself goes
+      std::vector<int> edges;
+      for (int w : ring) edges.insert(edges.end(), star_[w].begin(), star_[w].end());
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      deviation_before = deviations(edges, *options.field, e);  // e itself goes
     }
-    const Eigen::Vector2d old_position = g_.points[keep];
+    std::vector<std::pair<int, Eigen::Vector2d>> moved = {{keep, g_.points[keep]}};
     g_.points[keep] = position;
 
     std::vector<int> killed = {e}, renamed;
@@ -124,11 +167,15 @@ class Collapser {
     const std::vector<int> old_star_keep = star_[keep];
     star_[keep].insert(star_[keep].end(), renamed.begin(), renamed.end());
     kill_repeated_edges(g_, keep, star_[keep], alive_, killed);
+    if (relax && options.field) relax_onto_field(ring, gone, *options.field, options.min_length, moved);
 
-    std::vector<int> touched = vertex_faces_[keep];
+    std::vector<int> touched;
+    for (const auto& [w, old] : moved) touched.insert(touched.end(), vertex_faces_[w].begin(), vertex_faces_[w].end());
     touched.insert(touched.end(), vertex_faces_[gone].begin(), vertex_faces_[gone].end());
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    touched.erase(std::remove_if(touched.begin(), touched.end(), [&](int f) { return faces_[f].empty(); }),
+                  touched.end());  // triangles gone in earlier collapses
     std::vector<std::vector<int>> new_faces;
     bool valid = true;
     for (int f : touched) {
@@ -138,23 +185,24 @@ class Collapser {
       else valid = valid && std::find(beside.begin(), beside.end(), f) != beside.end();  // the triangle that goes
     }
     std::vector<int> affected;
-    for (int f : star_[keep])
-      if (alive_[f]) affected.push_back(f);
+    for (const auto& [w, old] : moved)
+      for (int f : star_[w])
+        if (alive_[f]) affected.push_back(f);
     valid = valid && alive_edges_planar(g_.points, g_.edges, alive_, affected);
+    bool along = true;
     if (valid && options.field) {
       // Each edge that moved stays within the limit, or no further off than it was.
       const double limit = options.max_field_angle_degrees * M_PI / 180;
-      bool along = true;
       for (const auto& [f, before] : deviation_before)
         if (alive_[f]) along = along && field_deviation(g_, f, *options.field) <= std::max(limit, before);
-      counts.refused_off_field += !along;
       valid = along;
     }
     if (!valid) {
       for (int f : killed) alive_[f] = 1;
       for (int f : renamed) g_.edges[f][g_.edges[f][0] == keep ? 0 : 1] = gone;
       star_[keep] = old_star_keep;
-      g_.points[keep] = old_position;
+      for (auto it = moved.rbegin(); it != moved.rend(); ++it) g_.points[it->first] = it->second;
+      last_refused_off_field_ = !along;
       return false;
     }
     for (int f : beside) {
@@ -163,7 +211,8 @@ class Collapser {
     }
     for (size_t k = 0; k < touched.size(); ++k) {
       faces_[touched[k]] = new_faces[k].size() >= 3 ? new_faces[k] : std::vector<int>{};
-      if (!faces_[touched[k]].empty()) vertex_faces_[keep].push_back(touched[k]);
+      if (!faces_[touched[k]].empty() && std::find(faces_[touched[k]].begin(), faces_[touched[k]].end(), keep) != faces_[touched[k]].end())
+        vertex_faces_[keep].push_back(touched[k]);
     }
     std::sort(vertex_faces_[keep].begin(), vertex_faces_[keep].end());
     vertex_faces_[keep].erase(std::unique(vertex_faces_[keep].begin(), vertex_faces_[keep].end()),
@@ -171,13 +220,42 @@ class Collapser {
     vertex_faces_[gone].clear();
     star_[gone].clear();
     ++counts.collapses;
+    counts.relaxed += relax && moved.size() > 1;
     return true;
+  }
+
+  bool try_collapse(int e, const ShortEdgeCollapseOptions& options, ShortEdgeCollapses& counts) {
+    if (!alive_[e] || length(e) >= options.min_length) return false;
+    const std::vector<int> beside = collapsible_faces(e);
+    if (beside.empty()) return false;
+    const int u = g_.edges[e][0], v = g_.edges[e][1];
+    int keep, gone;
+    Eigen::Vector2d position;
+    if (!merge_ends(g_, chains_, u, v, keep, gone, position)) return false;
+    // At most one triangle goes at a vertex per pass: the ends of a removed
+    // triangle take no more collapses (the figures in docs/form-diagrams.md
+    // were measured so).
+    for (int end : {keep, gone})
+      for (int f : vertex_faces_[end])
+        if (faces_[f].empty()) return false;
+    last_refused_off_field_ = false;
+    if (try_collapse_at(e, keep, gone, position, false, beside, options, counts)) return true;
+    // Off the field: the moved end dragged its edges round; placing the free
+    // vertices around it on their field lines turns them back.
+    if (!last_refused_off_field_ || !options.relax_onto_field) {
+      counts.refused_off_field += last_refused_off_field_;
+      return false;
+    }
+    if (try_collapse_at(e, keep, gone, position, true, beside, options, counts)) return true;
+    ++counts.refused_off_field;
+    return false;
   }
 
   void finish() { g_ = with_alive_edges(g_, alive_); }
 
  private:
   PlanGraph& g_;
+  bool last_refused_off_field_ = false;
   std::vector<char> alive_;
   std::vector<std::vector<int>> star_, chains_, faces_, vertex_faces_;
 };

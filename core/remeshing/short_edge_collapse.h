@@ -15,7 +15,10 @@
 // a face of area <= 0 or a face visiting a vertex twice is undone, and so
 // is one that turns an edge at the kept vertex further off the cross field
 // than max_field_angle_degrees (and further than it was): the moved end
-// drags its edges, and Gamma_+'s edges must follow the field.
+// drags its edges, and Gamma_+'s edges must follow the field. Optionally
+// (relax_onto_field) such a collapse is tried again with the free vertices
+// at and beside the kept one placed on the field lines through their
+// neighbours (a 2 by 2 least-squares solve each, a few Gauss-Seidel sweeps).
 
 #include "core/remeshing/cross_field_sampler.h"
 #include "core/remeshing/plan_graph.h"
@@ -28,6 +31,12 @@ struct ShortEdgeCollapseOptions {
   double min_length = 0;  // edges shorter than this are candidates (about 0.6 h)
   const CrossFieldSampler* field = nullptr;  // if set, collapses keep edges along it
   double max_field_angle_degrees = 5;        // the goal for the mean edge-to-field angle
+  // A collapse refused off the field is tried again with the free vertices
+  // at and beside the kept one moved onto their field lines (at most
+  // min_length each). Off: on the nine examples it adds 0-5 collapses and
+  // moves item 7's figures by less than the spacing search's own scatter
+  // (docs/form-diagrams.md, Short edges: census and field-aligned placement).
+  bool relax_onto_field = false;
 };
 
 struct ShortEdgeCollapses {
@@ -35,6 +44,7 @@ struct ShortEdgeCollapses {
   int pentagons_made_quads = 0;  // faces beside a collapsed edge that went from 5 corners to 4
   int triangles_removed = 0;
   int refused_off_field = 0;  // collapses undone because an edge turned off the field
+  int relaxed = 0;            // collapses made with vertices moved onto the field (relax_onto_field)
 };
 
 // Inputs:
