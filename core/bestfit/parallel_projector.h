@@ -58,8 +58,8 @@ class ParallelProjector {
   // downdate would be ill-conditioned (|Pi p| < kMinimumDowndate |p|): the
   // caller then refactorises with the edge held (the constructor), which is
   // exact either way.
-  // second_projection = false (the fine meshes' bent steps, which hold
-  // several edges each): the projection of p stops at kHoldTolerance |p|, and
+  // second_projection = false (fits from 2,000 unsupported vertices on, whose
+  // bent steps hold several edges each): the projection of p stops at kHoldTolerance |p|, and
   // u is projected once more only when it is outside (project_if_outside).
   // Measured at 5,180 vertices: a hold took 6-7 solves (the passes rarely
   // converged at 1e-12 with many rows held, and CG took the rest). Its error

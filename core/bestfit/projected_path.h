@@ -7,9 +7,8 @@
 // downdate), as a projected search bends at the bounds (Bertsekas 1982,
 // projected Newton; Byrd et al. 1995, L-BFGS-B). w = B V* is linear in V*, so
 // the path is piecewise linear in V* and in w, and the bend points are exact.
-// One step can then hold several edges for one factorisation of K(w); the
-// descent cut at the first of them held one edge per step (Bumps at 5,180
-// vertices: 4,580 of 7,419 steps were such cuts).
+// One step can then hold several edges for one factorisation of K(w)
+// (docs/bestfit.md, "At scale: steps that bend at the bounds").
 
 #include <Eigen/Core>
 #include <limits>

@@ -254,7 +254,7 @@ std::vector<btRigidBody*> add_bodies(const BlockAssembly& assembly, const RigidB
               options.friction);
     return bodies;
   }
-  // A slab ten times the assembly's size (header).
+  // A slab twenty times the assembly's size (half-extents ten times; header).
   const Eigen::RowVector3d low = scale * assembly.points.colwise().minCoeff(),
                            high = scale * assembly.points.colwise().maxCoeff();
   const Eigen::RowVector3d center = (low + high) / 2, half = 10 * (high - low).cwiseMax(margin);

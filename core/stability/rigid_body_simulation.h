@@ -104,7 +104,7 @@ struct RigidBodySimulationOptions {
   // velocity bias erp x depth / step, which stays in the velocities as
   // motion; < 0: Bullet's 0.04 world units (16 % of world_thickness).
   double split_impulse_depth = -1;
-  // The floor under the lowest block: a slab ten times the assembly's size,
+  // The floor under the lowest block: a slab twenty times the assembly's size,
   // or Bullet's infinite plane, whose bounding box pairs it with every block
   // and every piece of a compound each step.
   bool floor_slab = false;

@@ -196,13 +196,17 @@ TEST(CliWeightsFromReciprocal, BestFitTeaserDoneWhenSequenceDrawsItsPowerDiagram
   for (double s : scales) EXPECT_NEAR(s, scales.front(), 1e-4 * scales.front());
 
   // A height edit changes nothing the integration reads: the same diagram, from the cache.
+  // A marked cache entry comes back: no integration ran.
   viewer::SceneGeometry updated = geometry;
+  updated.power_from_force_cache.power_vertices(0, 0) = 12345.0;
   Scene raised = scene;
   raised.vertices.col(2) *= 2.0;
   viewer::update_scene_geometry(raised, updated, blocks);
   ASSERT_TRUE(updated.power_from_force_diagram);
   EXPECT_EQ(updated.power_from_force_cache.connectivity_id, geometry.connectivity_id);
-  EXPECT_TRUE(updated.power_vertices == geometry.power_vertices);
+  EXPECT_EQ(updated.power_vertices(0, 0), 12345.0);
+  EXPECT_TRUE(updated.power_vertices.bottomRows(updated.power_vertices.rows() - 1) ==
+              geometry.power_vertices.bottomRows(geometry.power_vertices.rows() - 1));
   // A force diagram twice as large (the same network at another horizontal scale) is integrated again.
   Scene rescaled = scene;
   rescaled.force_diagram->vertices *= 2.0;

@@ -142,7 +142,9 @@ TEST(TwoLevelCg, ADenseClusterIsSplitIntoAggregates) {
   options.aggregate_size = 8;
   TwoLevelCg cg;
   ASSERT_TRUE(cg.compute(s.lower, points, options));
-  EXPECT_GE(cg.coarse_size(), 3600 / 16);
+  // The 1,800 spread points alone fill about 22 x 22 cells (cell side sqrt(59^2 8 / 3600)); the
+  // cluster's 1,800 must add at least 1800 / 16 more: unsplit, it would add one.
+  EXPECT_GE(cg.coarse_size(), 484 + 1800 / 16 - 50);  // 50: slack on the cell estimate
   Eigen::VectorXd x;
   const TwoLevelCgSolve solved = cg.solve(Eigen::VectorXd::Ones(3600), x);
   EXPECT_TRUE(solved.converged);
