@@ -157,12 +157,28 @@ const json* carried(const json& table, const std::string& key) {
   return it == table.end() ? nullptr : &*it;
 }
 
+// `"text"` as JSON writes it: keys carried from the imported file may hold
+// quotes, backslashes or control characters (escaped as nlohmann's dump()
+// escapes them); the common plain key is copied as it is.
+void append_json_string(std::string& out, std::string_view text) {
+  const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != '"' && c != '\\';
+  });
+  if (plain) {
+    out += '"';
+    out += text;
+    out += '"';
+  } else {
+    out += json(std::string(text)).dump();
+  }
+}
+
 // `"key": ` after a ", " unless it is the table's first entry.
 void append_entry_key(std::string& out, bool& first, const std::string& key) {
-  out += first ? "\"" : ", \"";
+  if (!first) out += ", ";
   first = false;
-  out += key;
-  out += "\": ";
+  append_json_string(out, key);
+  out += ": ";
 }
 
 // One entry's attributes, written compact as nlohmann's dump() writes an
@@ -199,9 +215,8 @@ class AttributeText {
     out += '{';
     for (size_t k = 0; k < names_.size(); ++k) {
       if (k > 0) out += ',';
-      out += '"';
-      out += names_[k];
-      out += "\":";
+      append_json_string(out, names_[k]);
+      out += ':';
       out.append(buffer_, ranges_[k].first, ranges_[k].second - ranges_[k].first);
     }
     out += '}';
