@@ -1,10 +1,24 @@
 #include "core/json_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
 namespace voussoir {
+
+void append_json_string(std::string& out, std::string_view text) {
+  const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != '"' && c != '\\';
+  });
+  if (!plain) {
+    out += nlohmann::json(std::string(text)).dump();
+    return;
+  }
+  out += '"';
+  out += text;
+  out += '"';
+}
 
 void append_json_number(std::string& out, double x) {
   if (!std::isfinite(x)) {
@@ -61,7 +75,7 @@ void append_json(std::string& out, const nlohmann::json& value, int depth) {
       if (!first) out += ',';
       first = false;
       append_json_newline(out, depth + 1);
-      out += nlohmann::json(it.key()).dump();
+      append_json_string(out, it.key());
       out += ": ";
       append_json(out, it.value(), depth + 1);
     }

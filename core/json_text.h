@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace voussoir {
 
@@ -18,6 +19,11 @@ void append_json_number(std::string& out, double x);
 
 // Appends an integer.
 void append_json_integer(std::string& out, long long k);
+
+// Appends `text` as a JSON string, quoted and escaped as nlohmann's dump()
+// escapes it (keys carried from other files may hold quotes, backslashes or
+// control characters); text is UTF-8, as every key nlohmann parsed.
+void append_json_string(std::string& out, std::string_view text);
 
 // Appends "\n" and `depth` spaces.
 void append_json_newline(std::string& out, int depth);

@@ -157,23 +157,7 @@ const json* carried(const json& table, const std::string& key) {
   return it == table.end() ? nullptr : &*it;
 }
 
-// `"text"` as JSON writes it: keys carried from the imported file may hold
-// quotes, backslashes or control characters (escaped as nlohmann's dump()
-// escapes them); the common plain key is copied as it is.
-void append_json_string(std::string& out, std::string_view text) {
-  const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
-    return static_cast<unsigned char>(c) >= 0x20 && c != '"' && c != '\\';
-  });
-  if (plain) {
-    out += '"';
-    out += text;
-    out += '"';
-  } else {
-    out += json(std::string(text)).dump();
-  }
-}
-
-// `"key": ` after a ", " unless it is the table's first entry.
+// `"key": ` (keys carried from the imported file may need escaping) after a ", " unless it is the table's first entry.
 void append_entry_key(std::string& out, bool& first, const std::string& key) {
   if (!first) out += ", ";
   first = false;
