@@ -6,7 +6,7 @@
 # with a compiler.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export SANITIZE_SCOPE=${SANITIZE_SCOPE:-core}
+export SANITIZE_SCOPE=${SANITIZE_SCOPE:-ci}
 TEST_STEPS=build bash scripts/test.sh
 mkdir -p build-sanitize
 # setsid: the build is its own process group, so it can be stopped whole,

@@ -7,7 +7,7 @@
 # (VOUSSOIR_UNITY_BUILD: about half the CPU of compiling them file by file under
 # the sanitizers; docs/testing.md). Any sanitizer report fails the stage.
 #
-# SANITIZE_SCOPE=ci (this script's default; .ci/run runs core unless told):
+# SANITIZE_SCOPE=ci (this script's default and .ci/run's):
 #  1. builds every engine library, the `voussoir` executable, the core's test
 #     programs (tests/core/) and the harnesses of the scene reader, the target
 #     readers (OBJ/PLY/OFF/PNG and formulas) and the COMPAS reader;
