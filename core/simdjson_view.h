@@ -123,8 +123,8 @@ class SimdValue {
     return list;
   }
   bool contains(std::string_view name) const { return is_object() && find(name).has_value(); }
-  // The member `name` (last of its key), which must exist (contains).
-  SimdValue operator[](std::string_view name) const { return *find(name); }
+  // The member `name` (last of its key), which must exist (contains): std::bad_optional_access otherwise.
+  SimdValue operator[](std::string_view name) const { return find(name).value(); }
   nlohmann::json to_json() const { return to_nlohmann(value_); }
 
   using iterator = ValueIterator<simdjson::dom::array::iterator, SimdValue>;

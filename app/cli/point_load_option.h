@@ -29,7 +29,7 @@ inline Eigen::Vector3d parse_force(const std::string& text) {
     }
     if (values.empty() || !std::isfinite(values.back())) break;
   }
-  if (values.size() != 3 || !std::isfinite(values[2]))
+  if (values.size() != 3 || !std::isfinite(values[2]) || text.back() == ',')
     throw InputError("--load", text, "is not a force FX,FY,FZ", "write three finite numbers, e.g. --load 1000,0,0");
   return {values[0], values[1], values[2]};
 }

@@ -148,7 +148,11 @@ struct ViewerApp {
   void draw_step_row();
   void draw_edit_panel();
   void draw_pipeline_panel();
+  void draw_equilibrium_step();
   void draw_tna_steps();
+  void draw_from_weights_steps();
+  void draw_form_diagram_step();
+  void draw_processing_steps();
   void draw_bestfit_step();
   void draw_blocks_step();
   void draw_display_panel();             // the Display section, its controls logged (tests click them)

@@ -50,10 +50,27 @@ void form_option(const char* label, double file_value, double largest, std::opti
 
 void ViewerApp::draw_pipeline_panel() {
   if (!ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const SceneGeometry& g = session.geometry();
-  const Scene& scene = session.scene();
-  PipelineParameters& p = parameters;
   ImGui::BeginDisabled(job.running());
+  draw_equilibrium_step();
+  draw_tna_steps();
+  draw_from_weights_steps();
+  draw_form_diagram_step();
+  if (ImGui::TreeNodeEx("Best-fit to a target (Panozzo Sec. 5)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    draw_bestfit_step();
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNodeEx("Blocks (Panozzo Sec. 6)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    draw_blocks_step();
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNodeEx("Does it stand?", ImGuiTreeNodeFlags_DefaultOpen)) draw_stand_step();
+  draw_processing_steps();
+  ImGui::EndDisabled();
+}
+
+// Heights for the scene's force densities and loads (`voussoir equilibrium`).
+void ViewerApp::draw_equilibrium_step() {
+  PipelineParameters& p = parameters;
   if (ImGui::TreeNodeEx("Equilibrium", ImGuiTreeNodeFlags_DefaultOpen)) {
     static float uniform_q = 1.0f, load_density = 1.0f;
     static bool use_uniform_q = false, use_load_density = false;
@@ -75,7 +92,12 @@ void ViewerApp::draw_pipeline_panel() {
     item_tooltip("Heights that balance the loads with these force densities (Panozzo Eq. 4, 7)");
     ImGui::TreePop();
   }
-  draw_tna_steps();
+}
+
+// Liu's power-diagram steps: a surface from the weights, and weights fitted to a surface.
+void ViewerApp::draw_from_weights_steps() {
+  const SceneGeometry& g = session.geometry();
+  const Scene& scene = session.scene();
   if (ImGui::TreeNodeEx("From weights", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(!g.has_weights());
     if (ImGui::Button("Surface from the weights", ImVec2(-1, 0))) run_step(PipelineStep::FromWeights);
@@ -91,6 +113,12 @@ void ViewerApp::draw_pipeline_panel() {
                  "power circles can be dragged (Liu Sec. 3.4, Eq. 15); needs a triangle mesh with loads");
     ImGui::TreePop();
   }
+}
+
+// The force-flow form diagram of the best-fit target (`voussoir form-diagram`).
+void ViewerApp::draw_form_diagram_step() {
+  const Scene& scene = session.scene();
+  PipelineParameters& p = parameters;
   if (ImGui::TreeNodeEx("Form diagram (Panozzo Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
     const bool has_target = scene.extra.contains("bestfit");
     ImGui::BeginDisabled(!has_target);
@@ -126,15 +154,12 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::EndDisabled();
     ImGui::TreePop();
   }
-  if (ImGui::TreeNodeEx("Best-fit to a target (Panozzo Sec. 5)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    draw_bestfit_step();
-    ImGui::TreePop();
-  }
-  if (ImGui::TreeNodeEx("Blocks (Panozzo Sec. 6)", ImGuiTreeNodeFlags_DefaultOpen)) {
-    draw_blocks_step();
-    ImGui::TreePop();
-  }
-  if (ImGui::TreeNodeEx("Does it stand?", ImGuiTreeNodeFlags_DefaultOpen)) draw_stand_step();
+}
+
+// Liu Sec. 4: CIMC smoothing and stress-potential remeshing.
+void ViewerApp::draw_processing_steps() {
+  const SceneGeometry& g = session.geometry();
+  PipelineParameters& p = parameters;
   if (ImGui::TreeNodeEx("Smoothing and remeshing (Liu Sec. 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(!g.has_weights() || g.num_faces() == 0);
     const std::string iterations = fitted_label("smoothing iterations");
@@ -152,7 +177,6 @@ void ViewerApp::draw_pipeline_panel() {
     ImGui::EndDisabled();
     ImGui::TreePop();
   }
-  ImGui::EndDisabled();
 }
 
 // The TNA steps as RhinoVAULT and COMPAS TNA take them (docs/tna.md): the

@@ -253,6 +253,16 @@ void check_mesh_header_counts(const std::string& path) {
       std::string keyword;
       words >> keyword;
       const std::string where = "header line " + std::to_string(lines + 2);
+      // A PLY header is text; OpenMesh's reader hangs on some control bytes
+      // (NULs in the format line's version).
+      if (const auto control = std::find_if(line.begin(), line.end(), [](char c) {
+            return (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f;
+          });
+          control != line.end()) {
+        std::ostringstream problem;
+        problem << "has the control byte 0x" << std::hex << static_cast<int>(static_cast<unsigned char>(*control));
+        throw InputError(path, where, problem.str(), "repair the PLY header: it is text");
+      }
       // OpenMesh's PLY reader writes through the last element of an empty list
       // on a property before any element (a crash), and reads on through
       // unknown keywords: refuse both here.
@@ -262,7 +272,13 @@ void check_mesh_header_counts(const std::string& path) {
           keyword != "element" && keyword != "property" && keyword != "end_header")
         throw InputError(path, where, "has the unknown keyword '" + keyword + "'",
                          "repair the PLY header (format, comment, element, property, end_header)");
-      if (keyword == "element") {
+      if (keyword == "format") {
+        std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+        if (rest.size() != 2 || (rest[0] != "ascii" && rest[0] != "binary_little_endian" &&
+                                 rest[0] != "binary_big_endian") || rest[1] != "1.0")
+          throw InputError(path, where, "is not \"format ascii|binary_little_endian|binary_big_endian 1.0\"",
+                           "repair the PLY header's format line");
+      } else if (keyword == "element") {
         close_element();
         words >> element >> count;
         if (!words || count < 0) throw InputError(path, "header: element " + element, "has no valid count", "repair the PLY header");

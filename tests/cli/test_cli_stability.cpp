@@ -143,7 +143,8 @@ TEST(CliStability, BadInputExitsTwoAndWritesNothing) {
     }
   }
   // A load on the support, or half a load.
-  for (const char* load : {" --load-block 0 --load 1,0,0", " --load 1,0,0", " --load-block 1 --load 1,0"}) {
+  for (const char* load : {" --load-block 0 --load 1,0,0", " --load 1,0,0", " --load-block 1 --load 1,0",
+                           " --load-block 1 --load 1,0,0,", " --load-block 1 --load 1,0,0,2"}) {
     result = run("simulate " + box + " -o " + glb + load);
     EXPECT_EQ(result.exit_code, 2) << load;
     EXPECT_NE(result.output.find("load"), std::string::npos) << result.output;
