@@ -7,10 +7,12 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/process_heap.h"
 #include "core/input_error.h"
 #include "core/interruptions.h"
 
 int main(int argc, char** argv) {
+  voussoir::cli::prepare_process_heap();  // fewer page faults on large files (app/cli/process_heap.h)
   // Ctrl+C: a message and exit 130, outputs whole or absent (core/interruptions.h).
   voussoir::install_interrupt_handlers("voussoir");
   CLI::App app{
