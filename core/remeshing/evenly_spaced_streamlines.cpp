@@ -135,6 +135,30 @@ class Tracer {
     queue_seeds(points);
   }
 
+  // A line from `point` along `direction` only: one step out, then traced.
+  // Its samples within d_test of `point` are left out of the grid: the
+  // separatrices of a point of index -1/4 are 144 degrees apart, which the
+  // tracer takes for parallel, so they would stop each other there.
+  void trace_separatrix(const Eigen::Vector2d& point, const Eigen::Vector2d& direction) {
+    const Eigen::Vector2d start = point + step_ * direction;
+    const int t = field_.locate(start);
+    if (t < 0) return;
+    const int line = new_line(false);
+    hidden_centre_ = point;
+    hidden_radius_ = d_test_;
+    std::vector<Eigen::Vector2d> out{start};
+    const double length = step_ + trace_half(start, t, field_.direction(start, t, direction), line, 1, out);
+    hidden_radius_ = 0;
+    if (length < options_.min_length_ratio * d_sep_) {
+      alive_[line] = 0;
+      return;
+    }
+    std::vector<Eigen::Vector2d>& points = lines_[line];
+    points.push_back(point);
+    points.insert(points.end(), out.begin(), out.end());
+    queue_seeds(points);
+  }
+
   void seed_anywhere() {
     const auto& m = field_.mesh();
     const Eigen::Vector2d c = (m.vertices.row(m.triangles(0, 0)) + m.vertices.row(m.triangles(0, 1)) +
@@ -227,6 +251,8 @@ class Tracer {
   std::vector<size_t> backward_size_;
   std::vector<Join> joins_;
   std::deque<Seed> seeds_;
+  Eigen::Vector2d hidden_centre_ = Eigen::Vector2d::Zero();  // samples closer than hidden_radius_ stay out of the grid
+  double hidden_radius_ = 0;
 };
 
 bool Tracer::trace_line(const Eigen::Vector2d& seed, int t, const Eigen::Vector2d& d) {
@@ -245,6 +271,15 @@ bool Tracer::trace_line(const Eigen::Vector2d& seed, int t, const Eigen::Vector2
   backward_size_[line] = backward.size();
   queue_seeds(points);
   return true;
+}
+
+// Whether the straight run from p along d reaches the line through sample
+// s (its tangent line) within `length`.
+bool meets_within(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const Sample& s, double length) {
+  const Eigen::Vector2d normal(-s.tangent.y(), s.tangent.x());
+  const double gap = (p - s.p).dot(normal);
+  const double approach = gap > 0 ? -d.dot(normal) : d.dot(normal);
+  return approach > 0 && std::abs(gap) <= approach * length;
 }
 
 // Integrates from p along d until the line leaves the domain, meets a
@@ -276,13 +311,16 @@ double Tracer::trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line,
       if (to.norm() > 0 && to.normalized().dot(k2) > std::cos(M_PI / 6)) {
         out.push_back(s.p);  // head-on: join the other line (closes loops)
         joins_.push_back({s.line, s.arc >= 0 ? 1.0 : -1.0, s.index});
-      } else {
-        out.push_back(p + 1.5 * d_test_ * k2);  // run on to meet the line it converges to
+        return arc + step_;
       }
+      const double run_on = 1.5 * d_test_;
+      if (options_.run_on_only_to_meet && !meets_within(p, k2, s, run_on)) return arc;
+      out.push_back(p + run_on * k2);  // run on to meet the line it converges to
       return arc + step_;
     }
     arc += step_;
-    grid_.insert({q, k2, line, sign * arc, static_cast<int>(out.size())});
+    if ((q - hidden_centre_).norm() >= hidden_radius_)
+      grid_.insert({q, k2, line, sign * arc, static_cast<int>(out.size())});
     out.push_back(q);
     p = q;
     t = tq;
@@ -295,7 +333,8 @@ double Tracer::trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line,
 
 Streamlines trace_evenly_spaced_streamlines(const CrossFieldSampler& field,
                                             const std::vector<GuideLine>& guides,
-                                            const StreamlineOptions& options) {
+                                            const StreamlineOptions& options,
+                                            const std::vector<PointLine>& separatrices) {
   Tracer tracer(field, options);
   std::vector<int> ids;
   for (const auto& guide : guides) ids.push_back(tracer.add_guide(guide.points));
@@ -305,7 +344,8 @@ Streamlines trace_evenly_spaced_streamlines(const CrossFieldSampler& field,
     tracer.extend(ids[g], p.front(), (p[0] - p[1]).normalized());
     tracer.extend(ids[g], p.back(), (p[p.size() - 1] - p[p.size() - 2]).normalized());
   }
-  if (guides.empty()) tracer.seed_anywhere();
+  for (const auto& s : separatrices) tracer.trace_separatrix(s.point, s.direction);
+  if (guides.empty() && separatrices.empty()) tracer.seed_anywhere();
   Streamlines out;
   tracer.run(out);
   tracer.finish(options.simplify_ratio * options.spacing, out);

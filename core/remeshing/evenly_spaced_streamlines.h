@@ -9,7 +9,9 @@
 // A streamline stops when it leaves the domain (its last point is the first
 // point outside), comes within test_ratio * spacing of a parallel line
 // (it then joins that line head-on or runs straight a little further so that
-// it meets the line it converges to), or turns sharply (near a singularity).
+// it meets the line it converges to; with run_on_only_to_meet it stops there
+// when the straight run would not reach that line), or turns sharply (near
+// a singularity).
 // Guides with extend_ends are continued from their ends along the field.
 // "Parallel" means the tangents differ by less than 45 degrees: the two
 // families of a cross field are told apart locally, without a global split,
@@ -30,6 +32,13 @@ struct StreamlineOptions {
   double min_length_ratio = 1.0;  // shorter lines (in d_sep) are dropped
   double guide_parallel_cos = 0.97;  // a guide stops a line only when nearly parallel (14 degrees)
   double simplify_ratio = 0.01;   // polylines are simplified within this * d_sep
+  // A line within d_test of a parallel one runs straight on 1.5 d_test to
+  // meet it. Where the two are nearly parallel the run does not reach the
+  // other line and only crosses one more line of the other family, inside the
+  // strip thinner than d_test, so the T-junction left there has a short side.
+  // With this the line then stops where it is: its last crossing lies where
+  // the strip is still about d_test wide.
+  bool run_on_only_to_meet = false;
 };
 
 // A line already in the diagram. With extend_ends, a streamline continues
@@ -41,6 +50,13 @@ struct GuideLine {
   bool extend_ends = false;
 };
 
+// A line that leaves `point` along `direction` only: a separatrix of a
+// singular point (separatrix_directions.h). Traced before any seed, it
+// starts one integration step out, with `point` as its first point.
+struct PointLine {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
+};
+
 struct Streamlines {
   // One polyline per kept streamline, points in order.
   std::vector<std::vector<Eigen::Vector2d>> lines;
@@ -50,11 +66,13 @@ struct Streamlines {
 
 // Inputs:
 //   field    the cross field and point location on the plan mesh
-//   guides   polylines already in the diagram (chains)
-//   options  spacing and tolerances
+//   guides        polylines already in the diagram (chains)
+//   options       spacing and tolerances
+//   separatrices  lines from singular points, traced first (none by default)
 // Output: the streamlines (guides not included).
 Streamlines trace_evenly_spaced_streamlines(const CrossFieldSampler& field,
                                             const std::vector<GuideLine>& guides,
-                                            const StreamlineOptions& options);
+                                            const StreamlineOptions& options,
+                                            const std::vector<PointLine>& separatrices = {});
 
 }  // namespace voussoir

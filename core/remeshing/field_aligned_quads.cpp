@@ -112,20 +112,49 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// What every remeshing pass reads.
+struct RemeshInput {
+  const CrossFieldSampler& field;
+  const ChainPolylines& lines;
+  const std::vector<ConstraintChain>& chains;
+  const std::vector<SingularPoint>& singular_points;
+  const FieldAlignedQuadsOptions& options;
+};
+
+// The separatrices of the singular points at spacing h (options.separatrices).
+std::vector<PointLine> separatrices_at(const RemeshInput& in, double h, FieldAlignedQuads& out) {
+  std::vector<PointLine> separatrices;
+  if (!in.options.separatrices) return separatrices;
+  for (const auto& singular : in.singular_points) {
+    const auto directions =
+        separatrix_directions(in.field, singular.position, singular.index_numerator, in.options.step_ratio * h);
+    if (directions.empty()) continue;
+    ++out.separatrix_points;
+    for (const auto& d : directions) separatrices.push_back({singular.position, d});
+  }
+  out.separatrix_lines = static_cast<int>(separatrices.size());
+  return separatrices;
+}
+
 // Streamlines at spacing h and their arrangement, cleaned up: the planar
 // graph before and after merging close crossings.
-void trace_and_arrange(const CrossFieldSampler& field, const ChainPolylines& lines,
-                       const std::vector<ConstraintChain>& chains, double h, const FieldAlignedQuadsOptions& options,
-                       PlanGraph& unmerged, PlanGraph& merged, FieldAlignedQuads& out) {
+void trace_and_arrange(const RemeshInput& in, double h, PlanGraph& unmerged, PlanGraph& merged,
+                       FieldAlignedQuads& out) {
+  const CrossFieldSampler& field = in.field;
+  const ChainPolylines& lines = in.lines;
+  const std::vector<ConstraintChain>& chains = in.chains;
+  const FieldAlignedQuadsOptions& options = in.options;
   StreamlineOptions streamline_options;
   streamline_options.spacing = h;
   streamline_options.test_ratio = options.test_ratio;
   streamline_options.step_ratio = options.step_ratio;
   streamline_options.seed_ratio = options.seed_ratio;
+  streamline_options.run_on_only_to_meet = options.run_on_only_to_meet;
   std::vector<GuideLine> guides;
   for (size_t c = 0; c < chains.size(); ++c) guides.push_back({lines.polylines[c].points, !chains[c].closed});
   const auto tracing = std::chrono::steady_clock::now();
-  Streamlines streamlines = trace_evenly_spaced_streamlines(field, guides, streamline_options);
+  Streamlines streamlines =
+      trace_evenly_spaced_streamlines(field, guides, streamline_options, separatrices_at(in, h, out));
   out.streamline_seconds = seconds_since(tracing);
   out.streamlines = static_cast<int>(streamlines.lines.size());
   out.seeds_tried = streamlines.seeds_tried;
@@ -199,15 +228,16 @@ void collapse_short(const CrossFieldSampler& field, double h, const FieldAligned
 // Gamma_+ at spacing h for edge length `target`: the merged graph if it
 // passes the check, else the unmerged one; throws NumericalFailure if
 // neither does.
-FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines& lines,
-                            const std::vector<ConstraintChain>& chains, double h, double target,
-                            const FieldAlignedQuadsOptions& options) {
+FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target) {
+  const CrossFieldSampler& field = in.field;
+  const std::vector<ConstraintChain>& chains = in.chains;
+  const FieldAlignedQuadsOptions& options = in.options;
   FieldAlignedQuads out;
-  out.holes = lines.boundary_loops - 1;
+  out.holes = in.lines.boundary_loops - 1;
   out.edge_length = h;
   out.spacing = h;
   PlanGraph unmerged, graph;
-  trace_and_arrange(field, lines, chains, h, options, unmerged, graph, out);
+  trace_and_arrange(in, h, unmerged, graph, out);
   PlanarFaces faces = trace_planar_faces(graph);
   const std::string problem = check(graph, faces, out.holes);
   out.status = QuadMeshStatus::Valid;
@@ -233,15 +263,14 @@ FieldAlignedQuads remesh_at(const CrossFieldSampler& field, const ChainPolylines
 
 // Spacing h, then (when V misses N by more than 15 %) h sqrt(V / N): the
 // closer of the two to N vertices.
-FieldAlignedQuads remesh_for_vertex_count(const CrossFieldSampler& field, const ChainPolylines& lines,
-                                          const std::vector<ConstraintChain>& chains, double h,
-                                          const FieldAlignedQuadsOptions& options) {
-  FieldAlignedQuads out = remesh_at(field, lines, chains, h, h, options);
+FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h) {
+  const FieldAlignedQuadsOptions& options = in.options;
+  FieldAlignedQuads out = remesh_at(in, h, h);
   // Curved fields need more lines than a grid.
   const double ratio = static_cast<double>(out.vertices.rows()) / options.target_vertices;
   if (options.edge_length == 0 && std::abs(ratio - 1) > 0.15) {
     const double spacing = h * std::sqrt(ratio);
-    FieldAlignedQuads again = remesh_at(field, lines, chains, spacing, spacing, options);
+    FieldAlignedQuads again = remesh_at(in, spacing, spacing);
     again.passes = 2;
     if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices))
       out = std::move(again);
@@ -256,15 +285,13 @@ FieldAlignedQuads remesh_for_vertex_count(const CrossFieldSampler& field, const 
 // parallel to an interior feature: crossing edges in the straightened
 // arrangement; cause not found), within the passes allowed; rethrows the
 // last failure.
-FieldAlignedQuads first_valid_pass(const CrossFieldSampler& field, const ChainPolylines& lines,
-                                   const std::vector<ConstraintChain>& chains, double h,
-                                   const FieldAlignedQuadsOptions& options, double& spacing, int& passes) {
+FieldAlignedQuads first_valid_pass(const RemeshInput& in, double h, double& spacing, int& passes) {
   spacing = h;
   for (passes = 1;; ++passes, spacing *= 1.03) {
     try {
-      return remesh_at(field, lines, chains, spacing, h, options);
+      return remesh_at(in, spacing, h);
     } catch (const NumericalFailure&) {
-      if (passes >= options.max_passes) throw;
+      if (passes >= in.options.max_passes) throw;
     }
   }
 }
@@ -272,12 +299,11 @@ FieldAlignedQuads first_valid_pass(const CrossFieldSampler& field, const ChainPo
 // Fixed-point steps on the spacing, F going as 1 / spacing^2, until F is within
 // the tolerance of A / h^2; the pass closest to it is returned with edge
 // length h. A retry that fails its check ends the search.
-FieldAlignedQuads remesh_for_face_count(const CrossFieldSampler& field, const ChainPolylines& lines,
-                                        const std::vector<ConstraintChain>& chains, double h,
-                                        const FieldAlignedQuadsOptions& options) {
+FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h) {
+  const FieldAlignedQuadsOptions& options = in.options;
   double spacing = h;
   int passes = 1;
-  FieldAlignedQuads best = first_valid_pass(field, lines, chains, h, options, spacing, passes);
+  FieldAlignedQuads best = first_valid_pass(in, h, spacing, passes);
   const double goal = polygons_area(best.vertices, best.faces) / (h * h);
   auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
   size_t faces = best.faces.size();
@@ -286,7 +312,7 @@ FieldAlignedQuads remesh_for_face_count(const CrossFieldSampler& field, const Ch
     spacing *= std::sqrt(static_cast<double>(faces) / goal);
     FieldAlignedQuads again;
     try {
-      again = remesh_at(field, lines, chains, spacing, h, options);
+      again = remesh_at(in, spacing, h);
     } catch (const NumericalFailure&) {
       break;
     }
@@ -303,14 +329,15 @@ FieldAlignedQuads remesh_for_face_count(const CrossFieldSampler& field, const Ch
 }  // namespace
 
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
-                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options) {
+                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options,
+                                      const std::vector<SingularPoint>& singular_points) {
   const auto start = std::chrono::steady_clock::now();
   check_options(options);
   const CrossFieldSampler field(mesh, angles);
   const ChainPolylines lines = chain_polylines(mesh, chains);
   const double h = choose_edge_length(options, lines.area, lines.perimeter);
-  FieldAlignedQuads out = options.match_face_count ? remesh_for_face_count(field, lines, chains, h, options)
-                                                   : remesh_for_vertex_count(field, lines, chains, h, options);
+  const RemeshInput in{field, lines, chains, singular_points, options};
+  FieldAlignedQuads out = options.match_face_count ? remesh_for_face_count(in, h) : remesh_for_vertex_count(in, h);
   out.seconds = seconds_since(start);
   return out;
 }

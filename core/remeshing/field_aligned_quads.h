@@ -20,6 +20,7 @@
 // combinatorially later (Panozzo Sec. 3).
 
 #include "core/fields/plan_mesh.h"
+#include "core/remeshing/separatrix_directions.h"
 
 #include <Eigen/Core>
 #include <string>
@@ -48,6 +49,11 @@ struct FieldAlignedQuadsOptions {
   double test_ratio = 0.6;
   double seed_ratio = 0.75;
   double step_ratio = 0.2;     // integration step / h
+  // A line near a parallel one runs on only where it meets it; elsewhere
+  // it stops, so no T-junction is left inside a strip thinner than
+  // test_ratio spacings (StreamlineOptions::run_on_only_to_meet). Off:
+  // on the examples it trades quads for lengths (docs/form-diagrams.md).
+  bool run_on_only_to_meet = false;
   // Crossings that clip triangles off straight supported boundaries moved
   // onto them (boundary_snapping.h). Off: measured on the examples it gains
   // 0.5-1.5 points of quad share and turns the moved edges off the field
@@ -67,6 +73,11 @@ struct FieldAlignedQuadsOptions {
   // around them placed on the field (short_edge_collapse.h; off, measured
   // in docs/form-diagrams.md).
   bool relax_collapses_onto_field = false;
+  // Each singular point given gets a vertex of valence 4 - k (index k/4):
+  // its separatrices are traced before any other line
+  // (separatrix_directions.h). Off: on the examples it lowers the quad
+  // share (docs/form-diagrams.md).
+  bool separatrices = false;
 };
 
 enum class EdgeKind { Interior, OpenEdge, SupportedEdge, Feature };
@@ -110,6 +121,8 @@ struct FieldAlignedQuads {
   int t_junction_lines = 0;     // lines continued from T-junctions (continue_t_junctions)
   int t_junction_pairs = 0;     // of which end on another T-junction
   int short_edge_collapses = 0; // short edges collapsed (collapse_short_edges)
+  int separatrix_points = 0;    // singular points given separatrices (separatrices)
+  int separatrix_lines = 0;     // separatrices traced from them
   QuadMeshStatus status = QuadMeshStatus::Valid;
   std::string message;
   double seconds = 0;              // whole call
@@ -123,10 +136,12 @@ struct FieldAlignedQuads {
 //            supported), plus feature chains inside
 //   angles   #T representative cross-field angles (radians from +x)
 //   options  resolution and tolerances
+//   singular_points  the field's singularities (used with options.separatrices)
 // Output: Gamma_+ with flags, counters and status.
 // Throws InputError for inconsistent input (naming the triangle, chain or
 // edge), NumericalFailure if no valid graph was reached; never returns NaN.
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
-                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options = {});
+                                      const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options = {},
+                                      const std::vector<SingularPoint>& singular_points = {});
 
 }  // namespace voussoir

@@ -111,13 +111,16 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   FieldAlignedQuadsOptions remesh;
   remesh.edge_length = result.spec.edge_length;
   remesh.target_vertices = result.spec.target_vertices;
-  result.quads = field_aligned_quads(result.field.mesh, chains, result.field.field.angles, remesh);
+  std::vector<SingularPoint> singular;
+  for (const auto& singularity : result.field.field.singularities)
+    singular.push_back({singularity.position, singularity.index_numerator});
+  result.quads = field_aligned_quads(result.field.mesh, chains, result.field.field.angles, remesh, singular);
   if (result.quads.status != QuadMeshStatus::Valid)
     throw NumericalFailure(source + ": form-diagram: the field-aligned remeshing failed its own check: " +
                            result.quads.message + " (" + std::to_string(result.quads.vertices.rows()) +
                            " vertices, " + std::to_string(result.quads.faces.size()) + " faces; nothing was written)");
   std::vector<Eigen::Vector2d> singular_points;
-  for (const auto& singularity : result.field.field.singularities) singular_points.push_back(singularity.position);
+  for (const auto& singularity : singular) singular_points.push_back(singularity.position);
   result.quality = quad_mesh_quality(result.quads, result.field.mesh, chains, result.field.field.angles, singular_points);
 }
 

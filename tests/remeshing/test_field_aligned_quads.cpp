@@ -215,6 +215,69 @@ TEST(FieldAlignedQuads, ConcentricFieldOnDiskWithOpenBoundary) {
   EXPECT_GE(on_circle, 20);  // radial lines end on the open edge
 }
 
+// Edges shorter than 0.6 h with an end at an interior vertex of degree 3
+// (a line that ends on another: a T-junction).
+int short_edges_at_t_junctions(const FieldAlignedQuads& q) {
+  std::vector<int> degree(q.vertices.rows(), 0);
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e) ++degree[q.edges(e, 0)], ++degree[q.edges(e, 1)];
+  auto t_junction = [&](int v) {
+    const VertexFlags& f = q.vertex_flags[v];
+    return degree[v] == 3 && !f.open_edge && !f.supported_edge && !f.feature;
+  };
+  int count = 0;
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e) {
+    const int a = q.edges(e, 0), b = q.edges(e, 1);
+    if ((q.vertices.row(a) - q.vertices.row(b)).norm() < 0.6 * q.edge_length && (t_junction(a) || t_junction(b)))
+      ++count;
+  }
+  return count;
+}
+
+// Radial lines of a concentric field diverge; a line that ends beside a
+// neighbour it does not meet now stops where the strip is still
+// test_ratio spacings wide, instead of running on across one more ring.
+TEST(FieldAlignedQuads, RunOnOnlyToMeetLeavesFewerShortEdgesAtLineEnds) {
+  const PlanDomain domain = test_support::disk(1, 256, ConstraintKind::OpenEdge);
+  const Eigen::VectorXd angles =
+      test_support::field_angles(domain.mesh, [](Eigen::Vector2d c) { return std::atan2(c.y(), c.x()) + M_PI / 2; });
+  const Remeshed running_on = remesh(domain, angles, {Eigen::Vector2d(0, 0)});
+  FieldAlignedQuadsOptions options;
+  options.run_on_only_to_meet = true;
+  const Remeshed stopping = remesh(domain, angles, {Eigen::Vector2d(0, 0)}, options);
+  expect_valid(stopping.quads, domain);
+  const int before = short_edges_at_t_junctions(running_on.quads), after = short_edges_at_t_junctions(stopping.quads);
+  std::printf("  short edges at T-junctions: %d running on, %d stopping\n", before, after);
+  EXPECT_LT(after, before);
+  EXPECT_GE(stopping.quality.length_share_in_range, running_on.quality.length_share_in_range);
+  EXPECT_LE(stopping.quality.angle_p95_degrees, 12);
+}
+
+// A field of index k/4 about the centre of a square: with separatrices the
+// singular point becomes one vertex of degree 4 - k.
+void expect_singular_vertex(int index) {
+  const PlanDomain domain = test_support::rectangle(2, 2, ConstraintKind::OpenEdge);
+  const Eigen::Vector2d centre(1, 1);
+  const Eigen::VectorXd angles = test_support::field_angles(domain.mesh, [&](Eigen::Vector2d c) {
+    return index * std::atan2(c.y() - centre.y(), c.x() - centre.x()) / 4;
+  });
+  FieldAlignedQuadsOptions options;
+  options.separatrices = true;
+  const FieldAlignedQuads q = field_aligned_quads(domain.mesh, domain.chains, angles, options, {{centre, index}});
+  expect_valid(q, domain);
+  EXPECT_EQ(q.separatrix_points, 1);
+  EXPECT_EQ(q.separatrix_lines, 4 - index);
+  std::vector<int> degree(q.vertices.rows(), 0);
+  for (Eigen::Index e = 0; e < q.edges.rows(); ++e) ++degree[q.edges(e, 0)], ++degree[q.edges(e, 1)];
+  Eigen::Index nearest = 0;
+  (q.vertices.rowwise() - centre.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  EXPECT_LE((q.vertices.row(nearest).transpose() - centre).norm(), 0.3 * q.edge_length);
+  EXPECT_EQ(degree[nearest], 4 - index);
+}
+
+TEST(FieldAlignedQuads, SeparatricesMakeAVertexOfDegreeThreeAtIndexPlusAQuarter) { expect_singular_vertex(1); }
+
+TEST(FieldAlignedQuads, SeparatricesMakeAVertexOfDegreeFiveAtIndexMinusAQuarter) { expect_singular_vertex(-1); }
+
 TEST(FieldAlignedQuads, SquareWithHole) {
   const PlanDomain domain = test_support::square_with_hole(ConstraintKind::OpenEdge);
   ASSERT_EQ(domain.holes, 1);
