@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace voussoir {
@@ -174,6 +175,32 @@ Eigen::MatrixX2d ParallelProjector::project_if_outside(const Eigen::MatrixX2d& f
   return field;
 }
 
+// Each pass is one solve; the checks cost a product with P and a few dot
+// products. u = p - P^T y - (downdates) is Pi p when the part it leaves
+// outside the subspace, delta, is zero; p . u - |u|^2 = delta . (p - u)
+// measures it where it matters (a bend removes u . d along u, so held edge
+// e keeps w_e exactly only when p . u / |u|^2 = 1), and the rows bound what
+// a move along u does to the parallel pairs.
+Eigen::MatrixX2d ParallelProjector::project_held_row(const Eigen::MatrixX2d& row) const {
+  const Impl& s = *impl_;
+  const double stop = kHoldTolerance * row.norm();
+  Eigen::MatrixX2d outside_removed = row;
+  Eigen::VectorXd rows = s.empty ? Eigen::VectorXd() : s.apply(row);
+  for (int pass = 0;; ++pass) {
+    if (!s.empty) {
+      outside_removed -= s.apply_transpose(s.factorisation.solve(rows));
+      rows = s.apply(outside_removed);
+    }
+    Eigen::MatrixX2d u = outside_removed;
+    for (const Eigen::MatrixX2d& d : s.downdates) u -= (d.array() * u.array()).sum() * d;
+    const double length2 = u.squaredNorm();
+    const bool on_rows = s.empty || !(rows.cwiseAbs().maxCoeff() > stop);
+    const bool exact = !(std::abs((row.array() * u.array()).sum() - length2) > kHoldSelfTolerance * length2);
+    if ((on_rows && exact) || s.empty) return u;
+    if (pass + 1 >= kRichardsonPasses) return project(project(row));  // nearly singular: conjugate gradients
+  }
+}
+
 bool ParallelProjector::hold(int edge, bool second_projection) {
   Impl& s = *impl_;
   if (edge < 0 || edge >= static_cast<int>(s.dual_of_form_edge.size()) || s.dual_of_form_edge[edge] < 0) return false;
@@ -182,9 +209,8 @@ bool ParallelProjector::hold(int edge, bool second_projection) {
   Eigen::MatrixX2d row = Eigen::MatrixX2d::Zero(s.num_dual, 2);
   row.row(s.form_head[k]) += along.transpose();
   row.row(s.form_tail[k]) -= along.transpose();
-  const double tolerance = second_projection ? kProjectionTolerance : kHoldTolerance;
-  Eigen::MatrixX2d u = project(row, 2, true, tolerance);
-  u = second_projection ? project(u) : project_if_outside(u, tolerance);  // once more: u must lie in the subspace
+  // u must lie in the subspace: projected twice, or until its rows vanish.
+  const Eigen::MatrixX2d u = second_projection ? project(project(row)) : project_held_row(row);
   const double length = u.norm();
   // A short u is the difference of two nearly equal vectors: the row is
   // implied by the others, or nearly so, and u / |u| would be mostly the

@@ -59,15 +59,18 @@ class ParallelProjector {
   // caller then refactorises with the edge held (the constructor), which is
   // exact either way.
   // second_projection = false (fits from 2,000 unsupported vertices on, whose
-  // bent steps hold several edges each): the projection of p stops at kHoldTolerance |p|, and
-  // u is projected once more only when it is outside (project_if_outside).
-  // Measured at 5,180 vertices: a hold took 6-7 solves (the passes rarely
-  // converged at 1e-12 with many rows held, and CG took the rest). Its error
-  // is transient: Gamma*'s periodic re-projection puts held edges back at zero
-  // force, and a rebuild after max_projector_updates replaces u by the rows.
+  // bent steps hold several edges each): project_held_row, one solve a pass
+  // until u's rows are at most kHoldTolerance |p| and p . u equals |u|^2 to
+  // kHoldSelfTolerance (conjugate gradients after kRichardsonPasses passes).
+  // Its error is transient: Gamma*'s periodic re-projection puts held edges
+  // back at zero force, and a rebuild after max_projector_updates replaces u
+  // by the rows.
   static constexpr double kMinimumDowndate = 1e-3;
   static constexpr double kHoldTolerance = 1e-10;
+  static constexpr double kHoldSelfTolerance = 1e-12;
   bool hold(int edge, bool second_projection = true);
+  // Pi p for a held row p (#D by 2) by the passes of hold(edge, false).
+  Eigen::MatrixX2d project_held_row(const Eigen::MatrixX2d& row) const;
   // Rank-one downdates applied since the factorisation, the last one's and
   // downdate k's unit field u (requires num_updates() > 0, 0 <= k < num_updates()).
   int num_updates() const;

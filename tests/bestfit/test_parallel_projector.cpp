@@ -112,6 +112,50 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
   }
 }
 
+// project_held_row (the passes hold() takes from 2,000 unsupported vertices
+// on) gives the projection of a held edge's row that two full projections
+// give, with factorised held rows and downdates present, and a field
+// projected with the downdate it makes keeps that edge's force density.
+TEST(ParallelProjector, HeldRowPassesMatchTheFullProjection) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 30);
+  const FormDiagram d = triangulate_domain(domain, 0.15);
+  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
+  const int n = static_cast<int>(d.vertices.rows());
+  std::vector<bool> supported(n, false);
+  for (int v : d.boundary_loops[0]) supported[v] = true;
+  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  std::vector<bool> held(edges.rows(), false);
+  std::vector<int> later;
+  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
+    if (!topology.in_form[e]) continue;
+    if (e % 7 == 0) held[e] = true;
+    if (e % 7 == 3) later.push_back(static_cast<int>(e));
+  }
+  ASSERT_GE(later.size(), 20u);
+  ParallelProjector projector(topology, d.vertices, edges, held);
+  std::mt19937 random(11);
+  std::normal_distribution<double> normal;
+  for (size_t k = 0; k < 20; k += 2) {
+    const int e = later[k];
+    const Eigen::Vector2d form = (d.vertices.row(edges(e, 1)) - d.vertices.row(edges(e, 0))).transpose();
+    Eigen::MatrixX2d row = Eigen::MatrixX2d::Zero(topology.num_dual_vertices(), 2);
+    row.row(topology.dual_edges(e, 1)) += form.normalized().transpose();
+    row.row(topology.dual_edges(e, 0)) -= form.normalized().transpose();
+    const Eigen::MatrixX2d passes = projector.project_held_row(row);
+    const Eigen::MatrixX2d full = projector.project(projector.project(row));
+    EXPECT_LT((passes - full).norm(), 1e-8 * row.norm()) << "edge " << e;
+    if (!projector.hold(e, false)) continue;
+    held[e] = true;
+    Eigen::MatrixX2d field(topology.num_dual_vertices(), 2);
+    for (Eigen::Index i = 0; i < field.size(); ++i) field.data()[i] = normal(random);
+    const Eigen::VectorXd change = projector.densities_times(projector.project(field));
+    for (Eigen::Index f = 0; f < edges.rows(); ++f)
+      if (held[f]) EXPECT_NEAR(change(f), 0, 1e-8 * change.cwiseAbs().maxCoeff()) << "edge " << f;
+  }
+  EXPECT_GE(projector.num_updates(), 5);
+}
+
 // The held edges' Lagrange multipliers equal the least-squares fit of
 // Pi_0 g by the Pi_0 c_e (one projection per held edge and a dense QR), and
 // g - Pi g is exactly the multipliers' combination of the rows.
