@@ -10,7 +10,9 @@
 // polish, no stop test), so the difference of the fit times over STEPS is
 // the time per step alone (diagrams, scale fit and last pass cancel). Row:
 // spacing, vertices, active-set changes in the STEPS steps, fit seconds with
-// 0 steps, ms per step, peak RSS MB.
+// 0 steps, ms per step (wall), CPU ms per step (the process's CPU time, which
+// load from other work inflates less; the figures at d_H's coarsest spacing
+// are in it), peak RSS MB.
 // Convergence: the default fit (its step budget follows the mesh) until its
 // stop test ends it. Row: spacing, vertices, step budget, steps, why it
 // stopped, d_H / diagonal, fit seconds (T_bestfit), seconds with the
@@ -20,6 +22,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -39,8 +42,9 @@ double peak_rss_mb() {
 }
 
 void step_cost_table(int steps, const std::vector<double>& spacings) {
-  std::printf("| spacing | vertices | active-set changes | fit without steps (s) | ms per step | peak RSS (MB) |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| spacing | vertices | active-set changes | fit without steps (s) | ms per step | CPU ms per step | "
+              "peak RSS (MB) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   for (const double spacing : spacings) {
     const BumpsProblem problem(spacing);
     BestFitOptions options;
@@ -48,13 +52,21 @@ void step_cost_table(int steps, const std::vector<double>& spacings) {
     options.active_set.gauss_newton_polish = 0;
     options.stop.window = 0;
     options.max_iterations = 0;
+    // d_H at its coarsest: the figures' share of the CPU time (which cannot
+    // be split off as fit_seconds is) then stays small; d_H is not printed.
+    options.hausdorff_divisions = 10;
+    const std::clock_t start = std::clock();
     const BestFitResult none = best_fit(problem.input, options);
+    const std::clock_t between = std::clock();
     options.max_iterations = steps;
     const BestFitResult some = best_fit(problem.input, options);
+    const std::clock_t end = std::clock();
     const double per_step = some.iterations > 0 ? (some.fit_seconds - none.fit_seconds) / some.iterations : 0;
-    std::printf("| %.3f | %lld | %d | %.2f | %.1f | %.0f |\n", spacing,
+    const double cpu_per_step =
+        some.iterations > 0 ? double((end - between) - (between - start)) / CLOCKS_PER_SEC / some.iterations : 0;
+    std::printf("| %.3f | %lld | %d | %.2f | %.1f | %.1f | %.0f |\n", spacing,
                 static_cast<long long>(problem.input.plan.rows()), some.active_set.changes, none.fit_seconds,
-                1000 * per_step, peak_rss_mb());
+                1000 * per_step, 1000 * cpu_per_step, peak_rss_mb());
     std::fflush(stdout);
   }
 }
