@@ -16,6 +16,27 @@
 namespace voussoir {
 namespace {
 
+// The unit disk triangulated at `spacing`, every `support_every`-th boundary
+// vertex supported, and its force diagram's topology.
+struct DiskDiagram {
+  FormDiagram diagram;
+  Eigen::MatrixX2i edges;
+  ForceDiagramTopology topology;
+};
+
+DiskDiagram disk_diagram(double spacing, size_t support_every) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 30);
+  DiskDiagram disk{triangulate_domain(domain, spacing), {}, {}};
+  disk.edges = edges_from_faces(disk.diagram.faces);
+  const int n = static_cast<int>(disk.diagram.vertices.rows());
+  std::vector<bool> supported(n, false);
+  const std::vector<int>& loop = disk.diagram.boundary_loops[0];
+  for (size_t k = 0; k < loop.size(); k += support_every) supported[loop[k]] = true;
+  disk.topology = force_diagram_topology(n, disk.diagram.faces, disk.edges, supported);
+  return disk;
+}
+
 TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
   PlanDomain domain;
   domain.outer = circle_polygon({0, 0}, 1, 36);
@@ -65,14 +86,10 @@ TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
 // twice or once (second_projection false); holding an edge twice changes
 // nothing; keep_downdates(0) gives the factorised projector back.
 TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
-  PlanDomain domain;
-  domain.outer = circle_polygon({0, 0}, 1, 30);
-  const FormDiagram d = triangulate_domain(domain, 0.2);
-  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
-  const int n = static_cast<int>(d.vertices.rows());
-  std::vector<bool> supported(n, false);
-  for (size_t k = 0; k < d.boundary_loops[0].size(); k += 2) supported[d.boundary_loops[0][k]] = true;
-  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  const DiskDiagram disk = disk_diagram(0.2, 2);
+  const FormDiagram& d = disk.diagram;
+  const Eigen::MatrixX2i& edges = disk.edges;
+  const ForceDiagramTopology& topology = disk.topology;
   std::vector<int> form_edges;
   for (Eigen::Index e = 0; e < edges.rows(); ++e)
     if (topology.in_form[e]) form_edges.push_back(static_cast<int>(e));
@@ -117,14 +134,10 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
 // give, with factorised held rows and downdates present, and a field
 // projected with the downdate it makes keeps that edge's force density.
 TEST(ParallelProjector, HeldRowPassesMatchTheFullProjection) {
-  PlanDomain domain;
-  domain.outer = circle_polygon({0, 0}, 1, 30);
-  const FormDiagram d = triangulate_domain(domain, 0.15);
-  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
-  const int n = static_cast<int>(d.vertices.rows());
-  std::vector<bool> supported(n, false);
-  for (int v : d.boundary_loops[0]) supported[v] = true;
-  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  const DiskDiagram disk = disk_diagram(0.15, 1);
+  const FormDiagram& d = disk.diagram;
+  const Eigen::MatrixX2i& edges = disk.edges;
+  const ForceDiagramTopology& topology = disk.topology;
   std::vector<bool> held(edges.rows(), false);
   std::vector<int> later;
   for (Eigen::Index e = 0; e < edges.rows(); ++e) {
