@@ -16,6 +16,27 @@
 namespace voussoir {
 namespace {
 
+// The unit disk triangulated at `spacing`, every `support_every`-th boundary
+// vertex supported, and its force diagram's topology.
+struct DiskDiagram {
+  FormDiagram diagram;
+  Eigen::MatrixX2i edges;
+  ForceDiagramTopology topology;
+};
+
+DiskDiagram disk_diagram(double spacing, size_t support_every) {
+  PlanDomain domain;
+  domain.outer = circle_polygon({0, 0}, 1, 30);
+  DiskDiagram disk{triangulate_domain(domain, spacing), {}, {}};
+  disk.edges = edges_from_faces(disk.diagram.faces);
+  const int n = static_cast<int>(disk.diagram.vertices.rows());
+  std::vector<bool> supported(n, false);
+  const std::vector<int>& loop = disk.diagram.boundary_loops[0];
+  for (size_t k = 0; k < loop.size(); k += support_every) supported[loop[k]] = true;
+  disk.topology = force_diagram_topology(n, disk.diagram.faces, disk.edges, supported);
+  return disk;
+}
+
 TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
   PlanDomain domain;
   domain.outer = circle_polygon({0, 0}, 1, 36);
@@ -65,14 +86,10 @@ TEST(ParallelProjector, ProjectedMovesStayReciprocal) {
 // twice or once (second_projection false); holding an edge twice changes
 // nothing; keep_downdates(0) gives the factorised projector back.
 TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
-  PlanDomain domain;
-  domain.outer = circle_polygon({0, 0}, 1, 30);
-  const FormDiagram d = triangulate_domain(domain, 0.2);
-  const Eigen::MatrixX2i edges = edges_from_faces(d.faces);
-  const int n = static_cast<int>(d.vertices.rows());
-  std::vector<bool> supported(n, false);
-  for (size_t k = 0; k < d.boundary_loops[0].size(); k += 2) supported[d.boundary_loops[0][k]] = true;
-  const auto topology = force_diagram_topology(n, d.faces, edges, supported);
+  const DiskDiagram disk = disk_diagram(0.2, 2);
+  const FormDiagram& d = disk.diagram;
+  const Eigen::MatrixX2i& edges = disk.edges;
+  const ForceDiagramTopology& topology = disk.topology;
   std::vector<int> form_edges;
   for (Eigen::Index e = 0; e < edges.rows(); ++e)
     if (topology.in_form[e]) form_edges.push_back(static_cast<int>(e));
@@ -110,6 +127,46 @@ TEST(ParallelProjector, RankOneHoldsMatchRefactorisedProjector) {
     EXPECT_EQ(updated.num_updates(), 0);
     EXPECT_EQ(updated.project(field), initial.project(field));
   }
+}
+
+// project_held_row (the passes hold() takes from 2,000 unsupported vertices
+// on) gives the projection of a held edge's row that two full projections
+// give, with factorised held rows and downdates present, and a field
+// projected with the downdate it makes keeps that edge's force density.
+TEST(ParallelProjector, HeldRowPassesMatchTheFullProjection) {
+  const DiskDiagram disk = disk_diagram(0.15, 1);
+  const FormDiagram& d = disk.diagram;
+  const Eigen::MatrixX2i& edges = disk.edges;
+  const ForceDiagramTopology& topology = disk.topology;
+  std::vector<bool> held(edges.rows(), false);
+  std::vector<int> later;
+  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
+    if (!topology.in_form[e]) continue;
+    if (e % 7 == 0) held[e] = true;
+    if (e % 7 == 3) later.push_back(static_cast<int>(e));
+  }
+  ASSERT_GE(later.size(), 20u);
+  ParallelProjector projector(topology, d.vertices, edges, held);
+  std::mt19937 random(11);
+  std::normal_distribution<double> normal;
+  for (size_t k = 0; k < 20; k += 2) {
+    const int e = later[k];
+    const Eigen::Vector2d form = (d.vertices.row(edges(e, 1)) - d.vertices.row(edges(e, 0))).transpose();
+    Eigen::MatrixX2d row = Eigen::MatrixX2d::Zero(topology.num_dual_vertices(), 2);
+    row.row(topology.dual_edges(e, 1)) += form.normalized().transpose();
+    row.row(topology.dual_edges(e, 0)) -= form.normalized().transpose();
+    const Eigen::MatrixX2d passes = projector.project_held_row(row);
+    const Eigen::MatrixX2d full = projector.project(projector.project(row));
+    EXPECT_LT((passes - full).norm(), 1e-8 * row.norm()) << "edge " << e;
+    if (!projector.hold(e, false)) continue;
+    held[e] = true;
+    Eigen::MatrixX2d field(topology.num_dual_vertices(), 2);
+    for (Eigen::Index i = 0; i < field.size(); ++i) field.data()[i] = normal(random);
+    const Eigen::VectorXd change = projector.densities_times(projector.project(field));
+    for (Eigen::Index f = 0; f < edges.rows(); ++f)
+      if (held[f]) EXPECT_NEAR(change(f), 0, 1e-8 * change.cwiseAbs().maxCoeff()) << "edge " << f;
+  }
+  EXPECT_GE(projector.num_updates(), 5);
 }
 
 // The held edges' Lagrange multipliers equal the least-squares fit of
