@@ -319,6 +319,7 @@ void check_mesh_header_counts(const std::string& path) {
       if (6 * vertex_count + 4 * face_count > file_size) refuse("header", 6 * vertex_count + 4 * face_count);
     };
     const char* negative = "has negative counts";
+    const bool ascii = line.find("BINARY") == std::string::npos;
     std::istringstream same_line(line.substr(line.find("OFF") + 3));
     check_counts(same_line, negative);
     std::string rest(4096, '\0');
@@ -334,6 +335,20 @@ void check_mesh_header_counts(const std::string& path) {
         check_counts(words, negative);
         break;
       }
+    // OpenMesh's ASCII reader takes the three tokens after the header line as
+    // unsigned counts, unchecked (a failed read leaves the next count
+    // uninitialised): each must be a whole number.
+    if (ascii) {
+      std::istringstream tokens(rest);
+      std::string count;
+      for (const char* name : {"vertex", "face", "edge"}) {
+        const bool whole = static_cast<bool>(tokens >> count) && count.size() <= 18 &&
+                           std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!whole)
+          throw InputError(path, "header", std::string("has no ") + name + " count after its first line",
+                           "write the vertex, face and edge counts as three whole numbers on the line after \"OFF\"");
+      }
+    }
   }
 }
 

@@ -93,6 +93,11 @@ TEST(HeightTarget, OffCountsAfterTheHeaderLineAreCheckedBeforeReading) {
   // Counts on the header line: OpenMesh reads the first coordinates (-1) as counts.
   EXPECT_NE(message("same_line.off", "OFF 3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 0 1 2\n").find("followed by negative numbers"),
             std::string::npos);
+  // No counts after the header line (found by fuzz_target_readers: OpenMesh reserved an uninitialised count).
+  EXPECT_NE(message("no_counts.off", "OFF\x02" "5 2sinh \xcd 3\n").find("has no vertex count"), std::string::npos);
+  EXPECT_NE(message("fractional.off", "OFF\n3.0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").find("has no vertex count"),
+            std::string::npos);
+  EXPECT_NE(message("no_edges.off", "OFF\n1 0        \n").find("has no edge count"), std::string::npos);
 }
 
 TEST(HeightTarget, GrayscalePngWithExtentAndScale) {
