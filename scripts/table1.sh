@@ -4,7 +4,8 @@
 # form diagram's best-fit, the force-flow form diagram Gamma_+ (Sec. 4) and
 # its best-fit (Sec. 5), and the staggered blocks cut from the force-flow
 # surface (Sec. 6), printed beside the paper's row.
-# Usage: scripts/table1.sh [path/to/voussoir]   (default build/bin/voussoir)
+# Usage: scripts/table1.sh [path/to/voussoir [example...]]   (default build/bin/voussoir, every row;
+#        examples by file name, e.g. stairs_straight stairs_smooth)
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 binary="${1:-$root/build/bin/voussoir}"
@@ -61,6 +62,13 @@ form_diagram_at_paper_edges() {
   echo "$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['report']['form_diagram']['edge_length'])" "$output") $(unsupported_edges_of "$output")"
 }
 examples=(teaser stairs_straight stairs_smooth bumps tristar double_torus spiral jeronimos)
+if [ $# -gt 1 ]; then
+  shift
+  examples=("$@")
+  for name in "${examples[@]}"; do
+    [ -n "$(paper_edges_of "$name")" ] || { echo "table1: no Table 1 row named $name (one of teaser stairs_straight stairs_smooth bumps tristar double_torus spiral jeronimos)" >&2; exit 2; }
+  done
+fi
 for name in "${examples[@]}"; do
   input="$root/examples/bestfit/$name.json"
   "$binary" bestfit "$input" -o "$out/$name.lattice.json" >"$out/$name.lattice.log" 2>&1 || true
