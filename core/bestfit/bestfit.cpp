@@ -137,6 +137,7 @@ struct FitState {
   Eigen::VectorXd densities, heights;  // w, z
   Eigen::VectorXd loads, targets;      // F at the last surface, H at the plan
   LeastSquaresReciprocalResult last_diagrams;  // the last pass's diagram iterations
+  std::vector<MovingPlanCheckpoint> checkpoints;  // the moving-plan descent's, for the last pass
 };
 
 // How a stage ended: done, failed (with the message) or cancelled.
@@ -301,11 +302,13 @@ StageEnd moving_plan_stage(FitStages& fit, FitState& state, BestFitResult& resul
   result.moving_plan.raised_edges = raised;
   MovingPlanDescentOptions plan_options = fit.with_shared_fields(fit.options.moving_plan);
   plan_options.max_iterations = fit.max_steps;
-  const MovingPlanDescentResult descent = moving_plan_descent(
+  MovingPlanDescentResult descent = moving_plan_descent(
       fit.input.faces, fit.input.edges, fit.topology.in_form, fit.supported, *fit.input.target,
       fit.loads_of_surface(), fit.objective, fit.input.plan, state.densities, state.plan, state.heights, plan_options);
   result.iterations = descent.iterations;
   result.moving_plan.largest_plan_move = descent.largest_plan_move;
+  result.moving_plan.restarts = descent.restarts;
+  state.checkpoints = std::move(descent.checkpoints);
   result.stop_reason = descent.stop_reason;
   result.window_gain = descent.window_gain;
   if (descent.cancelled) return StageEnd::cancelled();
@@ -404,6 +407,34 @@ StageEnd settle_loads_stage(FitStages& fit, FitState& state) {
         .integrate_force_diagram(state.plan, state.dual, state.densities);
   }
   return {};
+}
+
+// Stage 4: 4a then 4b. When they fail on the moving-plan descent's final
+// state (loads that do not settle on it: the descent judges each step by one
+// round of its loads only), they run again from its checkpoints, newest
+// first: the fit is the last state whose loads settle. Failing everywhere,
+// the final state's failure is reported.
+StageEnd last_pass(FitStages& fit, FitState& state, BestFitResult& result) {
+  StageEnd end = last_pass_scale(fit, state, result);
+  if (end.kind == StageEnd::Done) end = settle_loads_stage(fit, state);
+  if (end.kind != StageEnd::Failed || state.checkpoints.empty()) return end;
+  const FitState failed = state;
+  for (auto k = failed.checkpoints.size(); k-- > 0;) {
+    const MovingPlanCheckpoint& at = failed.checkpoints[k];
+    state.densities = at.densities;
+    state.plan = at.plan;
+    state.heights = at.heights;
+    fit.diagrams->integrate_force_diagram(state.plan, state.dual, state.densities);
+    StageEnd again = last_pass_scale(fit, state, result);
+    if (again.kind == StageEnd::Done) again = settle_loads_stage(fit, state);
+    if (again.kind == StageEnd::Cancelled) return again;
+    if (again.kind == StageEnd::Done) {
+      result.moving_plan.fallback_step = at.step;
+      return again;
+    }
+  }
+  state = failed;
+  return end;
 }
 
 // Stage 5a: the figures of the result: f, the angle, the residual of
@@ -554,8 +585,7 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options)
   StageEnd end = reciprocal_diagrams_stage(fit, state, result);
   if (end.kind == StageEnd::Done) end = first_scale_stage(fit, state, result);
   if (end.kind == StageEnd::Done) end = descent_stage(fit, state, result);
-  if (end.kind == StageEnd::Done) end = last_pass_scale(fit, state, result);
-  if (end.kind == StageEnd::Done) end = settle_loads_stage(fit, state);
+  if (end.kind == StageEnd::Done) end = last_pass(fit, state, result);
   if (end.kind != StageEnd::Done) {
     result.success = false;
     result.message = end.message;

@@ -29,7 +29,9 @@
 //      (Panozzo Eq. 3, one solve with the matrix of Panozzo Eq. 14), so
 //      Panozzo Eq. 1 holds to round-off with the loads of the result. After
 //      the paper's and the moving-plan descents Gamma* is then integrated from
-//      w_e e_e, reciprocal to round-off wherever Panozzo Eq. 3 closes.
+//      w_e e_e, reciprocal to round-off wherever Panozzo Eq. 3 closes. When
+//      the moving-plan descent's final state fails this pass (loads that do
+//      not settle), it runs again from the descent's checkpoints, newest first.
 //   5. Figures (angle, residual, d_H, worst vertex) and verdicts (an open edge
 //      straight under load, a fit too far, diagrams not reciprocal).
 // Bad input (no support, a part of the form diagram with no support) throws
@@ -178,6 +180,10 @@ struct BestFitResult {
   struct MovingPlanFigures {
     int raised_edges = 0;          // starting edges raised to 1 % of the median w
     double largest_plan_move = 0;  // largest plan distance from Gamma_+ after the descent
+    int restarts = 0;              // L-BFGS memory dropped (moving_plan_descent.h)
+    // The checkpoint the last pass fell back to, as descent steps (-1: the
+    // final state's loads settled).
+    int fallback_step = -1;
   } moving_plan;
 };
 

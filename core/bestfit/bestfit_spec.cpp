@@ -359,6 +359,8 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
             "give values in range");
   if (block.contains("allow_approximate"))
     options.allow_approximate = in.boolean(block["allow_approximate"], "bestfit.allow_approximate");
+  if (block.contains("follow_loads"))
+    options.moving_plan.follow_loads = in.boolean(block["follow_loads"], "bestfit.follow_loads");
   if (block.contains("hold_supports"))
     options.reciprocal.hold_supports = in.boolean(block["hold_supports"], "bestfit.hold_supports");
   auto text_or = [&](const char* key, const char* fallback, const char* choices) {

@@ -141,17 +141,23 @@ Eigen::VectorXd FitObjective::gradient(const Eigen::VectorXd& targets,
   for (int v = 0; v < s.num_vertices; ++v)
     if (s.supported[v]) misfit(v) = 0;
   if (!loads_jacobian) return 2 * jacobian_transpose_times(misfit);  // = -2 (C lambda) o (C z)
-  Eigen::VectorXd adjoint = solve(misfit);
+  return -2 * s.edge_differences(adjoint(misfit, loads_jacobian)).cwiseProduct(s.edge_differences(s.heights));
+}
+
+Eigen::VectorXd FitObjective::adjoint(const Eigen::VectorXd& rhs,
+                                      const Eigen::SparseMatrix<double>* loads_jacobian) const {
+  Eigen::VectorXd adjoint = solve(rhs);
+  if (!loads_jacobian) return adjoint;
   double last_change = std::numeric_limits<double>::infinity();
   for (int round = 0; round < kAdjointRounds; ++round) {
-    const Eigen::VectorXd next = solve(misfit + loads_jacobian->transpose() * adjoint);
+    const Eigen::VectorXd next = solve(rhs + loads_jacobian->transpose() * adjoint);
     const double change = (next - adjoint).norm();
     if (!next.allFinite() || change > last_change) break;  // the rounds grow: keep the last
     adjoint = next;
     last_change = change;
     if (change <= 1e-10 * adjoint.norm()) break;
   }
-  return -2 * s.edge_differences(adjoint).cwiseProduct(s.edge_differences(s.heights));
+  return adjoint;
 }
 
 Eigen::VectorXd FitObjective::jacobian_times(const Eigen::VectorXd& direction) const {

@@ -47,6 +47,8 @@ class FitObjective {
                            const Eigen::SparseMatrix<double>* loads_jacobian = nullptr) const;
   // K^{-1} b for a #V right-hand side (read at unsupported rows; 0 at supports).
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+  // (K - dp/dz)^-T b by the fixed point of gradient() (K^-1 b without loads_jacobian).
+  Eigen::VectorXd adjoint(const Eigen::VectorXd& rhs, const Eigen::SparseMatrix<double>* loads_jacobian) const;
   // J v (#V, zero at supports) and J^T u (#E) with J = dz/dw at the last solve.
   Eigen::VectorXd jacobian_times(const Eigen::VectorXd& direction) const;
   Eigen::VectorXd jacobian_transpose_times(const Eigen::VectorXd& vertex_values) const;

@@ -10,6 +10,7 @@
 
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/lbfgs_direction.h"
+#include "core/bestfit/loads_jacobian.h"
 
 namespace voussoir {
 namespace {
@@ -83,6 +84,17 @@ class PlanProblem {
     return measure(state);
   }
 
+  // Rounds of reload until the heights change by less than `tolerance` of
+  // their largest (at most `rounds`): f of the state under its own weight.
+  bool settle(const LoadsOfSurface& loads_of, PlanState& state, int rounds, double tolerance) {
+    for (int round = 0; round < rounds; ++round) {
+      const Eigen::VectorXd before = state.heights;
+      if (!reload(loads_of, state)) return false;
+      if ((state.heights - before).cwiseAbs().maxCoeff() <= tolerance * state.heights.cwiseAbs().maxCoeff()) break;
+    }
+    return true;
+  }
+
   bool measure(PlanState& state) const {
     const Eigen::Index n = state.plan.rows();
     state.energy = 0;
@@ -95,8 +107,12 @@ class PlanProblem {
     return std::isfinite(state.energy);
   }
 
-  // grad_u f at the state of the last evaluate (its factorisation is still in the objective).
-  Eigen::VectorXd gradient(const PlanState& state, double difference_step) const {
+  // grad_u f at the state of the last evaluate (its factorisation is still in
+  // the objective). With loads_of the loads follow the surface: dp/dz, dp/dx
+  // and dp/dy (loads_jacobian.h) enter the adjoints,
+  //     (K - dp/dz)^T lambda_z = 2 r,  K lambda_x = -2 r dH/dx + 2 mu (x - A_x) + (dp/dx)^T lambda_z.
+  Eigen::VectorXd gradient(const PlanState& state, double difference_step, const LoadsOfSurface* loads_of,
+                           const LoadProbes& probes) const {
     const Eigen::Index n = state.plan.rows();
     Eigen::VectorXd residual = state.heights - state.targets;
     Eigen::MatrixX2d slope = Eigen::MatrixX2d::Zero(n, 2);
@@ -108,12 +124,29 @@ class PlanProblem {
     }
     for (Eigen::Index v = 0; v < n; ++v)
       if (supported_[static_cast<size_t>(v)]) residual(v) = 0;
-    const Eigen::VectorXd adjoint_z = objective_.solve(2 * residual);
+    Eigen::SparseMatrix<double> load_slopes[3];  // dp/dz, dp/dx, dp/dy
+    if (loads_of) {
+      const Eigen::VectorXd loads = (*loads_of)(state.plan, state.heights);
+      load_slopes[0] = loads_jacobian([&](const Eigen::VectorXd& z) { return (*loads_of)(state.plan, z); },
+                                      state.heights, loads, probes);
+      for (int axis = 0; axis < 2; ++axis) {
+        Eigen::MatrixX2d moved = state.plan;
+        load_slopes[1 + axis] = loads_jacobian(
+            [&](const Eigen::VectorXd& c) {
+              moved.col(axis) = c;
+              return (*loads_of)(moved, state.heights);
+            },
+            state.plan.col(axis), loads, probes);
+      }
+    }
+    const Eigen::VectorXd adjoint_z = objective_.adjoint(2 * residual, loads_of ? &load_slopes[0] : nullptr);
     Eigen::MatrixX2d plan_source(n, 2);
-    for (int axis = 0; axis < 2; ++axis)
+    for (int axis = 0; axis < 2; ++axis) {
       plan_source.col(axis) =
           -2 * residual.cwiseProduct(slope.col(axis)) +
           2 * plan_weight_ * (state.plan.col(axis) - anchor_.col(axis));
+      if (loads_of) plan_source.col(axis) += load_slopes[1 + axis].transpose() * adjoint_z;
+    }
     for (Eigen::Index v = 0; v < n; ++v)
       if (supported_[static_cast<size_t>(v)] && !moves_[static_cast<size_t>(v)]) plan_source.row(v).setZero();
     Eigen::VectorXd adjoint_x, adjoint_y;
@@ -295,8 +328,23 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     heights = state.heights;
     return finish(false, message);
   };
+  // Drops the L-BFGS memory: the next step is steepest descent.
+  auto forget = [&] {
+    s_history.clear(), y_history.clear();
+    pending = false;
+    ++result.restarts;
+  };
+  const LoadProbes probes = load_probes(static_cast<int>(plan.rows()), faces, supported);
   GainWindow gain_window(options.stop.window, options.stop.relative_gain);
   HausdorffStop hausdorff_stop(options.stop);
+  auto record_checkpoint = [&](const PlanState& at) {
+    if (options.checkpoint_every <= 0 || options.checkpoints <= 0 || result.iterations % options.checkpoint_every)
+      return;
+    if (!result.checkpoints.empty() && result.checkpoints.back().step == result.iterations) return;
+    if (static_cast<int>(result.checkpoints.size()) == options.checkpoints)
+      result.checkpoints.erase(result.checkpoints.begin());
+    result.checkpoints.push_back({result.iterations, at.energy, problem.densities(at.log_densities), at.plan, at.heights});
+  };
   result.stop_reason = StopReason::StepLimit;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     if (!report_progress(options.progress, double(iteration) / options.max_iterations, "descent, plan moving")) {
@@ -310,7 +358,10 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     loads = loads_of(state.plan, state.heights);
     if (!problem.reheight(loads, state))
       return fail_at_state("the equilibrium matrix became singular during the moving-plan descent");
+    if (options.follow_loads && !problem.settle(loads_of, state, options.load_rounds, 1e-12))
+      return fail_at_state("the equilibrium matrix became singular during the moving-plan descent");
     const double energy = state.energy;
+    record_checkpoint(state);
     if (!(energy > options.absolute_tolerance * result.initial_energy)) {
       result.stop_reason = StopReason::Fitted;
       break;
@@ -321,7 +372,8 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     PlanState reloaded = state;
     if (!problem.reload(loads_of, reloaded))
       return fail_at_state("the equilibrium matrix became singular during the moving-plan descent");
-    const Eigen::VectorXd gradient = problem.gradient(state, difference_step);
+    const Eigen::VectorXd gradient =
+        problem.gradient(state, difference_step, options.follow_loads ? &loads_of : nullptr, probes);
     if (pending) {
       const Eigen::VectorXd y = gradient - previous_gradient;
       if (s_history.back().dot(y) > 1e-12 * s_history.back().norm() * y.norm()) {
@@ -345,24 +397,34 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       result.stop_reason = StopReason::Stationary;
       break;
     }
+    const bool steepest = s_history.empty();
     const double largest = direction.cwiseAbs().maxCoeff();
-    double step = s_history.empty() ? options.first_step / largest : 1.0;
+    double step = steepest ? options.first_step / largest : 1.0;
     step = std::min(step, options.max_log_step / largest);
     bool accepted = false;
     PlanState trial;
     for (int halving = 0; halving < 40 && !accepted; ++halving, step /= 2) {
       if (!problem.evaluate(state.log_densities + step * direction, loads, trial)) continue;
       const double held_loads_energy = trial.energy;
-      if (!problem.reload(loads_of, trial)) continue;
+      if (options.follow_loads ? !problem.settle(loads_of, trial, options.load_rounds, 1e-12)
+                               : !problem.reload(loads_of, trial))
+        continue;
       if (!(trial.smallest_area > 0 || trial.smallest_area >= state.smallest_area)) {
         ++result.folded_trials;
         continue;
       }
+      // Following the loads: Armijo on f under the trial's own weight. Else
       // Armijo with the loads held (what the gradient describes), and no rise
       // under the step's own loads (the gradient does not see the loads move).
-      accepted = held_loads_energy <= energy + 1e-4 * step * slope && trial.energy < reloaded.energy;
+      accepted = options.follow_loads ? trial.energy <= energy + 1e-4 * step * slope
+                                      : held_loads_energy <= energy + 1e-4 * step * slope &&
+                                            trial.energy < reloaded.energy;
     }
-    if (!accepted) {  // no decrease along the direction: a local minimum
+    if (!accepted && !steepest) {  // stale pairs: try steepest descent from here
+      forget();
+      continue;
+    }
+    if (!accepted) {  // no decrease along steepest descent either: a local minimum
       result.stop_reason = StopReason::Stationary;
       break;
     }
@@ -374,16 +436,26 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     const double decrease = reloaded.energy - trial.energy;
     result.energy = trial.energy;
     const bool window_stalled = gain_window.record(trial.energy);
+    if (options.observe) options.observe(result.iterations, trial.energy, state.plan, state.heights);
     if (hausdorff_stop.record(result.iterations, state.plan, state.heights)) {
       result.stop_reason = StopReason::ConvergedHausdorff;
       break;
     }
-    if (decrease < options.relative_tolerance * trial.energy || window_stalled) {
+    if (window_stalled) {
       result.stop_reason = StopReason::ConvergedGain;
       break;
     }
+    if (decrease < options.relative_tolerance * trial.energy) {
+      if (steepest) {
+        result.stop_reason = StopReason::Stationary;
+        break;
+      }
+      forget();
+    }
   }
   result.window_gain = gain_window.gain();
+  if (!result.checkpoints.empty() && result.checkpoints.back().step == result.iterations)
+    result.checkpoints.pop_back();  // the final state is the output
   densities = problem.densities(state.log_densities);
   plan = state.plan;
   heights = state.heights;

@@ -26,7 +26,13 @@
 // point, compared with the same round at the current state): without it
 // steeper, heavier surfaces are accepted until the loads run away. A trial
 // that folds a face of the plan (signed area <= 0) is rejected. It stops when
-// f has stopped falling (descent_stop.h) or after max_iterations steps.
+// f has stopped falling over a window of steps (descent_stop.h) or after
+// max_iterations steps. A single step that gains little (a line search that
+// halved far, the L-BFGS pairs stale because the loads moved) does not stop
+// it: the L-BFGS memory is dropped and the next step is steepest descent;
+// only a steepest-descent step that gains little, or none that gains at all,
+// ends it (stationary). States along the way are kept as checkpoints for a
+// last pass whose loads do not settle on the final state (bestfit.cpp).
 // Why: with Gamma held, the reciprocal diagrams of a quad-dominant Gamma form a
 // subspace of dimension ~ 2F - E ~ 0 (E ~ 2V, F ~ V), too small to fit
 // anything; letting the plan move gives every edge's w as a free variable.
@@ -58,9 +64,24 @@ class FitObjective;
 
 using LoadsOfSurface = std::function<Eigen::VectorXd(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights)>;
 
+// An accepted state of the descent (after `step` accepted steps).
+struct MovingPlanCheckpoint {
+  int step = 0;
+  double energy = 0;           // f there
+  Eigen::VectorXd densities;   // #E w (0 off Gamma)
+  Eigen::MatrixX2d plan;       // #V by 2 V(w)
+  Eigen::VectorXd heights;     // #V z(w)
+};
+
+// Called after every accepted step with the step count, f and the state.
+using MovingPlanObserver =
+    std::function<void(int step, double energy, const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights)>;
+
 struct MovingPlanDescentOptions {
   int max_iterations = 300;
-  double relative_tolerance = 1e-10;  // stop when a step lowers f by less than this fraction
+  // A step that lowers f by less than this fraction of it drops the L-BFGS
+  // memory; a steepest-descent step that does so ends the descent (stationary).
+  double relative_tolerance = 1e-10;
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of the first f
   double first_step = 0.25;           // first trial step: largest |d log w| of a steepest-descent step
   double max_log_step = 2;            // no trial changes a w by more than a factor e^max_log_step
@@ -71,7 +92,19 @@ struct MovingPlanDescentOptions {
   // uncover the target; too large and the plan cannot follow the heights.
   // The default fitted the force-flow examples best (docs/bestfit.md, `moving-plan`).
   double plan_weight = 3;
+  // true: every state and trial is taken under its own weight (up to
+  // load_rounds rounds of the loads' fixed point, to 1e-12 of the heights),
+  // the gradient adds dp/dz, dp/dx, dp/dy (loads_jacobian.h) to the adjoints
+  // and Armijo is on that f. Off by default: on the Stairs it keeps the descent
+  // from stalling but costs 2-3x the time (docs/form-diagrams.md).
+  bool follow_loads = false;
+  int load_rounds = 30;
   DescentStopOptions stop;  // converged: f (or d_H) stopped falling (descent_stop.h)
+  // A checkpoint every this many accepted steps (and the start), the newest
+  // `checkpoints` kept (0: none).
+  int checkpoint_every = 25;
+  int checkpoints = 8;
+  MovingPlanObserver observe;  // optional (traces)
   // Called before every step with the fraction of max_iterations done (stage
   // "descent, plan moving"); returning false stops with cancelled = true.
   ProgressCallback progress;
@@ -81,6 +114,8 @@ struct MovingPlanDescentResult : DescentOutcome {
   int folded_trials = 0;    // trial steps rejected because they folded a face
   double initial_energy = 0, energy = 0;  // f at the start and at the last accepted state
   double largest_plan_move = 0;  // largest |V(w) - V_start| over the vertices
+  int restarts = 0;  // L-BFGS memory dropped: a step that gained little, or none along its direction
+  std::vector<MovingPlanCheckpoint> checkpoints;  // oldest first; not the final state
   double seconds = 0;
 };
 

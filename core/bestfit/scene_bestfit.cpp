@@ -71,6 +71,8 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
   if (result.method_used == DescentMethod::MovingPlan) {
     report["largest_plan_move"] = result.moving_plan.largest_plan_move;
     report["raised_edges"] = result.moving_plan.raised_edges;
+    report["restarts"] = result.moving_plan.restarts;
+    report["fallback_step"] = result.moving_plan.fallback_step;
   }
   if (result.method_used == DescentMethod::CeresLineSearch) {
     report["descent_evaluations"] = result.ceres.evaluations;

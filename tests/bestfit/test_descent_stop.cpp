@@ -106,6 +106,26 @@ TEST(DescentStop, EveryMethodReportsWhyItStopped) {
   }
 }
 
+// The moving-plan descent ends on its window, its budget or a steepest-descent
+// step that gains nothing (a small gain after an L-BFGS step drops the memory);
+// with and without the loads following the surface, the fit stands and the
+// last pass needs no checkpoint on this dome.
+TEST(DescentStop, MovingPlanEndsOnlyOnASteepestStepOrTheWindow) {
+  for (const char* follow : {"false", "true"}) {
+    Scene scene = dome(std::string(R"(, "max_iterations": 200, "method": "moving-plan", "follow_loads": )") + follow);
+    const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
+    ASSERT_TRUE(result.success) << follow << ": " << result.message;
+    EXPECT_TRUE(result.stop_reason == StopReason::ConvergedGain || result.stop_reason == StopReason::Stationary ||
+                result.stop_reason == StopReason::StepLimit || result.stop_reason == StopReason::Fitted)
+        << stop_reason_name(result.stop_reason);
+    EXPECT_GT(result.iterations, 0);
+    EXPECT_EQ(scene.report["fallback_step"].get<int>(), -1);
+    EXPECT_EQ(scene.report["restarts"].get<int>(), result.moving_plan.restarts);
+    EXPECT_LE(result.max_relative_residual, 1e-6);
+    EXPECT_LT(result.final_energy, result.initial_energy);
+  }
+}
+
 TEST(DescentStop, CancelledIsItsOwnReason) {
   Scene scene = dome("");
   SceneBestFitOverrides overrides;
