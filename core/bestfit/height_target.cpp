@@ -13,6 +13,7 @@
 #include <iterator>
 #include <limits>
 #include <new>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -242,6 +243,18 @@ void check_mesh_header_counts(const std::string& path) {
     throw InputError(path, element, problem.str(), "repair or re-export the mesh");
   };
   if (!std::getline(in, line)) return;
+  // OpenMesh picks its reader by the extension and then looks for the
+  // format's keyword past any whitespace; these checks look where the file
+  // begins, so the keyword must begin it.
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string first_line = !line.empty() && line.back() == '\r' ? line.substr(0, line.size() - 1) : line;
+  if (extension == ".ply" && first_line != "ply")
+    throw InputError(path, "line 1", "is not \"ply\"", "begin the file with the line \"ply\", then its header");
+  static const std::regex off_keyword("^(ST)?C?N?4?n?OFF([ \\t].*)?$");
+  if (extension == ".off" && !std::regex_match(first_line, off_keyword))
+    throw InputError(path, "line 1", "does not begin with the OFF keyword",
+                     "begin the file with \"OFF\" (or COFF, NOFF, STOFF, 4OFF, nOFF), then the counts on the next line");
   if (line.rfind("ply", 0) == 0) {
     std::string element;
     double count = 0, needed = 0;

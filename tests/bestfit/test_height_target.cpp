@@ -88,15 +88,21 @@ TEST(HeightTarget, OffCountsAfterTheHeaderLineAreCheckedBeforeReading) {
     return what;
   };
   // A garbled header line, then a count beyond unsigned range (found by fuzz_target_readers: a 17 GB reserve).
-  EXPECT_NE(message("garbled.off", "OFF\x8a" "4 2\n" + std::string(60, '6') + "\n0 0 0\n").find("announces elements"),
+  EXPECT_NE(message("garbled.off", "OFF\x8a" "4 2\n" + std::string(60, '6') + "\n0 0 0\n").find("OFF keyword"),
             std::string::npos);
+  EXPECT_NE(message("huge.off", "OFF\n" + std::string(60, '6') + "\n0 0 0\n").find("announces elements"), std::string::npos);
   // Counts on the header line: OpenMesh reads the first coordinates (-1) as counts.
   EXPECT_NE(message("same_line.off", "OFF 3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 0 1 2\n").find("followed by negative numbers"),
             std::string::npos);
   // No counts after the header line (found by fuzz_target_readers: OpenMesh reserved an uninitialised count).
-  EXPECT_NE(message("no_counts.off", "OFF\x02" "5 2sinh \xcd 3\n").find("has no vertex count"), std::string::npos);
+  EXPECT_NE(message("no_counts.off", "OFF\x02" "5 2sinh \xcd 3\n").find("OFF keyword"), std::string::npos);
+  EXPECT_NE(message("no_counts_after.off", "OFF 0 0 0\n").find("has no vertex count"), std::string::npos);
   EXPECT_NE(message("fractional.off", "OFF\n3.0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").find("has no vertex count"),
             std::string::npos);
+  // OpenMesh finds the keyword past leading whitespace (found by fuzz_target_readers: a PLY header it read for ever).
+  EXPECT_NE(message("leading_space.ply", "\x0c\x0cply\nformat ascii 1.0\nelemenloat y\n").find("is not \"ply\""),
+            std::string::npos);
+  EXPECT_NE(message("leading_space.off", " OFF\n3 1 0\n").find("OFF keyword"), std::string::npos);
   EXPECT_NE(message("no_edges.off", "OFF\n1 0        \n").find("has no edge count"), std::string::npos);
 }
 
