@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <string_view>
 
 #include "app/cli/commands.h"
 #include "app/cli/process_heap.h"
@@ -12,7 +13,9 @@
 #include "core/interruptions.h"
 
 int main(int argc, char** argv) {
-  voussoir::cli::prepare_process_heap();  // fewer page faults on large files (app/cli/process_heap.h)
+  // Fewer page faults on large files (app/cli/process_heap.h); not for the
+  // viewer, a long-running process that should give memory back.
+  if (argc < 2 || std::string_view(argv[1]) != "view") voussoir::cli::prepare_process_heap();
   // Ctrl+C: a message and exit 130, outputs whole or absent (core/interruptions.h).
   voussoir::install_interrupt_handlers("voussoir");
   CLI::App app{

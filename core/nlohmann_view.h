@@ -38,7 +38,8 @@ class NlohmannValue {
     return list;
   }
   bool contains(std::string_view name) const { return value_->is_object() && value_->contains(name); }
-  // The member `name`, which must exist (contains): std::out_of_range otherwise, never a read past the end.
+  // The member `name`, which must exist (contains): nlohmann::json::out_of_range (or type_error on a
+  // non-object) otherwise, never a read past the end.
   NlohmannValue operator[](std::string_view name) const { return NlohmannValue(value_->at(name)); }
   nlohmann::json to_json() const { return *value_; }
 

@@ -9,8 +9,12 @@
 // the process's CPU time). Here blocks up to 32 MB (glibc's largest
 // threshold) come from the main heap, which keeps what is freed for the next
 // block, and the heap's first 512 MB is marked for transparent huge pages
-// (2 MB pages: one fault where there were 512). Nothing is read or written
-// differently; only fewer pages are faulted in.
+// (2 MB pages: one fault where there were 512). Outputs are the same. The cost:
+// the process keeps its peak memory until it exits, resident memory grows in
+// 2 MB steps, 512 MB of address space is reserved (it counts under strict
+// overcommit or `ulimit -v`), and zeroing a huge page is sometimes slow on a
+// loaded machine (docs/compas.md: the worst runs as well as the best). So the
+// viewer, which runs for hours, does not call it (app/main.cpp).
 
 namespace voussoir::cli {
 

@@ -429,7 +429,12 @@ StageEnd last_pass(FitStages& fit, FitState& state, BestFitResult& result) {
     if (again.kind == StageEnd::Done) again = settle_loads_stage(fit, state);
     if (again.kind == StageEnd::Cancelled) return again;
     if (again.kind == StageEnd::Done) {
+      // The report describes the state written: that step's, not converged.
       result.moving_plan.fallback_step = at.step;
+      result.iterations = at.step;
+      result.stop_reason = StopReason::CheckpointFallback;
+      result.window_gain = -1;
+      result.moving_plan.largest_plan_move = (state.plan - fit.input.plan).rowwise().norm().maxCoeff();
       return again;
     }
   }

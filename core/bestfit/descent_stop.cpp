@@ -11,6 +11,7 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::Stationary: return "stationary";
     case StopReason::Fitted: return "fitted";
     case StopReason::StepLimit: return "step_limit";
+    case StopReason::CheckpointFallback: return "checkpoint_fallback";
     case StopReason::Cancelled: return "cancelled";
     case StopReason::Failed: return "failed";
   }

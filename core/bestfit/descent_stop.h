@@ -19,9 +19,10 @@
 
 namespace voussoir {
 
-enum class StopReason { ConvergedGain, ConvergedHausdorff, Stationary, Fitted, StepLimit, Cancelled, Failed };
+enum class StopReason { ConvergedGain, ConvergedHausdorff, Stationary, Fitted, StepLimit, CheckpointFallback, Cancelled, Failed };
 
-// "converged_gain", "converged_hausdorff", "stationary", "fitted", "step_limit", "cancelled", "failed".
+// "converged_gain", "converged_hausdorff", "stationary", "fitted", "step_limit", "checkpoint_fallback",
+// "cancelled", "failed".
 const char* stop_reason_name(StopReason reason);
 bool is_converged(StopReason reason);
 

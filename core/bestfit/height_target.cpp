@@ -13,11 +13,11 @@
 #include <iterator>
 #include <limits>
 #include <new>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <vector>
 
+#include "core/bestfit/off_mesh.h"
 #include "core/input_error.h"
 
 namespace voussoir {
@@ -227,13 +227,16 @@ bool ply_scalar_type(const std::string& type) {
   return types.count(type) > 0;
 }
 
-// The element counts a PLY or OFF header announces must fit in the file (at
-// least one byte per PLY property, six per OFF vertex, four per OFF face), so
-// that a header claiming billions is refused before the reader allocates.
-void check_mesh_header_counts(const std::string& path) {
+// The element counts a PLY header announces must fit in the file (at least
+// one byte per property), so that a header claiming billions is refused
+// before the reader allocates; and the header is one OpenMesh reads to its
+// end. OpenMesh picks its reader by the extension and then looks for "ply"
+// past any whitespace: here it must begin the file.
+void check_ply_header(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension != ".ply") return;
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    throw InputError(path, "", "is not a regular file", "give the path of an OBJ, PLY or OFF file");
   const double file_size = static_cast<double>(std::filesystem::file_size(path, error));
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -242,127 +245,72 @@ void check_mesh_header_counts(const std::string& path) {
     problem << "announces elements needing at least " << needed << " bytes, but the file has " << file_size;
     throw InputError(path, element, problem.str(), "repair or re-export the mesh");
   };
-  if (!std::getline(in, line)) return;
-  // OpenMesh picks its reader by the extension and then looks for the
-  // format's keyword past any whitespace; these checks look where the file
-  // begins, so the keyword must begin it.
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  const std::string first_line = !line.empty() && line.back() == '\r' ? line.substr(0, line.size() - 1) : line;
-  if (extension == ".ply" && first_line != "ply")
+  std::getline(in, line);
+  if (line != "ply" && line != "ply\r")
     throw InputError(path, "line 1", "is not \"ply\"", "begin the file with the line \"ply\", then its header");
-  static const std::regex off_keyword("^(ST)?C?N?4?n?OFF([ \\t].*)?$");
-  if (extension == ".off" && !std::regex_match(first_line, off_keyword))
-    throw InputError(path, "line 1", "does not begin with the OFF keyword",
-                     "begin the file with \"OFF\" (or COFF, NOFF, STOFF, 4OFF, nOFF), then the counts on the next line");
-  if (line.rfind("ply", 0) == 0) {
-    std::string element;
-    double count = 0, needed = 0;
-    int properties = 0;
-    bool ended = false;
-    auto close_element = [&] { needed += count * std::max(properties, 1); };
-    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
-      std::istringstream words(line);
-      std::string keyword;
-      words >> keyword;
-      const std::string where = "header line " + std::to_string(lines + 2);
-      // A PLY header is text; OpenMesh's reader hangs on some control bytes
-      // (NULs in the format line's version).
-      if (const auto control = std::find_if(line.begin(), line.end(), [](char c) {
-            return (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f;
-          });
-          control != line.end()) {
-        std::ostringstream problem;
-        problem << "has the control byte 0x" << std::hex << static_cast<int>(static_cast<unsigned char>(*control));
-        throw InputError(path, where, problem.str(), "repair the PLY header: it is text");
-      }
-      // OpenMesh's PLY reader writes through the last element of an empty list
-      // on a property before any element (a crash), and reads on through
-      // unknown keywords: refuse both here.
-      if (keyword == "property" && element.empty())
-        throw InputError(path, where, "has a property before any element", "declare \"element NAME COUNT\" first");
-      if (!keyword.empty() && keyword != "format" && keyword != "comment" && keyword != "obj_info" &&
-          keyword != "element" && keyword != "property" && keyword != "end_header")
-        throw InputError(path, where, "has the unknown keyword '" + keyword + "'",
-                         "repair the PLY header (format, comment, element, property, end_header)");
-      if (keyword == "format") {
-        std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
-        if (rest.size() != 2 || (rest[0] != "ascii" && rest[0] != "binary_little_endian" &&
-                                 rest[0] != "binary_big_endian") || rest[1] != "1.0")
-          throw InputError(path, where, "is not \"format ascii|binary_little_endian|binary_big_endian 1.0\"",
-                           "repair the PLY header's format line");
-      } else if (keyword == "element") {
-        close_element();
-        words >> element >> count;
-        if (!words || count < 0) throw InputError(path, "header: element " + element, "has no valid count", "repair the PLY header");
-        properties = 0;
-      } else if (keyword == "property") {
-        // OpenMesh's reader loops for ever on some malformed property lines
-        // (e.g. "property x_indices", no type): each must be "property TYPE
-        // NAME" or "property list COUNT_TYPE ITEM_TYPE NAME".
-        std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
-        const bool list = !rest.empty() && rest[0] == "list";
-        const bool typed = list ? rest.size() == 4 && ply_scalar_type(rest[1]) && ply_scalar_type(rest[2])
-                                : rest.size() == 2 && ply_scalar_type(rest[0]);
-        if (!typed)
-          throw InputError(path, where, "is not \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"",
-                           "repair the PLY header (types: char, uchar, short, ushort, int, uint, float, double)");
-        ++properties;
-      } else if (keyword == "end_header") {
-        ended = true;
-        break;
-      }
+  std::string element;
+  double count = 0, needed = 0;
+  int properties = 0;
+  bool ended = false;
+  auto close_element = [&] { needed += count * std::max(properties, 1); };
+  for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    const std::string where = "header line " + std::to_string(lines + 2);
+    // A PLY header is text; OpenMesh's reader hangs on some control bytes
+    // (NULs in the format line's version).
+    if (const auto control = std::find_if(line.begin(), line.end(), [](char c) {
+          return (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f;
+        });
+        control != line.end()) {
+      std::ostringstream problem;
+      problem << "has the control byte 0x" << std::hex << static_cast<int>(static_cast<unsigned char>(*control));
+      throw InputError(path, where, problem.str(), "repair the PLY header: it is text");
     }
-    // OpenMesh's PLY reader loops for ever on a header that does not end.
-    if (!ended)
-      throw InputError(path, "header", "has no end_header line in its first 1000 lines",
-                       "repair the PLY header or re-export the mesh");
-    close_element();
-    if (needed > file_size) refuse("header", needed);
-  } else if (line.find("OFF") != std::string::npos) {
-    // Counts on the header line itself, the first tokens after it (where
-    // OpenMesh's reader takes them as unsigned numbers, whatever the header
-    // line holds) and the first line that is not a comment: each reading must
-    // fit in the file.
-    auto check_counts = [&](std::istream& words, const char* negative) {
-      double vertex_count = 0, face_count = 0;
-      if (!(words >> vertex_count)) return;
-      if (!(words >> face_count)) face_count = 0;  // a vertex count alone is read too
-      if (vertex_count < 0 || face_count < 0) throw InputError(path, "header", negative, "repair the OFF header");
-      if (6 * vertex_count + 4 * face_count > file_size) refuse("header", 6 * vertex_count + 4 * face_count);
-    };
-    const char* negative = "has negative counts";
-    const bool ascii = line.find("BINARY") == std::string::npos;
-    std::istringstream same_line(line.substr(line.find("OFF") + 3));
-    check_counts(same_line, negative);
-    std::string rest(4096, '\0');
-    in.read(rest.data(), static_cast<std::streamsize>(rest.size()));
-    rest.resize(static_cast<size_t>(in.gcount()));
-    std::istringstream after(rest);
-    check_counts(after, "is followed by negative numbers where the reader takes the counts (the vertex, face and edge "
-                        "counts go on the line after \"OFF\")");
-    std::istringstream lines(rest);
-    while (std::getline(lines, line))
-      if (line.find_first_not_of(" \t\r") != std::string::npos && line[0] != '#') {
-        std::istringstream words(line);
-        check_counts(words, negative);
-        break;
-      }
-    // OpenMesh's ASCII reader takes the three tokens after the header line as
-    // unsigned counts, unchecked (a failed read leaves the next count
-    // uninitialised): each must be a whole number.
-    if (ascii) {
-      std::istringstream tokens(rest);
-      std::string count;
-      for (const char* name : {"vertex", "face", "edge"}) {
-        const bool whole = static_cast<bool>(tokens >> count) && count.size() <= 18 &&
-                           std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; });
-        if (!whole)
-          throw InputError(path, "header", std::string("has no ") + name + " count after its first line",
-                           "write the vertex, face and edge counts as three whole numbers on the line after \"OFF\"");
-      }
+    // OpenMesh's PLY reader writes through the last element of an empty list
+    // on a property before any element (a crash), and reads on through
+    // unknown keywords: refuse both here.
+    if (keyword == "property" && element.empty())
+      throw InputError(path, where, "has a property before any element", "declare \"element NAME COUNT\" first");
+    if (!keyword.empty() && keyword != "format" && keyword != "comment" && keyword != "obj_info" &&
+        keyword != "element" && keyword != "property" && keyword != "end_header")
+      throw InputError(path, where, "has the unknown keyword '" + keyword + "'",
+                       "repair the PLY header (format, comment, element, property, end_header)");
+    if (keyword == "format") {
+      std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+      if (rest.size() != 2 || (rest[0] != "ascii" && rest[0] != "binary_little_endian" &&
+                               rest[0] != "binary_big_endian") || rest[1] != "1.0")
+        throw InputError(path, where, "is not \"format ascii|binary_little_endian|binary_big_endian 1.0\"",
+                         "repair the PLY header's format line");
+    } else if (keyword == "element") {
+      close_element();
+      words >> element >> count;
+      if (!words || count < 0) throw InputError(path, "header: element " + element, "has no valid count", "repair the PLY header");
+      properties = 0;
+    } else if (keyword == "property") {
+      // OpenMesh's reader loops for ever on some malformed property lines
+      // (e.g. "property x_indices", no type): each must be "property TYPE
+      // NAME" or "property list COUNT_TYPE ITEM_TYPE NAME".
+      std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+      const bool list = !rest.empty() && rest[0] == "list";
+      const bool typed = list ? rest.size() == 4 && ply_scalar_type(rest[1]) && ply_scalar_type(rest[2])
+                              : rest.size() == 2 && ply_scalar_type(rest[0]);
+      if (!typed)
+        throw InputError(path, where, "is not \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"",
+                         "repair the PLY header (types: char, uchar, short, ushort, int, uint, float, double)");
+      ++properties;
+    } else if (keyword == "end_header") {
+      ended = true;
+      break;
     }
   }
+  // OpenMesh's PLY reader loops for ever on a header that does not end.
+  if (!ended)
+    throw InputError(path, "header", "has no end_header line in its first 1000 lines",
+                     "repair the PLY header or re-export the mesh");
+  close_element();
+  if (needed > file_size) refuse("header", needed);
 }
 
 // OpenMesh's OBJ reader aborts (an assertion in the library) on a face corner
@@ -387,10 +335,9 @@ void check_obj_faces(const std::string& path) {
   }
 }
 
-}  // namespace
-
-void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles) {
-  check_mesh_header_counts(path);
+// OBJ and PLY through OpenMesh, after the checks above.
+void read_openmesh_polygons(const std::string& path, Eigen::MatrixX3d& vertices, std::vector<std::vector<int>>& polygons) {
+  check_ply_header(path);
   check_obj_faces(path);
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
   bool read = false;
@@ -406,12 +353,29 @@ void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices,
     const auto p = mesh.point(v);
     vertices.row(v.idx()) << p[0], p[1], p[2];
   }
-  std::vector<Eigen::Vector3i> corners;
+  polygons.clear();
   for (const auto f : mesh.faces()) {
-    std::vector<int> polygon;
-    for (const auto v : mesh.fv_range(f)) polygon.push_back(v.idx());
-    for (size_t k = 1; k + 1 < polygon.size(); ++k) corners.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
+    polygons.emplace_back();
+    for (const auto v : mesh.fv_range(f)) polygons.back().push_back(v.idx());
   }
+}
+
+}  // namespace
+
+void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError(path, "", "is not a regular file", "give the path of an OBJ, PLY or OFF file");
+  std::vector<std::vector<int>> polygons;
+  if (extension == ".off")
+    read_off_mesh(path, vertices, polygons);
+  else
+    read_openmesh_polygons(path, vertices, polygons);
+  std::vector<Eigen::Vector3i> corners;
+  for (const std::vector<int>& polygon : polygons)
+    for (size_t k = 1; k + 1 < polygon.size(); ++k) corners.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
   triangles.resize(static_cast<Eigen::Index>(corners.size()), 3);
   for (size_t t = 0; t < corners.size(); ++t) triangles.row(static_cast<Eigen::Index>(t)) = corners[t].transpose();
 }

@@ -4,8 +4,8 @@
 // evaluator interface:
 //   - a formula in x and y (muparser syntax, e.g. "0.3*(1 - x^2 - y^2)"; the
 //     constant pi and the functions atan2(y, x) and hypot(x, y) are added),
-//   - a triangle mesh that is a height field (OBJ / PLY / OFF through
-//     OpenMesh, or arrays), evaluated by barycentric interpolation in the
+//   - a triangle mesh that is a height field (OBJ / PLY through OpenMesh,
+//     OFF through core/bestfit/off_mesh.h, or arrays), evaluated by barycentric interpolation in the
 //     plan triangle that holds (x, y),
 //   - a grayscale PNG: pixel (0, 0) is the top-left corner of the plan extent
 //     [x0, y0, x1, y1]; H = height_offset + height_scale * gray / 255,
@@ -39,8 +39,8 @@ std::unique_ptr<HeightTarget> make_formula_target(const std::string& formula, co
 std::unique_ptr<HeightTarget> make_mesh_target(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles,
                                                const std::string& source);
 
-// Reads an OBJ, PLY or OFF mesh with OpenMesh (polygons are fanned into
-// triangles) and returns its vertices and triangles.
+// Reads an OBJ or PLY mesh with OpenMesh, an OFF mesh with read_off_mesh
+// (polygons are fanned into triangles), and returns its vertices and triangles.
 void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles);
 
 std::unique_ptr<HeightTarget> make_mesh_file_target(const std::string& path);

@@ -343,7 +343,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     if (!result.checkpoints.empty() && result.checkpoints.back().step == result.iterations) return;
     if (static_cast<int>(result.checkpoints.size()) == options.checkpoints)
       result.checkpoints.erase(result.checkpoints.begin());
-    result.checkpoints.push_back({result.iterations, at.energy, problem.densities(at.log_densities), at.plan, at.heights});
+    result.checkpoints.push_back({result.iterations, problem.densities(at.log_densities), at.plan, at.heights});
   };
   result.stop_reason = StopReason::StepLimit;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {

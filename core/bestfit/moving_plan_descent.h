@@ -67,7 +67,6 @@ using LoadsOfSurface = std::function<Eigen::VectorXd(const Eigen::MatrixX2d& pla
 // An accepted state of the descent (after `step` accepted steps).
 struct MovingPlanCheckpoint {
   int step = 0;
-  double energy = 0;           // f there
   Eigen::VectorXd densities;   // #E w (0 off Gamma)
   Eigen::MatrixX2d plan;       // #V by 2 V(w)
   Eigen::VectorXd heights;     // #V z(w)
@@ -96,7 +95,7 @@ struct MovingPlanDescentOptions {
   // load_rounds rounds of the loads' fixed point, to 1e-12 of the heights),
   // the gradient adds dp/dz, dp/dx, dp/dy (loads_jacobian.h) to the adjoints
   // and Armijo is on that f. Off by default: on the Stairs it keeps the descent
-  // from stalling but costs 2-3x the time (docs/form-diagrams.md).
+  // from stalling but costs about 3-3.5x the time (docs/form-diagrams.md).
   bool follow_loads = false;
   int load_rounds = 30;
   DescentStopOptions stop;  // converged: f (or d_H) stopped falling (descent_stop.h)

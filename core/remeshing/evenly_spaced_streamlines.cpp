@@ -137,8 +137,9 @@ class Tracer {
 
   // A line from `point` along `direction` only: one step out, then traced.
   // Its samples within d_test of `point` are left out of the grid: the
-  // separatrices of a point of index -1/4 are 144 degrees apart, which the
-  // tracer takes for parallel, so they would stop each other there.
+  // separatrices of a point of index -1/4 are 72 degrees apart, so a pair two
+  // apart (144 degrees, 36 as lines) is one the tracer takes for parallel:
+  // they would stop each other there.
   void trace_separatrix(const Eigen::Vector2d& point, const Eigen::Vector2d& direction) {
     const Eigen::Vector2d start = point + step_ * direction;
     const int t = field_.locate(start);
@@ -279,7 +280,7 @@ bool meets_within(const Eigen::Vector2d& p, const Eigen::Vector2d& d, const Samp
   const Eigen::Vector2d normal(-s.tangent.y(), s.tangent.x());
   const double gap = (p - s.p).dot(normal);
   const double approach = gap > 0 ? -d.dot(normal) : d.dot(normal);
-  return approach > 0 && std::abs(gap) <= approach * length;
+  return gap == 0 || (approach > 0 && std::abs(gap) <= approach * length);
 }
 
 // Integrates from p along d until the line leaves the domain, meets a

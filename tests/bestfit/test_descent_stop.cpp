@@ -119,6 +119,12 @@ TEST(DescentStop, MovingPlanEndsOnlyOnASteepestStepOrTheWindow) {
                 result.stop_reason == StopReason::StepLimit || result.stop_reason == StopReason::Fitted)
         << stop_reason_name(result.stop_reason);
     EXPECT_GT(result.iterations, 0);
+    // A gain stop is the window's: f fell by less than 3e-3 over the last 50 steps, never one step's small gain.
+    if (result.stop_reason == StopReason::ConvergedGain) {
+      EXPECT_GE(result.iterations, DescentStopOptions().window);
+      EXPECT_GE(result.window_gain, 0);
+      EXPECT_LE(result.window_gain, DescentStopOptions().relative_gain);
+    }
     EXPECT_EQ(scene.report["fallback_step"].get<int>(), -1);
     EXPECT_EQ(scene.report["restarts"].get<int>(), result.moving_plan.restarts);
     EXPECT_LE(result.max_relative_residual, 1e-6);

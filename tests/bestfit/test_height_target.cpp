@@ -57,7 +57,7 @@ TEST(HeightTarget, MeshInterpolatesLinearFunctionsExactly) {
     EXPECT_NEAR(target->height(vertices(v, 0), vertices(v, 1)), vertices(v, 2), 1e-12);
 }
 
-TEST(HeightTarget, ObjAndOffFilesThroughOpenMesh) {
+TEST(HeightTarget, ObjAndOffFiles) {
   // Two triangles over the unit square, H = x + 2 y.
   const std::string obj = temporary("square.obj"), off = temporary("square.off");
   std::ofstream(obj) << "v 0 0 0\nv 1 0 1\nv 1 1 3\nv 0 1 2\nf 1 2 3\nf 1 3 4\n";
@@ -72,9 +72,10 @@ TEST(HeightTarget, ObjAndOffFilesThroughOpenMesh) {
   EXPECT_THROW(make_mesh_file_target(temporary("missing.obj")), InputError);
 }
 
-// OpenMesh takes an OFF file's counts from the tokens after the header line,
-// whatever that line holds: those must fit in the file too, before it reserves.
-TEST(HeightTarget, OffCountsAfterTheHeaderLineAreCheckedBeforeReading) {
+// PLY headers that OpenMesh's reader crashes or hangs on are refused before it
+// reads them (each found by fuzz_target_readers; OFF files have their own
+// reader, tests/bestfit/test_off_mesh.cpp).
+TEST(HeightTarget, PlyHeadersOpenMeshCannotReadAreRefused) {
   auto message = [](const std::string& name, const std::string& text) {
     const std::string path = temporary(name);
     std::ofstream(path, std::ios::binary) << text;
@@ -87,23 +88,23 @@ TEST(HeightTarget, OffCountsAfterTheHeaderLineAreCheckedBeforeReading) {
     std::remove(path.c_str());
     return what;
   };
-  // A garbled header line, then a count beyond unsigned range (found by fuzz_target_readers: a 17 GB reserve).
-  EXPECT_NE(message("garbled.off", "OFF\x8a" "4 2\n" + std::string(60, '6') + "\n0 0 0\n").find("OFF keyword"),
-            std::string::npos);
-  EXPECT_NE(message("huge.off", "OFF\n" + std::string(60, '6') + "\n0 0 0\n").find("announces elements"), std::string::npos);
-  // Counts on the header line: OpenMesh reads the first coordinates (-1) as counts.
-  EXPECT_NE(message("same_line.off", "OFF 3 1 0\n-1 -1 0\n1 -1 0\n0 1 0\n3 0 1 2\n").find("followed by negative numbers"),
-            std::string::npos);
-  // No counts after the header line (found by fuzz_target_readers: OpenMesh reserved an uninitialised count).
-  EXPECT_NE(message("no_counts.off", "OFF\x02" "5 2sinh \xcd 3\n").find("OFF keyword"), std::string::npos);
-  EXPECT_NE(message("no_counts_after.off", "OFF 0 0 0\n").find("has no vertex count"), std::string::npos);
-  EXPECT_NE(message("fractional.off", "OFF\n3.0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").find("has no vertex count"),
-            std::string::npos);
-  // OpenMesh finds the keyword past leading whitespace (found by fuzz_target_readers: a PLY header it read for ever).
+  const std::string vertices = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
   EXPECT_NE(message("leading_space.ply", "\x0c\x0cply\nformat ascii 1.0\nelemenloat y\n").find("is not \"ply\""),
             std::string::npos);
-  EXPECT_NE(message("leading_space.off", " OFF\n3 1 0\n").find("OFF keyword"), std::string::npos);
-  EXPECT_NE(message("no_edges.off", "OFF\n1 0        \n").find("has no edge count"), std::string::npos);
+  EXPECT_NE(message("version.ply", "ply\nformat ascii 2.0\n" + vertices + "end_header\n").find("line 2: is not \"format"),
+            std::string::npos);
+  EXPECT_NE(message("nul.ply", std::string("ply\nformat ascii \xcc\0\0001.0\n", 25) + vertices + "end_header\n")
+                .find("has the control byte 0x0"),
+            std::string::npos);
+  EXPECT_NE(message("huge.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n").find("announces elements"),
+            std::string::npos);
+  // The same header with sane counts reads.
+  const std::string good = temporary("good.ply");
+  std::ofstream(good, std::ios::binary) << "ply\r\nformat ascii 1.0\r\n" << vertices
+                                        << "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                           "0 0 0\n1 0 1\n0 1 2\n3 0 1 2\n";
+  EXPECT_NEAR(make_mesh_file_target(good)->height(0.25, 0.25), 0.25 + 0.5, 1e-6);
+  std::remove(good.c_str());
 }
 
 TEST(HeightTarget, GrayscalePngWithExtentAndScale) {
