@@ -219,6 +219,13 @@ std::unique_ptr<HeightTarget> make_mesh_target(const Eigen::MatrixX3d& vertices,
 
 namespace {
 
+// ".off" for "mesh.OFF": OpenMesh picks its reader by the extension, whatever its case.
+std::string lowercase_extension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  return extension;
+}
+
 // A scalar type of a PLY property.
 bool ply_scalar_type(const std::string& type) {
   static const std::set<std::string> types = {"char",  "uchar", "short",  "ushort", "int",     "uint",   "float",
@@ -233,18 +240,11 @@ bool ply_scalar_type(const std::string& type) {
 // end. OpenMesh picks its reader by the extension and then looks for "ply"
 // past any whitespace: here it must begin the file.
 void check_ply_header(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (extension != ".ply") return;
+  if (lowercase_extension(path) != ".ply") return;
   std::error_code error;
   const double file_size = static_cast<double>(std::filesystem::file_size(path, error));
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  auto refuse = [&](const std::string& element, double needed) {
-    std::ostringstream problem;
-    problem << "announces elements needing at least " << needed << " bytes, but the file has " << file_size;
-    throw InputError(path, element, problem.str(), "repair or re-export the mesh");
-  };
   std::getline(in, line);
   if (line != "ply" && line != "ply\r")
     throw InputError(path, "line 1", "is not \"ply\"", "begin the file with the line \"ply\", then its header");
@@ -310,15 +310,17 @@ void check_ply_header(const std::string& path) {
     throw InputError(path, "header", "has no end_header line in its first 1000 lines",
                      "repair the PLY header or re-export the mesh");
   close_element();
-  if (needed > file_size) refuse("header", needed);
+  if (needed > file_size) {
+    std::ostringstream problem;
+    problem << "announces elements needing at least " << needed << " bytes, but the file has " << file_size;
+    throw InputError(path, "header", problem.str(), "repair or re-export the mesh");
+  }
 }
 
 // OpenMesh's OBJ reader aborts (an assertion in the library) on a face corner
 // without a vertex index, e.g. "f /1 3 4": each corner must start with one.
 void check_obj_faces(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (extension != ".obj") return;
+  if (lowercase_extension(path) != ".obj") return;
   std::ifstream in(path, std::ios::binary);
   std::string line;
   for (long number = 1; std::getline(in, line); ++number) {
@@ -363,13 +365,11 @@ void read_openmesh_polygons(const std::string& path, Eigen::MatrixX3d& vertices,
 }  // namespace
 
 void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& triangles) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw InputError(path, "", "is not a regular file", "give the path of an OBJ, PLY or OFF file");
   std::vector<std::vector<int>> polygons;
-  if (extension == ".off")
+  if (lowercase_extension(path) == ".off")
     read_off_mesh(path, vertices, polygons);
   else
     read_openmesh_polygons(path, vertices, polygons);

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -71,9 +72,10 @@ long read_count(std::istringstream& words, long largest, OffLines& lines, const 
 }  // namespace
 
 void read_off_mesh(const std::string& path, Eigen::MatrixX3d& vertices, std::vector<std::vector<int>>& polygons) {
-  std::ifstream size_probe(path, std::ios::binary | std::ios::ate);
   // A vertex line takes at least 6 bytes ("0 0 0\n"), a face line 8.
-  const long file_size = size_probe ? static_cast<long>(size_probe.tellg()) : 0;
+  std::error_code error;
+  const auto bytes = std::filesystem::file_size(path, error);
+  const long file_size = error ? 0 : static_cast<long>(bytes);
   OffLines lines(path);
   std::istringstream words;
   if (!lines.next(words)) lines.fail("is empty", "write an OFF mesh: \"OFF\", then \"V F E\", the vertices, the faces");
@@ -93,9 +95,8 @@ void read_off_mesh(const std::string& path, Eigen::MatrixX3d& vertices, std::vec
   } else {
     words.seekg(after_keyword);
   }
-  std::istringstream& counts = words;
-  const long num_vertices = read_count(counts, file_size / 6, lines, "vertex count");
-  const long num_faces = read_count(counts, file_size / 8, lines, "face count");
+  const long num_vertices = read_count(words, file_size / 6, lines, "vertex count");
+  const long num_faces = read_count(words, file_size / 8, lines, "face count");
   vertices.resize(num_vertices, 3);
   for (long v = 0; v < num_vertices; ++v) {
     if (!lines.next(words)) lines.fail("ends after " + std::to_string(v) + " of its " + std::to_string(num_vertices) +
