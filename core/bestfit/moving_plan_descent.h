@@ -56,13 +56,12 @@
 
 #include "core/bestfit/descent_stop.h"
 #include "core/bestfit/height_target.h"
+#include "core/bestfit/moving_plan_problem.h"
 #include "core/progress.h"
 
 namespace voussoir {
 
 class FitObjective;
-
-using LoadsOfSurface = std::function<Eigen::VectorXd(const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights)>;
 
 // An accepted state of the descent (after `step` accepted steps).
 struct MovingPlanCheckpoint {
@@ -124,8 +123,5 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
                                             FitObjective& objective, const Eigen::MatrixX2d& anchor,
                                             Eigen::VectorXd& densities, Eigen::MatrixX2d& plan,
                                             Eigen::VectorXd& heights, const MovingPlanDescentOptions& options = {});
-
-// Smallest signed plan area over the faces (CCW faces: > 0 when none is folded).
-double smallest_face_area(const Eigen::MatrixX2d& plan, const std::vector<std::vector<int>>& faces);
 
 }  // namespace voussoir
