@@ -409,14 +409,23 @@ StageEnd settle_loads_stage(FitStages& fit, FitState& state) {
   return {};
 }
 
+// 4a then 4b on the state of descent step `step` (unless a test refuses it).
+StageEnd last_pass_at(FitStages& fit, FitState& state, BestFitResult& result, int step) {
+  if (fit.options.last_pass_admits && !fit.options.last_pass_admits(step))
+    return StageEnd::failed("the last pass was refused at descent step " + std::to_string(step) +
+                            " (BestFitOptions::last_pass_admits)");
+  StageEnd end = last_pass_scale(fit, state, result);
+  if (end.kind == StageEnd::Done) end = settle_loads_stage(fit, state);
+  return end;
+}
+
 // Stage 4: 4a then 4b. When they fail on the moving-plan descent's final
 // state (loads that do not settle on it: the descent judges each step by one
 // round of its loads only), they run again from its checkpoints, newest
 // first: the fit is the last state whose loads settle. Failing everywhere,
 // the final state's failure is reported.
 StageEnd last_pass(FitStages& fit, FitState& state, BestFitResult& result) {
-  StageEnd end = last_pass_scale(fit, state, result);
-  if (end.kind == StageEnd::Done) end = settle_loads_stage(fit, state);
+  StageEnd end = last_pass_at(fit, state, result, result.iterations);
   if (end.kind != StageEnd::Failed || state.checkpoints.empty()) return end;
   const FitState failed = state;
   for (auto k = failed.checkpoints.size(); k-- > 0;) {
@@ -425,8 +434,7 @@ StageEnd last_pass(FitStages& fit, FitState& state, BestFitResult& result) {
     state.plan = at.plan;
     state.heights = at.heights;
     fit.diagrams->integrate_force_diagram(state.plan, state.dual, state.densities);
-    StageEnd again = last_pass_scale(fit, state, result);
-    if (again.kind == StageEnd::Done) again = settle_loads_stage(fit, state);
+    StageEnd again = last_pass_at(fit, state, result, at.step);
     if (again.kind == StageEnd::Cancelled) return again;
     if (again.kind == StageEnd::Done) {
       // The report describes the state written: that step's, not converged.

@@ -41,6 +41,7 @@
 // under load unless allow_approximate) is reported in the result.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,12 @@ struct BestFitOptions {
   // finite force density: by default that is a failure (the closest surface is
   // reported in the message); true accepts it with status "approximate".
   bool allow_approximate = false;
+  // For tests: asked before the last pass on each state it tries (the
+  // moving-plan descent's final state, then its checkpoints, newest first)
+  // with that state's descent step; false fails that state's pass as loads
+  // that do not settle would, which forces the checkpoint fallback. Empty:
+  // every state is tried.
+  std::function<bool(int step)> last_pass_admits;
 };
 
 struct BestFitInput {

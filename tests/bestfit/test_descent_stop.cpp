@@ -12,6 +12,7 @@
 #include "core/bestfit/scene_bestfit.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"
+#include "tests/support/bumps_problem.h"
 
 namespace voussoir {
 namespace {
@@ -130,6 +131,70 @@ TEST(DescentStop, MovingPlanEndsOnlyOnASteepestStepOrTheWindow) {
     EXPECT_LE(result.max_relative_residual, 1e-6);
     EXPECT_LT(result.final_energy, result.initial_energy);
   }
+}
+
+// The last pass refused on the moving-plan descent's final state and on its
+// newest checkpoints (as when their loads do not settle): it falls back,
+// newest first, to the first checkpoint it accepts, and the report describes
+// that state: its step, checkpoint_fallback, not converged, no window gain.
+BestFitOptions fallback_options(int last_admitted, std::vector<int>& tried) {
+  BestFitOptions options;
+  options.method = DescentMethod::MovingPlan;
+  options.max_iterations = 40;
+  options.moving_plan.checkpoint_every = 5;
+  options.last_pass_admits = [last_admitted, &tried](int step) {
+    tried.push_back(step);
+    return step <= last_admitted;
+  };
+  return options;
+}
+
+// What the last pass tries: the final state, then the kept checkpoints below
+// it (every 5 steps, the newest 8), newest first, down to `lowest`.
+std::vector<int> expected_tries(int final_step, int lowest) {
+  std::vector<int> steps{final_step};
+  for (int step = (final_step - 1) / 5 * 5; step >= lowest && steps.size() < 9; step -= 5) steps.push_back(step);
+  return steps;
+}
+
+TEST(DescentStop, CheckpointFallbackReportsTheStateItWrote) {
+  const test_support::BumpsProblem bumps(0.2);
+  std::vector<int> tried;
+  const BestFitResult result = best_fit(bumps.input, fallback_options(12, tried));
+  ASSERT_TRUE(result.success) << result.message;
+  ASSERT_GE(tried.size(), 2u);
+  const int final_step = tried.front();
+  ASSERT_GT(final_step, 15) << "the descent stopped before its checkpoints past the admitted step";
+  EXPECT_EQ(tried, expected_tries(final_step, 10));
+  EXPECT_EQ(result.stop_reason, StopReason::CheckpointFallback);
+  EXPECT_FALSE(result.converged);
+  EXPECT_EQ(result.moving_plan.fallback_step, 10);
+  EXPECT_EQ(result.iterations, 10);
+  EXPECT_EQ(result.window_gain, -1);
+  EXPECT_LE(result.max_relative_residual, 1e-6);
+  const double moved = (result.vertices.leftCols<2>() - bumps.input.plan).rowwise().norm().maxCoeff();
+  EXPECT_NEAR(result.moving_plan.largest_plan_move, moved, 1e-9 * (1 + moved));
+
+  // Without the refusal the same descent keeps its final state.
+  BestFitOptions plain = fallback_options(1000, tried);
+  plain.last_pass_admits = nullptr;
+  const BestFitResult kept = best_fit(bumps.input, plain);
+  ASSERT_TRUE(kept.success) << kept.message;
+  EXPECT_EQ(kept.moving_plan.fallback_step, -1);
+  EXPECT_EQ(kept.iterations, final_step);
+  EXPECT_NE(kept.stop_reason, StopReason::CheckpointFallback);
+}
+
+TEST(DescentStop, CheckpointFallbackRefusedEverywhereReportsTheFinalStatesFailure) {
+  const test_support::BumpsProblem bumps(0.2);
+  std::vector<int> tried;
+  const BestFitResult result = best_fit(bumps.input, fallback_options(-1, tried));
+  EXPECT_FALSE(result.success);
+  ASSERT_FALSE(tried.empty());
+  EXPECT_EQ(tried, expected_tries(tried.front(), 0));  // the start is a checkpoint too
+  EXPECT_NE(result.message.find("step " + std::to_string(tried.front())), std::string::npos) << result.message;
+  EXPECT_EQ(result.moving_plan.fallback_step, -1);
+  EXPECT_EQ(result.stop_reason, StopReason::Failed);
 }
 
 TEST(DescentStop, CancelledIsItsOwnReason) {
