@@ -1,5 +1,5 @@
 # The engine: libraries with no OpenGL and no windows, one per folder.
-#   voussoir_core        core/*.cpp: scene format, connectivity, vertical equilibrium, loads (Eigen, CHOLMOD, simdjson)
+#   voussoir_core        core/*.cpp: scene format, connectivity, vertical equilibrium, loads (Eigen, CHOLMOD, simdjson, Threads)
 #   voussoir_power       power diagrams and regular triangulations (Liu et al. 2013 Sec. 3; CGAL, Ceres)
 #   voussoir_processing  smoothing, remeshing, editing (Liu et al. 2013 Sec. 4-5; Ceres)
 #   voussoir_bestfit     best-fit self-supporting surfaces (Panozzo et al. 2013 Sec. 3, 5; Ceres, OpenMesh, muParser, stb)
@@ -76,7 +76,8 @@ function(voussoir_module name dir)
   voussoir_unity_batches(${name} "${sources}")
 endfunction()
 
-voussoir_module(voussoir_core "" Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod PRIVATE simdjson::simdjson)
+# Threads: core/parallel_jobs.cpp (a large scene's text is written on two threads).
+voussoir_module(voussoir_core "" Eigen3::Eigen nlohmann_json::nlohmann_json voussoir::cholmod PRIVATE simdjson::simdjson Threads::Threads)
 target_compile_definitions(voussoir_core PUBLIC VOUSSOIR_VERSION="${PROJECT_VERSION}")
 
 voussoir_module(voussoir_power power/ voussoir_core PRIVATE CGAL::CGAL Ceres::ceres)
