@@ -48,6 +48,15 @@ std::optional<Scene> scene_from_simdjson(const std::string& text, const std::str
   return scene_from_simdjson_document(root, source);
 }
 
+std::optional<Scene> scene_from_simdjson_padded(std::string_view text, const std::string& source) {
+  simdjson::dom::parser parser;
+  element root;
+  if (parser.parse(text.data(), text.size(), /*realloc_if_needed=*/false).get(root) != simdjson::SUCCESS) return std::nullopt;
+  return scene_from_simdjson_document(root, source);
+}
+
+size_t simdjson_padding() { return simdjson::SIMDJSON_PADDING; }
+
 Scene scene_from_simdjson_document(const element& root, const std::string& source) {
   return scene_from_document(Reader{source}, SimdDocument(root));
 }

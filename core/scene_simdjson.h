@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/scene.h"
 
@@ -18,6 +19,11 @@ namespace voussoir::scene_reading {
 // error, a number beyond a double or a 64-bit integer, nesting deeper than
 // 1024): parse_scene then reads it with nlohmann, which says where the error is.
 std::optional<Scene> scene_from_simdjson(const std::string& text, const std::string& source);
+
+// The same on text followed by simdjson_padding() readable bytes (a mapped
+// file, core/mapped_file.h), parsed where it is.
+std::optional<Scene> scene_from_simdjson_padded(std::string_view text, const std::string& source);
+size_t simdjson_padding();
 
 // The scene of a document simdjson parsed (what scene_from_simdjson does
 // after parsing), for a caller that looked at the document first
