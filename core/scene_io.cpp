@@ -14,13 +14,17 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include "core/input_error.h"
 #include "core/interruptions.h"
 #include "core/json_text.h"
+#include "core/mapped_file.h"
 #include "core/network.h"
+#include "core/parallel_jobs.h"
 #include "core/scene_fields_io.h"
 #include "core/scene_document_reader.h"
 #include "core/scene_reader.h"
@@ -137,10 +141,11 @@ Scene scene_from_json(const json& root, const std::string& source) {
   return scene_from_document(Reader{source}, NlohmannDocument{root});
 }
 
+// Regular files and pipes only, at most kMaxSceneBytes: a device such as
+// /dev/zero would be read until memory runs out.
+constexpr std::uintmax_t kMaxSceneBytes = std::uintmax_t(4) << 30;
+
 std::string read_input_file(const std::string& path) {
-  // Regular files and pipes only, at most kMaxSceneBytes: a device such as
-  // /dev/zero would be read until memory runs out.
-  constexpr std::uintmax_t kMaxSceneBytes = std::uintmax_t(4) << 30;
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);
   if (!error && status.type() != std::filesystem::file_type::regular && status.type() != std::filesystem::file_type::fifo)
@@ -169,7 +174,15 @@ std::string read_input_file(const std::string& path) {
   return text;
 }
 
-Scene read_scene(const std::string& path) { return parse_scene(read_input_file(path), path); }
+Scene read_scene(const std::string& path) {
+  // A regular file is parsed where the kernel maps it (core/mapped_file.h);
+  // anything else, or a file that cannot be mapped, is read.
+  if (const std::optional<MappedFile> file = MappedFile::map(path, simdjson_padding(), kMaxSceneBytes)) {
+    if (std::optional<Scene> scene = scene_from_simdjson_padded(file->text(), path)) return std::move(*scene);
+    return scene_from_json(parse_json_text(std::string(file->text()), path), path);
+  }
+  return parse_scene(read_input_file(path), path);
+}
 
 namespace {
 
@@ -203,51 +216,68 @@ void append_scalars(std::string& out, Eigen::Index count, const Value& append_va
   out += ']';
 }
 
-}  // namespace
+// A top-level member of a scene's text: how to write its value, how many
+// numbers it holds (its cost) and how many bytes a number takes at most
+// (separators included), for one allocation of its text.
+struct SceneMember {
+  std::function<void(std::string&)> append;
+  double values = 1;
+  double bytes_per_value = 64;
+};
+constexpr double kDoubleBytes = 26;   // "-1.2345678901234567e-100, "
+constexpr double kIntegerBytes = 13;  // "-2147483648, ", with a row's brackets
 
-std::string scene_to_json_text(const Scene& scene) {
-  // Members in ascending key order (as nlohmann's objects keep them); the
-  // large arrays are written straight from the scene, the rest through json.
-  std::map<std::string, std::function<void(std::string&)>> members;
-  auto member_json = [&members](const std::string& name, json value) {
-    members[name] = [value = std::move(value)](std::string& out) { append_json(out, value, 1); };
+// The scene's members by name (ascending, as nlohmann's objects keep them);
+// the large arrays are written straight from the scene, the rest through json.
+std::map<std::string, SceneMember> scene_members(const Scene& scene) {
+  std::map<std::string, SceneMember> members;
+  // A member written through json, made when its text is (on either thread).
+  auto member_json = [&members](const std::string& name, std::function<json()> make, double values = 1) {
+    members[name] = {[make = std::move(make)](std::string& out) { append_json(out, make(), 1); }, values, 24};
   };
-  for (auto it = scene.extra.begin(); it != scene.extra.end(); ++it) member_json(it.key(), it.value());
-  members["vertices"] = [&](std::string& out) {
-    append_rows(out, scene.vertices.rows(), [&](Eigen::Index i) {
-      for (int c = 0; c < 3; ++c) {
-        if (c > 0) out += ", ";
-        append_json_number(out, scene.vertices(i, c));
-      }
-    });
-  };
+  for (auto it = scene.extra.begin(); it != scene.extra.end(); ++it)
+    members[it.key()] = {[&value = it.value()](std::string& out) { append_json(out, value, 1); }};
+  members["vertices"] = {[&](std::string& out) {
+                           append_rows(out, scene.vertices.rows(), [&](Eigen::Index i) {
+                             for (int c = 0; c < 3; ++c) {
+                               if (c > 0) out += ", ";
+                               append_json_number(out, scene.vertices(i, c));
+                             }
+                           });
+                         },
+                         3.0 * static_cast<double>(scene.vertices.rows()), kDoubleBytes};
   if (!scene.faces.empty())
-    members["faces"] = [&](std::string& out) {
-      append_rows(out, static_cast<Eigen::Index>(scene.faces.size()), [&](Eigen::Index f) {
-        const std::vector<int>& face = scene.faces[static_cast<size_t>(f)];
-        for (size_t k = 0; k < face.size(); ++k) {
-          if (k > 0) out += ", ";
-          append_json_integer(out, face[k]);
-        }
-      });
-    };
+    members["faces"] = {[&](std::string& out) {
+                          append_rows(out, static_cast<Eigen::Index>(scene.faces.size()), [&](Eigen::Index f) {
+                            const std::vector<int>& face = scene.faces[static_cast<size_t>(f)];
+                            for (size_t k = 0; k < face.size(); ++k) {
+                              if (k > 0) out += ", ";
+                              append_json_integer(out, face[k]);
+                            }
+                          });
+                        },
+                        4.0 * static_cast<double>(scene.faces.size()), kIntegerBytes};
   if (scene.edges_from_file)
-    members["edges"] = [&](std::string& out) {
-      append_rows(out, scene.edges.rows(), [&](Eigen::Index e) {
-        append_json_integer(out, scene.edges(e, 0));
-        out += ", ";
-        append_json_integer(out, scene.edges(e, 1));
-      });
-    };
-  members["supports"] = [&](std::string& out) {
-    append_scalars(out, static_cast<Eigen::Index>(scene.supports.size()),
-                   [&](Eigen::Index k) { append_json_integer(out, scene.supports[static_cast<size_t>(k)]); });
-  };
+    members["edges"] = {[&](std::string& out) {
+                          append_rows(out, scene.edges.rows(), [&](Eigen::Index e) {
+                            append_json_integer(out, scene.edges(e, 0));
+                            out += ", ";
+                            append_json_integer(out, scene.edges(e, 1));
+                          });
+                        },
+                        2.0 * static_cast<double>(scene.edges.rows()), kIntegerBytes};
+  members["supports"] = {[&](std::string& out) {
+                           append_scalars(out, static_cast<Eigen::Index>(scene.supports.size()), [&](Eigen::Index k) {
+                             append_json_integer(out, scene.supports[static_cast<size_t>(k)]);
+                           });
+                         },
+                         static_cast<double>(scene.supports.size()), kIntegerBytes};
   auto vector_field = [&](const char* name, const Eigen::VectorXd& values) {
     if (values.size() > 0)
-      members[name] = [&values](std::string& out) {
-        append_scalars(out, values.size(), [&](Eigen::Index k) { append_json_number(out, values(k)); });
-      };
+      members[name] = {[&values](std::string& out) {
+                         append_scalars(out, values.size(), [&](Eigen::Index k) { append_json_number(out, values(k)); });
+                       },
+                       static_cast<double>(values.size()), kDoubleBytes};
   };
   vector_field("loads", scene.loads);
   vector_field("self_weight_loads", scene.self_weight_loads);
@@ -255,30 +285,63 @@ std::string scene_to_json_text(const Scene& scene) {
   vector_field("force_densities", scene.force_densities);
   vector_field("weights", scene.weights);
   vector_field("target_heights", scene.target_heights);
-  if (scene.field) member_json("field", direction_field_to_json(*scene.field));
-  if (scene.blocks) member_json("blocks", block_assembly_to_json(*scene.blocks));
-  if (scene.quad_mesh) member_json("quad_mesh", plan_quad_mesh_to_json(*scene.quad_mesh));
-  if (scene.stand) member_json("stand", stand_analysis_to_json(*scene.stand));
-  if (scene.force_diagram) member_json("force_diagram", force_diagram_to_json(*scene.force_diagram));
-  if (scene.boundary) member_json("boundary", domain_loops_to_json(*scene.boundary));
-  if (scene.segments) member_json("segments", boundary_segments_to_json(*scene.segments));
-  if (scene.initial_triangles) member_json("initial_triangles", initial_triangles_to_json(*scene.initial_triangles));
-  if (scene.compas) member_json("compas", compas_record_to_json(*scene.compas));
-  if (!scene.report.empty()) member_json("report", scene.report);
+  const Scene* in = &scene;
+  if (scene.field) member_json("field", [in] { return direction_field_to_json(*in->field); });
+  if (scene.blocks) member_json("blocks", [in] { return block_assembly_to_json(*in->blocks); });
+  if (scene.quad_mesh) member_json("quad_mesh", [in] { return plan_quad_mesh_to_json(*in->quad_mesh); });
+  if (scene.stand) member_json("stand", [in] { return stand_analysis_to_json(*in->stand); });
+  if (scene.force_diagram) member_json("force_diagram", [in] { return force_diagram_to_json(*in->force_diagram); });
+  if (scene.boundary) member_json("boundary", [in] { return domain_loops_to_json(*in->boundary); });
+  if (scene.segments) member_json("segments", [in] { return boundary_segments_to_json(*in->segments); });
+  if (scene.initial_triangles)
+    member_json("initial_triangles", [in] { return initial_triangles_to_json(*in->initial_triangles); });
+  if (scene.compas)
+    member_json("compas", [in] { return compas_record_to_json(*in->compas); },
+                static_cast<double>(scene.compas->vertex_keys.size() + scene.compas->face_keys.size()));
+  if (!scene.report.empty())
+    members["report"] = {[in](std::string& out) { append_json(out, in->report, 1); }};
+  return members;
+}
 
-  std::string out;
-  out.reserve(static_cast<size_t>(40 * scene.vertices.rows() + 30 * scene.edges.rows()) + 4096);
-  out += '{';
-  bool first = true;
-  for (const auto& [name, append_member] : members) {
-    if (!first) out += ',';
-    first = false;
-    append_json_newline(out, 1);
-    out += json(name).dump();
-    out += ": ";
-    append_member(out);
+}  // namespace
+
+std::vector<std::string> scene_to_json_pieces(const Scene& scene) {
+  // Each member is written into its own piece with what precedes it (the
+  // comma, the newline, the key), so the pieces can be made in any order.
+  const std::map<std::string, SceneMember> members = scene_members(scene);
+  if (members.empty()) return {"{\n}\n"};
+  std::vector<std::string> pieces(members.size());
+  std::vector<std::function<void()>> jobs;
+  std::vector<double> costs;
+  size_t k = 0;
+  for (const auto& [name, member] : members) {
+    std::string& out = pieces[k];
+    const bool first = k++ == 0;
+    jobs.push_back([&out, &name = name, &member = member, first] {
+      // The large arrays' text in one allocation (an estimate, not a bound:
+      // a longer text grows the string).
+      out.reserve(static_cast<size_t>(member.bytes_per_value * member.values) + 64);
+      out += first ? '{' : ',';
+      append_json_newline(out, 1);
+      out += json(name).dump();
+      out += ": ";
+      member.append(out);
+    });
+    costs.push_back(member.values);
   }
-  out += "\n}\n";
+  // Two threads from about 25,000 numbers (a few ms of text); below that one.
+  run_parallel_jobs(jobs, costs, {/*min_cost_for_thread=*/25000});
+  pieces.back() += "\n}\n";
+  return pieces;
+}
+
+std::string scene_to_json_text(const Scene& scene) {
+  const std::vector<std::string> pieces = scene_to_json_pieces(scene);
+  size_t size = 0;
+  for (const std::string& piece : pieces) size += piece.size();
+  std::string out;
+  out.reserve(size);
+  for (const std::string& piece : pieces) out += piece;
   return out;
 }
 
@@ -415,18 +478,38 @@ void check_output_path(const std::string& path) {
 
 namespace {
 
-// write_files_atomically on (path, text) pairs by reference: a scene's text
-// (15 MB at 100k vertices) is written where it is, not copied first.
-void write_texts_atomically(const std::vector<std::pair<const std::string*, const std::string*>>& files) {
+// Puts the written temporary at `path`, atomically: a reader sees the old
+// file or the new one. Over an existing file, the two names are exchanged
+// (renameat2's RENAME_EXCHANGE) and the old text, now at the temporary's name,
+// removed, rather than renamed over: on ext4 a rename that replaces a file
+// starts writing the new file's data to disk inside the call (auto_da_alloc,
+// for programs that do not fsync), 8-10 ms of waiting for a 15 MB scene on
+// this machine (docs/compas.md); nothing here fsyncs, so a power cut within
+// the kernel's writeback delay (about 30 s) may leave an empty file, as it
+// may where no file was replaced. Elsewhere (no file there, a file system
+// without the exchange) a plain rename.
+bool move_into_place(const std::string& temporary, const std::string& path) {
+  if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+    std::remove(temporary.c_str());
+    return true;
+  }
+  return std::rename(temporary.c_str(), path.c_str()) == 0;
+}
+
+// A file's text as pieces written one after another.
+using TextPieces = std::vector<std::string_view>;
+
+// write_files_atomically on (path, text pieces) pairs by reference: a scene's
+// text (15 MB at 100k vertices) is written where it is, not joined or copied.
+void write_texts_atomically(const std::vector<std::pair<const std::string*, TextPieces>>& files) {
   // An interrupt waits until every file is in place (core/interruptions.h).
   const DeferInterrupts defer;
   std::vector<std::string> temporaries;
   const auto remove_temporaries = [&temporaries] {
     for (const std::string& temporary : temporaries) std::remove(temporary.c_str());
   };
-  for (const auto& [path_of, text_of] : files) {
+  for (const auto& [path_of, pieces] : files) {
     const std::string& path = *path_of;
-    const std::string& text = *text_of;
     check_output_path(path);
     remove_stale_temporaries(path);
     const std::string temporary = temporary_path(path);
@@ -438,7 +521,7 @@ void write_texts_atomically(const std::vector<std::pair<const std::string*, cons
     }
     temporaries.push_back(temporary);
     errno = 0;
-    file << text;
+    for (const std::string_view piece : pieces) file.write(piece.data(), static_cast<std::streamsize>(piece.size()));
     file.close();
     if (!file) {
       const std::string reason = errno != 0 ? std::strerror(errno) : "write failed";
@@ -448,7 +531,7 @@ void write_texts_atomically(const std::vector<std::pair<const std::string*, cons
     }
   }
   for (size_t i = 0; i < files.size(); ++i) {
-    if (std::rename(temporaries[i].c_str(), files[i].first->c_str()) != 0) {
+    if (!move_into_place(temporaries[i], *files[i].first)) {
       temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(i));
       remove_temporaries();
       throw InputError(*files[i].first, "", "could not be moved into place", "check the folder's permissions");
@@ -459,16 +542,19 @@ void write_texts_atomically(const std::vector<std::pair<const std::string*, cons
 }  // namespace
 
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::vector<std::pair<const std::string*, const std::string*>> texts;
-  for (const auto& [path, text] : files) texts.emplace_back(&path, &text);
+  std::vector<std::pair<const std::string*, TextPieces>> texts;
+  for (const auto& [path, text] : files) texts.emplace_back(&path, TextPieces{text});
   write_texts_atomically(texts);
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) { write_texts_atomically({{&path, &text}}); }
+void write_file_atomically(const std::string& path, const std::string& text) {
+  write_texts_atomically({{&path, TextPieces{text}}});
+}
 
 void write_scene(const Scene& scene, const std::string& path) {
   check_scene_finite(scene, path);
-  write_file_atomically(path, scene_to_json_text(scene));
+  const std::vector<std::string> pieces = scene_to_json_pieces(scene);
+  write_texts_atomically({{&path, TextPieces(pieces.begin(), pieces.end())}});
 }
 
 }  // namespace voussoir

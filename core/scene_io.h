@@ -37,6 +37,12 @@ Scene read_scene(const std::string& path);
 // Serialises a scene; unknown fields kept in `scene.extra` are written back.
 std::string scene_to_json_text(const Scene& scene);
 
+// The same text in pieces (one per top-level member, in order) whose
+// concatenation is scene_to_json_text's; a large scene's members are written
+// on two threads (core/parallel_jobs.h), and write_scene writes the pieces
+// without joining them.
+std::vector<std::string> scene_to_json_pieces(const Scene& scene);
+
 // Writes `text` to `path` through a temporary file and a rename.
 void write_file_atomically(const std::string& path, const std::string& text);
 

@@ -16,6 +16,10 @@ void prepare_process_heap() {
   mallopt(M_MMAP_THRESHOLD, kFromHeapUpTo);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);        // keep freed memory for the next block
   mallopt(M_TOP_PAD, kHeapGrowth);
+  // Threads allocate from the main heap too (a large scene's text is written
+  // on two, core/parallel_jobs.h): a thread's own arena would be fresh memory
+  // in 4 KB pages, where the main heap has the parser's freed pages to reuse.
+  mallopt(M_ARENA_MAX, 1);
   // One block that the heap's top cannot hold makes glibc extend the heap by
   // it plus the pad; that extension is then advised as a whole.
   const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));

@@ -9,7 +9,8 @@
 // the process's CPU time). Here blocks up to 32 MB (glibc's largest
 // threshold) come from the main heap, which keeps what is freed for the next
 // block, and the heap's first 512 MB is marked for transparent huge pages
-// (2 MB pages: one fault where there were 512). Outputs are the same. The cost:
+// (2 MB pages: one fault where there were 512); threads share that heap.
+// Outputs are the same. The cost:
 // the process keeps its peak memory until it exits, resident memory grows in
 // 2 MB steps, 512 MB of address space is reserved (it counts under strict
 // overcommit or `ulimit -v`), and zeroing a huge page is sometimes slow on a

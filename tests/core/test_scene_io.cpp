@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -215,6 +216,64 @@ TEST(SceneIO, AtomicWriteReplacesWholeFile) {
   std::string content((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   EXPECT_EQ(content, "short");
   EXPECT_THROW(write_file_atomically("/nonexistent-folder/x.json", "x"), InputError);
+}
+
+// Replacing a file exchanges it with the temporary (core/scene_io.cpp,
+// move_into_place): the old text must be gone afterwards, not left beside.
+TEST(SceneIO, ReplacingAFileLeavesNoTemporary) {
+  const std::string path = test_support::test_path("replaced.json");
+  write_file_atomically(path, "old");
+  write_file_atomically(path, "new");
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+    names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"replaced.json"});
+  std::ifstream file(path);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>()), "new");
+}
+
+// A large scene's members are written on two threads into pieces: the file
+// must hold exactly the text, and read back to the same scene.
+TEST(SceneIO, ALargeScenesPiecesMakeItsText) {
+  Scene scene;
+  const int n = 120;  // 14,641 vertices, 43,923 coordinates: above the two-thread threshold
+  scene.vertices.resize((n + 1) * (n + 1), 3);
+  for (int j = 0, v = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i, ++v) scene.vertices.row(v) << i * 0.1, j / 3.0, std::sin(i * j * 0.01);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int v = j * (n + 1) + i;
+      scene.faces.push_back({v, v + 1, v + n + 2, v + n + 1});
+    }
+  for (int i = 0; i <= n; ++i) scene.supports.push_back(i);
+  scene.loads = Eigen::VectorXd::Constant(scene.vertices.rows(), 0.25);
+  scene = parse_scene(scene_to_json_text(scene), "grid.json");  // edges derived, defaults set
+  const std::vector<std::string> pieces = scene_to_json_pieces(scene);
+  std::string joined;
+  for (const std::string& piece : pieces) joined += piece;
+  const std::string text = scene_to_json_text(scene);
+  EXPECT_EQ(joined, text);
+  EXPECT_EQ(pieces.front().substr(0, 2), "{\n");
+  const std::string path = test_support::test_path("grid.json");
+  write_scene(scene, path);
+  std::ifstream file(path, std::ios::binary);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>()), text);
+  EXPECT_EQ(scene_to_json_text(read_scene(path)), text);
+}
+
+// read_scene maps the file and parses it in place, with simdjson's 64 bytes
+// of padding after it readable whatever the file's size: a file that ends
+// exactly on a page boundary (the padding in the next page) or just before.
+TEST(SceneIO, MappedFilesOfEveryEndingAreRead) {
+  const std::string body = scene_to_json_text(parse_scene(kSquare, "square.json"));
+  for (const size_t size : {size_t(4096), size_t(4096 - 1), size_t(4096 - 63), size_t(4096 + 1), size_t(8192)}) {
+    ASSERT_LT(body.size(), size);
+    const std::string text = body.substr(0, body.size() - 2) + std::string(size - body.size(), ' ') + "}\n";
+    ASSERT_EQ(text.size(), size);
+    const std::string path = test_support::test_path("sized" + std::to_string(size) + ".json");
+    std::ofstream(path, std::ios::binary) << text;
+    EXPECT_EQ(scene_to_json_text(read_scene(path)), body) << size;
+  }
 }
 
 // A writer killed before its rename leaves "<name>.tmp-<pid>", the name cut to
