@@ -484,10 +484,10 @@ namespace {
 // removed, rather than renamed over: on ext4 a rename that replaces a file
 // starts writing the new file's data to disk inside the call (auto_da_alloc,
 // for programs that do not fsync), 8-10 ms of waiting for a 15 MB scene on
-// this machine (docs/compas.md); nothing here fsyncs, so a power cut within
-// the kernel's writeback delay (about 30 s) may leave an empty file, as it
-// may where no file was replaced. Elsewhere (no file there, a file system
-// without the exchange) a plain rename.
+// this machine (docs/compas.md). Nothing here fsyncs: that flush made an
+// empty file after a power cut within the writeback delay (about 30 s) less
+// likely, which the exchange gives up, as a new file never had it. Elsewhere
+// (no file there, a file system without the exchange) a plain rename.
 bool move_into_place(const std::string& temporary, const std::string& path) {
   if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
     std::remove(temporary.c_str());
