@@ -15,7 +15,6 @@
 #include <set>
 #include <sstream>
 #include <string_view>
-#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -478,24 +477,6 @@ void check_output_path(const std::string& path) {
 
 namespace {
 
-// Puts the written temporary at `path`, atomically: a reader sees the old
-// file or the new one. Over an existing file, the two names are exchanged
-// (renameat2's RENAME_EXCHANGE) and the old text, now at the temporary's name,
-// removed, rather than renamed over: on ext4 a rename that replaces a file
-// starts writing the new file's data to disk inside the call (auto_da_alloc,
-// for programs that do not fsync), 8-10 ms of waiting for a 15 MB scene on
-// this machine (docs/compas.md). Nothing here fsyncs: that flush made an
-// empty file after a power cut within the writeback delay (about 30 s) less
-// likely, which the exchange gives up, as a new file never had it. Elsewhere
-// (no file there, a file system without the exchange) a plain rename.
-bool move_into_place(const std::string& temporary, const std::string& path) {
-  if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
-    std::remove(temporary.c_str());
-    return true;
-  }
-  return std::rename(temporary.c_str(), path.c_str()) == 0;
-}
-
 // A file's text as pieces written one after another.
 using TextPieces = std::vector<std::string_view>;
 
@@ -531,7 +512,7 @@ void write_texts_atomically(const std::vector<std::pair<const std::string*, Text
     }
   }
   for (size_t i = 0; i < files.size(); ++i) {
-    if (!move_into_place(temporaries[i], *files[i].first)) {
+    if (std::rename(temporaries[i].c_str(), files[i].first->c_str()) != 0) {
       temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(i));
       remove_temporaries();
       throw InputError(*files[i].first, "", "could not be moved into place", "check the folder's permissions");

@@ -218,8 +218,8 @@ TEST(SceneIO, AtomicWriteReplacesWholeFile) {
   EXPECT_THROW(write_file_atomically("/nonexistent-folder/x.json", "x"), InputError);
 }
 
-// Replacing a file exchanges it with the temporary (core/scene_io.cpp,
-// move_into_place): the old text must be gone afterwards, not left beside.
+// Replacing a file renames the temporary over it: the old text must be gone
+// afterwards, and no temporary left beside.
 TEST(SceneIO, ReplacingAFileLeavesNoTemporary) {
   const std::string path = test_support::test_path("replaced.json");
   write_file_atomically(path, "old");
