@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/bestfit/off_mesh.h"
+#include "core/bestfit/ply_mesh.h"
 #include "core/input_error.h"
 
 namespace voussoir {
@@ -226,97 +227,6 @@ std::string lowercase_extension(const std::string& path) {
   return extension;
 }
 
-// A scalar type of a PLY property.
-bool ply_scalar_type(const std::string& type) {
-  static const std::set<std::string> types = {"char",  "uchar", "short",  "ushort", "int",     "uint",   "float",
-                                              "double", "int8",  "uint8",  "int16",  "uint16",  "int32",  "uint32",
-                                              "float32", "float64"};
-  return types.count(type) > 0;
-}
-
-// The element counts a PLY header announces must fit in the file (at least
-// one byte per property), so that a header claiming billions is refused
-// before the reader allocates; and the header is one OpenMesh reads to its
-// end. OpenMesh picks its reader by the extension and then looks for "ply"
-// past any whitespace: here it must begin the file.
-void check_ply_header(const std::string& path) {
-  if (lowercase_extension(path) != ".ply") return;
-  std::error_code error;
-  const double file_size = static_cast<double>(std::filesystem::file_size(path, error));
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::getline(in, line);
-  if (line != "ply" && line != "ply\r")
-    throw InputError(path, "line 1", "is not \"ply\"", "begin the file with the line \"ply\", then its header");
-  std::string element;
-  double count = 0, needed = 0;
-  int properties = 0;
-  bool ended = false;
-  auto close_element = [&] { needed += count * std::max(properties, 1); };
-  for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    const std::string where = "header line " + std::to_string(lines + 2);
-    // A PLY header is text; OpenMesh's reader hangs on some control bytes
-    // (NULs in the format line's version).
-    if (const auto control = std::find_if(line.begin(), line.end(), [](char c) {
-          return (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f;
-        });
-        control != line.end()) {
-      std::ostringstream problem;
-      problem << "has the control byte 0x" << std::hex << static_cast<int>(static_cast<unsigned char>(*control));
-      throw InputError(path, where, problem.str(), "repair the PLY header: it is text");
-    }
-    // OpenMesh's PLY reader writes through the last element of an empty list
-    // on a property before any element (a crash), and reads on through
-    // unknown keywords: refuse both here.
-    if (keyword == "property" && element.empty())
-      throw InputError(path, where, "has a property before any element", "declare \"element NAME COUNT\" first");
-    if (!keyword.empty() && keyword != "format" && keyword != "comment" && keyword != "obj_info" &&
-        keyword != "element" && keyword != "property" && keyword != "end_header")
-      throw InputError(path, where, "has the unknown keyword '" + keyword + "'",
-                       "repair the PLY header (format, comment, element, property, end_header)");
-    if (keyword == "format") {
-      std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
-      if (rest.size() != 2 || (rest[0] != "ascii" && rest[0] != "binary_little_endian" &&
-                               rest[0] != "binary_big_endian") || rest[1] != "1.0")
-        throw InputError(path, where, "is not \"format ascii|binary_little_endian|binary_big_endian 1.0\"",
-                         "repair the PLY header's format line");
-    } else if (keyword == "element") {
-      close_element();
-      words >> element >> count;
-      if (!words || count < 0) throw InputError(path, "header: element " + element, "has no valid count", "repair the PLY header");
-      properties = 0;
-    } else if (keyword == "property") {
-      // OpenMesh's reader loops for ever on some malformed property lines
-      // (e.g. "property x_indices", no type): each must be "property TYPE
-      // NAME" or "property list COUNT_TYPE ITEM_TYPE NAME".
-      std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
-      const bool list = !rest.empty() && rest[0] == "list";
-      const bool typed = list ? rest.size() == 4 && ply_scalar_type(rest[1]) && ply_scalar_type(rest[2])
-                              : rest.size() == 2 && ply_scalar_type(rest[0]);
-      if (!typed)
-        throw InputError(path, where, "is not \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"",
-                         "repair the PLY header (types: char, uchar, short, ushort, int, uint, float, double)");
-      ++properties;
-    } else if (keyword == "end_header") {
-      ended = true;
-      break;
-    }
-  }
-  // OpenMesh's PLY reader loops for ever on a header that does not end.
-  if (!ended)
-    throw InputError(path, "header", "has no end_header line in its first 1000 lines",
-                     "repair the PLY header or re-export the mesh");
-  close_element();
-  if (needed > file_size) {
-    std::ostringstream problem;
-    problem << "announces elements needing at least " << needed << " bytes, but the file has " << file_size;
-    throw InputError(path, "header", problem.str(), "repair or re-export the mesh");
-  }
-}
-
 // OpenMesh's OBJ reader aborts (an assertion in the library) on a face corner
 // without a vertex index, e.g. "f /1 3 4": each corner must start with one.
 void check_obj_faces(const std::string& path) {
@@ -337,9 +247,8 @@ void check_obj_faces(const std::string& path) {
   }
 }
 
-// OBJ and PLY through OpenMesh, after the checks above.
+// OBJ (and the other formats OpenMesh reads, e.g. STL) through OpenMesh, after the check above.
 void read_openmesh_polygons(const std::string& path, Eigen::MatrixX3d& vertices, std::vector<std::vector<int>>& polygons) {
-  check_ply_header(path);
   check_obj_faces(path);
   OpenMesh::PolyMesh_ArrayKernelT<> mesh;
   bool read = false;
@@ -369,8 +278,11 @@ void read_height_field_mesh(const std::string& path, Eigen::MatrixX3d& vertices,
   if (!std::filesystem::is_regular_file(path, error))
     throw InputError(path, "", "is not a regular file", "give the path of an OBJ, PLY or OFF file");
   std::vector<std::vector<int>> polygons;
-  if (lowercase_extension(path) == ".off")
+  const std::string extension = lowercase_extension(path);
+  if (extension == ".off")
     read_off_mesh(path, vertices, polygons);
+  else if (extension == ".ply")
+    read_ply_mesh(path, vertices, polygons);
   else
     read_openmesh_polygons(path, vertices, polygons);
   std::vector<Eigen::Vector3i> corners;

@@ -4,8 +4,8 @@
 // evaluator interface:
 //   - a formula in x and y (muparser syntax, e.g. "0.3*(1 - x^2 - y^2)"; the
 //     constant pi and the functions atan2(y, x) and hypot(x, y) are added),
-//   - a triangle mesh that is a height field (OBJ / PLY through OpenMesh,
-//     OFF through core/bestfit/off_mesh.h, or arrays), evaluated by barycentric interpolation in the
+//   - a triangle mesh that is a height field (OBJ through OpenMesh, PLY and
+//     OFF through core/bestfit/ply_mesh.h and off_mesh.h, or arrays), evaluated by barycentric interpolation in the
 //     plan triangle that holds (x, y),
 //   - a grayscale PNG: pixel (0, 0) is the top-left corner of the plan extent
 //     [x0, y0, x1, y1]; H = height_offset + height_scale * gray / 255,

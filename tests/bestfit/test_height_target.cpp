@@ -72,10 +72,10 @@ TEST(HeightTarget, ObjAndOffFiles) {
   EXPECT_THROW(make_mesh_file_target(temporary("missing.obj")), InputError);
 }
 
-// PLY headers that OpenMesh's reader crashes or hangs on are refused before it
-// reads them (each found by fuzz_target_readers; OFF files have their own
-// reader, tests/bestfit/test_off_mesh.cpp).
-TEST(HeightTarget, PlyHeadersOpenMeshCannotReadAreRefused) {
+// PLY headers that OpenMesh's reader crashed or hung on are refused (each
+// found by fuzz_target_readers; PLY and OFF files have their own readers,
+// tests/bestfit/test_ply_mesh.cpp and test_off_mesh.cpp).
+TEST(HeightTarget, PlyHeadersOpenMeshCouldNotReadAreRefused) {
   auto message = [](const std::string& name, const std::string& text) {
     const std::string path = temporary(name);
     std::ofstream(path, std::ios::binary) << text;
@@ -103,7 +103,7 @@ TEST(HeightTarget, PlyHeadersOpenMeshCannotReadAreRefused) {
   std::ofstream(good, std::ios::binary) << "ply\r\nformat ascii 1.0\r\n" << vertices
                                         << "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
                                            "0 0 0\n1 0 1\n0 1 2\n3 0 1 2\n";
-  EXPECT_NEAR(make_mesh_file_target(good)->height(0.25, 0.25), 0.25 + 0.5, 1e-6);
+  EXPECT_NEAR(make_mesh_file_target(good)->height(0.25, 0.25), 0.25 + 0.5, 1e-12);
   std::remove(good.c_str());
 }
 

@@ -7,41 +7,24 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 
-#include "core/input_error.h"
-#include "tests/support/temp_folder.h"
+#include "tests/support/mesh_file_read.h"
 
 namespace voussoir {
 namespace {
 
-struct OffRead {
-  Eigen::MatrixX3d vertices;
-  std::vector<std::vector<int>> polygons;
-  std::string error;  // the InputError's message, "" when read
-};
-
-OffRead read_text(const std::string& name, const std::string& text) {
-  const std::string path = test_support::test_path(name);
-  std::ofstream(path, std::ios::binary) << text;
-  OffRead read;
-  try {
-    read_off_mesh(path, read.vertices, read.polygons);
-  } catch (const InputError& error) {
-    read.error = error.what();
-  }
-  std::remove(path.c_str());
-  return read;
+test_support::MeshRead read_text(const std::string& name, const std::string& bytes) {
+  return test_support::read_mesh_bytes(read_off_mesh, name, bytes);
 }
 
 TEST(OffMesh, ReadsCountsOnEitherLineCommentsAndExtraColumns) {
-  const OffRead plain = read_text("plain.off", "OFF\n4 1 0\n0 0 0\n1 0 1\n1 1 3\n0 1 2\n4 0 1 2 3\n");
+  const test_support::MeshRead plain = read_text("plain.off", "OFF\n4 1 0\n0 0 0\n1 0 1\n1 1 3\n0 1 2\n4 0 1 2 3\n");
   ASSERT_EQ(plain.error, "");
   ASSERT_EQ(plain.vertices.rows(), 4);
   EXPECT_EQ(plain.vertices(2, 2), 3.0);
   EXPECT_EQ(plain.polygons, (std::vector<std::vector<int>>{{0, 1, 2, 3}}));
   // Counts on the keyword's line, comments, CRLF, a COFF's colours after x y z and after the corners.
-  const OffRead coloured = read_text("coloured.off",
+  const test_support::MeshRead coloured = read_text("coloured.off",
                                      "COFF 3 1 3\r\n# a comment\r\n\r\n-1 -1 0.5 255 0 0 255\r\n1 -1 0 0 255 0 255\r\n"
                                      "0 1 1e-3 0 0 255 255\r\n3 2 0 1 0.5 0.5 0.5\r\n");
   ASSERT_EQ(coloured.error, "");
@@ -72,7 +55,7 @@ TEST(OffMesh, RefusesWhatDoesNotFitTheFileNamingTheLine) {
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n", "the corner 1 twice"},
   };
   for (size_t k = 0; k < cases.size(); ++k) {
-    const OffRead read = read_text("case" + std::to_string(k) + ".off", cases[k].first);
+    const test_support::MeshRead read = read_text("case" + std::to_string(k) + ".off", cases[k].first);
     if (cases[k].second.empty()) {
       EXPECT_EQ(read.error, "") << "case " << k;
       continue;

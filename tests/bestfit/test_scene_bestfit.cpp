@@ -165,7 +165,7 @@ void write_text(const std::string& path, const std::string& text) { std::ofstrea
 double dome(double x, double y) { return 0.5 * (1 - x * x) * (1 - y * y) * (0.7 + 0.2 * y + 0.1 * x); }
 
 // A PLY height field (ascii, written here: a 16 x 16 grid over [-1, 1]^2, cells
-// split along (i, j)-(i+1, j+1)) is read through OpenMesh and fitted: the
+// split along (i, j)-(i+1, j+1)) is read and fitted: the
 // target heights are the mesh's own piecewise-linear interpolation at every
 // final vertex (computed here independently), and the fit is self-supporting.
 TEST(SceneBestFit, PlyHeightFieldTargetLoadsAndFits) {
@@ -206,10 +206,9 @@ TEST(SceneBestFit, PlyHeightFieldTargetLoadsAndFits) {
   EXPECT_EQ(scene.report["target"].get<std::string>().rfind("mesh ", 0), 0u);
   const Eigen::VectorXd& targets = scene.target_heights;
   ASSERT_EQ(targets.size(), scene.num_vertices());
-  // OpenMesh's PLY reader stores points in single precision (float64
-  // properties included): agreement to float round-off, not 1e-12.
+  // The PLY reader keeps float64 properties in double precision.
   for (Eigen::Index v = 0; v < scene.num_vertices(); ++v)
-    EXPECT_NEAR(targets(v), interpolated(scene.vertices(v, 0), scene.vertices(v, 1)), 1e-6) << v;
+    EXPECT_NEAR(targets(v), interpolated(scene.vertices(v, 0), scene.vertices(v, 1)), 1e-12) << v;
   EXPECT_LT(result.max_relative_residual, 1e-9);
   EXPECT_LT(result.reciprocal_max_angle_deg, 0.01);
   // The scale fit alone brings the surface within a few percent of a dome; the
