@@ -54,15 +54,7 @@ TEST(OffMesh, RefusesWhatDoesNotFitTheFileNamingTheLine) {
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "is a face of 2 corners"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n", "the corner 1 twice"},
   };
-  for (size_t k = 0; k < cases.size(); ++k) {
-    const test_support::MeshRead read = read_text("case" + std::to_string(k) + ".off", cases[k].first);
-    if (cases[k].second.empty()) {
-      EXPECT_EQ(read.error, "") << "case " << k;
-      continue;
-    }
-    EXPECT_NE(read.error.find(cases[k].second), std::string::npos) << "case " << k << ": " << read.error;
-    EXPECT_NE(read.error.find("case" + std::to_string(k) + ".off"), std::string::npos) << read.error;
-  }
+  test_support::expect_reads_or_refusals(read_off_mesh, ".off", cases);
 }
 
 }  // namespace

@@ -111,15 +111,7 @@ TEST(PlyMesh, RefusesWhatDoesNotFitTheFileNamingTheElement) {
            std::string(24, '\0'),
        "face 0: is cut short"},
   };
-  for (size_t k = 0; k < cases.size(); ++k) {
-    const test_support::MeshRead read = read_bytes("case" + std::to_string(k) + ".ply", cases[k].first);
-    if (cases[k].second.empty()) {
-      EXPECT_EQ(read.error, "") << "case " << k;
-      continue;
-    }
-    EXPECT_NE(read.error.find(cases[k].second), std::string::npos) << "case " << k << ": " << read.error;
-    EXPECT_NE(read.error.find("case" + std::to_string(k) + ".ply"), std::string::npos) << read.error;
-  }
+  test_support::expect_reads_or_refusals(read_ply_mesh, ".ply", cases);
 }
 
 }  // namespace
