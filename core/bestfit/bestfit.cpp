@@ -308,6 +308,7 @@ StageEnd moving_plan_stage(FitStages& fit, FitState& state, BestFitResult& resul
   result.iterations = descent.iterations;
   result.moving_plan.largest_plan_move = descent.largest_plan_move;
   result.moving_plan.restarts = descent.restarts;
+  result.moving_plan.best_step = descent.best_step;
   state.checkpoints = std::move(descent.checkpoints);
   result.stop_reason = descent.stop_reason;
   result.window_gain = descent.window_gain;

@@ -188,6 +188,7 @@ struct BestFitResult {
     int raised_edges = 0;          // starting edges raised to 1 % of the median w
     double largest_plan_move = 0;  // largest plan distance from Gamma_+ after the descent
     int restarts = 0;              // L-BFGS memory dropped (moving_plan_descent.h)
+    int best_step = -1;            // the descent's best state returned instead of its final (-1: the final)
     // The checkpoint the last pass fell back to, as descent steps (-1: the
     // final state's loads settled).
     int fallback_step = -1;

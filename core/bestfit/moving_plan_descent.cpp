@@ -179,6 +179,12 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
   GainWindow gain_window(options.stop.window, options.stop.relative_gain);
   HausdorffStop hausdorff_stop(options.stop);
   const bool follow = options.follow_loads;
+  // The line search holds the loads, so an accepted step can raise f once its
+  // own loads are applied (Panozzo Fig. 6's saddle went 5.2 -> 7.0): the
+  // lowest f of a state under its own loads is kept, and returned when the
+  // final state is worse.
+  PlanState best;
+  int best_step = -1;
   result.stop_reason = StopReason::StepLimit;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     if (!report_progress(options.progress, double(iteration) / options.max_iterations, "descent, plan moving")) {
@@ -194,6 +200,10 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     if (follow && !problem.settle(loads_of, state, options.load_rounds, 1e-12)) return fail_at_state();
     record_checkpoint(problem, state, result.iterations, options.checkpoint_every, options.checkpoints,
                       result.checkpoints);
+    if (best_step < 0 || state.energy < best.energy) {
+      best = state;
+      best_step = result.iterations;
+    }
     if (!(state.energy > options.absolute_tolerance * result.initial_energy)) {
       result.stop_reason = StopReason::Fitted;
       break;
@@ -228,6 +238,13 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       break;
   }
   result.window_gain = gain_window.gain();
+  PlanState final_reloaded = state;
+  if (best_step >= 0 && best_step < result.iterations && problem.reheight(loads_of(state.plan, state.heights), final_reloaded) &&
+      best.energy < (1 - 1e-6) * final_reloaded.energy) {
+    state = best;
+    result.energy = best.energy;
+    result.best_step = best_step;
+  }
   if (!result.checkpoints.empty() && result.checkpoints.back().step == result.iterations)
     result.checkpoints.pop_back();  // the final state is the output
   densities = problem.densities(state.log_densities);

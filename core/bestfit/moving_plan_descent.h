@@ -113,6 +113,9 @@ struct MovingPlanDescentResult : DescentOutcome {
   double initial_energy = 0, energy = 0;  // f at the start and at the last accepted state
   double largest_plan_move = 0;  // largest |V(w) - V_start| over the vertices
   int restarts = 0;  // L-BFGS memory dropped: a step that gained little, or none along its direction
+  // The step of the state returned when the final one was worse under its own
+  // loads (by more than 1e-6 of f); -1: the final state.
+  int best_step = -1;
   std::vector<MovingPlanCheckpoint> checkpoints;  // oldest first; not the final state
   double seconds = 0;
 };

@@ -72,6 +72,7 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
     report["largest_plan_move"] = result.moving_plan.largest_plan_move;
     report["raised_edges"] = result.moving_plan.raised_edges;
     report["restarts"] = result.moving_plan.restarts;
+    report["best_step"] = result.moving_plan.best_step;
     report["fallback_step"] = result.moving_plan.fallback_step;
   }
   if (result.method_used == DescentMethod::CeresLineSearch) {
