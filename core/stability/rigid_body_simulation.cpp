@@ -10,11 +10,13 @@
 #include <cmath>
 #include <ctime>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "core/option_error.h"
 #include "core/stability/block_assembly_checks.h"
 #include "core/stability/block_geometry.h"
+#include "core/stability/bullet_step_profile.h"
 #include "core/stability/contact_cache.h"
 
 namespace voussoir {
@@ -349,6 +351,13 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   const int count = static_cast<int>(assembly.blocks.size());
   // World units per scene unit (header: Bullet's absolute tolerances).
   const double scale = options.world_thickness > 0 ? options.world_thickness / result.thickness : 1.0;
+  // Bullet's contact breaking threshold is a global: this run's, then back.
+  struct RestoreBreakingThreshold {
+    btScalar saved = gContactBreakingThreshold;
+    ~RestoreBreakingThreshold() { gContactBreakingThreshold = saved; }
+  } restore_breaking_threshold;
+  if (options.contact_breaking_fraction > 0)
+    gContactBreakingThreshold = options.contact_breaking_fraction * result.thickness * scale;
   auto world = std::make_unique<World>(options.conjugate_gradient,
                                        options.contact_cache_fraction * result.thickness * scale);
   double free_mass = 0;
@@ -375,6 +384,8 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   const double frame_interval = 1.0 / options.frames_per_second;
   double time = 0, still_since = 0, next_frame = frame_interval, previous_step = 0;
   const double ramp_end = options.load_ramp_seconds;
+  std::optional<BulletStepProfile> profile;
+  if (options.profile_steps) profile.emplace();
   while (time < options.max_seconds) {
     const double step =
         options.start_time_step > 0 && time < options.start_seconds ? options.start_time_step : options.time_step;
@@ -398,6 +409,7 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
       break;
     }
   }
+  if (profile) result.step_profile = profile->zones();
   if (result.times.back() < time) record_frame(bodies, assembly, time, 1 / scale, result);
   result.manifolds = world->dispatcher.getNumManifolds();
   for (int m = 0; m < result.manifolds; ++m)

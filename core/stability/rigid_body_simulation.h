@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/scene_fields.h"
@@ -104,10 +105,19 @@ struct RigidBodySimulationOptions {
   // velocity bias erp x depth / step, which stays in the velocities as
   // motion; < 0: Bullet's 0.04 world units (16 % of world_thickness).
   double split_impulse_depth = -1;
-  // The floor under the lowest block: a slab twenty times the assembly's size,
-  // or Bullet's infinite plane, whose bounding box pairs it with every block
-  // and every piece of a compound each step.
-  bool floor_slab = false;
+  // Bullet's contact breaking threshold (a global, set for the run and
+  // restored after) as a fraction of the thickness: contacts farther apart
+  // are dropped, and every bounding box is widened by it, so it decides how
+  // many pairs the broad phase hands on (12 a block on the 1,214-block vault
+  // at Bullet's 0.02 world units, 8 % of world_thickness); <= 0: Bullet's.
+  double contact_breaking_fraction = 0;
+  // The floor under the lowest block: a slab twenty times the assembly's size
+  // (pairs only with what comes near it), or Bullet's infinite plane, whose
+  // bounding box pairs it with every block and every piece of a compound each
+  // step: empty manifolds that change the order of the solver's rows, enough
+  // to turn the unloaded Teaser, which stands, into a collapse at 1 s
+  // (docs/stability.md, eighth pass).
+  bool floor_slab = true;
   double erp = 0.2, split_erp = 0.2;
   // Bullet's nonsmooth nonlinear conjugate gradient solver
   // (btNNCGConstraintSolver) instead of plain sequential impulses.
@@ -122,6 +132,9 @@ struct RigidBodySimulationOptions {
   // by runs the load that makes an assembly collapse (Panozzo Fig. 13).
   std::optional<PointLoad> load;
   double load_factor = 1;
+  // Record the CPU time of each of Bullet's profile zones over the steps
+  // (bullet_step_profile.h; RigidBodySimulationResult::step_profile).
+  bool profile_steps = false;
 };
 
 struct RigidBodySimulationResult {
@@ -159,6 +172,9 @@ struct RigidBodySimulationResult {
   // wall_seconds and cpu_seconds (this process) include setup_seconds
   // (checks, hulls, the world).
   double simulated_seconds = 0, wall_seconds = 0, setup_seconds = 0, cpu_seconds = 0;
+  // With options.profile_steps: (Bullet zone, CPU seconds over all steps),
+  // inclusive of the zones each calls.
+  std::vector<std::pair<std::string, double>> step_profile;
 };
 
 // Inputs:

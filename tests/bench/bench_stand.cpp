@@ -8,14 +8,16 @@
 // Environment: BENCH_STAND_METHODS=all (or labels): one LP per CLP method
 // instead; BENCH_STAND_SIM="HZ,ITERATIONS,clip|gjk,SLEEP,WARMSTART,WORLD_T,MULTIPOINT,RESIDUAL[,KEY=VALUE...];..."
 // the simulation settings (keys: cache, split, erp, split_erp, nncg, seconds,
-// ramp, start_hz, start_seconds, sor, random, interleave, slab: RigidBodySimulationOptions'
+// ramp, start_hz, start_seconds, sor, random, interleave, slab, breaking: RigidBodySimulationOptions'
 // contact_cache_fraction, split_impulse_depth, erp, split_erp,
 // conjugate_gradient, max_seconds, load_ramp_seconds, 1 / start_time_step,
-// start_seconds); BENCH_STAND_SERIES=N: N rows of the motion over time; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT,
+// start_seconds, floor_slab, contact_breaking_fraction); BENCH_STAND_SERIES=N: N rows of the motion over time; BENCH_STAND_NO_LP, BENCH_STAND_NO_VAULT
+// (the scenes given only, LP and simulation),
 // BENCH_STAND_FULL (fine steps for the whole run, not 0.05 s),
 // BENCH_STAND_SETTLE (stop when settled), BENCH_STAND_PROBES, BENCH_STAND_NO_MARGIN
 // (the LP alone, no least friction), BENCH_STAND_REPEAT=N (the LP rows N times), BENCH_STAND_TOP=N
-// (the median and the N largest block displacements).
+// (the median and the N largest block displacements), BENCH_STAND_PROFILE (CPU time per Bullet
+// profile zone: broad phase, narrow phase, solver).
 
 #include <algorithm>
 #include <chrono>
@@ -126,7 +128,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int repeats = std::getenv("BENCH_STAND_REPEAT") ? std::atoi(std::getenv("BENCH_STAND_REPEAT")) : 1;
-  for (int r = 0; r < repeats && !std::getenv("BENCH_STAND_NO_LP"); ++r) stand_row("barrel vault", vault);
+  for (int r = 0; r < repeats && !std::getenv("BENCH_STAND_NO_LP") && !std::getenv("BENCH_STAND_NO_VAULT"); ++r)
+    stand_row("barrel vault", vault);
   for (int k = 3; k < argc && !std::getenv("BENCH_STAND_NO_LP"); ++k) {
     const Scene scene = read_scene(argv[k]);
     if (!scene.blocks) {
@@ -203,6 +206,7 @@ int main(int argc, char** argv) {
         else if (key == "ramp") setting.extra.load_ramp_seconds = value;
         else if (key == "sor") setting.extra.over_relaxation = value;
         else if (key == "slab") setting.extra.floor_slab = value != 0;
+        else if (key == "breaking") setting.extra.contact_breaking_fraction = value;
         else if (key == "random") setting.extra.random_order = value != 0;
         else if (key == "interleave") setting.extra.interleave_friction = value != 0;
         else if (key == "start_hz") setting.extra.start_time_step = 1 / value;
@@ -242,6 +246,7 @@ int main(int argc, char** argv) {
       options.max_seconds = s.step < 1.0 / 500 ? std::min(sim_seconds, limit) : sim_seconds;
       if (s.seconds > 0) options.max_seconds = s.seconds;
       if (!std::getenv("BENCH_STAND_SETTLE")) options.settle_seconds = 1e9;  // time the full run
+      options.profile_steps = std::getenv("BENCH_STAND_PROFILE") != nullptr;
       const RigidBodySimulationResult sim = simulate_rigid_blocks(*assembly, options);
       double largest = 0;
       for (double d : sim.max_displacement) largest = std::max(largest, d);
@@ -254,6 +259,13 @@ int main(int argc, char** argv) {
           sim.moved_blocks, largest / sim.thickness, sim.contact_points, sim.compound_blocks, sim.sleeping_blocks,
           sim.all_asleep_time, sim.cpu_seconds, sim.simulated_seconds / std::max(sim.cpu_seconds, 1e-9),
           sim.overlapping_pairs, sim.manifolds, sim.narrow_phase_runs, sim.narrow_phase_reuses);
+      // Where the steps went: Bullet's zones, CPU ms per step and share of the stepping.
+      double stepping = 0;
+      for (const auto& [zone, seconds] : sim.step_profile)
+        if (zone == "stepSimulation") stepping = seconds;
+      for (const auto& [zone, seconds] : sim.step_profile)
+        std::printf("    zone %-40s %9.3f CPU s %8.3f ms/step %6.1f %%\n", zone.c_str(), seconds,
+                    1e3 * seconds / std::max(sim.steps, 1), 100 * seconds / std::max(stepping, 1e-12));
       if (const char* rows = std::getenv("BENCH_STAND_SERIES")) {
         // The motion over time: largest and median free-block displacement.
         const size_t frames = sim.times.size(), every = std::max<size_t>(1, frames / std::max(1, std::atoi(rows)));

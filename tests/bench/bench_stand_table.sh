@@ -6,6 +6,8 @@
 # given, and prints one table with every run's row from each binary.
 #
 #   tests/bench/bench_stand_table.sh BEFORE/bench_stand AFTER/bench_stand [REPEATS [SCENE.json ...]]
+# BENCH_STAND_NO_VAULT=1: the scenes only (the vault's least friction takes
+# most of a run), so the vault and the scenes fit separate build-queue slots.
 set -uo pipefail
 before=$(realpath "${1:?usage: bench_stand_table.sh BEFORE AFTER [REPEATS [SCENE.json ...]]}")
 after=$(realpath "${2:?usage: bench_stand_table.sh BEFORE AFTER [REPEATS [SCENE.json ...]]}")

@@ -197,6 +197,46 @@ TEST(RigidBodySimulation, ContactCacheSkipsRestingPairsOnly) {
   EXPECT_NEAR(cached.largest_displacement, every_step.largest_displacement, 0.05 * every_step.largest_displacement);
 }
 
+// The floor slab (the default) pairs only with what comes near it; Bullet's
+// infinite plane pairs with every free body, whose empty manifolds change the
+// order of the solver's rows.
+TEST(RigidBodySimulation, FloorSlabPairsOnlyWithWhatComesNearIt) {
+  RigidBodySimulationOptions options;
+  options.max_seconds = 0.1;
+  const RigidBodySimulationResult slab = simulate_rigid_blocks(box_on_support(), options);
+  options.floor_slab = false;
+  const RigidBodySimulationResult plane = simulate_rigid_blocks(box_on_support(), options);
+  EXPECT_EQ(slab.overlapping_pairs, 1);  // the box and its support
+  EXPECT_EQ(plane.overlapping_pairs, 2);  // and the plane
+  EXPECT_TRUE(slab.stands);
+  EXPECT_EQ(slab.contact_points, plane.contact_points);
+}
+
+// Bullet's profile zones (bullet_step_profile.h): recorded only on request,
+// each within the step that contains it.
+TEST(RigidBodySimulation, StepProfileZonesLieWithinTheStep) {
+  RigidBodySimulationOptions options;
+  options.max_seconds = 0.1;
+  EXPECT_TRUE(simulate_rigid_blocks(box_on_support(), options).step_profile.empty());
+  options.profile_steps = true;
+  const RigidBodySimulationResult result = simulate_rigid_blocks(box_on_support(), options);
+  double step = -1;
+  for (const auto& [zone, seconds] : result.step_profile)
+    if (zone == "stepSimulation") step = seconds;
+  ASSERT_GT(step, 0);
+  for (const char* zone : {"dispatchAllCollisionPairs", "calculateOverlappingPairs", "solveConstraints"}) {
+    bool found = false;
+    for (const auto& [name, seconds] : result.step_profile)
+      if (name == zone) {
+        found = true;
+        EXPECT_LE(seconds, step) << name;
+        EXPECT_GE(seconds, 0) << name;
+      }
+    EXPECT_TRUE(found) << zone;
+  }
+  EXPECT_LE(step, result.cpu_seconds + 1e-6);  // this thread's share of the process's CPU time
+}
+
 // A gravity ramp holds the settle test back until the full weight acts.
 TEST(RigidBodySimulation, LoadRampDelaysTheSettleTest) {
   RigidBodySimulationOptions options;
