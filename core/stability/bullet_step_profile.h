@@ -1,7 +1,10 @@
 #pragma once
 // Where a rigid-body simulation step goes: the CPU time of this thread in each
-// of Bullet's profile zones (BT_PROFILE: broad phase "calculateOverlappingPairs",
-// narrow phase "dispatchAllCollisionPairs", solver "solveConstraints", ...),
+// of Bullet's profile zones (BT_PROFILE; Debian's Bullet 3.24 has, per step,
+// "internalSingleStepSimulation" around collision detection
+// "performDiscreteCollisionDetection" = bounding boxes "updateAabbs" + the broad
+// phase + the narrow phase "dispatchAllCollisionPairs", then the solver
+// "solveConstraints", "integrateTransforms", ...),
 // recorded through Bullet's custom zone hooks (btSetCustomEnterProfileZoneFunc)
 // while a BulletStepProfile is alive. Times are inclusive (a zone contains the
 // zones it calls) and summed over every entry of the zone. One recorder at a

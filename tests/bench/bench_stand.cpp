@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
       // Where the steps went: Bullet's zones, CPU ms per step and share of the stepping.
       double stepping = 0;
       for (const auto& [zone, seconds] : sim.step_profile)
-        if (zone == "stepSimulation") stepping = seconds;
+        if (zone == "internalSingleStepSimulation") stepping = seconds;
       for (const auto& [zone, seconds] : sim.step_profile)
         std::printf("    zone %-40s %9.3f CPU s %8.3f ms/step %6.1f %%\n", zone.c_str(), seconds,
                     1e3 * seconds / std::max(sim.steps, 1), 100 * seconds / std::max(stepping, 1e-12));

@@ -222,9 +222,9 @@ TEST(RigidBodySimulation, StepProfileZonesLieWithinTheStep) {
   const RigidBodySimulationResult result = simulate_rigid_blocks(box_on_support(), options);
   double step = -1;
   for (const auto& [zone, seconds] : result.step_profile)
-    if (zone == "stepSimulation") step = seconds;
+    if (zone == "internalSingleStepSimulation") step = seconds;
   ASSERT_GT(step, 0);
-  for (const char* zone : {"dispatchAllCollisionPairs", "calculateOverlappingPairs", "solveConstraints"}) {
+  for (const char* zone : {"performDiscreteCollisionDetection", "dispatchAllCollisionPairs", "solveConstraints"}) {
     bool found = false;
     for (const auto& [name, seconds] : result.step_profile)
       if (name == zone) {
