@@ -114,9 +114,10 @@ struct RigidBodySimulationOptions {
   // The floor under the lowest block: a slab twenty times the assembly's size
   // (pairs only with what comes near it), or Bullet's infinite plane, whose
   // bounding box pairs it with every block and every piece of a compound each
-  // step: empty manifolds that change the order of the solver's rows, enough
-  // to turn the unloaded Teaser, which stands, into a collapse at 1 s
-  // (docs/stability.md, eighth pass).
+  // step: empty manifolds that cost 12 % of a step on the 1,214-block vault
+  // and change the order of the solver's rows (on one Teaser cut that alone
+  // decided between standing and a collapse at 1 s; on the README's cut it
+  // falls with either: docs/stability.md, eighth pass).
   bool floor_slab = true;
   double erp = 0.2, split_erp = 0.2;
   // Bullet's nonsmooth nonlinear conjugate gradient solver
