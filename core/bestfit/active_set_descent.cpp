@@ -378,7 +378,7 @@ void ActiveSetDescent::record_pair(const Eigen::MatrixX2d& gradient) {
     } else {
       s_history_.pop_back();
     }
-    if (s_history_.size() > 10) s_history_.pop_front(), y_history_.pop_front();
+    if (s_history_.size() > static_cast<size_t>(options_.lbfgs_memory)) s_history_.pop_front(), y_history_.pop_front();
   } else if (step_pending_) {
     s_history_.pop_back();
   }

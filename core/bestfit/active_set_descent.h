@@ -8,7 +8,7 @@
 // stays parallel (parallel_projector.h), so every iterate is exactly
 // reciprocal and w = B V* is linear in the variables V*. A step direction is
 //   - L-BFGS on the projected gradient Pi B^T grad_w f (two-loop recursion,
-//     10 pairs), or
+//     lbfgs_memory pairs, 10), or
 //   - a truncated-CG Gauss-Newton step on (Pi B^T J^T J B Pi) d = -g / 2
 //     (J v and J^T u cost one solve each with the kept factorisation, J = dz/dw),
 // followed by an Armijo backtracking line search whose first trial stops at
@@ -83,6 +83,9 @@ struct ActiveSetDescentOptions {
   // vertices held one edge per step in 4,580 of its 7,419 steps to convergence.
   int bend_from_vertices = 2000;
   int max_bends_per_step = 16;
+  // L-BFGS pairs kept (the two-loop recursion's memory; Nocedal and Wright
+  // 2006 Sec. 7.2). 20 and 40 were measured at 5,180 vertices (docs/bestfit.md).
+  int lbfgs_memory = 10;
   // From this many unsupported vertices on (and with load_faces given), the
   // loads follow the heights within a step: the gradient includes dp/dz
   // (loads_jacobian.h) and a trial's f is taken once its loads have settled

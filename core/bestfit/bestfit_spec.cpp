@@ -332,6 +332,9 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
       whole_or("gauss_newton_polish", options.active_set.gauss_newton_polish, 0, 1000000);
   options.active_set.polish_cycles = whole_or("polish_cycles", options.active_set.polish_cycles, 0, 1000);
   options.active_set.release_every = whole_or("release_every", options.active_set.release_every, 0, 10000000);
+  options.active_set.lbfgs_memory = whole_or("lbfgs_memory", options.active_set.lbfgs_memory, 1, 1000);
+  options.active_set.max_bends_per_step =
+      whole_or("max_bends_per_step", options.active_set.max_bends_per_step, 0, 1000000);
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
   options.max_relative_residual = number_or("max_relative_residual", options.max_relative_residual);
   if (!(options.max_relative_residual > 0) || options.max_relative_residual >= 1)
