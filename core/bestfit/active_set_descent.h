@@ -84,7 +84,7 @@ struct ActiveSetDescentOptions {
   int bend_from_vertices = 2000;
   int max_bends_per_step = 16;
   // L-BFGS pairs kept (the two-loop recursion's memory; Nocedal and Wright
-  // 2006 Sec. 7.2). 20 and 40 were measured at 5,180 vertices (docs/bestfit.md).
+  // 2006 Sec. 7.2), a field so that fine meshes can try more.
   int lbfgs_memory = 10;
   // From this many unsupported vertices on (and with load_faces given), the
   // loads follow the heights within a step: the gradient includes dp/dz

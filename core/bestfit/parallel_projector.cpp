@@ -197,16 +197,7 @@ Eigen::MatrixX2d ParallelProjector::project_held_row(const Eigen::MatrixX2d& row
     const bool on_rows = s.empty || !(rows.cwiseAbs().maxCoeff() > stop);
     const bool exact = !(std::abs((row.array() * u.array()).sum() - length2) > kHoldSelfTolerance * length2);
     if ((on_rows && exact) || s.empty) return u;
-    if (pass + 1 >= kRichardsonPasses) {
-      // Nearly singular: conjugate gradients from where the passes got to (the
-      // same Pi p: outside_removed differs from p by rows only), projected once
-      // more only if p . u still misses |u|^2.
-      const Eigen::MatrixX2d projected = project(outside_removed);
-      const double squared = projected.squaredNorm();
-      if (!(std::abs((row.array() * projected.array()).sum() - squared) > kHoldSelfTolerance * squared))
-        return projected;
-      return project(projected);
-    }
+    if (pass + 1 >= kRichardsonPasses) return project(project(row));  // nearly singular: conjugate gradients
   }
 }
 

@@ -61,10 +61,7 @@ class ParallelProjector {
   // second_projection = false (fits from 2,000 unsupported vertices on, whose
   // bent steps hold several edges each): project_held_row, one solve a pass
   // until u's rows are at most kHoldTolerance |p| and p . u equals |u|^2 to
-  // kHoldSelfTolerance; after kRichardsonPasses passes (P P^T nearly
-  // singular) one projection of what they left, conjugate gradients from
-  // there, and a second only if p . u still misses |u|^2 (main projected the
-  // row twice from the start: 5 % more solves in 300 steps at 5,180 vertices).
+  // kHoldSelfTolerance (conjugate gradients after kRichardsonPasses passes).
   // Its error is transient: Gamma*'s periodic re-projection puts held edges
   // back at zero force, and a rebuild after max_projector_updates replaces u
   // by the rows.

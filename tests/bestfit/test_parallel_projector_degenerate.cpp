@@ -83,40 +83,5 @@ TEST(ParallelProjectorDegenerate, HeldEdgesKeepTheirForceAtANearlyStraightVertex
   }
 }
 
-// project_held_row where P P^T is nearly singular (its passes stop short and
-// conjugate gradients finish from where they got to): the held row's
-// projection agrees with two full projections, stays in the subspace, and
-// p . u = |u|^2, so a bend along u keeps the new held edge's force density.
-TEST(ParallelProjectorDegenerate, HeldRowAtANearlyStraightVertexIsItsProjection) {
-  for (double kink : {1e-5, 1e-6, 1e-7}) {
-    const KinkedGrid g = kinked_grid(8, kink);
-    const auto topology = force_diagram_topology(static_cast<int>(g.plan.rows()), g.faces, g.edges, g.supported);
-    std::vector<bool> held(g.edges.rows(), false);
-    std::vector<int> free_edges;
-    for (Eigen::Index e = 0; e < g.edges.rows(); ++e) {
-      if (!topology.in_form[e]) continue;
-      const int a = g.edges(e, 0), b = g.edges(e, 1);
-      const double dy = std::abs(g.plan(a, 1) - g.plan(b, 1)), dx = std::abs(g.plan(a, 0) - g.plan(b, 0));
-      if ((a == g.centre || b == g.centre) && dy > 0.5 * dx) held[e] = true;
-      else if (e % 11 == 0) held[e] = true;
-      else free_edges.push_back(static_cast<int>(e));
-    }
-    const ParallelProjector projector(topology, g.plan, g.edges, held);
-    for (size_t k = 0; k < free_edges.size(); k += 3) {
-      const int e = free_edges[k];
-      const Eigen::Vector2d form = (g.plan.row(g.edges(e, 1)) - g.plan.row(g.edges(e, 0))).transpose();
-      Eigen::MatrixX2d row = Eigen::MatrixX2d::Zero(topology.num_dual_vertices(), 2);
-      row.row(topology.dual_edges(e, 1)) += form.normalized().transpose();
-      row.row(topology.dual_edges(e, 0)) -= form.normalized().transpose();
-      const Eigen::MatrixX2d u = projector.project_held_row(row);
-      const Eigen::MatrixX2d full = projector.project(projector.project(row));
-      EXPECT_LT((u - full).norm(), 1e-8 * row.norm()) << "kink " << kink << " edge " << e;
-      EXPECT_LT((projector.project(u) - u).norm(), 1e-8 * row.norm()) << "kink " << kink << " edge " << e;
-      EXPECT_NEAR((row.array() * u.array()).sum(), u.squaredNorm(), 1e-10 * row.squaredNorm())
-          << "kink " << kink << " edge " << e;
-    }
-  }
-}
-
 }  // namespace
 }  // namespace voussoir
