@@ -13,6 +13,7 @@
 #include "core/remeshing/segment_crossings.h"
 #include "core/remeshing/short_edge_collapse.h"
 #include "core/remeshing/t_junction_lines.h"
+#include "core/remeshing/t_junction_retraction.h"
 #include "core/remeshing/vertex_merging.h"
 
 #include <chrono>
@@ -225,6 +226,18 @@ void collapse_short(const CrossFieldSampler& field, double h, const FieldAligned
     out.short_edge_collapses = counts.collapses;
 }
 
+void retract_lines_at_t_junctions(const CrossFieldSampler& field, const std::vector<ConstraintChain>& chains,
+                                  double h, PlanGraph& graph, PlanarFaces& faces, FieldAlignedQuads& out) {
+  TJunctionRetractionOptions retraction;
+  retraction.edge_length = h;
+  retraction.field = &field;
+  PlanGraph retracted = graph;
+  const TJunctionRetractions counts = retract_t_junction_lines(retracted, supported_chains(chains), retraction);
+  if (counts.retractions == 0 || !replace_if_valid(retracted, out.holes, graph, faces)) return;
+  out.t_junction_retractions = counts.retractions;
+  out.t_junction_lines_removed = counts.lines_removed;
+}
+
 // Gamma_+ at spacing h for edge length `target`: the merged graph if it
 // passes the check, else the unmerged one; throws NumericalFailure if
 // neither does.
@@ -245,6 +258,7 @@ FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target) {
   if (problem.empty() && options.continue_t_junctions) continue_lines_at_t_junctions(chains, h, options, graph, faces, out);
   if (problem.empty() && options.snap_boundary_crossings) snap_onto_supported_boundaries(chains, h, options, graph, faces, out);
   if (problem.empty() && options.collapse_short_edges) collapse_short(field, target, options, graph, faces, out);
+  if (problem.empty() && options.retract_t_junction_lines) retract_lines_at_t_junctions(field, chains, target, graph, faces, out);
   if (!problem.empty()) {
     graph = std::move(unmerged);
     faces = trace_planar_faces(graph);

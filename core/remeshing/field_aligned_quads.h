@@ -13,7 +13,9 @@
 // boundaries move onto them, core/remeshing/boundary_snapping.h); lines that
 // end at T-junctions are continued where they can end well
 // (core/remeshing/t_junction_lines.h); edges shorter than 0.6 h are
-// collapsed where that makes no non-quad (core/remeshing/short_edge_collapse.h).
+// collapsed where that makes no non-quad (core/remeshing/short_edge_collapse.h);
+// lines are retracted from T-junctions in thin strips
+// (core/remeshing/t_junction_retraction.h).
 // Edge chains lie on open edges and features because the chains are lines
 // of the arrangement (Panozzo: "we force edge chains to snap to open edges
 // and sharp features"); supported edges are kept as boundary, to be removed
@@ -73,6 +75,10 @@ struct FieldAlignedQuadsOptions {
   // around them placed on the field (short_edge_collapse.h; off, measured
   // in docs/form-diagrams.md).
   bool relax_collapses_onto_field = false;
+  // Lines retracted from their T-junctions where that removes non-quad
+  // faces of Gamma or edges out of [0.6 h, 1.5 h] and adds neither
+  // (t_junction_retraction.h).
+  bool retract_t_junction_lines = false;
   // Each singular point given gets a vertex of valence 4 - k (index k/4):
   // its separatrices are traced before any other line
   // (separatrix_directions.h). Off: on the examples it lowers the quad
@@ -121,6 +127,8 @@ struct FieldAlignedQuads {
   int t_junction_lines = 0;     // lines continued from T-junctions (continue_t_junctions)
   int t_junction_pairs = 0;     // of which end on another T-junction
   int short_edge_collapses = 0; // short edges collapsed (collapse_short_edges)
+  int t_junction_retractions = 0;  // T-junctions moved back or removed (retract_t_junction_lines)
+  int t_junction_lines_removed = 0;  // of which the whole line went
   int separatrix_points = 0;    // singular points given separatrices (separatrices)
   int separatrix_lines = 0;     // separatrices traced from them
   QuadMeshStatus status = QuadMeshStatus::Valid;

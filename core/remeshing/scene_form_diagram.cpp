@@ -1,5 +1,6 @@
 #include "core/remeshing/scene_form_diagram.h"
 
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 
@@ -80,6 +81,8 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["field_seconds"] = field.seconds;
   report["t_junction_lines"] = result.quads.t_junction_lines;
   report["short_edge_collapses"] = result.quads.short_edge_collapses;
+  report["t_junction_retractions"] = result.quads.t_junction_retractions;
+  report["t_junction_lines_removed"] = result.quads.t_junction_lines_removed;
   report["streamline_spacing"] = result.quads.spacing;
   report["remeshing_passes"] = result.quads.passes;
   report["remeshing_seconds"] = result.quads.seconds;
@@ -111,6 +114,7 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   FieldAlignedQuadsOptions remesh;
   remesh.edge_length = result.spec.edge_length;
   remesh.target_vertices = result.spec.target_vertices;
+  if (const char* env = std::getenv("VOUSSOIR_RETRACT")) remesh.retract_t_junction_lines = env[0] == '1';  // MEASURE-ONLY
   std::vector<SingularPoint> singular;
   for (const auto& singularity : result.field.field.singularities)
     singular.push_back({singularity.position, singularity.index_numerator});
