@@ -136,6 +136,7 @@ FieldAlignedQuads remesh_blocks(const BlockFields& fields, double block_size, co
   // rules it was measured with.
   options.continue_t_junctions = false;
   options.collapse_short_edges = false;
+  options.retract_t_junction_lines = false;
   options.test_ratio = 0.5;
   options.seed_ratio = 0.8;
   FieldAlignedQuads quads =

@@ -226,22 +226,27 @@ void collapse_short(const CrossFieldSampler& field, double h, const FieldAligned
     out.short_edge_collapses = counts.collapses;
 }
 
+// On the graph of the pass kept: the result is filled again if it changed.
 void retract_lines_at_t_junctions(const CrossFieldSampler& field, const std::vector<ConstraintChain>& chains,
-                                  double h, PlanGraph& graph, PlanarFaces& faces, FieldAlignedQuads& out) {
+                                  PlanGraph& graph, FieldAlignedQuads& out) {
   TJunctionRetractionOptions retraction;
-  retraction.edge_length = h;
+  retraction.edge_length = out.edge_length;
   retraction.field = &field;
   PlanGraph retracted = graph;
   const TJunctionRetractions counts = retract_t_junction_lines(retracted, supported_chains(chains), retraction);
+  PlanarFaces faces;
   if (counts.retractions == 0 || !replace_if_valid(retracted, out.holes, graph, faces)) return;
   out.t_junction_retractions = counts.retractions;
   out.t_junction_lines_removed = counts.lines_removed;
+  out.edge_chains.clear();
+  out.edge_kinds.clear();
+  fill_mesh(graph, faces, chains, out);
 }
 
 // Gamma_+ at spacing h for edge length `target`: the merged graph if it
 // passes the check, else the unmerged one; throws NumericalFailure if
-// neither does.
-FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target) {
+// neither does. `final_graph`, if given, receives the graph returned.
+FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target, PlanGraph* final_graph = nullptr) {
   const CrossFieldSampler& field = in.field;
   const std::vector<ConstraintChain>& chains = in.chains;
   const FieldAlignedQuadsOptions& options = in.options;
@@ -258,7 +263,6 @@ FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target) {
   if (problem.empty() && options.continue_t_junctions) continue_lines_at_t_junctions(chains, h, options, graph, faces, out);
   if (problem.empty() && options.snap_boundary_crossings) snap_onto_supported_boundaries(chains, h, options, graph, faces, out);
   if (problem.empty() && options.collapse_short_edges) collapse_short(field, target, options, graph, faces, out);
-  if (problem.empty() && options.retract_t_junction_lines) retract_lines_at_t_junctions(field, chains, target, graph, faces, out);
   if (!problem.empty()) {
     graph = std::move(unmerged);
     faces = trace_planar_faces(graph);
@@ -272,23 +276,26 @@ FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target) {
     out.merges = 0;
   }
   fill_mesh(graph, faces, chains, out);
+  if (final_graph) *final_graph = std::move(graph);
   return out;
 }
 
 // Spacing h, then (when V misses N by more than 15 %) h sqrt(V / N): the
 // closer of the two to N vertices.
-FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h) {
+FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h, PlanGraph& graph) {
   const FieldAlignedQuadsOptions& options = in.options;
-  FieldAlignedQuads out = remesh_at(in, h, h);
+  FieldAlignedQuads out = remesh_at(in, h, h, &graph);
   // Curved fields need more lines than a grid.
   const double ratio = static_cast<double>(out.vertices.rows()) / options.target_vertices;
   if (options.edge_length == 0 && std::abs(ratio - 1) > 0.15) {
     const double spacing = h * std::sqrt(ratio);
-    FieldAlignedQuads again = remesh_at(in, spacing, spacing);
+    PlanGraph again_graph;
+    FieldAlignedQuads again = remesh_at(in, spacing, spacing, &again_graph);
     again.passes = 2;
-    if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices))
+    if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices)) {
       out = std::move(again);
-    else
+      graph = std::move(again_graph);
+    } else
       out.passes = 2;
   }
   return out;
@@ -299,11 +306,11 @@ FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h) {
 // parallel to an interior feature: crossing edges in the straightened
 // arrangement; cause not found), within the passes allowed; rethrows the
 // last failure.
-FieldAlignedQuads first_valid_pass(const RemeshInput& in, double h, double& spacing, int& passes) {
+FieldAlignedQuads first_valid_pass(const RemeshInput& in, double h, double& spacing, int& passes, PlanGraph& graph) {
   spacing = h;
   for (passes = 1;; ++passes, spacing *= 1.03) {
     try {
-      return remesh_at(in, spacing, h);
+      return remesh_at(in, spacing, h, &graph);
     } catch (const NumericalFailure&) {
       if (passes >= in.options.max_passes) throw;
     }
@@ -313,11 +320,11 @@ FieldAlignedQuads first_valid_pass(const RemeshInput& in, double h, double& spac
 // Fixed-point steps on the spacing, F going as 1 / spacing^2, until F is within
 // the tolerance of A / h^2; the pass closest to it is returned with edge
 // length h. A retry that fails its check ends the search.
-FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h) {
+FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGraph& graph) {
   const FieldAlignedQuadsOptions& options = in.options;
   double spacing = h;
   int passes = 1;
-  FieldAlignedQuads best = first_valid_pass(in, h, spacing, passes);
+  FieldAlignedQuads best = first_valid_pass(in, h, spacing, passes, graph);
   const double goal = polygons_area(best.vertices, best.faces) / (h * h);
   auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
   size_t faces = best.faces.size();
@@ -325,15 +332,19 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h) {
          miss(faces) > options.face_count_tolerance && faces > 0) {
     spacing *= std::sqrt(static_cast<double>(faces) / goal);
     FieldAlignedQuads again;
+    PlanGraph again_graph;
     try {
-      again = remesh_at(in, spacing, h);
+      again = remesh_at(in, spacing, h, &again_graph);
     } catch (const NumericalFailure&) {
       break;
     }
     if (again.status != QuadMeshStatus::Valid) break;
     ++passes;
     faces = again.faces.size();
-    if (miss(faces) < miss(best.faces.size())) best = std::move(again);
+    if (miss(faces) < miss(best.faces.size())) {
+      best = std::move(again);
+      graph = std::move(again_graph);
+    }
   }
   best.passes = passes;
   best.edge_length = h;
@@ -351,7 +362,11 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   const ChainPolylines lines = chain_polylines(mesh, chains);
   const double h = choose_edge_length(options, lines.area, lines.perimeter);
   const RemeshInput in{field, lines, chains, singular_points, options};
-  FieldAlignedQuads out = options.match_face_count ? remesh_for_face_count(in, h) : remesh_for_vertex_count(in, h);
+  PlanGraph graph;
+  FieldAlignedQuads out =
+      options.match_face_count ? remesh_for_face_count(in, h, graph) : remesh_for_vertex_count(in, h, graph);
+  // After the search, so that the pass it keeps does not change.
+  if (options.retract_t_junction_lines) retract_lines_at_t_junctions(field, chains, graph, out);
   out.seconds = seconds_since(start);
   return out;
 }

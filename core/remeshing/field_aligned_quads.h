@@ -77,8 +77,8 @@ struct FieldAlignedQuadsOptions {
   bool relax_collapses_onto_field = false;
   // Lines retracted from their T-junctions where that removes non-quad
   // faces of Gamma or edges out of [0.6 h, 1.5 h] and adds neither
-  // (t_junction_retraction.h).
-  bool retract_t_junction_lines = false;
+  // (t_junction_retraction.h), on the pass the face-count search keeps.
+  bool retract_t_junction_lines = true;
   // Each singular point given gets a vertex of valence 4 - k (index k/4):
   // its separatrices are traced before any other line
   // (separatrix_directions.h). Off: on the examples it lowers the quad

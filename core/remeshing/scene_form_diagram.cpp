@@ -1,6 +1,5 @@
 #include "core/remeshing/scene_form_diagram.h"
 
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 
@@ -114,7 +113,6 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   FieldAlignedQuadsOptions remesh;
   remesh.edge_length = result.spec.edge_length;
   remesh.target_vertices = result.spec.target_vertices;
-  if (const char* env = std::getenv("VOUSSOIR_RETRACT")) remesh.retract_t_junction_lines = env[0] == '1';  // MEASURE-ONLY
   std::vector<SingularPoint> singular;
   for (const auto& singularity : result.field.field.singularities)
     singular.push_back({singularity.position, singularity.index_numerator});
