@@ -6,8 +6,7 @@
 // of full width stays.
 
 #include "core/remeshing/t_junction_retraction.h"
-#include "core/remeshing/planar_faces.h"
-#include "core/remeshing/segment_crossings.h"
+#include "tests/remeshing/plan_graph_builder.h"
 
 #include <gtest/gtest.h>
 
@@ -17,25 +16,10 @@
 namespace voussoir {
 namespace {
 
-struct Builder {
-  PlanGraph g;
-  std::map<std::string, int> at;
-  void point(const std::string& name, double x, double y, bool corner = false) {
-    at[name] = static_cast<int>(g.points.size());
-    g.points.emplace_back(x, y);
-    g.corner.push_back(corner);
-  }
-  void edge(const std::string& a, const std::string& b, int chain) {
-    g.edges.push_back({at[a], at[b]});
-    g.edge_chain.push_back(chain);
-    g.edge_side.push_back(chain >= 0 ? 1 : 0);
-  }
+// With paths of edges, for lines.
+struct Builder : test_support::Builder {
   void path(const std::vector<std::string>& names, int chain) {
     for (size_t k = 0; k + 1 < names.size(); ++k) edge(names[k], names[k + 1], chain);
-  }
-  // The boundary as one chain, CCW (domain on the left).
-  void boundary(const std::vector<std::string>& loop) {
-    for (size_t k = 0; k < loop.size(); ++k) edge(loop[k], loop[(k + 1) % loop.size()], 0);
   }
 };
 
@@ -47,20 +31,8 @@ TJunctionRetractionOptions at_h_one() {
 
 const std::vector<char> kOpen = {0};  // the boundary chain is an open edge
 
-// Planar, every face CCW and simple, V - E + F = 1.
-void expect_valid(const PlanGraph& g, const PlanarFaces& faces) {
-  EXPECT_TRUE(crossing_edge_pairs(g.points, g.edges).empty());
-  EXPECT_EQ(faces.nonpositive_faces, 0);
-  EXPECT_EQ(faces.nonsimple_faces, 0);
-  EXPECT_EQ(faces.components, 1);
-  EXPECT_EQ(static_cast<long>(g.points.size()) - static_cast<long>(g.edges.size()) + static_cast<long>(faces.faces.size()), 1);
-}
-
-int non_quads(const PlanarFaces& faces) {
-  int count = 0;
-  for (const auto& face : faces.faces) count += face.size() != 4;
-  return count;
-}
+using test_support::expect_valid;
+using test_support::non_quads;
 
 int out_of_range(const PlanGraph& g) {
   int count = 0;
@@ -71,7 +43,7 @@ int out_of_range(const PlanGraph& g) {
   return count;
 }
 
-// A 3 x 2 grid of unit cells; `extra` at y = 1.35 from x = 1 to x = 2 when set.
+// A 3 x 2 grid of unit cells with a line at y = 1.35 from x = 1 to x = 2.
 Builder grid_with_line_between_t_junctions() {
   Builder b;
   for (int x = 0; x <= 3; ++x)
