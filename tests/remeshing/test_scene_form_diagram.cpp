@@ -31,10 +31,11 @@ struct ExampleCase {
   double anticlastic_threshold = 1e-4;
   // The headline figure, the share over the faces of Gamma (the cells on
   // supported edges left out, Panozzo Sec. 4.2), is at least 90 %: at the
-  // defaults on all but Bumps (83.9 %) and the Db. torus (86.6 %).
+  // defaults on all but Bumps (85.2 %) and the Db. torus (88.0 %), with the
+  // T-junction retraction (docs/form-diagrams.md, T-junction retraction).
   bool gamma_share_holds = true;
   // 90 % of the edges are 0.6-1.5 h long: at the defaults on all but Bumps
-  // (83.6 %), the Db. torus (87.4 %) and Jeronimos (88.1 %).
+  // (85.3 %), the Db. torus (88.9 %) and Jeronimos (88.7 %).
   bool lengths_hold = true;
 };
 
