@@ -23,9 +23,9 @@ struct ExampleCase {
   const char* name;
   // Issue 12 item 7's quad share of at least 90 % over every cell of Gamma_+
   // holds on this example with these settings (docs/form-diagrams.md, Edge
-  // lengths and the faces of Gamma). Measured at the defaults: saddle 98.7,
-  // Stairs (t) 91.3 %; short: Tristar 87.7, Stairs (b) 87.4, Db. torus 82.9,
-  // Spiral 82.8, Teaser 80.2, Jeronimos 76.2, Bumps 73.5 %.
+  // lengths and the faces of Gamma). Measured at the defaults: saddle 98.9,
+  // Stairs (t) 91.6 %; short: Tristar 88.0, Stairs (b) 87.4, Spiral 83.9,
+  // Db. torus 83.2, Teaser 80.5, Jeronimos 76.5, Bumps 73.6 %.
   bool quad_share_holds;
   double supported_edge_weight = 0;
   double anticlastic_threshold = 1e-4;
