@@ -80,6 +80,8 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["field_seconds"] = field.seconds;
   report["t_junction_lines"] = result.quads.t_junction_lines;
   report["short_edge_collapses"] = result.quads.short_edge_collapses;
+  report["t_junction_retractions"] = result.quads.t_junction_retractions;
+  report["t_junction_lines_removed"] = result.quads.t_junction_lines_removed;
   report["streamline_spacing"] = result.quads.spacing;
   report["remeshing_passes"] = result.quads.passes;
   report["remeshing_seconds"] = result.quads.seconds;

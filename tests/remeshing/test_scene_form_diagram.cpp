@@ -23,18 +23,19 @@ struct ExampleCase {
   const char* name;
   // Issue 12 item 7's quad share of at least 90 % over every cell of Gamma_+
   // holds on this example with these settings (docs/form-diagrams.md, Edge
-  // lengths and the faces of Gamma). Measured at the defaults: saddle 98.7,
-  // Stairs (t) 91.3 %; short: Tristar 87.7, Stairs (b) 87.4, Db. torus 82.9,
-  // Spiral 82.8, Teaser 80.2, Jeronimos 76.2, Bumps 73.5 %.
+  // lengths and the faces of Gamma). Measured at the defaults: saddle 98.9,
+  // Stairs (t) 91.6 %; short: Tristar 88.0, Stairs (b) 87.4, Spiral 83.9,
+  // Db. torus 83.2, Teaser 80.5, Jeronimos 76.5, Bumps 73.6 %.
   bool quad_share_holds;
   double supported_edge_weight = 0;
   double anticlastic_threshold = 1e-4;
   // The headline figure, the share over the faces of Gamma (the cells on
   // supported edges left out, Panozzo Sec. 4.2), is at least 90 %: at the
-  // defaults on all but Bumps (83.9 %) and the Db. torus (86.6 %).
+  // defaults on all but Bumps (85.2 %) and the Db. torus (88.0 %), with the
+  // T-junction retraction (docs/form-diagrams.md, T-junction retraction).
   bool gamma_share_holds = true;
   // 90 % of the edges are 0.6-1.5 h long: at the defaults on all but Bumps
-  // (83.6 %), the Db. torus (87.4 %) and Jeronimos (88.1 %).
+  // (85.3 %), the Db. torus (88.9 %) and Jeronimos (88.7 %).
   bool lengths_hold = true;
 };
 
