@@ -8,9 +8,13 @@
 namespace voussoir {
 
 std::optional<MappedFile> MappedFile::map(const std::string& path, size_t padding, size_t max_size) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
+  // Only regular files: opening a FIFO (even to close it at once) would take
+  // its writer's data from the reader that follows. O_NONBLOCK in case the
+  // path becomes one between the two calls.
   struct stat status {};
+  if (::stat(path.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) return std::nullopt;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return std::nullopt;
   if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode) || status.st_size <= 0 ||
       static_cast<size_t>(status.st_size) > max_size) {
     ::close(fd);

@@ -7,6 +7,9 @@
 // Mapped, the process reads the page cache's pages themselves. The mapping
 // is followed by `padding` readable zero bytes (simdjson reads up to 64
 // bytes past the end of its input).
+//
+// A limit of mapping: a file truncated by another program while it is parsed
+// ends the process with SIGBUS, where a read would have seen a short file.
 
 #include <cstddef>
 #include <optional>

@@ -137,6 +137,24 @@ bool accept_step(double decrease, bool steepest, const PlanState& state, const M
   return false;
 }
 
+// The line search holds the loads, so accepted steps can raise f once their
+// own loads are applied (Panozzo Fig. 6's saddle with every heuristic: 5.2 ->
+// 7.0): when `best`, the state of lowest f under its own loads (after
+// `best_step` steps), is lower than the final state's by more than 1e-6 of
+// it, it becomes the output, and the checkpoints after it are dropped.
+void return_best_if_lower(MovingPlanProblem& problem, const LoadsOfSurface& loads_of, const PlanState& best,
+                          int best_step, PlanState& state, MovingPlanDescentResult& result) {
+  if (best_step < 0 || best_step >= result.iterations) return;
+  // evaluate, not reheight: the last factorisation may be a rejected trial's.
+  PlanState final_reloaded;
+  if (!problem.evaluate(state.log_densities, loads_of(state.plan, state.heights), final_reloaded)) return;
+  if (!(best.energy < (1 - 1e-6) * final_reloaded.energy)) return;
+  state = best;
+  result.energy = best.energy;
+  result.best_step = best_step;
+  while (!result.checkpoints.empty() && result.checkpoints.back().step >= best_step) result.checkpoints.pop_back();
+}
+
 }  // namespace
 
 MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>& faces, const Eigen::MatrixX2i& edges,
@@ -179,11 +197,7 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
   GainWindow gain_window(options.stop.window, options.stop.relative_gain);
   HausdorffStop hausdorff_stop(options.stop);
   const bool follow = options.follow_loads;
-  // The line search holds the loads, so an accepted step can raise f once its
-  // own loads are applied (Panozzo Fig. 6's saddle went 5.2 -> 7.0): the
-  // lowest f of a state under its own loads is kept, and returned when the
-  // final state is worse.
-  PlanState best;
+  PlanState best;  // the lowest f under its own loads (return_best_if_lower)
   int best_step = -1;
   result.stop_reason = StopReason::StepLimit;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
@@ -225,6 +239,9 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
     if (step == 0 && !search.steepest) {  // stale pairs: try steepest descent from here
       memory.forget();
       ++result.restarts;
+      // The objective holds the last rejected trial's factorisation: the next
+      // round's heights and gradient need the state's own.
+      if (!problem.evaluate(state.log_densities, loads, state)) return fail_at_state();
       continue;
     }
     if (step == 0) {  // no decrease along steepest descent either: a local minimum
@@ -238,15 +255,9 @@ MovingPlanDescentResult moving_plan_descent(const std::vector<std::vector<int>>&
       break;
   }
   result.window_gain = gain_window.gain();
-  PlanState final_reloaded = state;
-  if (best_step >= 0 && best_step < result.iterations && problem.reheight(loads_of(state.plan, state.heights), final_reloaded) &&
-      best.energy < (1 - 1e-6) * final_reloaded.energy) {
-    state = best;
-    result.energy = best.energy;
-    result.best_step = best_step;
-  }
   if (!result.checkpoints.empty() && result.checkpoints.back().step == result.iterations)
     result.checkpoints.pop_back();  // the final state is the output
+  return_best_if_lower(problem, loads_of, best, best_step, state, result);
   densities = problem.densities(state.log_densities);
   plan = state.plan;
   heights = state.heights;

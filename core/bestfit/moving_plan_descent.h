@@ -110,7 +110,7 @@ struct MovingPlanDescentOptions {
 
 struct MovingPlanDescentResult : DescentOutcome {
   int folded_trials = 0;    // trial steps rejected because they folded a face
-  double initial_energy = 0, energy = 0;  // f at the start and at the last accepted state
+  double initial_energy = 0, energy = 0;  // f at the start and at the returned state
   double largest_plan_move = 0;  // largest |V(w) - V_start| over the vertices
   int restarts = 0;  // L-BFGS memory dropped: a step that gained little, or none along its direction
   // The step of the state returned when the final one was worse under its own

@@ -119,9 +119,12 @@ void read_off_mesh(const std::string& path, Eigen::MatrixX3d& vertices, std::vec
     std::vector<int>& polygon = polygons[static_cast<size_t>(f)];
     for (long k = 0; k < corners; ++k) {
       polygon.push_back(static_cast<int>(read_count(words, num_vertices - 1, lines, "corner index")));
-      if (std::find(polygon.begin(), polygon.end() - 1, polygon.back()) != polygon.end() - 1)
-        lines.fail("is a face with the corner " + std::to_string(polygon.back()) + " twice", "repair or re-export the mesh");
     }
+    // Sorted, in O(k log k): a hostile face may have millions of corners.
+    std::vector<int> sorted = polygon;
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+      lines.fail("is a face with the corner " + std::to_string(*twice) + " twice", "repair or re-export the mesh");
   }
 }
 

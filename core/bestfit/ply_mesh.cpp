@@ -193,7 +193,9 @@ class PlyValues {
     char* end = nullptr;
     errno = 0;
     const double value = is_integer(type) ? static_cast<double>(std::strtoll(word.c_str(), &end, 10)) : std::strtod(word.c_str(), &end);
-    if (*end != '\0' || errno == ERANGE)
+    // ERANGE from strtod also marks subnormals, which are numbers: only an
+    // integer out of range is refused here, an infinite double by next().
+    if (*end != '\0' || word.empty() || (errno == ERANGE && is_integer(type)))
       throw InputError(path_, where, "has '" + printable(word) + "' where a " + (is_integer(type) ? "whole " : "") + "number goes",
                        "repair or re-export the mesh");
     return value;
@@ -298,9 +300,12 @@ std::vector<int> read_face_corners(PlyValues& values, const PlyProperty& propert
       throw InputError(path, where, problem.str(), "repair or re-export the mesh");
     }
     polygon.push_back(static_cast<int>(index));
-    if (std::find(polygon.begin(), polygon.end() - 1, polygon.back()) != polygon.end() - 1)
-      throw InputError(path, where, "has the corner " + std::to_string(polygon.back()) + " twice", "repair or re-export the mesh");
   }
+  // Sorted, in O(k log k): a hostile face may have millions of corners.
+  std::vector<int> sorted = polygon;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+    throw InputError(path, where, "has the corner " + std::to_string(*twice) + " twice", "repair or re-export the mesh");
   return polygon;
 }
 

@@ -115,9 +115,8 @@ struct RigidBodySimulationOptions {
   // (pairs only with what comes near it), or Bullet's infinite plane, whose
   // bounding box pairs it with every block and every piece of a compound each
   // step: empty manifolds that cost 12 % of a step on the 1,214-block vault
-  // and change the order of the solver's rows (on one Teaser cut that alone
-  // decided between standing and a collapse at 1 s; on the README's cut it
-  // falls with either: docs/stability.md, eighth pass).
+  // and change the order of the solver's rows, which can decide between
+  // standing and a collapse (docs/stability.md).
   bool floor_slab = true;
   double erp = 0.2, split_erp = 0.2;
   // Bullet's nonsmooth nonlinear conjugate gradient solver

@@ -82,6 +82,7 @@ TEST(PlyMesh, RefusesWhatDoesNotFitTheFileNamingTheElement) {
   const std::string points = "0 0 0\n1 0 0\n0 1 0\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {head + faces + points + "3 0 1 2\n", ""},
+      {head + faces + "0 0 1e-320\n1 0 0\n0 1 0\n3 0 1 2\n", ""},  // a subnormal is a number
       {"ply\nelement vertex 0\nend_header\n", "has no format line"},
       {"ply\nformat ascii 1.0\nformat ascii 1.0\nend_header\n", "header line 3: is not \"format"},
       {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nend_header\n0 0\n1 0\n0 1\n",
