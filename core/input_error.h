@@ -51,4 +51,13 @@ class NumericalFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// At most `limit` bytes of `text`, every byte outside printable ASCII as
+// '?': a word of a file quoted in a message.
+inline std::string printable_excerpt(const std::string& text, size_t limit = 40) {
+  std::string shown = text.substr(0, limit);
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  return shown;
+}
+
 }  // namespace voussoir

@@ -45,13 +45,6 @@ class OffLines {
   long number_ = 0;
 };
 
-// `text` with every byte outside printable ASCII as '?', for a message.
-std::string printable(std::string text) {
-  for (char& c : text)
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
-  return text;
-}
-
 // A whole number in [0, largest] from the next word, else `fail`.
 long read_count(std::istringstream& words, long largest, OffLines& lines, const std::string& what) {
   std::string word;
@@ -60,7 +53,7 @@ long read_count(std::istringstream& words, long largest, OffLines& lines, const 
   char* end = nullptr;
   const long long value = std::strtoll(word.c_str(), &end, 10);
   if (*end != '\0' || word.empty() || errno == ERANGE || value < 0)
-    lines.fail("has '" + printable(word.substr(0, 40)) + "' where the " + what + " goes", "write the " + what + " as a whole number, at least 0");
+    lines.fail("has '" + printable_excerpt(word) + "' where the " + what + " goes", "write the " + what + " as a whole number, at least 0");
   if (value > largest) {
     std::ostringstream problem;
     problem << "announces " << value << " as the " << what << ", more than the file can hold (" << largest << ")";
@@ -83,7 +76,7 @@ void read_off_mesh(const std::string& path, Eigen::MatrixX3d& vertices, std::vec
   words >> keyword;
   static const std::regex off_keyword("(ST)?C?N?OFF");
   if (!std::regex_match(keyword, off_keyword))
-    lines.fail("begins with '" + printable(keyword.substr(0, 40)) + "', not the OFF keyword",
+    lines.fail("begins with '" + printable_excerpt(keyword) + "', not the OFF keyword",
                "begin the file with \"OFF\" (or COFF, NOFF, STOFF); 4OFF and nOFF are not read");
   // The counts on the keyword's line, else on the next data line.
   const std::streampos after_keyword = words.tellg();

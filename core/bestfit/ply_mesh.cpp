@@ -62,14 +62,6 @@ struct PlyHeader {
   std::vector<PlyElement> elements;
 };
 
-// `text` with every byte outside printable ASCII as '?', at most 40 bytes, for a message.
-std::string printable(const std::string& text) {
-  std::string shown = text.substr(0, 40);
-  for (char& c : shown)
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
-  return shown;
-}
-
 // One header line's property: "property TYPE NAME" or "property list COUNT_TYPE TYPE NAME".
 PlyProperty parse_property(std::istringstream& words, const std::string& path, const std::string& where) {
   const std::vector<std::string> rest{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
@@ -148,14 +140,14 @@ PlyHeader read_ply_header(std::istream& in, const std::string& path, double file
       element.count = static_cast<long>(value);
       for (const PlyElement& other : header.elements)
         if (other.name == element.name)
-          throw InputError(path, where, "declares the element '" + printable(element.name) + "' twice", "repair the PLY header");
+          throw InputError(path, where, "declares the element '" + printable_excerpt(element.name) + "' twice", "repair the PLY header");
       header.elements.push_back(element);
     } else if (keyword == "property") {
       if (header.elements.empty())
         throw InputError(path, where, "has a property before any element", "declare \"element NAME COUNT\" first");
       header.elements.back().properties.push_back(parse_property(words, path, where));
     } else {
-      throw InputError(path, where, "has the unknown keyword '" + printable(keyword) + "'",
+      throw InputError(path, where, "has the unknown keyword '" + printable_excerpt(keyword) + "'",
                        "repair the PLY header (format, comment, element, property, end_header)");
     }
   }
@@ -196,7 +188,7 @@ class PlyValues {
     // ERANGE from strtod also marks subnormals, which are numbers: only an
     // integer out of range is refused here, an infinite double by next().
     if (*end != '\0' || word.empty() || (errno == ERANGE && is_integer(type)))
-      throw InputError(path_, where, "has '" + printable(word) + "' where a " + (is_integer(type) ? "whole " : "") + "number goes",
+      throw InputError(path_, where, "has '" + printable_excerpt(word) + "' where a " + (is_integer(type) ? "whole " : "") + "number goes",
                        "repair or re-export the mesh");
     return value;
   }
@@ -329,7 +321,7 @@ void read_ply_mesh(const std::string& path, Eigen::MatrixX3d& vertices, std::vec
     const PlyElement& element = header.elements[e];
     const bool is_vertex = static_cast<int>(e) == mesh.vertex_element, is_face = static_cast<int>(e) == mesh.face_element;
     for (long i = 0; i < element.count; ++i) {
-      const std::string where = printable(element.name) + " " + std::to_string(i);
+      const std::string where = printable_excerpt(element.name) + " " + std::to_string(i);
       for (size_t p = 0; p < element.properties.size(); ++p) {
         const PlyProperty& property = element.properties[p];
         if (is_face && static_cast<int>(p) == mesh.corners) {
