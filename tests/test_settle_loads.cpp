@@ -6,30 +6,20 @@
 #include "core/bestfit/settle_loads.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 #include "core/bestfit/scene_bestfit.h"
 #include "core/compas/scene_file.h"
 #include "core/network.h"
 #include "core/scene_io.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
-
-std::string test_folder() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path folder = std::filesystem::path(testing::TempDir()) /
-                                       ("voussoir_settle_loads_" + std::string(info->name()) + "_" +
-                                        std::to_string(getpid()));
-  std::filesystem::create_directories(folder);
-  return folder.string();
-}
 
 // COMPAS's self-weight surface of a 20 x 20 grid (tests/data/compas), its quads split into triangles.
 Scene triangulated_compas_grid() {
@@ -71,7 +61,7 @@ double relative_load_residual(const Scene& scene, const Eigen::VectorXd& q, doub
 // Best-fit of the surface on the triangulated grid (exit 3 before: the plain loop cycled).
 Scene fitted_grid() {
   Scene scene = triangulated_compas_grid();
-  const std::string folder = test_folder();
+  const std::string folder = test_support::test_folder();
   write_obj(scene, folder + "/grid.obj");
   scene.extra["bestfit"] = {{"target", {{"mesh", folder + "/grid.obj"}}}};
   solve_scene_bestfit(scene, folder + "/grid.json");
