@@ -17,6 +17,7 @@
 #include "core/processing/weighted_edge_flips.h"
 #include "core/scene.h"
 #include "tests/support/editing_scenes.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir::bench {
 
@@ -190,7 +191,7 @@ inline PlanTriangulation ellipse_mesh(int rings, double jitter, unsigned seed) {
   const double h = 1.0 / rings;
   for (size_t v = 0; v < points.size(); ++v) {
     Eigen::Vector2d u = points[v];
-    if (u.norm() < 1 - 1e-9) u += jitter * h * Eigen::Vector2d(unit(random), unit(random));
+    if (u.norm() < 1 - 1e-9) u += jitter * h * test_support::random_point(unit, random);
     mesh.V.row(static_cast<Eigen::Index>(v)) = (inverse_root * u).transpose();
   }
   mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);

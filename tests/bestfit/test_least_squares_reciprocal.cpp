@@ -10,6 +10,7 @@
 
 #include "core/bestfit/form_diagram_grid.h"
 #include "core/network.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir {
 namespace {
@@ -28,7 +29,7 @@ TEST(LeastSquaresReciprocal, RandomMeshesEndParallel) {
     // Jitter interior vertices so the first diagram is far from reciprocal.
     const double spacing = 0.2 + 0.03 * k;
     for (int v = 0; v < n; ++v)
-      if (!supported[v]) diagram.vertices.row(v) += spacing * Eigen::RowVector2d(jitter(random), jitter(random));
+      if (!supported[v]) diagram.vertices.row(v) += spacing * test_support::random_point(jitter, random).transpose();
     const auto topology = force_diagram_topology(n, diagram.faces, edges, supported);
     Eigen::MatrixX2d plan = diagram.vertices;
     Eigen::MatrixX2d dual = initial_force_diagram(topology, plan, diagram.faces, edges);

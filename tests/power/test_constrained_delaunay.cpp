@@ -6,6 +6,7 @@
 // collinear points or crossing constraints fail with a message.
 
 #include "core/power/constrained_delaunay.h"
+#include "tests/support/random_point.h"
 
 #include <gtest/gtest.h>
 
@@ -82,7 +83,7 @@ Eigen::MatrixX2d square_with_points(int per_side, int interior, std::mt19937& ra
       points.push_back(corners[side] + (corners[(side + 1) % 4] - corners[side]) * k / per_side);
   outer.clear();
   for (size_t i = 0; i < points.size(); ++i) outer.push_back(static_cast<int>(i));
-  for (int k = 0; k < interior; ++k) points.emplace_back(unit(random), unit(random));
+  for (int k = 0; k < interior; ++k) points.push_back(test_support::random_point(unit, random));
   Eigen::MatrixX2d V(static_cast<Eigen::Index>(points.size()), 2);
   for (size_t i = 0; i < points.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
   return V;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tests/support/plan_lattice.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir {
 namespace {
@@ -29,8 +30,8 @@ TEST(HodgeStar, WeightedCircumcenterHasEqualPower) {
   std::mt19937 random(2);
   std::uniform_real_distribution<double> coordinate(-1, 1), weight(-0.3, 0.3);
   for (int trial = 0; trial < 1000; ++trial) {
-    const Eigen::Vector2d a(coordinate(random), coordinate(random)), b(coordinate(random), coordinate(random)),
-        c(coordinate(random), coordinate(random));
+    const Eigen::Vector2d a = test_support::random_point(coordinate, random), b = test_support::random_point(coordinate, random),
+                          c = test_support::random_point(coordinate, random);
     if (std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) < 1e-2) continue;
     const double wa = weight(random), wb = weight(random), wc = weight(random);
     const Eigen::Vector2d center = weighted_circumcenter(a, b, c, wa, wb, wc);

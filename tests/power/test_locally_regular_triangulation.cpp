@@ -14,6 +14,7 @@
 
 #include "core/power/constrained_delaunay.h"
 #include "core/power/hodge_star.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir {
 namespace {
@@ -84,7 +85,7 @@ TEST(LocallyRegularTriangulation, DomainWithHolesAndConcaveBoundary) {
       points.push_back(p);
     }
     while (points.size() < 150) {
-      const Eigen::Vector2d p(3 * unit(random), 2 * unit(random));
+      const Eigen::Vector2d p = test_support::random_point(unit, random).cwiseProduct(Eigen::Vector2d(3, 2));
       const bool in_notch = p.x() > 0.95 && p.x() < 2.05 && p.y() > 0.95;
       const bool in_hole = p.x() > 0.25 && p.x() < 0.75 && p.y() > 0.25 && p.y() < 0.75;
       const bool near_edge = p.x() < 0.05 || p.x() > 2.95 || p.y() < 0.05 || p.y() > 1.95;

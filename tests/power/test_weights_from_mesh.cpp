@@ -28,6 +28,7 @@
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
 #include "tests/support/param_name.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir {
 namespace {
@@ -48,7 +49,7 @@ PlanMesh triangle_with_interior_points(int n, double scale, double jitter, std::
                                          Eigen::Vector2d(0.5 * n, std::sqrt(3.0) / 2 * n)};
   for (int j = 1; j < n; ++j)
     for (int i = 1; i + j < n; ++i)
-      points.emplace_back(i + 0.5 * j + offset(random), std::sqrt(3.0) / 2 * j + offset(random));
+      points.push_back(Eigen::Vector2d(i + 0.5 * j, std::sqrt(3.0) / 2 * j) + test_support::random_point(offset, random));
   auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
   std::vector<Eigen::Vector3i> triangles = {Eigen::Vector3i(0, 1, 2)};
   for (int p = 3; p < static_cast<int>(points.size()); ++p)

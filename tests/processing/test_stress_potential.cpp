@@ -10,6 +10,7 @@
 #include <random>
 
 #include "core/processing/plan_grid_triangulation.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir {
 namespace {
@@ -76,7 +77,7 @@ TEST(StressPotential, PiecewiseLinearFieldAndSubdividedPotential) {
   std::mt19937 random(1);
   std::uniform_real_distribution<double> u(-1.2, 1.2);
   for (int k = 0; k < 200; ++k) {
-    const Eigen::Vector2d p(u(random), u(random));  // some outside: nearest triangle's plane, still the same linear field
+    const Eigen::Vector2d p = test_support::random_point(u, random);  // some outside: nearest triangle's plane, still the same linear field
     EXPECT_NEAR(field->value(p), 3 * p.x() + 0.5 * p.y(), 1e-12);
     EXPECT_LT((field->gradient(p) - Eigen::Vector2d(3, 0.5)).norm(), 1e-10);
   }
@@ -85,7 +86,7 @@ TEST(StressPotential, PiecewiseLinearFieldAndSubdividedPotential) {
   for (Eigen::Index i = 0; i < phi.size(); ++i) phi(i) = 0.5 * mesh.V.row(i).squaredNorm();
   const auto phi0 = make_subdivided_potential(mesh.V, mesh.F, phi, 2);
   for (int k = 0; k < 100; ++k) {
-    const Eigen::Vector2d p(u(random) / 1.3, u(random) / 1.3);
+    const Eigen::Vector2d p = test_support::random_point(u, random) / 1.3;
     EXPECT_NEAR(phi0->value(p), 0.5 * p.squaredNorm(), 0.01);  // ~ h^2 / 4 with h = 0.2
     EXPECT_LT((phi0->gradient(p) - p).norm(), 0.1);
   }

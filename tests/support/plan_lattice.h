@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/random_point.h"
+
 namespace voussoir::test_support {
 
 struct PlanMesh {
@@ -42,7 +44,7 @@ inline PlanMesh lattice(Domain domain, int n, double scale, double jitter, std::
       if (!inside(i, j)) continue;
       const bool on_boundary = boundary(i, j);
       Eigen::Vector2d p(i + 0.5 * j, std::sqrt(3.0) / 2 * j);
-      if (!on_boundary) p += Eigen::Vector2d(offset(random), offset(random));
+      if (!on_boundary) p += random_point(offset, random);
       index[{i, j}] = static_cast<int>(points.size());
       points.push_back(scale * p);
       mesh.on_boundary.push_back(on_boundary);

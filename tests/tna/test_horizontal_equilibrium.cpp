@@ -10,6 +10,7 @@
 #include "core/input_error.h"
 #include "core/tna/horizontal_equilibrium.h"
 #include "tests/support/tna_grids.h"
+#include "tests/support/random_point.h"
 
 namespace voussoir {
 namespace {
@@ -25,7 +26,7 @@ Scene jittered_grid(int n, unsigned seed, double amplitude) {
   std::uniform_real_distribution<double> jitter(-amplitude, amplitude);
   const std::vector<bool> supported = scene.supported_mask();
   for (int v = 0; v < scene.num_vertices(); ++v)
-    if (!supported[v]) scene.vertices.row(v).head<2>() += Eigen::RowVector2d(jitter(random), jitter(random));
+    if (!supported[v]) scene.vertices.row(v).head<2>() += test_support::random_point(jitter, random).transpose();
   return scene;
 }
 

@@ -10,6 +10,7 @@
 
 #include "app/viewer/view_picking.h"
 #include "core/network.h"
+#include "tests/support/random_point.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -109,7 +110,8 @@ TEST(PickSurface, WhatIsPickedIsWhereTheCursorIs) {
   for (int trial = 0; trial < 2000; ++trial) {
     const double a = angle(rng);
     const glm::dmat4 view_projection = camera({3 * std::cos(a), 3 * std::sin(a), 2.0}, {0, 0, 0.2});
-    const glm::dvec2 cursor(x(rng), y(rng));
+    const Eigen::Vector2d drawn = test_support::random_point(x, y, rng);
+    const glm::dvec2 cursor(drawn.x(), drawn.y());
     const Hover hover = pick_surface(g, view_projection, kWidth, kHeight, cursor, 8.0, 5.0);
     ++picked[hover.kind];
     if (hover.kind == Hover::Vertex) {

@@ -26,6 +26,7 @@
 #include "core/network.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
+#include "tests/support/random_point.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -112,7 +113,8 @@ TEST(Camera2D, ScreenWorldRoundTripAndZoomFixedPoint) {
     Camera2D camera;
     camera.fit({-scale, -2 * scale}, {3 * scale, scale}, 640, 360);
     for (int k = 0; k < 100; ++k) {
-      const glm::dvec2 world(u(rng) * scale * 1e-3, u(rng) * scale * 1e-3);
+      const Eigen::Vector2d drawn = test_support::random_point(u, rng);
+      const glm::dvec2 world(drawn.x() * scale * 1e-3, drawn.y() * scale * 1e-3);
       const glm::dvec2 back = camera.screen_to_world(camera.world_to_screen(world, 640, 360), 640, 360);
       EXPECT_NEAR(glm::length(back - world), 0, 1e-9 * scale);
       // The projection matrix agrees with world_to_screen.
@@ -407,7 +409,9 @@ TEST(TubeMesh, TubesMarkersAndRingsHaveTheirRadii) {
   std::vector<float> radii;
   for (int k = 0; k < 50; ++k) {
     points.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
-    points.push_back(k == 7 ? glm::vec3(0, 0, 1) : glm::vec3(coordinate(rng), coordinate(rng), coordinate(rng)));
+    // z, y, x: the order GCC drew them in as arguments (tests/support/random_point.h)
+    const float z = coordinate(rng), y = coordinate(rng), x = coordinate(rng);
+    points.push_back(k == 7 ? glm::vec3(0, 0, 1) : glm::vec3(x, y, z));
     if (k == 7) points[2 * k] = glm::vec3(0, 0, -1);  // along z: the other frame
     radii.push_back(radius(rng));
   }

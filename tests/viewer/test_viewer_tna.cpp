@@ -17,6 +17,7 @@
 #include "core/vertex_loads.h"
 #include "core/vertical_equilibrium.h"
 #include "tests/support/tna_grids.h"
+#include "tests/support/random_point.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -36,7 +37,7 @@ Scene jittered_grid() {
   std::uniform_real_distribution<double> jitter(-0.25, 0.25);
   const std::vector<bool> supported = scene.supported_mask();
   for (int v = 0; v < scene.num_vertices(); ++v)
-    if (!supported[v]) scene.vertices.row(v).head<2>() += Eigen::RowVector2d(jitter(random), jitter(random));
+    if (!supported[v]) scene.vertices.row(v).head<2>() += test_support::random_point(jitter, random).transpose();
   return scene;
 }
 
