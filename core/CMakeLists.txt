@@ -33,12 +33,13 @@ function(voussoir_engine_precompiled_headers target)
   endif()
 endfunction()
 
-# VOUSSOIR_UNITY_BUILD (scripts/sanitize.sh turns it on): the engine libraries
+# VOUSSOIR_UNITY_BUILD (scripts/configure-release.sh and scripts/sanitize.sh
+# turn it on): the engine libraries
 # and the viewer model compile in unity batches of 8 files, which instantiate
 # Eigen's and the JSON templates once per batch. Files that include CGAL stay
 # apart (their kernel and triangulation aliases differ from file to file), as
 # do the files below, whose file-local names another file of their library
-# also defines. A new such pair fails only the unity build (scripts/sanitize.sh):
+# also defines. A new such pair fails the unity build:
 # rename the helper, share it (e.g. core/cross2.h), or add the file here.
 option(VOUSSOIR_UNITY_BUILD "Compile the engine libraries in unity batches" OFF)
 function(voussoir_unity_batches target sources)

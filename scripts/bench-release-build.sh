@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # What the Release build of scripts/test.sh costs: configures a fresh folder as
-# scripts/test.sh does (GCC, Release), with the extra CMake arguments given,
+# scripts/test.sh does (scripts/configure-release.sh; CC=gcc CXX=g++ for GCC),
+# with the extra CMake arguments given,
 # builds everything with ccache off and prints one table row
 # (scripts/time-build.sh). Run it through the build queue on an idle machine.
 # The folder is kept (its `voussoir` serves scripts/example-outputs.sh);
@@ -17,6 +18,6 @@ if [ -e "$BUILD" ] && [ ! -f "$BUILD/CMakeCache.txt" ]; then
   exit 2
 fi
 rm -rf "$BUILD"
-cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+bash "$ROOT/scripts/configure-release.sh" "$BUILD" "$@" >/dev/null
 bash "$ROOT/scripts/time-build.sh" "$BUILD" "Release ${*:-(no arguments)}"
 [ "${KEEP:-1}" = 1 ] || rm -rf "$BUILD"

@@ -13,7 +13,7 @@ require_built() {
   fi
   local root
   root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-  [ -f "$build/build.ninja" ] || cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  [ -f "$build/build.ninja" ] || bash "$root/scripts/configure-release.sh" "$build" >/dev/null
   local args=()
   for target in "${missing[@]}"; do args+=(--target "$target"); done
   cmake --build "$build" -j"$(nproc)" "${args[@]}" >/dev/null

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh
 BUILD_DIR=${VOUSSOIR_BUILD_DIR:-build}
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+bash scripts/configure-release.sh "$BUILD_DIR" >/dev/null
 cmake --build "$BUILD_DIR" -j"$(nproc)" --target voussoir
 VOUSSOIR="$BUILD_DIR/bin/voussoir"
 SCENE=${1:-examples/square_vault.json}

@@ -13,7 +13,7 @@ JOBS=$(nproc)
 if [ "$STEPS" != test ]; then
   bash scripts/install-deps.sh
   if [ -f scripts/install-test-tools.sh ]; then bash scripts/install-test-tools.sh; fi
-  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  bash scripts/configure-release.sh "$BUILD_DIR"
   cmake --build "$BUILD_DIR" -j"$JOBS"
 fi
 [ "$STEPS" != build ] || exit 0

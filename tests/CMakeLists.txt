@@ -26,7 +26,9 @@ function(voussoir_test name source)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_precompile_headers(${name} REUSE_FROM voussoir_test_headers)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # NO_PRETTY_VALUES: a parameterised case is named Suite.Case/NAME (or /INDEX), not followed by the bytes of
+  # its parameter (pointers among them, so the names changed from build to build).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
 
 # Unit tests: every tests/FOLDER/test_*.cpp is one program, named after its
