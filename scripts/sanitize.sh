@@ -7,7 +7,7 @@
 # (VOUSSOIR_UNITY_BUILD: about half the CPU of compiling them file by file under
 # the sanitizers; docs/testing.md). Any sanitizer report fails the stage.
 #
-# SANITIZE_SCOPE=ci (this script's default and .ci/run's):
+# SANITIZE_SCOPE=ci (this script's default):
 #  1. builds every engine library, the `voussoir` executable, the core's test
 #     programs (tests/core/) and the harnesses of the scene reader, the target
 #     readers (OBJ/PLY/OFF/PNG and formulas) and the COMPAS reader;
@@ -20,7 +20,7 @@
 #     side by side), seeded from examples/ and tests/data/ and the regressions,
 #     and the target readers' harness once over its regression inputs.
 # SANITIZE_SCOPE=core is the stage without 3 and without `voussoir`, for a
-# budget that cannot hold 3; .ci/run runs it by default (docs/testing.md).
+# budget that cannot hold 3: .ci/run's (docs/testing.md).
 # SANITIZE_SCOPE=all adds fuzz_commands and runs every command-line test
 # program. Left out of all: the modules' own unit test programs and the viewer
 # window (the same folder builds them: `cmake --build BUILD_DIR --target test_NAME`).
