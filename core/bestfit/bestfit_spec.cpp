@@ -145,6 +145,14 @@ DomainRefinement read_refinement(const json& domain, const Reader& in) {
       in.fail("bestfit.domain.smoothing", "must be a whole number of passes from 0 to 100", "give e.g. 1 (0: none)");
     refinement.smoothing_passes = static_cast<int>(passes);
   }
+  if (domain.contains("boundary_samples")) {
+    const std::string samples =
+        in.text(domain["boundary_samples"], "bestfit.domain.boundary_samples", "\"spacing\" or \"corners\"");
+    if (samples != "spacing" && samples != "corners")
+      in.fail("bestfit.domain.boundary_samples", "must be \"spacing\" or \"corners\"",
+              "give \"corners\" to keep the polygons' corners as the only boundary samples");
+    refinement.split_boundary_sides = samples == "spacing";
+  }
   return refinement;
 }
 

@@ -116,12 +116,13 @@ struct DomainSamples {
   size_t first_lattice = 0;
 };
 
-void add_boundary_samples(const std::vector<Eigen::Vector2d>& loop, double spacing, DomainSamples& samples) {
+void add_boundary_samples(const std::vector<Eigen::Vector2d>& loop, double spacing, bool split_sides,
+                          DomainSamples& samples) {
   std::vector<Eigen::Vector2d>& points = samples.points;
   const size_t first = points.size();
   for (size_t i = 0; i < loop.size(); ++i) {
     const Eigen::Vector2d a = loop[i], b = loop[(i + 1) % loop.size()];
-    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9)));
+    const int pieces = split_sides ? std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9))) : 1;
     for (int k = 0; k < pieces; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
   }
   samples.boundary_sample_loops.emplace_back();
@@ -256,8 +257,8 @@ FormDiagram triangulate_domain(const PlanDomain& domain, double spacing, const D
     throw InputError("bestfit.domain", "", "needs a polygon of at least 3 corners and a spacing > 0",
                      "give \"outer\": [[x, y], ...] and \"spacing\" > 0");
   DomainSamples samples;
-  add_boundary_samples(domain.outer, spacing, samples);
-  for (const auto& hole : domain.holes) add_boundary_samples(hole, spacing, samples);
+  add_boundary_samples(domain.outer, spacing, refinement.split_boundary_sides, samples);
+  for (const auto& hole : domain.holes) add_boundary_samples(hole, spacing, refinement.split_boundary_sides, samples);
   std::vector<Eigen::Vector2d> centres;
   std::vector<double> clearance;
   add_refinement_rings(domain, spacing, refinement, samples, centres, clearance);

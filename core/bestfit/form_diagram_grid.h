@@ -52,6 +52,12 @@ struct DomainRefinement {
   // new Delaunay triangulation; boundary samples, points and rings stay);
   // 0: the lattice as it is.
   int smoothing_passes = 1;
+  // true: each polygon side longer than spacing is split into equal pieces;
+  // false: the polygons' corners are the only boundary samples. For a
+  // boundary that is already sampled, e.g. a target's open edges, which are
+  // funicular polygons: a sample inside one of their straight sides would be
+  // a straight open edge under load, which cannot stand (straight_open_edges.h).
+  bool split_boundary_sides = true;
 };
 
 // spacing > 0: target edge length. Throws InputError when the domain is

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -60,6 +61,38 @@ TEST(FormDiagramGrid, TriangulatedDomainWithHoles) {
       EXPECT_LT(length, 2.0 * spacing);
     }
   }
+}
+
+// split_boundary_sides = false: the boundary loops are exactly the polygons'
+// corners (no sample inside a side, however long), in their order; the
+// lattice still fills the domain at the spacing.
+TEST(FormDiagramGrid, CornersOnlyBoundaryKeepsThePolygonsCorners) {
+  PlanDomain domain;
+  domain.outer = {{0, 0}, {1, -0.05}, {2, 0}, {2.1, 1}, {2, 2}, {0, 2}};  // sides up to 2 long
+  domain.holes.push_back(circle_polygon({1, 1}, 0.4, 7));
+  DomainRefinement corners_only;
+  corners_only.split_boundary_sides = false;
+  const double spacing = 0.2;
+  const FormDiagram d = triangulate_domain(domain, spacing, corners_only);
+  ASSERT_EQ(d.boundary_loops.size(), 2u);
+  for (size_t l = 0; l < 2; ++l) {
+    const std::vector<Eigen::Vector2d>& polygon = l == 0 ? domain.outer : domain.holes[0];
+    ASSERT_EQ(d.boundary_loops[l].size(), polygon.size());
+    for (int v : d.boundary_loops[l]) {
+      double nearest = 1e300;
+      for (const Eigen::Vector2d& corner : polygon) nearest = std::min(nearest, (d.vertices.row(v).transpose() - corner).norm());
+      EXPECT_EQ(nearest, 0.0);
+    }
+  }
+  double area = 0;
+  for (const auto& f : d.faces) {
+    EXPECT_GT(signed_area(d, f), 0);
+    area += signed_area(d, f);
+  }
+  const double hole_area = 7 * 0.16 * std::sin(2 * M_PI / 7) / 2;
+  EXPECT_NEAR(area, 2 * 2 + 0.5 * 0.05 * 2 + 0.5 * 0.1 * 2 - hole_area, 1e-9);
+  // The default splits the same sides: more boundary samples.
+  EXPECT_GT(triangulate_domain(domain, spacing).boundary_loops[0].size(), domain.outer.size());
 }
 
 // Point refinement: every point becomes a vertex, the result still covers the

@@ -112,7 +112,8 @@ TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
   EXPECT_THROW(solve_scene_bestfit(bad, "bad.json"), InputError);
   // Bad form-diagram options are input errors too.
   for (const char* domain_options : {R"("smoothing": -1)", R"("smoothing": 1.5)", R"("point_refinement": 0)",
-                                     R"("point_refinement_radius": -2)"}) {
+                                     R"("point_refinement_radius": -2)", R"("boundary_samples": "some")",
+                                     R"("boundary_samples": false)"}) {
     Scene options = parse_scene(std::string(R"json({"vertices": [], "bestfit": {"target": {"formula": "0.3"},
         "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.3, )json") + domain_options +
                                     R"json(}, "supports": {"boundary": "all"}}})json",
