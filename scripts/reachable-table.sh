@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Best-fit on the families of reachable targets (issue 17 item 1, docs/bestfit.md "Reachable targets"):
 # writes them with bench_reachable_targets, fits each (a) on its own plan and (b) on a generated diagram
-# with one or two voussoir binaries, and prints exit code and d_H / diagonal per binary.
-# usage: scripts/reachable-table.sh BUILD_DIR [REFINE [SEEDS [OTHER_VOUSSOIR]]]
+# with one or two voussoir binaries, and prints exit code and d_H / diagonal per binary; on (b) also the
+# generated diagram's #V and the d_H of the target's own heights interpolated on the last binary's fit plan.
+# usage: [GEN_FACTOR=F] scripts/reachable-table.sh BUILD_DIR [REFINE [SEEDS [OTHER_VOUSSOIR]]]
+#   GEN_FACTOR: the generated diagram's spacing over the target's comparable spacing (1)
 set -euo pipefail
-BUILD=${1:-build}; REFINE=${2:-1}; SEEDS=${3:-1}; OTHER=${4:-}
+BUILD=${1:-build}; REFINE=${2:-1}; SEEDS=${3:-1}; OTHER=${4:-}; GEN_FACTOR=${GEN_FACTOR:-1}
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
-"$BUILD/bin/bench_reachable_targets" "$WORK" "$REFINE" "$SEEDS" >"$WORK/list.txt"
+"$BUILD/bin/bench_reachable_targets" "$WORK" "$REFINE" "$SEEDS" "$GEN_FACTOR" >"$WORK/list.txt"
 grep "not generated" "$WORK/list.txt" || true
 BINARIES=("$BUILD/bin/voussoir")
 [ -n "$OTHER" ] && BINARIES=("$OTHER" "${BINARIES[@]}")
@@ -25,6 +27,7 @@ figures() {  # exit, d_H, steps, seconds of one fit
 }
 header="| target | #V | fit"; rule="|---|---:|---|"
 for b in "${BINARIES[@]}"; do header+=" | exit | d_H | steps | s"; rule+="---:|---:|---:|---:|"; done
+header+=" | fit #V | interpolant d_H"; rule+="---:|---:|"
 echo "$header |"; echo "$rule"
 while read -r name nv _; do
   [ "$nv" = "not" ] && continue
@@ -34,6 +37,12 @@ while read -r name nv _; do
       read -r code dh steps secs < <(figures "$b" "$WORK/${name}_$part.json" "$WORK/out.json")
       row+=" | $code | $dh | $steps | $secs"
     done
+    if [ "$part" = gen ] && [ "$code" = 0 ]; then
+      fit_v=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['vertices']))" "$WORK/out.json")
+      row+=" | $fit_v | $("$BUILD/bin/bench_reachable_targets" --interpolant "$WORK/$name.obj" "$WORK/out.json")"
+    else
+      row+=" | | "
+    fi
     echo "$row |"
   done
 done <"$WORK/list.txt"

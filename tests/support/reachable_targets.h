@@ -16,12 +16,15 @@
 #include <random>
 #include <sstream>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/form_diagram_grid.h"
+#include "core/bestfit/hausdorff_distance.h"
+#include "core/bestfit/height_target.h"
 #include "core/network.h"
 #include "core/self_weight_equilibrium.h"
 
@@ -291,45 +294,63 @@ inline nlohmann::json reachable_own_plan_scene(const ReachableTarget& target, co
   return scene;
 }
 
-// (b) A best-fit scene on a generated diagram over the target's plan domain
-// (its boundary loops as polygons) at the target's mean edge length, or its
-// longest open boundary edge when that is longer, so that no boundary sample
-// lies inside a straight piece of the target's open edges (a straight open
-// edge under load cannot stand). The
-// supported sides of the target (both ends supported) and its supported
-// vertices become `supports.segments`.
+// The spacing of a triangular lattice with as many vertices as the target
+// over the target's plan area (a vertex per sqrt(3)/2 spacing^2): a generated
+// diagram at the target's resolution. The target's mean edge length is no
+// measure of it: its plan in equilibrium packs short edges in some places
+// (0.014 to 0.265 on the four-corner vault at spacing 0.1).
+inline double reachable_comparable_spacing(const ReachableTarget& target) {
+  double area = 0;
+  for (const auto& f : target.faces) area += detail::signed_area(target.vertices, f);
+  return std::sqrt(area / (0.5 * std::sqrt(3.0) * static_cast<double>(target.vertices.rows())));
+}
+
+// (b) A best-fit scene on a generated diagram over the target's plan domain:
+// its boundary loops as polygons whose corners are the only boundary samples
+// ("boundary_samples": "corners": a sample inside a straight side of an open
+// edge would be a straight open edge under load, which cannot stand), the
+// lattice at reachable_comparable_spacing x spacing_factor. The supported
+// sides of the target (both ends supported) and its supported vertices become
+// `supports.segments`.
 inline nlohmann::json reachable_generated_scene(const ReachableTarget& target, const std::string& obj_name,
                                                 double spacing_factor = 1.0) {
   std::vector<bool> supported(static_cast<size_t>(target.vertices.rows()), false);
   for (int v : target.supports) supported[v] = true;
   auto point = [&](int v) { return nlohmann::json::array({target.vertices(v, 0), target.vertices(v, 1)}); };
   nlohmann::json outer = nlohmann::json::array(), holes = nlohmann::json::array(), segments = nlohmann::json::array();
-  double longest_open = 0, mean = 0;
-  for (Eigen::Index e = 0; e < target.edges.rows(); ++e)
-    mean += (target.vertices.row(target.edges(e, 1)).head<2>() - target.vertices.row(target.edges(e, 0)).head<2>())
-                .norm() / static_cast<double>(target.edges.rows());
   for (size_t l = 0; l < target.boundary_loops.size(); ++l) {
     const auto& loop = target.boundary_loops[l];
     nlohmann::json polygon = nlohmann::json::array();
     for (size_t k = 0; k < loop.size(); ++k) {
       const int a = loop[k], b = loop[(k + 1) % loop.size()];
       polygon.push_back(point(a));
-      if (supported[a] && supported[b]) {
+      if (supported[a] && supported[b])
         segments.push_back(nlohmann::json::array({point(a), point(b)}));
-      } else {
-        longest_open =
-            std::max(longest_open, (target.vertices.row(b).head<2>() - target.vertices.row(a).head<2>()).norm());
-        if (supported[a]) segments.push_back(nlohmann::json::array({point(a)}));
-      }
+      else if (supported[a])
+        segments.push_back(nlohmann::json::array({point(a)}));
     }
     if (l == 0) outer = polygon;
     else holes.push_back(polygon);
   }
-  nlohmann::json domain = {{"outer", outer}, {"spacing", spacing_factor * std::max(mean, 1.001 * longest_open)}};
+  nlohmann::json domain = {{"outer", outer},
+                           {"spacing", spacing_factor * reachable_comparable_spacing(target)},
+                           {"boundary_samples", "corners"}};
   if (!holes.empty()) domain["holes"] = holes;
   return {{"vertices", nlohmann::json::array()},
           {"bestfit",
            {{"target", {{"mesh", obj_name}}}, {"domain", domain}, {"supports", {{"segments", segments}}}}}};
+}
+
+// What any surface on a diagram can reach: d_H / diagonal between the target
+// (vertices, triangles) and the diagram's plan lifted to the target's heights
+// (its piecewise-linear interpolant), measured like the fit's d_H.
+inline double interpolant_hausdorff(const Eigen::MatrixX3d& target_vertices, const Eigen::MatrixX3i& target_triangles,
+                                    const Eigen::MatrixX3d& plan, const std::vector<std::vector<int>>& faces) {
+  const TriangleMesh surface{target_vertices, target_triangles};
+  const std::unique_ptr<HeightTarget> lookup = make_mesh_target(target_vertices, target_triangles, "target");
+  Eigen::MatrixX3d interpolant = plan;
+  interpolant.col(2) = lookup->heights(interpolant);
+  return hausdorff_distance(triangle_mesh(interpolant, faces), surface, 0) / bounding_box_diagonal(surface);
 }
 
 }  // namespace voussoir::test_support
