@@ -44,9 +44,11 @@ class FormDiagramOnExample : public testing::TestWithParam<ExampleCase> {};
 TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
   const std::string path = example(GetParam().name);
   Scene scene = read_scene(path);
-  const SceneFormDiagramResult result =
-      solve_scene_form_diagram(scene, path, {FormDiagramPattern::ForceFlow, {}, {}, {}, {}, GetParam().supported_edge_weight,
-                                             GetParam().anticlastic_threshold});
+  SceneFormDiagramOverrides overrides;
+  overrides.pattern = FormDiagramPattern::ForceFlow;
+  overrides.supported_edge_weight = GetParam().supported_edge_weight;
+  overrides.anticlastic_threshold = GetParam().anticlastic_threshold;
+  const SceneFormDiagramResult result = solve_scene_form_diagram(scene, path, overrides);
   const QuadMeshQuality& q = result.quality;
   EXPECT_EQ(q.crossing_edges, 0);
   EXPECT_GT(q.smallest_face_area, 0);
@@ -126,8 +128,10 @@ TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
     "target": {"formula": "0.5*(1 - y^2)"},
     "domain": {"rectangle": [-1, -1, 1, 1]},
     "supports": {"segments": [[[-1, -1], [1, -1]], [[-1, 1], [1, 1]]]}}})json", "rectangle.json");
-  const SceneFormDiagramResult result =
-      solve_scene_form_diagram(scene, "rectangle.json", {FormDiagramPattern::ForceFlow, FieldHeuristics::OpenEdges, {}, {}, {}, {}});
+  SceneFormDiagramOverrides overrides;
+  overrides.pattern = FormDiagramPattern::ForceFlow;
+  overrides.heuristics = FieldHeuristics::OpenEdges;
+  const SceneFormDiagramResult result = solve_scene_form_diagram(scene, "rectangle.json", overrides);
   EXPECT_EQ(result.field.report.singularities, 0);
   EXPECT_GT(result.quality.quad_share, 0.95);
   EXPECT_LE(result.quality.angle_p95_degrees, 1.0);
@@ -153,7 +157,10 @@ TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
     EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_threshold"), std::string::npos) << error.what();
   }
   try {
-    solve_scene_form_diagram(huge, "saddle.json", {FormDiagramPattern::ForceFlow, {}, 1e-5, {}, {}, {}});
+    SceneFormDiagramOverrides overrides;
+    overrides.pattern = FormDiagramPattern::ForceFlow;
+    overrides.edge_length = 1e-5;
+    solve_scene_form_diagram(huge, "saddle.json", overrides);
     ADD_FAILURE() << "an edge length making more than 1M vertices was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("use an edge length of at least"), std::string::npos) << error.what();

@@ -86,7 +86,9 @@ TEST(HorizontalEquilibrium, ReportsTheAngleWhenItDoesNotConverge) {
 // start of another size is refused.
 TEST(HorizontalEquilibrium, StartsFromAGivenForceDiagram) {
   const Scene grid = jittered_grid(6, 3, 0.2);
-  HorizontalOptions options{/*alpha=*/50, /*tolerance_deg=*/1e-6};
+  HorizontalOptions options;
+  options.alpha = 50;
+  options.tolerance_deg = 1e-6;
   const std::vector<bool> supported = grid.supported_mask();
   const HorizontalResult first =
       horizontal_equilibrium(grid.vertices.leftCols<2>(), grid.faces, grid.edges, supported, options);
