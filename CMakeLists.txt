@@ -21,6 +21,10 @@ if(CCACHE_PROGRAM)
       ${CCACHE_PROGRAM})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${voussoir_ccache})
   set(CMAKE_C_COMPILER_LAUNCHER ${voussoir_ccache})
+  # and, with clang, only when the header carries no timestamp of its build.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options("SHELL:-Xclang -fno-pch-timestamp")
+  endif()
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -7,7 +7,8 @@
 # The folder is kept (its `voussoir` serves scripts/example-outputs.sh);
 # KEEP=0 removes it afterwards.
 #   usage: scripts/bench-release-build.sh FOLDER [CMAKE_ARGS...]
-#   e.g.   scripts/bench-release-build.sh /tmp/release-unity -DVOUSSOIR_UNITY_BUILD=ON
+#   e.g.   scripts/bench-release-build.sh /tmp/release-files -DVOUSSOIR_UNITY_BUILD=OFF
+#          CC=gcc CXX=g++ scripts/bench-release-build.sh /tmp/release-gcc -DVOUSSOIR_UNITY_BUILD=OFF
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$1
@@ -19,5 +20,6 @@ if [ -e "$BUILD" ] && [ ! -f "$BUILD/CMakeCache.txt" ]; then
 fi
 rm -rf "$BUILD"
 bash "$ROOT/scripts/configure-release.sh" "$BUILD" "$@" >/dev/null
-bash "$ROOT/scripts/time-build.sh" "$BUILD" "Release ${*:-(no arguments)}"
+compiler=$(sed -n 's/^set(CMAKE_CXX_COMPILER_ID "\(.*\)")$/\1/p' "$BUILD"/CMakeFiles/*/CMakeCXXCompiler.cmake | head -1)
+bash "$ROOT/scripts/time-build.sh" "$BUILD" "Release, $compiler ${*:-(no arguments)}"
 [ "${KEEP:-1}" = 1 ] || rm -rf "$BUILD"

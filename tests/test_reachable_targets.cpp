@@ -9,7 +9,6 @@
 // polygons, a circle, lattice-aligned sides) fit with exit 0.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -27,6 +26,7 @@
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "tests/support/reachable_targets.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -38,15 +38,6 @@ std::string test_name(std::string name) {
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return name;
-}
-
-std::string test_folder() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const std::string name = test_name(std::string(info->test_suite_name()) + "_" + info->name());
-  const std::filesystem::path folder =
-      std::filesystem::path(testing::TempDir()) / ("voussoir_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::create_directories(folder);
-  return folder.string();
 }
 
 struct Fit {
@@ -84,12 +75,12 @@ class ReachableFamily : public testing::TestWithParam<ReachableSpec> {};
 // near their supports, kinked at support corners and creases), the fit must
 // come within this factor of the target's own interpolant on it: at the
 // target's resolution the fits are 0.69-1.6x it (docs/bestfit.md).
-constexpr double kGeneratedOverInterpolant = 2;
+constexpr double kGeneratedOverInterpolant = 1.75;
 
 // Writes the target's OBJ beside the scene `make_scene` gives and fits it.
 template <typename MakeScene>
 Fit fit_family_member(const ReachableTarget& target, const std::string& file, MakeScene make_scene) {
-  const std::string folder = test_folder();
+  const std::string folder = test_support::test_folder();
   write_reachable_obj(target, folder + "/target.obj");
   return fit_scene(make_scene(target, "target.obj"), folder + "/" + file);
 }
@@ -214,7 +205,7 @@ TEST_P(GoodDomainFits, ExitsZero) {
         {"domain", GetParam().domain},
         {"supports", {{"boundary", "all"}}},
         {"max_iterations", 40}}}};
-  const Fit fit = fit_scene(scene, test_folder() + "/domain.json");
+  const Fit fit = fit_scene(scene, test_support::test_folder() + "/domain.json");
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LT(fit.hausdorff, 0.02);
 }

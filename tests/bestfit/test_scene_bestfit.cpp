@@ -118,7 +118,13 @@ TEST(SceneBestFit, MissingBlockAndBadTargetAreInputErrors) {
         "domain": {"rectangle": [0, 0, 1, 1], "spacing": 0.3, )json") + domain_options +
                                     R"json(}, "supports": {"boundary": "all"}}})json",
                                 "options.json");
-    EXPECT_THROW(solve_scene_bestfit(options, "options.json"), InputError) << domain_options;
+    try {
+      solve_scene_bestfit(options, "options.json");
+      ADD_FAILURE() << "accepted: " << domain_options;
+    } catch (const InputError& error) {
+      const std::string option = std::string(domain_options).substr(1, std::string(domain_options).find('"', 1) - 1);
+      EXPECT_NE(std::string(error.what()).find("bestfit.domain." + option), std::string::npos) << error.what();
+    }
   }
 }
 

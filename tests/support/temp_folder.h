@@ -1,7 +1,7 @@
 #pragma once
 // A fresh folder for the running test, TempDir()/voussoir_<suite>_<test>_<pid>,
 // so that parallel ctest jobs and builds of other worktrees never share a path.
-// It is removed when its test passes and kept, to look into, when it fails.
+// It is removed when its test passes (or is skipped) and kept, to look into, when it fails.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -17,7 +17,7 @@ class RemoveFolderWhenTestPasses : public testing::EmptyTestEventListener {
  public:
   std::string folder;
   void OnTestEnd(const testing::TestInfo& test) override {
-    if (!folder.empty() && test.result()->Passed()) {
+    if (!folder.empty() && !test.result()->Failed()) {
       std::error_code ignored;
       std::filesystem::remove_all(folder, ignored);
     }

@@ -409,9 +409,12 @@ TEST(TubeMesh, TubesMarkersAndRingsHaveTheirRadii) {
   std::vector<float> radii;
   for (int k = 0; k < 50; ++k) {
     points.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
-    // z, y, x: the order GCC drew them in as arguments (tests/support/random_point.h)
-    const float z = coordinate(rng), y = coordinate(rng), x = coordinate(rng);
-    points.push_back(k == 7 ? glm::vec3(0, 0, 1) : glm::vec3(x, y, z));
+    if (k == 7) {
+      points.push_back(glm::vec3(0, 0, 1));
+    } else {  // z, y, x: the order GCC drew them in as arguments (tests/support/random_point.h)
+      const float z = coordinate(rng), y = coordinate(rng), x = coordinate(rng);
+      points.push_back(glm::vec3(x, y, z));
+    }
     if (k == 7) points[2 * k] = glm::vec3(0, 0, -1);  // along z: the other frame
     radii.push_back(radius(rng));
   }
