@@ -354,10 +354,11 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
     anchors_ = weights_;
     const double objective = normalised_objective();
     const double residual = max_relative_residual();
-    result.kkt_residual = kkt_residual(fit_, point_, gradient_floor);
+    double kkt_resolution = 0;
+    result.kkt_residual = kkt_residual(fit_, point_, gradient_floor, &kkt_resolution);
     if (options_.verbose)
-      std::fprintf(stderr, "weights_from_mesh: update %d penalty %.3g violation %.3g complementarity %.3g objective %.12g max relative residual %.3g kkt %.3g, %d Newton steps (Ceres evaluations), %d so far\n",
-                   outer + 1, penalty_, violation, complementarity, objective, residual, result.kkt_residual, result.newton_steps,
+      std::fprintf(stderr, "weights_from_mesh: update %d penalty %.3g violation %.3g complementarity %.3g objective %.12g max relative residual %.3g kkt %.3g (round-off %.3g), %d Newton steps (Ceres evaluations), %d so far\n",
+                   outer + 1, penalty_, violation, complementarity, objective, residual, result.kkt_residual, kkt_resolution, result.newton_steps,
                    result.inner_iterations);
     const bool stalled = std::abs(objective - previous_objective) <=
                          options_.objective_tolerance * objective + objective_floor;
@@ -373,7 +374,7 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
         (objective <= zero_objective || (residual <= options_.reproduction_tolerance && objective > 0.5 * previous_objective)) &&
         violation <= 0.5 * options_.star_margin;
     if (reproduced || (violation <= options_.constraint_tolerance && inner_converged_ && stalled &&
-                       result.kkt_residual <= options_.kkt_tolerance))
+                       result.kkt_residual <= std::max(options_.kkt_tolerance, kkt_resolution)))
       return true;
     // Grow the penalty only after an exact minimisation that did not cut
     // the violation enough (an unfinished one is simply continued), not when
@@ -452,7 +453,8 @@ double exact_line_search(const ScaledFit& fit, const AugmentedLagrangianPoint& p
 }
 
 // Measures how exactly an update was solved.
-double kkt_residual(const ScaledFit& fit, const AugmentedLagrangianPoint& point, double gradient_floor) {
+double kkt_residual(const ScaledFit& fit, const AugmentedLagrangianPoint& point, double gradient_floor,
+                    double* resolution) {
   const int num_parameters = fit.num_parameters;
   std::vector<double> objective_gradient(num_parameters, 0.0), constraint_gradient(num_parameters, 0.0);
   for (const AffineRow& row : fit.equilibrium_rows) {
@@ -465,12 +467,28 @@ double kkt_residual(const ScaledFit& fit, const AugmentedLagrangianPoint& point,
       for (size_t k = 0; k < fit.constraint_rows[e].vertices.size(); ++k)
         constraint_gradient[fit.constraint_rows[e].vertices[k]] +=
             point.multipliers[e] * fit.constraint_rows[e].coefficients[k];
-  double stationarity = 0, gradient_size = gradient_floor;
+  // The stationarity a point rounded to doubles can reach: a row's value g
+  // carries a round-off of a few ulps of its terms, and the multiplier update
+  // lambda - rho g turns it into rho times that on the gradient.
+  std::vector<double> roundoff(num_parameters, 0.0);
+  if (resolution)
+    for (size_t e = 0; e < fit.constraint_rows.size(); ++e) {
+      if (!fit.is_constraint[e] || point.multipliers[e] == 0) continue;
+      const AffineRow& row = fit.constraint_rows[e];
+      double size = std::abs(row.constant);
+      for (size_t k = 0; k < row.vertices.size(); ++k)
+        size += std::abs(row.coefficients[k] * point.parameters[row.vertices[k]]);
+      const double error = 8 * std::numeric_limits<double>::epsilon() * point.penalty * size;
+      for (size_t k = 0; k < row.vertices.size(); ++k) roundoff[row.vertices[k]] += error * std::abs(row.coefficients[k]);
+    }
+  double stationarity = 0, gradient_size = gradient_floor, largest_roundoff = 0;
   for (int v = 0; v < num_parameters; ++v) {
     if (!point.free[v]) continue;
     stationarity = std::max(stationarity, std::abs(objective_gradient[v] - constraint_gradient[v]));
     gradient_size = std::max({gradient_size, std::abs(objective_gradient[v]), std::abs(constraint_gradient[v])});
+    largest_roundoff = std::max(largest_roundoff, roundoff[v]);
   }
+  if (resolution) *resolution = largest_roundoff / gradient_size;
   return stationarity / gradient_size;
 }
 

@@ -47,7 +47,10 @@ double exact_line_search(const ScaledFit& fit, const AugmentedLagrangianPoint& p
 // KKT stationarity |grad f - sum_e lambda_e grad g_e| over the free
 // parameters (f = 1/2 sum_i r_i^2), relative to the larger of the two
 // gradients, at least gradient_floor.
-double kkt_residual(const ScaledFit& fit, const AugmentedLagrangianPoint& point, double gradient_floor);
+// resolution (when given): the ratio that round-off alone leaves at this
+// penalty (rho times a few ulps of each active row's terms, on its gradient).
+double kkt_residual(const ScaledFit& fit, const AugmentedLagrangianPoint& point, double gradient_floor,
+                    double* resolution = nullptr);
 
 struct AugmentedLagrangianSolution {
   // Feasible and a KKT point, or the mesh reproduced (see the .cpp).

@@ -42,14 +42,23 @@ using test_support::regular_weights;
 // Delaunay-triangulated (point insertion, then Lawson flips): a convex mesh
 // with exactly three boundary vertices, so that with the corners supported
 // the QP has as many equations as free weights (a positive definite
-// Hessian, for the exact active-set solver).
-PlanMesh triangle_with_interior_points(int n, double scale, double jitter, std::mt19937& random) {
+// Hessian, for the exact active-set solver). x_first: the order of each
+// point's two offset draws (random_point draws y first, as GCC did; clang
+// drew x first, which made other problems).
+PlanMesh triangle_with_interior_points(int n, double scale, double jitter, std::mt19937& random,
+                                       bool x_first = false) {
   std::uniform_real_distribution<double> offset(-jitter, jitter);
   std::vector<Eigen::Vector2d> points = {Eigen::Vector2d(0, 0), Eigen::Vector2d(n, 0),
                                          Eigen::Vector2d(0.5 * n, std::sqrt(3.0) / 2 * n)};
   for (int j = 1; j < n; ++j)
     for (int i = 1; i + j < n; ++i)
-      points.push_back(Eigen::Vector2d(i + 0.5 * j, std::sqrt(3.0) / 2 * j) + test_support::random_point(offset, random));
+      if (x_first) {
+        const double dx = offset(random);
+        const double dy = offset(random);
+        points.push_back(Eigen::Vector2d(i + 0.5 * j + dx, std::sqrt(3.0) / 2 * j + dy));
+      } else {
+        points.push_back(Eigen::Vector2d(i + 0.5 * j, std::sqrt(3.0) / 2 * j) + test_support::random_point(offset, random));
+      }
   auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
   std::vector<Eigen::Vector3i> triangles = {Eigen::Vector3i(0, 1, 2)};
   for (int p = 3; p < static_cast<int>(points.size()); ++p)
@@ -232,13 +241,15 @@ TEST(WeightsFromMesh, RoundTripReproducesTheMesh) {
 
 // Loads that no regular weights balance: constraints become active; the fit
 // must match the exact QP optimum within 1% and keep every star >= 0.
-TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraints) {
-  std::mt19937 random(22);
+// `trials` random problems from `seed`; returns how many had active
+// constraints at the optimum.
+int expect_fits_match_exact_qp(unsigned seed, bool x_first, int trials) {
+  std::mt19937 random(seed);
   std::uniform_real_distribution<double> factor(-0.5, 2.5);
   int problems_with_active_constraints = 0;
-  for (int trial = 0; trial < 8; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     const double scale = trial % 2 ? 1.0 : 50.0;
-    const PlanMesh mesh = triangle_with_interior_points(5 + trial % 3, scale, 0.2, random);
+    const PlanMesh mesh = triangle_with_interior_points(5 + trial % 3, scale, 0.2, random, x_first);
     const int num_vertices = static_cast<int>(mesh.V.rows());
     const TriangleEdgeTopology topology = triangle_edge_topology(mesh.F, num_vertices);
     Eigen::VectorXd truth = regular_weights(mesh, topology, scale, 0.01, random, 1e-6);
@@ -285,18 +296,21 @@ TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraints) {
       C.row(k) = J_free.row(interior_edges[k]);
       d(k) = star0(interior_edges[k]);
     }
-    ASSERT_EQ(A.rows(), A.cols());
+    EXPECT_EQ(A.rows(), A.cols());
+    if (A.rows() != A.cols()) continue;
     const ExactQp exact = solve_qp_active_set(A, c, C, d, x0);
-    ASSERT_TRUE(exact.converged);
-    ASSERT_GE((C * exact.x + d).minCoeff(), -1e-12 * d.cwiseAbs().maxCoeff());
+    EXPECT_TRUE(exact.converged);
+    EXPECT_GE((C * exact.x + d).minCoeff(), -1e-12 * d.cwiseAbs().maxCoeff());
+    if (!exact.converged) continue;
 
     // Start the fit far from the truth: zero weights (often infeasible).
     WeightsFromMeshOptions options;
     options.verbose = getenv("VERBOSE") != nullptr;
     const WeightsFromMeshResult fit =
         weights_from_mesh(problem.vertices, mesh.F, problem.supported, problem.loads, options);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ": " + fit.message);
-    ASSERT_TRUE(fit.success);
+    SCOPED_TRACE("seed " + std::to_string(seed) + (x_first ? " (x first)" : "") + ", trial " + std::to_string(trial) + ": " + fit.message);
+    EXPECT_TRUE(fit.success);
+    if (!fit.success) continue;
     EXPECT_GE(fit.min_hodge_star, 0.0);
     EXPECT_DOUBLE_EQ(fit.objective,
                      weights_from_mesh_objective(problem.vertices, mesh.F, problem.supported, problem.loads, fit.weights));
@@ -310,8 +324,20 @@ TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraints) {
               << fit.num_active_edges << " active, min star " << fit.min_hodge_star << ", " << fit.outer_iterations
               << " updates, " << fit.seconds << " s\n";
   }
-  EXPECT_GE(problems_with_active_constraints, 6);
+  return problems_with_active_constraints;
 }
+
+TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraints) {
+  EXPECT_GE(expect_fits_match_exact_qp(22, false, 8), 6);
+}
+
+// The same problems with each point's offsets drawn x first (clang's order
+// of the former Vector2d(d(r), d(r))): trial 7 stalled the augmented-
+// Lagrangian loop (60 updates, max relative residual 0.154).
+TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraintsOffsetsXFirst) {
+  EXPECT_GE(expect_fits_match_exact_qp(22, true, 8), 6);
+}
+
 
 // A mesh whose stars are exactly 0 on many edges, as a best-fit result's
 // (its q >= 0 bounds active): an unjittered square grid with equal weights,
