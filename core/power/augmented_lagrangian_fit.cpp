@@ -373,7 +373,13 @@ bool AugmentedLagrangianFit::run(int num_unsupported, WeightsFromMeshResult& res
     const bool reproduced =
         (objective <= zero_objective || (residual <= options_.reproduction_tolerance && objective > 0.5 * previous_objective)) &&
         violation <= 0.5 * options_.star_margin;
-    if (reproduced || (violation <= options_.constraint_tolerance && inner_converged_ && stalled &&
+    // At the largest penalty a violation that an update does not cut is a
+    // margin the active rows cannot all keep (their stars are tied); stars at
+    // half the margin are still > 0, so that counts as feasible.
+    const bool margin_stuck = penalty_ >= options_.max_penalty && violation > 0.25 * previous_violation &&
+                              violation <= 0.5 * options_.star_margin;
+    const bool feasible = violation <= options_.constraint_tolerance || margin_stuck;
+    if (reproduced || (feasible && inner_converged_ && stalled &&
                        result.kkt_residual <= std::max(options_.kkt_tolerance, kkt_resolution)))
       return true;
     // Grow the penalty only after an exact minimisation that did not cut
