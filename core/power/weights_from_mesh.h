@@ -70,10 +70,13 @@ struct WeightsFromMeshOptions {
   // Stop when the worst violation of star >= margin is below this (in star
   // scale units) and the objective changed by less than objective_tolerance
   // (relative) in the last update.
+  // At max_penalty, a violation that an update no longer cuts by 4x counts as
+  // feasible below star_margin / 2 (tied stars at the margin; docs/power-diagrams.md).
   double constraint_tolerance = 1e-10;  // 1% of the margin: stars stay >= 0.99 margin
   double objective_tolerance = 1e-10;
   // and the KKT stationarity |grad f - sum_e lambda_e grad g_e|, relative to
-  // the larger of the two gradients, is below this.
+  // the larger of the two gradients, is below this (or below the ratio that
+  // round-off leaves at the current penalty, kkt_residual's resolution).
   double kkt_tolerance = 1e-7;
   // The mesh counts as reproduced (and the loop stops) when every
   // equilibrium residual is within this of the largest load and every star
