@@ -14,14 +14,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
-#include <memory>
 #include <string>
 
-#include "core/bestfit/form_diagram_grid.h"
-#include "core/bestfit/hausdorff_distance.h"
-#include "core/bestfit/height_target.h"
 #include "core/bestfit/scene_bestfit.h"
 #include "core/input_error.h"
 #include "core/scene_io.h"

@@ -51,14 +51,10 @@ PlanMesh triangle_with_interior_points(int n, double scale, double jitter, std::
   std::vector<Eigen::Vector2d> points = {Eigen::Vector2d(0, 0), Eigen::Vector2d(n, 0),
                                          Eigen::Vector2d(0.5 * n, std::sqrt(3.0) / 2 * n)};
   for (int j = 1; j < n; ++j)
-    for (int i = 1; i + j < n; ++i)
-      if (x_first) {
-        const double dx = offset(random);
-        const double dy = offset(random);
-        points.push_back(Eigen::Vector2d(i + 0.5 * j + dx, std::sqrt(3.0) / 2 * j + dy));
-      } else {
-        points.push_back(Eigen::Vector2d(i + 0.5 * j, std::sqrt(3.0) / 2 * j) + test_support::random_point(offset, random));
-      }
+    for (int i = 1; i + j < n; ++i) {
+      const Eigen::Vector2d drawn = test_support::random_point(offset, random);  // (second draw, first draw)
+      points.push_back(Eigen::Vector2d(i + 0.5 * j, std::sqrt(3.0) / 2 * j) + (x_first ? drawn.reverse().eval() : drawn));
+    }
   auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
   std::vector<Eigen::Vector3i> triangles = {Eigen::Vector3i(0, 1, 2)};
   for (int p = 3; p < static_cast<int>(points.size()); ++p)
@@ -337,7 +333,6 @@ TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraints) {
 TEST(WeightsFromMesh, MatchesExactQpWithActiveConstraintsOffsetsXFirst) {
   EXPECT_GE(expect_fits_match_exact_qp(22, true, 8), 6);
 }
-
 
 // A mesh whose stars are exactly 0 on many edges, as a best-fit result's
 // (its q >= 0 bounds active): an unjittered square grid with equal weights,
