@@ -24,7 +24,12 @@ function(voussoir_test name source)
   # GoogleTest's EXPECT_* macros are if/else statements: `if (c) EXPECT_...;` is not ambiguous.
   target_compile_options(${name} PRIVATE ${voussoir_test_optimisation} -Wno-dangling-else)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Only where used: an absolute path in a -D flag makes ccache miss across worktrees and clones.
+  file(READ ${source} text)
+  string(FIND "${text}" VOUSSOIR_SOURCE_DIR uses_source_dir)
+  if(uses_source_dir GREATER -1)
+    target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
   target_precompile_headers(${name} REUSE_FROM voussoir_test_headers)
   # NO_PRETTY_VALUES: a parameterised case is named Suite.Case/NAME (or /INDEX), not followed by the bytes of
   # its parameter (pointers among them, so the names changed from build to build).
