@@ -17,13 +17,13 @@
 namespace voussoir {
 namespace {
 
-const char* kDome = R"json({"vertices": [], "bestfit": {
+const char* kPointSupportedDome = R"json({"vertices": [], "bestfit": {
   "target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
   "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.25},
   "supports": {"boundary": "all", "points": [[0.3, 0.2]], "tolerance": 1e-9}, "max_iterations": 30}})json";
 
 TEST(BestFitStart, PreviewIsTheFitsDiagramWithTheTargetsHeights) {
-  const Scene scene = parse_scene(kDome, "dome.json");
+  const Scene scene = parse_scene(kPointSupportedDome, "dome.json");
   const BestFitPreview preview = preview_scene_bestfit(scene, "dome.json");
   const FormDiagram generated = generate_form_diagram(scene, "dome.json");
   ASSERT_GT(preview.start.plan.rows(), 20);

@@ -18,9 +18,7 @@
 namespace voussoir {
 namespace {
 
-std::string temporary(const std::string& name) {
-  return voussoir::test_support::test_path(name);
-}
+using test_support::test_path;
 
 TEST(HeightTarget, FormulaEvaluates) {
   const auto target = make_formula_target("0.3*(1 - x^2 - y^2) + sin(pi*x)", "test");
@@ -59,7 +57,7 @@ TEST(HeightTarget, MeshInterpolatesLinearFunctionsExactly) {
 
 TEST(HeightTarget, ObjAndOffFiles) {
   // Two triangles over the unit square, H = x + 2 y.
-  const std::string obj = temporary("square.obj"), off = temporary("square.off");
+  const std::string obj = test_path("square.obj"), off = test_path("square.off");
   std::ofstream(obj) << "v 0 0 0\nv 1 0 1\nv 1 1 3\nv 0 1 2\nf 1 2 3\nf 1 3 4\n";
   std::ofstream(off) << "OFF\n4 1 0\n0 0 0\n1 0 1\n1 1 3\n0 1 2\n4 0 1 2 3\n";
   for (const std::string& path : {obj, off}) {
@@ -69,7 +67,7 @@ TEST(HeightTarget, ObjAndOffFiles) {
   }
   std::remove(obj.c_str());
   std::remove(off.c_str());
-  EXPECT_THROW(make_mesh_file_target(temporary("missing.obj")), InputError);
+  EXPECT_THROW(make_mesh_file_target(test_path("missing.obj")), InputError);
 }
 
 // PLY headers that OpenMesh's reader crashed or hung on are refused (each
@@ -77,7 +75,7 @@ TEST(HeightTarget, ObjAndOffFiles) {
 // tests/bestfit/test_ply_mesh.cpp and test_off_mesh.cpp).
 TEST(HeightTarget, PlyHeadersOpenMeshCouldNotReadAreRefused) {
   auto message = [](const std::string& name, const std::string& text) {
-    const std::string path = temporary(name);
+    const std::string path = test_path(name);
     std::ofstream(path, std::ios::binary) << text;
     std::string what;
     try {
@@ -99,7 +97,7 @@ TEST(HeightTarget, PlyHeadersOpenMeshCouldNotReadAreRefused) {
   EXPECT_NE(message("huge.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n").find("announces elements"),
             std::string::npos);
   // The same header with sane counts reads.
-  const std::string good = temporary("good.ply");
+  const std::string good = test_path("good.ply");
   std::ofstream(good, std::ios::binary) << "ply\r\nformat ascii 1.0\r\n" << vertices
                                         << "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
                                            "0 0 0\n1 0 1\n0 1 2\n3 0 1 2\n";
@@ -109,7 +107,7 @@ TEST(HeightTarget, PlyHeadersOpenMeshCouldNotReadAreRefused) {
 
 TEST(HeightTarget, GrayscalePngWithExtentAndScale) {
   // 4 x 2 image, gray = 0, 85, 170, 255 along x on both rows.
-  const std::string png = temporary("ramp.png");
+  const std::string png = test_path("ramp.png");
   const unsigned char pixels[8] = {0, 85, 170, 255, 0, 85, 170, 255};
   ASSERT_TRUE(stbi_write_png(png.c_str(), 4, 2, 1, pixels, 4));
   const auto target = make_image_target(png, Eigen::Vector4d(0, 0, 4, 2), 2.0, 0.5);
@@ -119,7 +117,7 @@ TEST(HeightTarget, GrayscalePngWithExtentAndScale) {
   EXPECT_NEAR(target->height(2.0, 1.0), 0.5 + 2.0 * 127.5 / 255, 1e-12);  // halfway between 85 and 170
   EXPECT_NEAR(target->height(-5, 1.0), 0.5, 1e-12);  // extended constantly
   std::remove(png.c_str());
-  EXPECT_THROW(make_image_target(temporary("missing.png"), Eigen::Vector4d(0, 0, 1, 1), 1, 0), InputError);
+  EXPECT_THROW(make_image_target(test_path("missing.png"), Eigen::Vector4d(0, 0, 1, 1), 1, 0), InputError);
 }
 
 }  // namespace

@@ -16,10 +16,10 @@ namespace voussoir {
 namespace {
 
 using QuadGrid = test_support::PlanQuadGrid;
-const auto quad_grid = test_support::plan_quad_grid;
+using test_support::plan_quad_grid;
 
 TEST(ReciprocalFromForceDensities, EqualDensitiesOnAGridGiveParallelDualEdgesOfLengthQTimesE) {
-  const QuadGrid g = quad_grid(5);
+  const QuadGrid g = plan_quad_grid(5);
   const double q = 2.5;
   const ReciprocalFromForceDensitiesResult result = reciprocal_from_force_densities(
       g.plan, g.faces, g.edges, g.supported, Eigen::VectorXd::Constant(g.edges.rows(), q));
@@ -42,7 +42,7 @@ TEST(ReciprocalFromForceDensities, EqualDensitiesOnAGridGiveParallelDualEdgesOfL
 }
 
 TEST(ReciprocalFromForceDensities, AMovedVertexOrMissingDensitiesGiveAReason) {
-  QuadGrid g = quad_grid(4);
+  QuadGrid g = plan_quad_grid(4);
   g.plan.row(12) += Eigen::RowVector2d(0.2, 0.1);  // an interior vertex off its equilibrium
   const Eigen::VectorXd q = Eigen::VectorXd::Ones(g.edges.rows());
   const ReciprocalFromForceDensitiesResult moved =

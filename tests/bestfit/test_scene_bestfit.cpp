@@ -25,9 +25,7 @@
 namespace voussoir {
 namespace {
 
-std::string temporary(const std::string& name) {
-  return voussoir::test_support::test_path(name);
-}
+using test_support::test_path;
 
 const char* kDome = R"json({"vertices": [], "bestfit": {
   "target": {"formula": "0.5*(1 - x^2)*(1 - y^2)"},
@@ -178,7 +176,7 @@ double dome(double x, double y) { return 0.5 * (1 - x * x) * (1 - y * y) * (0.7 
 TEST(SceneBestFit, PlyHeightFieldTargetLoadsAndFits) {
   const int n = 16;
   const double h = 2.0 / n;
-  const std::string ply = temporary("dome.ply");
+  const std::string ply = test_path("dome.ply");
   {
     std::ostringstream text;
     text << "ply\nformat ascii 1.0\nelement vertex " << (n + 1) * (n + 1)
@@ -206,8 +204,8 @@ TEST(SceneBestFit, PlyHeightFieldTargetLoadsAndFits) {
   const std::string json = std::string(R"json({"vertices": [], "bestfit": {"target": {"mesh": ")json") + ply +
                            R"json("}, "domain": {"rectangle": [-1, -1, 1, 1], "spacing": 0.23},
       "supports": {"boundary": "all"}, "max_iterations": 80}})json";
-  Scene scene = parse_scene(json, temporary("ply_scene.json"));
-  const BestFitResult result = solve_scene_bestfit(scene, temporary("ply_scene.json"));
+  Scene scene = parse_scene(json, test_path("ply_scene.json"));
+  const BestFitResult result = solve_scene_bestfit(scene, test_path("ply_scene.json"));
   std::filesystem::remove(ply);
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_EQ(scene.report["target"].get<std::string>().rfind("mesh ", 0), 0u);

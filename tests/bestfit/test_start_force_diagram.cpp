@@ -15,7 +15,7 @@ namespace voussoir {
 namespace {
 
 using QuadGrid = test_support::PlanQuadGrid;
-const auto quad_grid = test_support::plan_quad_grid;
+using test_support::plan_quad_grid;
 
 std::string element_of_error(const QuadGrid& g, const ForceDiagramTopology& topology, const Eigen::VectorXd& q) {
   try {
@@ -28,7 +28,7 @@ std::string element_of_error(const QuadGrid& g, const ForceDiagramTopology& topo
 }
 
 TEST(StartForceDiagram, EqualDensitiesOnAGridGiveAReciprocalDiagram) {
-  const QuadGrid g = quad_grid(4);
+  const QuadGrid g = plan_quad_grid(4);
   const ForceDiagramTopology topology =
       force_diagram_topology(static_cast<int>(g.plan.rows()), g.faces, g.edges, g.supported);
   const double q = 1.5;
@@ -42,7 +42,7 @@ TEST(StartForceDiagram, EqualDensitiesOnAGridGiveAReciprocalDiagram) {
 }
 
 TEST(StartForceDiagram, BadDensitiesAreNamed) {
-  QuadGrid g = quad_grid(4);
+  QuadGrid g = plan_quad_grid(4);
   const ForceDiagramTopology topology =
       force_diagram_topology(static_cast<int>(g.plan.rows()), g.faces, g.edges, g.supported);
   Eigen::VectorXd q = Eigen::VectorXd::Ones(g.edges.rows());

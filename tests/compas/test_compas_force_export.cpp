@@ -41,7 +41,7 @@ Scene pattern_with_force(PatternKind kind, PatternSupports supports) {
   return scene;
 }
 
-Scene through_compas(const Scene& scene, CompasForceExportSummary* summary = nullptr) {
+Scene through_compas_force_diagram(const Scene& scene, CompasForceExportSummary* summary = nullptr) {
   const CompasFormAndForceTexts texts = compas_texts_with_force(scene, "scene.json", nullptr, summary);
   Scene back = scene_from_compas_json(parse_json_text(texts.form, "form.json"), "form.json");
   back.force_diagram = force_diagram_from_compas_json(back, parse_json_text(texts.force, "force.json"), "force.json");
@@ -59,7 +59,7 @@ TEST(CompasForceExport, RoundTripIsExactWithChainsOfOpenEdges) {
   for (PatternKind kind : {PatternKind::Ortho, PatternKind::Fan}) {
     const Scene scene = pattern_with_force(kind, PatternSupports::Corners);
     CompasForceExportSummary summary;
-    const Scene back = through_compas(scene, &summary);
+    const Scene back = through_compas_force_diagram(scene, &summary);
     EXPECT_EQ(summary.boundary_faces, 4) << pattern_kind_name(kind);  // one per side between corners
     EXPECT_EQ(back.compas->other_faces.size(), 4u);
     expect_same_force_diagram(scene, back);
@@ -67,7 +67,7 @@ TEST(CompasForceExport, RoundTripIsExactWithChainsOfOpenEdges) {
     EXPECT_EQ(back.faces, scene.faces);
     // A second trip reuses the boundary faces, adds none.
     CompasForceExportSummary again;
-    expect_same_force_diagram(scene, through_compas(back, &again));
+    expect_same_force_diagram(scene, through_compas_force_diagram(back, &again));
     EXPECT_EQ(again.boundary_faces, 0);
   }
 }
@@ -75,7 +75,7 @@ TEST(CompasForceExport, RoundTripIsExactWithChainsOfOpenEdges) {
 TEST(CompasForceExport, RoundTripIsExactWithTheBoundarySupported) {
   const Scene scene = pattern_with_force(PatternKind::Ortho, PatternSupports::All);
   CompasForceExportSummary summary;
-  expect_same_force_diagram(scene, through_compas(scene, &summary));
+  expect_same_force_diagram(scene, through_compas_force_diagram(scene, &summary));
   EXPECT_EQ(summary.boundary_faces, 0);
   EXPECT_EQ(summary.faces, 3 * 2);  // the interior vertices of a 4 x 3 grid
   EXPECT_EQ(summary.vertices, 12);  // every face is beside an interior edge

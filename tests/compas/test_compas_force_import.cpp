@@ -17,13 +17,14 @@
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "tests/support/both_readers.h"
+#include "tests/support/source_paths.h"
 
 namespace voussoir {
 namespace {
 
 using nlohmann::json;
 
-std::string data_path(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/" + name; }
+using test_support::compas_data_path;
 
 struct Pair {
   Scene scene;
@@ -32,8 +33,8 @@ struct Pair {
 
 Pair read_pair(const std::string& form, const std::string& force) {
   Pair pair;
-  pair.scene = read_compas_form_diagram(data_path(form));
-  pair.scene.force_diagram = read_compas_force_diagram(pair.scene, data_path(force), &pair.summary);
+  pair.scene = read_compas_form_diagram(compas_data_path(form));
+  pair.scene.force_diagram = read_compas_force_diagram(pair.scene, compas_data_path(force), &pair.summary);
   return pair;
 }
 
@@ -76,22 +77,22 @@ TEST(CompasForceImport, VoussoirExportThroughHorizontalNodal) {
 }
 
 TEST(CompasForceImport, RefusesTheForceDiagramOfAnotherForm) {
-  const Scene scene = read_compas_form_diagram(data_path("grid_solved.json"));
+  const Scene scene = read_compas_form_diagram(compas_data_path("grid_solved.json"));
   try {
-    read_compas_force_diagram(scene, data_path("force_diagram.json"));
+    read_compas_force_diagram(scene, compas_data_path("force_diagram.json"));
     FAIL() << "a force diagram of another form accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("data.vertex."), std::string::npos) << error.what();
   }
   try {
-    read_compas_force_diagram(scene, data_path("grid_solved.json"));
+    read_compas_force_diagram(scene, compas_data_path("grid_solved.json"));
     FAIL() << "a form diagram accepted as a force diagram";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("dtype"), std::string::npos) << error.what();
   }
   // An extra force edge (a side the form has no edge for) is named by its face.
-  const Scene grid = read_compas_form_diagram(data_path("force_diagram_form.json"));
-  json force = parse_json_text(read_input_file(data_path("force_diagram.json")), "force.json");
+  const Scene grid = read_compas_form_diagram(compas_data_path("force_diagram_form.json"));
+  json force = parse_json_text(read_input_file(compas_data_path("force_diagram.json")), "force.json");
   force["data"]["face"]["4"] = json::array({1, 0, 2});
   try {
     force_diagram_from_compas_json(grid, force, "force.json");
@@ -104,8 +105,8 @@ TEST(CompasForceImport, RefusesTheForceDiagramOfAnotherForm) {
 TEST(CompasForceImport, RefusesAnOpenBoundaryWithNoFaceOutside) {
   // compas_tna's ortho grid, corners supported, without update_boundaries:
   // the open sides have no face outside, so no dual vertex.
-  const Scene scene = read_compas_form_diagram(data_path("pattern_ortho.json"));
-  json force = parse_json_text(read_input_file(data_path("force_diagram.json")), "force.json");
+  const Scene scene = read_compas_form_diagram(compas_data_path("pattern_ortho.json"));
+  json force = parse_json_text(read_input_file(compas_data_path("force_diagram.json")), "force.json");
   try {
     force_diagram_from_compas_json(scene, force, "force.json");
     FAIL() << "an open boundary accepted";
@@ -123,12 +124,12 @@ TEST(CompasForceImport, SimdjsonReaderEqualsNlohmannReader) {
                                                        {"voussoir_ortho_form.json", "voussoir_ortho_force.json"},
                                                        {"voussoir_ortho_form.json", "voussoir_ortho_force_compas.json"}};
   int force_files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(data_path("")))
+  for (const auto& entry : std::filesystem::directory_iterator(compas_data_path("")))
     if (read_input_file(entry.path().string()).find("compas_tna.diagrams/ForceDiagram") != std::string::npos) ++force_files;
   EXPECT_EQ(force_files, 4) << "a ForceDiagram file in tests/data/compas is not in this test";
   for (const auto& [form, force] : pairs) {
-    const Scene scene = read_compas_form_diagram(data_path(form));
-    const std::string path = data_path(force);
+    const Scene scene = read_compas_form_diagram(compas_data_path(form));
+    const std::string path = compas_data_path(force);
     const std::string text = read_input_file(path);
     CompasForceImportSummary nlohmann_summary, simdjson_summary;
     const ForceDiagram expected = force_diagram_from_compas_json(scene, parse_json_text(text, path), path, &nlohmann_summary);
@@ -149,8 +150,8 @@ std::string force_import_error(const Scene& scene, const json& root) {
 }
 
 TEST(CompasForceImport, BadFilesGiveTheSameMessageFromBothReaders) {
-  const Scene grid = read_compas_form_diagram(data_path("force_diagram_form.json"));
-  const json good = parse_json_text(read_input_file(data_path("force_diagram.json")), "force.json");
+  const Scene grid = read_compas_form_diagram(compas_data_path("force_diagram_form.json"));
+  const json good = parse_json_text(read_input_file(compas_data_path("force_diagram.json")), "force.json");
   const std::string first_vertex = good["data"]["vertex"].begin().key();
   auto with = [&](const std::function<void(json&)>& change) {
     json bad = good;
@@ -185,7 +186,7 @@ TEST(CompasForceImport, BadFilesGiveTheSameMessageFromBothReaders) {
 }
 
 TEST(CompasForceImport, SyntaxErrorIsLocated) {
-  const Scene grid = read_compas_form_diagram(data_path("force_diagram_form.json"));
+  const Scene grid = read_compas_form_diagram(compas_data_path("force_diagram_form.json"));
   try {
     parse_compas_force_diagram(grid, "{\"dtype\": \"compas_tna.diagrams/ForceDiagram\",\n \"data\": {,}}", "bad.json");
     FAIL() << "malformed JSON accepted";

@@ -12,15 +12,16 @@
 #include "core/input_error.h"
 #include "core/scene_equilibrium.h"
 #include "core/scene_io.h"
+#include "tests/support/source_paths.h"
 
 namespace voussoir {
 namespace {
 
 using nlohmann::json;
 
-std::string data_path(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/" + name; }
+using test_support::compas_data_path;
 
-Scene through_compas(const Scene& scene, CompasExportSummary* summary = nullptr) {
+Scene through_compas_form_diagram(const Scene& scene, CompasExportSummary* summary = nullptr) {
   const std::string text = compas_text_from_scene(scene, "scene.json", summary);
   return scene_from_compas_json(parse_json_text(text, "form.json"), "form.json");
 }
@@ -51,9 +52,9 @@ TEST(CompasFormExport, ThicknessRoundTripsAndPzIsTheFixedLoads) {
   Scene grid = varied_grid();
   grid.thickness.resize(grid.num_vertices());
   for (int i = 0; i < grid.num_vertices(); ++i) grid.thickness(i) = 0.2 + 0.1 * i + 1e-13 * i * i;
-  EXPECT_EQ(scene_text_without_record(through_compas(grid)), scene_to_json_text(grid));
+  EXPECT_EQ(scene_text_without_record(through_compas_form_diagram(grid)), scene_to_json_text(grid));
 
-  const std::string path = data_path("grid_thickness_solved.json");
+  const std::string path = compas_data_path("grid_thickness_solved.json");
   const json file = parse_json_text(read_input_file(path), path);
   Scene scene = scene_from_compas_json(file, path);
   const Eigen::VectorXd pz = scene.loads, thickness = scene.thickness;
@@ -76,7 +77,7 @@ TEST(CompasFormExport, ThicknessRoundTripsAndPzIsTheFixedLoads) {
 
 TEST(CompasFormExport, SceneToCompasToSceneIsExact) {
   const Scene grid = varied_grid();
-  EXPECT_EQ(scene_text_without_record(through_compas(grid)), scene_to_json_text(grid));
+  EXPECT_EQ(scene_text_without_record(through_compas_form_diagram(grid)), scene_to_json_text(grid));
 
   // Edges a subset of the face sides (supported boundary edges left out, as
   // compas_tna's update_boundaries does): explicit edges, still exact.
@@ -95,7 +96,7 @@ TEST(CompasFormExport, SceneToCompasToSceneIsExact) {
   subset.force_densities = q;
   subset.edges_from_file = true;
   CompasExportSummary summary;
-  EXPECT_EQ(scene_text_without_record(through_compas(subset, &summary)), scene_to_json_text(subset));
+  EXPECT_EQ(scene_text_without_record(through_compas_form_diagram(subset, &summary)), scene_to_json_text(subset));
   EXPECT_EQ(summary.non_edges, grid.num_edges() - subset.num_edges());
   EXPECT_FALSE(summary.kept_record);
 }
@@ -118,7 +119,7 @@ TEST(CompasFormExport, EdgesOnNoFaceGetTheTreeFaceCompasMakes) {
 TEST(CompasFormExport, CompasFileComesBackWithKeysFacesAndAttributes) {
   for (const char* name : {"grid_solved.json", "dome_oculus_solved.json", "arch_solved.json", "pattern_fan.json"}) {
     SCOPED_TRACE(name);
-    const std::string path = data_path(name);
+    const std::string path = compas_data_path(name);
     const json original = parse_json_text(read_input_file(path), path);
     const Scene scene = scene_from_compas_json(original, path);
     CompasExportSummary summary;
@@ -143,7 +144,7 @@ TEST(CompasFormExport, CompasFileComesBackWithKeysFacesAndAttributes) {
 }
 
 TEST(CompasFormExport, RecordThatNoLongerFitsIsLeftOut) {
-  const std::string path = data_path("grid_solved.json");
+  const std::string path = compas_data_path("grid_solved.json");
   Scene scene = scene_from_compas_json(parse_json_text(read_input_file(path), path), path);
   scene.faces.pop_back();  // the scene changed: one key per face no longer holds
   CompasExportSummary summary;

@@ -18,16 +18,17 @@
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
 #include "tests/support/both_readers.h"
+#include "tests/support/source_paths.h"
 
 namespace voussoir {
 namespace {
 
 using nlohmann::json;
 
-std::string data_path(const std::string& name) { return std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/compas/" + name; }
+using test_support::compas_data_path;
 
 json data_file(const std::string& name) {
-  const std::string path = data_path(name);
+  const std::string path = compas_data_path(name);
   return parse_json_text(read_input_file(path), path);
 }
 
@@ -215,7 +216,7 @@ TEST(CompasFormImport, SimdjsonReaderEqualsNlohmannReader) {
   for (const char* name : {"arch_solved.json", "dome_oculus_solved.json", "grid20_self_weight.json", "grid_solved.json",
                            "grid_thickness_solved.json", "horizontal_form.json", "pattern_circular.json",
                            "voussoir_ortho_form.json"}) {
-    const std::string path = data_path(name);
+    const std::string path = compas_data_path(name);
     const std::string text = read_input_file(path);
     CompasImportSummary nlohmann_summary, simdjson_summary;
     const Scene expected = scene_from_compas_json(parse_json_text(text, path), path, &nlohmann_summary);

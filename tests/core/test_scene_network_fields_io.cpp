@@ -48,7 +48,7 @@ std::string with(const std::string& field, const std::string& value) {
   return text.substr(0, begin) + " " + value + text.substr(end);
 }
 
-InputError error_of(const std::string& text) {
+InputError input_error_of(const std::string& text) {
   try {
     parse_scene(text, "bad.json");
   } catch (const InputError& error) {
@@ -138,7 +138,7 @@ TEST(SceneNetworkFields, WrongTypesAndSizesNameTheElement) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.field + " = " + c.value);
-    const InputError error = error_of(with(c.field, c.value));
+    const InputError error = input_error_of(with(c.field, c.value));
     EXPECT_EQ(error.source(), "bad.json");
     EXPECT_EQ(error.element(), c.element) << error.what();
     EXPECT_NE(error.problem().find(c.problem), std::string::npos) << error.what();

@@ -15,7 +15,7 @@ namespace {
 using testing::angle_difference;
 using testing::FunctionTarget;
 
-PlanDomain square(double half = 1) {
+PlanDomain square_of_half_width(double half = 1) {
   PlanDomain d;
   d.outer = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
   return d;
@@ -40,7 +40,7 @@ const FunctionTarget flat([](double, double) { return 0.0; });
 TEST(ForceFlowConstraints, OpenEdgesHardConstrainTheirTrianglesAlongTheEdge) {
   PlanMeshConstraints pc;
   pc.supports.boundary_polylines = {{{-1, -1}, {-1, 1}}, {{1, -1}, {1, 1}}};  // x = +-1 supported
-  const Meshed m = mesh(square(), pc);
+  const Meshed m = mesh(square_of_half_width(), pc);
   ForceFlowOptions options;
   options.heuristics = FieldHeuristics::OpenEdges;
   const ForceFlowConstraints c = force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat, options);
@@ -67,7 +67,7 @@ TEST(ForceFlowConstraints, OpenEdgesHardConstrainTheirTrianglesAlongTheEdge) {
 TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
   PlanMeshConstraints pc;
   pc.supports.whole_boundary = true;
-  const Meshed m = mesh(square(0.5), pc);
+  const Meshed m = mesh(square_of_half_width(0.5), pc);
   const FunctionTarget saddle([](double x, double y) { return 0.2 * (x * x - y * y); });
   ForceFlowOptions options;
   options.supported_edge_weight = 0;  // only heuristic 2's soft triangles
@@ -91,7 +91,7 @@ TEST(ForceFlowConstraints, AnticlasticTrianglesAreSoftAlongMinimalCurvature) {
 TEST(ForceFlowConstraints, WeaklyAnticlasticTrianglesStayFree) {
   PlanMeshConstraints pc;
   pc.supports.whole_boundary = true;
-  const Meshed m = mesh(square(0.5), pc);
+  const Meshed m = mesh(square_of_half_width(0.5), pc);
   const FunctionTarget barrel([](double x, double y) { return 0.5 - 0.5 * x * x + 0.05 * y * y; });
   ForceFlowOptions options;
   options.anticlastic_ratio = 1.0 / 3;
@@ -114,7 +114,7 @@ TEST(ForceFlowConstraints, WeaklyAnticlasticTrianglesStayFree) {
 TEST(ForceFlowConstraints, SupportedEdgesAreSoftAlongTheEdge) {
   PlanMeshConstraints pc;
   pc.supports.boundary_polylines = {{{-1, -1}, {-1, 1}}, {{1, -1}, {1, 1}}};  // x = +-1 supported
-  const Meshed m = mesh(square(), pc);
+  const Meshed m = mesh(square_of_half_width(), pc);
   std::multiset<int> expected;  // one entry per supported boundary edge
   for (Eigen::Index e = 0; e < m.edges.vertices.rows(); ++e) {
     if (m.edges.faces(e, 0) >= 0 && m.edges.faces(e, 1) >= 0) continue;
@@ -150,7 +150,7 @@ TEST(ForceFlowConstraints, RidgeIsDetectedAsAFeatureAndConstrainsAlongIt) {
   PlanMeshConstraints pc;
   pc.supports.whole_boundary = true;
   pc.features = {{{0, -1}, {0, 1}}};  // M has edges on the ridge
-  Meshed m = mesh(square(), pc);
+  Meshed m = mesh(square_of_half_width(), pc);
   const FunctionTarget ridge([](double x, double) { return 1 - 0.5 * std::abs(x); });  // 53 degree crease
   const std::vector<ConstraintChain> found = sharp_feature_chains(m.r.mesh, m.edges, ridge, 10);
   ASSERT_EQ(found.size(), 1u);
@@ -174,7 +174,7 @@ TEST(ForceFlowConstraints, RidgeIsDetectedAsAFeatureAndConstrainsAlongIt) {
 TEST(ForceFlowConstraints, StronglyCurvedSmoothTargetIsNoFeatureACreaseStillIs) {
   PlanMeshConstraints pc;
   pc.supports.whole_boundary = true;
-  const Meshed m = mesh(square(), pc);
+  const Meshed m = mesh(square_of_half_width(), pc);
   const FunctionTarget bump([](double x, double y) { return 0.35 * std::exp(-(x * x + y * y) / 0.1); });
   const std::vector<ConstraintChain> bends = sharp_feature_chains(m.r.mesh, m.edges, bump, 10, 0);
   ASSERT_FALSE(bends.empty());  // without the scale test the bump's flanks are "features"
@@ -183,7 +183,7 @@ TEST(ForceFlowConstraints, StronglyCurvedSmoothTargetIsNoFeatureACreaseStillIs) 
   // A 53 degree crease along x = 0 beside the same bump: the crease is found, the bend is not.
   PlanMeshConstraints on_ridge = pc;
   on_ridge.features = {{{0, -1}, {0, 1}}};
-  const Meshed r = mesh(square(), on_ridge);
+  const Meshed r = mesh(square_of_half_width(), on_ridge);
   const FunctionTarget creased([](double x, double y) {
     return 1 - 0.5 * std::abs(x) + 0.35 * std::exp(-((x - 0.5) * (x - 0.5) + y * y) / 0.1);
   });
@@ -197,13 +197,13 @@ TEST(ForceFlowConstraints, FeaturesCrossingAtRightAnglesAgreeObliqueOnesAreAnInp
   PlanMeshConstraints pc;
   pc.supports.whole_boundary = true;
   pc.features = {{{-0.8, 0}, {0.8, 0}}, {{0, -0.8}, {0, 0.8}}};
-  const Meshed right = mesh(square(), pc);
+  const Meshed right = mesh(square_of_half_width(), pc);
   const ForceFlowConstraints c = force_flow_constraints(right.r.mesh, right.edges, right.r.chains, flat);
   EXPECT_GT(c.feature_triangles, 0);
   for (double angle : c.constraints.hard_angles) EXPECT_NEAR(angle_difference(0, angle, M_PI / 2), 0, 1e-9);
 
   pc.features = {{{-0.8, 0}, {0.8, 0}}, {{-0.4, -0.7}, {0.4, 0.7}}};  // 60 degrees
-  const Meshed oblique = mesh(square(), pc);
+  const Meshed oblique = mesh(square_of_half_width(), pc);
   try {
     force_flow_constraints(oblique.r.mesh, oblique.edges, oblique.r.chains, flat);
     FAIL() << "features crossing at 60 degrees were accepted";
@@ -216,10 +216,10 @@ TEST(ForceFlowConstraints, FeaturesCrossingAtRightAnglesAgreeObliqueOnesAreAnInp
 TEST(ForceFlowConstraints, FeatureMeetingAnOpenEdgeObliquelyIsAnInputError) {
   PlanMeshConstraints pc;  // whole boundary open
   pc.features = {{{-0.5, -1}, {0.5, 0}}};  // meets y = -1 at 45 degrees
-  const Meshed m = mesh(square(), pc);
+  const Meshed m = mesh(square_of_half_width(), pc);
   EXPECT_THROW(force_flow_constraints(m.r.mesh, m.edges, m.r.chains, flat), InputError);
   pc.features = {{{0, -1}, {0, 0}}};  // at right angles: fine
-  const Meshed ok = mesh(square(), pc);
+  const Meshed ok = mesh(square_of_half_width(), pc);
   EXPECT_NO_THROW(force_flow_constraints(ok.r.mesh, ok.edges, ok.r.chains, flat));
 }
 

@@ -17,7 +17,7 @@
 namespace voussoir {
 namespace {
 
-struct Domain {
+struct MeshedDomain {
   Eigen::MatrixX2d V;
   std::vector<int> outer;
   std::vector<std::vector<int>> holes;
@@ -25,8 +25,8 @@ struct Domain {
 };
 
 // L-shape: [0,2]^2 minus [1,2]^2, boundary points every 0.5, interior grid points.
-Domain l_shape() {
-  Domain d;
+MeshedDomain l_shape() {
+  MeshedDomain d;
   std::vector<Eigen::Vector2d> points;
   const std::vector<Eigen::Vector2d> corners = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   for (size_t c = 0; c < corners.size(); ++c) {
@@ -51,8 +51,8 @@ Domain l_shape() {
 
 // Square [0,3]^2 with a regular 16-gon hole of radius 0.6 at (1.5, 1.5),
 // listed clockwise (every hole vertex is concave).
-Domain square_with_hole() {
-  Domain d;
+MeshedDomain square_with_hole() {
+  MeshedDomain d;
   std::vector<Eigen::Vector2d> points;
   auto add_loop = [&](const std::vector<Eigen::Vector2d>& corners, int per_side, std::vector<int>& loop) {
     for (size_t c = 0; c < corners.size(); ++c)
@@ -86,7 +86,7 @@ std::vector<bool> mask(int n, const std::vector<int>& supported) {
 }
 
 TEST(BoundaryConditions, LShapeClassificationAndSegment) {
-  const Domain d = l_shape();
+  const MeshedDomain d = l_shape();
   const int n = static_cast<int>(d.V.rows());
   const TriangleEdgeTopology topology = triangle_edge_topology(d.F, n);
   const int reflex = d.outer[static_cast<size_t>(8)];  // corner (1, 1): 4 + 2 + 2 boundary points before it
@@ -132,7 +132,7 @@ TEST(BoundaryConditions, LShapeClassificationAndSegment) {
 }
 
 TEST(BoundaryConditions, UnsupportedConvexVertexIsAnErrorNamingIt) {
-  const Domain d = l_shape();
+  const MeshedDomain d = l_shape();
   const int n = static_cast<int>(d.V.rows());
   const TriangleEdgeTopology topology = triangle_edge_topology(d.F, n);
   const int straight = d.outer[1];  // (0.5, 0): on a straight side, outside angle pi: convex
@@ -151,7 +151,7 @@ TEST(BoundaryConditions, UnsupportedConvexVertexIsAnErrorNamingIt) {
 }
 
 TEST(BoundaryConditions, HoleWithZeroOneAndTwoSupports) {
-  const Domain d = square_with_hole();
+  const MeshedDomain d = square_with_hole();
   const int n = static_cast<int>(d.V.rows());
   const TriangleEdgeTopology topology = triangle_edge_topology(d.F, n);
   const std::vector<int>& hole = d.holes[0];

@@ -15,17 +15,14 @@
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
+#include "tests/support/scene_equilibrium_residual.h"
 
 namespace voussoir {
 namespace {
 
 const std::string examples = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/processing/";
 
-double equilibrium_residual(const Scene& scene) {
-  const Eigen::VectorXd residual = vertical_equilibrium_residuals(scene.edges, scene.force_densities, scene.loads,
-                                                                  scene.vertices.col(2), scene.supported_mask());
-  return residual.cwiseAbs().maxCoeff() / scene.loads.cwiseAbs().maxCoeff();
-}
+using test_support::scene_equilibrium_residual;
 
 TEST(ProcessingScene, SmoothSceneReachesCimc) {
   Scene scene = read_scene(examples + "fig5_spiky.json");
@@ -36,7 +33,7 @@ TEST(ProcessingScene, SmoothSceneReachesCimc) {
   EXPECT_TRUE(result.success) << result.message;
   EXPECT_TRUE(scene.report["converged"].get<bool>());
   EXPECT_LT(scene.report["final_relative_residual"].get<double>(), 1e-6);
-  EXPECT_LT(equilibrium_residual(scene), 1e-9);
+  EXPECT_LT(scene_equilibrium_residual(scene), 1e-9);
   for (int s : scene.supports) { EXPECT_EQ(scene.weights(s), input.weights(s)); }
   EXPECT_TRUE(scene.force_diagram.has_value());
 }
@@ -69,7 +66,7 @@ TEST(ProcessingScene, RemeshScenePreservesLoadAndBoundary) {
   EXPECT_TRUE(result.success) << result.message;
   EXPECT_NEAR(scene.loads.sum(), input.loads.sum(), 1e-9 * input.loads.sum());  // constant pressure input
   for (int s : scene.supports) { EXPECT_EQ(scene.vertices.row(s).head<2>(), input.vertices.row(s).head<2>()); }
-  EXPECT_LT(equilibrium_residual(scene), 1e-9);
+  EXPECT_LT(scene_equilibrium_residual(scene), 1e-9);
   EXPECT_LT(scene.report["mean_interior_force_density_after"].get<double>(),
             scene.report["mean_interior_force_density_before"].get<double>());
 }

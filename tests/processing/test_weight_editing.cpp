@@ -18,6 +18,7 @@
 #include "core/scene_io.h"
 #include "core/vertical_equilibrium.h"
 #include "tests/support/editing_scenes.h"
+#include "tests/support/scene_equilibrium_residual.h"
 
 namespace voussoir {
 namespace {
@@ -38,11 +39,7 @@ Eigen::MatrixX3i triangles_of(const Scene& scene) {
   return F;
 }
 
-double equilibrium_residual(const Scene& scene) {
-  const Eigen::VectorXd residual = vertical_equilibrium_residuals(scene.edges, scene.force_densities, scene.loads,
-                                                                  scene.vertices.col(2), scene.supported_mask());
-  return residual.cwiseAbs().maxCoeff() / scene.loads.cwiseAbs().maxCoeff();
-}
+using test_support::scene_equilibrium_residual;
 
 double min_interior_star(const Scene& scene) {
   const Eigen::MatrixX3i F = triangles_of(scene);
@@ -69,7 +66,7 @@ TEST(WeightEditing, UnconstrainedEditIsInEquilibrium) {
     const double cell = scale / 10;
     const WeightEditResult result = edit_weight_with_falloff(scene, 60, 0.3 * cell * cell, 4 * cell * cell);
     ASSERT_TRUE(result.success) << result.message;
-    EXPECT_LT(equilibrium_residual(scene), 1e-9);
+    EXPECT_LT(scene_equilibrium_residual(scene), 1e-9);
     EXPECT_GE(min_interior_star(scene), -1e-9);
     // The same weights again: nothing flips.
     const WeightEditResult again = edit_weights(scene, scene.weights);
@@ -107,7 +104,7 @@ TEST(WeightEditing, VerticesHiddenBeforeTheEditDoNotRefuseIt) {
     ASSERT_TRUE(result.success) << result.message;
     EXPECT_TRUE(result.hidden_vertices.empty());
     EXPECT_GT((edited.vertices.col(2) - heights).cwiseAbs().maxCoeff(), 1e-6);
-    EXPECT_LT(equilibrium_residual(edited), 1e-9);
+    EXPECT_LT(scene_equilibrium_residual(edited), 1e-9);
   }
 }
 
@@ -125,7 +122,7 @@ TEST(WeightEditing, Eq15KeepsTopologyAndMargin) {
     EXPECT_TRUE(result.topology_kept);
     EXPECT_EQ(triangles_of(scene), before);
     EXPECT_GT(min_interior_star(scene), 0);
-    EXPECT_LT(equilibrium_residual(scene), 1e-9);
+    EXPECT_LT(scene_equilibrium_residual(scene), 1e-9);
     EXPECT_LT(result.objective, (scene.weights - desired).squaredNorm() + 1e-12);
   }
 }
@@ -184,7 +181,7 @@ TEST(WeightEditing, MovedSegmentPointKeepsTopologyAndPlanes) {
   EXPECT_NEAR(scene.segments->front().b, points(0, 1), 1e-12);
   EXPECT_NE(scene.segments->front().h, h_before);
   EXPECT_GT(min_interior_star(scene), 0);
-  EXPECT_LT(equilibrium_residual(scene), 1e-9);
+  EXPECT_LT(scene_equilibrium_residual(scene), 1e-9);
 }
 
 }  // namespace

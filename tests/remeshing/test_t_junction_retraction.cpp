@@ -17,7 +17,7 @@ namespace voussoir {
 namespace {
 
 // With paths of edges, for lines.
-struct Builder : test_support::Builder {
+struct PathBuilder : test_support::Builder {
   void path(const std::vector<std::string>& names, int chain) {
     for (size_t k = 0; k + 1 < names.size(); ++k) edge(names[k], names[k + 1], chain);
   }
@@ -44,8 +44,8 @@ int out_of_range(const PlanGraph& g) {
 }
 
 // A 3 x 2 grid of unit cells with a line at y = 1.35 from x = 1 to x = 2.
-Builder grid_with_line_between_t_junctions() {
-  Builder b;
+PathBuilder grid_with_line_between_t_junctions() {
+  PathBuilder b;
   for (int x = 0; x <= 3; ++x)
     for (int y = 0; y <= 2; ++y) b.point("p" + std::to_string(x) + std::to_string(y), x, y, (x % 3 == 0) && (y % 2 == 0));
   b.point("s", 1, 1.35), b.point("t", 2, 1.35);
@@ -58,7 +58,7 @@ Builder grid_with_line_between_t_junctions() {
 }
 
 TEST(TJunctionRetraction, ALineBetweenTwoTJunctionsInAThinStripGoesWhole) {
-  Builder b = grid_with_line_between_t_junctions();
+  PathBuilder b = grid_with_line_between_t_junctions();
   ASSERT_EQ(non_quads(trace_planar_faces(b.g)), 2);
   ASSERT_EQ(out_of_range(b.g), 2);  // s and t sit 0.35 above the crossings below them
 
@@ -77,8 +77,8 @@ TEST(TJunctionRetraction, ALineBetweenTwoTJunctionsInAThinStripGoesWhole) {
 // Columns x = 0..4 under a boundary that drops from y = 2 (x <= 2) to
 // y = 1.3 (x >= 3); the line y = 1 runs from the left boundary to its
 // T-junction at x = 3, where the piece above it is 0.3 long.
-Builder narrowing_strip(double top_right) {
-  Builder b;
+PathBuilder narrowing_strip(double top_right) {
+  PathBuilder b;
   b.point("sw", 0, 0, true), b.point("se", 4, 0, true), b.point("ne", 4, top_right, true), b.point("nw", 0, 2, true);
   for (int x = 1; x <= 3; ++x) b.point("b" + std::to_string(x), x, 0), b.point("m" + std::to_string(x), x, 1);
   b.point("t1", 1, 2), b.point("t2", 2, 2, true), b.point("t3", 3, top_right, true), b.point("l", 0, 1);
@@ -92,7 +92,7 @@ Builder narrowing_strip(double top_right) {
 }
 
 TEST(TJunctionRetraction, ALineEndingInANarrowingStripMovesBackOneCrossing) {
-  Builder b = narrowing_strip(1.3);
+  PathBuilder b = narrowing_strip(1.3);
   const PlanarFaces before = trace_planar_faces(b.g);
   ASSERT_EQ(non_quads(before), 1);
   ASSERT_EQ(out_of_range(b.g), 1);
@@ -109,7 +109,7 @@ TEST(TJunctionRetraction, ALineEndingInANarrowingStripMovesBackOneCrossing) {
 }
 
 TEST(TJunctionRetraction, ALineInAStripOfFullWidthStays) {
-  Builder b = narrowing_strip(2);
+  PathBuilder b = narrowing_strip(2);
   const size_t edges = b.g.edges.size();
   const TJunctionRetractions counts = retract_t_junction_lines(b.g, kOpen, at_h_one());
   EXPECT_EQ(counts.retractions, 0);

@@ -35,6 +35,7 @@
 #include "core/input_error.h"
 #include "core/scene_io.h"
 #include "tests/support/temp_folder.h"
+#include "tests/support/glm_eigen.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -141,7 +142,7 @@ std::vector<std::vector<std::string>> read_csv(const std::string& text) {
   return rows;
 }
 
-Eigen::Vector3d to_eigen(const glm::vec3& p) { return {p.x, p.y, p.z}; }
+using test_support::to_eigen;
 
 }  // namespace
 

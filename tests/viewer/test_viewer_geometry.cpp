@@ -81,7 +81,7 @@ const tinygltf::Primitive& primitive_of(const tinygltf::Model& model, const std:
   return model.meshes.at(node_named(model, name).mesh).primitives.at(0);
 }
 
-Scene example(const std::string& name) { return read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/examples/" + name); }
+Scene example_scene(const std::string& name) { return read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/examples/" + name); }
 
 }  // namespace
 
@@ -479,7 +479,7 @@ TEST(GltfExport, TubesAreTrianglesWithTheirEdgesQuantities) {
 // view, render and export solve a flat network with its force densities the
 // same way (one function): the heights are those of `voussoir equilibrium`.
 TEST(SceneOnLoad, FlatNetworkIsSolvedWeightsOnlyIsMeshedOthersStayAsTheyAre) {
-  Scene circular = example("circular_vault.json");
+  Scene circular = example_scene("circular_vault.json");
   Scene expected = circular;
   solve_scene_equilibrium(expected, "circular_vault.json");
   ASSERT_EQ(prepare_scene_for_display(circular, "circular_vault.json"), SceneOnLoad::HeightsSolved);
@@ -487,16 +487,16 @@ TEST(SceneOnLoad, FlatNetworkIsSolvedWeightsOnlyIsMeshedOthersStayAsTheyAre) {
   EXPECT_GT(circular.vertices.col(2).maxCoeff(), 0.05);
   EXPECT_EQ(scene_on_load_note(SceneOnLoad::HeightsSolved), " (heights solved on load)");
 
-  Scene weights_only = example("power/convex_vault.json");
+  Scene weights_only = example_scene("power/convex_vault.json");
   ASSERT_TRUE(weights_only.faces.empty());
   EXPECT_EQ(prepare_scene_for_display(weights_only, "convex_vault.json"), SceneOnLoad::MeshFromWeights);
   EXPECT_FALSE(weights_only.faces.empty());
 
-  Scene solved = example("square_vault.json");
+  Scene solved = example_scene("square_vault.json");
   const Eigen::MatrixX3d before = solved.vertices;
   EXPECT_EQ(prepare_scene_for_display(solved, "square_vault.json"), SceneOnLoad::AsIs);
   EXPECT_TRUE(solved.vertices == before);
-  Scene target = example("bestfit/bumps.json");
+  Scene target = example_scene("bestfit/bumps.json");
   EXPECT_EQ(prepare_scene_for_display(target, "bumps.json"), SceneOnLoad::AsIs);
   EXPECT_EQ(target.num_vertices(), 0);
 }

@@ -15,6 +15,7 @@
 #include "app/viewer/view_builder.h"
 #include "app/viewer/view_guides.h"
 #include "core/scene_io.h"
+#include "tests/support/glm_eigen.h"
 
 using namespace voussoir;
 using namespace voussoir::viewer;
@@ -32,7 +33,7 @@ const Structure* named(const std::vector<Structure>& structures, const std::stri
 const CurveNetwork* network_named(const ViewContents& view, const std::string& name) { return named(view.networks, name); }
 const SurfaceMesh* mesh_named(const ViewContents& view, const std::string& name) { return named(view.meshes, name); }
 
-Eigen::Vector3d to_eigen(const glm::vec3& p) { return {p.x, p.y, p.z}; }
+using test_support::to_eigen;
 
 TEST(ViewGuides, RoundSteps) {
   const std::pair<double, double> at_least[] = {{1, 1},       {0.7, 1},     {0.3, 0.5},   {0.15, 0.2}, {2, 2},

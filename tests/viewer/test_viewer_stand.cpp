@@ -26,7 +26,7 @@ namespace {
 
 Scene barrel() { return read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/blocks_barrel.json"); }
 
-Scene run(PipelineStep step, const PipelineParameters& parameters, const Scene& scene,
+Scene run_stand_step(PipelineStep step, const PipelineParameters& parameters, const Scene& scene,
           std::shared_ptr<RigidBodySimulationResult> motion = nullptr) {
   BackgroundJob::State state;
   return pipeline_step_work(step, parameters, "blocks_barrel.json", std::move(motion))(scene, state);
@@ -51,7 +51,7 @@ TEST(ViewerStand, StandStepShowsInterfaceForcesPerBlockAndAsSegments) {
   // The barrel test assembly needs mu >= 0.7066 (`voussoir stand`: blocks 2 and 16 slide at 0.7).
   PipelineParameters parameters;
   parameters.stand_friction = 0.8;
-  const Scene solved = run(PipelineStep::Stand, parameters, barrel());
+  const Scene solved = run_stand_step(PipelineStep::Stand, parameters, barrel());
   ASSERT_TRUE(solved.stand.has_value());
   ASSERT_TRUE(solved.stand->stands);
   EXPECT_EQ(solved.stand->friction, 0.8);
@@ -103,7 +103,7 @@ TEST(ViewerStand, PointLoadOnAClickedBlockIsReportedAndDrawn) {
   parameters.stand_load_block = 9;
   parameters.stand_load_weights = 2;
   const Scene scene = barrel();
-  const Scene loaded = run(PipelineStep::Stand, parameters, scene);
+  const Scene loaded = run_stand_step(PipelineStep::Stand, parameters, scene);
   ASSERT_TRUE(loaded.stand.has_value());
   EXPECT_EQ(loaded.stand->load_block, 9);
   const double weight = scene.blocks->blocks[9].mass * 9.81;
@@ -198,7 +198,7 @@ TEST(ViewerStand, SimulateStepWritesTheMotionAndKeepsTheScene) {
   auto motion = std::make_shared<RigidBodySimulationResult>();
   PipelineParameters parameters;
   parameters.simulate_seconds = 0.3;
-  const Scene after = run(PipelineStep::Simulate, parameters, scene, motion);
+  const Scene after = run_stand_step(PipelineStep::Simulate, parameters, scene, motion);
   ASSERT_GE(motion->times.size(), 2u);
   EXPECT_LE(motion->times.back(), 0.3 + 1e-9);
   ASSERT_EQ(motion->displacements.back().rows(), Eigen::Index(scene.blocks->blocks.size()));

@@ -24,7 +24,7 @@ using namespace voussoir::viewer;
 
 namespace {
 
-Scene run(PipelineStep step, const PipelineParameters& parameters, const Scene& scene) {
+Scene run_tna_step(PipelineStep step, const PipelineParameters& parameters, const Scene& scene) {
   BackgroundJob::State state;
   return pipeline_step_work(step, parameters, "grid.json")(scene, state);
 }
@@ -93,7 +93,7 @@ TEST(ViewerTna, HorizontalStepLeavesEveryPairParallelWithinTheTolerance) {
   PipelineParameters parameters;
   parameters.horizontal_alpha = 50;
   parameters.horizontal_tolerance_deg = 0.01;
-  const Scene out = run(PipelineStep::Horizontal, parameters, input);
+  const Scene out = run_tna_step(PipelineStep::Horizontal, parameters, input);
   const double angle = largest_pair_angle_deg(out);
   ASSERT_GE(angle, 0);
   EXPECT_LE(angle, 0.01);
@@ -133,10 +133,10 @@ TEST(ViewerTna, HorizontalStepReportsProgressAndStopsOnCancel) {
 TEST(ViewerTna, VerticalStepHitsZmaxInEquilibrium) {
   PipelineParameters parameters;
   parameters.horizontal_alpha = 50;
-  Scene form = run(PipelineStep::Horizontal, parameters, jittered_grid());
+  Scene form = run_tna_step(PipelineStep::Horizontal, parameters, jittered_grid());
   form.loads = Eigen::VectorXd::Constant(form.num_vertices(), 0.5);
   parameters.vertical_zmax = 2.5;
-  const Scene out = run(PipelineStep::Vertical, parameters, form);
+  const Scene out = run_tna_step(PipelineStep::Vertical, parameters, form);
   EXPECT_NEAR(highest_unsupported(out), 2.5, 1e-12);
   EXPECT_LE(max_relative_residual(out), 1e-9);
   EXPECT_EQ(out.loads, form.loads) << "fixed loads stay";
@@ -148,16 +148,16 @@ TEST(ViewerTna, VerticalStepHitsZmaxInEquilibrium) {
   // --scale: the heights for R q, which zmax's scale reproduces.
   parameters.vertical_to_zmax = false;
   parameters.vertical_scale = scale;
-  const Scene scaled = run(PipelineStep::Vertical, parameters, form);
+  const Scene scaled = run_tna_step(PipelineStep::Vertical, parameters, form);
   EXPECT_NEAR(highest_unsupported(scaled), 2.5, 1e-9);
 }
 
 TEST(ViewerTna, VerticalStepWithSelfWeightHitsZmaxWithLoadsOfTheSurface) {
   PipelineParameters parameters;
-  Scene form = run(PipelineStep::Horizontal, parameters, jittered_grid());
+  Scene form = run_tna_step(PipelineStep::Horizontal, parameters, jittered_grid());
   parameters.vertical_zmax = 2;
   parameters.vertical_self_weight = 0.5;
-  const Scene out = run(PipelineStep::Vertical, parameters, form);
+  const Scene out = run_tna_step(PipelineStep::Vertical, parameters, form);
   EXPECT_NEAR(highest_unsupported(out), 2, 1e-12);
   EXPECT_LE(max_relative_residual(out), 1e-9);
   EXPECT_LE(out.report["self_weight"]["load_residual"].get<double>(), 1e-9);
@@ -168,14 +168,14 @@ TEST(ViewerTna, VerticalStepWithSelfWeightHitsZmaxWithLoadsOfTheSurface) {
     if (!supported[v]) EXPECT_NEAR(out.loads(v), 0.5 * areas(v), 1e-8 * areas.maxCoeff()) << v;
 
   parameters.vertical_self_weight = 0;
-  EXPECT_THROW(run(PipelineStep::Vertical, parameters, form), InputError);
+  EXPECT_THROW(run_tna_step(PipelineStep::Vertical, parameters, form), InputError);
 }
 
 TEST(ViewerTna, EquilibriumStepWithSelfWeight) {
   Scene scene = test_support::ortho_grid_scene(6, 6, false, test_support::GridSupports::Boundary);
   PipelineParameters parameters;
   parameters.equilibrium_self_weight = 0.5;
-  const Scene out = run(PipelineStep::Equilibrium, parameters, scene);
+  const Scene out = run_tna_step(PipelineStep::Equilibrium, parameters, scene);
   EXPECT_LE(out.report["self_weight"]["load_residual"].get<double>(), 1e-9);
   EXPECT_LE(max_relative_residual(out), 1e-10);
   const Eigen::VectorXd areas = vertex_dual_areas(out.vertices, out.faces, DualArea::Voronoi, AreaMeasure::Surface);
