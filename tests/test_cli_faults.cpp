@@ -24,6 +24,7 @@
 
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -31,12 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kRoot = VOUSSOIR_SOURCE_DIR;
 
-// A fresh folder per test (parallel test runs and worktrees never share one).
-std::string fresh_folder() {
-  std::string pattern = ::testing::TempDir() + "/voussoir_faults_XXXXXX";
-  if (!::mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
-  return pattern;
-}
+using test_support::test_folder;
 
 std::vector<std::string> names_in(const std::string& folder) {
   std::vector<std::string> names;
@@ -139,7 +135,7 @@ struct Interrupted {
   std::vector<std::string> left;
 };
 Interrupted interrupt_long_run(const std::vector<std::string>& command, int signal) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   std::vector<std::string> arguments = command;
   arguments.insert(arguments.end(), {"-o", folder + "/out.json"});
   const Child child = start(arguments, folder + ".log");
@@ -148,7 +144,6 @@ Interrupted interrupt_long_run(const std::vector<std::string>& command, int sign
   ::kill(child.pid, signal);
   result.ended = wait_for(child);
   result.left = names_in(folder);
-  fs::remove_all(folder);
   fs::remove(child.log);
   return result;
 }
@@ -182,7 +177,7 @@ TEST(Faults, SigtermStopsWithExit143) {
 // "<output>.tmp-<pid>"; the next write of that output removes it (its
 // process is gone), and leaves a live process's temporary alone.
 TEST(Faults, TemporaryOfAKilledWriterIsRemovedByTheNextWrite) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const pid_t gone = ::fork();
   if (gone == 0) ::_exit(0);
   ::waitpid(gone, nullptr, 0);
@@ -198,7 +193,6 @@ TEST(Faults, TemporaryOfAKilledWriterIsRemovedByTheNextWrite) {
                                           "out.json.tmp-" + std::to_string(::getppid())};
   EXPECT_EQ(names_in(folder), expected);
   EXPECT_NO_THROW(read_scene(output));
-  fs::remove_all(folder);
   fs::remove(folder + ".log");
 }
 
@@ -208,7 +202,7 @@ const std::string kBigInput = kRoot + "/examples/square_vault.json";  // its sol
 // A full disk for real: a 256 kB tmpfs, filled but for 8 kB, in a mount
 // namespace of its own (unshare; skipped where namespaces are not allowed).
 TEST(Faults, FullDiskFailsWithAMessageAndNoFile) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const std::string disk = folder + "/disk";
   fs::create_directory(disk);
   const std::string script =
@@ -229,13 +223,12 @@ TEST(Faults, FullDiskFailsWithAMessageAndNoFile) {
   EXPECT_TRUE(ended.output.size() >= 7 && ended.output.compare(ended.output.size() - 7, 7, "filler\n") == 0)
       << ended.output;
   EXPECT_EQ(ended.output.find("out.json."), std::string::npos) << ended.output;
-  fs::remove_all(folder);
 }
 
 // The same failure without a mount: a file-size limit (RLIMIT_FSIZE) makes
 // the write fail part way (EFBIG instead of ENOSPC).
 TEST(Faults, FileSizeLimitFailsWithAMessageAndNoFile) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const std::string output = folder + "/out/out.json";
   fs::create_directory(folder + "/out");
   const Child child = start({"equilibrium", kBigInput, "-o", output}, folder + "/log", [] {
@@ -249,13 +242,12 @@ TEST(Faults, FileSizeLimitFailsWithAMessageAndNoFile) {
             std::string::npos)
       << ended.output;
   EXPECT_EQ(names_in(folder + "/out"), std::vector<std::string>{});
-  fs::remove_all(folder);
 }
 
 // Two commands writing one output at once: the file at the end is one of
 // the two complete outputs, never a mix, and no temporary file is left.
 TEST(Faults, TwoWritersOfOneOutputLeaveOneCompleteFile) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const std::vector<std::string> inputs{kRoot + "/examples/square_vault.json", kRoot + "/examples/circular_vault.json"};
   std::vector<std::string> alone;
   for (size_t k = 0; k < inputs.size(); ++k) {
@@ -277,27 +269,25 @@ TEST(Faults, TwoWritersOfOneOutputLeaveOneCompleteFile) {
     EXPECT_TRUE(written == alone[0] || written == alone[1]) << "round " << round << ": a mixed or partial file";
     EXPECT_EQ(names_in(folder + "/shared"), std::vector<std::string>{"out.json"}) << "round " << round;
   }
-  fs::remove_all(folder);
 }
 
 // An input that fails while being read (EIO: /proc/self/mem at offset 0)
 // is reported as such, not as a syntax error of a partial text.
 TEST(Faults, InputThatFailsWhileReadIsReported) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const Ended ended =
       wait_for(start({"equilibrium", "/proc/self/mem", "-o", folder + "/out.json"}, folder + ".log"));
   EXPECT_EQ(ended.exit_code, 2) << ended.output;
   EXPECT_NE(ended.output.find("/proc/self/mem: could not be read to its end (Input/output error)"), std::string::npos)
       << ended.output;
   EXPECT_EQ(names_in(folder), std::vector<std::string>{});
-  fs::remove_all(folder);
   fs::remove(folder + ".log");
 }
 
 // An input without read permission (run as an unprivileged user when the
 // tests run as root, since root reads any file).
 TEST(Faults, UnreadableInputIsReported) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   ::chmod(folder.c_str(), 0777);
   const std::string input = folder + "/in.json";
   fs::copy_file(kRoot + "/examples/square_vault.json", input);
@@ -313,13 +303,12 @@ TEST(Faults, UnreadableInputIsReported) {
             std::string::npos)
       << ended.output;
   EXPECT_FALSE(fs::exists(folder + "/out.json"));
-  fs::remove_all(folder);
 }
 
 // An input whose writer vanishes mid-way (a pipe closed after half the
 // scene): refused, naming the file and where the text stops; nothing written.
 TEST(Faults, InputThatVanishesMidReadIsReported) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const std::string fifo = folder + "/in.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const Child child = start({"equilibrium", fifo, "-o", folder + "/out.json"}, folder + ".log");
@@ -332,14 +321,13 @@ TEST(Faults, InputThatVanishesMidReadIsReported) {
   EXPECT_EQ(ended.exit_code, 2) << ended.output;
   EXPECT_NE(ended.output.find("voussoir: error: " + fifo + ": line "), std::string::npos) << ended.output;
   EXPECT_EQ(names_in(folder), std::vector<std::string>{"in.json"});
-  fs::remove_all(folder);
   fs::remove(folder + ".log");
 }
 
 // An input removed while the command runs does not matter: inputs are read
 // whole before the work starts, so the run completes with a whole output.
 TEST(Faults, InputRemovedDuringARunDoesNotAffectIt) {
-  const std::string folder = fresh_folder();
+  const std::string folder = test_folder();
   const std::string input = folder + "/in.json";
   fs::copy_file(kRoot + "/examples/bestfit/bumps.json", input);
   // A fit of about 2 s (1,854 vertices), so that it is still computing when the input goes.
@@ -351,7 +339,6 @@ TEST(Faults, InputRemovedDuringARunDoesNotAffectIt) {
   EXPECT_EQ(ended.exit_code, 0) << ended.output;
   EXPECT_EQ(names_in(folder), std::vector<std::string>{"out.json"});
   EXPECT_NO_THROW(read_scene(folder + "/out.json"));
-  fs::remove_all(folder);
   fs::remove(folder + ".log");
 }
 

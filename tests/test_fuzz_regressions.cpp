@@ -15,6 +15,7 @@
 #include "tests/fuzz/fuzz_compas_reader.cpp"
 #include "tests/fuzz/command_input.h"
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -167,8 +168,7 @@ TEST(FuzzRegressions, CommandsOnSeedsAndFindings) {
   ASSERT_GT(inputs.size(), 20u);
   for (const auto& path : files_in(kRoot / "tests" / "fuzz" / "regressions" / "commands", {}, false))
     inputs.emplace_back(path.string(), bytes_of(path));
-  std::string folder = ::testing::TempDir() + "/voussoir_fuzz_commands_XXXXXX";
-  ASSERT_NE(::mkdtemp(folder.data()), nullptr);
+  const std::string folder = voussoir::test_support::test_folder();
   const std::string input = folder + "/in.json", log = folder + "/log.txt";
   int succeeded = 0;
   for (const auto& [name, data] : inputs) {
@@ -184,7 +184,6 @@ TEST(FuzzRegressions, CommandsOnSeedsAndFindings) {
   }
   // Most seeds are commands that work: the fuzzer starts from real runs.
   EXPECT_GE(succeeded, 18) << "of " << inputs.size();
-  fs::remove_all(folder);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "tests/support/run_voussoir.h"
+#include "tests/support/temp_folder.h"
 
 namespace voussoir {
 namespace {
@@ -80,12 +81,9 @@ std::string case_name(const testing::TestParamInfo<HostileCase>& info) { return 
 class HostileInput : public testing::TestWithParam<HostileCase> {
  protected:
   void SetUp() override {
-    std::string pattern = testing::TempDir() + "/voussoir_hostile_" + GetParam().name + "_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+    dir_ = test_support::test_folder();
     unsetenv("DISPLAY");  // `view` falls back to its headless output
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   void run_case() {
     const HostileCase& c = GetParam();
