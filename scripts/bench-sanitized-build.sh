@@ -25,8 +25,7 @@ fi
 if [ -n "${TARGETS:-}" ]; then
   read -r -a targets <<<"$TARGETS"
 else
-  targets=(voussoir fuzz_scene_reader fuzz_target_readers fuzz_compas_reader fuzz_commands)
-  for source in "$ROOT"/tests/core/test_*.cpp; do targets+=("$(basename "$source" .cpp)"); done
+  targets=(voussoir fuzz_scene_reader fuzz_target_readers fuzz_compas_reader fuzz_commands tests_core)
 fi
 bash "$ROOT/scripts/time-build.sh" "$BUILD" "sanitized ${*:-(no arguments)}${TARGETS:+ (targets: $TARGETS)}" "${targets[@]}"
 [ "${KEEP:-0}" = 1 ] || rm -rf "$BUILD"

@@ -9,9 +9,9 @@
 #
 # SANITIZE_SCOPE=ci (this script's default):
 #  1. builds every engine library, the `voussoir` executable, the core's test
-#     programs (tests/core/) and the harnesses of the scene reader, the target
+#     program (tests_core: tests/core/) and the harnesses of the scene reader, the target
 #     readers (OBJ/PLY/OFF/PNG and formulas) and the COMPAS reader;
-#  2. runs the core's test programs;
+#  2. runs the core's tests;
 #  3. runs the command-line test programs of the ordinary build (tests/cli/ and
 #     tests/test_*.cpp, built by scripts/test.sh in ORDINARY_BUILD) named in
 #     CI_CLI_TESTS below against the sanitized `voussoir` (VOUSSOIR_TEST_BINARY):
@@ -22,8 +22,8 @@
 # SANITIZE_SCOPE=core is the stage without 3 and without `voussoir`, for a
 # budget that cannot hold 3: .ci/run's (docs/testing.md).
 # SANITIZE_SCOPE=all adds fuzz_commands and runs every command-line test
-# program. Left out of all: the modules' own unit test programs and the viewer
-# window (the same folder builds them: `cmake --build BUILD_DIR --target test_NAME`).
+# program. Left out of all: the other modules' unit test programs and the viewer
+# window (the same folder builds them: `cmake --build BUILD_DIR --target tests_FOLDER`).
 # The engine is compiled once for all (the fuzzer's coverage instrumentation
 # is harmless in the tests). The ci and core scopes fuzz the readers only, so the
 # folder is configured with VOUSSOIR_FUZZ_SCOPE=readers: coverage on the readers'
@@ -55,8 +55,7 @@ if [ ! -f "$BUILD/build.ninja" ]; then
 elif ! grep -qx "VOUSSOIR_FUZZ_SCOPE:STRING=$FUZZ_SCOPE" "$BUILD/CMakeCache.txt"; then
   cmake "$BUILD" -DVOUSSOIR_FUZZ_SCOPE=$FUZZ_SCOPE >/dev/null
 fi
-TESTS=()
-for source in "$ROOT"/tests/core/test_*.cpp; do TESTS+=("$(basename "$source" .cpp)"); done
+TESTS=(tests_core)  # tests/core/test_*.cpp, one program
 HARNESSES="fuzz_scene_reader fuzz_target_readers fuzz_compas_reader"
 # The command-line test programs SANITIZE_SCOPE=ci runs against the sanitized voussoir, the
 # slowest first (one per core); PROGRAM:FILTER runs a GoogleTest filter's
@@ -87,7 +86,7 @@ if [ "$STEPS" != run ]; then
   for t in "${TESTS[@]}" $HARNESSES; do targets+=(--target "$t"); done
   [ "$SCOPE" = core ] || targets+=(--target voussoir)
   cmake --build "$BUILD" -j"$(nproc)" "${targets[@]}" >"$BUILD/build-log.txt" || { tail -40 "$BUILD/build-log.txt" >&2; exit 1; }
-  echo "sanitize ($SCOPE): built ${#TESTS[@]} core test programs, $HARNESSES$([ "$SCOPE" = core ] || echo " and voussoir") in $(( $(date +%s) - start )) s"
+  echo "sanitize ($SCOPE): built the core tests (${TESTS[*]}), $HARNESSES$([ "$SCOPE" = core ] || echo " and voussoir") in $(( $(date +%s) - start )) s"
 fi
 [ "$STEPS" != build ] || exit 0
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -95,7 +94,7 @@ for t in "${TESTS[@]}"; do
   ( cd "$ROOT" && "$BUILD/bin/$t" --gtest_brief=1 ) > "$BUILD/$t.log" 2>&1 ||
     { tail -40 "$BUILD/$t.log" >&2; echo "sanitize: $t failed" >&2; exit 1; }
 done
-echo "sanitize: ${#TESTS[@]} core test programs passed, no sanitizer report ($(( $(date +%s) - start )) s)"
+echo "sanitize: the core tests (${TESTS[*]}) passed, no sanitizer report ($(( $(date +%s) - start )) s)"
 if [ ${#CLI_TESTS[@]} -gt 0 ]; then
   # Each voussoir run is sanitized: a report aborts that run, which its test
   # sees as a crash or a wrong output. Each program's log keeps its cases' times.

@@ -17,29 +17,44 @@ target_compile_options(voussoir_test_headers PRIVATE ${voussoir_test_optimisatio
 target_precompile_headers(voussoir_test_headers PRIVATE
   ${voussoir_precompiled_headers} <Eigen/Dense> <Eigen/SparseCholesky> <gtest/gtest.h>)
 
-# voussoir_test(NAME SOURCE LIBS...): one GoogleTest program, its cases registered with ctest.
-function(voussoir_test name source)
-  add_executable(${name} ${source})
+# VOUSSOIR_SOURCE_DIR for the sources that name it or include tests/support/source_paths.h: an absolute
+# path in a -D flag makes ccache miss across worktrees and clones. A unity batch takes one set of flags, so
+# there a program that has such a source gives it to all of its sources.
+function(voussoir_source_dir_where_used name)
+  foreach(source ${ARGN})
+    file(READ ${source} text)
+    if(text MATCHES "VOUSSOIR_SOURCE_DIR|tests/support/source_paths\\.h")
+      if(VOUSSOIR_UNITY_BUILD)
+        target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+        return()
+      endif()
+      set_property(SOURCE ${source} TARGET_DIRECTORY ${name} APPEND PROPERTY
+                   COMPILE_DEFINITIONS VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
+  endforeach()
+endfunction()
+
+# voussoir_test(NAME "SOURCES" LIBS...): one GoogleTest program, its cases registered with ctest.
+function(voussoir_test name sources)
+  add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main voussoir_warnings)
   # GoogleTest's EXPECT_* macros are if/else statements: `if (c) EXPECT_...;` is not ambiguous.
   target_compile_options(${name} PRIVATE ${voussoir_test_optimisation} -Wno-dangling-else)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  # Only where used: an absolute path in a -D flag makes ccache miss across worktrees and clones.
-  file(READ ${source} text)
-  string(FIND "${text}" VOUSSOIR_SOURCE_DIR uses_source_dir)
-  if(uses_source_dir GREATER -1)
-    target_compile_definitions(${name} PRIVATE VOUSSOIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  endif()
+  voussoir_source_dir_where_used(${name} ${sources})
   target_precompile_headers(${name} REUSE_FROM voussoir_test_headers)
   # NO_PRETTY_VALUES: a parameterised case is named Suite.Case/NAME (or /INDEX), not followed by the bytes of
   # its parameter (pointers among them, so the names changed from build to build).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Unit tests: every tests/FOLDER/test_*.cpp is one program, named after its
-# file, linked only to FOLDER's library, so building one builds that module and
-# the modules below it, never CGAL code it does not use, the viewer or the CLI.
-# A new module's tests: add FOLDER:LIBRARY here.
+# Unit tests: the tests/FOLDER/test_*.cpp are one program, tests_FOLDER, linked
+# only to FOLDER's library, so building it builds that module and the modules
+# below it, never CGAL code it does not use, the viewer or the CLI. With
+# VOUSSOIR_UNITY_BUILD a folder compiles as one file: about half the CPU of
+# its files one by one (docs/testing.md), and two files' helpers of one name
+# fail the build instead of meeting only at run time. A new module's tests:
+# add FOLDER:LIBRARY here.
 set(voussoir_test_folders
   core:voussoir_core power:voussoir_power processing:voussoir_processing bestfit:voussoir_bestfit
   fields:voussoir_fields remeshing:voussoir_remeshing blocks:voussoir_blocks stability:voussoir_stability
@@ -49,15 +64,15 @@ foreach(entry ${voussoir_test_folders})
   list(GET entry 0 folder)
   list(GET entry 1 library)
   file(GLOB folder_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
-  foreach(source ${folder_tests})
-    get_filename_component(name ${source} NAME_WE)
-    voussoir_test(${name} ${source} ${library})
-  endforeach()
+  voussoir_test(tests_${folder} "${folder_tests}" ${library})
+  if(VOUSSOIR_UNITY_BUILD)
+    set_target_properties(tests_${folder} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
 endforeach()
 # Tests that include a package's own headers (the libraries keep them private).
-target_link_libraries(test_ceres_descent PRIVATE Ceres::ceres)
-target_link_libraries(test_field_aligned_quads PRIVATE CGAL::CGAL)
-target_link_libraries(test_contact_cache PRIVATE voussoir::bullet)
+target_link_libraries(tests_bestfit PRIVATE Ceres::ceres)
+target_link_libraries(tests_remeshing PRIVATE CGAL::CGAL)
+target_link_libraries(tests_stability PRIVATE voussoir::bullet)
 
 # Command-line tests: every tests/cli/test_*.cpp runs the voussoir executable
 # (tests/support/run_voussoir.h) and reads what it writes with the engine and
