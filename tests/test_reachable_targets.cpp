@@ -141,6 +141,45 @@ std::vector<ReachableSpec> test_families() {
 
 INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_families()), spec_name);
 
+// Issue 17: the corner vault 1.5 at spacing 0.05 on its generated diagram
+// (`bench_reachable_targets DIR 2`) fitted with 3000 steps. The descent holds
+// the loads within a step, and from step ~2650 f under the surface's own
+// loads ran away (2.9e-3 -> 0.69 -> 1e11 -> 1e32): the fit failed (exit 3,
+// max relative residual 3.9e66, d_H 0.265). Now it must stop where they run
+// away and write its lowest state: exit 0, in equilibrium with its own loads,
+// and no farther than the fit at the default budget (613 steps, d_H 0.00526;
+// the long fit now 0.00510, stopped at step 812 and written from step 789).
+TEST(ReachableTargets, LongDescentWhoseLoadsRunAwayWritesItsLowestState) {
+  ReachableSpec spec;
+  spec.kind = ReachableKind::Corners;
+  spec.parameter = 1.5;
+  spec.spacing = 0.05;
+  const ReachableTarget target = make_reachable_target(spec);
+  ASSERT_TRUE(target.valid) << target.failure;
+  auto fit_with_budget = [&](int steps) {
+    return fit_family_member(target, "long.json", [steps](const ReachableTarget& t, const std::string& obj) {
+      nlohmann::json scene = reachable_generated_scene(t, obj);
+      if (steps > 0) scene["bestfit"]["max_iterations"] = steps;
+      return scene;
+    });
+  };
+  const Fit fit = fit_with_budget(3000);
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  const Fit short_fit = fit_with_budget(0);
+  ASSERT_EQ(short_fit.exit_code, 0) << short_fit.message;
+  const nlohmann::json& report = fit.scene.report;
+  std::printf("%s, 3000 steps: %s, written from step %d, d_H %.4g (default budget: %d steps, d_H %.4g)\n",
+              target.name.c_str(), report["stop_reason"].get<std::string>().c_str(), report["iterations"].get<int>(),
+              fit.hausdorff, short_fit.scene.report["iterations"].get<int>(), short_fit.hausdorff);
+  EXPECT_LT(report["max_relative_residual"].get<double>(), 1e-8);
+  EXPECT_LE(fit.hausdorff, short_fit.hausdorff);
+  if (report["stop_reason"] == "loads_ran_away") {
+    EXPECT_FALSE(report["converged"].get<bool>());
+    EXPECT_LT(report["iterations"].get<int>(), report["runaway_step"].get<int>());
+    EXPECT_GT(report["runaway_energy"].get<double>(), 10 * report["best_energy"].get<double>());
+  }
+}
+
 TEST(ReachableTargets, ForceDensitiesThePlanIsNotInEquilibriumUnderAreBadInput) {
   ReachableSpec spec;
   spec.kind = ReachableKind::Corners;

@@ -80,7 +80,7 @@ class ActiveSetDescent {
         projector_(std::make_unique<ParallelProjector>(topology, plan, edges, held_)),
         exact_(reciprocal_force_densities(topology, plan, dual, edges)), energy_(initial_energy),
         gain_window_(options.stop.window, options.stop.relative_gain), recent_(gain_window_),
-        hausdorff_stop_(options.stop),
+        hausdorff_stop_(options.stop), runaway_(options.stop.runaway_factor),
         use_gauss_newton_(options.gauss_newton || options.start_with_polish),
         keep_pairs_on_hold_(std::count(objective.supported().begin(), objective.supported().end(), false) >=
                             options.keep_pairs_from_vertices),
@@ -130,6 +130,9 @@ class ActiveSetDescent {
   Eigen::VectorXd gradient_over_densities() const;
   Next stop_or_switch(const Eigen::VectorXd& density_gradient, int iteration, StopReason reason);
   Next take_step(int iteration, std::string& failure);
+  bool ran_away();
+  bool final_state_ran_away();
+  void return_lowest_state();
   ActiveSetDescentResult finish(bool success, const std::string& message);
 
   const ForceDiagramTopology& topology_;
@@ -161,6 +164,11 @@ class ActiveSetDescent {
   // phases, for the report.
   GainWindow gain_window_, recent_;
   HausdorffStop hausdorff_stop_;
+  // The state of the lowest f under its own loads, returned when the loads run away.
+  RunawayStop runaway_;
+  Eigen::MatrixX2d best_dual_;
+  Eigen::VectorXd best_heights_;
+  std::vector<bool> best_held_;
   bool factorised_at_state_ = false;  // the objective holds the factorisation of exact_
   bool evaluated_at_state_ = false;   // loads_ and energy_ are already those of the state
   bool use_gauss_newton_;
@@ -464,10 +472,62 @@ ActiveSetDescent::Next ActiveSetDescent::stop_or_switch(const Eigen::VectorXd& d
   return Next::Stop;
 }
 
+// The runaway test on the evaluated state's f (its loads refreshed from its
+// surface); a new lowest f keeps the state (a copy of Gamma*, z and the held
+// edges: cheap beside the step's factorisation). True when the loads ran away.
+bool ActiveSetDescent::ran_away() {
+  const RunawayStop::Seen seen = runaway_.record(result_.iterations, energy_);
+  if (seen == RunawayStop::Seen::Lowest) {
+    best_dual_ = dual_;
+    best_heights_ = heights_;
+    best_held_ = held_;
+  }
+  if (seen != RunawayStop::Seen::RanAway) return false;
+  result_.runaway_step = result_.iterations;
+  result_.runaway_energy = energy_;
+  return true;
+}
+
+// The last accepted step's state has not had its loads refreshed: its f
+// under them (one solve, as the next step's evaluation would) may already
+// have run away. Only f is taken from that solve (the state's z stays), so a
+// run whose loads do not run away ends exactly as before; the stages after
+// the descent factorise again.
+bool ActiveSetDescent::final_state_ran_away() {
+  if (runaway_.last_step() < 0 || runaway_.last_step() == result_.iterations) return false;
+  if (consistent_loads_ && evaluated_at_state_) return ran_away();
+  const Eigen::VectorXd loads = loads_of_(heights_);
+  Eigen::VectorXd densities = exact_;
+  floor_force_densities(densities, topology_);
+  const bool solved = factorised_at_state_ ? objective_.resolve(loads, targets_)
+                                           : objective_.set_force_densities(densities, loads, targets_);
+  const double saved = energy_;
+  energy_ = solved ? objective_.energy(targets_) : std::numeric_limits<double>::infinity();
+  const bool away = ran_away();
+  energy_ = saved;
+  return away;
+}
+
+// Back to the state of the lowest f: Gamma*, z and the held edges of then
+// (the final projection below is onto that state's subspace).
+void ActiveSetDescent::return_lowest_state() {
+  dual_ = best_dual_;
+  heights_ = best_heights_;
+  held_ = best_held_;
+  projector_ = std::make_unique<ParallelProjector>(topology_, plan_, edges_, held_);
+  result_.best_step = runaway_.lowest_step();
+  result_.best_energy = runaway_.lowest();
+  result_.energy = runaway_.lowest();
+}
+
 // One step: evaluate, direction, line search, accept, and the tests that
 // end or switch a phase.
 ActiveSetDescent::Next ActiveSetDescent::take_step(int iteration, std::string& failure) {
   if (!evaluate_state(failure)) return Next::Stop;
+  if (ran_away()) {
+    reason_ = StopReason::LoadsRanAway;
+    return Next::Stop;
+  }
   if (!(energy_ > options_.absolute_tolerance * initial_energy_)) {  // fitted to round-off
     reason_ = StopReason::Fitted;
     return Next::Stop;
@@ -564,6 +624,11 @@ ActiveSetDescentResult ActiveSetDescent::run() {
       break;
     }
   }
+  if (reason_ != StopReason::LoadsRanAway && final_state_ran_away()) reason_ = StopReason::LoadsRanAway;
+  if (reason_ == StopReason::LoadsRanAway) {
+    return_lowest_state();
+    step_limit_ = false;
+  }
   result_.stop_reason = step_limit_ ? StopReason::StepLimit : reason_;
   result_.window_gain = recent_.gain();
   result_.last_hausdorff = hausdorff_stop_.last();
@@ -572,7 +637,7 @@ ActiveSetDescentResult ActiveSetDescent::run() {
   result_.force_densities = reciprocal_force_densities(topology_, plan_, dual_, edges_);
   floor_force_densities(result_.force_densities, topology_);
   result_.held_edges = static_cast<int>(std::count(held_.begin(), held_.end(), true));
-  result_.energy = energy_;
+  if (result_.best_step < 0) result_.energy = energy_;
   return finish(true, "");
 }
 

@@ -31,7 +31,11 @@
 // less than stop.relative_gain over stop.window steps, or d_H has stopped
 // falling (descent_stop.h); stop_reason says what ended the descent:
 // step_limit when a phase ran out of its budget (first_phase_steps, or
-// gauss_newton_polish for a polish), else the test that ended the last phase.
+// gauss_newton_polish for a polish), else the test that ended the last phase;
+// loads_ran_away when f under a state's own loads rose above
+// stop.runaway_factor x the lowest so far (RunawayStop): the loads are held
+// within a step, so the descent can walk towards a surface its own weight
+// makes diverge; the state of that lowest f is then returned (best_step).
 //
 // Inputs
 //   topology, plan (#V by 2 Gamma, held), edges (#E by 2)
@@ -112,6 +116,10 @@ struct ActiveSetDescentResult : DescentOutcome {
   int held_edges = 0;          // edges held at zero force at the end
   double last_hausdorff = -1;  // d_H at the last measurement during the descent (-1: none)
   double energy = 0;           // f at the last accepted state, with the loads of its step
+  // loads_ran_away: the step of the state returned (the lowest f under its
+  // own loads, best_energy), and the step where f reached runaway_energy.
+  int best_step = -1, runaway_step = -1;
+  double best_energy = 0, runaway_energy = 0;
   double seconds = 0;
   Eigen::VectorXd force_densities;  // #E of the final Gamma* (floored, 0 off Gamma)
 };

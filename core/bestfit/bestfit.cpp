@@ -256,13 +256,20 @@ StageEnd active_set_stage(FitStages& fit, FitState& state, BestFitResult& result
   const ActiveSetDescentResult descent =
       active_set_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
                          fit.objective, result.initial_energy, state.dual, state.heights, descent_options);
-  result.iterations += descent.iterations;
+  // Loads that ran away: the report describes the state returned, that step's.
+  result.iterations += descent.best_step >= 0 ? descent.best_step : descent.iterations;
   result.active_set.changes = descent.active_set_changes;
   result.stop_reason = descent.stop_reason;
+  if (descent.stop_reason == StopReason::LoadsRanAway) {
+    result.active_set.runaway_step = descent.runaway_step + descent_options.step_offset;
+    result.active_set.runaway_energy = descent.runaway_energy;
+    result.active_set.best_energy = descent.best_energy;
+  }
   // After Ceres: its rounds' budget, and Ceres' own tests when no polish step followed.
-  if (after_ceres && (ceres_step_limit || descent.iterations == 0))
+  if (after_ceres && descent.stop_reason != StopReason::LoadsRanAway && (ceres_step_limit || descent.iterations == 0))
     result.stop_reason = ceres_step_limit ? StopReason::StepLimit : StopReason::ConvergedGain;
-  result.window_gain = descent.window_gain;
+  // Loads that ran away: the window's gain is of steps after the state written.
+  result.window_gain = descent.stop_reason == StopReason::LoadsRanAway ? -1 : descent.window_gain;
   if (descent.cancelled) return StageEnd::cancelled();
   if (!descent.success) return StageEnd::failed(descent.message);
   state.densities = descent.force_densities;
@@ -424,13 +431,22 @@ StageEnd last_pass_at(FitStages& fit, FitState& state, BestFitResult& result, in
 // state (loads that do not settle on it: the descent judges each step by one
 // round of its loads only), they run again from its checkpoints, newest
 // first: the fit is the last state whose loads settle. Failing everywhere,
-// the final state's failure is reported.
+// the final state's failure is reported with the figures of the descent's
+// final state, as the descent left it: not of what the failed pass made of it
+// (heights of 2e5 from loads that ran away).
 StageEnd last_pass(FitStages& fit, FitState& state, BestFitResult& result) {
+  const FitState descended = state;
   StageEnd end = last_pass_at(fit, state, result, result.iterations);
-  if (end.kind != StageEnd::Failed || state.checkpoints.empty()) return end;
-  const FitState failed = state;
-  for (auto k = failed.checkpoints.size(); k-- > 0;) {
-    const MovingPlanCheckpoint& at = failed.checkpoints[k];
+  if (end.kind != StageEnd::Failed) return end;
+  auto report_descended = [&] {
+    state = descended;
+    end.message += "; the figures below are the descent's state at step " + std::to_string(result.iterations) +
+                   ", before the last pass";
+    return end;
+  };
+  if (state.checkpoints.empty()) return report_descended();
+  for (auto k = descended.checkpoints.size(); k-- > 0;) {
+    const MovingPlanCheckpoint& at = descended.checkpoints[k];
     state.densities = at.densities;
     state.plan = at.plan;
     state.heights = at.heights;
@@ -447,8 +463,7 @@ StageEnd last_pass(FitStages& fit, FitState& state, BestFitResult& result) {
       return again;
     }
   }
-  state = failed;
-  return end;
+  return report_descended();
 }
 
 // Stage 5a: the figures of the result: f, the angle, the residual of
@@ -550,6 +565,9 @@ void equilibrium_verdict(const BestFitOptions& options, BestFitResult& result) {
   std::ostringstream message;
   message << "the result is not in equilibrium with its own loads: max relative residual "
           << result.max_relative_residual << " (tolerance " << options.max_relative_residual << ")";
+  if (result.max_relative_residual > 1)  // not round-off: the heights ran away under their own weight
+    message << ": the loads ran away, the surface cannot carry its own weight (stop_runaway_factor, "
+            << options.stop.runaway_factor << ", stops the descent before they do; 0 turns that off)";
   result.success = false;
   result.message = message.str();
 }
@@ -575,6 +593,13 @@ std::string reached_figures(const BestFitResult& result) {
 }
 
 std::string step_limit_summary(const BestFitResult& result) {
+  if (result.stop_reason == StopReason::LoadsRanAway) {
+    std::ostringstream line;
+    line << "the loads ran away at descent step " << result.active_set.runaway_step << " (f under the surface's own "
+         << "loads " << result.active_set.runaway_energy << ", lowest " << result.active_set.best_energy
+         << "): the fit is the state of step " << result.iterations << ", where f was lowest, not converged";
+    return line.str();
+  }
   if (result.stop_reason != StopReason::StepLimit) return "";
   std::ostringstream line;
   line << "stopped at the step limit after " << result.iterations << " descent steps, not converged";

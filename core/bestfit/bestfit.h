@@ -162,8 +162,8 @@ struct BestFitResult {
   // measured is never reported.
   bool angle_measured = false, surface_measured = false, residual_measured = false;
   // Why the descent stopped (descent_stop.h): converged_gain, stationary,
-  // step_limit, ...; failed or cancelled when a stage failed or was cancelled
-  // before its end. converged: is_converged(stop_reason).
+  // step_limit, loads_ran_away, ...; failed or cancelled when a stage failed
+  // or was cancelled before its end. converged: is_converged(stop_reason).
   StopReason stop_reason = StopReason::Failed;
   bool converged = false;
   double window_gain = -1;  // relative gain of f over the last window_steps steps (-1: fewer steps)
@@ -177,6 +177,11 @@ struct BestFitResult {
   // Figures of one method only.
   struct ActiveSetFigures {  // ReciprocalLBFGS, GaussNewton, the polish after CeresLineSearch
     int changes = 0;         // edges held at zero force or released (projector rebuilt)
+    // stop_reason loads_ran_away: the descent step where f under the
+    // state's own loads reached runaway_energy, and f of the state returned
+    // (the lowest, at step `iterations`); -1 and 0 otherwise.
+    int runaway_step = -1;
+    double runaway_energy = 0, best_energy = 0;
   } active_set;
   struct CeresFigures {
     int evaluations = 0;      // objective evaluations (one factorisation each)
@@ -206,7 +211,8 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options 
 std::string reached_figures(const BestFitResult& result);
 
 // "" unless the descent stopped at its step limit; then a line saying so,
-// with the gain of f over the last window_steps steps.
+// with the gain of f over the last window_steps steps. When the loads ran
+// away, the line says where, with f there and at the state returned.
 std::string step_limit_summary(const BestFitResult& result);
 
 }  // namespace voussoir

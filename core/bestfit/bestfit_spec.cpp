@@ -353,6 +353,9 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.stop.hausdorff_gain = number_or("stop_hausdorff_gain", options.stop.hausdorff_gain);
   if (!(options.stop.relative_gain >= 0) || !(options.stop.hausdorff_gain >= 0))
     in.fail("bestfit.stop_gain", "and stop_hausdorff_gain must be >= 0", "give a fraction, e.g. 1e-3");
+  options.stop.runaway_factor = number_or("stop_runaway_factor", options.stop.runaway_factor);
+  if (!(options.stop.runaway_factor == 0 || options.stop.runaway_factor >= 1))
+    in.fail("bestfit.stop_runaway_factor", "must be 0 (no such test) or >= 1", "give a factor, e.g. 10");
   options.ceres.rounds = whole_or("ceres_rounds", options.ceres.rounds, 1, 1000);
   options.ceres.initial_barrier = number_or("ceres_initial_barrier", options.ceres.initial_barrier);
   options.ceres.barrier_reduction = number_or("ceres_barrier_reduction", options.ceres.barrier_reduction);

@@ -12,6 +12,7 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::Fitted: return "fitted";
     case StopReason::StepLimit: return "step_limit";
     case StopReason::CheckpointFallback: return "checkpoint_fallback";
+    case StopReason::LoadsRanAway: return "loads_ran_away";
     case StopReason::Cancelled: return "cancelled";
     case StopReason::Failed: return "failed";
   }
@@ -39,6 +40,17 @@ bool GainWindow::record(double value) {
 double GainWindow::gain() const {
   if (window_ <= 0 || static_cast<int>(values_.size()) <= window_ || !(values_.front() > 0)) return -1;
   return (values_.front() - values_.back()) / values_.front();
+}
+
+RunawayStop::Seen RunawayStop::record(int step, double energy) {
+  last_step_ = step;
+  if (!std::isfinite(energy)) return lowest_step_ < 0 ? Seen::Higher : Seen::RanAway;
+  if (lowest_step_ < 0 || energy < lowest_) {
+    lowest_ = energy;
+    lowest_step_ = step;
+    return Seen::Lowest;
+  }
+  return factor_ > 0 && energy > factor_ * lowest_ ? Seen::RanAway : Seen::Higher;
 }
 
 bool HausdorffStop::record(int step, const Eigen::MatrixX2d& plan, const Eigen::VectorXd& heights) {

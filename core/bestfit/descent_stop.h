@@ -10,7 +10,12 @@
 //     two measurements (converged_hausdorff), or
 //   - no step along the descent direction lowers f (stationary), or
 //   - f fell to round-off (fitted).
-// Otherwise it ran out of steps (step_limit), was cancelled, or failed.
+// Otherwise it ran out of steps (step_limit), was cancelled, or failed; or
+// the loads ran away (loads_ran_away): f of a state under the loads of its
+// own surface rose above runaway_factor x the lowest such f of the descent,
+// because a descent that holds the loads within a step can walk towards a
+// surface that its own weight makes diverge (docs/bestfit.md, "Loads that run
+// away"); it then returns that lowest state.
 
 #include <Eigen/Core>
 #include <deque>
@@ -19,10 +24,12 @@
 
 namespace voussoir {
 
-enum class StopReason { ConvergedGain, ConvergedHausdorff, Stationary, Fitted, StepLimit, CheckpointFallback, Cancelled, Failed };
+enum class StopReason {
+  ConvergedGain, ConvergedHausdorff, Stationary, Fitted, StepLimit, CheckpointFallback, LoadsRanAway, Cancelled, Failed
+};
 
 // "converged_gain", "converged_hausdorff", "stationary", "fitted", "step_limit", "checkpoint_fallback",
-// "cancelled", "failed".
+// "loads_ran_away", "cancelled", "failed".
 const char* stop_reason_name(StopReason reason);
 bool is_converged(StopReason reason);
 
@@ -55,6 +62,28 @@ struct DescentStopOptions {
   int hausdorff_every = 0;      // steps between d_H measurements (0: none)
   double hausdorff_gain = 1e-2; // converged when d_H fell by less than this fraction since the last one
   DistanceOfSurface distance;   // measures d_H (needed when hausdorff_every > 0)
+  // The loads ran away when f under a state's own loads exceeds this many
+  // times the lowest such f so far (0: no such test). On the corner vault of
+  // issue 17 f went 2.9e-3 -> 0.69 -> 1e11 within 100 steps; no bundled
+  // example rises by more than 1.5 % above its lowest (docs/bestfit.md).
+  double runaway_factor = 10;
+};
+
+// The lowest f of a descent's states under their own loads, and the test that
+// the loads have run away from it (f above runaway_factor x the lowest, or not finite).
+class RunawayStop {
+ public:
+  explicit RunawayStop(double factor) : factor_(factor) {}
+  enum class Seen { Lowest, Higher, RanAway };
+  Seen record(int step, double energy);
+  int lowest_step() const { return lowest_step_; }  // -1 before the first record
+  double lowest() const { return lowest_; }
+  int last_step() const { return last_step_; }  // the step last recorded (-1: none)
+
+ private:
+  double factor_;
+  int lowest_step_ = -1, last_step_ = -1;
+  double lowest_ = 0;
 };
 
 // The relative gain of a decreasing sequence (f after each accepted step)

@@ -68,6 +68,11 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
   report["window_gain"] = result.window_gain;
   report["window_steps"] = result.window_steps;
   report["active_set_changes"] = result.active_set.changes;
+  if (result.stop_reason == StopReason::LoadsRanAway) {  // only then: other reports keep their keys
+    report["runaway_step"] = result.active_set.runaway_step;
+    report["runaway_energy"] = result.active_set.runaway_energy;
+    report["best_energy"] = result.active_set.best_energy;
+  }
   if (result.method_used == DescentMethod::MovingPlan) {
     report["largest_plan_move"] = result.moving_plan.largest_plan_move;
     report["raised_edges"] = result.moving_plan.raised_edges;

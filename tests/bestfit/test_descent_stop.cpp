@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -33,7 +34,25 @@ TEST(GainWindow, ConvergedOnlyWhenTheWindowGainedLessThanTheTolerance) {
   for (int k = 0; k < 10; ++k) EXPECT_FALSE(off.record(1));
 }
 
+TEST(RunawayStop, RanAwayOnlyAboveTheFactorTimesTheLowest) {
+  RunawayStop stop(10);
+  EXPECT_EQ(stop.lowest_step(), -1);
+  EXPECT_EQ(stop.record(0, 5), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(stop.record(1, 2), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(stop.record(2, 20), RunawayStop::Seen::Higher);   // exactly 10 x: not yet
+  EXPECT_EQ(stop.record(3, 20.001), RunawayStop::Seen::RanAway);
+  EXPECT_EQ(stop.record(4, std::nan("")), RunawayStop::Seen::RanAway);  // not finite
+  EXPECT_EQ(stop.lowest_step(), 1);
+  EXPECT_EQ(stop.lowest(), 2);
+  EXPECT_EQ(stop.last_step(), 4);
+  RunawayStop off(0);
+  EXPECT_EQ(off.record(0, 1), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(off.record(1, 1e300), RunawayStop::Seen::Higher);
+}
+
 TEST(StopReason, NamesAndConvergence) {
+  EXPECT_STREQ(stop_reason_name(StopReason::LoadsRanAway), "loads_ran_away");
+  EXPECT_FALSE(is_converged(StopReason::LoadsRanAway));
   EXPECT_STREQ(stop_reason_name(StopReason::ConvergedGain), "converged_gain");
   EXPECT_STREQ(stop_reason_name(StopReason::StepLimit), "step_limit");
   EXPECT_STREQ(stop_reason_name(StopReason::Cancelled), "cancelled");
@@ -105,6 +124,32 @@ TEST(DescentStop, EveryMethodReportsWhyItStopped) {
     if (reason == "step_limit") EXPECT_GE(result.iterations, 40) << method;
     if (reason != "step_limit") EXPECT_GT(result.iterations, 0) << method;
   }
+}
+
+// stop_runaway_factor 1: the first state whose f under its own loads is
+// above the lowest so far ends the descent, as loads that run away would
+// (factor 10), and the fit is that lowest state: written, in equilibrium
+// with its loads, and reported as such.
+TEST(DescentStop, LoadsRanAwayReturnsTheLowestState) {
+  Scene scene = dome(R"(, "max_iterations": 1000, "gauss_newton_polish": 0, "stop_window": 0, "stop_runaway_factor": 1)");
+  const BestFitResult result = solve_scene_bestfit(scene, "dome.json");
+  ASSERT_TRUE(result.success) << result.message;
+  ASSERT_EQ(result.stop_reason, StopReason::LoadsRanAway) << "f never rose on the dome: " << result.iterations;
+  EXPECT_FALSE(scene.report["converged"].get<bool>());
+  EXPECT_EQ(scene.report["stop_reason"].get<std::string>(), "loads_ran_away");
+  EXPECT_LT(result.iterations, result.active_set.runaway_step);
+  EXPECT_EQ(scene.report["runaway_step"].get<int>(), result.active_set.runaway_step);
+  EXPECT_GT(result.active_set.runaway_energy, result.active_set.best_energy);
+  EXPECT_LE(result.max_relative_residual, 1e-6);
+  EXPECT_NE(step_limit_summary(result).find("the loads ran away at descent step"), std::string::npos);
+
+  // The default factor (10) never stops this dome: the keys are absent.
+  Scene plain = dome(R"(, "max_iterations": 1000, "gauss_newton_polish": 0, "stop_window": 0)");
+  const BestFitResult kept = solve_scene_bestfit(plain, "dome.json");
+  ASSERT_TRUE(kept.success) << kept.message;
+  EXPECT_NE(kept.stop_reason, StopReason::LoadsRanAway);
+  EXPECT_FALSE(plain.report.contains("runaway_step"));
+  EXPECT_EQ(kept.active_set.runaway_step, -1);
 }
 
 // The moving-plan descent ends on its window, its budget or a steepest-descent
