@@ -566,8 +566,8 @@ void equilibrium_verdict(const BestFitOptions& options, BestFitResult& result) {
   message << "the result is not in equilibrium with its own loads: max relative residual "
           << result.max_relative_residual << " (tolerance " << options.max_relative_residual << ")";
   if (result.max_relative_residual > 1)  // not round-off: the heights ran away under their own weight
-    message << ": the loads ran away, the surface cannot carry its own weight (stop_runaway_factor, "
-            << options.stop.runaway_factor << ", stops the descent before they do; 0 turns that off)";
+    message << ": the loads ran away, the surface cannot carry its own weight"
+            << (options.stop.runaway_factor > 0 ? "" : " (stop_runaway_factor 0: e.g. 10 stops the descent before they do)");
   result.success = false;
   result.message = message.str();
 }

@@ -71,7 +71,8 @@ struct BestFitOptions {
   double absolute_tolerance = 1e-20;  // stop when f falls below this fraction of f after the scale fit
   // When the descent has converged (descent_stop.h): f gained less than 0.3 %
   // over 50 steps at one active set; d_H measured every stop.hausdorff_every
-  // steps (0: off). best_fit sets stop.distance.
+  // steps (0: off); the loads ran away when f under a state's own loads
+  // exceeds stop.runaway_factor (10) x its lowest. best_fit sets stop.distance.
   DescentStopOptions stop;
   // Between iterations of every stage ("least-squares reciprocal diagrams",
   // "descent", "last pass"); returning false stops with success = false,

@@ -150,6 +150,10 @@ TEST(DescentStop, LoadsRanAwayReturnsTheLowestState) {
   EXPECT_NE(kept.stop_reason, StopReason::LoadsRanAway);
   EXPECT_FALSE(plain.report.contains("runaway_step"));
   EXPECT_EQ(kept.active_set.runaway_step, -1);
+
+  // A factor in (0, 1) would stop at once on any state: bad input.
+  Scene bad = dome(R"(, "stop_runaway_factor": 0.5)");
+  EXPECT_THROW(solve_scene_bestfit(bad, "dome.json"), InputError);
 }
 
 // The moving-plan descent ends on its window, its budget or a steepest-descent
