@@ -65,7 +65,7 @@ struct DescentStopOptions {
   // The loads ran away when f under a state's own loads exceeds this many
   // times the lowest such f so far (0: no such test). On the corner vault of
   // issue 17 f went 2.9e-3 -> 0.69 -> 1e11 within 100 steps; no bundled
-  // example rises by more than 1.5 % above its lowest (docs/bestfit.md).
+  // example rises by more than 9.7 % above its lowest (docs/bestfit.md).
   double runaway_factor = 10;
 };
 
