@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +22,7 @@
 #include "core/bestfit/off_mesh.h"
 #include "core/bestfit/ply_mesh.h"
 #include "core/input_error.h"
+#include "core/parallel_jobs.h"
 
 namespace voussoir {
 
@@ -31,16 +34,66 @@ Eigen::VectorXd HeightTarget::heights(const Eigen::MatrixXd& points) const {
 
 namespace {
 
+// The last arguments and value of one function on this thread: a formula
+// that repeats a call (Tristar's atan2(y, x), hypot(x, y) and cos(3 atan2)
+// three times each) pays for it once per point. Arguments are compared bit
+// for bit (atan2(+0, -1) = pi, atan2(-0, -1) = -pi), so the value returned
+// is the one the function gives: results do not change.
+struct LastCall {
+  std::uint64_t a = 0, b = 0;
+  double value = 0;
+  bool valid = false;
+};
+
+std::uint64_t bits_of(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+template <double (*F)(double)>
+double remembered(double v) {
+  thread_local LastCall last;
+  const std::uint64_t a = bits_of(v);
+  if (!last.valid || last.a != a) last = {a, 0, F(v), true};
+  return last.value;
+}
+
+template <double (*F)(double, double)>
+double remembered(double v, double w) {
+  thread_local LastCall last;
+  const std::uint64_t a = bits_of(v), b = bits_of(w);
+  if (!last.valid || last.a != a || last.b != b) last = {a, b, F(v, w), true};
+  return last.value;
+}
+
+double sin_of(double v) { return std::sin(v); }
+double cos_of(double v) { return std::cos(v); }
+double tan_of(double v) { return std::tan(v); }
+double exp_of(double v) { return std::exp(v); }
+double atan2_of(double y, double x) { return std::atan2(y, x); }
+double hypot_of(double x, double y) { return std::hypot(x, y); }
+
+// The variables, constant and functions of a formula target on `parser`
+// (muparser's own sin, cos, tan and exp are these std functions too).
+void define_formula(mu::Parser& parser, double* x, double* y, const std::string& formula) {
+  parser.DefineVar("x", x);
+  parser.DefineVar("y", y);
+  parser.DefineConst("pi", M_PI);
+  parser.DefineFun("sin", remembered<sin_of>);
+  parser.DefineFun("cos", remembered<cos_of>);
+  parser.DefineFun("tan", remembered<tan_of>);
+  parser.DefineFun("exp", remembered<exp_of>);
+  parser.DefineFun("atan2", remembered<atan2_of>);
+  parser.DefineFun("hypot", remembered<hypot_of>);
+  parser.SetExpr(formula);
+}
+
 class FormulaTarget : public HeightTarget {
  public:
   FormulaTarget(const std::string& formula, const std::string& source) : formula_(formula) {
     try {
-      parser_.DefineVar("x", &x_);
-      parser_.DefineVar("y", &y_);
-      parser_.DefineConst("pi", M_PI);
-      parser_.DefineFun("atan2", static_cast<double (*)(double, double)>(std::atan2));
-      parser_.DefineFun("hypot", static_cast<double (*)(double, double)>(std::hypot));
-      parser_.SetExpr(formula);
+      define_formula(parser_, &x_, &y_, formula);
       x_ = 0.1234;
       y_ = 0.4321;
       parser_.Eval();  // parses, so that errors surface here and not mid-solve
@@ -54,9 +107,33 @@ class FormulaTarget : public HeightTarget {
     y_ = y;
     return parser_.Eval();
   }
+  // Many points (the dense plan mesh's curvature samples: 19 per triangle)
+  // on two threads, each with its own parser of the same formula: the same
+  // byte code on the same points, so the same heights.
+  Eigen::VectorXd heights(const Eigen::MatrixXd& points) const override {
+    const Eigen::Index n = points.rows();
+    if (n < kPointsForThreads) return HeightTarget::heights(points);
+    Eigen::VectorXd result(n);
+    const Eigen::Index half = n / 2;
+    auto range = [&](Eigen::Index begin, Eigen::Index end) {
+      double x = 0, y = 0;
+      mu::Parser parser;
+      define_formula(parser, &x, &y, formula_);
+      for (Eigen::Index i = begin; i < end; ++i) {
+        x = points(i, 0);
+        y = points(i, 1);
+        result(i) = parser.Eval();
+      }
+    };
+    run_parallel_jobs({[&] { range(0, half); }, [&] { range(half, n); }},
+                      {static_cast<double>(half), static_cast<double>(n - half)});
+    return result;
+  }
   std::string description() const override { return "formula " + formula_; }
 
  private:
+  // Below this a second thread (about 50 microseconds) and parser do not pay.
+  static constexpr Eigen::Index kPointsForThreads = 4096;
   std::string formula_;
   mutable double x_ = 0, y_ = 0;
   mutable mu::Parser parser_;

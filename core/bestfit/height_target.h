@@ -26,8 +26,10 @@ class HeightTarget {
   virtual double height(double x, double y) const = 0;
   // What the target is, for reports ("formula 1 - x^2", "mesh target.obj").
   virtual std::string description() const = 0;
-  // Heights at the plan positions of the rows of `points` (#P by >= 2).
-  Eigen::VectorXd heights(const Eigen::MatrixXd& points) const;
+  // Heights at the plan positions of the rows of `points` (#P by >= 2):
+  // height() at each, unless a target evaluates many points faster (a
+  // formula: on two threads), always to the same values.
+  virtual Eigen::VectorXd heights(const Eigen::MatrixXd& points) const;
 };
 
 // Throws InputError(source, "bestfit.target.formula", ...) when the formula

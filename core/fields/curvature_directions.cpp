@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "core/parallel_jobs.h"
 
 namespace voussoir {
 namespace {
@@ -99,40 +100,57 @@ CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const Hei
   result.k_max.resize(T);
   result.k_min.resize(T);
   result.min_direction.resize(T);
-  Fitting fitting;
-  std::vector<Kernel::Point_3> samples(plan_jet ? 0 : offsets.size());
-  Eigen::VectorXd heights(offsets.size());
+  // Every triangle's samples first, so that the target evaluates them in one
+  // call (a formula on two threads: most of this stage's time).
+  const Eigen::Index S = static_cast<Eigen::Index>(offsets.size());
+  Eigen::MatrixXd points(T * S, 2);
+  Eigen::VectorXd radius(T);
   for (Eigen::Index t = 0; t < T; ++t) {
     const Eigen::Vector2d a = mesh.vertices.row(mesh.triangles(t, 0));
     const Eigen::Vector2d b = mesh.vertices.row(mesh.triangles(t, 1));
     const Eigen::Vector2d c = mesh.vertices.row(mesh.triangles(t, 2));
     const Eigen::Vector2d centre = (a + b + c) / 3;
-    const double r = options.radius_factor * std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    for (size_t k = 0; k < offsets.size(); ++k) {
-      const Eigen::Vector2d p = centre + r * offsets[k];
-      heights[k] = target.height(p.x(), p.y());
-      if (!plan_jet) samples[k] = Kernel::Point_3(p.x(), p.y(), heights[k]);
-    }
-    Curvature curvature;
-    if (plan_jet) {
-      const Eigen::Matrix<double, 6, 1> j = jet * heights;  // in units of the sample radius r
-      curvature = graph_curvature(j[1] / r, j[2] / r, 2 * j[3] / (r * r), j[4] / (r * r), 2 * j[5] / (r * r));
-    } else {
-      curvature = cgal_curvature(fitting, samples, options.jet_degree, options.monge_degree);
-    }
-    if (!std::isfinite(curvature.k_max) || !std::isfinite(curvature.k_min) || !std::isfinite(curvature.min_angle))
-      throw NumericalFailure("curvature_directions: the jet fit at triangle " + std::to_string(t) + " (" +
-                             std::to_string(centre.x()) + ", " + std::to_string(centre.y()) +
-                             ") gave non-finite curvatures; is the target defined there?");
-    double angle = curvature.min_angle;
-    if (angle < 0) angle += M_PI;
-    if (angle >= M_PI) angle -= M_PI;
-    result.k_max[t] = curvature.k_max;
-    result.k_min[t] = curvature.k_min;
-    result.gaussian[t] = curvature.k_max * curvature.k_min;
-    result.min_direction[t] = angle;
-    if (result.gaussian[t] < 0) ++result.anticlastic;
+    radius[t] = options.radius_factor * std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    for (Eigen::Index k = 0; k < S; ++k) points.row(t * S + k) = (centre + radius[t] * offsets[k]).transpose();
   }
+  const Eigen::VectorXd heights = target.heights(points);
+  auto fit = [&](Eigen::Index begin, Eigen::Index end) {
+    Fitting fitting;
+    std::vector<Kernel::Point_3> samples(plan_jet ? 0 : offsets.size());
+    Eigen::VectorXd local(S);  // a vector of its own, as before the batching: the product's operands unchanged
+    for (Eigen::Index t = begin; t < end; ++t) {
+      const double r = radius[t];
+      local = heights.segment(t * S, S);
+      Curvature curvature;
+      if (plan_jet) {
+        const Eigen::Matrix<double, 6, 1> j = jet * local;  // in units of the sample radius r
+        curvature = graph_curvature(j[1] / r, j[2] / r, 2 * j[3] / (r * r), j[4] / (r * r), 2 * j[5] / (r * r));
+      } else {
+        for (Eigen::Index k = 0; k < S; ++k) samples[k] = Kernel::Point_3(points(t * S + k, 0), points(t * S + k, 1), heights[t * S + k]);
+        curvature = cgal_curvature(fitting, samples, options.jet_degree, options.monge_degree);
+      }
+      if (!std::isfinite(curvature.k_max) || !std::isfinite(curvature.k_min) || !std::isfinite(curvature.min_angle)) {
+        const Eigen::Vector2d centre = points.row(t * S).transpose();  // offsets[0] is the centre
+        throw NumericalFailure("curvature_directions: the jet fit at triangle " + std::to_string(t) + " (" +
+                               std::to_string(centre.x()) + ", " + std::to_string(centre.y()) +
+                               ") gave non-finite curvatures; is the target defined there?");
+      }
+      double angle = curvature.min_angle;
+      if (angle < 0) angle += M_PI;
+      if (angle >= M_PI) angle -= M_PI;
+      result.k_max[t] = curvature.k_max;
+      result.k_min[t] = curvature.k_min;
+      result.gaussian[t] = curvature.k_max * curvature.k_min;
+      result.min_direction[t] = angle;
+    }
+  };
+  // Plan jets of the triangles are independent: two halves on two threads
+  // (the first half's error, if any, is the one a single pass meets first).
+  // CGAL's fitting stays on one thread.
+  const Eigen::Index half = plan_jet ? T / 2 : T;
+  run_parallel_jobs({[&] { fit(0, half); }, [&] { fit(half, T); }},
+                    {static_cast<double>(half), static_cast<double>(T - half)}, {/*min_cost_for_thread=*/2000});
+  result.anticlastic = static_cast<int>((result.gaussian.array() < 0).count());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
