@@ -99,6 +99,29 @@ double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
   return (p - a - s * d).norm();
 }
 
+// Whether p is closer than `margin` to a segment of the domain's boundary:
+// domain.boundary_distance(p) < margin, the segments whose bounding box
+// (grown by a little more than margin) misses p skipped, as their distance
+// cannot come out below margin.
+bool near_boundary(const PlanDomain& domain, const Eigen::Vector2d& p, double margin) {
+  const double reach = margin * (1 + 1e-6);
+  auto near_loop = [&](const std::vector<Eigen::Vector2d>& loop) {
+    for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const Eigen::Vector2d& a = loop[j];
+      const Eigen::Vector2d& b = loop[i];
+      if (p.x() < std::min(a.x(), b.x()) - reach || p.x() > std::max(a.x(), b.x()) + reach ||
+          p.y() < std::min(a.y(), b.y()) - reach || p.y() > std::max(a.y(), b.y()) + reach)
+        continue;
+      if (segment_distance(p, a, b) < margin) return true;
+    }
+    return false;
+  };
+  if (near_loop(domain.outer)) return true;
+  for (const auto& hole : domain.holes)
+    if (near_loop(hole)) return true;
+  return false;
+}
+
 // Interior points on a triangular lattice of the given spacing, kept 0.6
 // spacing away from the boundary and from the polylines, so that its
 // (equilateral) triangles already meet the criteria and the mesher only
@@ -111,7 +134,7 @@ std::vector<Point> lattice_points(const PlanDomain& domain, const PlanMeshConstr
   for (int j = 0; lo.y() + j * row <= hi.y(); ++j)
     for (int i = 0; lo.x() + (i + 0.5 * (j % 2)) * spacing <= hi.x(); ++i) {
       const Eigen::Vector2d p(lo.x() + (i + 0.5 * (j % 2)) * spacing, lo.y() + j * row);
-      if (!domain.contains(p) || domain.boundary_distance(p) < margin) continue;
+      if (!domain.contains(p) || near_boundary(domain, p, margin)) continue;
       bool clear = true;
       for (const auto* polylines : {&constraints.features, &constraints.supported_curves})
         for (const auto& polyline : *polylines)

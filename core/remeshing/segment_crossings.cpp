@@ -68,14 +68,31 @@ std::vector<std::array<int, 2>> crossing_edge_pairs(const std::vector<Eigen::Vec
   return pairs;
 }
 
+// The pairs crossing_edge_pairs would test with `affected` marked are those
+// of an affected edge and another alive edge whose closed bounding boxes
+// overlap: tested here directly, without copying and sorting every alive
+// edge per call (one call per tried merge, collapse and retraction).
 bool alive_edges_planar(const std::vector<Eigen::Vector2d>& points, const std::vector<std::array<int, 2>>& edges,
                         const std::vector<char>& alive, const std::vector<int>& affected) {
-  std::vector<std::array<int, 2>> kept;
-  std::vector<int> index(edges.size(), -1), only;
-  for (size_t e = 0; e < edges.size(); ++e)
-    if (alive[e]) index[e] = static_cast<int>(kept.size()), kept.push_back(edges[e]);
-  for (int e : affected) only.push_back(index[e]);
-  return crossing_edge_pairs(points, kept, only).empty();
+  auto box = [&](int e, double& x_lo, double& x_hi, double& y_lo, double& y_hi) {
+    const Eigen::Vector2d& a = points[edges[e][0]];
+    const Eigen::Vector2d& b = points[edges[e][1]];
+    x_lo = std::min(a.x(), b.x()), x_hi = std::max(a.x(), b.x());
+    y_lo = std::min(a.y(), b.y()), y_hi = std::max(a.y(), b.y());
+  };
+  for (int s : affected) {
+    if (points[edges[s][0]] == points[edges[s][1]]) return false;
+    double sx_lo, sx_hi, sy_lo, sy_hi;
+    box(s, sx_lo, sx_hi, sy_lo, sy_hi);
+    for (size_t t = 0; t < edges.size(); ++t) {
+      if (!alive[t] || static_cast<int>(t) == s) continue;
+      double tx_lo, tx_hi, ty_lo, ty_hi;
+      box(static_cast<int>(t), tx_lo, tx_hi, ty_lo, ty_hi);
+      if (tx_lo > sx_hi || tx_hi < sx_lo || ty_lo > sy_hi || ty_hi < sy_lo) continue;
+      if (offend(points, edges[s], edges[t])) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace voussoir
