@@ -71,7 +71,8 @@ std::vector<std::array<int, 2>> crossing_edge_pairs(const std::vector<Eigen::Vec
 // The pairs crossing_edge_pairs would test with `affected` marked are those
 // of an affected edge and another alive edge whose closed bounding boxes
 // overlap: tested here directly, without copying and sorting every alive
-// edge per call (one call per tried merge, collapse and retraction).
+// edge per call (one call per tried merge, collapse and retraction). No
+// affected edge: every pair, as crossing_edge_pairs with none marked.
 bool alive_edges_planar(const std::vector<Eigen::Vector2d>& points, const std::vector<std::array<int, 2>>& edges,
                         const std::vector<char>& alive, const std::vector<int>& affected) {
   auto box = [&](int e, double& x_lo, double& x_hi, double& y_lo, double& y_hi) {
@@ -80,6 +81,12 @@ bool alive_edges_planar(const std::vector<Eigen::Vector2d>& points, const std::v
     x_lo = std::min(a.x(), b.x()), x_hi = std::max(a.x(), b.x());
     y_lo = std::min(a.y(), b.y()), y_hi = std::max(a.y(), b.y());
   };
+  if (affected.empty()) {  // crossing_edge_pairs marks every edge then: the whole graph is checked
+    std::vector<std::array<int, 2>> kept;
+    for (size_t e = 0; e < edges.size(); ++e)
+      if (alive[e]) kept.push_back(edges[e]);
+    return crossing_edge_pairs(points, kept).empty();
+  }
   for (int s : affected) {
     if (points[edges[s][0]] == points[edges[s][1]]) return false;
     double sx_lo, sx_hi, sy_lo, sy_hi;

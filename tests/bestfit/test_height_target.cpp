@@ -29,6 +29,25 @@ TEST(HeightTarget, FormulaEvaluates) {
       EXPECT_NEAR(target->height(x, y), 0.3 * (1 - x * x - y * y) + std::sin(M_PI * x), 1e-14);
 }
 
+// Many points go to two threads with parsers of their own, and repeated calls
+// are remembered: the heights must be the ones height() gives, bit for bit,
+// on the signed zeros where atan2 jumps too.
+TEST(HeightTarget, FormulaHeightsOfManyPointsEqualHeightBitForBit) {
+  const auto target = make_formula_target(
+      "0.8*(1 - (hypot(x,y)/(1 + 0.4*cos(3*atan2(y,x))))^2) + 0.1*sin(x)*sin(x) + exp(-y)*tan(0.1*x) + 0.05*atan2(y,x)", "test");
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  Eigen::MatrixXd points(10000, 2);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) points.row(i) << coordinate(random), coordinate(random);
+  points.row(10) << -1, 0.0;
+  points.row(11) << -1, -0.0;  // atan2(-0, -1) = -pi after atan2(+0, -1) = pi
+  points.row(12) = points.row(13) = points.row(14);  // the same point again
+  const Eigen::VectorXd heights = target->heights(points);
+  ASSERT_EQ(heights.size(), points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) EXPECT_EQ(heights[i], target->height(points(i, 0), points(i, 1))) << i;
+  EXPECT_NE(heights[10], heights[11]);
+}
+
 TEST(HeightTarget, BadFormulaIsAnInputError) {
   EXPECT_THROW(make_formula_target("1 + z", "test.json"), InputError);
   EXPECT_THROW(make_formula_target("1 + (x", "test.json"), InputError);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace voussoir {
 namespace {
@@ -59,6 +60,37 @@ PlanGraph grid_graph(int n) {
       }
     }
   return g;
+}
+
+// alive_edges_planar tests the affected edges directly: it must agree with
+// crossing_edge_pairs over the alive edges with the affected ones marked, on
+// random graphs on a small integer lattice (many collinear overlaps, shared
+// ends, repeats and touches), some edges dead.
+TEST(SegmentCrossings, AliveEdgesPlanarAgreesWithThePairsOfTheAffectedEdges) {
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> coordinate(0, 4), vertex(0, 11), coin(0, 3);
+  int planar = 0, not_planar = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Points p;
+    for (int v = 0; v < 12; ++v) p.emplace_back(coordinate(random), coordinate(random));
+    Edges edges;
+    std::vector<char> alive;
+    for (int e = 0; e < 8; ++e) edges.push_back({vertex(random), vertex(random)}), alive.push_back(coin(random) > 0);
+    std::vector<int> affected;
+    Edges kept;
+    std::vector<int> index(edges.size(), -1), only;
+    for (size_t e = 0; e < edges.size(); ++e)
+      if (alive[e]) {
+        index[e] = static_cast<int>(kept.size());
+        kept.push_back(edges[e]);
+        if (coin(random) == 0) affected.push_back(static_cast<int>(e)), only.push_back(index[e]);
+      }
+    const bool expected = crossing_edge_pairs(p, kept, only).empty();  // none marked: every pair
+    ASSERT_EQ(alive_edges_planar(p, edges, alive, affected), expected) << trial;
+    (expected ? planar : not_planar) += 1;
+  }
+  EXPECT_GT(planar, 20);
+  EXPECT_GT(not_planar, 20);
 }
 
 TEST(PlanarFaces, GridHasItsSquaresAndOneOuterCycle) {
