@@ -8,6 +8,12 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git ccache
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libeigen3-dev libsuitesparse-dev
+  # OpenBLAS (serial: no threads of its own on a shared machine) as the BLAS
+  # behind CHOLMOD's supernodal factorisations: Debian's ATLAS is built for
+  # generic x86-64, OpenBLAS picks the CPU's kernels at run time; the
+  # rigid-block LP's barrier on the 1,214-block vault is ~1.8x faster with it
+  # (docs/stability.md).
+  libopenblas0-serial
   libceres-dev libgoogle-glog-dev libgflags-dev
   libopenmesh-dev
   libglfw3-dev libglm-dev libosmesa6-dev python3-glad

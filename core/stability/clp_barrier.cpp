@@ -1,5 +1,7 @@
 #include "core/stability/clp_barrier.h"
 
+#include "core/stability/clp_supernodal_cholesky.h"
+
 #include <cholmod.h>
 #include <coin/ClpCholeskyBase.hpp>
 #include <coin/ClpEventHandler.hpp>
@@ -13,39 +15,17 @@ namespace {
 
 // CLP's Cholesky with the fill-reducing permutation from CHOLMOD's analysis
 // of the pattern of A D A^T (the same pattern CLP's own ordering sees).
-class CholmodOrderedCholesky : public ClpCholeskyBase {
+class CholmodOrderedCholesky : public PatternOrderedCholesky {
  public:
   explicit CholmodOrderedCholesky(ClpBarrierResult* figures) : figures_(figures) {}
   ClpCholeskyBase* clone() const override { return new CholmodOrderedCholesky(*this); }
 
-  int order(ClpInterior* model) override {
-    model_ = model;
-    // CLP orders tiny problems without its minimum degree either.
-    if (model->numberRows() <= 6) return ClpCholeskyBase::order(model);
-    // The upper triangle of A D A^T by rows, diagonal first.
-    if (preOrder(false, true, false)) return -1;
-    permute_ = new int[numberRows_];
-    permuteInverse_ = new int[numberRows_];
-    const bool ordered = cholmod_permutation();
-    delete[] choleskyRow_;
-    choleskyRow_ = nullptr;
-    delete[] choleskyStart_;
-    choleskyStart_ = nullptr;
-    if (!ordered) return 1;
-    for (int k = 0; k < numberRows_; ++k) permuteInverse_[permute_[k]] = k;
-    return 0;
-  }
-
  private:
   // permute_[k] = the row in position k; false when CHOLMOD fails.
-  bool cholmod_permutation() {
+  bool order_pattern() override {
     cholmod_common common;
     cholmod_start(&common);
-    common.nmethods = 3;
-    common.method[0].ordering = CHOLMOD_AMD;
-    common.method[1].ordering = CHOLMOD_METIS;
-    common.method[2].ordering = CHOLMOD_NESDIS;
-    common.postorder = 1;
+    choose_least_fill_orderings(common);
     common.supernodal = CHOLMOD_SIMPLICIAL;
     cholmod_sparse pattern;
     std::memset(&pattern, 0, sizeof(pattern));
@@ -87,14 +67,19 @@ ClpBarrierResult solve_clp_barrier(ClpSimplex& model, const ClpBarrierOptions& o
   // As ClpSolve sets it for the barrier.
   if (barrier.numberRows() + barrier.numberColumns() > 10000) barrier.setMaximumBarrierIterations(1000);
   // The barrier owns it; kept to read the factor's size.
-  ClpCholeskyBase* cholesky = options.ordering == ClpBarrierOptions::Ordering::Cholmod
+  ClpCholeskyBase* cholesky = options.factorisation == ClpBarrierOptions::Factorisation::CholmodSupernodal
+                                  ? new_supernodal_cholesky(&result)
+                              : options.ordering == ClpBarrierOptions::Ordering::Cholmod
                                   ? new CholmodOrderedCholesky(&result)
                                   : new ClpCholeskyBase();
   barrier.setCholesky(cholesky);
   barrier.scaling(0);
   barrier.primalDual();
   result.iterations = barrier.numberIterations();
-  result.factor_entries = cholesky->size();
+  // CLP's stored factor, or CHOLMOD's supernodal one.
+  result.factor_entries = options.factorisation == ClpBarrierOptions::Factorisation::CholmodSupernodal
+                              ? result.factor_nonzeros
+                              : cholesky->size();
   barrier.returnModel(model);
   result.status = model.status();
   return result;

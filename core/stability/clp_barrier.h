@@ -16,6 +16,10 @@ struct ClpBarrierOptions {
   // CHOLMOD's best of AMD, METIS, NESDIS; or CLP's own ordering (as
   // ClpSolve::useBarrierNoCross does).
   enum class Ordering { Cholmod, Clp } ordering = Ordering::Cholmod;
+  // CLP's own LDL^T in that ordering, or CHOLMOD's supernodal LL^T in the
+  // least-fill ordering of its analysis (clp_supernodal_cholesky.h; the
+  // ordering field is then unused).
+  enum class Factorisation { Clp, CholmodSupernodal } factorisation = Factorisation::Clp;
 };
 
 struct ClpBarrierResult {
@@ -28,6 +32,9 @@ struct ClpBarrierResult {
   // Entries CLP stored for the factor with either ordering (its dense
   // trailing block counted whole): the ordering's fill as CLP sees it.
   double factor_entries = 0;
+  // Factorisation::CholmodSupernodal: barrier iterations factorised by
+  // CHOLMOD, and by CLP's own (a pivot CHOLMOD found not positive).
+  int cholmod_factorisations = 0, clp_factorisations = 0;
 };
 
 // Inputs:

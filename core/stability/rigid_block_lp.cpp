@@ -114,6 +114,7 @@ bool within_bounds(ClpSimplex& model, double tolerance) {
 struct SolveCounts {
   int discarded_iterations = 0;
   double factor_flops = 0, factor_entries = 0;
+  int cholmod_factorisations = 0, clp_factorisations = 0;
 };
 
 // The barrier with presolve and crossover, from scratch: a vertex, and a
@@ -139,12 +140,15 @@ void cross_over_unless_feasible(ClpSimplex& model, const ClpProgramme& programme
 SolveCounts solve_by_method(ClpSimplex& model, const ClpProgramme& programme, RigidBlockLp::Method method) {
   using M = RigidBlockLp::Method;
   SolveCounts counts;
-  if (method == M::BarrierNoPresolve || method == M::BarrierClpOrdering) {
+  if (method == M::BarrierNoPresolve || method == M::BarrierClpOrdering || method == M::BarrierSupernodal) {
     ClpBarrierOptions barrier;
     if (method == M::BarrierClpOrdering) barrier.ordering = ClpBarrierOptions::Ordering::Clp;
+    if (method == M::BarrierSupernodal) barrier.factorisation = ClpBarrierOptions::Factorisation::CholmodSupernodal;
     const ClpBarrierResult figures = solve_clp_barrier(model, barrier);
     counts.factor_flops = figures.factor_flops;
     counts.factor_entries = figures.factor_entries;
+    counts.cholmod_factorisations = figures.cholmod_factorisations;
+    counts.clp_factorisations = figures.clp_factorisations;
     cross_over_unless_feasible(model, programme, counts);
     return counts;
   }
@@ -187,6 +191,8 @@ RigidBlockLpSolution read_solution(const ClpSimplex& model, const RigidBlockLp& 
   solution.rows = layout.equations;
   solution.factor_flops = counts.factor_flops;
   solution.factor_entries = counts.factor_entries;
+  solution.cholmod_factorisations = counts.cholmod_factorisations;
+  solution.clp_factorisations = counts.clp_factorisations;
   solution.columns = 3 * layout.contacts + layout.extra;
   const double* alpha = model.primalColumnSolution();
   const auto& signs = kEdgeSigns[lp.inscribed_pyramid ? 1 : 0];

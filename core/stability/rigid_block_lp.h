@@ -29,19 +29,23 @@ struct RigidBlockLp {
   // How CLP solves it from scratch (bench_stand BENCH_STAND_METHODS=all
   // times each). Default: the barrier without presolve or crossover (the
   // verdict and the forces need a feasible point, not a vertex), its normal
-  // equations in CLP's own ordering (clp_barrier.h); BarrierNoPresolve is the
-  // same ordered by CHOLMOD (the same fill on the 1,214-block vault, no gain
-  // measured), BarrierClpSolve the same through ClpSolve::useBarrierNoCross.
+  // equations factorised by CHOLMOD's supernodal LL^T
+  // (clp_supernodal_cholesky.h; 1.8x faster on the 1,214-block vault with
+  // OpenBLAS, docs/stability.md); BarrierClpOrdering is the same barrier
+  // with CLP's own factorisation and ordering, BarrierNoPresolve CLP's
+  // factorisation ordered by CHOLMOD (the same fill, no gain measured),
+  // BarrierClpSolve CLP's through ClpSolve::useBarrierNoCross.
   enum class Method {
     BarrierCrossover,
     Barrier,
     BarrierNoPresolve,
     BarrierClpOrdering,
+    BarrierSupernodal,
     BarrierClpSolve,
     Dual,
     Primal,
     DualNoPresolve
-  } method = Method::BarrierClpOrdering;
+  } method = Method::BarrierSupernodal;
   // Warm start: when it holds the basis status of an LP with the same
   // columns, the primal simplex starts from it; an optimal solve leaves its
   // basis here (an empty vector: barrier from scratch, then keep the basis).
@@ -64,8 +68,12 @@ struct RigidBlockLpSolution {
   // CHOLMOD's flops per factorisation of the barrier's normal equations (0
   // when another method solved it).
   double factor_flops = 0;
-  // Entries of CLP's stored factor (clp_barrier.h; 0 likewise).
+  // Entries of CLP's stored factor (clp_barrier.h; 0 likewise), or of
+  // CHOLMOD's with Method::BarrierSupernodal.
   double factor_entries = 0;
+  // Method::BarrierSupernodal: factorisations by CHOLMOD and by CLP's own
+  // (its fallback).
+  int cholmod_factorisations = 0, clp_factorisations = 0;
 };
 
 RigidBlockLpSolution solve_rigid_block_lp(const RigidBlockSystem& system, const RigidBlockLp& lp);

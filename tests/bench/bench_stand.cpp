@@ -85,7 +85,8 @@ void method_rows(const std::string& name, const BlockAssembly& blocks, double mu
   const std::pair<M, const char*> methods[] = {
       {M::BarrierCrossover, "barrier+crossover"}, {M::Barrier, "barrier"},
       {M::BarrierClpSolve, "barrier, ClpSolve"},   {M::BarrierClpOrdering, "barrier, CLP order"},
-      {M::BarrierNoPresolve, "barrier, CHOLMOD order"}, {M::Dual, "dual"},
+      {M::BarrierNoPresolve, "barrier, CHOLMOD order"}, {M::BarrierSupernodal, "barrier, supernodal"},
+      {M::Dual, "dual"},
       {M::DualNoPresolve, "dual, no presolve"},   {M::Primal, "primal/sprint"}};
   const char* only = std::getenv("BENCH_STAND_METHODS");
   for (auto objective :
@@ -102,12 +103,15 @@ void method_rows(const std::string& name, const BlockAssembly& blocks, double mu
       const RigidBlockLpSolution s = solve_rigid_block_lp(system, lp);
       const double seconds = seconds_since(start), cpu = cpu_seconds() - cpu_start;
       const double residual = rigid_block_residual(system, s.x.head(3 * system.contact_points.rows())).maxCoeff();
-      std::printf("  %-8s %-24s status %d %7d it. %8.3f s (CPU %.3f s) objective %12.6g residual %.1e flops %.2g factor %.3g\n",
+      std::printf("  %-8s %-24s status %d %7d it. %8.3f s (CPU %.3f s) objective %12.6g residual %.1e flops %.2g factor %.3g%s\n",
                   objective == RigidBlockLp::Objective::Slack         ? "slack"
                   : objective == RigidBlockLp::Objective::Feasibility ? "none"
                                                                       : "min f_n",
                   label, s.status, s.iterations,
-                  seconds, cpu, s.objective, residual, s.factor_flops, s.factor_entries);
+                  seconds, cpu, s.objective, residual, s.factor_flops, s.factor_entries,
+                  method == M::BarrierSupernodal ? (" (" + std::to_string(s.cholmod_factorisations) + " by CHOLMOD, " +
+                                                    std::to_string(s.clp_factorisations) + " by CLP)").c_str()
+                                                 : "");
     }
 }
 

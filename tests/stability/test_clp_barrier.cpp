@@ -1,4 +1,5 @@
-// CLP's barrier with CHOLMOD's ordering (core/stability/clp_barrier.h)
+// CLP's barrier with CHOLMOD's ordering (core/stability/clp_barrier.h), and
+// with CHOLMOD's supernodal factorisation (clp_supernodal_cholesky.h),
 // against CLP's own ordering on the rigid-block LPs: the same verdict and the
 // same least total compression, every equation met.
 
@@ -20,24 +21,58 @@ RigidBlockLpSolution solve(const RigidBlockSystem& system, RigidBlockLp::Method 
   return solve_rigid_block_lp(system, lp);
 }
 
+// Both found the optimum, the same least total compression, with every
+// equation met and no tension (every corner's normal force >= 0, scaled units).
+void expect_clps_optimum(const RigidBlockSystem& system, const RigidBlockLpSolution& solution,
+                         const RigidBlockLpSolution& clp) {
+  ASSERT_EQ(solution.status, 0);
+  ASSERT_EQ(clp.status, 0);
+  EXPECT_GT(solution.factor_flops, 0);
+  EXPECT_EQ(clp.factor_flops, 0);
+  EXPECT_GT(solution.factor_entries, 0);
+  EXPECT_GT(clp.factor_entries, 0);
+  EXPECT_NEAR(solution.objective, clp.objective, 1e-6 * std::abs(clp.objective));
+  const Eigen::Index unknowns = 3 * system.contact_points.rows();
+  EXPECT_LT(rigid_block_residual(system, solution.x.head(unknowns)).maxCoeff(), 1e-7);
+  for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) EXPECT_GE(solution.x(3 * c), -1e-7);
+}
+
 TEST(ClpBarrier, CholmodOrderingGivesClpsOptimum) {
   for (const BlockAssembly& assembly : {staggered_barrel_vault(4, 12), semicircular_arch(40, 0.13, 2.0)}) {
     const RigidBlockSystem system = precompute_rigid_blocks(assembly);
-    const RigidBlockLpSolution cholmod = solve(system, RigidBlockLp::Method::BarrierNoPresolve);
-    const RigidBlockLpSolution clp = solve(system, RigidBlockLp::Method::BarrierClpOrdering);
-    ASSERT_EQ(cholmod.status, 0);
-    ASSERT_EQ(clp.status, 0);
-    EXPECT_GT(cholmod.factor_flops, 0);
-    EXPECT_EQ(clp.factor_flops, 0);
-    // Both report the factor CLP stored.
-    EXPECT_GT(cholmod.factor_entries, 0);
-    EXPECT_GT(clp.factor_entries, 0);
-    EXPECT_NEAR(cholmod.objective, clp.objective, 1e-6 * std::abs(clp.objective));
-    const Eigen::Index unknowns = 3 * system.contact_points.rows();
-    EXPECT_LT(rigid_block_residual(system, cholmod.x.head(unknowns)).maxCoeff(), 1e-7);
-    // No tension: every corner's normal force >= 0 (scaled units).
-    for (Eigen::Index c = 0; c < system.contact_points.rows(); ++c) EXPECT_GE(cholmod.x(3 * c), -1e-7);
+    expect_clps_optimum(system, solve(system, RigidBlockLp::Method::BarrierNoPresolve),
+                        solve(system, RigidBlockLp::Method::BarrierClpOrdering));
   }
+}
+
+TEST(ClpBarrier, SupernodalFactorisationGivesClpsOptimum) {
+  for (const BlockAssembly& assembly : {staggered_barrel_vault(4, 12), semicircular_arch(40, 0.13, 2.0)}) {
+    const RigidBlockSystem system = precompute_rigid_blocks(assembly);
+    const RigidBlockLpSolution supernodal = solve(system, RigidBlockLp::Method::BarrierSupernodal);
+    const RigidBlockLpSolution clp = solve(system, RigidBlockLp::Method::BarrierClpOrdering);
+    expect_clps_optimum(system, supernodal, clp);
+    // Every barrier iteration factorised, by CHOLMOD unless it found a pivot not positive.
+    EXPECT_GT(supernodal.cholmod_factorisations, 0);
+    EXPECT_GE(supernodal.cholmod_factorisations + supernodal.clp_factorisations, supernodal.iterations);
+    EXPECT_EQ(clp.cholmod_factorisations + clp.clp_factorisations, 0);
+  }
+}
+
+TEST(ClpBarrier, SupernodalFactorisationGivesTheRelaxedLpsSlack) {
+  // The relaxed LP's slack columns have one row each: groups of one row.
+  const RigidBlockSystem system = precompute_rigid_blocks(semicircular_arch(40, 0.09, 2.0));
+  RigidBlockLp lp;
+  lp.friction = 100;
+  lp.objective = RigidBlockLp::Objective::Slack;
+  lp.confirm_infeasible = false;
+  lp.method = RigidBlockLp::Method::BarrierClpOrdering;
+  const RigidBlockLpSolution clp = solve_rigid_block_lp(system, lp);
+  lp.method = RigidBlockLp::Method::BarrierSupernodal;
+  const RigidBlockLpSolution supernodal = solve_rigid_block_lp(system, lp);
+  ASSERT_EQ(clp.status, 0);
+  ASSERT_EQ(supernodal.status, 0);
+  EXPECT_GT(supernodal.objective, 1e-6);
+  EXPECT_NEAR(supernodal.objective, clp.objective, 1e-6 * clp.objective);
 }
 
 TEST(ClpBarrier, BothOrderingsFindTheThinArchInfeasible) {
@@ -45,7 +80,8 @@ TEST(ClpBarrier, BothOrderingsFindTheThinArchInfeasible) {
   const RigidBlockSystem system = precompute_rigid_blocks(semicircular_arch(40, 0.09, 2.0));
   RigidBlockLp lp;
   lp.friction = 100;
-  for (auto method : {RigidBlockLp::Method::BarrierNoPresolve, RigidBlockLp::Method::BarrierClpOrdering}) {
+  for (auto method : {RigidBlockLp::Method::BarrierNoPresolve, RigidBlockLp::Method::BarrierClpOrdering,
+                      RigidBlockLp::Method::BarrierSupernodal}) {
     lp.method = method;
     EXPECT_EQ(solve_rigid_block_lp(system, lp).status, 1);
   }

@@ -16,9 +16,9 @@ namespace voussoir {
 namespace {
 
 using Method = RigidBlockLp::Method;
-const Method kMethods[] = {Method::BarrierCrossover,  Method::Barrier,         Method::BarrierNoPresolve,
-                           Method::BarrierClpOrdering, Method::BarrierClpSolve, Method::Dual,
-                           Method::Primal,             Method::DualNoPresolve};
+const Method kMethods[] = {Method::BarrierCrossover,  Method::Barrier,           Method::BarrierNoPresolve,
+                           Method::BarrierClpOrdering, Method::BarrierSupernodal, Method::BarrierClpSolve,
+                           Method::Dual,               Method::Primal,            Method::DualNoPresolve};
 
 double max_residual(const RigidBlockSystem& system, const RigidBlockLpSolution& solution) {
   return rigid_block_residual(system, solution.x.head(3 * system.contact_points.rows())).maxCoeff();
@@ -55,7 +55,7 @@ TEST(RigidBlockLp, MethodsAgreeOnTheVaultsLeastCompression) {
   lp.method = Method::BarrierCrossover;
   const RigidBlockLpSolution reference = solve_rigid_block_lp(system, lp);
   ASSERT_EQ(reference.status, 0);
-  for (Method method : {Method::BarrierNoPresolve, Method::BarrierClpOrdering, Method::Dual}) {
+  for (Method method : {Method::BarrierNoPresolve, Method::BarrierClpOrdering, Method::BarrierSupernodal, Method::Dual}) {
     lp.method = method;
     const RigidBlockLpSolution solution = solve_rigid_block_lp(system, lp);
     ASSERT_EQ(solution.status, 0) << static_cast<int>(method);
@@ -70,7 +70,7 @@ TEST(RigidBlockLp, ThinArchIsInfeasibleAndItsSlackPositive) {
   RigidBlockLp lp;
   lp.friction = 100;
   for (Method method : {Method::BarrierCrossover, Method::Barrier, Method::BarrierNoPresolve,
-                        Method::BarrierClpOrdering, Method::BarrierClpSolve}) {
+                        Method::BarrierClpOrdering, Method::BarrierSupernodal, Method::BarrierClpSolve}) {
     lp.method = method;
     lp.objective = RigidBlockLp::Objective::NormalForces;
     EXPECT_EQ(solve_rigid_block_lp(system, lp).status, 1) << static_cast<int>(method);
