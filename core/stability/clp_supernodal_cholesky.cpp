@@ -103,17 +103,17 @@ struct ColumnGroup {
   int target_offset = 0;  // m (m + 1) / 2 positions into ::targets, by column of the triangle
 };
 
-// Values of the lower triangle of A D A^T + diag(s) in a fixed CSC pattern.
+// Values of the upper triangle of A D A^T + diag(s) in a fixed CSC pattern.
 class GroupedNormalMatrix {
  public:
-  // pattern: CSC lower triangle, rows sorted, diagonal first in each column.
+  // pattern: CSC upper triangle, rows sorted (the diagonal last in each column).
   void build(const ClpMatrixBase& a, const cholmod_sparse& pattern) {
     const CoinBigIndex* start = a.getVectorStarts();
     const int* length = a.getVectorLengths();
     const int* row = a.getIndices();
     const int* p = static_cast<const int*>(pattern.p);
     const int* i = static_cast<const int*>(pattern.i);
-    // The entry (r, c), r >= c, of the pattern.
+    // The entry (r, c), r <= c, of the pattern.
     auto position = [&](int r, int c) {
       return static_cast<int>(std::lower_bound(i + p[c], i + p[c + 1], r) - i);
     };
@@ -139,7 +139,7 @@ class GroupedNormalMatrix {
       g.target_offset = static_cast<int>(targets_.size());
       rows_.insert(rows_.end(), r, r + m);
       for (int u = 0; u < m; ++u)
-        for (int v = u; v < m; ++v) targets_.push_back(position(std::max(r[u], r[v]), std::min(r[u], r[v])));
+        for (int v = u; v < m; ++v) targets_.push_back(position(std::min(r[u], r[v]), std::max(r[u], r[v])));
       groups_.push_back(g);
       largest_ = std::max(largest_, m);
     }
@@ -231,21 +231,35 @@ class SupernodalCholesky : public PatternOrderedCholesky {
   }
 
  private:
-  // The pattern from preOrder sorted into normal_, CHOLMOD's supernodal
-  // analysis of it (least fill of its orderings), that ordering in permute_.
+  // The pattern from preOrder as the upper triangle in normal_ (what
+  // cholmod_factorize permutes with one transpose; the lower takes two),
+  // CHOLMOD's supernodal analysis of it (least fill of its orderings), that
+  // ordering in permute_.
   bool order_pattern() override {
     const int n = numberRows_;
     const size_t entries = static_cast<size_t>(choleskyStart_[n]);
-    normal_ = cholmod_allocate_sparse(n, n, entries, 1, 1, -1, CHOLMOD_REAL, &common_);
+    cholmod_sparse lower;
+    std::memset(&lower, 0, sizeof(lower));
+    lower.nrow = lower.ncol = static_cast<size_t>(n);
+    lower.nzmax = entries;
+    lower.p = choleskyStart_;
+    lower.i = choleskyRow_;
+    lower.stype = -1;
+    lower.itype = CHOLMOD_INT;
+    lower.xtype = CHOLMOD_PATTERN;
+    lower.dtype = CHOLMOD_DOUBLE;
+    lower.packed = 1;
+    // Its transpose: the upper triangle, rows sorted; then values.
+    normal_ = cholmod_transpose(&lower, 0, &common_);
     b_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
-    if (normal_ == nullptr || b_ == nullptr) return false;
-    int* p = static_cast<int*>(normal_->p);
-    int* i = static_cast<int*>(normal_->i);
-    std::copy(choleskyStart_, choleskyStart_ + n + 1, p);
-    std::copy(choleskyRow_, choleskyRow_ + entries, i);
-    for (int c = 0; c < n; ++c) std::sort(i + p[c], i + p[c + 1]);
+    if (normal_ == nullptr || b_ == nullptr || normal_->stype <= 0) return false;
+    if (!cholmod_sparse_xtype(CHOLMOD_REAL, normal_, &common_)) return false;
     choose_least_fill_orderings(common_);
-    factor_ = cholmod_analyze(normal_, &common_);
+    {
+      // Its parallel regions would start the threads that then spin idle.
+      const SerialOpenMp serial;
+      factor_ = cholmod_analyze(normal_, &common_);
+    }
     if (factor_ == nullptr || common_.status != CHOLMOD_OK) return false;
     std::copy_n(static_cast<const int*>(factor_->Perm), n, permute_);
     figures_->factor_nonzeros = common_.lnz;
@@ -259,7 +273,7 @@ class SupernodalCholesky : public PatternOrderedCholesky {
     return cholmod_factorize(normal_, factor_, &common_) && common_.status == CHOLMOD_OK;
   }
 
-  // normal_ = A D A^T + diag(slack D + delta^2 + CLP's perturbation), as
+  // normal_ = the upper triangle of A D A^T + diag(slack D + delta^2 + CLP's perturbation), as
   // ClpCholeskyBase::factorize forms it; false when a row would be dropped
   // before factorising (a diagonal below 1e-20 of the largest entry).
   bool form_normal_matrix(const double* diagonal) {
@@ -271,15 +285,16 @@ class SupernodalCholesky : public PatternOrderedCholesky {
     const double delta2 = model_->delta() * model_->delta();
     double perturbation = model_->diagonalPerturbation() * model_->diagonalNorm();
     if (perturbation > 1.0) perturbation = 1.0;
-    // The largest entry of a positive semidefinite matrix is on its diagonal.
+    // The largest entry of a positive semidefinite matrix is on its
+    // diagonal, the last entry of each column.
     double largest = 1e-20;
     for (int r = 0; r < numberRows_; ++r) {
-      x[p[r]] += diagonal[columns + r] + delta2;
-      largest = std::max(largest, std::abs(x[p[r]]));
+      x[p[r + 1] - 1] += diagonal[columns + r] + delta2;
+      largest = std::max(largest, std::abs(x[p[r + 1] - 1]));
     }
     for (int r = 0; r < numberRows_; ++r) {
-      if (!(x[p[r]] > largest * 1e-20)) return false;
-      x[p[r]] += perturbation;
+      if (!(x[p[r + 1] - 1] > largest * 1e-20)) return false;
+      x[p[r + 1] - 1] += perturbation;
     }
     return true;
   }
