@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <coin/ClpSimplex.hpp>
+
 #include <cmath>
+#include <vector>
 
 #include "core/stability/block_assembly_generators.h"
+#include "core/stability/clp_barrier.h"
 #include "core/stability/rigid_block_equilibrium.h"
 #include "core/stability/rigid_block_lp.h"
 
@@ -73,6 +77,61 @@ TEST(ClpBarrier, SupernodalFactorisationGivesTheRelaxedLpsSlack) {
   ASSERT_EQ(supernodal.status, 0);
   EXPECT_GT(supernodal.objective, 1e-6);
   EXPECT_NEAR(supernodal.objective, clp.objective, 1e-6 * clp.objective);
+}
+
+// min sum x, x >= 0, rows r = 0..6: x_r + x_{r+3} = 1, and row 7 a copy of
+// row 0 (a dependent row, which CLP's own factorisation drops); with
+// `empty_row`, a row 8 without entries, = 0 (its diagonal in A D A^T is 0).
+void load_lp_with_a_dependent_row(ClpSimplex& model, bool empty_row) {
+  const int columns = 10, rows = empty_row ? 9 : 8;
+  std::vector<std::vector<int>> rows_of(columns);
+  for (int r = 0; r < 7; ++r) {
+    rows_of[r].push_back(r);
+    rows_of[r + 3].push_back(r);
+  }
+  rows_of[0].push_back(7);
+  rows_of[3].push_back(7);
+  std::vector<int> start = {0}, index;
+  std::vector<double> value;
+  for (const auto& in : rows_of) {
+    for (int r : in) index.push_back(r), value.push_back(1.0);
+    start.push_back(static_cast<int>(index.size()));
+  }
+  const std::vector<double> lower(columns, 0.0), upper(columns, 1e30), cost(columns, 1.0);
+  std::vector<double> rhs(rows, 1.0);
+  if (empty_row) rhs[8] = 0;
+  model.loadProblem(columns, rows, start.data(), index.data(), value.data(), lower.data(), upper.data(), cost.data(),
+                    rhs.data(), rhs.data());
+  model.setLogLevel(0);
+}
+
+// The supernodal barrier's optimum against the primal simplex's; returns its figures.
+ClpBarrierResult expect_simplex_optimum(bool empty_row) {
+  ClpSimplex reference, supernodal;
+  load_lp_with_a_dependent_row(reference, empty_row);
+  load_lp_with_a_dependent_row(supernodal, empty_row);
+  reference.primal();
+  EXPECT_EQ(reference.status(), 0);
+  ClpBarrierOptions options;
+  options.factorisation = ClpBarrierOptions::Factorisation::CholmodSupernodal;
+  const ClpBarrierResult result = solve_clp_barrier(supernodal, options);
+  EXPECT_EQ(result.status, 0);
+  EXPECT_GE(result.cholmod_factorisations + result.clp_factorisations, result.iterations);
+  EXPECT_NEAR(supernodal.objectiveValue(), reference.objectiveValue(), 1e-6);
+  for (int r = 0; r < 8; ++r) EXPECT_NEAR(supernodal.primalRowSolution()[r], 1.0, 1e-6);
+  return result;
+}
+
+TEST(ClpBarrier, SupernodalFactorisationSolvesAnLpWithADependentRow) {
+  // CHOLMOD's pivot of the copied row comes out tiny but positive: CHOLMOD factorises every iteration.
+  expect_simplex_optimum(false);
+}
+
+TEST(ClpBarrier, SupernodalFactorisationFallsBackToClpsOnAnEmptyRow) {
+  // A zero diagonal: every iteration by CLP's factorisation, which drops the row.
+  const ClpBarrierResult result = expect_simplex_optimum(true);
+  EXPECT_GT(result.clp_factorisations, 0);
+  EXPECT_EQ(result.cholmod_factorisations, 0);
 }
 
 TEST(ClpBarrier, BothOrderingsFindTheThinArchInfeasible) {
