@@ -72,7 +72,7 @@ endforeach()
 # Tests that include a package's own headers (the libraries keep them private).
 target_link_libraries(tests_bestfit PRIVATE Ceres::ceres)
 target_link_libraries(tests_remeshing PRIVATE CGAL::CGAL)
-target_link_libraries(tests_stability PRIVATE voussoir::bullet)
+target_link_libraries(tests_stability PRIVATE voussoir::bullet voussoir::clp)
 
 # Command-line tests: every tests/cli/test_*.cpp runs the voussoir executable
 # (tests/support/run_voussoir.h) and reads what it writes with the engine and

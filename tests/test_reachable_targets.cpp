@@ -173,11 +173,10 @@ TEST(ReachableTargets, LongDescentWhoseLoadsRunAwayWritesItsLowestState) {
               fit.hausdorff, short_fit.scene.report["iterations"].get<int>(), short_fit.hausdorff);
   EXPECT_LT(report["max_relative_residual"].get<double>(), 1e-8);
   EXPECT_LE(fit.hausdorff, short_fit.hausdorff);
-  if (report["stop_reason"] == "loads_ran_away") {
-    EXPECT_FALSE(report["converged"].get<bool>());
-    EXPECT_LT(report["iterations"].get<int>(), report["runaway_step"].get<int>());
-    EXPECT_GT(report["runaway_energy"].get<double>(), 10 * report["best_energy"].get<double>());
-  }
+  ASSERT_EQ(report["stop_reason"], "loads_ran_away");
+  EXPECT_FALSE(report["converged"].get<bool>());
+  EXPECT_LT(report["iterations"].get<int>(), report["runaway_step"].get<int>());
+  EXPECT_GT(report["runaway_energy"].get<double>(), 10 * report["best_energy"].get<double>());
 }
 
 TEST(ReachableTargets, ForceDensitiesThePlanIsNotInEquilibriumUnderAreBadInput) {

@@ -596,8 +596,11 @@ std::string step_limit_summary(const BestFitResult& result) {
   if (result.stop_reason == StopReason::LoadsRanAway) {
     std::ostringstream line;
     line << "the loads ran away at descent step " << result.active_set.runaway_step << " (f under the surface's own "
-         << "loads " << result.active_set.runaway_energy << ", lowest " << result.active_set.best_energy
-         << "): the fit is the state of step " << result.iterations << ", where f was lowest, not converged";
+         << "loads ";
+    if (std::isfinite(result.active_set.runaway_energy)) line << result.active_set.runaway_energy;
+    else line << "not computable: that state's solve failed";
+    line << ", lowest " << result.active_set.best_energy << "): the fit is the state of step " << result.iterations
+         << ", where f was lowest, not converged (stop_runaway_factor 0 turns this stop off)";
     return line.str();
   }
   if (result.stop_reason != StopReason::StepLimit) return "";

@@ -70,7 +70,8 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
   report["active_set_changes"] = result.active_set.changes;
   if (result.stop_reason == StopReason::LoadsRanAway) {  // only then: other reports keep their keys
     report["runaway_step"] = result.active_set.runaway_step;
-    report["runaway_energy"] = result.active_set.runaway_energy;
+    // Not finite when that state's solve failed: JSON has no infinity, so the key is left out.
+    if (std::isfinite(result.active_set.runaway_energy)) report["runaway_energy"] = result.active_set.runaway_energy;
     report["best_energy"] = result.active_set.best_energy;
   }
   if (result.method_used == DescentMethod::MovingPlan) {

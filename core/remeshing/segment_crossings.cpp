@@ -88,6 +88,7 @@ bool alive_edges_planar(const std::vector<Eigen::Vector2d>& points, const std::v
     return crossing_edge_pairs(points, kept).empty();
   }
   for (int s : affected) {
+    if (!alive[s]) continue;  // a removed edge crosses nothing
     if (points[edges[s][0]] == points[edges[s][1]]) return false;
     double sx_lo, sx_hi, sy_lo, sy_hi;
     box(s, sx_lo, sx_hi, sy_lo, sy_hi);

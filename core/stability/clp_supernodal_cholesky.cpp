@@ -46,7 +46,8 @@ namespace {
 // other work their wake-ups cost more than the loops. While one lives, no
 // region of the process is active (OpenMP's max-active-levels 0), then the
 // setting is restored. Looked up at run time: nothing when the process has
-// no OpenMP runtime.
+// no OpenMP runtime. The setting is the process's: LPs are solved one at a
+// time (two threads saving and restoring it could leave it at 0).
 class SerialOpenMp {
  public:
   SerialOpenMp() {
@@ -95,7 +96,7 @@ void add_outer_product(const double* e, double w, int m, double* sum) {
 }
 
 // Consecutive columns of A with the same rows, and where each entry of their
-// dense outer-product sum goes in the lower triangle of A D A^T.
+// dense outer-product sum goes in the upper triangle of A D A^T (CHOLMOD stype 1).
 struct ColumnGroup {
   int first_column = 0, end_column = 0;
   int rows = 0;          // m rows, listed at row_offset

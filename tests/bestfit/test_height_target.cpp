@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -42,7 +43,16 @@ TEST(HeightTarget, FormulaHeightsOfManyPointsEqualHeightBitForBit) {
   points.row(12) = points.row(13) = points.row(14);  // the same point again
   const Eigen::VectorXd heights = target->heights(points);
   ASSERT_EQ(heights.size(), points.rows());
-  for (Eigen::Index i = 0; i < points.rows(); ++i) EXPECT_EQ(heights[i], target->height(points(i, 0), points(i, 1))) << i;
+  // The same formula written out with the std functions, not through the remembered calls: a stale
+  // remembered value would be far off.
+  auto written_out = [](double x, double y) {
+    return 0.8 * (1 - std::pow(std::hypot(x, y) / (1 + 0.4 * std::cos(3 * std::atan2(y, x))), 2)) +
+           0.1 * std::sin(x) * std::sin(x) + std::exp(-y) * std::tan(0.1 * x) + 0.05 * std::atan2(y, x);
+  };
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    EXPECT_EQ(heights[i], target->height(points(i, 0), points(i, 1))) << i;
+    EXPECT_NEAR(heights[i], written_out(points(i, 0), points(i, 1)), 1e-12 * (1 + std::abs(heights[i]))) << i;
+  }
   EXPECT_NE(heights[10], heights[11]);
 }
 

@@ -123,7 +123,8 @@ ClpBarrierResult expect_simplex_optimum(bool empty_row) {
 }
 
 TEST(ClpBarrier, SupernodalFactorisationSolvesAnLpWithADependentRow) {
-  // CHOLMOD's pivot of the copied row comes out tiny but positive: CHOLMOD factorises every iteration.
+  // The copied row's pivot comes out tiny, positive or not by rounding (here positive: CHOLMOD took every
+  // iteration), so either factorisation may take one; the optimum must be the simplex's either way.
   expect_simplex_optimum(false);
 }
 
