@@ -1,6 +1,7 @@
 #include "core/remeshing/field_aligned_quads.h"
 
 #include "core/input_error.h"
+#include "core/parallel_jobs.h"
 #include "core/power/power_diagram.h"
 #include "core/remeshing/boundary_snapping.h"
 #include "core/remeshing/chain_polylines.h"
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace voussoir {
 
@@ -358,8 +360,16 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
                                       const std::vector<SingularPoint>& singular_points) {
   const auto start = std::chrono::steady_clock::now();
   check_options(options);
-  const CrossFieldSampler field(mesh, angles);
-  const ChainPolylines lines = chain_polylines(mesh, chains);
+  // The sampler (grid and vertex crosses) and the chains' polylines read the
+  // mesh only: two independent jobs, one each on two threads (3-4 % of
+  // form-diagram's CPU time each on the Table 1 rows). An error is the
+  // sampler's first, as when they ran in turn.
+  std::optional<CrossFieldSampler> sampler;
+  ChainPolylines lines;
+  const double mesh_cost = static_cast<double>(mesh.triangles.rows());
+  run_parallel_jobs({[&] { sampler.emplace(mesh, angles); }, [&] { lines = chain_polylines(mesh, chains); }},
+                    {mesh_cost, mesh_cost}, {/*min_cost_for_thread=*/4096});
+  const CrossFieldSampler& field = *sampler;
   const double h = choose_edge_length(options, lines.area, lines.perimeter);
   const RemeshInput in{field, lines, chains, singular_points, options};
   PlanGraph graph;
