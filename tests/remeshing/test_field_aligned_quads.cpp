@@ -418,6 +418,14 @@ TEST(FieldAlignedQuads, BadInputIsNamed) {
   std::vector<ConstraintChain> feature_on_boundary = domain.chains;
   feature_on_boundary[0].kind = ConstraintKind::Feature;
   EXPECT_THROW(field_aligned_quads(domain.mesh, feature_on_boundary, angles), InputError);
+  // The sampler and the chains' polylines run on two threads: with both inputs
+  // bad, the error is still the sampler's, as when they ran in turn.
+  try {
+    field_aligned_quads(domain.mesh, partial, nan_angles);
+    FAIL() << "a non-finite angle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.element()), "angles[7]");
+  }
 }
 
 }  // namespace
