@@ -117,7 +117,7 @@ CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const Hei
   auto fit = [&](Eigen::Index begin, Eigen::Index end) {
     Fitting fitting;
     std::vector<Kernel::Point_3> samples(plan_jet ? 0 : offsets.size());
-    Eigen::VectorXd local(S);  // a vector of its own, as before the batching: the product's operands unchanged
+    Eigen::VectorXd local(S);  // a plain vector, not a segment of heights: jet * local rounds as with one sample set
     for (Eigen::Index t = begin; t < end; ++t) {
       const double r = radius[t];
       local = heights.segment(t * S, S);
@@ -147,9 +147,13 @@ CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const Hei
   // Plan jets of the triangles are independent: two halves on two threads
   // (the first half's error, if any, is the one a single pass meets first).
   // CGAL's fitting stays on one thread.
-  const Eigen::Index half = plan_jet ? T / 2 : T;
-  run_parallel_jobs({[&] { fit(0, half); }, [&] { fit(half, T); }},
-                    {static_cast<double>(half), static_cast<double>(T - half)}, {/*min_cost_for_thread=*/2000});
+  if (plan_jet) {
+    const Eigen::Index half = T / 2;
+    run_parallel_jobs({[&] { fit(0, half); }, [&] { fit(half, T); }},
+                      {static_cast<double>(half), static_cast<double>(T - half)}, {/*min_cost_for_thread=*/2000});
+  } else {
+    fit(0, T);
+  }
   result.anticlastic = static_cast<int>((result.gaussian.array() < 0).count());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
