@@ -4,7 +4,8 @@
 // reachable_targets.h) are fitted through the scene job (a) on their own plan
 // from their own force densities: exit 0 and d_H <= 1e-3 of the diagonal for
 // every run; (b) on a generated diagram over their domain at their
-// resolution: d_H <= 5e-3 (not reached: within 2x the target's interpolant).
+// resolution: d_H <= 5e-3 on the families that reach it (rise 0.2, half the
+// spacing), within 1.75x the target's interpolant on the steeper, coarser ones.
 // Degenerate but correct domains (the issue's 20-gon at 11 decimals, regular
 // polygons, a circle, lattice-aligned sides) fit with exit 0.
 
@@ -96,13 +97,13 @@ TEST_P(ReachableFamily, OwnPlanFromOwnForceDensities) {
   EXPECT_LT(moved, 1e-9);
 }
 
-TEST_P(ReachableFamily, GeneratedDiagram) {
-  const ReachableTarget target = make_reachable_target(GetParam());
-  ASSERT_TRUE(target.valid) << target.failure;
+// Fits the target on its generated diagram (at its resolution, its boundary
+// vertices exactly) and returns the fit with the interpolant's d_H on it.
+Fit fit_generated(const ReachableTarget& target, double& interpolant) {
   const Fit fit = fit_family_member(target, "generated.json", [](const ReachableTarget& t, const std::string& obj) {
     return reachable_generated_scene(t, obj);
   });
-  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  if (fit.exit_code != 0) return fit;
   // At the target's resolution: about as many vertices (a triangular lattice
   // of reachable_comparable_spacing), and the target's boundary vertices
   // exactly ("boundary_samples": "corners").
@@ -114,8 +115,18 @@ TEST_P(ReachableFamily, GeneratedDiagram) {
   for (const auto& loop : boundary_loops(fit.scene.vertices.leftCols<2>(), fit.scene.faces)) fit_boundary += loop.size();
   EXPECT_EQ(fit_boundary, target_boundary);
   const TriangleMesh surface = triangle_mesh(target.vertices, target.faces);
-  const double floor = interpolant_hausdorff(surface.vertices, surface.triangles, fit.scene.vertices, fit.scene.faces);
-  std::printf("%s: d_H %.3g, interpolant %.3g\n", target.name.c_str(), fit.hausdorff, floor);
+  interpolant = interpolant_hausdorff(surface.vertices, surface.triangles, fit.scene.vertices, fit.scene.faces);
+  std::printf("%s: d_H %.3g, interpolant %.3g, %s after %d steps\n", target.name.c_str(), fit.hausdorff, interpolant,
+              fit.scene.report["stop_reason"].get<std::string>().c_str(), fit.scene.report["iterations"].get<int>());
+  return fit;
+}
+
+TEST_P(ReachableFamily, GeneratedDiagram) {
+  const ReachableTarget target = make_reachable_target(GetParam());
+  ASSERT_TRUE(target.valid) << target.failure;
+  double floor = 0;
+  const Fit fit = fit_generated(target, floor);
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LE(fit.hausdorff, std::max(5e-3, kGeneratedOverInterpolant * floor));
 }
 
@@ -140,6 +151,52 @@ std::vector<ReachableSpec> test_families() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_families()), spec_name);
+
+// Issue 17 item 1(b), the goal itself: families whose generated diagram at
+// their resolution reaches d_H <= 5e-3 of the diagonal. Rise 0.2 of the plan's
+// extent (the families above: 0.35, walls at slopes 3-6 near the supports)
+// at half the spacing (375-468 vertices): the fits are 0.0031-0.0042 at the
+// default step budget (docs/bestfit.md, "Families that reach the goal").
+class ReachableGoalFamily : public testing::TestWithParam<ReachableSpec> {};
+
+TEST_P(ReachableGoalFamily, GeneratedDiagramWithin5e3) {
+  const ReachableTarget target = make_reachable_target(GetParam());
+  ASSERT_TRUE(target.valid) << target.failure;
+  double interpolant = 0;
+  const Fit fit = fit_generated(target, interpolant);
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  EXPECT_LE(fit.hausdorff, 5e-3);
+  EXPECT_LT(fit.scene.report["max_relative_residual"].get<double>(), 1e-8);
+}
+
+TEST_P(ReachableGoalFamily, OwnPlanWithin1e3) {
+  const ReachableTarget target = make_reachable_target(GetParam());
+  ASSERT_TRUE(target.valid) << target.failure;
+  const Fit fit = fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
+    return reachable_own_plan_scene(t, obj);
+  });
+  ASSERT_EQ(fit.exit_code, 0) << fit.message;
+  EXPECT_LE(fit.hausdorff, 1e-3);
+}
+
+std::vector<ReachableSpec> goal_families() {
+  std::vector<ReachableSpec> specs;
+  auto add = [&](ReachableKind kind, double parameter, double spacing) {
+    ReachableSpec spec;
+    spec.kind = kind;
+    spec.parameter = parameter;
+    spec.spacing = spacing;
+    spec.rise = 0.2;
+    specs.push_back(spec);
+  };
+  add(ReachableKind::Oculus, 0.2, 0.1);
+  add(ReachableKind::Corners, 1.5, 0.05);
+  add(ReachableKind::Points, 4.0, 0.1);
+  add(ReachableKind::OpenEdge, 4.0, 0.05);
+  return specs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_families()), spec_name);
 
 // Issue 17: the corner vault 1.5 at spacing 0.05 on its generated diagram
 // (`bench_reachable_targets DIR 2`) fitted with 3000 steps. The descent holds

@@ -4,7 +4,8 @@
 // per target NAME.obj (the target surface), NAME_own.json (a: its own plan,
 // starting from its own force densities) and NAME_gen.json (b: a generated
 // diagram over its domain, at the target's resolution x GEN_FACTOR).
-// Usage: bench_reachable_targets DIR [REFINE [SEEDS [GEN_FACTOR]]]  (1, 1, 1: the test's families)
+// Usage: bench_reachable_targets DIR [REFINE [SEEDS [GEN_FACTOR [RISE]]]]  (1, 1, 1, 0.35: the test's families;
+//        RISE: the targets' highest z over the plan's extent, ReachableSpec::rise)
 //        bench_reachable_targets --interpolant TARGET.obj FIT.json: d_H / diagonal of the
 //        target's heights interpolated on the fit's plan (what any surface on that diagram can reach)
 
@@ -28,14 +29,16 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_reachable_targets DIR [REFINE [SEEDS [GEN_FACTOR]]]\n");
+    std::fprintf(stderr, "usage: bench_reachable_targets DIR [REFINE [SEEDS [GEN_FACTOR [RISE]]]]\n");
     return 1;
   }
   const std::string dir = argv[1];
   const double refine = argc > 2 ? std::atof(argv[2]) : 1.0;
   const int seeds = argc > 3 ? std::atoi(argv[3]) : 1;
   const double gen_factor = argc > 4 ? std::atof(argv[4]) : 1.0;
-  for (const ReachableSpec& spec : reachable_families(refine, seeds)) {
+  const double rise = argc > 5 ? std::atof(argv[5]) : ReachableSpec().rise;
+  for (ReachableSpec spec : reachable_families(refine, seeds)) {
+    spec.rise = rise;
     const ReachableTarget target = make_reachable_target(spec);
     if (!target.valid) {
       std::printf("%s not generated: %s\n", target.name.c_str(), target.failure.c_str());

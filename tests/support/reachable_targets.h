@@ -134,6 +134,7 @@ inline ReachableTarget make_reachable_target(const ReachableSpec& spec) {
   ReachableTarget target;
   std::ostringstream name;
   name << reachable_kind_name(spec.kind) << "_" << spec.parameter << "_h" << spec.spacing << "_s" << spec.seed;
+  if (spec.rise != ReachableSpec().rise) name << "_r" << spec.rise;
   target.name = name.str();
   std::vector<bool> supported;
   const FormDiagram diagram = detail::reachable_domain(spec, supported);
