@@ -3,13 +3,13 @@
 # writes them with bench_reachable_targets, fits each (a) on its own plan and (b) on a generated diagram
 # with one or two voussoir binaries, and prints exit code and d_H / diagonal per binary; on (b) also the
 # generated diagram's #V and the d_H of the target's own heights interpolated on the last binary's fit plan.
-# usage: [GEN_FACTOR=F] scripts/reachable-table.sh BUILD_DIR [REFINE [SEEDS [OTHER_VOUSSOIR]]]
-#   GEN_FACTOR: the generated diagram's spacing over the target's comparable spacing (1)
+# usage: [GEN_FACTOR=F] [RISE=R] scripts/reachable-table.sh BUILD_DIR [REFINE [SEEDS [OTHER_VOUSSOIR]]]
+#   GEN_FACTOR: the generated diagram's spacing over the target's comparable spacing (1); RISE: the targets' rise (0.35)
 set -euo pipefail
-BUILD=${1:-build}; REFINE=${2:-1}; SEEDS=${3:-1}; OTHER=${4:-}; GEN_FACTOR=${GEN_FACTOR:-1}
+BUILD=${1:-build}; REFINE=${2:-1}; SEEDS=${3:-1}; OTHER=${4:-}; GEN_FACTOR=${GEN_FACTOR:-1}; RISE=${RISE:-0.35}
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
-"$BUILD/bin/bench_reachable_targets" "$WORK" "$REFINE" "$SEEDS" "$GEN_FACTOR" >"$WORK/list.txt"
+"$BUILD/bin/bench_reachable_targets" "$WORK" "$REFINE" "$SEEDS" "$GEN_FACTOR" "$RISE" >"$WORK/list.txt"
 grep "not generated" "$WORK/list.txt" || true
 BINARIES=("$BUILD/bin/voussoir")
 [ -n "$OTHER" ] && BINARIES=("$OTHER" "${BINARIES[@]}")

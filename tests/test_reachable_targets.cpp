@@ -155,8 +155,9 @@ INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_famil
 // Issue 17 item 1(b), the goal itself: families whose generated diagram at
 // their resolution reaches d_H <= 5e-3 of the diagonal. Rise 0.2 of the plan's
 // extent (the families above: 0.35, walls at slopes 3-6 near the supports)
-// at half the spacing (375-468 vertices): the fits are 0.0031-0.0042 at the
-// default step budget (docs/bestfit.md, "Families that reach the goal").
+// at half the spacing (375-468 vertices): the fits are 0.0031-0.0043 at the
+// default step budget (docs/bestfit.md, "Why the fits stay above the
+// interpolant; families that reach the goal").
 class ReachableGoalFamily : public testing::TestWithParam<ReachableSpec> {};
 
 TEST_P(ReachableGoalFamily, GeneratedDiagramWithin5e3) {
@@ -191,6 +192,7 @@ std::vector<ReachableSpec> goal_families() {
   };
   add(ReachableKind::Oculus, 0.2, 0.1);
   add(ReachableKind::Corners, 1.5, 0.05);
+  add(ReachableKind::Points, 1.5, 0.1);  // exit 3 until the runaway stop ignored the start (descent_stop.h)
   add(ReachableKind::Points, 4.0, 0.1);
   add(ReachableKind::OpenEdge, 4.0, 0.05);
   return specs;

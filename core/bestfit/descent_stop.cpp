@@ -50,6 +50,11 @@ RunawayStop::Seen RunawayStop::record(int step, double energy) {
     lowest_step_ = step;
     return Seen::Lowest;
   }
+  // The start (step 0) is no state to fall back on: its loads were never
+  // settled on it, and a descent from a start far from its loads rises first
+  // (the points vault 1.5 at spacing 0.1, issue 17: f 0.2 -> 159 in 10 steps,
+  // 0.034 at step 40; written from step 0, its loads did not settle: exit 3).
+  if (lowest_step_ == 0) return Seen::Higher;
   return factor_ > 0 && energy > factor_ * lowest_ ? Seen::RanAway : Seen::Higher;
 }
 

@@ -70,7 +70,8 @@ struct DescentStopOptions {
 };
 
 // The lowest f of a descent's states under their own loads, and the test that
-// the loads have run away from it (f above runaway_factor x the lowest, or not finite).
+// the loads have run away from it (f above runaway_factor x the lowest, or not
+// finite); while the lowest is the start's (step 0), only f not finite.
 class RunawayStop {
  public:
   explicit RunawayStop(double factor) : factor_(factor) {}

@@ -50,6 +50,21 @@ TEST(RunawayStop, RanAwayOnlyAboveTheFactorTimesTheLowest) {
   EXPECT_EQ(off.record(1, 1e300), RunawayStop::Seen::Higher);
 }
 
+// A descent whose start is far from its own loads rises first: while the
+// lowest f is the start's (step 0, never settled), only f not finite stops it.
+TEST(RunawayStop, TheStartIsNoStateToFallBackOn) {
+  RunawayStop stop(10);
+  EXPECT_EQ(stop.record(0, 0.2), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(stop.record(1, 45), RunawayStop::Seen::Higher);
+  EXPECT_EQ(stop.record(10, 159), RunawayStop::Seen::Higher);
+  EXPECT_EQ(stop.record(40, 0.034), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(stop.record(41, 0.35), RunawayStop::Seen::RanAway);
+  EXPECT_EQ(stop.lowest_step(), 40);
+  RunawayStop start(10);
+  EXPECT_EQ(start.record(0, 1), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(start.record(1, std::nan("")), RunawayStop::Seen::RanAway);
+}
+
 TEST(StopReason, NamesAndConvergence) {
   EXPECT_STREQ(stop_reason_name(StopReason::LoadsRanAway), "loads_ran_away");
   EXPECT_FALSE(is_converged(StopReason::LoadsRanAway));
