@@ -192,7 +192,7 @@ std::vector<ReachableSpec> goal_families() {
   };
   add(ReachableKind::Oculus, 0.2, 0.1);
   add(ReachableKind::Corners, 1.5, 0.05);
-  add(ReachableKind::Points, 1.5, 0.1);  // exit 3 until the runaway stop ignored the start (descent_stop.h)
+  add(ReachableKind::Points, 1.5, 0.1);  // exit 3 until the runaway stop waited for a state 10x below the start (descent_stop.h)
   add(ReachableKind::Points, 4.0, 0.1);
   add(ReachableKind::OpenEdge, 4.0, 0.05);
   return specs;

@@ -45,16 +45,19 @@ double GainWindow::gain() const {
 RunawayStop::Seen RunawayStop::record(int step, double energy) {
   last_step_ = step;
   if (!std::isfinite(energy)) return lowest_step_ < 0 ? Seen::Higher : Seen::RanAway;
+  if (start_step_ < 0) start_step_ = step, start_ = energy;
   if (lowest_step_ < 0 || energy < lowest_) {
     lowest_ = energy;
     lowest_step_ = step;
     return Seen::Lowest;
   }
-  // The start (step 0) is no state to fall back on: its loads were never
-  // settled on it, and a descent from a start far from its loads rises first
-  // (the points vault 1.5 at spacing 0.1, issue 17: f 0.2 -> 159 in 10 steps,
-  // 0.034 at step 40; written from step 0, its loads did not settle: exit 3).
-  if (lowest_step_ == 0) return Seen::Higher;
+  // Only a state the descent settled into is one to fall back on: one at
+  // least `factor` below the start's f. A start far from its own loads rises
+  // first (the points vault 1.5 at spacing 0.1, issue 17: f 0.2 -> 159 in 10
+  // steps, 0.034 at step 40; stopped there, the start was written, whose loads
+  // never settle: exit 3; the oculus 0.2 at spacing 0.067 dipped 0.67 -> 0.47
+  // and rose to 7.8: stopped at step 9, d_H 0.019, not stopped 0.0065).
+  if (!(lowest_ * factor_ <= start_)) return Seen::Higher;
   return factor_ > 0 && energy > factor_ * lowest_ ? Seen::RanAway : Seen::Higher;
 }
 

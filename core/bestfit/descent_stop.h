@@ -71,7 +71,8 @@ struct DescentStopOptions {
 
 // The lowest f of a descent's states under their own loads, and the test that
 // the loads have run away from it (f above runaway_factor x the lowest, or not
-// finite); while the lowest is the start's (step 0), only f not finite.
+// finite), once the lowest is `factor` times below the first f recorded (the
+// start's); before that only f not finite.
 class RunawayStop {
  public:
   explicit RunawayStop(double factor) : factor_(factor) {}
@@ -83,8 +84,8 @@ class RunawayStop {
 
  private:
   double factor_;
-  int lowest_step_ = -1, last_step_ = -1;
-  double lowest_ = 0;
+  int lowest_step_ = -1, last_step_ = -1, start_step_ = -1;
+  double lowest_ = 0, start_ = 0;
 };
 
 // The relative gain of a decreasing sequence (f after each accepted step)

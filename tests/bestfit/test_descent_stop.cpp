@@ -37,7 +37,7 @@ TEST(GainWindow, ConvergedOnlyWhenTheWindowGainedLessThanTheTolerance) {
 TEST(RunawayStop, RanAwayOnlyAboveTheFactorTimesTheLowest) {
   RunawayStop stop(10);
   EXPECT_EQ(stop.lowest_step(), -1);
-  EXPECT_EQ(stop.record(0, 5), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(stop.record(0, 50), RunawayStop::Seen::Lowest);  // the start
   EXPECT_EQ(stop.record(1, 2), RunawayStop::Seen::Lowest);
   EXPECT_EQ(stop.record(2, 20), RunawayStop::Seen::Higher);   // exactly 10 x: not yet
   EXPECT_EQ(stop.record(3, 20.001), RunawayStop::Seen::RanAway);
@@ -50,19 +50,23 @@ TEST(RunawayStop, RanAwayOnlyAboveTheFactorTimesTheLowest) {
   EXPECT_EQ(off.record(1, 1e300), RunawayStop::Seen::Higher);
 }
 
-// A descent whose start is far from its own loads rises first: while the
-// lowest f is the start's (step 0, never settled), only f not finite stops it.
-TEST(RunawayStop, TheStartIsNoStateToFallBackOn) {
+// A descent whose start is far from its own loads rises first: until a
+// lowest f is `factor` below the start's, only f not finite stops it.
+TEST(RunawayStop, OnlyFromAStateFactorTimesBelowTheStart) {
   RunawayStop stop(10);
   EXPECT_EQ(stop.record(0, 0.2), RunawayStop::Seen::Lowest);
   EXPECT_EQ(stop.record(1, 45), RunawayStop::Seen::Higher);
   EXPECT_EQ(stop.record(10, 159), RunawayStop::Seen::Higher);
   EXPECT_EQ(stop.record(40, 0.034), RunawayStop::Seen::Lowest);
-  EXPECT_EQ(stop.record(41, 0.35), RunawayStop::Seen::RanAway);
-  EXPECT_EQ(stop.lowest_step(), 40);
-  RunawayStop start(10);
-  EXPECT_EQ(start.record(0, 1), RunawayStop::Seen::Lowest);
-  EXPECT_EQ(start.record(1, std::nan("")), RunawayStop::Seen::RanAway);
+  EXPECT_EQ(stop.record(41, 0.35), RunawayStop::Seen::Higher);  // 0.034 is not 10 x below 0.2
+  EXPECT_EQ(stop.record(60, 0.02), RunawayStop::Seen::Lowest);  // exactly 10 x below: armed
+  EXPECT_EQ(stop.record(61, 0.2001), RunawayStop::Seen::RanAway);
+  EXPECT_EQ(stop.lowest_step(), 60);
+  RunawayStop dip(10);  // the oculus at spacing 0.067: 0.67 -> 0.47 -> 7.8
+  EXPECT_EQ(dip.record(0, 0.67), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(dip.record(9, 0.47), RunawayStop::Seen::Lowest);
+  EXPECT_EQ(dip.record(17, 7.8), RunawayStop::Seen::Higher);
+  EXPECT_EQ(dip.record(18, std::nan("")), RunawayStop::Seen::RanAway);
 }
 
 TEST(StopReason, NamesAndConvergence) {
