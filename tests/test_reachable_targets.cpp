@@ -60,6 +60,16 @@ Fit fit_scene(const nlohmann::json& json, const std::string& path) {
   return fit;
 }
 
+// A family member: rise 0 keeps ReachableSpec's default.
+ReachableSpec family_member(ReachableKind kind, double parameter, double spacing, double rise = 0) {
+  ReachableSpec spec;
+  spec.kind = kind;
+  spec.parameter = parameter;
+  spec.spacing = spacing;
+  if (rise > 0) spec.rise = rise;
+  return spec;
+}
+
 std::string spec_name(const testing::TestParamInfo<ReachableSpec>& info) {
   return test_name(make_reachable_target(info.param).name);
 }
@@ -81,12 +91,17 @@ Fit fit_family_member(const ReachableTarget& target, const std::string& file, Ma
   return fit_scene(make_scene(target, "target.obj"), folder + "/" + file);
 }
 
+// Fits the target on its own plan, from its own force densities.
+Fit fit_own_plan(const ReachableTarget& target) {
+  return fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
+    return reachable_own_plan_scene(t, obj);
+  });
+}
+
 TEST_P(ReachableFamily, OwnPlanFromOwnForceDensities) {
   const ReachableTarget target = make_reachable_target(GetParam());
   ASSERT_TRUE(target.valid) << target.failure;
-  const Fit fit = fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
-    return reachable_own_plan_scene(t, obj);
-  });
+  const Fit fit = fit_own_plan(target);
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LE(fit.hausdorff, 1e-3);
   EXPECT_EQ(fit.scene.report["reciprocal_iterations"].get<int>(), 0);
@@ -134,20 +149,9 @@ TEST_P(ReachableFamily, GeneratedDiagram) {
 // (tests/bench/bench_reachable_targets.cpp runs them all): the deepest
 // open-edge sag (the lowest q) and the sharper crease of each family.
 std::vector<ReachableSpec> test_families() {
-  std::vector<ReachableSpec> specs;
-  auto add = [&](ReachableKind kind, double parameter, double spacing) {
-    ReachableSpec spec;
-    spec.kind = kind;
-    spec.parameter = parameter;
-    spec.spacing = spacing;
-    specs.push_back(spec);
-  };
-  add(ReachableKind::Oculus, 0.3, 0.2);
-  add(ReachableKind::Corners, 1.5, 0.1);
-  add(ReachableKind::Points, 1.5, 0.2);
-  add(ReachableKind::OpenEdge, 1.5, 0.1);
-  add(ReachableKind::Creased, 10.0, 0.1);
-  return specs;
+  return {family_member(ReachableKind::Oculus, 0.3, 0.2), family_member(ReachableKind::Corners, 1.5, 0.1),
+          family_member(ReachableKind::Points, 1.5, 0.2), family_member(ReachableKind::OpenEdge, 1.5, 0.1),
+          family_member(ReachableKind::Creased, 10.0, 0.1)};
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_families()), spec_name);
@@ -173,29 +177,17 @@ TEST_P(ReachableGoalFamily, GeneratedDiagramWithin5e3) {
 TEST_P(ReachableGoalFamily, OwnPlanWithin1e3) {
   const ReachableTarget target = make_reachable_target(GetParam());
   ASSERT_TRUE(target.valid) << target.failure;
-  const Fit fit = fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
-    return reachable_own_plan_scene(t, obj);
-  });
+  const Fit fit = fit_own_plan(target);
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LE(fit.hausdorff, 1e-3);
 }
 
 std::vector<ReachableSpec> goal_families() {
-  std::vector<ReachableSpec> specs;
-  auto add = [&](ReachableKind kind, double parameter, double spacing) {
-    ReachableSpec spec;
-    spec.kind = kind;
-    spec.parameter = parameter;
-    spec.spacing = spacing;
-    spec.rise = 0.2;
-    specs.push_back(spec);
-  };
-  add(ReachableKind::Oculus, 0.2, 0.1);
-  add(ReachableKind::Corners, 1.5, 0.05);
-  add(ReachableKind::Points, 1.5, 0.1);  // exit 3 until the runaway stop waited for a state 10x below the start (descent_stop.h)
-  add(ReachableKind::Points, 4.0, 0.1);
-  add(ReachableKind::OpenEdge, 4.0, 0.05);
-  return specs;
+  const double rise = 0.2;
+  return {family_member(ReachableKind::Oculus, 0.2, 0.1, rise), family_member(ReachableKind::Corners, 1.5, 0.05, rise),
+          // exit 3 until the runaway stop waited for a state 10x below the start (descent_stop.h)
+          family_member(ReachableKind::Points, 1.5, 0.1, rise), family_member(ReachableKind::Points, 4.0, 0.1, rise),
+          family_member(ReachableKind::OpenEdge, 4.0, 0.05, rise)};
 }
 
 INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_families()), spec_name);
@@ -209,11 +201,7 @@ INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_famil
 // and no farther than the fit at the default budget (613 steps, d_H 0.00526;
 // the long fit now 0.00510, stopped at step 812 and written from step 789).
 TEST(ReachableTargets, LongDescentWhoseLoadsRunAwayWritesItsLowestState) {
-  ReachableSpec spec;
-  spec.kind = ReachableKind::Corners;
-  spec.parameter = 1.5;
-  spec.spacing = 0.05;
-  const ReachableTarget target = make_reachable_target(spec);
+  const ReachableTarget target = make_reachable_target(family_member(ReachableKind::Corners, 1.5, 0.05));
   ASSERT_TRUE(target.valid) << target.failure;
   auto fit_with_budget = [&](int steps) {
     return fit_family_member(target, "long.json", [steps](const ReachableTarget& t, const std::string& obj) {
@@ -239,16 +227,10 @@ TEST(ReachableTargets, LongDescentWhoseLoadsRunAwayWritesItsLowestState) {
 }
 
 TEST(ReachableTargets, ForceDensitiesThePlanIsNotInEquilibriumUnderAreBadInput) {
-  ReachableSpec spec;
-  spec.kind = ReachableKind::Corners;
-  spec.parameter = 3;
-  spec.spacing = 0.2;
-  ReachableTarget target = make_reachable_target(spec);
+  ReachableTarget target = make_reachable_target(family_member(ReachableKind::Corners, 3, 0.2));
   ASSERT_TRUE(target.valid) << target.failure;
   for (Eigen::Index e = 0; e < target.force_densities.size(); e += 3) target.force_densities(e) *= 2;
-  const Fit fit = fit_family_member(target, "own.json", [](const ReachableTarget& t, const std::string& obj) {
-    return reachable_own_plan_scene(t, obj);
-  });
+  const Fit fit = fit_own_plan(target);
   EXPECT_EQ(fit.exit_code, 2);
   EXPECT_NE(fit.message.find("own.json: force_densities"), std::string::npos) << fit.message;
   EXPECT_NE(fit.message.find("not in horizontal equilibrium"), std::string::npos) << fit.message;

@@ -8,7 +8,6 @@
 #include <coin/ClpInterior.hpp>
 #include <coin/ClpSimplex.hpp>
 
-#include <cstring>
 
 namespace voussoir {
 namespace {
@@ -27,19 +26,7 @@ class CholmodOrderedCholesky : public PatternOrderedCholesky {
     cholmod_start(&common);
     choose_least_fill_orderings(common);
     common.supernodal = CHOLMOD_SIMPLICIAL;
-    cholmod_sparse pattern;
-    std::memset(&pattern, 0, sizeof(pattern));
-    // Row i's entries j >= i are column i of the lower triangle.
-    pattern.nrow = pattern.ncol = static_cast<size_t>(numberRows_);
-    pattern.nzmax = static_cast<size_t>(choleskyStart_[numberRows_]);
-    pattern.p = choleskyStart_;
-    pattern.i = choleskyRow_;
-    pattern.stype = -1;
-    pattern.itype = CHOLMOD_INT;
-    pattern.xtype = CHOLMOD_PATTERN;
-    pattern.dtype = CHOLMOD_DOUBLE;
-    pattern.sorted = 0;
-    pattern.packed = 1;
+    cholmod_sparse pattern = lower_pattern();
     cholmod_factor* factor = cholmod_analyze(&pattern, &common);
     const bool ok = factor != nullptr && common.status == CHOLMOD_OK;
     if (ok) {

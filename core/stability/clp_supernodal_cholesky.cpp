@@ -22,6 +22,22 @@ void choose_least_fill_orderings(cholmod_common& common) {
   common.postorder = 1;
 }
 
+cholmod_sparse PatternOrderedCholesky::lower_pattern() const {
+  cholmod_sparse pattern;
+  std::memset(&pattern, 0, sizeof(pattern));
+  pattern.nrow = pattern.ncol = static_cast<size_t>(numberRows_);
+  pattern.nzmax = static_cast<size_t>(choleskyStart_[numberRows_]);
+  pattern.p = choleskyStart_;
+  pattern.i = choleskyRow_;
+  pattern.stype = -1;
+  pattern.itype = CHOLMOD_INT;
+  pattern.xtype = CHOLMOD_PATTERN;
+  pattern.dtype = CHOLMOD_DOUBLE;
+  pattern.sorted = 0;
+  pattern.packed = 1;
+  return pattern;
+}
+
 int PatternOrderedCholesky::order(ClpInterior* model) {
   model_ = model;
   small_ = model->numberRows() <= 6;
@@ -238,18 +254,7 @@ class SupernodalCholesky : public PatternOrderedCholesky {
   // ordering in permute_.
   bool order_pattern() override {
     const int n = numberRows_;
-    const size_t entries = static_cast<size_t>(choleskyStart_[n]);
-    cholmod_sparse lower;
-    std::memset(&lower, 0, sizeof(lower));
-    lower.nrow = lower.ncol = static_cast<size_t>(n);
-    lower.nzmax = entries;
-    lower.p = choleskyStart_;
-    lower.i = choleskyRow_;
-    lower.stype = -1;
-    lower.itype = CHOLMOD_INT;
-    lower.xtype = CHOLMOD_PATTERN;
-    lower.dtype = CHOLMOD_DOUBLE;
-    lower.packed = 1;
+    cholmod_sparse lower = lower_pattern();
     // Its transpose: the upper triangle, rows sorted; then values.
     normal_ = cholmod_transpose(&lower, 0, &common_);
     b_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);

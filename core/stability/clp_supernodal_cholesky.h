@@ -31,6 +31,8 @@ class PatternOrderedCholesky : public ClpCholeskyBase {
 
  protected:
   virtual bool order_pattern() = 0;
+  // That lower triangle's pattern as CHOLMOD's (a view: no copy, nothing to free).
+  cholmod_sparse lower_pattern() const;
   bool small_ = false;
 };
 
