@@ -8,6 +8,7 @@
 #include "core/power/constrained_delaunay.h"
 #include "tests/support/random_point.h"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <cmath>
