@@ -1,11 +1,81 @@
 #include "core/mapped_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+
+#include "core/input_error.h"
+
 namespace voussoir {
+namespace {
+
+// The live mappings the SIGBUS handler answers for: [begin, end) and whether
+// a page of it was replaced by zeros. Slots are taken with a compare-exchange
+// of `begin`, so the handler reads them without a lock.
+struct Slot {
+  std::atomic<std::uintptr_t> begin{0}, end{0};
+  std::atomic<bool> replaced{false};
+};
+constexpr int kSlots = 16;
+Slot slots[kSlots];
+std::uintptr_t page_size = 4096;
+struct sigaction previous_handler {};
+
+// A fault in a live mapping is a page the file no longer has: a zero page
+// there, and the read goes on (check_unchanged reports it). Any other SIGBUS
+// goes to the handler that was there before (the default ends the process).
+void on_sigbus(int signal, siginfo_t* info, void* context) {
+  const auto at = reinterpret_cast<std::uintptr_t>(info->si_addr);
+  for (Slot& slot : slots) {
+    const std::uintptr_t begin = slot.begin.load(), end = slot.end.load();
+    if (begin == 0 || at < begin || at >= end) continue;
+    void* page = reinterpret_cast<void*>(at & ~(page_size - 1));
+    if (::mmap(page, page_size, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED) break;
+    slot.replaced.store(true);
+    return;
+  }
+  if (previous_handler.sa_flags & SA_SIGINFO) {
+    if (previous_handler.sa_sigaction) previous_handler.sa_sigaction(signal, info, context);
+    return;
+  }
+  if (previous_handler.sa_handler != SIG_DFL && previous_handler.sa_handler != SIG_IGN) {
+    previous_handler.sa_handler(signal);
+    return;
+  }
+  // Back to the default; the faulting access runs again and ends the process.
+  ::signal(SIGBUS, SIG_DFL);
+}
+
+void install_handler() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    page_size = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    struct sigaction action {};
+    action.sa_sigaction = on_sigbus;
+    action.sa_flags = SA_SIGINFO;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGBUS, &action, &previous_handler);
+  });
+}
+
+int take_slot(std::uintptr_t begin, std::uintptr_t end) {
+  for (int k = 0; k < kSlots; ++k) {
+    std::uintptr_t free = 0;
+    if (slots[k].begin.compare_exchange_strong(free, begin)) {
+      slots[k].replaced.store(false);
+      slots[k].end.store(end);
+      return k;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
 
 std::optional<MappedFile> MappedFile::map(const std::string& path, size_t padding, size_t max_size) {
   // Only regular files: opening a FIFO (even to close it at once) would take
@@ -20,8 +90,9 @@ std::optional<MappedFile> MappedFile::map(const std::string& path, size_t paddin
     ::close(fd);
     return std::nullopt;
   }
+  install_handler();
   const size_t size = static_cast<size_t>(status.st_size);
-  const size_t page = static_cast<size_t>(::sysconf(_SC_PAGESIZE));
+  const size_t page = static_cast<size_t>(page_size);
   const size_t file_pages = (size + page - 1) / page * page;
   const size_t mapped = (size + padding + page - 1) / page * page;
   // Reserve the whole length as zero pages first, then map the file over its
@@ -32,24 +103,55 @@ std::optional<MappedFile> MappedFile::map(const std::string& path, size_t paddin
     ::close(fd);
     return std::nullopt;
   }
+  const auto begin = reinterpret_cast<std::uintptr_t>(base);
+  const int slot = take_slot(begin, begin + file_pages);
+  if (slot < 0) {
+    ::munmap(base, mapped);
+    ::close(fd);
+    return std::nullopt;
+  }
   // MAP_POPULATE: the page tables of the whole file in one call rather than
   // a fault every 64 KB as the parser reads on.
   void* text = ::mmap(base, file_pages, PROT_READ, MAP_PRIVATE | MAP_FIXED | MAP_POPULATE, fd, 0);
-  ::close(fd);
   if (text == MAP_FAILED) {
+    slots[slot].begin.store(0);
     ::munmap(base, mapped);
+    ::close(fd);
     return std::nullopt;
   }
-  return MappedFile(static_cast<const char*>(text), size, mapped);
+  return MappedFile(static_cast<const char*>(text), size, mapped, fd, slot, status);
 }
 
-MappedFile::MappedFile(MappedFile&& other) noexcept : data_(other.data_), size_(other.size_), mapped_(other.mapped_) {
+void MappedFile::check_unchanged(const std::string& path) const {
+  struct stat now {};
+  const bool replaced = slot_ >= 0 && slots[slot_].replaced.load();
+  if (!replaced && ::fstat(fd_, &now) == 0 && now.st_size == opened_.st_size &&
+      now.st_mtim.tv_sec == opened_.st_mtim.tv_sec && now.st_mtim.tv_nsec == opened_.st_mtim.tv_nsec)
+    return;
+  const std::string how = replaced || now.st_size < opened_.st_size
+                              ? "it was truncated below the " + std::to_string(size_) + " bytes it had when opened"
+                          : now.st_size != opened_.st_size
+                              ? "its size went from " + std::to_string(size_) + " to " + std::to_string(now.st_size) +
+                                    " bytes"
+                              : "it was written to";
+  throw InputError(path, "", "changed while it was read (" + how + ")",
+                   "read it once the program writing it has finished; a file written elsewhere and renamed into "
+                   "place is never seen half-written");
+}
+
+MappedFile::MappedFile(MappedFile&& other) noexcept
+    : data_(other.data_), size_(other.size_), mapped_(other.mapped_), fd_(other.fd_), slot_(other.slot_),
+      opened_(other.opened_) {
   other.data_ = nullptr;
   other.mapped_ = 0;
+  other.fd_ = -1;
+  other.slot_ = -1;
 }
 
 MappedFile::~MappedFile() {
+  if (slot_ >= 0) slots[slot_].begin.store(0);
   if (data_ != nullptr) ::munmap(const_cast<char*>(data_), mapped_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace voussoir

@@ -140,45 +140,23 @@ Scene scene_from_json(const json& root, const std::string& source) {
   return scene_from_document(Reader{source}, NlohmannDocument{root});
 }
 
-// Regular files and pipes only, at most kMaxSceneBytes: a device such as
-// /dev/zero would be read until memory runs out.
-constexpr std::uintmax_t kMaxSceneBytes = std::uintmax_t(4) << 30;
-
-std::string read_input_file(const std::string& path) {
-  std::error_code error;
-  const std::filesystem::file_status status = std::filesystem::status(path, error);
-  if (!error && status.type() != std::filesystem::file_type::regular && status.type() != std::filesystem::file_type::fifo)
-    throw InputError(path, "",
-                     status.type() == std::filesystem::file_type::directory ? "is a folder, not a regular file"
-                                                                           : "is not a regular file",
-                     "give the path of a scene file (.json)");
-  if (!error && status.type() == std::filesystem::file_type::regular &&
-      std::filesystem::file_size(path, error) > kMaxSceneBytes)
-    throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, "", "cannot be opened for reading", "check the path and its permissions");
-  std::string text;
-  // Room for simdjson's 64 bytes of padding, so that it parses without a copy.
-  if (!error && status.type() == std::filesystem::file_type::regular)
-    text.reserve(static_cast<size_t>(std::filesystem::file_size(path, error)) + 64);
-  char chunk[1 << 16];
-  while (file.read(chunk, sizeof chunk) || file.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(file.gcount()));
-    if (text.size() > kMaxSceneBytes)
-      throw InputError(path, "", "is larger than 4 GiB", "split the scene or give its form diagram at a coarser resolution");
-  }
-  if (file.bad())
-    throw InputError(path, "", std::string("could not be read to its end (") + std::strerror(errno) + ")",
-                     "check that the file is still there and the disk is readable");
-  return text;
-}
-
 Scene read_scene(const std::string& path) {
   // A regular file is parsed where the kernel maps it (core/mapped_file.h);
-  // anything else, or a file that cannot be mapped, is read.
-  if (const std::optional<MappedFile> file = MappedFile::map(path, simdjson_padding(), kMaxSceneBytes)) {
-    if (std::optional<Scene> scene = scene_from_simdjson_padded(file->text(), path)) return std::move(*scene);
-    return scene_from_json(parse_json_text(std::string(file->text()), path), path);
+  // anything else, or a file that cannot be mapped, is read. A file that
+  // changed while mapped is reported as such, before what its text made of it.
+  if (const std::optional<MappedFile> file = MappedFile::map(path, simdjson_padding(), kMaxInputBytes)) {
+    std::optional<Scene> scene;
+    std::string text;
+    try {
+      scene = scene_from_simdjson_padded(file->text(), path);
+      if (!scene) text = std::string(file->text());
+    } catch (const InputError&) {
+      file->check_unchanged(path);
+      throw;
+    }
+    file->check_unchanged(path);
+    if (scene) return std::move(*scene);
+    return scene_from_json(parse_json_text(text, path), path);
   }
   return parse_scene(read_input_file(path), path);
 }

@@ -12,6 +12,7 @@
 #include <vector>
 #include <utility>
 
+#include "core/input_file.h"  // read_input_file, which read_scene reads with
 #include "core/scene.h"
 
 namespace voussoir {
@@ -20,10 +21,6 @@ namespace voussoir {
 // column of a syntax error (or of a NaN, Infinity or overflowing number, or of
 // nesting deeper than 1024 levels).
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
-
-// The bytes of a regular file or pipe of at most 4 GiB, or InputError naming
-// `path` (a device, a folder, a file that cannot be opened, a larger file).
-std::string read_input_file(const std::string& path);
 
 // Parses scene JSON text. `source` names the origin in error messages.
 Scene parse_scene(const std::string& text, const std::string& source);

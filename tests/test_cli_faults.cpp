@@ -25,6 +25,7 @@
 #include "core/scene_io.h"
 #include "tests/support/run_voussoir.h"
 #include "tests/support/temp_folder.h"
+#include "tests/support/tna_grids.h"
 
 namespace voussoir {
 namespace {
@@ -321,6 +322,51 @@ TEST(Faults, InputThatVanishesMidReadIsReported) {
   EXPECT_EQ(ended.exit_code, 2) << ended.output;
   EXPECT_NE(ended.output.find("voussoir: error: " + fifo + ": line "), std::string::npos) << ended.output;
   EXPECT_EQ(names_in(folder), std::vector<std::string>{"in.json"});
+  fs::remove(folder + ".log");
+}
+
+// Whether the process `pid` has `path` open or mapped.
+bool has_open(pid_t pid, const std::string& path) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", error))
+    if (fs::read_symlink(entry.path(), error) == path) return true;
+  return text_of("/proc/" + std::to_string(pid) + "/maps").find(path) != std::string::npos;
+}
+
+// Whether `pid` still runs (not ended, nor a zombie waiting for its parent).
+bool running(pid_t pid) {
+  const std::string stat = text_of("/proc/" + std::to_string(pid) + "/stat");
+  const size_t close = stat.rfind(") ");
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z';
+}
+
+// An input that another program truncates while the command reads it: refused,
+// naming the file (exit 2), or read whole before the cut (exit 0, a whole
+// output); never a crash (a mapped input ended the process with SIGBUS).
+TEST(Faults, InputTruncatedWhileReadIsReportedNotACrash) {
+  const std::string folder = test_folder();
+  const std::string input = folder + "/in.json", output = folder + "/out.json";
+  // 160,801 vertices, 11.5 MB: long enough to read that the cut comes mid-way.
+  const Scene grid = test_support::ortho_grid_scene(400, 1, false, test_support::GridSupports::Boundary);
+  write_scene(grid, input);
+  const auto size = fs::file_size(input);
+  const Child child = start({"equilibrium", input, "-o", output}, folder + ".log");
+  const auto start_time = std::chrono::steady_clock::now();
+  while (running(child.pid) && !has_open(child.pid, input) &&
+         std::chrono::steady_clock::now() - start_time < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  ASSERT_EQ(::truncate(input.c_str(), static_cast<off_t>(size / 2)), 0);
+  const Ended ended = wait_for(child);
+  EXPECT_EQ(ended.signal, 0) << "killed by signal " << ended.signal << ": " << ended.output;
+  if (ended.exit_code == 2) {
+    EXPECT_NE(ended.output.find("voussoir: error: " + input + ": "), std::string::npos) << ended.output;
+    EXPECT_EQ(names_in(folder), std::vector<std::string>{"in.json"});
+  } else {
+    EXPECT_EQ(ended.exit_code, 0) << ended.output;
+    EXPECT_EQ(read_scene(output).num_vertices(), grid.num_vertices());
+  }
+  std::printf("truncated mid-read: exit %d, %s\n", ended.exit_code,
+              ended.output.substr(0, ended.output.find('\n')).c_str());
   fs::remove(folder + ".log");
 }
 

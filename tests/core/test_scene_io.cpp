@@ -261,10 +261,10 @@ TEST(SceneIO, ALargeScenesPiecesMakeItsText) {
   EXPECT_EQ(scene_to_json_text(read_scene(path)), text);
 }
 
-// read_scene maps the file and parses it in place, with simdjson's 64 bytes
-// of padding after it readable whatever the file's size: a file that ends
-// exactly on a page boundary (the padding in the next page) or just before.
-TEST(SceneIO, MappedFilesOfEveryEndingAreRead) {
+// read_scene reads the file whole (core/input_file.h) and parses it in
+// place, simdjson's 64 bytes of padding in the text's capacity, whatever the
+// file's size: files that end on a page boundary, just before and just after.
+TEST(SceneIO, FilesOfEveryEndingAreRead) {
   const std::string body = scene_to_json_text(parse_scene(kSquare, "square.json"));
   for (const size_t size : {size_t(4096), size_t(4096 - 1), size_t(4096 - 63), size_t(4096 + 1), size_t(8192)}) {
     ASSERT_LT(body.size(), size);
