@@ -2,6 +2,7 @@
 
 #include "core/bestfit/hausdorff_distance.h"
 
+#include <Eigen/Geometry>  // cross
 #include <gtest/gtest.h>
 
 #include <algorithm>
