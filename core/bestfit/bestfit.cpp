@@ -257,6 +257,7 @@ StageEnd active_set_stage(FitStages& fit, FitState& state, BestFitResult& result
       active_set_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
                          fit.objective, result.initial_energy, state.dual, state.heights, descent_options);
   // Loads that ran away: the report describes the state returned, that step's.
+  result.descent_steps = result.iterations + descent.iterations;
   result.iterations += descent.best_step >= 0 ? descent.best_step : descent.iterations;
   result.active_set.changes = descent.active_set_changes;
   result.stop_reason = descent.stop_reason;
@@ -285,7 +286,7 @@ StageEnd ceres_stage(FitStages& fit, FitState& state, BestFitResult& result) {
   const CeresDescentResult descent =
       ceres_descent(fit.topology, state.plan, fit.input.edges, state.targets, fit.loads_at(state.plan),
                     fit.objective, state.dual, state.heights, ceres_options);
-  result.iterations = descent.iterations;
+  result.iterations = result.descent_steps = descent.iterations;
   result.ceres.evaluations = descent.evaluations;
   result.ceres.raised_edges = descent.raised_edges;
   result.ceres.tension_edges = descent.tension_edges;
@@ -312,7 +313,10 @@ StageEnd moving_plan_stage(FitStages& fit, FitState& state, BestFitResult& resul
   MovingPlanDescentResult descent = moving_plan_descent(
       fit.input.faces, fit.input.edges, fit.topology.in_form, fit.supported, *fit.input.target,
       fit.loads_of_surface(), fit.objective, fit.input.plan, state.densities, state.plan, state.heights, plan_options);
-  result.iterations = descent.iterations;
+  // The report describes the state returned: the best one's step when the
+  // final state was worse (the last pass, its test hook and `iterations`).
+  result.descent_steps = descent.iterations;
+  result.iterations = descent.best_step >= 0 ? descent.best_step : descent.iterations;
   result.moving_plan.largest_plan_move = descent.largest_plan_move;
   result.moving_plan.restarts = descent.restarts;
   result.moving_plan.best_step = descent.best_step;
@@ -332,7 +336,7 @@ StageEnd gradient_descent_stage(FitStages& fit, FitState& state, BestFitResult& 
   const PaperGradientDescentResult descent = paper_gradient_descent(
       fit.topology, *fit.diagrams, *fit.input.target, fit.loads_of_surface(), fit.objective, result.initial_energy,
       state.plan, state.dual, state.densities, state.heights, descent_options);
-  result.iterations = descent.iterations;
+  result.iterations = result.descent_steps = descent.iterations;
   result.stop_reason = descent.stop_reason;
   result.window_gain = descent.window_gain;
   if (descent.cancelled) return StageEnd::cancelled();
@@ -603,12 +607,20 @@ std::string step_limit_summary(const BestFitResult& result) {
          << ", where f was lowest, not converged (stop_runaway_factor 0 turns this stop off)";
     return line.str();
   }
-  if (result.stop_reason != StopReason::StepLimit) return "";
   std::ostringstream line;
-  line << "stopped at the step limit after " << result.iterations << " descent steps, not converged";
-  if (result.window_gain >= 0)
-    line << " (f fell " << 100 * result.window_gain << " % over the last " << result.window_steps << " steps)";
-  line << "; --max-iterations raises the limit";
+  if (result.stop_reason == StopReason::StepLimit) {
+    line << "stopped at the step limit after " << result.descent_steps << " descent steps, not converged";
+    if (result.window_gain >= 0)
+      line << " (f fell " << 100 * result.window_gain << " % over the last " << result.window_steps << " steps)";
+  } else if (result.stop_reason == StopReason::RoseOverWindow) {
+    line << "stopped after " << result.descent_steps << " descent steps, not converged: f rose "
+         << -100 * result.window_gain << " % over the last " << result.window_steps << " steps";
+  } else {
+    return "";
+  }
+  if (result.iterations != result.descent_steps)
+    line << "; the fit is the state of step " << result.iterations << ", where f under its own loads was lowest";
+  if (result.stop_reason == StopReason::StepLimit) line << "; --max-iterations raises the limit";
   return line.str();
 }
 

@@ -150,7 +150,11 @@ struct BestFitResult {
   Eigen::VectorXd loads;            // #V F_i
   double scale = 1;                 // first scale fit's r
   int reciprocal_iterations = 0;    // least-squares diagram iterations of step 1 (0 with start_force_densities)
-  int iterations = 0;               // descent steps
+  // Descent steps to the state written: fewer than descent_steps (the steps
+  // taken) when an earlier state is written (moving_plan.best_step,
+  // moving_plan.fallback_step, or the lowest state when the loads ran away).
+  int iterations = 0;
+  int descent_steps = 0;
   DescentMethod method_used = DescentMethod::ReciprocalLBFGS;  // Automatic resolved
   int final_reciprocal_iterations = 0;
   double initial_energy = 0, final_energy = 0;  // f after the first scale fit / at the end
@@ -211,9 +215,11 @@ BestFitResult best_fit(const BestFitInput& input, const BestFitOptions& options 
 // descent stopped and the least-squares iterations.
 std::string reached_figures(const BestFitResult& result);
 
-// "" unless the descent stopped at its step limit; then a line saying so,
-// with the gain of f over the last window_steps steps. When the loads ran
-// away, the line says where, with f there and at the state returned.
+// "" unless the descent stopped at its step limit or because f rose over its
+// window; then a line saying so, with the gain of f over the last
+// window_steps steps and the step of the state written when it is an earlier
+// one. When the loads ran away, the line says where, with f there and at the
+// state returned.
 std::string step_limit_summary(const BestFitResult& result);
 
 }  // namespace voussoir

@@ -401,6 +401,7 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   if (overrides.hausdorff_divisions) options.hausdorff_divisions = *overrides.hausdorff_divisions;
   if (overrides.allow_approximate) options.allow_approximate = *overrides.allow_approximate;
   options.progress = overrides.progress;
+  options.last_pass_admits = overrides.last_pass_admits;
   return options;
 }
 

@@ -30,6 +30,7 @@ struct SceneBestFitOverrides {
   std::optional<int> hausdorff_divisions;  // d_H sample spacing: the bounding-box diagonal / this
   std::optional<bool> allow_approximate;  // accept a target that cannot stand (status "approximate: ...")
   ProgressCallback progress;  // between iterations; returning false cancels (core/progress.h)
+  std::function<bool(int step)> last_pass_admits;  // test hook: BestFitOptions::last_pass_admits
 };
 
 // Largest generated form diagram (estimated from the domain's bounding box

@@ -13,6 +13,7 @@ const char* stop_reason_name(StopReason reason) {
     case StopReason::StepLimit: return "step_limit";
     case StopReason::CheckpointFallback: return "checkpoint_fallback";
     case StopReason::LoadsRanAway: return "loads_ran_away";
+    case StopReason::RoseOverWindow: return "rose_over_window";
     case StopReason::Cancelled: return "cancelled";
     case StopReason::Failed: return "failed";
   }
@@ -35,6 +36,10 @@ bool GainWindow::record(double value) {
   if (static_cast<int>(values_.size()) > window_ + 1) values_.pop_front();
   if (static_cast<int>(values_.size()) <= window_) return false;
   return values_.front() - values_.back() < relative_gain_ * values_.front();
+}
+
+bool GainWindow::rose() const {
+  return window_ > 0 && static_cast<int>(values_.size()) > window_ && values_.back() > values_.front();
 }
 
 double GainWindow::gain() const {

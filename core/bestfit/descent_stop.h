@@ -11,6 +11,8 @@
 //   - no step along the descent direction lowers f (stationary), or
 //   - f fell to round-off (fitted).
 // Otherwise it ran out of steps (step_limit), was cancelled, or failed; or
+// (moving-plan) f rose over the window (rose_over_window: the line search
+// holds the loads, so the steps it accepts can raise f under their own); or
 // the loads ran away (loads_ran_away): f of a state under the loads of its
 // own surface rose above runaway_factor x the lowest such f of the descent,
 // because a descent that holds the loads within a step can walk towards a
@@ -25,11 +27,12 @@
 namespace voussoir {
 
 enum class StopReason {
-  ConvergedGain, ConvergedHausdorff, Stationary, Fitted, StepLimit, CheckpointFallback, LoadsRanAway, Cancelled, Failed
+  ConvergedGain, ConvergedHausdorff, Stationary, Fitted, StepLimit, CheckpointFallback, LoadsRanAway, RoseOverWindow,
+  Cancelled, Failed
 };
 
 // "converged_gain", "converged_hausdorff", "stationary", "fitted", "step_limit", "checkpoint_fallback",
-// "loads_ran_away", "cancelled", "failed".
+// "loads_ran_away", "rose_over_window", "cancelled", "failed".
 const char* stop_reason_name(StopReason reason);
 bool is_converged(StopReason reason);
 
@@ -99,6 +102,8 @@ class GainWindow {
   void clear() { values_.clear(); }
   // (value `window` steps back - last) / value `window` steps back; -1 before that many values.
   double gain() const;
+  // The last value above the one `window` steps back (false before that many values).
+  bool rose() const;
 
  private:
   int window_;

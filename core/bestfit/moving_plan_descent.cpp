@@ -123,7 +123,9 @@ bool accept_step(double decrease, bool steepest, const PlanState& state, const M
     return true;
   }
   if (window_stalled) {
-    result.stop_reason = StopReason::ConvergedGain;
+    // f higher than `window` steps back has not levelled off: it rose (the
+    // line search holds the loads; its steps can raise f under their own).
+    result.stop_reason = gain_window.rose() ? StopReason::RoseOverWindow : StopReason::ConvergedGain;
     return true;
   }
   if (decrease < options.relative_tolerance * state.energy) {

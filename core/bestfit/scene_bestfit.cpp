@@ -63,6 +63,8 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
   report["worst_deviation"] = result.worst_deviation;
   report["reciprocal_max_angle_deg"] = result.reciprocal_max_angle_deg;
   report["iterations"] = result.iterations;
+  // Only when an earlier state is written: other reports keep their keys.
+  if (result.descent_steps != result.iterations) report["descent_steps"] = result.descent_steps;
   report["converged"] = result.converged;
   report["stop_reason"] = stop_reason_name(result.stop_reason);
   report["window_gain"] = result.window_gain;

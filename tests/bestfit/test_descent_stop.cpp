@@ -26,8 +26,12 @@ TEST(GainWindow, ConvergedOnlyWhenTheWindowGainedLessThanTheTolerance) {
   EXPECT_FALSE(window.record(80));        // 100 -> 80: 20 % over 2 steps
   EXPECT_DOUBLE_EQ(window.gain(), 0.2);
   EXPECT_TRUE(window.record(90));         // 95 -> 90: 5.26 % < 10 %
+  EXPECT_FALSE(window.rose());            // 95 -> 90
   EXPECT_TRUE(window.record(85));         // 80 -> 85 rose: no gain at all
+  EXPECT_TRUE(window.rose());
+  EXPECT_DOUBLE_EQ(window.gain(), -0.0625);
   window.clear();
+  EXPECT_FALSE(window.rose());
   EXPECT_FALSE(window.record(1));
   EXPECT_EQ(window.gain(), -1);
   GainWindow off(0, 0.5);
@@ -75,10 +79,11 @@ TEST(StopReason, NamesAndConvergence) {
   EXPECT_STREQ(stop_reason_name(StopReason::ConvergedGain), "converged_gain");
   EXPECT_STREQ(stop_reason_name(StopReason::StepLimit), "step_limit");
   EXPECT_STREQ(stop_reason_name(StopReason::Cancelled), "cancelled");
+  EXPECT_STREQ(stop_reason_name(StopReason::RoseOverWindow), "rose_over_window");
   for (StopReason reason : {StopReason::ConvergedGain, StopReason::ConvergedHausdorff, StopReason::Stationary,
                             StopReason::Fitted})
     EXPECT_TRUE(is_converged(reason)) << stop_reason_name(reason);
-  for (StopReason reason : {StopReason::StepLimit, StopReason::Cancelled, StopReason::Failed})
+  for (StopReason reason : {StopReason::StepLimit, StopReason::RoseOverWindow, StopReason::Cancelled, StopReason::Failed})
     EXPECT_FALSE(is_converged(reason)) << stop_reason_name(reason);
 }
 
@@ -161,6 +166,22 @@ TEST(DescentStop, LoadsRanAwayReturnsTheLowestState) {
   EXPECT_GT(result.active_set.runaway_energy, result.active_set.best_energy);
   EXPECT_LE(result.max_relative_residual, 1e-6);
   EXPECT_NE(step_limit_summary(result).find("the loads ran away at descent step"), std::string::npos);
+  EXPECT_GT(result.descent_steps, result.iterations);
+  EXPECT_EQ(scene.report["descent_steps"].get<int>(), result.descent_steps);
+
+  // The state written is the lowest one, of step `iterations`: the surface of
+  // the same descent stopped at that step with the runaway test off.
+  Scene stopped = dome(R"(, "max_iterations": )" + std::to_string(result.iterations) +
+                       R"(, "gauss_newton_polish": 0, "stop_window": 0, "stop_runaway_factor": 0)");
+  const BestFitResult there = solve_scene_bestfit(stopped, "dome.json");
+  ASSERT_TRUE(there.success) << there.message;
+  EXPECT_EQ(there.stop_reason, StopReason::StepLimit);
+  EXPECT_EQ(there.iterations, result.iterations);
+  EXPECT_EQ(there.descent_steps, result.iterations);
+  EXPECT_FALSE(stopped.report.contains("descent_steps"));
+  EXPECT_LE((there.vertices - result.vertices).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((there.force_densities - result.force_densities).cwiseAbs().maxCoeff(),
+            1e-12 * result.force_densities.cwiseAbs().maxCoeff());
 
   // The default factor (10) never stops this dome: the keys are absent.
   Scene plain = dome(R"(, "max_iterations": 1000, "gauss_newton_polish": 0, "stop_window": 0)");
@@ -223,6 +244,82 @@ std::vector<int> expected_tries(int final_step, int lowest) {
   std::vector<int> steps{final_step};
   for (int step = (final_step - 1) / 5 * 5; step >= lowest && steps.size() < 9; step -= 5) steps.push_back(step);
   return steps;
+}
+
+// Panozzo Fig. 6's saddle (examples/bestfit/saddle_open_edges.json: two
+// supported sides, two open) on a lattice of the square at `spacing`, fitted
+// by the moving-plan descent, whose accepted steps can raise f under their
+// own loads.
+BestFitResult moving_plan_saddle(double spacing, int max_iterations, std::vector<int>* tried, Scene* written = nullptr) {
+  Scene scene = parse_scene(R"json({"vertices": [], "bestfit": {
+      "target": {"formula": "0.6*(1 - y^2) + 0.3*x^2"},
+      "domain": {"rectangle": [-1, -1, 1, 1], "spacing": )json" + std::to_string(spacing) + R"json(},
+      "supports": {"segments": [[[-1, -1], [1, -1]], [[-1, 1], [1, 1]]], "tolerance": 1e-6},
+      "method": "moving-plan", "max_iterations": )json" + std::to_string(max_iterations) + "}}",
+                            "saddle.json");
+  SceneBestFitOverrides overrides;
+  if (tried) overrides.last_pass_admits = [tried](int step) {
+      tried->push_back(step);
+      return true;
+    };
+  const BestFitResult result = solve_scene_bestfit(scene, "saddle.json", overrides);
+  if (written) *written = scene;
+  return result;
+}
+
+// The descent's final state higher under its own loads than an earlier one:
+// that earlier state is written, and the report, the last pass and its hook
+// all count its steps (descent_steps: the steps taken).
+TEST(DescentStop, BestStateReturnedIsTheOneReported) {
+  std::vector<int> tried;
+  Scene scene;
+  const BestFitResult result = moving_plan_saddle(0.2, 500, &tried, &scene);
+  ASSERT_TRUE(result.success) << result.message;
+  const int best = result.moving_plan.best_step;
+  ASSERT_GE(best, 0) << "the final state was the lowest here: " << result.iterations << " steps";
+  EXPECT_EQ(result.iterations, best);
+  EXPECT_GT(result.descent_steps, best);
+  EXPECT_EQ(tried, std::vector<int>{best});
+  EXPECT_EQ(scene.report["iterations"].get<int>(), best);
+  EXPECT_EQ(scene.report["best_step"].get<int>(), best);
+  EXPECT_EQ(scene.report["descent_steps"].get<int>(), result.descent_steps);
+  EXPECT_LE(result.max_relative_residual, 1e-6);
+  // The surface of the descent stopped after that many accepted steps (its
+  // budget counts the rounds that dropped the L-BFGS memory too): the same to
+  // the last pass's settling of the loads, which starts there from heights not
+  // yet refreshed (adjacent steps differ by 5e-3).
+  for (int budget = best + 1; budget <= best + 20; ++budget) {
+    const BestFitResult there = moving_plan_saddle(0.2, budget, nullptr);
+    ASSERT_TRUE(there.success) << there.message;
+    if (there.iterations < best) continue;
+    EXPECT_EQ(there.iterations, best) << budget;
+    EXPECT_EQ(there.moving_plan.best_step, -1) << budget;
+    EXPECT_LE((there.vertices - result.vertices).cwiseAbs().maxCoeff(), 1e-4) << budget;
+    return;
+  }
+  ADD_FAILURE() << "no budget up to " << best + 20 << " stops at step " << best;
+}
+
+// A window over which f rose is not convergence: rose_over_window, not
+// converged, the negative gain reported and warned of.
+TEST(DescentStop, MovingPlanWindowOverWhichFRoseIsItsOwnReason) {
+  Scene scene;
+  const BestFitResult result = moving_plan_saddle(0.125, 500, nullptr, &scene);
+  ASSERT_TRUE(result.success) << result.message;
+  ASSERT_LT(result.window_gain, 0) << "f did not rise over the last window here: "
+                                   << stop_reason_name(result.stop_reason);
+  EXPECT_EQ(result.stop_reason, StopReason::RoseOverWindow);
+  EXPECT_FALSE(result.converged);
+  EXPECT_EQ(scene.report["stop_reason"].get<std::string>(), "rose_over_window");
+  EXPECT_FALSE(scene.report["converged"].get<bool>());
+  EXPECT_EQ(scene.report["window_gain"].get<double>(), result.window_gain);
+  const std::string warning = step_limit_summary(result);
+  EXPECT_NE(warning.find("not converged: f rose " + std::to_string(-100 * result.window_gain).substr(0, 3)),
+            std::string::npos)
+      << warning;
+  if (result.moving_plan.best_step >= 0)
+    EXPECT_NE(warning.find("the fit is the state of step " + std::to_string(result.iterations)), std::string::npos)
+        << warning;
 }
 
 TEST(DescentStop, CheckpointFallbackReportsTheStateItWrote) {
