@@ -9,9 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
+#include <string>
+#include <utility>
 
 #include "core/option_error.h"
 #include "core/stability/block_assembly_checks.h"
@@ -284,13 +288,92 @@ void apply_load(const BlockAssembly& assembly, const RigidBodySimulationOptions&
   body.applyForce(f, body.getWorldTransform().getBasis() * btVector3(arm.x(), arm.y(), arm.z()));
 }
 
+// A number as a message shows it (-0.1, 1e-09).
+std::string shown(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// A number option outside [low, high] (each end open or closed), named with
+// its accepted range: an OptionError.
+struct NumberRange {
+  double low, high;
+  bool low_open = false, high_open = false;
+  bool holds(double value) const {
+    return std::isfinite(value) && (low_open ? value > low : value >= low) && (high_open ? value < high : value <= high);
+  }
+  std::string text() const {
+    if (std::isinf(high)) return std::string(low_open ? "> " : ">= ") + shown(low);
+    return std::string(low_open ? "(" : "[") + shown(low) + ", " + shown(high) + (high_open ? ")" : "]");
+  }
+};
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+void check_number(const std::string& name, double value, const NumberRange& range, const std::string& fix = "") {
+  if (range.holds(value)) return;
+  if (std::isinf(range.low)) throw OptionError(name, "is " + shown(value) + ", not finite", "give a finite number");
+  throw OptionError(name, "is " + shown(value) + ", outside its range " + range.text(),
+                    fix.empty() ? "give a finite number in " + range.text() : fix);
+}
+
+void check_whole(const std::string& name, int value, int low, int high) {
+  if (value >= low && value <= high) return;
+  throw OptionError(name, "is " + std::to_string(value) + ", outside its range [" + std::to_string(low) + ", " +
+                              std::to_string(high) + "]",
+                    "give a whole number from " + std::to_string(low) + " to " + std::to_string(high));
+}
+
+// Steps at most: --seconds / --time-step beyond this is a step given in the
+// wrong unit (1e-9 s: 3e9 steps, years on an assembly of a few hundred
+// blocks) and a time that would stop advancing once the step falls below
+// its round-off.
+constexpr double kMaxSteps = 1e7;
+
+// Every option, named (the command line's name where it has one) with its
+// range, before any work; the scene's blocks are checked by check_block_assembly.
 void check_options(const BlockAssembly& assembly, const RigidBodySimulationOptions& options) {
   if (!(options.friction > 0) || !std::isfinite(options.friction))
     throw OptionError("friction", "is " + std::to_string(options.friction) + ": blocks would have no grip",
                       "give a friction coefficient mu > 0");
-  if (!(options.time_step > 0) || !(options.max_seconds >= 0) || !(options.start_time_step >= 0) ||
-      !(options.start_seconds >= 0) || !(options.load_ramp_seconds >= 0))
-    throw OptionError("time step", "must be > 0 with a time limit, start and ramp >= 0", "give positive times");
+  const NumberRange positive{0, kUnbounded, true}, non_negative{0, kUnbounded}, unit{0, 1};
+  check_number("seconds", options.max_seconds, positive, "give --seconds, the longest simulated time, > 0");
+  check_number("time step", options.time_step, {0, options.max_seconds, true},
+               "give --time-step in (0, --seconds]: a step no longer than the time simulated");
+  if (options.max_seconds / options.time_step > kMaxSteps)
+    throw OptionError("time step",
+                      "is " + shown(options.time_step) + " s: --seconds " + shown(options.max_seconds) + " would take " +
+                          shown(options.max_seconds / options.time_step) + " steps, more than 1e7",
+                      "give --time-step >= --seconds / 1e7 (the default 0.001 s)");
+  check_number("start_time_step", options.start_time_step, {0, options.max_seconds});
+  if (options.start_time_step > 0 && options.start_seconds / options.start_time_step > kMaxSteps)
+    throw OptionError("start_time_step", "makes more than 1e7 steps of start_seconds",
+                      "give start_time_step >= start_seconds / 1e7");
+  const NumberRange finite{-kUnbounded, kUnbounded, true, true};
+  const std::pair<const char*, std::pair<double, NumberRange>> numbers[] = {
+      {"start_seconds", {options.start_seconds, non_negative}},
+      {"load_ramp_seconds", {options.load_ramp_seconds, non_negative}},
+      {"gravity", {options.gravity, non_negative}},
+      {"solver_residual_fraction", {options.solver_residual_fraction, non_negative}},
+      {"settle_speed", {options.settle_speed, non_negative}},
+      {"settle_seconds", {options.settle_seconds, non_negative}},
+      {"moved_fraction", {options.moved_fraction, non_negative}},
+      {"fall_fraction", {options.fall_fraction, non_negative}},
+      {"frames_per_second", {options.frames_per_second, {0, 1000, true}}},
+      {"margin_fraction", {options.margin_fraction, non_negative}},
+      {"world_thickness", {options.world_thickness, non_negative}},
+      {"warmstarting_factor", {options.warmstarting_factor, unit}},
+      {"convex_tolerance", {options.convex_tolerance, non_negative}},
+      {"contact_cache_fraction", {options.contact_cache_fraction, non_negative}},
+      {"split_impulse_depth", {options.split_impulse_depth, finite}},  // < 0: Bullet's own
+      {"contact_breaking_fraction", {options.contact_breaking_fraction, finite}},  // <= 0: Bullet's own
+      {"erp", {options.erp, unit}},
+      {"split_erp", {options.split_erp, unit}},
+      {"over_relaxation", {options.over_relaxation, {0, 2, true, true}}},
+  };
+  for (const auto& [name, number] : numbers) check_number(name, number.first, number.second);
+  check_whole("solver_iterations", options.solver_iterations, 1, 100000);
+  check_whole("multipoint_iterations", options.multipoint_iterations, 0, 1000);
   if (options.load) {
     std::vector<bool> supports(assembly.blocks.size());
     for (size_t b = 0; b < supports.size(); ++b) supports[b] = assembly.blocks[b].support;
@@ -345,6 +428,9 @@ RigidBodySimulationResult simulate_rigid_blocks(const BlockAssembly& assembly,
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   check_block_assembly(assembly, source);
+  if (assembly.thickness < 0)
+    throw InputError(source, "blocks.thickness", "is " + shown(assembly.thickness) + ", below 0",
+                     "give the shell's thickness > 0, or 0 to take the thinnest free block's extent");
   check_options(assembly, options);
   RigidBodySimulationResult result;
   result.thickness = assembly_thickness(assembly);

@@ -164,5 +164,37 @@ TEST(CliStability, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(exists(glb));
 }
 
+// The simulation's times out of range: exit 2, the option and its range named,
+// nothing written. A step longer than the time simulated ran one step of
+// it; one so short that the run takes more than 1e7 steps ran for hours (its
+// time stops advancing below the step's round-off). Times <= 0 the command
+// line's parser refuses, naming the option: a usage error (exit 1, docs/cli.md).
+TEST(CliStability, SimulateTimesOutOfRangeAreRefused) {
+  const std::string box = write_blocks("box_times.json", box_on_support()), glb = temp_path("never_times.glb");
+  std::remove(glb.c_str());
+  for (const char* times : {"--seconds 1 --time-step 2", "--seconds 3 --time-step 1e-9", "--time-step 1e-300"}) {
+    const CommandRun result = run("simulate " + box + " -o " + glb + " -q " + times);
+    EXPECT_EQ(result.exit_code, 2) << times << ": " << result.output;
+    EXPECT_NE(result.output.find("options: time step: "), std::string::npos) << times << ": " << result.output;
+    EXPECT_NE(result.output.find("--time-step"), std::string::npos) << times << ": " << result.output;
+    EXPECT_FALSE(exists(glb)) << times;
+  }
+  for (const char* times : {"--time-step 0", "--time-step -1", "--seconds 0", "--seconds -2"}) {
+    const CommandRun result = run("simulate " + box + " -o " + glb + " -q " + times);
+    EXPECT_EQ(result.exit_code, 1) << times << ": " << result.output;
+    const std::string option = std::string(times).substr(0, std::string(times).find(' '));
+    EXPECT_NE(result.output.find(option), std::string::npos) << times << ": " << result.output;
+    EXPECT_FALSE(exists(glb)) << times;
+  }
+  // The scene's thickness below 0 (0: the thinnest block's extent).
+  BlockAssembly thin = box_on_support();
+  thin.thickness = -0.1;
+  const std::string thin_path = write_blocks("negative_thickness.json", thin);
+  const CommandRun result = run("simulate " + thin_path + " -o " + glb + " -q");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(thin_path + ": blocks.thickness: is -0.1"), std::string::npos) << result.output;
+  EXPECT_FALSE(exists(glb));
+}
+
 }  // namespace
 }  // namespace voussoir

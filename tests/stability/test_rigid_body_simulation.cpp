@@ -12,6 +12,7 @@
 
 #include "core/blocks/extrude_blocks.h"
 #include "core/input_error.h"
+#include "core/option_error.h"
 #include "core/stability/block_assembly_generators.h"
 #include "core/stability/rigid_block_equilibrium.h"
 #include "core/stability/rigid_block_margins.h"
@@ -257,6 +258,59 @@ TEST(RigidBodySimulation, RejectsBadInput) {
   EXPECT_THROW(simulate_rigid_blocks(box_on_support(), options), InputError);  // no such block
   options.load = PointLoad{1, Eigen::Vector3d::Zero()};
   EXPECT_THROW(simulate_rigid_blocks(box_on_support(), options), InputError);
+}
+
+// Every option outside its range is refused before any step, naming the
+// option and the range ("outside its range" for the numbers and counts).
+TEST(RigidBodySimulation, OptionsOutOfRangeNameTheOption) {
+  struct Bad {
+    const char* element;
+    void (*set)(RigidBodySimulationOptions&);
+  };
+  const Bad cases[] = {
+      {"seconds", [](RigidBodySimulationOptions& o) { o.max_seconds = 0; }},
+      {"seconds", [](RigidBodySimulationOptions& o) { o.max_seconds = std::nan(""); }},
+      {"time step", [](RigidBodySimulationOptions& o) { o.time_step = -1e-3; }},
+      {"time step", [](RigidBodySimulationOptions& o) { o.time_step = 4; }},
+      {"time step", [](RigidBodySimulationOptions& o) { o.time_step = 1e-12; }},
+      {"start_time_step", [](RigidBodySimulationOptions& o) { o.start_time_step = -1; }},
+      {"start_seconds", [](RigidBodySimulationOptions& o) { o.start_seconds = -1; }},
+      {"load_ramp_seconds", [](RigidBodySimulationOptions& o) { o.load_ramp_seconds = -0.5; }},
+      {"gravity", [](RigidBodySimulationOptions& o) { o.gravity = -9.81; }},
+      {"solver_iterations", [](RigidBodySimulationOptions& o) { o.solver_iterations = -1; }},
+      {"solver_iterations", [](RigidBodySimulationOptions& o) { o.solver_iterations = 0; }},
+      {"solver_residual_fraction", [](RigidBodySimulationOptions& o) { o.solver_residual_fraction = -1; }},
+      {"settle_seconds", [](RigidBodySimulationOptions& o) { o.settle_seconds = -1; }},
+      {"frames_per_second", [](RigidBodySimulationOptions& o) { o.frames_per_second = 0; }},
+      {"margin_fraction", [](RigidBodySimulationOptions& o) { o.margin_fraction = -0.01; }},
+      {"multipoint_iterations", [](RigidBodySimulationOptions& o) { o.multipoint_iterations = -3; }},
+      {"world_thickness", [](RigidBodySimulationOptions& o) { o.world_thickness = -0.25; }},
+      {"warmstarting_factor", [](RigidBodySimulationOptions& o) { o.warmstarting_factor = 1.5; }},
+      {"contact_cache_fraction", [](RigidBodySimulationOptions& o) { o.contact_cache_fraction = -1; }},
+      {"split_impulse_depth", [](RigidBodySimulationOptions& o) { o.split_impulse_depth = std::nan(""); }},
+      {"erp", [](RigidBodySimulationOptions& o) { o.erp = -0.2; }},
+      {"over_relaxation", [](RigidBodySimulationOptions& o) { o.over_relaxation = 2; }},
+  };
+  for (const Bad& bad : cases) {
+    RigidBodySimulationOptions options;
+    bad.set(options);
+    try {
+      simulate_rigid_blocks(box_on_support(), options, "box.json");
+      ADD_FAILURE() << bad.element << ": accepted";
+    } catch (const OptionError& error) {
+      EXPECT_EQ(error.element(), bad.element) << error.what();
+      EXPECT_EQ(error.source(), "options") << error.what();
+    }
+  }
+  BlockAssembly negative = box_on_support();
+  negative.thickness = -1;
+  try {
+    simulate_rigid_blocks(negative, {}, "box.json");
+    ADD_FAILURE() << "a negative thickness was accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), "box.json");
+    EXPECT_EQ(error.element(), "blocks.thickness");
+  }
 }
 
 }  // namespace
