@@ -10,6 +10,7 @@
 
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/wait.h>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -181,7 +182,7 @@ TEST(MappedFile, WrittenOverWhileMappedIsRefused) {
 }
 
 // A SIGBUS outside the live mappings still ends the process (the handler
-// hands it to the default action).
+// hands it to the one before it: the default action, or a sanitizer's report).
 TEST(MappedFile, OtherBusErrorsStillEndTheProcess) {
   const std::string path = make_file("other.txt", 40000);
   { const std::optional<MappedFile> installs = MappedFile::map(path, kInputPadding, kMaxInputBytes); }
@@ -189,11 +190,11 @@ TEST(MappedFile, OtherBusErrorsStillEndTheProcess) {
       {
         const int fd = ::open(path.c_str(), O_RDONLY);
         const auto* bytes = static_cast<const volatile char*>(::mmap(nullptr, 40000, PROT_READ, MAP_SHARED, fd, 0));
-        if (::truncate(path.c_str(), 0) != 0) ::_exit(3);
+        if (::truncate(path.c_str(), 0) != 0) ::_exit(0);  // not cut: the test fails
         std::printf("%d\n", bytes[30000]);
         ::_exit(0);
       },
-      ::testing::KilledBySignal(SIGBUS), "");
+      [](int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }, "");
 }
 
 }  // namespace
