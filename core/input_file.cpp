@@ -23,12 +23,6 @@ namespace {
                    "check that the file is still there and the disk is readable");
 }
 
-[[noreturn]] void changed(const std::string& path, const std::string& how) {
-  throw InputError(path, "", "changed while it was read (" + how + ")",
-                   "read it once the program writing it has finished; a file written elsewhere and renamed into "
-                   "place is never seen half-written");
-}
-
 void refuse_type(const std::string& path, mode_t mode) {
   if (S_ISREG(mode) || S_ISFIFO(mode)) return;
   throw InputError(path, "", S_ISDIR(mode) ? "is a folder, not a regular file" : "is not a regular file",
@@ -61,20 +55,17 @@ std::string read_regular(int fd, const struct stat& opened, const std::string& p
   const size_t chunk = std::max<size_t>(reading.chunk_bytes, 1);
   for (size_t got = 0; got < size;) {
     const size_t n = read_some(fd, text.data() + got, std::min(chunk, size - got), path);
-    if (n == 0) changed(path, "it ended after " + std::to_string(got) + " of the " + std::to_string(size) +
+    if (n == 0) throw_changed_while_read(path, "it ended after " + std::to_string(got) + " of the " + std::to_string(size) +
                                   " bytes it had when opened");
     got += n;
     if (reading.after_chunk) reading.after_chunk(got);
   }
   char more = 0;
   if (read_some(fd, &more, 1, path) != 0)
-    changed(path, "it went on past the " + std::to_string(size) + " bytes it had when opened");
+    throw_changed_while_read(path, "it went on past the " + std::to_string(size) + " bytes it had when opened");
   struct stat after {};
   if (::fstat(fd, &after) != 0) read_failed(path, errno);
-  if (after.st_size != opened.st_size)
-    changed(path, "its size went from " + std::to_string(size) + " to " + std::to_string(after.st_size) + " bytes");
-  if (after.st_mtim.tv_sec != opened.st_mtim.tv_sec || after.st_mtim.tv_nsec != opened.st_mtim.tv_nsec)
-    changed(path, "it was written to");
+  if (!same_size_and_time(opened, after)) throw_changed_while_read(path, how_file_changed(opened, after));
   return text;
 }
 
@@ -92,6 +83,22 @@ std::string read_stream(int fd, const std::string& path, const InputFileReading&
 
 }  // namespace
 
+bool same_size_and_time(const struct stat& opened, const struct stat& now) {
+  return now.st_size == opened.st_size && now.st_mtim.tv_sec == opened.st_mtim.tv_sec &&
+         now.st_mtim.tv_nsec == opened.st_mtim.tv_nsec;
+}
+
+std::string how_file_changed(const struct stat& opened, const struct stat& now) {
+  if (now.st_size == opened.st_size) return "it was written to";
+  return "its size went from " + std::to_string(opened.st_size) + " to " + std::to_string(now.st_size) + " bytes";
+}
+
+void throw_changed_while_read(const std::string& path, const std::string& how) {
+  throw InputError(path, "", "changed while it was read (" + how + ")",
+                   "read it once the program writing it has finished; a file written elsewhere and renamed into "
+                   "place is never seen half-written");
+}
+
 std::string read_input_file(const std::string& path, const InputFileReading& reading) {
   struct stat status {};
   if (::stat(path.c_str(), &status) == 0) refuse_type(path, status.st_mode);
@@ -100,7 +107,8 @@ std::string read_input_file(const std::string& path, const InputFileReading& rea
   if (file.fd < 0) throw InputError(path, "", "cannot be opened for reading", "check the path and its permissions");
   if (::fstat(file.fd, &status) != 0) read_failed(path, errno);
   refuse_type(path, status.st_mode);  // the path may name something else by now
-  if (!S_ISREG(status.st_mode)) return read_stream(file.fd, path, reading);
+  // Size 0: a pipe, or a file such as /proc's whose size says nothing.
+  if (!S_ISREG(status.st_mode) || status.st_size == 0) return read_stream(file.fd, path, reading);
   if (static_cast<std::uint64_t>(status.st_size) > kMaxInputBytes) too_large(path);
   return read_regular(file.fd, status, path, reading);
 }

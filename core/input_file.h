@@ -7,6 +7,8 @@
 // InputError naming it: text that is half the old file and half the new is
 // neither.
 
+#include <sys/stat.h>
+
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -30,5 +32,12 @@ constexpr size_t kInputPadding = 64;
 // /dev/zero would be read until memory runs out.
 constexpr size_t kMaxInputBytes = size_t(4) << 30;
 std::string read_input_file(const std::string& path, const InputFileReading& reading = {});
+
+// Shared with core/mapped_file.h, which checks a mapped file the same way:
+// whether `now` has the size and modification time of `opened`; what changed
+// in words; the InputError naming `path`.
+bool same_size_and_time(const struct stat& opened, const struct stat& now);
+std::string how_file_changed(const struct stat& opened, const struct stat& now);
+[[noreturn]] void throw_changed_while_read(const std::string& path, const std::string& how);
 
 }  // namespace voussoir

@@ -6,10 +6,11 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdint>
 #include <mutex>
 
-#include "core/input_error.h"
+#include "core/input_file.h"
 
 namespace voussoir {
 namespace {
@@ -21,34 +22,59 @@ struct Slot {
   std::atomic<std::uintptr_t> begin{0}, end{0};
   std::atomic<bool> replaced{false};
 };
+static_assert(std::atomic<std::uintptr_t>::is_always_lock_free, "the SIGBUS handler reads the slots without a lock");
 constexpr int kSlots = 16;
 Slot slots[kSlots];
 std::uintptr_t page_size = 4096;
 struct sigaction previous_handler {};
 
-// A fault in a live mapping is a page the file no longer has: a zero page
-// there, and the read goes on (check_unchanged reports it). Any other SIGBUS
-// goes to the handler that was there before (the default ends the process).
-void on_sigbus(int signal, siginfo_t* info, void* context) {
+// A fault the kernel raised (si_code > 0) in a live mapping is a page the
+// file no longer has: a zero page there, and the read goes on
+// (check_unchanged reports it). mmap is not on POSIX's list of
+// async-signal-safe calls, but on Linux it is a plain system call, and
+// MAP_FIXED over the faulting page is the usual answer to this fault.
+// Any other SIGBUS goes to the handler that was there before.
+bool replace_faulting_page(const siginfo_t* info) {
+  if (info->si_code <= 0) return false;  // sent by a process (kill), not a fault
   const auto at = reinterpret_cast<std::uintptr_t>(info->si_addr);
   for (Slot& slot : slots) {
     const std::uintptr_t begin = slot.begin.load(), end = slot.end.load();
     if (begin == 0 || at < begin || at >= end) continue;
     void* page = reinterpret_cast<void*>(at & ~(page_size - 1));
-    if (::mmap(page, page_size, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED) break;
+    if (::mmap(page, page_size, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0) == MAP_FAILED) return false;
     slot.replaced.store(true);
+    return true;
+  }
+  return false;
+}
+
+void on_sigbus(int signal, siginfo_t* info, void* context) {
+  const int saved_errno = errno;
+  if (replace_faulting_page(info)) {
+    errno = saved_errno;
     return;
   }
   if (previous_handler.sa_flags & SA_SIGINFO) {
     if (previous_handler.sa_sigaction) previous_handler.sa_sigaction(signal, info, context);
-    return;
-  }
-  if (previous_handler.sa_handler != SIG_DFL && previous_handler.sa_handler != SIG_IGN) {
+  } else if (previous_handler.sa_handler == SIG_IGN) {
+    if (info->si_code > 0) {  // a fault cannot be ignored: the access would fault again forever
+      ::signal(SIGBUS, SIG_DFL);
+      ::raise(SIGBUS);
+    }
+  } else if (previous_handler.sa_handler == SIG_DFL) {
+    // Delivered once this handler returns (SIGBUS is blocked until then).
+    ::signal(SIGBUS, SIG_DFL);
+    ::raise(SIGBUS);
+  } else {
     previous_handler.sa_handler(signal);
-    return;
   }
-  // Back to the default; the faulting access runs again and ends the process.
-  ::signal(SIGBUS, SIG_DFL);
+  errno = saved_errno;
+}
+
+void release_slot(int slot) {
+  // `end` first: a handler reading the slot meanwhile sees an empty range.
+  slots[slot].end.store(0);
+  slots[slot].begin.store(0);
 }
 
 void install_handler() {
@@ -114,7 +140,7 @@ std::optional<MappedFile> MappedFile::map(const std::string& path, size_t paddin
   // a fault every 64 KB as the parser reads on.
   void* text = ::mmap(base, file_pages, PROT_READ, MAP_PRIVATE | MAP_FIXED | MAP_POPULATE, fd, 0);
   if (text == MAP_FAILED) {
-    slots[slot].begin.store(0);
+    release_slot(slot);
     ::munmap(base, mapped);
     ::close(fd);
     return std::nullopt;
@@ -125,18 +151,10 @@ std::optional<MappedFile> MappedFile::map(const std::string& path, size_t paddin
 void MappedFile::check_unchanged(const std::string& path) const {
   struct stat now {};
   const bool replaced = slot_ >= 0 && slots[slot_].replaced.load();
-  if (!replaced && ::fstat(fd_, &now) == 0 && now.st_size == opened_.st_size &&
-      now.st_mtim.tv_sec == opened_.st_mtim.tv_sec && now.st_mtim.tv_nsec == opened_.st_mtim.tv_nsec)
-    return;
-  const std::string how = replaced || now.st_size < opened_.st_size
-                              ? "it was truncated below the " + std::to_string(size_) + " bytes it had when opened"
-                          : now.st_size != opened_.st_size
-                              ? "its size went from " + std::to_string(size_) + " to " + std::to_string(now.st_size) +
-                                    " bytes"
-                              : "it was written to";
-  throw InputError(path, "", "changed while it was read (" + how + ")",
-                   "read it once the program writing it has finished; a file written elsewhere and renamed into "
-                   "place is never seen half-written");
+  if (!replaced && ::fstat(fd_, &now) == 0 && same_size_and_time(opened_, now)) return;
+  if (replaced || now.st_size < opened_.st_size)
+    throw_changed_while_read(path, "it was truncated below the " + std::to_string(size_) + " bytes it had when opened");
+  throw_changed_while_read(path, how_file_changed(opened_, now));
 }
 
 MappedFile::MappedFile(MappedFile&& other) noexcept
@@ -149,7 +167,7 @@ MappedFile::MappedFile(MappedFile&& other) noexcept
 }
 
 MappedFile::~MappedFile() {
-  if (slot_ >= 0) slots[slot_].begin.store(0);
+  if (slot_ >= 0) release_slot(slot_);
   if (data_ != nullptr) ::munmap(const_cast<char*>(data_), mapped_);
   if (fd_ >= 0) ::close(fd_);
 }

@@ -12,7 +12,7 @@
 // A file truncated by another program while it is mapped: its pages past the
 // new end would end the process with SIGBUS. A handler (installed with the
 // first mapping, for the mappings alive) puts a zero page in their place, so
-// the reader reads zeros, and unchanged() then throws an InputError naming
+// the reader reads zeros, and check_unchanged() then throws an InputError naming
 // the file; so it does when the file's size or modification time changed.
 
 #include <sys/stat.h>

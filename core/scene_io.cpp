@@ -150,7 +150,9 @@ Scene read_scene(const std::string& path) {
     try {
       scene = scene_from_simdjson_padded(file->text(), path);
       if (!scene) text = std::string(file->text());
-    } catch (const InputError&) {
+    } catch (...) {
+      // Whatever the half-zeroed text made the parser throw, the file's
+      // change is the cause to report.
       file->check_unchanged(path);
       throw;
     }

@@ -89,6 +89,8 @@ if [ "$STEPS" != run ]; then
   echo "sanitize ($SCOPE): built the core tests (${TESTS[*]}), $HARNESSES$([ "$SCOPE" = core ] || echo " and voussoir") in $(( $(date +%s) - start )) s"
 fi
 [ "$STEPS" != build ] || exit 0
+# handle_sigbus stays at ASan's default (1): with 2 ASan would take SIGBUS away from the handler for files
+# truncated while mapped (core/mapped_file.cpp), and the tests of that case would end the process.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for t in "${TESTS[@]}"; do
   ( cd "$ROOT" && "$BUILD/bin/$t" --gtest_brief=1 ) > "$BUILD/$t.log" 2>&1 ||

@@ -61,7 +61,7 @@ inline const CLI::Validator WholePositive = whole_number_check("WHOLE > 0", 1, s
 inline const CLI::Validator WholeNonNegative = whole_number_check("WHOLE >= 0", 0, std::numeric_limits<int>::max());
 
 // An input path that exists. Unlike CLI::ExistingFile it lets a folder or a
-// device through to the reader (core/scene_io.h read_input_file), which
+// device through to the reader (core/input_file.h read_input_file), which
 // refuses it as bad input (exit 2) naming the file; a missing path stays a
 // usage error (exit 1).
 inline const CLI::Validator InputFile(

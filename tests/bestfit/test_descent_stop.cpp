@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/bestfit/scene_bestfit.h"
 #include "core/input_error.h"
@@ -314,9 +315,9 @@ TEST(DescentStop, MovingPlanWindowOverWhichFRoseIsItsOwnReason) {
   EXPECT_FALSE(scene.report["converged"].get<bool>());
   EXPECT_EQ(scene.report["window_gain"].get<double>(), result.window_gain);
   const std::string warning = step_limit_summary(result);
-  EXPECT_NE(warning.find("not converged: f rose " + std::to_string(-100 * result.window_gain).substr(0, 3)),
-            std::string::npos)
-      << warning;
+  std::ostringstream rise;
+  rise << "not converged: f rose " << -100 * result.window_gain << " % over the last " << result.window_steps;
+  EXPECT_NE(warning.find(rise.str()), std::string::npos) << warning;
   if (result.moving_plan.best_step >= 0)
     EXPECT_NE(warning.find("the fit is the state of step " + std::to_string(result.iterations)), std::string::npos)
         << warning;

@@ -156,7 +156,7 @@ TEST(MappedFile, TruncatedWhileMappedReadsZerosAndIsRefused) {
   const std::string_view text = file->text();
   const size_t whole = sum_of(text);
   ASSERT_EQ(::truncate(path.c_str(), 5000), 0);
-  // Before the handler this read ended the process with SIGBUS.
+  // Without the handler this read would end the process with SIGBUS.
   size_t head = 0;
   for (size_t k = 0; k < 5000; ++k) head += static_cast<unsigned char>(text[k]);
   EXPECT_LT(sum_of(text), whole);
@@ -192,6 +192,19 @@ TEST(MappedFile, OtherBusErrorsStillEndTheProcess) {
         const auto* bytes = static_cast<const volatile char*>(::mmap(nullptr, 40000, PROT_READ, MAP_SHARED, fd, 0));
         if (::truncate(path.c_str(), 0) != 0) ::_exit(0);  // not cut: the test fails
         std::printf("%d\n", bytes[30000]);
+        ::_exit(0);
+      },
+      [](int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }, "");
+}
+
+// A SIGBUS sent by a process (kill -BUS) is not a fault in a mapping: it
+// ends the process too, rather than being swallowed by the handler.
+TEST(MappedFile, BusErrorSentByAProcessStillEndsIt) {
+  const std::string path = make_file("sent.txt", 4000);
+  { const std::optional<MappedFile> installs = MappedFile::map(path, kInputPadding, kMaxInputBytes); }
+  EXPECT_EXIT(
+      {
+        ::raise(SIGBUS);
         ::_exit(0);
       },
       [](int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }, "");

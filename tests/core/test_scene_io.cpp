@@ -261,8 +261,7 @@ TEST(SceneIO, ALargeScenesPiecesMakeItsText) {
   EXPECT_EQ(scene_to_json_text(read_scene(path)), text);
 }
 
-// read_scene reads the file whole (core/input_file.h) and parses it in
-// place, simdjson's 64 bytes of padding in the text's capacity, whatever the
+// read_scene maps the file (core/mapped_file.h) and parses it in place, simdjson's 64 bytes of padding in the text's capacity, whatever the
 // file's size: files that end on a page boundary, just before and just after.
 TEST(SceneIO, FilesOfEveryEndingAreRead) {
   const std::string body = scene_to_json_text(parse_scene(kSquare, "square.json"));
