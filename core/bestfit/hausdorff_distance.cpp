@@ -6,8 +6,14 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel_jobs.h"
+
 namespace voussoir {
 namespace {
+
+// Below this many triangles on both sides together d_H stays on one thread
+// (a thread costs about 50 us; the Table 1 fits' figures take 0.16-1.3 s).
+constexpr double kTrianglesForThread = 20000;
 
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
 Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -181,7 +187,21 @@ double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second,
                           int divisions) {
   if (first.triangles.rows() == 0 || second.triangles.rows() == 0) return std::numeric_limits<double>::infinity();
   if (!(spacing > 0)) spacing = std::max(bounding_box_diagonal(first), bounding_box_diagonal(second)) / divisions;
-  return std::max(one_sided(first, second, spacing, work), one_sided(second, first, spacing, work));
+  // The two directions on the machine's two cores (the same samples, so the
+  // same distance): the figures of a 5,180-vertex fit took 4.4 % of it.
+  double there = 0, back = 0;
+  HausdorffWork work_there, work_back;
+  ParallelJobsOptions parallel;
+  parallel.min_cost_for_thread = kTrianglesForThread;
+  run_parallel_jobs({[&] { there = one_sided(first, second, spacing, &work_there); },
+                     [&] { back = one_sided(second, first, spacing, &work_back); }},
+                    {static_cast<double>(first.triangles.rows()), static_cast<double>(second.triangles.rows())},
+                    parallel);
+  if (work) {
+    work->samples += work_there.samples + work_back.samples;
+    work->triangle_tests += work_there.triangle_tests + work_back.triangle_tests;
+  }
+  return std::max(there, back);
 }
 
 }  // namespace voussoir

@@ -11,7 +11,11 @@
 # (descent and last pass over the steps: fit_seconds - reciprocal_seconds),
 # fit seconds (T_bestfit), seconds with the figures, CPU seconds of the
 # process (user + system: a figure that load from other work inflates less
-# than wall time), d_H / diagonal, exit status, peak RSS (MB).
+# than wall time), d_H / diagonal, exit status, peak RSS (MB), and the
+# coarse-to-fine start's coarse fit (vertices / steps / seconds, within the fit
+# seconds; "-" without one: below bestfit.coarse_start_from_vertices). The
+# process's wall seconds are the last column. EXTRA='{"key": value}' merges
+# fields into the bestfit block (e.g. '{"coarse_start_ratio": 1}': no coarse start).
 set -uo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 binary=$(realpath "${1:?usage: bench_bestfit_scale.sh BINARY [SPACING...]}")
@@ -19,26 +23,29 @@ shift
 spacings=("$@")
 [ ${#spacings[@]} -gt 0 ] || spacings=(0.05 0.03 0.015)
 limit=()
+extra=${EXTRA:-"{}"}
 [ -n "${MAX_ITERATIONS:-}" ] && limit=(--max-iterations "$MAX_ITERATIONS")
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-echo "| spacing | vertices | steps | stop | s per step | fit (s) | with figures (s) | CPU (s) | d_H | exit | peak RSS (MB) |"
-echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"
-python3 - "$root/examples/bestfit/bumps.json" "$out/bumps.json" <<'PY'
+echo "| spacing | vertices | steps | stop | s per step | fit (s) | with figures (s) | CPU (s) | d_H | exit | peak RSS (MB) | coarse start | wall (s) |"
+echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---:|"
+python3 - "$root/examples/bestfit/bumps.json" "$out/bumps.json" "$extra" <<'PY'
 import json, sys
 scene = json.load(open(sys.argv[1]))
 scene["bestfit"].pop("max_iterations", None)
+scene["bestfit"].update(json.loads(sys.argv[3]))
 json.dump(scene, open(sys.argv[2], "w"))
 PY
 for spacing in "${spacings[@]}"; do
   rm -f "$out/fit.json"
-  /usr/bin/time -f "%M %U %S" -o "$out/rss" "$binary" bestfit "$out/bumps.json" --spacing "$spacing" \
+  /usr/bin/time -f "%M %U %S %e" -o "$out/rss" "$binary" bestfit "$out/bumps.json" --spacing "$spacing" \
     "${limit[@]}" -o "$out/fit.json" >"$out/stdout" 2>"$out/stderr"
   status=$?
   python3 - "$out/fit.json" "$out/rss" "$spacing" "$status" <<'PY'
 import json, sys
 path, rss_path, spacing, status = sys.argv[1:]
-fields = open(rss_path).read().split()[-3:]
+fields = open(rss_path).read().split()[-4:]
+wall = fields[3] if len(fields) == 4 else "-"
 peak = f"{int(fields[0]) / 1024:.0f}" if fields and fields[0].isdigit() else "-"
 try:
     cpu = f"{float(fields[1]) + float(fields[2]):.1f}"
@@ -48,12 +55,14 @@ try:
     scene = json.load(open(path))
     r = scene["report"]
 except Exception:
-    print(f"| {spacing} | - | - | failed | - | - | - | {cpu} | - | {status} | {peak} |")
+    print(f"| {spacing} | - | - | failed | - | - | - | {cpu} | - | {status} | {peak} | - | {wall} |")
     sys.exit(0)
 steps = r["iterations"]
 per_step = (r["fit_seconds"] - r["reciprocal_seconds"]) / steps if steps else 0
+c = r.get("coarse_start")
+coarse = (f"{c['vertices']:,} / {c['iterations']:,} / {c['seconds']:.1f}" + ("" if c["used"] else " (not used)")) if c else "-"
 print(f"| {spacing} | {len(scene['vertices']):,} | {steps:,} | {r['stop_reason']} | {per_step:.4f} | "
-      f"{r['fit_seconds']:.1f} | {r['seconds']:.1f} | {cpu} | {r['hausdorff_normalized']:.5f} | {status} | {peak} |")
+      f"{r['fit_seconds']:.1f} | {r['seconds']:.1f} | {cpu} | {r['hausdorff_normalized']:.5f} | {status} | {peak} | {coarse} | {wall} |")
 PY
   [ "$status" = 0 ] || sed 's/^/  stderr: /' "$out/stderr" | tail -3
 done
