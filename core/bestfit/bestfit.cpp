@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "core/bestfit/active_set_descent.h"
-#include "core/bestfit/coarse_start.h"
 #include "core/bestfit/equilibrium_residual.h"
 #include "core/bestfit/fit_objective.h"
 #include "core/bestfit/moving_plan_descent.h"
@@ -184,55 +183,6 @@ DescentMethod resolved_method(DescentMethod method, const ForceDiagramTopology& 
                                                                 : DescentMethod::ReciprocalLBFGS;
 }
 
-// Stage 1 from a coarse fit (coarse_start.h), after the least-squares
-// diagrams (state.dual), for the active-set descent only: its Gamma* lives in
-// the subspace that the coarse Gamma* is read into, and its start must be in
-// compression. Sets result.coarse_start.used and state.dual (the coarse read
-// plus the least share of the least-squares diagrams that puts every edge in
-// compression) when that works; otherwise the least-squares diagrams start
-// the descent as without it.
-StageEnd coarse_start_stage(FitStages& fit, FitState& state, BestFitResult& result) {
-  const BestFitInput* coarse = fit.input.coarse.get();
-  const bool active_set = fit.method == DescentMethod::ReciprocalLBFGS || fit.method == DescentMethod::GaussNewton;
-  if (!coarse || !active_set || fit.input.start_force_densities.size() > 0) return {};
-  const auto start = std::chrono::steady_clock::now();
-  BestFitOptions options = fit.options;
-  options.method = fit.method;
-  options.max_iterations = kStepBudgetOfMesh;  // the coarse mesh's own budget, not a --max-iterations of this one
-  options.hausdorff_spacing = 0;
-  options.hausdorff_divisions = 10;  // its d_H is only reported
-  options.progress = [&fit](double fraction, const std::string& stage) {
-    return report_progress(fit.options.progress, 0.1 * fraction, "coarse " + stage);
-  };
-  BestFitResult fitted;
-  try {
-    fitted = best_fit(*coarse, options);
-  } catch (const InputError& error) {  // e.g. a coarse lattice with no unsupported vertex
-    fitted.message = error.what();
-  }
-  BestFitResult::CoarseStartFigures& figures = result.coarse_start;
-  figures.vertices = static_cast<int>(coarse->plan.rows());
-  figures.iterations = fitted.iterations;
-  figures.stop_reason = fitted.stop_reason;
-  figures.hausdorff_normalized = fitted.hausdorff_normalized;
-  figures.message = fitted.message;
-  if (fitted.cancelled) return StageEnd::cancelled();
-  if (fitted.success) {
-    const DiagramOnPlan from{coarse->plan, coarse->faces, coarse->edges, fitted.topology};
-    const DiagramOnPlan to{state.plan, fit.input.faces, fit.input.edges, fit.topology};
-    const Eigen::MatrixX2d read = force_diagram_from_coarse(
-        from, fitted.force_diagram, to, fit.options.coarse_start_zero_force_rounds, &figures.zero_force_edges);
-    const CoarseBlend blend = compressive_blend(to, read, state.dual);
-    figures.tension_edges = blend.tension_edges;
-    figures.least_squares_share = blend.share;
-    figures.used = blend.success;
-    if (blend.success) state.dual = blend.dual;
-    else figures.message = blend.message;
-  }
-  figures.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {};
-}
-
 // Stage 1 (Panozzo Sec. 5.1): least-squares reciprocal diagrams from the
 // rotated barycentres, and their force densities (Panozzo Lemma 1).
 StageEnd reciprocal_diagrams_stage(FitStages& fit, FitState& state, BestFitResult& result) {
@@ -253,8 +203,6 @@ StageEnd reciprocal_diagrams_stage(FitStages& fit, FitState& state, BestFitResul
     result.reciprocal_seconds = initial.seconds;
     if (initial.cancelled) return StageEnd::cancelled();
     if (!initial.success) return StageEnd::failed(initial.message);
-    const StageEnd coarse = coarse_start_stage(fit, state, result);
-    if (coarse.kind != StageEnd::Done) return coarse;
   }
   state.densities = reciprocal_force_densities(fit.topology, state.plan, state.dual, fit.input.edges);
   if (!(state.densities.maxCoeff() > 0))

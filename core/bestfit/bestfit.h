@@ -42,7 +42,6 @@
 
 #include <Eigen/Core>
 #include <functional>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -110,15 +109,6 @@ struct BestFitOptions {
   // that do not settle would, which forces the checkpoint fallback. Empty:
   // every state is tried.
   std::function<bool(int step)> last_pass_admits;
-  // Coarse-to-fine start (coarse_start.h): from this many unsupported
-  // vertices on, a generated lattice is first fitted at coarse_start_ratio x
-  // its spacing (about 1 / ratio^2 the vertices, recursively), and the fine
-  // active-set descent starts from that fit's Gamma* instead of the
-  // least-squares diagrams. Below it (every example, Table 1) nothing changes.
-  // Read by solve_scene_bestfit, which builds BestFitInput::coarse.
-  int coarse_start_from_vertices = 4000;
-  double coarse_start_ratio = 2;
-  int coarse_start_zero_force_rounds = 8;  // force_diagram_from_coarse: rounds holding tension edges at zero
 };
 
 struct BestFitInput {
@@ -139,11 +129,6 @@ struct BestFitInput {
   // StartForceDensitiesError (start_force_diagram.h) when the plan is not in
   // horizontal equilibrium under them.
   Eigen::VectorXd start_force_densities;
-  // The same target on a coarser form diagram (coarse_start.h), or null: when
-  // given and the method is lbfgs or gauss-newton, it is fitted first (its own
-  // coarse too) and the descent starts from its Gamma* read on this diagram.
-  // A coarse fit that fails leaves the least-squares start.
-  std::shared_ptr<const BestFitInput> coarse;
 };
 
 struct BestFitResult {
@@ -205,18 +190,6 @@ struct BestFitResult {
     int tension_edges = 0;    // edges Ceres left in tension (the polish removes it)
     std::string termination;  // Ceres' message of the last round
   } ceres;
-  struct CoarseStartFigures {  // BestFitInput::coarse
-    int vertices = 0;           // of the coarse form diagram (0: no coarse start)
-    bool used = false;          // the descent started from it (false: its fit failed)
-    int iterations = 0;         // the coarse fit's descent steps
-    StopReason stop_reason = StopReason::Failed;
-    double hausdorff_normalized = 0;  // the coarse fit's d_H (coarsely sampled)
-    int zero_force_edges = 0;   // fine edges the read's rounds held at zero force
-    int tension_edges = 0;      // fine edges still in tension after them (compressive_blend)
-    double least_squares_share = 0;   // c of Gamma*_coarse read + c Gamma*_least-squares (coarse_start.h)
-    double seconds = 0;         // the coarse fit and the interpolation (in fit_seconds)
-    std::string message;        // the coarse fit's failure, when not used
-  } coarse_start;
   struct MovingPlanFigures {
     int raised_edges = 0;          // starting edges raised to 1 % of the median w
     double largest_plan_move = 0;  // largest plan distance from Gamma_+ after the descent

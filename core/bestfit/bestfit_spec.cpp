@@ -343,13 +343,6 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
   options.active_set.lbfgs_memory = whole_or("lbfgs_memory", options.active_set.lbfgs_memory, 1, 1000);
   options.active_set.max_bends_per_step =
       whole_or("max_bends_per_step", options.active_set.max_bends_per_step, 0, 1000000);
-  options.coarse_start_from_vertices =
-      whole_or("coarse_start_from_vertices", options.coarse_start_from_vertices, 0, 100000000);
-  options.coarse_start_ratio = number_or("coarse_start_ratio", options.coarse_start_ratio);
-  options.coarse_start_zero_force_rounds =
-      whole_or("coarse_start_zero_force_rounds", options.coarse_start_zero_force_rounds, 0, 1000);
-  if (!(options.coarse_start_ratio >= 1))
-    in.fail("bestfit.coarse_start_ratio", "must be >= 1", "give a spacing ratio, e.g. 2 (1: no coarse start)");
   options.max_hausdorff_normalized = number_or("max_hausdorff_normalized", 0.0);
   options.max_relative_residual = number_or("max_relative_residual", options.max_relative_residual);
   if (!(options.max_relative_residual > 0) || options.max_relative_residual >= 1)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 #include "core/bestfit/bestfit_start.h"
 #include "core/bestfit/form_diagram_grid.h"
@@ -88,19 +87,6 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
     report["tension_edges"] = result.ceres.tension_edges;
     report["descent_termination"] = result.ceres.termination;
   }
-  if (result.coarse_start.vertices > 0) {  // only then: other reports keep their keys
-    json& coarse = report["coarse_start"];
-    coarse["vertices"] = result.coarse_start.vertices;
-    coarse["used"] = result.coarse_start.used;
-    coarse["iterations"] = result.coarse_start.iterations;
-    coarse["stop_reason"] = stop_reason_name(result.coarse_start.stop_reason);
-    coarse["hausdorff_normalized"] = result.coarse_start.hausdorff_normalized;
-    coarse["zero_force_edges"] = result.coarse_start.zero_force_edges;
-    coarse["tension_edges"] = result.coarse_start.tension_edges;
-    coarse["least_squares_share"] = result.coarse_start.least_squares_share;
-    coarse["seconds"] = result.coarse_start.seconds;
-    if (!result.coarse_start.used) coarse["message"] = result.coarse_start.message;
-  }
   report["reciprocal_iterations"] = result.reciprocal_iterations;
   report["final_reciprocal_iterations"] = result.final_reciprocal_iterations;
   report["scale"] = result.scale;
@@ -111,31 +97,6 @@ void write_fit_report(const BestFitResult& result, const BestFitInput& input, co
   report["reciprocal_seconds"] = result.reciprocal_seconds;
   report["figures_seconds"] = result.figures_seconds;
   report["convention"] = "sum_j q_ij (z_i - z_j) = F_i at unsupported i";
-}
-
-// The coarse-to-fine start's diagrams (coarse_start.h): a generated lattice
-// with at least options.coarse_start_from_vertices unsupported vertices gets
-// the same domain at coarse_start_ratio x its spacing, itself with a coarse
-// one while it is that large. Null for a scene's own form diagram and a
-// structured grid, whose spacing is not the block's.
-std::shared_ptr<const BestFitInput> coarse_input(const Scene& scene, const json& block, const std::string& source,
-                                                 const BestFitInput& fine, std::optional<double> spacing,
-                                                 const BestFitOptions& options) {
-  if (scene.num_vertices() > 0 || options.coarse_start_ratio <= 1) return nullptr;
-  const DomainSpec domain = read_domain_spec(block, source, read_supports_spec(block, source), spacing);
-  const auto unsupported = static_cast<long>(fine.plan.rows()) - static_cast<long>(fine.supports.size());
-  if (domain.structured_grid || unsupported < options.coarse_start_from_vertices) return nullptr;
-  const double coarse_spacing = domain.spacing * options.coarse_start_ratio;
-  BestFitStart start = bestfit_start(scene, block, source, coarse_spacing);
-  auto coarse = std::make_shared<BestFitInput>();
-  coarse->plan = std::move(start.plan);
-  coarse->faces = std::move(start.faces);
-  coarse->edges = std::move(start.edges);
-  coarse->supports = std::move(start.supports);
-  coarse->target = fine.target;
-  coarse->target_surface = fine.target_surface;
-  coarse->coarse = coarse_input(scene, block, source, *coarse, coarse_spacing, options);
-  return coarse;
 }
 
 }  // namespace
@@ -169,8 +130,6 @@ BestFitResult solve_scene_bestfit(Scene& scene, const std::string& source, const
                                                  : "are missing or not one per edge, but \"start\" asks for them",
                        "give the form diagram with its \"edges\" and \"force_densities\", or drop \"start\"");
     input.start_force_densities = scene.force_densities;
-  } else {
-    input.coarse = coarse_input(scene, block, source, input, overrides.spacing, options);
   }
   // The start's force densities are the scene's: their errors name the file.
   const BestFitResult result = [&] {

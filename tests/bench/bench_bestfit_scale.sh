@@ -12,10 +12,8 @@
 # fit seconds (T_bestfit), seconds with the figures, CPU seconds of the
 # process (user + system: a figure that load from other work inflates less
 # than wall time), d_H / diagonal, exit status, peak RSS (MB), and the
-# coarse-to-fine start's coarse fit (vertices / steps / seconds, within the fit
-# seconds; "-" without one: below bestfit.coarse_start_from_vertices). The
-# process's wall seconds are the last column. EXTRA='{"key": value}' merges
-# fields into the bestfit block (e.g. '{"coarse_start_ratio": 1}': no coarse start).
+# process's wall seconds. EXTRA='{"key": value}' merges fields into the
+# bestfit block (e.g. '{"max_bends_per_step": 0}').
 set -uo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 binary=$(realpath "${1:?usage: bench_bestfit_scale.sh BINARY [SPACING...]}")
@@ -27,8 +25,8 @@ extra=${EXTRA:-"{}"}
 [ -n "${MAX_ITERATIONS:-}" ] && limit=(--max-iterations "$MAX_ITERATIONS")
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-echo "| spacing | vertices | steps | stop | s per step | fit (s) | with figures (s) | CPU (s) | d_H | exit | peak RSS (MB) | coarse start | wall (s) |"
-echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---:|"
+echo "| spacing | vertices | steps | stop | s per step | fit (s) | with figures (s) | CPU (s) | d_H | exit | peak RSS (MB) | wall (s) |"
+echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 python3 - "$root/examples/bestfit/bumps.json" "$out/bumps.json" "$extra" <<'PY'
 import json, sys
 scene = json.load(open(sys.argv[1]))
@@ -55,14 +53,12 @@ try:
     scene = json.load(open(path))
     r = scene["report"]
 except Exception:
-    print(f"| {spacing} | - | - | failed | - | - | - | {cpu} | - | {status} | {peak} | - | {wall} |")
+    print(f"| {spacing} | - | - | failed | - | - | - | {cpu} | - | {status} | {peak} | {wall} |")
     sys.exit(0)
 steps = r["iterations"]
 per_step = (r["fit_seconds"] - r["reciprocal_seconds"]) / steps if steps else 0
-c = r.get("coarse_start")
-coarse = (f"{c['vertices']:,} / {c['iterations']:,} / {c['seconds']:.1f}" + ("" if c["used"] else " (not used)")) if c else "-"
 print(f"| {spacing} | {len(scene['vertices']):,} | {steps:,} | {r['stop_reason']} | {per_step:.4f} | "
-      f"{r['fit_seconds']:.1f} | {r['seconds']:.1f} | {cpu} | {r['hausdorff_normalized']:.5f} | {status} | {peak} | {coarse} | {wall} |")
+      f"{r['fit_seconds']:.1f} | {r['seconds']:.1f} | {cpu} | {r['hausdorff_normalized']:.5f} | {status} | {peak} | {wall} |")
 PY
   [ "$status" = 0 ] || sed 's/^/  stderr: /' "$out/stderr" | tail -3
 done
