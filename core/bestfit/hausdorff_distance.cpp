@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -11,9 +13,10 @@
 namespace voussoir {
 namespace {
 
-// Below this many triangles on both sides together d_H stays on one thread
-// (a thread costs about 50 us; the Table 1 fits' figures take 0.16-1.3 s).
-constexpr double kTrianglesForThread = 20000;
+// Below this much work (samples to measure, or triangles to build a hierarchy
+// of) d_H stays on one thread: a thread costs about 50 us, 20,000 samples
+// about 10 ms.
+constexpr double kWorkForThread = 20000;
 
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
 Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -43,6 +46,12 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 // than the best distance so far. The bound is in 3D: a plan grid bounds only
 // the plan distance, and a surface far from the other in height (the state a
 // failed fit reached) then made every query visit every triangle.
+// What one thread's queries keep: the last nearest triangle, and the count.
+struct NearestQuery {
+  int last = -1;
+  long triangle_tests = 0;
+};
+
 class NearestTriangle {
  public:
   explicit NearestTriangle(const TriangleMesh& mesh) : mesh_(mesh) {
@@ -54,15 +63,15 @@ class NearestTriangle {
       centroids_[static_cast<size_t>(t)] = (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3;
     }
     if (count > 0) build(0, static_cast<int>(count));
+    std::vector<Eigen::Vector3d>().swap(centroids_);  // only the build reads them
   }
 
-  long triangle_tests() const { return triangle_tests_; }
-
-  double distance(const Eigen::Vector3d& p) {
+  // Const: threads share the hierarchy, each with its own query state.
+  double distance(const Eigen::Vector3d& p, NearestQuery& query) const {
     // The last query's nearest triangle first: samples come triangle by
     // triangle, so it is close and its distance prunes most boxes at once.
     double best = std::numeric_limits<double>::infinity();
-    if (last_ >= 0) best = std::min(best, triangle_distance(p, last_));
+    if (query.last >= 0) best = std::min(best, triangle_distance(p, query.last, query));
     // Nodes to visit with their box distances, each box measured once.
     std::pair<int, double> stack[128];
     int top = 0;
@@ -74,8 +83,8 @@ class NearestTriangle {
       if (node.left < 0) {
         for (int k = node.begin; k < node.end; ++k) {
           const int t = order_[static_cast<size_t>(k)];
-          const double d = triangle_distance(p, t);
-          if (d < best) best = d, last_ = t;
+          const double d = triangle_distance(p, t, query);
+          if (d < best) best = d, query.last = t;
         }
         continue;
       }
@@ -98,8 +107,8 @@ class NearestTriangle {
 
   Eigen::Vector3d corner(Eigen::Index t, int k) const { return mesh_.vertices.row(mesh_.triangles(t, k)).transpose(); }
 
-  double triangle_distance(const Eigen::Vector3d& p, int t) {
-    ++triangle_tests_;
+  double triangle_distance(const Eigen::Vector3d& p, int t, NearestQuery& query) const {
+    ++query.triangle_tests;
     return (p - closest_on_triangle(p, corner(t, 0), corner(t, 1), corner(t, 2))).norm();
   }
 
@@ -140,29 +149,64 @@ class NearestTriangle {
   std::vector<int> order_;
   std::vector<Eigen::Vector3d> centroids_;
   std::vector<Node> nodes_;
-  int last_ = -1;
-  long triangle_tests_ = 0;
 };
 
-double one_sided(const TriangleMesh& from, const TriangleMesh& to, double spacing, HausdorffWork* work) {
-  NearestTriangle nearest(to);
+// Divisions of triangle t's sample lattice: its longest side over the spacing.
+int sample_divisions(const TriangleMesh& from, Eigen::Index t, double spacing) {
+  const Eigen::Vector3d a = from.vertices.row(from.triangles(t, 0)).transpose();
+  const Eigen::Vector3d b = from.vertices.row(from.triangles(t, 1)).transpose();
+  const Eigen::Vector3d c = from.vertices.row(from.triangles(t, 2)).transpose();
+  const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  return std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+}
+
+// The farthest sample of triangles [begin, end) of `from` from `to`.
+struct Piece {
+  const TriangleMesh* from;
+  const NearestTriangle* to;
+  Eigen::Index begin = 0, end = 0;
+  double samples = 0;  // its cost
+  double worst = 0;
+  HausdorffWork work;
+};
+
+void one_sided(Piece& piece, double spacing) {
+  if (piece.begin == piece.end) return;
+  const TriangleMesh& from = *piece.from;
+  NearestQuery query;
   double worst = 0;
   long samples = 0;
-  for (Eigen::Index t = 0; t < from.triangles.rows(); ++t) {
+  for (Eigen::Index t = piece.begin; t < piece.end; ++t) {
     const Eigen::Vector3d a = from.vertices.row(from.triangles(t, 0)).transpose();
     const Eigen::Vector3d b = from.vertices.row(from.triangles(t, 1)).transpose();
     const Eigen::Vector3d c = from.vertices.row(from.triangles(t, 2)).transpose();
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int k = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+    const int k = sample_divisions(from, t, spacing);
     for (int i = 0; i <= k; ++i)
       for (int j = 0; i + j <= k; ++j) {
         const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / k) + (c - a) * (static_cast<double>(j) / k);
-        worst = std::max(worst, nearest.distance(p));
+        worst = std::max(worst, piece.to->distance(p, query));
         ++samples;
       }
   }
-  if (work) work->samples += samples, work->triangle_tests += nearest.triangle_tests();
-  return worst;
+  piece.worst = worst;
+  piece.work.samples = samples;
+  piece.work.triangle_tests = query.triangle_tests;
+}
+
+// One direction's triangles cut in two at half its samples, so that the two
+// threads get about the same work (a target sampled 4 x 4 on Gamma_+ has
+// about five times the samples of the surface it is compared with).
+void add_halves(const TriangleMesh& from, const NearestTriangle& to, double spacing, std::vector<Piece>& pieces) {
+  const Eigen::Index count = from.triangles.rows();
+  std::vector<double> cumulative(static_cast<size_t>(count) + 1, 0.0);
+  for (Eigen::Index t = 0; t < count; ++t) {
+    const double k = sample_divisions(from, t, spacing);
+    cumulative[static_cast<size_t>(t) + 1] = cumulative[static_cast<size_t>(t)] + (k + 1) * (k + 2) / 2;
+  }
+  const auto middle = static_cast<Eigen::Index>(
+      std::lower_bound(cumulative.begin(), cumulative.end(), cumulative.back() / 2) - cumulative.begin());
+  pieces.push_back({&from, &to, 0, middle, cumulative[static_cast<size_t>(middle)], 0, {}});
+  pieces.push_back({&from, &to, middle, count, cumulative.back() - cumulative[static_cast<size_t>(middle)], 0, {}});
 }
 
 }  // namespace
@@ -187,21 +231,34 @@ double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second,
                           int divisions) {
   if (first.triangles.rows() == 0 || second.triangles.rows() == 0) return std::numeric_limits<double>::infinity();
   if (!(spacing > 0)) spacing = std::max(bounding_box_diagonal(first), bounding_box_diagonal(second)) / divisions;
-  // The two directions on the machine's two cores (the same samples, so the
-  // same distance): the figures of a 5,180-vertex fit took 4.4 % of it.
-  double there = 0, back = 0;
-  HausdorffWork work_there, work_back;
+  // Both directions, each in two halves, on the machine's two cores: the
+  // same samples, so the same distance (the figures of a 5,180-vertex fit
+  // took 4.4 % of it, 1.4 s). The two hierarchies first, one a thread; the
+  // halves of a direction share its hierarchy.
   ParallelJobsOptions parallel;
-  parallel.min_cost_for_thread = kTrianglesForThread;
-  run_parallel_jobs({[&] { there = one_sided(first, second, spacing, &work_there); },
-                     [&] { back = one_sided(second, first, spacing, &work_back); }},
-                    {static_cast<double>(first.triangles.rows()), static_cast<double>(second.triangles.rows())},
+  parallel.min_cost_for_thread = kWorkForThread;
+  std::unique_ptr<NearestTriangle> to_second, to_first;
+  run_parallel_jobs({[&] { to_second = std::make_unique<NearestTriangle>(second); },
+                     [&] { to_first = std::make_unique<NearestTriangle>(first); }},
+                    {static_cast<double>(second.triangles.rows()), static_cast<double>(first.triangles.rows())},
                     parallel);
-  if (work) {
-    work->samples += work_there.samples + work_back.samples;
-    work->triangle_tests += work_there.triangle_tests + work_back.triangle_tests;
+  std::vector<Piece> pieces;
+  add_halves(first, *to_second, spacing, pieces);
+  add_halves(second, *to_first, spacing, pieces);
+  std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.samples > b.samples; });
+  std::vector<std::function<void()>> jobs;
+  std::vector<double> costs;
+  for (Piece& piece : pieces) {
+    jobs.push_back([&piece, spacing] { one_sided(piece, spacing); });
+    costs.push_back(piece.samples);
   }
-  return std::max(there, back);
+  run_parallel_jobs(jobs, costs, parallel);
+  double worst = 0;
+  for (const Piece& piece : pieces) {
+    worst = std::max(worst, piece.worst);
+    if (work) work->samples += piece.work.samples, work->triangle_tests += piece.work.triangle_tests;
+  }
+  return worst;
 }
 
 }  // namespace voussoir

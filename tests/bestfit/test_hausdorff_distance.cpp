@@ -93,6 +93,23 @@ double one_sided_by_every_triangle(const TriangleMesh& from, const TriangleMesh&
 
 // The nearest-triangle search finds the nearest triangle: the same distance
 // as trying every triangle, on meshes near each other and far apart.
+// From 20,000 triangles on both sides the two directions run on two threads:
+// a spike seen by either direction alone (the raised tip is a sample of its
+// own mesh, 0.2 above the flat one) is the distance, whichever mesh comes
+// first, and both orders do the same work.
+TEST(HausdorffDistance, LargeMeshesOnTwoThreadsSeeASpikeOnEitherSide) {
+  const int cells = 110;  // 24,200 triangles a mesh
+  const TriangleMesh flat = lifted_grid(cells, [](double, double) { return 0.0; });
+  TriangleMesh spiky = flat;
+  spiky.vertices((cells + 1) * (cells / 2) + cells / 2, 2) = 0.2;
+  const double spacing = 1.0 / cells;
+  HausdorffWork forward_work, backward_work;
+  EXPECT_NEAR(hausdorff_distance(spiky, flat, spacing, &forward_work), 0.2, 1e-15);
+  EXPECT_NEAR(hausdorff_distance(flat, spiky, spacing, &backward_work), 0.2, 1e-15);
+  EXPECT_GT(forward_work.samples, 0);
+  EXPECT_EQ(forward_work.samples, backward_work.samples);
+}
+
 TEST(HausdorffDistance, EqualsTheDistanceOverEveryTriangle) {
   const TriangleMesh wavy = lifted_grid(6, [](double x, double y) { return 0.3 * std::sin(7 * x) * std::cos(5 * y); });
   for (double lift : {0.0, 0.05, 10.0, 1e4}) {
