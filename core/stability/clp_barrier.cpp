@@ -1,5 +1,6 @@
 #include "core/stability/clp_barrier.h"
 
+#include "core/stability/clp_grouped_matrix.h"
 #include "core/stability/clp_supernodal_cholesky.h"
 
 #include <cholmod.h>
@@ -7,6 +8,8 @@
 #include <coin/ClpEventHandler.hpp>
 #include <coin/ClpInterior.hpp>
 #include <coin/ClpSimplex.hpp>
+
+#include <memory>
 
 
 namespace voussoir {
@@ -60,13 +63,23 @@ ClpBarrierResult solve_clp_barrier(ClpSimplex& model, const ClpBarrierOptions& o
                                   ? new CholmodOrderedCholesky(&result)
                                   : new ClpCholeskyBase();
   barrier.setCholesky(cholesky);
+  // The barrier's products by column group (the same values, fewer memory
+  // passes); returnModel hands back the model's own matrix.
+  std::unique_ptr<GroupedClpMatrix> grouped;
+  if (const auto* packed = dynamic_cast<const ClpPackedMatrix*>(barrier.clpMatrix()); packed) {
+    grouped = std::make_unique<GroupedClpMatrix>(*packed);
+    barrier.replaceMatrix(grouped.get(), false);
+  }
   barrier.scaling(0);
   barrier.primalDual();
   result.iterations = barrier.numberIterations();
   // CLP's stored factor, or CHOLMOD's supernodal one.
-  result.factor_entries = options.factorisation == ClpBarrierOptions::Factorisation::CholmodSupernodal
-                              ? result.factor_nonzeros
-                              : cholesky->size();
+  const bool supernodal = options.factorisation == ClpBarrierOptions::Factorisation::CholmodSupernodal;
+  if (supernodal && result.cholmod_factorisations == 0) {
+    // CLP's fallback factorised every iteration: no CHOLMOD factor was made.
+    result.factor_nonzeros = result.factor_flops = 0;
+  }
+  result.factor_entries = supernodal && result.cholmod_factorisations > 0 ? result.factor_nonzeros : cholesky->size();
   barrier.returnModel(model);
   result.status = model.status();
   return result;

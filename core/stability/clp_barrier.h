@@ -26,11 +26,13 @@ struct ClpBarrierResult {
   // model.status() after the barrier: 0 optimal, 1 infeasible, other: stopped.
   int status = 0;
   int iterations = 0;
-  // CHOLMOD's figures for the chosen ordering (0 with Ordering::Clp):
-  // nonzeros of the factor and flops of one factorisation.
+  // CHOLMOD's figures for the chosen ordering (0 with Ordering::Clp, and
+  // with Factorisation::CholmodSupernodal when CLP's fallback made every
+  // factorisation): nonzeros of the factor and flops of one factorisation.
   double factor_nonzeros = 0, factor_flops = 0;
-  // Entries CLP stored for the factor with either ordering (its dense
-  // trailing block counted whole): the ordering's fill as CLP sees it.
+  // Entries of the factor used: CLP's stored one with either ordering (its
+  // dense trailing block counted whole: the ordering's fill as CLP sees
+  // it), or CHOLMOD's supernodal one.
   double factor_entries = 0;
   // Factorisation::CholmodSupernodal: barrier iterations factorised by
   // CHOLMOD, and by CLP's own (a pivot CHOLMOD found not positive).

@@ -3,14 +3,14 @@
 #include <coin/ClpCholeskyBase.hpp>
 #include <coin/ClpInterior.hpp>
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "core/stability/clp_barrier.h"
+#include "core/stability/clp_grouped_matrix.h"
+#include "core/stability/serial_openmp.h"
 
 namespace voussoir {
 
@@ -57,40 +57,6 @@ int PatternOrderedCholesky::order(ClpInterior* model) {
 
 namespace {
 
-// CHOLMOD's supernodal numeric factorisation opens OpenMP regions of a fixed
-// 4 threads (zeroing and assembling supernodes): on a machine shared with
-// other work their wake-ups cost more than the loops. While one lives, no
-// region of the process is active (OpenMP's max-active-levels 0), then the
-// setting is restored. Looked up at run time: nothing when the process has
-// no OpenMP runtime. The setting is the process's: LPs are solved one at a
-// time (two threads saving and restoring it could leave it at 0).
-class SerialOpenMp {
- public:
-  SerialOpenMp() {
-    if (!functions().found()) return;
-    saved_ = functions().get();
-    functions().set(0);
-  }
-  ~SerialOpenMp() {
-    if (functions().found()) functions().set(saved_);
-  }
-  SerialOpenMp(const SerialOpenMp&) = delete;
-  SerialOpenMp& operator=(const SerialOpenMp&) = delete;
-
- private:
-  struct Functions {
-    int (*get)() = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
-    void (*set)(int) = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-    bool found() const { return get != nullptr && set != nullptr; }
-  };
-  // Looked up once: a lookup per factorisation and solve was 1 % of the barrier.
-  static const Functions& functions() {
-    static const Functions looked_up;
-    return looked_up;
-  }
-  int saved_ = 0;
-};
-
 // sum[(u, v)] += w e_u e_v for v >= u, row by row of the upper triangle; M
 // fixed for the common sizes (12 rows: a contact between two free blocks, 6:
 // with a support) so that the compiler unrolls it.
@@ -111,56 +77,31 @@ void add_outer_product(const double* e, double w, int m, double* sum) {
   }
 }
 
-// Consecutive columns of A with the same rows, and where each entry of their
-// dense outer-product sum goes in the upper triangle of A D A^T (CHOLMOD stype 1).
-struct ColumnGroup {
-  int first_column = 0, end_column = 0;
-  int rows = 0;          // m rows, listed at row_offset
-  int row_offset = 0;    // into GroupedNormalMatrix::rows
-  int target_offset = 0;  // m (m + 1) / 2 positions into ::targets, by column of the triangle
-};
-
-// Values of the upper triangle of A D A^T + diag(s) in a fixed CSC pattern.
+// Values of the lower triangle of P (A D A^T + diag(s)) P^T in a fixed CSC
+// pattern, formed per column group (clp_grouped_matrix.h).
 class GroupedNormalMatrix {
  public:
-  // pattern: CSC upper triangle, rows sorted (the diagonal last in each column).
-  void build(const ClpMatrixBase& a, const cholmod_sparse& pattern) {
-    const CoinBigIndex* start = a.getVectorStarts();
-    const int* length = a.getVectorLengths();
-    const int* row = a.getIndices();
+  // pattern: CSC lower triangle of the permuted matrix, rows sorted (the
+  // diagonal first in each column); row r of A is row position[r] there.
+  void build(const ClpMatrixBase& a, const cholmod_sparse& pattern, const int* position_of_row) {
     const int* p = static_cast<const int*>(pattern.p);
     const int* i = static_cast<const int*>(pattern.i);
-    // The entry (r, c), r <= c, of the pattern.
-    auto position = [&](int r, int c) {
-      return static_cast<int>(std::lower_bound(i + p[c], i + p[c + 1], r) - i);
+    // The entry of rows r, s of A in the pattern.
+    auto position = [&](int r, int s) {
+      const int u = position_of_row[r], v = position_of_row[s], c = std::min(u, v);
+      return static_cast<int>(std::lower_bound(i + p[c], i + p[c + 1], std::max(u, v)) - i);
     };
-    groups_.clear();
-    rows_.clear();
+    groups_ = find_column_groups(a);
+    target_offsets_.clear();
     targets_.clear();
-    for (int c = 0; c < a.getNumCols(); ++c) {
-      const int m = length[c];
-      if (m == 0) continue;
-      const int* r = row + start[c];
-      if (!groups_.empty()) {
-        ColumnGroup& last = groups_.back();
-        if (last.end_column == c && last.rows == m && std::equal(r, r + m, rows_.begin() + last.row_offset)) {
-          last.end_column = c + 1;
-          continue;
-        }
-      }
-      ColumnGroup g;
-      g.first_column = c;
-      g.end_column = c + 1;
-      g.rows = m;
-      g.row_offset = static_cast<int>(rows_.size());
-      g.target_offset = static_cast<int>(targets_.size());
-      rows_.insert(rows_.end(), r, r + m);
+    // m (m + 1) / 2 positions per group, by column of the group's triangle.
+    for (const ColumnGroup& g : groups_.groups) {
+      target_offsets_.push_back(static_cast<int>(targets_.size()));
+      const int m = g.rows, *r = groups_.rows.data() + g.row_offset;
       for (int u = 0; u < m; ++u)
-        for (int v = u; v < m; ++v) targets_.push_back(position(std::min(r[u], r[v]), std::max(r[u], r[v])));
-      groups_.push_back(g);
-      largest_ = std::max(largest_, m);
+        for (int v = u; v < m; ++v) targets_.push_back(position(r[u], r[v]));
     }
-    sum_.assign(static_cast<size_t>(largest_) * (largest_ + 1) / 2, 0.0);
+    sum_.assign(static_cast<size_t>(groups_.largest) * (groups_.largest + 1) / 2, 0.0);
   }
 
   // x = the pattern's values of A diag(d) A^T; the diagonal left to the caller.
@@ -168,20 +109,20 @@ class GroupedNormalMatrix {
     const CoinBigIndex* start = a.getVectorStarts();
     const double* element = a.getElements();
     std::fill(x, x + entries, 0.0);
-    for (const ColumnGroup& g : groups_) {
+    for (size_t k = 0; k < groups_.groups.size(); ++k) {
+      const ColumnGroup& g = groups_.groups[k];
       const int m = g.rows, n = m * (m + 1) / 2;
       std::fill(sum_.begin(), sum_.begin() + n, 0.0);
       for (int c = g.first_column; c < g.end_column; ++c) add_outer_product(element + start[c], d[c], m, sum_.data());
-      const int* t = targets_.data() + g.target_offset;
-      for (int k = 0; k < n; ++k) x[t[k]] += sum_[k];
+      const int* t = targets_.data() + target_offsets_[k];
+      for (int j = 0; j < n; ++j) x[t[j]] += sum_[j];
     }
   }
 
  private:
-  std::vector<ColumnGroup> groups_;
-  std::vector<int> rows_, targets_;
+  ColumnGroups groups_;
+  std::vector<int> target_offsets_, targets_;
   std::vector<double> sum_;
-  int largest_ = 0;
 };
 
 // ClpCholeskyBase with CHOLMOD's supernodal factor; CLP's own symbolic
@@ -241,36 +182,58 @@ class SupernodalCholesky : public PatternOrderedCholesky {
 
   void solve(double* region) override {
     if (using_clp_) return ClpCholeskyBase::solve(region);
-    std::memcpy(b_->x, region, sizeof(double) * numberRows_);
+    // The factor is of the permuted matrix (natural ordering).
+    double* b = static_cast<double*>(b_->x);
+    for (int r = 0; r < numberRows_; ++r) b[permuteInverse_[r]] = region[r];
     const SerialOpenMp serial;
     cholmod_solve2(CHOLMOD_A, factor_, b_, nullptr, &x_, nullptr, &y_, &e_, &common_);
-    std::memcpy(region, x_->x, sizeof(double) * numberRows_);
+    const double* x = static_cast<const double*>(x_->x);
+    for (int r = 0; r < numberRows_; ++r) region[r] = x[permuteInverse_[r]];
   }
 
  private:
-  // The pattern from preOrder as the upper triangle in normal_ (what
-  // cholmod_factorize permutes with one transpose; the lower takes two),
-  // CHOLMOD's supernodal analysis of it (least fill of its orderings), that
-  // ordering in permute_.
+  // CHOLMOD's supernodal analysis of the pattern from preOrder (least fill
+  // of its orderings), that ordering in permute_; then normal_ = the lower
+  // triangle of the permuted pattern, analysed again in its natural order,
+  // so that cholmod_factorize takes it as it is (for a permuted factor it
+  // transposes A D A^T on every factorisation).
   bool order_pattern() override {
     const int n = numberRows_;
     cholmod_sparse lower = lower_pattern();
-    // Its transpose: the upper triangle, rows sorted; then values.
-    normal_ = cholmod_transpose(&lower, 0, &common_);
-    b_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
-    if (normal_ == nullptr || b_ == nullptr || normal_->stype <= 0) return false;
-    if (!cholmod_sparse_xtype(CHOLMOD_REAL, normal_, &common_)) return false;
+    // Its transpose, the upper triangle with rows sorted, is what is analysed.
+    cholmod_sparse* upper = cholmod_transpose(&lower, 0, &common_);
+    if (upper == nullptr) return false;
     choose_least_fill_orderings(common_);
     {
-      // Its parallel regions would start the threads that then spin idle.
+      // Its parallel regions, if any, on this thread (serial_openmp.h).
+      const SerialOpenMp serial;
+      factor_ = cholmod_analyze(upper, &common_);
+    }
+    const bool analysed = factor_ != nullptr && common_.status == CHOLMOD_OK;
+    if (analysed) {
+      std::copy_n(static_cast<const int*>(factor_->Perm), n, permute_);
+      for (int k = 0; k < n; ++k) permuteInverse_[permute_[k]] = k;
+      figures_->factor_nonzeros = common_.lnz;
+      figures_->factor_flops = common_.fl;
+      // P A P^T, stored as the lower triangle (the opposite one); then its
+      // rows sorted (the diagonal first), which the permuted transpose leaves not.
+      normal_ = cholmod_ptranspose(upper, 0, permute_, nullptr, 0, &common_);
+      if (normal_ != nullptr && !cholmod_sort(normal_, &common_)) cholmod_free_sparse(&normal_, &common_);
+    }
+    cholmod_free_factor(&factor_, &common_);
+    cholmod_free_sparse(&upper, &common_);
+    b_ = cholmod_zeros(n, 1, CHOLMOD_REAL, &common_);
+    if (normal_ == nullptr || b_ == nullptr || normal_->stype >= 0) return false;
+    if (!cholmod_sparse_xtype(CHOLMOD_REAL, normal_, &common_)) return false;
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_NATURAL;
+    common_.postorder = 0;
+    {
       const SerialOpenMp serial;
       factor_ = cholmod_analyze(normal_, &common_);
     }
     if (factor_ == nullptr || common_.status != CHOLMOD_OK) return false;
-    std::copy_n(static_cast<const int*>(factor_->Perm), n, permute_);
-    figures_->factor_nonzeros = common_.lnz;
-    figures_->factor_flops = common_.fl;
-    grouped_.build(*model_->clpMatrix(), *normal_);
+    grouped_.build(*model_->clpMatrix(), *normal_, permuteInverse_);
     return true;
   }
 
@@ -279,9 +242,10 @@ class SupernodalCholesky : public PatternOrderedCholesky {
     return cholmod_factorize(normal_, factor_, &common_) && common_.status == CHOLMOD_OK;
   }
 
-  // normal_ = the upper triangle of A D A^T + diag(slack D + delta^2 + CLP's perturbation), as
-  // ClpCholeskyBase::factorize forms it; false when a row would be dropped
-  // before factorising (a diagonal below 1e-20 of the largest entry).
+  // normal_ = the lower triangle of P (A D A^T + diag(slack D + delta^2 +
+  // CLP's perturbation)) P^T, as ClpCholeskyBase::factorize forms it; false
+  // when a row would be dropped before factorising (a diagonal below 1e-20
+  // of the largest entry).
   bool form_normal_matrix(const double* diagonal) {
     const int columns = model_->clpMatrix()->getNumCols();
     double* x = static_cast<double*>(normal_->x);
@@ -292,15 +256,17 @@ class SupernodalCholesky : public PatternOrderedCholesky {
     double perturbation = model_->diagonalPerturbation() * model_->diagonalNorm();
     if (perturbation > 1.0) perturbation = 1.0;
     // The largest entry of a positive semidefinite matrix is on its
-    // diagonal, the last entry of each column.
+    // diagonal, the first entry of each column.
     double largest = 1e-20;
     for (int r = 0; r < numberRows_; ++r) {
-      x[p[r + 1] - 1] += diagonal[columns + r] + delta2;
-      largest = std::max(largest, std::abs(x[p[r + 1] - 1]));
+      double& d = x[p[permuteInverse_[r]]];
+      d += diagonal[columns + r] + delta2;
+      largest = std::max(largest, std::abs(d));
     }
     for (int r = 0; r < numberRows_; ++r) {
-      if (!(x[p[r + 1] - 1] > largest * 1e-20)) return false;
-      x[p[r + 1] - 1] += perturbation;
+      double& d = x[p[permuteInverse_[r]]];
+      if (!(d > largest * 1e-20)) return false;
+      d += perturbation;
     }
     return true;
   }

@@ -5,7 +5,9 @@
 // the block adjacency pattern in 6 x 6 blocks (6 rows per free block), so its
 // supernodes are dense and BLAS does the work. A D A^T is formed per column
 // group: the columns of one contact share their rows, so each group adds
-// one small dense outer-product sum, scattered by indices computed once.
+// one small dense outer-product sum, scattered by indices computed once,
+// straight into the lower triangle of the permuted matrix P A D A^T P^T,
+// which CHOLMOD factorises as it is (natural ordering: no transpose).
 // When CHOLMOD finds the matrix not positive definite (a dependent row
 // whose pivot vanishes), CLP's own factorisation takes that iteration, with
 // its handling of dropped rows. docs/stability.md. Internal to core/stability.

@@ -5,7 +5,7 @@
 #include <coin/ClpSimplex.hpp>
 #include <coin/ClpSolve.hpp>
 #include <coin/CoinPackedMatrix.hpp>
-#include <Eigen/SparseCore>
+#include <algorithm>
 #include <vector>
 
 namespace voussoir {
@@ -34,33 +34,83 @@ LpLayout lp_layout(const RigidBlockSystem& system, const RigidBlockLp& lp) {
   return layout;
 }
 
+// Column-packed (CSC) arrays as CoinPackedMatrix takes them.
+struct PackedColumns {
+  std::vector<CoinBigIndex> start{0};
+  std::vector<int> length, index;
+  std::vector<double> value;
+  void add(int row, double v) {
+    index.push_back(row);
+    value.push_back(v);
+  }
+  void close() {
+    length.push_back(static_cast<int>(index.size()) - start.back());
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+  }
+};
+
+// One contact's pyramid-edge columns 4 c + k, E (n + s1 mu t1 + s2 mu t2),
+// from its triplets `entries` (columns 3 c + j), rows ascending: per row the
+// terms value_e * weight_j with a nonzero weight summed in the triplets'
+// order, which is what Eigen's setFromTriplets made of them before.
+void add_contact_columns(const RigidBlockSystem& system, std::vector<size_t>& entries, const double (&signs)[4][2],
+                         double friction, PackedColumns& packed) {
+  // By row, keeping the triplets' order within a row (few entries: insertion).
+  for (size_t i = 1; i < entries.size(); ++i)
+    for (size_t k = i; k > 0 && system.rows[entries[k - 1]] > system.rows[entries[k]]; --k)
+      std::swap(entries[k - 1], entries[k]);
+  for (int k = 0; k < 4; ++k) {
+    const double weight[3] = {1.0, friction * signs[k][0], friction * signs[k][1]};
+    for (size_t first = 0; first < entries.size();) {
+      const int row = system.rows[entries[first]];
+      bool met = false;
+      double v = 0;
+      size_t e = first;
+      for (; e < entries.size() && system.rows[entries[e]] == row; ++e) {
+        const double w = weight[system.columns[entries[e]] % 3];
+        if (w == 0) continue;
+        v = met ? v + system.values[entries[e]] * w : system.values[entries[e]] * w;
+        met = true;
+      }
+      if (met) packed.add(row, v);
+      first = e;
+    }
+    packed.close();
+  }
+}
+
 // The equilibrium rows (Livesley 1978; Whiting et al. 2009 Sec. 4) in the
-// LP's columns: column 4 c + k is contact c's pyramid edge k, E (n + s1 mu t1
-// + s2 mu t2); then +1 / -1 per slack pair, or the load's 6 #free
-// coefficients in lambda's column.
-Eigen::SparseMatrix<double> lp_matrix(const RigidBlockSystem& system, const RigidBlockLp& lp,
-                                      const LpLayout& layout) {
+// LP's columns: column 4 c + k is contact c's pyramid edge k; then +1 / -1
+// per slack pair, or the load's 6 #free coefficients in lambda's column.
+PackedColumns lp_matrix(const RigidBlockSystem& system, const RigidBlockLp& lp, const LpLayout& layout) {
   const auto& signs = kEdgeSigns[lp.inscribed_pyramid ? 1 : 0];
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(4 * system.values.size() + (layout.slack ? 2 * layout.equations : 0));
-  for (size_t e = 0; e < system.values.size(); ++e) {
-    const int c = system.columns[e] / 3, j = system.columns[e] % 3;
-    for (int k = 0; k < 4; ++k) {
-      const double weight = j == 0 ? 1.0 : lp.friction * signs[k][j - 1];
-      if (weight != 0) triplets.emplace_back(system.rows[e], 4 * c + k, system.values[e] * weight);
-    }
+  PackedColumns packed;
+  packed.start.reserve(layout.columns + 1);
+  packed.length.reserve(layout.columns);
+  packed.index.reserve(4 * system.values.size() / 3 + 2 * layout.equations);
+  packed.value.reserve(packed.index.capacity());
+  // The triplets by contact (a counting sort that keeps their order).
+  std::vector<size_t> first(layout.contacts + 1, 0), by_contact(system.values.size());
+  for (int column : system.columns) ++first[column / 3 + 1];
+  for (int c = 0; c < layout.contacts; ++c) first[c + 1] += first[c];
+  std::vector<size_t> next(first.begin(), first.end() - 1);
+  for (size_t e = 0; e < system.values.size(); ++e) by_contact[next[system.columns[e] / 3]++] = e;
+  std::vector<size_t> entries;
+  for (int c = 0; c < layout.contacts; ++c) {
+    entries.assign(by_contact.begin() + first[c], by_contact.begin() + first[c + 1]);
+    add_contact_columns(system, entries, signs, lp.friction, packed);
   }
-  for (int r = 0; r < layout.equations; ++r) {
-    if (layout.slack) {
-      triplets.emplace_back(r, layout.edges + 2 * r, 1.0);
-      triplets.emplace_back(r, layout.edges + 2 * r + 1, -1.0);
+  for (int r = 0; r < layout.equations && layout.slack; ++r)
+    for (double v : {1.0, -1.0}) {
+      packed.add(r, v);
+      packed.close();
     }
-    if (layout.load && lp.load_column(r) != 0) triplets.emplace_back(r, layout.edges, lp.load_column(r));
+  if (layout.load) {
+    for (int r = 0; r < layout.equations; ++r)
+      if (lp.load_column(r) != 0) packed.add(r, lp.load_column(r));
+    packed.close();
   }
-  Eigen::SparseMatrix<double> matrix(layout.equations, layout.columns);
-  matrix.setFromTriplets(triplets.begin(), triplets.end());
-  matrix.makeCompressed();
-  return matrix;
+  return packed;
 }
 
 // The programme as CLP loads it: rows = rhs (equalities), columns >= 0 (the
@@ -76,12 +126,10 @@ struct ClpProgramme {
 };
 
 ClpProgramme clp_programme(const RigidBlockSystem& system, const RigidBlockLp& lp, const LpLayout& layout) {
-  const Eigen::SparseMatrix<double> matrix = lp_matrix(system, lp, layout);
-  std::vector<int> lengths(layout.columns);
-  for (int k = 0; k < layout.columns; ++k) lengths[k] = matrix.outerIndexPtr()[k + 1] - matrix.outerIndexPtr()[k];
+  const PackedColumns packed = lp_matrix(system, lp, layout);
   ClpProgramme programme{CoinPackedMatrix(true, layout.equations, layout.columns,
-                                          static_cast<CoinBigIndex>(matrix.nonZeros()), matrix.valuePtr(),
-                                          matrix.innerIndexPtr(), matrix.outerIndexPtr(), lengths.data()),
+                                          static_cast<CoinBigIndex>(packed.index.size()), packed.value.data(),
+                                          packed.index.data(), packed.start.data(), packed.length.data()),
                          std::vector<double>(layout.columns, 0.0), std::vector<double>(layout.columns, COIN_DBL_MAX),
                          std::vector<double>(layout.columns, 0.0),
                          std::vector<double>(system.rhs.data(), system.rhs.data() + layout.equations)};

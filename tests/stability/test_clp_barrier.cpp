@@ -133,6 +133,10 @@ TEST(ClpBarrier, SupernodalFactorisationFallsBackToClpsOnAnEmptyRow) {
   const ClpBarrierResult result = expect_simplex_optimum(true);
   EXPECT_GT(result.clp_factorisations, 0);
   EXPECT_EQ(result.cholmod_factorisations, 0);
+  // No CHOLMOD factor was used: its figures are absent, CLP's factor is reported.
+  EXPECT_EQ(result.factor_nonzeros, 0);
+  EXPECT_EQ(result.factor_flops, 0);
+  EXPECT_GT(result.factor_entries, 0);
 }
 
 TEST(ClpBarrier, BothOrderingsFindTheThinArchInfeasible) {
