@@ -96,6 +96,24 @@ void columns_transpose_times(const ColumnGroup& g, const int* r, const CoinBigIn
   }
 }
 
+// y += scalar A x (or A^T x) over every group, by the kernel for its size.
+template <bool Transposed>
+void grouped_product(const ColumnGroups& groups, const CoinBigIndex* start, const double* element, double scalar,
+                     const double* x, double* y) {
+  for (const ColumnGroup& g : groups.groups) {
+    const int* r = groups.rows.data() + g.row_offset;
+    if constexpr (Transposed) {
+      if (g.rows == 12) group_transpose_times<12>(g, r, start, element, scalar, x, y);
+      else if (g.rows == 6) group_transpose_times<6>(g, r, start, element, scalar, x, y);
+      else columns_transpose_times(g, r, start, element, scalar, x, y);
+    } else {
+      if (g.rows == 12) group_times<12>(g, r, start, element, scalar, x, y);
+      else if (g.rows == 6) group_times<6>(g, r, start, element, scalar, x, y);
+      else columns_times(g, r, start, element, scalar, x, y);
+    }
+  }
+}
+
 }  // namespace
 
 GroupedClpMatrix::GroupedClpMatrix(const ClpPackedMatrix& a)
@@ -105,26 +123,12 @@ GroupedClpMatrix::GroupedClpMatrix(const ClpPackedMatrix& a)
 
 void GroupedClpMatrix::times(double scalar, const double* x, double* y) const {
   if (!grouped_) return ClpPackedMatrix::times(scalar, x, y);
-  const CoinBigIndex* start = getVectorStarts();
-  const double* element = getElements();
-  for (const ColumnGroup& g : groups_.groups) {
-    const int* r = groups_.rows.data() + g.row_offset;
-    if (g.rows == 12) group_times<12>(g, r, start, element, scalar, x, y);
-    else if (g.rows == 6) group_times<6>(g, r, start, element, scalar, x, y);
-    else columns_times(g, r, start, element, scalar, x, y);
-  }
+  grouped_product<false>(groups_, getVectorStarts(), getElements(), scalar, x, y);
 }
 
 void GroupedClpMatrix::transposeTimes(double scalar, const double* x, double* y) const {
   if (!grouped_) return ClpPackedMatrix::transposeTimes(scalar, x, y);
-  const CoinBigIndex* start = getVectorStarts();
-  const double* element = getElements();
-  for (const ColumnGroup& g : groups_.groups) {
-    const int* r = groups_.rows.data() + g.row_offset;
-    if (g.rows == 12) group_transpose_times<12>(g, r, start, element, scalar, x, y);
-    else if (g.rows == 6) group_transpose_times<6>(g, r, start, element, scalar, x, y);
-    else columns_transpose_times(g, r, start, element, scalar, x, y);
-  }
+  grouped_product<true>(groups_, getVectorStarts(), getElements(), scalar, x, y);
 }
 
 }  // namespace voussoir
