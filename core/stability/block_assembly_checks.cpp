@@ -126,7 +126,12 @@ void check_overlaps(const BlockAssembly& assembly, const std::string& source, do
       for (auto [inner, outer] : {std::pair{a, b}, std::pair{b, a}}) {
         const std::vector<Triangle>& surface = surface_of(outer).triangles;
         double deepest = -std::numeric_limits<double>::infinity();
-        for (const Eigen::Vector3d& p : surface_of(inner).probes) deepest = std::max(deepest, depth_inside(surface, p));
+        const Eigen::Matrix<double, 3, 2>& box = boxes[outer];
+        for (const Eigen::Vector3d& p : surface_of(inner).probes) {
+          // Outside the outer block's box by more than tol: more than tol from the block, and outside it.
+          if (((p - box.col(0)).array() < -tol).any() || ((p - box.col(1)).array() > tol).any()) continue;
+          deepest = std::max(deepest, depth_inside(surface, p));
+        }
         if (deepest > tol)
           throw InputError(source, block_name(inner) + " and " + block_name(outer),
                            "overlap: a point of block " + std::to_string(inner) + " lies " + std::to_string(deepest) +
