@@ -1,8 +1,9 @@
 // Benchmark of `voussoir stand` and `voussoir simulate`: a staggered barrel
 // vault of ~1,200 voussoirs (core/stability/block_assembly_generators.h) and
 // any block scenes given (e.g. the Table 1 examples after `voussoir blocks`).
-// Table 1: the rigid-block LP (goal: within 1 s on the vault) and the least
-// friction by bisection, per assembly. Table 2: the simulation's speed
+// Table 1: the rigid-block LP (goal: within 1 s on the vault; the LP runs on
+// one thread, so wall and CPU seconds, both printed, agree on a quiet
+// machine) and the least friction by bisection, per assembly. Table 2: the simulation's speed
 // against real time on the vault (goal: at least 10x) per Bullet setting.
 // Usage: bench_stand [RINGS [SIM_SECONDS [SCENE.json ...]]]   (24, 1)
 // Environment: BENCH_STAND_METHODS=all (or labels): one LP per CLP method
