@@ -4,8 +4,9 @@
 // reachable_targets.h) are fitted through the scene job (a) on their own plan
 // from their own force densities: exit 0 and d_H <= 1e-3 of the diagonal for
 // every run; (b) on a generated diagram over their domain at their
-// resolution: d_H <= 5e-3 on the families that reach it (rise 0.2, half the
-// spacing), within 1.75x the target's interpolant on the steeper, coarser ones.
+// resolution (1.9x it for three): d_H <= 5e-3 on the nine that reach it (rise
+// 0.2, half the spacing), within 1.75x the target's interpolant on the
+// steeper, coarser ones.
 // Degenerate but correct domains (the issue's 20-gon at 11 decimals, regular
 // polygons, a circle, lattice-aligned sides) fit with exit 0.
 
@@ -112,17 +113,20 @@ TEST_P(ReachableFamily, OwnPlanFromOwnForceDensities) {
   EXPECT_LT(moved, 1e-9);
 }
 
-// Fits the target on its generated diagram (at its resolution, its boundary
-// vertices exactly) and returns the fit with the interpolant's d_H on it.
-Fit fit_generated(const ReachableTarget& target, double& interpolant) {
-  const Fit fit = fit_family_member(target, "generated.json", [](const ReachableTarget& t, const std::string& obj) {
-    return reachable_generated_scene(t, obj);
-  });
+// Fits the target on its generated diagram (at its resolution x
+// spacing_factor, its boundary vertices exactly) and returns the fit with the
+// interpolant's d_H on it.
+Fit fit_generated(const ReachableTarget& target, double& interpolant, double spacing_factor = 1) {
+  const Fit fit =
+      fit_family_member(target, "generated.json", [spacing_factor](const ReachableTarget& t, const std::string& obj) {
+        return reachable_generated_scene(t, obj, spacing_factor);
+      });
   if (fit.exit_code != 0) return fit;
-  // At the target's resolution: about as many vertices (a triangular lattice
-  // of reachable_comparable_spacing), and the target's boundary vertices
-  // exactly ("boundary_samples": "corners").
-  const double vertex_ratio = static_cast<double>(fit.scene.vertices.rows()) / static_cast<double>(target.vertices.rows());
+  // At the target's resolution (x 1 / spacing_factor^2): about as many
+  // vertices (a triangular lattice of reachable_comparable_spacing), and the
+  // target's boundary vertices exactly ("boundary_samples": "corners").
+  const double vertex_ratio = static_cast<double>(fit.scene.vertices.rows()) /
+                              static_cast<double>(target.vertices.rows()) * spacing_factor * spacing_factor;
   EXPECT_GT(vertex_ratio, 0.8);
   EXPECT_LT(vertex_ratio, 1.25);
   size_t target_boundary = 0, fit_boundary = 0;
@@ -131,8 +135,10 @@ Fit fit_generated(const ReachableTarget& target, double& interpolant) {
   EXPECT_EQ(fit_boundary, target_boundary);
   const TriangleMesh surface = triangle_mesh(target.vertices, target.faces);
   interpolant = interpolant_hausdorff(surface.vertices, surface.triangles, fit.scene.vertices, fit.scene.faces);
-  std::printf("%s: d_H %.3g, interpolant %.3g, %s after %d steps\n", target.name.c_str(), fit.hausdorff, interpolant,
-              fit.scene.report["stop_reason"].get<std::string>().c_str(), fit.scene.report["iterations"].get<int>());
+  std::printf("%s (%d vertices, target %d): d_H %.3g, interpolant %.3g, %s after %d steps\n", target.name.c_str(),
+              static_cast<int>(fit.scene.vertices.rows()), static_cast<int>(target.vertices.rows()), fit.hausdorff,
+              interpolant, fit.scene.report["stop_reason"].get<std::string>().c_str(),
+              fit.scene.report["iterations"].get<int>());
   return fit;
 }
 
@@ -156,41 +162,60 @@ std::vector<ReachableSpec> test_families() {
 
 INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_families()), spec_name);
 
-// Issue 17 item 1(b), the goal itself: families whose generated diagram at
-// their resolution reaches d_H <= 5e-3 of the diagonal. Rise 0.2 of the plan's
-// extent (the families above: 0.35, walls at slopes 3-6 near the supports)
-// at half the spacing (375-468 vertices): the fits are 0.0031-0.0043 at the
-// default step budget (docs/bestfit.md, "Why the fits stay above the
-// interpolant; families that reach the goal").
-class ReachableGoalFamily : public testing::TestWithParam<ReachableSpec> {};
+// Issue 17 item 1(b), the goal itself: families whose generated diagram
+// reaches d_H <= 5e-3 of the diagonal, asserted exactly. Rise 0.2 of the
+// plan's extent (the families above: 0.35, walls at slopes 3-6 near the
+// supports) at half the spacing (358-468 vertices), on a diagram at the
+// target's resolution; the creased vaults and the oculus 0.3 on a finer one
+// (spacing x 0.7, 1.9x the target's vertices): at the target's resolution the
+// creased vaults' own interpolant is 0.0050, and the oculus 0.3 fits to
+// 0.0055 there (interpolant 0.0033), which is not asserted (docs/bestfit.md,
+// "Held edges released at a stall; the step budget").
+struct GoalCase {
+  ReachableSpec spec;
+  double spacing_factor = 1;  // the generated diagram's spacing over the target's comparable spacing
+};
+
+class ReachableGoalFamily : public testing::TestWithParam<GoalCase> {};
 
 TEST_P(ReachableGoalFamily, GeneratedDiagramWithin5e3) {
-  const ReachableTarget target = make_reachable_target(GetParam());
+  const ReachableTarget target = make_reachable_target(GetParam().spec);
   ASSERT_TRUE(target.valid) << target.failure;
   double interpolant = 0;
-  const Fit fit = fit_generated(target, interpolant);
+  const Fit fit = fit_generated(target, interpolant, GetParam().spacing_factor);
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LE(fit.hausdorff, 5e-3);
   EXPECT_LT(fit.scene.report["max_relative_residual"].get<double>(), 1e-8);
 }
 
 TEST_P(ReachableGoalFamily, OwnPlanWithin1e3) {
-  const ReachableTarget target = make_reachable_target(GetParam());
+  const ReachableTarget target = make_reachable_target(GetParam().spec);
   ASSERT_TRUE(target.valid) << target.failure;
   const Fit fit = fit_own_plan(target);
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LE(fit.hausdorff, 1e-3);
 }
 
-std::vector<ReachableSpec> goal_families() {
-  const double rise = 0.2;
-  return {family_member(ReachableKind::Oculus, 0.2, 0.1, rise), family_member(ReachableKind::Corners, 1.5, 0.05, rise),
+std::vector<GoalCase> goal_families() {
+  const double rise = 0.2, finer = 0.7;
+  return {{family_member(ReachableKind::Oculus, 0.2, 0.1, rise)},
+          {family_member(ReachableKind::Corners, 1.5, 0.05, rise)},
           // exit 3 until the runaway stop waited for a state 10x below the start (descent_stop.h)
-          family_member(ReachableKind::Points, 1.5, 0.1, rise), family_member(ReachableKind::Points, 4.0, 0.1, rise),
-          family_member(ReachableKind::OpenEdge, 4.0, 0.05, rise)};
+          {family_member(ReachableKind::Points, 1.5, 0.1, rise)},
+          {family_member(ReachableKind::Points, 4.0, 0.1, rise)},
+          // 0.0066 at 300 x sqrt(V_U / 100) steps and one release at every stall
+          {family_member(ReachableKind::OpenEdge, 1.5, 0.05, rise)},
+          {family_member(ReachableKind::OpenEdge, 4.0, 0.05, rise)},
+          {family_member(ReachableKind::Oculus, 0.3, 0.1, rise), finer},
+          {family_member(ReachableKind::Creased, 4.0, 0.05, rise), finer},
+          {family_member(ReachableKind::Creased, 10.0, 0.05, rise), finer}};
 }
 
-INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_families()), spec_name);
+INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_families()),
+                         [](const testing::TestParamInfo<GoalCase>& info) {
+                           return test_name(make_reachable_target(info.param.spec).name) +
+                                  (info.param.spacing_factor != 1 ? "_finer" : "");
+                         });
 
 // Issue 17: the corner vault 1.5 at spacing 0.05 on its generated diagram
 // (`bench_reachable_targets DIR 2`) fitted with 3000 steps. The descent holds
@@ -198,7 +223,7 @@ INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_famil
 // loads ran away (2.9e-3 -> 0.69 -> 1e11 -> 1e32): the fit failed (exit 3,
 // max relative residual 3.9e66, d_H 0.265). Now it must stop where they run
 // away and write its lowest state: exit 0, in equilibrium with its own loads,
-// and no farther than the fit at the default budget (613 steps, d_H 0.00526;
+// and no farther than the fit at the former default budget (613 steps, d_H 0.00526;
 // the long fit now 0.00510, stopped at step 812 and written from step 789).
 TEST(ReachableTargets, LongDescentWhoseLoadsRunAwayWritesItsLowestState) {
   const ReachableTarget target = make_reachable_target(family_member(ReachableKind::Corners, 1.5, 0.05));
@@ -212,10 +237,10 @@ TEST(ReachableTargets, LongDescentWhoseLoadsRunAwayWritesItsLowestState) {
   };
   const Fit fit = fit_with_budget(3000);
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
-  const Fit short_fit = fit_with_budget(0);
+  const Fit short_fit = fit_with_budget(613);  // the former default budget (300 x sqrt(V_U / 100))
   ASSERT_EQ(short_fit.exit_code, 0) << short_fit.message;
   const nlohmann::json& report = fit.scene.report;
-  std::printf("%s, 3000 steps: %s, written from step %d, d_H %.4g (default budget: %d steps, d_H %.4g)\n",
+  std::printf("%s, 3000 steps: %s, written from step %d, d_H %.4g (613 steps: %d steps, d_H %.4g)\n",
               target.name.c_str(), report["stop_reason"].get<std::string>().c_str(), report["iterations"].get<int>(),
               fit.hausdorff, short_fit.scene.report["iterations"].get<int>(), short_fit.hausdorff);
   EXPECT_LT(report["max_relative_residual"].get<double>(), 1e-8);

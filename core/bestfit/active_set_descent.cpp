@@ -301,9 +301,21 @@ Eigen::VectorXd ActiveSetDescent::held_edge_multipliers(const Eigen::VectorXd& d
   return multipliers;
 }
 
-// Frees the held edge whose force would lower f most; false when there is none.
+// At a stall: frees the held edge whose force would lower f most, up to
+// max_releases a phase; then, with release_all_at_stall, up to max_releases
+// times more every held edge whose force would lower f at once. One at a time
+// left the oculus vault of issue 17 stalled at d_H 0.0055 with 216 edges held
+// after its 20 releases; releasing all at every stall ended Stairs (t) 70
+// steps before its budget, 6 % farther (docs/bestfit.md, "Held edges released
+// at a stall"). False when there is none.
 bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
-  if (releases_ >= options_.max_releases) return false;
+  if (releases_ >= options_.max_releases) {
+    if (!options_.release_all_at_stall || releases_ >= 2 * options_.max_releases ||
+        !release_all_negative(density_gradient))
+      return false;
+    ++releases_;
+    return true;
+  }
   if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
   double largest = 0;
   const Eigen::VectorXd multipliers = held_edge_multipliers(density_gradient, largest);
@@ -317,8 +329,8 @@ bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
   return true;
 }
 
-// Every release_every steps: frees every held edge whose multiplier says
-// more force would lower f (not counted in max_releases); false when none.
+// Frees every held edge whose multiplier says more force would lower f (every
+// release_every steps, and at a stall); false when none.
 bool ActiveSetDescent::release_all_negative(const Eigen::VectorXd& density_gradient) {
   if (std::none_of(held_.begin(), held_.end(), [](bool held) { return held; })) return false;
   double largest = 0;

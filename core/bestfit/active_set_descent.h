@@ -71,9 +71,12 @@ struct ActiveSetDescentOptions {
   int polish_cycles = 1;                   // polishes at the most (1: one polish, then stop)
   int lbfgs_steps_between_polishes = 100;  // L-BFGS steps after a polish before the next one
   int max_projector_updates = 32;  // rank-one downdates before the projector is refactorised
-  int max_releases = 20;           // held edges released per phase at the most
+  int max_releases = 20;           // held edges released one at a time per phase at the most
+  // Then up to max_releases more stalls each free every held edge whose
+  // multiplier is negative (false: none).
+  bool release_all_at_stall = true;
   // Every this many steps, every held edge whose multiplier is negative is
-  // released at once (0: only when a phase stalls, one edge at a time).
+  // released at once (0: only when a phase stalls).
   int release_every = 0;
   // From this many unsupported vertices on, an edge held by a downdate keeps
   // the L-BFGS pairs (projected into the smaller subspace) instead of

@@ -2,6 +2,7 @@
 
 #include "core/bestfit/hausdorff_distance.h"
 
+#include <Eigen/Geometry>  // cross(): the edit build compiles this file alone
 #include <gtest/gtest.h>
 
 #include <algorithm>
