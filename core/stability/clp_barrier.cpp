@@ -71,7 +71,14 @@ ClpBarrierResult solve_clp_barrier(ClpSimplex& model, const ClpBarrierOptions& o
     barrier.replaceMatrix(grouped.get(), false);
   }
   barrier.scaling(0);
-  barrier.primalDual();
+  try {
+    barrier.primalDual();
+  } catch (...) {
+    // Hand the model back first: the barrier must not outlive `grouped`
+    // pointing at it, nor delete the borrowed arrays.
+    barrier.returnModel(model);
+    throw;
+  }
   result.iterations = barrier.numberIterations();
   // CLP's stored factor, or CHOLMOD's supernodal one.
   const bool supernodal = options.factorisation == ClpBarrierOptions::Factorisation::CholmodSupernodal;

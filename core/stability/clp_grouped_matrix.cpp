@@ -13,9 +13,11 @@ ColumnGroups find_column_groups(const ClpMatrixBase& a) {
     const int m = length[c];
     if (m == 0) continue;
     const int* r = row + start[c];
+    if (std::adjacent_find(r, r + m, [](int a, int b) { return a >= b; }) != r + m) found.rows_ascending = false;
     if (!found.groups.empty()) {
       ColumnGroup& last = found.groups.back();
-      if (last.end_column == c && last.rows == m && std::equal(r, r + m, found.rows.begin() + last.row_offset)) {
+      if (last.end_column == c && last.row_count == m &&
+          std::equal(r, r + m, found.rows.begin() + last.row_offset)) {
         last.end_column = c + 1;
         continue;
       }
@@ -23,7 +25,7 @@ ColumnGroups find_column_groups(const ClpMatrixBase& a) {
     ColumnGroup g;
     g.first_column = c;
     g.end_column = c + 1;
-    g.rows = m;
+    g.row_count = m;
     g.row_offset = static_cast<int>(found.rows.size());
     found.rows.insert(found.rows.end(), r, r + m);
     found.groups.push_back(g);
@@ -79,7 +81,7 @@ void columns_times(const ColumnGroup& g, const int* r, const CoinBigIndex* start
   for (int c = g.first_column; c < g.end_column; ++c) {
     if (x[c] == 0) continue;
     const double v = x[c] * scalar;
-    for (int u = 0; u < g.rows; ++u) y[r[u]] += v * element[start[c] + u];
+    for (int u = 0; u < g.row_count; ++u) y[r[u]] += v * element[start[c] + u];
   }
 }
 
@@ -87,7 +89,7 @@ void columns_transpose_times(const ColumnGroup& g, const int* r, const CoinBigIn
                              double scalar, const double* x, double* y) {
   for (int c = g.first_column; c < g.end_column; ++c) {
     double value = scalar == -1.0 ? y[c] : 0.0;
-    for (int u = 0; u < g.rows; ++u) {
+    for (int u = 0; u < g.row_count; ++u) {
       if (scalar == -1.0) value -= x[r[u]] * element[start[c] + u];
       else value += x[r[u]] * element[start[c] + u];
     }
@@ -103,12 +105,12 @@ void grouped_product(const ColumnGroups& groups, const CoinBigIndex* start, cons
   for (const ColumnGroup& g : groups.groups) {
     const int* r = groups.rows.data() + g.row_offset;
     if constexpr (Transposed) {
-      if (g.rows == 12) group_transpose_times<12>(g, r, start, element, scalar, x, y);
-      else if (g.rows == 6) group_transpose_times<6>(g, r, start, element, scalar, x, y);
+      if (g.row_count == 12) group_transpose_times<12>(g, r, start, element, scalar, x, y);
+      else if (g.row_count == 6) group_transpose_times<6>(g, r, start, element, scalar, x, y);
       else columns_transpose_times(g, r, start, element, scalar, x, y);
     } else {
-      if (g.rows == 12) group_times<12>(g, r, start, element, scalar, x, y);
-      else if (g.rows == 6) group_times<6>(g, r, start, element, scalar, x, y);
+      if (g.row_count == 12) group_times<12>(g, r, start, element, scalar, x, y);
+      else if (g.row_count == 6) group_times<6>(g, r, start, element, scalar, x, y);
       else columns_times(g, r, start, element, scalar, x, y);
     }
   }
@@ -116,10 +118,12 @@ void grouped_product(const ColumnGroups& groups, const CoinBigIndex* start, cons
 
 }  // namespace
 
+// The groups are found on the copy, which the products read: CLP's copy
+// drops tiny entries and gaps, so `a`'s offsets need not be the copy's.
 GroupedClpMatrix::GroupedClpMatrix(const ClpPackedMatrix& a)
     : ClpPackedMatrix(a),
-      groups_(find_column_groups(a)),
-      grouped_(!a.getPackedMatrix()->hasGaps() && a.getNumCols() == a.numberActiveColumns()) {}
+      groups_(find_column_groups(*this)),
+      grouped_(groups_.rows_ascending && !getPackedMatrix()->hasGaps() && getNumCols() == numberActiveColumns()) {}
 
 void GroupedClpMatrix::times(double scalar, const double* x, double* y) const {
   if (!grouped_) return ClpPackedMatrix::times(scalar, x, y);

@@ -5,7 +5,7 @@
 // blocks). Each group reads and writes its 12 rows (6 against a support)
 // once instead of once per column; the sums are taken in CLP's order
 // (ClpPackedMatrix::times and transposeTimes), so the products are CLP's
-// to the last bit. CLP's barrier spends a sixth of its time in these two
+// to the last bit (but for the sign of a zero in A^T y's empty columns). CLP's barrier spends a sixth of its time in these two
 // products on the 1,214-block vault (docs/stability.md). Internal to
 // core/stability.
 
@@ -19,7 +19,7 @@ namespace voussoir {
 // row indices, listed at row_offset in ColumnGroups::rows.
 struct ColumnGroup {
   int first_column = 0, end_column = 0;
-  int rows = 0;
+  int row_count = 0;
   int row_offset = 0;
 };
 
@@ -27,6 +27,9 @@ struct ColumnGroups {
   std::vector<ColumnGroup> groups;
   std::vector<int> rows;
   int largest = 0;  // rows of the largest group
+  // False when a column lists a row twice or out of order: a group's kernel
+  // stores each row's sum once, so a repeated row would lose a term.
+  bool rows_ascending = true;
 };
 
 // The groups of A's columns in order; empty columns belong to none.
@@ -37,6 +40,8 @@ class GroupedClpMatrix : public ClpPackedMatrix {
  public:
   explicit GroupedClpMatrix(const ClpPackedMatrix& a);
   ClpMatrixBase* clone() const override { return new GroupedClpMatrix(*this); }
+  using ClpPackedMatrix::times;
+  using ClpPackedMatrix::transposeTimes;
   // y += scalar A x
   void times(double scalar, const double* x, double* y) const override;
   // y += scalar A^T x
@@ -44,7 +49,8 @@ class GroupedClpMatrix : public ClpPackedMatrix {
 
  private:
   ColumnGroups groups_;
-  // False when A has gaps or inactive columns: CLP's own products then.
+  // False when A has gaps, inactive columns or rows not ascending in a
+  // column: CLP's own products then.
   bool grouped_ = false;
 };
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "core/stability/clp_barrier.h"
@@ -92,12 +93,16 @@ class GroupedNormalMatrix {
       return static_cast<int>(std::lower_bound(i + p[c], i + p[c + 1], std::max(u, v)) - i);
     };
     groups_ = find_column_groups(a);
+    // A row listed twice in a column would lose the cross term of its two
+    // entries below; the rigid-block LPs list each row once (rigid_block_lp.cpp).
+    if (!groups_.rows_ascending)
+      throw std::logic_error("GroupedNormalMatrix: a column of the LP lists a row twice or out of order");
     target_offsets_.clear();
     targets_.clear();
     // m (m + 1) / 2 positions per group, by column of the group's triangle.
     for (const ColumnGroup& g : groups_.groups) {
       target_offsets_.push_back(static_cast<int>(targets_.size()));
-      const int m = g.rows, *r = groups_.rows.data() + g.row_offset;
+      const int m = g.row_count, *r = groups_.rows.data() + g.row_offset;
       for (int u = 0; u < m; ++u)
         for (int v = u; v < m; ++v) targets_.push_back(position(r[u], r[v]));
     }
@@ -111,7 +116,7 @@ class GroupedNormalMatrix {
     std::fill(x, x + entries, 0.0);
     for (size_t k = 0; k < groups_.groups.size(); ++k) {
       const ColumnGroup& g = groups_.groups[k];
-      const int m = g.rows, n = m * (m + 1) / 2;
+      const int m = g.row_count, n = m * (m + 1) / 2;
       std::fill(sum_.begin(), sum_.begin() + n, 0.0);
       for (int c = g.first_column; c < g.end_column; ++c) add_outer_product(element + start[c], d[c], m, sum_.data());
       const int* t = targets_.data() + target_offsets_[k];

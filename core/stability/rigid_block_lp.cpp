@@ -52,7 +52,7 @@ struct PackedColumns {
 // One contact's pyramid-edge columns 4 c + k, E (n + s1 mu t1 + s2 mu t2),
 // from its triplets `entries` (columns 3 c + j), rows ascending: per row the
 // terms value_e * weight_j with a nonzero weight summed in the triplets'
-// order, which is what Eigen's setFromTriplets made of them before.
+// order, as Eigen's setFromTriplets sums them.
 void add_contact_columns(const RigidBlockSystem& system, std::vector<size_t>& entries, const double (&signs)[4][2],
                          double friction, PackedColumns& packed) {
   // By row, keeping the triplets' order within a row (few entries: insertion).

@@ -18,11 +18,19 @@ using ParallelFunction = void (*)(void (*)(void*), void*, unsigned, unsigned);
 // scope outside any region the body is called here, once: with no team,
 // omp_get_num_threads() is 1 and omp_get_thread_num() 0, so a static loop
 // covers its whole range, as on a team of one.
+// Not with OpenBLAS built for OpenMP (openblas_get_parallel() == 2): its
+// level-3 kernels split their work into a region and wait on each other's
+// pieces, which one plain call would never finish.
 extern "C" void GOMP_parallel(void (*fn)(void*), void* data, unsigned num_threads, unsigned flags) {
-  static const auto level = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_level"));
-  if (serial_scopes > 0 && level != nullptr && level() == 0) return fn(data);
-  static const auto libgomp = reinterpret_cast<ParallelFunction>(dlsym(RTLD_NEXT, "GOMP_parallel"));
-  libgomp(fn, data, num_threads, flags);
+  static const auto omp_get_level_fn = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_level"));
+  static const bool openmp_blas = [] {
+    const auto parallel = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_parallel"));
+    return parallel != nullptr && parallel() == 2;
+  }();
+  if (serial_scopes > 0 && !openmp_blas && (omp_get_level_fn == nullptr || omp_get_level_fn() == 0)) return fn(data);
+  static const auto libgomp_parallel = reinterpret_cast<ParallelFunction>(dlsym(RTLD_NEXT, "GOMP_parallel"));
+  if (libgomp_parallel == nullptr) return fn(data);  // no libgomp behind us: a team of one
+  libgomp_parallel(fn, data, num_threads, flags);
 }
 
 namespace voussoir {
@@ -45,8 +53,16 @@ ActiveLevels& active_levels() {
 
 }  // namespace
 
+// Compared by the object that holds each: in a shared library built with
+// -fPIC, &GOMP_parallel would be whichever definition won, not this one.
 bool SerialOpenMp::interposed() {
-  static const bool ours = dlsym(RTLD_DEFAULT, "GOMP_parallel") == reinterpret_cast<void*>(&GOMP_parallel);
+  static const bool ours = [] {
+    Dl_info winner{}, this_object{};
+    void* found = dlsym(RTLD_DEFAULT, "GOMP_parallel");
+    return found != nullptr && dladdr(found, &winner) != 0 &&
+           dladdr(reinterpret_cast<void*>(&active_levels), &this_object) != 0 &&
+           winner.dli_fbase == this_object.dli_fbase;
+  }();
   return ours;
 }
 

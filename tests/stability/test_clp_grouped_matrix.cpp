@@ -49,10 +49,10 @@ TEST(ClpGroupedMatrix, FindsRunsOfColumnsWithTheSameRows) {
   // 4 runs, then 18 single columns; the empty column belongs to none.
   ASSERT_EQ(found.groups.size(), 4u + 18u);
   EXPECT_EQ(found.groups[0].end_column - found.groups[0].first_column, 4);
-  EXPECT_EQ(found.groups[0].rows, 12);
-  EXPECT_EQ(found.groups[2].rows, 6);
+  EXPECT_EQ(found.groups[0].row_count, 12);
+  EXPECT_EQ(found.groups[2].row_count, 6);
   EXPECT_EQ(found.groups[3].first_column, 12);
-  EXPECT_EQ(found.groups[3].rows, 3);
+  EXPECT_EQ(found.groups[3].row_count, 3);
   EXPECT_EQ(found.largest, 12);
 }
 
@@ -74,6 +74,25 @@ TEST(ClpGroupedMatrix, ProductsAreClpsToTheLastBit) {
     for (int c = 0; c < columns; ++c)
       EXPECT_EQ(t_groups[c], t_clp[c]) << "A^T y, column " << c << ", scalar " << scalar;
   }
+}
+
+// A column that lists a row twice: the groups' kernels would store that
+// row's sum once and lose a term, so the products are CLP's own.
+TEST(ClpGroupedMatrix, ARowListedTwiceInAColumnFallsBackToClpsProducts) {
+  const std::vector<CoinBigIndex> start{0, 3, 6};
+  const std::vector<int> index{0, 1, 1, 0, 1, 1}, length{3, 3};
+  const std::vector<double> value{1.5, 2.0, -0.75, 0.5, 3.0, 1.25};
+  const ClpPackedMatrix clp(new CoinPackedMatrix(true, 2, 2, 6, value.data(), index.data(), start.data(), length.data()));
+  EXPECT_FALSE(find_column_groups(clp).rows_ascending);
+  const GroupedClpMatrix grouped(clp);
+  const double x[2] = {0.7, -1.3};
+  double by_clp[2] = {0.25, 0.25}, by_groups[2] = {0.25, 0.25};
+  clp.times(1.0, x, by_clp);
+  grouped.times(1.0, x, by_groups);
+  EXPECT_EQ(by_groups[0], by_clp[0]);
+  EXPECT_EQ(by_groups[1], by_clp[1]);
+  // Row 1 of A x has all four of its terms: 0.7 (2.0 - 0.75) - 1.3 (3.0 + 1.25).
+  EXPECT_NEAR(by_groups[1], 0.25 + 0.7 * 1.25 - 1.3 * 4.25, 1e-12);
 }
 
 }  // namespace

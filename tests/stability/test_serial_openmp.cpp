@@ -34,8 +34,9 @@ int region_calls(unsigned threads, int* on_caller = nullptr) {
 }
 
 TEST(SerialOpenMp, ARegionInItsScopeRunsOnceOnTheCallingThread) {
-  // The test program, like voussoir, links CHOLMOD, so its GOMP_parallel is ours.
-  ASSERT_TRUE(SerialOpenMp::interposed());
+  // The test program, like voussoir, links CHOLMOD, so its GOMP_parallel is
+  // ours, unless this CHOLMOD was built without OpenMP.
+  if (!SerialOpenMp::interposed()) GTEST_SKIP() << "GOMP_parallel is not this program's";
   int on_caller = 0;
   {
     const SerialOpenMp serial;
@@ -53,6 +54,7 @@ TEST(SerialOpenMp, ARegionInItsScopeRunsOnceOnTheCallingThread) {
 }
 
 TEST(SerialOpenMp, OtherThreadsKeepTheirTeams) {
+  if (!SerialOpenMp::interposed()) GTEST_SKIP() << "GOMP_parallel is not this program's";
   const SerialOpenMp serial;
   int other = 0;
   std::thread([&] { other = region_calls(3); }).join();
