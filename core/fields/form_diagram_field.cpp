@@ -16,6 +16,7 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   result.supported = std::move(meshed.supported);
   const auto meshed_at = std::chrono::steady_clock::now();
   result.edges = mesh_edges(result.mesh.triangles, result.mesh.vertices.rows());
+  const auto edges_at = std::chrono::steady_clock::now();
 
   ForceFlowOptions heuristics = options.heuristics;
   heuristics.symmetry = options.field.symmetry;
@@ -42,6 +43,9 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   for (const auto& s : result.field.singularities) r.index_sum_numerator += s.index_numerator;
   r.energy = result.field.energy;
   r.mesh_seconds = std::chrono::duration<double>(meshed_at - start).count();
+  r.mesh_passes = meshed.passes;
+  r.edges_seconds = std::chrono::duration<double>(edges_at - meshed_at).count();
+  r.curvature_seconds = flow.curvature.seconds;
   r.constraint_seconds = std::chrono::duration<double>(constrained_at - meshed_at).count();
   r.field_seconds = std::chrono::duration<double>(end - constrained_at).count();
   r.seconds = std::chrono::duration<double>(end - start).count();

@@ -42,6 +42,9 @@ struct FormDiagramField {
     int index_sum_numerator = 0;  // sum of the singularities' index numerators
     double energy = 0;
     double mesh_seconds = 0, constraint_seconds = 0, field_seconds = 0, seconds = 0;
+    double edges_seconds = 0;      // of constraint_seconds: M's edges
+    double curvature_seconds = 0;  // of constraint_seconds: heuristic 2's curvature (target heights, jet fits)
+    int mesh_passes = 0;           // meshings of the plan until min_samples was reached
   } report;
 };
 

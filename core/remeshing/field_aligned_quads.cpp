@@ -249,6 +249,7 @@ void retract_lines_at_t_junctions(const CrossFieldSampler& field, const std::vec
 // passes the check, else the unmerged one; throws NumericalFailure if
 // neither does. `final_graph`, if given, receives the graph returned.
 FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target, PlanGraph* final_graph = nullptr) {
+  const auto start = std::chrono::steady_clock::now();
   const CrossFieldSampler& field = in.field;
   const std::vector<ConstraintChain>& chains = in.chains;
   const FieldAlignedQuadsOptions& options = in.options;
@@ -279,6 +280,7 @@ FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target, Plan
   }
   fill_mesh(graph, faces, chains, out);
   if (final_graph) *final_graph = std::move(graph);
+  out.pass_seconds = {seconds_since(start)};
   return out;
 }
 
@@ -294,6 +296,8 @@ FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h, PlanG
     PlanGraph again_graph;
     FieldAlignedQuads again = remesh_at(in, spacing, spacing, &again_graph);
     again.passes = 2;
+    const std::vector<double> both = {out.pass_seconds.front(), again.pass_seconds.front()};
+    again.pass_seconds = out.pass_seconds = both;
     if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices)) {
       out = std::move(again);
       graph = std::move(again_graph);
@@ -327,6 +331,7 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
   double spacing = h;
   int passes = 1;
   FieldAlignedQuads best = first_valid_pass(in, h, spacing, passes, graph);
+  std::vector<double> pass_seconds = best.pass_seconds;
   const double goal = polygons_area(best.vertices, best.faces) / (h * h);
   auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
   size_t faces = best.faces.size();
@@ -340,6 +345,7 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
     } catch (const NumericalFailure&) {
       break;
     }
+    pass_seconds.push_back(again.pass_seconds.front());
     if (again.status != QuadMeshStatus::Valid) break;
     ++passes;
     faces = again.faces.size();
@@ -349,6 +355,7 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
     }
   }
   best.passes = passes;
+  best.pass_seconds = std::move(pass_seconds);
   best.edge_length = h;
   return best;
 }
@@ -370,13 +377,17 @@ FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::v
   run_parallel_jobs({[&] { sampler.emplace(mesh, angles); }, [&] { lines = chain_polylines(mesh, chains); }},
                     {mesh_cost, mesh_cost}, {/*min_cost_for_thread=*/4096});
   const CrossFieldSampler& field = *sampler;
+  const double setup_seconds = seconds_since(start);
   const double h = choose_edge_length(options, lines.area, lines.perimeter);
   const RemeshInput in{field, lines, chains, singular_points, options};
   PlanGraph graph;
   FieldAlignedQuads out =
       options.match_face_count ? remesh_for_face_count(in, h, graph) : remesh_for_vertex_count(in, h, graph);
   // After the search, so that the pass it keeps does not change.
+  const auto retracting = std::chrono::steady_clock::now();
   if (options.retract_t_junction_lines) retract_lines_at_t_junctions(field, chains, graph, out);
+  out.retraction_seconds = seconds_since(retracting);
+  out.setup_seconds = setup_seconds;
   out.seconds = seconds_since(start);
   return out;
 }

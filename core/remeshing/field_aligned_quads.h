@@ -136,6 +136,9 @@ struct FieldAlignedQuads {
   double seconds = 0;              // whole call
   double streamline_seconds = 0;   // of which tracing (of the pass returned)
   double arrangement_seconds = 0;  // of which the exact arrangement (of the pass returned)
+  double setup_seconds = 0;        // of which the sampler and the chains' polylines
+  std::vector<double> pass_seconds;  // of which each remeshing pass, in order
+  double retraction_seconds = 0;   // of which the T-junction retraction on the pass kept
 };
 
 // Inputs:

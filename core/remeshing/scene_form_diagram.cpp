@@ -85,6 +85,19 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["streamline_spacing"] = result.quads.spacing;
   report["remeshing_passes"] = result.quads.passes;
   report["remeshing_seconds"] = result.quads.seconds;
+  // Wall clock of each stage of `seconds` (T_Gamma+), so that speed is measured stage by stage.
+  const double stages = field.seconds + result.quads.seconds + result.quality_seconds;
+  report["stage_seconds"] = {{"plan_mesh", field.mesh_seconds},
+                             {"plan_mesh_passes", field.mesh_passes},
+                             {"mesh_edges", field.edges_seconds},
+                             {"curvature", field.curvature_seconds},
+                             {"other_constraints", field.constraint_seconds - field.edges_seconds - field.curvature_seconds},
+                             {"field_solve", field.field_seconds},
+                             {"remeshing_setup", result.quads.setup_seconds},
+                             {"remeshing_passes", result.quads.pass_seconds},
+                             {"retraction", result.quads.retraction_seconds},
+                             {"quality", result.quality_seconds},
+                             {"rest", result.seconds - stages}};
   return report;
 }
 
@@ -121,9 +134,11 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
     throw NumericalFailure(source + ": form-diagram: the field-aligned remeshing failed its own check: " +
                            result.quads.message + " (" + std::to_string(result.quads.vertices.rows()) +
                            " vertices, " + std::to_string(result.quads.faces.size()) + " faces; nothing was written)");
+  const auto measuring = std::chrono::steady_clock::now();
   std::vector<Eigen::Vector2d> singular_points;
   for (const auto& singularity : singular) singular_points.push_back(singularity.position);
   result.quality = quad_mesh_quality(result.quads, result.field.mesh, chains, result.field.field.angles, singular_points);
+  result.quality_seconds = seconds_since(measuring);
 }
 
 }  // namespace

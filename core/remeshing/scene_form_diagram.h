@@ -68,6 +68,7 @@ struct SceneFormDiagramResult {
   GammaFaceQuads gamma_faces;  // the quad share without the cells on supported edges (force-flow only)
   int vertices = 0, faces = 0;
   double seconds = 0;       // T_Gamma+ of Panozzo Table 1
+  double quality_seconds = 0;  // of which the quality figures (force-flow only)
 };
 
 // Inputs: a scene with a "bestfit" block and no form diagram yet.
