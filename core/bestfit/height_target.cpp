@@ -15,10 +15,12 @@
 #include <iterator>
 #include <limits>
 #include <new>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
 
+#include "core/bestfit/formula_program.h"
 #include "core/bestfit/off_mesh.h"
 #include "core/bestfit/ply_mesh.h"
 #include "core/input_error.h"
@@ -89,6 +91,16 @@ void define_formula(mu::Parser& parser, double* x, double* y, const std::string&
   parser.SetExpr(formula);
 }
 
+// The remembered functions as the std functions they remember: a program
+// evaluating a block of points calls each function on many arguments in turn,
+// so remembering the last one would not pay.
+std::vector<FormulaFunctionAlias> remembered_aliases() {
+  auto erased = [](auto function) { return mu::generic_callable_type{reinterpret_cast<mu::erased_fun_type>(function), nullptr}; };
+  return {{erased(&remembered<sin_of>), sin_of, nullptr},   {erased(&remembered<cos_of>), cos_of, nullptr},
+          {erased(&remembered<tan_of>), tan_of, nullptr},   {erased(&remembered<exp_of>), exp_of, nullptr},
+          {erased(&remembered<atan2_of>), nullptr, atan2_of}, {erased(&remembered<hypot_of>), nullptr, hypot_of}};
+}
+
 class FormulaTarget : public HeightTarget {
  public:
   FormulaTarget(const std::string& formula, const std::string& source) : formula_(formula) {
@@ -101,6 +113,7 @@ class FormulaTarget : public HeightTarget {
       throw InputError(source, "bestfit.target.formula", "does not parse: " + error.GetMsg(),
                        "write H(x, y) in muparser syntax, e.g. \"0.3*(1 - x^2 - y^2)\"");
     }
+    program_ = FormulaProgram::compile(parser_, &x_, &y_, remembered_aliases());
   }
   double height(double x, double y) const override {
     x_ = x;
@@ -110,8 +123,11 @@ class FormulaTarget : public HeightTarget {
   // Many points (the dense plan mesh's curvature samples: 19 per triangle)
   // on two threads, each with its own parser of the same formula: the same
   // byte code on the same points, so the same heights.
+  // The compiled program (formula_program.h) evaluates blocks of points to
+  // the same values; byte code it refuses goes point by point through parsers.
   Eigen::VectorXd heights(const Eigen::MatrixXd& points) const override {
     const Eigen::Index n = points.rows();
+    if (program_ && points.cols() >= 2) return program_heights(points);
     if (n < kPointsForThreads) return HeightTarget::heights(points);
     Eigen::VectorXd result(n);
     const Eigen::Index half = n / 2;
@@ -132,11 +148,23 @@ class FormulaTarget : public HeightTarget {
   std::string description() const override { return "formula " + formula_; }
 
  private:
+  Eigen::VectorXd program_heights(const Eigen::MatrixXd& points) const {
+    const Eigen::Index n = points.rows();
+    Eigen::VectorXd result(n);
+    const double *xs = points.col(0).data(), *ys = points.col(1).data();
+    const Eigen::Index half = n / 2;
+    run_parallel_jobs({[&] { program_->evaluate(xs, ys, result.data(), half); },
+                       [&] { program_->evaluate(xs + half, ys + half, result.data() + half, n - half); }},
+                      {static_cast<double>(half), static_cast<double>(n - half)},
+                      {/*min_cost_for_thread=*/static_cast<double>(kPointsForThreads)});
+    return result;
+  }
   // Below this a second thread (about 50 microseconds) and parser do not pay.
   static constexpr Eigen::Index kPointsForThreads = 4096;
   std::string formula_;
   mutable double x_ = 0, y_ = 0;
   mutable mu::Parser parser_;
+  std::optional<FormulaProgram> program_;
 };
 
 // Barycentric lookup through a uniform grid of plan buckets.

@@ -3,6 +3,7 @@
 #include "core/bestfit/hausdorff_distance.h"
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,135 @@
+// The formula program (core/bestfit/formula_program.h): muparser's byte code
+// over blocks of points must give the heights parser.Eval() gives, bit for
+// bit, on every formula of the examples and on the operators and special
+// values muparser treats in its own way.
+
+#include "core/bestfit/formula_program.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/bestfit/height_target.h"
+
+namespace voussoir {
+namespace {
+
+std::uint64_t bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// Random points, a few on the axes (signed zeros), repeated, huge and not finite.
+Eigen::MatrixXd test_points(Eigen::Index n) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-2.5, 2.5);
+  Eigen::MatrixXd points(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) points.row(i) << coordinate(random), coordinate(random);
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double special[][2] = {{0.0, 0.0}, {-0.0, 0.0}, {0.0, -0.0}, {-1, 0.0}, {-1, -0.0}, {1e300, -1e300},
+                               {inf, 1}, {1, -inf}, {nan, 0.5}, {5e-324, -5e-324}, {1, 1}, {1, 1}};
+  for (size_t k = 0; k < std::size(special) && static_cast<Eigen::Index>(k) < n; ++k)
+    points.row(static_cast<Eigen::Index>(k)) << special[k][0], special[k][1];
+  return points;
+}
+
+double atan2_of(double a, double b) { return std::atan2(a, b); }
+double hypot_of(double a, double b) { return std::hypot(a, b); }
+
+// A parser of `formula` in x and y with the functions formula targets add (plain ones here), evaluated once.
+void parse(mu::Parser& parser, double* x, double* y, const std::string& formula) {
+  parser.DefineVar("x", x);
+  parser.DefineVar("y", y);
+  parser.DefineConst("pi", M_PI);
+  parser.DefineFun("atan2", atan2_of);
+  parser.DefineFun("hypot", hypot_of);
+  parser.SetExpr(formula);
+  parser.Eval();
+}
+
+// heights() (the program on two threads above 4,096 points) against height() (muparser's Eval), bit for bit.
+void expect_same_bits(const std::string& formula, Eigen::Index n, bool program = true) {
+  const auto target = make_formula_target(formula, "test");
+  const Eigen::MatrixXd points = test_points(n);
+  const Eigen::VectorXd heights = target->heights(points);
+  ASSERT_EQ(heights.size(), n) << formula;
+  double x = 0, y = 0;
+  mu::Parser parser;
+  parse(parser, &x, &y, formula);
+  const bool compiled = FormulaProgram::compile(parser, &x, &y).has_value();
+  int differ = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double expected = target->height(points(i, 0), points(i, 1));
+    if (bits(heights[i]) != bits(expected) && !(std::isnan(heights[i]) && std::isnan(expected))) ++differ;
+  }
+  EXPECT_EQ(compiled, program) << formula;
+  EXPECT_EQ(differ, 0) << formula << (compiled ? " (program)" : " (point by point)");
+}
+
+TEST(FormulaProgram, ExampleFormulasGiveMuparsersHeightsBitForBit) {
+  for (const char* formula :
+       {"0.25*(atan2(y,x) + 0.75*pi) + 0.35*(1 - ((hypot(x,y) - 0.45)/0.75)^2)",
+        "0.35*x + 0.35*sin(pi*x/3)*(y/(1 - 0.2*sin(pi*x/3))) + 0.3*(1 - (1 - y/(1 - 0.2*sin(pi*x/3)))^2)",
+        "0.35*x + 0.35*sin(pi*x/3)*y + 0.3*(1 - (1 - y)^2)", "0.6*(1 - y^2) + 0.3*x^2",
+        "0.6*(1-x^2)*(1-y^2) + 0.12*(exp(-((x-0.45)^2+(y-0.45)^2)/0.03) + exp(-((x+0.45)^2+(y-0.45)^2)/0.03) + "
+        "exp(-((x-0.45)^2+(y+0.45)^2)/0.03) + exp(-((x+0.45)^2+(y+0.45)^2)/0.03))",
+        "0.8*(1 - (hypot(x,y)/(1 + 0.4*cos(3*atan2(y,x))))^2) + 0.3*(1 - cos(3*atan2(y,x)))*(hypot(x,y)/(1 + "
+        "0.4*cos(3*atan2(y,x))))^2",
+        "0.8*(1-(x/1.6)^2)*(1-y^2)*(1 - 0.75*exp(-((abs(x)-0.8)^2 + y^2)/0.06))",
+        "0.9*(1 - (x/3)^2 - (y/1.6)^2) + 0.25*exp(-(hypot(x-1.3, y)-0.85)^2/0.08) + 0.25*exp(-(hypot(x+1.3, "
+        "y)-0.85)^2/0.08)",
+        "0.9*(1-(x/2.75)^2)*(1-(y/2)^2) + 0.12*sin(1.2*x)*cos(0.9*y)"})
+    for (Eigen::Index n : {1000, 20000}) expect_same_bits(formula, n);
+}
+
+// Operators, powers of variables (muparser's x^2, x^3, x^4 byte codes), a*x + b,
+// comparisons and logic as 0 / 1, unary minus, built-in functions, constants alone.
+TEST(FormulaProgram, OperatorsAndSpecialValuesGiveMuparsersHeightsBitForBit) {
+  for (const char* formula :
+       {"x", "y", "2.5", "-x", "x^2 + y^3 - x^4", "3*x + 0.1", "-(0*x)", "x*0 + y*(-0)", "x/y", "(x - y)^0.5",
+        "(-x)^y", "x^-1.5", "(x < y) + 2*(x <= y) + 4*(x > y) + 8*(x >= y) + 16*(x == y) + 32*(x != y)",
+        "(x && y) + 2*(x || 0)", "sqrt(abs(x)) + log(abs(y) + 1) + ln(2 + sin(x)) + log10(3 + y) + log2(5 + x)",
+        "asin(x/3) + acos(y/3) + atan(x) + sinh(y) + cosh(x/4) + tanh(y) + sign(x) + rint(3*y)",
+        "exp(x)*tan(y) - atan2(x, -y)*hypot(y, x)", "sin(x)*sin(x) + sin(x)", "pi*x/3 - pi*x/3"})
+    expect_same_bits(formula, 6000);
+}
+
+TEST(FormulaProgram, RepeatedComputationsAreMadeOnce) {
+  double x = 0.3, y = -0.2;
+  mu::Parser parser;
+  parse(parser, &x, &y,
+        "0.8*(1 - (hypot(x,y)/(1 + 0.4*cos(3*atan2(y,x))))^2) + 0.3*(1 - cos(3*atan2(y,x)))*(hypot(x,y)/(1 + "
+        "0.4*cos(3*atan2(y,x))))^2");
+  const double expected = parser.Eval();
+  const auto program = FormulaProgram::compile(parser, &x, &y);
+  ASSERT_TRUE(program.has_value());
+  EXPECT_LT(program->nodes(), program->tokens() / 2 + 4);  // the repeats of atan2, cos, hypot and the power went
+  double out = 0;
+  program->evaluate(&x, &y, &out, 1);
+  EXPECT_EQ(bits(out), bits(expected));
+}
+
+TEST(FormulaProgram, ByteCodeItDoesNotReproduceIsRefused) {
+  double x = 0.3, y = -0.2, z = 1;
+  for (const char* formula : {"x > 0 ? x : y", "min(x, y)", "sum(x, y, 1)", "z*x", "x, y"}) {
+    mu::Parser parser;
+    parser.DefineVar("x", &x);
+    parser.DefineVar("y", &y);
+    parser.DefineVar("z", &z);
+    parser.SetExpr(formula);
+    parser.Eval();
+    EXPECT_FALSE(FormulaProgram::compile(parser, &x, &y).has_value()) << formula;
+    // The target still evaluates them, point by point.
+  }
+  expect_same_bits("x > 0 ? x : y", 5000, false);
+  expect_same_bits("min(x, y) + max(x, 1)", 5000, false);
+}
+
+}  // namespace
+}  // namespace voussoir
