@@ -2,11 +2,13 @@
 
 #include <chrono>
 
+#include "core/parallel_jobs.h"
+
 namespace voussoir {
 
 FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const HeightTarget& target,
-                                            const PlanMeshConstraints& constraints,
-                                            const FormDiagramFieldOptions& options) {
+                                            const PlanMeshConstraints& constraints, const FormDiagramFieldOptions& options,
+                                            const std::function<void(const FormDiagramField&)>& beside_solve) {
   const auto start = std::chrono::steady_clock::now();
   FormDiagramField result;
   PlanMeshResult meshed = plan_mesh_of_domain(domain, constraints, options.mesh);
@@ -26,7 +28,17 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   result.detected_features = std::move(flow.detected_features);
   const auto constrained_at = std::chrono::steady_clock::now();
 
-  result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field);
+  if (beside_solve) {
+    // The solve (Eigen's serial LDLT) as the first job, so that its error is the one thrown.
+    const double cost = static_cast<double>(result.mesh.triangles.rows());
+    DirectionField field;
+    run_parallel_jobs({[&] { field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field); },
+                       [&] { beside_solve(result); }},
+                      {cost, cost});
+    result.field = std::move(field);
+  } else {
+    result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field);
+  }
   const auto end = std::chrono::steady_clock::now();
 
   FormDiagramField::Report& r = result.report;

@@ -7,6 +7,7 @@
 // mesh, chains and per-triangle angles (with the period jumps) directly;
 // direction_field_samples() writes it as the scene's `field`.
 
+#include <functional>
 #include <vector>
 
 #include "core/bestfit/form_diagram_grid.h"
@@ -54,9 +55,14 @@ struct FormDiagramField {
 //   constraints  supports (which boundary is open), feature polylines, supported curves
 //   options      mesh, heuristics, field options
 // Output: M, its chains and the field on it. Throws what the three steps throw.
+//   beside_solve  if given, run on a second thread while the field is solved
+//                 (one core is idle then): it gets the result with M, its
+//                 chains and the detected features, not yet the field, and
+//                 must only read it. Its exceptions are thrown after the solve's.
 FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const HeightTarget& target,
                                             const PlanMeshConstraints& constraints = {},
-                                            const FormDiagramFieldOptions& options = {});
+                                            const FormDiagramFieldOptions& options = {},
+                                            const std::function<void(const FormDiagramField&)>& beside_solve = {});
 
 // The scene's `field` (core/scene_fields.h): one sample per triangle at its
 // barycentre with its angle, and the singularities.

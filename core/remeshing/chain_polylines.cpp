@@ -25,17 +25,26 @@ struct MeshEdges {
   }
 };
 
+// The directed edges in sorted order, by a counting sort on the first vertex
+// and a sort of each vertex's few heads (the order std::sort of all pairs
+// gives), and each edge's reverse looked up among its head's out-edges.
 MeshEdges mesh_edges(const PlanTriangleMesh& mesh) {
-  std::vector<DirectedEdge> all;
-  all.reserve(3 * static_cast<size_t>(mesh.triangles.rows()));
+  const Eigen::Index nv = mesh.vertices.rows();
+  std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k) all.emplace_back(mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3));
-  std::sort(all.begin(), all.end());
+    for (int k = 0; k < 3; ++k) ++start[mesh.triangles(t, k) + 1];
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<int> head(start.back()), fill(start.begin(), start.end() - 1);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) head[fill[mesh.triangles(t, k)]++] = mesh.triangles(t, (k + 1) % 3);
+  for (Eigen::Index v = 0; v < nv; ++v) std::sort(head.begin() + start[v], head.begin() + start[v + 1]);
   MeshEdges out;
-  for (const auto& e : all) {
-    if (std::binary_search(all.begin(), all.end(), DirectedEdge{e.second, e.first})) out.interior.push_back(e);
-    else out.boundary.push_back(e);
-  }
+  for (Eigen::Index a = 0; a < nv; ++a)
+    for (int k = start[a]; k < start[a + 1]; ++k) {
+      const int b = head[k];
+      const bool reverse = std::binary_search(head.begin() + start[b], head.begin() + start[b + 1], static_cast<int>(a));
+      (reverse ? out.interior : out.boundary).emplace_back(static_cast<int>(a), b);
+    }
   return out;
 }
 
@@ -98,6 +107,11 @@ void add_corners(const ConstraintChain& chain, const std::vector<Eigen::Vector2d
 }  // namespace
 
 ChainPolylines chain_polylines(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains) {
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)  // mesh_edges indexes by vertex
+    for (int k = 0; k < 3; ++k)
+      if (mesh.triangles(t, k) < 0 || mesh.triangles(t, k) >= mesh.vertices.rows())
+        throw InputError("plan mesh", "triangles[" + std::to_string(t) + "]", "refers to a vertex out of range",
+                         "use vertex indices in [0, #V)");
   const MeshEdges edges = mesh_edges(mesh);
   ChainPolylines out;
   out.boundary_loops = count_boundary_loops(edges.boundary);

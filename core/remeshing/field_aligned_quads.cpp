@@ -299,6 +299,7 @@ FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h, PlanG
     const std::vector<double> both = {out.pass_seconds.front(), again.pass_seconds.front()};
     again.pass_seconds = out.pass_seconds = both;
     if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices)) {
+      again.pass_kept = 2;
       out = std::move(again);
       graph = std::move(again_graph);
     } else
@@ -331,6 +332,7 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
   double spacing = h;
   int passes = 1;
   FieldAlignedQuads best = first_valid_pass(in, h, spacing, passes, graph);
+  best.pass_kept = passes;
   std::vector<double> pass_seconds = best.pass_seconds;
   const double goal = polygons_area(best.vertices, best.faces) / (h * h);
   auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
@@ -350,6 +352,7 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
     ++passes;
     faces = again.faces.size();
     if (miss(faces) < miss(best.faces.size())) {
+      again.pass_kept = passes;
       best = std::move(again);
       graph = std::move(again_graph);
     }
@@ -362,20 +365,40 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
 
 }  // namespace
 
+std::optional<FieldAlignedQuadsMeshData> field_aligned_quads_mesh_data(const PlanTriangleMesh& mesh,
+                                                                       const std::vector<ConstraintChain>& chains) {
+  // The sampler's checks of M first: the grid and corners index its vertices.
+  const Eigen::Index nv = mesh.vertices.rows();
+  if (mesh.triangles.rows() == 0 || nv < 3 || !mesh.vertices.allFinite() ||
+      (mesh.triangles.array() < 0).any() || (mesh.triangles.array() >= nv).any())
+    return std::nullopt;
+  try {
+    return FieldAlignedQuadsMeshData{chain_polylines(mesh, chains), cross_field_sampler_mesh(mesh)};
+  } catch (const InputError&) {
+    return std::nullopt;  // thrown again, in order, when field_aligned_quads makes them
+  }
+}
+
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
                                       const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options,
-                                      const std::vector<SingularPoint>& singular_points) {
+                                      const std::vector<SingularPoint>& singular_points,
+                                      std::optional<FieldAlignedQuadsMeshData> made) {
   const auto start = std::chrono::steady_clock::now();
   check_options(options);
   // The sampler (grid and vertex crosses) and the chains' polylines read the
-  // mesh only: two independent jobs, one each on two threads (3-4 % of
-  // form-diagram's CPU time each on the Table 1 rows). An error is the
-  // sampler's first, as when they ran in turn.
+  // mesh only: made already, or two independent jobs, one each on two
+  // threads (3-4 % of form-diagram's CPU time each on the Table 1 rows). An
+  // error is the sampler's first, as when they ran in turn.
   std::optional<CrossFieldSampler> sampler;
   ChainPolylines lines;
-  const double mesh_cost = static_cast<double>(mesh.triangles.rows());
-  run_parallel_jobs({[&] { sampler.emplace(mesh, angles); }, [&] { lines = chain_polylines(mesh, chains); }},
-                    {mesh_cost, mesh_cost}, {/*min_cost_for_thread=*/4096});
+  if (made) {
+    sampler.emplace(mesh, angles, std::move(made->sampler));
+    lines = std::move(made->lines);
+  } else {
+    const double mesh_cost = static_cast<double>(mesh.triangles.rows());
+    run_parallel_jobs({[&] { sampler.emplace(mesh, angles); }, [&] { lines = chain_polylines(mesh, chains); }},
+                      {mesh_cost, mesh_cost}, {/*min_cost_for_thread=*/4096});
+  }
   const CrossFieldSampler& field = *sampler;
   const double setup_seconds = seconds_since(start);
   const double h = choose_edge_length(options, lines.area, lines.perimeter);

@@ -22,9 +22,12 @@
 // combinatorially later (Panozzo Sec. 3).
 
 #include "core/fields/plan_mesh.h"
+#include "core/remeshing/chain_polylines.h"
+#include "core/remeshing/cross_field_sampler.h"
 #include "core/remeshing/separatrix_directions.h"
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -138,8 +141,20 @@ struct FieldAlignedQuads {
   double arrangement_seconds = 0;  // of which the exact arrangement (of the pass returned)
   double setup_seconds = 0;        // of which the sampler and the chains' polylines
   std::vector<double> pass_seconds;  // of which each remeshing pass, in order
+  int pass_kept = 1;                 // the pass returned (1-based)
   double retraction_seconds = 0;   // of which the T-junction retraction on the pass kept
 };
+
+// What the remesher reads of M and its chains before the field: the chains'
+// polylines and the sampler's point location and corner angles. Nothing when
+// the chains or M are not valid (field_aligned_quads then makes them and
+// throws what that throws).
+struct FieldAlignedQuadsMeshData {
+  ChainPolylines lines;
+  CrossFieldSamplerMesh sampler;
+};
+std::optional<FieldAlignedQuadsMeshData> field_aligned_quads_mesh_data(const PlanTriangleMesh& mesh,
+                                                                       const std::vector<ConstraintChain>& chains);
 
 // Inputs:
 //   mesh     M: #V by 2 positions, #T by 3 CCW triangles
@@ -151,8 +166,11 @@ struct FieldAlignedQuads {
 // Output: Gamma_+ with flags, counters and status.
 // Throws InputError for inconsistent input (naming the triangle, chain or
 // edge), NumericalFailure if no valid graph was reached; never returns NaN.
+//   made     field_aligned_quads_mesh_data(mesh, chains) if already made
+//            (e.g. on a spare core while the field was solved), else made here
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
                                       const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options = {},
-                                      const std::vector<SingularPoint>& singular_points = {});
+                                      const std::vector<SingularPoint>& singular_points = {},
+                                      std::optional<FieldAlignedQuadsMeshData> made = std::nullopt);
 
 }  // namespace voussoir

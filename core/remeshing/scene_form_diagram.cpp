@@ -95,6 +95,9 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
                              {"field_solve", field.field_seconds},
                              {"remeshing_setup", result.quads.setup_seconds},
                              {"remeshing_passes", result.quads.pass_seconds},
+                             {"remeshing_pass_kept", result.quads.pass_kept},
+                             {"kept_pass_tracing", result.quads.streamline_seconds},
+                             {"kept_pass_arrangement", result.quads.arrangement_seconds},
                              {"retraction", result.quads.retraction_seconds},
                              {"quality", result.quality_seconds},
                              {"rest", result.seconds - stages}};
@@ -115,21 +118,28 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.heuristics.anticlastic_threshold = result.spec.anticlastic_threshold;
   options.heuristics.anticlastic_ratio = result.spec.anticlastic_ratio;
   options.heuristics.source = source;
-  result.field = compute_form_diagram_field(domain, target, constraints, options);
-
   // Supported curves inside the domain must be chains of Gamma_+ as
   // features are: the remesher keeps them as lines.
-  std::vector<ConstraintChain> chains = result.field.chains;
-  for (ConstraintChain& chain : chains)
-    if (chain.kind == ConstraintKind::SupportedEdge && !chain.boundary) chain.kind = ConstraintKind::Feature;
-  chains.insert(chains.end(), result.field.detected_features.begin(), result.field.detected_features.end());
+  auto remesher_chains = [](const FormDiagramField& field) {
+    std::vector<ConstraintChain> chains = field.chains;
+    for (ConstraintChain& chain : chains)
+      if (chain.kind == ConstraintKind::SupportedEdge && !chain.boundary) chain.kind = ConstraintKind::Feature;
+    chains.insert(chains.end(), field.detected_features.begin(), field.detected_features.end());
+    return chains;
+  };
+  // What the remesher reads of M alone is made while the field is solved.
+  std::optional<FieldAlignedQuadsMeshData> made;
+  result.field = compute_form_diagram_field(domain, target, constraints, options, [&](const FormDiagramField& field) {
+    made = field_aligned_quads_mesh_data(field.mesh, remesher_chains(field));
+  });
+  const std::vector<ConstraintChain> chains = remesher_chains(result.field);
   FieldAlignedQuadsOptions remesh;
   remesh.edge_length = result.spec.edge_length;
   remesh.target_vertices = result.spec.target_vertices;
   std::vector<SingularPoint> singular;
   for (const auto& singularity : result.field.field.singularities)
     singular.push_back({singularity.position, singularity.index_numerator});
-  result.quads = field_aligned_quads(result.field.mesh, chains, result.field.field.angles, remesh, singular);
+  result.quads = field_aligned_quads(result.field.mesh, chains, result.field.field.angles, remesh, singular, std::move(made));
   if (result.quads.status != QuadMeshStatus::Valid)
     throw NumericalFailure(source + ": form-diagram: the field-aligned remeshing failed its own check: " +
                            result.quads.message + " (" + std::to_string(result.quads.vertices.rows()) +
