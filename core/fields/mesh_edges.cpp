@@ -12,14 +12,32 @@ namespace voussoir {
 MeshEdges mesh_edges(const Eigen::MatrixX3i& triangles, Eigen::Index vertex_count) {
   const Eigen::Index T = triangles.rows();
   // key: (min vertex, max vertex), value: 3 t + k, the half-edge opposite corner k.
-  std::vector<std::pair<std::uint64_t, std::int64_t>> half_edges;
-  half_edges.reserve(3 * T);
-  for (Eigen::Index t = 0; t < T; ++t)
-    for (int k = 0; k < 3; ++k) {
+  // In the order std::sort of the pairs gives: a counting sort on the smaller
+  // vertex, then a sort of each vertex's few pairs (M: 65k half-edges, a sort
+  // of all of them was 4 ms of form-diagram's serial time).
+  std::vector<std::pair<std::uint64_t, std::int64_t>> half_edges(3 * static_cast<size_t>(T));
+  const Eigen::Index bins = std::max<Eigen::Index>(vertex_count, triangles.size() ? triangles.maxCoeff() + 1 : 0);
+  std::vector<size_t> start(static_cast<size_t>(bins) + 2, 0);
+  auto smaller = [&](Eigen::Index t, int k) {
+    return static_cast<size_t>(std::min(triangles(t, (k + 1) % 3), triangles(t, (k + 2) % 3)));
+  };
+  const bool countable = triangles.size() == 0 || triangles.minCoeff() >= 0;
+  if (countable) {
+    for (Eigen::Index t = 0; t < T; ++t)
+      for (int k = 0; k < 3; ++k) ++start[smaller(t, k) + 1];
+    for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  }
+  std::vector<size_t> fill(start.begin(), start.end() - 1);
+  for (Eigen::Index t = 0, h = 0; t < T; ++t)
+    for (int k = 0; k < 3; ++k, ++h) {
       const std::uint64_t a = triangles(t, (k + 1) % 3), b = triangles(t, (k + 2) % 3);
-      half_edges.emplace_back((std::min(a, b) << 32) | std::max(a, b), 3 * t + k);
+      const auto pair = std::make_pair((std::min(a, b) << 32) | std::max(a, b), static_cast<std::int64_t>(3 * t + k));
+      half_edges[countable ? fill[smaller(t, k)]++ : static_cast<size_t>(h)] = pair;
     }
-  std::sort(half_edges.begin(), half_edges.end());
+  if (countable)
+    for (size_t v = 0; v + 1 < start.size(); ++v) std::sort(half_edges.begin() + start[v], half_edges.begin() + start[v + 1]);
+  else
+    std::sort(half_edges.begin(), half_edges.end());
 
   MeshEdges edges;
   edges.triangle_edges.resize(T, 3);
