@@ -39,14 +39,12 @@ Eigen::MatrixXd test_points(Eigen::Index n) {
   return points;
 }
 
-double atan2_of(double a, double b) { return std::atan2(a, b); }
-double hypot_of(double a, double b) { return std::hypot(a, b); }
-
-// A parser of `formula` in x and y with the functions formula targets add (plain ones here), evaluated once.
+// A parser of `formula` in x and y with the functions formula targets add (the std ones here), evaluated once.
 void parse(mu::Parser& parser, double* x, double* y, const std::string& formula) {
-  parser.DefineVar("x", x);
-  parser.DefineVar("y", y);
+  for (auto [name, variable] : {std::make_pair("x", x), std::make_pair("y", y)}) parser.DefineVar(name, variable);
   parser.DefineConst("pi", M_PI);
+  double (*const atan2_of)(double, double) = [](double a, double b) { return std::atan2(a, b); };
+  double (*const hypot_of)(double, double) = [](double a, double b) { return std::hypot(a, b); };
   parser.DefineFun("atan2", atan2_of);
   parser.DefineFun("hypot", hypot_of);
   parser.SetExpr(formula);
