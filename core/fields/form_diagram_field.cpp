@@ -2,11 +2,13 @@
 
 #include <chrono>
 
+#include "core/parallel_jobs.h"
+
 namespace voussoir {
 
 FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const HeightTarget& target,
-                                            const PlanMeshConstraints& constraints,
-                                            const FormDiagramFieldOptions& options) {
+                                            const PlanMeshConstraints& constraints, const FormDiagramFieldOptions& options,
+                                            const std::function<void(const FormDiagramField&)>& beside_solve) {
   const auto start = std::chrono::steady_clock::now();
   FormDiagramField result;
   PlanMeshResult meshed = plan_mesh_of_domain(domain, constraints, options.mesh);
@@ -16,6 +18,7 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   result.supported = std::move(meshed.supported);
   const auto meshed_at = std::chrono::steady_clock::now();
   result.edges = mesh_edges(result.mesh.triangles, result.mesh.vertices.rows());
+  const auto edges_at = std::chrono::steady_clock::now();
 
   ForceFlowOptions heuristics = options.heuristics;
   heuristics.symmetry = options.field.symmetry;
@@ -25,7 +28,17 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   result.detected_features = std::move(flow.detected_features);
   const auto constrained_at = std::chrono::steady_clock::now();
 
-  result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field);
+  if (beside_solve) {
+    // The solve (Eigen's serial LDLT) as the first job, so that its error is the one thrown.
+    const double cost = static_cast<double>(result.mesh.triangles.rows());
+    DirectionField field;
+    run_parallel_jobs({[&] { field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field); },
+                       [&] { beside_solve(result); }},
+                      {cost, cost});
+    result.field = std::move(field);
+  } else {
+    result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field);
+  }
   const auto end = std::chrono::steady_clock::now();
 
   FormDiagramField::Report& r = result.report;
@@ -42,6 +55,9 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   for (const auto& s : result.field.singularities) r.index_sum_numerator += s.index_numerator;
   r.energy = result.field.energy;
   r.mesh_seconds = std::chrono::duration<double>(meshed_at - start).count();
+  r.mesh_passes = meshed.passes;
+  r.edges_seconds = std::chrono::duration<double>(edges_at - meshed_at).count();
+  r.curvature_seconds = flow.curvature.seconds;
   r.constraint_seconds = std::chrono::duration<double>(constrained_at - meshed_at).count();
   r.field_seconds = std::chrono::duration<double>(end - constrained_at).count();
   r.seconds = std::chrono::duration<double>(end - start).count();

@@ -7,6 +7,7 @@
 // mesh, chains and per-triangle angles (with the period jumps) directly;
 // direction_field_samples() writes it as the scene's `field`.
 
+#include <functional>
 #include <vector>
 
 #include "core/bestfit/form_diagram_grid.h"
@@ -42,6 +43,9 @@ struct FormDiagramField {
     int index_sum_numerator = 0;  // sum of the singularities' index numerators
     double energy = 0;
     double mesh_seconds = 0, constraint_seconds = 0, field_seconds = 0, seconds = 0;
+    double edges_seconds = 0;      // of constraint_seconds: M's edges
+    double curvature_seconds = 0;  // of constraint_seconds: heuristic 2's curvature (target heights, jet fits)
+    int mesh_passes = 0;           // meshings of the plan until min_samples was reached
   } report;
 };
 
@@ -51,9 +55,14 @@ struct FormDiagramField {
 //   constraints  supports (which boundary is open), feature polylines, supported curves
 //   options      mesh, heuristics, field options
 // Output: M, its chains and the field on it. Throws what the three steps throw.
+//   beside_solve  if given, run on a second thread while the field is solved
+//                 (one core is idle then): it gets the result with M, its
+//                 chains and the detected features, not yet the field, and
+//                 must only read it. Its exceptions are thrown after the solve's.
 FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const HeightTarget& target,
                                             const PlanMeshConstraints& constraints = {},
-                                            const FormDiagramFieldOptions& options = {});
+                                            const FormDiagramFieldOptions& options = {},
+                                            const std::function<void(const FormDiagramField&)>& beside_solve = {});
 
 // The scene's `field` (core/scene_fields.h): one sample per triangle at its
 // barycentre with its angle, and the singularities.

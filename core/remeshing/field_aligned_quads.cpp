@@ -249,6 +249,7 @@ void retract_lines_at_t_junctions(const CrossFieldSampler& field, const std::vec
 // passes the check, else the unmerged one; throws NumericalFailure if
 // neither does. `final_graph`, if given, receives the graph returned.
 FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target, PlanGraph* final_graph = nullptr) {
+  const auto start = std::chrono::steady_clock::now();
   const CrossFieldSampler& field = in.field;
   const std::vector<ConstraintChain>& chains = in.chains;
   const FieldAlignedQuadsOptions& options = in.options;
@@ -279,6 +280,7 @@ FieldAlignedQuads remesh_at(const RemeshInput& in, double h, double target, Plan
   }
   fill_mesh(graph, faces, chains, out);
   if (final_graph) *final_graph = std::move(graph);
+  out.pass_seconds = {seconds_since(start)};
   return out;
 }
 
@@ -294,7 +296,10 @@ FieldAlignedQuads remesh_for_vertex_count(const RemeshInput& in, double h, PlanG
     PlanGraph again_graph;
     FieldAlignedQuads again = remesh_at(in, spacing, spacing, &again_graph);
     again.passes = 2;
+    const std::vector<double> both = {out.pass_seconds.front(), again.pass_seconds.front()};
+    again.pass_seconds = out.pass_seconds = both;
     if (std::abs(again.vertices.rows() - options.target_vertices) < std::abs(out.vertices.rows() - options.target_vertices)) {
+      again.pass_kept = 2;
       out = std::move(again);
       graph = std::move(again_graph);
     } else
@@ -327,6 +332,8 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
   double spacing = h;
   int passes = 1;
   FieldAlignedQuads best = first_valid_pass(in, h, spacing, passes, graph);
+  best.pass_kept = passes;
+  std::vector<double> pass_seconds = best.pass_seconds;
   const double goal = polygons_area(best.vertices, best.faces) / (h * h);
   auto miss = [goal](size_t faces) { return std::abs(static_cast<double>(faces) / goal - 1); };
   size_t faces = best.faces.size();
@@ -340,43 +347,70 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
     } catch (const NumericalFailure&) {
       break;
     }
+    pass_seconds.push_back(again.pass_seconds.front());
     if (again.status != QuadMeshStatus::Valid) break;
     ++passes;
     faces = again.faces.size();
     if (miss(faces) < miss(best.faces.size())) {
+      again.pass_kept = passes;
       best = std::move(again);
       graph = std::move(again_graph);
     }
   }
   best.passes = passes;
+  best.pass_seconds = std::move(pass_seconds);
   best.edge_length = h;
   return best;
 }
 
 }  // namespace
 
+std::optional<FieldAlignedQuadsMeshData> field_aligned_quads_mesh_data(const PlanTriangleMesh& mesh,
+                                                                       const std::vector<ConstraintChain>& chains) {
+  // The sampler's checks of M first: the grid and corners index its vertices.
+  const Eigen::Index nv = mesh.vertices.rows();
+  if (mesh.triangles.rows() == 0 || nv < 3 || !mesh.vertices.allFinite() ||
+      (mesh.triangles.array() < 0).any() || (mesh.triangles.array() >= nv).any())
+    return std::nullopt;
+  try {
+    return FieldAlignedQuadsMeshData{chain_polylines(mesh, chains), cross_field_sampler_mesh(mesh)};
+  } catch (const InputError&) {
+    return std::nullopt;  // thrown again, in order, when field_aligned_quads makes them
+  }
+}
+
 FieldAlignedQuads field_aligned_quads(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains,
                                       const Eigen::VectorXd& angles, const FieldAlignedQuadsOptions& options,
-                                      const std::vector<SingularPoint>& singular_points) {
+                                      const std::vector<SingularPoint>& singular_points,
+                                      std::optional<FieldAlignedQuadsMeshData> made) {
   const auto start = std::chrono::steady_clock::now();
   check_options(options);
   // The sampler (grid and vertex crosses) and the chains' polylines read the
-  // mesh only: two independent jobs, one each on two threads (3-4 % of
-  // form-diagram's CPU time each on the Table 1 rows). An error is the
-  // sampler's first, as when they ran in turn.
+  // mesh only: made already, or two independent jobs, one each on two
+  // threads (3-4 % of form-diagram's CPU time each on the Table 1 rows). An
+  // error is the sampler's first, as when they ran in turn.
   std::optional<CrossFieldSampler> sampler;
   ChainPolylines lines;
-  const double mesh_cost = static_cast<double>(mesh.triangles.rows());
-  run_parallel_jobs({[&] { sampler.emplace(mesh, angles); }, [&] { lines = chain_polylines(mesh, chains); }},
-                    {mesh_cost, mesh_cost}, {/*min_cost_for_thread=*/4096});
+  if (made) {
+    sampler.emplace(mesh, angles, std::move(made->sampler));
+    lines = std::move(made->lines);
+  } else {
+    const double mesh_cost = static_cast<double>(mesh.triangles.rows());
+    run_parallel_jobs({[&] { sampler.emplace(mesh, angles); }, [&] { lines = chain_polylines(mesh, chains); }},
+                      {mesh_cost, mesh_cost}, {/*min_cost_for_thread=*/4096});
+  }
   const CrossFieldSampler& field = *sampler;
+  const double setup_seconds = seconds_since(start);
   const double h = choose_edge_length(options, lines.area, lines.perimeter);
   const RemeshInput in{field, lines, chains, singular_points, options};
   PlanGraph graph;
   FieldAlignedQuads out =
       options.match_face_count ? remesh_for_face_count(in, h, graph) : remesh_for_vertex_count(in, h, graph);
   // After the search, so that the pass it keeps does not change.
+  const auto retracting = std::chrono::steady_clock::now();
   if (options.retract_t_junction_lines) retract_lines_at_t_junctions(field, chains, graph, out);
+  out.retraction_seconds = seconds_since(retracting);
+  out.setup_seconds = setup_seconds;
   out.seconds = seconds_since(start);
   return out;
 }

@@ -85,6 +85,22 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["streamline_spacing"] = result.quads.spacing;
   report["remeshing_passes"] = result.quads.passes;
   report["remeshing_seconds"] = result.quads.seconds;
+  // Wall clock of each stage of `seconds` (T_Gamma+), so that speed is measured stage by stage.
+  const double stages = field.seconds + result.quads.seconds + result.quality_seconds;
+  report["stage_seconds"] = {{"plan_mesh", field.mesh_seconds},
+                             {"plan_mesh_passes", field.mesh_passes},
+                             {"mesh_edges", field.edges_seconds},
+                             {"curvature", field.curvature_seconds},
+                             {"other_constraints", field.constraint_seconds - field.edges_seconds - field.curvature_seconds},
+                             {"field_solve", field.field_seconds},
+                             {"remeshing_setup", result.quads.setup_seconds},
+                             {"remeshing_passes", result.quads.pass_seconds},
+                             {"remeshing_pass_kept", result.quads.pass_kept},
+                             {"kept_pass_tracing", result.quads.streamline_seconds},
+                             {"kept_pass_arrangement", result.quads.arrangement_seconds},
+                             {"retraction", result.quads.retraction_seconds},
+                             {"quality", result.quality_seconds},
+                             {"rest", result.seconds - stages}};
   return report;
 }
 
@@ -102,28 +118,37 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.heuristics.anticlastic_threshold = result.spec.anticlastic_threshold;
   options.heuristics.anticlastic_ratio = result.spec.anticlastic_ratio;
   options.heuristics.source = source;
-  result.field = compute_form_diagram_field(domain, target, constraints, options);
-
   // Supported curves inside the domain must be chains of Gamma_+ as
   // features are: the remesher keeps them as lines.
-  std::vector<ConstraintChain> chains = result.field.chains;
-  for (ConstraintChain& chain : chains)
-    if (chain.kind == ConstraintKind::SupportedEdge && !chain.boundary) chain.kind = ConstraintKind::Feature;
-  chains.insert(chains.end(), result.field.detected_features.begin(), result.field.detected_features.end());
+  auto remesher_chains = [](const FormDiagramField& field) {
+    std::vector<ConstraintChain> chains = field.chains;
+    for (ConstraintChain& chain : chains)
+      if (chain.kind == ConstraintKind::SupportedEdge && !chain.boundary) chain.kind = ConstraintKind::Feature;
+    chains.insert(chains.end(), field.detected_features.begin(), field.detected_features.end());
+    return chains;
+  };
+  // What the remesher reads of M alone is made while the field is solved.
+  std::optional<FieldAlignedQuadsMeshData> made;
+  result.field = compute_form_diagram_field(domain, target, constraints, options, [&](const FormDiagramField& field) {
+    made = field_aligned_quads_mesh_data(field.mesh, remesher_chains(field));
+  });
+  const std::vector<ConstraintChain> chains = remesher_chains(result.field);
   FieldAlignedQuadsOptions remesh;
   remesh.edge_length = result.spec.edge_length;
   remesh.target_vertices = result.spec.target_vertices;
   std::vector<SingularPoint> singular;
   for (const auto& singularity : result.field.field.singularities)
     singular.push_back({singularity.position, singularity.index_numerator});
-  result.quads = field_aligned_quads(result.field.mesh, chains, result.field.field.angles, remesh, singular);
+  result.quads = field_aligned_quads(result.field.mesh, chains, result.field.field.angles, remesh, singular, std::move(made));
   if (result.quads.status != QuadMeshStatus::Valid)
     throw NumericalFailure(source + ": form-diagram: the field-aligned remeshing failed its own check: " +
                            result.quads.message + " (" + std::to_string(result.quads.vertices.rows()) +
                            " vertices, " + std::to_string(result.quads.faces.size()) + " faces; nothing was written)");
+  const auto measuring = std::chrono::steady_clock::now();
   std::vector<Eigen::Vector2d> singular_points;
   for (const auto& singularity : singular) singular_points.push_back(singularity.position);
   result.quality = quad_mesh_quality(result.quads, result.field.mesh, chains, result.field.field.angles, singular_points);
+  result.quality_seconds = seconds_since(measuring);
 }
 
 }  // namespace

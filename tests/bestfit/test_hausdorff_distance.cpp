@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>  // cross
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
