@@ -4,7 +4,6 @@
 
 #include <Eigen/Geometry>  // cross
 #include <gtest/gtest.h>
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
