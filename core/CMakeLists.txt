@@ -47,6 +47,7 @@ function(voussoir_unity_batches target sources)
     return()
   endif()
   set(voussoir_unity_apart
+    bestfit/formula_program.cpp        # -ffp-contract=off, below, for itself alone
     remeshing/chain_polylines.cpp      # struct MeshEdges, not fields' MeshEdges
     remeshing/scene_form_diagram.cpp   # seconds_since, as in field_aligned_quads.cpp
     viewer/view_builder.cpp)           # kHighlight, as in block_view.cpp
@@ -64,6 +65,11 @@ function(voussoir_unity_batches target sources)
     endif()
   endforeach()
 endfunction()
+
+# Each product and sum of a formula rounded on its own, as muparser's
+# evaluation does (a fused multiply-add would round v * a + b once), with GCC
+# and clang and on machines with FMA.
+set_source_files_properties(bestfit/formula_program.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # voussoir_module(NAME DIR PUBLIC_LIBS... [PRIVATE PRIVATE_LIBS...]): a static
 # library of every .cpp in DIR (see the root CMakeLists.txt for why globbed).

@@ -303,11 +303,10 @@ Eigen::VectorXd ActiveSetDescent::held_edge_multipliers(const Eigen::VectorXd& d
 
 // At a stall: frees the held edge whose force would lower f most, up to
 // max_releases a phase; then, with release_all_at_stall, up to max_releases
-// times more every held edge whose force would lower f at once. One at a time
-// left the oculus vault of issue 17 stalled at d_H 0.0055 with 216 edges held
-// after its 20 releases; releasing all at every stall ended Stairs (t) 70
-// steps before its budget, 6 % farther (docs/bestfit.md, "Held edges released
-// at a stall"). False when there is none.
+// times more every held edge whose force would lower f at once: one at a
+// time leaves an oculus's ring held at zero force, all at once from the first
+// stall fits the Stairs worse (docs/bestfit.md, "Held edges released at a
+// stall"). False when there is none.
 bool ActiveSetDescent::release(const Eigen::VectorXd& density_gradient) {
   if (releases_ >= options_.max_releases) {
     if (!options_.release_all_at_stall || releases_ >= 2 * options_.max_releases ||

@@ -373,6 +373,9 @@ BestFitOptions read_fit_options(const json& block, const std::string& source, co
             "give values in range");
   if (block.contains("allow_approximate"))
     options.allow_approximate = in.boolean(block["allow_approximate"], "bestfit.allow_approximate");
+  if (block.contains("release_all_at_stall"))
+    options.active_set.release_all_at_stall =
+        in.boolean(block["release_all_at_stall"], "bestfit.release_all_at_stall");
   if (block.contains("follow_loads"))
     options.moving_plan.follow_loads = in.boolean(block["follow_loads"], "bestfit.follow_loads");
   if (block.contains("hold_supports"))

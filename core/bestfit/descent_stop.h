@@ -51,10 +51,9 @@ struct DescentOutcome {
 // growing as the square root of the vertex count (L-BFGS needs about
 // sqrt(condition number) more steps, and the condition number of K grows as
 // 1 / spacing^2, i.e. with #V): kSmallMeshSteps x sqrt(V_U / kSmallMeshVertices).
-// A descent that converges earlier ends there (converged_gain). 1500, not
-// 300: the reachable targets of issue 17 converge in 630-5200 steps at
-// 330-900 unsupported vertices, and 300 x sqrt stopped them 3-8x short
-// (docs/bestfit.md, "Held edges released at a stall").
+// A descent that converges earlier ends there (converged_gain). The constant
+// lets the reachable targets converge (630-5200 steps at 330-900 unsupported
+// vertices; docs/bestfit.md, "Held edges released at a stall").
 constexpr int kSmallMeshSteps = 1500;
 constexpr int kSmallMeshVertices = 100;
 int mesh_step_budget(int free_vertices);

@@ -4,11 +4,8 @@
 #include <cmath>
 #include <cstring>
 
-// Each product and sum rounded on its own, as in muparser's evaluation (a
-// fused multiply-add would round v * data + data2 once).
-#if defined(__clang__)
-#pragma clang fp contract(off)
-#endif
+// Built with -ffp-contract=off (core/CMakeLists.txt): each product and sum
+// rounded on its own, as in muparser's evaluation.
 
 namespace voussoir {
 namespace {

@@ -9,8 +9,11 @@
 // are computed once. Every point sees the same operations on the same values
 // as in muparser's own evaluation (ParserBase::ParseCmdCodeBulk of muparser
 // 2.3), so the heights are the same bit for bit; byte code with anything
-// else (if-then-else, assignments, string or multi-argument functions, other
-// variables) is refused and the caller evaluates point by point.
+// else (if-then-else, assignments, string, bulk or variable-argument
+// functions, functions of 0 or of 3 and more arguments, other variables) is
+// refused and the caller evaluates point by point. Repeated calls with the
+// same arguments are merged, so every callback must be pure (those of
+// formula targets are).
 
 #include <muParser.h>
 

@@ -29,7 +29,8 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   const auto constrained_at = std::chrono::steady_clock::now();
 
   if (beside_solve) {
-    // The solve (Eigen's serial LDLT) as the first job, so that its error is the one thrown.
+    // The solve as the first job, so that its error is the one thrown (on
+    // most meshes Eigen's LDLT on one core; CHOLMOD above supernodal_above).
     const double cost = static_cast<double>(result.mesh.triangles.rows());
     DirectionField field;
     run_parallel_jobs({[&] { field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field); },

@@ -12,9 +12,9 @@ namespace voussoir {
 MeshEdges mesh_edges(const Eigen::MatrixX3i& triangles, Eigen::Index vertex_count) {
   const Eigen::Index T = triangles.rows();
   // key: (min vertex, max vertex), value: 3 t + k, the half-edge opposite corner k.
-  // In the order std::sort of the pairs gives: a counting sort on the smaller
-  // vertex, then a sort of each vertex's few pairs (M: 65k half-edges, a sort
-  // of all of them was 4 ms of form-diagram's serial time).
+  // In the order std::sort of the pairs would give, made by a counting sort
+  // on the smaller vertex, then a sort of each vertex's few pairs: cheaper
+  // than sorting all 65k half-edges of M.
   std::vector<std::pair<std::uint64_t, std::int64_t>> half_edges(3 * static_cast<size_t>(T));
   const Eigen::Index bins = std::max<Eigen::Index>(vertex_count, triangles.size() ? triangles.maxCoeff() + 1 : 0);
   std::vector<size_t> start(static_cast<size_t>(bins) + 2, 0);
