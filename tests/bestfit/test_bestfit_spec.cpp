@@ -80,6 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadBlock{"measure_unknown", "/measure", R"("volume")", "bestfit.measure"},
         BadBlock{"allow_approximate_string", "/allow_approximate", R"("yes")", "bestfit.allow_approximate"},
         BadBlock{"hold_supports_number", "/hold_supports", "1", "bestfit.hold_supports"},
+        BadBlock{"release_all_at_stall_number", "/release_all_at_stall", "0", "bestfit.release_all_at_stall"},
         BadBlock{"max_iterations_negative", "/max_iterations", "-5", "bestfit.max_iterations"},
         BadBlock{"max_iterations_huge", "/max_iterations", "1e300", "bestfit.max_iterations"},
         BadBlock{"ceres_rounds_zero", "/ceres_rounds", "0", "bestfit.ceres_rounds"},
@@ -106,6 +107,10 @@ TEST(BestFitSpec, ClosedLoopsAndTypedPartsAreRead) {
   const BestFitOptions options = read_fit_options(dome_block(), "ok.json", {});
   EXPECT_EQ(options.method, DescentMethod::Automatic);  // resolved by best_fit from the diagram's edges per vertex
   EXPECT_EQ(options.max_iterations, 60);
+  EXPECT_TRUE(options.active_set.release_all_at_stall);
+  json single_releases = dome_block();
+  single_releases["release_all_at_stall"] = false;
+  EXPECT_FALSE(read_fit_options(single_releases, "ok.json", {}).active_set.release_all_at_stall);
 }
 
 // Every method's name parses back to it; other text does not parse.
