@@ -15,6 +15,10 @@ struct PlanTriangleMesh {
   Eigen::MatrixX3i triangles;
 };
 
+// InputError naming the first triangle of `mesh` whose corner is not a vertex
+// index in [0, #V): what every reader of M checks before indexing by vertex.
+void check_triangle_vertex_indices(const PlanTriangleMesh& mesh);
+
 // What a constraint chain stands for (Panozzo Sec. 4.1 heuristics).
 enum class ConstraintKind {
   OpenEdge,       // unsupported boundary: forces flow along it (hard direction constraint)

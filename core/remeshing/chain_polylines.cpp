@@ -107,11 +107,7 @@ void add_corners(const ConstraintChain& chain, const std::vector<Eigen::Vector2d
 }  // namespace
 
 ChainPolylines chain_polylines(const PlanTriangleMesh& mesh, const std::vector<ConstraintChain>& chains) {
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)  // mesh_edges indexes by vertex
-    for (int k = 0; k < 3; ++k)
-      if (mesh.triangles(t, k) < 0 || mesh.triangles(t, k) >= mesh.vertices.rows())
-        throw InputError("plan mesh", "triangles[" + std::to_string(t) + "]", "refers to a vertex out of range",
-                         "use vertex indices in [0, #V)");
+  check_triangle_vertex_indices(mesh);  // mesh_edges indexes by vertex
   const MeshEdges edges = mesh_edges(mesh);
   ChainPolylines out;
   out.boundary_loops = count_boundary_loops(edges.boundary);

@@ -50,15 +50,11 @@ CrossFieldSampler::CrossFieldSampler(const PlanTriangleMesh& mesh, const Eigen::
   for (Eigen::Index v = 0; v < nv; ++v)
     if (!mesh.vertices.row(v).allFinite())
       throw InputError("plan mesh", "vertices[" + std::to_string(v) + "]", "is not finite", "give finite plan positions");
-  for (Eigen::Index t = 0; t < nt; ++t) {
+  for (Eigen::Index t = 0; t < nt; ++t)
     if (!std::isfinite(angles[t]))
       throw InputError("cross field", "angles[" + std::to_string(t) + "]", "is not finite",
                        "give a finite angle in radians");
-    for (int k = 0; k < 3; ++k)
-      if (mesh.triangles(t, k) < 0 || mesh.triangles(t, k) >= nv)
-        throw InputError("plan mesh", "triangles[" + std::to_string(t) + "]", "refers to a vertex out of range",
-                         "use vertex indices in [0, #V)");
-  }
+  check_triangle_vertex_indices(mesh);
   if (!made) made = cross_field_sampler_mesh(mesh);
   // Per-vertex 4-fold vectors, weighted by the corner angle.
   vertex_vectors_ = Eigen::MatrixX2d::Zero(nv, 2);

@@ -367,11 +367,9 @@ FieldAlignedQuads remesh_for_face_count(const RemeshInput& in, double h, PlanGra
 
 std::optional<FieldAlignedQuadsMeshData> field_aligned_quads_mesh_data(const PlanTriangleMesh& mesh,
                                                                        const std::vector<ConstraintChain>& chains) {
-  // The sampler's checks of M first: the grid and corners index its vertices.
-  const Eigen::Index nv = mesh.vertices.rows();
-  if (mesh.triangles.rows() == 0 || nv < 3 || !mesh.vertices.allFinite() ||
-      (mesh.triangles.array() < 0).any() || (mesh.triangles.array() >= nv).any())
-    return std::nullopt;
+  // The sampler's checks of M first: the grid and corners index its
+  // vertices, which chain_polylines, made first, checks.
+  if (mesh.triangles.rows() == 0 || mesh.vertices.rows() < 3 || !mesh.vertices.allFinite()) return std::nullopt;
   try {
     return FieldAlignedQuadsMeshData{chain_polylines(mesh, chains), cross_field_sampler_mesh(mesh)};
   } catch (const InputError&) {
