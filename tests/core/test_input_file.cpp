@@ -122,6 +122,23 @@ TEST(InputFile, TruncatedAfterTheLastChunkIsRefused) {
   EXPECT_NE(message.find("(its size went from 2000 to 0 bytes)"), std::string::npos) << message;
 }
 
+// A regular file whose size says 0 is read to its end: empty when it is
+// empty, its whole text when it is one of /proc's (size 0, text on read).
+TEST(InputFile, SizeZeroFilesAreReadToTheirEnd) {
+  EXPECT_EQ(read_input_file(make_file("empty.txt", 0)), "");
+  struct stat status {};
+  ASSERT_EQ(::stat("/proc/self/status", &status), 0);
+  ASSERT_TRUE(S_ISREG(status.st_mode));
+  ASSERT_EQ(status.st_size, 0);
+  InputFileReading reading;
+  reading.chunk_bytes = 64;  // several reads
+  const std::string text = read_input_file("/proc/self/status", reading);
+  EXPECT_EQ(text.rfind("Name:", 0), 0u) << text.substr(0, 40);
+  EXPECT_GT(text.size(), reading.chunk_bytes);
+  EXPECT_NE(text.find("\nPid:"), std::string::npos);
+  EXPECT_GE(text.capacity(), text.size() + kInputPadding);
+}
+
 TEST(InputFile, FoldersAndDevicesAreRefused) {
   const std::string folder = test_support::test_folder();
   EXPECT_NE(refusal(folder, {}).find(folder + ": is a folder, not a regular file"), std::string::npos);
