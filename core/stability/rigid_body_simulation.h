@@ -75,8 +75,9 @@ struct RigidBodySimulationOptions {
   double world_thickness = 0.25;
   // Share of each contact's impulse carried into the next step. Bullet's
   // default 0.85 forgets 15 % per step, which the solver rebuilds: arches and
-  // long stacks sag (docs/stability.md, sixth pass: 1 with the contact cache,
-  // split impulse and the floor slab kept the unloaded Teaser standing).
+  // long stacks sag (docs/stability.md, sixth pass). 1 alone does not keep
+  // the unloaded Teaser standing; split impulse for every depth does, with
+  // either factor ("Split impulse for every depth").
   double warmstarting_factor = 0.85;
   // A block whose hull exceeds its volume by more than this fraction is
   // simulated as the compound of its exact convex pieces (3 tetrahedra under
@@ -104,7 +105,11 @@ struct RigidBodySimulationOptions {
   // by split impulse (positions only), shallower ones by Baumgarte's
   // velocity bias erp x depth / step, which stays in the velocities as
   // motion; < 0: Bullet's 0.04 world units (16 % of world_thickness).
-  double split_impulse_depth = -1;
+  // Default 0, every depth by split impulse: with Bullet's threshold the
+  // bias pumped the unloaded Teaser, which the LP shows standing, until
+  // blocks dropped out at about 1 s (docs/stability.md, "Split impulse for
+  // every depth").
+  double split_impulse_depth = 0;
   // Bullet's contact breaking threshold (a global, set for the run and
   // restored after) as a fraction of the thickness: contacts farther apart
   // are dropped, and every bounding box is widened by it, so it decides how

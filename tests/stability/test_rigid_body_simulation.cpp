@@ -13,6 +13,7 @@
 #include "core/blocks/extrude_blocks.h"
 #include "core/input_error.h"
 #include "core/option_error.h"
+#include "core/scene_io.h"
 #include "core/stability/block_assembly_generators.h"
 #include "core/stability/rigid_block_equilibrium.h"
 #include "core/stability/rigid_block_margins.h"
@@ -169,6 +170,30 @@ TEST(RigidBodySimulation, PointLoadSlidesABoxPastTheLpFactor) {
   // Sliding along the push at (1.2 - 1) mu g: x = a t^2 / 2 over 1 s.
   EXPECT_GT(slides.largest_displacement, 0.5 * 0.2 * mu * 9.81 * 0.5);
   EXPECT_LT(slides.max_rotation[1], 0.05);
+}
+
+// Issue 14: the README's Teaser cut (241 blocks; tests/data/blocks_teaser.json,
+// its blocks field as `form-diagram`, `bestfit`, `blocks --thickness 0.07`
+// wrote it at 919107b), which the LP shows standing at mu 0.7 with least mu
+// near 0.15, stands under the defaults. With Bullet's split-impulse threshold
+// (split_impulse_depth < 0: penetrations shallower than 16 % of the thickness
+// corrected by a velocity bias that stays in the motion) it held at 0.12 t
+// until 0.9 s, then blocks dropped out (0.96 t at 1.2 s, 3.7 t at 1.5 s);
+// with every depth by split impulse it holds at 0.12 t (docs/stability.md,
+// "Split impulse for every depth"). About a minute of CPU: 1,250 steps of
+// 241 compounds.
+TEST(RigidBodySimulation, UnloadedTeaserStandsPastWhereTheVelocityBiasDroppedIt) {
+  const Scene scene = read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/blocks_teaser.json");
+  ASSERT_TRUE(scene.blocks.has_value());
+  ASSERT_EQ(scene.blocks->blocks.size(), 241u);
+  RigidBodySimulationOptions options;
+  EXPECT_EQ(options.split_impulse_depth, 0);
+  options.max_seconds = 1.25;
+  options.settle_seconds = 1e9;  // past 1.2 s, even if it comes to rest before
+  const RigidBodySimulationResult result = simulate_rigid_blocks(*scene.blocks, options, "blocks_teaser.json");
+  EXPECT_GT(result.compound_blocks, 200);
+  EXPECT_TRUE(result.stands) << "largest displacement " << result.largest_displacement / result.thickness << " t";
+  EXPECT_LT(result.largest_displacement, 0.2 * result.thickness);
 }
 
 // The contact cache (contact_cache.h): a box at rest keeps its contacts and
