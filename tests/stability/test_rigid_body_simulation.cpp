@@ -174,14 +174,14 @@ TEST(RigidBodySimulation, PointLoadSlidesABoxPastTheLpFactor) {
 
 // Issue 14: the README's Teaser cut (241 blocks; tests/data/blocks_teaser.json,
 // its blocks field as `form-diagram`, `bestfit`, `blocks --thickness 0.07`
-// wrote it at 919107b), which the LP shows standing at mu 0.7 with least mu
-// near 0.15, stands under the defaults. With Bullet's split-impulse threshold
+// wrote it at 919107b), which the LP shows standing at mu 0.7 (least mu
+// 0.016), stands under the defaults. With Bullet's split-impulse threshold
 // (split_impulse_depth < 0: penetrations shallower than 16 % of the thickness
 // corrected by a velocity bias that stays in the motion) it held at 0.12 t
-// until 0.9 s, then blocks dropped out (0.96 t at 1.2 s, 3.7 t at 1.5 s);
+// until 0.93 s, then blocks dropped out (2.04 t at 1.25 s, 3.7 t at 1.5 s);
 // with every depth by split impulse it holds at 0.12 t (docs/stability.md,
 // "Split impulse for every depth"). About a minute of CPU: 1,250 steps of
-// 241 compounds.
+// 241 blocks, 236 of them compounds.
 TEST(RigidBodySimulation, UnloadedTeaserStandsPastWhereTheVelocityBiasDroppedIt) {
   const Scene scene = read_scene(std::string(VOUSSOIR_SOURCE_DIR) + "/tests/data/blocks_teaser.json");
   ASSERT_TRUE(scene.blocks.has_value());
