@@ -167,6 +167,7 @@ struct Piece {
   Eigen::Index begin = 0, end = 0;
   double samples = 0;  // its cost
   double worst = 0;
+  Eigen::Vector3d worst_sample = Eigen::Vector3d::Zero();
   HausdorffWork work;
 };
 
@@ -184,7 +185,8 @@ void one_sided(Piece& piece, double spacing) {
     for (int i = 0; i <= k; ++i)
       for (int j = 0; i + j <= k; ++j) {
         const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / k) + (c - a) * (static_cast<double>(j) / k);
-        worst = std::max(worst, piece.to->distance(p, query));
+        const double d = piece.to->distance(p, query);
+        if (d > worst) worst = d, piece.worst_sample = p;
         ++samples;
       }
   }
@@ -205,8 +207,8 @@ void add_halves(const TriangleMesh& from, const NearestTriangle& to, double spac
   }
   const auto middle = static_cast<Eigen::Index>(
       std::lower_bound(cumulative.begin(), cumulative.end(), cumulative.back() / 2) - cumulative.begin());
-  pieces.push_back({&from, &to, 0, middle, cumulative[static_cast<size_t>(middle)], 0, {}});
-  pieces.push_back({&from, &to, middle, count, cumulative.back() - cumulative[static_cast<size_t>(middle)], 0, {}});
+  pieces.push_back({&from, &to, 0, middle, cumulative[static_cast<size_t>(middle)], 0, {}, {}});
+  pieces.push_back({&from, &to, middle, count, cumulative.back() - cumulative[static_cast<size_t>(middle)], 0, {}, {}});
 }
 
 }  // namespace
@@ -228,7 +230,7 @@ double bounding_box_diagonal(const TriangleMesh& mesh) {
 }
 
 double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing, HausdorffWork* work,
-                          int divisions) {
+                          int divisions, HausdorffWorst* worst_at) {
   if (first.triangles.rows() == 0 || second.triangles.rows() == 0) return std::numeric_limits<double>::infinity();
   if (!(spacing > 0)) spacing = std::max(bounding_box_diagonal(first), bounding_box_diagonal(second)) / divisions;
   // Both directions, each in two halves, on the machine's two cores: the
@@ -255,6 +257,7 @@ double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second,
   run_parallel_jobs(jobs, costs, parallel);
   double worst = 0;
   for (const Piece& piece : pieces) {
+    if (piece.worst > worst && worst_at) *worst_at = {piece.worst_sample, piece.from == &first};
     worst = std::max(worst, piece.worst);
     if (work) work->samples += piece.work.samples, work->triangle_tests += piece.work.triangle_tests;
   }

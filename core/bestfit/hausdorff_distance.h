@@ -31,10 +31,17 @@ struct HausdorffWork {
   long triangle_tests = 0;
 };
 
+// Where the distance is: the farthest sample, and on which mesh it lies (to
+// find what limits a fit, e.g. a support or an open edge).
+struct HausdorffWorst {
+  Eigen::Vector3d sample = Eigen::Vector3d::Zero();
+  bool on_first = true;  // the sample lies on `first` (else on `second`)
+};
+
 // spacing <= 0: 1/divisions of the larger bounding-box diagonal. work
-// (optional) adds what it cost.
+// (optional) adds what it cost; worst (optional) gets the farthest sample.
 double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing = 0,
-                          HausdorffWork* work = nullptr, int divisions = 400);
+                          HausdorffWork* work = nullptr, int divisions = 400, HausdorffWorst* worst = nullptr);
 
 // Bounding-box diagonal of a mesh.
 double bounding_box_diagonal(const TriangleMesh& mesh);

@@ -344,14 +344,43 @@ inline nlohmann::json reachable_generated_scene(const ReachableTarget& target, c
 
 // What any surface on a diagram can reach: d_H / diagonal between the target
 // (vertices, triangles) and the diagram's plan lifted to the target's heights
-// (its piecewise-linear interpolant), measured like the fit's d_H.
+// (its piecewise-linear interpolant, interpolant_surface), measured like the fit's d_H.
+inline TriangleMesh interpolant_surface(const TriangleMesh& target, const Eigen::MatrixX3d& plan,
+                                        const std::vector<std::vector<int>>& faces) {
+  const std::unique_ptr<HeightTarget> lookup = make_mesh_target(target.vertices, target.triangles, "target");
+  Eigen::MatrixX3d interpolant = plan;
+  interpolant.col(2) = lookup->heights(interpolant);
+  return triangle_mesh(interpolant, faces);
+}
+
 inline double interpolant_hausdorff(const Eigen::MatrixX3d& target_vertices, const Eigen::MatrixX3i& target_triangles,
                                     const Eigen::MatrixX3d& plan, const std::vector<std::vector<int>>& faces) {
   const TriangleMesh surface{target_vertices, target_triangles};
-  const std::unique_ptr<HeightTarget> lookup = make_mesh_target(target_vertices, target_triangles, "target");
-  Eigen::MatrixX3d interpolant = plan;
-  interpolant.col(2) = lookup->heights(interpolant);
-  return hausdorff_distance(triangle_mesh(interpolant, faces), surface, 0) / bounding_box_diagonal(surface);
+  return hausdorff_distance(interpolant_surface(surface, plan, faces), surface, 0) / bounding_box_diagonal(surface);
+}
+
+// The boundary loops of a plan (with its faces) as polygons, the outer first.
+inline PlanDomain boundary_polygons(const Eigen::MatrixX3d& plan, const std::vector<std::vector<int>>& faces) {
+  PlanDomain polygons;
+  for (const auto& loop : boundary_loops(plan.leftCols<2>(), faces)) {
+    std::vector<Eigen::Vector2d> polygon;
+    for (int v : loop) polygon.push_back(plan.row(v).head<2>().transpose());
+    (polygons.outer.empty() ? polygons.outer : polygons.holes.emplace_back()) = polygon;
+  }
+  return polygons;
+}
+
+// Largest plan distance from a boundary vertex of the plan `from` (with its
+// faces) to the boundary polygons of the plan `to`: how far a fit's boundary
+// left the target's (a target strip outside the fit's plan is uncovered, so
+// d_H is at least about this, whatever the diagram's resolution).
+inline double boundary_gap(const Eigen::MatrixX3d& from, const std::vector<std::vector<int>>& from_faces,
+                           const Eigen::MatrixX3d& to, const std::vector<std::vector<int>>& to_faces) {
+  const PlanDomain polygons = boundary_polygons(to, to_faces);
+  double gap = 0;
+  for (const auto& loop : boundary_loops(from.leftCols<2>(), from_faces))
+    for (int v : loop) gap = std::max(gap, polygons.boundary_distance(from.row(v).head<2>().transpose()));
+  return gap;
 }
 
 }  // namespace voussoir::test_support
