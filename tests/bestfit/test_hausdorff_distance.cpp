@@ -50,6 +50,27 @@ TEST(HausdorffDistance, SymmetricAndSeesASpikeOnEitherSide) {
   EXPECT_NEAR(forward, 0.2, 1e-12);  // the spike's tip is a sample (a corner)
 }
 
+// The farthest sample is the spike's tip, on the spiky mesh whichever comes
+// first, at a distance that is the result; small meshes (one thread) and
+// large ones (two directions on two threads) alike.
+TEST(HausdorffDistance, WorstSampleIsTheSpikesTipOnItsMesh) {
+  for (int cells : {10, 110}) {
+    const TriangleMesh flat = lifted_grid(cells, [](double, double) { return 0.0; });
+    TriangleMesh spiky = flat;
+    const Eigen::Index tip = (cells + 1) * (cells / 2) + cells / 3;
+    spiky.vertices(tip, 2) = 0.2;
+    for (bool spiky_first : {true, false}) {
+      HausdorffWorst worst;
+      worst.on_first = !spiky_first;
+      const double d = spiky_first ? hausdorff_distance(spiky, flat, 1.0 / cells, nullptr, 400, &worst)
+                                   : hausdorff_distance(flat, spiky, 1.0 / cells, nullptr, 400, &worst);
+      EXPECT_NEAR(d, 0.2, 1e-15);
+      EXPECT_EQ(worst.on_first, spiky_first) << cells;
+      EXPECT_LT((worst.sample - spiky.vertices.row(tip).transpose()).norm(), 1e-15) << cells;
+    }
+  }
+}
+
 // Point-to-triangle distance, independently of the library's: the plane
 // when the foot point is inside (barycentric coordinates >= 0), else the
 // nearest of the three edges.
