@@ -4,9 +4,9 @@
 // reachable_targets.h) are fitted through the scene job (a) on their own plan
 // from their own force densities: exit 0 and d_H <= 1e-3 of the diagonal for
 // every run; (b) on a generated diagram over their domain at their
-// resolution (1.9x it for three): d_H <= 5e-3 on the nine that reach it (rise
-// 0.2, half the spacing), within 1.75x the target's interpolant on the
-// steeper, coarser ones.
+// resolution (1.9x it for three): d_H <= 5e-3 on all eleven (rise 0.2, half
+// the spacing; the corner vaults 3 and 6 with beta 0.003), within
+// 1.75x the target's interpolant on the steeper, coarser ones.
 // Degenerate but correct domains (the issue's 20-gon at 11 decimals, regular
 // polygons, a circle, lattice-aligned sides) fit with exit 0.
 
@@ -116,10 +116,14 @@ TEST_P(ReachableFamily, OwnPlanFromOwnForceDensities) {
 // Fits the target on its generated diagram (at its resolution x
 // spacing_factor, its boundary vertices exactly) and returns the fit with the
 // interpolant's d_H on it.
-Fit fit_generated(const ReachableTarget& target, double& interpolant, double spacing_factor = 1) {
-  const Fit fit =
-      fit_family_member(target, "generated.json", [spacing_factor](const ReachableTarget& t, const std::string& obj) {
-        return reachable_generated_scene(t, obj, spacing_factor);
+// `bestfit` holds fields added to the scene's bestfit block (e.g. beta).
+Fit fit_generated(const ReachableTarget& target, double& interpolant, double spacing_factor = 1,
+                  const nlohmann::json& bestfit = nlohmann::json::object()) {
+  const Fit fit = fit_family_member(
+      target, "generated.json", [spacing_factor, &bestfit](const ReachableTarget& t, const std::string& obj) {
+        nlohmann::json scene = reachable_generated_scene(t, obj, spacing_factor);
+        scene["bestfit"].update(bestfit);
+        return scene;
       });
   if (fit.exit_code != 0) return fit;
   // At the target's resolution (x 1 / spacing_factor^2): about as many
@@ -170,10 +174,16 @@ INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_famil
 // (spacing x 0.7, 1.9x the target's vertices): at the target's resolution the
 // creased vaults' own interpolant is 0.0050, and the oculus 0.3 fits to
 // 0.0055 there (interpolant 0.0033), which is not asserted (docs/bestfit.md,
-// "Held edges released at a stall; the step budget").
+// "Held edges released at a stall; the step budget"). The corner vaults 3 and
+// 6 with beta 0.003: at the default 0.01 the least-squares diagrams (Panozzo
+// Sec. 5.1) pull their open edges 0.0075-0.0085 inwards, the descent holds
+// that plan, and the strip of the target left uncovered is d_H 0.0057-0.0061
+// at any resolution, while the target's interpolant on the generated diagram
+// is 0.0026 (docs/bestfit.md, "Corner vaults 3 and 6").
 struct GoalCase {
   ReachableSpec spec;
   double spacing_factor = 1;  // the generated diagram's spacing over the target's comparable spacing
+  double beta = 0;             // bestfit.beta of the least-squares diagrams (0: the default, 0.01)
 };
 
 class ReachableGoalFamily : public testing::TestWithParam<GoalCase> {};
@@ -182,7 +192,9 @@ TEST_P(ReachableGoalFamily, GeneratedDiagramWithin5e3) {
   const ReachableTarget target = make_reachable_target(GetParam().spec);
   ASSERT_TRUE(target.valid) << target.failure;
   double interpolant = 0;
-  const Fit fit = fit_generated(target, interpolant, GetParam().spacing_factor);
+  nlohmann::json bestfit = nlohmann::json::object();
+  if (GetParam().beta > 0) bestfit["beta"] = GetParam().beta;
+  const Fit fit = fit_generated(target, interpolant, GetParam().spacing_factor, bestfit);
   ASSERT_EQ(fit.exit_code, 0) << fit.message;
   EXPECT_LE(fit.hausdorff, 5e-3);
   EXPECT_LT(fit.scene.report["max_relative_residual"].get<double>(), 1e-8);
@@ -208,13 +220,17 @@ std::vector<GoalCase> goal_families() {
           {family_member(ReachableKind::OpenEdge, 4.0, 0.05, rise)},
           {family_member(ReachableKind::Oculus, 0.3, 0.1, rise), finer},
           {family_member(ReachableKind::Creased, 4.0, 0.05, rise), finer},
-          {family_member(ReachableKind::Creased, 10.0, 0.05, rise), finer}};
+          {family_member(ReachableKind::Creased, 10.0, 0.05, rise), finer},
+          // 0.0057 and 0.0061 at beta 0.01 (their interpolant on the generated diagram: 0.0026)
+          {family_member(ReachableKind::Corners, 3.0, 0.05, rise), 1, 0.003},
+          {family_member(ReachableKind::Corners, 6.0, 0.05, rise), 1, 0.003}};
 }
 
 INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_families()),
                          [](const testing::TestParamInfo<GoalCase>& info) {
                            return test_name(make_reachable_target(info.param.spec).name) +
-                                  (info.param.spacing_factor != 1 ? "_finer" : "");
+                                  (info.param.spacing_factor != 1 ? "_finer" : "") +
+                                  (info.param.beta > 0 ? "_beta" : "");
                          });
 
 // Issue 17: the corner vault 1.5 at spacing 0.05 on its generated diagram
