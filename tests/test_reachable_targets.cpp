@@ -177,9 +177,9 @@ INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_famil
 // "Held edges released at a stall; the step budget"). The corner vaults 3 and
 // 6 with beta 0.003: at the default 0.01 the least-squares diagrams (Panozzo
 // Sec. 5.1) pull their open edges 0.0075-0.0085 inwards, the descent holds
-// that plan, and the strip of the target left uncovered is d_H 0.0057-0.0061
-// at any resolution, while the target's interpolant on the generated diagram
-// is 0.0026 (docs/bestfit.md, "Corner vaults 3 and 6").
+// that plan, and the strip of the target left uncovered keeps d_H at
+// 0.0053-0.0066 from 1x to 3.7x the vertices, while the target's interpolant
+// on the generated diagram is 0.0026 (docs/bestfit.md, "Corner vaults 3 and 6").
 struct GoalCase {
   ReachableSpec spec;
   double spacing_factor = 1;  // the generated diagram's spacing over the target's comparable spacing
