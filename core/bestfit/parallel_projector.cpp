@@ -1,5 +1,7 @@
 #include "core/bestfit/parallel_projector.h"
 
+#include "core/bestfit/subtree_parallel_solve.h"
+
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -24,12 +26,19 @@ struct ParallelProjector::Impl {
   // permuted copies per solve, 14 % of a fit's samples at 5,180 vertices).
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> factorisation;
   std::vector<int> order;
+  // The same solves on two threads from subtree_parallel_solve.h's size on
+  // (bit-identical): at 5,180 vertices they are two fifths of a fit.
+  std::unique_ptr<SubtreeParallelSolve> parallel_solve;
   bool empty = true;
   std::vector<int> dual_of_form_edge;          // #E: index into form_* (-1 off Gamma)
   std::vector<int> held_row_edge;              // per row: the held edge it keeps (-1: a parallel row)
   std::vector<double> held_row_length;         // per row: |e_e| of a held row
   std::vector<Eigen::MatrixX2d> downdates;     // orthonormal u of hold()
 
+  Eigen::VectorXd solve(const Eigen::VectorXd& rows) const {  // (P P^T + eps I)^-1 rows
+    if (parallel_solve) return parallel_solve->solve(rows);
+    return factorisation.solve(rows);
+  }
   Eigen::VectorXd apply(const Eigen::MatrixX2d& field) const {  // P g
     Eigen::VectorXd result(static_cast<Eigen::Index>(tail.size()));
     for (size_t k = 0; k < tail.size(); ++k)
@@ -103,6 +112,11 @@ ParallelProjector::ParallelProjector(const ForceDiagramTopology& topology, const
   ordered.selfadjointView<Eigen::Upper>() = matrix.selfadjointView<Eigen::Lower>().twistedBy(permutation);
   s.factorisation.compute(ordered);
   s.empty = false;
+  if (s.factorisation.info() == Eigen::Success && s.factorisation.permutationP().size() == 0) {
+    auto solve = std::make_unique<SubtreeParallelSolve>(s.factorisation.matrixL().nestedExpression(),
+                                                        s.factorisation.vectorD());
+    if (solve->parallel()) s.parallel_solve = std::move(solve);
+  }
 }
 
 ParallelProjector::~ParallelProjector() = default;
@@ -113,9 +127,9 @@ Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int r
   Eigen::MatrixX2d result = field;
   if (!s.empty && !adaptive) {
     // A fixed number of refinement passes against the regularisation.
-    result -= s.apply_transpose(s.factorisation.solve(s.apply(field)));
+    result -= s.apply_transpose(s.solve(s.apply(field)));
     for (int pass = 0; pass < refinement_passes; ++pass)
-      result -= s.apply_transpose(s.factorisation.solve(s.apply(result)));
+      result -= s.apply_transpose(s.solve(s.apply(result)));
   } else if (!s.empty) {
     // T = P^T (P P^T + eps I)^-1 P is the regularised complement of Pi; its
     // eigenvalues are sigma^2 / (sigma^2 + eps) on range(P^T), 0 on null(P).
@@ -129,7 +143,7 @@ Eigen::MatrixX2d ParallelProjector::project(const Eigen::MatrixX2d& field, int r
     // over fields, not over the multipliers of P P^T, so rows that are exactly
     // dependent (a null space of P P^T) never enter.
     auto complement = [&](const Eigen::MatrixX2d& v) -> Eigen::MatrixX2d {
-      return s.apply_transpose(s.factorisation.solve(s.apply(v)));
+      return s.apply_transpose(s.solve(s.apply(v)));
     };
     // Refinement passes first (at least refinement_passes, at most
     // kRichardsonPasses): they converge at once unless P P^T is nearly singular.
@@ -188,7 +202,7 @@ Eigen::MatrixX2d ParallelProjector::project_held_row(const Eigen::MatrixX2d& row
   Eigen::VectorXd rows = s.empty ? Eigen::VectorXd() : s.apply(row);
   for (int pass = 0;; ++pass) {
     if (!s.empty) {
-      outside_removed -= s.apply_transpose(s.factorisation.solve(rows));
+      outside_removed -= s.apply_transpose(s.solve(rows));
       rows = s.apply(outside_removed);
     }
     Eigen::MatrixX2d u = outside_removed;
@@ -231,8 +245,8 @@ Eigen::VectorXd ParallelProjector::held_multipliers(const Eigen::MatrixX2d& fiel
   // by the regularised normal equations, refined twice against the
   // regularisation (as the projection's passes).
   const Eigen::MatrixX2d rows_part = field - project(field);
-  Eigen::VectorXd mu = s.factorisation.solve(s.apply(rows_part));
-  for (int pass = 0; pass < 2; ++pass) mu += s.factorisation.solve(s.apply(rows_part - s.apply_transpose(mu)));
+  Eigen::VectorXd mu = s.solve(s.apply(rows_part));
+  for (int pass = 0; pass < 2; ++pass) mu += s.solve(s.apply(rows_part - s.apply_transpose(mu)));
   // A held row is e_e / |e_e| = |e_e| c_e on the dual edge.
   for (size_t k = 0; k < s.held_row_edge.size(); ++k)
     if (s.held_row_edge[k] >= 0) multipliers(s.held_row_edge[k]) = mu(s.order[k]) * s.held_row_length[k];
