@@ -10,6 +10,9 @@
 namespace voussoir {
 namespace {
 
+// Points per block: the nodes' values of a block stay in cache.
+constexpr int kBlock = 256;
+
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 bool binary_operator(mu::ECmdCode cmd) {
@@ -21,6 +24,31 @@ bool binary_operator(mu::ECmdCode cmd) {
     default:
       return false;
   }
+}
+
+// Squares of one block (n <= kBlock), as square_as_pow.
+void square_block(const double* a, double* out, long n) {
+  bool pending[kBlock];
+  for (long i = 0; i < n; ++i) {
+    const double x = a[i], p = x * x, magnitude = std::abs(x);
+    const double split = 134217729.0 * x;  // 2^27 + 1: x = high + low, 26 bits each
+    const double high = split - (split - x), low = x - high;
+    const double error = ((high * high - p) + 2 * high * low) + low * low;  // a^2 - p, exact
+    std::uint64_t bits;
+    std::memcpy(&bits, &p, sizeof bits);
+    const std::uint64_t exponent = (bits >> 52) & 0x7ff, mantissa = bits & ((std::uint64_t{1} << 52) - 1);
+    // One ULP of p (exponent - 52; p is normal in range), the half one below a power of two.
+    const std::uint64_t ulp_bits = exponent > 53 ? (exponent - 52 - (mantissa == 0 && error < 0)) << 52 : 0;
+    double ulp;
+    std::memcpy(&ulp, &ulp_bits, sizeof ulp);
+    const double limit = 0.4 * ulp;
+    pending[i] = !(magnitude >= 0x1p-400 && magnitude <= 0x1p400 && std::abs(error) <= limit);
+    out[i] = p;
+  }
+  // The exponent read at run time: compilers turn std::pow(a, 2.0) into a * a.
+  volatile double two = 2.0;
+  for (long i = 0; i < n; ++i)
+    if (pending[i]) out[i] = std::pow(a[i], two);
 }
 
 // out[i] = a[i] OP b[i], each written as ParserBase::ParseCmdCodeBulk writes it.
@@ -43,10 +71,21 @@ void apply_binary(mu::ECmdCode cmd, const double* a, const double* b, double* ou
   }
 }
 
-// Points per block: the nodes' values of a block stay in cache.
-constexpr int kBlock = 256;
-
 }  // namespace
+
+// a * a is a^2 correctly rounded. glibc's pow (since 2.28, Arm's optimized
+// routines; worst case 0.54 ULP, of which 0.5 is its last rounding) rounds a
+// value within 0.04 ULP of a^2, so it gives a * a too unless a^2 lies within
+// 0.04 ULP of a rounding midpoint. Where a^2 - a * a (exact, Dekker's
+// product) is within 0.4 ULP of a * a (0.2 below a power of two, whose lower
+// midpoint is a quarter ULP away), a^2 is at least 0.1 ULP from both, so a * a
+// is pow's value; the rest, and |a| outside [2^-400, 2^400] (zeros,
+// subnormal or overflowing squares, inf, NaN), call pow. About four in five
+// squares skip it (pow was 8-13 % of form-diagram's CPU samples on the
+// Table 1 rows: every row's formula squares an expression).
+void square_as_pow(const double* a, double* out, long n) {
+  for (long begin = 0; begin < n; begin += kBlock) square_block(a + begin, out + begin, std::min<long>(kBlock, n - begin));
+}
 
 std::optional<FormulaProgram> FormulaProgram::compile(const mu::ParserBase& parser, const double* x, const double* y,
                                                       const std::vector<FormulaFunctionAlias>& aliases) {
@@ -93,6 +132,8 @@ std::optional<FormulaProgram> FormulaProgram::compile(const mu::ParserBase& pars
         node.cmd = cmd;
         node.b = stack.back(), stack.pop_back();
         node.a = stack.back(), stack.pop_back();
+        const Node& exponent = program.nodes_[node.b];
+        if (cmd == mu::cmPOW && exponent.op == Op::Constant && same_bits(exponent.data2, 2.0)) node.op = Op::Square;
       } else if (cmd == mu::cmFUNC && (token->Fun.argc == 1 || token->Fun.argc == 2)) {
         const int argc = token->Fun.argc;
         if (stack.size() < static_cast<size_t>(argc)) return std::nullopt;
@@ -131,6 +172,7 @@ void FormulaProgram::evaluate_block(const double* xs, const double* ys, double* 
       case Op::VarPow3: for (int i = 0; i < n; ++i) v[i] = in[i] * in[i] * in[i]; break;
       case Op::VarPow4: for (int i = 0; i < n; ++i) v[i] = in[i] * in[i] * in[i] * in[i]; break;
       case Op::Binary: apply_binary(node.cmd, at(node.a), at(node.b), v, n); break;
+      case Op::Square: square_block(at(node.a), v, n); break;
       case Op::Unary: {
         const double* a = at(node.a);
         if (node.unary)

@@ -31,6 +31,10 @@ struct FormulaFunctionAlias {
   double (*binary)(double, double) = nullptr;
 };
 
+// out[i] = std::pow(a[i], 2.0) for i < n, bit for bit, mostly as a[i] * a[i]
+// (muparser's x^2 on anything but a plain variable is std::pow).
+void square_as_pow(const double* a, double* out, long n);
+
 class FormulaProgram {
  public:
   // The byte code of `parser` (already evaluated once, so compiled) whose
@@ -47,10 +51,10 @@ class FormulaProgram {
   int tokens() const { return tokens_; }                         // of the byte code
 
  private:
-  enum class Op { X, Y, Constant, VarMul, VarPow2, VarPow3, VarPow4, Binary, Unary, BinaryFunction };
+  enum class Op { X, Y, Constant, VarMul, VarPow2, VarPow3, VarPow4, Binary, Square, Unary, BinaryFunction };
   struct Node {
     Op op;
-    mu::ECmdCode cmd = mu::cmUNKNOWN;  // Binary: the operator
+    mu::ECmdCode cmd = mu::cmUNKNOWN;  // Binary: the operator (Square: cmPOW, a^2)
     int a = -1, b = -1;                // operand nodes
     double data = 0, data2 = 0;        // Constant: data2; VarMul: v * data + data2
     bool on_y = false;                 // VarMul, VarPow*: y rather than x

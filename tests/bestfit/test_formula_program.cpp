@@ -94,8 +94,48 @@ TEST(FormulaProgram, OperatorsAndSpecialValuesGiveMuparsersHeightsBitForBit) {
         "(-x)^y", "x^-1.5", "(x < y) + 2*(x <= y) + 4*(x > y) + 8*(x >= y) + 16*(x == y) + 32*(x != y)",
         "(x && y) + 2*(x || 0)", "sqrt(abs(x)) + log(abs(y) + 1) + ln(2 + sin(x)) + log10(3 + y) + log2(5 + x)",
         "asin(x/3) + acos(y/3) + atan(x) + sinh(y) + cosh(x/4) + tanh(y) + sign(x) + rint(3*y)",
-        "exp(x)*tan(y) - atan2(x, -y)*hypot(y, x)", "sin(x)*sin(x) + sin(x)", "pi*x/3 - pi*x/3"})
+        "exp(x)*tan(y) - atan2(x, -y)*hypot(y, x)", "sin(x)*sin(x) + sin(x)", "pi*x/3 - pi*x/3",
+        "(x - y)^2 + (1e160*x)^2 + (1e-170*y)^2 - (x*y)^2.0"})
     expect_same_bits(formula, 6000);
+}
+
+// The squares of square_as_pow against std::pow, bit for bit: random values
+// of every magnitude (subnormal to overflowing), powers of two and their
+// neighbours, special values, and square roots of rounding midpoints (whose
+// squares lie next to a midpoint, where a * a alone could differ from pow).
+TEST(FormulaProgram, SquaresAreStdPowsBitForBit) {
+  std::mt19937_64 random(5);
+  std::vector<double> values;
+  for (int k = 0; k < 1000000; ++k) {
+    const std::uint64_t b = random();
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    values.push_back(v);  // any bit pattern: every exponent, NaNs and infinities
+    values.push_back(std::uniform_real_distribution<double>(-3, 3)(random));
+  }
+  for (int e = -1074; e <= 1023; ++e) {
+    const double p = std::ldexp(1.0, e);
+    for (double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 2 * p + 1), -p}) values.push_back(v);
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double v : {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 5e-324, 1e-200, 1e200, 0x1p400,
+                   0x1p-400, 1 + 0x1p-27, 1 - 0x1p-27})
+    values.push_back(v);
+  std::uniform_real_distribution<double> unit(1, 2);
+  for (int k = 0; k < 200000; ++k) {
+    const double p = unit(random), midpoint = p + 0.5 * (std::nextafter(p, 4.0) - p);
+    const double root = std::sqrt(midpoint);
+    for (double v : {root, std::nextafter(root, 0.0), std::nextafter(root, 4.0)}) values.push_back(v);
+  }
+  std::vector<double> squares(values.size());
+  square_as_pow(values.data(), squares.data(), static_cast<long>(values.size()));
+  int differ = 0;
+  volatile double two = 2.0;  // else the compiler makes std::pow(v, 2.0) v * v
+  for (size_t i = 0; i < values.size(); ++i) {
+    const double expected = std::pow(values[i], two);
+    if (bits(squares[i]) != bits(expected) && !(std::isnan(squares[i]) && std::isnan(expected))) ++differ;
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(FormulaProgram, RepeatedComputationsAreMadeOnce) {
