@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/input_error.h"
+#include "core/parallel_jobs.h"
 
 namespace voussoir {
 namespace {
@@ -259,7 +260,8 @@ std::vector<ConstraintChain> sharp_feature_chains(const PlanTriangleMesh& mesh, 
 
 ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const MeshEdges& edges,
                                             const std::vector<ConstraintChain>& chains, const HeightTarget& target,
-                                            const ForceFlowOptions& options) {
+                                            const ForceFlowOptions& options,
+                                            const std::function<void(const FieldConstraints&)>& beside_curvature) {
   const auto start = std::chrono::steady_clock::now();
   if (options.symmetry < 1)
     throw InputError(options.source, "symmetry", "is " + std::to_string(options.symmetry), "use N = 4 or 2");
@@ -304,7 +306,16 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
         ++result.supported_edge_triangles;
       }
   }
-  result.curvature = curvature_directions(mesh, target, options.curvature);
+  if (beside_curvature) {
+    // The curvature first, so that its error is the one thrown; the job
+    // beside it reads the hard constraints, which stay as they are.
+    const double cost = static_cast<double>(mesh.triangles.rows());
+    run_parallel_jobs({[&] { result.curvature = curvature_directions(mesh, target, options.curvature); },
+                       [&] { beside_curvature(result.constraints); }},
+                      {2 * cost, cost});
+  } else {
+    result.curvature = curvature_directions(mesh, target, options.curvature);
+  }
   const CurvatureDirections& c = result.curvature;
   const double largest = c.k_max.size() ? std::max(c.k_max.cwiseAbs().maxCoeff(), c.k_min.cwiseAbs().maxCoeff()) : 0;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)

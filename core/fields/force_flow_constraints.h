@@ -32,6 +32,7 @@
 // other disagreement (two features crossing at a non-right angle, a feature
 // meeting an open edge obliquely) is an InputError naming the triangle.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -100,9 +101,13 @@ struct ForceFlowConstraints {
 // Output: hard and soft constraints for solve_nrosy_field, with counts.
 // Throws InputError (naming the triangle and its position) for hard
 // constraints that contradict each other.
+// `beside_curvature`, if given, runs on a second thread while heuristic 2's
+// curvature is computed, with the hard constraints (final by then); it must
+// not throw.
 ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const MeshEdges& edges,
                                             const std::vector<ConstraintChain>& chains, const HeightTarget& target,
-                                            const ForceFlowOptions& options = {});
+                                            const ForceFlowOptions& options = {},
+                                            const std::function<void(const FieldConstraints&)>& beside_curvature = {});
 
 // Edges of M whose dihedral angle, with M's vertices lifted to (x, y, H(x, y)),
 // exceeds angle_degrees, joined into chains (kind Feature, boundary false).

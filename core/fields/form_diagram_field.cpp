@@ -23,7 +23,19 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   ForceFlowOptions heuristics = options.heuristics;
   heuristics.symmetry = options.field.symmetry;
   if (heuristics.source == ForceFlowOptions().source) heuristics.source = constraints.source;
-  ForceFlowConstraints flow = force_flow_constraints(result.mesh, result.edges, result.chains, target, heuristics);
+  // The solve's ordering and symbolic analysis need only the hard triangles:
+  // made on the second core while the curvature is computed (it keeps both
+  // busy, but is shorter than the serial analysis after it).
+  NRosyPatternPtr pattern;
+  auto analyse = [&](const FieldConstraints& hard) {
+    try {
+      pattern = analyse_nrosy_pattern(result.mesh, result.edges, hard.hard_triangles, options.field);
+    } catch (...) {
+      pattern = nullptr;  // the solve analyses its system itself
+    }
+  };
+  ForceFlowConstraints flow =
+      force_flow_constraints(result.mesh, result.edges, result.chains, target, heuristics, analyse);
   result.constraints = std::move(flow.constraints);
   result.detected_features = std::move(flow.detected_features);
   const auto constrained_at = std::chrono::steady_clock::now();
@@ -33,12 +45,15 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
     // most meshes Eigen's LDLT on one core; CHOLMOD above supernodal_above).
     const double cost = static_cast<double>(result.mesh.triangles.rows());
     DirectionField field;
-    run_parallel_jobs({[&] { field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field); },
+    run_parallel_jobs({[&] {
+                         field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field,
+                                                   pattern.get());
+                       },
                        [&] { beside_solve(result); }},
                       {cost, cost});
     result.field = std::move(field);
   } else {
-    result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field);
+    result.field = solve_nrosy_field(result.mesh, result.edges, result.constraints, options.field, pattern.get());
   }
   const auto end = std::chrono::steady_clock::now();
 

@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -62,18 +63,34 @@ void validate(const PlanTriangleMesh& mesh, const FieldConstraints& c, const NRo
 // (0.9 of the simplicial time at 200k triangles), two-level preconditioned
 // CG beyond NRosyOptions::iterative_above (docs/fields.md: the factorisation
 // grows faster than linearly, CG about linearly).
+using SmallFactor = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
+
+}  // namespace
+
+struct NRosyPattern {
+  std::vector<char> known;  // #T: hard triangles
+  SparseMatrix structure;   // the free block's pattern (values unused)
+  SmallFactor factor;       // analyzePattern(structure) done
+};
+
+void NRosyPatternDeleter::operator()(NRosyPattern* pattern) const { delete pattern; }
+
+namespace {
+
 struct FreeSystem {
   std::vector<int> index;  // #T: row of a free triangle, -1 for a hard one
   int size = 0;
   bool large = false, iterative = false;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> small_factor;
+  SmallFactor own_factor;
+  SmallFactor* small = &own_factor;  // own_factor, or an analysed pattern's
+  const SmallFactor& small_factor() const { return *small; }
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> large_factor;
   TwoLevelCg cg;
   mutable int cg_iterations = 0;
   // Each column of rhs solved; `warm` (same shape) is CG's start.
   template <class Rhs>
   Rhs solve(const Rhs& rhs, const Rhs& warm) const {
-    if (!iterative) return large ? Rhs(large_factor.solve(rhs)) : Rhs(small_factor.solve(rhs));
+    if (!iterative) return large ? Rhs(large_factor.solve(rhs)) : Rhs(small_factor().solve(rhs));
     Rhs x = warm;
     for (Eigen::Index j = 0; j < rhs.cols(); ++j) {
       Eigen::VectorXd column = x.col(j);
@@ -100,11 +117,25 @@ Eigen::MatrixX2d free_points(const PlanTriangleMesh& mesh, const FreeSystem& sys
   return points;
 }
 
-void build_system(const PlanTriangleMesh& mesh, const Eigen::MatrixX2i& dual, const FieldConstraints& c,
-                  const std::vector<char>& known, double alpha, const NRosyOptions& options, FreeSystem& system) {
-  system.index.assign(known.size(), -1);
+// Rows of the free triangles; their count.
+int free_rows(const std::vector<char>& known, std::vector<int>& index) {
+  int size = 0;
+  index.assign(known.size(), -1);
   for (size_t t = 0; t < known.size(); ++t)
-    if (!known[t]) system.index[t] = system.size++;
+    if (!known[t]) index[t] = size++;
+  return size;
+}
+
+bool same_structure(const SparseMatrix& a, const SparseMatrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() && a.isCompressed() &&
+         b.isCompressed() && std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+void build_system(const PlanTriangleMesh& mesh, const Eigen::MatrixX2i& dual, const FieldConstraints& c,
+                  const std::vector<char>& known, double alpha, const NRosyOptions& options, NRosyPattern* pattern,
+                  FreeSystem& system) {
+  system.size = free_rows(known, system.index);
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(3 * dual.rows() + c.soft_triangles.size());
   const double w = 1 - alpha;
@@ -135,9 +166,13 @@ void build_system(const PlanTriangleMesh& mesh, const Eigen::MatrixX2i& dual, co
   } else if (system.large) {
     system.large_factor.compute(matrix);
     ok = system.large_factor.info() == Eigen::Success;
+  } else if (pattern && pattern->known == known && same_structure(matrix, pattern->structure)) {
+    system.small = &pattern->factor;  // ordered and analysed already: factorise only
+    system.small->factorize(matrix);
+    ok = system.small->info() == Eigen::Success;
   } else {
-    system.small_factor.compute(matrix);
-    ok = system.small_factor.info() == Eigen::Success;
+    system.own_factor.compute(matrix);
+    ok = system.own_factor.info() == Eigen::Success;
   }
   if (!ok)
     throw NumericalFailure("solve_nrosy_field: the Cholesky factorisation of the " + std::to_string(system.size) +
@@ -261,8 +296,43 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const FieldConstr
   return solve_nrosy_field(mesh, mesh_edges(mesh.triangles, mesh.vertices.rows()), constraints, options);
 }
 
+NRosyPatternPtr analyse_nrosy_pattern(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                      const std::vector<int>& hard_triangles, const NRosyOptions& options) {
+  const Eigen::Index T = mesh.triangles.rows();
+  NRosyPatternPtr pattern(new NRosyPattern);
+  pattern->known.assign(T, 0);
+  for (int t : hard_triangles) {
+    if (t < 0 || t >= T) return nullptr;  // solve_nrosy_field reports it
+    pattern->known[t] = 1;
+  }
+  std::vector<int> index;
+  const int size = free_rows(pattern->known, index);
+  if (size == 0 || size > options.supernodal_above || size > options.iterative_above) return nullptr;
+  // The entries build_system makes: both diagonals and the pair of every dual
+  // edge, each free triangle's diagonal (its soft weight's, if it has no
+  // free neighbour).
+  const Eigen::MatrixX2i dual = dual_edges_of(edges);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(dual.rows() + size);
+  for (Eigen::Index e = 0; e < dual.rows(); ++e) {
+    const int f = index[dual(e, 0)], g = index[dual(e, 1)];
+    if (f >= 0 && g >= 0) entries.emplace_back(std::max(f, g), std::min(f, g), 1.0);
+  }
+  for (int f = 0; f < size; ++f) entries.emplace_back(f, f, 1.0);
+  pattern->structure.resize(size, size);
+  pattern->structure.setFromTriplets(entries.begin(), entries.end());
+  pattern->factor.analyzePattern(pattern->structure);
+  return pattern;
+}
+
 DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& edges,
                                  const FieldConstraints& constraints, const NRosyOptions& options) {
+  return solve_nrosy_field(mesh, edges, constraints, options, nullptr);
+}
+
+DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                 const FieldConstraints& constraints, const NRosyOptions& options,
+                                 NRosyPattern* pattern) {
   const auto start = std::chrono::steady_clock::now();
   validate(mesh, constraints, options);
   const int N = options.symmetry;
@@ -290,7 +360,7 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& 
   } else if (field.free > 0) {
     FreeSystem system;
     const auto factor_start = std::chrono::steady_clock::now();
-    build_system(mesh, dual, constraints, known, alpha, options, system);
+    build_system(mesh, dual, constraints, known, alpha, options, pattern, system);
     field.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - factor_start).count();
     solve_relaxation(dual, constraints, known, alpha, N, system, field.angles);
     Eigen::VectorXi p, q, next_p, next_q;

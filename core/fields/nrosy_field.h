@@ -29,6 +29,7 @@
 // counter-clockwise around it are (index_numerator / N) 2 pi.
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "core/fields/mesh_edges.h"
@@ -98,6 +99,27 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const FieldConstr
 // The same with M's edges already built (mesh_edges(mesh.triangles, #V)).
 DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& edges,
                                  const FieldConstraints& constraints, const NRosyOptions& options = {});
+
+// The simplicial LDLT's fill-reducing ordering (AMD) and symbolic analysis of
+// the free triangles' system, which depend only on M and on which triangles
+// are hard, not on the soft constraints: made beside the curvature that gives
+// those (core/fields/form_diagram_field.cpp). solve_nrosy_field then only
+// factorises; the angles are the same bit for bit (Eigen's compute() is
+// the same ordering, analysis and factorisation in one). Opaque.
+struct NRosyPattern;
+struct NRosyPatternDeleter {
+  void operator()(NRosyPattern* pattern) const;
+};
+using NRosyPatternPtr = std::unique_ptr<NRosyPattern, NRosyPatternDeleter>;
+// Null when the system will not be the simplicial LDLT's (too large for it, or
+// nothing free).
+NRosyPatternPtr analyse_nrosy_pattern(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                      const std::vector<int>& hard_triangles, const NRosyOptions& options = {});
+// As above; `pattern`, if given, is used where the system has its pattern and
+// hard triangles (else the system is analysed here, as without it).
+DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& edges,
+                                 const FieldConstraints& constraints, const NRosyOptions& options,
+                                 NRosyPattern* pattern);
 
 // Panozzo Eq. 8 + 9 of given angles, with the jumps (and the soft targets'
 // representatives) that best match: fills the energies, jumps and

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstring>
 #include <random>
 
 #include "core/fields/force_flow_constraints.h"
@@ -257,6 +258,43 @@ TEST(NRosyField, ConjugateGradientsMatchTheFactorisation) {
   EXPECT_TRUE(constant.singularities.empty());
   for (Eigen::Index t = 0; t < constant.angles.size(); ++t)
     ASSERT_NEAR(angle_difference(constant.angles[0], constant.angles[t], M_PI / 2), 0, 1e-7) << "triangle " << t;
+}
+
+// A pattern analysed from the hard triangles alone (analyse_nrosy_pattern,
+// as form-diagram makes it beside the curvature) gives the angles of the
+// plain solve bit for bit; one of other hard triangles is not used, and the
+// angles are still those.
+TEST(NRosyField, AnalysedPatternGivesTheSameAnglesBitForBit) {
+  PlanDomain holed = rectangle();
+  holed.holes.push_back(circle_polygon({0.6, 0.5}, 0.2, 32));
+  FieldSetup s = open_edge_setup(holed, {}, 3000);
+  for (Eigen::Index t = 0; t < s.meshed.mesh.triangles.rows(); t += 2) {
+    const Eigen::Vector2d c = s.meshed.mesh.vertices.row(s.meshed.mesh.triangles(t, 0)).transpose();
+    s.constraints.soft_triangles.push_back(static_cast<int>(t));
+    s.constraints.soft_angles.push_back(0.8 * c.x() + 0.3 * c.y());
+    s.constraints.soft_weights.push_back(0.05);
+  }
+  ASSERT_FALSE(s.constraints.hard_triangles.empty());
+  const DirectionField plain = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints);
+  std::vector<int> other = s.constraints.hard_triangles;
+  other.pop_back();
+  for (const std::vector<int>& hard : {s.constraints.hard_triangles, other}) {
+    NRosyPatternPtr pattern = analyse_nrosy_pattern(s.meshed.mesh, s.edges, hard);
+    ASSERT_TRUE(pattern);
+    const DirectionField analysed = solve_nrosy_field(s.meshed.mesh, s.edges, s.constraints, {}, pattern.get());
+    ASSERT_EQ(analysed.angles.size(), plain.angles.size());
+    int differ = 0;
+    for (Eigen::Index t = 0; t < plain.angles.size(); ++t)
+      differ += std::memcmp(&analysed.angles[t], &plain.angles[t], sizeof(double)) != 0;
+    EXPECT_EQ(differ, 0);
+    EXPECT_EQ(analysed.period_jumps, plain.period_jumps);
+    EXPECT_EQ(analysed.rounding_passes, plain.rounding_passes);
+  }
+  // Too large for the simplicial LDLT, or out of range: no pattern.
+  NRosyOptions supernodal;
+  supernodal.supernodal_above = 10;
+  EXPECT_FALSE(analyse_nrosy_pattern(s.meshed.mesh, s.edges, s.constraints.hard_triangles, supernodal));
+  EXPECT_FALSE(analyse_nrosy_pattern(s.meshed.mesh, s.edges, {-1}));
 }
 
 }  // namespace
