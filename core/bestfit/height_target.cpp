@@ -11,6 +11,7 @@
 #include <cstring>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -148,14 +149,20 @@ class FormulaTarget : public HeightTarget {
   std::string description() const override { return "formula " + formula_; }
 
  private:
+  // Ranges of about 16k points taken in turn by two threads, so that a
+  // thread slowed by other work (form-diagram orders the field's solve
+  // beside the curvature) takes fewer instead of finishing last.
   Eigen::VectorXd program_heights(const Eigen::MatrixXd& points) const {
     const Eigen::Index n = points.rows();
     Eigen::VectorXd result(n);
     const double *xs = points.col(0).data(), *ys = points.col(1).data();
-    const Eigen::Index half = n / 2;
-    run_parallel_jobs({[&] { program_->evaluate(xs, ys, result.data(), half); },
-                       [&] { program_->evaluate(xs + half, ys + half, result.data() + half, n - half); }},
-                      {static_cast<double>(half), static_cast<double>(n - half)},
+    const Eigen::Index chunks = std::max<Eigen::Index>(2, n / 16384);
+    std::vector<std::function<void()>> jobs;
+    for (Eigen::Index k = 0; k < chunks; ++k) {
+      const Eigen::Index begin = n * k / chunks, end = n * (k + 1) / chunks;
+      jobs.push_back([&, begin, end] { program_->evaluate(xs + begin, ys + begin, result.data() + begin, end - begin); });
+    }
+    run_parallel_jobs(jobs, std::vector<double>(chunks, static_cast<double>(n) / chunks),
                       {/*min_cost_for_thread=*/static_cast<double>(kPointsForThreads)});
     return result;
   }

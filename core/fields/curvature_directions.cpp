@@ -9,7 +9,9 @@
 #include <Eigen/Dense>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,18 @@ Curvature cgal_curvature(Fitting& fitting, const std::vector<Kernel::Point_3>& s
   return {monge.principal_curvatures(1), monge.principal_curvatures(0), std::atan2(d.y(), d.x())};
 }
 
+// fn(begin, end) over [0, n) in ranges of about 1,000 triangles, taken in
+// turn by two threads: one thread that is slowed (the solve's ordering runs
+// beside this stage, core/fields/form_diagram_field.cpp) does fewer of them
+// instead of finishing last. Below 2,000 triangles one thread does all.
+void run_in_chunks(Eigen::Index n, const std::function<void(Eigen::Index, Eigen::Index)>& fn) {
+  const Eigen::Index chunks = std::max<Eigen::Index>(1, n / 1024);
+  std::vector<std::function<void()>> jobs;
+  for (Eigen::Index k = 0; k < chunks; ++k)
+    jobs.push_back([&fn, k, n, chunks] { fn(n * k / chunks, n * (k + 1) / chunks); });
+  run_parallel_jobs(jobs, std::vector<double>(chunks, static_cast<double>(n) / chunks), {/*min_cost_for_thread=*/2000});
+}
+
 }  // namespace
 
 CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const HeightTarget& target,
@@ -105,14 +119,17 @@ CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const Hei
   const Eigen::Index S = static_cast<Eigen::Index>(offsets.size());
   Eigen::MatrixXd points(T * S, 2);
   Eigen::VectorXd radius(T);
-  for (Eigen::Index t = 0; t < T; ++t) {
-    const Eigen::Vector2d a = mesh.vertices.row(mesh.triangles(t, 0));
-    const Eigen::Vector2d b = mesh.vertices.row(mesh.triangles(t, 1));
-    const Eigen::Vector2d c = mesh.vertices.row(mesh.triangles(t, 2));
-    const Eigen::Vector2d centre = (a + b + c) / 3;
-    radius[t] = options.radius_factor * std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    for (Eigen::Index k = 0; k < S; ++k) points.row(t * S + k) = (centre + radius[t] * offsets[k]).transpose();
-  }
+  auto place = [&](Eigen::Index begin, Eigen::Index end) {
+    for (Eigen::Index t = begin; t < end; ++t) {
+      const Eigen::Vector2d a = mesh.vertices.row(mesh.triangles(t, 0));
+      const Eigen::Vector2d b = mesh.vertices.row(mesh.triangles(t, 1));
+      const Eigen::Vector2d c = mesh.vertices.row(mesh.triangles(t, 2));
+      const Eigen::Vector2d centre = (a + b + c) / 3;
+      radius[t] = options.radius_factor * std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+      for (Eigen::Index k = 0; k < S; ++k) points.row(t * S + k) = (centre + radius[t] * offsets[k]).transpose();
+    }
+  };
+  run_in_chunks(T, place);
   const Eigen::VectorXd heights = target.heights(points);
   auto fit = [&](Eigen::Index begin, Eigen::Index end) {
     Fitting fitting;
@@ -144,13 +161,11 @@ CurvatureDirections curvature_directions(const PlanTriangleMesh& mesh, const Hei
       result.min_direction[t] = angle;
     }
   };
-  // Plan jets of the triangles are independent: two halves on two threads
-  // (the first half's error, if any, is the one a single pass meets first).
+  // Plan jets of the triangles are independent: ranges on two threads (the
+  // first range's error, if any, is the one a single pass meets first).
   // CGAL's fitting stays on one thread.
   if (plan_jet) {
-    const Eigen::Index half = T / 2;
-    run_parallel_jobs({[&] { fit(0, half); }, [&] { fit(half, T); }},
-                      {static_cast<double>(half), static_cast<double>(T - half)}, {/*min_cost_for_thread=*/2000});
+    run_in_chunks(T, fit);
   } else {
     fit(0, T);
   }
