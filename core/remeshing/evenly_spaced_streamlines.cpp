@@ -20,7 +20,10 @@ struct Seed {
   Eigen::Vector2d p, direction;
 };
 
-// Samples of every line in a uniform grid of d_sep cells over the plan.
+// Samples of every line in a uniform grid of d_sep cells over the plan, each
+// cell's samples stored in it in the order inserted (the queries below are
+// most of the tracing: contiguous samples, and the square root only for those
+// that may be nearer).
 class SampleGrid {
  public:
   SampleGrid(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper, double cell) : lower_(lower), cell_(cell) {
@@ -29,36 +32,37 @@ class SampleGrid {
     cells_.resize(static_cast<size_t>(columns_) * rows_);
   }
 
-  void insert(const Sample& s) {
-    cells_[cell_of(s.p)].push_back(static_cast<int>(samples_.size()));
-    samples_.push_back(s);
-  }
+  void insert(const Sample& s) { cells_[cell_of(s.p)].push_back(s); }
 
   // The nearest sample within `radius` (at most one cell) of p that is
   // parallel to `tangent`, not on `line` within `exclusion` of `arc`, and
-  // not on line `ignore`.
-  int nearest_parallel(const Eigen::Vector2d& p, const Eigen::Vector2d& tangent, int line, double arc,
-                       double radius, double exclusion, const std::vector<char>& alive,
-                       const std::vector<char>& guide, double guide_cos, int ignore = -1) const {
+  // not on line `ignore`; the first one found of equally near ones (cells
+  // row by row, then as inserted); null if none. Valid until the next insert.
+  const Sample* nearest_parallel(const Eigen::Vector2d& p, const Eigen::Vector2d& tangent, int line, double arc,
+                                 double radius, double exclusion, const std::vector<char>& alive,
+                                 const std::vector<char>& guide, double guide_cos, int ignore = -1) const {
     const int ci = column_of(p.x()), cj = row_of(p.y());
-    int best = -1;
+    const Sample* best = nullptr;
     double best_distance = radius;
+    // Above this squared distance the distance is surely >= best_distance
+    // (the margin covers the rounding of the square and of the sum).
+    double far = best_distance * best_distance * (1 + 1e-14);
     for (int j = std::max(0, cj - 1); j <= std::min(rows_ - 1, cj + 1); ++j)
       for (int i = std::max(0, ci - 1); i <= std::min(columns_ - 1, ci + 1); ++i)
-        for (int k : cells_[static_cast<size_t>(j) * columns_ + i]) {
-          const Sample& s = samples_[k];
+        for (const Sample& s : cells_[static_cast<size_t>(j) * columns_ + i]) {
+          const double dx = s.p.x() - p.x(), dy = s.p.y() - p.y();
+          if (dx * dx + dy * dy > far) continue;
           if (!alive[s.line] || s.line == ignore) continue;
           const double distance = (s.p - p).norm();
           if (distance >= best_distance) continue;
           if (std::abs(s.tangent.dot(tangent)) < (guide[s.line] ? guide_cos : std::sqrt(0.5))) continue;
           if (s.line == line && std::abs(s.arc - arc) < exclusion) continue;
-          best = k;
+          best = &s;
           best_distance = distance;
+          far = best_distance * best_distance * (1 + 1e-14);
         }
     return best;
   }
-
-  const Sample& operator[](int k) const { return samples_[k]; }
 
  private:
   int column_of(double x) const { return std::clamp(static_cast<int>((x - lower_.x()) / cell_), 0, columns_ - 1); }
@@ -68,8 +72,7 @@ class SampleGrid {
   Eigen::Vector2d lower_;
   double cell_;
   int columns_, rows_;
-  std::vector<std::vector<int>> cells_;
-  std::vector<Sample> samples_;
+  std::vector<std::vector<Sample>> cells_;
 };
 
 // Douglas-Peucker simplification of points[first..last] within `tolerance`,
@@ -177,7 +180,7 @@ class Tracer {
       if (t < 0) continue;
       const Eigen::Vector2d d = field_.direction(seed.p, t, seed.direction);
       if (grid_.nearest_parallel(seed.p, d, -1, 0, options_.seed_ratio * d_sep_, 0, alive_, guide_,
-                                 options_.guide_parallel_cos) >= 0)
+                                 options_.guide_parallel_cos))
         continue;
       if (!trace_line(seed.p, t, d)) ++out.lines_dropped;
     }
@@ -303,10 +306,10 @@ double Tracer::trace_half(Eigen::Vector2d p, int t, Eigen::Vector2d d, int line,
       out.push_back(q);
       return arc + step_;
     }
-    const int hit = grid_.nearest_parallel(q, k2, line, sign * (arc + step_), d_test_, exclusion, alive_, guide_,
-                                           options_.guide_parallel_cos, ignore);
-    if (hit >= 0) {
-      const Sample& s = grid_[hit];
+    const Sample* hit = grid_.nearest_parallel(q, k2, line, sign * (arc + step_), d_test_, exclusion, alive_, guide_,
+                                               options_.guide_parallel_cos, ignore);
+    if (hit) {
+      const Sample& s = *hit;
       if (guide_[s.line]) return arc;  // runs along a guide: stop short of it
       const Eigen::Vector2d to = s.p - p;
       if (to.norm() > 0 && to.normalized().dot(k2) > std::cos(M_PI / 6)) {

@@ -13,7 +13,17 @@ TriangleGrid::TriangleGrid(const PlanTriangleMesh& mesh) {
   const Eigen::Vector2d upper = mesh.vertices.colwise().maxCoeff().transpose();
   const Eigen::Vector2d extent = (upper - lower_).cwiseMax(1e-300);
   diagonal_ = extent.norm();
-  const double cell = std::sqrt(extent.x() * extent.y() / std::max<double>(1, nt / 2.0));
+  // Whether p is in the box: as tested with the grid of two triangles per
+  // cell that this grid was first, p's position rounded in its cells.
+  const double box_cell = std::sqrt(extent.x() * extent.y() / std::max<double>(1, nt / 2.0));
+  box_columns_ = std::clamp(static_cast<int>(extent.x() / box_cell) + 1, 1, 4096);
+  box_rows_ = std::clamp(static_cast<int>(extent.y() / box_cell) + 1, 1, 4096);
+  box_cell_size_ = Eigen::Vector2d(extent.x() / box_columns_, extent.y() / box_rows_).cwiseMax(1e-300);
+  // Two cells per triangle (a cell lists half as many triangles as there):
+  // locate gives the smallest index of the triangles whose test passes and
+  // whose box holds p, whatever the cell size, and the streamlines ask for
+  // two points per step.
+  const double cell = std::sqrt(extent.x() * extent.y() / std::max<double>(1, 2.0 * nt));
   columns_ = std::clamp(static_cast<int>(extent.x() / cell) + 1, 1, 4096);
   rows_ = std::clamp(static_cast<int>(extent.y() / cell) + 1, 1, 4096);
   cell_size_ = Eigen::Vector2d(extent.x() / columns_, extent.y() / rows_).cwiseMax(1e-300);
@@ -47,8 +57,9 @@ TriangleGrid::TriangleGrid(const PlanTriangleMesh& mesh) {
 }
 
 int TriangleGrid::locate(const PlanTriangleMesh& mesh, const Eigen::Vector2d& p) const {
+  const double bx = (p.x() - lower_.x()) / box_cell_size_.x(), by = (p.y() - lower_.y()) / box_cell_size_.y();
+  if (!(bx >= 0 && by >= 0 && bx <= box_columns_ && by <= box_rows_)) return -1;
   const double fx = (p.x() - lower_.x()) / cell_size_.x(), fy = (p.y() - lower_.y()) / cell_size_.y();
-  if (!(fx >= 0 && fy >= 0 && fx <= columns_ && fy <= rows_)) return -1;
   const int i = std::min(static_cast<int>(fx), columns_ - 1), j = std::min(static_cast<int>(fy), rows_ - 1);
   const int cell = j * columns_ + i;
   for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {

@@ -1,7 +1,7 @@
 #pragma once
 // Point location in the dense plan mesh M (Panozzo et al. 2013 Sec. 4.2: the
 // streamlines of the cross field are traced across M's triangles): a uniform
-// grid of the triangles' bounding boxes, about two triangles per cell, in
+// grid of the triangles' bounding boxes, two cells per triangle, in
 // compressed rows. It depends on M only, so it can be built before the field
 // on M is solved (core/remeshing/field_aligned_quads.h).
 
@@ -28,6 +28,8 @@ class TriangleGrid {
  private:
   Eigen::Vector2d lower_ = Eigen::Vector2d::Zero(), cell_size_ = Eigen::Vector2d::Ones();
   int columns_ = 1, rows_ = 1;
+  Eigen::Vector2d box_cell_size_ = Eigen::Vector2d::Ones();  // the box test's cells (triangle_grid.cpp)
+  int box_columns_ = 1, box_rows_ = 1;
   std::vector<int> cell_start_, cell_triangles_;  // CSR: triangles overlapping each cell
   double diagonal_ = 0;
 };
