@@ -3,7 +3,8 @@
 #include "core/remeshing/segment_crossings.h"
 
 #include <algorithm>
-#include <map>
+#include <cstdint>
+#include <unordered_map>
 
 namespace voussoir {
 
@@ -59,14 +60,19 @@ bool split(Path& path, size_t i, size_t j) {
 }
 
 void keep_loops_and_repeats_apart(std::vector<Path>& paths) {
-  std::map<std::pair<int, int>, int> count;
-  for (const Path& p : paths)
-    ++count[std::minmax(p.vertices.front(), p.vertices.back())];
+  // Paths per pair of ends (looked up only).
+  auto ends = [](const Path& p) {
+    const auto [a, b] = std::minmax(p.vertices.front(), p.vertices.back());
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+  };
+  std::unordered_map<std::uint64_t, int> count;
+  count.reserve(paths.size());
+  for (const Path& p : paths) ++count[ends(p)];
   for (Path& p : paths) {
     const size_t n = p.vertices.size() - 1;
     if (p.vertices.front() == p.vertices.back()) {
       if (n >= 3) p.kept[n / 3] = p.kept[(2 * n) / 3] = 1;
-    } else if (count[std::minmax(p.vertices.front(), p.vertices.back())] > 1) {
+    } else if (count[ends(p)] > 1) {
       split(p, 0, n);
     }
   }

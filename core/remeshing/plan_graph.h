@@ -20,7 +20,12 @@ struct PlanGraph {
 
 // The edges at each vertex: #V lists of edge indices.
 inline std::vector<std::vector<int>> incident_edges(const PlanGraph& g) {
+  // Degrees first: one allocation per list (the clean-up steps make the
+  // stars many times per pass).
+  std::vector<int> degree(g.points.size(), 0);
+  for (const auto& edge : g.edges) ++degree[edge[0]], ++degree[edge[1]];
   std::vector<std::vector<int>> star(g.points.size());
+  for (size_t v = 0; v < star.size(); ++v) star[v].reserve(degree[v]);
   for (size_t e = 0; e < g.edges.size(); ++e) {
     star[g.edges[e][0]].push_back(static_cast<int>(e));
     star[g.edges[e][1]].push_back(static_cast<int>(e));

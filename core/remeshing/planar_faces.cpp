@@ -19,7 +19,10 @@ bool upper_half(const Eigen::Vector2d& centre, const Eigen::Vector2d& p) {
 
 // Outgoing half-edges around each vertex, counter-clockwise from +x.
 std::vector<std::vector<int>> sorted_stars(const PlanGraph& g) {
+  std::vector<int> degree(g.points.size(), 0);  // one allocation per list
+  for (const auto& edge : g.edges) ++degree[edge[0]], ++degree[edge[1]];
   std::vector<std::vector<int>> star(g.points.size());
+  for (size_t v = 0; v < star.size(); ++v) star[v].reserve(degree[v]);
   for (size_t e = 0; e < g.edges.size(); ++e) {
     star[g.edges[e][0]].push_back(static_cast<int>(2 * e));
     star[g.edges[e][1]].push_back(static_cast<int>(2 * e + 1));
@@ -84,6 +87,7 @@ PlanarFaces trace_planar_faces(const PlanGraph& g) {
   out.components = count_components(g);
   out.smallest_area = std::numeric_limits<double>::infinity();
   std::vector<char> seen(halfedges, 0);
+  std::vector<int> sorted;  // each face's vertices, sorted (one buffer for all)
   for (size_t start = 0; start < halfedges; ++start) {
     if (seen[start]) continue;
     std::vector<int> cycle;
@@ -100,7 +104,7 @@ PlanarFaces trace_planar_faces(const PlanGraph& g) {
       continue;
     }
     const double area = polygon_area(g.points, cycle);
-    std::vector<int> sorted = cycle;
+    sorted.assign(cycle.begin(), cycle.end());
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) ++out.nonsimple_faces;
     if (!(area > 0)) ++out.nonpositive_faces;

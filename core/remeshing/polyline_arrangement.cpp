@@ -5,7 +5,7 @@
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
-#include <map>
+#include <unordered_map>
 
 namespace voussoir {
 
@@ -39,7 +39,8 @@ PlanGraph arrange_polylines(const std::vector<ArrangedPolyline>& polylines) {
   CGAL::insert(arrangement, curves.begin(), curves.end());
 
   PlanGraph graph;
-  std::map<const void*, int> index;  // by vertex address
+  std::unordered_map<const void*, int> index;  // by vertex address
+  index.reserve(arrangement.number_of_vertices());
   for (auto v = arrangement.vertices_begin(); v != arrangement.vertices_end(); ++v) {
     if (v->is_isolated()) continue;
     index[&*v] = static_cast<int>(graph.points.size());

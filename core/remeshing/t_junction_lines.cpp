@@ -4,9 +4,10 @@
 #include "core/remeshing/segment_crossings.h"
 
 #include <cmath>
-#include <map>
+#include <cstdint>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 namespace voussoir {
 
@@ -56,15 +57,20 @@ class Continuer {
  private:
   void index() {
     edge_of_.clear();
+    edge_of_.reserve(g_.edges.size());
     for (size_t e = 0; e < g_.edges.size(); ++e)
       edge_of_[key(g_.edges[e][0], g_.edges[e][1])] = static_cast<int>(e);
     star_ = incident_edges(g_);
     face_of_.clear();
+    face_of_.reserve(2 * g_.edges.size());
     for (size_t f = 0; f < faces_.size(); ++f)
       for (size_t k = 0; k < faces_[f].size(); ++k)
-        face_of_[{faces_[f][k], faces_[f][(k + 1) % faces_[f].size()]}] = static_cast<int>(f);
+        face_of_[directed(faces_[f][k], faces_[f][(k + 1) % faces_[f].size()])] = static_cast<int>(f);
   }
-  static std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+  static std::uint64_t directed(int a, int b) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+  }
+  static std::uint64_t key(int a, int b) { return directed(std::min(a, b), std::max(a, b)); }
 
   // Corner i of the face is straight, at a vertex off every chain. In a
   // face being crossed, vertex -1 is the point where the line enters it, at
@@ -116,7 +122,7 @@ class Continuer {
         if (!supported_[g_.edge_chain[e]]) return std::nullopt;
         return line;  // ends on a supported boundary
       }
-      const auto next = face_of_.find({b, a});
+      const auto next = face_of_.find(directed(b, a));
       if (next == face_of_.end()) return std::nullopt;
       // The next face, with the exit point (-1) between b and a.
       const std::vector<int>& old = faces_[next->second];
@@ -175,8 +181,9 @@ class Continuer {
   double straight_cos_;
   std::vector<std::vector<int>> faces_;
   bool faces_traced_ = false;  // faces_ already traced on g_ as it is (by the last apply)
-  std::map<std::pair<int, int>, int> edge_of_;
-  std::map<std::pair<int, int>, int> face_of_;  // directed edge -> the face it bounds CCW
+  // Looked up by key only (rebuilt for every line: hashed, not sorted).
+  std::unordered_map<std::uint64_t, int> edge_of_;  // undirected edge -> its index
+  std::unordered_map<std::uint64_t, int> face_of_;  // directed edge -> the face it bounds CCW
   std::vector<std::vector<int>> star_;
   std::set<int> tried_;
 };

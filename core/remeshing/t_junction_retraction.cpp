@@ -1,19 +1,30 @@
 #include "core/remeshing/t_junction_retraction.h"
 
+#include "core/parallel_jobs.h"
 #include "core/remeshing/plan_graph_cleanup.h"
 #include "core/remeshing/planar_faces.h"
 #include "core/remeshing/segment_crossings.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <iterator>
 #include <map>
 #include <numeric>
+#include <unordered_map>
 
 namespace voussoir {
 
 namespace {
 
 int other_end(const PlanGraph& g, int e, int v) { return g.edges[e][0] == v ? g.edges[e][1] : g.edges[e][0]; }
+
+// The undirected edge (a, b) as one number.
+std::uint64_t edge_key(int a, int b) {
+  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32 |
+         static_cast<std::uint32_t>(std::max(a, b));
+}
 
 // Angle in degrees at c between edges e and f (both at c).
 double angle_at(const PlanGraph& g, int c, int e, int f) {
@@ -58,8 +69,9 @@ class Retractor {
       : g_(g), options_(options), alive_(g.edges.size(), 1), star_(incident_edges(g)), chains_(vertex_chains(g)),
         faces_(trace_planar_faces(g).faces), vertex_faces_(g.points.size()), edge_faces_(g.edges.size()),
         dirty_vertex_(g.points.size(), 0), dirty_face_(faces_.size(), 0), supported_vertex_(g.points.size(), 0) {
+    edge_at_.reserve(g.edges.size());
     for (size_t e = 0; e < g.edges.size(); ++e) {
-      edge_at_[std::minmax(g.edges[e][0], g.edges[e][1])] = static_cast<int>(e);
+      edge_at_[edge_key(g.edges[e][0], g.edges[e][1])] = static_cast<int>(e);
       if (g.edge_chain[e] >= 0 && supported[g.edge_chain[e]])
         for (int v : g.edges[e]) supported_vertex_[v] = 1;
       edges_ += 1;
@@ -69,7 +81,7 @@ class Retractor {
       const auto& face = faces_[f];
       for (size_t k = 0; k < face.size(); ++k) {
         vertex_faces_[face[k]].push_back(static_cast<int>(f));
-        const auto it = edge_at_.find(std::minmax(face[k], face[(k + 1) % face.size()]));
+        const auto it = edge_at_.find(edge_key(face[k], face[(k + 1) % face.size()]));
         if (it != edge_at_.end()) edge_faces_[it->second].push_back(static_cast<int>(f));
       }
       if (gamma_face(face)) ++gamma_faces_, gamma_quads_ += face.size() == 4;
@@ -159,12 +171,9 @@ class Retractor {
     return -static_cast<double>(non_quads) / gamma_faces_ - static_cast<double>(out_of_range) / edges_;
   }
 
-  // One pass over the T-junctions, the best retraction of each, the best first.
-  TJunctionRetractions round() {
-    TJunctionRetractions counts;
-    if (gamma_faces_ == 0 || edges_ == 0) return counts;
-    std::vector<std::pair<double, Candidate>> best;
-    for (size_t v = 0; v < g_.points.size(); ++v) {
+  // The best retraction of each T-junction among vertices [begin, end), in order.
+  void best_retractions(size_t begin, size_t end, std::vector<std::pair<double, Candidate>>& best) const {
+    for (size_t v = begin; v < end; ++v) {
       std::pair<double, Candidate> pick{1e-12, {}};
       for (const Candidate& c : candidates_at(static_cast<int>(v))) {
         Effect effect;
@@ -174,6 +183,24 @@ class Retractor {
       }
       if (!pick.second.removed.empty()) best.push_back(std::move(pick));
     }
+  }
+
+  // One pass over the T-junctions, the best retraction of each, the best first.
+  TJunctionRetractions round() {
+    TJunctionRetractions counts;
+    if (gamma_faces_ == 0 || edges_ == 0) return counts;
+    // Each T-junction's pick reads the graph only: ranges of vertices on two
+    // threads (most of the retraction's time), joined in vertex order.
+    constexpr size_t kRanges = 8;
+    const size_t n = g_.points.size();
+    std::vector<std::vector<std::pair<double, Candidate>>> picks(kRanges);
+    std::vector<std::function<void()>> jobs;
+    for (size_t k = 0; k < kRanges; ++k)
+      jobs.push_back([this, &picks, k, n] { best_retractions(n * k / kRanges, n * (k + 1) / kRanges, picks[k]); });
+    run_parallel_jobs(jobs, std::vector<double>(kRanges, static_cast<double>(n) / kRanges),
+                      {/*min_cost_for_thread=*/200});
+    std::vector<std::pair<double, Candidate>> best;
+    for (auto& range : picks) std::move(range.begin(), range.end(), std::back_inserter(best));
     std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (const auto& [g, c] : best) {
       Effect effect;
@@ -196,7 +223,7 @@ class Retractor {
   std::vector<char> alive_;
   std::vector<std::vector<int>> star_, chains_, faces_, vertex_faces_, edge_faces_;
   std::vector<char> dirty_vertex_, dirty_face_, supported_vertex_;
-  std::map<std::pair<int, int>, int> edge_at_;
+  std::unordered_map<std::uint64_t, int> edge_at_;  // by edge_key, looked up only
   int gamma_faces_ = 0, gamma_quads_ = 0, edges_ = 0, in_range_ = 0;
 };
 
@@ -263,7 +290,8 @@ bool Retractor::evaluate(const Candidate& c, Effect& effect) const {
   for (const Dissolve& d : c.dissolved) {
     const int x = other_end(g_, d.first, d.vertex), y = other_end(g_, d.second, d.vertex);
     if (dirty_vertex_[x] || dirty_vertex_[y]) return false;  // beside a retraction of this round
-    if (edge_at_.count(std::minmax(x, y)) && alive_[edge_at_.at(std::minmax(x, y))]) return false;
+    const auto at = edge_at_.find(edge_key(x, y));
+    if (at != edge_at_.end() && alive_[at->second]) return false;
     ++effect.edges;
     effect.in_range += in_range((g_.points[x] - g_.points[y]).norm());
     if (!options_.field) continue;
