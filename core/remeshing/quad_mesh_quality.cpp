@@ -71,8 +71,8 @@ double chain_distance(const FieldAlignedQuads& q, const PlanTriangleMesh& mesh,
 QuadMeshQuality quad_mesh_quality(const FieldAlignedQuads& q, const PlanTriangleMesh& mesh,
                                   const std::vector<ConstraintChain>& chains, const Eigen::VectorXd& angles,
                                   const std::vector<Eigen::Vector2d>& singularities,
-                                  const QuadMeshQualityOptions& options) {
-  const CrossFieldSampler field(mesh, angles);
+                                  const QuadMeshQualityOptions& options, std::optional<CrossFieldSamplerMesh> made) {
+  const CrossFieldSampler field(mesh, angles, std::move(made));
   const double h = q.edge_length;
   QuadMeshQuality out;
   measure_angles(q, field, singularities, options.singularity_exclusion * h, out);

@@ -13,6 +13,7 @@
 #include "core/remeshing/field_aligned_quads.h"
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace voussoir {
@@ -43,11 +44,13 @@ struct QuadMeshQuality {
 //   mesh, chains   the plan mesh M and its chains that made it
 //   angles         #T cross-field angles on M
 //   singularities  #S singular points of the field (plan positions)
+//   made           cross_field_sampler_mesh(mesh) if already made, else made here
 // Output: the figures above.
 QuadMeshQuality quad_mesh_quality(const FieldAlignedQuads& quads, const PlanTriangleMesh& mesh,
                                   const std::vector<ConstraintChain>& chains, const Eigen::VectorXd& angles,
                                   const std::vector<Eigen::Vector2d>& singularities,
-                                  const QuadMeshQualityOptions& options = {});
+                                  const QuadMeshQualityOptions& options = {},
+                                  std::optional<CrossFieldSamplerMesh> made = std::nullopt);
 
 // The quad share over the faces of Gamma rather than the cells of Gamma_+:
 // Panozzo Sec. 4.2 removes the supported edges at the end ("they should not

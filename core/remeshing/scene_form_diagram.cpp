@@ -127,10 +127,14 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
     chains.insert(chains.end(), field.detected_features.begin(), field.detected_features.end());
     return chains;
   };
-  // What the remesher reads of M alone is made while the field is solved.
+  // What the remesher reads of M alone is made while the field is solved,
+  // and a copy of its point location for the quality figures (rebuilding it
+  // there was most of their time).
   std::optional<FieldAlignedQuadsMeshData> made;
+  std::optional<CrossFieldSamplerMesh> quality_mesh;
   result.field = compute_form_diagram_field(domain, target, constraints, options, [&](const FormDiagramField& field) {
     made = field_aligned_quads_mesh_data(field.mesh, remesher_chains(field));
+    if (made) quality_mesh = made->sampler;
   });
   const std::vector<ConstraintChain> chains = remesher_chains(result.field);
   FieldAlignedQuadsOptions remesh;
@@ -147,7 +151,8 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   const auto measuring = std::chrono::steady_clock::now();
   std::vector<Eigen::Vector2d> singular_points;
   for (const auto& singularity : singular) singular_points.push_back(singularity.position);
-  result.quality = quad_mesh_quality(result.quads, result.field.mesh, chains, result.field.field.angles, singular_points);
+  result.quality = quad_mesh_quality(result.quads, result.field.mesh, chains, result.field.field.angles, singular_points,
+                                     {}, std::move(quality_mesh));
   result.quality_seconds = seconds_since(measuring);
 }
 
