@@ -48,4 +48,14 @@ ParallelJobsResult run_parallel_jobs(const std::vector<std::function<void()>>& j
   return result;
 }
 
+ParallelJobsResult run_parallel_ranges(size_t n, size_t ranges, const std::function<void(size_t, size_t, size_t)>& fn,
+                                       const ParallelJobsOptions& options) {
+  ranges = ranges < 1 ? 1 : ranges;
+  std::vector<std::function<void()>> jobs;
+  jobs.reserve(ranges);
+  for (size_t k = 0; k < ranges; ++k) jobs.push_back([&fn, k, n, ranges] { fn(k, n * k / ranges, n * (k + 1) / ranges); });
+  return run_parallel_jobs(jobs, std::vector<double>(ranges, static_cast<double>(n) / static_cast<double>(ranges)),
+                           options);
+}
+
 }  // namespace voussoir

@@ -6,6 +6,7 @@
 // the work: serialising a large scene's members (core/scene_io.cpp), whose
 // text is 15 MB at 100k vertices and whose cores are otherwise idle then.
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -28,5 +29,12 @@ struct ParallelJobsResult {
 // after both threads have stopped (the first one thrown, by job order).
 ParallelJobsResult run_parallel_jobs(const std::vector<std::function<void()>>& jobs, const std::vector<double>& costs,
                                      const ParallelJobsOptions& options = {});
+
+// fn(k, begin, end) for range k of [0, n) cut into `ranges` equal ranges (at least 1),
+// taken in turn by the two threads (run_parallel_jobs, each range's cost its
+// length): a thread slowed by other work takes fewer ranges instead of
+// finishing last. Ranges must not touch one another's data.
+ParallelJobsResult run_parallel_ranges(size_t n, size_t ranges, const std::function<void(size_t, size_t, size_t)>& fn,
+                                       const ParallelJobsOptions& options = {});
 
 }  // namespace voussoir

@@ -5,7 +5,8 @@
 // from their own force densities: exit 0 and d_H <= 1e-3 of the diagonal for
 // every run; (b) on a generated diagram over their domain at their
 // resolution (1.9x it for three): d_H <= 5e-3 on all eleven (rise 0.2, half
-// the spacing; the corner vaults 3 and 6 with beta 0.003), within
+// the spacing; the corner vaults 3 and 6 only with a non-default beta 0.003,
+// chosen for them), within
 // 1.75x the target's interpolant on the steeper, coarser ones.
 // Degenerate but correct domains (the issue's 20-gon at 11 decimals, regular
 // polygons, a circle, lattice-aligned sides) fit with exit 0.
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -180,6 +182,9 @@ INSTANTIATE_TEST_SUITE_P(Families, ReachableFamily, testing::ValuesIn(test_famil
 // that plan, and the strip of the target left uncovered keeps d_H at
 // 0.0053-0.0066 from 1x to 3.7x the vertices, while the target's interpolant
 // on the generated diagram is 0.0026 (docs/bestfit.md, "Corner vaults 3 and 6").
+// That beta was chosen for these two cases by a sweep, for the families'
+// seed: at 0.003 one of six other seeds (corners 6, seed 3) gives 0.0054, and
+// the oculus 0.3 and points 4 fit worse than at the default.
 struct GoalCase {
   ReachableSpec spec;
   double spacing_factor = 1;  // the generated diagram's spacing over the target's comparable spacing
@@ -226,11 +231,21 @@ std::vector<GoalCase> goal_families() {
           {family_member(ReachableKind::Corners, 6.0, 0.05, rise), 1, 0.003}};
 }
 
+// "_beta0p003" for beta 0.003: a test run with a non-default beta says so in its name.
+std::string beta_suffix(double beta) {
+  if (!(beta > 0)) return "";
+  std::ostringstream text;
+  text << beta;
+  std::string digits = text.str();
+  std::replace(digits.begin(), digits.end(), '.', 'p');
+  return "_beta" + digits;
+}
+
 INSTANTIATE_TEST_SUITE_P(Goal, ReachableGoalFamily, testing::ValuesIn(goal_families()),
                          [](const testing::TestParamInfo<GoalCase>& info) {
                            return test_name(make_reachable_target(info.param.spec).name) +
                                   (info.param.spacing_factor != 1 ? "_finer" : "") +
-                                  (info.param.beta > 0 ? "_beta" : "");
+                                  beta_suffix(info.param.beta);
                          });
 
 // Issue 17: the corner vault 1.5 at spacing 0.05 on its generated diagram

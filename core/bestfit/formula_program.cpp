@@ -26,6 +26,14 @@ bool binary_operator(mu::ECmdCode cmd) {
   }
 }
 
+// The shortcut rests on glibc's stated bound for pow (below); any other C
+// library's pow is called for every square.
+#ifdef __GLIBC__
+constexpr bool kPowWithinGlibcBound = true;
+#else
+constexpr bool kPowWithinGlibcBound = false;
+#endif
+
 // Squares of one block (n <= kBlock), as square_as_pow.
 void square_block(const double* a, double* out, long n) {
   bool pending[kBlock];
@@ -42,7 +50,7 @@ void square_block(const double* a, double* out, long n) {
     double ulp;
     std::memcpy(&ulp, &ulp_bits, sizeof ulp);
     const double limit = 0.4 * ulp;
-    pending[i] = !(magnitude >= 0x1p-400 && magnitude <= 0x1p400 && std::abs(error) <= limit);
+    pending[i] = !(kPowWithinGlibcBound && magnitude >= 0x1p-400 && magnitude <= 0x1p400 && std::abs(error) <= limit);
     out[i] = p;
   }
   // The exponent read at run time: compilers turn std::pow(a, 2.0) into a * a.
@@ -79,7 +87,8 @@ void apply_binary(mu::ECmdCode cmd, const double* a, const double* b, double* ou
 // 0.04 ULP of a rounding midpoint. Where a^2 - a * a (exact, Dekker's
 // product) is within 0.4 ULP of a * a (0.2 below a power of two, whose lower
 // midpoint is a quarter ULP away), a^2 is at least 0.1 ULP from both, so a * a
-// is pow's value; the rest, and |a| outside [2^-400, 2^400] (zeros,
+// is pow's value, given glibc's stated bound (not checked here; the test
+// compares 2.6M squares with pow); the rest, and |a| outside [2^-400, 2^400] (zeros,
 // subnormal or overflowing squares, inf, NaN), call pow. About four in five
 // squares skip it (pow was 8-13 % of form-diagram's CPU samples on the
 // Table 1 rows: every row's formula squares an expression).

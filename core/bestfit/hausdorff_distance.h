@@ -39,7 +39,8 @@ struct HausdorffWorst {
 };
 
 // spacing <= 0: 1/divisions of the larger bounding-box diagonal. work
-// (optional) adds what it cost; worst (optional) gets the farthest sample.
+// (optional) adds what it cost; worst (optional) gets the farthest sample
+// (left as it was when the distance is 0 or a mesh is empty: no sample is farthest).
 double hausdorff_distance(const TriangleMesh& first, const TriangleMesh& second, double spacing = 0,
                           HausdorffWork* work = nullptr, int divisions = 400, HausdorffWorst* worst = nullptr);
 

@@ -131,7 +131,6 @@ class FormulaTarget : public HeightTarget {
     if (program_ && points.cols() >= 2) return program_heights(points);
     if (n < kPointsForThreads) return HeightTarget::heights(points);
     Eigen::VectorXd result(n);
-    const Eigen::Index half = n / 2;
     auto range = [&](Eigen::Index begin, Eigen::Index end) {
       double x = 0, y = 0;
       mu::Parser parser;
@@ -142,8 +141,9 @@ class FormulaTarget : public HeightTarget {
         result(i) = parser.Eval();
       }
     };
-    run_parallel_jobs({[&] { range(0, half); }, [&] { range(half, n); }},
-                      {static_cast<double>(half), static_cast<double>(n - half)});
+    run_parallel_ranges(static_cast<size_t>(n), 2, [&](size_t, size_t begin, size_t end) {
+      range(static_cast<Eigen::Index>(begin), static_cast<Eigen::Index>(end));
+    });
     return result;
   }
   std::string description() const override { return "formula " + formula_; }
@@ -156,14 +156,10 @@ class FormulaTarget : public HeightTarget {
     const Eigen::Index n = points.rows();
     Eigen::VectorXd result(n);
     const double *xs = points.col(0).data(), *ys = points.col(1).data();
-    const Eigen::Index chunks = std::max<Eigen::Index>(2, n / 16384);
-    std::vector<std::function<void()>> jobs;
-    for (Eigen::Index k = 0; k < chunks; ++k) {
-      const Eigen::Index begin = n * k / chunks, end = n * (k + 1) / chunks;
-      jobs.push_back([&, begin, end] { program_->evaluate(xs + begin, ys + begin, result.data() + begin, end - begin); });
-    }
-    run_parallel_jobs(jobs, std::vector<double>(chunks, static_cast<double>(n) / chunks),
-                      {/*min_cost_for_thread=*/static_cast<double>(kPointsForThreads)});
+    run_parallel_ranges(
+        static_cast<size_t>(n), std::max<size_t>(2, static_cast<size_t>(n) / 16384),
+        [&](size_t, size_t begin, size_t end) { program_->evaluate(xs + begin, ys + begin, result.data() + begin, end - begin); },
+        {/*min_cost_for_thread=*/static_cast<double>(kPointsForThreads)});
     return result;
   }
   // Below this a second thread (about 50 microseconds) and parser do not pay.

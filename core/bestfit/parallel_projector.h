@@ -45,6 +45,8 @@ class ParallelProjector {
   static constexpr double kSmallestCurvature = 1e-6;
   static constexpr int kRichardsonPasses = 4;
   // tolerance: in units of |g|, for the adaptive passes and CG.
+  // One projection at a time per projector: from 8,000 rows of P on its
+  // solves share one helper thread (subtree_parallel_solve.h).
   Eigen::MatrixX2d project(const Eigen::MatrixX2d& field, int refinement_passes = 2, bool adaptive = true,
                            double tolerance = kProjectionTolerance) const;
   // project(field) unless every row of P field is at most

@@ -8,6 +8,8 @@
 #include <functional>
 #include <mutex>
 #include <queue>
+#include <stdexcept>
+#include <string>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -237,7 +239,11 @@ SubtreeParallelSolve::SubtreeParallelSolve(const Eigen::SparseMatrix<double>& lo
   s.outer = lower.outerIndexPtr();
   s.inner = lower.innerIndexPtr();
   s.values = lower.valuePtr();
-  if (s.n < options.min_rows || !lower.isCompressed() || s.inverse_diagonal.size() != s.n) return;
+  if (lower.rows() != lower.cols() || !lower.isCompressed() || s.inverse_diagonal.size() != s.n)
+    throw std::invalid_argument("SubtreeParallelSolve: L must be square and compressed, with D of its size (L " +
+                                std::to_string(lower.rows()) + " by " + std::to_string(lower.cols()) + ", D " +
+                                std::to_string(diagonal.size()) + ")");
+  if (s.n == 0 || s.n < options.min_rows) return;
   s.split(options);
   s.counter.store(s.jobs.size());  // no region yet: every job taken
   if (s.parallel && std::thread::hardware_concurrency() > 1) {
@@ -262,6 +268,9 @@ SubtreeParallelSolve::~SubtreeParallelSolve() {
 
 Eigen::VectorXd SubtreeParallelSolve::solve(const Eigen::VectorXd& rhs, int threads) const {
   const Impl& s = *impl_;
+  if (rhs.size() != s.n)
+    throw std::invalid_argument("SubtreeParallelSolve::solve: the right-hand side has " + std::to_string(rhs.size()) +
+                                " rows, L " + std::to_string(s.n));
   Eigen::VectorXd x = rhs;
   if (!s.parallel) {  // one job of every column, no top rows
     double* v = x.data();

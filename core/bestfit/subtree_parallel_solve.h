@@ -14,7 +14,12 @@
 // Every entry gets the same floating-point operations in the same order as
 // Eigen's column-oriented forward and row-oriented backward substitution
 // (SparseCore/TriangularSolver.h, including its skip of zero columns), so the
-// results are the same to the bit with one thread or two.
+// results are the same to the bit with one thread or two, on targets without
+// fused multiply-adds (x86-64's baseline: no -mfma, no -march=native), where
+// neither this file's loops nor Eigen's can be contracted differently.
+//
+// One solve at a time per object: a solve shares the helper thread and its
+// region state, so callers on two threads need two objects.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -37,16 +42,20 @@ class SubtreeParallelSolve {
   // lower: L strictly below its unit diagonal, compressed column storage with
   // rows ascending in each column (SimplicialLDLT::matrixL().nestedExpression()
   // with natural ordering), which must outlive this object; diagonal: D
-  // (copied: SimplicialLDLT::vectorD() is a temporary).
+  // (copied: SimplicialLDLT::vectorD() is a temporary). Throws
+  // std::invalid_argument when L is not square and compressed or D's size
+  // is not L's.
   SubtreeParallelSolve(const Eigen::SparseMatrix<double>& lower, const Eigen::VectorXd& diagonal,
                        const SubtreeParallelSolveOptions& options = {});
   ~SubtreeParallelSolve();
   SubtreeParallelSolve(const SubtreeParallelSolve&) = delete;
   SubtreeParallelSolve& operator=(const SubtreeParallelSolve&) = delete;
 
-  // (L D L^T)^-1 rhs; `threads` 1 runs the same jobs on the calling thread.
+  // (L D L^T)^-1 rhs (#rows of L; std::invalid_argument otherwise);
+  // `threads` 1 runs the same jobs on the calling thread.
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs, int threads = 2) const;
-  // True when a second thread takes part (the split was balanced enough).
+  // True when L was split into subtree jobs (balanced enough); a second
+  // thread then takes part when one could be started on a machine of two cores or more.
   bool parallel() const;
   double top_share() const;  // share of L's entries in the serial top rows
   int jobs() const;

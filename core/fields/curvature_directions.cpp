@@ -81,13 +81,12 @@ Curvature cgal_curvature(Fitting& fitting, const std::vector<Kernel::Point_3>& s
 // fn(begin, end) over [0, n) in ranges of about 1,000 triangles, taken in
 // turn by two threads: one thread that is slowed (the solve's ordering runs
 // beside this stage, core/fields/form_diagram_field.cpp) does fewer of them
-// instead of finishing last. Below 2,000 triangles one thread does all.
+// instead of finishing last. Below 2,048 triangles one thread does all.
 void run_in_chunks(Eigen::Index n, const std::function<void(Eigen::Index, Eigen::Index)>& fn) {
-  const Eigen::Index chunks = std::max<Eigen::Index>(1, n / 1024);
-  std::vector<std::function<void()>> jobs;
-  for (Eigen::Index k = 0; k < chunks; ++k)
-    jobs.push_back([&fn, k, n, chunks] { fn(n * k / chunks, n * (k + 1) / chunks); });
-  run_parallel_jobs(jobs, std::vector<double>(chunks, static_cast<double>(n) / chunks), {/*min_cost_for_thread=*/2000});
+  const size_t count = static_cast<size_t>(n);
+  run_parallel_ranges(count, std::max<size_t>(1, count / 1024),
+                      [&fn](size_t, size_t begin, size_t end) { fn(static_cast<Eigen::Index>(begin), static_cast<Eigen::Index>(end)); },
+                      {/*min_cost_for_thread=*/2000});
 }
 
 }  // namespace

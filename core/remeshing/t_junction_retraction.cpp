@@ -194,11 +194,9 @@ class Retractor {
     constexpr size_t kRanges = 8;
     const size_t n = g_.points.size();
     std::vector<std::vector<std::pair<double, Candidate>>> picks(kRanges);
-    std::vector<std::function<void()>> jobs;
-    for (size_t k = 0; k < kRanges; ++k)
-      jobs.push_back([this, &picks, k, n] { best_retractions(n * k / kRanges, n * (k + 1) / kRanges, picks[k]); });
-    run_parallel_jobs(jobs, std::vector<double>(kRanges, static_cast<double>(n) / kRanges),
-                      {/*min_cost_for_thread=*/200});
+    run_parallel_ranges(
+        n, kRanges, [this, &picks](size_t k, size_t begin, size_t end) { best_retractions(begin, end, picks[k]); },
+        {/*min_cost_for_thread=*/200});
     std::vector<std::pair<double, Candidate>> best;
     for (auto& range : picks) std::move(range.begin(), range.end(), std::back_inserter(best));
     std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });

@@ -13,16 +13,20 @@ TriangleGrid::TriangleGrid(const PlanTriangleMesh& mesh) {
   const Eigen::Vector2d upper = mesh.vertices.colwise().maxCoeff().transpose();
   const Eigen::Vector2d extent = (upper - lower_).cwiseMax(1e-300);
   diagonal_ = extent.norm();
-  // Whether p is in the box: as tested with the grid of two triangles per
-  // cell that this grid was first, p's position rounded in its cells.
+  // Whether p is in the box: tested with the cells of the grid of two
+  // triangles per cell that this grid was first, p's position rounded in
+  // them, so that points at the box's edge are refused as they were (a
+  // compatibility test: the outputs stay those of the coarser grid).
   const double box_cell = std::sqrt(extent.x() * extent.y() / std::max<double>(1, nt / 2.0));
   box_columns_ = std::clamp(static_cast<int>(extent.x() / box_cell) + 1, 1, 4096);
   box_rows_ = std::clamp(static_cast<int>(extent.y() / box_cell) + 1, 1, 4096);
   box_cell_size_ = Eigen::Vector2d(extent.x() / box_columns_, extent.y() / box_rows_).cwiseMax(1e-300);
-  // Two cells per triangle (a cell lists half as many triangles as there):
-  // locate gives the smallest index of the triangles whose test passes and
-  // whose box holds p, whatever the cell size, and the streamlines ask for
-  // two points per step.
+  // Two cells per triangle (a cell lists half as many triangles as there),
+  // since the streamlines ask for two points per step. locate gives the
+  // smallest index of p's cell's triangles whose closed test passes: the
+  // same triangle at any cell size except at points within round-off
+  // outside a triangle's box, where the closed test can still pass (one ulp
+  // left of a leftmost corner passes for about one triangle in eight).
   const double cell = std::sqrt(extent.x() * extent.y() / std::max<double>(1, 2.0 * nt));
   columns_ = std::clamp(static_cast<int>(extent.x() / cell) + 1, 1, 4096);
   rows_ = std::clamp(static_cast<int>(extent.y() / cell) + 1, 1, 4096);

@@ -101,8 +101,10 @@ TEST(FormulaProgram, OperatorsAndSpecialValuesGiveMuparsersHeightsBitForBit) {
 
 // The squares of square_as_pow against std::pow, bit for bit: random values
 // of every magnitude (subnormal to overflowing), powers of two and their
-// neighbours, special values, and square roots of rounding midpoints (whose
-// squares lie next to a midpoint, where a * a alone could differ from pow).
+// neighbours, special values, and the double square roots of rounding
+// midpoints (computed in long double, so the midpoint is exact) and their
+// neighbours: squares within about an ULP of a midpoint, more of them near
+// it than random values give, where a * a alone could differ from pow.
 TEST(FormulaProgram, SquaresAreStdPowsBitForBit) {
   std::mt19937_64 random(5);
   std::vector<double> values;
@@ -123,8 +125,9 @@ TEST(FormulaProgram, SquaresAreStdPowsBitForBit) {
     values.push_back(v);
   std::uniform_real_distribution<double> unit(1, 2);
   for (int k = 0; k < 200000; ++k) {
-    const double p = unit(random), midpoint = p + 0.5 * (std::nextafter(p, 4.0) - p);
-    const double root = std::sqrt(midpoint);
+    const double p = unit(random);
+    const long double midpoint = p + 0.5L * (static_cast<long double>(std::nextafter(p, 4.0)) - p);
+    const double root = static_cast<double>(std::sqrt(midpoint));
     for (double v : {root, std::nextafter(root, 0.0), std::nextafter(root, 4.0)}) values.push_back(v);
   }
   std::vector<double> squares(values.size());
