@@ -6,12 +6,20 @@
 # surface (Sec. 6), printed beside the paper's row.
 # Usage: scripts/table1.sh [path/to/voussoir [example...]]   (default build/bin/voussoir, every row;
 #        examples by file name, e.g. stairs_straight stairs_smooth)
+# Environment: FORM_DIAGRAM_OPTIONS, extra options for every form-diagram run (e.g.
+#   "--anticlastic-ratio 0.3333"); BLOCKS=0 skips the blocks (their columns print "skipped");
+#   TABLE1_OUT=DIR keeps every diagram, fit and log in DIR (else a temporary folder, removed).
 set -uo pipefail
+read -r -a form_options <<<"${FORM_DIAGRAM_OPTIONS:-}"
+blocks="${BLOCKS:-1}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 binary="${1:-$root/build/bin/voussoir}"
 [ -x "$binary" ] || { echo "table1: no voussoir binary at $binary (build first, or pass its path)" >&2; exit 1; }
-out="$(mktemp -d)"
-trap 'rm -rf "$out"' EXIT
+if [ -n "${TABLE1_OUT:-}" ]; then
+  out="$TABLE1_OUT"; mkdir -p "$out"
+else
+  out="$(mktemp -d)"; trap 'rm -rf "$out"' EXIT
+fi
 # Blocks 1 % of the plan's diagonal thick (the paper printed 8 mm blocks of a 45 cm model: 1.3 %).
 thickness_of() {
   python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['vertices']; xs=[p[0] for p in v]; ys=[p[1] for p in v]; print(0.01*((max(xs)-min(xs))**2+(max(ys)-min(ys))**2)**0.5)" "$1"
@@ -49,7 +57,7 @@ print(sum(1 for a,b in edges if not (a in sup and b in sup)))" "$1"
 }
 form_diagram_at_paper_edges() {
   local input=$1 output=$2 log=$3 goal=$4 edges h
-  "$binary" form-diagram "$input" -o "$output" >"$log" 2>&1 || return 1
+  "$binary" form-diagram "$input" -o "$output" "${form_options[@]}" >"$log" 2>&1 || return 1
   for step in 1 2 3 4; do
     edges="$(unsupported_edges_of "$output")"
     h="$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['report']['form_diagram']['edge_length'])" "$output")"
@@ -57,7 +65,7 @@ form_diagram_at_paper_edges() {
     python3 -c "import sys; sys.exit(0 if abs($edges / $goal - 1) <= 0.05 else 1)" && return 0
     h="$(python3 -c "print($h * ($edges / $goal) ** 0.5)")"
     # A step that fails keeps the last diagram written (outputs are written whole or not at all).
-    "$binary" form-diagram "$input" -o "$output" --edge-length "$h" >"$log" 2>&1 || return 0
+    "$binary" form-diagram "$input" -o "$output" --edge-length "$h" "${form_options[@]}" >"$log" 2>&1 || return 0
   done
   echo "$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['report']['form_diagram']['edge_length'])" "$output") $(unsupported_edges_of "$output")"
 }
@@ -79,7 +87,7 @@ for name in "${examples[@]}"; do
   # Blocks from the force-flow surface when it was fitted, else from the lattice one.
   surface="$out/$name.fit.json"
   [ -f "$surface" ] || surface="$out/$name.lattice.json"
-  if [ -f "$surface" ]; then
+  if [ "$blocks" != 0 ] && [ -f "$surface" ]; then
     "$binary" blocks "$surface" -o "$out/$name.blocks.json" --thickness "$(thickness_of "$surface")" >"$out/$name.blocks.log" 2>&1 || true
     "$binary" blocks "$surface" -o "$out/$name.quads.json" --pattern quads --thickness "$(thickness_of "$surface")" >"$out/$name.quads.log" 2>&1 || true
     size="$(block_size_of "$surface" "$(paper_blocks_of "$name")")"
@@ -90,9 +98,10 @@ for name in "${examples[@]}"; do
     "$binary" blocks "$surface" -o "$out/$name.print_blocks.json" --block-size "$(python3 -c "print(2.94 * $(thickness_of "$surface"))")" --field-samples 10000 --thickness "$(thickness_of "$surface")" >"$out/$name.print_blocks.log" 2>&1 || true
   fi
 done
-python3 - "$out" "${examples[@]}" <<'PY'
+[ -n "${FORM_DIAGRAM_OPTIONS:-}" ] && echo "form-diagram options: $FORM_DIAGRAM_OPTIONS"
+python3 - "$out" "$blocks" "${examples[@]}" <<'PY'
 import json, os, sys
-out, names = sys.argv[1], sys.argv[2:]
+out, blocks_on, names = sys.argv[1], sys.argv[2] != "0", sys.argv[3:]
 # Panozzo et al. 2013 Table 1: |E_U|, T_Gamma+, T_bestfit, T_tess, #B, Err., d_H.
 paper = {"teaser": ("Teaser", 1436, 6.8, 24.0, 10.9, 248, 1.2e-6, 0.01),
          "stairs_straight": ("Stairs (t)", 518, 2.6, 10.1, 5.0, 131, 5.6e-6, 0.05),
@@ -153,9 +162,13 @@ for name in names:
     quads = load(f"{out}/{name}.quads.json")
     qchains = str(quads["report"]["blocks"]["sliding_chains"]) if quads else "failed"
     bcells = [str(b.get("blocks", "")), f"{b.get('seconds_tessellation', 0):.3f}", str(b.get("sliding_chains", "")), qchains] if b else ["failed", "", "", qchains]
+    if not blocks_on:
+        bcells, size, q_ratio, nb, nb_ratio, nbp = ["skipped", "", "", ""], "", "", "skipped", "", "skipped"
     print(f"| | force-flow | {cells[0]} | {hs} | {tg} | {qs} | {cells[1]} | {cells[2]} | {cells[3]} | {' | '.join(bcells)} | {size} | {q_ratio} | {nb} | {nb_ratio} | {nbp} |")
-    for stage, ok in (("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma), ("blocks", blocks),
-                      ("blocks at the paper's size", sized), ("blocks at 0.0294 D", printed)):
+    stages = [("form-diagram", gamma), ("bestfit on Gamma_+", fit or not gamma)]
+    if blocks_on:
+        stages += [("blocks", blocks), ("blocks at the paper's size", sized), ("blocks at 0.0294 D", printed)]
+    for stage, ok in stages:
         if not ok:
             log = {"form-diagram": "gamma", "bestfit on Gamma_+": "fit", "blocks": "blocks",
                    "blocks at the paper's size": "paper_blocks", "blocks at 0.0294 D": "print_blocks"}[stage]
