@@ -15,7 +15,8 @@ namespace voussoir::cli {
 void add_form_diagram_command(CLI::App& app) {
   struct Arguments {
     std::string input, output, pattern, heuristics;
-    double edge_length = 0, supported_edge_weight = 0, anticlastic_threshold = 0, anticlastic_ratio = 0;
+    double edge_length = 0, supported_edge_weight = 0, anticlastic_threshold = 0, anticlastic_ratio = 0,
+           anticlastic_part_ratio = 0;
     int target_vertices = 0, samples = 0;
   };
   auto args = std::make_shared<Arguments>();
@@ -48,6 +49,11 @@ void add_form_diagram_command(CLI::App& app) {
                           "With --heuristics all: heuristic 2 only where also k_max > R |k_min|, so weakly "
                           "anticlastic parts stay free (0: every anticlastic triangle, the default)")
           ->check(CLI::Range(0.0, 1.0));
+  auto* anticlastic_part_ratio =
+      command->add_option("--anticlastic-part-ratio", args->anticlastic_part_ratio,
+                          "With --heuristics all: heuristic 2 only in the anticlastic parts (connected) where "
+                          "k_max > P |k_min| somewhere; a part below it everywhere stays free whole (0.6667; 0: every part)")
+          ->check(CLI::Range(0.0, 1.0));
   auto* edge_length = command->add_option("--edge-length", args->edge_length, "Edge length h of Gamma_+")
                           ->check(CLI::PositiveNumber);
   auto* target_vertices = command->add_option("--target-vertices", args->target_vertices,
@@ -56,7 +62,7 @@ void add_form_diagram_command(CLI::App& app) {
   auto* samples = command->add_option("--samples", args->samples, "Vertices of the dense plan mesh M (10000)")
                       ->check(CLI::Range(100, 10000000));
   command->callback([args, pattern, heuristics, supported_edge_weight, anticlastic_threshold, anticlastic_ratio,
-                     edge_length, target_vertices, samples] {
+                     anticlastic_part_ratio, edge_length, target_vertices, samples] {
     Scene scene = read_scene(args->input);
     SceneFormDiagramOverrides overrides;
     overrides.pattern = pattern->count() ? parse_form_diagram_pattern(args->pattern, "--pattern")
@@ -65,6 +71,7 @@ void add_form_diagram_command(CLI::App& app) {
     if (supported_edge_weight->count()) overrides.supported_edge_weight = args->supported_edge_weight;
     if (anticlastic_threshold->count()) overrides.anticlastic_threshold = args->anticlastic_threshold;
     if (anticlastic_ratio->count()) overrides.anticlastic_ratio = args->anticlastic_ratio;
+    if (anticlastic_part_ratio->count()) overrides.anticlastic_part_ratio = args->anticlastic_part_ratio;
     if (edge_length->count()) overrides.edge_length = args->edge_length;
     if (target_vertices->count()) overrides.target_vertices = args->target_vertices;
     if (samples->count()) overrides.samples = args->samples;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/fields/anticlastic_parts.h"
 #include "core/input_error.h"
 
 namespace voussoir {
@@ -271,6 +272,9 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
   if (!(options.anticlastic_ratio >= 0 && options.anticlastic_ratio <= 1))
     throw InputError(options.source, "anticlastic_ratio", "is " + std::to_string(options.anticlastic_ratio),
                      "use a ratio from 0 to 1 (0: every anticlastic triangle is constrained)");
+  if (!(options.anticlastic_part_ratio >= 0 && options.anticlastic_part_ratio <= 1))
+    throw InputError(options.source, "anticlastic_part_ratio", "is " + std::to_string(options.anticlastic_part_ratio),
+                     "use a ratio from 0 to 1 (0: every anticlastic part is constrained)");
   ForceFlowConstraints result;
   if (options.heuristics == FieldHeuristics::None) return result;
 
@@ -307,8 +311,19 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
   result.curvature = curvature_directions(mesh, target, options.curvature);
   const CurvatureDirections& c = result.curvature;
   const double largest = c.k_max.size() ? std::max(c.k_max.cwiseAbs().maxCoeff(), c.k_min.cwiseAbs().maxCoeff()) : 0;
+  const AnticlasticParts parts = anticlastic_parts(edges, c, options.anticlastic_threshold * largest * largest);
+  // Specks of a triangle or two where K is round-off about the threshold are
+  // too small to judge: they stay constrained, as every part is at P = 0.
+  const double smallest_judged = options.anticlastic_part_min_share * static_cast<double>(mesh.triangles.rows());
+  std::vector<char> part_kept(parts.parts.size());
+  for (size_t p = 0; p < parts.parts.size(); ++p) {
+    part_kept[p] = parts.parts[p].largest_ratio > options.anticlastic_part_ratio ||
+                   parts.parts[p].triangles < smallest_judged;
+    if (!part_kept[p]) ++result.anticlastic_parts_left_free;
+  }
+  result.anticlastic_parts = static_cast<int>(parts.parts.size());
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    if (!hard[t] && c.gaussian[t] < -options.anticlastic_threshold * largest * largest &&
+    if (!hard[t] && parts.part_of_triangle[t] >= 0 && part_kept[parts.part_of_triangle[t]] &&
         c.k_max[t] > options.anticlastic_ratio * -c.k_min[t]) {
       result.constraints.soft_triangles.push_back(static_cast<int>(t));
       result.constraints.soft_angles.push_back(c.min_direction[t]);

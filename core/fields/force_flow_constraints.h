@@ -12,6 +12,9 @@
 //      (d = 45 degrees) (1 - R) / 2 of the best, so weakly anticlastic parts
 //      (the Stairs' twisted ends: R <= 0.34) arch on any orientation and can
 //      be left free for the flow to reach the supports (docs/fields.md);
+//      with anticlastic_part_ratio P > 0 a connected anticlastic part is
+//      constrained whole or not at all: only where R > P somewhere in it
+//      (core/fields/anticlastic_parts.h);
 //   3. sharp features: the triangles on either side of a feature chain are
 //      hard-constrained to the feature's direction (along a detected chain
 //      its tangent over five edges, which smooths the zig-zag of a crease M's
@@ -72,9 +75,20 @@ struct ForceFlowOptions {
   // ... and k_max > anticlastic_ratio |k_min| (heuristic 2 above; 0, the
   // default: every anticlastic triangle, as Panozzo Sec. 4.2 lists them). At
   // 1/3 a cross at any orientation keeps an arching family with a third of
-  // the best curvature; it fits both Stairs below the paper's d_H but not
-  // Bumps' Table 1 row (docs/form-diagrams.md, The Stairs).
+  // the best curvature; it fits both Stairs below the paper's d_H but puts
+  // Bumps above it at two of five h a hair apart (it frees the weak rims of
+  // strongly anticlastic parts; docs/form-diagrams.md, The Stairs).
   double anticlastic_ratio = 0;
+  // ... and only in the anticlastic parts (connected across M's edges) with
+  // k_max > anticlastic_part_ratio |k_min| in some triangle; a part below it
+  // everywhere is left free whole (0: every part). Per part, not per
+  // triangle, so no hole opens in a part's constraints where R passes
+  // through small values (docs/form-diagrams.md, The Stairs: anticlastic parts).
+  double anticlastic_part_ratio = 0;
+  // Parts of fewer triangles than this share of M's are not judged (kept):
+  // on the examples they are specks of 1-2 triangles with R < 0.07 at
+  // K ~ threshold, against 268 or more for the smallest real part.
+  double anticlastic_part_min_share = 1e-3;
   CurvatureOptions curvature;
   std::string source = "field constraints";  // named in InputErrors
 };
@@ -86,6 +100,8 @@ struct ForceFlowConstraints {
   int open_edge_triangles = 0;  // hard from heuristic 1
   int feature_triangles = 0;    // hard from heuristic 3
   int anticlastic_triangles = 0;  // soft from heuristic 2
+  int anticlastic_parts = 0;             // connected parts with K below the threshold
+  int anticlastic_parts_left_free = 0;   // ... of them with R <= anticlastic_part_ratio everywhere
   int supported_edge_triangles = 0;  // soft from heuristic 4
   int corners_left_free = 0;    // triangles with two disagreeing open edges
   double seconds = 0;

@@ -52,6 +52,8 @@ FormDiagramField compute_form_diagram_field(const PlanDomain& domain, const Heig
   r.feature_triangles = flow.feature_triangles;
   r.corners_left_free = flow.corners_left_free;
   r.supported_edge_triangles = flow.supported_edge_triangles;
+  r.anticlastic_parts = flow.anticlastic_parts;
+  r.anticlastic_parts_left_free = flow.anticlastic_parts_left_free;
   r.singularities = static_cast<int>(result.field.singularities.size());
   for (const auto& s : result.field.singularities) r.index_sum_numerator += s.index_numerator;
   r.energy = result.field.energy;

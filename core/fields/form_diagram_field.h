@@ -39,6 +39,7 @@ struct FormDiagramField {
     int vertices = 0, triangles = 0, chains = 0;
     int hard = 0, soft = 0, open_edge_triangles = 0, feature_triangles = 0, corners_left_free = 0;
     int supported_edge_triangles = 0;  // soft, along supported boundary edges
+    int anticlastic_parts = 0, anticlastic_parts_left_free = 0;  // heuristic 2's parts (core/fields/anticlastic_parts.h)
     int singularities = 0;
     int index_sum_numerator = 0;  // sum of the singularities' index numerators
     double energy = 0;

@@ -73,6 +73,9 @@ json form_diagram_report(const SceneFormDiagramResult& result) {
   report["cell_quad_share"] = quality.quad_share;
   report["anticlastic_threshold"] = result.spec.anticlastic_threshold;
   report["anticlastic_ratio"] = result.spec.anticlastic_ratio;
+  report["anticlastic_part_ratio"] = result.spec.anticlastic_part_ratio;
+  report["anticlastic_parts"] = field.anticlastic_parts;
+  report["anticlastic_parts_left_free"] = field.anticlastic_parts_left_free;
   report["valence4_share"] = quality.valence4_share;
   report["edge_length_share_in_range"] = quality.length_share_in_range;
   report["chain_distance"] = quality.chain_distance;
@@ -117,6 +120,7 @@ void force_flow_form_diagram(const PlanDomain& domain, const HeightTarget& targe
   options.heuristics.supported_edge_weight = result.spec.supported_edge_weight;
   options.heuristics.anticlastic_threshold = result.spec.anticlastic_threshold;
   options.heuristics.anticlastic_ratio = result.spec.anticlastic_ratio;
+  options.heuristics.anticlastic_part_ratio = result.spec.anticlastic_part_ratio;
   options.heuristics.source = source;
   // Supported curves inside the domain must be chains of Gamma_+ as
   // features are: the remesher keeps them as lines.
@@ -185,6 +189,7 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
   if (domain.contains("supported_edge_weight")) spec.supported_edge_weight = number("supported_edge_weight");
   if (domain.contains("anticlastic_threshold")) spec.anticlastic_threshold = number("anticlastic_threshold");
   if (domain.contains("anticlastic_ratio")) spec.anticlastic_ratio = number("anticlastic_ratio");
+  if (domain.contains("anticlastic_part_ratio")) spec.anticlastic_part_ratio = number("anticlastic_part_ratio");
   if (domain.contains("edge_length")) spec.edge_length = number("edge_length");
   if (domain.contains("target_vertices")) spec.target_vertices = static_cast<int>(std::min(number("target_vertices"), 1e9));
   if (domain.contains("samples")) spec.samples = static_cast<int>(std::min(number("samples"), 1e9));
@@ -193,6 +198,7 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
   if (overrides.supported_edge_weight) spec.supported_edge_weight = *overrides.supported_edge_weight;
   if (overrides.anticlastic_threshold) spec.anticlastic_threshold = *overrides.anticlastic_threshold;
   if (overrides.anticlastic_ratio) spec.anticlastic_ratio = *overrides.anticlastic_ratio;
+  if (overrides.anticlastic_part_ratio) spec.anticlastic_part_ratio = *overrides.anticlastic_part_ratio;
   if (overrides.edge_length) spec.edge_length = *overrides.edge_length;
   if (overrides.target_vertices) spec.target_vertices = *overrides.target_vertices;
   if (overrides.samples) spec.samples = *overrides.samples;
@@ -207,6 +213,10 @@ FormDiagramSpec read_form_diagram_spec(const json& block, const std::string& sou
     throw InputError(source, "bestfit.domain.anticlastic_ratio", "must be from 0 to 1",
                      "give the share of |k_min| that k_max must exceed for heuristic 2 (default 0: every "
                      "anticlastic triangle; docs/fields.md)");
+  if (!(spec.anticlastic_part_ratio >= 0 && spec.anticlastic_part_ratio <= 1))
+    throw InputError(source, "bestfit.domain.anticlastic_part_ratio", "must be from 0 to 1",
+                     "give the share of |k_min| that k_max must exceed somewhere in an anticlastic part for "
+                     "heuristic 2 to constrain it (0: every part; docs/fields.md)");
   if (!(spec.edge_length >= 0) || !std::isfinite(spec.edge_length))
     throw InputError(source, "bestfit.domain.edge_length", "must be a finite length > 0", "give h in scene units");
   if (spec.target_vertices < 4 || spec.target_vertices > kMaxGeneratedVertices)

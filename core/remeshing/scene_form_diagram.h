@@ -25,7 +25,7 @@ namespace voussoir {
 enum class FormDiagramPattern { Lattice, ForceFlow };
 
 // `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `anticlastic_threshold`,
-// `anticlastic_ratio`, `edge_length`, `target_vertices`, `samples`.
+// `anticlastic_ratio`, `anticlastic_part_ratio`, `edge_length`, `target_vertices`, `samples`.
 struct FormDiagramSpec {
   FormDiagramPattern pattern = FormDiagramPattern::Lattice;
   FieldHeuristics heuristics = FieldHeuristics::All;
@@ -37,6 +37,12 @@ struct FormDiagramSpec {
   double anticlastic_threshold = ForceFlowOptions().anticlastic_threshold;
   // ... and k_max > ratio |k_min| when the ratio is > 0 (core/fields/force_flow_constraints.h).
   double anticlastic_ratio = ForceFlowOptions().anticlastic_ratio;
+  // ... and only in the anticlastic parts with k_max > part ratio |k_min| somewhere
+  // (core/fields/anticlastic_parts.h). 2/3 here (ForceFlowOptions keeps the paper's 0, so blocks' Q is as
+  // measured): a part weakly anticlastic everywhere arches on any cross and is left free; on the examples
+  // that frees the Stairs' ends, Tristar's and Spiral's parts (R <= 0.50) and keeps every other (R >= 0.98);
+  // docs/form-diagrams.md, The Stairs: anticlastic parts.
+  double anticlastic_part_ratio = 2.0 / 3;
 };
 
 // What the command line may set over the block.
@@ -49,6 +55,7 @@ struct SceneFormDiagramOverrides {
   std::optional<double> supported_edge_weight;
   std::optional<double> anticlastic_threshold;
   std::optional<double> anticlastic_ratio;
+  std::optional<double> anticlastic_part_ratio;
 };
 
 // "lattice" or "force-flow"; anything else is an InputError naming `element`.

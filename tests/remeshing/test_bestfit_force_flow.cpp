@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <string>
 
@@ -24,7 +26,9 @@ namespace {
 struct ForceFlowCase {
   const char* name;
   // d_H bound. Tristar: Panozzo Table 1's 0.02 (the full-size Gamma_+ fits
-  // to 0.0147, this one to 0.0066). Saddle (Fig. 6, open edges): the lattice diagram's 0.065 at full
+  // to 0.0058, this one to TRISTAR). The Stairs: Table 1's 0.05 and 0.04,
+  // met since heuristic 2 leaves their weakly anticlastic ends free (the
+  // anticlastic part ratio; full size 0.0144 and 0.0069, these STAIRS). Saddle (Fig. 6, open edges): the lattice diagram's 0.065 at full
   // size, which the force-flow diagram must beat (Fig. 6's claim; full size
   // 0.031, this one 0.028). Teaser (holes, two supported curves inside the
   // domain): Table 1's 0.01 (full size 0.0058, this one 0.0072).
@@ -46,6 +50,8 @@ TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
   const BestFitResult result = solve_scene_bestfit(scene, path);
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_EQ(result.method_used, DescentMethod::MovingPlan);
+  std::printf("%s: Gamma_+ %d vertices, d_H %.4f (bound %.3f)\n", GetParam().name, diagram.vertices,
+              result.hausdorff_normalized, GetParam().hausdorff_bound);
   EXPECT_LE(result.hausdorff_normalized, GetParam().hausdorff_bound);
   EXPECT_LE(result.reciprocal_max_angle_deg, 0.01);
 
@@ -82,7 +88,8 @@ TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, BestFitOnForceFlow,
                          testing::Values(ForceFlowCase{"tristar", 0.02}, ForceFlowCase{"saddle_open_edges", 0.065},
-                                         ForceFlowCase{"teaser", 0.01}),
+                                         ForceFlowCase{"teaser", 0.01}, ForceFlowCase{"stairs_straight", 0.05},
+                                         ForceFlowCase{"stairs_smooth", 0.04}),
                          [](const testing::TestParamInfo<ForceFlowCase>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -23,9 +23,11 @@ struct ExampleCase {
   const char* name;
   // Issue 12 item 7's quad share of at least 90 % over every cell of Gamma_+
   // holds on this example with these settings (docs/form-diagrams.md, Edge
-  // lengths and the faces of Gamma). Measured at the defaults: saddle 98.9,
-  // Stairs (t) 91.6 %; short: Tristar 88.0, Stairs (b) 87.4, Spiral 83.9,
-  // Db. torus 83.2, Teaser 80.5, Jeronimos 76.5, Bumps 73.6 %.
+  // lengths and the faces of Gamma). Measured at the defaults: Stairs (t)
+  // 99.8, saddle 98.9, Stairs (b) 98.4, Tristar 93.4 % (the last two since
+  // the anticlastic part ratio, docs/form-diagrams.md, The Stairs:
+  // anticlastic parts); short: Spiral 88.5, Db. torus 83.2, Teaser 80.5,
+  // Jeronimos 76.5, Bumps 73.6 %.
   bool quad_share_holds;
   double supported_edge_weight = 0;
   double anticlastic_threshold = 1e-4;
@@ -96,7 +98,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
                          testing::Values(ExampleCase{"saddle_open_edges", true}, ExampleCase{"stairs_straight", true},
-                                         ExampleCase{"stairs_smooth", false}, ExampleCase{"tristar", false},
+                                         ExampleCase{"stairs_smooth", true}, ExampleCase{"tristar", true},
                                          ExampleCase{"spiral", false}, ExampleCase{"teaser", false},
                                          ExampleCase{"bumps", false, 0, 1e-4, false, false},
                                          ExampleCase{"double_torus", false, 0, 1e-4, false, false},
