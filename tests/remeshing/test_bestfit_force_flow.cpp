@@ -26,12 +26,14 @@ namespace {
 struct ForceFlowCase {
   const char* name;
   // d_H bound. Tristar: Panozzo Table 1's 0.02 (the full-size Gamma_+ fits
-  // to 0.0058, this one to TRISTAR). The Stairs: Table 1's 0.05 and 0.04,
+  // to 0.0058, this one to 0.0077). The Stairs: Table 1's 0.05 and 0.04,
   // met since heuristic 2 leaves their weakly anticlastic ends free (the
-  // anticlastic part ratio; full size 0.0144 and 0.0069, these STAIRS). Saddle (Fig. 6, open edges): the lattice diagram's 0.065 at full
+  // anticlastic part ratio; full size 0.0144 and 0.0069, these 0.0047 and
+  // 0.0068). Saddle (Fig. 6, open edges): the lattice diagram's 0.065 at full
   // size, which the force-flow diagram must beat (Fig. 6's claim; full size
-  // 0.031, this one 0.028). Teaser (holes, two supported curves inside the
-  // domain): Table 1's 0.01 (full size 0.0058, this one 0.0072).
+  // 0.031, this one 0.0051 on 2026-12-22). Teaser (holes, two supported
+  // curves inside the domain): Table 1's 0.01 (full size 0.0058, this one
+  // 0.0094 on 2026-12-22, close to the bound).
   // (Bumps at this size: the remesher finds no valid Gamma_+.)
   double hausdorff_bound;
 };
