@@ -140,6 +140,29 @@ TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
   EXPECT_GT(result.quality.valence4_share, 0.95);
 }
 
+// Heuristic 2 by part (core/fields/anticlastic_parts.h) at form-diagram's
+// default P = 2/3: both ends of Stairs (t) are weakly anticlastic parts and
+// are left free, so only its specks (< 0.1 % of M) stay soft; at P = 0 every
+// anticlastic triangle is soft, as the paper lists them.
+TEST(FormDiagram, TheStairsWeaklyAnticlasticEndsAreLeftFreeByDefault) {
+  const std::string path = example("stairs_straight");
+  Scene scene = read_scene(path);
+  SceneFormDiagramOverrides overrides;
+  overrides.pattern = FormDiagramPattern::ForceFlow;
+  const SceneFormDiagramResult by_part = solve_scene_form_diagram(scene, path, overrides);
+  EXPECT_EQ(by_part.spec.anticlastic_part_ratio, 2.0 / 3);
+  const auto& report = scene.report["form_diagram"];
+  EXPECT_EQ(report["anticlastic_part_ratio"].get<double>(), 2.0 / 3);
+  EXPECT_GE(report["anticlastic_parts"].get<int>(), 2);
+  EXPECT_EQ(report["anticlastic_parts_left_free"].get<int>(), 2);
+  EXPECT_LT(by_part.field.report.soft, 10);
+  Scene every = read_scene(path);
+  overrides.anticlastic_part_ratio = 0;
+  const SceneFormDiagramResult paper = solve_scene_form_diagram(every, path, overrides);
+  EXPECT_EQ(every.report["form_diagram"]["anticlastic_parts_left_free"].get<int>(), 0);
+  EXPECT_GT(paper.field.report.soft, 10000);  // half of M's triangles
+}
+
 TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
   Scene scene = read_scene(example("saddle_open_edges"));
   scene.extra["bestfit"]["domain"]["pattern"] = "spiderweb";
@@ -157,6 +180,15 @@ TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
     ADD_FAILURE() << "an anticlastic threshold above 1 was accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_threshold"), std::string::npos) << error.what();
+  }
+  Scene part_ratio = read_scene(example("saddle_open_edges"));
+  part_ratio.extra["bestfit"]["domain"]["anticlastic_part_ratio"] = 1.5;
+  try {
+    solve_scene_form_diagram(part_ratio, "saddle.json");
+    ADD_FAILURE() << "an anticlastic part ratio above 1 was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_part_ratio"), std::string::npos)
+        << error.what();
   }
   try {
     SceneFormDiagramOverrides overrides;
