@@ -64,9 +64,11 @@ TEST(PipelineSteps, FitWeightsOnABestFitResultReproducesItsHeights) {
 }
 
 // The form-diagram step passes the panel's field weights, and keeps the
-// file's (here the defaults) while they are not edited.
+// file's (here the defaults) while they are not edited. On Bumps, whose
+// anticlastic parts are strong and kept at the default part ratio (Tristar's
+// are left free, so the threshold no longer shows there).
 TEST(PipelineSteps, FormDiagramTakesThePanelsFieldWeights) {
-  const std::string source = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/tristar.json";
+  const std::string source = std::string(VOUSSOIR_SOURCE_DIR) + "/examples/bestfit/bumps.json";
   const Scene scene = read_scene(source);
   BackgroundJob::State state;
   const Scene plain = pipeline_step_work(PipelineStep::FormDiagram, PipelineParameters(), source)(scene, state);
