@@ -164,32 +164,22 @@ TEST(FormDiagram, TheStairsWeaklyAnticlasticEndsAreLeftFreeByDefault) {
 }
 
 TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
-  Scene scene = read_scene(example("saddle_open_edges"));
-  scene.extra["bestfit"]["domain"]["pattern"] = "spiderweb";
-  try {
-    solve_scene_form_diagram(scene, "saddle.json");
-    ADD_FAILURE() << "an unknown pattern was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("bestfit.domain.pattern"), std::string::npos) << error.what();
-  }
+  // The saddle with bestfit.domain.KEY = value must be refused naming the element.
+  auto refused = [](const char* key, const nlohmann::json& value) {
+    Scene bad = read_scene(example("saddle_open_edges"));
+    bad.extra["bestfit"]["domain"][key] = value;
+    try {
+      solve_scene_form_diagram(bad, "saddle.json");
+      ADD_FAILURE() << key << " = " << value << " was accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(std::string("bestfit.domain.") + key), std::string::npos)
+          << error.what();
+    }
+  };
+  refused("pattern", "spiderweb");
+  refused("anticlastic_threshold", 1.5);
+  refused("anticlastic_part_ratio", 1.5);
   Scene huge = read_scene(example("saddle_open_edges"));
-  Scene threshold = read_scene(example("saddle_open_edges"));
-  threshold.extra["bestfit"]["domain"]["anticlastic_threshold"] = 1.5;
-  try {
-    solve_scene_form_diagram(threshold, "saddle.json");
-    ADD_FAILURE() << "an anticlastic threshold above 1 was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_threshold"), std::string::npos) << error.what();
-  }
-  Scene part_ratio = read_scene(example("saddle_open_edges"));
-  part_ratio.extra["bestfit"]["domain"]["anticlastic_part_ratio"] = 1.5;
-  try {
-    solve_scene_form_diagram(part_ratio, "saddle.json");
-    ADD_FAILURE() << "an anticlastic part ratio above 1 was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_part_ratio"), std::string::npos)
-        << error.what();
-  }
   try {
     SceneFormDiagramOverrides overrides;
     overrides.pattern = FormDiagramPattern::ForceFlow;
