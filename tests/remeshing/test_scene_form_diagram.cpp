@@ -23,9 +23,11 @@ struct ExampleCase {
   const char* name;
   // Issue 12 item 7's quad share of at least 90 % over every cell of Gamma_+
   // holds on this example with these settings (docs/form-diagrams.md, Edge
-  // lengths and the faces of Gamma). Measured at the defaults: saddle 98.9,
-  // Stairs (t) 91.6 %; short: Tristar 88.0, Stairs (b) 87.4, Spiral 83.9,
-  // Db. torus 83.2, Teaser 80.5, Jeronimos 76.5, Bumps 73.6 %.
+  // lengths and the faces of Gamma). Measured at the defaults: Stairs (t)
+  // 99.8, saddle 98.9, Stairs (b) 98.4, Tristar 93.4 % (the last two since
+  // the anticlastic part ratio, docs/form-diagrams.md, The Stairs:
+  // anticlastic parts); short: Spiral 88.5, Db. torus 83.2, Teaser 80.5,
+  // Jeronimos 76.5, Bumps 73.6 %.
   bool quad_share_holds;
   double supported_edge_weight = 0;
   double anticlastic_threshold = 1e-4;
@@ -96,7 +98,7 @@ TEST_P(FormDiagramOnExample, IsAValidFieldAlignedDiagram) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, FormDiagramOnExample,
                          testing::Values(ExampleCase{"saddle_open_edges", true}, ExampleCase{"stairs_straight", true},
-                                         ExampleCase{"stairs_smooth", false}, ExampleCase{"tristar", false},
+                                         ExampleCase{"stairs_smooth", true}, ExampleCase{"tristar", true},
                                          ExampleCase{"spiral", false}, ExampleCase{"teaser", false},
                                          ExampleCase{"bumps", false, 0, 1e-4, false, false},
                                          ExampleCase{"double_torus", false, 0, 1e-4, false, false},
@@ -138,24 +140,46 @@ TEST(FormDiagram, ARectangleWithTwoParallelOpenEdgesIsARegularGrid) {
   EXPECT_GT(result.quality.valence4_share, 0.95);
 }
 
+// Heuristic 2 by part (core/fields/anticlastic_parts.h) at form-diagram's
+// default P = 2/3: both ends of Stairs (t) are weakly anticlastic parts and
+// are left free, so only its specks (< 0.1 % of M) stay soft; at P = 0 every
+// anticlastic triangle is soft, as the paper lists them.
+TEST(FormDiagram, TheStairsWeaklyAnticlasticEndsAreLeftFreeByDefault) {
+  const std::string path = example("stairs_straight");
+  Scene scene = read_scene(path);
+  SceneFormDiagramOverrides overrides;
+  overrides.pattern = FormDiagramPattern::ForceFlow;
+  const SceneFormDiagramResult by_part = solve_scene_form_diagram(scene, path, overrides);
+  EXPECT_EQ(by_part.spec.anticlastic_part_ratio, 2.0 / 3);
+  const auto& report = scene.report["form_diagram"];
+  EXPECT_EQ(report["anticlastic_part_ratio"].get<double>(), 2.0 / 3);
+  EXPECT_GE(report["anticlastic_parts"].get<int>(), 2);
+  EXPECT_EQ(report["anticlastic_parts_left_free"].get<int>(), 2);
+  EXPECT_LT(by_part.field.report.soft, 10);
+  Scene every = read_scene(path);
+  overrides.anticlastic_part_ratio = 0;
+  const SceneFormDiagramResult paper = solve_scene_form_diagram(every, path, overrides);
+  EXPECT_EQ(every.report["form_diagram"]["anticlastic_parts_left_free"].get<int>(), 0);
+  EXPECT_GT(paper.field.report.soft, 10000);  // half of M's triangles
+}
+
 TEST(FormDiagram, BadOptionsAreInputErrorsNamingTheElement) {
-  Scene scene = read_scene(example("saddle_open_edges"));
-  scene.extra["bestfit"]["domain"]["pattern"] = "spiderweb";
-  try {
-    solve_scene_form_diagram(scene, "saddle.json");
-    ADD_FAILURE() << "an unknown pattern was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("bestfit.domain.pattern"), std::string::npos) << error.what();
-  }
+  // The saddle with bestfit.domain.KEY = value must be refused naming the element.
+  auto refused = [](const char* key, const nlohmann::json& value) {
+    Scene bad = read_scene(example("saddle_open_edges"));
+    bad.extra["bestfit"]["domain"][key] = value;
+    try {
+      solve_scene_form_diagram(bad, "saddle.json");
+      ADD_FAILURE() << key << " = " << value << " was accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(std::string("bestfit.domain.") + key), std::string::npos)
+          << error.what();
+    }
+  };
+  refused("pattern", "spiderweb");
+  refused("anticlastic_threshold", 1.5);
+  refused("anticlastic_part_ratio", 1.5);
   Scene huge = read_scene(example("saddle_open_edges"));
-  Scene threshold = read_scene(example("saddle_open_edges"));
-  threshold.extra["bestfit"]["domain"]["anticlastic_threshold"] = 1.5;
-  try {
-    solve_scene_form_diagram(threshold, "saddle.json");
-    ADD_FAILURE() << "an anticlastic threshold above 1 was accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("bestfit.domain.anticlastic_threshold"), std::string::npos) << error.what();
-  }
   try {
     SceneFormDiagramOverrides overrides;
     overrides.pattern = FormDiagramPattern::ForceFlow;
