@@ -52,7 +52,8 @@ void add_form_diagram_command(CLI::App& app) {
   auto* anticlastic_part_ratio =
       command->add_option("--anticlastic-part-ratio", args->anticlastic_part_ratio,
                           "With --heuristics all: heuristic 2 only in the anticlastic parts (connected) where "
-                          "k_max > P |k_min| somewhere; a part below it everywhere stays free whole (0.6667; 0: every part)")
+                          "k_max > P |k_min| somewhere; a part below it everywhere stays free whole (" +
+                              std::to_string(kFormDiagramAnticlasticPartRatio) + "; 0: every part)")
           ->check(CLI::Range(0.0, 1.0));
   auto* edge_length = command->add_option("--edge-length", args->edge_length, "Edge length h of Gamma_+")
                           ->check(CLI::PositiveNumber);

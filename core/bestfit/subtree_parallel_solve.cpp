@@ -102,15 +102,18 @@ struct SubtreeParallelSolve::Impl {
     else
       backward_job(jobs[job], x);
   }
-  // Claims and runs jobs of the current region until none is left.
-  void take_jobs() const {
-    for (uint64_t c = counter.load(); (c & kJobMask) < jobs.size();) {
+  // Claims and runs jobs of the current region until none is left; returns
+  // the counter it last read (a region begun after it is a change from it).
+  uint64_t take_jobs() const {
+    uint64_t c = counter.load();
+    while ((c & kJobMask) < jobs.size()) {
       if (counter.compare_exchange_weak(c, c + 1)) {
         run_job(c & kJobMask);
         finished.fetch_add(1);
         c = counter.load();
       }
     }
+    return c;
   }
   void region(int which, double* v) const {
     phase = which, x = v;
@@ -126,8 +129,7 @@ struct SubtreeParallelSolve::Impl {
   }
   void helper_loop() {
     for (;;) {
-      take_jobs();
-      const uint64_t seen = counter.load();
+      const uint64_t seen = take_jobs();
       const auto spin_end = std::chrono::steady_clock::now() + kSpin;
       bool changed = false;
       for (int spins = 0; !changed && !stop.load(); ++spins) {

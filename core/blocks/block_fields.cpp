@@ -107,6 +107,7 @@ BlockFields block_fields(const Scene& scene, const std::string& source, int samp
   options.heuristics.heuristics = FieldHeuristics::All;
   options.heuristics.detect_features = false;
   options.heuristics.supported_edge_weight = 0;  // Q as before: heuristic 4 was measured on Gamma_+ only
+  options.heuristics.anticlastic_part_ratio = 0;  // Q as before: every anticlastic part constrained
   options.heuristics.source = source;
   auto cross = std::make_shared<FormDiagramField>(compute_form_diagram_field(domain, *height, constraints, options));
 

@@ -277,6 +277,9 @@ ForceFlowConstraints force_flow_constraints(const PlanTriangleMesh& mesh, const 
   if (!(options.anticlastic_part_ratio >= 0 && options.anticlastic_part_ratio <= 1))
     throw InputError(options.source, "anticlastic_part_ratio", "is " + std::to_string(options.anticlastic_part_ratio),
                      "use a ratio from 0 to 1 (0: every anticlastic part is constrained)");
+  if (!(options.anticlastic_part_min_share >= 0 && options.anticlastic_part_min_share <= 1))
+    throw InputError(options.source, "anticlastic_part_min_share", "is " + std::to_string(options.anticlastic_part_min_share),
+                     "use a share of M's triangles from 0 to 1 (0.001: parts under 0.1 % are not judged; 1: none is)");
   ForceFlowConstraints result;
   if (options.heuristics == FieldHeuristics::None) return result;
 

@@ -10,7 +10,7 @@
 //      a cross turned by d from the principal directions has an arching
 //      family of curvature k_min cos^2 d + k_max sin^2 d, at worst
 //      (d = 45 degrees) (1 - R) / 2 of the best, so weakly anticlastic parts
-//      (the Stairs' twisted ends: R <= 0.34) arch on any orientation and can
+//      (the Stairs' twisted ends: R <= 0.34 and 0.50) arch on any orientation and can
 //      be left free for the flow to reach the supports (docs/fields.md);
 //      with anticlastic_part_ratio P > 0 a connected anticlastic part is
 //      constrained whole or not at all: only where R > P somewhere in it
@@ -85,9 +85,14 @@ struct ForceFlowOptions {
   // everywhere is left free whole (0: every part). Per part, not per
   // triangle, so no hole opens in a part's constraints where R passes
   // through small values (docs/form-diagrams.md, The Stairs: anticlastic parts).
+  // With anticlastic_ratio R > 0 as well, P picks the parts and R then frees
+  // the triangles of kept parts where k_max <= R |k_min|, so holes can open
+  // again. 0 here, the paper's; Gamma_+'s default is
+  // kFormDiagramAnticlasticPartRatio (core/remeshing/scene_form_diagram.h).
   double anticlastic_part_ratio = 0;
-  // Parts of fewer triangles than this share of M's are not judged (kept):
-  // on the examples they are specks of 1-2 triangles with R < 0.07 at
+  // Parts of fewer triangles than this share of M's are not judged (kept),
+  // from 0 to 1 (1: none is judged): on the examples (0.1 %: about 20 triangles at 10,000
+  // samples) those observed were specks of 1-2 triangles with R < 0.07 at
   // K ~ threshold, against 268 or more for the smallest real part.
   double anticlastic_part_min_share = 1e-3;
   CurvatureOptions curvature;

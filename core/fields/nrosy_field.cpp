@@ -374,6 +374,7 @@ DirectionField solve_nrosy_field(const PlanTriangleMesh& mesh, const MeshEdges& 
       std::swap(q, next_q);
     }
     field.iterative = system.iterative;
+    field.analysed_pattern_used = system.small != &system.own_factor;
     field.cg_iterations = system.cg_iterations;
   }
   for (Eigen::Index t = 0; t < T; ++t) field.angles[t] = wrap(field.angles[t], period);

@@ -81,6 +81,7 @@ struct DirectionField {
   int rounding_passes = 0;           // Panozzo Eq. 8 solves after the relaxation
   bool relaxation_only = false;      // nothing constrained: the constant field theta = 0
   bool iterative = false;            // solved by conjugate gradients (NRosyOptions::iterative_above)
+  bool analysed_pattern_used = false;  // factorised on the given analyse_nrosy_pattern's ordering
   int cg_iterations = 0;             // summed over the solves
   double factor_seconds = 0;         // building and factorising the free block (CG: its preconditioner)
   double seconds = 0;

@@ -26,6 +26,15 @@ enum class FormDiagramPattern { Lattice, ForceFlow };
 
 // `bestfit.domain.pattern`, `heuristics`, `supported_edge_weight`, `anticlastic_threshold`,
 // `anticlastic_ratio`, `anticlastic_part_ratio`, `edge_length`, `target_vertices`, `samples`.
+// Gamma_+'s default part ratio P (form-diagram, and bestfit with `pattern:
+// force-flow`; the CLI's help prints it). ForceFlowOptions keeps the paper's
+// 0 (every anticlastic triangle), which `blocks`' Q sets explicitly as
+// measured. A part weakly anticlastic everywhere arches on any cross and is
+// left free: at the defaults that frees the Stairs' ends, Tristar's and
+// Spiral's parts (largest R <= 0.50) and keeps every other example's (R about
+// 0.98 or more); docs/form-diagrams.md, The Stairs: anticlastic parts.
+constexpr double kFormDiagramAnticlasticPartRatio = 2.0 / 3;
+
 struct FormDiagramSpec {
   FormDiagramPattern pattern = FormDiagramPattern::Lattice;
   FieldHeuristics heuristics = FieldHeuristics::All;
@@ -38,11 +47,8 @@ struct FormDiagramSpec {
   // ... and k_max > ratio |k_min| when the ratio is > 0 (core/fields/force_flow_constraints.h).
   double anticlastic_ratio = ForceFlowOptions().anticlastic_ratio;
   // ... and only in the anticlastic parts with k_max > part ratio |k_min| somewhere
-  // (core/fields/anticlastic_parts.h). 2/3 here (ForceFlowOptions keeps the paper's 0, so blocks' Q is as
-  // measured): a part weakly anticlastic everywhere arches on any cross and is left free; on the examples
-  // that frees the Stairs' ends, Tristar's and Spiral's parts (R <= 0.50) and keeps every other (R >= 0.98);
-  // docs/form-diagrams.md, The Stairs: anticlastic parts.
-  double anticlastic_part_ratio = 2.0 / 3;
+  // (core/fields/anticlastic_parts.h), kFormDiagramAnticlasticPartRatio.
+  double anticlastic_part_ratio = kFormDiagramAnticlasticPartRatio;
 };
 
 // What the command line may set over the block.

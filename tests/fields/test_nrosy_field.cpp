@@ -289,6 +289,8 @@ TEST(NRosyField, AnalysedPatternGivesTheSameAnglesBitForBit) {
     EXPECT_EQ(differ, 0);
     EXPECT_EQ(analysed.period_jumps, plain.period_jumps);
     EXPECT_EQ(analysed.rounding_passes, plain.rounding_passes);
+    EXPECT_EQ(analysed.analysed_pattern_used, hard == s.constraints.hard_triangles);
+    EXPECT_FALSE(plain.analysed_pattern_used);
   }
   // Too large for the simplicial LDLT, or out of range: no pattern.
   NRosyOptions supernodal;

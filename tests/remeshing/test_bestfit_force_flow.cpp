@@ -36,6 +36,10 @@ struct ForceFlowCase {
   // 0.0094 on 2026-12-22, close to the bound).
   // (Bumps at this size: the remesher finds no valid Gamma_+.)
   double hausdorff_bound;
+  // Anticlastic parts left free at the default part ratio (-1: not
+  // checked): the Stairs' bounds hold because their two ends are (at P = 0,
+  // full size, 0.0680 and 0.0610).
+  int parts_left_free = -1;
 };
 
 class BestFitOnForceFlow : public testing::TestWithParam<ForceFlowCase> {};
@@ -52,8 +56,7 @@ TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
   const BestFitResult result = solve_scene_bestfit(scene, path);
   ASSERT_TRUE(result.success) << result.message;
   EXPECT_EQ(result.method_used, DescentMethod::MovingPlan);
-  std::printf("%s: Gamma_+ %d vertices, d_H %.4f (bound %.3f)\n", GetParam().name, diagram.vertices,
-              result.hausdorff_normalized, GetParam().hausdorff_bound);
+  if (GetParam().parts_left_free >= 0) EXPECT_EQ(diagram.field.report.anticlastic_parts_left_free, GetParam().parts_left_free);
   EXPECT_LE(result.hausdorff_normalized, GetParam().hausdorff_bound);
   EXPECT_LE(result.reciprocal_max_angle_deg, 0.01);
 
@@ -90,8 +93,8 @@ TEST_P(BestFitOnForceFlow, StandsInCompressionCloseToTheTarget) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, BestFitOnForceFlow,
                          testing::Values(ForceFlowCase{"tristar", 0.02}, ForceFlowCase{"saddle_open_edges", 0.065},
-                                         ForceFlowCase{"teaser", 0.01}, ForceFlowCase{"stairs_straight", 0.05},
-                                         ForceFlowCase{"stairs_smooth", 0.04}),
+                                         ForceFlowCase{"teaser", 0.01}, ForceFlowCase{"stairs_straight", 0.05, 2},
+                                         ForceFlowCase{"stairs_smooth", 0.04, 2}),
                          [](const testing::TestParamInfo<ForceFlowCase>& info) { return std::string(info.param.name); });
 
 }  // namespace
