@@ -39,7 +39,10 @@ TEST(SubtreeParallelSolve, SameBitsAsEigenWithOneThreadOrTwo) {
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd rhs(matrix.rows());
     for (Eigen::Index k = 0; k < rhs.size(); ++k) rhs(k) = value(random);
-    if (trial % 2 == 1)  // zeros: Eigen skips those columns, and so must the copy
+    // Sparse right-hand sides, whose zero columns Eigen skips. (A missing skip
+    // would change only the signs of zeros, which the backward sums then
+    // lose: with it removed, or with -0 entries, this test still passes.)
+    if (trial % 2 == 1)
       for (Eigen::Index k = 0; k < rhs.size(); ++k)
         if (k % 3 != 0) rhs(k) = 0;
     const Eigen::VectorXd expected = factor.solve(rhs);
